@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.20)
+project(surf2d VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SURF2D_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SURF2D_BUILD_BENCH "Build the benchmarks (needs the peer libraries)" ON)
+option(SURF2D_BUILD_VIEWER "Build the GLFW/OpenGL viewer" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Warnings for our own targets only.
+function(surf2d_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-sign-compare)
+endfunction()
+
+# surf2d_library(NAME SOURCES... DEPS...) — one library per module, exported as
+# surf2d::NAME; headers of module M are included as "M/header.h".
+function(surf2d_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(surf2d_${name} ${ARG_SOURCES})
+  add_library(surf2d::${name} ALIAS surf2d_${name})
+  set_target_properties(surf2d_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME surf2d_${name})
+  target_include_directories(surf2d_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/surf2d>)
+  target_link_libraries(surf2d_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  surf2d_warnings(surf2d_${name})
+  install(TARGETS surf2d_${name} EXPORT surf2dTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/surf2d/${name}
+    FILES_MATCHING PATTERN "*.h" PATTERN "detail" EXCLUDE)
+endfunction()
+
+find_package(TBB REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PNG REQUIRED)
+
+# Modules, in dependency order. Each one that exists is built.
+foreach(module halfedge distance offset subdivide gradmesh imaging apps viewer)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    if(module STREQUAL "viewer" AND NOT SURF2D_BUILD_VIEWER)
+      continue()
+    endif()
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(SURF2D_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SURF2D_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+# CMake package: find_package(surf2d) gives surf2d::halfedge, surf2d::subdivide, ...
+install(EXPORT surf2dTargets NAMESPACE surf2d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surf2d)
+configure_package_config_file(cmake/surf2dConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/surf2dConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surf2d)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/surf2dConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/surf2dConfig.cmake ${PROJECT_BINARY_DIR}/surf2dConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surf2d)

@@ -1,0 +1,33 @@
+#pragma once
+// Reading and writing gradient meshes. Readers are strict: a malformed number,
+// an index out of range, NaN or inf, an empty file or a truncated binary PLY
+// throws ParseError with FILE:LINE. read_mesh() also validates the mesh.
+// Writers are atomic: they write a temporary file beside the target and rename
+// it, so a failed save never damages the previous version.
+#include <filesystem>
+#include <string>
+
+#include "halfedge/errors.h"
+#include "halfedge/mesh.h"
+
+namespace surf2d {
+
+enum class FileFormat { Json, Obj, Ply, Off };
+
+/// From the file name: *.json (native, e.g. *.gmesh.json), *.obj, *.ply, *.off.
+/// Throws ArgumentError naming the path for anything else.
+FileFormat format_from_path(const std::filesystem::path& path);
+
+struct WriteOptions {
+  bool ply_binary = false;  ///< PLY: binary_little_endian instead of ascii.
+};
+
+/// Parses without validating topology (syntax, numbers, index ranges only).
+Mesh parse_mesh(const std::filesystem::path& path);
+/// parse_mesh() then validate(); warnings (e.g. dropped unused vertices) are
+/// appended to *warnings when given.
+Mesh read_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr);
+/// Writes atomically in the format given by the file name.
+void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options = {});
+
+}  // namespace surf2d

@@ -1,0 +1,23 @@
+#pragma once
+// Validation of a gradient mesh before anything else touches it.
+#include <string>
+
+#include "halfedge/errors.h"
+#include "halfedge/mesh.h"
+
+namespace surf2d {
+
+/// Checks, in this order, and throws TopologyError (or InputError for values)
+/// naming `source` (a file name or "mesh"), the element index and the problem:
+/// at least one face; finite coordinates; colours finite and in [0,1];
+/// face indices in range; >= 3 vertices per face, none repeated; non-zero face
+/// area; each edge in at most two faces, with opposite orientations
+/// (consistent orientation); each vertex's faces forming a single fan (no
+/// bow-ties); weights in [0,2] on existing halfedges; sharpness >= 0 on
+/// existing edges.
+/// Unused vertices are removed (indices renumbered, keys of weights/sharpness
+/// remapped) with a warning. Weight pairs d_ab + d_ba > 2 fold the surface
+/// (§6.3.3): a warning names the edge. Several components are fine.
+void validate(Mesh& mesh, const std::string& source, Warnings* warnings = nullptr);
+
+}  // namespace surf2d

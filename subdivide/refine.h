@@ -1,0 +1,66 @@
+#pragma once
+// The public face of subdivide/: refine a gradient mesh uniformly.
+//
+// Numbering convention (relied on by multi-resolution edits): the first N_k
+// vertices of level k+1 are the descendants (vertex points) of the N_k
+// vertices of level k, in the same order. So at every level the first N_0
+// vertices descend from the control vertices.
+//
+// Levels: level 0 is the control mesh. For Scheme::Ternary level 1 is the
+// ternary step and levels 2.. are Catmull-Clark steps; for Scheme::Binary
+// levels 1 and 2 are the two special binary steps; for Scheme::CatmullClark
+// every level is a Catmull-Clark step.
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "halfedge/colour.h"
+#include "halfedge/mesh.h"
+#include "halfedge/types.h"
+
+namespace surf2d {
+
+enum class Scheme { Ternary, Binary, CatmullClark };
+std::string to_string(Scheme s);                          ///< "ternary" | "binary" | "catmull-clark"
+std::optional<Scheme> parse_scheme(std::string_view s);   ///< inverse of to_string
+
+/// Rule for valence-2 boundary vertices (corners) in Catmull-Clark steps.
+enum class CornerRule {
+  Sharp,   ///< the corner stays put (infinitely sharp vertex): the boundary interpolates it
+  Smooth,  ///< the corner is smoothed like any boundary vertex (B-spline boundary curve)
+};
+
+struct RefineOptions {
+  Scheme scheme = Scheme::Ternary;
+  int levels = 3;                         ///< >= 0 refinement steps (the first step counts as level 1)
+  CornerRule corner_rule = CornerRule::Sharp;
+  bool limit = false;                     ///< push the finest level's positions and colours to the limit surface
+  bool interpolate_positions = false;     ///< limit projection (§6.3.3): each control vertex's limit point is the control point
+  bool serial = false;                    ///< force serial evaluation (results are bit-identical either way)
+};
+
+/// A refined mesh at one level: positions, working-space colours and faces.
+struct RefinedMesh {
+  ColorSpace space = ColorSpace::Lab;
+  int level = 0;
+  int num_control_vertices = 0;           ///< the first this-many vertices descend from the control vertices
+  std::vector<Vec2> positions;
+  std::vector<std::array<double, 3>> colors;  ///< in `space`
+  std::vector<int> face_offsets{0};
+  std::vector<int> face_vertices;
+
+  int num_vertices() const { return static_cast<int>(positions.size()); }
+  int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }
+};
+
+/// Refines a validated control mesh. Throws ArgumentError for levels < 0 or
+/// absurd sizes (the refined mesh would not fit in memory).
+RefinedMesh refine(const Mesh& control, const RefineOptions& options);
+
+/// Converts to a plain Mesh with sRGB-encoded colours (clamped to [0,1]; CIELAB
+/// interpolation can leave the sRGB gamut slightly), for writing to files.
+Mesh to_mesh(const RefinedMesh& refined);
+
+}  // namespace surf2d
