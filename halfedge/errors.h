@@ -25,12 +25,17 @@ class InputError : public Error {
 class ParseError : public InputError {
  public:
   ParseError(const std::string& file, long line, const std::string& message)
-      : InputError(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message),
-        file_(file), line_(line) {}
+      : InputError(compose(file, line, message)), file_(file), line_(line) {}
   const std::string& file() const { return file_; }
   long line() const { return line_; }
 
  private:
+  static std::string compose(const std::string& file, long line, const std::string& message) {
+    std::string s = file;
+    if (line > 0) s.append(":").append(std::to_string(line));
+    s.append(": ").append(message);
+    return s;
+  }
   std::string file_;
   long line_;
 };

@@ -6,6 +6,7 @@
 // it, so a failed save never damages the previous version.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "halfedge/errors.h"
 #include "halfedge/mesh.h"
@@ -23,11 +24,18 @@ struct WriteOptions {
 };
 
 /// Parses without validating topology (syntax, numbers, index ranges only).
-Mesh parse_mesh(const std::filesystem::path& path);
+/// Warnings (e.g. a constant z coordinate that was dropped) are appended to
+/// *warnings when given. Throws IoError when the file cannot be read.
+Mesh parse_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr);
+/// Same, from the file's contents; `name` is used in messages.
+Mesh parse_mesh_string(std::string_view contents, FileFormat format, const std::string& name,
+                       Warnings* warnings = nullptr);
 /// parse_mesh() then validate(); warnings (e.g. dropped unused vertices) are
 /// appended to *warnings when given.
 Mesh read_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr);
 /// Writes atomically in the format given by the file name.
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options = {});
+/// The bytes write_mesh() would write.
+std::string format_mesh(const Mesh& mesh, FileFormat format, const WriteOptions& options = {});
 
 }  // namespace surf2d

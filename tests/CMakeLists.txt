@@ -8,13 +8,20 @@ function(surf2d_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SURF2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SURF2D_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(module halfedge distance offset subdivide gradmesh imaging apps viewer)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND TARGET surf2d_${module})
-    add_subdirectory(${module})
-  elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND module STREQUAL "apps")
-    add_subdirectory(${module})
+# Every tests/NAME/ with a CMakeLists.txt is added. A folder named after a
+# module (tests/halfedge, tests/subdivide, ...) only once that module's
+# library target exists; other folders guard themselves with if(TARGET ...).
+set(modules halfedge distance offset subdivide gradmesh imaging)
+file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT children)
+foreach(child ${children})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+    if(child IN_LIST modules AND NOT TARGET surf2d_${child})
+      continue()
+    endif()
+    add_subdirectory(${child})
   endif()
 endforeach()

@@ -1,0 +1,66 @@
+// surf2d check IN: validates a gradient mesh and prints a report (counts, face
+// sizes, valences, boundary loops, components, creases, weights that fold, and
+// folds of the refined surface). Exit 1 when the mesh is invalid.
+// surf2d-modules: subdivide gradmesh
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "apps/command.h"
+#include "apps/common.h"
+#include "apps/diagnostics.h"
+#include "gradmesh/folds.h"
+#include "halfedge/analysis.h"
+#include "subdivide/refine.h"
+
+namespace surf2d::app {
+namespace {
+
+struct Args {
+  std::string input;
+  RefineArgs refine;
+  bool no_folds = false;
+};
+
+CommandRegistration reg{{
+    "check",
+    "Validate a gradient mesh and report its topology, weights, creases and folds",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<Args>();
+      sub.add_option("input", args->input, "mesh (*.gmesh.json, *.obj, *.ply, *.off)")->required();
+      add_refine_options(sub, args->refine, /*with_limit=*/false);
+      sub.get_option("--levels")->description("refinement steps of the fold test");
+      sub.add_flag("--no-folds", args->no_folds, "skip the fold test of the refined surface");
+      return [args] {
+        Mesh mesh = load_mesh(args->input);  // throws (exit 1) when invalid
+        const RefineOptions options = refine_options(args->refine, mesh);
+        const MeshReport report = analyze(mesh);
+        std::cout << args->input << ":\n" << format_report(report);
+        std::cout << std::flush;
+        int problems = 0;
+        for (const auto& [a, b] : report.folding_edges) {
+          warn(args->input + ": edge " + std::to_string(a) + "-" + std::to_string(b) + ": weights " +
+               std::to_string(mesh.weight(a, b)) + " + " + std::to_string(mesh.weight(b, a)) +
+               " > 2 fold the colour surface (§6.3.3); lower one of them");
+          ++problems;
+        }
+        if (!args->no_folds) {
+          RefineOptions fold_options = options;
+          fold_options.limit = true;
+          const RefinedMesh refined = refine(mesh, fold_options);
+          const std::vector<int> folds = detect_folds(refined);
+          std::cout << "folds: " << folds.size() << " of " << refined.num_faces() << " refined faces (level "
+                    << refined.level << ", " << to_string(options.scheme) << ")\n";
+          if (!folds.empty()) {
+            std::cout << std::flush;
+            warn(args->input + ": " + fold_warning(refined, folds, &mesh));
+            ++problems;
+          }
+        }
+        std::cout << (problems == 0 ? "valid\n" : "valid, with warnings\n");
+        return 0;
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app

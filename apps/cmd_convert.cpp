@@ -1,0 +1,51 @@
+// surf2d convert IN OUT [--binary]: between the native JSON format and
+// OBJ / PLY / OFF (formats chosen by the file names).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "apps/command.h"
+#include "apps/common.h"
+#include "apps/diagnostics.h"
+#include "halfedge/io.h"
+
+namespace surf2d::app {
+namespace {
+
+struct ConvertArgs {
+  std::string input, output;
+  bool binary = false;
+};
+
+CommandRegistration reg{{
+    "convert",
+    "Convert a gradient mesh between formats (*.gmesh.json, *.obj, *.ply, *.off)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<ConvertArgs>();
+      sub.add_option("input", args->input, "input mesh")->required();
+      sub.add_option("output", args->output, "output mesh; format from the extension")->required();
+      sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
+      return [args] {
+        const FileFormat out_format = format_from_path(args->output);  // usage error before reading
+        if (args->binary && out_format != FileFormat::Ply)
+          throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
+        Mesh mesh = load_mesh(args->input);
+        if (out_format != FileFormat::Json) {
+          // OBJ, PLY and OFF carry positions, colours and faces only.
+          std::string lost;
+          auto add = [&](const std::string& what) { lost += (lost.empty() ? "" : ", ") + what; };
+          if (!mesh.weights.empty()) add(std::to_string(mesh.weights.size()) + " directional weights");
+          if (!mesh.sharpness.empty()) add(std::to_string(mesh.sharpness.size()) + " crease sharpnesses");
+          if (mesh.space != ColorSpace::Lab) add("the working colour space '" + to_string(mesh.space) + "'");
+          if (!lost.empty())
+            warn(args->output + ": this format does not store " + lost + "; use *.gmesh.json to keep them");
+        }
+        WriteOptions options;
+        options.ply_binary = args->binary;
+        write_mesh(mesh, args->output, options);
+        return 0;
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app

@@ -1,0 +1,134 @@
+// surf2d edit IN -o OUT: adds a multi-resolution edit (edits/, docs/edits.md)
+// or changes a directional colour weight, and writes the mesh with its edits.
+// surf2d-modules: subdivide edits
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "apps/command.h"
+#include "apps/common.h"
+#include "apps/diagnostics.h"
+#include "edits/evaluator.h"
+#include "edits/mesh_file.h"
+
+namespace surf2d::app {
+namespace {
+
+struct Args {
+  std::string input, output;
+  std::optional<int> level, vertex;
+  std::string move, color, scheme;
+  bool pin = false, clear = false, quiet = false;
+  std::vector<std::string> weights;
+};
+
+std::vector<double> numbers(const std::string& text, size_t count, const std::string& option, const char* shape) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double d = 0;
+    try {
+      d = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(d))
+      throw ArgumentError(option + ": '" + item + "' is not a finite number (expected " + shape + ")");
+    v.push_back(d);
+  }
+  if (v.size() != count) throw ArgumentError(option + ": expected " + shape + ", got '" + text + "'");
+  return v;
+}
+
+int as_index(double d, const std::string& option) {
+  if (d != std::floor(d) || d < 0 || d > 2147483647.0)
+    throw ArgumentError(option + ": vertex index " + std::to_string(d) + " is not a non-negative integer");
+  return static_cast<int>(d);
+}
+
+CommandRegistration reg{{
+    "edit",
+    "Add a multi-resolution edit (move / colour a vertex of any level) or set a colour weight",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<Args>();
+      sub.add_option("input", args->input, "mesh (*.gmesh.json keeps its edits; OBJ/PLY/OFF have none)")->required();
+      sub.add_option("-o,--output", args->output, "output mesh (*.gmesh.json to store edits)")->required();
+      sub.add_option("--level,-k", args->level, "level of the edited vertex (0 = control mesh)")->check(CLI::Range(0, 12));
+      sub.add_option("--vertex,-i", args->vertex, "vertex index at that level")->check(CLI::NonNegativeNumber);
+      sub.add_option("--move", args->move, "position offset dx,dy added to the vertex's edit");
+      sub.add_option("--color", args->color, "colour #rrggbb the vertex takes at its level (an offset edit)");
+      sub.add_flag("--pin", args->pin, "with --color: the limit colour at the vertex is exactly the colour (pin edit)");
+      sub.add_flag("--clear", args->clear, "remove the vertex's edit (before --move / --color)");
+      sub.add_option("--weight", args->weights, "FROM,TO,d: directional colour weight of control edge FROM->TO (repeatable)");
+      sub.add_option("--scheme", args->scheme,
+                     "numbering of levels >= 1 for a mesh without edits: ternary (default), binary, catmull-clark")
+          ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}));
+      sub.add_flag("-q,--quiet", args->quiet, "do not print the summary");
+      return [args] {
+        const bool vertex_edit = !args->move.empty() || !args->color.empty() || args->clear;
+        if (vertex_edit && (!args->level || !args->vertex))
+          throw ArgumentError("--move, --color and --clear need --level K and --vertex I");
+        if (args->pin && args->color.empty()) throw ArgumentError("--pin needs --color #rrggbb");
+        if (!vertex_edit && args->weights.empty())
+          throw ArgumentError("nothing to do: give --move, --color, --clear or --weight");
+        std::optional<Color3> colour;
+        if (!args->color.empty()) {
+          colour = parse_hex_color(args->color);
+          if (!colour) throw ArgumentError("--color: '" + args->color + "' is not a colour (use #rrggbb)");
+        }
+        std::optional<Vec2> move;
+        if (!args->move.empty()) {
+          const auto d = numbers(args->move, 2, "--move", "dx,dy");
+          move = Vec2{d[0], d[1]};
+        }
+
+        if (!std::filesystem::exists(args->input)) throw IoError(args->input + ": no such file");
+        Warnings warnings;
+        MeshWithEdits file = read_mesh_with_edits(args->input, &warnings);
+        warn_all(warnings, args->input);
+        for (const std::string& w : args->weights) {
+          const auto d = numbers(w, 3, "--weight", "FROM,TO,d");
+          set_weight_checked(file.mesh, as_index(d[0], "--weight"), as_index(d[1], "--weight"), d[2]);
+        }
+        if (!vertex_edit) {
+          write_mesh_with_edits(file.mesh, file.edits, args->output);
+          if (!args->quiet) std::cout << args->output << ": " << args->weights.size() << " weight(s) set\n";
+          return 0;
+        }
+
+        RefineOptions options;
+        if (!file.edits.empty())
+          options.scheme = file.edits.scheme;
+        else if (!args->scheme.empty())
+          options.scheme = *parse_scheme(args->scheme);
+        if (!args->scheme.empty() && !file.edits.empty() && *parse_scheme(args->scheme) != file.edits.scheme)
+          throw ArgumentError("--scheme " + args->scheme + ": the file's edits are numbered for the " +
+                              to_string(file.edits.scheme) + " scheme");
+        const int level = *args->level, vertex = *args->vertex;
+        options.levels = std::max(level, file.edits.max_level());
+        EditEvaluator eval(file.mesh, file.edits, options);
+        warn_all(eval.problems(), args->input);
+        VertexEdit e = args->clear ? VertexEdit{} : eval.edits().get(level, vertex);
+        if (move) e.move = e.move + *move;
+        if (args->clear || move) eval.set_edit(level, vertex, e);  // range checks, and colours see the move
+        if (colour) {
+          e = color_edit(eval, level, vertex, *colour, args->pin ? ColorEditMode::Pin : ColorEditMode::Offset);
+          eval.set_edit(level, vertex, e);
+        }
+        write_mesh_with_edits(eval.control(), eval.edits(), args->output);
+        if (!args->quiet) {
+          const VertexEdit& now = eval.edits().get(level, vertex);
+          std::cout << args->output << ": level " << level << " vertex " << vertex << ": move (" << now.move.x
+                    << ", " << now.move.y << "), colour " << to_string(now.color_mode) << "; " << eval.edits().size()
+                    << " edit(s) in " << to_string(eval.edits().scheme) << " numbering\n";
+        }
+        return 0;
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app

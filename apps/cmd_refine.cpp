@@ -1,0 +1,56 @@
+// surf2d refine IN -o OUT: writes the refined mesh (sRGB-encoded colours,
+// numbered as in subdivide/refine.h: the first N vertices descend from the N
+// control vertices).
+// surf2d-modules: subdivide
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "apps/command.h"
+#include "apps/common.h"
+#include "apps/diagnostics.h"
+#include "halfedge/io.h"
+#include "subdivide/refine.h"
+
+namespace surf2d::app {
+namespace {
+
+struct Args {
+  std::string input, output;
+  RefineArgs refine;
+  bool binary = false;
+  bool quiet = false;
+};
+
+CommandRegistration reg{{
+    "refine",
+    "Refine a gradient mesh and write the refined mesh (*.gmesh.json, *.obj, *.ply, *.off)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<Args>();
+      sub.add_option("input", args->input, "control mesh")->required();
+      sub.add_option("-o,--output", args->output, "output mesh; format from the extension")->required();
+      add_refine_options(sub, args->refine, /*with_limit=*/true);
+      sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
+      sub.add_flag("-q,--quiet", args->quiet, "do not print the size summary");
+      return [args] {
+        const FileFormat out_format = format_from_path(args->output);
+        if (args->binary && out_format != FileFormat::Ply)
+          throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
+        Mesh control = load_mesh(args->input);
+        const RefineOptions options = refine_options(args->refine, control);
+        const RefinedMesh refined = refine(control, options);
+        Mesh out = to_mesh(refined);
+        WriteOptions write;
+        write.ply_binary = args->binary;
+        write_mesh(out, args->output, write);
+        if (!args->quiet)
+          std::cout << args->output << ": level " << refined.level << " (" << to_string(options.scheme)
+                    << ", " << to_string(refined.space) << "), " << refined.num_vertices() << " vertices, "
+                    << refined.num_faces() << " faces; vertices 0.." << refined.num_control_vertices - 1
+                    << " descend from the control vertices\n";
+        return 0;
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app

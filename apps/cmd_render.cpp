@@ -1,0 +1,110 @@
+// surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it.
+// surf2d-modules: subdivide gradmesh
+#include <CLI/CLI.hpp>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "apps/command.h"
+#include "apps/common.h"
+#include "apps/diagnostics.h"
+#include "gradmesh/png.h"
+#include "gradmesh/render.h"
+#include "gradmesh/view.h"
+
+namespace surf2d::app {
+namespace {
+
+/// Width used when neither --width nor --height is given.
+constexpr int kCliDefaultWidth = 800;
+
+struct Args {
+  std::string input, output;
+  RefineArgs refine;
+  bool levels_given = false;
+  std::optional<int> width, height;
+  std::string view;
+  bool sixteen_bit = false;
+  bool verbose = false;
+};
+
+/// "x0,y0,x1,y1" -> View; ArgumentError (usage) when malformed.
+View parse_view(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double d = 0;
+    try {
+      d = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(d))
+      throw ArgumentError("--view: '" + item + "' is not a finite number (expected x0,y0,x1,y1)");
+    v.push_back(d);
+  }
+  if (v.size() != 4) throw ArgumentError("--view: expected four numbers x0,y0,x1,y1, got '" + text + "'");
+  View view{v[0], v[1], v[2], v[3]};
+  validate_view(view);
+  return view;
+}
+
+CommandRegistration reg{{
+    "render",
+    "Render a gradient mesh to a PNG image",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<Args>();
+      sub.add_option("input", args->input, "control mesh (*.gmesh.json, *.obj, *.ply, *.off)")->required();
+      sub.add_option("-o,--output", args->output, "output image (*.png)")->required();
+      args->refine.levels = -1;  // automatic unless --levels is given
+      add_refine_options(sub, args->refine, /*with_limit=*/false);
+      sub.add_option("--width,-W", args->width, "image width in pixels (default: from --height and the view's aspect, else 800)")
+          ->check(CLI::Range(1, kMaxImageSide));
+      sub.add_option("--height,-H", args->height, "image height in pixels (default: from the width and the view's aspect)")
+          ->check(CLI::Range(1, kMaxImageSide));
+      sub.add_option("--view", args->view,
+                     "mesh rectangle shown, x0,y0,x1,y1 (y down); default: control bounding box + 5% margin");
+      sub.add_option("--threads,-j", args->refine.threads, "worker threads (0: all cores, 1: serial)")
+          ->check(CLI::Range(0, 1024));
+      sub.add_flag("--16bit", args->sixteen_bit, "write 16 bits per channel");
+      sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
+      return [args] {
+        std::string ext = std::filesystem::path(args->output).extension().string();
+        for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if (ext != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
+        Mesh mesh = load_mesh(args->input);
+        const RefineOptions refine = refine_options(args->refine, mesh);
+        RenderOptions options;
+        if (args->refine.levels >= 0) options.levels = args->refine.levels;
+        options.scheme = refine.scheme;
+        options.interpolate_positions = refine.interpolate_positions;
+        options.space = mesh.space;
+        options.serial = refine.serial;
+        options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
+        if (!args->view.empty()) options.view = parse_view(args->view);
+        options.width = args->width;
+        options.height = args->height;
+        if (!options.width && !options.height) options.width = kCliDefaultWidth;
+        Warnings warnings;
+        const Image image = render(mesh, options, &warnings);
+        warn_all(warnings, args->input);
+        if (args->verbose) {
+          const RenderPlan plan = plan_render(mesh, options);
+          std::cerr << "surf2d: " << args->output << ": " << plan.width << "x" << plan.height << ", view "
+                    << plan.view.x0 << "," << plan.view.y0 << "," << plan.view.x1 << "," << plan.view.y1
+                    << ", " << plan.levels << " levels (" << to_string(refine.scheme) << ", "
+                    << to_string(plan.space) << ")\n";
+        }
+        write_png(image, args->output, args->sixteen_bit ? 16 : 8);
+        return 0;
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app

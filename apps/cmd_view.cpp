@@ -1,0 +1,54 @@
+// surf2d view [FILE] [viewer options]: starts the interactive viewer
+// `surf2d-view` (viewer/), found next to this executable, in the build tree
+// (../viewer/surf2d-view) or on PATH. Every option after the file is passed on
+// (see `surf2d-view --help`).
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "apps/command.h"
+#include "halfedge/errors.h"
+
+namespace surf2d::app {
+namespace {
+
+std::filesystem::path find_viewer() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const auto& candidate : {self.parent_path() / "surf2d-view", self.parent_path() / ".." / "viewer" / "surf2d-view"})
+      if (std::filesystem::exists(candidate, ec)) return candidate;
+  }
+  return "surf2d-view";  // execvp searches PATH
+}
+
+CommandRegistration reg{{
+    "view",
+    "Open the interactive viewer (surf2d-view) on a mesh; options are passed on",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto file = std::make_shared<std::string>();
+      sub.add_option("file", *file, "mesh to open");
+      sub.allow_extras();
+      sub.prefix_command();  // everything after the file goes to surf2d-view untouched
+      CLI::App* app = &sub;
+      return [file, app] {
+        const std::filesystem::path viewer = find_viewer();
+        std::vector<std::string> args{viewer.string()};
+        if (!file->empty()) args.push_back(*file);
+        for (const std::string& a : app->remaining()) args.push_back(a);
+        std::vector<char*> argv;
+        for (auto& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execvp(argv[0], argv.data());
+        throw IoError("cannot start the viewer '" + viewer.string() + "': " + std::strerror(errno) +
+                      " (build the surf2d-view target, or put it on PATH)");
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app

@@ -1,0 +1,39 @@
+#pragma once
+// Pieces shared by several subcommands: loading a mesh with diagnostics, and
+// the refinement options (--levels, --scheme, --space, ...).
+#include <optional>
+#include <string>
+
+#include "halfedge/colour.h"
+#include "halfedge/mesh.h"
+#include "subdivide/refine.h"
+
+namespace CLI {
+class App;
+}
+
+namespace surf2d::app {
+
+/// read_mesh() with warnings printed to stderr (prefixed by the file name).
+/// A missing file is bad input: throws IoError naming it.
+Mesh load_mesh(const std::string& path);
+
+/// Refinement options as given on the command line.
+struct RefineArgs {
+  int levels = 3;     ///< < 0: automatic (render only)
+  std::string scheme = "ternary";
+  std::string space;  ///< empty: the mesh's own working space
+  bool interpolate_positions = false;
+  bool limit = false;
+  int threads = 0;    ///< 0: all cores; 1: serial
+};
+
+/// Adds --levels, --scheme, --space, --interpolate-positions to `sub`
+/// (and --limit when `with_limit`). Value checks are CLI11 validators, so bad
+/// values are usage errors (exit 2).
+void add_refine_options(CLI::App& sub, RefineArgs& args, bool with_limit);
+
+/// The RefineOptions for `args`; applies --space to `mesh`.
+RefineOptions refine_options(const RefineArgs& args, Mesh& mesh);
+
+}  // namespace surf2d::app

@@ -1,0 +1,42 @@
+# bench/: surf2d_bench, one program that times our subdivision, colour-only
+# re-evaluation and rasterisation against OpenMesh and CGAL on the same meshes.
+# Each peer lives in its own .cpp (they compile slowly); our parts are built
+# only when the module targets they need exist.
+find_package(CGAL QUIET)
+find_package(GMP QUIET)
+
+# Mesh generation and the timing harness (only halfedge/mesh.h, header-only use).
+add_library(surf2d_bench_common STATIC meshes.cpp)
+target_include_directories(surf2d_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+surf2d_warnings(surf2d_bench_common)
+
+add_library(surf2d_bench_peers STATIC peer_openmesh.cpp)
+target_link_libraries(surf2d_bench_peers PUBLIC surf2d_bench_common PRIVATE OpenMeshCore OpenMeshTools)
+target_compile_definitions(surf2d_bench_peers PUBLIC SURF2D_BENCH_HAVE_OPENMESH=1)
+if(CGAL_FOUND)
+  target_sources(surf2d_bench_peers PRIVATE peer_cgal_surface_mesh.cpp peer_cgal_polyhedron.cpp)
+  target_link_libraries(surf2d_bench_peers PRIVATE CGAL::CGAL)
+  target_compile_definitions(surf2d_bench_peers PUBLIC SURF2D_BENCH_HAVE_CGAL=1)
+else()
+  message(STATUS "bench: CGAL not found, surf2d_bench runs without the CGAL peers")
+endif()
+
+add_executable(surf2d_bench subdivision_bench.cpp)
+target_link_libraries(surf2d_bench PRIVATE surf2d_bench_peers surf2d_bench_common TBB::tbb)
+surf2d_warnings(surf2d_bench)
+if(TARGET surf2d_subdivide)
+  target_link_libraries(surf2d_bench PRIVATE surf2d_subdivide)
+  target_compile_definitions(surf2d_bench PRIVATE SURF2D_BENCH_HAVE_SUBDIVIDE=1)
+else()
+  message(STATUS "bench: surf2d_subdivide not built yet, surf2d_bench times the peers only")
+endif()
+if(TARGET surf2d_gradmesh)
+  target_link_libraries(surf2d_bench PRIVATE surf2d_gradmesh)
+  target_compile_definitions(surf2d_bench PRIVATE SURF2D_BENCH_HAVE_GRADMESH=1)
+else()
+  message(STATUS "bench: surf2d_gradmesh not built yet, surf2d_bench skips rasterisation")
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/distance/CMakeLists.txt)
+  add_subdirectory(distance)
+endif()

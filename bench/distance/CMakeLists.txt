@@ -1,0 +1,23 @@
+# surf2d_bench_distance: our labelled EDT vs OpenCV distanceTransform, and our
+# Voronoi (CGAL Segment_Delaunay_graph_2) vs Boost.Polygon construct_voronoi,
+# on the same inputs in one run.
+if(NOT TARGET surf2d_distance)
+  message(STATUS "bench/distance: surf2d_distance not built, skipping surf2d_bench_distance")
+  return()
+endif()
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+find_package(Boost QUIET)
+add_executable(surf2d_bench_distance distance_bench.cpp)
+target_link_libraries(surf2d_bench_distance PRIVATE surf2d::distance TBB::tbb)
+surf2d_warnings(surf2d_bench_distance)
+if(OpenCV_FOUND)
+  target_include_directories(surf2d_bench_distance PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(surf2d_bench_distance PRIVATE opencv_core opencv_imgproc)
+  target_compile_definitions(surf2d_bench_distance PRIVATE SURF2D_BENCH_HAVE_OPENCV=1)
+else()
+  message(STATUS "bench/distance: OpenCV not found, no distanceTransform baseline")
+endif()
+if(Boost_FOUND)
+  target_link_libraries(surf2d_bench_distance PRIVATE Boost::headers)
+  target_compile_definitions(surf2d_bench_distance PRIVATE SURF2D_BENCH_HAVE_BOOST_POLYGON=1)
+endif()

@@ -1,0 +1,414 @@
+// surf2d_bench: one process, the same meshes, our refinement against
+// OpenMesh's and CGAL's Catmull-Clark, plus ternary refinement, colour-only
+// re-evaluation after an edit and rasterisation. Prints a table and the
+// PASS/MISS verdict for each target of issue #2. See bench/README.md.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <tbb/global_control.h>
+
+#include "bench/harness.h"
+#include "bench/meshes.h"
+#include "bench/peers.h"
+
+#if SURF2D_BENCH_HAVE_SUBDIVIDE
+#include "halfedge/colour.h"
+#include "subdivide/refine.h"
+#include "subdivide/refiner.h"
+#endif
+#if SURF2D_BENCH_HAVE_GRADMESH
+#include "gradmesh/rasterize.h"
+#endif
+
+namespace surf2d::bench {
+namespace {
+
+const char* kUsage =
+    "usage: surf2d_bench [--quick] [--budget SECONDS] [--no-peers] [--all-peers] [--big-only]\n"
+    "  --quick       one timed run per measurement (after a warm-up run)\n"
+    "  --budget S    keep repeating a measurement until S seconds of timed work (default 1)\n"
+    "  --no-peers    skip OpenMesh and CGAL\n"
+    "  --all-peers   also time CGAL Polyhedron_3 on the 100k-quad grid (about 30 s)\n"
+    "  --big-only    only the 316x316 grid for the refinement phases\n";
+
+struct Config {
+  Budget budget;
+  bool peers = true;
+  bool all_peers = false;
+  bool big_only = false;
+};
+
+struct BenchMesh {
+  std::string name;
+  Mesh mesh;
+};
+
+std::string load_average() {
+  std::string s = "?";
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    char buf[128] = {};
+    if (std::fgets(buf, sizeof buf, f)) s = std::string(buf, buf + std::string(buf).find_last_not_of("\n") + 1);
+    std::fclose(f);
+  }
+  return s;
+}
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+// ---------------------------------------------------------------- table ----
+
+struct Row {
+  std::string mesh, impl;
+  int threads = 1;
+  std::int64_t faces_in = 0;
+  Measurement m;
+  std::string ratio;
+  double rss_mib = 0;
+};
+
+void print_header(const char* title) {
+  std::printf("\n== %s ==\n", title);
+  std::printf("%-14s %-32s %3s %8s %9s %10s %9s %9s %4s  %-26s %8s\n", "mesh", "implementation", "thr", "faces in",
+              "faces out", "median ms", "min ms", "cpu ms", "runs", "ratio (other / this)", "peak RSS");
+  std::fflush(stdout);
+}
+
+void print_row(const Row& r) {
+  std::printf("%-14s %-32s %3d %8lld %9lld %10.2f %9.2f %9.2f %4d  %-26s %6.0fMB\n", r.mesh.c_str(),
+              r.impl.c_str(), r.threads, static_cast<long long>(r.faces_in), static_cast<long long>(r.m.faces_out),
+              1e3 * r.m.median_s, 1e3 * r.m.min_s, 1e3 * r.m.median_cpu_s, r.m.runs, r.ratio.c_str(), r.rss_mib);
+  std::fflush(stdout);
+}
+
+/// Measures `once` with a fresh peak-RSS mark and returns the row (unprinted).
+Row measure_row(const BenchMesh& bm, const std::string& impl, int threads, const std::function<Run()>& once,
+                const Budget& budget) {
+  reset_peak_rss();
+  Row r;
+  r.mesh = bm.name;
+  r.impl = impl;
+  r.threads = threads;
+  r.faces_in = bm.mesh.num_faces();
+  r.m = measure(once, budget);
+  r.rss_mib = peak_rss_mib();
+  return r;
+}
+
+// -------------------------------------------------------------- targets ----
+
+struct Target {
+  std::string what, measured, goal;
+  std::optional<bool> pass;  // nullopt: not measured
+};
+std::vector<Target> g_targets;
+
+// ------------------------------------------------------------- our side ----
+
+#if SURF2D_BENCH_HAVE_SUBDIVIDE
+/// Our refine() timed with `threads` threads (1: RefineOptions::serial).
+Row refine_row(const BenchMesh& bm, Scheme scheme, int levels, int threads, const Config& cfg) {
+  tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
+  RefineOptions opt;
+  opt.scheme = scheme;
+  opt.levels = levels;
+  opt.serial = threads == 1;
+  std::string impl = "surf2d " + to_string(scheme) + (threads == 1 ? " serial" : "");
+  return measure_row(
+      bm, impl, threads,
+      [&] {
+        RefinedMesh out;
+        Run r = timed([&] { out = refine(bm.mesh, opt); });
+        r.faces_out = out.num_faces();
+        r.vertices_out = out.num_vertices();
+        return r;
+      },
+      cfg.budget);
+}
+#endif
+
+// -------------------------------------------------------------- phases -----
+
+void catmull_clark_phase(const std::vector<BenchMesh>& meshes, const Config& cfg, std::vector<Row>& cc_rows) {
+  print_header("Catmull-Clark, 3 levels (peers: xyz positions only; ours: xy + colour)");
+  for (const BenchMesh& bm : meshes) {
+    std::vector<Row> ours, peers;
+#if SURF2D_BENCH_HAVE_SUBDIVIDE
+    for (int threads : {1, 2}) ours.push_back(refine_row(bm, Scheme::CatmullClark, 3, threads, cfg));
+#endif
+    if (cfg.peers) {
+      auto peer = [&](const char* name, Run (*fn)(const Mesh&, int)) {
+        peers.push_back(measure_row(bm, name, 1, [&] { return fn(bm.mesh, 3); }, cfg.budget));
+      };
+      peer("OpenMesh CatmullClarkT", &openmesh_catmull_clark);
+#if SURF2D_BENCH_HAVE_CGAL
+      peer("CGAL Surface_mesh", &cgal_surface_mesh_catmull_clark);
+      if (cfg.all_peers || bm.mesh.num_faces() < 50000) peer("CGAL Polyhedron_3", &cgal_polyhedron_catmull_clark);
+#endif
+    }
+    const Row* best = nullptr;
+    for (const Row& p : peers)
+      if (!best || p.m.median_s < best->m.median_s) best = &p;
+    for (Row& p : peers) {
+      if (&p != best) p.ratio = fmt("%.2fx", best->m.median_s / p.m.median_s) + " (best peer / this)";
+      print_row(p);
+    }
+    for (Row& o : ours) {
+      if (best) {
+        double ratio = best->m.median_s / o.m.median_s;
+        std::string peer_name = best->impl.substr(0, best->impl.find(" ("));
+        o.ratio = fmt("%.1fx", ratio) + " vs " + peer_name;
+        if (bm.mesh.num_faces() >= 90000)
+          g_targets.push_back({"CC 3 levels, " + bm.name + ", " + std::to_string(o.threads) +
+                                   " thread(s): fastest peer (1 thread) / ours",
+                               fmt("%.1fx", ratio), o.threads == 1 ? ">= 10x" : "(info)",
+                               o.threads == 1 ? std::optional<bool>(ratio >= 10.0) : std::nullopt});
+      }
+      print_row(o);
+      if (best && o.m.faces_out != best->m.faces_out)
+        std::printf("   !! face count differs from %s (%lld)\n", best->impl.c_str(),
+                    static_cast<long long>(best->m.faces_out));
+      cc_rows.push_back(o);
+    }
+  }
+#if !SURF2D_BENCH_HAVE_SUBDIVIDE
+  std::printf("(surf2d_subdivide was not built: our rows are missing)\n");
+  g_targets.push_back({"CC 3 levels, 100k quads, 1 thread: fastest peer / ours", "-", ">= 10x", std::nullopt});
+#endif
+}
+
+void ternary_phase(const std::vector<BenchMesh>& meshes, const Config& cfg, const std::vector<Row>& cc_rows) {
+#if SURF2D_BENCH_HAVE_SUBDIVIDE
+  print_header("Ternary, 3 levels = ternary step + 2 Catmull-Clark steps (ours; xy + colour)");
+  for (const BenchMesh& bm : meshes) {
+    for (int threads : {1, 2}) {
+      Row r = refine_row(bm, Scheme::Ternary, 3, threads, cfg);
+      for (const Row& cc : cc_rows)
+        if (cc.mesh == bm.name && cc.threads == threads)
+          r.ratio = fmt("%.2fx", cc.m.median_s / r.m.median_s) + " (our CC / this)";
+      print_row(r);
+    }
+  }
+#else
+  (void)meshes;
+  (void)cfg;
+  (void)cc_rows;
+#endif
+}
+
+void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
+#if SURF2D_BENCH_HAVE_SUBDIVIDE
+  print_header("Colour-only re-evaluation after an edit, Catmull-Clark 3 levels (ours; ratio = full refine / this)");
+  for (const BenchMesh& bm : meshes) {
+    for (int threads : {1, 2}) {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
+      RefineOptions opt;
+      opt.scheme = Scheme::CatmullClark;
+      opt.levels = 3;
+      opt.serial = threads == 1;
+      const char* suffix = threads == 1 ? " serial" : "";
+      Row full = measure_row(
+          bm, std::string("refine() from scratch") + suffix, threads,
+          [&] {
+            RefinedMesh out;
+            Run r = timed([&] { out = refine(bm.mesh, opt); });
+            r.faces_out = out.num_faces();
+            return r;
+          },
+          cfg.budget);
+      std::unique_ptr<Refiner> refiner;
+      Row build = measure_row(
+          bm, std::string("Refiner build (topo+tables)") + suffix, threads,
+          [&] {
+            refiner.reset();
+            Run r = timed([&] { refiner = std::make_unique<Refiner>(bm.mesh, opt); });
+            r.faces_out = refiner->num_faces(refiner->levels());
+            return r;
+          },
+          cfg.budget);
+      // The edit: one control vertex changes colour (cycling through a few
+      // vertices and colours), then the colours of every level are
+      // re-evaluated from level 0 through the cached tables.
+      std::vector<double> colours = Refiner::control_colours(bm.mesh);
+      int edit = 0;
+      auto apply_edit = [&] {
+        int v = (edit * 7919) % bm.mesh.num_vertices();
+        Color3 c{static_cast<float>((edit % 5) / 4.0), 0.5f, static_cast<float>(1.0 - (edit % 3) / 2.0)};
+        auto w = srgb_to_working(c, bm.mesh.space);
+        std::copy(w.begin(), w.end(), colours.begin() + 3 * v);
+        ++edit;
+      };
+      Row recolour = measure_row(
+          bm, std::string("edit+recolour all levels") + suffix, threads,
+          [&] {
+            std::vector<std::vector<double>> levels;
+            Run r = timed([&] {
+              apply_edit();
+              levels = refiner->evaluate_all(Channel::Colour, colours, 3);
+            });
+            r.faces_out = refiner->num_faces(refiner->levels());
+            r.vertices_out = static_cast<std::int64_t>(levels.back().size() / 3);
+            return r;
+          },
+          cfg.budget);
+      Row finest = measure_row(
+          bm, std::string("edit+recolour finest level") + suffix, threads,
+          [&] {
+            std::vector<double> last;
+            Run r = timed([&] {
+              apply_edit();
+              last = refiner->evaluate(Channel::Colour, colours, 3, refiner->levels());
+            });
+            r.faces_out = refiner->num_faces(refiner->levels());
+            return r;
+          },
+          cfg.budget);
+      print_row(full);
+      build.ratio = fmt("%.2fx", full.m.median_s / build.m.median_s);
+      print_row(build);
+      double ratio = full.m.median_s / recolour.m.median_s;
+      recolour.ratio = fmt("%.1fx", ratio);
+      print_row(recolour);
+      finest.ratio = fmt("%.1fx", full.m.median_s / finest.m.median_s);
+      print_row(finest);
+      if (bm.mesh.num_faces() >= 90000)
+        g_targets.push_back({"colour-only re-eval (all levels), " + bm.name + ", " + std::to_string(threads) +
+                                 " thread(s): full refine / re-eval",
+                             fmt("%.1fx", ratio), threads == 1 ? ">= 5x" : "(info)",
+                             threads == 1 ? std::optional<bool>(ratio >= 5.0) : std::nullopt});
+    }
+  }
+#else
+  (void)meshes;
+  (void)cfg;
+  std::printf("\n(surf2d_subdivide was not built: no colour re-evaluation figures)\n");
+  g_targets.push_back({"colour-only re-eval vs full refine", "-", ">= 5x", std::nullopt});
+#endif
+}
+
+void raster_phase(const Config& cfg) {
+#if SURF2D_BENCH_HAVE_GRADMESH
+  print_header("Rasterisation of a refined mesh (time of rasterize() only; ratio = ns per pixel)");
+  struct Size {
+    int w, h;
+  };
+  for (Size s : {Size{1920, 1080}, Size{4096, 4096}}) {
+    // A jittered grid with ~30 px cells covering the whole image (one cell of
+    // margin), ternary-refined 3 levels: refined edges of ~2.5 px.
+    int nx = s.w / 30 + 2, ny = s.h / 30 + 2;
+    double cx = static_cast<double>(s.w) / (s.w / 30), cy = static_cast<double>(s.h) / (s.h / 30);
+    BenchMesh bm{std::to_string(s.w) + "x" + std::to_string(s.h),
+                 jittered_grid(nx, ny, nx * cx, ny * cy, 10 + s.w)};
+    for (Vec2& p : bm.mesh.positions) p = p - Vec2{cx, cy};
+    RefineOptions ro;
+    ro.scheme = Scheme::Ternary;
+    ro.levels = 3;
+    RefinedMesh refined = refine(bm.mesh, ro);
+    for (int threads : {1, 2}) {
+      RasterOptions opt;
+      opt.view = View{0, 0, static_cast<double>(s.w), static_cast<double>(s.h)};
+      opt.width = s.w;
+      opt.height = s.h;
+      opt.serial = threads == 1;
+      opt.threads = threads == 1 ? 0 : threads;
+      Row r = measure_row(
+          bm, threads == 1 ? "surf2d rasterize serial" : "surf2d rasterize", threads,
+          [&] {
+            Image img;
+            Run run = timed([&] { img = rasterize(refined, opt); });
+            run.faces_out = refined.num_faces();
+            return run;
+          },
+          cfg.budget);
+      r.faces_in = refined.num_faces();
+      double ns_per_px = 1e9 * r.m.median_s / (static_cast<double>(s.w) * s.h);
+      r.ratio = fmt("%.2f ns/pixel", ns_per_px);
+      print_row(r);
+      if (threads == 2)
+        g_targets.push_back({"rasterise " + bm.name + ", 2 threads", fmt("%.2f ns/px", ns_per_px),
+                             s.w == 1920 ? "< 5 ns/px" : "(info)",
+                             s.w == 1920 ? std::optional<bool>(ns_per_px < 5.0) : std::nullopt});
+    }
+  }
+  std::printf("(faces in = faces of the refined mesh that is rasterised)\n");
+#else
+  (void)cfg;
+  std::printf("\n(surf2d_gradmesh was not built: no rasterisation figures)\n");
+  g_targets.push_back({"rasterise 1920x1080, 2 threads", "-", "< 5 ns/px", std::nullopt});
+#endif
+}
+
+}  // namespace
+
+int bench_main(int argc, char** argv) {
+  Config cfg;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--quick") {
+      cfg.budget = Budget{1, 1, 0.0};
+    } else if (a == "--budget" && i + 1 < argc) {
+      cfg.budget.budget_s = std::atof(argv[++i]);
+    } else if (a == "--no-peers") {
+      cfg.peers = false;
+    } else if (a == "--all-peers") {
+      cfg.all_peers = true;
+    } else if (a == "--big-only") {
+      cfg.big_only = true;
+    } else if (a == "--help" || a == "-h") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else {
+      std::fprintf(stderr, "surf2d_bench: unknown argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+
+  std::vector<BenchMesh> meshes;
+  if (!cfg.big_only) meshes.push_back({"grid 100x100", jittered_grid(100, 100, 1000.0, 1000.0, 1)});
+  meshes.push_back({"grid 316x316", jittered_grid(316, 316, 1000.0, 1000.0, 2)});
+  if (!cfg.big_only) meshes.push_back({"irregular", irregular_mesh(100, 1000.0, 3)});
+
+  std::printf("surf2d_bench: median of N timed runs after one warm-up (N >= %d, more until %.1f s, at most %d); "
+              "%u hardware threads\n",
+              cfg.budget.min_runs, cfg.budget.budget_s, cfg.budget.max_runs, std::thread::hardware_concurrency());
+  std::printf("load average at start: %s (other processes share the cores: compare min and median)\n",
+              load_average().c_str());
+  std::printf("\n== Meshes (jitter +-0.2 cell, fixed seeds) ==\n");
+  for (const BenchMesh& bm : meshes)
+    std::printf("%-14s %7d vertices %7d faces  (%s)\n", bm.name.c_str(), bm.mesh.num_vertices(), bm.mesh.num_faces(),
+                face_size_summary(bm.mesh).c_str());
+
+  std::vector<Row> cc_rows;
+  catmull_clark_phase(meshes, cfg, cc_rows);
+  ternary_phase(meshes, cfg, cc_rows);
+  colour_phase(meshes, cfg);
+  raster_phase(cfg);
+
+  std::printf("\n== Targets ==\n");
+  for (const Target& t : g_targets)
+    std::printf("%-66s %12s  %-10s %s\n", t.what.c_str(), t.measured.c_str(), t.goal.c_str(),
+                !t.pass ? "-" : *t.pass ? "PASS" : "MISS");
+  std::printf("\nload average at end: %s\n", load_average().c_str());
+  return 0;
+}
+
+}  // namespace surf2d::bench
+
+int main(int argc, char** argv) {
+  try {
+    return surf2d::bench::bench_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "surf2d_bench: %s\n", e.what());
+    return 1;
+  }
+}

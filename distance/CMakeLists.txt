@@ -1,0 +1,19 @@
+# distance/: labelled exact distance transform (dense, TBB), sparse narrow-band
+# field (OpenVDB storage), exact Voronoi diagram / medial axis of segments
+# (CGAL Segment_Delaunay_graph_2), gradients and particle tracing.
+# CGAL and OpenVDB are private and live in separate translation units
+# (voronoi.cpp, sparse_field.cpp): never in headers, never together.
+find_package(CGAL REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+
+surf2d_library(distance
+  SOURCES
+    segment.cpp
+    query.cpp
+    distance_field.cpp
+    sparse_field.cpp
+    voronoi.cpp
+    trace.cpp
+  PUBLIC_DEPS surf2d::halfedge TBB::tbb
+  PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)

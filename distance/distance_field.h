@@ -1,0 +1,95 @@
+#pragma once
+// Dense labelled Euclidean distance transform of a set of segments over a
+// raster grid (dissertation §4.2.1 "discrete distance transform", with the
+// nearest-feature index MATLAB's bwdist gives, Appendix A.1).
+//
+// Algorithm (O(W*H + seeding), TBB-parallel over rows, then column blocks):
+//  1. Seeding: every pixel centre within `seed_radius` pixels of a segment is
+//     a seed, labelled with its exact nearest segment (min over the segments
+//     within seed_radius).
+//  2. A labelled separable exact EDT of the seed set: per row the nearest seed
+//     (two linear sweeps), then per column the lower envelope of parabolas
+//     (Felzenszwalb & Huttenlocher 2012), carrying the seed's label.
+//  3. Each pixel stores the exact Euclidean distance from its centre to the
+//     segment of its label.
+//
+// What "exact" means here: the stored distance d is the exact distance to a
+// real segment (the label's), so d >= D, the brute-force min over all
+// segments at that pixel centre. Pixels within seed_radius of a segment are
+// exact (d == D, label == brute-force argmin up to ties). Elsewhere the label
+// is the segment owning the nearest seed; that seed is at most
+// D - seed_radius + sqrt(2)/2 px from the pixel and at most seed_radius from
+// its segment, so 0 <= d - D <= sqrt(2) pixels (kLabelErrorBound). The label
+// therefore equals the brute-force argmin wherever the second-nearest segment
+// is more than sqrt(2) px further away than the nearest. In practice errors
+// only appear within about a pixel of the medial axis.
+#include <cstdint>
+#include <vector>
+
+#include "distance/query.h"
+#include "distance/segment.h"
+#include "halfedge/types.h"
+
+namespace surf2d::distance {
+
+/// A raster: pixel (i, j) covers [origin.x + i*pixel, +pixel) x [origin.y + j*pixel, +pixel);
+/// its centre is origin + ((i + 0.5) * pixel, (j + 0.5) * pixel). Row j is contiguous.
+struct Grid {
+  Vec2 origin;
+  double pixel = 1;
+  int width = 0, height = 0;
+  /// Centre of pixel (i, j).
+  Vec2 centre(int i, int j) const { return {origin.x + (i + 0.5) * pixel, origin.y + (j + 0.5) * pixel}; }
+  Box2 box() const { return {origin.x, origin.y, origin.x + width * pixel, origin.y + height * pixel}; }
+};
+/// Grid of pixel size `pixel` covering box (rounded outwards). Throws ArgumentError for an empty box or pixel <= 0.
+Grid grid_covering(const Box2& box, double pixel);
+
+/// Upper bound, in pixels, of stored distance minus true distance (see above).
+inline constexpr double kLabelErrorBound = 1.4142135623730951;
+
+struct EdtOptions {
+  double seed_radius = 1.5;  ///< pixels; must be >= sqrt(2)/2 for the bound to hold
+  bool parallel = true;      ///< false: run every pass serially (same result bit for bit)
+};
+
+/// Labelled distance raster; implements DistanceQuery (label(p): of the 4
+/// pixel centres around p, the label whose segment is nearest to p).
+class DistanceField : public DistanceQuery {
+ public:
+  DistanceField() = default;
+  DistanceField(Grid grid, std::vector<Segment> segments, std::vector<float> distance, std::vector<std::int32_t> labels);
+
+  const Grid& grid() const { return grid_; }
+  int width() const { return grid_.width; }
+  int height() const { return grid_.height; }
+  /// Exact distance (world units) from the centre of pixel (i, j) to its label's segment; +inf if no segments.
+  float distance_at(int i, int j) const { return distance_[std::size_t(j) * grid_.width + i]; }
+  /// Nearest segment of pixel (i, j) (see the bound above); -1 if no segments.
+  std::int32_t label_at(int i, int j) const { return labels_[std::size_t(j) * grid_.width + i]; }
+  const std::vector<float>& distances() const { return distance_; }
+  const std::vector<std::int32_t>& labels() const { return labels_; }
+  /// Bilinear interpolation of the stored distances (clamped at the border).
+  double interpolated_distance(Vec2 p) const;
+
+  const std::vector<Segment>& segments() const override { return segments_; }
+  int label(Vec2 p) const override;
+  Box2 bounds() const override { return grid_.box(); }
+  double far_distance() const override;
+
+ private:
+  Grid grid_;
+  std::vector<Segment> segments_;
+  std::vector<float> distance_;
+  std::vector<std::int32_t> labels_;
+};
+
+/// The labelled EDT described above. O(W*H + sum over segments of their
+/// seeded pixels); parallel result == serial result. Throws InputError for
+/// non-finite segments, ArgumentError for an empty grid or bad options.
+DistanceField distance_transform(const Grid& grid, std::vector<Segment> segments, const EdtOptions& options = {});
+
+/// Reference: brute-force min over all segments at every pixel centre (O(W*H*n)), for tests.
+DistanceField distance_transform_brute_force(const Grid& grid, std::vector<Segment> segments);
+
+}  // namespace surf2d::distance

@@ -1,0 +1,12 @@
+# gradmesh/: the gradient-mesh primitive (refine + rasterise), images and PNG.
+surf2d_library(gradmesh
+  SOURCES
+    image.cpp
+    png.cpp
+    view.cpp
+    srgb_encoder.cpp
+    rasterize.cpp
+    folds.cpp
+    render.cpp
+  PUBLIC_DEPS surf2d::subdivide surf2d::halfedge TBB::tbb
+  PRIVATE_DEPS PNG::PNG)

@@ -1,0 +1,136 @@
+#include "gradmesh/folds.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "gradmesh/detail/triangulate.h"
+
+namespace surf2d {
+namespace {
+
+bool face_in_range(const RefinedMesh& m, int f) {
+  const int b = m.face_offsets[f], e = m.face_offsets[f + 1];
+  if (b < 0 || e > static_cast<int>(m.face_vertices.size()) || e - b < 3) return false;
+  for (int k = b; k < e; ++k)
+    if (m.face_vertices[k] < 0 || m.face_vertices[k] >= m.num_vertices()) return false;
+  return true;
+}
+
+// Twice the signed area (shoelace); NaN for unusable faces.
+double face_area2(const RefinedMesh& m, int f) {
+  if (!face_in_range(m, f)) return std::numeric_limits<double>::quiet_NaN();
+  const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+  double a = 0;
+  for (int k = 0; k < n; ++k)
+    a += cross(m.positions[m.face_vertices[b + k]], m.positions[m.face_vertices[b + (k + 1) % n]]);
+  return a;
+}
+
+int sign_of(double v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }  // NaN -> 0
+
+// Signs of the rasteriser's triangles of face f all equal `want`?
+bool triangles_agree(const RefinedMesh& m, int f, int want) {
+  const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+  if (n == 3) return true;  // the face itself
+  const int* fv = m.face_vertices.data() + b;
+  Vec2 centroid{0, 0};
+  if (n >= 5) {
+    for (int k = 0; k < n; ++k) centroid = centroid + m.positions[fv[k]];
+    centroid = (1.0 / n) * centroid;
+  }
+  for (int t = 0; t < detail::triangle_count(n); ++t) {
+    int slots[3];
+    detail::triangle_slots(n, t, slots);
+    Vec2 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = slots[k] < 0 ? centroid : m.positions[fv[slots[k]]];
+    if (sign_of(cross(p[1] - p[0], p[2] - p[0])) != want) return false;
+  }
+  return true;
+}
+
+double dist2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  double t = len2 > 0 ? dot(p - a, ab) / len2 : 0;
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  const Vec2 q = a + t * ab;
+  return dot(p - q, p - q);
+}
+
+}  // namespace
+
+int majority_orientation(const RefinedMesh& m) {
+  long long pos = 0, neg = 0;
+  double total = 0;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const double a = face_area2(m, f);
+    if (a > 0) ++pos;
+    if (a < 0) ++neg;
+    if (std::isfinite(a)) total += a;
+  }
+  if (pos != neg) return pos > neg ? 1 : -1;
+  return total < 0 ? -1 : 1;
+}
+
+std::vector<int> detect_folds(const RefinedMesh& m) {
+  std::vector<int> folds;
+  if (m.face_offsets.empty()) return folds;
+  const int want = majority_orientation(m);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const double a = face_area2(m, f);
+    if (sign_of(a) != want || !std::isfinite(a) || !triangles_agree(m, f, want)) folds.push_back(f);
+  }
+  return folds;
+}
+
+Vec2 face_centroid(const RefinedMesh& m, int f) {
+  const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+  Vec2 c{0, 0};
+  int used = 0;
+  for (int k = 0; k < n; ++k) {
+    const int v = m.face_vertices[b + k];
+    if (v < 0 || v >= m.num_vertices()) continue;
+    c = c + m.positions[v];
+    ++used;
+  }
+  return used ? (1.0 / used) * c : c;
+}
+
+int locate_control_face(const Mesh& control, Vec2 p) {
+  int nearest = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < control.num_faces(); ++f) {
+    const auto fv = control.face(f);
+    const int n = static_cast<int>(fv.size());
+    bool inside = false;
+    for (int i = 0, j = n - 1; i < n; j = i++) {
+      const Vec2 a = control.positions[fv[i]], b = control.positions[fv[j]];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+      const double d = dist2_to_segment(p, a, b);
+      if (d < best) best = d, nearest = f;
+    }
+    if (inside) return f;
+  }
+  return nearest;
+}
+
+std::string fold_warning(const RefinedMesh& m, const std::vector<int>& folds, const Mesh* control, int max_named) {
+  if (folds.empty()) return {};
+  std::ostringstream s;
+  s.precision(6);
+  s << folds.size() << " of " << m.num_faces() << " refined faces (level " << m.level
+    << ") fold over (orientation opposite to the rest of the mesh, or degenerate): ";
+  const int named = std::min<int>(static_cast<int>(folds.size()), std::max(0, max_named));
+  for (int i = 0; i < named; ++i) {
+    const Vec2 c = face_centroid(m, folds[i]);
+    s << (i ? ", " : "") << "face " << folds[i] << " at (" << c.x << ", " << c.y << ")";
+    if (control && control->num_faces() > 0) s << " in control face " << locate_control_face(*control, c);
+  }
+  if (static_cast<int>(folds.size()) > named) s << ", ...";
+  s << ". The picture shows the later face on top; move control points so each face's centroid lies inside "
+       "it, or split concave faces (dissertation §6.3.3).";
+  return s.str();
+}
+
+}  // namespace surf2d

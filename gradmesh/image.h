@@ -1,0 +1,45 @@
+#pragma once
+// A raster image: RGBA, one float per channel, straight (not premultiplied)
+// alpha, colour channels sRGB-encoded in [0,1]. Row 0 is the top row.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace surf2d {
+
+struct Image {
+  int width = 0, height = 0;
+  /// width * height * 4 floats, row-major from the top row: R, G, B, A.
+  std::vector<float> pixels;
+
+  Image() = default;
+  /// A transparent-black image (all channels 0). Throws ArgumentError for
+  /// negative sizes.
+  Image(int width, int height);
+
+  bool empty() const { return width == 0 || height == 0; }
+  float* pixel(int col, int row) { return pixels.data() + (static_cast<std::size_t>(row) * width + col) * 4; }
+  const float* pixel(int col, int row) const {
+    return pixels.data() + (static_cast<std::size_t>(row) * width + col) * 4;
+  }
+  /// RGBA of pixel (col, row); no bounds check.
+  std::array<float, 4> at(int col, int row) const {
+    const float* p = pixel(col, row);
+    return {p[0], p[1], p[2], p[3]};
+  }
+};
+
+/// Channel value in [0,1] -> 8 / 16 bit (clamped, round to nearest; NaN -> 0).
+std::uint8_t to_u8(float v);
+std::uint16_t to_u16(float v);
+
+/// Interleaved RGBA samples, width * height * 4 values, rows from the top.
+std::vector<std::uint8_t> to_rgba8(const Image& image);
+std::vector<std::uint16_t> to_rgba16(const Image& image);
+/// Inverse of the above (v / 255, v / 65535). Throws ArgumentError when the
+/// sample count is not width * height * 4.
+Image from_rgba8(int width, int height, const std::vector<std::uint8_t>& samples);
+Image from_rgba16(int width, int height, const std::vector<std::uint16_t>& samples);
+
+}  // namespace surf2d

@@ -1,0 +1,219 @@
+// PNG encode/decode with libpng's classic API. libpng reports errors by
+// longjmp; the setjmp frames below hold only trivially destructible locals,
+// and the C++ wrappers turn the recorded message into an exception.
+#include "gradmesh/png.h"
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string_view>
+
+#include "halfedge/atomic_file.h"
+#include "halfedge/errors.h"
+
+namespace surf2d {
+namespace {
+
+struct ErrorState {
+  char message[256] = {0};
+};
+
+void on_error(png_structp png, png_const_charp msg) {
+  auto* state = static_cast<ErrorState*>(png_get_error_ptr(png));
+  std::snprintf(state->message, sizeof state->message, "%s", msg ? msg : "libpng error");
+  png_longjmp(png, 1);
+}
+void on_warning(png_structp, png_const_charp) {}
+
+// ---- writing ---------------------------------------------------------------
+
+void on_write(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + length);
+}
+void on_flush(png_structp) {}
+
+// Returns false with state.message set on failure.
+bool encode_rows(png_bytep* rows, int width, int height, int bit_depth,
+                 std::vector<unsigned char>* out, ErrorState* state) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, on_error, on_warning);
+  if (!png) {
+    std::snprintf(state->message, sizeof state->message, "out of memory");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    std::snprintf(state->message, sizeof state->message, "out of memory");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, out, on_write, on_flush);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
+               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  // Colour channels are sRGB-encoded: say so (perceptual intent).
+  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+// ---- reading ---------------------------------------------------------------
+
+struct MemoryReader {
+  const unsigned char* data;
+  size_t size;
+  size_t pos;
+};
+
+void on_read(png_structp png, png_bytep out, png_size_t length) {
+  auto* r = static_cast<MemoryReader*>(png_get_io_ptr(png));
+  if (length > r->size - r->pos) png_error(png, "unexpected end of file (truncated PNG)");
+  std::memcpy(out, r->data + r->pos, length);
+  r->pos += length;
+}
+
+struct DecodeResult {
+  png_uint_32 width = 0, height = 0;
+  int depth = 0;
+};
+
+// Two phases so that the pixel buffer is allocated by C++ between them:
+// read_header() leaves png/info ready for read_pixels().
+bool read_header(png_structp png, png_infop info, DecodeResult* result) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_user_limits(png, 0x7fffffff, 0x7fffffff);
+  png_read_info(png, info);
+  png_uint_32 w = 0, h = 0;
+  int depth = 0, color = 0, interlace = 0;
+  png_get_IHDR(png, info, &w, &h, &depth, &color, &interlace, nullptr, nullptr);
+  png_set_expand(png);  // palette -> RGB, gray < 8 bit -> 8 bit, tRNS -> alpha
+  if (color == PNG_COLOR_TYPE_GRAY || color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+  if (!(color & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
+    png_set_filler(png, depth == 16 ? 0xffff : 0xff, PNG_FILLER_AFTER);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  result->width = png_get_image_width(png, info);
+  result->height = png_get_image_height(png, info);
+  result->depth = png_get_bit_depth(png, info);
+  if (png_get_channels(png, info) != 4 || (result->depth != 8 && result->depth != 16))
+    png_error(png, "unsupported PNG sample layout");
+  return true;
+}
+
+bool read_pixels(png_structp png, png_infop info, png_bytep* rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, info);
+  return true;
+}
+
+}  // namespace
+
+std::vector<unsigned char> encode_png(const Image& image, int bit_depth) {
+  if (bit_depth != 8 && bit_depth != 16)
+    throw ArgumentError("encode_png: bit depth must be 8 or 16, not " + std::to_string(bit_depth));
+  if (image.empty())
+    throw ArgumentError("encode_png: empty image (" + std::to_string(image.width) + " x " +
+                        std::to_string(image.height) + ")");
+  if (image.pixels.size() != static_cast<size_t>(image.width) * image.height * 4)
+    throw ArgumentError("encode_png: image has " + std::to_string(image.pixels.size()) +
+                        " samples, expected width * height * 4");
+  const size_t stride = static_cast<size_t>(image.width) * 4 * (bit_depth / 8);
+  std::vector<unsigned char> raw(stride * image.height);
+  if (bit_depth == 8) {
+    for (size_t i = 0; i < image.pixels.size(); ++i) raw[i] = to_u8(image.pixels[i]);
+  } else {
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+      const std::uint16_t v = to_u16(image.pixels[i]);
+      raw[2 * i] = static_cast<unsigned char>(v >> 8);  // PNG is big-endian
+      raw[2 * i + 1] = static_cast<unsigned char>(v & 0xff);
+    }
+  }
+  std::vector<png_bytep> rows(image.height);
+  for (int r = 0; r < image.height; ++r) rows[r] = raw.data() + stride * r;
+  std::vector<unsigned char> out;
+  out.reserve(raw.size() / 4 + 1024);
+  ErrorState state;
+  if (!encode_rows(rows.data(), image.width, image.height, bit_depth, &out, &state))
+    throw Error(std::string("encode_png: ") + state.message);
+  return out;
+}
+
+void write_png(const Image& image, const std::filesystem::path& path, int bit_depth) {
+  const std::vector<unsigned char> bytes = encode_png(image, bit_depth);
+  write_bytes_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+Image decode_png(const unsigned char* data, size_t size, const std::string& source, int* bit_depth) {
+  if (size < 8 || png_sig_cmp(data, 0, 8) != 0)
+    throw ParseError(source, 0, "not a PNG file (bad signature)");
+  ErrorState state;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, on_error, on_warning);
+  if (!png) throw Error("decode_png: out of memory");
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    throw Error("decode_png: out of memory");
+  }
+  MemoryReader reader{data, size, 0};
+  png_set_read_fn(png, &reader, on_read);
+  DecodeResult header;
+  if (!read_header(png, info, &header)) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw ParseError(source, 0, std::string("corrupt PNG: ") + state.message);
+  }
+  const unsigned long long pixels = static_cast<unsigned long long>(header.width) * header.height;
+  if (header.width == 0 || header.height == 0 || header.width > 1u << 20 || header.height > 1u << 20 ||
+      pixels > (1ull << 28)) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw ParseError(source, 0, "PNG size " + std::to_string(header.width) + " x " +
+                                    std::to_string(header.height) + " is out of range");
+  }
+  const size_t bytes_per_sample = header.depth / 8;
+  const size_t stride = static_cast<size_t>(header.width) * 4 * bytes_per_sample;
+  std::vector<unsigned char> raw;
+  std::vector<png_bytep> rows;
+  try {
+    raw.resize(stride * header.height);
+    rows.resize(header.height);
+  } catch (...) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw;
+  }
+  for (png_uint_32 r = 0; r < header.height; ++r) rows[r] = raw.data() + stride * r;
+  if (!read_pixels(png, info, rows.data())) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw ParseError(source, 0, std::string("corrupt PNG: ") + state.message);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+
+  Image img(static_cast<int>(header.width), static_cast<int>(header.height));
+  if (header.depth == 8) {
+    for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = raw[i] / 255.0f;
+  } else {
+    for (size_t i = 0; i < img.pixels.size(); ++i)
+      img.pixels[i] = static_cast<float>(((raw[2 * i] << 8) | raw[2 * i + 1]) / 65535.0);
+  }
+  if (bit_depth) *bit_depth = header.depth;
+  return img;
+}
+
+Image read_png(const std::filesystem::path& path, int* bit_depth) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path.string() + ": cannot open for reading: " + std::strerror(errno));
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError(path.string() + ": read error");
+  return decode_png(bytes.data(), bytes.size(), path.string(), bit_depth);
+}
+
+}  // namespace surf2d

@@ -1,0 +1,35 @@
+#pragma once
+// PNG input/output through libpng. Writing encodes to memory, then writes the
+// bytes atomically (halfedge/atomic_file.h), so a failed save never leaves a
+// partial file or a temporary behind.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gradmesh/image.h"
+
+namespace surf2d {
+
+/// Encodes an RGBA PNG with 8 or 16 bits per channel (colour values clamped
+/// and rounded, see to_u8 / to_u16). Throws ArgumentError for another depth
+/// or an empty image.
+std::vector<unsigned char> encode_png(const Image& image, int bit_depth = 8);
+
+/// encode_png() then an atomic write. Throws IoError naming `path` when it
+/// cannot be written.
+void write_png(const Image& image, const std::filesystem::path& path, int bit_depth = 8);
+
+/// Decodes a PNG (8 or 16 bit; gray, gray+alpha, RGB, RGBA or palette; any
+/// interlacing) into an Image (gray -> R = G = B; missing alpha -> 1; palette
+/// transparency honoured). `bit_depth`, when given, receives the file's
+/// sample depth after expansion (8 or 16). A corrupt or truncated stream, or
+/// one that is not a PNG, throws ParseError naming `source`.
+Image decode_png(const unsigned char* data, size_t size, const std::string& source = "png",
+                 int* bit_depth = nullptr);
+
+/// Reads a PNG file. IoError when it cannot be opened; ParseError (naming the
+/// path) when it is not a valid PNG.
+Image read_png(const std::filesystem::path& path, int* bit_depth = nullptr);
+
+}  // namespace surf2d

@@ -1,0 +1,640 @@
+// The rasteriser. Three phases, each a parallel loop whose outputs do not
+// depend on how the work is split (so serial == parallel bit for bit):
+//   1. setup: pixel-space vertices, triangles (in face order), boundary edges;
+//   2. coverage: per band of rows, the boundary edges' signed trapezoid areas
+//      are accumulated per cell and prefix-summed along each row;
+//   3. colour: per tile, triangles binned to the tile (ascending index) are
+//      scan-converted at pixel centres (later triangles overwrite earlier
+//      ones), and partially covered pixels whose centre is outside the mesh
+//      take the colour of the nearest point of a boundary (or folded) triangle.
+#include "gradmesh/rasterize.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "gradmesh/detail/srgb_encoder.h"
+#include "gradmesh/detail/triangulate.h"
+#include "halfedge/errors.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <time.h>
+inline double gm_cpu() { timespec t; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); return t.tv_sec * 1e3 + t.tv_nsec * 1e-6; }
+#define TIMER_START double _t0 = gm_cpu(); static const bool _tm = std::getenv("GM_TIMING") != nullptr;
+#define TIMER(name) if (_tm) { double _t1 = gm_cpu(); std::fprintf(stderr, "%s %.2f ms\n", name, _t1 - _t0); _t0 = _t1; }
+namespace surf2d {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Coverage within this distance of 0 or 1 snaps to exactly 0 or 1.
+constexpr double kCoverageSnap = 1e-9;
+
+// floor(x) and ceil(x) clamped to [lo, hi], without libm calls (NaN -> lo).
+inline int floor_clamped(double x, int lo, int hi) {
+  if (!(x > lo)) return lo;
+  if (x >= hi) return hi;
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+inline int ceil_clamped(double x, int lo, int hi) {
+  if (!(x > lo)) return lo;
+  if (x >= hi) return hi;
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+inline int log2_int(int t) {
+  int k = 0;
+  while ((1 << k) < t) ++k;
+  return k;
+}
+
+template <class F>
+void for_range(bool serial, size_t n, size_t grain, const F& f) {
+  if (n == 0) return;
+  if (serial || n <= grain) {
+    f(size_t{0}, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<size_t>& r) { f(r.begin(), r.end()); });
+}
+
+struct Tri {
+  int v[3];
+  int face;
+};
+
+enum TriFlag : std::uint8_t { kBoundary = 1, kFolded = 2 };
+
+struct Segment {
+  Vec2 a, b;      // pixel coordinates
+  double weight;  // net multiplicity of the directed boundary edge
+};
+
+struct Setup {
+  std::vector<Vec2> pix;                     // pixel-space vertices (+ centroids)
+  std::vector<std::array<float, 3>> color;   // working-space colours (+ centroids)
+  std::vector<Tri> tris;
+  std::vector<std::uint8_t> flags;           // TriFlag per triangle
+  std::vector<Segment> segments;             // boundary edges
+};
+
+bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+void check_mesh(const RefinedMesh& m) {
+  const int nv = m.num_vertices();
+  if (m.colors.size() != m.positions.size())
+    throw ArgumentError("rasterize: the refined mesh has " + std::to_string(m.positions.size()) +
+                        " positions but " + std::to_string(m.colors.size()) + " colours");
+  if (m.face_offsets.empty() || m.face_offsets.front() != 0 ||
+      m.face_offsets.back() != static_cast<int>(m.face_vertices.size()))
+    throw ArgumentError("rasterize: face_offsets of the refined mesh do not match face_vertices");
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const int n = m.face_offsets[f + 1] - m.face_offsets[f];
+    if (n < 3)
+      throw ArgumentError("rasterize: refined face " + std::to_string(f) + " has " + std::to_string(n) +
+                          " vertices (at least 3 needed)");
+    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
+      if (m.face_vertices[k] < 0 || m.face_vertices[k] >= nv)
+        throw ArgumentError("rasterize: refined face " + std::to_string(f) + " refers to vertex " +
+                            std::to_string(m.face_vertices[k]) + " of " + std::to_string(nv));
+  }
+}
+
+// Phase 1.
+Setup build(const RefinedMesh& m, const RasterOptions& o) {
+  TIMER_START;
+  Setup s;
+  const int nv = m.num_vertices(), nf = m.num_faces();
+  const bool serial = o.serial;
+  const double sx = o.width / (o.view.x1 - o.view.x0), sy = o.height / (o.view.y1 - o.view.y0);
+
+  // Which faces are drawn (finite positions and colours), triangle and
+  // centroid numbering.
+  std::vector<int> tri_start(nf + 1, 0), centroid_id(nf, -1);
+  std::vector<std::uint8_t> vertex_ok(nv);
+  for_range(serial, nv, 4096, [&](size_t b, size_t e) {
+    for (size_t v = b; v < e; ++v) {
+      const auto& c = m.colors[v];
+      vertex_ok[v] = finite(m.positions[v]) && std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
+    }
+  });
+  int extra = 0;
+  for (int f = 0; f < nf; ++f) {
+    const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+    bool ok = true;
+    for (int k = 0; k < n && ok; ++k) ok = vertex_ok[m.face_vertices[b + k]];
+    tri_start[f + 1] = tri_start[f] + (ok ? detail::triangle_count(n) : 0);
+    if (ok && n >= 5) centroid_id[f] = nv + extra++;
+  }
+  s.pix.resize(nv + extra);
+  s.color.resize(nv + extra);
+  for_range(serial, nv, 4096, [&](size_t b, size_t e) {
+    for (size_t v = b; v < e; ++v) {
+      const Vec2 p = m.positions[v];
+      s.pix[v] = {(p.x - o.view.x0) * sx, (p.y - o.view.y0) * sy};
+      for (int k = 0; k < 3; ++k) s.color[v][k] = static_cast<float>(m.colors[v][k]);
+    }
+  });
+  TIMER("  build:faces+verts");
+  const int ntri = tri_start[nf];
+  s.tris.resize(ntri);
+  s.flags.assign(ntri, 0);
+  for_range(serial, nf, 2048, [&](size_t fb, size_t fe) {
+    for (size_t f = fb; f < fe; ++f) {
+      const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+      if (tri_start[f + 1] == tri_start[f]) continue;
+      const int* fv = m.face_vertices.data() + b;
+      if (n >= 5) {  // centroid: average position and working-space colour
+        double x = 0, y = 0, c[3] = {0, 0, 0};
+        for (int k = 0; k < n; ++k) {
+          x += m.positions[fv[k]].x, y += m.positions[fv[k]].y;
+          for (int j = 0; j < 3; ++j) c[j] += m.colors[fv[k]][j];
+        }
+        const int id = centroid_id[f];
+        s.pix[id] = {(x / n - o.view.x0) * sx, (y / n - o.view.y0) * sy};
+        for (int j = 0; j < 3; ++j) s.color[id][j] = static_cast<float>(c[j] / n);
+      }
+      for (int t = 0; t < detail::triangle_count(n); ++t) {
+        int slots[3];
+        detail::triangle_slots(n, t, slots);
+        Tri& tri = s.tris[tri_start[f] + t];
+        for (int k = 0; k < 3; ++k) tri.v[k] = slots[k] < 0 ? centroid_id[f] : fv[slots[k]];
+        tri.face = static_cast<int>(f);
+      }
+    }
+  });
+
+  TIMER("  build:tris");
+  // Orientation of each triangle; the minority sign (and zero) is "folded".
+  std::vector<signed char> sign(ntri);
+  for_range(serial, ntri, 8192, [&](size_t b, size_t e) {
+    for (size_t t = b; t < e; ++t) {
+      const Tri& tr = s.tris[t];
+      const double a2 = cross(s.pix[tr.v[1]] - s.pix[tr.v[0]], s.pix[tr.v[2]] - s.pix[tr.v[0]]);
+      sign[t] = a2 > 0 ? 1 : a2 < 0 ? -1 : 0;
+    }
+  });
+  long long balance = 0;
+  for (signed char g : sign) balance += g;
+  const signed char majority = balance >= 0 ? 1 : -1;
+  for (int t = 0; t < ntri; ++t)
+    if (sign[t] != majority) s.flags[t] |= kFolded;
+
+  TIMER("  build:signs");
+  // Boundary edges: directed edges a->b of drawn faces whose count exceeds
+  // that of b->a (found through a CSR of each vertex's outgoing edges).
+  std::vector<int> out_start(nv + 1, 0);
+  for (int f = 0; f < nf; ++f) {
+    if (tri_start[f + 1] == tri_start[f]) continue;
+    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) ++out_start[m.face_vertices[k] + 1];
+  }
+  for (int v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
+  std::vector<int> out_to(out_start[nv]);
+  {
+    std::vector<int> cursor(out_start.begin(), out_start.end() - 1);
+    for (int f = 0; f < nf; ++f) {
+      if (tri_start[f + 1] == tri_start[f]) continue;
+      const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+      for (int k = 0; k < n; ++k) out_to[cursor[m.face_vertices[b + k]]++] = m.face_vertices[b + (k + 1) % n];
+    }
+  }
+  TIMER("  build:csr");
+  // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
+  std::vector<std::vector<Segment>> chunk_segments;
+  const size_t chunk = 16384;
+  chunk_segments.resize((nf + chunk - 1) / chunk);
+  for_range(serial, chunk_segments.size(), 1, [&](size_t cb, size_t ce) {
+    for (size_t c = cb; c < ce; ++c) {
+      const int f1 = static_cast<int>(std::min<size_t>(nf, (c + 1) * chunk));
+      for (int f = static_cast<int>(c * chunk); f < f1; ++f) {
+        if (tri_start[f + 1] == tri_start[f]) continue;
+        const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+        for (int k = 0; k < n; ++k) {
+          const int va = m.face_vertices[b + k], vb = m.face_vertices[b + (k + 1) % n];
+          int ab = 0, ba = 0;
+          for (int j = out_start[va]; j < out_start[va + 1]; ++j) ab += out_to[j] == vb;
+          for (int j = out_start[vb]; j < out_start[vb + 1]; ++j) ba += out_to[j] == va;
+          if (ab == ba) continue;
+          s.flags[tri_start[f] + detail::edge_triangle(n, k)] |= kBoundary;
+          if (ab > ba)  // each of the ab copies carries its share of the net count
+            chunk_segments[c].push_back({s.pix[va], s.pix[vb], static_cast<double>(ab - ba) / ab});
+        }
+      }
+    }
+  });
+  for (auto& cs : chunk_segments) s.segments.insert(s.segments.end(), cs.begin(), cs.end());
+  TIMER("  build:boundary");
+  return s;
+}
+
+// ---- phase 2: coverage --------------------------------------------------------
+
+// Adds the signed area of the part of segment (a, b) inside rows [r0, r1) to
+// acc (rows of `stride` cells, cell c of row r at acc[(r - r0) * stride + c]).
+// x is already clamped to [0, W].
+void accumulate(Vec2 a, Vec2 b, double w, int r0, int r1, int width, double* acc, int stride) {
+  if (a.y == b.y) return;
+  const double ylo = std::max(std::min(a.y, b.y), static_cast<double>(r0));
+  const double yhi = std::min(std::max(a.y, b.y), static_cast<double>(r1));
+  if (!(ylo < yhi)) return;
+  const double dxdy = (b.x - a.x) / (b.y - a.y);
+  const double dir = (b.y > a.y ? 1.0 : -1.0) * w;
+  auto x_at = [&](double y) { return std::clamp(a.x + (y - a.y) * dxdy, 0.0, static_cast<double>(width)); };
+  for (int r = static_cast<int>(std::floor(ylo)); r < r1 && r < yhi; ++r) {
+    const double ya = std::max(ylo, static_cast<double>(r)), yb = std::min(yhi, static_cast<double>(r + 1));
+    if (!(ya < yb)) continue;
+    double* row = acc + static_cast<size_t>(r - r0) * stride;
+    const double xa = x_at(ya), xb = x_at(yb);
+    const double dy = (yb - ya) * dir;
+    const double xl = std::min(xa, xb), xr = std::max(xa, xb);
+    int c0 = static_cast<int>(std::floor(xl)), c1 = static_cast<int>(std::floor(xr));
+    if (c0 == c1 || xl == xr) {
+      const double m = 0.5 * (xa + xb) - c0;
+      row[c0] += dy * (1 - m);
+      row[c0 + 1] += dy * m;
+      continue;
+    }
+    // Split at integer x; within [xl, xr] the segment is linear in x.
+    const double dydx = dy / (xr - xl);  // signed dy per unit x
+    for (int c = c0; c <= c1; ++c) {
+      const double cl = std::max(xl, static_cast<double>(c)), cr = std::min(xr, static_cast<double>(c + 1));
+      if (!(cl < cr)) continue;
+      const double piece = (cr - cl) * dydx;
+      const double m = 0.5 * (cl + cr) - c;
+      row[c] += piece * (1 - m);
+      row[c + 1] += piece * m;
+    }
+  }
+}
+
+// Splits at x = 0 and x = W so that clamping x projects the outside parts
+// onto the image's side lines (which preserves the winding inside).
+template <class Fn>
+void split_x(const Segment& s, int width, const Fn& fn) {
+  double ts[4] = {0, 0, 0, 1};
+  int n = 1;
+  const double dx = s.b.x - s.a.x;
+  if (dx != 0) {
+    for (double xc : {0.0, static_cast<double>(width)}) {
+      const double t = (xc - s.a.x) / dx;
+      if (t > 0 && t < 1) ts[n++] = t;
+    }
+  }
+  if (n == 3 && ts[2] < ts[1]) std::swap(ts[1], ts[2]);
+  ts[n] = 1;
+  auto at = [&](double t) {
+    if (t == 0) return s.a;
+    if (t == 1) return s.b;
+    return Vec2{s.a.x + t * dx, s.a.y + t * (s.b.y - s.a.y)};
+  };
+  for (int i = 0; i < n; ++i) {
+    Vec2 p = at(ts[i]), q = at(ts[i + 1]);
+    p.x = std::clamp(p.x, 0.0, static_cast<double>(width));
+    q.x = std::clamp(q.x, 0.0, static_cast<double>(width));
+    fn(p, q);
+  }
+}
+
+std::vector<float> coverage(const Setup& s, const RasterOptions& o) {
+  const int W = o.width, H = o.height, T = o.tile_size;
+  const int bands = (H + T - 1) / T;
+  std::vector<float> alpha(static_cast<size_t>(W) * H, 0.0f);
+  // Bin segment indices to bands (ascending, so accumulation order is fixed).
+  std::vector<std::vector<int>> band_segments(bands);
+  for (size_t i = 0; i < s.segments.size(); ++i) {
+    const Segment& g = s.segments[i];
+    if (!finite(g.a) || !finite(g.b) || g.a.y == g.b.y) continue;
+    const double ylo = std::min(g.a.y, g.b.y), yhi = std::max(g.a.y, g.b.y);
+    if (yhi <= 0 || ylo >= H) continue;
+    const int b0 = floor_clamped(ylo, 0, H - 1) / T;
+    const int b1 = floor_clamped(yhi, 0, H - 1) / T;
+    for (int b = b0; b <= b1; ++b) band_segments[b].push_back(static_cast<int>(i));
+  }
+  for_range(o.serial, bands, 1, [&](size_t bb, size_t be) {
+    const int stride = W + 2;
+    std::vector<double> acc;
+    for (size_t band = bb; band < be; ++band) {
+      const int r0 = static_cast<int>(band) * T, r1 = std::min(H, r0 + T);
+      acc.assign(static_cast<size_t>(r1 - r0) * stride, 0.0);
+      for (int i : band_segments[band])
+        split_x(s.segments[i], W, [&](Vec2 p, Vec2 q) {
+          accumulate(p, q, s.segments[i].weight, r0, r1, W, acc.data(), stride);
+        });
+      for (int r = r0; r < r1; ++r) {
+        const double* row = acc.data() + static_cast<size_t>(r - r0) * stride;
+        float* out = alpha.data() + static_cast<size_t>(r) * W;
+        double sum = 0;
+        for (int c = 0; c < W; ++c) {
+          sum += row[c];
+          double a = std::fabs(sum);
+          a = a >= 1 - kCoverageSnap ? 1.0 : a <= kCoverageSnap ? 0.0 : a;
+          out[c] = static_cast<float>(a);
+        }
+      }
+    }
+  });
+  return alpha;
+}
+
+// ---- phase 3: colour ----------------------------------------------------------
+
+struct Bins {
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<int> start;  // CSR over tiles
+  std::vector<int> tris;
+};
+
+// Tile range of triangle t (pixel squares touched by its bounding box);
+// false when it misses the image.
+bool tile_range(const Setup& s, const Tri& t, int W, int H, int shift, int r[4]) {
+  const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+  const double x0 = std::min({a.x, b.x, c.x}), x1 = std::max({a.x, b.x, c.x});
+  const double y0 = std::min({a.y, b.y, c.y}), y1 = std::max({a.y, b.y, c.y});
+  if (!(x1 >= 0 && y1 >= 0 && x0 < W && y0 < H)) return false;  // also NaN
+  r[0] = floor_clamped(x0, 0, W - 1) >> shift;
+  r[1] = floor_clamped(x1, 0, W - 1) >> shift;
+  r[2] = floor_clamped(y0, 0, H - 1) >> shift;
+  r[3] = floor_clamped(y1, 0, H - 1) >> shift;
+  return true;
+}
+
+Bins bin_triangles(const Setup& s, const RasterOptions& o) {
+  Bins bins;
+  const int W = o.width, H = o.height, T = o.tile_size;
+  bins.tiles_x = (W + T - 1) / T, bins.tiles_y = (H + T - 1) / T;
+  const int shift = log2_int(T);
+  const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
+  const size_t ntri = s.tris.size();
+  const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 16383) / 16384));
+  const size_t chunk = (ntri + nchunks - 1) / nchunks;
+  std::vector<int> counts(nchunks * ntiles, 0);
+  // Tile range per triangle (tx0, tx1, ty0, ty1); tx0 = 0xffff: misses the image.
+  std::vector<std::array<std::uint16_t, 4>> ranges(ntri);
+  for_range(o.serial, nchunks, 1, [&](size_t cb, size_t ce) {
+    for (size_t c = cb; c < ce; ++c) {
+      int* cnt = counts.data() + c * ntiles;
+      for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
+        int r[4];
+        if (!tile_range(s, s.tris[t], W, H, shift, r)) {
+          ranges[t][0] = 0xffff;
+          continue;
+        }
+        for (int k = 0; k < 4; ++k) ranges[t][k] = static_cast<std::uint16_t>(r[k]);
+        for (int ty = r[2]; ty <= r[3]; ++ty)
+          for (int tx = r[0]; tx <= r[1]; ++tx) ++cnt[static_cast<size_t>(ty) * bins.tiles_x + tx];
+      }
+    }
+  });
+  // Offsets: tile-major, chunk-minor, so each tile's list is in triangle order.
+  bins.start.assign(ntiles + 1, 0);
+  std::vector<int> cursor(nchunks * ntiles);
+  long long total = 0;
+  for (size_t tile = 0; tile < ntiles; ++tile) {
+    bins.start[tile] = static_cast<int>(total);
+    for (size_t c = 0; c < nchunks; ++c) {
+      cursor[c * ntiles + tile] = static_cast<int>(total);
+      total += counts[c * ntiles + tile];
+    }
+  }
+  if (total > std::numeric_limits<int>::max())
+    throw ArgumentError("rasterize: too many triangle-tile pairs (" + std::to_string(total) +
+                        "); use a larger tile size or fewer refinement levels");
+  bins.start[ntiles] = static_cast<int>(total);
+  bins.tris.resize(total);
+  for_range(o.serial, nchunks, 1, [&](size_t cb, size_t ce) {
+    for (size_t c = cb; c < ce; ++c) {
+      int* cur = cursor.data() + c * ntiles;
+      for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
+        const auto& r = ranges[t];
+        if (r[0] == 0xffff) continue;
+        for (int ty = r[2]; ty <= r[3]; ++ty)
+          for (int tx = r[0]; tx <= r[1]; ++tx)
+            bins.tris[cur[static_cast<size_t>(ty) * bins.tiles_x + tx]++] = static_cast<int>(t);
+      }
+    }
+  });
+  return bins;
+}
+
+// Edge function of the directed edge (i -> j) at p, evaluated canonically from
+// the lower vertex index so that the two triangles sharing an edge see exactly
+// opposite values (no gaps, no cracks).
+struct Edge {
+  double a, b, c;  // value = a * x + b * y + c
+};
+inline Edge make_edge(const Setup& s, int i, int j) {
+  const bool flip = j < i;
+  const Vec2 p = s.pix[flip ? j : i], q = s.pix[flip ? i : j];
+  Edge e{-(q.y - p.y), q.x - p.x, 0};
+  e.c = -(e.a * p.x + e.b * p.y);
+  if (flip) e.a = -e.a, e.b = -e.b, e.c = -e.c;
+  return e;
+}
+
+// Closest point of triangle (a, b, c) to p: barycentric weights (Ericson,
+// Real-Time Collision Detection §5.1.5) and the squared distance.
+double closest_on_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c, double w[3]) {
+  const Vec2 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  auto finish = [&](double u, double v, double x) {  // weights of a, b, c
+    w[0] = u, w[1] = v, w[2] = x;
+    const Vec2 q = u * a + v * b + x * c;
+    return dot(p - q, p - q);
+  };
+  if (d1 <= 0 && d2 <= 0) return finish(1, 0, 0);
+  const Vec2 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return finish(0, 1, 0);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return finish(1 - v, v, 0);
+  }
+  const Vec2 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return finish(0, 0, 1);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double x = d2 / (d2 - d6);
+    return finish(1 - x, 0, x);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double x = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return finish(0, 1 - x, x);
+  }
+  const double denom = va + vb + vc;
+  if (!(denom != 0)) {  // degenerate triangle: nearest vertex
+    double best = kInf, bw[3] = {1, 0, 0};
+    const Vec2 vs[3] = {a, b, c};
+    for (int k = 0; k < 3; ++k) {
+      const double d = dot(p - vs[k], p - vs[k]);
+      if (d < best) best = d, bw[0] = k == 0, bw[1] = k == 1, bw[2] = k == 2;
+    }
+    return finish(bw[0], bw[1], bw[2]);
+  }
+  const double v = vb / denom, x = vc / denom;
+  return finish(1 - v - x, v, x);
+}
+
+void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alpha, const detail::SrgbEncoder& enc,
+                const RasterOptions& o, int tile, Image& img, std::vector<int>& owner, std::vector<float>& col,
+                std::vector<double>& best) {
+  const int W = o.width, H = o.height, T = o.tile_size;
+  const int tx0 = (tile % bins.tiles_x) * T, ty0 = (tile / bins.tiles_x) * T;
+  const int tw = std::min(T, W - tx0), th = std::min(T, H - ty0);
+  owner.assign(static_cast<size_t>(tw) * th, -1);
+  col.resize(static_cast<size_t>(tw) * th * 3);
+  const int* list = bins.tris.data() + bins.start[tile];
+  const int count = bins.start[tile + 1] - bins.start[tile];
+
+  for (int li = 0; li < count; ++li) {
+    const int ti = list[li];
+    const Tri& t = s.tris[ti];
+    const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+    // Pixel centres (col + 1/2, row + 1/2) inside the bounding box and tile.
+    const double minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
+    const double miny = std::min({a.y, b.y, c.y}), maxy = std::max({a.y, b.y, c.y});
+    const int c0 = ceil_clamped(minx - 0.5, tx0, tx0 + tw), c1 = floor_clamped(maxx - 0.5, tx0 - 1, tx0 + tw - 1);
+    const int r0 = ceil_clamped(miny - 0.5, ty0, ty0 + th), r1 = floor_clamped(maxy - 0.5, ty0 - 1, ty0 + th - 1);
+    if (c0 > c1 || r0 > r1) continue;
+    const double area2 = cross(b - a, c - a);
+    if (!(area2 != 0)) continue;
+    const double sg = area2 > 0 ? 1.0 : -1.0;
+    // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c).
+    const Edge e0 = make_edge(s, t.v[1], t.v[2]), e1 = make_edge(s, t.v[2], t.v[0]), e2 = make_edge(s, t.v[0], t.v[1]);
+    const float* ca = s.color[t.v[0]].data();
+    const float* cb = s.color[t.v[1]].data();
+    const float* cc = s.color[t.v[2]].data();
+    for (int r = r0; r <= r1; ++r) {
+      const double y = r + 0.5;
+      const double b0 = e0.b * y + e0.c, b1 = e1.b * y + e1.c, b2 = e2.b * y + e2.c;
+      for (int cx = c0; cx <= c1; ++cx) {
+        const double x = cx + 0.5;
+        const double w0 = sg * (e0.a * x + b0), w1 = sg * (e1.a * x + b1), w2 = sg * (e2.a * x + b2);
+        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+        const double sum = w0 + w1 + w2;
+        if (!(sum > 0)) continue;
+        const double inv = 1.0 / sum;
+        const float l0 = static_cast<float>(w0 * inv), l1 = static_cast<float>(w1 * inv),
+                    l2 = static_cast<float>(w2 * inv);
+        const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
+        owner[i] = ti;
+        for (int k = 0; k < 3; ++k) col[3 * i + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
+      }
+    }
+  }
+
+  // Partially covered pixels whose centre no triangle contains.
+  int missing = 0;
+  for (int r = 0; r < th; ++r)
+    for (int cx = 0; cx < tw; ++cx)
+      if (owner[static_cast<size_t>(r) * tw + cx] < 0 && alpha[static_cast<size_t>(ty0 + r) * W + tx0 + cx] > 0)
+        ++missing;
+  if (missing > 0) {
+    best.assign(static_cast<size_t>(tw) * th, kInf);
+    // Pass 0: boundary and folded triangles, near the pixel (the nearest
+    // covered point is within half a pixel diagonal of the centre). Pass 1
+    // (rare, numerical corner cases): every triangle of the tile.
+    for (int pass = 0; pass < 2 && missing > 0; ++pass) {
+      for (int li = 0; li < count; ++li) {
+        const int ti = list[li];
+        if (pass == 0 && !s.flags[ti]) continue;
+        const Tri& t = s.tris[ti];
+        const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+        const double reach = pass == 0 ? 0.7072 : kInf;
+        const double minx = std::min({a.x, b.x, c.x}) - reach, maxx = std::max({a.x, b.x, c.x}) + reach;
+        const double miny = std::min({a.y, b.y, c.y}) - reach, maxy = std::max({a.y, b.y, c.y}) + reach;
+        const int c0 = ceil_clamped(minx - 0.5, tx0, tx0 + tw), c1 = floor_clamped(maxx - 0.5, tx0 - 1, tx0 + tw - 1);
+        const int r0 = ceil_clamped(miny - 0.5, ty0, ty0 + th), r1 = floor_clamped(maxy - 0.5, ty0 - 1, ty0 + th - 1);
+        for (int r = r0; r <= r1; ++r)
+          for (int cx = c0; cx <= c1; ++cx) {
+            const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
+            if (owner[i] >= 0 || !(alpha[static_cast<size_t>(r) * W + cx] > 0)) continue;
+            double w[3];
+            const double d = closest_on_triangle({cx + 0.5, r + 0.5}, a, b, c, w);
+            if (!(d < best[i])) continue;
+            best[i] = d;
+            for (int k = 0; k < 3; ++k)
+              col[3 * i + k] = static_cast<float>(w[0] * s.color[t.v[0]][k] + w[1] * s.color[t.v[1]][k] +
+                                                  w[2] * s.color[t.v[2]][k]);
+          }
+      }
+      missing = 0;
+      for (size_t i = 0; i < best.size(); ++i)
+        if (owner[i] < 0 && best[i] == kInf &&
+            alpha[static_cast<size_t>(ty0 + i / tw) * W + tx0 + i % tw] > 0)
+          ++missing;
+    }
+    for (size_t i = 0; i < best.size(); ++i)
+      if (owner[i] < 0 && best[i] < kInf) owner[i] = std::numeric_limits<int>::max();  // coloured by nearest
+  }
+
+  for (int r = 0; r < th; ++r) {
+    float* out = img.pixel(tx0, ty0 + r);
+    const float* al = alpha.data() + static_cast<size_t>(ty0 + r) * W + tx0;
+    for (int cx = 0; cx < tw; ++cx, out += 4) {
+      const size_t i = static_cast<size_t>(r) * tw + cx;
+      if (!(al[cx] > 0) || owner[i] < 0) {
+        out[0] = out[1] = out[2] = out[3] = 0.0f;
+        continue;
+      }
+      enc.encode(&col[3 * i], out);
+      out[3] = al[cx];
+    }
+  }
+}
+
+Image rasterize_impl(const RefinedMesh& mesh, const RasterOptions& o) {
+  TIMER_START;
+  const Setup s = build(mesh, o);
+  TIMER("build");
+  const std::vector<float> alpha = coverage(s, o);
+  TIMER("coverage");
+  const Bins bins = bin_triangles(s, o);
+  TIMER("bin");
+  const detail::SrgbEncoder enc(mesh.space);
+  Image img(o.width, o.height);
+  TIMER("alloc");
+  const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
+  for_range(o.serial, ntiles, 1, [&](size_t b, size_t e) {
+    std::vector<int> owner;
+    std::vector<float> col;
+    std::vector<double> best;
+    for (size_t t = b; t < e; ++t) shade_tile(s, bins, alpha, enc, o, static_cast<int>(t), img, owner, col, best);
+  });
+  TIMER("shade");
+  return img;
+}
+
+}  // namespace
+
+Image rasterize(const RefinedMesh& mesh, const RasterOptions& options) {
+  validate_view(options.view);
+  validate_size(options.width, options.height);
+  if (options.tile_size < 8 || options.tile_size > 1024 || (options.tile_size & (options.tile_size - 1)) != 0)
+    throw ArgumentError("rasterize: tile size " + std::to_string(options.tile_size) +
+                        " must be a power of two in 8..1024");
+  if (options.threads < 0)
+    throw ArgumentError("rasterize: threads must be >= 0 (0 = default), not " + std::to_string(options.threads));
+  check_mesh(mesh);
+  if (options.threads > 0 && !options.serial) {
+    tbb::task_arena arena(options.threads);
+    Image img;
+    arena.execute([&] { img = rasterize_impl(mesh, options); });
+    return img;
+  }
+  return rasterize_impl(mesh, options);
+}
+
+}  // namespace surf2d

@@ -1,0 +1,62 @@
+#pragma once
+// The gradient-mesh primitive: control mesh -> refine -> rasterise -> Image.
+#include <optional>
+
+#include "gradmesh/image.h"
+#include "gradmesh/view.h"
+#include "halfedge/colour.h"
+#include "halfedge/errors.h"
+#include "halfedge/mesh.h"
+#include "subdivide/refine.h"
+
+namespace surf2d {
+
+/// Hard cap of automatically chosen refinement levels.
+inline constexpr int kMaxAutoLevels = 8;
+/// Fewest automatically chosen refinement levels.
+inline constexpr int kMinAutoLevels = 3;
+/// Target length of a refined edge in output pixels.
+inline constexpr double kTargetEdgePixels = 2.0;
+
+struct RenderOptions {
+  std::optional<int> levels;            ///< refinement steps; unset: auto_levels()
+  Scheme scheme = Scheme::Ternary;
+  CornerRule corner_rule = CornerRule::Sharp;
+  bool interpolate_positions = false;   ///< limit projection: control points are interpolated
+  std::optional<View> view;             ///< unset: default_view(mesh)
+  std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
+  bool serial = false;                  ///< force serial refinement and rasterisation
+  int threads = 0;                      ///< > 0: a tbb::task_arena of that many threads; 0: TBB default
+  std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
+};
+
+/// Refinement levels such that refined edges span at most ~kTargetEdgePixels
+/// output pixels: the longest control edge (in pixels of this view and size)
+/// divided by the per-level factor (ternary: 3 for level 1 then 2; binary and
+/// Catmull-Clark: 2 per level), at least kMinAutoLevels and at most
+/// kMaxAutoLevels; lowered (never below kMinAutoLevels) when the estimated
+/// refined face count would exceed max(width * height, 2^20).
+int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height);
+
+/// Everything render() decides before refining, for the CLI to report.
+struct RenderPlan {
+  View view;
+  int width = 0, height = 0;
+  int levels = 0;
+  ColorSpace space = ColorSpace::Lab;
+};
+/// Resolves view, size (validated), levels and colour space from `options`.
+/// Throws ArgumentError for a mesh without faces, levels < 0, bad view/size.
+RenderPlan plan_render(const Mesh& mesh, const RenderOptions& options);
+
+/// Renders a validated control mesh: plan_render(), refine() with
+/// RefineOptions::limit = true, detect_folds() (a warning line per fold set is
+/// appended to *warnings when given), rasterize(). Deterministic; serial and
+/// parallel results are identical.
+Image render(const Mesh& mesh, const RenderOptions& options, Warnings* warnings = nullptr);
+
+/// The same, on an already-refined mesh (no refinement, folds still reported).
+Image render_refined(const RefinedMesh& refined, const View& view, int width, int height,
+                     bool serial = false, int threads = 0, Warnings* warnings = nullptr);
+
+}  // namespace surf2d

@@ -1,0 +1,121 @@
+#include "halfedge/detail/text_scan.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace surf2d::detail {
+
+std::string read_file_bytes(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError("cannot read '" + path.string() + "': it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot open '" + path.string() + "': " + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw IoError("cannot read '" + path.string() + "': " + std::strerror(errno));
+  return std::move(s).str();
+}
+
+std::optional<double> parse_double(std::string_view t) {
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') t.remove_prefix(1);
+  if (t.empty()) return std::nullopt;
+  // from_chars accepts "inf" and "nan"; require a digit or '.' up front.
+  const char c0 = t[0] == '-' && t.size() > 1 ? t[1] : t[0];
+  if (!(std::isdigit(static_cast<unsigned char>(c0)) || c0 == '.')) return std::nullopt;
+  double v = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), v, std::chars_format::general);
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<long long> parse_integer(std::string_view t) {
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
+  if (t.empty()) return std::nullopt;
+  long long v = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size()) return std::nullopt;
+  return v;
+}
+
+bool is_integer_token(std::string_view t) {
+  if (!t.empty() && (t[0] == '-' || t[0] == '+')) t.remove_prefix(1);
+  if (t.empty()) return false;
+  for (char c : t)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+std::string format_double(double v) {
+  if (v == 0 && std::signbit(v)) return "-0.0";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string format_float(float v) {
+  if (v == 0 && std::signbit(v)) return "-0.0";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, r.ptr);
+  // Readers parse as double and cast to float; make sure that gives v back.
+  double back = 0;
+  std::from_chars(s.data(), s.data() + s.size(), back);
+  if (static_cast<float>(back) == v) return s;
+  return format_double(static_cast<double>(v));
+}
+
+std::vector<std::string_view> split_tokens(std::string_view line) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; };
+  while (i < line.size()) {
+    while (i < line.size() && space(line[i])) ++i;
+    const size_t start = i;
+    while (i < line.size() && !space(line[i])) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+bool LineReader::next(std::string_view& line) {
+  if (pos_ >= text_.size()) return false;
+  const size_t end = text_.find('\n', pos_);
+  const size_t stop = end == std::string_view::npos ? text_.size() : end;
+  line = text_.substr(pos_, stop - pos_);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  pos_ = end == std::string_view::npos ? text_.size() : end + 1;
+  ++line_;
+  return true;
+}
+
+bool is_blank(std::string_view text) {
+  for (char c : text)
+    if (!std::isspace(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
+void check_planar(const std::string& file, const std::vector<double>& z, const std::vector<long>& lines,
+                  Warnings* warnings) {
+  if (z.empty()) return;
+  for (size_t i = 1; i < z.size(); ++i)
+    if (z[i] != z[0])
+      throw ParseError(file, i < lines.size() ? lines[i] : 0,
+                       "vertex " + std::to_string(i) + " has z = " + format_double(z[i]) + " but vertex 0 has z = " +
+                           format_double(z[0]) +
+                           "; surf2d meshes are 2D: give every vertex the same z (or write x y only)");
+  if (z[0] != 0 && warnings)
+    warnings->push_back(file + ": every vertex has z = " + format_double(z[0]) + "; the z coordinate was dropped");
+}
+
+std::string quoted(std::string_view token) {
+  std::string s(token.substr(0, 40));
+  if (token.size() > 40) s += "...";
+  return "'" + s + "'";
+}
+
+}  // namespace surf2d::detail

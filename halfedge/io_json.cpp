@@ -1,0 +1,281 @@
+// Native format: surf2d-gradient-mesh JSON (docs/format.md).
+#include <cmath>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "halfedge/detail/io_formats.h"
+#include "halfedge/detail/text_scan.h"
+
+namespace surf2d::detail {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kFormatName = "surf2d-gradient-mesh";
+constexpr int kVersion = 1;
+
+// A JSON path such as "vertices[12].xy[0]", formatted only when an error is reported.
+struct Path {
+  const char* a = "";
+  long i = -1;
+  const char* b = "";
+  long j = -1;
+  std::string str() const {
+    std::string s = a;
+    if (i >= 0) s.append("[").append(std::to_string(i)).append("]");
+    if (*b) s.append(".").append(b);
+    if (j >= 0) s.append("[").append(std::to_string(j)).append("]");
+    return s;
+  }
+};
+
+struct Reader {
+  const std::string& file;
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw ParseError(file, 0, (where.empty() ? "" : where + ": ") + what);
+  }
+  [[noreturn]] void fail(const Path& where, const std::string& what) const { fail(where.str(), what); }
+
+  void keys(const json& obj, const Path& where, std::initializer_list<const char*> allowed) const {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || it.key() == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + a + "\"";
+        const std::string w = where.str();
+        fail(w.empty() ? it.key() : w + "." + it.key(),
+             "unknown key \"" + it.key() + "\" (allowed: " + list +
+                 "); a newer surf2d may write keys this version does not know");
+      }
+    }
+  }
+
+  double number(const json& j, const Path& where) const {
+    if (!j.is_number()) fail(where, "expected a number, found " + std::string(j.type_name()));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(where, "number out of range");
+    return v;
+  }
+
+  int index(const json& j, const Path& where, int count, const char* what) const {
+    if (!j.is_number_integer()) fail(where, std::string("expected an integer ") + what + " index, found " +
+                                                (j.is_number() ? j.dump() : std::string(j.type_name())));
+    const long long v = j.is_number_unsigned() ? static_cast<long long>(std::min<std::uint64_t>(j.get<std::uint64_t>(), 1ULL << 62))
+                                               : j.get<long long>();
+    if (v < 0 || v >= count)
+      fail(where, std::string(what) + " index " + std::to_string(v) + " out of range (the file has " +
+                      std::to_string(count) + " vertices, valid 0.." + std::to_string(count - 1) + ")");
+    return static_cast<int>(v);
+  }
+
+  const json& array(const json& j, const Path& where) const {
+    if (!j.is_array()) fail(where, "expected an array, found " + std::string(j.type_name()));
+    return j;
+  }
+};
+
+long line_of_byte(std::string_view text, size_t byte) {
+  byte = std::min(byte, text.size());
+  long line = 1;
+  for (size_t i = 0; i < byte; ++i)
+    if (text[i] == '\n') ++line;
+  return line;
+}
+
+}  // namespace
+
+Mesh parse_json(std::string_view text, const std::string& file, Warnings*) {
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // nlohmann: "[json.exception.parse_error.101] parse error at line L, column C: ..."
+    std::string msg = e.what();
+    const size_t colon = msg.find("] ");
+    if (colon != std::string::npos) msg = msg.substr(colon + 2);
+    const size_t byte = e.byte > 0 ? e.byte - 1 : 0;
+    throw ParseError(file, line_of_byte(text, byte), "invalid JSON: " + msg);
+  } catch (const json::exception& e) {  // e.g. number overflow: no position given
+    std::string msg = e.what();
+    const size_t colon = msg.find("] ");
+    if (colon != std::string::npos) msg = msg.substr(colon + 2);
+    throw ParseError(file, 0, "invalid JSON: " + msg);
+  }
+  const Reader r{file};
+  if (!root.is_object()) r.fail("", "expected a JSON object with \"format\": \"" + std::string(kFormatName) + "\"");
+  r.keys(root, Path{}, {"format", "version", "color_space", "vertices", "faces", "weights", "sharpness", "comment"});
+
+  if (!root.contains("format") || !root["format"].is_string() || root["format"].get<std::string>() != kFormatName)
+    r.fail("format", std::string("expected \"format\": \"") + kFormatName + "\" (is this a surf2d gradient mesh?)");
+  if (!root.contains("version") || !root["version"].is_number_integer())
+    r.fail("version", "expected an integer \"version\" (this reader supports version " + std::to_string(kVersion) + ")");
+  const long long version = root["version"].get<long long>();
+  if (version > kVersion)
+    r.fail("version", "the file has format version " + std::to_string(version) + " but this surf2d reads only up to version " +
+                          std::to_string(kVersion) + "; upgrade surf2d");
+  if (version < 1) r.fail("version", "invalid version " + std::to_string(version) + " (versions start at 1)");
+
+  Mesh mesh;
+  if (root.contains("color_space")) {
+    const json& cs = root["color_space"];
+    if (!cs.is_string()) r.fail("color_space", "expected \"lab\", \"srgb\" or \"linear\"");
+    const auto space = parse_color_space(cs.get<std::string>());
+    if (!space) r.fail("color_space", "unknown colour space \"" + cs.get<std::string>() + "\" (use \"lab\", \"srgb\" or \"linear\")");
+    mesh.space = *space;
+  }
+  if (root.contains("comment") && !root["comment"].is_string()) r.fail("comment", "expected a string");
+
+  if (!root.contains("vertices")) r.fail("", "missing \"vertices\"");
+  const json& verts = r.array(root["vertices"], Path{"vertices"});
+  if (verts.size() > static_cast<size_t>(kMaxElements)) r.fail("vertices", "too many vertices");
+  mesh.positions.reserve(verts.size());
+  mesh.colors.reserve(verts.size());
+  for (size_t i = 0; i < verts.size(); ++i) {
+    const long li = static_cast<long>(i);
+    const Path where{"vertices", li};
+    const json& v = verts[i];
+    if (!v.is_object()) r.fail(where, "expected an object {\"xy\": [x, y], \"rgb\": \"#rrggbb\"}");
+    r.keys(v, where, {"xy", "rgb"});
+    if (!v.contains("xy")) r.fail(where, "missing \"xy\"");
+    const json& xy = r.array(v["xy"], Path{"vertices", li, "xy"});
+    if (xy.size() != 2) r.fail(Path{"vertices", li, "xy"}, "expected [x, y], found " + std::to_string(xy.size()) + " values");
+    const Vec2 p{r.number(xy[0], Path{"vertices", li, "xy", 0}), r.number(xy[1], Path{"vertices", li, "xy", 1})};
+    if (!v.contains("rgb")) r.fail(where, "missing \"rgb\" (\"#rrggbb\" or [r, g, b] in 0..1)");
+    const json& rgb = v["rgb"];
+    Color3 c{};
+    if (rgb.is_string()) {
+      const auto hex = parse_hex_color(rgb.get<std::string>());
+      if (!hex) r.fail(Path{"vertices", li, "rgb"}, "malformed colour \"" + rgb.get<std::string>() + "\" (use \"#rrggbb\" or \"#rgb\")");
+      c = *hex;
+    } else if (rgb.is_array()) {
+      if (rgb.size() != 3) r.fail(Path{"vertices", li, "rgb"}, "expected [r, g, b], found " + std::to_string(rgb.size()) + " values");
+      for (int k = 0; k < 3; ++k)
+        c[k] = static_cast<float>(r.number(rgb[k], Path{"vertices", li, "rgb", k}));
+    } else {
+      r.fail(Path{"vertices", li, "rgb"}, "expected \"#rrggbb\" or [r, g, b], found " + std::string(rgb.type_name()));
+    }
+    mesh.add_vertex(p, c);
+  }
+  const int nv = mesh.num_vertices();
+
+  if (!root.contains("faces")) r.fail("", "missing \"faces\"");
+  const json& faces = r.array(root["faces"], Path{"faces"});
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const long lf = static_cast<long>(f);
+    const json& face = r.array(faces[f], Path{"faces", lf});
+    if (mesh.face_vertices.size() + face.size() > static_cast<size_t>(kMaxElements)) r.fail(Path{"faces", lf}, "too many face vertices");
+    for (size_t k = 0; k < face.size(); ++k)
+      mesh.face_vertices.push_back(r.index(face[k], Path{"faces", lf, "", static_cast<long>(k)}, nv, "vertex"));
+    mesh.face_offsets.push_back(static_cast<int>(mesh.face_vertices.size()));
+  }
+
+  if (root.contains("weights")) {
+    const json& ws = r.array(root["weights"], Path{"weights"});
+    for (size_t i = 0; i < ws.size(); ++i) {
+      const long li = static_cast<long>(i);
+      const Path where{"weights", li};
+      const json& w = ws[i];
+      if (!w.is_object()) r.fail(where, "expected {\"from\": a, \"to\": b, \"d\": value}");
+      r.keys(w, where, {"from", "to", "d"});
+      for (const char* k : {"from", "to", "d"})
+        if (!w.contains(k)) r.fail(where, std::string("missing \"") + k + "\"");
+      const int a = r.index(w["from"], Path{"weights", li, "from"}, nv, "vertex");
+      const int b = r.index(w["to"], Path{"weights", li, "to"}, nv, "vertex");
+      const double d = r.number(w["d"], Path{"weights", li, "d"});
+      if (!mesh.weights.emplace(std::pair{a, b}, d).second)
+        r.fail(where, "duplicate weight for halfedge " + std::to_string(a) + " -> " + std::to_string(b));
+    }
+  }
+  if (root.contains("sharpness")) {
+    const json& ss = r.array(root["sharpness"], Path{"sharpness"});
+    for (size_t i = 0; i < ss.size(); ++i) {
+      const long li = static_cast<long>(i);
+      const Path where{"sharpness", li};
+      const json& s = ss[i];
+      if (!s.is_object()) r.fail(where, "expected {\"edge\": [a, b], \"s\": value or \"inf\"}");
+      r.keys(s, where, {"edge", "s"});
+      if (!s.contains("edge") || !s.contains("s")) r.fail(where, "needs \"edge\" and \"s\"");
+      const json& e = r.array(s["edge"], Path{"sharpness", li, "edge"});
+      if (e.size() != 2) r.fail(Path{"sharpness", li, "edge"}, "expected [a, b]");
+      const int a = r.index(e[0], Path{"sharpness", li, "edge", 0}, nv, "vertex");
+      const int b = r.index(e[1], Path{"sharpness", li, "edge", 1}, nv, "vertex");
+      double value = 0;
+      if (s["s"].is_string()) {
+        if (s["s"].get<std::string>() != "inf") r.fail(Path{"sharpness", li, "s"}, "expected a number or \"inf\"");
+        value = kInfiniteSharpness;
+      } else {
+        value = r.number(s["s"], Path{"sharpness", li, "s"});
+      }
+      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+      if (!mesh.sharpness.emplace(key, value).second)
+        r.fail(where, "duplicate sharpness for edge (" + std::to_string(key.first) + ", " + std::to_string(key.second) + ")");
+    }
+  }
+  return mesh;
+}
+
+namespace {
+
+bool is_byte_value(float c) {
+  const long k = std::lround(static_cast<double>(c) * 255);
+  return k >= 0 && k <= 255 && static_cast<float>(k / 255.0) == c && !(c == 0 && std::signbit(c));
+}
+
+void put_colour(std::ostream& out, const Color3& c) {
+  if (is_byte_value(c[0]) && is_byte_value(c[1]) && is_byte_value(c[2]))
+    out << '"' << to_hex_color(c) << '"';
+  else
+    out << '[' << format_float(c[0]) << ", " << format_float(c[1]) << ", " << format_float(c[2]) << ']';
+}
+
+std::string double_text(double v) {
+  if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
+  return format_double(v);
+}
+
+}  // namespace
+
+void write_json(const Mesh& mesh, std::ostream& out) {
+  out << "{\n  \"format\": \"" << kFormatName << "\",\n  \"version\": " << kVersion << ",\n  \"color_space\": \""
+      << to_string(mesh.space) << "\",\n  \"vertices\": [";
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    out << (v ? ",\n" : "\n") << "    {\"xy\": [" << format_double(mesh.positions[v].x) << ", "
+        << format_double(mesh.positions[v].y) << "], \"rgb\": ";
+    put_colour(out, mesh.colors[v]);
+    out << "}";
+  }
+  out << "\n  ],\n  \"faces\": [";
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    out << (f ? ",\n" : "\n") << "    [";
+    const auto face = mesh.face(f);
+    for (size_t k = 0; k < face.size(); ++k) out << (k ? ", " : "") << face[k];
+    out << "]";
+  }
+  out << "\n  ]";
+  if (!mesh.weights.empty()) {
+    out << ",\n  \"weights\": [";
+    bool first = true;
+    for (const auto& [key, d] : mesh.weights) {
+      out << (first ? "\n" : ",\n") << "    {\"from\": " << key.first << ", \"to\": " << key.second
+          << ", \"d\": " << double_text(d) << "}";
+      first = false;
+    }
+    out << "\n  ]";
+  }
+  if (!mesh.sharpness.empty()) {
+    out << ",\n  \"sharpness\": [";
+    bool first = true;
+    for (const auto& [key, s] : mesh.sharpness) {
+      out << (first ? "\n" : ",\n") << "    {\"edge\": [" << key.first << ", " << key.second
+          << "], \"s\": " << double_text(s) << "}";
+      first = false;
+    }
+    out << "\n  ]";
+  }
+  out << "\n}\n";
+}
+
+}  // namespace surf2d::detail

@@ -1,0 +1,205 @@
+#include "offset/check.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <tuple>
+#include <unordered_map>
+
+#include "offset/geometry.h"
+
+namespace surf2d::offset {
+
+bool CheckReport::condition1() const {
+  return std::none_of(problems.begin(), problems.end(), [](const Problem& p) { return p.kind == ProblemKind::Overlap; });
+}
+bool CheckReport::condition2() const {
+  return std::all_of(problems.begin(), problems.end(), [](const Problem& p) { return p.kind == ProblemKind::Overlap; });
+}
+
+std::string CheckReport::describe(const std::vector<std::string>& names) const {
+  auto name = [&](int m) {
+    return m >= 0 && m < static_cast<int>(names.size()) ? "mesh '" + names[m] + "'" : "mesh " + std::to_string(m);
+  };
+  std::ostringstream os;
+  os.precision(8);
+  for (const Problem& p : problems) {
+    const std::string where = " near (" + std::to_string(p.where.x) + ", " + std::to_string(p.where.y) + ")";
+    switch (p.kind) {
+      case ProblemKind::Overlap:
+        os << "Condition 1: " << name(p.mesh_a) << " face " << p.face_a << " overlaps " << name(p.mesh_b) << " face "
+           << p.face_b << where << "\n";
+        break;
+      case ProblemKind::SelfOverlap:
+        os << "Condition 2 (fold): " << name(p.mesh_a) << " faces " << p.face_a << " and " << p.face_b << " overlap"
+           << where << "\n";
+        break;
+      case ProblemKind::Flipped:
+        os << "Condition 2 (fold): " << name(p.mesh_a) << " face " << p.face_a << " is flipped" << where << "\n";
+        break;
+      case ProblemKind::NotSimple:
+        os << "Condition 2 (fold): " << name(p.mesh_a) << " face " << p.face_a << " intersects itself" << where << "\n";
+        break;
+      case ProblemKind::Degenerate:
+        os << "Condition 2: " << name(p.mesh_a) << " face " << p.face_a << " has zero area" << where << "\n";
+        break;
+    }
+  }
+  return os.str();
+}
+
+namespace {
+
+struct Tri {
+  std::array<Vec2, 3> p;
+  int mesh, face;
+  Box2 box;
+};
+
+Vec2 centroid(const std::vector<Vec2>& poly) {
+  Vec2 c;
+  for (Vec2 p : poly) c = c + p;
+  return (1.0 / poly.size()) * c;
+}
+
+/// A point inside both triangles (approximately), for messages.
+Vec2 common_point(const Tri& a, const Tri& b) {
+  for (Vec2 p : a.p) {
+    const double s0 = orient(b.p[0], b.p[1], p), s1 = orient(b.p[1], b.p[2], p), s2 = orient(b.p[2], b.p[0], p);
+    if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return p;
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      Vec2 w;
+      if (segment_contact(a.p[i], a.p[(i + 1) % 3], b.p[k], b.p[(k + 1) % 3], &w) != SegmentContact::None) return w;
+    }
+  return (1.0 / 3.0) * (a.p[0] + a.p[1] + a.p[2]);
+}
+
+}  // namespace
+
+CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options) {
+  CheckReport report;
+  Box2 all;
+  for (const Mesh* m : meshes)
+    for (Vec2 p : m->positions) all.add(p);
+  if (all.empty()) return report;
+  const double scale = std::max(std::hypot(all.x1 - all.x0, all.y1 - all.y0), 1e-300);
+  const double eps = options.tolerance * scale;
+  const double area_eps = eps * eps;  // exactly flat, up to rounding
+
+  std::vector<Problem> problems;
+  std::vector<Tri> tris;
+  for (int mi = 0; mi < static_cast<int>(meshes.size()); ++mi) {
+    const Mesh& mesh = *meshes[mi];
+    // reduced polygons
+    std::vector<std::vector<Vec2>> polys(mesh.num_faces());
+    double total = 0;
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      std::vector<Vec2> g;
+      for (int v : mesh.face(f)) {
+        const Vec2 p = mesh.positions[v];
+        if (g.empty() || norm(p - g.back()) > eps) g.push_back(p);
+      }
+      while (g.size() > 1 && norm(g.front() - g.back()) <= eps) g.pop_back();
+      polys[f] = std::move(g);
+      if (polys[f].size() >= 3) total += signed_area2(polys[f]);
+    }
+    const int sign = total >= 0 ? 1 : -1;
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      const std::vector<Vec2>& poly = polys[f];
+      if (poly.size() < 3) { ++report.faces_collapsed; continue; }
+      ++report.faces_checked;
+      const double a = signed_area2(poly);
+      if (self_intersects(poly)) {
+        problems.push_back({ProblemKind::NotSimple, mi, f, -1, -1, centroid(poly)});
+        continue;
+      }
+      if (std::abs(a) <= area_eps) {
+        problems.push_back({ProblemKind::Degenerate, mi, f, -1, -1, centroid(poly)});
+        continue;
+      }
+      if (a * sign < 0) problems.push_back({ProblemKind::Flipped, mi, f, -1, -1, centroid(poly)});
+      for (const auto& t : triangulate(poly)) {
+        Tri tri{{poly[t[0]], poly[t[1]], poly[t[2]]}, mi, f, {}};
+        for (Vec2 p : tri.p) tri.box.add(p);
+        tris.push_back(tri);
+      }
+    }
+  }
+
+  // Broad phase: uniform grid with about one triangle per cell.
+  if (!tris.empty()) {
+    double avg = 0;
+    for (const Tri& t : tris) avg += std::max(t.box.x1 - t.box.x0, t.box.y1 - t.box.y0);
+    avg /= tris.size();
+    const double cell = std::max({avg, scale / 4096.0, 1e-300});
+    auto cx = [&](double x) { return static_cast<long>(std::floor((x - all.x0) / cell)); };
+    auto cy = [&](double y) { return static_cast<long>(std::floor((y - all.y0) / cell)); };
+    std::unordered_map<long long, std::vector<int>> grid;
+    const long long stride = cx(all.x1) + 2;
+    for (int i = 0; i < static_cast<int>(tris.size()); ++i) {
+      const Box2& b = tris[i].box;
+      for (long y = cy(b.y0); y <= cy(b.y1); ++y)
+        for (long x = cx(b.x0); x <= cx(b.x1); ++x) grid[y * stride + x].push_back(i);
+    }
+    std::vector<const std::vector<int>*> cells;
+    std::vector<long long> keys;
+    for (auto& [k, v] : grid)
+      if (v.size() > 1) { cells.push_back(&v); keys.push_back(k); }
+    std::mutex mutex;
+    auto work = [&](size_t c0, size_t c1) {
+      std::vector<Problem> local;
+      for (size_t c = c0; c < c1; ++c) {
+        const std::vector<int>& v = *cells[c];
+        const long x = static_cast<long>(keys[c] % stride), y = static_cast<long>(keys[c] / stride);
+        for (size_t i = 0; i < v.size(); ++i)
+          for (size_t k = i + 1; k < v.size(); ++k) {
+            const Tri &a = tris[v[i]], &b = tris[v[k]];
+            if (a.mesh == b.mesh && a.face == b.face) continue;
+            // test each pair once: in the cell of the lower-left corner of the boxes' intersection
+            const double ix = std::max(a.box.x0, b.box.x0), iy = std::max(a.box.y0, b.box.y0);
+            if (ix > std::min(a.box.x1, b.box.x1) || iy > std::min(a.box.y1, b.box.y1)) continue;
+            if (cx(ix) != x || cy(iy) != y) continue;
+            if (!triangles_overlap(a.p, b.p, eps)) continue;
+            const bool same = a.mesh == b.mesh;
+            Problem p{same ? ProblemKind::SelfOverlap : ProblemKind::Overlap, a.mesh, a.face, b.mesh, b.face,
+                      common_point(a, b)};
+            if (std::tie(p.mesh_a, p.face_a) > std::tie(p.mesh_b, p.face_b)) {
+              std::swap(p.mesh_a, p.mesh_b);
+              std::swap(p.face_a, p.face_b);
+            }
+            local.push_back(p);
+          }
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      problems.insert(problems.end(), local.begin(), local.end());
+    };
+    if (options.parallel)
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 64),
+                        [&](const tbb::blocked_range<size_t>& r) { work(r.begin(), r.end()); });
+    else
+      work(0, cells.size());
+  }
+  auto key = [](const Problem& p) { return std::make_tuple(static_cast<int>(p.kind), p.mesh_a, p.face_a, p.mesh_b, p.face_b); };
+  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) { return key(a) < key(b); });
+  problems.erase(std::unique(problems.begin(), problems.end(),
+                             [&](const Problem& a, const Problem& b) { return key(a) == key(b); }),
+                 problems.end());
+  if (static_cast<int>(problems.size()) > options.max_problems) problems.resize(options.max_problems);
+  report.problems = std::move(problems);
+  return report;
+}
+
+CheckReport check_control_meshes(const std::vector<ControlMesh>& meshes, const CheckOptions& options) {
+  std::vector<const Mesh*> ptrs;
+  for (const ControlMesh& m : meshes) ptrs.push_back(&m.mesh);
+  return check_meshes(ptrs, options);
+}
+
+}  // namespace surf2d::offset

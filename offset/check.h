@@ -1,0 +1,59 @@
+#pragma once
+// The checker of Conditions 1 and 2 (§4.1.3) for any set of 2D meshes
+// (projected control meshes), independent of how they were made:
+//   Condition 1: no two meshes overlap (interiors of their faces are disjoint);
+//   Condition 2: no fold — no two faces of one mesh overlap, every face is a
+//   simple polygon and keeps the mesh's orientation.
+// Faces that collapse in projection (fewer than 3 distinct positions, e.g.
+// the vertical row-1/row-2 faces of a 3-row Cornsweet mesh where P_{i,2} lies
+// below P_{i,1}) have no 2D interior and are skipped (counted).
+// Touching along shared edges or at points is allowed.
+#include <string>
+#include <vector>
+
+#include "halfedge/mesh.h"
+#include "offset/control_mesh.h"
+#include "offset/geometry.h"
+
+namespace surf2d::offset {
+
+struct CheckOptions {
+  /// Overlaps thinner than tol * (diagonal of all meshes' bounding box) are
+  /// treated as touching (rounding of shared edges).
+  double tolerance = 1e-9;
+  int max_problems = 100;  ///< stop listing after this many (counts stay exact up to it)
+  bool parallel = true;    ///< TBB over the broad-phase grid cells; false: serial (same result)
+};
+
+enum class ProblemKind {
+  Overlap,      ///< faces of two different meshes overlap (Condition 1)
+  SelfOverlap,  ///< two faces of one mesh overlap (Condition 2)
+  Flipped,      ///< face orientation opposite to its mesh's (Condition 2)
+  NotSimple,    ///< face polygon intersects itself (Condition 2)
+  Degenerate,   ///< >= 3 distinct positions but zero area
+};
+
+struct Problem {
+  ProblemKind kind;
+  int mesh_a = -1, face_a = -1;
+  int mesh_b = -1, face_b = -1;  ///< the other face for (Self)Overlap
+  Vec2 where;                    ///< a point in (or near) the offending region
+};
+
+struct CheckReport {
+  std::vector<Problem> problems;  ///< sorted by (kind, mesh_a, face_a, mesh_b, face_b)
+  int faces_checked = 0;
+  int faces_collapsed = 0;        ///< skipped: no 2D interior
+  bool ok() const { return problems.empty(); }
+  bool condition1() const;        ///< no Overlap problem
+  bool condition2() const;        ///< no other problem
+  /// One line per problem, naming meshes by `names` (index if empty).
+  std::string describe(const std::vector<std::string>& names = {}) const;
+};
+
+/// Checks the 2D meshes. O(F log F + pairs in shared grid cells).
+CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options = {});
+/// Same for control meshes (their projections).
+CheckReport check_control_meshes(const std::vector<ControlMesh>& meshes, const CheckOptions& options = {});
+
+}  // namespace surf2d::offset

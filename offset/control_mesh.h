@@ -1,0 +1,73 @@
+#pragma once
+// 3D control meshes (x, y, height) built out from one side of a curve
+// (§4.1.2): rows j = 1..m, P_{i,1} = (Q_i, h_i), z_{i,m} = 0, the inner rows
+// from the shape attributes (§5.3.1 for m = 4, §7.3.3 for m = 3).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "halfedge/mesh.h"
+#include "offset/drawing.h"
+
+namespace surf2d::offset {
+
+/// One control mesh: the 2D Mesh (halfedge/mesh.h, faces counter-clockwise)
+/// plus per-vertex height z and NURBS weight (1 except row 2 of a 3-row
+/// mesh, which carries the side's Cornsweet weight w).
+struct ControlMesh {
+  std::string name;   ///< e.g. "curve2_left", "curve0_slope", "junction0"
+  int curve = -1;     ///< drawing curve index (the first one for merged meshes)
+  int side = 0;       ///< 0 left, 1 right, 2 both (slope curve)
+  int rows = 4;       ///< m
+  Mesh mesh;
+  std::vector<double> heights;  ///< z per vertex
+  std::vector<double> weights;  ///< NURBS weight per vertex
+  /// Per face: index of the first of the two columns it joins (in the order
+  /// the columns were given, strips appended later continue the count).
+  std::vector<int> face_column;
+  int columns = 0;  ///< columns added so far
+};
+
+/// One column of a mesh: the rows P_{i,1..m} out from base point Q with
+/// outer point `outer` (= P_{i,m} projected), attributes `a` and base height.
+struct Column {
+  Vec2 base;      ///< Q_i
+  Vec2 outer;     ///< (x_{i,m}, y_{i,m})
+  SideAttributes a;
+  double height = 0;  ///< h_i (z of P_{i,1})
+};
+
+/// Positions (x, y, z) and weight of row j (0-based, 0..m-1) of a column.
+/// m = 4: P_j = Q + alpha_j (P_1 - Q) + beta_j (P_4 - Q) with (x, y) from beta
+/// and z = alpha_j h. m = 3: P_1 = (Q, h), P_2 = (Q, 0) with weight w,
+/// P_3 = (outer, 0).
+struct RowPoint {
+  Vec2 xy;
+  double z = 0;
+  double weight = 1;
+};
+RowPoint row_point(const Column& c, int j, int m);
+
+/// Builds the mesh of one strip of columns. Consecutive columns become quads
+/// per row pair; vertices that coincide exactly in (x, y, z, weight) within the
+/// strip are shared, so equal outer points (or zero extents) give triangles
+/// and a shared base gives a fan. `left` orients faces counter-clockwise for a
+/// strip on the left of its direction (false: the right side). `closed`
+/// joins the last column to the first. Faces that collapse to < 3 distinct
+/// vertices are dropped.
+ControlMesh assemble(const std::vector<Column>& columns, bool closed, bool left, int m);
+
+/// Appends `strip` to `mesh` (used for slope curves: the two sides share the
+/// base row): builds the strip's faces into the existing mesh, sharing
+/// vertices that coincide exactly.
+void append_strip(ControlMesh& mesh, const std::vector<Column>& columns, bool closed, bool left);
+
+/// Writes the meshes atomically: *.obj (one `o NAME` group per mesh, v x y z),
+/// *.ply (all meshes, vertex x y z weight and a per-face `mesh` index), or
+/// *.json (format "surf2d-control-meshes", see docs/drawing.md). Throws
+/// ArgumentError for another extension, IoError when writing fails.
+void write_control_meshes(const std::vector<ControlMesh>& meshes, const std::filesystem::path& path);
+std::string control_meshes_to_obj(const std::vector<ControlMesh>& meshes);
+std::string control_meshes_to_json(const std::vector<ControlMesh>& meshes);
+
+}  // namespace surf2d::offset

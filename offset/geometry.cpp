@@ -1,0 +1,149 @@
+#include "offset/geometry.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace surf2d::offset {
+namespace {
+
+int sgn(double v) { return (v > 0) - (v < 0); }
+
+bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+}  // namespace
+
+SegmentContact segment_contact(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2* where) {
+  const int o1 = sgn(orient(a, b, c)), o2 = sgn(orient(a, b, d));
+  const int o3 = sgn(orient(c, d, a)), o4 = sgn(orient(c, d, b));
+  if (o1 * o2 < 0 && o3 * o4 < 0) {
+    if (where) {
+      const double s = orient(c, d, a) / (orient(c, d, a) - orient(c, d, b));
+      *where = a + s * (b - a);
+    }
+    return SegmentContact::Proper;
+  }
+  if (o1 == 0 && o2 == 0) {
+    // collinear (or degenerate): count shared points
+    std::vector<Vec2> shared;
+    for (Vec2 p : {c, d})
+      if (on_segment(a, b, p)) shared.push_back(p);
+    for (Vec2 p : {a, b})
+      if (on_segment(c, d, p)) shared.push_back(p);
+    if (shared.empty()) return SegmentContact::None;
+    if (where) *where = shared.front();
+    for (Vec2 p : shared)
+      if (!(p == shared.front())) return SegmentContact::Overlap;
+    return SegmentContact::Touch;
+  }
+  if (o1 == 0 && on_segment(a, b, c)) { if (where) *where = c; return SegmentContact::Touch; }
+  if (o2 == 0 && on_segment(a, b, d)) { if (where) *where = d; return SegmentContact::Touch; }
+  if (o3 == 0 && on_segment(c, d, a)) { if (where) *where = a; return SegmentContact::Touch; }
+  if (o4 == 0 && on_segment(c, d, b)) { if (where) *where = b; return SegmentContact::Touch; }
+  return SegmentContact::None;
+}
+
+std::optional<double> segment_hit(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const Vec2 r = b - a, s = d - c;
+  const double den = cross(r, s);
+  const Vec2 ac = c - a;
+  if (std::abs(den) < 1e-300) {
+    if (std::abs(cross(ac, r)) > 1e-12 * (norm(r) * norm(ac) + 1e-300)) return std::nullopt;
+    const double rr = dot(r, r);
+    if (rr == 0) return std::nullopt;
+    double t0 = dot(ac, r) / rr, t1 = dot(d - a, r) / rr;
+    if (t0 > t1) std::swap(t0, t1);
+    if (t1 < 0 || t0 > 1) return std::nullopt;
+    return std::max(t0, 0.0);
+  }
+  const double t = cross(ac, s) / den, u = cross(ac, r) / den;
+  if (t < 0 || t > 1 || u < 0 || u > 1) return std::nullopt;
+  return t;
+}
+
+double signed_area2(const std::vector<Vec2>& poly) {
+  double a = 0;
+  for (size_t i = 0; i < poly.size(); ++i) a += cross(poly[i], poly[(i + 1) % poly.size()]);
+  return a;
+}
+
+bool self_intersects(const std::vector<Vec2>& poly) {
+  const size_t n = poly.size();
+  if (n < 4) return false;
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = i + 1; j < n; ++j) {
+      const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
+      const SegmentContact c = segment_contact(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]);
+      if (adjacent) {
+        if (c == SegmentContact::Overlap) return true;
+      } else if (c != SegmentContact::None) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+std::vector<std::array<int, 3>> triangulate(const std::vector<Vec2>& poly) {
+  const int n = static_cast<int>(poly.size());
+  std::vector<std::array<int, 3>> tris;
+  if (n < 3) return tris;
+  const double area = signed_area2(poly);
+  if (area == 0) return tris;
+  const int s = area > 0 ? 1 : -1;
+  if (n == 3) return {{0, 1, 2}};
+  std::vector<int> idx(n);
+  for (int i = 0; i < n; ++i) idx[i] = i;
+  int guard = 0;
+  while (idx.size() > 3 && guard < 4 * n * n) {
+    bool clipped = false;
+    const int m = static_cast<int>(idx.size());
+    for (int k = 0; k < m; ++k) {
+      const int i0 = idx[(k + m - 1) % m], i1 = idx[k], i2 = idx[(k + 1) % m];
+      if (s * orient(poly[i0], poly[i1], poly[i2]) <= 0) continue;
+      bool inside = false;
+      for (int q = 0; q < m && !inside; ++q) {
+        const int j = idx[q];
+        if (j == i0 || j == i1 || j == i2) continue;
+        const double a = s * orient(poly[i0], poly[i1], poly[j]), b = s * orient(poly[i1], poly[i2], poly[j]),
+                     c = s * orient(poly[i2], poly[i0], poly[j]);
+        if (a >= 0 && b >= 0 && c >= 0) inside = true;
+      }
+      if (inside) continue;
+      tris.push_back({i0, i1, i2});
+      idx.erase(idx.begin() + k);
+      clipped = true;
+      break;
+    }
+    if (!clipped) return {};
+    ++guard;
+  }
+  if (idx.size() == 3) {
+    if (s * orient(poly[idx[0]], poly[idx[1]], poly[idx[2]]) <= 0) return {};
+    tris.push_back({idx[0], idx[1], idx[2]});
+  }
+  return tris;
+}
+
+bool triangles_overlap(const std::array<Vec2, 3>& t, const std::array<Vec2, 3>& u, double eps) {
+  for (const auto* tri : {&t, &u}) {
+    for (int e = 0; e < 3; ++e) {
+      const Vec2 a = (*tri)[e], b = (*tri)[(e + 1) % 3];
+      const Vec2 d = b - a;
+      const double len = norm(d);
+      if (len == 0) continue;
+      const Vec2 axis{-d.y / len, d.x / len};
+      double t0 = std::numeric_limits<double>::infinity(), t1 = -t0, u0 = t0, u1 = -t0;
+      for (Vec2 p : t) { const double v = dot(p, axis); t0 = std::min(t0, v); t1 = std::max(t1, v); }
+      for (Vec2 p : u) { const double v = dot(p, axis); u0 = std::min(u0, v); u1 = std::max(u1, v); }
+      if (t1 <= u0 + eps || u1 <= t0 + eps) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace surf2d::offset

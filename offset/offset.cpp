@@ -1,0 +1,736 @@
+#include "offset/offset.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "distance/distance_field.h"
+#include "distance/trace.h"
+#include "distance/voronoi.h"
+#include "offset/geometry.h"
+
+namespace surf2d::offset {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double ccw_angle(Vec2 from, Vec2 to) {
+  double a = std::atan2(cross(from, to), dot(from, to));
+  if (a < 0) a += 2 * kPi;
+  return a;
+}
+
+/// One column of a future mesh: a ray / particle out from Q along dir.
+struct Col {
+  Vec2 q, dir;
+  double e = 0, h = 0;
+  SideAttributes a;
+  bool tagged = false;     ///< corner, junction or end ray r̂
+  std::vector<int> cells;  ///< dense piece ids whose (merged) cell the ray lives in
+  Vec2 outer;
+  int curve = 0, side = 0, point = 0;
+  bool extra = false;      ///< added at a high-curvature point
+  /// Travel directions of the control polygon's legs into and out of Q
+  /// (zero where absent or for junction columns) and the side sign: a ray
+  /// direction v is valid when it lies strictly on the side's side of both.
+  Vec2 t_in, t_out;
+  double sign = 1;
+  bool valid(Vec2 v) const {
+    const double eps = 1e-9 * norm(v);
+    return (norm(t_in) == 0 || sign * cross(t_in, v) > eps) && (norm(t_out) == 0 || sign * cross(t_out, v) > eps);
+  }
+};
+
+struct Strip {
+  std::vector<int> cols;
+  bool closed = false;
+  int curve = 0, side = 0;
+  bool slope = false;
+  int next = -1, prev = -1;  ///< junction links (strip ids)
+};
+
+Vec2 rotate(Vec2 v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+bool inside(const Box2& b, Vec2 p) { return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1; }
+double diag(const Box2& b) { return std::hypot(b.x1 - b.x0, b.y1 - b.y0); }
+
+/// Parameter t >= 0 where origin + t dir leaves the box (dir unit).
+double box_exit(const Box2& b, Vec2 o, Vec2 d) {
+  double t = std::numeric_limits<double>::infinity();
+  if (d.x > 0) t = std::min(t, (b.x1 - o.x) / d.x);
+  if (d.x < 0) t = std::min(t, (b.x0 - o.x) / d.x);
+  if (d.y > 0) t = std::min(t, (b.y1 - o.y) / d.y);
+  if (d.y < 0) t = std::min(t, (b.y0 - o.y) / d.y);
+  return std::max(t, 0.0);
+}
+
+std::string fmt(Vec2 p) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "(" << p.x << ", " << p.y << ")";
+  return os.str();
+}
+
+class Mesher {
+ public:
+  Mesher(const Drawing& d, const OffsetOptions& o) : d_(d), o_(o) {}
+
+  OffsetResult run();
+
+ private:
+  const Drawing& d_;
+  const OffsetOptions& o_;
+  Box2 domain_;
+  double scale_ = 1;
+  std::vector<distance::Segment> segs_;
+  std::map<std::pair<int, int>, int> piece_id_;
+  std::vector<int> seg_piece_;                 ///< dense piece id per segment
+  std::vector<std::vector<int>> piece_segs_;   ///< segments per dense piece
+  std::vector<std::vector<Piece>> pieces_;
+  std::vector<std::vector<PointFrame>> frames_;
+  std::vector<std::pair<Vec2, Vec2>> barriers_;
+  std::unique_ptr<distance::VoronoiDiagram> vd_;
+  std::unique_ptr<distance::DistanceField> df_;
+  double pixel_ = 1;
+  std::vector<Col> cols_;
+  std::vector<Strip> strips_;
+  Warnings warnings_;
+
+  void setup();
+  void make_columns();
+  int piece_of(Vec2 p) const;
+  void trace(Col& c);
+  double march(const Col& c, double max_t) const;
+  double barrier_clip(Vec2 from, Vec2 to) const;
+  void high_curvature();
+  void resolve_intersections();
+  void apply_threshold();
+  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols);
+};
+
+void Mesher::setup() {
+  const int nc = static_cast<int>(d_.curves.size());
+  Box2 box;
+  double max_extent = 0;
+  for (int c = 0; c < nc; ++c) {
+    const DrawingCurve& dc = d_.curves[c];
+    pieces_.push_back(pieces(dc.curve));
+    frames_.push_back(frames(dc.curve));
+    for (Vec2 p : dc.curve.points) box.add(p);
+    for (int s = 0; s < 2; ++s)
+      for (const SideAttributes& a : dc.attributes[s])
+        if (std::isfinite(a.extent)) max_extent = std::max(max_extent, a.extent);
+    for (int k = 0; k < static_cast<int>(pieces_[c].size()); ++k) {
+      const int id = static_cast<int>(piece_id_.size());
+      piece_id_[{c, k}] = id;
+    }
+    auto poly = control_polygon(dc.curve, c);
+    segs_.insert(segs_.end(), poly.begin(), poly.end());
+  }
+  for (const auto& line : d_.barriers) {
+    for (size_t i = 0; i + 1 < line.size(); ++i) barriers_.push_back({line[i], line[i + 1]});
+    for (Vec2 p : line) box.add(p);
+  }
+  barriers_.insert(barriers_.end(), d_.mask_segments.begin(), d_.mask_segments.end());
+  if (!d_.domain.empty()) {
+    domain_ = d_.domain;
+  } else {
+    const double grow = std::max({diag(box) * 0.25, max_extent * 1.05, 1.0});
+    domain_ = {box.x0 - grow, box.y0 - grow, box.x1 + grow, box.y1 + grow};
+  }
+  scale_ = diag(domain_);
+  piece_segs_.resize(piece_id_.size());
+  for (int s = 0; s < static_cast<int>(segs_.size()); ++s) {
+    const int id = piece_id_.at({segs_[s].curve, segs_[s].piece});
+    seg_piece_.push_back(id);
+    piece_segs_[id].push_back(s);
+  }
+  if (o_.raster) {
+    pixel_ = o_.pixel > 0 ? o_.pixel : scale_ / 1024.0;
+    const distance::Grid grid = distance::grid_covering(domain_, pixel_);
+    distance::EdtOptions eo;
+    eo.parallel = o_.parallel;
+    df_ = std::make_unique<distance::DistanceField>(distance::distance_transform(grid, segs_, eo));
+  } else {
+    distance::VoronoiOptions vo;
+    vo.domain = domain_;
+    vd_ = std::make_unique<distance::VoronoiDiagram>(segs_, vo);
+  }
+}
+
+int Mesher::piece_of(Vec2 p) const {
+  if (vd_) {
+    const int s = vd_->nearest_segment(p);
+    return s < 0 ? -1 : seg_piece_[s];
+  }
+  const int s = df_->label(p);
+  return s < 0 ? -1 : seg_piece_[s];
+}
+
+/// Junction analysis and the columns of every enabled curve side.
+void Mesher::make_columns() {
+  const int nc = static_cast<int>(d_.curves.size());
+  // per (curve, point, side): override of the default column
+  struct Override {
+    Vec2 dir;
+    std::vector<int> cells;
+    std::optional<SideAttributes> attr;
+  };
+  std::map<std::tuple<int, int, int>, Override> over;
+  // (curve, side, end) -> linked strip (curve, side, end) ; end 0 start, 1 end
+  std::vector<std::tuple<int, int, int, int, int, int>> links;  // from (c,s,at end of left-oriented) to
+  std::map<std::pair<double, double>, std::vector<std::pair<int, int>>> ends;  // point -> (curve, 0 start / 1 end)
+  for (int c = 0; c < nc; ++c) {
+    const Curve& cv = d_.curves[c].curve;
+    if (cv.closed) continue;
+    ends[{cv.points.front().x, cv.points.front().y}].push_back({c, 0});
+    ends[{cv.points.back().x, cv.points.back().y}].push_back({c, 1});
+  }
+  std::set<std::pair<int, int>> junction_point;  // (curve, point index)
+  for (auto& [key, list] : ends) {
+    if (list.size() < 2) continue;
+    const Vec2 j{key.first, key.second};
+    struct Entry {
+      int curve, end, point;
+      Vec2 u;
+      double angle;
+    };
+    std::vector<Entry> es;
+    for (auto [c, end] : list) {
+      const Curve& cv = d_.curves[c].curve;
+      const int n = static_cast<int>(cv.points.size());
+      const int pt = end == 0 ? 0 : n - 1;
+      const Vec2 nb = end == 0 ? cv.points[1] : cv.points[n - 2];
+      const Vec2 u = normalized(nb - j);
+      es.push_back({c, end, pt, u, std::atan2(u.y, u.x)});
+      junction_point.insert({c, pt});
+    }
+    std::sort(es.begin(), es.end(), [](const Entry& a, const Entry& b) { return a.angle < b.angle; });
+    const int m = static_cast<int>(es.size());
+    for (int k = 0; k < m; ++k) {
+      const Entry& ea = es[k];            // sector CCW after ea.u ...
+      const Entry& eb = es[(k + 1) % m];  // ... and before eb.u
+      const int side_a = ea.end == 0 ? 0 : 1;  // side of ea facing the sector
+      const int side_b = eb.end == 0 ? 1 : 0;  // side of eb facing the sector
+      const double span = ccw_angle(ea.u, eb.u);
+      const Vec2 dir = normalized(rotate(ea.u, (span > 0 ? span : 2 * kPi) / 2));
+      const int pa = piece_id_.at({ea.curve, ea.end == 0 ? 0 : static_cast<int>(pieces_[ea.curve].size()) - 1});
+      const int pb = piece_id_.at({eb.curve, eb.end == 0 ? 0 : static_cast<int>(pieces_[eb.curve].size()) - 1});
+      const DrawingCurve& ca = d_.curves[ea.curve];
+      const DrawingCurve& cb = d_.curves[eb.curve];
+      const bool en_a = ca.enabled[side_a] || ca.kind == CurveKind::Slope;
+      const bool en_b = cb.enabled[side_b] || cb.kind == CurveKind::Slope;
+      const SideAttributes& A1 = ca.attributes[side_a][ea.point];
+      const SideAttributes& A2 = cb.attributes[side_b][eb.point];
+      std::optional<SideAttributes> aa, ab;
+      if (en_a && en_b) {
+        if (A1.height * A2.height > 0) {
+          SideAttributes avg;
+          avg.extent = (std::isinf(A1.extent) || std::isinf(A2.extent)) ? std::min(A1.extent, A2.extent)
+                                                                         : (A1.extent + A2.extent) / 2;
+          avg.height = (A1.height + A2.height) / 2;
+          avg.alpha2 = (A1.alpha2 + A2.alpha2) / 2;
+          avg.beta2 = (A1.beta2 + A2.beta2) / 2;
+          avg.alpha3 = (A1.alpha3 + A2.alpha3) / 2;
+          avg.beta3 = (A1.beta3 + A2.beta3) / 2;
+          avg.weight = (A1.weight + A2.weight) / 2;
+          aa = ab = avg;
+          const bool mergeable = o_.merge_junctions && ca.kind == CurveKind::Boundary &&
+                                 cb.kind == CurveKind::Boundary && !(ea.curve == eb.curve && side_a == side_b);
+          // the strip of eb (arriving) continues into the strip of ea (leaving)
+          if (mergeable) links.push_back({eb.curve, side_b, 0, ea.curve, side_a, 0});
+        } else {
+          SideAttributes z1 = A1, z2 = A2;
+          z1.extent = z1.height = z2.extent = z2.height = 0;
+          aa = z1;
+          ab = z2;
+        }
+      }
+      over[{ea.curve, ea.point, side_a}] = {dir, {pa, pb}, aa};
+      over[{eb.curve, eb.point, side_b}] = {dir, {pa, pb}, ab};
+    }
+  }
+
+  for (int c = 0; c < nc; ++c) {
+    const DrawingCurve& dc = d_.curves[c];
+    const Curve& cv = dc.curve;
+    const int n = static_cast<int>(cv.points.size());
+    const int np = static_cast<int>(pieces_[c].size());
+    const bool slope = dc.kind == CurveKind::Slope;
+    for (int s = 0; s < 2; ++s) {
+      if (!slope && !dc.enabled[s]) continue;
+      Strip strip;
+      strip.curve = c;
+      strip.side = s;
+      strip.slope = slope;
+      strip.closed = cv.closed;
+      std::vector<int> ids;
+      for (int i = 0; i < n; ++i) {
+        const PointFrame& f = frames_[c][i];
+        Col col;
+        col.curve = c;
+        col.side = s;
+        col.point = i;
+        col.q = cv.points[i];
+        col.dir = s == 0 ? f.normal : -1.0 * f.normal;
+        col.a = dc.attributes[s][i];
+        col.e = col.a.extent;
+        col.h = slope ? 0.5 * (dc.attributes[0][i].height + dc.attributes[1][i].height) : col.a.height;
+        col.cells = {piece_id_.at({c, f.piece})};
+        const bool end_point = !cv.closed && (i == 0 || i == n - 1);
+        if (f.is_corner) {
+          col.tagged = true;
+          if (!end_point) {
+            const int prev = cv.closed ? (f.piece + np - 1) % np : f.piece - 1;
+            col.cells.push_back(piece_id_.at({c, prev}));
+          }
+        }
+        auto it = over.find({c, i, s});
+        if (it != over.end()) {
+          col.dir = it->second.dir;
+          col.cells = it->second.cells;
+          col.tagged = true;
+          if (it->second.attr) {
+            col.a = *it->second.attr;
+            col.e = col.a.extent;
+            col.h = col.a.height;
+          }
+        } else if (end_point && dc.ends == EndStyle::Fade) {
+          col.e = 0;
+          col.h = 0;
+        }
+        // the legs of the control polygon at Q_i
+        if (it == over.end()) {
+          if (cv.closed || i < n - 1) col.t_out = normalized(cv.points[(i + 1) % n] - col.q);
+          if (cv.closed || i > 0) col.t_in = normalized(col.q - cv.points[(i + n - 1) % n]);
+          col.sign = s == 0 ? 1 : -1;
+        }
+        ids.push_back(static_cast<int>(cols_.size()));
+        cols_.push_back(col);
+      }
+      if (s == 1) std::reverse(ids.begin(), ids.end());  // left-oriented
+      strip.cols = ids;
+      strips_.push_back(strip);
+    }
+  }
+  // junction links: strip of (c1, s1) ends at the junction, strip of (c2, s2) starts there
+  auto find_strip = [&](int c, int s) {
+    for (int k = 0; k < static_cast<int>(strips_.size()); ++k)
+      if (strips_[k].curve == c && strips_[k].side == s) return k;
+    return -1;
+  };
+  for (auto [c1, s1, e1, c2, s2, e2] : links) {
+    (void)e1;
+    (void)e2;
+    const int a = find_strip(c1, s1), b = find_strip(c2, s2);
+    if (a < 0 || b < 0 || a == b || strips_[a].next >= 0 || strips_[b].prev >= 0) continue;
+    strips_[a].next = b;
+    strips_[b].prev = a;
+  }
+}
+
+double Mesher::barrier_clip(Vec2 from, Vec2 to) const {
+  double best = 1;
+  for (const auto& [a, b] : barriers_) {
+    if (std::max(a.x, b.x) < std::min(from.x, to.x) || std::min(a.x, b.x) > std::max(from.x, to.x) ||
+        std::max(a.y, b.y) < std::min(from.y, to.y) || std::min(a.y, b.y) > std::max(from.y, to.y))
+      continue;
+    if (auto t = segment_hit(from, to, a, b)) best = std::min(best, *t);
+  }
+  return best;
+}
+
+/// Marching ray in the union of the cells `c.cells` (corner / junction rays,
+/// and every ray in raster mode): cases (i) domain, (ii) cell exit located by
+/// bisection, (iv) max_t, (v) own segment (halved). Returns c_i.
+double Mesher::march(const Col& c, double max_t) const {
+  const double t_dom = box_exit(domain_, c.q, c.dir);
+  double t_own = std::numeric_limits<double>::infinity();
+  const double far = std::min(max_t, t_dom);
+  const Vec2 end = c.q + far * c.dir;
+  for (int p : c.cells)
+    for (int s : piece_segs_[p]) {
+      const distance::Segment& sg = segs_[s];
+      if (sg.a == c.q || sg.b == c.q) continue;
+      if (auto t = segment_hit(c.q, end, sg.a, sg.b)) t_own = std::min(t_own, *t * far);
+    }
+  auto in_cells = [&](double t) {
+    const int p = piece_of(c.q + t * c.dir);
+    return std::find(c.cells.begin(), c.cells.end(), p) != c.cells.end();
+  };
+  const double step = o_.raster ? pixel_ * 0.5 : scale_ / 4000.0;
+  const double limit = std::min(far, t_own);
+  double t_cell = std::numeric_limits<double>::infinity();
+  double prev = 0;
+  for (double t = step; prev < limit; t += step) {
+    const double tt = std::min(t, limit);
+    if (!in_cells(tt)) {
+      double lo = prev, hi = tt;
+      for (int k = 0; k < 30; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if (in_cells(mid)) lo = mid;
+        else hi = mid;
+      }
+      t_cell = lo;
+      break;
+    }
+    prev = tt;
+  }
+  if (t_cell < limit) return t_cell;
+  if (t_own <= far) return t_own / 2;
+  return far;
+}
+
+void Mesher::trace(Col& c) {
+  if (!(c.e > 0)) {
+    c.outer = c.q;
+    return;
+  }
+  const double max_t = std::min(c.e, 4 * scale_);
+  if (o_.solution == 1) {
+    double len;
+    if (c.tagged || o_.raster) {
+      len = march(c, max_t);
+    } else {
+      const distance::RayHit hit = vd_->ray_exit(c.cells[0], c.q, c.dir, max_t);
+      len = hit.stop == distance::RayStop::own_segment ? hit.t / 2 : hit.t;
+    }
+    Vec2 to = c.q + len * c.dir;
+    to = c.q + barrier_clip(c.q, to) * (to - c.q);
+    c.outer = to;
+    return;
+  }
+  // Solution 2
+  distance::TraceOptions to;
+  to.extent = c.e;
+  distance::Trace tr;
+  if (o_.raster) {
+    tr = distance::trace_discrete(*df_, c.q + (0.75 * pixel_) * c.dir, c.dir, to);
+  } else {
+    tr = distance::trace_voronoi(*vd_, c.q + (1e-7 * scale_) * c.dir, c.dir, to);
+  }
+  std::vector<Vec2> path = tr.path;
+  if (path.empty()) path.push_back(c.q);
+  path.insert(path.begin(), c.q);
+  Vec2 last = path.back();
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const double t = barrier_clip(path[k], path[k + 1]);
+    if (t < 1) {
+      last = path[k] + t * (path[k + 1] - path[k]);
+      break;
+    }
+  }
+  c.outer = last;
+}
+
+/// Eq. 4.6: an extra column at Q_l between columns l-1 and l when their
+/// directions turn by more than max_angle.
+void Mesher::high_curvature() {
+  if (o_.max_angle >= 180) return;
+  const double limit = o_.max_angle * kPi / 180.0;
+  for (Strip& s : strips_) {
+    std::vector<int> out;
+    const int n = static_cast<int>(s.cols.size());
+    for (int k = 0; k < n; ++k) {
+      const int b = s.cols[k];
+      if (k > 0 || s.closed) {
+        const int a = s.cols[(k + n - 1) % n];
+        const Col& ca = cols_[a];
+        const Col& cb = cols_[b];
+        const Vec2 la = ca.outer - ca.q, lb = cb.outer - cb.q;
+        if (norm(la) > 0 && norm(lb) > 0 && !(ca.q == cb.q) && std::acos(std::clamp(dot(ca.dir, cb.dir), -1.0, 1.0)) > limit) {
+          Col x = cb;
+          x.extra = true;
+          x.tagged = false;
+          const Vec2 mid = 0.5 * (ca.outer + cb.outer);
+          x.dir = normalized(mid - cb.q);
+          if (norm(x.dir) > 0 && dot(x.dir, cb.dir) > -0.99 && x.valid(x.dir)) {
+            x.e = ca.e;
+            trace(x);
+            cols_.push_back(x);
+            out.push_back(static_cast<int>(cols_.size()) - 1);
+          }
+        }
+      }
+      out.push_back(b);
+    }
+    s.cols = out;
+  }
+}
+
+/// Solution 1, step 2 (Eq. 4.4 and the lowest-intersection-count pairing).
+void Mesher::resolve_intersections() {
+  const int n = static_cast<int>(cols_.size());
+  auto crosses = [&](int i, int k, double& ti, double& tk) {
+    const Col &a = cols_[i], &b = cols_[k];
+    if (a.q == b.q || a.outer == b.outer || a.outer == a.q || b.outer == b.q) return false;
+    const Vec2 r = a.outer - a.q, s = b.outer - b.q;
+    const double den = cross(r, s);
+    if (den == 0) return false;
+    const Vec2 ab = b.q - a.q;
+    ti = cross(ab, s) / den;
+    tk = cross(ab, r) / den;
+    const double eps = 1e-12;
+    return ti > eps && ti <= 1 && tk > eps && tk <= 1;
+  };
+  // Sweep over x for candidate pairs.
+  auto pairs = [&]() {
+    std::vector<std::pair<int, int>> out;
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    auto x0 = [&](int i) { return std::min(cols_[i].q.x, cols_[i].outer.x); };
+    auto x1 = [&](int i) { return std::max(cols_[i].q.x, cols_[i].outer.x); };
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return x0(a) < x0(b); });
+    std::vector<int> active;
+    for (int i : order) {
+      active.erase(std::remove_if(active.begin(), active.end(), [&](int k) { return x1(k) < x0(i); }), active.end());
+      const double y0 = std::min(cols_[i].q.y, cols_[i].outer.y), y1 = std::max(cols_[i].q.y, cols_[i].outer.y);
+      for (int k : active) {
+        if (std::max(cols_[k].q.y, cols_[k].outer.y) < y0 || std::min(cols_[k].q.y, cols_[k].outer.y) > y1) continue;
+        double a, b;
+        if (crosses(i, k, a, b)) out.push_back({std::min(i, k), std::max(i, k)});
+      }
+      active.push_back(i);
+    }
+    return out;
+  };
+  // (a) rays crossing a tagged ray become fans onto its end point.
+  {
+    std::vector<std::pair<double, Vec2>> snap(n, {2.0, Vec2{}});
+    for (auto [i, k] : pairs()) {
+      double ti, tk;
+      if (!crosses(i, k, ti, tk)) continue;
+      // Eq. 4.4, as long as the new L_i still leaves Q_i into its own side
+      if (cols_[k].tagged && !cols_[i].tagged && ti < snap[i].first && cols_[i].valid(cols_[k].outer - cols_[i].q))
+        snap[i] = {ti, cols_[k].outer};
+      if (cols_[i].tagged && !cols_[k].tagged && tk < snap[k].first && cols_[k].valid(cols_[i].outer - cols_[k].q))
+        snap[k] = {tk, cols_[i].outer};
+    }
+    for (int i = 0; i < n; ++i)
+      if (snap[i].first <= 1) cols_[i].outer = snap[i].second;
+  }
+  // (b) the remaining crossings: truncate the pair with the lowest count.
+  for (int iter = 0; iter < 4 * n + 10; ++iter) {
+    const auto ps = pairs();
+    if (ps.empty()) break;
+    std::map<int, std::vector<double>> hits;
+    struct P { int i, k; double ti, tk; };
+    std::vector<P> list;
+    for (auto [i, k] : ps) {
+      double ti, tk;
+      crosses(i, k, ti, tk);
+      hits[i].push_back(ti);
+      hits[k].push_back(tk);
+      list.push_back({i, k, ti, tk});
+    }
+    for (auto& [i, v] : hits) std::sort(v.begin(), v.end());
+    auto count = [&](int i, double t) {
+      const auto& v = hits[i];
+      return static_cast<int>(std::lower_bound(v.begin(), v.end(), t) - v.begin());
+    };
+    int best = std::numeric_limits<int>::max();
+    for (const P& p : list) best = std::min(best, count(p.i, p.ti) + count(p.k, p.tk));
+    std::set<int> touched;
+    for (const P& p : list) {
+      if (count(p.i, p.ti) + count(p.k, p.tk) != best) continue;
+      if (touched.count(p.i) || touched.count(p.k)) continue;
+      const Vec2 I = cols_[p.i].q + p.ti * (cols_[p.i].outer - cols_[p.i].q);
+      if (!cols_[p.i].tagged) cols_[p.i].outer = I;
+      if (!cols_[p.k].tagged) cols_[p.k].outer = I;
+      if (cols_[p.i].tagged && cols_[p.k].tagged) cols_[p.k].outer = I, cols_[p.i].outer = I;
+      touched.insert(p.i);
+      touched.insert(p.k);
+      if (best > 0) break;  // only count-0 pairs are independent
+    }
+  }
+}
+
+/// Solution 1, optional step 3 (Eq. 4.5), both directions along each strip.
+void Mesher::apply_threshold() {
+  if (o_.threshold < 0) return;
+  const double T = o_.threshold;
+  for (Strip& s : strips_) {
+    const int n = static_cast<int>(s.cols.size());
+    std::vector<double> c(n);
+    for (int k = 0; k < n; ++k) c[k] = norm(cols_[s.cols[k]].outer - cols_[s.cols[k]].q);
+    const int passes = s.closed ? 2 : 1;
+    for (int p = 0; p < passes; ++p) {
+      for (int k = (s.closed ? 0 : 1); k < n; ++k) c[k] = std::min(c[k], c[(k + n - 1) % n] + T);
+      for (int k = n - (s.closed ? 1 : 2); k >= 0; --k) c[k] = std::min(c[k], c[(k + 1) % n] + T);
+    }
+    for (int k = 0; k < n; ++k) {
+      Col& col = cols_[s.cols[k]];
+      const Vec2 d = col.outer - col.q;
+      const double len = norm(d);
+      if (len > c[k]) col.outer = col.q + (c[k] / len) * d;
+    }
+  }
+}
+
+std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols) {
+  const int m = d_.profile == Profile::Shading ? 4 : 3;
+  std::vector<ControlMesh> meshes;
+  mesh_cols->clear();
+  auto column = [&](int id) {
+    const Col& c = cols_[id];
+    return Column{c.q, c.outer, c.a, c.h};
+  };
+  auto name_of = [&](const Strip& s) {
+    std::string base = d_.curves[s.curve].name.empty() ? "curve" + std::to_string(s.curve) : d_.curves[s.curve].name;
+    return base + (s.slope ? "_slope" : s.side == 0 ? "_left" : "_right");
+  };
+  std::vector<bool> done(strips_.size(), false);
+  // slope curves: both strips in one mesh
+  for (size_t k = 0; k < strips_.size(); ++k) {
+    if (done[k] || !strips_[k].slope) continue;
+    for (size_t k2 = k + 1; k2 < strips_.size(); ++k2) {
+      if (!strips_[k2].slope || strips_[k2].curve != strips_[k].curve) continue;
+      std::vector<Column> a, b;
+      std::vector<int> ids;
+      for (int id : strips_[k].cols) { a.push_back(column(id)); ids.push_back(id); }
+      for (int id : strips_[k2].cols) { b.push_back(column(id)); ids.push_back(id); }
+      ControlMesh cm = assemble(a, strips_[k].closed, true, m);
+      append_strip(cm, b, strips_[k2].closed, true);
+      cm.name = name_of(strips_[k]);
+      cm.curve = strips_[k].curve;
+      cm.side = 2;
+      meshes.push_back(std::move(cm));
+      mesh_cols->push_back(ids);
+      done[k] = done[k2] = true;
+    }
+  }
+  // chains of boundary strips linked at junctions
+  for (size_t k = 0; k < strips_.size(); ++k) {
+    if (done[k]) continue;
+    // find the chain start (or detect a cycle)
+    int start = static_cast<int>(k);
+    bool cycle = false;
+    for (int guard = 0; strips_[start].prev >= 0; ++guard) {
+      start = strips_[start].prev;
+      if (start == static_cast<int>(k) || guard > static_cast<int>(strips_.size())) { cycle = true; break; }
+    }
+    std::vector<int> ids;
+    std::string name;
+    int cur = start;
+    do {
+      done[cur] = true;
+      for (int id : strips_[cur].cols) {
+        // the junction column appears at the end of one strip and the start of the next
+        if (!ids.empty() && cols_[ids.back()].q == cols_[id].q && cols_[ids.back()].dir == cols_[id].dir) continue;
+        ids.push_back(id);
+      }
+      name += (name.empty() ? "" : "+") + name_of(strips_[cur]);
+      cur = strips_[cur].next;
+    } while (cur >= 0 && cur != start && !done[cur]);
+    bool closed = strips_[start].closed || cycle;
+    if (cycle && ids.size() > 1 && cols_[ids.front()].q == cols_[ids.back()].q &&
+        cols_[ids.front()].dir == cols_[ids.back()].dir)
+      ids.pop_back();
+    std::vector<Column> cs;
+    for (int id : ids) cs.push_back(column(id));
+    ControlMesh cm = assemble(cs, closed, true, m);
+    cm.name = name;
+    cm.curve = strips_[start].curve;
+    cm.side = strips_[start].side;
+    meshes.push_back(std::move(cm));
+    mesh_cols->push_back(ids);
+  }
+  return meshes;
+}
+
+OffsetResult Mesher::run() {
+  if (o_.solution != 1 && o_.solution != 2)
+    throw ArgumentError("offset: --solution must be 1 or 2, got " + std::to_string(o_.solution));
+  if (o_.max_angle <= 0) throw ArgumentError("offset: --max-angle must be > 0 degrees");
+  validate_drawing(d_);
+  setup();
+  make_columns();
+  for (Col& c : cols_) trace(c);
+  high_curvature();
+  if (o_.solution == 1) {
+    resolve_intersections();
+    apply_threshold();
+  } else {
+    // particles that (nearly) coincide merge into one control point
+    const double tol = o_.raster ? 0.25 * pixel_ : 1e-9 * scale_;
+    for (const Strip& s : strips_)
+      for (size_t k = 1; k < s.cols.size(); ++k) {
+        Col& a = cols_[s.cols[k - 1]];
+        Col& b = cols_[s.cols[k]];
+        if (!(a.outer == b.outer) && norm(a.outer - b.outer) <= tol) b.outer = a.outer;
+      }
+  }
+  std::vector<std::vector<int>> mesh_cols;
+  std::vector<ControlMesh> meshes = build(&mesh_cols);
+  CheckReport report = check_control_meshes(meshes);
+  const bool fix = o_.fix_folds || o_.solution == 1;
+  int shrunk = 0;
+  for (int iter = 0; iter < o_.fix_iterations && !report.ok() && fix; ++iter) {
+    std::set<int> bad;
+    for (const Problem& p : report.problems) {
+      for (auto [mi, fi] : {std::pair{p.mesh_a, p.face_a}, std::pair{p.mesh_b, p.face_b}}) {
+        if (mi < 0 || fi < 0) continue;
+        const auto& ids = mesh_cols[mi];
+        const int c0 = meshes[mi].face_column[fi];
+        const int nn = static_cast<int>(ids.size());
+        bad.insert(ids[c0 % nn]);
+        bad.insert(ids[(c0 + 1) % nn]);
+      }
+    }
+    for (int id : bad) {
+      Col& c = cols_[id];
+      const double len = norm(c.outer - c.q);
+      if (len == 0) continue;
+      ++shrunk;
+      if (o_.solution == 1) {
+        c.outer = c.q + 0.7 * (c.outer - c.q);
+      } else {
+        c.e = 0.7 * len;
+        trace(c);
+        if (norm(c.outer - c.q) >= len) c.outer = c.q + 0.7 * (c.outer - c.q);
+      }
+    }
+    meshes = build(&mesh_cols);
+    report = check_control_meshes(meshes);
+  }
+  if (shrunk > 0)
+    warnings_.push_back("shrank the extents of " + std::to_string(shrunk) +
+                        " column(s) where meshes folded or overlapped (the fix of §4.2.4)");
+  if (!report.ok()) {
+    std::vector<std::string> names;
+    for (const ControlMesh& cm : meshes) names.push_back(cm.name);
+    std::string text = report.describe(names);
+    warnings_.push_back(std::to_string(report.problems.size()) + " fold/overlap problem(s) remain" +
+                        (fix ? "" : " (use --fix-folds to shrink the extents there)") + ":\n" + text);
+  }
+
+  OffsetResult r;
+  r.meshes = std::move(meshes);
+  r.check = report;
+  r.domain = domain_;
+  r.warnings = warnings_;
+  for (const Strip& s : strips_)
+    for (int id : s.cols) r.debug.rays.push_back({cols_[id].q, cols_[id].outer, cols_[id].tagged});
+  const double nl = scale_ * 0.02;
+  for (size_t c = 0; c < d_.curves.size(); ++c)
+    for (size_t i = 0; i < frames_[c].size(); ++i)
+      r.debug.normals.push_back({d_.curves[c].curve.points[i], d_.curves[c].curve.points[i] + nl * frames_[c][i].normal});
+  if (vd_) r.debug.medial_axis = vd_->medial_axis();
+  return r;
+}
+
+}  // namespace
+
+OffsetResult make_control_meshes(const Drawing& drawing, const OffsetOptions& options) {
+  Mesher m(drawing, options);
+  return m.run();
+}
+
+}  // namespace surf2d::offset

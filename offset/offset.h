@@ -1,0 +1,68 @@
+#pragma once
+// Control meshes from a drawing (dissertation §4.2): Solution 1 (§4.2.3,
+// Voronoi partition of curve pieces, rays with five termination cases, corner
+// fans, intersection resolution, threshold T) and Solution 2 (§4.2.4,
+// particles on the distance surface), with the special cases of §4.2.5
+// (junctions, high-curvature points, curve ends).
+//
+// Conventions settled here (docs/drawing.md has the details):
+// - The control meshes are built on the control polygon (row 1 is Q_i), so
+//   the distance structures are built from the control polygons' segments,
+//   labelled (curve, piece). Rays / particles start at Q_i along N_i.
+// - Junctions: open-curve end points that coincide exactly. Around a
+//   junction the curves are sorted by angle; the two curve sides facing one
+//   sector get the sector bisector as direction (a tagged ray in the union of
+//   both pieces' cells), and attributes (e, h, shape) averaged when h1 h2 > 0
+//   (their meshes are then merged into one), zero otherwise.
+#include <string>
+#include <vector>
+
+#include "halfedge/errors.h"
+#include "offset/check.h"
+#include "offset/control_mesh.h"
+#include "offset/drawing.h"
+
+namespace surf2d::offset {
+
+struct OffsetOptions {
+  int solution = 2;          ///< 1 or 2
+  /// true: work on the dense distance transform (S1: Appendix A.1 discrete
+  /// cells; S2: A.2.1 pixel hill-climbing). false: exact Voronoi diagram
+  /// (S1: exact ray exits; S2: A.2.2 Voronoi traversal).
+  bool raster = false;
+  double pixel = 0;          ///< raster pixel size; 0: domain diagonal / 1024
+  double threshold = -1;     ///< S1 optional step 3 threshold T (< 0: off)
+  double max_angle = 90;     ///< high-curvature threshold in degrees (>= 180: off)
+  bool merge_junctions = true;
+  /// S2: shrink the extents where folds are detected (the fix of §4.2.4).
+  /// S1 always applies this as a final safety net and reports it.
+  bool fix_folds = false;
+  int fix_iterations = 30;
+  bool parallel = true;
+};
+
+/// Debug geometry for the SVG (Figs 4.13, 4.15).
+struct OffsetDebug {
+  struct Ray {
+    Vec2 from, to;
+    bool tagged = false;  ///< corner / junction / end ray r̂
+  };
+  std::vector<Ray> rays;                         ///< final L_i lines
+  std::vector<std::vector<Vec2>> medial_axis;    ///< exact mode only
+  std::vector<std::pair<Vec2, Vec2>> normals;    ///< Q_i -> Q_i + N_i * scale
+};
+
+struct OffsetResult {
+  std::vector<ControlMesh> meshes;
+  Warnings warnings;
+  CheckReport check;  ///< of the final meshes
+  OffsetDebug debug;
+  Box2 domain;        ///< the domain used
+};
+
+/// Builds one control mesh per enabled curve side (merged at junctions; one
+/// per slope curve). The drawing must satisfy validate_drawing(). Throws
+/// ArgumentError for bad options.
+OffsetResult make_control_meshes(const Drawing& drawing, const OffsetOptions& options = {});
+
+}  // namespace surf2d::offset

@@ -1,0 +1,20 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+surf2d_library(subdivide
+  SOURCES
+    level.cpp
+    refine_quad.cpp
+    refine_ternary.cpp
+    rules.cpp
+    stencils.cpp
+    weights.cpp
+    ternary_rules.cpp
+    binary_rules.cpp
+    evaluate.cpp
+    limit.cpp
+    refiner.cpp
+    refine.cpp
+  PUBLIC_DEPS surf2d::halfedge
+  PRIVATE_DEPS TBB::tbb)
+# Eigen is header-only and used only inside refiner.cpp (limit projection solve).
+target_include_directories(surf2d_subdivide PRIVATE $<BUILD_INTERFACE:${EIGEN3_INCLUDE_DIR}>)

@@ -1,0 +1,27 @@
+#pragma once
+// Limit positions and colours of a level's vertices under Catmull-Clark steps
+// (with the boundary/crease rules of rules.h). The mask of each vertex is
+// chosen by its number of sharp (s > 0) incident edges: smooth / dart ->
+// smooth limit mask, crease -> (e0 + 4 v + e1) / 6, corner -> v. This is exact
+// when every sharpness at the level is 0 or +inf; Refiner::limit() first
+// refines semi-sharp levels until that holds.
+#include "subdivide/level.h"
+#include "subdivide/refine.h"
+#include "subdivide/stencils.h"
+
+namespace surf2d {
+
+/// True if some edge of the level has finite positive sharpness.
+bool has_semi_sharp_edges(const Level& level);
+/// Largest finite sharpness at the level (0 if none).
+double max_finite_sharpness(const Level& level);
+
+/// The limit mask of vertex v as merged (index, weight) pairs of level vertices.
+void limit_row(const Level& level, int v, CornerRule corner_rule, RowBuilder& row);
+
+/// dst[v] = limit of vertex v for every vertex of the level (with adjacency).
+/// O(corners * face size * width).
+void apply_limit(const Level& level, CornerRule corner_rule, const double* src, int src_stride, double* dst,
+                 int dst_stride, int width, bool serial);
+
+}  // namespace surf2d

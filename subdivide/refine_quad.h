@@ -1,0 +1,32 @@
+#pragma once
+// Topology of the quad split: the Catmull-Clark split, also used for the
+// linear binary steps of Scheme::Binary. Weight-independent.
+#include "subdivide/level.h"
+
+namespace surf2d {
+
+/// How a split passes crease sharpness from a parent edge to its pieces.
+enum class SharpnessUpdate {
+  Inherit,    ///< pieces keep the parent's sharpness (the special first steps)
+  Decrement,  ///< pieces get max(s - 1, 0) (Catmull-Clark steps; +inf stays +inf)
+};
+
+/// Child sharpness of a piece of a parent edge with sharpness s.
+inline double child_sharpness(double s, SharpnessUpdate u) {
+  return u == SharpnessUpdate::Inherit ? s : (s > 1.0 ? s - 1.0 : 0.0);
+}
+
+/// Quad split of `parent` (which must have adjacency).
+/// Child vertices: vertex v -> v; edge e -> V + e; face f -> V + E + f.
+/// Child face c, one per parent corner c = face_offsets[f] + i, is the quad
+/// (v_i, EP(e_i), FP(f), EP(e_{i-1})) where e_i joins corners i and i+1.
+/// With `adjacency` the child's edges are derived directly (no search):
+/// child edges 2e and 2e+1 are the halves of parent edge e at edge_verts[2e]
+/// and edge_verts[2e+1]; child edge 2E + c joins EP(e_c) and FP(f); their
+/// sharpness follows `update`. O(parent corners).
+Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update);
+
+/// Child-vertex count of a quad split: V + E + F.
+inline long long quad_child_vertices(long long V, long long E, long long F) { return V + E + F; }
+
+}  // namespace surf2d

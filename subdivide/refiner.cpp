@@ -1,0 +1,427 @@
+#include "subdivide/refiner.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <Eigen/SparseLU>
+#include <Eigen/SparseCore>
+
+#include "halfedge/colour.h"
+#include "halfedge/errors.h"
+#include "subdivide/binary_rules.h"
+#include "subdivide/evaluate.h"
+#include "subdivide/limit.h"
+#include "subdivide/refine_quad.h"
+#include "subdivide/refine_ternary.h"
+#include "subdivide/ternary_rules.h"
+
+namespace surf2d {
+namespace {
+
+int first_cc(Scheme s) { return s == Scheme::Ternary ? 1 : s == Scheme::Binary ? 2 : 0; }
+
+std::string counts_text(const RefineEstimate& est) {
+  std::ostringstream os;
+  const size_t n = est.vertices.size() - 1;
+  os << "level " << n << " would have " << est.vertices[n] << " vertices, " << est.faces[n] << " faces, "
+     << est.corners[n] << " face corners and " << est.edges[n] << " edges (about "
+     << static_cast<long long>(est.bytes / (1024.0 * 1024.0)) << " MiB)";
+  return os.str();
+}
+
+void check_estimate(const RefineEstimate& est, const char* what) {
+  const double lim = static_cast<double>(INT_MAX);
+  for (size_t k = 0; k < est.vertices.size(); ++k) {
+    if (static_cast<double>(est.vertices[k]) > lim || 2.0 * static_cast<double>(est.edges[k]) > lim ||
+        static_cast<double>(est.corners[k]) > lim || 4.0 * static_cast<double>(est.corners[k]) > lim)
+      throw ArgumentError(std::string(what) + ": refinement too large: " + counts_text(est) +
+                          "; more than 2^31-1 entries at level " + std::to_string(k) + ". Use fewer levels.");
+  }
+  if (est.bytes > kRefineMemoryBudget)
+    throw ArgumentError(std::string(what) + ": refinement too large: " + counts_text(est) +
+                        ", over the 8 GiB budget. Use fewer levels.");
+}
+
+}  // namespace
+
+RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels) {
+  RefineEstimate est;
+  const int n = std::max(levels, first_cc(scheme));
+  auto push = [&](long long v, long long e, long long f, long long c) {
+    est.vertices.push_back(v);
+    est.edges.push_back(e);
+    est.faces.push_back(f);
+    est.corners.push_back(c);
+  };
+  push(V, E, F, C);
+  for (int k = 0; k < n; ++k) {
+    if (scheme == Scheme::Ternary && k == 0) push(V + 2 * E + C, 3 * E + 3 * C, F + 2 * C, 9 * C);
+    else push(V + E + F, 2 * E + C, C, 4 * C);
+    V = est.vertices.back(); E = est.edges.back(); F = est.faces.back(); C = est.corners.back();
+  }
+  double bytes = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double v = static_cast<double>(est.vertices[k]), e = static_cast<double>(est.edges[k]),
+                 f = static_cast<double>(est.faces[k]), c = static_cast<double>(est.corners[k]);
+    if (k < n) bytes += 4 * (f + 4 * c + 6 * e + 2 * v) + 16 * e + 26 * v;  // adjacency + Catmull-Clark table
+    else bytes += 4 * (f + c);
+    if (k < first_cc(scheme)) bytes += 12 * 4 * (v + e + c);                   // special-step tables
+  }
+  const double vn = static_cast<double>(est.vertices[n]);
+  const double vp = n > 0 ? static_cast<double>(est.vertices[n - 1]) : 0;
+  bytes += 8 * 5 * (2 * vn + vp) + 8 * 5 * vn;  // primvar buffers and the returned mesh
+  est.bytes = bytes;
+  return est;
+}
+
+int Refiner::first_catmull_clark_level() const { return first_cc(options_.scheme); }
+
+struct Refiner::ControlSolve {
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+};
+
+int Refiner::limit_level() const {
+  return options_.scheme == Scheme::CatmullClark && options_.interpolate_positions ? 1 : first_catmull_clark_level();
+}
+
+void Refiner::factor_control_limit() {
+  const Level& L = levels_[0];
+  const int n = L.num_vertices;
+  std::vector<Eigen::Triplet<double>> trip;
+  RowBuilder row;
+  for (int v = 0; v < n; ++v) {
+    limit_row(L, v, options_.corner_rule, row);
+    for (const auto& [i, w] : row.merged()) trip.emplace_back(v, i, w);
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(trip.begin(), trip.end());
+  A.makeCompressed();
+  auto cs = std::make_shared<ControlSolve>();
+  cs->lu.compute(A);
+  if (cs->lu.info() != Eigen::Success)
+    throw InputError("refine: limit projection for catmull-clark failed: the control mesh's limit matrix is "
+                     "singular; refine without interpolate_positions or use the ternary scheme");
+  control_solve_ = std::move(cs);
+}
+
+Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
+  if (o.levels < 0) throw ArgumentError("refine: levels must be >= 0 (got " + std::to_string(o.levels) + ")");
+  if (m.positions.size() != m.colors.size())
+    throw InputError("refine: the mesh has " + std::to_string(m.positions.size()) + " positions but " +
+                     std::to_string(m.colors.size()) + " colours");
+  if (m.num_faces() <= 0) throw InputError("refine: the control mesh has no faces");
+  if (m.face_offsets.empty() || m.face_offsets.back() != static_cast<int>(m.face_vertices.size()))
+    throw InputError("refine: face_offsets do not match face_vertices");
+  Level L0;
+  L0.num_vertices = m.num_vertices();
+  L0.face_offsets = m.face_offsets;
+  L0.face_verts = m.face_vertices;
+  L0.validate();  // faces only: sizes and index ranges
+  build_adjacency(L0);
+  for (const auto& [key, s] : m.sharpness) {
+    const auto [a, b] = key;
+    if (!(s >= 0)) throw InputError("refine: edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                                    ") has invalid sharpness " + std::to_string(s) + "; use a value >= 0");
+    int found = -1;
+    if (a >= 0 && a < L0.num_vertices)
+      for (int e : L0.edges_of(a))
+        if (L0.other_vertex(e, a) == b) found = e;
+    if (found < 0)
+      throw InputError("refine: sharpness given for (" + std::to_string(a) + ", " + std::to_string(b) +
+                       "), which is not an edge of the mesh");
+    if (!L0.is_boundary_edge(found)) L0.edge_sharpness[found] = s;
+  }
+  const int built_levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
+  const RefineEstimate est = estimate_refinement(L0.num_vertices, L0.num_edges(), L0.num_faces(), L0.num_corners(),
+                                                 o.scheme, built_levels);
+  check_estimate(est, "refine");
+  control_face_offsets_ = m.face_offsets;
+  control_face_verts_ = m.face_vertices;
+  weights_ = gather_weights(m, L0);
+  levels_.reserve(est.vertices.size());
+  levels_.push_back(std::move(L0));
+
+  const int n = static_cast<int>(est.vertices.size()) - 1;
+  const int fc = first_catmull_clark_level();
+  const int projection_level = (o.interpolate_positions && o.scheme != Scheme::CatmullClark) ? fc : -1;
+  auto need_adj = [&](int k) { return k < n || (k == n && (o.limit || k == projection_level)); };
+  steps_.resize(n);
+  if (o.scheme == Scheme::Ternary) {
+    levels_.push_back(refine_ternary(levels_[0], need_adj(1)));
+    steps_[0].special = true;
+  } else if (o.scheme == Scheme::Binary) {
+    levels_.push_back(refine_quad(levels_[0], true, SharpnessUpdate::Inherit));
+    levels_.push_back(refine_quad(levels_[1], need_adj(2), SharpnessUpdate::Inherit));
+    steps_[0].special = steps_[1].special = true;
+  }
+  for (int k = fc; k < n; ++k) {
+    steps_[k].catmark = build_catmark_table(levels_[k], o.corner_rule);
+    levels_.push_back(refine_quad(levels_[k], need_adj(k + 1), SharpnessUpdate::Decrement));
+  }
+  build_special_tables();
+  if (projection_level >= 0) project_limit();
+  if (o.interpolate_positions && o.scheme == Scheme::CatmullClark) factor_control_limit();
+}
+
+void Refiner::build_special_tables() {
+  if (options_.scheme == Scheme::Ternary) {
+    steps_[0].tables = build_ternary_tables(levels_[0], weights_);
+  } else if (options_.scheme == Scheme::Binary) {
+    steps_[0].tables = build_binary_split_tables(levels_[0]);
+    steps_[1].tables = build_binary_special_tables(levels_[0], levels_[1], weights_);
+  }
+}
+
+void Refiner::project_limit() {
+  // Limit projection (§6.3.3): after the last special step the one-rings of
+  // the control vertices' descendants are disjoint, so each vertex point v can
+  // be moved independently so that its limit point is the control point:
+  // row_v = (delta_v - sum_{i != v} w_i row_i) / w_v, w = v's limit mask.
+  const int p = first_catmull_clark_level();
+  const Level& Lp = level_with_adjacency(p);
+  StencilTable& T = steps_[p - 1].tables.position;
+  const int n0 = levels_[0].num_vertices;
+  std::vector<std::vector<std::pair<int, double>>> rows(n0);
+  RowBuilder lim, acc;
+  for (int v = 0; v < n0; ++v) {
+    limit_row(Lp, v, options_.corner_rule, lim);
+    const auto& mask = lim.merged();
+    double wv = 0;
+    for (const auto& [i, w] : mask)
+      if (i == v) wv = w;
+    acc.clear();
+    acc.add(v, 1.0 / wv);
+    for (const auto& [i, w] : mask) {
+      if (i == v) continue;
+      for (int j = T.offsets[i]; j < T.offsets[i + 1]; ++j) acc.add(T.indices[j], -w / wv * T.weights[j]);
+    }
+    rows[v] = acc.merged();
+  }
+  StencilTable out;
+  out.num_sources = T.num_sources;
+  out.reserve(T.num_rows(), T.indices.size() + 16 * static_cast<size_t>(n0));
+  for (int r = 0; r < T.num_rows(); ++r) {
+    if (r < n0) {
+      for (const auto& [i, w] : rows[r]) out.add(i, w);
+    } else {
+      for (int j = T.offsets[r]; j < T.offsets[r + 1]; ++j) out.add(T.indices[j], T.weights[j]);
+    }
+    out.end_row();
+  }
+  T = std::move(out);
+}
+
+const Level& Refiner::level(int k) const {
+  if (k < 0 || k >= num_levels_built())
+    throw ArgumentError("Refiner::level: level " + std::to_string(k) + " is out of range [0, " +
+                        std::to_string(num_levels_built() - 1) + "]");
+  return levels_[k];
+}
+
+const Level& Refiner::level_with_adjacency(int k) const {
+  const Level& L = level(k);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (L.has_adjacency()) return L;
+  // Rebuild the child with derived adjacency from its parent and move the
+  // adjacency arrays in (face arrays, and spans onto them, stay valid).
+  Level tmp;
+  const Level& P = levels_[k - 1];
+  if (options_.scheme == Scheme::Ternary && k == 1) tmp = refine_ternary(P, true);
+  else
+    tmp = refine_quad(P, true, is_special_step(k - 1) ? SharpnessUpdate::Inherit : SharpnessUpdate::Decrement);
+  Level& dst = levels_[k];
+  dst.face_edges = std::move(tmp.face_edges);
+  dst.edge_verts = std::move(tmp.edge_verts);
+  dst.edge_faces = std::move(tmp.edge_faces);
+  dst.vert_edge_offsets = std::move(tmp.vert_edge_offsets);
+  dst.vert_edges = std::move(tmp.vert_edges);
+  dst.vert_face_offsets = std::move(tmp.vert_face_offsets);
+  dst.vert_faces = std::move(tmp.vert_faces);
+  dst.edge_sharpness = std::move(tmp.edge_sharpness);
+  dst.vert_boundary = std::move(tmp.vert_boundary);
+  return dst;
+}
+
+const StencilTable& Refiner::table(int k, Channel c) const {
+  if (k < 0 || k >= static_cast<int>(steps_.size()) || !steps_[k].special)
+    throw ArgumentError("Refiner::table: step " + std::to_string(k) + " is not a special step");
+  return c == Channel::Position ? steps_[k].tables.position : steps_[k].tables.colour;
+}
+
+const CatmarkTable& Refiner::catmark_table(int k) const {
+  if (k < 0 || k >= static_cast<int>(steps_.size()) || steps_[k].special)
+    throw ArgumentError("Refiner::catmark_table: step " + std::to_string(k) + " is not a Catmull-Clark step");
+  return steps_[k].catmark;
+}
+
+void Refiner::apply_strided(int k, Columns cols, const double* src, int ss, double* dst, int ds, int width) const {
+  if (k < 0 || k >= static_cast<int>(steps_.size()))
+    throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " is out of range [0, " +
+                        std::to_string(steps_.size()) + ")");
+  const bool serial = options_.serial;
+  const Step& s = steps_[k];
+  if (s.special) {
+    switch (cols) {
+      case Columns::Position: apply_stencils(s.tables.position, src, ss, dst, ds, width, serial); break;
+      case Columns::Colour: apply_stencils(s.tables.colour, src, ss, dst, ds, width, serial); break;
+      case Columns::Both:
+        if (width != 5) throw ArgumentError("Refiner::apply: a combined buffer has width 5 (xy + colour)");
+        apply_stencils(s.tables.position, src, ss, dst, ds, 2, serial);
+        apply_stencils(s.tables.colour, src + 2, ss, dst + 2, ds, 3, serial);
+        break;
+    }
+  } else if (k == 0 && control_solve_ && cols != Columns::Colour) {
+    // catmull-clark + interpolate_positions: refine the control points whose
+    // limit points are the given positions.
+    const int n = levels_[0].num_vertices;
+    const int pw = cols == Columns::Both ? 2 : width;
+    if (cols == Columns::Both && width != 5)
+      throw ArgumentError("Refiner::apply: a combined buffer has width 5 (xy + colour)");
+    std::vector<double> buf(static_cast<size_t>(n) * width);
+    for (int v = 0; v < n; ++v)
+      for (int c = 0; c < width; ++c) buf[static_cast<size_t>(v) * width + c] = src[static_cast<size_t>(v) * ss + c];
+    Eigen::VectorXd b(n);
+    for (int c = 0; c < pw; ++c) {
+      for (int v = 0; v < n; ++v) b[v] = buf[static_cast<size_t>(v) * width + c];
+      const Eigen::VectorXd x = control_solve_->lu.solve(b);
+      for (int v = 0; v < n; ++v) buf[static_cast<size_t>(v) * width + c] = x[v];
+    }
+    apply_catmark(levels_[0], s.catmark, buf.data(), width, dst, ds, width, serial);
+  } else {
+    apply_catmark(levels_[k], s.catmark, src, ss, dst, ds, width, serial);
+  }
+}
+
+void Refiner::apply(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const {
+  if (width <= 0) throw ArgumentError("Refiner::apply: width must be positive");
+  if (k < 0 || k + 1 >= num_levels_built())
+    throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " is out of range [0, " +
+                        std::to_string(num_levels_built() - 1) + ")");
+  const size_t need_src = static_cast<size_t>(num_vertices(k)) * width;
+  const size_t need_dst = static_cast<size_t>(num_vertices(k + 1)) * width;
+  if (src.size() < need_src || dst.size() < need_dst)
+    throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " needs " + std::to_string(need_src) +
+                        " source and " + std::to_string(need_dst) + " destination values, got " +
+                        std::to_string(src.size()) + " and " + std::to_string(dst.size()));
+  apply_strided(k, channel == Channel::Position ? Columns::Position : Columns::Colour, src.data(), width, dst.data(),
+                width, width);
+}
+
+void Refiner::limit_strided(int k, Columns cols, const double* src, int ss, double* dst, int ds, int width) const {
+  const int nk = num_vertices(k);
+  const int fc = (cols == Columns::Colour) ? first_catmull_clark_level() : limit_level();
+  auto copy_rows = [&](const std::vector<double>& from, int stride) {
+    for (int v = 0; v < nk; ++v)
+      for (int c = 0; c < width; ++c) dst[static_cast<size_t>(v) * ds + c] = from[static_cast<size_t>(v) * stride + c];
+  };
+  if (k < fc) {
+    // Limits of pre-Catmull-Clark levels: push through the special steps.
+    std::vector<double> cur(static_cast<size_t>(nk) * width), next;
+    for (int v = 0; v < nk; ++v)
+      for (int c = 0; c < width; ++c) cur[static_cast<size_t>(v) * width + c] = src[static_cast<size_t>(v) * ss + c];
+    for (int j = k; j < fc; ++j) {
+      next.assign(static_cast<size_t>(num_vertices(j + 1)) * width, 0.0);
+      apply_strided(j, cols, cur.data(), width, next.data(), width, width);
+      cur.swap(next);
+    }
+    std::vector<double> lim(cur.size());
+    limit_strided(fc, cols, cur.data(), width, lim.data(), width, width);
+    copy_rows(lim, width);
+    return;
+  }
+  const Level& L = level_with_adjacency(k);
+  if (!has_semi_sharp_edges(L)) {
+    apply_limit(L, options_.corner_rule, src, ss, dst, ds, width, options_.serial);
+    return;
+  }
+  // Semi-sharp creases: refine until every sharpness is 0 or +inf.
+  const int extra = static_cast<int>(std::ceil(max_finite_sharpness(L)));
+  const RefineEstimate est =
+      estimate_refinement(L.num_vertices, L.num_edges(), L.num_faces(), L.num_corners(), Scheme::CatmullClark, extra);
+  check_estimate(est, "Refiner::limit (semi-sharp creases)");
+  std::vector<double> cur(static_cast<size_t>(nk) * width), next;
+  for (int v = 0; v < nk; ++v)
+    for (int c = 0; c < width; ++c) cur[static_cast<size_t>(v) * width + c] = src[static_cast<size_t>(v) * ss + c];
+  Level owned;
+  const Level* P = &L;
+  for (int j = 0; j < extra; ++j) {
+    const CatmarkTable t = build_catmark_table(*P, options_.corner_rule);
+    Level child = refine_quad(*P, true, SharpnessUpdate::Decrement);
+    next.assign(static_cast<size_t>(child.num_vertices) * width, 0.0);
+    apply_catmark(*P, t, cur.data(), width, next.data(), width, width, options_.serial);
+    cur.swap(next);
+    owned = std::move(child);
+    P = &owned;
+  }
+  std::vector<double> lim(cur.size());
+  apply_limit(*P, options_.corner_rule, cur.data(), width, lim.data(), width, width, options_.serial);
+  copy_rows(lim, width);
+}
+
+void Refiner::limit(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const {
+  if (width <= 0) throw ArgumentError("Refiner::limit: width must be positive");
+  if (k < 0 || k >= num_levels_built())
+    throw ArgumentError("Refiner::limit: level " + std::to_string(k) + " is out of range");
+  const size_t need = static_cast<size_t>(num_vertices(k)) * width;
+  if (src.size() < need || dst.size() < need)
+    throw ArgumentError("Refiner::limit: level " + std::to_string(k) + " needs " + std::to_string(need) + " values");
+  limit_strided(k, channel == Channel::Position ? Columns::Position : Columns::Colour, src.data(), width, dst.data(),
+                width, width);
+}
+
+std::vector<std::vector<double>> Refiner::evaluate_all(Channel channel, std::span<const double> level0,
+                                                       int width) const {
+  std::vector<std::vector<double>> out(levels() + 1);
+  out[0].assign(level0.begin(), level0.end());
+  for (int k = 0; k < levels(); ++k) {
+    out[k + 1].assign(static_cast<size_t>(num_vertices(k + 1)) * width, 0.0);
+    apply(k, channel, out[k], out[k + 1], width);
+  }
+  return out;
+}
+
+std::vector<double> Refiner::evaluate(Channel channel, std::span<const double> level0, int width, int k) const {
+  if (k < 0 || k >= num_levels_built()) throw ArgumentError("Refiner::evaluate: level out of range");
+  std::vector<double> cur(level0.begin(), level0.end()), next;
+  for (int j = 0; j < k; ++j) {
+    next.assign(static_cast<size_t>(num_vertices(j + 1)) * width, 0.0);
+    apply(j, channel, cur, next, width);
+    cur.swap(next);
+  }
+  return cur;
+}
+
+void Refiner::update_weights(const Mesh& m) {
+  if (m.num_vertices() != levels_[0].num_vertices || m.face_offsets != control_face_offsets_ ||
+      m.face_vertices != control_face_verts_)
+    throw ArgumentError("Refiner::update_weights: the mesh's faces differ from the refined topology; "
+                        "build a new Refiner");
+  weights_ = gather_weights(m, levels_[0]);
+  build_special_tables();
+  if (options_.interpolate_positions && options_.scheme != Scheme::CatmullClark) project_limit();
+}
+
+std::vector<double> Refiner::control_positions(const Mesh& m) {
+  std::vector<double> out(2 * m.positions.size());
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    out[2 * i] = m.positions[i].x;
+    out[2 * i + 1] = m.positions[i].y;
+  }
+  return out;
+}
+
+std::vector<double> Refiner::control_colours(const Mesh& m) {
+  std::vector<double> out(3 * m.colors.size());
+  for (size_t i = 0; i < m.colors.size(); ++i) {
+    const auto w = srgb_to_working(m.colors[i], m.space);
+    out[3 * i] = w[0];
+    out[3 * i + 1] = w[1];
+    out[3 * i + 2] = w[2];
+  }
+  return out;
+}
+
+}  // namespace surf2d

@@ -1,0 +1,154 @@
+#pragma once
+// Refiner: topology refined once, level-to-level tables built once, then any
+// number of cheap evaluations (OpenSubdiv Far::TopologyRefiner + stencil
+// tables in one object). The API the multi-resolution editing layer builds on.
+//
+// Levels 0 .. levels(): level 0 is the control mesh. Step k maps level k to
+// level k+1. Steps k < first_catmull_clark_level() are the special steps of
+// the scheme (ternary: step 0; binary: steps 0 and 1) and have separate
+// Position and Colour tables; later steps are Catmull-Clark and treat both
+// channels alike. The special steps are always built, even when levels() is
+// smaller, because limits of coarse levels pass through them.
+//
+// Vertex numbering of level k+1 (see refine_ternary.h / refine_quad.h):
+//   ternary step: [0, V) vertex points (same order), then 2 edge points per
+//     edge e at V + 2e (next to edge_verts[2e]) and V + 2e + 1, then one face
+//     point per corner c at V + 2E + c;
+//   quad steps (binary and Catmull-Clark): [0, V) vertex points, V + e edge
+//     points, V + E + f face points.
+// Edges of level k (edge_verts) are numbered by refine_quad.h for quad
+// children and by build_adjacency() (smaller endpoint, then first use) for
+// level 0 and the ternary level.
+//
+// Buffers are interleaved doubles: vertex i's `width` values at i * width.
+// Colours are in the mesh's working space (control_colours()).
+#include <memory>
+#include <mutex>
+#include <span>
+#include <vector>
+
+#include "halfedge/mesh.h"
+#include "subdivide/level.h"
+#include "subdivide/refine.h"
+#include "subdivide/stencils.h"
+#include "subdivide/ternary_rules.h"
+#include "subdivide/weights.h"
+
+namespace surf2d {
+
+/// Which primvar a buffer holds; matters only for the special steps.
+enum class Channel { Position, Colour };
+
+/// Estimated sizes of the refined levels, for the size guard.
+struct RefineEstimate {
+  std::vector<long long> vertices, faces, edges, corners;  ///< per level 0 .. n
+  double bytes = 0;                                         ///< peak memory of refine(), roughly
+};
+/// Estimates level sizes (and memory) for `levels` steps of `scheme` from
+/// level-0 counts, without allocating.
+RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels);
+/// Memory budget of the size guard (8 GiB).
+inline constexpr double kRefineMemoryBudget = 8.0 * 1024 * 1024 * 1024;
+
+class Refiner {
+ public:
+  /// Refines the topology of a validated control mesh and builds the tables.
+  /// Throws ArgumentError for levels < 0 or a refinement that would exceed
+  /// 2^31-1 entries or kRefineMemoryBudget (with the estimated counts),
+  /// InputError for sharpness on a non-edge, TopologyError for non-manifold
+  /// faces.
+  Refiner(const Mesh& control, const RefineOptions& options);
+
+  Refiner(const Refiner&) = delete;
+  Refiner& operator=(const Refiner&) = delete;
+
+  const RefineOptions& options() const { return options_; }
+  /// Requested number of steps: levels 0 .. levels() are the output levels.
+  int levels() const { return options_.levels; }
+  /// Number of levels with topology (>= levels() + 1).
+  int num_levels_built() const { return static_cast<int>(levels_.size()); }
+  /// Steps k >= this are Catmull-Clark: 1 for ternary, 2 for binary, 0 for catmull-clark.
+  int first_catmull_clark_level() const;
+  bool is_special_step(int k) const { return k < first_catmull_clark_level(); }
+
+  /// Topology of level k (0 <= k < num_levels_built()). Adjacency (edges,
+  /// vertex neighbourhoods, sharpness) is present for every level except
+  /// possibly the last one; call level_with_adjacency() to force it.
+  const Level& level(int k) const;
+  /// Level k with adjacency, built on first use (thread-safe).
+  const Level& level_with_adjacency(int k) const;
+  int num_vertices(int k) const { return level(k).num_vertices; }
+  int num_faces(int k) const { return level(k).num_faces(); }
+  std::span<const int> face_offsets(int k) const { return level(k).face_offsets; }
+  std::span<const int> face_vertices(int k) const { return level(k).face_verts; }
+  /// Pairs of vertex ids, one per edge (builds adjacency on demand).
+  std::span<const int> edge_vertices(int k) const { return level_with_adjacency(k).edge_verts; }
+
+  /// Tables of special step k (k < first_catmull_clark_level()).
+  const StencilTable& table(int k, Channel channel) const;
+  /// Catmull-Clark table of step k (k >= first_catmull_clark_level()).
+  const CatmarkTable& catmark_table(int k) const;
+
+  /// Evaluates level k+1 from level k: src holds num_vertices(k) * width
+  /// values, dst num_vertices(k+1) * width (must not alias src).
+  /// With options.interpolate_positions the Position table of the last
+  /// special step includes the limit projection; for catmull-clark (whose
+  /// one-rings are never disjoint) step 0 instead first solves the sparse
+  /// system "limit of level 0 = src" (Eigen SparseLU, factorised once) and
+  /// refines the solution. O(entries * width).
+  void apply(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const;
+
+  /// Limit values of the vertices of level k from level-k values src
+  /// (num_vertices(k) * width into dst, same size). Levels before the first
+  /// Catmull-Clark level are pushed through the special steps first; levels
+  /// with semi-sharp creases are refined until all sharpness is 0 or +inf.
+  void limit(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const;
+
+  /// Every level 0 .. levels() from level-0 values (result[k] has
+  /// num_vertices(k) * width values; result[0] is a copy of level0).
+  std::vector<std::vector<double>> evaluate_all(Channel channel, std::span<const double> level0, int width) const;
+  /// Level k only (two rolling buffers).
+  std::vector<double> evaluate(Channel channel, std::span<const double> level0, int width, int k) const;
+
+  /// Rebuilds only the weight-dependent tables (the special steps and the
+  /// limit projection) from `control`, whose faces must equal the original
+  /// ones (ArgumentError otherwise). Directional weights and colours may change;
+  /// sharpness changes need a new Refiner.
+  void update_weights(const Mesh& control);
+
+  /// Level-0 buffers from a mesh: xy (width 2) and working-space colours (width 3).
+  static std::vector<double> control_positions(const Mesh& control);
+  static std::vector<double> control_colours(const Mesh& control);
+
+  /// Internal: the same steps on strided buffers. `both` applies Position to
+  /// columns 0-1 and Colour to columns 2-4 of a width-5 buffer.
+  enum class Columns { Position, Colour, Both };
+  void apply_strided(int k, Columns cols, const double* src, int src_stride, double* dst, int dst_stride,
+                     int width) const;
+  void limit_strided(int k, Columns cols, const double* src, int src_stride, double* dst, int dst_stride,
+                     int width) const;
+
+ private:
+  struct Step {
+    bool special = false;
+    SpecialTables tables;
+    CatmarkTable catmark;
+  };
+  void build_special_tables();
+  void project_limit();
+  void factor_control_limit();
+  /// Level from which limit() applies masks directly (first_catmull_clark_level(),
+  /// or 1 for catmull-clark with interpolate_positions).
+  int limit_level() const;
+  struct ControlSolve;  // Eigen factorisation of the level-0 limit matrix (catmull-clark + interpolate)
+
+  RefineOptions options_;
+  std::vector<int> control_face_offsets_, control_face_verts_;
+  ControlWeights weights_;
+  mutable std::vector<Level> levels_;
+  std::vector<Step> steps_;
+  mutable std::mutex mutex_;
+  std::shared_ptr<ControlSolve> control_solve_;
+};
+
+}  // namespace surf2d

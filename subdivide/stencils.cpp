@@ -1,0 +1,50 @@
+#include "subdivide/stencils.h"
+
+#include <algorithm>
+
+namespace surf2d {
+
+double StencilTable::row_sum(int r) const {
+  double s = 0;
+  for (int i = offsets[r]; i < offsets[r + 1]; ++i) s += weights[i];
+  return s;
+}
+
+const std::vector<std::pair<int, double>>& RowBuilder::merged() {
+  std::sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  size_t out = 0;
+  for (size_t i = 0; i < entries_.size(); ++i) {
+    if (out > 0 && entries_[out - 1].first == entries_[i].first) entries_[out - 1].second += entries_[i].second;
+    else entries_[out++] = entries_[i];
+  }
+  entries_.resize(out);
+  return entries_;
+}
+
+CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
+  CatmarkTable t;
+  const int E = L.num_edges(), V = L.num_vertices;
+  t.edge_t.resize(E);
+  for (int e = 0; e < E; ++e) t.edge_t[e] = L.is_boundary_edge(e) ? 1.0 : edge_sharp_fraction(L.edge_sharpness[e]);
+  t.smooth.assign(V, 1);
+  t.classes.assign(V, VertexClass{});
+  std::vector<double> sharp;
+  for (int v = 0; v < V; ++v) {
+    bool any = L.vert_boundary[v] != 0;
+    auto edges = L.edges_of(v);
+    for (int e : edges) any = any || L.edge_sharpness[e] > 0;
+    if (!any) continue;
+    sharp.clear();
+    for (int e : edges) sharp.push_back(L.edge_sharpness[e]);
+    VertexClass vc = classify_vertex(sharp, is_sharp_corner(L, v, corner_rule));
+    // store crease neighbours as vertex ids instead of local edge indices
+    for (int k = 0; k < 2; ++k)
+      if (vc.crease[k] >= 0) vc.crease[k] = L.other_vertex(edges[vc.crease[k]], v);
+    const bool plain = vc.parent == VertexRule::Smooth && vc.child == VertexRule::Smooth;
+    t.smooth[v] = plain ? 1 : 0;
+    t.classes[v] = vc;
+  }
+  return t;
+}
+
+}  // namespace surf2d

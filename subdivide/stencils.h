@@ -1,0 +1,73 @@
+#pragma once
+// Level-to-level tables (OpenSubdiv Far style), built once per topology.
+//
+// StencilTable: explicit sparse rows (sizes via offsets, indices, weights),
+// used by the special first steps (ternary, binary), which have separate
+// position and colour tables.
+//
+// CatmarkTable: the Catmull-Clark step in factorised form. Its weights depend
+// only on valences and sharpness, so instead of ~6 explicit entries per child
+// vertex it stores, per parent edge, the sharp fraction of the edge rule and,
+// per parent vertex, the rule classification; evaluate.h applies the masks
+// directly on the parent's flat adjacency arrays (positions and colours share
+// it). This keeps memory and time linear in the corners with small constants.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "subdivide/level.h"
+#include "subdivide/refine.h"
+#include "subdivide/rules.h"
+
+namespace surf2d {
+
+struct StencilTable {
+  int num_sources = 0;               ///< rows index [0, num_sources)
+  std::vector<int> offsets{0};       ///< row r is entries [offsets[r], offsets[r+1])
+  std::vector<int> indices;
+  std::vector<double> weights;
+
+  int num_rows() const { return static_cast<int>(offsets.size()) - 1; }
+  int row_size(int r) const { return offsets[r + 1] - offsets[r]; }
+  void reserve(size_t rows, size_t entries) {
+    offsets.reserve(rows + 1);
+    indices.reserve(entries);
+    weights.reserve(entries);
+  }
+  void add(int index, double weight) {
+    indices.push_back(index);
+    weights.push_back(weight);
+  }
+  void end_row() { offsets.push_back(static_cast<int>(indices.size())); }
+  /// Sum of the weights of row r (1 for every affine rule).
+  double row_sum(int r) const;
+};
+
+/// Accumulates (index, weight) pairs and merges duplicates in index order.
+class RowBuilder {
+ public:
+  void clear() { entries_.clear(); }
+  void add(int index, double weight) { entries_.emplace_back(index, weight); }
+  /// Sorts by index and merges duplicates; returns the merged entries.
+  const std::vector<std::pair<int, double>>& merged();
+
+ private:
+  std::vector<std::pair<int, double>> entries_;
+};
+
+/// Factorised Catmull-Clark step for one parent level.
+struct CatmarkTable {
+  std::vector<double> edge_t;          ///< per parent edge: fraction of the sharp rule (1 on boundaries)
+  std::vector<std::uint8_t> smooth;    ///< per parent vertex: 1 if plain smooth rule (fast path)
+  std::vector<VertexClass> classes;    ///< per parent vertex (meaningful when smooth == 0)
+};
+
+/// Builds the Catmull-Clark step table of a level with adjacency. O(edges + vertices).
+CatmarkTable build_catmark_table(const Level& level, CornerRule corner_rule);
+
+/// True when a valence-2 boundary vertex is a sharp corner under `rule`.
+inline bool is_sharp_corner(const Level& L, int v, CornerRule rule) {
+  return rule == CornerRule::Sharp && L.vert_boundary[v] && L.vert_valence(v) == 2;
+}
+
+}  // namespace surf2d

@@ -1,0 +1,54 @@
+#include "subdivide/ternary_rules.h"
+
+namespace surf2d {
+
+SpecialTables build_ternary_tables(const Level& L, const ControlWeights& w) {
+  SpecialTables t;
+  const int V = L.num_vertices, E = L.num_edges(), F = L.num_faces(), C = L.num_corners();
+  const size_t rows = static_cast<size_t>(V) + 2 * static_cast<size_t>(E) + C;
+  size_t face_entries = 0;
+  for (int f = 0; f < F; ++f) face_entries += static_cast<size_t>(L.face_size(f)) * L.face_size(f);
+  t.position.reserve(rows, V + 4 * static_cast<size_t>(E) + face_entries);
+  t.colour.reserve(rows, rows);
+  t.position.num_sources = t.colour.num_sources = V;
+  for (int v = 0; v < V; ++v) {
+    t.position.add(v, 1.0);
+    t.position.end_row();
+    t.colour.add(v, 1.0);
+    t.colour.end_row();
+  }
+  for (int e = 0; e < E; ++e) {
+    for (int k = 0; k < 2; ++k) {
+      const int near = L.edge_verts[2 * e + k], far = L.edge_verts[2 * e + 1 - k];
+      const double d = w.edge_end[2 * static_cast<size_t>(e) + k];
+      t.position.add(near, edge_point_near_weight(d));
+      t.position.add(far, 0.5 * d);
+      t.position.end_row();
+      t.colour.add(near, 1.0);
+      t.colour.end_row();
+    }
+  }
+  for (int f = 0; f < F; ++f) {
+    const int b = L.face_offsets[f], n = L.face_offsets[f + 1] - b;
+    for (int i = 0; i < n; ++i) {
+      const int c = b + i;
+      const BilinearWeights bw = face_point_weights(w.corner_next[c], w.corner_prev[c]);
+      const double centroid = bw.c / n;
+      // V, E1 = (V + V_next)/2, E2 = (V + V_prev)/2, C = centroid; rows list
+      // the face's vertices starting at V.
+      for (int j = 0; j < n; ++j) {
+        double wt = centroid;
+        if (j == 0) wt += bw.v + 0.5 * bw.e1 + 0.5 * bw.e2;
+        if (j == 1) wt += 0.5 * bw.e1;
+        if (j == n - 1) wt += 0.5 * bw.e2;
+        t.position.add(L.face_verts[b + (i + j) % n], wt);
+      }
+      t.position.end_row();
+      t.colour.add(L.face_verts[c], 1.0);
+      t.colour.end_row();
+    }
+  }
+  return t;
+}
+
+}  // namespace surf2d

@@ -1,0 +1,14 @@
+# tests/apps/: the `surf2d` command line (exit codes, diagnostics, outputs),
+# golden images of a few examples, and properties of every example's render.
+# The tests run the built binary, whose path is a compile definition.
+if(NOT TARGET surf2d OR NOT TARGET surf2d_gradmesh)
+  message(STATUS "tests/apps: skipped (the surf2d tool or surf2d_gradmesh is missing)")
+  return()
+endif()
+
+surf2d_test(surf2d_apps_tests
+  SOURCES cli_test.cpp golden_test.cpp examples_test.cpp
+  LIBS surf2d_gradmesh surf2d_subdivide surf2d_halfedge)
+target_include_directories(surf2d_apps_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(surf2d_apps_tests PRIVATE SURF2D_EXE="$<TARGET_FILE:surf2d>")
+add_dependencies(surf2d_apps_tests surf2d)

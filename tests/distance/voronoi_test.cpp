@@ -1,0 +1,183 @@
+#include "distance/voronoi.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "halfedge/errors.h"
+
+using namespace surf2d;
+using namespace surf2d::distance;
+
+namespace {
+
+double point_segment(Vec2 p, Vec2 a, Vec2 b) { return segment_distance(Segment{a, b}, p); }
+
+// Distance from p to the union of skeleton segments.
+double to_skeleton(Vec2 p, const std::vector<std::pair<Vec2, Vec2>>& sk) {
+  double d = INFINITY;
+  for (auto& [a, b] : sk) d = std::min(d, point_segment(p, a, b));
+  return d;
+}
+double to_polylines(Vec2 p, const std::vector<std::vector<Vec2>>& pls) {
+  double d = INFINITY;
+  for (auto& pl : pls)
+    for (std::size_t k = 0; k + 1 < pl.size(); ++k) d = std::min(d, point_segment(p, pl[k], pl[k + 1]));
+  return d;
+}
+
+// Rectangle [0,4] x [0,2], counter-clockwise, one piece per side (tagged corners) or one piece.
+std::vector<Segment> rectangle(bool corners) {
+  const std::vector<Vec2> p = {{0, 0}, {4, 0}, {4, 2}, {0, 2}};
+  std::vector<Segment> s;
+  for (int i = 0; i < 4; ++i) s.push_back({p[i], p[(i + 1) % 4], 0, corners ? i : 0, i});
+  return s;
+}
+
+std::vector<Segment> ellipse(double a, double b, int n) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    p.push_back({a * std::cos(t), b * std::sin(t)});
+  }
+  return polyline_segments(p, true, 0, 0);
+}
+
+}  // namespace
+
+TEST(Voronoi, RectangleMedialAxisIsTheFiveSegmentSkeleton) {
+  const std::vector<std::pair<Vec2, Vec2>> sk = {
+      {{1, 1}, {3, 1}}, {{0, 0}, {1, 1}}, {{0, 2}, {1, 1}}, {{4, 0}, {3, 1}}, {{4, 2}, {3, 1}}};
+  for (bool corners : {true, false}) {
+    const VoronoiDiagram vd(rectangle(corners));
+    const auto ma = vd.medial_axis();
+    ASSERT_FALSE(ma.empty());
+    for (auto& pl : ma)
+      for (Vec2 p : pl) EXPECT_LT(to_skeleton(p, sk), 1e-9) << p.x << "," << p.y << " corners " << corners;
+    for (auto& [a, b] : sk)
+      for (int k = 0; k <= 20; ++k) {
+        const Vec2 p = a + (k / 20.0) * (b - a);
+        EXPECT_LT(to_polylines(p, ma), 1e-9) << p.x << "," << p.y;
+      }
+  }
+}
+
+TEST(Voronoi, DiskMedialAxisNearCentre) {
+  // Points on a circle of radius 10, irregularly spaced (a cyclic polygon).
+  std::vector<Vec2> p;
+  const int n = 160;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + 0.3 * std::sin(1.7 * i)) / n, r = 10;
+    p.push_back({3 + r * std::cos(t), -2 + r * std::sin(t)});
+  }
+  const VoronoiDiagram vd(polyline_segments(p, true, 0, 0));
+  const auto ma = vd.medial_axis();
+  ASSERT_FALSE(ma.empty());
+  for (auto& pl : ma)
+    for (Vec2 q : pl) EXPECT_LT(norm(q - Vec2{3, -2}), 0.5) << q.x << "," << q.y;
+  // Unfiltered, the sampled disk has spokes to every vertex: the filter matters.
+  VoronoiOptions all;
+  all.medial_min_angle = 0;
+  double far = 0;
+  for (auto& pl : VoronoiDiagram(polyline_segments(p, true, 0, 0), all).medial_axis())
+    for (Vec2 q : pl) far = std::max(far, norm(q - Vec2{3, -2}));
+  EXPECT_GT(far, 9);
+}
+
+TEST(Voronoi, EllipseMedialAxisOnMajorAxis) {
+  const double a = 10, b = 5, end = a - b * b / a;  // 7.5
+  const VoronoiDiagram vd(ellipse(a, b, 720));
+  const auto ma = vd.medial_axis();
+  ASSERT_FALSE(ma.empty());
+  for (auto& pl : ma)
+    for (Vec2 q : pl) {
+      EXPECT_LT(std::fabs(q.y), 0.02) << q.x << "," << q.y;
+      EXPECT_LT(std::fabs(q.x), end + 0.05) << q.x << "," << q.y;
+    }
+  for (double x = -7; x <= 7; x += 0.25) EXPECT_LT(to_polylines({x, 0}, ma), 0.05) << x;
+}
+
+TEST(Voronoi, PieceCellsAndRayExit) {
+  const VoronoiDiagram vd(rectangle(true));
+  ASSERT_EQ(vd.piece_count(), 4);
+  const int bottom = vd.piece_id(0, 0), right = vd.piece_id(0, 1), top = vd.piece_id(0, 2), left = vd.piece_id(0, 3);
+  EXPECT_EQ(vd.piece_at({2, 0.5}), bottom);
+  EXPECT_EQ(vd.piece_at({2, 1.5}), top);
+  EXPECT_EQ(vd.piece_at({0.3, 1.0}), left);
+  EXPECT_EQ(vd.piece_at({3.9, 1.2}), right);
+  // Up from the middle of the bottom side: leaves at the central segment.
+  RayHit h = vd.ray_exit(bottom, {2, 0}, {0, 1}, 100);
+  EXPECT_EQ(h.stop, RayStop::cell_boundary);
+  EXPECT_NEAR(h.t, 1, 1e-12);
+  EXPECT_EQ(h.other_piece, top);
+  // Near the left end: leaves at the 45° diagonal.
+  h = vd.ray_exit(bottom, {0.5, 0}, {0, 1}, 100);
+  EXPECT_EQ(h.stop, RayStop::cell_boundary);
+  EXPECT_NEAR(h.t, 0.5, 1e-12);
+  EXPECT_EQ(h.other_piece, left);
+  EXPECT_NEAR(h.point.x, 0.5, 1e-12);
+  // Extent shorter than the cell.
+  h = vd.ray_exit(bottom, {2, 0}, {0, 1}, 0.25);
+  EXPECT_EQ(h.stop, RayStop::max_t);
+  EXPECT_NEAR(h.t, 0.25, 0);
+  // Outwards: leaves the domain box.
+  h = vd.ray_exit(bottom, {2, 0}, {0, -1}, 1e9);
+  EXPECT_EQ(h.stop, RayStop::domain);
+  EXPECT_NEAR(h.point.y, vd.domain().y0, 1e-9);
+  // One piece: the ray crosses the whole rectangle and hits its own top side (case v).
+  const VoronoiDiagram one(rectangle(false));
+  h = one.ray_exit(0, {2, 0}, {0, 1}, 100);
+  EXPECT_EQ(h.stop, RayStop::own_segment);
+  EXPECT_NEAR(h.t, 2, 1e-12);
+  EXPECT_EQ(h.segment, 2);
+}
+
+TEST(Voronoi, NearestSegmentMatchesBruteForce) {
+  std::mt19937 rng(9);
+  const auto segs = ellipse(10, 4, 90);
+  const VoronoiDiagram vd(segs);
+  std::uniform_real_distribution<double> ux(-15, 15), uy(-10, 10);
+  for (int k = 0; k < 500; ++k) {
+    const Vec2 p{ux(rng), uy(rng)};
+    const int s = vd.nearest_segment(p), r = nearest_segment_brute_force(segs, p);
+    EXPECT_NEAR(segment_distance(segs[s], p), segment_distance(segs[r], p), 1e-12);
+    EXPECT_NEAR(vd.distance(p), segment_distance(segs[r], p), 1e-12);
+  }
+}
+
+TEST(Voronoi, EdgesAreEquidistantAndInsideTheDomain) {
+  const auto segs = ellipse(10, 4, 60);
+  const VoronoiDiagram vd(segs);
+  const Box2 b = vd.domain();
+  ASSERT_GT(vd.edges().size(), 100u);
+  for (const VoronoiEdge& e : vd.edges()) {
+    for (Vec2 p : e.polyline) {
+      EXPECT_TRUE(p.x >= b.x0 - 1e-9 && p.x <= b.x1 + 1e-9 && p.y >= b.y0 - 1e-9 && p.y <= b.y1 + 1e-9);
+      auto site_d = [&](int k) {
+        const VoronoiSite& s = vd.sites()[k];
+        return s.is_point ? norm(p - s.a) : segment_distance(Segment{s.a, s.b}, p);
+      };
+      const double d0 = site_d(e.site[0]), d1 = site_d(e.site[1]);
+      EXPECT_NEAR(d0, d1, 1e-6 * (1 + d0));
+      EXPECT_NEAR(vd.distance(p), d0, 1e-6 * (1 + d0));
+    }
+  }
+  for (const VoronoiVertex& v : vd.vertices()) EXPECT_NEAR(vd.distance(v.p), v.radius, 1e-6 * (1 + v.radius));
+}
+
+TEST(Voronoi, BadInput) {
+  std::vector<Segment> cross = {{{0, 0}, {2, 2}, 0, 0, 0}, {{0, 2}, {2, 0}, 1, 0, 0}};
+  try {
+    VoronoiDiagram vd(cross);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("segments 0 (curve 0) and 1 (curve 1) intersect"), std::string::npos) << e.what();
+  }
+  std::vector<Segment> tee = {{{0, 0}, {2, 0}, 0, 0, 0}, {{1, 0}, {1, 2}, 1, 0, 0}};
+  EXPECT_THROW(VoronoiDiagram{tee}, InputError);
+  EXPECT_THROW(VoronoiDiagram{{}}, ArgumentError);
+  const VoronoiDiagram vd(rectangle(true));
+  EXPECT_THROW(vd.piece_id(5, 5), ArgumentError);
+  EXPECT_THROW(vd.ray_exit(0, {0, 0}, {0, 0}, 1), ArgumentError);
+}

@@ -1,0 +1,158 @@
+// The primitive end to end (needs subdivide's refine()).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "gradmesh/folds.h"
+#include "gradmesh/render.h"
+#include "halfedge/errors.h"
+
+namespace surf2d {
+namespace {
+
+// 3 x 3 control points on [0,100]^2 (four quads), distinct colours.
+Mesh gradient_mesh(ColorSpace space) {
+  Mesh m;
+  m.space = space;
+  const Color3 cols[9] = {{0.9f, 0.1f, 0.1f}, {0.9f, 0.8f, 0.1f}, {0.1f, 0.8f, 0.2f},
+                          {0.8f, 0.2f, 0.9f}, {0.5f, 0.5f, 0.5f}, {0.1f, 0.7f, 0.9f},
+                          {0.1f, 0.1f, 0.9f}, {0.9f, 0.9f, 0.9f}, {0.2f, 0.3f, 0.1f}};
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) m.add_vertex({50.0 * i, 50.0 * j + (i == 1 && j == 1 ? 7.0 : 0.0)}, cols[3 * j + i]);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int a = 3 * j + i;
+      m.add_face({a, a + 1, a + 4, a + 3});
+    }
+  return m;
+}
+
+// Pixel centres of col / row c are at -5 + c / 2: the control points (0, 50,
+// 100 and 57) land exactly on pixel centres.
+RenderOptions centred_options() {
+  RenderOptions o;
+  o.view = View{-5.25, -5.25, 105.25, 105.25};
+  o.width = o.height = 221;
+  o.interpolate_positions = true;
+  return o;
+}
+
+TEST(Render, ControlVerticesKeepTheirColours) {
+  for (ColorSpace space : {ColorSpace::SRGB, ColorSpace::Lab}) {
+    const Mesh m = gradient_mesh(space);
+    Warnings w;
+    const Image img = render(m, centred_options(), &w);
+    EXPECT_TRUE(w.empty()) << w.front();
+    ASSERT_EQ(img.width, 221);
+    for (int v = 0; v < m.num_vertices(); ++v) {
+      const int c = static_cast<int>(std::lround(2 * (m.positions[v].x + 5)));
+      const int r = static_cast<int>(std::lround(2 * (m.positions[v].y + 5)));
+      const auto px = img.at(c, r);
+      EXPECT_GT(px[3], 0.0f) << v;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(px[k], m.colors[v][k], 2.0 / 255) << "vertex " << v << " channel " << k << " " << to_string(space);
+    }
+  }
+}
+
+TEST(Render, SrgbModeStaysInTheColourHull) {
+  const Mesh m = gradient_mesh(ColorSpace::SRGB);
+  RenderOptions o = centred_options();
+  o.interpolate_positions = false;
+  const Image img = render(m, o);
+  float lo[3] = {1, 1, 1}, hi[3] = {0, 0, 0};
+  for (const Color3& c : m.colors)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+  int opaque = 0;
+  for (int r = 0; r < img.height; ++r)
+    for (int c = 0; c < img.width; ++c) {
+      const auto px = img.at(c, r);
+      if (px[3] == 0) continue;
+      opaque += px[3] == 1;
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_GE(px[k], lo[k] - 1e-5) << c << "," << r;
+        ASSERT_LE(px[k], hi[k] + 1e-5) << c << "," << r;
+      }
+    }
+  EXPECT_GT(opaque, 150 * 150);
+}
+
+TEST(Render, SerialEqualsParallel) {
+  const Mesh m = gradient_mesh(ColorSpace::Lab);
+  RenderOptions o;
+  o.width = 300;
+  o.serial = true;
+  const Image a = render(m, o);
+  o.serial = false;
+  const Image b = render(m, o);
+  o.threads = 1;
+  const Image c = render(m, o);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(float)));
+}
+
+TEST(Render, PlanFillsDefaults) {
+  const Mesh m = gradient_mesh(ColorSpace::Lab);
+  const RenderPlan p = plan_render(m, RenderOptions{});
+  EXPECT_EQ(p.view, default_view(m));
+  EXPECT_EQ(p.width, kDefaultImageSide);
+  EXPECT_EQ(p.height, kDefaultImageSide);
+  EXPECT_GE(p.levels, kMinAutoLevels);
+  EXPECT_LE(p.levels, kMaxAutoLevels);
+  EXPECT_EQ(p.space, ColorSpace::Lab);
+  RenderOptions o;
+  o.height = 64;
+  o.levels = 2;
+  o.space = ColorSpace::Linear;
+  const RenderPlan q = plan_render(m, o);
+  EXPECT_EQ(q.width, 64);
+  EXPECT_EQ(q.levels, 2);
+  EXPECT_EQ(q.space, ColorSpace::Linear);
+  const Image img = render(m, o);
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.height, 64);
+  o.levels = -1;
+  EXPECT_THROW(plan_render(m, o), ArgumentError);
+  EXPECT_THROW(plan_render(Mesh{}, RenderOptions{}), ArgumentError);
+}
+
+TEST(Render, AutoLevelsFollowsEdgeLengthInPixels) {
+  const Mesh m = gradient_mesh(ColorSpace::Lab);  // longest edge: sqrt(50^2 + 7^2) = 50.5
+  const View v{0, 0, 100, 100};
+  // 1 unit = 2 px: 101 px -> ternary 33.7, 16.8, 8.4, 4.2, 2.1, 1.05: 6 levels.
+  EXPECT_EQ(auto_levels(m, Scheme::Ternary, v, 200, 200), 6);
+  // Catmull-Clark halves from the start: 101 / 2^6 = 1.6.
+  EXPECT_EQ(auto_levels(m, Scheme::CatmullClark, v, 200, 200), 6);
+  // Small output: the minimum of 3 levels.
+  EXPECT_EQ(auto_levels(m, Scheme::Ternary, v, 10, 10), kMinAutoLevels);
+  // Huge zoom: capped.
+  EXPECT_EQ(auto_levels(m, Scheme::Ternary, View{0, 0, 1, 1}, 4000, 4000), kMaxAutoLevels);
+  // Zooming in never lowers the level count.
+  int prev = 0;
+  for (int w = 16; w <= 4096; w *= 2) {
+    const int l = auto_levels(m, Scheme::Ternary, v, w, w);
+    EXPECT_GE(l, prev);
+    prev = l;
+  }
+}
+
+TEST(Render, SpaceOverrideEqualsChangingTheMesh) {
+  Mesh m = gradient_mesh(ColorSpace::SRGB);
+  RenderOptions o;
+  o.width = 120;
+  o.levels = 3;
+  o.space = ColorSpace::Linear;
+  const Image a = render(m, o);
+  m.space = ColorSpace::Linear;
+  o.space.reset();
+  const Image b = render(m, o);
+  EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)));
+  m.space = ColorSpace::SRGB;
+  const Image c = render(m, o);
+  EXPECT_NE(0, std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(float)));
+}
+
+}  // namespace
+}  // namespace surf2d

@@ -1,0 +1,6 @@
+surf2d_test(offset_tests
+  SOURCES test_curve.cpp test_drawing.cpp test_check.cpp test_offset.cpp
+  LIBS surf2d_offset)
+surf2d_test(offset_property_tests
+  SOURCES test_properties.cpp
+  LIBS surf2d_offset)

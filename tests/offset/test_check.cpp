@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "offset/check.h"
+
+using namespace surf2d;
+using namespace surf2d::offset;
+
+namespace {
+
+Mesh quad_mesh(std::vector<std::vector<Vec2>> faces) {
+  Mesh m;
+  for (const auto& f : faces) {
+    std::vector<int> ids;
+    for (Vec2 p : f) ids.push_back(m.add_vertex(p, {0, 0, 0}));
+    m.add_face(std::span<const int>(ids.data(), ids.size()));
+  }
+  return m;
+}
+Mesh grid(int n, double x0, double y0, double s) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.add_vertex({x0 + i * s, y0 + j * s}, {0, 0, 0});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i;
+      m.add_face({a, a + 1, a + n + 2, a + n + 1});
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST(Check, AdjacentMeshesSharingEdgesAreFine) {
+  const Mesh a = grid(5, 0, 0, 1), b = grid(5, 5, 0, 1), c = grid(3, 0, 5, 1.5);
+  const CheckReport r = check_meshes({&a, &b, &c});
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.faces_checked, 25 + 25 + 9);
+}
+
+TEST(Check, OverlapBetweenMeshesIsCondition1AndNamesTheFaces) {
+  const Mesh a = grid(2, 0, 0, 1);
+  const Mesh b = quad_mesh({{{5, 5}, {6, 5}, {6, 6}, {5, 6}}, {{1.5, 1.5}, {3, 1.5}, {3, 3}, {1.5, 3}}});
+  const CheckReport r = check_meshes({&a, &b});
+  ASSERT_FALSE(r.ok());
+  EXPECT_FALSE(r.condition1());
+  EXPECT_TRUE(r.condition2());
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_EQ(r.problems[0].kind, ProblemKind::Overlap);
+  EXPECT_EQ(r.problems[0].mesh_a, 0);
+  EXPECT_EQ(r.problems[0].face_a, 3);  // the top-right cell [1,2]x[1,2]
+  EXPECT_EQ(r.problems[0].mesh_b, 1);
+  EXPECT_EQ(r.problems[0].face_b, 1);
+  const std::string text = r.describe({"A", "B"});
+  EXPECT_NE(text.find("mesh 'A' face 3 overlaps mesh 'B' face 1"), std::string::npos) << text;
+}
+
+TEST(Check, FoldsAreCondition2) {
+  // a face flipped against its mesh
+  Mesh m = grid(3, 0, 0, 1);
+  Mesh flipped = m;
+  // move vertex 5 (interior (1,1)) far across: its faces flip / overlap
+  flipped.positions[5] = {2.6, 2.6};
+  CheckReport r = check_meshes({&flipped});
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.condition1());
+  EXPECT_FALSE(r.condition2());
+  // a bow-tie face
+  const Mesh bow = quad_mesh({{{0, 0}, {1, 1}, {1, 0}, {0, 1}}});
+  r = check_meshes({&bow});
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_EQ(r.problems[0].kind, ProblemKind::NotSimple);
+  // one face reversed
+  const Mesh rev = quad_mesh({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{2, 0}, {3, 0}, {3, 1}, {2, 1}},
+                              {{4, 0}, {4, 1}, {5, 1}, {5, 0}}});
+  r = check_meshes({&rev});
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_EQ(r.problems[0].kind, ProblemKind::Flipped);
+  EXPECT_EQ(r.problems[0].face_a, 2);
+  // two faces of one mesh overlapping
+  const Mesh self = quad_mesh({{{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {{1, 1}, {3, 1}, {3, 3}, {1, 3}}});
+  r = check_meshes({&self});
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_EQ(r.problems[0].kind, ProblemKind::SelfOverlap);
+}
+
+TEST(Check, CollapsedFacesAreSkippedAndTouchingIsAllowed) {
+  // vertical face (two coincident position pairs) and a triangle touching at a point
+  const Mesh m = quad_mesh({{{0, 0}, {1, 0}, {1, 0}, {0, 0}}, {{0, 0}, {1, 0}, {0.5, 1}}, {{1, 0}, {1.5, -1}, {2, 0}}});
+  const Mesh n = quad_mesh({{{0.5, 1}, {1.5, 1}, {1, 2}}});
+  const CheckReport r = check_meshes({&m, &n});
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.faces_collapsed, 1);
+  // non-convex quads sharing an edge
+  const Mesh c = quad_mesh({{{0, 0}, {4, 0}, {4, 4}, {3, 1}}, {{3, 1}, {4, 4}, {0, 4}}});
+  EXPECT_TRUE(check_meshes({&c}).ok()) << check_meshes({&c}).describe();
+}
+
+TEST(Check, SerialEqualsParallelOnRandomTriangles) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 100);
+  std::vector<Mesh> ms(20);
+  for (auto& m : ms)
+    for (int k = 0; k < 50; ++k) {
+      const Vec2 p{u(rng), u(rng)};
+      const int a = m.add_vertex(p, {0, 0, 0});
+      const int b = m.add_vertex(p + Vec2{3, 0}, {0, 0, 0});
+      const int c = m.add_vertex(p + Vec2{0, 3}, {0, 0, 0});
+      m.add_face({a, b, c});
+    }
+  std::vector<const Mesh*> ptrs;
+  for (auto& m : ms) ptrs.push_back(&m);
+  CheckOptions o;
+  o.max_problems = 1000000;
+  o.parallel = false;
+  const CheckReport s = check_meshes(ptrs, o);
+  o.parallel = true;
+  const CheckReport p = check_meshes(ptrs, o);
+  ASSERT_EQ(s.problems.size(), p.problems.size());
+  EXPECT_GT(s.problems.size(), 0u);
+  // brute force count of overlapping pairs with the same predicate
+  size_t brute = 0;
+  Box2 all;
+  for (auto& m : ms)
+    for (Vec2 q : m.positions) all.add(q);
+  const double eps = 1e-9 * std::hypot(all.x1 - all.x0, all.y1 - all.y0);
+  std::vector<std::array<Vec2, 3>> tris;
+  for (auto& m : ms)
+    for (int f = 0; f < m.num_faces(); ++f) {
+      auto fv = m.face(f);
+      tris.push_back({m.positions[fv[0]], m.positions[fv[1]], m.positions[fv[2]]});
+    }
+  for (size_t i = 0; i < tris.size(); ++i)
+    for (size_t k = i + 1; k < tris.size(); ++k) brute += triangles_overlap(tris[i], tris[k], eps);
+  EXPECT_EQ(s.problems.size(), brute);
+}

@@ -1,0 +1,320 @@
+// Refinement on hand-made meshes: B-spline reproduction, the ternary step's
+// geometry, Fig. 6.8's bar, creases, boundaries, errors, numbering.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "halfedge/errors.h"
+#include "subdivide/limit.h"
+#include "subdivide/refine.h"
+#include "subdivide/refiner.h"
+#include "test_meshes.h"
+
+using namespace surf2d;
+using surf2d::test::grid;
+
+namespace {
+
+double bspline3(double t) {
+  t = std::fabs(t);
+  if (t < 1) return (4 - 6 * t * t + 3 * t * t * t) / 6;
+  if (t < 2) return (2 - t) * (2 - t) * (2 - t) / 6;
+  return 0;
+}
+
+Color3 grey(float g) { return {g, g, g}; }
+
+}  // namespace
+
+TEST(CatmullClark, RegularGridReproducesBicubicBSpline) {
+  const int N = 12;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> field((N + 1) * (N + 1));
+  for (auto& f : field) f = u(rng);
+  Mesh m = grid(N, N, [](int, int) { return grey(0.5f); });
+  RefineOptions o;
+  o.scheme = Scheme::CatmullClark;
+  o.levels = 3;
+  const Refiner r(m, o);
+  const auto pos = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, 3);
+  const auto val = r.evaluate(Channel::Colour, field, 1, 3);
+  std::vector<double> lpos(pos.size()), lval(val.size());
+  r.limit(3, Channel::Position, pos, lpos, 2);
+  r.limit(3, Channel::Colour, val, lval, 1);
+  int checked = 0;
+  for (int v = 0; v < r.num_vertices(3); ++v) {
+    const double x = lpos[2 * v], y = lpos[2 * v + 1];
+    if (x < 4 || x > N - 4 || y < 4 || y > N - 4) continue;
+    double s = 0;
+    for (int j = 0; j <= N; ++j)
+      for (int i = 0; i <= N; ++i) s += field[j * (N + 1) + i] * bspline3(x - i) * bspline3(y - j);
+    EXPECT_NEAR(lval[v], s, 1e-12) << "at (" << x << ", " << y << ")";
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+  // the refined (non-limit) points at level 1 follow the B-spline refinement
+  // masks, e.g. an interior vertex point is (1 6 1)x(1 6 1)/64 of its ring
+  const auto l1 = r.evaluate(Channel::Colour, field, 1, 1);
+  auto F = [&](int i, int j) { return field[j * (N + 1) + i]; };
+  const int i = 5, j = 6;
+  double expect = 0;
+  const double w[3] = {1, 6, 1};
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) expect += w[di + 1] * w[dj + 1] * F(i + di, j + dj) / 64;
+  EXPECT_NEAR(l1[j * (N + 1) + i], expect, 1e-14);
+}
+
+TEST(CatmullClark, BoundaryIsCubicBSplineOfBoundaryPolygon) {
+  Mesh m = grid(4, 3, [](int, int) { return grey(0.5f); });
+  m.positions[1].y = -0.7;  // bump on the bottom boundary
+  RefineOptions o;
+  o.scheme = Scheme::CatmullClark;
+  o.levels = 2;
+  const Refiner r(m, o);
+  const auto p0 = Refiner::control_positions(m);
+  std::vector<double> lim(p0.size());
+  r.limit(0, Channel::Position, p0, lim, 2);
+  // vertex 2 (bottom, between 1 and 3): crease limit (e0 + 4 v + e1) / 6
+  EXPECT_NEAR(lim[2 * 2 + 1], (-0.7 + 0 + 0) / 6, 1e-14);
+  EXPECT_NEAR(lim[2 * 1 + 1], 4 * -0.7 / 6, 1e-14);
+  // sharp corner stays, at every level
+  const auto l2 = r.evaluate(Channel::Position, p0, 2, 2);
+  EXPECT_EQ(l2[0], 0.0);
+  EXPECT_EQ(l2[1], 0.0);
+  EXPECT_EQ(lim[0], 0.0);
+  // smooth corner moves along the boundary curve
+  o.corner_rule = CornerRule::Smooth;
+  const Refiner rs(m, o);
+  std::vector<double> lims(p0.size());
+  rs.limit(0, Channel::Position, p0, lims, 2);
+  EXPECT_GT(lims[0], 0.0);
+  // crease limit of the corner with its boundary neighbours (1, -0.7) and (0, 1)
+  EXPECT_NEAR(lims[0], 1.0 / 6, 1e-14);
+  EXPECT_NEAR(lims[1], 0.3 / 6, 1e-14);
+}
+
+TEST(CatmullClark, SharpAndSemiSharpCreases) {
+  // A vertical crease through the middle of a 4x4 grid with a kink.
+  auto make = [](double s) {
+    Mesh m = grid(4, 4, [](int i, int) { return grey(i < 2 ? 0.f : 1.f); });
+    auto id = [](int i, int j) { return j * 5 + i; };
+    m.positions[id(2, 2)].x = 2.4;
+    for (int j = 0; j < 4; ++j) m.set_sharpness(id(2, j), id(2, j + 1), s);
+    return m;
+  };
+  RefineOptions o;
+  o.scheme = Scheme::CatmullClark;
+  o.levels = 3;
+  auto centre_limit_x = [&](double s) {
+    Mesh m = make(s);
+    const Refiner r(m, o);
+    const auto p0 = Refiner::control_positions(m);
+    std::vector<double> lim(p0.size());
+    r.limit(0, Channel::Position, p0, lim, 2);
+    return lim[2 * 12];
+  };
+  const double smooth = centre_limit_x(0), half = centre_limit_x(0.5), one = centre_limit_x(1.0),
+               two = centre_limit_x(2.0), sharp = centre_limit_x(kInfiniteSharpness);
+  // infinitely sharp: crease limit (e0 + 4 v + e1) / 6 of the crease polygon
+  EXPECT_NEAR(sharp, (2 + 4 * 2.4 + 2) / 6, 1e-12);
+  EXPECT_LT(smooth, half);
+  EXPECT_LT(half, one);
+  EXPECT_LT(one, two);
+  EXPECT_LT(two, sharp);
+  // an infinitely sharp straight crease keeps its refined points on the line:
+  // the bottom crease vertex (2, 1) has neighbours (2, 0) and (2, 2) = (2.4, 2)
+  Mesh m = make(kInfiniteSharpness);
+  m.positions[12].x = 2.0;
+  const RefinedMesh rm = refine(m, o);
+  int on_line = 0;
+  for (int v = 0; v < rm.num_vertices(); ++v)
+    if (std::fabs(rm.positions[v].x - 2.0) < 1e-12) ++on_line;
+  EXPECT_GE(on_line, 4 * 8 + 1);  // every level-3 vertex of the crease polygon
+}
+
+TEST(Ternary, EdgeAndFacePointsWithUnequalWeights) {
+  Mesh m = grid(2, 2, [](int, int) { return grey(0.5f); });
+  // corner vertex 4 (the centre (1,1)); face 0 is (0,1,4,3): at vertex 4 the
+  // next corner is 3 (0,1) and the previous one is 1 (1,0).
+  const int V = 4;
+  m.set_weight(V, 3, 0.3);
+  m.set_weight(V, 1, 0.8);
+  m.set_weight(1, V, 0.1);
+  RefineOptions o;
+  o.levels = 1;
+  const Refiner r(m, o);
+  const auto p1 = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, 1);
+  const Level& L0 = r.level(0);
+  // edge points: P1 = V + d/2 (W - V)
+  for (int e = 0; e < L0.num_edges(); ++e)
+    for (int k = 0; k < 2; ++k) {
+      const int a = L0.edge_verts[2 * e + k], b = L0.edge_verts[2 * e + 1 - k];
+      const double d = m.weight(a, b);
+      const int id = L0.num_vertices + 2 * e + k;
+      EXPECT_NEAR(p1[2 * id], m.positions[a].x + d / 2 * (m.positions[b].x - m.positions[a].x), 1e-15);
+      EXPECT_NEAR(p1[2 * id + 1], m.positions[a].y + d / 2 * (m.positions[b].y - m.positions[a].y), 1e-15);
+    }
+  // face point of corner (face 0, vertex 4): corner index 2 of face 0
+  const int c = L0.face_offsets[0] + 2;
+  ASSERT_EQ(L0.face_verts[c], V);
+  const int fp = L0.num_vertices + 2 * L0.num_edges() + c;
+  // cell spanned from V=(1,1) towards 3=(0,1) (d1 = 0.3) and 1=(1,0) (d2 = 0.8)
+  EXPECT_NEAR(p1[2 * fp], 1 - 0.3 / 2, 1e-15);
+  EXPECT_NEAR(p1[2 * fp + 1], 1 - 0.8 / 2, 1e-15);
+  // default weights elsewhere: face point of corner 0 of face 0 at (1/3, 1/3)
+  const int fp0 = L0.num_vertices + 2 * L0.num_edges() + L0.face_offsets[0];
+  EXPECT_NEAR(p1[2 * fp0], 1.0 / 3, 1e-15);
+  EXPECT_NEAR(p1[2 * fp0 + 1], 1.0 / 3, 1e-15);
+  r.level(1).validate();
+  EXPECT_EQ(r.num_faces(1), 4 * 9);
+}
+
+TEST(Ternary, BarInterpolatesColoursWithZeroDerivative) {
+  // Fig. 6.8: a horizontal bar of 6 quads, colours alternating per column.
+  auto bar = [](double d) {
+    Mesh m = grid(6, 1, [](int i, int) { return grey(i % 2 ? 1.f : 0.f); }, 1.0);
+    m.space = ColorSpace::SRGB;
+    for (int f = 0; f < m.num_faces(); ++f) {
+      auto fv = m.face(f);
+      for (size_t k = 0; k < fv.size(); ++k) {
+        m.set_weight(fv[k], fv[(k + 1) % 4], d);
+        m.set_weight(fv[(k + 1) % 4], fv[k], d);
+      }
+    }
+    return m;
+  };
+  for (double d : {0.1, 1.0}) {
+    Mesh m = bar(d);
+    RefineOptions o;
+    o.levels = 4;
+    const Refiner r(m, o);
+    const auto c0 = Refiner::control_colours(m);
+    std::vector<double> lim0(c0.size());
+    r.limit(0, Channel::Colour, c0, lim0, 3);
+    for (int v = 0; v < m.num_vertices(); ++v) EXPECT_NEAR(lim0[3 * v], c0[3 * v], 1e-12);
+    // zero derivative: the limit colour next to control vertex 3 (x = 3)
+    // deviates quadratically in the distance h.
+    double dev[2];
+    for (int k = 3; k <= 4; ++k) {
+      const auto ck = r.evaluate(Channel::Colour, c0, 3, k);
+      const auto pk = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, k);
+      std::vector<double> lc(ck.size()), lp(pk.size());
+      r.limit(k, Channel::Colour, ck, lc, 3);
+      r.limit(k, Channel::Position, pk, lp, 2);
+      // neighbour of vertex 3 along the bottom boundary at level k
+      const Level& L = r.level_with_adjacency(k);
+      double best = 1e9;
+      int nb = -1;
+      for (int e : L.edges_of(3)) {
+        const int o2 = L.other_vertex(e, 3);
+        if (std::fabs(lp[2 * o2 + 1]) < 1e-9 && lp[2 * o2] > 3 && lp[2 * o2] < best) {
+          best = lp[2 * o2];
+          nb = o2;
+        }
+      }
+      ASSERT_GE(nb, 0);
+      dev[k - 3] = std::fabs(lc[3 * nb] - lc[3 * 3]) / (best - 3);
+    }
+    EXPECT_LE(dev[1], 0.6 * dev[0] + 1e-15) << "d=" << d;  // derivative -> 0 (a linear profile keeps the ratio 1)
+  }
+  // larger weights spread the colour further: at x = 3.3 on the bottom edge
+  // the colour is closer to vertex 3's colour (1) for d = 1 than for d = 0.1.
+  auto colour_at = [&](double d, double x) {
+    Mesh m = bar(d);
+    RefineOptions o;
+    o.levels = 5;
+    o.limit = true;
+    const RefinedMesh rm = refine(m, o);
+    double bx = -1, bc = 0, ax = 1e9, ac = 0;
+    for (int v = 0; v < rm.num_vertices(); ++v) {
+      if (std::fabs(rm.positions[v].y) > 1e-9) continue;
+      const double px = rm.positions[v].x;
+      if (px <= x && px > bx) { bx = px; bc = rm.colors[v][0]; }
+      if (px >= x && px < ax) { ax = px; ac = rm.colors[v][0]; }
+    }
+    return ax > bx ? bc + (ac - bc) * (x - bx) / (ax - bx) : bc;
+  };
+  const double near_small = colour_at(0.1, 3.3), near_large = colour_at(1.0, 3.3);
+  EXPECT_GT(near_large, near_small);
+  EXPECT_LE(near_large, 1.0 + 1e-12);
+  EXPECT_GE(near_small, 0.0 - 1e-12);
+}
+
+TEST(Refine, ErrorsAreClear) {
+  Mesh m = grid(2, 2, [](int, int) { return grey(0.5f); });
+  RefineOptions o;
+  o.levels = -1;
+  EXPECT_THROW(refine(m, o), ArgumentError);
+  o.levels = 30;
+  try {
+    refine(m, o);
+    FAIL() << "expected ArgumentError";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertices"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fewer levels"), std::string::npos) << e.what();
+  }
+  o.levels = 1;
+  Refiner r(m, o);
+  Mesh other = grid(3, 2, [](int, int) { return grey(0.5f); });
+  EXPECT_THROW(r.update_weights(other), ArgumentError);
+  std::vector<double> small(3), out(1000);
+  EXPECT_THROW(r.apply(0, Channel::Position, small, out, 2), ArgumentError);
+  Mesh bad = m;
+  bad.set_sharpness(0, 8, 1.0);  // not an edge
+  EXPECT_THROW(refine(bad, o), InputError);
+}
+
+TEST(Refine, UpdateWeightsMatchesFreshRefiner) {
+  Mesh m = grid(3, 3, [](int i, int j) { return grey((i + j) % 2 ? 1.f : 0.f); });
+  RefineOptions o;
+  o.levels = 2;
+  Refiner r(m, o);
+  m.set_weight(5, 6, 0.2);
+  m.set_weight(6, 5, 1.3);
+  r.update_weights(m);
+  const Refiner fresh(m, o);
+  const auto p0 = Refiner::control_positions(m);
+  EXPECT_EQ(r.evaluate(Channel::Position, p0, 2, 2), fresh.evaluate(Channel::Position, p0, 2, 2));
+}
+
+TEST(Refine, SerialEqualsParallelBitForBit) {
+  std::mt19937 rng(3);
+  Mesh m = grid(40, 40, [&](int, int) { return test::random_colour(rng); });
+  for (int f = 0; f < m.num_faces(); f += 3) m.set_weight(m.face(f)[0], m.face(f)[1], 0.3);
+  validate(m, "grid");
+  m.set_sharpness(41 * 20 + 5, 41 * 20 + 6, 1.5);
+  for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
+    RefineOptions o;
+    o.scheme = s;
+    o.levels = 3;
+    o.limit = true;
+    const RefinedMesh par = refine(m, o);
+    o.serial = true;
+    const RefinedMesh ser = refine(m, o);
+    ASSERT_EQ(par.positions.size(), ser.positions.size());
+    EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
+    EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
+    EXPECT_GT(par.num_vertices(), 4 * 4096);
+  }
+}
+
+TEST(Refine, SchemeNamesRoundTrip) {
+  for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark})
+    EXPECT_EQ(parse_scheme(to_string(s)), s);
+  EXPECT_FALSE(parse_scheme("loop").has_value());
+}
+
+TEST(Refine, ToMeshRoundTripsColoursAndFaces) {
+  Mesh m = grid(2, 1, [](int i, int) { return Color3{i * 0.5f, 0.2f, 0.9f}; });
+  RefineOptions o;
+  o.levels = 0;
+  const RefinedMesh rm = refine(m, o);
+  const Mesh back = to_mesh(rm);
+  EXPECT_EQ(back.face_vertices, m.face_vertices);
+  for (int v = 0; v < m.num_vertices(); ++v)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(back.colors[v][c], m.colors[v][c], 1e-6);
+}

@@ -1,0 +1,187 @@
+#include "viewer/document.h"
+
+#include "edits/mesh_file.h"
+
+namespace surf2d::viewer {
+
+void Document::open(const std::filesystem::path& path, Warnings* warnings) {
+  MeshWithEdits file = read_mesh_with_edits(path, warnings);
+  load(std::move(file.mesh), std::move(file.edits), path);
+}
+
+void Document::load(Mesh mesh, Edits edits, std::filesystem::path path) {
+  if (edits.empty()) {  // new edits follow the evaluation's numbering and working space
+    edits.scheme = options_.scheme;
+    edits.space = mesh.space;
+  } else {
+    options_.scheme = edits.scheme;
+  }
+  auto eval = std::make_unique<EditEvaluator>(std::move(mesh), std::move(edits), options_);
+  eval_ = std::move(eval);
+  path_ = std::move(path);
+  undo_.clear();
+  redo_.clear();
+  undo_revisions_.clear();
+  redo_revisions_.clear();
+  revision_ = saved_revision_ = 0;
+  drag_.reset();
+}
+
+const EditEvaluator& Document::eval() const {
+  if (!eval_) throw ArgumentError("viewer: no mesh is open");
+  return *eval_;
+}
+EditEvaluator& Document::eval_mut() {
+  if (!eval_) throw ArgumentError("viewer: no mesh is open");
+  return *eval_;
+}
+
+void Document::save() {
+  if (path_.empty()) throw ArgumentError("viewer: the document has no file yet; use Save as");
+  save_as(path_);
+}
+
+void Document::save_as(const std::filesystem::path& path) {
+  write_mesh_with_edits(control(), edits(), path);
+  path_ = path;
+  saved_revision_ = revision_;
+}
+
+void Document::set_options(const RefineOptions& options) {
+  options_ = options;
+  if (!eval_) return;
+  Mesh mesh = eval_->control();
+  Edits edits = eval_->edits();
+  eval_ = std::make_unique<EditEvaluator>(std::move(mesh), std::move(edits), options_);
+}
+
+void Document::record(Change c) {
+  undo_.push_back(std::move(c));
+  undo_revisions_.push_back(next_revision_++);
+  revision_ = undo_revisions_.back();
+  redo_.clear();
+  redo_revisions_.clear();
+}
+
+void Document::apply(const Change& c, bool forward) {
+  EditEvaluator& e = eval_mut();
+  if (c.kind == Change::Kind::Edit)
+    e.set_edit(c.level, c.vertex, forward ? c.after : c.before);
+  else
+    e.set_weights(forward ? c.weights_after : c.weights_before);
+}
+
+void Document::set_edit(int level, int vertex, const VertexEdit& edit, const std::string& label) {
+  Change c;
+  c.kind = Change::Kind::Edit;
+  c.level = level;
+  c.vertex = vertex;
+  c.before = edits().get(level, vertex);
+  c.after = edit;
+  c.label = label + " L" + std::to_string(level) + " V" + std::to_string(vertex);
+  if (c.before == c.after) return;
+  apply(c, true);  // throws for a missing target before anything is recorded
+  record(std::move(c));
+}
+
+void Document::move_vertex(int level, int vertex, Vec2 delta) {
+  VertexEdit e = edits().get(level, vertex);
+  e.move = e.move + delta;
+  set_edit(level, vertex, e, "move");
+}
+
+void Document::set_color(int level, int vertex, const Color3& srgb, ColorEditMode mode) {
+  set_edit(level, vertex, color_edit(eval(), level, vertex, srgb, mode), mode == ColorEditMode::Pin ? "pin" : "colour");
+}
+
+void Document::clear_color(int level, int vertex) {
+  VertexEdit e = edits().get(level, vertex);
+  e.color_mode = ColorEditMode::None;
+  e.color_offset = {0, 0, 0};
+  e.pin = {0, 0, 0};
+  set_edit(level, vertex, e, "clear colour");
+}
+
+void Document::set_weight(int from, int to, double d) {
+  Mesh probe = control();
+  set_weight_checked(probe, from, to, d);
+  Change c;
+  c.kind = Change::Kind::Weights;
+  c.weights_before = control().weights;
+  c.weights_after = probe.weights;
+  c.label = "weight " + std::to_string(from) + "->" + std::to_string(to);
+  if (c.weights_before == c.weights_after) return;
+  apply(c, true);
+  record(std::move(c));
+}
+
+void Document::begin_drag() {
+  DragState s;
+  s.edits = edits();
+  s.weights = control().weights;
+  drag_ = std::move(s);
+}
+
+void Document::drag_move(int level, int vertex, Vec2 total_delta) {
+  if (!drag_) begin_drag();
+  drag_->level = level;
+  drag_->vertex = vertex;
+  VertexEdit e = drag_->edits.get(level, vertex);
+  e.move = e.move + total_delta;
+  eval_mut().set_edit(level, vertex, e);
+}
+
+void Document::drag_weight(int from, int to, double d) {
+  if (!drag_) begin_drag();
+  drag_->weights_changed = true;
+  const double c = clamp_weight(control(), from, to, d);
+  eval_mut().set_weight(from, to, c);
+}
+
+void Document::end_drag(const std::string& label) {
+  if (!drag_) return;
+  DragState s = std::move(*drag_);
+  drag_.reset();
+  Change c;
+  if (s.weights_changed) {
+    c.kind = Change::Kind::Weights;
+    c.weights_before = s.weights;
+    c.weights_after = control().weights;
+    c.label = label;
+    if (c.weights_before != c.weights_after) record(std::move(c));
+  } else if (s.level >= 0) {
+    c.kind = Change::Kind::Edit;
+    c.level = s.level;
+    c.vertex = s.vertex;
+    c.before = s.edits.get(s.level, s.vertex);
+    c.after = edits().get(s.level, s.vertex);
+    c.label = label + " L" + std::to_string(s.level) + " V" + std::to_string(s.vertex);
+    if (!(c.before == c.after)) record(std::move(c));
+  }
+}
+
+void Document::undo() {
+  if (undo_.empty()) return;
+  Change c = std::move(undo_.back());
+  undo_.pop_back();
+  const long long rev = undo_revisions_.back();
+  undo_revisions_.pop_back();
+  apply(c, false);
+  redo_.push_back(std::move(c));
+  redo_revisions_.push_back(rev);
+  revision_ = undo_revisions_.empty() ? 0 : undo_revisions_.back();
+}
+
+void Document::redo() {
+  if (redo_.empty()) return;
+  Change c = std::move(redo_.back());
+  redo_.pop_back();
+  const long long rev = redo_revisions_.back();
+  redo_revisions_.pop_back();
+  apply(c, true);
+  undo_.push_back(std::move(c));
+  undo_revisions_.push_back(rev);
+  revision_ = rev;
+}
+
+}  // namespace surf2d::viewer

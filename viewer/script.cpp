@@ -1,0 +1,87 @@
+#include "viewer/script.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <map>
+
+#include "halfedge/errors.h"
+
+namespace surf2d::viewer {
+namespace {
+
+const std::map<std::string, std::vector<std::string>>& action_fields() {
+  static const std::map<std::string, std::vector<std::string>> fields = {
+      {"open", {"path"}},
+      {"set_levels", {"levels"}},
+      {"set_level", {"level"}},
+      {"select", {"vertex", "level"}},
+      {"move", {"delta"}},
+      {"set_color", {"color", "mode"}},
+      {"clear_color", {}},
+      {"set_weight", {"from", "to", "d"}},
+      {"undo", {}},
+      {"redo", {}},
+      {"save", {"path"}},
+      {"screenshot", {"path", "width", "height", "view", "overlays"}},
+      {"show", {"surface", "wireframe", "folds", "weights"}},
+      {"fit", {}},
+      {"zoom", {"factor", "at"}},
+      {"pan", {"delta"}},
+      {"wait", {"frames"}},
+      {"expect", {"error_contains", "no_error", "dirty", "edits", "selected", "level", "levels", "problems"}},
+      {"quit", {"discard"}},
+  };
+  return fields;
+}
+
+}  // namespace
+
+const std::vector<std::string>& script_action_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [k, v] : action_fields()) n.push_back(k);
+    return n;
+  }();
+  return names;
+}
+
+std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ParseError(name, 0, std::string("not valid JSON: ") + e.what());
+  }
+  if (!root.is_array()) throw ParseError(name, 0, "a script is a JSON array of actions");
+  std::vector<ScriptAction> out;
+  for (size_t i = 0; i < root.size(); ++i) {
+    const std::string where = "action " + std::to_string(i);
+    const auto& a = root[i];
+    if (!a.is_object() || !a.contains("action") || !a["action"].is_string())
+      throw ParseError(name, 0, where + ": expected an object with an \"action\" string");
+    const std::string act = a["action"].get<std::string>();
+    auto it = action_fields().find(act);
+    if (it == action_fields().end()) {
+      std::string list;
+      for (const auto& n : script_action_names()) list += (list.empty() ? "" : ", ") + n;
+      throw ParseError(name, 0, where + ": unknown action \"" + act + "\" (known: " + list + ")");
+    }
+    for (auto f = a.begin(); f != a.end(); ++f) {
+      if (f.key() == "action") continue;
+      if (std::find(it->second.begin(), it->second.end(), f.key()) == it->second.end())
+        throw ParseError(name, 0, where + " (" + act + "): unknown field \"" + f.key() + "\"");
+    }
+    out.push_back({act, a, static_cast<int>(i)});
+  }
+  return out;
+}
+
+std::vector<ScriptAction> read_script(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path.string() + ": cannot open the script");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_script(text, path.string());
+}
+
+}  // namespace surf2d::viewer

@@ -1,0 +1,34 @@
+#pragma once
+// --script FILE: a JSON list of actions run in order, one per frame, for
+// tests and demos (docs/edits.md lists every action and its fields):
+//   [{"action": "open", "path": "examples/x.gmesh.json"},
+//    {"action": "set_level", "level": 2}, {"action": "select", "vertex": 17},
+//    {"action": "move", "delta": [0.5, 0]}, {"action": "set_color", "color": "#ff8000", "mode": "pin"},
+//    {"action": "set_weight", "from": 0, "to": 1, "d": 1.2}, {"action": "undo"}, {"action": "redo"},
+//    {"action": "save", "path": "out.gmesh.json"}, {"action": "screenshot", "path": "shot.png"},
+//    {"action": "expect", "error_contains": "..."}, {"action": "quit"}]
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace surf2d::viewer {
+
+struct ScriptAction {
+  std::string name;       ///< the "action" field
+  nlohmann::json args;    ///< the whole object
+  int index = 0;          ///< position in the file, for messages
+};
+
+/// Every action name a script may use.
+const std::vector<std::string>& script_action_names();
+
+/// Reads and checks a script: a JSON array of objects with a known "action"
+/// and only that action's fields. Throws ParseError naming the file and the
+/// action index.
+std::vector<ScriptAction> read_script(const std::filesystem::path& path);
+/// Same, from text.
+std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name);
+
+}  // namespace surf2d::viewer
