@@ -36,7 +36,7 @@ CommandRegistration reg{{
       sub.allow_extras();
       sub.prefix_command();  // everything after the file goes to surf2d-view untouched
       CLI::App* app = &sub;
-      return [file, app] {
+      return [file, app]() -> int {
         const std::filesystem::path viewer = find_viewer();
         std::vector<std::string> args{viewer.string()};
         if (!file->empty()) args.push_back(*file);

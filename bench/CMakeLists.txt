@@ -3,7 +3,6 @@
 # Each peer lives in its own .cpp (they compile slowly); our parts are built
 # only when the module targets they need exist.
 find_package(CGAL QUIET)
-find_package(GMP QUIET)
 
 # Mesh generation and the timing harness (only halfedge/mesh.h, header-only use).
 add_library(surf2d_bench_common STATIC meshes.cpp)

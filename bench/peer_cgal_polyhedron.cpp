@@ -16,7 +16,7 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using Polyhedron = CGAL::Polyhedron_3<Kernel>;
 }  // namespace
 
-Run cgal_polyhedron_catmull_clark(const Mesh& control, int levels) {
+Run cgal_polyhedron_catmull_clark(const Mesh& control, int levels, std::vector<Vec2>* positions_out) {
   std::vector<Kernel::Point_3> points;
   points.reserve(control.num_vertices());
   for (const Vec2& p : control.positions) points.emplace_back(p.x, p.y, 0.0);
@@ -32,6 +32,11 @@ Run cgal_polyhedron_catmull_clark(const Mesh& control, int levels) {
   });
   r.faces_out = static_cast<std::int64_t>(poly.size_of_facets());
   r.vertices_out = static_cast<std::int64_t>(poly.size_of_vertices());
+  if (positions_out) {
+    positions_out->clear();
+    for (auto v = poly.vertices_begin(); v != poly.vertices_end(); ++v)
+      positions_out->push_back({v->point().x(), v->point().y()});
+  }
   return r;
 }
 

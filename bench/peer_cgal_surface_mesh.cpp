@@ -15,7 +15,7 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 }  // namespace
 
-Run cgal_surface_mesh_catmull_clark(const Mesh& control, int levels) {
+Run cgal_surface_mesh_catmull_clark(const Mesh& control, int levels, std::vector<Vec2>* positions_out) {
   SurfaceMesh sm;
   sm.reserve(control.num_vertices(), control.num_vertices() + control.num_faces(), control.num_faces());
   std::vector<SurfaceMesh::Vertex_index> vi(control.num_vertices());
@@ -33,6 +33,10 @@ Run cgal_surface_mesh_catmull_clark(const Mesh& control, int levels) {
   });
   r.faces_out = static_cast<std::int64_t>(sm.number_of_faces());
   r.vertices_out = static_cast<std::int64_t>(sm.number_of_vertices());
+  if (positions_out) {
+    positions_out->clear();
+    for (auto v : sm.vertices()) positions_out->push_back({sm.point(v).x(), sm.point(v).y()});
+  }
   return r;
 }
 

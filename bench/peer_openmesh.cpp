@@ -19,7 +19,7 @@ using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 
 }  // namespace
 
-Run openmesh_catmull_clark(const Mesh& control, int levels) {
+Run openmesh_catmull_clark(const Mesh& control, int levels, std::vector<Vec2>* positions_out) {
   PolyMesh pm;
   pm.reserve(control.num_vertices(), control.num_vertices() + control.num_faces(), control.num_faces());
   std::vector<PolyMesh::VertexHandle> vh(control.num_vertices());
@@ -36,6 +36,10 @@ Run openmesh_catmull_clark(const Mesh& control, int levels) {
   Run r = timed([&] { cc(pm, static_cast<size_t>(levels)); });
   r.faces_out = static_cast<std::int64_t>(pm.n_faces());
   r.vertices_out = static_cast<std::int64_t>(pm.n_vertices());
+  if (positions_out) {
+    positions_out->clear();
+    for (auto v : pm.vertices()) positions_out->push_back({pm.point(v)[0], pm.point(v)[1]});
+  }
   return r;
 }
 

@@ -16,7 +16,6 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr int kBandRows = 32;    // rows per seeding band
-constexpr int kColBlock = 16;    // columns per block in the column pass (one cache line of floats)
 
 // A segment in pixel coordinates (pixel centres at integers), ready for fast distances.
 struct PixelSegment {
@@ -54,8 +53,9 @@ void check_grid(const Grid& grid, const char* fn) {
 
 // 1-D lower envelope of parabolas (Felzenszwalb & Huttenlocher) over f[0..n)
 // (f == inf entries are skipped): out_lab[q] = lab[argmin_p (q - p)^2 + f[p]].
-// v, z: scratch of size n and n + 1. O(n).
-void envelope_1d(const float* f, const std::int32_t* lab, int n, std::int32_t* out_lab, int* v, float* z) {
+// v, z: scratch of size n and n + 1; half_inv[d] = 1 / (2 d). O(n).
+void envelope_1d(const float* f, const std::int32_t* lab, int n, std::int32_t* out_lab, int* v, float* z,
+                 const float* half_inv) {
   int k = -1;
   for (int q = 0; q < n; ++q) {
     const float fq = f[q];
@@ -71,7 +71,7 @@ void envelope_1d(const float* f, const std::int32_t* lab, int n, std::int32_t* o
     float s;
     for (;;) {  // z[0] = -inf stops the loop at k == 0
       const int vk = v[k];
-      s = (fqq - (f[vk] + float(vk) * float(vk))) / float(2 * (q - vk));
+      s = (fqq - (f[vk] + float(vk) * float(vk))) * half_inv[q - vk];
       if (s > z[k]) break;
       --k;
     }
@@ -171,9 +171,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
     ps[s] = {float(ax), float(ay), float(dx), float(dy), l2 > 0 ? float(1.0 / l2) : 0.f};
   }
 
-  // 1. Per band of kBandRows rows (parallel; the band stays in cache): seed the
-  // band from the segments overlapping it, then per row the squared distance
-  // to the nearest seed in the row (two sweeps) and that seed's label.
+  // Segments bucketed by band of kBandRows rows.
   const float r = float(options.seed_radius), r2 = r * r;
   const int nbands = (H + kBandRows - 1) / kBandRows;
   std::vector<std::vector<int>> bucket(nbands);
@@ -185,13 +183,19 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
     const int b0 = std::max(0, int(std::floor(y0)) / kBandRows), b1 = std::min(nbands - 1, int(std::ceil(y1)) / kBandRows);
     for (int b = b0; b <= b1; ++b) bucket[b].push_back(int(s));
   }
+
+  // Per band and column: the top-most and bottom-most seed row (-1: none) and label.
+  std::vector<std::int32_t> top_row(std::size_t(nbands) * W), top_lab(std::size_t(nbands) * W);
+  std::vector<std::int32_t> bot_row(std::size_t(nbands) * W), bot_lab(std::size_t(nbands) * W);
+
+  // 1. Seeding, parallel over bands: seed labels (or -1) into `lab`.
   for_range(par, nbands, 1, [&](int bb0, int bb1) {
-    std::vector<float> sd(std::size_t(kBandRows) * W);
-    std::vector<std::int32_t> sl(std::size_t(kBandRows) * W);
+    std::vector<float> sd;
     for (int b = bb0; b < bb1; ++b) {
       const int jb0 = b * kBandRows, jb1 = std::min(H, jb0 + kBandRows);
-      std::fill(sd.begin(), sd.end(), kInf);
-      std::fill(sl.begin(), sl.end(), -1);
+      sd.assign(std::size_t(jb1 - jb0) * W, kInf);
+      std::int32_t* sl = lab.data() + std::size_t(jb0) * W;
+      std::fill(sl, sl + std::size_t(jb1 - jb0) * W, -1);
       for (int s : bucket[b]) {
         const PixelSegment& q = ps[s];
         const float ylo = std::min(q.ay, q.ay + q.dy) - r, yhi = std::max(q.ay, q.ay + q.dy) + r;
@@ -212,7 +216,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
           }
           const int i0 = std::max(0, int(std::ceil(xlo - r))), i1 = std::min(W - 1, int(std::floor(xhi + r)));
           float* drow = sd.data() + std::size_t(j - jb0) * W;
-          std::int32_t* lrow = sl.data() + std::size_t(j - jb0) * W;
+          std::int32_t* lrow = sl + std::size_t(j - jb0) * W;
           for (int i = i0; i <= i1; ++i) {
             const float d2 = pixel_distance2(q, float(i), float(j));
             if (d2 <= r2 && d2 < drow[i]) {  // strict: the smaller index wins ties (buckets are in index order)
@@ -222,64 +226,117 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
           }
         }
       }
+      std::int32_t *tr = top_row.data() + std::size_t(b) * W, *tl = top_lab.data() + std::size_t(b) * W;
+      std::int32_t *br = bot_row.data() + std::size_t(b) * W, *bl = bot_lab.data() + std::size_t(b) * W;
+      std::fill(tr, tr + W, -1);
+      std::fill(br, br + W, -1);
+      std::fill(tl, tl + W, -1);
+      std::fill(bl, bl + W, -1);
+      for (int j = jb1 - 1; j >= jb0; --j) {
+        const std::int32_t* lrow = sl + std::size_t(j - jb0) * W;
+        for (int i = 0; i < W; ++i)
+          if (lrow[i] >= 0) { tr[i] = j; tl[i] = lrow[i]; }
+      }
       for (int j = jb0; j < jb1; ++j) {
-        const std::int32_t* seeds = sl.data() + std::size_t(j - jb0) * W;
-        float* drow = dist.data() + std::size_t(j) * W;
-        std::int32_t* lrow = lab.data() + std::size_t(j) * W;
-        int last = -(1 << 28);
-        std::int32_t last_label = -1;
-        for (int i = 0; i < W; ++i) {
-          if (seeds[i] >= 0) { last = i; last_label = seeds[i]; }
-          const float d = float(i - last);
-          drow[i] = last_label >= 0 ? d * d : kInf;
-          lrow[i] = last_label;
-        }
-        int next = 1 << 29;
-        std::int32_t next_label = -1;
-        for (int i = W - 1; i >= 0; --i) {
-          if (seeds[i] >= 0) { next = i; next_label = seeds[i]; }
-          const float d = float(next - i);
-          if (next_label >= 0 && d * d < drow[i]) {
-            drow[i] = d * d;
-            lrow[i] = next_label;
-          }
-        }
+        const std::int32_t* lrow = sl + std::size_t(j - jb0) * W;
+        for (int i = 0; i < W; ++i)
+          if (lrow[i] >= 0) { br[i] = j; bl[i] = lrow[i]; }
       }
     }
   });
 
-  // 2b. Columns, in blocks of kColBlock: gather, lower envelope, exact distance, scatter.
-  const int nblocks = (W + kColBlock - 1) / kColBlock;
+  // 2. Carries: per band and column, the nearest seed above the band (row, label)
+  // and below it. O(nbands * W).
+  std::vector<std::int32_t> above_row(std::size_t(nbands) * W), above_lab(std::size_t(nbands) * W);
+  std::vector<std::int32_t> below_row(std::size_t(nbands) * W), below_lab(std::size_t(nbands) * W);
+  for_range(par, W, 256, [&](int x0, int x1) {
+    for (int i = x0; i < x1; ++i) {
+      std::int32_t row = -1, l = -1;
+      for (int b = 0; b < nbands; ++b) {
+        above_row[std::size_t(b) * W + i] = row;
+        above_lab[std::size_t(b) * W + i] = l;
+        if (bot_row[std::size_t(b) * W + i] >= 0) { row = bot_row[std::size_t(b) * W + i]; l = bot_lab[std::size_t(b) * W + i]; }
+      }
+      row = -1;
+      l = -1;
+      for (int b = nbands - 1; b >= 0; --b) {
+        below_row[std::size_t(b) * W + i] = row;
+        below_lab[std::size_t(b) * W + i] = l;
+        if (top_row[std::size_t(b) * W + i] >= 0) { row = top_row[std::size_t(b) * W + i]; l = top_lab[std::size_t(b) * W + i]; }
+      }
+    }
+  });
+
+  // 3. Per band (parallel): vertical nearest seed per column (down and up
+  // sweeps, started from the carries), then per row the lower envelope of
+  // parabolas along x and the exact distance to the winning label's segment.
   const float pix = float(grid.pixel);
   const PixelSegment* psd = ps.data();
-  float* const dd = dist.data();
-  std::int32_t* const ld = lab.data();
-  for_range(par, nblocks, 1, [&, psd, dd, ld](int b0, int b1) {
-    std::vector<float> f(std::size_t(kColBlock) * H);
-    std::vector<std::int32_t> fl(std::size_t(kColBlock) * H), gl(std::size_t(kColBlock) * H);
-    std::vector<int> v(H);
-    std::vector<float> z(H + 1);
-    for (int b = b0; b < b1; ++b) {
-      const int x0 = b * kColBlock, nc = std::min(kColBlock, W - x0);
-      for (int j = 0; j < H; ++j) {
-        const float* drow = dd + std::size_t(j) * W + x0;
-        const std::int32_t* lrow = ld + std::size_t(j) * W + x0;
-        for (int c = 0; c < nc; ++c) {
-          f[std::size_t(c) * H + j] = drow[c];
-          fl[std::size_t(c) * H + j] = lrow[c];
+  std::vector<float> half_inv(W + 1, 0.f);
+  for (int d = 1; d <= W; ++d) half_inv[d] = 1.f / float(2 * d);
+  for_range(par, nbands, 1, [&, psd](int bb0, int bb1) {
+    std::vector<float> g(std::size_t(kBandRows) * W);
+    std::vector<std::int32_t> gl(std::size_t(kBandRows) * W), out(W);
+    std::vector<std::int32_t> last(W), last_l(W);
+    std::vector<int> v(W);
+    std::vector<float> z(W + 1);
+    for (int b = bb0; b < bb1; ++b) {
+      const int jb0 = b * kBandRows, jb1 = std::min(H, jb0 + kBandRows);
+      const std::int32_t* seeds = lab.data() + std::size_t(jb0) * W;
+      // Down sweep.
+      std::copy(above_row.begin() + std::size_t(b) * W, above_row.begin() + std::size_t(b + 1) * W, last.begin());
+      std::copy(above_lab.begin() + std::size_t(b) * W, above_lab.begin() + std::size_t(b + 1) * W, last_l.begin());
+      for (int j = jb0; j < jb1; ++j) {
+        const std::int32_t* srow = seeds + std::size_t(j - jb0) * W;
+        float* grow = g.data() + std::size_t(j - jb0) * W;
+        std::int32_t* lrow = gl.data() + std::size_t(j - jb0) * W;
+        for (int i = 0; i < W; ++i) {
+          const std::int32_t sv = srow[i];
+          last[i] = sv >= 0 ? j : last[i];
+          last_l[i] = sv >= 0 ? sv : last_l[i];
+          const float d = float(j - last[i]);
+          grow[i] = last_l[i] >= 0 ? d * d : kInf;
+          lrow[i] = last_l[i];
         }
       }
-      for (int c = 0; c < nc; ++c)
-        envelope_1d(f.data() + std::size_t(c) * H, fl.data() + std::size_t(c) * H, H,
-                    gl.data() + std::size_t(c) * H, v.data(), z.data());
-      for (int j = 0; j < H; ++j) {
-        float* drow = dd + std::size_t(j) * W + x0;
-        std::int32_t* lrow = ld + std::size_t(j) * W + x0;
-        const std::int32_t* glj = gl.data() + j;
-        for (int c = 0; c < nc; ++c) {
-          const std::int32_t l = glj[std::size_t(c) * H];
-          lrow[c] = l;
-          drow[c] = l < 0 ? kInf : std::sqrt(pixel_distance2(psd[l], float(x0 + c), float(j))) * pix;
+      // Up sweep.
+      std::copy(below_row.begin() + std::size_t(b) * W, below_row.begin() + std::size_t(b + 1) * W, last.begin());
+      std::copy(below_lab.begin() + std::size_t(b) * W, below_lab.begin() + std::size_t(b + 1) * W, last_l.begin());
+      for (int j = jb1 - 1; j >= jb0; --j) {
+        const std::int32_t* srow = seeds + std::size_t(j - jb0) * W;
+        float* grow = g.data() + std::size_t(j - jb0) * W;
+        std::int32_t* lrow = gl.data() + std::size_t(j - jb0) * W;
+        for (int i = 0; i < W; ++i) {
+          const std::int32_t sv = srow[i];
+          last[i] = sv >= 0 ? j : last[i];
+          last_l[i] = sv >= 0 ? sv : last_l[i];
+          const float d = float(last[i] - j);
+          const bool better = last_l[i] >= 0 && d * d < grow[i];
+          grow[i] = better ? d * d : grow[i];
+          lrow[i] = better ? last_l[i] : lrow[i];
+        }
+      }
+      // Rows: envelope along x, exact distance.
+      for (int j = jb0; j < jb1; ++j) {
+        envelope_1d(g.data() + std::size_t(j - jb0) * W, gl.data() + std::size_t(j - jb0) * W, W, out.data(), v.data(),
+                    z.data(), half_inv.data());
+        float* drow = dist.data() + std::size_t(j) * W;
+        std::int32_t* lrow = lab.data() + std::size_t(j) * W;
+        const float y = float(j);
+        std::int32_t prev = -1;
+        PixelSegment q{0, 0, 0, 0, 0};
+        for (int i = 0; i < W; ++i) {
+          const std::int32_t l = out[i];
+          lrow[i] = l;
+          if (l < 0) {
+            drow[i] = kInf;
+            continue;
+          }
+          if (l != prev) {  // runs of one label are common: keep its segment in registers
+            q = psd[l];
+            prev = l;
+          }
+          drow[i] = std::sqrt(pixel_distance2(q, float(i), y)) * pix;
         }
       }
     }

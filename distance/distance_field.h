@@ -3,13 +3,15 @@
 // raster grid (dissertation §4.2.1 "discrete distance transform", with the
 // nearest-feature index MATLAB's bwdist gives, Appendix A.1).
 //
-// Algorithm (O(W*H + seeding), TBB-parallel over rows, then column blocks):
+// Algorithm (O(W*H + seeding), TBB-parallel over bands of 32 rows, each band
+// processed while it is in cache):
 //  1. Seeding: every pixel centre within `seed_radius` pixels of a segment is
 //     a seed, labelled with its exact nearest segment (min over the segments
 //     within seed_radius).
-//  2. A labelled separable exact EDT of the seed set: per row the nearest seed
-//     (two linear sweeps), then per column the lower envelope of parabolas
-//     (Felzenszwalb & Huttenlocher 2012), carrying the seed's label.
+//  2. A labelled separable exact EDT of the seed set: per column the nearest
+//     seed (down and up sweeps, bands chained by per-band carries), then per
+//     row the lower envelope of parabolas (Felzenszwalb & Huttenlocher 2012),
+//     carrying the seed's label.
 //  3. Each pixel stores the exact Euclidean distance from its centre to the
 //     segment of its label.
 //

@@ -88,7 +88,9 @@ class VoronoiDiagram {
   const std::vector<VoronoiEdge>& edges() const;
   const std::vector<VoronoiVertex>& vertices() const;
 
-  /// Dense piece ids: piece_id(curve, piece) in [0, piece_count()); throws ArgumentError if unknown.
+  /// Dense piece ids: piece_id(curve, piece) in [0, piece_count()), numbered in
+  /// order of first appearance of (curve, piece) in the segment vector; throws
+  /// ArgumentError if unknown.
   int piece_id(int curve, int piece) const;
   int piece_count() const;
   /// Dense piece id of segments()[s].

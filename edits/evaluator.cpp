@@ -148,6 +148,8 @@ void EditEvaluator::apply_level_colors(int k) {
 
 void EditEvaluator::update(int position_from, int color_from) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (position_from >= 0) limit_positions_valid_ = false;
+  if (color_from >= 0) limit_colors_valid_ = false;
   if (position_from >= 0)
     for (int k = position_from; k <= options_.levels; ++k) apply_level_positions(k);
   if (color_from >= 0)
@@ -182,12 +184,27 @@ RefinedMesh EditEvaluator::level_mesh(int k) const {
 }
 
 RefinedMesh EditEvaluator::result() const {
-  RefinedMesh m = level_mesh(options_.levels);
-  if (options_.limit) {
-    const int n = options_.levels;
-    refiner_->limit(n, Channel::Position, flat(positions_[n]), flat(m.positions), 2);
-    refiner_->limit(n, Channel::Colour, flat(colors_[n]), flat(m.colors), 3);
+  const int n = options_.levels;
+  if (!options_.limit) return level_mesh(n);
+  if (!limit_positions_valid_) {
+    limit_positions_.resize(positions_[n].size());
+    refiner_->limit(n, Channel::Position, flat(positions_[n]), flat(limit_positions_), 2);
+    limit_positions_valid_ = true;
   }
+  if (!limit_colors_valid_) {
+    limit_colors_.resize(colors_[n].size());
+    refiner_->limit(n, Channel::Colour, flat(colors_[n]), flat(limit_colors_), 3);
+    limit_colors_valid_ = true;
+  }
+  const Level& L = topology(n);
+  RefinedMesh m;
+  m.space = control_.space;
+  m.level = n;
+  m.num_control_vertices = control_.num_vertices();
+  m.positions = limit_positions_;
+  m.colors = limit_colors_;
+  m.face_offsets = L.face_offsets;
+  m.face_vertices = L.face_verts;
   return m;
 }
 

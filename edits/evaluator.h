@@ -62,7 +62,9 @@ class EditEvaluator {
 
   /// Level k as a RefinedMesh (positions, colours, faces).
   RefinedMesh level_mesh(int k) const;
-  /// The finest level; pushed to the limit surface when options().limit.
+  /// The finest level; pushed to the limit surface when options().limit
+  /// (the limit of each channel is cached and recomputed only after a change
+  /// of that channel).
   RefinedMesh result() const;
 
   /// Replaces the edit of (level, vertex) (empty: removes it) and updates.
@@ -94,6 +96,9 @@ class EditEvaluator {
   std::vector<std::vector<Vec2>> positions_;
   std::vector<std::vector<std::array<double, 3>>> colors_;
   Warnings problems_;
+  mutable std::vector<Vec2> limit_positions_;
+  mutable std::vector<std::array<double, 3>> limit_colors_;
+  mutable bool limit_positions_valid_ = false, limit_colors_valid_ = false;
   std::set<std::pair<int, int>> skipped_;
   UpdateStats stats_;
 };

@@ -1,5 +1,6 @@
 #include "gradmesh/folds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -115,17 +116,74 @@ int locate_control_face(const Mesh& control, Vec2 p) {
   return nearest;
 }
 
-std::string fold_warning(const RefinedMesh& m, const std::vector<int>& folds, const Mesh* control, int max_named) {
+std::vector<int> control_faces_of(const Mesh& control, Scheme scheme, const RefinedMesh& refined) {
+  const int levels = refined.level;
+  const int nf = control.num_faces();
+  if (levels < 0) return {};
+  // Descendant count of an n-gon after `levels` steps.
+  auto descendants = [&](long long n) -> long long {
+    if (levels == 0) return 1;
+    if (scheme == Scheme::Ternary) {
+      if (levels == 1) return 2 * n + 1;
+      long long d = 9 * n;  // n quads from the centre n-gon + 4 * 2n from the quads
+      for (int k = 2; k < levels && d < (1LL << 40); ++k) d *= 4;
+      return d;
+    }
+    long long d = n;
+    for (int k = 1; k < levels && d < (1LL << 40); ++k) d *= 4;
+    return d;
+  };
+  long long total = 0;
+  std::vector<long long> start(nf + 1, 0);
+  for (int f = 0; f < nf; ++f) {
+    total += descendants(control.face_size(f));
+    start[f + 1] = total;
+  }
+  if (total != refined.num_faces()) return {};
+  std::vector<int> out(refined.num_faces());
+  for (int f = 0; f < nf; ++f)
+    for (long long r = start[f]; r < start[f + 1]; ++r) out[r] = f;
+  return out;
+}
+
+std::vector<int> folded_control_faces(const Mesh& control, Scheme scheme, const RefinedMesh& refined,
+                                      const std::vector<int>& folds) {
+  const std::vector<int> owner = control_faces_of(control, scheme, refined);
+  if (owner.empty()) return {};
+  std::vector<int> out;
+  for (int f : folds)
+    if (f >= 0 && f < static_cast<int>(owner.size())) out.push_back(owner[f]);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::string fold_warning(const RefinedMesh& m, const std::vector<int>& folds, const Mesh* control, int max_named,
+                         Scheme scheme) {
   if (folds.empty()) return {};
+  std::vector<int> owner;
+  if (control) owner = control_faces_of(*control, scheme, m);
   std::ostringstream s;
   s.precision(6);
   s << folds.size() << " of " << m.num_faces() << " refined faces (level " << m.level
-    << ") fold over (orientation opposite to the rest of the mesh, or degenerate): ";
+    << ") fold over (orientation opposite to the rest of the mesh, or degenerate)";
+  if (!owner.empty()) {
+    const std::vector<int> cf = folded_control_faces(*control, scheme, m, folds);
+    s << " in " << cf.size() << " control face" << (cf.size() == 1 ? "" : "s");
+  }
+  s << ": ";
   const int named = std::min<int>(static_cast<int>(folds.size()), std::max(0, max_named));
   for (int i = 0; i < named; ++i) {
+    if (folds[i] < 0 || folds[i] >= m.num_faces()) {
+      s << (i ? ", " : "") << "face " << folds[i] << " (out of range)";
+      continue;
+    }
     const Vec2 c = face_centroid(m, folds[i]);
     s << (i ? ", " : "") << "face " << folds[i] << " at (" << c.x << ", " << c.y << ")";
-    if (control && control->num_faces() > 0) s << " in control face " << locate_control_face(*control, c);
+    if (!owner.empty())
+      s << " in control face " << owner[folds[i]];
+    else if (control && control->num_faces() > 0)
+      s << " near control face " << locate_control_face(*control, c);
   }
   if (static_cast<int>(folds.size()) > named) s << ", ...";
   s << ". The picture shows the later face on top; move control points so each face's centroid lies inside "

@@ -23,16 +23,32 @@ int majority_orientation(const RefinedMesh& mesh);
 /// such faces are reported as folded.
 std::vector<int> detect_folds(const RefinedMesh& mesh);
 
-/// Centroid (vertex average) of refined face f.
+/// Centroid (vertex average) of refined face f (0 <= f < num_faces; vertex
+/// indices out of range are skipped).
 Vec2 face_centroid(const RefinedMesh& mesh, int f);
 
-/// One warning line: "N of M refined faces (level L) fold over: face F at
-/// (x, y) [in control face C], ..." naming the first `max_named` faces. When
-/// `control` is given each named face is attributed to the control face whose
-/// polygon contains its centroid (or the nearest one). Empty string when
-/// `folds` is empty.
-std::string fold_warning(const RefinedMesh& mesh, const std::vector<int>& folds,
-                         const Mesh* control = nullptr, int max_named = 5);
+/// The control face each refined face descends from, per refined face; empty
+/// when `refined` does not have the face count `levels` steps of `scheme`
+/// give `control` (then the numbering cannot be trusted). Relies on
+/// subdivide's numbering (subdivide/refine_ternary.h, refine_quad.h): the
+/// children of a face form a contiguous block, blocks in parent order, with
+/// 2n+1 children of an n-gon in the ternary step and n in a quad split.
+/// O(control faces + refined faces).
+std::vector<int> control_faces_of(const Mesh& control, Scheme scheme, const RefinedMesh& refined);
+
+/// Control faces (ascending, unique) that the refined faces `folds` descend
+/// from; empty when control_faces_of() is.
+std::vector<int> folded_control_faces(const Mesh& control, Scheme scheme, const RefinedMesh& refined,
+                                      const std::vector<int>& folds);
+
+/// One warning line: "N of M refined faces (level L) fold over ...: face F at
+/// (x, y) in control face C, ..." naming the first `max_named` faces. When
+/// `control` is given each named face is attributed to its control face:
+/// exactly through control_faces_of(*control, scheme, mesh) when that works,
+/// else "near control face C" (the face whose polygon contains the centroid,
+/// or the nearest one). Empty string when `folds` is empty.
+std::string fold_warning(const RefinedMesh& mesh, const std::vector<int>& folds, const Mesh* control = nullptr,
+                         int max_named = 5, Scheme scheme = Scheme::Ternary);
 
 /// Index of the control face whose polygon contains p (even-odd test), else
 /// the face with the nearest edge; -1 for a mesh without faces.

@@ -24,13 +24,6 @@
 #include "gradmesh/detail/triangulate.h"
 #include "halfedge/errors.h"
 
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
-#include <time.h>
-inline double gm_cpu() { timespec t; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); return t.tv_sec * 1e3 + t.tv_nsec * 1e-6; }
-#define TIMER_START double _t0 = gm_cpu(); static const bool _tm = std::getenv("GM_TIMING") != nullptr;
-#define TIMER(name) if (_tm) { double _t1 = gm_cpu(); std::fprintf(stderr, "%s %.2f ms\n", name, _t1 - _t0); _t0 = _t1; }
 namespace surf2d {
 namespace {
 
@@ -73,7 +66,7 @@ struct Tri {
   int face;
 };
 
-enum TriFlag : std::uint8_t { kBoundary = 1, kFolded = 2 };
+enum TriFlag : std::uint8_t { kBoundary = 1, kFolded = 2, kPositive = 4, kNegative = 8 };
 
 struct Segment {
   Vec2 a, b;      // pixel coordinates
@@ -112,7 +105,6 @@ void check_mesh(const RefinedMesh& m) {
 
 // Phase 1.
 Setup build(const RefinedMesh& m, const RasterOptions& o) {
-  TIMER_START;
   Setup s;
   const int nv = m.num_vertices(), nf = m.num_faces();
   const bool serial = o.serial;
@@ -128,13 +120,20 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
       vertex_ok[v] = finite(m.positions[v]) && std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
     }
   });
+  // Triangle count per face in parallel (0 when not drawn), then prefix sums.
+  for_range(serial, nf, 4096, [&](size_t fb, size_t fe) {
+    for (size_t f = fb; f < fe; ++f) {
+      const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+      bool ok = true;
+      for (int k = 0; k < n && ok; ++k) ok = vertex_ok[m.face_vertices[b + k]];
+      tri_start[f + 1] = ok ? detail::triangle_count(n) : 0;
+    }
+  });
   int extra = 0;
   for (int f = 0; f < nf; ++f) {
-    const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
-    bool ok = true;
-    for (int k = 0; k < n && ok; ++k) ok = vertex_ok[m.face_vertices[b + k]];
-    tri_start[f + 1] = tri_start[f] + (ok ? detail::triangle_count(n) : 0);
-    if (ok && n >= 5) centroid_id[f] = nv + extra++;
+    const int count = tri_start[f + 1];
+    if (count > 0 && m.face_offsets[f + 1] - m.face_offsets[f] >= 5) centroid_id[f] = nv + extra++;
+    tri_start[f + 1] = tri_start[f] + count;
   }
   s.pix.resize(nv + extra);
   s.color.resize(nv + extra);
@@ -145,7 +144,6 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
       for (int k = 0; k < 3; ++k) s.color[v][k] = static_cast<float>(m.colors[v][k]);
     }
   });
-  TIMER("  build:faces+verts");
   const int ntri = tri_start[nf];
   s.tris.resize(ntri);
   s.flags.assign(ntri, 0);
@@ -170,27 +168,20 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
         Tri& tri = s.tris[tri_start[f] + t];
         for (int k = 0; k < 3; ++k) tri.v[k] = slots[k] < 0 ? centroid_id[f] : fv[slots[k]];
         tri.face = static_cast<int>(f);
+        const double a2 = cross(s.pix[tri.v[1]] - s.pix[tri.v[0]], s.pix[tri.v[2]] - s.pix[tri.v[0]]);
+        s.flags[tri_start[f] + t] = a2 > 0 ? kPositive : a2 < 0 ? kNegative : 0;
       }
     }
   });
 
-  TIMER("  build:tris");
-  // Orientation of each triangle; the minority sign (and zero) is "folded".
-  std::vector<signed char> sign(ntri);
-  for_range(serial, ntri, 8192, [&](size_t b, size_t e) {
-    for (size_t t = b; t < e; ++t) {
-      const Tri& tr = s.tris[t];
-      const double a2 = cross(s.pix[tr.v[1]] - s.pix[tr.v[0]], s.pix[tr.v[2]] - s.pix[tr.v[0]]);
-      sign[t] = a2 > 0 ? 1 : a2 < 0 ? -1 : 0;
-    }
-  });
+  // Orientation of each triangle (kPositive / kNegative flags, set above);
+  // the minority sign (and zero) is "folded".
   long long balance = 0;
-  for (signed char g : sign) balance += g;
-  const signed char majority = balance >= 0 ? 1 : -1;
+  for (std::uint8_t g : s.flags) balance += (g & kPositive) ? 1 : (g & kNegative) ? -1 : 0;
+  const std::uint8_t majority = balance >= 0 ? kPositive : kNegative;
   for (int t = 0; t < ntri; ++t)
-    if (sign[t] != majority) s.flags[t] |= kFolded;
+    if (!(s.flags[t] & majority)) s.flags[t] |= kFolded;
 
-  TIMER("  build:signs");
   // Boundary edges: directed edges a->b of drawn faces whose count exceeds
   // that of b->a (found through a CSR of each vertex's outgoing edges).
   std::vector<int> out_start(nv + 1, 0);
@@ -208,7 +199,6 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
       for (int k = 0; k < n; ++k) out_to[cursor[m.face_vertices[b + k]]++] = m.face_vertices[b + (k + 1) % n];
     }
   }
-  TIMER("  build:csr");
   // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
   std::vector<std::vector<Segment>> chunk_segments;
   const size_t chunk = 16384;
@@ -233,7 +223,6 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
     }
   });
   for (auto& cs : chunk_segments) s.segments.insert(s.segments.end(), cs.begin(), cs.end());
-  TIMER("  build:boundary");
   return s;
 }
 
@@ -510,9 +499,11 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
     if (c0 > c1 || r0 > r1) continue;
     const double area2 = cross(b - a, c - a);
     if (!(area2 != 0)) continue;
-    const double sg = area2 > 0 ? 1.0 : -1.0;
-    // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c).
-    const Edge e0 = make_edge(s, t.v[1], t.v[2]), e1 = make_edge(s, t.v[2], t.v[0]), e2 = make_edge(s, t.v[0], t.v[1]);
+    // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c),
+    // negated for clockwise triangles (exact, so shared edges stay consistent).
+    Edge e0 = make_edge(s, t.v[1], t.v[2]), e1 = make_edge(s, t.v[2], t.v[0]), e2 = make_edge(s, t.v[0], t.v[1]);
+    if (area2 < 0)
+      for (Edge* e : {&e0, &e1, &e2}) e->a = -e->a, e->b = -e->b, e->c = -e->c;
     const float* ca = s.color[t.v[0]].data();
     const float* cb = s.color[t.v[1]].data();
     const float* cc = s.color[t.v[2]].data();
@@ -521,7 +512,7 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
       const double b0 = e0.b * y + e0.c, b1 = e1.b * y + e1.c, b2 = e2.b * y + e2.c;
       for (int cx = c0; cx <= c1; ++cx) {
         const double x = cx + 0.5;
-        const double w0 = sg * (e0.a * x + b0), w1 = sg * (e1.a * x + b1), w2 = sg * (e2.a * x + b2);
+        const double w0 = e0.a * x + b0, w1 = e1.a * x + b1, w2 = e2.a * x + b2;
         if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         const double sum = w0 + w1 + w2;
         if (!(sum > 0)) continue;
@@ -549,7 +540,7 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
     for (int pass = 0; pass < 2 && missing > 0; ++pass) {
       for (int li = 0; li < count; ++li) {
         const int ti = list[li];
-        if (pass == 0 && !s.flags[ti]) continue;
+        if (pass == 0 && !(s.flags[ti] & (kBoundary | kFolded))) continue;
         const Tri& t = s.tris[ti];
         const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
         const double reach = pass == 0 ? 0.7072 : kInf;
@@ -596,16 +587,11 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
 }
 
 Image rasterize_impl(const RefinedMesh& mesh, const RasterOptions& o) {
-  TIMER_START;
   const Setup s = build(mesh, o);
-  TIMER("build");
   const std::vector<float> alpha = coverage(s, o);
-  TIMER("coverage");
   const Bins bins = bin_triangles(s, o);
-  TIMER("bin");
   const detail::SrgbEncoder enc(mesh.space);
   Image img(o.width, o.height);
-  TIMER("alloc");
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
   for_range(o.serial, ntiles, 1, [&](size_t b, size_t e) {
     std::vector<int> owner;
@@ -613,7 +599,6 @@ Image rasterize_impl(const RefinedMesh& mesh, const RasterOptions& o) {
     std::vector<double> best;
     for (size_t t = b; t < e; ++t) shade_tile(s, bins, alpha, enc, o, static_cast<int>(t), img, owner, col, best);
   });
-  TIMER("shade");
   return img;
 }
 

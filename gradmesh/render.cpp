@@ -102,7 +102,7 @@ Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) {
     img = rasterize(refined, rs);
     if (warnings) {
       const std::vector<int> folds = detect_folds(refined);
-      if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh));
+      if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, o.scheme));
     }
   };
   if (o.threads > 0 && !o.serial) {

@@ -31,9 +31,10 @@ struct ImageSize {
 };
 
 /// `box` grown by `margin` times its width (height) on the left and right
-/// (top and bottom). A zero-width or zero-height box is grown by `margin`
-/// times the other extent (or by 1 when both are zero) so the view is never
-/// empty. Throws ArgumentError for an empty or non-finite box.
+/// (top and bottom). A zero-width or zero-height box is grown by
+/// max(margin, 0.05) times the other extent (or by 1 when both are zero) so
+/// the view is never empty. Throws ArgumentError for an empty or non-finite
+/// box or a negative margin.
 View view_of_box(const Box2& box, double margin = 0.05);
 /// Bounding box of the control points plus a 5 % margin on each side.
 /// Throws ArgumentError for a mesh without vertices.

@@ -24,6 +24,7 @@ FileFormat format_from_path(const std::filesystem::path& path) {
 }
 
 Mesh parse_mesh_string(std::string_view contents, FileFormat format, const std::string& name, Warnings* warnings) {
+  if (contents.substr(0, 3) == "\xEF\xBB\xBF") contents.remove_prefix(3);  // UTF-8 byte order mark
   if (detail::is_blank(contents)) throw ParseError(name, 0, "the file is empty");
   Mesh mesh;
   switch (format) {

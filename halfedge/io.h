@@ -3,7 +3,10 @@
 // an index out of range, NaN or inf, an empty file or a truncated binary PLY
 // throws ParseError with FILE:LINE. read_mesh() also validates the mesh.
 // Writers are atomic: they write a temporary file beside the target and rename
-// it, so a failed save never damages the previous version.
+// it, so a failed save never damages the previous version. The formats, what
+// each one carries and how colours are detected: docs/format.md. Round trips
+// are exact (positions, colours bit-identical; weights, sharpness and colour
+// space in the native JSON only).
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -33,7 +36,9 @@ Mesh parse_mesh_string(std::string_view contents, FileFormat format, const std::
 /// parse_mesh() then validate(); warnings (e.g. dropped unused vertices) are
 /// appended to *warnings when given.
 Mesh read_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr);
-/// Writes atomically in the format given by the file name.
+/// Writes atomically in the format given by the file name. Throws
+/// ArgumentError for non-finite positions, colours or weights, or NaN sharpness;
+/// IoError (naming the path and the reason) when the file cannot be written.
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options = {});
 /// The bytes write_mesh() would write.
 std::string format_mesh(const Mesh& mesh, FileFormat format, const WriteOptions& options = {});

@@ -173,6 +173,8 @@ Mesh parse_ply(std::string_view text, const std::string& file, Warnings* warning
       if (tok.size() != 3) throw ParseError(file, ln, "expected 'element <name> <count>'");
       const auto count = parse_integer(tok[2]);
       if (!count || *count < 0) throw ParseError(file, ln, "malformed element count " + quoted(tok[2]));
+      for (const Element& e : elements)
+        if (e.name == tok[1]) throw ParseError(file, ln, "element " + quoted(tok[1]) + " is declared twice");
       elements.push_back({std::string(tok[1]), *count, {}, ln});
     } else if (tok[0] == "property") {
       if (elements.empty()) throw ParseError(file, ln, "'property' before any 'element'");

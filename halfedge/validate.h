@@ -18,6 +18,9 @@ namespace surf2d {
 /// Unused vertices are removed (indices renumbered, keys of weights/sharpness
 /// remapped) with a warning. Weight pairs d_ab + d_ba > 2 fold the surface
 /// (§6.3.3): a warning names the edge. Several components are fine.
+/// Sharpness keys given as (max, min) are normalised to (min, max).
+/// Also throws InputError when positions and colours differ in size or the
+/// CSR face arrays are inconsistent. O(C log C) for C face corners.
 void validate(Mesh& mesh, const std::string& source, Warnings* warnings = nullptr);
 
 }  // namespace surf2d

@@ -109,6 +109,7 @@ class Mesher {
   void trace(Col& c);
   double march(const Col& c, double max_t) const;
   double barrier_clip(Vec2 from, Vec2 to) const;
+  std::vector<Vec2> uphill(const std::vector<Vec2>& path, double extent) const;
   void high_curvature();
   void resolve_intersections();
   void apply_threshold();
@@ -365,7 +366,7 @@ double Mesher::march(const Col& c, double max_t) const {
     const int p = piece_of(c.q + t * c.dir);
     return std::find(c.cells.begin(), c.cells.end(), p) != c.cells.end();
   };
-  const double step = o_.raster ? pixel_ * 0.5 : scale_ / 4000.0;
+  const double step = o_.raster ? pixel_ * 0.5 : scale_ / 1000.0;
   const double limit = std::min(far, t_own);
   double t_cell = std::numeric_limits<double>::infinity();
   double prev = 0;
@@ -386,6 +387,41 @@ double Mesher::march(const Col& c, double max_t) const {
   if (t_cell < limit) return t_cell;
   if (t_own <= far) return t_own / 2;
   return far;
+}
+
+/// The particle only climbs: cut `path` where the distance to the curves
+/// first reaches `extent` or first stops increasing (it crossed a ridge of the
+/// distance surface, i.e. the medial axis). Sampled every 1/2000 of the
+/// domain diagonal (or half a pixel), the crossing refined by bisection.
+std::vector<Vec2> Mesher::uphill(const std::vector<Vec2>& path, double extent) const {
+  auto dist = [&](Vec2 p) { return vd_ ? vd_->distance(p) : df_->distance(p); };
+  const double step = o_.raster ? 0.5 * pixel_ : scale_ / 2000.0;
+  std::vector<Vec2> out{path.front()};
+  double prev = dist(path.front());
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const Vec2 a = path[k], b = path[k + 1];
+    const double len = norm(b - a);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int s = 1; s <= n; ++s) {
+      const Vec2 p = a + (static_cast<double>(s) / n) * (b - a);
+      const double d = dist(p);
+      if (d >= extent) {
+        // refine the point where the distance equals the extent
+        Vec2 lo = out.back(), hi = p;
+        for (int it = 0; it < 40; ++it) {
+          const Vec2 mid = 0.5 * (lo + hi);
+          if (dist(mid) < extent) lo = mid;
+          else hi = mid;
+        }
+        out.push_back(hi);
+        return out;
+      }
+      if (d < prev - 1e-12 * scale_) return out;  // went downhill: stop at the ridge
+      prev = d;
+      out.push_back(p);
+    }
+  }
+  return out;
 }
 
 void Mesher::trace(Col& c) {
@@ -419,6 +455,7 @@ void Mesher::trace(Col& c) {
   std::vector<Vec2> path = tr.path;
   if (path.empty()) path.push_back(c.q);
   path.insert(path.begin(), c.q);
+  path = uphill(path, c.e);
   Vec2 last = path.back();
   for (size_t k = 0; k + 1 < path.size(); ++k) {
     const double t = barrier_clip(path[k], path[k + 1]);
@@ -428,6 +465,17 @@ void Mesher::trace(Col& c) {
     }
   }
   c.outer = last;
+  // A path that ends on the wrong side of a leg of the control polygon at Q_i
+  // (it ran along the curve, or across the medial axis) would twist the quads
+  // next to that leg: fall back to the first phase only, straight along N_i
+  // uphill to the medial axis or the extent.
+  if (!(c.outer == c.q) && !c.valid(c.outer - c.q)) {
+    const double far = std::min(c.e, box_exit(domain_, c.q, c.dir));
+    std::vector<Vec2> straight = uphill({c.q, c.q + far * c.dir}, c.e);
+    Vec2 end = straight.back();
+    end = c.q + barrier_clip(c.q, end) * (end - c.q);
+    c.outer = end;
+  }
 }
 
 /// Eq. 4.6: an extra column at Q_l between columns l-1 and l when their
@@ -451,7 +499,9 @@ void Mesher::high_curvature() {
           x.tagged = false;
           const Vec2 mid = 0.5 * (ca.outer + cb.outer);
           x.dir = normalized(mid - cb.q);
-          if (norm(x.dir) > 0 && dot(x.dir, cb.dir) > -0.99 && x.valid(x.dir)) {
+          // only where the rays diverge (a convex turn), with x between a and b, so
+          // the fan triangle (Q_l, P_{l,2}, P*_2) keeps the strip's orientation
+          if (norm(x.dir) > 0 && x.valid(x.dir) && cross(cb.dir, x.dir) > 1e-9 && cross(x.dir, ca.dir) > 1e-9) {
             x.e = ca.e;
             trace(x);
             cols_.push_back(x);
@@ -692,9 +742,11 @@ OffsetResult Mesher::run() {
       if (o_.solution == 1) {
         c.outer = c.q + 0.7 * (c.outer - c.q);
       } else {
+        const Vec2 before = c.outer;
         c.e = 0.7 * len;
         trace(c);
-        if (norm(c.outer - c.q) >= len) c.outer = c.q + 0.7 * (c.outer - c.q);
+        // a particle may stop at a peak below the new extent: shrink L_i itself
+        if (norm(c.outer - c.q) > 0.7 * len + 1e-12 * scale_) c.outer = c.q + 0.7 * (before - c.q);
       }
     }
     meshes = build(&mesh_cols);

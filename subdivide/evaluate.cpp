@@ -58,7 +58,7 @@ void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, in
   const int* ev = P.edge_verts.data();
   const int* ef = P.edge_faces.data();
   const int* veo = P.vert_edge_offsets.data();
-  const int* ve = P.vert_edges.data();
+  const int* nb = T.neighbours.data();
   const int* vfo = P.vert_face_offsets.data();
   const int* vf = P.vert_faces.data();
   auto S = [&](int i) { return src + static_cast<size_t>(i) * ss; };
@@ -100,7 +100,7 @@ void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, in
     }
   });
   // Vertex points.
-  const std::uint8_t* smooth = T.smooth.data();
+  const int* rule_index = T.rule_index.data();
   for_range(V, serial, [&](int v0, int v1) {
     double acc_fixed[W > 0 ? W : 1];
     std::vector<double> acc_dyn(W == 0 ? w : 0);
@@ -114,8 +114,7 @@ void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, in
         const SmoothVertexMask m = smooth_vertex_mask(n);
         for (int k = 0; k < w; ++k) a[k] = 0;
         for (int j = veo[v]; j < veo[v + 1]; ++j) {
-          const int e = ve[j];
-          const double* o = S(ev[2 * e] == v ? ev[2 * e + 1] : ev[2 * e]);
+          const double* o = S(nb[j]);
           for (int k = 0; k < w; ++k) a[k] += o[k];
         }
         for (int j = vfo[v]; j < vfo[v + 1]; ++j) {
@@ -127,11 +126,11 @@ void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, in
           out[k] = first ? scale * x : out[k] + scale * x;
         }
       };
-      if (smooth[v]) {
+      if (rule_index[v] < 0) {
         smooth_into(1.0, true);
         continue;
       }
-      const VertexClass& vc = T.classes[v];
+      const VertexClass& vc = T.classes[rule_index[v]];
       auto rule_into = [&](VertexRule r, double scale, bool first) {
         switch (r) {
           case VertexRule::Smooth:

@@ -150,8 +150,13 @@ void Level::validate() const {
   if (face_offsets.back() != num_corners()) fail("face_offsets must end at face_verts.size()");
   for (int f = 0; f < F; ++f) {
     if (face_size(f) < 3) fail("face " + std::to_string(f) + " has fewer than 3 corners");
-    for (int v : face(f))
-      if (v < 0 || v >= num_vertices) fail("face " + std::to_string(f) + " references vertex " + std::to_string(v));
+    auto fv = face(f);
+    for (size_t i = 0; i < fv.size(); ++i) {
+      if (fv[i] < 0 || fv[i] >= num_vertices)
+        fail("face " + std::to_string(f) + " references vertex " + std::to_string(fv[i]) + ", out of range");
+      for (size_t j = 0; j < i; ++j)
+        if (fv[j] == fv[i]) fail("face " + std::to_string(f) + " repeats vertex " + std::to_string(fv[i]));
+    }
   }
   if (!has_adjacency()) return;
   const int E = num_edges();
@@ -174,7 +179,7 @@ void Level::validate() const {
     if (edge_verts[2 * e] == edge_verts[2 * e + 1]) fail("edge " + std::to_string(e) + " is a loop");
     if (edge_faces[2 * e] < 0) fail("edge " + std::to_string(e) + " has no face");
     const bool boundary = edge_faces[2 * e + 1] < 0;
-    if (boundary != std::isinf(edge_sharpness[e]) && boundary)
+    if (boundary && !std::isinf(edge_sharpness[e]))
       fail("boundary edge " + std::to_string(e) + " is not infinitely sharp");
     if (!(edge_sharpness[e] >= 0)) fail("edge " + std::to_string(e) + " has negative sharpness");
   }

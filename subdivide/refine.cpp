@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <memory>
 
 #include "halfedge/errors.h"
 #include "subdivide/refiner.h"
@@ -29,11 +30,16 @@ std::optional<Scheme> parse_scheme(std::string_view s) {
 RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
   if (options.levels < 0)
     throw ArgumentError("refine: levels must be >= 0 (got " + std::to_string(options.levels) + ")");
-  const Refiner r(control, options);
+  Refiner r(control, options);
   const int n = options.levels;
-  // One interleaved xy + colour buffer (width 5), two rolling levels.
+  // One interleaved xy + colour buffer (width 5), two rolling levels,
+  // allocated once without zero-filling. Unless limits are wanted, the last
+  // step writes straight into the output arrays.
   const int V0 = control.num_vertices();
-  std::vector<double> cur(5 * static_cast<size_t>(V0)), next;
+  const int last_buffered = options.limit ? n : std::max(n - 1, 0);
+  size_t cap = 0;
+  for (int k = 0; k <= last_buffered; ++k) cap = std::max(cap, 5 * static_cast<size_t>(r.num_vertices(k)));
+  std::unique_ptr<double[]> cur(new double[cap]), next(new double[cap]);
   for (int v = 0; v < V0; ++v) {
     cur[5 * v] = control.positions[v].x;
     cur[5 * v + 1] = control.positions[v].y;
@@ -42,16 +48,6 @@ RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
     cur[5 * v + 3] = c[1];
     cur[5 * v + 4] = c[2];
   }
-  for (int k = 0; k < n; ++k) {
-    next.resize(5 * static_cast<size_t>(r.num_vertices(k + 1)));
-    r.apply_strided(k, Refiner::Columns::Both, cur.data(), 5, next.data(), 5, 5);
-    cur.swap(next);
-  }
-  if (options.limit) {
-    next.resize(cur.size());
-    r.limit_strided(n, Refiner::Columns::Both, cur.data(), 5, next.data(), 5, 5);
-    cur.swap(next);
-  }
   RefinedMesh out;
   out.space = control.space;
   out.level = n;
@@ -59,14 +55,32 @@ RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
   const int V = r.num_vertices(n);
   out.positions.resize(V);
   out.colors.resize(V);
-  for (int v = 0; v < V; ++v) {
-    out.positions[v] = {cur[5 * static_cast<size_t>(v)], cur[5 * static_cast<size_t>(v) + 1]};
-    out.colors[v] = {cur[5 * static_cast<size_t>(v) + 2], cur[5 * static_cast<size_t>(v) + 3],
-                     cur[5 * static_cast<size_t>(v) + 4]};
+  static_assert(sizeof(Vec2) == 2 * sizeof(double) && sizeof(out.colors[0]) == 3 * sizeof(double));
+  double* out_p = reinterpret_cast<double*>(out.positions.data());
+  double* out_c = out.colors.data()->data();
+  const bool direct = !options.limit && n > 0;
+  for (int k = 0; k < (direct ? n - 1 : n); ++k) {
+    r.apply_strided(k, Refiner::Columns::Both, cur.get(), 5, next.get(), 5, 5);
+    std::swap(cur, next);
   }
-  const Level& L = r.level(n);
-  out.face_offsets = L.face_offsets;
-  out.face_vertices = L.face_verts;
+  if (direct) {
+    r.apply_strided(n - 1, Refiner::Columns::Position, cur.get(), 5, out_p, 2, 2);
+    r.apply_strided(n - 1, Refiner::Columns::Colour, cur.get() + 2, 5, out_c, 3, 3);
+  } else {
+    if (options.limit) {
+      r.limit_strided(n, Refiner::Columns::Both, cur.get(), 5, next.get(), 5, 5);
+      std::swap(cur, next);
+    }
+    for (int v = 0; v < V; ++v) {
+      const double* x = &cur[5 * static_cast<size_t>(v)];
+      out.positions[v] = {x[0], x[1]};
+      out.colors[v] = {x[2], x[3], x[4]};
+    }
+  }
+  // The Refiner is local: hand its finest faces over instead of copying.
+  Level& L = r.levels_[n];
+  out.face_offsets = std::move(L.face_offsets);
+  out.face_vertices = std::move(L.face_verts);
   return out;
 }
 

@@ -6,6 +6,19 @@
 // vertices of level k, in the same order. So at every level the first N_0
 // vertices descend from the control vertices.
 //
+// The rest of level k+1 (details in subdivide/refiner.h):
+//  - after a ternary step: two edge points per level-k edge e, at N_k + 2e
+//    (next to the edge's first vertex) and N_k + 2e + 1, then one face point
+//    per face corner c at N_k + 2E_k + c (c indexes face_vertices);
+//  - after a quad step (binary and Catmull-Clark): one edge point per edge at
+//    N_k + e, then one face point per face at N_k + E_k + f.
+// Faces of level k+1: a quad split makes one quad per parent corner (in
+// corner order); a ternary split makes, per parent face, its centre n-gon
+// followed by a corner quad and an edge quad per corner.
+//
+// Colours: refine() converts control colours from sRGB to control.space,
+// evaluates there and returns working-space colours; to_mesh() converts back.
+//
 // Levels: level 0 is the control mesh. For Scheme::Ternary level 1 is the
 // ternary step and levels 2.. are Catmull-Clark steps; for Scheme::Binary
 // levels 1 and 2 are the two special binary steps; for Scheme::CatmullClark
@@ -37,7 +50,10 @@ struct RefineOptions {
   int levels = 3;                         ///< >= 0 refinement steps (the first step counts as level 1)
   CornerRule corner_rule = CornerRule::Sharp;
   bool limit = false;                     ///< push the finest level's positions and colours to the limit surface
-  bool interpolate_positions = false;     ///< limit projection (§6.3.3): each control vertex's limit point is the control point
+  /// Limit projection (§6.3.3): each control vertex's limit point is the
+  /// control point. Ternary: applied to the level-1 vertex points; binary: to
+  /// the level-2 ones; catmull-clark: by solving the level-0 limit system.
+  bool interpolate_positions = false;
   bool serial = false;                    ///< force serial evaluation (results are bit-identical either way)
 };
 

@@ -115,12 +115,24 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
   if (m.num_faces() <= 0) throw InputError("refine: the control mesh has no faces");
   if (m.face_offsets.empty() || m.face_offsets.back() != static_cast<int>(m.face_vertices.size()))
     throw InputError("refine: face_offsets do not match face_vertices");
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    const Vec2 p = m.positions[v];
+    const Color3 c = m.colors[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(c[0]) || !std::isfinite(c[1]) ||
+        !std::isfinite(c[2]))
+      throw InputError("refine: vertex " + std::to_string(v) +
+                       " has a non-finite position or colour; validate() the mesh first");
+  }
   Level L0;
   L0.num_vertices = m.num_vertices();
   L0.face_offsets = m.face_offsets;
   L0.face_verts = m.face_vertices;
   L0.validate();  // faces only: sizes and index ranges
   build_adjacency(L0);
+  for (int v = 0; v < L0.num_vertices; ++v)
+    if (L0.vert_valence(v) == 0)
+      throw InputError("refine: vertex " + std::to_string(v) +
+                       " is not used by any face; validate() the mesh first (it removes unused vertices)");
   for (const auto& [key, s] : m.sharpness) {
     const auto [a, b] = key;
     if (!(s >= 0)) throw InputError("refine: edge (" + std::to_string(a) + ", " + std::to_string(b) +

@@ -140,6 +140,7 @@ class Refiner {
   /// Level from which limit() applies masks directly (first_catmull_clark_level(),
   /// or 1 for catmull-clark with interpolate_positions).
   int limit_level() const;
+  friend RefinedMesh refine(const Mesh&, const RefineOptions&);
   struct ControlSolve;  // Eigen factorisation of the level-0 limit matrix (catmull-clark + interpolate)
 
   RefineOptions options_;

@@ -26,8 +26,11 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   const int E = L.num_edges(), V = L.num_vertices;
   t.edge_t.resize(E);
   for (int e = 0; e < E; ++e) t.edge_t[e] = L.is_boundary_edge(e) ? 1.0 : edge_sharp_fraction(L.edge_sharpness[e]);
-  t.smooth.assign(V, 1);
-  t.classes.assign(V, VertexClass{});
+  t.neighbours.resize(L.vert_edges.size());
+  for (int v = 0; v < V; ++v)
+    for (int j = L.vert_edge_offsets[v]; j < L.vert_edge_offsets[v + 1]; ++j)
+      t.neighbours[j] = L.other_vertex(L.vert_edges[j], v);
+  t.rule_index.assign(V, -1);
   std::vector<double> sharp;
   for (int v = 0; v < V; ++v) {
     bool any = L.vert_boundary[v] != 0;
@@ -41,8 +44,9 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
     for (int k = 0; k < 2; ++k)
       if (vc.crease[k] >= 0) vc.crease[k] = L.other_vertex(edges[vc.crease[k]], v);
     const bool plain = vc.parent == VertexRule::Smooth && vc.child == VertexRule::Smooth;
-    t.smooth[v] = plain ? 1 : 0;
-    t.classes[v] = vc;
+    if (plain) continue;
+    t.rule_index[v] = static_cast<int>(t.classes.size());
+    t.classes.push_back(vc);
   }
   return t;
 }

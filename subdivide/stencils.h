@@ -58,8 +58,9 @@ class RowBuilder {
 /// Factorised Catmull-Clark step for one parent level.
 struct CatmarkTable {
   std::vector<double> edge_t;          ///< per parent edge: fraction of the sharp rule (1 on boundaries)
-  std::vector<std::uint8_t> smooth;    ///< per parent vertex: 1 if plain smooth rule (fast path)
-  std::vector<VertexClass> classes;    ///< per parent vertex (meaningful when smooth == 0)
+  std::vector<int> rule_index;         ///< per parent vertex: -1 for the plain smooth rule, else an index into classes
+  std::vector<VertexClass> classes;    ///< only the non-smooth vertices; crease[] hold vertex ids
+  std::vector<int> neighbours;         ///< CSR with vert_edge_offsets: the other end of each vert_edges entry
 };
 
 /// Builds the Catmull-Clark step table of a level with adjacency. O(edges + vertices).

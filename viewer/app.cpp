@@ -101,6 +101,7 @@ class Viewer {
   char path_buffer_[1024] = {};
   char save_as_buffer_[1024] = {};
   char shot_buffer_[1024] = "screenshot.png";
+  std::string pending_ui_shot_;  ///< window capture (with the panels) at the end of this frame
 
   // drag state
   enum class Drag { None, Pan, Vertex, Weight } drag_ = Drag::None;
@@ -297,7 +298,10 @@ void Viewer::screenshot(const std::string& path, std::optional<int> width, std::
 void Viewer::rebuild_if_needed() {
   if (!geometry_dirty_ || !doc_.loaded()) return;
   const auto t0 = Clock::now();
-  result_ = doc_.eval().result();
+  // While dragging, show the finest level's control points (no limit pass);
+  // the limit surface follows when the drag ends.
+  const bool preview = drag_ == Drag::Vertex || drag_ == Drag::Weight;
+  result_ = preview ? doc_.eval().level_mesh(doc_.levels()) : doc_.eval().result();
   folds_ = show_folds_ ? detect_folds(result_) : std::vector<int>{};
   renderer_->set_surface(result_);
   build_overlay();
@@ -466,6 +470,7 @@ void Viewer::handle_input() {
       if (drag_ == Drag::Vertex) doc_.end_drag("drag");
       if (drag_ == Drag::Weight) doc_.end_drag("weight " + std::to_string(drag_edge_.first) + "->" +
                                                std::to_string(drag_edge_.second));
+      if (drag_ == Drag::Vertex || drag_ == Drag::Weight) changed();  // the limit surface again
       drag_ = Drag::None;
     }
   }
@@ -710,8 +715,17 @@ void Viewer::run_action(const ScriptAction& a) {
       std::optional<int> w, h;
       if (j.contains("width")) w = j["width"].get<int>();
       if (j.contains("height")) h = j["height"].get<int>();
-      screenshot(need("path").get<std::string>(), w, h, j.value("view", std::string("window")),
-                 j.value("overlays", false));
+      if (j.value("ui", false))
+        pending_ui_shot_ = need("path").get<std::string>();
+      else
+        screenshot(need("path").get<std::string>(), w, h, j.value("view", std::string("window")),
+                   j.value("overlays", false));
+    } else if (a.name == "stats") {
+      const UpdateStats st = doc_.loaded() ? doc_.eval().last_update() : UpdateStats{};
+      std::cerr << "surf2d-view: stats: frame " << frame_ms_ << " ms (avg " << frame_avg_ms_ << "), update "
+                << st.milliseconds << " ms (positions from level " << st.position_from << ", colours from level "
+                << st.color_from << "), upload " << upload_ms_ << " ms, "
+                << renderer_->surface_triangles() / 3 << " triangles\n";
     } else if (a.name == "show") {
       show_surface_ = j.value("surface", show_surface_);
       show_wire_ = j.value("wireframe", show_wire_);
@@ -809,6 +823,28 @@ void Viewer::frame() {
     glClear(GL_COLOR_BUFFER_BIT);
   }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!pending_ui_shot_.empty()) {
+    try {
+      const int w = std::max(1, fw), h = std::max(1, fh);
+      std::vector<unsigned char> px(static_cast<size_t>(w) * h * 4);
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadBuffer(GL_BACK);
+      glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+      Image image(w, h);
+      for (int row = 0; row < h; ++row)
+        for (int col = 0; col < w; ++col) {
+          const unsigned char* p = px.data() + (static_cast<size_t>(h - 1 - row) * w + col) * 4;
+          float* d = image.pixel(col, row);
+          for (int k = 0; k < 3; ++k) d[k] = p[k] / 255.0f;
+          d[3] = 1.0f;
+        }
+      write_png(image, pending_ui_shot_);
+      std::cerr << "surf2d-view: window screenshot " << pending_ui_shot_ << " (" << w << "x" << h << ")\n";
+    } catch (const std::exception& e) {
+      report_error(e.what());
+    }
+    pending_ui_shot_.clear();
+  }
   glfwSwapBuffers(window_);
   frame_ms_ = ms_since(t0);
   frame_avg_ms_ = frame_avg_ms_ == 0 ? frame_ms_ : 0.9 * frame_avg_ms_ + 0.1 * frame_ms_;

@@ -4,6 +4,7 @@
 //     labels: OpenCV's labelled variant does not support the precise mask) on
 //     the same 1 MP raster of curves. For OpenCV the input is a binary image
 //     with the curve pixels zero (cv::polylines, thickness 1, no anti-aliasing).
+//     Also printed: OpenCV's labelled variant (DIST_MASK_5, approximate).
 //  2. Our Voronoi diagram (CGAL Segment_Delaunay_graph_2, plus our edge
 //     extraction and sampling) vs Boost.Polygon construct_voronoi on the same
 //     segments. Boost needs integer coordinates: every coordinate is scaled by
@@ -31,6 +32,34 @@
 #endif
 #ifdef SURF2D_BENCH_HAVE_BOOST_POLYGON
 #include <boost/polygon/voronoi.hpp>
+
+struct BPoint {
+  int x, y;
+};
+struct BSegment {
+  BPoint p0, p1;
+};
+namespace boost::polygon {
+template <>
+struct geometry_concept<BPoint> {
+  typedef point_concept type;
+};
+template <>
+struct point_traits<BPoint> {
+  typedef int coordinate_type;
+  static coordinate_type get(const BPoint& p, orientation_2d o) { return o == HORIZONTAL ? p.x : p.y; }
+};
+template <>
+struct geometry_concept<BSegment> {
+  typedef segment_concept type;
+};
+template <>
+struct segment_traits<BSegment> {
+  typedef int coordinate_type;
+  typedef BPoint point_type;
+  static point_type get(const BSegment& s, direction_1d d) { return d.to_int() ? s.p1 : s.p0; }
+};
+}  // namespace boost::polygon
 #endif
 
 using namespace surf2d;
@@ -121,9 +150,43 @@ int main() {
                   "   ratio OpenCV/surf2d(%d threads) = %.2f\n",
                   threads, threads > 1 ? "s" : " ", t * 1e3, t / npx * 1e9, threads, t / ours[threads]);
     }
+    // For reference: OpenCV's labelled variant (5x5 mask approximation; the precise mask does not support labels).
+    cv::Mat labels;
+    cv::setNumThreads(2);
+    const double tl = median_time(
+        [&] { cv::distanceTransform(img, dst, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL); });
+    std::printf("  OpenCV distanceTransform(DIST_L2, DIST_MASK_5, DIST_LABEL_PIXEL) (approximate, labels): %7.2f ms  %6.2f ns/px\n",
+                tl * 1e3, tl / npx * 1e9);
   }
 #else
   std::printf("  (OpenCV not found: no distanceTransform baseline)\n");
+#endif
+
+  // Voronoi of the same segments.
+  std::printf("Voronoi: %zu segments\n", segs.size());
+  std::size_t edges = 0;
+  const double tv = median_time([&] { edges = VoronoiDiagram(segs).edges().size(); }, 3, 2.0);
+  std::printf("  surf2d VoronoiDiagram (CGAL SDG, exact; + edge extraction, parabola sampling): %8.2f ms  %6.2f ms/1k segments"
+              "  (%zu edges)\n", tv * 1e3, tv * 1e3 / (segs.size() / 1000.0), edges);
+#ifdef SURF2D_BENCH_HAVE_BOOST_POLYGON
+  {
+    constexpr double kBoostScale = 1024;
+    std::vector<BSegment> bs;
+    for (const Segment& s : segs)
+      bs.push_back({{int(std::lround(s.a.x * kBoostScale)), int(std::lround(s.a.y * kBoostScale))},
+                    {int(std::lround(s.b.x * kBoostScale)), int(std::lround(s.b.y * kBoostScale))}});
+    std::size_t bedges = 0;
+    const double tb = median_time([&] {
+      boost::polygon::voronoi_diagram<double> vd;
+      boost::polygon::construct_voronoi(bs.begin(), bs.end(), &vd);
+      bedges = vd.num_edges() / 2;
+    }, 3, 2.0);
+    std::printf("  Boost.Polygon construct_voronoi (integer coords x%.0f):                      %8.2f ms  %6.2f ms/1k segments"
+                "  (%zu edges)   ratio surf2d/Boost = %.2f\n",
+                kBoostScale, tb * 1e3, tb * 1e3 / (segs.size() / 1000.0), bedges, tv / tb);
+  }
+#else
+  std::printf("  (Boost.Polygon not found: no construct_voronoi baseline)\n");
 #endif
   return 0;
 }

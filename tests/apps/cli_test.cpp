@@ -349,7 +349,12 @@ TEST(Refine, FirstVerticesDescendFromTheControlVertices) {
   ASSERT_GT(a.num_vertices(), n);
   for (int v = 0; v < n; ++v) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.colors[v][k], control.colors[v][k], 2e-4) << "vertex " << v;
-    EXPECT_LT(norm(a.positions[v] - control.positions[v]), 0.1 * 80) << "vertex " << v;  // control edges are 80 long
+    // Control edges are 80 long. Directional weights also move the ternary
+    // edge points, so a weighted vertex's limit point may drift further (but
+    // stays within its third of the edges).
+    bool weighted = false;
+    for (const auto& [key, d] : control.weights) weighted = weighted || key.first == v || key.second == v;
+    EXPECT_LT(norm(a.positions[v] - control.positions[v]), weighted ? 80.0 / 3 : 0.05 * 80) << "vertex " << v;
   }
   // --interpolate-positions: limit positions are the control positions.
   const fs::path exact = dir / "exact.gmesh.json";

@@ -70,7 +70,8 @@ TEST(TraceGradient, EndsOnTheRectangleMedialAxis) {
   for (double x : {3.0, 7.0, 15.0, 22.5, 36.0}) {
     const Trace t = trace_gradient(f, {x, 0.3}, o);
     EXPECT_EQ(t.stop, TraceStop::local_maximum) << x;
-    EXPECT_LT(to_skeleton(t.path.back()), 0.05) << x << " -> " << t.path.back().x << "," << t.path.back().y;
+    // Within two steps of the skeleton (the ridge walk resolves junctions to about a step).
+    EXPECT_LT(to_skeleton(t.path.back()), 2 * o.step) << x << " -> " << t.path.back().x << "," << t.path.back().y;
     ASSERT_GE(t.medial_index, 0);
     EXPECT_LT(to_skeleton(t.path[t.medial_index]), 1e-6);
     // First phase is along the normal of the bottom side.

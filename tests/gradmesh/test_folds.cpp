@@ -58,8 +58,45 @@ TEST(Folds, FlippedTriangleIsDetectedAndNamed) {
   EXPECT_EQ(locate_control_face(control, {2.33, 1.67}), 1);
   EXPECT_EQ(locate_control_face(control, {0.5, 1}), 0);
   EXPECT_EQ(locate_control_face(control, {-3, 1}), 0);  // outside: nearest
+  // The face count does not match a refinement of `control`: attribution by
+  // location.
+  EXPECT_TRUE(control_faces_of(control, Scheme::Ternary, m).empty());
   const std::string wc = fold_warning(m, folds, &control);
-  EXPECT_NE(wc.find("in control face 1"), std::string::npos) << wc;
+  EXPECT_NE(wc.find("near control face 1"), std::string::npos) << wc;
+}
+
+TEST(Folds, ControlFaceNumberingFollowsSubdivideBlocks) {
+  // Control: a triangle and a quad. Ternary level 1: 7 + 9 faces; level 2:
+  // 27 + 36; Catmull-Clark level 2: 12 + 16.
+  Mesh control;
+  for (Vec2 p : {Vec2{0, 0}, Vec2{1, 0}, Vec2{1, 1}, Vec2{0, 1}, Vec2{2, 0}}) control.add_vertex(p, {0, 0, 0});
+  control.add_face({1, 4, 2});
+  control.add_face({0, 1, 2, 3});
+  auto fake = [](int faces, int level) {
+    RefinedMesh r;
+    r.level = level;
+    r.positions.assign(3, Vec2{});
+    r.colors.assign(3, {0, 0, 0});
+    for (int f = 0; f < faces; ++f) add_face(r, {0, 1, 2});
+    return r;
+  };
+  std::vector<int> t1 = control_faces_of(control, Scheme::Ternary, fake(16, 1));
+  ASSERT_EQ(t1.size(), 16u);
+  EXPECT_EQ(t1[6], 0);
+  EXPECT_EQ(t1[7], 1);
+  const std::vector<int> t2 = control_faces_of(control, Scheme::Ternary, fake(63, 2));
+  ASSERT_EQ(t2.size(), 63u);
+  EXPECT_EQ(t2[26], 0);
+  EXPECT_EQ(t2[27], 1);
+  const std::vector<int> c2 = control_faces_of(control, Scheme::CatmullClark, fake(28, 2));
+  ASSERT_EQ(c2.size(), 28u);
+  EXPECT_EQ(c2[11], 0);
+  EXPECT_EQ(c2[12], 1);
+  EXPECT_TRUE(control_faces_of(control, Scheme::CatmullClark, fake(27, 2)).empty());
+  EXPECT_EQ(folded_control_faces(control, Scheme::Ternary, fake(63, 2), {3, 30, 40}), (std::vector<int>{0, 1}));
+  const std::string w = fold_warning(fake(63, 2), {30}, &control, 5, Scheme::Ternary);
+  EXPECT_NE(w.find("in 1 control face:"), std::string::npos) << w;
+  EXPECT_NE(w.find("face 30 at (0, 0) in control face 1"), std::string::npos) << w;
 }
 
 TEST(Folds, OppositeMajorityAndDegenerateFaces) {

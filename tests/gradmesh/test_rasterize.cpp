@@ -126,6 +126,27 @@ TEST(Rasterize, AlphaIsAreaCoverage) {
   EXPECT_NEAR(img.at(1, 1)[1], 0.4f, 1e-6);
 }
 
+TEST(Rasterize, PartialPixelsTakeTheNearestMeshColour) {
+  // Red ramps with x over [1.7, 4]; pixel column 1 (centre x = 1.5) is 30 %
+  // covered and its centre lies outside: it gets the colour at x = 1.7.
+  RefinedMesh m;
+  m.space = ColorSpace::SRGB;
+  add_vertex(m, {1.7, 1}, {0.17, 0, 0});
+  add_vertex(m, {4, 1}, {0.4, 0, 0});
+  add_vertex(m, {4, 6}, {0.4, 0, 0});
+  add_vertex(m, {1.7, 6}, {0.17, 0, 0});
+  add_face(m, {0, 1, 2, 3});
+  RasterOptions o;
+  o.view = {0, 0, 8, 8};
+  o.width = o.height = 8;
+  const Image img = rasterize(m, o);
+  for (int r = 1; r < 6; ++r) {
+    EXPECT_NEAR(img.at(1, r)[3], 0.3f, 1e-6) << r;
+    EXPECT_NEAR(img.at(1, r)[0], 0.17f, 1e-6) << r;
+    EXPECT_NEAR(img.at(2, r)[0], 0.25f, 1e-6) << r;  // centre inside: the ramp at x = 2.5
+  }
+}
+
 double alpha_sum(const Image& img) {
   double s = 0;
   for (int r = 0; r < img.height; ++r)

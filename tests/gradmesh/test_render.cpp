@@ -1,6 +1,7 @@
 // The primitive end to end (needs subdivide's refine()).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -135,6 +136,45 @@ TEST(Render, AutoLevelsFollowsEdgeLengthInPixels) {
     const int l = auto_levels(m, Scheme::Ternary, v, w, w);
     EXPECT_GE(l, prev);
     prev = l;
+  }
+}
+
+double distance_to_control_edges(const Mesh& m, Vec2 p) {
+  double best = 1e300;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const auto fv = m.face(f);
+    for (size_t k = 0; k < fv.size(); ++k) {
+      const Vec2 a = m.positions[fv[k]], b = m.positions[fv[(k + 1) % fv.size()]];
+      const Vec2 ab = b - a;
+      const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
+      best = std::min(best, norm(p - (a + t * ab)));
+    }
+  }
+  return best;
+}
+
+TEST(Render, RefinedFacesAreAttributedToTheirControlFaces) {
+  Mesh m = gradient_mesh(ColorSpace::Lab);
+  // Add a triangle on the right so face sizes differ.
+  const int extra = m.add_vertex({150, 50}, {0.5f, 0.5f, 0.5f});
+  m.add_face({2, extra, 5});
+  for (Scheme scheme : {Scheme::Ternary, Scheme::CatmullClark, Scheme::Binary}) {
+    for (int levels = 1; levels <= 3; ++levels) {
+      RefineOptions ro;
+      ro.scheme = scheme;
+      ro.levels = levels;
+      const RefinedMesh r = refine(m, ro);
+      const std::vector<int> owner = control_faces_of(m, scheme, r);
+      ASSERT_EQ(owner.size(), static_cast<size_t>(r.num_faces())) << to_string(scheme) << " " << levels;
+      int checked = 0;
+      for (int f = 0; f < r.num_faces(); ++f) {
+        const Vec2 c = face_centroid(r, f);
+        if (distance_to_control_edges(m, c) < 8) continue;
+        ++checked;
+        ASSERT_EQ(owner[f], locate_control_face(m, c)) << to_string(scheme) << " level " << levels << " face " << f;
+      }
+      EXPECT_GT(checked, r.num_faces() / 10);
+    }
   }
 }
 

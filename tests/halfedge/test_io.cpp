@@ -230,6 +230,18 @@ TEST(Io, JsonErrors) {
   EXPECT_HAS(e, "color_space");
   e = parse_error(dir, "nofaces.json", head + v3 + R"("faces": []})");
   EXPECT_HAS(e, "no faces");
+  // Semantic errors name the line of the offending value and its JSON path.
+  e = parse_error(dir, "lines.json",
+                  "{\n  \"format\": \"surf2d-gradient-mesh\",\n  \"version\": 1,\n  \"vertices\": [\n"
+                  "    {\"xy\": [0, 0], \"rgb\": \"#fff\"},\n    {\"xy\": [1, 0], \"rgb\": \"#fff\"},\n"
+                  "    {\"xy\": [0,\n            \"1\"], \"rgb\": \"#fff\"}\n  ],\n  \"faces\": [[0, 1, 2]]\n}\n");
+  EXPECT_HAS(e, "lines.json:8: vertices[2].xy[1]: expected a number");
+  e = parse_error(dir, "lines2.json",
+                  "{\"format\": \"surf2d-gradient-mesh\", \"version\": 1,\n\"vertices\": [{\"xy\": [0, 0], \"rgb\": \"#fff\"}],\n"
+                  "\"faces\": [\n[0, 0, 0],\n[0, 5, 0]]}");
+  EXPECT_HAS(e, "lines2.json:5: faces[1][1]: vertex index 5 out of range");
+  e = parse_error(dir, "lines3.json", "{\"format\": \"surf2d-gradient-mesh\",\n\"version\": 1,\n\n \"edits\": {}}");
+  EXPECT_HAS(e, "lines3.json:4: edits: unknown key");
   e = parse_error(dir, "array.json", "[1, 2]");
   EXPECT_HAS(e, "expected a JSON object");
 }
@@ -272,6 +284,9 @@ TEST(Io, ObjReading) {
   const Mesh f = parse_mesh_string("v 0 0 0 0.5 0.5 0.5\nv 1 0 0 1 0 0\nv 0 1 0 0 1 1\nf 1 2 3\n", FileFormat::Obj, "b.obj");
   EXPECT_EQ(f.colors[0], (Color3{0.5f, 0.5f, 0.5f}));
   EXPECT_EQ(f.positions[1], (Vec2{1, 0}));
+  // A UTF-8 byte order mark is skipped.
+  const Mesh bom = parse_mesh_string("\xEF\xBB\xBFv 0 0 0 1 1 1\nv 1 0 0 1 1 1\nv 0 1 0 1 1 1\nf 1 2 3\n", FileFormat::Obj, "bom.obj");
+  EXPECT_EQ(bom.num_faces(), 1);
   // Constant non-zero z: dropped with a warning.
   Warnings w;
   const Mesh z = parse_mesh_string("v 0 0 3 1 1 1\nv 1 0 3 1 1 1\nv 0 1 3 1 1 1\nf 1 2 3\n", FileFormat::Obj, "z.obj", &w);
@@ -437,6 +452,9 @@ TEST(Io, PlyErrors) {
   std::string nocol = kPlyHead;
   nocol.erase(nocol.find("property uchar red"), std::string("property uchar red\nproperty uchar green\nproperty uchar blue\n").size());
   EXPECT_HAS(parse_error(dir, "nocol.ply", nocol + "0 0\n1 0\n0 1\n3 0 1 2\n"), "nocol.ply:4: no vertex colours");
+  std::string twice = kPlyHead;
+  twice.replace(twice.find("element face 1"), 14, "element vertex 1");
+  EXPECT_HAS(parse_error(dir, "twice.ply", twice), "twice.ply:10: element 'vertex' is declared twice");
   // Absurd counts are refused before anything is allocated.
   std::string huge = kPlyHead;
   huge.replace(huge.find("element vertex 3"), 16, "element vertex 1000000000000");
@@ -484,4 +502,37 @@ TEST(Io, WriteMeshIsAtomic) {
   int files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir.path())) ++files;
   EXPECT_EQ(files, 1);  // no temporary left behind
+}
+
+// Mutated files never crash the readers or escape as anything but surf2d errors.
+TEST(Io, MutatedFilesGiveCleanErrors) {
+  std::mt19937 rng(11);
+  const Mesh m = rich_mesh();
+  const char junk[] = "0123456789 -+.eE#/\n\t{}[]\",:xnafv";
+  for (FileFormat f : {FileFormat::Json, FileFormat::Obj, FileFormat::Ply, FileFormat::Off})
+    for (bool binary : {false, true}) {
+      if (binary && f != FileFormat::Ply) continue;
+      const std::string original = format_mesh(m, f, {binary});
+      for (int iter = 0; iter < 400; ++iter) {
+        std::string s = original;
+        const int edits = 1 + rng() % 4;
+        for (int e = 0; e < edits && !s.empty(); ++e) {
+          const size_t pos = rng() % s.size();
+          switch (rng() % 4) {
+            case 0: s[pos] = junk[rng() % (sizeof junk - 1)]; break;
+            case 1: s.erase(pos, 1 + rng() % 8); break;
+            case 2: s.insert(pos, 1, junk[rng() % (sizeof junk - 1)]); break;
+            case 3: s.resize(pos); break;
+          }
+        }
+        try {
+          Mesh back = parse_mesh_string(s, f, "mutated");
+          validate(back, "mutated");
+        } catch (const surf2d::Error&) {
+          // expected for most mutations
+        } catch (const std::exception& e) {
+          ADD_FAILURE() << "format " << int(f) << " iteration " << iter << ": non-surf2d exception " << e.what();
+        }
+      }
+    }
 }

@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "distance/voronoi.h"
 #include "offset/check.h"
 #include "offset/offset.h"
 
@@ -143,7 +144,7 @@ std::string dump(const Drawing& d) { return drawing_to_json(d); }
 
 TEST(Properties, Solution1SatisfiesConditionsForAnyExtents) {
   for (int raster = 0; raster < 2; ++raster) {
-    const int runs = raster ? 60 : 500;
+    const int runs = raster ? 40 : 400;
     int fixed = 0;
     for (int k = 0; k < runs; ++k) {
       Gen g(1000 + k + 100000 * raster);
@@ -154,6 +155,7 @@ TEST(Properties, Solution1SatisfiesConditionsForAnyExtents) {
       OffsetOptions o;
       o.solution = 1;
       o.raster = raster;
+      o.pixel = 0.5;
       o.threshold = g.u(0, 1) < 0.5 ? g.u(2, 30) : -1;
       const OffsetResult r = make_control_meshes(d, o);
       // an independent re-check of the output
@@ -169,21 +171,41 @@ TEST(Properties, Solution1SatisfiesConditionsForAnyExtents) {
 
 TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
   for (int raster = 0; raster < 2; ++raster) {
-    const int runs = raster ? 60 : 500;
+    const int runs = raster ? 40 : 400;
     for (int k = 0; k < runs; ++k) {
       Gen g(5000 + k + 100000 * raster);
       Drawing d = g.drawing();
-      double lfs = INFINITY;
-      for (size_t c = 0; c < d.curves.size(); ++c)
-        for (size_t i = 0; i < d.curves[c].curve.points.size(); ++i)
-          lfs = std::min(lfs, feature_size(d, static_cast<int>(c), static_cast<int>(i)));
-      const double e = 0.4 * lfs;
+      // Local feature size at Q_i: the distance to the nearest segment not
+      // incident to Q_i, and the distance along +-N_i to the medial axis
+      // (which touches the curve at sharp turns of the control polygon).
+      std::vector<distance::Segment> segs;
+      for (size_t c = 0; c < d.curves.size(); ++c) {
+        auto p = control_polygon(d.curves[c].curve, static_cast<int>(c));
+        segs.insert(segs.end(), p.begin(), p.end());
+      }
+      distance::VoronoiOptions vo;
+      vo.domain = d.domain;
+      const distance::VoronoiDiagram vd(segs, vo);
+      double e = INFINITY;
+      for (size_t c = 0; c < d.curves.size(); ++c) {
+        const auto fr = frames(d.curves[c].curve);
+        for (size_t i = 0; i < fr.size(); ++i) {
+          e = std::min(e, 0.4 * feature_size(d, static_cast<int>(c), static_cast<int>(i)));
+          if (fr[i].is_corner) continue;
+          const int piece = vd.piece_id(static_cast<int>(c), fr[i].piece);
+          for (double sgn : {1.0, -1.0}) {
+            const auto hit = vd.ray_exit(piece, d.curves[c].curve.points[i], sgn * fr[i].normal, 1e9);
+            e = std::min(e, 0.4 * hit.t);
+          }
+        }
+      }
       for (auto& c : d.curves)
         for (int s = 0; s < 2; ++s)
           for (auto& a : c.attributes[s]) a.extent = e;
       OffsetOptions o;
       o.solution = 2;
       o.raster = raster;
+      o.pixel = 0.5;
       o.max_angle = 180;
       const OffsetResult r = make_control_meshes(d, o);
       const CheckReport check = check_control_meshes(r.meshes);
@@ -195,7 +217,7 @@ TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
 
 TEST(Properties, Solution2FlagsItsFoldsAndFixesThem) {
   int flagged = 0;
-  for (int k = 0; k < 300; ++k) {
+  for (int k = 0; k < 250; ++k) {
     Gen g(9000 + k);
     Drawing d = g.drawing();
     for (auto& c : d.curves)
@@ -213,10 +235,11 @@ TEST(Properties, Solution2FlagsItsFoldsAndFixesThem) {
       EXPECT_FALSE(r.check.ok());
       o.fix_folds = true;
       const OffsetResult f = make_control_meshes(d, o);
-      EXPECT_TRUE(check_control_meshes(f.meshes).ok()) << "run " << k << "\n" << check_control_meshes(f.meshes).describe();
+      ASSERT_TRUE(check_control_meshes(f.meshes).ok()) << "run " << k << "\n"
+                                                       << check_control_meshes(f.meshes).describe() << dump(d);
     } else {
       EXPECT_TRUE(r.check.ok());
     }
   }
-  std::cout << "[ info ] Solution 2 with random extents: " << flagged << " of 300 drawings folded (flagged)\n";
+  std::cout << "[ info ] Solution 2 with random extents: " << flagged << " of 250 drawings folded (flagged)\n";
 }

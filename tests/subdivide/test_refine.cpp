@@ -266,6 +266,19 @@ TEST(Refine, ErrorsAreClear) {
   Mesh bad = m;
   bad.set_sharpness(0, 8, 1.0);  // not an edge
   EXPECT_THROW(refine(bad, o), InputError);
+  Mesh unused = m;
+  unused.add_vertex({5, 5}, grey(0.f));
+  EXPECT_THROW(refine(unused, o), InputError);
+  Mesh nan = m;
+  nan.positions[4].x = NAN;
+  EXPECT_THROW(refine(nan, o), InputError);
+  Mesh repeated = m;
+  repeated.add_face({0, 1, 0});
+  EXPECT_THROW(refine(repeated, o), TopologyError);
+  Mesh triple = m;  // edge (0, 1) in three faces
+  triple.add_face({1, 0, 5});
+  triple.add_face({0, 1, 7});
+  EXPECT_THROW(refine(triple, o), TopologyError);
 }
 
 TEST(Refine, UpdateWeightsMatchesFreshRefiner) {
@@ -317,4 +330,46 @@ TEST(Refine, ToMeshRoundTripsColoursAndFaces) {
   EXPECT_EQ(back.face_vertices, m.face_vertices);
   for (int v = 0; v < m.num_vertices(); ++v)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(back.colors[v][c], m.colors[v][c], 1e-6);
+}
+
+TEST(Binary, SecondStepPointsLineUpOnAStraightCell) {
+  // One unit square (0,1,2,3) counter-clockwise from the origin.
+  Mesh m;
+  m.add_vertex({0, 0}, grey(0.f));
+  m.add_vertex({1, 0}, grey(1.f));
+  m.add_vertex({1, 1}, grey(0.f));
+  m.add_vertex({0, 1}, grey(1.f));
+  m.add_face({0, 1, 2, 3});
+  m.set_weight(0, 1, 0.3);
+  m.set_weight(0, 3, 0.4);
+  m.set_weight(1, 2, 0.4);
+  m.set_weight(1, 0, 0.7);
+  RefineOptions o;
+  o.scheme = Scheme::Binary;
+  o.levels = 2;
+  const Refiner r(m, o);
+  const auto p2 = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, 2);
+  const Level& L0 = r.level(0);
+  const Level& L1 = r.level(1);
+  const int V1 = L1.num_vertices, E0 = L0.num_edges(), E1 = L1.num_edges();
+  auto at = [&](int id) { return Vec2{p2[2 * id], p2[2 * id + 1]}; };
+  // face points of the level-1 quads at corners 0 and 1 (bilinear rule)
+  EXPECT_NEAR(at(V1 + E1 + 0).x, 0.15, 1e-15);
+  EXPECT_NEAR(at(V1 + E1 + 0).y, 0.2, 1e-15);
+  EXPECT_NEAR(at(V1 + E1 + 1).x, 0.65, 1e-15);
+  EXPECT_NEAR(at(V1 + E1 + 1).y, 0.2, 1e-15);
+  // edge point on M(e_0) - C at the mean weight towards the other edges: in line
+  EXPECT_NEAR(at(V1 + 2 * E0 + 0).x, 0.5, 1e-15);
+  EXPECT_NEAR(at(V1 + 2 * E0 + 0).y, 0.2, 1e-15);
+  // edge point on the half 0 - M(e_0): (1 - d) V + d M with d = 0.3
+  const int e0 = L0.face_edges[0];
+  const int half = 2 * e0 + (L0.edge_verts[2 * e0] == 0 ? 0 : 1);
+  EXPECT_NEAR(at(V1 + half).x, 0.15, 1e-15);
+  EXPECT_NEAR(at(V1 + half).y, 0.0, 1e-15);
+  // colours: the half takes vertex 0's colour, the M - C edge point M's (the average)
+  const auto c2 = r.evaluate(Channel::Colour, Refiner::control_colours(m), 3, 2);
+  const auto c0 = Refiner::control_colours(m);
+  EXPECT_NEAR(c2[3 * (V1 + half)], c0[0], 1e-12);
+  EXPECT_NEAR(c2[3 * (V1 + 2 * E0)], 0.5 * (c0[0] + c0[3]), 1e-12);
+  r.level(2).validate();
 }

@@ -1,0 +1,186 @@
+// The viewer's document: every edit undoable, undo/redo restore the
+// evaluation bit for bit, the dirty flag follows saves, drags are one step.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "edits/mesh_file.h"
+#include "halfedge/io.h"
+#include "viewer/camera.h"
+#include "viewer/document.h"
+#include "viewer/script.h"
+
+namespace surf2d::viewer {
+namespace {
+
+const std::filesystem::path kGrid = std::filesystem::path(SURF2D_SOURCE_DIR) / "examples" / "grid.gmesh.json";
+
+std::filesystem::path temp_path(const std::string& name) {
+  const auto dir = std::filesystem::path(SURF2D_BINARY_DIR) / "test_viewer_tmp";
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+bool same_result(const Document& d, const RefinedMesh& r) {
+  const RefinedMesh now = d.eval().result();
+  return same_bits(now.positions, r.positions) && same_bits(now.colors, r.colors);
+}
+
+Document open_grid() {
+  Document d;
+  RefineOptions o;
+  o.levels = 3;
+  o.limit = true;
+  d.set_options(o);
+  d.open(kGrid);
+  return d;
+}
+
+TEST(Document, UndoRedoRestoreTheEvaluationExactly) {
+  Document d = open_grid();
+  const RefinedMesh r0 = d.eval().result();
+  d.move_vertex(2, 40, {3, -1});
+  const RefinedMesh r1 = d.eval().result();
+  d.set_color(1, 7, {1, 0, 0}, ColorEditMode::Pin);
+  const RefinedMesh r2 = d.eval().result();
+  d.set_weight(12, 7, 1.0);
+  const RefinedMesh r3 = d.eval().result();
+  EXPECT_EQ(d.history().size(), 3u);
+  EXPECT_FALSE(same_result(d, r2));
+  d.undo();
+  EXPECT_TRUE(same_result(d, r2));
+  EXPECT_EQ(d.control().weight(12, 7), 0.3);
+  d.undo();
+  EXPECT_TRUE(same_result(d, r1));
+  d.undo();
+  EXPECT_TRUE(same_result(d, r0));
+  EXPECT_TRUE(d.edits().empty());
+  EXPECT_FALSE(d.can_undo());
+  d.redo();
+  d.redo();
+  d.redo();
+  EXPECT_TRUE(same_result(d, r3));
+  EXPECT_EQ(d.control().weight(12, 7), 1.0);
+  EXPECT_FALSE(d.can_redo());
+  // A new edit clears the redo stack.
+  d.undo();
+  d.move_vertex(0, 0, {1, 1});
+  EXPECT_FALSE(d.can_redo());
+}
+
+TEST(Document, DirtyFollowsSavesAndUndo) {
+  Document d = open_grid();
+  EXPECT_FALSE(d.dirty());
+  d.move_vertex(1, 3, {1, 0});
+  EXPECT_TRUE(d.dirty());
+  const auto path = temp_path("doc.gmesh.json");
+  d.save_as(path);
+  EXPECT_FALSE(d.dirty());
+  EXPECT_EQ(d.path(), path);
+  d.undo();
+  EXPECT_TRUE(d.dirty());  // differs from the saved file
+  d.redo();
+  EXPECT_FALSE(d.dirty());
+  // The saved file holds the edit.
+  const MeshWithEdits back = read_mesh_with_edits(path);
+  ASSERT_NE(back.edits.find(1, 3), nullptr);
+  EXPECT_EQ(back.edits.find(1, 3)->move, (Vec2{1, 0}));
+}
+
+TEST(Document, ADragIsOneUndoStep) {
+  Document d = open_grid();
+  const RefinedMesh r0 = d.eval().result();
+  d.begin_drag();
+  d.drag_move(2, 30, {1, 0});
+  d.drag_move(2, 30, {2, 1});
+  d.drag_move(2, 30, {4, 2});
+  d.end_drag("drag");
+  ASSERT_EQ(d.history().size(), 1u);
+  EXPECT_EQ(d.edits().get(2, 30).move, (Vec2{4, 2}));
+  d.undo();
+  EXPECT_TRUE(same_result(d, r0));
+  EXPECT_TRUE(d.edits().empty());
+}
+
+TEST(Document, WeightDragIsClamped) {
+  Document d = open_grid();
+  // d(13 -> 12) = 0.4 in grid.gmesh.json: d(12 -> 13) is clamped to 1.6.
+  d.begin_drag();
+  d.drag_weight(12, 13, 1.95);
+  d.end_drag("weight");
+  EXPECT_DOUBLE_EQ(d.control().weight(12, 13), 1.6);
+  d.begin_drag();
+  d.drag_weight(12, 13, -3);
+  d.end_drag("weight");
+  EXPECT_DOUBLE_EQ(d.control().weight(12, 13), 0.0);
+  EXPECT_EQ(d.history().size(), 2u);
+  d.undo();
+  d.undo();
+  EXPECT_DOUBLE_EQ(d.control().weight(12, 13), 1.2);
+  // The checked setter refuses instead.
+  EXPECT_THROW(d.set_weight(12, 13, 1.7), ArgumentError);
+}
+
+TEST(Document, FailedOpenKeepsTheDocument) {
+  Document d = open_grid();
+  d.move_vertex(0, 1, {1, 1});
+  const auto bad = temp_path("corrupt.gmesh.json");
+  {
+    std::ofstream out(bad);
+    out << "{\"format\": \"surf2d-gradient-mesh\", \"vertices\": [";
+  }
+  EXPECT_THROW(d.open(bad), ParseError);
+  EXPECT_EQ(d.path(), kGrid);
+  EXPECT_EQ(d.edits().size(), 1);
+  EXPECT_TRUE(d.dirty());
+}
+
+TEST(Document, EditsOnMissingTargetsAreRefused) {
+  Document d = open_grid();
+  EXPECT_THROW(d.move_vertex(2, 1000000, {1, 1}), ArgumentError);
+  EXPECT_THROW(d.move_vertex(4, 0, {1, 1}), ArgumentError);
+  EXPECT_TRUE(d.history().empty());
+}
+
+TEST(Camera, ZoomKeepsThePointUnderTheCursor) {
+  Camera c;
+  c.resize(800, 600);
+  c.fit(View{0, 0, 400, 400});
+  const Vec2 s{123, 456};
+  const Vec2 p = c.to_mesh(s);
+  c.zoom_about(s, 2.5);
+  const Vec2 q = c.to_mesh(s);
+  EXPECT_NEAR(p.x, q.x, 1e-9);
+  EXPECT_NEAR(p.y, q.y, 1e-9);
+  EXPECT_NEAR(c.units_per_pixel(), 400.0 / 600 / 2.5, 1e-12);
+  const Vec2 before = c.to_screen({100, 100});
+  c.pan({10, -5});
+  const Vec2 after = c.to_screen({100, 100});
+  EXPECT_NEAR(after.x - before.x, 10, 1e-9);
+  EXPECT_NEAR(after.y - before.y, -5, 1e-9);
+}
+
+TEST(Script, MalformedScriptsAreRejected) {
+  EXPECT_THROW(parse_script("{}", "s.json"), ParseError);
+  EXPECT_THROW(parse_script("[{\"action\": \"explode\"}]", "s.json"), ParseError);
+  EXPECT_THROW(parse_script("[{\"action\": \"move\", \"delta\": [1, 2], \"extra\": 1}]", "s.json"), ParseError);
+  EXPECT_THROW(parse_script("[{\"action\": \"move\"", "s.json"), ParseError);
+  const auto ok = parse_script(R"([{"action": "open", "path": "x"}, {"action": "quit"}])", "s.json");
+  ASSERT_EQ(ok.size(), 2u);
+  EXPECT_EQ(ok[1].name, "quit");
+  try {
+    parse_script("[{\"action\": \"quit\"}, {\"action\": \"nope\"}]", "s.json");
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("action 1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace surf2d::viewer

@@ -1,0 +1,170 @@
+// The viewer under xvfb-run (Mesa llvmpipe): a script opens an example, makes
+// edits, saves, takes a screenshot, then opens a corrupt file. The saved file
+// must equal what `surf2d edit` writes for the same edits, the screenshot must
+// match the CPU rendering of the saved file (PSNR >= 35 dB), and the corrupt
+// file must give an error while the viewer keeps running.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "edits/evaluator.h"
+#include "edits/mesh_file.h"
+#include "gradmesh/png.h"
+#include "gradmesh/render.h"
+#include "gradmesh/view.h"
+
+namespace surf2d {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kGrid = fs::path(SURF2D_SOURCE_DIR) / "examples" / "grid.gmesh.json";
+
+fs::path temp_dir() {
+  const auto dir = fs::path(SURF2D_BINARY_DIR) / "test_viewer_script_tmp";
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int run_viewer(const std::string& args, const fs::path& log) {
+  return run(std::string(SURF2D_XVFB_RUN) + " -a -s '-screen 0 1280x1024x24' " + SURF2D_VIEW_EXE + " " + args +
+             " > " + q(log) + " 2>&1");
+}
+
+// PSNR over premultiplied RGB and alpha (so partly covered boundary pixels
+// count by their coverage).
+double psnr(const Image& a, const Image& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  double se = 0;
+  long n = 0;
+  for (int r = 0; r < a.height; ++r)
+    for (int c = 0; c < a.width; ++c) {
+      const auto x = a.at(c, r), y = b.at(c, r);
+      for (int k = 0; k < 3; ++k) {
+        const double d = double(x[k]) * x[3] - double(y[k]) * y[3];
+        se += d * d;
+      }
+      se += double(x[3] - y[3]) * (x[3] - y[3]);
+      n += 4;
+    }
+  const double mse = se / n;
+  return mse == 0 ? 200 : 10 * std::log10(1 / mse);
+}
+
+TEST(ViewerScript, EditsSaveScreenshotAndSurviveACorruptFile) {
+  const fs::path dir = temp_dir();
+  const fs::path saved = dir / "viewer.gmesh.json", shot = dir / "viewer.png", corrupt = dir / "corrupt.gmesh.json";
+  const fs::path cli = dir / "cli.gmesh.json", log = dir / "viewer.log", script = dir / "script.json";
+  fs::remove(saved);
+  fs::remove(shot);
+  write(corrupt, "{\"format\": \"surf2d-gradient-mesh\", \"vertices\": [{\"xy\": [0, 0], \"rgb\": \"#zz\"}");
+  std::ostringstream s;
+  s << R"([{"action": "open", "path": ")" << kGrid.string() << R"("},
+  {"action": "set_level", "level": 2},
+  {"action": "select", "vertex": 60},
+  {"action": "set_color", "color": "#ffffff", "mode": "pin"},
+  {"action": "select", "vertex": 12},
+  {"action": "move", "delta": [6, -4]},
+  {"action": "set_color", "color": "#2040ff"},
+  {"action": "select", "vertex": 200},
+  {"action": "move", "delta": [1, 1]},
+  {"action": "undo"},
+  {"action": "undo"},
+  {"action": "redo"},
+  {"action": "set_weight", "from": 12, "to": 7, "d": 0.9},
+  {"action": "set_weight", "from": 12, "to": 13, "d": 1.9},
+  {"action": "expect", "error_contains": "d_ab + d_ba <= 2"},
+  {"action": "expect", "edits": 2, "dirty": true},
+  {"action": "save", "path": ")" << saved.string() << R"("},
+  {"action": "expect", "dirty": false},
+  {"action": "screenshot", "path": ")" << shot.string() << R"(", "width": 320, "view": "fit"},
+  {"action": "open", "path": ")" << corrupt.string() << R"("},
+  {"action": "expect", "error_contains": "corrupt.gmesh.json"},
+  {"action": "expect", "edits": 2, "level": 2},
+  {"action": "select", "vertex": 61},
+  {"action": "move", "delta": [0.5, 0]},
+  {"action": "expect", "edits": 3, "dirty": true},
+  {"action": "quit", "discard": true}])";
+  write(script, s.str());
+
+  const int code = run_viewer("--script " + q(script), log);
+  const std::string out = slurp(log);
+  ASSERT_EQ(code, 0) << out;
+  // The corrupt file was reported, with its name, and the script went on.
+  EXPECT_NE(out.find("error: " + corrupt.string()), std::string::npos) << out;
+  ASSERT_TRUE(fs::exists(saved)) << out;
+  ASSERT_TRUE(fs::exists(shot)) << out;
+
+  // The same edits with the command line give the same bytes.
+  const std::string edit = std::string(SURF2D_EXE) + " edit -q ";
+  ASSERT_EQ(run(edit + q(kGrid) + " -o " + q(cli) + " --level 2 --vertex 60 --color '#ffffff' --pin"), 0);
+  ASSERT_EQ(run(edit + q(cli) + " -o " + q(cli) + " --level 2 --vertex 12 --move 6,-4"), 0);
+  ASSERT_EQ(run(edit + q(cli) + " -o " + q(cli) + " --level 2 --vertex 12 --color '#2040ff'"), 0);
+  ASSERT_EQ(run(edit + q(cli) + " -o " + q(cli) + " --weight 12,7,0.9"), 0);
+  EXPECT_EQ(slurp(saved), slurp(cli));
+
+  // The screenshot is the CPU rendering of the saved file (same view, size, levels).
+  const MeshWithEdits file = read_mesh_with_edits(saved);
+  ASSERT_EQ(file.edits.size(), 2);
+  RefineOptions o;
+  o.levels = 3;
+  o.limit = true;
+  const View view = default_view(file.mesh);
+  const Image gpu = read_png(shot);
+  const Image cpu = render_refined(refine_with_edits(file.mesh, file.edits, o), view, gpu.width, gpu.height);
+  const double match = psnr(gpu, cpu);
+  std::cout << "screenshot vs CPU render: " << match << " dB\n";
+  EXPECT_GE(match, 35.0);
+  // ...and visibly not the rendering without the edits.
+  const Image plain = render_refined(refine_with_edits(file.mesh, Edits{}, o), view, gpu.width, gpu.height);
+  EXPECT_GT(match, psnr(gpu, plain) + 3.0) << "edited " << match << " dB, unedited " << psnr(gpu, plain) << " dB";
+}
+
+TEST(ViewerScript, MalformedScriptIsAUsageError) {
+  const fs::path dir = temp_dir();
+  write(dir / "bad_script.json", R"([{"action": "levitate"}])");
+  const fs::path log = dir / "bad_script.log";
+  EXPECT_EQ(run_viewer(q(dir / "bad_script.json").insert(0, "--script "), log), 2);
+  EXPECT_NE(slurp(log).find("unknown action \"levitate\""), std::string::npos) << slurp(log);
+}
+
+TEST(ViewerScript, FailedExpectationFailsTheRun) {
+  const fs::path dir = temp_dir();
+  write(dir / "expect.json", R"([{"action": "expect", "error_contains": "something that never happened"},
+                                 {"action": "quit"}])");
+  EXPECT_EQ(run_viewer("--script " + q(dir / "expect.json"), dir / "expect.log"), 1);
+}
+
+TEST(ViewerScript, SurfViewStartsTheViewer) {
+  const fs::path dir = temp_dir();
+  write(dir / "quit.json", R"([{"action": "expect", "no_error": true, "edits": 0, "level": 1}, {"action": "quit"}])");
+  const int code = run(std::string(SURF2D_XVFB_RUN) + " -a " + SURF2D_EXE + " view " + q(kGrid) + " --script " +
+                       q(dir / "quit.json") + " > " + q(dir / "view.log") + " 2>&1");
+  EXPECT_EQ(code, 0) << slurp(dir / "view.log");
+}
+
+}  // namespace
+}  // namespace surf2d
