@@ -33,7 +33,7 @@ void error(const std::string& message) { std::cerr << "surf2d: error: " << messa
 namespace {
 
 int run(int argc, char** argv) {
-  CLI::App app{"surf2d: gradient meshes of arbitrary manifold topology (render, refine, check, convert)", "surf2d"};
+  CLI::App app{"surf2d: gradient meshes of arbitrary manifold topology (after H. Lieng, Surface modelling for 2D imagery)", "surf2d"};
   app.set_version_flag("--version", "surf2d 0.1.0");
   app.require_subcommand(1, 1);
   app.fallthrough(false);

@@ -3,6 +3,7 @@
 // re-evaluation after an edit and rasterisation. Prints a table and the
 // PASS/MISS verdict for each target of issue #2. See bench/README.md.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -11,7 +12,6 @@
 #include <string>
 #include <thread>
 #include <unordered_map>
-#include <cmath>
 #include <vector>
 
 #include <tbb/global_control.h>
@@ -22,6 +22,7 @@
 
 #if SURF2D_BENCH_HAVE_SUBDIVIDE
 #include "halfedge/colour.h"
+#include "halfedge/validate.h"
 #include "subdivide/refine.h"
 #include "subdivide/refiner.h"
 #endif
@@ -33,7 +34,7 @@ namespace surf2d::bench {
 namespace {
 
 const char* kUsage =
-    "usage: surf2d_bench [--quick] [--budget SECONDS] [--no-peers] [--all-peers] [--big-only]\n"
+    "usage: surf2d_bench [--quick] [--budget SECONDS] [--no-peers] [--all-peers] [--big-only] [--only LIST]\n"
     "  --quick       one timed run per measurement (after a warm-up run)\n"
     "  --budget S    keep repeating a measurement until S seconds of timed work (default 1)\n"
     "  --no-peers    skip OpenMesh and CGAL\n"
@@ -47,7 +48,9 @@ struct Config {
   bool all_peers = false;
   bool big_only = false;
   std::string only;  ///< comma-separated phases to run (empty: all)
-  bool runs(const char* phase) const { return only.empty() || ("," + only + ",").find(std::string(",") + phase + ",") != std::string::npos; }
+  bool runs(const std::string& phase) const {
+    return only.empty() || ("," + only + ",").find("," + phase + ",") != std::string::npos;
+  }
 };
 
 struct BenchMesh {
@@ -395,6 +398,7 @@ void raster_phase(const Config& cfg) {
     BenchMesh bm{std::to_string(s.w) + "x" + std::to_string(s.h),
                  jittered_grid(nx, ny, nx * cx, ny * cy, 10 + s.w)};
     for (Vec2& p : bm.mesh.positions) p = p - Vec2{cx, cy};
+    validate(bm.mesh, bm.name);
     RefineOptions ro;
     ro.scheme = Scheme::Ternary;
     ro.levels = 3;
@@ -450,6 +454,15 @@ int bench_main(int argc, char** argv) {
       cfg.all_peers = true;
     } else if (a == "--only" && i + 1 < argc) {
       cfg.only = argv[++i];
+      for (size_t b = 0; b <= cfg.only.size();) {
+        size_t e = std::min(cfg.only.find(',', b), cfg.only.size());
+        std::string phase = cfg.only.substr(b, e - b);
+        if (phase != "cc" && phase != "ternary" && phase != "colour" && phase != "raster") {
+          std::fprintf(stderr, "surf2d_bench: unknown phase '%s' in --only\n%s", phase.c_str(), kUsage);
+          return 2;
+        }
+        b = e + 1;
+      }
     } else if (a == "--big-only") {
       cfg.big_only = true;
     } else if (a == "--help" || a == "-h") {
@@ -469,6 +482,14 @@ int bench_main(int argc, char** argv) {
   std::printf("surf2d_bench: median of N timed runs after one warm-up (N >= %d, more until %.1f s, at most %d); "
               "%u hardware threads\n",
               cfg.budget.min_runs, cfg.budget.budget_s, cfg.budget.max_runs, std::thread::hardware_concurrency());
+#if SURF2D_BENCH_HAVE_SUBDIVIDE
+  // The generated meshes must be valid input (validate() throws otherwise).
+  for (BenchMesh& bm : meshes) {
+    Warnings warnings;
+    validate(bm.mesh, bm.name, &warnings);
+    for (const std::string& w : warnings) std::printf("warning: %s: %s\n", bm.name.c_str(), w.c_str());
+  }
+#endif
   std::printf("load average at start: %s (other processes share the cores: compare min and median)\n",
               load_average().c_str());
   std::printf("\n== Meshes (jitter +-0.2 cell, fixed seeds) ==\n");

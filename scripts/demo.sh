@@ -42,8 +42,21 @@ for mesh in "${meshes[@]}"; do
   fi
 done
 
+# Extra views: the crease sharpness shows best without the interpolating
+# ternary step, so creases.gmesh.json is also rendered with plain Catmull-Clark.
+if [ -f "$ROOT/examples/creases.gmesh.json" ]; then
+  png="$OUT/creases_catmull-clark.png"
+  if "$EXE" render "$ROOT/examples/creases.gmesh.json" -o "$png" --width "$WIDTH" --scheme catmull-clark; then
+    echo "demo: creases (catmull-clark) -> $png"
+    images+=("$png")
+  else
+    echo "demo: rendering creases with --scheme catmull-clark failed" >&2
+    failed=1
+  fi
+fi
+
 if [ ${#images[@]} -gt 0 ]; then
-  if "$EXE" montage "$OUT/gallery.png" "${images[@]}" --tile 256; then
+  if "$EXE" montage "$OUT/gallery.png" "${images[@]}" --tile 256 --columns 5; then
     echo "demo: contact sheet -> $OUT/gallery.png"
   else
     echo "demo: the contact sheet failed" >&2

@@ -1,15 +1,21 @@
 #pragma once
 // Limit positions and colours of a level's vertices under Catmull-Clark steps
 // (with the boundary/crease rules of rules.h). The mask of each vertex is
-// chosen by its number of sharp (s > 0) incident edges: smooth / dart ->
-// smooth limit mask, crease -> (e0 + 4 v + e1) / 6, corner -> v. This is exact
-// when every sharpness at the level is 0 or +inf; Refiner::limit() first
-// refines semi-sharp levels until that holds.
+// chosen by its number of sharp (s > 0) incident edges: smooth -> smooth
+// limit mask, crease -> (e0 + 4 v + e1) / 6, corner -> v, dart (one sharp
+// edge) on quads -> the left eigenvector of its local subdivision matrix
+// (computed by power iteration). This is exact when every sharpness at the
+// level is 0 or +inf and darts touch only quads; Refiner::limit() first
+// refines the level until that holds.
 #include "subdivide/level.h"
 #include "subdivide/refine.h"
 #include "subdivide/stencils.h"
 
 namespace surf2d {
+
+/// True if an interior dart (one sharp incident edge) touches a non-quad
+/// face; its exact limit mask needs one more Catmull-Clark step first.
+bool has_nonquad_dart(const Level& level);
 
 /// True if some edge of the level has finite positive sharpness.
 bool has_semi_sharp_edges(const Level& level);

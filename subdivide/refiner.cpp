@@ -345,12 +345,14 @@ void Refiner::limit_strided(int k, Columns cols, const double* src, int ss, doub
     return;
   }
   const Level& L = level_with_adjacency(k);
-  if (!has_semi_sharp_edges(L)) {
+  const bool semi = has_semi_sharp_edges(L);
+  if (!semi && !has_nonquad_dart(L)) {
     apply_limit(L, options_.corner_rule, src, ss, dst, ds, width, options_.serial);
     return;
   }
-  // Semi-sharp creases: refine until every sharpness is 0 or +inf.
-  const int extra = static_cast<int>(std::ceil(max_finite_sharpness(L)));
+  // Semi-sharp creases: refine until every sharpness is 0 or +inf (and at
+  // least once, so that every dart sits among quads).
+  const int extra = std::max(1, static_cast<int>(std::ceil(max_finite_sharpness(L))));
   const RefineEstimate est =
       estimate_refinement(L.num_vertices, L.num_edges(), L.num_faces(), L.num_corners(), Scheme::CatmullClark, extra);
   check_estimate(est, "Refiner::limit (semi-sharp creases)");

@@ -84,7 +84,7 @@ class Viewer {
   std::unique_ptr<Renderer> renderer_;
   Document doc_;
   Camera camera_;
-  bool geometry_dirty_ = true, camera_fitted_ = false;
+  bool geometry_dirty_ = true, camera_fitted_ = false, topology_dirty_ = true;
 
   int edit_level_ = 1;
   int selected_ = -1;
@@ -221,6 +221,7 @@ void Viewer::open_file(const std::string& path) {
   edit_level_ = std::min(edit_level_, doc_.levels());
   error_.clear();
   changed();
+  topology_dirty_ = true;
   camera_fitted_ = false;
   glfwSetWindowTitle(window_, ("surf2d view: " + path).c_str());
 }
@@ -232,6 +233,8 @@ void Viewer::save(const std::string& path) {
       doc_.save();
     else
       doc_.save_as(path);
+    std::snprintf(save_as_buffer_, sizeof save_as_buffer_, "%s", doc_.path().string().c_str());
+    glfwSetWindowTitle(window_, ("surf2d view: " + doc_.path().string()).c_str());
   } catch (const std::exception& e) {
     report_error(e.what());
   }
@@ -257,6 +260,7 @@ void Viewer::set_levels(int levels) {
   }
   edit_level_ = std::min(edit_level_, o.levels);
   changed();
+  topology_dirty_ = true;
 }
 
 void Viewer::set_edit_level(int level) {
@@ -303,7 +307,8 @@ void Viewer::rebuild_if_needed() {
   const bool preview = drag_ == Drag::Vertex || drag_ == Drag::Weight;
   result_ = preview ? doc_.eval().level_mesh(doc_.levels()) : doc_.eval().result();
   folds_ = show_folds_ ? detect_folds(result_) : std::vector<int>{};
-  renderer_->set_surface(result_);
+  renderer_->set_surface(result_, !topology_dirty_);
+  topology_dirty_ = false;
   build_overlay();
   upload_ms_ = ms_since(t0);
   geometry_dirty_ = false;
@@ -816,7 +821,7 @@ void Viewer::frame() {
   flags.background = {0.18f, 0.18f, 0.2f, 1.0f};
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (doc_.loaded())
-    renderer_->draw(camera_.view, camera_.width, camera_.height, flags);
+    renderer_->draw_cached(camera_.view, camera_.width, camera_.height, flags);
   else {
     glViewport(0, 0, std::max(1, fw), std::max(1, fh));
     glClearColor(0.18f, 0.18f, 0.2f, 1.0f);

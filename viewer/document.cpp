@@ -48,11 +48,12 @@ void Document::save_as(const std::filesystem::path& path) {
 }
 
 void Document::set_options(const RefineOptions& options) {
+  if (eval_) {  // build first: on failure nothing changes
+    Mesh mesh = eval_->control();
+    Edits edits = eval_->edits();
+    eval_ = std::make_unique<EditEvaluator>(std::move(mesh), std::move(edits), options);
+  }
   options_ = options;
-  if (!eval_) return;
-  Mesh mesh = eval_->control();
-  Edits edits = eval_->edits();
-  eval_ = std::make_unique<EditEvaluator>(std::move(mesh), std::move(edits), options_);
 }
 
 void Document::record(Change c) {

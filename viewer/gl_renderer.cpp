@@ -254,16 +254,26 @@ Renderer::~Renderer() {
   glDeleteProgram(surface_program_);
   glDeleteProgram(flat_program_);
   glDeleteProgram(point_program_);
+  if (cache_fbo_) {
+    glDeleteFramebuffers(1, &cache_fbo_);
+    glDeleteRenderbuffers(1, &cache_rb_);
+  }
 }
 
-void Renderer::set_surface(const RefinedMesh& mesh) {
+void Renderer::set_surface(const RefinedMesh& mesh, bool same_topology) {
   space_ = mesh.space;
-  Box2 box;
-  for (const Vec2& p : mesh.positions) box.add(p);
-  origin_ = box.empty() ? Vec2{} : Vec2{0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
+  cache_valid_ = false;
+  if (!same_topology || indices_.empty()) {
+    Box2 box;
+    for (const Vec2& p : mesh.positions) box.add(p);
+    origin_ = box.empty() ? Vec2{} : Vec2{0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
+  }
+  // Centroids of n-gons follow the vertices, so they are recomputed each time.
   std::vector<Vec2> extra_p;
   std::vector<std::array<double, 3>> extra_c;
-  const std::vector<std::uint32_t> idx = triangulate_like_rasterizer(mesh, &extra_p, &extra_c);
+  std::vector<std::uint32_t> idx = triangulate_like_rasterizer(mesh, &extra_p, &extra_c);
+  const bool upload_indices = !same_topology || idx != indices_;
+  indices_ = std::move(idx);
   const size_t nv = mesh.positions.size() + extra_p.size();
   std::vector<float> data(nv * 5);
   for (size_t i = 0; i < nv; ++i) {
@@ -279,17 +289,49 @@ void Renderer::set_surface(const RefinedMesh& mesh) {
   glBindBuffer(GL_ARRAY_BUFFER, surface_vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, surface_ibo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(),
-               GL_DYNAMIC_DRAW);
+  if (upload_indices)
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices_.size() * sizeof(std::uint32_t)),
+                 indices_.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(2 * sizeof(float)));
   glBindVertexArray(0);
-  surface_indices_ = static_cast<long long>(idx.size());
+  surface_indices_ = static_cast<long long>(indices_.size());
+}
+
+void Renderer::draw_cached(const View& view, int width, int height, const DrawFlags& flags) {
+  const bool same_flags = flags.surface == cache_flags_.surface && flags.overlay == cache_flags_.overlay &&
+                          flags.background == cache_flags_.background;
+  if (!cache_fbo_ || width != cache_w_ || height != cache_h_) {
+    if (!cache_fbo_) {
+      glGenFramebuffers(1, &cache_fbo_);
+      glGenRenderbuffers(1, &cache_rb_);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, cache_rb_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, cache_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cache_rb_);
+    cache_w_ = width;
+    cache_h_ = height;
+    cache_valid_ = false;
+  }
+  if (!cache_valid_ || !(view == cache_view_) || !same_flags) {
+    glBindFramebuffer(GL_FRAMEBUFFER, cache_fbo_);
+    draw(view, width, height, flags);
+    cache_valid_ = true;
+    cache_view_ = view;
+    cache_flags_ = flags;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, cache_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width, height);
 }
 
 void Renderer::set_overlay(const Overlay& o) {
+  cache_valid_ = false;
   upload_flat(lines_vao_, lines_vbo_, o.line_points, o.line_colors, nullptr, origin_);
   upload_flat(tris_vao_, tris_vbo_, o.triangle_points, o.triangle_colors, nullptr, origin_);
   upload_flat(points_vao_, points_vbo_, o.points, o.point_colors, &o.point_sizes, origin_);

@@ -46,13 +46,19 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Uploads the refined surface (triangulated as the rasteriser does).
-  void set_surface(const RefinedMesh& mesh);
+  /// With same_topology (faces unchanged since the last call) only the vertex
+  /// buffer is rebuilt.
+  void set_surface(const RefinedMesh& mesh, bool same_topology = false);
   void set_overlay(const Overlay& overlay);
   /// Number of surface triangles uploaded.
   long long surface_triangles() const { return surface_indices_; }
 
   /// Draws into the currently bound framebuffer (viewport width x height).
   void draw(const View& view, int width, int height, const DrawFlags& flags);
+  /// draw() into a cached texture only when something changed (content
+  /// uploaded since the last call, view, size or flags), then copies it to
+  /// the default framebuffer: idle frames cost a blit.
+  void draw_cached(const View& view, int width, int height, const DrawFlags& flags);
   /// Draws into an offscreen multisampled framebuffer and reads it back as an
   /// Image (straight alpha, sRGB-encoded colours; rows from the top).
   /// Throws Error when the framebuffer cannot be created.
@@ -63,6 +69,13 @@ class Renderer {
   unsigned surface_vao_ = 0, surface_vbo_ = 0, surface_ibo_ = 0;
   unsigned lines_vao_ = 0, lines_vbo_ = 0, tris_vao_ = 0, tris_vbo_ = 0, points_vao_ = 0, points_vbo_ = 0;
   long long surface_indices_ = 0;
+  std::vector<std::uint32_t> indices_;
+  std::vector<Vec2> extra_positions_;
+  unsigned cache_fbo_ = 0, cache_rb_ = 0;
+  int cache_w_ = 0, cache_h_ = 0;
+  bool cache_valid_ = false;
+  View cache_view_{};
+  DrawFlags cache_flags_{};
   int line_vertices_ = 0, tri_vertices_ = 0, point_count_ = 0;
   ColorSpace space_ = ColorSpace::Lab;
   Vec2 origin_{};  ///< subtracted from positions before the float conversion

@@ -5,11 +5,11 @@
 // it produces otherwise, which --fix-folds removes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
 
-#include "distance/voronoi.h"
 #include "offset/check.h"
 #include "offset/offset.h"
 
@@ -176,27 +176,20 @@ TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
       Gen g(5000 + k + 100000 * raster);
       Drawing d = g.drawing();
       // Local feature size at Q_i: the distance to the nearest segment not
-      // incident to Q_i, and the distance along +-N_i to the medial axis
-      // (which touches the curve at sharp turns of the control polygon).
-      std::vector<distance::Segment> segs;
-      for (size_t c = 0; c < d.curves.size(); ++c) {
-        auto p = control_polygon(d.curves[c].curve, static_cast<int>(c));
-        segs.insert(segs.end(), p.begin(), p.end());
-      }
-      distance::VoronoiOptions vo;
-      vo.domain = d.domain;
-      const distance::VoronoiDiagram vd(segs, vo);
+      // incident to Q_i, and, at a turn of the control polygon by the angle
+      // theta between its legs, sin(theta / 2) times the shorter leg (there
+      // the medial axis leaves Q_i along the bisector and the distance grows
+      // only by sin(theta / 2) per unit length).
       double e = INFINITY;
       for (size_t c = 0; c < d.curves.size(); ++c) {
-        const auto fr = frames(d.curves[c].curve);
-        for (size_t i = 0; i < fr.size(); ++i) {
-          e = std::min(e, 0.4 * feature_size(d, static_cast<int>(c), static_cast<int>(i)));
-          if (fr[i].is_corner) continue;
-          const int piece = vd.piece_id(static_cast<int>(c), fr[i].piece);
-          for (double sgn : {1.0, -1.0}) {
-            const auto hit = vd.ray_exit(piece, d.curves[c].curve.points[i], sgn * fr[i].normal, 1e9);
-            e = std::min(e, 0.4 * hit.t);
-          }
+        const Curve& cv = d.curves[c].curve;
+        const int n = static_cast<int>(cv.points.size());
+        for (int i = 0; i < n; ++i) {
+          e = std::min(e, 0.4 * feature_size(d, static_cast<int>(c), i));
+          if (!cv.closed && (i == 0 || i == n - 1)) continue;
+          const Vec2 a = cv.points[(i + n - 1) % n] - cv.points[i], b = cv.points[(i + 1) % n] - cv.points[i];
+          const double theta = std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0));
+          e = std::min(e, 0.4 * std::sin(theta / 2) * std::min(norm(a), norm(b)));
         }
       }
       for (auto& c : d.curves)

@@ -148,12 +148,12 @@ TEST(Properties, NumberingVertexPointsAndLimitsAgreeAcrossLevels) {
   for (Scheme scheme : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
     for (Mesh m : meshes) {
       // some creases: sharp, integer and fractional
-      // Crease loops around every third face, one sharpness per mesh, so that
-      // no darts arise (a dart's limit uses the smooth mask, as in OpenSubdiv,
-      // which is not exact; see docs/subdivision.md).
+      // Crease loops around every third face with random sharpness (sharp,
+      // integer, fractional), plus single crease edges (darts at both ends).
       const double choices[4] = {kInfiniteSharpness, 1.0, 0.5, 2.5};
-      const double s = choices[rng() % 4];
-      for (int f = 0; f < m.num_faces(); f += 3) {
+      for (int f = 0; f < m.num_faces(); f += 5) m.set_sharpness(m.face(f)[0], m.face(f)[1], choices[rng() % 4]);
+      for (int f = 1; f < m.num_faces(); f += 3) {
+        const double s = choices[rng() % 4];
         auto fv = m.face(f);
         for (size_t q = 0; q < fv.size(); ++q) m.set_sharpness(fv[q], fv[(q + 1) % fv.size()], s);
       }

@@ -373,3 +373,43 @@ TEST(Binary, SecondStepPointsLineUpOnAStraightCell) {
   EXPECT_NEAR(c2[3 * (V1 + 2 * E0)], 0.5 * (c0[0] + c0[3]), 1e-12);
   r.level(2).validate();
 }
+
+TEST(CatmullClark, DartLimitIsExactAcrossLevels) {
+  // One infinitely sharp interior edge: both its ends are darts.
+  Mesh m = grid(6, 6, [](int, int) { return grey(0.5f); });
+  auto id = [](int i, int j) { return j * 7 + i; };
+  m.set_sharpness(id(2, 3), id(3, 3), kInfiniteSharpness);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> field(m.num_vertices());
+  for (auto& f : field) f = u(rng);
+  for (Scheme s : {Scheme::CatmullClark, Scheme::Ternary}) {
+    RefineOptions o;
+    o.scheme = s;
+    o.levels = 4;
+    const Refiner r(m, o);
+    const auto all = r.evaluate_all(Channel::Colour, field, 1);
+    std::vector<std::vector<double>> lim(5);
+    for (int k = 0; k <= 4; ++k) {
+      lim[k].resize(all[k].size());
+      r.limit(k, Channel::Colour, all[k], lim[k], 1);
+    }
+    for (int k = 0; k < 4; ++k)
+      for (int v : {id(2, 3), id(3, 3)}) EXPECT_NEAR(lim[k][v], lim[k + 1][v], 1e-12) << to_string(s) << " " << k;
+    if (s == Scheme::CatmullClark) {
+      // the plain smooth mask would give a different value at a dart
+      const Level& L = r.level(2);
+      RowBuilder row;
+      const int v = id(2, 3);
+      const SmoothLimitMask sm = smooth_limit_mask(L.vert_valence(v));
+      double smooth = sm.vertex * all[2][v];
+      for (int e : L.edges_of(v)) smooth += sm.edge * all[2][L.other_vertex(e, v)];
+      for (int f : L.faces_of(v)) {
+        double c = 0;
+        for (int w : L.face(f)) c += all[2][w];
+        smooth += sm.centroid * c / L.face_size(f);
+      }
+      EXPECT_GT(std::fabs(smooth - lim[2][v]), 1e-6);
+    }
+  }
+}
