@@ -446,6 +446,16 @@ void validate_drawing(const Drawing& drawing) {
         check_attributes(dc.attributes[s][i], cp + ".points[" + std::to_string(i) + "]." + side_name(Side(s)), src);
     }
   }
+  if (!drawing.domain.empty())
+    for (size_t c = 0; c < drawing.curves.size(); ++c)
+      for (size_t i = 0; i < drawing.curves[c].curve.points.size(); ++i) {
+        const Vec2 q = drawing.curves[c].curve.points[i];
+        const Box2& b = drawing.domain;
+        if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1)
+          throw InputError(src + ": $.curves[" + std::to_string(c) + "].points[" + std::to_string(i) + "]: " +
+                           fmt(q) + " lies outside the domain [" + fmt(b.x0) + ", " + fmt(b.y0) + ", " + fmt(b.x1) +
+                           ", " + fmt(b.y1) + "]; enlarge \"domain\" or move the point");
+      }
   const std::vector<Crossing> xs = find_crossings(drawing, 4);
   if (!xs.empty()) {
     std::string msg = src + ": ";

@@ -31,8 +31,8 @@ SpecialTables build_binary_special_tables(const Level& L0, const Level& L1, cons
   StencilTable& p = t.position;
   StencilTable& col = t.colour;
   const int V0 = L0.num_vertices, E0 = L0.num_edges(), F0 = L0.num_faces(), C0 = L0.num_corners();
-  const int V1 = L1.num_vertices, E1 = L1.num_edges();
-  const size_t rows = static_cast<size_t>(V1) + E1 + L1.num_faces();
+  const int V1 = L1.num_vertices;
+  const size_t rows = static_cast<size_t>(V1) + L1.num_edges() + L1.num_faces();
   p.num_sources = col.num_sources = V1;
   p.reserve(rows, rows * 4 + 2 * static_cast<size_t>(C0));
   col.reserve(rows, rows + 2 * static_cast<size_t>(C0));
@@ -88,7 +88,6 @@ SpecialTables build_binary_special_tables(const Level& L0, const Level& L1, cons
       col.end_row();
     }
   }
-  (void)E1;
   // face points of the level-1 quads (one per level-0 corner)
   for (int f = 0; f < F0; ++f) {
     const int b = L0.face_offsets[f], n = L0.face_offsets[f + 1] - b;

@@ -34,7 +34,6 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
       q[0] = v; q[1] = V + ei; q[2] = fp; q[3] = V + ep;
       L.face_offsets[c + 1] = 4 * (c + 1);
       if (adjacency) {
-        const int cn = b + (i + 1 == n ? 0 : i + 1);
         const int hi = 2 * ei + (P.edge_verts[2 * ei] == v ? 0 : 1);
         const int hp = 2 * ep + (P.edge_verts[2 * ep] == v ? 0 : 1);
         int* fe = &L.face_edges[4 * static_cast<size_t>(c)];
@@ -43,7 +42,6 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
         add_face(hp, c);
         add_face(base_e2 + c, c);
         add_face(base_e2 + cp, c);
-        (void)cn;
         int* ev = &L.edge_verts[2 * static_cast<size_t>(base_e2 + c)];
         ev[0] = V + ei; ev[1] = fp;
       }
