@@ -8,14 +8,14 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
 
-if(NOT TARGET surf2d_halfedge)
-  message(STATUS "surf2d tool: skipped (surf2d_halfedge is missing)")
+if(NOT TARGET surf2d_halfedge OR NOT TARGET surf2d_edits)
+  message(STATUS "surf2d tool: skipped (surf2d_halfedge or surf2d_edits is missing)")
   return()
 endif()
 
 file(GLOB SURF2D_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 set(command_sources)
-set(command_libs surf2d_halfedge)
+set(command_libs surf2d_halfedge surf2d_edits)  # common.cpp reads edits too
 foreach(src IN LISTS SURF2D_COMMAND_SOURCES)
   file(STRINGS ${src} requires REGEX "^// surf2d-modules:" LIMIT_COUNT 1)
   set(ok TRUE)

@@ -32,7 +32,7 @@ CommandRegistration reg{{
       sub.get_option("--levels")->description("refinement steps of the fold test");
       sub.add_flag("--no-folds", args->no_folds, "skip the fold test of the refined surface");
       return [args] {
-        Mesh mesh = load_mesh(args->input);  // throws (exit 1) when invalid
+        Mesh mesh = load_mesh(args->input, "check");  // throws (exit 1) when invalid
         const RefineOptions options = refine_options(args->refine, mesh);
         const MeshReport report = analyze(mesh);
         std::cout << args->input << ":\n" << format_report(report);

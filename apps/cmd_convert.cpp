@@ -1,8 +1,11 @@
 // surf2d convert IN OUT [--binary]: between the native JSON format and
 // OBJ / PLY / OFF (formats chosen by the file names).
+// surf2d-modules: edits
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+
+#include "edits/mesh_file.h"
 
 #include "apps/command.h"
 #include "apps/common.h"
@@ -29,7 +32,8 @@ CommandRegistration reg{{
         const FileFormat out_format = format_from_path(args->output);  // usage error before reading
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
-        Mesh mesh = load_mesh(args->input);
+        MeshWithEdits file = load_mesh_with_edits(args->input);
+        const Mesh& mesh = file.mesh;
         if (out_format != FileFormat::Json) {
           // OBJ, PLY and OFF carry positions, colours and faces only.
           std::string lost;
@@ -37,12 +41,17 @@ CommandRegistration reg{{
           if (!mesh.weights.empty()) add(std::to_string(mesh.weights.size()) + " directional weights");
           if (!mesh.sharpness.empty()) add(std::to_string(mesh.sharpness.size()) + " crease sharpnesses");
           if (mesh.space != ColorSpace::Lab) add("the working colour space '" + to_string(mesh.space) + "'");
+          if (!file.edits.empty()) add(std::to_string(file.edits.size()) + " multi-resolution edits");
           if (!lost.empty())
             warn(args->output + ": this format does not store " + lost + "; use *.gmesh.json to keep them");
         }
-        WriteOptions options;
-        options.ply_binary = args->binary;
-        write_mesh(mesh, args->output, options);
+        if (out_format == FileFormat::Json) {
+          write_mesh_with_edits(mesh, file.edits, args->output);  // keeps the edits exactly
+        } else {
+          WriteOptions options;
+          options.ply_binary = args->binary;
+          write_mesh(mesh, args->output, options);
+        }
         return 0;
       };
     }}};

@@ -1,7 +1,7 @@
 // surf2d refine IN -o OUT: writes the refined mesh (sRGB-encoded colours,
 // numbered as in subdivide/refine.h: the first N vertices descend from the N
 // control vertices).
-// surf2d-modules: subdivide
+// surf2d-modules: subdivide edits
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "halfedge/io.h"
+#include "edits/evaluator.h"
 #include "subdivide/refine.h"
 
 namespace surf2d::app {
@@ -36,9 +37,19 @@ CommandRegistration reg{{
         const FileFormat out_format = format_from_path(args->output);
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
-        Mesh control = load_mesh(args->input);
-        const RefineOptions options = refine_options(args->refine, control);
-        const RefinedMesh refined = refine(control, options);
+        MeshWithEdits file = load_mesh_with_edits(args->input);
+        Mesh& control = file.mesh;
+        RefineOptions options = refine_options(args->refine, control);
+        RefinedMesh refined;
+        if (file.edits.empty()) {
+          refined = refine(control, options);
+        } else {
+          // Multi-resolution edits are applied between the levels; an edit
+          // deeper than --levels, or one whose target is gone, is reported.
+          Warnings problems;
+          refined = refine_with_edits(control, file.edits, options, &problems);
+          warn_all(problems, args->input);
+        }
         Mesh out = to_mesh(refined);
         WriteOptions write;
         write.ply_binary = args->binary;

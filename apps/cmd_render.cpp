@@ -1,7 +1,8 @@
 // surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it.
-// surf2d-modules: subdivide gradmesh
+// surf2d-modules: subdivide gradmesh edits
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
+#include "edits/evaluator.h"
 
 namespace surf2d::app {
 namespace {
@@ -78,7 +80,8 @@ CommandRegistration reg{{
         std::string ext = std::filesystem::path(args->output).extension().string();
         for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         if (ext != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
-        Mesh mesh = load_mesh(args->input);
+        MeshWithEdits file = load_mesh_with_edits(args->input);
+        Mesh& mesh = file.mesh;
         const RefineOptions refine = refine_options(args->refine, mesh);
         RenderOptions options;
         if (args->refine.levels >= 0) options.levels = args->refine.levels;
@@ -92,7 +95,20 @@ CommandRegistration reg{{
         options.height = args->height;
         if (!options.width && !options.height) options.width = kCliDefaultWidth;
         Warnings warnings;
-        const Image image = render(mesh, options, &warnings);
+        Image image;
+        if (file.edits.empty()) {
+          image = render(mesh, options, &warnings);
+        } else {
+          // Edits live at given levels: refine at least that deep, apply them
+          // between the levels, push to the limit, then rasterise.
+          const RenderPlan plan = plan_render(mesh, options);
+          RefineOptions with_edits = refine;
+          with_edits.levels = std::max(plan.levels, file.edits.max_level());
+          with_edits.limit = true;
+          const RefinedMesh refined = refine_with_edits(mesh, file.edits, with_edits, &warnings);
+          image = render_refined(refined, plan.view, plan.width, plan.height, options.serial, options.threads,
+                                 &warnings);
+        }
         warn_all(warnings, args->input);
         if (args->verbose) {
           const RenderPlan plan = plan_render(mesh, options);

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "edits/mesh_file.h"
 #include "halfedge/colour.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
@@ -14,9 +15,13 @@ class App;
 
 namespace surf2d::app {
 
-/// read_mesh() with warnings printed to stderr (prefixed by the file name).
-/// A missing file is bad input: throws IoError naming it.
-Mesh load_mesh(const std::string& path);
+/// The mesh and its multi-resolution edits (docs/edits.md), with warnings
+/// printed to stderr (prefixed by the file name). A missing file is bad input:
+/// throws IoError naming it.
+MeshWithEdits load_mesh_with_edits(const std::string& path);
+/// load_mesh_with_edits() for commands that work on the control mesh only:
+/// a file's edits are reported as ignored (warning), never silently.
+Mesh load_mesh(const std::string& path, const std::string& command);
 
 /// Refinement options as given on the command line.
 struct RefineArgs {

@@ -510,18 +510,25 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
     for (int r = r0; r <= r1; ++r) {
       const double y = r + 0.5;
       const double b0 = e0.b * y + e0.c, b1 = e1.b * y + e1.c, b2 = e2.b * y + e2.c;
+      int* own = owner.data() + static_cast<size_t>(r - ty0) * tw;
+      float* cl = col.data() + 3 * static_cast<size_t>(r - ty0) * tw;
+      // Branch-free: every pixel of the span is evaluated, the result is
+      // stored only where the centre is inside (same arithmetic as a test
+      // and skip, so the same bits).
       for (int cx = c0; cx <= c1; ++cx) {
         const double x = cx + 0.5;
         const double w0 = e0.a * x + b0, w1 = e1.a * x + b1, w2 = e2.a * x + b2;
-        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         const double sum = w0 + w1 + w2;
-        if (!(sum > 0)) continue;
+        const bool in = !(w0 < 0) & !(w1 < 0) & !(w2 < 0) & (sum > 0);
         const double inv = 1.0 / sum;
         const float l0 = static_cast<float>(w0 * inv), l1 = static_cast<float>(w1 * inv),
                     l2 = static_cast<float>(w2 * inv);
-        const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
-        owner[i] = ti;
-        for (int k = 0; k < 3; ++k) col[3 * i + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
+        own[cx - tx0] = in ? ti : own[cx - tx0];
+        float* o3 = cl + 3 * (cx - tx0);
+        for (int k = 0; k < 3; ++k) {
+          const float v = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
+          o3[k] = in ? v : o3[k];
+        }
       }
     }
   }

@@ -196,12 +196,14 @@ std::vector<PointFrame> frames(const Curve& curve) {
     const Vec2 q = curve.points[i];
     const Vec2 t_out = has_next ? normalized(curve.points[wrap(i + 1, n)] - q) : Vec2{};
     const Vec2 t_in = has_prev ? normalized(q - curve.points[wrap(i - 1, n)]) : Vec2{};
-    const double margin = 1e-6;
-    const bool ok = (!has_next || cross(t_out, f.normal) > margin) && (!has_prev || cross(t_in, f.normal) > margin);
+    Vec2 s = perp(t_out) + perp(t_in);
+    if (norm(s) < 1e-9) s = perp(has_next ? t_out : t_in);
+    const Vec2 bisector = normalized(s);
+    // keep N_i unless it is much closer to a leg than the bisector is
+    const double margin = 0.5 * (has_next ? cross(t_out, bisector) : cross(t_in, bisector));
+    const bool ok = (!has_next || cross(t_out, f.normal) >= margin) && (!has_prev || cross(t_in, f.normal) >= margin);
     if (!ok) {
-      Vec2 s = perp(t_out) + perp(t_in);
-      if (norm(s) < 1e-9) s = perp(has_next ? t_out : t_in);
-      f.normal = normalized(s);
+      f.normal = bisector;
       f.tangent = Vec2{f.normal.y, -f.normal.x};
     }
   }

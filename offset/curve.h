@@ -59,9 +59,9 @@ struct PointFrame {
   Vec2 normal_in, normal_out;  ///< one-sided normals (equal to `normal` unless a corner)
 };
 /// One frame per control point. Where the left normal from the Greville point
-/// would not lie strictly left of both legs of the control polygon at Q_i
-/// (sharp turns, hairpins with unequal legs) the sum of the legs' unit left
-/// normals is used instead, so rays from Q_i along +-N_i always start into
+/// would not lie left of both legs of the control polygon at Q_i by at least
+/// half the margin of the legs' bisector (sharp turns, unequal legs), the
+/// bisector (the normalised sum of the legs' unit left normals) is used, so rays from Q_i along +-N_i always start into
 /// the correct side and the quads next to each leg are never twisted. O(n).
 std::vector<PointFrame> frames(const Curve& curve);
 

@@ -315,13 +315,15 @@ std::string drawing_to_json(const Drawing& d) {
   j["version"] = 1;
   j["profile"] = d.profile == Profile::Shading ? "shading" : "cornsweet";
   if (!d.domain.empty()) j["domain"] = {d.domain.x0, d.domain.y0, d.domain.x1, d.domain.y1};
-  if (!d.barriers.empty()) {
+  if (!d.barriers.empty() || !d.mask_segments.empty()) {
     json jb = json::array();
     for (const auto& line : d.barriers) {
       json jl = json::array();
       for (Vec2 p : line) jl.push_back({p.x, p.y});
       jb.push_back(jl);
     }
+    // a raster mask is written as its boundary edges (2-point barriers)
+    for (const auto& [a, b] : d.mask_segments) jb.push_back(json::array({{a.x, a.y}, {b.x, b.y}}));
     j["barriers"] = jb;
   }
   json jcs = json::array();
@@ -393,18 +395,33 @@ void sweep_pairs(const std::vector<Segment>& segs, F&& f) {
 }
 
 /// A touch at a point that is an end point of both segments, exactly
-/// coincident, is a junction or adjacency, not a crossing.
-bool shared_endpoint(const Segment& s, const Segment& t, Vec2 p) {
-  return (p == s.a || p == s.b) && (p == t.a || p == t.b);
+/// coincident, is fine between consecutive segments of one curve and, at a
+/// junction, at a piece end (open-curve end point or tagged corner) of both.
+struct TouchRules {
+  std::vector<int> last_index;   ///< per curve: largest segment index
+  std::vector<bool> closed;
+  std::vector<std::set<std::pair<double, double>>> ends;  ///< per curve: piece-end points
+};
+
+bool allowed_touch(const Segment& s, const Segment& t, Vec2 p, const TouchRules& r) {
+  if (!((p == s.a || p == s.b) && (p == t.a || p == t.b))) return false;
+  if (s.curve == t.curve) {
+    const int d = std::abs(s.index - t.index);
+    if (d == 1) return true;
+    if (r.closed[s.curve] && d == r.last_index[s.curve]) return true;
+  }
+  const std::pair<double, double> key{p.x, p.y};
+  return r.ends[s.curve].count(key) && r.ends[t.curve].count(key) && s.curve != t.curve;
 }
 
-void crossings_of(const std::vector<Segment>& segs, bool polygon, int limit, std::vector<Crossing>& out) {
+void crossings_of(const std::vector<Segment>& segs, const TouchRules& rules, bool polygon, int limit,
+                  std::vector<Crossing>& out) {
   sweep_pairs(segs, [&](int i, int k) {
     const Segment &s = segs[i], &t = segs[k];
     Vec2 w;
     const SegmentContact c = segment_contact(s.a, s.b, t.a, t.b, &w);
     if (c == SegmentContact::None) return true;
-    if (c == SegmentContact::Touch && shared_endpoint(s, t, w)) return true;
+    if (c == SegmentContact::Touch && allowed_touch(s, t, w, rules)) return true;
     out.push_back({std::min(s.curve, t.curve), std::max(s.curve, t.curve), w, polygon});
     return static_cast<int>(out.size()) < limit;
   });
@@ -414,15 +431,32 @@ void crossings_of(const std::vector<Segment>& segs, bool polygon, int limit, std
 
 std::vector<Crossing> find_crossings(const Drawing& drawing, int limit) {
   std::vector<Segment> curve_segs, poly_segs;
-  for (size_t c = 0; c < drawing.curves.size(); ++c) {
-    auto s = sample(drawing.curves[c].curve, static_cast<int>(c), 8);
+  const int nc = static_cast<int>(drawing.curves.size());
+  TouchRules sampled, polys;
+  for (TouchRules* r : {&sampled, &polys}) {
+    r->last_index.assign(nc, 0);
+    r->closed.assign(nc, false);
+    r->ends.resize(nc);
+  }
+  for (int c = 0; c < nc; ++c) {
+    const Curve& cv = drawing.curves[c].curve;
+    auto s = sample(cv, c, 8);
+    auto p = control_polygon(cv, c);
+    sampled.last_index[c] = static_cast<int>(s.size()) - 1;
+    polys.last_index[c] = static_cast<int>(p.size()) - 1;
+    sampled.closed[c] = polys.closed[c] = cv.closed;
+    const int n = static_cast<int>(cv.points.size());
+    for (int i = 0; i < n; ++i)
+      if (cv.corner[i] || (!cv.closed && (i == 0 || i == n - 1))) {
+        sampled.ends[c].insert({cv.points[i].x, cv.points[i].y});
+        polys.ends[c].insert({cv.points[i].x, cv.points[i].y});
+      }
     curve_segs.insert(curve_segs.end(), s.begin(), s.end());
-    auto p = control_polygon(drawing.curves[c].curve, static_cast<int>(c));
     poly_segs.insert(poly_segs.end(), p.begin(), p.end());
   }
   std::vector<Crossing> out;
-  crossings_of(curve_segs, false, limit, out);
-  if (static_cast<int>(out.size()) < limit) crossings_of(poly_segs, true, limit, out);
+  crossings_of(curve_segs, sampled, false, limit, out);
+  if (static_cast<int>(out.size()) < limit) crossings_of(poly_segs, polys, true, limit, out);
   return out;
 }
 

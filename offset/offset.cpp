@@ -41,7 +41,9 @@ struct Col {
   Vec2 t_in, t_out;
   double sign = 1;
   bool valid(Vec2 v) const {
-    const double eps = 1e-9 * norm(v);
+    // at least ~2 degrees away from the legs: a path running along its own
+    // curve is never a climb on the distance surface
+    const double eps = 0.035 * norm(v);
     return (norm(t_in) == 0 || sign * cross(t_in, v) > eps) && (norm(t_out) == 0 || sign * cross(t_out, v) > eps);
   }
 };

@@ -515,8 +515,8 @@ void Viewer::handle_input() {
 
 void Viewer::draw_ui() {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("surf2d");
+  ImGui::Begin("surf2d", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushItemWidth(220);
   // File
   ImGui::InputText("file", path_buffer_, sizeof path_buffer_);
   if (ImGui::Button("Open")) open_file(path_buffer_);
@@ -611,6 +611,7 @@ void Viewer::draw_ui() {
     ImGui::Text("frame %.2f ms (avg %.2f), update %.2f ms, upload %.2f ms", frame_ms_, frame_avg_ms_,
                 st.milliseconds, upload_ms_);
   }
+  ImGui::PopItemWidth();
   ImGui::End();
 
   if (error_popup_) {

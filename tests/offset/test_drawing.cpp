@@ -115,6 +115,10 @@ TEST(Drawing, ErrorsNameTheJsonPath) {
   e = error_of("{\"curves\": [\n[[0,0],\n[NaN, 1]]]}");
   EXPECT_NE(e.find("d.json:3"), std::string::npos) << e;
 
+  e = error_of(R"({"domain": [0,0,10,10], "curves": [[[1,1],[12,5]]]})");
+  EXPECT_NE(e.find("$.curves[0].points[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside the domain"), std::string::npos) << e;
+
   e = error_of(R"({"curves": [[[0,0],[0,0],[1,1]]]})");
   EXPECT_NE(e.find("coincides"), std::string::npos) << e;
 }
@@ -126,6 +130,9 @@ TEST(Drawing, CrossingCurvesAreRejectedWithTheirNamesAndThePoint) {
   EXPECT_NE(e.find("'a'"), std::string::npos) << e;
   EXPECT_NE(e.find("'b'"), std::string::npos) << e;
   EXPECT_NE(e.find("(5, 5)"), std::string::npos) << e;
+  // crossing exactly at sample points of both curves is still a crossing
+  const std::string x = error_of(R"([[[0,0],[10,10]],[[0,10],[10,0]]])");
+  EXPECT_NE(x.find("curves[0] and curves[1] cross at (5, 5)"), std::string::npos) << x;
   // a closed curve crossing itself
   const std::string s = error_of(R"([{"closed": true, "points": [[0,0],[10,10],[10,0],[0,10]]}])");
   EXPECT_NE(s.find("itself"), std::string::npos) << s;

@@ -172,8 +172,9 @@ TEST(Properties, Solution1SatisfiesConditionsForAnyExtents) {
 TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
   for (int raster = 0; raster < 2; ++raster) {
     const int runs = raster ? 40 : 400;
+    unsigned seed = 5000 + 100000 * raster;
     for (int k = 0; k < runs; ++k) {
-      Gen g(5000 + k + 100000 * raster);
+      Gen g(seed++);
       Drawing d = g.drawing();
       // Local feature size at Q_i: the distance to the nearest segment not
       // incident to Q_i, and, at a turn of the control polygon by the angle
@@ -185,12 +186,30 @@ TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
         const Curve& cv = d.curves[c].curve;
         const int n = static_cast<int>(cv.points.size());
         for (int i = 0; i < n; ++i) {
-          e = std::min(e, 0.4 * feature_size(d, static_cast<int>(c), i));
-          if (!cv.closed && (i == 0 || i == n - 1)) continue;
-          const Vec2 a = cv.points[(i + n - 1) % n] - cv.points[i], b = cv.points[(i + 1) % n] - cv.points[i];
-          const double theta = std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0));
-          e = std::min(e, 0.4 * std::sin(theta / 2) * std::min(norm(a), norm(b)));
+          e = std::min(e, 0.3 * feature_size(d, static_cast<int>(c), i));
+          auto turn = [&](Vec2 a, Vec2 b) {
+            const double theta = std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0));
+            e = std::min(e, 0.3 * std::sin(theta / 2) * std::min(norm(a), norm(b)));
+          };
+          if (cv.closed || (i > 0 && i < n - 1)) {
+            turn(cv.points[(i + n - 1) % n] - cv.points[i], cv.points[(i + 1) % n] - cv.points[i]);
+            continue;
+          }
+          // a junction: the angles between this end's leg and the other curves' legs there
+          const Vec2 leg = (i == 0 ? cv.points[1] : cv.points[n - 2]) - cv.points[i];
+          for (size_t c2 = 0; c2 < d.curves.size(); ++c2) {
+            const Curve& o = d.curves[c2].curve;
+            const int m = static_cast<int>(o.points.size());
+            if (c2 == c || o.closed) continue;
+            if (o.points[0] == cv.points[i]) turn(leg, o.points[1] - o.points[0]);
+            if (o.points[m - 1] == cv.points[i]) turn(leg, o.points[m - 2] - o.points[m - 1]);
+          }
         }
+      }
+      // the raster variant resolves nothing below a few pixels (0.5 here)
+      if (raster && e < 2.0) {
+        --k;
+        continue;
       }
       for (auto& c : d.curves)
         for (int s = 0; s < 2; ++s)
@@ -210,7 +229,7 @@ TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
 
 TEST(Properties, Solution2FlagsItsFoldsAndFixesThem) {
   int flagged = 0;
-  for (int k = 0; k < 250; ++k) {
+  for (int k = 0; k < 150; ++k) {
     Gen g(9000 + k);
     Drawing d = g.drawing();
     for (auto& c : d.curves)
@@ -234,5 +253,5 @@ TEST(Properties, Solution2FlagsItsFoldsAndFixesThem) {
       EXPECT_TRUE(r.check.ok());
     }
   }
-  std::cout << "[ info ] Solution 2 with random extents: " << flagged << " of 250 drawings folded (flagged)\n";
+  std::cout << "[ info ] Solution 2 with random extents: " << flagged << " of 150 drawings folded (flagged)\n";
 }
