@@ -421,12 +421,16 @@ Bins bin_triangles(const Setup& s, const RasterOptions& o) {
 struct Edge {
   double a, b, c;  // value = a * x + b * y + c
 };
-inline Edge make_edge(const Setup& s, int i, int j) {
+// `sign` (+1 or -1) is applied on top (exact negation); written without
+// data-dependent branches (the flips are unpredictable).
+inline Edge make_edge(const Setup& s, int i, int j, double sign) {
   const bool flip = j < i;
-  const Vec2 p = s.pix[flip ? j : i], q = s.pix[flip ? i : j];
+  const int lo = flip ? j : i, hi = flip ? i : j;
+  const Vec2 p = s.pix[lo], q = s.pix[hi];
   Edge e{-(q.y - p.y), q.x - p.x, 0};
   e.c = -(e.a * p.x + e.b * p.y);
-  if (flip) e.a = -e.a, e.b = -e.b, e.c = -e.c;
+  const double m = flip ? -sign : sign;
+  e.a *= m, e.b *= m, e.c *= m;
   return e;
 }
 
@@ -476,6 +480,27 @@ double closest_on_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c, double w[3]) {
   return finish(1 - v - x, v, x);
 }
 
+// Final pass of a tile: sRGB colour and coverage alpha, or (0,0,0,0) where
+// the pixel is not covered or no colour was found.
+template <ColorSpace S>
+void write_tile(const detail::SrgbEncoder& enc, const std::vector<float>& alpha, const std::vector<int>& owner,
+                const std::vector<float>& col, int W, int tx0, int ty0, int tw, int th, Image& img) {
+  for (int r = 0; r < th; ++r) {
+    float* out = img.pixel(tx0, ty0 + r);
+    const float* al = alpha.data() + static_cast<size_t>(ty0 + r) * W + tx0;
+    const int* own = owner.data() + static_cast<size_t>(r) * tw;
+    const float* cl = col.data() + 3 * static_cast<size_t>(r) * tw;
+    for (int cx = 0; cx < tw; ++cx, out += 4) {
+      if (!(al[cx] > 0) || own[cx] < 0) {
+        out[0] = out[1] = out[2] = out[3] = 0.0f;
+        continue;
+      }
+      enc.encode_as<S>(cl + 3 * cx, out);
+      out[3] = al[cx];
+    }
+  }
+}
+
 void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alpha, const detail::SrgbEncoder& enc,
                 const RasterOptions& o, int tile, Image& img, std::vector<int>& owner, std::vector<float>& col,
                 std::vector<double>& best) {
@@ -501,9 +526,9 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
     if (!(area2 != 0)) continue;
     // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c),
     // negated for clockwise triangles (exact, so shared edges stay consistent).
-    Edge e0 = make_edge(s, t.v[1], t.v[2]), e1 = make_edge(s, t.v[2], t.v[0]), e2 = make_edge(s, t.v[0], t.v[1]);
-    if (area2 < 0)
-      for (Edge* e : {&e0, &e1, &e2}) e->a = -e->a, e->b = -e->b, e->c = -e->c;
+    const double sg = area2 < 0 ? -1.0 : 1.0;
+    const Edge e0 = make_edge(s, t.v[1], t.v[2], sg), e1 = make_edge(s, t.v[2], t.v[0], sg),
+               e2 = make_edge(s, t.v[0], t.v[1], sg);
     const float* ca = s.color[t.v[0]].data();
     const float* cb = s.color[t.v[1]].data();
     const float* cc = s.color[t.v[2]].data();
@@ -578,18 +603,10 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
       if (owner[i] < 0 && best[i] < kInf) owner[i] = std::numeric_limits<int>::max();  // coloured by nearest
   }
 
-  for (int r = 0; r < th; ++r) {
-    float* out = img.pixel(tx0, ty0 + r);
-    const float* al = alpha.data() + static_cast<size_t>(ty0 + r) * W + tx0;
-    for (int cx = 0; cx < tw; ++cx, out += 4) {
-      const size_t i = static_cast<size_t>(r) * tw + cx;
-      if (!(al[cx] > 0) || owner[i] < 0) {
-        out[0] = out[1] = out[2] = out[3] = 0.0f;
-        continue;
-      }
-      enc.encode(&col[3 * i], out);
-      out[3] = al[cx];
-    }
+  switch (enc.space()) {
+    case ColorSpace::SRGB: return write_tile<ColorSpace::SRGB>(enc, alpha, owner, col, W, tx0, ty0, tw, th, img);
+    case ColorSpace::Linear: return write_tile<ColorSpace::Linear>(enc, alpha, owner, col, W, tx0, ty0, tw, th, img);
+    case ColorSpace::Lab: return write_tile<ColorSpace::Lab>(enc, alpha, owner, col, W, tx0, ty0, tw, th, img);
   }
 }
 

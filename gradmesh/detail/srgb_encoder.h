@@ -21,6 +21,17 @@ class SrgbEncoder {
 
   void encode(const float in[3], float out[3]) const {
     switch (space_) {
+      case ColorSpace::SRGB: return encode_as<ColorSpace::SRGB>(in, out);
+      case ColorSpace::Linear: return encode_as<ColorSpace::Linear>(in, out);
+      case ColorSpace::Lab: return encode_as<ColorSpace::Lab>(in, out);
+    }
+  }
+
+  /// encode() for a space known at compile time (callers hoist the switch
+  /// out of their pixel loops); requires S == space().
+  template <ColorSpace S>
+  void encode_as(const float in[3], float out[3]) const {
+    switch (S) {
       case ColorSpace::SRGB:
         for (int k = 0; k < 3; ++k) out[k] = clamp01(in[k]);
         return;

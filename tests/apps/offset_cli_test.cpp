@@ -1,0 +1,76 @@
+// `surf2d offset` through the binary: both solutions on the bundled drawings,
+// one `o` group per control mesh in OBJ, a debug SVG, and bad drawings refused
+// with exit 1 and a message naming the problem.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tests/apps/run.h"
+
+namespace surf2d::test {
+namespace {
+
+fs::path drawing(const std::string& name) { return fs::path(SURF2D_SOURCE_DIR) / "examples" / "curves" / name; }
+
+int count_prefix(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) n += line.rfind(prefix, 0) == 0;
+  return n;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+TEST(Offset, BothSolutionsWriteOneObjGroupPerMesh) {
+  ScratchDir dir;
+  for (const std::string solution : {"1", "2"}) {
+    const fs::path obj = dir / ("s" + solution + ".obj"), svg = dir / ("s" + solution + ".svg");
+    const RunResult r = run_surf2d("offset " + quote(drawing("minimal.json")) + " --solution " + solution +
+                                       " --strict -o " + quote(obj) + " --svg " + quote(svg),
+                                   dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string text = slurp(obj);
+    // Two curves with both sides enabled: at least two control meshes, each
+    // its own group, each with vertices and faces.
+    EXPECT_GE(count_prefix(text, "o "), 2) << text.substr(0, 400);
+    EXPECT_GT(count_prefix(text, "v "), 8);
+    EXPECT_GT(count_prefix(text, "f "), 4);
+    EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
+  }
+}
+
+TEST(Offset, NamedFigureExamplesRun) {
+  ScratchDir dir;
+  for (const std::string name : {"fig4_05_narrow_regions.json", "fig4_10_corner_and_slit.json",
+                                 "fig4_18_junction.json", "fig4_20_curve_ends.json"}) {
+    const RunResult r = run_surf2d("offset " + quote(drawing(name)) + " --solution 1 --strict -o " +
+                                       quote(dir / (name + ".obj")),
+                                   dir);
+    EXPECT_EQ(r.code, 0) << name << ": " << r.err;
+  }
+}
+
+TEST(Offset, BadDrawingsAreBadInput) {
+  ScratchDir dir;
+  const fs::path crossing = dir / "crossing.json", empty = dir / "empty.json", negative = dir / "negative.json";
+  write_text(crossing, "[[[0,0,5,5],[100,100,5,5]], [[0,100,5,5],[100,0,5,5]]]");
+  write_text(empty, "[]");
+  write_text(negative, "[[[0,0,-5,5],[100,0,5,5],[200,50,5,5]]]");
+  for (const fs::path& bad : {crossing, empty, negative}) {
+    const RunResult r = run_surf2d("offset " + quote(bad) + " -o " + quote(dir / "out.obj"), dir);
+    EXPECT_EQ(r.code, 1) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find(bad.filename().string()), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.obj"));
+  }
+  const RunResult usage = run_surf2d("offset " + quote(drawing("minimal.json")) + " --solution 3 -o x.obj", dir);
+  EXPECT_EQ(usage.code, 2) << usage.err;
+}
+
+}  // namespace
+}  // namespace surf2d::test
