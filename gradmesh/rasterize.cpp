@@ -32,15 +32,18 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kCoverageSnap = 1e-9;
 
 // floor(x) and ceil(x) clamped to [lo, hi], without libm calls (NaN -> lo).
+// Branch-free (maxsd / minsd): the arguments are unpredictable per triangle.
 inline int floor_clamped(double x, int lo, int hi) {
-  if (!(x > lo)) return lo;
-  if (x >= hi) return hi;
+  const double dlo = lo, dhi = hi;
+  x = x > dlo ? x : dlo;
+  x = x < dhi ? x : dhi;
   const int i = static_cast<int>(x);
   return i - (x < i);
 }
 inline int ceil_clamped(double x, int lo, int hi) {
-  if (!(x > lo)) return lo;
-  if (x >= hi) return hi;
+  const double dlo = lo, dhi = hi;
+  x = x > dlo ? x : dlo;
+  x = x < dhi ? x : dhi;
   const int i = static_cast<int>(x);
   return i + (x > i);
 }

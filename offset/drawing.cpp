@@ -493,15 +493,18 @@ void validate_drawing(const Drawing& drawing) {
   const std::vector<Crossing> xs = find_crossings(drawing, 4);
   if (!xs.empty()) {
     std::string msg = src + ": ";
+    std::vector<std::string> seen;  // one crossing can be found on several segment pairs
     for (size_t k = 0; k < xs.size(); ++k) {
       const Crossing& x = xs[k];
       const std::string a = drawing.curves[x.curve_a].label(x.curve_a);
       const std::string what = x.control_polygon ? "the control polygon of " : "";
-      if (k) msg += "; ";
-      if (x.curve_a == x.curve_b)
-        msg += what + a + " crosses or touches itself at " + fmt(x.point);
-      else
-        msg += what + a + " and " + what + drawing.curves[x.curve_b].label(x.curve_b) + " cross at " + fmt(x.point);
+      const std::string item =
+          x.curve_a == x.curve_b
+              ? what + a + " crosses or touches itself at " + fmt(x.point)
+              : what + a + " and " + what + drawing.curves[x.curve_b].label(x.curve_b) + " cross at " + fmt(x.point);
+      if (std::find(seen.begin(), seen.end(), item) != seen.end()) continue;
+      msg += (seen.empty() ? "" : "; ") + item;
+      seen.push_back(item);
     }
     msg += ". Curves may meet only at shared end points or corners (junctions); split crossing curves at the "
            "crossing (both must have a control point there, tagged as a corner or as an end point).";
