@@ -24,25 +24,6 @@ struct Args {
   std::vector<std::string> weights;
 };
 
-std::vector<double> numbers(const std::string& text, size_t count, const std::string& option, const char* shape) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    double d = 0;
-    try {
-      d = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(d))
-      throw ArgumentError(option + ": '" + item + "' is not a finite number (expected " + shape + ")");
-    v.push_back(d);
-  }
-  if (v.size() != count) throw ArgumentError(option + ": expected " + shape + ", got '" + text + "'");
-  return v;
-}
 
 int as_index(double d, const std::string& option) {
   if (d != std::floor(d) || d < 0 || d > 2147483647.0)
@@ -82,7 +63,7 @@ CommandRegistration reg{{
         }
         std::optional<Vec2> move;
         if (!args->move.empty()) {
-          const auto d = numbers(args->move, 2, "--move", "dx,dy");
+          const auto d = parse_numbers(args->move, 2, "--move", "dx,dy");
           move = Vec2{d[0], d[1]};
         }
 
@@ -91,7 +72,7 @@ CommandRegistration reg{{
         MeshWithEdits file = read_mesh_with_edits(args->input, &warnings);
         warn_all(warnings, args->input);
         for (const std::string& w : args->weights) {
-          const auto d = numbers(w, 3, "--weight", "FROM,TO,d");
+          const auto d = parse_numbers(w, 3, "--weight", "FROM,TO,d");
           set_weight_checked(file.mesh, as_index(d[0], "--weight"), as_index(d[1], "--weight"), d[2]);
         }
         if (!vertex_edit) {

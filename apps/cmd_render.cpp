@@ -35,23 +35,7 @@ struct Args {
 
 /// "x0,y0,x1,y1" -> View; ArgumentError (usage) when malformed.
 View parse_view(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    double d = 0;
-    try {
-      d = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(d))
-      throw ArgumentError("--view: '" + item + "' is not a finite number (expected x0,y0,x1,y1)");
-    v.push_back(d);
-  }
-  if (v.size() != 4) throw ArgumentError("--view: expected four numbers x0,y0,x1,y1, got '" + text + "'");
+  const std::vector<double> v = parse_numbers(text, 4, "--view", "four numbers x0,y0,x1,y1");
   View view{v[0], v[1], v[2], v[3]};
   validate_view(view);
   return view;

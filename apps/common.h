@@ -3,6 +3,7 @@
 // the refinement options (--levels, --scheme, --space, ...).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "edits/mesh_file.h"
 #include "halfedge/colour.h"
@@ -22,6 +23,11 @@ MeshWithEdits load_mesh_with_edits(const std::string& path);
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.
 Mesh load_mesh(const std::string& path, const std::string& command);
+
+/// "a,b,c" -> exactly `count` finite numbers; ArgumentError (usage, exit 2)
+/// naming `option` and the expected `shape` (e.g. "dx,dy") otherwise.
+std::vector<double> parse_numbers(const std::string& text, size_t count, const std::string& option,
+                                  const std::string& shape);
 
 /// Refinement options as given on the command line.
 struct RefineArgs {

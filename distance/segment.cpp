@@ -1,5 +1,7 @@
 #include "distance/segment.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -52,6 +54,29 @@ int nearest_segment_brute_force(const std::vector<Segment>& segments, Vec2 p) {
     if (best < 0 || d < bd) { best = int(i); bd = d; }
   }
   return best;
+}
+
+bool clip_to_box(const Box2& b, Vec2& p, Vec2& q, bool* cut_p, bool* cut_q) {
+  double t0 = 0, t1 = 1;
+  const Vec2 d = q - p;
+  const double pp[4] = {-d.x, d.x, -d.y, d.y};
+  const double qq[4] = {p.x - b.x0, b.x1 - p.x, p.y - b.y0, b.y1 - p.y};
+  for (int k = 0; k < 4; ++k) {
+    if (pp[k] == 0) {
+      if (qq[k] < 0) return false;
+    } else {
+      const double t = qq[k] / pp[k];
+      if (pp[k] < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+  }
+  if (t0 > t1) return false;
+  if (cut_p) *cut_p = t0 > 0;
+  if (cut_q) *cut_q = t1 < 1;
+  const Vec2 np = p + t0 * d, nq = p + t1 * d;
+  p = np;
+  q = nq;
+  return true;
 }
 
 }  // namespace surf2d::distance

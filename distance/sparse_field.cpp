@@ -20,27 +20,8 @@ namespace {
 
 std::once_flag g_vdb_init;
 
-// Liang–Barsky clip of segment s to box; false if it misses the box.
-bool clip_to(const Box2& b, Segment& s) {
-  double t0 = 0, t1 = 1;
-  const Vec2 d = s.b - s.a;
-  const double pp[4] = {-d.x, d.x, -d.y, d.y};
-  const double qq[4] = {s.a.x - b.x0, b.x1 - s.a.x, s.a.y - b.y0, b.y1 - s.a.y};
-  for (int k = 0; k < 4; ++k) {
-    if (pp[k] == 0) {
-      if (qq[k] < 0) return false;
-    } else {
-      const double t = qq[k] / pp[k];
-      if (pp[k] < 0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-    }
-  }
-  if (t0 > t1) return false;
-  const Vec2 a = s.a + t0 * d, e = s.a + t1 * d;
-  s.a = a;
-  s.b = e;
-  return true;
-}
+// Clip of segment s to box; false if it misses the box.
+bool clip_to(const Box2& b, Segment& s) { return clip_to_box(b, s.a, s.b); }
 
 }  // namespace
 

@@ -54,29 +54,8 @@ bool bad_intersection(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
          (o4 == 0 && on_segment(c, d, b));
 }
 
-// Liang–Barsky clip of segment p->q to box; returns false if outside.
-bool clip(const Box2& b, Vec2& p, Vec2& q, bool& cut_p, bool& cut_q) {
-  double t0 = 0, t1 = 1;
-  const Vec2 d = q - p;
-  const double pp[4] = {-d.x, d.x, -d.y, d.y};
-  const double qq[4] = {p.x - b.x0, b.x1 - p.x, p.y - b.y0, b.y1 - p.y};
-  for (int k = 0; k < 4; ++k) {
-    if (pp[k] == 0) {
-      if (qq[k] < 0) return false;
-    } else {
-      const double t = qq[k] / pp[k];
-      if (pp[k] < 0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-    }
-  }
-  if (t0 > t1) return false;
-  cut_p = t0 > 0;
-  cut_q = t1 < 1;
-  const Vec2 np = p + t0 * d, nq = p + t1 * d;
-  p = np;
-  q = nq;
-  return true;
-}
+// Clip of segment p->q to box; returns false if outside.
+bool clip(const Box2& b, Vec2& p, Vec2& q, bool& cut_p, bool& cut_q) { return clip_to_box(b, p, q, &cut_p, &cut_q); }
 
 struct Run {
   std::vector<Vec2> pts;
