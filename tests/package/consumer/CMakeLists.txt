@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.20)
+project(surf2d_consumer CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(surf2d REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE surf2d::gradmesh)
