@@ -426,10 +426,9 @@ struct Edge {
 };
 // `sign` (+1 or -1) is applied on top (exact negation); written without
 // data-dependent branches (the flips are unpredictable).
-inline Edge make_edge(const Setup& s, int i, int j, double sign) {
+inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
   const bool flip = j < i;
-  const int lo = flip ? j : i, hi = flip ? i : j;
-  const Vec2 p = s.pix[lo], q = s.pix[hi];
+  const Vec2 p = flip ? pj : pi, q = flip ? pi : pj;
   Edge e{-(q.y - p.y), q.x - p.x, 0};
   e.c = -(e.a * p.x + e.b * p.y);
   const double m = flip ? -sign : sign;
@@ -488,17 +487,19 @@ double closest_on_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c, double w[3]) {
 template <ColorSpace S>
 void write_tile(const detail::SrgbEncoder& enc, const std::vector<float>& alpha, const std::vector<int>& owner,
                 const std::vector<float>& col, int W, int tx0, int ty0, int tw, int th, Image& img) {
+  float srgb[3 * 1024];  // one tile row (tile_size <= 1024)
   for (int r = 0; r < th; ++r) {
     float* out = img.pixel(tx0, ty0 + r);
     const float* al = alpha.data() + static_cast<size_t>(ty0 + r) * W + tx0;
     const int* own = owner.data() + static_cast<size_t>(r) * tw;
     const float* cl = col.data() + 3 * static_cast<size_t>(r) * tw;
+    enc.encode_n<S>(cl, srgb, tw);  // whole row (uncovered entries are discarded)
     for (int cx = 0; cx < tw; ++cx, out += 4) {
       if (!(al[cx] > 0) || own[cx] < 0) {
         out[0] = out[1] = out[2] = out[3] = 0.0f;
         continue;
       }
-      enc.encode_as<S>(cl + 3 * cx, out);
+      out[0] = srgb[3 * cx], out[1] = srgb[3 * cx + 1], out[2] = srgb[3 * cx + 2];
       out[3] = al[cx];
     }
   }
@@ -530,33 +531,26 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
     // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c),
     // negated for clockwise triangles (exact, so shared edges stay consistent).
     const double sg = area2 < 0 ? -1.0 : 1.0;
-    const Edge e0 = make_edge(s, t.v[1], t.v[2], sg), e1 = make_edge(s, t.v[2], t.v[0], sg),
-               e2 = make_edge(s, t.v[0], t.v[1], sg);
+    const Edge e0 = make_edge(b, c, t.v[1], t.v[2], sg), e1 = make_edge(c, a, t.v[2], t.v[0], sg),
+               e2 = make_edge(a, b, t.v[0], t.v[1], sg);
     const float* ca = s.color[t.v[0]].data();
     const float* cb = s.color[t.v[1]].data();
     const float* cc = s.color[t.v[2]].data();
     for (int r = r0; r <= r1; ++r) {
       const double y = r + 0.5;
       const double b0 = e0.b * y + e0.c, b1 = e1.b * y + e1.c, b2 = e2.b * y + e2.c;
-      int* own = owner.data() + static_cast<size_t>(r - ty0) * tw;
-      float* cl = col.data() + 3 * static_cast<size_t>(r - ty0) * tw;
-      // Branch-free: every pixel of the span is evaluated, the result is
-      // stored only where the centre is inside (same arithmetic as a test
-      // and skip, so the same bits).
       for (int cx = c0; cx <= c1; ++cx) {
         const double x = cx + 0.5;
         const double w0 = e0.a * x + b0, w1 = e1.a * x + b1, w2 = e2.a * x + b2;
+        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
         const double sum = w0 + w1 + w2;
-        const bool in = !(w0 < 0) & !(w1 < 0) & !(w2 < 0) & (sum > 0);
+        if (!(sum > 0)) continue;
         const double inv = 1.0 / sum;
         const float l0 = static_cast<float>(w0 * inv), l1 = static_cast<float>(w1 * inv),
                     l2 = static_cast<float>(w2 * inv);
-        own[cx - tx0] = in ? ti : own[cx - tx0];
-        float* o3 = cl + 3 * (cx - tx0);
-        for (int k = 0; k < 3; ++k) {
-          const float v = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
-          o3[k] = in ? v : o3[k];
-        }
+        const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
+        owner[i] = ti;
+        for (int k = 0; k < 3; ++k) col[3 * i + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
       }
     }
   }

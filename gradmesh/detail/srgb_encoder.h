@@ -9,6 +9,9 @@
 // Agreement with working_to_srgb() + clamping is tested to 1e-5.
 #include <array>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "halfedge/colour.h"
 
@@ -39,15 +42,39 @@ class SrgbEncoder {
         for (int k = 0; k < 3; ++k) out[k] = transfer(clamp01(in[k]));
         return;
       case ColorSpace::Lab: {
-        const float fy = (in[0] + 16.0f) * (1.0f / 116.0f);
-        const float f[3] = {fy + in[1] * (1.0f / 500.0f), fy, fy - in[2] * (1.0f / 200.0f)};
-        float q[3];
-        for (int k = 0; k < 3; ++k)
-          q[k] = f[k] > kDelta ? f[k] * f[k] * f[k] : kLinearSlope * (f[k] - 4.0f / 29.0f);
-        for (int k = 0; k < 3; ++k)
-          out[k] = transfer(clamp01(n_[k][0] * q[0] + n_[k][1] * q[1] + n_[k][2] * q[2]));
+        float lin[3];
+        lab_to_clamped_linear(in, lin);
+        for (int k = 0; k < 3; ++k) out[k] = transfer(lin[k]);
         return;
       }
+    }
+  }
+
+  /// encode_as<S>() of n pixels: `in` and `out` hold 3 floats per pixel (they
+  /// may not overlap). Same bits as encode(); the square roots run 4 wide.
+  template <ColorSpace S>
+  void encode_n(const float* in, float* out, int n) const {
+    const int m = 3 * n;
+    if constexpr (S == ColorSpace::SRGB) {
+      for (int i = 0; i < m; ++i) out[i] = clamp01(in[i]);
+      return;
+    } else {
+      if constexpr (S == ColorSpace::Linear) {
+        for (int i = 0; i < m; ++i) out[i] = clamp01(in[i]);
+      } else {
+        int p = 0;
+#if defined(__SSE2__)
+        for (; p + 4 <= n; p += 4) lab_to_clamped_linear4(in + 3 * p, out + 3 * p);
+#endif
+        for (; p < n; ++p) lab_to_clamped_linear(in + 3 * p, out + 3 * p);
+      }
+      int i = 0;
+#if defined(__SSE2__)
+      const __m128 scale = _mm_set1_ps(static_cast<float>(kTable));
+      for (; i + 4 <= m; i += 4) _mm_storeu_ps(out + i, _mm_mul_ps(_mm_sqrt_ps(_mm_loadu_ps(out + i)), scale));
+#endif
+      for (; i < m; ++i) out[i] = std::sqrt(out[i]) * kTable;
+      for (i = 0; i < m; ++i) out[i] = lookup(out[i]);
     }
   }
 
@@ -56,9 +83,48 @@ class SrgbEncoder {
   static constexpr float kDelta = 6.0f / 29.0f;
   static constexpr float kLinearSlope = 3.0f * (6.0f / 29.0f) * (6.0f / 29.0f);
 
-  static float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
-  float transfer(float linear) const {
-    const float x = std::sqrt(linear) * kTable;
+  static float clamp01(float v) {  // NaN -> 0; two selects (maxss / minss), no branches
+    v = v > 0.0f ? v : 0.0f;
+    return v < 1.0f ? v : 1.0f;
+  }
+  void lab_to_clamped_linear(const float in[3], float out[3]) const {
+    const float fy = (in[0] + 16.0f) * (1.0f / 116.0f);
+    const float f[3] = {fy + in[1] * (1.0f / 500.0f), fy, fy - in[2] * (1.0f / 200.0f)};
+    float q[3];
+    for (int k = 0; k < 3; ++k) q[k] = f[k] > kDelta ? f[k] * f[k] * f[k] : kLinearSlope * (f[k] - 4.0f / 29.0f);
+    for (int k = 0; k < 3; ++k) out[k] = clamp01(n_[k][0] * q[0] + n_[k][1] * q[1] + n_[k][2] * q[2]);
+  }
+#if defined(__SSE2__)
+  // lab_to_clamped_linear() of 4 pixels, lane by lane the same operations
+  // in the same order (so the same bits).
+  void lab_to_clamped_linear4(const float* in, float* out) const {
+    const __m128 L = _mm_setr_ps(in[0], in[3], in[6], in[9]);
+    const __m128 A = _mm_setr_ps(in[1], in[4], in[7], in[10]);
+    const __m128 B = _mm_setr_ps(in[2], in[5], in[8], in[11]);
+    const __m128 fy = _mm_mul_ps(_mm_add_ps(L, _mm_set1_ps(16.0f)), _mm_set1_ps(1.0f / 116.0f));
+    const __m128 f[3] = {_mm_add_ps(fy, _mm_mul_ps(A, _mm_set1_ps(1.0f / 500.0f))), fy,
+                         _mm_sub_ps(fy, _mm_mul_ps(B, _mm_set1_ps(1.0f / 200.0f)))};
+    __m128 q[3];
+    for (int k = 0; k < 3; ++k) {
+      const __m128 mask = _mm_cmpgt_ps(f[k], _mm_set1_ps(kDelta));
+      const __m128 cube = _mm_mul_ps(_mm_mul_ps(f[k], f[k]), f[k]);
+      const __m128 lin = _mm_mul_ps(_mm_set1_ps(kLinearSlope), _mm_sub_ps(f[k], _mm_set1_ps(4.0f / 29.0f)));
+      q[k] = _mm_or_ps(_mm_and_ps(mask, cube), _mm_andnot_ps(mask, lin));
+    }
+    alignas(16) float r[3][4];
+    for (int k = 0; k < 3; ++k) {
+      __m128 v = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(n_[k][0]), q[0]), _mm_mul_ps(_mm_set1_ps(n_[k][1]), q[1])),
+                            _mm_mul_ps(_mm_set1_ps(n_[k][2]), q[2]));
+      v = _mm_max_ps(v, _mm_setzero_ps());  // NaN -> 0 (maxps returns the second operand)
+      v = _mm_min_ps(v, _mm_set1_ps(1.0f));
+      _mm_store_ps(r[k], v);
+    }
+    for (int p = 0; p < 4; ++p)
+      for (int k = 0; k < 3; ++k) out[3 * p + k] = r[k][p];
+  }
+#endif
+  float transfer(float linear) const { return lookup(std::sqrt(linear) * kTable); }
+  float lookup(float x) const {  // x = sqrt(linear) * kTable in [0, kTable]
     const int i = static_cast<int>(x);
     const float f = x - static_cast<float>(i);
     return table_[i] + f * (table_[i + 1] - table_[i]);
