@@ -26,6 +26,7 @@ test: build
 
 bench: build
 	$(BUILD)/bench/surf2d_bench
+	$(BUILD)/bench/distance/surf2d_bench_distance
 
 clean:
 	rm -rf $(BUILD) out
