@@ -90,7 +90,10 @@ CommandRegistration reg{{
           throw ArgumentError("--scheme " + args->scheme + ": the file's edits are numbered for the " +
                               to_string(file.edits.scheme) + " scheme");
         const int level = *args->level, vertex = *args->vertex;
+        // Only the levels the edits need (the edited one and the deepest
+        // existing edit), no limit pass: the stored edits do not depend on them.
         options.levels = std::max(level, file.edits.max_level());
+        options.limit = false;
         EditEvaluator eval(file.mesh, file.edits, options);
         warn_all(eval.problems(), args->input);
         VertexEdit e = args->clear ? VertexEdit{} : eval.edits().get(level, vertex);

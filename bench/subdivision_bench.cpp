@@ -29,6 +29,9 @@
 #if SURF2D_BENCH_HAVE_GRADMESH
 #include "gradmesh/rasterize.h"
 #endif
+#if SURF2D_BENCH_HAVE_EDITS
+#include "edits/evaluator.h"
+#endif
 
 namespace surf2d::bench {
 namespace {
@@ -40,7 +43,7 @@ const char* kUsage =
     "  --no-peers    skip OpenMesh and CGAL\n"
     "  --all-peers   also time CGAL Polyhedron_3 on the 100k-quad grid (about 30 s)\n"
     "  --big-only    only the 316x316 grid for the refinement phases\n"
-    "  --only LIST   comma-separated phases among cc,ternary,colour,raster\n";
+    "  --only LIST   comma-separated phases among cc,ternary,colour,edit,raster\n";
 
 struct Config {
   Budget budget;
@@ -384,6 +387,107 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
 #endif
 }
 
+void edit_phase(const Config& cfg) {
+#if SURF2D_BENCH_HAVE_EDITS
+  print_header("Local update after one edit, 10k-face grid, ternary 3 levels, limit on (ratio = full / this)");
+  const BenchMesh bm{"grid 100x100", jittered_grid(100, 100, 1000.0, 1000.0, 1)};
+  for (int threads : {1, 2}) {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
+    RefineOptions opt;
+    opt.scheme = Scheme::Ternary;
+    opt.levels = 3;
+    opt.limit = true;
+    opt.serial = threads == 1;
+    // Full: a fresh EditEvaluator (refinement of every level plus the limit).
+    std::unique_ptr<EditEvaluator> eval;
+    Row full = measure_row(
+        bm, "full: EditEvaluator construction", threads,
+        [&] {
+          eval.reset();
+          Run r = timed([&] { eval = std::make_unique<EditEvaluator>(bm.mesh, Edits{}, opt); });
+          r.faces_out = eval->topology(3).num_faces();
+          return r;
+        },
+        cfg.budget);
+    const Refiner refiner(bm.mesh, opt);
+    // The previous behaviour: whole levels from the edited one on, then the
+    // whole limit (what EditEvaluator did before local updates).
+    std::vector<std::vector<double>> bufs(4);
+    for (int k = 0; k <= 3; ++k) bufs[k].assign(3 * static_cast<size_t>(refiner.num_vertices(k)), 0.0);
+    bufs[0] = Refiner::control_colours(bm.mesh);
+    for (int k = 0; k < 3; ++k) refiner.apply(k, Channel::Colour, bufs[k], bufs[k + 1], 3);
+    std::vector<double> lim(bufs[3].size());
+    Row whole = measure_row(
+        bm, "before: whole levels 2..3 + limit", threads,
+        [&] {
+          Run r = timed([&] {
+            bufs[2][3 * 1234] += 1.0;
+            refiner.apply(2, Channel::Colour, bufs[2], bufs[3], 3);
+            refiner.limit(3, Channel::Colour, bufs[3], lim, 3);
+          });
+          r.faces_out = refiner.num_faces(3);
+          return r;
+        },
+        cfg.budget);
+    // Local updates (each includes the limit pass; color_edit() is timed too).
+    const int v2 = eval->topology(2).num_vertices / 2 + 17;
+    int turn = 0;
+    Row colour = measure_row(
+        bm, "local: level-2 colour edit", threads,
+        [&] {
+          const Color3 c{turn % 2 ? 0.9f : 0.1f, 0.4f, 0.6f};
+          ++turn;
+          Run r = timed([&] { eval->set_edit(2, v2, color_edit(*eval, 2, v2, c, ColorEditMode::Offset)); });
+          r.faces_out = eval->last_update().limit_colors_recomputed;  // limit values recomputed
+          return r;
+        },
+        cfg.budget);
+    const int v0 = 101 * 50 + 50;
+    Row move = measure_row(
+        bm, "local: level-0 move", threads,
+        [&] {
+          VertexEdit e;
+          e.move = {turn % 2 ? 1.0 : -1.0, 0.5};
+          ++turn;
+          Run r = timed([&] { eval->set_edit(0, v0, e); });
+          r.faces_out = eval->last_update().limit_positions_recomputed;
+          return r;
+        },
+        cfg.budget);
+    const int a = 101 * 40 + 40, b = a + 1;
+    Row weight = measure_row(
+        bm, "local: weight change", threads,
+        [&] {
+          const double d = clamp_weight(eval->control(), a, b, turn % 2 ? 0.3 : 0.9);
+          ++turn;
+          Run r = timed([&] { eval->set_weight(a, b, d); });
+          r.faces_out = eval->last_update().limit_positions_recomputed + eval->last_update().limit_colors_recomputed;
+          return r;
+        },
+        cfg.budget);
+    print_row(full);
+    whole.ratio = fmt("%.1fx", full.m.median_s / whole.m.median_s);
+    print_row(whole);
+    for (Row* r : {&colour, &move, &weight}) {
+      r->ratio = fmt("%.0fx", full.m.median_s / r->m.median_s) + fmt(" (before/this %.0fx)", whole.m.median_s / r->m.median_s);
+      print_row(*r);
+    }
+    g_targets.push_back({"level-2 colour edit, 10k faces, ternary 3 + limit, " + std::to_string(threads) +
+                             " thr: local update ms",
+                         fmt("%.2f ms", 1e3 * colour.m.median_s), "< 16 ms",
+                         std::optional<bool>(colour.m.median_s < 0.016),
+                         fmt("%.2f ms", 1e3 * colour.m.median_cpu_s)});
+    g_targets.push_back({"level-2 colour edit, 10k faces, " + std::to_string(threads) + " thr: full / local",
+                         fmt("%.0fx", full.m.median_s / colour.m.median_s), "(info)", std::nullopt,
+                         fmt("%.0fx", full.m.median_cpu_s / colour.m.median_cpu_s)});
+  }
+  std::printf("(faces out = limit values the update recomputed; full rows: faces of level 3)\n");
+#else
+  (void)cfg;
+  std::printf("\n(surf2d_edits was not built: no edit-update figures)\n");
+#endif
+}
+
 void raster_phase(const Config& cfg) {
 #if SURF2D_BENCH_HAVE_GRADMESH
   print_header("Rasterisation of a refined mesh (time of rasterize() only; ratio = ns per pixel)");
@@ -457,7 +561,7 @@ int bench_main(int argc, char** argv) {
       for (size_t b = 0; b <= cfg.only.size();) {
         size_t e = std::min(cfg.only.find(',', b), cfg.only.size());
         std::string phase = cfg.only.substr(b, e - b);
-        if (phase != "cc" && phase != "ternary" && phase != "colour" && phase != "raster") {
+        if (phase != "cc" && phase != "ternary" && phase != "colour" && phase != "edit" && phase != "raster") {
           std::fprintf(stderr, "surf2d_bench: unknown phase '%s' in --only\n%s", phase.c_str(), kUsage);
           return 2;
         }
@@ -501,6 +605,7 @@ int bench_main(int argc, char** argv) {
   if (cfg.runs("cc")) catmull_clark_phase(meshes, cfg, cc_rows);
   if (cfg.runs("ternary")) ternary_phase(meshes, cfg, cc_rows);
   if (cfg.runs("colour")) colour_phase(meshes, cfg);
+  if (cfg.runs("edit")) edit_phase(cfg);
   if (cfg.runs("raster")) raster_phase(cfg);
 
   std::printf("\n== Targets (verdict from wall-clock medians; 'by cpu' = the same ratio from process CPU time,\n"

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
+#include <iterator>
+#include <type_traits>
 #include <set>
 #include <string>
 
@@ -13,7 +16,7 @@ namespace {
 static_assert(sizeof(Vec2) == 2 * sizeof(double), "Vec2 must be two packed doubles");
 static_assert(sizeof(std::array<double, 3>) == 3 * sizeof(double), "colour triples must be packed");
 
-std::span<const double> flat(const std::vector<Vec2>& v) {
+[[maybe_unused]] std::span<const double> flat(const std::vector<Vec2>& v) {
   return {reinterpret_cast<const double*>(v.data()), v.size() * 2};
 }
 std::span<double> flat(std::vector<Vec2>& v) { return {reinterpret_cast<double*>(v.data()), v.size() * 2}; }
@@ -28,18 +31,23 @@ std::string target(int level, int vertex) {
   return "level " + std::to_string(level) + " vertex " + std::to_string(vertex);
 }
 
-bool colour_tables_equal(const Refiner& r, int steps, std::vector<StencilTable>& snapshot, bool take) {
-  if (take) {
-    snapshot.clear();
-    for (int k = 0; k < steps; ++k) snapshot.push_back(r.table(k, Channel::Colour));
-    return true;
-  }
-  for (int k = 0; k < steps; ++k) {
-    const StencilTable& t = r.table(k, Channel::Colour);
-    if (t.offsets != snapshot[k].offsets || t.indices != snapshot[k].indices || t.weights != snapshot[k].weights)
-      return false;
-  }
-  return true;
+// Sorted, unique union of a and b.
+std::vector<int> merge_sets(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+bool too_many(size_t n, int level_size) { return static_cast<double>(n) > kLocalUpdateFraction * level_size; }
+
+template <class T>
+std::span<const double> flat_values(const std::vector<T>& v) {
+  return {reinterpret_cast<const double*>(v.data()), v.size() * (sizeof(T) / sizeof(double))};
+}
+template <class T>
+std::span<double> flat_values(std::vector<T>& v) {
+  return {reinterpret_cast<double*>(v.data()), v.size() * (sizeof(T) / sizeof(double))};
 }
 
 }  // namespace
@@ -63,8 +71,11 @@ EditEvaluator::EditEvaluator(Mesh control, Edits edits, const RefineOptions& opt
     positions_[k].resize(refiner_->num_vertices(k));
     colors_[k].resize(refiner_->num_vertices(k));
   }
+  mark_.assign(refiner_->num_vertices(options_.levels), 0);
+  for (int k = 0; k <= options_.levels; ++k)
+    if (static_cast<int>(mark_.size()) < refiner_->num_vertices(k)) mark_.resize(refiner_->num_vertices(k), 0);
   check_edits();
-  update(0, 0);
+  update(full_update(), full_update());
 }
 
 EditEvaluator::~EditEvaluator() = default;
@@ -102,60 +113,227 @@ void EditEvaluator::check_edits() {
   }
 }
 
-void EditEvaluator::apply_level_positions(int k) {
+bool EditEvaluator::ChannelUpdate::any() const {
+  if (full_from >= 0 || full_limit) return true;
+  for (const auto& s : seeds)
+    if (!s.empty()) return true;
+  return false;
+}
+
+EditEvaluator::ChannelUpdate EditEvaluator::no_update() const {
+  ChannelUpdate u;
+  u.seeds.resize(options_.levels + 1);
+  return u;
+}
+
+EditEvaluator::ChannelUpdate EditEvaluator::full_update() const {
+  ChannelUpdate u = no_update();
+  u.full_from = 0;
+  return u;
+}
+
+// Level k's positions: stencils (or the control mesh) then moves. With
+// `only`, just the flagged vertices are written (their stencil values must be
+// in place already); without, every vertex is recomputed.
+void EditEvaluator::apply_level_positions(int k, const std::vector<std::uint8_t>* only) {
   auto& P = positions_[k];
-  if (k == 0) {
-    const std::vector<double> p0 = Refiner::control_positions(control_);
-    std::copy(p0.begin(), p0.end(), flat(P).begin());
-  } else {
-    refiner_->apply(k - 1, Channel::Position, flat(positions_[k - 1]), flat(P), 2);
+  if (!only) {
+    if (k == 0) {
+      const std::vector<double> p0 = Refiner::control_positions(control_);
+      std::copy(p0.begin(), p0.end(), flat(P).begin());
+    } else {
+      refiner_->apply(k - 1, Channel::Position, flat(positions_[k - 1]), flat(P), 2);
+    }
   }
   for (auto it = edits_.vertices.lower_bound({k, 0}); it != edits_.vertices.end() && it->first.first == k; ++it) {
     if (!it->second.has_move() || skipped_.count(it->first)) continue;
+    if (only && !(*only)[it->first.second]) continue;
     P[it->first.second] = P[it->first.second] + it->second.move;
   }
 }
 
-void EditEvaluator::apply_level_colors(int k) {
+void EditEvaluator::pin_ring(int k, int v, std::vector<int>& out) const {
+  out.push_back(v);
+  if (k == 0 && options_.scheme != Scheme::CatmullClark) return;
+  const Level& L = refiner_->level_with_adjacency(k);
+  for (int f : L.faces_of(v))
+    for (int u : L.face(f)) out.push_back(u);
+}
+
+void EditEvaluator::apply_level_colors(int k, const std::vector<std::uint8_t>* only) {
   auto& C = colors_[k];
-  if (k == 0) {
-    const std::vector<double> c0 = Refiner::control_colours(control_);
-    std::copy(c0.begin(), c0.end(), flat(C).begin());
-  } else {
-    refiner_->apply(k - 1, Channel::Colour, flat(colors_[k - 1]), flat(C), 3);
+  if (!only) {
+    if (k == 0) {
+      const std::vector<double> c0 = Refiner::control_colours(control_);
+      std::copy(c0.begin(), c0.end(), flat(C).begin());
+    } else {
+      refiner_->apply(k - 1, Channel::Colour, flat(colors_[k - 1]), flat(C), 3);
+    }
   }
   const auto begin = edits_.vertices.lower_bound({k, 0});
   for (auto it = begin; it != edits_.vertices.end() && it->first.first == k; ++it) {
     if (it->second.color_mode != ColorEditMode::Offset || skipped_.count(it->first)) continue;
+    if (only && !(*only)[it->first.second]) continue;
     auto& c = C[it->first.second];
     for (int i = 0; i < 3; ++i) c[i] += it->second.color_offset[i];
   }
   // Pins after all offsets: the vertex and its face 1-ring take the colour.
   // At level 0 the special first step of ternary / binary already
-  // interpolates, so only the vertex is coloured there.
+  // interpolates, so only the vertex is coloured there. Restricted to `only`:
+  // every pin whose ring touches a flagged vertex, in key order, writes the
+  // flagged vertices of its ring (the others keep their current values).
   const bool vertex_only = k == 0 && options_.scheme != Scheme::CatmullClark;
   for (auto it = begin; it != edits_.vertices.end() && it->first.first == k; ++it) {
     if (it->second.color_mode != ColorEditMode::Pin || skipped_.count(it->first)) continue;
     const int v = it->first.second;
     const auto w = srgb_to_working(it->second.pin, control_.space);
-    C[v] = w;
+    if (!only || (*only)[v]) C[v] = w;
     if (vertex_only) continue;
     const Level& L = refiner_->level_with_adjacency(k);
     for (int f : L.faces_of(v))
-      for (int u : L.face(f)) C[u] = w;
+      for (int u : L.face(f))
+        if (!only || (*only)[u]) C[u] = w;
   }
 }
 
-void EditEvaluator::update(int position_from, int color_from) {
+template <class T>
+void EditEvaluator::propagate(Channel channel, ChannelUpdate& u, std::vector<std::vector<T>>& values,
+                              std::vector<T>& limit, std::vector<int>& counts, int& limit_count, int& from,
+                              std::vector<int>& result_changed, bool& result_all) {
+  constexpr int width = static_cast<int>(sizeof(T) / sizeof(double));
+  const int n = options_.levels;
+  counts.assign(n + 1, 0);
+  limit_count = 0;
+  from = -1;
+  result_changed.clear();
+  result_all = false;
+  if (!u.any()) return;
+  auto apply_level = [&](int k, const std::vector<std::uint8_t>* only) {
+    if constexpr (std::is_same_v<T, Vec2>) apply_level_positions(k, only);
+    else apply_level_colors(k, only);
+  };
+  std::vector<int> changed;  // vertices of the previous level whose values changed
+  bool all = false;          // every vertex of the previous level (may have) changed
+  std::vector<int> R;
+  std::vector<T> old;
+  for (int k = 0; k <= n; ++k) {
+    const int N = refiner_->num_vertices(k);
+    bool global = false;  // step k-1 couples every vertex: recompute level k whole, then diff it
+    if (!all) {
+      R = u.seeds[k];
+      if (k > 0 && !changed.empty()) {
+        std::vector<int> dep;
+        if (!refiner_->dependents(k - 1, channel, changed, dep)) global = true;
+        else R = merge_sets(R, dep);
+      }
+      if (k > 0 && !R.empty() && !refiner_->has_local_step(k - 1, channel)) global = true;
+      if (k == u.full_from || (!global && too_many(R.size(), N))) all = true;
+    }
+    if (all) {
+      apply_level(k, nullptr);
+      counts[k] = N;
+      if (from < 0) from = k;
+      continue;
+    }
+    if (global) {
+      const std::vector<T> prev = values[k];
+      apply_level(k, nullptr);
+      counts[k] = N;
+      if (from < 0) from = k;
+      changed.clear();
+      for (int v = 0; v < N; ++v)
+        if (std::memcmp(&prev[v], &values[k][v], sizeof(T)) != 0) changed.push_back(v);
+      if (too_many(changed.size(), N)) all = true;
+      continue;
+    }
+    changed.clear();
+    if (R.empty()) continue;
+    if (k > 0) refiner_->complete_subset(k - 1, R);
+    if (from < 0) from = k;
+    counts[k] = static_cast<int>(R.size());
+    auto& V = values[k];
+    old.resize(R.size());
+    for (size_t i = 0; i < R.size(); ++i) old[i] = V[R[i]];
+    if (k == 0) {
+      for (int v : R) {
+        if constexpr (std::is_same_v<T, Vec2>) V[v] = control_.positions[v];
+        else V[v] = srgb_to_working(control_.colors[v], control_.space);
+      }
+    } else {
+      refiner_->apply_subset(k - 1, channel, R, flat_values(values[k - 1]), flat_values(V), width);
+    }
+    for (int v : R) mark_[v] = 1;
+    apply_level(k, &mark_);
+    for (int v : R) mark_[v] = 0;
+    for (size_t i = 0; i < R.size(); ++i)
+      if (std::memcmp(&old[i], &V[R[i]], sizeof(T)) != 0) changed.push_back(R[i]);
+  }
+  // The result: the finest level, or its limit.
+  const int N = refiner_->num_vertices(n);
+  if (!options_.limit) {
+    if (all) result_all = true;
+    else result_changed = changed;
+    return;
+  }
+  if (!all && !u.full_limit && changed.empty()) return;
+  std::vector<int> L;
+  bool full = all || u.full_limit || !refiner_->has_local_limit(n, channel);
+  if (!full) {
+    refiner_->limit_dependents(n, changed, L);
+    full = too_many(L.size(), N);
+  }
+  if (full) {
+    // After a local update of the levels (a limit through special steps or
+    // semi-sharp creases, or a large limit set) the whole limit is
+    // recomputed but compared, so the change set stays exact.
+    std::vector<T> prev;
+    const bool compare = !all && limit.size() == static_cast<size_t>(N);
+    if (compare) prev = limit;
+    limit.resize(N);
+    refiner_->limit(n, channel, flat_values(values[n]), flat_values(limit), width);
+    limit_count = N;
+    if (!compare) {
+      result_all = true;
+      return;
+    }
+    for (int v = 0; v < N; ++v)
+      if (std::memcmp(&prev[v], &limit[v], sizeof(T)) != 0) result_changed.push_back(v);
+    if (too_many(result_changed.size(), N)) {
+      result_all = true;
+      result_changed.clear();
+    }
+    return;
+  }
+  old.resize(L.size());
+  for (size_t i = 0; i < L.size(); ++i) old[i] = limit[L[i]];
+  refiner_->limit_subset(n, channel, L, flat_values(values[n]), flat_values(limit), width);
+  limit_count = static_cast<int>(L.size());
+  for (size_t i = 0; i < L.size(); ++i)
+    if (std::memcmp(&old[i], &limit[L[i]], sizeof(T)) != 0) result_changed.push_back(L[i]);
+}
+
+void EditEvaluator::update(ChannelUpdate positions, ChannelUpdate colors) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (position_from >= 0) limit_positions_valid_ = false;
-  if (color_from >= 0) limit_colors_valid_ = false;
-  if (position_from >= 0)
-    for (int k = position_from; k <= options_.levels; ++k) apply_level_positions(k);
-  if (color_from >= 0)
-    for (int k = color_from; k <= options_.levels; ++k) apply_level_colors(k);
-  stats_.position_from = position_from;
-  stats_.color_from = color_from;
+  std::vector<int> pos_changed, col_changed;
+  bool pos_all = false, col_all = false;
+  propagate<Vec2>(Channel::Position, positions, positions_, limit_positions_, stats_.positions_recomputed,
+                  stats_.limit_positions_recomputed, stats_.position_from, pos_changed, pos_all);
+  propagate<std::array<double, 3>>(Channel::Colour, colors, colors_, limit_colors_, stats_.colors_recomputed,
+                                   stats_.limit_colors_recomputed, stats_.color_from, col_changed, col_all);
+  if (!change_.all) {
+    const int N = refiner_->num_vertices(options_.levels);
+    if (pos_all || col_all) {
+      change_.all = true;
+    } else {
+      if (!pos_changed.empty()) change_.positions = merge_sets(change_.positions, pos_changed);
+      if (!col_changed.empty()) change_.colors = merge_sets(change_.colors, col_changed);
+      change_.all = too_many(change_.positions.size() + change_.colors.size(), 2 * N);
+    }
+    if (change_.all) {
+      change_.positions.clear();
+      change_.colors.clear();
+    }
+  }
   stats_.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -165,9 +343,13 @@ std::array<double, 3> EditEvaluator::unedited_color(int k, int v) const {
     throw ArgumentError(target(k, v) + ": no such vertex (level " + std::to_string(k) + " has " +
                         std::to_string(L.num_vertices) + ")");
   if (k == 0) return srgb_to_working(control_.colors[v], control_.space);
-  std::vector<std::array<double, 3>> tmp(L.num_vertices);
-  refiner_->apply(k - 1, Channel::Colour, flat(colors_[k - 1]), flat(tmp), 3);
-  return tmp[v];
+  // The stencil row of v alone (with the face points it reads), into scratch.
+  std::vector<int> rows{v};
+  refiner_->complete_subset(k - 1, rows);
+  if (scratch_.size() < static_cast<size_t>(L.num_vertices) * 3) scratch_.resize(static_cast<size_t>(L.num_vertices) * 3);
+  refiner_->apply_subset(k - 1, Channel::Colour, rows, flat(colors_[k - 1]), scratch_, 3);
+  return {scratch_[3 * static_cast<size_t>(v)], scratch_[3 * static_cast<size_t>(v) + 1],
+          scratch_[3 * static_cast<size_t>(v) + 2]};
 }
 
 RefinedMesh EditEvaluator::level_mesh(int k) const {
@@ -183,19 +365,23 @@ RefinedMesh EditEvaluator::level_mesh(int k) const {
   return m;
 }
 
+const std::vector<Vec2>& EditEvaluator::result_positions() const {
+  return options_.limit ? limit_positions_ : positions_[options_.levels];
+}
+
+const std::vector<std::array<double, 3>>& EditEvaluator::result_colors() const {
+  return options_.limit ? limit_colors_ : colors_[options_.levels];
+}
+
+void EditEvaluator::clear_result_change() {
+  change_.all = false;
+  change_.positions.clear();
+  change_.colors.clear();
+}
+
 RefinedMesh EditEvaluator::result() const {
   const int n = options_.levels;
   if (!options_.limit) return level_mesh(n);
-  if (!limit_positions_valid_) {
-    limit_positions_.resize(positions_[n].size());
-    refiner_->limit(n, Channel::Position, flat(positions_[n]), flat(limit_positions_), 2);
-    limit_positions_valid_ = true;
-  }
-  if (!limit_colors_valid_) {
-    limit_colors_.resize(colors_[n].size());
-    refiner_->limit(n, Channel::Colour, flat(colors_[n]), flat(limit_colors_), 3);
-    limit_colors_valid_ = true;
-  }
   const Level& L = topology(n);
   RefinedMesh m;
   m.space = control_.space;
@@ -241,19 +427,37 @@ void EditEvaluator::set_edit(int level, int vertex, const VertexEdit& edit) {
     edits_.space = control_.space;
   }
   const VertexEdit old = edits_.get(level, vertex);
-  const bool was_skipped = skipped_.count({level, vertex}) > 0;
+  std::set<std::pair<int, int>> skipped_before = skipped_;
+  const bool was_skipped = skipped_before.erase({level, vertex}) > 0;
   edits_.set(level, vertex, edit);
   check_edits();
+  std::set<std::pair<int, int>> skipped_after = skipped_;
+  skipped_after.erase({level, vertex});
+  if (skipped_before != skipped_after) {  // other edits became (in)applicable: start over
+    update(full_update(), full_update());
+    return;
+  }
   const bool moved = was_skipped || !(old.move == edit.move);
   const bool coloured = was_skipped || old.color_mode != edit.color_mode || old.color_offset != edit.color_offset ||
                         old.pin != edit.pin;
-  update(moved ? level : -1, coloured ? level : -1);
+  ChannelUpdate pos = no_update(), col = no_update();
+  if (moved) pos.seeds[level] = {vertex};
+  if (coloured) {
+    std::vector<int>& s = col.seeds[level];
+    s.push_back(vertex);
+    if (old.color_mode == ColorEditMode::Pin) pin_ring(level, vertex, s);
+    if (edit.color_mode == ColorEditMode::Pin) pin_ring(level, vertex, s);
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+  }
+  update(std::move(pos), std::move(col));
 }
 
 void EditEvaluator::set_edits(const Edits& edits) {
   edits_ = edits;
   check_edits();
-  update(0, 0);
+  change_.all = true;
+  update(full_update(), full_update());
 }
 
 void EditEvaluator::set_weight(int from, int to, double d) {
@@ -267,13 +471,29 @@ void EditEvaluator::set_weights(const std::map<std::pair<int, int>, double>& wei
     if (!(d >= 0 && d <= 2))
       throw ArgumentError("weight (" + std::to_string(key.first) + ", " + std::to_string(key.second) +
                           ") outside [0, 2]");
+  // Diff the rebuilt special-step tables (with the limit projection, for
+  // interpolate_positions) against the old ones: the rows that differ are
+  // the vertices to recompute at level j + 1; a changed step beyond the
+  // evaluated levels only changes the limit (which passes through it).
   const int special = refiner_->first_catmull_clark_level();
-  std::vector<StencilTable> snapshot;
-  colour_tables_equal(*refiner_, special, snapshot, true);
+  std::vector<StencilTable> old_pos, old_col;
+  for (int j = 0; j < special; ++j) {
+    old_pos.push_back(refiner_->table(j, Channel::Position));
+    old_col.push_back(refiner_->table(j, Channel::Colour));
+  }
   control_.weights = weights;
   refiner_->update_weights(control_);
-  const bool colours_same = colour_tables_equal(*refiner_, special, snapshot, false);
-  update(options_.levels >= 1 ? 1 : -1, colours_same || options_.levels < 1 ? -1 : 1);
+  ChannelUpdate pos = no_update(), col = no_update();
+  for (int j = 0; j < special; ++j) {
+    for (Channel ch : {Channel::Position, Channel::Colour}) {
+      ChannelUpdate& u = ch == Channel::Position ? pos : col;
+      std::vector<int> rows = changed_rows(ch == Channel::Position ? old_pos[j] : old_col[j], refiner_->table(j, ch));
+      if (rows.empty()) continue;
+      if (j + 1 <= options_.levels) u.seeds[j + 1] = merge_sets(u.seeds[j + 1], rows);
+      else u.full_limit = options_.limit;
+    }
+  }
+  update(std::move(pos), std::move(col));
 }
 
 VertexEdit color_edit(const EditEvaluator& eval, int level, int vertex, const Color3& srgb, ColorEditMode mode) {

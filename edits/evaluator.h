@@ -2,11 +2,16 @@
 // Evaluation of a control mesh with multi-resolution edits: the stencils of
 // subdivide/ are applied level by level (Refiner), and each level's edits
 // (edits.h) are added before the next step. After a change only what depends
-// on it is recomputed: a move at level k recomputes positions from level k on,
-// a colour edit at level k colours from level k on, a weight change positions
-// from level 1 on. Every update runs exactly the operations a full evaluation
-// runs on the same inputs, so incremental results are bit-identical to a
-// fresh evaluation (tested).
+// on it is recomputed (docs/edits.md, "Local updates"): the changed vertices
+// of level k (the edited vertex; a pin's face 1-ring; the rows of a rebuilt
+// weight table that differ) are propagated step by step to the children that
+// read them, only those are re-evaluated (and their level's edits
+// re-applied), and the limit pass recomputes only the limits that read a
+// changed vertex of the finest level. Each recomputed value runs exactly the
+// operations of a full evaluation, so incremental results are bit-identical
+// to a fresh evaluation (tested); the finest-level vertices whose result
+// changed are reported in pending_result_change().
+#include <cstdint>
 #include <memory>
 #include <set>
 #include <span>
@@ -17,17 +22,41 @@
 #include "halfedge/mesh.h"
 #include "subdivide/level.h"
 #include "subdivide/refine.h"
+#include "subdivide/refiner.h"
 
 namespace surf2d {
 
-class Refiner;
+/// Which vertices of the finest level (options().levels) changed in their
+/// result values (limit values when options().limit) since the last
+/// clear_result_change(). Accumulates across updates. `all` = treat every
+/// vertex as changed (construction, set_edits, option changes, or when the
+/// changed set is large); otherwise `positions` and `colors` are sorted,
+/// unique vertex ids of the finest level (supersets are allowed, never
+/// subsets).
+struct ResultChange {
+  bool all = true;
+  std::vector<int> positions, colors;
+};
 
-/// What the last update recomputed (for benchmarks and the viewer's readout).
+/// What the last update recomputed (for benchmarks, tests and the viewer's
+/// readout). Updates are local: only the vertices whose values read what
+/// changed are recomputed, level by level and in the limit pass; a level
+/// where that set exceeds kLocalUpdateFraction of the level, and every level
+/// after it, is recomputed whole with the parallel kernels.
 struct UpdateStats {
   int position_from = -1;  ///< first level whose positions were recomputed (-1: none)
   int color_from = -1;     ///< first level whose colours were recomputed (-1: none)
+  /// Per level 0..levels(): vertices whose positions / colours were
+  /// recomputed (the level's size when it was recomputed whole; 0: none).
+  std::vector<int> positions_recomputed, colors_recomputed;
+  /// Limit values recomputed (options().limit; the level size when whole).
+  int limit_positions_recomputed = 0, limit_colors_recomputed = 0;
   double milliseconds = 0; ///< wall time of the update
 };
+
+/// Fraction of a level beyond which an update recomputes the level (and all
+/// finer ones) whole instead of vertex by vertex.
+inline constexpr double kLocalUpdateFraction = 0.25;
 
 class EditEvaluator {
  public:
@@ -57,15 +86,24 @@ class EditEvaluator {
   const std::vector<std::array<double, 3>>& colors(int k) const { return colors_.at(k); }
   /// Working-space colour vertex v of level k has before its own colour edit
   /// (stencils of level k applied to the edited level k-1; the control colour
-  /// at level 0). O(size of level k).
+  /// at level 0). O(stencil size of the vertex); uses a scratch buffer, so
+  /// not to be called concurrently on one evaluator.
   std::array<double, 3> unedited_color(int k, int v) const;
 
   /// Level k as a RefinedMesh (positions, colours, faces).
   RefinedMesh level_mesh(int k) const;
   /// The finest level; pushed to the limit surface when options().limit
-  /// (the limit of each channel is cached and recomputed only after a change
-  /// of that channel).
+  /// (the limits are kept current by every update; this copies them).
   RefinedMesh result() const;
+  /// The finest level's result, by reference (no copy): limit values when
+  /// options().limit, else the finest level's values after its edits.
+  /// Always current after any mutating call; topology is topology(levels()).
+  const std::vector<Vec2>& result_positions() const;
+  const std::vector<std::array<double, 3>>& result_colors() const;  ///< working space
+
+  /// Finest-level vertices whose result changed since clear_result_change().
+  const ResultChange& pending_result_change() const { return change_; }
+  void clear_result_change();
 
   /// Replaces the edit of (level, vertex) (empty: removes it) and updates.
   /// Throws ArgumentError when the target does not exist (level outside
@@ -74,7 +112,8 @@ class EditEvaluator {
   /// Replaces all edits (full re-evaluation of what they touch).
   void set_edits(const Edits& edits);
   /// Sets the directional colour weight d_(from,to) (set_weight_checked) and
-  /// updates; stencils of the first step are rebuilt (Refiner::update_weights).
+  /// updates; stencils of the first step are rebuilt (Refiner::update_weights)
+  /// and only the rows that differ from the old ones are propagated.
   void set_weight(int from, int to, double d);
   /// Replaces the control mesh's weights map (undo of weight edits).
   void set_weights(const std::map<std::pair<int, int>, double>& weights);
@@ -83,10 +122,24 @@ class EditEvaluator {
   const UpdateStats& last_update() const { return stats_; }
 
  private:
+  /// What an update must recompute in one channel.
+  struct ChannelUpdate {
+    std::vector<std::vector<int>> seeds;  ///< per level: vertices to recompute there (sorted, unique)
+    int full_from = -1;                   ///< first level recomputed whole (-1: none)
+    bool full_limit = false;              ///< recompute the whole limit (a table beyond the levels changed)
+    bool any() const;
+  };
+  ChannelUpdate no_update() const;
+  ChannelUpdate full_update() const;
   void check_edits();
-  void apply_level_positions(int k);
-  void apply_level_colors(int k);
-  void update(int position_from, int color_from);
+  void apply_level_positions(int k, const std::vector<std::uint8_t>* only);
+  void apply_level_colors(int k, const std::vector<std::uint8_t>* only);
+  void pin_ring(int k, int v, std::vector<int>& out) const;
+  template <class T>
+  void propagate(Channel channel, ChannelUpdate& u, std::vector<std::vector<T>>& values, std::vector<T>& limit,
+                 std::vector<int>& counts, int& limit_count, int& from, std::vector<int>& result_changed,
+                 bool& result_all);
+  void update(ChannelUpdate positions, ChannelUpdate colors);
 
   Mesh control_;
   Edits edits_;
@@ -96,11 +149,13 @@ class EditEvaluator {
   std::vector<std::vector<Vec2>> positions_;
   std::vector<std::vector<std::array<double, 3>>> colors_;
   Warnings problems_;
-  mutable std::vector<Vec2> limit_positions_;
-  mutable std::vector<std::array<double, 3>> limit_colors_;
-  mutable bool limit_positions_valid_ = false, limit_colors_valid_ = false;
+  std::vector<Vec2> limit_positions_;
+  std::vector<std::array<double, 3>> limit_colors_;
   std::set<std::pair<int, int>> skipped_;
   UpdateStats stats_;
+  ResultChange change_;
+  std::vector<std::uint8_t> mark_;        // scratch membership flags (all 0 between updates)
+  mutable std::vector<double> scratch_;  // unedited_color()
 };
 
 /// The edit of (level, vertex) with its colour set to `srgb` (sRGB-encoded,

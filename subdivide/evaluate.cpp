@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace surf2d {
@@ -30,133 +31,189 @@ struct Width<0> {
 };
 
 template <int W>
+inline void stencil_row(const StencilTable& t, int r, const double* src, int ss, double* dst, int ds, int w) {
+  double* out = dst + static_cast<size_t>(r) * ds;
+  for (int k = 0; k < w; ++k) out[k] = 0;
+  for (int j = t.offsets[r]; j < t.offsets[r + 1]; ++j) {
+    const double* in = src + static_cast<size_t>(t.indices[j]) * ss;
+    const double a = t.weights[j];
+    for (int k = 0; k < w; ++k) out[k] += a * in[k];
+  }
+}
+
+template <int W>
 void stencil_kernel(const StencilTable& t, const double* src, int ss, double* dst, int ds, int w_rt, bool serial) {
   const int w = Width<W>::get(w_rt);
-  const int* off = t.offsets.data();
-  const int* idx = t.indices.data();
-  const double* wt = t.weights.data();
   for_range(t.num_rows(), serial, [&](int r0, int r1) {
-    for (int r = r0; r < r1; ++r) {
-      double* out = dst + static_cast<size_t>(r) * ds;
-      for (int k = 0; k < w; ++k) out[k] = 0;
-      for (int j = off[r]; j < off[r + 1]; ++j) {
-        const double* in = src + static_cast<size_t>(idx[j]) * ss;
-        const double a = wt[j];
-        for (int k = 0; k < w; ++k) out[k] += a * in[k];
-      }
-    }
+    for (int r = r0; r < r1; ++r) stencil_row<W>(t, r, src, ss, dst, ds, w);
   });
 }
 
 template <int W>
+void stencil_rows_kernel(const StencilTable& t, std::span<const int> rows, const double* src, int ss, double* dst,
+                         int ds, int w_rt, bool serial) {
+  const int w = Width<W>::get(w_rt);
+  for_range(static_cast<int>(rows.size()), serial, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) stencil_row<W>(t, rows[i], src, ss, dst, ds, w);
+  });
+}
+
+// One Catmull-Clark step, element by element. The full kernel and the subset
+// kernel call the same member functions, so their results are bit-identical.
+template <int W>
+struct Catmark {
+  const Level& P;
+  const CatmarkTable& T;
+  const double* src;
+  int ss;
+  double* dst;
+  int ds;
+  int w;
+  int V, E, fp0;
+
+  Catmark(const Level& p, const CatmarkTable& t, const double* s, int s_stride, double* d, int d_stride, int w_rt)
+      : P(p), T(t), src(s), ss(s_stride), dst(d), ds(d_stride), w(Width<W>::get(w_rt)), V(p.num_vertices),
+        E(p.num_edges()), fp0(p.num_vertices + p.num_edges()) {}
+
+  const double* S(int i) const { return src + static_cast<size_t>(i) * ss; }
+  double* D(int i) const { return dst + static_cast<size_t>(i) * ds; }
+
+  // Face points: centroids.
+  void face_point(int f) const {
+    const int* fo = P.face_offsets.data();
+    const int* fv = P.face_verts.data();
+    double* out = D(fp0 + f);
+    for (int k = 0; k < w; ++k) out[k] = 0;
+    for (int c = fo[f]; c < fo[f + 1]; ++c) {
+      const double* in = S(fv[c]);
+      for (int k = 0; k < w; ++k) out[k] += in[k];
+    }
+    const double inv = 1.0 / (fo[f + 1] - fo[f]);
+    for (int k = 0; k < w; ++k) out[k] *= inv;
+  }
+
+  // Edge points: smooth (v0 + v1 + f0 + f1) / 4 blended with the midpoint.
+  void edge_point(int e) const {
+    const int* ev = P.edge_verts.data();
+    const int* ef = P.edge_faces.data();
+    double* out = D(V + e);
+    const double* a = S(ev[2 * e]);
+    const double* b = S(ev[2 * e + 1]);
+    const double t = T.edge_t[e];
+    if (t >= 1.0) {
+      for (int k = 0; k < w; ++k) out[k] = 0.5 * (a[k] + b[k]);
+    } else {
+      const double* fa = D(fp0 + ef[2 * e]);
+      const double* fb = D(fp0 + ef[2 * e + 1]);
+      if (t <= 0.0) {
+        for (int k = 0; k < w; ++k) out[k] = 0.25 * (a[k] + b[k] + fa[k] + fb[k]);
+      } else {
+        for (int k = 0; k < w; ++k)
+          out[k] = t * (0.5 * (a[k] + b[k])) + (1.0 - t) * (0.25 * (a[k] + b[k] + fa[k] + fb[k]));
+      }
+    }
+  }
+
+  // Vertex points; `a` is scratch of w doubles.
+  void vertex_point(int v, double* a) const {
+    const int* veo = P.vert_edge_offsets.data();
+    const int* nb = T.neighbours.data();
+    const int* vfo = P.vert_face_offsets.data();
+    const int* vf = P.vert_faces.data();
+    double* out = D(v);
+    const double* me = S(v);
+    const int n = veo[v + 1] - veo[v];
+    auto smooth_into = [&](double scale, bool first) {
+      // scale * ((n-2)/n v + 1/n^2 sum e + 1/n^2 sum f)
+      const SmoothVertexMask m = smooth_vertex_mask(n);
+      for (int k = 0; k < w; ++k) a[k] = 0;
+      for (int j = veo[v]; j < veo[v + 1]; ++j) {
+        const double* o = S(nb[j]);
+        for (int k = 0; k < w; ++k) a[k] += o[k];
+      }
+      for (int j = vfo[v]; j < vfo[v + 1]; ++j) {
+        const double* o = D(fp0 + vf[j]);
+        for (int k = 0; k < w; ++k) a[k] += o[k];
+      }
+      for (int k = 0; k < w; ++k) {
+        const double x = m.vertex * me[k] + m.edge * a[k];
+        out[k] = first ? scale * x : out[k] + scale * x;
+      }
+    };
+    if (T.rule_index[v] < 0) {
+      smooth_into(1.0, true);
+      return;
+    }
+    const VertexClass& vc = T.classes[T.rule_index[v]];
+    auto rule_into = [&](VertexRule r, double scale, bool first) {
+      switch (r) {
+        case VertexRule::Smooth:
+          smooth_into(scale, first);
+          break;
+        case VertexRule::Crease: {
+          const double* c0 = S(vc.crease[0]);
+          const double* c1 = S(vc.crease[1]);
+          for (int k = 0; k < w; ++k) {
+            const double x = kCreaseVertexWeight * me[k] + kCreaseNeighbourWeight * (c0[k] + c1[k]);
+            out[k] = first ? scale * x : out[k] + scale * x;
+          }
+          break;
+        }
+        case VertexRule::Corner:
+          for (int k = 0; k < w; ++k) out[k] = first ? scale * me[k] : out[k] + scale * me[k];
+          break;
+      }
+    };
+    if (vc.parent == vc.child) {
+      rule_into(vc.parent, 1.0, true);
+    } else {
+      rule_into(vc.parent, vc.alpha, true);
+      rule_into(vc.child, 1.0 - vc.alpha, false);
+    }
+  }
+};
+
+template <int W>
+struct Scratch {
+  double fixed[W > 0 ? W : 1];
+  std::vector<double> dyn;
+  explicit Scratch(int w) : dyn(W == 0 ? w : 0) {}
+  double* get() { return W > 0 ? fixed : dyn.data(); }
+};
+
+template <int W>
 void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, int ss, double* dst, int ds, int w_rt,
                     bool serial) {
-  const int w = Width<W>::get(w_rt);
-  const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces();
-  const int* fo = P.face_offsets.data();
-  const int* fv = P.face_verts.data();
-  const int* ev = P.edge_verts.data();
-  const int* ef = P.edge_faces.data();
-  const int* veo = P.vert_edge_offsets.data();
-  const int* nb = T.neighbours.data();
-  const int* vfo = P.vert_face_offsets.data();
-  const int* vf = P.vert_faces.data();
-  auto S = [&](int i) { return src + static_cast<size_t>(i) * ss; };
-  auto D = [&](int i) { return dst + static_cast<size_t>(i) * ds; };
-  const int fp0 = V + E;
-  // Face points: centroids.
-  for_range(F, serial, [&](int f0, int f1) {
-    for (int f = f0; f < f1; ++f) {
-      double* out = D(fp0 + f);
-      for (int k = 0; k < w; ++k) out[k] = 0;
-      for (int c = fo[f]; c < fo[f + 1]; ++c) {
-        const double* in = S(fv[c]);
-        for (int k = 0; k < w; ++k) out[k] += in[k];
-      }
-      const double inv = 1.0 / (fo[f + 1] - fo[f]);
-      for (int k = 0; k < w; ++k) out[k] *= inv;
-    }
+  const Catmark<W> cm(P, T, src, ss, dst, ds, w_rt);
+  for_range(P.num_faces(), serial, [&](int f0, int f1) {
+    for (int f = f0; f < f1; ++f) cm.face_point(f);
   });
-  // Edge points: smooth (v0 + v1 + f0 + f1) / 4 blended with the midpoint.
-  const double* et = T.edge_t.data();
-  for_range(E, serial, [&](int e0, int e1) {
-    for (int e = e0; e < e1; ++e) {
-      double* out = D(V + e);
-      const double* a = S(ev[2 * e]);
-      const double* b = S(ev[2 * e + 1]);
-      const double t = et[e];
-      if (t >= 1.0) {
-        for (int k = 0; k < w; ++k) out[k] = 0.5 * (a[k] + b[k]);
-      } else {
-        const double* fa = D(fp0 + ef[2 * e]);
-        const double* fb = D(fp0 + ef[2 * e + 1]);
-        if (t <= 0.0) {
-          for (int k = 0; k < w; ++k) out[k] = 0.25 * (a[k] + b[k] + fa[k] + fb[k]);
-        } else {
-          for (int k = 0; k < w; ++k)
-            out[k] = t * (0.5 * (a[k] + b[k])) + (1.0 - t) * (0.25 * (a[k] + b[k] + fa[k] + fb[k]));
-        }
-      }
-    }
+  for_range(cm.E, serial, [&](int e0, int e1) {
+    for (int e = e0; e < e1; ++e) cm.edge_point(e);
   });
-  // Vertex points.
-  const int* rule_index = T.rule_index.data();
-  for_range(V, serial, [&](int v0, int v1) {
-    double acc_fixed[W > 0 ? W : 1];
-    std::vector<double> acc_dyn(W == 0 ? w : 0);
-    double* a = W > 0 ? acc_fixed : acc_dyn.data();
-    for (int v = v0; v < v1; ++v) {
-      double* out = D(v);
-      const double* me = S(v);
-      const int n = veo[v + 1] - veo[v];
-      auto smooth_into = [&](double scale, bool first) {
-        // scale * ((n-2)/n v + 1/n^2 sum e + 1/n^2 sum f)
-        const SmoothVertexMask m = smooth_vertex_mask(n);
-        for (int k = 0; k < w; ++k) a[k] = 0;
-        for (int j = veo[v]; j < veo[v + 1]; ++j) {
-          const double* o = S(nb[j]);
-          for (int k = 0; k < w; ++k) a[k] += o[k];
-        }
-        for (int j = vfo[v]; j < vfo[v + 1]; ++j) {
-          const double* o = D(fp0 + vf[j]);
-          for (int k = 0; k < w; ++k) a[k] += o[k];
-        }
-        for (int k = 0; k < w; ++k) {
-          const double x = m.vertex * me[k] + m.edge * a[k];
-          out[k] = first ? scale * x : out[k] + scale * x;
-        }
-      };
-      if (rule_index[v] < 0) {
-        smooth_into(1.0, true);
-        continue;
-      }
-      const VertexClass& vc = T.classes[rule_index[v]];
-      auto rule_into = [&](VertexRule r, double scale, bool first) {
-        switch (r) {
-          case VertexRule::Smooth:
-            smooth_into(scale, first);
-            break;
-          case VertexRule::Crease: {
-            const double* c0 = S(vc.crease[0]);
-            const double* c1 = S(vc.crease[1]);
-            for (int k = 0; k < w; ++k) {
-              const double x = kCreaseVertexWeight * me[k] + kCreaseNeighbourWeight * (c0[k] + c1[k]);
-              out[k] = first ? scale * x : out[k] + scale * x;
-            }
-            break;
-          }
-          case VertexRule::Corner:
-            for (int k = 0; k < w; ++k) out[k] = first ? scale * me[k] : out[k] + scale * me[k];
-            break;
-        }
-      };
-      if (vc.parent == vc.child) {
-        rule_into(vc.parent, 1.0, true);
-      } else {
-        rule_into(vc.parent, vc.alpha, true);
-        rule_into(vc.child, 1.0 - vc.alpha, false);
-      }
-    }
+  for_range(cm.V, serial, [&](int v0, int v1) {
+    Scratch<W> a(cm.w);
+    for (int v = v0; v < v1; ++v) cm.vertex_point(v, a.get());
+  });
+}
+
+template <int W>
+void catmark_subset_kernel(const Level& P, const CatmarkTable& T, std::span<const int> children, const double* src,
+                           int ss, double* dst, int ds, int w_rt, bool serial) {
+  const Catmark<W> cm(P, T, src, ss, dst, ds, w_rt);
+  // children is sorted: vertex points [0, V), edge points [V, V+E), face points after.
+  const auto vend = std::lower_bound(children.begin(), children.end(), cm.V);
+  const auto eend = std::lower_bound(vend, children.end(), cm.fp0);
+  const std::span<const int> verts(children.begin(), vend), edges(vend, eend), faces(eend, children.end());
+  for_range(static_cast<int>(faces.size()), serial, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) cm.face_point(faces[i] - cm.fp0);
+  });
+  for_range(static_cast<int>(edges.size()), serial, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i) cm.edge_point(edges[i] - cm.V);
+  });
+  for_range(static_cast<int>(verts.size()), serial, [&](int i0, int i1) {
+    Scratch<W> a(cm.w);
+    for (int i = i0; i < i1; ++i) cm.vertex_point(verts[i], a.get());
   });
 }
 
@@ -181,6 +238,58 @@ void apply_catmark(const Level& P, const CatmarkTable& T, const double* src, int
     case 5: catmark_kernel<5>(P, T, src, ss, dst, ds, width, serial); break;
     default: catmark_kernel<0>(P, T, src, ss, dst, ds, width, serial); break;
   }
+}
+
+void apply_stencil_rows(const StencilTable& t, std::span<const int> rows, const double* src, int ss, double* dst,
+                        int ds, int width, bool serial) {
+  switch (width) {
+    case 2: stencil_rows_kernel<2>(t, rows, src, ss, dst, ds, width, serial); break;
+    case 3: stencil_rows_kernel<3>(t, rows, src, ss, dst, ds, width, serial); break;
+    default: stencil_rows_kernel<0>(t, rows, src, ss, dst, ds, width, serial); break;
+  }
+}
+
+void apply_catmark_subset(const Level& P, const CatmarkTable& T, std::span<const int> children, const double* src,
+                          int ss, double* dst, int ds, int width, bool serial) {
+  switch (width) {
+    case 2: catmark_subset_kernel<2>(P, T, children, src, ss, dst, ds, width, serial); break;
+    case 3: catmark_subset_kernel<3>(P, T, children, src, ss, dst, ds, width, serial); break;
+    default: catmark_subset_kernel<0>(P, T, children, src, ss, dst, ds, width, serial); break;
+  }
+}
+
+void catmark_dependents(const Level& P, std::span<const int> changed, std::vector<int>& out) {
+  const int V = P.num_vertices, fp0 = P.num_vertices + P.num_edges();
+  const size_t first = out.size();
+  for (int s : changed) {
+    for (int f : P.faces_of(s)) {
+      out.push_back(fp0 + f);
+      for (int c = P.face_offsets[f]; c < P.face_offsets[f + 1]; ++c) {
+        out.push_back(V + P.face_edges[c]);
+        out.push_back(P.face_verts[c]);
+      }
+    }
+  }
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
+}
+
+void catmark_complete(const Level& P, std::vector<int>& children) {
+  const int V = P.num_vertices, E = P.num_edges(), fp0 = V + E;
+  const size_t n = children.size();
+  for (size_t i = 0; i < n; ++i) {
+    const int c = children[i];
+    if (c < V) {
+      for (int f : P.faces_of(c)) children.push_back(fp0 + f);
+    } else if (c < fp0) {
+      const int e = c - V;
+      children.push_back(fp0 + P.edge_faces[2 * e]);
+      if (P.edge_faces[2 * e + 1] >= 0) children.push_back(fp0 + P.edge_faces[2 * e + 1]);
+    }
+  }
+  if (children.size() == n) return;
+  std::sort(children.begin(), children.end());
+  children.erase(std::unique(children.begin(), children.end()), children.end());
 }
 
 }  // namespace surf2d

@@ -189,55 +189,87 @@ void limit_row(const Level& L, int v, CornerRule corner_rule, RowBuilder& row) {
   row.merged();
 }
 
+namespace {
+
+// The limit of one vertex (shared by apply_limit and apply_limit_subset so
+// both produce the same bits). acc and cen hold `width` doubles of scratch.
+void limit_vertex(const Level& L, CornerRule corner_rule, int v, const double* src, int ss, double* dst, int ds,
+                  int width, double* acc, double* cen, RowBuilder& dart_row) {
+  const double* me = src + static_cast<size_t>(v) * ss;
+  double* out = dst + static_cast<size_t>(v) * ds;
+  const LimitClass lc = limit_class(L, v, corner_rule);
+  if (lc.rule == VertexRule::Corner) {
+    for (int k = 0; k < width; ++k) out[k] = me[k];
+  } else if (lc.rule == VertexRule::Crease) {
+    const double* a = src + static_cast<size_t>(lc.crease[0]) * ss;
+    const double* b = src + static_cast<size_t>(lc.crease[1]) * ss;
+    for (int k = 0; k < width; ++k) out[k] = kCreaseLimitVertex * me[k] + kCreaseLimitNeighbour * (a[k] + b[k]);
+  } else if (lc.dart && dart_limit_row(L, v, dart_row)) {
+    for (int k = 0; k < width; ++k) out[k] = 0;
+    for (const auto& [i, w] : dart_row.merged()) {
+      const double* o = src + static_cast<size_t>(i) * ss;
+      for (int k = 0; k < width; ++k) out[k] += w * o[k];
+    }
+  } else {
+    const int n = L.vert_valence(v);
+    const SmoothLimitMask m = smooth_limit_mask(n);
+    for (int k = 0; k < width; ++k) acc[k] = 0;
+    for (int e : L.edges_of(v)) {
+      const double* o = src + static_cast<size_t>(L.other_vertex(e, v)) * ss;
+      for (int k = 0; k < width; ++k) acc[k] += o[k];
+    }
+    for (int k = 0; k < width; ++k) out[k] = m.vertex * me[k] + m.edge * acc[k];
+    for (int k = 0; k < width; ++k) acc[k] = 0;
+    for (int f : L.faces_of(v)) {
+      for (int k = 0; k < width; ++k) cen[k] = 0;
+      for (int u : L.face(f)) {
+        const double* o = src + static_cast<size_t>(u) * ss;
+        for (int k = 0; k < width; ++k) cen[k] += o[k];
+      }
+      const double inv = 1.0 / L.face_size(f);
+      for (int k = 0; k < width; ++k) acc[k] += cen[k] * inv;
+    }
+    for (int k = 0; k < width; ++k) out[k] += m.centroid * acc[k];
+  }
+}
+
+template <class Body>
+void limit_range(int n, bool serial, const Body& body) {
+  if (n <= 0) return;
+  if (serial || n <= kEvalGrain) body(0, n);
+  else
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, kEvalGrain),
+                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+}
+
+}  // namespace
+
 void apply_limit(const Level& L, CornerRule corner_rule, const double* src, int ss, double* dst, int ds, int width,
                  bool serial) {
-  auto body = [&](int v0, int v1) {
+  limit_range(L.num_vertices, serial, [&](int v0, int v1) {
     std::vector<double> acc(width), cen(width);
     RowBuilder dart_row;
-    for (int v = v0; v < v1; ++v) {
-      const double* me = src + static_cast<size_t>(v) * ss;
-      double* out = dst + static_cast<size_t>(v) * ds;
-      const LimitClass lc = limit_class(L, v, corner_rule);
-      if (lc.rule == VertexRule::Corner) {
-        for (int k = 0; k < width; ++k) out[k] = me[k];
-      } else if (lc.rule == VertexRule::Crease) {
-        const double* a = src + static_cast<size_t>(lc.crease[0]) * ss;
-        const double* b = src + static_cast<size_t>(lc.crease[1]) * ss;
-        for (int k = 0; k < width; ++k) out[k] = kCreaseLimitVertex * me[k] + kCreaseLimitNeighbour * (a[k] + b[k]);
-      } else if (lc.dart && dart_limit_row(L, v, dart_row)) {
-        for (int k = 0; k < width; ++k) out[k] = 0;
-        for (const auto& [i, w] : dart_row.merged()) {
-          const double* o = src + static_cast<size_t>(i) * ss;
-          for (int k = 0; k < width; ++k) out[k] += w * o[k];
-        }
-      } else {
-        const int n = L.vert_valence(v);
-        const SmoothLimitMask m = smooth_limit_mask(n);
-        for (int k = 0; k < width; ++k) acc[k] = 0;
-        for (int e : L.edges_of(v)) {
-          const double* o = src + static_cast<size_t>(L.other_vertex(e, v)) * ss;
-          for (int k = 0; k < width; ++k) acc[k] += o[k];
-        }
-        for (int k = 0; k < width; ++k) out[k] = m.vertex * me[k] + m.edge * acc[k];
-        for (int k = 0; k < width; ++k) acc[k] = 0;
-        for (int f : L.faces_of(v)) {
-          for (int k = 0; k < width; ++k) cen[k] = 0;
-          for (int u : L.face(f)) {
-            const double* o = src + static_cast<size_t>(u) * ss;
-            for (int k = 0; k < width; ++k) cen[k] += o[k];
-          }
-          const double inv = 1.0 / L.face_size(f);
-          for (int k = 0; k < width; ++k) acc[k] += cen[k] * inv;
-        }
-        for (int k = 0; k < width; ++k) out[k] += m.centroid * acc[k];
-      }
-    }
-  };
-  const int V = L.num_vertices;
-  if (serial || V <= kEvalGrain) body(0, V);
-  else
-    tbb::parallel_for(tbb::blocked_range<int>(0, V, kEvalGrain),
-                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+    for (int v = v0; v < v1; ++v) limit_vertex(L, corner_rule, v, src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
+  });
+}
+
+void apply_limit_subset(const Level& L, CornerRule corner_rule, std::span<const int> verts, const double* src, int ss,
+                        double* dst, int ds, int width, bool serial) {
+  limit_range(static_cast<int>(verts.size()), serial, [&](int i0, int i1) {
+    std::vector<double> acc(width), cen(width);
+    RowBuilder dart_row;
+    for (int i = i0; i < i1; ++i)
+      limit_vertex(L, corner_rule, verts[i], src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
+  });
+}
+
+void limit_dependents(const Level& L, std::span<const int> changed, std::vector<int>& out) {
+  const size_t first = out.size();
+  for (int s : changed)
+    for (int f : L.faces_of(s))
+      for (int u : L.face(f)) out.push_back(u);
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
 }
 
 }  // namespace surf2d

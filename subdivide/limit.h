@@ -7,6 +7,9 @@
 // (computed by power iteration). This is exact when every sharpness at the
 // level is 0 or +inf and darts touch only quads; Refiner::limit() first
 // refines the level until that holds.
+#include <span>
+#include <vector>
+
 #include "subdivide/level.h"
 #include "subdivide/refine.h"
 #include "subdivide/stencils.h"
@@ -29,5 +32,16 @@ void limit_row(const Level& level, int v, CornerRule corner_rule, RowBuilder& ro
 /// O(corners * face size * width).
 void apply_limit(const Level& level, CornerRule corner_rule, const double* src, int src_stride, double* dst,
                  int dst_stride, int width, bool serial);
+
+/// apply_limit() for the vertices `verts` only (any order, unique); other
+/// rows of dst are untouched. Same per-vertex arithmetic as apply_limit(), so
+/// the rows are bit-identical. O(sum of their face 1-ring sizes * width).
+void apply_limit_subset(const Level& level, CornerRule corner_rule, std::span<const int> verts, const double* src,
+                        int src_stride, double* dst, int dst_stride, int width, bool serial);
+
+/// Appends to `out` (then sorted, unique) the vertices whose limit mask reads
+/// a vertex of `changed`: the vertices of the faces incident to them (smooth,
+/// crease, corner and quad dart masks read only the face 1-ring).
+void limit_dependents(const Level& level, std::span<const int> changed, std::vector<int>& out);
 
 }  // namespace surf2d

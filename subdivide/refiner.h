@@ -22,6 +22,7 @@
 //
 // Buffers are interleaved doubles: vertex i's `width` values at i * width.
 // Colours are in the mesh's working space (control_colours()).
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -110,6 +111,43 @@ class Refiner {
   /// Level k only (two rolling buffers).
   std::vector<double> evaluate(Channel channel, std::span<const double> level0, int width, int k) const;
 
+  // --- Local evaluation (incremental updates after edits) -----------------
+  // Vertex sets are sorted, unique vertex ids. Every row the subset calls
+  // write is bit-identical to the row the full call writes on the same input.
+
+  /// Appends to `out` (sorted, unique) the vertices of level k+1 whose step-k
+  /// value reads a vertex of `changed` (level k): special steps through the
+  /// transpose of their table (built once, lazily; thread-safe), Catmull-Clark
+  /// steps from the topology (catmark_dependents()). Returns false, leaving
+  /// `out` untouched, when every child depends on every parent (step 0
+  /// positions of catmull-clark with interpolate_positions: a global solve).
+  bool dependents(int k, Channel channel, std::span<const int> changed, std::vector<int>& out) const;
+  /// False when step k couples every vertex (dependents() returns false):
+  /// apply_subset() is then unavailable for the step.
+  bool has_local_step(int k, Channel channel) const {
+    return !(k == 0 && control_solve_ && channel == Channel::Position);
+  }
+  /// Adds to a sorted child set of step k what apply_subset() needs besides
+  /// (Catmull-Clark: the new face points read by listed edge and vertex points).
+  void complete_subset(int k, std::vector<int>& children) const;
+  /// apply() for the children `children` of level k+1 only (sorted, unique,
+  /// complete_subset()); other rows of dst keep their values. Throws
+  /// ArgumentError when dependents() returns false for the step.
+  /// O(sum of the children's stencil sizes * width).
+  void apply_subset(int k, Channel channel, std::span<const int> children, std::span<const double> src,
+                    std::span<double> dst, int width) const;
+  /// True when limit(k, channel) applies the limit masks directly at level k
+  /// (no special step in between, no semi-sharp crease, no dart on a
+  /// non-quad), so limit_subset() and limit_dependents() are exact.
+  bool has_local_limit(int k, Channel channel) const;
+  /// Appends to `out` (sorted, unique) the vertices of level k whose limit
+  /// reads a vertex of `changed` (valid when has_local_limit()).
+  void limit_dependents(int k, std::span<const int> changed, std::vector<int>& out) const;
+  /// limit() for the vertices `verts` of level k only; other rows of dst keep
+  /// their values. Throws ArgumentError unless has_local_limit(k, channel).
+  void limit_subset(int k, Channel channel, std::span<const int> verts, std::span<const double> src,
+                    std::span<double> dst, int width) const;
+
   /// Rebuilds only the weight-dependent tables (the special steps and the
   /// limit projection) from `control`, whose faces must equal the original
   /// ones (ArgumentError otherwise). Directional weights and colours may change;
@@ -150,6 +188,10 @@ class Refiner {
   std::vector<Step> steps_;
   mutable std::mutex mutex_;
   std::shared_ptr<ControlSolve> control_solve_;
+  const StencilTranspose& transpose(int k, Channel channel) const;
+  mutable std::vector<std::shared_ptr<const StencilTranspose>> transposes_;  // 2 per special step, lazily
+  mutable std::vector<std::int8_t> local_limit_;                             // per level: -1 unknown, 0, 1
+  mutable std::mutex local_mutex_;
 };
 
 }  // namespace surf2d

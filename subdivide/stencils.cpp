@@ -1,6 +1,7 @@
 #include "subdivide/stencils.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace surf2d {
 
@@ -19,6 +20,48 @@ const std::vector<std::pair<int, double>>& RowBuilder::merged() {
   }
   entries_.resize(out);
   return entries_;
+}
+
+StencilTranspose transpose_stencils(const StencilTable& t) {
+  StencilTranspose tr;
+  const int n = t.num_sources;
+  tr.offsets.assign(static_cast<size_t>(n) + 1, 0);
+  for (int i : t.indices) ++tr.offsets[i + 1];
+  for (int i = 0; i < n; ++i) tr.offsets[i + 1] += tr.offsets[i];
+  tr.rows.resize(t.indices.size());
+  std::vector<int> fill(tr.offsets.begin(), tr.offsets.end() - 1);
+  for (int r = 0; r < t.num_rows(); ++r)
+    for (int j = t.offsets[r]; j < t.offsets[r + 1]; ++j) tr.rows[fill[t.indices[j]]++] = r;
+  return tr;
+}
+
+void stencil_dependents(const StencilTranspose& tr, std::span<const int> changed, std::vector<int>& out) {
+  const size_t first = out.size();
+  for (int s : changed)
+    for (int j = tr.offsets[s]; j < tr.offsets[s + 1]; ++j) out.push_back(tr.rows[j]);
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
+}
+
+std::vector<int> changed_rows(const StencilTable& a, const StencilTable& b) {
+  std::vector<int> out;
+  if (a.num_rows() != b.num_rows()) {
+    out.resize(std::max(a.num_rows(), b.num_rows()));
+    for (size_t r = 0; r < out.size(); ++r) out[r] = static_cast<int>(r);
+    return out;
+  }
+  for (int r = 0; r < a.num_rows(); ++r) {
+    const int n = a.row_size(r);
+    if (n != b.row_size(r)) {
+      out.push_back(r);
+      continue;
+    }
+    const int ja = a.offsets[r], jb = b.offsets[r];
+    if (!std::equal(a.indices.begin() + ja, a.indices.begin() + ja + n, b.indices.begin() + jb) ||
+        (n > 0 && std::memcmp(a.weights.data() + ja, b.weights.data() + jb, sizeof(double) * n) != 0))
+      out.push_back(r);
+  }
+  return out;
 }
 
 CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {

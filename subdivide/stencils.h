@@ -12,6 +12,7 @@
 // directly on the parent's flat adjacency arrays (positions and colours share
 // it). This keeps memory and time linear in the corners with small constants.
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -42,6 +43,23 @@ struct StencilTable {
   /// Sum of the weights of row r (1 for every affine rule).
   double row_sum(int r) const;
 };
+
+/// The transpose of a StencilTable's sparsity: for each source i, the rows
+/// that read it (rows[offsets[i] .. offsets[i+1]), ascending).
+struct StencilTranspose {
+  std::vector<int> offsets{0};
+  std::vector<int> rows;
+};
+/// Builds the transpose of `table` (entries with weight 0 count as reads).
+/// O(entries + num_sources).
+StencilTranspose transpose_stencils(const StencilTable& table);
+/// Appends to `out` (then sorted, unique) the rows of the table that read any
+/// source of `changed`. O(sum of the rows reading them).
+void stencil_dependents(const StencilTranspose& transpose, std::span<const int> changed, std::vector<int>& out);
+/// Rows of `a` and `b` that differ (sizes, indices or weights, bitwise
+/// equal doubles compare equal), ascending; every row when the row counts
+/// differ. O(entries).
+std::vector<int> changed_rows(const StencilTable& a, const StencilTable& b);
 
 /// Accumulates (index, weight) pairs and merges duplicates in index order.
 class RowBuilder {
