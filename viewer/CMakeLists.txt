@@ -52,6 +52,7 @@ surf2d_library(viewer
     document.cpp
     script.cpp
     gl_renderer.cpp
+    fold_tracker.cpp
     app.cpp
     ${_backend_sources}
   PUBLIC_DEPS surf2d_edits surf2d_gradmesh surf2d_subdivide surf2d_halfedge nlohmann_json::nlohmann_json

@@ -11,18 +11,20 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "gradmesh/folds.h"
 #include "gradmesh/png.h"
 #include "gradmesh/view.h"
 #include "halfedge/colour.h"
 #include "viewer/camera.h"
 #include "viewer/document.h"
+#include "viewer/fold_tracker.h"
 #include "viewer/gl_renderer.h"
 #include "viewer/script.h"
 
@@ -31,9 +33,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 Rgba srgb_rgba(const std::array<double, 3>& working, ColorSpace space, float alpha = 1.0f) {
   const auto s = working_to_srgb(working, space);
@@ -69,6 +69,8 @@ class Viewer {
   void fit_view();
   void set_levels(int levels);
   void set_edit_level(int level);
+  void set_scheme(Scheme scheme);
+  void answer_close(const std::string& answer);
   void report_error(const std::string& message);
   void changed() { geometry_dirty_ = true; }
   // script
@@ -94,14 +96,30 @@ class Viewer {
   std::string error_;
   bool error_popup_ = false;
   Warnings warnings_;
-  std::vector<int> folds_;
-  RefinedMesh result_;
+  FoldTracker folds_;
+  bool folds_valid_ = false;
+  // the overlay as uploaded (build_overlay())
+  struct OverlayKey {
+    int level = -1;
+    bool wire = false, handles = false, folds = false, markers = false;
+    int vertices = 0, edges = 0;
+    bool operator==(const OverlayKey&) const = default;
+  };
+  Overlay overlay_;
+  OverlayKey overlay_key_;
+  bool overlay_valid_ = false;
+  std::vector<Vec2> overlay_positions_;  ///< edit level data the overlay shows
+  std::vector<std::array<double, 3>> overlay_colors_;
+  std::vector<int> overlay_edited_;                        ///< edited vertices of the edit level shown
+  std::map<std::pair<int, int>, double> overlay_weights_;  ///< weights the handles show
+  int overlay_handle_lines_ = 0, overlay_handle_points_ = 0, overlay_selection_points_ = -1;
   bool prev_left_ = false, prev_other_ = false;
   bool key_down_[512] = {};
   char path_buffer_[1024] = {};
   char save_as_buffer_[1024] = {};
   char shot_buffer_[1024] = "screenshot.png";
-  std::string pending_ui_shot_;  ///< window capture (with the panels) at the end of this frame
+  std::string pending_ui_shot_;     ///< window capture (with the panels) at the end of this frame
+  std::string pending_cache_shot_;  ///< capture of the cached picture after this frame's redraw
 
   // drag state
   enum class Drag { None, Pan, Vertex, Weight } drag_ = Drag::None;
@@ -109,6 +127,7 @@ class Viewer {
   std::pair<int, int> drag_edge_{-1, -1};
   double scroll_ = 0;
   bool close_prompt_ = false, quit_ = false;
+  bool close_prompt_open_ = false;  ///< the unsaved-changes prompt waits for an answer
 
   // timing
   double frame_ms_ = 0, frame_avg_ms_ = 0, eval_ms_ = 0, upload_ms_ = 0;
@@ -134,6 +153,7 @@ void close_callback(GLFWwindow* w) {
   if (v && v->doc_.loaded() && v->doc_.dirty() && !v->quit_) {
     glfwSetWindowShouldClose(w, GLFW_FALSE);
     v->close_prompt_ = true;
+    v->close_prompt_open_ = true;
   }
 }
 
@@ -149,12 +169,10 @@ bool Viewer::init_window() {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // No multisampling in the window: the picture is drawn into a single-sampled
+  // cache and blitted, and GL 3.3 forbids blits into a multisampled framebuffer.
+  glfwWindowHint(GLFW_SAMPLES, 0);
   window_ = glfwCreateWindow(options_.width, options_.height, "surf2d view", nullptr, nullptr);
-  if (!window_) {
-    glfwWindowHint(GLFW_SAMPLES, 0);
-    window_ = glfwCreateWindow(options_.width, options_.height, "surf2d view", nullptr, nullptr);
-  }
   if (!window_) {
     std::cerr << "surf2d-view: error: cannot create an OpenGL 3.3 core window\n";
     glfwTerminate();
@@ -263,6 +281,36 @@ void Viewer::set_levels(int levels) {
   topology_dirty_ = true;
 }
 
+void Viewer::set_scheme(Scheme scheme) {
+  RefineOptions o = doc_.options();
+  if (o.scheme == scheme) return;
+  o.scheme = scheme;
+  try {
+    doc_.set_options(o);  // edits numbered for another scheme become problems()
+  } catch (const std::exception& e) {
+    return report_error(e.what());
+  }
+  for (const auto& line : doc_.problems()) std::cerr << "surf2d-view: warning: " << line << "\n";
+  selected_ = -1;
+  changed();
+  topology_dirty_ = true;
+}
+
+void Viewer::answer_close(const std::string& answer) {
+  if (!close_prompt_open_) throw ArgumentError("no close prompt is open (nothing asked to close the window)");
+  if (answer == "save") {
+    save("");
+    if (doc_.dirty()) return;  // the error is shown; the prompt stays open
+    quit_ = true;
+  } else if (answer == "discard") {
+    quit_ = true;
+  } else if (answer != "cancel") {
+    throw ArgumentError("answer must be \"save\", \"discard\" or \"cancel\", got \"" + answer + "\"");
+  }
+  close_prompt_open_ = false;
+  close_prompt_ = false;
+}
+
 void Viewer::set_edit_level(int level) {
   const int l = std::clamp(level, 0, doc_.loaded() ? doc_.levels() : 8);
   if (l != edit_level_) selected_ = -1;
@@ -302,82 +350,199 @@ void Viewer::screenshot(const std::string& path, std::optional<int> width, std::
 void Viewer::rebuild_if_needed() {
   if (!geometry_dirty_ || !doc_.loaded()) return;
   const auto t0 = Clock::now();
-  // While dragging, show the finest level's control points (no limit pass);
-  // the limit surface follows when the drag ends.
-  const bool preview = drag_ == Drag::Vertex || drag_ == Drag::Weight;
-  result_ = preview ? doc_.eval().level_mesh(doc_.levels()) : doc_.eval().result();
-  folds_ = show_folds_ ? detect_folds(result_) : std::vector<int>{};
-  renderer_->set_surface(result_, !topology_dirty_);
+  // The finest level's result by reference; only what changed is uploaded
+  // (the evaluator's pending change), and only its region redrawn.
+  const EditEvaluator& e = doc_.eval();
+  const Level& L = e.topology(e.levels());
+  Box2 control_box;
+  for (const Vec2& p : doc_.control().positions) control_box.add(p);
+  const std::optional<Vec2> origin =
+      control_box.empty()
+          ? std::nullopt
+          : std::optional<Vec2>(Vec2{0.5 * (control_box.x0 + control_box.x1), 0.5 * (control_box.y0 + control_box.y1)});
+  const SurfaceData s{e.result_positions(), e.result_colors(),    L.face_offsets,
+                      L.face_verts,         doc_.control().space, origin};
+  const ResultChange& change = e.pending_result_change();
+  bool full = change.all || topology_dirty_;
+  if (change.all && !topology_dirty_) {
+    // The evaluator did not say what changed: find it by comparing with what
+    // is uploaded (O(vertices), far cheaper than a full upload and redraw).
+    // (Folds compare the float data too: a change below float precision is
+    // not re-tested until the next full pass.)
+    if (const auto ids = renderer_->changed_vertices(s); ids && ids->size() * 4 <= s.positions.size()) {
+      if (!ids->empty()) renderer_->update_surface(s, *ids, *ids);
+      full = false;
+      if (show_folds_ && folds_valid_ && !ids->empty())
+        folds_.update(s.positions, s.face_offsets, s.face_vertices, L.vert_face_offsets, L.vert_faces, *ids);
+    }
+  }
+  if (full)
+    renderer_->set_surface(s, !topology_dirty_);
+  else if (!change.all && (!change.positions.empty() || !change.colors.empty()))
+    renderer_->update_surface(s, change.positions, change.colors);
+  if (!show_folds_) {
+    folds_valid_ = false;
+  } else if (full || !folds_valid_) {
+    folds_.reset(s.positions, s.face_offsets, s.face_vertices);
+    folds_valid_ = true;
+  } else if (!change.all && !change.positions.empty()) {
+    folds_.update(s.positions, s.face_offsets, s.face_vertices, L.vert_face_offsets, L.vert_faces, change.positions);
+  }
+  doc_.clear_result_change();
+  if (topology_dirty_) overlay_valid_ = false;
   topology_dirty_ = false;
   build_overlay();
   upload_ms_ = ms_since(t0);
   geometry_dirty_ = false;
 }
 
+// The overlay's layout: lines = [wireframe edges of the edit level][weight
+// handles]; points = [vertex markers][weight handles][2 selection markers,
+// invisible without a selection]; triangles = fold highlights. After a
+// geometry change only the primitives around the edit level's changed
+// vertices are rebuilt (found by comparing with the values last shown).
 void Viewer::build_overlay() {
-  Overlay o;
   const EditEvaluator& e = doc_.eval();
   const ColorSpace space = doc_.control().space;
-  if (show_folds_) {
+  const Level& L = e.topology(edit_level_);
+  const auto& P = e.positions(edit_level_);
+  const auto& C = e.colors(edit_level_);
+  const bool markers = show_wire_ && L.num_vertices <= kMaxMarkers;
+  const bool handles = show_weights_ && edit_level_ == 0;
+  const OverlayKey key{edit_level_, show_wire_, handles, show_folds_, markers, L.num_vertices, L.num_edges()};
+  std::vector<int> edited;
+  for (auto it = doc_.edits().vertices.lower_bound({edit_level_, 0});
+       it != doc_.edits().vertices.end() && it->first.first == edit_level_; ++it)
+    if (it->first.second < L.num_vertices) edited.push_back(it->first.second);  // skipped edits may lie beyond
+  const Rgba line{0.08f, 0.08f, 0.08f, 0.75f};
+  Overlay& o = overlay_;
+  auto marker = [&](int v) {
+    o.points[v] = P[v];
+    o.point_colors[v] = srgb_rgba(C[v], space);
+    o.point_sizes[v] = std::binary_search(edited.begin(), edited.end(), v) ? 10.0f : 7.0f;
+  };
+  // The first step's edge points: P = a + (d_ab / 2)(b - a) (§6.3.1).
+  auto set_handle = [&](int ed, std::vector<int>* lines, std::vector<int>* points) {
+    const Mesh& m = doc_.control();
+    const auto& P0 = e.positions(0);
+    const auto& C0 = e.colors(0);
+    const Level& L0 = e.topology(0);
+    for (int side = 0; side < 2; ++side) {
+      const int a = L0.edge_verts[2 * ed + side], b = L0.edge_verts[2 * ed + 1 - side];
+      const Vec2 h = P0[a] + (m.weight(a, b) / 2) * (P0[b] - P0[a]);
+      const int li = overlay_handle_lines_ + 2 * ed + side, pi = overlay_handle_points_ + 2 * ed + side;
+      o.line_points[2 * li] = P0[a];
+      o.line_points[2 * li + 1] = h;
+      o.points[pi] = h;
+      o.point_colors[pi] = srgb_rgba(C0[a], space);
+      if (lines) lines->push_back(li);
+      if (points) points->push_back(pi);
+    }
+  };
+  auto set_handles = [&](std::vector<int>* lines, std::vector<int>* points) {
+    for (int ed = 0; ed < e.topology(0).num_edges(); ++ed) set_handle(ed, lines, points);
+    overlay_weights_ = doc_.control().weights;
+  };
+  auto set_selection = [&] {
+    const int s = overlay_selection_points_;
+    if (s < 0) return;
+    const bool on = selected_ >= 0 && selected_ < L.num_vertices;
+    o.points[s] = on ? P[selected_] : Vec2{};
+    o.point_colors[s] = on ? Rgba{1, 1, 1, 1} : Rgba{0, 0, 0, 0};
+    o.point_sizes[s] = on ? 18.0f : 1.0f;
+    o.points[s + 1] = on ? P[selected_] : Vec2{};
+    o.point_colors[s + 1] = on ? srgb_rgba(C[selected_], space) : Rgba{0, 0, 0, 0};
+    o.point_sizes[s + 1] = on ? 12.0f : 1.0f;
+  };
+  auto set_folds = [&] {
+    o.triangle_points.clear();
+    o.triangle_colors.clear();
+    if (!show_folds_ || !folds_valid_) return;
     const Rgba red{1.0f, 0.1f, 0.1f, 0.55f};
-    for (int f : folds_) {
-      if (f < 0 || f >= result_.num_faces()) continue;
-      const int b = result_.face_offsets[f], n = result_.face_offsets[f + 1] - b;
+    const Level& F = e.topology(e.levels());
+    const auto& R = e.result_positions();
+    for (int f : folds_.folds()) {
+      if (f < 0 || f >= F.num_faces()) continue;
+      const int b = F.face_offsets[f], n = F.face_offsets[f + 1] - b;
       for (int i = 1; i + 1 < n; ++i)
         for (int c : {0, i, i + 1}) {
-          o.triangle_points.push_back(result_.positions[result_.face_vertices[b + c]]);
+          o.triangle_points.push_back(R[F.face_verts[b + c]]);
           o.triangle_colors.push_back(red);
         }
     }
-  }
-  if (show_wire_) {
-    const Level& L = e.topology(edit_level_);
-    const auto& P = e.positions(edit_level_);
-    const auto& C = e.colors(edit_level_);
-    const Rgba line{0.08f, 0.08f, 0.08f, 0.75f};
-    for (int ed = 0; ed < L.num_edges(); ++ed) {
-      o.line_points.push_back(P[L.edge_verts[2 * ed]]);
-      o.line_points.push_back(P[L.edge_verts[2 * ed + 1]]);
-      o.line_colors.push_back(line);
-      o.line_colors.push_back(line);
-    }
-    if (L.num_vertices <= kMaxMarkers) {
-      for (int v = 0; v < L.num_vertices; ++v) {
-        const bool edited = doc_.edits().find(edit_level_, v) != nullptr;
-        o.points.push_back(P[v]);
-        o.point_colors.push_back(srgb_rgba(C[v], space));
-        o.point_sizes.push_back(edited ? 10.0f : 7.0f);
+  };
+
+  if (overlay_valid_ && key == overlay_key_ && overlay_positions_.size() == P.size()) {
+    std::vector<int> changed;  // the edit level's vertices shown by the wireframe and markers
+    for (size_t v = 0; (show_wire_ || handles) && v < P.size(); ++v)
+      if (!(P[v] == overlay_positions_[v]) || C[v] != overlay_colors_[v]) {
+        changed.push_back(static_cast<int>(v));
+        overlay_positions_[v] = P[v];
+        overlay_colors_[v] = C[v];
       }
-    }
-    if (selected_ >= 0 && selected_ < L.num_vertices) {
-      o.points.push_back(P[selected_]);
-      o.point_colors.push_back({1, 1, 1, 1});
-      o.point_sizes.push_back(18.0f);
-      o.points.push_back(P[selected_]);
-      o.point_colors.push_back(srgb_rgba(C[selected_], space));
-      o.point_sizes.push_back(12.0f);
-    }
-  }
-  if (show_weights_ && edit_level_ == 0) {
-    // The first step's edge points: P = a + (d_ab / 2)(b - a) (§6.3.1).
-    const Mesh& m = doc_.control();
-    const auto& P = e.positions(0);
-    const auto& C = e.colors(0);
-    const Level& L = e.topology(0);
-    for (int ed = 0; ed < L.num_edges(); ++ed) {
-      for (int side = 0; side < 2; ++side) {
-        const int a = L.edge_verts[2 * ed + side], b = L.edge_verts[2 * ed + 1 - side];
-        const Vec2 h = P[a] + (m.weight(a, b) / 2) * (P[b] - P[a]);
-        o.line_points.push_back(P[a]);
-        o.line_points.push_back(h);
-        o.line_colors.push_back({1, 1, 1, 0.9f});
-        o.line_colors.push_back({1, 1, 1, 0.9f});
-        o.points.push_back(h);
-        o.point_colors.push_back(srgb_rgba(C[a], space));
-        o.point_sizes.push_back(8.0f);
+    if (changed.size() * 4 <= P.size()) {
+      std::vector<int> lines, points;
+      if (show_wire_)
+        for (int v : changed)
+          for (int ed : L.edges_of(v)) {
+            o.line_points[2 * ed] = P[L.edge_verts[2 * ed]];
+            o.line_points[2 * ed + 1] = P[L.edge_verts[2 * ed + 1]];
+            lines.push_back(ed);
+          }
+      if (markers) {
+        std::vector<int> m = changed;
+        m.insert(m.end(), edited.begin(), edited.end());
+        m.insert(m.end(), overlay_edited_.begin(), overlay_edited_.end());
+        for (int v : m) {
+          marker(v);
+          points.push_back(v);
+        }
       }
+      if (handles && doc_.control().weights != overlay_weights_) {
+        set_handles(&lines, &points);
+      } else if (handles) {  // edit level 0: the handles on the edges of changed vertices
+        for (int v : changed)
+          for (int ed : L.edges_of(v)) set_handle(ed, &lines, &points);
+      }
+      set_selection();
+      if (overlay_selection_points_ >= 0)
+        points.insert(points.end(), {overlay_selection_points_, overlay_selection_points_ + 1});
+      set_folds();
+      overlay_edited_ = std::move(edited);
+      renderer_->update_overlay(o, lines, points);
+      return;
     }
   }
+  // Full build.
+  o = Overlay{};
+  overlay_key_ = key;
+  overlay_positions_ = P;
+  overlay_colors_ = C;
+  overlay_edited_ = edited;
+  overlay_handle_lines_ = show_wire_ ? L.num_edges() : 0;
+  const int handle_count = handles ? 2 * e.topology(0).num_edges() : 0;
+  overlay_handle_points_ = markers ? L.num_vertices : 0;
+  overlay_selection_points_ = show_wire_ ? overlay_handle_points_ + handle_count : -1;
+  const size_t nl = static_cast<size_t>(overlay_handle_lines_ + handle_count);
+  const size_t np = static_cast<size_t>(overlay_handle_points_ + handle_count + (show_wire_ ? 2 : 0));
+  o.line_points.resize(2 * nl);
+  o.line_colors.assign(2 * nl, line);
+  o.points.resize(np);
+  o.point_colors.resize(np);
+  o.point_sizes.assign(np, 8.0f);
+  if (show_wire_)
+    for (int ed = 0; ed < L.num_edges(); ++ed) {
+      o.line_points[2 * ed] = P[L.edge_verts[2 * ed]];
+      o.line_points[2 * ed + 1] = P[L.edge_verts[2 * ed + 1]];
+    }
+  for (size_t i = 2 * static_cast<size_t>(overlay_handle_lines_); i < o.line_colors.size(); ++i)
+    o.line_colors[i] = {1, 1, 1, 0.9f};
+  if (markers)
+    for (int v = 0; v < L.num_vertices; ++v) marker(v);
+  if (handles) set_handles(nullptr, nullptr);
+  set_selection();
+  set_folds();
+  overlay_valid_ = true;
   renderer_->set_overlay(o);
 }
 
@@ -473,9 +638,9 @@ void Viewer::handle_input() {
     }
     if (!left && !other) {
       if (drag_ == Drag::Vertex) doc_.end_drag("drag");
-      if (drag_ == Drag::Weight) doc_.end_drag("weight " + std::to_string(drag_edge_.first) + "->" +
-                                               std::to_string(drag_edge_.second));
-      if (drag_ == Drag::Vertex || drag_ == Drag::Weight) changed();  // the limit surface again
+      if (drag_ == Drag::Weight)
+        doc_.end_drag("weight " + std::to_string(drag_edge_.first) + "->" + std::to_string(drag_edge_.second));
+      if (drag_ == Drag::Vertex || drag_ == Drag::Weight) changed();
       drag_ = Drag::None;
     }
   }
@@ -493,8 +658,8 @@ void Viewer::handle_input() {
   };
   const bool ctrl = glfwGetKey(window_, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
                     glfwGetKey(window_, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
-  const bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                     glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  const bool shift =
+      glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
   const bool z = pressed(GLFW_KEY_Z), y = pressed(GLFW_KEY_Y), s = pressed(GLFW_KEY_S), f = pressed(GLFW_KEY_F);
   if (io.WantCaptureKeyboard || !doc_.loaded() || drag_ != Drag::None) return;
   try {
@@ -533,6 +698,12 @@ void Viewer::draw_ui() {
     ImGui::Separator();
     int levels = doc_.levels();
     if (ImGui::SliderInt("levels", &levels, 0, 6)) set_levels(levels);
+    const char* schemes[] = {"ternary", "binary", "catmull-clark"};
+    int scheme = static_cast<int>(doc_.options().scheme == Scheme::Ternary  ? 0
+                                  : doc_.options().scheme == Scheme::Binary ? 1
+                                                                            : 2);
+    if (ImGui::Combo("scheme", &scheme, schemes, 3))
+      set_scheme(scheme == 0 ? Scheme::Ternary : scheme == 1 ? Scheme::Binary : Scheme::CatmullClark);
     int level = edit_level_;
     if (ImGui::SliderInt("edit level", &level, 0, doc_.levels())) set_edit_level(level);
     bool redraw = false;
@@ -604,12 +775,16 @@ void Viewer::draw_ui() {
     ImGui::Text("control: %d vertices, %d faces; level %d: %d faces", doc_.control().num_vertices(),
                 doc_.control().num_faces(), e.levels(), fine.num_faces());
     ImGui::Text("edits: %d, undo %zu", doc_.edits().size(), doc_.history().size());
-    if (!folds_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%zu folded faces (red)", folds_.size());
+    if (show_folds_ && !folds_.folds().empty())
+      ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%zu folded faces (red)", folds_.folds().size());
     for (const auto& p : e.problems()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", p.c_str());
     for (const auto& w : warnings_) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s", w.c_str());
     const UpdateStats& st = e.last_update();
-    ImGui::Text("frame %.2f ms (avg %.2f), update %.2f ms, upload %.2f ms", frame_ms_, frame_avg_ms_,
-                st.milliseconds, upload_ms_);
+    ImGui::Text("frame %.2f ms (avg %.2f), update %.2f ms, upload %.2f ms", frame_ms_, frame_avg_ms_, st.milliseconds,
+                upload_ms_);
+    const RedrawStats& rd = renderer_->last_redraw();
+    if (rd.kind == RedrawStats::Kind::Partial)
+      ImGui::Text("redraw %dx%d px, %lld triangles", rd.width, rd.height, rd.triangles);
   }
   ImGui::PopItemWidth();
   ImGui::End();
@@ -629,18 +804,12 @@ void Viewer::draw_ui() {
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("%s has unsaved changes.", doc_.path().empty() ? "The mesh" : doc_.path().string().c_str());
-    if (ImGui::Button("Save and quit")) {
-      save("");
-      if (!doc_.dirty()) quit_ = true;
-      ImGui::CloseCurrentPopup();
-    }
+    if (ImGui::Button("Save and quit")) answer_close("save");
     ImGui::SameLine();
-    if (ImGui::Button("Discard")) {
-      quit_ = true;
-      ImGui::CloseCurrentPopup();
-    }
+    if (ImGui::Button("Discard")) answer_close("discard");
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel")) answer_close("cancel");
+    if (!close_prompt_open_) ImGui::CloseCurrentPopup();  // answered (here or by a script)
     ImGui::EndPopup();
   }
 }
@@ -723,15 +892,44 @@ void Viewer::run_action(const ScriptAction& a) {
       if (j.contains("height")) h = j["height"].get<int>();
       if (j.value("ui", false))
         pending_ui_shot_ = need("path").get<std::string>();
+      else if (j.value("cache", false))
+        pending_cache_shot_ = need("path").get<std::string>();
       else
         screenshot(need("path").get<std::string>(), w, h, j.value("view", std::string("window")),
                    j.value("overlays", false));
     } else if (a.name == "stats") {
+      // Of the previous frame (the one that applied the previous action).
       const UpdateStats st = doc_.loaded() ? doc_.eval().last_update() : UpdateStats{};
-      std::cerr << "surf2d-view: stats: frame " << frame_ms_ << " ms (avg " << frame_avg_ms_ << "), update "
-                << st.milliseconds << " ms (positions from level " << st.position_from << ", colours from level "
-                << st.color_from << "), upload " << upload_ms_ << " ms, "
-                << renderer_->surface_triangles() / 3 << " triangles\n";
+      const RedrawStats& rd = renderer_->last_redraw();
+      auto status_kb = [](const char* key) {
+        std::ifstream in("/proc/self/status");
+        std::string line;
+        while (std::getline(in, line))
+          if (line.rfind(key, 0) == 0) return std::atol(line.c_str() + std::strlen(key));
+        return 0L;
+      };
+      std::cerr << "surf2d-view: stats"
+                << (j.contains("label") ? " [" + j["label"].get<std::string>() + "]" : std::string()) << ": frame "
+                << frame_ms_ << " ms (avg " << frame_avg_ms_ << "), update " << st.milliseconds
+                << " ms (positions from level " << st.position_from << ", colours from level " << st.color_from
+                << "), upload " << upload_ms_ << " ms, redraw "
+                << (rd.kind == RedrawStats::Kind::Full      ? "full"
+                    : rd.kind == RedrawStats::Kind::Partial ? "partial"
+                                                            : "none")
+                << " " << rd.width << "x" << rd.height << " px, " << rd.triangles << " of "
+                << renderer_->surface_triangles() / 3 << " triangles drawn, " << rd.uploaded_vertices
+                << " vertices uploaded; memory: rss " << status_kb("VmRSS:") / 1024 << " MB, peak "
+                << status_kb("VmHWM:") / 1024 << " MB, renderer tables " << renderer_->cpu_bytes() / (1024 * 1024)
+                << " MB\n";
+    } else if (a.name == "set_scheme") {
+      need_doc();
+      const auto sc = parse_scheme(need("scheme").get<std::string>());
+      if (!sc) throw ArgumentError(where + ": scheme must be \"ternary\", \"binary\" or \"catmull-clark\"");
+      set_scheme(*sc);
+    } else if (a.name == "request_close") {
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);  // as the window manager's close button does
+    } else if (a.name == "answer_close") {
+      answer_close(need("answer").get<std::string>());
     } else if (a.name == "show") {
       show_surface_ = j.value("surface", show_surface_);
       show_wire_ = j.value("wireframe", show_wire_);
@@ -768,8 +966,22 @@ void Viewer::run_action(const ScriptAction& a) {
         failure = "expected edit level " + std::to_string(j["level"].get<int>());
       if (j.contains("levels") && (!doc_.loaded() || doc_.levels() != j["levels"].get<int>()))
         failure = "expected " + std::to_string(j["levels"].get<int>()) + " levels";
-      if (j.contains("problems") && (!doc_.loaded() || static_cast<int>(doc_.problems().size()) != j["problems"].get<int>()))
+      if (j.contains("problems") &&
+          (!doc_.loaded() || static_cast<int>(doc_.problems().size()) != j["problems"].get<int>()))
         failure = "expected " + std::to_string(j["problems"].get<int>()) + " problems";
+      if (j.contains("redraw")) {  // what the previous frame's redraw was: "full", "partial" or "none"
+        const RedrawStats::Kind k = renderer_->last_redraw().kind;
+        const std::string have = k == RedrawStats::Kind::Full      ? "full"
+                                 : k == RedrawStats::Kind::Partial ? "partial"
+                                                                   : "none";
+        if (have != j["redraw"].get<std::string>())
+          failure = "expected a " + j["redraw"].get<std::string>() + " redraw in the previous frame, it was " + have;
+      }
+      if (j.contains("close_prompt") && close_prompt_open_ != j["close_prompt"].get<bool>())
+        failure = std::string("expected the close prompt ") + (close_prompt_open_ ? "closed" : "open");
+      if (j.contains("scheme") &&
+          (!doc_.loaded() || to_string(doc_.options().scheme) != j["scheme"].get<std::string>()))
+        failure = "expected scheme " + j["scheme"].get<std::string>();
       if (!failure.empty()) {
         std::cerr << "surf2d-view: " << where << ": " << failure << "\n";
         exit_code_ = 1;
@@ -828,6 +1040,20 @@ void Viewer::frame() {
     glClearColor(0.18f, 0.18f, 0.2f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
   }
+  if (!pending_cache_shot_.empty()) {
+    try {
+      if (!doc_.loaded()) throw ArgumentError("screenshot: no mesh is open");
+      write_png(renderer_->read_cache(), pending_cache_shot_);
+      char view[200];
+      std::snprintf(view, sizeof view, "%.17g %.17g %.17g %.17g", camera_.view.x0, camera_.view.y0, camera_.view.x1,
+                    camera_.view.y1);
+      std::cerr << "surf2d-view: cache screenshot " << pending_cache_shot_ << " (" << camera_.width << "x"
+                << camera_.height << ") view " << view << "\n";
+    } catch (const std::exception& e) {
+      report_error(e.what());
+    }
+    pending_cache_shot_.clear();
+  }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (!pending_ui_shot_.empty()) {
     try {
@@ -879,6 +1105,7 @@ int Viewer::run() {
         if (!doc_.loaded() || !doc_.dirty()) break;
         glfwSetWindowShouldClose(window_, GLFW_FALSE);
         close_prompt_ = true;
+        close_prompt_open_ = true;
       }
       if (!scripted_) {
         if (drag_ != Drag::None || geometry_dirty_)

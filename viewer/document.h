@@ -54,6 +54,9 @@ class Document {
   int levels() const { return options_.levels; }
 
   const EditEvaluator& eval() const;
+  /// Marks the evaluator's pending result change as consumed (the viewer
+  /// calls it after uploading the change; see ResultChange in edits/evaluator.h).
+  void clear_result_change() { eval_mut().clear_result_change(); }
   const Mesh& control() const { return eval().control(); }
   const Edits& edits() const { return eval().edits(); }
   const Warnings& problems() const { return eval().problems(); }

@@ -6,7 +6,9 @@
 //    {"action": "move", "delta": [0.5, 0]}, {"action": "set_color", "color": "#ff8000", "mode": "pin"},
 //    {"action": "set_weight", "from": 0, "to": 1, "d": 1.2}, {"action": "undo"}, {"action": "redo"},
 //    {"action": "save", "path": "out.gmesh.json"}, {"action": "screenshot", "path": "shot.png"},
-//    {"action": "expect", "error_contains": "..."}, {"action": "quit"}]
+//    {"action": "set_scheme", "scheme": "binary"}, {"action": "stats", "label": "..."},
+//    {"action": "request_close"}, {"action": "answer_close", "answer": "save"},
+//    {"action": "expect", "error_contains": "...", "redraw": "partial"}, {"action": "quit"}]
 #include <filesystem>
 #include <string>
 #include <vector>

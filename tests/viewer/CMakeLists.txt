@@ -1,15 +1,24 @@
 if(TARGET surf2d_viewer)
-  # Document (undo/redo, dirty state, drags) and script parsing: no OpenGL needed.
-  surf2d_test(viewer_document_tests SOURCES test_document.cpp LIBS surf2d_viewer)
+  # Document (undo/redo, dirty state, drags), script parsing and fold
+  # tracking: no OpenGL needed.
+  surf2d_test(viewer_document_tests SOURCES test_document.cpp test_fold_tracker.cpp test_tile_grid.cpp LIBS surf2d_viewer)
 
   # The viewer itself, headless under xvfb-run with Mesa.
   find_program(SURF2D_XVFB_RUN xvfb-run)
   if(SURF2D_XVFB_RUN AND TARGET surf2d-view AND TARGET surf2d)
-    surf2d_test(viewer_script_tests SOURCES test_viewer_script.cpp LIBS surf2d_viewer)
+    surf2d_test(viewer_script_tests SOURCES test_viewer_script.cpp test_viewer_partial.cpp LIBS surf2d_viewer)
     target_compile_definitions(viewer_script_tests PRIVATE
       SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_EXE="$<TARGET_FILE:surf2d>"
       SURF2D_XVFB_RUN="${SURF2D_XVFB_RUN}")
     add_dependencies(viewer_script_tests surf2d-view surf2d)
+
+    # Not a test: measures the frame that applies an edit on a 10k-face mesh
+    # (tests/viewer/viewer_frame_bench.cpp; run it by hand, see docs/edits.md).
+    add_executable(viewer_frame_bench viewer_frame_bench.cpp)
+    target_link_libraries(viewer_frame_bench PRIVATE surf2d_edits)
+    target_compile_definitions(viewer_frame_bench PRIVATE
+      SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_XVFB_RUN="${SURF2D_XVFB_RUN}")
+    add_dependencies(viewer_frame_bench surf2d-view)
   else()
     message(STATUS "tests/viewer: viewer_script_tests left out (needs xvfb-run, surf2d-view and surf2d)")
   endif()
