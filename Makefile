@@ -27,6 +27,7 @@ test: build
 bench: build
 	$(BUILD)/bench/surf2d_bench
 	$(BUILD)/bench/distance/surf2d_bench_distance
+	if [ -x $(BUILD)/bench/surf2d_bench_viewer ]; then $(BUILD)/bench/surf2d_bench_viewer; fi
 
 clean:
 	rm -rf $(BUILD) out

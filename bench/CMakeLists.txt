@@ -45,3 +45,14 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/distance/CMakeLists.txt)
   add_subdirectory(distance)
 endif()
+
+# The viewer's frame after an edit on a 10k-face mesh (under xvfb-run).
+find_program(SURF2D_BENCH_XVFB_RUN xvfb-run)
+if(TARGET surf2d-view AND TARGET surf2d_edits AND SURF2D_BENCH_XVFB_RUN)
+  add_executable(surf2d_bench_viewer viewer/frame_bench.cpp)
+  target_link_libraries(surf2d_bench_viewer PRIVATE surf2d_edits)
+  surf2d_warnings(surf2d_bench_viewer)
+  target_compile_definitions(surf2d_bench_viewer PRIVATE
+    SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_XVFB_RUN="${SURF2D_BENCH_XVFB_RUN}")
+  add_dependencies(surf2d_bench_viewer surf2d-view)
+endif()

@@ -373,6 +373,8 @@ const std::vector<std::array<double, 3>>& EditEvaluator::result_colors() const {
   return options_.limit ? limit_colors_ : colors_[options_.levels];
 }
 
+void EditEvaluator::prepare_local_updates() const { refiner_->prepare_local_updates(); }
+
 void EditEvaluator::clear_result_change() {
   change_.all = false;
   change_.positions.clear();

@@ -104,6 +104,10 @@ class EditEvaluator {
   /// Finest-level vertices whose result changed since clear_result_change().
   const ResultChange& pending_result_change() const { return change_; }
   void clear_result_change();
+  /// Builds the lazily built parts of the local updates now (adjacency of
+  /// every level, the special steps' transposes; Refiner::prepare_local_updates),
+  /// e.g. right after opening a document in an interactive tool.
+  void prepare_local_updates() const;
 
   /// Replaces the edit of (level, vertex) (empty: removes it) and updates.
   /// Throws ArgumentError when the target does not exist (level outside

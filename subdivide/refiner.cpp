@@ -417,6 +417,16 @@ const StencilTranspose& Refiner::transpose(int k, Channel channel) const {
   return *transposes_[slot];
 }
 
+void Refiner::prepare_local_updates() const {
+  for (int k = 0; k <= levels() && k < num_levels_built(); ++k) level_with_adjacency(k);
+  for (int k = 0; k < first_catmull_clark_level() && k + 1 < num_levels_built(); ++k) {
+    transpose(k, Channel::Position);
+    transpose(k, Channel::Colour);
+  }
+  has_local_limit(levels(), Channel::Position);  // caches the O(N) semi-sharp / dart scan
+  has_local_limit(levels(), Channel::Colour);
+}
+
 bool Refiner::dependents(int k, Channel channel, std::span<const int> changed, std::vector<int>& out) const {
   if (k < 0 || k + 1 >= num_levels_built())
     throw ArgumentError("Refiner::dependents: step " + std::to_string(k) + " is out of range");

@@ -148,6 +148,12 @@ class Refiner {
   void limit_subset(int k, Channel channel, std::span<const int> verts, std::span<const double> src,
                     std::span<double> dst, int width) const;
 
+  /// Builds now what the local calls above otherwise build on first use
+  /// (adjacency of levels 0 .. levels(), the special steps' transposes, the
+  /// has_local_limit() classification of the finest level), so
+  /// the first edit after opening costs no more than later ones.
+  void prepare_local_updates() const;
+
   /// Rebuilds only the weight-dependent tables (the special steps and the
   /// limit projection) from `control`, whose faces must equal the original
   /// ones (ArgumentError otherwise). Directional weights and colours may change;

@@ -17,6 +17,7 @@ void Document::load(Mesh mesh, Edits edits, std::filesystem::path path) {
     options_.scheme = edits.scheme;
   }
   auto eval = std::make_unique<EditEvaluator>(std::move(mesh), std::move(edits), options_);
+  eval->prepare_local_updates();  // the first edit then costs what later ones do
   eval_ = std::move(eval);
   path_ = std::move(path);
   undo_.clear();
@@ -51,7 +52,9 @@ void Document::set_options(const RefineOptions& options) {
   if (eval_) {  // build first: on failure nothing changes
     Mesh mesh = eval_->control();
     Edits edits = eval_->edits();
-    eval_ = std::make_unique<EditEvaluator>(std::move(mesh), std::move(edits), options);
+    auto eval = std::make_unique<EditEvaluator>(std::move(mesh), std::move(edits), options);
+    eval->prepare_local_updates();
+    eval_ = std::move(eval);
   }
   options_ = options;
 }

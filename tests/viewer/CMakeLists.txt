@@ -12,13 +12,6 @@ if(TARGET surf2d_viewer)
       SURF2D_XVFB_RUN="${SURF2D_XVFB_RUN}")
     add_dependencies(viewer_script_tests surf2d-view surf2d)
 
-    # Not a test: measures the frame that applies an edit on a 10k-face mesh
-    # (tests/viewer/viewer_frame_bench.cpp; run it by hand, see docs/edits.md).
-    add_executable(viewer_frame_bench viewer_frame_bench.cpp)
-    target_link_libraries(viewer_frame_bench PRIVATE surf2d_edits)
-    target_compile_definitions(viewer_frame_bench PRIVATE
-      SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_XVFB_RUN="${SURF2D_XVFB_RUN}")
-    add_dependencies(viewer_frame_bench surf2d-view)
   else()
     message(STATUS "tests/viewer: viewer_script_tests left out (needs xvfb-run, surf2d-view and surf2d)")
   endif()

@@ -4,7 +4,7 @@
 // runs surf2d-view under xvfb-run with a script that makes edits at levels 2
 // and 0 and prints the "stats" of the frame that applied each edit and of
 // idle frames, then prints those lines.
-//   viewer_frame_bench [--keep DIR] [--no-wireframe]
+//   surf2d_bench_viewer [--keep DIR] [--no-wireframe]
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -60,7 +60,7 @@ Mesh jittered_grid(int n, double size, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fs::path dir = fs::temp_directory_path() / "surf2d_viewer_frame_bench";
+  fs::path dir = fs::temp_directory_path() / "surf2d_surf2d_bench_viewer";
   bool wire = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-wireframe")
       wire = false;
     else {
-      std::cerr << "usage: viewer_frame_bench [--keep DIR] [--no-wireframe]\n";
+      std::cerr << "usage: surf2d_bench_viewer [--keep DIR] [--no-wireframe]\n";
       return 2;
     }
   }
@@ -130,6 +130,6 @@ int main(int argc, char** argv) {
   while (std::getline(in, line))
     if (line.find("stats") != std::string::npos || line.find("error") != std::string::npos) std::cout << line << "\n";
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (code != 0) std::cerr << "viewer_frame_bench: the viewer exited with " << code << " (log: " << log << ")\n";
+  if (code != 0) std::cerr << "surf2d_bench_viewer: the viewer exited with " << code << " (log: " << log << ")\n";
   return code;
 }
