@@ -29,7 +29,14 @@ std::string fmt(double v) {
   os << v;
   return os.str();
 }
-std::string fmt(Vec2 p) { return "(" + fmt(p.x) + ", " + fmt(p.y) + ")"; }
+std::string fmt(Vec2 p) {
+  std::string s = "(";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "(" + std::string
+  s += fmt(p.x);
+  s += ", ";
+  s += fmt(p.y);
+  s += ")";
+  return s;
+}
 
 struct Reader {
   std::string source;
@@ -498,10 +505,27 @@ void validate_drawing(const Drawing& drawing) {
       const Crossing& x = xs[k];
       const std::string a = drawing.curves[x.curve_a].label(x.curve_a);
       const std::string what = x.control_polygon ? "the control polygon of " : "";
-      const std::string item =
-          x.curve_a == x.curve_b
-              ? what + a + " crosses or touches itself at " + fmt(x.point)
-              : what + a + " and " + what + drawing.curves[x.curve_b].label(x.curve_b) + " cross at " + fmt(x.point);
+      // a T-junction: an open curve's end point on the other curve, away from
+      // its end points and corners
+      auto open_end = [&](int c) {
+        const Curve& cv = drawing.curves[c].curve;
+        if (cv.closed) return false;
+        const double tol = 1e-9 * (1 + std::abs(x.point.x) + std::abs(x.point.y));
+        return norm(cv.points.front() - x.point) <= tol || norm(cv.points.back() - x.point) <= tol;
+      };
+      std::string item;
+      if (x.curve_a == x.curve_b) {
+        item = what + a + " crosses or touches itself at " + fmt(x.point);
+      } else if (open_end(x.curve_a) != open_end(x.curve_b)) {
+        const int end = open_end(x.curve_a) ? x.curve_a : x.curve_b, other = end == x.curve_a ? x.curve_b : x.curve_a;
+        // (the same for the curve and its control polygon: reported once)
+        const std::string b = drawing.curves[other].label(other);
+        item = "the end point " + fmt(x.point) + " of " + drawing.curves[end].label(end) + " lies on " + b +
+               " (a T-junction, not supported: give " + b + " a control point at " + fmt(x.point) +
+               " tagged as a corner, so that the curves meet at a shared corner, or move the end point off it)";
+      } else {
+        item = what + a + " and " + what + drawing.curves[x.curve_b].label(x.curve_b) + " cross at " + fmt(x.point);
+      }
       if (std::find(seen.begin(), seen.end(), item) != seen.end()) continue;
       msg += (seen.empty() ? "" : "; ") + item;
       seen.push_back(item);

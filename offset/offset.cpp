@@ -1,6 +1,7 @@
 #include "offset/offset.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -60,7 +61,6 @@ Vec2 rotate(Vec2 v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
-bool inside(const Box2& b, Vec2 p) { return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1; }
 double diag(const Box2& b) { return std::hypot(b.x1 - b.x0, b.y1 - b.y0); }
 
 /// Parameter t >= 0 where origin + t dir leaves the box (dir unit).
@@ -73,12 +73,6 @@ double box_exit(const Box2& b, Vec2 o, Vec2 d) {
   return std::max(t, 0.0);
 }
 
-std::string fmt(Vec2 p) {
-  std::ostringstream os;
-  os.precision(6);
-  os << "(" << p.x << ", " << p.y << ")";
-  return os.str();
-}
 
 class Mesher {
  public:
@@ -115,6 +109,9 @@ class Mesher {
   void high_curvature();
   void resolve_intersections();
   void apply_threshold();
+  double union_exit(const Col& c, double max_t) const;
+  void contain();
+  std::vector<std::pair<std::vector<int>, std::vector<int>>> edge_sides_;  ///< per Voronoi edge: its sites' pieces
   std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols);
 };
 
@@ -161,15 +158,26 @@ void Mesher::setup() {
     distance::EdtOptions eo;
     eo.parallel = o_.parallel;
     df_ = std::make_unique<distance::DistanceField>(distance::distance_transform(grid, segs_, eo));
-  } else {
+  }
+  // The exact diagram: Solution 2 --exact traverses it; Solution 1 needs its
+  // piece cells in both modes (the containment step keeps every face inside
+  // its cell, which the discrete cells of --raster only approximate).
+  if (!o_.raster || o_.solution == 1) {
     distance::VoronoiOptions vo;
     vo.domain = domain_;
     vd_ = std::make_unique<distance::VoronoiDiagram>(segs_, vo);
+    for (const auto& [key, id] : piece_id_)
+      if (vd_->piece_id(key.first, key.second) != id)
+        throw Error("offset: internal error: piece numbering differs from the Voronoi diagram's");
+    for (const distance::VoronoiEdge& e : vd_->edges()) {
+      auto side = [&](int site) { return site < 0 ? std::vector<int>{} : vd_->sites()[site].pieces; };
+      edge_sides_.push_back({side(e.site[0]), side(e.site[1])});
+    }
   }
 }
 
 int Mesher::piece_of(Vec2 p) const {
-  if (vd_) {
+  if (vd_ && !df_) {
     const int s = vd_->nearest_segment(p);
     return s < 0 ? -1 : seg_piece_[s];
   }
@@ -434,8 +442,10 @@ void Mesher::trace(Col& c) {
   const double max_t = std::min(c.e, 4 * scale_);
   if (o_.solution == 1) {
     double len;
-    if (c.tagged || o_.raster) {
+    if (o_.raster) {
       len = march(c, max_t);
+    } else if (c.tagged) {
+      len = union_exit(c, max_t);
     } else {
       const distance::RayHit hit = vd_->ray_exit(c.cells[0], c.q, c.dir, max_t);
       len = hit.stop == distance::RayStop::own_segment ? hit.t / 2 : hit.t;
@@ -449,7 +459,15 @@ void Mesher::trace(Col& c) {
   distance::TraceOptions to;
   to.extent = c.e;
   distance::Trace tr;
-  if (o_.raster) {
+  if (o_.raster && c.tagged) {
+    // Ends, corners and junctions: the 8-neighbour hill-climb of A.2.1 runs
+    // at 45 degrees off the normal where the distance surface is a cone
+    // around a point (beyond an open end, in a corner wedge): strictly larger
+    // values lie diagonally. Trace those columns continuously instead, with
+    // the exact gradient of the field's labelled segments (sub-pixel).
+    to.step = 0.5 * pixel_;
+    tr = distance::trace_gradient(*df_, c.q + (0.75 * pixel_) * c.dir, to);
+  } else if (o_.raster) {
     tr = distance::trace_discrete(*df_, c.q + (0.75 * pixel_) * c.dir, c.dir, to);
   } else {
     tr = distance::trace_voronoi(*vd_, c.q + (1e-7 * scale_) * c.dir, c.dir, to);
@@ -557,7 +575,7 @@ void Mesher::resolve_intersections() {
   {
     std::vector<std::pair<double, Vec2>> snap(n, {2.0, Vec2{}});
     for (auto [i, k] : pairs()) {
-      double ti, tk;
+      double ti = 0, tk = 0;
       if (!crosses(i, k, ti, tk)) continue;
       // Eq. 4.4, as long as the new L_i still leaves Q_i into its own side
       if (cols_[k].tagged && !cols_[i].tagged && ti < snap[i].first && cols_[i].valid(cols_[k].outer - cols_[i].q))
@@ -576,7 +594,7 @@ void Mesher::resolve_intersections() {
     struct P { int i, k; double ti, tk; };
     std::vector<P> list;
     for (auto [i, k] : ps) {
-      double ti, tk;
+      double ti = 0, tk = 0;
       crosses(i, k, ti, tk);
       hits[i].push_back(ti);
       hits[k].push_back(tk);
@@ -601,6 +619,228 @@ void Mesher::resolve_intersections() {
       touched.insert(p.k);
       if (best > 0) break;  // only count-0 pairs are independent
     }
+  }
+}
+
+/// Exact Step 1 for rays in the union of several piece cells (corner, end
+/// and junction rays): the first crossing of a Voronoi edge that separates a
+/// site of the union from one outside it (case ii), the domain (i), max_t
+/// (iv), or a segment of the union's pieces not incident to Q (v, halved).
+double Mesher::union_exit(const Col& c, double max_t) const {
+  auto in = [&](const std::vector<int>& ps) {
+    for (int p : ps)
+      if (std::find(c.cells.begin(), c.cells.end(), p) != c.cells.end()) return true;
+    return false;
+  };
+  const double far = std::min(max_t, box_exit(domain_, c.q, c.dir));
+  const Vec2 end = c.q + far * c.dir;
+  const double tiny = 1e-9 * scale_;
+  double t_cell = far;
+  const auto& edges = vd_->edges();
+  for (int p : c.cells)
+    for (int k : vd_->piece_boundary(p)) {
+      if (in(edge_sides_[k].first) == in(edge_sides_[k].second)) continue;  // inside the union
+      const std::vector<Vec2>& pl = edges[k].polyline;
+      for (size_t j = 0; j + 1 < pl.size(); ++j)
+        if (auto t = segment_hit(c.q, end, pl[j], pl[j + 1]); t && *t * far > tiny) t_cell = std::min(t_cell, *t * far);
+    }
+  double t_own = std::numeric_limits<double>::infinity();
+  for (int p : c.cells)
+    for (int s : piece_segs_[p]) {
+      const distance::Segment& sg = segs_[s];
+      if (sg.a == c.q || sg.b == c.q) continue;
+      if (auto t = segment_hit(c.q, end, sg.a, sg.b)) t_own = std::min(t_own, *t * far);
+    }
+  if (t_own < t_cell) return t_own / 2;
+  return t_cell;
+}
+
+namespace {
+
+/// The part of [u, v] strictly inside the counter-clockwise triangle t shrunk
+/// by eps is longer than eps.
+bool intrudes(Vec2 u, Vec2 v, const std::array<Vec2, 3>& t, double eps) {
+  double s0 = 0, s1 = 1;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 p = t[i], e = t[(i + 1) % 3] - t[i];
+    const double len = norm(e);
+    if (len == 0) return false;
+    const double du = cross(e, u - p) / len - eps, dv = cross(e, v - p) / len - eps;  // > 0: inside
+    if (du <= 0 && dv <= 0) return false;
+    if (du < 0) s0 = std::max(s0, du / (du - dv));
+    else if (dv < 0) s1 = std::min(s1, du / (du - dv));
+    if (s0 >= s1) return false;
+  }
+  return (s1 - s0) * norm(v - u) > eps;
+}
+
+std::vector<Vec2> reduce(const std::vector<Vec2>& poly, double eps) {
+  std::vector<Vec2> g;
+  for (Vec2 p : poly)
+    if (g.empty() || norm(p - g.back()) > eps) g.push_back(p);
+  while (g.size() > 1 && norm(g.front() - g.back()) <= eps) g.pop_back();
+  return g;
+}
+
+}  // namespace
+
+/// Solution 1, containment (the guarantee of §4.2.3 made explicit): every
+/// face between consecutive columns must lie inside the union of its
+/// columns' piece cells (the Voronoi partition, so meshes of different pieces
+/// cannot overlap), be simple and counter-clockwise in every row, and be
+/// crossed by no other ray, outer edge, control polygon or barrier. The
+/// straight outer edge P_{i,m} P_{i+1,m} of two rays ending on a concave
+/// stretch of the cell boundary (the medial axis bends between them) leaves
+/// the cell; so can outer edges over a much shorter neighbour, and rays that
+/// fan past each other without crossing. Such a face gets its outer points
+/// pulled in along their rays (both, or only one of them: whichever keeps
+/// more extent), by bisection, until it is clean; in the limit a column
+/// degenerates to its base point (a triangle). Repeated until nothing
+/// changes. Shrinking only removes area, so clean faces stay clean.
+void Mesher::contain() {
+  const int m = d_.profile == Profile::Shading ? 4 : 3;
+  const double eps = 1e-11 * scale_;  // stricter than the checker's default tolerance
+  struct Obstacle {
+    int kind;  ///< 0 static segment, 1 Voronoi edge segment, 2 ray of column a, 3 outer edge a -> b
+    int a = -1, b = -1, edge = -1;
+    Vec2 u, v;
+  };
+  std::vector<Obstacle> obs;
+  std::vector<std::pair<int, int>> faces;
+  for (const Strip& s : strips_) {
+    const int n = static_cast<int>(s.cols.size());
+    for (int k = 0; k + 1 < n || (s.closed && k < n && n > 2); ++k) faces.push_back({s.cols[k], s.cols[(k + 1) % n]});
+  }
+  for (const auto& sg : segs_) obs.push_back({0, -1, -1, -1, sg.a, sg.b});
+  for (const auto& [a, b] : barriers_) obs.push_back({0, -1, -1, -1, a, b});
+  const auto& edges = vd_->edges();
+  for (int k = 0; k < static_cast<int>(edges.size()); ++k) {
+    if (edge_sides_[k].first == edge_sides_[k].second) continue;  // inside one piece's cell
+    const auto& pl = edges[k].polyline;
+    for (size_t j = 0; j + 1 < pl.size(); ++j) obs.push_back({1, -1, -1, k, pl[j], pl[j + 1]});
+  }
+  for (int c = 0; c < static_cast<int>(cols_.size()); ++c) obs.push_back({2, c, -1, -1, {}, {}});
+  for (auto [a, b] : faces) obs.push_back({3, a, b, -1, {}, {}});
+  auto seg_of = [&](const Obstacle& o) -> std::pair<Vec2, Vec2> {
+    if (o.kind == 2) return {cols_[o.a].q, cols_[o.a].outer};
+    if (o.kind == 3) return {cols_[o.a].outer, cols_[o.b].outer};
+    return {o.u, o.v};
+  };
+  // uniform grid; live obstacles (rays, outer edges) only shrink inside the
+  // box of their columns, which is what is registered
+  const double cell = scale_ / 96.0;
+  const Box2 g = domain_;
+  const int gw = static_cast<int>(std::ceil((g.x1 - g.x0) / cell)) + 1;
+  const int gh = static_cast<int>(std::ceil((g.y1 - g.y0) / cell)) + 1;
+  auto gx = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - g.x0) / cell)), 0, gw - 1); };
+  auto gy = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - g.y0) / cell)), 0, gh - 1); };
+  std::vector<std::vector<int>> grid(static_cast<size_t>(gw) * gh);
+  for (int i = 0; i < static_cast<int>(obs.size()); ++i) {
+    const Obstacle& o = obs[i];
+    Box2 b;
+    if (o.kind == 3) {
+      for (int c : {o.a, o.b}) b.add(cols_[c].q), b.add(cols_[c].outer);
+    } else {
+      auto [u, v] = seg_of(o);
+      b.add(u);
+      b.add(v);
+    }
+    for (int y = gy(b.y0); y <= gy(b.y1); ++y)
+      for (int x = gx(b.x0); x <= gx(b.x1); ++x) grid[static_cast<size_t>(y) * gw + x].push_back(i);
+  }
+  std::vector<int> stamp(obs.size(), -1);
+  int query = 0;
+
+  auto clean = [&](int a, int b, Vec2 pa, Vec2 pb) {
+    const Col &A = cols_[a], &B = cols_[b];
+    const Column ca{A.q, pa, A.a, A.h}, cb{B.q, pb, B.a, B.h};
+    std::vector<std::vector<std::array<Vec2, 3>>> row_tris;
+    for (int j = 0; j + 1 < m; ++j) {
+      const std::vector<Vec2> poly = reduce(
+          {row_point(ca, j, m).xy, row_point(cb, j, m).xy, row_point(cb, j + 1, m).xy, row_point(ca, j + 1, m).xy}, eps);
+      if (poly.size() < 3) continue;
+      if (self_intersects(poly) || signed_area2(poly) <= eps * eps) return false;
+      std::vector<std::array<Vec2, 3>> ts;
+      for (const auto& t : triangulate(poly)) ts.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+      if (ts.empty()) return false;
+      for (const auto& other : row_tris)
+        for (const auto& t : ts)
+          for (const auto& u : other)
+            if (triangles_overlap(t, u, eps)) return false;
+      row_tris.push_back(std::move(ts));
+    }
+    const std::vector<Vec2> outer = reduce({A.q, B.q, pb, pa}, eps);
+    if (outer.size() < 3) return true;
+    if (self_intersects(outer) || signed_area2(outer) <= eps * eps) return false;
+    std::vector<std::array<Vec2, 3>> ts;
+    for (const auto& t : triangulate(outer)) ts.push_back({outer[t[0]], outer[t[1]], outer[t[2]]});
+    if (ts.empty()) return false;
+    std::vector<int> cells = A.cells;
+    cells.insert(cells.end(), B.cells.begin(), B.cells.end());
+    auto in = [&](const std::vector<int>& ps) {
+      for (int p : ps)
+        if (std::find(cells.begin(), cells.end(), p) != cells.end()) return true;
+      return false;
+    };
+    Box2 box;
+    for (Vec2 p : outer) box.add(p);
+    ++query;
+    for (int y = gy(box.y0); y <= gy(box.y1); ++y)
+      for (int x = gx(box.x0); x <= gx(box.x1); ++x)
+        for (int i : grid[static_cast<size_t>(y) * gw + x]) {
+          if (stamp[i] == query) continue;
+          stamp[i] = query;
+          const Obstacle& o = obs[i];
+          if (o.kind == 2 && (o.a == a || o.a == b)) continue;
+          if (o.kind == 3 && o.a == a && o.b == b) continue;
+          if (o.kind == 1 && in(edge_sides_[o.edge].first) == in(edge_sides_[o.edge].second)) continue;
+          auto [u, v] = seg_of(o);
+          if (std::max(u.x, v.x) < box.x0 || std::min(u.x, v.x) > box.x1 || std::max(u.y, v.y) < box.y0 ||
+              std::min(u.y, v.y) > box.y1)
+            continue;
+          for (const auto& t : ts)
+            if (intrudes(u, v, t, eps)) return false;
+        }
+    return true;
+  };
+
+  for (int round = 0; round < 12; ++round) {
+    bool changed = false;
+    for (auto [a, b] : faces) {
+      Col &A = cols_[a], &B = cols_[b];
+      if (clean(a, b, A.outer, B.outer)) continue;
+      const Vec2 la = A.outer - A.q, lb = B.outer - B.q;
+      // families: both pulled in by s, only a, only b
+      double best_keep = -1, best_sa = 0, best_sb = 0;
+      for (int fam = 0; fam < 3; ++fam) {
+        auto at = [&](double s) {
+          const double sa = fam == 2 ? 1.0 : s, sb = fam == 1 ? 1.0 : s;
+          return std::pair{sa, sb};
+        };
+        auto ok = [&](double s) {
+          auto [sa, sb] = at(s);
+          return clean(a, b, A.q + sa * la, B.q + sb * lb);
+        };
+        if (fam > 0 && (fam == 1 ? norm(la) : norm(lb)) == 0) continue;
+        if (!ok(0)) continue;
+        double lo = 0, hi = 1;
+        for (int it = 0; it < 24; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          if (ok(mid)) lo = mid;
+          else hi = mid;
+        }
+        // back off from the touching position, so the checker (whose
+        // tolerance may be tighter) sees a clear gap
+        auto [sa, sb] = at(std::max(0.0, lo - 1e-6));
+        const double keep = sa * norm(la) + sb * norm(lb);
+        if (keep > best_keep) best_keep = keep, best_sa = sa, best_sb = sb;
+      }
+      if (best_keep < 0) best_sa = best_sb = 0;  // cannot happen: both at 0 collapses the face
+      if (best_sa < 1) A.outer = A.q + best_sa * la;
+      if (best_sb < 1) B.outer = B.q + best_sb * lb;
+      changed = true;
+    }
+    if (!changed) break;
   }
 }
 
@@ -678,7 +918,8 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
         if (!ids.empty() && cols_[ids.back()].q == cols_[id].q && cols_[ids.back()].dir == cols_[id].dir) continue;
         ids.push_back(id);
       }
-      name += (name.empty() ? "" : "+") + name_of(strips_[cur]);
+      if (!name.empty()) name += "+";
+      name += name_of(strips_[cur]);
       cur = strips_[cur].next;
     } while (cur >= 0 && cur != start && !done[cur]);
     bool closed = strips_[start].closed || cycle;
@@ -705,10 +946,23 @@ OffsetResult Mesher::run() {
   setup();
   make_columns();
   for (Col& c : cols_) trace(c);
+  // strips merged at a junction share one junction column (build() keeps the
+  // first of the two identical ones; later steps must move both together)
+  for (const Strip& s : strips_) {
+    if (s.next < 0 || s.cols.empty() || strips_[s.next].cols.empty()) continue;
+    int& first = strips_[s.next].cols.front();
+    const Col &a = cols_[s.cols.back()], &b = cols_[first];
+    if (a.q == b.q && a.dir == b.dir) first = s.cols.back();
+  }
   high_curvature();
   if (o_.solution == 1) {
     resolve_intersections();
     apply_threshold();
+    contain();
+    if (o_.threshold >= 0) {  // both only shrink: alternate once more
+      apply_threshold();
+      contain();
+    }
   } else {
     // particles that (nearly) coincide merge into one control point
     const double tol = o_.raster ? 0.25 * pixel_ : 1e-9 * scale_;
@@ -722,7 +976,7 @@ OffsetResult Mesher::run() {
   std::vector<std::vector<int>> mesh_cols;
   std::vector<ControlMesh> meshes = build(&mesh_cols);
   CheckReport report = check_control_meshes(meshes);
-  const bool fix = o_.fix_folds || o_.solution == 1;
+  const bool fix = o_.fix_folds || (o_.solution == 1 && o_.safety_net);
   int shrunk = 0;
   for (int iter = 0; iter < o_.fix_iterations && !report.ok() && fix; ++iter) {
     std::set<int> bad;
@@ -770,13 +1024,14 @@ OffsetResult Mesher::run() {
   r.check = report;
   r.domain = domain_;
   r.warnings = warnings_;
+  r.safety_net_columns = shrunk;
   for (const Strip& s : strips_)
     for (int id : s.cols) r.debug.rays.push_back({cols_[id].q, cols_[id].outer, cols_[id].tagged});
   const double nl = scale_ * 0.02;
   for (size_t c = 0; c < d_.curves.size(); ++c)
     for (size_t i = 0; i < frames_[c].size(); ++i)
       r.debug.normals.push_back({d_.curves[c].curve.points[i], d_.curves[c].curve.points[i] + nl * frames_[c][i].normal});
-  if (vd_) r.debug.medial_axis = vd_->medial_axis();
+  if (vd_ && !o_.raster) r.debug.medial_axis = vd_->medial_axis();
   return r;
 }
 

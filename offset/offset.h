@@ -27,17 +27,23 @@ namespace surf2d::offset {
 struct OffsetOptions {
   int solution = 2;          ///< 1 or 2
   /// true: work on the dense distance transform (S1: Appendix A.1 discrete
-  /// cells; S2: A.2.1 pixel hill-climbing). false: exact Voronoi diagram
-  /// (S1: exact ray exits; S2: A.2.2 Voronoi traversal).
+  /// cells for the rays; S2: A.2.1 pixel hill-climbing, continuous gradient
+  /// tracing for end / corner / junction columns). false: exact Voronoi
+  /// diagram (S1: exact ray exits; S2: A.2.2 Voronoi traversal). S1's
+  /// containment step always uses the exact cells.
   bool raster = false;
   double pixel = 0;          ///< raster pixel size; 0: domain diagonal / 1024
   double threshold = -1;     ///< S1 optional step 3 threshold T (< 0: off)
   double max_angle = 90;     ///< high-curvature threshold in degrees (>= 180: off)
   bool merge_junctions = true;
   /// S2: shrink the extents where folds are detected (the fix of §4.2.4).
-  /// S1 always applies this as a final safety net and reports it.
   bool fix_folds = false;
   int fix_iterations = 30;
+  /// Solution 1: after the construction, check the meshes and shrink the
+  /// columns of any folded / overlapping faces (x0.7 per round) as a last
+  /// resort; counted in OffsetResult::safety_net_columns. false: report the
+  /// problems only (for diagnosis).
+  bool safety_net = true;
   bool parallel = true;
 };
 
@@ -58,6 +64,9 @@ struct OffsetResult {
   CheckReport check;  ///< of the final meshes
   OffsetDebug debug;
   Box2 domain;        ///< the domain used
+  /// Columns shrunk by the final check-and-shrink loop (S1 safety net or S2
+  /// --fix-folds); 0 when the construction alone satisfied Conditions 1 and 2.
+  int safety_net_columns = 0;
 };
 
 /// Builds one control mesh per enabled curve side (merged at junctions; one

@@ -138,6 +138,21 @@ TEST(Drawing, CrossingCurvesAreRejectedWithTheirNamesAndThePoint) {
   EXPECT_NE(s.find("itself"), std::string::npos) << s;
 }
 
+TEST(Drawing, TJunctionsAreRejectedWithAClearMessage) {
+  // the end point of 'a' lies on the interior of 'b'
+  const std::string e = error_of(R"({"curves": [
+      {"name": "b", "points": [[0,0],[10,0],[20,0]]},
+      {"name": "a", "points": [[5,0],[5,10],[5,20]]}]})");
+  EXPECT_NE(e.find("the end point (5, 0) of curves[1] 'a' lies on curves[0] 'b'"), std::string::npos) << e;
+  EXPECT_NE(e.find("T-junction"), std::string::npos) << e;
+  EXPECT_NE(e.find("tagged as a corner"), std::string::npos) << e;
+  // the suggested fix is accepted: the curves then meet at a shared corner
+  const Drawing d = parse_drawing(R"({"curves": [
+      {"name": "b", "points": [[0,0],{"x": 5, "y": 0, "corner": true},[20,0]]},
+      {"name": "a", "points": [[5,0],[5,10],[5,20]]}]})");
+  EXPECT_NO_THROW(validate_drawing(d));
+}
+
 TEST(Drawing, JunctionsAtSharedEndPointsAreNotCrossings) {
   const Drawing d = parse_drawing(R"([ [[0,0],[5,1],[10,0]], [[10,0],[15,3],[20,0]], [[10,0],[10,-8]] ])");
   EXPECT_TRUE(find_crossings(d).empty());

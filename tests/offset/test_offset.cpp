@@ -1,6 +1,7 @@
 // Solutions 1 and 2 on small drawings with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -51,12 +52,6 @@ TEST_P(BothSolutions, StraightLineGetsTheExtentOnBothSides) {
   int up = 0;
   for (const auto& ray : r.debug.rays) {
     up += ray.to.y > 0;
-    if (raster && solution == 2 && (ray.from.x == 0 || ray.from.x == 100)) {
-      // pixel hill-climbing leaves an end point radially (the distance
-      // surface's gradient there), so only the distance is the extent
-      EXPECT_NEAR(norm(ray.to - ray.from), 10, tol);
-      continue;
-    }
     EXPECT_NEAR(std::abs(ray.to.y), 10, tol) << ray.to.x << "," << ray.to.y;
     EXPECT_NEAR(ray.to.x, ray.from.x, tol);
   }
@@ -193,6 +188,43 @@ TEST(Rows, CornsweetProfileIsARightAngle) {
   EXPECT_EQ(w, 3);
   EXPECT_TRUE(r.check.ok());
   EXPECT_EQ(r.check.faces_collapsed, 2);  // the vertical row-1/row-2 faces
+}
+
+TEST(Solution2, RasterEndRaysFollowTheExactDirection) {
+  // An open curve at an angle to the pixel grid with sharp ends: beyond the
+  // end points the distance surface is a cone, where the 8-neighbour
+  // hill-climb runs diagonally (45-degree artefacts). The end rays of the
+  // raster solution must follow the exact ones (the normal there).
+  const std::string json = R"({"domain": [-60,-60,60,60], "curves": [{"name": "c", "points": [
+      [-30,-12,12,5],[-10,-2,12,5],[10,4,12,5],[30,16,12,5]]}]})";
+  const OffsetResult exact = run(json, 2, false);
+  const OffsetResult raster = run(json, 2, true);
+  ASSERT_TRUE(raster.check.ok()) << raster.check.describe();
+  int ends = 0;
+  for (const auto& re : exact.debug.rays) {
+    if (!(re.from == Vec2{-30, -12} || re.from == Vec2{30, 16})) continue;
+    for (const auto& rr : raster.debug.rays) {
+      if (!(rr.from == re.from) || dot(rr.to - rr.from, re.to - re.from) <= 0) continue;
+      ++ends;
+      const Vec2 a = rr.to - rr.from, b = re.to - re.from;
+      const double angle = std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0)) * 180 / M_PI;
+      EXPECT_LT(angle, 3.0) << "end ray at (" << re.from.x << ", " << re.from.y << ")";
+      EXPECT_NEAR(norm(a), 12, 0.5);
+      EXPECT_NEAR(norm(b), 12, 1e-6);
+    }
+  }
+  EXPECT_EQ(ends, 4);  // both ends, both sides
+}
+
+TEST(Special, EndPointAtACornerOfAnotherCurveSatisfiesConditionsWithSolution1) {
+  // the supported form of a T-junction: 'a' ends at a tagged corner of 'b'
+  const OffsetResult r = run(R"({"domain": [-20,-60,120,80], "curves": [
+      {"name": "b", "points": [[0,0,30,5],[25,0,30,5],{"x": 50, "y": 0, "corner": true,
+        "left": {"extent": 30, "height": 5}, "right": {"extent": 30, "height": 5}},[75,0,30,5],[100,0,30,5]]},
+      {"name": "a", "points": [[50,0,30,5],[50,20,30,5],[50,40,30,5]]}]})", 1);
+  EXPECT_EQ(r.meshes.size(), 4u);
+  EXPECT_TRUE(r.check.ok()) << r.check.describe();
+  EXPECT_EQ(r.safety_net_columns, 0);
 }
 
 TEST(Special, FadedEndsGiveTriangles) {

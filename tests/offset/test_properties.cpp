@@ -1,130 +1,27 @@
-// Property tests over random non-crossing curve sets (closed and open
-// B-splines, narrow regions, spirals, nested shapes, corners, junctions):
-// Solution 1 satisfies Conditions 1 and 2 for any extents; Solution 2 does for
-// extents below the local feature size, and flags (warns about) every fold
-// it produces otherwise, which --fix-folds removes.
+// Property tests over random non-crossing curve sets (random_drawings.h:
+// closed and open B-splines, spirals, nested shapes, narrow regions, corners,
+// junctions, slope curves): Solution 1 satisfies Conditions 1 and 2 for any
+// extents, by its construction alone (the final check-and-shrink safety net
+// is counted and must not be needed); Solution 2 does for extents below the
+// local feature size, and flags (warns about) every fold it produces
+// otherwise, which --fix-folds removes. Split into batches so ctest can run
+// them in parallel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include <iostream>
 #include <sstream>
 
 #include "offset/check.h"
 #include "offset/offset.h"
+#include "random_drawings.h"
 
 using namespace surf2d;
 using namespace surf2d::offset;
+using namespace surf2d::offset::testing;
 
 namespace {
-
-struct Gen {
-  std::mt19937 rng;
-  explicit Gen(unsigned seed) : rng(seed) {}
-  double u(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-  int i(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
-
-  DrawingCurve curve(std::vector<Vec2> pts, bool closed) {
-    DrawingCurve c;
-    c.curve.points = std::move(pts);
-    c.curve.closed = closed;
-    c.curve.corner.assign(c.curve.points.size(), false);
-    const int n = static_cast<int>(c.curve.points.size());
-    for (int k = closed ? 0 : 1; k < (closed ? n : n - 1); ++k) c.curve.corner[k] = u(0, 1) < 0.1;
-    for (int s = 0; s < 2; ++s) {
-      c.attributes[s].resize(n);
-      c.enabled[s] = u(0, 1) < 0.85;
-      for (auto& a : c.attributes[s]) a.height = u(-20, 20);
-    }
-    if (!c.enabled[0] && !c.enabled[1]) c.enabled[0] = true;
-    c.ends = u(0, 1) < 0.5 ? EndStyle::Fade : EndStyle::Sharp;
-    return c;
-  }
-  std::vector<Vec2> star(Vec2 c, double R, int n) {
-    std::vector<Vec2> p;
-    const double a = u(0, 0.35), k = i(2, 5), ph = u(0, 6.3);
-    const bool cw = u(0, 1) < 0.5;
-    for (int j = 0; j < n; ++j) {
-      const double t = (cw ? -1 : 1) * 2 * M_PI * j / n;
-      const double r = R * (1 + a * std::sin(k * t + ph)) * u(0.9, 1.0);
-      p.push_back({c.x + r * std::cos(t), c.y + r * std::sin(t)});
-    }
-    return p;
-  }
-  std::vector<Vec2> walk(Vec2 start, double step, int n) {
-    std::vector<Vec2> p{start};
-    double ang = u(0, 6.3);
-    for (int j = 1; j < n; ++j) {
-      ang += u(-0.9, 0.9);
-      p.push_back(p.back() + step * u(0.5, 1.5) * Vec2{std::cos(ang), std::sin(ang)});
-    }
-    return p;
-  }
-  std::vector<Vec2> spiral(Vec2 c, double a, double b, int n) {
-    std::vector<Vec2> p;
-    for (int j = 0; j < n; ++j) {
-      const double t = 0.5 + 4 * M_PI * j / n;
-      p.push_back({c.x + (a + b * t) * std::cos(t), c.y + (a + b * t) * std::sin(t)});
-    }
-    return p;
-  }
-
-  /// A random drawing of a few shapes that do not cross (rejection sampling).
-  Drawing drawing() {
-    for (;;) {
-      Drawing d;
-      d.domain = {0, 0, 200, 200};
-      const int shapes = i(1, 4);
-      for (int s = 0; s < shapes; ++s) {
-        const Vec2 c{u(40, 160), u(40, 160)};
-        switch (i(0, 5)) {
-          case 0: d.curves.push_back(curve(star(c, u(10, 40), i(6, 18)), true)); break;
-          case 1: d.curves.push_back(curve(walk(c, u(5, 15), i(3, 14)), false)); break;
-          case 2: d.curves.push_back(curve(spiral(c, u(2, 5), u(2, 4), i(12, 30)), false)); break;
-          case 3: {  // nested
-            const double R = u(25, 45);
-            d.curves.push_back(curve(star(c, R, i(8, 16)), true));
-            d.curves.push_back(curve(star(c, R * u(0.2, 0.45), i(5, 10)), true));
-            break;
-          }
-          case 4: {  // narrow region: two close parallel walks
-            std::vector<Vec2> a = walk(c, u(6, 12), i(4, 10)), b;
-            const double gap = u(0.5, 4);
-            for (size_t k = 0; k < a.size(); ++k) {
-              const Vec2 t = k + 1 < a.size() ? a[k + 1] - a[k] : a[k] - a[k - 1];
-              const Vec2 nrm = (1 / norm(t)) * Vec2{-t.y, t.x};
-              b.push_back(a[k] + gap * nrm);
-            }
-            d.curves.push_back(curve(a, false));
-            d.curves.push_back(curve(b, false));
-            break;
-          }
-          default: {  // junction of 3 curves at c
-            const double a0 = u(0, 6.3);
-            for (int k = 0; k < 3; ++k) {
-              std::vector<Vec2> w{c};
-              const double ang = a0 + k * 2.09 + u(-0.5, 0.5);
-              for (int j = 1; j < i(3, 6); ++j)
-                w.push_back(c + (j * u(8, 12)) * Vec2{std::cos(ang + 0.1 * j), std::sin(ang + 0.1 * j)});
-              if (u(0, 1) < 0.5) std::reverse(w.begin(), w.end());
-              d.curves.push_back(curve(w, false));
-            }
-          }
-        }
-      }
-      bool ok = true;
-      for (const auto& c : d.curves)
-        for (Vec2 p : c.curve.points) ok = ok && p.x > 1 && p.y > 1 && p.x < 199 && p.y < 199;
-      if (!ok) continue;
-      try {
-        validate_drawing(d);
-      } catch (const InputError&) {
-        continue;
-      }
-      return d;
-    }
-  }
-};
 
 /// Distance from p to the nearest control-polygon segment not incident to it.
 double feature_size(const Drawing& d, int curve, int point) {
@@ -140,39 +37,49 @@ double feature_size(const Drawing& d, int curve, int point) {
 
 std::string dump(const Drawing& d) { return drawing_to_json(d); }
 
-}  // namespace
-
-TEST(Properties, Solution1SatisfiesConditionsForAnyExtents) {
-  for (int raster = 0; raster < 2; ++raster) {
-    const int runs = raster ? 40 : 400;
-    int fixed = 0;
-    for (int k = 0; k < runs; ++k) {
-      Gen g(1000 + k + 100000 * raster);
-      Drawing d = g.drawing();
-      for (auto& c : d.curves)
-        for (int s = 0; s < 2; ++s)
-          for (auto& a : c.attributes[s]) a.extent = g.u(0, 1) < 0.2 ? INFINITY : g.u(0, 150);
-      OffsetOptions o;
-      o.solution = 1;
-      o.raster = raster;
-      o.pixel = 0.5;
-      o.threshold = g.u(0, 1) < 0.5 ? g.u(2, 30) : -1;
-      const OffsetResult r = make_control_meshes(d, o);
-      // an independent re-check of the output
-      const CheckReport check = check_control_meshes(r.meshes);
-      ASSERT_TRUE(check.ok()) << "run " << k << " raster " << raster << "\n"
-                              << check.describe() << dump(d);
-      for (const auto& w : r.warnings) fixed += w.find("shrank") != std::string::npos;
+/// Solution 1 on `runs` random drawings with random extents (20 % infinite),
+/// random threshold T (half of the runs): the output satisfies Conditions 1
+/// and 2, and no drawing needed the safety net.
+void solution1_batch(bool raster, unsigned seed0, int runs) {
+  int needed = 0, shrunk = 0;
+  std::array<int, kShapeKinds> made{};
+  for (int k = 0; k < runs; ++k) {
+    Gen g(seed0 + k);
+    Drawing d = g.drawing();
+    for (int s = 0; s < kShapeKinds; ++s) made[s] += g.made[s];
+    for (auto& c : d.curves)
+      for (int s = 0; s < 2; ++s)
+        for (auto& a : c.attributes[s]) a.extent = g.u(0, 1) < 0.2 ? INFINITY : g.u(0, 150);
+    OffsetOptions o;
+    o.solution = 1;
+    o.raster = raster;
+    o.pixel = 0.5;
+    o.threshold = g.u(0, 1) < 0.5 ? g.u(2, 30) : -1;
+    const OffsetResult r = make_control_meshes(d, o);
+    // an independent re-check of the output
+    const CheckReport check = check_control_meshes(r.meshes);
+    ASSERT_TRUE(check.ok()) << "seed " << seed0 + k << " raster " << raster << "\n"
+                            << check.describe() << dump(d);
+    if (r.safety_net_columns > 0) {
+      ++needed;
+      shrunk += r.safety_net_columns;
+      ADD_FAILURE() << "seed " << seed0 + k << " raster " << raster << ": the safety net shrank "
+                    << r.safety_net_columns << " column(s)\n" << dump(d);
     }
-    std::cout << "[ info ] Solution 1 (" << (raster ? "raster" : "exact") << "): " << fixed << " of " << runs
-              << " drawings needed the safety-net shrink\n";
   }
+  std::cout << "[ info ] Solution 1 (" << (raster ? "raster" : "exact") << "), seeds " << seed0 << ".."
+            << seed0 + runs - 1 << ": " << needed << " of " << runs << " drawings needed the safety net (" << shrunk
+            << " columns); shapes:";
+  for (int s = 0; s < kShapeKinds; ++s) std::cout << " " << shape_name(s) << " " << made[s];
+  std::cout << "\n";
+  for (int s = 0; s < kShapeKinds; ++s) EXPECT_GT(made[s], 0) << "no " << shape_name(s) << " shape generated";
+  EXPECT_EQ(needed, 0);
 }
 
-TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
-  for (int raster = 0; raster < 2; ++raster) {
-    const int runs = raster ? 40 : 400;
-    unsigned seed = 5000 + 100000 * raster;
+/// Solution 2 with all extents 0.3 x the smallest local feature size of the
+/// drawing: Conditions 1 and 2 hold without any fix.
+void solution2_batch(bool raster, unsigned seed, int runs) {
+  {
     for (int k = 0; k < runs; ++k) {
       Gen g(seed++);
       Drawing d = g.drawing();
@@ -227,10 +134,25 @@ TEST(Properties, Solution2SatisfiesConditionsBelowTheLocalFeatureSize) {
   }
 }
 
-TEST(Properties, Solution2FlagsItsFoldsAndFixesThem) {
+}  // namespace
+
+TEST(PropertiesSolution1, ExactBatch1) { solution1_batch(false, 1000, 500); }
+TEST(PropertiesSolution1, ExactBatch2) { solution1_batch(false, 1500, 500); }
+TEST(PropertiesSolution1, ExactBatch3) { solution1_batch(false, 2000, 500); }
+TEST(PropertiesSolution1, ExactBatch4) { solution1_batch(false, 2500, 500); }
+TEST(PropertiesSolution1, RasterBatch1) { solution1_batch(true, 101000, 200); }
+TEST(PropertiesSolution1, RasterBatch2) { solution1_batch(true, 101200, 200); }
+
+TEST(PropertiesSolution2, ExactBelowTheLocalFeatureSize1) { solution2_batch(false, 5000, 200); }
+TEST(PropertiesSolution2, ExactBelowTheLocalFeatureSize2) { solution2_batch(false, 5200, 200); }
+TEST(PropertiesSolution2, RasterBelowTheLocalFeatureSize) { solution2_batch(true, 105000, 60); }
+
+/// Solution 2 with random extents up to 80: whatever folds is flagged (a
+/// warning and a failing check in the result), and --fix-folds removes it.
+void solution2_flags(unsigned seed0, int runs) {
   int flagged = 0;
-  for (int k = 0; k < 150; ++k) {
-    Gen g(9000 + k);
+  for (int k = 0; k < runs; ++k) {
+    Gen g(seed0 + k);
     Drawing d = g.drawing();
     for (auto& c : d.curves)
       for (int s = 0; s < 2; ++s)
@@ -253,5 +175,8 @@ TEST(Properties, Solution2FlagsItsFoldsAndFixesThem) {
       EXPECT_TRUE(r.check.ok());
     }
   }
-  std::cout << "[ info ] Solution 2 with random extents: " << flagged << " of 150 drawings folded (flagged)\n";
+  std::cout << "[ info ] Solution 2 with random extents: " << flagged << " of " << runs << " drawings folded (flagged)\n";
 }
+
+TEST(PropertiesSolution2, FlagsItsFoldsAndFixesThem1) { solution2_flags(9000, 50); }
+TEST(PropertiesSolution2, FlagsItsFoldsAndFixesThem2) { solution2_flags(9050, 50); }
