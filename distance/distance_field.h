@@ -3,17 +3,23 @@
 // raster grid (dissertation §4.2.1 "discrete distance transform", with the
 // nearest-feature index MATLAB's bwdist gives, Appendix A.1).
 //
-// Algorithm (O(W*H + seeding), TBB-parallel over bands of 32 rows, each band
-// processed while it is in cache):
+// Algorithm (O(W*H + seeding), TBB-parallel over bands of about 32k pixels
+// (32 rows at 1024 wide), each band processed while it is in cache):
 //  1. Seeding: every pixel centre within `seed_radius` pixels of a segment is
 //     a seed, labelled with its exact nearest segment (min over the segments
-//     within seed_radius).
+//     within seed_radius; each segment visits only the pixels of its capsule,
+//     row by row). Per band the seeds are kept as a short list.
 //  2. A labelled separable exact EDT of the seed set: per column the nearest
-//     seed (down and up sweeps, bands chained by per-band carries), then per
-//     row the lower envelope of parabolas (Felzenszwalb & Huttenlocher 2012),
-//     carrying the seed's label.
-//  3. Each pixel stores the exact Euclidean distance from its centre to the
-//     segment of its label.
+//     seed (down and up sweeps over whole rows at once, vectorised across
+//     columns; bands chained by per-band carries), then per row the lower
+//     envelope of parabolas (Felzenszwalb & Huttenlocher 2012) on the integer
+//     column distances in double (exact but for one rounding per
+//     intersection), carrying the seed's label.
+//  3. Each pixel stores the exact Euclidean distance (float) from its centre
+//     to the segment of its label (a dense vectorised pass per row; AVX2
+//     gathers where the CPU has them, the same IEEE operations otherwise).
+// The output arrays are written once; with `parallel` they are allocated by
+// other threads while the seeding runs. distance_transform_into reuses them.
 //
 // What "exact" means here: the stored distance d is the exact distance to a
 // real segment (the label's), so d >= D, the brute-force min over all
@@ -80,6 +86,7 @@ class DistanceField : public DistanceQuery {
   double far_distance() const override;
 
  private:
+  friend void distance_transform_into(DistanceField&, const Grid&, std::vector<Segment>, const EdtOptions&);
   Grid grid_;
   std::vector<Segment> segments_;
   std::vector<float> distance_;
@@ -87,9 +94,19 @@ class DistanceField : public DistanceQuery {
 };
 
 /// The labelled EDT described above. O(W*H + sum over segments of their
-/// seeded pixels); parallel result == serial result. Throws InputError for
+/// seeded pixels); parallel result == serial result. Each thread that ran it
+/// keeps its band scratch (about 28 bytes x max(32k, W) pixels, at most
+/// 28 MB) for the next call. Throws InputError for
 /// non-finite segments, ArgumentError for an empty grid or bad options.
 DistanceField distance_transform(const Grid& grid, std::vector<Segment> segments, const EdtOptions& options = {});
+
+/// distance_transform into `field`, reusing its arrays when they already have
+/// grid's size (no allocation, no page faults: the steady state of repeated
+/// transforms, e.g. interactive editing). Same result bit for bit. Bad input
+/// throws as distance_transform does, before `field` is touched; should the
+/// transform itself fail (std::bad_alloc), `field` is left empty.
+void distance_transform_into(DistanceField& field, const Grid& grid, std::vector<Segment> segments,
+                             const EdtOptions& options = {});
 
 /// Reference: brute-force min over all segments at every pixel centre (O(W*H*n)), for tests.
 DistanceField distance_transform_brute_force(const Grid& grid, std::vector<Segment> segments);

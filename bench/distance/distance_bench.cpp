@@ -1,6 +1,7 @@
 // surf2d_bench_distance — one run prints:
-//  1. Our labelled exact EDT (distance_transform, labels included) on 1 and 2
-//     threads vs OpenCV distanceTransform(DIST_L2, DIST_MASK_PRECISE) (no
+//  1. Our labelled exact EDT (distance_transform, labels and exact distances
+//     included) on 1 and 2 threads, into fresh arrays and reusing a field
+//     (distance_transform_into), vs OpenCV distanceTransform(DIST_L2, DIST_MASK_PRECISE) (no
 //     labels: OpenCV's labelled variant does not support the precise mask) on
 //     the same 1 MP raster of curves. For OpenCV the input is a binary image
 //     with the curve pixels zero (cv::polylines, thickness 1, no anti-aliasing).
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <random>
 #include <vector>
@@ -69,18 +71,32 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-// Median wall time of fn over at least `min_runs` runs and ~`budget` seconds.
+// Process CPU time (all threads), seconds: not inflated by other load on the machine.
+double cpu_now() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// Median process CPU time of the runs of the last median_time call.
+double g_last_cpu = 0;
+
+// Median wall time of fn over at least `min_runs` runs and ~`budget` seconds
+// (the median CPU time of the same runs goes to g_last_cpu).
 double median_time(const std::function<void()>& fn, int min_runs = 5, double budget = 1.0) {
   fn();  // warm-up
-  std::vector<double> t;
+  std::vector<double> t, c;
   double total = 0;
   while (int(t.size()) < min_runs || (total < budget && t.size() < 51)) {
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu_now();
     fn();
     t.push_back(now() - t0);
+    c.push_back(cpu_now() - c0);
     total += t.back();
   }
   std::sort(t.begin(), t.end());
+  std::sort(c.begin(), c.end());
+  g_last_cpu = c[c.size() / 2];
   return t[t.size() / 2];
 }
 
@@ -119,18 +135,36 @@ int main() {
   std::printf("surf2d_bench_distance\n");
   std::printf("EDT: %d x %d raster, %zu segments (64 closed curves)\n", W, H, segs.size());
 
-  double ours[3] = {0, 0, 0};
+  // "fresh": distance_transform returns new arrays (allocation and first-touch
+  // page faults of 8 MB included); "reuse": distance_transform_into a field of
+  // the same size (no allocation), the analogue of OpenCV writing into an
+  // existing dst below.
+  // Wall-clock medians, and in brackets the median process CPU time (for 2
+  // threads the sum over both), which other load on the machine does not inflate.
+  double ours[3] = {0, 0, 0}, reuse[3] = {0, 0, 0};
   for (int threads : {1, 2}) {
     tbb::task_arena arena(threads);
+    double cf = 0, cr = 0;
     arena.execute([&] {
       ours[threads] = median_time([&] { (void)distance_transform(grid, segs); });
+      cf = g_last_cpu;
+      DistanceField keep;
+      reuse[threads] = median_time([&] { distance_transform_into(keep, grid, segs); });
+      cr = g_last_cpu;
     });
-    std::printf("  surf2d distance_transform (labels), %d thread%s: %7.2f ms  %6.2f ns/px\n", threads,
-                threads > 1 ? "s" : " ", ours[threads] * 1e3, ours[threads] / npx * 1e9);
+    std::printf("  surf2d distance_transform (labels + exact distances), %d thread%s: fresh %6.2f ms %6.2f ns/px (cpu %6.2f)"
+                "   reuse %6.2f ms %6.2f ns/px (cpu %6.2f)\n", threads, threads > 1 ? "s" : " ", ours[threads] * 1e3,
+                ours[threads] / npx * 1e9, cf / npx * 1e9, reuse[threads] * 1e3, reuse[threads] / npx * 1e9,
+                cr / npx * 1e9);
   }
   {
     const double t = median_time([&] { (void)distance_transform(grid, segs, {1.5, false}); });
-    std::printf("  surf2d distance_transform (labels), serial switch: %7.2f ms  %6.2f ns/px\n", t * 1e3, t / npx * 1e9);
+    const double cf = g_last_cpu;
+    DistanceField keep;
+    const double tr = median_time([&] { distance_transform_into(keep, grid, segs, {1.5, false}); });
+    std::printf("  surf2d distance_transform (labels + exact distances), serial switch: fresh %6.2f ms %6.2f ns/px (cpu %6.2f)"
+                "   reuse %6.2f ms %6.2f ns/px (cpu %6.2f)\n", t * 1e3, t / npx * 1e9, cf / npx * 1e9, tr * 1e3,
+                tr / npx * 1e9, g_last_cpu / npx * 1e9);
   }
 #ifdef SURF2D_BENCH_HAVE_OPENCV
   {
@@ -146,9 +180,10 @@ int main() {
     for (int threads : {1, 2}) {
       cv::setNumThreads(threads);
       const double t = median_time([&] { cv::distanceTransform(img, dst, cv::DIST_L2, cv::DIST_MASK_PRECISE); });
-      std::printf("  OpenCV distanceTransform(DIST_L2, DIST_MASK_PRECISE), %d thread%s: %7.2f ms  %6.2f ns/px"
-                  "   ratio OpenCV/surf2d(%d threads) = %.2f\n",
-                  threads, threads > 1 ? "s" : " ", t * 1e3, t / npx * 1e9, threads, t / ours[threads]);
+      std::printf("  OpenCV distanceTransform(DIST_L2, DIST_MASK_PRECISE) (no labels, dst reused), %d thread%s: %6.2f ms"
+                  " %6.2f ns/px (cpu %6.2f)   ratio OpenCV/surf2d(%d threads) = %.2f fresh, %.2f reuse\n",
+                  threads, threads > 1 ? "s" : " ", t * 1e3, t / npx * 1e9, g_last_cpu / npx * 1e9, threads,
+                  t / ours[threads], t / reuse[threads]);
     }
     // For reference: OpenCV's labelled variant (5x5 mask approximation; the precise mask does not support labels).
     cv::Mat labels;

@@ -22,6 +22,13 @@ std::vector<Segment> random_segments(std::mt19937& rng, int n, double w, double 
   return s;
 }
 
+// Every property the header promises, against brute force: stored distance ==
+// exact distance to the label's segment; 0 <= d - D <= kLabelErrorBound * pixel;
+// exact (d == D) within seed_radius; the label is the argmin where the
+// runner-up is more than the bound further away. Returns the number of pixels
+// whose label was checked.
+int expect_contract(const Grid& g, const std::vector<Segment>& segs, const DistanceField& f, double seed_radius = 1.5);
+
 double second_gap(const std::vector<Segment>& segs, Vec2 p, int best) {
   const double d0 = segment_distance(segs[best], p);
   double d1 = INFINITY;
@@ -127,4 +134,174 @@ TEST(DistanceField, BadInputThrows) {
   EXPECT_THROW(distance_transform(g, {}, {0.5, true}), ArgumentError);
   const DistanceField empty = distance_transform(g, {});
   EXPECT_EQ(empty.label_at(3, 3), -1);
+}
+
+namespace {
+
+int expect_contract(const Grid& g, const std::vector<Segment>& segs, const DistanceField& f, double seed_radius) {
+  EXPECT_EQ(f.width(), g.width);
+  EXPECT_EQ(f.height(), g.height);
+  const DistanceField ref = distance_transform_brute_force(g, segs);
+  int checked = 0;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const Vec2 c = g.centre(i, j);
+      const double d = f.distance_at(i, j), D = ref.distance_at(i, j);
+      const int l = f.label_at(i, j);
+      if (segs.empty()) {
+        EXPECT_EQ(l, -1);
+        EXPECT_TRUE(std::isinf(d));
+        continue;
+      }
+      EXPECT_GE(l, 0) << i << "," << j;
+      if (l < 0) return checked;
+      const double tol = 1e-4 * (1 + D) + 1e-6 * g.pixel * (g.width + g.height);
+      EXPECT_NEAR(d, segment_distance(segs[l], c), tol) << i << "," << j;
+      EXPECT_GE(d, D - tol) << i << "," << j;
+      EXPECT_LE(d, D + kLabelErrorBound * g.pixel + tol) << i << "," << j;
+      if (D <= seed_radius * g.pixel - 1e-6) EXPECT_NEAR(d, D, tol) << i << "," << j;
+      const int rl = ref.label_at(i, j);
+      if (segs.size() > 1 && second_gap(segs, c, rl) > kLabelErrorBound * g.pixel + 1e-6) {
+        EXPECT_EQ(l, rl) << i << "," << j;
+        ++checked;
+      }
+    }
+  return checked;
+}
+
+}  // namespace
+
+TEST(DistanceField, OddSizesAndDegenerateShapes) {
+  // 1 x 1, single rows and columns, odd sizes, sizes around the band height.
+  std::mt19937 rng(19);
+  const int sizes[][2] = {{1, 1}, {1, 37}, {53, 1}, {2, 2}, {3, 131}, {129, 3}, {31, 33}, {64, 65}, {127, 9}, {7, 200}};
+  for (const auto& wh : sizes) {
+    const Grid g{{1.25, -0.75}, 0.5, wh[0], wh[1]};
+    const auto local = random_segments(rng, 6, g.width * g.pixel, g.height * g.pixel, 4);
+    std::vector<Segment> segs = local;
+    for (auto& s : segs) { s.a = s.a + g.origin; s.b = s.b + g.origin; }
+    const DistanceField f = distance_transform(g, segs);
+    expect_contract(g, segs, f);
+    const DistanceField fs = distance_transform(g, segs, {1.5, false});
+    EXPECT_EQ(f.labels(), fs.labels()) << wh[0] << "x" << wh[1];
+    EXPECT_EQ(f.distances(), fs.distances()) << wh[0] << "x" << wh[1];
+  }
+}
+
+TEST(DistanceField, SegmentsOutsideTheGridAndDegenerateSegments) {
+  // Segments reaching beyond the grid (the working grid is grown and cropped),
+  // point segments (a == b), exactly horizontal and vertical segments.
+  const Grid g{{0, 0}, 1.0, 70, 45};
+  std::vector<Segment> segs = {
+      {{-20, -5}, {30, 20}, 0, 0, 0},   {{60, 50}, {95, 10}, 1, 0, 0}, {{35.5, 22.5}, {35.5, 22.5}, 2, 0, 0},
+      {{10, 40.5}, {50, 40.5}, 3, 0, 0}, {{65.5, 3}, {65.5, 30}, 4, 0, 0}, {{12.3, 7.7}, {12.3, 7.7}, 5, 0, 0}};
+  const DistanceField f = distance_transform(g, segs);
+  EXPECT_GT(expect_contract(g, segs, f), g.width * g.height / 2);
+  const DistanceField fs = distance_transform(g, segs, {1.5, false});
+  EXPECT_EQ(f.labels(), fs.labels());
+  EXPECT_EQ(f.distances(), fs.distances());
+}
+
+TEST(DistanceField, ExactForPointFeaturesAtPixelCentres) {
+  // With point features exactly at pixel centres and seed_radius = sqrt(2)/2
+  // the seeds are exactly the feature pixels, so the separable EDT alone must
+  // give the exact nearest feature everywhere (this checks the column and row
+  // passes, not just the bound).
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Grid g{{0, 0}, 1.0, 37 + 29 * trial, 23 + 17 * trial};
+    std::uniform_int_distribution<int> ui(0, g.width - 1), uj(0, g.height - 1);
+    std::vector<Segment> segs;
+    for (int k = 0; k < 3 + 4 * trial; ++k) {
+      const Vec2 c = g.centre(ui(rng), uj(rng));
+      segs.push_back({c, c, k, 0, k});
+    }
+    const DistanceField f = distance_transform(g, segs, {0.7071067811865476, trial % 2 == 0});
+    const DistanceField ref = distance_transform_brute_force(g, segs);
+    for (int j = 0; j < g.height; ++j)
+      for (int i = 0; i < g.width; ++i) ASSERT_NEAR(f.distance_at(i, j), ref.distance_at(i, j), 1e-4) << i << "," << j;
+  }
+}
+
+TEST(DistanceField, AllPixelsSeeded) {
+  // Horizontal segments on every row: every pixel is within the seed radius,
+  // so every pixel is exact.
+  const Grid g{{0, 0}, 1.0, 41, 30};
+  std::vector<Segment> segs;
+  for (int j = 0; j < g.height; ++j) segs.push_back({{0.2, j + 0.3}, {40.9, j + 0.3}, j, 0, 0});
+  const DistanceField f = distance_transform(g, segs);
+  const DistanceField ref = distance_transform_brute_force(g, segs);
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      ASSERT_NEAR(f.distance_at(i, j), ref.distance_at(i, j), 1e-5);
+      ASSERT_EQ(f.label_at(i, j), ref.label_at(i, j));
+    }
+}
+
+TEST(DistanceField, LargerSeedRadius) {
+  std::mt19937 rng(29);
+  const Grid g{{0, 0}, 1.0, 90, 70};
+  const auto segs = random_segments(rng, 12, 90, 70, 20);
+  const DistanceField f = distance_transform(g, segs, {4.0, true});
+  expect_contract(g, segs, f, 4.0);
+}
+
+TEST(DistanceField, NoSegments) {
+  const Grid g{{0, 0}, 1.0, 13, 7};
+  const DistanceField f = distance_transform(g, {});
+  expect_contract(g, {}, f);
+  EXPECT_EQ(f.label({3, 3}), -1);
+  EXPECT_TRUE(std::isinf(f.distance({3, 3})));
+}
+
+TEST(DistanceField, IntoReusesAndMatches) {
+  std::mt19937 rng(31);
+  const Grid g{{0, 0}, 1.0, 150, 110}, g2{{0, 0}, 1.0, 60, 80};
+  const auto segs = random_segments(rng, 40, 150, 110, 25);
+  const auto segs2 = random_segments(rng, 10, 60, 80, 25);
+  const DistanceField ref = distance_transform(g, segs), ref2 = distance_transform(g2, segs2);
+  DistanceField f;
+  distance_transform_into(f, g, segs);  // empty -> allocates
+  EXPECT_EQ(f.labels(), ref.labels());
+  EXPECT_EQ(f.distances(), ref.distances());
+  const float* data = f.distances().data();
+  distance_transform_into(f, g, segs2, {1.5, false});  // same size: reuses the arrays
+  EXPECT_EQ(f.distances().data(), data);
+  EXPECT_EQ(f.segments().size(), segs2.size());
+  expect_contract(g, segs2, f);
+  distance_transform_into(f, g2, segs2);  // other size
+  EXPECT_EQ(f.width(), 60);
+  EXPECT_EQ(f.labels(), ref2.labels());
+  EXPECT_EQ(f.distances(), ref2.distances());
+  distance_transform_into(f, g2, {});  // reuse, no segments
+  expect_contract(g2, {}, f);
+  // Bad input: throws before touching the field.
+  std::vector<Segment> bad = {{{0, 0}, {NAN, 1}, 0, 0, 0}};
+  distance_transform_into(f, g, segs);
+  EXPECT_THROW(distance_transform_into(f, g, bad), InputError);
+  EXPECT_THROW(distance_transform_into(f, g, segs, {0.5, true}), ArgumentError);
+  EXPECT_EQ(f.labels(), ref.labels());
+  EXPECT_EQ(f.distances(), ref.distances());
+}
+
+TEST(DistanceField, SerialEqualsParallelLarge) {
+  // Several bands per thread and a grown working grid (segments leave the grid).
+  std::mt19937 rng(37);
+  const Grid g{{0, 0}, 0.75, 640, 480};
+  auto segs = random_segments(rng, 400, 480, 360, 30);
+  segs.push_back({{-30, -20}, {500, 400}, 9, 0, 0});
+  const DistanceField a = distance_transform(g, segs, {1.5, true});
+  const DistanceField b = distance_transform(g, segs, {1.5, false});
+  EXPECT_EQ(a.labels(), b.labels());
+  EXPECT_EQ(a.distances(), b.distances());
+  // Spot-check the contract on a sub-sample against brute force.
+  for (int j = 0; j < g.height; j += 37)
+    for (int i = 0; i < g.width; i += 41) {
+      const Vec2 c = g.centre(i, j);
+      const int rl = nearest_segment_brute_force(segs, c);
+      const double D = segment_distance(segs[rl], c), d = a.distance_at(i, j);
+      EXPECT_GE(d, D - 1e-3);
+      EXPECT_LE(d, D + kLabelErrorBound * g.pixel + 1e-3);
+      EXPECT_NEAR(d, segment_distance(segs[a.label_at(i, j)], c), 1e-3);
+    }
 }
