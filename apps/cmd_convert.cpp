@@ -32,6 +32,7 @@ CommandRegistration reg{{
         const FileFormat out_format = format_from_path(args->output);  // usage error before reading
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
+        check_output_path(args->output, "output");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         const Mesh& mesh = file.mesh;
         if (out_format != FileFormat::Json) {

@@ -3,6 +3,7 @@
 // surf2d-modules: subdivide edits
 #include <CLI/CLI.hpp>
 
+#include <climits>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -10,7 +11,9 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "edits/edits_json.h"
 #include "edits/evaluator.h"
+#include "halfedge/io.h"
 #include "edits/mesh_file.h"
 
 namespace surf2d::app {
@@ -25,10 +28,22 @@ struct Args {
 };
 
 
+std::string number_text(double d) {
+  std::ostringstream os;
+  os << d;
+  return os.str();
+}
+
 int as_index(double d, const std::string& option) {
   if (d != std::floor(d) || d < 0 || d > 2147483647.0)
-    throw ArgumentError(option + ": vertex index " + std::to_string(d) + " is not a non-negative integer");
+    throw ArgumentError(option + ": " + number_text(d) + " is not a vertex index (a whole number 0 .. 2^31-1)");
   return static_cast<int>(d);
+}
+
+/// The deepest edit of `edits` (its level and vertex), for messages.
+std::string deepest_edit_text(const Edits& edits) {
+  const auto& [key, e] = *edits.vertices.rbegin();
+  return "the edit of level " + std::to_string(key.first) + " vertex " + std::to_string(key.second);
 }
 
 CommandRegistration reg{{
@@ -38,8 +53,8 @@ CommandRegistration reg{{
       auto args = std::make_shared<Args>();
       sub.add_option("input", args->input, "mesh (*.gmesh.json keeps its edits; OBJ/PLY/OFF have none)")->required();
       sub.add_option("-o,--output", args->output, "output mesh (*.gmesh.json to store edits)")->required();
-      sub.add_option("--level,-k", args->level, "level of the edited vertex (0 = control mesh)")->check(CLI::Range(0, 12));
-      sub.add_option("--vertex,-i", args->vertex, "vertex index at that level")->check(CLI::NonNegativeNumber);
+      sub.add_option("--level,-k", args->level, "level of the edited vertex (0 = control mesh)")->check(CLI::Range(0, kMaxLevels));
+      sub.add_option("--vertex,-i", args->vertex, "vertex index at that level")->check(CLI::Range(0, INT_MAX));
       sub.add_option("--move", args->move, "position offset dx,dy added to the vertex's edit");
       sub.add_option("--color", args->color, "colour #rrggbb the vertex takes at its level (an offset edit)");
       sub.add_flag("--pin", args->pin, "with --color: the limit colour at the vertex is exactly the colour (pin edit)");
@@ -64,16 +79,32 @@ CommandRegistration reg{{
         std::optional<Vec2> move;
         if (!args->move.empty()) {
           const auto d = parse_numbers(args->move, 2, "--move", "dx,dy");
+          for (double c : d)
+            if (std::fabs(c) > kMaxEditMove)
+              throw ArgumentError("--move " + args->move + ": " + number_text(c) + " is absurd (|dx|, |dy| <= " +
+                                  number_text(kMaxEditMove) + ")");
           move = Vec2{d[0], d[1]};
         }
+        const FileFormat out_format = format_from_path(args->output);  // usage error before reading
+        if (!args->weights.empty() && out_format != FileFormat::Json)
+          throw ArgumentError("-o " + args->output + ": OBJ, PLY and OFF cannot store the directional weights "
+                              "--weight sets; save as *.gmesh.json");
+        check_output_path(args->output, "-o");
 
-        if (!std::filesystem::exists(args->input)) throw IoError(args->input + ": no such file");
-        Warnings warnings;
-        MeshWithEdits file = read_mesh_with_edits(args->input, &warnings);
-        warn_all(warnings, args->input);
+        MeshWithEdits file = load_mesh_with_edits(args->input);
+        if (out_format != FileFormat::Json && !file.mesh.weights.empty())
+          warn("-o " + args->output + ": this format does not store the mesh's " +
+               std::to_string(file.mesh.weights.size()) + " directional weights; use *.gmesh.json to keep them");
         for (const std::string& w : args->weights) {
           const auto d = parse_numbers(w, 3, "--weight", "FROM,TO,d");
-          set_weight_checked(file.mesh, as_index(d[0], "--weight"), as_index(d[1], "--weight"), d[2]);
+          try {
+            set_weight_checked(file.mesh, as_index(d[0], "--weight"), as_index(d[1], "--weight"), d[2]);
+          } catch (const ArgumentError& e) {
+            throw ArgumentError("--weight " + w + ": " + e.what() +
+                                (has_edge(file.mesh, as_index(d[0], "--weight"), as_index(d[1], "--weight"))
+                                     ? ""
+                                     : "; give the two vertices of an edge of a control face"));
+          }
         }
         if (!vertex_edit) {
           write_mesh_with_edits(file.mesh, file.edits, args->output);
@@ -94,14 +125,48 @@ CommandRegistration reg{{
         // existing edit), no limit pass: the stored edits do not depend on them.
         options.levels = std::max(level, file.edits.max_level());
         options.limit = false;
-        EditEvaluator eval(file.mesh, file.edits, options);
+        const bool file_deeper = file.edits.max_level() > level;
+        if (file_deeper && file.edits.max_level() > kMaxLevels)
+          throw InputError(args->input + ": " + deepest_edit_text(file.edits) + " lies deeper than level " +
+                           std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
+        std::optional<EditEvaluator> evaluated;
+        try {
+          evaluated.emplace(file.mesh, file.edits, options);
+        } catch (const ArgumentError& e) {
+          // Too large to refine (the estimate is in the message): name who asked for it.
+          if (file_deeper)
+            throw InputError(args->input + ": " + deepest_edit_text(file.edits) + " needs " +
+                             std::to_string(options.levels) + " refinement levels: " + e.what() +
+                             " (remove the deepest edits from \"edits\")");
+          throw ArgumentError("--level " + std::to_string(level) + ": " + e.what());
+        }
+        EditEvaluator& eval = *evaluated;
         warn_all(eval.problems(), args->input);
+        const int level_size = eval.topology(level).num_vertices;
+        if (vertex >= level_size)
+          throw ArgumentError("--vertex " + std::to_string(vertex) + ": level " + std::to_string(level) + " of " +
+                              args->input + " has " + std::to_string(level_size) + " vertices (0.." +
+                              std::to_string(level_size - 1) + ")");
         VertexEdit e = args->clear ? VertexEdit{} : eval.edits().get(level, vertex);
-        if (move) e.move = e.move + *move;
+        if (move) {
+          e.move = e.move + *move;
+          if (!(std::fabs(e.move.x) <= kMaxEditMove && std::fabs(e.move.y) <= kMaxEditMove))
+            throw ArgumentError("--move " + args->move + ": the vertex's move would become (" +
+                                number_text(e.move.x) + ", " + number_text(e.move.y) + "), beyond " +
+                                number_text(kMaxEditMove));
+        }
         if (args->clear || move) eval.set_edit(level, vertex, e);  // range checks, and colours see the move
         if (colour) {
-          e = color_edit(eval, level, vertex, *colour, args->pin ? ColorEditMode::Pin : ColorEditMode::Offset);
-          eval.set_edit(level, vertex, e);
+          try {
+            e = color_edit(eval, level, vertex, *colour, args->pin ? ColorEditMode::Pin : ColorEditMode::Offset);
+            eval.set_edit(level, vertex, e);
+          } catch (const ArgumentError& err) {
+            if (file.edits.space == file.mesh.space) throw;
+            throw InputError(args->input + ": " + err.what() + ": the file's edits are in " +
+                             to_string(file.edits.space) + " but the mesh's \"color_space\" is " +
+                             to_string(file.mesh.space) + "; make the two agree (or remove the other "
+                             "colour offsets) before adding colour edits");
+          }
         }
         write_mesh_with_edits(eval.control(), eval.edits(), args->output);
         if (!args->quiet) {

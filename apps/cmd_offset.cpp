@@ -4,10 +4,16 @@
 // Control meshes from curves (dissertation chapter 4; docs/drawing.md).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
+#include <sstream>
 
 #include "apps/command.h"
+#include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "offset/drawing.h"
 #include "offset/offset.h"
@@ -25,6 +31,85 @@ struct OffsetArgs {
   double pixel = 0;
 };
 
+/// Most pixels --raster may use (the dense distance field takes ~16 bytes a
+/// pixel plus labels: 2^26 pixels is about 1 GiB). Beyond it the run is
+/// refused with the estimate before anything is allocated.
+constexpr double kMaxRasterPixels = 67108864.0;
+/// --raster needs at least this many pixels along the domain diagonal.
+constexpr double kMinRasterPixelsAcross = 16.0;
+
+std::string num(double d) {
+  std::ostringstream os;
+  os << d;
+  return os.str();
+}
+
+/// The domain offset::make_control_meshes() works in (the given one, else the
+/// control points' and barriers' box grown as in offset.cpp).
+Box2 working_domain(const offset::Drawing& d) {
+  if (!d.domain.empty()) return d.domain;
+  Box2 box;
+  double max_extent = 0;
+  for (const auto& dc : d.curves) {
+    for (Vec2 p : dc.curve.points) box.add(p);
+    for (int s = 0; s < 2; ++s)
+      for (const auto& a : dc.attributes[s])
+        if (std::isfinite(a.extent)) max_extent = std::max(max_extent, a.extent);
+  }
+  for (const auto& line : d.barriers)
+    for (Vec2 p : line) box.add(p);
+  for (const auto& [a, b] : d.mask_segments) {
+    box.add(a);
+    box.add(b);
+  }
+  const double diag = std::hypot(box.x1 - box.x0, box.y1 - box.y0);
+  const double grow = std::max({diag * 0.25, max_extent * 1.05, 1.0});
+  return {box.x0 - grow, box.y0 - grow, box.x1 + grow, box.y1 + grow};
+}
+
+/// Refuses a raster that would be absurdly large or too coarse to resolve
+/// anything (usage: the pixel size is an option), with the estimate.
+void check_raster_size(const offset::Drawing& d, double pixel, const std::string& file) {
+  const Box2 dom = working_domain(d);
+  const double w = dom.x1 - dom.x0, h = dom.y1 - dom.y0, diag = std::hypot(w, h);
+  if (!std::isfinite(diag) || !(diag > 0)) return;  // read_drawing's checks (and offset's) report these
+  const double p = pixel > 0 ? pixel : diag / 1024.0;
+  const double cols = std::ceil(w / p) + 1, rows = std::ceil(h / p) + 1, pixels = cols * rows;
+  const std::string dom_text = "[" + num(dom.x0) + ", " + num(dom.y0) + ", " + num(dom.x1) + ", " + num(dom.y1) + "]";
+  if (pixels > kMaxRasterPixels) {
+    const double min_pixel = std::sqrt(w * h / kMaxRasterPixels) * 1.01;
+    throw ArgumentError("--raster --pixel " + num(p) + ": " + file + "'s domain " + dom_text + " would need a " +
+                        num(cols) + " x " + num(rows) + " raster (" + num(pixels) + " pixels, about " +
+                        num(std::round(pixels * 16 / (1024.0 * 1024.0))) + " MiB); at most " +
+                        num(kMaxRasterPixels) + " pixels: use --pixel " + num(min_pixel) +
+                        " or larger, or --exact");
+  }
+  if (p > diag / kMinRasterPixelsAcross)
+    throw ArgumentError("--raster --pixel " + num(p) + ": coarser than " + file + "'s domain " + dom_text +
+                        " can use (diagonal " + num(diag) + "); use --pixel " + num(diag / kMinRasterPixelsAcross) +
+                        " or smaller");
+}
+
+CLI::Validator finite_number(double min, bool inclusive, double max = HUGE_VAL) {
+  return CLI::Validator(
+      [min, inclusive, max](std::string& text) -> std::string {
+        double v = 0;
+        size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size() || !std::isfinite(v))
+          return "'" + text + "' is not a finite number";
+        if (inclusive ? v < min : v <= min)
+          return "'" + text + "' must be " + (inclusive ? ">= " : "> ") + num(min);
+        if (v > max) return "'" + text + "' must be <= " + num(max);
+        return {};
+      },
+      inclusive ? "NUMBER >= " + num(min) : "NUMBER > " + num(min));
+}
+
 bool has_suffix(const std::string& s, const std::string& t) {
   return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
 }
@@ -38,14 +123,14 @@ CommandRegistration reg{{
       sub.add_option("--solution", a->solution, "1: Voronoi of curve pieces with rays; 2: particles on the distance surface")
           ->check(CLI::IsMember({1, 2}));
       sub.add_option("--threshold", a->threshold, "Solution 1, step 3: max difference T of neighbouring extents")
-          ->check(CLI::NonNegativeNumber);
+          ->check(finite_number(0, true));
       sub.add_option("--max-angle", a->max_angle, "high-curvature threshold in degrees (>= 180: off)")
-          ->check(CLI::Range(1.0, 360.0));
+          ->check(finite_number(1, true, 360));
       auto* raster = sub.add_flag("--raster", a->raster, "use the discrete distance transform (Appendix A.1 / A.2.1)");
       auto* exact = sub.add_flag("--exact", a->exact, "use the exact Voronoi diagram (default; Appendix A.2.2)");
       raster->excludes(exact);
       sub.add_option("--pixel", a->pixel, "--raster: pixel size (default: domain diagonal / 1024)")
-          ->check(CLI::PositiveNumber);
+          ->check(finite_number(0, false));
       sub.add_flag("--fix-folds", a->fix_folds, "Solution 2: shrink the extents where the meshes fold");
       sub.add_flag("--no-merge", a->no_merge, "keep the meshes of curves meeting at junctions apart");
       sub.add_flag("--strict", a->strict, "exit 1 if the final meshes violate Condition 1 or 2");
@@ -56,8 +141,26 @@ CommandRegistration reg{{
         if (!has_suffix(a->output, ".obj") && !has_suffix(a->output, ".ply") && !has_suffix(a->output, ".json"))
           throw ArgumentError("-o " + a->output + ": use *.obj, *.ply or *.gmesh.json");
         if (a->threshold >= 0 && a->solution != 1) warn("--threshold applies to --solution 1 only; ignored");
-        if (!std::filesystem::exists(a->input)) throw IoError(a->input + ": no such file");
+        check_output_path(a->output, "-o");
+        if (!a->svg.empty()) check_output_path(a->svg, "--svg");
+        if (!a->svg.empty() && same_file(a->svg, a->output))
+          throw ArgumentError("--svg " + a->svg + ": the same file as -o; the SVG would overwrite the meshes");
+        if (same_file(a->input, a->output) || (!a->svg.empty() && same_file(a->input, a->svg)))
+          throw ArgumentError("-o " + a->output + ": would overwrite the drawing " + a->input +
+                              "; write the meshes to another file");
+        std::error_code ec;
+        if (!std::filesystem::exists(a->input, ec)) throw IoError(a->input + ": no such file");
+        if (std::filesystem::is_directory(a->input, ec))
+          throw IoError(a->input + ": is a directory, expected a drawing (*.json)");
+        {
+          // A repeated key would silently keep only its last value.
+          std::ifstream in(a->input, std::ios::binary);
+          const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+          check_duplicate_keys(text, a->input);
+        }
         const offset::Drawing drawing = offset::read_drawing(a->input);
+        if (a->raster) check_raster_size(drawing, a->pixel, a->input);
+        else if (a->pixel > 0) warn("--pixel applies to --raster only; ignored");
         offset::OffsetOptions o;
         o.solution = a->solution;
         o.raster = a->raster;

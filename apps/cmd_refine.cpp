@@ -37,6 +37,10 @@ CommandRegistration reg{{
         const FileFormat out_format = format_from_path(args->output);
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
+        check_output_path(args->output, "-o");
+        if (same_file(args->input, args->output))
+          throw ArgumentError("-o " + args->output + ": is the input; refine would replace the control mesh (and "
+                              "its edits) with the refined mesh. Write to another file");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         Mesh& control = file.mesh;
         RefineOptions options = refine_options(args->refine, control);

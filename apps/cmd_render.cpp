@@ -64,6 +64,7 @@ CommandRegistration reg{{
         std::string ext = std::filesystem::path(args->output).extension().string();
         for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         if (ext != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
+        check_output_path(args->output, "-o");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         Mesh& mesh = file.mesh;
         const RefineOptions refine = refine_options(args->refine, mesh);
@@ -89,7 +90,21 @@ CommandRegistration reg{{
           RefineOptions with_edits = refine;
           with_edits.levels = std::max(plan.levels, file.edits.max_level());
           with_edits.limit = true;
-          const RefinedMesh refined = refine_with_edits(mesh, file.edits, with_edits, &warnings);
+          const auto& [deepest, unused] = *file.edits.vertices.rbegin();
+          const std::string culprit = args->input + ": the edit of level " + std::to_string(deepest.first) +
+                                      " vertex " + std::to_string(deepest.second);
+          const bool edits_deeper = file.edits.max_level() > plan.levels;
+          if (edits_deeper && file.edits.max_level() > kMaxLevels)
+            throw InputError(culprit + " lies deeper than level " + std::to_string(kMaxLevels) +
+                             ", the deepest surf2d refines; remove it from \"edits\"");
+          RefinedMesh refined;
+          try {
+            refined = refine_with_edits(mesh, file.edits, with_edits, &warnings);
+          } catch (const ArgumentError& e) {
+            if (!edits_deeper) throw;
+            throw InputError(culprit + " needs " + std::to_string(with_edits.levels) + " refinement levels: " +
+                             e.what() + " (remove the deepest edits from \"edits\")");
+          }
           image = render_refined(refined, plan.view, plan.width, plan.height, options.serial, options.threads,
                                  &warnings);
         }

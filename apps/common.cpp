@@ -1,5 +1,8 @@
 #include "apps/common.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -31,6 +34,39 @@ std::vector<double> parse_numbers(const std::string& text, size_t count, const s
   }
   if (v.size() != count) throw ArgumentError(option + ": expected " + shape + ", got '" + text + "'");
   return v;
+}
+
+void check_output_path(const std::string& path, const std::string& option) {
+  const std::string what = option + " " + path;
+  if (path.empty()) throw IoError(option + ": the output file name is empty");
+  const std::filesystem::path p(path);
+  if (!p.has_filename())
+    throw IoError(what + ": names a directory, not a file; give a file name");
+  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  struct stat st{};
+  if (::stat(dir.c_str(), &st) != 0)
+    throw IoError(what + ": the directory '" + dir.string() + "' does not exist; create it first");
+  if (!S_ISDIR(st.st_mode)) throw IoError(what + ": '" + dir.string() + "' is not a directory");
+  if ((st.st_mode & 0222) == 0 || ::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw IoError(what + ": the directory '" + dir.string() +
+                  "' is not writable; write to another directory or change its permissions");
+  if (::stat(p.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw IoError(what + ": is a directory; give a file name");
+    if ((st.st_mode & 0222) == 0 || ::access(p.c_str(), W_OK) != 0)
+      throw IoError(what + ": the existing file is read-only and is left untouched; write elsewhere or "
+                    "make it writable");
+  }
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec))
+    return std::filesystem::equivalent(a, b, ec);
+  const auto ca = std::filesystem::weakly_canonical(a, ec);
+  if (ec) return a == b;
+  const auto cb = std::filesystem::weakly_canonical(b, ec);
+  if (ec) return a == b;
+  return ca == cb;
 }
 
 MeshWithEdits load_mesh_with_edits(const std::string& path) {

@@ -16,6 +16,9 @@ class App;
 
 namespace surf2d::app {
 
+/// The deepest refinement level any command refines to (--levels, --level).
+inline constexpr int kMaxLevels = 12;
+
 /// The mesh and its multi-resolution edits (docs/edits.md), with warnings
 /// printed to stderr (prefixed by the file name). A missing file is bad input:
 /// throws IoError naming it.
@@ -23,6 +26,17 @@ MeshWithEdits load_mesh_with_edits(const std::string& path);
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.
 Mesh load_mesh(const std::string& path, const std::string& command);
+
+/// Checks, before any work, that `path` can be written by an atomic save
+/// (temporary file in the same directory + rename): its directory exists, is
+/// a directory and is writable, and `path` is not a directory and, when it
+/// exists, not read-only (no write permission, or no write bit at all, even
+/// for root: a read-only file is never replaced). Throws IoError (exit 1)
+/// naming `option`, the path and what to do.
+void check_output_path(const std::string& path, const std::string& option);
+
+/// True when `a` and `b` name the same file (also through "./", "..", links).
+bool same_file(const std::string& a, const std::string& b);
 
 /// "a,b,c" -> exactly `count` finite numbers; ArgumentError (usage, exit 2)
 /// naming `option` and the expected `shape` (e.g. "dx,dy") otherwise.

@@ -10,7 +10,7 @@ void add_refine_options(CLI::App& sub, RefineArgs& args, bool with_limit) {
   CLI::Option* levels = sub.add_option("--levels,-l", args.levels,
                                        args.levels >= 0 ? "refinement steps (level 1 is the scheme's initial step)"
                                                         : "refinement steps (default: enough for ~2-pixel refined edges, 3 to 8)");
-  levels->check(CLI::Range(0, 12));
+  levels->check(CLI::Range(0, kMaxLevels));
   if (args.levels >= 0) levels->capture_default_str();
   sub.add_option("--scheme", args.scheme, "initial subdivision step: ternary (dissertation §6.3.1), binary (§6.3.2) or catmull-clark")
       ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}))

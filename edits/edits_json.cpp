@@ -43,6 +43,13 @@ struct Reader {
       fail(where, "index " + j.dump() + " out of range (must be 0 .. 2^31-1)");
     return static_cast<int>(j.get<long long>());
   }
+  double bounded(const json& j, const std::string& where, double limit, const char* what) const {
+    const double v = number(j, where);
+    if (std::fabs(v) > limit)
+      fail(where, std::string(what) + " " + j.dump() + " is absurd (its magnitude must be at most " +
+                      (std::ostringstream() << limit).str() + ")");
+    return v;
+  }
   std::array<double, 3> triple(const json& j, const std::string& where) const {
     if (!j.is_array() || j.size() != 3) fail(where, "expected an array of three numbers");
     return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
@@ -157,13 +164,18 @@ Edits edits_from_json(const json& j, const std::string& file) {
     if (v.contains("move")) {
       const json& m = v["move"];
       if (!m.is_array() || m.size() != 2) r.fail(where + ".move", "expected [dx, dy]");
-      e.move = {r.number(m[0], where + ".move[0]"), r.number(m[1], where + ".move[1]")};
+      e.move = {r.bounded(m[0], where + ".move[0]", kMaxEditMove, "move"),
+                r.bounded(m[1], where + ".move[1]", kMaxEditMove, "move")};
     }
     if (v.contains("color_offset") && v.contains("pin"))
       r.fail(where, "has both \"color_offset\" and \"pin\"; a vertex's colour is either offset or pinned");
     if (v.contains("color_offset")) {
       e.color_mode = ColorEditMode::Offset;
-      e.color_offset = r.triple(v["color_offset"], where + ".color_offset");
+      const json& c = v["color_offset"];
+      if (!c.is_array() || c.size() != 3) r.fail(where + ".color_offset", "expected an array of three numbers");
+      for (int k = 0; k < 3; ++k)
+        e.color_offset[k] = r.bounded(c[k], where + ".color_offset[" + std::to_string(k) + "]",
+                                      kMaxEditColorOffset, "colour offset");
     }
     if (v.contains("pin")) {
       e.color_mode = ColorEditMode::Pin;

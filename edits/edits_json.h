@@ -16,13 +16,21 @@
 
 namespace surf2d {
 
+/// Largest |dx|, |dy| of a move edit (beyond it doubles have no sub-unit
+/// precision and the stencils can overflow): larger values are bad input.
+inline constexpr double kMaxEditMove = 1e15;
+/// Largest |component| of a colour offset (any working space; Lab spans ~100):
+/// larger values are bad input (they would overflow the colour conversions).
+inline constexpr double kMaxEditColorOffset = 1e6;
+
 /// Edits -> the JSON object above.
 nlohmann::json edits_to_json(const Edits& edits);
 
 /// The JSON object above -> Edits. Throws ParseError naming `file` and the
 /// element ("edits.vertices[3].level: ...") for unknown keys, wrong types,
 /// negative or non-integer levels/indices, non-finite numbers, colours outside
-/// [0,1], an edit with both "color_offset" and "pin", and duplicate targets.
+/// [0,1], |move| > kMaxEditMove, |colour offset| > kMaxEditColorOffset, an
+/// edit with both "color_offset" and "pin", and duplicate targets.
 Edits edits_from_json(const nlohmann::json& j, const std::string& file = "edits");
 
 /// The text written into files: like edits_to_json(...).dump() but one record

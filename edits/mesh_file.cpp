@@ -1,6 +1,7 @@
 #include "edits/mesh_file.h"
 
 #include <fstream>
+#include <set>
 #include <iterator>
 #include <sstream>
 
@@ -22,12 +23,88 @@ std::string read_bytes(const std::filesystem::path& path) {
   return bytes;
 }
 
+// A SAX pass that rejects a key repeated within one JSON object (nlohmann's
+// DOM would keep only the last value: a silently different mesh or edit).
+class DuplicateKeyCheck : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  explicit DuplicateKeyCheck(const std::string& file) : file_(file) {}
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    stack_.push_back({true, {}, {}, 0});
+    return true;
+  }
+  bool key(string_t& k) override {
+    Frame& top = stack_.back();
+    if (!top.keys.insert(k).second) {
+      std::string where;
+      for (size_t i = 0; i + 1 < stack_.size(); ++i) where += selector(stack_[i], where.empty());
+      if (!where.empty()) where += '.';
+      where += k;
+      throw ParseError(file_, 0, where + ": duplicate key \"" + k +
+                                     "\" (JSON readers would silently keep only one of the values); remove one");
+    }
+    top.key = k;
+    return true;
+  }
+  bool end_object() override { return end(); }
+  bool start_array(std::size_t) override {
+    stack_.push_back({false, {}, {}, 0});
+    return true;
+  }
+  bool end_array() override { return end(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;  // the DOM parse reports syntax errors with their position
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;  // object: the current key
+    size_t index;     // array: the current element
+  };
+  static std::string selector(const Frame& f, bool first) {
+    std::string s;
+    if (!f.object) {
+      s.push_back('[');
+      s.append(std::to_string(f.index));
+      s.push_back(']');
+    } else {
+      if (!first) s.push_back('.');
+      s.append(f.key);
+    }
+    return s;
+  }
+  bool value() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+  bool end() {
+    stack_.pop_back();
+    return value();
+  }
+  std::string file_;
+  std::vector<Frame> stack_;
+};
+
 }  // namespace
+
+void check_duplicate_keys(const std::string& json_text, const std::string& file) {
+  DuplicateKeyCheck duplicates(file);
+  nlohmann::json::sax_parse(json_text, &duplicates, nlohmann::json::input_format_t::json, /*strict=*/true);
+}
 
 MeshWithEdits read_mesh_with_edits(const std::filesystem::path& path, Warnings* warnings) {
   const FileFormat format = format_from_path(path);
   if (format != FileFormat::Json) return {read_mesh(path, warnings), Edits{}};
   const std::string bytes = read_bytes(path);
+  check_duplicate_keys(bytes, path.string());
   nlohmann::json root = nlohmann::json::parse(bytes, nullptr, /*allow_exceptions=*/false);
   if (root.is_discarded() || !root.is_object() || !root.contains("edits"))
     return {read_mesh(path, warnings), Edits{}};  // halfedge reports any syntax error itself

@@ -15,6 +15,12 @@ struct MeshWithEdits {
   Edits edits;
 };
 
+/// Throws ParseError naming `file` and the JSON path ("edits.vertices[0].level:
+/// duplicate key ...") when an object of `json_text` repeats a key (JSON
+/// readers keep one value silently). Syntax errors are left to the real
+/// parser. O(text). read_mesh_with_edits() applies it to every JSON file.
+void check_duplicate_keys(const std::string& json_text, const std::string& file);
+
 /// read_mesh() (validated) plus the file's "edits". Errors in the edits throw
 /// ParseError naming the file and the element. If validation renumbered the
 /// vertices (unused vertices dropped) while the file has edits, throws
