@@ -96,12 +96,12 @@ void EditEvaluator::check_edits() {
     std::string why;
     if (level > options_.levels)
       why = "deeper than the evaluated levels 0.." + std::to_string(options_.levels) + "; not applied";
-    else if (vertex >= refiner_->num_vertices(level))
-      why = "no such vertex (level " + std::to_string(level) + " has " +
-            std::to_string(refiner_->num_vertices(level)) + " vertices; the topology changed?); not applied";
     else if (level >= 1 && edits_.scheme != options_.scheme)
       why = "numbered for the " + to_string(edits_.scheme) + " scheme, evaluated with " +
             to_string(options_.scheme) + "; not applied";
+    else if (vertex >= refiner_->num_vertices(level))
+      why = "no such vertex (level " + std::to_string(level) + " has " +
+            std::to_string(refiner_->num_vertices(level)) + " vertices; the topology changed?); not applied";
     else if (e.color_mode == ColorEditMode::Offset && edits_.space != control_.space)
       why = "colour offset given in " + to_string(edits_.space) + ", working space is " + to_string(control_.space) +
             "; not applied";

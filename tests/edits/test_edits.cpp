@@ -174,6 +174,25 @@ TEST(Edits, StaleTargetsAreReportedNotDropped) {
   EXPECT_THROW(eval.set_edit(4, 0, a), ArgumentError);
 }
 
+TEST(Edits, AnotherSchemesNumberingIsNamedBeforeTheVertexRange) {
+  // A ternary level-1 vertex id that catmull-clark's level 1 does not have:
+  // the report names the scheme, the cause, not a missing vertex.
+  Mesh m = example("grid.gmesh.json");
+  RefineOptions ternary = opts(2), cc = opts(2);
+  cc.scheme = Scheme::CatmullClark;
+  const int ternary_v1 = EditEvaluator(m, {}, ternary).topology(1).num_vertices;
+  const int cc_v1 = EditEvaluator(m, {}, cc).topology(1).num_vertices;
+  ASSERT_GT(ternary_v1, cc_v1);
+  Edits e;
+  e.scheme = Scheme::Ternary;
+  VertexEdit a;
+  a.move = {0.5, 0};
+  e.set(1, ternary_v1 - 1, a);
+  EditEvaluator eval(m, e, cc);
+  ASSERT_EQ(eval.problems().size(), 1u);
+  EXPECT_NE(eval.problems()[0].find("numbered for the ternary scheme"), std::string::npos) << eval.problems()[0];
+}
+
 TEST(Edits, NoEditsEqualsRefine) {
   for (const char* name : {"grid.gmesh.json", "star.gmesh.json", "mixed.gmesh.json"}) {
     Mesh m = example(name);
