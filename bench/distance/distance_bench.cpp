@@ -12,7 +12,8 @@
 //     kBoostScale (1024) and rounded; the rounded segments still do not cross
 //     (the curves are well separated), so both build the diagram of the same
 //     configuration up to 1/1024 px. Time per 1k segments.
-// Times are medians of repeated runs (wall clock).
+// Times are medians of repeated runs (wall clock). Options: --edt-only,
+// --dump FILE, --repeat N (see main).
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
@@ -20,9 +21,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <functional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "distance/distance_field.h"
@@ -127,12 +130,51 @@ std::vector<Segment> blobs(double size, int cells, int samples, unsigned seed) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // --edt-only: only our EDT rows (no OpenCV, no Voronoi); --dump FILE: write
+  // the serial EDT's labels and distances (raw int32 then float arrays) to
+  // FILE first (then the segments as x0 y0 x1 y1 doubles), for bit-for-bit
+  // comparisons between builds; --repeat N: only N serial transforms into one
+  // field (a fixed amount of work, for `perf stat` cycle counts under load).
+  bool edt_only = false;
+  int repeat = 0;
+  const char* dump = nullptr;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--edt-only") {
+      edt_only = true;
+    } else if (arg == "--repeat" && a + 1 < argc) {
+      repeat = std::atoi(argv[++a]);
+    } else if (arg == "--dump" && a + 1 < argc) {
+      dump = argv[++a];
+    } else {
+      std::printf("usage: %s [--edt-only] [--dump FILE] [--repeat N]\n", argv[0]);
+      return arg == "--help" ? 0 : 2;
+    }
+  }
   const int W = 1024, H = 1024;
   const std::vector<Segment> segs = blobs(W, 8, 256, 1);
   const Grid grid{{0, 0}, 1.0, W, H};
   const double npx = double(W) * H;
   std::printf("surf2d_bench_distance\n");
+  if (repeat > 0) {
+    DistanceField keep;
+    for (int r = 0; r < repeat; ++r) distance_transform_into(keep, grid, segs, {1.5, false});
+    std::printf("%d serial transforms\n", repeat);
+    return 0;
+  }
+  if (dump) {
+    const DistanceField f = distance_transform(grid, segs, {1.5, false});
+    std::FILE* out = std::fopen(dump, "wb");
+    if (!out) { std::printf("cannot write %s\n", dump); return 1; }
+    std::fwrite(f.labels().data(), sizeof(std::int32_t), f.labels().size(), out);
+    std::fwrite(f.distances().data(), sizeof(float), f.distances().size(), out);
+    for (const Segment& sg : segs) {
+      const double c[4] = {sg.a.x, sg.a.y, sg.b.x, sg.b.y};
+      std::fwrite(c, sizeof(double), 4, out);
+    }
+    std::fclose(out);
+  }
   std::printf("EDT: %d x %d raster, %zu segments (64 closed curves)\n", W, H, segs.size());
 
   // "fresh": distance_transform returns new arrays (allocation and first-touch
@@ -166,6 +208,7 @@ int main() {
                 "   reuse %6.2f ms %6.2f ns/px (cpu %6.2f)\n", t * 1e3, t / npx * 1e9, cf / npx * 1e9, tr * 1e3,
                 tr / npx * 1e9, g_last_cpu / npx * 1e9);
   }
+  if (edt_only) return 0;
 #ifdef SURF2D_BENCH_HAVE_OPENCV
   {
     cv::Mat img(H, W, CV_8UC1, cv::Scalar(255));
