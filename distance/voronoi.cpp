@@ -107,6 +107,29 @@ struct VoronoiDiagram::Impl {
   std::vector<Box2> edge_box;
   std::vector<VoronoiVertex> vertices;
   std::vector<std::vector<int>> boundary;
+  // Start vertices for nearest_neighbor's walk (which otherwise starts at an
+  // arbitrary vertex, O(n) steps on long curves): per cell of a uniform grid
+  // over the end points, the point site of a nearby end point.
+  Box2 hint_box;
+  double hint_cell = 1;
+  int hint_w = 0, hint_h = 0;
+  std::vector<SDG::Vertex_handle> hints;
+  void build_hints();
+  // Uniform grid of segment ids over the segments' bounding box, for exact
+  // nearest distances without the SDG walk (whose exact predicates are slow
+  // on points equidistant from several sites).
+  Box2 seg_box;
+  double seg_cell = 1;
+  int seg_w = 0, seg_h = 0;
+  std::vector<std::vector<int>> seg_grid;
+  void build_segment_grid();
+  double nearest_distance(Vec2 p) const;
+  SDG::Vertex_handle hint(Vec2 p) const {
+    if (hints.empty()) return SDG::Vertex_handle();
+    const int x = static_cast<int>(std::clamp(std::floor((p.x - hint_box.x0) / hint_cell), 0.0, double(hint_w - 1)));
+    const int y = static_cast<int>(std::clamp(std::floor((p.y - hint_box.y0) / hint_cell), 0.0, double(hint_h - 1)));
+    return hints[static_cast<std::size_t>(y) * hint_w + x];
+  }
 
   int site_of(SDG::Vertex_handle v) {
     auto it = site_of_vertex.find(&*v);
@@ -292,6 +315,8 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
       idx.emplace_back(std::size_t(a), std::size_t(b));
   }
   m.sdg.insert_segments(pts, idx.begin(), idx.end());
+  m.build_hints();
+  m.build_segment_grid();
 
   // Vertices: one per finite face.
   std::unordered_map<const void*, int> face_id;
@@ -354,6 +379,83 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
   }
 }
 
+void VoronoiDiagram::Impl::build_hints() {
+  std::vector<std::pair<Vec2, SDG::Vertex_handle>> vs;
+  for (auto v = sdg.finite_vertices_begin(); v != sdg.finite_vertices_end(); ++v)
+    if (v->site().is_point()) {
+      const Vec2 p = to_vec(v->site().point());
+      vs.push_back({p, v});
+      hint_box.add(p);
+    }
+  if (vs.empty()) return;
+  const double w = hint_box.x1 - hint_box.x0, h = hint_box.y1 - hint_box.y0;
+  // about one end point per cell, at most 1024 x 1024 cells
+  hint_cell = std::max({std::sqrt(std::max(w * h, 0.0) / double(vs.size())), std::max(w, h) / 1024.0, 1e-300});
+  if (!(hint_cell > 0) || !std::isfinite(hint_cell)) return;
+  hint_w = std::clamp(static_cast<int>(w / hint_cell) + 1, 1, 1025);
+  hint_h = std::clamp(static_cast<int>(h / hint_cell) + 1, 1, 1025);
+  hints.assign(static_cast<std::size_t>(hint_w) * hint_h, SDG::Vertex_handle());
+  std::vector<std::size_t> queue;
+  for (const auto& [p, v] : vs) {
+    const int x = std::clamp(static_cast<int>(std::floor((p.x - hint_box.x0) / hint_cell)), 0, hint_w - 1);
+    const int y = std::clamp(static_cast<int>(std::floor((p.y - hint_box.y0) / hint_cell)), 0, hint_h - 1);
+    const std::size_t c = static_cast<std::size_t>(y) * hint_w + x;
+    if (hints[c] == SDG::Vertex_handle()) hints[c] = v, queue.push_back(c);
+  }
+  // empty cells inherit a neighbour's hint (breadth first: a near one)
+  for (std::size_t k = 0; k < queue.size(); ++k) {
+    const int x = static_cast<int>(queue[k] % hint_w), y = static_cast<int>(queue[k] / hint_w);
+    const int nb[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+    for (const auto& n : nb) {
+      if (n[0] < 0 || n[1] < 0 || n[0] >= hint_w || n[1] >= hint_h) continue;
+      const std::size_t c = static_cast<std::size_t>(n[1]) * hint_w + n[0];
+      if (hints[c] == SDG::Vertex_handle()) hints[c] = hints[queue[k]], queue.push_back(c);
+    }
+  }
+}
+
+void VoronoiDiagram::Impl::build_segment_grid() {
+  for (const Segment& sg : segments) seg_box.add(sg.a), seg_box.add(sg.b);
+  if (segments.empty()) return;
+  const double w = seg_box.x1 - seg_box.x0, h = seg_box.y1 - seg_box.y0;
+  seg_cell = std::max({std::sqrt(std::max(w * h, 0.0) / double(segments.size())), std::max(w, h) / 1024.0, 1e-300});
+  if (!(seg_cell > 0) || !std::isfinite(seg_cell)) return;
+  seg_w = std::clamp(static_cast<int>(w / seg_cell) + 1, 1, 1025);
+  seg_h = std::clamp(static_cast<int>(h / seg_cell) + 1, 1, 1025);
+  seg_grid.assign(static_cast<std::size_t>(seg_w) * seg_h, {});
+  auto cx = [&](double x) { return static_cast<int>(std::clamp(std::floor((x - seg_box.x0) / seg_cell), 0.0, double(seg_w - 1))); };
+  auto cy = [&](double y) { return static_cast<int>(std::clamp(std::floor((y - seg_box.y0) / seg_cell), 0.0, double(seg_h - 1))); };
+  for (int i = 0; i < int(segments.size()); ++i) {
+    const Segment& sg = segments[i];
+    for (int y = cy(std::min(sg.a.y, sg.b.y)); y <= cy(std::max(sg.a.y, sg.b.y)); ++y)
+      for (int x = cx(std::min(sg.a.x, sg.b.x)); x <= cx(std::max(sg.a.x, sg.b.x)); ++x)
+        seg_grid[static_cast<std::size_t>(y) * seg_w + x].push_back(i);
+  }
+}
+
+double VoronoiDiagram::Impl::nearest_distance(Vec2 p) const {
+  const int x0 = static_cast<int>(std::clamp(std::floor((p.x - seg_box.x0) / seg_cell), 0.0, double(seg_w - 1)));
+  const int y0 = static_cast<int>(std::clamp(std::floor((p.y - seg_box.y0) / seg_cell), 0.0, double(seg_h - 1)));
+  double best = std::numeric_limits<double>::infinity();
+  for (int r = 0;; ++r) {
+    const int xa = x0 - r, xb = x0 + r, ya = y0 - r, yb = y0 + r;
+    for (int y = std::max(ya, 0); y <= std::min(yb, seg_h - 1); ++y)
+      for (int x = std::max(xa, 0); x <= std::min(xb, seg_w - 1); ++x) {
+        if (y != ya && y != yb && x != xa && x != xb) continue;  // ring r only
+        for (int i : seg_grid[static_cast<std::size_t>(y) * seg_w + x])
+          best = std::min(best, segment_distance(segments[i], p));
+      }
+    // every segment within `reach` of p lies in the cells of rings <= r
+    double reach = std::numeric_limits<double>::infinity();
+    if (xa > 0) reach = std::min(reach, p.x - (seg_box.x0 + xa * seg_cell));
+    if (xb < seg_w - 1) reach = std::min(reach, seg_box.x0 + (xb + 1) * seg_cell - p.x);
+    if (ya > 0) reach = std::min(reach, p.y - (seg_box.y0 + ya * seg_cell));
+    if (yb < seg_h - 1) reach = std::min(reach, seg_box.y0 + (yb + 1) * seg_cell - p.y);
+    if (best <= reach) return best;
+    if (xa <= 0 && ya <= 0 && xb >= seg_w - 1 && yb >= seg_h - 1) return best;
+  }
+}
+
 VoronoiDiagram::~VoronoiDiagram() = default;
 VoronoiDiagram::VoronoiDiagram(VoronoiDiagram&&) noexcept = default;
 VoronoiDiagram& VoronoiDiagram::operator=(VoronoiDiagram&&) noexcept = default;
@@ -382,7 +484,7 @@ int VoronoiDiagram::segment_piece(int s) const {
 int VoronoiDiagram::nearest_segment(Vec2 p) const {
   Impl& m = *impl_;
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw ArgumentError("VoronoiDiagram::nearest_segment: non-finite point");
-  const SDG::Vertex_handle v = m.sdg.nearest_neighbor(K::Point_2(p.x, p.y));
+  const SDG::Vertex_handle v = m.sdg.nearest_neighbor(K::Point_2(p.x, p.y), m.hint(p));
   const SDG::Site_2 st = v->site();
   if (st.is_segment()) {
     const Vec2 a = to_vec(st.source()), b = to_vec(st.target());
@@ -401,7 +503,11 @@ int VoronoiDiagram::nearest_segment(Vec2 p) const {
 
 int VoronoiDiagram::piece_at(Vec2 p) const { return impl_->seg_piece[nearest_segment(p)]; }
 
-double VoronoiDiagram::distance(Vec2 p) const { return segment_distance(impl_->segments[nearest_segment(p)], p); }
+double VoronoiDiagram::distance(Vec2 p) const {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw ArgumentError("VoronoiDiagram::distance: non-finite point");
+  if (impl_->seg_grid.empty()) return segment_distance(impl_->segments[nearest_segment(p)], p);
+  return impl_->nearest_distance(p);  // the same minimum, without the SDG walk
+}
 
 std::vector<std::vector<Vec2>> VoronoiDiagram::medial_axis() const {
   const Impl& m = *impl_;

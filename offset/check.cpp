@@ -1,5 +1,7 @@
 #include "offset/check.h"
 
+#include <cstdio>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -29,7 +31,9 @@ std::string CheckReport::describe(const std::vector<std::string>& names) const {
   std::ostringstream os;
   os.precision(8);
   for (const Problem& p : problems) {
-    const std::string where = " near (" + std::to_string(p.where.x) + ", " + std::to_string(p.where.y) + ")";
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " near (%g, %g)", p.where.x, p.where.y);
+    const std::string where = buf;
     switch (p.kind) {
       case ProblemKind::Overlap:
         os << "Condition 1: " << name(p.mesh_a) << " face " << p.face_a << " overlaps " << name(p.mesh_b) << " face "

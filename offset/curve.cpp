@@ -1,6 +1,7 @@
 #include "offset/curve.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -22,30 +23,30 @@ std::vector<double> clamped_knots(int count, int p) {
   return knots;
 }
 
-/// de Boor's algorithm: the point of the B-spline (degree p, knots, control
-/// points ctrl) at u.
-Vec2 de_boor(const std::vector<Vec2>& ctrl, const std::vector<double>& knots, int p, double u) {
-  const int n = static_cast<int>(ctrl.size());
-  // span k with knots[k] <= u < knots[k+1], p <= k <= n-1
-  int k = p;
-  while (k < n - 1 && u >= knots[k + 1]) ++k;
-  std::vector<Vec2> d(p + 1);
-  for (int j = 0; j <= p; ++j) d[j] = ctrl[j + k - p];
+/// de_boor() on accessors: ctrl(i) for i < n, knot(i); touches only the
+/// p + 1 control points of u's span (binary search for the span, the same
+/// span and the same arithmetic as de Boor's algorithm on the full
+/// vectors): O(log n + p^2).
+template <class C, class K>
+Vec2 de_boor_local(C&& ctrl, int n, K&& knot, int p, double u) {
+  // smallest k in [p, n-1] with k == n-1 or u < knot(k+1) (knots non-decreasing)
+  int lo = p, hi = std::max(p, n - 1);
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (u >= knot(mid + 1)) lo = mid + 1;
+    else hi = mid;
+  }
+  const int k = lo;
+  std::array<Vec2, 4> d;
+  for (int j = 0; j <= p; ++j) d[j] = ctrl(j + k - p);
   for (int r = 1; r <= p; ++r) {
     for (int j = p; j >= r; --j) {
-      const double denom = knots[j + 1 + k - r] - knots[j + k - p];
-      const double alpha = denom > 0 ? (u - knots[j + k - p]) / denom : 0.0;
+      const double denom = knot(j + 1 + k - r) - knot(j + k - p);
+      const double alpha = denom > 0 ? (u - knot(j + k - p)) / denom : 0.0;
       d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j];
     }
   }
   return d[p];
-}
-
-std::vector<Vec2> piece_points(const Curve& curve, const Piece& piece) {
-  const int n = static_cast<int>(curve.points.size());
-  std::vector<Vec2> ctrl(piece.count);
-  for (int j = 0; j < piece.count; ++j) ctrl[j] = curve.points[wrap(piece.first + j, n)];
-  return ctrl;
 }
 
 Vec2 rotate(Vec2 v, double angle) {
@@ -106,21 +107,23 @@ CurvePoint evaluate(const Curve& curve, const Piece& piece, double t) {
     r.derivative = static_cast<double>(n) * (d0 * p0 + d1 * p1 + d2 * p2 + d3 * p3);
     return r;
   }
-  const std::vector<Vec2> ctrl = piece_points(curve, piece);
+  // O(log count) per call: only the span's control points are touched
+  // (clamped_knots(count, p)[i] computed on the fly; same values)
   const int p = std::min(3, piece.count - 1);
-  const std::vector<double> knots = clamped_knots(piece.count, p);
-  const double L = knots.back();
+  const int interior = piece.count - p - 1;
+  auto knot = [&](int i) -> double { return i <= p ? 0.0 : i <= p + interior ? double(i - p) : double(interior + 1); };
+  auto ctrl = [&](int j) { return curve.points[wrap(piece.first + j, n)]; };
+  const double L = interior + 1;
   const double u = t * L;
   CurvePoint r;
-  r.position = de_boor(ctrl, knots, p, u);
+  r.position = de_boor_local(ctrl, piece.count, knot, p, u);
   // Derivative: a B-spline of degree p-1 on the trimmed knots.
-  std::vector<Vec2> dctrl(piece.count - 1);
-  for (int j = 0; j + 1 < piece.count; ++j) {
-    const double denom = knots[j + p + 1] - knots[j + 1];
-    dctrl[j] = denom > 0 ? (p / denom) * (ctrl[j + 1] - ctrl[j]) : Vec2{};
-  }
-  const std::vector<double> dknots(knots.begin() + 1, knots.end() - 1);
-  r.derivative = L * (p == 1 ? dctrl[0] : de_boor(dctrl, dknots, p - 1, u));
+  auto dctrl = [&](int j) {
+    const double denom = knot(j + p + 1) - knot(j + 1);
+    return denom > 0 ? (p / denom) * (ctrl(j + 1) - ctrl(j)) : Vec2{};
+  };
+  auto dknot = [&](int i) { return knot(i + 1); };
+  r.derivative = L * (p == 1 ? dctrl(0) : de_boor_local(dctrl, piece.count - 1, dknot, p - 1, u));
   return r;
 }
 

@@ -204,6 +204,8 @@ DrawingCurve parse_curve(const Reader& r, const json& jc, const std::string& pat
   return dc;
 }
 
+constexpr double kMaxMaskPixels = 16777216;  // 2^24
+
 /// Boundary edges of the set pixels of a raster mask.
 std::vector<std::pair<Vec2, Vec2>> mask_to_segments(const Reader& r, const json& jm, const std::string& path) {
   if (!jm.is_object()) r.fail(path, "expected an object {origin, pixel_size, rows}");
@@ -213,8 +215,21 @@ std::vector<std::pair<Vec2, Vec2>> mask_to_segments(const Reader& r, const json&
   if (!(s > 0)) r.fail(path + ".pixel_size", "must be > 0");
   if (!jm.contains("rows") || !jm["rows"].is_array()) r.fail(path + ".rows", "expected a list of strings");
   std::vector<std::string> rows;
-  for (size_t i = 0; i < jm["rows"].size(); ++i) {
-    rows.push_back(r.string(jm["rows"][i], path + ".rows[" + std::to_string(i) + "]"));
+  const json& jr = jm["rows"];
+  if (!jr.empty() && jr[0].is_string()) {
+    // bound the work before converting (every set pixel may give 4 segments)
+    const double pixels = static_cast<double>(jr.size()) * static_cast<double>(jr[0].get_ref<const std::string&>().size());
+    if (pixels > kMaxMaskPixels)
+      r.fail(path + ".rows", std::to_string(jr.size()) + " rows of " + std::to_string(jr[0].get_ref<const std::string&>().size()) +
+                                 " pixels are too many (at most " + std::to_string(static_cast<long>(kMaxMaskPixels)) +
+                                 "); use a coarser mask (larger pixel_size) or barrier polylines");
+  }
+  for (size_t i = 0; i < jr.size(); ++i) {
+    rows.push_back(r.string(jr[i], path + ".rows[" + std::to_string(i) + "]"));
+    if (rows.back().size() != rows.front().size())
+      r.fail(path + ".rows[" + std::to_string(i) + "]", "has " + std::to_string(rows.back().size()) + " pixels, rows[0] has " +
+                                                            std::to_string(rows.front().size()) +
+                                                            "; all rows must have the same length");
     for (char c : rows.back())
       if (c != '.' && c != '#' && c != '0' && c != '1')
         r.fail(path + ".rows[" + std::to_string(i) + "]", "use '#' or '1' for barrier pixels, '.' or '0' otherwise");
@@ -243,11 +258,70 @@ long line_of(const std::string& text, size_t byte) {
 
 }  // namespace
 
+namespace {
+
+/// Rejects a key repeated in one JSON object (nlohmann keeps only the last
+/// value), naming its JSON path. Runs as the parser's callback.
+class DuplicateKeys {
+ public:
+  explicit DuplicateKeys(const std::string& source) : source_(source) {}
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: {
+        std::string p = child();
+        stack_.push_back({true, {}, std::move(p), -1, {}});
+        break;
+      }
+      case json::parse_event_t::array_start: {
+        std::string p = child();
+        stack_.push_back({false, {}, std::move(p), -1, {}});
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!stack_.empty()) stack_.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        if (stack_.empty() || !parsed.is_string()) break;
+        Frame& f = stack_.back();
+        std::string k = parsed.get<std::string>();
+        if (!f.keys.insert(k).second)
+          throw ParseError(source_, 0, f.path + "." + k + ": duplicate key (JSON would keep only the last value); keep one");
+        f.key = std::move(k);
+        break;
+      }
+      case json::parse_event_t::value:
+        child();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string path;
+    int index;
+    std::string key;
+  };
+  std::string child() {
+    if (stack_.empty()) return "$";
+    Frame& f = stack_.back();
+    if (f.object) return f.path + "." + f.key;
+    return f.path + "[" + std::to_string(++f.index) + "]";
+  }
+  std::string source_;
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
 Drawing parse_drawing(const std::string& text, const std::string& source) {
   Reader r{source};
   json j;
   try {
-    j = json::parse(text);
+    j = json::parse(text, DuplicateKeys(source));
   } catch (const json::parse_error& e) {
     throw ParseError(source, line_of(text, e.byte > 0 ? e.byte - 1 : 0),
                      "not valid JSON: " + std::string(e.what()));
@@ -467,6 +541,91 @@ std::vector<Crossing> find_crossings(const Drawing& drawing, int limit) {
   return out;
 }
 
+namespace {
+
+/// The numeric range the construction's tolerances handle (docs/drawing.md,
+/// "Numeric range"): coordinates up to kMaxCoordinate in magnitude, a drawing
+/// (and domain) at least kMinSize across, a domain at most kMaxDomainRatio
+/// times the curves' size, coordinates at most kMaxOffsetRatio times the
+/// working scale away from the origin (else rounding swallows the geometry),
+/// and consecutive control points at least kMinSpacing times the scale apart.
+constexpr double kMaxCoordinate = 1e15;
+constexpr double kMinSize = 1e-6;
+constexpr double kMaxDomainRatio = 1e6;
+constexpr double kMaxOffsetRatio = 1e6;
+constexpr double kMinSpacing = 1e-8;
+
+double diagonal(const Box2& b) { return std::hypot(b.x1 - b.x0, b.y1 - b.y0); }
+
+void check_scale(const Drawing& drawing) {
+  const std::string& src = drawing.source;
+  auto point_path = [](size_t c, size_t i) {
+    return "$.curves[" + std::to_string(c) + "].points[" + std::to_string(i) + "]";
+  };
+  Box2 box;
+  double far = 0;  // largest coordinate magnitude
+  for (size_t c = 0; c < drawing.curves.size(); ++c)
+    for (size_t i = 0; i < drawing.curves[c].curve.points.size(); ++i) {
+      const Vec2 q = drawing.curves[c].curve.points[i];
+      if (std::abs(q.x) > kMaxCoordinate || std::abs(q.y) > kMaxCoordinate)
+        throw InputError(src + ": " + point_path(c, i) + ": " + fmt(q) + " is too far from the origin (|x|, |y| must be <= " +
+                         fmt(kMaxCoordinate) + "); translate or scale the drawing");
+      box.add(q);
+      far = std::max({far, std::abs(q.x), std::abs(q.y)});
+    }
+  for (size_t b = 0; b < drawing.barriers.size(); ++b)
+    for (size_t i = 0; i < drawing.barriers[b].size(); ++i) {
+      const Vec2 q = drawing.barriers[b][i];
+      if (std::abs(q.x) > kMaxCoordinate || std::abs(q.y) > kMaxCoordinate)
+        throw InputError(src + ": $.barriers[" + std::to_string(b) + "][" + std::to_string(i) + "]: " + fmt(q) +
+                         " is too far from the origin (|x|, |y| must be <= " + fmt(kMaxCoordinate) + ")");
+    }
+  for (const auto& [a, b] : drawing.mask_segments)
+    for (Vec2 q : {a, b})
+      if (std::abs(q.x) > kMaxCoordinate || std::abs(q.y) > kMaxCoordinate)
+        throw InputError(src + ": $.barrier_mask: pixel corner " + fmt(q) + " is too far from the origin (|x|, |y| must be <= " +
+                         fmt(kMaxCoordinate) + "); check origin and pixel_size");
+  const double size = diagonal(box);
+  if (!(size >= kMinSize))
+    throw InputError(src + ": $.curves: the control points span only " + fmt(size) + " (bounding-box diagonal); at least " +
+                     fmt(kMinSize) + " is needed for the tolerances: scale the drawing up");
+  double scale = size;
+  if (!drawing.domain.empty()) {
+    const Box2& d = drawing.domain;
+    const std::string dom = "[" + fmt(d.x0) + ", " + fmt(d.y0) + ", " + fmt(d.x1) + ", " + fmt(d.y1) + "]";
+    for (double v : {d.x0, d.y0, d.x1, d.y1})
+      if (std::abs(v) > kMaxCoordinate)
+        throw InputError(src + ": $.domain: " + dom + " reaches too far from the origin (|x|, |y| must be <= " +
+                         fmt(kMaxCoordinate) + ")");
+    const double dd = diagonal(d);
+    if (!(dd >= kMinSize))
+      throw InputError(src + ": $.domain: " + dom + " is only " + fmt(dd) + " across; at least " + fmt(kMinSize) +
+                       " is needed for the tolerances: scale the drawing up");
+    if (dd > kMaxDomainRatio * size)
+      throw InputError(src + ": $.domain: " + dom + " is " + fmt(dd / size) + " times the size of the curves (at most " +
+                       fmt(kMaxDomainRatio) + " is supported); give a smaller domain or omit it");
+    scale = std::max(scale, dd);
+    far = std::max({far, std::abs(d.x0), std::abs(d.y0), std::abs(d.x1), std::abs(d.y1)});
+  }
+  if (far > kMaxOffsetRatio * scale)
+    throw InputError(src + ": $.curves: the drawing is " + fmt(size) + " across but lies " + fmt(far) +
+                     " from the origin; rounding would swallow its geometry: translate it nearer the origin");
+  for (size_t c = 0; c < drawing.curves.size(); ++c) {
+    const Curve& cv = drawing.curves[c].curve;
+    const size_t n = cv.points.size();
+    for (size_t i = 0; i + 1 < n + (cv.closed ? 1 : 0); ++i) {
+      const size_t k = (i + 1) % n;
+      const double gap = norm(cv.points[k] - cv.points[i]);
+      if (gap < kMinSpacing * scale)
+        throw InputError(src + ": " + point_path(c, k) + ": lies only " + fmt(gap) + " from the previous control point " +
+                         fmt(cv.points[i]) + " (at least " + fmt(kMinSpacing) + " x the drawing's size " + fmt(scale) +
+                         " is needed); merge or move the points");
+    }
+  }
+}
+
+}  // namespace
+
 void validate_drawing(const Drawing& drawing) {
   const std::string& src = drawing.source;
   if (drawing.curves.empty()) throw InputError(src + ": the drawing is empty: give at least one curve");
@@ -487,6 +646,7 @@ void validate_drawing(const Drawing& drawing) {
         check_attributes(dc.attributes[s][i], cp + ".points[" + std::to_string(i) + "]." + side_name(Side(s)), src);
     }
   }
+  check_scale(drawing);
   if (!drawing.domain.empty())
     for (size_t c = 0; c < drawing.curves.size(); ++c)
       for (size_t i = 0; i < drawing.curves[c].curve.points.size(); ++i) {

@@ -62,6 +62,9 @@ Vec2 rotate(Vec2 v, double angle) {
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 double diag(const Box2& b) { return std::hypot(b.x1 - b.x0, b.y1 - b.y0); }
+/// Finite extents above this multiple of the curves' bounding-box diagonal
+/// do not grow the default domain (they act as "inf" there).
+constexpr double kHugeExtent = 1000;
 
 /// Parameter t >= 0 where origin + t dir leaves the box (dir unit).
 double box_exit(const Box2& b, Vec2 o, Vec2 d) {
@@ -103,6 +106,7 @@ class Mesher {
   void make_columns();
   int piece_of(Vec2 p) const;
   void trace(Col& c);
+  void trace_column(Col& c);
   double march(const Col& c, double max_t) const;
   double barrier_clip(Vec2 from, Vec2 to) const;
   std::vector<Vec2> uphill(const std::vector<Vec2>& path, double extent) const;
@@ -139,6 +143,16 @@ void Mesher::setup() {
     for (Vec2 p : line) box.add(p);
   }
   barriers_.insert(barriers_.end(), d_.mask_segments.begin(), d_.mask_segments.end());
+  // Extents far beyond the drawing's size act as "inf" (as far as possible)
+  // for the default domain, which would otherwise dwarf the curves and every
+  // tolerance relative to it (docs/drawing.md).
+  if (max_extent > kHugeExtent * diag(box)) {
+    max_extent = 0;
+    for (const DrawingCurve& dc : d_.curves)
+      for (int s = 0; s < 2; ++s)
+        for (const SideAttributes& a : dc.attributes[s])
+          if (std::isfinite(a.extent) && a.extent <= kHugeExtent * diag(box)) max_extent = std::max(max_extent, a.extent);
+  }
   if (!d_.domain.empty()) {
     domain_ = d_.domain;
   } else {
@@ -434,7 +448,22 @@ std::vector<Vec2> Mesher::uphill(const std::vector<Vec2>& path, double extent) c
   return out;
 }
 
+/// trace_column(), made total: a ray / particle that cannot start (its start
+/// lies on the domain edge, outside the raster, or on another curve within
+/// the first pixel) has no room, so its column degenerates to Q_i (a
+/// triangle fan there), with a warning naming the control point.
 void Mesher::trace(Col& c) {
+  try {
+    trace_column(c);
+  } catch (const ArgumentError& e) {
+    c.outer = c.q;
+    warnings_.push_back(d_.curves[c.curve].label(c.curve) + ".points[" + std::to_string(c.point) + "] (" +
+                        (c.side == 0 ? "left" : "right") + " side): no room to trace its column (" + e.what() +
+                        "); its extent is 0 there");
+  }
+}
+
+void Mesher::trace_column(Col& c) {
   if (!(c.e > 0)) {
     c.outer = c.q;
     return;
@@ -470,7 +499,12 @@ void Mesher::trace(Col& c) {
   } else if (o_.raster) {
     tr = distance::trace_discrete(*df_, c.q + (0.75 * pixel_) * c.dir, c.dir, to);
   } else {
-    tr = distance::trace_voronoi(*vd_, c.q + (1e-7 * scale_) * c.dir, c.dir, to);
+    const Vec2 start = c.q + (1e-7 * scale_) * c.dir;
+    if (!(start.x > domain_.x0 && start.x < domain_.x1 && start.y > domain_.y0 && start.y < domain_.y1)) {
+      c.outer = c.q;  // Q_i on the domain edge, N_i pointing out: case (i) at once
+      return;
+    }
+    tr = distance::trace_voronoi(*vd_, start, c.dir, to);
   }
   std::vector<Vec2> path = tr.path;
   if (path.empty()) path.push_back(c.q);
@@ -728,8 +762,12 @@ void Mesher::contain() {
   };
   // uniform grid; live obstacles (rays, outer edges) only shrink inside the
   // box of their columns, which is what is registered
-  const double cell = scale_ / 96.0;
+  // about one obstacle per cell (the cell size changes only the candidates
+  // found, never the answer), at most ~4096 cells per side
   const Box2 g = domain_;
+  const double area = std::max((g.x1 - g.x0) * (g.y1 - g.y0), 0.0);
+  const double cell = std::max(std::min(scale_ / 96.0, 2.0 * std::sqrt(area / std::max<double>(1.0, obs.size()))),
+                               scale_ / 4096.0);
   const int gw = static_cast<int>(std::ceil((g.x1 - g.x0) / cell)) + 1;
   const int gh = static_cast<int>(std::ceil((g.y1 - g.y0) / cell)) + 1;
   auto gx = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - g.x0) / cell)), 0, gw - 1); };
