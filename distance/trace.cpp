@@ -246,15 +246,12 @@ Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceO
   double hit_t = tmax;
   const double eps = 1e-12 * (1 + norm(Vec2{box.x1 - box.x0, box.y1 - box.y0}));
   const double zero_len = 1e-9 * (1 + norm(Vec2{box.x1 - box.x0, box.y1 - box.y0}));
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    if (!edges[e].medial) continue;
-    const auto& pl = edges[e].polyline;
-    for (std::size_t k = 0; k + 1 < pl.size(); ++k) {
-      const Vec2 p = pl[k], q = pl[k + 1], ed = q - p, w = p - start;
-      const double den = cross(d, ed);
-      if (den == 0) continue;
-      const double t = cross(w, ed) / den, u = cross(w, d) / den;
-      if (u >= 0 && u <= 1 && t > eps && t < hit_t) { hit_t = t; hit_edge = int(e); hit_seg = int(k); }
+  {
+    const VoronoiDiagram::MedialHit h = vd.first_medial_hit(start, d, eps, hit_t);
+    if (h.edge >= 0) {
+      hit_t = h.t;
+      hit_edge = h.edge;
+      hit_seg = h.segment;
     }
   }
   const Vec2 hit = start + hit_t * d;

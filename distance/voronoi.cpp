@@ -124,6 +124,13 @@ struct VoronoiDiagram::Impl {
   std::vector<std::vector<int>> seg_grid;
   void build_segment_grid();
   double nearest_distance(Vec2 p) const;
+  // Uniform grid of medial polyline segments (edge, segment index), for
+  // first_medial_hit().
+  Box2 med_box;
+  double med_cell = 1;
+  int med_w = 0, med_h = 0;
+  std::vector<std::vector<std::pair<int, int>>> med_grid;
+  void build_medial_grid();
   SDG::Vertex_handle hint(Vec2 p) const {
     if (hints.empty()) return SDG::Vertex_handle();
     const int x = static_cast<int>(std::clamp(std::floor((p.x - hint_box.x0) / hint_cell), 0.0, double(hint_w - 1)));
@@ -368,6 +375,7 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
   for (std::size_t k = 0; k < m.edges.size(); ++k)
     for (int end = 0; end < 2; ++end)
       if (m.edges[k].vertex[end] >= 0) m.vertices[m.edges[k].vertex[end]].edges.push_back(int(k));
+  m.build_medial_grid();
   // Piece-cell boundaries.
   m.boundary.assign(m.piece_ids.size(), {});
   for (std::size_t k = 0; k < m.edges.size(); ++k) {
@@ -454,6 +462,119 @@ double VoronoiDiagram::Impl::nearest_distance(Vec2 p) const {
     if (best <= reach) return best;
     if (xa <= 0 && ya <= 0 && xb >= seg_w - 1 && yb >= seg_h - 1) return best;
   }
+}
+
+void VoronoiDiagram::Impl::build_medial_grid() {
+  std::size_t n = 0;
+  for (const VoronoiEdge& e : edges) {
+    if (!e.medial) continue;
+    for (std::size_t k = 0; k + 1 < e.polyline.size(); ++k) {
+      const Vec2 a = e.polyline[k], b = e.polyline[k + 1];
+      if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) continue;
+      med_box.add(a), med_box.add(b);
+      ++n;
+    }
+  }
+  if (n == 0) return;
+  const double w = med_box.x1 - med_box.x0, h = med_box.y1 - med_box.y0;
+  // About one segment per cell, at most 1024 cells per side (a ray that hits
+  // nothing crosses at most ~2048 cells).
+  med_cell = std::max({std::sqrt(std::max(w * h, 0.0) / double(n)), std::max(w, h) / 1024.0, 1e-300});
+  if (!(med_cell > 0) || !std::isfinite(med_cell)) {
+    med_w = med_h = 0;
+    return;
+  }
+  med_w = std::clamp(static_cast<int>(w / med_cell) + 1, 1, 1025);
+  med_h = std::clamp(static_cast<int>(h / med_cell) + 1, 1, 1025);
+  med_grid.assign(static_cast<std::size_t>(med_w) * med_h, {});
+  // Boxes grown by a small margin, so a hit on a cell border is found from
+  // either side.
+  const double margin = 1e-7 * med_cell;
+  auto cx = [&](double x) { return static_cast<int>(std::clamp(std::floor((x - med_box.x0) / med_cell), 0.0, double(med_w - 1))); };
+  auto cy = [&](double y) { return static_cast<int>(std::clamp(std::floor((y - med_box.y0) / med_cell), 0.0, double(med_h - 1))); };
+  for (int e = 0; e < int(edges.size()); ++e) {
+    if (!edges[e].medial) continue;
+    const auto& pl = edges[e].polyline;
+    for (int k = 0; k + 1 < int(pl.size()); ++k) {
+      const Vec2 a = pl[k], b = pl[k + 1];
+      if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) continue;
+      for (int y = cy(std::min(a.y, b.y) - margin); y <= cy(std::max(a.y, b.y) + margin); ++y)
+        for (int x = cx(std::min(a.x, b.x) - margin); x <= cx(std::max(a.x, b.x) + margin); ++x)
+          med_grid[static_cast<std::size_t>(y) * med_w + x].emplace_back(e, k);
+    }
+  }
+}
+
+VoronoiDiagram::MedialHit VoronoiDiagram::first_medial_hit(Vec2 origin, Vec2 d, double min_t, double max_t) const {
+  const Impl& m = *impl_;
+  MedialHit best;
+  best.t = max_t;
+  auto test = [&](int e, int k) {
+    const auto& pl = m.edges[e].polyline;
+    const Vec2 p = pl[k], q = pl[k + 1], ed = q - p, w = p - origin;
+    const double den = cross(d, ed);
+    if (den == 0) return;
+    const double t = cross(w, ed) / den, u = cross(w, d) / den;
+    if (!(u >= 0 && u <= 1 && t > min_t)) return;
+    if (t < best.t || (t == best.t && best.edge >= 0 && std::pair{e, k} < std::pair{best.edge, best.segment})) {
+      best.t = t;
+      best.edge = e;
+      best.segment = k;
+    }
+  };
+  const bool finite_ray = std::isfinite(origin.x) && std::isfinite(origin.y) && std::isfinite(d.x) &&
+                          std::isfinite(d.y) && (d.x != 0 || d.y != 0);
+  if (m.med_w == 0 || !finite_ray) {
+    // No grid (no finite medial segment, or a degenerate query): test all.
+    for (int e = 0; e < int(m.edges.size()); ++e)
+      if (m.edges[e].medial)
+        for (int k = 0; k + 1 < int(m.edges[e].polyline.size()); ++k) test(e, k);
+    if (best.edge < 0) best.t = max_t;
+    return best;
+  }
+  // Clip the ray to the grid box (slabs), then walk its cells in order.
+  const Box2& B = m.med_box;
+  const double gx1 = B.x0 + m.med_w * m.med_cell, gy1 = B.y0 + m.med_h * m.med_cell;
+  double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+  auto slab = [&](double o, double dd, double lo, double hi) {
+    if (dd == 0) {
+      if (o < lo || o > hi) t1 = -1;
+      return;
+    }
+    double a = (lo - o) / dd, b = (hi - o) / dd;
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  };
+  slab(origin.x, d.x, B.x0, gx1);
+  slab(origin.y, d.y, B.y0, gy1);
+  if (!(t0 <= t1)) return best;
+  const Vec2 p0 = origin + t0 * d;
+  int ix = static_cast<int>(std::clamp(std::floor((p0.x - B.x0) / m.med_cell), 0.0, double(m.med_w - 1)));
+  int iy = static_cast<int>(std::clamp(std::floor((p0.y - B.y0) / m.med_cell), 0.0, double(m.med_h - 1)));
+  const int sx = d.x > 0 ? 1 : (d.x < 0 ? -1 : 0), sy = d.y > 0 ? 1 : (d.y < 0 ? -1 : 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  auto next_x = [&](int i) { return sx == 0 ? inf : (B.x0 + (sx > 0 ? i + 1 : i) * m.med_cell - origin.x) / d.x; };
+  auto next_y = [&](int j) { return sy == 0 ? inf : (B.y0 + (sy > 0 ? j + 1 : j) * m.med_cell - origin.y) / d.y; };
+  double tx = next_x(ix), ty = next_y(iy);
+  int extra = -1;  // cells still to visit after the stop test first held
+  for (;;) {
+    for (const auto& [e, k] : m.med_grid[static_cast<std::size_t>(iy) * m.med_w + ix]) test(e, k);
+    const double t_exit = std::min(tx, ty);
+    if (extra < 0 && best.edge >= 0 && best.t <= t_exit) extra = 1;  // one more cell for ties on the border
+    if (extra == 0 || t_exit > max_t || t_exit > t1) break;
+    if (extra > 0) --extra;
+    if (tx < ty) {
+      ix += sx;
+      tx = next_x(ix);
+    } else {
+      iy += sy;
+      ty = next_y(iy);
+    }
+    if (ix < 0 || iy < 0 || ix >= m.med_w || iy >= m.med_h) break;
+  }
+  if (best.edge < 0) best.t = max_t;
+  return best;
 }
 
 VoronoiDiagram::~VoronoiDiagram() = default;

@@ -109,6 +109,17 @@ class VoronoiDiagram {
   /// Edge indices of the boundary of the piece cell of dense piece `piece`.
   const std::vector<int>& piece_boundary(int piece) const;
 
+  /// First crossing of the ray origin + t dir (dir used as given) with a
+  /// medial edge's polyline segment: the smallest t with min_t < t < max_t,
+  /// ties to the lowest (edge, segment); edge = -1 when there is none. The
+  /// same arithmetic and tie rule as testing every medial segment in order,
+  /// through a uniform grid: expected O(cells crossed + segments in them).
+  struct MedialHit {
+    int edge = -1, segment = -1;
+    double t = 0;
+  };
+  MedialHit first_medial_hit(Vec2 origin, Vec2 dir, double min_t, double max_t) const;
+
   /// Solution 1, step 1: first t in (0, max_t] where the ray origin + t dir
   /// (dir normalised internally) leaves the piece cell of `piece` (crosses one
   /// of its boundary edges), hits one of the piece's own segments (t > 1e-9 *

@@ -181,3 +181,52 @@ TEST(Voronoi, BadInput) {
   EXPECT_THROW(vd.piece_id(5, 5), ArgumentError);
   EXPECT_THROW(vd.ray_exit(0, {0, 0}, {0, 0}, 1), ArgumentError);
 }
+
+TEST(Voronoi, FirstMedialHitEqualsTestingEveryMedialSegment) {
+  // The grid walk must give the brute-force answer exactly: same t, same
+  // (edge, segment), including rays that start on the curves, rays that miss,
+  // and rays along the grid's axes.
+  for (int shape = 0; shape < 3; ++shape) {
+    std::vector<Segment> segs = shape == 0 ? rectangle(true) : shape == 1 ? ellipse(60, 25, 400) : std::vector<Segment>{};
+    if (shape == 2) {  // a long zig-zag: a thin, wide grid
+      std::vector<Vec2> p;
+      for (int i = 0; i < 600; ++i) p.push_back({2.0 * i, (i % 2) * 3.0});
+      segs = polyline_segments(p, false, 0, 0);
+    }
+    const VoronoiDiagram vd(segs);
+    const auto& edges = vd.edges();
+    const Box2 box = vd.domain();
+    std::mt19937 rng(7 + shape);
+    std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1), ua(0, 2 * M_PI);
+    int hits = 0;
+    for (int r = 0; r < 3000; ++r) {
+      Vec2 o{ux(rng), uy(rng)};
+      if (r % 5 == 0) {  // on a curve
+        const Segment& s = segs[r % segs.size()];
+        o = s.a + 0.5 * (s.b - s.a);
+      }
+      const double a = r % 7 == 0 ? (r % 4) * M_PI / 2 : ua(rng);
+      const Vec2 d{std::cos(a), std::sin(a)};
+      const double min_t = 1e-9, max_t = r % 3 == 0 ? 5.0 : 1e6;
+      double bt = max_t;
+      int be = -1, bk = -1;
+      for (int e = 0; e < int(edges.size()); ++e) {
+        if (!edges[e].medial) continue;
+        const auto& pl = edges[e].polyline;
+        for (int k = 0; k + 1 < int(pl.size()); ++k) {
+          const Vec2 p = pl[k], q = pl[k + 1], ed = q - p, w = p - o;
+          const double den = cross(d, ed);
+          if (den == 0) continue;
+          const double t = cross(w, ed) / den, u = cross(w, d) / den;
+          if (u >= 0 && u <= 1 && t > min_t && t < bt) bt = t, be = e, bk = k;
+        }
+      }
+      const VoronoiDiagram::MedialHit h = vd.first_medial_hit(o, d, min_t, max_t);
+      ASSERT_EQ(h.edge, be) << "shape " << shape << " ray " << r;
+      ASSERT_EQ(h.segment, bk) << "shape " << shape << " ray " << r;
+      ASSERT_EQ(h.t, bt) << "shape " << shape << " ray " << r;
+      hits += be >= 0;
+    }
+    EXPECT_GT(hits, 100) << "shape " << shape;  // many rays do reach the medial axis
+  }
+}
