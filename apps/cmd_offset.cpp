@@ -93,15 +93,9 @@ void check_raster_size(const offset::Drawing& d, double pixel, const std::string
 CLI::Validator finite_number(double min, bool inclusive, double max = HUGE_VAL) {
   return CLI::Validator(
       [min, inclusive, max](std::string& text) -> std::string {
-        double v = 0;
-        size_t used = 0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != text.size() || !std::isfinite(v))
-          return "'" + text + "' is not a finite number";
+        const std::optional<double> parsed = parse_finite(text);
+        if (!parsed) return "'" + text + "' is not a finite number";
+        const double v = *parsed;
         if (inclusive ? v < min : v <= min)
           return "'" + text + "' must be " + (inclusive ? ">= " : "> ") + num(min);
         if (v > max) return "'" + text + "' must be <= " + num(max);

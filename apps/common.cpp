@@ -14,23 +14,28 @@
 
 namespace surf2d::app {
 
+std::optional<double> parse_finite(const std::string& text) {
+  size_t used = 0;
+  double d = 0;
+  try {
+    d = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  while (used < text.size() && std::isspace(static_cast<unsigned char>(text[used]))) ++used;
+  if (used == 0 || used != text.size() || !std::isfinite(d)) return std::nullopt;
+  return d;
+}
+
 std::vector<double> parse_numbers(const std::string& text, size_t count, const std::string& option,
                                   const std::string& shape) {
   std::vector<double> v;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    double d = 0;
-    try {
-      d = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(d))
-      throw ArgumentError(option + ": '" + item + "' is not a finite number (expected " + shape + ")");
-    v.push_back(d);
+    const std::optional<double> d = parse_finite(item);
+    if (!d) throw ArgumentError(option + ": '" + item + "' is not a finite number (expected " + shape + ")");
+    v.push_back(*d);
   }
   if (v.size() != count) throw ArgumentError(option + ": expected " + shape + ", got '" + text + "'");
   return v;

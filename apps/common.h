@@ -38,6 +38,10 @@ void check_output_path(const std::string& path, const std::string& option);
 /// True when `a` and `b` name the same file (also through "./", "..", links).
 bool same_file(const std::string& a, const std::string& b);
 
+/// `text` as a finite double (leading and trailing white space allowed, no
+/// other trailing characters); nullopt for anything else (NaN, inf, "1x").
+std::optional<double> parse_finite(const std::string& text);
+
 /// "a,b,c" -> exactly `count` finite numbers; ArgumentError (usage, exit 2)
 /// naming `option` and the expected `shape` (e.g. "dx,dy") otherwise.
 std::vector<double> parse_numbers(const std::string& text, size_t count, const std::string& option,

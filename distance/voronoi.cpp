@@ -85,6 +85,17 @@ double angle_between(Vec2 u, Vec2 v) {
   return std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0));
 }
 
+// Cell size and dimensions of a uniform grid over a w x h box holding about
+// n items: about one item per cell, at most 1024 cells a side. False when no
+// usable cell size exists (degenerate or non-finite box).
+bool size_grid(double w, double h, std::size_t n, double& cell, int& gw, int& gh) {
+  cell = std::max({std::sqrt(std::max(w * h, 0.0) / double(n)), std::max(w, h) / 1024.0, 1e-300});
+  if (!(cell > 0) || !std::isfinite(cell)) return false;
+  gw = std::clamp(static_cast<int>(w / cell) + 1, 1, 1025);
+  gh = std::clamp(static_cast<int>(h / cell) + 1, 1, 1025);
+  return true;
+}
+
 }  // namespace
 
 struct VoronoiDiagram::Impl {
@@ -398,10 +409,10 @@ void VoronoiDiagram::Impl::build_hints() {
   if (vs.empty()) return;
   const double w = hint_box.x1 - hint_box.x0, h = hint_box.y1 - hint_box.y0;
   // about one end point per cell, at most 1024 x 1024 cells
-  hint_cell = std::max({std::sqrt(std::max(w * h, 0.0) / double(vs.size())), std::max(w, h) / 1024.0, 1e-300});
-  if (!(hint_cell > 0) || !std::isfinite(hint_cell)) return;
-  hint_w = std::clamp(static_cast<int>(w / hint_cell) + 1, 1, 1025);
-  hint_h = std::clamp(static_cast<int>(h / hint_cell) + 1, 1, 1025);
+  if (!size_grid(w, h, vs.size(), hint_cell, hint_w, hint_h)) {
+    hint_w = hint_h = 0;
+    return;
+  }
   hints.assign(static_cast<std::size_t>(hint_w) * hint_h, SDG::Vertex_handle());
   std::vector<std::size_t> queue;
   for (const auto& [p, v] : vs) {
@@ -426,10 +437,10 @@ void VoronoiDiagram::Impl::build_segment_grid() {
   for (const Segment& sg : segments) seg_box.add(sg.a), seg_box.add(sg.b);
   if (segments.empty()) return;
   const double w = seg_box.x1 - seg_box.x0, h = seg_box.y1 - seg_box.y0;
-  seg_cell = std::max({std::sqrt(std::max(w * h, 0.0) / double(segments.size())), std::max(w, h) / 1024.0, 1e-300});
-  if (!(seg_cell > 0) || !std::isfinite(seg_cell)) return;
-  seg_w = std::clamp(static_cast<int>(w / seg_cell) + 1, 1, 1025);
-  seg_h = std::clamp(static_cast<int>(h / seg_cell) + 1, 1, 1025);
+  if (!size_grid(w, h, segments.size(), seg_cell, seg_w, seg_h)) {
+    seg_w = seg_h = 0;
+    return;
+  }
   seg_grid.assign(static_cast<std::size_t>(seg_w) * seg_h, {});
   auto cx = [&](double x) { return static_cast<int>(std::clamp(std::floor((x - seg_box.x0) / seg_cell), 0.0, double(seg_w - 1))); };
   auto cy = [&](double y) { return static_cast<int>(std::clamp(std::floor((y - seg_box.y0) / seg_cell), 0.0, double(seg_h - 1))); };
@@ -479,13 +490,10 @@ void VoronoiDiagram::Impl::build_medial_grid() {
   const double w = med_box.x1 - med_box.x0, h = med_box.y1 - med_box.y0;
   // About one segment per cell, at most 1024 cells per side (a ray that hits
   // nothing crosses at most ~2048 cells).
-  med_cell = std::max({std::sqrt(std::max(w * h, 0.0) / double(n)), std::max(w, h) / 1024.0, 1e-300});
-  if (!(med_cell > 0) || !std::isfinite(med_cell)) {
+  if (!size_grid(w, h, n, med_cell, med_w, med_h)) {
     med_w = med_h = 0;
     return;
   }
-  med_w = std::clamp(static_cast<int>(w / med_cell) + 1, 1, 1025);
-  med_h = std::clamp(static_cast<int>(h / med_cell) + 1, 1, 1025);
   med_grid.assign(static_cast<std::size_t>(med_w) * med_h, {});
   // Boxes grown by a small margin, so a hit on a cell border is found from
   // either side.

@@ -6,20 +6,14 @@
 
 #include "halfedge/errors.h"
 #include "offset/drawing.h"
+#include "parse_error.h"
 
 using namespace surf2d;
 using namespace surf2d::offset;
 
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_drawing(text, "d.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return test::input_error(text); }
 
 }  // namespace
 

@@ -9,23 +9,14 @@
 #include "halfedge/errors.h"
 #include "offset/check.h"
 #include "offset/offset.h"
+#include "parse_error.h"
 
 using namespace surf2d;
 using namespace surf2d::offset;
 
 namespace {
 
-/// The InputError message of parsing `text`; fails the test on no error or
-/// another exception type.
-std::string input_error(const std::string& text) {
-  try {
-    parse_drawing(text, "d.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError for " << text.substr(0, 200);
-  return "";
-}
+using test::input_error;
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

@@ -18,6 +18,7 @@
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
+#include "viewer_test_util.h"
 
 namespace surf2d {
 namespace {
@@ -31,47 +32,14 @@ fs::path temp_dir() {
   return dir;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-int run(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using viewer_test::psnr;
+using viewer_test::q;
+using viewer_test::run;
+using viewer_test::slurp;
+using viewer_test::write;
 
 int run_viewer(const std::string& args, const fs::path& log) {
-  return run(std::string(SURF2D_XVFB_RUN) + " -a -s '-screen 0 1280x1024x24' " + SURF2D_VIEW_EXE + " " + args +
-             " > " + q(log) + " 2>&1");
-}
-
-// PSNR over premultiplied RGB and alpha (so partly covered boundary pixels
-// count by their coverage).
-double psnr(const Image& a, const Image& b) {
-  EXPECT_EQ(a.width, b.width);
-  EXPECT_EQ(a.height, b.height);
-  double se = 0;
-  long n = 0;
-  for (int r = 0; r < a.height; ++r)
-    for (int c = 0; c < a.width; ++c) {
-      const auto x = a.at(c, r), y = b.at(c, r);
-      for (int k = 0; k < 3; ++k) {
-        const double d = double(x[k]) * x[3] - double(y[k]) * y[3];
-        se += d * d;
-      }
-      se += double(x[3] - y[3]) * (x[3] - y[3]);
-      n += 4;
-    }
-  const double mse = se / n;
-  return mse == 0 ? 200 : 10 * std::log10(1 / mse);
+  return viewer_test::run_viewer(args, log, SURF2D_VIEW_EXE, SURF2D_XVFB_RUN);
 }
 
 TEST(ViewerScript, EditsSaveScreenshotAndSurviveACorruptFile) {
