@@ -17,3 +17,8 @@ surf2d_library(distance
     trace.cpp
   PUBLIC_DEPS surf2d::halfedge TBB::tbb
   PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
+
+# The EDT's vector and scalar paths promise the same IEEE operations: no
+# contraction into FMAs (which GCC's default -ffp-contract=fast would allow
+# inside the AVX-512 functions).
+set_source_files_properties(distance_field.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -2,10 +2,12 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -24,6 +26,11 @@
 #include <immintrin.h>
 #endif
 // Integer-only loops (identical results on every path) also get an AVX2 clone.
+// GCC 12's AVX-512 intrinsics start from _mm512_undefined_*() and trip
+// -Wmaybe-uninitialized (GCC bug 105593): a false positive.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #if defined(SURF2D_EDT_X86_DISPATCH) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
 #define SURF2D_EDT_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -39,6 +46,15 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr std::int32_t kFar = 1 << 30;      // "no seed" row sentinel offset (rows are < 2^24)
 constexpr std::int32_t kFarDy = 1 << 29;    // column distances above this mean "no seed in this column"
 
+// Windowed row pass: half-width of the window (|q - x| <= kWin, at most 127:
+// the offset lives in the key's low 8 bits), the key of a column without a
+// seed within 2047 rows (or outside the row), and the largest row distance
+// that gets a real key (its square, shifted by 8, stays below 2^30).
+constexpr int kWin = 112;
+static_assert(kWin % 2 == 0 && kWin <= 126, "the vector scans go two offsets at a time; offsets fit in 8 bits");
+constexpr std::int32_t kKeyFar = std::int32_t(1) << 30;
+constexpr std::int32_t kKeyMaxDy = 2047;
+
 // Seeding is conservative by this many pixels (rounding of the capsule bounds).
 constexpr float kSeedEps = 1e-3f;
 
@@ -46,10 +62,6 @@ constexpr float kSeedEps = 1e-3f;
 inline int ifloor(float x) {
   const int i = int(x);
   return i - (x < float(i) ? 1 : 0);
-}
-inline int ifloor_d(double x) {
-  const int i = int(x);
-  return i - (x < double(i) ? 1 : 0);
 }
 inline int iceil(float x) {
   const int i = int(x);
@@ -75,11 +87,14 @@ inline float pixel_distance2(const PixelSegment& s, float x, float y) {
   return ex * ex + ey * ey;
 }
 
+// body(begin, end) over [0, n): serially, or in parallel chunks of `grain`
+// (each chunk its own task: the bands' work varies with the drawing, and
+// with few, large chunks one thread would wait for the other).
 template <class Body>
 void for_range(bool parallel, int n, int grain, const Body& body) {
   if (parallel) {
     tbb::parallel_for(tbb::blocked_range<int>(0, n, grain),
-                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); }, tbb::simple_partitioner());
   } else {
     body(0, n);
   }
@@ -186,9 +201,10 @@ int band_rows(int W, int H) { return std::min(H, std::clamp(32768 / std::max(W, 
 // An uninitialised array (no first-touch pass; pages are faulted in by the threads that write them).
 std::unique_ptr<std::int32_t[]> raw_array(std::size_t n) { return std::unique_ptr<std::int32_t[]>(new std::int32_t[n]); }
 
-// One parabola of the lower envelope: F = f(v) + v^2, z = left end of its region.
+// One parabola of the lower envelope: F = f(v) + v^2 and the left end of its
+// region, z = zn / zd exactly (zd > 0; the first parabola's is -inf).
 struct Parabola {
-  double F, z;
+  std::int64_t F, zn, zd;
   std::int32_t v, lab;
 };
 
@@ -198,7 +214,7 @@ struct Scratch {
   // Seeding.
   std::vector<float> sd;          // band: best squared seed distance so far (init: just above r^2)
   std::vector<std::int32_t> sl;   // band: its segment (init -1)
-  std::unique_ptr<std::int32_t[]> touched, touched_col;  // band: first-touched pixels (capacity B * W)
+  std::unique_ptr<std::int32_t[]> touched, touched_row;  // band: first-touched pixels and their band rows (capacity B * W)
   // Column and row passes.
   std::vector<std::int32_t> seed;    // band: seed label or -1 (init -1)
   std::unique_ptr<std::int32_t[]> dy;  // band: nearest seed row (down sweep), then |row distance|
@@ -207,6 +223,8 @@ struct Scratch {
   std::vector<Parabola> stack;
   std::vector<int> mark;  // parabola start marks (see row_envelope), all <= mark_base
   int mark_base = 0;
+  // Windowed row pass (see row_window): padded column keys, per-pixel best keys, fallback labels.
+  std::vector<std::int32_t> keys_pad, best, fallback;
 };
 
 // The scratch of one for_range chunk. Each thread keeps its scratch between
@@ -220,15 +238,19 @@ void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   s.sd.assign(bw, r2_init);
   s.sl.assign(bw, -1);
   s.touched = raw_array(bw + 1);
-  s.touched_col = raw_array(bw + 1);
+  s.touched_row = raw_array(bw + 1);
   s.seed.assign(bw, -1);
   s.dy = raw_array(bw);
-  s.cl = raw_array(bw);
+  s.cl = raw_array(bw + 32);  // (+32: row_window_avx512 may load up to 31 entries past a row)
+  std::fill(s.cl.get() + bw, s.cl.get() + bw + 32, -1);
   s.run_row.resize(W);
   s.run_lab.resize(W);
   s.stack.resize(W + 2);
   s.mark.assign(W + 2, 0);
   s.mark_base = 0;
+  s.keys_pad.assign(std::size_t(W) + 2 * kWin + 32, kKeyFar);
+  s.best.resize(std::size_t(W) + 16);
+  s.fallback.resize(std::size_t(W) + 16);
 }
 
 class ScratchLease {
@@ -276,10 +298,160 @@ class ScratchLease {
   Scratch own_;
 };
 
+// Which vector path the hand-written kernels take: the widest the CPU has,
+// or a narrower one named by the environment variable SURF2D_EDT_ISA
+// ("scalar", "avx2", "avx512"; read on every transform). Every path gives the
+// same result bit for bit; the variable exists so that tests can prove it.
+enum class EdtIsa { kScalar, kAvx2, kAvx512 };
+
+EdtIsa edt_isa() {
+  EdtIsa best = EdtIsa::kScalar;
+#if defined(SURF2D_EDT_X86_DISPATCH)
+  if (__builtin_cpu_supports("avx512f")) best = EdtIsa::kAvx512;
+  else if (__builtin_cpu_supports("avx2")) best = EdtIsa::kAvx2;
+#endif
+  if (const char* want = std::getenv("SURF2D_EDT_ISA")) {
+    const std::string w = want;
+    const EdtIsa asked = w == "scalar" ? EdtIsa::kScalar : w == "avx2" ? EdtIsa::kAvx2 : EdtIsa::kAvx512;
+    best = std::min(best, asked);
+  }
+  return best;
+}
+
 // Segments in pixel coordinates as separate arrays (for gathers).
 struct SegmentSoA {
   std::vector<float> ax, ay, dx, dy, il2;
+  PixelSegment segment(std::size_t s) const { return {ax[s], ay[s], dx[s], dy[s], il2[s]}; }
 };
+
+// The capsule's bounding box (widened by the seed radius and kSeedEps).
+inline SeedBox seed_box(const PixelSegment& q, float r) {
+  const float y0 = std::min(q.ay, q.ay + q.dy) - r - kSeedEps, y1 = std::max(q.ay, q.ay + q.dy) + r + kSeedEps;
+  const float x0 = std::min(q.ax, q.ax + q.dx) - r - kSeedEps, x1 = std::max(q.ax, q.ax + q.dx) + r + kSeedEps;
+  // Per-row capsule intervals only pay off for segments long in x and not
+  // (near-)horizontal; the others use their bounding box on every row.
+  return {y0, y1, x0, x1, std::fabs(q.dy) < 1e-6f || std::fabs(q.dx) <= 2.f ? 0.f : 1.f / q.dy};
+}
+
+inline void capsule_row(const PixelSegment& q, const SeedBox& sb, int j, int W, float r, int& i0, int& i1) {
+  // Conservative x interval of the capsule on row j (widened by kSeedEps).
+  float xlo = sb.xlo, xhi = sb.xhi;
+  if (sb.inv_dy != 0.f) {
+    float t0 = (float(j) - r - q.ay) * sb.inv_dy, t1 = (float(j) + r - q.ay) * sb.inv_dy;
+    if (t0 > t1) std::swap(t0, t1);
+    t0 = std::clamp(t0, 0.f, 1.f);
+    t1 = std::clamp(t1, 0.f, 1.f);
+    xlo = std::min(q.ax + t0 * q.dx, q.ax + t1 * q.dx) - r - kSeedEps;
+    xhi = std::max(q.ax + t0 * q.dx, q.ax + t1 * q.dx) + r + kSeedEps;
+  }
+  i0 = std::max(0, iceil(xlo));
+  i1 = std::min(W - 1, ifloor(xhi));
+}
+
+// Seeding of one segment over the rows [jb0, jb1) of a band: every pixel of
+// its capsule gets d2 = squared distance to it if that beats sd (strictly: the
+// earlier segment keeps ties); first-touched pixels are appended to tr / tc
+// (band index, row within the band). Returns the new list length. The vector path performs
+// the same IEEE operations on each pixel and appends in the same order.
+int seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s, int jb0, int jb1, int W, float r,
+                        float* sd, std::int32_t* sl, std::int32_t* tr, std::int32_t* tc, int nt) {
+  const int j0 = std::max(jb0, iceil(sb.ylo)), j1 = std::min(jb1 - 1, ifloor(sb.yhi));
+  for (int j = j0; j <= j1; ++j) {
+    int i0, i1;
+    capsule_row(q, sb, j, W, r, i0, i1);
+    const std::int32_t base = std::int32_t(j - jb0) * W;
+    const float y = float(j);
+    for (int i = i0; i <= i1; ++i) {
+      const float d2 = pixel_distance2(q, float(i), y);
+      const std::int32_t k = base + i;
+      const float old = sd[k];
+      const std::int32_t ol = sl[k];
+      const bool better = d2 < old;  // strict: the smaller index wins ties (buckets are in index order)
+      tr[nt] = k;
+      tc[nt] = j - jb0;
+      nt += (better & (ol < 0)) ? 1 : 0;
+      sd[k] = better ? d2 : old;
+      sl[k] = better ? s : ol;
+    }
+  }
+  return nt;
+}
+
+#if defined(SURF2D_EDT_X86_DISPATCH)
+__attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q, const SeedBox& sb, std::int32_t s,
+                                                            int jb0, int jb1, int W, float r, float* sd,
+                                                            std::int32_t* sl, std::int32_t* tr, std::int32_t* tc,
+                                                            int nt) {
+  const int j0 = std::max(jb0, iceil(sb.ylo)), j1 = std::min(jb1 - 1, ifloor(sb.yhi));
+  const __m512i iota = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  const __m512 ax = _mm512_set1_ps(q.ax), dx = _mm512_set1_ps(q.dx), dy = _mm512_set1_ps(q.dy);
+  const __m512 il2 = _mm512_set1_ps(q.inv_len2), zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.f);
+  const __m512i vs = _mm512_set1_epi32(s), neg = _mm512_setzero_si512();
+  for (int j = j0; j <= j1; ++j) {
+    int i0, i1;
+    capsule_row(q, sb, j, W, r, i0, i1);
+    const std::int32_t base = std::int32_t(j - jb0) * W;
+    const __m512i vrow = _mm512_set1_epi32(j - jb0);
+    const __m512 py = _mm512_sub_ps(_mm512_set1_ps(float(j)), _mm512_set1_ps(q.ay));
+    const __m512 pydy = _mm512_mul_ps(py, dy);
+    for (int i = i0; i <= i1; i += 16) {
+      const __mmask16 in = i1 - i >= 15 ? __mmask16(0xffff) : __mmask16((1u << (i1 - i + 1)) - 1);
+      const __m512i col = _mm512_add_epi32(_mm512_set1_epi32(i), iota);
+      const __m512 px = _mm512_sub_ps(_mm512_cvtepi32_ps(col), ax);  // exact: columns < 2^24
+      __m512 t = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(px, dx), pydy), il2);
+      t = _mm512_min_ps(_mm512_max_ps(t, zero), one);
+      const __m512 ex = _mm512_sub_ps(px, _mm512_mul_ps(t, dx)), ey = _mm512_sub_ps(py, _mm512_mul_ps(t, dy));
+      const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(ex, ex), _mm512_mul_ps(ey, ey));
+      float* sdp = sd + base + i;
+      std::int32_t* slp = sl + base + i;
+      const __m512 old = _mm512_maskz_loadu_ps(in, sdp);
+      const __m512i ol = _mm512_maskz_loadu_epi32(in, slp);
+      const __mmask16 better = _mm512_mask_cmp_ps_mask(in, d2, old, _CMP_LT_OQ);
+      const __mmask16 fresh = _mm512_mask_cmplt_epi32_mask(better, ol, neg);
+      _mm512_mask_compressstoreu_epi32(tr + nt, fresh, _mm512_add_epi32(col, _mm512_set1_epi32(base)));
+      _mm512_mask_compressstoreu_epi32(tc + nt, fresh, vrow);
+      nt += __builtin_popcount(fresh);
+      _mm512_mask_storeu_ps(sdp, better, d2);
+      _mm512_mask_storeu_epi32(slp, better, vs);
+    }
+  }
+  return nt;
+}
+#endif
+
+// After a band's seeding: the seeds' labels into sv (list order), the
+// top-most and bottom-most seed of each column (row and label; row -1 where
+// the column has none; the first in list order on ties), and the seeding
+// scratch restored for the next band.
+void collect_seeds(const std::int32_t* __restrict idx, const std::int32_t* __restrict rows, int nt, int W, int jb0,
+                   float r2_init, float* __restrict sd, std::int32_t* __restrict sl, std::int32_t* __restrict sv,
+                   std::int32_t* __restrict tr, std::int32_t* __restrict tl, std::int32_t* __restrict br,
+                   std::int32_t* __restrict bl) {
+  for (int n = 0; n < nt; ++n) {
+    const std::int32_t k = idx[n], rj = rows[n], i = k - rj * W, l = sl[k];
+    sv[n] = l;
+    sd[k] = r2_init;
+    sl[k] = -1;
+    const std::int32_t j = jb0 + rj;
+    const bool top = j < tr[i], bot = j > br[i];
+    tr[i] = top ? j : tr[i];
+    tl[i] = top ? l : tl[i];
+    br[i] = bot ? j : br[i];
+    bl[i] = bot ? l : bl[i];
+  }
+  for (int i = 0; i < W; ++i) tr[i] = br[i] < 0 ? -1 : tr[i];
+}
+
+using SeedSegmentFn = int (*)(const PixelSegment&, const SeedBox&, std::int32_t, int, int, int, float, float*,
+                              std::int32_t*, std::int32_t*, std::int32_t*, int);
+
+SeedSegmentFn pick_seed_segment() {
+#if defined(SURF2D_EDT_X86_DISPATCH)
+  if (edt_isa() == EdtIsa::kAvx512) return seed_segment_avx512;
+#endif
+  return seed_segment_scalar;
+}
+
 
 // out[i] = pix * distance from pixel centre (x0 + i, y) to segment lab[i], for
 // i < m (all labels >= 0). Every path performs the same IEEE operations in the
@@ -328,54 +500,111 @@ __attribute__((target("avx2"))) void row_distances_avx2(const SegmentSoA& S, con
   }
   for (; i < m; ++i) out[i] = pixel_distance(S, lab[i], float(x0 + i), y, pix);
 }
+
+// AVX-512: 16 pixels per step. Neighbouring pixels mostly have nearby labels
+// (segments are numbered along their curves): when a step's labels span less
+// than 16, one load and a permute per array replace the gathers.
+__attribute__((target("avx512f"))) void row_distances_avx512(const SegmentSoA& S, const std::int32_t* lab, int x0,
+                                                             int m, float y, float pix, float* out) {
+  const float *ax = S.ax.data(), *ay = S.ay.data(), *dx = S.dx.data(), *dy = S.dy.data(), *il2 = S.il2.data();
+  const int n = int(S.ax.size());
+  const __m512 vy = _mm512_set1_ps(y), vpix = _mm512_set1_ps(pix);
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.f);
+  const __m512 step = _mm512_set_ps(15.f, 14.f, 13.f, 12.f, 11.f, 10.f, 9.f, 8.f, 7.f, 6.f, 5.f, 4.f, 3.f, 2.f, 1.f, 0.f);
+  int i = 0;
+  for (; i + 16 <= m; i += 16) {
+    const __m512i l = _mm512_loadu_si512(lab + i);
+    const int lmin = _mm512_reduce_min_epi32(l), lmax = _mm512_reduce_max_epi32(l);
+    __m512 sax, say, sdx, sdy, sil2;
+    if (lmax - lmin < 16 && lmin + 16 <= n) {
+      const __m512i idx = _mm512_sub_epi32(l, _mm512_set1_epi32(lmin));
+      sax = _mm512_permutexvar_ps(idx, _mm512_loadu_ps(ax + lmin));
+      say = _mm512_permutexvar_ps(idx, _mm512_loadu_ps(ay + lmin));
+      sdx = _mm512_permutexvar_ps(idx, _mm512_loadu_ps(dx + lmin));
+      sdy = _mm512_permutexvar_ps(idx, _mm512_loadu_ps(dy + lmin));
+      sil2 = _mm512_permutexvar_ps(idx, _mm512_loadu_ps(il2 + lmin));
+    } else if (lmax - lmin < 32 && lmin + 32 <= n) {
+      const __m512i idx = _mm512_sub_epi32(l, _mm512_set1_epi32(lmin));
+#define SURF2D_PICK32(v) _mm512_permutex2var_ps(_mm512_loadu_ps(v + lmin), idx, _mm512_loadu_ps(v + lmin + 16))
+      sax = SURF2D_PICK32(ax);
+      say = SURF2D_PICK32(ay);
+      sdx = SURF2D_PICK32(dx);
+      sdy = SURF2D_PICK32(dy);
+      sil2 = SURF2D_PICK32(il2);
+#undef SURF2D_PICK32
+    } else {
+      sax = _mm512_i32gather_ps(l, ax, 4);
+      say = _mm512_i32gather_ps(l, ay, 4);
+      sdx = _mm512_i32gather_ps(l, dx, 4);
+      sdy = _mm512_i32gather_ps(l, dy, 4);
+      sil2 = _mm512_i32gather_ps(l, il2, 4);
+    }
+    const __m512 x = _mm512_add_ps(_mm512_set1_ps(float(x0 + i)), step);  // exact: integers < 2^24
+    const __m512 px = _mm512_sub_ps(x, sax), py = _mm512_sub_ps(vy, say);
+    __m512 t = _mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(px, sdx), _mm512_mul_ps(py, sdy)), sil2);
+    t = _mm512_max_ps(t, zero);  // == (t > 0 ? t : 0)
+    t = _mm512_min_ps(t, one);   // == (t < 1 ? t : 1)
+    const __m512 ex = _mm512_sub_ps(px, _mm512_mul_ps(t, sdx)), ey = _mm512_sub_ps(py, _mm512_mul_ps(t, sdy));
+    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(ex, ex), _mm512_mul_ps(ey, ey));
+    _mm512_storeu_ps(out + i, _mm512_mul_ps(_mm512_sqrt_ps(d2), vpix));
+  }
+  for (; i < m; ++i) out[i] = pixel_distance(S, lab[i], float(x0 + i), y, pix);
+}
 #endif
 
 using RowDistancesFn = void (*)(const SegmentSoA&, const std::int32_t*, int, int, float, float, float*);
 
 RowDistancesFn pick_row_distances() {
 #if defined(SURF2D_EDT_X86_DISPATCH)
-  if (__builtin_cpu_supports("avx2")) return row_distances_avx2;
+  const EdtIsa isa = edt_isa();
+  if (isa == EdtIsa::kAvx512) return row_distances_avx512;
+  if (isa == EdtIsa::kAvx2) return row_distances_avx2;
 #endif
   return row_distances_scalar;
 }
 
+// floor(n / d) for d > 0.
+inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {
+  const std::int64_t q = n / d;
+  return q - ((n % d != 0 && n < 0) ? 1 : 0);
+}
+
 // 1-D lower envelope of parabolas (Felzenszwalb & Huttenlocher 2012) along one
 // row: f[q] = dy[q]^2 (skipped where dy[q] > kFarDy). Writes, for q in
-// [o0, o1), out_lab[q - o0] = cl[argmin_p (q - p)^2 + f[p]] and
-// out_dist[q - o0] = exact distance from (q, y) to that label's segment.
-// Arithmetic in double on integers: the envelope is exact up to the rounding
-// of one division per intersection. O(n).
-void row_envelope(const std::int32_t* dy, const std::int32_t* cl, int n, int o0, int o1, float y, float pix,
-                  const SegmentSoA& S, RowDistancesFn row_dist, const double* half_inv, Scratch& s,
-                  std::int32_t* out_lab, float* out_dist) {
+// [o0, o1), out_lab[q - o0] = cl[argmin_p (q - p)^2 + f[p]]; returns false
+// (and writes nothing) when the row has no seed at all. O(n), in exact
+// integer arithmetic (intersections as fractions, compared by 128-bit cross
+// products), so that ties go to the left-most column exactly as in
+// row_window: both passes give the same answer for every pixel. Used for
+// the pixels row_window leaves unresolved, and for every row on CPUs
+// without AVX2 (where it is the faster of the two).
+bool row_envelope(const std::int32_t* dy, const std::int32_t* cl, int n, int o0, int o1, Scratch& s,
+                  std::int32_t* out_lab) {
   Parabola* P = s.stack.data();
   int q = 0;
   while (q < n && dy[q] > kFarDy) ++q;
-  if (q == n) {
-    std::fill(out_lab, out_lab + (o1 - o0), -1);
-    std::fill(out_dist, out_dist + (o1 - o0), kInf);
-    return;
-  }
+  if (q == n) return false;
   int k = 0;
-  P[0] = {double(std::int64_t(dy[q]) * dy[q]) + double(q) * double(q), -std::numeric_limits<double>::infinity(), q,
-          cl[q]};
+  P[0] = {std::int64_t(dy[q]) * dy[q] + std::int64_t(q) * q, -1, 0, q, cl[q]};  // zd == 0: -inf
   for (++q; q < n; ++q) {
     const std::int32_t d = dy[q];
     if (d > kFarDy) continue;
-    const double Fq = double(d) * double(d) + double(q) * double(q);  // exact below 2^53
-    double sq;
-    for (;;) {  // P[0].z == -inf ends the loop
-      sq = (Fq - P[k].F) * half_inv[q - P[k].v];
-      if (sq > P[k].z) break;
+    const std::int64_t Fq = std::int64_t(d) * d + std::int64_t(q) * q;  // < 2^49
+    std::int64_t sn, sd;
+    for (;;) {  // pop while the intersection with the top, sn / sd, is at or left of the top's start
+      sn = Fq - P[k].F;
+      sd = 2 * std::int64_t(q - P[k].v);
+      if (P[k].zd == 0 || __int128(sn) * P[k].zd > __int128(P[k].zn) * sd) break;
       --k;
     }
-    P[++k] = {Fq, sq, q, cl[q]};
+    P[++k] = {Fq, sn, sd, q, cl[q]};
   }
-  // Parabola t owns the q with z[t] < q <= z[t + 1]: mark where each starts
-  // (the first q > z[t], clamped to the window; a later parabola overwrites an
-  // empty earlier one), then a running max gives every pixel its parabola.
-  // Marks are stored as base + t with base above every earlier row's marks,
-  // so the array never needs clearing.
+  // Parabola t owns the q with z[t] < q <= z[t + 1] (a pixel on a boundary
+  // goes to the left parabola: the left-most column on ties): mark where
+  // each starts (the first q > z[t], clamped to the window; a later parabola
+  // overwrites an empty earlier one), then a running max gives every pixel
+  // its parabola. Marks are stored as base + t with base above every earlier
+  // row's marks, so the array never needs clearing.
   const int m = o1 - o0;
   int* mark = s.mark.data();
   if (s.mark_base > (1 << 30)) {
@@ -383,10 +612,9 @@ void row_envelope(const std::int32_t* dy, const std::int32_t* cl, int n, int o0,
     s.mark_base = 0;
   }
   const int base = s.mark_base;
-  const double lo = double(o0) - 1.0, hi = double(o1);
   for (int t = 1; t <= k; ++t) {
-    const double zc = std::min(std::max(P[t].z, lo), hi);
-    mark[ifloor_d(zc) + 1 - o0] = base + t;
+    const std::int64_t f = std::clamp(floor_div(P[t].zn, P[t].zd), std::int64_t(o0) - 1, std::int64_t(o1));
+    mark[f + 1 - o0] = base + t;
   }
   int cur = base;
   for (int i = 0; i < m; ++i) {
@@ -394,7 +622,180 @@ void row_envelope(const std::int32_t* dy, const std::int32_t* cl, int n, int o0,
     out_lab[i] = P[cur - base].lab;
   }
   s.mark_base = base + k + 1;
-  row_dist(S, out_lab, o0, o1 - o0, y, pix, out_dist);
+  return true;
+}
+
+// Windowed row pass. Most pixels of a drawing lie within a few dozen pixels of
+// a seed, so instead of the envelope (whose data-dependent pops mispredict)
+// each pixel x scans the columns q = x, x +- 1, x +- 2, ... for the minimum of
+// the integer key
+//   key(x, q) = ((q - x)^2 + dy[q]^2) << 8 | (q - x + 128),
+// stopping once (k + 1)^2 exceeds the best squared distance found: every
+// column further away is then strictly worse. The key is exact (integers
+// below 2^31), so the argmin is the exact nearest seed, ties going to the
+// smaller q, and every code path (AVX-512, AVX2, scalar) gives the same
+// result. Pixels whose nearest seed is more than kWin columns away keep a key
+// >= kUnresolved and are taken from the envelope instead.
+// `a` = keys_pad + kWin + 16: a[q] = dy[q]^2 << 8 (kKeyFar for dy > kKeyMaxDy
+// and for q outside [0, n)), valid for q in [-kWin - 16, n + kWin + 16).
+constexpr std::int32_t kUnresolved = std::int32_t((kWin + 1) * (kWin + 1)) << 8;
+
+SURF2D_EDT_CLONES void row_keys(const std::int32_t* __restrict dy, int n, std::int32_t* __restrict a) {
+  for (int q = 0; q < n; ++q) {
+    const std::int32_t d = dy[q];
+    a[q] = d <= kKeyMaxDy ? (d * d) << 8 : kKeyFar;
+  }
+}
+
+inline std::int32_t window_key_scalar(const std::int32_t* a, int x) {
+  std::int32_t b = a[x] + 128;
+  if (b < (1 << 8)) return b;
+  for (int k = 1; k <= kWin; ++k) {
+    const std::int32_t c = (k * k) << 8;
+    b = std::min(b, a[x + k] + (c + 128 + k));
+    b = std::min(b, a[x - k] + (c + 128 - k));
+    if (b < (((k + 1) * (k + 1)) << 8)) break;
+  }
+  return b;
+}
+
+// The nearest column of a resolved key.
+inline int key_column(int x, std::int32_t key) { return x + (key & 255) - 128; }
+
+// For i in [i0, m): best[i] = the minimal key of pixel o0 + i and lab[i] =
+// cl[its column] (unresolved pixels: cl[o0 + i], to be replaced). Returns how
+// many are unresolved.
+int row_window_scalar(const std::int32_t* a, const std::int32_t* cl, int o0, int i0, int m, std::int32_t* best,
+                      std::int32_t* lab) {
+  int unresolved = 0;
+  for (int i = i0; i < m; ++i) {
+    const std::int32_t k = window_key_scalar(a, o0 + i);
+    best[i] = k;
+    const bool u = k >= kUnresolved;
+    unresolved += u ? 1 : 0;
+    lab[i] = cl[u ? o0 + i : key_column(o0 + i, k)];
+  }
+  return unresolved;
+}
+
+// Per-offset constants of the window scan: plus[k] / minus[k] are added to
+// a[x + k] / a[x - k]; a lane is done once its key is below done[k].
+struct WindowTables {
+  alignas(64) std::int32_t plus[kWin + 2], minus[kWin + 2], done[kWin + 2];
+  WindowTables() {
+    for (int k = 0; k <= kWin + 1; ++k) {
+      plus[k] = ((k * k) << 8) + 128 + k;
+      minus[k] = ((k * k) << 8) + 128 - k;
+      done[k] = ((k + 1) * (k + 1)) << 8;
+    }
+  }
+};
+const WindowTables kWindow;
+
+#if defined(SURF2D_EDT_X86_DISPATCH)
+// 16 pixels per step. The left and the right side are scanned separately,
+// two offsets at a time (a lane may look one offset further than it needs:
+// the minimum is the same), each until every lane is done with that side.
+// The left side stops at the nearest column of the pixel before the block,
+// qL: the (leftmost) nearest column never moves left along a row (the
+// matrix (x - q)^2 + f(q) is Monge), so columns left of qL cannot win.
+__attribute__((target("avx512f"))) int row_window_avx512(const std::int32_t* a, const std::int32_t* cl, int o0, int m,
+                                                          std::int32_t* best, std::int32_t* lab) {
+  const std::int32_t *cp = kWindow.plus, *cm = kWindow.minus, *cd = kWindow.done;
+  const __m512i iota = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  int unresolved = 0, i = 0;
+  int kl = kWin;  // left extent for the next block
+  for (; i + 16 <= m; i += 16) {
+    const int x0 = o0 + i;
+    const std::int32_t* p = a + x0;
+    __m512i b = _mm512_add_epi32(_mm512_loadu_si512(p), _mm512_set1_epi32(128));
+    if (_mm512_cmpge_epi32_mask(b, _mm512_set1_epi32(1 << 8)) != 0) {
+      for (int k = 1; k <= kl; k += 2) {
+        b = _mm512_min_epi32(b, _mm512_add_epi32(_mm512_loadu_si512(p - k), _mm512_set1_epi32(cm[k])));
+        b = _mm512_min_epi32(b, _mm512_add_epi32(_mm512_loadu_si512(p - k - 1), _mm512_set1_epi32(cm[k + 1])));
+        if (_mm512_cmpge_epi32_mask(b, _mm512_set1_epi32(cd[k + 1])) == 0) break;
+      }
+      for (int k = 1; k < kWin; k += 2) {
+        b = _mm512_min_epi32(b, _mm512_add_epi32(_mm512_loadu_si512(p + k), _mm512_set1_epi32(cp[k])));
+        b = _mm512_min_epi32(b, _mm512_add_epi32(_mm512_loadu_si512(p + k + 1), _mm512_set1_epi32(cp[k + 1])));
+        if (_mm512_cmpge_epi32_mask(b, _mm512_set1_epi32(cd[k + 1])) == 0) break;
+      }
+    }
+    _mm512_storeu_si512(best + i, b);
+    const __mmask16 u = _mm512_cmpge_epi32_mask(b, _mm512_set1_epi32(kUnresolved));
+    unresolved += __builtin_popcount(u);
+    // Column of each lane's key (unresolved lanes: their own column).
+    const __m512i x = _mm512_add_epi32(_mm512_set1_epi32(x0), iota);
+    const __m512i off = _mm512_sub_epi32(_mm512_and_si512(b, _mm512_set1_epi32(255)), _mm512_set1_epi32(128));
+    const __m512i q = _mm512_mask_add_epi32(x, __mmask16(~u), x, off);
+    // The columns rarely span 32 (nearest columns are monotone in x): then
+    // two loads and a permute replace the gather.
+    const int q0 = _mm_cvtsi128_si32(_mm512_castsi512_si128(q));
+    const int q15 = _mm_extract_epi32(_mm512_extracti32x4_epi32(q, 3), 3);
+    __m512i l;
+    if (u == 0 && q15 - q0 < 32) {
+      const __m512i lo = _mm512_loadu_si512(cl + q0), hi = _mm512_loadu_si512(cl + q0 + 16);
+      l = _mm512_permutex2var_epi32(lo, _mm512_sub_epi32(q, _mm512_set1_epi32(q0)), hi);
+    } else {
+      l = _mm512_i32gather_epi32(q, cl, 4);
+    }
+    _mm512_storeu_si512(lab + i, l);
+    const std::int32_t last = _mm_extract_epi32(_mm512_extracti32x4_epi32(b, 3), 3);  // best[i + 15]
+    kl = last < kUnresolved ? std::min(kWin, x0 + 31 - key_column(x0 + 15, last)) : kWin;  // next block's last lane, x0 + 31
+  }
+  return unresolved + row_window_scalar(a, cl, o0, i, m, best, lab);
+}
+
+__attribute__((target("avx2"))) inline __m256i ld(const std::int32_t* q) {
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(q));
+}
+
+// The AVX2 form of the same scan, 8 pixels per step.
+__attribute__((target("avx2"))) int row_window_avx2(const std::int32_t* a, const std::int32_t* cl, int o0, int m,
+                                                     std::int32_t* best, std::int32_t* lab) {
+  const std::int32_t *cp = kWindow.plus, *cm = kWindow.minus, *cd = kWindow.done;
+  const __m256i iota = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
+  int unresolved = 0, i = 0;
+  int kl = kWin;
+  for (; i + 8 <= m; i += 8) {
+    const int x0 = o0 + i;
+    const std::int32_t* p = a + x0;
+    __m256i b = _mm256_add_epi32(ld(p), _mm256_set1_epi32(128));
+    if (_mm256_movemask_epi8(_mm256_cmpgt_epi32(b, _mm256_set1_epi32((1 << 8) - 1))) != 0) {
+      for (int k = 1; k <= kl; k += 2) {
+        b = _mm256_min_epi32(b, _mm256_add_epi32(ld(p - k), _mm256_set1_epi32(cm[k])));
+        b = _mm256_min_epi32(b, _mm256_add_epi32(ld(p - k - 1), _mm256_set1_epi32(cm[k + 1])));
+        if (_mm256_movemask_epi8(_mm256_cmpgt_epi32(b, _mm256_set1_epi32(cd[k + 1] - 1))) == 0) break;
+      }
+      for (int k = 1; k < kWin; k += 2) {
+        b = _mm256_min_epi32(b, _mm256_add_epi32(ld(p + k), _mm256_set1_epi32(cp[k])));
+        b = _mm256_min_epi32(b, _mm256_add_epi32(ld(p + k + 1), _mm256_set1_epi32(cp[k + 1])));
+        if (_mm256_movemask_epi8(_mm256_cmpgt_epi32(b, _mm256_set1_epi32(cd[k + 1] - 1))) == 0) break;
+      }
+    }
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(best + i), b);
+    const __m256i u = _mm256_cmpgt_epi32(b, _mm256_set1_epi32(kUnresolved - 1));
+    unresolved += __builtin_popcount(unsigned(_mm256_movemask_epi8(u))) / 4;
+    const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(x0), iota);
+    const __m256i off = _mm256_sub_epi32(_mm256_and_si256(b, _mm256_set1_epi32(255)), _mm256_set1_epi32(128));
+    const __m256i q = _mm256_add_epi32(x, _mm256_andnot_si256(u, off));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(lab + i), _mm256_i32gather_epi32(cl, q, 4));
+    const std::int32_t last = best[i + 7];
+    kl = last < kUnresolved ? std::min(kWin, x0 + 15 - key_column(x0 + 7, last)) : kWin;
+  }
+  return unresolved + row_window_scalar(a, cl, o0, i, m, best, lab);
+}
+#endif
+
+using RowWindowFn = int (*)(const std::int32_t*, const std::int32_t*, int, int, std::int32_t*, std::int32_t*);
+
+RowWindowFn pick_row_window() {
+#if defined(SURF2D_EDT_X86_DISPATCH)
+  const EdtIsa isa = edt_isa();
+  if (isa == EdtIsa::kAvx512) return row_window_avx512;
+  if (isa == EdtIsa::kAvx2) return row_window_avx2;
+#endif
+  return nullptr;  // scalar: the envelope for every row (faster than a scalar window scan)
 }
 
 // Carries, one band: out = the running nearest seed; then the band's own extreme seed (row >= 0) replaces it.
@@ -471,33 +872,44 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   }
   const int ow = out.width;
 
-  // Segments in pixel coordinates.
-  const double inv = 1.0 / grid.pixel;
-  std::vector<PixelSegment> ps(segments.size());
-  for (std::size_t s = 0; s < segments.size(); ++s) {
-    const double ax = (segments[s].a.x - grid.origin.x) * inv - 0.5, ay = (segments[s].a.y - grid.origin.y) * inv - 0.5;
-    const double bx = (segments[s].b.x - grid.origin.x) * inv - 0.5, by = (segments[s].b.y - grid.origin.y) * inv - 0.5;
-    const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
-    ps[s] = {float(ax), float(ay), float(dx), float(dy), l2 > 0 ? float(1.0 / l2) : 0.f};
-  }
-
-  // Segments bucketed by band.
+  // Segments in pixel coordinates (also as arrays, for the distance pass),
+  // their seeding boxes and the bands they touch (parallel over segments).
+  const std::size_t ns = segments.size();
   const int B = band_rows(W, H);
   const float r = float(options.seed_radius), r2 = r * r;
   const float r2_init = std::nextafter(r2, kInf);  // "no seed yet": any d2 <= r2 beats it
   const int nbands = (H + B - 1) / B;
-  std::vector<std::vector<int>> bucket(nbands);
-  std::vector<SeedBox> sboxes(segments.size());
-  for (std::size_t s = 0; s < segments.size(); ++s) {
-    const PixelSegment& q = ps[s];
-    const float y0 = std::min(q.ay, q.ay + q.dy) - r - kSeedEps, y1 = std::max(q.ay, q.ay + q.dy) + r + kSeedEps;
-    const float x0 = std::min(q.ax, q.ax + q.dx) - r - kSeedEps, x1 = std::max(q.ax, q.ax + q.dx) + r + kSeedEps;
-    // Per-row capsule intervals only pay off for segments long in x and not
-    // (near-)horizontal; the others use their bounding box on every row.
-    sboxes[s] = {y0, y1, x0, x1, std::fabs(q.dy) < 1e-6f || std::fabs(q.dx) <= 2.f ? 0.f : 1.f / q.dy};
-    if (y1 < 0 || y0 > H - 1 || x1 < 0 || x0 > W - 1) continue;
-    const int b0 = std::max(0, int(std::floor(y0)) / B), b1 = std::min(nbands - 1, int(std::ceil(y1)) / B);
-    for (int b = b0; b <= b1; ++b) bucket[b].push_back(int(s));
+  const double inv = 1.0 / grid.pixel;
+  std::vector<std::int32_t> band_lo(ns), band_hi(ns);  // band_lo > band_hi: outside the grid
+  SegmentSoA soa;
+  for (auto* v : {&soa.ax, &soa.ay, &soa.dx, &soa.dy, &soa.il2}) v->resize(ns);
+  for_range(par, int(ns), 4096, [&](int s0, int s1) {
+    for (int s = s0; s < s1; ++s) {
+      const double ax = (segments[s].a.x - grid.origin.x) * inv - 0.5, ay = (segments[s].a.y - grid.origin.y) * inv - 0.5;
+      const double bx = (segments[s].b.x - grid.origin.x) * inv - 0.5, by = (segments[s].b.y - grid.origin.y) * inv - 0.5;
+      const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+      const PixelSegment q{float(ax), float(ay), float(dx), float(dy), l2 > 0 ? float(1.0 / l2) : 0.f};
+      soa.ax[s] = q.ax;
+      soa.ay[s] = q.ay;
+      soa.dx[s] = q.dx;
+      soa.dy[s] = q.dy;
+      soa.il2[s] = q.inv_len2;
+      const SeedBox sb = seed_box(q, r);
+      const bool outside = sb.yhi < 0 || sb.ylo > H - 1 || sb.xhi < 0 || sb.xlo > W - 1;
+      band_lo[s] = outside ? 1 : std::max(0, ifloor(sb.ylo) / B);
+      band_hi[s] = outside ? 0 : std::min(nbands - 1, iceil(sb.yhi) / B);
+    }
+  });
+  // Segments bucketed by band, in index order (a counting sort).
+  std::vector<std::int32_t> bucket_start(std::size_t(nbands) + 1, 0);
+  for (std::size_t s = 0; s < ns; ++s)
+    for (int b = band_lo[s]; b <= band_hi[s]; ++b) ++bucket_start[std::size_t(b) + 1];
+  for (int b = 0; b < nbands; ++b) bucket_start[std::size_t(b) + 1] += bucket_start[b];
+  std::vector<std::int32_t> bucket(std::size_t(bucket_start[nbands]));
+  {
+    std::vector<std::int32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (std::size_t s = 0; s < ns; ++s)
+      for (int b = band_lo[s]; b <= band_hi[s]; ++b) bucket[std::size_t(fill[b]++)] = std::int32_t(s);
   }
 
   const std::size_t bw = std::size_t(B) * W;
@@ -508,47 +920,21 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   // (Uninitialised: every entry is written before it is read, by the thread that uses it.)
   const std::size_t nbw = std::size_t(nbands) * W;
   const auto top_row = raw_array(nbw), top_lab = raw_array(nbw), bot_row = raw_array(nbw), bot_lab = raw_array(nbw);
+  const SeedSegmentFn seed_segment = pick_seed_segment();
   for_range(par, nbands, 1, [&](int bb0, int bb1) {
     ScratchLease lease(bw, W, r2_init);
     Scratch& sc = lease.get();
     float* sd = sc.sd.data();
     std::int32_t* sl = sc.sl.data();
     std::int32_t* tr_ = sc.touched.get();
-    std::int32_t* tc_ = sc.touched_col.get();
+    std::int32_t* tc_ = sc.touched_row.get();
     for (int b = bb0; b < bb1; ++b) {
       const int jb0 = b * B, jb1 = std::min(H, jb0 + B);
       int nt = 0;
-      for (int s : bucket[b]) {
-        const PixelSegment& q = ps[s];
-        const SeedBox& sb = sboxes[s];
-        const int j0 = std::max(jb0, iceil(sb.ylo)), j1 = std::min(jb1 - 1, ifloor(sb.yhi));
-        for (int j = j0; j <= j1; ++j) {
-          // Conservative x interval of the capsule on row j (widened by kSeedEps).
-          float xlo = sb.xlo, xhi = sb.xhi;
-          if (sb.inv_dy != 0.f) {
-            float t0 = (float(j) - r - q.ay) * sb.inv_dy, t1 = (float(j) + r - q.ay) * sb.inv_dy;
-            if (t0 > t1) std::swap(t0, t1);
-            t0 = std::clamp(t0, 0.f, 1.f);
-            t1 = std::clamp(t1, 0.f, 1.f);
-            xlo = std::min(q.ax + t0 * q.dx, q.ax + t1 * q.dx) - r - kSeedEps;
-            xhi = std::max(q.ax + t0 * q.dx, q.ax + t1 * q.dx) + r + kSeedEps;
-          }
-          const int i0 = std::max(0, iceil(xlo)), i1 = std::min(W - 1, ifloor(xhi));
-          const std::int32_t base = std::int32_t(j - jb0) * W;
-          const float y = float(j);
-          for (int i = i0; i <= i1; ++i) {
-            const float d2 = pixel_distance2(q, float(i), y);
-            const std::int32_t k = base + i;
-            const float old = sd[k];
-            const std::int32_t ol = sl[k];
-            const bool better = d2 < old;  // strict: the smaller index wins ties (buckets are in index order)
-            tr_[nt] = k;
-            tc_[nt] = i;
-            nt += (better & (ol < 0)) ? 1 : 0;
-            sd[k] = better ? d2 : old;
-            sl[k] = better ? s : ol;
-          }
-        }
+      for (std::int32_t n = bucket_start[b]; n < bucket_start[std::size_t(b) + 1]; ++n) {
+        const std::int32_t s = bucket[std::size_t(n)];
+        const PixelSegment q = soa.segment(s);
+        nt = seed_segment(q, seed_box(q, r), s, jb0, jb1, W, r, sd, sl, tr_, tc_, nt);
       }
       // Collect the seeds (in segment order: deterministic), the column extremes, and reset the scratch.
       std::vector<std::int32_t>& si = seed_idx[b];
@@ -561,17 +947,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       std::fill(br, br + W, -1);
       std::fill(tl, tl + W, -1);
       std::fill(bl, bl + W, -1);
-      for (int n = 0; n < nt; ++n) {
-        const std::int32_t k = tr_[n], i = tc_[n], l = sl[k];
-        sv[n] = l;
-        sd[k] = r2_init;
-        sl[k] = -1;
-        const int j = jb0 + (k - i) / W;
-        if (j < tr[i]) { tr[i] = j; tl[i] = l; }
-        if (j > br[i]) { br[i] = j; bl[i] = l; }
-      }
-      for (int i = 0; i < W; ++i)
-        if (br[i] < 0) tr[i] = -1;
+      collect_seeds(tr_, tc_, nt, W, jb0, r2_init, sd, sl, sv.data(), tr, tl, br, bl);
     }
   });
 
@@ -600,18 +976,8 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   // sweeps across all columns at once, started from the carries), then per row
   // the lower envelope of parabolas along x with the exact distances.
   const float pix = float(grid.pixel);
-  SegmentSoA soa;
-  for (auto* a : {&soa.ax, &soa.ay, &soa.dx, &soa.dy, &soa.il2}) a->resize(ps.size());
-  for (std::size_t k = 0; k < ps.size(); ++k) {
-    soa.ax[k] = ps[k].ax;
-    soa.ay[k] = ps[k].ay;
-    soa.dx[k] = ps[k].dx;
-    soa.dy[k] = ps[k].dy;
-    soa.il2[k] = ps[k].inv_len2;
-  }
   const RowDistancesFn row_dist = pick_row_distances();
-  std::vector<double> half_inv(W + 1, 0.0);
-  for (int d = 1; d <= W; ++d) half_inv[d] = 1.0 / double(2 * d);
+  const RowWindowFn row_window = pick_row_window();
   if (par) {
     alloc_guard.done = true;
     alloc_tasks.wait();
@@ -656,12 +1022,43 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
         sweep_up(srow, drow, lrow, rr, rl, W, j);
       }
       for (std::size_t n = 0; n < si.size(); ++n) seed[si[n]] = -1;
-      // Rows.
+      // Rows: the windowed pass, the envelope for the pixels it leaves
+      // unresolved. After a row where most pixels were unresolved (a large
+      // empty area) the following rows of the band go straight to the
+      // envelope, except every 8th, which probes the window again. (The
+      // choice depends only on the data and the band layout, and both passes
+      // give the exact nearest seed with the same tie rule, so every run and
+      // every vector path agree bit for bit. Without AVX2 every row takes the
+      // envelope.)
+      std::int32_t* a = sc.keys_pad.data() + kWin + 16;
+      bool envelope_only = false;
       const int j0 = std::max(jb0, out.y0), j1 = std::min(jb1, out.y0 + out.height);
       for (int j = j0; j < j1; ++j) {
         const std::size_t o = std::size_t(j - jb0) * W, oo = std::size_t(j - out.y0) * ow;
-        row_envelope(dyb + o, clb + o, W, out.x0, out.x0 + ow, float(j), pix, soa, row_dist, half_inv.data(), sc,
-                     out.lab + oo, out.dist + oo);
+        const std::int32_t *dyr = dyb + o, *clr = clb + o;
+        std::int32_t* lab_row = out.lab + oo;
+        float* dist_row = out.dist + oo;
+        bool has_seed = true;
+        if (!row_window || (envelope_only && (j - jb0) % 8 != 0)) {
+          has_seed = row_envelope(dyr, clr, W, out.x0, out.x0 + ow, sc, lab_row);
+        } else {
+          row_keys(dyr, W, a);
+          const int unresolved = row_window(a, clr, out.x0, ow, sc.best.data(), lab_row);
+          if (unresolved > 0) {
+            std::int32_t* fb = sc.fallback.data();
+            has_seed = row_envelope(dyr, clr, W, out.x0, out.x0 + ow, sc, fb);
+            const std::int32_t* bk = sc.best.data();
+            for (int i = 0; i < ow; ++i)
+              if (bk[i] >= kUnresolved) lab_row[i] = fb[i];
+          }
+          envelope_only = 2 * unresolved > ow;
+        }
+        if (has_seed) {
+          row_dist(soa, lab_row, out.x0, ow, float(j), pix, dist_row);
+        } else {
+          std::fill(lab_row, lab_row + ow, -1);
+          std::fill(dist_row, dist_row + ow, kInf);
+        }
       }
     }
   });
@@ -695,7 +1092,21 @@ void distance_transform_into(DistanceField& field, const Grid& grid, std::vector
   // work on the grid grown to cover them (plus the seed radius), and write only
   // the original grid's window.
   Box2 all = grid.box();
-  for (const Segment& s : segments) { all.add(s.a); all.add(s.b); }
+  {
+    // (Plain comparisons: Box2::add's fmin/fmax calls cost more than the rest of the setup.)
+    double x0 = all.x0, y0 = all.y0, x1 = all.x1, y1 = all.y1;
+    for (const Segment& s : segments) {
+      x0 = s.a.x < x0 ? s.a.x : x0;
+      x0 = s.b.x < x0 ? s.b.x : x0;
+      y0 = s.a.y < y0 ? s.a.y : y0;
+      y0 = s.b.y < y0 ? s.b.y : y0;
+      x1 = s.a.x > x1 ? s.a.x : x1;
+      x1 = s.b.x > x1 ? s.b.x : x1;
+      y1 = s.a.y > y1 ? s.a.y : y1;
+      y1 = s.b.y > y1 ? s.b.y : y1;
+    }
+    all = {x0, y0, x1, y1};
+  }
   const double m = options.seed_radius * grid.pixel;
   const Box2 gb = grid.box();
   const int gl = all.x0 < gb.x0 ? int(std::ceil((gb.x0 - all.x0 + m) / grid.pixel)) : 0;

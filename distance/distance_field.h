@@ -8,16 +8,25 @@
 //  1. Seeding: every pixel centre within `seed_radius` pixels of a segment is
 //     a seed, labelled with its exact nearest segment (min over the segments
 //     within seed_radius; each segment visits only the pixels of its capsule,
-//     row by row). Per band the seeds are kept as a short list.
+//     row by row, 16 at a time with AVX-512). Per band the seeds are kept as
+//     a short list.
 //  2. A labelled separable exact EDT of the seed set: per column the nearest
 //     seed (down and up sweeps over whole rows at once, vectorised across
-//     columns; bands chained by per-band carries), then per row the lower
-//     envelope of parabolas (Felzenszwalb & Huttenlocher 2012) on the integer
-//     column distances in double (exact but for one rounding per
-//     intersection), carrying the seed's label.
+//     columns; bands chained by per-band carries), then per row the nearest
+//     column, carrying the seed's label. The row pass is a windowed scan:
+//     each pixel takes the minimum of the exact integer key
+//     ((q - x)^2 + dy[q]^2, then q - x) over the columns q = x, x +- 1, ...,
+//     stopping once the offset alone exceeds the best squared distance (16
+//     pixels at a time with AVX-512, 8 with AVX2; the nearest column never
+//     moves left along a row, which bounds the scan to the left). Pixels
+//     with no seed within 112 columns, and every row on CPUs without AVX2,
+//     take the lower envelope of parabolas (Felzenszwalb & Huttenlocher
+//     2012) instead, in exact integer arithmetic. Both give the exact nearest
+//     seed with ties to the left-most column, so every path agrees bit for
+//     bit (SURF2D_EDT_ISA=scalar|avx2|avx512 narrows the path, for tests).
 //  3. Each pixel stores the exact Euclidean distance (float) from its centre
-//     to the segment of its label (a dense vectorised pass per row; AVX2
-//     gathers where the CPU has them, the same IEEE operations otherwise).
+//     to the segment of its label (a dense vectorised pass per row; AVX-512
+//     permutes or gathers, AVX2 gathers, the same IEEE operations otherwise).
 // The output arrays are written once; with `parallel` they are allocated by
 // other threads while the seeding runs. distance_transform_into reuses them.
 //

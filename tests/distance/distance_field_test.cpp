@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "halfedge/errors.h"
 
@@ -304,4 +307,111 @@ TEST(DistanceField, SerialEqualsParallelLarge) {
       EXPECT_LE(d, D + kLabelErrorBound * g.pixel + 1e-3);
       EXPECT_NEAR(d, segment_distance(segs[a.label_at(i, j)], c), 1e-3);
     }
+}
+
+namespace {
+
+// Point features at pixel centres with seed_radius sqrt(2)/2: the seeds are
+// exactly the feature pixels, so the stored distance must equal brute force
+// everywhere and the label must be the nearest feature wherever it is unique.
+void expect_exact_nearest_feature(const Grid& g, const std::vector<Segment>& segs, const DistanceField& f) {
+  const DistanceField ref = distance_transform_brute_force(g, segs);
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      ASSERT_NEAR(f.distance_at(i, j), ref.distance_at(i, j), 1e-4 * (1 + ref.distance_at(i, j))) << i << "," << j;
+      if (second_gap(segs, g.centre(i, j), ref.label_at(i, j)) > 1e-3) ASSERT_EQ(f.label_at(i, j), ref.label_at(i, j));
+    }
+}
+
+std::vector<Segment> point_features(const Grid& g, const std::vector<std::pair<int, int>>& at) {
+  std::vector<Segment> segs;
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const Vec2 c = g.centre(at[k].first, at[k].second);
+    segs.push_back({c, c, int(k), 0, int(k)});
+  }
+  return segs;
+}
+
+// Runs fn with SURF2D_EDT_ISA set to each kernel path in turn (a CPU without
+// a path runs the widest it has instead), restoring the variable afterwards.
+template <class Fn>
+void for_each_isa(const Fn& fn) {
+  const char* old = std::getenv("SURF2D_EDT_ISA");
+  const std::string saved = old ? old : "";
+  for (const char* isa : {"scalar", "avx2", "avx512"}) {
+    setenv("SURF2D_EDT_ISA", isa, 1);
+    fn(std::string(isa));
+  }
+  if (old) setenv("SURF2D_EDT_ISA", saved.c_str(), 1);
+  else unsetenv("SURF2D_EDT_ISA");
+}
+
+}  // namespace
+
+TEST(DistanceField, FarPixelsExactBeyondTheRowWindow) {
+  // The row pass scans at most 112 columns each way and hands the pixels it
+  // cannot settle to the envelope; after a mostly-unsettled row whole rows go
+  // to the envelope (with a probe every 8th row). Features hundreds of pixels
+  // apart exercise all of it, with settled and unsettled pixels in one row.
+  const Grid g{{0, 0}, 1.0, 640, 170};
+  const auto segs = point_features(g, {{5, 5}, {20, 160}, {630, 80}, {300, 3}, {301, 3}, {90, 90}});
+  for (bool par : {true, false}) {
+    const DistanceField f = distance_transform(g, segs, {0.7071067811865476, par});
+    expect_exact_nearest_feature(g, segs, f);
+  }
+  // A single feature: every row but the nearest few is unsettled.
+  const auto one = point_features(g, {{611, 7}});
+  expect_exact_nearest_feature(g, one, distance_transform(g, one, {0.7071067811865476, true}));
+}
+
+TEST(DistanceField, EveryKernelPathGivesTheSameResult) {
+  // The AVX-512, AVX2 and scalar kernels (seeding, row pass, exact
+  // distances) promise identical output bit for bit, and the envelope and the
+  // windowed row pass the same tie rule. Drawings: dense random segments,
+  // far-apart point features (envelope fallback), segments outside the grid.
+  std::mt19937 rng(37);
+  struct Case {
+    Grid g;
+    std::vector<Segment> segs;
+    double radius;
+  };
+  std::vector<Case> cases;
+  cases.push_back({Grid{{0, 0}, 1.0, 301, 263}, random_segments(rng, 400, 301, 263, 6), 1.5});
+  {
+    const Grid g{{0, 0}, 1.0, 640, 170};
+    cases.push_back({g, point_features(g, {{5, 5}, {20, 160}, {630, 80}, {300, 3}, {301, 3}, {90, 90}}), 0.7071067811865476});
+  }
+  {
+    auto segs = random_segments(rng, 60, 260, 140, 40);
+    segs.push_back({{-30, -10}, {40, 70}, 9, 0, 0});
+    cases.push_back({Grid{{0, 0}, 0.5, 400, 230}, segs, 2.0});
+  }
+  // Ties: features on a regular lattice give many equidistant pixels.
+  {
+    const Grid g{{0, 0}, 1.0, 200, 120};
+    std::vector<std::pair<int, int>> at;
+    for (int y = 4; y < 120; y += 20)
+      for (int x = 3; x < 200; x += 14) at.push_back({x, y});
+    cases.push_back({g, point_features(g, at), 0.7071067811865476});
+  }
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    std::vector<std::int32_t> ref_lab;
+    std::vector<float> ref_dist;
+    for_each_isa([&](const std::string& isa) {
+      for (bool par : {false, true}) {
+        const DistanceField f = distance_transform(cases[c].g, cases[c].segs, {cases[c].radius, par});
+        if (ref_lab.empty()) {
+          ref_lab = f.labels();
+          ref_dist = f.distances();
+          continue;
+        }
+        EXPECT_EQ(f.labels(), ref_lab) << "case " << c << ", " << isa << (par ? " parallel" : " serial");
+        EXPECT_EQ(f.distances(), ref_dist) << "case " << c << ", " << isa << (par ? " parallel" : " serial");
+      }
+    });
+    if (cases[c].radius < 1) expect_exact_nearest_feature(cases[c].g, cases[c].segs,
+                                                           DistanceField(cases[c].g, cases[c].segs, ref_dist, ref_lab));
+    else expect_contract(cases[c].g, cases[c].segs, DistanceField(cases[c].g, cases[c].segs, ref_dist, ref_lab),
+                         cases[c].radius);
+  }
 }
