@@ -54,6 +54,9 @@ constexpr int kWin = 112;
 static_assert(kWin % 2 == 0 && kWin <= 126, "the vector scans go two offsets at a time; offsets fit in 8 bits");
 constexpr std::int32_t kKeyFar = std::int32_t(1) << 30;
 constexpr std::int32_t kKeyMaxDy = 2047;
+// Rows the AVX-512 window pass takes at once (one loop exit per group of
+// blocks instead of per block: the exits are data-dependent and mispredict).
+constexpr int kRowGroup = 4;
 
 // Seeding is conservative by this many pixels (rounding of the capsule bounds).
 constexpr float kSeedEps = 1e-3f;
@@ -224,7 +227,7 @@ struct Scratch {
   std::vector<int> mark;  // parabola start marks (see row_envelope), all <= mark_base
   int mark_base = 0;
   // Windowed row pass (see row_window): padded column keys, per-pixel best keys, fallback labels.
-  std::vector<std::int32_t> keys_pad, best, fallback;
+  std::vector<std::int32_t> keys_pad, best, fallback;  // keys_pad, best: kRowGroup rows of key_stride / W + 16
 };
 
 // The scratch of one for_range chunk. Each thread keeps its scratch between
@@ -248,8 +251,8 @@ void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   s.stack.resize(W + 2);
   s.mark.assign(W + 2, 0);
   s.mark_base = 0;
-  s.keys_pad.assign(std::size_t(W) + 2 * kWin + 32, kKeyFar);
-  s.best.resize(std::size_t(W) + 16);
+  s.keys_pad.assign(kRowGroup * (std::size_t(W) + 2 * kWin + 32), kKeyFar);
+  s.best.resize(kRowGroup * (std::size_t(W) + 16));
   s.fallback.resize(std::size_t(W) + 16);
 }
 
@@ -746,6 +749,82 @@ __attribute__((target("avx512f"))) int row_window_avx512(const std::int32_t* a, 
   return unresolved + row_window_scalar(a, cl, o0, i, m, best, lab);
 }
 
+// kRowGroup rows at once: the scans of the blocks at the same x in each row
+// run in one loop, to the largest extent any of them needs (a superset of each
+// row's own scan: the same minima). a[r], cl[r], best[r], lab[r]: row r's
+// arrays as for row_window_avx512; unresolved[r]: its count.
+__attribute__((target("avx512f"))) void row_window_group_avx512(const std::int32_t* const* a,
+                                                                 const std::int32_t* const* cl, int o0, int m,
+                                                                 std::int32_t* const* best, std::int32_t* const* lab,
+                                                                 int* unresolved) {
+  constexpr int R = kRowGroup;
+  const std::int32_t *cp = kWindow.plus, *cm = kWindow.minus, *cd = kWindow.done;
+  const __m512i iota = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  int kl[R];
+  for (int r = 0; r < R; ++r) {
+    kl[r] = kWin;
+    unresolved[r] = 0;
+  }
+  int i = 0;
+  for (; i + 16 <= m; i += 16) {
+    const int x0 = o0 + i;
+    __m512i b[R];
+    __mmask16 todo = 0;
+    int kmax = 0;
+    for (int r = 0; r < R; ++r) {
+      b[r] = _mm512_add_epi32(_mm512_loadu_si512(a[r] + x0), _mm512_set1_epi32(128));
+      todo |= _mm512_cmpge_epi32_mask(b[r], _mm512_set1_epi32(1 << 8));
+      kmax = std::max(kmax, kl[r]);
+    }
+    if (todo != 0) {
+      for (int k = 1; k <= kmax; k += 2) {
+        __mmask16 left = 0;
+        for (int r = 0; r < R; ++r) {
+          const std::int32_t* p = a[r] + x0;
+          b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p - k), _mm512_set1_epi32(cm[k])));
+          b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p - k - 1), _mm512_set1_epi32(cm[k + 1])));
+          left |= _mm512_cmpge_epi32_mask(b[r], _mm512_set1_epi32(cd[k + 1]));
+        }
+        if (left == 0) break;
+      }
+      for (int k = 1; k < kWin; k += 2) {
+        __mmask16 left = 0;
+        for (int r = 0; r < R; ++r) {
+          const std::int32_t* p = a[r] + x0;
+          b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p + k), _mm512_set1_epi32(cp[k])));
+          b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p + k + 1), _mm512_set1_epi32(cp[k + 1])));
+          left |= _mm512_cmpge_epi32_mask(b[r], _mm512_set1_epi32(cd[k + 1]));
+        }
+        if (left == 0) break;
+      }
+    }
+    const __m512i x = _mm512_add_epi32(_mm512_set1_epi32(x0), iota);
+    for (int r = 0; r < R; ++r) {
+      _mm512_storeu_si512(best[r] + i, b[r]);
+      const __mmask16 u = _mm512_cmpge_epi32_mask(b[r], _mm512_set1_epi32(kUnresolved));
+      unresolved[r] += __builtin_popcount(u);
+      const __m512i off = _mm512_sub_epi32(_mm512_and_si512(b[r], _mm512_set1_epi32(255)), _mm512_set1_epi32(128));
+      const __m512i q = _mm512_mask_add_epi32(x, __mmask16(~u), x, off);
+      const int q0 = _mm_cvtsi128_si32(_mm512_castsi512_si128(q));
+      const int q15 = _mm_extract_epi32(_mm512_extracti32x4_epi32(q, 3), 3);
+      __m512i l;
+      if (u == 0 && q15 - q0 < 32) {
+        const __m512i lo = _mm512_loadu_si512(cl[r] + q0), hi = _mm512_loadu_si512(cl[r] + q0 + 16);
+        l = _mm512_permutex2var_epi32(lo, _mm512_sub_epi32(q, _mm512_set1_epi32(q0)), hi);
+      } else {
+        l = _mm512_i32gather_epi32(q, cl[r], 4);
+      }
+      _mm512_storeu_si512(lab[r] + i, l);
+      const std::int32_t last = _mm_extract_epi32(_mm512_extracti32x4_epi32(b[r], 3), 3);
+      kl[r] = last < kUnresolved ? std::min(kWin, x0 + 31 - key_column(x0 + 15, last)) : kWin;
+    }
+  }
+  for (int r = 0; r < R; ++r) unresolved[r] += row_window_scalar(a[r], cl[r], o0, i, m, best[r], lab[r]);
+}
+
+using RowWindowGroupFn = void (*)(const std::int32_t* const*, const std::int32_t* const*, int, int,
+                                  std::int32_t* const*, std::int32_t* const*, int*);
+
 __attribute__((target("avx2"))) inline __m256i ld(const std::int32_t* q) {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(q));
 }
@@ -788,6 +867,13 @@ __attribute__((target("avx2"))) int row_window_avx2(const std::int32_t* a, const
 #endif
 
 using RowWindowFn = int (*)(const std::int32_t*, const std::int32_t*, int, int, std::int32_t*, std::int32_t*);
+
+RowWindowGroupFn pick_row_window_group() {
+#if defined(SURF2D_EDT_X86_DISPATCH)
+  if (edt_isa() == EdtIsa::kAvx512) return row_window_group_avx512;
+#endif
+  return nullptr;
+}
 
 RowWindowFn pick_row_window() {
 #if defined(SURF2D_EDT_X86_DISPATCH)
@@ -978,6 +1064,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   const float pix = float(grid.pixel);
   const RowDistancesFn row_dist = pick_row_distances();
   const RowWindowFn row_window = pick_row_window();
+  const RowWindowGroupFn row_window_group = pick_row_window_group();
   if (par) {
     alloc_guard.done = true;
     alloc_tasks.wait();
@@ -1030,35 +1117,67 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       // give the exact nearest seed with the same tie rule, so every run and
       // every vector path agree bit for bit. Without AVX2 every row takes the
       // envelope.)
-      std::int32_t* a = sc.keys_pad.data() + kWin + 16;
+      const std::size_t kstride = std::size_t(W) + 2 * kWin + 32, bstride = std::size_t(W) + 16;
       bool envelope_only = false;
       const int j0 = std::max(jb0, out.y0), j1 = std::min(jb1, out.y0 + out.height);
-      for (int j = j0; j < j1; ++j) {
-        const std::size_t o = std::size_t(j - jb0) * W, oo = std::size_t(j - out.y0) * ow;
+      // Row j's label and distance arrays, and its fallback: the envelope for
+      // the pixels the window left unresolved (best keys in bk).
+      auto lab_row = [&](int j) { return out.lab + std::size_t(j - out.y0) * ow; };
+      auto finish_row = [&](int j, bool has_seed) {
+        std::int32_t* lr = lab_row(j);
+        float* dr = out.dist + std::size_t(j - out.y0) * ow;
+        if (has_seed) {
+          row_dist(soa, lr, out.x0, ow, float(j), pix, dr);
+        } else {
+          std::fill(lr, lr + ow, -1);
+          std::fill(dr, dr + ow, kInf);
+        }
+      };
+      auto patch_row = [&](int j, const std::int32_t* bk) {
+        const std::size_t o = std::size_t(j - jb0) * W;
+        std::int32_t* fb = sc.fallback.data();
+        const bool has_seed = row_envelope(dyb + o, clb + o, W, out.x0, out.x0 + ow, sc, fb);
+        std::int32_t* lr = lab_row(j);
+        for (int i = 0; i < ow; ++i)
+          if (bk[i] >= kUnresolved) lr[i] = fb[i];
+        return has_seed;
+      };
+      for (int j = j0; j < j1;) {
+        if (row_window_group && !envelope_only && j + kRowGroup <= j1) {
+          const std::int32_t* ka[kRowGroup];
+          const std::int32_t* kc[kRowGroup];
+          std::int32_t* kb[kRowGroup];
+          std::int32_t* kl[kRowGroup];
+          int unresolved[kRowGroup];
+          for (int r = 0; r < kRowGroup; ++r) {
+            const std::size_t o = std::size_t(j + r - jb0) * W;
+            std::int32_t* a = sc.keys_pad.data() + r * kstride + kWin + 16;
+            row_keys(dyb + o, W, a);
+            ka[r] = a;
+            kc[r] = clb + o;
+            kb[r] = sc.best.data() + r * bstride;
+            kl[r] = lab_row(j + r);
+          }
+          row_window_group(ka, kc, out.x0, ow, kb, kl, unresolved);
+          for (int r = 0; r < kRowGroup; ++r) finish_row(j + r, unresolved[r] > 0 ? patch_row(j + r, kb[r]) : true);
+          envelope_only = 2 * unresolved[kRowGroup - 1] > ow;
+          j += kRowGroup;
+          continue;
+        }
+        const std::size_t o = std::size_t(j - jb0) * W;
         const std::int32_t *dyr = dyb + o, *clr = clb + o;
-        std::int32_t* lab_row = out.lab + oo;
-        float* dist_row = out.dist + oo;
         bool has_seed = true;
         if (!row_window || (envelope_only && (j - jb0) % 8 != 0)) {
-          has_seed = row_envelope(dyr, clr, W, out.x0, out.x0 + ow, sc, lab_row);
+          has_seed = row_envelope(dyr, clr, W, out.x0, out.x0 + ow, sc, lab_row(j));
         } else {
+          std::int32_t* a = sc.keys_pad.data() + kWin + 16;
           row_keys(dyr, W, a);
-          const int unresolved = row_window(a, clr, out.x0, ow, sc.best.data(), lab_row);
-          if (unresolved > 0) {
-            std::int32_t* fb = sc.fallback.data();
-            has_seed = row_envelope(dyr, clr, W, out.x0, out.x0 + ow, sc, fb);
-            const std::int32_t* bk = sc.best.data();
-            for (int i = 0; i < ow; ++i)
-              if (bk[i] >= kUnresolved) lab_row[i] = fb[i];
-          }
+          const int unresolved = row_window(a, clr, out.x0, ow, sc.best.data(), lab_row(j));
+          if (unresolved > 0) has_seed = patch_row(j, sc.best.data());
           envelope_only = 2 * unresolved > ow;
         }
-        if (has_seed) {
-          row_dist(soa, lab_row, out.x0, ow, float(j), pix, dist_row);
-        } else {
-          std::fill(lab_row, lab_row + ow, -1);
-          std::fill(dist_row, dist_row + ow, kInf);
-        }
+        finish_row(j, has_seed);
+        ++j;
       }
     }
   });

@@ -17,8 +17,9 @@
 //     each pixel takes the minimum of the exact integer key
 //     ((q - x)^2 + dy[q]^2, then q - x) over the columns q = x, x +- 1, ...,
 //     stopping once the offset alone exceeds the best squared distance (16
-//     pixels at a time with AVX-512, 8 with AVX2; the nearest column never
-//     moves left along a row, which bounds the scan to the left). Pixels
+//     pixels of 4 rows at a time with AVX-512, 8 pixels with AVX2; the
+//     nearest column never moves left along a row, which bounds the scan to
+//     the left). Pixels
 //     with no seed within 112 columns, and every row on CPUs without AVX2,
 //     take the lower envelope of parabolas (Felzenszwalb & Huttenlocher
 //     2012) instead, in exact integer arithmetic. Both give the exact nearest
