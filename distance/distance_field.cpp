@@ -240,8 +240,8 @@ constexpr std::size_t kCachedScratch = std::size_t(1) << 20;
 void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   s.sd.assign(bw, r2_init);
   s.sl.assign(bw, -1);
-  s.touched = raw_array(bw + 1);
-  s.touched_row = raw_array(bw + 1);
+  s.touched = raw_array(bw + 16);
+  s.touched_row = raw_array(bw + 16);
   s.seed.assign(bw, -1);
   s.dy = raw_array(bw);
   s.cl = raw_array(bw + 32);  // (+32: row_window_avx512 may load up to 31 entries past a row)
@@ -411,8 +411,10 @@ __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q
       const __m512i ol = _mm512_maskz_loadu_epi32(in, slp);
       const __mmask16 better = _mm512_mask_cmp_ps_mask(in, d2, old, _CMP_LT_OQ);
       const __mmask16 fresh = _mm512_mask_cmplt_epi32_mask(better, ol, neg);
-      _mm512_mask_compressstoreu_epi32(tr + nt, fresh, _mm512_add_epi32(col, _mm512_set1_epi32(base)));
-      _mm512_mask_compressstoreu_epi32(tc + nt, fresh, vrow);
+      // (Compress in registers and store whole vectors: a compressing store
+      // to memory is microcoded and slow on Intel. The lists have 16 spare.)
+      _mm512_storeu_si512(tr + nt, _mm512_maskz_compress_epi32(fresh, _mm512_add_epi32(col, _mm512_set1_epi32(base))));
+      _mm512_storeu_si512(tc + nt, _mm512_maskz_compress_epi32(fresh, vrow));
       nt += __builtin_popcount(fresh);
       _mm512_mask_storeu_ps(sdp, better, d2);
       _mm512_mask_storeu_epi32(slp, better, vs);
