@@ -57,6 +57,8 @@ constexpr std::int32_t kKeyMaxDy = 2047;
 // Rows the AVX-512 window pass takes at once (one loop exit per group of
 // blocks instead of per block: the exits are data-dependent and mispredict).
 constexpr int kRowGroup = 4;
+// Offset (int32s: 208 bytes) between the starts of the band arrays (see init_scratch).
+constexpr std::size_t kStagger = 52;
 
 // Seeding is conservative by this many pixels (rounding of the capsule bounds).
 constexpr float kSeedEps = 1e-3f;
@@ -243,11 +245,14 @@ void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   s.touched = raw_array(bw + 16);
   s.touched_row = raw_array(bw + 16);
   s.seed.assign(bw, -1);
-  s.dy = raw_array(bw);
-  s.cl = raw_array(bw + 32);  // (+32: row_window_avx512 may load up to 31 entries past a row)
-  std::fill(s.cl.get() + bw, s.cl.get() + bw + 32, -1);
-  s.run_row.resize(W);
-  s.run_lab.resize(W);
+  // The sweeps stream the seed raster, dy, cl and the run arrays at the same
+  // index: start each at a different offset within a 4 KB page, or every
+  // load would falsely wait on the store to the same page offset (4K aliasing).
+  s.dy = raw_array(bw + kStagger);
+  s.cl = raw_array(bw + 2 * kStagger + 32);  // (+32: row_window_avx512 may load up to 31 entries past a row)
+  std::fill(s.cl.get() + 2 * kStagger + bw, s.cl.get() + 2 * kStagger + bw + 32, -1);
+  s.run_row.resize(W + 3 * kStagger);
+  s.run_lab.resize(W + 4 * kStagger);
   s.stack.resize(W + 2);
   s.mark.assign(W + 2, 0);
   s.mark_base = 0;
@@ -1081,10 +1086,10 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
     ScratchLease lease(bw, W, r2_init);
     Scratch& sc = lease.get();
     std::int32_t* seed = sc.seed.data();
-    std::int32_t* dyb = sc.dy.get();
-    std::int32_t* clb = sc.cl.get();
-    std::int32_t* rr = sc.run_row.data();
-    std::int32_t* rl = sc.run_lab.data();
+    std::int32_t* dyb = sc.dy.get() + kStagger;
+    std::int32_t* clb = sc.cl.get() + 2 * kStagger;
+    std::int32_t* rr = sc.run_row.data() + 3 * kStagger;
+    std::int32_t* rl = sc.run_lab.data() + 4 * kStagger;
     for (int b = ob0 + bb0; b < ob0 + bb1; ++b) {
       const int jb0 = b * B, jb1 = std::min(H, jb0 + B);
       const std::vector<std::int32_t>& si = seed_idx[b];
