@@ -201,7 +201,12 @@ struct OutWindow {
 
 // Rows per band: about 32k pixels per band so that the band's scratch stays in
 // L2 (1 to 64 rows, at most the height).
-int band_rows(int W, int H) { return std::min(H, std::clamp(32768 / std::max(W, 1), 1, 64)); }
+int band_shift(int W) {
+  int k = 0;
+  while (k < 6 && (2 << k) * std::max(W, 1) <= 32768) ++k;
+  return k;  // 2^k rows: the largest power of two <= clamp(32768 / W, 1, 64)
+}
+int band_rows(int W, int H) { return std::min(H, 1 << band_shift(W)); }
 
 // An uninitialised array (no first-touch pass; pages are faulted in by the threads that write them).
 std::unique_ptr<std::int32_t[]> raw_array(std::size_t n) { return std::unique_ptr<std::int32_t[]>(new std::int32_t[n]); }
@@ -968,7 +973,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   // Segments in pixel coordinates (also as arrays, for the distance pass),
   // their seeding boxes and the bands they touch (parallel over segments).
   const std::size_t ns = segments.size();
-  const int B = band_rows(W, H);
+  const int B = band_rows(W, H), bshift = band_shift(W);  // band of row j: j >> bshift (B < 2^bshift only when there is one band)
   const float r = float(options.seed_radius), r2 = r * r;
   const float r2_init = std::nextafter(r2, kInf);  // "no seed yet": any d2 <= r2 beats it
   const int nbands = (H + B - 1) / B;
@@ -989,8 +994,8 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       soa.il2[s] = q.inv_len2;
       const SeedBox sb = seed_box(q, r);
       const bool outside = sb.yhi < 0 || sb.ylo > H - 1 || sb.xhi < 0 || sb.xlo > W - 1;
-      band_lo[s] = outside ? 1 : std::max(0, ifloor(sb.ylo) / B);
-      band_hi[s] = outside ? 0 : std::min(nbands - 1, iceil(sb.yhi) / B);
+      band_lo[s] = outside ? 1 : std::max(0, ifloor(sb.ylo) >> bshift);  // (floor division: no idiv per segment)
+      band_hi[s] = outside ? 0 : std::min(nbands - 1, iceil(sb.yhi) >> bshift);
     }
   });
   // Segments bucketed by band, in index order (a counting sort).
