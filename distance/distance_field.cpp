@@ -224,7 +224,7 @@ struct Scratch {
   // Seeding.
   std::vector<float> sd;          // band: best squared seed distance so far (init: just above r^2)
   std::vector<std::int32_t> sl;   // band: its segment (init -1)
-  std::unique_ptr<std::int32_t[]> touched, touched_row;  // band: first-touched pixels and their band rows (capacity B * W)
+  std::unique_ptr<std::int32_t[]> touched;  // band: first-touched pixels (capacity B * W + 16)
   // Column and row passes.
   std::vector<std::int32_t> seed;    // band: seed label or -1 (init -1)
   std::unique_ptr<std::int32_t[]> dy;  // band: nearest seed row (down sweep), then |row distance|
@@ -248,7 +248,6 @@ void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   s.sd.assign(bw, r2_init);
   s.sl.assign(bw, -1);
   s.touched = raw_array(bw + 16);
-  s.touched_row = raw_array(bw + 16);
   s.seed.assign(bw, -1);
   // The sweeps stream the seed raster, dy, cl and the run arrays at the same
   // index: start each at a different offset within a 4 KB page, or every
@@ -363,11 +362,12 @@ inline void capsule_row(const PixelSegment& q, const SeedBox& sb, int j, int W, 
 
 // Seeding of one segment over the rows [jb0, jb1) of a band: every pixel of
 // its capsule gets d2 = squared distance to it if that beats sd (strictly: the
-// earlier segment keeps ties); first-touched pixels are appended to tr / tc
-// (band index, row within the band). Returns the new list length. The vector path performs
-// the same IEEE operations on each pixel and appends in the same order.
+// earlier segment keeps ties); first-touched pixels are appended to tr (band
+// index) and lower top[i] / raise bot[i], the column's seed rows. Returns the
+// new list length. The vector path performs the same IEEE operations on each
+// pixel and appends in the same order.
 int seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s, int jb0, int jb1, int W, float r,
-                        float* sd, std::int32_t* sl, std::int32_t* tr, std::int32_t* tc, int nt) {
+                        float* sd, std::int32_t* sl, std::int32_t* tr, std::int32_t* top, std::int32_t* bot, int nt) {
   const int j0 = std::max(jb0, iceil(sb.ylo)), j1 = std::min(jb1 - 1, ifloor(sb.yhi));
   for (int j = j0; j <= j1; ++j) {
     int i0, i1;
@@ -380,11 +380,13 @@ int seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s
       const float old = sd[k];
       const std::int32_t ol = sl[k];
       const bool better = d2 < old;  // strict: the smaller index wins ties (buckets are in index order)
+      const bool fresh = better & (ol < 0);
       tr[nt] = k;
-      tc[nt] = j - jb0;
-      nt += (better & (ol < 0)) ? 1 : 0;
+      nt += fresh ? 1 : 0;
       sd[k] = better ? d2 : old;
       sl[k] = better ? s : ol;
+      top[i] = fresh && j < top[i] ? j : top[i];
+      bot[i] = fresh && j > bot[i] ? j : bot[i];
     }
   }
   return nt;
@@ -393,8 +395,8 @@ int seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s
 #if defined(SURF2D_EDT_X86_DISPATCH)
 __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q, const SeedBox& sb, std::int32_t s,
                                                             int jb0, int jb1, int W, float r, float* sd,
-                                                            std::int32_t* sl, std::int32_t* tr, std::int32_t* tc,
-                                                            int nt) {
+                                                            std::int32_t* sl, std::int32_t* tr, std::int32_t* top,
+                                                            std::int32_t* bot, int nt) {
   const int j0 = std::max(jb0, iceil(sb.ylo)), j1 = std::min(jb1 - 1, ifloor(sb.yhi));
   const __m512i iota = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
   const __m512 ax = _mm512_set1_ps(q.ax), dx = _mm512_set1_ps(q.dx), dy = _mm512_set1_ps(q.dy);
@@ -404,7 +406,7 @@ __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q
     int i0, i1;
     capsule_row(q, sb, j, W, r, i0, i1);
     const std::int32_t base = std::int32_t(j - jb0) * W;
-    const __m512i vrow = _mm512_set1_epi32(j - jb0);
+    const __m512i vj = _mm512_set1_epi32(j);
     const __m512 py = _mm512_sub_ps(_mm512_set1_ps(float(j)), _mm512_set1_ps(q.ay));
     const __m512 pydy = _mm512_mul_ps(py, dy);
     for (int i = i0; i <= i1; i += 16) {
@@ -424,8 +426,9 @@ __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q
       // (Compress in registers and store whole vectors: a compressing store
       // to memory is microcoded and slow on Intel. The lists have 16 spare.)
       _mm512_storeu_si512(tr + nt, _mm512_maskz_compress_epi32(fresh, _mm512_add_epi32(col, _mm512_set1_epi32(base))));
-      _mm512_storeu_si512(tc + nt, _mm512_maskz_compress_epi32(fresh, vrow));
       nt += __builtin_popcount(fresh);
+      _mm512_mask_storeu_epi32(top + i, fresh, _mm512_min_epi32(_mm512_maskz_loadu_epi32(fresh, top + i), vj));
+      _mm512_mask_storeu_epi32(bot + i, fresh, _mm512_max_epi32(_mm512_maskz_loadu_epi32(fresh, bot + i), vj));
       _mm512_mask_storeu_ps(sdp, better, d2);
       _mm512_mask_storeu_epi32(slp, better, vs);
     }
@@ -434,31 +437,21 @@ __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q
 }
 #endif
 
-// After a band's seeding: the seeds' labels into sv (list order), the
-// top-most and bottom-most seed of each column (row and label; row -1 where
-// the column has none; the first in list order on ties), and the seeding
-// scratch restored for the next band.
-void collect_seeds(const std::int32_t* __restrict idx, const std::int32_t* __restrict rows, int nt, int W, int jb0,
-                   float r2_init, float* __restrict sd, std::int32_t* __restrict sl, std::int32_t* __restrict sv,
-                   std::int32_t* __restrict tr, std::int32_t* __restrict tl, std::int32_t* __restrict br,
-                   std::int32_t* __restrict bl) {
+// After a band's seeding: the seeds' labels into sv (list order), and the
+// seeding scratch restored for the next band.
+__attribute__((noinline)) void collect_seeds(const std::int32_t* __restrict idx, int nt, float r2_init,
+                                             float* __restrict sd, std::int32_t* __restrict sl,
+                                             std::int32_t* __restrict sv) {
   for (int n = 0; n < nt; ++n) {
-    const std::int32_t k = idx[n], rj = rows[n], i = k - rj * W, l = sl[k];
-    sv[n] = l;
+    const std::int32_t k = idx[n];
+    sv[n] = sl[k];
     sd[k] = r2_init;
     sl[k] = -1;
-    const std::int32_t j = jb0 + rj;
-    const bool top = j < tr[i], bot = j > br[i];
-    tr[i] = top ? j : tr[i];
-    tl[i] = top ? l : tl[i];
-    br[i] = bot ? j : br[i];
-    bl[i] = bot ? l : bl[i];
   }
-  for (int i = 0; i < W; ++i) tr[i] = br[i] < 0 ? -1 : tr[i];
 }
 
 using SeedSegmentFn = int (*)(const PixelSegment&, const SeedBox&, std::int32_t, int, int, int, float, float*,
-                              std::int32_t*, std::int32_t*, std::int32_t*, int);
+                              std::int32_t*, std::int32_t*, std::int32_t*, std::int32_t*, int);
 
 SeedSegmentFn pick_seed_segment() {
 #if defined(SURF2D_EDT_X86_DISPATCH)
@@ -1025,27 +1018,32 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
     float* sd = sc.sd.data();
     std::int32_t* sl = sc.sl.data();
     std::int32_t* tr_ = sc.touched.get();
-    std::int32_t* tc_ = sc.touched_row.get();
     for (int b = bb0; b < bb1; ++b) {
       const int jb0 = b * B, jb1 = std::min(H, jb0 + B);
-      int nt = 0;
-      for (std::int32_t n = bucket_start[b]; n < bucket_start[std::size_t(b) + 1]; ++n) {
-        const std::int32_t s = bucket[std::size_t(n)];
-        const PixelSegment q = soa.segment(s);
-        nt = seed_segment(q, seed_box(q, r), s, jb0, jb1, W, r, sd, sl, tr_, tc_, nt);
-      }
-      // Collect the seeds (in segment order: deterministic), the column extremes, and reset the scratch.
-      std::vector<std::int32_t>& si = seed_idx[b];
-      std::vector<std::int32_t>& sv = seed_lab[b];
-      si.assign(tr_, tr_ + nt);
-      sv.resize(si.size());
+      // Per column the top-most and bottom-most seed (rows; seeding keeps them
+      // up to date), then their labels, once the band's labels are final.
       std::int32_t *tr = top_row.get() + std::size_t(b) * W, *tl = top_lab.get() + std::size_t(b) * W;
       std::int32_t *br = bot_row.get() + std::size_t(b) * W, *bl = bot_lab.get() + std::size_t(b) * W;
       std::fill(tr, tr + W, std::numeric_limits<std::int32_t>::max());
       std::fill(br, br + W, -1);
-      std::fill(tl, tl + W, -1);
-      std::fill(bl, bl + W, -1);
-      collect_seeds(tr_, tc_, nt, W, jb0, r2_init, sd, sl, sv.data(), tr, tl, br, bl);
+      int nt = 0;
+      for (std::int32_t n = bucket_start[b]; n < bucket_start[std::size_t(b) + 1]; ++n) {
+        const std::int32_t s = bucket[std::size_t(n)];
+        const PixelSegment q = soa.segment(s);
+        nt = seed_segment(q, seed_box(q, r), s, jb0, jb1, W, r, sd, sl, tr_, tr, br, nt);
+      }
+      for (int i = 0; i < W; ++i) {
+        const bool has = br[i] >= 0;
+        tl[i] = has ? sl[std::size_t(tr[i] - jb0) * W + i] : -1;
+        bl[i] = has ? sl[std::size_t(br[i] - jb0) * W + i] : -1;
+        tr[i] = has ? tr[i] : -1;
+      }
+      // The seeds (in segment order: deterministic) with their labels; the scratch reset.
+      std::vector<std::int32_t>& si = seed_idx[b];
+      std::vector<std::int32_t>& sv = seed_lab[b];
+      si.assign(tr_, tr_ + nt);
+      sv.resize(si.size());
+      collect_seeds(tr_, nt, r2_init, sd, sl, sv.data());
     }
   });
 
