@@ -226,10 +226,13 @@ struct Scratch {
   std::vector<std::int32_t> sl;   // band: its segment (init -1)
   std::unique_ptr<std::int32_t[]> touched;  // band: first-touched pixels (capacity B * W + 16)
   // Column and row passes.
-  std::vector<std::int32_t> seed;    // band: seed label or -1 (init -1)
-  std::unique_ptr<std::int32_t[]> dy;  // band: nearest seed row (down sweep), then |row distance|
+  std::unique_ptr<std::int32_t[]> dy;  // band: |row distance| to the column's nearest seed
   std::unique_ptr<std::int32_t[]> cl;  // band: label of that seed
-  std::vector<std::int32_t> run_row, run_lab;  // per column: sweep state
+  std::vector<std::int32_t> run_row, run_lab;    // per column: the nearest seed at or above the current row
+  std::vector<std::int32_t> run_row2, run_lab2;  // per column: the nearest seed at or below it
+  // The band's seeds by row: row_start (rows + 1), column, label, and the
+  // next seed below in the same column (row, label).
+  std::vector<std::int32_t> row_start, seed_col, seed_lb, next_row, next_lab;
   std::vector<Parabola> stack;
   std::vector<int> mark;  // parabola start marks (see row_envelope), all <= mark_base
   int mark_base = 0;
@@ -248,7 +251,7 @@ void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   s.sd.assign(bw, r2_init);
   s.sl.assign(bw, -1);
   s.touched = raw_array(bw + 16);
-  s.seed.assign(bw, -1);
+  s.row_start.assign(bw / std::size_t(W) + 2, 0);
   // The sweeps stream the seed raster, dy, cl and the run arrays at the same
   // index: start each at a different offset within a 4 KB page, or every
   // load would falsely wait on the store to the same page offset (4K aliasing).
@@ -257,6 +260,8 @@ void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   std::fill(s.cl.get() + 2 * kStagger + bw, s.cl.get() + 2 * kStagger + bw + 32, -1);
   s.run_row.resize(W + 3 * kStagger);
   s.run_lab.resize(W + 4 * kStagger);
+  s.run_row2.resize(W + 5 * kStagger);
+  s.run_lab2.resize(W + 6 * kStagger);
   s.stack.resize(W + 2);
   s.mark.assign(W + 2, 0);
   s.mark_base = 0;
@@ -902,35 +907,17 @@ SURF2D_EDT_CLONES void carry_step(const std::int32_t* __restrict row_in, const s
   }
 }
 
-// Column pass, one row of the down sweep across all columns: (row, label) of
-// the nearest seed at or above row j.
-SURF2D_EDT_CLONES void sweep_down(const std::int32_t* __restrict seed, std::int32_t* __restrict row_out,
-                                  std::int32_t* __restrict lab_out, std::int32_t* __restrict row_run,
-                                  std::int32_t* __restrict lab_run, int W, std::int32_t j) {
+// Column pass, one row j across all columns: of the nearest seed at or above
+// (row ra, label la) and at or below (rb, lb), the nearer (the upper on ties),
+// as |dy| and label.
+SURF2D_EDT_CLONES void column_row(const std::int32_t* __restrict ra, const std::int32_t* __restrict la,
+                                  const std::int32_t* __restrict rb, const std::int32_t* __restrict lb, int W,
+                                  std::int32_t j, std::int32_t* __restrict dy, std::int32_t* __restrict cl) {
   for (int i = 0; i < W; ++i) {
-    const std::int32_t s = seed[i];
-    const std::int32_t r = s >= 0 ? j : row_run[i], l = s >= 0 ? s : lab_run[i];
-    row_run[i] = r;
-    lab_run[i] = l;
-    row_out[i] = r;
-    lab_out[i] = l;
-  }
-}
-
-// One row of the up sweep: nearest seed at or below row j; keeps the nearer of
-// the two (the upper one on ties). row_io: in the down sweep's row, out |dy|.
-SURF2D_EDT_CLONES void sweep_up(const std::int32_t* __restrict seed, std::int32_t* __restrict row_io,
-                                std::int32_t* __restrict lab_io, std::int32_t* __restrict row_run,
-                                std::int32_t* __restrict lab_run, int W, std::int32_t j) {
-  for (int i = 0; i < W; ++i) {
-    const std::int32_t s = seed[i];
-    const std::int32_t r = s >= 0 ? j : row_run[i], l = s >= 0 ? s : lab_run[i];
-    row_run[i] = r;
-    lab_run[i] = l;
-    const std::int32_t dd = j - row_io[i], du = r - j;
-    const bool up = du < dd;
-    row_io[i] = up ? du : dd;
-    lab_io[i] = up ? l : lab_io[i];
+    const std::int32_t du = j - ra[i], dd = rb[i] - j;
+    const bool up = du <= dd;
+    dy[i] = up ? du : dd;
+    cl[i] = up ? la[i] : lb[i];
   }
 }
 
@@ -1088,7 +1075,6 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   for_range(par, ob1 - ob0, 1, [&](int bb0, int bb1) {
     ScratchLease lease(bw, W, r2_init);
     Scratch& sc = lease.get();
-    std::int32_t* seed = sc.seed.data();
     std::int32_t* dyb = sc.dy.get() + kStagger;
     std::int32_t* clb = sc.cl.get() + 2 * kStagger;
     std::int32_t* rr = sc.run_row.data() + 3 * kStagger;
@@ -1097,28 +1083,61 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       const int jb0 = b * B, jb1 = std::min(H, jb0 + B);
       const std::vector<std::int32_t>& si = seed_idx[b];
       const std::vector<std::int32_t>& sv = seed_lab[b];
-      for (std::size_t n = 0; n < si.size(); ++n) seed[si[n]] = sv[n];
-      // Down sweep: nearest seed at or above, as (row, label).
+      // Column pass. The band's seeds sorted by row (a counting sort); one
+      // backward pass over them gives each seed the next seed below it in its
+      // column and each column its first seed in the band (or the carry from
+      // below); then row by row: the nearest seed at or above (the state rr,
+      // rl, started from the carry from above) and at or below (rr2, rl2),
+      // updated only at the row's seeds, give every column's |dy| and label.
+      // No per-pixel intermediate: O(W) per row plus O(1) per seed.
+      const int R = jb1 - jb0;
+      const std::size_t ns_b = si.size();
+      if (sc.seed_col.size() < ns_b) {
+        for (auto* v : {&sc.seed_col, &sc.seed_lb, &sc.next_row, &sc.next_lab}) v->resize(ns_b);
+      }
+      std::int32_t *rs = sc.row_start.data(), *scol = sc.seed_col.data(), *slb = sc.seed_lb.data();
+      std::int32_t *nr = sc.next_row.data(), *nl = sc.next_lab.data();
+      std::fill(rs, rs + R + 2, 0);
+      const double invW = 1.0 / double(W);
+      auto row_of = [&](std::int32_t k) {  // k / W, exactly (the estimate is off by at most one)
+        int rj = int(double(k) * invW);
+        rj += (rj + 1) * W <= k ? 1 : 0;
+        rj -= rj * W > k ? 1 : 0;
+        return rj;
+      };
+      for (std::size_t n = 0; n < ns_b; ++n) ++rs[row_of(si[n]) + 2];
+      for (int t = 0; t < R; ++t) rs[t + 2] += rs[t + 1];
+      for (std::size_t n = 0; n < ns_b; ++n) {  // (rs[t + 1]: fill position of row t; afterwards its end)
+        const int rj = row_of(si[n]);
+        const std::int32_t pos = rs[rj + 1]++;
+        scol[pos] = si[n] - rj * W;
+        slb[pos] = sv[n];
+      }
+      std::int32_t *rr2 = sc.run_row2.data() + 5 * kStagger, *rl2 = sc.run_lab2.data() + 6 * kStagger;
+      std::copy_n(below_row.get() + std::size_t(b) * W, W, rr2);
+      std::copy_n(below_lab.get() + std::size_t(b) * W, W, rl2);
+      for (int t = R - 1; t >= 0; --t)
+        for (std::int32_t n = rs[t]; n < rs[t + 1]; ++n) {
+          const std::int32_t q = scol[n];
+          nr[n] = rr2[q];
+          nl[n] = rl2[q];
+          rr2[q] = jb0 + t;
+          rl2[q] = slb[n];
+        }
       std::copy_n(above_row.get() + std::size_t(b) * W, W, rr);
       std::copy_n(above_lab.get() + std::size_t(b) * W, W, rl);
-      for (int j = jb0; j < jb1; ++j) {
-        const std::size_t o = std::size_t(j - jb0) * W;
-        const std::int32_t* srow = seed + o;
-        std::int32_t* drow = dyb + o;
-        std::int32_t* lrow = clb + o;
-        sweep_down(srow, drow, lrow, rr, rl, W, j);
+      for (int t = 0; t < R; ++t) {
+        const std::int32_t j = jb0 + t;
+        for (std::int32_t n = rs[t]; n < rs[t + 1]; ++n) {
+          rr[scol[n]] = j;
+          rl[scol[n]] = slb[n];
+        }
+        column_row(rr, rl, rr2, rl2, W, j, dyb + std::size_t(t) * W, clb + std::size_t(t) * W);
+        for (std::int32_t n = rs[t]; n < rs[t + 1]; ++n) {
+          rr2[scol[n]] = nr[n];
+          rl2[scol[n]] = nl[n];
+        }
       }
-      // Up sweep: nearest seed at or below; keep the nearer (the upper on ties).
-      std::copy_n(below_row.get() + std::size_t(b) * W, W, rr);
-      std::copy_n(below_lab.get() + std::size_t(b) * W, W, rl);
-      for (int j = jb1 - 1; j >= jb0; --j) {
-        const std::size_t o = std::size_t(j - jb0) * W;
-        const std::int32_t* srow = seed + o;
-        std::int32_t* drow = dyb + o;
-        std::int32_t* lrow = clb + o;
-        sweep_up(srow, drow, lrow, rr, rl, W, j);
-      }
-      for (std::size_t n = 0; n < si.size(); ++n) seed[si[n]] = -1;
       // Rows: the windowed pass, the envelope for the pixels it leaves
       // unresolved. After a row where most pixels were unresolved (a large
       // empty area) the following rows of the band go straight to the
