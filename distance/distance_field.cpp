@@ -224,15 +224,15 @@ struct Scratch {
   // Seeding.
   std::vector<float> sd;          // band: best squared seed distance so far (init: just above r^2)
   std::vector<std::int32_t> sl;   // band: its segment (init -1)
-  std::unique_ptr<std::int32_t[]> touched;  // band: first-touched pixels (capacity B * W + 16)
+  std::unique_ptr<std::int32_t[]> touched;  // band: per row the first-touched columns (rows of W + 16)
+  std::vector<std::int32_t> touched_count;  // per band row
   // Column and row passes.
   std::unique_ptr<std::int32_t[]> dy;  // band: |row distance| to the column's nearest seed
   std::unique_ptr<std::int32_t[]> cl;  // band: label of that seed
   std::vector<std::int32_t> run_row, run_lab;    // per column: the nearest seed at or above the current row
   std::vector<std::int32_t> run_row2, run_lab2;  // per column: the nearest seed at or below it
-  // The band's seeds by row: row_start (rows + 1), column, label, and the
-  // next seed below in the same column (row, label).
-  std::vector<std::int32_t> row_start, seed_col, seed_lb, next_row, next_lab;
+  // Per seed of the band: the next seed below in its column (row, label).
+  std::vector<std::int32_t> next_row, next_lab;
   std::vector<Parabola> stack;
   std::vector<int> mark;  // parabola start marks (see row_envelope), all <= mark_base
   int mark_base = 0;
@@ -250,8 +250,8 @@ constexpr std::size_t kCachedScratch = std::size_t(1) << 20;
 void init_scratch(Scratch& s, std::size_t bw, int W, float r2_init) {
   s.sd.assign(bw, r2_init);
   s.sl.assign(bw, -1);
-  s.touched = raw_array(bw + 16);
-  s.row_start.assign(bw / std::size_t(W) + 2, 0);
+  s.touched = raw_array(bw + 16 * (bw / std::size_t(W)));
+  s.touched_count.assign(bw / std::size_t(W), 0);
   // The sweeps stream the seed raster, dy, cl and the run arrays at the same
   // index: start each at a different offset within a 4 KB page, or every
   // load would falsely wait on the store to the same page offset (4K aliasing).
@@ -367,18 +367,22 @@ inline void capsule_row(const PixelSegment& q, const SeedBox& sb, int j, int W, 
 
 // Seeding of one segment over the rows [jb0, jb1) of a band: every pixel of
 // its capsule gets d2 = squared distance to it if that beats sd (strictly: the
-// earlier segment keeps ties); first-touched pixels are appended to tr (band
-// index) and lower top[i] / raise bot[i], the column's seed rows. Returns the
-// new list length. The vector path performs the same IEEE operations on each
-// pixel and appends in the same order.
-int seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s, int jb0, int jb1, int W, float r,
-                        float* sd, std::int32_t* sl, std::int32_t* tr, std::int32_t* top, std::int32_t* bot, int nt) {
+// earlier segment keeps ties); first-touched pixels are appended to their
+// row's list (columns; row t's list at lists + t * stride, cnt[t] long) and
+// lower top[i] / raise bot[i], the column's seed rows. The vector path
+// performs the same IEEE operations on each pixel and appends in the same
+// order.
+void seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s, int jb0, int jb1, int W, float r,
+                         float* sd, std::int32_t* sl, std::int32_t* lists, std::size_t stride, std::int32_t* cnt,
+                         std::int32_t* top, std::int32_t* bot) {
   const int j0 = std::max(jb0, iceil(sb.ylo)), j1 = std::min(jb1 - 1, ifloor(sb.yhi));
   for (int j = j0; j <= j1; ++j) {
     int i0, i1;
     capsule_row(q, sb, j, W, r, i0, i1);
     const std::int32_t base = std::int32_t(j - jb0) * W;
     const float y = float(j);
+    std::int32_t* list = lists + std::size_t(j - jb0) * stride;
+    std::int32_t& nt = cnt[j - jb0];
     for (int i = i0; i <= i1; ++i) {
       const float d2 = pixel_distance2(q, float(i), y);
       const std::int32_t k = base + i;
@@ -386,7 +390,7 @@ int seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s
       const std::int32_t ol = sl[k];
       const bool better = d2 < old;  // strict: the smaller index wins ties (buckets are in index order)
       const bool fresh = better & (ol < 0);
-      tr[nt] = k;
+      list[nt] = i;
       nt += fresh ? 1 : 0;
       sd[k] = better ? d2 : old;
       sl[k] = better ? s : ol;
@@ -394,14 +398,13 @@ int seed_segment_scalar(const PixelSegment& q, const SeedBox& sb, std::int32_t s
       bot[i] = fresh && j > bot[i] ? j : bot[i];
     }
   }
-  return nt;
 }
 
 #if defined(SURF2D_EDT_X86_DISPATCH)
-__attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q, const SeedBox& sb, std::int32_t s,
-                                                            int jb0, int jb1, int W, float r, float* sd,
-                                                            std::int32_t* sl, std::int32_t* tr, std::int32_t* top,
-                                                            std::int32_t* bot, int nt) {
+__attribute__((target("avx512f"))) void seed_segment_avx512(const PixelSegment& q, const SeedBox& sb, std::int32_t s,
+                                                             int jb0, int jb1, int W, float r, float* sd,
+                                                             std::int32_t* sl, std::int32_t* lists, std::size_t stride,
+                                                             std::int32_t* cnt, std::int32_t* top, std::int32_t* bot) {
   const int j0 = std::max(jb0, iceil(sb.ylo)), j1 = std::min(jb1 - 1, ifloor(sb.yhi));
   const __m512i iota = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
   const __m512 ax = _mm512_set1_ps(q.ax), dx = _mm512_set1_ps(q.dx), dy = _mm512_set1_ps(q.dy);
@@ -412,6 +415,8 @@ __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q
     capsule_row(q, sb, j, W, r, i0, i1);
     const std::int32_t base = std::int32_t(j - jb0) * W;
     const __m512i vj = _mm512_set1_epi32(j);
+    std::int32_t* list = lists + std::size_t(j - jb0) * stride;
+    std::int32_t& nt = cnt[j - jb0];
     const __m512 py = _mm512_sub_ps(_mm512_set1_ps(float(j)), _mm512_set1_ps(q.ay));
     const __m512 pydy = _mm512_mul_ps(py, dy);
     for (int i = i0; i <= i1; i += 16) {
@@ -430,7 +435,7 @@ __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q
       const __mmask16 fresh = _mm512_mask_cmplt_epi32_mask(better, ol, neg);
       // (Compress in registers and store whole vectors: a compressing store
       // to memory is microcoded and slow on Intel. The lists have 16 spare.)
-      _mm512_storeu_si512(tr + nt, _mm512_maskz_compress_epi32(fresh, _mm512_add_epi32(col, _mm512_set1_epi32(base))));
+      _mm512_storeu_si512(list + nt, _mm512_maskz_compress_epi32(fresh, col));
       nt += __builtin_popcount(fresh);
       _mm512_mask_storeu_epi32(top + i, fresh, _mm512_min_epi32(_mm512_maskz_loadu_epi32(fresh, top + i), vj));
       _mm512_mask_storeu_epi32(bot + i, fresh, _mm512_max_epi32(_mm512_maskz_loadu_epi32(fresh, bot + i), vj));
@@ -438,25 +443,41 @@ __attribute__((target("avx512f"))) int seed_segment_avx512(const PixelSegment& q
       _mm512_mask_storeu_epi32(slp, better, vs);
     }
   }
-  return nt;
 }
 #endif
 
-// After a band's seeding: the seeds' labels into sv (list order), and the
-// seeding scratch restored for the next band.
-__attribute__((noinline)) void collect_seeds(const std::int32_t* __restrict idx, int nt, float r2_init,
+// After a band's seeding: its seeds row by row (columns, labels, row starts
+// rs), and the seeding scratch restored for the next band.
+__attribute__((noinline)) void collect_seeds(const std::int32_t* __restrict lists, std::size_t stride,
+                                             const std::int32_t* __restrict cnt, int R, int W, float r2_init,
                                              float* __restrict sd, std::int32_t* __restrict sl,
-                                             std::int32_t* __restrict sv) {
-  for (int n = 0; n < nt; ++n) {
-    const std::int32_t k = idx[n];
-    sv[n] = sl[k];
-    sd[k] = r2_init;
-    sl[k] = -1;
+                                             std::vector<std::int32_t>& cols, std::vector<std::int32_t>& labs,
+                                             std::vector<std::int32_t>& rs) {
+  std::int32_t n = 0;
+  for (int t = 0; t < R; ++t) n += cnt[t];
+  cols.resize(std::size_t(n));
+  labs.resize(std::size_t(n));
+  rs.resize(std::size_t(R) + 1);
+  std::int32_t* __restrict c = cols.data();
+  std::int32_t* __restrict l = labs.data();
+  std::int32_t m = 0;
+  for (int t = 0; t < R; ++t) {
+    rs[t] = m;
+    const std::int32_t* list = lists + std::size_t(t) * stride;
+    for (std::int32_t e = 0; e < cnt[t]; ++e, ++m) {
+      const std::int32_t i = list[e];
+      const std::size_t k = std::size_t(t) * W + i;
+      c[m] = i;
+      l[m] = sl[k];
+      sd[k] = r2_init;
+      sl[k] = -1;
+    }
   }
+  rs[R] = m;
 }
 
-using SeedSegmentFn = int (*)(const PixelSegment&, const SeedBox&, std::int32_t, int, int, int, float, float*,
-                              std::int32_t*, std::int32_t*, std::int32_t*, std::int32_t*, int);
+using SeedSegmentFn = void (*)(const PixelSegment&, const SeedBox&, std::int32_t, int, int, int, float, float*,
+                               std::int32_t*, std::int32_t*, std::size_t, std::int32_t*, std::int32_t*, std::int32_t*);
 
 SeedSegmentFn pick_seed_segment() {
 #if defined(SURF2D_EDT_X86_DISPATCH)
@@ -994,7 +1015,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
 
   // 1. Seeding, parallel over bands: per band the list of seeds (local index
   // r * W + i, label), and per column its top-most and bottom-most seed.
-  std::vector<std::vector<std::int32_t>> seed_idx(nbands), seed_lab(nbands);
+  std::vector<std::vector<std::int32_t>> seed_col(nbands), seed_lab(nbands), seed_rows(nbands);
   // (Uninitialised: every entry is written before it is read, by the thread that uses it.)
   const std::size_t nbw = std::size_t(nbands) * W;
   const auto top_row = raw_array(nbw), top_lab = raw_array(nbw), bot_row = raw_array(nbw), bot_lab = raw_array(nbw);
@@ -1013,11 +1034,13 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       std::int32_t *br = bot_row.get() + std::size_t(b) * W, *bl = bot_lab.get() + std::size_t(b) * W;
       std::fill(tr, tr + W, std::numeric_limits<std::int32_t>::max());
       std::fill(br, br + W, -1);
-      int nt = 0;
+      std::int32_t* cnt = sc.touched_count.data();
+      std::fill(cnt, cnt + (jb1 - jb0), 0);
+      const std::size_t stride = std::size_t(W) + 16;
       for (std::int32_t n = bucket_start[b]; n < bucket_start[std::size_t(b) + 1]; ++n) {
         const std::int32_t s = bucket[std::size_t(n)];
         const PixelSegment q = soa.segment(s);
-        nt = seed_segment(q, seed_box(q, r), s, jb0, jb1, W, r, sd, sl, tr_, tr, br, nt);
+        seed_segment(q, seed_box(q, r), s, jb0, jb1, W, r, sd, sl, tr_, stride, cnt, tr, br);
       }
       for (int i = 0; i < W; ++i) {
         const bool has = br[i] >= 0;
@@ -1025,12 +1048,8 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
         bl[i] = has ? sl[std::size_t(br[i] - jb0) * W + i] : -1;
         tr[i] = has ? tr[i] : -1;
       }
-      // The seeds (in segment order: deterministic) with their labels; the scratch reset.
-      std::vector<std::int32_t>& si = seed_idx[b];
-      std::vector<std::int32_t>& sv = seed_lab[b];
-      si.assign(tr_, tr_ + nt);
-      sv.resize(si.size());
-      collect_seeds(tr_, nt, r2_init, sd, sl, sv.data());
+      // The seeds row by row with their labels; the scratch reset.
+      collect_seeds(tr_, stride, cnt, jb1 - jb0, W, r2_init, sd, sl, seed_col[b], seed_lab[b], seed_rows[b]);
     }
   });
 
@@ -1081,38 +1100,21 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
     std::int32_t* rl = sc.run_lab.data() + 4 * kStagger;
     for (int b = ob0 + bb0; b < ob0 + bb1; ++b) {
       const int jb0 = b * B, jb1 = std::min(H, jb0 + B);
-      const std::vector<std::int32_t>& si = seed_idx[b];
-      const std::vector<std::int32_t>& sv = seed_lab[b];
-      // Column pass. The band's seeds sorted by row (a counting sort); one
-      // backward pass over them gives each seed the next seed below it in its
-      // column and each column its first seed in the band (or the carry from
-      // below); then row by row: the nearest seed at or above (the state rr,
-      // rl, started from the carry from above) and at or below (rr2, rl2),
-      // updated only at the row's seeds, give every column's |dy| and label.
-      // No per-pixel intermediate: O(W) per row plus O(1) per seed.
+      // Column pass. The band's seeds come by row; one backward pass over
+      // them gives each seed the next seed below it in its column and each
+      // column its first seed in the band (or the carry from below); then row
+      // by row: the nearest seed at or above (the state rr, rl, started from
+      // the carry from above) and at or below (rr2, rl2), updated only at the
+      // row's seeds, give every column's |dy| and label. No per-pixel
+      // intermediate: O(W) per row plus O(1) per seed.
       const int R = jb1 - jb0;
-      const std::size_t ns_b = si.size();
-      if (sc.seed_col.size() < ns_b) {
-        for (auto* v : {&sc.seed_col, &sc.seed_lb, &sc.next_row, &sc.next_lab}) v->resize(ns_b);
+      const std::int32_t *rs = seed_rows[b].data(), *scol = seed_col[b].data(), *slb = seed_lab[b].data();
+      const std::size_t ns_b = seed_col[b].size();
+      if (sc.next_row.size() < ns_b) {
+        sc.next_row.resize(ns_b);
+        sc.next_lab.resize(ns_b);
       }
-      std::int32_t *rs = sc.row_start.data(), *scol = sc.seed_col.data(), *slb = sc.seed_lb.data();
       std::int32_t *nr = sc.next_row.data(), *nl = sc.next_lab.data();
-      std::fill(rs, rs + R + 2, 0);
-      const double invW = 1.0 / double(W);
-      auto row_of = [&](std::int32_t k) {  // k / W, exactly (the estimate is off by at most one)
-        int rj = int(double(k) * invW);
-        rj += (rj + 1) * W <= k ? 1 : 0;
-        rj -= rj * W > k ? 1 : 0;
-        return rj;
-      };
-      for (std::size_t n = 0; n < ns_b; ++n) ++rs[row_of(si[n]) + 2];
-      for (int t = 0; t < R; ++t) rs[t + 2] += rs[t + 1];
-      for (std::size_t n = 0; n < ns_b; ++n) {  // (rs[t + 1]: fill position of row t; afterwards its end)
-        const int rj = row_of(si[n]);
-        const std::int32_t pos = rs[rj + 1]++;
-        scol[pos] = si[n] - rj * W;
-        slb[pos] = sv[n];
-      }
       std::int32_t *rr2 = sc.run_row2.data() + 5 * kStagger, *rl2 = sc.run_lab2.data() + 6 * kStagger;
       std::copy_n(below_row.get() + std::size_t(b) * W, W, rr2);
       std::copy_n(below_lab.get() + std::size_t(b) * W, W, rl2);
