@@ -11,9 +11,10 @@
 //     row by row, 16 at a time with AVX-512). Per band the seeds are kept as
 //     a short list.
 //  2. A labelled separable exact EDT of the seed set: per column the nearest
-//     seed (down and up sweeps over whole rows at once, vectorised across
-//     columns; bands chained by per-band carries), then per row the nearest
-//     column, carrying the seed's label. The row pass is a windowed scan:
+//     seed (row by row, from the nearest seed above and below each column,
+//     updated only at the row's seeds, vectorised across columns; bands
+//     chained by per-band carries), then per row the nearest column,
+//     carrying the seed's label. The row pass is a windowed scan:
 //     each pixel takes the minimum of the exact integer key
 //     ((q - x)^2 + dy[q]^2, then q - x) over the columns q = x, x +- 1, ...,
 //     stopping once the offset alone exceeds the best squared distance (16
@@ -105,8 +106,8 @@ class DistanceField : public DistanceQuery {
 
 /// The labelled EDT described above. O(W*H + sum over segments of their
 /// seeded pixels); parallel result == serial result. Each thread that ran it
-/// keeps its band scratch (about 28 bytes x max(32k, W) pixels, at most
-/// 28 MB) for the next call. Throws InputError for
+/// keeps its band scratch (about 24 bytes x max(32k, W) pixels, at most
+/// 24 MB) for the next call. Throws InputError for
 /// non-finite segments, ArgumentError for an empty grid or bad options.
 DistanceField distance_transform(const Grid& grid, std::vector<Segment> segments, const EdtOptions& options = {});
 
