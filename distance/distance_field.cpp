@@ -808,25 +808,25 @@ __attribute__((target("avx512f"))) void row_window_group_avx512(const std::int32
       kmax = std::max(kmax, kl[r]);
     }
     if (todo != 0) {
+      // (Done when the largest key of all rows is below the bound: one compare.)
+      static_assert(R == 4, "the stopping test below takes the maximum of 4 rows");
       for (int k = 1; k <= kmax; k += 2) {
-        __mmask16 left = 0;
         for (int r = 0; r < R; ++r) {
           const std::int32_t* p = a[r] + x0;
           b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p - k), _mm512_set1_epi32(cm[k])));
           b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p - k - 1), _mm512_set1_epi32(cm[k + 1])));
-          left |= _mm512_cmpge_epi32_mask(b[r], _mm512_set1_epi32(cd[k + 1]));
         }
-        if (left == 0) break;
+        const __m512i mx = _mm512_max_epi32(_mm512_max_epi32(b[0], b[1]), _mm512_max_epi32(b[2], b[3]));
+        if (_mm512_cmpge_epi32_mask(mx, _mm512_set1_epi32(cd[k + 1])) == 0) break;
       }
       for (int k = 1; k < kWin; k += 2) {
-        __mmask16 left = 0;
         for (int r = 0; r < R; ++r) {
           const std::int32_t* p = a[r] + x0;
           b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p + k), _mm512_set1_epi32(cp[k])));
           b[r] = _mm512_min_epi32(b[r], _mm512_add_epi32(_mm512_loadu_si512(p + k + 1), _mm512_set1_epi32(cp[k + 1])));
-          left |= _mm512_cmpge_epi32_mask(b[r], _mm512_set1_epi32(cd[k + 1]));
         }
-        if (left == 0) break;
+        const __m512i mx = _mm512_max_epi32(_mm512_max_epi32(b[0], b[1]), _mm512_max_epi32(b[2], b[3]));
+        if (_mm512_cmpge_epi32_mask(mx, _mm512_set1_epi32(cd[k + 1])) == 0) break;
       }
     }
     const __m512i x = _mm512_add_epi32(_mm512_set1_epi32(x0), iota);

@@ -227,6 +227,19 @@ int main(int argc, char** argv) {
                   " %6.2f ns/px (cpu %6.2f)   ratio OpenCV/surf2d(%d threads) = %.2f fresh, %.2f reuse\n",
                   threads, threads > 1 ? "s" : " ", t * 1e3, t / npx * 1e9, g_last_cpu / npx * 1e9, threads,
                   t / ours[threads], t / reuse[threads]);
+      if (threads == 2) {
+        // Issue #4's target: <= 4 ns/px on two threads, labels included, when
+        // OpenCV took about 13.5 ns/px on this machine. This VM's speed drifts
+        // (by 40 % within an hour), so the target is also checked as the
+        // ratio to OpenCV measured in this run: >= 13.5 / 4.
+        const double target = 4.0, ratio = 13.5 / 4.0;
+        const double f = ours[2] / npx * 1e9, r = reuse[2] / npx * 1e9;
+        std::printf("  target (issue #4) <= %.1f ns/px on 2 threads: fresh %.2f %s, reuse %.2f %s;"
+                    " as a ratio to OpenCV in this run (>= %.2f): fresh %.2f %s, reuse %.2f %s\n",
+                    target, f, f <= target ? "PASS" : "MISS", r, r <= target ? "PASS" : "MISS", ratio,
+                    t / ours[2], t / ours[2] >= ratio ? "PASS" : "MISS", t / reuse[2],
+                    t / reuse[2] >= ratio ? "PASS" : "MISS");
+      }
     }
     // For reference: OpenCV's labelled variant (5x5 mask approximation; the precise mask does not support labels).
     cv::Mat labels;
