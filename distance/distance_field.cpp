@@ -317,7 +317,8 @@ class ScratchLease {
 
 // Which vector path the hand-written kernels take: the widest the CPU has,
 // or a narrower one named by the environment variable SURF2D_EDT_ISA
-// ("scalar", "avx2", "avx512"; read on every transform). Every path gives the
+// ("scalar", "avx2", "avx512"; any other value, or none: the widest; read on
+// every transform, never wider than the CPU allows). Every path gives the
 // same result bit for bit; the variable exists so that tests can prove it.
 enum class EdtIsa { kScalar, kAvx2, kAvx512 };
 
