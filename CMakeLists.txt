@@ -13,6 +13,13 @@ option(SURF2D_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SURF2D_BUILD_BENCH "Build the benchmarks (needs the peer libraries)" ON)
 option(SURF2D_BUILD_VIEWER "Build the GLFW/OpenGL viewer" ON)
 
+# ccache, when installed, speeds up rebuilds (optional; CI builds without it).
+find_program(SURF2D_CCACHE ccache)
+if(SURF2D_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SURF2D_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${SURF2D_CCACHE})
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
