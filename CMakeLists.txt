@@ -53,7 +53,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 
 # Modules, in dependency order. Each one that exists is built.
-foreach(module halfedge distance offset subdivide gradmesh edits imaging apps viewer)
+foreach(module core halfedge distance offset subdivide gradmesh edits apps viewer)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(module STREQUAL "viewer" AND NOT SURF2D_BUILD_VIEWER)
       continue()
@@ -70,7 +70,7 @@ if(SURF2D_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
-# CMake package: find_package(surf2d) gives surf2d::halfedge, surf2d::subdivide, ...
+# CMake package: find_package(surf2d) gives surf2d::core, surf2d::halfedge, ...
 install(EXPORT surf2dTargets NAMESPACE surf2d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surf2d)
 configure_package_config_file(cmake/surf2dConfig.cmake.in
   ${PROJECT_BINARY_DIR}/surf2dConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surf2d)

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "apps/command.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::app {
 namespace {

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "apps/diagnostics.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/io.h"
 
 namespace surf2d::app {

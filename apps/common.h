@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/color.h"
 #include "edits/mesh_file.h"
-#include "halfedge/colour.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
 

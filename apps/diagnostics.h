@@ -3,7 +3,7 @@
 // "surf2d: error: " or "surf2d: warning: ".
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::app {
 

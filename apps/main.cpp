@@ -13,7 +13,7 @@
 
 #include "apps/command.h"
 #include "apps/diagnostics.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::app {
 

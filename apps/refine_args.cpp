@@ -2,7 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/common.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::app {
 

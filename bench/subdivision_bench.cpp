@@ -21,7 +21,7 @@
 #include "bench/peers.h"
 
 #if SURF2D_BENCH_HAVE_SUBDIVIDE
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "halfedge/validate.h"
 #include "subdivide/refine.h"
 #include "subdivide/refiner.h"

@@ -15,7 +15,7 @@ surf2d_library(distance
     sparse_field.cpp
     voronoi.cpp
     trace.cpp
-  PUBLIC_DEPS surf2d::halfedge TBB::tbb
+  PUBLIC_DEPS surf2d::core TBB::tbb
   PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
 
 # The EDT's vector and scalar paths promise the same IEEE operations: no

@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 #ifdef __linux__
 #include <sys/mman.h>

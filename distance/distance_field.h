@@ -45,9 +45,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/types.h"
 #include "distance/query.h"
 #include "distance/segment.h"
-#include "halfedge/types.h"
 
 namespace surf2d::distance {
 

@@ -6,8 +6,8 @@
 // each implementation for when it is).
 #include <vector>
 
+#include "core/types.h"
 #include "distance/segment.h"
-#include "halfedge/types.h"
 
 namespace surf2d::distance {
 

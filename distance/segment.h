@@ -6,7 +6,7 @@
 // structure was built from.
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 
 namespace surf2d::distance {
 

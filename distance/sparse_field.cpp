@@ -11,8 +11,8 @@
 #include <mutex>
 #include <string>
 
+#include "core/errors.h"
 #include "distance/distance_field.h"
-#include "halfedge/errors.h"
 
 namespace surf2d::distance {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::distance {
 

@@ -6,10 +6,10 @@
 #include <limits>
 #include <vector>
 
+#include "core/types.h"
 #include "distance/distance_field.h"
 #include "distance/query.h"
 #include "distance/voronoi.h"
-#include "halfedge/types.h"
 
 namespace surf2d::distance {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::distance {
 

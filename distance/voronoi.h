@@ -19,8 +19,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/types.h"
 #include "distance/segment.h"
-#include "halfedge/types.h"
 
 namespace surf2d::distance {
 

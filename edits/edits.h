@@ -22,9 +22,9 @@
 #include <string>
 #include <utility>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
+#include "core/types.h"
 #include "halfedge/mesh.h"
-#include "halfedge/types.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {

@@ -4,7 +4,7 @@
 #include <initializer_list>
 #include <sstream>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 namespace {

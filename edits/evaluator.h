@@ -17,8 +17,8 @@
 #include <span>
 #include <vector>
 
+#include "core/errors.h"
 #include "edits/edits.h"
-#include "halfedge/errors.h"
 #include "halfedge/mesh.h"
 #include "subdivide/level.h"
 #include "subdivide/refine.h"

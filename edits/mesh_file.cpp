@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "edits/edits_json.h"
-#include "halfedge/atomic_file.h"
 #include "halfedge/io.h"
 #include "halfedge/validate.h"
 

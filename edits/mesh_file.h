@@ -4,8 +4,8 @@
 // edits: reading them gives no edits, and writing edits to them is refused.
 #include <filesystem>
 
+#include "core/errors.h"
 #include "edits/edits.h"
-#include "halfedge/errors.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d {

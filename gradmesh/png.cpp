@@ -13,8 +13,8 @@
 #include <iterator>
 #include <string_view>
 
-#include "halfedge/atomic_file.h"
-#include "halfedge/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 
 namespace surf2d {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // PNG input/output through libpng. Writing encodes to memory, then writes the
-// bytes atomically (halfedge/atomic_file.h), so a failed save never leaves a
+// bytes atomically (core/atomic_file.h), so a failed save never leaves a
 // partial file or a temporary behind.
 #include <cstdint>
 #include <filesystem>

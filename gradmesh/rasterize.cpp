@@ -20,9 +20,9 @@
 #include <limits>
 #include <string>
 
+#include "core/errors.h"
 #include "gradmesh/detail/srgb_encoder.h"
 #include "gradmesh/detail/triangulate.h"
-#include "halfedge/errors.h"
 
 namespace surf2d {
 namespace {

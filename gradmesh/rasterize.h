@@ -6,7 +6,7 @@
 //   their centroid (position and working-space colour = vertex averages).
 // * Colour: the pixel centre's barycentric coordinates in the triangle that
 //   contains it interpolate the WORKING-space vertex colours; the result is
-//   converted to sRGB per pixel (halfedge/colour.h, clamped to [0,1]).
+//   converted to sRGB per pixel (core/color.h, clamped to [0,1]).
 //   Where triangles overlap (folds) the triangle of the HIGHER face index wins
 //   (and, within a face, the later triangle of the fan).
 // * Alpha is the exact area fraction of the pixel covered by the mesh,

@@ -2,10 +2,10 @@
 // The gradient-mesh primitive: control mesh -> refine -> rasterise -> Image.
 #include <optional>
 
+#include "core/color.h"
+#include "core/errors.h"
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {

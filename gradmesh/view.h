@@ -7,8 +7,8 @@
 // Row 0 is at y0 (the top of the image).
 #include <optional>
 
+#include "core/types.h"
 #include "halfedge/mesh.h"
-#include "halfedge/types.h"
 
 namespace surf2d {
 

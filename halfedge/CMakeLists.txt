@@ -1,10 +1,8 @@
-# halfedge/: the plain-data gradient mesh, colour spaces, validation, analysis
-# and file I/O. OpenMesh is a private dependency (used in .cpp files and in
+# halfedge/: the plain-data gradient mesh, validation, analysis and file I/O,
+# on core/. OpenMesh is a private dependency (used in .cpp files and in
 # halfedge/detail/ only).
 surf2d_library(halfedge
   SOURCES
-    colour.cpp
-    atomic_file.cpp
     validate.cpp
     analysis.cpp
     detail/polymesh.cpp
@@ -14,5 +12,5 @@ surf2d_library(halfedge
     io_obj.cpp
     io_ply.cpp
     io_off.cpp
-  PUBLIC_DEPS nlohmann_json::nlohmann_json
+  PUBLIC_DEPS surf2d::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS OpenMeshCore)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "halfedge/detail/io_formats.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/validate.h"

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "halfedge/colour.h"
-#include "halfedge/types.h"
+#include "core/color.h"
+#include "core/types.h"
 
 namespace surf2d {
 

@@ -2,7 +2,7 @@
 // Validation of a gradient mesh before anything else touches it.
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d {

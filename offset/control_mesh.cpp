@@ -5,8 +5,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "halfedge/atomic_file.h"
-#include "halfedge/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 
 namespace surf2d::offset {
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::offset {
 namespace {

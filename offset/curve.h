@@ -9,8 +9,8 @@
 // k+1 < 4 control points has degree k (a line for two points).
 #include <vector>
 
+#include "core/types.h"
 #include "distance/segment.h"
-#include "halfedge/types.h"
 
 namespace surf2d::offset {
 

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "offset/geometry.h"
 
 namespace surf2d::offset {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "halfedge/errors.h"
-#include "halfedge/types.h"
+#include "core/errors.h"
+#include "core/types.h"
 #include "offset/curve.h"
 
 namespace surf2d::offset {

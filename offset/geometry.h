@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 
 namespace surf2d::offset {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "offset/check.h"
 #include "offset/control_mesh.h"
 #include "offset/drawing.h"

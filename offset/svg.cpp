@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace surf2d::offset {
 

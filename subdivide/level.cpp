@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <memory>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/refiner.h"
 
 namespace surf2d {

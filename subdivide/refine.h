@@ -29,9 +29,9 @@
 #include <string_view>
 #include <vector>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
+#include "core/types.h"
 #include "halfedge/mesh.h"
-#include "halfedge/types.h"
 
 namespace surf2d {
 

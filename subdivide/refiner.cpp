@@ -9,8 +9,8 @@
 #include <Eigen/SparseLU>
 #include <Eigen/SparseCore>
 
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
+#include "core/color.h"
+#include "core/errors.h"
 #include "subdivide/binary_rules.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
+#include "core/color.h"
 #include "gradmesh/png.h"
 #include "gradmesh/view.h"
-#include "halfedge/colour.h"
 #include "viewer/camera.h"
 #include "viewer/document.h"
 #include "viewer/fold_tracker.h"

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/types.h"
 #include "gradmesh/view.h"
-#include "halfedge/types.h"
 
 namespace surf2d::viewer {
 

@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "edits/evaluator.h"
+#include "core/errors.h"
 #include "edits/edits.h"
-#include "halfedge/errors.h"
+#include "edits/evaluator.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
 

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 
 namespace surf2d::viewer {
 

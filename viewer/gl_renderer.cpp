@@ -8,12 +8,12 @@
 #include <iterator>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::viewer {
 namespace {
 
-// The shaders repeat halfedge/colour.cpp's conversions (sRGB transfer with the
+// The shaders repeat core/color.cpp's conversions (sRGB transfer with the
 // 0.04045 / 12.92 threshold, CIELAB with D65 white = XYZ of RGB (1,1,1)).
 constexpr const char* kSurfaceVs = R"(#version 330 core
 layout(location = 0) in vec2 a_pos;
@@ -138,7 +138,7 @@ unsigned link(const char* vs, const char* fs) {
   return p;
 }
 
-// XYZ -> linear sRGB: the exact inverse of colour.cpp's matrix, in double.
+// XYZ -> linear sRGB: the exact inverse of core/color.cpp's matrix, in double.
 void xyz_to_rgb(float out_column_major[9], float white[3]) {
   const double a[3][3] = {
       {0.4124564, 0.3575761, 0.1804375}, {0.2126729, 0.7151522, 0.0721750}, {0.0193339, 0.1191920, 0.9503041}};

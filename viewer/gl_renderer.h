@@ -2,7 +2,7 @@
 // OpenGL 3.3 core drawing for the viewer: the refined surface with the CPU
 // rasteriser's colour pipeline (gradmesh/rasterize.h: the same triangulation
 // of faces, working-space colours interpolated linearly across each triangle
-// and converted to sRGB per fragment with halfedge/colour.h's formulas,
+// and converted to sRGB per fragment with core/color.h's formulas,
 // later faces drawn over earlier ones), plus overlays (lines, flat triangles,
 // round points). Needs a current OpenGL 3.3 core context (GLEW initialised).
 //
@@ -18,10 +18,10 @@
 #include <span>
 #include <vector>
 
+#include "core/color.h"
+#include "core/types.h"
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
-#include "halfedge/colour.h"
-#include "halfedge/types.h"
 #include "subdivide/refine.h"
 #include "viewer/tile_grid.h"
 

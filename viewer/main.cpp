@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "viewer/app.h"
 
 int main(int argc, char** argv) {

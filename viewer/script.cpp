@@ -5,7 +5,7 @@
 #include <iterator>
 #include <map>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::viewer {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // Private: fast per-pixel working space -> sRGB conversion, numerically tied
-// to halfedge/colour.h (its tables are built from the library functions):
+// to core/color.h (its tables are built from the library functions):
 //   SRGB:   clamp to [0,1];
 //   Linear: clamp to [0,1], then linear_to_srgb via a table indexed by sqrt(x)
 //           (4096 intervals, linear interpolation; error < 1e-6);
@@ -13,7 +13,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 
 namespace surf2d::detail {
 

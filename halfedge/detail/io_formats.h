@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d::detail {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::detail {
 

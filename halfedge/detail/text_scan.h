@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d::detail {

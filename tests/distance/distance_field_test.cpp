@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 using namespace surf2d;
 using namespace surf2d::distance;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/errors.h"
 #include "distance/distance_field.h"
-#include "halfedge/errors.h"
 
 using namespace surf2d;
 using namespace surf2d::distance;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 using namespace surf2d;
 using namespace surf2d::distance;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "subdivide/refine.h"
 
 namespace surf2d::test {

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <random>
 
+#include "core/errors.h"
 #include "gradmesh/png.h"
-#include "halfedge/errors.h"
 
 namespace surf2d {
 namespace {

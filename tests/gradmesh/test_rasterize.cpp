@@ -4,10 +4,10 @@
 #include <cstring>
 #include <random>
 
+#include "core/color.h"
+#include "core/errors.h"
 #include "gradmesh/detail/srgb_encoder.h"
 #include "gradmesh/rasterize.h"
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
 #include "mesh_builders.h"
 
 namespace surf2d {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/errors.h"
 #include "gradmesh/folds.h"
 #include "gradmesh/render.h"
-#include "halfedge/errors.h"
 
 namespace surf2d {
 namespace {

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
+#include "core/errors.h"
 #include "gradmesh/rasterize.h"
 #include "gradmesh/view.h"
-#include "halfedge/errors.h"
 #include "mesh_builders.h"
 
 namespace surf2d {

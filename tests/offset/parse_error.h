@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "offset/drawing.h"
 
 namespace surf2d::offset::test {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "offset/curve.h"
 
 using namespace surf2d;

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "offset/drawing.h"
 #include "parse_error.h"
 

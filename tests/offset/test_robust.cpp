@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "offset/check.h"
 #include "offset/offset.h"
 #include "parse_error.h"

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <random>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 #include "subdivide/refiner.h"

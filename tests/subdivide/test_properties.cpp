@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine.h"
 #include "subdivide/refiner.h"

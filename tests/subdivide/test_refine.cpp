@@ -7,7 +7,7 @@
 #include <cstring>
 #include <random>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine.h"
 #include "subdivide/refiner.h"

@@ -1,4 +1,4 @@
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 namespace {

@@ -1,6 +1,6 @@
 // Colour-space conversions: sRGB transfer (IEC 61966-2-1), linear sRGB <->
 // CIE XYZ (D65, the standard sRGB primaries) <-> CIELAB.
-#include "halfedge/colour.h"
+#include "core/color.h"
 
 #include <algorithm>
 #include <cctype>

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 
 using namespace surf2d;
 

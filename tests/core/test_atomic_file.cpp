@@ -5,8 +5,8 @@
 
 #include <fstream>
 
-#include "halfedge/atomic_file.h"
-#include "halfedge/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 
 using namespace surf2d;
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 
 namespace surf2d {
 
