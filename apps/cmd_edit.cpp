@@ -71,10 +71,10 @@ CommandRegistration reg{{
         if (args->pin && args->color.empty()) throw ArgumentError("--pin needs --color #rrggbb");
         if (!vertex_edit && args->weights.empty())
           throw ArgumentError("nothing to do: give --move, --color, --clear or --weight");
-        std::optional<Color3> colour;
+        std::optional<Color3> color;
         if (!args->color.empty()) {
-          colour = parse_hex_color(args->color);
-          if (!colour) throw ArgumentError("--color: '" + args->color + "' is not a colour (use #rrggbb)");
+          color = parse_hex_color(args->color);
+          if (!color) throw ArgumentError("--color: '" + args->color + "' is not a colour (use #rrggbb)");
         }
         std::optional<Vec2> move;
         if (!args->move.empty()) {
@@ -156,9 +156,9 @@ CommandRegistration reg{{
                                 number_text(kMaxEditMove));
         }
         if (args->clear || move) eval.set_edit(level, vertex, e);  // range checks, and colours see the move
-        if (colour) {
+        if (color) {
           try {
-            e = color_edit(eval, level, vertex, *colour, args->pin ? ColorEditMode::Pin : ColorEditMode::Offset);
+            e = color_edit(eval, level, vertex, *color, args->pin ? ColorEditMode::Pin : ColorEditMode::Offset);
             eval.set_edit(level, vertex, e);
           } catch (const ArgumentError& err) {
             if (file.edits.space == file.mesh.space) throw;

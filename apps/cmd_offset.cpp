@@ -15,6 +15,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "core/format.h"
 #include "offset/drawing.h"
 #include "offset/offset.h"
 #include "offset/svg.h"
@@ -29,6 +30,7 @@ struct OffsetArgs {
   double max_angle = 90;
   bool raster = false, exact = false, fix_folds = false, no_merge = false, strict = false;
   double pixel = 0;
+  int threads = 0;  ///< 0: all cores, 1: serial
 };
 
 /// Most pixels --raster may use (the dense distance field takes ~16 bytes a
@@ -38,11 +40,7 @@ constexpr double kMaxRasterPixels = 67108864.0;
 /// --raster needs at least this many pixels along the domain diagonal.
 constexpr double kMinRasterPixelsAcross = 16.0;
 
-std::string num(double d) {
-  std::ostringstream os;
-  os << d;
-  return os.str();
-}
+std::string num(double d) { return format_number(d); }
 
 /// The domain offset::make_control_meshes() works in (the given one, else the
 /// control points' and barriers' box grown as in offset.cpp).
@@ -131,6 +129,7 @@ CommandRegistration reg{{
       sub.add_option("-o,--output", a->output, "output meshes: *.obj (one o group per mesh), *.ply or *.gmesh.json")
           ->required();
       sub.add_option("--svg", a->svg, "debug SVG: curves, normals, medial axis, rays and meshes");
+      add_threads_option(sub, a->threads);
       return [a] {
         if (!has_suffix(a->output, ".obj") && !has_suffix(a->output, ".ply") && !has_suffix(a->output, ".json"))
           throw ArgumentError("-o " + a->output + ": use *.obj, *.ply or *.gmesh.json");
@@ -163,6 +162,7 @@ CommandRegistration reg{{
         o.max_angle = a->max_angle;
         o.fix_folds = a->fix_folds;
         o.merge_junctions = !a->no_merge;
+        o.threads = a->threads;
         const offset::OffsetResult r = offset::make_control_meshes(drawing, o);
         warn_all(r.warnings, a->input);
         offset::write_control_meshes(r.meshes, a->output);

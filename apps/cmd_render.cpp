@@ -12,6 +12,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "core/enum_names.h"
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
@@ -56,13 +57,10 @@ CommandRegistration reg{{
           ->check(CLI::Range(1, kMaxImageSide));
       sub.add_option("--view", args->view,
                      "mesh rectangle shown, x0,y0,x1,y1 (y down); default: control bounding box + 5% margin");
-      sub.add_option("--threads,-j", args->refine.threads, "worker threads (0: all cores, 1: serial)")
-          ->check(CLI::Range(0, 1024));
       sub.add_flag("--16bit", args->sixteen_bit, "write 16 bits per channel");
       sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
       return [args] {
-        std::string ext = std::filesystem::path(args->output).extension().string();
-        for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        const std::string ext = ascii_lower(std::filesystem::path(args->output).extension().string());
         if (ext != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
         check_output_path(args->output, "-o");
         MeshWithEdits file = load_mesh_with_edits(args->input);
@@ -73,8 +71,7 @@ CommandRegistration reg{{
         options.scheme = refine.scheme;
         options.interpolate_positions = refine.interpolate_positions;
         options.space = mesh.space;
-        options.serial = refine.serial;
-        options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
+        options.threads = refine.threads;
         if (!args->view.empty()) options.view = parse_view(args->view);
         options.width = args->width;
         options.height = args->height;
@@ -105,7 +102,7 @@ CommandRegistration reg{{
             throw InputError(culprit + " needs " + std::to_string(with_edits.levels) + " refinement levels: " +
                              e.what() + " (remove the deepest edits from \"edits\")");
           }
-          image = render_refined(refined, plan.view, plan.width, plan.height, options.serial, options.threads,
+          image = render_refined(refined, plan.view, plan.width, plan.height, options.threads,
                                  &warnings);
         }
         warn_all(warnings, args->input);

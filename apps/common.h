@@ -57,10 +57,13 @@ struct RefineArgs {
   int threads = 0;    ///< 0: all cores; 1: serial
 };
 
-/// Adds --levels, --scheme, --space, --interpolate-positions to `sub`
-/// (and --limit when `with_limit`). Value checks are CLI11 validators, so bad
+/// Adds --levels, --scheme, --space, --interpolate-positions, --threads to
+/// `sub` (and --limit when `with_limit`). Value checks are CLI11 validators, so bad
 /// values are usage errors (exit 2).
 void add_refine_options(CLI::App& sub, RefineArgs& args, bool with_limit);
+
+/// Adds --threads,-j (0: all cores, 1: serial, K: K threads) to `sub`.
+void add_threads_option(CLI::App& sub, int& threads);
 
 /// The RefineOptions for `args`; applies --space to `mesh`.
 RefineOptions refine_options(const RefineArgs& args, Mesh& mesh);

@@ -10,6 +10,8 @@
 #include <iostream>
 #include <map>
 #include <new>
+#include <string_view>
+#include <utility>
 
 #include "apps/command.h"
 #include "apps/diagnostics.h"
@@ -22,13 +24,27 @@ std::vector<Command>& registry() {
   return commands;
 }
 
-void warn(const std::string& message) { std::cerr << "surf2d: warning: " << message << '\n'; }
+std::string cli_wording(std::string message) {
+  static const std::pair<std::string_view, std::string_view> kFlags[] = {
+      {"OffsetOptions::fix_folds", "--fix-folds"}, {"OffsetOptions::solution", "--solution"},
+      {"OffsetOptions::max_angle", "--max-angle"}, {"OffsetOptions::threshold", "--threshold"},
+      {"OffsetOptions::pixel", "--pixel"},         {"OffsetOptions::raster", "--raster"},
+      {"RenderOptions::threads", "--threads"},     {"RefineOptions::threads", "--threads"},
+      {"RefineOptions::levels", "--levels"},       {"RenderOptions::levels", "--levels"},
+  };
+  for (const auto& [field, flag] : kFlags)
+    for (size_t at = message.find(field); at != std::string::npos; at = message.find(field, at + flag.size()))
+      message.replace(at, field.size(), flag);
+  return message;
+}
+
+void warn(const std::string& message) { std::cerr << "surf2d: warning: " << cli_wording(message) << '\n'; }
 
 void warn_all(const Warnings& warnings, const std::string& source) {
   for (const auto& w : warnings) warn(source.empty() ? w : source + ": " + w);
 }
 
-void error(const std::string& message) { std::cerr << "surf2d: error: " << message << '\n'; }
+void error(const std::string& message) { std::cerr << "surf2d: error: " << cli_wording(message) << '\n'; }
 
 namespace {
 

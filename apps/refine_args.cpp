@@ -21,6 +21,12 @@ void add_refine_options(CLI::App& sub, RefineArgs& args, bool with_limit) {
                "limit projection: the surface passes through the control points (§6.3.3)");
   if (with_limit)
     sub.add_flag("--limit", args.limit, "push the finest level's positions and colours to the limit surface");
+  add_threads_option(sub, args.threads);
+}
+
+void add_threads_option(CLI::App& sub, int& threads) {
+  sub.add_option("--threads,-j", threads, "worker threads (0: all cores, 1: serial; the result is the same)")
+      ->check(CLI::Range(0, 1024));
 }
 
 RefineOptions refine_options(const RefineArgs& args, Mesh& mesh) {
@@ -36,7 +42,7 @@ RefineOptions refine_options(const RefineArgs& args, Mesh& mesh) {
   }
   options.interpolate_positions = args.interpolate_positions;
   options.limit = args.limit;
-  options.serial = args.threads == 1;
+  options.threads = args.threads;
   return options;
 }
 

@@ -49,7 +49,7 @@ struct Rng {
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
 };
 
-Color3 colour_at(double u, double v, Rng& rng) {
+Color3 color_at(double u, double v, Rng& rng) {
   auto channel = [&](double phase) {
     double c = 0.5 + 0.35 * std::sin(6.0 * u + phase) * std::cos(5.0 * v - phase) + rng.uniform(-0.1, 0.1);
     return static_cast<float>(std::clamp(c, 0.0, 1.0));
@@ -65,7 +65,7 @@ void add_grid_vertices(Mesh& m, int nx, int ny, double width, double height, Rng
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
       Vec2 p{(i + rng.uniform(-0.2, 0.2)) * hx, (j + rng.uniform(-0.2, 0.2)) * hy};
-      m.add_vertex(p, colour_at(p.x / width, p.y / height, rng));
+      m.add_vertex(p, color_at(p.x / width, p.y / height, rng));
     }
 }
 

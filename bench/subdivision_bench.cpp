@@ -90,7 +90,7 @@ struct Row {
 
 void print_header(const char* title) {
   std::printf("\n== %s ==\n", title);
-  std::printf("(thr 1 = our serial switch on; thr 2 = TBB limited to 2 threads; peers are single-threaded)\n");
+  std::printf("(thr 1 = threads = 1, serial; thr 2 = TBB limited to 2 threads; peers are single-threaded)\n");
   std::printf("%-14s %-38s %3s %8s %9s %10s %9s %9s %4s  %-26s %8s\n", "mesh", "implementation", "thr", "faces in",
               "faces out", "median ms", "min ms", "cpu ms", "runs", "ratio (other / this)", "peak RSS");
   std::fflush(stdout);
@@ -129,13 +129,13 @@ std::vector<Target> g_targets;
 // ------------------------------------------------------------- our side ----
 
 #if SURF2D_BENCH_HAVE_SUBDIVIDE
-/// Our refine() timed with `threads` threads (1: RefineOptions::serial).
+/// Our refine() timed with `threads` threads (1: serial).
 Row refine_row(const BenchMesh& bm, Scheme scheme, int levels, int threads, const Config& cfg) {
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
   RefineOptions opt;
   opt.scheme = scheme;
   opt.levels = levels;
-  opt.serial = threads == 1;
+  opt.threads = threads;
   std::string impl = "surf2d refine " + to_string(scheme);
   return measure_row(
       bm, impl, threads,
@@ -273,7 +273,7 @@ void ternary_phase(const std::vector<BenchMesh>& meshes, const Config& cfg, cons
 #endif
 }
 
-void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
+void color_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
 #if SURF2D_BENCH_HAVE_SUBDIVIDE
   print_header("Colour-only re-evaluation after an edit, Catmull-Clark 3 levels (ours; ratio = full refine / this)");
   for (const BenchMesh& bm : meshes) {
@@ -282,7 +282,7 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
       RefineOptions opt;
       opt.scheme = Scheme::CatmullClark;
       opt.levels = 3;
-      opt.serial = threads == 1;
+      opt.threads = threads;
       Row full = measure_row(
           bm, "refine() from scratch", threads,
           [&] {
@@ -305,7 +305,7 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
       // The edit: one control vertex changes colour (cycling through a few
       // vertices and colours), then the colours of every level are
       // re-evaluated from level 0 through the cached tables.
-      std::vector<double> colours = Refiner::control_colours(bm.mesh);
+      std::vector<double> colors = Refiner::control_colors(bm.mesh);
       int edit = 0;
       auto apply_edit = [&](std::vector<double>& buf) {
         int v = (edit * 7919) % bm.mesh.num_vertices();
@@ -314,13 +314,13 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
         std::copy(w.begin(), w.end(), buf.begin() + 3 * v);
         ++edit;
       };
-      Row recolour = measure_row(
+      Row recolor = measure_row(
           bm, "recolour all levels: evaluate_all", threads,
           [&] {
             std::vector<std::vector<double>> levels;
             Run r = timed([&] {
-              apply_edit(colours);
-              levels = refiner->evaluate_all(Channel::Colour, colours, 3);
+              apply_edit(colors);
+              levels = refiner->evaluate_all(Channel::Color, colors, 3);
             });
             r.faces_out = refiner->num_faces(refiner->levels());
             r.vertices_out = static_cast<std::int64_t>(levels.back().size() / 3);
@@ -332,8 +332,8 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
           [&] {
             std::vector<double> last;
             Run r = timed([&] {
-              apply_edit(colours);
-              last = refiner->evaluate(Channel::Colour, colours, 3, refiner->levels());
+              apply_edit(colors);
+              last = refiner->evaluate(Channel::Color, colors, 3, refiner->levels());
             });
             r.faces_out = refiner->num_faces(refiner->levels());
             return r;
@@ -342,14 +342,14 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
       // The same through Refiner::apply() into buffers kept between edits (how
       // an editor holds the levels): no allocation in the timed part.
       std::vector<std::vector<double>> bufs(refiner->levels() + 1);
-      bufs[0] = colours;
+      bufs[0] = colors;
       for (int k = 1; k <= refiner->levels(); ++k) bufs[k].assign(3 * static_cast<size_t>(refiner->num_vertices(k)), 0.0);
       Row reuse = measure_row(
           bm, "recolour all levels: apply, own bufs", threads,
           [&] {
             Run r = timed([&] {
               apply_edit(bufs[0]);
-              for (int k = 0; k < refiner->levels(); ++k) refiner->apply(k, Channel::Colour, bufs[k], bufs[k + 1], 3);
+              for (int k = 0; k < refiner->levels(); ++k) refiner->apply(k, Channel::Color, bufs[k], bufs[k + 1], 3);
             });
             r.faces_out = refiner->num_faces(refiner->levels());
             return r;
@@ -358,9 +358,9 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
       print_row(full);
       build.ratio = fmt("%.2fx", full.m.median_s / build.m.median_s);
       print_row(build);
-      double ratio = full.m.median_s / recolour.m.median_s;
-      recolour.ratio = fmt("%.1fx", ratio);
-      print_row(recolour);
+      double ratio = full.m.median_s / recolor.m.median_s;
+      recolor.ratio = fmt("%.1fx", ratio);
+      print_row(recolor);
       finest.ratio = fmt("%.1fx", full.m.median_s / finest.m.median_s);
       print_row(finest);
       double reuse_ratio = full.m.median_s / reuse.m.median_s;
@@ -375,7 +375,7 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
         g_targets.push_back({"recolour all levels (evaluate_all), " + bm.name + ", " + std::to_string(threads) +
                                  " thr: refine / re-eval",
                              fmt("%.1fx", ratio), "(info)", std::nullopt,
-                             fmt("%.1fx", full.m.median_cpu_s / recolour.m.median_cpu_s)});
+                             fmt("%.1fx", full.m.median_cpu_s / recolor.m.median_cpu_s)});
       }
     }
   }
@@ -397,7 +397,7 @@ void edit_phase(const Config& cfg) {
     opt.scheme = Scheme::Ternary;
     opt.levels = 3;
     opt.limit = true;
-    opt.serial = threads == 1;
+    opt.threads = threads;
     // Full: a fresh EditEvaluator (refinement of every level plus the limit).
     std::unique_ptr<EditEvaluator> eval;
     Row full = measure_row(
@@ -414,16 +414,16 @@ void edit_phase(const Config& cfg) {
     // whole limit (what EditEvaluator did before local updates).
     std::vector<std::vector<double>> bufs(4);
     for (int k = 0; k <= 3; ++k) bufs[k].assign(3 * static_cast<size_t>(refiner.num_vertices(k)), 0.0);
-    bufs[0] = Refiner::control_colours(bm.mesh);
-    for (int k = 0; k < 3; ++k) refiner.apply(k, Channel::Colour, bufs[k], bufs[k + 1], 3);
+    bufs[0] = Refiner::control_colors(bm.mesh);
+    for (int k = 0; k < 3; ++k) refiner.apply(k, Channel::Color, bufs[k], bufs[k + 1], 3);
     std::vector<double> lim(bufs[3].size());
     Row whole = measure_row(
         bm, "before: whole levels 2..3 + limit", threads,
         [&] {
           Run r = timed([&] {
             bufs[2][3 * 1234] += 1.0;
-            refiner.apply(2, Channel::Colour, bufs[2], bufs[3], 3);
-            refiner.limit(3, Channel::Colour, bufs[3], lim, 3);
+            refiner.apply(2, Channel::Color, bufs[2], bufs[3], 3);
+            refiner.limit(3, Channel::Color, bufs[3], lim, 3);
           });
           r.faces_out = refiner.num_faces(3);
           return r;
@@ -432,7 +432,7 @@ void edit_phase(const Config& cfg) {
     // Local updates (each includes the limit pass; color_edit() is timed too).
     const int v2 = eval->topology(2).num_vertices / 2 + 17;
     int turn = 0;
-    Row colour = measure_row(
+    Row color = measure_row(
         bm, "local: level-2 colour edit", threads,
         [&] {
           const Color3 c{turn % 2 ? 0.9f : 0.1f, 0.4f, 0.6f};
@@ -468,18 +468,18 @@ void edit_phase(const Config& cfg) {
     print_row(full);
     whole.ratio = fmt("%.1fx", full.m.median_s / whole.m.median_s);
     print_row(whole);
-    for (Row* r : {&colour, &move, &weight}) {
+    for (Row* r : {&color, &move, &weight}) {
       r->ratio = fmt("%.0fx", full.m.median_s / r->m.median_s) + fmt(" (before/this %.0fx)", whole.m.median_s / r->m.median_s);
       print_row(*r);
     }
     g_targets.push_back({"level-2 colour edit, 10k faces, ternary 3 + limit, " + std::to_string(threads) +
                              " thr: local update ms",
-                         fmt("%.2f ms", 1e3 * colour.m.median_s), "< 16 ms",
-                         std::optional<bool>(colour.m.median_s < 0.016),
-                         fmt("%.2f ms", 1e3 * colour.m.median_cpu_s)});
+                         fmt("%.2f ms", 1e3 * color.m.median_s), "< 16 ms",
+                         std::optional<bool>(color.m.median_s < 0.016),
+                         fmt("%.2f ms", 1e3 * color.m.median_cpu_s)});
     g_targets.push_back({"level-2 colour edit, 10k faces, " + std::to_string(threads) + " thr: full / local",
-                         fmt("%.0fx", full.m.median_s / colour.m.median_s), "(info)", std::nullopt,
-                         fmt("%.0fx", full.m.median_cpu_s / colour.m.median_cpu_s)});
+                         fmt("%.0fx", full.m.median_s / color.m.median_s), "(info)", std::nullopt,
+                         fmt("%.0fx", full.m.median_cpu_s / color.m.median_cpu_s)});
   }
   std::printf("(faces out = limit values the update recomputed; full rows: faces of level 3)\n");
 #else
@@ -512,7 +512,7 @@ void raster_phase(const Config& cfg) {
       opt.view = View{0, 0, static_cast<double>(s.w), static_cast<double>(s.h)};
       opt.width = s.w;
       opt.height = s.h;
-      opt.serial = threads == 1;
+      opt.threads = threads;
       opt.threads = threads == 1 ? 0 : threads;
       Row r = measure_row(
           bm, "surf2d rasterize", threads,
@@ -604,7 +604,7 @@ int bench_main(int argc, char** argv) {
   std::vector<Row> cc_rows;
   if (cfg.runs("cc")) catmull_clark_phase(meshes, cfg, cc_rows);
   if (cfg.runs("ternary")) ternary_phase(meshes, cfg, cc_rows);
-  if (cfg.runs("colour")) colour_phase(meshes, cfg);
+  if (cfg.runs("colour")) color_phase(meshes, cfg);
   if (cfg.runs("edit")) edit_phase(cfg);
   if (cfg.runs("raster")) raster_phase(cfg);
 

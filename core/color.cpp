@@ -1,64 +1,32 @@
-// Colour-space conversions: sRGB transfer (IEC 61966-2-1), linear sRGB <->
-// CIE XYZ (D65, the standard sRGB primaries) <-> CIELAB.
+// Colour-space conversions in double precision (constants: color_constants.h).
 #include "core/color.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
+#include "core/color_constants.h"
+#include "core/enum_names.h"
+
 namespace surf2d {
 namespace {
 
-// sRGB primaries -> XYZ (D65), the 7-digit matrix of IEC 61966-2-1 / Lindbloom.
-constexpr double kRgbToXyz[3][3] = {
-    {0.4124564, 0.3575761, 0.1804375},
-    {0.2126729, 0.7151522, 0.0721750},
-    {0.0193339, 0.1191920, 0.9503041},
-};
+using namespace color;
 
-struct Matrix3 {
-  double m[3][3];
-};
+constexpr EnumName<ColorSpace> kSpaceNames[] = {
+    {ColorSpace::Lab, "lab"}, {ColorSpace::SRGB, "srgb"}, {ColorSpace::Linear, "linear"}};
 
-// The exact (double precision) inverse of kRgbToXyz, so that round trips do
-// not suffer from a rounded published inverse.
-Matrix3 invert(const double a[3][3]) {
-  Matrix3 r{};
-  const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-  const double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-  const double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-  const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
-  r.m[0][0] = c00 / det;
-  r.m[1][0] = c01 / det;
-  r.m[2][0] = c02 / det;
-  r.m[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) / det;
-  r.m[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) / det;
-  r.m[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) / det;
-  r.m[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) / det;
-  r.m[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) / det;
-  r.m[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) / det;
+Color3d apply(const Matrix3& a, const Color3d& v) {
+  Color3d r{};
+  for (int i = 0; i < 3; ++i) r[i] = a.m[i][0] * v[0] + a.m[i][1] * v[1] + a.m[i][2] * v[2];
   return r;
 }
 
-const Matrix3& xyz_to_rgb() {
-  static const Matrix3 inv = invert(kRgbToXyz);
-  return inv;
-}
-
-// Reference white: XYZ of linear RGB (1, 1, 1), so white maps to a = b = 0.
-constexpr double kWhite[3] = {
-    kRgbToXyz[0][0] + kRgbToXyz[0][1] + kRgbToXyz[0][2],
-    kRgbToXyz[1][0] + kRgbToXyz[1][1] + kRgbToXyz[1][2],
-    kRgbToXyz[2][0] + kRgbToXyz[2][1] + kRgbToXyz[2][2],
-};
-
-constexpr double kDelta = 6.0 / 29.0;
-
 double lab_f(double t) {
-  return t > kDelta * kDelta * kDelta ? std::cbrt(t) : t / (3 * kDelta * kDelta) + 4.0 / 29.0;
+  return t > kLabDelta * kLabDelta * kLabDelta ? std::cbrt(t) : t / (3 * kLabDelta * kLabDelta) + kLabLinearOffset;
 }
 double lab_finv(double t) {
-  return t > kDelta ? t * t * t : 3 * kDelta * kDelta * (t - 4.0 / 29.0);
+  return t > kLabDelta ? t * t * t : 3 * kLabDelta * kLabDelta * (t - kLabLinearOffset);
 }
 
 int hex_digit(char c) {
@@ -70,67 +38,65 @@ int hex_digit(char c) {
 
 }  // namespace
 
-std::string to_string(ColorSpace s) {
-  switch (s) {
-    case ColorSpace::Lab: return "lab";
-    case ColorSpace::SRGB: return "srgb";
-    case ColorSpace::Linear: return "linear";
-  }
-  return "lab";
-}
+std::string to_string(ColorSpace s) { return std::string(enum_name(kSpaceNames, s)); }
 
-std::optional<ColorSpace> parse_color_space(std::string_view s) {
-  std::string lower(s);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower == "lab") return ColorSpace::Lab;
-  if (lower == "srgb") return ColorSpace::SRGB;
-  if (lower == "linear") return ColorSpace::Linear;
-  return std::nullopt;
-}
+std::optional<ColorSpace> parse_color_space(std::string_view s) { return parse_enum_name(kSpaceNames, s, true); }
 
 double srgb_to_linear(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  return c <= kSrgbDecodeThreshold ? c / kSrgbSlope : std::pow((c + kSrgbOffset) / kSrgbScale, kSrgbGamma);
 }
 
 double linear_to_srgb(double c) {
-  // Threshold 0.04045 / 12.92 (not the rounded 0.0031308) so that
-  // srgb -> linear -> srgb takes the same branch both ways.
-  return c <= 0.04045 / 12.92 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  return c <= kSrgbEncodeThreshold ? c * kSrgbSlope : kSrgbScale * std::pow(c, 1.0 / kSrgbGamma) - kSrgbOffset;
 }
 
-std::array<double, 3> linear_to_lab(const std::array<double, 3>& rgb) {
-  double xyz[3];
-  for (int i = 0; i < 3; ++i)
-    xyz[i] = kRgbToXyz[i][0] * rgb[0] + kRgbToXyz[i][1] * rgb[1] + kRgbToXyz[i][2] * rgb[2];
+Color3d linear_to_xyz(const Color3d& rgb) { return apply(kLinearToXyz, rgb); }
+Color3d xyz_to_linear(const Color3d& xyz) { return apply(kXyzToLinear, xyz); }
+double luminance(const Color3d& rgb) { return linear_to_xyz(rgb)[1]; }
+
+Color3d xyz_to_lab(const Color3d& xyz) {
   const double fx = lab_f(xyz[0] / kWhite[0]);
   const double fy = lab_f(xyz[1] / kWhite[1]);
   const double fz = lab_f(xyz[2] / kWhite[2]);
-  return {116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
+  return {kLabLScale * fy - kLabLOffset, kLabAScale * (fx - fy), kLabBScale * (fy - fz)};
 }
 
-std::array<double, 3> lab_to_linear(const std::array<double, 3>& lab) {
-  const double fy = (lab[0] + 16) / 116;
-  const double fx = fy + lab[1] / 500;
-  const double fz = fy - lab[2] / 200;
-  const double xyz[3] = {kWhite[0] * lab_finv(fx), kWhite[1] * lab_finv(fy), kWhite[2] * lab_finv(fz)};
-  const Matrix3& m = xyz_to_rgb();
-  std::array<double, 3> rgb{};
-  for (int i = 0; i < 3; ++i) rgb[i] = m.m[i][0] * xyz[0] + m.m[i][1] * xyz[1] + m.m[i][2] * xyz[2];
-  return rgb;
+Color3d lab_to_xyz(const Color3d& lab) {
+  const double fy = (lab[0] + kLabLOffset) / kLabLScale;
+  const double fx = fy + lab[1] / kLabAScale;
+  const double fz = fy - lab[2] / kLabBScale;
+  return {kWhite[0] * lab_finv(fx), kWhite[1] * lab_finv(fy), kWhite[2] * lab_finv(fz)};
 }
 
-std::array<double, 3> srgb_to_working(const Color3& srgb, ColorSpace space) {
-  const std::array<double, 3> s = {srgb[0], srgb[1], srgb[2]};
+Color3d linear_to_lab(const Color3d& rgb) { return xyz_to_lab(linear_to_xyz(rgb)); }
+Color3d lab_to_linear(const Color3d& lab) { return xyz_to_linear(lab_to_xyz(lab)); }
+
+Color3d xyz_to_xyy(const Color3d& xyz) {
+  const double sum = xyz[0] + xyz[1] + xyz[2];
+  if (sum == 0) {
+    const double w = kWhite[0] + kWhite[1] + kWhite[2];
+    return {kWhite[0] / w, kWhite[1] / w, 0.0};
+  }
+  return {xyz[0] / sum, xyz[1] / sum, xyz[1]};
+}
+
+Color3d xyy_to_xyz(const Color3d& xyy) {
+  if (xyy[1] == 0) return {0.0, 0.0, 0.0};
+  const double s = xyy[2] / xyy[1];
+  return {s * xyy[0], xyy[2], s * (1 - xyy[0] - xyy[1])};
+}
+
+Color3d srgb_to_working(const Color3& srgb, ColorSpace space) {
+  const Color3d s = {srgb[0], srgb[1], srgb[2]};
   if (space == ColorSpace::SRGB) return s;
-  const std::array<double, 3> lin = {srgb_to_linear(s[0]), srgb_to_linear(s[1]), srgb_to_linear(s[2])};
+  const Color3d lin = {srgb_to_linear(s[0]), srgb_to_linear(s[1]), srgb_to_linear(s[2])};
   if (space == ColorSpace::Linear) return lin;
   return linear_to_lab(lin);
 }
 
-std::array<double, 3> working_to_srgb(const std::array<double, 3>& c, ColorSpace space) {
+Color3d working_to_srgb(const Color3d& c, ColorSpace space) {
   if (space == ColorSpace::SRGB) return c;
-  const std::array<double, 3> lin = space == ColorSpace::Linear ? c : lab_to_linear(c);
+  const Color3d lin = space == ColorSpace::Linear ? c : lab_to_linear(c);
   return {linear_to_srgb(lin[0]), linear_to_srgb(lin[1]), linear_to_srgb(lin[2])};
 }
 

@@ -16,6 +16,13 @@ struct Vec2 {
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+/// Unit vector, or {0,0} for the zero vector.
+inline Vec2 normalized(Vec2 v) {
+  const double n = norm(v);
+  return n > 0 ? Vec2{v.x / n, v.y / n} : Vec2{};
+}
+/// Rotation by +90°.
+inline Vec2 perp(Vec2 v) { return {-v.y, v.x}; }
 
 /// A colour triple. Its meaning (sRGB-encoded, linear sRGB or CIELAB) is given
 /// by context: gradient meshes store sRGB-encoded values in [0,1].
@@ -25,6 +32,8 @@ using Color3 = std::array<float, 3>;
 struct Box2 {
   double x0 = 1, y0 = 1, x1 = 0, y1 = 0;
   bool empty() const { return x0 > x1 || y0 > y1; }
+  /// p lies in the closed box (false for an empty box and for NaN).
+  bool contains(Vec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
   void add(Vec2 p) {
     if (empty()) { x0 = x1 = p.x; y0 = y1 = p.y; return; }
     x0 = std::fmin(x0, p.x); x1 = std::fmax(x1, p.x);

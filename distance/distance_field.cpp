@@ -1,8 +1,5 @@
 #include "distance/distance_field.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -14,6 +11,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -90,19 +88,6 @@ inline float pixel_distance2(const PixelSegment& s, float x, float y) {
   t = std::min(std::max(t, 0.f), 1.f);  // branch-free clamp
   const float ex = px - t * s.dx, ey = py - t * s.dy;
   return ex * ex + ey * ey;
-}
-
-// body(begin, end) over [0, n): serially, or in parallel chunks of `grain`
-// (each chunk its own task: the bands' work varies with the drawing, and
-// with few, large chunks one thread would wait for the other).
-template <class Body>
-void for_range(bool parallel, int n, int grain, const Body& body) {
-  if (parallel) {
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, grain),
-                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); }, tbb::simple_partitioner());
-  } else {
-    body(0, n);
-  }
 }
 
 void check_grid(const Grid& grid, const char* fn) {
@@ -948,7 +933,11 @@ SURF2D_EDT_CLONES void column_row(const std::int32_t* __restrict ra, const std::
 void transform_on(const Grid& grid, const std::vector<Segment>& segments, const EdtOptions& options, OutWindow& out,
                   std::vector<float>& dist, std::vector<std::int32_t>& lab) {
   const int W = grid.width, H = grid.height;
-  const bool par = options.parallel;
+  // Parallel loops (core/parallel.h) run one task per `grain` indices
+  // (Chunks::Grain): the bands' work varies with the drawing, and with few,
+  // large chunks one thread would wait for the other.
+  const int threads = options.threads;
+  const bool par = threads != 1;
   // The output arrays (unless reused) are allocated and their pages faulted in
   // by other threads while this one seeds.
   const std::size_t N = std::size_t(out.width) * std::size_t(out.height);
@@ -983,7 +972,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   std::vector<std::int32_t> band_lo(ns), band_hi(ns);  // band_lo > band_hi: outside the grid
   SegmentSoA soa;
   for (auto* v : {&soa.ax, &soa.ay, &soa.dx, &soa.dy, &soa.il2}) v->resize(ns);
-  for_range(par, int(ns), 4096, [&](int s0, int s1) {
+  for_range(threads, int(ns), 4096, [&](int s0, int s1) {
     for (int s = s0; s < s1; ++s) {
       const double ax = (segments[s].a.x - grid.origin.x) * inv - 0.5, ay = (segments[s].a.y - grid.origin.y) * inv - 0.5;
       const double bx = (segments[s].b.x - grid.origin.x) * inv - 0.5, by = (segments[s].b.y - grid.origin.y) * inv - 0.5;
@@ -999,7 +988,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       band_lo[s] = outside ? 1 : std::max(0, ifloor(sb.ylo) >> bshift);  // (floor division: no idiv per segment)
       band_hi[s] = outside ? 0 : std::min(nbands - 1, iceil(sb.yhi) >> bshift);
     }
-  });
+  }, Chunks::Grain);
   // Segments bucketed by band, in index order (a counting sort).
   std::vector<std::int32_t> bucket_start(std::size_t(nbands) + 1, 0);
   for (std::size_t s = 0; s < ns; ++s)
@@ -1021,7 +1010,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   const std::size_t nbw = std::size_t(nbands) * W;
   const auto top_row = raw_array(nbw), top_lab = raw_array(nbw), bot_row = raw_array(nbw), bot_lab = raw_array(nbw);
   const SeedSegmentFn seed_segment = pick_seed_segment();
-  for_range(par, nbands, 1, [&](int bb0, int bb1) {
+  for_range(threads, nbands, 1, [&](int bb0, int bb1) {
     ScratchLease lease(bw, W, r2_init);
     Scratch& sc = lease.get();
     float* sd = sc.sd.data();
@@ -1052,13 +1041,13 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       // The seeds row by row with their labels; the scratch reset.
       collect_seeds(tr_, stride, cnt, jb1 - jb0, W, r2_init, sd, sl, seed_col[b], seed_lab[b], seed_rows[b]);
     }
-  });
+  }, Chunks::Grain);
 
   // 2. Carries: per band and column, the nearest seed above the band (row, label)
   // and below it. O(nbands * W).
   const auto above_row = raw_array(nbw), above_lab = raw_array(nbw), below_row = raw_array(nbw),
              below_lab = raw_array(nbw);
-  for_range(par, W, 256, [&](int x0, int x1) {
+  for_range(threads, W, 256, [&](int x0, int x1) {
     const int m = x1 - x0;
     std::vector<std::int32_t> run_row(m, -kFar), run_lab(m, -1);
     for (int b = 0; b < nbands; ++b) {
@@ -1073,7 +1062,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
       carry_step(top_row.get() + o, top_lab.get() + o, below_row.get() + o, below_lab.get() + o, run_row.data(),
                  run_lab.data(), m);
     }
-  });
+  }, Chunks::Grain);
 
   // 3. Per band (parallel): vertical nearest seed per column (down and up
   // sweeps across all columns at once, started from the carries), then per row
@@ -1092,7 +1081,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
   out.dist = dist.data();
   out.lab = lab.data();
   const int ob0 = out.y0 / B, ob1 = (out.y0 + out.height - 1) / B + 1;  // bands touching the window
-  for_range(par, ob1 - ob0, 1, [&](int bb0, int bb1) {
+  for_range(threads, ob1 - ob0, 1, [&](int bb0, int bb1) {
     ScratchLease lease(bw, W, r2_init);
     Scratch& sc = lease.get();
     std::int32_t* dyb = sc.dy.get() + kStagger;
@@ -1212,7 +1201,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
         ++j;
       }
     }
-  });
+  }, Chunks::Grain);
 }
 
 }  // namespace
@@ -1220,6 +1209,7 @@ void transform_on(const Grid& grid, const std::vector<Segment>& segments, const 
 void distance_transform_into(DistanceField& field, const Grid& grid, std::vector<Segment> segments,
                              const EdtOptions& options) {
   check_grid(grid, "distance_transform");
+  check_threads(options.threads, "distance_transform");
   validate_segments(segments);
   if (!(options.seed_radius >= 0.7071067811865476) || !std::isfinite(options.seed_radius))
     throw ArgumentError("distance_transform: seed_radius must be >= sqrt(2)/2 pixels (got " +
@@ -1277,7 +1267,7 @@ void distance_transform_into(DistanceField& field, const Grid& grid, std::vector
     check_grid(work, "distance_transform");
   }
   OutWindow out{gl, gt, grid.width, grid.height, nullptr, nullptr};
-  transform_on(work, segments, options, out, dist, lab);
+  with_threads(options.threads, [&] { transform_on(work, segments, options, out, dist, lab); });
   field = DistanceField(grid, std::move(segments), std::move(dist), std::move(lab));
 }
 

@@ -29,7 +29,7 @@
 //  3. Each pixel stores the exact Euclidean distance (float) from its centre
 //     to the segment of its label (a dense vectorised pass per row; AVX-512
 //     permutes or gathers, AVX2 gathers, the same IEEE operations otherwise).
-// The output arrays are written once; with `parallel` they are allocated by
+// The output arrays are written once; unless threads == 1 they are allocated by
 // other threads while the seeding runs. distance_transform_into reuses them.
 //
 // What "exact" means here: the stored distance d is the exact distance to a
@@ -69,7 +69,7 @@ inline constexpr double kLabelErrorBound = 1.4142135623730951;
 
 struct EdtOptions {
   double seed_radius = 1.5;  ///< pixels; must be >= sqrt(2)/2 for the bound to hold
-  bool parallel = true;      ///< false: run every pass serially (same result bit for bit)
+  int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
 };
 
 /// Labelled distance raster; implements DistanceQuery (label(p): of the 4

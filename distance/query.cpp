@@ -17,9 +17,7 @@ Vec2 DistanceQuery::nearest_point(Vec2 p) const {
 Vec2 DistanceQuery::gradient(Vec2 p) const {
   const int l = label(p);
   if (l < 0) return {};
-  const Vec2 d = p - closest_point(segments()[l], p).point;
-  const double n = norm(d);
-  return n > 0 ? Vec2{d.x / n, d.y / n} : Vec2{};
+  return normalized(p - closest_point(segments()[l], p).point);
 }
 
 int DistanceQuery::side(Vec2 p) const {

@@ -2,8 +2,6 @@
 #include "distance/sparse_field.h"
 
 #include <openvdb/openvdb.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "distance/distance_field.h"
 
 namespace surf2d::distance {
@@ -42,6 +41,7 @@ SparseDistanceField::SparseDistanceField(std::vector<Segment> segments, const Sp
     throw ArgumentError("SparseDistanceField: need voxel > 0, band > 0, block >= 8 and seed_radius >= sqrt(2)/2 (got voxel " +
                         std::to_string(options.voxel) + ", band " + std::to_string(options.band) + ", block " +
                         std::to_string(options.block) + ")");
+  check_threads(options.threads, "SparseDistanceField");
   Impl& m = *impl_;
   m.segments = std::move(segments);
   m.opt = options;
@@ -104,7 +104,7 @@ SparseDistanceField::SparseDistanceField(std::vector<Segment> segments, const Sp
     if (!local.empty()) {
       EdtOptions eo;
       eo.seed_radius = options.seed_radius;
-      eo.parallel = false;
+      eo.threads = 1;  // the blocks run in parallel
       const DistanceField f = distance_transform(g, std::move(local), eo);
       openvdb::tree::ValueAccessor<openvdb::FloatTree> da(*dt);
       openvdb::tree::ValueAccessor<openvdb::Int32Tree> la(*lt);
@@ -123,13 +123,9 @@ SparseDistanceField::SparseDistanceField(std::vector<Segment> segments, const Sp
     dtrees[k] = dt;
     ltrees[k] = lt;
   };
-  if (options.parallel) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, work.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t k = r.begin(); k < r.end(); ++k) run(k);
-    });
-  } else {
-    for (std::size_t k = 0; k < work.size(); ++k) run(k);
-  }
+  for_range(options.threads, work.size(), std::size_t{1}, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) run(k);
+  });
   for (std::size_t k = 0; k < work.size(); ++k) {
     m.dist->tree().merge(*dtrees[k], openvdb::MERGE_ACTIVE_STATES);
     m.labels->tree().merge(*ltrees[k], openvdb::MERGE_ACTIVE_STATES);

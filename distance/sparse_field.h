@@ -22,7 +22,7 @@ struct SparseFieldOptions {
   double band = 300;       ///< narrow-band half width (world units); far value
   int block = 256;         ///< voxels per block side for the blockwise EDT
   double seed_radius = 1.5;  ///< voxels, as EdtOptions
-  bool parallel = true;
+  int threads = 0;         ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same result
 };
 
 class SparseDistanceField : public DistanceQuery {

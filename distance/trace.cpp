@@ -12,11 +12,6 @@ namespace {
 
 constexpr double kRidgeCos = 0.8660254037844387;  // gradients more than 30° apart: a ridge (medial axis)
 
-Vec2 unit(Vec2 v) {
-  const double n = norm(v);
-  return n > 0 ? Vec2{v.x / n, v.y / n} : Vec2{};
-}
-bool inside(const Box2& b, Vec2 p) { return p.x >= b.x0 && p.x <= b.x1 && p.y >= b.y0 && p.y <= b.y1; }
 // Largest t in [0, 1] with p + t (q - p) inside b (p inside).
 double exit_param(const Box2& b, Vec2 p, Vec2 q) {
   double t = 1;
@@ -33,7 +28,7 @@ void check_options(const TraceOptions& o, const char* fn) {
 }
 // Gradient of the distance to segment l at p (unit, away from it).
 Vec2 seg_gradient(const DistanceQuery& f, int l, Vec2 p) {
-  return unit(p - closest_point(f.segments()[l], p).point);
+  return normalized(p - closest_point(f.segments()[l], p).point);
 }
 
 }  // namespace
@@ -45,7 +40,7 @@ Trace trace_discrete(const DistanceField& field, Vec2 start, Vec2 dir, const Tra
   const Grid& g = field.grid();
   int i = std::clamp(int(std::floor((start.x - g.origin.x) / g.pixel)), 0, g.width - 1);
   int j = std::clamp(int(std::floor((start.y - g.origin.y) / g.pixel)), 0, g.height - 1);
-  const Vec2 d = unit(dir);
+  const Vec2 d = normalized(dir);
   Trace tr;
   tr.path.push_back(g.centre(i, j));
   for (int step = 0; step < options.max_steps; ++step) {
@@ -109,7 +104,7 @@ Trace trace_gradient(const DistanceQuery& field, Vec2 start, const TraceOptions&
   check_options(options, "trace_gradient");
   const Box2 b = field.bounds();
   if (b.empty() || field.segments().empty()) throw ArgumentError("trace_gradient: the field is empty");
-  if (!inside(b, start)) throw ArgumentError("trace_gradient: start lies outside the field's bounds");
+  if (!b.contains(start)) throw ArgumentError("trace_gradient: start lies outside the field's bounds");
   const double h = options.step > 0 ? options.step : 1e-3 * norm(Vec2{b.x1 - b.x0, b.y1 - b.y0});
   Trace tr;
   tr.path.push_back(start);
@@ -146,7 +141,7 @@ Trace trace_gradient(const DistanceQuery& field, Vec2 start, const TraceOptions&
       // Straight uphill (the distance grows at rate 1 along the gradient).
       const double len = std::min(h, options.extent - dx);
       Vec2 q = x + len * g;
-      if (!inside(b, q)) {
+      if (!b.contains(q)) {
         q = x + exit_param(b, x, q) * (q - x);
         Vec2 bef, aft;
         if (!crossing(x, g, g, norm(q - x), bef, aft)) return finish(TraceStop::domain, q, field.distance(q));
@@ -168,16 +163,16 @@ Trace trace_gradient(const DistanceQuery& field, Vec2 start, const TraceOptions&
       g = field.gradient(x);
       tr.path.push_back(x);
       if (dx >= options.extent - 1e-12 * (1 + dx)) return finish(TraceStop::extent, x, dx);
-      if (!inside(b, x + 1e-9 * h * g) && norm(g) > 0) return finish(TraceStop::domain, x, dx);
+      if (!b.contains(x + 1e-9 * h * g) && norm(g) > 0) return finish(TraceStop::domain, x, dx);
       continue;
     }
     // On the ridge: step along the uphill bisector of the two gradients, then
     // re-project onto the ridge by going uphill to the next crossing.
     const Vec2 s = ga + gb;
     if (norm(s) < 1e-6) return finish(TraceStop::local_maximum, x, dx);
-    const Vec2 t = unit(s);
+    const Vec2 t = normalized(s);
     Vec2 y = x + h * t;
-    if (!inside(b, y)) return finish(TraceStop::domain, x + exit_param(b, x, y) * (y - x), field.distance(x + exit_param(b, x, y) * (y - x)));
+    if (!b.contains(y)) return finish(TraceStop::domain, x + exit_param(b, x, y) * (y - x), field.distance(x + exit_param(b, x, y) * (y - x)));
     const Vec2 gy = field.gradient(y);
     Vec2 bef, aft;
     Vec2 r = y;
@@ -218,10 +213,10 @@ double site_distance(const VoronoiSite& s, Vec2 p) {
 
 Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceOptions& options) {
   check_options(options, "trace_voronoi");
-  const Vec2 d = unit(dir);
+  const Vec2 d = normalized(dir);
   if (!(norm(d) > 0)) throw ArgumentError("trace_voronoi: direction must be non-zero");
   const Box2& box = vd.domain();
-  if (!inside(box, start)) throw ArgumentError("trace_voronoi: start lies outside the diagram's domain");
+  if (!box.contains(start)) throw ArgumentError("trace_voronoi: start lies outside the diagram's domain");
   const auto& edges = vd.edges();
   const auto& verts = vd.vertices();
   const auto& sites = vd.sites();

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/geometry.h"
 
 namespace surf2d::distance {
 
@@ -23,35 +24,13 @@ using Gt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<
 using SDG = CGAL::Segment_Delaunay_graph_2<Gt>;
 
 Vec2 to_vec(const K::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
-Vec2 unit(Vec2 v) {
-  const double n = norm(v);
-  return n > 0 ? Vec2{v.x / n, v.y / n} : Vec2{};
-}
 
-int orient(Vec2 a, Vec2 b, Vec2 c) {
-  const double d = cross(b - a, c - a);
-  return d > 0 ? 1 : (d < 0 ? -1 : 0);
-}
-bool on_segment(Vec2 a, Vec2 b, Vec2 p) {  // p collinear with a, b
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
-}
-// True if closed segments ab and cd share a point other than a common end point.
+// True if closed segments ab and cd share a point other than a common end point
+// (an end point of one on the other, a crossing, or a collinear overlap).
 bool bad_intersection(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const SegmentContact k = segment_contact(a, b, c, d);
   const bool share = a == c || a == d || b == c || b == d;
-  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // proper crossing
-  if (share) {
-    // Sharing an end point is fine unless they also overlap collinearly.
-    if (o1 == 0 && o2 == 0) {
-      const Vec2 s = (a == c || a == d) ? a : b;            // the shared point
-      const Vec2 o = (s == a) ? b : a, q = (s == c) ? d : c;  // the other ends
-      return dot(o - s, q - s) > 0;
-    }
-    return false;
-  }
-  // An end point lying on the other segment (T-junction) or collinear overlap.
-  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) || (o3 == 0 && on_segment(c, d, a)) ||
-         (o4 == 0 && on_segment(c, d, b));
+  return k == SegmentContact::Proper || k == SegmentContact::Overlap || (k == SegmentContact::Touch && !share);
 }
 
 // Clip of segment p->q to box; returns false if outside.
@@ -193,7 +172,7 @@ struct VoronoiDiagram::Impl {
   }
 
   std::vector<Vec2> parabola(Vec2 focus, const VoronoiSite& seg, Vec2 P, Vec2 Q) const {
-    const Vec2 u = unit(seg.b - seg.a);
+    const Vec2 u = normalized(seg.b - seg.a);
     Vec2 n{-u.y, u.x};
     double yf = dot(focus - seg.a, n);
     if (yf < 0) { n = -1.0 * n; yf = -yf; }
@@ -249,7 +228,7 @@ struct VoronoiDiagram::Impl {
   std::vector<Vec2> long_line(Vec2 p, Vec2 d, bool both) const {
     const double L = 4 * (std::fabs(domain.x1 - domain.x0) + std::fabs(domain.y1 - domain.y0)) +
                      norm(p - Vec2{domain.x0, domain.y0});
-    d = unit(d);
+    d = normalized(d);
     if (both) return {p - L * d, p + L * d};
     return {p, p + L * d};
   }
@@ -307,8 +286,8 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
         const bool sp = s.a == s.b, tp = t.a == t.b;
         bool bad;
         if (sp && tp) bad = false;  // coincident points are merged
-        else if (sp) bad = !(s.a == t.a || s.a == t.b) && orient(t.a, t.b, s.a) == 0 && on_segment(t.a, t.b, s.a);
-        else if (tp) bad = !(t.a == s.a || t.a == s.b) && orient(s.a, s.b, t.a) == 0 && on_segment(s.a, s.b, t.a);
+        else if (sp) bad = !(s.a == t.a || s.a == t.b) && orientation(t.a, t.b, s.a) == 0 && in_segment_box(t.a, t.b, s.a);
+        else if (tp) bad = !(t.a == s.a || t.a == s.b) && orientation(s.a, s.b, t.a) == 0 && in_segment_box(s.a, s.b, t.a);
         else bad = (s.a == t.a && s.b == t.b) || (s.a == t.b && s.b == t.a) ? false : bad_intersection(s.a, s.b, t.a, t.b);
         if (bad) {
           const int i = std::min(order[oi], order[oj]), j = std::max(order[oi], order[oj]);
@@ -519,10 +498,9 @@ VoronoiDiagram::MedialHit VoronoiDiagram::first_medial_hit(Vec2 origin, Vec2 d, 
   best.t = max_t;
   auto test = [&](int e, int k) {
     const auto& pl = m.edges[e].polyline;
-    const Vec2 p = pl[k], q = pl[k + 1], ed = q - p, w = p - origin;
-    const double den = cross(d, ed);
-    if (den == 0) return;
-    const double t = cross(w, ed) / den, u = cross(w, d) / den;
+    const auto hit = line_intersection(origin, d, pl[k], pl[k + 1] - pl[k]);
+    if (!hit) return;
+    const double t = hit->t, u = hit->u;
     if (!(u >= 0 && u <= 1 && t > min_t)) return;
     if (t < best.t || (t == best.t && best.edge >= 0 && std::pair{e, k} < std::pair{best.edge, best.segment})) {
       best.t = t;
@@ -690,12 +668,10 @@ const std::vector<int>& VoronoiDiagram::piece_boundary(int piece) const {
 namespace {
 // Ray o + t d (|d| = 1) against segment pq: smallest t > eps, or +inf.
 double ray_segment(Vec2 o, Vec2 d, Vec2 p, Vec2 q, double eps) {
-  const Vec2 e = q - p;
-  const double den = cross(d, e);
-  const Vec2 w = p - o;
-  if (den == 0) {
+  const auto hit = line_intersection(o, d, p, q - p);
+  if (!hit) {
     // Parallel: hits only if collinear; take the nearer end point ahead.
-    if (cross(w, d) != 0) return INFINITY;
+    if (cross(p - o, d) != 0) return INFINITY;
     double best = INFINITY;
     for (Vec2 x : {p, q}) {
       const double t = dot(x - o, d);
@@ -703,7 +679,7 @@ double ray_segment(Vec2 o, Vec2 d, Vec2 p, Vec2 q, double eps) {
     }
     return best;
   }
-  const double t = cross(w, e) / den, u = cross(w, d) / den;
+  const double t = hit->t, u = hit->u;
   if (u < 0 || u > 1 || !(t > eps)) return INFINITY;
   return t;
 }
@@ -713,7 +689,7 @@ RayHit VoronoiDiagram::ray_exit(int piece, Vec2 origin, Vec2 dir, double max_t) 
   const Impl& m = *impl_;
   if (piece < 0 || piece >= piece_count())
     throw ArgumentError("VoronoiDiagram::ray_exit: piece " + std::to_string(piece) + " out of range");
-  const Vec2 d = unit(dir);
+  const Vec2 d = normalized(dir);
   if (!(norm(d) > 0) || !std::isfinite(origin.x) || !std::isfinite(origin.y) || !(max_t >= 0))
     throw ArgumentError("VoronoiDiagram::ray_exit: need a finite origin, a non-zero direction and max_t >= 0");
   RayHit hit;

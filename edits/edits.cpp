@@ -4,18 +4,19 @@
 #include <cmath>
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/errors.h"
 
 namespace surf2d {
 
-std::string to_string(ColorEditMode m) {
-  switch (m) {
-    case ColorEditMode::None: return "none";
-    case ColorEditMode::Offset: return "offset";
-    case ColorEditMode::Pin: return "pin";
-  }
-  return "none";
-}
+namespace {
+
+constexpr EnumName<ColorEditMode> kModeNames[] = {
+    {ColorEditMode::None, "none"}, {ColorEditMode::Offset, "offset"}, {ColorEditMode::Pin, "pin"}};
+
+}  // namespace
+
+std::string to_string(ColorEditMode m) { return std::string(enum_name(kModeNames, m)); }
 
 const VertexEdit* Edits::find(int level, int vertex) const {
   auto it = vertices.find({level, vertex});

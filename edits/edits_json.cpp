@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "halfedge/json_keys.h"
 
 namespace surf2d {
 namespace {
@@ -19,15 +20,8 @@ struct Reader {
   }
   void keys(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) const {
     if (!obj.is_object()) fail(where, "expected an object, found " + std::string(obj.type_name()));
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || it.key() == a;
-      if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + a + "\"";
-        fail(where + "." + it.key(), "unknown key \"" + it.key() + "\" (allowed: " + list + ")");
-      }
-    }
+    if (const std::string* key = unknown_json_key(obj, allowed))
+      fail(where + "." + *key, unknown_json_key_message(*key, allowed));
   }
   double number(const json& j, const std::string& where) const {
     if (!j.is_number()) fail(where, "expected a number, found " + std::string(j.type_name()));
@@ -54,7 +48,7 @@ struct Reader {
     if (!j.is_array() || j.size() != 3) fail(where, "expected an array of three numbers");
     return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
   }
-  Color3 colour(const json& j, const std::string& where) const {
+  Color3 color(const json& j, const std::string& where) const {
     if (j.is_string()) {
       auto c = parse_hex_color(j.get<std::string>());
       if (!c) fail(where, "malformed colour \"" + j.get<std::string>() + "\" (use \"#rrggbb\" or [r, g, b] in [0,1])");
@@ -77,7 +71,7 @@ bool is_byte_value(float c) {
   return k >= 0 && k <= 255 && static_cast<float>(k / 255.0) == c && !(c == 0 && std::signbit(c));
 }
 
-json colour_json(const Color3& c) {
+json color_json(const Color3& c) {
   if (is_byte_value(c[0]) && is_byte_value(c[1]) && is_byte_value(c[2])) return to_hex_color(c);
   return json::array({static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])});
 }
@@ -89,7 +83,7 @@ json record_json(int level, int vertex, const VertexEdit& e) {
   if (e.has_move()) r["move"] = json::array({e.move.x, e.move.y});
   if (e.color_mode == ColorEditMode::Offset)
     r["color_offset"] = json::array({e.color_offset[0], e.color_offset[1], e.color_offset[2]});
-  if (e.color_mode == ColorEditMode::Pin) r["pin"] = colour_json(e.pin);
+  if (e.color_mode == ColorEditMode::Pin) r["pin"] = color_json(e.pin);
   return r;
 }
 
@@ -102,7 +96,7 @@ std::string record_text(int level, int vertex, const VertexEdit& e) {
     s += ", \"color_offset\": [" + json(e.color_offset[0]).dump() + ", " + json(e.color_offset[1]).dump() + ", " +
          json(e.color_offset[2]).dump() + "]";
   if (e.color_mode == ColorEditMode::Pin) {
-    const json c = colour_json(e.pin);
+    const json c = color_json(e.pin);
     s += ", \"pin\": " + (c.is_string() ? c.dump() : "[" + json(c[0]).dump() + ", " + json(c[1]).dump() + ", " +
                                                          json(c[2]).dump() + "]");
   }
@@ -135,20 +129,18 @@ Edits edits_from_json(const json& j, const std::string& file) {
   const std::string root = "edits";
   r.keys(j, root, {"scheme", "color_space", "vertices"});
   Edits edits;
-  if (j.contains("scheme")) {
-    const json& s = j["scheme"];
-    std::optional<Scheme> scheme;
-    if (s.is_string()) scheme = parse_scheme(s.get<std::string>());
-    if (!scheme) r.fail(root + ".scheme", "unknown scheme " + s.dump() + " (use \"ternary\", \"binary\" or \"catmull-clark\")");
-    edits.scheme = *scheme;
-  }
-  if (j.contains("color_space")) {
-    const json& s = j["color_space"];
-    std::optional<ColorSpace> space;
-    if (s.is_string()) space = parse_color_space(s.get<std::string>());
-    if (!space) r.fail(root + ".color_space", "unknown colour space " + s.dump() + " (use \"lab\", \"srgb\" or \"linear\")");
-    edits.space = *space;
-  }
+  // An enum value given by name: `parse` of the string, else an error naming the choices.
+  auto named = [&](const char* key, auto parse, const char* what, const char* choices) {
+    const json& s = j[key];
+    decltype(parse(std::string_view{})) value;
+    if (s.is_string()) value = parse(s.get<std::string>());
+    if (!value) r.fail(root + "." + key, std::string("unknown ") + what + " " + s.dump() + " (use " + choices + ")");
+    return *value;
+  };
+  if (j.contains("scheme"))
+    edits.scheme = named("scheme", parse_scheme, "scheme", "\"ternary\", \"binary\" or \"catmull-clark\"");
+  if (j.contains("color_space"))
+    edits.space = named("color_space", parse_color_space, "colour space", "\"lab\", \"srgb\" or \"linear\"");
   if (!j.contains("vertices")) return edits;
   const json& list = j["vertices"];
   if (!list.is_array()) r.fail(root + ".vertices", "expected an array, found " + std::string(list.type_name()));
@@ -179,7 +171,7 @@ Edits edits_from_json(const json& j, const std::string& file) {
     }
     if (v.contains("pin")) {
       e.color_mode = ColorEditMode::Pin;
-      e.pin = r.colour(v["pin"], where + ".pin");
+      e.pin = r.color(v["pin"], where + ".pin");
     }
     if (edits.vertices.count({level, vertex}))
       r.fail(where, "a second edit of level " + std::to_string(level) + " vertex " + std::to_string(vertex) +

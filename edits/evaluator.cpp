@@ -54,7 +54,7 @@ std::span<double> flat_values(std::vector<T>& v) {
 
 EditEvaluator::EditEvaluator(Mesh control, Edits edits, const RefineOptions& options, bool strict)
     : control_(std::move(control)), edits_(std::move(edits)), options_(options), strict_(strict) {
-  if (options_.levels < 0) throw ArgumentError("levels must be >= 0, got " + std::to_string(options_.levels));
+  if (options_.levels < 0) throw ArgumentError("EditEvaluator: levels must be >= 0, got " + std::to_string(options_.levels));
   // Normalise: edits without level >= 1 records follow the evaluation's
   // numbering; edits without offsets follow the mesh's working space.
   bool deep = false, offsets = false;
@@ -84,7 +84,7 @@ EditEvaluator& EditEvaluator::operator=(EditEvaluator&&) noexcept = default;
 
 const Level& EditEvaluator::topology(int k) const {
   if (k < 0 || k > options_.levels)
-    throw ArgumentError("level " + std::to_string(k) + " outside 0.." + std::to_string(options_.levels));
+    throw ArgumentError("EditEvaluator::topology: level " + std::to_string(k) + " outside 0.." + std::to_string(options_.levels));
   return refiner_->level_with_adjacency(k);
 }
 
@@ -164,10 +164,10 @@ void EditEvaluator::apply_level_colors(int k, const std::vector<std::uint8_t>* o
   auto& C = colors_[k];
   if (!only) {
     if (k == 0) {
-      const std::vector<double> c0 = Refiner::control_colours(control_);
+      const std::vector<double> c0 = Refiner::control_colors(control_);
       std::copy(c0.begin(), c0.end(), flat(C).begin());
     } else {
-      refiner_->apply(k - 1, Channel::Colour, flat(colors_[k - 1]), flat(C), 3);
+      refiner_->apply(k - 1, Channel::Color, flat(colors_[k - 1]), flat(C), 3);
     }
   }
   const auto begin = edits_.vertices.lower_bound({k, 0});
@@ -318,7 +318,7 @@ void EditEvaluator::update(ChannelUpdate positions, ChannelUpdate colors) {
   bool pos_all = false, col_all = false;
   propagate<Vec2>(Channel::Position, positions, positions_, limit_positions_, stats_.positions_recomputed,
                   stats_.limit_positions_recomputed, stats_.position_from, pos_changed, pos_all);
-  propagate<std::array<double, 3>>(Channel::Colour, colors, colors_, limit_colors_, stats_.colors_recomputed,
+  propagate<std::array<double, 3>>(Channel::Color, colors, colors_, limit_colors_, stats_.colors_recomputed,
                                    stats_.limit_colors_recomputed, stats_.color_from, col_changed, col_all);
   if (!change_.all) {
     const int N = refiner_->num_vertices(options_.levels);
@@ -347,7 +347,7 @@ std::array<double, 3> EditEvaluator::unedited_color(int k, int v) const {
   std::vector<int> rows{v};
   refiner_->complete_subset(k - 1, rows);
   if (scratch_.size() < static_cast<size_t>(L.num_vertices) * 3) scratch_.resize(static_cast<size_t>(L.num_vertices) * 3);
-  refiner_->apply_subset(k - 1, Channel::Colour, rows, flat(colors_[k - 1]), scratch_, 3);
+  refiner_->apply_subset(k - 1, Channel::Color, rows, flat(colors_[k - 1]), scratch_, 3);
   return {scratch_[3 * static_cast<size_t>(v)], scratch_[3 * static_cast<size_t>(v) + 1],
           scratch_[3 * static_cast<size_t>(v) + 2]};
 }
@@ -440,11 +440,11 @@ void EditEvaluator::set_edit(int level, int vertex, const VertexEdit& edit) {
     return;
   }
   const bool moved = was_skipped || !(old.move == edit.move);
-  const bool coloured = was_skipped || old.color_mode != edit.color_mode || old.color_offset != edit.color_offset ||
+  const bool colored = was_skipped || old.color_mode != edit.color_mode || old.color_offset != edit.color_offset ||
                         old.pin != edit.pin;
   ChannelUpdate pos = no_update(), col = no_update();
   if (moved) pos.seeds[level] = {vertex};
-  if (coloured) {
+  if (colored) {
     std::vector<int>& s = col.seeds[level];
     s.push_back(vertex);
     if (old.color_mode == ColorEditMode::Pin) pin_ring(level, vertex, s);
@@ -481,13 +481,13 @@ void EditEvaluator::set_weights(const std::map<std::pair<int, int>, double>& wei
   std::vector<StencilTable> old_pos, old_col;
   for (int j = 0; j < special; ++j) {
     old_pos.push_back(refiner_->table(j, Channel::Position));
-    old_col.push_back(refiner_->table(j, Channel::Colour));
+    old_col.push_back(refiner_->table(j, Channel::Color));
   }
   control_.weights = weights;
   refiner_->update_weights(control_);
   ChannelUpdate pos = no_update(), col = no_update();
   for (int j = 0; j < special; ++j) {
-    for (Channel ch : {Channel::Position, Channel::Colour}) {
+    for (Channel ch : {Channel::Position, Channel::Color}) {
       ChannelUpdate& u = ch == Channel::Position ? pos : col;
       std::vector<int> rows = changed_rows(ch == Channel::Position ? old_pos[j] : old_col[j], refiner_->table(j, ch));
       if (rows.empty()) continue;
@@ -500,7 +500,7 @@ void EditEvaluator::set_weights(const std::map<std::pair<int, int>, double>& wei
 
 VertexEdit color_edit(const EditEvaluator& eval, int level, int vertex, const Color3& srgb, ColorEditMode mode) {
   for (float c : srgb)
-    if (!(c >= 0 && c <= 1)) throw ArgumentError("colour outside [0, 1]");
+    if (!(c >= 0 && c <= 1)) throw ArgumentError("color_edit: colour outside [0, 1]");
   VertexEdit e = eval.edits().get(level, vertex);
   e.color_offset = {0, 0, 0};
   e.pin = {0, 0, 0};

@@ -4,7 +4,6 @@ surf2d_library(gradmesh
     image.cpp
     png.cpp
     view.cpp
-    srgb_encoder.cpp
     rasterize.cpp
     folds.cpp
     render.cpp

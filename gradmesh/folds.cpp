@@ -5,7 +5,8 @@
 #include <limits>
 #include <sstream>
 
-#include "gradmesh/detail/triangulate.h"
+#include "core/face_triangles.h"
+#include "core/geometry.h"
 
 namespace surf2d {
 namespace {
@@ -21,14 +22,9 @@ bool face_in_range(const RefinedMesh& m, int f) {
 // Twice the signed area (shoelace); NaN for unusable faces.
 double face_area2(const RefinedMesh& m, int f) {
   if (!face_in_range(m, f)) return std::numeric_limits<double>::quiet_NaN();
-  const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
-  double a = 0;
-  for (int k = 0; k < n; ++k)
-    a += cross(m.positions[m.face_vertices[b + k]], m.positions[m.face_vertices[b + (k + 1) % n]]);
-  return a;
+  const int b = m.face_offsets[f], e = m.face_offsets[f + 1];
+  return signed_area2(m.positions, std::span<const int>(m.face_vertices).subspan(b, e - b));
 }
-
-int sign_of(double v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }  // NaN -> 0
 
 // Signs of the rasteriser's triangles of face f all equal `want`?
 bool triangles_agree(const RefinedMesh& m, int f, int want) {
@@ -40,23 +36,14 @@ bool triangles_agree(const RefinedMesh& m, int f, int want) {
     for (int k = 0; k < n; ++k) centroid = centroid + m.positions[fv[k]];
     centroid = (1.0 / n) * centroid;
   }
-  for (int t = 0; t < detail::triangle_count(n); ++t) {
+  for (int t = 0; t < face_triangle_count(n); ++t) {
     int slots[3];
-    detail::triangle_slots(n, t, slots);
+    face_triangle_corners(n, t, slots);
     Vec2 p[3];
     for (int k = 0; k < 3; ++k) p[k] = slots[k] < 0 ? centroid : m.positions[fv[slots[k]]];
     if (sign_of(cross(p[1] - p[0], p[2] - p[0])) != want) return false;
   }
   return true;
-}
-
-double dist2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot(ab, ab);
-  double t = len2 > 0 ? dot(p - a, ab) / len2 : 0;
-  t = t < 0 ? 0 : t > 1 ? 1 : t;
-  const Vec2 q = a + t * ab;
-  return dot(p - q, p - q);
 }
 
 }  // namespace
@@ -104,14 +91,11 @@ int locate_control_face(const Mesh& control, Vec2 p) {
   for (int f = 0; f < control.num_faces(); ++f) {
     const auto fv = control.face(f);
     const int n = static_cast<int>(fv.size());
-    bool inside = false;
+    if (point_in_polygon(p, control.positions, fv)) return f;
     for (int i = 0, j = n - 1; i < n; j = i++) {
-      const Vec2 a = control.positions[fv[i]], b = control.positions[fv[j]];
-      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
-      const double d = dist2_to_segment(p, a, b);
+      const double d = distance2_to_segment(p, control.positions[fv[i]], control.positions[fv[j]]);
       if (d < best) best = d, nearest = f;
     }
-    if (inside) return f;
   }
   return nearest;
 }

@@ -9,10 +9,6 @@
 //      take the colour of the nearest point of a boundary (or folded) triangle.
 #include "gradmesh/rasterize.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -21,8 +17,10 @@
 #include <string>
 
 #include "core/errors.h"
-#include "gradmesh/detail/srgb_encoder.h"
-#include "gradmesh/detail/triangulate.h"
+#include "core/face_triangles.h"
+#include "core/geometry.h"
+#include "core/parallel.h"
+#include "core/srgb_encoder.h"
 
 namespace surf2d {
 namespace {
@@ -51,17 +49,6 @@ inline int log2_int(int t) {
   int k = 0;
   while ((1 << k) < t) ++k;
   return k;
-}
-
-template <class F>
-void for_range(bool serial, size_t n, size_t grain, const F& f) {
-  if (n == 0) return;
-  if (serial || n <= grain) {
-    f(size_t{0}, n);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain),
-                    [&](const tbb::blocked_range<size_t>& r) { f(r.begin(), r.end()); });
 }
 
 struct Tri {
@@ -110,37 +97,37 @@ void check_mesh(const RefinedMesh& m) {
 Setup build(const RefinedMesh& m, const RasterOptions& o) {
   Setup s;
   const int nv = m.num_vertices(), nf = m.num_faces();
-  const bool serial = o.serial;
+  const int threads = o.threads;
   const double sx = o.width / (o.view.x1 - o.view.x0), sy = o.height / (o.view.y1 - o.view.y0);
 
   // Which faces are drawn (finite positions and colours), triangle and
   // centroid numbering.
   std::vector<int> tri_start(nf + 1, 0), centroid_id(nf, -1);
   std::vector<std::uint8_t> vertex_ok(nv);
-  for_range(serial, nv, 4096, [&](size_t b, size_t e) {
+  for_range(threads, size_t(nv), size_t{4096}, [&](size_t b, size_t e) {
     for (size_t v = b; v < e; ++v) {
       const auto& c = m.colors[v];
       vertex_ok[v] = finite(m.positions[v]) && std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
     }
   });
   // Triangle count per face in parallel (0 when not drawn), then prefix sums.
-  for_range(serial, nf, 4096, [&](size_t fb, size_t fe) {
+  for_range(threads, size_t(nf), size_t{4096}, [&](size_t fb, size_t fe) {
     for (size_t f = fb; f < fe; ++f) {
       const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
       bool ok = true;
       for (int k = 0; k < n && ok; ++k) ok = vertex_ok[m.face_vertices[b + k]];
-      tri_start[f + 1] = ok ? detail::triangle_count(n) : 0;
+      tri_start[f + 1] = ok ? face_triangle_count(n) : 0;
     }
   });
   int extra = 0;
   for (int f = 0; f < nf; ++f) {
     const int count = tri_start[f + 1];
-    if (count > 0 && m.face_offsets[f + 1] - m.face_offsets[f] >= 5) centroid_id[f] = nv + extra++;
+    if (count > 0 && face_uses_centroid(m.face_offsets[f + 1] - m.face_offsets[f])) centroid_id[f] = nv + extra++;
     tri_start[f + 1] = tri_start[f] + count;
   }
   s.pix.resize(nv + extra);
   s.color.resize(nv + extra);
-  for_range(serial, nv, 4096, [&](size_t b, size_t e) {
+  for_range(threads, size_t(nv), size_t{4096}, [&](size_t b, size_t e) {
     for (size_t v = b; v < e; ++v) {
       const Vec2 p = m.positions[v];
       s.pix[v] = {(p.x - o.view.x0) * sx, (p.y - o.view.y0) * sy};
@@ -150,12 +137,12 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
   const int ntri = tri_start[nf];
   s.tris.resize(ntri);
   s.flags.assign(ntri, 0);
-  for_range(serial, nf, 2048, [&](size_t fb, size_t fe) {
+  for_range(threads, size_t(nf), size_t{2048}, [&](size_t fb, size_t fe) {
     for (size_t f = fb; f < fe; ++f) {
       const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
       if (tri_start[f + 1] == tri_start[f]) continue;
       const int* fv = m.face_vertices.data() + b;
-      if (n >= 5) {  // centroid: average position and working-space colour
+      if (face_uses_centroid(n)) {  // centroid: average position and working-space colour
         double x = 0, y = 0, c[3] = {0, 0, 0};
         for (int k = 0; k < n; ++k) {
           x += m.positions[fv[k]].x, y += m.positions[fv[k]].y;
@@ -165,9 +152,9 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
         s.pix[id] = {(x / n - o.view.x0) * sx, (y / n - o.view.y0) * sy};
         for (int j = 0; j < 3; ++j) s.color[id][j] = static_cast<float>(c[j] / n);
       }
-      for (int t = 0; t < detail::triangle_count(n); ++t) {
+      for (int t = 0; t < face_triangle_count(n); ++t) {
         int slots[3];
-        detail::triangle_slots(n, t, slots);
+        face_triangle_corners(n, t, slots);
         Tri& tri = s.tris[tri_start[f] + t];
         for (int k = 0; k < 3; ++k) tri.v[k] = slots[k] < 0 ? centroid_id[f] : fv[slots[k]];
         tri.face = static_cast<int>(f);
@@ -206,7 +193,7 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
   std::vector<std::vector<Segment>> chunk_segments;
   const size_t chunk = 16384;
   chunk_segments.resize((nf + chunk - 1) / chunk);
-  for_range(serial, chunk_segments.size(), 1, [&](size_t cb, size_t ce) {
+  for_range(threads, chunk_segments.size(), size_t{1}, [&](size_t cb, size_t ce) {
     for (size_t c = cb; c < ce; ++c) {
       const int f1 = static_cast<int>(std::min<size_t>(nf, (c + 1) * chunk));
       for (int f = static_cast<int>(c * chunk); f < f1; ++f) {
@@ -218,7 +205,7 @@ Setup build(const RefinedMesh& m, const RasterOptions& o) {
           for (int j = out_start[va]; j < out_start[va + 1]; ++j) ab += out_to[j] == vb;
           for (int j = out_start[vb]; j < out_start[vb + 1]; ++j) ba += out_to[j] == va;
           if (ab == ba) continue;
-          s.flags[tri_start[f] + detail::edge_triangle(n, k)] |= kBoundary;
+          s.flags[tri_start[f] + face_edge_triangle(n, k)] |= kBoundary;
           if (ab > ba)  // each of the ab copies carries its share of the net count
             chunk_segments[c].push_back({s.pix[va], s.pix[vb], static_cast<double>(ab - ba) / ab});
         }
@@ -312,7 +299,7 @@ std::vector<float> coverage(const Setup& s, const RasterOptions& o) {
     const int b1 = floor_clamped(yhi, 0, H - 1) / T;
     for (int b = b0; b <= b1; ++b) band_segments[b].push_back(static_cast<int>(i));
   }
-  for_range(o.serial, bands, 1, [&](size_t bb, size_t be) {
+  for_range(o.threads, size_t(bands), size_t{1}, [&](size_t bb, size_t be) {
     const int stride = W + 2;
     std::vector<double> acc;
     for (size_t band = bb; band < be; ++band) {
@@ -372,7 +359,7 @@ Bins bin_triangles(const Setup& s, const RasterOptions& o) {
   std::vector<int> counts(nchunks * ntiles, 0);
   // Tile range per triangle (tx0, tx1, ty0, ty1); tx0 = 0xffff: misses the image.
   std::vector<std::array<std::uint16_t, 4>> ranges(ntri);
-  for_range(o.serial, nchunks, 1, [&](size_t cb, size_t ce) {
+  for_range(o.threads, nchunks, size_t{1}, [&](size_t cb, size_t ce) {
     for (size_t c = cb; c < ce; ++c) {
       int* cnt = counts.data() + c * ntiles;
       for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
@@ -403,7 +390,7 @@ Bins bin_triangles(const Setup& s, const RasterOptions& o) {
                         "); use a larger tile size or fewer refinement levels");
   bins.start[ntiles] = static_cast<int>(total);
   bins.tris.resize(total);
-  for_range(o.serial, nchunks, 1, [&](size_t cb, size_t ce) {
+  for_range(o.threads, nchunks, size_t{1}, [&](size_t cb, size_t ce) {
     for (size_t c = cb; c < ce; ++c) {
       int* cur = cursor.data() + c * ntiles;
       for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
@@ -436,56 +423,10 @@ inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
   return e;
 }
 
-// Closest point of triangle (a, b, c) to p: barycentric weights (Ericson,
-// Real-Time Collision Detection §5.1.5) and the squared distance.
-double closest_on_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c, double w[3]) {
-  const Vec2 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  auto finish = [&](double u, double v, double x) {  // weights of a, b, c
-    w[0] = u, w[1] = v, w[2] = x;
-    const Vec2 q = u * a + v * b + x * c;
-    return dot(p - q, p - q);
-  };
-  if (d1 <= 0 && d2 <= 0) return finish(1, 0, 0);
-  const Vec2 bp = p - b;
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return finish(0, 1, 0);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    return finish(1 - v, v, 0);
-  }
-  const Vec2 cp = p - c;
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return finish(0, 0, 1);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double x = d2 / (d2 - d6);
-    return finish(1 - x, 0, x);
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const double x = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return finish(0, 1 - x, x);
-  }
-  const double denom = va + vb + vc;
-  if (!(denom != 0)) {  // degenerate triangle: nearest vertex
-    double best = kInf, bw[3] = {1, 0, 0};
-    const Vec2 vs[3] = {a, b, c};
-    for (int k = 0; k < 3; ++k) {
-      const double d = dot(p - vs[k], p - vs[k]);
-      if (d < best) best = d, bw[0] = k == 0, bw[1] = k == 1, bw[2] = k == 2;
-    }
-    return finish(bw[0], bw[1], bw[2]);
-  }
-  const double v = vb / denom, x = vc / denom;
-  return finish(1 - v - x, v, x);
-}
-
 // Final pass of a tile: sRGB colour and coverage alpha, or (0,0,0,0) where
 // the pixel is not covered or no colour was found.
 template <ColorSpace S>
-void write_tile(const detail::SrgbEncoder& enc, const std::vector<float>& alpha, const std::vector<int>& owner,
+void write_tile(const SrgbEncoder& enc, const std::vector<float>& alpha, const std::vector<int>& owner,
                 const std::vector<float>& col, int W, int tx0, int ty0, int tw, int th, Image& img) {
   float srgb[3 * 1024];  // one tile row (tile_size <= 1024)
   for (int r = 0; r < th; ++r) {
@@ -505,7 +446,7 @@ void write_tile(const detail::SrgbEncoder& enc, const std::vector<float>& alpha,
   }
 }
 
-void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alpha, const detail::SrgbEncoder& enc,
+void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alpha, const SrgbEncoder& enc,
                 const RasterOptions& o, int tile, Image& img, std::vector<int>& owner, std::vector<float>& col,
                 std::vector<double>& best) {
   const int W = o.width, H = o.height, T = o.tile_size;
@@ -582,7 +523,7 @@ void shade_tile(const Setup& s, const Bins& bins, const std::vector<float>& alph
             const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
             if (owner[i] >= 0 || !(alpha[static_cast<size_t>(r) * W + cx] > 0)) continue;
             double w[3];
-            const double d = closest_on_triangle({cx + 0.5, r + 0.5}, a, b, c, w);
+            const double d = closest_point_on_triangle({cx + 0.5, r + 0.5}, a, b, c, w);
             if (!(d < best[i])) continue;
             best[i] = d;
             for (int k = 0; k < 3; ++k)
@@ -611,10 +552,10 @@ Image rasterize_impl(const RefinedMesh& mesh, const RasterOptions& o) {
   const Setup s = build(mesh, o);
   const std::vector<float> alpha = coverage(s, o);
   const Bins bins = bin_triangles(s, o);
-  const detail::SrgbEncoder enc(mesh.space);
+  const SrgbEncoder enc(mesh.space);
   Image img(o.width, o.height);
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
-  for_range(o.serial, ntiles, 1, [&](size_t b, size_t e) {
+  for_range(o.threads, ntiles, size_t{1}, [&](size_t b, size_t e) {
     std::vector<int> owner;
     std::vector<float> col;
     std::vector<double> best;
@@ -631,16 +572,9 @@ Image rasterize(const RefinedMesh& mesh, const RasterOptions& options) {
   if (options.tile_size < 8 || options.tile_size > 1024 || (options.tile_size & (options.tile_size - 1)) != 0)
     throw ArgumentError("rasterize: tile size " + std::to_string(options.tile_size) +
                         " must be a power of two in 8..1024");
-  if (options.threads < 0)
-    throw ArgumentError("rasterize: threads must be >= 0 (0 = default), not " + std::to_string(options.threads));
+  check_threads(options.threads, "rasterize");
   check_mesh(mesh);
-  if (options.threads > 0 && !options.serial) {
-    tbb::task_arena arena(options.threads);
-    Image img;
-    arena.execute([&] { img = rasterize_impl(mesh, options); });
-    return img;
-  }
-  return rasterize_impl(mesh, options);
+  return with_threads(options.threads, [&] { return rasterize_impl(mesh, options); });
 }
 
 }  // namespace surf2d

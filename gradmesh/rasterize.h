@@ -1,9 +1,10 @@
 #pragma once
 // The rasteriser: a refined mesh (working-space colours) -> an sRGB image.
 //
-// * Faces are split into triangles: triangles as they are; quads by a fan from
-//   their first vertex (v0 v1 v2, v0 v2 v3); n-gons (n >= 5) by a fan around
-//   their centroid (position and working-space colour = vertex averages).
+// * Faces are split into triangles by core/face_triangles.h: triangles as they
+//   are; quads by a fan from their first vertex (v0 v1 v2, v0 v2 v3); n-gons
+//   (n >= 5) by a fan around their centroid (position and working-space colour
+//   = vertex averages).
 // * Colour: the pixel centre's barycentric coordinates in the triangle that
 //   contains it interpolate the WORKING-space vertex colours; the result is
 //   converted to sRGB per pixel (core/color.h, clamped to [0,1]).
@@ -28,8 +29,7 @@ namespace surf2d {
 struct RasterOptions {
   View view;                 ///< mesh-coordinate window (see view.h)
   int width = 0, height = 0; ///< image size in pixels (validated: 1..32768, <= 2^28 pixels)
-  bool serial = false;       ///< force serial execution (same bits as parallel)
-  int threads = 0;           ///< > 0: run in a tbb::task_arena of this many threads; 0: TBB default
+  int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
   int tile_size = 64;        ///< tile side in pixels: a power of two in 8..1024
 };
 

@@ -1,11 +1,10 @@
 #include "gradmesh/render.h"
 
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "core/parallel.h"
 #include "gradmesh/folds.h"
 #include "gradmesh/rasterize.h"
 
@@ -56,7 +55,7 @@ RenderPlan plan_render(const Mesh& mesh, const RenderOptions& o) {
   if (mesh.num_faces() == 0) throw ArgumentError("render: the mesh has no faces");
   if (o.levels && *o.levels < 0)
     throw ArgumentError("render: levels must be >= 0, not " + std::to_string(*o.levels));
-  if (o.threads < 0) throw ArgumentError("render: threads must be >= 0 (0 = default), not " + std::to_string(o.threads));
+  check_threads(o.threads, "render");
   RenderPlan plan;
   plan.view = o.view ? *o.view : default_view(mesh);
   const ImageSize size = resolve_size(plan.view, o.width, o.height);
@@ -66,10 +65,10 @@ RenderPlan plan_render(const Mesh& mesh, const RenderOptions& o) {
   return plan;
 }
 
-Image render_refined(const RefinedMesh& refined, const View& view, int width, int height, bool serial, int threads,
+Image render_refined(const RefinedMesh& refined, const View& view, int width, int height, int threads,
                      Warnings* warnings) {
   RasterOptions ro;
-  ro.view = view, ro.width = width, ro.height = height, ro.serial = serial, ro.threads = threads;
+  ro.view = view, ro.width = width, ro.height = height, ro.threads = threads;
   Image img = rasterize(refined, ro);
   if (warnings) {
     const std::vector<int> folds = detect_folds(refined);
@@ -86,11 +85,11 @@ Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) {
   ro.corner_rule = o.corner_rule;
   ro.limit = true;
   ro.interpolate_positions = o.interpolate_positions;
-  ro.serial = o.serial;
+  ro.threads = o.threads;
   RasterOptions rs;
-  rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.serial = o.serial;
+  rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.threads = o.threads;
   Image img;
-  auto work = [&] {
+  with_threads(o.threads, [&] {
     RefinedMesh refined;
     if (plan.space != mesh.space) {
       Mesh copy = mesh;
@@ -104,13 +103,7 @@ Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) {
       const std::vector<int> folds = detect_folds(refined);
       if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, o.scheme));
     }
-  };
-  if (o.threads > 0 && !o.serial) {
-    tbb::task_arena arena(o.threads);
-    arena.execute(work);
-  } else {
-    work();
-  }
+  });
   return img;
 }
 

@@ -25,8 +25,7 @@ struct RenderOptions {
   bool interpolate_positions = false;   ///< limit projection: control points are interpolated
   std::optional<View> view;             ///< unset: default_view(mesh)
   std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
-  bool serial = false;                  ///< force serial refinement and rasterisation
-  int threads = 0;                      ///< > 0: a tbb::task_arena of that many threads; 0: TBB default
+  int threads = 0;                      ///< 0: all cores, 1: serial, K: K threads (core/parallel.h)
   std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
 };
 
@@ -57,6 +56,6 @@ Image render(const Mesh& mesh, const RenderOptions& options, Warnings* warnings 
 
 /// The same, on an already-refined mesh (no refinement, folds still reported).
 Image render_refined(const RefinedMesh& refined, const View& view, int width, int height,
-                     bool serial = false, int threads = 0, Warnings* warnings = nullptr);
+                     int threads = 0, Warnings* warnings = nullptr);
 
 }  // namespace surf2d

@@ -5,17 +5,13 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/format.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 17); }
 
 template <class Points>
 View view_of_points(const Points& points, const char* what) {

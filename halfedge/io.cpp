@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/enum_names.h"
 #include "halfedge/detail/io_formats.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/validate.h"
@@ -13,8 +14,7 @@
 namespace surf2d {
 
 FileFormat format_from_path(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = ascii_lower(path.extension().string());
   if (ext == ".json") return FileFormat::Json;
   if (ext == ".obj") return FileFormat::Obj;
   if (ext == ".ply") return FileFormat::Ply;

@@ -6,6 +6,7 @@
 
 #include "halfedge/detail/io_formats.h"
 #include "halfedge/detail/text_scan.h"
+#include "halfedge/json_keys.h"
 
 namespace surf2d::detail {
 namespace {
@@ -120,17 +121,10 @@ struct Reader {
   [[noreturn]] void fail(const Path& where, const std::string& what) const { fail(where.str(), what); }
 
   void keys(const json& obj, const Path& where, std::initializer_list<const char*> allowed) const {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || it.key() == a;
-      if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + a + "\"";
-        const std::string w = where.str();
-        fail(w.empty() ? it.key() : w + "." + it.key(),
-             "unknown key \"" + it.key() + "\" (allowed: " + list +
-                 "); a newer surf2d may write keys this version does not know");
-      }
+    if (const std::string* key = unknown_json_key(obj, allowed)) {
+      const std::string w = where.str();
+      fail(w.empty() ? *key : w + "." + *key,
+           unknown_json_key_message(*key, allowed) + "; a newer surf2d may write keys this version does not know");
     }
   }
 
@@ -305,7 +299,7 @@ bool is_byte_value(float c) {
   return k >= 0 && k <= 255 && static_cast<float>(k / 255.0) == c && !(c == 0 && std::signbit(c));
 }
 
-void put_colour(std::ostream& out, const Color3& c) {
+void put_color(std::ostream& out, const Color3& c) {
   if (is_byte_value(c[0]) && is_byte_value(c[1]) && is_byte_value(c[2]))
     out << '"' << to_hex_color(c) << '"';
   else
@@ -325,7 +319,7 @@ void write_json(const Mesh& mesh, std::ostream& out) {
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     out << (v ? ",\n" : "\n") << "    {\"xy\": [" << format_double(mesh.positions[v].x) << ", "
         << format_double(mesh.positions[v].y) << "], \"rgb\": ";
-    put_colour(out, mesh.colors[v]);
+    put_color(out, mesh.colors[v]);
     out << "}";
   }
   out << "\n  ],\n  \"faces\": [";
@@ -336,26 +330,24 @@ void write_json(const Mesh& mesh, std::ostream& out) {
     out << "]";
   }
   out << "\n  ]";
-  if (!mesh.weights.empty()) {
-    out << ",\n  \"weights\": [";
+  // An optional per-edge list: `"name": [` and one item per line.
+  auto edge_list = [&](const char* name, const auto& values, const auto& item) {
+    if (values.empty()) return;
+    out << ",\n  \"" << name << "\": [";
     bool first = true;
-    for (const auto& [key, d] : mesh.weights) {
-      out << (first ? "\n" : ",\n") << "    {\"from\": " << key.first << ", \"to\": " << key.second
-          << ", \"d\": " << double_text(d) << "}";
+    for (const auto& [key, v] : values) {
+      out << (first ? "\n" : ",\n") << "    ";
+      item(key, v);
       first = false;
     }
     out << "\n  ]";
-  }
-  if (!mesh.sharpness.empty()) {
-    out << ",\n  \"sharpness\": [";
-    bool first = true;
-    for (const auto& [key, s] : mesh.sharpness) {
-      out << (first ? "\n" : ",\n") << "    {\"edge\": [" << key.first << ", " << key.second
-          << "], \"s\": " << double_text(s) << "}";
-      first = false;
-    }
-    out << "\n  ]";
-  }
+  };
+  edge_list("weights", mesh.weights, [&](const auto& key, double d) {
+    out << "{\"from\": " << key.first << ", \"to\": " << key.second << ", \"d\": " << double_text(d) << "}";
+  });
+  edge_list("sharpness", mesh.sharpness, [&](const auto& key, double sharpness) {
+    out << "{\"edge\": [" << key.first << ", " << key.second << "], \"s\": " << double_text(sharpness) << "}";
+  });
   out << "\n}\n";
 }
 

@@ -11,7 +11,7 @@ Mesh parse_obj(std::string_view text, const std::string& file, Warnings* warning
   std::vector<double> z;
   std::vector<long> vertex_lines;
   std::vector<std::array<double, 3>> rgb;
-  long first_plain = 0, first_coloured = 0;  // lines of the first v without / with colour
+  long first_plain = 0, first_colored = 0;  // lines of the first v without / with colour
   std::vector<long long> raw;                 // face indices, positive ones resolved at the end
   std::vector<long> face_lines;
   bool has_z = false;
@@ -46,7 +46,7 @@ Mesh parse_obj(std::string_view text, const std::string& file, Warnings* warning
       vertex_lines.push_back(ln);
       if (n == 6) {
         rgb.push_back({val[3], val[4], val[5]});
-        if (!first_coloured) first_coloured = ln;
+        if (!first_colored) first_colored = ln;
       } else {
         rgb.push_back({0, 0, 0});
         if (!first_plain) first_plain = ln;
@@ -88,11 +88,11 @@ Mesh parse_obj(std::string_view text, const std::string& file, Warnings* warning
                                                   std::to_string(nv) + " vertices)");
   mesh.face_vertices.assign(raw.begin(), raw.end());
 
-  if (nv > 0 && !first_coloured)
+  if (nv > 0 && !first_colored)
     throw ParseError(file, vertex_lines.front(), "no vertex colours: write 'v x y z r g b' (a gradient mesh needs a colour per vertex)");
-  if (first_coloured && first_plain)
+  if (first_colored && first_plain)
     throw ParseError(file, first_plain, "vertex without a colour (other vertices have one, e.g. line " +
-                                            std::to_string(first_coloured) + ")");
+                                            std::to_string(first_colored) + ")");
   bool bytes = false;
   for (const auto& c : rgb)
     for (double v : c) bytes = bytes || v > 1;

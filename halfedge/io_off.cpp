@@ -58,7 +58,7 @@ Mesh parse_off(std::string_view text, const std::string& file, Warnings* warning
   mesh.colors.reserve(std::min<long long>(nv, 1 << 20));
   std::vector<double> z;
   std::vector<long> vertex_lines;
-  long first_plain = 0, first_coloured = 0;
+  long first_plain = 0, first_colored = 0;
   for (long long i = 0; i < nv; ++i) {
     if (!next_tokens(lines, tok))
       throw ParseError(file, lines.line_number(), "the file ends after " + std::to_string(i) + " of " +
@@ -84,17 +84,17 @@ Mesh parse_off(std::string_view text, const std::string& file, Warnings* warning
       bool ints = true;
       for (size_t k = 3; k < 6; ++k) ints = ints && is_integer_token(tok[k]);
       for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(ints ? v[3 + k] / 255.0 : v[3 + k]);
-      if (!first_coloured) first_coloured = ln;
+      if (!first_colored) first_colored = ln;
     }
     mesh.add_vertex({v[0], v[1]}, c);
     z.push_back(v[2]);
     vertex_lines.push_back(ln);
   }
-  if (nv > 0 && !first_coloured)
+  if (nv > 0 && !first_colored)
     throw ParseError(file, vertex_lines.front(), "no vertex colours: use COFF with 'x y z r g b' lines (a gradient mesh needs a colour per vertex)");
-  if (first_coloured && first_plain)
+  if (first_colored && first_plain)
     throw ParseError(file, first_plain, "vertex without a colour (other vertices have one, e.g. line " +
-                                            std::to_string(first_coloured) + ")");
+                                            std::to_string(first_colored) + ")");
 
   for (long long f = 0; f < nf; ++f) {
     if (!next_tokens(lines, tok))
@@ -142,16 +142,7 @@ std::string float_text(float v) {
 void write_off(const Mesh& mesh, std::ostream& out) {
   out << "COFF\n# surf2d gradient mesh: x y z r g b (sRGB floats in 0..1)\n"
       << mesh.num_vertices() << ' ' << mesh.num_faces() << " 0\n";
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    const Color3& c = mesh.colors[v];
-    out << format_double(mesh.positions[v].x) << ' ' << format_double(mesh.positions[v].y) << " 0 "
-        << float_text(c[0]) << ' ' << float_text(c[1]) << ' ' << float_text(c[2]) << '\n';
-  }
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    out << mesh.face_size(f);
-    for (int v : mesh.face(f)) out << ' ' << v;
-    out << '\n';
-  }
+  write_plain_body(mesh, out, float_text);
 }
 
 }  // namespace surf2d::detail

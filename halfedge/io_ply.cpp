@@ -362,16 +362,7 @@ void write_ply(const Mesh& mesh, std::ostream& out, bool binary) {
     }
     return;
   }
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    const Color3& c = mesh.colors[v];
-    out << format_double(mesh.positions[v].x) << ' ' << format_double(mesh.positions[v].y) << " 0 "
-        << format_float(c[0]) << ' ' << format_float(c[1]) << ' ' << format_float(c[2]) << '\n';
-  }
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    out << mesh.face_size(f);
-    for (int v : mesh.face(f)) out << ' ' << v;
-    out << '\n';
-  }
+  write_plain_body(mesh, out, format_float);
 }
 
 }  // namespace surf2d::detail

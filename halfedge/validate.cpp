@@ -10,18 +10,14 @@
 #include <sstream>
 #include <map>
 
+#include "core/format.h"
 
 namespace surf2d {
 namespace {
 
 using Key = std::pair<int, int>;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return format_number(v, 17); }
 
 std::string edge_name(int a, int b) { return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
 

@@ -2,9 +2,6 @@
 
 #include <cstdio>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +10,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "core/parallel.h"
 #include "offset/geometry.h"
 
 namespace surf2d::offset {
@@ -88,6 +86,7 @@ Vec2 common_point(const Tri& a, const Tri& b) {
 }  // namespace
 
 CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options) {
+  check_threads(options.threads, "check_meshes");
   CheckReport report;
   Box2 all;
   for (const Mesh* m : meshes)
@@ -184,14 +183,14 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
       std::lock_guard<std::mutex> lock(mutex);
       problems.insert(problems.end(), local.begin(), local.end());
     };
-    if (options.parallel)
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size(), 64),
-                        [&](const tbb::blocked_range<size_t>& r) { work(r.begin(), r.end()); });
-    else
-      work(0, cells.size());
+    for_range(options.threads, cells.size(), size_t{64}, work);
   }
   auto key = [](const Problem& p) { return std::make_tuple(static_cast<int>(p.kind), p.mesh_a, p.face_a, p.mesh_b, p.face_b); };
-  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) { return key(a) < key(b); });
+  // A face pair can be found through several of its triangle pairs, in an
+  // order that depends on the threads: of those the lowest point is kept, so
+  // the report does not depend on how the work was split.
+  auto order = [&](const Problem& p) { return std::tuple_cat(key(p), std::make_tuple(p.where.x, p.where.y)); };
+  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) { return order(a) < order(b); });
   problems.erase(std::unique(problems.begin(), problems.end(),
                              [&](const Problem& a, const Problem& b) { return key(a) == key(b); }),
                  problems.end());

@@ -22,7 +22,7 @@ struct CheckOptions {
   /// treated as touching (rounding of shared edges).
   double tolerance = 1e-9;
   int max_problems = 100;  ///< stop listing after this many (counts stay exact up to it)
-  bool parallel = true;    ///< TBB over the broad-phase grid cells; false: serial (same result)
+  int threads = 0;         ///< over the broad-phase grid cells: 0 all cores, 1 serial, K threads (same result)
 };
 
 enum class ProblemKind {

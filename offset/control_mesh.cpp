@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/format.h"
 
 namespace surf2d::offset {
 
@@ -92,12 +93,7 @@ void append_strip(ControlMesh& cm, const std::vector<Column>& columns, bool clos
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return format_number(v, 17); }
 
 }  // namespace
 

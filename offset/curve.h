@@ -78,12 +78,4 @@ std::vector<Segment> sample(const Curve& curve, int curve_id, int per_span = 8);
 /// the control polygon, so this is what must not overlap.
 std::vector<Segment> control_polygon(const Curve& curve, int curve_id);
 
-/// Unit vector, or {0,0} for the zero vector.
-inline Vec2 normalized(Vec2 v) {
-  const double n = norm(v);
-  return n > 0 ? Vec2{v.x / n, v.y / n} : Vec2{};
-}
-/// Rotation by +90°.
-inline Vec2 perp(Vec2 v) { return {-v.y, v.x}; }
-
 }  // namespace surf2d::offset

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/format.h"
 #include "offset/geometry.h"
 
 namespace surf2d::offset {
@@ -23,12 +24,7 @@ std::string DrawingCurve::label(int index) const {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return format_number(v, 10); }
 std::string fmt(Vec2 p) {
   std::string s = "(";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "(" + std::string
   s += fmt(p.x);

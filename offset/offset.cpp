@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/parallel.h"
 #include "distance/distance_field.h"
 #include "distance/trace.h"
 #include "distance/voronoi.h"
@@ -170,7 +171,7 @@ void Mesher::setup() {
     pixel_ = o_.pixel > 0 ? o_.pixel : scale_ / 1024.0;
     const distance::Grid grid = distance::grid_covering(domain_, pixel_);
     distance::EdtOptions eo;
-    eo.parallel = o_.parallel;
+    eo.threads = o_.threads;
     df_ = std::make_unique<distance::DistanceField>(distance::distance_transform(grid, segs_, eo));
   }
   // The exact diagram: Solution 2 --exact traverses it; Solution 1 needs its
@@ -575,12 +576,10 @@ void Mesher::resolve_intersections() {
   auto crosses = [&](int i, int k, double& ti, double& tk) {
     const Col &a = cols_[i], &b = cols_[k];
     if (a.q == b.q || a.outer == b.outer || a.outer == a.q || b.outer == b.q) return false;
-    const Vec2 r = a.outer - a.q, s = b.outer - b.q;
-    const double den = cross(r, s);
-    if (den == 0) return false;
-    const Vec2 ab = b.q - a.q;
-    ti = cross(ab, s) / den;
-    tk = cross(ab, r) / den;
+    const auto hit = line_intersection(a.q, a.outer - a.q, b.q, b.outer - b.q);
+    if (!hit) return false;
+    ti = hit->t;
+    tk = hit->u;
     const double eps = 1e-12;
     return ti > eps && ti <= 1 && tk > eps && tk <= 1;
   };
@@ -978,8 +977,8 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
 
 OffsetResult Mesher::run() {
   if (o_.solution != 1 && o_.solution != 2)
-    throw ArgumentError("offset: --solution must be 1 or 2, got " + std::to_string(o_.solution));
-  if (o_.max_angle <= 0) throw ArgumentError("offset: --max-angle must be > 0 degrees");
+    throw ArgumentError("make_control_meshes: OffsetOptions::solution must be 1 or 2, got " + std::to_string(o_.solution));
+  if (o_.max_angle <= 0) throw ArgumentError("make_control_meshes: OffsetOptions::max_angle must be > 0 degrees");
   validate_drawing(d_);
   setup();
   make_columns();
@@ -1013,7 +1012,9 @@ OffsetResult Mesher::run() {
   }
   std::vector<std::vector<int>> mesh_cols;
   std::vector<ControlMesh> meshes = build(&mesh_cols);
-  CheckReport report = check_control_meshes(meshes);
+  CheckOptions co;
+  co.threads = o_.threads;
+  CheckReport report = check_control_meshes(meshes, co);
   const bool fix = o_.fix_folds || (o_.solution == 1 && o_.safety_net);
   int shrunk = 0;
   for (int iter = 0; iter < o_.fix_iterations && !report.ok() && fix; ++iter) {
@@ -1044,7 +1045,7 @@ OffsetResult Mesher::run() {
       }
     }
     meshes = build(&mesh_cols);
-    report = check_control_meshes(meshes);
+    report = check_control_meshes(meshes, co);
   }
   if (shrunk > 0)
     warnings_.push_back("shrank the extents of " + std::to_string(shrunk) +
@@ -1054,7 +1055,7 @@ OffsetResult Mesher::run() {
     for (const ControlMesh& cm : meshes) names.push_back(cm.name);
     std::string text = report.describe(names);
     warnings_.push_back(std::to_string(report.problems.size()) + " fold/overlap problem(s) remain" +
-                        (fix ? "" : " (use --fix-folds to shrink the extents there)") + ":\n" + text);
+                        (fix ? "" : " (use OffsetOptions::fix_folds to shrink the extents there)") + ":\n" + text);
   }
 
   OffsetResult r;
@@ -1076,8 +1077,11 @@ OffsetResult Mesher::run() {
 }  // namespace
 
 OffsetResult make_control_meshes(const Drawing& drawing, const OffsetOptions& options) {
-  Mesher m(drawing, options);
-  return m.run();
+  check_threads(options.threads, "make_control_meshes");
+  return with_threads(options.threads, [&] {
+    Mesher m(drawing, options);
+    return m.run();
+  });
 }
 
 }  // namespace surf2d::offset

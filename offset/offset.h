@@ -44,7 +44,7 @@ struct OffsetOptions {
   /// resort; counted in OffsetResult::safety_net_columns. false: report the
   /// problems only (for diagnosis).
   bool safety_net = true;
-  bool parallel = true;
+  int threads = 0;  ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same result
 };
 
 /// Debug geometry for the SVG (Figs 4.13, 4.15).

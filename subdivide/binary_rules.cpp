@@ -22,14 +22,14 @@ SpecialTables build_binary_split_tables(const Level& L) {
     for (int v : L.face(f)) p.add(v, inv);
     p.end_row();
   }
-  t.colour = p;
+  t.color = p;
   return t;
 }
 
 SpecialTables build_binary_special_tables(const Level& L0, const Level& L1, const ControlWeights& w) {
   SpecialTables t;
   StencilTable& p = t.position;
-  StencilTable& col = t.colour;
+  StencilTable& col = t.color;
   const int V0 = L0.num_vertices, E0 = L0.num_edges(), F0 = L0.num_faces(), C0 = L0.num_corners();
   const int V1 = L1.num_vertices;
   const size_t rows = static_cast<size_t>(V1) + L1.num_edges() + L1.num_faces();
@@ -62,30 +62,24 @@ SpecialTables build_binary_special_tables(const Level& L0, const Level& L1, cons
     }
     end_both();
   }
+  // A point at parameter t on the segment from vertex a to vertex b, with
+  // a's colour.
+  auto point_on = [&](int a, int b, double t) {
+    p.add(a, 1.0 - t);
+    p.add(b, t);
+    p.end_row();
+    col.add(a, 1.0);
+    col.end_row();
+  };
   // edge points on the halves of original edges
-  for (int e = 0; e < E0; ++e) {
-    for (int k = 0; k < 2; ++k) {
-      const int v = L0.edge_verts[2 * e + k];
-      const double d = w.edge_end[2 * static_cast<size_t>(e) + k];
-      p.add(v, 1.0 - d);
-      p.add(V0 + e, d);
-      p.end_row();
-      col.add(v, 1.0);
-      col.end_row();
-    }
-  }
+  for (int e = 0; e < E0; ++e)
+    for (int k = 0; k < 2; ++k) point_on(L0.edge_verts[2 * e + k], V0 + e, w.edge_end[2 * static_cast<size_t>(e) + k]);
   // edge points on M-C edges (level-1 edge 2 E0 + c)
   for (int f = 0; f < F0; ++f) {
     const int b = L0.face_offsets[f], n = L0.face_offsets[f + 1] - b;
     for (int i = 0; i < n; ++i) {
       const int c = b + i, cn = b + (i + 1) % n;
-      const int m = V0 + L0.face_edges[c];
-      const double tt = 0.5 * (w.corner_prev[c] + w.corner_next[cn]);
-      p.add(m, 1.0 - tt);
-      p.add(V0 + E0 + f, tt);
-      p.end_row();
-      col.add(m, 1.0);
-      col.end_row();
+      point_on(V0 + L0.face_edges[c], V0 + E0 + f, 0.5 * (w.corner_prev[c] + w.corner_next[cn]));
     }
   }
   // face points of the level-1 quads (one per level-0 corner)

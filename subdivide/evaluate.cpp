@@ -1,24 +1,12 @@
 #include "subdivide/evaluate.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <vector>
 
+#include "core/parallel.h"
+
 namespace surf2d {
 namespace {
-
-template <class Body>
-void for_range(int n, bool serial, const Body& body) {
-  if (n <= 0) return;
-  if (serial || n <= kEvalGrain) {
-    body(0, n);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, kEvalGrain),
-                    [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
-}
 
 // W > 0: compile-time width; W == 0: runtime width `w`.
 template <int W>
@@ -42,18 +30,18 @@ inline void stencil_row(const StencilTable& t, int r, const double* src, int ss,
 }
 
 template <int W>
-void stencil_kernel(const StencilTable& t, const double* src, int ss, double* dst, int ds, int w_rt, bool serial) {
+void stencil_kernel(const StencilTable& t, const double* src, int ss, double* dst, int ds, int w_rt, int threads) {
   const int w = Width<W>::get(w_rt);
-  for_range(t.num_rows(), serial, [&](int r0, int r1) {
+  for_range(threads, t.num_rows(), kEvalGrain, [&](int r0, int r1) {
     for (int r = r0; r < r1; ++r) stencil_row<W>(t, r, src, ss, dst, ds, w);
   });
 }
 
 template <int W>
 void stencil_rows_kernel(const StencilTable& t, std::span<const int> rows, const double* src, int ss, double* dst,
-                         int ds, int w_rt, bool serial) {
+                         int ds, int w_rt, int threads) {
   const int w = Width<W>::get(w_rt);
-  for_range(static_cast<int>(rows.size()), serial, [&](int i0, int i1) {
+  for_range(threads, static_cast<int>(rows.size()), kEvalGrain, [&](int i0, int i1) {
     for (int i = i0; i < i1; ++i) stencil_row<W>(t, rows[i], src, ss, dst, ds, w);
   });
 }
@@ -183,15 +171,15 @@ struct Scratch {
 
 template <int W>
 void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, int ss, double* dst, int ds, int w_rt,
-                    bool serial) {
+                    int threads) {
   const Catmark<W> cm(P, T, src, ss, dst, ds, w_rt);
-  for_range(P.num_faces(), serial, [&](int f0, int f1) {
+  for_range(threads, P.num_faces(), kEvalGrain, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) cm.face_point(f);
   });
-  for_range(cm.E, serial, [&](int e0, int e1) {
+  for_range(threads, cm.E, kEvalGrain, [&](int e0, int e1) {
     for (int e = e0; e < e1; ++e) cm.edge_point(e);
   });
-  for_range(cm.V, serial, [&](int v0, int v1) {
+  for_range(threads, cm.V, kEvalGrain, [&](int v0, int v1) {
     Scratch<W> a(cm.w);
     for (int v = v0; v < v1; ++v) cm.vertex_point(v, a.get());
   });
@@ -199,19 +187,19 @@ void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, in
 
 template <int W>
 void catmark_subset_kernel(const Level& P, const CatmarkTable& T, std::span<const int> children, const double* src,
-                           int ss, double* dst, int ds, int w_rt, bool serial) {
+                           int ss, double* dst, int ds, int w_rt, int threads) {
   const Catmark<W> cm(P, T, src, ss, dst, ds, w_rt);
   // children is sorted: vertex points [0, V), edge points [V, V+E), face points after.
   const auto vend = std::lower_bound(children.begin(), children.end(), cm.V);
   const auto eend = std::lower_bound(vend, children.end(), cm.fp0);
   const std::span<const int> verts(children.begin(), vend), edges(vend, eend), faces(eend, children.end());
-  for_range(static_cast<int>(faces.size()), serial, [&](int i0, int i1) {
+  for_range(threads, static_cast<int>(faces.size()), kEvalGrain, [&](int i0, int i1) {
     for (int i = i0; i < i1; ++i) cm.face_point(faces[i] - cm.fp0);
   });
-  for_range(static_cast<int>(edges.size()), serial, [&](int i0, int i1) {
+  for_range(threads, static_cast<int>(edges.size()), kEvalGrain, [&](int i0, int i1) {
     for (int i = i0; i < i1; ++i) cm.edge_point(edges[i] - cm.V);
   });
-  for_range(static_cast<int>(verts.size()), serial, [&](int i0, int i1) {
+  for_range(threads, static_cast<int>(verts.size()), kEvalGrain, [&](int i0, int i1) {
     Scratch<W> a(cm.w);
     for (int i = i0; i < i1; ++i) cm.vertex_point(verts[i], a.get());
   });
@@ -219,42 +207,42 @@ void catmark_subset_kernel(const Level& P, const CatmarkTable& T, std::span<cons
 
 }  // namespace
 
-void apply_stencils(const StencilTable& t, const double* src, int ss, double* dst, int ds, int width, bool serial) {
+void apply_stencils(const StencilTable& t, const double* src, int ss, double* dst, int ds, int width, int threads) {
   switch (width) {
-    case 1: stencil_kernel<1>(t, src, ss, dst, ds, width, serial); break;
-    case 2: stencil_kernel<2>(t, src, ss, dst, ds, width, serial); break;
-    case 3: stencil_kernel<3>(t, src, ss, dst, ds, width, serial); break;
-    case 5: stencil_kernel<5>(t, src, ss, dst, ds, width, serial); break;
-    default: stencil_kernel<0>(t, src, ss, dst, ds, width, serial); break;
+    case 1: stencil_kernel<1>(t, src, ss, dst, ds, width, threads); break;
+    case 2: stencil_kernel<2>(t, src, ss, dst, ds, width, threads); break;
+    case 3: stencil_kernel<3>(t, src, ss, dst, ds, width, threads); break;
+    case 5: stencil_kernel<5>(t, src, ss, dst, ds, width, threads); break;
+    default: stencil_kernel<0>(t, src, ss, dst, ds, width, threads); break;
   }
 }
 
 void apply_catmark(const Level& P, const CatmarkTable& T, const double* src, int ss, double* dst, int ds, int width,
-                   bool serial) {
+                   int threads) {
   switch (width) {
-    case 1: catmark_kernel<1>(P, T, src, ss, dst, ds, width, serial); break;
-    case 2: catmark_kernel<2>(P, T, src, ss, dst, ds, width, serial); break;
-    case 3: catmark_kernel<3>(P, T, src, ss, dst, ds, width, serial); break;
-    case 5: catmark_kernel<5>(P, T, src, ss, dst, ds, width, serial); break;
-    default: catmark_kernel<0>(P, T, src, ss, dst, ds, width, serial); break;
+    case 1: catmark_kernel<1>(P, T, src, ss, dst, ds, width, threads); break;
+    case 2: catmark_kernel<2>(P, T, src, ss, dst, ds, width, threads); break;
+    case 3: catmark_kernel<3>(P, T, src, ss, dst, ds, width, threads); break;
+    case 5: catmark_kernel<5>(P, T, src, ss, dst, ds, width, threads); break;
+    default: catmark_kernel<0>(P, T, src, ss, dst, ds, width, threads); break;
   }
 }
 
 void apply_stencil_rows(const StencilTable& t, std::span<const int> rows, const double* src, int ss, double* dst,
-                        int ds, int width, bool serial) {
+                        int ds, int width, int threads) {
   switch (width) {
-    case 2: stencil_rows_kernel<2>(t, rows, src, ss, dst, ds, width, serial); break;
-    case 3: stencil_rows_kernel<3>(t, rows, src, ss, dst, ds, width, serial); break;
-    default: stencil_rows_kernel<0>(t, rows, src, ss, dst, ds, width, serial); break;
+    case 2: stencil_rows_kernel<2>(t, rows, src, ss, dst, ds, width, threads); break;
+    case 3: stencil_rows_kernel<3>(t, rows, src, ss, dst, ds, width, threads); break;
+    default: stencil_rows_kernel<0>(t, rows, src, ss, dst, ds, width, threads); break;
   }
 }
 
 void apply_catmark_subset(const Level& P, const CatmarkTable& T, std::span<const int> children, const double* src,
-                          int ss, double* dst, int ds, int width, bool serial) {
+                          int ss, double* dst, int ds, int width, int threads) {
   switch (width) {
-    case 2: catmark_subset_kernel<2>(P, T, children, src, ss, dst, ds, width, serial); break;
-    case 3: catmark_subset_kernel<3>(P, T, children, src, ss, dst, ds, width, serial); break;
-    default: catmark_subset_kernel<0>(P, T, children, src, ss, dst, ds, width, serial); break;
+    case 2: catmark_subset_kernel<2>(P, T, children, src, ss, dst, ds, width, threads); break;
+    case 3: catmark_subset_kernel<3>(P, T, children, src, ss, dst, ds, width, threads); break;
+    default: catmark_subset_kernel<0>(P, T, children, src, ss, dst, ds, width, threads); break;
   }
 }
 

@@ -2,6 +2,7 @@
 // Applying level-to-level tables to interleaved primvar buffers: vertex i's
 // `width` doubles start at buffer + i * stride. Every output row is summed in
 // a fixed order, so serial and TBB-parallel results are bit-identical.
+// `threads` follows core/parallel.h: 0 all cores, 1 serial, K an arena of K.
 #include <span>
 #include <vector>
 
@@ -15,13 +16,13 @@ inline constexpr int kEvalGrain = 4096;
 
 /// dst[r] = sum_j w_rj src[i_rj] for every row r of `table`. O(entries * width).
 void apply_stencils(const StencilTable& table, const double* src, int src_stride, double* dst, int dst_stride,
-                    int width, bool serial);
+                    int width, int threads);
 
 /// One Catmull-Clark step from `parent` (with adjacency) to its quad split:
 /// face points, then edge points (which read the new face points), then
 /// vertex points. dst holds V + E + F rows. O(corners * width).
 void apply_catmark(const Level& parent, const CatmarkTable& table, const double* src, int src_stride, double* dst,
-                   int dst_stride, int width, bool serial);
+                   int dst_stride, int width, int threads);
 
 // Local (subset) variants, for incremental updates after edits. They run the
 // same per-row arithmetic as the full kernels, so every row they write is
@@ -30,7 +31,7 @@ void apply_catmark(const Level& parent, const CatmarkTable& table, const double*
 /// Only the rows `rows` of `table` (any order, no duplicates); other rows of
 /// dst are left untouched. O(entries of those rows * width).
 void apply_stencil_rows(const StencilTable& table, std::span<const int> rows, const double* src, int src_stride,
-                        double* dst, int dst_stride, int width, bool serial);
+                        double* dst, int dst_stride, int width, int threads);
 
 /// Only the children `children` (sorted, unique ids of the quad split: vertex
 /// points [0, V), edge points V + e, face points V + E + f) of one
@@ -39,7 +40,7 @@ void apply_stencil_rows(const StencilTable& table, std::span<const int> rows, co
 /// contain every face point they read (catmark_complete()). O(sum of the
 /// listed children's masks * width).
 void apply_catmark_subset(const Level& parent, const CatmarkTable& table, std::span<const int> children,
-                          const double* src, int src_stride, double* dst, int dst_stride, int width, bool serial);
+                          const double* src, int src_stride, double* dst, int dst_stride, int width, int threads);
 
 /// Appends to `out` (then sorted, unique) the children of the Catmull-Clark
 /// step of `parent` whose value reads a parent vertex of `changed`: the face

@@ -1,12 +1,10 @@
 #include "subdivide/limit.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "core/parallel.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/rules.h"
 
@@ -233,20 +231,11 @@ void limit_vertex(const Level& L, CornerRule corner_rule, int v, const double* s
   }
 }
 
-template <class Body>
-void limit_range(int n, bool serial, const Body& body) {
-  if (n <= 0) return;
-  if (serial || n <= kEvalGrain) body(0, n);
-  else
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, kEvalGrain),
-                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
-}
-
 }  // namespace
 
 void apply_limit(const Level& L, CornerRule corner_rule, const double* src, int ss, double* dst, int ds, int width,
-                 bool serial) {
-  limit_range(L.num_vertices, serial, [&](int v0, int v1) {
+                 int threads) {
+  for_range(threads, L.num_vertices, kEvalGrain, [&](int v0, int v1) {
     std::vector<double> acc(width), cen(width);
     RowBuilder dart_row;
     for (int v = v0; v < v1; ++v) limit_vertex(L, corner_rule, v, src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
@@ -254,8 +243,8 @@ void apply_limit(const Level& L, CornerRule corner_rule, const double* src, int 
 }
 
 void apply_limit_subset(const Level& L, CornerRule corner_rule, std::span<const int> verts, const double* src, int ss,
-                        double* dst, int ds, int width, bool serial) {
-  limit_range(static_cast<int>(verts.size()), serial, [&](int i0, int i1) {
+                        double* dst, int ds, int width, int threads) {
+  for_range(threads, static_cast<int>(verts.size()), kEvalGrain, [&](int i0, int i1) {
     std::vector<double> acc(width), cen(width);
     RowBuilder dart_row;
     for (int i = i0; i < i1; ++i)

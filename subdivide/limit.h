@@ -31,13 +31,13 @@ void limit_row(const Level& level, int v, CornerRule corner_rule, RowBuilder& ro
 /// dst[v] = limit of vertex v for every vertex of the level (with adjacency).
 /// O(corners * face size * width).
 void apply_limit(const Level& level, CornerRule corner_rule, const double* src, int src_stride, double* dst,
-                 int dst_stride, int width, bool serial);
+                 int dst_stride, int width, int threads);
 
 /// apply_limit() for the vertices `verts` only (any order, unique); other
 /// rows of dst are untouched. Same per-vertex arithmetic as apply_limit(), so
 /// the rows are bit-identical. O(sum of their face 1-ring sizes * width).
 void apply_limit_subset(const Level& level, CornerRule corner_rule, std::span<const int> verts, const double* src,
-                        int src_stride, double* dst, int dst_stride, int width, bool serial);
+                        int src_stride, double* dst, int dst_stride, int width, int threads);
 
 /// Appends to `out` (then sorted, unique) the vertices whose limit mask reads
 /// a vertex of `changed`: the vertices of the faces incident to them (smooth,

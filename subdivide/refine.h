@@ -54,7 +54,7 @@ struct RefineOptions {
   /// control point. Ternary: applied to the level-1 vertex points; binary: to
   /// the level-2 ones; catmull-clark: by solving the level-0 limit system.
   bool interpolate_positions = false;
-  bool serial = false;                    ///< force serial evaluation (results are bit-identical either way)
+  int threads = 0;                        ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
 };
 
 /// A refined mesh at one level: positions, working-space colours and faces.

@@ -260,7 +260,7 @@ const Level& Refiner::level_with_adjacency(int k) const {
 const StencilTable& Refiner::table(int k, Channel c) const {
   if (k < 0 || k >= static_cast<int>(steps_.size()) || !steps_[k].special)
     throw ArgumentError("Refiner::table: step " + std::to_string(k) + " is not a special step");
-  return c == Channel::Position ? steps_[k].tables.position : steps_[k].tables.colour;
+  return c == Channel::Position ? steps_[k].tables.position : steps_[k].tables.color;
 }
 
 const CatmarkTable& Refiner::catmark_table(int k) const {
@@ -273,19 +273,19 @@ void Refiner::apply_strided(int k, Columns cols, const double* src, int ss, doub
   if (k < 0 || k >= static_cast<int>(steps_.size()))
     throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " is out of range [0, " +
                         std::to_string(steps_.size()) + ")");
-  const bool serial = options_.serial;
+  const int threads = options_.threads;
   const Step& s = steps_[k];
   if (s.special) {
     switch (cols) {
-      case Columns::Position: apply_stencils(s.tables.position, src, ss, dst, ds, width, serial); break;
-      case Columns::Colour: apply_stencils(s.tables.colour, src, ss, dst, ds, width, serial); break;
+      case Columns::Position: apply_stencils(s.tables.position, src, ss, dst, ds, width, threads); break;
+      case Columns::Color: apply_stencils(s.tables.color, src, ss, dst, ds, width, threads); break;
       case Columns::Both:
         if (width != 5) throw ArgumentError("Refiner::apply: a combined buffer has width 5 (xy + colour)");
-        apply_stencils(s.tables.position, src, ss, dst, ds, 2, serial);
-        apply_stencils(s.tables.colour, src + 2, ss, dst + 2, ds, 3, serial);
+        apply_stencils(s.tables.position, src, ss, dst, ds, 2, threads);
+        apply_stencils(s.tables.color, src + 2, ss, dst + 2, ds, 3, threads);
         break;
     }
-  } else if (k == 0 && control_solve_ && cols != Columns::Colour) {
+  } else if (k == 0 && control_solve_ && cols != Columns::Color) {
     // catmull-clark + interpolate_positions: refine the control points whose
     // limit points are the given positions.
     const int n = levels_[0].num_vertices;
@@ -301,9 +301,9 @@ void Refiner::apply_strided(int k, Columns cols, const double* src, int ss, doub
       const Eigen::VectorXd x = control_solve_->lu.solve(b);
       for (int v = 0; v < n; ++v) buf[static_cast<size_t>(v) * width + c] = x[v];
     }
-    apply_catmark(levels_[0], s.catmark, buf.data(), width, dst, ds, width, serial);
+    apply_catmark(levels_[0], s.catmark, buf.data(), width, dst, ds, width, threads);
   } else {
-    apply_catmark(levels_[k], s.catmark, src, ss, dst, ds, width, serial);
+    apply_catmark(levels_[k], s.catmark, src, ss, dst, ds, width, threads);
   }
 }
 
@@ -318,13 +318,13 @@ void Refiner::apply(int k, Channel channel, std::span<const double> src, std::sp
     throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " needs " + std::to_string(need_src) +
                         " source and " + std::to_string(need_dst) + " destination values, got " +
                         std::to_string(src.size()) + " and " + std::to_string(dst.size()));
-  apply_strided(k, channel == Channel::Position ? Columns::Position : Columns::Colour, src.data(), width, dst.data(),
+  apply_strided(k, channel == Channel::Position ? Columns::Position : Columns::Color, src.data(), width, dst.data(),
                 width, width);
 }
 
 void Refiner::limit_strided(int k, Columns cols, const double* src, int ss, double* dst, int ds, int width) const {
   const int nk = num_vertices(k);
-  const int fc = (cols == Columns::Colour) ? first_catmull_clark_level() : limit_level();
+  const int fc = (cols == Columns::Color) ? first_catmull_clark_level() : limit_level();
   auto copy_rows = [&](const std::vector<double>& from, int stride) {
     for (int v = 0; v < nk; ++v)
       for (int c = 0; c < width; ++c) dst[static_cast<size_t>(v) * ds + c] = from[static_cast<size_t>(v) * stride + c];
@@ -347,7 +347,7 @@ void Refiner::limit_strided(int k, Columns cols, const double* src, int ss, doub
   const Level& L = level_with_adjacency(k);
   const bool semi = has_semi_sharp_edges(L);
   if (!semi && !has_nonquad_dart(L)) {
-    apply_limit(L, options_.corner_rule, src, ss, dst, ds, width, options_.serial);
+    apply_limit(L, options_.corner_rule, src, ss, dst, ds, width, options_.threads);
     return;
   }
   // Semi-sharp creases: refine until every sharpness is 0 or +inf (and at
@@ -365,13 +365,13 @@ void Refiner::limit_strided(int k, Columns cols, const double* src, int ss, doub
     const CatmarkTable t = build_catmark_table(*P, options_.corner_rule);
     Level child = refine_quad(*P, true, SharpnessUpdate::Decrement);
     next.assign(static_cast<size_t>(child.num_vertices) * width, 0.0);
-    apply_catmark(*P, t, cur.data(), width, next.data(), width, width, options_.serial);
+    apply_catmark(*P, t, cur.data(), width, next.data(), width, width, options_.threads);
     cur.swap(next);
     owned = std::move(child);
     P = &owned;
   }
   std::vector<double> lim(cur.size());
-  apply_limit(*P, options_.corner_rule, cur.data(), width, lim.data(), width, width, options_.serial);
+  apply_limit(*P, options_.corner_rule, cur.data(), width, lim.data(), width, width, options_.threads);
   copy_rows(lim, width);
 }
 
@@ -382,7 +382,7 @@ void Refiner::limit(int k, Channel channel, std::span<const double> src, std::sp
   const size_t need = static_cast<size_t>(num_vertices(k)) * width;
   if (src.size() < need || dst.size() < need)
     throw ArgumentError("Refiner::limit: level " + std::to_string(k) + " needs " + std::to_string(need) + " values");
-  limit_strided(k, channel == Channel::Position ? Columns::Position : Columns::Colour, src.data(), width, dst.data(),
+  limit_strided(k, channel == Channel::Position ? Columns::Position : Columns::Color, src.data(), width, dst.data(),
                 width, width);
 }
 
@@ -421,10 +421,10 @@ void Refiner::prepare_local_updates() const {
   for (int k = 0; k <= levels() && k < num_levels_built(); ++k) level_with_adjacency(k);
   for (int k = 0; k < first_catmull_clark_level() && k + 1 < num_levels_built(); ++k) {
     transpose(k, Channel::Position);
-    transpose(k, Channel::Colour);
+    transpose(k, Channel::Color);
   }
   has_local_limit(levels(), Channel::Position);  // caches the O(N) semi-sharp / dart scan
-  has_local_limit(levels(), Channel::Colour);
+  has_local_limit(levels(), Channel::Color);
 }
 
 bool Refiner::dependents(int k, Channel channel, std::span<const int> changed, std::vector<int>& out) const {
@@ -461,19 +461,19 @@ void Refiner::apply_subset(int k, Channel channel, std::span<const int> children
                           std::to_string(k + 1));
   const Step& s = steps_[k];
   if (s.special) {
-    apply_stencil_rows(channel == Channel::Position ? s.tables.position : s.tables.colour, children, src.data(),
-                       width, dst.data(), width, width, options_.serial);
+    apply_stencil_rows(channel == Channel::Position ? s.tables.position : s.tables.color, children, src.data(),
+                       width, dst.data(), width, width, options_.threads);
   } else {
     if (k == 0 && control_solve_ && channel == Channel::Position)
       throw ArgumentError("Refiner::apply_subset: step 0 positions of catmull-clark with interpolate_positions "
                           "couple every vertex; use apply()");
     apply_catmark_subset(level_with_adjacency(k), s.catmark, children, src.data(), width, dst.data(), width, width,
-                         options_.serial);
+                         options_.threads);
   }
 }
 
 bool Refiner::has_local_limit(int k, Channel channel) const {
-  const int fc = channel == Channel::Colour ? first_catmull_clark_level() : limit_level();
+  const int fc = channel == Channel::Color ? first_catmull_clark_level() : limit_level();
   if (k < 0 || k >= num_levels_built()) return false;
   if (k < fc) return false;
   const Level& L = level_with_adjacency(k);
@@ -502,7 +502,7 @@ void Refiner::limit_subset(int k, Channel channel, std::span<const int> verts, s
       throw ArgumentError("Refiner::limit_subset: " + std::to_string(v) + " is not a vertex of level " +
                           std::to_string(k));
   apply_limit_subset(level_with_adjacency(k), options_.corner_rule, verts, src.data(), width, dst.data(), width,
-                     width, options_.serial);
+                     width, options_.threads);
 }
 
 void Refiner::update_weights(const Mesh& m) {
@@ -528,7 +528,7 @@ std::vector<double> Refiner::control_positions(const Mesh& m) {
   return out;
 }
 
-std::vector<double> Refiner::control_colours(const Mesh& m) {
+std::vector<double> Refiner::control_colors(const Mesh& m) {
   std::vector<double> out(3 * m.colors.size());
   for (size_t i = 0; i < m.colors.size(); ++i) {
     const auto w = srgb_to_working(m.colors[i], m.space);

@@ -38,7 +38,7 @@
 namespace surf2d {
 
 /// Which primvar a buffer holds; matters only for the special steps.
-enum class Channel { Position, Colour };
+enum class Channel { Position, Color };
 
 /// Estimated sizes of the refined levels, for the size guard.
 struct RefineEstimate {
@@ -162,11 +162,11 @@ class Refiner {
 
   /// Level-0 buffers from a mesh: xy (width 2) and working-space colours (width 3).
   static std::vector<double> control_positions(const Mesh& control);
-  static std::vector<double> control_colours(const Mesh& control);
+  static std::vector<double> control_colors(const Mesh& control);
 
   /// Internal: the same steps on strided buffers. `both` applies Position to
   /// columns 0-1 and Colour to columns 2-4 of a width-5 buffer.
-  enum class Columns { Position, Colour, Both };
+  enum class Columns { Position, Color, Both };
   void apply_strided(int k, Columns cols, const double* src, int src_stride, double* dst, int dst_stride,
                      int width) const;
   void limit_strided(int k, Columns cols, const double* src, int src_stride, double* dst, int dst_stride,

@@ -9,13 +9,13 @@ SpecialTables build_ternary_tables(const Level& L, const ControlWeights& w) {
   size_t face_entries = 0;
   for (int f = 0; f < F; ++f) face_entries += static_cast<size_t>(L.face_size(f)) * L.face_size(f);
   t.position.reserve(rows, V + 4 * static_cast<size_t>(E) + face_entries);
-  t.colour.reserve(rows, rows);
-  t.position.num_sources = t.colour.num_sources = V;
+  t.color.reserve(rows, rows);
+  t.position.num_sources = t.color.num_sources = V;
   for (int v = 0; v < V; ++v) {
     t.position.add(v, 1.0);
     t.position.end_row();
-    t.colour.add(v, 1.0);
-    t.colour.end_row();
+    t.color.add(v, 1.0);
+    t.color.end_row();
   }
   for (int e = 0; e < E; ++e) {
     for (int k = 0; k < 2; ++k) {
@@ -24,8 +24,8 @@ SpecialTables build_ternary_tables(const Level& L, const ControlWeights& w) {
       t.position.add(near, edge_point_near_weight(d));
       t.position.add(far, 0.5 * d);
       t.position.end_row();
-      t.colour.add(near, 1.0);
-      t.colour.end_row();
+      t.color.add(near, 1.0);
+      t.color.end_row();
     }
   }
   for (int f = 0; f < F; ++f) {
@@ -44,8 +44,8 @@ SpecialTables build_ternary_tables(const Level& L, const ControlWeights& w) {
         t.position.add(L.face_verts[b + (i + j) % n], wt);
       }
       t.position.end_row();
-      t.colour.add(L.face_verts[c], 1.0);
-      t.colour.end_row();
+      t.color.add(L.face_verts[c], 1.0);
+      t.color.end_row();
     }
   }
   return t;

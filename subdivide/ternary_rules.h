@@ -20,7 +20,7 @@ namespace surf2d {
 /// The two tables of a special first step.
 struct SpecialTables {
   StencilTable position;
-  StencilTable colour;
+  StencilTable color;
 };
 
 /// Bilinear weights of V, E1, E2, C in a face point.

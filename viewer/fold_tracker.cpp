@@ -3,12 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "gradmesh/detail/triangulate.h"
+#include "core/face_triangles.h"
+#include "core/geometry.h"
 
 namespace surf2d::viewer {
 namespace {
-
-int sign_of(double v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }  // NaN -> 0
 
 // As gradmesh/folds.cpp: twice the signed area; NaN for unusable faces.
 double face_area2(std::span<const Vec2> p, std::span<const int> fo, std::span<const int> fv, int f) {
@@ -16,10 +15,7 @@ double face_area2(std::span<const Vec2> p, std::span<const int> fo, std::span<co
   if (b < 0 || e > static_cast<int>(fv.size()) || e - b < 3) return std::numeric_limits<double>::quiet_NaN();
   for (int k = b; k < e; ++k)
     if (fv[k] < 0 || fv[k] >= static_cast<int>(p.size())) return std::numeric_limits<double>::quiet_NaN();
-  const int n = e - b;
-  double a = 0;
-  for (int k = 0; k < n; ++k) a += cross(p[fv[b + k]], p[fv[b + (k + 1) % n]]);
-  return a;
+  return signed_area2(p, fv.subspan(b, e - b));
 }
 
 bool triangles_agree(std::span<const Vec2> p, std::span<const int> fo, std::span<const int> fv, int f, int want) {
@@ -31,9 +27,9 @@ bool triangles_agree(std::span<const Vec2> p, std::span<const int> fo, std::span
     for (int k = 0; k < n; ++k) centroid = centroid + p[v[k]];
     centroid = (1.0 / n) * centroid;
   }
-  for (int t = 0; t < detail::triangle_count(n); ++t) {
+  for (int t = 0; t < face_triangle_count(n); ++t) {
     int slots[3];
-    detail::triangle_slots(n, t, slots);
+    face_triangle_corners(n, t, slots);
     Vec2 q[3];
     for (int k = 0; k < 3; ++k) q[k] = slots[k] < 0 ? centroid : p[v[slots[k]]];
     if (sign_of(cross(q[1] - q[0], q[2] - q[0])) != want) return false;

@@ -8,13 +8,16 @@
 #include <iterator>
 #include <string>
 
+#include "core/color_glsl.h"
 #include "core/errors.h"
+#include "core/face_triangles.h"
 
 namespace surf2d::viewer {
 namespace {
 
-// The shaders repeat core/color.cpp's conversions (sRGB transfer with the
-// 0.04045 / 12.92 threshold, CIELAB with D65 white = XYZ of RGB (1,1,1)).
+// The surface shader converts working-space colours to sRGB with
+// working_to_srgb() of core/color_glsl.h, which with_color_glsl() inserts
+// after the #version line: the constants come from core/color_constants.h.
 constexpr const char* kSurfaceVs = R"(#version 330 core
 layout(location = 0) in vec2 a_pos;
 layout(location = 1) in vec3 a_col;
@@ -29,35 +32,9 @@ void main() {
 
 constexpr const char* kSurfaceFs = R"(#version 330 core
 in vec3 v_col;
-uniform int u_space;      // 0 lab, 1 srgb, 2 linear
-uniform mat3 u_xyz_to_rgb;
-uniform vec3 u_white;
+uniform int u_space;      // 0 lab, 1 srgb, 2 linear (ColorSpace)
 out vec4 o_col;
-float finv(float t) {
-  const float d = 6.0 / 29.0;
-  return t > d ? t * t * t : 3.0 * d * d * (t - 4.0 / 29.0);
-}
-float encode(float c) {
-  c = clamp(c, 0.0, 1.0);
-  return c <= 0.04045 / 12.92 ? c * 12.92 : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
-}
-void main() {
-  vec3 s;
-  if (u_space == 1) {
-    s = v_col;
-  } else {
-    vec3 lin = v_col;
-    if (u_space == 0) {
-      float fy = (v_col.x + 16.0) / 116.0;
-      float fx = fy + v_col.y / 500.0;
-      float fz = fy - v_col.z / 200.0;
-      vec3 xyz = u_white * vec3(finv(fx), finv(fy), finv(fz));
-      lin = u_xyz_to_rgb * xyz;
-    }
-    s = vec3(encode(lin.r), encode(lin.g), encode(lin.b));
-  }
-  o_col = vec4(clamp(s, 0.0, 1.0), 1.0);
-}
+void main() { o_col = vec4(working_to_srgb(v_col, u_space), 1.0); }
 )";
 
 constexpr const char* kFlatVs = R"(#version 330 core
@@ -138,29 +115,6 @@ unsigned link(const char* vs, const char* fs) {
   return p;
 }
 
-// XYZ -> linear sRGB: the exact inverse of core/color.cpp's matrix, in double.
-void xyz_to_rgb(float out_column_major[9], float white[3]) {
-  const double a[3][3] = {
-      {0.4124564, 0.3575761, 0.1804375}, {0.2126729, 0.7151522, 0.0721750}, {0.0193339, 0.1191920, 0.9503041}};
-  const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-  const double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-  const double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-  const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
-  double r[3][3];
-  r[0][0] = c00 / det;
-  r[1][0] = c01 / det;
-  r[2][0] = c02 / det;
-  r[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) / det;
-  r[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) / det;
-  r[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) / det;
-  r[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) / det;
-  r[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) / det;
-  r[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) / det;
-  for (int col = 0; col < 3; ++col)
-    for (int row = 0; row < 3; ++row) out_column_major[col * 3 + row] = static_cast<float>(r[row][col]);
-  for (int i = 0; i < 3; ++i) white[i] = static_cast<float>(a[i][0] + a[i][1] + a[i][2]);
-}
-
 void set_view_uniform(unsigned program, const View& view, Vec2 origin) {
   glUniform4f(glGetUniformLocation(program, "u_view"), static_cast<float>(view.x0 - origin.x),
               static_cast<float>(view.y0 - origin.y), static_cast<float>(view.x1 - origin.x),
@@ -179,14 +133,9 @@ std::vector<std::uint32_t> triangulate_like_rasterizer(const SurfaceData& s, std
   for (int f = 0; f < nf; ++f) {
     const int b = s.face_offsets[f], n = s.face_offsets[f + 1] - b;
     const int* v = s.face_vertices.data() + b;
-    if (n == 3) {
-      idx.insert(idx.end(), {static_cast<std::uint32_t>(v[0]), static_cast<std::uint32_t>(v[1]),
-                             static_cast<std::uint32_t>(v[2])});
-    } else if (n == 4) {
-      idx.insert(idx.end(), {static_cast<std::uint32_t>(v[0]), static_cast<std::uint32_t>(v[1]),
-                             static_cast<std::uint32_t>(v[2]), static_cast<std::uint32_t>(v[0]),
-                             static_cast<std::uint32_t>(v[2]), static_cast<std::uint32_t>(v[3])});
-    } else if (n >= 5) {
+    if (n < 3) continue;
+    std::uint32_t ci = 0;  // the centroid's index
+    if (face_uses_centroid(n)) {
       Vec2 c{};
       std::array<double, 3> col{0, 0, 0};
       for (int i = 0; i < n; ++i) {
@@ -195,27 +144,24 @@ std::vector<std::uint32_t> triangulate_like_rasterizer(const SurfaceData& s, std
       }
       c = (1.0 / n) * c;
       for (int k = 0; k < 3; ++k) col[k] /= n;
-      const std::uint32_t ci = base + static_cast<std::uint32_t>(extra_positions->size());
+      ci = base + static_cast<std::uint32_t>(extra_positions->size());
       extra_positions->push_back(c);
       extra_colors->push_back(col);
       if (extra_faces) extra_faces->push_back(f);
-      for (int i = 0; i < n; ++i)
-        idx.insert(idx.end(), {ci, static_cast<std::uint32_t>(v[i]), static_cast<std::uint32_t>(v[(i + 1) % n])});
+    }
+    for (int t = 0; t < face_triangle_count(n); ++t) {
+      int corners[3];
+      face_triangle_corners(n, t, corners);
+      for (int k : corners) idx.push_back(k < 0 ? ci : static_cast<std::uint32_t>(v[k]));
     }
   }
   return idx;
 }
 
 Renderer::Renderer() {
-  surface_program_ = link(kSurfaceVs, kSurfaceFs);
+  surface_program_ = link(kSurfaceVs, with_color_glsl(kSurfaceFs).c_str());
   flat_program_ = link(kFlatVs, kFlatFs);
   point_program_ = link(kPointVs, kPointFs);
-  float m[9], white[3];
-  xyz_to_rgb(m, white);
-  glUseProgram(surface_program_);
-  glUniformMatrix3fv(glGetUniformLocation(surface_program_, "u_xyz_to_rgb"), 1, GL_FALSE, m);
-  glUniform3fv(glGetUniformLocation(surface_program_, "u_white"), 1, white);
-  glUseProgram(0);
   unsigned* vaos[] = {&surface_vao_, &sub_vao_,       &lines_vao_,     &tris_vao_,
                       &points_vao_,  &lines_sub_vao_, &points_sub_vao_};
   for (unsigned* v : vaos) glGenVertexArrays(1, v);

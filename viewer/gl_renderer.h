@@ -188,7 +188,7 @@ class Renderer {
   Vec2 origin_{};  ///< subtracted from positions before the float conversion
 };
 
-/// The triangles the rasteriser splits a surface into, as indices into its
+/// The triangles the rasteriser splits a surface into (core/face_triangles.h), as indices into its
 /// positions extended by one centroid per n-gon (n >= 5), whose positions
 /// and colours are appended to *extra_positions / *extra_colors (and its
 /// face to *extra_faces when given).

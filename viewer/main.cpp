@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "viewer/app.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 8));
   app.add_flag("--interpolate-positions", options.refine.interpolate_positions,
                "limit projection: the surface passes through the control points");
+  app.add_option("--threads,-j", options.refine.threads, "worker threads (0: all cores, 1: serial)")
+      ->check(CLI::Range(0, 1024));
   app.add_option("--width", options.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
   app.add_option("--height", options.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
   try {
@@ -31,7 +34,7 @@ int main(int argc, char** argv) {
   }
   options.refine.scheme = *parse_scheme(scheme);
   try {
-    return viewer::run_viewer(options);
+    return with_threads(options.refine.threads, [&] { return viewer::run_viewer(options); });
   } catch (const std::exception& e) {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
     return 1;

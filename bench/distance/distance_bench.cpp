@@ -159,12 +159,12 @@ int main(int argc, char** argv) {
   std::printf("surf2d_bench_distance\n");
   if (repeat > 0) {
     DistanceField keep;
-    for (int r = 0; r < repeat; ++r) distance_transform_into(keep, grid, segs, {1.5, false});
+    for (int r = 0; r < repeat; ++r) distance_transform_into(keep, grid, segs, {.seed_radius = 1.5, .threads = 1});
     std::printf("%d serial transforms\n", repeat);
     return 0;
   }
   if (dump) {
-    const DistanceField f = distance_transform(grid, segs, {1.5, false});
+    const DistanceField f = distance_transform(grid, segs, {.seed_radius = 1.5, .threads = 1});
     std::FILE* out = std::fopen(dump, "wb");
     if (!out) { std::printf("cannot write %s\n", dump); return 1; }
     std::fwrite(f.labels().data(), sizeof(std::int32_t), f.labels().size(), out);
@@ -200,10 +200,10 @@ int main(int argc, char** argv) {
                 cr / npx * 1e9);
   }
   {
-    const double t = median_time([&] { (void)distance_transform(grid, segs, {1.5, false}); });
+    const double t = median_time([&] { (void)distance_transform(grid, segs, {.seed_radius = 1.5, .threads = 1}); });
     const double cf = g_last_cpu;
     DistanceField keep;
-    const double tr = median_time([&] { distance_transform_into(keep, grid, segs, {1.5, false}); });
+    const double tr = median_time([&] { distance_transform_into(keep, grid, segs, {.seed_radius = 1.5, .threads = 1}); });
     std::printf("  surf2d distance_transform (labels + exact distances), serial switch: fresh %6.2f ms %6.2f ns/px (cpu %6.2f)"
                 "   reuse %6.2f ms %6.2f ns/px (cpu %6.2f)\n", t * 1e3, t / npx * 1e9, cf / npx * 1e9, tr * 1e3,
                 tr / npx * 1e9, g_last_cpu / npx * 1e9);

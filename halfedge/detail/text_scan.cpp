@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 
 namespace surf2d::detail {
@@ -67,6 +68,19 @@ std::string format_float(float v) {
   std::from_chars(s.data(), s.data() + s.size(), back);
   if (static_cast<float>(back) == v) return s;
   return format_double(static_cast<double>(v));
+}
+
+void write_plain_body(const Mesh& mesh, std::ostream& out, std::string (*color_text)(float)) {
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const Color3& c = mesh.colors[v];
+    out << format_double(mesh.positions[v].x) << ' ' << format_double(mesh.positions[v].y) << " 0 "
+        << color_text(c[0]) << ' ' << color_text(c[1]) << ' ' << color_text(c[2]) << '\n';
+  }
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    out << mesh.face_size(f);
+    for (int v : mesh.face(f)) out << ' ' << v;
+    out << '\n';
+  }
 }
 
 std::vector<std::string_view> split_tokens(std::string_view line) {

@@ -3,6 +3,7 @@
 // parsing, exact number formatting, line splitting and size limits.
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,6 +34,10 @@ bool is_integer_token(std::string_view token);
 std::string format_double(double v);
 /// Shortest text that reads back (as a double, then cast to float) to exactly `v`.
 std::string format_float(float v);
+
+/// The body of the ASCII OFF and PLY writers: "x y 0 r g b" per vertex
+/// (colours through `color_text`), then "n v0 v1 ..." per face.
+void write_plain_body(const Mesh& mesh, std::ostream& out, std::string (*color_text)(float));
 
 /// Splits on spaces, tabs, \r, \f, \v.
 std::vector<std::string_view> split_tokens(std::string_view line);

@@ -279,7 +279,7 @@ void expect_same_mesh(const Mesh& a, const Mesh& b, const std::string& what) {
   }
 }
 
-TEST(Convert, RoundTripsKeepPositionsColoursAndFaces) {
+TEST(Convert, RoundTripsKeepPositionsColorsAndFaces) {
   ScratchDir dir;
   const Mesh original = read_mesh(example("mixed"));
   const std::vector<std::string> hops = {"m.obj", "m.ply", "m.off"};

@@ -13,7 +13,7 @@
 namespace surf2d::test {
 namespace {
 
-double colour_distance(const Color3& a, const Color3& b) {
+double color_distance(const Color3& a, const Color3& b) {
   return std::fabs(a[0] - b[0]) + std::fabs(a[1] - b[1]) + std::fabs(a[2] - b[2]);
 }
 
@@ -31,7 +31,7 @@ fs::path make_pinned_grid(const ScratchDir& dir) {
 TEST(Edits, RefineAppliesThePinAtTheLimit) {
   ScratchDir dir;
   const Mesh control = read_mesh(example("grid"));
-  ASSERT_GT(colour_distance(control.colors[6], {0, 0, 0}), 0.3) << "pick a vertex that is not black already";
+  ASSERT_GT(color_distance(control.colors[6], {0, 0, 0}), 0.3) << "pick a vertex that is not black already";
   const fs::path edited = make_pinned_grid(dir);
   const fs::path out = dir / "refined.gmesh.json", plain = dir / "plain.gmesh.json";
   RunResult r = run_surf2d("refine " + quote(edited) + " -o " + quote(out) + " --levels 3 --limit", dir);
@@ -41,11 +41,11 @@ TEST(Edits, RefineAppliesThePinAtTheLimit) {
   const Mesh a = read_mesh(out), b = read_mesh(plain);
   ASSERT_EQ(a.num_vertices(), b.num_vertices());
   // Pin: the limit colour at the edited vertex is exactly the pinned colour.
-  EXPECT_LT(colour_distance(a.colors[6], {0, 0, 0}), 1e-4);
+  EXPECT_LT(color_distance(a.colors[6], {0, 0, 0}), 1e-4);
   // Without the edit it is the control colour (Condition 1).
-  EXPECT_LT(colour_distance(b.colors[6], control.colors[6]), 1e-3);
+  EXPECT_LT(color_distance(b.colors[6], control.colors[6]), 1e-3);
   // The edit is local: a far control vertex keeps its colour.
-  EXPECT_LT(colour_distance(a.colors[24], b.colors[24]), 1e-6);
+  EXPECT_LT(color_distance(a.colors[24], b.colors[24]), 1e-6);
 }
 
 TEST(Edits, RenderShowsThePin) {
@@ -61,8 +61,8 @@ TEST(Edits, RenderShowsThePin) {
   ASSERT_EQ(run_surf2d("render " + quote(example("grid")) + " -o " + quote(dir / "o.png") + opts, dir).code, 0);
   const Image e = read_png(dir / "e.png"), o = read_png(dir / "o.png");
   const auto pe = e.at(20, 20), po = o.at(20, 20);
-  EXPECT_LT(colour_distance({pe[0], pe[1], pe[2]}, {0, 0, 0}), 0.05);
-  EXPECT_LT(colour_distance({po[0], po[1], po[2]}, control.colors[6]), 0.05);
+  EXPECT_LT(color_distance({pe[0], pe[1], pe[2]}, {0, 0, 0}), 0.05);
+  EXPECT_LT(color_distance({po[0], po[1], po[2]}, control.colors[6]), 0.05);
 }
 
 TEST(Edits, CheckWarnsAndConvertKeepsThem) {

@@ -84,7 +84,7 @@ TEST_P(Example, ValidAndDescribed) {
       << GetParam() << " is not described in examples/README.md";
 }
 
-TEST_P(Example, RendersCleanlyAndInterpolatesColours) {
+TEST_P(Example, RendersCleanlyAndInterpolatesColors) {
   const std::string name = GetParam();
   ScratchDir dir;
   const fs::path png = dir / "out.png";

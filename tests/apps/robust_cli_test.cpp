@@ -342,7 +342,7 @@ TEST(Robust, OutputsThatWouldOverwriteAnInputAreRefused) {
 namespace surf2d::test {
 namespace {
 
-TEST(Robust, ColourEditWithOffsetsOfAnotherSpaceIsBadInput) {
+TEST(Robust, ColorEditWithOffsetsOfAnotherSpaceIsBadInput) {
   ScratchDir dir;
   const fs::path in = dir / "srgb.gmesh.json", out = dir / "o.gmesh.json";
   write_text(in, grid_with(R"("edits": {"color_space": "srgb", "vertices": [{"level": 1, "vertex": 3, "color_offset": [0.1, 0, 0]}]})"));

@@ -99,10 +99,13 @@ TEST(DistanceField, SerialEqualsParallel) {
   std::mt19937 rng(3);
   Grid g{{0, 0}, 1.0, 517, 301};
   const auto segs = random_segments(rng, 200, 517, 301, 40);
-  const DistanceField a = distance_transform(g, segs, {1.5, true});
-  const DistanceField b = distance_transform(g, segs, {1.5, false});
-  EXPECT_EQ(a.labels(), b.labels());
-  EXPECT_EQ(a.distances(), b.distances());
+  const DistanceField a = distance_transform(g, segs, {.seed_radius = 1.5, .threads = 1});
+  for (int threads : {0, 3}) {  // all cores, and an arena of 3 threads
+    const DistanceField b = distance_transform(g, segs, {.seed_radius = 1.5, .threads = threads});
+    EXPECT_EQ(a.labels(), b.labels()) << threads;
+    EXPECT_EQ(a.distances(), b.distances()) << threads;
+  }
+  EXPECT_THROW(distance_transform(g, segs, {.seed_radius = 1.5, .threads = -1}), ArgumentError);
 }
 
 TEST(DistanceField, QueriesAreExactFromLabels) {
@@ -134,7 +137,7 @@ TEST(DistanceField, BadInputThrows) {
     EXPECT_NE(std::string(e.what()).find("segment 0"), std::string::npos);
   }
   EXPECT_THROW(distance_transform(Grid{{0, 0}, 1.0, 0, 10}, {}), ArgumentError);
-  EXPECT_THROW(distance_transform(g, {}, {0.5, true}), ArgumentError);
+  EXPECT_THROW(distance_transform(g, {}, {.seed_radius = 0.5, .threads = 0}), ArgumentError);
   const DistanceField empty = distance_transform(g, {});
   EXPECT_EQ(empty.label_at(3, 3), -1);
 }
@@ -185,7 +188,7 @@ TEST(DistanceField, OddSizesAndDegenerateShapes) {
     for (auto& s : segs) { s.a = s.a + g.origin; s.b = s.b + g.origin; }
     const DistanceField f = distance_transform(g, segs);
     expect_contract(g, segs, f);
-    const DistanceField fs = distance_transform(g, segs, {1.5, false});
+    const DistanceField fs = distance_transform(g, segs, {.seed_radius = 1.5, .threads = 1});
     EXPECT_EQ(f.labels(), fs.labels()) << wh[0] << "x" << wh[1];
     EXPECT_EQ(f.distances(), fs.distances()) << wh[0] << "x" << wh[1];
   }
@@ -200,7 +203,7 @@ TEST(DistanceField, SegmentsOutsideTheGridAndDegenerateSegments) {
       {{10, 40.5}, {50, 40.5}, 3, 0, 0}, {{65.5, 3}, {65.5, 30}, 4, 0, 0}, {{12.3, 7.7}, {12.3, 7.7}, 5, 0, 0}};
   const DistanceField f = distance_transform(g, segs);
   EXPECT_GT(expect_contract(g, segs, f), g.width * g.height / 2);
-  const DistanceField fs = distance_transform(g, segs, {1.5, false});
+  const DistanceField fs = distance_transform(g, segs, {.seed_radius = 1.5, .threads = 1});
   EXPECT_EQ(f.labels(), fs.labels());
   EXPECT_EQ(f.distances(), fs.distances());
 }
@@ -219,7 +222,8 @@ TEST(DistanceField, ExactForPointFeaturesAtPixelCentres) {
       const Vec2 c = g.centre(ui(rng), uj(rng));
       segs.push_back({c, c, k, 0, k});
     }
-    const DistanceField f = distance_transform(g, segs, {0.7071067811865476, trial % 2 == 0});
+    const DistanceField f =
+        distance_transform(g, segs, {.seed_radius = 0.7071067811865476, .threads = trial % 2 == 0 ? 0 : 1});
     const DistanceField ref = distance_transform_brute_force(g, segs);
     for (int j = 0; j < g.height; ++j)
       for (int i = 0; i < g.width; ++i) ASSERT_NEAR(f.distance_at(i, j), ref.distance_at(i, j), 1e-4) << i << "," << j;
@@ -245,7 +249,7 @@ TEST(DistanceField, LargerSeedRadius) {
   std::mt19937 rng(29);
   const Grid g{{0, 0}, 1.0, 90, 70};
   const auto segs = random_segments(rng, 12, 90, 70, 20);
-  const DistanceField f = distance_transform(g, segs, {4.0, true});
+  const DistanceField f = distance_transform(g, segs, {.seed_radius = 4.0, .threads = 0});
   expect_contract(g, segs, f, 4.0);
 }
 
@@ -268,7 +272,7 @@ TEST(DistanceField, IntoReusesAndMatches) {
   EXPECT_EQ(f.labels(), ref.labels());
   EXPECT_EQ(f.distances(), ref.distances());
   const float* data = f.distances().data();
-  distance_transform_into(f, g, segs2, {1.5, false});  // same size: reuses the arrays
+  distance_transform_into(f, g, segs2, {.seed_radius = 1.5, .threads = 1});  // same size: reuses the arrays
   EXPECT_EQ(f.distances().data(), data);
   EXPECT_EQ(f.segments().size(), segs2.size());
   expect_contract(g, segs2, f);
@@ -282,7 +286,7 @@ TEST(DistanceField, IntoReusesAndMatches) {
   std::vector<Segment> bad = {{{0, 0}, {NAN, 1}, 0, 0, 0}};
   distance_transform_into(f, g, segs);
   EXPECT_THROW(distance_transform_into(f, g, bad), InputError);
-  EXPECT_THROW(distance_transform_into(f, g, segs, {0.5, true}), ArgumentError);
+  EXPECT_THROW(distance_transform_into(f, g, segs, {.seed_radius = 0.5, .threads = 0}), ArgumentError);
   EXPECT_EQ(f.labels(), ref.labels());
   EXPECT_EQ(f.distances(), ref.distances());
 }
@@ -293,8 +297,8 @@ TEST(DistanceField, SerialEqualsParallelLarge) {
   const Grid g{{0, 0}, 0.75, 640, 480};
   auto segs = random_segments(rng, 400, 480, 360, 30);
   segs.push_back({{-30, -20}, {500, 400}, 9, 0, 0});
-  const DistanceField a = distance_transform(g, segs, {1.5, true});
-  const DistanceField b = distance_transform(g, segs, {1.5, false});
+  const DistanceField a = distance_transform(g, segs, {.seed_radius = 1.5, .threads = 0});
+  const DistanceField b = distance_transform(g, segs, {.seed_radius = 1.5, .threads = 1});
   EXPECT_EQ(a.labels(), b.labels());
   EXPECT_EQ(a.distances(), b.distances());
   // Spot-check the contract on a sub-sample against brute force.
@@ -356,12 +360,12 @@ TEST(DistanceField, FarPixelsExactBeyondTheRowWindow) {
   const Grid g{{0, 0}, 1.0, 640, 170};
   const auto segs = point_features(g, {{5, 5}, {20, 160}, {630, 80}, {300, 3}, {301, 3}, {90, 90}});
   for (bool par : {true, false}) {
-    const DistanceField f = distance_transform(g, segs, {0.7071067811865476, par});
+    const DistanceField f = distance_transform(g, segs, {.seed_radius = 0.7071067811865476, .threads = par ? 0 : 1});
     expect_exact_nearest_feature(g, segs, f);
   }
   // A single feature: every row but the nearest few is unsettled.
   const auto one = point_features(g, {{611, 7}});
-  expect_exact_nearest_feature(g, one, distance_transform(g, one, {0.7071067811865476, true}));
+  expect_exact_nearest_feature(g, one, distance_transform(g, one, {.seed_radius = 0.7071067811865476, .threads = 0}));
 }
 
 TEST(DistanceField, EveryKernelPathGivesTheSameResult) {
@@ -399,7 +403,8 @@ TEST(DistanceField, EveryKernelPathGivesTheSameResult) {
     std::vector<float> ref_dist;
     for_each_isa([&](const std::string& isa) {
       for (bool par : {false, true}) {
-        const DistanceField f = distance_transform(cases[c].g, cases[c].segs, {cases[c].radius, par});
+        const DistanceField f =
+            distance_transform(cases[c].g, cases[c].segs, {.seed_radius = cases[c].radius, .threads = par ? 0 : 1});
         if (ref_lab.empty()) {
           ref_lab = f.labels();
           ref_dist = f.distances();

@@ -82,7 +82,7 @@ TEST(SparseField, SerialEqualsParallel) {
   o.band = 20;
   o.block = 32;
   const SparseDistanceField a(scene(), o);
-  o.parallel = false;
+  o.threads = 1;
   const SparseDistanceField b(scene(), o);
   ASSERT_EQ(a.active_voxels(), b.active_voxels());
   for (int j = 0; j < 400; j += 3)

@@ -32,7 +32,7 @@ RefineOptions opts(int levels, Scheme scheme = Scheme::Ternary, bool limit = fal
   o.levels = levels;
   o.scheme = scheme;
   o.limit = limit;
-  o.serial = true;
+  o.threads = 1;
   return o;
 }
 
@@ -206,7 +206,7 @@ TEST(Edits, NoEditsEqualsRefine) {
   }
 }
 
-TEST(Edits, PinInterpolatesTheLimitColour) {
+TEST(Edits, PinInterpolatesTheLimitColor) {
   Mesh m = example("grid.gmesh.json");
   const Color3 pin{0.9f, 0.1f, 0.3f};
   const auto want = srgb_to_working(pin, m.space);
@@ -335,7 +335,7 @@ TEST(Edits, IncrementalEqualsFullEvaluationBitForBit) {
   }
 }
 
-TEST(Edits, ColourEditOffsetReachesTheColourAtItsLevel) {
+TEST(Edits, ColorEditOffsetReachesTheColorAtItsLevel) {
   Mesh m = example("grid.gmesh.json");
   EditEvaluator eval(m, Edits{}, opts(3));
   const Color3 target{0.25f, 0.5f, 0.75f};
@@ -359,11 +359,11 @@ TEST(Edits, WeightsAreChecked) {
   EXPECT_EQ(m.weight(12, 13), 1.6);
   // Through the evaluator: positions of level 1 follow, colours do not change.
   EditEvaluator eval(example("grid.gmesh.json"), Edits{}, opts(2));
-  const auto colours = eval.colors(2);
+  const auto colors = eval.colors(2);
   const auto positions = eval.positions(1);
   eval.set_weight(12, 13, 1.5);
   EXPECT_FALSE(same_bits(eval.positions(1), positions));
-  EXPECT_TRUE(same_bits(eval.colors(2), colours));
+  EXPECT_TRUE(same_bits(eval.colors(2), colors));
   EXPECT_EQ(eval.control().weight(12, 13), 1.5);
 }
 

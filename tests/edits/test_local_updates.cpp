@@ -81,7 +81,7 @@ RefineOptions options_of(const Config& c) {
   o.levels = c.levels;
   o.limit = c.limit;
   o.interpolate_positions = c.interpolate;
-  o.serial = true;
+  o.threads = 1;
   return o;
 }
 
@@ -205,7 +205,7 @@ TEST(LocalUpdates, ResultChangeAccumulatesUntilCleared) {
   EXPECT_TRUE(e.pending_result_change().all);
 }
 
-TEST(LocalUpdates, UneditedColourEqualsTheWholeLevelStencils) {
+TEST(LocalUpdates, UneditedColorEqualsTheWholeLevelStencils) {
   for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
     const Config c{"grid+creases", s, 3, false, false};
     const RefineOptions o = options_of(c);
@@ -217,7 +217,7 @@ TEST(LocalUpdates, UneditedColourEqualsTheWholeLevelStencils) {
     const Refiner r(e.control(), o);
     for (int k = 1; k <= 3; ++k) {
       std::vector<std::array<double, 3>> want(r.num_vertices(k));
-      r.apply(k - 1, Channel::Colour,
+      r.apply(k - 1, Channel::Color,
               {reinterpret_cast<const double*>(e.colors(k - 1).data()), e.colors(k - 1).size() * 3},
               {reinterpret_cast<double*>(want.data()), want.size() * 3}, 3);
       for (int v = 0; v < r.num_vertices(k); ++v) {
@@ -248,7 +248,7 @@ class LargeGrid : public ::testing::Test {
 Mesh* LargeGrid::mesh_ = nullptr;
 EditEvaluator* LargeGrid::eval_ = nullptr;
 
-TEST_F(LargeGrid, LevelTwoColourEditRecomputesASmallSet) {
+TEST_F(LargeGrid, LevelTwoColorEditRecomputesASmallSet) {
   EditEvaluator& e = *eval_;
   e.clear_result_change();
   const int v = e.topology(2).num_vertices / 2 + 17;

@@ -133,9 +133,9 @@ TEST(Folds, FoldedMeshStillRastersDeterministically) {
   o.view = {-0.5, -0.5, 4.5, 4.5};
   o.width = o.height = 50;
   o.tile_size = 8;
-  o.serial = true;
+  o.threads = 1;
   const Image a = rasterize(m, o);
-  o.serial = false;
+  o.threads = 0;
   const Image b = rasterize(m, o);
   EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)));
 }

@@ -6,7 +6,6 @@
 
 #include "core/color.h"
 #include "core/errors.h"
-#include "gradmesh/detail/srgb_encoder.h"
 #include "gradmesh/rasterize.h"
 #include "mesh_builders.h"
 
@@ -126,7 +125,7 @@ TEST(Rasterize, AlphaIsAreaCoverage) {
   EXPECT_NEAR(img.at(1, 1)[1], 0.4f, 1e-6);
 }
 
-TEST(Rasterize, PartialPixelsTakeTheNearestMeshColour) {
+TEST(Rasterize, PartialPixelsTakeTheNearestMeshColor) {
   // Red ramps with x over [1.7, 4]; pixel column 1 (centre x = 1.5) is 30 %
   // covered and its centre lies outside: it gets the colour at x = 1.7.
   RefinedMesh m;
@@ -199,7 +198,7 @@ TEST(Rasterize, AlphaSumIsAreaForRotatedPolygons) {
   EXPECT_NEAR(alpha_sum(rasterize(hept, o)), hept_area, 1e-6 * hept_area);
 }
 
-TEST(Rasterize, NgonFanUsesCentroidColour) {
+TEST(Rasterize, NgonFanUsesCentroidColor) {
   RefinedMesh m;
   m.space = ColorSpace::Linear;
   const int n = 6;
@@ -237,15 +236,14 @@ TEST(Rasterize, SerialEqualsParallelBitForBit) {
   o.view = default_view(m);
   o.width = 331, o.height = 257;
   o.tile_size = 16;
-  o.serial = true;
+  o.threads = 1;
   const Image a = rasterize(m, o);
-  o.serial = false;
-  const Image b = rasterize(m, o);
-  o.threads = 2;
-  const Image c = rasterize(m, o);
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)));
-  EXPECT_EQ(0, std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(float)));
+  for (int threads : {0, 2, 3}) {  // all cores, and arenas of 2 and 3 threads
+    o.threads = threads;
+    const Image b = rasterize(m, o);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float))) << threads;
+  }
   // The tile size does not change the picture either.
   o.tile_size = 64;
   const Image d = rasterize(m, o);
@@ -264,7 +262,7 @@ TEST(Rasterize, InteriorOfTriangulatedMeshHasNoCracks) {
     for (int c = 0; c < img.width; ++c) ASSERT_EQ(img.at(c, r)[3], 1.0f) << c << "," << r;
 }
 
-TEST(Rasterize, ConstantColourRendersConstant) {
+TEST(Rasterize, ConstantColorRendersConstant) {
   RefinedMesh m = perturbed_grid(12, 11);
   for (auto& c : m.colors) c = {62.0, 21.0, -33.0};
   m.space = ColorSpace::Lab;
@@ -343,30 +341,6 @@ TEST(Rasterize, HigherFaceIndexWinsWhereFacesOverlap) {
   EXPECT_EQ(img.at(4, 3)[3], 1.0f);  // winding 2 clamps to full coverage
   EXPECT_NEAR(img.at(1, 3)[0], 1.0f, 1e-6);  // face 0 only
   EXPECT_NEAR(img.at(7, 3)[2], 1.0f, 1e-6);  // face 1 only
-}
-
-TEST(Rasterize, FastEncoderMatchesColourLibrary) {
-  std::mt19937 rng(1);
-  for (ColorSpace space : {ColorSpace::SRGB, ColorSpace::Linear, ColorSpace::Lab}) {
-    const detail::SrgbEncoder enc(space);
-    std::uniform_real_distribution<double> u(-0.1, 1.1), L(-5, 105), ab(-120, 120);
-    double worst = 0;
-    for (int i = 0; i < 20000; ++i) {
-      std::array<double, 3> w = space == ColorSpace::Lab ? std::array<double, 3>{L(rng), ab(rng), ab(rng)}
-                                                         : std::array<double, 3>{u(rng), u(rng), u(rng)};
-      // Exact lattice points too: 0 and 1.
-      if (i == 0) w = {0, 0, 0};
-      if (i == 1 && space != ColorSpace::Lab) w = {1, 1, 1};
-      if (i == 1 && space == ColorSpace::Lab) w = {100, 0, 0};
-      const float in[3] = {static_cast<float>(w[0]), static_cast<float>(w[1]), static_cast<float>(w[2])};
-      float out[3];
-      enc.encode(in, out);
-      // The library converting the same (float-rounded) input, with clamping.
-      const auto ref = clamp_srgb({in[0], in[1], in[2]}, space);
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(out[k] - ref[k]));
-    }
-    EXPECT_LT(worst, 1e-5) << to_string(space);
-  }
 }
 
 TEST(Rasterize, RejectsBadInput) {

@@ -39,7 +39,7 @@ RenderOptions centred_options() {
   return o;
 }
 
-TEST(Render, ControlVerticesKeepTheirColours) {
+TEST(Render, ControlVerticesKeepTheirColors) {
   for (ColorSpace space : {ColorSpace::SRGB, ColorSpace::Lab}) {
     const Mesh m = gradient_mesh(space);
     Warnings w;
@@ -57,7 +57,7 @@ TEST(Render, ControlVerticesKeepTheirColours) {
   }
 }
 
-TEST(Render, SrgbModeStaysInTheColourHull) {
+TEST(Render, SrgbModeStaysInTheColorHull) {
   const Mesh m = gradient_mesh(ColorSpace::SRGB);
   RenderOptions o = centred_options();
   o.interpolate_positions = false;
@@ -83,15 +83,16 @@ TEST(Render, SerialEqualsParallel) {
   const Mesh m = gradient_mesh(ColorSpace::Lab);
   RenderOptions o;
   o.width = 300;
-  o.serial = true;
-  const Image a = render(m, o);
-  o.serial = false;
-  const Image b = render(m, o);
   o.threads = 1;
-  const Image c = render(m, o);
-  ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)));
-  EXPECT_EQ(0, std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(float)));
+  const Image a = render(m, o);
+  for (int threads : {0, 3}) {
+    o.threads = threads;
+    const Image b = render(m, o);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float))) << threads;
+  }
+  o.threads = -1;
+  EXPECT_THROW(render(m, o), ArgumentError);
 }
 
 TEST(Render, PlanFillsDefaults) {

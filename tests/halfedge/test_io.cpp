@@ -175,7 +175,7 @@ TEST(Io, JsonHandWritten) {
   EXPECT_NO_THROW(validate(m, "hand.json"));
 }
 
-TEST(Io, JsonWriterUsesHexForByteColours) {
+TEST(Io, JsonWriterUsesHexForByteColors) {
   Mesh m;
   m.add_vertex({0, 0}, {1, 0, static_cast<float>(128 / 255.0)});
   m.add_vertex({1, 0}, {0.5f, 0, 0});

@@ -72,7 +72,7 @@ TEST(Validate, NanCoordinate) {
   EXPECT_HAS(error_of<InputError>(inf), "vertex 1");
 }
 
-TEST(Validate, ColourOutOfRange) {
+TEST(Validate, ColorOutOfRange) {
   Mesh m = points({{0, 0}, {1, 0}, {0, 1}});
   m.add_face({0, 1, 2});
   m.colors[1][2] = 1.5f;

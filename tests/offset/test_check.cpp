@@ -98,6 +98,36 @@ TEST(Check, CollapsedFacesAreSkippedAndTouchingIsAllowed) {
   EXPECT_TRUE(check_meshes({&c}).ok()) << check_meshes({&c}).describe();
 }
 
+TEST(Check, ReportDoesNotDependOnThreadsWhenFacesMeetInSeveralTriangles) {
+  // Overlapping hexagons: each face pair overlaps in several triangle pairs,
+  // found in whatever order the threads run; the report must be the same.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 40);
+  Mesh m;
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 c{u(rng), u(rng)};
+    std::vector<int> face;
+    for (int i = 0; i < 6; ++i)
+      face.push_back(m.add_vertex(c + Vec2{3 * std::cos(i * M_PI / 3), 3 * std::sin(i * M_PI / 3)}, {0, 0, 0}));
+    m.add_face(face);
+  }
+  CheckOptions o;
+  o.max_problems = 1000000;
+  o.threads = 1;
+  const CheckReport serial = check_meshes({&m}, o);
+  ASSERT_GT(serial.problems.size(), 100u);
+  for (int threads : {0, 2, 3, 0, 0}) {
+    o.threads = threads;
+    const CheckReport r = check_meshes({&m}, o);
+    ASSERT_EQ(r.problems.size(), serial.problems.size());
+    for (size_t i = 0; i < r.problems.size(); ++i) {
+      ASSERT_EQ(r.problems[i].face_a, serial.problems[i].face_a) << i;
+      ASSERT_EQ(r.problems[i].face_b, serial.problems[i].face_b) << i;
+      ASSERT_EQ(r.problems[i].where, serial.problems[i].where) << "problem " << i << ", threads " << threads;
+    }
+  }
+}
+
 TEST(Check, SerialEqualsParallelOnRandomTriangles) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0, 100);
@@ -114,11 +144,17 @@ TEST(Check, SerialEqualsParallelOnRandomTriangles) {
   for (auto& m : ms) ptrs.push_back(&m);
   CheckOptions o;
   o.max_problems = 1000000;
-  o.parallel = false;
+  o.threads = 1;
   const CheckReport s = check_meshes(ptrs, o);
-  o.parallel = true;
+  o.threads = 0;
   const CheckReport p = check_meshes(ptrs, o);
   ASSERT_EQ(s.problems.size(), p.problems.size());
+  // The same problems, with the same points (not only the same count).
+  for (size_t i = 0; i < s.problems.size(); ++i) {
+    EXPECT_EQ(s.problems[i].face_a, p.problems[i].face_a) << i;
+    EXPECT_EQ(s.problems[i].face_b, p.problems[i].face_b) << i;
+    EXPECT_EQ(s.problems[i].where, p.problems[i].where) << i;
+  }
   EXPECT_GT(s.problems.size(), 0u);
   // brute force count of overlapping pairs with the same predicate
   size_t brute = 0;

@@ -92,8 +92,25 @@ TEST_P(BothSolutions, NestedAndClosedCurvesSatisfyConditions) {
   const Drawing d = parse_drawing(js.str());
   OffsetResult r = make_control_meshes(d, o);
   ASSERT_EQ(r.meshes.size(), 4u);
+  // The number of threads does not change the meshes.
+  o.threads = 1;
+  const OffsetResult serial = make_control_meshes(d, o);
+  ASSERT_EQ(serial.meshes.size(), r.meshes.size());
+  for (size_t i = 0; i < r.meshes.size(); ++i) {
+    EXPECT_EQ(serial.meshes[i].mesh.positions, r.meshes[i].mesh.positions) << r.meshes[i].name;
+    EXPECT_EQ(serial.meshes[i].mesh.face_vertices, r.meshes[i].mesh.face_vertices) << r.meshes[i].name;
+  }
+  EXPECT_EQ(serial.warnings, r.warnings);
+  o.threads = 0;
   if (solution == 2 && !r.check.ok()) {
-    EXPECT_FALSE(r.warnings.empty());
+    ASSERT_FALSE(r.warnings.empty());
+    // The library names the option, never a command-line flag.
+    bool names_option = false;
+    for (const std::string& w : r.warnings) {
+      EXPECT_EQ(w.find("--"), std::string::npos) << w;
+      names_option = names_option || w.find("OffsetOptions::fix_folds") != std::string::npos;
+    }
+    EXPECT_TRUE(names_option);
     o.fix_folds = true;
     r = make_control_meshes(d, o);
   }

@@ -74,9 +74,9 @@ TEST(LocalEvaluation, SubsetStepsEqualFullStepsBitForBit) {
         o.levels = scheme == Scheme::Ternary ? 2 : 3;
         o.interpolate_positions = interp;
         o.limit = true;
-        o.serial = trial >= 2;  // both the serial and the TBB paths
+        o.threads = trial >= 2 ? 1 : 0;  // both the serial and the TBB paths
         const Refiner r(m, o);
-        for (Channel ch : {Channel::Position, Channel::Colour}) {
+        for (Channel ch : {Channel::Position, Channel::Color}) {
           const int w = ch == Channel::Position ? 2 : 3;
           for (int k = 0; k <= o.levels; ++k) {
             SCOPED_TRACE(to_string(scheme) + (interp ? " interpolate" : "") + (creases ? " creases" : "") +
@@ -141,9 +141,9 @@ TEST(LocalEvaluation, SemiSharpLevelsHaveNoLocalLimit) {
   o.levels = 3;
   const Refiner r(m, o);
   // 1.5 and 0.5 decrement to 0 after two Catmull-Clark steps.
-  EXPECT_FALSE(r.has_local_limit(0, Channel::Colour));
-  EXPECT_FALSE(r.has_local_limit(1, Channel::Colour));
-  EXPECT_TRUE(r.has_local_limit(2, Channel::Colour));
+  EXPECT_FALSE(r.has_local_limit(0, Channel::Color));
+  EXPECT_FALSE(r.has_local_limit(1, Channel::Color));
+  EXPECT_TRUE(r.has_local_limit(2, Channel::Color));
   EXPECT_TRUE(r.has_local_limit(3, Channel::Position));
 }
 
@@ -153,7 +153,7 @@ TEST(LocalEvaluation, TransposeListsEveryReader) {
   RefineOptions o;
   o.levels = 1;
   const Refiner r(m, o);
-  const StencilTable& t = r.table(0, Channel::Colour);
+  const StencilTable& t = r.table(0, Channel::Color);
   const StencilTranspose tr = transpose_stencils(t);
   ASSERT_EQ(static_cast<int>(tr.offsets.size()), t.num_sources + 1);
   EXPECT_EQ(tr.rows.size(), t.indices.size());

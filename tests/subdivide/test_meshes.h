@@ -8,18 +8,18 @@
 namespace surf2d::test {
 
 /// nx x ny unit quads, vertex (i, j) at index j * (nx + 1) + i, colours from f.
-template <class ColourFn>
-Mesh grid(int nx, int ny, ColourFn colour, double h = 1.0) {
+template <class ColorFn>
+Mesh grid(int nx, int ny, ColorFn color, double h = 1.0) {
   Mesh m;
   for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) m.add_vertex({i * h, j * h}, colour(i, j));
+    for (int i = 0; i <= nx; ++i) m.add_vertex({i * h, j * h}, color(i, j));
   auto id = [&](int i, int j) { return j * (nx + 1) + i; };
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) m.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
   return m;
 }
 
-inline Color3 random_colour(std::mt19937& rng) {
+inline Color3 random_color(std::mt19937& rng) {
   std::uniform_real_distribution<float> u(0.f, 1.f);
   return {u(rng), u(rng), u(rng)};
 }
@@ -32,7 +32,7 @@ inline Mesh random_grid_mesh(std::mt19937& rng, int nx, int ny, const std::vecto
   Mesh m;
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
-      Color3 c = palette.empty() ? random_colour(rng) : palette[rng() % palette.size()];
+      Color3 c = palette.empty() ? random_color(rng) : palette[rng() % palette.size()];
       m.add_vertex({i + 0.4 * (u(rng) - 0.5), j + 0.4 * (u(rng) - 0.5)}, c);
     }
   auto v = [&](int i, int j) { return j * (nx + 1) + i; };
@@ -81,7 +81,7 @@ inline Mesh random_fan_mesh(std::mt19937& rng, const std::vector<Color3>& palett
   const int k = kd(rng);
   const bool closed = rng() % 2 == 0;
   Mesh m;
-  auto col = [&] { return palette.empty() ? random_colour(rng) : palette[rng() % palette.size()]; };
+  auto col = [&] { return palette.empty() ? random_color(rng) : palette[rng() % palette.size()]; };
   m.add_vertex({0, 0}, col());
   std::uniform_real_distribution<double> u(0, 1);
   for (int i = 0; i < k; ++i) {

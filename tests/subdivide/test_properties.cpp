@@ -32,7 +32,7 @@ std::vector<Mesh> random_meshes(int count, unsigned seed, const std::vector<Colo
   return out;
 }
 
-double max_edge_colour_difference(const Level& L, const std::vector<double>& c) {
+double max_edge_color_difference(const Level& L, const std::vector<double>& c) {
   double d = 0;
   for (int f = 0; f < L.num_faces(); ++f) {
     auto fv = L.face(f);
@@ -68,10 +68,10 @@ TEST(Properties, Conditions1And2OnRandomMeshes) {
       o.scheme = scheme;
       o.levels = 2;
       const Refiner r(m, o);
-      const auto c0 = Refiner::control_colours(m);
+      const auto c0 = Refiner::control_colors(m);
       // Condition 1: limit colour at each control vertex = its colour
       std::vector<double> lim(c0.size());
-      r.limit(0, Channel::Colour, c0, lim, 3);
+      r.limit(0, Channel::Color, c0, lim, 3);
       double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
       for (int v = 0; v < m.num_vertices(); ++v)
         for (int c = 0; c < 3; ++c) {
@@ -80,10 +80,10 @@ TEST(Properties, Conditions1And2OnRandomMeshes) {
           hi[c] = std::max(hi[c], c0[3 * v + c]);
         }
       // Condition 2: refined and limit colours inside the control colours' box
-      const auto all = r.evaluate_all(Channel::Colour, c0, 3);
+      const auto all = r.evaluate_all(Channel::Color, c0, 3);
       for (int k = 1; k <= 2; ++k) {
         std::vector<double> lk(all[k].size());
-        r.limit(k, Channel::Colour, all[k], lk, 3);
+        r.limit(k, Channel::Color, all[k], lk, 3);
         for (const std::vector<double>* buf : {static_cast<const std::vector<double>*>(&all[k]), static_cast<const std::vector<double>*>(&lk)})
           for (size_t i = 0; i < buf->size(); ++i) {
             const int c = static_cast<int>(i % 3);
@@ -96,7 +96,7 @@ TEST(Properties, Conditions1And2OnRandomMeshes) {
   }
 }
 
-TEST(Properties, TwoColourMeshesStayOnTheSegment) {
+TEST(Properties, TwoColorMeshesStayOnTheSegment) {
   const Color3 a{0.9f, 0.1f, 0.2f}, b{0.1f, 0.7f, 0.95f};
   for (Scheme scheme : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
     const auto meshes = random_meshes(200, 5, {a, b});
@@ -123,7 +123,7 @@ TEST(Properties, TwoColourMeshesStayOnTheSegment) {
   }
 }
 
-TEST(Properties, Condition3ColourDifferencesShrinkGeometrically) {
+TEST(Properties, Condition3ColorDifferencesShrinkGeometrically) {
   const auto meshes = random_meshes(60, 9);
   for (Scheme scheme : {Scheme::Ternary, Scheme::Binary}) {
     for (const Mesh& m : meshes) {
@@ -131,10 +131,10 @@ TEST(Properties, Condition3ColourDifferencesShrinkGeometrically) {
       o.scheme = scheme;
       o.levels = 5;
       const Refiner r(m, o);
-      const auto all = r.evaluate_all(Channel::Colour, Refiner::control_colours(m), 3);
+      const auto all = r.evaluate_all(Channel::Color, Refiner::control_colors(m), 3);
       double prev = -1;
       for (int k = 3; k <= 5; ++k) {
-        const double d = max_edge_colour_difference(r.level(k), all[k]);
+        const double d = max_edge_color_difference(r.level(k), all[k]);
         if (prev > 1e-12) EXPECT_LT(d, 0.75 * prev) << to_string(scheme) << " level " << k;
         prev = d;
       }

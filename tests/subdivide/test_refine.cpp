@@ -41,10 +41,10 @@ TEST(CatmullClark, RegularGridReproducesBicubicBSpline) {
   o.levels = 3;
   const Refiner r(m, o);
   const auto pos = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, 3);
-  const auto val = r.evaluate(Channel::Colour, field, 1, 3);
+  const auto val = r.evaluate(Channel::Color, field, 1, 3);
   std::vector<double> lpos(pos.size()), lval(val.size());
   r.limit(3, Channel::Position, pos, lpos, 2);
-  r.limit(3, Channel::Colour, val, lval, 1);
+  r.limit(3, Channel::Color, val, lval, 1);
   int checked = 0;
   for (int v = 0; v < r.num_vertices(3); ++v) {
     const double x = lpos[2 * v], y = lpos[2 * v + 1];
@@ -58,7 +58,7 @@ TEST(CatmullClark, RegularGridReproducesBicubicBSpline) {
   EXPECT_GT(checked, 1000);
   // the refined (non-limit) points at level 1 follow the B-spline refinement
   // masks, e.g. an interior vertex point is (1 6 1)x(1 6 1)/64 of its ring
-  const auto l1 = r.evaluate(Channel::Colour, field, 1, 1);
+  const auto l1 = r.evaluate(Channel::Color, field, 1, 1);
   auto F = [&](int i, int j) { return field[j * (N + 1) + i]; };
   const int i = 5, j = 6;
   double expect = 0;
@@ -173,7 +173,7 @@ TEST(Ternary, EdgeAndFacePointsWithUnequalWeights) {
   EXPECT_EQ(r.num_faces(1), 4 * 9);
 }
 
-TEST(Ternary, BarInterpolatesColoursWithZeroDerivative) {
+TEST(Ternary, BarInterpolatesColorsWithZeroDerivative) {
   // Fig. 6.8: a horizontal bar of 6 quads, colours alternating per column.
   auto bar = [](double d) {
     Mesh m = grid(6, 1, [](int i, int) { return grey(i % 2 ? 1.f : 0.f); }, 1.0);
@@ -192,18 +192,18 @@ TEST(Ternary, BarInterpolatesColoursWithZeroDerivative) {
     RefineOptions o;
     o.levels = 4;
     const Refiner r(m, o);
-    const auto c0 = Refiner::control_colours(m);
+    const auto c0 = Refiner::control_colors(m);
     std::vector<double> lim0(c0.size());
-    r.limit(0, Channel::Colour, c0, lim0, 3);
+    r.limit(0, Channel::Color, c0, lim0, 3);
     for (int v = 0; v < m.num_vertices(); ++v) EXPECT_NEAR(lim0[3 * v], c0[3 * v], 1e-12);
     // zero derivative: the limit colour next to control vertex 3 (x = 3)
     // deviates quadratically in the distance h.
     double dev[2];
     for (int k = 3; k <= 4; ++k) {
-      const auto ck = r.evaluate(Channel::Colour, c0, 3, k);
+      const auto ck = r.evaluate(Channel::Color, c0, 3, k);
       const auto pk = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, k);
       std::vector<double> lc(ck.size()), lp(pk.size());
-      r.limit(k, Channel::Colour, ck, lc, 3);
+      r.limit(k, Channel::Color, ck, lc, 3);
       r.limit(k, Channel::Position, pk, lp, 2);
       // neighbour of vertex 3 along the bottom boundary at level k
       const Level& L = r.level_with_adjacency(k);
@@ -223,7 +223,7 @@ TEST(Ternary, BarInterpolatesColoursWithZeroDerivative) {
   }
   // larger weights spread the colour further: at x = 3.3 on the bottom edge
   // the colour is closer to vertex 3's colour (1) for d = 1 than for d = 0.1.
-  auto colour_at = [&](double d, double x) {
+  auto color_at = [&](double d, double x) {
     Mesh m = bar(d);
     RefineOptions o;
     o.levels = 5;
@@ -238,7 +238,7 @@ TEST(Ternary, BarInterpolatesColoursWithZeroDerivative) {
     }
     return ax > bx ? bc + (ac - bc) * (x - bx) / (ax - bx) : bc;
   };
-  const double near_small = colour_at(0.1, 3.3), near_large = colour_at(1.0, 3.3);
+  const double near_small = color_at(0.1, 3.3), near_large = color_at(1.0, 3.3);
   EXPECT_GT(near_large, near_small);
   EXPECT_LE(near_large, 1.0 + 1e-12);
   EXPECT_GE(near_small, 0.0 - 1e-12);
@@ -296,7 +296,7 @@ TEST(Refine, UpdateWeightsMatchesFreshRefiner) {
 
 TEST(Refine, SerialEqualsParallelBitForBit) {
   std::mt19937 rng(3);
-  Mesh m = grid(40, 40, [&](int, int) { return test::random_colour(rng); });
+  Mesh m = grid(40, 40, [&](int, int) { return test::random_color(rng); });
   for (int f = 0; f < m.num_faces(); f += 3) m.set_weight(m.face(f)[0], m.face(f)[1], 0.3);
   validate(m, "grid");
   m.set_sharpness(41 * 20 + 5, 41 * 20 + 6, 1.5);
@@ -305,13 +305,16 @@ TEST(Refine, SerialEqualsParallelBitForBit) {
     o.scheme = s;
     o.levels = 3;
     o.limit = true;
-    const RefinedMesh par = refine(m, o);
-    o.serial = true;
+    o.threads = 1;
     const RefinedMesh ser = refine(m, o);
-    ASSERT_EQ(par.positions.size(), ser.positions.size());
-    EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
-    EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
-    EXPECT_GT(par.num_vertices(), 4 * 4096);
+    for (int threads : {0, 3}) {
+      o.threads = threads;
+      const RefinedMesh par = refine(m, o);
+      ASSERT_EQ(par.positions.size(), ser.positions.size());
+      EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
+      EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
+      EXPECT_GT(par.num_vertices(), 4 * 4096);
+    }
   }
 }
 
@@ -321,7 +324,7 @@ TEST(Refine, SchemeNamesRoundTrip) {
   EXPECT_FALSE(parse_scheme("loop").has_value());
 }
 
-TEST(Refine, ToMeshRoundTripsColoursAndFaces) {
+TEST(Refine, ToMeshRoundTripsColorsAndFaces) {
   Mesh m = grid(2, 1, [](int i, int) { return Color3{i * 0.5f, 0.2f, 0.9f}; });
   RefineOptions o;
   o.levels = 0;
@@ -367,8 +370,8 @@ TEST(Binary, SecondStepPointsLineUpOnAStraightCell) {
   EXPECT_NEAR(at(V1 + half).x, 0.15, 1e-15);
   EXPECT_NEAR(at(V1 + half).y, 0.0, 1e-15);
   // colours: the half takes vertex 0's colour, the M - C edge point M's (the average)
-  const auto c2 = r.evaluate(Channel::Colour, Refiner::control_colours(m), 3, 2);
-  const auto c0 = Refiner::control_colours(m);
+  const auto c2 = r.evaluate(Channel::Color, Refiner::control_colors(m), 3, 2);
+  const auto c0 = Refiner::control_colors(m);
   EXPECT_NEAR(c2[3 * (V1 + half)], c0[0], 1e-12);
   EXPECT_NEAR(c2[3 * (V1 + 2 * E0)], 0.5 * (c0[0] + c0[3]), 1e-12);
   r.level(2).validate();
@@ -388,11 +391,11 @@ TEST(CatmullClark, DartLimitIsExactAcrossLevels) {
     o.scheme = s;
     o.levels = 4;
     const Refiner r(m, o);
-    const auto all = r.evaluate_all(Channel::Colour, field, 1);
+    const auto all = r.evaluate_all(Channel::Color, field, 1);
     std::vector<std::vector<double>> lim(5);
     for (int k = 0; k <= 4; ++k) {
       lim[k].resize(all[k].size());
-      r.limit(k, Channel::Colour, all[k], lim[k], 1);
+      r.limit(k, Channel::Color, all[k], lim[k], 1);
     }
     for (int k = 0; k < 4; ++k)
       for (int v : {id(2, 3), id(3, 3)}) EXPECT_NEAR(lim[k][v], lim[k + 1][v], 1e-12) << to_string(s) << " " << k;

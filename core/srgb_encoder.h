@@ -1,12 +1,16 @@
 #pragma once
-// Private: fast per-pixel working space -> sRGB conversion, numerically tied
-// to core/color.h (its tables are built from the library functions):
+// The float path of core/color.h, for per-pixel work (the rasteriser):
+// working space -> sRGB-encoded, clamped to [0,1]. Built from the same
+// constants (core/color_constants.h) and tables filled by the double
+// functions:
 //   SRGB:   clamp to [0,1];
 //   Linear: clamp to [0,1], then linear_to_srgb via a table indexed by sqrt(x)
 //           (4096 intervals, linear interpolation; error < 1e-6);
-//   Lab:    CIELAB -> linear sRGB with the library's matrix and white point
-//           (recovered from lab_to_linear), clamp, then as Linear.
-// Agreement with working_to_srgb() + clamping is tested to 1e-5.
+//   Lab:    CIELAB -> linear sRGB (the XYZ -> linear matrix with the white
+//           point folded in, in float), clamp, then as Linear.
+// Agreement with working_to_srgb() + clamping is tested to 1e-5. encode_n()
+// runs 4 pixels at a time with SSE2 and gives the same bits as encode().
+// Construction fills a 4097-entry table (~4 k pow() calls); keep one per image.
 #include <array>
 #include <cmath>
 #if defined(__SSE2__)
@@ -14,8 +18,9 @@
 #endif
 
 #include "core/color.h"
+#include "core/color_constants.h"
 
-namespace surf2d::detail {
+namespace surf2d {
 
 class SrgbEncoder {
  public:
@@ -80,18 +85,24 @@ class SrgbEncoder {
 
  private:
   static constexpr int kTable = 4096;
-  static constexpr float kDelta = 6.0f / 29.0f;
-  static constexpr float kLinearSlope = 3.0f * (6.0f / 29.0f) * (6.0f / 29.0f);
+  // color_constants.h in float (each the float nearest to the double).
+  static constexpr float kDelta = static_cast<float>(color::kLabDelta);
+  static constexpr float kLinearSlope = 3.0f * kDelta * kDelta;
+  static constexpr float kLinearOffset = static_cast<float>(color::kLabLinearOffset);
+  static constexpr float kLOffset = static_cast<float>(color::kLabLOffset);
+  static constexpr float kInvLScale = static_cast<float>(1.0 / color::kLabLScale);
+  static constexpr float kInvAScale = static_cast<float>(1.0 / color::kLabAScale);
+  static constexpr float kInvBScale = static_cast<float>(1.0 / color::kLabBScale);
 
   static float clamp01(float v) {  // NaN -> 0; two selects (maxss / minss), no branches
     v = v > 0.0f ? v : 0.0f;
     return v < 1.0f ? v : 1.0f;
   }
   void lab_to_clamped_linear(const float in[3], float out[3]) const {
-    const float fy = (in[0] + 16.0f) * (1.0f / 116.0f);
-    const float f[3] = {fy + in[1] * (1.0f / 500.0f), fy, fy - in[2] * (1.0f / 200.0f)};
+    const float fy = (in[0] + kLOffset) * kInvLScale;
+    const float f[3] = {fy + in[1] * kInvAScale, fy, fy - in[2] * kInvBScale};
     float q[3];
-    for (int k = 0; k < 3; ++k) q[k] = f[k] > kDelta ? f[k] * f[k] * f[k] : kLinearSlope * (f[k] - 4.0f / 29.0f);
+    for (int k = 0; k < 3; ++k) q[k] = f[k] > kDelta ? f[k] * f[k] * f[k] : kLinearSlope * (f[k] - kLinearOffset);
     for (int k = 0; k < 3; ++k) out[k] = clamp01(n_[k][0] * q[0] + n_[k][1] * q[1] + n_[k][2] * q[2]);
   }
 #if defined(__SSE2__)
@@ -101,14 +112,14 @@ class SrgbEncoder {
     const __m128 L = _mm_setr_ps(in[0], in[3], in[6], in[9]);
     const __m128 A = _mm_setr_ps(in[1], in[4], in[7], in[10]);
     const __m128 B = _mm_setr_ps(in[2], in[5], in[8], in[11]);
-    const __m128 fy = _mm_mul_ps(_mm_add_ps(L, _mm_set1_ps(16.0f)), _mm_set1_ps(1.0f / 116.0f));
-    const __m128 f[3] = {_mm_add_ps(fy, _mm_mul_ps(A, _mm_set1_ps(1.0f / 500.0f))), fy,
-                         _mm_sub_ps(fy, _mm_mul_ps(B, _mm_set1_ps(1.0f / 200.0f)))};
+    const __m128 fy = _mm_mul_ps(_mm_add_ps(L, _mm_set1_ps(kLOffset)), _mm_set1_ps(kInvLScale));
+    const __m128 f[3] = {_mm_add_ps(fy, _mm_mul_ps(A, _mm_set1_ps(kInvAScale))), fy,
+                         _mm_sub_ps(fy, _mm_mul_ps(B, _mm_set1_ps(kInvBScale)))};
     __m128 q[3];
     for (int k = 0; k < 3; ++k) {
       const __m128 mask = _mm_cmpgt_ps(f[k], _mm_set1_ps(kDelta));
       const __m128 cube = _mm_mul_ps(_mm_mul_ps(f[k], f[k]), f[k]);
-      const __m128 lin = _mm_mul_ps(_mm_set1_ps(kLinearSlope), _mm_sub_ps(f[k], _mm_set1_ps(4.0f / 29.0f)));
+      const __m128 lin = _mm_mul_ps(_mm_set1_ps(kLinearSlope), _mm_sub_ps(f[k], _mm_set1_ps(kLinearOffset)));
       q[k] = _mm_or_ps(_mm_and_ps(mask, cube), _mm_andnot_ps(mask, lin));
     }
     alignas(16) float r[3][4];
@@ -135,4 +146,4 @@ class SrgbEncoder {
   std::array<float, kTable + 2> table_{};
 };
 
-}  // namespace surf2d::detail
+}  // namespace surf2d
