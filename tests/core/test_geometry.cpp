@@ -108,7 +108,9 @@ TEST(FaceTriangles, CoverTheFaceOnceAndKeepItsOrientation) {
       Vec2 v[3];
       for (int j = 0; j < 3; ++j) {
         ASSERT_TRUE(k[j] >= -1 && k[j] < n);
-        if (k[j] < 0) ASSERT_TRUE(face_uses_centroid(n));
+        if (k[j] < 0) {
+          ASSERT_TRUE(face_uses_centroid(n));
+        }
         v[j] = k[j] < 0 ? c : p[k[j]];
       }
       const double a = orient(v[0], v[1], v[2]);
