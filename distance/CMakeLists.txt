@@ -12,13 +12,25 @@ surf2d_library(distance
     segment.cpp
     query.cpp
     distance_field.cpp
+    edt_bands.cpp
+    edt_dispatch.cpp
+    edt_scalar.cpp
+    edt_avx2.cpp
+    edt_avx512.cpp
     sparse_field.cpp
     voronoi.cpp
     trace.cpp
   PUBLIC_DEPS surf2d::halfedge TBB::tbb
   PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
 
-# The EDT's vector and scalar paths promise the same IEEE operations: no
-# contraction into FMAs (which GCC's default -ffp-contract=fast would allow
-# inside the AVX-512 functions).
-set_source_files_properties(distance_field.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The EDT (detail/edt.h): the public entry points, the banded algorithm, the
+# dispatch and one file per kernel path. Its vector and scalar paths promise
+# the same IEEE operations: no contraction into FMAs (which GCC's default
+# -ffp-contract=fast would allow inside the AVX-512 functions), in every EDT
+# file, since the inline helpers of detail/edt.h are compiled in each.
+# The ISA files need no -m flags: each vector kernel carries its own
+# __attribute__((target(...))), so the files build on any x86-64 compiler
+# and nothing else in them (inline helpers, std:: templates the linker could
+# keep for the whole library) is compiled for AVX2 / AVX-512.
+set_source_files_properties(distance_field.cpp edt_bands.cpp edt_dispatch.cpp edt_scalar.cpp edt_avx2.cpp
+  edt_avx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
