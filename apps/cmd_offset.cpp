@@ -45,7 +45,7 @@ std::string num(double d) {
 }
 
 /// The domain offset::make_control_meshes() works in (the given one, else the
-/// control points' and barriers' box grown as in offset.cpp).
+/// control points' and barriers' box grown as in offset/columns.cpp).
 Box2 working_domain(const offset::Drawing& d) {
   if (!d.domain.empty()) return d.domain;
   Box2 box;
@@ -156,7 +156,7 @@ CommandRegistration reg{{
         if (a->raster) check_raster_size(drawing, a->pixel, a->input);
         else if (a->pixel > 0) warn("--pixel applies to --raster only; ignored");
         offset::OffsetOptions o;
-        o.solution = a->solution;
+        o.solution = a->solution == 1 ? offset::Solution::Rays : offset::Solution::Particles;  // (1 or 2: checked above)
         o.raster = a->raster;
         o.pixel = a->pixel;
         o.threshold = a->solution == 1 ? a->threshold : -1;

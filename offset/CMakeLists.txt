@@ -8,6 +8,9 @@ surf2d_library(offset
     drawing.cpp
     control_mesh.cpp
     check.cpp
+    columns.cpp
+    solution1.cpp
+    solution2.cpp
     offset.cpp
     svg.cpp
   PUBLIC_DEPS surf2d::halfedge surf2d::distance nlohmann_json::nlohmann_json TBB::tbb)

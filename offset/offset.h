@@ -24,8 +24,19 @@
 
 namespace surf2d::offset {
 
+/// Which construction of the dissertation builds the control meshes (the
+/// values are the solutions' numbers; the CLI's --solution 1|2).
+enum class Solution {
+  /// Solution 1 (§4.2.3): rays inside the Voronoi cells of the curve pieces,
+  /// intersections resolved, optional threshold T; robust to large extents.
+  Rays = 1,
+  /// Solution 2 (§4.2.4): particles climbing the distance surface; one step,
+  /// needs sensible extents (fix_folds shrinks them where meshes fold).
+  Particles = 2,
+};
+
 struct OffsetOptions {
-  int solution = 2;          ///< 1 or 2
+  Solution solution = Solution::Particles;
   /// true: work on the dense distance transform (S1: Appendix A.1 discrete
   /// cells for the rays; S2: A.2.1 pixel hill-climbing, continuous gradient
   /// tracing for end / corner / junction columns). false: exact Voronoi
@@ -71,7 +82,8 @@ struct OffsetResult {
 
 /// Builds one control mesh per enabled curve side (merged at junctions; one
 /// per slope curve). The drawing must satisfy validate_drawing(). Throws
-/// ArgumentError for bad options.
+/// ArgumentError for bad options (a solution other than Rays / Particles,
+/// max_angle not > 0).
 OffsetResult make_control_meshes(const Drawing& drawing, const OffsetOptions& options = {});
 
 }  // namespace surf2d::offset

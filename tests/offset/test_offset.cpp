@@ -19,7 +19,7 @@ namespace {
 OffsetResult run(const std::string& json, int solution, bool raster = false, double threshold = -1,
                  double max_angle = 90) {
   OffsetOptions o;
-  o.solution = solution;
+  o.solution = static_cast<Solution>(solution);  // the solutions' numbers, 1 or 2
   o.raster = raster;
   o.threshold = threshold;
   o.max_angle = max_angle;
@@ -84,7 +84,7 @@ TEST_P(BothSolutions, NestedAndClosedCurvesSatisfyConditions) {
   for (int k = 0; k < 10; ++k) js << (k ? "," : "") << "[" << 10 * std::cos(k * M_PI / 5) << "," << 8 * std::sin(k * M_PI / 5) << "]";
   js << "]}]}";
   OffsetOptions o;
-  o.solution = solution;
+  o.solution = static_cast<Solution>(solution);  // the solutions' numbers, 1 or 2
   o.raster = raster;
   // Solution 2 with an infinite extent reaches the medial axis from both
   // sides, where the chords of the two meshes cross it (Fig. 4.17c): the
@@ -290,7 +290,7 @@ TEST(Solution2, FoldsFromDifferentExtentsAreDetectedAndFixed) {
   const std::string d = R"({"curves": [{"right": {"enabled": false}, "height": 1,
       "points": [[0,0,2,1],[10,0,60,1],[20,0,2,1],[22,1,60,1],[24,3,2,1],[25,6,60,1]]}]})";
   OffsetOptions o;
-  o.solution = 2;
+  o.solution = Solution::Particles;
   const Drawing dr = parse_drawing(d);
   const OffsetResult r = make_control_meshes(dr, o);
   if (!r.check.ok()) {

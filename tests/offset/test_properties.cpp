@@ -51,7 +51,7 @@ void solution1_batch(bool raster, unsigned seed0, int runs) {
       for (int s = 0; s < 2; ++s)
         for (auto& a : c.attributes[s]) a.extent = g.u(0, 1) < 0.2 ? INFINITY : g.u(0, 150);
     OffsetOptions o;
-    o.solution = 1;
+    o.solution = Solution::Rays;
     o.raster = raster;
     o.pixel = 0.5;
     o.threshold = g.u(0, 1) < 0.5 ? g.u(2, 30) : -1;
@@ -122,7 +122,7 @@ void solution2_batch(bool raster, unsigned seed, int runs) {
         for (int s = 0; s < 2; ++s)
           for (auto& a : c.attributes[s]) a.extent = e;
       OffsetOptions o;
-      o.solution = 2;
+      o.solution = Solution::Particles;
       o.raster = raster;
       o.pixel = 0.5;
       o.max_angle = 180;
@@ -158,7 +158,7 @@ void solution2_flags(unsigned seed0, int runs) {
       for (int s = 0; s < 2; ++s)
         for (auto& a : c.attributes[s]) a.extent = g.u(0, 80);
     OffsetOptions o;
-    o.solution = 2;
+    o.solution = Solution::Particles;
     const OffsetResult r = make_control_meshes(d, o);
     const CheckReport check = check_control_meshes(r.meshes);
     if (!check.ok()) {

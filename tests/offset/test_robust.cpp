@@ -22,7 +22,7 @@ bool has(const std::string& s, const std::string& part) { return s.find(part) !=
 
 OffsetResult run(const std::string& json, int solution, bool raster = false) {
   OffsetOptions o;
-  o.solution = solution;
+  o.solution = static_cast<Solution>(solution);  // the solutions' numbers, 1 or 2
   o.raster = raster;
   return make_control_meshes(parse_drawing(json, "test.json"), o);
 }
@@ -87,6 +87,36 @@ TEST(DrawingRange, DuplicateKeysAreRejectedWithTheirPath) {
   EXPECT_TRUE(has(e, "$[0].points[0].left.extent: duplicate key")) << e;
   // the same key in different objects is fine
   EXPECT_NO_THROW(parse_drawing(R"([{"name": "a", "points": [[0,0],[5,0]]}, {"name": "b", "points": [[0,9],[5,9]]}])"));
+}
+
+TEST(OffsetRange, BadOptionsNameTheFunctionAndTheOption) {
+  const Drawing d = parse_drawing(R"([[[0,0,10,1],[40,5,10,1],[80,0,10,1]]])", "test.json");
+  auto message = [&](const OffsetOptions& o) {
+    try {
+      make_control_meshes(d, o);
+    } catch (const ArgumentError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no ArgumentError");
+  };
+  OffsetOptions o;
+  o.solution = static_cast<Solution>(3);  // e.g. an unchecked integer from a caller's own option parsing
+  std::string e = message(o);
+  EXPECT_TRUE(has(e, "make_control_meshes: options.solution must be Solution::Rays (1) or Solution::Particles (2), got 3"))
+      << e;
+  EXPECT_FALSE(has(e, "--")) << "a library message names no command-line flag: " << e;
+  for (double angle : {0.0, -5.0, std::nan("")}) {
+    OffsetOptions a;
+    a.max_angle = angle;
+    e = message(a);
+    EXPECT_TRUE(has(e, "make_control_meshes: options.max_angle must be > 0 degrees")) << angle << ": " << e;
+  }
+  // Both solutions by name give meshes.
+  for (Solution s : {Solution::Rays, Solution::Particles}) {
+    OffsetOptions ok;
+    ok.solution = s;
+    EXPECT_EQ(make_control_meshes(d, ok).meshes.size(), 2u) << static_cast<int>(s);
+  }
 }
 
 TEST(OffsetRange, HugeFiniteExtentsActAsInfinite) {

@@ -1,0 +1,426 @@
+// Solution 1 (§4.2.3, detail/mesher.h): a ray per control point inside its
+// piece's cell of the Voronoi partition (exact exits, or marched through the
+// discrete cells of the distance transform), then step 2 (rays crossing a
+// tagged ray fan onto its end, other crossings truncated pairwise), the
+// optional threshold step 3, and the containment that keeps every face inside
+// its cells.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "offset/detail/mesher.h"
+#include "offset/geometry.h"
+
+namespace surf2d::offset::detail {
+
+/// Step 1: the ray of column c (extent > 0): exact exit from its piece cell,
+/// from the union of its cells (tagged rays), or marched through the
+/// discrete cells (--raster); clipped at barriers.
+void Mesher::trace_ray(Col& c) {
+  const double max_t = std::min(c.e, 4 * scale_);
+  double len;
+  if (o_.raster) {
+    len = march(c, max_t);
+  } else if (c.tagged) {
+    len = union_exit(c, max_t);
+  } else {
+    const distance::RayHit hit = vd_->ray_exit(c.cells[0], c.q, c.dir, max_t);
+    len = hit.stop == distance::RayStop::own_segment ? hit.t / 2 : hit.t;
+  }
+  Vec2 to = c.q + len * c.dir;
+  to = c.q + barrier_clip(c.q, to) * (to - c.q);
+  c.outer = to;
+}
+
+/// Marching ray in the union of the cells `c.cells` (corner / junction rays,
+/// and every ray in raster mode): cases (i) domain, (ii) cell exit located by
+/// bisection, (iv) max_t, (v) own segment (halved). Returns c_i.
+double Mesher::march(const Col& c, double max_t) const {
+  const double t_dom = box_exit(domain_, c.q, c.dir);
+  double t_own = std::numeric_limits<double>::infinity();
+  const double far = std::min(max_t, t_dom);
+  const Vec2 end = c.q + far * c.dir;
+  for (int p : c.cells)
+    for (int s : piece_segs_[p]) {
+      const distance::Segment& sg = segs_[s];
+      if (sg.a == c.q || sg.b == c.q) continue;
+      if (auto t = segment_hit(c.q, end, sg.a, sg.b)) t_own = std::min(t_own, *t * far);
+    }
+  auto in_cells = [&](double t) {
+    const int p = piece_of(c.q + t * c.dir);
+    return std::find(c.cells.begin(), c.cells.end(), p) != c.cells.end();
+  };
+  const double step = o_.raster ? pixel_ * 0.5 : scale_ / 1000.0;
+  const double limit = std::min(far, t_own);
+  double t_cell = std::numeric_limits<double>::infinity();
+  double prev = 0;
+  for (double t = step; prev < limit; t += step) {
+    const double tt = std::min(t, limit);
+    if (!in_cells(tt)) {
+      double lo = prev, hi = tt;
+      for (int k = 0; k < 30; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if (in_cells(mid)) lo = mid;
+        else hi = mid;
+      }
+      t_cell = lo;
+      break;
+    }
+    prev = tt;
+  }
+  if (t_cell < limit) return t_cell;
+  if (t_own <= far) return t_own / 2;
+  return far;
+}
+
+/// Exact Step 1 for rays in the union of several piece cells (corner, end
+/// and junction rays): the first crossing of a Voronoi edge that separates a
+/// site of the union from one outside it (case ii), the domain (i), max_t
+/// (iv), or a segment of the union's pieces not incident to Q (v, halved).
+double Mesher::union_exit(const Col& c, double max_t) const {
+  auto in = [&](const std::vector<int>& ps) {
+    for (int p : ps)
+      if (std::find(c.cells.begin(), c.cells.end(), p) != c.cells.end()) return true;
+    return false;
+  };
+  const double far = std::min(max_t, box_exit(domain_, c.q, c.dir));
+  const Vec2 end = c.q + far * c.dir;
+  const double tiny = 1e-9 * scale_;
+  double t_cell = far;
+  const auto& edges = vd_->edges();
+  for (int p : c.cells)
+    for (int k : vd_->piece_boundary(p)) {
+      if (in(edge_sides_[k].first) == in(edge_sides_[k].second)) continue;  // inside the union
+      const std::vector<Vec2>& pl = edges[k].polyline;
+      for (size_t j = 0; j + 1 < pl.size(); ++j)
+        if (auto t = segment_hit(c.q, end, pl[j], pl[j + 1]); t && *t * far > tiny) t_cell = std::min(t_cell, *t * far);
+    }
+  double t_own = std::numeric_limits<double>::infinity();
+  for (int p : c.cells)
+    for (int s : piece_segs_[p]) {
+      const distance::Segment& sg = segs_[s];
+      if (sg.a == c.q || sg.b == c.q) continue;
+      if (auto t = segment_hit(c.q, end, sg.a, sg.b)) t_own = std::min(t_own, *t * far);
+    }
+  if (t_own < t_cell) return t_own / 2;
+  return t_cell;
+}
+
+/// Solution 1, step 2 (Eq. 4.4 and the lowest-intersection-count pairing).
+void Mesher::resolve_intersections() {
+  const int n = static_cast<int>(cols_.size());
+  auto crosses = [&](int i, int k, double& ti, double& tk) {
+    const Col &a = cols_[i], &b = cols_[k];
+    if (a.q == b.q || a.outer == b.outer || a.outer == a.q || b.outer == b.q) return false;
+    const Vec2 r = a.outer - a.q, s = b.outer - b.q;
+    const double den = cross(r, s);
+    if (den == 0) return false;
+    const Vec2 ab = b.q - a.q;
+    ti = cross(ab, s) / den;
+    tk = cross(ab, r) / den;
+    const double eps = 1e-12;
+    return ti > eps && ti <= 1 && tk > eps && tk <= 1;
+  };
+  // Sweep over x for candidate pairs.
+  auto pairs = [&]() {
+    std::vector<std::pair<int, int>> out;
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i) order[i] = i;
+    auto x0 = [&](int i) { return std::min(cols_[i].q.x, cols_[i].outer.x); };
+    auto x1 = [&](int i) { return std::max(cols_[i].q.x, cols_[i].outer.x); };
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return x0(a) < x0(b); });
+    std::vector<int> active;
+    for (int i : order) {
+      active.erase(std::remove_if(active.begin(), active.end(), [&](int k) { return x1(k) < x0(i); }), active.end());
+      const double y0 = std::min(cols_[i].q.y, cols_[i].outer.y), y1 = std::max(cols_[i].q.y, cols_[i].outer.y);
+      for (int k : active) {
+        if (std::max(cols_[k].q.y, cols_[k].outer.y) < y0 || std::min(cols_[k].q.y, cols_[k].outer.y) > y1) continue;
+        double a, b;
+        if (crosses(i, k, a, b)) out.push_back({std::min(i, k), std::max(i, k)});
+      }
+      active.push_back(i);
+    }
+    return out;
+  };
+  // (a) rays crossing a tagged ray become fans onto its end point.
+  {
+    std::vector<std::pair<double, Vec2>> snap(n, {2.0, Vec2{}});
+    for (auto [i, k] : pairs()) {
+      double ti = 0, tk = 0;
+      if (!crosses(i, k, ti, tk)) continue;
+      // Eq. 4.4, as long as the new L_i still leaves Q_i into its own side
+      if (cols_[k].tagged && !cols_[i].tagged && ti < snap[i].first && cols_[i].valid(cols_[k].outer - cols_[i].q))
+        snap[i] = {ti, cols_[k].outer};
+      if (cols_[i].tagged && !cols_[k].tagged && tk < snap[k].first && cols_[k].valid(cols_[i].outer - cols_[k].q))
+        snap[k] = {tk, cols_[i].outer};
+    }
+    for (int i = 0; i < n; ++i)
+      if (snap[i].first <= 1) cols_[i].outer = snap[i].second;
+  }
+  // (b) the remaining crossings: truncate the pair with the lowest count.
+  for (int iter = 0; iter < 4 * n + 10; ++iter) {
+    const auto ps = pairs();
+    if (ps.empty()) break;
+    std::map<int, std::vector<double>> hits;
+    struct P { int i, k; double ti, tk; };
+    std::vector<P> list;
+    for (auto [i, k] : ps) {
+      double ti = 0, tk = 0;
+      crosses(i, k, ti, tk);
+      hits[i].push_back(ti);
+      hits[k].push_back(tk);
+      list.push_back({i, k, ti, tk});
+    }
+    for (auto& [i, v] : hits) std::sort(v.begin(), v.end());
+    auto count = [&](int i, double t) {
+      const auto& v = hits[i];
+      return static_cast<int>(std::lower_bound(v.begin(), v.end(), t) - v.begin());
+    };
+    int best = std::numeric_limits<int>::max();
+    for (const P& p : list) best = std::min(best, count(p.i, p.ti) + count(p.k, p.tk));
+    std::set<int> touched;
+    for (const P& p : list) {
+      if (count(p.i, p.ti) + count(p.k, p.tk) != best) continue;
+      if (touched.count(p.i) || touched.count(p.k)) continue;
+      const Vec2 I = cols_[p.i].q + p.ti * (cols_[p.i].outer - cols_[p.i].q);
+      if (!cols_[p.i].tagged) cols_[p.i].outer = I;
+      if (!cols_[p.k].tagged) cols_[p.k].outer = I;
+      if (cols_[p.i].tagged && cols_[p.k].tagged) cols_[p.k].outer = I, cols_[p.i].outer = I;
+      touched.insert(p.i);
+      touched.insert(p.k);
+      if (best > 0) break;  // only count-0 pairs are independent
+    }
+  }
+}
+
+/// Solution 1, optional step 3 (Eq. 4.5), both directions along each strip.
+void Mesher::apply_threshold() {
+  if (o_.threshold < 0) return;
+  const double T = o_.threshold;
+  for (Strip& s : strips_) {
+    const int n = static_cast<int>(s.cols.size());
+    std::vector<double> c(n);
+    for (int k = 0; k < n; ++k) c[k] = norm(cols_[s.cols[k]].outer - cols_[s.cols[k]].q);
+    const int passes = s.closed ? 2 : 1;
+    for (int p = 0; p < passes; ++p) {
+      for (int k = (s.closed ? 0 : 1); k < n; ++k) c[k] = std::min(c[k], c[(k + n - 1) % n] + T);
+      for (int k = n - (s.closed ? 1 : 2); k >= 0; --k) c[k] = std::min(c[k], c[(k + 1) % n] + T);
+    }
+    for (int k = 0; k < n; ++k) {
+      Col& col = cols_[s.cols[k]];
+      const Vec2 d = col.outer - col.q;
+      const double len = norm(d);
+      if (len > c[k]) col.outer = col.q + (c[k] / len) * d;
+    }
+  }
+}
+
+namespace {
+
+/// The part of [u, v] strictly inside the counter-clockwise triangle t shrunk
+/// by eps is longer than eps.
+bool intrudes(Vec2 u, Vec2 v, const std::array<Vec2, 3>& t, double eps) {
+  double s0 = 0, s1 = 1;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 p = t[i], e = t[(i + 1) % 3] - t[i];
+    const double len = norm(e);
+    if (len == 0) return false;
+    const double du = cross(e, u - p) / len - eps, dv = cross(e, v - p) / len - eps;  // > 0: inside
+    if (du <= 0 && dv <= 0) return false;
+    if (du < 0) s0 = std::max(s0, du / (du - dv));
+    else if (dv < 0) s1 = std::min(s1, du / (du - dv));
+    if (s0 >= s1) return false;
+  }
+  return (s1 - s0) * norm(v - u) > eps;
+}
+
+std::vector<Vec2> reduce(const std::vector<Vec2>& poly, double eps) {
+  std::vector<Vec2> g;
+  for (Vec2 p : poly)
+    if (g.empty() || norm(p - g.back()) > eps) g.push_back(p);
+  while (g.size() > 1 && norm(g.front() - g.back()) <= eps) g.pop_back();
+  return g;
+}
+
+}  // namespace
+
+/// Solution 1, containment (the guarantee of §4.2.3 made explicit): every
+/// face between consecutive columns must lie inside the union of its
+/// columns' piece cells (the Voronoi partition, so meshes of different pieces
+/// cannot overlap), be simple and counter-clockwise in every row, and be
+/// crossed by no other ray, outer edge, control polygon or barrier. The
+/// straight outer edge P_{i,m} P_{i+1,m} of two rays ending on a concave
+/// stretch of the cell boundary (the medial axis bends between them) leaves
+/// the cell; so can outer edges over a much shorter neighbour, and rays that
+/// fan past each other without crossing. Such a face gets its outer points
+/// pulled in along their rays (both, or only one of them: whichever keeps
+/// more extent), by bisection, until it is clean; in the limit a column
+/// degenerates to its base point (a triangle). Repeated until nothing
+/// changes. Shrinking only removes area, so clean faces stay clean.
+void Mesher::contain() {
+  const int m = d_.profile == Profile::Shading ? 4 : 3;
+  const double eps = 1e-11 * scale_;  // stricter than the checker's default tolerance
+  struct Obstacle {
+    int kind;  ///< 0 static segment, 1 Voronoi edge segment, 2 ray of column a, 3 outer edge a -> b
+    int a = -1, b = -1, edge = -1;
+    Vec2 u, v;
+  };
+  std::vector<Obstacle> obs;
+  std::vector<std::pair<int, int>> faces;
+  for (const Strip& s : strips_) {
+    const int n = static_cast<int>(s.cols.size());
+    for (int k = 0; k + 1 < n || (s.closed && k < n && n > 2); ++k) faces.push_back({s.cols[k], s.cols[(k + 1) % n]});
+  }
+  for (const auto& sg : segs_) obs.push_back({0, -1, -1, -1, sg.a, sg.b});
+  for (const auto& [a, b] : barriers_) obs.push_back({0, -1, -1, -1, a, b});
+  const auto& edges = vd_->edges();
+  for (int k = 0; k < static_cast<int>(edges.size()); ++k) {
+    if (edge_sides_[k].first == edge_sides_[k].second) continue;  // inside one piece's cell
+    const auto& pl = edges[k].polyline;
+    for (size_t j = 0; j + 1 < pl.size(); ++j) obs.push_back({1, -1, -1, k, pl[j], pl[j + 1]});
+  }
+  for (int c = 0; c < static_cast<int>(cols_.size()); ++c) obs.push_back({2, c, -1, -1, {}, {}});
+  for (auto [a, b] : faces) obs.push_back({3, a, b, -1, {}, {}});
+  auto seg_of = [&](const Obstacle& o) -> std::pair<Vec2, Vec2> {
+    if (o.kind == 2) return {cols_[o.a].q, cols_[o.a].outer};
+    if (o.kind == 3) return {cols_[o.a].outer, cols_[o.b].outer};
+    return {o.u, o.v};
+  };
+  // uniform grid; live obstacles (rays, outer edges) only shrink inside the
+  // box of their columns, which is what is registered
+  // about one obstacle per cell (the cell size changes only the candidates
+  // found, never the answer), at most ~4096 cells per side
+  const Box2 g = domain_;
+  const double area = std::max((g.x1 - g.x0) * (g.y1 - g.y0), 0.0);
+  const double cell = std::max(std::min(scale_ / 96.0, 2.0 * std::sqrt(area / std::max<double>(1.0, obs.size()))),
+                               scale_ / 4096.0);
+  const int gw = static_cast<int>(std::ceil((g.x1 - g.x0) / cell)) + 1;
+  const int gh = static_cast<int>(std::ceil((g.y1 - g.y0) / cell)) + 1;
+  auto gx = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - g.x0) / cell)), 0, gw - 1); };
+  auto gy = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - g.y0) / cell)), 0, gh - 1); };
+  std::vector<std::vector<int>> grid(static_cast<size_t>(gw) * gh);
+  for (int i = 0; i < static_cast<int>(obs.size()); ++i) {
+    const Obstacle& o = obs[i];
+    Box2 b;
+    if (o.kind == 3) {
+      for (int c : {o.a, o.b}) b.add(cols_[c].q), b.add(cols_[c].outer);
+    } else {
+      auto [u, v] = seg_of(o);
+      b.add(u);
+      b.add(v);
+    }
+    for (int y = gy(b.y0); y <= gy(b.y1); ++y)
+      for (int x = gx(b.x0); x <= gx(b.x1); ++x) grid[static_cast<size_t>(y) * gw + x].push_back(i);
+  }
+  std::vector<int> stamp(obs.size(), -1);
+  int query = 0;
+
+  auto clean = [&](int a, int b, Vec2 pa, Vec2 pb) {
+    const Col &A = cols_[a], &B = cols_[b];
+    const Column ca{A.q, pa, A.a, A.h}, cb{B.q, pb, B.a, B.h};
+    std::vector<std::vector<std::array<Vec2, 3>>> row_tris;
+    for (int j = 0; j + 1 < m; ++j) {
+      const std::vector<Vec2> poly = reduce(
+          {row_point(ca, j, m).xy, row_point(cb, j, m).xy, row_point(cb, j + 1, m).xy, row_point(ca, j + 1, m).xy}, eps);
+      if (poly.size() < 3) continue;
+      if (self_intersects(poly) || signed_area2(poly) <= eps * eps) return false;
+      std::vector<std::array<Vec2, 3>> ts;
+      for (const auto& t : triangulate(poly)) ts.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+      if (ts.empty()) return false;
+      for (const auto& other : row_tris)
+        for (const auto& t : ts)
+          for (const auto& u : other)
+            if (triangles_overlap(t, u, eps)) return false;
+      row_tris.push_back(std::move(ts));
+    }
+    const std::vector<Vec2> outer = reduce({A.q, B.q, pb, pa}, eps);
+    if (outer.size() < 3) return true;
+    if (self_intersects(outer) || signed_area2(outer) <= eps * eps) return false;
+    std::vector<std::array<Vec2, 3>> ts;
+    for (const auto& t : triangulate(outer)) ts.push_back({outer[t[0]], outer[t[1]], outer[t[2]]});
+    if (ts.empty()) return false;
+    std::vector<int> cells = A.cells;
+    cells.insert(cells.end(), B.cells.begin(), B.cells.end());
+    auto in = [&](const std::vector<int>& ps) {
+      for (int p : ps)
+        if (std::find(cells.begin(), cells.end(), p) != cells.end()) return true;
+      return false;
+    };
+    Box2 box;
+    for (Vec2 p : outer) box.add(p);
+    ++query;
+    for (int y = gy(box.y0); y <= gy(box.y1); ++y)
+      for (int x = gx(box.x0); x <= gx(box.x1); ++x)
+        for (int i : grid[static_cast<size_t>(y) * gw + x]) {
+          if (stamp[i] == query) continue;
+          stamp[i] = query;
+          const Obstacle& o = obs[i];
+          if (o.kind == 2 && (o.a == a || o.a == b)) continue;
+          if (o.kind == 3 && o.a == a && o.b == b) continue;
+          if (o.kind == 1 && in(edge_sides_[o.edge].first) == in(edge_sides_[o.edge].second)) continue;
+          auto [u, v] = seg_of(o);
+          if (std::max(u.x, v.x) < box.x0 || std::min(u.x, v.x) > box.x1 || std::max(u.y, v.y) < box.y0 ||
+              std::min(u.y, v.y) > box.y1)
+            continue;
+          for (const auto& t : ts)
+            if (intrudes(u, v, t, eps)) return false;
+        }
+    return true;
+  };
+
+  for (int round = 0; round < 12; ++round) {
+    bool changed = false;
+    for (auto [a, b] : faces) {
+      Col &A = cols_[a], &B = cols_[b];
+      if (clean(a, b, A.outer, B.outer)) continue;
+      const Vec2 la = A.outer - A.q, lb = B.outer - B.q;
+      // families: both pulled in by s, only a, only b
+      double best_keep = -1, best_sa = 0, best_sb = 0;
+      for (int fam = 0; fam < 3; ++fam) {
+        auto at = [&](double s) {
+          const double sa = fam == 2 ? 1.0 : s, sb = fam == 1 ? 1.0 : s;
+          return std::pair{sa, sb};
+        };
+        auto ok = [&](double s) {
+          auto [sa, sb] = at(s);
+          return clean(a, b, A.q + sa * la, B.q + sb * lb);
+        };
+        if (fam > 0 && (fam == 1 ? norm(la) : norm(lb)) == 0) continue;
+        if (!ok(0)) continue;
+        double lo = 0, hi = 1;
+        for (int it = 0; it < 24; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          if (ok(mid)) lo = mid;
+          else hi = mid;
+        }
+        // back off from the touching position, so the checker (whose
+        // tolerance may be tighter) sees a clear gap
+        auto [sa, sb] = at(std::max(0.0, lo - 1e-6));
+        const double keep = sa * norm(la) + sb * norm(lb);
+        if (keep > best_keep) best_keep = keep, best_sa = sa, best_sb = sb;
+      }
+      if (best_keep < 0) best_sa = best_sb = 0;  // cannot happen: both at 0 collapses the face
+      if (best_sa < 1) A.outer = A.q + best_sa * la;
+      if (best_sb < 1) B.outer = B.q + best_sb * lb;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
+/// Steps 2 and 3 and the containment, after every ray is traced.
+void Mesher::settle_rays() {
+  resolve_intersections();
+  apply_threshold();
+  contain();
+  if (o_.threshold >= 0) {  // both only shrink: alternate once more
+    apply_threshold();
+    contain();
+  }
+}
+
+}  // namespace surf2d::offset::detail
