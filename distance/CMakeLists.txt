@@ -2,7 +2,8 @@
 # field (OpenVDB storage), exact Voronoi diagram / medial axis of segments
 # (CGAL Segment_Delaunay_graph_2), gradients and particle tracing.
 # CGAL and OpenVDB are private and live in separate translation units
-# (voronoi.cpp, sparse_field.cpp): never in headers, never together.
+# (voronoi.cpp, sparse_field.cpp): never in headers, never together; the
+# diagram's queries (voronoi_queries.cpp) work on CGAL-free arrays.
 find_package(CGAL REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
@@ -19,6 +20,7 @@ surf2d_library(distance
     edt_avx512.cpp
     sparse_field.cpp
     voronoi.cpp
+    voronoi_queries.cpp
     trace.cpp
   PUBLIC_DEPS surf2d::halfedge TBB::tbb
   PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
