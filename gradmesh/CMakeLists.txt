@@ -1,10 +1,12 @@
-# gradmesh/: the gradient-mesh primitive (refine + rasterise), images and PNG.
+# gradmesh/: the gradient-mesh primitive (refine + rasterise), the N-channel
+# rasteriser, images and PNG.
 surf2d_library(gradmesh
   SOURCES
     image.cpp
     png.cpp
     view.cpp
     srgb_encoder.cpp
+    raster_geometry.cpp
     rasterize.cpp
     folds.cpp
     render.cpp

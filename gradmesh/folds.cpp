@@ -10,46 +10,6 @@
 namespace surf2d {
 namespace {
 
-bool face_in_range(const RefinedMesh& m, int f) {
-  const int b = m.face_offsets[f], e = m.face_offsets[f + 1];
-  if (b < 0 || e > static_cast<int>(m.face_vertices.size()) || e - b < 3) return false;
-  for (int k = b; k < e; ++k)
-    if (m.face_vertices[k] < 0 || m.face_vertices[k] >= m.num_vertices()) return false;
-  return true;
-}
-
-// Twice the signed area (shoelace); NaN for unusable faces.
-double face_area2(const RefinedMesh& m, int f) {
-  if (!face_in_range(m, f)) return std::numeric_limits<double>::quiet_NaN();
-  const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
-  double a = 0;
-  for (int k = 0; k < n; ++k)
-    a += cross(m.positions[m.face_vertices[b + k]], m.positions[m.face_vertices[b + (k + 1) % n]]);
-  return a;
-}
-
-int sign_of(double v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }  // NaN -> 0
-
-// Signs of the rasteriser's triangles of face f all equal `want`?
-bool triangles_agree(const RefinedMesh& m, int f, int want) {
-  const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
-  if (n == 3) return true;  // the face itself
-  const int* fv = m.face_vertices.data() + b;
-  Vec2 centroid{0, 0};
-  if (n >= 5) {
-    for (int k = 0; k < n; ++k) centroid = centroid + m.positions[fv[k]];
-    centroid = (1.0 / n) * centroid;
-  }
-  for (int t = 0; t < detail::triangle_count(n); ++t) {
-    int slots[3];
-    detail::triangle_slots(n, t, slots);
-    Vec2 p[3];
-    for (int k = 0; k < 3; ++k) p[k] = slots[k] < 0 ? centroid : m.positions[fv[slots[k]]];
-    if (sign_of(cross(p[1] - p[0], p[2] - p[0])) != want) return false;
-  }
-  return true;
-}
-
 double dist2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double len2 = dot(ab, ab);
@@ -61,17 +21,42 @@ double dist2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
 
 }  // namespace
 
-int majority_orientation(const RefinedMesh& m) {
-  long long pos = 0, neg = 0;
-  double total = 0;
-  for (int f = 0; f < m.num_faces(); ++f) {
-    const double a = face_area2(m, f);
-    if (a > 0) ++pos;
-    if (a < 0) ++neg;
-    if (std::isfinite(a)) total += a;
+double face_area2(std::span<const Vec2> p, std::span<const int> fo, std::span<const int> fv, int f) {
+  const int b = fo[f], e = fo[f + 1];
+  if (b < 0 || e > static_cast<int>(fv.size()) || e - b < 3) return std::numeric_limits<double>::quiet_NaN();
+  for (int k = b; k < e; ++k)
+    if (fv[k] < 0 || fv[k] >= static_cast<int>(p.size())) return std::numeric_limits<double>::quiet_NaN();
+  const int n = e - b;
+  double a = 0;
+  for (int k = 0; k < n; ++k) a += cross(p[fv[b + k]], p[fv[b + (k + 1) % n]]);
+  return a;
+}
+
+bool face_folds(std::span<const Vec2> p, std::span<const int> fo, std::span<const int> fv, int f, double area2,
+                int majority) {
+  if (opposes(area2, majority) || !std::isfinite(area2)) return true;
+  const int b = fo[f], n = fo[f + 1] - b;
+  if (n == 3) return false;  // the face itself
+  const int* v = fv.data() + b;
+  Vec2 centroid{0, 0};
+  if (n >= 5) {
+    for (int k = 0; k < n; ++k) centroid = centroid + p[v[k]];
+    centroid = (1.0 / n) * centroid;
   }
-  if (pos != neg) return pos > neg ? 1 : -1;
-  return total < 0 ? -1 : 1;
+  for (int t = 0; t < detail::triangle_count(n); ++t) {
+    int slots[3];
+    detail::triangle_slots(n, t, slots);
+    Vec2 q[3];
+    for (int k = 0; k < 3; ++k) q[k] = slots[k] < 0 ? centroid : p[v[slots[k]]];
+    if (opposes(cross(q[1] - q[0], q[2] - q[0]), majority)) return true;
+  }
+  return false;
+}
+
+int majority_orientation(const RefinedMesh& m) {
+  OrientationVote vote;
+  for (int f = 0; f < m.num_faces(); ++f) vote.add(face_area2(m.positions, m.face_offsets, m.face_vertices, f));
+  return vote.majority();
 }
 
 std::vector<int> detect_folds(const RefinedMesh& m) {
@@ -79,8 +64,8 @@ std::vector<int> detect_folds(const RefinedMesh& m) {
   if (m.face_offsets.empty()) return folds;
   const int want = majority_orientation(m);
   for (int f = 0; f < m.num_faces(); ++f) {
-    const double a = face_area2(m, f);
-    if (sign_of(a) != want || !std::isfinite(a) || !triangles_agree(m, f, want)) folds.push_back(f);
+    const double a = face_area2(m.positions, m.face_offsets, m.face_vertices, f);
+    if (face_folds(m.positions, m.face_offsets, m.face_vertices, f, a, want)) folds.push_back(f);
   }
   return folds;
 }

@@ -3,17 +3,68 @@
 // opposite to the mesh's majority orientation (or degenerate) marks a fold of
 // the spline surface over itself. The rasteriser still draws it (higher face
 // index wins, so the picture is deterministic); callers warn.
+//
+// This file is the one definition of a fold. Its primitives (the majority
+// vote, "opposes the majority", the face test) are used by detect_folds()
+// below, by the rasteriser (which flags folded triangles, rasterize.h) and
+// by the viewer's incremental FoldTracker (viewer/fold_tracker.h).
+#include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "halfedge/mesh.h"
+#include "halfedge/types.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {
 
-/// Majority orientation of a refined mesh: +1 when most non-degenerate faces
-/// have positive signed area (shoelace, in mesh coordinates), -1 otherwise
-/// (ties: the sign of the total signed area, +1 when that is 0).
+/// The majority orientation of a set of signed areas: +1 when more are
+/// positive than negative, -1 when more are negative; on a tie, the sign of
+/// `total` (the sum of the finite areas), +1 when that is 0.
+inline int majority_orientation(long long positive, long long negative, double total) {
+  if (positive != negative) return positive > negative ? 1 : -1;
+  return total < 0 ? -1 : 1;
+}
+
+/// A running majority vote over signed areas (add and remove keep it current).
+struct OrientationVote {
+  long long positive = 0, negative = 0;
+  double total = 0;  ///< sum of the finite areas added (minus those removed)
+  void add(double area2) {
+    positive += area2 > 0;
+    negative += area2 < 0;
+    if (std::isfinite(area2)) total += area2;
+  }
+  void remove(double area2) {
+    positive -= area2 > 0;
+    negative -= area2 < 0;
+    if (std::isfinite(area2)) total -= area2;
+  }
+  int majority() const { return majority_orientation(positive, negative, total); }
+};
+
+/// True when a signed area is zero, non-finite or of the sign opposite to
+/// `majority` (+1 or -1): the element folds over the rest of the mesh.
+inline bool opposes(double area2, int majority) {
+  const int sign = area2 > 0 ? 1 : area2 < 0 ? -1 : 0;  // NaN -> 0
+  return sign != majority;
+}
+
+/// Twice the signed area of face f (shoelace, in the positions' coordinates);
+/// NaN when the face has fewer than 3 vertices or an index out of range.
+/// O(face size).
+double face_area2(std::span<const Vec2> positions, std::span<const int> face_offsets,
+                  std::span<const int> face_vertices, int f);
+
+/// True when face f, of twice signed area `area2` (face_area2()), folds: the
+/// area or that of any triangle the rasteriser splits the face into
+/// (rasterize.h) opposes `majority`. O(face size).
+bool face_folds(std::span<const Vec2> positions, std::span<const int> face_offsets,
+                std::span<const int> face_vertices, int f, double area2, int majority);
+
+/// Majority orientation of a refined mesh: the OrientationVote of its faces'
+/// signed areas (shoelace, in mesh coordinates).
 int majority_orientation(const RefinedMesh& mesh);
 
 /// Indices (ascending) of refined faces that are flipped or degenerate: the

@@ -1,26 +1,62 @@
 #pragma once
-// The rasteriser: a refined mesh (working-space colours) -> an sRGB image.
+// The rasteriser: a polygon mesh with N values per vertex -> an image of N
+// interpolated channels plus exact coverage. Colour (working space -> sRGB)
+// is one use of it; a height or depth image (shading curves' S, Cornsweet
+// surfaces' D) is another.
+//
+// Input: RasterMesh, a view of plain arrays (no copy): positions, `channels`
+// doubles per vertex and polygon faces in CSR form (any mesh, not only a
+// subdivision result; raster_mesh() views a RefinedMesh's colours).
 //
 // * Faces are split into triangles: triangles as they are; quads by a fan from
 //   their first vertex (v0 v1 v2, v0 v2 v3); n-gons (n >= 5) by a fan around
-//   their centroid (position and working-space colour = vertex averages).
-// * Colour: the pixel centre's barycentric coordinates in the triangle that
-//   contains it interpolate the WORKING-space vertex colours; the result is
-//   converted to sRGB per pixel (halfedge/colour.h, clamped to [0,1]).
-//   Where triangles overlap (folds) the triangle of the HIGHER face index wins
-//   (and, within a face, the later triangle of the fan).
-// * Alpha is the exact area fraction of the pixel covered by the mesh,
+//   their centroid (position and values = vertex averages, in double).
+// * Values: the pixel centre's barycentric coordinates in the triangle that
+//   contains it interpolate the vertex values (in float: values are rounded to
+//   float per vertex). Where triangles overlap (folds) the triangle of the
+//   HIGHER face index wins (and, within a face, the later triangle of the fan).
+// * Coverage is the exact area fraction of the pixel covered by the mesh,
 //   computed analytically from the mesh's boundary edges (signed trapezoid
 //   areas accumulated per scanline cell, as font rasterisers do; |winding|
-//   clamped to 1). Pixels fully inside get alpha exactly 1, pixels fully
-//   outside are (0,0,0,0). A partially covered pixel whose centre lies outside
-//   the mesh takes the colour of the nearest mesh point (barycentrics clamped
-//   to the nearest boundary triangle).
+//   clamped to 1). Pixels fully inside get coverage exactly 1. A partially
+//   covered pixel whose centre lies outside the mesh takes the values of the
+//   nearest mesh point (barycentrics clamped to the nearest boundary or
+//   folded triangle). Pixels not covered (or where no value was found) have
+//   coverage 0 and all values 0.
+// * Colour (rasterize() to an Image): the three channels are working-space
+//   colours, converted to sRGB per pixel (halfedge/colour.h, clamped to
+//   [0,1]); alpha is the coverage.
 // * Work is split into tiles (triangles binned per tile in face order) run
-//   with tbb::parallel_for; serial and parallel results are bit-identical.
+//   with tbb::parallel_for; serial and parallel results are bit-identical,
+//   and the N-channel result for 3 channels equals the colour path's
+//   interpolated values bit for bit (before the sRGB conversion).
 // * Any view window is rendered from the vectors (zooming never resamples).
+//
+// Cost: O(pixels * channels + triangles + boundary-edge crossings); memory
+// O(vertices * channels + pixels * channels).
+//
+// Example: a height image S of a refined surface (shading curves, ch. 5), or
+// a depth image D of a tessellated NURBS surface (Cornsweet, ch. 7):
+//
+//   std::vector<double> height(positions.size());            // one value per vertex
+//   RasterMesh m;
+//   m.positions = positions;                                  // std::vector<Vec2>
+//   m.values = height.data(), m.channels = 1;
+//   m.face_offsets = face_offsets, m.face_vertices = face_vertices;
+//   RasterOptions o;
+//   o.view = {x0, y0, x1, y1}, o.width = 1024, o.height = 768;
+//   const ChannelImage S = rasterize_channels(m, o);
+//   float s = S.pixel(col, row)[0], covered = S.coverage_at(col, row);
+//
+// Several channels of one interleaved buffer (say x, y, h, d per vertex) are
+// viewed with values = buffer + 2, channels = 2, stride = 4.
+#include <span>
+#include <vector>
+
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
+#include "halfedge/colour.h"
+#include "halfedge/types.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {
@@ -33,10 +69,62 @@ struct RasterOptions {
   int tile_size = 64;        ///< tile side in pixels: a power of two in 8..1024
 };
 
-/// Rasterises `mesh`. Throws ArgumentError for a bad view, size or tile size,
-/// or for a mesh whose face indices are out of range or with faces of < 3
-/// vertices. Non-finite positions or colours are ignored face by face (such
-/// faces are not drawn). O(pixels + triangles + boundary-edge crossings).
+/// Most channels rasterize_channels() accepts.
+inline constexpr int kMaxRasterChannels = 256;
+
+/// A polygon mesh to rasterise, as views of the caller's arrays (which must
+/// outlive the call). Vertex v is at positions[v]; its channel c is
+/// values[v * stride + c]. Faces: face f has the vertices
+/// face_vertices[face_offsets[f] .. face_offsets[f+1]), at least 3, in either
+/// orientation.
+struct RasterMesh {
+  std::span<const Vec2> positions;
+  const double* values = nullptr;  ///< num_vertices * stride doubles (the last vertex needs only `channels`)
+  int channels = 0;                ///< values per vertex: 1..kMaxRasterChannels
+  int stride = 0;                  ///< doubles from one vertex's values to the next (>= channels; 0: channels)
+  std::span<const int> face_offsets;   ///< num_faces + 1 entries, starting at 0
+  std::span<const int> face_vertices;  ///< face_offsets.back() entries
+
+  int num_vertices() const { return static_cast<int>(positions.size()); }
+  int num_faces() const { return face_offsets.empty() ? 0 : static_cast<int>(face_offsets.size()) - 1; }
+};
+
+/// The RasterMesh of a refined mesh: its positions, its three working-space
+/// colour channels and its faces (a view: `mesh` must outlive it).
+RasterMesh raster_mesh(const RefinedMesh& mesh);
+
+/// N interpolated channels and coverage per pixel. Row 0 is the top row
+/// (view.h); pixel (col, row)'s channel c is values[(row * width + col) *
+/// channels + c].
+struct ChannelImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> values;    ///< width * height * channels (0 where coverage is 0)
+  std::vector<float> coverage;  ///< width * height, in [0, 1]: exact covered area fraction
+
+  float* pixel(int col, int row) {
+    return values.data() + (static_cast<std::size_t>(row) * width + col) * channels;
+  }
+  const float* pixel(int col, int row) const {
+    return values.data() + (static_cast<std::size_t>(row) * width + col) * channels;
+  }
+  float coverage_at(int col, int row) const { return coverage[static_cast<std::size_t>(row) * width + col]; }
+};
+
+/// Rasterises `mesh`'s channels. Throws ArgumentError for a bad view, size,
+/// tile size or thread count, for channels outside 1..kMaxRasterChannels, a
+/// stride smaller than channels, a null `values`, faces whose indices are
+/// out of range or with fewer than 3 vertices (naming the face). Faces with a
+/// non-finite position or value at a vertex are not drawn.
+ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& options);
+
+/// Rasterises a 3-channel mesh whose channels are working-space colours of
+/// `space` into an sRGB image with coverage as alpha (straight alpha;
+/// uncovered pixels are (0,0,0,0)). Same checks as rasterize_channels(), and
+/// mesh.channels must be 3.
+Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options);
+
+/// rasterize(raster_mesh(mesh), mesh.space, options); also throws
+/// ArgumentError when the mesh has not one colour per position.
 Image rasterize(const RefinedMesh& mesh, const RasterOptions& options);
 
 }  // namespace surf2d

@@ -1,12 +1,14 @@
 #pragma once
 // Folded faces of the viewer's result, kept up to date locally: after an edit
 // only the faces that use a changed vertex are re-tested (plus a full pass
-// when the majority orientation flips). The answer always equals
-// gradmesh/folds.h's detect_folds() on the same data (tested). No OpenGL.
+// when the majority orientation flips). The tests are gradmesh/folds.h's
+// (OrientationVote, face_folds), so the answer always equals detect_folds()
+// on the same data (tested). No OpenGL.
 #include <set>
 #include <span>
 #include <vector>
 
+#include "gradmesh/folds.h"
 #include "halfedge/types.h"
 
 namespace surf2d::viewer {
@@ -31,13 +33,11 @@ class FoldTracker {
  private:
   bool test(std::span<const Vec2> positions, std::span<const int> face_offsets, std::span<const int> face_vertices,
             int f) const;
-  int majority() const;
   void retest_all(std::span<const Vec2> positions, std::span<const int> face_offsets,
                   std::span<const int> face_vertices);
 
   std::vector<double> area2_;  ///< twice the signed area per face (NaN: unusable face)
-  long long pos_ = 0, neg_ = 0;
-  double total_ = 0;
+  OrientationVote vote_;
   int want_ = 1;
   std::set<int> folds_;
   std::vector<int> stamp_;

@@ -1,0 +1,99 @@
+#pragma once
+// Private: the channel-independent phases of the rasteriser (rasterize.h):
+//   1. setup: pixel-space vertices (+ n-gon centroids), triangles in face
+//      order with their orientation, boundary and fold flags, boundary edges;
+//   2. coverage: per band of rows, the boundary edges' signed trapezoid areas
+//      accumulated per cell and prefix-summed along each row;
+//   3. binning: triangles per tile, in ascending triangle order.
+// Each phase is a parallel loop whose output does not depend on how the work
+// is split, so serial == parallel bit for bit. rasterize.cpp interpolates the
+// channels on top of these.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "gradmesh/rasterize.h"
+#include "halfedge/types.h"
+
+namespace surf2d::detail {
+
+struct RasterTri {
+  int v[3];  ///< vertex ids (ids >= the mesh's vertex count are n-gon centroids)
+  int face;
+};
+
+enum RasterTriFlag : std::uint8_t { kBoundary = 1, kFolded = 2, kPositive = 4, kNegative = 8 };
+
+struct RasterSegment {
+  Vec2 a, b;      ///< pixel coordinates
+  double weight;  ///< net multiplicity of the directed boundary edge
+};
+
+struct RasterGeometry {
+  std::vector<Vec2> pix;               ///< pixel-space vertices, then one centroid per drawn n-gon (n >= 5)
+  std::vector<int> centroid_face;      ///< per centroid (id - num_vertices): its face
+  std::vector<RasterTri> tris;
+  std::vector<std::uint8_t> flags;     ///< RasterTriFlag per triangle
+  std::vector<RasterSegment> segments; ///< boundary edges
+  int num_vertices = 0;
+};
+
+/// Phase 1 (the mesh must have passed check_raster_mesh()).
+RasterGeometry build_raster_geometry(const RasterMesh& mesh, const RasterOptions& options);
+
+/// Phase 2: coverage per pixel (width * height floats, row-major).
+std::vector<float> raster_coverage(const RasterGeometry& geometry, const RasterOptions& options);
+
+struct RasterBins {
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<int> start;  ///< CSR over tiles
+  std::vector<int> tris;
+};
+/// Phase 3: triangles binned to tiles by bounding box (each tile's list ascending).
+RasterBins bin_raster_triangles(const RasterGeometry& geometry, const RasterOptions& options);
+
+/// Throws ArgumentError unless the view, size, tile size, thread count,
+/// channels, stride, values and faces are usable (rasterize.h).
+void check_raster_input(const RasterMesh& mesh, const RasterOptions& options);
+
+/// The parallel loop of the rasteriser: f(begin, end) over [0, n) in chunks
+/// of `grain` (serial: one call).
+template <class F>
+void raster_for(bool serial, std::size_t n, std::size_t grain, const F& f);
+
+// floor(x) and ceil(x) clamped to [lo, hi], without libm calls (NaN -> lo).
+// Branch-free (maxsd / minsd): the arguments are unpredictable per triangle.
+inline int floor_clamped(double x, int lo, int hi) {
+  const double dlo = lo, dhi = hi;
+  x = x > dlo ? x : dlo;
+  x = x < dhi ? x : dhi;
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+inline int ceil_clamped(double x, int lo, int hi) {
+  const double dlo = lo, dhi = hi;
+  x = x > dlo ? x : dlo;
+  x = x < dhi ? x : dhi;
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
+}  // namespace surf2d::detail
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace surf2d::detail {
+
+template <class F>
+void raster_for(bool serial, std::size_t n, std::size_t grain, const F& f) {
+  if (n == 0) return;
+  if (serial || n <= grain) {
+    f(std::size_t{0}, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+}
+
+}  // namespace surf2d::detail

@@ -1,0 +1,382 @@
+// The channel-independent phases of the rasteriser (detail/raster_geometry.h).
+#include "gradmesh/detail/raster_geometry.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "gradmesh/detail/triangulate.h"
+#include "gradmesh/folds.h"
+#include "halfedge/errors.h"
+
+namespace surf2d::detail {
+namespace {
+
+/// Coverage within this distance of 0 or 1 snaps to exactly 0 or 1.
+constexpr double kCoverageSnap = 1e-9;
+
+inline int log2_int(int t) {
+  int k = 0;
+  while ((1 << k) < t) ++k;
+  return k;
+}
+
+bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+int stride_of(const RasterMesh& m) { return m.stride > 0 ? m.stride : m.channels; }
+
+}  // namespace
+
+void check_raster_input(const RasterMesh& m, const RasterOptions& o) {
+  validate_view(o.view);
+  validate_size(o.width, o.height);
+  if (o.tile_size < 8 || o.tile_size > 1024 || (o.tile_size & (o.tile_size - 1)) != 0)
+    throw ArgumentError("rasterize: tile size " + std::to_string(o.tile_size) + " must be a power of two in 8..1024");
+  if (o.threads < 0)
+    throw ArgumentError("rasterize: threads must be >= 0 (0 = default), not " + std::to_string(o.threads));
+  if (m.channels < 1 || m.channels > kMaxRasterChannels)
+    throw ArgumentError("rasterize: " + std::to_string(m.channels) + " channels per vertex; give 1.." +
+                        std::to_string(kMaxRasterChannels));
+  if (m.stride != 0 && m.stride < m.channels)
+    throw ArgumentError("rasterize: stride " + std::to_string(m.stride) + " is smaller than the " +
+                        std::to_string(m.channels) + " channels per vertex");
+  if (m.values == nullptr && m.num_vertices() > 0)
+    throw ArgumentError("rasterize: the mesh has " + std::to_string(m.num_vertices()) + " vertices but no values");
+  const int nv = m.num_vertices();
+  if (m.face_offsets.empty() || m.face_offsets.front() != 0 ||
+      m.face_offsets.back() != static_cast<int>(m.face_vertices.size()))
+    throw ArgumentError("rasterize: face_offsets of the mesh do not match face_vertices");
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const int n = m.face_offsets[f + 1] - m.face_offsets[f];
+    if (n < 3)
+      throw ArgumentError("rasterize: face " + std::to_string(f) + " has " + std::to_string(n) +
+                          " vertices (at least 3 needed)");
+    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
+      if (m.face_vertices[k] < 0 || m.face_vertices[k] >= nv)
+        throw ArgumentError("rasterize: face " + std::to_string(f) + " refers to vertex " +
+                            std::to_string(m.face_vertices[k]) + " of " + std::to_string(nv));
+  }
+}
+
+RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o) {
+  RasterGeometry s;
+  const int nv = m.num_vertices(), nf = m.num_faces(), nc = m.channels, st = stride_of(m);
+  s.num_vertices = nv;
+  const bool serial = o.serial;
+  const double sx = o.width / (o.view.x1 - o.view.x0), sy = o.height / (o.view.y1 - o.view.y0);
+
+  // Which faces are drawn (finite positions and values), triangle and
+  // centroid numbering.
+  std::vector<int> tri_start(nf + 1, 0), centroid_id(nf, -1);
+  std::vector<std::uint8_t> vertex_ok(nv);
+  raster_for(serial, nv, 4096, [&](size_t b, size_t e) {
+    for (size_t v = b; v < e; ++v) {
+      bool ok = finite(m.positions[v]);
+      const double* x = m.values + v * st;
+      for (int k = 0; k < nc; ++k) ok = ok && std::isfinite(x[k]);
+      vertex_ok[v] = ok;
+    }
+  });
+  // Triangle count per face in parallel (0 when not drawn), then prefix sums.
+  raster_for(serial, nf, 4096, [&](size_t fb, size_t fe) {
+    for (size_t f = fb; f < fe; ++f) {
+      const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+      bool ok = true;
+      for (int k = 0; k < n && ok; ++k) ok = vertex_ok[m.face_vertices[b + k]];
+      tri_start[f + 1] = ok ? triangle_count(n) : 0;
+    }
+  });
+  int extra = 0;
+  for (int f = 0; f < nf; ++f) {
+    const int count = tri_start[f + 1];
+    if (count > 0 && m.face_offsets[f + 1] - m.face_offsets[f] >= 5) {
+      centroid_id[f] = nv + extra++;
+      s.centroid_face.push_back(f);
+    }
+    tri_start[f + 1] = tri_start[f] + count;
+  }
+  s.pix.resize(nv + extra);
+  raster_for(serial, nv, 4096, [&](size_t b, size_t e) {
+    for (size_t v = b; v < e; ++v) {
+      const Vec2 p = m.positions[v];
+      s.pix[v] = {(p.x - o.view.x0) * sx, (p.y - o.view.y0) * sy};
+    }
+  });
+  const int ntri = tri_start[nf];
+  s.tris.resize(ntri);
+  s.flags.assign(ntri, 0);
+  raster_for(serial, nf, 2048, [&](size_t fb, size_t fe) {
+    for (size_t f = fb; f < fe; ++f) {
+      const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+      if (tri_start[f + 1] == tri_start[f]) continue;
+      const int* fv = m.face_vertices.data() + b;
+      if (n >= 5) {  // centroid: average position
+        double x = 0, y = 0;
+        for (int k = 0; k < n; ++k) x += m.positions[fv[k]].x, y += m.positions[fv[k]].y;
+        s.pix[centroid_id[f]] = {(x / n - o.view.x0) * sx, (y / n - o.view.y0) * sy};
+      }
+      for (int t = 0; t < triangle_count(n); ++t) {
+        int slots[3];
+        triangle_slots(n, t, slots);
+        RasterTri& tri = s.tris[tri_start[f] + t];
+        for (int k = 0; k < 3; ++k) tri.v[k] = slots[k] < 0 ? centroid_id[f] : fv[slots[k]];
+        tri.face = static_cast<int>(f);
+        const double a2 = cross(s.pix[tri.v[1]] - s.pix[tri.v[0]], s.pix[tri.v[2]] - s.pix[tri.v[0]]);
+        s.flags[tri_start[f] + t] = a2 > 0 ? kPositive : a2 < 0 ? kNegative : 0;
+      }
+    }
+  });
+
+  // Orientation of each triangle (kPositive / kNegative flags, set above):
+  // a triangle that opposes the majority orientation (gradmesh/folds.h; the
+  // total area is summed only to break a tie) or is degenerate is "folded".
+  long long positive = 0, negative = 0;
+  for (std::uint8_t g : s.flags) positive += (g & kPositive) != 0, negative += (g & kNegative) != 0;
+  double total = 0;
+  if (positive == negative)
+    for (const RasterTri& t : s.tris) {
+      const double a2 = cross(s.pix[t.v[1]] - s.pix[t.v[0]], s.pix[t.v[2]] - s.pix[t.v[0]]);
+      if (std::isfinite(a2)) total += a2;
+    }
+  const std::uint8_t majority = majority_orientation(positive, negative, total) > 0 ? kPositive : kNegative;
+  for (int t = 0; t < ntri; ++t)
+    if (!(s.flags[t] & majority)) s.flags[t] |= kFolded;  // opposes(area2, majority)
+
+  // Boundary edges: directed edges a->b of drawn faces whose count exceeds
+  // that of b->a (found through a CSR of each vertex's outgoing edges).
+  std::vector<int> out_start(nv + 1, 0);
+  for (int f = 0; f < nf; ++f) {
+    if (tri_start[f + 1] == tri_start[f]) continue;
+    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) ++out_start[m.face_vertices[k] + 1];
+  }
+  for (int v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
+  std::vector<int> out_to(out_start[nv]);
+  {
+    std::vector<int> cursor(out_start.begin(), out_start.end() - 1);
+    for (int f = 0; f < nf; ++f) {
+      if (tri_start[f + 1] == tri_start[f]) continue;
+      const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+      for (int k = 0; k < n; ++k) out_to[cursor[m.face_vertices[b + k]]++] = m.face_vertices[b + (k + 1) % n];
+    }
+  }
+  // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
+  std::vector<std::vector<RasterSegment>> chunk_segments;
+  const size_t chunk = 16384;
+  chunk_segments.resize((nf + chunk - 1) / chunk);
+  raster_for(serial, chunk_segments.size(), 1, [&](size_t cb, size_t ce) {
+    for (size_t c = cb; c < ce; ++c) {
+      const int f1 = static_cast<int>(std::min<size_t>(nf, (c + 1) * chunk));
+      for (int f = static_cast<int>(c * chunk); f < f1; ++f) {
+        if (tri_start[f + 1] == tri_start[f]) continue;
+        const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+        for (int k = 0; k < n; ++k) {
+          const int va = m.face_vertices[b + k], vb = m.face_vertices[b + (k + 1) % n];
+          int ab = 0, ba = 0;
+          for (int j = out_start[va]; j < out_start[va + 1]; ++j) ab += out_to[j] == vb;
+          for (int j = out_start[vb]; j < out_start[vb + 1]; ++j) ba += out_to[j] == va;
+          if (ab == ba) continue;
+          s.flags[tri_start[f] + edge_triangle(n, k)] |= kBoundary;
+          if (ab > ba)  // each of the ab copies carries its share of the net count
+            chunk_segments[c].push_back({s.pix[va], s.pix[vb], static_cast<double>(ab - ba) / ab});
+        }
+      }
+    }
+  });
+  for (auto& cs : chunk_segments) s.segments.insert(s.segments.end(), cs.begin(), cs.end());
+  return s;
+}
+
+// ---- phase 2: coverage --------------------------------------------------------
+
+namespace {
+
+// Adds the signed area of the part of segment (a, b) inside rows [r0, r1) to
+// acc (rows of `stride` cells, cell c of row r at acc[(r - r0) * stride + c]).
+// x is already clamped to [0, W].
+void accumulate(Vec2 a, Vec2 b, double w, int r0, int r1, int width, double* acc, int stride) {
+  if (a.y == b.y) return;
+  const double ylo = std::max(std::min(a.y, b.y), static_cast<double>(r0));
+  const double yhi = std::min(std::max(a.y, b.y), static_cast<double>(r1));
+  if (!(ylo < yhi)) return;
+  const double dxdy = (b.x - a.x) / (b.y - a.y);
+  const double dir = (b.y > a.y ? 1.0 : -1.0) * w;
+  auto x_at = [&](double y) { return std::clamp(a.x + (y - a.y) * dxdy, 0.0, static_cast<double>(width)); };
+  for (int r = static_cast<int>(std::floor(ylo)); r < r1 && r < yhi; ++r) {
+    const double ya = std::max(ylo, static_cast<double>(r)), yb = std::min(yhi, static_cast<double>(r + 1));
+    if (!(ya < yb)) continue;
+    double* row = acc + static_cast<size_t>(r - r0) * stride;
+    const double xa = x_at(ya), xb = x_at(yb);
+    const double dy = (yb - ya) * dir;
+    const double xl = std::min(xa, xb), xr = std::max(xa, xb);
+    int c0 = static_cast<int>(std::floor(xl)), c1 = static_cast<int>(std::floor(xr));
+    if (c0 == c1 || xl == xr) {
+      const double mid = 0.5 * (xa + xb) - c0;
+      row[c0] += dy * (1 - mid);
+      row[c0 + 1] += dy * mid;
+      continue;
+    }
+    // Split at integer x; within [xl, xr] the segment is linear in x.
+    const double dydx = dy / (xr - xl);  // signed dy per unit x
+    for (int c = c0; c <= c1; ++c) {
+      const double cl = std::max(xl, static_cast<double>(c)), cr = std::min(xr, static_cast<double>(c + 1));
+      if (!(cl < cr)) continue;
+      const double piece = (cr - cl) * dydx;
+      const double mid = 0.5 * (cl + cr) - c;
+      row[c] += piece * (1 - mid);
+      row[c + 1] += piece * mid;
+    }
+  }
+}
+
+// Splits at x = 0 and x = W so that clamping x projects the outside parts
+// onto the image's side lines (which preserves the winding inside).
+template <class Fn>
+void split_x(const RasterSegment& s, int width, const Fn& fn) {
+  double ts[4] = {0, 0, 0, 1};
+  int n = 1;
+  const double dx = s.b.x - s.a.x;
+  if (dx != 0) {
+    for (double xc : {0.0, static_cast<double>(width)}) {
+      const double t = (xc - s.a.x) / dx;
+      if (t > 0 && t < 1) ts[n++] = t;
+    }
+  }
+  if (n == 3 && ts[2] < ts[1]) std::swap(ts[1], ts[2]);
+  ts[n] = 1;
+  auto at = [&](double t) {
+    if (t == 0) return s.a;
+    if (t == 1) return s.b;
+    return Vec2{s.a.x + t * dx, s.a.y + t * (s.b.y - s.a.y)};
+  };
+  for (int i = 0; i < n; ++i) {
+    Vec2 p = at(ts[i]), q = at(ts[i + 1]);
+    p.x = std::clamp(p.x, 0.0, static_cast<double>(width));
+    q.x = std::clamp(q.x, 0.0, static_cast<double>(width));
+    fn(p, q);
+  }
+}
+
+}  // namespace
+
+std::vector<float> raster_coverage(const RasterGeometry& s, const RasterOptions& o) {
+  const int W = o.width, H = o.height, T = o.tile_size;
+  const int bands = (H + T - 1) / T;
+  std::vector<float> alpha(static_cast<size_t>(W) * H, 0.0f);
+  // Bin segment indices to bands (ascending, so accumulation order is fixed).
+  std::vector<std::vector<int>> band_segments(bands);
+  for (size_t i = 0; i < s.segments.size(); ++i) {
+    const RasterSegment& g = s.segments[i];
+    if (!finite(g.a) || !finite(g.b) || g.a.y == g.b.y) continue;
+    const double ylo = std::min(g.a.y, g.b.y), yhi = std::max(g.a.y, g.b.y);
+    if (yhi <= 0 || ylo >= H) continue;
+    const int b0 = floor_clamped(ylo, 0, H - 1) / T;
+    const int b1 = floor_clamped(yhi, 0, H - 1) / T;
+    for (int b = b0; b <= b1; ++b) band_segments[b].push_back(static_cast<int>(i));
+  }
+  raster_for(o.serial, bands, 1, [&](size_t bb, size_t be) {
+    const int stride = W + 2;
+    std::vector<double> acc;
+    for (size_t band = bb; band < be; ++band) {
+      const int r0 = static_cast<int>(band) * T, r1 = std::min(H, r0 + T);
+      acc.assign(static_cast<size_t>(r1 - r0) * stride, 0.0);
+      for (int i : band_segments[band])
+        split_x(s.segments[i], W, [&](Vec2 p, Vec2 q) {
+          accumulate(p, q, s.segments[i].weight, r0, r1, W, acc.data(), stride);
+        });
+      for (int r = r0; r < r1; ++r) {
+        const double* row = acc.data() + static_cast<size_t>(r - r0) * stride;
+        float* out = alpha.data() + static_cast<size_t>(r) * W;
+        double sum = 0;
+        for (int c = 0; c < W; ++c) {
+          sum += row[c];
+          double a = std::fabs(sum);
+          a = a >= 1 - kCoverageSnap ? 1.0 : a <= kCoverageSnap ? 0.0 : a;
+          out[c] = static_cast<float>(a);
+        }
+      }
+    }
+  });
+  return alpha;
+}
+
+// ---- phase 3: binning ---------------------------------------------------------
+
+namespace {
+
+// Tile range of triangle t (pixel squares touched by its bounding box);
+// false when it misses the image.
+bool tile_range(const RasterGeometry& s, const RasterTri& t, int W, int H, int shift, int r[4]) {
+  const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+  const double x0 = std::min({a.x, b.x, c.x}), x1 = std::max({a.x, b.x, c.x});
+  const double y0 = std::min({a.y, b.y, c.y}), y1 = std::max({a.y, b.y, c.y});
+  if (!(x1 >= 0 && y1 >= 0 && x0 < W && y0 < H)) return false;  // also NaN
+  r[0] = floor_clamped(x0, 0, W - 1) >> shift;
+  r[1] = floor_clamped(x1, 0, W - 1) >> shift;
+  r[2] = floor_clamped(y0, 0, H - 1) >> shift;
+  r[3] = floor_clamped(y1, 0, H - 1) >> shift;
+  return true;
+}
+
+}  // namespace
+
+RasterBins bin_raster_triangles(const RasterGeometry& s, const RasterOptions& o) {
+  RasterBins bins;
+  const int W = o.width, H = o.height, T = o.tile_size;
+  bins.tiles_x = (W + T - 1) / T, bins.tiles_y = (H + T - 1) / T;
+  const int shift = log2_int(T);
+  const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
+  const size_t ntri = s.tris.size();
+  const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 16383) / 16384));
+  const size_t chunk = (ntri + nchunks - 1) / nchunks;
+  std::vector<int> counts(nchunks * ntiles, 0);
+  // Tile range per triangle (tx0, tx1, ty0, ty1); tx0 = 0xffff: misses the image.
+  std::vector<std::array<std::uint16_t, 4>> ranges(ntri);
+  raster_for(o.serial, nchunks, 1, [&](size_t cb, size_t ce) {
+    for (size_t c = cb; c < ce; ++c) {
+      int* cnt = counts.data() + c * ntiles;
+      for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
+        int r[4];
+        if (!tile_range(s, s.tris[t], W, H, shift, r)) {
+          ranges[t][0] = 0xffff;
+          continue;
+        }
+        for (int k = 0; k < 4; ++k) ranges[t][k] = static_cast<std::uint16_t>(r[k]);
+        for (int ty = r[2]; ty <= r[3]; ++ty)
+          for (int tx = r[0]; tx <= r[1]; ++tx) ++cnt[static_cast<size_t>(ty) * bins.tiles_x + tx];
+      }
+    }
+  });
+  // Offsets: tile-major, chunk-minor, so each tile's list is in triangle order.
+  bins.start.assign(ntiles + 1, 0);
+  std::vector<int> cursor(nchunks * ntiles);
+  long long total = 0;
+  for (size_t tile = 0; tile < ntiles; ++tile) {
+    bins.start[tile] = static_cast<int>(total);
+    for (size_t c = 0; c < nchunks; ++c) {
+      cursor[c * ntiles + tile] = static_cast<int>(total);
+      total += counts[c * ntiles + tile];
+    }
+  }
+  if (total > std::numeric_limits<int>::max())
+    throw ArgumentError("rasterize: too many triangle-tile pairs (" + std::to_string(total) +
+                        "); use a larger tile size or fewer refinement levels");
+  bins.start[ntiles] = static_cast<int>(total);
+  bins.tris.resize(total);
+  raster_for(o.serial, nchunks, 1, [&](size_t cb, size_t ce) {
+    for (size_t c = cb; c < ce; ++c) {
+      int* cur = cursor.data() + c * ntiles;
+      for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
+        const auto& r = ranges[t];
+        if (r[0] == 0xffff) continue;
+        for (int ty = r[2]; ty <= r[3]; ++ty)
+          for (int tx = r[0]; tx <= r[1]; ++tx)
+            bins.tris[cur[static_cast<size_t>(ty) * bins.tiles_x + tx]++] = static_cast<int>(t);
+      }
+    }
+  });
+  return bins;
+}
+
+}  // namespace surf2d::detail

@@ -1,0 +1,275 @@
+// The N-channel rasteriser (gradmesh/rasterize.h: rasterize_channels) on
+// plain polygon meshes: values are interpolated per channel independently,
+// coverage equals the colour path's alpha, and the colour path is one use.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "gradmesh/rasterize.h"
+#include "halfedge/errors.h"
+
+namespace surf2d {
+namespace {
+
+/// A plain mesh: positions, `channels` values per vertex, polygon faces.
+struct PlainMesh {
+  int channels = 0;
+  std::vector<Vec2> positions;
+  std::vector<double> values;
+  std::vector<int> face_offsets{0}, face_vertices;
+
+  int add_vertex(Vec2 p, std::initializer_list<double> v) {
+    positions.push_back(p);
+    values.insert(values.end(), v.begin(), v.end());
+    return static_cast<int>(positions.size()) - 1;
+  }
+  void add_face(std::initializer_list<int> f) {
+    face_vertices.insert(face_vertices.end(), f.begin(), f.end());
+    face_offsets.push_back(static_cast<int>(face_vertices.size()));
+  }
+  RasterMesh view() const {
+    RasterMesh m;
+    m.positions = positions;
+    m.values = values.data();
+    m.channels = channels;
+    m.face_offsets = face_offsets;
+    m.face_vertices = face_vertices;
+    return m;
+  }
+};
+
+/// A jittered n x n grid over [0, n]^2 with a mix of quads, triangles and a
+/// hexagon row, `channels` random values per vertex in [lo, hi].
+PlainMesh mixed_mesh(int n, int channels, unsigned seed, double lo = -3, double hi = 7) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25), val(lo, hi);
+  PlainMesh m;
+  m.channels = channels;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      m.positions.push_back({i + jitter(rng), j + jitter(rng)});
+      for (int c = 0; c < channels; ++c) m.values.push_back(val(rng));
+    }
+  auto v = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (j == n / 2 && i + 1 < n && i % 2 == 0) {  // a hexagon over two cells
+        m.add_face({v(i, j), v(i + 1, j), v(i + 2, j), v(i + 2, j + 1), v(i + 1, j + 1), v(i, j + 1)});
+        ++i;
+      } else if ((i + j) % 3 == 0) {
+        m.add_face({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
+        m.add_face({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
+      } else {
+        m.add_face({v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)});
+      }
+    }
+  return m;
+}
+
+RasterOptions options_for(int n, int w, int h) {
+  RasterOptions o;
+  o.view = {-0.7, -0.6, n + 0.5, n + 0.8};
+  o.width = w, o.height = h;
+  o.tile_size = 32;
+  return o;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+TEST(RasterChannels, EachChannelIsIndependentOfTheOthers) {
+  // Seven channels (the run-time width kernel) give, channel by channel, the
+  // same bits as each channel rasterised alone (the 1-channel kernel).
+  const PlainMesh m = mixed_mesh(12, 7, 3);
+  const RasterOptions o = options_for(12, 97, 83);
+  const ChannelImage all = rasterize_channels(m.view(), o);
+  ASSERT_EQ(all.channels, 7);
+  ASSERT_EQ(all.values.size(), 97u * 83u * 7u);
+  for (int c = 0; c < 7; ++c) {
+    PlainMesh one = m;
+    one.channels = 1;
+    one.values.clear();
+    for (size_t v = 0; v < m.positions.size(); ++v) one.values.push_back(m.values[v * 7 + c]);
+    const ChannelImage single = rasterize_channels(one.view(), o);
+    ASSERT_TRUE(same_bits(single.coverage, all.coverage)) << c;
+    for (size_t p = 0; p < single.coverage.size(); ++p)
+      ASSERT_EQ(single.values[p], all.values[p * 7 + c]) << "channel " << c << " pixel " << p;
+  }
+}
+
+TEST(RasterChannels, StrideSelectsChannelsOfAnInterleavedBuffer) {
+  // Channels 2..4 of a width-6 buffer, viewed with stride 6, equal the same
+  // values packed with stride 3.
+  const PlainMesh wide = mixed_mesh(9, 6, 5);
+  PlainMesh packed = wide;
+  packed.channels = 3;
+  packed.values.clear();
+  for (size_t v = 0; v < wide.positions.size(); ++v)
+    for (int c = 2; c < 5; ++c) packed.values.push_back(wide.values[v * 6 + c]);
+  RasterMesh view = wide.view();
+  view.values = wide.values.data() + 2;
+  view.channels = 3;
+  view.stride = 6;
+  const RasterOptions o = options_for(9, 64, 70);
+  const ChannelImage a = rasterize_channels(view, o), b = rasterize_channels(packed.view(), o);
+  EXPECT_TRUE(same_bits(a.values, b.values));
+  EXPECT_TRUE(same_bits(a.coverage, b.coverage));
+}
+
+TEST(RasterChannels, ColourPathIsTheThreeChannelResultConverted) {
+  // In the sRGB working space with values inside [0,1] the conversion is the
+  // identity, so the colour image is the 3-channel image bit for bit and its
+  // alpha is the coverage.
+  const PlainMesh m = mixed_mesh(10, 3, 9, 0.0, 1.0);
+  const RasterOptions o = options_for(10, 120, 101);
+  const ChannelImage ch = rasterize_channels(m.view(), o);
+  const Image img = rasterize(m.view(), ColorSpace::SRGB, o);
+  int covered = 0, partial = 0;
+  for (int r = 0; r < o.height; ++r)
+    for (int c = 0; c < o.width; ++c) {
+      const float* px = img.pixel(c, r);
+      const float* v = ch.pixel(c, r);
+      ASSERT_EQ(px[3], ch.coverage_at(c, r)) << c << "," << r;
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(px[k], v[k]) << c << "," << r;
+      covered += ch.coverage_at(c, r) > 0;
+      partial += ch.coverage_at(c, r) > 0 && ch.coverage_at(c, r) < 1;
+    }
+  EXPECT_GT(covered, 9000);
+  EXPECT_GT(partial, 300);
+  // The RefinedMesh entry point is the same call on its colours.
+  RefinedMesh rm;
+  rm.space = ColorSpace::SRGB;
+  rm.positions = m.positions;
+  for (size_t v = 0; v < m.positions.size(); ++v)
+    rm.colors.push_back({m.values[3 * v], m.values[3 * v + 1], m.values[3 * v + 2]});
+  rm.face_offsets = m.face_offsets;
+  rm.face_vertices = m.face_vertices;
+  EXPECT_TRUE(same_bits(rasterize(rm, o).pixels, img.pixels));
+}
+
+TEST(RasterChannels, LinearHeightIsReproducedExactlyUpToFloatRounding) {
+  // A height field h = 0.3 x - 1.7 y + 5 is linear on every triangle, so the
+  // interpolated image equals it at every fully covered pixel centre.
+  PlainMesh m = mixed_mesh(8, 1, 11);
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    // Hexagons are split around their centroid (vertex average): linear too.
+    m.values[v] = 0.3 * m.positions[v].x - 1.7 * m.positions[v].y + 5;
+  }
+  const RasterOptions o = options_for(8, 150, 140);
+  const ChannelImage img = rasterize_channels(m.view(), o);
+  double worst = 0;
+  int inside = 0;
+  for (int r = 0; r < o.height; ++r)
+    for (int c = 0; c < o.width; ++c) {
+      if (img.coverage_at(c, r) < 1) continue;
+      const Vec2 p = pixel_center(o.view, o.width, o.height, c, r);
+      worst = std::max(worst, std::fabs(img.pixel(c, r)[0] - (0.3 * p.x - 1.7 * p.y + 5)));
+      ++inside;
+    }
+  EXPECT_GT(inside, 10000);
+  EXPECT_LT(worst, 1e-5);  // |h| <= 15: float rounding of the vertex values and weights
+}
+
+TEST(RasterChannels, UncoveredPixelsAreZeroAndSerialEqualsParallel) {
+  const PlainMesh m = mixed_mesh(15, 2, 13);
+  RasterOptions o = options_for(15, 211, 187);
+  o.view = {-3, -4, 18, 17};  // the mesh does not fill the view
+  o.serial = true;
+  const ChannelImage a = rasterize_channels(m.view(), o);
+  o.serial = false;
+  const ChannelImage b = rasterize_channels(m.view(), o);
+  o.threads = 2;
+  o.tile_size = 128;
+  const ChannelImage c = rasterize_channels(m.view(), o);
+  EXPECT_TRUE(same_bits(a.values, b.values));
+  EXPECT_TRUE(same_bits(a.coverage, b.coverage));
+  EXPECT_TRUE(same_bits(a.values, c.values));
+  EXPECT_TRUE(same_bits(a.coverage, c.coverage));
+  int outside = 0;
+  for (size_t p = 0; p < a.coverage.size(); ++p) {
+    if (a.coverage[p] > 0) continue;
+    ++outside;
+    ASSERT_EQ(a.values[2 * p], 0.0f);
+    ASSERT_EQ(a.values[2 * p + 1], 0.0f);
+  }
+  EXPECT_GT(outside, 5000);
+}
+
+TEST(RasterChannels, NgonCentroidTakesTheAverage) {
+  PlainMesh m;
+  m.channels = 2;
+  const int n = 7;
+  double avg[2] = {0, 0};
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    const double a = 10.0 * i, b = -3.0 + i * i;
+    m.add_vertex({5 + 4 * std::cos(t), 5 + 4 * std::sin(t)}, {a, b});
+    avg[0] += a / n, avg[1] += b / n;
+  }
+  m.add_face({0, 1, 2, 3, 4, 5, 6});
+  RasterOptions o;
+  o.view = {0.5, 0.5, 9.5, 9.5};
+  o.width = o.height = 9;  // pixel 4's centre is (5, 5), the centroid
+  const ChannelImage img = rasterize_channels(m.view(), o);
+  EXPECT_FLOAT_EQ(img.pixel(4, 4)[0], static_cast<float>(avg[0]));
+  EXPECT_FLOAT_EQ(img.pixel(4, 4)[1], static_cast<float>(avg[1]));
+}
+
+TEST(RasterChannels, NonFiniteValueHidesOnlyItsFaces) {
+  PlainMesh m;
+  m.channels = 1;
+  m.add_vertex({0, 0}, {1});
+  m.add_vertex({4, 0}, {1});
+  m.add_vertex({4, 4}, {1});
+  m.add_vertex({0, 4}, {1});
+  m.add_vertex({8, 0}, {std::nan("")});
+  m.add_vertex({8, 4}, {2});
+  m.add_face({0, 1, 2, 3});
+  m.add_face({1, 4, 5, 2});
+  RasterOptions o;
+  o.view = {0, 0, 8, 4};
+  o.width = 8, o.height = 4;
+  const ChannelImage img = rasterize_channels(m.view(), o);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 8; ++c) {
+      EXPECT_EQ(img.coverage_at(c, r), c < 4 ? 1.0f : 0.0f) << c << "," << r;
+      EXPECT_EQ(img.pixel(c, r)[0], c < 4 ? 1.0f : 0.0f) << c << "," << r;
+    }
+}
+
+TEST(RasterChannels, RejectsBadInputNamingIt) {
+  PlainMesh m = mixed_mesh(2, 2, 1);
+  RasterOptions o = options_for(2, 8, 8);
+  auto message = [&](const RasterMesh& view) -> std::string {
+    try {
+      rasterize_channels(view, o);
+    } catch (const ArgumentError& e) {
+      return e.what();
+    }
+    return "no throw";
+  };
+  RasterMesh v = m.view();
+  v.channels = 0;
+  EXPECT_NE(message(v).find("0 channels"), std::string::npos) << message(v);
+  v.channels = kMaxRasterChannels + 1;
+  EXPECT_NE(message(v).find("channels"), std::string::npos);
+  v = m.view();
+  v.stride = 1;
+  EXPECT_NE(message(v).find("stride 1"), std::string::npos) << message(v);
+  v = m.view();
+  v.values = nullptr;
+  EXPECT_NE(message(v).find("no values"), std::string::npos) << message(v);
+  PlainMesh bad = m;
+  bad.face_vertices[1] = 999;
+  EXPECT_NE(message(bad.view()).find("vertex 999"), std::string::npos) << message(bad.view());
+  EXPECT_NE(message(bad.view()).find("face 0"), std::string::npos) << message(bad.view());
+  // A colour image needs exactly 3 channels.
+  EXPECT_THROW(rasterize(m.view(), ColorSpace::Lab, o), ArgumentError);
+}
+
+}  // namespace
+}  // namespace surf2d
