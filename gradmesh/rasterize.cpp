@@ -17,6 +17,7 @@
 #include "core/geometry.h"
 #include "core/parallel.h"
 #include "core/srgb_encoder.h"
+#include "core/static_count.h"
 #include "gradmesh/detail/raster_geometry.h"
 
 namespace surf2d {
@@ -34,13 +35,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // C > 0: compile-time channel count; C == 0: run-time count `n`.
 template <int C>
-struct Channels {
-  static constexpr int get(int) { return C; }
-};
-template <>
-struct Channels<0> {
-  static int get(int n) { return n; }
-};
+using Channels = StaticCount<C>;
 
 // Per-vertex values as floats (vertices, then the n-gon centroids as the
 // double average of their face's values).

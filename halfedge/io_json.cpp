@@ -247,48 +247,49 @@ Mesh parse_json(std::string_view text, const std::string& file, Warnings*) {
     mesh.face_offsets.push_back(static_cast<int>(mesh.face_vertices.size()));
   }
 
-  if (root.contains("weights")) {
-    const json& ws = r.array(root["weights"], Path{"weights"});
-    for (size_t i = 0; i < ws.size(); ++i) {
+  // Each element of the optional array root[name]: an object (of the form
+  // `shape`) with only the keys `allowed`, handed to f(object, index, path).
+  auto each_object = [&](const char* name, const char* shape, std::initializer_list<const char*> allowed,
+                         const auto& f) {
+    if (!root.contains(name)) return;
+    const json& list = r.array(root[name], Path{name});
+    for (size_t i = 0; i < list.size(); ++i) {
       const long li = static_cast<long>(i);
-      const Path where{"weights", li};
-      const json& w = ws[i];
-      if (!w.is_object()) r.fail(where, "expected {\"from\": a, \"to\": b, \"d\": value}");
-      r.keys(w, where, {"from", "to", "d"});
-      for (const char* k : {"from", "to", "d"})
-        if (!w.contains(k)) r.fail(where, std::string("missing \"") + k + "\"");
-      const int a = r.index(w["from"], Path{"weights", li, "from"}, nv, "vertex");
-      const int b = r.index(w["to"], Path{"weights", li, "to"}, nv, "vertex");
-      const double d = r.number(w["d"], Path{"weights", li, "d"});
-      if (!mesh.weights.emplace(std::pair{a, b}, d).second)
-        r.fail(where, "duplicate weight for halfedge " + std::to_string(a) + " -> " + std::to_string(b));
+      const Path where{name, li};
+      const json& o = list[i];
+      if (!o.is_object()) r.fail(where, std::string("expected ") + shape);
+      r.keys(o, where, allowed);
+      f(o, li, where);
     }
-  }
-  if (root.contains("sharpness")) {
-    const json& ss = r.array(root["sharpness"], Path{"sharpness"});
-    for (size_t i = 0; i < ss.size(); ++i) {
-      const long li = static_cast<long>(i);
-      const Path where{"sharpness", li};
-      const json& s = ss[i];
-      if (!s.is_object()) r.fail(where, "expected {\"edge\": [a, b], \"s\": value or \"inf\"}");
-      r.keys(s, where, {"edge", "s"});
-      if (!s.contains("edge") || !s.contains("s")) r.fail(where, "needs \"edge\" and \"s\"");
-      const json& e = r.array(s["edge"], Path{"sharpness", li, "edge"});
-      if (e.size() != 2) r.fail(Path{"sharpness", li, "edge"}, "expected [a, b]");
-      const int a = r.index(e[0], Path{"sharpness", li, "edge", 0}, nv, "vertex");
-      const int b = r.index(e[1], Path{"sharpness", li, "edge", 1}, nv, "vertex");
-      double value = 0;
-      if (s["s"].is_string()) {
-        if (s["s"].get<std::string>() != "inf") r.fail(Path{"sharpness", li, "s"}, "expected a number or \"inf\"");
-        value = kInfiniteSharpness;
-      } else {
-        value = r.number(s["s"], Path{"sharpness", li, "s"});
-      }
-      const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
-      if (!mesh.sharpness.emplace(key, value).second)
-        r.fail(where, "duplicate sharpness for edge (" + std::to_string(key.first) + ", " + std::to_string(key.second) + ")");
+  };
+  each_object("weights", "{\"from\": a, \"to\": b, \"d\": value}", {"from", "to", "d"},
+              [&](const json& w, long li, const Path& where) {
+    for (const char* k : {"from", "to", "d"})
+      if (!w.contains(k)) r.fail(where, std::string("missing \"") + k + "\"");
+    const int a = r.index(w["from"], Path{"weights", li, "from"}, nv, "vertex");
+    const int b = r.index(w["to"], Path{"weights", li, "to"}, nv, "vertex");
+    const double d = r.number(w["d"], Path{"weights", li, "d"});
+    if (!mesh.weights.emplace(std::pair{a, b}, d).second)
+      r.fail(where, "duplicate weight for halfedge " + std::to_string(a) + " -> " + std::to_string(b));
+  });
+  each_object("sharpness", "{\"edge\": [a, b], \"s\": value or \"inf\"}", {"edge", "s"},
+              [&](const json& s, long li, const Path& where) {
+    if (!s.contains("edge") || !s.contains("s")) r.fail(where, "needs \"edge\" and \"s\"");
+    const json& e = r.array(s["edge"], Path{"sharpness", li, "edge"});
+    if (e.size() != 2) r.fail(Path{"sharpness", li, "edge"}, "expected [a, b]");
+    const int a = r.index(e[0], Path{"sharpness", li, "edge", 0}, nv, "vertex");
+    const int b = r.index(e[1], Path{"sharpness", li, "edge", 1}, nv, "vertex");
+    double value = 0;
+    if (s["s"].is_string()) {
+      if (s["s"].get<std::string>() != "inf") r.fail(Path{"sharpness", li, "s"}, "expected a number or \"inf\"");
+      value = kInfiniteSharpness;
+    } else {
+      value = r.number(s["s"], Path{"sharpness", li, "s"});
     }
-  }
+    const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+    if (!mesh.sharpness.emplace(key, value).second)
+      r.fail(where, "duplicate sharpness for edge (" + std::to_string(key.first) + ", " + std::to_string(key.second) + ")");
+  });
   return mesh;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 #include "core/parallel.h"
 #include "offset/geometry.h"
@@ -186,11 +187,15 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
     for_range(options.threads, cells.size(), size_t{64}, work);
   }
   auto key = [](const Problem& p) { return std::make_tuple(static_cast<int>(p.kind), p.mesh_a, p.face_a, p.mesh_b, p.face_b); };
-  // A face pair can be found through several of its triangle pairs, in an
-  // order that depends on the threads: of those the lowest point is kept, so
-  // the report does not depend on how the work was split.
-  auto order = [&](const Problem& p) { return std::tuple_cat(key(p), std::make_tuple(p.where.x, p.where.y)); };
-  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) { return order(a) < order(b); });
+  // A face pair overlapping in several triangle pairs is found once per pair,
+  // in whatever order the parallel broad phase runs: of its duplicates keep
+  // the one with the least point, so every run (serial or parallel) reports
+  // the same point.
+  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) {
+    const auto ka = key(a), kb = key(b);
+    if (ka != kb) return ka < kb;
+    return std::pair{a.where.x, a.where.y} < std::pair{b.where.x, b.where.y};
+  });
   problems.erase(std::unique(problems.begin(), problems.end(),
                              [&](const Problem& a, const Problem& b) { return key(a) == key(b); }),
                  problems.end());

@@ -4,19 +4,14 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "core/static_count.h"
 
 namespace surf2d {
 namespace {
 
 // W > 0: compile-time width; W == 0: runtime width `w`.
 template <int W>
-struct Width {
-  static constexpr int get(int) { return W; }
-};
-template <>
-struct Width<0> {
-  static int get(int w) { return w; }
-};
+using Width = StaticCount<W>;
 
 template <int W>
 inline void stencil_row(const StencilTable& t, int r, const double* src, int ss, double* dst, int ds, int w) {

@@ -143,6 +143,13 @@ Path parse_path_data(std::string_view d, const PathOptions& options) {
     const double y = num(what);
     return rel ? Vec2{p.x + x, p.y + y} : Vec2{x, y};
   };
+  // The first control point of S / T: the reflection of the previous
+  // segment's last control point when that segment was a curve of the same
+  // kind (`full` / `smooth`), else the current point.
+  auto reflected = [&](char full, char smooth, Vec2 last) {
+    const char pu = upper(prev);
+    return (pu == full || pu == smooth) ? 2.0 * p - last : p;
+  };
 
   bool first = true;
   while (!sc.at_end()) {
@@ -215,13 +222,7 @@ Path parse_path_data(std::string_view d, const PathOptions& options) {
       }
       case 'C':
       case 'S': {
-        Vec2 c1;
-        if (up == 'C') {
-          c1 = point(rel, "x1, y1");
-        } else {
-          const char pu = upper(prev);
-          c1 = (pu == 'C' || pu == 'S') ? 2.0 * p - last_cubic_ctrl : p;
-        }
+        const Vec2 c1 = up == 'C' ? point(rel, "x1, y1") : reflected('C', 'S', last_cubic_ctrl);
         const Vec2 c2 = point(rel, "x2, y2");
         const Vec2 q = point(rel, "x, y");
         Cubic seg{p, c1, c2, q, SegmentSource::Cubic, 0};
@@ -232,13 +233,7 @@ Path parse_path_data(std::string_view d, const PathOptions& options) {
       }
       case 'Q':
       case 'T': {
-        Vec2 c1;
-        if (up == 'Q') {
-          c1 = point(rel, "x1, y1");
-        } else {
-          const char pu = upper(prev);
-          c1 = (pu == 'Q' || pu == 'T') ? 2.0 * p - last_quad_ctrl : p;
-        }
+        const Vec2 c1 = up == 'Q' ? point(rel, "x1, y1") : reflected('Q', 'T', last_quad_ctrl);
         const Vec2 q = point(rel, "x, y");
         Cubic seg{p, p + (2.0 / 3) * (c1 - p), q + (2.0 / 3) * (c1 - q), q, SegmentSource::Quadratic, 0};
         add(seg);
