@@ -20,6 +20,7 @@ if(SURF2D_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${SURF2D_CCACHE})
 endif()
 
+include(cmake/sanitizers.cmake)  # SURF2D_SANITIZE, SURF2D_FUZZ
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -65,6 +66,11 @@ endforeach()
 if(SURF2D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# fuzz/: libFuzzer harnesses (SURF2D_FUZZ) and, in every build with tests,
+# the replay of their seed corpora and regression inputs as a ctest.
+if(SURF2D_FUZZ OR SURF2D_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 if(SURF2D_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

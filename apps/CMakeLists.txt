@@ -47,14 +47,19 @@ foreach(src IN LISTS SURF2D_COMMAND_SOURCES)
 endforeach()
 list(REMOVE_DUPLICATES command_libs)
 
-set(support_sources main.cpp common.cpp)
+set(support_sources cli.cpp common.cpp memory_guard.cpp)
 if(TARGET surf2d_subdivide)
   list(APPEND support_sources refine_args.cpp)
   list(APPEND command_libs surf2d_subdivide)
 endif()
-add_executable(surf2d ${support_sources} ${command_sources})
-target_link_libraries(surf2d PRIVATE ${command_libs} CLI11::CLI11 TBB::tbb)
-target_include_directories(surf2d PRIVATE ${PROJECT_SOURCE_DIR})
+# The whole command as objects (apps/cli.h: run_cli), linked into the
+# executable and into the fuzz harnesses that run commands in-process.
+add_library(surf2d_cli OBJECT ${support_sources} ${command_sources})
+target_link_libraries(surf2d_cli PUBLIC ${command_libs} CLI11::CLI11 TBB::tbb)
+target_include_directories(surf2d_cli PUBLIC ${PROJECT_SOURCE_DIR})
+surf2d_warnings(surf2d_cli)
+add_executable(surf2d main.cpp)
+target_link_libraries(surf2d PRIVATE surf2d_cli)
 surf2d_warnings(surf2d)
 install(TARGETS surf2d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

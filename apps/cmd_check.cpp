@@ -9,6 +9,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "gradmesh/folds.h"
 #include "halfedge/analysis.h"
 #include "subdivide/refine.h"
@@ -34,6 +35,16 @@ CommandRegistration reg{{
       return [args] {
         Mesh mesh = load_mesh(args->input, "check");  // throws (exit 1) when invalid
         const RefineOptions options = refine_options(args->refine, mesh);
+        {
+          RefineOptions fold_options = options;
+          fold_options.limit = true;
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
+          const double analysis = analysis_bytes(mesh), folds = args->no_folds ? 0 : refine_bytes(mesh, fold_options);
+          if (analysis >= folds) e.add("the analysis", analysis);
+          else e.add("the fold test's refinement to level " + std::to_string(options.levels), folds);
+          guard_memory(e, "checking");
+        }
         const MeshReport report = analyze(mesh);
         std::cout << args->input << ":\n" << format_report(report);
         std::cout << std::flush;
@@ -60,7 +71,8 @@ CommandRegistration reg{{
         std::cout << (problems == 0 ? "valid\n" : "valid, with warnings\n");
         return 0;
       };
-    }}};
+    },
+    "use fewer --levels, or --no-folds"}};
 
 }  // namespace
 }  // namespace surf2d::app

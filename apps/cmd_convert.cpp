@@ -18,6 +18,7 @@ namespace {
 struct ConvertArgs {
   std::string input, output;
   bool binary = false;
+  bool lossy = false;
 };
 
 CommandRegistration reg{{
@@ -28,6 +29,9 @@ CommandRegistration reg{{
       sub.add_option("input", args->input, "input mesh")->required();
       sub.add_option("output", args->output, "output mesh; format from the extension")->required();
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
+      sub.add_flag("--lossy", args->lossy,
+                   "write OBJ/PLY/OFF even though they cannot store the input's weights, creases, working colour "
+                   "space or edits (which are then dropped); without it such a conversion is refused");
       return [args] {
         const FileFormat out_format = format_from_path(args->output);  // usage error before reading
         if (args->binary && out_format != FileFormat::Ply)
@@ -36,15 +40,14 @@ CommandRegistration reg{{
         MeshWithEdits file = load_mesh_with_edits(args->input);
         const Mesh& mesh = file.mesh;
         if (out_format != FileFormat::Json) {
-          // OBJ, PLY and OFF carry positions, colours and faces only.
-          std::string lost;
-          auto add = [&](const std::string& what) { lost += (lost.empty() ? "" : ", ") + what; };
-          if (!mesh.weights.empty()) add(std::to_string(mesh.weights.size()) + " directional weights");
-          if (!mesh.sharpness.empty()) add(std::to_string(mesh.sharpness.size()) + " crease sharpnesses");
-          if (mesh.space != ColorSpace::Lab) add("the working colour space '" + to_string(mesh.space) + "'");
-          if (!file.edits.empty()) add(std::to_string(file.edits.size()) + " multi-resolution edits");
-          if (!lost.empty())
-            warn(args->output + ": this format does not store " + lost + "; use *.gmesh.json to keep them");
+          // OBJ, PLY and OFF carry positions, colours and faces only: dropping
+          // the rest needs the user's consent (--lossy), else nothing is written.
+          const std::string lost = lost_in_conversion(file);
+          if (!lost.empty() && !args->lossy)
+            throw InputError(args->output + ": this format cannot store the " + lost + " of " + args->input +
+                             "; nothing was written. Convert to *.gmesh.json to keep them, or add --lossy to "
+                             "write the file without them");
+          if (!lost.empty()) warn(args->output + ": --lossy: the " + lost + " of " + args->input + " are dropped");
         }
         if (out_format == FileFormat::Json) {
           write_mesh_with_edits(mesh, file.edits, args->output);  // keeps the edits exactly

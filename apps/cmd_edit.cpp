@@ -11,6 +11,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "edits/edits_json.h"
 #include "edits/evaluator.h"
 #include "halfedge/io.h"
@@ -92,9 +93,13 @@ CommandRegistration reg{{
         check_output_path(args->output, "-o");
 
         MeshWithEdits file = load_mesh_with_edits(args->input);
-        if (out_format != FileFormat::Json && !file.mesh.weights.empty())
-          warn("-o " + args->output + ": this format does not store the mesh's " +
-               std::to_string(file.mesh.weights.size()) + " directional weights; use *.gmesh.json to keep them");
+        if (out_format != FileFormat::Json) {
+          const std::string lost = lost_in_conversion(file);
+          if (!lost.empty())
+            throw InputError("-o " + args->output + ": this format cannot store the " + lost + " of " + args->input +
+                             "; nothing was written. Save as *.gmesh.json (then 'surf2d convert --lossy' if you "
+                             "really want to drop them)");
+        }
         for (const std::string& w : args->weights) {
           const auto d = parse_numbers(w, 3, "--weight", "FROM,TO,d");
           try {
@@ -129,6 +134,14 @@ CommandRegistration reg{{
         if (file_deeper && file.edits.max_level() > kMaxLevels)
           throw InputError(args->input + ": " + deepest_edit_text(file.edits) + " lies deeper than level " +
                            std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
+        {
+          RefineOptions r = options;
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(file.mesh));
+          // the evaluator keeps every level's positions and colours besides the tables
+          e.add("the refinement to level " + std::to_string(options.levels), 1.5 * refine_bytes(file.mesh, r));
+          guard_memory(e, "editing");
+        }
         std::optional<EditEvaluator> evaluated;
         try {
           evaluated.emplace(file.mesh, file.edits, options);
@@ -177,7 +190,8 @@ CommandRegistration reg{{
         }
         return 0;
       };
-    }}};
+    },
+    "edit a coarser --level"}};
 
 }  // namespace
 }  // namespace surf2d::app

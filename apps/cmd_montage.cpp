@@ -138,7 +138,8 @@ CommandRegistration reg{{
         write_png(from_surface(canvas.get()), args->output);
         return 0;
       };
-    }}};
+    },
+    "combine fewer or smaller images"}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -146,12 +146,6 @@ CommandRegistration reg{{
         if (!std::filesystem::exists(a->input, ec)) throw IoError(a->input + ": no such file");
         if (std::filesystem::is_directory(a->input, ec))
           throw IoError(a->input + ": is a directory, expected a drawing (*.json)");
-        {
-          // A repeated key would silently keep only its last value.
-          std::ifstream in(a->input, std::ios::binary);
-          const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-          check_duplicate_keys(text, a->input);
-        }
         const offset::Drawing drawing = offset::read_drawing(a->input);
         if (a->raster) check_raster_size(drawing, a->pixel, a->input);
         else if (a->pixel > 0) warn("--pixel applies to --raster only; ignored");
@@ -165,17 +159,27 @@ CommandRegistration reg{{
         o.merge_junctions = !a->no_merge;
         const offset::OffsetResult r = offset::make_control_meshes(drawing, o);
         warn_all(r.warnings, a->input);
-        offset::write_control_meshes(r.meshes, a->output);
+        // The debug SVG shows what went wrong, so it is written either way;
+        // --strict never replaces the meshes file with meshes it rejects.
         if (!a->svg.empty()) offset::write_debug_svg(drawing, r, a->svg);
+        if (a->strict && !r.check.ok()) {
+          std::string first = r.check.describe();
+          first = first.substr(0, first.find('\n'));
+          error(a->input + ": the control meshes violate Condition 1 or 2 (" + std::to_string(r.check.problems.size()) +
+                " problem(s), the first: " + first + "); --strict: " + a->output + " was not written" +
+                (std::filesystem::exists(a->output, ec) ? " (its previous version is kept)" : ""));
+          return 1;
+        }
+        offset::write_control_meshes(r.meshes, a->output);
         int faces = 0;
         for (const auto& m : r.meshes) faces += m.mesh.num_faces();
         std::cerr << "surf2d offset: " << r.meshes.size() << " control mesh(es), " << faces << " faces -> "
                   << a->output << (r.check.ok() ? " (Conditions 1 and 2 hold)" : " (Conditions 1/2 VIOLATED)")
                   << "\n";
-        if (a->strict && !r.check.ok()) return 1;
         return 0;
       };
-    }}};
+    },
+    "use --exact, or a larger --pixel with --raster"}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -9,6 +9,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "halfedge/io.h"
 #include "edits/evaluator.h"
 #include "subdivide/refine.h"
@@ -44,6 +45,13 @@ CommandRegistration reg{{
         MeshWithEdits file = load_mesh_with_edits(args->input);
         Mesh& control = file.mesh;
         RefineOptions options = refine_options(args->refine, control);
+        {
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(control));
+          e.add("the refinement to level " + std::to_string(options.levels), refine_bytes(control, options));
+          e.add("the refined mesh's file", write_refined_bytes(control, options));
+          guard_memory(e, "refining");
+        }
         RefinedMesh refined;
         if (file.edits.empty()) {
           refined = refine(control, options);
@@ -65,7 +73,8 @@ CommandRegistration reg{{
                     << " descend from the control vertices\n";
         return 0;
       };
-    }}};
+    },
+    "use fewer --levels"}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -12,6 +12,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
@@ -79,6 +80,18 @@ CommandRegistration reg{{
         options.width = args->width;
         options.height = args->height;
         if (!options.width && !options.height) options.width = kCliDefaultWidth;
+        {
+          const RenderPlan plan = plan_render(mesh, options);
+          RefineOptions r = refine;
+          r.levels = std::max(plan.levels, file.edits.max_level());
+          r.limit = true;
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
+          e.add("the refinement to level " + std::to_string(r.levels), refine_bytes(mesh, r));
+          e.add("the " + std::to_string(plan.width) + "x" + std::to_string(plan.height) + " image",
+                image_bytes(plan.width, plan.height, args->sixteen_bit ? 16 : 8));
+          guard_memory(e, "rendering");
+        }
         Warnings warnings;
         Image image;
         if (file.edits.empty()) {
@@ -119,7 +132,8 @@ CommandRegistration reg{{
         write_png(image, args->output, args->sixteen_bit ? 16 : 8);
         return 0;
       };
-    }}};
+    },
+    "use fewer --levels or a smaller --width/--height"}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -21,6 +21,9 @@ struct Command {
   /// Adds options to `sub` and returns the action to run after parsing.
   /// The action returns the process exit code; it may throw surf2d errors.
   std::function<std::function<int()>(CLI::App& sub)> setup;
+  /// What to try when the command runs out of memory despite the memory guard
+  /// (e.g. "use fewer --levels"); the message names the command and its input.
+  std::string memory_hint = {};
 };
 
 /// All registered commands, in registration order.

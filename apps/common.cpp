@@ -10,6 +10,9 @@
 
 #include "apps/diagnostics.h"
 #include "halfedge/errors.h"
+#include "apps/memory_guard.h"
+#include "halfedge/detail/json_read.h"
+#include "halfedge/detail/text_scan.h"
 #include "halfedge/io.h"
 
 namespace surf2d::app {
@@ -74,14 +77,52 @@ bool same_file(const std::string& a, const std::string& b) {
   return ca == cb;
 }
 
-MeshWithEdits load_mesh_with_edits(const std::string& path) {
+std::string lost_in_conversion(const MeshWithEdits& file) {
+  std::vector<std::string> items;
+  const Mesh& mesh = file.mesh;
+  auto count = [](size_t n, const std::string& one, const std::string& many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  if (!mesh.weights.empty()) items.push_back(count(mesh.weights.size(), "directional weight", "directional weights"));
+  if (!mesh.sharpness.empty()) items.push_back(count(mesh.sharpness.size(), "crease sharpness", "crease sharpnesses"));
+  if (mesh.space != ColorSpace::Lab) items.push_back("working colour space '" + to_string(mesh.space) + "'");
+  if (!file.edits.empty()) items.push_back(count(file.edits.vertices.size(), "multi-resolution edit", "multi-resolution edits"));
+  std::string text;
+  for (size_t i = 0; i < items.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return text;
+}
+
+std::string read_input_file(const std::string& path, const std::string& what) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw IoError(path + ": no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw IoError(path + ": is a directory, expected a mesh file");
+  if (!std::filesystem::exists(path, ec)) throw IoError(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, expected " + what);
+  const double size = static_cast<double>(std::filesystem::file_size(path, ec));
+  if (!ec && size > kMaxInputFileBytes)
+    throw InputError(path + ": the file is " + format_bytes(size) + "; surf2d reads files of at most " +
+                     format_bytes(kMaxInputFileBytes) + " (split it into several files)");
+  if (!ec) {
+    MemoryEstimate e;
+    e.add("the program", baseline_bytes()).add("the file's text", size);
+    guard_memory(e, "opening " + path);
+  }
+  return detail::read_file_bytes(path);
+}
+
+MeshWithEdits load_mesh_with_edits(const std::string& path) {
+  const FileFormat format = format_from_path(path);
+  const std::string text = read_input_file(path, "a mesh file");
+  MemoryEstimate e;
+  e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
+  if (format == FileFormat::Json) {
+    const double dom = detail::json_dom_bytes(text);
+    e.add("its JSON parse", dom).add("the mesh", 0.2 * dom);
+  } else {
+    e.add("its parse and the mesh", read_mesh_bytes(path, static_cast<double>(text.size())));
+  }
+  guard_memory(e, "reading " + path);
   Warnings warnings;
-  MeshWithEdits file = read_mesh_with_edits(path, &warnings);
+  MeshWithEdits file = parse_mesh_with_edits(text, format, path, &warnings);
   warn_all(warnings, path);
   return file;
 }

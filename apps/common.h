@@ -19,13 +19,25 @@ namespace surf2d::app {
 /// The deepest refinement level any command refines to (--levels, --level).
 inline constexpr int kMaxLevels = 12;
 
+/// The bytes of an input file, after the checks every command makes: it
+/// exists, is not a directory, is at most kMaxInputFileBytes, and its text
+/// fits the memory limit (memory_guard.h). `what` names the expected kind
+/// ("a mesh file").
+std::string read_input_file(const std::string& path, const std::string& what);
+
 /// The mesh and its multi-resolution edits (docs/edits.md), with warnings
 /// printed to stderr (prefixed by the file name). A missing file is bad input:
-/// throws IoError naming it.
+/// throws IoError naming it. Reading is guarded (memory_guard.h): the text,
+/// its parse and the mesh must fit the memory limit.
 MeshWithEdits load_mesh_with_edits(const std::string& path);
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.
 Mesh load_mesh(const std::string& path, const std::string& command);
+
+/// What a file in OBJ, PLY or OFF cannot store of `file` ("3 directional
+/// weights, 2 crease sharpnesses and 4 multi-resolution edits"), empty when
+/// nothing would be lost.
+std::string lost_in_conversion(const MeshWithEdits& file);
 
 /// Checks, before any work, that `path` can be written by an atomic save
 /// (temporary file in the same directory + rename): its directory exists, is

@@ -14,4 +14,9 @@ void warn_all(const Warnings& warnings, const std::string& source = {});
 /// Prints "surf2d: error: MESSAGE" on stderr.
 void error(const std::string& message);
 
+/// The running command with its positional arguments ("surf2d render in.obj")
+/// and its out-of-memory hint (command.h), for messages; set by run_cli().
+const std::string& command_line();
+const std::string& command_memory_hint();
+
 }  // namespace surf2d::app

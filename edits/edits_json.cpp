@@ -4,6 +4,7 @@
 #include <initializer_list>
 #include <sstream>
 
+#include "halfedge/detail/json_read.h"
 #include "halfedge/errors.h"
 
 namespace surf2d {
@@ -13,9 +14,10 @@ using nlohmann::json;
 
 struct Reader {
   const std::string& file;
+  std::string_view text;  // the whole file, for line numbers; may be empty
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw ParseError(file, 0, where + ": " + what);
+    throw ParseError(file, text.empty() ? 0 : detail::line_of_json_path(text, where), where + ": " + what);
   }
   void keys(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) const {
     if (!obj.is_object()) fail(where, "expected an object, found " + std::string(obj.type_name()));
@@ -130,8 +132,8 @@ std::string format_edits_json(const Edits& edits) {
   return out.str();
 }
 
-Edits edits_from_json(const json& j, const std::string& file) {
-  Reader r{file};
+Edits edits_from_json(const json& j, const std::string& file, std::string_view text) {
+  Reader r{file, text};
   const std::string root = "edits";
   r.keys(j, root, {"scheme", "color_space", "vertices"});
   Edits edits;

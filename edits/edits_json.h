@@ -9,6 +9,7 @@
 // a delta in "color_space". Numbers are written shortest-round-trip, so edits
 // survive save and load bit for bit. Records are sorted by (level, vertex).
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -30,8 +31,10 @@ nlohmann::json edits_to_json(const Edits& edits);
 /// element ("edits.vertices[3].level: ...") for unknown keys, wrong types,
 /// negative or non-integer levels/indices, non-finite numbers, colours outside
 /// [0,1], |move| > kMaxEditMove, |colour offset| > kMaxEditColorOffset, an
-/// edit with both "color_offset" and "pin", and duplicate targets.
-Edits edits_from_json(const nlohmann::json& j, const std::string& file = "edits");
+/// edit with both "color_offset" and "pin", and duplicate targets. `text`,
+/// when given, is the whole file the object was parsed from (its top-level
+/// key "edits"): messages then give the line.
+Edits edits_from_json(const nlohmann::json& j, const std::string& file = "edits", std::string_view text = {});
 
 /// The text written into files: like edits_to_json(...).dump() but one record
 /// per line, indented for a top-level key.

@@ -1,7 +1,6 @@
 #include "edits/mesh_file.h"
 
 #include <fstream>
-#include <set>
 #include <iterator>
 #include <sstream>
 
@@ -9,6 +8,8 @@
 
 #include "edits/edits_json.h"
 #include "halfedge/atomic_file.h"
+#include "halfedge/detail/json_read.h"
+#include "halfedge/detail/text_scan.h"
 #include "halfedge/io.h"
 #include "halfedge/validate.h"
 
@@ -23,104 +24,39 @@ std::string read_bytes(const std::filesystem::path& path) {
   return bytes;
 }
 
-// A SAX pass that rejects a key repeated within one JSON object (nlohmann's
-// DOM would keep only the last value: a silently different mesh or edit).
-class DuplicateKeyCheck : public nlohmann::json_sax<nlohmann::json> {
- public:
-  explicit DuplicateKeyCheck(const std::string& file) : file_(file) {}
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(number_integer_t) override { return value(); }
-  bool number_unsigned(number_unsigned_t) override { return value(); }
-  bool number_float(number_float_t, const string_t&) override { return value(); }
-  bool string(string_t&) override { return value(); }
-  bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override {
-    stack_.push_back({true, {}, {}, 0});
-    return true;
-  }
-  bool key(string_t& k) override {
-    Frame& top = stack_.back();
-    if (!top.keys.insert(k).second) {
-      std::string where;
-      for (size_t i = 0; i + 1 < stack_.size(); ++i) where += selector(stack_[i], where.empty());
-      if (!where.empty()) where += '.';
-      where += k;
-      throw ParseError(file_, 0, where + ": duplicate key \"" + k +
-                                     "\" (JSON readers would silently keep only one of the values); remove one");
-    }
-    top.key = k;
-    return true;
-  }
-  bool end_object() override { return end(); }
-  bool start_array(std::size_t) override {
-    stack_.push_back({false, {}, {}, 0});
-    return true;
-  }
-  bool end_array() override { return end(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
-    return false;  // the DOM parse reports syntax errors with their position
-  }
-
- private:
-  struct Frame {
-    bool object;
-    std::set<std::string> keys;
-    std::string key;  // object: the current key
-    size_t index;     // array: the current element
-  };
-  static std::string selector(const Frame& f, bool first) {
-    std::string s;
-    if (!f.object) {
-      s.push_back('[');
-      s.append(std::to_string(f.index));
-      s.push_back(']');
-    } else {
-      if (!first) s.push_back('.');
-      s.append(f.key);
-    }
-    return s;
-  }
-  bool value() {
-    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
-    return true;
-  }
-  bool end() {
-    stack_.pop_back();
-    return value();
-  }
-  std::string file_;
-  std::vector<Frame> stack_;
-};
-
 }  // namespace
 
-void check_duplicate_keys(const std::string& json_text, const std::string& file) {
-  DuplicateKeyCheck duplicates(file);
-  nlohmann::json::sax_parse(json_text, &duplicates, nlohmann::json::input_format_t::json, /*strict=*/true);
+MeshWithEdits parse_mesh_with_edits(std::string_view text, FileFormat format, const std::string& name,
+                                    Warnings* warnings) {
+  if (format != FileFormat::Json) {
+    MeshWithEdits out{parse_mesh_string(text, format, name, warnings), Edits{}};
+    validate(out.mesh, name, warnings);
+    return out;
+  }
+  if (detail::is_blank(text)) throw ParseError(name, 0, "the file is empty");
+  // One parse (depth, duplicate-key and number limits: halfedge/detail/json_read.h).
+  MeshWithEdits out;
+  {
+    nlohmann::json root = detail::parse_json_text(text, name);
+    if (root.is_object() && root.contains("edits")) {
+      out.edits = edits_from_json(root["edits"], name, text);
+      root.erase("edits");  // halfedge's reader rejects keys it does not know
+    }
+    out.mesh = parse_mesh_json(root, text, name, warnings);
+  }  // the DOM is freed before validation
+  const int before = out.mesh.num_vertices();
+  validate(out.mesh, name, warnings);
+  if (out.mesh.num_vertices() != before && !out.edits.empty())
+    throw InputError(name + ": validation removed " + std::to_string(before - out.mesh.num_vertices()) +
+                     " unused vertices, which renumbers the vertices the file's " + std::to_string(out.edits.size()) +
+                     " edits refer to; remove the unused vertices and their edits by hand");
+  return out;
 }
 
 MeshWithEdits read_mesh_with_edits(const std::filesystem::path& path, Warnings* warnings) {
   const FileFormat format = format_from_path(path);
   if (format != FileFormat::Json) return {read_mesh(path, warnings), Edits{}};
-  const std::string bytes = read_bytes(path);
-  check_duplicate_keys(bytes, path.string());
-  nlohmann::json root = nlohmann::json::parse(bytes, nullptr, /*allow_exceptions=*/false);
-  if (root.is_discarded() || !root.is_object() || !root.contains("edits"))
-    return {read_mesh(path, warnings), Edits{}};  // halfedge reports any syntax error itself
-
-  MeshWithEdits out;
-  out.edits = edits_from_json(root["edits"], path.string());
-  // halfedge's reader rejects unknown keys: hand it the file without "edits".
-  root.erase("edits");
-  out.mesh = parse_mesh_string(root.dump(), FileFormat::Json, path.string(), warnings);
-  const int before = out.mesh.num_vertices();
-  validate(out.mesh, path.string(), warnings);
-  if (out.mesh.num_vertices() != before && !out.edits.empty())
-    throw InputError(path.string() + ": validation removed " + std::to_string(before - out.mesh.num_vertices()) +
-                     " unused vertices, which renumbers the vertices the file's " + std::to_string(out.edits.size()) +
-                     " edits refer to; remove the unused vertices and their edits by hand");
-  return out;
+  return parse_mesh_with_edits(read_bytes(path), format, path.string(), warnings);
 }
 
 std::string format_mesh_with_edits(const Mesh& mesh, const Edits& edits) {

@@ -3,9 +3,11 @@
 // edits as its top-level "edits" key (edits_json.h); OBJ/PLY/OFF cannot carry
 // edits: reading them gives no edits, and writing edits to them is refused.
 #include <filesystem>
+#include <string_view>
 
 #include "edits/edits.h"
 #include "halfedge/errors.h"
+#include "halfedge/io.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d {
@@ -15,17 +17,16 @@ struct MeshWithEdits {
   Edits edits;
 };
 
-/// Throws ParseError naming `file` and the JSON path ("edits.vertices[0].level:
-/// duplicate key ...") when an object of `json_text` repeats a key (JSON
-/// readers keep one value silently). Syntax errors are left to the real
-/// parser. O(text). read_mesh_with_edits() applies it to every JSON file.
-void check_duplicate_keys(const std::string& json_text, const std::string& file);
-
 /// read_mesh() (validated) plus the file's "edits". Errors in the edits throw
-/// ParseError naming the file and the element. If validation renumbered the
+/// ParseError naming the file, the line and the element; the JSON limits
+/// (depth, repeated keys, numbers) are halfedge/detail/json_read.h's. If validation renumbered the
 /// vertices (unused vertices dropped) while the file has edits, throws
 /// InputError (the edits' targets would be wrong). Warnings go to *warnings.
 MeshWithEdits read_mesh_with_edits(const std::filesystem::path& path, Warnings* warnings = nullptr);
+
+/// read_mesh_with_edits() from the file's contents; `name` is used in messages.
+MeshWithEdits parse_mesh_with_edits(std::string_view text, FileFormat format, const std::string& name,
+                                    Warnings* warnings = nullptr);
 
 /// Writes the mesh and its edits atomically (temp file + rename). Non-empty
 /// edits need a *.json target: otherwise throws ArgumentError naming the path.

@@ -9,6 +9,7 @@ surf2d_library(halfedge
     analysis.cpp
     detail/polymesh.cpp
     detail/text_scan.cpp
+    detail/json_read.cpp
     io.cpp
     io_json.cpp
     io_obj.cpp

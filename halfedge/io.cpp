@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "halfedge/atomic_file.h"
 #include "halfedge/detail/io_formats.h"
 #include "halfedge/detail/text_scan.h"
@@ -33,6 +35,12 @@ Mesh parse_mesh_string(std::string_view contents, FileFormat format, const std::
     case FileFormat::Ply: mesh = detail::parse_ply(contents, name, warnings); break;
     case FileFormat::Off: mesh = detail::parse_off(contents, name, warnings); break;
   }
+  if (mesh.num_faces() == 0) throw ParseError(name, 0, "the file has no faces; a gradient mesh needs at least one face");
+  return mesh;
+}
+
+Mesh parse_mesh_json(const nlohmann::json& root, std::string_view text, const std::string& name, Warnings* warnings) {
+  Mesh mesh = detail::mesh_from_json(root, text, name, warnings);
   if (mesh.num_faces() == 0) throw ParseError(name, 0, "the file has no faces; a gradient mesh needs at least one face");
   return mesh;
 }

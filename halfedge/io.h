@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "halfedge/errors.h"
 #include "halfedge/mesh.h"
 
@@ -33,6 +35,12 @@ Mesh parse_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr)
 /// Same, from the file's contents; `name` is used in messages.
 Mesh parse_mesh_string(std::string_view contents, FileFormat format, const std::string& name,
                        Warnings* warnings = nullptr);
+/// Same, from the parsed JSON document `root` of a native file whose text is
+/// `text` (used to give line numbers): for readers whose files carry more than
+/// the mesh (edits/mesh_file.h removes its "edits" key first). Parse the text
+/// with detail::parse_json_text() (halfedge/detail/json_read.h).
+Mesh parse_mesh_json(const nlohmann::json& root, std::string_view text, const std::string& name,
+                     Warnings* warnings = nullptr);
 /// parse_mesh() then validate(); warnings (e.g. dropped unused vertices) are
 /// appended to *warnings when given.
 Mesh read_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "halfedge/detail/io_formats.h"
+#include "halfedge/detail/json_read.h"
 #include "halfedge/detail/text_scan.h"
 
 namespace surf2d::detail {
@@ -30,92 +31,12 @@ struct Path {
   }
 };
 
-// Line of the value at JSON path `target` (as Path::str() spells it) in an
-// already well-formed text; 0 when not found. Runs only when reporting an error.
-class Locator {
- public:
-  Locator(std::string_view text, const std::string& target) : t_(text), target_(target) {}
-  long line() {
-    if (target_.empty()) return 0;
-    value("", 0);
-    return found_ == std::string_view::npos ? 0 : count_lines(found_);
-  }
-
- private:
-  void ws() {
-    while (p_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[p_]))) ++p_;
-  }
-  std::string string() {  // at '"'
-    std::string out;
-    ++p_;
-    while (p_ < t_.size() && t_[p_] != '"') {
-      if (t_[p_] == '\\') ++p_;
-      if (p_ < t_.size()) out += t_[p_++];
-    }
-    ++p_;
-    return out;
-  }
-  void value(const std::string& path, int depth) {
-    ws();
-    if (p_ >= t_.size() || found_ != std::string_view::npos || depth > 64) return;
-    if (path == target_) {
-      found_ = p_;
-      return;
-    }
-    const char c = t_[p_];
-    if (c == '{') {
-      ++p_;
-      for (;;) {
-        ws();
-        if (p_ >= t_.size() || t_[p_] == '}') break;
-        if (t_[p_] != '"') return;
-        const std::string key = string();
-        ws();
-        if (p_ < t_.size() && t_[p_] == ':') ++p_;
-        value(path.empty() ? key : path + "." + key, depth + 1);
-        if (found_ != std::string_view::npos) return;
-        ws();
-        if (p_ < t_.size() && t_[p_] == ',') ++p_;
-      }
-      ++p_;
-    } else if (c == '[') {
-      ++p_;
-      for (long i = 0;; ++i) {
-        ws();
-        if (p_ >= t_.size() || t_[p_] == ']') break;
-        value(path + "[" + std::to_string(i) + "]", depth + 1);
-        if (found_ != std::string_view::npos) return;
-        ws();
-        if (p_ < t_.size() && t_[p_] == ',') ++p_;
-      }
-      ++p_;
-    } else if (c == '"') {
-      string();
-    } else {
-      while (p_ < t_.size() && t_[p_] != ',' && t_[p_] != ']' && t_[p_] != '}' &&
-             !std::isspace(static_cast<unsigned char>(t_[p_])))
-        ++p_;
-    }
-  }
-  long count_lines(size_t pos) const {
-    long line = 1;
-    for (size_t i = 0; i < pos && i < t_.size(); ++i)
-      if (t_[i] == '\n') ++line;
-    return line;
-  }
-
-  std::string_view t_;
-  const std::string& target_;
-  size_t p_ = 0;
-  size_t found_ = std::string_view::npos;
-};
-
 struct Reader {
   const std::string& file;
   std::string_view text;
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw ParseError(file, Locator(text, where).line(), (where.empty() ? "" : where + ": ") + what);
+    throw ParseError(file, where.empty() ? 0 : line_of_json_path(text, where), (where.empty() ? "" : where + ": ") + what);
   }
   [[noreturn]] void fail(const Path& where, const std::string& what) const { fail(where.str(), what); }
 
@@ -158,33 +79,14 @@ struct Reader {
   }
 };
 
-long line_of_byte(std::string_view text, size_t byte) {
-  byte = std::min(byte, text.size());
-  long line = 1;
-  for (size_t i = 0; i < byte; ++i)
-    if (text[i] == '\n') ++line;
-  return line;
-}
-
 }  // namespace
 
-Mesh parse_json(std::string_view text, const std::string& file, Warnings*) {
-  json root;
-  try {
-    root = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // nlohmann: "[json.exception.parse_error.101] parse error at line L, column C: ..."
-    std::string msg = e.what();
-    const size_t colon = msg.find("] ");
-    if (colon != std::string::npos) msg = msg.substr(colon + 2);
-    const size_t byte = e.byte > 0 ? e.byte - 1 : 0;
-    throw ParseError(file, line_of_byte(text, byte), "invalid JSON: " + msg);
-  } catch (const json::exception& e) {  // e.g. number overflow: no position given
-    std::string msg = e.what();
-    const size_t colon = msg.find("] ");
-    if (colon != std::string::npos) msg = msg.substr(colon + 2);
-    throw ParseError(file, 0, "invalid JSON: " + msg);
-  }
+Mesh parse_json(std::string_view text, const std::string& file, Warnings* warnings) {
+  return mesh_from_json(parse_json_text(text, file), text, file, warnings);
+}
+
+Mesh mesh_from_json(const json& root, std::string_view text, const std::string& file, Warnings*) {
+  // (const operator[] needs an existing key: every access follows a contains() test)
   const Reader r{file, text};
   if (!root.is_object()) r.fail("", "expected a JSON object with \"format\": \"" + std::string(kFormatName) + "\"");
   r.keys(root, Path{}, {"format", "version", "color_space", "vertices", "faces", "weights", "sharpness", "comment"});

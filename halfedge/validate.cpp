@@ -60,6 +60,10 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       throw InputError(src + ": vertex " + std::to_string(v) + " has a non-finite coordinate (" + fmt(p.x) +
                        ", " + fmt(p.y) + "); give it finite x and y");
+    if (std::fabs(p.x) > kMaxCoordinate || std::fabs(p.y) > kMaxCoordinate)
+      throw InputError(src + ": vertex " + std::to_string(v) + " lies at (" + fmt(p.x) + ", " + fmt(p.y) +
+                       "), beyond surf2d's coordinate range of +-1e15" +
+                       " (arithmetic on it would overflow); scale or translate the mesh");
   }
   for (int v = 0; v < nv; ++v) {
     const Color3& c = mesh.colors[v];

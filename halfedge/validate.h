@@ -7,9 +7,16 @@
 
 namespace surf2d {
 
+/// Largest |x| or |y| of a vertex (the drawings' limit too): within it every
+/// product of two coordinates (areas, cross products) and every refinement,
+/// limit projection and edit stays finite, with room for the edits' moves
+/// (at most 1e15 each). Larger coordinates are bad input: scale the mesh.
+inline constexpr double kMaxCoordinate = 1e15;
+
 /// Checks, in this order, and throws TopologyError (or InputError for values)
 /// naming `source` (a file name or "mesh"), the element index and the problem:
-/// at least one face; finite coordinates; colours finite and in [0,1];
+/// at least one face; finite coordinates within kMaxCoordinate; colours
+/// finite and in [0,1];
 /// face indices in range; >= 3 vertices per face, none repeated; non-zero face
 /// area; each edge in at most two faces, with opposite orientations
 /// (consistent orientation); each vertex's faces forming a single fan (no

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "halfedge/atomic_file.h"
+#include "halfedge/detail/json_read.h"
 #include "offset/geometry.h"
 
 namespace surf2d::offset {
@@ -40,9 +41,10 @@ std::string fmt(Vec2 p) {
 
 struct Reader {
   std::string source;
+  std::string_view text;  // for line numbers
 
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw ParseError(source, 0, path + ": " + message);
+    throw ParseError(source, surf2d::detail::line_of_json_path(text, path), path + ": " + message);
   }
   double number(const json& j, const std::string& path) const {
     if (j.is_string() && (j.get<std::string>() == "inf" || j.get<std::string>() == "infinity"))
@@ -252,80 +254,12 @@ std::vector<std::pair<Vec2, Vec2>> mask_to_segments(const Reader& r, const json&
   return segs;
 }
 
-long line_of(const std::string& text, size_t byte) {
-  return 1 + static_cast<long>(std::count(text.begin(), text.begin() + std::min(byte, text.size()), '\n'));
-}
-
-}  // namespace
-
-namespace {
-
-/// Rejects a key repeated in one JSON object (nlohmann keeps only the last
-/// value), naming its JSON path. Runs as the parser's callback.
-class DuplicateKeys {
- public:
-  explicit DuplicateKeys(const std::string& source) : source_(source) {}
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: {
-        std::string p = child();
-        stack_.push_back({true, {}, std::move(p), -1, {}});
-        break;
-      }
-      case json::parse_event_t::array_start: {
-        std::string p = child();
-        stack_.push_back({false, {}, std::move(p), -1, {}});
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!stack_.empty()) stack_.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        if (stack_.empty() || !parsed.is_string()) break;
-        Frame& f = stack_.back();
-        std::string k = parsed.get<std::string>();
-        if (!f.keys.insert(k).second)
-          throw ParseError(source_, 0, f.path + "." + k + ": duplicate key (JSON would keep only the last value); keep one");
-        f.key = std::move(k);
-        break;
-      }
-      case json::parse_event_t::value:
-        child();
-        break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool object;
-    std::set<std::string> keys;
-    std::string path;
-    int index;
-    std::string key;
-  };
-  std::string child() {
-    if (stack_.empty()) return "$";
-    Frame& f = stack_.back();
-    if (f.object) return f.path + "." + f.key;
-    return f.path + "[" + std::to_string(++f.index) + "]";
-  }
-  std::string source_;
-  std::vector<Frame> stack_;
-};
-
 }  // namespace
 
 Drawing parse_drawing(const std::string& text, const std::string& source) {
-  Reader r{source};
-  json j;
-  try {
-    j = json::parse(text, DuplicateKeys(source));
-  } catch (const json::parse_error& e) {
-    throw ParseError(source, line_of(text, e.byte > 0 ? e.byte - 1 : 0),
-                     "not valid JSON: " + std::string(e.what()));
-  }
+  Reader r{source, text};
+  // depth, repeated keys, numbers and syntax: halfedge/detail/json_read.h
+  json j = surf2d::detail::parse_json_text(text, source);
   Drawing d;
   d.source = source;
   const json* curves = nullptr;

@@ -47,7 +47,15 @@ void check_estimate(const RefineEstimate& est, const char* what) {
 
 }  // namespace
 
-RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels) {
+double ternary_face_point_entries(const Mesh& mesh, Scheme scheme, bool interpolate_positions) {
+  if (scheme != Scheme::Ternary) return 0;
+  double sum = 0;
+  for (int f = 0; f < mesh.num_faces(); ++f) sum += static_cast<double>(mesh.face_size(f)) * mesh.face_size(f);
+  return interpolate_positions ? 2 * sum : sum;
+}
+
+RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels,
+                                   double face_point_entries) {
   RefineEstimate est;
   const int n = std::max(levels, first_cc(scheme));
   auto push = [&](long long v, long long e, long long f, long long c) {
@@ -73,6 +81,7 @@ RefineEstimate estimate_refinement(long long V, long long E, long long F, long l
   const double vn = static_cast<double>(est.vertices[n]);
   const double vp = n > 0 ? static_cast<double>(est.vertices[n - 1]) : 0;
   bytes += 8 * 5 * (2 * vn + vp) + 8 * 5 * vn;  // primvar buffers and the returned mesh
+  bytes += 12 * face_point_entries;              // ternary face points: an index and a weight each
   est.bytes = bytes;
   return est;
 }
@@ -148,7 +157,8 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
   }
   const int built_levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
   const RefineEstimate est = estimate_refinement(L0.num_vertices, L0.num_edges(), L0.num_faces(), L0.num_corners(),
-                                                 o.scheme, built_levels);
+                                                 o.scheme, built_levels,
+                                                 ternary_face_point_entries(m, o.scheme, o.interpolate_positions));
   check_estimate(est, "refine");
   control_face_offsets_ = m.face_offsets;
   control_face_verts_ = m.face_vertices;

@@ -46,8 +46,16 @@ struct RefineEstimate {
   double bytes = 0;                                         ///< peak memory of refine(), roughly
 };
 /// Estimates level sizes (and memory) for `levels` steps of `scheme` from
-/// level-0 counts, without allocating.
-RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels);
+/// level-0 counts, without allocating. `face_point_entries`: entries of the
+/// ternary step's face-point rows beyond the counts' share, Σ n² over the
+/// control faces (n = face size; each of an n-gon's n face points reads all n
+/// vertices through the centroid), twice that with limit projection; this
+/// term makes the cost of a huge n-gon quadratic, and the guard sees it.
+RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels,
+                                   double face_point_entries = 0);
+/// Σ n² over the faces of `mesh` when `scheme` is ternary (0 otherwise),
+/// doubled with `interpolate_positions`: estimate_refinement()'s last argument.
+double ternary_face_point_entries(const Mesh& mesh, Scheme scheme, bool interpolate_positions);
 /// Memory budget of the size guard (8 GiB).
 inline constexpr double kRefineMemoryBudget = 8.0 * 1024 * 1024 * 1024;
 

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <map>
 
+#include "halfedge/detail/json_read.h"
 #include "halfedge/errors.h"
 
 namespace surf2d::viewer {
@@ -52,30 +53,29 @@ const std::vector<std::string>& script_action_names() {
 }
 
 std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ParseError(name, 0, std::string("not valid JSON: ") + e.what());
-  }
+  // depth, repeated keys, numbers and syntax: halfedge/detail/json_read.h
+  const nlohmann::json root = detail::parse_json_text(text, name);
   if (!root.is_array()) throw ParseError(name, 0, "a script is a JSON array of actions");
   std::vector<ScriptAction> out;
   for (size_t i = 0; i < root.size(); ++i) {
     const std::string where = "action " + std::to_string(i);
+    auto fail = [&](const std::string& what) {
+      throw ParseError(name, detail::line_of_json_path(text, "[" + std::to_string(i) + "]"), what);
+    };
     const auto& a = root[i];
     if (!a.is_object() || !a.contains("action") || !a["action"].is_string())
-      throw ParseError(name, 0, where + ": expected an object with an \"action\" string");
+      fail(where + ": expected an object with an \"action\" string");
     const std::string act = a["action"].get<std::string>();
     auto it = action_fields().find(act);
     if (it == action_fields().end()) {
       std::string list;
       for (const auto& n : script_action_names()) list += (list.empty() ? "" : ", ") + n;
-      throw ParseError(name, 0, where + ": unknown action \"" + act + "\" (known: " + list + ")");
+      fail(where + ": unknown action \"" + act + "\" (known: " + list + ")");
     }
     for (auto f = a.begin(); f != a.end(); ++f) {
       if (f.key() == "action") continue;
       if (std::find(it->second.begin(), it->second.end(), f.key()) == it->second.end())
-        throw ParseError(name, 0, where + " (" + act + "): unknown field \"" + f.key() + "\"");
+        fail(where + " (" + act + "): unknown field \"" + f.key() + "\"");
     }
     out.push_back({act, a, static_cast<int>(i)});
   }

@@ -6,12 +6,15 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "halfedge/errors.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d::detail {
 
 Mesh parse_json(std::string_view text, const std::string& file, Warnings* warnings);
+Mesh mesh_from_json(const nlohmann::json& root, std::string_view text, const std::string& file, Warnings* warnings);
 Mesh parse_obj(std::string_view text, const std::string& file, Warnings* warnings);
 Mesh parse_ply(std::string_view text, const std::string& file, Warnings* warnings);
 Mesh parse_off(std::string_view text, const std::string& file, Warnings* warnings);

@@ -1,0 +1,131 @@
+// The `surf2d` command (apps/cli.h). The subcommands register themselves (see
+// command.h); this file builds the CLI11 app from the registry, runs the chosen
+// subcommand and maps every failure to an exit code:
+//   0 success, 1 bad input (InputError, IoError, any other exception),
+//   2 bad usage (CLI11 parse errors, ArgumentError).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <new>
+
+#include "apps/cli.h"
+#include "apps/command.h"
+#include "apps/diagnostics.h"
+#include "halfedge/errors.h"
+
+namespace surf2d::app {
+
+std::vector<Command>& registry() {
+  static std::vector<Command> commands;
+  return commands;
+}
+
+void warn(const std::string& message) { std::cerr << "surf2d: warning: " << message << '\n'; }
+
+void warn_all(const Warnings& warnings, const std::string& source) {
+  for (const auto& w : warnings) warn(source.empty() ? w : source + ": " + w);
+}
+
+void error(const std::string& message) { std::cerr << "surf2d: error: " << message << '\n'; }
+
+namespace {
+
+/// The command line of the running subcommand ("surf2d render in.obj") and its
+/// out-of-memory hint (diagnostics.h).
+struct Context {
+  std::string command = "surf2d";
+  std::string hint;
+};
+Context& context() {
+  static Context c;
+  return c;
+}
+
+int run(int argc, char** argv) {
+  Context& ctx = context();
+  ctx = Context{};
+  CLI::App app{"surf2d: gradient meshes of arbitrary manifold topology (after H. Lieng, Surface modelling for 2D imagery)", "surf2d"};
+  app.set_version_flag("--version", "surf2d 0.1.0");
+  app.require_subcommand(1, 1);
+  app.fallthrough(false);
+
+  std::map<const CLI::App*, std::function<int()>> actions;
+  for (const Command& c : registry()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.description);
+    actions[sub] = c.setup(*sub);
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    error(e.what());
+    std::string hint = "surf2d --help";
+    for (const CLI::App* sub : app.get_subcommands()) hint = "surf2d " + sub->get_name() + " --help";
+    std::cerr << "Run '" << hint << "' for usage.\n";
+    return 2;
+  }
+
+  for (const CLI::App* sub : app.get_subcommands()) {
+    auto it = actions.find(sub);
+    if (it == actions.end() || !it->second) continue;
+    ctx.command = "surf2d " + sub->get_name();
+    for (const CLI::Option* opt : sub->get_options())
+      if (opt->get_positional())
+        for (const std::string& value : opt->results()) ctx.command += " " + value;
+    for (const Command& c : registry())
+      if (c.name == sub->get_name()) ctx.hint = c.memory_hint;
+    return it->second();
+  }
+  error("no subcommand given; run 'surf2d --help'");
+  return 2;
+}
+
+}  // namespace
+
+const std::string& command_line() { return context().command; }
+const std::string& command_memory_hint() { return context().hint; }
+
+int run_cli(int argc, char** argv) {
+  const Context& context = app::context();
+  try {
+    return run(argc, argv);
+  } catch (const ArgumentError& e) {
+    error(e.what());
+    return 2;
+  } catch (const InputError& e) {
+    error(e.what());
+    return 1;
+  } catch (const IoError& e) {
+    error(e.what());
+    return 1;
+  } catch (const CLI::Error& e) {
+    // A CLI11 validation error raised by a command's action (e.g. a bad option value).
+    error(e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // The memory guards refuse oversized work up front; this is the last resort.
+    error("'" + context.command + "' ran out of memory (more than this machine could give it)" +
+          (context.hint.empty() ? "" : "; " + context.hint));
+    return 1;
+  } catch (const std::exception& e) {
+    // A bug: every expected failure is a surf2d error. Say so, with the input.
+    error("'" + context.command + "' failed on an internal error (" + e.what() +
+          "); please report this with the input file");
+    return 1;
+  } catch (...) {
+    error("'" + context.command + "' failed on an internal error of unknown type; please report this with the "
+          "input file");
+    return 1;
+  }
+}
+
+}  // namespace surf2d::app

@@ -1,0 +1,169 @@
+#include "apps/memory_guard.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <set>
+#include <utility>
+
+#include "apps/diagnostics.h"
+#include "halfedge/errors.h"
+#include "subdivide/refiner.h"
+
+namespace surf2d::app {
+namespace {
+
+constexpr double kMiB = 1024.0 * 1024.0;
+
+/// Corner count, edge count (exact) and the largest face of `mesh`.
+struct Counts {
+  double v = 0, f = 0, c = 0, e = 0;
+};
+Counts counts(const Mesh& m) {
+  Counts k;
+  k.v = m.num_vertices();
+  k.f = m.num_faces();
+  k.c = static_cast<double>(m.face_vertices.size());
+  // Interior edges are shared by two corners: E = (C + boundary edges) / 2,
+  // between C/2 and C; C/2 plus a boundary share is exact enough here, but
+  // the refinement estimate wants E itself: count the undirected edges.
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(m.face_vertices.size());
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const auto fv = m.face(f);
+    for (size_t i = 0; i < fv.size(); ++i) {
+      const int a = fv[i], b = fv[(i + 1) % fv.size()];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  k.e = static_cast<double>(std::unique(edges.begin(), edges.end()) - edges.begin());
+  return k;
+}
+
+}  // namespace
+
+double memory_limit() {
+  if (const char* env = std::getenv("SURF2D_MEMORY_LIMIT"); env && *env) {
+    const std::string text = env;
+    char* end = nullptr;
+    double v = std::strtod(text.c_str(), &end);
+    std::string suffix(end ? end : "");
+    while (!suffix.empty() && std::isspace(static_cast<unsigned char>(suffix.back()))) suffix.pop_back();
+    const std::string units = "KMGT";
+    if (suffix.size() == 1 || (suffix.size() == 2 && (suffix[1] == 'B' || suffix[1] == 'b')) ||
+        (suffix.size() == 3 && suffix.substr(1) == "iB")) {
+      const size_t u = units.find(static_cast<char>(std::toupper(static_cast<unsigned char>(suffix[0]))));
+      if (u == std::string::npos) v = -1;
+      else v *= std::pow(1024.0, static_cast<double>(u + 1));
+    } else if (!suffix.empty()) {
+      v = -1;
+    }
+    if (!(v > 0) || !std::isfinite(v))
+      throw ArgumentError("SURF2D_MEMORY_LIMIT='" + text +
+                          "': expected a size in bytes, optionally with K, M, G or T (powers of 1024), e.g. 4G");
+    return v;
+  }
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0) return 0.8 * static_cast<double>(pages) * static_cast<double>(page);
+  return 8.0 * 1024 * kMiB;
+}
+
+MemoryEstimate& MemoryEstimate::add(const std::string& what, double bytes) {
+  if (bytes > 0) {
+    bytes_ += bytes;
+    parts_.emplace_back(what, bytes);
+  }
+  return *this;
+}
+
+std::string MemoryEstimate::breakdown() const {
+  auto parts = parts_;
+  std::stable_sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string s;
+  for (const auto& [what, bytes] : parts) s += (s.empty() ? "" : ", ") + what + " " + format_bytes(bytes);
+  return s;
+}
+
+std::string format_bytes(double bytes) {
+  char buf[64];
+  if (bytes >= 1024 * kMiB) std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / (1024 * kMiB));
+  else std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / kMiB);
+  return buf;
+}
+
+void guard_memory(const MemoryEstimate& estimate, const std::string& stage) {
+  const double limit = memory_limit();
+  const std::string& hint = command_memory_hint();
+  if (std::getenv("SURF2D_MEMORY_REPORT"))
+    std::cerr << "surf2d: memory: " << stage << ": estimated peak " << format_bytes(estimate.bytes()) << " ("
+              << estimate.breakdown() << "); limit " << format_bytes(limit) << "\n";
+  if (estimate.bytes() > limit)
+    throw InputError("'" + command_line() + "' would need about " + format_bytes(estimate.bytes()) + " of memory (" +
+                     estimate.breakdown() + "), more than the limit of " + format_bytes(limit) +
+                     (std::getenv("SURF2D_MEMORY_LIMIT") ? " (SURF2D_MEMORY_LIMIT)"
+                                                         : " (80 % of this machine's memory; SURF2D_MEMORY_LIMIT sets it)") +
+                     (hint.empty() ? "" : "; " + hint));
+}
+
+double baseline_bytes() { return 40 * kMiB; }
+
+double read_mesh_bytes(const std::filesystem::path&, double file_bytes) {
+  // OBJ, PLY, OFF: the readers' arrays (positions, colours, z, line numbers,
+  // raw face indices) and then the mesh and validation's arrays, per byte of
+  // text. Measured 1.5-3 on typical files (tests/apps/memory_test.cpp).
+  return 4.0 * file_bytes;
+}
+
+double mesh_bytes(const Mesh& m) {
+  const Counts k{static_cast<double>(m.num_vertices()), static_cast<double>(m.num_faces()),
+                 static_cast<double>(m.face_vertices.size()), 0};
+  return 28 * k.v + 4 * (k.f + k.c) + 80.0 * static_cast<double>(m.weights.size() + m.sharpness.size());
+}
+
+double refine_bytes(const Mesh& mesh, const RefineOptions& o) {
+  const Counts k = counts(mesh);
+  const int levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
+  const RefineEstimate est =
+      estimate_refinement(static_cast<long long>(k.v), static_cast<long long>(k.e), static_cast<long long>(k.f),
+                          static_cast<long long>(k.c), o.scheme, levels,
+                          ternary_face_point_entries(mesh, o.scheme, o.interpolate_positions));
+  // The limit pass (limit positions and colours, its temporaries, and what
+  // the fold test and the rasteriser build per refined vertex): measured
+  // ~88 bytes a final vertex beyond the refinement's own estimate.
+  const double limit = o.limit ? 90.0 * static_cast<double>(est.vertices.back()) : 0;
+  return est.bytes + limit;
+}
+
+double analysis_bytes(const Mesh& mesh) {
+  const Counts k = counts(mesh);
+  // OpenMesh: per vertex point, colour, handle and status; per halfedge
+  // next, prev, vertex, face; per edge status; per face handle and status.
+  return 48 * k.v + 2 * 24 * k.e + 12 * k.f;
+}
+
+double write_refined_bytes(const Mesh& mesh, const RefineOptions& o) {
+  const Counts k = counts(mesh);
+  const int levels = std::max(o.levels, 0);
+  const RefineEstimate est = estimate_refinement(static_cast<long long>(k.v), static_cast<long long>(k.e),
+                                                 static_cast<long long>(k.f), static_cast<long long>(k.c), o.scheme,
+                                                 levels);
+  const double v = static_cast<double>(est.vertices.back()), c = static_cast<double>(est.corners.back()),
+               f = static_cast<double>(est.faces.back());
+  // to_mesh(): the Mesh; the text: ~70 bytes a vertex line, ~8 bytes a corner.
+  return 28 * v + 4 * (c + f) + 70 * v + 8 * c;
+}
+
+double image_bytes(int width, int height, int bit_depth) {
+  const double px = static_cast<double>(width) * height;
+  // The float image (16 bytes a pixel), the coverage (4), the encoder's rows
+  // (4 or 8) and its output (at most about the rows).
+  return px * (16 + 4 + 2 * (bit_depth == 16 ? 8 : 4));
+}
+
+}  // namespace surf2d::app

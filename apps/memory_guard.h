@@ -1,0 +1,75 @@
+#pragma once
+// The memory guard of the `surf2d` commands. Before its expensive work every
+// command (check, render, refine, edit, convert, offset, montage) estimates
+// the peak memory of the whole process (its resident set: the libraries, the
+// file's text and parse, the mesh, the refinement, the image, ...) from the
+// input's size and counts and from the options, and refuses when the
+// estimate exceeds the limit: exit 1, with the estimate, what it is made of,
+// the limit and what to change. Nothing large is allocated before.
+//
+// The limit is SURF2D_MEMORY_LIMIT (bytes, or with a suffix K, M, G or T of
+// powers of 1024, e.g. "4G") when set, else 80 % of the machine's physical
+// memory. With SURF2D_MEMORY_REPORT=1 every estimate is printed to stderr
+// ("surf2d: memory: estimated peak 123.4 MiB (...)"); tests/apps/memory_test.cpp
+// compares them with the measured peaks (the estimate must be at least the
+// measured peak and at most about twice it).
+//
+// The models (bytes per element) were measured with the peak resident set of
+// the commands on meshes of 10^3 to 10^6 faces (tests/apps/memory_test.cpp).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "halfedge/mesh.h"
+#include "subdivide/refine.h"
+
+namespace surf2d::app {
+
+/// The limit in bytes (see above). Throws ArgumentError for a malformed
+/// SURF2D_MEMORY_LIMIT.
+double memory_limit();
+
+/// A peak estimate: the parts that are alive at the same time, largest last.
+class MemoryEstimate {
+ public:
+  /// Adds a part ("refinement to level 4: 1.2 M faces").
+  MemoryEstimate& add(const std::string& what, double bytes);
+  double bytes() const { return bytes_; }
+  std::string breakdown() const;
+
+ private:
+  double bytes_ = 0;
+  std::vector<std::pair<std::string, double>> parts_;
+};
+
+/// Prints the estimate when SURF2D_MEMORY_REPORT is set (`stage` says which
+/// part of the command it covers); throws InputError naming the command line
+/// (diagnostics.h), the estimate, the limit and the command's memory hint
+/// when it exceeds memory_limit().
+void guard_memory(const MemoryEstimate& estimate, const std::string& stage);
+
+/// Largest mesh or drawing file any command reads (2 GiB).
+inline constexpr double kMaxInputFileBytes = 2.0 * 1024 * 1024 * 1024;
+
+/// "12.3 MiB", "4.0 GiB".
+std::string format_bytes(double bytes);
+
+// The parts (bytes).
+/// The process before any work: code, libraries, thread pools.
+double baseline_bytes();
+/// Parsing and validating an OBJ, PLY or OFF file of `file_bytes` bytes (the
+/// readers' arrays, the mesh, validation), beyond the text itself; JSON files
+/// are estimated from their DOM (halfedge/detail/json_read.h).
+double read_mesh_bytes(const std::filesystem::path& path, double file_bytes);
+/// The mesh itself, once read.
+double mesh_bytes(const Mesh& mesh);
+/// refine() of `mesh` with `options` (topology, tables, primvars, the result).
+double refine_bytes(const Mesh& mesh, const RefineOptions& options);
+/// analyze() (an OpenMesh copy of the mesh).
+double analysis_bytes(const Mesh& mesh);
+/// The refined mesh converted and formatted for writing (to_mesh + text).
+double write_refined_bytes(const Mesh& mesh, const RefineOptions& options);
+/// Rasterising and encoding a width x height image (PNG, 8 or 16 bits).
+double image_bytes(int width, int height, int bit_depth);
+
+}  // namespace surf2d::app

@@ -1,0 +1,150 @@
+// Saving never loses the previous version: `surf2d` is killed with SIGKILL at
+// random moments while it writes a large output over an existing file. The
+// file is then either the old version, intact, or the complete new one; a
+// temporary file the killed run left is never taken for an output and is
+// removed by the next run that writes there.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/apps/run.h"
+
+extern char** environ;
+
+namespace surf2d::test {
+namespace {
+
+/// An n x n grid of unit quads with varied colours, as a native file.
+void write_grid(const fs::path& p, int n) {
+  std::ofstream out(p, std::ios::binary);
+  out << "{\"format\": \"surf2d-gradient-mesh\", \"version\": 1, \"vertices\": [";
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) {
+      char rgb[8];
+      std::snprintf(rgb, sizeof rgb, "#%02x%02x%02x", (x * 37) % 256, (y * 53) % 256, ((x + y) * 11) % 256);
+      out << (x || y ? ",\n" : "\n") << "{\"xy\": [" << x << ", " << y << "], \"rgb\": \"" << rgb << "\"}";
+    }
+  out << "],\n\"faces\": [";
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x;
+      out << (x || y ? ",\n" : "\n") << "[" << a << ", " << a + 1 << ", " << a + n + 2 << ", " << a + n + 1 << "]";
+    }
+  out << "]}\n";
+}
+
+/// Starts `surf2d args...` with its output discarded; returns the pid.
+pid_t spawn_surf2d(const std::vector<std::string>& args) {
+  std::vector<std::string> all = {SURF2D_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, SURF2D_EXE, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  EXPECT_EQ(rc, 0) << "posix_spawn failed";
+  return pid;
+}
+
+/// Files of `dir` whose names mark them as surf2d's temporaries.
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.find(".tmp") != std::string::npos || n.find("surf2d-tmp") != std::string::npos) out.push_back(n);
+  }
+  return out;
+}
+
+struct KillStats {
+  int old_kept = 0, new_complete = 0;
+};
+
+/// Kills `args` (which writes `out`) at random moments of a run `trials`
+/// times, each over a copy of `old_bytes`; every outcome must be the old file
+/// or `new_bytes`, never anything else.
+KillStats kill_while_writing(const std::vector<std::string>& args, const fs::path& out, const std::string& old_bytes,
+                             const std::string& new_bytes, double run_seconds, int trials) {
+  KillStats stats;
+  std::mt19937 rng(20240611);
+  // Half the moments anywhere in the run, half in its last 40 % (where the
+  // output is formatted and written).
+  std::uniform_real_distribution<double> anywhere(0.0, 1.05), late(0.6, 1.05);
+  for (int t = 0; t < trials; ++t) {
+    {
+      std::ofstream o(out, std::ios::binary | std::ios::trunc);
+      o << old_bytes;
+    }
+    const double at = (t % 2 ? late(rng) : anywhere(rng)) * run_seconds;
+    const pid_t pid = spawn_surf2d(args);
+    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    const std::string now = slurp(out);
+    if (now == old_bytes) ++stats.old_kept;
+    else if (now == new_bytes) ++stats.new_complete;
+    else ADD_FAILURE() << "trial " << t << " (kill after " << at << " s): " << out << " is neither the old file nor the "
+                       << "complete new one (" << now.size() << " bytes; old " << old_bytes.size() << ", new "
+                       << new_bytes.size() << ")";
+  }
+  return stats;
+}
+
+double seconds_of(const std::vector<std::string>& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = spawn_surf2d(args);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the uninterrupted run failed";
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void check_kills_keep_old_file(const std::string& command, const std::string& output_name) {
+  ScratchDir dir;
+  const fs::path input = dir / "grid.gmesh.json";
+  write_grid(input, 90);
+  const fs::path reference = dir / ("reference" + output_name), out = dir / ("out" + output_name);
+  std::vector<std::string> ref_args = {command, input.string(), "-o", reference.string(), "--levels", "2"};
+  if (command == "render") ref_args.insert(ref_args.end(), {"-W", "2500"});
+  const double seconds = seconds_of(ref_args);
+  const std::string new_bytes = slurp(reference);
+  ASSERT_GT(new_bytes.size(), 1000000u) << "the output must be large enough to take a while to write";
+  const std::string old_bytes = "the previous version, which must survive\n";
+  std::vector<std::string> args = ref_args;
+  args[3] = out.string();
+  const KillStats s = kill_while_writing(args, out, old_bytes, new_bytes, seconds, 16);
+  EXPECT_GT(s.old_kept, 0) << "no kill landed before the rename: the test measures nothing";
+  // Temporaries left by the killed runs are hidden and never end in the
+  // output's extension, so no glob of outputs (*.obj, *.png) takes them.
+  for (const std::string& t : temporaries(dir.path())) {
+    EXPECT_EQ(t[0], '.') << t;
+    EXPECT_NE(t.substr(t.size() - output_name.size()), output_name) << t;
+  }
+  // The next run that writes there completes and leaves no temporary behind.
+  EXPECT_GT(seconds_of(args), 0);
+  EXPECT_EQ(slurp(out), new_bytes);
+  EXPECT_TRUE(temporaries(dir.path()).empty()) << "left: " << temporaries(dir.path()).front();
+}
+
+TEST(DataLoss, SigkillWhileRefineWritesKeepsTheOldFile) { check_kills_keep_old_file("refine", ".obj"); }
+
+TEST(DataLoss, SigkillWhileRenderWritesKeepsTheOldFile) { check_kills_keep_old_file("render", ".png"); }
+
+}  // namespace
+}  // namespace surf2d::test

@@ -1,0 +1,186 @@
+// The memory guard (apps/memory_guard.h) against measured peaks: each command
+// runs with SURF2D_MEMORY_REPORT=1, which prints the estimated peak of every
+// stage, and the test measures the child's peak resident set (wait4). The
+// estimate must cover the measured peak (the guard would otherwise let a job
+// exhaust memory) without overstating it by more than a factor 2.5 (it would
+// otherwise refuse jobs that fit). Also: a limit below the estimate refuses
+// the job up front, naming the estimate, the limit and what to change.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "tests/apps/run.h"
+
+extern char** environ;
+
+namespace surf2d::test {
+namespace {
+
+struct Measured {
+  int code = -1;
+  double peak_mib = 0;      ///< measured peak resident set
+  double estimate_mib = 0;  ///< largest estimate the command printed
+  std::string err;
+};
+
+/// Runs surf2d with `env` added to the environment; stderr is captured.
+Measured measure(const std::vector<std::string>& args, const ScratchDir& dir,
+                 const std::vector<std::string>& env = {"SURF2D_MEMORY_REPORT=1"}) {
+  std::vector<std::string> all = {SURF2D_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<std::string> envs(env);
+  for (char** e = environ; *e; ++e)
+    if (std::string(*e).rfind("SURF2D_MEMORY", 0) != 0) envs.push_back(*e);
+  std::vector<char*> envp;
+  for (std::string& e : envs) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  const std::string err_path = (dir / "memory_stderr.txt").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, SURF2D_EXE, &actions, nullptr, argv.data(), envp.data()), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  struct rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  Measured m;
+  m.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
+  m.err = slurp(err_path);
+  const std::regex re(R"(estimated peak ([0-9.]+) (MiB|GiB))");
+  for (auto it = std::sregex_iterator(m.err.begin(), m.err.end(), re); it != std::sregex_iterator(); ++it) {
+    const double v = std::stod((*it)[1]) * ((*it)[2] == "GiB" ? 1024 : 1);
+    m.estimate_mib = std::max(m.estimate_mib, v);
+  }
+  return m;
+}
+
+/// An n x n grid of quads (native JSON, colours varying), written by the test.
+fs::path grid(const ScratchDir& dir, int n) {
+  const fs::path p = dir / ("grid" + std::to_string(n) + ".gmesh.json");
+  std::ofstream out(p, std::ios::binary);
+  out << "{\"format\": \"surf2d-gradient-mesh\", \"version\": 1, \"vertices\": [";
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x)
+      out << (x || y ? ",\n" : "\n") << "{\"xy\": [" << x << ", " << y << "], \"rgb\": [" << (x % 7) / 7.0 << ", "
+          << (y % 5) / 5.0 << ", 0.5]}";
+  out << "],\n\"faces\": [";
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x;
+      out << (x || y ? ",\n" : "\n") << "[" << a << ", " << a + 1 << ", " << a + n + 2 << ", " << a + n + 1 << "]";
+    }
+  out << "]}\n";
+  return p;
+}
+
+/// One n-gon (a circle) as OBJ.
+fs::path ngon(const ScratchDir& dir, int n) {
+  const fs::path p = dir / ("ngon" + std::to_string(n) + ".obj");
+  std::ofstream out(p, std::ios::binary);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    out << "v " << 100 * std::cos(a) << " " << 100 * std::sin(a) << " 0 " << (i % 10) / 10.0 << " 0.5 0.5\n";
+  }
+  out << "f";
+  for (int i = 1; i <= n; ++i) out << " " << i;
+  out << "\n";
+  return p;
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+void expect_estimate_covers(const Measured& m, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(m.code, 0) << m.err;
+  ASSERT_GT(m.estimate_mib, 0) << "no estimate printed: " << m.err;
+  // ASan's redzones, quarantine and shadow memory change every peak: the
+  // estimates model the real program, so only the normal build compares.
+  if (kAddressSanitizer) return;
+  std::cout << "[ info ] " << what << ": measured peak " << m.peak_mib << " MiB, estimated " << m.estimate_mib
+            << " MiB (" << m.estimate_mib / m.peak_mib << "x)\n";
+  EXPECT_GE(m.estimate_mib, m.peak_mib) << "the guard underestimates: " << m.err;
+  EXPECT_LE(m.estimate_mib, 2.5 * m.peak_mib) << "the guard overstates: " << m.err;
+}
+
+TEST(MemoryGuard, EstimatesCoverTheMeasuredPeaks) {
+  ScratchDir dir;
+  const std::string g40 = grid(dir, 40).string(), g120 = grid(dir, 120).string();
+  const std::string n2000 = ngon(dir, 2000).string();
+  const std::string out = (dir / "out.obj").string(), png = (dir / "out.png").string();
+  expect_estimate_covers(measure({"check", g120}, dir), "check, 14k quads");
+  expect_estimate_covers(measure({"check", g40, "--levels", "5"}, dir), "check, 1.6k quads, 5 levels");
+  expect_estimate_covers(measure({"check", n2000}, dir), "check, one 2000-gon");
+  expect_estimate_covers(measure({"refine", g120, "-o", out, "--levels", "2"}, dir), "refine, 14k quads, 2 levels");
+  expect_estimate_covers(measure({"refine", n2000, "-o", out, "--levels", "1", "--interpolate-positions"}, dir),
+                         "refine, one 2000-gon, limit projection");
+  expect_estimate_covers(measure({"render", g40, "-o", png, "-W", "2000"}, dir), "render, 2000 pixels wide");
+  expect_estimate_covers(measure({"render", g120, "-o", png, "-W", "300", "--levels", "3"}, dir),
+                         "render, 14k quads, 3 levels");
+  expect_estimate_covers(measure({"edit", g120, "-o", (dir / "e.gmesh.json").string(), "--level", "2", "--vertex",
+                                  "5", "--move", "0.1,0.1"},
+                                 dir),
+                         "edit at level 2 of 14k quads");
+  expect_estimate_covers(measure({"convert", g120, out}, dir), "convert 14k quads to OBJ");
+}
+
+TEST(MemoryGuard, RefusesUpFrontWithTheEstimateAndTheLimit) {
+  ScratchDir dir;
+  const std::string g60 = grid(dir, 60).string();
+  const fs::path out = dir / "out.obj";
+  const Measured m = measure({"refine", g60, "-o", out.string(), "--levels", "6"}, dir,
+                             {"SURF2D_MEMORY_LIMIT=200M"});
+  EXPECT_EQ(m.code, 1) << m.err;
+  EXPECT_NE(m.err.find("surf2d refine " + g60 + "' would need about"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("the refinement to level 6"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("more than the limit of 200.0 MiB (SURF2D_MEMORY_LIMIT)"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("use fewer --levels"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_LT(m.peak_mib, 120) << "refused before allocating";
+  // A malformed limit is a usage error naming the variable.
+  const Measured bad = measure({"check", g60}, dir, {"SURF2D_MEMORY_LIMIT=lots"});
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("SURF2D_MEMORY_LIMIT='lots'"), std::string::npos) << bad.err;
+}
+
+TEST(MemoryGuard, AHugeNgonIsRefusedWithTheEstimate) {
+  // The ternary step's face points read every vertex of their face: a
+  // 40000-gon needs ~20 GiB for its tables (it used to grow until the kernel
+  // killed it); refused up front, in well under a second's worth of memory.
+  ScratchDir dir;
+  const std::string n = ngon(dir, 40000).string();
+  const Measured m = measure({"check", n}, dir, {"SURF2D_MEMORY_LIMIT=8G"});
+  EXPECT_EQ(m.code, 1) << m.err;
+  EXPECT_NE(m.err.find("would need about"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("fold test's refinement"), std::string::npos) << m.err;
+  EXPECT_LT(m.peak_mib, 200);
+  // Without the fold test (no refinement) it is checked.
+  const Measured ok = measure({"check", n, "--no-folds"}, dir, {"SURF2D_MEMORY_LIMIT=8G"});
+  EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
+}  // namespace
+}  // namespace surf2d::test
