@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <exception>
 #include <iostream>
 #include <map>
@@ -94,8 +96,26 @@ int run(int argc, char** argv) {
 const std::string& command_line() { return context().command; }
 const std::string& command_memory_hint() { return context().hint; }
 
+/// With SURF2D_MEMORY_REPORT set: the measured peak resident set of this
+/// program (the kernel's VmHWM of the current address space, which unlike
+/// getrusage does not include what a parent had before exec), for comparison
+/// with the memory guard's estimates (tests/apps/memory_test.cpp).
+struct PeakReport {
+  ~PeakReport() {
+    if (!std::getenv("SURF2D_MEMORY_REPORT")) return;
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+      if (line.rfind("VmHWM:", 0) == 0) {
+        std::cerr << "surf2d: memory: measured peak " << std::stod(line.substr(6)) / 1024.0 << " MiB\n";
+        break;
+      }
+  }
+};
+
 int run_cli(int argc, char** argv) {
   const Context& context = app::context();
+  const PeakReport report;
   try {
     return run(argc, argv);
   } catch (const ArgumentError& e) {

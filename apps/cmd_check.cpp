@@ -41,8 +41,9 @@ CommandRegistration reg{{
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
           const double analysis = analysis_bytes(mesh), folds = args->no_folds ? 0 : refine_bytes(mesh, fold_options);
+          // (the fold test refines: "--no-folds" is the way out when it is too large)
           if (analysis >= folds) e.add("the analysis", analysis);
-          else e.add("the fold test's refinement to level " + std::to_string(options.levels), folds);
+          else add_refinement(e, mesh, fold_options);
           guard_memory(e, "checking");
         }
         const MeshReport report = analyze(mesh);

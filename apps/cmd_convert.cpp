@@ -10,6 +10,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "halfedge/io.h"
 
 namespace surf2d::app {
@@ -39,6 +40,13 @@ CommandRegistration reg{{
         check_output_path(args->output, "output");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         const Mesh& mesh = file.mesh;
+        {
+          // The output's text is built in memory (a growing stream: up to twice its size).
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
+          e.add("the output's text", 2 * (80.0 * mesh.num_vertices() + 8.0 * static_cast<double>(mesh.face_vertices.size())));
+          guard_memory(e, "writing " + args->output);
+        }
         if (out_format != FileFormat::Json) {
           // OBJ, PLY and OFF carry positions, colours and faces only: dropping
           // the rest needs the user's consent (--lossy), else nothing is written.

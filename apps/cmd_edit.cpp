@@ -135,12 +135,20 @@ CommandRegistration reg{{
           throw InputError(args->input + ": " + deepest_edit_text(file.edits) + " lies deeper than level " +
                            std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
         {
-          RefineOptions r = options;
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(file.mesh));
           // the evaluator keeps every level's positions and colours besides the tables
-          e.add("the refinement to level " + std::to_string(options.levels), 1.5 * refine_bytes(file.mesh, r));
-          guard_memory(e, "editing");
+          add_refinement(e, file.mesh, options, 1.5);
+          Blame blame;
+          if (file_deeper) {
+            blame.prefix = args->input + ": " + deepest_edit_text(file.edits) + " needs " +
+                           std::to_string(options.levels) + " refinement levels";
+            blame.suffix = " (or remove the deepest edits from \"edits\")";
+          } else {
+            blame.usage = true;
+            blame.prefix = "--level " + std::to_string(level);
+          }
+          guard_memory(e, "editing", blame);
         }
         std::optional<EditEvaluator> evaluated;
         try {

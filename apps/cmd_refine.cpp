@@ -48,7 +48,7 @@ CommandRegistration reg{{
         {
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(control));
-          e.add("the refinement to level " + std::to_string(options.levels), refine_bytes(control, options));
+          add_refinement(e, control, options);
           e.add("the refined mesh's file", write_refined_bytes(control, options));
           guard_memory(e, "refining");
         }

@@ -80,17 +80,24 @@ CommandRegistration reg{{
         options.width = args->width;
         options.height = args->height;
         if (!options.width && !options.height) options.width = kCliDefaultWidth;
-        {
+        if (file.edits.max_level() <= kMaxLevels) {  // (deeper edits are refused below)
           const RenderPlan plan = plan_render(mesh, options);
           RefineOptions r = refine;
           r.levels = std::max(plan.levels, file.edits.max_level());
           r.limit = true;
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
-          e.add("the refinement to level " + std::to_string(r.levels), refine_bytes(mesh, r));
+          add_refinement(e, mesh, r);
           e.add("the " + std::to_string(plan.width) + "x" + std::to_string(plan.height) + " image",
                 image_bytes(plan.width, plan.height, args->sixteen_bit ? 16 : 8));
-          guard_memory(e, "rendering");
+          Blame blame;
+          if (!file.edits.empty() && file.edits.max_level() > plan.levels) {
+            const auto& [deepest, unused] = *file.edits.vertices.rbegin();
+            blame.prefix = args->input + ": the edit of level " + std::to_string(deepest.first) + " vertex " +
+                           std::to_string(deepest.second) + " needs " + std::to_string(r.levels) + " refinement levels";
+            blame.suffix = " (or remove the deepest edits from \"edits\")";
+          }
+          guard_memory(e, "rendering", blame);
         }
         Warnings warnings;
         Image image;

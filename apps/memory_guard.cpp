@@ -86,29 +86,44 @@ std::string MemoryEstimate::breakdown() const {
   auto parts = parts_;
   std::stable_sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   std::string s;
-  for (const auto& [what, bytes] : parts) s += (s.empty() ? "" : ", ") + what + " " + format_bytes(bytes);
+  for (const auto& [what, bytes] : parts) s += (s.empty() ? "" : "; ") + what + ": " + format_bytes(bytes);
   return s;
 }
 
 std::string format_bytes(double bytes) {
   char buf[64];
-  if (bytes >= 1024 * kMiB) std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / (1024 * kMiB));
+  if (bytes >= 1024 * kMiB) std::snprintf(buf, sizeof buf, "%.2f GiB", bytes / (1024 * kMiB));
   else std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / kMiB);
   return buf;
 }
 
-void guard_memory(const MemoryEstimate& estimate, const std::string& stage) {
+void guard_memory(const MemoryEstimate& estimate, const std::string& stage, const Blame& blame) {
   const double limit = memory_limit();
   const std::string& hint = command_memory_hint();
   if (std::getenv("SURF2D_MEMORY_REPORT"))
-    std::cerr << "surf2d: memory: " << stage << ": estimated peak " << format_bytes(estimate.bytes()) << " ("
+    std::cerr << "surf2d: memory: " << stage << ": estimated peak " << estimate.bytes() / kMiB << " MiB ("
               << estimate.breakdown() << "); limit " << format_bytes(limit) << "\n";
-  if (estimate.bytes() > limit)
-    throw InputError("'" + command_line() + "' would need about " + format_bytes(estimate.bytes()) + " of memory (" +
-                     estimate.breakdown() + "), more than the limit of " + format_bytes(limit) +
-                     (std::getenv("SURF2D_MEMORY_LIMIT") ? " (SURF2D_MEMORY_LIMIT)"
-                                                         : " (80 % of this machine's memory; SURF2D_MEMORY_LIMIT sets it)") +
-                     (hint.empty() ? "" : "; " + hint));
+  if (estimate.bytes() <= limit) return;
+  const std::string message =
+      (blame.prefix.empty() ? "" : blame.prefix + ": ") + "'" + command_line() + "' would need about " +
+      format_bytes(estimate.bytes()) + " of memory (" + estimate.breakdown() + "), more than the limit of " +
+      format_bytes(limit) +
+      (std::getenv("SURF2D_MEMORY_LIMIT") ? " (SURF2D_MEMORY_LIMIT)"
+                                          : " (80 % of this machine's memory; SURF2D_MEMORY_LIMIT sets it)") +
+      (hint.empty() ? "" : "; " + hint) + blame.suffix;
+  if (blame.usage) throw ArgumentError(message);
+  throw InputError(message);
+}
+
+void add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOptions& o, double factor) {
+  const Counts k = counts(mesh);
+  const int levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
+  const RefineEstimate est = estimate_refinement(static_cast<long long>(k.v), static_cast<long long>(k.e),
+                                                 static_cast<long long>(k.f), static_cast<long long>(k.c), o.scheme,
+                                                 levels);
+  estimate.add("the refinement to level " + std::to_string(o.levels) + ", which would have " +
+                   std::to_string(est.vertices.back()) + " vertices and " + std::to_string(est.faces.back()) + " faces",
+               factor * refine_bytes(mesh, o));
 }
 
 double baseline_bytes() { return 40 * kMiB; }
@@ -137,7 +152,7 @@ double refine_bytes(const Mesh& mesh, const RefineOptions& o) {
   // the fold test and the rasteriser build per refined vertex): measured
   // ~88 bytes a final vertex beyond the refinement's own estimate.
   const double limit = o.limit ? 90.0 * static_cast<double>(est.vertices.back()) : 0;
-  return est.bytes + limit;
+  return 1.05 * (est.bytes + limit);  // (5 %: the allocator's slack, which varies from run to run)
 }
 
 double analysis_bytes(const Mesh& mesh) {

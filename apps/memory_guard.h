@@ -42,11 +42,24 @@ class MemoryEstimate {
   std::vector<std::pair<std::string, double>> parts_;
 };
 
+/// Who asked for the work, for the refusal: an option (a usage error, exit 2)
+/// or the file (bad input, exit 1). `prefix` starts the message ("--level
+/// 12", "in.gmesh.json: the edit of level 12 vertex 3 needs 12 refinement
+/// levels"), `suffix` ends it.
+struct Blame {
+  bool usage = false;
+  std::string prefix, suffix;
+};
+
 /// Prints the estimate when SURF2D_MEMORY_REPORT is set (`stage` says which
-/// part of the command it covers); throws InputError naming the command line
-/// (diagnostics.h), the estimate, the limit and the command's memory hint
-/// when it exceeds memory_limit().
-void guard_memory(const MemoryEstimate& estimate, const std::string& stage);
+/// part of the command it covers); throws InputError (ArgumentError when
+/// blame.usage) naming the command line (diagnostics.h), the estimate, the
+/// limit and the command's memory hint when it exceeds memory_limit().
+void guard_memory(const MemoryEstimate& estimate, const std::string& stage, const Blame& blame = {});
+
+/// Adds refine_bytes() as "the refinement to level N, which would have V
+/// vertices and F faces".
+void add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOptions& options, double factor = 1);
 
 /// Largest mesh or drawing file any command reads (2 GiB).
 inline constexpr double kMaxInputFileBytes = 2.0 * 1024 * 1024 * 1024;

@@ -72,7 +72,7 @@ for mesh in "$ROOT"/examples/*.gmesh.json; do
   run "$n.off" "$n.l2.off" -- refine "$mesh" -o "$OUT/$n.l2.off" --levels 2
   run "$n.view" "$n.view.png" -- render "$mesh" -o "$OUT/$n.view.png" --width 100 --height 80 --view 10,10,60,50
   run "$n.check" -- check "$mesh"
-  run "$n.convert" "$n.ply" -- convert "$mesh" "$OUT/$n.ply"
+  run "$n.convert" "$n.ply" -- convert "$mesh" "$OUT/$n.ply" --lossy
 done
 
 for drawing in "$ROOT"/examples/curves/*.json; do

@@ -301,13 +301,36 @@ TEST(Convert, RoundTripsKeepPositionsColoursAndFaces) {
   }
 }
 
-TEST(Convert, WarnsWhenTheTargetFormatDropsWeightsAndCreases) {
+TEST(Convert, RefusesToDropWeightsAndCreasesUnlessLossy) {
   ScratchDir dir;
-  const RunResult r = run_surf2d("convert " + quote(example("creases")) + " " + quote(dir / "c.obj"), dir);
+  const fs::path obj = dir / "c.obj";
+  RunResult r = run_surf2d("convert " + quote(example("creases")) + " " + quote(obj), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(starts_with(r.err, "surf2d: error: ")) << r.err;
+  EXPECT_NE(r.err.find("cannot store the 24 directional weights and 6 crease sharpnesses of " +
+                       example("creases").string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("nothing was written"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--lossy"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(obj));
+  // An existing file is kept as it was.
+  {
+    std::ofstream(obj) << "previous\n";
+  }
+  r = run_surf2d("convert " + quote(example("creases")) + " " + quote(obj), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(slurp(obj), "previous\n");
+  // --lossy: written, and the warning says what was dropped.
+  r = run_surf2d("convert " + quote(example("creases")) + " " + quote(obj) + " --lossy", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(starts_with(r.err, "surf2d: warning: ")) << r.err;
-  EXPECT_NE(r.err.find("directional weights"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("crease"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("24 directional weights and 6 crease sharpnesses"), std::string::npos) << r.err;
+  expect_same_mesh(read_mesh(example("creases")), read_mesh(obj), "obj");
+  // A mesh without them converts without --lossy, silently.
+  r = run_surf2d("convert " + quote(example("mixed")) + " " + quote(dir / "m.obj"), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
   // The native format keeps them: no warning, and the round trip is exact.
   const RunResult r2 = run_surf2d("convert " + quote(example("creases")) + " " + quote(dir / "c.gmesh.json"), dir);
   ASSERT_EQ(r2.code, 0);

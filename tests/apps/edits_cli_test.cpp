@@ -75,9 +75,14 @@ TEST(Edits, CheckWarnsAndConvertKeepsThem) {
   r = run_surf2d("convert " + quote(edited) + " " + quote(copy), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(copy), slurp(edited)) << "json -> json must keep the edits exactly";
+  // OBJ cannot store them: refused unless the user says --lossy.
   r = run_surf2d("convert " + quote(edited) + " " + quote(dir / "x.obj"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("multi-resolution edit"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.obj"));
+  r = run_surf2d("convert " + quote(edited) + " " + quote(dir / "x.obj") + " --lossy", dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("multi-resolution edits"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("multi-resolution edit"), std::string::npos) << r.err;
 }
 
 }  // namespace

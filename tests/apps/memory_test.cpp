@@ -58,8 +58,14 @@ Measured measure(const std::vector<std::string>& args, const ScratchDir& dir,
   ::wait4(pid, &status, 0, &usage);
   Measured m;
   m.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
   m.err = slurp(err_path);
+  // The kernel's peak resident set of the program (VmHWM), which surf2d
+  // prints at exit with SURF2D_MEMORY_REPORT; wait4's ru_maxrss would include
+  // this test's own memory (a spawned child inherits the parent's peak
+  // across exec), so it only bounds it from above.
+  std::smatch peak;
+  if (std::regex_search(m.err, peak, std::regex(R"(measured peak ([0-9.]+) MiB)"))) m.peak_mib = std::stod(peak[1]);
+  EXPECT_LE(m.peak_mib, static_cast<double>(usage.ru_maxrss) / 1024.0 + 1) << "VmHWM above getrusage's peak";
   const std::regex re(R"(estimated peak ([0-9.]+) (MiB|GiB))");
   for (auto it = std::sregex_iterator(m.err.begin(), m.err.end(), re); it != std::sregex_iterator(); ++it) {
     const double v = std::stod((*it)[1]) * ((*it)[2] == "GiB" ? 1024 : 1);
@@ -117,6 +123,7 @@ void expect_estimate_covers(const Measured& m, const std::string& what) {
   SCOPED_TRACE(what);
   ASSERT_EQ(m.code, 0) << m.err;
   ASSERT_GT(m.estimate_mib, 0) << "no estimate printed: " << m.err;
+  ASSERT_GT(m.peak_mib, 0) << "no measured peak printed: " << m.err;
   // ASan's redzones, quarantine and shadow memory change every peak: the
   // estimates model the real program, so only the normal build compares.
   if (kAddressSanitizer) return;
@@ -175,7 +182,8 @@ TEST(MemoryGuard, AHugeNgonIsRefusedWithTheEstimate) {
   const Measured m = measure({"check", n}, dir, {"SURF2D_MEMORY_LIMIT=8G"});
   EXPECT_EQ(m.code, 1) << m.err;
   EXPECT_NE(m.err.find("would need about"), std::string::npos) << m.err;
-  EXPECT_NE(m.err.find("fold test's refinement"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("the refinement to level 3, which would have"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("--no-folds"), std::string::npos) << m.err;
   EXPECT_LT(m.peak_mib, 200);
   // Without the fold test (no refinement) it is checked.
   const Measured ok = measure({"check", n, "--no-folds"}, dir, {"SURF2D_MEMORY_LIMIT=8G"});

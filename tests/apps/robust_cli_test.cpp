@@ -157,7 +157,7 @@ TEST(Robust, StaleEditsAreReportedAndKept) {
 struct BadArgs {
   const char* args;  // after "edit GRID -o OUT"
   int code;
-  const char* message;
+  std::string message;
 };
 
 TEST(Robust, EditOptionErrorsNameTheOption) {
@@ -165,7 +165,9 @@ TEST(Robust, EditOptionErrorsNameTheOption) {
       {"--level 1 --vertex -3 --move 1,1", 2, "--vertex: Value -3 not in range 0 to 2147483647"},
       {"--level 1 --vertex 9999 --move 1,1", 2, "--vertex 9999: level 1 of"},
       {"--level 13 --vertex 3 --move 1,1", 2, "--level: Value 13 not in range 0 to 12"},
-      {"--level 12 --vertex 3 --move 1,1", 2, "--level 12: refine: refinement too large: level 12 would have"},
+      {"--level 12 --vertex 3 --move 1,1", 2, "--level 12: 'surf2d edit " + example("grid").string() +
+                                               "' would need about"},
+      {"--level 12 --vertex 3 --move 1,1", 2, "the refinement to level 12, which would have 604028929 vertices"},
       {"--level 1 --vertex 3 --move 1e308,1", 2, "--move 1e308,1: 1e+308 is absurd"},
       {"--level 1 --vertex 3 --move nan,1", 2, "--move: 'nan' is not a finite number"},
       {"--level 1 --vertex 3 --color '#12345g'", 2, "--color: '#12345g' is not a colour"},
@@ -300,7 +302,7 @@ TEST(Robust, OffsetDrawingWithDuplicateKeysIsBadInput) {
   write_text(b, R"({"curves": [{"points": [[0,0,10,20],[40,5,10,20],[80,0,10,20]], "closed": true, "closed": false}]})");
   RunResult r = run_surf2d("offset " + quote(a) + " -o " + quote(dir / "a.obj"), dir);
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find(a.string() + ": curves: duplicate key \"curves\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(a.string() + ":1: column 65: $.curves: duplicate key \"curves\""), std::string::npos) << r.err;
   r = run_surf2d("offset " + quote(b) + " -o " + quote(dir / "b.obj"), dir);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("curves[0].closed: duplicate key \"closed\""), std::string::npos) << r.err;
