@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -87,6 +88,7 @@ void on_read(png_structp png, png_bytep out, png_size_t length) {
 struct DecodeResult {
   png_uint_32 width = 0, height = 0;
   int depth = 0;
+  double stored_row_bytes = 0;  ///< one row as stored in the file (before expansion), filter byte included
 };
 
 // Two phases so that the pixel buffer is allocated by C++ between them:
@@ -98,6 +100,7 @@ bool read_header(png_structp png, png_infop info, DecodeResult* result) {
   png_uint_32 w = 0, h = 0;
   int depth = 0, color = 0, interlace = 0;
   png_get_IHDR(png, info, &w, &h, &depth, &color, &interlace, nullptr, nullptr);
+  result->stored_row_bytes = 1 + std::ceil(static_cast<double>(w) * png_get_channels(png, info) * depth / 8.0);
   png_set_expand(png);  // palette -> RGB, gray < 8 bit -> 8 bit, tRNS -> alpha
   if (color == PNG_COLOR_TYPE_GRAY || color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
   if (!(color & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
@@ -175,14 +178,25 @@ Image decode_png(const unsigned char* data, size_t size, const std::string& sour
     throw ParseError(source, 0, std::string("corrupt PNG: ") + state.message);
   }
   const unsigned long long pixels = static_cast<unsigned long long>(header.width) * header.height;
-  if (header.width == 0 || header.height == 0 || header.width > 1u << 20 || header.height > 1u << 20 ||
-      pixels > (1ull << 28)) {
+  const std::string size_text = std::to_string(header.width) + " x " + std::to_string(header.height);
+  if (header.width == 0 || header.height == 0 || header.width > kMaxPngSide || header.height > kMaxPngSide ||
+      pixels > kMaxPngPixels) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw ParseError(source, 0, "PNG size " + std::to_string(header.width) + " x " +
-                                    std::to_string(header.height) + " is out of range");
+    throw ParseError(source, 0, "the PNG is " + size_text + " pixels; surf2d reads images of at most " +
+                                    std::to_string(kMaxPngPixels) + " pixels (2^28) and " + std::to_string(kMaxPngSide) +
+                                    " pixels a side: scale it down first");
   }
   const size_t bytes_per_sample = header.depth / 8;
   const size_t stride = static_cast<size_t>(header.width) * 4 * bytes_per_sample;
+  // Deflate packs at most ~1032 bytes into one: a header that claims more
+  // stored samples than the data could hold is a truncated or corrupt file
+  // (checked before anything is allocated).
+  if (header.stored_row_bytes * header.height > 1032.0 * static_cast<double>(size) + 65536.0) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw ParseError(source, 0, "the PNG header claims " + size_text + " pixels, more than its " +
+                                    std::to_string(size) + " bytes could hold even fully compressed; the file is "
+                                    "truncated or corrupt");
+  }
   std::vector<unsigned char> raw;
   std::vector<png_bytep> rows;
   try {

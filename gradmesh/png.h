@@ -20,11 +20,18 @@ std::vector<unsigned char> encode_png(const Image& image, int bit_depth = 8);
 /// cannot be written.
 void write_png(const Image& image, const std::filesystem::path& path, int bit_depth = 8);
 
+/// Largest PNG decode_png() reads: 2^28 pixels (4 GiB as floats) and 2^20
+/// pixels a side.
+inline constexpr unsigned long long kMaxPngPixels = 1ULL << 28;
+inline constexpr unsigned kMaxPngSide = 1U << 20;
+
 /// Decodes a PNG (8 or 16 bit; gray, gray+alpha, RGB, RGBA or palette; any
 /// interlacing) into an Image (gray -> R = G = B; missing alpha -> 1; palette
 /// transparency honoured). `bit_depth`, when given, receives the file's
-/// sample depth after expansion (8 or 16). A corrupt or truncated stream, or
-/// one that is not a PNG, throws ParseError naming `source`.
+/// sample depth after expansion (8 or 16). A corrupt or truncated stream, one
+/// that is not a PNG, one larger than the limits above, or one whose header
+/// claims more pixels than its bytes could hold, throws ParseError naming
+/// `source` (before the pixels are allocated).
 Image decode_png(const unsigned char* data, size_t size, const std::string& source = "png",
                  int* bit_depth = nullptr);
 

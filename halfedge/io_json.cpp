@@ -113,7 +113,7 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
 
   if (!root.contains("vertices")) r.fail("", "missing \"vertices\"");
   const json& verts = r.array(root["vertices"], Path{"vertices"});
-  if (verts.size() > static_cast<size_t>(kMaxElements)) r.fail("vertices", "too many vertices");
+  if (verts.size() > static_cast<size_t>(kMaxElements)) r.fail("vertices", too_many_vertices());
   mesh.positions.reserve(verts.size());
   mesh.colors.reserve(verts.size());
   for (size_t i = 0; i < verts.size(); ++i) {
@@ -149,7 +149,9 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
   for (size_t f = 0; f < faces.size(); ++f) {
     const long lf = static_cast<long>(f);
     const json& face = r.array(faces[f], Path{"faces", lf});
-    if (mesh.face_vertices.size() + face.size() > static_cast<size_t>(kMaxElements)) r.fail(Path{"faces", lf}, "too many face vertices");
+    if (face.size() > static_cast<size_t>(kMaxFaceSize))
+      r.fail(Path{"faces", lf}, face_too_large(lf, static_cast<long long>(face.size())));
+    if (mesh.face_vertices.size() + face.size() > static_cast<size_t>(kMaxElements)) r.fail(Path{"faces", lf}, too_many_corners());
     for (size_t k = 0; k < face.size(); ++k)
       mesh.face_vertices.push_back(r.index(face[k], Path{"faces", lf, "", static_cast<long>(k)}, nv, "vertex"));
     mesh.face_offsets.push_back(static_cast<int>(mesh.face_vertices.size()));

@@ -29,7 +29,7 @@ Mesh parse_obj(std::string_view text, const std::string& file, Warnings* warning
       const size_t n = tok.size() - 1;
       if (n != 2 && n != 3 && n != 6)
         throw ParseError(file, ln, "'v' needs x y, x y z or x y z r g b (found " + std::to_string(n) + " values)");
-      if (mesh.positions.size() >= static_cast<size_t>(kMaxElements)) throw ParseError(file, ln, "too many vertices");
+      if (mesh.positions.size() >= static_cast<size_t>(kMaxElements)) throw ParseError(file, ln, too_many_vertices());
       double val[6];
       for (size_t k = 0; k < n; ++k) {
         const auto d = parse_double(tok[k + 1]);
@@ -53,9 +53,8 @@ Mesh parse_obj(std::string_view text, const std::string& file, Warnings* warning
       }
     } else if (kw == "f") {
       if (tok.size() - 1 > static_cast<size_t>(kMaxFaceSize))
-        throw ParseError(file, ln, "face with " + std::to_string(tok.size() - 1) + " vertices exceeds the limit of " +
-                                       std::to_string(kMaxFaceSize));
-      if (raw.size() + tok.size() > static_cast<size_t>(kMaxElements)) throw ParseError(file, ln, "too many face vertices");
+        throw ParseError(file, ln, face_too_large(mesh.num_faces(), static_cast<long long>(tok.size() - 1)));
+      if (raw.size() + tok.size() > static_cast<size_t>(kMaxElements)) throw ParseError(file, ln, too_many_corners());
       const long long nv_now = static_cast<long long>(mesh.positions.size());
       for (size_t k = 1; k < tok.size(); ++k) {
         const std::string_view t = tok[k];

@@ -23,8 +23,8 @@ long long count_value(const std::string& file, long ln, std::string_view tok, co
   const auto v = parse_integer(tok);
   if (!v || *v < 0) throw ParseError(file, ln, std::string("malformed ") + what + " count " + quoted(tok));
   if (*v > kMaxElements)
-    throw ParseError(file, ln, std::string(what) + " count " + std::to_string(*v) + " exceeds the limit of " +
-                                   std::to_string(kMaxElements));
+    throw ParseError(file, ln, std::string(what) + " count " + std::to_string(*v) + " exceeds surf2d's limit of " +
+                                   std::to_string(kMaxElements) + " (2^30); split the mesh");
   return *v;
 }
 
@@ -103,13 +103,11 @@ Mesh parse_off(std::string_view text, const std::string& file, Warnings* warning
     ln = lines.line_number();
     const auto n = parse_integer(tok[0]);
     if (!n || *n < 0) throw ParseError(file, ln, "face " + std::to_string(f) + ": malformed vertex count " + quoted(tok[0]));
-    if (*n > kMaxFaceSize)
-      throw ParseError(file, ln, "face " + std::to_string(f) + " claims " + std::to_string(*n) + " vertices (limit " +
-                                     std::to_string(kMaxFaceSize) + ")");
+    if (*n > kMaxFaceSize) throw ParseError(file, ln, face_too_large(f, *n));
     if (static_cast<long long>(tok.size()) - 1 < *n)
       throw ParseError(file, ln, "face " + std::to_string(f) + " claims " + std::to_string(*n) + " vertices but lists " +
                                      std::to_string(tok.size() - 1));
-    if (mesh.face_vertices.size() + *n > static_cast<size_t>(kMaxElements)) throw ParseError(file, ln, "too many face vertices");
+    if (mesh.face_vertices.size() + *n > static_cast<size_t>(kMaxElements)) throw ParseError(file, ln, too_many_corners());
     for (long long k = 1; k <= *n; ++k) {
       const auto idx = parse_integer(tok[k]);
       if (!idx) throw ParseError(file, ln, "face " + std::to_string(f) + ": malformed vertex index " + quoted(tok[k]));

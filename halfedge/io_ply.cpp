@@ -241,7 +241,7 @@ Mesh parse_ply(std::string_view text, const std::string& file, Warnings* warning
   if (iface < 0) throw ParseError(file, face_el->line, "the face element needs a 'list ... vertex_indices' property");
   if (vertex_el->count > kMaxElements || face_el->count > kMaxElements)
     throw ParseError(file, (vertex_el->count > kMaxElements ? vertex_el : face_el)->line,
-                     "element count exceeds the limit of " + std::to_string(kMaxElements));
+                     "element count exceeds surf2d's limit of " + std::to_string(kMaxElements) + " (2^30); split the mesh");
 
   Body body(lines.rest(), *enc, header_end + 1, file);
   Mesh mesh;
@@ -281,14 +281,15 @@ Mesh parse_ply(std::string_view text, const std::string& file, Warnings* warning
         if (k == 0) start_line = body.line();
         if (n < 0 || n > kMaxFaceSize)
           throw ParseError(file, body.line(), what + ": list '" + p.name + "' claims " + std::to_string(static_cast<long long>(n)) +
-                                                  " entries (limit " + std::to_string(kMaxFaceSize) + ")");
+                                                  " entries; surf2d reads faces of at most " + std::to_string(kMaxFaceSize) +
+                                                  " (2^20) vertices");
         const size_t count = static_cast<size_t>(n);
         if (*enc != Encoding::Ascii && count * type_size(p.type) > body.remaining())
           throw ParseError(file, 0, "truncated binary data: " + what + " claims " + std::to_string(count) + " '" + p.name +
                                         "' entries but only " + std::to_string(body.remaining()) + " bytes remain");
         const bool keep = is_face && static_cast<int>(k) == iface;
         if (keep && raw.size() + count > static_cast<size_t>(kMaxElements))
-          throw ParseError(file, body.line(), "too many face vertices");
+          throw ParseError(file, body.line(), too_many_corners());
         for (size_t j = 0; j < count; ++j) {
           const double v = body.scalar(p.type, what, p.name);
           if (keep) raw.push_back(static_cast<long long>(v));

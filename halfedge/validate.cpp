@@ -109,6 +109,14 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
                           " has zero area (its vertices are coincident or collinear); move or remove them");
   }
 
+  {
+    std::vector<int> faces_at(nv, 0);
+    for (int v : mesh.face_vertices)
+      if (++faces_at[v] > kMaxValence)
+        throw TopologyError(src + ": vertex " + std::to_string(v) + " lies in more than " + std::to_string(kMaxValence) +
+                            " faces (2^20), surf2d's limit of faces around a vertex; split the fan");
+  }
+
   // Every corner k (vertex v = face_vertices[k]) starts the halfedge v -> next(k).
   // Sorting the halfedges by undirected edge groups each edge's faces.
   const int nc = static_cast<int>(mesh.face_vertices.size());

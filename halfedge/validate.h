@@ -13,6 +13,12 @@ namespace surf2d {
 /// (at most 1e15 each). Larger coordinates are bad input: scale the mesh.
 inline constexpr double kMaxCoordinate = 1e15;
 
+/// Most faces around one vertex (its valence, less one on a boundary). Every
+/// stage is linear in the valence (a fan of 10^5 triangles around one vertex
+/// refines like any 10^5 triangles); the limit keeps the per-vertex rules'
+/// weights (1/n, 1/n^2) and the index arithmetic far from their ranges.
+inline constexpr int kMaxValence = 1 << 20;
+
 /// Checks, in this order, and throws TopologyError (or InputError for values)
 /// naming `source` (a file name or "mesh"), the element index and the problem:
 /// at least one face; finite coordinates within kMaxCoordinate; colours

@@ -90,7 +90,8 @@ class Builder : public nlohmann::json_sax<json> {
   }
   bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& ex) override {
     error_position = position;
-    if (ex.id == 406) {  // number overflow: the lexer's token is the number
+    if (ex.id == 406) {  // number overflow: the lexer's token is the number; point at its start
+      error_position = position >= last_token.size() ? position - last_token.size() + 1 : 1;
       error_message = "the number " + last_token + " is out of range (a double holds magnitudes up to 1.8e308)";
       return false;
     }

@@ -112,6 +112,20 @@ void check_planar(const std::string& file, const std::vector<double>& z, const s
     warnings->push_back(file + ": every vertex has z = " + format_double(z[0]) + "; the z coordinate was dropped");
 }
 
+std::string too_many_vertices() {
+  return "the file has more than " + std::to_string(kMaxElements) + " (2^30) vertices, surf2d's limit; split the mesh";
+}
+
+std::string too_many_corners() {
+  return "the faces have more than " + std::to_string(kMaxElements) +
+         " (2^30) vertices in all, surf2d's limit; split the mesh";
+}
+
+std::string face_too_large(long long face, long long size) {
+  return "face " + std::to_string(face) + " has " + std::to_string(size) + " vertices; surf2d reads faces of at most " +
+         std::to_string(kMaxFaceSize) + " (2^20) vertices";
+}
+
 std::string quoted(std::string_view token) {
   std::string s(token.substr(0, 40));
   if (token.size() > 40) s += "...";

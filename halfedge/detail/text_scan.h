@@ -63,6 +63,12 @@ bool is_blank(std::string_view text);
 void check_planar(const std::string& file, const std::vector<double>& z, const std::vector<long>& lines,
                   Warnings* warnings);
 
+/// The messages of the element limits, naming the limit: "the file has more
+/// than 1073741824 (2^30) vertices, surf2d's limit" and the like.
+std::string too_many_vertices();
+std::string too_many_corners();
+std::string face_too_large(long long face, long long size);
+
 /// "name:line: " prefix-free element names, e.g. "vertex 12".
 std::string quoted(std::string_view token);
 

@@ -3,3 +3,4 @@ surf2d_test(test_halfedge_validate SOURCES test_validate.cpp LIBS surf2d::halfed
 surf2d_test(test_halfedge_io SOURCES test_io.cpp LIBS surf2d::halfedge)
 surf2d_test(test_halfedge_analysis SOURCES test_analysis.cpp LIBS surf2d::halfedge)
 surf2d_test(test_halfedge_atomic_file SOURCES test_atomic_file.cpp LIBS surf2d::halfedge)
+surf2d_test(test_halfedge_limits SOURCES test_limits.cpp LIBS surf2d::halfedge)
