@@ -49,9 +49,27 @@ inline void expect(bool ok, const std::string& what) {
   if (!ok) finding(what);
 }
 
-/// Fragments that must never reach a user: library exception texts, C++
-/// type names, unprintable numbers.
-inline const char* leaked_internal(std::string_view message) {
+/// `message` without its quoted parts ('...' and "..."), which echo the
+/// user's own text and may contain anything.
+inline std::string unquoted(std::string_view message) {
+  std::string out;
+  char open = 0;
+  for (char c : message) {
+    if (open) {
+      if (c == open) open = 0;
+    } else if (c == '\'' || c == '"') {
+      open = c;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+/// Fragments that must never reach a user outside quotes: library exception
+/// texts, C++ type names, unprintable numbers.
+inline const char* leaked_internal(std::string_view quoted_message) {
+  const std::string message = unquoted(quoted_message);
   static const char* const bad[] = {"json.exception", "[json.", "nlohmann", "std::", "basic_string", "vector::",
                                     "unexpected failure", "internal error", "bad_alloc", "stoi", "stod", "-nan", "(nan", " nan",
                                     "nan)", "what():"};
@@ -60,9 +78,14 @@ inline const char* leaked_internal(std::string_view message) {
   return nullptr;
 }
 
-/// A user-facing message: non-empty, names `name` (the file), leaks nothing.
+/// A user-facing message: non-empty, printable (no control characters: the
+/// user's text is echoed escaped), names `name` (the file), leaks nothing.
 inline void check_message(std::string_view message, const std::string& name = kInputName) {
   if (message.empty()) finding("an empty error message");
+  for (char c : message)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f)
+      finding("message contains control character " + std::to_string(static_cast<unsigned char>(c)) + ": " +
+              std::string(message));
   if (const char* b = leaked_internal(message))
     finding("message leaks internals ('" + std::string(b) + "'): " + std::string(message));
   if (!name.empty() && message.find(name) == std::string_view::npos)
