@@ -1,6 +1,6 @@
 // surf2d-modules: offset
 // surf2d offset DRAWING.json --solution 1|2 [--threshold T] [--max-angle DEG]
-//   [--raster|--exact] [--fix-folds] -o MESHES.{obj,ply,gmesh.json} [--svg DEBUG.svg]
+//   [--raster|--exact] [--no-fix-folds] -o MESHES.{obj,ply,gmesh.json} [--svg DEBUG.svg]
 // Control meshes from curves (dissertation chapter 4; docs/drawing.md).
 #include <CLI/CLI.hpp>
 
@@ -27,7 +27,7 @@ struct OffsetArgs {
   int solution = 2;
   double threshold = -1;
   double max_angle = 90;
-  bool raster = false, exact = false, fix_folds = false, no_merge = false, strict = false;
+  bool raster = false, exact = false, fix_folds = false, no_fix_folds = false, no_merge = false, strict = false;
   double pixel = 0;
 };
 
@@ -125,7 +125,12 @@ CommandRegistration reg{{
       raster->excludes(exact);
       sub.add_option("--pixel", a->pixel, "--raster: pixel size (default: domain diagonal / 1024)")
           ->check(finite_number(0, false));
-      sub.add_flag("--fix-folds", a->fix_folds, "Solution 2: shrink the extents where the meshes fold");
+      auto* fix = sub.add_flag("--fix-folds", a->fix_folds,
+                               "Solution 2: shrink the extents where the meshes fold or overlap (the default)");
+      auto* no_fix = sub.add_flag("--no-fix-folds", a->no_fix_folds,
+                                  "Solution 2: keep the extents even where the meshes fold or overlap (for diagnosis; "
+                                  "the output may violate Conditions 1 and 2)");
+      fix->excludes(no_fix);
       sub.add_flag("--no-merge", a->no_merge, "keep the meshes of curves meeting at junctions apart");
       sub.add_flag("--strict", a->strict, "exit 1 if the final meshes violate Condition 1 or 2");
       sub.add_option("-o,--output", a->output, "output meshes: *.obj (one o group per mesh), *.ply or *.gmesh.json")
@@ -155,7 +160,7 @@ CommandRegistration reg{{
         o.pixel = a->pixel;
         o.threshold = a->solution == 1 ? a->threshold : -1;
         o.max_angle = a->max_angle;
-        o.fix_folds = a->fix_folds;
+        o.fix_folds = !a->no_fix_folds;
         o.merge_junctions = !a->no_merge;
         const offset::OffsetResult r = offset::make_control_meshes(drawing, o);
         warn_all(r.warnings, a->input);

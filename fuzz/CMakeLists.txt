@@ -2,11 +2,12 @@
 #
 #   surf2d_fuzzer(NAME LIBS lib... [DICT dict] [SEEDS glob...])
 #
-# builds fuzz_NAME.cpp. With SURF2D_FUZZ (make fuzz): the libFuzzer binary
-# surf2d_fuzz_NAME. Otherwise (every build with tests, the sanitizer build
-# included): surf2d_fuzz_replay_NAME and the ctest fuzz_replay.NAME, which runs
-# the harness once on every seed (fuzz/corpus/NAME/, SEEDS) and every saved
-# finding (fuzz/regressions/NAME/). DICT names fuzz/dict/DICT.dict; SEEDS are
+# builds fuzz_NAME.cpp into surf2d_fuzz_replay_NAME and the ctest
+# fuzz_replay.NAME (every build with tests: GCC, and the sanitizer build),
+# which runs the harness once on every seed (fuzz/corpus/NAME/, SEEDS) and
+# every saved finding (fuzz/regressions/NAME/), and, with SURF2D_FUZZ (the
+# clang sanitizer build: make test-sanitize, make fuzz), into the libFuzzer
+# binary surf2d_fuzz_NAME. DICT names fuzz/dict/DICT.dict; SEEDS are
 # globs relative to the source tree (examples, test data). A harness whose
 # libraries are not built is skipped. fuzzers.txt in the build directory lists
 # the harnesses for scripts/fuzz.sh.
@@ -28,26 +29,29 @@ function(surf2d_fuzzer name)
     list(APPEND seeds ${matched})
   endforeach()
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-  if(SURF2D_FUZZ)
-    set(target surf2d_fuzz_${name})
-    add_executable(${target} fuzz_${name}.cpp ${ARG_SOURCES})
-    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
-  else()
-    set(target surf2d_fuzz_replay_${name})
-    add_executable(${target} fuzz_${name}.cpp ${ARG_SOURCES} replay_main.cpp)
-    add_test(NAME fuzz_replay.${name} COMMAND ${target} ${seeds} ${regressions})
+  # The harness once, for both executables.
+  add_library(surf2d_fuzz_${name}_objects OBJECT fuzz_${name}.cpp ${ARG_SOURCES})
+  target_link_libraries(surf2d_fuzz_${name}_objects PUBLIC ${ARG_LIBS})
+  target_include_directories(surf2d_fuzz_${name}_objects PUBLIC ${PROJECT_SOURCE_DIR})
+  surf2d_warnings(surf2d_fuzz_${name}_objects)
+  if(SURF2D_BUILD_TESTS)
+    add_executable(surf2d_fuzz_replay_${name} replay_main.cpp $<TARGET_OBJECTS:surf2d_fuzz_${name}_objects>)
+    target_link_libraries(surf2d_fuzz_replay_${name} PRIVATE ${ARG_LIBS})
+    add_test(NAME fuzz_replay.${name} COMMAND surf2d_fuzz_replay_${name} ${seeds} ${regressions})
     set_tests_properties(fuzz_replay.${name} PROPERTIES TIMEOUT 600)
   endif()
-  add_dependencies(surf2d_fuzzers ${target})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS})
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-  surf2d_warnings(${target})
-  set(dict "")
-  if(ARG_DICT)
-    set(dict ${CMAKE_CURRENT_SOURCE_DIR}/dict/${ARG_DICT}.dict)
+  if(SURF2D_FUZZ)
+    add_executable(surf2d_fuzz_${name} $<TARGET_OBJECTS:surf2d_fuzz_${name}_objects>)
+    target_link_libraries(surf2d_fuzz_${name} PRIVATE ${ARG_LIBS})
+    target_link_options(surf2d_fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(surf2d_fuzzers surf2d_fuzz_${name})
+    set(dict "")
+    if(ARG_DICT)
+      set(dict ${CMAKE_CURRENT_SOURCE_DIR}/dict/${ARG_DICT}.dict)
+    endif()
+    string(REPLACE ";" " " seed_text "${seeds}")
+    file(APPEND ${SURF2D_FUZZ_LIST} "${name}|${CMAKE_CURRENT_BINARY_DIR}/surf2d_fuzz_${name}|${dict}|${regressions}|${seed_text}\n")
   endif()
-  string(REPLACE ";" " " seed_text "${seeds}")
-  file(APPEND ${SURF2D_FUZZ_LIST} "${name}|${CMAKE_CURRENT_BINARY_DIR}/${target}|${dict}|${regressions}|${seed_text}\n")
 endfunction()
 
 surf2d_fuzzer(obj LIBS surf2d_halfedge DICT obj)
@@ -62,3 +66,5 @@ surf2d_fuzzer(png LIBS surf2d_gradmesh SEEDS tests/apps/golden/*.png)
 surf2d_fuzzer(check LIBS surf2d_cli DICT mesh_json SEEDS examples/*.gmesh.json)
 surf2d_fuzzer(render LIBS surf2d_cli DICT mesh_json SEEDS examples/*.gmesh.json)
 surf2d_fuzzer(offset LIBS surf2d_cli DICT drawing SEEDS examples/curves/*.json)
+surf2d_fuzzer(svg LIBS surf2d_svg DICT svg SEEDS tests/svg/data/*.svg)
+surf2d_fuzzer(svg_values LIBS surf2d_svg)

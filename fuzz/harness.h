@@ -71,10 +71,16 @@ inline std::string unquoted(std::string_view message) {
 inline const char* leaked_internal(std::string_view quoted_message) {
   const std::string message = unquoted(quoted_message);
   static const char* const bad[] = {"json.exception", "[json.", "nlohmann", "std::", "basic_string", "vector::",
-                                    "unexpected failure", "internal error", "bad_alloc", "stoi", "stod", "-nan", "(nan", " nan",
-                                    "nan)", "what():"};
+                                    "unexpected failure", "internal error", "bad_alloc", "stoi", "stod", "what():"};
   for (const char* b : bad)
-    if (message.find(b) != std::string_view::npos) return b;
+    if (message.find(b) != std::string::npos) return b;
+  // A NaN printed as a number: "(-nan, inf)", "= nan".
+  for (size_t at = message.find("nan"); at != std::string::npos; at = message.find("nan", at + 1)) {
+    const char before = at == 0 ? ' ' : message[at - 1], after = at + 3 < message.size() ? message[at + 3] : ' ';
+    if (std::string_view(" (-=,[").find(before) != std::string_view::npos &&
+        std::string_view(" ,);]").find(after) != std::string_view::npos)
+      return "nan";
+  }
   return nullptr;
 }
 

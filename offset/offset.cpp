@@ -143,7 +143,8 @@ OffsetResult Mesher::run() {
     for (const ControlMesh& cm : meshes) names.push_back(cm.name);
     std::string text = report.describe(names);
     warnings_.push_back(std::to_string(report.problems.size()) + " fold/overlap problem(s) remain" +
-                        (fix ? "" : " (use --fix-folds to shrink the extents there)") + ":\n" + text);
+                        (fix ? "" : " (the fold fix is off: drop --no-fix-folds to shrink the extents there)") +
+                        ":\n" + text);
   }
 
   OffsetResult r;

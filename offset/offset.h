@@ -48,7 +48,9 @@ struct OffsetOptions {
   double max_angle = 90;     ///< high-curvature threshold in degrees (>= 180: off)
   bool merge_junctions = true;
   /// S2: shrink the extents where folds are detected (the fix of §4.2.4).
-  bool fix_folds = false;
+  /// On by default: without it extents larger than the local gaps (a tight
+  /// spiral, a zig-zag) give meshes that overlap; false only for diagnosis.
+  bool fix_folds = true;
   int fix_iterations = 30;
   /// Solution 1: after the construction, check the meshes and shrink the
   /// columns of any folded / overlapping faces (x0.7 per round) as a last

@@ -56,6 +56,31 @@ TEST(Offset, NamedFigureExamplesRun) {
   }
 }
 
+TEST(Offset, StrictNeverReplacesTheOutputWithMeshesItRejects) {
+  // fig4_17_folds folds under plain Solution 2 (--no-fix-folds): --strict
+  // exits 1 and the previous meshes file survives untouched.
+  ScratchDir dir;
+  const fs::path obj = dir / "meshes.obj";
+  write_text(obj, "previous meshes\n");
+  RunResult r = run_surf2d("offset " + quote(drawing("fig4_17_folds.json")) +
+                               " --solution 2 --no-fix-folds --strict -o " + quote(obj),
+                           dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("surf2d: error: " + drawing("fig4_17_folds.json").string() +
+                       ": the control meshes violate Condition 1 or 2"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--strict: " + obj.string() + " was not written (its previous version is kept)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(slurp(obj), "previous meshes\n");
+  // The default (the fold fix on) satisfies the conditions: written, exit 0.
+  r = run_surf2d("offset " + quote(drawing("fig4_17_folds.json")) + " --solution 2 --strict -o " + quote(obj), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("(Conditions 1 and 2 hold)"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(obj).find("\nv "), std::string::npos);
+}
+
 TEST(Offset, BadDrawingsAreBadInput) {
   ScratchDir dir;
   const fs::path crossing = dir / "crossing.json", empty = dir / "empty.json", negative = dir / "negative.json";

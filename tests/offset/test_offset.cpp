@@ -86,6 +86,7 @@ TEST_P(BothSolutions, NestedAndClosedCurvesSatisfyConditions) {
   OffsetOptions o;
   o.solution = static_cast<Solution>(solution);  // the solutions' numbers, 1 or 2
   o.raster = raster;
+  o.fix_folds = false;  // plain Solution 2 first (the fix is the default)
   // Solution 2 with an infinite extent reaches the medial axis from both
   // sides, where the chords of the two meshes cross it (Fig. 4.17c): the
   // fold detector must flag that and --fix-folds must remove it.
@@ -291,6 +292,7 @@ TEST(Solution2, FoldsFromDifferentExtentsAreDetectedAndFixed) {
       "points": [[0,0,2,1],[10,0,60,1],[20,0,2,1],[22,1,60,1],[24,3,2,1],[25,6,60,1]]}]})";
   OffsetOptions o;
   o.solution = Solution::Particles;
+  o.fix_folds = false;  // plain Solution 2 first (the fix is the default)
   const Drawing dr = parse_drawing(d);
   const OffsetResult r = make_control_meshes(dr, o);
   if (!r.check.ok()) {

@@ -4,7 +4,7 @@
 // extents, by its construction alone (the final check-and-shrink safety net
 // is counted and must not be needed); Solution 2 does for extents below the
 // local feature size, and flags (warns about) every fold it produces
-// otherwise, which --fix-folds removes. Split into batches so ctest can run
+// otherwise, which the fold fix (the default) removes. Split into batches so ctest can run
 // them in parallel.
 #include <gtest/gtest.h>
 
@@ -126,6 +126,7 @@ void solution2_batch(bool raster, unsigned seed, int runs) {
       o.raster = raster;
       o.pixel = 0.5;
       o.max_angle = 180;
+      o.fix_folds = false;  // below the local feature size nothing needs fixing
       const OffsetResult r = make_control_meshes(d, o);
       const CheckReport check = check_control_meshes(r.meshes);
       ASSERT_TRUE(check.ok()) << "run " << k << " raster " << raster << " e " << e << "\n"
@@ -159,6 +160,7 @@ void solution2_flags(unsigned seed0, int runs) {
         for (auto& a : c.attributes[s]) a.extent = g.u(0, 80);
     OffsetOptions o;
     o.solution = Solution::Particles;
+    o.fix_folds = false;  // plain Solution 2 (the fix is the default)
     const OffsetResult r = make_control_meshes(d, o);
     const CheckReport check = check_control_meshes(r.meshes);
     if (!check.ok()) {
