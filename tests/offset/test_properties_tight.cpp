@@ -117,10 +117,10 @@ void defaults_are_safe(Solution solution, bool raster, unsigned seed0, int runs)
             << " needed the final check-and-shrink\n";
 }
 
-TEST(DefaultsOnTightShapes, Solution1Exact) { defaults_are_safe(Solution::Rays, false, 71000, 12); }
-TEST(DefaultsOnTightShapes, Solution1Raster) { defaults_are_safe(Solution::Rays, true, 72000, 8); }
-TEST(DefaultsOnTightShapes, Solution2Exact) { defaults_are_safe(Solution::Particles, false, 73000, 12); }
-TEST(DefaultsOnTightShapes, Solution2Raster) { defaults_are_safe(Solution::Particles, true, 74000, 8); }
+TEST(DefaultsOnTightShapes, Solution1Exact) { defaults_are_safe(Solution::Rays, false, 71000, 30); }
+TEST(DefaultsOnTightShapes, Solution1Raster) { defaults_are_safe(Solution::Rays, true, 72000, 15); }
+TEST(DefaultsOnTightShapes, Solution2Exact) { defaults_are_safe(Solution::Particles, false, 73000, 30); }
+TEST(DefaultsOnTightShapes, Solution2Raster) { defaults_are_safe(Solution::Particles, true, 74000, 15); }
 
 TEST(DefaultsOnTightShapes, WithoutTheFoldFixSolution2Overlaps) {
   // The reason for the default: the same drawings fold without it (so the
