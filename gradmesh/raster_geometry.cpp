@@ -7,9 +7,9 @@
 #include <limits>
 #include <string>
 
+#include "core/errors.h"
 #include "gradmesh/detail/triangulate.h"
 #include "gradmesh/folds.h"
-#include "halfedge/errors.h"
 
 namespace surf2d::detail {
 namespace {

@@ -13,5 +13,5 @@ surf2d_library(svg
     xml.cpp
     style.cpp
     document.cpp
-  PUBLIC_DEPS surf2d::halfedge
+  PUBLIC_DEPS surf2d::core
   PRIVATE_DEPS pugixml::pugixml)

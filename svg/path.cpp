@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "svg/detail/scan.h"
 
 namespace surf2d::svg {

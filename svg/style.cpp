@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "svg/detail/reader.h"
 #include "svg/detail/scan.h"
 #include "svg/errors.h"
