@@ -16,7 +16,7 @@
 #include "apps/cli.h"
 #include "apps/command.h"
 #include "apps/diagnostics.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::app {
 

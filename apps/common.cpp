@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "apps/diagnostics.h"
-#include "halfedge/errors.h"
 #include "apps/memory_guard.h"
-#include "halfedge/detail/json_read.h"
+#include "core/errors.h"
+#include "core/json_read.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/io.h"
 
@@ -115,7 +115,7 @@ MeshWithEdits load_mesh_with_edits(const std::string& path) {
   MemoryEstimate e;
   e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
   if (format == FileFormat::Json) {
-    const double dom = detail::json_dom_bytes(text);
+    const double dom = json_dom_bytes(text);
     e.add("its JSON parse", dom).add("the mesh", 0.2 * dom);
   } else {
     e.add("its parse and the mesh", read_mesh_bytes(path, static_cast<double>(text.size())));

@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "apps/diagnostics.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/refiner.h"
 
 namespace surf2d::app {

@@ -72,7 +72,7 @@ std::string format_bytes(double bytes);
 double baseline_bytes();
 /// Parsing and validating an OBJ, PLY or OFF file of `file_bytes` bytes (the
 /// readers' arrays, the mesh, validation), beyond the text itself; JSON files
-/// are estimated from their DOM (halfedge/detail/json_read.h).
+/// are estimated from their DOM (core/json_read.h).
 double read_mesh_bytes(const std::filesystem::path& path, double file_bytes);
 /// The mesh itself, once read.
 double mesh_bytes(const Mesh& mesh);

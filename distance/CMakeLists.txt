@@ -22,7 +22,7 @@ surf2d_library(distance
     voronoi.cpp
     voronoi_queries.cpp
     trace.cpp
-  PUBLIC_DEPS surf2d::halfedge TBB::tbb
+  PUBLIC_DEPS surf2d::core TBB::tbb
   PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
 
 # The EDT (detail/edt.h): the public entry points, the banded algorithm, the

@@ -4,8 +4,8 @@
 #include <initializer_list>
 #include <sstream>
 
-#include "halfedge/detail/json_read.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
+#include "core/json_read.h"
 
 namespace surf2d {
 namespace {
@@ -17,7 +17,7 @@ struct Reader {
   std::string_view text;  // the whole file, for line numbers; may be empty
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw ParseError(file, text.empty() ? 0 : detail::line_of_json_path(text, where), where + ": " + what);
+    throw ParseError(file, text.empty() ? 0 : line_of_json_path(text, where), where + ": " + what);
   }
   void keys(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) const {
     if (!obj.is_object()) fail(where, "expected an object, found " + std::string(obj.type_name()));

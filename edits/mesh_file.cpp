@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
+#include "core/json_read.h"
 #include "edits/edits_json.h"
-#include "halfedge/atomic_file.h"
-#include "halfedge/detail/json_read.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/io.h"
 #include "halfedge/validate.h"
@@ -34,10 +34,10 @@ MeshWithEdits parse_mesh_with_edits(std::string_view text, FileFormat format, co
     return out;
   }
   if (detail::is_blank(text)) throw ParseError(name, 0, "the file is empty");
-  // One parse (depth, duplicate-key and number limits: halfedge/detail/json_read.h).
+  // One parse (depth, duplicate-key and number limits: core/json_read.h).
   MeshWithEdits out;
   {
-    nlohmann::json root = detail::parse_json_text(text, name);
+    nlohmann::json root = parse_json_text(text, name);
     if (root.is_object() && root.contains("edits")) {
       out.edits = edits_from_json(root["edits"], name, text);
       root.erase("edits");  // halfedge's reader rejects keys it does not know

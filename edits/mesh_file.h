@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string_view>
 
+#include "core/errors.h"
 #include "edits/edits.h"
-#include "halfedge/errors.h"
 #include "halfedge/io.h"
 #include "halfedge/mesh.h"
 
@@ -19,7 +19,7 @@ struct MeshWithEdits {
 
 /// read_mesh() (validated) plus the file's "edits". Errors in the edits throw
 /// ParseError naming the file, the line and the element; the JSON limits
-/// (depth, repeated keys, numbers) are halfedge/detail/json_read.h's. If validation renumbered the
+/// (depth, repeated keys, numbers) are core/json_read.h's. If validation renumbered the
 /// vertices (unused vertices dropped) while the file has edits, throws
 /// InputError (the edits' targets would be wrong). Warnings go to *warnings.
 MeshWithEdits read_mesh_with_edits(const std::filesystem::path& path, Warnings* warnings = nullptr);

@@ -3,17 +3,17 @@
 // edits. Edits that read must survive format_edits_json() bit for bit.
 #include "edits/edits_json.h"
 #include "fuzz/harness.h"
-#include "halfedge/detail/json_read.h"
+#include "core/json_read.h"
 
 SURF2D_FUZZ_TARGET(std::string_view data) {
   using namespace surf2d;
   nlohmann::json j;
-  if (!fuzz::expect_input_errors([&] { j = detail::parse_json_text(data, fuzz::kInputName); })) return;
+  if (!fuzz::expect_input_errors([&] { j = parse_json_text(data, fuzz::kInputName); })) return;
   Edits edits;
   if (!fuzz::expect_input_errors([&] { edits = edits_from_json(j, fuzz::kInputName); })) return;
   Edits back;
   try {
-    back = edits_from_json(detail::parse_json_text(format_edits_json(edits), "round-trip"), "round-trip");
+    back = edits_from_json(parse_json_text(format_edits_json(edits), "round-trip"), "round-trip");
   } catch (const std::exception& e) {
     fuzz::finding(std::string("edits that read do not read back after writing: ") + e.what());
   }

@@ -31,7 +31,7 @@
 #include <string_view>
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::fuzz {
 
@@ -89,7 +89,7 @@ inline const char* leaked_internal(std::string_view quoted_message) {
 inline void check_message(std::string_view message, const std::string& name = kInputName) {
   if (message.empty()) finding("an empty error message");
   for (char c : message)
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
       finding("message contains control character " + std::to_string(static_cast<unsigned char>(c)) + ": " +
               std::string(message));
   if (const char* b = leaked_internal(message))

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "halfedge/detail/io_formats.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/validate.h"

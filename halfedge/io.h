@@ -13,7 +13,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d {
@@ -38,7 +38,7 @@ Mesh parse_mesh_string(std::string_view contents, FileFormat format, const std::
 /// Same, from the parsed JSON document `root` of a native file whose text is
 /// `text` (used to give line numbers): for readers whose files carry more than
 /// the mesh (edits/mesh_file.h removes its "edits" key first). Parse the text
-/// with detail::parse_json_text() (halfedge/detail/json_read.h).
+/// with parse_json_text() (core/json_read.h).
 Mesh parse_mesh_json(const nlohmann::json& root, std::string_view text, const std::string& name,
                      Warnings* warnings = nullptr);
 /// parse_mesh() then validate(); warnings (e.g. dropped unused vertices) are

@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_read.h"
 #include "halfedge/detail/io_formats.h"
-#include "halfedge/detail/json_read.h"
 #include "halfedge/detail/text_scan.h"
 
 namespace surf2d::detail {

@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "halfedge/atomic_file.h"
-#include "halfedge/detail/json_read.h"
+#include "core/atomic_file.h"
+#include "core/json_read.h"
 #include "offset/geometry.h"
 
 namespace surf2d::offset {
@@ -44,7 +44,7 @@ struct Reader {
   std::string_view text;  // for line numbers
 
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw ParseError(source, surf2d::detail::line_of_json_path(text, path), path + ": " + message);
+    throw ParseError(source, surf2d::line_of_json_path(text, path), path + ": " + message);
   }
   double number(const json& j, const std::string& path) const {
     if (j.is_string() && (j.get<std::string>() == "inf" || j.get<std::string>() == "infinity"))
@@ -258,8 +258,8 @@ std::vector<std::pair<Vec2, Vec2>> mask_to_segments(const Reader& r, const json&
 
 Drawing parse_drawing(const std::string& text, const std::string& source) {
   Reader r{source, text};
-  // depth, repeated keys, numbers and syntax: halfedge/detail/json_read.h
-  json j = surf2d::detail::parse_json_text(text, source);
+  // depth, repeated keys, numbers and syntax: core/json_read.h
+  json j = surf2d::parse_json_text(text, source);
   Drawing d;
   d.source = source;
   const json* curves = nullptr;

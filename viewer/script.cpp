@@ -5,8 +5,8 @@
 #include <iterator>
 #include <map>
 
-#include "halfedge/detail/json_read.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
+#include "core/json_read.h"
 
 namespace surf2d::viewer {
 namespace {
@@ -53,14 +53,14 @@ const std::vector<std::string>& script_action_names() {
 }
 
 std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name) {
-  // depth, repeated keys, numbers and syntax: halfedge/detail/json_read.h
-  const nlohmann::json root = detail::parse_json_text(text, name);
+  // depth, repeated keys, numbers and syntax: core/json_read.h
+  const nlohmann::json root = parse_json_text(text, name);
   if (!root.is_array()) throw ParseError(name, 0, "a script is a JSON array of actions");
   std::vector<ScriptAction> out;
   for (size_t i = 0; i < root.size(); ++i) {
     const std::string where = "action " + std::to_string(i);
     auto fail = [&](const std::string& what) {
-      throw ParseError(name, detail::line_of_json_path(text, "[" + std::to_string(i) + "]"), what);
+      throw ParseError(name, line_of_json_path(text, "[" + std::to_string(i) + "]"), what);
     };
     const auto& a = root[i];
     if (!a.is_object() || !a.contains("action") || !a["action"].is_string())

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/mesh.h"
 
 namespace surf2d::detail {

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <string>
 
-#include "halfedge/detail/json_read.h"
+#include "core/json_read.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/io.h"
 #include "halfedge/validate.h"
@@ -39,11 +39,11 @@ std::string mesh_with_comment(const std::string& comment) {
 
 TEST(JsonLimits, DepthBeyondTheLimitIsRefusedQuicklyWithThePathAndTheLimit) {
   // The root object is level 1: 63 more arrays fit, 64 do not.
-  EXPECT_NO_THROW(detail::parse_json_text(mesh_with_comment(nested(63)), "ok.json"));
+  EXPECT_NO_THROW(parse_json_text(mesh_with_comment(nested(63)), "ok.json"));
   for (int depth : {64, 65, 1000, 100000}) {
     SCOPED_TRACE(depth);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string m = input_error([&] { detail::parse_json_text(mesh_with_comment(nested(depth)), "deep.json"); });
+    const std::string m = input_error([&] { parse_json_text(mesh_with_comment(nested(depth)), "deep.json"); });
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
     EXPECT_NE(m.find("deep.json:1: column "), std::string::npos) << m;
     EXPECT_NE(m.find("$.comment[0][0]"), std::string::npos) << m;
@@ -58,14 +58,14 @@ TEST(JsonLimits, DepthBeyondTheLimitIsRefusedQuicklyWithThePathAndTheLimit) {
 }
 
 TEST(JsonLimits, SyntaxErrorsAndHugeNumbersAreInTheUsersTerms) {
-  std::string m = input_error([] { detail::parse_json_text("{\"a\": [1, 2,\n 3 x]}", "f.json"); });
+  std::string m = input_error([] { parse_json_text("{\"a\": [1, 2,\n 3 x]}", "f.json"); });
   EXPECT_EQ(m.find("json.exception"), std::string::npos) << m;
   EXPECT_NE(m.find("f.json:2: column 4: invalid JSON in an array"), std::string::npos) << m;
-  m = input_error([] { detail::parse_json_text("{\"a\": 1e999}", "f.json"); });
+  m = input_error([] { parse_json_text("{\"a\": 1e999}", "f.json"); });
   EXPECT_NE(m.find("f.json:1: column 7: the number 1e999 is out of range"), std::string::npos) << m;
-  m = input_error([] { detail::parse_json_text("{\"a\": [1, 2", "f.json"); });
+  m = input_error([] { parse_json_text("{\"a\": [1, 2", "f.json"); });
   EXPECT_NE(m.find("(is the file truncated?)"), std::string::npos) << m;
-  m = input_error([] { detail::parse_json_text("{\"a\": {\"b\": 1,\n \"b\": 2}}", "f.json"); });
+  m = input_error([] { parse_json_text("{\"a\": {\"b\": 1,\n \"b\": 2}}", "f.json"); });
   EXPECT_NE(m.find("f.json:2: column 7: $.a.b: duplicate key \"b\""), std::string::npos) << m;
   // The mesh reader's own errors give the line of the element.
   m = input_error([] {
@@ -83,9 +83,9 @@ TEST(JsonLimits, DomEstimateCoversTheParse) {
   std::string big = "[";
   for (int i = 0; i < 100000; ++i) big += "{\"xy\": [1, 2], \"rgb\": \"#fff\"},";
   big += "{}]";
-  EXPECT_GT(detail::json_dom_bytes(small), 0);
-  EXPECT_GT(detail::json_dom_bytes(big), 100000 * (64 + 2 * 96));  // an object and two keys per element at least
-  EXPECT_LT(detail::json_dom_bytes(big), 40.0 * big.size());
+  EXPECT_GT(json_dom_bytes(small), 0);
+  EXPECT_GT(json_dom_bytes(big), 100000 * (64 + 2 * 96));  // an object and two keys per element at least
+  EXPECT_LT(json_dom_bytes(big), 40.0 * big.size());
 }
 
 TEST(MeshLimits, FaceSizeIsLimitedInEveryFormat) {

@@ -1,13 +1,13 @@
-#include "halfedge/detail/json_read.h"
+#include "core/json_read.h"
 
 #include <cctype>
 #include <cmath>
 #include <optional>
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
-namespace surf2d::detail {
+namespace surf2d {
 namespace {
 
 using nlohmann::json;
@@ -343,4 +343,4 @@ json parse_json_text(std::string_view text, const std::string& name) {
   throw ParseError(name, 0, b.error_message);
 }
 
-}  // namespace surf2d::detail
+}  // namespace surf2d

@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace surf2d::detail {
+namespace surf2d {
 
 /// Deepest nesting of arrays and objects (the root counts as 1) any reader
 /// accepts. surf2d's formats need at most 6; the limit leaves room for
@@ -48,4 +48,4 @@ long line_of_json_path(std::string_view text, std::string_view path, int occurre
 /// Line (1-based) and column (1-based, in bytes) of byte `offset` of `text`.
 std::pair<long, long> line_and_column(std::string_view text, size_t offset);
 
-}  // namespace surf2d::detail
+}  // namespace surf2d
