@@ -15,6 +15,8 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
+#include "core/json_read.h"
 #include "offset/drawing.h"
 #include "offset/offset.h"
 #include "offset/svg.h"
@@ -148,12 +150,34 @@ CommandRegistration reg{{
           throw ArgumentError("-o " + a->output + ": would overwrite the drawing " + a->input +
                               "; write the meshes to another file");
         std::error_code ec;
-        if (!std::filesystem::exists(a->input, ec)) throw IoError(a->input + ": no such file");
-        if (std::filesystem::is_directory(a->input, ec))
-          throw IoError(a->input + ": is a directory, expected a drawing (*.json)");
-        const offset::Drawing drawing = offset::read_drawing(a->input);
+        const std::string text = read_input_file(a->input, "a drawing (*.json)");
+        if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(a->input, 0, "empty file");
+        {
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
+          e.add("its JSON parse", json_dom_bytes(text));
+          guard_memory(e, "reading " + a->input);
+        }
+        const offset::Drawing drawing = offset::parse_drawing(text, a->input);
         if (a->raster) check_raster_size(drawing, a->pixel, a->input);
         else if (a->pixel > 0) warn("--pixel applies to --raster only; ignored");
+        {
+          // The construction: per sampled curve segment the Voronoi diagram,
+          // columns and meshes; --raster: the distance field and its labels.
+          double segments = 0;
+          for (const auto& dc : drawing.curves) segments += 8.0 * static_cast<double>(dc.curve.points.size());
+          for (const auto& line : drawing.barriers) segments += static_cast<double>(line.size());
+          segments += static_cast<double>(drawing.mask_segments.size());
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the construction", 8192.0 * segments);
+          if (a->raster) {
+            const Box2 dom = working_domain(drawing);
+            const double w = dom.x1 - dom.x0, h = dom.y1 - dom.y0;
+            const double p = a->pixel > 0 ? a->pixel : std::hypot(w, h) / 1024.0;
+            if (p > 0 && std::isfinite(w / p)) e.add("the distance field", 24.0 * (w / p + 2) * (h / p + 2));
+          }
+          guard_memory(e, "constructing");
+        }
         offset::OffsetOptions o;
         o.solution = a->solution == 1 ? offset::Solution::Rays : offset::Solution::Particles;  // (1 or 2: checked above)
         o.raster = a->raster;

@@ -10,6 +10,7 @@
 
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/json_read.h"
 #include "halfedge/detail/text_scan.h"
@@ -106,6 +107,10 @@ std::string read_input_file(const std::string& path, const std::string& what) {
     e.add("the program", baseline_bytes()).add("the file's text", size);
     guard_memory(e, "opening " + path);
   }
+  if (const auto backup = interrupted_in_place_write(path))
+    throw InputError(path + ": its last save was cut short while surf2d rewrote it in place (it has other hard "
+                     "links), so it may be incomplete; its previous version is in " + backup->string() +
+                     ": move that back over it (mv), or delete the backup if the file is fine");
   return detail::read_file_bytes(path);
 }
 

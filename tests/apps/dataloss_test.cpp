@@ -142,6 +142,56 @@ void check_kills_keep_old_file(const std::string& command, const std::string& ou
   EXPECT_TRUE(temporaries(dir.path()).empty()) << "left: " << temporaries(dir.path()).front();
 }
 
+TEST(DataLoss, SavingThroughLinksKeepsTheLinks) {
+  ScratchDir dir;
+  fs::create_directories(dir / "store");
+  const fs::path target = dir / "store" / "mesh.gmesh.json", symlink = dir / "mesh.gmesh.json",
+                 hard = dir / "copy.gmesh.json";
+  ASSERT_EQ(run_surf2d("convert " + quote(example("grid")) + " " + quote(target), dir).code, 0);
+  fs::create_symlink("store/mesh.gmesh.json", symlink);
+  fs::create_hard_link(target, hard);
+  // edit through the symbolic link, in place
+  RunResult r = run_surf2d("edit " + quote(symlink) + " -o " + quote(symlink) + " --level 1 --vertex 3 --move 1,1", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(symlink)) << "the link was replaced by a regular file";
+  EXPECT_NE(slurp(target).find("\"edits\""), std::string::npos) << "the target holds the edit";
+  EXPECT_EQ(slurp(hard), slurp(target)) << "the hard link was detached";
+  // save through the hard link
+  r = run_surf2d("edit " + quote(hard) + " -o " + quote(hard) + " --level 1 --vertex 4 --move 1,1", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(hard), slurp(target));
+  EXPECT_EQ(fs::hard_link_count(target), 2u);
+  EXPECT_TRUE(temporaries(dir.path()).empty() && temporaries(dir / "store").empty());
+}
+
+TEST(DataLoss, AnInterruptedInPlaceSaveIsReportedWithTheBackup) {
+  // What a run killed while rewriting a hard-linked file leaves: a truncated
+  // file and, beside it, the backup of its previous version.
+  ScratchDir dir;
+  const fs::path file = dir / "m.gmesh.json";
+  const std::string whole = slurp(example("grid"));
+  {
+    std::ofstream(file, std::ios::binary) << whole.substr(0, whole.size() / 2);
+  }
+  fs::create_hard_link(file, dir / "other.gmesh.json");
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const fs::path backup = dir / (".m.gmesh.json.surf2d-backup-" + std::to_string(child) + "-9999-abc-0");
+  {
+    std::ofstream(backup, std::ios::binary) << whole;
+  }
+  RunResult r = run_surf2d("check " + quote(file), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ": its last save was cut short"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("its previous version is in " + backup.string()), std::string::npos) << r.err;
+  // The next save replaces it and removes the backup.
+  r = run_surf2d("convert " + quote(example("grid")) + " " + quote(file), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(backup));
+  EXPECT_EQ(run_surf2d("check " + quote(file), dir).code, 0);
+}
+
 TEST(DataLoss, SigkillWhileRefineWritesKeepsTheOldFile) { check_kills_keep_old_file("refine", ".obj"); }
 
 TEST(DataLoss, SigkillWhileRenderWritesKeepsTheOldFile) { check_kills_keep_old_file("render", ".png"); }
