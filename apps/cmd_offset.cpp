@@ -1,6 +1,6 @@
 // surf2d-modules: offset
 // surf2d offset DRAWING.json --solution 1|2 [--threshold T] [--max-angle DEG]
-//   [--raster|--exact] [--fix-folds] -o MESHES.{obj,ply,gmesh.json} [--svg DEBUG.svg]
+//   [--raster|--exact] [--no-fix-folds] -o MESHES.{obj,ply,gmesh.json} [--svg DEBUG.svg]
 // Control meshes from curves (dissertation chapter 4; docs/drawing.md).
 #include <CLI/CLI.hpp>
 
@@ -15,7 +15,9 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "core/format.h"
+#include "core/json_read.h"
 #include "offset/drawing.h"
 #include "offset/offset.h"
 #include "offset/svg.h"
@@ -28,7 +30,7 @@ struct OffsetArgs {
   int solution = 2;
   double threshold = -1;
   double max_angle = 90;
-  bool raster = false, exact = false, fix_folds = false, no_merge = false, strict = false;
+  bool raster = false, exact = false, fix_folds = false, no_fix_folds = false, no_merge = false, strict = false;
   double pixel = 0;
   int threads = 0;  ///< 0: all cores, 1: serial
 };
@@ -123,7 +125,12 @@ CommandRegistration reg{{
       raster->excludes(exact);
       sub.add_option("--pixel", a->pixel, "--raster: pixel size (default: domain diagonal / 1024)")
           ->check(finite_number(0, false));
-      sub.add_flag("--fix-folds", a->fix_folds, "Solution 2: shrink the extents where the meshes fold");
+      auto* fix = sub.add_flag("--fix-folds", a->fix_folds,
+                               "Solution 2: shrink the extents where the meshes fold or overlap (the default)");
+      auto* no_fix = sub.add_flag("--no-fix-folds", a->no_fix_folds,
+                                  "Solution 2: keep the extents even where the meshes fold or overlap (for diagnosis; "
+                                  "the output may violate Conditions 1 and 2)");
+      fix->excludes(no_fix);
       sub.add_flag("--no-merge", a->no_merge, "keep the meshes of curves meeting at junctions apart");
       sub.add_flag("--strict", a->strict, "exit 1 if the final meshes violate Condition 1 or 2");
       sub.add_option("-o,--output", a->output, "output meshes: *.obj (one o group per mesh), *.ply or *.gmesh.json")
@@ -142,40 +149,66 @@ CommandRegistration reg{{
           throw ArgumentError("-o " + a->output + ": would overwrite the drawing " + a->input +
                               "; write the meshes to another file");
         std::error_code ec;
-        if (!std::filesystem::exists(a->input, ec)) throw IoError(a->input + ": no such file");
-        if (std::filesystem::is_directory(a->input, ec))
-          throw IoError(a->input + ": is a directory, expected a drawing (*.json)");
+        const std::string text = read_input_file(a->input, "a drawing (*.json)");
+        if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(a->input, 0, "empty file");
         {
-          // A repeated key would silently keep only its last value.
-          std::ifstream in(a->input, std::ios::binary);
-          const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-          check_duplicate_keys(text, a->input);
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
+          e.add("its JSON parse", json_dom_bytes(text));
+          guard_memory(e, "reading " + a->input);
         }
-        const offset::Drawing drawing = offset::read_drawing(a->input);
+        const offset::Drawing drawing = offset::parse_drawing(text, a->input);
         if (a->raster) check_raster_size(drawing, a->pixel, a->input);
         else if (a->pixel > 0) warn("--pixel applies to --raster only; ignored");
+        {
+          // The construction: per sampled curve segment the Voronoi diagram,
+          // columns and meshes; --raster: the distance field and its labels.
+          double segments = 0;
+          for (const auto& dc : drawing.curves) segments += 8.0 * static_cast<double>(dc.curve.points.size());
+          for (const auto& line : drawing.barriers) segments += static_cast<double>(line.size());
+          segments += static_cast<double>(drawing.mask_segments.size());
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the construction", 8192.0 * segments);
+          if (a->raster) {
+            const Box2 dom = working_domain(drawing);
+            const double w = dom.x1 - dom.x0, h = dom.y1 - dom.y0;
+            const double p = a->pixel > 0 ? a->pixel : std::hypot(w, h) / 1024.0;
+            if (p > 0 && std::isfinite(w / p)) e.add("the distance field", 24.0 * (w / p + 2) * (h / p + 2));
+          }
+          guard_memory(e, "constructing");
+        }
         offset::OffsetOptions o;
         o.solution = a->solution == 1 ? offset::Solution::Rays : offset::Solution::Particles;  // (1 or 2: checked above)
         o.raster = a->raster;
         o.pixel = a->pixel;
         o.threshold = a->solution == 1 ? a->threshold : -1;
         o.max_angle = a->max_angle;
-        o.fix_folds = a->fix_folds;
+        o.fix_folds = !a->no_fix_folds;
         o.merge_junctions = !a->no_merge;
         o.threads = a->threads;
         const offset::OffsetResult r = offset::make_control_meshes(drawing, o);
         warn_all(r.warnings, a->input);
-        offset::write_control_meshes(r.meshes, a->output);
+        // The debug SVG shows what went wrong, so it is written either way;
+        // --strict never replaces the meshes file with meshes it rejects.
         if (!a->svg.empty()) offset::write_debug_svg(drawing, r, a->svg);
+        if (a->strict && !r.check.ok()) {
+          std::string first = r.check.describe();
+          first = first.substr(0, first.find('\n'));
+          error(a->input + ": the control meshes violate Condition 1 or 2 (" + std::to_string(r.check.problems.size()) +
+                " problem(s), the first: " + first + "); --strict: " + a->output + " was not written" +
+                (std::filesystem::exists(a->output, ec) ? " (its previous version is kept)" : ""));
+          return 1;
+        }
+        offset::write_control_meshes(r.meshes, a->output);
         int faces = 0;
         for (const auto& m : r.meshes) faces += m.mesh.num_faces();
         std::cerr << "surf2d offset: " << r.meshes.size() << " control mesh(es), " << faces << " faces -> "
                   << a->output << (r.check.ok() ? " (Conditions 1 and 2 hold)" : " (Conditions 1/2 VIOLATED)")
                   << "\n";
-        if (a->strict && !r.check.ok()) return 1;
         return 0;
       };
-    }}};
+    },
+    "use --exact, or a larger --pixel with --raster"}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -1,9 +1,10 @@
 # core/: what every module shares, once: the small value types (Vec2, Color3,
 # Box2), the error hierarchy and Warnings, atomic file writes, colour
 # conversion (double, the rasteriser's float path and the viewer's GLSL, all
-# from color_constants.h), planar geometry, the face triangulation and the
-# parallel-loop helper. The bottom of the dependency graph: it depends on
-# nothing but the standard library and TBB.
+# from color_constants.h), planar geometry, the face triangulation, the
+# parallel-loop helper and the one JSON parser every JSON reader uses
+# (json_read.h). The bottom of the dependency graph: it depends on nothing but
+# the standard library, TBB and nlohmann-json (header-only).
 surf2d_library(core
   SOURCES
     atomic_file.cpp
@@ -11,5 +12,6 @@ surf2d_library(core
     color_glsl.cpp
     format.cpp
     geometry.cpp
+    json_read.cpp
     srgb_encoder.cpp
-  PUBLIC_DEPS TBB::tbb)
+  PUBLIC_DEPS TBB::tbb nlohmann_json::nlohmann_json)
