@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "gradmesh/png.h"
 
 using namespace surf2d;

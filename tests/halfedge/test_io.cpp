@@ -348,7 +348,7 @@ TEST(Io, OffErrors) {
   EXPECT_HAS(parse_error(dir, "short.off", "COFF\n5 1 0\n0 0 0 1 1 1\n1 0 0 1 1 1\n"), "vertex 2 is missing");
   EXPECT_HAS(parse_error(dir, "absurd.off", "COFF\n1000000000000 1 0\n0 0 0 1 1 1\n"), "absurd.off:2: vertex count 1000000000000 exceeds");
   EXPECT_HAS(parse_error(dir, "hugev.off", "COFF\n100000000 1 0\n0 0 0 1 1 1\n"), "vertex 1 is missing");
-  EXPECT_HAS(parse_error(dir, "hugef.off", v3 + "100000000 0 1 2\n"), "hugef.off:6: face 0 claims 100000000 vertices");
+  EXPECT_HAS(parse_error(dir, "hugef.off", v3 + "100000000 0 1 2\n"), "hugef.off:6: face 0 has 100000000 vertices; surf2d reads faces of at most");
   EXPECT_HAS(parse_error(dir, "fewer.off", v3 + "4 0 1 2\n"), "fewer.off:6: face 0 claims 4 vertices but lists 3");
   EXPECT_HAS(parse_error(dir, "range.off", v3 + "3 0 1 3\n"), "range.off:6: face 0: vertex index 3 out of range");
   EXPECT_HAS(parse_error(dir, "num.off", "COFF\n3 1 0\n0 0 0 1 1 1\n1 0x 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2\n"), "num.off:4: malformed number '0x'");
