@@ -136,13 +136,14 @@ TEST(Color, HexFormatRoundTrip) {
 // ---- XYZ, xyY, luminance -------------------------------------------------------
 
 TEST(Color, XyzOfPrimariesAndWhite) {
-  // D65 white: Y = 1 and the standard chromaticity (0.3127, 0.3290).
+  // D65 white: Y = 1 to the matrix's 7 digits (its Y row sums to 1.0000001)
+  // and the standard chromaticity (0.3127, 0.3290).
   const Color3d white = linear_to_xyz({1, 1, 1});
-  EXPECT_NEAR(white[1], 1.0, 1e-12);
+  EXPECT_NEAR(white[1], 1.0, 2e-7);
   const Color3d w = xyz_to_xyy(white);
   EXPECT_NEAR(w[0], 0.3127, 1e-4);
   EXPECT_NEAR(w[1], 0.3290, 1e-4);
-  EXPECT_NEAR(w[2], 1.0, 1e-12);
+  EXPECT_EQ(w[2], white[1]);
   // sRGB primaries' chromaticities (IEC 61966-2-1).
   const double want[3][2] = {{0.64, 0.33}, {0.30, 0.60}, {0.15, 0.06}};
   for (int p = 0; p < 3; ++p) {
@@ -203,7 +204,9 @@ TEST(Color, ConstantsAreConsistent) {
       for (int k = 0; k < 3; ++k) s += kXyzToLinear.m[i][k] * kLinearToXyz.m[k][j];
       EXPECT_NEAR(s, i == j ? 1.0 : 0.0, 1e-15);
     }
-  EXPECT_NEAR(kWhite[1], 1.0, 1e-15);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(kWhite[i], kLinearToXyz.m[i][0] + kLinearToXyz.m[i][1] + kLinearToXyz.m[i][2]) << i;
+  EXPECT_NEAR(kWhite[1], 1.0, 2e-7);  // the matrix's 7 digits
   // The transfer curve is continuous at its threshold.
   EXPECT_NEAR(kSrgbDecodeThreshold / kSrgbSlope,
               std::pow((kSrgbDecodeThreshold + kSrgbOffset) / kSrgbScale, kSrgbGamma), 1e-7);

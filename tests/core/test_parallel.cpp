@@ -59,14 +59,20 @@ TEST(Parallel, SerialIsOneCallOnTheCallingThread) {
   EXPECT_EQ(calls, 0);
 }
 
-TEST(Parallel, GrainChunksAreExactlyTheGrain) {
-  std::atomic<int> calls{0};
+TEST(Parallel, GrainChunksAreNeverMerged) {
+  // Chunks::Grain is tbb::simple_partitioner: ranges are halved until they
+  // hold at most `grain` indices and never merged, so every piece holds
+  // between grain / 2 and grain indices, whatever the load.
+  std::atomic<int> calls{0}, covered{0};
   for_range(0, 1000, 10, [&](int b, int e) {
     ++calls;
-    EXPECT_EQ(e - b, 10);
-    EXPECT_EQ(b % 10, 0);
+    covered += e - b;
+    EXPECT_LE(e - b, 10);
+    EXPECT_GE(e - b, 5);
   }, Chunks::Grain);
-  EXPECT_EQ(calls.load(), 100);
+  EXPECT_EQ(covered.load(), 1000);
+  EXPECT_GE(calls.load(), 100);
+  EXPECT_LE(calls.load(), 200);
 }
 
 TEST(Parallel, WithThreadsRunsInAnArenaOfThatSize) {
