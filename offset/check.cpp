@@ -12,6 +12,7 @@
 #include <sstream>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 #include "offset/geometry.h"
 
@@ -191,7 +192,15 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
       work(0, cells.size());
   }
   auto key = [](const Problem& p) { return std::make_tuple(static_cast<int>(p.kind), p.mesh_a, p.face_a, p.mesh_b, p.face_b); };
-  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) { return key(a) < key(b); });
+  // A face pair overlapping in several triangle pairs is found once per pair,
+  // in whatever order the parallel broad phase runs: of its duplicates keep
+  // the one with the least point, so every run (serial or parallel) reports
+  // the same point.
+  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) {
+    const auto ka = key(a), kb = key(b);
+    if (ka != kb) return ka < kb;
+    return std::pair{a.where.x, a.where.y} < std::pair{b.where.x, b.where.y};
+  });
   problems.erase(std::unique(problems.begin(), problems.end(),
                              [&](const Problem& a, const Problem& b) { return key(a) == key(b); }),
                  problems.end());

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "offset/check.h"
 
@@ -135,4 +137,42 @@ TEST(Check, SerialEqualsParallelOnRandomTriangles) {
   for (size_t i = 0; i < tris.size(); ++i)
     for (size_t k = i + 1; k < tris.size(); ++k) brute += triangles_overlap(tris[i], tris[k], eps);
   EXPECT_EQ(s.problems.size(), brute);
+}
+
+TEST(Check, ReportIsTheSameInEveryRunWhenFacePairsOverlapInManyPlaces) {
+  // Pairs of overlapping 48-gons: each face pair overlaps in many triangle
+  // pairs, found in whatever order the parallel broad phase meets them; the
+  // report (each pair once, with its point) must not depend on that order.
+  std::vector<Mesh> ms(2);
+  for (int d = 0; d < 40; ++d) {
+    const Vec2 c{40.0 * (d % 8), 40.0 * (d / 8)};
+    for (int k = 0; k < 2; ++k) {
+      std::vector<int> ids;
+      for (int i = 0; i < 48; ++i) {
+        const double a = 2 * M_PI * i / 48;
+        ids.push_back(ms[k].add_vertex(c + Vec2{10 * std::cos(a) + 6 * k, 10 * std::sin(a) + 2 * k}, {0, 0, 0}));
+      }
+      ms[k].add_face(std::span<const int>(ids.data(), ids.size()));
+    }
+  }
+  const std::vector<const Mesh*> ptrs{&ms[0], &ms[1]};
+  CheckOptions o;
+  o.max_problems = 1000000;
+  o.parallel = false;
+  const CheckReport s = check_meshes(ptrs, o);
+  ASSERT_EQ(s.problems.size(), 40u);  // one Overlap per disc pair
+  for (const Problem& p : s.problems) {
+    EXPECT_EQ(p.kind, ProblemKind::Overlap);
+    EXPECT_EQ(p.face_a, p.face_b);
+  }
+  o.parallel = true;
+  for (int run = 0; run < 30; ++run) {
+    const CheckReport p = check_meshes(ptrs, o);
+    ASSERT_EQ(p.problems.size(), s.problems.size());
+    for (std::size_t i = 0; i < s.problems.size(); ++i) {
+      EXPECT_EQ(p.problems[i].face_a, s.problems[i].face_a);
+      EXPECT_EQ(p.problems[i].where, s.problems[i].where) << "run " << run << ", problem " << i;
+    }
+    EXPECT_EQ(p.describe(), s.describe());
+  }
 }
