@@ -374,7 +374,8 @@ void Mesher::contain() {
 
   for (int round = 0; round < 12; ++round) {
     bool changed = false;
-    for (auto [a, b] : faces) {
+    for (const auto& face : faces) {
+      const int a = face.first, b = face.second;  // (not a structured binding: the lambdas below capture them)
       Col &A = cols_[a], &B = cols_[b];
       if (clean(a, b, A.outer, B.outer)) continue;
       const Vec2 la = A.outer - A.q, lb = B.outer - B.q;
