@@ -15,9 +15,9 @@
 #include <limits>
 #include <string>
 
+#include "core/errors.h"
 #include "gradmesh/detail/raster_geometry.h"
 #include "gradmesh/detail/srgb_encoder.h"
-#include "halfedge/errors.h"
 
 namespace surf2d {
 namespace {

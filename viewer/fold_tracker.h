@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "core/types.h"
 #include "gradmesh/folds.h"
-#include "halfedge/types.h"
 
 namespace surf2d::viewer {
 

@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/types.h"
 #include "gradmesh/rasterize.h"
-#include "halfedge/types.h"
 
 namespace surf2d::detail {
 

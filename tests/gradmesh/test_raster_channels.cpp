@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
+#include "core/errors.h"
 #include "gradmesh/rasterize.h"
-#include "halfedge/errors.h"
 
 namespace surf2d {
 namespace {
