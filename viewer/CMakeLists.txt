@@ -47,17 +47,48 @@ endforeach()
 # Third-party backend code, compiled into surf2d_viewer without warnings.
 set_source_files_properties(${_backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
 
+# The shaders are viewer/shaders/*.glsl, embedded at build time as string
+# constants (generated/viewer/shaders_glsl.h, namespace surf2d::viewer::shaders).
+set(_shaders surface.vert surface.frag flat.vert flat.frag point.vert point.frag)
+set(_shader_files)
+foreach(s IN LISTS _shaders)
+  list(APPEND _shader_files ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${s}.glsl)
+endforeach()
+string(REPLACE ";" "|" _shader_names "${_shaders}")
+set(_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer/shaders_glsl.h)
+add_custom_command(OUTPUT ${_shader_header}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_shader_header} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders
+          -DNAMES=${_shader_names} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding the viewer's shaders (viewer/shaders/*.glsl)"
+  VERBATIM)
+
+# Layers (detail/viewer.h lists them): document and script (no OpenGL), the
+# renderer (gl_program, gl_renderer, renderer_surface, renderer_overlay), the
+# window, and the application (app, input, actions, script_actions, panels,
+# edit_overlay).
 surf2d_library(viewer
   SOURCES
     document.cpp
     script.cpp
-    gl_renderer.cpp
     fold_tracker.cpp
+    gl_program.cpp
+    gl_renderer.cpp
+    renderer_surface.cpp
+    renderer_overlay.cpp
+    window.cpp
     app.cpp
+    input.cpp
+    actions.cpp
+    script_actions.cpp
+    panels.cpp
+    edit_overlay.cpp
+    ${_shader_header}
     ${_backend_sources}
   PUBLIC_DEPS surf2d_edits surf2d_gradmesh surf2d_subdivide surf2d_halfedge nlohmann_json::nlohmann_json
   PRIVATE_DEPS ${IMGUI_LIBRARY} ${STB_LIBRARY} GLEW::GLEW glfw OpenGL::GL)
-target_include_directories(surf2d_viewer PRIVATE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_include_directories(surf2d_viewer PRIVATE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(surf2d-view main.cpp)
 target_link_libraries(surf2d-view PRIVATE surf2d_viewer CLI11::CLI11)

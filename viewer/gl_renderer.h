@@ -74,7 +74,8 @@ struct RedrawStats {
 
 class Renderer {
  public:
-  /// Compiles the shaders. Throws Error with the GL info log on failure.
+  /// Compiles the shaders (viewer/shaders/*.glsl). Throws GlError with the
+  /// GL info log on failure.
   Renderer();
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -83,7 +84,8 @@ class Renderer {
   /// Uploads the whole surface (triangulated as the rasteriser does) and
   /// rebuilds the vertex -> triangle table and the tile grid. With
   /// same_topology (faces unchanged since the last call) the index buffer is
-  /// kept. Invalidates the cached picture. O(triangles).
+  /// kept. Invalidates the cached picture. O(triangles). Throws GlError
+  /// when OpenGL fails (e.g. out of GPU memory).
   void set_surface(const SurfaceData& surface, bool same_topology = false);
   void set_surface(const RefinedMesh& mesh, bool same_topology = false) {
     set_surface(SurfaceData::of(mesh), same_topology);
@@ -122,7 +124,8 @@ class Renderer {
   /// topology changed, or when the region marked by update_surface() /
   /// set_overlay() covers more than half the window; otherwise only that
   /// rectangle is cleared and redrawn (scissor), with the same pixels a full
-  /// redraw gives. Idle frames cost a blit.
+  /// redraw gives. Idle frames cost a blit. Throws GlError when the cache's
+  /// framebuffer cannot be created.
   void draw_cached(const View& view, int width, int height, const DrawFlags& flags);
   const RedrawStats& last_redraw() const { return redraw_; }
   /// The cached picture as drawn (straight alpha, sRGB-encoded; rows from the
@@ -130,7 +133,7 @@ class Renderer {
   Image read_cache() const;
   /// Draws into an offscreen multisampled framebuffer and reads it back as an
   /// Image (straight alpha, sRGB-encoded colours; rows from the top).
-  /// Throws Error when the framebuffer cannot be created.
+  /// Throws GlError when the framebuffer cannot be created.
   Image render_image(const View& view, int width, int height, const DrawFlags& flags, int samples = 8);
 
   /// Bytes held on the CPU side for local updates (mirror, tables, grid).

@@ -10,33 +10,13 @@
 namespace surf2d::viewer {
 namespace {
 
+// The table's fields by action name (sorted).
 const std::map<std::string, std::vector<std::string>>& action_fields() {
-  static const std::map<std::string, std::vector<std::string>> fields = {
-      {"open", {"path"}},
-      {"set_levels", {"levels"}},
-      {"set_level", {"level"}},
-      {"select", {"vertex", "level"}},
-      {"move", {"delta"}},
-      {"set_color", {"color", "mode"}},
-      {"clear_color", {}},
-      {"set_weight", {"from", "to", "d"}},
-      {"undo", {}},
-      {"redo", {}},
-      {"save", {"path"}},
-      {"screenshot", {"path", "width", "height", "view", "overlays", "ui", "cache"}},
-      {"set_scheme", {"scheme"}},
-      {"request_close", {}},
-      {"answer_close", {"answer"}},
-      {"stats", {"label"}},
-      {"show", {"surface", "wireframe", "folds", "weights"}},
-      {"fit", {}},
-      {"zoom", {"factor", "at"}},
-      {"pan", {"delta"}},
-      {"wait", {"frames"}},
-      {"expect", {"error_contains", "no_error", "dirty", "edits", "selected", "level", "levels", "problems",
-                  "close_prompt", "scheme", "redraw"}},
-      {"quit", {"discard"}},
-  };
+  static const std::map<std::string, std::vector<std::string>> fields = [] {
+    std::map<std::string, std::vector<std::string>> f;
+    for (const ScriptActionSpec& a : script_action_specs()) f.emplace(a.name, a.fields);
+    return f;
+  }();
   return fields;
 }
 

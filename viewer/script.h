@@ -23,7 +23,17 @@ struct ScriptAction {
   int index = 0;          ///< position in the file, for messages
 };
 
-/// Every action name a script may use.
+/// One action of the script language: its name and the fields it takes
+/// besides "action".
+struct ScriptActionSpec {
+  std::string name;
+  std::vector<std::string> fields;
+};
+/// The script language: the viewer's table of actions (script_actions.cpp,
+/// where each row also has the action's handler).
+const std::vector<ScriptActionSpec>& script_action_specs();
+
+/// Every action name a script may use, sorted.
 const std::vector<std::string>& script_action_names();
 
 /// Reads and checks a script: a JSON array of objects with a known "action"

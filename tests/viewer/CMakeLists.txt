@@ -12,6 +12,18 @@ if(TARGET surf2d_viewer)
       SURF2D_XVFB_RUN="${SURF2D_XVFB_RUN}")
     add_dependencies(viewer_script_tests surf2d-view surf2d)
 
+    # GL failures as GlError, in-process with a real context: the whole
+    # binary runs under xvfb-run (one ctest entry).
+    find_package(GLEW QUIET)
+    find_package(OpenGL QUIET)
+    if(TARGET GLEW::GLEW AND TARGET OpenGL::GL)
+      add_executable(viewer_gl_tests test_gl_errors.cpp)
+      target_link_libraries(viewer_gl_tests PRIVATE surf2d_viewer GLEW::GLEW OpenGL::GL GTest::gtest GTest::gtest_main)
+      surf2d_warnings(viewer_gl_tests)
+      add_test(NAME viewer_gl_tests COMMAND ${SURF2D_XVFB_RUN} -a $<TARGET_FILE:viewer_gl_tests>)
+      set_tests_properties(viewer_gl_tests PROPERTIES TIMEOUT 300)
+    endif()
+
   else()
     message(STATUS "tests/viewer: viewer_script_tests left out (needs xvfb-run, surf2d-view and surf2d)")
   endif()

@@ -2,9 +2,13 @@
 // evaluation bit for bit, the dirty flag follows saves, drags are one step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "edits/mesh_file.h"
 #include "halfedge/io.h"
@@ -180,6 +184,30 @@ TEST(Script, MalformedScriptsAreRejected) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("action 1"), std::string::npos) << e.what();
   }
+}
+
+TEST(Script, EveryActionOfTheTableIsParsedAndDocumented) {
+  // One table (script_actions.cpp) gives the parser its language: every
+  // action and every field it lists is accepted, and docs/edits.md names
+  // them all for users.
+  std::ifstream in(std::string(SURF2D_SOURCE_DIR) + "/docs/edits.md");
+  ASSERT_TRUE(in) << "docs/edits.md";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto& specs = script_action_specs();
+  ASSERT_FALSE(specs.empty());
+  std::vector<std::string> names;
+  for (const ScriptActionSpec& a : specs) {
+    names.push_back(a.name);
+    nlohmann::json action{{"action", a.name}};
+    for (const std::string& f : a.fields) action[f] = 0;  // field types are checked when the action runs
+    EXPECT_NO_THROW(parse_script(nlohmann::json::array({action}).dump(), "s.json")) << a.name;
+    EXPECT_NE(doc.find("`" + a.name + "`"), std::string::npos) << "docs/edits.md does not describe " << a.name;
+    for (const std::string& f : a.fields)
+      EXPECT_NE(doc.find("`" + f + "`"), std::string::npos) << "docs/edits.md: " << a.name << "'s field " << f;
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end()) << "an action is listed twice";
+  EXPECT_EQ(script_action_names(), names);
 }
 
 }  // namespace
