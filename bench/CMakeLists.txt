@@ -4,8 +4,8 @@
 # only when the module targets they need exist.
 find_package(CGAL QUIET)
 
-# Mesh generation and the timing harness (only halfedge/mesh.h, header-only use).
-add_library(surf2d_bench_common STATIC meshes.cpp)
+# The timing harness (only halfedge/mesh.h, header-only use).
+add_library(surf2d_bench_common STATIC harness.cpp)
 target_include_directories(surf2d_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 surf2d_warnings(surf2d_bench_common)
 
@@ -20,8 +20,13 @@ else()
   message(STATUS "bench: CGAL not found, surf2d_bench runs without the CGAL peers")
 endif()
 
+# The benchmark meshes come from the test mesh library (tests/meshes/).
+if(NOT TARGET surf2d_test_meshes)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/meshes ${PROJECT_BINARY_DIR}/tests/meshes)
+endif()
+
 add_executable(surf2d_bench subdivision_bench.cpp)
-target_link_libraries(surf2d_bench PRIVATE surf2d_bench_peers surf2d_bench_common TBB::tbb)
+target_link_libraries(surf2d_bench PRIVATE surf2d_bench_peers surf2d_bench_common surf2d_test_meshes TBB::tbb)
 surf2d_warnings(surf2d_bench)
 if(TARGET surf2d_subdivide)
   target_link_libraries(surf2d_bench PRIVATE surf2d_subdivide)
@@ -50,7 +55,7 @@ endif()
 find_program(SURF2D_BENCH_XVFB_RUN xvfb-run)
 if(TARGET surf2d-view AND TARGET surf2d_edits AND SURF2D_BENCH_XVFB_RUN)
   add_executable(surf2d_bench_viewer viewer/frame_bench.cpp)
-  target_link_libraries(surf2d_bench_viewer PRIVATE surf2d_edits)
+  target_link_libraries(surf2d_bench_viewer PRIVATE surf2d_edits surf2d_test_meshes)
   surf2d_warnings(surf2d_bench_viewer)
   target_compile_definitions(surf2d_bench_viewer PRIVATE
     SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_XVFB_RUN="${SURF2D_BENCH_XVFB_RUN}")

@@ -17,7 +17,7 @@
 #include <tbb/global_control.h>
 
 #include "bench/harness.h"
-#include "bench/meshes.h"
+#include "tests/meshes/meshes.h"
 #include "bench/peers.h"
 
 #if SURF2D_BENCH_HAVE_SUBDIVIDE
@@ -390,7 +390,7 @@ void colour_phase(const std::vector<BenchMesh>& meshes, const Config& cfg) {
 void edit_phase(const Config& cfg) {
 #if SURF2D_BENCH_HAVE_EDITS
   print_header("Local update after one edit, 10k-face grid, ternary 3 levels, limit on (ratio = full / this)");
-  const BenchMesh bm{"grid 100x100", jittered_grid(100, 100, 1000.0, 1000.0, 1)};
+  const BenchMesh bm{"grid 100x100", test::jittered_grid(100, 100, 1000.0, 1000.0, 1)};
   for (int threads : {1, 2}) {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
     RefineOptions opt;
@@ -500,7 +500,7 @@ void raster_phase(const Config& cfg) {
     int nx = s.w / 30 + 2, ny = s.h / 30 + 2;
     double cx = static_cast<double>(s.w) / (s.w / 30), cy = static_cast<double>(s.h) / (s.h / 30);
     BenchMesh bm{std::to_string(s.w) + "x" + std::to_string(s.h),
-                 jittered_grid(nx, ny, nx * cx, ny * cy, 10 + s.w)};
+                 test::jittered_grid(nx, ny, nx * cx, ny * cy, 10 + s.w)};
     for (Vec2& p : bm.mesh.positions) p = p - Vec2{cx, cy};
     validate(bm.mesh, bm.name);
     RefineOptions ro;
@@ -579,9 +579,9 @@ int bench_main(int argc, char** argv) {
   }
 
   std::vector<BenchMesh> meshes;
-  if (!cfg.big_only) meshes.push_back({"grid 100x100", jittered_grid(100, 100, 1000.0, 1000.0, 1)});
-  meshes.push_back({"grid 316x316", jittered_grid(316, 316, 1000.0, 1000.0, 2)});
-  if (!cfg.big_only) meshes.push_back({"irregular", irregular_mesh(100, 1000.0, 3)});
+  if (!cfg.big_only) meshes.push_back({"grid 100x100", test::jittered_grid(100, 100, 1000.0, 1000.0, 1)});
+  meshes.push_back({"grid 316x316", test::jittered_grid(316, 316, 1000.0, 1000.0, 2)});
+  if (!cfg.big_only) meshes.push_back({"irregular", test::irregular_mesh(100, 1000.0, 3)});
 
   std::printf("surf2d_bench: median of N timed runs after one warm-up (N >= %d, more until %.1f s, at most %d); "
               "%u hardware threads\n",
@@ -599,7 +599,7 @@ int bench_main(int argc, char** argv) {
   std::printf("\n== Meshes (jitter +-0.2 cell, fixed seeds) ==\n");
   for (const BenchMesh& bm : meshes)
     std::printf("%-14s %7d vertices %7d faces  (%s)\n", bm.name.c_str(), bm.mesh.num_vertices(), bm.mesh.num_faces(),
-                face_size_summary(bm.mesh).c_str());
+                test::face_size_summary(bm.mesh).c_str());
 
   std::vector<Row> cc_rows;
   if (cfg.runs("cc")) catmull_clark_phase(meshes, cfg, cc_rows);

@@ -20,44 +20,10 @@
 
 #include "edits/evaluator.h"
 #include "edits/mesh_file.h"
+#include "tests/meshes/meshes.h"
 
 namespace fs = std::filesystem;
 using namespace surf2d;
-
-namespace {
-
-struct Rng {  // splitmix64
-  std::uint64_t state;
-  double uniform() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  }
-};
-
-Mesh jittered_grid(int n, double size, std::uint64_t seed) {
-  Rng rng{seed};
-  Mesh m;
-  const double cell = size / n;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const bool border = i == 0 || j == 0 || i == n || j == n;
-      const double jx = border ? 0 : (rng.uniform() - 0.5) * 0.4 * cell;
-      const double jy = border ? 0 : (rng.uniform() - 0.5) * 0.4 * cell;
-      const double u = double(i) / n, v = double(j) / n;
-      auto ch = [&](double phase) {
-        return static_cast<float>(std::clamp(0.5 + 0.4 * std::sin(7 * u + phase) * std::cos(6 * v - phase), 0.0, 1.0));
-      };
-      m.add_vertex({i * cell + jx, j * cell + jy}, {ch(0), ch(2.1), ch(4.2)});
-    }
-  auto id = [&](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) m.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-  return m;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   fs::path dir = fs::temp_directory_path() / "surf2d_surf2d_bench_viewer";
@@ -74,7 +40,7 @@ int main(int argc, char** argv) {
     }
   }
   fs::create_directories(dir);
-  const Mesh mesh = jittered_grid(100, 1000.0, 7);
+  const Mesh mesh = test::smooth_grid(100, 1000.0, 7);
   const fs::path file = dir / "grid100.gmesh.json", script = dir / "bench.json", log = dir / "bench.log";
   write_mesh_with_edits(mesh, Edits{}, file);
   RefineOptions o;

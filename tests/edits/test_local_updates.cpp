@@ -16,6 +16,7 @@
 #include "halfedge/validate.h"
 #include "subdivide/refine.h"
 #include "subdivide/refiner.h"
+#include "tests/meshes/meshes.h"
 
 namespace surf2d {
 namespace {
@@ -27,40 +28,6 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-/// nx x ny jittered quads with random colours and weights; optional creases:
-/// a sharp and a semi-sharp (sharpness 1.5 and 0.5) line of interior edges.
-Mesh grid_mesh(int nx, int ny, unsigned seed, bool creases) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  Mesh m;
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      m.add_vertex({i + 0.3 * (u(rng) - 0.5), j + 0.3 * (u(rng) - 0.5)},
-                   Color3{float(u(rng)), float(u(rng)), float(u(rng))});
-  auto id = [&](int i, int j) { return j * (nx + 1) + i; };
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      if (i == nx - 1 && j == 0) {  // one pair of triangles: extraordinary vertices
-        m.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-        m.add_face({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-      } else {
-        m.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-      }
-    }
-  for (int f = 0; f < m.num_faces(); ++f) {
-    auto fv = m.face(f);
-    for (size_t k = 0; k < fv.size(); ++k) m.set_weight(fv[k], fv[(k + 1) % fv.size()], 0.3 + 0.7 * u(rng));
-  }
-  if (creases) {
-    const int x = nx / 2;
-    for (int j = 1; j < ny - 1; ++j) m.sharpness[{id(x, j), id(x, j + 1)}] = kInfiniteSharpness;
-    const int y = ny / 2;
-    for (int i = 1; i < nx - 1; ++i) m.sharpness[{id(i, y), id(i + 1, y)}] = i % 2 ? 1.5 : 0.5;
-  }
-  validate(m, "grid");
-  return m;
-}
-
 struct Config {
   std::string mesh;
   Scheme scheme;
@@ -70,8 +37,8 @@ struct Config {
 };
 
 Mesh load(const std::string& name) {
-  if (name == "grid") return grid_mesh(5, 4, 3, false);
-  if (name == "grid+creases") return grid_mesh(6, 5, 4, true);
+  if (name == "grid") return test::creased_grid(5, 4, 3, false);
+  if (name == "grid+creases") return test::creased_grid(6, 5, 4, true);
   return read_mesh(kExamples / name);
 }
 
@@ -232,7 +199,7 @@ TEST(LocalUpdates, UneditedColourEqualsTheWholeLevelStencils) {
 class LargeGrid : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    mesh_ = new Mesh(grid_mesh(100, 100, 5, false));
+    mesh_ = new Mesh(test::creased_grid(100, 100, 5, false));
     RefineOptions o;
     o.levels = 3;
     o.limit = true;

@@ -4,7 +4,7 @@
 
 #include "gradmesh/folds.h"
 #include "gradmesh/rasterize.h"
-#include "mesh_builders.h"
+#include "tests/meshes/refined.h"
 
 namespace surf2d {
 namespace {

@@ -8,7 +8,7 @@
 #include "gradmesh/rasterize.h"
 #include "halfedge/colour.h"
 #include "halfedge/errors.h"
-#include "mesh_builders.h"
+#include "tests/meshes/refined.h"
 
 namespace surf2d {
 namespace {
@@ -157,7 +157,7 @@ double alpha_sum(const Image& img) {
 TEST(Rasterize, AlphaSumIsAreaForRotatedPolygons) {
   // A rotated 10 x 10 grid (interior edges must cancel) ...
   const double size = 37.3, angle = 0.41;
-  const RefinedMesh g = test::grid(10, 20.2, 15.7, size, angle, ColorSpace::Lab,
+  const RefinedMesh g = test::refined_grid(10, 20.2, 15.7, size, angle, ColorSpace::Lab,
                                    [](double u, double v) { return std::array<double, 3>{50 + 20 * u, 10 * v, -5}; });
   RasterOptions o;
   o.view = {0, 0, 80, 70};
@@ -223,7 +223,7 @@ TEST(Rasterize, NgonFanUsesCentroidColour) {
 RefinedMesh perturbed_grid(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.3, 0.3), col(0, 1);
-  RefinedMesh m = test::grid(n, 0, 0, n, 0.2, ColorSpace::Lab, [&](double, double) {
+  RefinedMesh m = test::refined_grid(n, 0, 0, n, 0.2, ColorSpace::Lab, [&](double, double) {
     return srgb_to_working({static_cast<float>(col(rng)), static_cast<float>(col(rng)), static_cast<float>(col(rng))},
                            ColorSpace::Lab);
   });
@@ -288,7 +288,7 @@ TEST(Rasterize, ConstantColourRendersConstant) {
 
 TEST(Rasterize, LinearRampIsLinearAtAnyZoom) {
   // Red = x / 10 over [0,10]^2 in the sRGB working space.
-  const RefinedMesh m = test::grid(8, 0, 0, 10, 0.0, ColorSpace::SRGB,
+  const RefinedMesh m = test::refined_grid(8, 0, 0, 10, 0.0, ColorSpace::SRGB,
                                    [](double u, double v) { return std::array<double, 3>{u, 0.5, v}; });
   for (const View& v : {View{-0.5, -0.5, 10.5, 10.5}, View{3.1, 2.2, 3.6, 2.5}, View{7.25, 1.0, 7.2501, 1.0001}}) {
     RasterOptions o;

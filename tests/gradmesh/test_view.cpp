@@ -3,7 +3,7 @@
 #include "gradmesh/rasterize.h"
 #include "gradmesh/view.h"
 #include "halfedge/errors.h"
-#include "mesh_builders.h"
+#include "tests/meshes/refined.h"
 
 namespace surf2d {
 namespace {

@@ -1,5 +1,5 @@
 surf2d_test(test_halfedge_colour SOURCES test_colour.cpp LIBS surf2d::halfedge)
-surf2d_test(test_halfedge_validate SOURCES test_validate.cpp LIBS surf2d::halfedge)
-surf2d_test(test_halfedge_io SOURCES test_io.cpp LIBS surf2d::halfedge)
-surf2d_test(test_halfedge_analysis SOURCES test_analysis.cpp LIBS surf2d::halfedge)
+surf2d_test(test_halfedge_validate SOURCES test_validate.cpp LIBS surf2d::halfedge surf2d_test_meshes)
+surf2d_test(test_halfedge_io SOURCES test_io.cpp LIBS surf2d::halfedge surf2d_test_meshes)
+surf2d_test(test_halfedge_analysis SOURCES test_analysis.cpp LIBS surf2d::halfedge surf2d_test_meshes)
 surf2d_test(test_halfedge_atomic_file SOURCES test_atomic_file.cpp LIBS surf2d::halfedge)

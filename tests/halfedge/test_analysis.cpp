@@ -4,14 +4,14 @@
 
 #include "halfedge/analysis.h"
 #include "halfedge/validate.h"
-#include "meshes.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 
 #define EXPECT_HAS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
 
 TEST(Analysis, IrregularDisc) {
-  Mesh m = test::irregular_mesh();
+  Mesh m = test::irregular_disc();
   m.set_weight(0, 1, 1.5);
   m.set_weight(1, 0, 1.0);
   m.set_weight(4, 5, 0.5);
@@ -75,7 +75,7 @@ TEST(Analysis, GridAnnulusAndComponents) {
 
 TEST(Analysis, RegularGridHasNoIrregularVertices) {
   std::mt19937 rng(5);
-  Mesh m = test::random_grid(rng, 4, 3, false, false);
+  Mesh m = test::shuffled_grid(rng, 4, 3, false, false);
   const MeshReport r = analyze(m);
   EXPECT_EQ(r.irregular_vertices, 0);
   EXPECT_EQ(r.faces, 12);

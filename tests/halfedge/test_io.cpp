@@ -10,7 +10,7 @@
 
 #include "halfedge/io.h"
 #include "halfedge/validate.h"
-#include "meshes.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 namespace fs = std::filesystem;
@@ -80,7 +80,7 @@ void expect_identical(const Mesh& a, const Mesh& b, bool extras) {
 }
 
 Mesh rich_mesh() {
-  Mesh m = test::irregular_mesh();
+  Mesh m = test::irregular_disc();
   m.positions[3].x = -0.0;
   m.positions[0].y = 1e-300;
   m.positions[6].x = 123456789.123456789;
@@ -134,7 +134,7 @@ TEST(Io, RoundTripRandomMeshes) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1e6, 1e6);
   for (int iter = 0; iter < 10; ++iter) {
-    Mesh m = test::random_grid(rng, 1 + rng() % 5, 1 + rng() % 5, true, false);
+    Mesh m = test::shuffled_grid(rng, 1 + rng() % 5, 1 + rng() % 5, true, false);
     for (auto& p : m.positions) p = {p.x * u(rng), p.y + u(rng) * 1e-7};
     std::uniform_real_distribution<double> w(0, 2);
     m.set_weight(m.face(0)[0], m.face(0)[1], w(rng));
@@ -470,7 +470,7 @@ TEST(Io, PlyErrors) {
   const std::string t = parse_error(dir, "trunc.ply", big_endian_ply(true));
   EXPECT_HAS(t, "truncated binary data: face 0 of 1");
   // Truncated in the vertices.
-  Mesh m = test::irregular_mesh();
+  Mesh m = test::irregular_disc();
   std::string bin = format_mesh(m, FileFormat::Ply, {true});
   bin.resize(bin.find("end_header\n") + 11 + 5 * 36 + 10);
   EXPECT_HAS(parse_error(dir, "truncv.ply", bin), "data ends before vertex 5");
@@ -478,7 +478,7 @@ TEST(Io, PlyErrors) {
 
 TEST(Io, PlyBinaryAbsurdListCount) {
   TempDir dir;
-  Mesh m = test::irregular_mesh();
+  Mesh m = test::irregular_disc();
   std::string bin = format_mesh(m, FileFormat::Ply, {true});
   // Make the first face claim 200 indices (uchar count right after the vertices).
   const size_t body = bin.find("end_header\n") + 11;
@@ -488,7 +488,7 @@ TEST(Io, PlyBinaryAbsurdListCount) {
 
 TEST(Io, WriteMeshIsAtomic) {
   TempDir dir;
-  const Mesh m = test::irregular_mesh();
+  const Mesh m = test::irregular_disc();
   const fs::path p = dir.path() / "m.obj";
   write_mesh(m, p);
   const std::string before = format_mesh(m, FileFormat::Obj);

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "halfedge/validate.h"
-#include "meshes.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 
@@ -36,7 +36,7 @@ std::string error_of(Mesh m) {
 }  // namespace
 
 TEST(Validate, IrregularMeshPasses) {
-  Mesh m = test::irregular_mesh();
+  Mesh m = test::irregular_disc();
   const Mesh before = m;
   Warnings w;
   validate(m, "mesh", &w);
@@ -49,7 +49,7 @@ TEST(Validate, RandomValidMeshesPass) {
   std::mt19937 rng(42);
   for (int iter = 0; iter < 60; ++iter) {
     const int nx = 1 + rng() % 6, ny = 1 + rng() % 6;
-    Mesh m = test::random_grid(rng, nx, ny, iter % 2, iter % 3 == 0);
+    Mesh m = test::shuffled_grid(rng, nx, ny, iter % 2, iter % 3 == 0);
     Warnings w;
     EXPECT_NO_THROW(validate(m, "grid", &w)) << nx << "x" << ny;
     EXPECT_TRUE(w.empty());

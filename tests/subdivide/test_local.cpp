@@ -13,7 +13,7 @@
 #include "subdivide/limit.h"
 #include "subdivide/refiner.h"
 #include "subdivide/stencils.h"
-#include "test_meshes.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 
@@ -26,17 +26,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 Mesh test_mesh(std::mt19937& rng, bool creases) {
   Mesh m;
   while (m.num_faces() == 0) m = test::random_grid_mesh(rng, 7, 6);
-  if (creases) {
-    // Every fifth interior-or-boundary edge gets a sharpness: infinite, 1.5 or 0.5.
-    int n = 0;
-    const double s[] = {kInfiniteSharpness, 1.5, 0.5};
-    for (int f = 0; f < m.num_faces(); ++f) {
-      auto fv = m.face(f);
-      for (size_t k = 0; k < fv.size(); ++k, ++n)
-        if (n % 5 == 0) m.sharpness[{std::min(fv[k], fv[(k + 1) % fv.size()]), std::max(fv[k], fv[(k + 1) % fv.size()])}] =
-            s[(n / 5) % 3];
-    }
-  }
+  if (creases) test::add_creases(m);
   return m;
 }
 

@@ -11,7 +11,7 @@
 #include "subdivide/refine.h"
 #include "subdivide/refiner.h"
 #include "subdivide/rules.h"
-#include "test_meshes.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 

@@ -11,7 +11,8 @@
 #include "subdivide/limit.h"
 #include "subdivide/refine.h"
 #include "subdivide/refiner.h"
-#include "test_meshes.h"
+#include "halfedge/validate.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 using surf2d::test::grid;

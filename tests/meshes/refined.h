@@ -1,5 +1,7 @@
 #pragma once
-// Hand-built refined meshes for the rasteriser tests.
+// Hand-built refined meshes for the rasteriser and fold tests (part of the
+// test mesh library, meshes.h).
+#include <array>
 #include <cmath>
 #include <initializer_list>
 
@@ -47,7 +49,7 @@ inline RefinedMesh rectangle(double x0, double y0, double x1, double y1, std::ar
 /// An n x n grid of quads over [x0, x0 + size]^2, rotated by `angle` about its
 /// centre, with colour f(u, v) at parameter (u, v) in [0,1]^2.
 template <class F>
-RefinedMesh grid(int n, double x0, double y0, double size, double angle, ColorSpace space, F color) {
+RefinedMesh refined_grid(int n, double x0, double y0, double size, double angle, ColorSpace space, F color) {
   RefinedMesh m;
   m.space = space;
   const double cx = x0 + size / 2, cy = y0 + size / 2, c = std::cos(angle), s = std::sin(angle);
