@@ -40,12 +40,6 @@ int as_index(double d, const std::string& option) {
   return static_cast<int>(d);
 }
 
-/// The deepest edit of `edits` (its level and vertex), for messages.
-std::string deepest_edit_text(const Edits& edits) {
-  const auto& [key, e] = *edits.vertices.rbegin();
-  return "the edit of level " + std::to_string(key.first) + " vertex " + std::to_string(key.second);
-}
-
 CommandRegistration reg{{
     "edit",
     "Add a multi-resolution edit (move / colour a vertex of any level) or set a colour weight",
@@ -127,7 +121,7 @@ CommandRegistration reg{{
         options.limit = false;
         const bool file_deeper = file.edits.max_level() > level;
         if (file_deeper && file.edits.max_level() > kMaxLevels)
-          throw InputError(args->input + ": " + deepest_edit_text(file.edits) + " lies deeper than level " +
+          throw InputError(args->input + ": " + file.edits.deepest_text() + " lies deeper than level " +
                            std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
         std::optional<EditEvaluator> evaluated;
         try {
@@ -135,7 +129,7 @@ CommandRegistration reg{{
         } catch (const ArgumentError& e) {
           // Too large to refine (the estimate is in the message): name who asked for it.
           if (file_deeper)
-            throw InputError(args->input + ": " + deepest_edit_text(file.edits) + " needs " +
+            throw InputError(args->input + ": " + file.edits.deepest_text() + " needs " +
                              std::to_string(options.levels) + " refinement levels: " + e.what() +
                              " (remove the deepest edits from \"edits\")");
           throw ArgumentError("--level " + std::to_string(level) + ": " + e.what());

@@ -10,7 +10,7 @@
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "halfedge/io.h"
-#include "edits/evaluator.h"
+#include "edits/applied_edits.h"
 #include "subdivide/refine.h"
 
 namespace surf2d::app {
@@ -44,16 +44,11 @@ CommandRegistration reg{{
         MeshWithEdits file = load_mesh_with_edits(args->input);
         Mesh& control = file.mesh;
         RefineOptions options = refine_options(args->refine, control);
-        RefinedMesh refined;
-        if (file.edits.empty()) {
-          refined = refine(control, options);
-        } else {
-          // Multi-resolution edits are applied between the levels; an edit
-          // deeper than --levels, or one whose target is gone, is reported.
-          Warnings problems;
-          refined = refine_with_edits(control, file.edits, options, &problems);
-          warn_all(problems, args->input);
-        }
+        // Multi-resolution edits are applied between the levels; an edit
+        // deeper than --levels, or one whose target is gone, is reported.
+        Warnings problems;
+        const RefinedMesh refined = refine(control, file.edits, options, &problems);
+        warn_all(problems, args->input);
         Mesh out = to_mesh(refined);
         WriteOptions write;
         write.ply_binary = args->binary;

@@ -15,7 +15,6 @@
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
-#include "edits/evaluator.h"
 
 namespace surf2d::app {
 namespace {
@@ -67,53 +66,29 @@ CommandRegistration reg{{
         check_output_path(args->output, "-o");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         Mesh& mesh = file.mesh;
-        const RefineOptions refine = refine_options(args->refine, mesh);
         RenderOptions options;
-        if (args->refine.levels >= 0) options.levels = args->refine.levels;
-        options.scheme = refine.scheme;
-        options.interpolate_positions = refine.interpolate_positions;
+        options.refine = refine_options(args->refine, mesh);
+        options.refine.levels = args->refine.levels >= 0 ? args->refine.levels : kAutoLevels;
+        options.refine.limit = true;
         options.space = mesh.space;
-        options.serial = refine.serial;
         options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
         if (!args->view.empty()) options.view = parse_view(args->view);
         options.width = args->width;
         options.height = args->height;
         if (!options.width && !options.height) options.width = kCliDefaultWidth;
+        if (file.edits.max_level() > kMaxLevels)
+          throw InputError(args->input + ": " + file.edits.deepest_text() + " lies deeper than level " +
+                           std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
+        // Edits live at given levels: render() refines at least that deep and
+        // applies them between the levels.
         Warnings warnings;
-        Image image;
-        if (file.edits.empty()) {
-          image = render(mesh, options, &warnings);
-        } else {
-          // Edits live at given levels: refine at least that deep, apply them
-          // between the levels, push to the limit, then rasterise.
-          const RenderPlan plan = plan_render(mesh, options);
-          RefineOptions with_edits = refine;
-          with_edits.levels = std::max(plan.levels, file.edits.max_level());
-          with_edits.limit = true;
-          const auto& [deepest, unused] = *file.edits.vertices.rbegin();
-          const std::string culprit = args->input + ": the edit of level " + std::to_string(deepest.first) +
-                                      " vertex " + std::to_string(deepest.second);
-          const bool edits_deeper = file.edits.max_level() > plan.levels;
-          if (edits_deeper && file.edits.max_level() > kMaxLevels)
-            throw InputError(culprit + " lies deeper than level " + std::to_string(kMaxLevels) +
-                             ", the deepest surf2d refines; remove it from \"edits\"");
-          RefinedMesh refined;
-          try {
-            refined = refine_with_edits(mesh, file.edits, with_edits, &warnings);
-          } catch (const ArgumentError& e) {
-            if (!edits_deeper) throw;
-            throw InputError(culprit + " needs " + std::to_string(with_edits.levels) + " refinement levels: " +
-                             e.what() + " (remove the deepest edits from \"edits\")");
-          }
-          image = render_refined(refined, plan.view, plan.width, plan.height, options.serial, options.threads,
-                                 &warnings);
-        }
+        const Image image = render(mesh, file.edits, options, &warnings);
         warn_all(warnings, args->input);
         if (args->verbose) {
-          const RenderPlan plan = plan_render(mesh, options);
+          const RenderPlan plan = plan_render(mesh, file.edits, options);
           std::cerr << "surf2d: " << args->output << ": " << plan.width << "x" << plan.height << ", view "
                     << plan.view.x0 << "," << plan.view.y0 << "," << plan.view.x1 << "," << plan.view.y1
-                    << ", " << plan.levels << " levels (" << to_string(refine.scheme) << ", "
+                    << ", " << plan.levels << " levels (" << to_string(options.refine.scheme) << ", "
                     << to_string(plan.space) << ")\n";
         }
         write_png(image, args->output, args->sixteen_bit ? 16 : 8);

@@ -10,5 +10,6 @@ surf2d_library(edits
     edits.cpp
     edits_json.cpp
     mesh_file.cpp
+    applied_edits.cpp
     evaluator.cpp
   PUBLIC_DEPS surf2d_subdivide surf2d_halfedge nlohmann_json::nlohmann_json)

@@ -39,6 +39,12 @@ void Edits::set(int level, int vertex, const VertexEdit& edit) {
 
 int Edits::max_level() const { return vertices.empty() ? -1 : vertices.rbegin()->first.first; }
 
+std::string Edits::deepest_text() const {
+  if (vertices.empty()) return "no edit";
+  const auto& [key, e] = *vertices.rbegin();
+  return "the edit of level " + std::to_string(key.first) + " vertex " + std::to_string(key.second);
+}
+
 bool has_edge(const Mesh& mesh, int from, int to) {
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const auto face = mesh.face(f);

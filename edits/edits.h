@@ -66,6 +66,9 @@ struct Edits {
   void set(int level, int vertex, const VertexEdit& edit);
   /// Deepest level with an edit, -1 when there are none.
   int max_level() const;
+  /// "the edit of level L vertex V" for the deepest edit (the last record),
+  /// for messages; "no edit" when there are none.
+  std::string deepest_text() const;
   friend bool operator==(const Edits&, const Edits&) = default;
 };
 

@@ -53,18 +53,10 @@ std::span<double> flat_values(std::vector<T>& v) {
 }  // namespace
 
 EditEvaluator::EditEvaluator(Mesh control, Edits edits, const RefineOptions& options, bool strict)
-    : control_(std::move(control)), edits_(std::move(edits)), options_(options), strict_(strict) {
+    : control_(std::move(control)), options_(options) {
   if (options_.levels < 0) throw ArgumentError("levels must be >= 0, got " + std::to_string(options_.levels));
-  // Normalise: edits without level >= 1 records follow the evaluation's
-  // numbering; edits without offsets follow the mesh's working space.
-  bool deep = false, offsets = false;
-  for (const auto& [key, e] : edits_.vertices) {
-    deep = deep || key.first >= 1;
-    offsets = offsets || e.color_mode == ColorEditMode::Offset;
-  }
-  if (!deep) edits_.scheme = options_.scheme;
-  if (!offsets) edits_.space = control_.space;
   refiner_ = std::make_unique<Refiner>(control_, options_);
+  layer_ = std::make_unique<AppliedEdits>(control_, std::move(edits), *refiner_, strict);
   positions_.resize(options_.levels + 1);
   colors_.resize(options_.levels + 1);
   for (int k = 0; k <= options_.levels; ++k) {
@@ -74,7 +66,6 @@ EditEvaluator::EditEvaluator(Mesh control, Edits edits, const RefineOptions& opt
   mark_.assign(refiner_->num_vertices(options_.levels), 0);
   for (int k = 0; k <= options_.levels; ++k)
     if (static_cast<int>(mark_.size()) < refiner_->num_vertices(k)) mark_.resize(refiner_->num_vertices(k), 0);
-  check_edits();
   update(full_update(), full_update());
 }
 
@@ -86,31 +77,6 @@ const Level& EditEvaluator::topology(int k) const {
   if (k < 0 || k > options_.levels)
     throw ArgumentError("level " + std::to_string(k) + " outside 0.." + std::to_string(options_.levels));
   return refiner_->level_with_adjacency(k);
-}
-
-void EditEvaluator::check_edits() {
-  problems_.clear();
-  skipped_.clear();
-  for (const auto& [key, e] : edits_.vertices) {
-    const auto [level, vertex] = key;
-    std::string why;
-    if (level > options_.levels)
-      why = "deeper than the evaluated levels 0.." + std::to_string(options_.levels) + "; not applied";
-    else if (level >= 1 && edits_.scheme != options_.scheme)
-      why = "numbered for the " + to_string(edits_.scheme) + " scheme, evaluated with " +
-            to_string(options_.scheme) + "; not applied";
-    else if (vertex >= refiner_->num_vertices(level))
-      why = "no such vertex (level " + std::to_string(level) + " has " +
-            std::to_string(refiner_->num_vertices(level)) + " vertices; the topology changed?); not applied";
-    else if (e.color_mode == ColorEditMode::Offset && edits_.space != control_.space)
-      why = "colour offset given in " + to_string(edits_.space) + ", working space is " + to_string(control_.space) +
-            "; not applied";
-    if (why.empty()) continue;
-    const std::string line = target(level, vertex) + ": " + why;
-    if (strict_) throw InputError("edit of " + line);
-    problems_.push_back("edit of " + line);
-    skipped_.insert(key);
-  }
 }
 
 bool EditEvaluator::ChannelUpdate::any() const {
@@ -132,9 +98,10 @@ EditEvaluator::ChannelUpdate EditEvaluator::full_update() const {
   return u;
 }
 
-// Level k's positions: stencils (or the control mesh) then moves. With
-// `only`, just the flagged vertices are written (their stencil values must be
-// in place already); without, every vertex is recomputed.
+// Level k's values of one channel: stencils (or the control mesh), then the
+// level's edits (AppliedEdits). With `only`, just the flagged vertices are
+// edited (their stencil values must be in place already); without, every
+// vertex is recomputed.
 void EditEvaluator::apply_level_positions(int k, const std::vector<std::uint8_t>* only) {
   auto& P = positions_[k];
   if (!only) {
@@ -145,19 +112,9 @@ void EditEvaluator::apply_level_positions(int k, const std::vector<std::uint8_t>
       refiner_->apply(k - 1, Channel::Position, flat(positions_[k - 1]), flat(P), 2);
     }
   }
-  for (auto it = edits_.vertices.lower_bound({k, 0}); it != edits_.vertices.end() && it->first.first == k; ++it) {
-    if (!it->second.has_move() || skipped_.count(it->first)) continue;
-    if (only && !(*only)[it->first.second]) continue;
-    P[it->first.second] = P[it->first.second] + it->second.move;
-  }
-}
-
-void EditEvaluator::pin_ring(int k, int v, std::vector<int>& out) const {
-  out.push_back(v);
-  if (k == 0 && options_.scheme != Scheme::CatmullClark) return;
-  const Level& L = refiner_->level_with_adjacency(k);
-  for (int f : L.faces_of(v))
-    for (int u : L.face(f)) out.push_back(u);
+  if (layer_->changes_level(k, Channel::Position))
+    layer_->apply(k, refiner_->level_with_adjacency(k), flat(P).data(), packed(Channel::Position, 2),
+                  only ? only->data() : nullptr);
 }
 
 void EditEvaluator::apply_level_colors(int k, const std::vector<std::uint8_t>* only) {
@@ -170,30 +127,9 @@ void EditEvaluator::apply_level_colors(int k, const std::vector<std::uint8_t>* o
       refiner_->apply(k - 1, Channel::Colour, flat(colors_[k - 1]), flat(C), 3);
     }
   }
-  const auto begin = edits_.vertices.lower_bound({k, 0});
-  for (auto it = begin; it != edits_.vertices.end() && it->first.first == k; ++it) {
-    if (it->second.color_mode != ColorEditMode::Offset || skipped_.count(it->first)) continue;
-    if (only && !(*only)[it->first.second]) continue;
-    auto& c = C[it->first.second];
-    for (int i = 0; i < 3; ++i) c[i] += it->second.color_offset[i];
-  }
-  // Pins after all offsets: the vertex and its face 1-ring take the colour.
-  // At level 0 the special first step of ternary / binary already
-  // interpolates, so only the vertex is coloured there. Restricted to `only`:
-  // every pin whose ring touches a flagged vertex, in key order, writes the
-  // flagged vertices of its ring (the others keep their current values).
-  const bool vertex_only = k == 0 && options_.scheme != Scheme::CatmullClark;
-  for (auto it = begin; it != edits_.vertices.end() && it->first.first == k; ++it) {
-    if (it->second.color_mode != ColorEditMode::Pin || skipped_.count(it->first)) continue;
-    const int v = it->first.second;
-    const auto w = srgb_to_working(it->second.pin, control_.space);
-    if (!only || (*only)[v]) C[v] = w;
-    if (vertex_only) continue;
-    const Level& L = refiner_->level_with_adjacency(k);
-    for (int f : L.faces_of(v))
-      for (int u : L.face(f))
-        if (!only || (*only)[u]) C[u] = w;
-  }
+  if (layer_->changes_level(k, Channel::Colour))
+    layer_->apply(k, refiner_->level_with_adjacency(k), flat(C).data(), packed(Channel::Colour, 3),
+                  only ? only->data() : nullptr);
 }
 
 template <class T>
@@ -410,30 +346,31 @@ void EditEvaluator::set_edit(int level, int vertex, const VertexEdit& edit) {
     throw ArgumentError("edit of " + target(level, vertex) + ": move must be finite");
   for (double c : edit.color_offset)
     if (!std::isfinite(c)) throw ArgumentError("edit of " + target(level, vertex) + ": colour offset must be finite");
-  const bool deep_others = std::any_of(edits_.vertices.begin(), edits_.vertices.end(), [&](const auto& kv) {
+  Edits edits = layer_->edits();
+  const bool deep_others = std::any_of(edits.vertices.begin(), edits.vertices.end(), [&](const auto& kv) {
     return kv.first.first >= 1 && kv.first != std::pair{level, vertex};
   });
-  if (level >= 1 && edits_.scheme != options_.scheme) {
+  if (level >= 1 && edits.scheme != options_.scheme) {
     if (deep_others)
       throw ArgumentError("edit of " + target(level, vertex) + ": the mesh's edits are numbered for the " +
-                          to_string(edits_.scheme) + " scheme; evaluate with that scheme to edit");
-    edits_.scheme = options_.scheme;
+                          to_string(edits.scheme) + " scheme; evaluate with that scheme to edit");
+    edits.scheme = options_.scheme;
   }
-  if (edit.color_mode == ColorEditMode::Offset && edits_.space != control_.space) {
-    const bool other_offsets = std::any_of(edits_.vertices.begin(), edits_.vertices.end(), [&](const auto& kv) {
+  if (edit.color_mode == ColorEditMode::Offset && edits.space != control_.space) {
+    const bool other_offsets = std::any_of(edits.vertices.begin(), edits.vertices.end(), [&](const auto& kv) {
       return kv.second.color_mode == ColorEditMode::Offset && kv.first != std::pair{level, vertex};
     });
     if (other_offsets)
       throw ArgumentError("edit of " + target(level, vertex) + ": the mesh's colour offsets are in " +
-                          to_string(edits_.space) + "; evaluate in that working space to edit");
-    edits_.space = control_.space;
+                          to_string(edits.space) + "; evaluate in that working space to edit");
+    edits.space = control_.space;
   }
-  const VertexEdit old = edits_.get(level, vertex);
-  std::set<std::pair<int, int>> skipped_before = skipped_;
+  const VertexEdit old = edits.get(level, vertex);
+  std::set<std::pair<int, int>> skipped_before = layer_->skipped();
   const bool was_skipped = skipped_before.erase({level, vertex}) > 0;
-  edits_.set(level, vertex, edit);
-  check_edits();
-  std::set<std::pair<int, int>> skipped_after = skipped_;
+  edits.set(level, vertex, edit);
+  layer_->replace(std::move(edits));
+  std::set<std::pair<int, int>> skipped_after = layer_->skipped();
   skipped_after.erase({level, vertex});
   if (skipped_before != skipped_after) {  // other edits became (in)applicable: start over
     update(full_update(), full_update());
@@ -447,8 +384,8 @@ void EditEvaluator::set_edit(int level, int vertex, const VertexEdit& edit) {
   if (coloured) {
     std::vector<int>& s = col.seeds[level];
     s.push_back(vertex);
-    if (old.color_mode == ColorEditMode::Pin) pin_ring(level, vertex, s);
-    if (edit.color_mode == ColorEditMode::Pin) pin_ring(level, vertex, s);
+    if (old.color_mode == ColorEditMode::Pin) layer_->pin_ring(level, vertex, s);
+    if (edit.color_mode == ColorEditMode::Pin) layer_->pin_ring(level, vertex, s);
     std::sort(s.begin(), s.end());
     s.erase(std::unique(s.begin(), s.end()), s.end());
   }
@@ -456,8 +393,7 @@ void EditEvaluator::set_edit(int level, int vertex, const VertexEdit& edit) {
 }
 
 void EditEvaluator::set_edits(const Edits& edits) {
-  edits_ = edits;
-  check_edits();
+  layer_->replace(edits);
   change_.all = true;
   update(full_update(), full_update());
 }
@@ -514,13 +450,6 @@ VertexEdit color_edit(const EditEvaluator& eval, int level, int vertex, const Co
     for (int i = 0; i < 3; ++i) e.color_offset[i] = w[i] - u[i];
   }
   return e;
-}
-
-RefinedMesh refine_with_edits(const Mesh& control, const Edits& edits, const RefineOptions& options,
-                              Warnings* warnings) {
-  EditEvaluator eval(control, edits, options, /*strict=*/warnings == nullptr);
-  if (warnings) warnings->insert(warnings->end(), eval.problems().begin(), eval.problems().end());
-  return eval.result();
 }
 
 }  // namespace surf2d

@@ -1,7 +1,9 @@
 #pragma once
-// Evaluation of a control mesh with multi-resolution edits: the stencils of
-// subdivide/ are applied level by level (Refiner), and each level's edits
-// (edits.h) are added before the next step. After a change only what depends
+// The incremental evaluation of a control mesh with multi-resolution edits,
+// for interactive editing (the viewer): the stencils of subdivide/ are applied
+// level by level (Refiner) and each level's edits are applied by the same edit
+// layer as the one-shot refine() (AppliedEdits, applied_edits.h), so both give
+// the same bits; this one keeps every level. After a change only what depends
 // on it is recomputed (docs/edits.md, "Local updates"): the changed vertices
 // of level k (the edited vertex; a pin's face 1-ring; the rows of a rebuilt
 // weight table that differ) are propagated step by step to the children that
@@ -17,6 +19,7 @@
 #include <span>
 #include <vector>
 
+#include "edits/applied_edits.h"
 #include "edits/edits.h"
 #include "halfedge/errors.h"
 #include "halfedge/mesh.h"
@@ -73,11 +76,11 @@ class EditEvaluator {
   EditEvaluator& operator=(EditEvaluator&&) noexcept;
 
   const Mesh& control() const { return control_; }
-  const Edits& edits() const { return edits_; }
+  const Edits& edits() const { return layer_->edits(); }
   const RefineOptions& options() const { return options_; }
   int levels() const { return options_.levels; }
   /// One line per edit that could not be applied ("level 2 vertex 17: ...").
-  const Warnings& problems() const { return problems_; }
+  const Warnings& problems() const { return layer_->problems(); }
 
   /// Topology of level k (0..levels()), with adjacency.
   const Level& topology(int k) const;
@@ -135,10 +138,8 @@ class EditEvaluator {
   };
   ChannelUpdate no_update() const;
   ChannelUpdate full_update() const;
-  void check_edits();
   void apply_level_positions(int k, const std::vector<std::uint8_t>* only);
   void apply_level_colors(int k, const std::vector<std::uint8_t>* only);
-  void pin_ring(int k, int v, std::vector<int>& out) const;
   template <class T>
   void propagate(Channel channel, ChannelUpdate& u, std::vector<std::vector<T>>& values, std::vector<T>& limit,
                  std::vector<int>& counts, int& limit_count, int& from, std::vector<int>& result_changed,
@@ -146,16 +147,13 @@ class EditEvaluator {
   void update(ChannelUpdate positions, ChannelUpdate colors);
 
   Mesh control_;
-  Edits edits_;
   RefineOptions options_;
-  bool strict_ = false;
   std::unique_ptr<Refiner> refiner_;
+  std::unique_ptr<AppliedEdits> layer_;  // the edits, checked against refiner_ and applied between the levels
   std::vector<std::vector<Vec2>> positions_;
   std::vector<std::vector<std::array<double, 3>>> colors_;
-  Warnings problems_;
   std::vector<Vec2> limit_positions_;
   std::vector<std::array<double, 3>> limit_colors_;
-  std::set<std::pair<int, int>> skipped_;
   UpdateStats stats_;
   ResultChange change_;
   std::vector<std::uint8_t> mark_;        // scratch membership flags (all 0 between updates)
@@ -168,11 +166,5 @@ class EditEvaluator {
 /// working space, so that the vertex takes exactly `srgb` at its level; None
 /// removes the colour edit. Throws ArgumentError for a missing target.
 VertexEdit color_edit(const EditEvaluator& eval, int level, int vertex, const Color3& srgb, ColorEditMode mode);
-
-/// Full evaluation: refine `control` with `edits` (EditEvaluator(...).result()).
-/// Problems with edits are appended to *warnings (or thrown as InputError
-/// when warnings is null).
-RefinedMesh refine_with_edits(const Mesh& control, const Edits& edits, const RefineOptions& options,
-                              Warnings* warnings = nullptr);
 
 }  // namespace surf2d

@@ -1,5 +1,5 @@
-# gradmesh/: the gradient-mesh primitive (refine + rasterise), the N-channel
-# rasteriser, images and PNG.
+# gradmesh/: the gradient-mesh primitive (refine with edits + rasterise), the
+# N-channel rasteriser, images and PNG.
 surf2d_library(gradmesh
   SOURCES
     image.cpp
@@ -10,5 +10,5 @@ surf2d_library(gradmesh
     rasterize.cpp
     folds.cpp
     render.cpp
-  PUBLIC_DEPS surf2d::subdivide surf2d::halfedge TBB::tbb
+  PUBLIC_DEPS surf2d::edits surf2d::subdivide surf2d::halfedge TBB::tbb
   PRIVATE_DEPS PNG::PNG)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "edits/applied_edits.h"
 #include "gradmesh/folds.h"
 #include "gradmesh/rasterize.h"
 
@@ -52,19 +53,24 @@ int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, in
   return levels;
 }
 
-RenderPlan plan_render(const Mesh& mesh, const RenderOptions& o) {
+RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions& o) {
   if (mesh.num_faces() == 0) throw ArgumentError("render: the mesh has no faces");
-  if (o.levels && *o.levels < 0)
-    throw ArgumentError("render: levels must be >= 0, not " + std::to_string(*o.levels));
+  if (o.refine.levels < 0 && o.refine.levels != kAutoLevels)
+    throw ArgumentError("render: levels must be >= 0, not " + std::to_string(o.refine.levels));
   if (o.threads < 0) throw ArgumentError("render: threads must be >= 0 (0 = default), not " + std::to_string(o.threads));
   RenderPlan plan;
   plan.view = o.view ? *o.view : default_view(mesh);
   const ImageSize size = resolve_size(plan.view, o.width, o.height);
   plan.width = size.width, plan.height = size.height;
-  plan.levels = o.levels ? *o.levels : auto_levels(mesh, o.scheme, plan.view, plan.width, plan.height);
+  plan.levels = o.refine.levels != kAutoLevels ? o.refine.levels
+                                               : auto_levels(mesh, o.refine.scheme, plan.view, plan.width, plan.height);
+  plan.edits_deeper = edits.max_level() > plan.levels;
+  plan.levels = std::max(plan.levels, edits.max_level());
   plan.space = o.space ? *o.space : mesh.space;
   return plan;
 }
+
+RenderPlan plan_render(const Mesh& mesh, const RenderOptions& o) { return plan_render(mesh, Edits{}, o); }
 
 Image render_refined(const RefinedMesh& refined, const View& view, int width, int height, bool serial, int threads,
                      Warnings* warnings) {
@@ -78,34 +84,36 @@ Image render_refined(const RefinedMesh& refined, const View& view, int width, in
   return img;
 }
 
-Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) {
-  const RenderPlan plan = plan_render(mesh, o);
-  RefineOptions ro;
-  ro.scheme = o.scheme;
+Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings) {
+  const RenderPlan plan = plan_render(mesh, edits, o);
+  RefineOptions ro = o.refine;
   ro.levels = plan.levels;
-  ro.corner_rule = o.corner_rule;
-  ro.limit = true;
-  ro.interpolate_positions = o.interpolate_positions;
-  ro.serial = o.serial;
   RasterOptions rs;
-  rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.serial = o.serial;
+  rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.serial = ro.serial;
   Image img;
   auto work = [&] {
-    RefinedMesh refined;
+    Mesh copy;
     if (plan.space != mesh.space) {
-      Mesh copy = mesh;
+      copy = mesh;
       copy.space = plan.space;
-      refined = refine(copy, ro);
-    } else {
-      refined = refine(mesh, ro);
+    }
+    const Mesh& m = plan.space != mesh.space ? copy : mesh;
+    RefinedMesh refined;
+    try {
+      refined = refine(m, edits, ro, warnings);
+    } catch (const ArgumentError& e) {
+      // Too large: name the edit that asked for the depth.
+      if (!plan.edits_deeper) throw;
+      throw InputError("render: " + edits.deepest_text() + " needs " + std::to_string(plan.levels) +
+                       " refinement levels: " + e.what() + " (remove the deepest edits from \"edits\")");
     }
     img = rasterize(refined, rs);
     if (warnings) {
       const std::vector<int> folds = detect_folds(refined);
-      if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, o.scheme));
+      if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, ro.scheme));
     }
   };
-  if (o.threads > 0 && !o.serial) {
+  if (o.threads > 0 && !ro.serial) {
     tbb::task_arena arena(o.threads);
     arena.execute(work);
   } else {
@@ -113,5 +121,7 @@ Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) {
   }
   return img;
 }
+
+Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) { return render(mesh, Edits{}, o, warnings); }
 
 }  // namespace surf2d

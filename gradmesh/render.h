@@ -1,7 +1,9 @@
 #pragma once
-// The gradient-mesh primitive: control mesh -> refine -> rasterise -> Image.
+// The gradient-mesh primitive: control mesh (with its multi-resolution edits)
+// -> refine -> rasterise -> Image.
 #include <optional>
 
+#include "edits/edits.h"
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
 #include "halfedge/colour.h"
@@ -18,14 +20,17 @@ inline constexpr int kMinAutoLevels = 3;
 /// Target length of a refined edge in output pixels.
 inline constexpr double kTargetEdgePixels = 2.0;
 
+/// RenderOptions::refine.levels value that lets render() choose (auto_levels()).
+inline constexpr int kAutoLevels = -1;
+
 struct RenderOptions {
-  std::optional<int> levels;            ///< refinement steps; unset: auto_levels()
-  Scheme scheme = Scheme::Ternary;
-  CornerRule corner_rule = CornerRule::Sharp;
-  bool interpolate_positions = false;   ///< limit projection: control points are interpolated
+  /// How to refine (scheme, corner rule, limit projection, serial). levels:
+  /// kAutoLevels (the default) for auto_levels(), else >= 0; limit: true by
+  /// default (the picture of the limit surface), false draws the finest
+  /// level's values as they are.
+  RefineOptions refine{.levels = kAutoLevels, .limit = true};
   std::optional<View> view;             ///< unset: default_view(mesh)
   std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
-  bool serial = false;                  ///< force serial refinement and rasterisation
   int threads = 0;                      ///< > 0: a tbb::task_arena of that many threads; 0: TBB default
   std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
 };
@@ -43,16 +48,26 @@ struct RenderPlan {
   View view;
   int width = 0, height = 0;
   int levels = 0;
+  bool edits_deeper = false;  ///< levels were raised to reach the deepest edit
   ColorSpace space = ColorSpace::Lab;
 };
-/// Resolves view, size (validated), levels and colour space from `options`.
-/// Throws ArgumentError for a mesh without faces, levels < 0, bad view/size.
-RenderPlan plan_render(const Mesh& mesh, const RenderOptions& options);
+/// Resolves view, size (validated), levels and colour space from `options`;
+/// the levels reach at least the deepest edit (edits.max_level()). Throws
+/// ArgumentError for a mesh without faces, levels < 0 other than
+/// kAutoLevels, bad view/size.
+RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions& options);
+RenderPlan plan_render(const Mesh& mesh, const RenderOptions& options);  ///< without edits
 
-/// Renders a validated control mesh: plan_render(), refine() with
-/// RefineOptions::limit = true, detect_folds() (a warning line per fold set is
-/// appended to *warnings when given), rasterize(). Deterministic; serial and
-/// parallel results are identical.
+/// Renders a validated control mesh with its multi-resolution edits:
+/// plan_render(), the one-shot evaluation with the edit layer (refine(mesh,
+/// edits, ...) of edits/applied_edits.h), detect_folds() (a warning line per
+/// fold set is appended to *warnings when given), rasterize(). Edits that
+/// cannot be applied are warnings (or, with warnings == nullptr, an
+/// InputError naming the first one); when the refinement the deepest edit
+/// needs is too large, throws InputError naming that edit. Deterministic;
+/// serial and parallel results are identical.
+Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& options, Warnings* warnings = nullptr);
+/// render() of a mesh without edits.
 Image render(const Mesh& mesh, const RenderOptions& options, Warnings* warnings = nullptr);
 
 /// The same, on an already-refined mesh (no refinement, folds still reported).

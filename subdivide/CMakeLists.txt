@@ -13,8 +13,11 @@ surf2d_library(subdivide
     evaluate.cpp
     limit.cpp
     refiner.cpp
+    refiner_apply.cpp
+    refiner_local.cpp
     refine.cpp
   PUBLIC_DEPS surf2d::halfedge
   PRIVATE_DEPS TBB::tbb)
-# Eigen is header-only and used only inside refiner.cpp (limit projection solve).
+# Eigen is header-only and used only inside refiner.cpp and refiner_apply.cpp
+# (limit projection solve, subdivide/detail/control_solve.h).
 target_include_directories(surf2d_subdivide PRIVATE $<BUILD_INTERFACE:${EIGEN3_INCLUDE_DIR}>)

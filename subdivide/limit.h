@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "subdivide/level.h"
-#include "subdivide/refine.h"
+#include "subdivide/rules.h"
 #include "subdivide/stencils.h"
 
 namespace surf2d {

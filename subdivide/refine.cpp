@@ -1,53 +1,52 @@
 #include "subdivide/refine.h"
 
 #include <algorithm>
-#include <cctype>
 #include <memory>
 
 #include "halfedge/errors.h"
+#include "subdivide/edit_layer.h"
 #include "subdivide/refiner.h"
 
 namespace surf2d {
 
-std::string to_string(Scheme s) {
-  switch (s) {
-    case Scheme::Ternary: return "ternary";
-    case Scheme::Binary: return "binary";
-    case Scheme::CatmullClark: return "catmull-clark";
-  }
-  return "ternary";
-}
-
-std::optional<Scheme> parse_scheme(std::string_view s) {
-  std::string t(s);
-  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (t == "ternary") return Scheme::Ternary;
-  if (t == "binary") return Scheme::Binary;
-  if (t == "catmull-clark" || t == "catmull_clark" || t == "catmullclark") return Scheme::CatmullClark;
-  return std::nullopt;
-}
-
 RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
   if (options.levels < 0)
     throw ArgumentError("refine: levels must be >= 0 (got " + std::to_string(options.levels) + ")");
-  Refiner r(control, options);
+  return refine(Refiner(control, options), control, nullptr);
+}
+
+RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
+  const RefineOptions& options = r.options();
   const int n = options.levels;
+  const int V0 = control.num_vertices();
+  if (V0 != r.num_vertices(0))
+    throw ArgumentError("refine: the control mesh has " + std::to_string(V0) + " vertices, the refiner's level 0 " +
+                        std::to_string(r.num_vertices(0)));
   // One interleaved xy + colour buffer (width 5), two rolling levels,
   // allocated once without zero-filling. Unless limits are wanted, the last
   // step writes straight into the output arrays.
-  const int V0 = control.num_vertices();
+  constexpr int W = 5;
+  const PrimvarDesc xy{0, 2, W, Channel::Position}, rgb{2, 3, W, Channel::Colour};
+  const PrimvarDesc layout[2] = {xy, rgb};
   const int last_buffered = options.limit ? n : std::max(n - 1, 0);
   size_t cap = 0;
-  for (int k = 0; k <= last_buffered; ++k) cap = std::max(cap, 5 * static_cast<size_t>(r.num_vertices(k)));
+  for (int k = 0; k <= last_buffered; ++k) cap = std::max(cap, W * static_cast<size_t>(r.num_vertices(k)));
   std::unique_ptr<double[]> cur(new double[cap]), next(new double[cap]);
   for (int v = 0; v < V0; ++v) {
-    cur[5 * v] = control.positions[v].x;
-    cur[5 * v + 1] = control.positions[v].y;
+    cur[W * v] = control.positions[v].x;
+    cur[W * v + 1] = control.positions[v].y;
     const auto c = srgb_to_working(control.colors[v], control.space);
-    cur[5 * v + 2] = c[0];
-    cur[5 * v + 3] = c[1];
-    cur[5 * v + 4] = c[2];
+    cur[W * v + 2] = c[0];
+    cur[W * v + 3] = c[1];
+    cur[W * v + 4] = c[2];
   }
+  // The edit layer on level k's values (`descs` of `values`).
+  auto edit = [&](int k, double* values, std::initializer_list<PrimvarDesc> descs) {
+    if (!edits) return;
+    for (const PrimvarDesc& d : descs)
+      if (edits->changes_level(k, d.channel)) edits->apply(k, r.level_with_adjacency(k), values, d);
+  };
+  edit(0, cur.get(), {xy, rgb});
   RefinedMesh out;
   out.space = control.space;
   out.level = n;
@@ -60,24 +59,28 @@ RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
   double* out_c = out.colors.data()->data();
   const bool direct = !options.limit && n > 0;
   for (int k = 0; k < (direct ? n - 1 : n); ++k) {
-    r.apply_strided(k, Refiner::Columns::Both, cur.get(), 5, next.get(), 5, 5);
+    r.apply(k, cur.get(), layout, next.get(), layout);
     std::swap(cur, next);
+    edit(k + 1, cur.get(), {xy, rgb});
   }
   if (direct) {
-    r.apply_strided(n - 1, Refiner::Columns::Position, cur.get(), 5, out_p, 2, 2);
-    r.apply_strided(n - 1, Refiner::Columns::Colour, cur.get() + 2, 5, out_c, 3, 3);
+    const PrimvarDesc out_xy{0, 2, 2, Channel::Position}, out_rgb{0, 3, 3, Channel::Colour};
+    r.apply(n - 1, cur.get(), xy, out_p, out_xy);
+    r.apply(n - 1, cur.get(), rgb, out_c, out_rgb);
+    edit(n, out_p, {out_xy});
+    edit(n, out_c, {out_rgb});
   } else {
     if (options.limit) {
-      r.limit_strided(n, Refiner::Columns::Both, cur.get(), 5, next.get(), 5, 5);
+      r.limit(n, cur.get(), layout, next.get(), layout);
       std::swap(cur, next);
     }
     for (int v = 0; v < V; ++v) {
-      const double* x = &cur[5 * static_cast<size_t>(v)];
+      const double* x = &cur[W * static_cast<size_t>(v)];
       out.positions[v] = {x[0], x[1]};
       out.colors[v] = {x[2], x[3], x[4]};
     }
   }
-  // The Refiner is local: hand its finest faces over instead of copying.
+  // The Refiner is consumed: hand its finest faces over instead of copying.
   Level& L = r.levels_[n];
   out.face_offsets = std::move(L.face_offsets);
   out.face_vertices = std::move(L.face_verts);

@@ -24,26 +24,14 @@
 // levels 1 and 2 are the two special binary steps; for Scheme::CatmullClark
 // every level is a Catmull-Clark step.
 #include <array>
-#include <optional>
-#include <string>
-#include <string_view>
 #include <vector>
 
 #include "halfedge/colour.h"
 #include "halfedge/mesh.h"
 #include "halfedge/types.h"
+#include "subdivide/rules.h"
 
 namespace surf2d {
-
-enum class Scheme { Ternary, Binary, CatmullClark };
-std::string to_string(Scheme s);                          ///< "ternary" | "binary" | "catmull-clark"
-std::optional<Scheme> parse_scheme(std::string_view s);   ///< inverse of to_string
-
-/// Rule for valence-2 boundary vertices (corners) in Catmull-Clark steps.
-enum class CornerRule {
-  Sharp,   ///< the corner stays put (infinitely sharp vertex): the boundary interpolates it
-  Smooth,  ///< the corner is smoothed like any boundary vertex (B-spline boundary curve)
-};
 
 struct RefineOptions {
   Scheme scheme = Scheme::Ternary;
@@ -71,9 +59,24 @@ struct RefinedMesh {
   int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }
 };
 
-/// Refines a validated control mesh. Throws ArgumentError for levels < 0 or
-/// absurd sizes (the refined mesh would not fit in memory).
+class EditLayer;
+class Refiner;
+
+/// Refines a validated control mesh: refine(Refiner(control, options),
+/// control). Throws ArgumentError for levels < 0 or absurd sizes (the refined
+/// mesh would not fit in memory).
 RefinedMesh refine(const Mesh& control, const RefineOptions& options);
+
+/// The one-shot evaluation every caller goes through (with edits:
+/// edits/applied_edits.h): level 0 from `control` (positions, working-space
+/// colours), then each step through the refiner's tables as one interleaved
+/// xy + colour buffer, with `edits` (may be null) applied to every level right
+/// after it is evaluated (edit_layer.h), and the finest level pushed to the
+/// limit when refiner.options().limit. The refiner must have been built from
+/// `control` (the same vertex count is checked) and is consumed: its finest
+/// faces move into the result. Bit-identical to the incremental
+/// EditEvaluator on the same input. O(refined vertices * 5 + edits).
+RefinedMesh refine(Refiner&& refiner, const Mesh& control, const EditLayer* edits = nullptr);
 
 /// Converts to a plain Mesh with sRGB-encoded colours (clamped to [0,1]; CIELAB
 /// interpolation can leave the sRGB gamut slightly), for writing to files.

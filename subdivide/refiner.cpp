@@ -6,12 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include <Eigen/SparseLU>
-#include <Eigen/SparseCore>
-
 #include "halfedge/colour.h"
 #include "halfedge/errors.h"
 #include "subdivide/binary_rules.h"
+#include "subdivide/detail/control_solve.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine_quad.h"
@@ -32,7 +30,9 @@ std::string counts_text(const RefineEstimate& est) {
   return os.str();
 }
 
-void check_estimate(const RefineEstimate& est, const char* what) {
+}  // namespace
+
+void check_refinement_size(const RefineEstimate& est, const char* what) {
   const double lim = static_cast<double>(INT_MAX);
   for (size_t k = 0; k < est.vertices.size(); ++k) {
     if (static_cast<double>(est.vertices[k]) > lim || 2.0 * static_cast<double>(est.edges[k]) > lim ||
@@ -44,8 +44,6 @@ void check_estimate(const RefineEstimate& est, const char* what) {
     throw ArgumentError(std::string(what) + ": refinement too large: " + counts_text(est) +
                         ", over the 8 GiB budget. Use fewer levels.");
 }
-
-}  // namespace
 
 RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels) {
   RefineEstimate est;
@@ -78,10 +76,6 @@ RefineEstimate estimate_refinement(long long V, long long E, long long F, long l
 }
 
 int Refiner::first_catmull_clark_level() const { return first_cc(options_.scheme); }
-
-struct Refiner::ControlSolve {
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-};
 
 int Refiner::limit_level() const {
   return options_.scheme == Scheme::CatmullClark && options_.interpolate_positions ? 1 : first_catmull_clark_level();
@@ -149,7 +143,7 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
   const int built_levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
   const RefineEstimate est = estimate_refinement(L0.num_vertices, L0.num_edges(), L0.num_faces(), L0.num_corners(),
                                                  o.scheme, built_levels);
-  check_estimate(est, "refine");
+  check_refinement_size(est, "refine");
   control_face_offsets_ = m.face_offsets;
   control_face_verts_ = m.face_vertices;
   weights_ = gather_weights(m, L0);
@@ -267,242 +261,6 @@ const CatmarkTable& Refiner::catmark_table(int k) const {
   if (k < 0 || k >= static_cast<int>(steps_.size()) || steps_[k].special)
     throw ArgumentError("Refiner::catmark_table: step " + std::to_string(k) + " is not a Catmull-Clark step");
   return steps_[k].catmark;
-}
-
-void Refiner::apply_strided(int k, Columns cols, const double* src, int ss, double* dst, int ds, int width) const {
-  if (k < 0 || k >= static_cast<int>(steps_.size()))
-    throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " is out of range [0, " +
-                        std::to_string(steps_.size()) + ")");
-  const bool serial = options_.serial;
-  const Step& s = steps_[k];
-  if (s.special) {
-    switch (cols) {
-      case Columns::Position: apply_stencils(s.tables.position, src, ss, dst, ds, width, serial); break;
-      case Columns::Colour: apply_stencils(s.tables.colour, src, ss, dst, ds, width, serial); break;
-      case Columns::Both:
-        if (width != 5) throw ArgumentError("Refiner::apply: a combined buffer has width 5 (xy + colour)");
-        apply_stencils(s.tables.position, src, ss, dst, ds, 2, serial);
-        apply_stencils(s.tables.colour, src + 2, ss, dst + 2, ds, 3, serial);
-        break;
-    }
-  } else if (k == 0 && control_solve_ && cols != Columns::Colour) {
-    // catmull-clark + interpolate_positions: refine the control points whose
-    // limit points are the given positions.
-    const int n = levels_[0].num_vertices;
-    const int pw = cols == Columns::Both ? 2 : width;
-    if (cols == Columns::Both && width != 5)
-      throw ArgumentError("Refiner::apply: a combined buffer has width 5 (xy + colour)");
-    std::vector<double> buf(static_cast<size_t>(n) * width);
-    for (int v = 0; v < n; ++v)
-      for (int c = 0; c < width; ++c) buf[static_cast<size_t>(v) * width + c] = src[static_cast<size_t>(v) * ss + c];
-    Eigen::VectorXd b(n);
-    for (int c = 0; c < pw; ++c) {
-      for (int v = 0; v < n; ++v) b[v] = buf[static_cast<size_t>(v) * width + c];
-      const Eigen::VectorXd x = control_solve_->lu.solve(b);
-      for (int v = 0; v < n; ++v) buf[static_cast<size_t>(v) * width + c] = x[v];
-    }
-    apply_catmark(levels_[0], s.catmark, buf.data(), width, dst, ds, width, serial);
-  } else {
-    apply_catmark(levels_[k], s.catmark, src, ss, dst, ds, width, serial);
-  }
-}
-
-void Refiner::apply(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const {
-  if (width <= 0) throw ArgumentError("Refiner::apply: width must be positive");
-  if (k < 0 || k + 1 >= num_levels_built())
-    throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " is out of range [0, " +
-                        std::to_string(num_levels_built() - 1) + ")");
-  const size_t need_src = static_cast<size_t>(num_vertices(k)) * width;
-  const size_t need_dst = static_cast<size_t>(num_vertices(k + 1)) * width;
-  if (src.size() < need_src || dst.size() < need_dst)
-    throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " needs " + std::to_string(need_src) +
-                        " source and " + std::to_string(need_dst) + " destination values, got " +
-                        std::to_string(src.size()) + " and " + std::to_string(dst.size()));
-  apply_strided(k, channel == Channel::Position ? Columns::Position : Columns::Colour, src.data(), width, dst.data(),
-                width, width);
-}
-
-void Refiner::limit_strided(int k, Columns cols, const double* src, int ss, double* dst, int ds, int width) const {
-  const int nk = num_vertices(k);
-  const int fc = (cols == Columns::Colour) ? first_catmull_clark_level() : limit_level();
-  auto copy_rows = [&](const std::vector<double>& from, int stride) {
-    for (int v = 0; v < nk; ++v)
-      for (int c = 0; c < width; ++c) dst[static_cast<size_t>(v) * ds + c] = from[static_cast<size_t>(v) * stride + c];
-  };
-  if (k < fc) {
-    // Limits of pre-Catmull-Clark levels: push through the special steps.
-    std::vector<double> cur(static_cast<size_t>(nk) * width), next;
-    for (int v = 0; v < nk; ++v)
-      for (int c = 0; c < width; ++c) cur[static_cast<size_t>(v) * width + c] = src[static_cast<size_t>(v) * ss + c];
-    for (int j = k; j < fc; ++j) {
-      next.assign(static_cast<size_t>(num_vertices(j + 1)) * width, 0.0);
-      apply_strided(j, cols, cur.data(), width, next.data(), width, width);
-      cur.swap(next);
-    }
-    std::vector<double> lim(cur.size());
-    limit_strided(fc, cols, cur.data(), width, lim.data(), width, width);
-    copy_rows(lim, width);
-    return;
-  }
-  const Level& L = level_with_adjacency(k);
-  const bool semi = has_semi_sharp_edges(L);
-  if (!semi && !has_nonquad_dart(L)) {
-    apply_limit(L, options_.corner_rule, src, ss, dst, ds, width, options_.serial);
-    return;
-  }
-  // Semi-sharp creases: refine until every sharpness is 0 or +inf (and at
-  // least once, so that every dart sits among quads).
-  const int extra = std::max(1, static_cast<int>(std::ceil(max_finite_sharpness(L))));
-  const RefineEstimate est =
-      estimate_refinement(L.num_vertices, L.num_edges(), L.num_faces(), L.num_corners(), Scheme::CatmullClark, extra);
-  check_estimate(est, "Refiner::limit (semi-sharp creases)");
-  std::vector<double> cur(static_cast<size_t>(nk) * width), next;
-  for (int v = 0; v < nk; ++v)
-    for (int c = 0; c < width; ++c) cur[static_cast<size_t>(v) * width + c] = src[static_cast<size_t>(v) * ss + c];
-  Level owned;
-  const Level* P = &L;
-  for (int j = 0; j < extra; ++j) {
-    const CatmarkTable t = build_catmark_table(*P, options_.corner_rule);
-    Level child = refine_quad(*P, true, SharpnessUpdate::Decrement);
-    next.assign(static_cast<size_t>(child.num_vertices) * width, 0.0);
-    apply_catmark(*P, t, cur.data(), width, next.data(), width, width, options_.serial);
-    cur.swap(next);
-    owned = std::move(child);
-    P = &owned;
-  }
-  std::vector<double> lim(cur.size());
-  apply_limit(*P, options_.corner_rule, cur.data(), width, lim.data(), width, width, options_.serial);
-  copy_rows(lim, width);
-}
-
-void Refiner::limit(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const {
-  if (width <= 0) throw ArgumentError("Refiner::limit: width must be positive");
-  if (k < 0 || k >= num_levels_built())
-    throw ArgumentError("Refiner::limit: level " + std::to_string(k) + " is out of range");
-  const size_t need = static_cast<size_t>(num_vertices(k)) * width;
-  if (src.size() < need || dst.size() < need)
-    throw ArgumentError("Refiner::limit: level " + std::to_string(k) + " needs " + std::to_string(need) + " values");
-  limit_strided(k, channel == Channel::Position ? Columns::Position : Columns::Colour, src.data(), width, dst.data(),
-                width, width);
-}
-
-std::vector<std::vector<double>> Refiner::evaluate_all(Channel channel, std::span<const double> level0,
-                                                       int width) const {
-  std::vector<std::vector<double>> out(levels() + 1);
-  out[0].assign(level0.begin(), level0.end());
-  for (int k = 0; k < levels(); ++k) {
-    out[k + 1].assign(static_cast<size_t>(num_vertices(k + 1)) * width, 0.0);
-    apply(k, channel, out[k], out[k + 1], width);
-  }
-  return out;
-}
-
-std::vector<double> Refiner::evaluate(Channel channel, std::span<const double> level0, int width, int k) const {
-  if (k < 0 || k >= num_levels_built()) throw ArgumentError("Refiner::evaluate: level out of range");
-  std::vector<double> cur(level0.begin(), level0.end()), next;
-  for (int j = 0; j < k; ++j) {
-    next.assign(static_cast<size_t>(num_vertices(j + 1)) * width, 0.0);
-    apply(j, channel, cur, next, width);
-    cur.swap(next);
-  }
-  return cur;
-}
-
-const StencilTranspose& Refiner::transpose(int k, Channel channel) const {
-  const StencilTable& t = table(k, channel);
-  std::lock_guard<std::mutex> lock(local_mutex_);
-  const size_t slot = 2 * static_cast<size_t>(k) + (channel == Channel::Position ? 0 : 1);
-  if (transposes_.size() <= slot) transposes_.resize(slot + 1);
-  if (!transposes_[slot]) transposes_[slot] = std::make_shared<const StencilTranspose>(transpose_stencils(t));
-  return *transposes_[slot];
-}
-
-void Refiner::prepare_local_updates() const {
-  for (int k = 0; k <= levels() && k < num_levels_built(); ++k) level_with_adjacency(k);
-  for (int k = 0; k < first_catmull_clark_level() && k + 1 < num_levels_built(); ++k) {
-    transpose(k, Channel::Position);
-    transpose(k, Channel::Colour);
-  }
-  has_local_limit(levels(), Channel::Position);  // caches the O(N) semi-sharp / dart scan
-  has_local_limit(levels(), Channel::Colour);
-}
-
-bool Refiner::dependents(int k, Channel channel, std::span<const int> changed, std::vector<int>& out) const {
-  if (k < 0 || k + 1 >= num_levels_built())
-    throw ArgumentError("Refiner::dependents: step " + std::to_string(k) + " is out of range");
-  if (is_special_step(k)) {
-    stencil_dependents(transpose(k, channel), changed, out);
-    return true;
-  }
-  if (k == 0 && control_solve_ && channel == Channel::Position) return false;
-  catmark_dependents(level_with_adjacency(k), changed, out);
-  return true;
-}
-
-void Refiner::complete_subset(int k, std::vector<int>& children) const {
-  if (k < 0 || k + 1 >= num_levels_built())
-    throw ArgumentError("Refiner::complete_subset: step " + std::to_string(k) + " is out of range");
-  if (!is_special_step(k)) catmark_complete(level_with_adjacency(k), children);
-}
-
-void Refiner::apply_subset(int k, Channel channel, std::span<const int> children, std::span<const double> src,
-                           std::span<double> dst, int width) const {
-  if (width <= 0) throw ArgumentError("Refiner::apply_subset: width must be positive");
-  if (k < 0 || k + 1 >= num_levels_built())
-    throw ArgumentError("Refiner::apply_subset: step " + std::to_string(k) + " is out of range");
-  const size_t need_src = static_cast<size_t>(num_vertices(k)) * width;
-  const size_t need_dst = static_cast<size_t>(num_vertices(k + 1)) * width;
-  if (src.size() < need_src || dst.size() < need_dst)
-    throw ArgumentError("Refiner::apply_subset: step " + std::to_string(k) + " needs " + std::to_string(need_src) +
-                        " source and " + std::to_string(need_dst) + " destination values");
-  for (int c : children)
-    if (c < 0 || c >= num_vertices(k + 1))
-      throw ArgumentError("Refiner::apply_subset: child " + std::to_string(c) + " is not a vertex of level " +
-                          std::to_string(k + 1));
-  const Step& s = steps_[k];
-  if (s.special) {
-    apply_stencil_rows(channel == Channel::Position ? s.tables.position : s.tables.colour, children, src.data(),
-                       width, dst.data(), width, width, options_.serial);
-  } else {
-    if (k == 0 && control_solve_ && channel == Channel::Position)
-      throw ArgumentError("Refiner::apply_subset: step 0 positions of catmull-clark with interpolate_positions "
-                          "couple every vertex; use apply()");
-    apply_catmark_subset(level_with_adjacency(k), s.catmark, children, src.data(), width, dst.data(), width, width,
-                         options_.serial);
-  }
-}
-
-bool Refiner::has_local_limit(int k, Channel channel) const {
-  const int fc = channel == Channel::Colour ? first_catmull_clark_level() : limit_level();
-  if (k < 0 || k >= num_levels_built()) return false;
-  if (k < fc) return false;
-  const Level& L = level_with_adjacency(k);
-  std::lock_guard<std::mutex> lock(local_mutex_);
-  if (local_limit_.size() < levels_.size()) local_limit_.resize(levels_.size(), -1);
-  if (local_limit_[k] < 0) local_limit_[k] = !has_semi_sharp_edges(L) && !has_nonquad_dart(L) ? 1 : 0;
-  return local_limit_[k] == 1;
-}
-
-void Refiner::limit_dependents(int k, std::span<const int> changed, std::vector<int>& out) const {
-  surf2d::limit_dependents(level_with_adjacency(k), changed, out);
-}
-
-void Refiner::limit_subset(int k, Channel channel, std::span<const int> verts, std::span<const double> src,
-                           std::span<double> dst, int width) const {
-  if (width <= 0) throw ArgumentError("Refiner::limit_subset: width must be positive");
-  if (!has_local_limit(k, channel))
-    throw ArgumentError("Refiner::limit_subset: the limit of level " + std::to_string(k) +
-                        " is not local (special steps or semi-sharp creases); use limit()");
-  const size_t need = static_cast<size_t>(num_vertices(k)) * width;
-  if (src.size() < need || dst.size() < need)
-    throw ArgumentError("Refiner::limit_subset: level " + std::to_string(k) + " needs " + std::to_string(need) +
-                        " values");
-  for (int v : verts)
-    if (v < 0 || v >= num_vertices(k))
-      throw ArgumentError("Refiner::limit_subset: " + std::to_string(v) + " is not a vertex of level " +
-                          std::to_string(k));
-  apply_limit_subset(level_with_adjacency(k), options_.corner_rule, verts, src.data(), width, dst.data(), width,
-                     width, options_.serial);
 }
 
 void Refiner::update_weights(const Mesh& m) {

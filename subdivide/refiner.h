@@ -20,7 +20,8 @@
 // children and by build_adjacency() (smaller endpoint, then first use) for
 // level 0 and the ternary level.
 //
-// Buffers are interleaved doubles: vertex i's `width` values at i * width.
+// Buffers are doubles described by PrimvarDesc (primvar.h: offset, length,
+// stride, channel); the packed overloads take `width` values per vertex.
 // Colours are in the mesh's working space (control_colours()).
 #include <cstdint>
 #include <memory>
@@ -30,15 +31,13 @@
 
 #include "halfedge/mesh.h"
 #include "subdivide/level.h"
+#include "subdivide/primvar.h"
 #include "subdivide/refine.h"
 #include "subdivide/stencils.h"
 #include "subdivide/ternary_rules.h"
 #include "subdivide/weights.h"
 
 namespace surf2d {
-
-/// Which primvar a buffer holds; matters only for the special steps.
-enum class Channel { Position, Colour };
 
 /// Estimated sizes of the refined levels, for the size guard.
 struct RefineEstimate {
@@ -50,6 +49,10 @@ struct RefineEstimate {
 RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels);
 /// Memory budget of the size guard (8 GiB).
 inline constexpr double kRefineMemoryBudget = 8.0 * 1024 * 1024 * 1024;
+/// The size guard: throws ArgumentError, starting with `what` and giving the
+/// estimated counts, when a level would exceed 2^31-1 entries or the whole
+/// refinement kRefineMemoryBudget.
+void check_refinement_size(const RefineEstimate& estimate, const char* what);
 
 class Refiner {
  public:
@@ -90,19 +93,34 @@ class Refiner {
   /// Catmull-Clark table of step k (k >= first_catmull_clark_level()).
   const CatmarkTable& catmark_table(int k) const;
 
-  /// Evaluates level k+1 from level k: src holds num_vertices(k) * width
-  /// values, dst num_vertices(k+1) * width (must not alias src).
-  /// With options.interpolate_positions the Position table of the last
-  /// special step includes the limit projection; for catmull-clark (whose
-  /// one-rings are never disjoint) step 0 instead first solves the sparse
-  /// system "limit of level 0 = src" (Eigen SparseLU, factorised once) and
-  /// refines the solution. O(entries * width).
+  /// Evaluates level k+1 from level k for one primvar (primvar.h): src holds
+  /// num_vertices(k) rows of src_desc, dst num_vertices(k+1) rows of
+  /// dst_desc (must not alias src). The lengths and channels of the two
+  /// descriptors must agree. With options.interpolate_positions the Position
+  /// table of the last special step includes the limit projection; for
+  /// catmull-clark (whose one-rings are never disjoint) step 0 instead first
+  /// solves the sparse system "limit of level 0 = src" for Position primvars
+  /// (Eigen SparseLU, factorised once) and refines the solution.
+  /// O(entries * length).
+  void apply(int k, const double* src, const PrimvarDesc& src_desc, double* dst, const PrimvarDesc& dst_desc) const;
+  /// The same for every primvar of a layout (src_layout[i] -> dst_layout[i]).
+  /// Catmull-Clark steps evaluate primvars that are adjacent in both buffers
+  /// in one pass; every value is bit-identical to the one-primvar call.
+  void apply(int k, const double* src, std::span<const PrimvarDesc> src_layout, double* dst,
+             std::span<const PrimvarDesc> dst_layout) const;
+  /// apply() on packed buffers of `width` values per vertex: src holds
+  /// num_vertices(k) * width values, dst num_vertices(k+1) * width.
   void apply(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const;
 
-  /// Limit values of the vertices of level k from level-k values src
-  /// (num_vertices(k) * width into dst, same size). Levels before the first
-  /// Catmull-Clark level are pushed through the special steps first; levels
-  /// with semi-sharp creases are refined until all sharpness is 0 or +inf.
+  /// Limit values of the vertices of level k from level-k values (rows of
+  /// src_desc into rows of dst_desc, num_vertices(k) each). Levels before the
+  /// first Catmull-Clark level are pushed through the special steps first;
+  /// levels with semi-sharp creases are refined until all sharpness is 0 or
+  /// +inf.
+  void limit(int k, const double* src, const PrimvarDesc& src_desc, double* dst, const PrimvarDesc& dst_desc) const;
+  void limit(int k, const double* src, std::span<const PrimvarDesc> src_layout, double* dst,
+             std::span<const PrimvarDesc> dst_layout) const;
+  /// limit() on packed buffers (num_vertices(k) * width values each).
   void limit(int k, Channel channel, std::span<const double> src, std::span<double> dst, int width) const;
 
   /// Every level 0 .. levels() from level-0 values (result[k] has
@@ -164,14 +182,6 @@ class Refiner {
   static std::vector<double> control_positions(const Mesh& control);
   static std::vector<double> control_colours(const Mesh& control);
 
-  /// Internal: the same steps on strided buffers. `both` applies Position to
-  /// columns 0-1 and Colour to columns 2-4 of a width-5 buffer.
-  enum class Columns { Position, Colour, Both };
-  void apply_strided(int k, Columns cols, const double* src, int src_stride, double* dst, int dst_stride,
-                     int width) const;
-  void limit_strided(int k, Columns cols, const double* src, int src_stride, double* dst, int dst_stride,
-                     int width) const;
-
  private:
   struct Step {
     bool special = false;
@@ -184,7 +194,9 @@ class Refiner {
   /// Level from which limit() applies masks directly (first_catmull_clark_level(),
   /// or 1 for catmull-clark with interpolate_positions).
   int limit_level() const;
-  friend RefinedMesh refine(const Mesh&, const RefineOptions&);
+  friend RefinedMesh refine(Refiner&&, const Mesh&, const EditLayer*);
+  void apply_one(int k, const double* src, const PrimvarDesc& sd, double* dst, const PrimvarDesc& dd) const;
+  void limit_one(int k, const double* src, const PrimvarDesc& sd, double* dst, const PrimvarDesc& dd) const;
   struct ControlSolve;  // Eigen factorisation of the level-0 limit matrix (catmull-clark + interpolate)
 
   RefineOptions options_;

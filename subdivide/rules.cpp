@@ -1,10 +1,29 @@
 #include "subdivide/rules.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "halfedge/errors.h"
 
 namespace surf2d {
+
+std::string to_string(Scheme s) {
+  switch (s) {
+    case Scheme::Ternary: return "ternary";
+    case Scheme::Binary: return "binary";
+    case Scheme::CatmullClark: return "catmull-clark";
+  }
+  return "ternary";
+}
+
+std::optional<Scheme> parse_scheme(std::string_view s) {
+  std::string t(s);
+  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (t == "ternary") return Scheme::Ternary;
+  if (t == "binary") return Scheme::Binary;
+  if (t == "catmull-clark" || t == "catmull_clark" || t == "catmullclark") return Scheme::CatmullClark;
+  return std::nullopt;
+}
 
 VertexClass classify_vertex(std::span<const double> sharp, bool sharp_corner) {
   VertexClass vc;

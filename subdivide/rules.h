@@ -1,13 +1,32 @@
 #pragma once
-// Catmull-Clark rules as pure functions of a neighbourhood (OpenSubdiv Sdc
-// style): no mesh type, no storage. Creases follow DeRose, Kass & Truong 1998
+// The rule types (which scheme, which corner rule) and the Catmull-Clark
+// rules as pure functions of a neighbourhood (OpenSubdiv Sdc style): no mesh
+// type, no storage. Creases follow DeRose, Kass & Truong 1998
 // as formalised by OpenSubdiv's Sdc::Crease: uniform sharpness decrement,
 // edge rule blended by fractional sharpness, vertex rule chosen by the number
 // of sharp incident edges and blended when it changes between levels.
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 
 namespace surf2d {
+
+/// The subdivision scheme: the special first step(s), then Catmull-Clark.
+enum class Scheme {
+  Ternary,       ///< one ternary step (dissertation §6.3.1), then Catmull-Clark
+  Binary,        ///< the two-step binary alternative (§6.3.2), then Catmull-Clark
+  CatmullClark,  ///< Catmull-Clark from the first step
+};
+std::string to_string(Scheme s);                         ///< "ternary" | "binary" | "catmull-clark"
+std::optional<Scheme> parse_scheme(std::string_view s);  ///< inverse of to_string (also catmull_clark, catmullclark)
+
+/// Rule for valence-2 boundary vertices (corners) in Catmull-Clark steps.
+enum class CornerRule {
+  Sharp,   ///< the corner stays put (infinitely sharp vertex): the boundary interpolates it
+  Smooth,  ///< the corner is smoothed like any boundary vertex (B-spline boundary curve)
+};
 
 enum class VertexRule : std::uint8_t {
   Smooth = 0,  ///< 0 or 1 sharp incident edges (1 = dart): Eq. 6.1

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "subdivide/level.h"
-#include "subdivide/refine.h"
 #include "subdivide/rules.h"
 
 namespace surf2d {

@@ -159,9 +159,9 @@ TEST(Edits, StaleTargetsAreReportedNotDropped) {
   EXPECT_NE(eval.problems()[0].find("level 2 vertex 999999"), std::string::npos) << eval.problems()[0];
   EXPECT_EQ(eval.edits(), e);  // kept, so saving does not lose it
   EXPECT_THROW(EditEvaluator(m, e, opts(3), /*strict=*/true), InputError);
-  EXPECT_THROW(refine_with_edits(m, e, opts(3)), InputError);
+  EXPECT_THROW(refine(m, e, opts(3)), InputError);
   Warnings w;
-  refine_with_edits(m, e, opts(3), &w);
+  refine(m, e, opts(3), &w);
   ASSERT_EQ(w.size(), 1u);
   // Evaluating fewer levels than an edit's level is reported as well.
   Edits deep;
@@ -198,7 +198,7 @@ TEST(Edits, NoEditsEqualsRefine) {
     Mesh m = example(name);
     for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
       const RefineOptions o = opts(3, s, /*limit=*/true);
-      const RefinedMesh a = refine(m, o), b = refine_with_edits(m, Edits{}, o);
+      const RefinedMesh a = refine(m, o), b = refine(m, Edits{}, o);
       EXPECT_TRUE(same_bits(a.positions, b.positions)) << name << " " << to_string(s);
       EXPECT_TRUE(same_bits(a.colors, b.colors)) << name << " " << to_string(s);
       EXPECT_EQ(a.face_vertices, b.face_vertices);

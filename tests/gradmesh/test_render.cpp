@@ -35,7 +35,7 @@ RenderOptions centred_options() {
   RenderOptions o;
   o.view = View{-5.25, -5.25, 105.25, 105.25};
   o.width = o.height = 221;
-  o.interpolate_positions = true;
+  o.refine.interpolate_positions = true;
   return o;
 }
 
@@ -60,7 +60,7 @@ TEST(Render, ControlVerticesKeepTheirColours) {
 TEST(Render, SrgbModeStaysInTheColourHull) {
   const Mesh m = gradient_mesh(ColorSpace::SRGB);
   RenderOptions o = centred_options();
-  o.interpolate_positions = false;
+  o.refine.interpolate_positions = false;
   const Image img = render(m, o);
   float lo[3] = {1, 1, 1}, hi[3] = {0, 0, 0};
   for (const Color3& c : m.colors)
@@ -83,9 +83,9 @@ TEST(Render, SerialEqualsParallel) {
   const Mesh m = gradient_mesh(ColorSpace::Lab);
   RenderOptions o;
   o.width = 300;
-  o.serial = true;
+  o.refine.serial = true;
   const Image a = render(m, o);
-  o.serial = false;
+  o.refine.serial = false;
   const Image b = render(m, o);
   o.threads = 1;
   const Image c = render(m, o);
@@ -105,7 +105,7 @@ TEST(Render, PlanFillsDefaults) {
   EXPECT_EQ(p.space, ColorSpace::Lab);
   RenderOptions o;
   o.height = 64;
-  o.levels = 2;
+  o.refine.levels = 2;
   o.space = ColorSpace::Linear;
   const RenderPlan q = plan_render(m, o);
   EXPECT_EQ(q.width, 64);
@@ -114,7 +114,7 @@ TEST(Render, PlanFillsDefaults) {
   const Image img = render(m, o);
   EXPECT_EQ(img.width, 64);
   EXPECT_EQ(img.height, 64);
-  o.levels = -1;
+  o.refine.levels = -2;  // kAutoLevels (-1) is the only negative value accepted
   EXPECT_THROW(plan_render(m, o), ArgumentError);
   EXPECT_THROW(plan_render(Mesh{}, RenderOptions{}), ArgumentError);
 }
@@ -182,7 +182,7 @@ TEST(Render, SpaceOverrideEqualsChangingTheMesh) {
   Mesh m = gradient_mesh(ColorSpace::SRGB);
   RenderOptions o;
   o.width = 120;
-  o.levels = 3;
+  o.refine.levels = 3;
   o.space = ColorSpace::Linear;
   const Image a = render(m, o);
   m.space = ColorSpace::Linear;

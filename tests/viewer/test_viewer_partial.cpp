@@ -39,7 +39,7 @@ Image cpu_over_background(const fs::path& file, const LoggedShot& shot) {
   RefineOptions o;
   o.levels = 3;
   o.limit = true;
-  const Image cpu = render_refined(refine_with_edits(m.mesh, m.edits, o), shot.view, shot.width, shot.height);
+  const Image cpu = render_refined(refine(m.mesh, m.edits, o), shot.view, shot.width, shot.height);
   Image out(cpu.width, cpu.height);
   const float bg[3] = {0.18f, 0.18f, 0.2f};
   for (int r = 0; r < cpu.height; ++r)

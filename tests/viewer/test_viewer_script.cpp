@@ -102,12 +102,12 @@ TEST(ViewerScript, EditsSaveScreenshotAndSurviveACorruptFile) {
   o.limit = true;
   const View view = default_view(file.mesh);
   const Image gpu = read_png(shot);
-  const Image cpu = render_refined(refine_with_edits(file.mesh, file.edits, o), view, gpu.width, gpu.height);
+  const Image cpu = render_refined(refine(file.mesh, file.edits, o), view, gpu.width, gpu.height);
   const double match = psnr(gpu, cpu);
   std::cout << "screenshot vs CPU render: " << match << " dB\n";
   EXPECT_GE(match, 35.0);
   // ...and visibly not the rendering without the edits.
-  const Image plain = render_refined(refine_with_edits(file.mesh, Edits{}, o), view, gpu.width, gpu.height);
+  const Image plain = render_refined(refine(file.mesh, Edits{}, o), view, gpu.width, gpu.height);
   EXPECT_GT(match, psnr(gpu, plain) + 3.0) << "edited " << match << " dB, unedited " << psnr(gpu, plain) << " dB";
 }
 
