@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <random>
 #include <vector>
 
 #include "gradmesh/rasterize.h"
 #include "halfedge/errors.h"
+#include "tests/meshes/transform.h"
 
 namespace surf2d {
 namespace {
@@ -239,6 +241,39 @@ TEST(RasterChannels, NonFiniteValueHidesOnlyItsFaces) {
       EXPECT_EQ(img.coverage_at(c, r), c < 4 ? 1.0f : 0.0f) << c << "," << r;
       EXPECT_EQ(img.pixel(c, r)[0], c < 4 ? 1.0f : 0.0f) << c << "," << r;
     }
+}
+
+TEST(RasterChannels, ScaledAndTranslatedCopiesGiveTheSameImage) {
+  // The mesh and the view placed together (scaled by 1e8, by 1e-8, moved far
+  // from the origin) give the same image up to rounding: the pixel
+  // coordinates are computed from differences to the view origin, so their
+  // error is ~eps * (placed magnitude / pixel size) (~1e-8 pixel here).
+  // Coverage then agrees to 1e-6; values (in [-3, 7]) to 1e-5 (float
+  // interpolation; a pixel centre on a shared edge may switch triangles, but
+  // the two interpolate the same value there).
+  const PlainMesh m = mixed_mesh(12, 2, 21);
+  const RasterOptions o = options_for(12, 113, 97);
+  const ChannelImage ref = rasterize_channels(m.view(), o);
+  for (const test::Placement& t : test::placements()) {
+    PlainMesh moved = m;
+    moved.positions = test::placed(m.positions, t);
+    RasterOptions po = o;
+    const Vec2 lo = t.apply({o.view.x0, o.view.y0}), hi = t.apply({o.view.x1, o.view.y1});
+    po.view = {lo.x, lo.y, hi.x, hi.y};
+    const ChannelImage img = rasterize_channels(moved.view(), po);
+    double cov = 0, val = 0;
+    size_t exact = 0;
+    for (size_t p = 0; p < ref.coverage.size(); ++p) {
+      cov = std::max(cov, static_cast<double>(std::fabs(ref.coverage[p] - img.coverage[p])));
+      for (int c = 0; c < 2; ++c) val = std::max(val, static_cast<double>(std::fabs(ref.values[2 * p + c] - img.values[2 * p + c])));
+      exact += ref.coverage[p] == img.coverage[p] && ref.values[2 * p] == img.values[2 * p] &&
+               ref.values[2 * p + 1] == img.values[2 * p + 1];
+    }
+    EXPECT_LE(cov, 1e-6) << t.name;
+    EXPECT_LE(val, 1e-5) << t.name;
+    std::cout << "[ info ] " << t.name << ": coverage within " << cov << ", values within " << val << ", "
+              << exact << " of " << ref.coverage.size() << " pixels identical\n";
+  }
 }
 
 TEST(RasterChannels, RejectsBadInputNamingIt) {
