@@ -82,7 +82,12 @@ CommandRegistration reg{{
         // Edits live at given levels: render() refines at least that deep and
         // applies them between the levels.
         Warnings warnings;
-        const Image image = render(mesh, file.edits, options, &warnings);
+        Image image;
+        try {
+          image = render(mesh, file.edits, options, &warnings);
+        } catch (const InputError& e) {
+          throw InputError(args->input + ": " + e.what());  // the library names the element, we the file
+        }
         warn_all(warnings, args->input);
         if (args->verbose) {
           const RenderPlan plan = plan_render(mesh, file.edits, options);

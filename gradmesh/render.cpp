@@ -104,7 +104,7 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
     } catch (const ArgumentError& e) {
       // Too large: name the edit that asked for the depth.
       if (!plan.edits_deeper) throw;
-      throw InputError("render: " + edits.deepest_text() + " needs " + std::to_string(plan.levels) +
+      throw InputError(edits.deepest_text() + " needs " + std::to_string(plan.levels) +
                        " refinement levels: " + e.what() + " (remove the deepest edits from \"edits\")");
     }
     img = rasterize(refined, rs);
