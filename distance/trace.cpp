@@ -244,8 +244,10 @@ Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceO
                 4 * (std::fabs(box.x1 - box.x0) + std::fabs(box.y1 - box.y0));
   int hit_edge = -1, hit_seg = -1;
   double hit_t = tmax;
-  const double eps = 1e-12 * (1 + norm(Vec2{box.x1 - box.x0, box.y1 - box.y0}));
-  const double zero_len = 1e-9 * (1 + norm(Vec2{box.x1 - box.x0, box.y1 - box.y0}));
+  // Tolerances relative to the domain, so a scaled drawing traces the same.
+  const double diag = norm(Vec2{box.x1 - box.x0, box.y1 - box.y0});
+  const double eps = 1e-12 * diag;
+  const double zero_len = 1e-9 * diag;
   {
     const VoronoiDiagram::MedialHit h = vd.first_medial_hit(start, d, eps, hit_t);
     if (h.edge >= 0) {
@@ -291,7 +293,7 @@ Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceO
     for (; k >= 0 && k < int(pl.size()); k += dir_along) {
       const double dk = dist_on(e, pl[k]);
       if (dk >= options.extent) return finish(TraceStop::extent, at_extent(cur, pl[k], dcur, dk), options.extent);
-      if (dk < dcur - 1e-12 * (1 + dcur)) return finish(TraceStop::local_maximum, cur, dcur);  // peak inside the edge
+      if (dk < dcur - 1e-12 * (diag + dcur)) return finish(TraceStop::local_maximum, cur, dcur);  // peak inside the edge
       cur = pl[k];
       dcur = dk;
       tr.path.push_back(cur);
@@ -318,7 +320,7 @@ Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceO
         const int fd = edges[f].vertex[0] == cv ? 1 : -1;
         const Vec2 far = fd > 0 ? fp.back() : fp.front();
         const double r = dist_on(f, far);
-        if (r > best_r + 1e-12 * (1 + best_r)) { best_r = r; best = f; best_dir = fd; }
+        if (r > best_r + 1e-12 * (diag + best_r)) { best_r = r; best = f; best_dir = fd; }
       }
     if (best < 0) return finish(TraceStop::local_maximum, cur, dcur);
     e = best;

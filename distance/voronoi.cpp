@@ -143,7 +143,7 @@ std::vector<Vec2> VoronoiDiagram::Impl::parabola(Vec2 focus, const VoronoiSite& 
   Vec2 n{-u.y, u.x};
   double yf = dot(focus - seg.a, n);
   if (yf < 0) { n = -1.0 * n; yf = -yf; }
-  if (!(yf > 1e-12 * (1 + norm(focus)))) return {P, Q};
+  if (!(yf > 1e-3 * eps)) return {P, Q};  // degenerate: 1e-12 of the domain (scale-free)
   const double tf = dot(focus - seg.a, u), tp = dot(P - seg.a, u), tq = dot(Q - seg.a, u);
   const double dt = std::sqrt(8 * tol * yf);
   const int m = std::clamp(int(std::ceil(std::fabs(tq - tp) / dt)), 1, 10000);

@@ -57,7 +57,7 @@ void Mesher::setup() {
   if (!d_.domain.empty()) {
     domain_ = d_.domain;
   } else {
-    const double grow = std::max({diag(box) * 0.25, max_extent * 1.05, 1.0});
+    const double grow = std::max(diag(box) * 0.25, max_extent * 1.05);  // relative: no absolute floor
     domain_ = {box.x0 - grow, box.y0 - grow, box.x1 + grow, box.y1 + grow};
   }
   scale_ = diag(domain_);

@@ -550,7 +550,7 @@ namespace {
 /// working scale away from the origin (else rounding swallows the geometry),
 /// and consecutive control points at least kMinSpacing times the scale apart.
 constexpr double kMaxCoordinate = 1e15;
-constexpr double kMinSize = 1e-6;
+constexpr double kMinSize = 1e-9;  // the tolerances are relative; this keeps squared lengths normal
 constexpr double kMaxDomainRatio = 1e6;
 constexpr double kMaxOffsetRatio = 1e6;
 constexpr double kMinSpacing = 1e-8;

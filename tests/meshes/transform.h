@@ -29,6 +29,14 @@ inline const std::vector<Placement>& placements() {
   return p;
 }
 
+/// Scalings that are exact in binary (2^27 ~ 1.3e8 and 2^-27 ~ 7.5e-9): a
+/// computation whose tolerances are all relative gives exactly the scaled
+/// result, so any difference points to an absolute constant.
+inline const std::vector<Placement>& exact_placements() {
+  static const std::vector<Placement> p{{0x1p27, {0, 0}, "scaled by 2^27"}, {0x1p-27, {0, 0}, "scaled by 2^-27"}};
+  return p;
+}
+
 inline Mesh placed(Mesh m, const Placement& t) {
   for (Vec2& p : m.positions) p = t.apply(p);
   return m;

@@ -4,3 +4,6 @@ surf2d_test(offset_tests
 surf2d_test(offset_property_tests
   SOURCES test_properties.cpp
   LIBS surf2d_offset)
+surf2d_test(offset_scale_tests
+  SOURCES test_scale.cpp
+  LIBS surf2d_offset surf2d_test_meshes)
