@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 
 namespace surf2d {
 namespace {

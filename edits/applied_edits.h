@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/errors.h"
 #include "edits/edits.h"
-#include "halfedge/errors.h"
 #include "halfedge/mesh.h"
 #include "subdivide/edit_layer.h"
 #include "subdivide/refiner.h"

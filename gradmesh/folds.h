@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/types.h"
 #include "halfedge/mesh.h"
-#include "halfedge/types.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {

@@ -24,7 +24,7 @@
 //   folded triangle). Pixels not covered (or where no value was found) have
 //   coverage 0 and all values 0.
 // * Colour (rasterize() to an Image): the three channels are working-space
-//   colours, converted to sRGB per pixel (halfedge/colour.h, clamped to
+//   colours, converted to sRGB per pixel (core/color.h, clamped to
 //   [0,1]); alpha is the coverage.
 // * Work is split into tiles (triangles binned per tile in face order) run
 //   with tbb::parallel_for; serial and parallel results are bit-identical,
@@ -53,10 +53,10 @@
 #include <span>
 #include <vector>
 
+#include "core/color.h"
+#include "core/types.h"
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
-#include "halfedge/colour.h"
-#include "halfedge/types.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {

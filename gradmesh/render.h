@@ -3,11 +3,11 @@
 // -> refine -> rasterise -> Image.
 #include <optional>
 
+#include "core/color.h"
+#include "core/errors.h"
 #include "edits/edits.h"
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
 

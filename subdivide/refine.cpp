@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/edit_layer.h"
 #include "subdivide/refiner.h"
 

@@ -26,9 +26,9 @@
 #include <array>
 #include <vector>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
+#include "core/types.h"
 #include "halfedge/mesh.h"
-#include "halfedge/types.h"
 #include "subdivide/rules.h"
 
 namespace surf2d {

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
+#include "core/color.h"
+#include "core/errors.h"
 #include "subdivide/binary_rules.h"
 #include "subdivide/detail/control_solve.h"
 #include "subdivide/evaluate.h"

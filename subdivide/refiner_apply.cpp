@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/detail/control_solve.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
@@ -52,6 +52,28 @@ void unpack(const std::vector<double>& from, int n, double* dst, const PrimvarDe
     for (int c = 0; c < d.length; ++c) o[static_cast<size_t>(v) * d.stride + c] = from[static_cast<size_t>(v) * d.length + c];
 }
 
+// Checks a layout pair and calls fn(src_desc, dst_desc) once per run of
+// primvars that `same` groups and that are adjacent in both buffers (merged
+// into one descriptor of the run's total length).
+template <class Same, class Fn>
+void for_each_run(std::span<const PrimvarDesc> sl, std::span<const PrimvarDesc> dl, const char* where,
+                  const Same& same, const Fn& fn) {
+  if (sl.size() != dl.size())
+    throw ArgumentError(std::string(where) + ": " + std::to_string(sl.size()) + " source but " +
+                        std::to_string(dl.size()) + " destination primvars");
+  for (size_t i = 0; i < sl.size(); ++i) check_pair(sl[i], dl[i], where);
+  for (size_t i = 0; i < sl.size();) {
+    size_t j = i + 1;
+    int length = sl[i].length;
+    while (j < sl.size() && same(sl[j - 1], sl[j]) && adjacent(sl[j - 1], sl[j]) && adjacent(dl[j - 1], dl[j]))
+      length += sl[j++].length;
+    PrimvarDesc s = sl[i], d = dl[i];
+    s.length = d.length = length;
+    fn(s, d);
+    i = j;
+  }
+}
+
 }  // namespace
 
 void check_primvar(const PrimvarDesc& desc, const char* where) { check_desc(desc, where); }
@@ -87,10 +109,6 @@ void Refiner::apply(int k, const double* src, std::span<const PrimvarDesc> sl, d
   if (k < 0 || k + 1 >= num_levels_built())
     throw ArgumentError("Refiner::apply: step " + std::to_string(k) + " is out of range [0, " +
                         std::to_string(num_levels_built() - 1) + ")");
-  if (sl.size() != dl.size())
-    throw ArgumentError("Refiner::apply: " + std::to_string(sl.size()) + " source but " + std::to_string(dl.size()) +
-                        " destination primvars");
-  for (size_t i = 0; i < sl.size(); ++i) check_pair(sl[i], dl[i], "Refiner::apply");
   const bool special = is_special_step(k);
   // Primvars evaluated by the same rules of this step (special steps: the
   // same table; Catmull-Clark: all, except positions under the level-0 solve).
@@ -98,16 +116,8 @@ void Refiner::apply(int k, const double* src, std::span<const PrimvarDesc> sl, d
     if (special) return uses_colour_rules(a.channel) == uses_colour_rules(b.channel);
     return !(k == 0 && control_solve_ && (a.channel == Channel::Position || b.channel == Channel::Position));
   };
-  for (size_t i = 0; i < sl.size();) {
-    size_t j = i + 1;
-    int length = sl[i].length;
-    while (j < sl.size() && same_rules(sl[j - 1], sl[j]) && adjacent(sl[j - 1], sl[j]) && adjacent(dl[j - 1], dl[j]))
-      length += sl[j++].length;
-    PrimvarDesc s = sl[i], d = dl[i];
-    s.length = d.length = length;
-    apply_one(k, src, s, dst, d);
-    i = j;
-  }
+  for_each_run(sl, dl, "Refiner::apply", same_rules,
+               [&](const PrimvarDesc& s, const PrimvarDesc& d) { apply_one(k, src, s, dst, d); });
 }
 
 void Refiner::apply(int k, const double* src, const PrimvarDesc& sd, double* dst, const PrimvarDesc& dd) const {
@@ -180,10 +190,6 @@ void Refiner::limit(int k, const double* src, std::span<const PrimvarDesc> sl, d
   if (k < 0 || k >= num_levels_built())
     throw ArgumentError("Refiner::limit: level " + std::to_string(k) + " is out of range [0, " +
                         std::to_string(num_levels_built() - 1) + "]");
-  if (sl.size() != dl.size())
-    throw ArgumentError("Refiner::limit: " + std::to_string(sl.size()) + " source but " + std::to_string(dl.size()) +
-                        " destination primvars");
-  for (size_t i = 0; i < sl.size(); ++i) check_pair(sl[i], dl[i], "Refiner::limit");
   // Primvars whose limit takes the same path (the same special steps first,
   // or none) are evaluated together.
   auto start = [&](const PrimvarDesc& d) {
@@ -193,16 +199,8 @@ void Refiner::limit(int k, const double* src, std::span<const PrimvarDesc> sl, d
     if (start(a) != start(b)) return false;
     return k >= start(a) || uses_colour_rules(a.channel) == uses_colour_rules(b.channel);
   };
-  for (size_t i = 0; i < sl.size();) {
-    size_t j = i + 1;
-    int length = sl[i].length;
-    while (j < sl.size() && same_path(sl[j - 1], sl[j]) && adjacent(sl[j - 1], sl[j]) && adjacent(dl[j - 1], dl[j]))
-      length += sl[j++].length;
-    PrimvarDesc s = sl[i], d = dl[i];
-    s.length = d.length = length;
-    limit_one(k, src, s, dst, d);
-    i = j;
-  }
+  for_each_run(sl, dl, "Refiner::limit", same_path,
+               [&](const PrimvarDesc& s, const PrimvarDesc& d) { limit_one(k, src, s, dst, d); });
 }
 
 void Refiner::limit(int k, const double* src, const PrimvarDesc& sd, double* dst, const PrimvarDesc& dd) const {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 

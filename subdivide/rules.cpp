@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 

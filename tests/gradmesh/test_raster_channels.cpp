@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "core/errors.h"
 #include "gradmesh/rasterize.h"
-#include "halfedge/errors.h"
 #include "tests/meshes/transform.h"
 
 namespace surf2d {

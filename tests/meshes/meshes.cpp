@@ -6,7 +6,7 @@
 #include <numeric>
 #include <span>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/validate.h"
 
 namespace surf2d::test {

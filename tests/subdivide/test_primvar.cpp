@@ -6,7 +6,7 @@
 #include <cstring>
 #include <random>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/refiner.h"
 #include "tests/meshes/meshes.h"
 
