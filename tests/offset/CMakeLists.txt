@@ -7,3 +7,6 @@ surf2d_test(offset_property_tests
 surf2d_test(offset_defaults_tests
   SOURCES test_properties_tight.cpp
   LIBS surf2d_offset)
+surf2d_test(offset_scale_tests
+  SOURCES test_scale.cpp
+  LIBS surf2d_offset surf2d_test_meshes)
