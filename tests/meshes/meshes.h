@@ -18,7 +18,7 @@ namespace surf2d::test {
 /// nx x ny quads of side h, vertex (i, j) at index j * (nx + 1) + i, colours
 /// from color(i, j).
 template <class ColorFn>
-Mesh grid(int nx, int ny, ColorFn colour, double h = 1.0) {
+Mesh grid(int nx, int ny, ColorFn color, double h = 1.0) {
   Mesh m;
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) m.add_vertex({i * h, j * h}, color(i, j));
