@@ -194,14 +194,14 @@ TEST(Check, ReportIsTheSameInEveryRunWhenFacePairsOverlapInManyPlaces) {
   const std::vector<const Mesh*> ptrs{&ms[0], &ms[1]};
   CheckOptions o;
   o.max_problems = 1000000;
-  o.parallel = false;
+  o.threads = 1;
   const CheckReport s = check_meshes(ptrs, o);
   ASSERT_EQ(s.problems.size(), 40u);  // one Overlap per disc pair
   for (const Problem& p : s.problems) {
     EXPECT_EQ(p.kind, ProblemKind::Overlap);
     EXPECT_EQ(p.face_a, p.face_b);
   }
-  o.parallel = true;
+  o.threads = 0;
   for (int run = 0; run < 30; ++run) {
     const CheckReport p = check_meshes(ptrs, o);
     ASSERT_EQ(p.problems.size(), s.problems.size());
