@@ -9,10 +9,12 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "apps/command.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "gradmesh/image.h"
 #include "gradmesh/png.h"
 
@@ -101,6 +103,27 @@ CommandRegistration reg{{
         const int label_h = args->labels ? 24 : 0;
         const int cell_w = args->tile + args->gap, cell_h = args->tile + label_h + args->gap;
         const int width = cols * cell_w + args->gap, height = rows * cell_h + args->gap;
+        {
+          // The canvas (cairo's 4 bytes a pixel, then the float image and the
+          // encoder's rows) and the largest input (samples, floats, a cairo copy),
+          // its size read from the PNG header before decoding.
+          double largest = 0;
+          for (const std::string& in : args->inputs) {
+            std::ifstream f(in, std::ios::binary);
+            unsigned char h[24] = {};
+            if (f.read(reinterpret_cast<char*>(h), sizeof h) && h[1] == 'P' && h[2] == 'N' && h[3] == 'G') {
+              const double w = (double(h[16]) * 16777216 + h[17] * 65536 + h[18] * 256 + h[19]);
+              const double hh = (double(h[20]) * 16777216 + h[21] * 65536 + h[22] * 256 + h[23]);
+              largest = std::max(largest, w * hh);
+            }
+          }
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes());
+          e.add("the " + std::to_string(width) + "x" + std::to_string(height) + " sheet",
+                static_cast<double>(width) * height * (4 + 16 + 8));
+          e.add("the largest image", largest * (8 + 16 + 4));
+          guard_memory(e, "laying out");
+        }
         SurfacePtr canvas = make_surface(width, height);
         ContextPtr cr(cairo_create(canvas.get()), cairo_destroy);
         cairo_set_source_rgb(cr.get(), 0.93, 0.93, 0.92);

@@ -185,6 +185,7 @@ void write_bytes_atomic(const fs::path& requested, std::string_view bytes) {
     // backup beside it (fsync'ed), named after the new content's size and
     // hash, and removed once the new content is durable; a write cut short
     // leaves the backup, which interrupted_in_place_write() then reports.
+    if (::access(path.c_str(), W_OK) != 0) fail(requested, "cannot open it for writing", errno);
     const std::optional<std::string> old = read_whole(path, static_cast<size_t>(-1));
     if (!old) fail(requested, "cannot read the current content (to keep it while rewriting a hard-linked file)", errno);
     // ".NAME.surf2d-backup-PID-SIZE-HASH-N": interrupted_in_place_write()
@@ -200,17 +201,33 @@ void write_bytes_atomic(const fs::path& requested, std::string_view bytes) {
       backup.name.clear();
       fail(requested, "cannot create a backup beside it in '" + dir.string() + "'", err);
     }
-    write_all(backup.fd, *old, requested);
+    write_all(backup.fd, *old, requested);  // (a failure here removes the backup: the file is untouched)
     sync_or_fail(backup.fd, requested);
     sync_directory(dir);
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-    if (fd < 0) fail(requested, "cannot open it for writing", errno);
-    OwnedFile out;
-    out.fd = fd;
-    write_all(fd, bytes, requested);
-    if (::ftruncate(fd, static_cast<off_t>(bytes.size())) != 0) fail(requested, "ftruncate failed", errno);
-    sync_or_fail(fd, requested);
-    // The new content is durable: the backup goes (OwnedFile unlinks it).
+    backup.keep = true;  // from here on the backup holds the only complete old version
+    auto rewrite = [&](std::string_view content) {
+      const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+      if (fd < 0) fail(requested, "cannot open it for writing", errno);
+      OwnedFile out;
+      out.fd = fd;
+      write_all(fd, content, requested);
+      if (::ftruncate(fd, static_cast<off_t>(content.size())) != 0) fail(requested, "ftruncate failed", errno);
+      sync_or_fail(fd, requested);
+    };
+    try {
+      rewrite(bytes);
+    } catch (const IoError& e) {
+      // Put the old content back; if even that fails the backup stays.
+      try {
+        rewrite(*old);
+      } catch (const IoError&) {
+        throw IoError(std::string(e.what()) + "; the file may be incomplete: its previous version is in " +
+                      backup.name);
+      }
+      ::unlink(backup.name.c_str());
+      throw;
+    }
+    ::unlink(backup.name.c_str());  // the new content is durable
   } else {
     OwnedFile tmp;
     for (int attempt = 0; attempt < 100 && tmp.fd < 0; ++attempt) {

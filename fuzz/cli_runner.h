@@ -4,6 +4,7 @@
 // checks what a user would see: exit 0 or 1 (a bad file is never a usage
 // error, 2, and never a crash), every error naming the input file, and no
 // message leaking library internals.
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -19,7 +20,16 @@ struct CliRun {
   std::string out, err;
 };
 
+/// The memory guard's limit inside the harnesses: below libFuzzer's RSS limit
+/// (scripts/fuzz.sh, 2560 MB), so an input the guard lets through but that
+/// exhausts memory anyway is an OOM finding: the guard underestimated.
+inline void limit_memory_for_fuzzing() {
+  static const bool done = [] { return ::setenv("SURF2D_MEMORY_LIMIT", "1536M", 0) == 0; }();
+  (void)done;
+}
+
 inline CliRun run_command(std::vector<std::string> args) {
+  limit_memory_for_fuzzing();
   args.insert(args.begin(), "surf2d");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
