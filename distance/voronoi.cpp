@@ -4,8 +4,11 @@
 // graph; the others are in voronoi_queries.cpp.
 #include "distance/voronoi.h"
 
+#include <CGAL/CORE_Expr.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Segment_Delaunay_graph_2.h>
 #include <CGAL/Segment_Delaunay_graph_filtered_traits_2.h>
+#include <CGAL/Segment_Delaunay_graph_traits_2.h>
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
@@ -23,14 +26,71 @@ namespace surf2d::distance {
 namespace {
 
 using K = CGAL::Simple_cartesian<double>;
-using Gt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<K, CGAL::Field_with_sqrt_tag>;
+using FilteredGt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<K, CGAL::Field_with_sqrt_tag>;
+
+// CGAL's filtered traits compute a Voronoi vertex with interval arithmetic
+// and, where that is inconclusive, again with its exact kernel, whose number
+// type (Gmpq) has no square root: the construction then rounds the square
+// root to a double, and for two nearly parallel segments (one ending at the
+// third site; an angle of 1e-15 rad, as a straight curve sampled in floating
+// point makes) the rounded denominator is exactly zero and GMP raises
+// SIGFPE. The interval result can also be unbounded without being reported
+// (a NaN vertex). These traits keep CGAL's exact, filtered predicates and
+// replace the one construction: the interval result where it is finite and
+// tight (then bit for bit what CGAL computes), otherwise the construction in
+// CORE::Expr, whose square roots are exact.
+struct Gt : FilteredGt {
+  using IK = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>;
+  using CoreK = CGAL::Simple_cartesian<CORE::Expr>;
+  using IntervalTraits = CGAL::Segment_Delaunay_graph_traits_without_intersections_2<IK, CGAL::Field_with_sqrt_tag>;
+  using CoreTraits = CGAL::Segment_Delaunay_graph_traits_without_intersections_2<CoreK, CGAL::Field_with_sqrt_tag>;
+  template <class From, class To, class Numbers>
+  using SiteConverter = CGAL::SegmentDelaunayGraph_2::Cartesian_converter<
+      CGAL::SegmentDelaunayGraph_2::Kernel_wrapper_2<From, CGAL::Tag_false>,
+      CGAL::SegmentDelaunayGraph_2::Kernel_wrapper_2<To, CGAL::Tag_false>, CGAL::Cartesian_converter<From, To, Numbers>>;
+  using ToInterval = SiteConverter<K, IK, CGAL::To_interval<double>>;
+  using FromInterval = SiteConverter<IK, K, CGAL::To_double<CGAL::Interval_nt<false>>>;
+  using ToCore = SiteConverter<K, CoreK, CGAL::NT_converter<double, CORE::Expr>>;
+
+  struct Construct_svd_vertex_2 {
+    using result_type = Point_2;
+    Point_2 operator()(const Site_2& p, const Site_2& q, const Site_2& r) const {
+      {
+        CGAL::Protect_FPU_rounding<true> rounding;
+        try {
+          const ToInterval to;
+          const IntervalTraits::Point_2 v = IntervalTraits::Construct_svd_vertex_2()(to(p), to(q), to(r));
+          const auto tight = [](const CGAL::Interval_nt<false>& x) {
+            return std::isfinite(x.inf()) && std::isfinite(x.sup()) &&
+                   x.sup() - x.inf() <= 1e-9 * (1 + std::max(std::fabs(x.inf()), std::fabs(x.sup())));
+          };
+          if (tight(v.x()) && tight(v.y())) return FromInterval()(v);
+        } catch (CGAL::Uncertain_conversion_exception&) {
+        }
+      }
+      const ToCore to;
+      const CoreTraits::Point_2 v = CoreTraits::Construct_svd_vertex_2()(to(p), to(q), to(r));
+      const Point_2 out(CGAL::to_double(v.x()), CGAL::to_double(v.y()));
+      if (!std::isfinite(out.x()) || !std::isfinite(out.y())) {
+        const Point_2 at = p.is_point() ? p.point() : p.source();
+        throw InputError("VoronoiDiagram: the Voronoi vertex of the sites near (" + std::to_string(at.x()) + ", " +
+                         std::to_string(at.y()) + ") is not finite");
+      }
+      return out;
+    }
+  };
+  Construct_svd_vertex_2 construct_svd_vertex_2_object() const { return {}; }
+};
 using SDG = CGAL::Segment_Delaunay_graph_2<Gt>;
 
 Vec2 to_vec(const K::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
+// Exact (filtered) orientation: a double cross product can call a point
+// that lies exactly on a segment off it, and CGAL's traits "without
+// intersections" need exact answers to these.
 int orient(Vec2 a, Vec2 b, Vec2 c) {
-  const double d = cross(b - a, c - a);
-  return d > 0 ? 1 : (d < 0 ? -1 : 0);
+  using E = CGAL::Exact_predicates_inexact_constructions_kernel;
+  return static_cast<int>(CGAL::orientation(E::Point_2(a.x, a.y), E::Point_2(b.x, b.y), E::Point_2(c.x, c.y)));
 }
 bool on_segment(Vec2 a, Vec2 b, Vec2 p) {  // p collinear with a, b
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
@@ -52,6 +112,55 @@ bool bad_intersection(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   // An end point lying on the other segment (T-junction) or collinear overlap.
   return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) || (o3 == 0 && on_segment(c, d, a)) ||
          (o4 == 0 && on_segment(c, d, b));
+}
+
+// The line a straight Voronoi edge of sites a and b lies on, from the
+// sites' own coordinates: the perpendicular bisector of two points, the
+// perpendicular at a point to the segment it ends, the angle bisector of two
+// segments at their shared end. False for other pairs.
+//
+// Nearly parallel segments (a straight curve sampled in floating point) put
+// Voronoi vertices 1e16 away, where a double's spacing is 2: an edge drawn
+// from such a vertex, or CGAL's Ray_2 (its source and source + direction),
+// misses the bisector inside the domain by whole units. Edges whose ends lie
+// that far out are put back on this line (edges of ordinary diagrams are
+// unchanged).
+bool exact_bisector_line(const VoronoiSite& a, const VoronoiSite& b, Vec2& anchor, Vec2& dir) {
+  auto ends = [](const VoronoiSite& s, Vec2 p) { return s.a == p || s.b == p; };
+  if (a.is_point && b.is_point) {
+    if (a.a == b.a) return false;
+    anchor = 0.5 * (a.a + b.a);
+    const Vec2 d = b.a - a.a;
+    dir = {-d.y, d.x};
+  } else if (a.is_point != b.is_point) {
+    const VoronoiSite &p = a.is_point ? a : b, &s = a.is_point ? b : a;
+    if (!ends(s, p.a)) return false;
+    anchor = p.a;
+    const Vec2 d = (s.a == p.a ? s.b : s.a) - p.a;
+    dir = {-d.y, d.x};
+  } else {
+    Vec2 shared;
+    if (ends(b, a.a)) shared = a.a;
+    else if (ends(b, a.b)) shared = a.b;
+    else return false;
+    const Vec2 u1 = (a.a == shared ? a.b : a.a) - shared, u2 = (b.a == shared ? b.b : b.a) - shared;
+    if (!(norm(u1) > 0) || !(norm(u2) > 0)) return false;
+    // unit(u1) - unit(u2) is well conditioned where the segments are nearly
+    // collinear; the internal bisector is perpendicular to it.
+    const Vec2 w = (1 / norm(u1)) * u1 - (1 / norm(u2)) * u2;
+    anchor = shared;
+    dir = {-w.y, w.x};
+  }
+  const double n = norm(dir);
+  if (!(n > 0) || !std::isfinite(n)) return false;
+  dir = (1 / n) * dir;
+  return true;
+}
+// The point of that line nearest p, but at most `reach` from the anchor: a
+// far end is replaced by a point beyond the domain whose coordinates are
+// precise (1e16 itself is not).
+Vec2 pull_in(Vec2 p, Vec2 anchor, Vec2 dir, double reach) {
+  return anchor + std::clamp(dot(p - anchor, dir), -reach, reach) * dir;
 }
 
 // Clip of segment p->q to box; returns false if outside.
@@ -144,10 +253,31 @@ std::vector<Vec2> VoronoiDiagram::Impl::parabola(Vec2 focus, const VoronoiSite& 
   double yf = dot(focus - seg.a, n);
   if (yf < 0) { n = -1.0 * n; yf = -yf; }
   if (!(yf > 1e-12 * (1 + norm(focus)))) return {P, Q};
-  const double tf = dot(focus - seg.a, u), tp = dot(P - seg.a, u), tq = dot(Q - seg.a, u);
+  const double tf = dot(focus - seg.a, u);
+  double tp = dot(P - seg.a, u), tq = dot(Q - seg.a, u);
   const double dt = std::sqrt(8 * tol * yf);
-  const int m = std::clamp(int(std::ceil(std::fabs(tq - tp) / dt)), 1, 10000);
   std::vector<Vec2> out{P};
+  if (!(std::fabs(tq - tp) / dt <= 10000)) {
+    // Too long for 10000 chords within tol (an end far outside the domain,
+    // as nearly parallel sites make): only the part over the domain is
+    // sampled, from points of the parabola just beyond it (so the clip
+    // cuts the edge there).
+    double t0 = INFINITY, t1 = -INFINITY;
+    for (Vec2 c : {Vec2{domain.x0, domain.y0}, Vec2{domain.x1, domain.y0}, Vec2{domain.x0, domain.y1},
+                   Vec2{domain.x1, domain.y1}}) {
+      t0 = std::min(t0, dot(c - seg.a, u));
+      t1 = std::max(t1, dot(c - seg.a, u));
+    }
+    const double margin = 0.01 * (t1 - t0) + dt;
+    t0 -= margin;
+    t1 += margin;
+    const auto at = [&](double t) { return seg.a + t * u + (((t - tf) * (t - tf) + yf * yf) / (2 * yf)) * n; };
+    const double cp = std::clamp(tp, t0, t1), cq = std::clamp(tq, t0, t1);
+    if (cp != tp) out = {P, at(cp)};
+    tp = cp;
+    if (cq != tq) Q = at(cq), tq = cq;
+  }
+  const int m = std::clamp(int(std::ceil(std::fabs(tq - tp) / dt)), 1, 10000);
   for (int k = 1; k < m; ++k) {
     const double t = tp + (tq - tp) * k / m;
     const double y = ((t - tf) * (t - tf) + yf * yf) / (2 * yf);
@@ -282,6 +412,12 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
   c.build_hints();
   m.build_segment_grid();
 
+  // A point this far from the domain's centre has a double spacing above
+  // 1e-11 of the domain: edges from there are put back on their bisector.
+  const Vec2 centre{0.5 * (m.domain.x0 + m.domain.x1), 0.5 * (m.domain.y0 + m.domain.y1)};
+  auto far = [&](Vec2 p) { return !(norm(p - centre) <= 1e5 * dsize); };
+  auto reach = [&](Vec2 anchor) { return 2 * dsize + norm(anchor - centre); };  // beyond the domain
+
   // Vertices: one per finite face.
   std::unordered_map<const void*, int> face_id;
   for (auto f = c.sdg.finite_faces_begin(); f != c.sdg.finite_faces_end(); ++f) {
@@ -306,8 +442,11 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
       const Vec2 P = m.vertices[v0].p, Q = m.vertices[v1].p;
       const VoronoiSite &a = m.sites[s0], &b = m.sites[s1];
       std::vector<Vec2> pl;
+      Vec2 anchor, dir;
       if (a.is_point && !b.is_point && !m.point_is_end_of(a, b)) pl = m.parabola(a.a, b, P, Q);
       else if (b.is_point && !a.is_point && !m.point_is_end_of(b, a)) pl = m.parabola(b.a, a, P, Q);
+      else if ((far(P) || far(Q)) && exact_bisector_line(a, b, anchor, dir))
+        pl = {far(P) ? pull_in(P, anchor, dir, reach(anchor)) : P, far(Q) ? pull_in(Q, anchor, dir, reach(anchor)) : Q};
       else pl = {P, Q};
       m.add_edge(std::move(pl), s0, s1, v0, v1);
     } else {
@@ -316,9 +455,14 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
       K::Line_2 line;
       K::Segment_2 seg;
       if (CGAL::assign(ray, o)) {
-        const Vec2 src = to_vec(ray.source());
+        Vec2 src = to_vec(ray.source());
         const int v = fin_f ? face_id.at(&*f) : (fin_g ? face_id.at(&*g) : -1);
-        const Vec2 d{CGAL::to_double(ray.direction().dx()), CGAL::to_double(ray.direction().dy())};
+        Vec2 d{CGAL::to_double(ray.direction().dx()), CGAL::to_double(ray.direction().dy())};
+        Vec2 anchor, dir;
+        if (far(src) && exact_bisector_line(m.sites[s0], m.sites[s1], anchor, dir)) {
+          src = pull_in(src, anchor, dir, reach(anchor));
+          d = dot(dir, d) >= 0 ? dir : -1.0 * dir;
+        }
         m.add_edge(m.long_line(src, d, false), s0, s1, v, -1);
       } else if (CGAL::assign(line, o)) {
         const Vec2 p = to_vec(line.point(0));

@@ -56,6 +56,24 @@ TEST(Offset, NamedFigureExamplesRun) {
   }
 }
 
+TEST(Offset, ANearlyStraightSampledEdgeIsMeshed) {
+  // A Cornsweet drawing's straight edge whose points wobble by a few ulps
+  // (119.5 / 119.49999999999994): CGAL's exact Voronoi vertex construction
+  // divided by zero (SIGFPE, exit 136) under Solution 1.
+  ScratchDir dir;
+  const fs::path file = fs::path(SURF2D_SOURCE_DIR) / "fuzz" / "regressions" / "offset" /
+                        "cgal-sigfpe-nearly-collinear-edge.json";
+  for (const std::string options : {"--solution 1", "--solution 2", "--solution 1 --raster", "--solution 2 --raster"}) {
+    const fs::path out = dir / "meshes.obj";
+    const RunResult r = run_surf2d("offset " + quote(file) + " " + options + " --strict -o " + quote(out), dir);
+    ASSERT_EQ(r.code, 0) << options << ": " << r.err;
+    const std::string text = slurp(out);
+    EXPECT_GE(count_prefix(text, "o "), 2) << options;  // both sides of the edge
+    EXPECT_GT(count_prefix(text, "f "), 4) << options;
+    EXPECT_EQ(text.find("nan"), std::string::npos) << options;
+  }
+}
+
 TEST(Offset, StrictNeverReplacesTheOutputWithMeshesItRejects) {
   // fig4_17_folds folds under plain Solution 2 (--no-fix-folds): --strict
   // exits 1 and the previous meshes file survives untouched.

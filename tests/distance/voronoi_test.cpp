@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "core/errors.h"
 
@@ -164,6 +166,69 @@ TEST(Voronoi, EdgesAreEquidistantAndInsideTheDomain) {
     }
   }
   for (const VoronoiVertex& v : vd.vertices()) EXPECT_NEAR(vd.distance(v.p), v.radius, 1e-6 * (1 + v.radius));
+}
+
+// Checks what every diagram promises: finite vertices equidistant from
+// their sites, edges equidistant from their two sites.
+void expect_consistent(const VoronoiDiagram& vd, const std::string& what) {
+  for (const VoronoiVertex& v : vd.vertices()) {
+    ASSERT_TRUE(std::isfinite(v.p.x) && std::isfinite(v.p.y) && std::isfinite(v.radius)) << what;
+    EXPECT_NEAR(vd.distance(v.p), v.radius, 1e-6 * (1 + v.radius)) << what;
+  }
+  for (const VoronoiEdge& e : vd.edges())
+    for (Vec2 p : e.polyline) {
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << what;
+      auto site_d = [&](int k) {
+        const VoronoiSite& s = vd.sites()[k];
+        return s.is_point ? norm(p - s.a) : segment_distance(Segment{s.a, s.b}, p);
+      };
+      EXPECT_NEAR(site_d(e.site[0]), site_d(e.site[1]), 1e-6 * (1 + site_d(e.site[0]))) << what;
+    }
+}
+
+TEST(Voronoi, NearlyCollinearSamplesOfAStraightCurve) {
+  // A straight curve sampled in floating point (a Cornsweet drawing's edge):
+  // x wobbles by a few ulps, so neighbouring segments meet at angles of
+  // 1e-15 rad. CGAL's exact construction of such a vertex divided by zero
+  // (SIGFPE in GMP) and its interval construction returned NaN.
+  const std::vector<Vec2> pts = {{119.5, 0.5},
+                                 {119.49999999999994, 15.499999999999998},
+                                 {119.49999999999999, 30.499999999999996},
+                                 {119.49999999999999, 45.5},
+                                 {119.49999999999999, 60.500000000000014},
+                                 {119.49999999999999, 75.5},
+                                 {119.49999999999999, 90.49999999999999},
+                                 {119.49999999999999, 105.5},
+                                 {119.5, 119.5}};
+  std::vector<Segment> segs;
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) segs.push_back({pts[k], pts[k + 1], 0, 0, int(k)});
+  const VoronoiDiagram vd(segs);
+  EXPECT_GT(vd.vertices().size(), 5u);
+  expect_consistent(vd, "the Cornsweet edge");
+  // Variations: random chains along a line (vertical, horizontal, diagonal)
+  // whose points are moved off it by 0-4 ulps.
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> ulps(-4, 4), count(3, 12);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = count(rng);
+    const Vec2 dir = trial % 3 == 0 ? Vec2{0, 1} : (trial % 3 == 1 ? Vec2{1, 0} : Vec2{0.6, 0.8});
+    std::vector<Segment> chain;
+    Vec2 prev{};
+    for (int k = 0; k < n; ++k) {
+      Vec2 p = Vec2{119.5, 0.5} + (15.0 * k) * dir;
+      for (int u = ulps(rng); u != 0; u += u > 0 ? -1 : 1) p.x = std::nextafter(p.x, u > 0 ? INFINITY : -INFINITY);
+      for (int u = ulps(rng); u != 0; u += u > 0 ? -1 : 1) p.y = std::nextafter(p.y, u > 0 ? INFINITY : -INFINITY);
+      if (k > 0) chain.push_back({prev, p, 0, 0, k - 1});
+      prev = p;
+    }
+    try {
+      const VoronoiDiagram d(chain);
+      expect_consistent(d, "chain " + std::to_string(trial));
+    } catch (const InputError& e) {
+      // A wobble can fold a chain back onto itself: refused, never a crash.
+      EXPECT_NE(std::string(e.what()).find("intersect"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Voronoi, BadInput) {
