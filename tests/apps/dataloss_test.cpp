@@ -5,12 +5,17 @@
 // removed by the next run that writes there.
 #include <gtest/gtest.h>
 #include <fcntl.h>
+#include <poll.h>
+#include <sys/inotify.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <string>
@@ -71,65 +76,131 @@ std::vector<std::string> temporaries(const fs::path& dir) {
   return out;
 }
 
-struct KillStats {
-  int old_kept = 0, new_complete = 0;
+/// Watches `dir` (inotify) for the creation of a temporary file and for
+/// the rename that completes the output.
+class WriteWatch {
+ public:
+  explicit WriteWatch(const fs::path& dir) : fd_(::inotify_init1(IN_CLOEXEC | IN_NONBLOCK)) {
+    EXPECT_GE(fd_, 0) << "inotify_init1 failed";
+    if (fd_ >= 0) EXPECT_GE(::inotify_add_watch(fd_, dir.c_str(), IN_CREATE | IN_MOVED_TO), 0);
+  }
+  ~WriteWatch() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  /// Waits up to `seconds` for an event whose file name contains `part`;
+  /// true if one came.
+  bool wait_for(uint32_t mask, const std::string& part, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    alignas(inotify_event) char buf[4096];
+    while (std::chrono::steady_clock::now() < end) {
+      pollfd p{fd_, POLLIN, 0};
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
+      if (::poll(&p, 1, static_cast<int>(std::max<long long>(1, left.count()))) <= 0) continue;
+      const ssize_t n = ::read(fd_, buf, sizeof buf);
+      for (ssize_t off = 0; off < n;) {
+        const auto* ev = reinterpret_cast<const inotify_event*>(buf + off);
+        if ((ev->mask & mask) && ev->len > 0 && std::string(ev->name).find(part) != std::string::npos) return true;
+        off += static_cast<ssize_t>(sizeof(inotify_event) + ev->len);
+      }
+    }
+    return false;
+  }
+
+ private:
+  int fd_;
 };
 
-/// Kills `args` (which writes `out`) at random moments of a run `trials`
-/// times, each over a copy of `old_bytes`; every outcome must be the old file
-/// or `new_bytes`, never anything else.
+struct KillStats {
+  int old_kept = 0, new_complete = 0, mid_write = 0;
+};
+
+/// Runs `args` (which writes `out`) `trials` times over a copy of
+/// `old_bytes` and kills it with SIGKILL: most kills at a random moment of
+/// the write itself (after its temporary file appears, within the measured
+/// `write_seconds` from there to the rename), the others anywhere in the
+/// run. Every outcome must be the old file or `new_bytes`, never anything
+/// else.
 KillStats kill_while_writing(const std::vector<std::string>& args, const fs::path& out, const std::string& old_bytes,
-                             const std::string& new_bytes, double run_seconds, int trials) {
+                             const std::string& new_bytes, double run_seconds, double write_seconds, int trials) {
   KillStats stats;
   std::mt19937 rng(20240611);
-  // Half the moments anywhere in the run, half in its last 40 % (where the
-  // output is formatted and written).
-  std::uniform_real_distribution<double> anywhere(0.0, 1.05), late(0.6, 1.05);
+  std::uniform_real_distribution<double> during_write(0.0, 1.2), anywhere(0.0, 1.05);
   for (int t = 0; t < trials; ++t) {
     {
       std::ofstream o(out, std::ios::binary | std::ios::trunc);
       o << old_bytes;
     }
-    const double at = (t % 2 ? late(rng) : anywhere(rng)) * run_seconds;
+    WriteWatch watch(out.parent_path());
     const pid_t pid = spawn_surf2d(args);
-    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    double at;
+    if (t % 4 == 3) {
+      at = anywhere(rng) * run_seconds;
+      std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    } else {
+      at = during_write(rng) * write_seconds;
+      EXPECT_TRUE(watch.wait_for(IN_CREATE, "surf2d-tmp", 10 * run_seconds + 10)) << "trial " << t << ": no temporary file";
+      std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    }
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     const std::string now = slurp(out);
     if (now == old_bytes) ++stats.old_kept;
     else if (now == new_bytes) ++stats.new_complete;
-    else ADD_FAILURE() << "trial " << t << " (kill after " << at << " s): " << out << " is neither the old file nor the "
-                       << "complete new one (" << now.size() << " bytes; old " << old_bytes.size() << ", new "
-                       << new_bytes.size() << ")";
+    else ADD_FAILURE() << "trial " << t << " (kill " << at << " s " << (t % 4 == 3 ? "into the run" : "into the write")
+                       << "): " << out << " is neither the old file nor the complete new one (" << now.size()
+                       << " bytes; old " << old_bytes.size() << ", new " << new_bytes.size() << ")";
+    // A temporary of this run (its name carries the pid) left behind: the
+    // kill landed between its creation and the rename.
+    for (const std::string& n : temporaries(out.parent_path()))
+      if (n.find("-" + std::to_string(pid) + "-") != std::string::npos) {
+        ++stats.mid_write;
+        break;
+      }
   }
   return stats;
 }
 
-double seconds_of(const std::vector<std::string>& args) {
+/// Runs `args` to the end; returns its seconds and, through `write_seconds`,
+/// the time from its temporary file's creation to the rename onto `out`.
+double seconds_of(const std::vector<std::string>& args, const fs::path& out, double* write_seconds = nullptr) {
+  WriteWatch watch(out.parent_path());
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = spawn_surf2d(args);
+  if (write_seconds) {
+    EXPECT_TRUE(watch.wait_for(IN_CREATE, "surf2d-tmp", 600)) << "no temporary file";
+    const auto c = std::chrono::steady_clock::now();
+    EXPECT_TRUE(watch.wait_for(IN_MOVED_TO, out.filename().string(), 600)) << "no rename onto " << out;
+    *write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c).count();
+  }
   int status = 0;
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the uninterrupted run failed";
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// A mesh small enough to evaluate quickly, written large (an OBJ of
+/// several MB, a PNG of about 0.7 MB), killed 12 times, 9 of them during the write.
 void check_kills_keep_old_file(const std::string& command, const std::string& output_name) {
   ScratchDir dir;
   const fs::path input = dir / "grid.gmesh.json";
-  write_grid(input, 90);
+  write_grid(input, 30);
   const fs::path reference = dir / ("reference" + output_name), out = dir / ("out" + output_name);
   std::vector<std::string> ref_args = {command, input.string(), "-o", reference.string(), "--levels", "2"};
-  if (command == "render") ref_args.insert(ref_args.end(), {"-W", "2500"});
-  const double seconds = seconds_of(ref_args);
+  if (command == "render") ref_args = {command, input.string(), "-o", reference.string(), "--levels", "1", "-W", "1500"};
+  double write_seconds = 0;
+  const double seconds = seconds_of(ref_args, reference, &write_seconds);
   const std::string new_bytes = slurp(reference);
-  ASSERT_GT(new_bytes.size(), 1000000u) << "the output must be large enough to take a while to write";
+  ASSERT_GT(new_bytes.size(), 500000u) << "the output must be large enough to take a while to write";
   const std::string old_bytes = "the previous version, which must survive\n";
   std::vector<std::string> args = ref_args;
   args[3] = out.string();
-  const KillStats s = kill_while_writing(args, out, old_bytes, new_bytes, seconds, 16);
+  const KillStats s = kill_while_writing(args, out, old_bytes, new_bytes, seconds, write_seconds, 12);
+  std::printf("%s: run %.3f s, write %.4f s; of 12 kills %d kept the old file (%d mid-write), %d left the new one\n",
+              command.c_str(), seconds, write_seconds, s.old_kept, s.mid_write, s.new_complete);
   EXPECT_GT(s.old_kept, 0) << "no kill landed before the rename: the test measures nothing";
+  EXPECT_GT(s.mid_write, 0) << "no kill landed between the temporary's creation and the rename (write took "
+                            << write_seconds << " s)";
   // Temporaries left by the killed runs are hidden and never end in the
   // output's extension, so no glob of outputs (*.obj, *.png) takes them.
   for (const std::string& t : temporaries(dir.path())) {
@@ -137,7 +208,7 @@ void check_kills_keep_old_file(const std::string& command, const std::string& ou
     EXPECT_NE(t.substr(t.size() - output_name.size()), output_name) << t;
   }
   // The next run that writes there completes and leaves no temporary behind.
-  EXPECT_GT(seconds_of(args), 0);
+  EXPECT_GT(seconds_of(args, out), 0);
   EXPECT_EQ(slurp(out), new_bytes);
   EXPECT_TRUE(temporaries(dir.path()).empty()) << "left: " << temporaries(dir.path()).front();
 }
