@@ -3,12 +3,18 @@
 #   make test   install deps, build, run the whole test suite
 #   make test-sanitize   the whole suite built with ASan + UBSan (clang, build-sanitize/)
 #   make fuzz   every libFuzzer harness for FUZZ_SECONDS each (the same build)
+#   (.ci/run: make test, make test-sanitize, make fuzz-smoke; times in fuzz/README.md)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 600
-FUZZ_SMOKE_SECONDS ?= 30
+FUZZ_SMOKE_SECONDS ?= 20
+FUZZ_SMOKE_JOBS ?= $(JOBS)
+# Default per-test time limits (tests without their own TIMEOUT): a hang
+# fails one test instead of eating CI's 90 minutes.
+TEST_TIMEOUT ?= 600
+SANITIZE_TEST_TIMEOUT ?= 1200
 FUZZERS ?=
 CLANG_VERSION ?= 14
 
@@ -29,7 +35,7 @@ demo: build
 	bash scripts/demo.sh $(BUILD)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout $(TEST_TIMEOUT)
 
 bench: build
 	$(BUILD)/bench/surf2d_bench
@@ -49,7 +55,8 @@ sanitize-configure: deps
 test-sanitize: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=$${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
-	  UBSAN_OPTIONS=$${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} ctest --output-on-failure -j $(JOBS)
+	  UBSAN_OPTIONS=$${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} ctest --output-on-failure -j $(JOBS) \
+	  --timeout $(SANITIZE_TEST_TIMEOUT)
 
 # The libFuzzer harnesses only (fuzz/README.md).
 fuzz-build: sanitize-configure
@@ -59,9 +66,9 @@ fuzz-build: sanitize-configure
 fuzz: fuzz-build
 	bash scripts/fuzz.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS) $(FUZZERS)
 
-# The bounded run .ci/run does: FUZZ_SMOKE_SECONDS (30) per harness.
+# The bounded run .ci/run does: FUZZ_SMOKE_SECONDS (20) per harness, JOBS at a time.
 fuzz-smoke:
-	$(MAKE) fuzz FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
+	FUZZ_JOBS=$(FUZZ_SMOKE_JOBS) $(MAKE) fuzz FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD) out

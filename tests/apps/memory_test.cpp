@@ -135,8 +135,11 @@ void expect_estimate_covers(const Measured& m, const std::string& what) {
 
 TEST(MemoryGuard, EstimatesCoverTheMeasuredPeaks) {
   ScratchDir dir;
-  const std::string g40 = grid(dir, 40).string(), g120 = grid(dir, 120).string();
-  const std::string n2000 = ngon(dir, 2000).string();
+  // Under ASan (which only checks that every run is clean) the same runs on
+  // smaller inputs (in the normal build this test is the suite's second longest).
+  const std::string g40 = grid(dir, kAddressSanitizer ? 20 : 40).string();
+  const std::string g120 = grid(dir, kAddressSanitizer ? 40 : 120).string();
+  const std::string n2000 = ngon(dir, kAddressSanitizer ? 500 : 2000).string();
   const std::string out = (dir / "out.obj").string(), png = (dir / "out.png").string();
   expect_estimate_covers(measure({"check", g120}, dir), "check, 14k quads");
   expect_estimate_covers(measure({"check", g40, "--levels", "5"}, dir), "check, 1.6k quads, 5 levels");
