@@ -66,14 +66,22 @@ inline std::string unquoted(std::string_view message) {
   return out;
 }
 
+/// The input being run (set by SURF2D_FUZZ_TARGET): a fragment the input
+/// itself contains is an echo of the user's text, not a leak.
+inline std::string_view& current_input() {
+  static std::string_view input;
+  return input;
+}
+
 /// Fragments that must never reach a user outside quotes: library exception
-/// texts, C++ type names, unprintable numbers.
+/// texts, C++ type names, unprintable numbers (unless the input has them:
+/// a message may quote an OBJ statement "'bad_alloc" that opens a quote).
 inline const char* leaked_internal(std::string_view quoted_message) {
   const std::string message = unquoted(quoted_message);
   static const char* const bad[] = {"json.exception", "[json.", "nlohmann", "std::", "basic_string", "vector::",
                                     "unexpected failure", "internal error", "bad_alloc", "stoi", "stod", "what():"};
   for (const char* b : bad)
-    if (message.find(b) != std::string::npos) return b;
+    if (message.find(b) != std::string::npos && current_input().find(b) == std::string_view::npos) return b;
   // A NaN printed as a number: "(-nan, inf)", "= nan".
   for (size_t at = message.find("nan"); at != std::string::npos; at = message.find("nan", at + 1)) {
     const char before = at == 0 ? ' ' : message[at - 1], after = at + 3 < message.size() ? message[at + 3] : ' ';
@@ -175,7 +183,9 @@ inline unsigned choice(std::string_view data, unsigned k) {
 #define SURF2D_FUZZ_TARGET(param)                                                        \
   static void surf2d_fuzz_body(param);                                                   \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t size) {   \
-    surf2d_fuzz_body(std::string_view(reinterpret_cast<const char*>(bytes), size));      \
+    const std::string_view input(reinterpret_cast<const char*>(bytes), size);            \
+    surf2d::fuzz::current_input() = input;                                               \
+    surf2d_fuzz_body(input);                                                             \
     return 0;                                                                            \
   }                                                                                      \
   static void surf2d_fuzz_body(param)

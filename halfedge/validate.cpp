@@ -17,6 +17,9 @@ namespace {
 using Key = std::pair<int, int>;
 
 std::string fmt(double v) {
+  // In words where it is not a number: "nan" reads like a program's slip.
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "infinity" : "-infinity";
   std::ostringstream s;
   s.precision(17);
   s << v;
