@@ -4,7 +4,7 @@
 # CGAL and OpenVDB are private and live in separate translation units
 # (voronoi.cpp, sparse_field.cpp): never in headers, never together; the
 # diagram's queries (voronoi_queries.cpp) work on CGAL-free arrays.
-find_package(CGAL REQUIRED COMPONENTS Core)  # CORE::Expr: exact square roots (voronoi.cpp)
+find_package(CGAL REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 
@@ -23,7 +23,7 @@ surf2d_library(distance
     voronoi_queries.cpp
     trace.cpp
   PUBLIC_DEPS surf2d::core TBB::tbb
-  PRIVATE_DEPS CGAL::CGAL CGAL::CGAL_Core OpenVDB::openvdb)
+  PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
 
 # The EDT (detail/edt.h): the public entry points, the banded algorithm, the
 # dispatch and one file per kernel path. Its vector and scalar paths promise

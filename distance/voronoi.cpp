@@ -4,7 +4,7 @@
 // graph; the others are in voronoi_queries.cpp.
 #include "distance/voronoi.h"
 
-#include <CGAL/CORE_Expr.h>
+#include <CGAL/Gmpfr.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Segment_Delaunay_graph_2.h>
 #include <CGAL/Segment_Delaunay_graph_filtered_traits_2.h>
@@ -37,20 +37,27 @@ using FilteredGt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersec
 // SIGFPE. The interval result can also be unbounded without being reported
 // (a NaN vertex). These traits keep CGAL's exact, filtered predicates and
 // replace the one construction: the interval result where it is finite and
-// tight (then bit for bit what CGAL computes), otherwise the construction in
-// CORE::Expr, whose square roots are exact.
+// tight (then bit for bit what CGAL computes), otherwise the construction
+// with square roots in 1024-bit MPFR (CGAL::Gmpfr), far beyond the
+// cancellation two double-coordinate segments can cause. (CORE::Expr, CGAL's
+// exact square roots, writes warnings to a file "Core_Diagnostics" in the
+// working directory and exits the program on its errors: not usable here.)
 struct Gt : FilteredGt {
   using IK = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>;
-  using CoreK = CGAL::Simple_cartesian<CORE::Expr>;
+  using MpK = CGAL::Simple_cartesian<CGAL::Gmpfr>;
   using IntervalTraits = CGAL::Segment_Delaunay_graph_traits_without_intersections_2<IK, CGAL::Field_with_sqrt_tag>;
-  using CoreTraits = CGAL::Segment_Delaunay_graph_traits_without_intersections_2<CoreK, CGAL::Field_with_sqrt_tag>;
+  using MpTraits = CGAL::Segment_Delaunay_graph_traits_without_intersections_2<MpK, CGAL::Field_with_sqrt_tag>;
   template <class From, class To, class Numbers>
   using SiteConverter = CGAL::SegmentDelaunayGraph_2::Cartesian_converter<
       CGAL::SegmentDelaunayGraph_2::Kernel_wrapper_2<From, CGAL::Tag_false>,
       CGAL::SegmentDelaunayGraph_2::Kernel_wrapper_2<To, CGAL::Tag_false>, CGAL::Cartesian_converter<From, To, Numbers>>;
   using ToInterval = SiteConverter<K, IK, CGAL::To_interval<double>>;
   using FromInterval = SiteConverter<IK, K, CGAL::To_double<CGAL::Interval_nt<false>>>;
-  using ToCore = SiteConverter<K, CoreK, CGAL::NT_converter<double, CORE::Expr>>;
+  struct DoubleToMp {
+    CGAL::Gmpfr operator()(double d) const { return CGAL::Gmpfr(d, kBits); }
+  };
+  using ToMp = SiteConverter<K, MpK, DoubleToMp>;
+  static constexpr int kBits = 1024;
 
   struct Construct_svd_vertex_2 {
     using result_type = Point_2;
@@ -68,9 +75,19 @@ struct Gt : FilteredGt {
         } catch (CGAL::Uncertain_conversion_exception&) {
         }
       }
-      const ToCore to;
-      const CoreTraits::Point_2 v = CoreTraits::Construct_svd_vertex_2()(to(p), to(q), to(r));
-      const Point_2 out(CGAL::to_double(v.x()), CGAL::to_double(v.y()));
+      // Every intermediate result at kBits or more (CGAL's Gmpfr keeps the
+      // larger of an operand's and the default precision).
+      struct Precision {  // (MPFR's default precision is per thread)
+        CGAL::Gmpfr::Precision_type saved = CGAL::Gmpfr::set_default_precision(kBits);
+        ~Precision() { CGAL::Gmpfr::set_default_precision(saved); }
+      };
+      Point_2 out;
+      {
+        const Precision precision;
+        const ToMp to;
+        const MpTraits::Point_2 v = MpTraits::Construct_svd_vertex_2()(to(p), to(q), to(r));
+        out = Point_2(CGAL::to_double(v.x()), CGAL::to_double(v.y()));
+      }
       if (!std::isfinite(out.x()) || !std::isfinite(out.y())) {
         const Point_2 at = p.is_point() ? p.point() : p.source();
         throw InputError("VoronoiDiagram: the Voronoi vertex of the sites near (" + std::to_string(at.x()) + ", " +
