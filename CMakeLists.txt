@@ -24,6 +24,13 @@ include(cmake/sanitizers.cmake)  # SURF2D_SANITIZE, SURF2D_FUZZ
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# Installed binaries find the installed libraries relative to themselves, so
+# an install runs from any prefix (and after the prefix is moved): bin/ looks
+# in $ORIGIN/../lib, the libraries in their own directory. The build tree
+# keeps CMake's absolute build RPATH.
+file(RELATIVE_PATH _surf2d_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${_surf2d_bin_to_lib};$ORIGIN")
+
 # Warnings for our own targets only.
 function(surf2d_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-sign-compare)

@@ -28,7 +28,11 @@ std::vector<Command>& registry() {
 void warn(const std::string& message) { std::cerr << "surf2d: warning: " << message << '\n'; }
 
 void warn_all(const Warnings& warnings, const std::string& source) {
-  for (const auto& w : warnings) warn(source.empty() ? w : source + ": " + w);
+  // (a warning that already names its source, "FILE: ..." or "FILE:LINE: ...", is not prefixed again)
+  for (const auto& w : warnings) {
+    const bool named = !source.empty() && w.rfind(source, 0) == 0 && w.size() > source.size() && w[source.size()] == ':';
+    warn(source.empty() || named ? w : source + ": " + w);
+  }
 }
 
 void error(const std::string& message) { std::cerr << "surf2d: error: " << message << '\n'; }
@@ -58,6 +62,22 @@ int run(int argc, char** argv) {
   for (const Command& c : registry()) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
     actions[sub] = c.setup(*sub);
+  }
+
+  // A first word that is no command: name it and list the commands (CLI11
+  // would say only "A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const Command& c : registry()) {
+      known = known || c.name == argv[1];
+      if (!c.description.empty()) names += (names.empty() ? "" : ", ") + c.name;  // (hidden helpers unlisted)
+    }
+    if (!known) {
+      error(std::string("unknown command '") + argv[1] + "' (commands: " + names + ")");
+      std::cerr << "Run 'surf2d --help' for usage.\n";
+      return 2;
+    }
   }
 
   try {

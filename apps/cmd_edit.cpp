@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "apps/command.h"
+#include "apps/validators.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
@@ -54,8 +55,8 @@ CommandRegistration reg{{
       auto args = std::make_shared<Args>();
       sub.add_option("input", args->input, "mesh (*.gmesh.json keeps its edits; OBJ/PLY/OFF have none)")->required();
       sub.add_option("-o,--output", args->output, "output mesh (*.gmesh.json to store edits)")->required();
-      sub.add_option("--level,-k", args->level, "level of the edited vertex (0 = control mesh)")->check(CLI::Range(0, kMaxLevels));
-      sub.add_option("--vertex,-i", args->vertex, "vertex index at that level")->check(CLI::Range(0, INT_MAX));
+      sub.add_option("--level,-k", args->level, "level of the edited vertex (0 = control mesh)")->check(integer_range(0, kMaxLevels));
+      sub.add_option("--vertex,-i", args->vertex, "vertex index at that level")->check(integer_range(0, INT_MAX));
       sub.add_option("--move", args->move, "position offset dx,dy added to the vertex's edit");
       sub.add_option("--color", args->color, "colour #rrggbb the vertex takes at its level (an offset edit)");
       sub.add_flag("--pin", args->pin, "with --color: the limit colour at the vertex is exactly the colour (pin edit)");
@@ -63,7 +64,7 @@ CommandRegistration reg{{
       sub.add_option("--weight", args->weights, "FROM,TO,d: directional colour weight of control edge FROM->TO (repeatable)");
       sub.add_option("--scheme", args->scheme,
                      "numbering of levels >= 1 for a mesh without edits: ternary (default), binary, catmull-clark")
-          ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}));
+          ->check(one_of({"ternary", "binary", "catmull-clark"}));
       sub.add_flag("-q,--quiet", args->quiet, "do not print the summary");
       return [args] {
         const bool vertex_edit = !args->move.empty() || !args->color.empty() || args->clear;

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "apps/command.h"
+#include "apps/validators.h"
 #include "apps/diagnostics.h"
 #include "gradmesh/image.h"
 #include "gradmesh/png.h"
@@ -88,9 +89,9 @@ CommandRegistration reg{{
       auto args = std::make_shared<Args>();
       sub.add_option("output", args->output, "contact sheet (*.png)")->required();
       sub.add_option("inputs", args->inputs, "images (*.png)")->required();
-      sub.add_option("--columns", args->columns, "tiles per row (default: about square)")->check(CLI::Range(0, 100));
+      sub.add_option("--columns", args->columns, "tiles per row (default: about square)")->check(integer_range(0, 100));
       sub.add_option("--tile", args->tile, "tile size in pixels (images are scaled to fit)")
-          ->check(CLI::Range(16, 4096))
+          ->check(integer_range(16, 4096))
           ->capture_default_str();
       sub.add_flag("!--no-labels", args->labels, "do not write the file names under the tiles");
       return [args] {

@@ -14,6 +14,7 @@
 
 #include "apps/command.h"
 #include "apps/common.h"
+#include "apps/validators.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "core/json_read.h"
@@ -117,7 +118,7 @@ CommandRegistration reg{{
       auto a = std::make_shared<OffsetArgs>();
       sub.add_option("drawing", a->input, "drawing (JSON, see docs/drawing.md)")->required();
       sub.add_option("--solution", a->solution, "1: Voronoi of curve pieces with rays; 2: particles on the distance surface")
-          ->check(CLI::IsMember({1, 2}));
+          ->check(integer_range(1, 2));
       sub.add_option("--threshold", a->threshold, "Solution 1, step 3: max difference T of neighbouring extents")
           ->check(finite_number(0, true));
       sub.add_option("--max-angle", a->max_angle, "high-curvature threshold in degrees (>= 180: off)")
@@ -158,7 +159,14 @@ CommandRegistration reg{{
           e.add("its JSON parse", json_dom_bytes(text));
           guard_memory(e, "reading " + a->input);
         }
-        const offset::Drawing drawing = offset::parse_drawing(text, a->input);
+        const offset::Drawing drawing = [&] {
+          try {
+            return offset::parse_drawing(text, a->input);
+          } catch (const InputError&) {
+            throw_if_other_kind(text, a->input, FileKind::Drawing, "a drawing");  // a mesh, offset's own output, an image
+            throw;
+          }
+        }();
         if (a->raster) check_raster_size(drawing, a->pixel, a->input);
         else if (a->pixel > 0) warn("--pixel applies to --raster only; ignored");
         {

@@ -1,5 +1,5 @@
 // surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it.
-// surf2d-modules: subdivide gradmesh edits
+// surf2d-modules: subdivide gradmesh edits offset
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -10,13 +10,16 @@
 #include <sstream>
 
 #include "apps/command.h"
+#include "apps/validators.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "gradmesh/png.h"
+#include "halfedge/validate.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
 #include "edits/evaluator.h"
+#include "offset/control_mesh.h"
 
 namespace surf2d::app {
 namespace {
@@ -42,6 +45,39 @@ View parse_view(const std::string& text) {
   return view;
 }
 
+/// The input as a gradient mesh; `surf2d offset`'s control meshes (any of
+/// its formats) become offset::height_mesh() (grey = height) and `heights`
+/// is set, for colour_by_height() after rendering.
+MeshWithEdits load_render_input(const std::string& path, std::optional<offset::HeightMesh>& heights) {
+  try {
+    return load_mesh_with_edits(path);
+  } catch (const WrongKindError& e) {
+    if (e.kind != FileKind::ControlMeshes) throw;
+  }
+  const std::vector<offset::ControlMesh> meshes =
+      offset::parse_control_meshes(read_input_file(path, "a control-mesh file"), path);
+  heights = offset::height_mesh(meshes);
+  Warnings warnings;
+  MeshWithEdits file{heights->mesh, {}};
+  validate(file.mesh, path, &warnings);
+  warn_all(warnings, path);
+  std::cerr << "surf2d render: " << path << ": " << meshes.size() << " control mesh(es) of `surf2d offset`, "
+            << "coloured by height from " << heights->lo << " (dark violet) to " << heights->hi << " (yellow)\n";
+  return file;
+}
+
+/// Maps each pixel's grey (the linear value t of offset::height_mesh) to
+/// offset::height_colour(t); coverage (alpha) is kept.
+void colour_by_height(Image& image) {
+  for (int row = 0; row < image.height; ++row)
+    for (int col = 0; col < image.width; ++col) {
+      float* p = image.pixel(col, row);
+      if (p[3] <= 0) continue;
+      const Color3 c = offset::height_colour(srgb_to_linear(p[0]));
+      p[0] = c[0], p[1] = c[1], p[2] = c[2];
+    }
+}
+
 CommandRegistration reg{{
     "render",
     "Render a gradient mesh to a PNG image",
@@ -52,13 +88,13 @@ CommandRegistration reg{{
       args->refine.levels = -1;  // automatic unless --levels is given
       add_refine_options(sub, args->refine, /*with_limit=*/false);
       sub.add_option("--width,-W", args->width, "image width in pixels (default: from --height and the view's aspect, else 800)")
-          ->check(CLI::Range(1, kMaxImageSide));
+          ->check(integer_range(1, kMaxImageSide));
       sub.add_option("--height,-H", args->height, "image height in pixels (default: from the width and the view's aspect)")
-          ->check(CLI::Range(1, kMaxImageSide));
+          ->check(integer_range(1, kMaxImageSide));
       sub.add_option("--view", args->view,
                      "mesh rectangle shown, x0,y0,x1,y1 (y down); default: control bounding box + 5% margin");
       sub.add_option("--threads,-j", args->refine.threads, "worker threads (0: all cores, 1: serial)")
-          ->check(CLI::Range(0, 1024));
+          ->check(integer_range(0, 1024));
       sub.add_flag("--16bit", args->sixteen_bit, "write 16 bits per channel");
       sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
       return [args] {
@@ -66,7 +102,8 @@ CommandRegistration reg{{
         for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         if (ext != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
         check_output_path(args->output, "-o");
-        MeshWithEdits file = load_mesh_with_edits(args->input);
+        std::optional<offset::HeightMesh> heights;
+        MeshWithEdits file = load_render_input(args->input, heights);
         Mesh& mesh = file.mesh;
         const RefineOptions refine = refine_options(args->refine, mesh);
         RenderOptions options;
@@ -136,6 +173,7 @@ CommandRegistration reg{{
                     << ", " << plan.levels << " levels (" << to_string(refine.scheme) << ", "
                     << to_string(plan.space) << ")\n";
         }
+        if (heights) colour_by_height(image);
         write_png(image, args->output, args->sixteen_bit ? 16 : 8);
         return 0;
       };

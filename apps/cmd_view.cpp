@@ -1,7 +1,7 @@
 // surf2d view [FILE] [viewer options]: starts the interactive viewer
 // `surf2d-view` (viewer/), found next to this executable, in the build tree
-// (../viewer/surf2d-view) or on PATH. Every option after the file is passed on
-// (see `surf2d-view --help`).
+// (../viewer/surf2d-view) or on PATH. Every argument is passed on untouched
+// (see `surf2d view --help`, which is `surf2d-view --help`).
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
@@ -29,17 +29,18 @@ std::filesystem::path find_viewer() {
 
 CommandRegistration reg{{
     "view",
-    "Open the interactive viewer (surf2d-view) on a mesh; options are passed on",
+    "Open the interactive viewer (surf2d-view) on a mesh; every argument is passed on (see 'surf2d view --help')",
     [](CLI::App& sub) -> std::function<int()> {
-      auto file = std::make_shared<std::string>();
-      sub.add_option("file", *file, "mesh to open");
+      // Nothing is parsed here: `surf2d view ARGS` is `surf2d-view ARGS`, so
+      // every option form the viewer takes works the same (--script FILE and
+      // --script=FILE), and --help shows the viewer's options.
+      sub.set_help_flag();
       sub.allow_extras();
-      sub.prefix_command();  // everything after the file goes to surf2d-view untouched
+      sub.prefix_command();
       CLI::App* app = &sub;
-      return [file, app]() -> int {
+      return [app]() -> int {
         const std::filesystem::path viewer = find_viewer();
         std::vector<std::string> args{viewer.string()};
-        if (!file->empty()) args.push_back(*file);
         for (const std::string& a : app->remaining()) args.push_back(a);
         std::vector<char*> argv;
         for (auto& a : args) argv.push_back(a.data());

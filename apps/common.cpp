@@ -114,8 +114,24 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   return detail::read_file_bytes(path);
 }
 
+void throw_if_other_kind(std::string_view text, const std::string& path, FileKind expected_kind,
+                         const std::string& expected) {
+  const FileKind kind = detect_file_kind(text);
+  if (kind == FileKind::Unknown || kind == expected_kind) return;
+  throw WrongKindError(wrong_kind_message(path, kind, expected), kind);
+}
+
 MeshWithEdits load_mesh_with_edits(const std::string& path) {
-  const FileFormat format = format_from_path(path);
+  FileFormat format;
+  try {
+    format = format_from_path(path);
+  } catch (const ArgumentError&) {
+    // An unknown extension: say what the file is when it is something we know.
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec))
+      throw_if_other_kind(read_input_file(path, "a mesh file"), path, FileKind::GradientMesh, "a gradient mesh");
+    throw;
+  }
   const std::string text = read_input_file(path, "a mesh file");
   MemoryEstimate e;
   e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
@@ -127,7 +143,13 @@ MeshWithEdits load_mesh_with_edits(const std::string& path) {
   }
   guard_memory(e, "reading " + path);
   Warnings warnings;
-  MeshWithEdits file = parse_mesh_with_edits(text, format, path, &warnings);
+  MeshWithEdits file;
+  try {
+    file = parse_mesh_with_edits(text, format, path, &warnings);
+  } catch (const InputError&) {
+    throw_if_other_kind(text, path, FileKind::GradientMesh, "a gradient mesh");
+    throw;
+  }
   warn_all(warnings, path);
   return file;
 }

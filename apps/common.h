@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/errors.h"
+#include "core/file_kind.h"
 #include "edits/mesh_file.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
@@ -25,10 +27,25 @@ inline constexpr int kMaxLevels = 12;
 /// ("a mesh file").
 std::string read_input_file(const std::string& path, const std::string& what);
 
+/// A file of another kind than the command reads (core/file_kind.h): the
+/// message names the kind and the command that takes it. Bad input (exit 1).
+class WrongKindError : public InputError {
+ public:
+  WrongKindError(const std::string& message, FileKind kind) : InputError(message), kind(kind) {}
+  FileKind kind;
+};
+
+/// When `text` (the file `path`, which a reader refused) is a file of another
+/// kind than `expected_kind` (`expected`: "a gradient mesh"), throws WrongKindError saying
+/// which kind and which command takes it; otherwise returns.
+void throw_if_other_kind(std::string_view text, const std::string& path, FileKind expected_kind,
+                         const std::string& expected);
+
 /// The mesh and its multi-resolution edits (docs/edits.md), with warnings
 /// printed to stderr (prefixed by the file name). A missing file is bad input:
 /// throws IoError naming it. Reading is guarded (memory_guard.h): the text,
-/// its parse and the mesh must fit the memory limit.
+/// its parse and the mesh must fit the memory limit. A file of another kind
+/// (a drawing, `surf2d offset`'s control meshes, a PNG) throws WrongKindError.
 MeshWithEdits load_mesh_with_edits(const std::string& path);
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/common.h"
+#include "apps/validators.h"
 #include "core/errors.h"
 
 namespace surf2d::app {
@@ -10,13 +11,13 @@ void add_refine_options(CLI::App& sub, RefineArgs& args, bool with_limit) {
   CLI::Option* levels = sub.add_option("--levels,-l", args.levels,
                                        args.levels >= 0 ? "refinement steps (level 1 is the scheme's initial step)"
                                                         : "refinement steps (default: enough for ~2-pixel refined edges, 3 to 8)");
-  levels->check(CLI::Range(0, kMaxLevels));
+  levels->check(integer_range(0, kMaxLevels));
   if (args.levels >= 0) levels->capture_default_str();
   sub.add_option("--scheme", args.scheme, "initial subdivision step: ternary (dissertation §6.3.1), binary (§6.3.2) or catmull-clark")
-      ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}))
+      ->check(one_of({"ternary", "binary", "catmull-clark"}))
       ->capture_default_str();
   sub.add_option("--space", args.space, "working colour space for interpolation (overrides the mesh's): lab, srgb or linear")
-      ->check(CLI::IsMember({"lab", "srgb", "linear"}));
+      ->check(one_of({"lab", "srgb", "linear"}));
   sub.add_flag("--interpolate-positions", args.interpolate_positions,
                "limit projection: the surface passes through the control points (§6.3.3)");
   if (with_limit)

@@ -7,5 +7,6 @@ surf2d_library(core
   SOURCES
     atomic_file.cpp
     color.cpp
+    file_kind.cpp
     json_read.cpp
   PUBLIC_DEPS TBB::tbb nlohmann_json::nlohmann_json)

@@ -89,10 +89,13 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
   // (const operator[] needs an existing key: every access follows a contains() test)
   const Reader r{file, text};
   if (!root.is_object()) r.fail("", "expected a JSON object with \"format\": \"" + std::string(kFormatName) + "\"");
-  r.keys(root, Path{}, {"format", "version", "color_space", "vertices", "faces", "weights", "sharpness", "comment"});
-
-  if (!root.contains("format") || !root["format"].is_string() || root["format"].get<std::string>() != kFormatName)
+  // The format first: a file of another kind must not be reported as one with unknown keys.
+  if (root.contains("format") && root["format"].is_string() && root["format"].get<std::string>() != kFormatName)
+    r.fail("format", "this is a \"" + root["format"].get<std::string>() + "\" file, not a \"" + kFormatName +
+                         "\" (a surf2d gradient mesh)");
+  if (!root.contains("format") || !root["format"].is_string())
     r.fail("format", std::string("expected \"format\": \"") + kFormatName + "\" (is this a surf2d gradient mesh?)");
+  r.keys(root, Path{}, {"format", "version", "color_space", "vertices", "faces", "weights", "sharpness", "comment"});
   if (!root.contains("version") || !root["version"].is_number_integer())
     r.fail("version", "expected an integer \"version\" (this reader supports version " + std::to_string(kVersion) + ")");
   const long long version = root["version"].get<long long>();

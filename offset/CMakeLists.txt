@@ -7,6 +7,7 @@ surf2d_library(offset
     geometry.cpp
     drawing.cpp
     control_mesh.cpp
+    control_mesh_read.cpp
     check.cpp
     columns.cpp
     solution1.cpp

@@ -4,6 +4,7 @@
 // from the shape attributes (§5.3.1 for m = 4, §7.3.3 for m = 3).
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "halfedge/mesh.h"
@@ -69,5 +70,33 @@ void append_strip(ControlMesh& mesh, const std::vector<Column>& columns, bool cl
 void write_control_meshes(const std::vector<ControlMesh>& meshes, const std::filesystem::path& path);
 std::string control_meshes_to_obj(const std::vector<ControlMesh>& meshes);
 std::string control_meshes_to_json(const std::vector<ControlMesh>& meshes);
+
+/// Reads what write_control_meshes() writes, from the file's contents (the
+/// format from the text: JSON, ascii PLY, else OBJ); `name` is used in
+/// messages. Strict: ParseError (file, line, element) for malformed numbers,
+/// indices outside the mesh, missing keys. OBJ vertices belong to the `o`
+/// group they follow; PLY faces to their `mesh` index (vertices are
+/// renumbered per mesh, names are "meshK"). The meshes are not validated
+/// (halfedge/validate.h). Cost O(text).
+std::vector<ControlMesh> parse_control_meshes(std::string_view text, const std::string& name);
+
+/// The heights of control meshes as a gradient mesh, for pictures of
+/// `surf2d offset` results (`surf2d render` / `view` of a control-mesh file):
+/// all meshes in one Mesh (vertices renumbered, faces in order), every
+/// vertex grey with linear value t = (z - lo) / (hi - lo) and working space
+/// Linear, so that refining interpolates t exactly as it would the height
+/// (the schemes are affine). lo, hi: the smallest and largest height (hi = lo
+/// + 1 when all are equal). The NURBS weights are not applied (the picture
+/// shows the heights refined like colours, not the rational surface).
+struct HeightMesh {
+  Mesh mesh;
+  double lo = 0, hi = 1;
+};
+HeightMesh height_mesh(const std::vector<ControlMesh>& meshes);
+
+/// The colour (sRGB-encoded) of t in [0, 1] on a perceptually ordered ramp
+/// from dark blue-violet (0) through teal to yellow (1), matplotlib's
+/// "viridis" sampled at nine points and interpolated linearly; t is clamped.
+Color3 height_colour(double t);
 
 }  // namespace surf2d::offset

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "apps/validators.h"
 #include "core/errors.h"
 #include "viewer/app.h"
 
@@ -12,26 +13,39 @@ int main(int argc, char** argv) {
   viewer::ViewerOptions options;
   std::string scheme = "ternary";
   CLI::App app{"surf2d-view: view gradient meshes and paint multi-resolution edits", "surf2d-view"};
+  app.set_version_flag("--version", "surf2d-view 0.1.0");
   app.add_option("file", options.file, "mesh to open (*.gmesh.json, *.obj, *.ply, *.off)");
   app.add_option("--script", options.script, "JSON list of actions to run, one per frame (see docs/edits.md)");
-  app.add_option("--levels,-l", options.refine.levels, "refinement levels")->check(CLI::Range(0, 8))->capture_default_str();
+  app.add_option("--levels,-l", options.refine.levels, "refinement levels")->check(app::integer_range(0, 8))->capture_default_str();
   app.add_option("--scheme", scheme, "ternary, binary or catmull-clark")
-      ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}))
+      ->check(app::one_of({"ternary", "binary", "catmull-clark"}))
       ->capture_default_str();
   app.add_option("--edit-level", options.edit_level, "level shown as wireframe and edited (default 1)")
-      ->check(CLI::Range(0, 8));
+      ->check(app::integer_range(0, 8));
   app.add_flag("--interpolate-positions", options.refine.interpolate_positions,
                "limit projection: the surface passes through the control points");
-  app.add_option("--width", options.width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
-  app.add_option("--height", options.height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
+  app.add_option("--width", options.width, "window width")->check(app::integer_range(64, 8192))->capture_default_str();
+  app.add_option("--height", options.height, "window height")->check(app::integer_range(64, 8192))->capture_default_str();
+  // Exit codes as for `surf2d` (apps/command.h): 0 success, 1 bad input or a
+  // failure, 2 bad usage; every message starts with "surf2d-view: error: ".
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "surf2d-view: error: " << e.what() << "\nRun 'surf2d-view --help' for usage.\n";
+    return 2;
   }
   options.refine.scheme = *parse_scheme(scheme);
   try {
     return viewer::run_viewer(options);
+  } catch (const ArgumentError& e) {
+    std::cerr << "surf2d-view: error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
     return 1;

@@ -7,8 +7,12 @@ if(NOT TARGET surf2d OR NOT TARGET surf2d_gradmesh)
 endif()
 
 surf2d_test(surf2d_apps_tests
-  SOURCES cli_test.cpp edits_cli_test.cpp offset_cli_test.cpp golden_test.cpp examples_test.cpp robust_cli_test.cpp dataloss_test.cpp memory_test.cpp
-  LIBS surf2d_gradmesh surf2d_subdivide surf2d_halfedge)
+  SOURCES cli_test.cpp edits_cli_test.cpp offset_cli_test.cpp golden_test.cpp examples_test.cpp robust_cli_test.cpp dataloss_test.cpp memory_test.cpp seams_test.cpp
+  LIBS surf2d_gradmesh surf2d_subdivide surf2d_halfedge surf2d_offset)
 target_include_directories(surf2d_apps_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surf2d_apps_tests PRIVATE SURF2D_EXE="$<TARGET_FILE:surf2d>")
 add_dependencies(surf2d_apps_tests surf2d)
+if(TARGET surf2d-view)  # `surf2d view` runs it (found next to surf2d in the build tree)
+  target_compile_definitions(surf2d_apps_tests PRIVATE SURF2D_HAVE_VIEWER=1)
+  add_dependencies(surf2d_apps_tests surf2d-view)
+endif()

@@ -1,0 +1,57 @@
+#pragma once
+// CLI11 validators with messages in the user's terms, shared by `surf2d` and
+// `surf2d-view` (header-only): `--levels abc` says "'abc' is not a whole
+// number (expected 0 to 12)" rather than "not in range", and names are
+// matched in any case (`--space LAB`), as the file formats accept them.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <string>
+#include <vector>
+
+namespace surf2d::app {
+
+/// A whole number in [lo, hi] (leading/trailing blanks allowed).
+inline CLI::Validator integer_range(long long lo, long long hi) {
+  const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const size_t b = text.find_first_not_of(" \t"), e = text.find_last_not_of(" \t");
+        long long v = 0;
+        const char* first = b == std::string::npos ? text.data() : text.data() + b;
+        const char* last = b == std::string::npos ? text.data() : text.data() + e + 1;
+        if (first != last && *first == '+') ++first;
+        const auto [end, ec] = std::from_chars(first, last, v);
+        if (first == last || end != last || ec == std::errc::invalid_argument)
+          return "'" + text + "' is not a whole number (expected " + range + ")";
+        if (ec == std::errc::result_out_of_range || v < lo || v > hi)
+          return "'" + text + "' is out of range (expected " + range + ")";
+        text = std::to_string(v);
+        return {};
+      },
+      "INT in " + range);
+}
+
+/// One of `names` in any case; the value is replaced by the listed spelling.
+inline CLI::Validator one_of(std::vector<std::string> names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return CLI::Validator(
+      [names, list](std::string& text) -> std::string {
+        auto lower = [](std::string s) {
+          for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+          return s;
+        };
+        for (const auto& n : names)
+          if (lower(n) == lower(text)) {
+            text = n;
+            return {};
+          }
+        return "'" + text + "' is not one of " + list;
+      },
+      "one of " + list);
+}
+
+}  // namespace surf2d::app

@@ -1,0 +1,257 @@
+// The seams between the commands (issue 11): a file of another surf2d kind is
+// named with the command that takes it; `surf2d offset`'s control meshes
+// render coloured by height; usage messages in the user's terms; `surf2d
+// view` passes its arguments on untouched; the 0/1/2 exit convention.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/color.h"
+#include "gradmesh/png.h"
+#include "halfedge/io.h"
+#include "offset/control_mesh.h"
+#include "tests/apps/run.h"
+
+namespace surf2d::test {
+namespace {
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+fs::path drawing(const std::string& name) {
+  return fs::path(SURF2D_SOURCE_DIR) / "examples" / "curves" / (name + ".json");
+}
+
+// ---- a file of another kind -------------------------------------------------
+
+TEST(Seams, MeshCommandsNameADrawingAndTheCommandThatTakesIt) {
+  ScratchDir dir;
+  const std::string d = quote(drawing("minimal"));
+  for (const std::string& cmd : {"render " + d + " -o " + quote(dir / "x.png"), "check " + d,
+                                 "convert " + d + " " + quote(dir / "x.obj"), "refine " + d + " -o " + quote(dir / "r.json")}) {
+    const RunResult r = run_surf2d(cmd, dir);
+    EXPECT_EQ(r.code, 1) << cmd << "\n" << r.err;
+    EXPECT_TRUE(has(r.err, "surf2d: error: ")) << r.err;
+    EXPECT_TRUE(has(r.err, "is a surf2d drawing")) << cmd << "\n" << r.err;
+    EXPECT_TRUE(has(r.err, "surf2d offset")) << cmd << "\n" << r.err;
+    EXPECT_FALSE(has(r.err, "unknown key")) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  EXPECT_FALSE(fs::exists(dir / "x.obj"));
+}
+
+TEST(Seams, CheckOfControlMeshesNamesRenderAndView) {
+  ScratchDir dir;
+  for (const char* ext : {"gmesh.json", "obj", "ply"}) {
+    const fs::path cm = dir / (std::string("cm.") + ext);
+    ASSERT_EQ(run_surf2d("offset " + quote(drawing("fig4_18_junction")) + " -o " + quote(cm), dir).code, 0);
+    const RunResult r = run_surf2d("check " + quote(cm), dir);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_TRUE(has(r.err, "is a surf2d control-mesh file")) << r.err;
+    EXPECT_TRUE(has(r.err, "surf2d render")) << r.err;
+    EXPECT_TRUE(has(r.err, "surf2d view")) << r.err;
+    EXPECT_FALSE(has(r.err, "no vertex colours")) << r.err;
+    EXPECT_FALSE(has(r.err, "newer surf2d")) << r.err;
+  }
+}
+
+TEST(Seams, OffsetNamesAGradientMeshAndAnImage) {
+  ScratchDir dir;
+  RunResult r = run_surf2d("offset " + quote(example("grid")) + " -o " + quote(dir / "m.obj"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "is a surf2d gradient mesh, not a drawing")) << r.err;
+  EXPECT_TRUE(has(r.err, "surf2d render")) << r.err;
+  ASSERT_EQ(run_surf2d("render " + quote(example("grid")) + " -o " + quote(dir / "g.png") + " -W 32", dir).code, 0);
+  fs::copy_file(dir / "g.png", dir / "g.json");
+  r = run_surf2d("offset " + quote(dir / "g.json") + " -o " + quote(dir / "m.obj"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "is a PNG image")) << r.err;
+}
+
+TEST(Seams, AnImageGivenAsAMeshIsNamed) {
+  ScratchDir dir;
+  ASSERT_EQ(run_surf2d("render " + quote(example("grid")) + " -o " + quote(dir / "g.png") + " -W 32", dir).code, 0);
+  RunResult r = run_surf2d("check " + quote(dir / "g.png"), dir);  // unknown extension
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "g.png is a PNG image, not a gradient mesh")) << r.err;
+  fs::copy_file(dir / "g.png", dir / "g.obj");  // a known extension, other content
+  r = run_surf2d("render " + quote(dir / "g.obj") + " -o " + quote(dir / "x.png"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "is a PNG image")) << r.err;
+}
+
+TEST(Seams, TheMeshReaderNamesTheFormatOfAnotherSurf2dFile) {
+  const std::string text = R"({"format": "surf2d-control-meshes", "version": 1, "meshes": []})";
+  try {
+    parse_mesh_string(text, FileFormat::Json, "cm.json");
+    FAIL() << "accepted";
+  } catch (const ParseError& e) {
+    EXPECT_TRUE(has(e.what(), "\"surf2d-control-meshes\" file, not a \"surf2d-gradient-mesh\"")) << e.what();
+    EXPECT_FALSE(has(e.what(), "unknown key")) << e.what();
+  }
+}
+
+// ---- control meshes drawn coloured by height --------------------------------
+
+/// One quad [0, 10] x [0, 4] with height = 2 x (a linear function): the
+/// schemes are affine and reproduce it, so every covered pixel must show
+/// height_colour(x / 10) at its centre.
+TEST(Seams, RenderOfControlMeshesShowsTheHeightAtEveryPixel) {
+  ScratchDir dir;
+  write_text(dir / "quad.gmesh.json", R"({"format": "surf2d-control-meshes", "version": 1, "meshes": [
+    {"name": "q", "rows": 4, "vertices": [[0, 0, 0], [10, 0, 20], [10, 4, 20], [0, 4, 0]],
+     "faces": [[0, 1, 2, 3]]}]})");
+  for (const std::string scheme : {"ternary", "catmull-clark"}) {
+    const RunResult r = run_surf2d("render " + quote(dir / "quad.gmesh.json") + " -o " + quote(dir / "q.png") +
+                                       " --view 0,0,10,4 -W 100 -H 40 --scheme " + scheme,
+                                   dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(has(r.err, "coloured by height from 0")) << r.err;
+    EXPECT_TRUE(has(r.err, "to 20")) << r.err;
+    const Image img = read_png(dir / "q.png");
+    ASSERT_EQ(img.width, 100);
+    int checked = 0;
+    for (int row = 0; row < img.height; ++row)
+      for (int col = 0; col < img.width; ++col) {
+        const float* p = img.pixel(col, row);
+        if (p[3] < 1) continue;  // (edge pixels blend with the background)
+        const Color3 want = offset::height_colour((col + 0.5) / 100.0);
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(p[c], want[c], 2.5 / 255) << scheme << " pixel " << col << "," << row;
+        ++checked;
+      }
+    EXPECT_GT(checked, 1000) << scheme;
+  }
+}
+
+TEST(Seams, OffsetOutputRendersTheSameFromJsonObjAndPly) {
+  ScratchDir dir;
+  std::vector<Image> images;
+  for (const char* ext : {"gmesh.json", "obj", "ply"}) {
+    const fs::path cm = dir / (std::string("cm.") + ext);
+    ASSERT_EQ(run_surf2d("offset " + quote(drawing("fig4_18_junction")) + " -o " + quote(cm), dir).code, 0);
+    const fs::path png = dir / (std::string("cm_") + ext + ".png");
+    const RunResult r = run_surf2d("render " + quote(cm) + " -o " + quote(png) + " -W 200", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(has(r.err, "control mesh(es) of `surf2d offset`")) << r.err;
+    images.push_back(read_png(png));
+  }
+  // Covered pixels, and the colours on the ramp's two ends: the curves'
+  // height (yellow) and the outer rows' 0 (dark violet).
+  int covered = 0, top = 0, bottom = 0;
+  const Image& a = images[0];
+  for (int row = 0; row < a.height; ++row)
+    for (int col = 0; col < a.width; ++col) {
+      const float* p = a.pixel(col, row);
+      if (p[3] < 1) continue;
+      ++covered;
+      if (p[0] > 0.8 && p[1] > 0.8 && p[2] < 0.3) ++top;
+      if (p[0] < 0.35 && p[1] < 0.15 && p[2] > 0.25) ++bottom;
+    }
+  EXPECT_GT(covered, 1000);
+  EXPECT_GT(top, 10);
+  EXPECT_GT(bottom, 10);
+  for (size_t k = 1; k < images.size(); ++k) {
+    ASSERT_EQ(images[k].width, a.width);
+    ASSERT_EQ(images[k].height, a.height);
+    double worst = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(double(a.pixels[i]) - images[k].pixels[i]));
+    EXPECT_LE(worst, 1.5 / 255) << "format " << k;
+  }
+}
+
+TEST(Seams, MalformedControlMeshesAreRefusedWithTheLine) {
+  ScratchDir dir;
+  write_text(dir / "bad.obj", "# surf2d control meshes: v x y z (z = height); one o group per mesh\no a\nv 0 0 1\nv 1 0 1\n"
+                              "v 1 1 0\nf 1 2 9\n");
+  RunResult r = run_surf2d("render " + quote(dir / "bad.obj") + " -o " + quote(dir / "x.png"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "bad.obj:6:")) << r.err;
+  EXPECT_TRUE(has(r.err, "vertex 9 is not one of mesh \"a\"")) << r.err;
+  write_text(dir / "bad.gmesh.json", R"({"format": "surf2d-control-meshes", "version": 1, "meshes": [
+    {"vertices": [[0, 0, 0], [1, 0, "x"], [1, 1, 0]], "faces": [[0, 1, 2]]}]})");
+  r = run_surf2d("render " + quote(dir / "bad.gmesh.json") + " -o " + quote(dir / "x.png"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "bad.gmesh.json:2: meshes[0].vertices[1]: expected three finite numbers")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+// ---- usage ------------------------------------------------------------------
+
+TEST(Seams, AnUnknownCommandIsNamedWithTheList) {
+  ScratchDir dir;
+  const RunResult r = run_surf2d("rendr x.json", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(has(r.err, "surf2d: error: unknown command 'rendr' (commands: ")) << r.err;
+  EXPECT_TRUE(has(r.err, "render")) << r.err;
+  EXPECT_FALSE(has(r.err, "montage")) << "a hidden helper: " << r.err;
+}
+
+TEST(Seams, NumbersAndNamesInOptionsSayWhatIsWrong) {
+  ScratchDir dir;
+  const std::string in = quote(example("grid")), out = quote(dir / "x.png");
+  RunResult r = run_surf2d("render " + in + " -o " + out + " --levels abc", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(has(r.err, "'abc' is not a whole number (expected 0 to 12)")) << r.err;
+  r = run_surf2d("render " + in + " -o " + out + " --levels 13", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(has(r.err, "'13' is out of range (expected 0 to 12)")) << r.err;
+  r = run_surf2d("render " + in + " -o " + out + " -W 1.5", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(has(r.err, "'1.5' is not a whole number")) << r.err;
+  // names in any case, as the file formats accept them
+  r = run_surf2d("render " + in + " -o " + out + " --space LAB --scheme Ternary -W 40", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  r = run_surf2d("render " + in + " -o " + out + " --space XYZ", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(has(r.err, "'XYZ' is not one of lab, srgb, linear")) << r.err;
+}
+
+TEST(Seams, AWarningNamesItsFileOnce) {
+  ScratchDir dir;
+  // an unused vertex 4: validation removes it with a warning
+  write_text(dir / "hole.gmesh.json", R"({"format": "surf2d-gradient-mesh", "version": 1, "vertices": [
+    {"xy": [0, 0], "rgb": "#ff0000"}, {"xy": [1, 0], "rgb": "#00ff00"}, {"xy": [1, 1], "rgb": "#0000ff"},
+    {"xy": [0, 1], "rgb": "#ffffff"}, {"xy": [5, 5], "rgb": "#000000"}], "faces": [[0, 1, 2, 3]]})");
+  const RunResult r = run_surf2d("check " + quote(dir / "hole.gmesh.json"), dir);
+  const std::string name = (dir / "hole.gmesh.json").string();
+  ASSERT_TRUE(has(r.err, "unused")) << r.err;
+  EXPECT_FALSE(has(r.err, name + ": " + name)) << r.err;
+}
+
+// ---- surf2d view passes everything on ----------------------------------------
+
+#ifdef SURF2D_HAVE_VIEWER
+TEST(Seams, ViewPassesScriptWithASpaceAndKeepsTheExitConvention) {
+  ScratchDir dir;
+  // The script is read before any window opens: a missing one is bad input.
+  RunResult r = run_surf2d("view " + quote(example("grid")) + " --script " + quote(dir / "missing.json"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "surf2d-view: error: ")) << r.err;
+  EXPECT_TRUE(has(r.err, "missing.json")) << r.err;
+  EXPECT_FALSE(has(r.err, "required")) << r.err;
+  r = run_surf2d("view --script " + quote(dir / "missing.json"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "missing.json")) << r.err;
+  // usage errors: 2, with the prefix
+  r = run_surf2d("view --frobnicate", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "surf2d-view: error: ")) << r.err;
+  r = run_surf2d("view --levels abc", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "'abc' is not a whole number")) << r.err;
+  // --help is the viewer's
+  r = run_surf2d("view --help", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "--script")) << r.out;
+}
+#endif
+
+}  // namespace
+}  // namespace surf2d::test
