@@ -15,6 +15,7 @@
 
 #include "apps/cli.h"
 #include "apps/command.h"
+#include "apps/command_progress.h"
 #include "apps/diagnostics.h"
 #include "core/errors.h"
 
@@ -62,6 +63,9 @@ int run(int argc, char** argv) {
   for (const Command& c : registry()) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
     actions[sub] = c.setup(*sub);
+    // (a command's own -q/--quiet, e.g. "no summary", silences the progress too)
+    if (c.progress && !sub->get_option_no_throw("--quiet"))
+      sub->add_flag("-q,--quiet", "no progress display on stderr (warnings and errors still shown)");
   }
 
   // A first word that is no command: name it and list the commands (CLI11
@@ -103,8 +107,12 @@ int run(int argc, char** argv) {
     for (const CLI::Option* opt : sub->get_options())
       if (opt->get_positional())
         for (const std::string& value : opt->results()) ctx.command += " " + value;
+    bool progress = false;
     for (const Command& c : registry())
-      if (c.name == sub->get_name()) ctx.hint = c.memory_hint;
+      if (c.name == sub->get_name()) ctx.hint = c.memory_hint, progress = c.progress;
+    if (!progress) return it->second();
+    const CLI::Option* quiet = sub->get_option_no_throw("--quiet");
+    const CommandProgress display("surf2d " + sub->get_name(), quiet && quiet->count() > 0);
     return it->second();
   }
   error("no subcommand given; run 'surf2d --help'");

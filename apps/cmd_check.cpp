@@ -73,7 +73,7 @@ CommandRegistration reg{{
         return 0;
       };
     },
-    "use fewer --levels, or --no-folds"}};
+    "use fewer --levels, or --no-folds", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

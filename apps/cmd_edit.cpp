@@ -65,7 +65,7 @@ CommandRegistration reg{{
       sub.add_option("--scheme", args->scheme,
                      "numbering of levels >= 1 for a mesh without edits: ternary (default), binary, catmull-clark")
           ->check(one_of({"ternary", "binary", "catmull-clark"}));
-      sub.add_flag("-q,--quiet", args->quiet, "do not print the summary");
+      sub.add_flag("-q,--quiet", args->quiet, "do not print the summary or the progress");
       return [args] {
         const bool vertex_edit = !args->move.empty() || !args->color.empty() || args->clear;
         if (vertex_edit && (!args->level || !args->vertex))
@@ -200,7 +200,7 @@ CommandRegistration reg{{
         return 0;
       };
     },
-    "edit a coarser --level"}};
+    "edit a coarser --level", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -210,13 +210,14 @@ CommandRegistration reg{{
         offset::write_control_meshes(r.meshes, a->output);
         int faces = 0;
         for (const auto& m : r.meshes) faces += m.mesh.num_faces();
-        std::cerr << "surf2d offset: " << r.meshes.size() << " control mesh(es), " << faces << " faces -> "
+        // (the summary of the result: stdout, like check's report and refine's summary)
+        std::cout << "surf2d offset: " << r.meshes.size() << " control mesh(es), " << faces << " faces -> "
                   << a->output << (r.check.ok() ? " (Conditions 1 and 2 hold)" : " (Conditions 1/2 VIOLATED)")
                   << "\n";
         return 0;
       };
     },
-    "use --exact, or a larger --pixel with --raster"}};
+    "use --exact, or a larger --pixel with --raster", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -33,7 +33,7 @@ CommandRegistration reg{{
       sub.add_option("-o,--output", args->output, "output mesh; format from the extension")->required();
       add_refine_options(sub, args->refine, /*with_limit=*/true);
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
-      sub.add_flag("-q,--quiet", args->quiet, "do not print the size summary");
+      sub.add_flag("-q,--quiet", args->quiet, "do not print the size summary or the progress");
       return [args] {
         const FileFormat out_format = format_from_path(args->output);
         if (args->binary && out_format != FileFormat::Ply)
@@ -74,7 +74,7 @@ CommandRegistration reg{{
         return 0;
       };
     },
-    "use fewer --levels"}};
+    "use fewer --levels", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -178,7 +178,7 @@ CommandRegistration reg{{
         return 0;
       };
     },
-    "use fewer --levels or a smaller --width/--height"}};
+    "use fewer --levels or a smaller --width/--height", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -24,6 +24,9 @@ struct Command {
   /// What to try when the command runs out of memory despite the memory guard
   /// (e.g. "use fewer --levels"); the message names the command and its input.
   std::string memory_hint = {};
+  /// Shows the library's progress on stderr (apps/command_progress.h) and
+  /// adds -q/--quiet to silence it: for commands that may run long.
+  bool progress = false;
 };
 
 /// All registered commands, in registration order.

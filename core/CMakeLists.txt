@@ -8,5 +8,6 @@ surf2d_library(core
     atomic_file.cpp
     color.cpp
     file_kind.cpp
+    progress.cpp
     json_read.cpp
   PUBLIC_DEPS TBB::tbb nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/progress.h"
 
 namespace surf2d {
 namespace {
@@ -64,7 +65,10 @@ bool encode_rows(png_bytep* rows, int width, int height, int bit_depth,
   // Colour channels are sRGB-encoded: say so (perceptual intent).
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
-  png_write_image(png, rows);
+  for (int y = 0; y < height; ++y) {  // (png_write_image, a row at a time for the progress display)
+    png_write_row(png, rows[y]);
+    progress_add(1);
+  }
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -149,6 +153,7 @@ std::vector<unsigned char> encode_png(const Image& image, int bit_depth) {
   std::vector<unsigned char> out;
   out.reserve(raw.size() / 4 + 1024);
   ErrorState state;
+  const ProgressStage progress("encoding the PNG", image.height);  // (core/progress.h; rows)
   if (!encode_rows(rows.data(), image.width, image.height, bit_depth, &out, &state))
     throw Error(std::string("encode_png: ") + state.message);
   return out;

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/progress.h"
 #include "gradmesh/detail/raster_geometry.h"
 #include "gradmesh/detail/srgb_encoder.h"
 
@@ -255,12 +256,14 @@ void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, std::vector
   alpha = detail::raster_coverage(s, o);
   const RasterBins bins = detail::bin_raster_triangles(s, o);
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
+  ProgressStage progress("rasterising", static_cast<long long>(ntiles));  // (core/progress.h)
   detail::raster_for(o.serial, ntiles, 1, [&](size_t b, size_t e) {
     TileValues tv;
     for (size_t t = b; t < e; ++t) {
       shade_tile<C>(s, vals, mesh.channels, bins, alpha, o, static_cast<int>(t), tv);
       sink(tv);
     }
+    progress.add(static_cast<long long>(e - b));
   });
 }
 

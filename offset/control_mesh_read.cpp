@@ -61,7 +61,8 @@ std::vector<ControlMesh> read_json(std::string_view text, const std::string& fil
                                       "\" (allowed: name, curve, side, rows, vertices, weights, faces)");
     }
     ControlMesh cm;
-    cm.name = m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : "mesh" + std::to_string(k);
+    if (m.contains("name") && !m["name"].is_string()) fail(at + ".name", "expected a string");
+    cm.name = m.contains("name") ? m["name"].get<std::string>() : "mesh" + std::to_string(k);
     if (m.contains("curve")) {
       if (!m["curve"].is_number_integer()) fail(at + ".curve", "expected an integer");
       cm.curve = static_cast<int>(std::clamp<long long>(m["curve"].get<long long>(), -1, 1 << 30));
@@ -325,7 +326,8 @@ HeightMesh height_mesh(const std::vector<ControlMesh>& meshes) {
   for (const ControlMesh& cm : meshes) {
     const int base = out.mesh.num_vertices();
     for (int v = 0; v < cm.mesh.num_vertices(); ++v) {
-      const double t = std::clamp((cm.heights[v] - lo) / (hi - lo), 0.0, 1.0);
+      double t = (cm.heights[v] - lo) / (hi - lo);
+      t = t >= 0 ? std::min(t, 1.0) : 0.0;  // (NaN when the range overflows: 0)
       const auto g = static_cast<float>(linear_to_srgb(t));
       out.mesh.add_vertex(cm.mesh.positions[v], Color3{g, g, g});
     }

@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/progress.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -250,6 +252,7 @@ void apply_limit(const Level& L, CornerRule corner_rule, const double* src, int 
     std::vector<double> acc(width), cen(width);
     RowBuilder dart_row;
     for (int v = v0; v < v1; ++v) limit_vertex(L, corner_rule, v, src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
+    progress_add(v1 - v0);  // (core/progress.h: to the caller's stage, if any)
   });
 }
 

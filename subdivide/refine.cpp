@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "core/progress.h"
 #include "subdivide/refiner.h"
 
 namespace surf2d {
@@ -59,8 +60,13 @@ RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
   double* out_p = reinterpret_cast<double*>(out.positions.data());
   double* out_c = out.colors.data()->data();
   const bool direct = !options.limit && n > 0;
+  // progress (core/progress.h): units = vertices computed, the limit's included (apply_limit adds its own)
+  long long units = options.limit ? V : 0;
+  for (int k = 1; k <= n; ++k) units += r.num_vertices(k);
+  ProgressStage progress("refining " + std::to_string(n) + " level" + (n == 1 ? "" : "s"), units);
   for (int k = 0; k < (direct ? n - 1 : n); ++k) {
     r.apply_strided(k, Refiner::Columns::Both, cur.get(), 5, next.get(), 5, 5);
+    progress.add(r.num_vertices(k + 1));
     std::swap(cur, next);
   }
   if (direct) {

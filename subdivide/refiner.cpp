@@ -11,6 +11,7 @@
 
 #include "core/color.h"
 #include "core/errors.h"
+#include "core/progress.h"
 #include "subdivide/binary_rules.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
@@ -168,20 +169,26 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
 
   const int n = static_cast<int>(est.vertices.size()) - 1;
   const int fc = first_catmull_clark_level();
+  long long est_total = 0;  // progress (core/progress.h): units = estimated faces of the levels built
+  for (int k = 1; k <= n; ++k) est_total += est.faces[k];
+  ProgressStage progress("preparing " + std::to_string(n) + " level" + (n == 1 ? "" : "s"), est_total);
   const int projection_level = (o.interpolate_positions && o.scheme != Scheme::CatmullClark) ? fc : -1;
   auto need_adj = [&](int k) { return k < n || (k == n && (o.limit || k == projection_level)); };
   steps_.resize(n);
   if (o.scheme == Scheme::Ternary) {
     levels_.push_back(refine_ternary(levels_[0], need_adj(1)));
+    progress.add(est.faces[1]);
     steps_[0].special = true;
   } else if (o.scheme == Scheme::Binary) {
     levels_.push_back(refine_quad(levels_[0], true, SharpnessUpdate::Inherit));
     levels_.push_back(refine_quad(levels_[1], need_adj(2), SharpnessUpdate::Inherit));
+    progress.add(est.faces[1] + est.faces[2]);
     steps_[0].special = steps_[1].special = true;
   }
   for (int k = fc; k < n; ++k) {
     steps_[k].catmark = build_catmark_table(levels_[k], o.corner_rule);
     levels_.push_back(refine_quad(levels_[k], need_adj(k + 1), SharpnessUpdate::Decrement));
+    progress.add(est.faces[k + 1]);
   }
   build_special_tables();
   if (projection_level >= 0) project_limit();

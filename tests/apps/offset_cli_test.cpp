@@ -77,7 +77,7 @@ TEST(Offset, StrictNeverReplacesTheOutputWithMeshesItRejects) {
   // The default (the fold fix on) satisfies the conditions: written, exit 0.
   r = run_surf2d("offset " + quote(drawing("fig4_17_folds.json")) + " --solution 2 --strict -o " + quote(obj), dir);
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("(Conditions 1 and 2 hold)"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("(Conditions 1 and 2 hold)"), std::string::npos) << r.out;
   EXPECT_NE(slurp(obj).find("\nv "), std::string::npos);
 }
 

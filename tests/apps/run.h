@@ -61,9 +61,13 @@ class ScratchDir {
 
 /// Runs `surf2d ARGS` (ARGS already shell-quoted where needed) with stdout and
 /// stderr captured into files of `dir`.
-inline RunResult run_surf2d(const std::string& args, const ScratchDir& dir) {
+/// The progress display (apps/command_progress.h) is off unless `env` turns
+/// it on: what it shows depends on the machine's speed. `env` is a prefix of
+/// shell assignments ("SURF2D_PROGRESS=lines SURF2D_PROGRESS_DELAY=0").
+inline RunResult run_surf2d_env(const std::string& env, const std::string& args, const ScratchDir& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = quote(SURF2D_EXE) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+  const std::string cmd = "SURF2D_PROGRESS=off " + env + " " + quote(SURF2D_EXE) + " " + args + " >" + quote(out) +
+                          " 2>" + quote(err);
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -71,5 +75,7 @@ inline RunResult run_surf2d(const std::string& args, const ScratchDir& dir) {
   r.err = slurp(err);
   return r;
 }
+
+inline RunResult run_surf2d(const std::string& args, const ScratchDir& dir) { return run_surf2d_env("", args, dir); }
 
 }  // namespace surf2d::test

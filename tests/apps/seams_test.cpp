@@ -225,6 +225,82 @@ TEST(Seams, AWarningNamesItsFileOnce) {
   EXPECT_FALSE(has(r.err, name + ": " + name)) << r.err;
 }
 
+// ---- progress on stderr -------------------------------------------------------
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::string line;
+  for (char c : text) {
+    if (c == '\n') out.push_back(line), line.clear();
+    else line += c;
+  }
+  if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+TEST(Seams, LongWorkShowsItsStagesAsLinesWhenStderrIsNoTerminal) {
+  ScratchDir dir;
+  const std::string in = quote(example("flower"));
+  const RunResult r = run_surf2d_env("SURF2D_PROGRESS_DELAY=0", "render " + in + " -o " + quote(dir / "p.png") + " -W 600", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  // (stderr is a file here: plain lines, no escape sequences)
+  EXPECT_FALSE(has(r.err, "\033")) << r.err;
+  bool preparing = false, refining = false, rasterising = false, png = false, final_line = false;
+  int last = -1;
+  std::string stage;
+  for (const std::string& line : lines_of(r.err)) {
+    ASSERT_EQ(line.rfind("surf2d render: ", 0), 0u) << line;
+    const size_t pct = line.find('%');
+    ASSERT_NE(pct, std::string::npos) << line;
+    const int value = std::stoi(line.substr(15, pct - 15));
+    EXPECT_GE(value, 0);
+    EXPECT_LE(value, 100);
+    const std::string now = line.substr(pct + 1, line.find(',', pct) - pct - 1);
+    if (now != stage) stage = now, last = -1;
+    EXPECT_GT(value, last) << "percentages rise within a stage: " << line;  // (each 10 % once)
+    last = value;
+    preparing = preparing || has(line, "preparing");
+    refining = refining || has(line, "refining");
+    rasterising = rasterising || has(line, "rasterising");
+    png = png || has(line, "encoding the PNG");
+    final_line = final_line || (value == 100 && has(line, " s"));
+  }
+  EXPECT_TRUE(preparing && refining && rasterising && png) << r.err;
+  EXPECT_TRUE(final_line) << r.err;
+  // The picture does not depend on the display.
+  const RunResult q = run_surf2d_env("SURF2D_PROGRESS_DELAY=0", "render " + in + " -o " + quote(dir / "q.png") + " -W 600 -q", dir);
+  ASSERT_EQ(q.code, 0) << q.err;
+  EXPECT_TRUE(q.err.empty()) << q.err;
+  EXPECT_EQ(slurp(dir / "p.png"), slurp(dir / "q.png"));
+}
+
+TEST(Seams, OnATerminalTheProgressIsOneBarRedrawnInPlace) {
+  ScratchDir dir;
+  const RunResult r = run_surf2d_env("SURF2D_PROGRESS=bar SURF2D_PROGRESS_DELAY=0",
+                                     "refine " + quote(example("flower")) + " -l 4 -o " + quote(dir / "r.gmesh.json"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "\r\033[Ksurf2d refine: [")) << r.err;
+  EXPECT_TRUE(has(r.err, "refining 4 levels")) << r.err;
+  EXPECT_TRUE(has(r.err, "] 100%")) << r.err;
+  // one final line: everything else was redrawn over
+  EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  // -q (refine's own "no summary") silences it too
+  const RunResult q = run_surf2d_env("SURF2D_PROGRESS=bar SURF2D_PROGRESS_DELAY=0",
+                                     "refine " + quote(example("flower")) + " -l 4 -q -o " + quote(dir / "r.gmesh.json"), dir);
+  ASSERT_EQ(q.code, 0) << q.err;
+  EXPECT_TRUE(q.err.empty()) << q.err;
+}
+
+TEST(Seams, AShortJobPrintsNoProgress) {
+  ScratchDir dir;
+  // the default delay (1 s) is far longer than a 16-pixel render
+  const RunResult r = run_surf2d_env("SURF2D_PROGRESS=lines", "render " + quote(example("grid")) + " -o " +
+                                                                   quote(dir / "p.png") + " -W 16 --levels 1", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
 // ---- surf2d view passes everything on ----------------------------------------
 
 #ifdef SURF2D_HAVE_VIEWER
