@@ -16,6 +16,7 @@
 #include "apps/cli.h"
 #include "apps/command.h"
 #include "apps/command_progress.h"
+#include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "core/errors.h"
 
@@ -54,6 +55,7 @@ Context& context() {
 int run(int argc, char** argv) {
   Context& ctx = context();
   ctx = Context{};
+  y_up_option() = false;  // (run() may run several times in one process: the fuzz harnesses)
   CLI::App app{"surf2d: gradient meshes of arbitrary manifold topology (after H. Lieng, Surface modelling for 2D imagery)", "surf2d"};
   app.set_version_flag("--version", "surf2d 0.1.0");
   app.require_subcommand(1, 1);
@@ -66,6 +68,11 @@ int run(int argc, char** argv) {
     // (a command's own -q/--quiet, e.g. "no summary", silences the progress too)
     if (c.progress && !sub->get_option_no_throw("--quiet"))
       sub->add_flag("-q,--quiet", "no progress display on stderr (warnings and errors still shown)");
+    for (const char* reads_meshes : {"render", "refine", "check", "convert", "edit"})
+      if (c.name == reads_meshes)
+        sub->add_flag("--y-up", y_up_option(),
+                      "the input's y axis points up (Blender, MeshLab, most 3D tools): mirror y on reading "
+                      "(surf2d's own files and SVG are y-down)");
   }
 
   // A first word that is no command: name it and list the commands (CLI11

@@ -50,12 +50,9 @@ CommandRegistration reg{{
         std::cout << args->input << ":\n" << format_report(report);
         std::cout << std::flush;
         int problems = 0;
-        for (const auto& [a, b] : report.folding_edges) {
-          warn(args->input + ": edge " + std::to_string(a) + "-" + std::to_string(b) + ": weights " +
-               std::to_string(mesh.weight(a, b)) + " + " + std::to_string(mesh.weight(b, a)) +
-               " > 2 fold the colour surface (§6.3.3); lower one of them");
-          ++problems;
-        }
+        // (each folding weight pair was already warned about, once, by the reader's
+        // validation: it only counts here)
+        problems += static_cast<int>(report.folding_edges.size());
         if (!args->no_folds) {
           RefineOptions fold_options = options;
           fold_options.limit = true;

@@ -57,6 +57,8 @@ MeshWithEdits load_render_input(const std::string& path, std::optional<offset::H
   const std::vector<offset::ControlMesh> meshes =
       offset::parse_control_meshes(read_input_file(path, "a control-mesh file"), path);
   heights = offset::height_mesh(meshes);
+  if (y_up_option())
+    for (Vec2& p : heights->mesh.positions) p.y = -p.y;
   Warnings warnings;
   MeshWithEdits file{heights->mesh, {}};
   validate(file.mesh, path, &warnings);

@@ -151,7 +151,18 @@ MeshWithEdits load_mesh_with_edits(const std::string& path) {
     throw;
   }
   warn_all(warnings, path);
+  if (y_up_option()) {
+    if (!file.edits.empty())
+      throw ArgumentError("--y-up: " + path + " has multi-resolution edits, which are not mirrored; use --y-up with "
+                          "meshes without edits (surf2d's own files are y-down already)");
+    for (Vec2& p : file.mesh.positions) p.y = -p.y;
+  }
   return file;
+}
+
+bool& y_up_option() {
+  static bool y_up = false;
+  return y_up;
 }
 
 Mesh load_mesh(const std::string& path, const std::string& command) {

@@ -47,6 +47,11 @@ void throw_if_other_kind(std::string_view text, const std::string& path, FileKin
 /// its parse and the mesh must fit the memory limit. A file of another kind
 /// (a drawing, `surf2d offset`'s control meshes, a PNG) throws WrongKindError.
 MeshWithEdits load_mesh_with_edits(const std::string& path);
+/// --y-up (set by cli.cpp for the commands that read meshes): the file's y
+/// axis points up, as in Blender, MeshLab and most 3D tools; reading mirrors
+/// y (y -> -y) so that the picture is upright in surf2d's y-down view.
+bool& y_up_option();
+
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.
 Mesh load_mesh(const std::string& path, const std::string& command);

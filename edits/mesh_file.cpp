@@ -30,7 +30,7 @@ MeshWithEdits parse_mesh_with_edits(std::string_view text, FileFormat format, co
                                     Warnings* warnings) {
   if (format != FileFormat::Json) {
     MeshWithEdits out{parse_mesh_string(text, format, name, warnings), Edits{}};
-    validate(out.mesh, name, warnings);
+    validate(out.mesh, name, warnings, format == FileFormat::Obj ? 1 : 0);  // (OBJ numbers from 1)
     return out;
   }
   if (detail::is_blank(text)) throw ParseError(name, 0, "the file is empty");

@@ -53,7 +53,7 @@ Mesh parse_mesh(const std::filesystem::path& path, Warnings* warnings) {
 
 Mesh read_mesh(const std::filesystem::path& path, Warnings* warnings) {
   Mesh mesh = parse_mesh(path, warnings);
-  validate(mesh, path.string(), warnings);
+  validate(mesh, path.string(), warnings, format_from_path(path) == FileFormat::Obj ? 1 : 0);  // (OBJ numbers from 1)
   return mesh;
 }
 

@@ -98,7 +98,7 @@ Mesh parse_obj(std::string_view text, const std::string& file, Warnings* warning
   mesh.colors.resize(rgb.size());
   for (size_t i = 0; i < rgb.size(); ++i)
     for (int k = 0; k < 3; ++k) mesh.colors[i][k] = static_cast<float>(bytes ? rgb[i][k] / 255.0 : rgb[i][k]);
-  if (has_z) check_planar(file, z, vertex_lines, warnings);
+  if (has_z) check_planar(file, z, vertex_lines, warnings, &mesh.positions, /*first_index=*/1);
   return mesh;
 }
 

@@ -122,7 +122,7 @@ Mesh parse_off(std::string_view text, const std::string& file, Warnings* warning
   }
   if (next_tokens(lines, tok))
     throw ParseError(file, lines.line_number(), "unexpected data " + quoted(tok[0]) + " after the last face");
-  check_planar(file, z, vertex_lines, warnings);
+  check_planar(file, z, vertex_lines, warnings, &mesh.positions);
   return mesh;
 }
 

@@ -321,7 +321,7 @@ Mesh parse_ply(std::string_view text, const std::string& file, Warnings* warning
         throw ParseError(file, face_lines[f], "face " + std::to_string(f) + ": vertex index " + std::to_string(raw[k]) +
                                                   " out of range (the file has " + std::to_string(nv) + " vertices)");
   mesh.face_vertices.assign(raw.begin(), raw.end());
-  if (iz >= 0) check_planar(file, z, vertex_lines, warnings);
+  if (iz >= 0) check_planar(file, z, vertex_lines, warnings, &mesh.positions);
   return mesh;
 }
 

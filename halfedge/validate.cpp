@@ -23,7 +23,12 @@ std::string fmt(double v) {
   return s.str();
 }
 
-std::string edge_name(int a, int b) { return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
+/// The first element number in messages: 0, or 1 for a file that numbers
+/// from 1 (OBJ), set by validate() for its duration.
+thread_local int g_first_index = 0;
+std::string id(long long i) { return std::to_string(i + g_first_index); }
+
+std::string edge_name(int a, int b) { return "edge (" + id(a) + ", " + id(b) + ")"; }
 
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) {
@@ -42,12 +47,17 @@ void check_structure(const Mesh& m, const std::string& src) {
     throw InputError(src + ": face_offsets must start at 0 and end at face_vertices.size()");
   for (int f = 0; f < m.num_faces(); ++f)
     if (m.face_offsets[f + 1] < m.face_offsets[f])
-      throw InputError(src + ": face_offsets decrease at face " + std::to_string(f));
+      throw InputError(src + ": face_offsets decrease at face " + id(f));
 }
 
 }  // namespace
 
-void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
+void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int first_index) {
+  struct FirstIndex {  // (restored on every exit, also by an exception)
+    int saved = g_first_index;
+    ~FirstIndex() { g_first_index = saved; }
+  } restore;
+  g_first_index = first_index;
   const std::string& src = source;
   check_structure(mesh, src);
   const int nv = mesh.num_vertices();
@@ -58,10 +68,10 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
   for (int v = 0; v < nv; ++v) {
     const Vec2 p = mesh.positions[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      throw InputError(src + ": vertex " + std::to_string(v) + " has a non-finite coordinate (" + fmt(p.x) +
+      throw InputError(src + ": vertex " + id(v) + " has a non-finite coordinate (" + fmt(p.x) +
                        ", " + fmt(p.y) + "); give it finite x and y");
     if (std::fabs(p.x) > kMaxCoordinate || std::fabs(p.y) > kMaxCoordinate)
-      throw InputError(src + ": vertex " + std::to_string(v) + " lies at (" + fmt(p.x) + ", " + fmt(p.y) +
+      throw InputError(src + ": vertex " + id(v) + " lies at (" + fmt(p.x) + ", " + fmt(p.y) +
                        "), beyond surf2d's coordinate range of +-1e15" +
                        " (arithmetic on it would overflow); scale or translate the mesh");
   }
@@ -69,25 +79,25 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
     const Color3& c = mesh.colors[v];
     for (int k = 0; k < 3; ++k)
       if (!(c[k] >= 0.0f && c[k] <= 1.0f))
-        throw InputError(src + ": vertex " + std::to_string(v) + " has colour channel " + std::to_string(k) +
+        throw InputError(src + ": vertex " + id(v) + " has colour channel " + std::to_string(k) +
                          " = " + fmt(c[k]) + ", outside [0, 1]; colours are sRGB-encoded in [0, 1]");
   }
   for (int f = 0; f < nf; ++f)
     for (int v : mesh.face(f))
       if (v < 0 || v >= nv)
-        throw TopologyError(src + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                            ", but the mesh has " + std::to_string(nv) + " vertices (valid: 0.." +
-                            std::to_string(nv - 1) + ")");
+        throw TopologyError(src + ": face " + id(f) + " refers to vertex " + id(v) +
+                            ", but the mesh has " + std::to_string(nv) + " vertices (valid: " + id(0) + ".." +
+                            id(nv - 1) + ")");
   for (int f = 0; f < nf; ++f) {
     const auto face = mesh.face(f);
     if (face.size() < 3)
-      throw TopologyError(src + ": face " + std::to_string(f) + " has " + std::to_string(face.size()) +
+      throw TopologyError(src + ": face " + id(f) + " has " + std::to_string(face.size()) +
                           " vertices; every face needs at least 3");
     std::vector<int> sorted(face.begin(), face.end());
     std::sort(sorted.begin(), sorted.end());
     const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
     if (dup != sorted.end())
-      throw TopologyError(src + ": face " + std::to_string(f) + " uses vertex " + std::to_string(*dup) +
+      throw TopologyError(src + ": face " + id(f) + " uses vertex " + id(*dup) +
                           " more than once; split the face or remove the repeated vertex");
   }
   for (int f = 0; f < nf; ++f) {
@@ -105,7 +115,7 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
       diam2 = std::max(diam2, dot(d, d));
     }
     if (diam2 == 0 || std::fabs(area2) <= 1e-12 * diam2)
-      throw TopologyError(src + ": face " + std::to_string(f) +
+      throw TopologyError(src + ": face " + id(f) +
                           " has zero area (its vertices are coincident or collinear); move or remove them");
   }
 
@@ -113,7 +123,7 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
     std::vector<int> faces_at(nv, 0);
     for (int v : mesh.face_vertices)
       if (++faces_at[v] > kMaxValence)
-        throw TopologyError(src + ": vertex " + std::to_string(v) + " lies in more than " + std::to_string(kMaxValence) +
+        throw TopologyError(src + ": vertex " + id(v) + " lies in more than " + std::to_string(kMaxValence) +
                             " faces (2^20), surf2d's limit of faces around a vertex; split the fan");
   }
 
@@ -148,7 +158,7 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
   for (const auto& [i, j] : groups)
     if (j - i > 2) {
       std::string list;
-      for (int k = i; k < j; ++k) list += (k > i ? ", " : "") + std::to_string(corner_face[hes[k].corner]);
+      for (int k = i; k < j; ++k) list += (k > i ? ", " : "") + id(corner_face[hes[k].corner]);
       throw TopologyError(src + ": non-manifold " + edge_name(hes[i].lo, hes[i].hi) + " is shared by " +
                           std::to_string(j - i) + " faces (" + list + "); an edge may border at most two faces");
     }
@@ -158,8 +168,8 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
     const int c0 = hes[i].corner, c1 = hes[i + 1].corner;
     if (mesh.face_vertices[c0] == mesh.face_vertices[c1]) {
       const int a = mesh.face_vertices[c0], b = mesh.face_vertices[corner_next[c0]];
-      throw TopologyError(src + ": faces " + std::to_string(corner_face[c0]) + " and " +
-                          std::to_string(corner_face[c1]) + " both traverse " + edge_name(a, b) +
+      throw TopologyError(src + ": faces " + id(corner_face[c0]) + " and " +
+                          id(corner_face[c1]) + " both traverse " + edge_name(a, b) +
                           " in the same direction (inconsistent orientation); reverse the vertex order of one "
                           "of them so that all faces are oriented alike");
     }
@@ -199,10 +209,10 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
       const int count = static_cast<int>(groups_list.size());
       for (size_t g = 0; g < groups_list.size(); ++g) {
         fan_text += g ? ", {" : "{";
-        for (size_t i = 0; i < groups_list[g].size(); ++i) fan_text += (i ? ", " : "") + std::to_string(groups_list[g][i]);
+        for (size_t i = 0; i < groups_list[g].size(); ++i) fan_text += (i ? ", " : "") + id(groups_list[g][i]);
         fan_text += "}";
       }
-      throw TopologyError(src + ": vertex " + std::to_string(bad) + " is non-manifold (a bow-tie): its faces form " +
+      throw TopologyError(src + ": vertex " + id(bad) + " is non-manifold (a bow-tie): its faces form " +
                           std::to_string(count) + " separate fans " + fan_text +
                           "; give each fan its own copy of the vertex");
     }
@@ -218,11 +228,11 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
   for (const auto& [key, d] : mesh.weights) {
     const auto [a, b] = key;
     if (a < 0 || a >= nv || b < 0 || b >= nv || a == b || !edge_exists(a, b))
-      throw TopologyError(src + ": weight on halfedge (" + std::to_string(a) + " -> " + std::to_string(b) +
-                          ") but the mesh has no edge between vertices " + std::to_string(a) + " and " +
-                          std::to_string(b) + "; remove it");
+      throw TopologyError(src + ": weight on halfedge (" + id(a) + " -> " + id(b) +
+                          ") but the mesh has no edge between vertices " + id(a) + " and " +
+                          id(b) + "; remove it");
     if (!(d >= 0.0 && d <= 2.0))
-      throw InputError(src + ": weight of halfedge (" + std::to_string(a) + " -> " + std::to_string(b) + ") is " +
+      throw InputError(src + ": weight of halfedge (" + id(a) + " -> " + id(b) + ") is " +
                        fmt(d) + ", outside [0, 2]");
   }
   {
@@ -250,9 +260,9 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
     for (const auto& [a, b] : edges) {
       const double dab = mesh.weight(a, b), dba = mesh.weight(b, a);
       if (dab + dba > 2.0 + 1e-12)
-        warnings->push_back(src + ": " + edge_name(a, b) + ": weights d(" + std::to_string(a) + "->" +
-                            std::to_string(b) + ") = " + fmt(dab) + " and d(" + std::to_string(b) + "->" +
-                            std::to_string(a) + ") = " + fmt(dba) + " sum to " + fmt(dab + dba) +
+        warnings->push_back(src + ": " + edge_name(a, b) + ": weights d(" + id(a) + "->" +
+                            id(b) + ") = " + fmt(dab) + " and d(" + id(b) + "->" +
+                            id(a) + ") = " + fmt(dba) + " sum to " + fmt(dab + dba) +
                             " > 2, which folds the colour surface (dissertation §6.3.3); lower one to at most " +
                             fmt(2.0 - dab));
     }
@@ -273,7 +283,7 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
         mesh.colors[next] = mesh.colors[v];
         ++next;
       } else if (listed < 10) {
-        names += (listed++ ? ", " : "") + std::to_string(v);
+        names += (listed++ ? ", " : "") + id(v);
       }
     }
     if (unused > listed) names += ", ...";

@@ -34,6 +34,9 @@ inline constexpr int kMaxValence = 1 << 20;
 /// Sharpness keys given as (max, min) are normalised to (min, max).
 /// Also throws InputError when positions and colours differ in size or the
 /// CSR face arrays are inconsistent. O(C log C) for C face corners.
-void validate(Mesh& mesh, const std::string& source, Warnings* warnings = nullptr);
+/// `first_index` is the number messages give the first vertex or face: 0,
+/// or 1 for a file that numbers its elements from 1 (OBJ), so that messages
+/// number them as the file does.
+void validate(Mesh& mesh, const std::string& source, Warnings* warnings = nullptr, int first_index = 0);
 
 }  // namespace surf2d

@@ -63,3 +63,6 @@ add_executable(surf2d-view main.cpp)
 target_link_libraries(surf2d-view PRIVATE surf2d_viewer CLI11::CLI11)
 surf2d_warnings(surf2d-view)
 install(TARGETS surf2d-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# `surf2d offset`'s control meshes open coloured by height (document.cpp).
+target_link_libraries(surf2d_viewer PUBLIC surf2d_offset)

@@ -1088,7 +1088,7 @@ int Viewer::run() {
       script_ = read_script(options_.script);
     } catch (const std::exception& e) {
       std::cerr << "surf2d-view: error: " << e.what() << "\n";
-      return 2;
+      return 1;  // a missing or malformed script is bad input (0/1/2 as for surf2d)
     }
     scripted_ = true;
   }

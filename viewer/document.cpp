@@ -1,12 +1,45 @@
 #include "viewer/document.h"
 
+#include "core/file_kind.h"
 #include "edits/mesh_file.h"
+#include "halfedge/detail/text_scan.h"
+#include "halfedge/validate.h"
+#include "offset/control_mesh.h"
 
 namespace surf2d::viewer {
 
 void Document::open(const std::filesystem::path& path, Warnings* warnings) {
-  MeshWithEdits file = read_mesh_with_edits(path, warnings);
+  MeshWithEdits file;
+  try {
+    file = read_mesh_with_edits(path, warnings);
+  } catch (const InputError&) {
+    // A file of another kind: say which (core/file_kind.h); `surf2d offset`'s
+    // control meshes open coloured by height.
+    const std::string text = detail::read_file_bytes(path);
+    const FileKind kind = detect_file_kind(text);
+    if (kind == FileKind::Unknown || kind == FileKind::GradientMesh) throw;
+    if (kind != FileKind::ControlMeshes) throw InputError(wrong_kind_message(path.string(), kind, "a gradient mesh"));
+    open_control_meshes(text, path, warnings);
+    return;
+  }
   load(std::move(file.mesh), std::move(file.edits), path);
+}
+
+void Document::open_control_meshes(const std::string& text, const std::filesystem::path& path, Warnings* warnings) {
+  offset::HeightMesh h = offset::height_mesh(offset::parse_control_meshes(text, path.string()));
+  // Per-vertex colours on the height ramp (the viewer interpolates colours;
+  // `surf2d render` maps the refined height of every pixel instead).
+  for (Color3& c : h.mesh.colors) c = offset::height_colour(srgb_to_linear(c[0]));
+  h.mesh.space = ColorSpace::SRGB;
+  validate(h.mesh, path.string(), warnings);
+  if (warnings)
+    warnings->push_back(path.string() + ": control meshes of `surf2d offset`, coloured by height from " +
+                        detail::format_double(h.lo) + " (dark violet) to " + detail::format_double(h.hi) +
+                        " (yellow); saving writes a new gradient mesh, never this file");
+  // Saving writes NAME.heights.gmesh.json beside it: never over the control meshes.
+  std::filesystem::path target = path;
+  target.replace_extension(".heights.gmesh.json");
+  load(std::move(h.mesh), Edits{}, target);
 }
 
 void Document::load(Mesh mesh, Edits edits, std::filesystem::path path) {

@@ -34,6 +34,10 @@ class Document {
   /// Loads a mesh file (every format surf2d reads) with its edits. On failure
   /// throws and leaves the current document untouched.
   void open(const std::filesystem::path& path, Warnings* warnings = nullptr);
+  /// `surf2d offset`'s control meshes (`text`, read from `path`) as a gradient
+  /// mesh coloured by height (offset::height_colour); its save path is
+  /// NAME.heights.gmesh.json, so saving never replaces the control meshes.
+  void open_control_meshes(const std::string& text, const std::filesystem::path& path, Warnings* warnings);
   /// Starts a document from a mesh in memory (no file yet).
   void load(Mesh mesh, Edits edits, std::filesystem::path path = {});
   bool loaded() const { return eval_ != nullptr; }

@@ -100,16 +100,41 @@ bool is_blank(std::string_view text) {
 }
 
 void check_planar(const std::string& file, const std::vector<double>& z, const std::vector<long>& lines,
-                  Warnings* warnings) {
+                  Warnings* warnings, std::vector<Vec2>* positions, int first_index) {
   if (z.empty()) return;
-  for (size_t i = 1; i < z.size(); ++i)
-    if (z[i] != z[0])
-      throw ParseError(file, i < lines.size() ? lines[i] : 0,
-                       "vertex " + std::to_string(i) + " has z = " + format_double(z[i]) + " but vertex 0 has z = " +
-                           format_double(z[0]) +
-                           "; surf2d meshes are 2D: give every vertex the same z (or write x y only)");
-  if (z[0] != 0 && warnings)
-    warnings->push_back(file + ": every vertex has z = " + format_double(z[0]) + "; the z coordinate was dropped");
+  size_t differs = 0;
+  for (size_t i = 1; i < z.size() && !differs; ++i)
+    if (z[i] != z[0]) differs = i;
+  if (!differs) {
+    if (z[0] != 0 && warnings)
+      warnings->push_back(file + ": every vertex has z = " + format_double(z[0]) + "; the z coordinate was dropped");
+    return;
+  }
+  // Not in a plane z = c: another axis-aligned plane (a y-up tool's ground
+  // plane y = c, or x = c) is read with a warning naming it.
+  if (positions && positions->size() == z.size()) {
+    std::vector<Vec2>& p = *positions;
+    bool x_const = true, y_const = true;
+    for (size_t i = 1; i < p.size(); ++i) {
+      x_const = x_const && p[i].x == p[0].x;
+      y_const = y_const && p[i].y == p[0].y;
+    }
+    if (y_const || x_const) {
+      const double c = y_const ? p[0].y : p[0].x;
+      for (size_t i = 0; i < p.size(); ++i) p[i] = y_const ? Vec2{p[i].x, z[i]} : Vec2{p[i].y, z[i]};
+      if (warnings)
+        warnings->push_back(file + ": the mesh lies in the plane " + (y_const ? "y" : "x") + " = " + format_double(c) +
+                            " (as y-up tools such as Blender and MeshLab write a ground plane); read as 2D (" +
+                            (y_const ? "x, z" : "y, z") + "), seen from +" + (y_const ? "y" : "x") +
+                            "; add --y-up if the picture is upside down");
+      return;
+    }
+  }
+  throw ParseError(file, differs < lines.size() ? lines[differs] : 0,
+                   "vertex " + std::to_string(differs + first_index) + " has z = " + format_double(z[differs]) +
+                       " but vertex " + std::to_string(first_index) + " has z = " + format_double(z[0]) +
+                       "; surf2d meshes are 2D: give every vertex the same z (or write x y only), or put the mesh "
+                       "in a plane x = c or y = c");
 }
 
 std::string too_many_vertices() {

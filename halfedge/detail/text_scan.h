@@ -58,10 +58,13 @@ class LineReader {
 bool is_blank(std::string_view text);
 
 /// A third coordinate per vertex, read from a 3D file: when every z is equal
-/// it is dropped (with a warning unless it is 0); otherwise ParseError names
-/// the line of the first vertex whose z differs from vertex 0's.
+/// it is dropped (with a warning unless it is 0). Otherwise, with
+/// `positions` (x, y per vertex) all in a plane y = c (or x = c), the mesh is
+/// read in that plane as (x, z) (or (y, z)) with a warning naming it;
+/// otherwise ParseError names the line of the first vertex whose z differs
+/// from the first one's (numbered from `first_index`: 1 for OBJ).
 void check_planar(const std::string& file, const std::vector<double>& z, const std::vector<long>& lines,
-                  Warnings* warnings);
+                  Warnings* warnings, std::vector<Vec2>* positions = nullptr, int first_index = 0);
 
 /// The messages of the element limits, naming the limit: "the file has more
 /// than 1073741824 (2^30) vertices, surf2d's limit" and the like.

@@ -225,6 +225,43 @@ TEST(Seams, AWarningNamesItsFileOnce) {
   EXPECT_FALSE(has(r.err, name + ": " + name)) << r.err;
 }
 
+// ---- y up and planes of 3D tools ----------------------------------------------
+
+TEST(Seams, AMeshInTheGroundPlaneOfAYUpToolIsRead) {
+  ScratchDir dir;
+  // Blender's default OBJ export of a plane: y up, the plane lies in y = 0.
+  write_text(dir / "plane.obj", "v -1 0 1 1 0 0\nv 1 0 1 0 1 0\nv 1 0 -1 0 0 1\nv -1 0 -1 1 1 1\nf 1 2 3 4\n");
+  const RunResult r = run_surf2d("check " + quote(dir / "plane.obj"), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "lies in the plane y = 0")) << r.err;
+  EXPECT_TRUE(has(r.err, "read as 2D (x, z)")) << r.err;
+  EXPECT_TRUE(has(r.out, "4 vertices")) << r.out;
+  // not a plane at all: refused with the line
+  write_text(dir / "bent.obj", "v 0 0 0 1 0 0\nv 1 0 1 0 1 0\nv 1 1 0 0 0 1\nf 1 2 3\n");
+  const RunResult b = run_surf2d("check " + quote(dir / "bent.obj"), dir);
+  EXPECT_EQ(b.code, 1);
+  EXPECT_TRUE(has(b.err, "bent.obj:2: vertex 2 has z = 1 but vertex 1 has z = 0")) << b.err;
+  EXPECT_TRUE(has(b.err, "plane x = c or y = c")) << b.err;
+}
+
+TEST(Seams, YUpMirrorsTheInputSoThePictureIsUpright) {
+  ScratchDir dir;
+  Mesh mesh = read_mesh(example("grid"));
+  write_mesh(mesh, dir / "down.obj");
+  for (Vec2& p : mesh.positions) p.y = -p.y;
+  write_mesh(mesh, dir / "up.obj");
+  ASSERT_EQ(run_surf2d("render " + quote(dir / "down.obj") + " -o " + quote(dir / "down.png") + " -W 64", dir).code, 0);
+  const RunResult r = run_surf2d("render " + quote(dir / "up.obj") + " --y-up -o " + quote(dir / "up.png") + " -W 64", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir / "down.png"), slurp(dir / "up.png"));
+  // without --y-up it is upside down (a different picture)
+  ASSERT_EQ(run_surf2d("render " + quote(dir / "up.obj") + " -o " + quote(dir / "flipped.png") + " -W 64", dir).code, 0);
+  EXPECT_NE(slurp(dir / "down.png"), slurp(dir / "flipped.png"));
+  // convert --y-up writes the upright (y-down) mesh
+  ASSERT_EQ(run_surf2d("convert " + quote(dir / "up.obj") + " " + quote(dir / "fixed.obj") + " --y-up", dir).code, 0);
+  EXPECT_EQ(slurp(dir / "fixed.obj"), slurp(dir / "down.obj"));
+}
+
 // ---- progress on stderr -------------------------------------------------------
 
 std::vector<std::string> lines_of(const std::string& text) {

@@ -311,7 +311,7 @@ TEST(Io, ObjErrors) {
   EXPECT_HAS(parse_error(dir, "count.obj", "v 0 0 0 1 1\n"), "count.obj:1:");
   EXPECT_HAS(parse_error(dir, "nocol.obj", "v 0 0\nv 1 0\nv 0 1\nf 1 2 3\n"), "nocol.obj:1: no vertex colours");
   EXPECT_HAS(parse_error(dir, "mixed.obj", "v 0 0 0 1 1 1\nv 1 0 0\nv 0 1 0 1 1 1\nf 1 2 3\n"), "mixed.obj:2: vertex without a colour");
-  EXPECT_HAS(parse_error(dir, "z.obj", "v 0 0 0 1 1 1\nv 1 0 0 1 1 1\nv 0 1 0.5 1 1 1\nf 1 2 3\n"), "z.obj:3: vertex 2 has z = 0.5");
+  EXPECT_HAS(parse_error(dir, "z.obj", "v 0 0 0 1 1 1\nv 1 0 0 1 1 1\nv 0 1 0.5 1 1 1\nf 1 2 3\n"), "z.obj:3: vertex 3 has z = 0.5 but vertex 1 has z = 0");
   EXPECT_HAS(parse_error(dir, "kw.obj", v3 + "curv 0 1\nf 1 2 3\n"), "kw.obj:4: unsupported OBJ statement 'curv'");
 }
 

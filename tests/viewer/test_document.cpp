@@ -8,6 +8,7 @@
 
 #include "edits/mesh_file.h"
 #include "halfedge/io.h"
+#include "offset/control_mesh.h"
 #include "viewer/camera.h"
 #include "viewer/document.h"
 #include "viewer/script.h"
@@ -180,6 +181,37 @@ TEST(Script, MalformedScriptsAreRejected) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("action 1"), std::string::npos) << e.what();
   }
+}
+
+TEST(Document, OpensControlMeshesColouredByHeightAndNamesOtherKinds) {
+  // `surf2d offset`'s control meshes: one quad, heights 0 (left) and 8 (right)
+  const auto cm = temp_path("heights.gmesh.json");
+  {
+    std::ofstream out(cm);
+    out << R"({"format": "surf2d-control-meshes", "version": 1, "meshes": [
+      {"name": "q", "vertices": [[0, 0, 0], [4, 0, 8], [4, 2, 8], [0, 2, 0]], "faces": [[0, 1, 2, 3]]}]})";
+  }
+  Document d;
+  Warnings w;
+  d.open(cm, &w);
+  ASSERT_TRUE(d.loaded());
+  ASSERT_EQ(d.control().num_vertices(), 4);
+  EXPECT_EQ(d.control().colors[0], offset::height_colour(0));
+  EXPECT_EQ(d.control().colors[1], offset::height_colour(1));
+  EXPECT_NE(d.path(), cm) << "a save must never replace the control meshes";
+  EXPECT_EQ(d.path().filename().string(), "heights.gmesh.heights.gmesh.json");
+  ASSERT_FALSE(w.empty());
+  EXPECT_NE(w.back().find("coloured by height from 0 (dark violet) to 8 (yellow)"), std::string::npos) << w.back();
+  // a drawing is named, with the command that takes it; the document stays
+  const auto drawing = std::filesystem::path(SURF2D_SOURCE_DIR) / "examples" / "curves" / "minimal.json";
+  try {
+    d.open(drawing);
+    FAIL() << "a drawing opened as a mesh";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a surf2d drawing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("surf2d offset"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(d.control().num_vertices(), 4);
 }
 
 }  // namespace

@@ -111,11 +111,11 @@ TEST(ViewerScript, EditsSaveScreenshotAndSurviveACorruptFile) {
   EXPECT_GT(match, psnr(gpu, plain) + 3.0) << "edited " << match << " dB, unedited " << psnr(gpu, plain) << " dB";
 }
 
-TEST(ViewerScript, MalformedScriptIsAUsageError) {
+TEST(ViewerScript, MalformedScriptIsBadInput) {
   const fs::path dir = temp_dir();
   write(dir / "bad_script.json", R"([{"action": "levitate"}])");
   const fs::path log = dir / "bad_script.log";
-  EXPECT_EQ(run_viewer(q(dir / "bad_script.json").insert(0, "--script "), log), 2);
+  EXPECT_EQ(run_viewer(q(dir / "bad_script.json").insert(0, "--script "), log), 1);  // bad input
   EXPECT_NE(slurp(log).find("unknown action \"levitate\""), std::string::npos) << slurp(log);
 }
 
