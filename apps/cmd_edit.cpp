@@ -101,8 +101,25 @@ CommandRegistration reg{{
                              "; nothing was written. Save as *.gmesh.json (then 'surf2d convert --lossy' if you "
                              "really want to drop them)");
         }
+        // The weights are judged in their final state, whatever the order of
+        // the --weight options: every halfedge given is first cleared, then
+        // set (checked) in order, so each pair's sum is checked once both
+        // sides have their final values.
         for (const std::string& w : args->weights) {
           const auto d = parse_numbers(w, 3, "--weight", "FROM,TO,d");
+          const int from = as_index(d[0], "--weight"), to = as_index(d[1], "--weight");
+          if (from < file.mesh.num_vertices() && to < file.mesh.num_vertices() && has_edge(file.mesh, from, to))
+            file.mesh.set_weight(from, to, 0);
+        }
+        for (size_t i = 0; i < args->weights.size(); ++i) {
+          const std::string& w = args->weights[i];
+          const auto d = parse_numbers(w, 3, "--weight", "FROM,TO,d");
+          bool later = false;  // the same halfedge given again: the last value counts
+          for (size_t j = i + 1; j < args->weights.size(); ++j) {
+            const auto e = parse_numbers(args->weights[j], 3, "--weight", "FROM,TO,d");
+            later = later || (e[0] == d[0] && e[1] == d[1]);
+          }
+          if (later) continue;
           try {
             set_weight_checked(file.mesh, as_index(d[0], "--weight"), as_index(d[1], "--weight"), d[2]);
           } catch (const ArgumentError& e) {

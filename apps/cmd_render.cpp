@@ -80,6 +80,41 @@ void colour_by_height(Image& image) {
     }
 }
 
+/// -W and -H both given: without --view the default view is widened (or
+/// heightened) about its centre to the image's aspect, so the mesh is
+/// letterboxed, never stretched; with a --view of another aspect the picture
+/// is stretched as asked, with a warning saying by how much.
+void fit_view_to_size(RenderOptions& options, const Mesh& mesh, const std::string& input) {
+  if (!options.width || !options.height || mesh.num_vertices() == 0) return;
+  const double image_aspect = static_cast<double>(*options.width) / *options.height;
+  if (!options.view) {
+    View v = default_view(mesh);
+    const double w = v.x1 - v.x0, h = v.y1 - v.y0;
+    if (!(w > 0 && h > 0)) return;
+    if (w / h < image_aspect) {
+      const double grow = (h * image_aspect - w) / 2;
+      v.x0 -= grow, v.x1 += grow;
+    } else {
+      const double grow = (w / image_aspect - h) / 2;
+      v.y0 -= grow, v.y1 += grow;
+    }
+    options.view = v;
+    return;
+  }
+  const View& v = *options.view;
+  const double view_aspect = (v.x1 - v.x0) / (v.y1 - v.y0);
+  const double stretch = image_aspect / view_aspect;
+  if (std::abs(stretch - 1) > 0.005) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "-W " << *options.width << " -H " << *options.height << " with a --view of aspect " << view_aspect
+       << ": the picture is stretched " << (stretch > 1 ? stretch : 1 / stretch) << "x "
+       << (stretch > 1 ? "horizontally" : "vertically") << "; give only -W or -H, or a view of aspect "
+       << image_aspect;
+    warn(input + ": " + os.str());
+  }
+}
+
 CommandRegistration reg{{
     "render",
     "Render a gradient mesh to a PNG image",
@@ -119,6 +154,7 @@ CommandRegistration reg{{
         options.width = args->width;
         options.height = args->height;
         if (!options.width && !options.height) options.width = kCliDefaultWidth;
+        fit_view_to_size(options, mesh, args->input);
         if (file.edits.max_level() <= kMaxLevels) {  // (deeper edits are refused below)
           const RenderPlan plan = plan_render(mesh, options);
           RefineOptions r = refine;

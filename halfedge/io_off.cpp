@@ -1,4 +1,5 @@
 // Geomview OFF / COFF with per-vertex colours.
+#include <cmath>
 #include <algorithm>
 
 #include "halfedge/detail/io_formats.h"
@@ -59,6 +60,11 @@ Mesh parse_off(std::string_view text, const std::string& file, Warnings* warning
   std::vector<double> z;
   std::vector<long> vertex_lines;
   long first_plain = 0, first_coloured = 0;
+  // Colour lines of integers 0 and 1 only ("1 0 0") are ambiguous: 0..255
+  // by OFF's rule (nearly black), or 0..1 written without decimals.
+  bool any_unit = false, any_byte = false;
+  std::vector<size_t> unit_ints;
+  std::vector<long> unit_int_lines;
   for (long long i = 0; i < nv; ++i) {
     if (!next_tokens(lines, tok))
       throw ParseError(file, lines.line_number(), "the file ends after " + std::to_string(i) + " of " +
@@ -80,11 +86,19 @@ Mesh parse_off(std::string_view text, const std::string& file, Warnings* warning
       if (coff) throw ParseError(file, ln, "vertex " + std::to_string(i) + " has no colour, but the header says COFF");
       if (!first_plain) first_plain = ln;
     } else {
-      // Integers are 0..255, anything with a decimal point or exponent is 0..1.
+      // Integers are 0..255, anything with a decimal point or exponent is 0..1
+      // (an integer line of 0s and 1s among 0..1 lines: see below).
       bool ints = true;
       for (size_t k = 3; k < 6; ++k) ints = ints && is_integer_token(tok[k]);
       for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(ints ? v[3 + k] / 255.0 : v[3 + k]);
       if (!first_coloured) first_coloured = ln;
+      if (!ints) any_unit = true;
+      if (ints && v[3] <= 1 && v[4] <= 1 && v[5] <= 1) {
+        unit_ints.push_back(static_cast<size_t>(i));
+        unit_int_lines.push_back(ln);
+      } else if (ints) {
+        any_byte = true;
+      }
     }
     mesh.add_vertex({v[0], v[1]}, c);
     z.push_back(v[2]);
@@ -95,6 +109,21 @@ Mesh parse_off(std::string_view text, const std::string& file, Warnings* warning
   if (first_coloured && first_plain)
     throw ParseError(file, first_plain, "vertex without a colour (other vertices have one, e.g. line " +
                                             std::to_string(first_coloured) + ")");
+  if (!unit_ints.empty()) {
+    const std::string where = file + ":" + std::to_string(unit_int_lines.front()) + ": ";
+    const std::string count = unit_ints.size() == 1 ? "a colour" : std::to_string(unit_ints.size()) + " colours";
+    if (any_unit && !any_byte) {
+      // The file's other colours are 0..1: these are too.
+      for (size_t i : unit_ints)
+        for (int k = 0; k < 3; ++k) mesh.colors[i][k] = std::round(mesh.colors[i][k] * 255.0f);
+      if (warnings)
+        warnings->push_back(where + count + " of integers 0 and 1 (e.g. '1 0 0') read as 0..1 like the file's other "
+                                    "colours; write 1.0 to be explicit");
+    } else if (!any_unit && !any_byte && warnings) {
+      warnings->push_back(where + "every colour is integers 0 and 1: read as 0..255 by OFF's rule for integers "
+                                  "(nearly black); if they mean 0..1, write them with a decimal point (1.0 0.0 0.0)");
+    }
+  }
 
   for (long long f = 0; f < nf; ++f) {
     if (!next_tokens(lines, tok))

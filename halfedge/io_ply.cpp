@@ -36,6 +36,14 @@ size_t type_size(Type t) {
 
 bool is_float(Type t) { return t == Type::Float32 || t == Type::Float64; }
 
+/// What a colour value of type t is divided by: 1 for floats, 65535 for
+/// ushort (16-bit colours), 255 for the other integer types (0..255, as
+/// tools write them in uchar and int).
+double colour_scale(Type t) {
+  if (is_float(t)) return 1;
+  return t == Type::UInt16 ? 65535 : 255;
+}
+
 struct Property {
   std::string name;
   Type type = Type::Float32;
@@ -220,7 +228,10 @@ Mesh parse_ply(std::string_view text, const std::string& file, Warnings* warning
   for (size_t k = 0; k < vertex_el->props.size(); ++k) {
     const Property& p = vertex_el->props[k];
     int* slot = p.name == "x" ? &ix : p.name == "y" ? &iy : p.name == "z" ? &iz
-              : p.name == "red" ? &ir : p.name == "green" ? &ig : p.name == "blue" ? &ib : nullptr;
+              : p.name == "red" ? &ir : p.name == "green" ? &ig : p.name == "blue" ? &ib
+              // MeshLab's names; red/green/blue win when both are present
+              : p.name == "diffuse_red" && ir < 0 ? &ir : p.name == "diffuse_green" && ig < 0 ? &ig
+              : p.name == "diffuse_blue" && ib < 0 ? &ib : nullptr;
     if (!slot) continue;
     if (p.list) throw ParseError(file, vertex_el->line, "vertex property '" + p.name + "' must not be a list");
     *slot = static_cast<int>(k);
@@ -296,10 +307,10 @@ Mesh parse_ply(std::string_view text, const std::string& file, Warnings* warning
         }
       }
       if (is_vertex) {
-        const bool bytes = !is_float(e.props[ir].type);
+        // Floats are 0..1; integers span their type (uchar 0..255, ushort 0..65535, ...).
         Color3 c{};
         const int idx[3] = {ir, ig, ib};
-        for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(bytes ? values[idx[k]] / 255.0 : values[idx[k]]);
+        for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(values[idx[k]] / colour_scale(e.props[idx[k]].type));
         mesh.add_vertex({values[ix], values[iy]}, c);
         if (iz >= 0) z.push_back(values[iz]);
         vertex_lines.push_back(start_line);

@@ -225,6 +225,101 @@ TEST(Seams, AWarningNamesItsFileOnce) {
   EXPECT_FALSE(has(r.err, name + ": " + name)) << r.err;
 }
 
+// ---- options and readers ------------------------------------------------------
+
+TEST(Seams, WeightsAreJudgedInTheirFinalStateWhateverTheOrder) {
+  ScratchDir dir;
+  const std::string in = quote(example("grid"));
+  // grid: vertices 0 and 1 share an edge; 1.6 + 0.3 <= 2 in the end
+  const RunResult a = run_surf2d("edit " + in + " -o " + quote(dir / "a.gmesh.json") + " --weight 0,1,1.6 --weight 1,0,0.3", dir);
+  const RunResult b = run_surf2d("edit " + in + " -o " + quote(dir / "b.gmesh.json") + " --weight 1,0,0.3 --weight 0,1,1.6", dir);
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(slurp(dir / "a.gmesh.json"), slurp(dir / "b.gmesh.json"));
+  // 1.6 + 0.5 > 2: refused in either order, naming both values
+  for (const std::string order : {" --weight 0,1,1.6 --weight 1,0,0.5", " --weight 1,0,0.5 --weight 0,1,1.6"}) {
+    const RunResult r = run_surf2d("edit " + in + " -o " + quote(dir / "c.gmesh.json") + order, dir);
+    EXPECT_EQ(r.code, 2) << order << r.err;
+    EXPECT_TRUE(has(r.err, "exceeds d_ab + d_ba <= 2")) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "c.gmesh.json"));
+  }
+  // the same halfedge twice: the last value counts
+  const RunResult t = run_surf2d("edit " + in + " -o " + quote(dir / "t.gmesh.json") + " --weight 0,1,1.9 --weight 0,1,0.5", dir);
+  EXPECT_EQ(t.code, 0) << t.err;
+}
+
+TEST(Seams, CheckWarnsOncePerFoldingWeightPair) {
+  ScratchDir dir;
+  write_text(dir / "fold.gmesh.json", R"({"format": "surf2d-gradient-mesh", "version": 1, "vertices": [
+    {"xy": [0, 0], "rgb": "#ff0000"}, {"xy": [1, 0], "rgb": "#00ff00"}, {"xy": [1, 1], "rgb": "#0000ff"},
+    {"xy": [0, 1], "rgb": "#ffffff"}], "faces": [[0, 1, 2, 3]],
+    "weights": [{"from": 0, "to": 1, "d": 1.5}, {"from": 1, "to": 0, "d": 1.5}]})");
+  const RunResult r = run_surf2d("check " + quote(dir / "fold.gmesh.json") + " --no-folds", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  size_t count = 0;
+  for (size_t at = r.err.find("fold"); at != std::string::npos; at = r.err.find("fold", at + 1)) ++count;
+  EXPECT_EQ(count, 1u) << r.err;
+  EXPECT_TRUE(has(r.out, "valid, with warnings")) << r.out;
+}
+
+TEST(Seams, WidthAndHeightOfAnotherAspectLetterboxOrWarn) {
+  ScratchDir dir;
+  const std::string in = quote(example("grid"));  // a square mesh
+  RunResult r = run_surf2d("render " + in + " -o " + quote(dir / "wide.png") + " -W 200 -H 100", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const Image wide = read_png(dir / "wide.png");
+  ASSERT_EQ(wide.width, 200);
+  ASSERT_EQ(wide.height, 100);
+  // letterboxed: the square mesh fills a centred square, the sides are empty
+  EXPECT_EQ(wide.pixel(5, 50)[3], 0.0f);
+  EXPECT_EQ(wide.pixel(194, 50)[3], 0.0f);
+  EXPECT_EQ(wide.pixel(100, 50)[3], 1.0f);
+  int covered_columns = 0;
+  for (int col = 0; col < 200; ++col) covered_columns += wide.pixel(col, 50)[3] > 0.5f;
+  EXPECT_NEAR(covered_columns, 100 / 1.1, 3);  // (the default view has a 5 % margin on each side)
+  // an explicit view of another aspect: stretched as asked, with a warning
+  r = run_surf2d("render " + in + " -o " + quote(dir / "s.png") + " -W 200 -H 100 --view 0,0,100,100", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "stretched 2x horizontally")) << r.err;
+}
+
+TEST(Seams, OffColoursOfZerosAndOnesFollowTheFile) {
+  Warnings w;
+  // among 0..1 float lines, "1 0 0" is red, with a warning
+  Mesh m = parse_mesh_string("COFF\n3 1 0\n0 0 0 0.5 0.5 0.5\n1 0 0 1 0 0\n0 1 0 0.2 0.4 0.6\n3 0 1 2\n",
+                             FileFormat::Off, "mixed.off", &w);
+  EXPECT_EQ(m.colors[1], (Color3{1, 0, 0}));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(has(w[0], "mixed.off:4: a colour of integers 0 and 1")) << w[0];
+  // only such lines: 0..255 by OFF's rule, with a warning
+  w.clear();
+  m = parse_mesh_string("COFF\n3 1 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n", FileFormat::Off, "ones.off", &w);
+  EXPECT_NEAR(m.colors[0][0], 1 / 255.0, 1e-7);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(has(w[0], "read as 0..255")) << w[0];
+  // true 0..255 files: no warning
+  w.clear();
+  m = parse_mesh_string("COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 1\n3 0 1 2\n", FileFormat::Off, "b.off", &w);
+  EXPECT_EQ(m.colors[0], (Color3{1, 0, 0}));
+  EXPECT_TRUE(w.empty());
+}
+
+TEST(Seams, PlyReadsUshortColoursAndMeshLabsDiffuseNames) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n";
+  Mesh m = parse_mesh_string(head + "property ushort red\nproperty ushort green\nproperty ushort blue\n"
+                                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                    "0 0 65535 0 0\n1 0 0 65535 0\n0 1 0 0 32768\n3 0 1 2\n",
+                             FileFormat::Ply, "u16.ply");
+  EXPECT_EQ(m.colors[0], (Color3{1, 0, 0}));
+  EXPECT_NEAR(m.colors[2][2], 32768 / 65535.0, 1e-7);
+  m = parse_mesh_string(head + "property uchar diffuse_red\nproperty uchar diffuse_green\nproperty uchar diffuse_blue\n"
+                               "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                               "0 0 255 0 0\n1 0 0 255 0\n0 1 0 0 255\n3 0 1 2\n",
+                        FileFormat::Ply, "meshlab.ply");
+  EXPECT_EQ(m.colors[1], (Color3{0, 1, 0}));
+}
+
 // ---- y up and planes of 3D tools ----------------------------------------------
 
 TEST(Seams, AMeshInTheGroundPlaneOfAYUpToolIsRead) {
