@@ -28,13 +28,14 @@ CommandRegistration reg{{
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<ConvertArgs>();
       sub.add_option("input", args->input, "input mesh")->required();
-      sub.add_option("output", args->output, "output mesh; format from the extension")->required();
+      sub.add_option("output", args->output, "output mesh; format from the extension ('-': standard output, native JSON; input '-': standard input)")->required();
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
       sub.add_flag("--lossy", args->lossy,
                    "write OBJ/PLY/OFF even though they cannot store the input's weights, creases, working colour "
                    "space or edits (which are then dropped); without it such a conversion is refused");
       return [args] {
-        const FileFormat out_format = format_from_path(args->output);  // usage error before reading
+        // ("-": standard output, in the native JSON)
+        const FileFormat out_format = is_stdio(args->output) ? FileFormat::Json : format_from_path(args->output);
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
         check_output_path(args->output, "output");
@@ -57,7 +58,9 @@ CommandRegistration reg{{
                              "write the file without them");
           if (!lost.empty()) warn(args->output + ": --lossy: the " + lost + " of " + args->input + " are dropped");
         }
-        if (out_format == FileFormat::Json) {
+        if (is_stdio(args->output)) {
+          write_stdout(format_mesh_with_edits(mesh, file.edits));
+        } else if (out_format == FileFormat::Json) {
           write_mesh_with_edits(mesh, file.edits, args->output);  // keeps the edits exactly
         } else {
           WriteOptions options;

@@ -35,7 +35,8 @@ CommandRegistration reg{{
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
       sub.add_flag("-q,--quiet", args->quiet, "do not print the size summary or the progress");
       return [args] {
-        const FileFormat out_format = format_from_path(args->output);
+        // ("-": standard output, in the native JSON; the summary then goes to stderr)
+        const FileFormat out_format = is_stdio(args->output) ? FileFormat::Json : format_from_path(args->output);
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
         check_output_path(args->output, "-o");
@@ -65,9 +66,10 @@ CommandRegistration reg{{
         Mesh out = to_mesh(refined);
         WriteOptions write;
         write.ply_binary = args->binary;
-        write_mesh(out, args->output, write);
+        if (is_stdio(args->output)) write_stdout(format_mesh(out, FileFormat::Json));
+        else write_mesh(out, args->output, write);
         if (!args->quiet)
-          std::cout << args->output << ": level " << refined.level << " (" << to_string(options.scheme)
+          (is_stdio(args->output) ? std::cerr : std::cout) << args->output << ": level " << refined.level << " (" << to_string(options.scheme)
                     << ", " << to_string(refined.space) << "), " << refined.num_vertices() << " vertices, "
                     << refined.num_faces() << " faces; vertices 0.." << refined.num_control_vertices - 1
                     << " descend from the control vertices\n";

@@ -121,7 +121,7 @@ CommandRegistration reg{{
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
       sub.add_option("input", args->input, "control mesh (*.gmesh.json, *.obj, *.ply, *.off)")->required();
-      sub.add_option("-o,--output", args->output, "output image (*.png)")->required();
+      sub.add_option("-o,--output", args->output, "output image (*.png; '-': standard output)")->required();
       args->refine.levels = -1;  // automatic unless --levels is given
       add_refine_options(sub, args->refine, /*with_limit=*/false);
       sub.add_option("--width,-W", args->width, "image width in pixels (default: from --height and the view's aspect, else 800)")
@@ -137,7 +137,7 @@ CommandRegistration reg{{
       return [args] {
         std::string ext = std::filesystem::path(args->output).extension().string();
         for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-        if (ext != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
+        if (ext != ".png" && !is_stdio(args->output)) throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
         check_output_path(args->output, "-o");
         std::optional<offset::HeightMesh> heights;
         MeshWithEdits file = load_render_input(args->input, heights);
@@ -212,7 +212,12 @@ CommandRegistration reg{{
                     << to_string(plan.space) << ")\n";
         }
         if (heights) colour_by_height(image);
-        write_png(image, args->output, args->sixteen_bit ? 16 : 8);
+        if (is_stdio(args->output)) {  // a pipeline: the PNG on standard output
+          const std::vector<unsigned char> png = encode_png(image, args->sixteen_bit ? 16 : 8);
+          write_stdout(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        } else {
+          write_png(image, args->output, args->sixteen_bit ? 16 : 8);
+        }
         return 0;
       };
     },

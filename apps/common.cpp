@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "apps/diagnostics.h"
@@ -45,7 +46,14 @@ std::vector<double> parse_numbers(const std::string& text, size_t count, const s
   return v;
 }
 
+void write_stdout(std::string_view bytes) {
+  std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::cout.flush();
+  if (!std::cout) throw IoError("cannot write to standard output (a closed pipe?)");
+}
+
 void check_output_path(const std::string& path, const std::string& option) {
+  if (is_stdio(path)) return;  // standard output
   const std::string what = option + " " + path;
   if (path.empty()) throw IoError(option + ": the output file name is empty");
   const std::filesystem::path p(path);
@@ -68,6 +76,7 @@ void check_output_path(const std::string& path, const std::string& option) {
 }
 
 bool same_file(const std::string& a, const std::string& b) {
+  if (is_stdio(a) || is_stdio(b)) return false;  // (standard input and output are never the same file)
   std::error_code ec;
   if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec))
     return std::filesystem::equivalent(a, b, ec);
@@ -94,7 +103,30 @@ std::string lost_in_conversion(const MeshWithEdits& file) {
   return text;
 }
 
+namespace {
+
+/// All of standard input, at most kMaxInputFileBytes; read once (a second
+/// reader, e.g. render's control-mesh path after the mesh reader refused the
+/// text, gets the same bytes).
+std::string read_stdin(const std::string& what) {
+  static std::optional<std::string> cache;
+  if (cache) return *cache;
+  std::string text;
+  char buffer[1 << 16];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(std::cin.gcount()));
+    if (static_cast<double>(text.size()) > kMaxInputFileBytes)
+      throw InputError("<stdin>: more than " + format_bytes(kMaxInputFileBytes) + "; surf2d reads at most that");
+  }
+  if (std::cin.bad()) throw IoError("<stdin>: read error (expected " + what + ")");
+  cache = text;
+  return text;
+}
+
+}  // namespace
+
 std::string read_input_file(const std::string& path, const std::string& what) {
+  if (is_stdio(path)) return read_stdin(what);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, expected " + what);
@@ -121,7 +153,34 @@ void throw_if_other_kind(std::string_view text, const std::string& path, FileKin
   throw WrongKindError(wrong_kind_message(path, kind, expected), kind);
 }
 
+/// The format of a mesh given on standard input, from its first bytes.
+FileFormat sniff_mesh_format(std::string_view text) {
+  size_t i = 0;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  const std::string_view body = text.substr(i);
+  if (body.rfind("{", 0) == 0) return FileFormat::Json;
+  if (text.rfind("ply", 0) == 0) return FileFormat::Ply;
+  if (body.rfind("OFF", 0) == 0 || body.rfind("COFF", 0) == 0) return FileFormat::Off;
+  return FileFormat::Obj;
+}
+
 MeshWithEdits load_mesh_with_edits(const std::string& path) {
+  if (is_stdio(path)) {  // a pipeline: the format from the content
+    const std::string text = read_input_file(path, "a mesh");
+    const std::string name = input_name(path);
+    Warnings warnings;
+    MeshWithEdits file;
+    try {
+      file = parse_mesh_with_edits(text, sniff_mesh_format(text), name, &warnings);
+    } catch (const InputError&) {
+      throw_if_other_kind(text, name, FileKind::GradientMesh, "a gradient mesh");
+      throw;
+    }
+    warn_all(warnings, name);
+    if (y_up_option())
+      for (Vec2& p : file.mesh.positions) p.y = -p.y;
+    return file;
+  }
   FileFormat format;
   try {
     format = format_from_path(path);

@@ -69,6 +69,14 @@ std::string lost_in_conversion(const MeshWithEdits& file);
 /// naming `option`, the path and what to do.
 void check_output_path(const std::string& path, const std::string& option);
 
+/// "-": standard input (for reading) or output (for writing), in pipelines.
+inline bool is_stdio(const std::string& path) { return path == "-"; }
+/// The name messages give "-": "<stdin>" (and any other path unchanged).
+inline std::string input_name(const std::string& path) { return is_stdio(path) ? "<stdin>" : path; }
+/// Writes `bytes` to standard output (binary, flushed); IoError when it fails
+/// (a closed pipe).
+void write_stdout(std::string_view bytes);
+
 /// True when `a` and `b` name the same file (also through "./", "..", links).
 bool same_file(const std::string& a, const std::string& b);
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -318,6 +319,30 @@ TEST(Seams, PlyReadsUshortColoursAndMeshLabsDiffuseNames) {
                                "0 0 255 0 0\n1 0 0 255 0\n0 1 0 0 255\n3 0 1 2\n",
                         FileFormat::Ply, "meshlab.ply");
   EXPECT_EQ(m.colors[1], (Color3{0, 1, 0}));
+}
+
+// ---- pipelines ------------------------------------------------------------------
+
+TEST(Seams, MeshesAndPngsGoThroughPipes) {
+  ScratchDir dir;
+  const std::string exe = quote(SURF2D_EXE);
+  // OBJ file -> convert to stdout (native JSON) -> render from stdin to stdout
+  ASSERT_EQ(run_surf2d("convert " + quote(example("flower")) + " " + quote(dir / "f.obj") + " --lossy", dir).code, 0);
+  ASSERT_EQ(run_surf2d("render " + quote(dir / "f.obj") + " -o " + quote(dir / "file.png") + " -W 80", dir).code, 0);
+  const std::string cmd = exe + " convert " + quote(dir / "f.obj") + " - | " + exe + " render - -o - -W 80 > " +
+                          quote(dir / "pipe.png") + " 2> " + quote(dir / "err.txt");
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir / "err.txt");
+  EXPECT_EQ(slurp(dir / "pipe.png"), slurp(dir / "file.png"));
+  // an OBJ on stdin (the format from the content), refined to stdout
+  const std::string refine = exe + " refine - -o - -l 1 < " + quote(dir / "f.obj") + " > " + quote(dir / "r.json") +
+                             " 2> " + quote(dir / "err.txt");
+  ASSERT_EQ(std::system(refine.c_str()), 0) << slurp(dir / "err.txt");
+  EXPECT_TRUE(has(slurp(dir / "r.json"), "\"surf2d-gradient-mesh\"")) << "stdout carries only the mesh";
+  EXPECT_TRUE(has(slurp(dir / "err.txt"), "-: level 1")) << "the summary moves to stderr: " << slurp(dir / "err.txt");
+  // offset's control meshes on stdin render too; errors name <stdin>
+  const std::string bad = exe + " check - < " + quote(drawing("minimal")) + " 2> " + quote(dir / "err.txt");
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  EXPECT_TRUE(has(slurp(dir / "err.txt"), "<stdin> is a surf2d drawing")) << slurp(dir / "err.txt");
 }
 
 // ---- y up and planes of 3D tools ----------------------------------------------
