@@ -67,7 +67,7 @@ int run(int argc, char** argv) {
     actions[sub] = c.setup(*sub);
     // (a command's own -q/--quiet, e.g. "no summary", silences the progress too)
     if (c.progress && !sub->get_option_no_throw("--quiet"))
-      sub->add_flag("-q,--quiet", "no progress display on stderr (warnings and errors still shown)");
+      sub->add_flag("-q,--quiet")->description("no progress display on stderr (warnings and errors still shown)");
     for (const char* reads_meshes : {"render", "refine", "check", "convert", "edit"})
       if (c.name == reads_meshes)
         sub->add_flag("--y-up", y_up_option(),

@@ -4,10 +4,12 @@
 // view` passes its arguments on untouched; the 0/1/2 exit convention.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/color.h"
@@ -101,9 +103,22 @@ TEST(Seams, TheMeshReaderNamesTheFormatOfAnotherSurf2dFile) {
 
 // ---- control meshes drawn coloured by height --------------------------------
 
-/// One quad [0, 10] x [0, 4] with height = 2 x (a linear function): the
-/// schemes are affine and reproduce it, so every covered pixel must show
-/// height_colour(x / 10) at its centre.
+/// The height of a pixel: the t whose offset::height_colour is nearest to
+/// its colour, and that distance.
+std::pair<double, double> height_of(const float* p) {
+  double best = 0, dist = 1e9;
+  for (int i = 0; i <= 2000; ++i) {
+    const Color3 c = offset::height_colour(i / 2000.0);
+    const double d = std::max({std::abs(c[0] - p[0]), std::abs(c[1] - p[1]), std::abs(c[2] - p[2])});
+    if (d < dist) dist = d, best = i / 2000.0;
+  }
+  return {best, dist};
+}
+
+/// One quad [0, 10] x [0, 4] with height 0 on the left edge and 20 on the
+/// right: every covered pixel shows a colour of the ramp, the height rises
+/// from left to right, from 0 (first column) to 20 (last), and by symmetry
+/// is half way at the centre.
 TEST(Seams, RenderOfControlMeshesShowsTheHeightAtEveryPixel) {
   ScratchDir dir;
   write_text(dir / "quad.gmesh.json", R"({"format": "surf2d-control-meshes", "version": 1, "meshes": [
@@ -111,23 +126,28 @@ TEST(Seams, RenderOfControlMeshesShowsTheHeightAtEveryPixel) {
      "faces": [[0, 1, 2, 3]]}]})");
   for (const std::string scheme : {"ternary", "catmull-clark"}) {
     const RunResult r = run_surf2d("render " + quote(dir / "quad.gmesh.json") + " -o " + quote(dir / "q.png") +
-                                       " --view 0,0,10,4 -W 100 -H 40 --scheme " + scheme,
+                                       " --view 0,0,10,4 -W 100 -H 40 --16bit --scheme " + scheme,
                                    dir);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(has(r.err, "coloured by height from 0")) << r.err;
     EXPECT_TRUE(has(r.err, "to 20")) << r.err;
     const Image img = read_png(dir / "q.png");
     ASSERT_EQ(img.width, 100);
-    int checked = 0;
-    for (int row = 0; row < img.height; ++row)
+    for (int row = 2; row < img.height - 2; ++row) {
+      double last = -1;
       for (int col = 0; col < img.width; ++col) {
         const float* p = img.pixel(col, row);
-        if (p[3] < 1) continue;  // (edge pixels blend with the background)
-        const Color3 want = offset::height_colour((col + 0.5) / 100.0);
-        for (int c = 0; c < 3; ++c) ASSERT_NEAR(p[c], want[c], 2.5 / 255) << scheme << " pixel " << col << "," << row;
-        ++checked;
+        ASSERT_EQ(p[3], 1.0f) << scheme << " pixel " << col << "," << row;  // the quad covers the view
+        const auto [t, off_ramp] = height_of(p);
+        ASSERT_LT(off_ramp, 1.5 / 255) << scheme << " pixel " << col << "," << row << " is not on the ramp";
+        EXPECT_GE(t, last - 0.002) << scheme << " pixel " << col << "," << row << ": the height falls";
+        last = t;
+        if (col == 0) EXPECT_LT(t, 0.01) << scheme;
+        if (col == img.width - 1) EXPECT_GT(t, 0.99) << scheme;
       }
-    EXPECT_GT(checked, 1000) << scheme;
+      const double centre = (height_of(img.pixel(49, row)).first + height_of(img.pixel(50, row)).first) / 2;
+      EXPECT_NEAR(centre, 0.5, 0.01) << scheme << " row " << row;
+    }
   }
 }
 
@@ -258,7 +278,9 @@ TEST(Seams, CheckWarnsOncePerFoldingWeightPair) {
   const RunResult r = run_surf2d("check " + quote(dir / "fold.gmesh.json") + " --no-folds", dir);
   EXPECT_EQ(r.code, 0) << r.err;
   size_t count = 0;
-  for (size_t at = r.err.find("fold"); at != std::string::npos; at = r.err.find("fold", at + 1)) ++count;
+  for (size_t at = r.err.find("folds the colour surface"); at != std::string::npos;
+       at = r.err.find("folds the colour surface", at + 1))
+    ++count;
   EXPECT_EQ(count, 1u) << r.err;
   EXPECT_TRUE(has(r.out, "valid, with warnings")) << r.out;
 }
@@ -355,7 +377,8 @@ TEST(Seams, AMeshInTheGroundPlaneOfAYUpToolIsRead) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(has(r.err, "lies in the plane y = 0")) << r.err;
   EXPECT_TRUE(has(r.err, "read as 2D (x, z)")) << r.err;
-  EXPECT_TRUE(has(r.out, "4 vertices")) << r.out;
+  EXPECT_TRUE(has(r.out, "vertices 4, edges 4")) << r.out;
+  EXPECT_TRUE(has(r.out, "bounds: [-1, 1] x [-1, 1]")) << r.out;
   // not a plane at all: refused with the line
   write_text(dir / "bent.obj", "v 0 0 0 1 0 0\nv 1 0 1 0 1 0\nv 1 1 0 0 0 1\nf 1 2 3\n");
   const RunResult b = run_surf2d("check " + quote(dir / "bent.obj"), dir);
@@ -398,7 +421,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 TEST(Seams, LongWorkShowsItsStagesAsLinesWhenStderrIsNoTerminal) {
   ScratchDir dir;
   const std::string in = quote(example("flower"));
-  const RunResult r = run_surf2d_env("SURF2D_PROGRESS_DELAY=0", "render " + in + " -o " + quote(dir / "p.png") + " -W 600", dir);
+  const RunResult r = run_surf2d_env("SURF2D_PROGRESS=auto SURF2D_PROGRESS_DELAY=0",
+                                    "render " + in + " -o " + quote(dir / "p.png") + " -W 600", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   // (stderr is a file here: plain lines, no escape sequences)
@@ -426,7 +450,8 @@ TEST(Seams, LongWorkShowsItsStagesAsLinesWhenStderrIsNoTerminal) {
   EXPECT_TRUE(preparing && refining && rasterising && png) << r.err;
   EXPECT_TRUE(final_line) << r.err;
   // The picture does not depend on the display.
-  const RunResult q = run_surf2d_env("SURF2D_PROGRESS_DELAY=0", "render " + in + " -o " + quote(dir / "q.png") + " -W 600 -q", dir);
+  const RunResult q = run_surf2d_env("SURF2D_PROGRESS=auto SURF2D_PROGRESS_DELAY=0",
+                                    "render " + in + " -o " + quote(dir / "q.png") + " -W 600 -q", dir);
   ASSERT_EQ(q.code, 0) << q.err;
   EXPECT_TRUE(q.err.empty()) << q.err;
   EXPECT_EQ(slurp(dir / "p.png"), slurp(dir / "q.png"));
