@@ -562,7 +562,7 @@ int bench_main(int argc, char** argv) {
         size_t e = std::min(cfg.only.find(',', b), cfg.only.size());
         std::string phase = cfg.only.substr(b, e - b);
         if (phase != "cc" && phase != "ternary" && phase != "colour" && phase != "edit" && phase != "raster") {
-          std::fprintf(stderr, "surf2d_bench: unknown phase '%s' in --only\n%s", phase.c_str(), kUsage);
+          std::fprintf(stderr, "surf2d_bench: error: unknown phase '%s' in --only\n%s", phase.c_str(), kUsage);
           return 2;
         }
         b = e + 1;
@@ -573,7 +573,7 @@ int bench_main(int argc, char** argv) {
       std::printf("%s", kUsage);
       return 0;
     } else {
-      std::fprintf(stderr, "surf2d_bench: unknown argument '%s'\n%s", a.c_str(), kUsage);
+      std::fprintf(stderr, "surf2d_bench: error: unknown argument '%s'\n%s", a.c_str(), kUsage);
       return 2;
     }
   }
@@ -624,7 +624,7 @@ int main(int argc, char** argv) {
   try {
     return surf2d::bench::bench_main(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "surf2d_bench: %s\n", e.what());
+    std::fprintf(stderr, "surf2d_bench: error: %s\n", e.what());
     return 1;
   }
 }

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-wireframe")
       wire = false;
     else {
-      std::cerr << "usage: surf2d_bench_viewer [--keep DIR] [--no-wireframe]\n";
+      std::cerr << "surf2d_bench_viewer: error: unknown argument '" << a << "'\nusage: surf2d_bench_viewer [--keep DIR] [--no-wireframe]\n";
       return 2;
     }
   }

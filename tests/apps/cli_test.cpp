@@ -437,7 +437,7 @@ TEST(Check, WarnsAboutWeightsThatFold) {
   const RunResult r = run_surf2d("check " + quote(dir / "fold.gmesh.json"), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("surf2d: warning: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("0-1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("edge (0, 1): weights d(0->1) = 1.8"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("valid, with warnings"), std::string::npos) << r.out;
 }
 

@@ -162,9 +162,9 @@ struct BadArgs {
 
 TEST(Robust, EditOptionErrorsNameTheOption) {
   const BadArgs cases[] = {
-      {"--level 1 --vertex -3 --move 1,1", 2, "--vertex: Value -3 not in range 0 to 2147483647"},
+      {"--level 1 --vertex -3 --move 1,1", 2, "--vertex: '-3' is out of range (expected 0 to 2147483647)"},
       {"--level 1 --vertex 9999 --move 1,1", 2, "--vertex 9999: level 1 of"},
-      {"--level 13 --vertex 3 --move 1,1", 2, "--level: Value 13 not in range 0 to 12"},
+      {"--level 13 --vertex 3 --move 1,1", 2, "--level: '13' is out of range (expected 0 to 12)"},
       {"--level 12 --vertex 3 --move 1,1", 2, "--level 12: 'surf2d edit " + example("grid").string() +
                                                "' would need about"},
       {"--level 12 --vertex 3 --move 1,1", 2, "the refinement to level 12, which would have 604028929 vertices"},
