@@ -16,6 +16,8 @@
 # failed; stderr of each command is hashed too ("stderr" lines), so changed
 # warnings show up as well.
 set -uo pipefail
+# The progress display (stderr, after a second of work) depends on the speed.
+export SURF2D_PROGRESS=off
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${1:-build}
