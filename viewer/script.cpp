@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "core/file_kind.h"
 #include "core/json_read.h"
 
 namespace surf2d::viewer {
@@ -86,7 +87,14 @@ std::vector<ScriptAction> read_script(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open the script");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_script(text, path.string());
+  try {
+    return parse_script(text, path.string());
+  } catch (const InputError&) {
+    // a mesh or a drawing given as the script: say so (core/file_kind.h)
+    const FileKind kind = detect_file_kind(text);
+    if (kind == FileKind::Unknown || kind == FileKind::ViewerScript) throw;
+    throw InputError(wrong_kind_message(path.string(), kind, "a viewer script (a JSON list of actions)"));
+  }
 }
 
 }  // namespace surf2d::viewer

@@ -214,5 +214,15 @@ TEST(Document, OpensControlMeshesColouredByHeightAndNamesOtherKinds) {
   EXPECT_EQ(d.control().num_vertices(), 4);
 }
 
+TEST(Script, AMeshGivenAsTheScriptIsNamed) {
+  try {
+    read_script(kGrid);
+    FAIL() << "a mesh read as a script";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a surf2d gradient mesh, not a viewer script"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace surf2d::viewer
