@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "apps/command.h"
+#include "apps/validators.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
@@ -48,8 +49,8 @@ CommandRegistration reg{{
       auto args = std::make_shared<Args>();
       sub.add_option("input", args->input, "mesh (*.gmesh.json keeps its edits; OBJ/PLY/OFF have none)")->required();
       sub.add_option("-o,--output", args->output, "output mesh (*.gmesh.json to store edits)")->required();
-      sub.add_option("--level,-k", args->level, "level of the edited vertex (0 = control mesh)")->check(CLI::Range(0, kMaxLevels));
-      sub.add_option("--vertex,-i", args->vertex, "vertex index at that level")->check(CLI::Range(0, INT_MAX));
+      sub.add_option("--level,-k", args->level, "level of the edited vertex (0 = control mesh)")->check(integer_range(0, kMaxLevels));
+      sub.add_option("--vertex,-i", args->vertex, "vertex index at that level")->check(integer_range(0, INT_MAX));
       sub.add_option("--move", args->move, "position offset dx,dy added to the vertex's edit");
       sub.add_option("--color", args->color, "colour #rrggbb the vertex takes at its level (an offset edit)");
       sub.add_flag("--pin", args->pin, "with --color: the limit colour at the vertex is exactly the colour (pin edit)");
@@ -57,8 +58,8 @@ CommandRegistration reg{{
       sub.add_option("--weight", args->weights, "FROM,TO,d: directional colour weight of control edge FROM->TO (repeatable)");
       sub.add_option("--scheme", args->scheme,
                      "numbering of levels >= 1 for a mesh without edits: ternary (default), binary, catmull-clark")
-          ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}));
-      sub.add_flag("-q,--quiet", args->quiet, "do not print the summary");
+          ->check(one_of({"ternary", "binary", "catmull-clark"}));
+      sub.add_flag("-q,--quiet", args->quiet, "do not print the summary or the progress");
       return [args] {
         const bool vertex_edit = !args->move.empty() || !args->color.empty() || args->clear;
         if (vertex_edit && (!args->level || !args->vertex))
@@ -94,8 +95,25 @@ CommandRegistration reg{{
                              "; nothing was written. Save as *.gmesh.json (then 'surf2d convert --lossy' if you "
                              "really want to drop them)");
         }
+        // The weights are judged in their final state, whatever the order of
+        // the --weight options: every halfedge given is first cleared, then
+        // set (checked) in order, so each pair's sum is checked once both
+        // sides have their final values.
         for (const std::string& w : args->weights) {
           const auto d = parse_numbers(w, 3, "--weight", "FROM,TO,d");
+          const int from = as_index(d[0], "--weight"), to = as_index(d[1], "--weight");
+          if (from < file.mesh.num_vertices() && to < file.mesh.num_vertices() && has_edge(file.mesh, from, to))
+            file.mesh.set_weight(from, to, 0);
+        }
+        for (size_t i = 0; i < args->weights.size(); ++i) {
+          const std::string& w = args->weights[i];
+          const auto d = parse_numbers(w, 3, "--weight", "FROM,TO,d");
+          bool later = false;  // the same halfedge given again: the last value counts
+          for (size_t j = i + 1; j < args->weights.size(); ++j) {
+            const auto e = parse_numbers(args->weights[j], 3, "--weight", "FROM,TO,d");
+            later = later || (e[0] == d[0] && e[1] == d[1]);
+          }
+          if (later) continue;
           try {
             set_weight_checked(file.mesh, as_index(d[0], "--weight"), as_index(d[1], "--weight"), d[2]);
           } catch (const ArgumentError& e) {
@@ -193,7 +211,7 @@ CommandRegistration reg{{
         return 0;
       };
     },
-    "edit a coarser --level"}};
+    "edit a coarser --level", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

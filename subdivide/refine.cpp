@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "core/progress.h"
 #include "subdivide/edit_layer.h"
 #include "subdivide/refiner.h"
 
@@ -58,8 +59,13 @@ RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
   double* out_p = reinterpret_cast<double*>(out.positions.data());
   double* out_c = out.colors.data()->data();
   const bool direct = !options.limit && n > 0;
+  // progress (core/progress.h): units = vertices computed, the limit's included (apply_limit adds its own)
+  long long units = options.limit ? V : 0;
+  for (int k = 1; k <= n; ++k) units += r.num_vertices(k);
+  ProgressStage progress("refining " + std::to_string(n) + " level" + (n == 1 ? "" : "s"), units);
   for (int k = 0; k < (direct ? n - 1 : n); ++k) {
     r.apply(k, cur.get(), layout, next.get(), layout);
+    progress.add(r.num_vertices(k + 1));
     std::swap(cur, next);
     edit(k + 1, cur.get(), {xy, rgb});
   }
