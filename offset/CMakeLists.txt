@@ -6,8 +6,11 @@ surf2d_library(offset
     curve.cpp
     geometry.cpp
     drawing.cpp
+    drawing_json.cpp
+    drawing_validate.cpp
     control_mesh.cpp
     check.cpp
     offset.cpp
     svg.cpp
-  PUBLIC_DEPS surf2d::halfedge surf2d::distance nlohmann_json::nlohmann_json TBB::tbb)
+  PUBLIC_DEPS surf2d::halfedge surf2d::distance nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE_DEPS surf2d::svg)

@@ -27,13 +27,15 @@ struct Builder {
   ControlMesh& cm;
   std::map<Key, int> index;
 
-  int vertex(const RowPoint& p) {
+  int vertex(const RowPoint& p, int column, int row) {
     const Key k{p.xy.x, p.xy.y, p.z, p.weight};
     auto it = index.find(k);
     if (it != index.end()) return it->second;
     const int v = cm.mesh.add_vertex(p.xy, Color3{0.5f, 0.5f, 0.5f});
     cm.heights.push_back(p.z);
     cm.weights.push_back(p.weight);
+    cm.vertex_column.push_back(column);
+    cm.vertex_row.push_back(row);
     index.emplace(k, v);
     return v;
   }
@@ -56,8 +58,11 @@ struct Builder {
     const int m = cm.rows;
     const int n = static_cast<int>(columns.size());
     std::vector<std::vector<int>> ids(n, std::vector<int>(m));
+    const int first = static_cast<int>(cm.column_list.size());
+    cm.column_list.insert(cm.column_list.end(), columns.begin(), columns.end());
+    cm.strips.push_back({first, n, closed, left});
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < m; ++j) ids[i][j] = vertex(row_point(columns[i], j, m));
+      for (int j = 0; j < m; ++j) ids[i][j] = vertex(row_point(columns[i], j, m), first + i, j);
     const int count = closed ? n : n - 1;
     for (int i = 0; i < count; ++i) {
       const auto& a = ids[i];
@@ -88,6 +93,24 @@ void append_strip(ControlMesh& cm, const std::vector<Column>& columns, bool clos
   for (int v = 0; v < cm.mesh.num_vertices(); ++v)
     b.index.emplace(Key{cm.mesh.positions[v].x, cm.mesh.positions[v].y, cm.heights[v], cm.weights[v]}, v);
   b.strip(columns, closed, left);
+}
+
+ControlMesh reassemble(const ControlMesh& cm, const std::vector<Column>& columns) {
+  if (columns.size() != cm.column_list.size())
+    throw ArgumentError("offset::reassemble: " + std::to_string(columns.size()) + " columns for a mesh of " +
+                        std::to_string(cm.column_list.size()));
+  ControlMesh out;
+  out.rows = cm.rows;
+  out.mesh.space = cm.mesh.space;
+  out.name = cm.name;
+  out.curve = cm.curve;
+  out.side = cm.side;
+  Builder b{out, {}};
+  for (const auto& s : cm.strips) {
+    const std::vector<Column> part(columns.begin() + s.first, columns.begin() + s.first + s.count);
+    b.strip(part, s.closed, s.left);
+  }
+  return out;
 }
 
 namespace {

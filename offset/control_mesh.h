@@ -11,6 +11,29 @@
 
 namespace surf2d::offset {
 
+/// Where a column's attributes come from (docs/drawing.md, "What the
+/// solutions do"): the drawing's control point (curve, side, point), unless
+/// a junction rule replaced them.
+struct ColumnSource {
+  int curve = -1, side = -1, point = -1;  ///< side 0 left, 1 right
+  bool extra = false;     ///< an extra high-curvature column (its point's attributes)
+  bool fade = false;      ///< an open end with ends "fade": extent and height 0
+  /// A junction column: its attributes are the mean of its own and the
+  /// partner's (`averaged`, h1 h2 > 0) or have zero extent and height.
+  bool junction = false, averaged = false;
+  int partner_curve = -1, partner_side = -1, partner_point = -1;
+};
+
+/// One column of a mesh: the rows P_{i,1..m} out from base point Q with
+/// outer point `outer` (= P_{i,m} projected), attributes `a` and base height.
+struct Column {
+  Vec2 base;      ///< Q_i
+  Vec2 outer;     ///< (x_{i,m}, y_{i,m})
+  SideAttributes a;
+  double height = 0;  ///< h_i (z of P_{i,1})
+  ColumnSource source;
+};
+
 /// One control mesh: the 2D Mesh (halfedge/mesh.h, faces counter-clockwise)
 /// plus per-vertex height z and NURBS weight (1 except row 2 of a 3-row
 /// mesh, which carries the side's Cornsweet weight w).
@@ -26,15 +49,19 @@ struct ControlMesh {
   /// the columns were given, strips appended later continue the count).
   std::vector<int> face_column;
   int columns = 0;  ///< columns added so far
-};
 
-/// One column of a mesh: the rows P_{i,1..m} out from base point Q with
-/// outer point `outer` (= P_{i,m} projected), attributes `a` and base height.
-struct Column {
-  Vec2 base;      ///< Q_i
-  Vec2 outer;     ///< (x_{i,m}, y_{i,m})
-  SideAttributes a;
-  double height = 0;  ///< h_i (z of P_{i,1})
+  /// What the mesh was assembled from, so that attribute changes (height,
+  /// shape, colour) can rebuild it without tracing again (reassemble()):
+  /// the columns in order, the strips they form (ranges of `column_list`),
+  /// and per vertex the column (index into column_list) and row (0-based) it
+  /// was first made from.
+  std::vector<Column> column_list;
+  struct StripRange {
+    int first = 0, count = 0;
+    bool closed = false, left = true;
+  };
+  std::vector<StripRange> strips;
+  std::vector<int> vertex_column, vertex_row;
 };
 
 /// Positions (x, y, z) and weight of row j (0-based, 0..m-1) of a column.
@@ -61,6 +88,12 @@ ControlMesh assemble(const std::vector<Column>& columns, bool closed, bool left,
 /// base row): builds the strip's faces into the existing mesh, sharing
 /// vertices that coincide exactly.
 void append_strip(ControlMesh& mesh, const std::vector<Column>& columns, bool closed, bool left);
+
+/// The mesh `cm` assembled again, strip by strip, from `columns` (one per
+/// entry of cm.column_list, e.g. with new attributes): name, curve, side and
+/// rows are kept. Vertex sharing follows the new positions, so the topology
+/// may differ from cm's. Throws ArgumentError for a wrong column count.
+ControlMesh reassemble(const ControlMesh& cm, const std::vector<Column>& columns);
 
 /// Writes the meshes atomically: *.obj (one `o NAME` group per mesh, v x y z),
 /// *.ply (all meshes, vertex x y z weight and a per-face `mesh` index), or

@@ -25,6 +25,16 @@ struct SideAttributes {
   double alpha2 = 1.0, beta2 = 0.15, alpha3 = 0.0, beta3 = 0.4;
   /// 3-row Cornsweet profile: NURBS weight of P_{i,2} (§7.3.3), > 0.
   double weight = 0.8;
+  /// Colour C of the side at this point (sRGB-encoded), used by the rgb
+  /// composition of shading curves (Eq. 5.3): every control-mesh point of
+  /// Q_i gets it. Meshing ignores it.
+  Color3 color{0, 0, 0};
+};
+
+/// How a shading surface is applied to the image (§5.3.2); meshing ignores it.
+enum class Composition {
+  Luminance,  ///< R_L = I_L + S in CIELAB (Eq. 5.2)
+  Rgb,        ///< R = S I_C + (1 - S) I, S in [0, 1] (Eq. 5.3)
 };
 
 enum class CurveKind {
@@ -49,6 +59,8 @@ struct DrawingCurve {
   bool enabled[2] = {true, true};  ///< mesh enabled on the left / right side
   /// attributes[s][i]: side s (0 left, 1 right) of control point i.
   std::vector<SideAttributes> attributes[2];
+  /// Composition of each side's surface (shading; meshing ignores it).
+  Composition composition[2] = {Composition::Luminance, Composition::Luminance};
   /// "curves[3] 'eye'" — for messages.
   std::string label(int index) const;
 };

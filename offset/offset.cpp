@@ -36,6 +36,7 @@ struct Col {
   Vec2 outer;
   int curve = 0, side = 0, point = 0;
   bool extra = false;      ///< added at a high-curvature point
+  ColumnSource src;        ///< provenance, kept in the control meshes
   /// Travel directions of the control polygon's legs into and out of Q
   /// (zero where absent or for junction columns) and the side sign: a ray
   /// direction v is valid when it lies strictly on the side's side of both.
@@ -207,6 +208,7 @@ void Mesher::make_columns() {
     Vec2 dir;
     std::vector<int> cells;
     std::optional<SideAttributes> attr;
+    ColumnSource src;  ///< junction provenance (partner, averaged)
   };
   std::map<std::tuple<int, int, int>, Override> over;
   // (curve, side, end) -> linked strip (curve, side, end) ; end 0 start, 1 end
@@ -266,6 +268,7 @@ void Mesher::make_columns() {
           avg.alpha3 = (A1.alpha3 + A2.alpha3) / 2;
           avg.beta3 = (A1.beta3 + A2.beta3) / 2;
           avg.weight = (A1.weight + A2.weight) / 2;
+          for (int k = 0; k < 3; ++k) avg.color[k] = (A1.color[k] + A2.color[k]) / 2;
           aa = ab = avg;
           const bool mergeable = o_.merge_junctions && ca.kind == CurveKind::Boundary &&
                                  cb.kind == CurveKind::Boundary && !(ea.curve == eb.curve && side_a == side_b);
@@ -278,8 +281,13 @@ void Mesher::make_columns() {
           ab = z2;
         }
       }
-      over[{ea.curve, ea.point, side_a}] = {dir, {pa, pb}, aa};
-      over[{eb.curve, eb.point, side_b}] = {dir, {pa, pb}, ab};
+      ColumnSource ja, jb;
+      ja.junction = jb.junction = aa.has_value();
+      ja.averaged = jb.averaged = aa.has_value() && A1.height * A2.height > 0;
+      ja.partner_curve = eb.curve, ja.partner_side = side_b, ja.partner_point = eb.point;
+      jb.partner_curve = ea.curve, jb.partner_side = side_a, jb.partner_point = ea.point;
+      over[{ea.curve, ea.point, side_a}] = {dir, {pa, pb}, aa, ja};
+      over[{eb.curve, eb.point, side_b}] = {dir, {pa, pb}, ab, jb};
     }
   }
 
@@ -326,11 +334,16 @@ void Mesher::make_columns() {
             col.a = *it->second.attr;
             col.e = col.a.extent;
             col.h = col.a.height;
+            col.src = it->second.src;
           }
         } else if (end_point && dc.ends == EndStyle::Fade) {
           col.e = 0;
           col.h = 0;
+          col.src.fade = true;
         }
+        col.src.curve = c;
+        col.src.side = s;
+        col.src.point = i;
         // the legs of the control polygon at Q_i
         if (it == over.end()) {
           if (cv.closed || i < n - 1) col.t_out = normalized(cv.points[(i + 1) % n] - col.q);
@@ -550,6 +563,7 @@ void Mesher::high_curvature() {
         if (norm(la) > 0 && norm(lb) > 0 && !(ca.q == cb.q) && std::acos(std::clamp(dot(ca.dir, cb.dir), -1.0, 1.0)) > limit) {
           Col x = cb;
           x.extra = true;
+          x.src.extra = true;
           x.tagged = false;
           const Vec2 mid = 0.5 * (ca.outer + cb.outer);
           x.dir = normalized(mid - cb.q);
@@ -791,7 +805,7 @@ void Mesher::contain() {
 
   auto clean = [&](int a, int b, Vec2 pa, Vec2 pb) {
     const Col &A = cols_[a], &B = cols_[b];
-    const Column ca{A.q, pa, A.a, A.h}, cb{B.q, pb, B.a, B.h};
+    const Column ca{A.q, pa, A.a, A.h, A.src}, cb{B.q, pb, B.a, B.h, B.src};
     std::vector<std::vector<std::array<Vec2, 3>>> row_tris;
     for (int j = 0; j + 1 < m; ++j) {
       const std::vector<Vec2> poly = reduce(
@@ -910,7 +924,7 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
   mesh_cols->clear();
   auto column = [&](int id) {
     const Col& c = cols_[id];
-    return Column{c.q, c.outer, c.a, c.h};
+    return Column{c.q, c.outer, c.a, c.h, c.src};
   };
   auto name_of = [&](const Strip& s) {
     std::string base = d_.curves[s.curve].name.empty() ? "curve" + std::to_string(s.curve) : d_.curves[s.curve].name;

@@ -185,6 +185,10 @@ class Walker {
     g.attributes = e.attributes;
     g.transform = w.ctm;
     g.opacity = own_opacity;
+    {
+      const auto decl = r_.cascade(e);
+      if (const auto it = decl.find("mix-blend-mode"); it != decl.end()) g.mix_blend_mode = lower(trim(it->second));
+    }
     r_.doc.groups.push_back(std::move(g));
     return static_cast<int>(r_.doc.groups.size()) - 1;
   }

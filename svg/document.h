@@ -127,6 +127,10 @@ struct Group {
   std::vector<Attribute> attributes;
   Transform transform;  ///< its content's user space -> document user units
   double opacity = 1;   ///< its own opacity
+  /// Its mix-blend-mode ("normal" unless set): consumers that composite
+  /// groups (Inkscape layers' blend modes) read it; the reader warns about
+  /// mix-blend-mode only on shapes.
+  std::string mix_blend_mode = "normal";
 };
 
 struct ReadOptions {

@@ -201,8 +201,10 @@ Computed Reader::compute(const Element& e, const Inherited& parent, int use_line
     if (const std::string* v = value_of(name); v && lower(*v) != "none")
       warn(e, std::string(name) + " '" + *v + "' is not supported; ignored", use_line);
   }
-  if (const std::string* v = value_of("mix-blend-mode"); v && lower(*v) != "normal")
-    warn(e, "mix-blend-mode '" + *v + "' is not supported; drawn as normal", use_line);
+  const bool group = e.tag == "g" || e.tag == "a" || e.tag == "svg" || e.tag == "switch" || e.tag == "use" ||
+                     e.tag == "symbol";
+  if (const std::string* v = value_of("mix-blend-mode"); v && lower(*v) != "normal" && !group)
+    warn(e, "mix-blend-mode '" + *v + "' is not supported on shapes; drawn as normal", use_line);
   if (const std::string* style = e.attribute("style"))
     for (const auto& d : parse_declarations(*style))
       if (d.property == "transform")

@@ -1,0 +1,213 @@
+// surf2d shade DRAWING.{json,svg} -o OUT.png: shading curves (dissertation
+// chapter 5; docs/shading.md).
+// surf2d-modules: shading
+#include <CLI/CLI.hpp>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/command.h"
+#include "apps/common.h"
+#include "apps/diagnostics.h"
+#include "gradmesh/png.h"
+#include "offset/svg.h"
+#include "shading/compose.h"
+#include "shading/image_io.h"
+#include "shading/scene.h"
+#include "shading/svg_import.h"
+
+namespace surf2d::app {
+namespace {
+
+struct Args {
+  std::string input, output, depth, flat, meshes, svg;
+  std::optional<int> width, height;
+  std::string view;
+  int levels = 2;
+  int solution = 2;
+  bool raster = false, no_fix_folds = false, sixteen_bit = false, verbose = false;
+  int threads = 0;
+  double tolerance = 0;
+};
+
+std::string lower_ext(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+/// Longest default image side when the view's own size is out of range.
+constexpr int kDefaultSide = 1024;
+
+CommandRegistration reg{{
+    "shade",
+    "Render a shading-curve drawing (JSON or SVG with data-surf2d curves) to a PNG image",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<Args>();
+      sub.add_option("drawing", a->input, "drawing: *.json (docs/drawing.md) or *.svg (data-surf2d attributes)")
+          ->required();
+      sub.add_option("-o,--output", a->output, "output image (*.png)")->required();
+      sub.add_option("--width,-W", a->width, "image width in pixels (default: from the height and the view's aspect)")
+          ->check(CLI::Range(1, kMaxImageSide));
+      sub.add_option("--height,-H", a->height, "image height in pixels (default: from the width and the view's aspect)")
+          ->check(CLI::Range(1, kMaxImageSide));
+      sub.add_option("--view", a->view,
+                     "drawing rectangle shown, x0,y0,x1,y1 (y down); default: the domain (SVG: the page), else the "
+                     "curves' box with their extents");
+      sub.add_option("--levels", a->levels, "Catmull-Clark steps of the surfaces (the chapter uses 2)")
+          ->check(CLI::Range(0, 6));
+      sub.add_option("--solution", a->solution, "control meshes: 2 (particles, the default for shading, §4.2.6) or 1")
+          ->check(CLI::IsMember({1, 2}));
+      sub.add_flag("--raster", a->raster, "mesh on the discrete distance transform (faster, approximate)");
+      sub.add_flag("--no-fix-folds", a->no_fix_folds, "keep the extents where Solution 2's meshes fold (warned)");
+      sub.add_option("--depth", a->depth, "also write the height image S: *.exr (float, every layer) or *.png (16-bit, "
+                                          "bottom layer, S in [-100, 100] -> [0, 1])");
+      sub.add_option("--flat", a->flat, "also write the flat image I (regions without shading, *.png)");
+      sub.add_option("--meshes", a->meshes, "also write the control meshes (*.obj, *.ply or *.json)");
+      sub.add_option("--svg", a->svg, "also write a debug SVG of the curves, rays and meshes (first layer with curves)");
+      sub.add_option("--tolerance", a->tolerance,
+                     "SVG input: largest distance between a path and its imported curve (default 1e-4 of the page "
+                     "diagonal)")
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--threads,-j", a->threads, "worker threads (0: all cores, 1: serial)")->check(CLI::Range(0, 1024));
+      sub.add_flag("--16bit", a->sixteen_bit, "write 16 bits per channel");
+      sub.add_flag("-v,--verbose", a->verbose, "print sizes and timings");
+      return [a] {
+        if (lower_ext(a->output) != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + a->output + "'");
+        if (!a->depth.empty() && lower_ext(a->depth) != ".png" && lower_ext(a->depth) != ".exr")
+          throw ArgumentError("--depth " + a->depth + ": use *.exr or *.png");
+        if (!a->flat.empty() && lower_ext(a->flat) != ".png") throw ArgumentError("--flat " + a->flat + ": use *.png");
+        if (!a->meshes.empty() && lower_ext(a->meshes) != ".obj" && lower_ext(a->meshes) != ".ply" &&
+            lower_ext(a->meshes) != ".json")
+          throw ArgumentError("--meshes " + a->meshes + ": use *.obj, *.ply or *.json");
+        if (!a->svg.empty() && lower_ext(a->svg) != ".svg") throw ArgumentError("--svg " + a->svg + ": use *.svg");
+        // Outputs: writable, distinct, never the drawing.
+        std::vector<std::pair<std::string, std::string>> outs = {{"-o", a->output}};
+        for (auto [opt, path] : {std::pair{"--depth", a->depth}, std::pair{"--flat", a->flat},
+                                 std::pair{"--meshes", a->meshes}, std::pair{"--svg", a->svg}})
+          if (!path.empty()) outs.push_back({opt, path});
+        for (size_t i = 0; i < outs.size(); ++i) {
+          check_output_path(outs[i].second, outs[i].first);
+          if (same_file(outs[i].second, a->input))
+            throw ArgumentError(outs[i].first + " " + outs[i].second + ": would overwrite the drawing " + a->input);
+          for (size_t k = 0; k < i; ++k)
+            if (same_file(outs[i].second, outs[k].second))
+              throw ArgumentError(outs[i].first + " " + outs[i].second + ": the same file as " + outs[k].first);
+        }
+        std::error_code ec;
+        if (!std::filesystem::exists(a->input, ec)) throw IoError(a->input + ": no such file");
+        if (std::filesystem::is_directory(a->input, ec))
+          throw IoError(a->input + ": is a directory, expected a drawing (*.json or *.svg)");
+        // Read.
+        shading::ShadingDrawing drawing;
+        std::optional<ImageSize> svg_size;
+        if (lower_ext(a->input) == ".svg") {
+          Warnings w;
+          shading::SvgImportOptions so;
+          so.tolerance = a->tolerance;
+          const svg::Document doc = svg::read_svg(a->input);
+          w = doc.warnings;
+          drawing = shading::from_svg(doc, so, w);
+          warn_all(w);
+          svg_size = ImageSize{std::max(1, static_cast<int>(std::lround(doc.width))),
+                               std::max(1, static_cast<int>(std::lround(doc.height)))};
+        } else {
+          if (a->tolerance > 0) warn("--tolerance applies to SVG input only; ignored");
+          drawing = shading::read_drawing(a->input);
+        }
+        // View and size.
+        View view;
+        if (!a->view.empty()) {
+          const std::vector<double> v = parse_numbers(a->view, 4, "--view", "four numbers x0,y0,x1,y1");
+          view = {v[0], v[1], v[2], v[3]};
+          validate_view(view);
+        } else {
+          const Box2 b = shading::working_domain(drawing);
+          view = {b.x0, b.y0, b.x1, b.y1};
+        }
+        std::optional<int> width = a->width, height = a->height;
+        if (!width && !height) {
+          if (svg_size && a->view.empty()) {
+            width = svg_size->width;
+            height = svg_size->height;
+          } else {
+            const double w = view.x1 - view.x0, h = view.y1 - view.y0;
+            if (std::max(w, h) >= 64 && std::max(w, h) <= 4096) width = static_cast<int>(std::lround(w));
+            else if (w >= h) width = kDefaultSide;
+            else height = kDefaultSide;
+          }
+        }
+        const ImageSize size = resolve_size(view, width, height);
+        shading::SceneOptions so;
+        so.levels = a->levels;
+        so.solution = a->solution;
+        so.raster_meshing = a->raster;
+        so.fix_folds = !a->no_fix_folds;
+        so.serial = a->threads == 1;
+        std::unique_ptr<tbb::task_arena> arena;
+        shading::Scene scene(std::move(drawing), so);
+        scene.set_view(view, size.width, size.height);
+        const Image* image = nullptr;
+        auto run = [&] { image = &scene.render(); };
+        if (a->threads > 1) {
+          arena = std::make_unique<tbb::task_arena>(a->threads);
+          arena->execute(run);
+        } else {
+          run();
+        }
+        warn_all(scene.warnings(), a->input);
+        write_png(*image, a->output, a->sixteen_bit ? 16 : 8);
+        const shading::ShadingDrawing& d = scene.drawing();
+        if (!a->depth.empty()) {
+          std::vector<shading::FloatChannel> ch;
+          std::vector<std::string> names;
+          for (int l = 0; l < scene.num_layers(); ++l) {
+            const std::string prefix = scene.num_layers() > 1 ? "layer" + std::to_string(l) + "." : "";
+            names.push_back(prefix + "S");
+            names.push_back(prefix + "S_rgb");
+          }
+          for (int l = 0; l < scene.num_layers(); ++l) {
+            ch.push_back({names[2 * l], scene.depth(l).data()});
+            ch.push_back({names[2 * l + 1], scene.rgb_depth(l).data()});
+          }
+          if (lower_ext(a->depth) == ".png" && scene.num_layers() > 1)
+            warn("--depth " + a->depth + ": a PNG holds the bottom layer's luminance S only; use *.exr for every layer");
+          shading::write_float_image(a->depth, size.width, size.height, ch, -100, 100);
+        }
+        if (!a->flat.empty()) write_png(scene.flat_picture(), a->flat, a->sixteen_bit ? 16 : 8);
+        if (!a->meshes.empty()) {
+          std::vector<offset::ControlMesh> all;
+          for (int l = 0; l < scene.num_layers(); ++l)
+            for (offset::ControlMesh cm : scene.meshes(l)) {
+              if (scene.num_layers() > 1) cm.name = "layer" + std::to_string(l) + "_" + cm.name;
+              all.push_back(std::move(cm));
+            }
+          offset::write_control_meshes(all, a->meshes);
+        }
+        if (!a->svg.empty()) {
+          int l = 0;
+          while (l + 1 < scene.num_layers() && scene.meshes(l).empty()) ++l;
+          if (scene.num_layers() > 1) warn("--svg shows " + d.layers[l].label(l) + " only");
+          offset::write_debug_svg(d.layers[l].meshed(), scene.offset_result(l), a->svg);
+        }
+        const shading::FrameStats& st = scene.stats();
+        if (a->verbose) {
+          std::cerr << "surf2d shade: " << a->output << ": " << size.width << "x" << size.height << ", view "
+                    << view.x0 << "," << view.y0 << "," << view.x1 << "," << view.y1 << ", " << st.surfaces_total
+                    << " surfaces, " << a->levels << " levels; meshing " << st.mesh_ms << " ms, flat " << st.flat_ms
+                    << " ms, surfaces " << st.surface_ms << " ms, sums " << st.raster_ms << " ms, composition "
+                    << st.composite_ms << " ms, total " << st.total_ms << " ms";
+          if (st.heights_reduced > 0)
+            std::cerr << "; clipping avoidance lowered " << st.heights_reduced << " column height(s)";
+          std::cerr << "\n";
+        }
+        return 0;
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app

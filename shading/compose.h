@@ -1,0 +1,35 @@
+#pragma once
+// Composition (§5.3.2). Per pixel of a layer, with I its flat image
+// (sRGB-encoded, straight alpha) and the surfaces' contributions summed by
+// coverage:
+//   luminance: R_L = I_L + S_L in CIELAB (Eq. 5.2), a and b from I;
+//   rgb:       R = S I_C + (1 - S) I (Eq. 5.3) on sRGB-encoded values, from
+//              the sums of coverage * S and coverage * S * C;
+// both where a pixel has both kinds (luminance first). The layer keeps I's
+// alpha (times its opacity) and is blended onto the layers below with the
+// W3C compositing model on sRGB-encoded values: Cs' = (1 - ab) Cs + ab B(Cb, Cs),
+// then source-over; B(a, b) = b (normal), a b (multiply), 1 - (1 - a)(1 - b)
+// (screen). Out-of-gamut results are clamped per channel.
+#include <array>
+
+#include "shading/drawing.h"
+
+namespace surf2d::shading {
+
+/// Eq. 5.2 on one sRGB colour: L + s (not clamped to [0, 100]: clipping
+/// avoidance keeps it there), back to sRGB clamped to [0, 1].
+std::array<float, 3> add_luminance(const std::array<float, 3>& srgb, double s);
+/// The CIELAB L of an sRGB colour.
+double luminance_of(const Color3& srgb);
+
+/// Eq. 5.3 with the coverage-weighted sums: R = sc + (1 - s) I.
+std::array<float, 3> blend_rgb(const std::array<float, 3>& srgb, double s, const std::array<double, 3>& sc);
+
+/// The separable blend function B(cb, cs).
+float blend_channel(Blend mode, float cb, float cs);
+
+/// Composites a layer pixel (straight sRGB `src`, alpha `as`) onto the
+/// backdrop `dst` (straight RGBA, updated in place).
+void composite(float* dst_rgba, const std::array<float, 3>& src, float as, Blend mode);
+
+}  // namespace surf2d::shading

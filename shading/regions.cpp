@@ -1,0 +1,148 @@
+#include "shading/regions.h"
+
+#include <algorithm>
+#include <cairo.h>
+#include <cmath>
+#include <memory>
+
+#include "shading/curve_geometry.h"
+
+namespace surf2d::shading {
+
+std::vector<Vec2> loop_polyline(const offset::Drawing& curves, const Loop& loop, const std::vector<int>& curve_levels) {
+  std::vector<Vec2> out;
+  for (const CurveRef& c : loop) {
+    std::vector<Vec2> p = limit_polyline(curves.curves[c.curve].curve, curve_levels[c.curve]);
+    if (c.reversed) std::reverse(p.begin(), p.end());
+    if (!out.empty() && !p.empty() && out.back() == p.front()) out.pop_back();
+    out.insert(out.end(), p.begin(), p.end());
+  }
+  if (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+std::vector<Vec2> loop_polyline(const offset::Drawing& curves, const Loop& loop, int levels) {
+  return loop_polyline(curves, loop, std::vector<int>(curves.curves.size(), levels));
+}
+
+namespace {
+
+bool inside_evenodd(const std::vector<Vec2>& poly, Vec2 p) {
+  bool in = false;
+  const size_t n = poly.size();
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2 a = poly[i], b = poly[j];
+    if ((a.y > p.y) != (b.y > p.y)) {
+      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (p.x < x) in = !in;
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
+bool RegionOutline::contains(Vec2 p) const {
+  if (box.empty() || p.x < box.x0 || p.x > box.x1 || p.y < box.y0 || p.y > box.y1) return false;
+  bool in = false;
+  for (const auto& l : loops)
+    if (inside_evenodd(l, p)) in = !in;
+  return in;
+}
+
+std::vector<RegionOutline> region_outlines(const Layer& layer, const std::vector<int>& curve_levels) {
+  std::vector<RegionOutline> out;
+  for (const Region& g : layer.regions) {
+    RegionOutline o;
+    o.fill = g.fill;
+    o.opacity = g.opacity;
+    o.loops.push_back(loop_polyline(layer.curves, g.boundary, curve_levels));
+    for (const Loop& h : g.holes) o.loops.push_back(loop_polyline(layer.curves, h, curve_levels));
+    for (const auto& l : o.loops)
+      for (Vec2 p : l) o.box.add(p);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+namespace {
+
+void over(float* rgb, float& alpha, const Color3& c, float a) {
+  // Straight-alpha "over": out_a = a + alpha (1 - a).
+  const float oa = a + alpha * (1 - a);
+  if (oa <= 0) return;
+  for (int k = 0; k < 3; ++k) rgb[k] = (c[k] * a + rgb[k] * alpha * (1 - a)) / oa;
+  alpha = oa;
+}
+
+}  // namespace
+
+FlatImage render_flat(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
+                      const View& view, int width, int height) {
+  FlatImage img;
+  img.width = width;
+  img.height = height;
+  const size_t n = static_cast<size_t>(width) * height;
+  img.rgb.assign(n * 3, 0.0f);
+  img.alpha.assign(n, 0.0f);
+  if (background) {
+    for (size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) img.rgb[i * 3 + k] = (*background)[k];
+      img.alpha[i] = 1;
+    }
+  }
+  const double sx = width / (view.x1 - view.x0), sy = height / (view.y1 - view.y0);
+  for (const RegionOutline& g : regions) {
+    if (g.box.empty() || g.opacity <= 0) continue;
+    const int c0 = std::max(0, static_cast<int>(std::floor((g.box.x0 - view.x0) * sx)));
+    const int c1 = std::min(width, static_cast<int>(std::ceil((g.box.x1 - view.x0) * sx)) + 1);
+    const int r0 = std::max(0, static_cast<int>(std::floor((g.box.y0 - view.y0) * sy)));
+    const int r1 = std::min(height, static_cast<int>(std::ceil((g.box.y1 - view.y0) * sy)) + 1);
+    if (c0 >= c1 || r0 >= r1) continue;
+    const int w = c1 - c0, h = r1 - r0;
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(s, cairo_surface_destroy);
+    cairo_t* cr = cairo_create(s);
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> ctx(cr, cairo_destroy);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+    for (const auto& loop : g.loops) {
+      if (loop.size() < 3) continue;
+      for (size_t i = 0; i < loop.size(); ++i) {
+        const double x = (loop[i].x - view.x0) * sx - c0, y = (loop[i].y - view.y0) * sy - r0;
+        if (i == 0) cairo_move_to(cr, x, y);
+        else cairo_line_to(cr, x, y);
+      }
+      cairo_close_path(cr);
+    }
+    cairo_set_source_rgba(cr, 0, 0, 0, 1);
+    cairo_fill(cr);
+    cairo_surface_flush(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c) {
+        const unsigned char m = data[static_cast<size_t>(r) * stride + c];
+        if (m == 0) continue;
+        const size_t i = static_cast<size_t>(r0 + r) * width + (c0 + c);
+        over(&img.rgb[i * 3], img.alpha[i], g.fill, static_cast<float>(m / 255.0 * g.opacity));
+      }
+  }
+  return img;
+}
+
+std::optional<Color3> flat_color_at(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
+                                    Vec2 p) {
+  float rgb[3] = {0, 0, 0};
+  float alpha = 0;
+  if (background) {
+    for (int k = 0; k < 3; ++k) rgb[k] = (*background)[k];
+    alpha = 1;
+  }
+  for (const RegionOutline& g : regions)
+    if (g.opacity > 0 && g.contains(p)) over(rgb, alpha, g.fill, static_cast<float>(g.opacity));
+  if (alpha <= 0) return std::nullopt;
+  return Color3{rgb[0], rgb[1], rgb[2]};
+}
+
+}  // namespace surf2d::shading

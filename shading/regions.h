@@ -1,0 +1,57 @@
+#pragma once
+// The flat image I of a layer (§5.3.2): its background and its regions, each
+// a flat colour inside its loops (even-odd with its holes), painted in order
+// over each other with their opacity ("over", on sRGB-encoded values as SVG
+// paints). Region outlines are the curves as the surfaces draw them
+// (shading/curve_geometry.h), so flat colours and surfaces meet exactly.
+// Coverage comes from Cairo (anti-aliased fills of the outlines in pixel
+// coordinates); colours stay in float.
+#include <optional>
+#include <vector>
+
+#include "gradmesh/view.h"
+#include "halfedge/types.h"
+#include "shading/drawing.h"
+
+namespace surf2d::shading {
+
+/// The closed outline of a loop: each piece's limit polyline (its level from
+/// `curve_levels[curve]`, reversed where the piece is), shared end points
+/// once. Not repeated at the end.
+std::vector<Vec2> loop_polyline(const offset::Drawing& curves, const Loop& loop, const std::vector<int>& curve_levels);
+/// The same with one level for every curve.
+std::vector<Vec2> loop_polyline(const offset::Drawing& curves, const Loop& loop, int levels);
+
+/// A region's outlines: boundary first, then holes.
+struct RegionOutline {
+  std::vector<std::vector<Vec2>> loops;
+  Box2 box;
+  Color3 fill{1, 1, 1};
+  double opacity = 1;
+  /// Even-odd point-in-region test (boundary first, holes).
+  bool contains(Vec2 p) const;
+};
+
+/// The outlines of every region of the layer.
+std::vector<RegionOutline> region_outlines(const Layer& layer, const std::vector<int>& curve_levels);
+
+/// A straight-alpha float image: sRGB-encoded colour and coverage.
+struct FlatImage {
+  int width = 0, height = 0;
+  std::vector<float> rgb;    ///< width * height * 3 (0 where alpha is 0)
+  std::vector<float> alpha;  ///< width * height
+};
+
+/// Paints background and regions into the view (pixel (c, r) as in
+/// gradmesh/view.h). Regions outside the view are skipped; each region is
+/// rasterised only over its bounding box.
+FlatImage render_flat(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
+                      const View& view, int width, int height);
+
+/// The flat colour at a point (the same painting, evaluated exactly): the
+/// background and every region containing p composited in order. nullopt
+/// where nothing is painted.
+std::optional<Color3> flat_color_at(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
+                                    Vec2 p);
+
+}  // namespace surf2d::shading
