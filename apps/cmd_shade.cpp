@@ -126,7 +126,7 @@ CommandRegistration reg{{
           view = {v[0], v[1], v[2], v[3]};
           validate_view(view);
         } else {
-          const Box2 b = shading::working_domain(drawing);
+          const Box2 b = shading::default_view_box(drawing);
           view = {b.x0, b.y0, b.x1, b.y1};
         }
         std::optional<int> width = a->width, height = a->height;

@@ -1,6 +1,7 @@
 #include "shading/compose.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "halfedge/colour.h"
 
@@ -15,6 +16,47 @@ std::array<float, 3> add_luminance(const std::array<float, 3>& srgb, double s) {
 }
 
 double luminance_of(const Color3& srgb) { return srgb_to_working(srgb, ColorSpace::Lab)[0]; }
+
+namespace {
+
+/// linear -> sRGB-encoded through u = sqrt(x): f(u) = srgb(u^2) is smooth
+/// enough on [0, 1] for linear interpolation in 4096 steps.
+struct SrgbTable {
+  static constexpr int kSize = 4096;
+  float v[kSize + 2];
+  SrgbTable() {
+    for (int i = 0; i <= kSize + 1; ++i) {
+      const double u = std::min(1.0, static_cast<double>(i) / kSize);
+      v[i] = static_cast<float>(linear_to_srgb(u * u));
+    }
+  }
+  float operator()(double x) const {
+    if (!(x > 0)) return 0;
+    if (x >= 1) return 1;
+    const double t = std::sqrt(x) * kSize;
+    const int i = static_cast<int>(t);
+    const double f = t - i;
+    return static_cast<float>(v[i] + f * (v[i + 1] - v[i]));
+  }
+};
+
+const SrgbTable& srgb_table() {
+  static const SrgbTable t;
+  return t;
+}
+
+}  // namespace
+
+std::array<float, 3> srgb_to_lab(const std::array<float, 3>& srgb) {
+  const auto lab = srgb_to_working(Color3{srgb[0], srgb[1], srgb[2]}, ColorSpace::Lab);
+  return {static_cast<float>(lab[0]), static_cast<float>(lab[1]), static_cast<float>(lab[2])};
+}
+
+std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s) {
+  const std::array<double, 3> lin = lab_to_linear({lab[0] + s, lab[1], lab[2]});
+  const SrgbTable& t = srgb_table();
+  return {t(lin[0]), t(lin[1]), t(lin[2])};
+}
 
 std::array<float, 3> blend_rgb(const std::array<float, 3>& srgb, double s, const std::array<double, 3>& sc) {
   std::array<float, 3> out;

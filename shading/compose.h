@@ -19,6 +19,12 @@ namespace surf2d::shading {
 /// Eq. 5.2 on one sRGB colour: L + s (not clamped to [0, 100]: clipping
 /// avoidance keeps it there), back to sRGB clamped to [0, 1].
 std::array<float, 3> add_luminance(const std::array<float, 3>& srgb, double s);
+/// The same from the colour's CIELAB values (the fast path: I's CIELAB is
+/// computed once per flat image); sRGB encoding by a 4096-entry table in
+/// sqrt(linear) with linear interpolation (within 1e-7 of the formula).
+std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s);
+/// sRGB-encoded -> CIELAB (halfedge/colour.h).
+std::array<float, 3> srgb_to_lab(const std::array<float, 3>& srgb);
 /// The CIELAB L of an sRGB colour.
 double luminance_of(const Color3& srgb);
 

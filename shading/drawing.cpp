@@ -387,6 +387,8 @@ offset::Drawing Layer::meshed(std::vector<int>* mesh_index) const {
   return out;
 }
 
+Box2 default_view_box(const ShadingDrawing& d) { return d.page.empty() ? working_domain(d) : d.page; }
+
 Box2 working_domain(const ShadingDrawing& d) {
   if (!d.domain.empty()) return d.domain;
   Box2 box;

@@ -79,6 +79,9 @@ struct ShadingDrawing {
   /// The image domain (page): the particles stop at its edge and it is the
   /// default view. Empty: from the content.
   Box2 domain;
+  /// The default view when it differs from the domain (an SVG page whose
+  /// shapes reach beyond it); empty: working_domain().
+  Box2 page;
   std::vector<Layer> layers;  ///< bottom first; at least one
   /// The extent the §5.4 default gave (3 % of the image diagonal).
   double default_extent = 0;
@@ -113,5 +116,7 @@ void validate(const ShadingDrawing& drawing);
 /// every layer's control points grown by the largest finite extent (at least
 /// 5 % of its diagonal on each side).
 Box2 working_domain(const ShadingDrawing& drawing);
+/// The default view: drawing.page if set, else working_domain().
+Box2 default_view_box(const ShadingDrawing& drawing);
 
 }  // namespace surf2d::shading

@@ -50,6 +50,7 @@ struct Scene::LayerState {
   std::vector<int> levels;
   std::vector<RegionOutline> outlines;
   FlatImage flat;
+  std::vector<float> flat_lab;  ///< CIELAB of flat.rgb (computed with the flat image)
   std::vector<float> s_lum, s_rgb, s_col;
   Window dirty;
   Warnings warnings;
@@ -292,9 +293,6 @@ void Scene::compose(const Window& w) {
   if (w.empty()) return;
   const int nl = static_cast<int>(layers_.size());
   parallel_rows(options_.serial, w.r0, w.r0 + w.height, [&](int r) {
-    std::array<float, 3> last_in{-1, -1, -1}, last_out{0, 0, 0};
-    (void)last_in;
-    (void)last_out;
     for (int c = w.c0; c < w.c0 + w.width; ++c) {
       const size_t i = static_cast<size_t>(r) * width_ + c;
       float dst[4] = {0, 0, 0, 0};
@@ -304,10 +302,15 @@ void Scene::compose(const Window& w) {
         const float a = L.flat.alpha[i] * static_cast<float>(layer.opacity);
         if (a <= 0) continue;
         std::array<float, 3> col{L.flat.rgb[i * 3], L.flat.rgb[i * 3 + 1], L.flat.rgb[i * 3 + 2]};
-        if (L.s_lum[i] != 0) col = add_luminance(col, L.s_lum[i]);
+        if (L.s_lum[i] != 0)
+          col = add_luminance_lab({L.flat_lab[i * 3], L.flat_lab[i * 3 + 1], L.flat_lab[i * 3 + 2]}, L.s_lum[i]);
         if (L.s_rgb[i] != 0)
           col = blend_rgb(col, L.s_rgb[i], {L.s_col[i * 3], L.s_col[i * 3 + 1], L.s_col[i * 3 + 2]});
-        composite(dst, col, a, layer.blend);
+        if (a >= 1 && (dst[3] <= 0 || layer.blend == Blend::Normal)) {
+          dst[0] = col[0], dst[1] = col[1], dst[2] = col[2], dst[3] = 1;  // opaque over: the layer alone
+        } else {
+          composite(dst, col, a, layer.blend);
+        }
       }
       float* p = image_.pixel(c, r);
       for (int k = 0; k < 4; ++k) p[k] = dst[k];
@@ -350,6 +353,23 @@ const Image& Scene::render() {
     if (L.outline_dirty) update_outlines(l);
     if (L.flat_dirty) {
       L.flat = render_flat(drawing_.layers[l].background, L.outlines, view_, width_, height_);
+      // CIELAB of I, once: flat images have few distinct colours (a memo of
+      // the previous pixel's colour catches the runs).
+      L.flat_lab.assign(L.flat.rgb.size(), 0.0f);
+      parallel_rows(options_.serial, 0, height_, [&](int r) {
+        std::array<float, 3> last_in{-1, -1, -1}, last_out{0, 0, 0};
+        for (int c = 0; c < width_; ++c) {
+          const size_t i = (static_cast<size_t>(r) * width_ + c) * 3;
+          const std::array<float, 3> in{L.flat.rgb[i], L.flat.rgb[i + 1], L.flat.rgb[i + 2]};
+          if (in != last_in) {
+            last_in = in;
+            last_out = srgb_to_lab(in);
+          }
+          L.flat_lab[i] = last_out[0];
+          L.flat_lab[i + 1] = last_out[1];
+          L.flat_lab[i + 2] = last_out[2];
+        }
+      });
       L.flat_dirty = false;
       L.dirty = full_window(width_, height_);
       // the clip bounds follow the flat colours

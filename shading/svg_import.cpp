@@ -180,7 +180,19 @@ void layer_settings(const svg::Document& doc, int g, Layer& layer, offset::SideA
 ShadingDrawing from_svg(const svg::Document& doc, const SvgImportOptions& o, Warnings& warnings) {
   ShadingDrawing d;
   d.source = doc.source;
-  d.domain = doc.page;
+  d.page = doc.page;
+  // The domain: the page, grown to hold every shape (Inkscape lets shapes
+  // reach beyond the page) with room for the extents.
+  Box2 content = doc.page;
+  for (const svg::Shape& s : doc.shapes) {
+    const Box2 b = svg::bounds(s.path);
+    if (!b.empty()) content.add({b.x0, b.y0}), content.add({b.x1, b.y1});
+  }
+  d.domain = content;
+  if (content.x0 < doc.page.x0 || content.y0 < doc.page.y0 || content.x1 > doc.page.x1 || content.y1 > doc.page.y1) {
+    const double g = 0.05 * std::hypot(content.x1 - content.x0, content.y1 - content.y0);
+    d.domain = {content.x0 - g, content.y0 - g, content.x1 + g, content.y1 + g};
+  }
   const double diag = std::hypot(doc.page.x1 - doc.page.x0, doc.page.y1 - doc.page.y0);
   const double px = doc.width > 0 ? (doc.page.x1 - doc.page.x0) / doc.width : 1;
   FitOptions fo;
@@ -224,7 +236,10 @@ ShadingDrawing from_svg(const svg::Document& doc, const SvgImportOptions& o, War
     const std::string* data = s.attribute("data-surf2d");
     const std::string* role_attr = s.attribute("data-surf2d-role");
     const bool filled = s.style.fill.kind == svg::Paint::Kind::Color && s.style.fill_alpha() > 0 && s.style.visible;
+    // With data-surf2d a filled shape is a region too, but only through its
+    // closed subpaths (an open line keeps SVG's default black fill unnoticed).
     Role role = data ? (filled ? Role::Both : Role::Curve) : (filled ? Role::Region : Role::Ignore);
+    const bool explicit_role = role_attr != nullptr;
     if (role_attr) {
       if (*role_attr == "region") role = Role::Region;
       else if (*role_attr == "curve") role = Role::Curve;
@@ -269,7 +284,11 @@ ShadingDrawing from_svg(const svg::Document& doc, const SvgImportOptions& o, War
     std::vector<std::pair<double, Loop>> loops;  // signed area, loop
     for (const svg::Subpath& sp : s.path.subpaths) {
       if (sp.segments.empty()) continue;
-      const bool closed = sp.closed || is_region;  // SVG fills open subpaths as if closed
+      // SVG fills open subpaths as if closed: a region closes them, unless
+      // the shape is a data-surf2d curve that did not ask to be a region.
+      const bool close_open = is_region && (!data || explicit_role);
+      const bool closed = sp.closed || close_open;
+      const bool region_here = is_region && closed;
       const Fitted f = fit_subpath(sp, closed, o, fo);
       if (f.points.size() < (f.closed ? 3u : 2u)) {
         if (f.closed && f.points.size() == 2) {
@@ -314,9 +333,13 @@ ShadingDrawing from_svg(const svg::Document& doc, const SvgImportOptions& o, War
         jc["right"] = {{"enabled", false}};
       }
       const offset::json_io::JsonReader r{label + ": data-surf2d"};
-      layer.curves.curves.push_back(offset::json_io::parse_curve(r, jc, "$", base, composition));
+      try {
+        layer.curves.curves.push_back(offset::json_io::parse_curve(r, jc, "$", base, composition));
+      } catch (const ParseError& e) {
+        throw InputError(e.what());
+      }
       layer.roles.push_back(is_curve ? CurveRole::Curve : CurveRole::Outline);
-      if (is_region && f.closed)
+      if (region_here && f.closed)
         loops.push_back({area2, Loop{CurveRef{static_cast<int>(layer.curves.curves.size()) - 1, false}}});
       ++subpath_index;
     }

@@ -1,0 +1,6 @@
+# surf2d_bench_shading: shading-curve frames (full and attribute-edit) against
+# the diffusion-curve baseline (multigrid Laplace solve) on the same drawings.
+add_executable(surf2d_bench_shading shading_bench.cpp)
+target_link_libraries(surf2d_bench_shading PRIVATE surf2d_shading TBB::tbb)
+target_include_directories(surf2d_bench_shading PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+surf2d_warnings(surf2d_bench_shading)

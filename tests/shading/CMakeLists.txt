@@ -1,0 +1,3 @@
+surf2d_test(shading_tests
+  SOURCES test_drawing.cpp test_profile.cpp test_locality.cpp test_clipping.cpp test_compose.cpp test_svg_import.cpp
+  LIBS surf2d_shading)
