@@ -191,14 +191,7 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
       work(0, cells.size());
   }
   auto key = [](const Problem& p) { return std::make_tuple(static_cast<int>(p.kind), p.mesh_a, p.face_a, p.mesh_b, p.face_b); };
-  // One face pair can be found through several triangle pairs, in an order
-  // that depends on the threads: the smallest point (x, then y) represents it,
-  // so the report is the same serial or parallel, run after run.
-  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) {
-    const auto ka = key(a), kb = key(b);
-    if (ka != kb) return ka < kb;
-    return std::tie(a.where.x, a.where.y) < std::tie(b.where.x, b.where.y);
-  });
+  std::sort(problems.begin(), problems.end(), [&](const Problem& a, const Problem& b) { return key(a) < key(b); });
   problems.erase(std::unique(problems.begin(), problems.end(),
                              [&](const Problem& a, const Problem& b) { return key(a) == key(b); }),
                  problems.end());
