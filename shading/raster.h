@@ -1,7 +1,7 @@
 #pragma once
 // Surfaces to pixels: one surface (a refined mesh with N values per vertex)
 // rasterised over the pixel window of the image that covers it, with exact
-// coverage anti-aliasing (gradmesh/rasterize.h). Surfaces are rasterised one
+// coverage anti-aliasing (gradmesh/rasterize.h, rasterize_channels()). Surfaces are rasterised one
 // by one, so their coverages add up exactly where two meet along a curve
 // (the two sides of a boundary curve: a jump of S, anti-aliased).
 #include <span>

@@ -117,7 +117,7 @@ void Scene::mesh_layer(int l) {
   L.meshed = layer.meshed(&L.mesh_index);
   if (!L.meshed.curves.empty()) {
     offset::OffsetOptions o;
-    o.solution = options_.solution;
+    o.solution = options_.solution == 1 ? offset::Solution::Rays : offset::Solution::Particles;
     o.raster = options_.raster_meshing;
     o.fix_folds = options_.solution == 2 && options_.fix_folds;
     o.parallel = !options_.serial;
