@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Renders every examples/*.gmesh.json with the built `surf2d` into
-# out/NAME.png, then lays them out in one contact sheet, out/gallery.png.
+# out/NAME.png and every examples/shading/ drawing into out/shading_NAME.png,
+# then lays them out in one contact sheet, out/gallery.png.
 #   usage: scripts/demo.sh [BUILD_DIR]      (default: build)
 #   env:   SURF2D_DEMO_WIDTH (default 512), SURF2D_DEMO_OUT (default <repo>/out)
 # Exits non-zero when any render (or the contact sheet) fails.
@@ -54,6 +55,21 @@ if [ -f "$ROOT/examples/creases.gmesh.json" ]; then
     failed=1
   fi
 fi
+
+# Shading curves (examples/shading/*.json, *.svg; docs/shading.md).
+for drawing in "$ROOT"/examples/shading/*.json "$ROOT"/examples/shading/*.svg; do
+  name=shading_$(basename "${drawing%.*}")
+  png="$OUT/$name.png"
+  start=$(date +%s.%N)
+  if "$EXE" shade "$drawing" -o "$png"; then
+    end=$(date +%s.%N)
+    awk -v n="$name" -v p="$png" -v a="$start" -v b="$end" 'BEGIN { printf "demo: %-24s -> %s (%.2f s)\n", n, p, b - a }'
+    images+=("$png")
+  else
+    echo "demo: shading $drawing failed" >&2
+    failed=1
+  fi
+done
 
 if [ ${#images[@]} -gt 0 ]; then
   if "$EXE" montage "$OUT/gallery.png" "${images[@]}" --tile 256 --columns 5; then

@@ -3,6 +3,7 @@
 // message naming the element, and nothing written.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -124,6 +125,38 @@ TEST(Shade, UsageErrorsExitTwo) {
   EXPECT_EQ(help.code, 0);
   for (const char* opt : {"--depth", "--flat", "--meshes", "--levels", "--solution", "--view", "--16bit"})
     EXPECT_NE(help.out.find(opt), std::string::npos) << opt;
+}
+
+}  // namespace
+}  // namespace surf2d::test
+
+namespace surf2d::test {
+namespace {
+
+TEST(Shade, NamedExamplesRender) {
+  ScratchDir dir;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(SURF2D_SOURCE_DIR) / "examples" / "shading")) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".json" && ext != ".svg") continue;
+    ++n;
+    const fs::path out = dir / (e.path().stem().string() + ".png");
+    const RunResult r = run_surf2d("shade " + quote(e.path()) + " -o " + quote(out) + " --width 240", dir);
+    EXPECT_EQ(r.code, 0) << e.path() << ": " << r.err;
+    EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
+    const Image img = read_png(out);
+    EXPECT_EQ(img.width, 240);
+    // Shaded: the picture is not just its flat colours.
+    const RunResult f = run_surf2d("shade " + quote(e.path()) + " -o " + quote(dir / "x.png") + " --width 240 --flat " +
+                                       quote(dir / "flat.png"),
+                                   dir);
+    ASSERT_EQ(f.code, 0);
+    const Image flat = read_png(dir / "flat.png");
+    double diff = 0;
+    for (size_t i = 0; i < img.pixels.size(); ++i) diff += std::fabs(img.pixels[i] - flat.pixels[i]);
+    EXPECT_GT(diff / img.pixels.size(), 0.002) << e.path();
+  }
+  EXPECT_GE(n, 7);
 }
 
 }  // namespace
