@@ -1,6 +1,6 @@
 #include "shading/fit.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
 
@@ -80,21 +80,58 @@ struct Sample {
   double s;  ///< arc length fraction in [0, 1]
 };
 
-std::vector<Sample> sample_target(const std::vector<svg::Cubic>& segs, int per_segment) {
-  std::vector<Sample> out;
-  double len = 0;
-  Vec2 prev = segs.front().p0;
-  out.push_back({prev, 0});
-  for (const auto& c : segs)
-    for (int k = 1; k <= per_segment; ++k) {
-      const Vec2 q = svg::evaluate(c, static_cast<double>(k) / per_segment);
-      len += norm(q - prev);
-      out.push_back({q, len});
-      prev = q;
+/// The target by arc length: a fine table of (segment, t, cumulative
+/// length); samples at given arc-length fractions are evaluated on the
+/// Béziers themselves (t interpolated within the table).
+class Target {
+ public:
+  explicit Target(const std::vector<svg::Cubic>& segs) : segs_(segs) {
+    constexpr int kPer = 256;
+    double len = 0;
+    Vec2 prev = segs.front().p0;
+    table_.push_back({0, 0.0, 0.0});
+    for (int k = 0; k < static_cast<int>(segs.size()); ++k)
+      for (int i = 1; i <= kPer; ++i) {
+        const double t = static_cast<double>(i) / kPer;
+        const Vec2 q = svg::evaluate(segs[k], t);
+        len += norm(q - prev);
+        prev = q;
+        table_.push_back({k, t, len});
+      }
+    length_ = len;
+  }
+  double length() const { return length_; }
+  /// The point at arc-length fraction f in [0, 1].
+  Vec2 at(double f) const {
+    const double want = std::clamp(f, 0.0, 1.0) * length_;
+    auto it = std::lower_bound(table_.begin(), table_.end(), want,
+                               [](const Entry& e, double v) { return e.len < v; });
+    if (it == table_.begin()) return segs_.front().p0;
+    if (it == table_.end()) return segs_.back().p3;
+    const Entry& b = *it;
+    const Entry& a = *(it - 1);
+    const double w = b.len > a.len ? (want - a.len) / (b.len - a.len) : 0;
+    if (a.seg == b.seg) return svg::evaluate(segs_[b.seg], a.t + w * (b.t - a.t));
+    return svg::evaluate(segs_[b.seg], w * b.t);
+  }
+  std::vector<Sample> samples(int n) const {
+    std::vector<Sample> out(n);
+    for (int k = 0; k < n; ++k) {
+      const double f = n > 1 ? static_cast<double>(k) / (n - 1) : 0;
+      out[k] = {at(f), f};
     }
-  for (auto& s : out) s.s = len > 0 ? s.s / len : 0;
-  return out;
-}
+    return out;
+  }
+
+ private:
+  struct Entry {
+    int seg;
+    double t, len;
+  };
+  std::vector<svg::Cubic> segs_;
+  std::vector<Entry> table_;
+  double length_ = 0;
+};
 
 Vec2 eval(const std::vector<Vec2>& P, const Terms& t, Vec2* d = nullptr, Vec2* dd = nullptr) {
   Vec2 p, pd, pdd;
@@ -189,20 +226,18 @@ FitResult fit_centred(const std::vector<svg::Cubic>& segs, bool closed, const Fi
       return out;
     }
   }
-  const std::vector<Sample> dense = sample_target(segs, 48);
+  const Target target(segs);
+  // The error is measured against a dense sampling of the target (and its
+  // chords, 4096 of them, are far finer than any tolerance asked for here).
+  const std::vector<Sample> dense = target.samples(std::max<int>(4096, 64 * static_cast<int>(segs.size())));
   std::vector<Vec2> dense_pts;
   for (const auto& s : dense) dense_pts.push_back(s.p);
   int n = closed ? std::max(4, static_cast<int>(segs.size()) * 2) : std::max(2, static_cast<int>(segs.size()) + 1);
   for (;;) {
     const int spans = closed ? n : n - 1;
-    // Samples for the least squares: about 10 per span, from the dense set.
-    const int K = std::min(static_cast<int>(dense.size()), std::max(10 * spans, 40));
-    std::vector<Sample> smp;
-    for (int k = 0; k < K; ++k) {
-      const size_t i = static_cast<size_t>(std::llround(static_cast<double>(k) * (dense.size() - 1) / (K - 1)));
-      if (closed && i == dense.size() - 1) continue;  // the start again
-      smp.push_back(dense[i]);
-    }
+    // Least-squares samples: 12 per span, by arc length.
+    std::vector<Sample> smp = target.samples(std::max(12 * spans + 1, 40));
+    if (closed) smp.pop_back();  // the start again
     std::vector<double> u(smp.size());
     for (size_t k = 0; k < smp.size(); ++k) u[k] = smp[k].s * spans;
     std::vector<Vec2> P(n);
@@ -214,8 +249,9 @@ FitResult fit_centred(const std::vector<svg::Cubic>& segs, bool closed, const Fi
         P[n - 1] = b;
       }
       if (count > 0) {
-        Eigen::MatrixXd AtA = Eigen::MatrixXd::Zero(count, count);
+        std::vector<Eigen::Triplet<double>> trip;
         Eigen::MatrixXd Atb = Eigen::MatrixXd::Zero(count, 2);
+        double trace = 0;
         for (size_t k = 0; k < smp.size(); ++k) {
           const Terms t = terms(n, closed, u[k]);
           Vec2 rhs = smp[k].p;
@@ -228,16 +264,22 @@ FitResult fit_centred(const std::vector<svg::Cubic>& segs, bool closed, const Fi
             Atb(iq, 1) += t.w[q] * rhs.y;
             for (int r = 0; r < t.n; ++r) {
               const int ir = t.idx[r] - first;
-              if (ir >= 0 && ir < count) AtA(iq, ir) += t.w[q] * t.w[r];
+              if (ir >= 0 && ir < count) {
+                trip.emplace_back(iq, ir, t.w[q] * t.w[r]);
+                if (iq == ir) trace += t.w[q] * t.w[r];
+              }
             }
           }
         }
         // A tiny ridge keeps spans without samples defined; the fit runs in
-        // coordinates relative to the target's centroid (see below), so it
-        // pulls towards the curve's middle, not towards the origin.
-        const double lambda = 1e-6 * AtA.trace() / count;
-        for (int i = 0; i < count; ++i) AtA(i, i) += lambda;
-        const Eigen::MatrixXd X = AtA.ldlt().solve(Atb);
+        // coordinates relative to the target's centroid, so it pulls towards
+        // the curve's middle, not towards the origin.
+        const double lambda = 1e-9 * trace / count;
+        for (int i = 0; i < count; ++i) trip.emplace_back(i, i, lambda);
+        Eigen::SparseMatrix<double> AtA(count, count);
+        AtA.setFromTriplets(trip.begin(), trip.end());
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(AtA);
+        const Eigen::MatrixXd X = solver.solve(Atb);
         for (int i = 0; i < count; ++i) P[first + i] = {X(i, 0), X(i, 1)};
       }
       if (round == 2) break;

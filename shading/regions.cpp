@@ -145,4 +145,52 @@ std::optional<Color3> flat_color_at(const std::optional<Color3>& background, con
   return Color3{rgb[0], rgb[1], rgb[2]};
 }
 
+RegionIndex::RegionIndex(const std::vector<RegionOutline>& regions) {
+  for (const auto& g : regions)
+    if (!g.box.empty()) box_.add({g.box.x0, g.box.y0}), box_.add({g.box.x1, g.box.y1});
+  if (box_.empty()) return;
+  const double w = box_.x1 - box_.x0, h = box_.y1 - box_.y0;
+  const int n = std::max<int>(1, static_cast<int>(std::sqrt(static_cast<double>(regions.size()))) * 2);
+  cell_ = std::max({w, h, 1e-300}) / n;
+  nx_ = static_cast<int>(w / cell_) + 1;
+  ny_ = static_cast<int>(h / cell_) + 1;
+  cells_.assign(static_cast<size_t>(nx_) * ny_, {});
+  for (int k = 0; k < static_cast<int>(regions.size()); ++k) {
+    const Box2& b = regions[k].box;
+    if (b.empty() || regions[k].opacity <= 0) continue;
+    const int x0 = std::clamp(static_cast<int>((b.x0 - box_.x0) / cell_), 0, nx_ - 1);
+    const int x1 = std::clamp(static_cast<int>((b.x1 - box_.x0) / cell_), 0, nx_ - 1);
+    const int y0 = std::clamp(static_cast<int>((b.y0 - box_.y0) / cell_), 0, ny_ - 1);
+    const int y1 = std::clamp(static_cast<int>((b.y1 - box_.y0) / cell_), 0, ny_ - 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) cells_[static_cast<size_t>(y) * nx_ + x].push_back(k);
+  }
+}
+
+std::optional<Color3> RegionIndex::color_at(const std::optional<Color3>& background,
+                                            const std::vector<RegionOutline>& regions, Vec2 p) const {
+  std::vector<int> hits;
+  if (!box_.empty() && p.x >= box_.x0 && p.x <= box_.x1 && p.y >= box_.y0 && p.y <= box_.y1) {
+    const int x = std::clamp(static_cast<int>((p.x - box_.x0) / cell_), 0, nx_ - 1);
+    const int y = std::clamp(static_cast<int>((p.y - box_.y0) / cell_), 0, ny_ - 1);
+    const auto& cell = cells_[static_cast<size_t>(y) * nx_ + x];
+    // Top down until an opaque region covers p.
+    for (auto it = cell.rbegin(); it != cell.rend(); ++it)
+      if (regions[*it].contains(p)) {
+        hits.push_back(*it);
+        if (regions[*it].opacity >= 1) break;
+      }
+  }
+  float rgb[3] = {0, 0, 0};
+  float alpha = 0;
+  const bool opaque_hit = !hits.empty() && regions[hits.back()].opacity >= 1;
+  if (background && !opaque_hit) {
+    for (int k = 0; k < 3; ++k) rgb[k] = (*background)[k];
+    alpha = 1;
+  }
+  for (auto it = hits.rbegin(); it != hits.rend(); ++it) over(rgb, alpha, regions[*it].fill, static_cast<float>(regions[*it].opacity));
+  if (alpha <= 0) return std::nullopt;
+  return Color3{rgb[0], rgb[1], rgb[2]};
+}
+
 }  // namespace surf2d::shading

@@ -54,4 +54,22 @@ FlatImage render_flat(const std::optional<Color3>& background, const std::vector
 std::optional<Color3> flat_color_at(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
                                     Vec2 p);
 
+/// Regions binned on a uniform grid of their bounding boxes, for point
+/// queries (flat_color_at over hundreds of regions).
+class RegionIndex {
+ public:
+  RegionIndex() = default;
+  explicit RegionIndex(const std::vector<RegionOutline>& regions);
+  /// flat_color_at(background, regions, p), from the topmost opaque region
+  /// containing p down.
+  std::optional<Color3> color_at(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
+                                 Vec2 p) const;
+
+ private:
+  Box2 box_;
+  int nx_ = 0, ny_ = 0;
+  double cell_ = 1;
+  std::vector<std::vector<int>> cells_;  ///< region indices, ascending (paint order)
+};
+
 }  // namespace surf2d::shading

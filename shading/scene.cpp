@@ -49,6 +49,7 @@ struct Scene::LayerState {
   std::vector<SurfaceRaster> rasters;
   std::vector<int> levels;
   std::vector<RegionOutline> outlines;
+  RegionIndex region_index;
   FlatImage flat;
   std::vector<float> flat_lab;  ///< CIELAB of flat.rgb (computed with the flat image)
   std::vector<float> s_lum, s_rgb, s_col;
@@ -189,6 +190,7 @@ void Scene::update_outlines(int l) {
       L.surface_dirty[s] = 1;
     }
   L.outlines = region_outlines(layer, L.levels);
+  L.region_index = RegionIndex(L.outlines);
   L.outline_dirty = false;
   L.flat_dirty = true;
 }
@@ -203,7 +205,7 @@ std::pair<double, double> Scene::height_bounds(int l, const offset::Column& c, b
   const Vec2 d = c.outer - base;
   if (norm(c.outer - c.base) == 0) return {lo, hi};
   for (double t : {0.02, 0.35, 0.65, 0.98}) {
-    const auto col = flat_color_at(layer.background, L.outlines, base + t * d);
+    const auto col = L.region_index.color_at(layer.background, L.outlines, base + t * d);
     if (!col) continue;
     const double lum = luminance_of(*col);
     lo = std::max(lo, -lum);
