@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cairo.h>
 #include <cmath>
+#include <cstring>
 #include <memory>
+
+#include <tbb/parallel_for.h>
 
 #include "shading/curve_geometry.h"
 
@@ -68,6 +71,11 @@ std::vector<RegionOutline> region_outlines(const Layer& layer, const std::vector
 namespace {
 
 void over(float* rgb, float& alpha, const Color3& c, float a) {
+  if (a >= 1) {  // opaque: the colour alone (what the formula gives)
+    rgb[0] = c[0], rgb[1] = c[1], rgb[2] = c[2];
+    alpha = 1;
+    return;
+  }
   // Straight-alpha "over": out_a = a + alpha (1 - a).
   const float oa = a + alpha * (1 - a);
   if (oa <= 0) return;
@@ -92,13 +100,21 @@ FlatImage render_flat(const std::optional<Color3>& background, const std::vector
     }
   }
   const double sx = width / (view.x1 - view.x0), sy = height / (view.y1 - view.y0);
-  for (const RegionOutline& g : regions) {
-    if (g.box.empty() || g.opacity <= 0) continue;
+  // Coverage masks of the regions, in parallel (Cairo per region, each its own
+  // surface), then composited in paint order.
+  struct Mask {
+    int c0 = 0, r0 = 0, w = 0, h = 0;
+    std::vector<unsigned char> a;
+  };
+  std::vector<Mask> masks(regions.size());
+  auto render_mask = [&](size_t k) {
+    const RegionOutline& g = regions[k];
+    if (g.box.empty() || g.opacity <= 0) return;
     const int c0 = std::max(0, static_cast<int>(std::floor((g.box.x0 - view.x0) * sx)));
     const int c1 = std::min(width, static_cast<int>(std::ceil((g.box.x1 - view.x0) * sx)) + 1);
     const int r0 = std::max(0, static_cast<int>(std::floor((g.box.y0 - view.y0) * sy)));
     const int r1 = std::min(height, static_cast<int>(std::ceil((g.box.y1 - view.y0) * sy)) + 1);
-    if (c0 >= c1 || r0 >= r1) continue;
+    if (c0 >= c1 || r0 >= r1) return;
     const int w = c1 - c0, h = r1 - r0;
     cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
     std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(s, cairo_surface_destroy);
@@ -120,13 +136,24 @@ FlatImage render_flat(const std::optional<Color3>& background, const std::vector
     cairo_surface_flush(s);
     const unsigned char* data = cairo_image_surface_get_data(s);
     const int stride = cairo_image_surface_get_stride(s);
-    for (int r = 0; r < h; ++r)
-      for (int c = 0; c < w; ++c) {
-        const unsigned char m = data[static_cast<size_t>(r) * stride + c];
-        if (m == 0) continue;
-        const size_t i = static_cast<size_t>(r0 + r) * width + (c0 + c);
-        over(&img.rgb[i * 3], img.alpha[i], g.fill, static_cast<float>(m / 255.0 * g.opacity));
+    Mask& m = masks[k];
+    m.c0 = c0, m.r0 = r0, m.w = w, m.h = h;
+    m.a.resize(static_cast<size_t>(w) * h);
+    for (int r = 0; r < h; ++r) std::memcpy(m.a.data() + static_cast<size_t>(r) * w, data + static_cast<size_t>(r) * stride, w);
+  };
+  tbb::parallel_for(size_t{0}, regions.size(), render_mask);
+  for (size_t k = 0; k < regions.size(); ++k) {
+    const Mask& m = masks[k];
+    if (m.a.empty()) continue;
+    const RegionOutline& g = regions[k];
+    tbb::parallel_for(0, m.h, [&](int r) {
+      for (int c = 0; c < m.w; ++c) {
+        const unsigned char v = m.a[static_cast<size_t>(r) * m.w + c];
+        if (v == 0) continue;
+        const size_t i = static_cast<size_t>(m.r0 + r) * width + (m.c0 + c);
+        over(&img.rgb[i * 3], img.alpha[i], g.fill, static_cast<float>(v / 255.0 * g.opacity));
       }
+    });
   }
   return img;
 }

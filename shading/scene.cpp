@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "offset/drawing_json.h"
 #include "shading/compose.h"
@@ -17,7 +18,17 @@ double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
+double cpu_now_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 Window full_window(int w, int h) { return {0, 0, w, h}; }
+
+/// Luminance changes smaller than this (CIELAB L units) are skipped: they move
+/// no sRGB sample by more than a quarter of a 16-bit step.
+constexpr float kNegligibleLuminance = 1e-3f;
 
 Window intersect(const Window& a, const Window& b) {
   const int c0 = std::max(a.c0, b.c0), r0 = std::max(a.r0, b.r0);
@@ -51,7 +62,6 @@ struct Scene::LayerState {
   std::vector<RegionOutline> outlines;
   RegionIndex region_index;
   FlatImage flat;
-  std::vector<float> flat_lab;  ///< CIELAB of flat.rgb (computed with the flat image)
   std::vector<float> s_lum, s_rgb, s_col;
   Window dirty;
   Warnings warnings;
@@ -295,6 +305,10 @@ void Scene::compose(const Window& w) {
   if (w.empty()) return;
   const int nl = static_cast<int>(layers_.size());
   parallel_rows(options_.serial, w.r0, w.r0 + w.height, [&](int r) {
+    // CIELAB of I where S changes it, memoised per layer along the row
+    // (flat images are runs of few colours).
+    std::array<float, 3> memo_in[8], memo_out[8];
+    for (auto& m : memo_in) m = {-1, -1, -1};
     for (int c = w.c0; c < w.c0 + w.width; ++c) {
       const size_t i = static_cast<size_t>(r) * width_ + c;
       float dst[4] = {0, 0, 0, 0};
@@ -304,8 +318,15 @@ void Scene::compose(const Window& w) {
         const float a = L.flat.alpha[i] * static_cast<float>(layer.opacity);
         if (a <= 0) continue;
         std::array<float, 3> col{L.flat.rgb[i * 3], L.flat.rgb[i * 3 + 1], L.flat.rgb[i * 3 + 2]};
-        if (L.s_lum[i] != 0)
-          col = add_luminance_lab({L.flat_lab[i * 3], L.flat_lab[i * 3 + 1], L.flat_lab[i * 3 + 2]}, L.s_lum[i]);
+        // |S| below kNegligibleLuminance changes no 16-bit sample.
+        if (std::fabs(L.s_lum[i]) >= kNegligibleLuminance) {
+          const int m = l & 7;
+          if (col != memo_in[m]) {
+            memo_in[m] = col;
+            memo_out[m] = srgb_to_lab(col);
+          }
+          col = add_luminance_lab(memo_out[m], L.s_lum[i]);
+        }
         if (L.s_rgb[i] != 0)
           col = blend_rgb(col, L.s_rgb[i], {L.s_col[i * 3], L.s_col[i * 3 + 1], L.s_col[i * 3 + 2]});
         if (a >= 1 && (dst[3] <= 0 || layer.blend == Blend::Normal)) {
@@ -340,38 +361,25 @@ Image Scene::flat_picture() const {
 const Image& Scene::render() {
   if (width_ <= 0) throw ArgumentError("shading: set_view() before render()");
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_now_ms();
   stats_ = FrameStats{};
   const int nl = static_cast<int>(layers_.size());
   auto t = std::chrono::steady_clock::now();
+  double c = cpu_now_ms();
   for (int l = 0; l < nl; ++l)
     if (layers_[l]->mesh_dirty) {
       mesh_layer(l);
       ++stats_.layers_meshed;
     }
   stats_.mesh_ms = ms_since(t);
+  stats_.mesh_cpu_ms = cpu_now_ms() - c;
   t = std::chrono::steady_clock::now();
+  c = cpu_now_ms();
   for (int l = 0; l < nl; ++l) {
     LayerState& L = *layers_[l];
     if (L.outline_dirty) update_outlines(l);
     if (L.flat_dirty) {
       L.flat = render_flat(drawing_.layers[l].background, L.outlines, view_, width_, height_);
-      // CIELAB of I, once: flat images have few distinct colours (a memo of
-      // the previous pixel's colour catches the runs).
-      L.flat_lab.assign(L.flat.rgb.size(), 0.0f);
-      parallel_rows(options_.serial, 0, height_, [&](int r) {
-        std::array<float, 3> last_in{-1, -1, -1}, last_out{0, 0, 0};
-        for (int c = 0; c < width_; ++c) {
-          const size_t i = (static_cast<size_t>(r) * width_ + c) * 3;
-          const std::array<float, 3> in{L.flat.rgb[i], L.flat.rgb[i + 1], L.flat.rgb[i + 2]};
-          if (in != last_in) {
-            last_in = in;
-            last_out = srgb_to_lab(in);
-          }
-          L.flat_lab[i] = last_out[0];
-          L.flat_lab[i + 1] = last_out[1];
-          L.flat_lab[i + 2] = last_out[2];
-        }
-      });
       L.flat_dirty = false;
       L.dirty = full_window(width_, height_);
       // the clip bounds follow the flat colours
@@ -379,7 +387,9 @@ const Image& Scene::render() {
     }
   }
   stats_.flat_ms = ms_since(t);
+  stats_.flat_cpu_ms = cpu_now_ms() - c;
   t = std::chrono::steady_clock::now();
+  c = cpu_now_ms();
   std::vector<std::pair<int, int>> work;
   for (int l = 0; l < nl; ++l)
     for (size_t s = 0; s < layers_[l]->surfaces.size(); ++s)
@@ -399,7 +409,9 @@ const Image& Scene::render() {
   }
   stats_.surfaces_updated = static_cast<int>(work.size());
   stats_.surface_ms = ms_since(t);
+  stats_.surface_cpu_ms = cpu_now_ms() - c;
   t = std::chrono::steady_clock::now();
+  c = cpu_now_ms();
   Window all;
   for (int l = 0; l < nl; ++l) {
     LayerState& L = *layers_[l];
@@ -410,11 +422,15 @@ const Image& Scene::render() {
     for (int r : L.surface_reduced) stats_.heights_reduced += r;
   }
   stats_.raster_ms = ms_since(t);
+  stats_.raster_cpu_ms = cpu_now_ms() - c;
   t = std::chrono::steady_clock::now();
+  c = cpu_now_ms();
   compose(all);
   stats_.recomposed = all;
   stats_.composite_ms = ms_since(t);
+  stats_.composite_cpu_ms = cpu_now_ms() - c;
   stats_.total_ms = ms_since(t0);
+  stats_.total_cpu_ms = cpu_now_ms() - c0;
   return image_;
 }
 

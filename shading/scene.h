@@ -52,6 +52,10 @@ struct SceneOptions {
 /// What the last render() did and how long it took (milliseconds).
 struct FrameStats {
   double mesh_ms = 0, surface_ms = 0, raster_ms = 0, flat_ms = 0, composite_ms = 0, total_ms = 0;
+  /// The same stages in process CPU time (all threads summed), which other
+  /// load on the machine does not inflate.
+  double mesh_cpu_ms = 0, surface_cpu_ms = 0, raster_cpu_ms = 0, flat_cpu_ms = 0, composite_cpu_ms = 0,
+         total_cpu_ms = 0;
   int layers_meshed = 0;
   int surfaces_updated = 0, surfaces_total = 0;
   int heights_reduced = 0;  ///< columns whose height clipping avoidance reduced (all layers, latest evaluation)

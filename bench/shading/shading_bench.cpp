@@ -149,7 +149,7 @@ void run_case(Case& cs, int repeat, int threads) {
     for (size_t c = 0; c < l.curves.curves.size(); ++c)
       if (l.roles[c] == shading::CurveRole::Curve) cps += static_cast<int>(l.curves.curves[c].curve.points.size());
   scene.render();  // warm-up (first-touch of buffers, TBB threads)
-  std::vector<double> full, full_cpu, mesh, flat, surf, sums, comp;
+  std::vector<double> full, full_cpu, mesh, flat, surf, sums, comp, mesh_c, flat_c, surf_c, sums_c, comp_c;
   for (int r = 0; r < repeat; ++r) {
     scene.invalidate();
     const double t0 = now_ms(), c0 = cpu_ms();
@@ -159,6 +159,8 @@ void run_case(Case& cs, int repeat, int threads) {
     const auto& s = scene.stats();
     mesh.push_back(s.mesh_ms), flat.push_back(s.flat_ms), surf.push_back(s.surface_ms), sums.push_back(s.raster_ms),
         comp.push_back(s.composite_ms);
+    mesh_c.push_back(s.mesh_cpu_ms), flat_c.push_back(s.flat_cpu_ms), surf_c.push_back(s.surface_cpu_ms),
+        sums_c.push_back(s.raster_cpu_ms), comp_c.push_back(s.composite_cpu_ms);
   }
   const int surfaces = scene.stats().surfaces_total;
   const Image before = scene.render();
@@ -214,9 +216,10 @@ void run_case(Case& cs, int repeat, int threads) {
     scene.render();
   }
   if (g_ours_only) {
-    std::printf("%s: full %.2f ms (cpu %.2f; meshes %.2f, flat %.2f, surfaces %.2f, sums %.2f, composition %.2f), edit %.2f ms\n",
-                cs.name.c_str(), median(full), median(full_cpu), median(mesh), median(flat), median(surf), median(sums),
-                median(comp), median(edit));
+    std::printf("%s: full %.2f ms (meshes %.2f, flat %.2f, surfaces %.2f, sums %.2f, composition %.2f), edit %.2f ms\n"
+                "  cpu: full %.2f ms (meshes %.2f, flat %.2f, surfaces %.2f, sums %.2f, composition %.2f)\n",
+                cs.name.c_str(), median(full), median(mesh), median(flat), median(surf), median(sums), median(comp),
+                median(edit), median(full_cpu), median(mesh_c), median(flat_c), median(surf_c), median(sums_c), median(comp_c));
     return;
   }
   // Diffusion: the same curves, their side colours from our picture.
@@ -248,8 +251,10 @@ void run_case(Case& cs, int repeat, int threads) {
   const double f = median(full), e = median(edit), d = median(diff);
   std::printf("\n== %s: %d control points, %d surfaces, %dx%d, %d thread(s) ==\n", cs.name.c_str(), cps, surfaces, W, H,
               threads);
-  std::printf("  ours, full frame        %8.2f ms  (cpu %.2f ms; meshes %.2f, flat %.2f, surfaces %.2f, sums %.2f, composition %.2f)\n", f,
-              median(full_cpu), median(mesh), median(flat), median(surf), median(sums), median(comp));
+  std::printf("  ours, full frame        %8.2f ms  (meshes %.2f, flat %.2f, surfaces %.2f, sums %.2f, composition %.2f)\n", f,
+              median(mesh), median(flat), median(surf), median(sums), median(comp));
+  std::printf("            cpu (all threads) %.2f ms  (meshes %.2f, flat %.2f, surfaces %.2f, sums %.2f, composition %.2f)\n",
+              median(full_cpu), median(mesh_c), median(flat_c), median(surf_c), median(sums_c), median(comp_c));
   std::printf("  ours, attribute edit    %8.2f ms\n", e);
   std::printf("  diffusion (multigrid)   %8.2f ms  (cpu %.2f ms; %d V-cycles to 1e-4, residual %.1e)\n", d, median(diff_cpu),
               sol.cycles, sol.residual);
