@@ -127,12 +127,44 @@ void vcycle(std::vector<Level>& levels, int l, bool parallel) {
 
 DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int max_cycles, bool parallel) {
   std::vector<Level> levels;
+  std::vector<std::vector<float>> values;  // per level: the constraint colours (fixed cells)
   Level top;
   top.w = p.width;
   top.h = p.height;
   top.fixed = p.fixed;
   top.b.assign(static_cast<size_t>(p.width) * p.height * 3, 0.0f);
-  // Start from the constraints' mean where free.
+  top.x.assign(top.b.size(), 0.0f);
+  compute_degree(top);
+  values.push_back(p.value);
+  levels.push_back(std::move(top));
+  while (levels.back().w > 4 && levels.back().h > 4) {
+    const Level& f = levels.back();
+    const std::vector<float>& fv = values.back();
+    Level c;
+    c.w = (f.w + 1) / 2;
+    c.h = (f.h + 1) / 2;
+    c.fixed.assign(static_cast<size_t>(c.w) * c.h, 0);
+    std::vector<float> cv(static_cast<size_t>(c.w) * c.h * 3, 0.0f);
+    std::vector<int> count(static_cast<size_t>(c.w) * c.h, 0);
+    for (int r = 0; r < f.h; ++r)
+      for (int col = 0; col < f.w; ++col) {
+        const size_t i = static_cast<size_t>(r) * f.w + col;
+        if (!f.fixed[i]) continue;
+        const size_t j = static_cast<size_t>(r / 2) * c.w + col / 2;
+        c.fixed[j] = 1;
+        ++count[j];
+        for (int k = 0; k < 3; ++k) cv[j * 3 + k] += fv[i * 3 + k];
+      }
+    for (size_t j = 0; j < count.size(); ++j)
+      if (count[j])
+        for (int k = 0; k < 3; ++k) cv[j * 3 + k] /= count[j];
+    c.x.assign(static_cast<size_t>(c.w) * c.h * 3, 0.0f);
+    c.b = c.x;
+    compute_degree(c);
+    values.push_back(std::move(cv));
+    levels.push_back(std::move(c));
+  }
+  // The reference residual: the constraints' mean everywhere else.
   double mean[3] = {0, 0, 0};
   long n = 0;
   for (size_t i = 0; i < p.fixed.size(); ++i)
@@ -140,29 +172,52 @@ DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int
       for (int k = 0; k < 3; ++k) mean[k] += p.value[i * 3 + k];
       ++n;
     }
-  top.x.resize(top.b.size());
-  for (size_t i = 0; i < p.fixed.size(); ++i)
-    for (int k = 0; k < 3; ++k) top.x[i * 3 + k] = p.fixed[i] ? p.value[i * 3 + k] : static_cast<float>(n ? mean[k] / n : 0);
-  compute_degree(top);
-  levels.push_back(std::move(top));
-  while (levels.back().w > 4 && levels.back().h > 4) {
-    const Level& f = levels.back();
-    Level c;
-    c.w = (f.w + 1) / 2;
-    c.h = (f.h + 1) / 2;
-    c.fixed.assign(static_cast<size_t>(c.w) * c.h, 0);
-    for (int r = 0; r < f.h; ++r)
-      for (int col = 0; col < f.w; ++col)
-        if (f.fixed[static_cast<size_t>(r) * f.w + col]) c.fixed[static_cast<size_t>(r / 2) * c.w + col / 2] = 1;
-    c.x.assign(static_cast<size_t>(c.w) * c.h * 3, 0.0f);
-    c.b = c.x;
-    compute_degree(c);
-    levels.push_back(std::move(c));
-  }
   std::vector<float> res;
+  {
+    Level& L = levels[0];
+    for (size_t i = 0; i < p.fixed.size(); ++i)
+      for (int k = 0; k < 3; ++k) L.x[i * 3 + k] = p.fixed[i] ? p.value[i * 3 + k] : static_cast<float>(n ? mean[k] / n : 0);
+  }
   const double r0 = std::sqrt(residual(levels[0], res, parallel));
+  // Full multigrid: solve the coarsest, then at each finer level start from
+  // the coarser solution (bilinear) and run one V-cycle.
+  const int nl = static_cast<int>(levels.size());
+  {
+    Level& C = levels[nl - 1];
+    for (size_t i = 0; i < C.fixed.size(); ++i)
+      for (int k = 0; k < 3; ++k) C.x[i * 3 + k] = C.fixed[i] ? values[nl - 1][i * 3 + k] : static_cast<float>(n ? mean[k] / n : 0);
+    std::fill(C.b.begin(), C.b.end(), 0.0f);
+    smooth(C, 60, false);
+  }
+  for (int l = nl - 2; l >= 0; --l) {
+    Level& L = levels[l];
+    const Level& C = levels[l + 1];
+    std::fill(L.b.begin(), L.b.end(), 0.0f);
+    rows(parallel, L.h, [&](int r) {
+      const double cy = std::clamp((r + 0.5) / 2 - 0.5, 0.0, C.h - 1.0);
+      const int y0 = static_cast<int>(cy), y1 = std::min(y0 + 1, C.h - 1);
+      const float fy = static_cast<float>(cy - y0);
+      for (int c = 0; c < L.w; ++c) {
+        const size_t i = static_cast<size_t>(r) * L.w + c;
+        if (L.fixed[i]) {
+          for (int k = 0; k < 3; ++k) L.x[i * 3 + k] = values[l][i * 3 + k];
+          continue;
+        }
+        const double cx = std::clamp((c + 0.5) / 2 - 0.5, 0.0, C.w - 1.0);
+        const int x0 = static_cast<int>(cx), x1 = std::min(x0 + 1, C.w - 1);
+        const float fx = static_cast<float>(cx - x0);
+        for (int k = 0; k < 3; ++k) {
+          const float a = C.x[(static_cast<size_t>(y0) * C.w + x0) * 3 + k], b = C.x[(static_cast<size_t>(y0) * C.w + x1) * 3 + k];
+          const float d = C.x[(static_cast<size_t>(y1) * C.w + x0) * 3 + k], e = C.x[(static_cast<size_t>(y1) * C.w + x1) * 3 + k];
+          L.x[i * 3 + k] = (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * d + fx * e);
+        }
+      }
+    });
+    vcycle(levels, l, parallel);
+  }
   DiffusionResult out;
-  double rr = r0;
+  out.cycles = 1;  // the full-multigrid pass
+  double rr = std::sqrt(residual(levels[0], res, parallel));
   while (out.cycles < max_cycles && rr > tolerance * r0 && r0 > 0) {
     vcycle(levels, 0, parallel);
     ++out.cycles;

@@ -2,7 +2,8 @@
 // The diffusion-curve baseline (Orzan et al. 2008, first order): colours
 // given as Dirichlet constraints on the pixels along both sides of every
 // curve, harmonic (Laplace) elsewhere, reflecting (Neumann) image borders.
-// Solved by multigrid: V(2,2) cycles of red-black Gauss-Seidel on the
+// Solved by full multigrid (coarse constraints: the mean of the fine ones),
+// then V(2,2) cycles of red-black Gauss-Seidel on the
 // 5-point Laplacian, restriction by summing 2x2 residuals, bilinear
 // prolongation, a coarse cell fixed when any of its children is; checked
 // against a direct sparse solve (Eigen SimplicialLDLT) on small sizes.
@@ -23,8 +24,8 @@ struct DiffusionResult {
   double residual = 0;  ///< final L2 residual / initial
 };
 
-/// Multigrid until the residual has fallen by `tolerance` (relative to the
-/// start from the constraints' mean) or `max_cycles` V-cycles. `parallel`:
+/// Full multigrid, then V-cycles until the residual is `tolerance` times the
+/// residual of the constraints' mean everywhere else (or `max_cycles`). `parallel`:
 /// TBB over rows (the same result as serial: red-black sweeps are order-free).
 DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance = 1e-6, int max_cycles = 60,
                                 bool parallel = true);

@@ -232,7 +232,7 @@ void run_case(Case& cs, int repeat, int threads) {
     diff.push_back(now_ms() - t0);
     diff_cpu.push_back(cpu_ms() - c0);
   }
-  long diff_changed = 0;
+  long diff_changed = 0, diff_changed_fine = 0, ours_changed_fine = 0;
   if (curve >= 0) {
     // The edit as a diffusion-curve edit: the edited curve's side colours change.
     const auto& dc = scene.drawing().layers[layer].curves.curves[curve];
@@ -246,6 +246,8 @@ void run_case(Case& cs, int repeat, int threads) {
     const bench::DiffusionProblem dq = constraints(scene, after);
     const auto sol2 = bench::solve_multigrid(dq, 1e-4, 60, threads > 1);
     diff_changed = changed_pixels(sol.colour, sol2.colour, 3, 1.0 / 255);
+    diff_changed_fine = changed_pixels(sol.colour, sol2.colour, 3, 1e-4);
+    ours_changed_fine = changed_pixels(before.pixels, after.pixels, 4, 1e-4);
     scene.set_attributes(layer, curve, 0, point, a0);
   }
   const double f = median(full), e = median(edit), d = median(diff);
@@ -259,10 +261,12 @@ void run_case(Case& cs, int repeat, int threads) {
   std::printf("  diffusion (multigrid)   %8.2f ms  (cpu %.2f ms; %d V-cycles to 1e-4, residual %.1e)\n", d, median(diff_cpu),
               sol.cycles, sol.residual);
   std::printf("  ratio diffusion / full  %8.1fx, diffusion / edit %.1fx\n", d / f, d / e);
-  std::printf("  locality: one point's height and shape changed %ld pixels (%.1f %% of the image; farthest %.1f px from the curve)\n",
+  std::printf("  locality (by more than 1/255): one point's height and shape changed %ld pixels (%.1f %% of the image; farthest %.1f px from the curve)\n",
               ours_changed, 100.0 * ours_changed / (double(W) * H), far_dist);
   std::printf("            the same edit as diffusion constraints changed %ld pixels (%.1f %%)\n", diff_changed,
               100.0 * diff_changed / (double(W) * H));
+  std::printf("            by more than 1e-4: ours %ld pixels (%.2f %%), diffusion %ld (%.1f %%)\n", ours_changed_fine,
+              100.0 * ours_changed_fine / (double(W) * H), diff_changed_fine, 100.0 * diff_changed_fine / (double(W) * H));
   if (cs.table51) {
     std::printf("target  full frame <= 30 ms (2 threads)                 %8.2f ms  %s\n", f, f <= 30 ? "PASS" : "MISS");
     std::printf("target  attribute-edit frame <= 16 ms                    %8.2f ms  %s\n", e, e <= 16 ? "PASS" : "MISS");
