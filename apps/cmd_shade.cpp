@@ -42,6 +42,13 @@ std::string lower_ext(const std::string& path) {
 
 /// Longest default image side when the view's own size is out of range.
 constexpr int kDefaultSide = 1024;
+/// An SVG larger than this (in px) is not rendered at its own size by default...
+constexpr double kMaxDefaultPixels = 64.0 * 1024 * 1024;
+/// ... but with this longest side.
+constexpr double kDefaultSvgSide = 4096;
+/// Memory a render may take: about 48 bytes per pixel and layer (flat image,
+/// height sums, picture) plus the surfaces' windows.
+constexpr double kMaxRenderBytes = 4.0 * 1024 * 1024 * 1024;
 
 CommandRegistration reg{{
     "shade",
@@ -113,8 +120,18 @@ CommandRegistration reg{{
           w = doc.warnings;
           drawing = shading::from_svg(doc, so, w);
           warn_all(w);
-          svg_size = ImageSize{std::max(1, static_cast<int>(std::lround(doc.width))),
-                               std::max(1, static_cast<int>(std::lround(doc.height)))};
+          // The SVG's own size in px, unless it is too large to render 1:1.
+          const double sw = doc.width, sh = doc.height;
+          if (sw * sh > kMaxDefaultPixels || std::max(sw, sh) > kMaxImageSide) {
+            const double f = std::min(kDefaultSvgSide / std::max(sw, sh), 1.0);
+            svg_size = ImageSize{std::max(1, static_cast<int>(std::lround(sw * f))),
+                                 std::max(1, static_cast<int>(std::lround(sh * f)))};
+            warn(a->input + ": the SVG is " + std::to_string(std::lround(sw)) + " x " + std::to_string(std::lround(sh)) +
+                 " px, too large to render at its own size; rendering " + std::to_string(svg_size->width) + " x " +
+                 std::to_string(svg_size->height) + " px (use --width or --height)");
+          } else {
+            svg_size = ImageSize{std::max(1, static_cast<int>(std::lround(sw))), std::max(1, static_cast<int>(std::lround(sh)))};
+          }
         } else {
           if (a->tolerance > 0) warn("--tolerance applies to SVG input only; ignored");
           drawing = shading::read_drawing(a->input);
@@ -142,6 +159,14 @@ CommandRegistration reg{{
           }
         }
         const ImageSize size = resolve_size(view, width, height);
+        {
+          const double bytes = static_cast<double>(size.width) * size.height * (16 + 32.0 * drawing.layers.size());
+          if (bytes > kMaxRenderBytes)
+            throw ArgumentError("--width/--height: " + std::to_string(size.width) + " x " + std::to_string(size.height) +
+                                " px with " + std::to_string(drawing.layers.size()) + " layer(s) would take about " +
+                                std::to_string(std::lround(bytes / (1024.0 * 1024 * 1024))) +
+                                " GiB; at most 4 GiB: give a smaller size");
+        }
         shading::SceneOptions so;
         so.levels = a->levels;
         so.solution = a->solution;
