@@ -315,6 +315,8 @@ ShadingDrawing from_svg(const svg::Document& doc, const SvgImportOptions& o, War
         jc[side] = jc[k];
         jc.erase(k);
       }
+      if (jc.contains("name") && !jc["name"].is_string())
+        throw InputError(label + ": data-surf2d: $.name: expected a string, got " + std::string(jc["name"].type_name()));
       std::string name = jc.contains("name") ? jc["name"].get<std::string>()
                          : s.id.empty()       ? svg::to_string(s.kind).append(std::to_string(si))
                                               : s.id;
