@@ -159,16 +159,7 @@ void Mesher::make_columns() {
       std::optional<SideAttributes> aa, ab;
       if (en_a && en_b) {
         if (A1.height * A2.height > 0) {
-          SideAttributes avg;
-          avg.extent = (std::isinf(A1.extent) || std::isinf(A2.extent)) ? std::min(A1.extent, A2.extent)
-                                                                         : (A1.extent + A2.extent) / 2;
-          avg.height = (A1.height + A2.height) / 2;
-          avg.alpha2 = (A1.alpha2 + A2.alpha2) / 2;
-          avg.beta2 = (A1.beta2 + A2.beta2) / 2;
-          avg.alpha3 = (A1.alpha3 + A2.alpha3) / 2;
-          avg.beta3 = (A1.beta3 + A2.beta3) / 2;
-          avg.weight = (A1.weight + A2.weight) / 2;
-          for (int k = 0; k < 3; ++k) avg.color[k] = (A1.color[k] + A2.color[k]) / 2;
+          const SideAttributes avg = junction_mean(A1, A2);
           aa = ab = avg;
           const bool mergeable = o_.merge_junctions && ca.kind == CurveKind::Boundary &&
                                  cb.kind == CurveKind::Boundary && !(ea.curve == eb.curve && side_a == side_b);

@@ -2,8 +2,8 @@
 // (drawing_json.cpp parses, drawing_validate.cpp validates).
 #include "offset/drawing.h"
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+#include <cmath>
 
 #include "halfedge/atomic_file.h"
 #include "offset/drawing_json.h"
@@ -18,15 +18,21 @@ std::string DrawingCurve::label(int index) const {
   return s;
 }
 
+SideAttributes junction_mean(const SideAttributes& a, const SideAttributes& b) {
+  SideAttributes avg;
+  avg.extent = (std::isinf(a.extent) || std::isinf(b.extent)) ? std::min(a.extent, b.extent) : (a.extent + b.extent) / 2;
+  avg.height = (a.height + b.height) / 2;
+  avg.alpha2 = (a.alpha2 + b.alpha2) / 2;
+  avg.beta2 = (a.beta2 + b.beta2) / 2;
+  avg.alpha3 = (a.alpha3 + b.alpha3) / 2;
+  avg.beta3 = (a.beta3 + b.beta3) / 2;
+  avg.weight = (a.weight + b.weight) / 2;
+  for (int k = 0; k < 3; ++k) avg.color[k] = (a.color[k] + b.color[k]) / 2;
+  return avg;
+}
+
 Drawing read_drawing(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path.string() + ": cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path.string() + ": read failed");
-  const std::string text = ss.str();
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(path.string(), 0, "empty file");
-  return parse_drawing(text, path.string());
+  return parse_drawing(json_io::read_text_file(path), path.string());
 }
 
 std::string drawing_to_json(const Drawing& d) {

@@ -65,6 +65,11 @@ struct DrawingCurve {
   std::string label(int index) const;
 };
 
+/// The attributes at a junction of two curve sides whose heights have the
+/// same sign (§4.2.5): the mean of every attribute (an infinite extent with
+/// a finite one gives the finite one).
+SideAttributes junction_mean(const SideAttributes& a, const SideAttributes& b);
+
 /// The profile decides the number of rows m of every control mesh.
 enum class Profile {
   Shading,    ///< m = 4 (§5.3.1)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -12,14 +13,39 @@
 #include "svg/color.h"
 
 namespace surf2d::offset::json_io {
-namespace {
 
-std::string fmt(double v) {
+std::string format_number(double v) {
   std::ostringstream os;
   os.precision(10);
   os << v;
   return os.str();
 }
+
+std::string format_point(Vec2 p) {
+  std::string s = "(";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "(" + std::string
+  s += format_number(p.x);
+  s += ", ";
+  s += format_number(p.y);
+  s += ")";
+  return s;
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path.string() + ": is a directory, expected a drawing");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path.string() + ": cannot open for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw IoError(path.string() + ": read failed");
+  std::string text = ss.str();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(path.string(), 0, "empty file");
+  return text;
+}
+
+namespace {
+
+std::string fmt(double v) { return format_number(v); }
 
 std::string key_list(const std::vector<std::string>& keys) {
   std::string list;
@@ -244,11 +270,8 @@ DrawingCurve parse_curve(const JsonReader& r, const json& jc, const std::string&
   }
   for (int i = 0; i + 1 < n + (dc.curve.closed ? 1 : 0); ++i) {
     if (dc.curve.points[i] == dc.curve.points[(i + 1) % n]) {
-      std::ostringstream os;
-      os.precision(10);
-      os << "(" << dc.curve.points[i].x << ", " << dc.curve.points[i].y << ")";
       r.fail(pp + "[" + std::to_string((i + 1) % n) + "]",
-             "coincides with the previous control point " + os.str() + "; remove one of them");
+             "coincides with the previous control point " + format_point(dc.curve.points[i]) + "; remove one of them");
     }
   }
   return dc;

@@ -43,6 +43,14 @@ class JsonReader {
   std::string source_;
 };
 
+/// A number / point for messages (10 significant digits): "12.5", "(1, 2)".
+std::string format_number(double v);
+std::string format_point(Vec2 p);
+
+/// The whole file as text. IoError when it cannot be read (or is a
+/// directory); ParseError "empty file" when it holds only white space.
+std::string read_text_file(const std::filesystem::path& path);
+
 /// The attribute keys (per side, per point): extent, height, alpha2, beta2,
 /// alpha3, beta3, weight, color.
 const std::vector<std::string>& attribute_keys();

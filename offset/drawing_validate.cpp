@@ -13,20 +13,8 @@ namespace surf2d::offset {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-std::string fmt(Vec2 p) {
-  std::string s = "(";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "(" + std::string
-  s += fmt(p.x);
-  s += ", ";
-  s += fmt(p.y);
-  s += ")";
-  return s;
-}
+std::string fmt(double v) { return json_io::format_number(v); }
+std::string fmt(Vec2 p) { return json_io::format_point(p); }
 
 }  // namespace
 

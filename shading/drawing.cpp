@@ -308,16 +308,7 @@ ShadingDrawing parse_drawing(const std::string& text, const std::string& source,
 }
 
 ShadingDrawing read_drawing(const std::filesystem::path& path, const ReadOptions& options) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path.string() + ": is a directory, expected a drawing");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path.string() + ": cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(path.string() + ": read failed");
-  const std::string text = ss.str();
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw ParseError(path.string(), 0, "empty file");
-  return parse_drawing(text, path.string(), options);
+  return parse_drawing(offset::json_io::read_text_file(path), path.string(), options);
 }
 
 std::string to_json(const ShadingDrawing& d) {

@@ -17,17 +17,7 @@ offset::SideAttributes resolve_attributes(const offset::Drawing& d, const offset
   if (s.junction) {
     const offset::SideAttributes& b = d.curves.at(s.partner_curve).attributes[s.partner_side].at(s.partner_point);
     if (s.averaged) {
-      offset::SideAttributes avg = a;
-      avg.extent = (std::isinf(a.extent) || std::isinf(b.extent)) ? std::min(a.extent, b.extent)
-                                                                   : (a.extent + b.extent) / 2;
-      avg.height = (a.height + b.height) / 2;
-      avg.alpha2 = (a.alpha2 + b.alpha2) / 2;
-      avg.beta2 = (a.beta2 + b.beta2) / 2;
-      avg.alpha3 = (a.alpha3 + b.alpha3) / 2;
-      avg.beta3 = (a.beta3 + b.beta3) / 2;
-      avg.weight = (a.weight + b.weight) / 2;
-      for (int k = 0; k < 3; ++k) avg.color[k] = (a.color[k] + b.color[k]) / 2;
-      a = avg;
+      a = offset::junction_mean(a, b);
       h = a.height;
     } else {
       a.extent = 0;

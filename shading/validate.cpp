@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "offset/drawing_json.h"
 #include "offset/geometry.h"
 #include "shading/curve_geometry.h"
 #include "shading/drawing.h"
@@ -12,12 +13,7 @@
 namespace surf2d::shading {
 namespace {
 
-std::string fmt(Vec2 p) {
-  std::ostringstream os;
-  os.precision(10);
-  os << "(" << p.x << ", " << p.y << ")";
-  return os.str();
-}
+std::string fmt(Vec2 p) { return offset::json_io::format_point(p); }
 
 }  // namespace
 

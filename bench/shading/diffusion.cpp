@@ -83,6 +83,21 @@ double residual(const Level& L, std::vector<float>& res, bool parallel) {
   return total;
 }
 
+/// The coarse values at the centre of fine cell (r, c), bilinear: out[3].
+void bilinear(const Level& C, int r, int c, float* out) {
+  const double cy = std::clamp((r + 0.5) / 2 - 0.5, 0.0, C.h - 1.0);
+  const int y0 = static_cast<int>(cy), y1 = std::min(y0 + 1, C.h - 1);
+  const float fy = static_cast<float>(cy - y0);
+  const double cx = std::clamp((c + 0.5) / 2 - 0.5, 0.0, C.w - 1.0);
+  const int x0 = static_cast<int>(cx), x1 = std::min(x0 + 1, C.w - 1);
+  const float fx = static_cast<float>(cx - x0);
+  for (int k = 0; k < 3; ++k) {
+    const float a = C.x[(static_cast<size_t>(y0) * C.w + x0) * 3 + k], b = C.x[(static_cast<size_t>(y0) * C.w + x1) * 3 + k];
+    const float d = C.x[(static_cast<size_t>(y1) * C.w + x0) * 3 + k], e = C.x[(static_cast<size_t>(y1) * C.w + x1) * 3 + k];
+    out[k] = (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * d + fx * e);
+  }
+}
+
 void vcycle(std::vector<Level>& levels, int l, bool parallel) {
   Level& L = levels[l];
   if (l + 1 == static_cast<int>(levels.size())) {
@@ -104,20 +119,12 @@ void vcycle(std::vector<Level>& levels, int l, bool parallel) {
   vcycle(levels, l + 1, parallel);
   // Bilinear prolongation of the coarse correction (cell centres).
   rows(parallel, L.h, [&](int r) {
-    const double cy = std::clamp((r + 0.5) / 2 - 0.5, 0.0, C.h - 1.0);
-    const int y0 = static_cast<int>(cy), y1 = std::min(y0 + 1, C.h - 1);
-    const float fy = static_cast<float>(cy - y0);
     for (int c = 0; c < L.w; ++c) {
       const size_t i = static_cast<size_t>(r) * L.w + c;
       if (L.fixed[i]) continue;
-      const double cx = std::clamp((c + 0.5) / 2 - 0.5, 0.0, C.w - 1.0);
-      const int x0 = static_cast<int>(cx), x1 = std::min(x0 + 1, C.w - 1);
-      const float fx = static_cast<float>(cx - x0);
-      for (int k = 0; k < 3; ++k) {
-        const float a = C.x[(static_cast<size_t>(y0) * C.w + x0) * 3 + k], b = C.x[(static_cast<size_t>(y0) * C.w + x1) * 3 + k];
-        const float d = C.x[(static_cast<size_t>(y1) * C.w + x0) * 3 + k], e = C.x[(static_cast<size_t>(y1) * C.w + x1) * 3 + k];
-        L.x[i * 3 + k] += (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * d + fx * e);
-      }
+      float e[3];
+      bilinear(C, r, c, e);
+      for (int k = 0; k < 3; ++k) L.x[i * 3 + k] += e[k];
     }
   });
   smooth(L, 2, parallel);
@@ -194,22 +201,12 @@ DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int
     const Level& C = levels[l + 1];
     std::fill(L.b.begin(), L.b.end(), 0.0f);
     rows(parallel, L.h, [&](int r) {
-      const double cy = std::clamp((r + 0.5) / 2 - 0.5, 0.0, C.h - 1.0);
-      const int y0 = static_cast<int>(cy), y1 = std::min(y0 + 1, C.h - 1);
-      const float fy = static_cast<float>(cy - y0);
       for (int c = 0; c < L.w; ++c) {
         const size_t i = static_cast<size_t>(r) * L.w + c;
         if (L.fixed[i]) {
           for (int k = 0; k < 3; ++k) L.x[i * 3 + k] = values[l][i * 3 + k];
-          continue;
-        }
-        const double cx = std::clamp((c + 0.5) / 2 - 0.5, 0.0, C.w - 1.0);
-        const int x0 = static_cast<int>(cx), x1 = std::min(x0 + 1, C.w - 1);
-        const float fx = static_cast<float>(cx - x0);
-        for (int k = 0; k < 3; ++k) {
-          const float a = C.x[(static_cast<size_t>(y0) * C.w + x0) * 3 + k], b = C.x[(static_cast<size_t>(y0) * C.w + x1) * 3 + k];
-          const float d = C.x[(static_cast<size_t>(y1) * C.w + x0) * 3 + k], e = C.x[(static_cast<size_t>(y1) * C.w + x1) * 3 + k];
-          L.x[i * 3 + k] = (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * d + fx * e);
+        } else {
+          bilinear(C, r, c, &L.x[i * 3]);
         }
       }
     });
