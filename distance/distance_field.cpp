@@ -9,8 +9,8 @@
 #include <limits>
 #include <string>
 
+#include "core/errors.h"
 #include "distance/detail/edt.h"
-#include "halfedge/errors.h"
 
 namespace surf2d::distance {
 

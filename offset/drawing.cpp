@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "offset/drawing_json.h"
 
 namespace surf2d::offset {

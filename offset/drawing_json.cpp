@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "svg/color.h"
 
 namespace surf2d::offset::json_io {

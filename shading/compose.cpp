@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 
 namespace surf2d::shading {
 

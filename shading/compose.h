@@ -23,7 +23,7 @@ std::array<float, 3> add_luminance(const std::array<float, 3>& srgb, double s);
 /// computed once per flat image); sRGB encoding by a 4096-entry table in
 /// sqrt(linear) with linear interpolation (within 1e-7 of the formula).
 std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s);
-/// sRGB-encoded -> CIELAB (halfedge/colour.h).
+/// sRGB-encoded -> CIELAB (core/color.h).
 std::array<float, 3> srgb_to_lab(const std::array<float, 3>& srgb);
 /// The CIELAB L of an sRGB colour.
 double luminance_of(const Color3& srgb);

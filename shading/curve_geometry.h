@@ -11,7 +11,7 @@
 // level, so flat colours and surfaces meet without gaps or overlaps.
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "offset/curve.h"
 
 namespace surf2d::shading {

@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "halfedge/atomic_file.h"
-#include "halfedge/colour.h"
+#include "core/atomic_file.h"
+#include "core/color.h"
 #include "offset/drawing_json.h"
 
 namespace surf2d::shading {

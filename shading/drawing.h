@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "offset/drawing.h"
 
 namespace surf2d::shading {

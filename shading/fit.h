@@ -8,7 +8,7 @@
 // its polyline's chords stay within `chord_tolerance` of the curve.
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "svg/path.h"
 
 namespace surf2d::shading {

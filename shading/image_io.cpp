@@ -12,8 +12,8 @@
 
 #include "gradmesh/image.h"
 #include "gradmesh/png.h"
-#include "halfedge/atomic_file.h"
-#include "halfedge/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 
 namespace surf2d::shading {
 namespace {

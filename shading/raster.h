@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gradmesh/view.h"
-#include "halfedge/types.h"
+#include "core/types.h"
 
 namespace surf2d::shading {
 

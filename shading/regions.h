@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gradmesh/view.h"
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "shading/drawing.h"
 
 namespace surf2d::shading {

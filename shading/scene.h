@@ -25,7 +25,7 @@
 
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "offset/offset.h"
 #include "shading/drawing.h"
 #include "shading/raster.h"

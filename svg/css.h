@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::svg {
 

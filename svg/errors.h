@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::svg {
 

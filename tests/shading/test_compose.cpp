@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "shading/compose.h"
 #include "util.h"
 
@@ -12,7 +12,7 @@ namespace surf2d::shading {
 namespace {
 
 std::array<float, 3> by_hand_luminance(Color3 c, double s) {
-  // sRGB -> linear -> CIELAB, L + s, back (halfedge/colour.h's formulas).
+  // sRGB -> linear -> CIELAB, L + s, back (core/color.h's formulas).
   std::array<double, 3> lin{srgb_to_linear(c[0]), srgb_to_linear(c[1]), srgb_to_linear(c[2])};
   std::array<double, 3> lab = linear_to_lab(lin);
   lab[0] += s;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "util.h"
 
 namespace surf2d::shading {
