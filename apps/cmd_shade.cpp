@@ -13,6 +13,8 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
+#include "core/json_read.h"
 #include "gradmesh/png.h"
 #include "offset/svg.h"
 #include "shading/compose.h"
@@ -46,9 +48,6 @@ constexpr int kDefaultSide = 1024;
 constexpr double kMaxDefaultPixels = 64.0 * 1024 * 1024;
 /// ... but with this longest side.
 constexpr double kDefaultSvgSide = 4096;
-/// Memory a render may take: about 48 bytes per pixel and layer (flat image,
-/// height sums, picture) plus the surfaces' windows.
-constexpr double kMaxRenderBytes = 4.0 * 1024 * 1024 * 1024;
 
 CommandRegistration reg{{
     "shade",
@@ -105,18 +104,24 @@ CommandRegistration reg{{
             if (same_file(outs[i].second, outs[k].second))
               throw ArgumentError(outs[i].first + " " + outs[i].second + ": the same file as " + outs[k].first);
         }
-        std::error_code ec;
-        if (!std::filesystem::exists(a->input, ec)) throw IoError(a->input + ": no such file");
-        if (std::filesystem::is_directory(a->input, ec))
-          throw IoError(a->input + ": is a directory, expected a drawing (*.json or *.svg)");
-        // Read.
+        // Read (the checks and memory guard of every command: apps/common.h).
+        const std::string text = read_input_file(a->input, "a drawing (*.json or *.svg)");
+        const bool is_svg = lower_ext(a->input) == ".svg";
+        {
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
+          // pugixml's DOM and the shapes' paths; the JSON DOM (core/json_read.h).
+          e.add(is_svg ? "its XML parse" : "its JSON parse",
+                is_svg ? 16.0 * static_cast<double>(text.size()) : json_dom_bytes(text));
+          guard_memory(e, "reading " + a->input);
+        }
         shading::ShadingDrawing drawing;
         std::optional<ImageSize> svg_size;
-        if (lower_ext(a->input) == ".svg") {
+        if (is_svg) {
           Warnings w;
           shading::SvgImportOptions so;
           so.tolerance = a->tolerance;
-          const svg::Document doc = svg::read_svg(a->input);
+          const svg::Document doc = svg::parse_svg(text, a->input);
           w = doc.warnings;
           drawing = shading::from_svg(doc, so, w);
           warn_all(w);
@@ -134,7 +139,7 @@ CommandRegistration reg{{
           }
         } else {
           if (a->tolerance > 0) warn("--tolerance applies to SVG input only; ignored");
-          drawing = shading::read_drawing(a->input);
+          drawing = shading::parse_drawing(text, a->input);  // validated
         }
         // View and size.
         View view;
@@ -160,12 +165,27 @@ CommandRegistration reg{{
         }
         const ImageSize size = resolve_size(view, width, height);
         {
-          const double bytes = static_cast<double>(size.width) * size.height * (16 + 32.0 * drawing.layers.size());
-          if (bytes > kMaxRenderBytes)
-            throw ArgumentError("--width/--height: " + std::to_string(size.width) + " x " + std::to_string(size.height) +
-                                " px with " + std::to_string(drawing.layers.size()) + " layer(s) would take about " +
-                                std::to_string(std::lround(bytes / (1024.0 * 1024 * 1024))) +
-                                " GiB; at most 4 GiB: give a smaller size");
+          // Alive together while rendering: the construction (per sampled
+          // curve segment the distance structures, columns, meshes and the
+          // refined surfaces; measured on examples/shading), per pixel the
+          // picture and per layer the flat image, the two height sums, the
+          // colour sums and the composition's memo, and the PNG encoder.
+          double segments = 0;
+          for (const shading::Layer& l : drawing.layers) {
+            for (const auto& dc : l.curves.curves) segments += 8.0 * static_cast<double>(dc.curve.points.size());
+            for (const auto& line : l.curves.barriers) segments += static_cast<double>(line.size());
+          }
+          const double px = static_cast<double>(size.width) * size.height;
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the meshes and surfaces", 24576.0 * segments);
+          e.add("the layers' images (" + std::to_string(drawing.layers.size()) + " layer(s))",
+                px * 40.0 * static_cast<double>(drawing.layers.size()));
+          e.add("the picture and its PNG", image_bytes(size.width, size.height, a->sixteen_bit ? 16 : 8));
+          Blame blame;
+          blame.usage = a->width || a->height;
+          blame.prefix = (blame.usage ? "--width/--height: " : a->input + ": ") + std::to_string(size.width) + " x " +
+                         std::to_string(size.height) + " px";
+          guard_memory(e, "rendering", blame);
         }
         shading::SceneOptions so;
         so.levels = a->levels;
@@ -232,7 +252,8 @@ CommandRegistration reg{{
         }
         return 0;
       };
-    }}};
+    },
+    "use a smaller --width/--height, fewer --levels, or fewer layers"}};
 
 }  // namespace
 }  // namespace surf2d::app

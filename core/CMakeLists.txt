@@ -1,9 +1,11 @@
 # core/: what every module shares, once: the small value types (Vec2, Color3,
-# Box2), the error hierarchy and Warnings, atomic file writes and colour
-# conversion. The bottom of the dependency graph: it depends on nothing but
-# the standard library and TBB.
+# Box2), the error hierarchy and Warnings, atomic file writes, colour
+# conversion and the one JSON parser every JSON reader uses (json_read.h).
+# The bottom of the dependency graph: it depends on nothing but the standard
+# library, TBB and nlohmann-json (header-only).
 surf2d_library(core
   SOURCES
     atomic_file.cpp
     color.cpp
-  PUBLIC_DEPS TBB::tbb)
+    json_read.cpp
+  PUBLIC_DEPS TBB::tbb nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "offset/drawing.h"
 
@@ -17,7 +18,9 @@ using nlohmann::json;
 /// "SOURCE: $.json.path: message".
 class JsonReader {
  public:
-  explicit JsonReader(std::string source) : source_(std::move(source)) {}
+  /// `text` (optional) is the parsed text: errors then give the line of the
+  /// JSON path (core/json_read.h's line_of_json_path); it must outlive the reader.
+  explicit JsonReader(std::string source, std::string_view text = {}) : source_(std::move(source)), text_(text) {}
   const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const std::string& path, const std::string& message) const;
@@ -41,6 +44,7 @@ class JsonReader {
 
  private:
   std::string source_;
+  std::string_view text_;
 };
 
 /// A number / point for messages (10 significant digits): "12.5", "(1, 2)".
@@ -58,8 +62,8 @@ const std::vector<std::string>& attribute_keys();
 /// Throws InputError "SOURCE: PATH.key: ..." unless `a` is in range.
 void check_attributes(const SideAttributes& a, const std::string& path, const std::string& source);
 
-/// Parses JSON text. Syntax errors throw ParseError with the line; a key
-/// repeated in one object throws ParseError naming its JSON path.
+/// Parses JSON text with surf2d::parse_json_text() (core/json_read.h: depth
+/// limit, repeated keys, numbers, messages with line and column).
 json parse_json(const std::string& text, const std::string& source);
 
 /// "luminance" | "rgb" at `path` (ParseError otherwise).

@@ -220,7 +220,7 @@ void parse_layer_body(const JsonReader& r, const json& j, const std::string& pat
 }  // namespace
 
 ShadingDrawing parse_drawing(const std::string& text, const std::string& source, const ReadOptions& options) {
-  const JsonReader r{source};
+  const JsonReader r{source, text};
   const json j = offset::json_io::parse_json(text, source);
   ShadingDrawing d;
   d.source = source;

@@ -76,7 +76,7 @@ TEST(Shade, BadInputExitsOneNamingTheElementAndWritesNothing) {
     std::string name, text, expect;
   };
   const Case cases[] = {
-      {"bad.json", "{\"curves\": [[[0,0],[10,0]]],", "not valid JSON"},
+      {"bad.json", "{\"curves\": [[[0,0],[10,0]]],", "bad.json:1: column 29: invalid JSON"},
       {"open.json", R"({"curves": [[[0,0],[50,0],[50,50]]], "regions": [{"fill": "#fff", "boundary": 0}]})",
        "$.regions[0]: boundary: curves[0] is an open curve"},
       {"flat.json",
