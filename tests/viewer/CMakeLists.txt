@@ -2,6 +2,10 @@ if(TARGET surf2d_viewer)
   # Document (undo/redo, dirty state, drags), script parsing and fold
   # tracking: no OpenGL needed.
   surf2d_test(viewer_document_tests SOURCES test_document.cpp test_fold_tracker.cpp test_tile_grid.cpp LIBS surf2d_viewer)
+  if(TARGET surf2d_shading)
+    surf2d_test(viewer_shading_tests SOURCES test_shading_session.cpp ${PROJECT_SOURCE_DIR}/viewer/shading_session.cpp
+      LIBS surf2d_viewer surf2d_shading)
+  endif()
 
   # The viewer itself, headless under xvfb-run with Mesa.
   find_program(SURF2D_XVFB_RUN xvfb-run)

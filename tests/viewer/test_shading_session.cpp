@@ -1,0 +1,256 @@
+// The viewer's shading mode without OpenGL (viewer/shading_session.h):
+// attribute edits are local and equal a fresh render, moves mesh again,
+// undo/redo restore the same bits, merged slider steps, refusals leave the
+// drawing unchanged, picking, the overlay, saves (never over an SVG).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "gradmesh/image.h"
+#include "shading/drawing.h"
+#include "shading/scene.h"
+#include "viewer/shading_session.h"
+
+namespace surf2d::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kDrawing = R"({"domain": [0, 0, 200, 160], "background": "#d0d8e0",
+  "curves": [
+    {"name": "ball", "closed": true, "points": [[60,40],[140,40],[150,110],[100,140],[50,110]], "extent": 18, "height": 30},
+    {"name": "stroke", "points": [[20,158],[100,143],[180,158]], "extent": 8, "height": -20}],
+  "regions": [{"name": "ball", "fill": "#c04030", "boundary": "ball"}]})";
+
+struct Temp {
+  fs::path dir;
+  Temp() {
+    dir = fs::temp_directory_path() / ("surf2d_shading_session_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+  }
+  ~Temp() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+fs::path write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+const View kView{0, 0, 200, 160};
+
+std::unique_ptr<ShadingSession> open_session(const fs::path& p) {
+  auto s = std::make_unique<ShadingSession>();
+  s->open(p);
+  s->set_view(kView, 200, 160);
+  s->render();
+  return s;
+}
+
+/// A fresh Scene of the session's current drawing, same view and size.
+std::vector<float> fresh(const ShadingSession& s) {
+  shading::Scene scene(s.drawing());
+  scene.set_view(kView, 200, 160);
+  return scene.render().pixels;
+}
+
+TEST(ShadingSession, AttributeEditIsLocalAndEqualsAFreshRender) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  const std::vector<float> before = s->render().pixels;
+  s->select({0, 1, -1, -1});  // the stroke, both sides, every point
+  AttributeChange c;
+  c.height = -35;
+  c.alpha2 = 0.7;
+  s->change_attributes(c);
+  const std::vector<float> after = s->render().pixels;
+  EXPECT_FALSE(s->last_update().remeshed);
+  EXPECT_GT(s->last_update().surfaces_updated, 0);
+  EXPECT_LT(s->last_update().surfaces_updated, s->last_update().surfaces_total);
+  // only the stroke's neighbourhood was composed again
+  const shading::Window& w = s->last_update().recomposed;
+  EXPECT_LT(static_cast<double>(w.width) * w.height, 0.6 * 200 * 160);
+  EXPECT_NE(after, before);
+  EXPECT_EQ(after, fresh(*s));
+  EXPECT_TRUE(s->dirty());
+  // undo restores the very bits, locally; redo the edited ones
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->render().pixels, before);
+  EXPECT_FALSE(s->last_update().remeshed);
+  EXPECT_FALSE(s->dirty());
+  ASSERT_TRUE(s->redo());
+  EXPECT_EQ(s->render().pixels, after);
+  EXPECT_FALSE(s->can_redo());
+}
+
+TEST(ShadingSession, OnePointOneSide) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  s->select({0, 0, 2, 0});  // ball, point 2, left side
+  AttributeChange c;
+  c.height = 5;
+  s->change_attributes(c);
+  const auto& curve = s->drawing().layers[0].curves.curves[0];
+  EXPECT_DOUBLE_EQ(curve.attributes[0][2].height, 5);
+  EXPECT_DOUBLE_EQ(curve.attributes[1][2].height, 30);
+  EXPECT_DOUBLE_EQ(curve.attributes[0][1].height, 30);
+  EXPECT_EQ(s->render().pixels, fresh(*s));
+}
+
+TEST(ShadingSession, ExtentChangeAndMoveMeshAgain) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  const std::vector<float> original = s->render().pixels;
+  s->select({0, 0, -1, -1});
+  AttributeChange c;
+  c.extent = 10;
+  s->change_attributes(c);
+  s->render();
+  EXPECT_TRUE(s->last_update().remeshed);
+  EXPECT_EQ(s->render().pixels, fresh(*s));
+  s->select({0, 0, 1, -1});
+  s->move_point(1, {145, 30});
+  const std::vector<float> moved = s->render().pixels;
+  EXPECT_TRUE(s->last_update().remeshed);
+  EXPECT_EQ(s->drawing().layers[0].curves.curves[0].curve.points[1], (Vec2{145, 30}));
+  EXPECT_EQ(moved, fresh(*s));
+  ASSERT_TRUE(s->undo());
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->render().pixels, original);
+  EXPECT_FALSE(s->can_undo());
+}
+
+TEST(ShadingSession, MergedStepsAreOneUndo) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  s->select({0, 1, -1, -1});
+  for (double h : {-22.0, -25.0, -28.0}) {
+    AttributeChange c;
+    c.height = h;
+    s->change_attributes(c, /*merge=*/h != -22.0);
+  }
+  EXPECT_DOUBLE_EQ(s->selected_attributes().height, -28);
+  ASSERT_TRUE(s->undo());
+  EXPECT_DOUBLE_EQ(s->selected_attributes().height, -20);
+  EXPECT_FALSE(s->can_undo());
+}
+
+TEST(ShadingSession, RefusalsChangeNothing) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  const std::string before = shading::to_json(s->drawing());
+  s->select({0, 1, -1, -1});
+  AttributeChange bad;
+  bad.alpha2 = 2;
+  try {
+    s->change_attributes(bad);
+    FAIL() << "alpha2 = 2 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("alpha2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("curves[1] 'stroke'"), std::string::npos) << e.what();
+  }
+  // a move that makes the stroke cross the ball is refused (validate names the crossing)
+  s->select({0, 1, 1, -1});
+  EXPECT_THROW(s->move_point(1, {100, 60}), InputError);
+  EXPECT_EQ(shading::to_json(s->drawing()), before);
+  EXPECT_FALSE(s->can_undo());
+  EXPECT_FALSE(s->dirty());
+  EXPECT_THROW(s->select({0, 7, -1, -1}), ArgumentError);
+  EXPECT_THROW(s->select({3, 0, -1, -1}), ArgumentError);
+}
+
+TEST(ShadingSession, Picking) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  EXPECT_EQ(s->pick({141, 41}, 3), (ShadingSelection{0, 0, 1, -1}));
+  // on the stroke's drawn line: its middle is at (100, 148), 5 below its control point (100, 143)
+  const ShadingSelection on_line = s->pick({100, 148}, 3);
+  EXPECT_EQ(on_line.curve, 1);
+  EXPECT_EQ(on_line.point, -1);
+  EXPECT_FALSE(s->pick({5, 5}, 3).any());
+}
+
+TEST(ShadingSession, OverlayShowsMeshesAndFalloff) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  ShadingOverlayFlags f;
+  f.curves = f.points = false;
+  EXPECT_TRUE(s->overlay(f, 1).line_points.empty());
+  f.meshes = true;
+  const size_t mesh_lines = s->overlay(f, 1).line_points.size();
+  EXPECT_GT(mesh_lines, 100u);
+  f.meshes = false;
+  f.falloff = true;
+  const Overlay fall = s->overlay(f, 1);
+  EXPECT_GT(fall.line_points.size(), 20u);
+  // every P_{i,3} lies between the curve and the extent (at most 18 from the ball's points' hull)
+  for (const Vec2& p : fall.line_points) {
+    EXPECT_GT(p.x, 60 - 18 - 30 - 1);
+    EXPECT_LT(p.x, 200);
+  }
+  f = {};
+  const Overlay o = s->overlay(f, 1);
+  EXPECT_EQ(o.points.size(), 8u);  // 5 + 3 control points
+  EXPECT_EQ(o.line_points.size(), o.line_colors.size());
+}
+
+TEST(ShadingSession, SavesAtomicallyAndNeverOverAnSvg) {
+  Temp t;
+  const fs::path p = write(t.dir / "d.json", kDrawing);
+  auto s = open_session(p);
+  s->select({0, 1, -1, -1});
+  AttributeChange c;
+  c.height = -33;
+  s->change_attributes(c);
+  EXPECT_TRUE(s->dirty());
+  s->save();
+  EXPECT_FALSE(s->dirty());
+  const shading::ShadingDrawing back = shading::read_drawing(p);
+  EXPECT_EQ(shading::to_json(back), shading::to_json(s->drawing()));
+  EXPECT_DOUBLE_EQ(back.layers[0].curves.curves[1].attributes[0][0].height, -33);
+  // undo after the save: dirty again
+  ASSERT_TRUE(s->undo());
+  EXPECT_TRUE(s->dirty());
+  EXPECT_THROW(s->save((t.dir / "out.svg").string()), ArgumentError);
+  EXPECT_FALSE(fs::exists(t.dir / "out.svg"));
+}
+
+TEST(ShadingSession, SvgOpensAndSavesBesideIt) {
+  Temp t;
+  const fs::path p = write(t.dir / "art.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="120" height="100">
+    <circle cx="60" cy="50" r="30" fill="#3366aa" data-surf2d='{"extent": 12, "height": 25}'/></svg>)");
+  ShadingSession s;
+  s.open(p);
+  EXPECT_EQ(s.default_save_path(), (t.dir / "art.json").string());
+  s.save();
+  EXPECT_TRUE(fs::exists(t.dir / "art.json"));
+  const std::string svg_text = [&] {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }();
+  EXPECT_NE(svg_text.find("circle"), std::string::npos);  // the SVG is untouched
+  EXPECT_EQ(shading::read_drawing(t.dir / "art.json").layers.size(), s.drawing().layers.size());
+}
+
+TEST(ShadingSession, BadFileLeavesTheSessionAsItWas) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  const std::string before = shading::to_json(s->drawing());
+  EXPECT_THROW(s->open(write(t.dir / "bad.json", R"({"curves": [[[0,0],[10,10]], [[0,10],[10,0]]]})")), InputError);
+  EXPECT_EQ(shading::to_json(s->drawing()), before);
+  EXPECT_EQ(s->path(), (t.dir / "d.json").string());
+}
+
+}  // namespace
+}  // namespace surf2d::viewer

@@ -1,0 +1,407 @@
+#include "viewer/shading_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <cctype>
+#include <map>
+
+#include "core/errors.h"
+#include "offset/drawing_json.h"
+#include "shading/curve_geometry.h"
+#include "shading/svg_import.h"
+#include "svg/document.h"
+
+namespace surf2d::viewer {
+namespace {
+
+bool has_svg_extension(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".svg";
+}
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+  double t = l2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / l2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+/// Same geometry and mesh-relevant keys: only per-point attributes other
+/// than the extent may differ (the update is then local).
+bool attributes_only(const offset::DrawingCurve& a, const offset::DrawingCurve& b) {
+  if (!(a.curve.points == b.curve.points) || a.curve.corner != b.curve.corner || a.curve.closed != b.curve.closed ||
+      a.kind != b.kind || a.ends != b.ends || a.enabled[0] != b.enabled[0] || a.enabled[1] != b.enabled[1] ||
+      a.composition[0] != b.composition[0] || a.composition[1] != b.composition[1] || a.name != b.name)
+    return false;
+  for (int s = 0; s < 2; ++s) {
+    if (a.attributes[s].size() != b.attributes[s].size()) return false;
+    for (size_t i = 0; i < a.attributes[s].size(); ++i)
+      if (!(a.attributes[s][i].extent == b.attributes[s][i].extent)) return false;
+  }
+  return true;
+}
+
+bool same_attributes(const offset::SideAttributes& a, const offset::SideAttributes& b) {
+  return a.extent == b.extent && a.height == b.height && a.alpha2 == b.alpha2 && a.beta2 == b.beta2 &&
+         a.alpha3 == b.alpha3 && a.beta3 == b.beta3 && a.weight == b.weight && a.color == b.color;
+}
+
+const Rgba kCurveColor{1.0f, 0.85f, 0.1f, 0.95f};
+const Rgba kSelectedColor{0.2f, 0.9f, 1.0f, 1.0f};
+const Rgba kOutlineColor{0.75f, 0.75f, 0.75f, 0.8f};
+const Rgba kMeshColor{0.1f, 0.1f, 0.1f, 0.55f};
+const Rgba kFalloffColor{1.0f, 0.3f, 0.6f, 0.9f};
+const Rgba kPointColor{1.0f, 1.0f, 1.0f, 1.0f};
+
+}  // namespace
+
+void ShadingSession::open(const std::filesystem::path& path, const shading::SceneOptions& options) {
+  Warnings warnings;
+  shading::ShadingDrawing d;
+  const bool svg = has_svg_extension(path);
+  if (svg) {
+    const svg::Document doc = svg::read_svg(path);
+    warnings = doc.warnings;
+    d = shading::from_svg(doc, {}, warnings);
+  } else {
+    d = shading::read_drawing(path);
+  }
+  auto scene = std::make_unique<shading::Scene>(std::move(d), options);
+  scene_ = std::move(scene);
+  path_ = path.string();
+  svg_ = svg;
+  warnings_ = std::move(warnings);
+  selection_ = {};
+  history_.clear();
+  undo_pos_ = saved_pos_ = 0;
+  dirty_ = false;
+  preview_.reset();
+  pending_check_.reset();
+  update_ = {};
+}
+
+std::string ShadingSession::default_save_path() const {
+  if (!svg_) return path_;
+  std::filesystem::path p(path_);
+  p.replace_extension(".json");
+  return p.string();
+}
+
+View ShadingSession::default_view() const {
+  const Box2 b = shading::default_view_box(drawing());
+  return {b.x0, b.y0, b.x1, b.y1};
+}
+
+void ShadingSession::set_view(const View& view, int width, int height) {
+  if (scene_->width() == width && scene_->height() == height && scene_->view().x0 == view.x0 &&
+      scene_->view().y0 == view.y0 && scene_->view().x1 == view.x1 && scene_->view().y1 == view.y1)
+    return;
+  scene_->set_view(view, width, height);
+}
+
+const Image& ShadingSession::render() {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const Image& image = scene_->render();
+    pending_check_.reset();
+    const shading::FrameStats& st = scene_->stats();
+    update_.remeshed = st.layers_meshed > 0;
+    update_.surfaces_updated = st.surfaces_updated;
+    update_.surfaces_total = st.surfaces_total;
+    update_.recomposed = st.recomposed;
+    update_.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return image;
+  } catch (const InputError&) {
+    // The last edit made the drawing unrenderable: take it back (it stays
+    // out of the history) and report.
+    if (!pending_check_) throw;
+    const Edit e = *pending_check_;
+    pending_check_.reset();
+    apply(e.layer, e.curve, e.before);
+    if (undo_pos_ > 0 && history_[undo_pos_ - 1].layer == e.layer && history_[undo_pos_ - 1].curve == e.curve) {
+      history_.erase(history_.begin() + static_cast<std::ptrdiff_t>(undo_pos_) - 1);
+      --undo_pos_;
+      if (saved_pos_ > undo_pos_ && saved_pos_ != std::numeric_limits<size_t>::max()) saved_pos_ = undo_pos_;
+    }
+    dirty_ = undo_pos_ != saved_pos_;
+    throw;
+  }
+}
+
+void ShadingSession::select(const ShadingSelection& s) {
+  if (!s.any()) {
+    selection_ = {};
+    return;
+  }
+  const auto& layers = drawing().layers;
+  if (s.layer < 0 || s.layer >= static_cast<int>(layers.size()))
+    throw ArgumentError("select: layer " + std::to_string(s.layer) + " out of range (the drawing has " +
+                        std::to_string(layers.size()) + ")");
+  const auto& curves = layers[s.layer].curves.curves;
+  if (s.curve >= static_cast<int>(curves.size()))
+    throw ArgumentError("select: curve " + std::to_string(s.curve) + " out of range (" +
+                        layers[s.layer].label(s.layer) + " has " + std::to_string(curves.size()) + ")");
+  if (s.point >= static_cast<int>(curves[s.curve].curve.points.size()))
+    throw ArgumentError("select: point " + std::to_string(s.point) + " out of range (curve " + std::to_string(s.curve) +
+                        " has " + std::to_string(curves[s.curve].curve.points.size()) + ")");
+  if (s.side > 1) throw ArgumentError("select: side must be \"left\", \"right\" or \"both\"");
+  selection_ = s;
+  if (selection_.point < -1) selection_.point = -1;
+  if (selection_.side < -1) selection_.side = -1;
+}
+
+const offset::DrawingCurve& ShadingSession::curve_of(const ShadingSelection& s) const {
+  return drawing().layers.at(s.layer).curves.curves.at(s.curve);
+}
+
+std::string ShadingSession::describe(const ShadingSelection& s) const {
+  if (!s.any()) return "nothing selected";
+  const shading::Layer& l = drawing().layers.at(s.layer);
+  std::string d = (drawing().layers.size() > 1 ? l.label(s.layer) + "." : std::string()) +
+                  l.curves.curves.at(s.curve).label(s.curve);
+  if (l.roles.at(s.curve) == shading::CurveRole::Outline) d += " (outline)";
+  if (s.point >= 0) d += " point " + std::to_string(s.point);
+  d += s.side == 0 ? ", left side" : s.side == 1 ? ", right side" : ", both sides";
+  return d;
+}
+
+ShadingSelection ShadingSession::pick(Vec2 p, double radius) const {
+  const auto& layers = drawing().layers;
+  double best = radius;
+  ShadingSelection found;
+  for (int l = static_cast<int>(layers.size()) - 1; l >= 0; --l) {
+    const auto& curves = layers[l].curves.curves;
+    for (int c = 0; c < static_cast<int>(curves.size()); ++c)
+      for (int i = 0; i < static_cast<int>(curves[c].curve.points.size()); ++i) {
+        const Vec2 q = curves[c].curve.points[i];
+        const double d = std::hypot(q.x - p.x, q.y - p.y);
+        if (d <= best) {
+          best = d;
+          found = {l, c, i, -1};
+        }
+      }
+    if (found.any()) return found;
+  }
+  for (int l = static_cast<int>(layers.size()) - 1; l >= 0; --l) {
+    const auto& curves = layers[l].curves.curves;
+    const std::vector<int>& levels = scene_->curve_levels(l);
+    for (int c = 0; c < static_cast<int>(curves.size()); ++c) {
+      const int lev = c < static_cast<int>(levels.size()) ? levels[c] : 3;
+      const std::vector<Vec2> line = shading::limit_polyline(curves[c].curve, lev);
+      const size_t n = line.size();
+      const size_t segs = curves[c].curve.closed ? n : (n > 0 ? n - 1 : 0);
+      for (size_t k = 0; k < segs; ++k) {
+        const double d = segment_distance(p, line[k], line[(k + 1) % n]);
+        if (d <= best) {
+          best = d;
+          found = {l, c, -1, -1};
+        }
+      }
+    }
+    if (found.any()) return found;
+  }
+  return found;
+}
+
+offset::SideAttributes ShadingSession::selected_attributes() const {
+  if (!selection_.any()) return {};
+  const offset::DrawingCurve& c = curve_of(selection_);
+  const int side = std::max(0, selection_.side);
+  const int point = std::max(0, selection_.point);
+  return c.attributes[side].at(point);
+}
+
+void ShadingSession::apply(int layer, int curve, const offset::DrawingCurve& target) {
+  const offset::DrawingCurve current = drawing().layers.at(layer).curves.curves.at(curve);
+  if (attributes_only(current, target)) {
+    for (int s = 0; s < 2; ++s)
+      for (size_t i = 0; i < target.attributes[s].size(); ++i)
+        if (!same_attributes(current.attributes[s][i], target.attributes[s][i]))
+          scene_->set_attributes(layer, curve, s, static_cast<int>(i), target.attributes[s][i]);
+  } else {
+    scene_->set_curve(layer, curve, target);
+  }
+}
+
+void ShadingSession::record(int layer, int curve, offset::DrawingCurve before, bool merge) {
+  if (merge && undo_pos_ > 0 && undo_pos_ == history_.size() && saved_pos_ != undo_pos_ &&
+      history_.back().layer == layer && history_.back().curve == curve) {
+    history_.back().after = drawing().layers[layer].curves.curves[curve];
+    pending_check_ = Edit{layer, curve, std::move(before), history_.back().after};
+    return;
+  }
+  history_.resize(undo_pos_);
+  if (saved_pos_ > undo_pos_) saved_pos_ = std::numeric_limits<size_t>::max();  // unreachable now
+  history_.push_back({layer, curve, std::move(before), drawing().layers[layer].curves.curves[curve]});
+  ++undo_pos_;
+  dirty_ = undo_pos_ != saved_pos_;
+  pending_check_ = history_.back();
+}
+
+void ShadingSession::change_attributes(const AttributeChange& change, bool merge) {
+  if (!selection_.any()) throw ArgumentError("no curve is selected");
+  if (change.empty()) return;
+  const offset::DrawingCurve before = curve_of(selection_);
+  offset::DrawingCurve target = before;
+  const int n = static_cast<int>(before.curve.points.size());
+  for (int s = 0; s < 2; ++s) {
+    if (selection_.side >= 0 && s != selection_.side) continue;
+    for (int i = 0; i < n; ++i) {
+      if (selection_.point >= 0 && i != selection_.point) continue;
+      offset::SideAttributes& a = target.attributes[s][i];
+      if (change.extent) a.extent = *change.extent;
+      if (change.height) a.height = *change.height;
+      if (change.alpha2) a.alpha2 = *change.alpha2;
+      if (change.beta2) a.beta2 = *change.beta2;
+      if (change.alpha3) a.alpha3 = *change.alpha3;
+      if (change.beta3) a.beta3 = *change.beta3;
+      if (change.weight) a.weight = *change.weight;
+      if (change.color) a.color = *change.color;
+      // checked before anything changes (the scene checks again)
+      offset::json_io::check_attributes(a,
+                                        drawing().layers[selection_.layer].label(selection_.layer) + "." +
+                                            before.label(selection_.curve) + ".points[" + std::to_string(i) + "]." +
+                                            (s == 0 ? "left" : "right"),
+                                        drawing().source);
+    }
+  }
+  bool changed = false;
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < n; ++i) changed = changed || !same_attributes(before.attributes[s][i], target.attributes[s][i]);
+  if (!changed) return;
+  apply(selection_.layer, selection_.curve, target);
+  record(selection_.layer, selection_.curve, before, merge);
+}
+
+void ShadingSession::preview_move(int point, Vec2 to) {
+  if (!selection_.any()) throw ArgumentError("no curve is selected");
+  const offset::DrawingCurve& c = curve_of(selection_);
+  if (point < 0 || point >= static_cast<int>(c.curve.points.size()))
+    throw ArgumentError("move: point " + std::to_string(point) + " out of range");
+  if (!std::isfinite(to.x) || !std::isfinite(to.y)) throw ArgumentError("move: the position must be finite");
+  if (!preview_) preview_ = Preview{point, to, c};
+  preview_->point = point;
+  preview_->to = to;
+}
+
+void ShadingSession::end_move() {
+  if (!preview_) return;
+  const Preview p = *preview_;
+  preview_.reset();
+  offset::DrawingCurve target = p.before;
+  if (target.curve.points[p.point] == p.to) return;
+  target.curve.points[p.point] = p.to;
+  apply(selection_.layer, selection_.curve, target);  // validates (crossing curves: InputError, unchanged)
+  record(selection_.layer, selection_.curve, p.before);
+}
+
+void ShadingSession::move_point(int point, Vec2 to) {
+  preview_move(point, to);
+  end_move();
+}
+
+bool ShadingSession::undo() {
+  if (!can_undo() || preview_) return false;
+  const Edit& e = history_[undo_pos_ - 1];
+  apply(e.layer, e.curve, e.before);
+  --undo_pos_;
+  dirty_ = undo_pos_ != saved_pos_;
+  pending_check_.reset();
+  return true;
+}
+
+bool ShadingSession::redo() {
+  if (!can_redo() || preview_) return false;
+  const Edit& e = history_[undo_pos_];
+  apply(e.layer, e.curve, e.after);
+  ++undo_pos_;
+  dirty_ = undo_pos_ != saved_pos_;
+  pending_check_.reset();
+  return true;
+}
+
+void ShadingSession::save(const std::string& path) {
+  const std::string target = path.empty() ? default_save_path() : path;
+  if (has_svg_extension(target))
+    throw ArgumentError("save " + target +
+                        ": shading drawings are saved as JSON (docs/drawing.md); an SVG is never overwritten — "
+                        "give a *.json path");
+  shading::write_drawing(drawing(), target);
+  if (path.empty() || std::filesystem::path(target) == std::filesystem::path(default_save_path())) {
+    saved_pos_ = undo_pos_;
+    dirty_ = false;
+  }
+}
+
+Overlay ShadingSession::overlay(const ShadingOverlayFlags& flags, double pixel) const {
+  Overlay o;
+  if (!loaded()) return o;
+  auto line = [&](Vec2 a, Vec2 b, const Rgba& c) {
+    o.line_points.push_back(a);
+    o.line_points.push_back(b);
+    o.line_colors.push_back(c);
+    o.line_colors.push_back(c);
+  };
+  auto polyline = [&](const std::vector<Vec2>& pts, bool closed, const Rgba& c) {
+    for (size_t k = 0; k + 1 < pts.size(); ++k) line(pts[k], pts[k + 1], c);
+    if (closed && pts.size() > 2) line(pts.back(), pts.front(), c);
+  };
+  const auto& layers = drawing().layers;
+  for (int l = 0; l < static_cast<int>(layers.size()); ++l) {
+    const shading::Layer& layer = layers[l];
+    if (flags.meshes || flags.falloff) {
+      std::vector<int> mesh_index;
+      (void)layer.meshed(&mesh_index);
+      for (const offset::ControlMesh& cm : scene_->meshes(l)) {
+        const Mesh& m = cm.mesh;
+        if (flags.meshes)
+          for (int f = 0; f < m.num_faces(); ++f) {
+            const int b = m.face_offsets[f], e = m.face_offsets[f + 1];
+            for (int k = b; k < e; ++k)
+              line(m.positions[m.face_vertices[k]], m.positions[m.face_vertices[k + 1 < e ? k + 1 : b]], kMeshColor);
+          }
+        if (flags.falloff && cm.rows == 4) {
+          // P_{i,3}: row 2 (0-based) of every column, along each strip.
+          std::map<int, int> row3;  // column -> vertex
+          for (size_t v = 0; v < cm.vertex_row.size(); ++v)
+            if (cm.vertex_row[v] == 2) row3.emplace(cm.vertex_column[v], static_cast<int>(v));
+          for (const auto& strip : cm.strips) {
+            std::vector<Vec2> pts;
+            for (int k = 0; k < strip.count; ++k) {
+              const auto it = row3.find(strip.first + k);
+              if (it != row3.end()) pts.push_back(m.positions[it->second]);
+            }
+            polyline(pts, strip.closed, kFalloffColor);
+          }
+        }
+      }
+    }
+    const std::vector<int>& levels = scene_->curve_levels(l);
+    for (int c = 0; c < static_cast<int>(layer.curves.curves.size()); ++c) {
+      offset::Curve curve = layer.curves.curves[c].curve;
+      const bool selected = selection_.any() && selection_.layer == l && selection_.curve == c;
+      if (selected && preview_) curve.points[preview_->point] = preview_->to;
+      const bool outline = layer.roles[c] == shading::CurveRole::Outline;
+      if (flags.curves || selected) {
+        const int lev = c < static_cast<int>(levels.size()) ? levels[c] : 3;
+        polyline(shading::limit_polyline(curve, lev), curve.closed,
+                 selected ? kSelectedColor : outline ? kOutlineColor : kCurveColor);
+      }
+      if (selected) polyline(curve.points, curve.closed, Rgba{kSelectedColor[0], kSelectedColor[1], kSelectedColor[2], 0.5f});
+      if (flags.points || selected)
+        for (int i = 0; i < static_cast<int>(curve.points.size()); ++i) {
+          const bool sel_point = selected && selection_.point == i;
+          o.points.push_back(curve.points[i]);
+          o.point_colors.push_back(sel_point ? kSelectedColor : curve.corner[i] ? Rgba{1, 0.5f, 0.1f, 1} : kPointColor);
+          o.point_sizes.push_back(sel_point ? 11.0f : selected ? 8.0f : 6.0f);
+        }
+    }
+  }
+  (void)pixel;
+  return o;
+}
+
+}  // namespace surf2d::viewer

@@ -1,0 +1,157 @@
+#pragma once
+// The viewer's shading mode without OpenGL (viewer/shading_viewer.cpp draws
+// it): a shading drawing (docs/drawing.md, JSON or SVG) kept as a
+// shading::Scene, the selection (a curve, or one control point of it, one
+// side or both), attribute edits and control-point moves with undo/redo,
+// picking, the overlay (curves, control points, control meshes, the P_{i,3}
+// fall-off curves) and atomic saves.
+//
+// Edits follow §5.3: an attribute change that keeps the extents (height,
+// shape alpha/beta, colour) re-evaluates only the selected curve's surfaces
+// and recomposes their pixel windows; a changed extent or a moved control
+// point meshes the curve's layer again. Undo and redo apply the same kind of
+// update, so undoing a height change is local too. The picture after any
+// sequence of edits is bit-identical to `surf2d shade` of the saved drawing
+// at the same view and size (shading/scene.h).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "gradmesh/image.h"
+#include "gradmesh/view.h"
+#include "shading/scene.h"
+#include "viewer/gl_renderer.h"
+
+namespace surf2d::viewer {
+
+/// What is selected. curve < 0: nothing; point < 0: the whole curve;
+/// side < 0: both sides.
+struct ShadingSelection {
+  int layer = -1, curve = -1, point = -1, side = -1;
+  bool any() const { return curve >= 0; }
+  friend bool operator==(const ShadingSelection&, const ShadingSelection&) = default;
+};
+
+/// The attribute keys of a curve side (docs/drawing.md); unset: unchanged.
+struct AttributeChange {
+  std::optional<double> extent, height, alpha2, beta2, alpha3, beta3, weight;
+  std::optional<Color3> color;
+  bool empty() const {
+    return !extent && !height && !alpha2 && !beta2 && !alpha3 && !beta3 && !weight && !color;
+  }
+};
+
+struct ShadingOverlayFlags {
+  bool curves = true;     ///< the curves as the surfaces draw them (limit polylines)
+  bool points = true;     ///< control points (and the control polygon of the selected curve)
+  bool meshes = false;    ///< the control meshes' edges
+  bool falloff = false;   ///< the P_{i,3} fall-off curves (row 3 of every mesh)
+};
+
+/// What the last update did, for the panel and scripts.
+struct ShadingUpdate {
+  bool remeshed = false;     ///< a layer was meshed again
+  int surfaces_updated = 0;  ///< surfaces evaluated again
+  int surfaces_total = 0;
+  shading::Window recomposed;  ///< pixels composed again
+  double ms = 0;             ///< wall time of the render
+};
+
+class ShadingSession {
+ public:
+  /// Reads a shading drawing: *.svg (shading/svg_import.h) or JSON. Throws
+  /// IoError / ParseError / InputError naming the file; the session is
+  /// unchanged then.
+  void open(const std::filesystem::path& path, const shading::SceneOptions& options = {});
+  bool loaded() const { return scene_ != nullptr; }
+  const std::string& path() const { return path_; }
+  /// Where save() writes by default: the drawing itself for JSON; for an
+  /// SVG, the same name with ".json" instead of ".svg" (the SVG is never
+  /// overwritten: the drawing format is what holds every attribute).
+  std::string default_save_path() const;
+  bool dirty() const { return dirty_; }
+  const Warnings& warnings() const { return warnings_; }
+
+  shading::Scene& scene() { return *scene_; }
+  const shading::Scene& scene() const { return *scene_; }
+  const shading::ShadingDrawing& drawing() const { return scene_->drawing(); }
+  /// The default view (the domain or page).
+  View default_view() const;
+
+  /// The view and the picture's size (a change re-renders everything).
+  void set_view(const View& view, int width, int height);
+  /// Brings the picture up to date. After an edit that made the drawing
+  /// unrenderable (meshing failed), the edit is undone, the error rethrown.
+  const Image& render();
+  const ShadingUpdate& last_update() const { return update_; }
+
+  // Selection and picking (drawing coordinates).
+  const ShadingSelection& selection() const { return selection_; }
+  /// Throws ArgumentError naming what is out of range.
+  void select(const ShadingSelection& s);
+  /// The control point within `radius` of `p` nearest to it (its curve's
+  /// point, both sides), else the curve whose drawn line passes within
+  /// `radius` (whole curve), else nothing. Upper layers first.
+  ShadingSelection pick(Vec2 p, double radius) const;
+  /// The attributes of the selection (its first point and side).
+  offset::SideAttributes selected_attributes() const;
+  /// "layers[0].curves[2] 'rim' point 3, left side"
+  std::string describe(const ShadingSelection& s) const;
+
+  // Edits (undoable). Values are checked as the reader checks them
+  // (InputError naming the element); nothing changes on error.
+  /// Applies `change` to the selection: its point (or every point) and its
+  /// side (or both). Local unless the extent changes. With `merge`, the
+  /// change joins the previous undo step when that step changed the same
+  /// curve and nothing was undone since (a slider being dragged is one step).
+  void change_attributes(const AttributeChange& change, bool merge = false);
+  /// Moves control point `point` of the selected curve to `to` (meshes the
+  /// layer again). With `preview`, only the drawing's curve is shown moved
+  /// (overlay), and the move is one undo step when end_move() commits it.
+  void move_point(int point, Vec2 to);
+  void preview_move(int point, Vec2 to);
+  void end_move();
+  bool moving() const { return preview_.has_value(); }
+  bool can_undo() const { return undo_pos_ > 0; }
+  bool can_redo() const { return undo_pos_ < history_.size(); }
+  bool undo();
+  bool redo();
+
+  /// Writes the drawing (JSON, atomically: the previous file survives any
+  /// failure). Empty: default_save_path(). Refuses an *.svg path.
+  void save(const std::string& path = {});
+
+  /// The overlay in drawing coordinates; `pixel` is the drawing size of one
+  /// screen pixel (point sizes and pick radii are in pixels).
+  Overlay overlay(const ShadingOverlayFlags& flags, double pixel) const;
+
+ private:
+  struct Edit {
+    int layer = 0, curve = 0;
+    offset::DrawingCurve before, after;
+  };
+  void apply(int layer, int curve, const offset::DrawingCurve& target);
+  void record(int layer, int curve, offset::DrawingCurve before, bool merge = false);
+  const offset::DrawingCurve& curve_of(const ShadingSelection& s) const;
+
+  std::unique_ptr<shading::Scene> scene_;
+  std::string path_;
+  bool svg_ = false, dirty_ = false;
+  Warnings warnings_;
+  ShadingSelection selection_;
+  std::vector<Edit> history_;
+  size_t undo_pos_ = 0;
+  size_t saved_pos_ = 0;
+  struct Preview {
+    int point = 0;
+    Vec2 to{};
+    offset::DrawingCurve before;
+  };
+  std::optional<Preview> preview_;
+  std::optional<Edit> pending_check_;  ///< the last applied edit, undone if render() fails
+  ShadingUpdate update_;
+};
+
+}  // namespace surf2d::viewer
