@@ -11,7 +11,7 @@
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "halfedge/io.h"
-#include "edits/evaluator.h"
+#include "edits/applied_edits.h"
 #include "subdivide/refine.h"
 
 namespace surf2d::app {
@@ -52,16 +52,11 @@ CommandRegistration reg{{
           e.add("the refined mesh's file", write_refined_bytes(control, options));
           guard_memory(e, "refining");
         }
-        RefinedMesh refined;
-        if (file.edits.empty()) {
-          refined = refine(control, options);
-        } else {
-          // Multi-resolution edits are applied between the levels; an edit
-          // deeper than --levels, or one whose target is gone, is reported.
-          Warnings problems;
-          refined = refine_with_edits(control, file.edits, options, &problems);
-          warn_all(problems, args->input);
-        }
+        // Multi-resolution edits are applied between the levels; an edit
+        // deeper than --levels, or one whose target is gone, is reported.
+        Warnings problems;
+        const RefinedMesh refined = refine(control, file.edits, options, &problems);
+        warn_all(problems, args->input);
         Mesh out = to_mesh(refined);
         WriteOptions write;
         write.ply_binary = args->binary;
