@@ -135,7 +135,7 @@ CommandRegistration reg{{
           add_refinement(e, file.mesh, options, 1.5);
           Blame blame;
           if (file_deeper) {
-            blame.prefix = args->input + ": " + deepest_edit_text(file.edits) + " needs " +
+            blame.prefix = args->input + ": " + file.edits.deepest_text() + " needs " +
                            std::to_string(options.levels) + " refinement levels";
             blame.suffix = " (or remove the deepest edits from \"edits\")";
           } else {

@@ -29,10 +29,10 @@ std::filesystem::path find_viewer() {
 
 CommandRegistration reg{{
     "view",
-    "Open the interactive viewer (surf2d-view) on a mesh; options are passed on",
+    "Open the interactive viewer (surf2d-view) on a mesh or a shading drawing; options are passed on",
     [](CLI::App& sub) -> std::function<int()> {
       auto file = std::make_shared<std::string>();
-      sub.add_option("file", *file, "mesh to open");
+      sub.add_option("file", *file, "mesh or shading drawing (*.svg, drawing *.json) to open");
       sub.allow_extras();
       sub.prefix_command();  // everything after the file goes to surf2d-view untouched
       CLI::App* app = &sub;

@@ -61,7 +61,7 @@ surf2d_fuzzer(mesh_json LIBS surf2d_halfedge DICT mesh_json SEEDS examples/*.gme
 surf2d_fuzzer(mesh_file LIBS surf2d_edits DICT mesh_json SEEDS examples/*.gmesh.json)
 surf2d_fuzzer(edits LIBS surf2d_edits DICT mesh_json)
 surf2d_fuzzer(drawing LIBS surf2d_offset DICT drawing SEEDS examples/curves/*.json)
-surf2d_fuzzer(viewer_script LIBS surf2d_halfedge DICT viewer_script SOURCES ${PROJECT_SOURCE_DIR}/viewer/script.cpp)
+surf2d_fuzzer(viewer_script LIBS surf2d_viewer DICT viewer_script)  # (the script language is the viewer's table of actions)
 surf2d_fuzzer(png LIBS surf2d_gradmesh SEEDS tests/apps/golden/*.png)
 surf2d_fuzzer(check LIBS surf2d_cli DICT mesh_json SEEDS examples/*.gmesh.json)
 surf2d_fuzzer(render LIBS surf2d_cli DICT mesh_json SEEDS examples/*.gmesh.json)

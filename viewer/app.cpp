@@ -17,6 +17,7 @@
 #include "gradmesh/view.h"
 #include "viewer/detail/viewer.h"
 #include "viewer/gl_error.h"
+#include "viewer/shading_viewer.h"
 
 namespace surf2d::viewer {
 namespace detail {
@@ -194,6 +195,7 @@ void Viewer::rebuild_if_needed() {
 }  // namespace detail
 
 int run_viewer(const ViewerOptions& options) {
+  if (!options.file.empty() && is_shading_drawing(options.file)) return run_shading_viewer(options);
   detail::Viewer v(options);
   return v.run();
 }

@@ -14,6 +14,9 @@ struct ViewerOptions {
   int width = 1280, height = 800;  ///< initial window size
   RefineOptions refine;      ///< levels, scheme, ... (limit = true as `surf2d render` does)
   int edit_level = -1;       ///< initial edit/wireframe level (-1: 1, or 0 without refinement)
+  /// Shading drawings (viewer/shading_viewer.h): Catmull-Clark steps of the
+  /// surfaces; < 0: the chapter's 2 (adaptive, as `surf2d shade`).
+  int shading_levels = -1;
 };
 
 /// Runs the viewer until the window is closed or the script quits. Returns

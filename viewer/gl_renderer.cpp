@@ -228,8 +228,10 @@ void Renderer::draw_layers(const View& view, int width, int height, const DrawFl
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glClearColor(flags.background[0], flags.background[1], flags.background[2], flags.background[3]);
-  glClear(GL_COLOR_BUFFER_BIT);
+  if (flags.clear) {
+    glClearColor(flags.background[0], flags.background[1], flags.background[2], flags.background[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
   const long long count = subset ? sub_indices_ : surface_indices_;
   if (flags.surface && count > 0) {
     glDisable(GL_BLEND);

@@ -44,6 +44,7 @@ struct Overlay {
 struct DrawFlags {
   bool surface = true;
   bool overlay = true;
+  bool clear = true;  ///< false: draw over what the framebuffer holds (draw() only)
   Rgba background{0, 0, 0, 0};
 };
 

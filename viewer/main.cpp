@@ -11,10 +11,18 @@ int main(int argc, char** argv) {
   using namespace surf2d;
   viewer::ViewerOptions options;
   std::string scheme = "ternary";
-  CLI::App app{"surf2d-view: view gradient meshes and paint multi-resolution edits", "surf2d-view"};
-  app.add_option("file", options.file, "mesh to open (*.gmesh.json, *.obj, *.ply, *.off)");
-  app.add_option("--script", options.script, "JSON list of actions to run, one per frame (see docs/edits.md)");
-  app.add_option("--levels,-l", options.refine.levels, "refinement levels")->check(CLI::Range(0, 8))->capture_default_str();
+  CLI::App app{"surf2d-view: view gradient meshes and paint multi-resolution edits; shade drawings with shading "
+               "curves (edit extent, height, shape and colour, move control points)",
+               "surf2d-view"};
+  app.add_option("file", options.file,
+                 "mesh to open (*.gmesh.json, *.obj, *.ply, *.off), or a shading drawing (*.svg, or a drawing *.json: "
+                 "docs/shading.md)");
+  app.add_option("--script", options.script,
+                 "JSON list of actions to run, one per frame (docs/edits.md; shading drawings: docs/shading.md)");
+  auto* levels = app.add_option("--levels,-l", options.refine.levels,
+                                "refinement levels (shading drawings: Catmull-Clark steps of the surfaces, default 2)")
+                     ->check(CLI::Range(0, 8))
+                     ->capture_default_str();
   app.add_option("--scheme", scheme, "ternary, binary or catmull-clark")
       ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}))
       ->capture_default_str();
@@ -30,6 +38,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   options.refine.scheme = *parse_scheme(scheme);
+  if (levels->count() > 0) options.shading_levels = options.refine.levels;
   try {
     return viewer::run_viewer(options);
   } catch (const std::exception& e) {

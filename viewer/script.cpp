@@ -33,6 +33,13 @@ const std::vector<std::string>& script_action_names() {
 }
 
 std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name) {
+  return parse_script(text, name, script_action_specs());
+}
+
+std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name,
+                                       const std::vector<ScriptActionSpec>& specs) {
+  std::map<std::string, std::vector<std::string>> fields;
+  for (const ScriptActionSpec& a : specs) fields.emplace(a.name, a.fields);
   // depth, repeated keys, numbers and syntax: core/json_read.h
   const nlohmann::json root = parse_json_text(text, name);
   if (!root.is_array()) throw ParseError(name, 0, "a script is a JSON array of actions");
@@ -46,10 +53,10 @@ std::vector<ScriptAction> parse_script(const std::string& text, const std::strin
     if (!a.is_object() || !a.contains("action") || !a["action"].is_string())
       fail(where + ": expected an object with an \"action\" string");
     const std::string act = a["action"].get<std::string>();
-    auto it = action_fields().find(act);
-    if (it == action_fields().end()) {
+    auto it = fields.find(act);
+    if (it == fields.end()) {
       std::string list;
-      for (const auto& n : script_action_names()) list += (list.empty() ? "" : ", ") + n;
+      for (const auto& [n, f] : fields) list += (list.empty() ? "" : ", ") + n;
       fail(where + ": unknown action \"" + act + "\" (known: " + list + ")");
     }
     for (auto f = a.begin(); f != a.end(); ++f) {

@@ -42,5 +42,9 @@ const std::vector<std::string>& script_action_names();
 std::vector<ScriptAction> read_script(const std::filesystem::path& path);
 /// Same, from text.
 std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name);
+/// Same against another table of actions (the shading mode's,
+/// viewer/shading_viewer.h).
+std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name,
+                                       const std::vector<ScriptActionSpec>& specs);
 
 }  // namespace surf2d::viewer

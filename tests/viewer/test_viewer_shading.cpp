@@ -1,0 +1,143 @@
+// The viewer's shading mode under xvfb-run (Mesa llvmpipe): `surf2d view
+// DRAWING` opens a shading drawing; a script selects a curve, changes its
+// height (local: no meshing, a small part of the picture recomposed), moves a
+// control point (meshes again), undoes, saves, and takes the picture; the
+// picture equals `surf2d shade` of the saved drawing at the same view and
+// size, bit for bit. A crossing move is refused and leaves the file alone.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "gradmesh/png.h"
+#include "shading/drawing.h"
+#include "viewer_test_util.h"
+
+namespace surf2d {
+namespace {
+
+namespace fs = std::filesystem;
+using viewer_test::q;
+using viewer_test::slurp;
+
+struct Temp {
+  fs::path dir;
+  Temp() {
+    dir = fs::temp_directory_path() / ("surf2d_viewer_shading_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+  }
+  ~Temp() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+int run_viewer(const std::string& args, const fs::path& log) {
+  return viewer_test::run_viewer(args, log, SURF2D_VIEW_EXE, SURF2D_XVFB_RUN);
+}
+
+const char* kDrawing = R"({"domain": [0, 0, 200, 160], "background": "#d0d8e0",
+  "curves": [
+    {"name": "ball", "closed": true, "points": [[60,40],[140,40],[150,110],[100,140],[50,110]], "extent": 18, "height": 30},
+    {"name": "stroke", "points": [[20,158],[100,143],[180,158]], "extent": 8, "height": -20}],
+  "regions": [{"name": "ball", "fill": "#c04030", "boundary": "ball"}]})";
+
+/// "picture PATH (WxH) view x0,y0,x1,y1" from the log.
+std::string logged_view(const std::string& log, const fs::path& shot, int* w, int* h) {
+  const std::string key = "picture " + shot.string() + " (";
+  const size_t at = log.find(key);
+  if (at == std::string::npos) return "";
+  const size_t x = log.find('x', at + key.size()), close = log.find(')', at);
+  *w = std::stoi(log.substr(at + key.size(), x - at - key.size()));
+  *h = std::stoi(log.substr(x + 1, close - x - 1));
+  const size_t v = log.find("view ", close);
+  return log.substr(v + 5, log.find('\n', v) - v - 5);
+}
+
+TEST(ViewerShading, EditsAreLocalAndThePictureIsWhatShadeRenders) {
+  Temp t;
+  const fs::path drawing = t.dir / "ball.json", saved = t.dir / "saved.json", shot = t.dir / "shot.png",
+                 window_shot = t.dir / "window.png", script = t.dir / "s.json", log = t.dir / "log.txt";
+  viewer_test::write(drawing, kDrawing);
+  viewer_test::write(script, R"([
+    {"action": "wait", "frames": 1},
+    {"action": "expect", "remeshed": true},
+    {"action": "select", "curve": 1},
+    {"action": "set", "height": -35, "alpha2": 0.7},
+    {"action": "stats", "label": "height"},
+    {"action": "expect", "remeshed": false, "max_surfaces_updated": 3, "max_recomposed_fraction": 0.5, "dirty": true},
+    {"action": "select", "curve": 0, "point": 1},
+    {"action": "move", "to": [145, 32]},
+    {"action": "stats", "label": "move"},
+    {"action": "expect", "remeshed": true, "no_error": true},
+    {"action": "select", "curve": 1, "point": 1},
+    {"action": "move", "to": [100, 60]},
+    {"action": "expect", "error_contains": "cross"},
+    {"action": "undo"},
+    {"action": "redo"},
+    {"action": "show", "meshes": true, "falloff": true},
+    {"action": "save", "path": ")" + saved.string() + R"("},
+    {"action": "screenshot", "path": ")" + shot.string() + R"("},
+    {"action": "screenshot", "path": ")" + window_shot.string() + R"(", "window": true},
+    {"action": "wait", "frames": 1},
+    {"action": "quit", "discard": true}])");
+  ASSERT_EQ(run_viewer(q(drawing) + " --script " + q(script) + " --width 800 --height 640", log), 0) << slurp(log);
+  const std::string text = slurp(log);
+  EXPECT_NE(text.find("stats [height]"), std::string::npos) << text;
+  // the crossing move was refused, so the saved stroke keeps its point
+  const shading::ShadingDrawing back = shading::read_drawing(saved);
+  EXPECT_EQ(back.layers[0].curves.curves[1].curve.points[1], (Vec2{100, 143}));
+  EXPECT_EQ(back.layers[0].curves.curves[0].curve.points[1], (Vec2{145, 32}));
+  EXPECT_DOUBLE_EQ(back.layers[0].curves.curves[1].attributes[0][1].height, -35);
+  // the original file is untouched (saved elsewhere)
+  EXPECT_EQ(slurp(drawing), kDrawing);
+  int w = 0, h = 0;
+  const std::string view = logged_view(text, shot, &w, &h);
+  ASSERT_FALSE(view.empty()) << text;
+  const fs::path again = t.dir / "again.png", shade_log = t.dir / "shade.txt";
+  ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " shade " + q(saved) + " -o " + q(again) + " --view " + view +
+                             " --width " + std::to_string(w) + " --height " + std::to_string(h) + " > " +
+                             q(shade_log) + " 2>&1"),
+            0)
+      << slurp(shade_log);
+  const Image a = read_png(shot), b = read_png(again);
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  EXPECT_EQ(a.pixels, b.pixels) << "PSNR " << viewer_test::psnr(a, b);
+  // the window shows the picture under the overlay: mostly the same pixels
+  const Image win = read_png(window_shot);
+  ASSERT_EQ(win.width, a.width);
+  ASSERT_EQ(win.height, a.height);
+  long same = 0;
+  for (int r = 0; r < a.height; ++r)
+    for (int c = 0; c < a.width; ++c) {
+      const auto x = a.at(c, r), y = win.at(c, r);
+      if (std::abs(x[0] - y[0]) < 2.5f / 255 && std::abs(x[1] - y[1]) < 2.5f / 255 && std::abs(x[2] - y[2]) < 2.5f / 255)
+        ++same;
+    }
+  EXPECT_GT(same, static_cast<long>(0.5 * a.width * a.height));
+}
+
+TEST(ViewerShading, BadDrawingExitsOneNamingIt) {
+  Temp t;
+  const fs::path drawing = t.dir / "bad.json", log = t.dir / "log.txt";
+  viewer_test::write(drawing, R"({"curves": [[[0,0],[10,10]], [[0,10],[10,0]]]})");
+  EXPECT_EQ(run_viewer(q(drawing), log), 1);
+  const std::string text = slurp(log);
+  EXPECT_NE(text.find(drawing.string()), std::string::npos) << text;
+  EXPECT_NE(text.find("cross"), std::string::npos) << text;
+}
+
+TEST(ViewerShading, UnknownActionIsAUsageError) {
+  Temp t;
+  const fs::path drawing = t.dir / "ball.json", script = t.dir / "s.json", log = t.dir / "log.txt";
+  viewer_test::write(drawing, kDrawing);
+  viewer_test::write(script, R"([{"action": "set_level", "level": 1}])");  // a mesh action, not a shading one
+  EXPECT_EQ(run_viewer(q(drawing) + " --script " + q(script), log), 2);
+  EXPECT_NE(slurp(log).find("unknown action \"set_level\""), std::string::npos) << slurp(log);
+}
+
+}  // namespace
+}  // namespace surf2d
