@@ -3,6 +3,11 @@
 // or 1 / --raster as the input chooses), the surfaces, the rasteriser, the
 // composition, on a tiny image. Exit 0 or 1 only, errors naming the input,
 // and a written PNG exactly when the command succeeded.
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
+
 #include "fuzz/cli_runner.h"
 
 SURF2D_FUZZ_TARGET(std::string_view data) {

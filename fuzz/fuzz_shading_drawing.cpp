@@ -4,6 +4,9 @@
 // A drawing that reads must write back (to_json) to text that reads to the
 // same text again (the writer is explicit, so the second write is a fixed
 // point), with the same layers, curves, roles and regions.
+#include <exception>
+#include <string>
+
 #include "fuzz/harness.h"
 #include "shading/drawing.h"
 

@@ -5,6 +5,8 @@
 // message; what imports must validate or be refused by validate() with an
 // InputError, and write as a shading drawing that reads back.
 #include <cmath>
+#include <exception>
+#include <string>
 
 #include "fuzz/harness.h"
 #include "shading/svg_import.h"

@@ -14,6 +14,7 @@
 // sequence of edits is bit-identical to `surf2d shade` of the saved drawing
 // at the same view and size (shading/scene.h).
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
