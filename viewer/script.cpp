@@ -23,6 +23,18 @@ const std::map<std::string, std::vector<std::string>>& action_fields() {
 
 }  // namespace
 
+const nlohmann::json& ActionCall::need(const char* key) const {
+  if (!j.contains(key)) throw ArgumentError(where + ": missing \"" + key + "\"");
+  return j[key];
+}
+
+Vec2 ActionCall::vec2(const char* key) const {
+  const auto& v = need(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    throw ArgumentError(where + ": \"" + key + "\" must be [x, y]");
+  return Vec2{v[0].get<double>(), v[1].get<double>()};
+}
+
 const std::vector<std::string>& script_action_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;

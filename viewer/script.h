@@ -15,7 +15,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/types.h"
+
 namespace surf2d::viewer {
+
+/// One action being run: its fields, and the checks the handlers share
+/// (messages name the action by its index in the script). ArgumentError for
+/// a missing field or a malformed point.
+struct ActionCall {
+  const nlohmann::json& j;
+  std::string where;
+  const nlohmann::json& need(const char* key) const;
+  Vec2 vec2(const char* key) const;
+};
 
 struct ScriptAction {
   std::string name;       ///< the "action" field

@@ -16,24 +16,6 @@
 namespace surf2d::viewer {
 namespace detail {
 
-/// One action being run: its fields, and the checks the handlers share
-/// (messages name the action by its index in the script).
-struct ActionCall {
-  const nlohmann::json& j;
-  std::string where;
-
-  const nlohmann::json& need(const char* key) const {
-    if (!j.contains(key)) throw ArgumentError(where + ": missing \"" + key + "\"");
-    return j[key];
-  }
-  Vec2 vec2(const char* key) const {
-    const auto& v = need(key);
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      throw ArgumentError(where + ": \"" + key + "\" must be [x, y]");
-    return Vec2{v[0].get<double>(), v[1].get<double>()};
-  }
-};
-
 struct ScriptActions {
   using Handler = void (*)(Viewer&, const ActionCall&);
   struct Row {

@@ -107,7 +107,7 @@ class PictureLayer {
       for (int c = c0; c < c1; ++c) {
         const float* p = &image.pixels[(static_cast<size_t>(r) * image.width + c) * 4];
         for (int ch = 0; ch < 4; ++ch)
-          rows_[k++] = static_cast<std::uint8_t>(std::lround(std::clamp(p[ch], 0.0f, 1.0f) * 255.0f));
+          rows_[k++] = static_cast<std::uint8_t>(std::clamp(p[ch], 0.0f, 1.0f) * 255.0f + 0.5f);  // round half up
       }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexSubImage2D(GL_TEXTURE_2D, 0, c0, r0, c1 - c0, r1 - r0, GL_RGBA, GL_UNSIGNED_BYTE, rows_.data());
@@ -131,21 +131,6 @@ class PictureLayer {
   unsigned program_ = 0, vao_ = 0, texture_ = 0;
   int width_ = 0, height_ = 0;
   std::vector<std::uint8_t> rows_;
-};
-
-struct Call {
-  const nlohmann::json& j;
-  std::string where;
-  const nlohmann::json& need(const char* key) const {
-    if (!j.contains(key)) throw ArgumentError(where + ": missing \"" + key + "\"");
-    return j[key];
-  }
-  Vec2 vec2(const char* key) const {
-    const auto& v = need(key);
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      throw ArgumentError(where + ": \"" + key + "\" must be [x, y]");
-    return Vec2{v[0].get<double>(), v[1].get<double>()};
-  }
 };
 
 int parse_side(const std::string& s, const std::string& where) {
@@ -558,7 +543,7 @@ void ShadingViewer::draw_ui() {
 // --- the --script actions ---------------------------------------------------
 
 struct ShadingViewer::Actions {
-  using Handler = void (*)(ShadingViewer&, const Call&);
+  using Handler = void (*)(ShadingViewer&, const ActionCall&);
   struct Row {
     const char* name;
     std::vector<std::string> fields;
@@ -566,7 +551,7 @@ struct ShadingViewer::Actions {
   };
   static const std::vector<Row>& table();
 
-  static void select(ShadingViewer& v, const Call& a) {
+  static void select(ShadingViewer& v, const ActionCall& a) {
     ShadingSelection s;
     s.layer = a.j.value("layer", 0);
     s.curve = a.need("curve").get<int>();
@@ -575,13 +560,13 @@ struct ShadingViewer::Actions {
     v.session_.select(s);
     v.overlay_dirty_ = true;
   }
-  static void click(ShadingViewer& v, const Call& a) {
+  static void click(ShadingViewer& v, const ActionCall& a) {
     // as a click at drawing point "at" does
     const Vec2 p = a.vec2("at");
     v.session_.select(v.session_.pick(p, kPickRadius * v.camera_.units_per_pixel()));
     v.overlay_dirty_ = true;
   }
-  static void set(ShadingViewer& v, const Call& a) {
+  static void set(ShadingViewer& v, const ActionCall& a) {
     AttributeChange c;
     auto num = [&](const char* k, std::optional<double>& f) {
       if (!a.j.contains(k)) return;
@@ -605,7 +590,7 @@ struct ShadingViewer::Actions {
     v.session_.change_attributes(c, a.j.value("merge", false));
     v.edited();
   }
-  static void move(ShadingViewer& v, const Call& a) {
+  static void move(ShadingViewer& v, const ActionCall& a) {
     if (!v.session_.selection().any()) throw ArgumentError(a.where + ": no curve is selected (use \"select\")");
     const int point = a.j.value("point", v.session_.selection().point);
     if (point < 0) throw ArgumentError(a.where + ": give \"point\" or select a control point");
@@ -615,14 +600,14 @@ struct ShadingViewer::Actions {
     v.session_.move_point(point, to);
     v.edited();
   }
-  static void undo(ShadingViewer& v, const Call&) {
+  static void undo(ShadingViewer& v, const ActionCall&) {
     if (v.session_.undo()) v.edited();
   }
-  static void redo(ShadingViewer& v, const Call&) {
+  static void redo(ShadingViewer& v, const ActionCall&) {
     if (v.session_.redo()) v.edited();
   }
-  static void save(ShadingViewer& v, const Call& a) { v.save(a.j.value("path", std::string())); }
-  static void screenshot(ShadingViewer& v, const Call& a) {
+  static void save(ShadingViewer& v, const ActionCall& a) { v.save(a.j.value("path", std::string())); }
+  static void screenshot(ShadingViewer& v, const ActionCall& a) {
     const std::string path = a.need("path").get<std::string>();
     if (a.j.value("window", false)) {
       v.pending_window_shot_ = path;  // the window as shown (overlay and panel), at the end of this frame
@@ -637,27 +622,27 @@ struct ShadingViewer::Actions {
     std::cerr << "surf2d-view: picture " << path << " (" << v.camera_.width << "x" << v.camera_.height << ") view "
               << view << "\n";
   }
-  static void show(ShadingViewer& v, const Call& a) {
+  static void show(ShadingViewer& v, const ActionCall& a) {
     v.show_.curves = a.j.value("curves", v.show_.curves);
     v.show_.points = a.j.value("points", v.show_.points);
     v.show_.meshes = a.j.value("meshes", v.show_.meshes);
     v.show_.falloff = a.j.value("falloff", v.show_.falloff);
     v.overlay_dirty_ = true;
   }
-  static void view(ShadingViewer& v, const Call& a) {
+  static void view(ShadingViewer& v, const ActionCall& a) {
     const auto& r = a.need("rect");
     if (!r.is_array() || r.size() != 4) throw ArgumentError(a.where + ": \"rect\" must be [x0, y0, x1, y1]");
     v.camera_.fit(View{r[0].get<double>(), r[1].get<double>(), r[2].get<double>(), r[3].get<double>()});
   }
-  static void fit(ShadingViewer& v, const Call&) { v.fit(); }
-  static void zoom(ShadingViewer& v, const Call& a) {
+  static void fit(ShadingViewer& v, const ActionCall&) { v.fit(); }
+  static void zoom(ShadingViewer& v, const ActionCall& a) {
     Vec2 at{v.camera_.width / 2.0, v.camera_.height / 2.0};
     if (a.j.contains("at")) at = a.vec2("at");
     v.camera_.zoom_about(at, a.need("factor").get<double>());
   }
-  static void pan(ShadingViewer& v, const Call& a) { v.camera_.pan(a.vec2("delta")); }
-  static void wait(ShadingViewer& v, const Call& a) { v.wait_frames_ = std::max(0, a.need("frames").get<int>()); }
-  static void stats(ShadingViewer& v, const Call& a) {
+  static void pan(ShadingViewer& v, const ActionCall& a) { v.camera_.pan(a.vec2("delta")); }
+  static void wait(ShadingViewer& v, const ActionCall& a) { v.wait_frames_ = std::max(0, a.need("frames").get<int>()); }
+  static void stats(ShadingViewer& v, const ActionCall& a) {
     // Of the previous frame's picture update (the one after the previous action).
     const shading::FrameStats& st = v.session_.scene().stats();
     std::cerr << "surf2d-view: stats" << (a.j.contains("label") ? " [" + a.j["label"].get<std::string>() + "]" : "")
@@ -668,7 +653,7 @@ struct ShadingViewer::Actions {
               << v.last_.recomposed.height << " px recomposed, " << v.uploaded_px_ << " px uploaded in " << v.upload_ms_
               << " ms, frame " << v.frame_ms_ << " ms\n";
   }
-  static void expect(ShadingViewer& v, const Call& a) {
+  static void expect(ShadingViewer& v, const ActionCall& a) {
     const auto& j = a.j;
     std::string failure;
     auto fail = [&](const std::string& f) {
@@ -715,7 +700,7 @@ struct ShadingViewer::Actions {
       v.quit_ = true;
     }
   }
-  static void quit(ShadingViewer& v, const Call& a) {
+  static void quit(ShadingViewer& v, const ActionCall& a) {
     if (v.session_.dirty() && !a.j.value("discard", false)) {
       std::cerr << "surf2d-view: " << a.where << ": unsaved changes; save first or pass \"discard\": true\n";
       v.exit_code_ = 1;
@@ -758,7 +743,7 @@ void ShadingViewer::run_script_step() {
   }
   if (script_next_ >= script_.size()) return;
   const ScriptAction& s = script_[script_next_++];
-  const Call call{s.args, "script action " + std::to_string(s.index) + " (" + s.name + ")"};
+  const ActionCall call{s.args, "script action " + std::to_string(s.index) + " (" + s.name + ")"};
   const auto& rows = Actions::table();
   const auto row = std::find_if(rows.begin(), rows.end(), [&](const Actions::Row& r) { return s.name == r.name; });
   try {
