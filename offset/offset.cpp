@@ -19,7 +19,7 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
   mesh_cols->clear();
   auto column = [&](int id) {
     const Col& c = cols_[id];
-    return Column{c.q, c.outer, c.a, c.h};
+    return Column{c.q, c.outer, c.a, c.h, c.src};
   };
   auto name_of = [&](const Strip& s) {
     std::string base = d_.curves[s.curve].name.empty() ? "curve" + std::to_string(s.curve) : d_.curves[s.curve].name;

@@ -321,7 +321,7 @@ void Mesher::contain() {
 
   auto clean = [&](int a, int b, Vec2 pa, Vec2 pb) {
     const Col &A = cols_[a], &B = cols_[b];
-    const Column ca{A.q, pa, A.a, A.h}, cb{B.q, pb, B.a, B.h};
+    const Column ca{A.q, pa, A.a, A.h, A.src}, cb{B.q, pb, B.a, B.h, B.src};
     std::vector<std::vector<std::array<Vec2, 3>>> row_tris;
     for (int j = 0; j + 1 < m; ++j) {
       const std::vector<Vec2> poly = reduce(

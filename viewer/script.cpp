@@ -24,6 +24,18 @@ const std::map<std::string, std::vector<std::string>>& action_fields() {
 
 }  // namespace
 
+const nlohmann::json& ActionCall::need(const char* key) const {
+  if (!j.contains(key)) throw ArgumentError(where + ": missing \"" + key + "\"");
+  return j[key];
+}
+
+Vec2 ActionCall::vec2(const char* key) const {
+  const auto& v = need(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    throw ArgumentError(where + ": \"" + key + "\" must be [x, y]");
+  return Vec2{v[0].get<double>(), v[1].get<double>()};
+}
+
 const std::vector<std::string>& script_action_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
@@ -34,6 +46,13 @@ const std::vector<std::string>& script_action_names() {
 }
 
 std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name) {
+  return parse_script(text, name, script_action_specs());
+}
+
+std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name,
+                                       const std::vector<ScriptActionSpec>& specs) {
+  std::map<std::string, std::vector<std::string>> fields;
+  for (const ScriptActionSpec& a : specs) fields.emplace(a.name, a.fields);
   // depth, repeated keys, numbers and syntax: core/json_read.h
   const nlohmann::json root = parse_json_text(text, name);
   if (!root.is_array()) throw ParseError(name, 0, "a script is a JSON array of actions");
@@ -47,10 +66,10 @@ std::vector<ScriptAction> parse_script(const std::string& text, const std::strin
     if (!a.is_object() || !a.contains("action") || !a["action"].is_string())
       fail(where + ": expected an object with an \"action\" string");
     const std::string act = a["action"].get<std::string>();
-    auto it = action_fields().find(act);
-    if (it == action_fields().end()) {
+    auto it = fields.find(act);
+    if (it == fields.end()) {
       std::string list;
-      for (const auto& n : script_action_names()) list += (list.empty() ? "" : ", ") + n;
+      for (const auto& [n, f] : fields) list += (list.empty() ? "" : ", ") + n;
       fail(where + ": unknown action \"" + act + "\" (known: " + list + ")");
     }
     for (auto f = a.begin(); f != a.end(); ++f) {

@@ -1,0 +1,223 @@
+#include "shading/regions.h"
+
+#include <algorithm>
+#include <cairo.h>
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include <tbb/parallel_for.h>
+
+#include "shading/curve_geometry.h"
+
+namespace surf2d::shading {
+
+std::vector<Vec2> loop_polyline(const offset::Drawing& curves, const Loop& loop, const std::vector<int>& curve_levels) {
+  std::vector<Vec2> out;
+  for (const CurveRef& c : loop) {
+    std::vector<Vec2> p = limit_polyline(curves.curves[c.curve].curve, curve_levels[c.curve]);
+    if (c.reversed) std::reverse(p.begin(), p.end());
+    if (!out.empty() && !p.empty() && out.back() == p.front()) out.pop_back();
+    out.insert(out.end(), p.begin(), p.end());
+  }
+  if (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+std::vector<Vec2> loop_polyline(const offset::Drawing& curves, const Loop& loop, int levels) {
+  return loop_polyline(curves, loop, std::vector<int>(curves.curves.size(), levels));
+}
+
+namespace {
+
+bool inside_evenodd(const std::vector<Vec2>& poly, Vec2 p) {
+  bool in = false;
+  const size_t n = poly.size();
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2 a = poly[i], b = poly[j];
+    if ((a.y > p.y) != (b.y > p.y)) {
+      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (p.x < x) in = !in;
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
+bool RegionOutline::contains(Vec2 p) const {
+  if (box.empty() || p.x < box.x0 || p.x > box.x1 || p.y < box.y0 || p.y > box.y1) return false;
+  bool in = false;
+  for (const auto& l : loops)
+    if (inside_evenodd(l, p)) in = !in;
+  return in;
+}
+
+std::vector<RegionOutline> region_outlines(const Layer& layer, const std::vector<int>& curve_levels) {
+  std::vector<RegionOutline> out;
+  for (const Region& g : layer.regions) {
+    RegionOutline o;
+    o.fill = g.fill;
+    o.opacity = g.opacity;
+    o.loops.push_back(loop_polyline(layer.curves, g.boundary, curve_levels));
+    for (const Loop& h : g.holes) o.loops.push_back(loop_polyline(layer.curves, h, curve_levels));
+    for (const auto& l : o.loops)
+      for (Vec2 p : l) o.box.add(p);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+namespace {
+
+void over(float* rgb, float& alpha, const Color3& c, float a) {
+  if (a >= 1) {  // opaque: the colour alone (what the formula gives)
+    rgb[0] = c[0], rgb[1] = c[1], rgb[2] = c[2];
+    alpha = 1;
+    return;
+  }
+  // Straight-alpha "over": out_a = a + alpha (1 - a).
+  const float oa = a + alpha * (1 - a);
+  if (oa <= 0) return;
+  for (int k = 0; k < 3; ++k) rgb[k] = (c[k] * a + rgb[k] * alpha * (1 - a)) / oa;
+  alpha = oa;
+}
+
+}  // namespace
+
+FlatImage render_flat(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
+                      const View& view, int width, int height) {
+  FlatImage img;
+  img.width = width;
+  img.height = height;
+  const size_t n = static_cast<size_t>(width) * height;
+  img.rgb.assign(n * 3, 0.0f);
+  img.alpha.assign(n, 0.0f);
+  if (background) {
+    for (size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) img.rgb[i * 3 + k] = (*background)[k];
+      img.alpha[i] = 1;
+    }
+  }
+  const double sx = width / (view.x1 - view.x0), sy = height / (view.y1 - view.y0);
+  // Coverage masks of the regions, in parallel (Cairo per region, each its own
+  // surface), then composited in paint order.
+  struct Mask {
+    int c0 = 0, r0 = 0, w = 0, h = 0;
+    std::vector<unsigned char> a;
+  };
+  std::vector<Mask> masks(regions.size());
+  auto render_mask = [&](size_t k) {
+    const RegionOutline& g = regions[k];
+    if (g.box.empty() || g.opacity <= 0) return;
+    const int c0 = std::max(0, static_cast<int>(std::floor((g.box.x0 - view.x0) * sx)));
+    const int c1 = std::min(width, static_cast<int>(std::ceil((g.box.x1 - view.x0) * sx)) + 1);
+    const int r0 = std::max(0, static_cast<int>(std::floor((g.box.y0 - view.y0) * sy)));
+    const int r1 = std::min(height, static_cast<int>(std::ceil((g.box.y1 - view.y0) * sy)) + 1);
+    if (c0 >= c1 || r0 >= r1) return;
+    const int w = c1 - c0, h = r1 - r0;
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(s, cairo_surface_destroy);
+    cairo_t* cr = cairo_create(s);
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> ctx(cr, cairo_destroy);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+    for (const auto& loop : g.loops) {
+      if (loop.size() < 3) continue;
+      for (size_t i = 0; i < loop.size(); ++i) {
+        const double x = (loop[i].x - view.x0) * sx - c0, y = (loop[i].y - view.y0) * sy - r0;
+        if (i == 0) cairo_move_to(cr, x, y);
+        else cairo_line_to(cr, x, y);
+      }
+      cairo_close_path(cr);
+    }
+    cairo_set_source_rgba(cr, 0, 0, 0, 1);
+    cairo_fill(cr);
+    cairo_surface_flush(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    Mask& m = masks[k];
+    m.c0 = c0, m.r0 = r0, m.w = w, m.h = h;
+    m.a.resize(static_cast<size_t>(w) * h);
+    for (int r = 0; r < h; ++r) std::memcpy(m.a.data() + static_cast<size_t>(r) * w, data + static_cast<size_t>(r) * stride, w);
+  };
+  tbb::parallel_for(size_t{0}, regions.size(), render_mask);
+  for (size_t k = 0; k < regions.size(); ++k) {
+    const Mask& m = masks[k];
+    if (m.a.empty()) continue;
+    const RegionOutline& g = regions[k];
+    tbb::parallel_for(0, m.h, [&](int r) {
+      for (int c = 0; c < m.w; ++c) {
+        const unsigned char v = m.a[static_cast<size_t>(r) * m.w + c];
+        if (v == 0) continue;
+        const size_t i = static_cast<size_t>(m.r0 + r) * width + (m.c0 + c);
+        over(&img.rgb[i * 3], img.alpha[i], g.fill, static_cast<float>(v / 255.0 * g.opacity));
+      }
+    });
+  }
+  return img;
+}
+
+std::optional<Color3> flat_color_at(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
+                                    Vec2 p) {
+  float rgb[3] = {0, 0, 0};
+  float alpha = 0;
+  if (background) {
+    for (int k = 0; k < 3; ++k) rgb[k] = (*background)[k];
+    alpha = 1;
+  }
+  for (const RegionOutline& g : regions)
+    if (g.opacity > 0 && g.contains(p)) over(rgb, alpha, g.fill, static_cast<float>(g.opacity));
+  if (alpha <= 0) return std::nullopt;
+  return Color3{rgb[0], rgb[1], rgb[2]};
+}
+
+RegionIndex::RegionIndex(const std::vector<RegionOutline>& regions) {
+  for (const auto& g : regions)
+    if (!g.box.empty()) box_.add({g.box.x0, g.box.y0}), box_.add({g.box.x1, g.box.y1});
+  if (box_.empty()) return;
+  const double w = box_.x1 - box_.x0, h = box_.y1 - box_.y0;
+  const int n = std::max<int>(1, static_cast<int>(std::sqrt(static_cast<double>(regions.size()))) * 2);
+  cell_ = std::max({w, h, 1e-300}) / n;
+  nx_ = static_cast<int>(w / cell_) + 1;
+  ny_ = static_cast<int>(h / cell_) + 1;
+  cells_.assign(static_cast<size_t>(nx_) * ny_, {});
+  for (int k = 0; k < static_cast<int>(regions.size()); ++k) {
+    const Box2& b = regions[k].box;
+    if (b.empty() || regions[k].opacity <= 0) continue;
+    const int x0 = std::clamp(static_cast<int>((b.x0 - box_.x0) / cell_), 0, nx_ - 1);
+    const int x1 = std::clamp(static_cast<int>((b.x1 - box_.x0) / cell_), 0, nx_ - 1);
+    const int y0 = std::clamp(static_cast<int>((b.y0 - box_.y0) / cell_), 0, ny_ - 1);
+    const int y1 = std::clamp(static_cast<int>((b.y1 - box_.y0) / cell_), 0, ny_ - 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) cells_[static_cast<size_t>(y) * nx_ + x].push_back(k);
+  }
+}
+
+std::optional<Color3> RegionIndex::color_at(const std::optional<Color3>& background,
+                                            const std::vector<RegionOutline>& regions, Vec2 p) const {
+  std::vector<int> hits;
+  if (!box_.empty() && p.x >= box_.x0 && p.x <= box_.x1 && p.y >= box_.y0 && p.y <= box_.y1) {
+    const int x = std::clamp(static_cast<int>((p.x - box_.x0) / cell_), 0, nx_ - 1);
+    const int y = std::clamp(static_cast<int>((p.y - box_.y0) / cell_), 0, ny_ - 1);
+    const auto& cell = cells_[static_cast<size_t>(y) * nx_ + x];
+    // Top down until an opaque region covers p.
+    for (auto it = cell.rbegin(); it != cell.rend(); ++it)
+      if (regions[*it].contains(p)) {
+        hits.push_back(*it);
+        if (regions[*it].opacity >= 1) break;
+      }
+  }
+  float rgb[3] = {0, 0, 0};
+  float alpha = 0;
+  const bool opaque_hit = !hits.empty() && regions[hits.back()].opacity >= 1;
+  if (background && !opaque_hit) {
+    for (int k = 0; k < 3; ++k) rgb[k] = (*background)[k];
+    alpha = 1;
+  }
+  for (auto it = hits.rbegin(); it != hits.rend(); ++it) over(rgb, alpha, regions[*it].fill, static_cast<float>(regions[*it].opacity));
+  if (alpha <= 0) return std::nullopt;
+  return Color3{rgb[0], rgb[1], rgb[2]};
+}
+
+}  // namespace surf2d::shading
