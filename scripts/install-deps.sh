@@ -15,6 +15,8 @@ PACKAGES=(
   libcairo2-dev
   nlohmann-json3-dev libcli11-dev libpugixml-dev
   libpng-dev libstb-dev
+  libjpeg-dev libtiff-dev libexiv2-dev
+  python3-skimage opencv-doc  # photographs for the cornsweet tests, bench and README (not committed)
   libglfw3-dev libglew-dev libgl-dev libegl-dev libgl1-mesa-dri libimgui-dev
   xvfb xauth
   libgtest-dev libgmock-dev googletest libbenchmark-dev
