@@ -7,7 +7,9 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <queue>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 #include "distance/distance_field.h"
@@ -116,7 +118,7 @@ class Mesher {
   double union_exit(const Col& c, double max_t) const;
   void contain();
   std::vector<std::pair<std::vector<int>, std::vector<int>>> edge_sides_;  ///< per Voronoi edge: its sites' pieces
-  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols);
+  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed = nullptr);
 };
 
 void Mesher::setup() {
@@ -620,39 +622,93 @@ void Mesher::resolve_intersections() {
     for (int i = 0; i < n; ++i)
       if (snap[i].first <= 1) cols_[i].outer = snap[i].second;
   }
-  // (b) the remaining crossings: truncate the pair with the lowest count.
-  for (int iter = 0; iter < 4 * n + 10; ++iter) {
-    const auto ps = pairs();
-    if (ps.empty()) break;
-    std::map<int, std::vector<double>> hits;
-    struct P { int i, k; double ti, tk; };
-    std::vector<P> list;
-    for (auto [i, k] : ps) {
+  // (b) the remaining crossings: truncate the pair with the lowest count
+  // (the crossings on both rays between their base points and the pair's
+  // intersection), repeatedly. Truncating only shortens rays, so crossings
+  // only disappear and counts only fall: the crossing pairs are found once and
+  // then maintained incrementally, with a priority queue of pairs keyed by
+  // (count, i, k) that gets a fresh entry whenever a pair's count may have
+  // fallen (stale entries are skipped when popped). O(P log P) for P crossing
+  // pairs, instead of a full sweep per truncation.
+  struct Hit {
+    int other;
+    double t;  // parameter along this ray
+  };
+  std::vector<std::vector<Hit>> hits(n);  // per ray, sorted by t
+  for (auto [i, k] : pairs()) {
+    double ti = 0, tk = 0;
+    if (!crosses(i, k, ti, tk)) continue;
+    hits[i].push_back({k, ti});
+    hits[k].push_back({i, tk});
+  }
+  for (auto& h : hits) std::sort(h.begin(), h.end(), [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); });
+  auto find_hit = [&](int i, int k) -> const Hit* {
+    for (const Hit& h : hits[i])
+      if (h.other == k) return &h;
+    return nullptr;
+  };
+  auto count_before = [&](int i, double t) {
+    int c = 0;
+    for (const Hit& h : hits[i]) {
+      if (h.t >= t) break;
+      ++c;
+    }
+    return c;
+  };
+  using Entry = std::tuple<int, int, int>;  // (count, i, k) with i < k
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  auto push_pair = [&](int i, int k) {
+    const Hit* hi = find_hit(i, k);
+    const Hit* hk = find_hit(k, i);
+    if (!hi || !hk) return;
+    queue.push({count_before(i, hi->t) + count_before(k, hk->t), std::min(i, k), std::max(i, k)});
+  };
+  for (int i = 0; i < n; ++i)
+    for (const Hit& h : hits[i])
+      if (i < h.other) push_pair(i, h.other);
+  // re-tests every pair of ray i after its outer point moved
+  auto refresh = [&](int i) {
+    std::vector<int> partners;
+    for (const Hit& h : hits[i]) partners.push_back(h.other);
+    hits[i].clear();
+    for (int k : partners) {
+      auto& hk = hits[k];
+      hk.erase(std::remove_if(hk.begin(), hk.end(), [&](const Hit& h) { return h.other == i; }), hk.end());
       double ti = 0, tk = 0;
-      crosses(i, k, ti, tk);
-      hits[i].push_back(ti);
-      hits[k].push_back(tk);
-      list.push_back({i, k, ti, tk});
+      if (crosses(i, k, ti, tk)) {
+        hits[i].push_back({k, ti});
+        hk.push_back({i, tk});
+        std::sort(hk.begin(), hk.end(), [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); });
+      }
     }
-    for (auto& [i, v] : hits) std::sort(v.begin(), v.end());
-    auto count = [&](int i, double t) {
-      const auto& v = hits[i];
-      return static_cast<int>(std::lower_bound(v.begin(), v.end(), t) - v.begin());
+    std::sort(hits[i].begin(), hits[i].end(), [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); });
+    // counts on ray i and on its partners' rays may have fallen
+    for (const Hit& h : hits[i]) push_pair(i, h.other);
+    for (int k : partners)
+      for (const Hit& h : hits[k]) push_pair(k, h.other);
+  };
+  for (int iter = 0; iter < 4 * n + 10 && !queue.empty();) {
+    const auto [key, i, k] = queue.top();
+    queue.pop();
+    const Hit* hi = find_hit(i, k);
+    const Hit* hk = find_hit(k, i);
+    if (!hi || !hk) continue;  // no longer crossing
+    if (count_before(i, hi->t) + count_before(k, hk->t) != key) continue;  // stale (a fresher entry exists)
+    ++iter;
+    const Vec2 I = cols_[i].q + hi->t * (cols_[i].outer - cols_[i].q);
+    const bool both = cols_[i].tagged && cols_[k].tagged;
+    if (!cols_[i].tagged || both) cols_[i].outer = I;
+    if (!cols_[k].tagged || both) cols_[k].outer = I;
+    refresh(i);
+    refresh(k);
+    // the pair now meets at I (an end point of at least one ray): resolved,
+    // even where rounding still reports a crossing at t ~ 1
+    auto drop = [&](int a, int b) {
+      auto& h = hits[a];
+      h.erase(std::remove_if(h.begin(), h.end(), [&](const Hit& x) { return x.other == b; }), h.end());
     };
-    int best = std::numeric_limits<int>::max();
-    for (const P& p : list) best = std::min(best, count(p.i, p.ti) + count(p.k, p.tk));
-    std::set<int> touched;
-    for (const P& p : list) {
-      if (count(p.i, p.ti) + count(p.k, p.tk) != best) continue;
-      if (touched.count(p.i) || touched.count(p.k)) continue;
-      const Vec2 I = cols_[p.i].q + p.ti * (cols_[p.i].outer - cols_[p.i].q);
-      if (!cols_[p.i].tagged) cols_[p.i].outer = I;
-      if (!cols_[p.k].tagged) cols_[p.k].outer = I;
-      if (cols_[p.i].tagged && cols_[p.k].tagged) cols_[p.k].outer = I, cols_[p.i].outer = I;
-      touched.insert(p.i);
-      touched.insert(p.k);
-      if (best > 0) break;  // only count-0 pairs are independent
-    }
+    drop(i, k);
+    drop(k, i);
   }
 }
 
@@ -904,10 +960,11 @@ void Mesher::apply_threshold() {
   }
 }
 
-std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols) {
+std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed) {
   const int m = d_.profile == Profile::Shading ? 4 : 3;
   std::vector<ControlMesh> meshes;
   mesh_cols->clear();
+  if (mesh_closed) mesh_closed->clear();
   auto column = [&](int id) {
     const Col& c = cols_[id];
     return Column{c.q, c.outer, c.a, c.h};
@@ -933,6 +990,7 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
       cm.side = 2;
       meshes.push_back(std::move(cm));
       mesh_cols->push_back(ids);
+      if (mesh_closed) mesh_closed->push_back(strips_[k].closed);
       done[k] = done[k2] = true;
     }
   }
@@ -972,6 +1030,7 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
     cm.side = strips_[start].side;
     meshes.push_back(std::move(cm));
     mesh_cols->push_back(ids);
+    if (mesh_closed) mesh_closed->push_back(closed);
   }
   return meshes;
 }
@@ -1012,7 +1071,8 @@ OffsetResult Mesher::run() {
       }
   }
   std::vector<std::vector<int>> mesh_cols;
-  std::vector<ControlMesh> meshes = build(&mesh_cols);
+  std::vector<bool> mesh_closed;
+  std::vector<ControlMesh> meshes = build(&mesh_cols, &mesh_closed);
   CheckReport report = check_control_meshes(meshes);
   const bool fix = o_.fix_folds || (o_.solution == 1 && o_.safety_net);
   int shrunk = 0;
@@ -1043,7 +1103,7 @@ OffsetResult Mesher::run() {
         if (norm(c.outer - c.q) > 0.7 * len + 1e-12 * scale_) c.outer = c.q + 0.7 * (before - c.q);
       }
     }
-    meshes = build(&mesh_cols);
+    meshes = build(&mesh_cols, &mesh_closed);
     report = check_control_meshes(meshes);
   }
   if (shrunk > 0)
@@ -1059,6 +1119,16 @@ OffsetResult Mesher::run() {
 
   OffsetResult r;
   r.meshes = std::move(meshes);
+  for (size_t k = 0; k < mesh_cols.size(); ++k) {
+    MeshLayout layout;
+    layout.closed = mesh_closed[k];
+    for (int id : mesh_cols[k]) {
+      const Col& c = cols_[id];
+      layout.columns.push_back({c.curve, c.point, c.side, c.tagged, c.extra, c.q, c.outer, c.h, c.a});
+    }
+    r.layouts.push_back(std::move(layout));
+  }
+
   r.check = report;
   r.domain = domain_;
   r.warnings = warnings_;

@@ -58,8 +58,27 @@ struct OffsetDebug {
   std::vector<std::pair<Vec2, Vec2>> normals;    ///< Q_i -> Q_i + N_i * scale
 };
 
+/// One column of a final mesh: the rows P_{i,1..m} out from `base` to
+/// `outer` (docs/drawing.md), with the control point it came from.
+struct MeshColumn {
+  int curve = -1, point = -1;  ///< drawing curve and control point index
+  int side = 0;                ///< 0 left, 1 right
+  bool tagged = false;         ///< corner, junction or end ray (r̂)
+  bool extra = false;          ///< added at a high-curvature point (Eq. 4.6)
+  Vec2 base, outer;            ///< Q_i and (x_{i,m}, y_{i,m})
+  double height = 0;           ///< h_i as used (0 where a junction zeroed it)
+  SideAttributes attributes;   ///< as used (junction averages / zeros applied)
+};
+
+/// The column structure of one mesh, for building surfaces on it (Chapter 7).
+struct MeshLayout {
+  std::vector<MeshColumn> columns;  ///< in mesh order
+  bool closed = false;              ///< the last column joins the first
+};
+
 struct OffsetResult {
   std::vector<ControlMesh> meshes;
+  std::vector<MeshLayout> layouts;  ///< per mesh (same order as meshes)
   Warnings warnings;
   CheckReport check;  ///< of the final meshes
   OffsetDebug debug;
