@@ -1,0 +1,15 @@
+# cornsweet/: Cornsweet surfaces for selective contrast enhancement of
+# photographs (dissertation chapter 7): edges and chains, B-spline fitting,
+# control meshes by Solution 1 (offset/), NURBS surfaces, the depth image D
+# and its application in xyY; the baselines (unsharp mask, Trentacoste et al.,
+# fast local Laplacian), measures and scan-line plots. OpenCV stays in .cpp files.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc ximgproc)
+surf2d_library(cornsweet
+  SOURCES
+    colour.cpp
+    edges.cpp
+    fit.cpp
+    curves.cpp
+  PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::photo TBB::tbb
+  PRIVATE_DEPS ${OpenCV_LIBS})
+target_include_directories(surf2d_cornsweet SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

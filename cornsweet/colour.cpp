@@ -1,0 +1,128 @@
+#include "cornsweet/colour.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "halfedge/colour.h"
+#include "halfedge/errors.h"
+
+namespace surf2d::cornsweet {
+namespace {
+
+constexpr int kEncodeSteps = 65536;
+
+struct Tables {
+  std::vector<float> decode8, decode16, encode;
+  Tables() : decode8(256), decode16(65536), encode(kEncodeSteps + 2) {
+    for (int i = 0; i < 256; ++i) decode8[i] = static_cast<float>(srgb_to_linear(i / 255.0));
+    for (int i = 0; i < 65536; ++i) decode16[i] = static_cast<float>(srgb_to_linear(i / 65535.0));
+    for (int i = 0; i <= kEncodeSteps + 1; ++i)
+      encode[i] = static_cast<float>(linear_to_srgb(std::min(1.0, double(i) / kEncodeSteps)));
+  }
+};
+const Tables& tables() {
+  static const Tables t;
+  return t;
+}
+
+float lab_f(double t) {
+  constexpr double e = 216.0 / 24389.0, k = 24389.0 / 27.0;
+  return static_cast<float>(t > e ? std::cbrt(t) : (k * t + 16) / 116);
+}
+
+}  // namespace
+
+float srgb_decode(float v) {
+  if (!(v > 0)) return 0;
+  if (v >= 1) return 1;
+  const float x = v * 65535.0f;
+  const int i = static_cast<int>(x);
+  const float f = x - i;
+  const auto& t = tables().decode16;
+  return i >= 65535 ? t[65535] : t[i] + f * (t[i + 1] - t[i]);
+}
+
+float srgb_encode(float linear) {
+  if (!(linear > 0)) return 0;
+  if (linear >= 1) return 1;
+  const float x = linear * kEncodeSteps;
+  const int i = static_cast<int>(x);
+  const float f = x - i;
+  const auto& t = tables().encode;
+  return t[i] + f * (t[i + 1] - t[i]);
+}
+
+LinearImage linearize(const photo::Photo& p) {
+  if (p.width < 1 || p.height < 1 || p.samples.size() != p.pixel_count() * p.channels)
+    throw ArgumentError("cornsweet: linearize: malformed photo");
+  LinearImage L;
+  L.width = p.width;
+  L.height = p.height;
+  L.grey = p.colour_channels() == 1;
+  const std::size_t n = p.pixel_count();
+  L.rgb.resize(n * 3);
+  L.Y = Plane(p.width, p.height);
+  L.L = Plane(p.width, p.height);
+  L.lstar = Plane(p.width, p.height);
+  L.y_cap = Plane(p.width, p.height);
+  const auto& T = tables();
+  const int C = p.channels, colours = p.colour_channels();
+  const int maxcode = p.bit_depth == 16 ? 65535 : 255;
+  const std::vector<float>& lut = p.bit_depth == 16 ? T.decode16 : T.decode8;
+  // a channel may rise to the linear value of (top code - 1/2) without being
+  // written as the top code
+  const float top = static_cast<float>(srgb_to_linear((maxcode - 0.5) / maxcode));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const float* s = p.samples.data() + i * C;
+      float rgb[3];
+      for (int c = 0; c < 3; ++c) {
+        const float v = s[colours == 1 ? 0 : c];
+        const int code = static_cast<int>(std::lrint(std::clamp(v, 0.0f, 1.0f) * maxcode));
+        rgb[c] = lut[code];
+      }
+      std::copy(rgb, rgb + 3, L.rgb.data() + i * 3);
+      const double y = 100.0 * (kLumaR * rgb[0] + kLumaG * rgb[1] + kLumaB * rgb[2]);
+      L.Y.v[i] = static_cast<float>(y);
+      L.L.v[i] = static_cast<float>(std::log10(1.0 + y));
+      L.lstar.v[i] = static_cast<float>(116.0 * lab_f(y / 100.0) - 16.0);
+      const float mx = std::max({rgb[0], rgb[1], rgb[2]});
+      L.y_cap.v[i] = mx > 0 ? static_cast<float>(y * std::min(1.0f, top / mx)) : 0.0f;
+      if (mx >= top) L.y_cap.v[i] = static_cast<float>(y);  // already at the top: no headroom
+    }
+  });
+  const auto [lo, hi] = std::minmax_element(L.Y.v.begin(), L.Y.v.end());
+  L.y_min = *lo;
+  L.y_max = *hi;
+  return L;
+}
+
+photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, const Plane& D) {
+  if (D.width != in.width || D.height != in.height || lin.width != in.width || lin.height != in.height)
+    throw ArgumentError("cornsweet: apply_log_gain: sizes differ");
+  photo::Photo out = in;
+  const std::size_t n = in.pixel_count();
+  const int C = in.channels, colours = in.colour_channels();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const float d = D.v[i];
+      if (d == 0) continue;
+      const double y = lin.Y.v[i];
+      const double yo = std::pow(10.0, d + std::log10(1.0 + y)) - 1.0;
+      float* s = out.samples.data() + i * C;
+      const float* rgb = lin.rgb.data() + i * 3;
+      if (y > 1e-9) {
+        const float k = static_cast<float>(std::max(0.0, yo) / y);
+        for (int c = 0; c < colours; ++c) s[c] = srgb_encode(k * rgb[colours == 1 ? 0 : c]);
+      } else {
+        const float g = srgb_encode(static_cast<float>(std::max(0.0, yo) / 100.0));
+        for (int c = 0; c < colours; ++c) s[c] = g;
+      }
+    }
+  });
+  return out;
+}
+
+}  // namespace surf2d::cornsweet

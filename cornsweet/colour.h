@@ -1,0 +1,52 @@
+#pragma once
+// The photograph as the Cornsweet pipeline sees it (§7.3): linear RGB and the
+// luminance Y of xyY (0..100), its log-domain L = log10(1 + Y), and CIELAB
+// lightness L* for the edge detector. The samples are taken as sRGB-encoded
+// (an ICC profile, when the file has one, is carried to the output untouched;
+// luminance is then computed with the sRGB primaries and transfer function,
+// which is what the profile's output will be compared against too).
+//
+// Changing Y while keeping the chromaticity xy fixed multiplies X, Y and Z by
+// the same factor k = Y_o / Y, and so the linear RGB values too: the output
+// of §7.3.4 ("back to RGB from xyY with the new Y") is exactly k * RGB_linear
+// for Y > 0. apply_log_gain() computes it that way.
+#include <vector>
+
+#include "cornsweet/raster.h"
+#include "photo/photo.h"
+
+namespace surf2d::cornsweet {
+
+/// Luminance weights of linear sRGB (the Y row of the sRGB -> XYZ matrix, D65).
+inline constexpr double kLumaR = 0.2126729, kLumaG = 0.7151522, kLumaB = 0.0721750;
+
+struct LinearImage {
+  int width = 0, height = 0;
+  bool grey = false;
+  std::vector<float> rgb;  ///< linear RGB, 3 per pixel (grey: R = G = B)
+  Plane Y;                 ///< luminance, 0..100
+  Plane L;                 ///< log10(1 + Y), 0..log10(101)
+  Plane lstar;             ///< CIELAB L*, 0..100
+  /// Highest luminance each pixel can reach at its chromaticity without a
+  /// channel reaching the top code (Y / max(R, G, B) with a half-code margin).
+  Plane y_cap;
+  float y_min = 0, y_max = 0;  ///< the image's luminance range
+};
+
+/// Decodes the colour channels of an (upright) photo. Alpha is ignored.
+/// O(pixels), parallel.
+LinearImage linearize(const photo::Photo& photo);
+
+/// The output of §7.3.4: Y_o = 10^(D + log10(Y + 1)) - 1 with chromaticity
+/// kept; D is in log10 units per pixel. Pixels with D == 0 keep their
+/// samples bit for bit; alpha is never touched. Y = 0 pixels become grey of
+/// luminance Y_o. O(pixels), parallel.
+photo::Photo apply_log_gain(const photo::Photo& input, const LinearImage& lin, const Plane& D);
+
+/// sRGB transfer function (encoded -> linear) and its inverse on floats,
+/// table-driven (exact codes for decoding; interpolated to < 1e-7 for
+/// encoding).
+float srgb_decode(float v);
+float srgb_encode(float linear);
+
+}  // namespace surf2d::cornsweet
