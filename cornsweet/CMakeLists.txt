@@ -10,6 +10,10 @@ surf2d_library(cornsweet
     edges.cpp
     fit.cpp
     curves.cpp
-  PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::photo TBB::tbb
+    textureness.cpp
+    surfaces.cpp
+    apply.cpp
+    cornsweet.cpp
+  PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::gradmesh surf2d::photo TBB::tbb
   PRIVATE_DEPS ${OpenCV_LIBS})
 target_include_directories(surf2d_cornsweet SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -67,6 +67,7 @@ LinearImage linearize(const photo::Photo& p) {
   L.L = Plane(p.width, p.height);
   L.lstar = Plane(p.width, p.height);
   L.y_cap = Plane(p.width, p.height);
+  L.y_floor = Plane(p.width, p.height);
   const auto& T = tables();
   const int C = p.channels, colours = p.colour_channels();
   const int maxcode = p.bit_depth == 16 ? 65535 : 255;
@@ -74,6 +75,7 @@ LinearImage linearize(const photo::Photo& p) {
   // a channel may rise to the linear value of (top code - 1/2) without being
   // written as the top code
   const float top = static_cast<float>(srgb_to_linear((maxcode - 0.5) / maxcode));
+  const float bottom = static_cast<float>(srgb_to_linear(0.5 / maxcode));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const float* s = p.samples.data() + i * C;
@@ -89,8 +91,12 @@ LinearImage linearize(const photo::Photo& p) {
       L.L.v[i] = static_cast<float>(std::log10(1.0 + y));
       L.lstar.v[i] = static_cast<float>(116.0 * lab_f(y / 100.0) - 16.0);
       const float mx = std::max({rgb[0], rgb[1], rgb[2]});
-      L.y_cap.v[i] = mx > 0 ? static_cast<float>(y * std::min(1.0f, top / mx)) : 0.0f;
-      if (mx >= top) L.y_cap.v[i] = static_cast<float>(y);  // already at the top: no headroom
+      // the gain k with k * max(R, G, B) = top; a black pixel may become any grey
+      L.y_cap.v[i] = mx > 0 ? static_cast<float>(y * std::max(1.0f, top / mx)) : static_cast<float>(100.0 * top);
+      float kmin = 0;  // smallest gain keeping every non-zero channel above code 0
+      for (int c = 0; c < 3; ++c)
+        if (rgb[c] > 0) kmin = std::max(kmin, bottom / rgb[c]);
+      L.y_floor.v[i] = static_cast<float>(y * std::min(1.0f, kmin));
     }
   });
   const auto [lo, hi] = std::minmax_element(L.Y.v.begin(), L.Y.v.end());

@@ -30,6 +30,9 @@ struct LinearImage {
   /// Highest luminance each pixel can reach at its chromaticity without a
   /// channel reaching the top code (Y / max(R, G, B) with a half-code margin).
   Plane y_cap;
+  /// Lowest luminance each pixel can fall to without a non-zero channel being
+  /// written as code 0 (the same half-code margin at the bottom).
+  Plane y_floor;
   float y_min = 0, y_max = 0;  ///< the image's luminance range
 };
 

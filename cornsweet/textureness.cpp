@@ -1,0 +1,158 @@
+#include "cornsweet/textureness.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "halfedge/errors.h"
+
+namespace surf2d::cornsweet {
+namespace {
+
+template <class F>
+void rows(bool parallel, int n, const F& f) {
+  if (parallel)
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 8), [&](const tbb::blocked_range<int>& r) {
+      for (int y = r.begin(); y != r.end(); ++y) f(y);
+    });
+  else
+    for (int y = 0; y < n; ++y) f(y);
+}
+
+void check(const Plane& guide, const Plane& src, double sigma_s, double sigma_r) {
+  if (guide.width != src.width || guide.height != src.height || guide.empty())
+    throw ArgumentError("cornsweet: cross_bilateral: guide and source must have the same, non-zero size");
+  if (!(sigma_s > 0) || !(sigma_r > 0)) throw ArgumentError("cornsweet: cross_bilateral: sigmas must be > 0");
+}
+
+}  // namespace
+
+Plane cross_bilateral(const Plane& guide, const Plane& src, double sigma_s, double sigma_r, bool parallel) {
+  check(guide, src, sigma_s, sigma_r);
+  const int W = guide.width, H = guide.height;
+  const auto [gmin_it, gmax_it] = std::minmax_element(guide.v.begin(), guide.v.end());
+  const double gmin = *gmin_it, gmax = *gmax_it;
+  // grid: cell (gx, gy, gz) at x = (gx - 2) * sigma_s, ..., with a 2-cell margin for the blur
+  const int GX = static_cast<int>(std::ceil(W / sigma_s)) + 5;
+  const int GY = static_cast<int>(std::ceil(H / sigma_s)) + 5;
+  const int GZ = static_cast<int>(std::ceil((gmax - gmin) / sigma_r)) + 5;
+  const std::size_t cells = std::size_t(GX) * GY * GZ;
+  std::vector<float> num(cells, 0.0f), den(cells, 0.0f);
+  auto cell = [&](int x, int y, int z) { return (std::size_t(z) * GY + y) * GX + x; };
+  auto coords = [&](int x, int y, float g, float& fx, float& fy, float& fz) {
+    fx = static_cast<float>((x + 0.5) / sigma_s + 2);
+    fy = static_cast<float>((y + 0.5) / sigma_s + 2);
+    fz = static_cast<float>((g - gmin) / sigma_r + 2);
+  };
+  // splat (serial per band of grid rows would need care; the splat is cheap)
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      float fx, fy, fz;
+      coords(x, y, guide.at(x, y), fx, fy, fz);
+      const int ix = static_cast<int>(fx), iy = static_cast<int>(fy), iz = static_cast<int>(fz);
+      const float ax = fx - ix, ay = fy - iy, az = fz - iz;
+      const float v = src.at(x, y);
+      for (int c = 0; c < 8; ++c) {
+        const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+        const float w = (dx ? ax : 1 - ax) * (dy ? ay : 1 - ay) * (dz ? az : 1 - az);
+        const std::size_t k = cell(ix + dx, iy + dy, iz + dz);
+        num[k] += w * v;
+        den[k] += w;
+      }
+    }
+  // [1 4 6 4 1] / 16 along each axis
+  auto blur = [&](std::vector<float>& g, int axis) {
+    std::vector<float> out(g.size(), 0.0f);
+    const int len = axis == 0 ? GX : axis == 1 ? GY : GZ;
+    const std::size_t stride = axis == 0 ? 1 : axis == 1 ? std::size_t(GX) : std::size_t(GX) * GY;
+    const int lines_a = axis == 0 ? GY : GX, lines_b = axis == 2 ? GY : GZ;
+    rows(parallel, lines_b, [&](int b) {
+      for (int a = 0; a < lines_a; ++a) {
+        const std::size_t base = axis == 0 ? cell(0, a, b) : axis == 1 ? cell(a, 0, b) : cell(a, b, 0);
+        for (int i = 0; i < len; ++i) {
+          float s = 6 * g[base + i * stride];
+          if (i >= 1) s += 4 * g[base + (i - 1) * stride];
+          if (i >= 2) s += g[base + (i - 2) * stride];
+          if (i + 1 < len) s += 4 * g[base + (i + 1) * stride];
+          if (i + 2 < len) s += g[base + (i + 2) * stride];
+          out[base + i * stride] = s / 16;
+        }
+      }
+    });
+    g.swap(out);
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    blur(num, axis);
+    blur(den, axis);
+  }
+  Plane out(W, H);
+  rows(parallel, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      float fx, fy, fz;
+      coords(x, y, guide.at(x, y), fx, fy, fz);
+      const int ix = static_cast<int>(fx), iy = static_cast<int>(fy), iz = static_cast<int>(fz);
+      const float ax = fx - ix, ay = fy - iy, az = fz - iz;
+      float n = 0, d = 0;
+      for (int c = 0; c < 8; ++c) {
+        const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+        const float w = (dx ? ax : 1 - ax) * (dy ? ay : 1 - ay) * (dz ? az : 1 - az);
+        const std::size_t k = cell(ix + dx, iy + dy, iz + dz);
+        n += w * num[k];
+        d += w * den[k];
+      }
+      out.at(x, y) = d > 0 ? n / d : src.at(x, y);
+    }
+  });
+  return out;
+}
+
+Plane cross_bilateral_exact(const Plane& guide, const Plane& src, double sigma_s, double sigma_r) {
+  check(guide, src, sigma_s, sigma_r);
+  const int W = guide.width, H = guide.height, r = static_cast<int>(std::ceil(3 * sigma_s));
+  Plane out(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      double n = 0, d = 0;
+      const double gp = guide.at(x, y);
+      for (int qy = std::max(0, y - r); qy <= std::min(H - 1, y + r); ++qy)
+        for (int qx = std::max(0, x - r); qx <= std::min(W - 1, x + r); ++qx) {
+          const double ds = double(qx - x) * (qx - x) + double(qy - y) * (qy - y);
+          const double dr = gp - guide.at(qx, qy);
+          const double w = std::exp(-ds / (2 * sigma_s * sigma_s) - dr * dr / (2 * sigma_r * sigma_r));
+          n += w * src.at(qx, qy);
+          d += w;
+        }
+      out.at(x, y) = static_cast<float>(n / d);
+    }
+  return out;
+}
+
+Plane textureness(const Plane& L, const TextureOptions& o, bool parallel) {
+  if (L.empty()) throw ArgumentError("cornsweet: textureness: empty image");
+  if (!(o.high >= o.low)) throw ArgumentError("cornsweet: textureness: high must be >= low");
+  const int W = L.width, H = L.height;
+  Plane lap(W, H);  // |4-neighbour Laplacian| (replicated border)
+  rows(parallel, H, [&](int y) {
+    for (int x = 0; x < W; ++x) {
+      const float c = L.at(x, y);
+      const float l = L.at(std::max(0, x - 1), y), r = L.at(std::min(W - 1, x + 1), y);
+      const float u = L.at(x, std::max(0, y - 1)), d = L.at(x, std::min(H - 1, y + 1));
+      lap.at(x, y) = std::abs(l + r + u + d - 4 * c);
+    }
+  });
+  Plane t = cross_bilateral(L, lap, o.sigma_s, o.sigma_r, parallel);
+  std::vector<float> sorted = t.v;
+  const std::size_t n = sorted.size();
+  auto quantile = [&](double q) {
+    const std::size_t k = std::min(n - 1, static_cast<std::size_t>(q * (n - 1)));
+    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+    return sorted[k];
+  };
+  const float lo = quantile(o.quantile_low), hi = quantile(o.quantile_high);
+  const float span = hi > lo ? hi - lo : 1.0f;
+  for (float& v : t.v) v = static_cast<float>(o.low + (o.high - o.low) * std::clamp((v - lo) / span, 0.0f, 1.0f));
+  return t;
+}
+
+}  // namespace surf2d::cornsweet
