@@ -47,7 +47,7 @@ foreach(src IN LISTS SURF2D_COMMAND_SOURCES)
 endforeach()
 list(REMOVE_DUPLICATES command_libs)
 
-set(support_sources main.cpp common.cpp)
+set(support_sources main.cpp common.cpp progress.cpp)
 if(TARGET surf2d_subdivide)
   list(APPEND support_sources refine_args.cpp)
   list(APPEND command_libs surf2d_subdivide)

@@ -14,6 +14,9 @@ surf2d_library(cornsweet
     surfaces.cpp
     apply.cpp
     cornsweet.cpp
-  PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::gradmesh surf2d::photo TBB::tbb
+    baselines.cpp
+    measures.cpp
+    debug.cpp
+  PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::gradmesh surf2d::photo TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE_DEPS ${OpenCV_LIBS})
 target_include_directories(surf2d_cornsweet SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

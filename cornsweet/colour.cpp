@@ -72,10 +72,11 @@ LinearImage linearize(const photo::Photo& p) {
   const int C = p.channels, colours = p.colour_channels();
   const int maxcode = p.bit_depth == 16 ? 65535 : 255;
   const std::vector<float>& lut = p.bit_depth == 16 ? T.decode16 : T.decode8;
-  // a channel may rise to the linear value of (top code - 1/2) without being
-  // written as the top code
-  const float top = static_cast<float>(srgb_to_linear((maxcode - 0.5) / maxcode));
-  const float bottom = static_cast<float>(srgb_to_linear(0.5 / maxcode));
+  // a channel may rise to the linear value of (top code - 0.6) without being
+  // written as the top code, and fall to that of 0.6 without becoming 0
+  // (0.1 code of margin for rounding and the encoding table)
+  const float top = static_cast<float>(srgb_to_linear((maxcode - 0.6) / maxcode));
+  const float bottom = static_cast<float>(srgb_to_linear(0.6 / maxcode));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const float* s = p.samples.data() + i * C;

@@ -72,7 +72,7 @@ Result enhance(const photo::Photo& input, const Options& o, const UserEdges& use
   r.meshes = control_meshes(r.drawing, o.surface);
   for (const auto& w : r.meshes.warnings) r.warnings.push_back("control meshes: " + w);
   r.times.solution1 = clock.lap();
-  const Headroom room = headroom(r.image);
+  const Headroom room = headroom(r.image, o.surface.image_range);
   r.surfaces = make_surfaces(r.meshes, r.texture, room, o.surface);
   r.times.heights = clock.lap();
   const SurfaceMesh mesh = tessellate(r.surfaces);

@@ -133,14 +133,15 @@ offset::OffsetResult control_meshes(const offset::Drawing& drawing, const Surfac
   return offset::make_control_meshes(drawing, oo);
 }
 
-Headroom headroom(const LinearImage& im) {
+Headroom headroom(const LinearImage& im, bool image_range) {
   const int W = im.width, H = im.height;
   Plane up(W, H), down(W, H);
-  const double top = std::log10(1.0 + im.y_max), bottom = std::log10(1.0 + im.y_min);
+  const double ymax = image_range ? im.y_max : 100.0, ymin = image_range ? im.y_min : 0.0;
+  const double top = std::log10(1.0 + ymax), bottom = std::log10(1.0 + ymin);
   for (std::size_t i = 0; i < up.v.size(); ++i) {
     const double l = im.L.v[i];
-    const double cap = std::log10(1.0 + std::min<double>(im.y_max, im.y_cap.v[i]));
-    const double floor = std::log10(1.0 + std::max<double>(im.y_min, im.y_floor.v[i]));
+    const double cap = std::log10(1.0 + std::min<double>(ymax, im.y_cap.v[i]));
+    const double floor = std::log10(1.0 + std::max<double>(ymin, im.y_floor.v[i]));
     up.v[i] = static_cast<float>(std::max(0.0, std::min(top, cap) - l));
     down.v[i] = static_cast<float>(std::max(0.0, l - std::max(bottom, floor)));
   }

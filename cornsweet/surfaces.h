@@ -15,9 +15,11 @@
 //   the band next to the edge, not from M_i, whose extent is only known after.
 // - z'_{i,1} = s log10(1 + lambda) T_{M_i} (Eq. 7.3); M_i = the pixels along
 //   the column's ray from the edge out to `neighbourhood` (40 %) of its extent.
-// - clipping avoidance in the log domain, against the image's range
-//   [Y_min, Y_max] and, per pixel, the highest luminance its chromaticity
-//   allows without a channel reaching the top code: z is limited so that the
+// - clipping avoidance in the log domain, against the output format's range
+//   [0, 100] (or, optionally, the image's own [Y_min, Y_max]) and, per pixel,
+//   the highest luminance its chromaticity allows without a channel reaching
+//   the top code (and the lowest without a non-zero one reaching code 0): z
+//   is limited so that the
 //   profile z p(f) stays within the headroom at every sample of the ray (the
 //   dissertation tests the maximum over M_i against the edge's value only;
 //   the profile falls off, so sampling the whole ray with p is both safe
@@ -48,6 +50,11 @@ struct SurfaceOptions {
   double sign_band = 6;               ///< pixels of the band deciding the sign s
   bool use_textureness = true;        ///< false: T = 1
   bool avoid_clipping = true;
+  /// The luminance range the output must stay in: false (default) the
+  /// format's, [0, 100] (with each pixel's channel limits); true the input
+  /// image's own [Y_min, Y_max] (the dissertation's literal reading, which
+  /// cannot enhance an image whose two regions are its extremes).
+  bool image_range = false;
   bool parallel = true;
 };
 
@@ -84,7 +91,7 @@ struct Headroom {
   Plane up, down;              ///< 3 x 3 minima
   Plane up_pixel, down_pixel;  ///< per pixel
 };
-Headroom headroom(const LinearImage& image);
+Headroom headroom(const LinearImage& image, bool image_range = false);
 
 /// Heights of every mesh of `meshes` (Eq. 7.3 with clipping avoidance and the
 /// threshold step). `T` may be empty (T = 1).

@@ -61,6 +61,13 @@ struct Photo {
 /// sizes < 1, channels outside 1..4 or a depth other than 8 / 16.
 Photo make_photo(int width, int height, int channels, int bit_depth = 8);
 
+/// The profile description of an ICC profile (its 'desc' tag, ICC v2 text or
+/// v4 multi-localised Unicode, first record), or "" when there is none or
+/// the profile is malformed. O(profile size).
+std::string icc_description(const std::vector<std::uint8_t>& icc);
+/// True when the description names an sRGB profile ("sRGB IEC61966-2.1", ...).
+bool icc_is_srgb(const std::vector<std::uint8_t>& icc);
+
 /// The code value v / (2^bit_depth - 1) rounded back to the nearest code
 /// (clamped to [0, 1]; NaN -> 0). Writers use it.
 std::uint16_t to_code(float v, int bit_depth);

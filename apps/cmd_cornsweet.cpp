@@ -1,0 +1,446 @@
+// surf2d-modules: cornsweet photo
+// surf2d cornsweet IN -o OUT: selective contrast enhancement of photographs
+// with Cornsweet surfaces (dissertation chapter 7; docs/cornsweet.md), and
+// the baselines it is compared with. IN may be a directory (batch mode).
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+
+#include "apps/command.h"
+#include "apps/common.h"
+#include "apps/diagnostics.h"
+#include "apps/progress.h"
+#include "cornsweet/baselines.h"
+#include "cornsweet/cornsweet.h"
+#include "cornsweet/debug.h"
+#include "cornsweet/measures.h"
+#include "halfedge/atomic_file.h"
+#include "photo/io.h"
+
+namespace surf2d::app {
+namespace {
+
+namespace fs = std::filesystem;
+namespace cs = cornsweet;
+
+enum class Method { Cornsweet, Unsharp, Trentacoste, LocalLaplacian };
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::Cornsweet: return "cornsweet";
+    case Method::Unsharp: return "unsharp";
+    case Method::Trentacoste: return "trentacoste";
+    case Method::LocalLaplacian: return "local-laplacian";
+  }
+  return "?";
+}
+const char* method_colour(Method m) {
+  switch (m) {
+    case Method::Cornsweet: return "#1f4fd8";
+    case Method::Unsharp: return "#d81fb4";
+    case Method::Trentacoste: return "#e07b00";
+    case Method::LocalLaplacian: return "#7a3fd0";
+  }
+  return "black";
+}
+
+struct Args {
+  std::string input, output;
+  double lambda = 1;
+  std::string sigma = "inf";
+  double weight = 0.8;
+  std::string edges = "auto";
+  double threshold_extent = 15;
+  std::string threshold_height = "13%";
+  std::string method = "cornsweet";
+  std::string plot;
+  int row = -1, column = -1;
+  std::string debug;
+  int threads = 0, jobs = 0;
+  int quality = 95;
+  int bit_depth = 0;
+  bool measures = false, compare = false, times = false, quiet = false;
+  double max_megapixels = 100;
+  double edge_low = 4, edge_high = 10;
+  int min_length = 24;
+  bool no_texture = false, image_range = false, strip_metadata = false;
+  std::string format, suffix;
+};
+
+/// Pipeline memory per pixel, for the size limit's estimate (measured peak
+/// RSS on photographs, rounded up: bench/cornsweet prints it).
+constexpr double kBytesPerPixel = 160;
+
+std::string fmt(double v, int precision = 3) {
+  std::ostringstream os;
+  os.precision(precision);
+  os << v;
+  return os.str();
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::optional<Method> parse_method(const std::string& s) {
+  if (s == "cornsweet") return Method::Cornsweet;
+  if (s == "unsharp") return Method::Unsharp;
+  if (s == "trentacoste") return Method::Trentacoste;
+  if (s == "local-laplacian") return Method::LocalLaplacian;
+  return std::nullopt;
+}
+
+/// "13%" -> 0.13, "0.13" -> 0.13.
+double parse_fraction(const std::string& s, const std::string& option) {
+  std::string t = s;
+  bool percent = !t.empty() && t.back() == '%';
+  if (percent) t.pop_back();
+  const auto v = parse_finite(t);
+  if (!v || *v < 0) throw ArgumentError(option + ": '" + s + "' is not a non-negative number or percentage");
+  return percent ? *v / 100 : *v;
+}
+
+double parse_sigma(const std::string& s) {
+  if (lower(s) == "inf" || lower(s) == "infinity") return HUGE_VAL;
+  const auto v = parse_finite(s);
+  if (!v || !(*v > 0)) throw ArgumentError("--sigma: '" + s + "' must be a number of pixels > 0, or inf");
+  return *v;
+}
+
+/// The extent the baselines use when --sigma is inf (they need a finite one):
+/// a quarter of the shorter side.
+double baseline_extent(double sigma, int w, int h) { return std::isfinite(sigma) ? sigma : 0.25 * std::min(w, h); }
+
+struct Job {
+  const Args* a;
+  Method method;
+  double sigma;
+  double t_height;
+};
+
+/// Reads an edge image the size of `photo` (after its own orientation):
+/// pixels brighter than mid-grey are edges, unless most pixels are (then
+/// the darker ones: dark lines on white).
+cs::Mask read_edge_image(const std::string& path, int w, int h) {
+  photo::Photo e = photo::read_photo(path);
+  photo::apply_orientation(e);
+  if (e.width != w || e.height != h)
+    throw InputError(path + ": the edge image is " + std::to_string(e.width) + " x " + std::to_string(e.height) +
+                     ", the photo " + std::to_string(w) + " x " + std::to_string(h) + "; they must match");
+  cs::Mask m(w, h);
+  std::size_t bright = 0;
+  for (std::size_t i = 0; i < m.v.size(); ++i) {
+    double v = 0;
+    for (int c = 0; c < e.colour_channels(); ++c) v += e.samples[i * e.channels + c];
+    m.v[i] = v / e.colour_channels() > 0.5;
+    bright += m.v[i];
+  }
+  if (bright * 2 > m.v.size())
+    for (auto& b : m.v) b = !b;
+  return m;
+}
+
+struct Outcome {
+  Warnings warnings;
+  std::string report;  // measures / times text
+};
+
+cs::Plane method_depth(Method m, const cs::LinearImage& lin, double sigma, double lambda) {
+  const double g = sigma / 3;  // the Gaussian's reach (3 sigma_G) is the profile extent
+  switch (m) {
+    case Method::Unsharp: return cs::unsharp_mask(lin.L, g, lambda);
+    case Method::Trentacoste: return cs::trentacoste(lin.L, lin.lstar, g, lambda);
+    case Method::LocalLaplacian: {
+      cs::LocalLaplacianOptions o;
+      return cs::local_laplacian(lin.L, lambda, o);
+    }
+    case Method::Cornsweet: break;
+  }
+  return {};
+}
+
+std::string measures_text(const std::string& name, const cs::Measures& m) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(4);
+  os << name << ": clipped " << m.clipped_pixels << " px (" << 100 * m.clipped << " %; input at the ends "
+     << 100 * m.input_at_ends << " %), contrast gain across edges " << m.contrast_gain << ", halo " << m.halo
+     << " (log10 Y, over " << 100 * m.halo_region << " % of the image), mean change " << m.mean_change;
+  return os.str();
+}
+
+Outcome process(const std::string& in, const std::string& out, const Job& job) {
+  const Args& a = *job.a;
+  Outcome res;
+  photo::ReadOptions ro;
+  ro.max_pixels = a.max_megapixels * 1e6;
+  ro.bytes_per_pixel = kBytesPerPixel * (a.compare ? 2 : 1);
+  photo::Photo p = photo::read_photo(in, ro, &res.warnings);
+  photo::apply_orientation(p);
+  if (!a.plot.empty()) {
+    const bool row = a.row >= 0;
+    const int index = row ? a.row : a.column, limit = row ? p.height : p.width;
+    if (index >= limit)
+      throw ArgumentError(std::string(row ? "--row " : "--column ") + std::to_string(index) + ": " + in + " has " +
+                          std::to_string(limit) + (row ? " rows" : " columns") + " (0.." + std::to_string(limit - 1) +
+                          ", after its EXIF orientation)");
+  }
+  if (!p.meta.icc.empty() && !photo::icc_is_srgb(p.meta.icc)) {
+    const std::string d = photo::icc_description(p.meta.icc);
+    res.warnings.push_back(in + ": its ICC profile" + (d.empty() ? "" : " '" + d + "'") +
+                           " is not sRGB: luminance is computed as for sRGB (the profile is carried to the output "
+                           "unchanged)");
+  }
+  cs::Options o;
+  o.edges.low = a.edge_low;
+  o.edges.high = a.edge_high;
+  o.edges.min_length = a.min_length;
+  o.surface.lambda = a.lambda;
+  o.surface.extent = job.sigma;
+  o.surface.weight = a.weight;
+  o.surface.threshold_extent = a.threshold_extent;
+  o.surface.threshold_height = job.t_height;
+  o.surface.use_textureness = !a.no_texture;
+  o.surface.image_range = a.image_range;
+  o.threads = a.threads;
+  cs::Mask user_mask;
+  cs::UserEdges user;
+  if (a.edges != "auto") {
+    if (lower(fs::path(a.edges).extension().string()) == ".svg")
+      throw ArgumentError("--edges " + a.edges +
+                          ": SVG edges need the svg module, which this build does not have yet; give a binary edge "
+                          "image (PNG / TIFF) or 'auto'");
+    user_mask = read_edge_image(a.edges, p.width, p.height);
+    user.mask = &user_mask;
+  }
+  const bool want_cornsweet = job.method == Method::Cornsweet || a.compare;
+  const bool want_measures = a.measures || a.compare;
+  // the Cornsweet pipeline also gives the edges and curves the measures use
+  cs::Options run = o;
+  if (!want_cornsweet) run.surface.lambda = 0;  // edges and curves only
+  cs::Result r = cs::enhance(p, run, user);
+  for (const auto& w : r.warnings) res.warnings.push_back(in + ": " + w);
+  const double reach = baseline_extent(job.sigma, p.width, p.height);
+  std::vector<std::pair<Method, photo::Photo>> outputs;
+  std::vector<Method> methods;
+  if (a.compare) methods = {Method::Cornsweet, Method::Unsharp, Method::Trentacoste, Method::LocalLaplacian};
+  else methods = {job.method};
+  std::ostringstream report;
+  cs::SideMap sides;
+  if (want_measures) sides = cs::side_map(r.curves.curves, r.network, p.width, p.height);
+  for (Method m : methods) {
+    photo::Photo img;
+    if (m == Method::Cornsweet) {
+      img = r.output;
+    } else {
+      const cs::Plane D = method_depth(m, r.image, reach, a.lambda);
+      img = cs::apply_log_gain(p, r.image, D);
+    }
+    if (want_measures) {
+      const cs::Measures ms = cs::measure(p, r.image, img, r.curves.curves, sides, reach);
+      report << "surf2d cornsweet: " << in << ": " << measures_text(method_name(m), ms) << "\n";
+    }
+    outputs.push_back({m, std::move(img)});
+  }
+  if (a.times) {
+    report << "surf2d cornsweet: " << in << ": stage times (ms):";
+    for (const auto& [name, ms] : r.times.list()) report << " " << name << " " << fmt(ms, 4);
+    report << " total " << fmt(r.times.total(), 5) << "\n";
+  }
+  const photo::Photo* chosen = nullptr;
+  for (const auto& [m, img] : outputs)
+    if (m == job.method) chosen = &img;
+  photo::WriteOptions wo;
+  wo.bit_depth = a.bit_depth;
+  wo.jpeg_quality = a.quality;
+  wo.keep_metadata = !a.strip_metadata;
+  Warnings ww;
+  photo::write_photo(*chosen, out, wo, &ww);
+  for (const auto& w : ww) res.warnings.push_back(out + ": " + w);
+  if (!a.plot.empty()) {
+    const bool row = a.row >= 0;
+    const int index = row ? a.row : a.column;
+    std::vector<cs::PlotSeries> series;
+    series.push_back({"input", "#2ca02c", cs::scanline(r.image.Y, row, index)});
+    for (const auto& [m, img] : outputs) series.push_back({method_name(m), method_colour(m), cs::scanline(cs::linearize(img).Y, row, index)});
+    const std::string title = fs::path(in).filename().string() + ": luminance along " + (row ? "row " : "column ") +
+                              std::to_string(index) + " (lambda " + fmt(a.lambda) + ")";
+    write_bytes_atomic(a.plot, cs::scanline_svg(series, title, row ? "column (pixels)" : "row (pixels)"));
+  }
+  if (!a.debug.empty()) cs::write_debug(a.debug, p, r);
+  res.report = report.str();
+  return res;
+}
+
+bool image_name(const fs::path& p) { return photo::format_from_extension(p).has_value(); }
+
+int run_batch(const Args& a, const Job& job) {
+  const fs::path in(a.input), out(a.output);
+  std::error_code ec;
+  if (!a.plot.empty()) throw ArgumentError("--plot: not in batch mode (it plots one image); run it on one file");
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw ArgumentError("-o " + a.output + ": the input is a directory, so -o must be a directory too");
+  if (!fs::exists(out, ec)) {
+    if (!fs::create_directory(out, ec))
+      throw IoError("-o " + a.output + ": cannot create the output directory (" + ec.message() + ")");
+  }
+  if (fs::equivalent(in, out, ec) && a.suffix.empty())
+    throw ArgumentError("-o " + a.output + ": the same directory as the input; the outputs would replace the "
+                        "originals. Give another directory, or --suffix (e.g. --suffix _cs)");
+  std::vector<fs::path> images, skipped;
+  for (const auto& e : fs::directory_iterator(in, ec)) {
+    if (e.is_directory(ec)) {
+      skipped.push_back(e.path().filename().string() + "/");
+      continue;
+    }
+    (image_name(e.path()) ? images : skipped).push_back(e.path());
+  }
+  if (ec) throw IoError(a.input + ": cannot list the directory (" + ec.message() + ")");
+  std::sort(images.begin(), images.end());
+  std::sort(skipped.begin(), skipped.end());
+  if (!skipped.empty()) {
+    std::string list;
+    for (std::size_t k = 0; k < skipped.size() && k < 8; ++k) list += (k ? ", " : "") + skipped[k].filename().string();
+    if (skipped.size() > 8) list += ", ...";
+    if (!a.quiet)
+      std::cerr << "surf2d cornsweet: skipping " << skipped.size()
+                << " entr" << (skipped.size() == 1 ? "y" : "ies") << " that are not .png / .jpg / .tif images"
+                << " (subdirectories are not entered): " << list << "\n";
+  }
+  if (images.empty()) throw InputError(a.input + ": no .png, .jpg or .tif images in the directory");
+  Progress progress("surf2d cornsweet", "images", static_cast<long long>(images.size()),
+                    a.quiet ? Progress::Mode::Quiet : Progress::Mode::Auto);
+  std::mutex mutex;
+  std::vector<std::pair<std::string, std::string>> failures;
+  std::vector<std::string> reports;
+  const int jobs = a.jobs > 0 ? a.jobs : std::min(2, tbb::this_task_arena::max_concurrency());
+  tbb::task_arena arena(std::max(1, jobs));
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), images.size(), std::size_t(1), [&](std::size_t k) {
+      const fs::path& src = images[k];
+      fs::path dst = out / (src.stem().string() + a.suffix +
+                            (a.format.empty() ? src.extension().string() : "." + a.format));
+      bool failed = false;
+      try {
+        Args one = a;
+        if (!a.debug.empty()) one.debug = (fs::path(a.debug) / src.stem()).string();
+        Job j = job;
+        j.a = &one;
+        Outcome o = process(src.string(), dst.string(), j);
+        std::lock_guard<std::mutex> lock(mutex);
+        for (const auto& w : o.warnings) progress.note("surf2d: warning: " + w);
+        if (!o.report.empty()) reports.push_back(o.report);
+      } catch (const std::exception& e) {
+        failed = true;
+        std::lock_guard<std::mutex> lock(mutex);
+        failures.push_back({src.string(), e.what()});
+        progress.note("surf2d: error: " + src.string() + ": " + e.what());
+      }
+      progress.step(failed);
+    });
+  });
+  progress.finish();
+  for (const auto& r : reports) std::cout << r;
+  if (!failures.empty()) {
+    std::sort(failures.begin(), failures.end());
+    std::cerr << "surf2d cornsweet: " << failures.size() << " of " << images.size() << " image(s) failed:\n";
+    for (const auto& [f, why] : failures) std::cerr << "  " << f << ": " << why << "\n";
+    return 1;
+  }
+  if (!a.quiet)
+    std::cerr << "surf2d cornsweet: " << images.size() << " image(s) -> " << a.output << "\n";
+  return 0;
+}
+
+CommandRegistration reg{{
+    "cornsweet",
+    "Selective contrast enhancement of photographs with Cornsweet surfaces (chapter 7), or a baseline",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<Args>();
+      sub.add_option("input", a->input, "photograph (.png, .jpg, .tif), or a directory of them (batch mode)")->required();
+      sub.add_option("-o,--output", a->output, "output image (format from the extension), or a directory in batch mode")
+          ->required();
+      sub.add_option("--lambda", a->lambda, "enhancement magnitude (default 1: the gain at the edge is 1 + lambda)")
+          ->check(CLI::Range(0.0, 100.0));
+      sub.add_option("--sigma", a->sigma, "profile extent in pixels, or inf (default: as far as the shapes allow)");
+      sub.add_option("--weight", a->weight, "NURBS weight w of the profile (default 0.8, Cornsweet-like)")
+          ->check(CLI::Range(0.01, 100.0));
+      sub.add_option("--edges", a->edges, "auto (detected), or a binary edge image the size of the photo");
+      sub.add_option("--threshold-extent", a->threshold_extent,
+                     "Solution 1 step 3: neighbouring extents differ by at most this many pixels (default 15)")
+          ->check(CLI::Range(0.0, 1e6));
+      sub.add_option("--threshold-height", a->threshold_height,
+                     "neighbouring gains differ by at most this (default 13%)");
+      sub.add_option("--method", a->method, "cornsweet (default), unsharp, trentacoste or local-laplacian")
+          ->check(CLI::IsMember({"cornsweet", "unsharp", "trentacoste", "local-laplacian"}));
+      sub.add_flag("--compare", a->compare, "run all four methods: measures and plot for each, -o is --method's image");
+      sub.add_flag("--measures", a->measures, "print clipping, contrast gain across the edges and halo");
+      sub.add_option("--plot", a->plot, "write a scan-line plot (SVG) of input and output luminance");
+      auto* row = sub.add_option("--row", a->row, "the plot's row")->check(CLI::NonNegativeNumber);
+      auto* col = sub.add_option("--column", a->column, "the plot's column")->check(CLI::NonNegativeNumber);
+      row->excludes(col);
+      sub.add_option("--debug", a->debug, "write edges, curves, meshes (SVG), textureness and D into this directory");
+      sub.add_flag("--times", a->times, "print the time of every stage");
+      sub.add_option("--threads", a->threads, "threads (default: all cores)")->check(CLI::Range(1, 1024));
+      sub.add_option("--jobs", a->jobs, "batch mode: images processed at once (default 2)")->check(CLI::Range(1, 256));
+      sub.add_option("--quality", a->quality, "JPEG quality 1..100 (default 95)")->check(CLI::Range(1, 100));
+      sub.add_option("--bit-depth", a->bit_depth, "8 or 16 (default: the input's; JPEG is always 8)")
+          ->check(CLI::IsMember({8, 16}));
+      sub.add_flag("--strip-metadata", a->strip_metadata, "do not copy the ICC profile and EXIF / XMP / IPTC");
+      sub.add_option("--max-megapixels", a->max_megapixels, "refuse larger images (default 100)")
+          ->check(CLI::Range(0.001, 1e6));
+      sub.add_option("--edge-low", a->edge_low, "edge detector: Canny low threshold, L* step (default 4)")
+          ->check(CLI::Range(0.01, 100.0));
+      sub.add_option("--edge-high", a->edge_high, "edge detector: Canny high threshold, L* step (default 10)")
+          ->check(CLI::Range(0.01, 100.0));
+      sub.add_option("--min-length", a->min_length, "edge detector: shortest chain kept, pixels (default 24)")
+          ->check(CLI::Range(2, 1000000));
+      sub.add_flag("--no-textureness", a->no_texture, "T = 1 (no visual-masking boost)");
+      sub.add_flag("--image-range", a->image_range,
+                   "keep luminance within the input's own [Y_min, Y_max] (default: the format's range)");
+      sub.add_option("--format", a->format, "batch mode: output format for every image (png, jpg, tif)")
+          ->check(CLI::IsMember({"png", "jpg", "jpeg", "tif", "tiff"}));
+      sub.add_option("--suffix", a->suffix, "batch mode: appended to each output's name (e.g. _cs)");
+      sub.add_flag("-q,--quiet", a->quiet, "no progress bar or summary (errors and warnings still shown)");
+      return [a] {
+        const std::optional<Method> method = parse_method(a->method);
+        Job job{a.get(), *method, parse_sigma(a->sigma), parse_fraction(a->threshold_height, "--threshold-height")};
+        if (a->edge_low > a->edge_high)
+          throw ArgumentError("--edge-low " + fmt(a->edge_low) + " is above --edge-high " + fmt(a->edge_high));
+        if (!a->plot.empty() && a->row < 0 && a->column < 0)
+          throw ArgumentError("--plot " + a->plot + ": give the scan line with --row R or --column C");
+        if (a->plot.empty() && (a->row >= 0 || a->column >= 0))
+          throw ArgumentError("--row / --column: only used with --plot FILE.svg");
+        std::unique_ptr<tbb::global_control> limit;
+        if (a->threads > 0)
+          limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a->threads);
+        std::error_code ec;
+        if (!fs::exists(a->input, ec)) throw IoError(a->input + ": no such file or directory");
+        if (fs::is_directory(a->input, ec)) return run_batch(*a, job);
+        if (!photo::format_from_extension(a->output))
+          throw ArgumentError("-o " + a->output + ": unknown image extension; use .png, .jpg / .jpeg or .tif / .tiff");
+        check_output_path(a->output, "-o");
+        if (same_file(a->input, a->output))
+          throw ArgumentError("-o " + a->output + ": would overwrite the input; write to another file");
+        if (!a->plot.empty()) check_output_path(a->plot, "--plot");
+        const Outcome o = process(a->input, a->output, job);
+        warn_all(o.warnings);
+        std::cout << o.report;
+        if (!a->quiet) std::cerr << "surf2d cornsweet: " << a->input << " -> " << a->output << " (" << a->method << ")\n";
+        return 0;
+      };
+    }}};
+
+}  // namespace
+}  // namespace surf2d::app
