@@ -38,7 +38,7 @@ void set_points(FittedCurve& fc, const Chain& chain, std::set<int> indices, cons
 }
 
 /// Repairs fc around point p: densify (mode 0) or polyline (mode 1).
-void repair(FittedCurve& fc, const Chain& chain, Vec2 p, int mode) {
+void repair(FittedCurve& fc, const Chain& chain, Vec2 p, int mode, int adjust) {
   const int m = static_cast<int>(fc.chain_index.size());
   const int n = static_cast<int>(chain.points.size());
   const bool closed = fc.curve.closed;
@@ -79,6 +79,8 @@ void repair(FittedCurve& fc, const Chain& chain, Vec2 p, int mode) {
     }
   }
   set_points(fc, chain, indices, corners);
+  adjust_to_chain(fc, chain, adjust);
+  snap_points(fc);
 }
 
 double curve_length(const FittedCurve& fc) {
@@ -115,6 +117,13 @@ CurveSet fit_network(const EdgeNetwork& net, const FitOptions& o, bool parallel)
     tbb::parallel_for(std::size_t(0), fits.size(), fit_one);
   else
     for (std::size_t i = 0; i < fits.size(); ++i) fit_one(i);
+  // repairs place control points on the same (smoothed) chain the fit used
+  std::vector<Chain> smoothed(fits.size());
+  auto smooth_one = [&](std::size_t i) { smoothed[i] = smooth_chain(net.chains[i], o.smoothing); };
+  if (parallel)
+    tbb::parallel_for(std::size_t(0), fits.size(), smooth_one);
+  else
+    for (std::size_t i = 0; i < fits.size(); ++i) smooth_one(i);
   std::vector<bool> alive(fits.size(), true);
   auto live_curves = [&](std::vector<int>* ids) {
     std::vector<FittedCurve> v;
@@ -150,7 +159,7 @@ CurveSet fit_network(const EdgeNetwork& net, const FitOptions& o, bool parallel)
     for (const auto& x : xs)
       for (int c : {x.curve_a, x.curve_b}) {
         const int i = ids[c];
-        repair(fits[i], net.chains[fits[i].chain], x.point, mode);
+        repair(fits[i], smoothed[fits[i].chain], x.point, mode, o.adjust_iterations);
         touched.insert(i);
       }
     (mode == 0 ? out.densified : out.polylines) += static_cast<int>(touched.size());

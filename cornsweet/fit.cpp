@@ -53,7 +53,53 @@ double distance_to_chain(const Chain& chain, Vec2 p, int a, int b) {
   return best;
 }
 
-FittedCurve fit_chain(const Chain& chain, const FitOptions& o) {
+Chain smooth_chain(const Chain& chain, double sigma) {
+  Chain out = chain;
+  const int n = static_cast<int>(chain.points.size());
+  if (!(sigma > 0) || n < 3) return out;
+  const int r = static_cast<int>(std::ceil(3 * sigma));
+  std::vector<double> w(2 * r + 1);
+  for (int k = -r; k <= r; ++k) w[k + r] = std::exp(-0.5 * k * k / (sigma * sigma));
+  const bool closed = chain.closed;
+  for (int i = 0; i < n; ++i) {
+    if (!closed && (i == 0 || i == n - 1)) continue;  // ends stay (junctions are shared points)
+    // open chains: the window shrinks symmetrically near the ends, so that
+    // the ends' neighbourhoods are not pulled along the chain
+    const int reach = closed ? r : std::min({r, i, n - 1 - i});
+    Vec2 sum{0, 0};
+    double ws = 0;
+    for (int k = -reach; k <= reach; ++k) {
+      const Vec2 q = chain.points[closed ? wrap(i + k, n) : i + k];
+      sum = sum + w[k + r] * q;
+      ws += w[k + r];
+    }
+    out.points[i] = (1.0 / ws) * sum;
+  }
+  return out;
+}
+
+void snap_points(FittedCurve& fc) {
+  for (Vec2& p : fc.curve.points) p = {std::round(p.x * 256) / 256, std::round(p.y * 256) / 256};
+}
+
+void adjust_to_chain(FittedCurve& fc, const Chain& chain, int iterations) {
+  const int m = static_cast<int>(fc.curve.points.size());
+  if (m < 3 || iterations <= 0) return;
+  for (int it = 0; it < iterations; ++it) {
+    const auto fr = offset::frames(fc.curve);
+    for (int k = 0; k < m; ++k) {
+      if (fc.curve.corner[k] || (!fc.curve.closed && (k == 0 || k == m - 1))) continue;  // interpolated already
+      // only the residual's normal part: shifts along the curve (the Greville
+      // points are not where the pixels are, near clamped ends) are no error
+      const Vec2 data = chain.points[fc.chain_index[k]];
+      const Vec2 nrm = fr[k].normal;
+      fc.curve.points[k] = fc.curve.points[k] + dot(data - fr[k].on_curve, nrm) * nrm;
+    }
+  }
+}
+
+FittedCurve fit_chain(const Chain& raw, const FitOptions& o) {
+  const Chain chain = smooth_chain(raw, o.smoothing);
   const auto& P = chain.points;
   const int n = static_cast<int>(P.size());
   const bool closed = chain.closed && n >= 3;
@@ -116,8 +162,11 @@ FittedCurve fit_chain(const Chain& chain, const FitOptions& o) {
   fc.curve.closed = closed;
   std::vector<bool> corner;
   corner.assign(q.size(), false);
-  // 3. corners: the 1-pixel test, with the half-spacing check (fit.h)
+  // 3. corners: the 1-pixel test, with the half-spacing check (fit.h).
+  // Points whose deviation is an arc's, at the densest spacing allowed, are
+  // settled: not corners (the adjustment below takes the spline to them).
   const int half_min = std::max(1, smin / 2);
+  std::set<int> settled;  // chain indices
   for (int round = 0; round < 4 * n + 8; ++round) {
     fc.curve.points.clear();
     for (int i : q) fc.curve.points.push_back(P[i]);
@@ -128,7 +177,7 @@ FittedCurve fit_chain(const Chain& chain, const FitOptions& o) {
     int worst = -1;
     double worst_d = o.corner_tolerance;
     for (int k = 0; k < m; ++k) {
-      if (corner[k] || (!closed && (k == 0 || k == m - 1))) continue;
+      if (corner[k] || (!closed && (k == 0 || k == m - 1)) || settled.count(q[k])) continue;
       const int a = q[wrap(k - 1, m)], b = q[wrap(k + 1, m)];
       const double d = distance_to_chain(chain, fr[k].on_curve, a, b);
       if (d > worst_d) {
@@ -141,34 +190,56 @@ FittedCurve fit_chain(const Chain& chain, const FitOptions& o) {
     const int prev = q[wrap(k - 1, m)], here = q[k], next = q[wrap(k + 1, m)];
     const int g1 = forward_gap(prev, here, n, closed), g2 = forward_gap(here, next, n, closed);
     const int h1 = g1 / 2, h2 = g2 / 2;
-    const Vec2 A = P[closed ? wrap(here - h1, n) : here - h1], B = P[closed ? wrap(here + h2, n) : here + h2];
-    const Vec2 C = P[here];
-    const double half = std::hypot(A.x - 2 * C.x + B.x, A.y - 2 * C.y + B.y) / 6;
-    const bool can_densify = g1 >= 2 * half_min && g2 >= 2 * half_min;
-    if (2 * half > o.corner_tolerance || !can_densify) {
+    // the point of the chain between the neighbours furthest from their
+    // chord: the apex, if this is a corner
+    const Vec2 pa = P[prev], pb = P[next];
+    const Vec2 chord_ab = pb - pa;
+    const double chord_len = norm(chord_ab);
+    int apex = here;
+    double far = -1;
+    for (int d = 1; d < g1 + g2; ++d) {
+      const int i = closed ? wrap(prev + d, n) : prev + d;
+      const double dist = chord_len > 0 ? std::abs(cross(chord_ab, P[i] - pa)) / chord_len : norm(P[i] - pa);
+      if (dist > far) {
+        far = dist;
+        apex = i;
+      }
+    }
+    // the half-spacing test at the apex: the sagitta of the pixels half the
+    // (shorter) leg away on either side, each the mean of 3 pixels
+    auto around = [&](int i) {
+      Vec2 sum{0, 0};
+      for (int d = -1; d <= 1; ++d) sum = sum + P[closed ? wrap(i + d, n) : std::clamp(i + d, 0, n - 1)];
+      return (1.0 / 3) * sum;
+    };
+    const int la = forward_gap(prev, apex, n, closed), lb = forward_gap(apex, next, n, closed);
+    const int h = std::max(1, std::min(la, lb) / 2);
+    const Vec2 A = around(closed ? wrap(apex - h, n) : apex - h), B = around(closed ? wrap(apex + h, n) : apex + h);
+    const Vec2 C = around(apex);
+    // |A - 2C + B| / 6 is the displacement for equal legs; edge pixels are not
+    // equally spaced along the edge (diagonal steps), so the legs' imbalance is
+    // left out: the part normal to the chord AB, 2 sagitta / 6
+    const Vec2 ab = B - A;
+    const double chord = norm(ab);
+    const double sagitta = chord > 0 ? std::abs(cross(ab, C - A)) / chord : norm(C - A);
+    // the same measure at the current spacing, doubled back from half of it
+    const double half = sagitta / 3 * (double(std::min(g1, g2)) / std::max(1, 2 * h));
+    if (2 * half > o.corner_tolerance && la >= 1 && lb >= 1) {  // shrinks linearly with the spacing: a corner
+      q[k] = apex;
       corner[k] = true;
       continue;
     }
-    // densify both sides and try again
-    std::vector<int> nq;
-    std::vector<bool> nc;
-    for (int j = 0; j < m; ++j) {
-      if (j == k) {
-        nq.push_back(closed ? wrap(here - h1, n) : here - h1);
-        nc.push_back(false);
-      }
-      nq.push_back(q[j]);
-      nc.push_back(corner[j]);
-      if (j == k) {
-        nq.push_back(closed ? wrap(here + h2, n) : here + h2);
-        nc.push_back(false);
-      }
+    if (g1 < 2 * half_min || g2 < 2 * half_min) {  // an arc at the densest spacing
+      settled.insert(here);
+      continue;
     }
-    // keep the order along the chain (closed chains may wrap at index 0)
+    // densify both sides and try again
     std::vector<std::pair<int, bool>> z;
-    for (std::size_t j = 0; j < nq.size(); ++j) z.push_back({nq[j], nc[j]});
+    for (int j = 0; j < m; ++j) z.push_back({q[j], corner[j]});
+    z.push_back({closed ? wrap(here - h1, n) : here - h1, false});
+    z.push_back({closed ? wrap(here + h2, n) : here + h2, false});
     std::sort(z.begin(), z.end());
-    z.erase(std::unique(z.begin(), z.end(), [](auto& a, auto& b) { return a.first == b.first; }), z.end());
+    z.erase(std::unique(z.begin(), z.end(), [](auto& x, auto& y) { return x.first == y.first; }), z.end());
     q.clear();
     corner.clear();
     for (auto& [i, c] : z) {
@@ -181,6 +252,10 @@ FittedCurve fit_chain(const Chain& chain, const FitOptions& o) {
   fc.curve.corner = corner;
   fc.curve.corner.resize(q.size(), false);
   fc.chain_index = q;
+  fc.junction[0] = !closed && raw.junction[0] >= 0;
+  fc.junction[1] = !closed && raw.junction[1] >= 0;
+  adjust_to_chain(fc, chain, o.adjust_iterations);
+  snap_points(fc);
   return fc;
 }
 

@@ -13,8 +13,20 @@
 // Q_i that fails the 1-pixel test is tagged only when the same measure taken
 // with the edge pixels at half the spacing, doubled, still fails it;
 // otherwise the gaps on both sides are halved (down to min_spacing / 2) and
-// the test repeats. Corners of about 35 degrees and more are found at the
-// default spacing; arcs are followed with denser control points.
+// the test repeats; a point whose deviation stays an arc's at that spacing is
+// not a corner. Corners of about 35 degrees and more are found at the default
+// spacing; arcs are followed with denser control points. Finally the
+// control points (corners and ends excepted) are moved along the normal so
+// that the spline passes through the chain at their Greville points (a few
+// Jacobi steps of Q_i += ((D_i - C(t_i)) . N_i) N_i), which removes the
+// approximating spline's shrinkage.
+//
+// Control points are the chain's pixels after a light smoothing along the
+// chain (a Gaussian of 1 px). On raw pixel positions the Medioni–Yasumoto
+// measures, taken between neighbouring pixels, are highest at the pixels
+// noise and rounding push furthest out, so the spline would be pulled to
+// them; the smoothing moves a circle of radius r inwards by about 1/(2r) px
+// and a right-angled corner by under half a pixel.
 #include <vector>
 
 #include "cornsweet/edges.h"
@@ -28,7 +40,22 @@ struct FitOptions {
   int min_spacing = 10;       ///< edge pixels between control points, at least
   int max_spacing = 20;       ///< ... and at most
   double corner_tolerance = 1.0;  ///< pixels (the 1-pixel test)
+  /// The chain is smoothed along itself by a Gaussian of this many pixels
+  /// before the measures are taken and the control points placed (0: none;
+  /// ends stay where they are). See below.
+  double smoothing = 1.0;
+  /// Jacobi iterations moving the control points along the curve's normal so
+  /// that the spline passes through the chain at their Greville points (0:
+  /// control points stay on the chain; the spline then lies about s^2 / (6 r)
+  /// inside arcs).
+  int adjust_iterations = 4;
 };
+
+
+/// The chain with every point (ends excepted) replaced by the Gaussian-
+/// weighted mean of its neighbours along the chain (sigma in chain steps;
+/// near the ends of open chains the window shrinks symmetrically).
+Chain smooth_chain(const Chain& chain, double sigma);
 
 /// Medioni–Yasumoto measures at point i of a pixel chain (neighbours i-1,
 /// i+1; wrapping for closed chains; 0 at the ends of open ones).
@@ -42,6 +69,7 @@ struct FittedCurve {
   offset::Curve curve;
   std::vector<int> chain_index;
   int chain = -1;  ///< index in the EdgeNetwork
+  bool junction[2] = {false, false};  ///< the first / last point is a junction (from the chain)
 };
 
 /// Fits one chain. Open chains keep their end points (so chains meeting at a
@@ -49,6 +77,17 @@ struct FittedCurve {
 /// points only (a line), or for closed chains at least three points.
 /// O(n) for a chain of n pixels (plus O(n) per corner round).
 FittedCurve fit_chain(const Chain& chain, const FitOptions& options = {});
+
+/// Rounds the control points to multiples of 1/256 pixel. Smoothing and the
+/// adjustment leave straight edges collinear only up to rounding (x =
+/// 119.49999999999994, 119.5, ...); CGAL's segment Delaunay graph, under
+/// Solution 1, has been seen to divide by zero (SIGFPE) on such nearly
+/// collinear polygons, and never on exactly collinear ones.
+void snap_points(FittedCurve& fc);
+
+/// The adjustment of FitOptions::adjust_iterations on a fitted curve whose
+/// control points sit on `chain` (the smoothed chain; corners and ends stay).
+void adjust_to_chain(FittedCurve& fc, const Chain& chain, int iterations);
 
 /// Distance from p to the chain's polyline between chain indices a and b
 /// (inclusive, wrapping for closed chains).

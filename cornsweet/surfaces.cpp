@@ -108,7 +108,10 @@ offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs
     offset::DrawingCurve dc;
     dc.curve = curves[c].curve;
     dc.name = "edge" + std::to_string(curves[c].chain);
-    dc.ends = offset::EndStyle::Fade;
+    // Free ends fade (extent and height 0 there, Fig. 4.20); ends on the
+    // image border do not (the edge goes on beyond the frame), nor do ends at
+    // junctions (offset/'s junction rule decides those).
+    dc.ends = offset::EndStyle::Sharp;
     const std::size_t n = dc.curve.points.size();
     for (int s = 0; s < 2; ++s) {
       dc.attributes[s].resize(n);
@@ -117,6 +120,15 @@ offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs
         a.extent = o.extent;
         a.height = signs[c][s][i];
         a.weight = o.weight;
+      }
+    }
+    if (!dc.curve.closed) {
+      for (std::size_t end : {std::size_t(0), n - 1}) {
+        const Vec2 q = dc.curve.points[end];
+        const bool border = q.x <= 1.5 || q.y <= 1.5 || q.x >= width - 1.5 || q.y >= height - 1.5;
+        const bool junction = curves[c].junction[end == 0 ? 0 : 1];
+        if (border || junction) continue;
+        for (int s = 0; s < 2; ++s) dc.attributes[s][end].extent = dc.attributes[s][end].height = 0;
       }
     }
     d.curves.push_back(std::move(dc));

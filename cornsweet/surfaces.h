@@ -28,7 +28,8 @@
 //   neighbouring gains differ by at most t (13 % by default), with magnitudes
 //   only reduced and sign changes passing through 0 (see threshold_heights()).
 // - z = 0 where offset/ zeroed a junction (opposite orientations) and at free
-//   curve ends (fading ends, Fig. 4.20).
+//   curve ends (fading ends, Fig. 4.20); ends on the image border keep their
+//   height (the edge goes on beyond the frame).
 #include <array>
 #include <vector>
 
@@ -64,7 +65,8 @@ using Signs = std::vector<std::array<std::vector<int>, 2>>;
 Signs decide_signs(const std::vector<FittedCurve>& curves, const Plane& L, const SurfaceOptions& options);
 
 /// The drawing Solution 1 works on: the curves over the image domain, both
-/// sides enabled, extent sigma, height = sign, NURBS weight w, fading ends.
+/// sides enabled, extent sigma, height = sign, NURBS weight w, free ends
+/// faded (not those on the image border or at junctions).
 offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs& signs, int width, int height,
                              const SurfaceOptions& options);
 
