@@ -25,6 +25,7 @@
 #include "cornsweet/cornsweet.h"
 #include "cornsweet/debug.h"
 #include "cornsweet/measures.h"
+#include "cornsweet/svg_edges.h"
 #include "halfedge/atomic_file.h"
 #include "photo/io.h"
 
@@ -215,14 +216,18 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   o.surface.image_range = a.image_range;
   o.threads = a.threads;
   cs::Mask user_mask;
+  cs::EdgeNetwork user_chains;
   cs::UserEdges user;
   if (a.edges != "auto") {
-    if (lower(fs::path(a.edges).extension().string()) == ".svg")
-      throw ArgumentError("--edges " + a.edges +
-                          ": SVG edges need the svg module, which this build does not have yet; give a binary edge "
-                          "image (PNG / TIFF) or 'auto'");
-    user_mask = read_edge_image(a.edges, p.width, p.height);
-    user.mask = &user_mask;
+    if (lower(fs::path(a.edges).extension().string()) == ".svg") {
+      Warnings sw;
+      user_chains = cs::read_svg_edges(a.edges, p.width, p.height, &sw);
+      for (const auto& w : sw) res.warnings.push_back(a.edges + ": " + w);
+      user.chains = &user_chains;
+    } else {
+      user_mask = read_edge_image(a.edges, p.width, p.height);
+      user.mask = &user_mask;
+    }
   }
   const bool want_cornsweet = job.method == Method::Cornsweet || a.compare;
   const bool want_measures = a.measures || a.compare;
@@ -376,7 +381,7 @@ CommandRegistration reg{{
       sub.add_option("--sigma", a->sigma, "profile extent in pixels, or inf (default: as far as the shapes allow)");
       sub.add_option("--weight", a->weight, "NURBS weight w of the profile (default 0.8, Cornsweet-like)")
           ->check(CLI::Range(0.01, 100.0));
-      sub.add_option("--edges", a->edges, "auto (detected), or a binary edge image the size of the photo");
+      sub.add_option("--edges", a->edges, "auto (detected), a binary edge image the size of the photo, or an SVG of paths (its page mapped onto the photo)");
       sub.add_option("--threshold-extent", a->threshold_extent,
                      "Solution 1 step 3: neighbouring extents differ by at most this many pixels (default 15)")
           ->check(CLI::Range(0.0, 1e6));

@@ -17,6 +17,7 @@ surf2d_library(cornsweet
     baselines.cpp
     measures.cpp
     debug.cpp
-  PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::gradmesh surf2d::photo TBB::tbb nlohmann_json::nlohmann_json
+    svg_edges.cpp
+  PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::gradmesh surf2d::photo surf2d::svg TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE_DEPS ${OpenCV_LIBS})
 target_include_directories(surf2d_cornsweet SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -22,11 +22,6 @@ void rows(bool parallel, int n, const F& f) {
     for (int y = 0; y < n; ++y) f(y);
 }
 
-/// D is carried through the colour rasteriser in the sRGB working space (an
-/// identity there): R = 0.5 + D / 4 (D in [-2, 2], a gain of 1/100 .. 100),
-/// G = (owner + 1) / (surfaces + 1), exact in float.
-constexpr double kDepthRange = 2;
-
 }  // namespace
 
 DepthImage render_depth(const SurfaceMesh& mesh, int width, int height, int threads) {
@@ -36,18 +31,10 @@ DepthImage render_depth(const SurfaceMesh& mesh, int width, int height, int thre
   out.coverage = Plane(width, height);
   out.owner.assign(std::size_t(width) * height, -1);
   if (mesh.positions.empty()) return out;
-  double surfaces = 0;
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) surfaces = std::max(surfaces, mesh.values[2 * v + 1]);
-  const double scale = surfaces + 2;
-  RefinedMesh rm;
-  rm.space = ColorSpace::SRGB;
+  RasterMesh rm;
   rm.positions = mesh.positions;
-  rm.num_control_vertices = static_cast<int>(mesh.positions.size());
-  rm.colors.resize(mesh.positions.size());
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    const double d = std::clamp(mesh.values[2 * v], -kDepthRange, kDepthRange);
-    rm.colors[v] = {0.5 + d / (2 * kDepthRange), (mesh.values[2 * v + 1] + 1) / scale, 0.0};
-  }
+  rm.values = mesh.values.data();
+  rm.channels = 2;  // D, surface index
   rm.face_offsets = mesh.face_offsets;
   rm.face_vertices = mesh.face_vertices;
   RasterOptions ro;
@@ -55,13 +42,13 @@ DepthImage render_depth(const SurfaceMesh& mesh, int width, int height, int thre
   ro.width = width;
   ro.height = height;
   ro.threads = threads;
-  const Image img = rasterize(rm, ro);
+  const ChannelImage img = rasterize_channels(rm, ro);
   for (std::size_t i = 0; i < out.owner.size(); ++i) {
-    const float* p = img.pixels.data() + i * 4;
-    out.coverage.v[i] = p[3];
-    if (p[3] <= 0) continue;
-    out.D.v[i] = static_cast<float>((p[0] - 0.5) * 2 * kDepthRange);
-    out.owner[i] = static_cast<int>(std::lround(p[1] * scale)) - 1;
+    const float cov = img.coverage[i];
+    out.coverage.v[i] = cov;
+    if (cov <= 0) continue;
+    out.D.v[i] = img.values[2 * i];
+    out.owner[i] = static_cast<int>(std::lround(img.values[2 * i + 1]));
   }
   return out;
 }

@@ -138,7 +138,7 @@ offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs
 
 offset::OffsetResult control_meshes(const offset::Drawing& drawing, const SurfaceOptions& o) {
   offset::OffsetOptions oo;
-  oo.solution = 1;
+  oo.solution = offset::Solution::Rays;
   oo.threshold = o.threshold_extent;
   oo.max_angle = 180;  // no high-curvature columns: corners are tagged instead
   oo.parallel = o.parallel;

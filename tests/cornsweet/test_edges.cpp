@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "cornsweet/colour.h"
 #include "cornsweet/edges.h"
+#include "cornsweet/svg_edges.h"
 #include "halfedge/errors.h"
 #include "tests/cornsweet/synthetic.h"
 
@@ -115,4 +118,43 @@ TEST(Detect, StepEdgeIsFoundOnceAndInPlace) {
   bad.low = 5;
   bad.high = 2;
   EXPECT_THROW(detect_edges(lin.lstar, bad), ArgumentError);
+}
+
+TEST(SvgEdges, PathsBecomeChainsInPhotoPixelsWithJunctions) {
+  const auto file = std::filesystem::temp_directory_path() / "surf2d_cornsweet_edges.svg";
+  {
+    std::ofstream out(file);
+    // a 100 x 50 page mapped onto a 200 x 100 photo; two paths meeting at (50, 25), one circle
+    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 50\">"
+           "<path d=\"M 10 25 L 50 25\"/><path d=\"M 50 25 L 90 10\" fill=\"none\" stroke=\"red\"/>"
+           "<circle cx=\"75\" cy=\"35\" r=\"10\"/></svg>";
+  }
+  Warnings w;
+  const EdgeNetwork net = read_svg_edges(file, 200, 100, &w);
+  std::filesystem::remove(file);
+  ASSERT_EQ(net.chains.size(), 3u);
+  ASSERT_EQ(net.junctions.size(), 1u);
+  EXPECT_NEAR(net.junctions[0].x, 100, 1e-9);
+  EXPECT_NEAR(net.junctions[0].y, 50, 1e-9);
+  int closed = 0;
+  for (const Chain& c : net.chains) {
+    closed += c.closed;
+    for (std::size_t i = 1; i < c.points.size(); ++i) EXPECT_LE(norm(c.points[i] - c.points[i - 1]), 1.2);
+    if (c.closed) {
+      for (Vec2 p : c.points) EXPECT_NEAR(std::hypot((p.x - 150) / 2, (p.y - 70) / 2), 10, 0.05);
+    } else {
+      EXPECT_TRUE(c.junction[0] == 0 || c.junction[1] == 0);
+    }
+  }
+  EXPECT_EQ(closed, 1);
+}
+
+TEST(SvgEdges, AnSvgWithoutPathsIsRefused) {
+  const auto file = std::filesystem::temp_directory_path() / "surf2d_cornsweet_empty.svg";
+  {
+    std::ofstream out(file);
+    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><title>nothing</title></svg>";
+  }
+  EXPECT_THROW(read_svg_edges(file, 10, 10), InputError);
+  std::filesystem::remove(file);
 }
