@@ -72,8 +72,8 @@ struct Args {
   int bit_depth = 0;
   bool measures = false, compare = false, times = false, quiet = false;
   double max_megapixels = 100;
-  double edge_low = 4, edge_high = 10;
-  int min_length = 24;
+  double edge_low = 3, edge_high = 8;
+  int min_length = 40;
   bool no_texture = false, image_range = false, strip_metadata = false;
   std::string format, suffix;
 };
@@ -405,11 +405,11 @@ CommandRegistration reg{{
       sub.add_flag("--strip-metadata", a->strip_metadata, "do not copy the ICC profile and EXIF / XMP / IPTC");
       sub.add_option("--max-megapixels", a->max_megapixels, "refuse larger images (default 100)")
           ->check(CLI::Range(0.001, 1e6));
-      sub.add_option("--edge-low", a->edge_low, "edge detector: Canny low threshold, L* step (default 4)")
+      sub.add_option("--edge-low", a->edge_low, "edge detector: Canny low threshold, a CIELAB step (default 3)")
           ->check(CLI::Range(0.01, 100.0));
-      sub.add_option("--edge-high", a->edge_high, "edge detector: Canny high threshold, L* step (default 10)")
+      sub.add_option("--edge-high", a->edge_high, "edge detector: Canny high threshold, a CIELAB step (default 8)")
           ->check(CLI::Range(0.01, 100.0));
-      sub.add_option("--min-length", a->min_length, "edge detector: shortest chain kept, pixels (default 24)")
+      sub.add_option("--min-length", a->min_length, "edge detector: shortest chain kept, pixels (default 40)")
           ->check(CLI::Range(2, 1000000));
       sub.add_flag("--no-textureness", a->no_texture, "T = 1 (no visual-masking boost)");
       sub.add_flag("--image-range", a->image_range,

@@ -124,18 +124,22 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
 
   // 1. wrong side: painted by a surface that does not belong to the pixel's (curve, side)
   if (o.zero_wrong_side) {
-    for (std::size_t i = 0; i < dep.owner.size(); ++i) {
-      const int s = dep.owner[i];
-      if (s < 0 || s >= static_cast<int>(surfaces.size())) continue;
-      const int c = sides.curve[i], side = sides.side[i];
-      if (c < 0 || side < 0) continue;
-      if (has_pair(s, c, side)) continue;
-      if (has_curve(s, c) || sides.distance.v[i] < 2) {
-        dep.D.v[i] = 0;
-        dep.owner[i] = -1;
-        ++st.wrong_side;
+    std::vector<long long> per_row(H, 0);
+    rows(true, H, [&](int y) {
+      for (std::size_t i = std::size_t(y) * W, end = i + W; i < end; ++i) {
+        const int s = dep.owner[i];
+        if (s < 0 || s >= static_cast<int>(surfaces.size())) continue;
+        const int c = sides.curve[i], side = sides.side[i];
+        if (c < 0 || side < 0) continue;
+        if (has_pair(s, c, side)) continue;
+        if (has_curve(s, c) || sides.distance.v[i] < 2) {
+          dep.D.v[i] = 0;
+          dep.owner[i] = -1;
+          ++per_row[y];
+        }
       }
-    }
+    });
+    for (long long k : per_row) st.wrong_side += k;
   }
   // 2. fill: unpainted pixels near an edge whose side has a surface, from the
   // nearest painted pixels of that side along the row and the column
@@ -197,36 +201,41 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
   // replaced by its 3 x 3 Gaussian blur (sigma = 1)
   if (o.antialias) {
     const double e = std::exp(-0.5 / (o.aa_sigma * o.aa_sigma));
-    const double w1 = e / (1 + 2 * e), w0 = 1 / (1 + 2 * e);
+    const float w1 = static_cast<float>(e / (1 + 2 * e)), w0 = static_cast<float>(1 / (1 + 2 * e));
     const Plane D0 = dep.D;
+    std::vector<std::uint8_t> rowband(std::size_t(W) * H, 0);  // edges dilated along rows
     rows(true, H, [&](int y) {
+      for (int x = 0; x < W; ++x)
+        rowband[std::size_t(y) * W + x] = edges.at(x, y) || (x > 0 && edges.at(x - 1, y)) || (x + 1 < W && edges.at(x + 1, y));
+    });
+    rows(true, H, [&](int y) {
+      const std::uint8_t* up = rowband.data() + std::size_t(std::max(0, y - 1)) * W;
+      const std::uint8_t* mid = rowband.data() + std::size_t(y) * W;
+      const std::uint8_t* down = rowband.data() + std::size_t(std::min(H - 1, y + 1)) * W;
+      const int ym = std::max(0, y - 1), yp = std::min(H - 1, y + 1);
       for (int x = 0; x < W; ++x) {
-        bool band = false;
-        for (int dy = -1; dy <= 1 && !band; ++dy)
-          for (int dx = -1; dx <= 1 && !band; ++dx) band = edges.inside(x + dx, y + dy) && edges.at(x + dx, y + dy);
-        if (!band) continue;
-        double s = 0, wsum = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int qx = std::clamp(x + dx, 0, W - 1), qy = std::clamp(y + dy, 0, H - 1);
-            const double w = (dx == 0 ? w0 : w1) * (dy == 0 ? w0 : w1);
-            s += w * D0.at(qx, qy);
-            wsum += w;
-          }
-        dep.D.at(x, y) = static_cast<float>(s / wsum);
+        if (!(up[x] || mid[x] || down[x])) continue;
+        const int xm = std::max(0, x - 1), xp = std::min(W - 1, x + 1);
+        auto rowsum = [&](int yy) { return w1 * D0.at(xm, yy) + w0 * D0.at(x, yy) + w1 * D0.at(xp, yy); };
+        dep.D.at(x, y) = w1 * rowsum(ym) + w0 * rowsum(y) + w1 * rowsum(yp);
       }
     });
   }
   // 4. the guard: no pixel leaves its headroom
-  if (o.guard)
-    for (std::size_t i = 0; i < dep.D.v.size(); ++i) {
-      const float d = dep.D.v[i];
-      const float c = std::clamp(d, -room.down_pixel.v[i], room.up_pixel.v[i]);
-      if (c != d) {
-        dep.D.v[i] = c;
-        ++st.guarded;
+  if (o.guard) {
+    std::vector<long long> per_row(H, 0);
+    rows(true, H, [&](int y) {
+      for (std::size_t i = std::size_t(y) * W, end = i + W; i < end; ++i) {
+        const float d = dep.D.v[i];
+        const float c = std::clamp(d, -room.down_pixel.v[i], room.up_pixel.v[i]);
+        if (c != d) {
+          dep.D.v[i] = c;
+          ++per_row[y];
+        }
       }
-    }
+    });
+    for (long long k : per_row) st.guarded += k;
+  }
   return st;
 }
 

@@ -13,13 +13,31 @@ namespace {
 
 constexpr int kEncodeSteps = 65536;
 
+float lab_f(double t);
+
+/// Luminance Y in [0, 100] -> log10(1 + Y) and L*, by table with linear
+/// interpolation (errors below 3e-5 in log10 units and 2e-3 in L*; the output
+/// step computes its logarithm exactly).
+constexpr int kLumaSteps = 8192;
+
 struct Tables {
-  std::vector<float> decode8, decode16, encode;
-  Tables() : decode8(256), decode16(65536), encode(kEncodeSteps + 2) {
+  std::vector<float> decode8, decode16, encode, log1p, lstar;
+  Tables() : decode8(256), decode16(65536), encode(kEncodeSteps + 2), log1p(kLumaSteps + 2), lstar(kLumaSteps + 2) {
     for (int i = 0; i < 256; ++i) decode8[i] = static_cast<float>(srgb_to_linear(i / 255.0));
     for (int i = 0; i < 65536; ++i) decode16[i] = static_cast<float>(srgb_to_linear(i / 65535.0));
     for (int i = 0; i <= kEncodeSteps + 1; ++i)
       encode[i] = static_cast<float>(linear_to_srgb(std::min(1.0, double(i) / kEncodeSteps)));
+    for (int i = 0; i <= kLumaSteps + 1; ++i) {
+      const double y = 100.0 * std::min(1.0, double(i) / kLumaSteps);
+      log1p[i] = static_cast<float>(std::log10(1.0 + y));
+      lstar[i] = static_cast<float>(116.0 * lab_f(y / 100.0) - 16.0);
+    }
+  }
+  static float lerp(const std::vector<float>& t, float y) {
+    const float x = std::clamp(y, 0.0f, 100.0f) * (kLumaSteps / 100.0f);
+    const int i = static_cast<int>(x);
+    const float f = x - i;
+    return t[i] + f * (t[i + 1] - t[i]);
   }
 };
 const Tables& tables() {
@@ -87,23 +105,53 @@ LinearImage linearize(const photo::Photo& p) {
         rgb[c] = lut[code];
       }
       std::copy(rgb, rgb + 3, L.rgb.data() + i * 3);
-      const double y = 100.0 * (kLumaR * rgb[0] + kLumaG * rgb[1] + kLumaB * rgb[2]);
-      L.Y.v[i] = static_cast<float>(y);
-      L.L.v[i] = static_cast<float>(std::log10(1.0 + y));
-      L.lstar.v[i] = static_cast<float>(116.0 * lab_f(y / 100.0) - 16.0);
+      const float y = static_cast<float>(100.0 * (kLumaR * rgb[0] + kLumaG * rgb[1] + kLumaB * rgb[2]));
+      L.Y.v[i] = y;
+      L.L.v[i] = Tables::lerp(T.log1p, y);
+      L.lstar.v[i] = Tables::lerp(T.lstar, y);
       const float mx = std::max({rgb[0], rgb[1], rgb[2]});
       // the gain k with k * max(R, G, B) = top; a black pixel may become any grey
-      L.y_cap.v[i] = mx > 0 ? static_cast<float>(y * std::max(1.0f, top / mx)) : static_cast<float>(100.0 * top);
+      L.y_cap.v[i] = mx > 0 ? y * std::max(1.0f, top / mx) : 100.0f * top;
       float kmin = 0;  // smallest gain keeping every non-zero channel above code 0
       for (int c = 0; c < 3; ++c)
         if (rgb[c] > 0) kmin = std::max(kmin, bottom / rgb[c]);
-      L.y_floor.v[i] = static_cast<float>(y * std::min(1.0f, kmin));
+      L.y_floor.v[i] = y * std::min(1.0f, kmin);
     }
   });
   const auto [lo, hi] = std::minmax_element(L.Y.v.begin(), L.Y.v.end());
   L.y_min = *lo;
   L.y_max = *hi;
   return L;
+}
+
+void lab_opponents(const LinearImage& im, Plane& a, Plane& b) {
+  a = Plane(im.width, im.height);
+  b = Plane(im.width, im.height);
+  // f(t) of CIELAB for t in [0, 1.2], by table
+  constexpr int kSteps = 4096;
+  static const std::vector<float> f = [] {
+    std::vector<float> t(kSteps + 2);
+    for (int i = 0; i <= kSteps + 1; ++i) t[i] = lab_f(1.2 * std::min(1.0, double(i) / kSteps));
+    return t;
+  }();
+  auto F = [&](float t) {
+    const float x = std::clamp(t, 0.0f, 1.2f) * (kSteps / 1.2f);
+    const int i = static_cast<int>(x);
+    return f[i] + (x - i) * (f[i + 1] - f[i]);
+  };
+  // sRGB (D65) -> XYZ, divided by the white point
+  constexpr float Xr = 0.4124564f / 0.95047f, Xg = 0.3575761f / 0.95047f, Xb = 0.1804375f / 0.95047f;
+  constexpr float Zr = 0.0193339f / 1.08883f, Zg = 0.1191920f / 1.08883f, Zb = 0.9503041f / 1.08883f;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, a.v.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const float* c = im.rgb.data() + 3 * i;
+      const float fx = F(Xr * c[0] + Xg * c[1] + Xb * c[2]);
+      const float fy = F(im.Y.v[i] / 100.0f);
+      const float fz = F(Zr * c[0] + Zg * c[1] + Zb * c[2]);
+      a.v[i] = 500.0f * (fx - fy);
+      b.v[i] = 200.0f * (fy - fz);
+    }
+  });
 }
 
 photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, const Plane& D) {
@@ -116,15 +164,16 @@ photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, cons
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const float d = D.v[i];
       if (d == 0) continue;
-      const double y = lin.Y.v[i];
-      const double yo = std::pow(10.0, d + std::log10(1.0 + y)) - 1.0;
+      // Y_o = 10^(D + log10(1 + Y)) - 1 = (1 + Y) 10^D - 1
+      const float y = lin.Y.v[i];
+      const float yo = std::max(0.0f, (1.0f + y) * std::exp(d * 2.302585093f) - 1.0f);
       float* s = out.samples.data() + i * C;
       const float* rgb = lin.rgb.data() + i * 3;
-      if (y > 1e-9) {
-        const float k = static_cast<float>(std::max(0.0, yo) / y);
+      if (y > 1e-6f) {
+        const float k = yo / y;
         for (int c = 0; c < colours; ++c) s[c] = srgb_encode(k * rgb[colours == 1 ? 0 : c]);
       } else {
-        const float g = srgb_encode(static_cast<float>(std::max(0.0, yo) / 100.0));
+        const float g = srgb_encode(yo / 100.0f);
         for (int c = 0; c < colours; ++c) s[c] = g;
       }
     }

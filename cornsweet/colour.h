@@ -40,6 +40,9 @@ struct LinearImage {
 /// O(pixels), parallel.
 LinearImage linearize(const photo::Photo& photo);
 
+/// CIELAB a* and b* (D65) of the image, for the edge detector. O(pixels).
+void lab_opponents(const LinearImage& image, Plane& a, Plane& b);
+
 /// The output of §7.3.4: Y_o = 10^(D + log10(Y + 1)) - 1 with chromaticity
 /// kept; D is in log10 units per pixel. Pixels with D == 0 keep their
 /// samples bit for bit; alpha is never touched. Y = 0 pixels become grey of

@@ -1,24 +1,45 @@
 #include "cornsweet/cornsweet.h"
 
+#include <time.h>
+
 #include <chrono>
 
 namespace surf2d::cornsweet {
 namespace {
 
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 class Clock {
  public:
-  double lap() {
+  explicit Clock(std::array<double, 12>* cpu) : cpu_(cpu) {}
+  /// Wall ms since the last lap; the CPU ms go to stage `index`.
+  double lap(int index) {
     const auto now = std::chrono::steady_clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - t_).count();
     t_ = now;
+    const double c = cpu_ms();
+    (*cpu_)[index] += c - c_;
+    c_ = c;
     return ms;
   }
 
  private:
+  std::array<double, 12>* cpu_;
   std::chrono::steady_clock::time_point t_ = std::chrono::steady_clock::now();
+  double c_ = cpu_ms();
 };
 
 }  // namespace
+
+double StageTimes::total_cpu() const {
+  double s = 0;
+  for (double c : cpu) s += c;
+  return s;
+}
 
 std::vector<std::pair<std::string, double>> StageTimes::list() const {
   return {{"linearize", linearize}, {"edges", edges},       {"link", link},         {"fit", fit},
@@ -28,34 +49,42 @@ std::vector<std::pair<std::string, double>> StageTimes::list() const {
 
 Result enhance(const photo::Photo& input, const Options& o, const UserEdges& user) {
   Result r;
-  Clock clock;
+  Clock clock(&r.times.cpu);
   r.image = linearize(input);
-  r.times.linearize = clock.lap();
+  r.times.linearize = clock.lap(0);
   const int W = input.width, H = input.height;
   if (user.chains) {
     r.network = *user.chains;
     r.network.width = W;
     r.network.height = H;
     r.edges = rasterize_chains(r.network);
-    r.times.edges = clock.lap();
+    r.times.edges = clock.lap(1);
   } else {
-    r.edges = user.mask ? *user.mask : detect_edges(r.image.lstar, o.edges);
+    if (user.mask) {
+      r.edges = *user.mask;
+    } else if (r.image.grey) {
+      r.edges = detect_edges(r.image.lstar, o.edges);
+    } else {
+      Plane a, b;
+      lab_opponents(r.image, a, b);
+      r.edges = detect_edges(r.image.lstar, o.edges, &a, &b);
+    }
     if (user.mask && (r.edges.width != W || r.edges.height != H))
       throw ArgumentError("cornsweet: the edge image is " + std::to_string(r.edges.width) + " x " +
                           std::to_string(r.edges.height) + ", the photo " + std::to_string(W) + " x " +
                           std::to_string(H));
-    r.times.edges = clock.lap();
+    r.times.edges = clock.lap(1);
     LinkOptions lo = o.link;
     lo.min_length = o.edges.min_length;
     r.network = link_edges(r.edges, lo);
     r.edges = rasterize_chains(r.network);  // the edges that remain after linking and pruning
-    r.times.link = clock.lap();
+    r.times.link = clock.lap(2);
   }
   r.curves = fit_network(r.network, o.fit, o.parallel);
   if (r.curves.dropped > 0)
     r.warnings.push_back(std::to_string(r.curves.dropped) +
                          " edge curve(s) were dropped: their crossings with other curves could not be removed");
-  r.times.fit = clock.lap();
+  r.times.fit = clock.lap(3);
   r.output = input;
   if (r.curves.curves.empty() || o.surface.lambda == 0) {
     r.depth.D = Plane(W, H);
@@ -65,25 +94,25 @@ Result enhance(const photo::Photo& input, const Options& o, const UserEdges& use
     return r;
   }
   if (o.surface.use_textureness) r.texture = textureness(r.image.L, o.texture, o.parallel);
-  r.times.textureness = clock.lap();
+  r.times.textureness = clock.lap(4);
   const Signs signs = decide_signs(r.curves.curves, r.image.L, o.surface);
   r.drawing = make_drawing(r.curves.curves, signs, W, H, o.surface);
-  r.times.signs = clock.lap();
+  r.times.signs = clock.lap(5);
   r.meshes = control_meshes(r.drawing, o.surface);
   for (const auto& w : r.meshes.warnings) r.warnings.push_back("control meshes: " + w);
-  r.times.solution1 = clock.lap();
+  r.times.solution1 = clock.lap(6);
   const Headroom room = headroom(r.image, o.surface.image_range);
   r.surfaces = make_surfaces(r.meshes, r.texture, room, o.surface);
-  r.times.heights = clock.lap();
+  r.times.heights = clock.lap(7);
   const SurfaceMesh mesh = tessellate(r.surfaces);
-  r.times.tessellate = clock.lap();
+  r.times.tessellate = clock.lap(8);
   r.depth = render_depth(mesh, W, H, o.threads);
-  r.times.render = clock.lap();
+  r.times.render = clock.lap(9);
   const SideMap sides = side_map(r.curves.curves, r.network, W, H, o.parallel);
   r.stats = finish_depth(r.depth, sides, r.surfaces, r.edges, room, o.apply);
-  r.times.finish = clock.lap();
+  r.times.finish = clock.lap(10);
   r.output = apply_log_gain(input, r.image, r.depth.D);
-  r.times.output = clock.lap();
+  r.times.output = clock.lap(11);
   return r;
 }
 

@@ -12,6 +12,7 @@
 // The stages are the free functions of those headers; enhance() runs them in
 // order. To recompute one edge's part (chapter 8), call them directly on the
 // kept intermediates.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,14 +46,17 @@ struct UserEdges {
   const EdgeNetwork* chains = nullptr;
 };
 
-/// Wall-clock milliseconds per stage.
+/// Wall-clock milliseconds per stage (and, in `cpu`, the process's CPU
+/// milliseconds, all threads: on a loaded machine the wall clock says little).
 struct StageTimes {
   double linearize = 0, edges = 0, link = 0, fit = 0, textureness = 0, signs = 0, solution1 = 0, heights = 0,
          tessellate = 0, render = 0, finish = 0, output = 0;
+  std::array<double, 12> cpu{};  ///< per stage, in the order of list()
   double total() const {
     return linearize + edges + link + fit + textureness + signs + solution1 + heights + tessellate + render + finish +
            output;
   }
+  double total_cpu() const;
   /// "name ms" pairs in pipeline order.
   std::vector<std::pair<std::string, double>> list() const;
 };

@@ -18,36 +18,74 @@ double Chain::length() const {
   return s;
 }
 
-Mask detect_edges(const Plane& lstar, const EdgeOptions& o) {
+Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, const Plane* pb) {
   if (lstar.empty()) throw ArgumentError("cornsweet: detect_edges: empty image");
+  if ((pa == nullptr) != (pb == nullptr)) throw ArgumentError("cornsweet: detect_edges: give both a* and b*, or neither");
+  const bool colour = pa != nullptr;
+  if (colour && (pa->width != lstar.width || pa->height != lstar.height || pb->width != lstar.width ||
+                 pb->height != lstar.height))
+    throw ArgumentError("cornsweet: detect_edges: the L*, a* and b* planes differ in size");
   if (!(o.low > 0) || !(o.high >= o.low))
     throw ArgumentError("cornsweet: edge thresholds must satisfy 0 < low <= high, got low " + std::to_string(o.low) +
                         ", high " + std::to_string(o.high));
   if (o.smooth_lambda < 0 || !(o.smooth_sigma > 0))
     throw ArgumentError("cornsweet: edge smoothing needs lambda >= 0 and sigma > 0");
-  const cv::Mat L(lstar.height, lstar.width, CV_32F, const_cast<float*>(lstar.v.data()));
+  const int W = lstar.width, H = lstar.height;
+  auto view = [](const Plane& p) { return cv::Mat(p.height, p.width, CV_32F, const_cast<float*>(p.v.data())); };
+  cv::Mat lab;  // L*, a*, b* (or L* alone)
+  if (colour) cv::merge(std::vector<cv::Mat>{view(lstar), view(*pa), view(*pb)}, lab);
+  else lab = view(lstar);
   cv::Mat smooth;
   if (o.smooth_lambda > 0) {
+    // the 8-bit guide: L* scaled by 2.55, a* and b* offset by 128 (clamped)
     cv::Mat guide;
-    L.convertTo(guide, CV_8U, 2.55);
-    cv::ximgproc::fastGlobalSmootherFilter(guide, L, smooth, o.smooth_lambda, o.smooth_sigma * 2.55);
+    if (colour) {
+      std::vector<cv::Mat> ch(3);
+      view(lstar).convertTo(ch[0], CV_8U, 2.55);
+      view(*pa).convertTo(ch[1], CV_8U, 1.0, 128);
+      view(*pb).convertTo(ch[2], CV_8U, 1.0, 128);
+      cv::merge(ch, guide);
+    } else {
+      view(lstar).convertTo(guide, CV_8U, 2.55);
+    }
+    cv::ximgproc::fastGlobalSmootherFilter(guide, lab, smooth, o.smooth_lambda, o.smooth_sigma * 2.55);
   } else {
-    smooth = L;
+    smooth = lab;
   }
-  // Sobel (3x3) answers a step of contrast d with 4 d; derivatives are stored
-  // as 16-bit integers at 8 units per L* step unit for Canny's hysteresis.
+  // Sobel (3x3) answers a step of contrast d with 4 d; per pixel the channel
+  // with the largest gradient gives (dx, dy), stored as 16-bit integers at 8
+  // units per CIELAB unit for Canny's hysteresis
   constexpr double kScale = 8;
-  cv::Mat dx, dy, dx16, dy16;
+  cv::Mat dx, dy;
   cv::Sobel(smooth, dx, CV_32F, 1, 0, 3);
   cv::Sobel(smooth, dy, CV_32F, 0, 1, 3);
-  dx.convertTo(dx16, CV_16S, kScale);
-  dy.convertTo(dy16, CV_16S, kScale);
+  const int C = smooth.channels();
+  cv::Mat dx16(H, W, CV_16S), dy16(H, W, CV_16S);
+  for (int y = 0; y < H; ++y) {
+    const float* gx = dx.ptr<float>(y);
+    const float* gy = dy.ptr<float>(y);
+    std::int16_t* ox = dx16.ptr<std::int16_t>(y);
+    std::int16_t* oy = dy16.ptr<std::int16_t>(y);
+    for (int x = 0; x < W; ++x) {
+      int best = 0;
+      float mag = -1;
+      for (int c = 0; c < C; ++c) {
+        const float m = gx[x * C + c] * gx[x * C + c] + gy[x * C + c] * gy[x * C + c];
+        if (m > mag) {
+          mag = m;
+          best = c;
+        }
+      }
+      ox[x] = cv::saturate_cast<std::int16_t>(kScale * gx[x * C + best]);
+      oy[x] = cv::saturate_cast<std::int16_t>(kScale * gy[x * C + best]);
+    }
+  }
   cv::Mat edges;
   cv::Canny(dx16, dy16, edges, 4 * kScale * o.low, 4 * kScale * o.high, true);
-  Mask m(lstar.width, lstar.height);
-  for (int y = 0; y < m.height; ++y) {
+  Mask m(W, H);
+  for (int y = 0; y < H; ++y) {
     const std::uint8_t* row = edges.ptr<std::uint8_t>(y);
-    for (int x = 0; x < m.width; ++x) m.at(x, y) = row[x] ? 1 : 0;
+    for (int x = 0; x < W; ++x) m.at(x, y) = row[x] ? 1 : 0;
   }
   return m;
 }

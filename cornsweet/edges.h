@@ -3,15 +3,18 @@
 // that meet at junctions.
 //
 // The dissertation used Hoiem et al.'s learned occlusion-boundary detector
-// (MATLAB, ~5 minutes an image), which is not available. What is used here is
-// the best fast detector Debian ships: OpenCV's Canny with hysteresis on the
-// CIELAB lightness L* after an edge-preserving smoothing (OpenCV contrib's
-// fast global smoother, a WLS approximation, which flattens texture but keeps
-// region boundaries), then thinning, linking and pruning. It finds strong
-// luminance boundaries, not occlusion boundaries as such: texture with strong
-// contrast (text, stripes) is found as well, and boundaries between regions
-// of equal lightness are not. Its parameters are exposed, and the user's own
-// edges (a binary image, or SVG paths) can replace it (cornsweet.h).
+// (MATLAB, ~5 minutes an image), which is not available (nor is a trained
+// model for OpenCV contrib's structured-forest detector in Debian). What is
+// used here is the best fast detector Debian ships: OpenCV's Canny with
+// hysteresis on CIELAB after an edge-preserving smoothing (OpenCV contrib's
+// fast global smoother, a WLS approximation, guided by the Lab image: it
+// flattens texture but keeps region boundaries), the gradient of each pixel
+// taken from the channel (L*, a*, b*) where it is largest, as OpenCV's own
+// colour Canny does; then thinning, linking and pruning. It finds strong
+// boundaries of lightness or colour, not occlusion boundaries as such:
+// texture with strong contrast (text, stripes) is found as well, and faint
+// boundaries are not. Its parameters are exposed, and the user's own edges
+// (a binary image, or SVG paths) can replace it (cornsweet.h).
 #include <vector>
 
 #include "cornsweet/raster.h"
@@ -22,19 +25,21 @@ namespace surf2d::cornsweet {
 struct EdgeOptions {
   /// Edge-preserving smoothing before the gradient: the fast global smoother's
   /// lambda (0: none) and its colour sigma in L* units.
-  double smooth_lambda = 32;
+  double smooth_lambda = 24;
   double smooth_sigma = 12;
-  /// Canny hysteresis thresholds, as lightness steps in L* units (a step edge
-  /// of that contrast after smoothing reaches the threshold).
-  double low = 4, high = 10;
+  /// Canny hysteresis thresholds, as steps in CIELAB units (a step edge of
+  /// that contrast in L*, a* or b*, after smoothing, reaches the threshold).
+  double low = 3, high = 8;
   /// Chains shorter than this (pixels along the chain) are dropped unless
   /// both ends are junctions.
-  int min_length = 24;
+  int min_length = 40;
 };
 
-/// One-pixel-wide edge mask of the lightness plane `lstar` (L* in [0, 100]).
-/// O(pixels). Throws ArgumentError for an empty plane or bad options.
-Mask detect_edges(const Plane& lstar, const EdgeOptions& options = {});
+/// One-pixel-wide edge mask of the lightness plane `lstar` (L* in [0, 100]),
+/// and, when given, the colour-opponent planes a* and b*. O(pixels). Throws
+/// ArgumentError for an empty plane, planes of different sizes or bad options.
+Mask detect_edges(const Plane& lstar, const EdgeOptions& options = {}, const Plane* a = nullptr,
+                  const Plane* b = nullptr);
 
 /// A chain of 8-connected edge pixels. `points` are the pixel centres in
 /// order; an end at a junction is followed (or preceded) by the junction's
@@ -53,7 +58,7 @@ struct EdgeNetwork {
 };
 
 struct LinkOptions {
-  int min_length = 24;  ///< see EdgeOptions::min_length
+  int min_length = 40;  ///< see EdgeOptions::min_length
   /// Chains between two junctions shorter than this collapse (the two
   /// junctions become one).
   double bridge_length = 3;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "halfedge/errors.h"
 
@@ -33,9 +34,10 @@ void for_each_index(bool parallel, std::size_t n, const F& f) {
 struct ProfileTable {
   static constexpr int kN = 1024;
   std::array<double, kN + 1> f, p;
-  explicit ProfileTable(double w) {
+  double w;
+  explicit ProfileTable(double weight) : w(weight) {
     for (int k = 0; k <= kN; ++k) {
-      const ProfilePoint q = profile(double(k) / kN, w);
+      const ProfilePoint q = profile(double(k) / kN, weight);
       f[k] = q.f;
       p[k] = q.p;
     }
@@ -149,24 +151,35 @@ Headroom headroom(const LinearImage& im, bool image_range) {
   const int W = im.width, H = im.height;
   Plane up(W, H), down(W, H);
   const double ymax = image_range ? im.y_max : 100.0, ymin = image_range ? im.y_min : 0.0;
-  const double top = std::log10(1.0 + ymax), bottom = std::log10(1.0 + ymin);
-  for (std::size_t i = 0; i < up.v.size(); ++i) {
-    const double l = im.L.v[i];
-    const double cap = std::log10(1.0 + std::min<double>(ymax, im.y_cap.v[i]));
-    const double floor = std::log10(1.0 + std::max<double>(ymin, im.y_floor.v[i]));
-    up.v[i] = static_cast<float>(std::max(0.0, std::min(top, cap) - l));
-    down.v[i] = static_cast<float>(std::max(0.0, l - std::max(bottom, floor)));
-  }
+  const float top = static_cast<float>(std::log10(1.0 + ymax)), bottom = static_cast<float>(std::log10(1.0 + ymin));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, up.v.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const float l = im.L.v[i];
+      const float cap = std::log10(1.0f + std::min(static_cast<float>(ymax), im.y_cap.v[i]));
+      const float floor = std::log10(1.0f + std::max(static_cast<float>(ymin), im.y_floor.v[i]));
+      up.v[i] = std::max(0.0f, std::min(top, cap) - l);
+      down.v[i] = std::max(0.0f, l - std::max(bottom, floor));
+    }
+  });
+  // 3 x 3 minimum, separably (rows, then columns)
   auto erode = [&](const Plane& in) {
-    Plane out(W, H);
-    for (int y = 0; y < H; ++y)
+    Plane rowmin(W, H), out(W, H);
+    tbb::parallel_for(0, H, [&](int y) {
       for (int x = 0; x < W; ++x) {
         float m = in.at(x, y);
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx)
-            if (in.inside(x + dx, y + dy)) m = std::min(m, in.at(x + dx, y + dy));
+        if (x > 0) m = std::min(m, in.at(x - 1, y));
+        if (x + 1 < W) m = std::min(m, in.at(x + 1, y));
+        rowmin.at(x, y) = m;
+      }
+    });
+    tbb::parallel_for(0, H, [&](int y) {
+      for (int x = 0; x < W; ++x) {
+        float m = rowmin.at(x, y);
+        if (y > 0) m = std::min(m, rowmin.at(x, y - 1));
+        if (y + 1 < H) m = std::min(m, rowmin.at(x, y + 1));
         out.at(x, y) = m;
       }
+    });
     return out;
   };
   Headroom h;
@@ -220,6 +233,7 @@ std::vector<CornsweetSurface> make_surfaces(const offset::OffsetResult& meshes, 
     s.weight.assign(n, o.weight);
     s.texture.assign(n, 1);
     s.bound.assign(n, HUGE_VAL);
+    std::unique_ptr<ProfileTable> table;  // of the last weight seen (usually the only one)
     for (std::size_t i = 0; i < n; ++i) {
       const offset::MeshColumn& c = s.columns[i];
       s.weight[i] = c.attributes.weight;
@@ -242,11 +256,11 @@ std::vector<CornsweetSurface> make_surfaces(const offset::OffsetResult& meshes, 
       s.texture[i] = tex;
       double z = base_height * tex;
       if (o.avoid_clipping) {
-        const ProfileTable table(s.weight[i]);
+        if (!table || table->w != s.weight[i]) table = std::make_unique<ProfileTable>(s.weight[i]);
         const Plane& r = sign > 0 ? room.up : room.down;
         double bound = HUGE_VAL;
         for (double d = 0.5; d <= len; d = d < 4 ? d + 0.5 : d + 1) {
-          const double p = table.at(d / len);
+          const double p = table->at(d / len);
           if (p <= 1e-6) break;
           bound = std::min(bound, sample(r, c.base + d * dir) / p);
         }

@@ -45,22 +45,33 @@ Plane cross_bilateral(const Plane& guide, const Plane& src, double sigma_s, doub
     fy = static_cast<float>((y + 0.5) / sigma_s + 2);
     fz = static_cast<float>((g - gmin) / sigma_r + 2);
   };
-  // splat (serial per band of grid rows would need care; the splat is cheap)
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      float fx, fy, fz;
-      coords(x, y, guide.at(x, y), fx, fy, fz);
-      const int ix = static_cast<int>(fx), iy = static_cast<int>(fy), iz = static_cast<int>(fz);
-      const float ax = fx - ix, ay = fy - iy, az = fz - iz;
-      const float v = src.at(x, y);
-      for (int c = 0; c < 8; ++c) {
-        const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
-        const float w = (dx ? ax : 1 - ax) * (dy ? ay : 1 - ay) * (dz ? az : 1 - az);
-        const std::size_t k = cell(ix + dx, iy + dy, iz + dz);
-        num[k] += w * v;
-        den[k] += w;
+  // splat, in bands of 8 grid rows (8 sigma_s image rows): a pixel of band b
+  // touches grid rows of band b and the first of band b + 1 only, so the even
+  // bands and then the odd ones run in parallel without sharing a cell
+  auto splat_rows = [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < W; ++x) {
+        float fx, fy, fz;
+        coords(x, y, guide.at(x, y), fx, fy, fz);
+        const int ix = static_cast<int>(fx), iy = static_cast<int>(fy), iz = static_cast<int>(fz);
+        const float ax = fx - ix, ay = fy - iy, az = fz - iz;
+        const float v = src.at(x, y);
+        for (int c = 0; c < 8; ++c) {
+          const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+          const float w = (dx ? ax : 1 - ax) * (dy ? ay : 1 - ay) * (dz ? az : 1 - az);
+          const std::size_t k = cell(ix + dx, iy + dy, iz + dz);
+          num[k] += w * v;
+          den[k] += w;
+        }
       }
-    }
+  };
+  const int band_rows = std::max(1, static_cast<int>(std::floor(8 * sigma_s)));
+  const int bands = (H + band_rows - 1) / band_rows;
+  for (int parity = 0; parity < 2; ++parity)
+    rows(parallel, (bands + 1 - parity) / 2, [&](int k) {
+      const int b = 2 * k + parity;
+      splat_rows(b * band_rows, std::min(H, (b + 1) * band_rows));
+    });
   // [1 4 6 4 1] / 16 along each axis
   auto blur = [&](std::vector<float>& g, int axis) {
     std::vector<float> out(g.size(), 0.0f);
@@ -142,16 +153,30 @@ Plane textureness(const Plane& L, const TextureOptions& o, bool parallel) {
     }
   });
   Plane t = cross_bilateral(L, lap, o.sigma_s, o.sigma_r, parallel);
-  std::vector<float> sorted = t.v;
-  const std::size_t n = sorted.size();
+  // quantiles from a histogram (4096 bins over the range): nth_element on a
+  // copy of every pixel costs more than the filter
+  const auto [mn_it, mx_it] = std::minmax_element(t.v.begin(), t.v.end());
+  const float mn = *mn_it, mx = *mx_it;
+  constexpr int kBins = 4096;
+  std::vector<std::size_t> hist(kBins, 0);
+  const float scale = mx > mn ? (kBins - 1) / (mx - mn) : 0.0f;
+  for (float v : t.v) ++hist[static_cast<std::size_t>((v - mn) * scale)];
   auto quantile = [&](double q) {
-    const std::size_t k = std::min(n - 1, static_cast<std::size_t>(q * (n - 1)));
-    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
-    return sorted[k];
+    const std::size_t want = static_cast<std::size_t>(q * (t.v.size() - 1));
+    std::size_t acc = 0;
+    for (int b = 0; b < kBins; ++b) {
+      acc += hist[b];
+      if (acc > want) return mn + (b + 0.5f) / std::max(scale, 1e-30f);
+    }
+    return mx;
   };
-  const float lo = quantile(o.quantile_low), hi = quantile(o.quantile_high);
+  const float lo = mx > mn ? quantile(o.quantile_low) : mn, hi = mx > mn ? quantile(o.quantile_high) : mx;
   const float span = hi > lo ? hi - lo : 1.0f;
-  for (float& v : t.v) v = static_cast<float>(o.low + (o.high - o.low) * std::clamp((v - lo) / span, 0.0f, 1.0f));
+  const float a = static_cast<float>(o.low), b = static_cast<float>(o.high - o.low);
+  rows(parallel, H, [&](int y) {
+    float* row = t.v.data() + std::size_t(y) * W;
+    for (int x = 0; x < W; ++x) row[x] = a + b * std::clamp((row[x] - lo) / span, 0.0f, 1.0f);
+  });
   return t;
 }
 

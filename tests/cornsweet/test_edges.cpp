@@ -87,10 +87,10 @@ TEST(Link, ThickAndStaircaseLinesBecomeOneChainWithoutJunctions) {
 
 TEST(Link, LoopThroughAJunctionIsSplitInTwo) {
   // a ring touched by a line: the ring's chain would start and end at the junction
-  Mask m = draw(160, 120, {{{0, 60}, {40, 60}}});
+  Mask m = draw(200, 120, {{{0, 60}, {60, 60}}});
   for (int k = 0; k < 900; ++k) {
     const double a = k * M_PI / 450;
-    m.at(static_cast<int>(std::lround(80 + 40 * std::cos(a))), static_cast<int>(std::lround(60 + 40 * std::sin(a)))) = 1;
+    m.at(static_cast<int>(std::lround(100 + 40 * std::cos(a))), static_cast<int>(std::lround(60 + 40 * std::sin(a)))) = 1;
   }
   const EdgeNetwork net = link_edges(m);
   for (const Chain& c : net.chains)
