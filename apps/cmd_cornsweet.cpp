@@ -50,7 +50,7 @@ const char* method_colour(Method m) {
     case Method::Cornsweet: return "#1f4fd8";
     case Method::Unsharp: return "#d81fb4";
     case Method::Trentacoste: return "#e07b00";
-    case Method::LocalLaplacian: return "#7a3fd0";
+    case Method::LocalLaplacian: return "#8c564b";
   }
   return "black";
 }
@@ -70,7 +70,8 @@ struct Args {
   int threads = 0, jobs = 0;
   int quality = 95;
   int bit_depth = 0;
-  bool measures = false, compare = false, times = false, quiet = false;
+  bool measures = false, times = false, quiet = false;
+  std::string compare;  ///< empty: off; "all" or a comma-separated list of methods
   double max_megapixels = 100;
   double edge_low = 3, edge_high = 8;
   int min_length = 40;
@@ -128,6 +129,7 @@ struct Job {
   Method method;
   double sigma;
   double t_height;
+  std::vector<Method> compare;
 };
 
 /// Reads an edge image the size of `photo` (after its own orientation):
@@ -186,7 +188,7 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   Outcome res;
   photo::ReadOptions ro;
   ro.max_pixels = a.max_megapixels * 1e6;
-  ro.bytes_per_pixel = kBytesPerPixel * (a.compare ? 2 : 1);
+  ro.bytes_per_pixel = kBytesPerPixel * (a.compare.empty() ? 1 : 2);
   photo::Photo p = photo::read_photo(in, ro, &res.warnings);
   photo::apply_orientation(p);
   if (!a.plot.empty()) {
@@ -229,8 +231,12 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
       user.mask = &user_mask;
     }
   }
-  const bool want_cornsweet = job.method == Method::Cornsweet || a.compare;
-  const bool want_measures = a.measures || a.compare;
+  const bool want_measures = a.measures || !a.compare.empty();
+  std::vector<Method> methods;
+  methods = {job.method};
+  for (Method m : job.compare)
+    if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
+  const bool want_cornsweet = std::find(methods.begin(), methods.end(), Method::Cornsweet) != methods.end();
   // the Cornsweet pipeline also gives the edges and curves the measures use
   cs::Options run = o;
   if (!want_cornsweet) run.surface.lambda = 0;  // edges and curves only
@@ -238,9 +244,6 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   for (const auto& w : r.warnings) res.warnings.push_back(in + ": " + w);
   const double reach = baseline_extent(job.sigma, p.width, p.height);
   std::vector<std::pair<Method, photo::Photo>> outputs;
-  std::vector<Method> methods;
-  if (a.compare) methods = {Method::Cornsweet, Method::Unsharp, Method::Trentacoste, Method::LocalLaplacian};
-  else methods = {job.method};
   std::ostringstream report;
   cs::SideMap sides;
   if (want_measures) sides = cs::side_map(r.curves.curves, r.network, p.width, p.height);
@@ -389,7 +392,11 @@ CommandRegistration reg{{
                      "neighbouring gains differ by at most this (default 13%)");
       sub.add_option("--method", a->method, "cornsweet (default), unsharp, trentacoste or local-laplacian")
           ->check(CLI::IsMember({"cornsweet", "unsharp", "trentacoste", "local-laplacian"}));
-      sub.add_flag("--compare", a->compare, "run all four methods: measures and plot for each, -o is --method's image");
+      sub.add_option("--compare", a->compare,
+                     "also run these methods (comma-separated; no value: all four): their measures and scan lines, -o "
+                     "is --method's image")
+          ->expected(0, 1)
+          ->default_str("all");
       sub.add_flag("--measures", a->measures, "print clipping, contrast gain across the edges and halo");
       sub.add_option("--plot", a->plot, "write a scan-line plot (SVG) of input and output luminance");
       auto* row = sub.add_option("--row", a->row, "the plot's row")->check(CLI::NonNegativeNumber);
@@ -420,7 +427,20 @@ CommandRegistration reg{{
       sub.add_flag("-q,--quiet", a->quiet, "no progress bar or summary (errors and warnings still shown)");
       return [a] {
         const std::optional<Method> method = parse_method(a->method);
-        Job job{a.get(), *method, parse_sigma(a->sigma), parse_fraction(a->threshold_height, "--threshold-height")};
+        Job job{a.get(), *method, parse_sigma(a->sigma), parse_fraction(a->threshold_height, "--threshold-height"), {}};
+        if (a->compare == "all") {
+          job.compare = {Method::Cornsweet, Method::Unsharp, Method::Trentacoste, Method::LocalLaplacian};
+        } else if (!a->compare.empty()) {
+          std::stringstream list(a->compare);
+          std::string item;
+          while (std::getline(list, item, ',')) {
+            const auto m = parse_method(item);
+            if (!m)
+              throw ArgumentError("--compare: unknown method '" + item +
+                                  "'; use cornsweet, unsharp, trentacoste, local-laplacian (comma-separated) or no value for all");
+            job.compare.push_back(*m);
+          }
+        }
         if (a->edge_low > a->edge_high)
           throw ArgumentError("--edge-low " + fmt(a->edge_low) + " is above --edge-high " + fmt(a->edge_high));
         if (!a->plot.empty() && a->row < 0 && a->column < 0)

@@ -81,9 +81,8 @@ Result enhance(const photo::Photo& input, const Options& o, const UserEdges& use
     r.times.link = clock.lap(2);
   }
   r.curves = fit_network(r.network, o.fit, o.parallel);
-  if (r.curves.dropped > 0)
-    r.warnings.push_back(std::to_string(r.curves.dropped) +
-                         " edge curve(s) were dropped: their crossings with other curves could not be removed");
+  // (curves dropped by the crossing repair are counted in r.curves.dropped,
+  // reported by --debug: a detail of the detector, not a problem of the photo)
   r.times.fit = clock.lap(3);
   r.output = input;
   if (r.curves.curves.empty() || o.surface.lambda == 0) {

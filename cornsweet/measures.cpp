@@ -114,7 +114,12 @@ std::string scanline_svg(const std::vector<PlotSeries>& series, const std::strin
     os << "<polyline fill=\"none\" stroke=\"" << series[s].colour << "\" stroke-width=\"1.3\" points=\"";
     for (std::size_t k = 0; k < series[s].values.size(); ++k) os << X(k) << "," << Yc(series[s].values[k]) << " ";
     os << "\"/>\n";
-    const double ly = mt + 14 + 14.0 * s;
+  }
+  // the legend, on a white box in the top right corner
+  os << "<rect x=\"" << ml + pw - 136 << "\" y=\"" << mt + 4 << "\" width=\"132\" height=\"" << 14.0 * series.size() + 6
+     << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#bbb\"/>\n";
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const double ly = mt + 18 + 14.0 * s;
     os << "<line x1=\"" << ml + pw - 130 << "\" x2=\"" << ml + pw - 110 << "\" y1=\"" << ly - 4 << "\" y2=\"" << ly - 4
        << "\" stroke=\"" << series[s].colour << "\" stroke-width=\"2\"/>\n";
     os << "<text x=\"" << ml + pw - 104 << "\" y=\"" << ly << "\">" << esc(series[s].name) << "</text>\n";
