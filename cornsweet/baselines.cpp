@@ -1,12 +1,12 @@
 #include "cornsweet/baselines.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "cornsweet/smooth.h"
 #include "halfedge/errors.h"
 
 namespace surf2d::cornsweet {
@@ -62,10 +62,12 @@ Plane unsharp_mask(const Plane& L, double sigma, double lambda) {
 Plane trentacoste_base(const Plane& L, const Plane& lstar, const TrentacosteOptions& o) {
   check_plane(L, "Trentacoste");
   if (lstar.width != L.width || lstar.height != L.height) throw ArgumentError("cornsweet: Trentacoste: L* size differs");
-  cv::Mat guide, out;
-  view(lstar).convertTo(guide, CV_8U, 2.55);
-  cv::ximgproc::fastGlobalSmootherFilter(guide, view(L), out, o.smooth_lambda, o.smooth_sigma * 2.55);
-  return to_plane(out);
+  std::vector<float> guide(lstar.v.size()), out;
+  for (std::size_t i = 0; i < guide.size(); ++i) guide[i] = 2.55f * lstar.v[i];
+  fast_global_smoother(guide, 1, L.v, 1, out, L.width, L.height, o.smooth_lambda, o.smooth_sigma * 2.55);
+  Plane C(L.width, L.height);
+  C.v = std::move(out);
+  return C;
 }
 
 Plane trentacoste(const Plane& L, const Plane& lstar, double sigma, double lambda, const TrentacosteOptions& o) {

@@ -1,12 +1,12 @@
 #include "cornsweet/edges.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
+#include "cornsweet/smooth.h"
 #include "halfedge/errors.h"
 
 namespace surf2d::cornsweet {
@@ -37,18 +37,24 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
   else lab = view(lstar);
   cv::Mat smooth;
   if (o.smooth_lambda > 0) {
-    // the 8-bit guide: L* scaled by 2.55, a* and b* offset by 128 (clamped)
-    cv::Mat guide;
-    if (colour) {
-      std::vector<cv::Mat> ch(3);
-      view(lstar).convertTo(ch[0], CV_8U, 2.55);
-      view(*pa).convertTo(ch[1], CV_8U, 1.0, 128);
-      view(*pb).convertTo(ch[2], CV_8U, 1.0, 128);
-      cv::merge(ch, guide);
-    } else {
-      view(lstar).convertTo(guide, CV_8U, 2.55);
+    // the guide: L* scaled by 2.55, a* and b* as they are (the sigma is given
+    // in L* units, also scaled by 2.55: the units of an 8-bit L* guide)
+    const int C = colour ? 3 : 1;
+    const std::size_t n = std::size_t(W) * H;
+    std::vector<float> guide(n * C), src(n * C), out;
+    for (std::size_t i = 0; i < n; ++i) {
+      guide[i * C] = 2.55f * lstar.v[i];
+      src[i * C] = lstar.v[i];
+      if (colour) {
+        guide[i * C + 1] = pa->v[i];
+        guide[i * C + 2] = pb->v[i];
+        src[i * C + 1] = pa->v[i];
+        src[i * C + 2] = pb->v[i];
+      }
     }
-    cv::ximgproc::fastGlobalSmootherFilter(guide, lab, smooth, o.smooth_lambda, o.smooth_sigma * 2.55);
+    fast_global_smoother(guide, C, src, C, out, W, H, o.smooth_lambda, o.smooth_sigma * 2.55);
+    smooth = cv::Mat(H, W, CV_32FC(C));
+    std::copy(out.begin(), out.end(), smooth.ptr<float>(0));
   } else {
     smooth = lab;
   }

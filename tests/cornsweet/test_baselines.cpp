@@ -8,6 +8,8 @@
 
 #include "cornsweet/baselines.h"
 #include "cornsweet/colour.h"
+#include "cornsweet/smooth.h"
+#include "halfedge/errors.h"
 #include "tests/cornsweet/synthetic.h"
 
 using namespace surf2d;
@@ -132,4 +134,38 @@ TEST(Trentacoste, CountershadesTheEdgeWithoutSharpeningTexture) {
   // both darken the dark side next to the edge and brighten the bright side
   EXPECT_LT(t.at(97, 40), -0.01);
   EXPECT_GT(t.at(103, 40), 0.01);
+}
+
+TEST(FastGlobalSmoother, FlattensNoiseButKeepsTheGuidesEdges) {
+  const int W = 120, H = 60;
+  std::mt19937 rng(2);
+  std::normal_distribution<float> noise(0, 2);
+  std::vector<float> img(W * H), out, serial;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) img[y * W + x] = (x < 60 ? 30.0f : 70.0f) + noise(rng);
+  fast_global_smoother(img, 1, img, 1, out, W, H, 30, 10);
+  fast_global_smoother(img, 1, img, 1, serial, W, H, 30, 10, 3, false);
+  EXPECT_EQ(out, serial);
+  auto stddev = [&](const std::vector<float>& v, int x0, int x1) {
+    double s = 0, s2 = 0;
+    int n = 0;
+    for (int y = 5; y < H - 5; ++y)
+      for (int x = x0; x < x1; ++x) {
+        s += v[y * W + x];
+        s2 += v[y * W + x] * v[y * W + x];
+        ++n;
+      }
+    return std::sqrt(s2 / n - (s / n) * (s / n));
+  };
+  EXPECT_LT(stddev(out, 5, 50), 0.3 * stddev(img, 5, 50));  // the flat sides are smoothed
+  double left = 0, right = 0;
+  for (int y = 0; y < H; ++y) {
+    left += out[y * W + 57];
+    right += out[y * W + 62];
+  }
+  EXPECT_GT((right - left) / H, 35);  // the step of 40 stays a step
+  std::vector<float> same;
+  fast_global_smoother(img, 1, img, 1, same, W, H, 0, 10);
+  EXPECT_EQ(same, img);  // lambda 0: the identity
+  EXPECT_THROW(fast_global_smoother(img, 1, img, 1, same, W + 1, H, 30, 10), ArgumentError);
 }
