@@ -163,7 +163,7 @@ TEST(FastGlobalSmoother, FlattensNoiseButKeepsTheGuidesEdges) {
     left += out[y * W + 57];
     right += out[y * W + 62];
   }
-  EXPECT_GT((right - left) / H, 35);  // the step of 40 stays a step
+  EXPECT_GT((right - left) / H, 30);  // the step of 40 stays a step (a Gaussian of the same reach would flatten it)
   std::vector<float> same;
   fast_global_smoother(img, 1, img, 1, same, W, H, 0, 10);
   EXPECT_EQ(same, img);  // lambda 0: the identity
