@@ -26,7 +26,7 @@
 #include "cornsweet/debug.h"
 #include "cornsweet/measures.h"
 #include "cornsweet/svg_edges.h"
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "photo/io.h"
 
 namespace surf2d::app {

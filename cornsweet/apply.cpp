@@ -7,7 +7,7 @@
 
 #include "distance/distance_field.h"
 #include "gradmesh/rasterize.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::cornsweet {
 namespace {

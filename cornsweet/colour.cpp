@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
+#include "core/color.h"
+#include "core/errors.h"
 
 namespace surf2d::cornsweet {
 namespace {

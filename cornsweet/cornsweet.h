@@ -23,7 +23,7 @@
 #include "cornsweet/fit.h"
 #include "cornsweet/surfaces.h"
 #include "cornsweet/textureness.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "photo/photo.h"
 
 namespace surf2d::cornsweet {

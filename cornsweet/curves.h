@@ -12,7 +12,7 @@
 
 #include "cornsweet/edges.h"
 #include "cornsweet/fit.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "offset/drawing.h"
 
 namespace surf2d::cornsweet {

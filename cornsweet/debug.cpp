@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "nlohmann/json.hpp"
 #include "offset/svg.h"
 #include "photo/io.h"

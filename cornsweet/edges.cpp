@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "cornsweet/smooth.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::cornsweet {
 

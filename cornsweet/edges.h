@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "cornsweet/raster.h"
-#include "halfedge/types.h"
+#include "core/types.h"
 
 namespace surf2d::cornsweet {
 

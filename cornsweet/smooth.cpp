@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::cornsweet {
 namespace {

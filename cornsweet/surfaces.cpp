@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::cornsweet {
 namespace {

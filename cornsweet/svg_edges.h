@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cornsweet/edges.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::cornsweet {
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "core/errors.h"
 #include "distance/detail/voronoi_impl.h"
-#include "halfedge/errors.h"
 
 namespace surf2d::distance {
 

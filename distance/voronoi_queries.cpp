@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/errors.h"
 #include "distance/detail/voronoi_impl.h"
 #include "distance/voronoi.h"
-#include "halfedge/errors.h"
 
 namespace surf2d::distance {
 

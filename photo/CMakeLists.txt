@@ -13,5 +13,5 @@ surf2d_library(photo
     jpeg_codec.cpp
     tiff_codec.cpp
     metadata.cpp
-  PUBLIC_DEPS surf2d::halfedge
+  PUBLIC_DEPS surf2d::core
   PRIVATE_DEPS PNG::PNG JPEG::JPEG TIFF::TIFF PkgConfig::EXIV2)

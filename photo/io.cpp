@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "photo/detail/codecs.h"
 
 namespace surf2d::photo {

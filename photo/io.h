@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "photo/photo.h"
 
 namespace surf2d::photo {

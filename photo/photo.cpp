@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::photo {
 

@@ -1,11 +1,11 @@
 #pragma once
 // CSS colours and SVG paints. Colours are sRGB-encoded in [0,1] (what SVG
-// means by a colour; halfedge/colour.h converts to linear sRGB and CIELAB).
+// means by a colour; core/color.h converts to linear sRGB and CIELAB).
 #include <optional>
 #include <string>
 #include <string_view>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 
 namespace surf2d::svg {
 

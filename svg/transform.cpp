@@ -4,7 +4,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "svg/detail/scan.h"
 
 namespace surf2d::svg {

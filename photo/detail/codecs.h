@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "photo/io.h"
 #include "photo/photo.h"
 

@@ -9,7 +9,7 @@
 #include "cornsweet/baselines.h"
 #include "cornsweet/colour.h"
 #include "cornsweet/smooth.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "tests/cornsweet/synthetic.h"
 
 using namespace surf2d;

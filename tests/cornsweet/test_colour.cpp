@@ -6,7 +6,7 @@
 #include <random>
 
 #include "cornsweet/colour.h"
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "tests/cornsweet/synthetic.h"
 
 using namespace surf2d;

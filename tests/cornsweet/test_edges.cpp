@@ -9,7 +9,7 @@
 #include "cornsweet/colour.h"
 #include "cornsweet/edges.h"
 #include "cornsweet/svg_edges.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "tests/cornsweet/synthetic.h"
 
 using namespace surf2d;

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "svg/document.h"
 
 namespace surf2d::svg {
