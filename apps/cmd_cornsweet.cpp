@@ -20,10 +20,12 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "apps/progress.h"
 #include "cornsweet/baselines.h"
 #include "cornsweet/cornsweet.h"
 #include "cornsweet/debug.h"
+#include "cornsweet/edge_image.h"
 #include "cornsweet/measures.h"
 #include "cornsweet/svg_edges.h"
 #include "core/atomic_file.h"
@@ -130,29 +132,8 @@ struct Job {
   double sigma;
   double t_height;
   std::vector<Method> compare;
+  int concurrent = 1;  ///< images processed at once (the memory guard's factor)
 };
-
-/// Reads an edge image the size of `photo` (after its own orientation):
-/// pixels brighter than mid-grey are edges, unless most pixels are (then
-/// the darker ones: dark lines on white).
-cs::Mask read_edge_image(const std::string& path, int w, int h) {
-  photo::Photo e = photo::read_photo(path);
-  photo::apply_orientation(e);
-  if (e.width != w || e.height != h)
-    throw InputError(path + ": the edge image is " + std::to_string(e.width) + " x " + std::to_string(e.height) +
-                     ", the photo " + std::to_string(w) + " x " + std::to_string(h) + "; they must match");
-  cs::Mask m(w, h);
-  std::size_t bright = 0;
-  for (std::size_t i = 0; i < m.v.size(); ++i) {
-    double v = 0;
-    for (int c = 0; c < e.colour_channels(); ++c) v += e.samples[i * e.channels + c];
-    m.v[i] = v / e.colour_channels() > 0.5;
-    bright += m.v[i];
-  }
-  if (bright * 2 > m.v.size())
-    for (auto& b : m.v) b = !b;
-  return m;
-}
 
 struct Outcome {
   Warnings warnings;
@@ -189,6 +170,17 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   photo::ReadOptions ro;
   ro.max_pixels = a.max_megapixels * 1e6;
   ro.bytes_per_pixel = kBytesPerPixel * (a.compare.empty() ? 1 : 2);
+  {
+    // the memory guard (apps/memory_guard.h), from the header alone
+    const photo::PhotoInfo info = photo::probe_photo(in);
+    const double pixels = double(info.width) * info.height;
+    MemoryEstimate estimate;
+    estimate.add("the process", baseline_bytes());
+    estimate.add(std::to_string(job.concurrent) + " x the pipeline on a " + std::to_string(info.width) + " x " +
+                     std::to_string(info.height) + " photo (" + fmt(ro.bytes_per_pixel) + " B per pixel)",
+                 job.concurrent * pixels * ro.bytes_per_pixel);
+    guard_memory(estimate, "cornsweet", Blame{false, in, job.concurrent > 1 ? "; or lower --jobs" : ""});
+  }
   photo::Photo p = photo::read_photo(in, ro, &res.warnings);
   photo::apply_orientation(p);
   if (!a.plot.empty()) {
@@ -227,7 +219,7 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
       for (const auto& w : sw) res.warnings.push_back(a.edges + ": " + w);
       user.chains = &user_chains;
     } else {
-      user_mask = read_edge_image(a.edges, p.width, p.height);
+      user_mask = cs::read_edge_image(a.edges, p.width, p.height, a.max_megapixels * 1e6);
       user.mask = &user_mask;
     }
   }
@@ -345,6 +337,7 @@ int run_batch(const Args& a, const Job& job) {
         if (!a.debug.empty()) one.debug = (fs::path(a.debug) / src.stem()).string();
         Job j = job;
         j.a = &one;
+        j.concurrent = std::min<int>(jobs, static_cast<int>(images.size()));
         Outcome o = process(src.string(), dst.string(), j);
         std::lock_guard<std::mutex> lock(mutex);
         for (const auto& w : o.warnings) progress.note("surf2d: warning: " + w);
@@ -465,7 +458,8 @@ CommandRegistration reg{{
         if (!a->quiet) std::cerr << "surf2d cornsweet: " << a->input << " -> " << a->output << " (" << a->method << ")\n";
         return 0;
       };
-    }}};
+    },
+    "reduce the photo (or --max-megapixels refuses it before reading), or lower --jobs in batch mode"}};
 
 }  // namespace
 }  // namespace surf2d::app

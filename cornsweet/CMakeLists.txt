@@ -18,6 +18,7 @@ surf2d_library(cornsweet
     measures.cpp
     debug.cpp
     svg_edges.cpp
+    edge_image.cpp
     smooth.cpp
   PUBLIC_DEPS surf2d::offset surf2d::distance surf2d::gradmesh surf2d::photo surf2d::svg TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE_DEPS opencv_core opencv_imgproc)

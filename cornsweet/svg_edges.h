@@ -5,10 +5,13 @@
 // else its width x height) is mapped onto the photo. Subpath ends closer than
 // half a pixel to each other become junctions (one shared point).
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "cornsweet/edges.h"
 #include "core/errors.h"
+#include "svg/document.h"
 
 namespace surf2d::cornsweet {
 
@@ -17,6 +20,20 @@ namespace surf2d::cornsweet {
 /// other merged into junctions. Polylines shorter than 2 pixels are dropped.
 EdgeNetwork network_from_polylines(const std::vector<std::vector<Vec2>>& lines, const std::vector<bool>& closed,
                                    int width, int height, double spacing = 1.0, double junction_tolerance = 0.5);
+
+/// The paths of a parsed SVG as edges of a width x height photo: each
+/// shape's subpaths (in the document's user units) mapped from the page onto
+/// the photo and flattened to 0.1 px; parts outside the photo (2 px margin)
+/// are dropped, so a closed path that leaves the photo becomes open pieces.
+/// Throws InputError naming doc.source when there are no paths, when none
+/// reaches the photo, when the page cannot be mapped, or when the paths on
+/// the photo are longer than 4 x its pixel count (a wrong page: the budget
+/// keeps memory and time proportional to the photo). O(points on the photo).
+EdgeNetwork svg_edges(const svg::Document& doc, int width, int height, Warnings* warnings = nullptr);
+
+/// parse_svg_edges(): svg::parse_svg(text, source), then svg_edges().
+EdgeNetwork parse_svg_edges(std::string_view text, const std::string& source, int width, int height,
+                            Warnings* warnings = nullptr);
 
 /// Reads an SVG file's paths as edges of a width x height photo. Throws what
 /// svg::read_svg throws (ParseError naming the file, line and element); the

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "cornsweet/colour.h"
+#include "cornsweet/edge_image.h"
 #include "cornsweet/edges.h"
 #include "cornsweet/svg_edges.h"
 #include "core/errors.h"
@@ -157,4 +158,85 @@ TEST(SvgEdges, AnSvgWithoutPathsIsRefused) {
   }
   EXPECT_THROW(read_svg_edges(file, 10, 10), InputError);
   std::filesystem::remove(file);
+}
+
+TEST(SvgEdges, PartsOffThePhotoAreDroppedAndAClosedPathLeavingItOpens) {
+  // a 100 x 100 photo; a circle of radius 60 about (0, 50) leaves the photo
+  // (2 px margin) through its top and bottom; a path wholly outside is dropped
+  const std::string text =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">"
+      "<circle cx=\"0\" cy=\"50\" r=\"60\"/><path d=\"M 300 300 L 400 400 C 500 300 600 800 900 900\"/></svg>";
+  const EdgeNetwork net = parse_svg_edges(text, "clip.svg", 100, 100);
+  ASSERT_EQ(net.chains.size(), 1u);
+  const Chain& c = net.chains[0];
+  EXPECT_FALSE(c.closed);
+  for (Vec2 p : c.points) {
+    EXPECT_GE(p.x, -2 - 1e-9);
+    EXPECT_LE(p.x, 102 + 1e-9);
+    EXPECT_NEAR(std::hypot(p.x, p.y - 50), 60, 0.1);
+  }
+  // what stays inside [-2, 102]^2 is the arc |angle| <= asin(52 / 60) (y leaves the box before x does)
+  EXPECT_NEAR(c.length(), 60 * 2 * std::asin(52.0 / 60), 1.0);
+}
+
+TEST(SvgEdges, PathsOnlyOffThePhotoOrAWrongPageAreRefusedWithTheFile) {
+  try {
+    parse_svg_edges("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><path d=\"M 20 20 L 30 30\"/></svg>",
+                    "outside.svg", 10, 10);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside.svg"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside it"), std::string::npos) << e.what();
+  }
+  // a tiny page: one user unit is 10^6 photo pixels, and a dense zig-zag of
+  // paths across the photo is far longer than 4 x its pixel count
+  std::string zigzag = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 0.00001 0.00001\"><path d=\"M 0 0";
+  for (int k = 0; k < 3000; ++k) zigzag += k % 2 ? " L 0 0" : " L 0.00001 0.00001";
+  zigzag += "\"/></svg>";
+  try {
+    parse_svg_edges(zigzag, "page.svg", 40, 30);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("page.svg"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("viewBox"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SvgEdges, ManyTouchingPathsBecomeOneJunctionEach) {
+  // 200 short paths in a row, each ending where the next starts: 199 junctions of two ends
+  std::string text = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1000 100\">";
+  for (int k = 0; k < 200; ++k)
+    text += "<path d=\"M " + std::to_string(5 * k) + " 50 L " + std::to_string(5 * k + 5) + " 50\"/>";
+  text += "</svg>";
+  const EdgeNetwork net = parse_svg_edges(text, "row.svg", 1000, 100);
+  EXPECT_EQ(net.chains.size(), 200u);
+  ASSERT_EQ(net.junctions.size(), 199u);
+  for (std::size_t j = 0; j < net.junctions.size(); ++j) EXPECT_NEAR(net.junctions[j].x, 5.0 * (j + 1), 1e-9);
+}
+
+TEST(EdgeImage, MinorityPixelsAreTheEdgesAndAFlatImageIsRefused) {
+  photo::Photo e = photo::make_photo(20, 10, 2, 16);  // grey + alpha, 16-bit: alpha is ignored
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 20; ++x) {
+      e.pixel(x, y)[0] = x == 7 ? 0.0f : 1.0f;  // a dark line on white
+      e.pixel(x, y)[1] = 0.0f;
+    }
+  const Mask m = edge_mask_from_photo(e, 20, 10, "lines.png");
+  EXPECT_EQ(m.count(), 10u);
+  for (int y = 0; y < 10; ++y) EXPECT_EQ(m.at(7, y), 1);
+  try {
+    edge_mask_from_photo(e, 10, 20, "lines.png");
+    FAIL() << "no exception";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("lines.png: the edge image is 20 x 10, the photo 10 x 20"), std::string::npos)
+        << err.what();
+  }
+  for (int y = 0; y < 10; ++y) e.pixel(7, y)[0] = 1.0f;
+  try {
+    edge_mask_from_photo(e, 20, 10, "flat.png");
+    FAIL() << "no exception";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("flat.png: the edge image has no edge pixels"), std::string::npos)
+        << err.what();
+  }
 }
