@@ -42,11 +42,14 @@ inline void run_cornsweet(const photo::Photo& p, const cornsweet::UserEdges& edg
   expect(q.width == p.width && q.height == p.height && q.channels == p.channels && q.bit_depth == p.bit_depth,
          "the output's layout differs from the input's");
   expect(q.samples.size() == p.samples.size(), "the output has the wrong number of samples");
+  bool in_range = true, alpha_kept = true;
   for (std::size_t i = 0; i < q.samples.size(); ++i) {
-    expect(std::isfinite(q.samples[i]) && q.samples[i] >= 0 && q.samples[i] <= 1, "an output sample outside [0, 1]");
+    in_range = in_range && std::isfinite(q.samples[i]) && q.samples[i] >= 0 && q.samples[i] <= 1;
     if (p.has_alpha() && i % p.channels == std::size_t(p.channels - 1))
-      expect(q.samples[i] == p.samples[i], "the alpha channel changed");
+      alpha_kept = alpha_kept && q.samples[i] == p.samples[i];
   }
+  expect(in_range, "an output sample outside [0, 1]");
+  expect(alpha_kept, "the alpha channel changed");
   for (const std::string& w : r.warnings) check_message(w, "");
 }
 

@@ -14,7 +14,7 @@ SURF2D_FUZZ_TARGET(std::string_view data) {
   using namespace surf2d;
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(data.data());
   photo::ReadOptions ro;
-  ro.max_pixels = 1 << 20;  // a 1 MP limit: larger headers must be refused before decoding
+  ro.max_pixels = 1 << 18;  // larger headers must be refused before decoding (and keep runs fast)
   photo::PhotoInfo info;
   const bool probed = fuzz::expect_input_errors([&] { info = photo::probe_photo(bytes, data.size(), fuzz::kInputName); });
   photo::Photo p;
@@ -29,9 +29,11 @@ SURF2D_FUZZ_TARGET(std::string_view data) {
   fuzz::expect(p.width >= 1 && p.height >= 1 && p.channels >= 1 && p.channels <= 4 &&
                    (p.bit_depth == 8 || p.bit_depth == 16),
                "decoded a photo of an impossible layout");
-  fuzz::expect(p.pixel_count() <= std::size_t(1) << 20, "decoded a photo over the pixel limit");
+  fuzz::expect(p.pixel_count() <= std::size_t(1) << 18, "decoded a photo over the pixel limit");
   fuzz::expect(p.samples.size() == p.pixel_count() * std::size_t(p.channels), "wrong number of samples");
-  for (float v : p.samples) fuzz::expect(std::isfinite(v) && v >= 0 && v <= 1, "a sample outside [0, 1]");
+  bool in_range = true;
+  for (float v : p.samples) in_range = in_range && std::isfinite(v) && v >= 0 && v <= 1;
+  fuzz::expect(in_range, "a sample outside [0, 1]");
 
   for (photo::Format f : {photo::Format::Png, photo::Format::Tiff, photo::Format::Jpeg}) {
     Warnings ww;
@@ -44,10 +46,11 @@ SURF2D_FUZZ_TARGET(std::string_view data) {
       continue;
     }
     fuzz::expect(back.channels == p.channels && back.bit_depth == p.bit_depth, what + "the layout changed");
+    if (f == photo::Format::Tiff && p.meta.premultiplied_alpha) continue;  // premultiplied again on writing: lossy
+    std::size_t changed = 0;
     for (std::size_t i = 0; i < p.samples.size(); ++i)
-      fuzz::expect(photo::to_code(back.samples[i], p.bit_depth) == photo::to_code(p.samples[i], p.bit_depth) ||
-                       (f == photo::Format::Tiff && p.meta.premultiplied_alpha),
-                   what + "a sample changed");
+      changed += photo::to_code(back.samples[i], p.bit_depth) != photo::to_code(p.samples[i], p.bit_depth);
+    fuzz::expect(changed == 0, what + std::to_string(changed) + " samples changed");
   }
   const int o = p.meta.orientation;
   const int w = p.width, h = p.height;

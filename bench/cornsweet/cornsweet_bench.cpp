@@ -13,6 +13,7 @@
 //   Cornsweet clips no pixel the input did not have at an end, and fewer than
 //   the unsharp mask at the same lambda.
 #include <sys/resource.h>
+#include <time.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -37,12 +38,25 @@ namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/// The CPU seconds (all threads) of the last best_of() run with the best wall time.
+double g_cpu = 0;
+
 double best_of(int n, const std::function<void()>& f) {
   double best = HUGE_VAL;
   for (int k = 0; k < n; ++k) {
-    const double t0 = now();
+    const double t0 = now(), c0 = cpu_now();
     f();
-    best = std::min(best, now() - t0);
+    const double t = now() - t0;
+    if (t < best) {
+      best = t;
+      g_cpu = cpu_now() - c0;
+    }
   }
   return best;
 }
@@ -96,7 +110,7 @@ int main(int argc, char** argv) {
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   std::printf("surf2d_bench_cornsweet: %d thread(s), best of %d, lambda %g, sigma %g\n", threads, repeat, lambda, sigma);
-  double total_mp = 0, total_e2e = 0, worst_spmp = 0;
+  double total_mp = 0, total_e2e = 0, worst_spmp = 0, total_cpu = 0;
   long long total_clip_cs = 0, total_clip_usm = 0;
   bool clip_ok = true, fewer_ok = true;
   for (const std::string& path : images) {
@@ -115,6 +129,7 @@ int main(int argc, char** argv) {
       p = photo::decode_photo(bytes.data(), bytes.size(), path);
       photo::apply_orientation(p);
     });
+    const double c_read = g_cpu;
     const double mp = p.pixel_count() / 1e6;
     Options o;
     o.surface.lambda = lambda;
@@ -128,9 +143,11 @@ int main(int argc, char** argv) {
       if (first || r.times.total() < best.total()) best = r.times;
       first = false;
     });
+    const double c_cs = g_cpu;
     std::vector<std::uint8_t> jpeg;
     const double t_write = best_of(repeat, [&] { jpeg = photo::encode_photo(r.output, photo::Format::Jpeg); });
-    const double e2e = t_read + t_cs + t_write;
+    const double e2e = t_read + t_cs + t_write, e2e_cpu = c_read + c_cs + g_cpu;
+    total_cpu += e2e_cpu;
     total_mp += mp;
     total_e2e += e2e;
     worst_spmp = std::max(worst_spmp, e2e / mp);
@@ -144,8 +161,14 @@ int main(int argc, char** argv) {
                 r.surfaces.size());
     std::printf("  cornsweet stages (ms):");
     for (const auto& [name, ms] : best.list()) std::printf(" %s %.0f", name.c_str(), ms);
-    std::printf("\n  read %.0f ms  cornsweet %.0f ms  write (JPEG q95) %.0f ms  end to end %.0f ms = %.2f s/MP\n",
-                t_read * 1e3, t_cs * 1e3, t_write * 1e3, e2e * 1e3, e2e / mp);
+    std::printf("\n  cornsweet stages, CPU (ms):");
+    {
+      const auto names = best.list();
+      for (std::size_t k = 0; k < names.size(); ++k) std::printf(" %s %.0f", names[k].first.c_str(), best.cpu[k]);
+    }
+    std::printf("\n  read %.0f ms  cornsweet %.0f ms  write (JPEG q95) %.0f ms  end to end %.0f ms = %.2f s/MP"
+                "  (CPU %.0f ms = %.2f CPU-s/MP)\n",
+                t_read * 1e3, t_cs * 1e3, t_write * 1e3, e2e * 1e3, e2e / mp, e2e_cpu * 1e3, e2e_cpu / mp);
     // the baselines on the same image, same output step
     const double reach = std::isfinite(sigma) ? sigma : 0.25 * std::min(p.width, p.height);
     const LinearImage& lin = r.image;
@@ -161,8 +184,9 @@ int main(int argc, char** argv) {
     const SideMap sides = side_map(r.curves.curves, r.network, p.width, p.height);
     const double t_lin = best_of(repeat, [&] { (void)linearize(p); });
     const Measures mc = measure(p, lin, r.output, r.curves.curves, sides, reach);
-    std::printf("  %-16s %7.0f ms  %5.2f s/MP  clipped %7lld px (%.3f %%)  contrast x%.3f  halo %.4f\n", "cornsweet",
-                t_cs * 1e3, t_cs / mp, mc.clipped_pixels, 100 * mc.clipped, mc.contrast_gain, mc.halo);
+    std::printf("  %-16s %7.0f ms  %5.2f s/MP  CPU %5.2f s/MP  clipped %7lld px (%.3f %%)  contrast x%.3f  halo %.4f\n",
+                "cornsweet", t_cs * 1e3, t_cs / mp, c_cs / mp, mc.clipped_pixels, 100 * mc.clipped, mc.contrast_gain,
+                mc.halo);
     for (const Method& m : methods) {
       photo::Photo out;
       const double t = best_of(repeat, [&] {
@@ -170,8 +194,11 @@ int main(int argc, char** argv) {
         out = apply_log_gain(p, lin, m.depth());
       });
       const Measures mm = measure(p, lin, out, r.curves.curves, sides, reach);
-      std::printf("  %-16s %7.0f ms  %5.2f s/MP  clipped %7lld px (%.3f %%)  contrast x%.3f  halo %.4f  cornsweet/this %.2f\n",
-                  m.name, t * 1e3, t / mp, mm.clipped_pixels, 100 * mm.clipped, mm.contrast_gain, mm.halo, t_cs / t);
+      const double c = g_cpu;
+      std::printf("  %-16s %7.0f ms  %5.2f s/MP  CPU %5.2f s/MP  clipped %7lld px (%.3f %%)  contrast x%.3f  halo %.4f"
+                  "  cornsweet/this %.2f (CPU %.2f)\n",
+                  m.name, t * 1e3, t / mp, c / mp, mm.clipped_pixels, 100 * mm.clipped, mm.contrast_gain, mm.halo,
+                  t_cs / t, c_cs / c);
       if (std::strcmp(m.name, "unsharp") == 0) {
         total_clip_usm += mm.clipped_pixels;
         if (!(mc.clipped_pixels < mm.clipped_pixels || (mm.clipped_pixels == 0 && mc.clipped_pixels == 0))) fewer_ok = false;
@@ -184,6 +211,9 @@ int main(int argc, char** argv) {
   std::printf("\npeak memory %.0f MiB\n", peak_rss_mib());
   std::printf("target (issue #15) end to end <= 1.00 s/MP on %d threads: mean %.2f s/MP, worst image %.2f s/MP %s\n",
               threads, total_e2e / total_mp, worst_spmp, worst_spmp <= 1.0 ? "PASS" : "MISS");
+  std::printf("  (CPU: mean %.2f CPU-s/MP, all threads; an idle %d-core machine needs at least %.2f s/MP of wall time;"
+              " this machine is shared, so compare the ratios to the baselines above)\n",
+              total_cpu / total_mp, threads, total_cpu / total_mp / threads);
   std::printf("target (issue #15) cornsweet clips no pixel the input did not have at an end: %lld px %s\n", total_clip_cs,
               clip_ok ? "PASS" : "MISS");
   std::printf("target (issue #15) cornsweet clips fewer pixels than the unsharp mask at lambda %g: %lld vs %lld px %s\n",
