@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 #include "photo/io.h"
@@ -159,6 +160,15 @@ TEST(CornsweetCli, BadInputsExitOneNamingTheFile) {
                                  dir);
   EXPECT_EQ(e.code, 1);
   EXPECT_NE(e.err.find("must match"), std::string::npos) << e.err;
+  // the memory guard (apps/memory_guard.h) refuses from the header, naming the file and the limit
+  ::setenv("SURF2D_MEMORY_LIMIT", "30M", 1);
+  const RunResult m = run_surf2d("cornsweet " + quote(dir / "good.png") + " -o " + quote(dir / "out.png"), dir);
+  ::unsetenv("SURF2D_MEMORY_LIMIT");
+  EXPECT_EQ(m.code, 1) << m.err;
+  EXPECT_NE(m.err.find("good.png"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("80 x 60 photo"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("SURF2D_MEMORY_LIMIT"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
 TEST(CornsweetCli, BatchReportsFailuresSkipsNothingSilentlyAndWritesNoPartialFiles) {
