@@ -5,6 +5,7 @@
 #include <map>
 #include <utility>
 
+#include "distance/segment.h"
 #include "svg/document.h"
 
 namespace surf2d::cornsweet {
@@ -131,29 +132,17 @@ struct Flattener {
     }
     line.clear();
   }
-  /// The line a-b clipped to the box (Liang-Barsky); a clipped end breaks
-  /// the polyline there.
+  /// The line a-b clipped to the box (distance::clip_to_box, Liang-Barsky);
+  /// a clipped end breaks the polyline there.
   void segment(Vec2 a, Vec2 b) {
-    double t0 = 0, t1 = 1;
-    const Vec2 d = b - a;
-    const double p[4] = {-d.x, d.x, -d.y, d.y};
-    const double q[4] = {a.x - clip.x0, clip.x1 - a.x, a.y - clip.y0, clip.y1 - a.y};
-    for (int k = 0; k < 4; ++k) {
-      if (p[k] == 0) {
-        if (q[k] < 0) t1 = -1;  // parallel and outside
-        continue;
-      }
-      const double r = q[k] / p[k];
-      if (p[k] < 0) t0 = std::max(t0, r);
-      else t1 = std::min(t1, r);
-    }
-    if (t0 > t1) {
+    Vec2 pa = a, pb = b;
+    bool cut_a = false, cut_b = false;
+    if (!distance::clip_to_box(Box2{clip.x0, clip.y0, clip.x1, clip.y1}, pa, pb, &cut_a, &cut_b)) {
       broken = true;
       end_line();
       return;
     }
-    const Vec2 pa = t0 > 0 ? a + t0 * d : a, pb = t1 < 1 ? a + t1 * d : b;
-    if (t0 > 0) {
+    if (cut_a) {
       broken = true;
       end_line();
     }
@@ -162,7 +151,7 @@ struct Flattener {
     length += norm(pb - pa);
     if (budget == 0 || length > max_length) throw OverBudget{};
     --budget;
-    if (t1 < 1) {
+    if (cut_b) {
       broken = true;
       end_line();
     }
