@@ -12,15 +12,7 @@
 namespace surf2d::cornsweet {
 namespace {
 
-/// Bilinear sample of a plane at image position p (pixel centres at +0.5),
-/// clamped to the border.
-float sample(const Plane& pl, Vec2 p) {
-  const double x = std::clamp(p.x - 0.5, 0.0, pl.width - 1.0), y = std::clamp(p.y - 0.5, 0.0, pl.height - 1.0);
-  const int x0 = std::min(static_cast<int>(x), pl.width - 1), y0 = std::min(static_cast<int>(y), pl.height - 1);
-  const int x1 = std::min(x0 + 1, pl.width - 1), y1 = std::min(y0 + 1, pl.height - 1);
-  const float ax = static_cast<float>(x - x0), ay = static_cast<float>(y - y0);
-  return (1 - ay) * ((1 - ax) * pl.at(x0, y0) + ax * pl.at(x1, y0)) + ay * ((1 - ax) * pl.at(x0, y1) + ax * pl.at(x1, y1));
-}
+float sample(const Plane& pl, Vec2 p) { return sample_bilinear(pl, p.x, p.y); }
 
 template <class F>
 void for_each_index(bool parallel, std::size_t n, const F& f) {
