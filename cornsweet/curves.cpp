@@ -11,7 +11,7 @@ namespace {
 
 /// Chain indices of fc's control points in [lo, hi] (along the chain,
 /// wrapping for closed chains), as positions in fc.chain_index.
-std::vector<int> positions_between(const FittedCurve& fc, int n, bool closed, int lo, int hi) {
+std::vector<int> positions_between(const FittedCurve& fc, bool closed, int lo, int hi) {
   std::vector<int> out;
   for (int k = 0; k < static_cast<int>(fc.chain_index.size()); ++k) {
     const int i = fc.chain_index[k];
@@ -72,7 +72,7 @@ void repair(FittedCurve& fc, const Chain& chain, Vec2 p, int mode, int adjust) {
       corners.insert(i);
     });
   } else {
-    const std::vector<int> ks = positions_between(fc, n, closed, lo, hi);
+    const std::vector<int> ks = positions_between(fc, closed, lo, hi);
     for (std::size_t t = 0; t + 1 < ks.size(); ++t) {
       const int a = fc.chain_index[ks[t]], b = fc.chain_index[ks[t + 1]];
       if (b - a >= 2) indices.insert((a + b) / 2);
