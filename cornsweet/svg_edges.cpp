@@ -99,8 +99,8 @@ namespace {
 
 struct OverBudget {};
 
-/// The axis-aligned box of the photo, grown by a margin: edges outside it
-/// cannot change a pixel.
+/// The box of the photo's pixel centres, where detected edges lie too (and
+/// offset/ wants every point inside the photo).
 struct Clip {
   double x0, y0, x1, y1;
   bool outside(const svg::Cubic& c) const {
@@ -202,7 +202,7 @@ EdgeNetwork svg_edges(const svg::Document& doc, int width, int height, Warnings*
   const std::size_t budget = static_cast<std::size_t>(std::min(4.0 * pixels + 4096.0, 4e8));
   std::vector<std::vector<Vec2>> lines;
   std::vector<bool> closed;
-  Flattener f{Clip{-2.0, -2.0, width + 2.0, height + 2.0}, 0.1, budget, static_cast<double>(budget), 0.0, &lines, &closed};
+  Flattener f{Clip{0.5, 0.5, width - 0.5, height - 0.5}, 0.1, budget, static_cast<double>(budget), 0.0, &lines, &closed};
   std::size_t subpaths = 0;
   try {
     for (const svg::Shape& s : doc.shapes)

@@ -23,8 +23,9 @@ EdgeNetwork network_from_polylines(const std::vector<std::vector<Vec2>>& lines, 
 
 /// The paths of a parsed SVG as edges of a width x height photo: each
 /// shape's subpaths (in the document's user units) mapped from the page onto
-/// the photo and flattened to 0.1 px; parts outside the photo (2 px margin)
-/// are dropped, so a closed path that leaves the photo becomes open pieces.
+/// the photo and flattened to 0.1 px; parts outside the box of the photo's
+/// pixel centres, [0.5, width - 0.5] x [0.5, height - 0.5], are dropped, so a
+/// closed path that leaves the photo becomes open pieces.
 /// Throws InputError naming doc.source when there are no paths, when none
 /// reaches the photo, when the page cannot be mapped, or when the paths on
 /// the photo are longer than 4 x its pixel count (a wrong page: the budget

@@ -19,8 +19,8 @@ SURF2D_FUZZ_TARGET(std::string_view data) {
   for (const auto& c : net.chains) {
     fuzz::expect(c.points.size() >= 2, "a chain of fewer than 2 points");
     for (const Vec2& p : c.points)
-      fuzz::expect(std::isfinite(p.x) && std::isfinite(p.y) && p.x >= -2.5 && p.y >= -2.5 && p.x <= kWidth + 2.5 &&
-                       p.y <= kHeight + 2.5,
+      fuzz::expect(std::isfinite(p.x) && std::isfinite(p.y) && p.x >= 0.5 && p.y >= 0.5 && p.x <= kWidth - 0.5 &&
+                       p.y <= kHeight - 0.5,
                    "a chain point off the photo: (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")");
   }
   cornsweet::UserEdges u;

@@ -161,8 +161,8 @@ TEST(SvgEdges, AnSvgWithoutPathsIsRefused) {
 }
 
 TEST(SvgEdges, PartsOffThePhotoAreDroppedAndAClosedPathLeavingItOpens) {
-  // a 100 x 100 photo; a circle of radius 60 about (0, 50) leaves the photo
-  // (2 px margin) through its top and bottom; a path wholly outside is dropped
+  // a 100 x 100 photo; a circle of radius 60 about (0, 50) leaves the box of
+  // the pixel centres through its top and bottom; a path wholly outside is dropped
   const std::string text =
       "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">"
       "<circle cx=\"0\" cy=\"50\" r=\"60\"/><path d=\"M 300 300 L 400 400 C 500 300 600 800 900 900\"/></svg>";
@@ -171,12 +171,14 @@ TEST(SvgEdges, PartsOffThePhotoAreDroppedAndAClosedPathLeavingItOpens) {
   const Chain& c = net.chains[0];
   EXPECT_FALSE(c.closed);
   for (Vec2 p : c.points) {
-    EXPECT_GE(p.x, -2 - 1e-9);
-    EXPECT_LE(p.x, 102 + 1e-9);
+    EXPECT_GE(p.x, 0.5 - 1e-9);
+    EXPECT_LE(p.x, 99.5 + 1e-9);
+    EXPECT_GE(p.y, 0.5 - 1e-9);
+    EXPECT_LE(p.y, 99.5 + 1e-9);
     EXPECT_NEAR(std::hypot(p.x, p.y - 50), 60, 0.1);
   }
-  // what stays inside [-2, 102]^2 is the arc |angle| <= asin(52 / 60) (y leaves the box before x does)
-  EXPECT_NEAR(c.length(), 60 * 2 * std::asin(52.0 / 60), 1.0);
+  // what stays inside [0.5, 99.5]^2 is the arc |angle| <= asin(49.5 / 60) (y leaves the box before x does)
+  EXPECT_NEAR(c.length(), 60 * 2 * std::asin(49.5 / 60), 1.0);
 }
 
 TEST(SvgEdges, PathsOnlyOffThePhotoOrAWrongPageAreRefusedWithTheFile) {
