@@ -32,6 +32,7 @@ inline photo::Photo cornsweet_test_photo(int w, int h) {
 inline void run_cornsweet(const photo::Photo& p, const cornsweet::UserEdges& edges) {
   cornsweet::Options o;
   o.surface.lambda = 2;
+  o.edges.min_length = 6;  // small test images: keep short chains, so that fitting and Solution 1 run
   cornsweet::Result r;
   try {
     r = cornsweet::enhance(p, o, edges);
