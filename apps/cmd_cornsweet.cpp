@@ -232,7 +232,17 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   // the Cornsweet pipeline also gives the edges and curves the measures use
   cs::Options run = o;
   if (!want_cornsweet) run.surface.lambda = 0;  // edges and curves only
-  cs::Result r = cs::enhance(p, run, user);
+  cs::Result r;
+  try {
+    r = cs::enhance(p, run, user);
+  } catch (const ArgumentError&) {
+    throw;
+  } catch (const Error& e) {
+    // a stage (offset/'s Solution 1, ...) refused what the previous one made
+    // of this photo: say which photo, and what to try
+    throw InputError(in + ": the Cornsweet pipeline failed on its edges: " + e.what() +
+                     " (try --min-length, --edge-low / --edge-high or --edges; please report it with the photo)");
+  }
   for (const auto& w : r.warnings) res.warnings.push_back(in + ": " + w);
   const double reach = baseline_extent(job.sigma, p.width, p.height);
   std::vector<std::pair<Method, photo::Photo>> outputs;

@@ -101,6 +101,13 @@ offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs
   for (std::size_t c = 0; c < curves.size(); ++c) {
     offset::DrawingCurve dc;
     dc.curve = curves[c].curve;
+    // fitting moves control points along the normal onto the chain, which can
+    // put them just outside the photo (offset/ refuses points outside the
+    // domain); a quarter pixel inside (a multiple of the 1/256 px snapping)
+    for (Vec2& p : dc.curve.points) {
+      p.x = std::clamp(p.x, 0.25, width - 0.25);
+      p.y = std::clamp(p.y, 0.25, height - 0.25);
+    }
     dc.name = "edge" + std::to_string(curves[c].chain);
     // Free ends fade (extent and height 0 there, Fig. 4.20); ends on the
     // image border do not (the edge goes on beyond the frame), nor do ends at
