@@ -13,10 +13,11 @@
 namespace surf2d::offset {
 namespace detail {
 
-std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols) {
+std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed) {
   const int m = d_.profile == Profile::Shading ? 4 : 3;
   std::vector<ControlMesh> meshes;
   mesh_cols->clear();
+  if (mesh_closed) mesh_closed->clear();
   auto column = [&](int id) {
     const Col& c = cols_[id];
     return Column{c.q, c.outer, c.a, c.h, c.src};
@@ -42,6 +43,7 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
       cm.side = 2;
       meshes.push_back(std::move(cm));
       mesh_cols->push_back(ids);
+      if (mesh_closed) mesh_closed->push_back(strips_[k].closed);
       done[k] = done[k2] = true;
     }
   }
@@ -81,6 +83,7 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols)
     cm.side = strips_[start].side;
     meshes.push_back(std::move(cm));
     mesh_cols->push_back(ids);
+    if (mesh_closed) mesh_closed->push_back(closed);
   }
   return meshes;
 }
@@ -108,7 +111,8 @@ OffsetResult Mesher::run() {
   if (o_.solution == Solution::Rays) settle_rays();
   else merge_particles();
   std::vector<std::vector<int>> mesh_cols;
-  std::vector<ControlMesh> meshes = build(&mesh_cols);
+  std::vector<bool> mesh_closed;
+  std::vector<ControlMesh> meshes = build(&mesh_cols, &mesh_closed);
   CheckReport report = check_control_meshes(meshes);
   const bool fix = o_.fix_folds || (o_.solution == Solution::Rays && o_.safety_net);
   int shrunk = 0;
@@ -132,7 +136,7 @@ OffsetResult Mesher::run() {
       if (o_.solution == Solution::Rays) c.outer = c.q + 0.7 * (c.outer - c.q);
       else shrink_particle(c, len);
     }
-    meshes = build(&mesh_cols);
+    meshes = build(&mesh_cols, &mesh_closed);
     report = check_control_meshes(meshes);
   }
   if (shrunk > 0)
@@ -149,6 +153,15 @@ OffsetResult Mesher::run() {
 
   OffsetResult r;
   r.meshes = std::move(meshes);
+  for (size_t k = 0; k < mesh_cols.size(); ++k) {
+    MeshLayout layout;
+    layout.closed = mesh_closed[k];
+    for (int id : mesh_cols[k]) {
+      const Col& c = cols_[id];
+      layout.columns.push_back({c.curve, c.point, c.side, c.tagged, c.extra, c.q, c.outer, c.h, c.a});
+    }
+    r.layouts.push_back(std::move(layout));
+  }
   r.check = report;
   r.domain = domain_;
   r.warnings = warnings_;

@@ -140,7 +140,7 @@ class Mesher {
   void shrink_particle(Col& c, double len);
 
   // offset.cpp
-  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols);
+  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed = nullptr);
 };
 
 }  // namespace surf2d::offset::detail
