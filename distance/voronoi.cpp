@@ -67,9 +67,11 @@ struct Gt : FilteredGt {
         try {
           const ToInterval to;
           const IntervalTraits::Point_2 v = IntervalTraits::Construct_svd_vertex_2()(to(p), to(q), to(r));
+          // Relative only: the same decision at every power-of-two scale
+          // (Solution 1 is exactly scale covariant: OffsetScale tests).
           const auto tight = [](const CGAL::Interval_nt<false>& x) {
             return std::isfinite(x.inf()) && std::isfinite(x.sup()) &&
-                   x.sup() - x.inf() <= 1e-9 * (1 + std::max(std::fabs(x.inf()), std::fabs(x.sup())));
+                   x.sup() - x.inf() <= 1e-9 * std::max(std::fabs(x.inf()), std::fabs(x.sup()));
           };
           if (tight(v.x()) && tight(v.y())) return FromInterval()(v);
         } catch (CGAL::Uncertain_conversion_exception&) {
