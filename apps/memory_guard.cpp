@@ -126,7 +126,9 @@ void add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOpti
                factor * refine_bytes(mesh, o));
 }
 
-double baseline_bytes() { return 40 * kMiB; }
+// The process at start: 45 MiB resident with every module linked (photo and
+// cornsweet bring libjpeg, libtiff, Exiv2 and OpenCV: +8.5 MiB over 37 MiB).
+double baseline_bytes() { return 48 * kMiB; }
 
 double read_mesh_bytes(const std::filesystem::path&, double file_bytes) {
   // OBJ, PLY, OFF: the readers' arrays (positions, colours, z, line numbers,
