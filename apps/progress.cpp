@@ -21,7 +21,7 @@ Progress::~Progress() { finish(); }
 void Progress::stage(const std::string& what) {
   std::lock_guard<std::mutex> lock(mutex_);
   stage_ = what;
-  if (mode_ == Mode::Terminal) draw(false);
+  if (mode_ == Mode::Terminal) draw(false, /*stage_changed=*/true);
 }
 
 void Progress::step(bool failed) {
@@ -44,7 +44,7 @@ void Progress::restart(const std::string& what, long long total) {
   done_ = 0;
   last_decile_ = -1;
   start_ = std::chrono::steady_clock::now();
-  if (mode_ == Mode::Terminal) draw(false);
+  if (mode_ == Mode::Terminal) draw(false, /*stage_changed=*/true);
 }
 
 void Progress::note(const std::string& line) {
@@ -92,7 +92,7 @@ std::string Progress::left_text(double s) const {
   return b;
 }
 
-void Progress::draw(bool final) {
+void Progress::draw(bool final, bool stage_changed) {
   if (mode_ == Mode::Quiet) return;
   const auto now = std::chrono::steady_clock::now();
   if (!shown_) {
@@ -100,8 +100,10 @@ void Progress::draw(bool final) {
     if (std::chrono::duration<double>(now - created_).count() < delay_) return;
     shown_ = true;
   }
-  // A terminal line is redrawn at most 10 times a second (workers report often).
-  if (mode_ == Mode::Terminal && !final && drawn_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  // A terminal line is redrawn at most 10 times a second (workers report
+  // often), but a new stage is always shown, however fast the machine.
+  if (mode_ == Mode::Terminal && !final && !stage_changed && drawn_ && now - last_draw_ < std::chrono::milliseconds(100))
+    return;
   last_draw_ = now;
   const double secs = std::chrono::duration<double>(now - start_).count();
   const double total_secs = std::chrono::duration<double>(now - created_).count();

@@ -48,7 +48,7 @@ class Progress {
   long long failed() const;
 
  private:
-  void draw(bool final);
+  void draw(bool final, bool stage_changed = false);  // (a stage change bypasses the redraw throttle)
   std::string rate_text(double rate) const;
   std::string left_text(double seconds) const;
 

@@ -67,11 +67,18 @@ struct Gt : FilteredGt {
         try {
           const ToInterval to;
           const IntervalTraits::Point_2 v = IntervalTraits::Construct_svd_vertex_2()(to(p), to(q), to(r));
-          // Relative only: the same decision at every power-of-two scale
-          // (Solution 1 is exactly scale covariant: OffsetScale tests).
-          const auto tight = [](const CGAL::Interval_nt<false>& x) {
+          // Relative to the vertex and to the sites' own size: the same
+          // decision at every power-of-two scale (Solution 1 is exactly scale
+          // covariant: OffsetScale tests), and a vertex at or near 0 (whose
+          // relative width is large) is judged against the sites' size.
+          const auto site_size = [](const Site_2& s) {
+            const auto of = [](const Point_2& a) { return std::max(std::fabs(a.x()), std::fabs(a.y())); };
+            return s.is_point() ? of(s.point()) : std::max(of(s.source()), of(s.target()));
+          };
+          const double scale = std::max({site_size(p), site_size(q), site_size(r)});
+          const auto tight = [scale](const CGAL::Interval_nt<false>& x) {
             return std::isfinite(x.inf()) && std::isfinite(x.sup()) &&
-                   x.sup() - x.inf() <= 1e-9 * std::max(std::fabs(x.inf()), std::fabs(x.sup()));
+                   x.sup() - x.inf() <= 1e-9 * std::max({std::fabs(x.inf()), std::fabs(x.sup()), scale});
           };
           if (tight(v.x()) && tight(v.y())) return FromInterval()(v);
         } catch (CGAL::Uncertain_conversion_exception&) {
