@@ -20,6 +20,7 @@ PACKAGES=(
   libglfw3-dev libglew-dev libgl-dev libegl-dev libgl1-mesa-dri libimgui-dev
   xvfb xauth
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  clang-14 libclang-rt-14-dev llvm-14  # make test-sanitize and make fuzz (ASan, UBSan, libFuzzer, llvm-symbolizer)
 )
 
 missing=()
