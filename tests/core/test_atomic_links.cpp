@@ -14,24 +14,15 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "tests/core/scratch.h"
 
 using namespace surf2d;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path p = fs::temp_directory_path() / ("surf2d_links_" + std::to_string(::getpid()) + "_" + info->name());
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+fs::path temp_dir() { return test::temp_dir("surf2d_links_"); }
+using test::slurp;
 
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
