@@ -10,8 +10,10 @@ surf2d_library(core
     atomic_file.cpp
     color.cpp
     color_glsl.cpp
+    file_kind.cpp
     format.cpp
     geometry.cpp
     json_read.cpp
+    progress.cpp
     srgb_encoder.cpp
   PUBLIC_DEPS TBB::tbb nlohmann_json::nlohmann_json)

@@ -22,9 +22,6 @@ Color3d apply(const Matrix3& a, const Color3d& v) {
   return r;
 }
 
-double lab_f(double t) {
-  return t > kLabDelta * kLabDelta * kLabDelta ? std::cbrt(t) : t / (3 * kLabDelta * kLabDelta) + kLabLinearOffset;
-}
 double lab_finv(double t) {
   return t > kLabDelta ? t * t * t : 3 * kLabDelta * kLabDelta * (t - kLabLinearOffset);
 }
@@ -37,6 +34,10 @@ int hex_digit(char c) {
 }
 
 }  // namespace
+
+double lab_f(double t) {
+  return t > kLabDelta * kLabDelta * kLabDelta ? std::cbrt(t) : t / (3 * kLabDelta * kLabDelta) + kLabLinearOffset;
+}
 
 std::string to_string(ColorSpace s) { return std::string(enum_name(kSpaceNames, s)); }
 

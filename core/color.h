@@ -36,6 +36,10 @@ Color3d xyz_to_linear(const Color3d& xyz);
 /// Relative luminance Y of a linear sRGB colour (linear_to_xyz(rgb)[1]).
 double luminance(const Color3d& rgb);
 
+/// CIELAB's companding function: f(t) = t^(1/3) above (6/29)^3, else
+/// t / (3 (6/29)^2) + 4/29 (L* = 116 f(Y / Yn) - 16).
+double lab_f(double t);
+
 /// CIE XYZ <-> CIELAB (white = XYZ of linear (1, 1, 1); L in [0,100]).
 Color3d xyz_to_lab(const Color3d& xyz);
 Color3d lab_to_xyz(const Color3d& lab);

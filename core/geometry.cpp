@@ -105,41 +105,7 @@ double distance2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
 }
 
 SegmentContact segment_contact(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2* where) {
-  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) {
-    if (where) {
-      const double s = orient(c, d, a) / (orient(c, d, a) - orient(c, d, b));
-      *where = a + s * (b - a);
-    }
-    return SegmentContact::Proper;
-  }
-  // Collinear: c and d lie on the line of [a,b] (when [a,b] is a single point,
-  // that point must lie on the line of [c,d]).
-  if (o1 == 0 && o2 == 0 && (!(a == b) || o3 == 0)) {
-    // count shared points
-    Vec2 shared[4];
-    int count = 0;
-    for (Vec2 p : {c, d})
-      if (in_segment_box(a, b, p)) shared[count++] = p;
-    for (Vec2 p : {a, b})
-      if (in_segment_box(c, d, p)) shared[count++] = p;
-    if (count == 0) return SegmentContact::None;
-    if (where) *where = shared[0];
-    for (int i = 1; i < count; ++i)
-      if (!(shared[i] == shared[0])) return SegmentContact::Overlap;
-    return SegmentContact::Touch;
-  }
-  const Vec2 ends[4] = {c, d, a, b};
-  const int signs[4] = {o1, o2, o3, o4};
-  for (int k = 0; k < 4; ++k) {
-    const bool on = k < 2 ? in_segment_box(a, b, ends[k]) : in_segment_box(c, d, ends[k]);
-    if (signs[k] == 0 && on) {
-      if (where) *where = ends[k];
-      return SegmentContact::Touch;
-    }
-  }
-  return SegmentContact::None;
+  return segment_contact_with(orientation, a, b, c, d, where);
 }
 
 std::optional<double> segment_hit(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {

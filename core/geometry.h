@@ -2,6 +2,7 @@
 // Planar predicates and measures shared by every module, in plain doubles
 // (no exact arithmetic: callers state their tolerances). Each is O(1) except
 // where a polygon's size n is named.
+#include <initializer_list>
 #include <optional>
 #include <span>
 #include <vector>
@@ -54,6 +55,50 @@ enum class SegmentContact {
 /// How the closed segments [a,b] and [c,d] meet (orientation signs, no
 /// tolerance); `where` gets a common point.
 SegmentContact segment_contact(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Vec2* where = nullptr);
+
+/// The same with the orientation signs from `sign(p, q, r)` (1, -1 or 0, like
+/// orientation()): a module with exact predicates (distance/voronoi.cpp uses
+/// CGAL's filtered kernel) passes its own, so that a point exactly on a
+/// segment is found on it. `where` of a proper crossing is computed in doubles.
+template <class OrientationSign>
+SegmentContact segment_contact_with(const OrientationSign& sign, Vec2 a, Vec2 b, Vec2 c, Vec2 d,
+                                    Vec2* where = nullptr) {
+  const int o1 = sign(a, b, c), o2 = sign(a, b, d);
+  const int o3 = sign(c, d, a), o4 = sign(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) {
+    if (where) {
+      const double s = orient(c, d, a) / (orient(c, d, a) - orient(c, d, b));
+      *where = a + s * (b - a);
+    }
+    return SegmentContact::Proper;
+  }
+  // Collinear: c and d lie on the line of [a,b] (when [a,b] is a single point,
+  // that point must lie on the line of [c,d]).
+  if (o1 == 0 && o2 == 0 && (!(a == b) || o3 == 0)) {
+    // count shared points
+    Vec2 shared[4];
+    int count = 0;
+    for (Vec2 p : {c, d})
+      if (in_segment_box(a, b, p)) shared[count++] = p;
+    for (Vec2 p : {a, b})
+      if (in_segment_box(c, d, p)) shared[count++] = p;
+    if (count == 0) return SegmentContact::None;
+    if (where) *where = shared[0];
+    for (int i = 1; i < count; ++i)
+      if (!(shared[i] == shared[0])) return SegmentContact::Overlap;
+    return SegmentContact::Touch;
+  }
+  const Vec2 ends[4] = {c, d, a, b};
+  const int signs[4] = {o1, o2, o3, o4};
+  for (int k = 0; k < 4; ++k) {
+    const bool on = k < 2 ? in_segment_box(a, b, ends[k]) : in_segment_box(c, d, ends[k]);
+    if (signs[k] == 0 && on) {
+      if (where) *where = ends[k];
+      return SegmentContact::Touch;
+    }
+  }
+  return SegmentContact::None;
+}
 
 /// Parameter s in [0,1] along [a,b] where the segment [a,b] meets [c,d]
 /// first, if it does (collinear overlap: the first shared point).

@@ -28,7 +28,8 @@ namespace surf2d {
 /// How for_range() cuts [0, n) when it runs in parallel.
 enum class Chunks {
   Auto,   ///< TBB's auto partitioner: pieces of at least `grain`, merged as load allows
-  Grain,  ///< exactly one task per `grain` indices (tbb::simple_partitioner), for uneven work
+  Grain,  ///< tbb::simple_partitioner: halves the range until a piece holds at most `grain`
+          ///< indices (so grain/2 to grain each, none merged), for uneven work
 };
 
 /// Throws ArgumentError naming `where` (a function, or an options field such
@@ -68,6 +69,18 @@ void for_range(int threads, Index n, Index grain, const Body& body, Chunks chunk
     else
       tbb::parallel_for(range, run);
   });
+}
+
+/// f(i) for every i in [0, n), in the pieces for_range() cuts (for loops
+/// whose iterations are independent and need no per-piece state).
+template <class Index, class F>
+void for_each_index(int threads, Index n, Index grain, const F& f, Chunks chunks = Chunks::Auto) {
+  for_range(
+      threads, n, grain,
+      [&](Index b, Index e) {
+        for (Index i = b; i < e; ++i) f(i);
+      },
+      chunks);
 }
 
 }  // namespace surf2d

@@ -16,6 +16,7 @@
 #include "core/errors.h"
 #include "core/geometry.h"
 #include "core/parallel.h"
+#include "core/progress.h"
 #include "core/srgb_encoder.h"
 #include "core/static_count.h"
 #include "gradmesh/detail/raster_geometry.h"
@@ -204,12 +205,14 @@ void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, std::vector
   alpha = detail::raster_coverage(s, o);
   const RasterBins bins = detail::bin_raster_triangles(s, o);
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
+  ProgressStage progress("rasterising", static_cast<long long>(ntiles));  // (core/progress.h)
   for_range(o.threads, ntiles, size_t{1}, [&](size_t b, size_t e) {
     TileValues tv;
     for (size_t t = b; t < e; ++t) {
       shade_tile<C>(s, vals, mesh.channels, bins, alpha, o, static_cast<int>(t), tv);
       sink(tv);
     }
+    progress.add(static_cast<long long>(e - b));
   });
 }
 

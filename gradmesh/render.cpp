@@ -56,7 +56,7 @@ RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions
   if (mesh.num_faces() == 0) throw ArgumentError("render: the mesh has no faces");
   if (o.refine.levels < 0 && o.refine.levels != kAutoLevels)
     throw ArgumentError("render: levels must be >= 0, not " + std::to_string(o.refine.levels));
-  check_threads(o.threads, "render");
+  check_threads(o.refine.threads, "RenderOptions::refine.threads");
   RenderPlan plan;
   plan.view = o.view ? *o.view : default_view(mesh);
   const ImageSize size = resolve_size(plan.view, o.width, o.height);
@@ -87,9 +87,8 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
   const RenderPlan plan = plan_render(mesh, edits, o);
   RefineOptions ro = o.refine;
   ro.levels = plan.levels;
-  ro.threads = o.threads;
   RasterOptions rs;
-  rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.threads = o.threads;
+  rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.threads = ro.threads;
   Image img;
   auto work = [&] {
     Mesh copy;
@@ -113,7 +112,7 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
       if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, ro.scheme));
     }
   };
-  with_threads(o.threads, work);
+  with_threads(ro.threads, work);
   return img;
 }
 

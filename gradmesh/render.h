@@ -24,15 +24,15 @@ inline constexpr double kTargetEdgePixels = 2.0;
 inline constexpr int kAutoLevels = -1;
 
 struct RenderOptions {
-  /// How to refine (scheme, corner rule, limit projection, serial). levels:
+  /// How to refine (scheme, corner rule, limit projection, threads). levels:
   /// kAutoLevels (the default) for auto_levels(), else >= 0; limit: true by
   /// default (the picture of the limit surface), false draws the finest
-  /// level's values as they are.
+  /// level's values as they are. refine.threads (0: all cores, 1: serial, K:
+  /// K threads; core/parallel.h) is the whole render's: render() refines and
+  /// rasterises with it, and the picture is the same for every value.
   RefineOptions refine{.levels = kAutoLevels, .limit = true};
   std::optional<View> view;             ///< unset: default_view(mesh)
   std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
-  int threads = 0;                      ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); render() refines
-                                        ///< and rasterises with it (refine.threads is not read)
   std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
 };
 

@@ -6,11 +6,15 @@ surf2d_library(offset
     curve.cpp
     geometry.cpp
     drawing.cpp
+    drawing_json.cpp
+    drawing_validate.cpp
     control_mesh.cpp
+    control_mesh_read.cpp
     check.cpp
     columns.cpp
     solution1.cpp
     solution2.cpp
     offset.cpp
     svg.cpp
-  PUBLIC_DEPS surf2d::halfedge surf2d::distance nlohmann_json::nlohmann_json TBB::tbb)
+  PUBLIC_DEPS surf2d::halfedge surf2d::distance nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE_DEPS surf2d::svg)

@@ -108,6 +108,7 @@ void Mesher::make_columns() {
     Vec2 dir;
     std::vector<int> cells;
     std::optional<SideAttributes> attr;
+    ColumnSource src;  ///< junction provenance (partner, averaged)
   };
   std::map<std::tuple<int, int, int>, Override> over;
   // (curve, side, end) -> linked strip (curve, side, end) ; end 0 start, 1 end
@@ -158,15 +159,7 @@ void Mesher::make_columns() {
       std::optional<SideAttributes> aa, ab;
       if (en_a && en_b) {
         if (A1.height * A2.height > 0) {
-          SideAttributes avg;
-          avg.extent = (std::isinf(A1.extent) || std::isinf(A2.extent)) ? std::min(A1.extent, A2.extent)
-                                                                         : (A1.extent + A2.extent) / 2;
-          avg.height = (A1.height + A2.height) / 2;
-          avg.alpha2 = (A1.alpha2 + A2.alpha2) / 2;
-          avg.beta2 = (A1.beta2 + A2.beta2) / 2;
-          avg.alpha3 = (A1.alpha3 + A2.alpha3) / 2;
-          avg.beta3 = (A1.beta3 + A2.beta3) / 2;
-          avg.weight = (A1.weight + A2.weight) / 2;
+          const SideAttributes avg = junction_mean(A1, A2);
           aa = ab = avg;
           const bool mergeable = o_.merge_junctions && ca.kind == CurveKind::Boundary &&
                                  cb.kind == CurveKind::Boundary && !(ea.curve == eb.curve && side_a == side_b);
@@ -179,8 +172,13 @@ void Mesher::make_columns() {
           ab = z2;
         }
       }
-      over[{ea.curve, ea.point, side_a}] = {dir, {pa, pb}, aa};
-      over[{eb.curve, eb.point, side_b}] = {dir, {pa, pb}, ab};
+      ColumnSource ja, jb;
+      ja.junction = jb.junction = aa.has_value();
+      ja.averaged = jb.averaged = aa.has_value() && A1.height * A2.height > 0;
+      ja.partner_curve = eb.curve, ja.partner_side = side_b, ja.partner_point = eb.point;
+      jb.partner_curve = ea.curve, jb.partner_side = side_a, jb.partner_point = ea.point;
+      over[{ea.curve, ea.point, side_a}] = {dir, {pa, pb}, aa, ja};
+      over[{eb.curve, eb.point, side_b}] = {dir, {pa, pb}, ab, jb};
     }
   }
 
@@ -227,11 +225,16 @@ void Mesher::make_columns() {
             col.a = *it->second.attr;
             col.e = col.a.extent;
             col.h = col.a.height;
+            col.src = it->second.src;
           }
         } else if (end_point && dc.ends == EndStyle::Fade) {
           col.e = 0;
           col.h = 0;
+          col.src.fade = true;
         }
+        col.src.curve = c;
+        col.src.side = s;
+        col.src.point = i;
         // the legs of the control polygon at Q_i
         if (it == over.end()) {
           if (cv.closed || i < n - 1) col.t_out = normalized(cv.points[(i + 1) % n] - col.q);
@@ -309,6 +312,7 @@ void Mesher::high_curvature() {
         if (norm(la) > 0 && norm(lb) > 0 && !(ca.q == cb.q) && std::acos(std::clamp(dot(ca.dir, cb.dir), -1.0, 1.0)) > limit) {
           Col x = cb;
           x.extra = true;
+          x.src.extra = true;
           x.tagged = false;
           const Vec2 mid = 0.5 * (ca.outer + cb.outer);
           x.dir = normalized(mid - cb.q);

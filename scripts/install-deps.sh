@@ -14,10 +14,13 @@ PACKAGES=(
   libopencv-dev
   libcairo2-dev
   nlohmann-json3-dev libcli11-dev libpugixml-dev
-  libpng-dev libstb-dev
+  libpng-dev libstb-dev libopenexr-dev
+  libjpeg-dev libtiff-dev libexiv2-dev
+  python3-skimage opencv-doc  # photographs for the cornsweet tests, bench and README (not committed)
   libglfw3-dev libglew-dev libgl-dev libegl-dev libgl1-mesa-dri libimgui-dev
   xvfb xauth
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  clang-14 libclang-rt-14-dev llvm-14  # make test-sanitize and make fuzz (ASan, UBSan, libFuzzer, llvm-symbolizer)
 )
 
 missing=()

@@ -2,8 +2,9 @@
 # Writes a manifest of SHA-256 sums of every output surf2d makes from
 # examples/ and examples/curves/: renders (every scheme, colour space, 8 and
 # 16 bit, with and without limit projection), refined meshes of levels 1-3 in
-# every format, conversions, and offset meshes (both solutions, exact and
-# raster). A restructuring that must not change outputs is checked by
+# every format, conversions, offset meshes (both solutions, exact and
+# raster), shading-curve pictures of examples/shading/ (with S, I and the
+# meshes) and Cornsweet / unsharp-mask outputs of photographs. A restructuring that must not change outputs is checked by
 # comparing the manifests of the build before and after:
 #
 #   scripts/output-manifest.sh OLD_BUILD > /tmp/before.txt
@@ -16,6 +17,8 @@
 # failed; stderr of each command is hashed too ("stderr" lines), so changed
 # warnings show up as well.
 set -uo pipefail
+# The progress display (stderr, after a second of work) depends on the speed.
+export SURF2D_PROGRESS=off
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${1:-build}
@@ -82,4 +85,26 @@ for drawing in "$ROOT"/examples/curves/*.json; do
     run "$n.s$s.json" "$n.s$s.json" -- offset "$drawing" --solution $s -o "$OUT/$n.s$s.json"
   done
   run "$n.s2r" "$n.s2r.obj" -- offset "$drawing" --solution 2 --raster -o "$OUT/$n.s2r.obj"
+done
+
+# Shading curves (examples/shading/): the picture, the height image S, the
+# flat image I and the control meshes; one serial run (the same bits).
+for drawing in "$ROOT"/examples/shading/*.json "$ROOT"/examples/shading/*.svg; do
+  [ -f "$drawing" ] || continue
+  b=$(basename "$drawing"); n=shading.${b%.*}
+  run "$n" "$n.png" "$n.S.png" "$n.I.png" "$n.meshes.obj" -- shade "$drawing" -o "$OUT/$n.png" --width 240 \
+    --depth "$OUT/$n.S.png" --flat "$OUT/$n.I.png" --meshes "$OUT/$n.meshes.obj"
+  run "$n.serial" "$n.serial.png" -- shade "$drawing" -o "$OUT/$n.serial.png" --width 240 --threads 1
+done
+
+# Cornsweet surfaces (chapter 7) and a baseline on photographs: the repo's
+# small test photo, and Debian's sample photos where installed
+# (scripts/install-deps.sh installs opencv-doc).
+for photo in "$ROOT"/fuzz/corpus/cornsweet/rgb-disc-32x24.jpg \
+             /usr/share/doc/opencv-doc/examples/data/building.jpg; do
+  [ -f "$photo" ] || continue
+  b=$(basename "$photo"); n=cornsweet.${b%.*}
+  run "$n" "$n.png" -- cornsweet "$photo" -o "$OUT/$n.png" -q --measures
+  run "$n.serial" "$n.serial.png" -- cornsweet "$photo" -o "$OUT/$n.serial.png" -q --threads 1
+  run "$n.unsharp" "$n.unsharp.png" -- cornsweet "$photo" -o "$OUT/$n.unsharp.png" -q --method unsharp
 done

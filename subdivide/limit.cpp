@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "core/progress.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/rules.h"
 
@@ -239,6 +240,7 @@ void apply_limit(const Level& L, CornerRule corner_rule, const double* src, int 
     std::vector<double> acc(width), cen(width);
     RowBuilder dart_row;
     for (int v = v0; v < v1; ++v) limit_vertex(L, corner_rule, v, src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
+    progress_add(v1 - v0);  // (core/progress.h: to the caller's stage, if any)
   });
 }
 

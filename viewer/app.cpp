@@ -17,6 +17,7 @@
 #include "gradmesh/view.h"
 #include "viewer/detail/viewer.h"
 #include "viewer/gl_error.h"
+#include "viewer/shading_viewer.h"
 
 namespace surf2d::viewer {
 namespace detail {
@@ -27,7 +28,7 @@ int Viewer::run() {
       script_ = read_script(options_.script);
     } catch (const std::exception& e) {
       std::cerr << "surf2d-view: error: " << e.what() << "\n";
-      return 2;
+      return 1;  // a missing or malformed script is bad input (0/1/2 as for surf2d)
     }
     scripted_ = true;
   }
@@ -194,6 +195,7 @@ void Viewer::rebuild_if_needed() {
 }  // namespace detail
 
 int run_viewer(const ViewerOptions& options) {
+  if (!options.file.empty() && is_shading_drawing(options.file)) return run_shading_viewer(options);
   detail::Viewer v(options);
   return v.run();
 }
