@@ -99,9 +99,10 @@ TEST(MeshLimits, FaceSizeIsLimitedInEveryFormat) {
     json += i ? ",0" : "0";
   }
   json += "]]}";
-  for (const auto& [text, format] :
+  // Not a structured binding: clang 14 (the sanitizer build) cannot capture one in a lambda.
+  for (const auto& input :
        {std::pair{obj, FileFormat::Obj}, std::pair{off + "\n", FileFormat::Off}, std::pair{json, FileFormat::Json}}) {
-    const std::string m = input_error([&] { parse_mesh_string(text, format, "big"); });
+    const std::string m = input_error([&] { parse_mesh_string(input.first, input.second, "big"); });
     EXPECT_NE(m.find("face 0 has 1048577 vertices; surf2d reads faces of at most 1048576 (2^20) vertices"),
               std::string::npos)
         << m;
