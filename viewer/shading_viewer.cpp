@@ -226,6 +226,7 @@ int ShadingViewer::run() {
   try {
     shading::SceneOptions so;
     if (options_.shading_levels >= 0) so.levels = options_.shading_levels;
+    so.threads = options_.refine.threads;  // --threads (core/parallel.h)
     session_.open(options_.file, so);
     for (const auto& w : session_.warnings()) std::cerr << "surf2d-view: warning: " << options_.file << ": " << w << "\n";
     std::snprintf(save_buffer_, sizeof save_buffer_, "%s", session_.default_save_path().c_str());
