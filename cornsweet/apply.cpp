@@ -79,7 +79,7 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
 }
 
 ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector<CornsweetSurface>& surfaces,
-                        const Mask& edges, const Headroom& room, const ApplyOptions& o) {
+                        const Mask& edges, const Headroom& room, const ApplyOptions& o, int threads) {
   const int W = dep.D.width, H = dep.D.height;
   if (sides.width != W || sides.height != H || edges.width != W || edges.height != H || room.up_pixel.width != W)
     throw ArgumentError("cornsweet: finish_depth: image sizes differ");
@@ -110,7 +110,7 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
   // 1. wrong side: painted by a surface that does not belong to the pixel's (curve, side)
   if (o.zero_wrong_side) {
     std::vector<long long> per_row(H, 0);
-    rows(true, H, [&](int y) {
+    for_each_index(threads, H, 4, [&](int y) {
       for (std::size_t i = std::size_t(y) * W, end = i + W; i < end; ++i) {
         const int s = dep.owner[i];
         if (s < 0 || s >= static_cast<int>(surfaces.size())) continue;
@@ -134,7 +134,7 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
     const int R = 2 * o.fill_radius + 2;
     std::vector<int> new_owner(owner0.size(), -1);
     std::vector<float> new_d(owner0.size(), 0.0f);
-    rows(true, H, [&](int y) {
+    for_each_index(threads, H, 4, [&](int y) {
       for (int x = 0; x < W; ++x) {
         const std::size_t i = std::size_t(y) * W + x;
         if (owner0[i] >= 0) continue;
@@ -189,11 +189,11 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
     const float w1 = static_cast<float>(e / (1 + 2 * e)), w0 = static_cast<float>(1 / (1 + 2 * e));
     const Plane D0 = dep.D;
     std::vector<std::uint8_t> rowband(std::size_t(W) * H, 0);  // edges dilated along rows
-    rows(true, H, [&](int y) {
+    for_each_index(threads, H, 4, [&](int y) {
       for (int x = 0; x < W; ++x)
         rowband[std::size_t(y) * W + x] = edges.at(x, y) || (x > 0 && edges.at(x - 1, y)) || (x + 1 < W && edges.at(x + 1, y));
     });
-    rows(true, H, [&](int y) {
+    for_each_index(threads, H, 4, [&](int y) {
       const std::uint8_t* up = rowband.data() + std::size_t(std::max(0, y - 1)) * W;
       const std::uint8_t* mid = rowband.data() + std::size_t(y) * W;
       const std::uint8_t* down = rowband.data() + std::size_t(std::min(H - 1, y + 1)) * W;
@@ -209,7 +209,7 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
   // 4. the guard: no pixel leaves its headroom
   if (o.guard) {
     std::vector<long long> per_row(H, 0);
-    rows(true, H, [&](int y) {
+    for_each_index(threads, H, 4, [&](int y) {
       for (std::size_t i = std::size_t(y) * W, end = i + W; i < end; ++i) {
         const float d = dep.D.v[i];
         const float c = std::clamp(d, -room.down_pixel.v[i], room.up_pixel.v[i]);

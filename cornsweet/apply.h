@@ -54,8 +54,9 @@ struct ApplyStats {
 };
 
 /// Zeroes, fills, anti-aliases and guards D in place (in that order).
-/// `edges` is the binary edge image the curves came from.
+/// `edges` is the binary edge image the curves came from. `threads`:
+/// core/parallel.h (the same D for any).
 ApplyStats finish_depth(DepthImage& depth, const SideMap& sides, const std::vector<CornsweetSurface>& surfaces,
-                        const Mask& edges, const Headroom& room, const ApplyOptions& options = {});
+                        const Mask& edges, const Headroom& room, const ApplyOptions& options = {}, int threads = 0);
 
 }  // namespace surf2d::cornsweet

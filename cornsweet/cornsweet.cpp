@@ -113,7 +113,7 @@ Result run_stages(const photo::Photo& input, const Options& o, const UserEdges& 
   r.depth = render_depth(mesh, W, H, threads);
   r.times.render = clock.lap(9);
   const SideMap sides = side_map(r.curves.curves, r.network, W, H, threads);
-  r.stats = finish_depth(r.depth, sides, r.surfaces, r.edges, room, o.apply);
+  r.stats = finish_depth(r.depth, sides, r.surfaces, r.edges, room, o.apply, threads);
   r.times.finish = clock.lap(10);
   r.output = apply_log_gain(input, r.image, r.depth.D, threads);
   r.times.output = clock.lap(11);
