@@ -56,10 +56,12 @@ sanitize-configure: deps
 	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$(SANITIZE_FLAGS)" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$(SANITIZE_FLAGS)" \
 	  -DSURF2D_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 
-# The whole suite, ASan + UBSan.
+# The whole suite, ASan + UBSan (leak suppressions for third-party caches
+# only: cmake/lsan.supp).
 test-sanitize: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=$${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
+	  LSAN_OPTIONS=$${LSAN_OPTIONS:-suppressions=$(CURDIR)/cmake/lsan.supp:print_suppressions=0} \
 	  UBSAN_OPTIONS=$${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} ctest --output-on-failure -j $(JOBS) \
 	  --timeout $(SANITIZE_TEST_TIMEOUT)
 
