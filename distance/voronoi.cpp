@@ -12,6 +12,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -42,6 +43,8 @@ using FilteredGt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersec
 // cancellation two double-coordinate segments can cause. (CORE::Expr, CGAL's
 // exact square roots, writes warnings to a file "Core_Diagnostics" in the
 // working directory and exits the program on its errors: not usable here.)
+std::atomic<bool> g_exact_only{false};  // detail::set_vertex_construction
+
 struct Gt : FilteredGt {
   using IK = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>;
   using MpK = CGAL::Simple_cartesian<CGAL::Gmpfr>;
@@ -62,7 +65,7 @@ struct Gt : FilteredGt {
   struct Construct_svd_vertex_2 {
     using result_type = Point_2;
     Point_2 operator()(const Site_2& p, const Site_2& q, const Site_2& r) const {
-      {
+      if (!g_exact_only.load(std::memory_order_relaxed)) {
         CGAL::Protect_FPU_rounding<true> rounding;
         try {
           const ToInterval to;
@@ -108,6 +111,14 @@ struct Gt : FilteredGt {
   Construct_svd_vertex_2 construct_svd_vertex_2_object() const { return {}; }
 };
 using SDG = CGAL::Segment_Delaunay_graph_2<Gt>;
+
+}  // namespace
+
+void detail::set_vertex_construction(VertexConstruction c) {
+  g_exact_only.store(c == VertexConstruction::exact_only, std::memory_order_relaxed);
+}
+
+namespace {
 
 Vec2 to_vec(const K::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 

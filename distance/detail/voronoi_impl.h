@@ -44,6 +44,14 @@ inline bool size_grid(double w, double h, std::size_t n, double& cell, int& gw, 
   return true;
 }
 
+// Testing only: which construction of Voronoi vertices diagrams built from
+// now on use. automatic: the interval result where it is finite and tight,
+// 1024-bit MPFR otherwise (what VoronoiDiagram always does); exact_only:
+// MPFR for every vertex, so that a test can compare the two paths on inputs
+// where the automatic choice never reaches MPFR. Process-wide (voronoi.cpp).
+enum class VertexConstruction { automatic, exact_only };
+void set_vertex_construction(VertexConstruction c);
+
 }  // namespace detail
 
 struct VoronoiDiagram::Impl {

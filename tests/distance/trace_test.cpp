@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/errors.h"
+#include "distance/detail/voronoi_impl.h"
 
 using namespace surf2d;
 using namespace surf2d::distance;
@@ -158,4 +159,26 @@ TEST(TraceVoronoi, RectangleAndEllipse) {
   EXPECT_NEAR(u.path.back().x, 0, 1.5);
   EXPECT_NEAR(u.path.back().y, 0, 0.05);
   EXPECT_GT(u.end_distance, 4.9);
+}
+
+// The traces of RectangleAndEllipse with every Voronoi vertex built by the
+// 1024-bit MPFR construction (voronoi.cpp's fallback for nearly degenerate
+// sites) end where the interval construction's do.
+TEST(TraceVoronoi, RectangleWithExactVertices) {
+  struct Reset {
+    ~Reset() { detail::set_vertex_construction(detail::VertexConstruction::automatic); }
+  } reset;
+  detail::set_vertex_construction(detail::VertexConstruction::exact_only);
+  const VoronoiDiagram vd(rectangle());
+  detail::set_vertex_construction(detail::VertexConstruction::automatic);
+  Trace t = trace_voronoi(vd, {15, 0.01}, {0, 1});
+  EXPECT_EQ(t.stop, TraceStop::local_maximum);
+  EXPECT_NEAR(t.path.back().x, 15, 1e-9);
+  EXPECT_NEAR(t.path.back().y, 10, 1e-9);
+  t = trace_voronoi(vd, {3, 0.01}, {0, 1});
+  EXPECT_EQ(t.stop, TraceStop::local_maximum);
+  ASSERT_GE(t.medial_index, 0);
+  EXPECT_NEAR(t.path[t.medial_index].y, 3, 1e-9);
+  EXPECT_NEAR(t.path.back().x, 10, 1e-9);
+  EXPECT_NEAR(t.path.back().y, 10, 1e-9);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "distance/detail/voronoi_impl.h"
 
 using namespace surf2d;
 using namespace surf2d::distance;
@@ -293,5 +294,85 @@ TEST(Voronoi, FirstMedialHitEqualsTestingEveryMedialSegment) {
       hits += be >= 0;
     }
     EXPECT_GT(hits, 100) << "shape " << shape;  // many rays do reach the medial axis
+  }
+}
+
+// The two constructions of a Voronoi vertex (voronoi.cpp): the interval one,
+// used where its result is tight, and the 1024-bit MPFR one, reached only for
+// nearly degenerate sites. Forcing MPFR for every vertex must give the same
+// diagram: the same vertices (to 1e-9 of the sites' size; the interval result
+// is itself within 1e-9 relative), the same edges and medial flags, and the
+// same traces. (Once the fallback was reached for vertices near 0 and the
+// trace of the rectangle ended elsewhere: this compares the paths directly.)
+TEST(Voronoi, TheExactVertexConstructionGivesTheSameDiagram) {
+  struct Case {
+    std::string what;
+    std::vector<Segment> segments;
+  };
+  std::vector<Case> cases = {{"rectangle", rectangle(false)},
+                             {"rectangle with corners", rectangle(true)},
+                             {"ellipse", ellipse(10, 5, 360)}};
+  {  // the rectangle of the trace tests, [0,40] x [0,20], one piece per side
+    const std::vector<Vec2> p = {{0, 0}, {40, 0}, {40, 20}, {0, 20}};
+    std::vector<Segment> s;
+    for (int i = 0; i < 4; ++i) s.push_back({p[i], p[(i + 1) % 4], 0, i, i});
+    cases.push_back({"40 x 20 rectangle", s});
+  }
+  {  // a random star polygon around the origin (vertices near 0 and far from it)
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> r(0.5, 3);
+    std::vector<Vec2> p;
+    for (int i = 0; i < 40; ++i) {
+      const double t = 2 * M_PI * i / 40, rad = r(rng);
+      p.push_back({rad * std::cos(t), rad * std::sin(t)});
+    }
+    cases.push_back({"star", polyline_segments(p, true, 0, 0)});
+  }
+  struct Reset {
+    ~Reset() { detail::set_vertex_construction(detail::VertexConstruction::automatic); }
+  } reset;
+  for (const Case& c : cases) {
+    detail::set_vertex_construction(detail::VertexConstruction::automatic);
+    const VoronoiDiagram a(c.segments);
+    detail::set_vertex_construction(detail::VertexConstruction::exact_only);
+    const VoronoiDiagram e(c.segments);
+    detail::set_vertex_construction(detail::VertexConstruction::automatic);
+    const Box2& d = a.domain();
+    const double size = std::max(d.x1 - d.x0, d.y1 - d.y0), tol = 1e-9 * size;
+    // The same sets (the arrays' order follows CGAL's, which may differ
+    // where coordinates differ in the last bits): every vertex and every
+    // edge's end points of one diagram within tol of one of the other's.
+    ASSERT_EQ(a.vertices().size(), e.vertices().size()) << c.what;
+    ASSERT_EQ(a.edges().size(), e.edges().size()) << c.what;
+    const auto same_vertices = [tol](const VoronoiDiagram& x, const VoronoiDiagram& y) {
+      int missing = 0;
+      for (const VoronoiVertex& v : x.vertices()) {
+        bool found = false;
+        for (const VoronoiVertex& w : y.vertices())
+          found = found || (norm(v.p - w.p) <= tol && std::fabs(v.radius - w.radius) <= tol);
+        missing += !found;
+      }
+      return missing;
+    };
+    EXPECT_EQ(same_vertices(a, e), 0) << c.what << ": vertices of the interval diagram not in the exact one";
+    EXPECT_EQ(same_vertices(e, a), 0) << c.what << ": vertices of the exact diagram not in the interval one";
+    const auto same_edges = [tol](const VoronoiDiagram& x, const VoronoiDiagram& y) {
+      int missing = 0;
+      for (const VoronoiEdge& u : x.edges()) {
+        bool found = false;
+        for (const VoronoiEdge& w : y.edges()) {
+          const bool ends = (norm(u.polyline.front() - w.polyline.front()) <= tol &&
+                             norm(u.polyline.back() - w.polyline.back()) <= tol) ||
+                            (norm(u.polyline.front() - w.polyline.back()) <= tol &&
+                             norm(u.polyline.back() - w.polyline.front()) <= tol);
+          found = found || (ends && u.medial == w.medial);
+        }
+        missing += !found;
+      }
+      return missing;
+    };
+    EXPECT_EQ(same_edges(a, e), 0) << c.what << ": edges of the interval diagram not in the exact one";
+    EXPECT_EQ(same_edges(e, a), 0) << c.what << ": edges of the exact diagram not in the interval one";
+    expect_consistent(e, c.what + " (exact vertices)");
   }
 }
