@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "core/errors.h"
 #include "gradmesh/folds.h"
@@ -83,16 +84,21 @@ TEST(Render, SerialEqualsParallel) {
   const Mesh m = gradient_mesh(ColorSpace::Lab);
   RenderOptions o;
   o.width = 300;
-  o.threads = 1;
+  o.refine.threads = 1;  // the whole render's: refinement and rasteriser
   const Image a = render(m, o);
   for (int threads : {0, 3}) {
-    o.threads = threads;
+    o.refine.threads = threads;
     const Image b = render(m, o);
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
     EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float))) << threads;
   }
-  o.threads = -1;
-  EXPECT_THROW(render(m, o), ArgumentError);
+  o.refine.threads = -1;
+  try {
+    (void)render(m, o);
+    ADD_FAILURE() << "threads = -1 accepted";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("RenderOptions::refine.threads"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Render, PlanFillsDefaults) {
