@@ -46,6 +46,16 @@ endforeach()
 
 # Third-party backend code, compiled into surf2d_viewer without warnings.
 set_source_files_properties(${_backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
+# The OpenGL 3 backend loads GL through GLEW (initialised in window.cpp before
+# ImGui_ImplOpenGL3_Init), not its bundled gl3w loader: Debian's 1.86 loader
+# lists 54 functions for a 53-entry table and writes one pointer past it
+# (UBSan: "index 53 out of bounds for type 'GL3WglProc[53]'", loader.h:751).
+foreach(src IN LISTS _backend_sources)
+  if(src MATCHES "imgui_impl_opengl3\\.cpp$")
+    set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-w;-include;GL/glew.h"
+                                COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+  endif()
+endforeach()
 
 # The shaders are viewer/shaders/*.glsl, embedded at build time as string
 # constants (generated/viewer/shaders_glsl.h, namespace surf2d::viewer::shaders).
