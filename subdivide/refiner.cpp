@@ -1,8 +1,10 @@
 #include "subdivide/refiner.h"
 
 #include <algorithm>
+#include <limits>
 #include <climits>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -25,9 +27,14 @@ int first_cc(Scheme s) { return s == Scheme::Ternary ? 1 : s == Scheme::Binary ?
 std::string counts_text(const RefineEstimate& est) {
   std::ostringstream os;
   const size_t n = est.vertices.size() - 1;
-  os << "level " << n << " would have " << est.vertices[n] << " vertices, " << est.faces[n] << " faces, "
-     << est.corners[n] << " face corners and " << est.edges[n] << " edges (about "
-     << static_cast<long long>(est.bytes / (1024.0 * 1024.0)) << " MiB)";
+  const auto count = [](long long c) {  // estimate_refinement saturates at LLONG_MAX
+    return c == std::numeric_limits<long long>::max() ? std::string("over 9.2e18") : std::to_string(c);
+  };
+  const double mib = est.bytes / (1024.0 * 1024.0);
+  os << "level " << n << " would have " << count(est.vertices[n]) << " vertices, " << count(est.faces[n])
+     << " faces, " << count(est.corners[n]) << " face corners and " << count(est.edges[n]) << " edges (about ";
+  if (mib < 1e15) os << static_cast<long long>(mib) << " MiB)";
+  else os << std::scientific << std::setprecision(1) << mib << " MiB)";
   return os.str();
 }
 
@@ -56,6 +63,12 @@ double ternary_face_point_entries(const Mesh& mesh, Scheme scheme, bool interpol
 RefineEstimate estimate_refinement(long long V, long long E, long long F, long long C, Scheme scheme, int levels,
                                    double face_point_entries) {
   RefineEstimate est;
+  // Every face at least quadruples per level: past 64 levels any count is
+  // far beyond 2^63 (and the tables below would have 'levels' entries).
+  if (levels > 64)
+    throw ArgumentError("refine: " + std::to_string(levels) +
+                        " levels asked; at most 64 are possible (any mesh passes 2^31 elements after about 16). "
+                        "Use fewer levels.");
   const int n = std::max(levels, first_cc(scheme));
   auto push = [&](long long v, long long e, long long f, long long c) {
     est.vertices.push_back(v);
@@ -63,10 +76,21 @@ RefineEstimate estimate_refinement(long long V, long long E, long long F, long l
     est.faces.push_back(f);
     est.corners.push_back(c);
   };
+  // Counts saturate at LLONG_MAX (30 levels of a small mesh exceed 2^63; the
+  // estimate only has to say "too large", never overflow).
+  const auto add = [](long long a, long long b) {
+    long long r;
+    return __builtin_add_overflow(a, b, &r) ? std::numeric_limits<long long>::max() : r;
+  };
+  const auto mul = [](long long a, long long b) {
+    long long r;
+    return __builtin_mul_overflow(a, b, &r) ? std::numeric_limits<long long>::max() : r;
+  };
   push(V, E, F, C);
   for (int k = 0; k < n; ++k) {
-    if (scheme == Scheme::Ternary && k == 0) push(V + 2 * E + C, 3 * E + 3 * C, F + 2 * C, 9 * C);
-    else push(V + E + F, 2 * E + C, C, 4 * C);
+    if (scheme == Scheme::Ternary && k == 0)
+      push(add(add(V, mul(2, E)), C), add(mul(3, E), mul(3, C)), add(F, mul(2, C)), mul(9, C));
+    else push(add(add(V, E), F), add(mul(2, E), C), C, mul(4, C));
     V = est.vertices.back(); E = est.edges.back(); F = est.faces.back(); C = est.corners.back();
   }
   double bytes = 0;

@@ -258,6 +258,14 @@ TEST(Refine, ErrorsAreClear) {
     EXPECT_NE(std::string(e.what()).find("vertices"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("fewer levels"), std::string::npos) << e.what();
   }
+  // 40 levels: the counts pass 2^63 and saturate (no signed overflow; UBSan checks it)
+  o.levels = 40;
+  try {
+    refine(m, o);
+    FAIL() << "expected ArgumentError";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("over 9.2e18 vertices"), std::string::npos) << e.what();
+  }
   o.levels = 1;
   Refiner r(m, o);
   Mesh other = grid(3, 2, [](int, int) { return grey(0.5f); });
