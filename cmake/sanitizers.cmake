@@ -17,8 +17,11 @@ endif()
 if(SURF2D_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    # third-party headers' known reports (each one explained in the file)
-    add_compile_options(-fsanitize-ignorelist=${CMAKE_CURRENT_LIST_DIR}/sanitize-ignorelist.txt)
+    # Third-party headers' known reports (each one explained in the file).
+    # Given only to the translation units that include those headers
+    # (SURF2D_SANITIZE_IGNORELIST_FLAG; today distance/sparse_field.cpp, the
+    # one OpenVDB unit), so that the list does not change every command line.
+    set(SURF2D_SANITIZE_IGNORELIST_FLAG -fsanitize-ignorelist=${CMAKE_CURRENT_LIST_DIR}/sanitize-ignorelist.txt)
   endif()
   add_link_options(-fsanitize=address,undefined)
 endif()

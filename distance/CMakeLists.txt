@@ -36,3 +36,9 @@ surf2d_library(distance
 # keep for the whole library) is compiled for AVX2 / AVX-512.
 set_source_files_properties(distance_field.cpp edt_bands.cpp edt_dispatch.cpp edt_scalar.cpp edt_avx2.cpp
   edt_avx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+
+# OpenVDB's trees use oneTBB's concurrent_hash_map, whose tagged bucket
+# pointers UBSan reports (cmake/sanitize-ignorelist.txt).
+if(SURF2D_SANITIZE_IGNORELIST_FLAG)
+  set_source_files_properties(sparse_field.cpp PROPERTIES COMPILE_OPTIONS "${SURF2D_SANITIZE_IGNORELIST_FLAG}")
+endif()
