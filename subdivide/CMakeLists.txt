@@ -14,6 +14,7 @@ surf2d_library(subdivide
     limit.cpp
     refiner.cpp
     refine.cpp
+    patches.cpp
   PUBLIC_DEPS surf2d::halfedge
   PRIVATE_DEPS TBB::tbb)
 # Eigen is header-only and used only inside refiner.cpp (limit projection solve).

@@ -1,3 +1,3 @@
 surf2d_test(subdivide_tests
-  SOURCES test_rules.cpp test_refine.cpp test_properties.cpp test_local.cpp
+  SOURCES test_rules.cpp test_refine.cpp test_properties.cpp test_local.cpp test_patches.cpp
   LIBS surf2d::subdivide surf2d::halfedge)
