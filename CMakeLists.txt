@@ -53,7 +53,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 
 # Modules, in dependency order. Each one that exists is built.
-foreach(module halfedge distance offset subdivide gradmesh edits imaging apps viewer)
+foreach(module halfedge distance offset subdivide gradmesh edits imaging interchange apps viewer)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(module STREQUAL "viewer" AND NOT SURF2D_BUILD_VIEWER)
       continue()

@@ -1,6 +1,7 @@
 // surf2d convert IN OUT [--binary]: between the native JSON format and
-// OBJ / PLY / OFF (formats chosen by the file names).
-// surf2d-modules: edits
+// OBJ / PLY / OFF (formats chosen by the file names), and to the limit
+// surface as vector graphics (PDF, PS, EPS: tensor-product patches).
+// surf2d-modules: edits subdivide interchange
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/vector_output.h"
 #include "halfedge/io.h"
 
 namespace surf2d::app {
@@ -18,17 +20,55 @@ namespace {
 struct ConvertArgs {
   std::string input, output;
   bool binary = false;
+  RefineArgs refine;
+  VectorArgs vector;
+  std::optional<int> width, height;
+  std::string view;
 };
 
 CommandRegistration reg{{
     "convert",
-    "Convert a gradient mesh between formats (*.gmesh.json, *.obj, *.ply, *.off)",
+    "Convert a gradient mesh between formats (*.gmesh.json, *.obj, *.ply, *.off), or write its limit surface "
+    "as vector graphics (*.pdf, *.ps, *.eps)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<ConvertArgs>();
       sub.add_option("input", args->input, "input mesh")->required();
-      sub.add_option("output", args->output, "output mesh; format from the extension")->required();
+      sub.add_option("output", args->output,
+                     "output; format from the extension: a mesh (*.gmesh.json, *.obj, *.ply, *.off) or the "
+                     "limit surface (*.pdf, *.ps, *.eps)")
+          ->required();
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
+      sub.add_option("--scheme", args->refine.scheme, "vector output: initial subdivision step (ternary, binary, catmull-clark)")
+          ->check(CLI::IsMember({"ternary", "binary", "catmull-clark"}))
+          ->capture_default_str();
+      sub.add_option("--space", args->refine.space, "vector output: working colour space (lab, srgb, linear)")
+          ->check(CLI::IsMember({"lab", "srgb", "linear"}));
+      sub.add_flag("--interpolate-positions", args->refine.interpolate_positions,
+                   "vector output: limit projection (the surface passes through the control points)");
+      add_vector_options(sub, args->vector, false);
+      sub.add_option("--width,-W", args->width, "vector output: page width in CSS pixels (default: the view's size)")
+          ->check(CLI::Range(1, kMaxImageSide));
+      sub.add_option("--height,-H", args->height, "vector output: page height in CSS pixels")
+          ->check(CLI::Range(1, kMaxImageSide));
+      sub.add_option("--view", args->view,
+                     "vector output: mesh rectangle on the page, x0,y0,x1,y1 (default: bounding box + 5%)");
       return [args] {
+        const VectorFormat vformat = vector_format_of(args->output);
+        if (vformat != VectorFormat::None) {
+          if (args->binary) throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
+          std::optional<View> view;
+          if (!args->view.empty()) {
+            const std::vector<double> v = parse_numbers(args->view, 4, "--view", "four numbers x0,y0,x1,y1");
+            view = View{v[0], v[1], v[2], v[3]};
+            validate_view(*view);
+          }
+          check_output_path(args->output, "output");
+          MeshWithEdits file = load_mesh_with_edits(args->input);
+          const RefineOptions refine = refine_options(args->refine, file.mesh);
+          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, args->width,
+                              args->height);
+          return 0;
+        }
         const FileFormat out_format = format_from_path(args->output);  // usage error before reading
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");

@@ -1,5 +1,6 @@
-// surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it.
-// surf2d-modules: subdivide gradmesh edits
+// surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it;
+// -o OUT.pdf / .ps / .eps writes the same page as vector graphics.
+// surf2d-modules: subdivide gradmesh edits interchange
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/vector_output.h"
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
@@ -31,6 +33,7 @@ struct Args {
   std::string view;
   bool sixteen_bit = false;
   bool verbose = false;
+  VectorArgs vector;
 };
 
 /// "x0,y0,x1,y1" -> View; ArgumentError (usage) when malformed.
@@ -43,11 +46,14 @@ View parse_view(const std::string& text) {
 
 CommandRegistration reg{{
     "render",
-    "Render a gradient mesh to a PNG image",
+    "Render a gradient mesh to a PNG image, or to the same page as vector graphics (PDF, PS, EPS)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
       sub.add_option("input", args->input, "control mesh (*.gmesh.json, *.obj, *.ply, *.off)")->required();
-      sub.add_option("-o,--output", args->output, "output image (*.png)")->required();
+      sub.add_option("-o,--output", args->output,
+                     "output image (*.png), or the same page as vector graphics (*.pdf, *.ps, *.eps: "
+                     "tensor-product patches of the limit surface)")
+          ->required();
       args->refine.levels = -1;  // automatic unless --levels is given
       add_refine_options(sub, args->refine, /*with_limit=*/false);
       sub.add_option("--width,-W", args->width, "image width in pixels (default: from --height and the view's aspect, else 800)")
@@ -60,10 +66,28 @@ CommandRegistration reg{{
           ->check(CLI::Range(0, 1024));
       sub.add_flag("--16bit", args->sixteen_bit, "write 16 bits per channel");
       sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
+      add_vector_options(sub, args->vector, false);
       return [args] {
         std::string ext = std::filesystem::path(args->output).extension().string();
         for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-        if (ext != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
+        const VectorFormat vformat = vector_format_of(args->output);
+        if (vformat != VectorFormat::None) {
+          if (args->sixteen_bit) throw ArgumentError("--16bit applies to PNG output only");
+          std::optional<View> view;
+          if (!args->view.empty()) view = parse_view(args->view);
+          if (args->refine.levels >= 0)
+            warn("--levels does not apply to vector output (the patches are the limit surface); "
+                 "--patch-level chooses the level they come from");
+          check_output_path(args->output, "-o");
+          MeshWithEdits file = load_mesh_with_edits(args->input);
+          RefineArgs ra = args->refine;
+          const RefineOptions refine = refine_options(ra, file.mesh);
+          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, args->width,
+                              args->height);
+          return 0;
+        }
+        if (ext != ".png")
+          throw ArgumentError("-o: the output must be a *.png, *.pdf, *.ps or *.eps file, not '" + args->output + "'");
         check_output_path(args->output, "-o");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         Mesh& mesh = file.mesh;

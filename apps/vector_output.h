@@ -1,0 +1,82 @@
+#pragma once
+// Vector outputs shared by `surf2d convert` and `surf2d render`: the limit
+// surface as tensor-product patches in PDF, PostScript, EPS (and SVG mesh
+// gradients), with the colour tolerance the patches meet.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "apps/diagnostics.h"
+#include "edits/mesh_file.h"
+#include "gradmesh/view.h"
+#include "interchange/vector_export.h"
+#include "interchange/vector_surface.h"
+
+namespace surf2d::app {
+
+enum class VectorFormat { None, Pdf, Ps, Eps };
+
+/// The vector format named by a file's extension (case-insensitive).
+inline VectorFormat vector_format_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".pdf") return VectorFormat::Pdf;
+  if (ext == ".ps") return VectorFormat::Ps;
+  if (ext == ".eps") return VectorFormat::Eps;
+  return VectorFormat::None;
+}
+
+struct VectorArgs {
+  double tolerance = 1.0;
+  int patch_level = -1;
+  bool verbose = false;
+};
+
+/// --tolerance, --patch-level (and -v when `with_verbose`).
+inline void add_vector_options(CLI::App& sub, VectorArgs& a, bool with_verbose) {
+  sub.add_option("--tolerance", a.tolerance,
+                 "vector output: largest colour error (CIEDE2000) of the bilinear patch colours against the "
+                 "surface")
+      ->check(CLI::Range(1e-3, 100.0))
+      ->capture_default_str();
+  sub.add_option("--patch-level", a.patch_level,
+                 "vector output: refinement level the patches come from (default: the first that meets the "
+                 "tolerances)")
+      ->check(CLI::Range(0, 12));
+  if (with_verbose) sub.add_flag("-v,--verbose", a.verbose, "print the patch report");
+}
+
+/// Writes the mesh's limit surface as a vector file; prints the report line
+/// (always, on stderr, as "surf2d: OUT: ...") and a warning when the
+/// tolerance was not met.
+inline void write_vector_output(const MeshWithEdits& file, const RefineOptions& refine, const VectorArgs& args,
+                                const std::string& input, const std::string& output, VectorFormat format,
+                                std::optional<View> view, std::optional<int> width, std::optional<int> height) {
+  VectorExportOptions vo;
+  vo.tolerance = args.tolerance;
+  if (args.patch_level >= 0) vo.level = args.patch_level;
+  vo.serial = refine.serial;
+  Warnings warnings;
+  const VectorSurface surface = build_vector_surface(file.mesh, file.edits, refine, vo, &warnings);
+  warn_all(warnings, input);
+  const VectorPage page = make_page(view ? *view : default_view(file.mesh), width, height);
+  PdfOptions po;
+  po.serial = refine.serial;
+  switch (format) {
+    case VectorFormat::Pdf: write_pdf(surface, page, output, po); break;
+    case VectorFormat::Ps: write_ps(surface, page, output, false, po); break;
+    case VectorFormat::Eps: write_ps(surface, page, output, true, po); break;
+    case VectorFormat::None: throw ArgumentError("internal: no vector format for '" + output + "'");
+  }
+  if (!surface.report.met)
+    warn(output + ": " + surface.report.summary() + "; raise --tolerance or set --patch-level");
+  else
+    std::cerr << "surf2d: " << output << ": " << surface.report.summary() << "\n";
+}
+
+}  // namespace surf2d::app

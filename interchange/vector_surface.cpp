@@ -1,0 +1,646 @@
+#include "interchange/vector_surface.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+
+#include "edits/evaluator.h"
+#include "halfedge/colour.h"
+#include "interchange/colour_difference.h"
+#include "subdivide/patches.h"
+
+namespace surf2d {
+namespace {
+
+constexpr int W = 5;  // xy + 3 colour channels
+
+int first_cc(Scheme s) { return s == Scheme::Ternary ? 1 : s == Scheme::Binary ? 2 : 0; }
+
+template <class F>
+void for_range(int n, bool serial, int grain, F&& body) {
+  if (serial || n <= grain) {
+    body(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, grain),
+                    [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+}
+
+/// Colour conversions of one working space.
+struct ColourSpaceOps {
+  ColorSpace space;
+  /// Working colour -> the Lab of the sRGB colour the renderer shows (clamped).
+  Lab shown_lab(const double* c) const {
+    switch (space) {
+      case ColorSpace::Lab: {
+        std::array<double, 3> lin = lab_to_linear({c[0], c[1], c[2]});
+        bool inside = true;
+        for (double& x : lin)
+          if (x < 0 || x > 1) {
+            inside = false;
+            x = std::clamp(x, 0.0, 1.0);
+          }
+        return inside ? Lab{c[0], c[1], c[2]} : linear_to_lab(lin);
+      }
+      case ColorSpace::SRGB: return srgb_to_lab({c[0], c[1], c[2]});
+      case ColorSpace::Linear:
+        return linear_to_lab({std::clamp(c[0], 0.0, 1.0), std::clamp(c[1], 0.0, 1.0), std::clamp(c[2], 0.0, 1.0)});
+    }
+    return {};
+  }
+  /// Working colour -> sRGB in [0,1].
+  std::array<double, 3> srgb(const double* c) const {
+    auto s = working_to_srgb({c[0], c[1], c[2]}, space);
+    for (double& x : s) x = std::clamp(x, 0.0, 1.0);
+    return s;
+  }
+};
+
+double colour_difference(const Lab& a, const Lab& b, double tol) {
+  const double d76 = delta_e76(a, b);
+  if (d76 * kDeltaE2000Over76 <= 0.25 * tol) return d76 * kDeltaE2000Over76;  // a safe upper bound, cheap
+  return delta_e2000(a, b);
+}
+
+/// Points of a cubic (4 points of `w` channels, stride `stride` between
+/// points) split at t = i / n into n pieces: 3 n + 1 points into out (stride w).
+void split_cubic(const double* P, int stride, int w, int n, double* out) {
+  auto blossom = [&](double t1, double t2, double t3, double* dst) {
+    for (int k = 0; k < w; ++k) {
+      double q0 = P[k], q1 = P[stride + k], q2 = P[2 * stride + k], q3 = P[3 * stride + k];
+      q0 = (1 - t1) * q0 + t1 * q1;
+      q1 = (1 - t1) * q1 + t1 * q2;
+      q2 = (1 - t1) * q2 + t1 * q3;
+      q0 = (1 - t2) * q0 + t2 * q1;
+      q1 = (1 - t2) * q1 + t2 * q2;
+      dst[k] = (1 - t3) * q0 + t3 * q1;
+    }
+  };
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    blossom(t, t, t, out + static_cast<size_t>(3 * i) * w);
+    if (i < n) {
+      const double t1 = static_cast<double>(i + 1) / n;
+      blossom(t, t, t1, out + static_cast<size_t>(3 * i + 1) * w);
+      blossom(t, t1, t1, out + static_cast<size_t>(3 * i + 2) * w);
+    }
+  }
+}
+
+/// Lattice of a patch split a x b: (3b+1) rows x (3a+1) columns, W channels.
+void split_patch(const double* patch16, int a, int b, std::vector<double>& rows, std::vector<double>& lattice) {
+  const int cols = 3 * a + 1, nrows = 3 * b + 1;
+  rows.resize(static_cast<size_t>(4) * cols * W);
+  for (int r = 0; r < 4; ++r) split_cubic(patch16 + 4 * r * W, W, W, a, rows.data() + static_cast<size_t>(r) * cols * W);
+  lattice.resize(static_cast<size_t>(nrows) * cols * W);
+  std::vector<double> col(static_cast<size_t>(nrows) * W);
+  for (int q = 0; q < cols; ++q) {
+    split_cubic(rows.data() + static_cast<size_t>(q) * W, cols * W, W, b, col.data());
+    for (int r = 0; r < nrows; ++r)
+      std::copy(col.data() + static_cast<size_t>(r) * W, col.data() + static_cast<size_t>(r + 1) * W,
+                lattice.data() + (static_cast<size_t>(r) * cols + q) * W);
+  }
+}
+
+/// (r, c) of the k-th point (k = 0..3) of face edge i, from corner i to i+1.
+constexpr int kEdgeR[4][4] = {{0, 0, 0, 0}, {0, 1, 2, 3}, {3, 3, 3, 3}, {3, 2, 1, 0}};
+constexpr int kEdgeC[4][4] = {{0, 1, 2, 3}, {3, 3, 3, 3}, {3, 2, 1, 0}, {0, 0, 0, 0}};
+
+struct FaceErrors {
+  double u = 0, v = 0, centre = 0;  // at u-edge midpoints, v-edge midpoints, centres
+  double max() const { return std::max({u, v, centre}); }
+};
+
+/// Bilinear-vs-bicubic colour errors of face patch P (16 x W) split a x b,
+/// at kCheck x kCheck points per sub-patch side (the corners excluded, where
+/// the error is 0): the centre and edge midpoints, where the error of
+/// bilinear interpolation of a smooth function peaks, and the quarter points,
+/// which catch the shift of the peak by cubic terms.
+constexpr int kCheck = 4;
+FaceErrors split_errors(const double* P, int a, int b, const ColourSpaceOps& ops, double tol,
+                        std::vector<double>& scratch) {
+  const int nu = kCheck * a + 1, nv = kCheck * b + 1;
+  // Colour along each of the 4 rows at every u sample, then combine over rows.
+  scratch.resize(static_cast<size_t>(4) * nu * 3 + static_cast<size_t>(nu) * nv * 3);
+  double* rowc = scratch.data();
+  double* grid = rowc + static_cast<size_t>(4) * nu * 3;
+  for (int i = 0; i < nu; ++i) {
+    const double u = static_cast<double>(i) / (nu - 1), s = 1 - u;
+    const double bu[4] = {s * s * s, 3 * u * s * s, 3 * u * u * s, u * u * u};
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 3; ++k) {
+        double acc = 0;
+        for (int c = 0; c < 4; ++c) acc += bu[c] * P[(4 * r + c) * W + 2 + k];
+        rowc[(static_cast<size_t>(r) * nu + i) * 3 + k] = acc;
+      }
+  }
+  for (int j = 0; j < nv; ++j) {
+    const double v = static_cast<double>(j) / (nv - 1), s = 1 - v;
+    const double bv[4] = {s * s * s, 3 * v * s * s, 3 * v * v * s, v * v * v};
+    for (int i = 0; i < nu; ++i)
+      for (int k = 0; k < 3; ++k) {
+        double acc = 0;
+        for (int r = 0; r < 4; ++r) acc += bv[r] * rowc[(static_cast<size_t>(r) * nu + i) * 3 + k];
+        grid[(static_cast<size_t>(j) * nu + i) * 3 + k] = acc;
+      }
+  }
+  // sRGB at the sub-patch corners.
+  std::vector<std::array<double, 3>> corner(static_cast<size_t>(a + 1) * (b + 1));
+  for (int j = 0; j <= b; ++j)
+    for (int i = 0; i <= a; ++i)
+      corner[j * (a + 1) + i] = ops.srgb(grid + (static_cast<size_t>(kCheck * j) * nu + kCheck * i) * 3);
+  FaceErrors e;
+  constexpr double inv = 1.0 / kCheck;
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const int ri = i % kCheck, rj = j % kCheck;
+      if (ri == 0 && rj == 0) continue;
+      int ci = i / kCheck, cj = j / kCheck;
+      if (ci == a) --ci;  // on the far edge: the last sub-patch
+      if (cj == b) --cj;
+      const double s = (i - kCheck * ci) * inv, t = (j - kCheck * cj) * inv;
+      const auto& c00 = corner[cj * (a + 1) + ci];
+      const auto& c10 = corner[cj * (a + 1) + ci + 1];
+      const auto& c01 = corner[(cj + 1) * (a + 1) + ci];
+      const auto& c11 = corner[(cj + 1) * (a + 1) + ci + 1];
+      std::array<double, 3> bil;
+      for (int k = 0; k < 3; ++k)
+        bil[k] = (1 - s) * (1 - t) * c00[k] + s * (1 - t) * c10[k] + (1 - s) * t * c01[k] + s * t * c11[k];
+      const double d =
+          colour_difference(ops.shown_lab(grid + (static_cast<size_t>(j) * nu + i) * 3), srgb_to_lab(bil), tol);
+      double& slot = (ri != 0 && rj != 0) ? e.centre : ri != 0 ? e.u : e.v;
+      slot = std::max(slot, d);
+    }
+  return e;
+}
+
+struct PatchPoint {
+  double det = 0;  // Jacobian determinant of the position at (u, v)
+};
+
+/// Value (W channels) and u / v derivatives (W each) of patch f at (u, v).
+PatchPoint patch_point(const BezierPatches& P, int f, double u, double v, double* val, double* d) {
+  const double su = 1 - u, sv = 1 - v;
+  const double bu[4] = {su * su * su, 3 * u * su * su, 3 * u * u * su, u * u * u};
+  const double bv[4] = {sv * sv * sv, 3 * v * sv * sv, 3 * v * v * sv, v * v * v};
+  const double du[4] = {-3 * su * su, 3 * su * su - 6 * u * su, 6 * u * su - 3 * u * u, 3 * u * u};
+  const double dv[4] = {-3 * sv * sv, 3 * sv * sv - 6 * v * sv, 6 * v * sv - 3 * v * v, 3 * v * v};
+  for (int k = 0; k < 3 * W; ++k) (k < W ? val[k] : d[k - W]) = 0;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      const double* x = P.point(f, r, c);
+      const double w0 = bv[r] * bu[c], wu = bv[r] * du[c], wv = dv[r] * bu[c];
+      for (int k = 0; k < W; ++k) {
+        val[k] += w0 * x[k];
+        d[k] += wu * x[k];
+        d[W + k] += wv * x[k];
+      }
+    }
+  return {d[0] * d[W + 1] - d[1] * d[W]};
+}
+
+/// Newton's method for the parameters (u, v) of patch f at point (x, y),
+/// starting from (u, v); val / d receive the patch there. False when it does
+/// not converge (a fold, a singular Jacobian) or leaves [-0.5, 1.5]^2.
+bool invert_patch(const BezierPatches& P, int f, double x, double y, double& u, double& v, double* val, double* d) {
+  const Vec2 c0{P.point(f, 0, 0)[0], P.point(f, 0, 0)[1]}, c2{P.point(f, 3, 3)[0], P.point(f, 3, 3)[1]};
+  const double scale = std::max(1e-300, norm(c2 - c0));
+  for (int it = 0; it < 30; ++it) {
+    const double det = patch_point(P, f, u, v, val, d).det;
+    const double ex = x - val[0], ey = y - val[1];
+    if (std::hypot(ex, ey) <= 1e-11 * scale) return true;
+    if (!(std::fabs(det) > 1e-300)) return false;
+    u += (ex * d[W + 1] - ey * d[W]) / det;
+    v += (d[0] * ey - d[1] * ex) / det;
+    if (!(u > -0.5 && u < 1.5 && v > -0.5 && v < 1.5)) return false;
+  }
+  patch_point(P, f, u, v, val, d);
+  return std::hypot(x - val[0], y - val[1]) <= 1e-7 * scale;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+}  // namespace
+
+std::string VectorExportReport::summary() const {
+  std::ostringstream os;
+  os << "patch level " << level << ": " << faces << " faces (" << exact_faces << " exact, " << approximate_faces
+     << " approximated), " << patches << " patches (largest split " << max_split << "); colour error <= dE2000 "
+     << fmt(colour_error) << " (tolerance " << fmt(tolerance) << ")";
+  if (approximate_faces > 0) os << ", of which approximation dE2000 " << fmt(approximation_colour_error);
+  if (folded_faces > 0) os << ", " << folded_faces << " approximated faces fold";
+  if (!met) os << " -- tolerance NOT met";
+  return os.str();
+}
+
+VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, const RefineOptions& refine,
+                                   const VectorExportOptions& opt, Warnings* warnings) {
+  if (!(opt.tolerance > 0) || !std::isfinite(opt.tolerance))
+    throw ArgumentError("vector export: the colour tolerance must be a positive number (got " + fmt(opt.tolerance) +
+                        ")");
+  if (opt.max_extra_levels < 0 || opt.max_extra_levels > 10)
+    throw ArgumentError("vector export: max_extra_levels must be in 0..10");
+  const ColourSpaceOps ops{control.space};
+  const double tol = opt.tolerance;
+
+  // --- 1. The first usable patch level. ------------------------------------
+  const int fc = first_cc(refine.scheme);
+  int L0 = fc;
+  bool nonquad = false;
+  for (int f = 0; f < control.num_faces(); ++f) nonquad = nonquad || control.face_size(f) != 4;
+  if (nonquad && refine.scheme != Scheme::Binary) L0 = fc + 1;
+  double max_s = 0;
+  for (const auto& [e, s] : control.sharpness)
+    if (std::isfinite(s)) max_s = std::max(max_s, s);
+  L0 = std::max(L0, fc + static_cast<int>(std::ceil(max_s)));
+  L0 = std::max(L0, edits.max_level());
+  int L = L0;
+  if (opt.level) {
+    if (*opt.level < L0) {
+      const std::string msg = "vector export: patch level " + std::to_string(*opt.level) +
+                              " is too shallow (the first level whose faces are all quads, with every edit applied "
+                              "and semi-sharp creases resolved, is " + std::to_string(L0) + "); using " +
+                              std::to_string(L0);
+      if (!warnings) throw InputError(msg);
+      warnings->push_back(msg);
+    } else {
+      L = *opt.level;
+    }
+  }
+  const int L_max = opt.level ? L : L0 + opt.max_extra_levels;
+
+  // --- 2. Patches at level L, deeper while approximations are too coarse. --
+  RefineOptions ro = refine;
+  ro.limit = false;
+  std::unique_ptr<EditEvaluator> eval;
+  BezierPatches patches;
+  std::vector<double> approx_err;  // per face: colour error of the approximation (0 on exact faces)
+  double pos_err = 0, approx_colour = 0;
+  int folds = 0;
+  for (;;) {
+    ro.levels = L;
+    eval = std::make_unique<EditEvaluator>(control, edits, ro, warnings == nullptr);
+    const Level& level = eval->topology(L);
+    const int nv = level.num_vertices;
+    std::vector<double> values(static_cast<size_t>(nv) * W);
+    const auto& P = eval->positions(L);
+    const auto& C = eval->colors(L);
+    for (int v = 0; v < nv; ++v) {
+      values[W * v] = P[v].x;
+      values[W * v + 1] = P[v].y;
+      for (int k = 0; k < 3; ++k) values[W * v + 2 + k] = C[v][k];
+    }
+    patches = build_patches(level, refine.corner_rule, values.data(), W, W, opt.serial);
+    std::vector<int> inexact;
+    for (int f = 0; f < level.num_faces(); ++f)
+      if (!patches.exact[f]) inexact.push_back(f);
+    // Orientation of the surface: the sign of the majority of patch Jacobians at face centres.
+    long long positive = 0, negative = 0;
+    for (int f = 0; f < level.num_faces(); ++f) {
+      double val[W], d[2 * W];
+      const double det = patch_point(patches, f, 0.5, 0.5, val, d).det;
+      positive += det > 0;
+      negative += det < 0;
+    }
+    const double orientation = positive >= negative ? 1.0 : -1.0;
+    const std::vector<double> samples =
+        sample_limit(level, refine.corner_rule, values.data(), W, W, inexact, 2);
+    approx_err.assign(level.num_faces(), 0.0);
+    // Image-space error: for each exact limit sample (position X, colour C),
+    // the patch point at X (Newton from the sample's parameters) should have
+    // colour C. Position offsets along the surface do not show in a picture;
+    // only the colour found at a point does (and the outline, which is exact:
+    // boundary curves are cubic B-splines).
+    std::vector<double> face_pos(inexact.size(), 0.0);
+    std::vector<std::uint8_t> face_fold(inexact.size(), 0);
+    for_range(static_cast<int>(inexact.size()), opt.serial, 64, [&](int t0, int t1) {
+      for (int t = t0; t < t1; ++t) {
+        const int f = inexact[t];
+        double pe = 0, ce = 0;
+        bool fold = false;
+        for (int j = 0; j < 5; ++j)
+          for (int i = 0; i < 5; ++i) {
+            const double* s = samples.data() + ((static_cast<size_t>(t) * 5 + j) * 5 + i) * W;
+            double u = i / 4.0, v = j / 4.0, val[W], d[2 * W];
+            const PatchPoint first = patch_point(patches, f, u, v, val, d);
+            pe = std::max(pe, std::hypot(val[0] - s[0], val[1] - s[1]));
+            if (!invert_patch(patches, f, s[0], s[1], u, v, val, d)) {
+              fold = true;
+              continue;
+            }
+            if (first.det * orientation <= 0) fold = true;
+            ce = std::max(ce, delta_e2000(ops.shown_lab(val + 2), ops.shown_lab(s + 2)));
+          }
+        face_pos[t] = pe;
+        face_fold[t] = fold;
+        approx_err[f] = ce;
+      }
+    });
+    pos_err = 0;
+    approx_colour = 0;
+    folds = 0;
+    for (size_t t = 0; t < inexact.size(); ++t) {
+      pos_err = std::max(pos_err, face_pos[t]);
+      approx_colour = std::max(approx_colour, approx_err[inexact[t]]);
+      folds += face_fold[t];
+    }
+    const bool good = folds == 0 && approx_colour <= 0.5 * tol;
+    if (good || L >= L_max || 4.0 * level.num_faces() > static_cast<double>(opt.max_patches)) break;
+    ++L;
+  }
+  if (warnings)
+    for (const auto& p : eval->problems()) warnings->push_back(p);
+  const Level& level = eval->topology(L);
+  const int nf = level.num_faces(), ne = level.num_edges();
+
+  // --- 3. Colour splits, shared along chords. ------------------------------
+  UnionFind uf(ne);
+  for (int f = 0; f < nf; ++f) {
+    const int b = level.face_offsets[f];
+    uf.unite(level.face_edges[b], level.face_edges[b + 2]);
+    uf.unite(level.face_edges[b + 1], level.face_edges[b + 3]);
+  }
+  std::vector<int> chord_u(nf), chord_v(nf);
+  for (int f = 0; f < nf; ++f) {
+    chord_u[f] = uf.find(level.face_edges[level.face_offsets[f]]);
+    chord_v[f] = uf.find(level.face_edges[level.face_offsets[f] + 1]);
+  }
+  std::vector<double> budget(nf);
+  for (int f = 0; f < nf; ++f) budget[f] = std::max(0.1 * tol, tol - approx_err[f]);
+  std::vector<int> need_u(nf, 1), need_v(nf, 1);
+  auto model_need = [](double err, double allowed) {
+    if (err <= allowed) return 1;
+    return static_cast<int>(std::ceil(std::sqrt(err / allowed)));
+  };
+  // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2.
+  for_range(nf, opt.serial, 512, [&](int f0, int f1) {
+    std::vector<double> scratch;
+    for (int f = f0; f < f1; ++f) {
+      const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, tol, scratch);
+      const double sum = e.u + e.v;
+      const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
+      const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
+      need_u[f] = model_need(eu, 0.45 * budget[f]);
+      need_v[f] = model_need(ev, 0.45 * budget[f]);
+      if (sum == 0 && e.centre > 0.9 * budget[f]) need_u[f] = need_v[f] = model_need(e.centre, 0.45 * budget[f]);
+    }
+  });
+  std::vector<int> count(ne, 1);
+  std::vector<FaceErrors> ferr(nf);
+  std::vector<int> a_of(nf, 0), b_of(nf, 0);
+  std::vector<std::uint8_t> dirty(nf, 1);
+  bool met_colour = false;
+  constexpr int kMaxRounds = 12;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    std::fill(count.begin(), count.end(), 1);
+    for (int f = 0; f < nf; ++f) {
+      count[chord_u[f]] = std::max(count[chord_u[f]], need_u[f]);
+      count[chord_v[f]] = std::max(count[chord_v[f]], need_v[f]);
+    }
+    long long total = 0;
+    for (int f = 0; f < nf; ++f) {
+      const int a = count[chord_u[f]], b = count[chord_v[f]];
+      if (a != a_of[f] || b != b_of[f]) dirty[f] = 1;
+      a_of[f] = a;
+      b_of[f] = b;
+      total += static_cast<long long>(a) * b;
+    }
+    if (total > opt.max_patches)
+      throw ArgumentError("vector export: " + std::to_string(total) + " patches would be needed for dE2000 " +
+                          fmt(tol) + " at level " + std::to_string(L) + " (limit " +
+                          std::to_string(opt.max_patches) + "); raise --tolerance");
+    std::atomic<int> failures{0};
+    for_range(nf, opt.serial, 256, [&](int f0, int f1) {
+      std::vector<double> scratch;
+      for (int f = f0; f < f1; ++f) {
+        if (!dirty[f]) continue;
+        ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, tol, scratch);
+        dirty[f] = 0;
+        const double allowed = 0.9 * budget[f];
+        if (ferr[f].max() <= allowed) continue;
+        ++failures;
+        const FaceErrors& e = ferr[f];
+        const double grow = std::max(1.2, std::sqrt(e.max() / (0.8 * budget[f])));
+        const bool bump_u = e.u > allowed || (e.centre > allowed && e.u >= e.v);
+        const bool bump_v = e.v > allowed || (e.centre > allowed && e.v >= e.u);
+        if (bump_u) need_u[f] = std::max(a_of[f] + 1, static_cast<int>(std::ceil(a_of[f] * grow)));
+        if (bump_v) need_v[f] = std::max(b_of[f] + 1, static_cast<int>(std::ceil(b_of[f] * grow)));
+      }
+    });
+    if (failures == 0) {
+      met_colour = true;
+      break;
+    }
+  }
+
+  // --- 4. Canonical edge splits and the output lattice. ---------------------
+  std::vector<long long> edge_off(ne + 1, 0);
+  for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + 3LL * count[uf.find(e)] + 1;
+  std::vector<double> edge_pts(static_cast<size_t>(edge_off[ne]) * W);
+  for_range(ne, opt.serial, 2048, [&](int e0, int e1) {
+    double curve[4 * W];
+    for (int e = e0; e < e1; ++e) {
+      const int f = level.edge_faces[2 * e];
+      const int base = level.face_offsets[f];
+      int i = 0;
+      while (level.face_edges[base + i] != e) ++i;
+      const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
+      for (int k = 0; k < 4; ++k) {
+        const int kk = forward ? k : 3 - k;
+        const double* src = patches.point(f, kEdgeR[i][kk], kEdgeC[i][kk]);
+        std::copy(src, src + W, curve + k * W);
+      }
+      split_cubic(curve, W, W, count[uf.find(e)], edge_pts.data() + static_cast<size_t>(edge_off[e]) * W);
+    }
+  });
+  std::vector<long long> patch_off(nf + 1, 0);
+  for (int f = 0; f < nf; ++f) patch_off[f + 1] = patch_off[f] + static_cast<long long>(a_of[f]) * b_of[f];
+  VectorSurface out;
+  out.space = control.space;
+  out.patches.xy.resize(static_cast<size_t>(patch_off[nf]) * 32);
+  out.patches.rgb.resize(static_cast<size_t>(patch_off[nf]) * 12);
+  for_range(nf, opt.serial, 256, [&](int f0, int f1) {
+    std::vector<double> rows, lat;
+    for (int f = f0; f < f1; ++f) {
+      const int a = a_of[f], b = b_of[f];
+      const int cols = 3 * a + 1, nrows = 3 * b + 1;
+      split_patch(patches.point(f, 0, 0), a, b, rows, lat);
+      auto at = [&](int r, int c) { return lat.data() + (static_cast<size_t>(r) * cols + c) * W; };
+      // Boundary lines from the canonical edge splits.
+      const int base = level.face_offsets[f];
+      for (int i = 0; i < 4; ++i) {
+        const int e = level.face_edges[base + i];
+        const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
+        const int n = (i % 2 == 0) ? a : b;
+        const int len = 3 * n + 1;
+        const double* ep = edge_pts.data() + static_cast<size_t>(edge_off[e]) * W;
+        for (int k = 0; k < len; ++k) {
+          const double* src = ep + static_cast<size_t>(forward ? k : len - 1 - k) * W;
+          double* dst = i == 0 ? at(0, k) : i == 1 ? at(k, 3 * a) : i == 2 ? at(3 * b, 3 * a - k) : at(3 * b - k, 0);
+          std::copy(src, src + W, dst);
+        }
+      }
+      (void)nrows;
+      // Serpentine order: consecutive sub-patches share an edge, which the
+      // PDF / PS writers encode with edge-sharing flags.
+      for (int j = 0; j < b; ++j)
+        for (int ii = 0; ii < a; ++ii) {
+          const int i = (j % 2 == 0) ? ii : a - 1 - ii;
+          const size_t p = static_cast<size_t>(patch_off[f] + static_cast<long long>(j) * a + ii);
+          double* xy = out.patches.xy.data() + 32 * p;
+          for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) {
+              const double* q = at(3 * j + r, 3 * i + c);
+              xy[2 * (4 * r + c)] = q[0];
+              xy[2 * (4 * r + c) + 1] = q[1];
+            }
+          float* rgb = out.patches.rgb.data() + 12 * p;
+          const int cr[4] = {0, 0, 3, 3}, cc[4] = {0, 3, 3, 0};
+          for (int k = 0; k < 4; ++k) {
+            const auto s = ops.srgb(at(3 * j + cr[k], 3 * i + cc[k]) + 2);
+            for (int ch = 0; ch < 3; ++ch) rgb[3 * k + ch] = static_cast<float>(s[ch]);
+          }
+        }
+    }
+  });
+  out.faces.resize(nf);
+  for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
+  for (size_t i = 0; i + 1 < out.patches.xy.size(); i += 2) out.bounds.add({out.patches.xy[i], out.patches.xy[i + 1]});
+
+  // --- 5. Outline: boundary edges chained into loops. -----------------------
+  {
+    std::vector<int> start_edge(level.num_vertices, -1);  // boundary edge leaving v along its face
+    std::vector<std::uint8_t> forward_of(ne, 0);
+    for (int e = 0; e < ne; ++e) {
+      if (!level.is_boundary_edge(e)) continue;
+      const int f = level.edge_faces[2 * e];
+      const int base = level.face_offsets[f];
+      int i = 0;
+      while (level.face_edges[base + i] != e) ++i;
+      const int from = level.face_verts[base + i];
+      forward_of[e] = from == level.edge_verts[2 * e];
+      start_edge[from] = e;
+    }
+    std::vector<std::uint8_t> used(ne, 0);
+    for (int e0 = 0; e0 < ne; ++e0) {
+      if (!level.is_boundary_edge(e0) || used[e0]) continue;
+      std::vector<Vec2> loop;
+      std::vector<Color3> colours;
+      int e = e0;
+      while (e >= 0 && !used[e]) {
+        used[e] = 1;
+        const int len = static_cast<int>(edge_off[e + 1] - edge_off[e]);
+        const double* ep = edge_pts.data() + static_cast<size_t>(edge_off[e]) * W;
+        for (int k = loop.empty() ? 0 : 1; k < len; ++k) {
+          const double* q = ep + static_cast<size_t>(forward_of[e] ? k : len - 1 - k) * W;
+          loop.push_back({q[0], q[1]});
+          if (k % 3 == 0) {
+            const auto c = ops.srgb(q + 2);
+            colours.push_back({static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])});
+          }
+        }
+        const int to = forward_of[e] ? level.edge_verts[2 * e + 1] : level.edge_verts[2 * e];
+        e = start_edge[to];
+      }
+      out.outline.push_back(std::move(loop));
+      out.outline_colours.push_back(std::move(colours));
+    }
+  }
+
+  // --- Report. --------------------------------------------------------------
+  VectorExportReport& rep = out.report;
+  rep.level = L;
+  rep.faces = nf;
+  rep.approximate_faces = 0;
+  for (int f = 0; f < nf; ++f) rep.approximate_faces += patches.exact[f] ? 0 : 1;
+  rep.exact_faces = nf - rep.approximate_faces;
+  rep.patches = patch_off[nf];
+  rep.max_split = 1;
+  for (int c : count) rep.max_split = std::max(rep.max_split, c);
+  rep.tolerance = tol;
+  rep.approximation_colour_error = approx_colour;
+  rep.parameter_deviation = pos_err;
+  rep.folded_faces = folds;
+  double ce = 0;
+  for (int f = 0; f < nf; ++f) ce = std::max(ce, ferr[f].max() + approx_err[f]);
+  rep.colour_error = ce;
+  rep.met = met_colour && ce <= tol && folds == 0;
+  return out;
+}
+
+TensorPatches skirt_patches(const VectorSurface& s, double width) {
+  TensorPatches out;
+  if (!(width > 0)) return out;
+  // Which side is outside: the sign of the surface's total signed area
+  // (y down), from the patches' corner quads.
+  double area = 0;
+  for (long long p = 0; p < s.patches.size(); ++p) {
+    const Vec2 q[4] = {s.patches.point(p, 0, 0), s.patches.point(p, 0, 3), s.patches.point(p, 3, 3),
+                       s.patches.point(p, 3, 0)};
+    for (int k = 0; k < 4; ++k) area += cross(q[k], q[(k + 1) % 4]);
+  }
+  const double side = area >= 0 ? 1.0 : -1.0;  // outward normal = side * (t.y, -t.x)
+  auto unit_normal = [&](Vec2 t) {
+    const double n = norm(t);
+    if (!(n > 0)) return Vec2{0, 0};
+    return Vec2{side * t.y / n, -side * t.x / n};
+  };
+  for (size_t k = 0; k < s.outline.size(); ++k) {
+    const auto& loop = s.outline[k];
+    const auto& col = s.outline_colours[k];
+    const size_t segs = loop.size() / 3;
+    if (segs == 0) continue;
+    // Offset direction at each on-curve point: the mean of the two sides' normals.
+    std::vector<Vec2> dir(segs + 1);
+    for (size_t i = 0; i <= segs; ++i) {
+      const size_t prev = (i == 0 ? segs : i) - 1, next = i == segs ? 0 : i;
+      Vec2 tin = loop[3 * prev + 3] - loop[3 * prev + 2];
+      if (norm(tin) == 0) tin = loop[3 * prev + 3] - loop[3 * prev];
+      Vec2 tout = loop[3 * next + 1] - loop[3 * next];
+      if (norm(tout) == 0) tout = loop[3 * next + 3] - loop[3 * next];
+      Vec2 d = unit_normal(tin) + unit_normal(tout);
+      const double nd = norm(d);
+      dir[i] = nd > 1e-12 ? (1.0 / nd) * d : unit_normal(tout);
+    }
+    for (size_t i = 0; i < segs; ++i) {
+      const Vec2 B[4] = {loop[3 * i], loop[3 * i + 1], loop[3 * i + 2], loop[3 * i + 3]};
+      const Vec2 n0 = width * dir[i], n3 = width * dir[i + 1];
+      const Vec2 off[4] = {n0, (1.0 / 3.0) * (2.0 * n0 + n3), (1.0 / 3.0) * (n0 + 2.0 * n3), n3};
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+          const Vec2 q = r == 0 ? B[c] : B[c] + (r / 3.0) * off[c];
+          out.xy.push_back(q.x);
+          out.xy.push_back(q.y);
+        }
+      const Color3 a = col[i], b = col[std::min(i + 1, col.size() - 1)];
+      for (const Color3& c : {a, b, b, a}) out.rgb.insert(out.rgb.end(), c.begin(), c.end());
+    }
+  }
+  return out;
+}
+
+}  // namespace surf2d
