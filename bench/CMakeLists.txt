@@ -45,6 +45,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/distance/CMakeLists.txt)
   add_subdirectory(distance)
 endif()
+add_subdirectory(interchange)
 
 # The viewer's frame after an edit on a 10k-face mesh (under xvfb-run).
 find_program(SURF2D_BENCH_XVFB_RUN xvfb-run)

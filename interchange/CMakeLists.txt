@@ -1,7 +1,10 @@
 # interchange/: gradient meshes in and out of other tools' formats — the limit
 # surface as tensor-product patches (PDF, PostScript/EPS, SVG 2 mesh
 # gradients), and the research tools' mesh dialects (docs/interchange.md).
-find_package(ZLIB REQUIRED)
+# libdeflate (Debian libdeflate-dev) compresses the patch streams; linked by
+# name so that the exported package needs no imported target for it.
+find_path(SURF2D_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
+find_library(SURF2D_LIBDEFLATE deflate REQUIRED)
 
 surf2d_library(interchange
   SOURCES
@@ -10,4 +13,5 @@ surf2d_library(interchange
     patch_stream.cpp
     vector_export.cpp
   PUBLIC_DEPS surf2d::edits surf2d::gradmesh surf2d::subdivide surf2d::halfedge
-  PRIVATE_DEPS TBB::tbb ZLIB::ZLIB)
+  PRIVATE_DEPS TBB::tbb deflate)
+target_include_directories(surf2d_interchange PRIVATE ${SURF2D_LIBDEFLATE_INCLUDE})

@@ -13,7 +13,11 @@ using Lab = std::array<double, 3>;
 double delta_e76(const Lab& a, const Lab& b);
 
 /// CIEDE2000 colour difference. Symmetric; 0 for equal colours. O(1).
+/// Evaluated with hue unit vectors (one atan2, no cos of angles).
 double delta_e2000(const Lab& a, const Lab& b);
+/// The same, written as the formulas are printed (angles in degrees);
+/// slower, for tests.
+double delta_e2000_reference(const Lab& a, const Lab& b);
 
 /// delta_e2000 < kDeltaE2000Over76 * delta_e76 for every pair of colours
 /// (the weights S_L, S_C, S_H are >= 1, |R_T| < 2 and a' stretches a by at
@@ -21,7 +25,8 @@ double delta_e2000(const Lab& a, const Lab& b);
 /// expensive formula when the cheap one is small enough.
 inline constexpr double kDeltaE2000Over76 = 2.1214;
 
-/// sRGB-encoded colour (clamped to [0,1]) -> Lab.
+/// sRGB-encoded colour (clamped to [0,1]) -> Lab. The sRGB decoding uses a
+/// table (linear values within 3e-8, i.e. < 1e-4 in CIEDE2000).
 Lab srgb_to_lab(const std::array<double, 3>& srgb);
 
 }  // namespace surf2d

@@ -1,6 +1,7 @@
 #include "interchange/patch_stream.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,40 +19,64 @@ constexpr int kCorner[4][2] = {{0, 0}, {0, 3}, {3, 3}, {3, 0}};
 // The edge a flag 1, 2, 3 patch shares: positions in kOrder.
 constexpr int kFlagEdge[4][4] = {{0, 1, 2, 3}, {3, 4, 5, 6}, {6, 7, 8, 9}, {9, 10, 11, 0}};
 
-/// Orientation o (0..7): PDF (i, j) -> our (r, c).
-void to_ours(int o, int i, int j, int& r, int& c) {
-  const int a = (o & 1) ? 3 - i : i, b = (o & 2) ? 3 - j : j;
-  if (o & 4) {
-    r = b;
-    c = a;
-  } else {
-    r = a;
-    c = b;
+/// Orientation o (0..7): PDF (i, j) -> our point index 4 r + c.
+struct Orientations {
+  int map[8][4][4];
+  Orientations() {
+    for (int o = 0; o < 8; ++o)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          int a = (o & 1) ? 3 - i : i, b = (o & 2) ? 3 - j : j;
+          if (o & 4) std::swap(a, b);
+          map[o][i][j] = 4 * a + b;
+        }
+  }
+};
+const Orientations kOrient;
+
+/// Our corner index (0..3, corner k at rgb 3 k) of point index 4 r + c.
+int corner_of(int idx) {
+  switch (idx) {
+    case 0: return 0;
+    case 3: return 1;
+    case 15: return 2;
+    default: return 3;  // 12
   }
 }
 
-int our_corner(int r, int c) { return r == 0 ? (c == 0 ? 0 : 1) : (c == 0 ? 3 : 2); }
-
-struct BitWriter {
-  std::string& out;
-  void put(std::uint32_t v, int bits) {
-    for (int s = bits - 8; s >= 0; s -= 8) out.push_back(static_cast<char>((v >> s) & 0xff));
-  }
-};
+inline char* put16(char* p, std::uint32_t v) {
+  p[0] = static_cast<char>(v >> 8);
+  p[1] = static_cast<char>(v);
+  return p + 2;
+}
+inline char* put(char* p, std::uint32_t v, int bits) {
+  for (int s = bits - 8; s >= 0; s -= 8) *p++ = static_cast<char>((v >> s) & 0xff);
+  return p;
+}
 
 }  // namespace
 
-Box2 decode_box(const Box2& b) {
-  if (b.empty()) return {0, 0, 1, 1};
-  const double w = b.x1 - b.x0, h = b.y1 - b.y0;
-  const double m = std::max({w, h, std::fabs(b.x0), std::fabs(b.y0), std::fabs(b.x1), std::fabs(b.y1), 1e-9}) * 1e-6;
-  return {b.x0 - m, b.y0 - m, b.x1 + m, b.y1 + m};
+
+CoordinateGrid make_grid(const Box2& b, int precision_bits) {
+  CoordinateGrid g;
+  if (b.empty()) return g;
+  const double extent = std::max({b.x1 - b.x0, b.y1 - b.y0, 1e-300});
+  g.step = std::ldexp(1.0, static_cast<int>(std::floor(std::log2(extent))) - precision_bits);
+  g.x0 = std::floor(b.x0 / g.step) * g.step;
+  g.y0 = std::floor(b.y0 / g.step) * g.step;
+  return g;
 }
 
-double decoded_coordinate(double x, double lo, double hi, int bits) {
-  const double maxc = std::ldexp(1.0, bits) - 1;
-  const double q = std::clamp(std::nearbyint((x - lo) / (hi - lo) * maxc), 0.0, maxc);
-  return lo + q * (hi - lo) / maxc;
+std::array<double, 4> PatchChunk::decode(const CoordinateGrid& g) const {
+  const double span = (std::ldexp(1.0, coord_bits) - 1) * g.step;
+  return {g.at_x(ox), g.at_x(ox) + span, g.at_y(oy), g.at_y(oy) + span};
+}
+
+int grid_decimals(const CoordinateGrid& g) {
+  // A multiple of 2^-k has exactly k decimals.
+  int e = 0;
+  std::frexp(g.step, &e);
+  return std::clamp(1 - e, 0, 40);
 }
 
 std::string pdf_number(double x, int decimals) {
@@ -67,78 +92,118 @@ std::string pdf_number(double x, int decimals) {
   return s;
 }
 
-std::string encode_patch_stream(const TensorPatches& P, long long first, long long last, const PatchStreamFormat& f,
+std::vector<PatchChunk> make_chunks(const TensorPatches& P, const CoordinateGrid& g, int coord_bits, int colour_bits,
+                                    long long max_patches) {
+  if (coord_bits != 16 && coord_bits != 24 && coord_bits != 32)
+    throw ArgumentError("vector export: coordinate bits must be 16, 24 or 32");
+  if (colour_bits != 8 && colour_bits != 16) throw ArgumentError("vector export: colour bits must be 8 or 16");
+  const long long range = (1LL << coord_bits) - 1;
+  std::vector<PatchChunk> out;
+  PatchChunk cur;
+  cur.coord_bits = coord_bits;
+  cur.colour_bits = colour_bits;
+  long long x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+  for (long long p = 0; p < P.size(); ++p) {
+    long long px0 = LLONG_MAX, px1 = LLONG_MIN, py0 = LLONG_MAX, py1 = LLONG_MIN;
+    const double* q = P.xy.data() + 32 * p;
+    for (int k = 0; k < 16; ++k) {
+      const long long cx = g.code_x(q[2 * k]), cy = g.code_y(q[2 * k + 1]);
+      px0 = std::min(px0, cx);
+      px1 = std::max(px1, cx);
+      py0 = std::min(py0, cy);
+      py1 = std::max(py1, cy);
+    }
+    if (px1 - px0 > range || py1 - py0 > range)
+      throw ArgumentError("vector export: patch " + std::to_string(p) + " spans more than 2^" +
+                          std::to_string(coord_bits) + " grid steps; use more coordinate bits");
+    const bool empty = cur.last == cur.first;
+    const long long nx0 = empty ? px0 : std::min(x0, px0), nx1 = empty ? px1 : std::max(x1, px1);
+    const long long ny0 = empty ? py0 : std::min(y0, py0), ny1 = empty ? py1 : std::max(y1, py1);
+    if (!empty && (nx1 - nx0 > range || ny1 - ny0 > range || cur.last - cur.first >= max_patches)) {
+      cur.ox = x0;
+      cur.oy = y0;
+      out.push_back(cur);
+      cur.first = cur.last = p;
+      x0 = px0;
+      x1 = px1;
+      y0 = py0;
+      y1 = py1;
+    } else {
+      x0 = nx0;
+      x1 = nx1;
+      y0 = ny0;
+      y1 = ny1;
+    }
+    cur.last = p + 1;
+  }
+  if (cur.last > cur.first) {
+    cur.ox = x0;
+    cur.oy = y0;
+    out.push_back(cur);
+  }
+  return out;
+}
+
+std::string encode_patch_stream(const TensorPatches& P, const CoordinateGrid& g, const PatchChunk& ch,
                                 long long* shared) {
-  if (f.coord_bits != 8 && f.coord_bits != 16 && f.coord_bits != 24 && f.coord_bits != 32)
-    throw ArgumentError("encode_patch_stream: coord_bits must be 8, 16, 24 or 32");
-  if (f.colour_bits != 8 && f.colour_bits != 16) throw ArgumentError("encode_patch_stream: colour_bits must be 8 or 16");
-  if (f.decode.empty() || !(f.decode.x1 > f.decode.x0) || !(f.decode.y1 > f.decode.y0))
-    throw ArgumentError("encode_patch_stream: empty decode box");
-  std::string out;
-  out.reserve(static_cast<size_t>(last - first) * (1 + 16 * f.coord_bits / 4 + 12 * f.colour_bits / 8));
-  BitWriter w{out};
-  const double cmax = std::ldexp(1.0, f.coord_bits) - 1;
-  const double sx = cmax / (f.decode.x1 - f.decode.x0), sy = cmax / (f.decode.y1 - f.decode.y0);
-  const double kmax = std::ldexp(1.0, f.colour_bits) - 1;
-  auto code = [&](double v, double lo, double s) {
-    return static_cast<std::uint32_t>(std::clamp(std::nearbyint((v - lo) * s), 0.0, cmax));
-  };
-  auto pt = [&](long long p, int r, int c) { return P.xy.data() + 32 * p + 2 * (4 * r + c); };
+  const int cb = ch.coord_bits, kb = ch.colour_bits;
+  const size_t max_patch = 1 + 32 * static_cast<size_t>(cb / 8) + 12 * static_cast<size_t>(kb / 8);
+  std::string out(static_cast<size_t>(ch.last - ch.first) * max_patch, '\0');
+  char* w = out.data();
+  const double kmax = std::ldexp(1.0, kb) - 1;
+  auto pt = [&](long long p, int idx) { return P.xy.data() + 32 * p + 2 * idx; };
   auto col = [&](long long p, int k) { return P.rgb.data() + 12 * p + 3 * k; };
-  auto put_point = [&](long long p, int r, int c) {
-    const double* q = pt(p, r, c);
-    w.put(code(q[0], f.decode.x0, sx), f.coord_bits);
-    w.put(code(q[1], f.decode.y0, sy), f.coord_bits);
+  auto put_point = [&](long long p, int idx) {
+    const double* q = pt(p, idx);
+    const auto cx = static_cast<std::uint32_t>(g.code_x(q[0]) - ch.ox);
+    const auto cy = static_cast<std::uint32_t>(g.code_y(q[1]) - ch.oy);
+    if (cb == 16) {
+      w = put16(w, cx);
+      w = put16(w, cy);
+    } else {
+      w = put(w, cx, cb);
+      w = put(w, cy, cb);
+    }
   };
   auto put_colour = [&](long long p, int k) {
     const float* c = col(p, k);
-    for (int ch = 0; ch < 3; ++ch)
-      w.put(static_cast<std::uint32_t>(std::clamp(std::nearbyint(static_cast<double>(c[ch]) * kmax), 0.0, kmax)),
-            f.colour_bits);
+    for (int i = 0; i < 3; ++i) {
+      const auto v = static_cast<std::uint32_t>(std::clamp(std::nearbyint(static_cast<double>(c[i]) * kmax), 0.0, kmax));
+      w = kb == 16 ? put16(w, v) : put(w, v, 8);
+    }
   };
   long long n_shared = 0;
   int prev_o = 0;
-  for (long long p = first; p < last; ++p) {
+  for (long long p = ch.first; p < ch.last; ++p) {
     int flag = 0, orient = 0;
-    if (p > first) {
+    if (p > ch.first) {
       // Find a flag edge of the previous patch that is an edge of this one.
       for (int fl = 1; fl <= 3 && flag == 0; ++fl) {
-        int er[4], ec[4];
-        for (int k = 0; k < 4; ++k) to_ours(prev_o, kOrder[kFlagEdge[fl][k]][0], kOrder[kFlagEdge[fl][k]][1], er[k], ec[k]);
+        int e[4];
+        for (int k = 0; k < 4; ++k) e[k] = kOrient.map[prev_o][kOrder[kFlagEdge[fl][k]][0]][kOrder[kFlagEdge[fl][k]][1]];
+        const double* e0 = pt(p - 1, e[0]);
         for (int o = 0; o < 8 && flag == 0; ++o) {
+          if (std::memcmp(pt(p, kOrient.map[o][0][0]), e0, 2 * sizeof(double)) != 0) continue;
           bool same = true;
-          for (int k = 0; k < 4 && same; ++k) {
-            int r, c;
-            to_ours(o, 0, k, r, c);
-            same = std::memcmp(pt(p, r, c), pt(p - 1, er[k], ec[k]), 2 * sizeof(double)) == 0;
-          }
+          for (int k = 1; k < 4 && same; ++k)
+            same = std::memcmp(pt(p, kOrient.map[o][0][k]), pt(p - 1, e[k]), 2 * sizeof(double)) == 0;
           if (!same) continue;
           // The implicit colours are those of the shared edge's ends.
-          int r0, c0, r3, c3;
-          to_ours(o, 0, 0, r0, c0);
-          to_ours(o, 0, 3, r3, c3);
-          if (std::memcmp(col(p, our_corner(r0, c0)), col(p - 1, our_corner(er[0], ec[0])), 3 * sizeof(float)) != 0 ||
-              std::memcmp(col(p, our_corner(r3, c3)), col(p - 1, our_corner(er[3], ec[3])), 3 * sizeof(float)) != 0)
+          if (std::memcmp(col(p, corner_of(kOrient.map[o][0][0])), col(p - 1, corner_of(e[0])), 3 * sizeof(float)) != 0 ||
+              std::memcmp(col(p, corner_of(kOrient.map[o][0][3])), col(p - 1, corner_of(e[3])), 3 * sizeof(float)) != 0)
             continue;
           flag = fl;
           orient = o;
         }
       }
     }
-    w.put(static_cast<std::uint32_t>(flag), 8);
-    for (int k = flag == 0 ? 0 : 4; k < 16; ++k) {
-      int r, c;
-      to_ours(orient, kOrder[k][0], kOrder[k][1], r, c);
-      put_point(p, r, c);
-    }
-    for (int k = flag == 0 ? 0 : 2; k < 4; ++k) {
-      int r, c;
-      to_ours(orient, kCorner[k][0], kCorner[k][1], r, c);
-      put_colour(p, our_corner(r, c));
-    }
+    *w++ = static_cast<char>(flag);
+    for (int k = flag == 0 ? 0 : 4; k < 16; ++k) put_point(p, kOrient.map[orient][kOrder[k][0]][kOrder[k][1]]);
+    for (int k = flag == 0 ? 0 : 2; k < 4; ++k) put_colour(p, corner_of(kOrient.map[orient][kCorner[k][0]][kCorner[k][1]]));
     if (flag) ++n_shared;
     prev_o = orient;
   }
+  out.resize(static_cast<size_t>(w - out.data()));
   if (shared) *shared = n_shared;
   return out;
 }

@@ -1,11 +1,12 @@
 #include "interchange/vector_export.h"
 
 #include <tbb/parallel_for.h>
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -17,12 +18,22 @@ namespace surf2d {
 namespace {
 
 std::string deflate_bytes(const std::string& in, int level) {
-  uLongf size = compressBound(static_cast<uLong>(in.size()));
-  std::string out(size, '\0');
-  const int rc = compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(in.data()),
-                           static_cast<uLong>(in.size()), level);
-  if (rc != Z_OK) throw IoError("vector export: zlib compression failed (code " + std::to_string(rc) + ")");
-  out.resize(size);
+  // libdeflate: whole-buffer zlib-format compression, several times faster
+  // than zlib at the same ratio (patch data is nearly incompressible, so
+  // speed is what matters).
+  struct Compressor {
+    libdeflate_compressor* c;
+    explicit Compressor(int level) : c(libdeflate_alloc_compressor(level)) {}
+    ~Compressor() { libdeflate_free_compressor(c); }
+  };
+  thread_local std::unique_ptr<Compressor> cache[13];
+  if (!cache[level]) cache[level] = std::make_unique<Compressor>(level);
+  libdeflate_compressor* c = cache[level]->c;
+  if (!c) throw IoError("vector export: could not allocate a compressor (out of memory)");
+  std::string out(libdeflate_zlib_compress_bound(c, in.size()), '\0');
+  const size_t n = libdeflate_zlib_compress(c, in.data(), in.size(), out.data(), out.size());
+  if (n == 0) throw IoError("vector export: compression failed");
+  out.resize(n);
   return out;
 }
 
@@ -84,35 +95,89 @@ std::vector<std::pair<long long, long long>> chunks(long long n, long long per) 
 
 struct Encoded {
   std::vector<std::string> data;  // per chunk, compressed (or raw when level 0)
-  Box2 decode;
+  std::vector<std::array<double, 4>> decode;
+  CoordinateGrid grid;
+  int coord_bits = 16;
 };
 
 Encoded encode_chunks(const VectorSurface& s, const VectorPage& page, const PdfOptions& o) {
   if (o.compression < 0 || o.compression > 9) throw ArgumentError("vector export: compression must be 0..9");
+  if (!(o.grid_px > 0) || !(o.grid_px <= 1)) throw ArgumentError("vector export: grid_px must be in (0, 1]");
   Encoded e;
   // Skirts (painted first, under the surface) sized in page pixels.
   const double units_per_px = (page.view.x1 - page.view.x0) / (page.width_pt / kPointsPerUnit);
   const TensorPatches skirts = o.clip_to_outline ? skirt_patches(s, o.skirt_px * units_per_px) : TensorPatches{};
   Box2 box = s.bounds;
   for (size_t i = 0; i + 1 < skirts.xy.size(); i += 2) box.add({skirts.xy[i], skirts.xy[i + 1]});
-  e.decode = decode_box(box);
-  const PatchStreamFormat fmt{e.decode, o.coord_bits, o.colour_bits};
-  struct Range {
+  // The grid: precision_bits across the drawing. With 16-bit codes every
+  // patch must span fewer than 2^16 steps: when a patch is larger, the grid
+  // is coarsened by up to 8 x, and beyond that the codes get 24 bits.
+  int bits = o.coord_bits;
+  const double extent = std::max({box.x1 - box.x0, box.y1 - box.y0, 1e-300});
+  const int precision =
+      std::clamp(static_cast<int>(std::ceil(std::log2(extent / (o.grid_px * units_per_px)))), 8, 30);
+  e.grid = make_grid(box, precision);
+  double span = 0;
+  for (const TensorPatches* set : {&skirts, &s.patches})
+    for (long long p = 0; p < set->size(); ++p) {
+      const double* q = set->xy.data() + 32 * p;
+      double x0 = q[0], x1 = q[0], y0 = q[1], y1 = q[1];
+      for (int k = 1; k < 16; ++k) {
+        x0 = q[2 * k] < x0 ? q[2 * k] : x0;
+        x1 = q[2 * k] > x1 ? q[2 * k] : x1;
+        y0 = q[2 * k + 1] < y0 ? q[2 * k + 1] : y0;
+        y1 = q[2 * k + 1] > y1 ? q[2 * k + 1] : y1;
+      }
+      span = std::max(span, std::max(x1 - x0, y1 - y0));
+    }
+  // With 16-bit codes every patch must span fewer than 2^16 steps: when a
+  // patch is larger, the grid is coarsened by up to 8 x, and beyond that the
+  // codes get 24 bits.
+  const double fine_step = e.grid.step;
+  auto limit = [&] { return std::ldexp(1.0, bits) - 2; };
+  while (span / e.grid.step > limit()) {
+    if (e.grid.step >= 8 * fine_step && bits < 32) {
+      bits = bits == 16 ? 24 : 32;
+      e.grid = make_grid(box, precision);
+    } else {
+      e.grid.step *= 2;
+      e.grid.x0 = std::floor(box.x0 / e.grid.step) * e.grid.step;
+      e.grid.y0 = std::floor(box.y0 / e.grid.step) * e.grid.step;
+    }
+    if (bits == 32 && span / e.grid.step > limit()) break;
+  }
+  struct Job {
     const TensorPatches* set;
-    long long first, last;
+    PatchChunk chunk;
   };
-  std::vector<Range> ranges;
-  for (const auto& [a, b] : chunks(skirts.size(), o.patches_per_shading)) ranges.push_back({&skirts, a, b});
-  for (const auto& [a, b] : chunks(s.patches.size(), o.patches_per_shading)) ranges.push_back({&s.patches, a, b});
-  e.data.resize(ranges.size());
+  std::vector<Job> jobs;
+  auto plan = [&] {
+    jobs.clear();
+    for (const TensorPatches* set : {&skirts, &s.patches})
+      for (const PatchChunk& c : make_chunks(*set, e.grid, bits, o.colour_bits, o.patches_per_shading))
+        jobs.push_back({set, c});
+  };
+  plan();
+  // Small windows of a coarse mesh would make many tiny shadings: then one
+  // wide window with 24-bit codes is smaller.
+  const long long total = skirts.size() + s.patches.size();
+  if (bits == 16 && static_cast<long long>(jobs.size()) * 256 > total) {
+    bits = 24;
+    e.grid = make_grid(box, precision);
+    plan();
+  }
+  e.coord_bits = bits;
+  e.data.resize(jobs.size());
+  e.decode.resize(jobs.size());
   auto one = [&](size_t i) {
-    std::string raw = encode_patch_stream(*ranges[i].set, ranges[i].first, ranges[i].last, fmt);
+    std::string raw = encode_patch_stream(*jobs[i].set, e.grid, jobs[i].chunk);
+    e.decode[i] = jobs[i].chunk.decode(e.grid);
     e.data[i] = o.compression > 0 ? deflate_bytes(raw, o.compression) : std::move(raw);
   };
-  if (o.serial || ranges.size() < 2) {
-    for (size_t i = 0; i < ranges.size(); ++i) one(i);
+  if (o.serial || jobs.size() < 2) {
+    for (size_t i = 0; i < jobs.size(); ++i) one(i);
   } else {
-    tbb::parallel_for(size_t{0}, ranges.size(), one);
+    tbb::parallel_for(size_t{0}, jobs.size(), one);
   }
   return e;
 }
@@ -126,10 +191,11 @@ std::string page_matrix(const VectorPage& page) {
 }
 
 /// The outline as a path; `pdf` selects PDF operators (m c h) or PostScript ones.
-std::string outline_path(const VectorSurface& s, const Box2& decode, int bits, bool pdf) {
+std::string outline_path(const VectorSurface& s, const CoordinateGrid& g, bool pdf) {
   std::string out;
-  auto X = [&](double x) { return pdf_number(decoded_coordinate(x, decode.x0, decode.x1, bits), 6); };
-  auto Y = [&](double y) { return pdf_number(decoded_coordinate(y, decode.y0, decode.y1, bits), 6); };
+  const int dec = grid_decimals(g);
+  auto X = [&](double x) { return pdf_number(g.at_x(g.code_x(x)), dec); };
+  auto Y = [&](double y) { return pdf_number(g.at_y(g.code_y(y)), dec); };
   for (const auto& loop : s.outline) {
     if (loop.size() < 4) continue;
     out += X(loop[0].x) + " " + Y(loop[0].y) + (pdf ? " m\n" : " moveto\n");
@@ -142,10 +208,13 @@ std::string outline_path(const VectorSurface& s, const Box2& decode, int bits, b
   return out;
 }
 
-std::string shading_keys(const Box2& d, const PdfOptions& o) {
-  return "/ShadingType 7 /ColorSpace /DeviceRGB /BitsPerCoordinate " + std::to_string(o.coord_bits) +
-         " /BitsPerComponent " + std::to_string(o.colour_bits) + " /BitsPerFlag 8 /Decode [" + pdf_number(d.x0, 9) +
-         " " + pdf_number(d.x1, 9) + " " + pdf_number(d.y0, 9) + " " + pdf_number(d.y1, 9) +
+std::string shading_keys(const std::array<double, 4>& d, const CoordinateGrid& g, int coord_bits, const PdfOptions& o) {
+  // The Decode bounds are grid points (a power-of-two step from the grid
+  // origin); printed with enough decimals to be exact.
+  const int dec = grid_decimals(g);
+  return "/ShadingType 7 /ColorSpace /DeviceRGB /BitsPerCoordinate " + std::to_string(coord_bits) +
+         " /BitsPerComponent " + std::to_string(o.colour_bits) + " /BitsPerFlag 8 /Decode [" + pdf_number(d[0], dec) +
+         " " + pdf_number(d[1], dec) + " " + pdf_number(d[2], dec) + " " + pdf_number(d[3], dec) +
          " 0 1 0 1 0 1] /AntiAlias true";
 }
 
@@ -183,7 +252,7 @@ std::string format_pdf(const VectorSurface& s, const VectorPage& page, const Pdf
   // white), which viewers draw anti-aliased even where they do not
   // anti-alias shadings or clip paths (poppler, Ghostscript); or a clip.
   const bool mask = o.clip_to_outline && o.soft_mask && !s.outline.empty();
-  const std::string path = s.outline.empty() ? "" : outline_path(s, enc.decode, o.coord_bits, true);
+  const std::string path = s.outline.empty() ? "" : outline_path(s, enc.grid, true);
   std::string content = "q\n";
   if (mask) content += "/GS0 gs\n";
   content += page_matrix(page) + " cm\n";
@@ -228,7 +297,7 @@ std::string format_pdf(const VectorSurface& s, const VectorPage& page, const Pdf
   }
   for (size_t i = 0; i < enc.data.size(); ++i) {
     begin_obj();
-    pdf += "<< " + shading_keys(enc.decode, o) + " /Length " + std::to_string(enc.data[i].size()) + filter +
+    pdf += "<< " + shading_keys(enc.decode[i], enc.grid, enc.coord_bits, o) + " /Length " + std::to_string(enc.data[i].size()) + filter +
            " >>\nstream\n";
     pdf += enc.data[i];
     pdf += "\nendstream\nendobj\n";
@@ -253,7 +322,7 @@ void write_pdf(const VectorSurface& s, const VectorPage& page, const std::filesy
 std::string format_ps(const VectorSurface& s, const VectorPage& page, bool eps, const PdfOptions& o) {
   check_page(page);
   PdfOptions po = o;
-  if (po.compression == 0) po.compression = 6;  // the data is always Flate + ASCII85
+  if (po.compression == 0) po.compression = 2;  // the data is always Flate + ASCII85
   const Encoded enc = encode_chunks(s, page, po);
   const std::string W = pdf_number(page.width_pt, 4), H = pdf_number(page.height_pt, 4);
   std::string ps = eps ? "%!PS-Adobe-3.0 EPSF-3.0\n" : "%!PS-Adobe-3.0\n";
@@ -267,11 +336,11 @@ std::string format_ps(const VectorSurface& s, const VectorPage& page, bool eps, 
   if (!eps) ps += "%%BeginSetup\n<< /PageSize [" + W + " " + H + "] >> setpagedevice\n%%EndSetup\n%%Page: 1 1\n";
   ps += "save\n[" + page_matrix(page) + "] concat\n";
   if (o.clip_to_outline && !s.outline.empty())
-    ps += "newpath\n" + outline_path(s, enc.decode, o.coord_bits, false) + "clip newpath\n";
+    ps += "newpath\n" + outline_path(s, enc.grid, false) + "clip newpath\n";
   for (size_t i = 0; i < enc.data.size(); ++i) {
     ps += "/surf2dPatches currentfile /ASCII85Decode filter /FlateDecode filter /ReusableStreamDecode filter\n";
     ps += ascii85(enc.data[i]);
-    ps += "\ndef\n<< " + shading_keys(enc.decode, po) + " /DataSource surf2dPatches >> shfill\n";
+    ps += "\ndef\n<< " + shading_keys(enc.decode[i], enc.grid, enc.coord_bits, po) + " /DataSource surf2dPatches >> shfill\n";
   }
   ps += "restore\nshowpage\n%%Trailer\n%%EOF\n";
   return ps;

@@ -38,10 +38,15 @@ inline constexpr double kPointsPerUnit = 0.75;
 VectorPage make_page(const View& view, std::optional<int> width_px = {}, std::optional<int> height_px = {});
 
 struct PdfOptions {
-  int coord_bits = 24;      ///< BitsPerCoordinate (16, 24 or 32)
+  /// Coordinates: a global grid (patch_stream.h) whose step is at most
+  /// grid_px page pixels (rounded down to a power of two, and at least
+  /// 2^-30 of the drawing), coded per shading in coord_bits (16, 24 or 32)
+  /// relative to the shading's window. 1/64 px: positions within 1/128 px.
+  double grid_px = 1.0 / 64;
+  int coord_bits = 16;      ///< BitsPerCoordinate
   int colour_bits = 16;     ///< BitsPerComponent (8 or 16)
-  int compression = 6;      ///< zlib level 0..9 (0: no /FlateDecode)
-  long long patches_per_shading = 1 << 16;  ///< shadings are compressed in parallel
+  int compression = 2;      ///< zlib level 0..9 (0: no /FlateDecode); patch data barely compresses beyond level 1
+  long long patches_per_shading = 1 << 14;  ///< at most; shadings are compressed in parallel
   bool clip_to_outline = true;
   /// PDF: the outline as a soft mask (anti-aliased by poppler, MuPDF and
   /// Ghostscript alike) instead of a clip path. PostScript always clips.

@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -62,9 +65,11 @@ struct ColourSpaceOps {
   }
 };
 
-double colour_difference(const Lab& a, const Lab& b, double tol) {
-  const double d76 = delta_e76(a, b);
-  if (d76 * kDeltaE2000Over76 <= 0.25 * tol) return d76 * kDeltaE2000Over76;  // a safe upper bound, cheap
+/// CIEDE2000 of a and b, or a cheap upper bound of it when that bound is at
+/// most `enough` (so the caller knows the difference is small enough).
+double colour_difference(const Lab& a, const Lab& b, double enough) {
+  const double bound = delta_e76(a, b) * kDeltaE2000Over76;
+  if (bound <= enough) return bound;
   return delta_e2000(a, b);
 }
 
@@ -117,19 +122,28 @@ struct FaceErrors {
   double max() const { return std::max({u, v, centre}); }
 };
 
-/// Bilinear-vs-bicubic colour errors of face patch P (16 x W) split a x b,
-/// at kCheck x kCheck points per sub-patch side (the corners excluded, where
-/// the error is 0): the centre and edge midpoints, where the error of
-/// bilinear interpolation of a smooth function peaks, and the quarter points,
-/// which catch the shift of the peak by cubic terms.
+/// Bilinear-vs-bicubic colour errors of face patch P (16 x W) split a x b.
+/// Checked on a grid of kCheck x kCheck points per sub-patch (its corners,
+/// where the error is 0, excluded), in two passes: first the centre and edge
+/// midpoints, where the error of bilinear interpolation of a smooth function
+/// peaks; when those are all below kCoarseAccept * `allowed` the sub-patches
+/// pass; otherwise the quarter points too, which catch the shift of the peak
+/// by cubic terms (up to ~20 % more error than at the midpoints).
 constexpr int kCheck = 4;
-FaceErrors split_errors(const double* P, int a, int b, const ColourSpaceOps& ops, double tol,
-                        std::vector<double>& scratch) {
+constexpr double kCoarseAccept = 0.7;
+struct SplitScratch {
+  std::vector<double> rowc, grid;
+  std::vector<std::array<double, 3>> corner;
+};
+std::atomic<long long> g_checks{0}, g_exact{0}, g_calls{0}, g_tier2{0};
+FaceErrors split_errors(const double* P, int a, int b, const ColourSpaceOps& ops, double allowed, SplitScratch& sc,
+                        bool coarse_only = false) {
+  ++g_calls;
   const int nu = kCheck * a + 1, nv = kCheck * b + 1;
-  // Colour along each of the 4 rows at every u sample, then combine over rows.
-  scratch.resize(static_cast<size_t>(4) * nu * 3 + static_cast<size_t>(nu) * nv * 3);
-  double* rowc = scratch.data();
-  double* grid = rowc + static_cast<size_t>(4) * nu * 3;
+  sc.rowc.resize(static_cast<size_t>(4) * nu * 3);
+  sc.grid.resize(static_cast<size_t>(nu) * nv * 3);
+  double* rowc = sc.rowc.data();
+  double* grid = sc.grid.data();
   for (int i = 0; i < nu; ++i) {
     const double u = static_cast<double>(i) / (nu - 1), s = 1 - u;
     const double bu[4] = {s * s * s, 3 * u * s * s, 3 * u * u * s, u * u * u};
@@ -150,33 +164,41 @@ FaceErrors split_errors(const double* P, int a, int b, const ColourSpaceOps& ops
         grid[(static_cast<size_t>(j) * nu + i) * 3 + k] = acc;
       }
   }
-  // sRGB at the sub-patch corners.
-  std::vector<std::array<double, 3>> corner(static_cast<size_t>(a + 1) * (b + 1));
+  sc.corner.resize(static_cast<size_t>(a + 1) * (b + 1));
   for (int j = 0; j <= b; ++j)
     for (int i = 0; i <= a; ++i)
-      corner[j * (a + 1) + i] = ops.srgb(grid + (static_cast<size_t>(kCheck * j) * nu + kCheck * i) * 3);
+      sc.corner[j * (a + 1) + i] = ops.srgb(grid + (static_cast<size_t>(kCheck * j) * nu + kCheck * i) * 3);
   FaceErrors e;
   constexpr double inv = 1.0 / kCheck;
+  auto check = [&](int i, int j) {
+    const int ri = i % kCheck, rj = j % kCheck;
+    int ci = i / kCheck, cj = j / kCheck;
+    if (ci == a) --ci;  // on the far edge: the last sub-patch
+    if (cj == b) --cj;
+    const double s = (i - kCheck * ci) * inv, t = (j - kCheck * cj) * inv;
+    const auto& c00 = sc.corner[cj * (a + 1) + ci];
+    const auto& c10 = sc.corner[cj * (a + 1) + ci + 1];
+    const auto& c01 = sc.corner[(cj + 1) * (a + 1) + ci];
+    const auto& c11 = sc.corner[(cj + 1) * (a + 1) + ci + 1];
+    std::array<double, 3> bil;
+    for (int k = 0; k < 3; ++k)
+      bil[k] = (1 - s) * (1 - t) * c00[k] + s * (1 - t) * c10[k] + (1 - s) * t * c01[k] + s * t * c11[k];
+    const double d =
+        colour_difference(ops.shown_lab(grid + (static_cast<size_t>(j) * nu + i) * 3), srgb_to_lab(bil), 0.5 * allowed);
+    ++g_checks;
+    if (d > 0.5 * allowed) ++g_exact;
+    double& slot = (ri != 0 && rj != 0) ? e.centre : ri != 0 ? e.u : e.v;
+    slot = std::max(slot, d);
+  };
+  constexpr int half = kCheck / 2;
+  for (int j = 0; j < nv; j += half)
+    for (int i = 0; i < nu; i += half)
+      if (i % kCheck != 0 || j % kCheck != 0) check(i, j);
+  if (coarse_only || e.max() <= kCoarseAccept * allowed) return e;
+  ++g_tier2;
   for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const int ri = i % kCheck, rj = j % kCheck;
-      if (ri == 0 && rj == 0) continue;
-      int ci = i / kCheck, cj = j / kCheck;
-      if (ci == a) --ci;  // on the far edge: the last sub-patch
-      if (cj == b) --cj;
-      const double s = (i - kCheck * ci) * inv, t = (j - kCheck * cj) * inv;
-      const auto& c00 = corner[cj * (a + 1) + ci];
-      const auto& c10 = corner[cj * (a + 1) + ci + 1];
-      const auto& c01 = corner[(cj + 1) * (a + 1) + ci];
-      const auto& c11 = corner[(cj + 1) * (a + 1) + ci + 1];
-      std::array<double, 3> bil;
-      for (int k = 0; k < 3; ++k)
-        bil[k] = (1 - s) * (1 - t) * c00[k] + s * (1 - t) * c10[k] + (1 - s) * t * c01[k] + s * t * c11[k];
-      const double d =
-          colour_difference(ops.shown_lab(grid + (static_cast<size_t>(j) * nu + i) * 3), srgb_to_lab(bil), tol);
-      double& slot = (ri != 0 && rj != 0) ? e.centre : ri != 0 ? e.u : e.v;
-      slot = std::max(slot, d);
-    }
+    for (int i = 0; i < nu; ++i)
+      if (i % half != 0 || j % half != 0) check(i, j);
   return e;
 }
 
@@ -266,6 +288,20 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     throw ArgumentError("vector export: max_extra_levels must be in 0..10");
   const ColourSpaceOps ops{control.space};
   const double tol = opt.tolerance;
+  const bool debug_times = std::getenv("SURF2D_DEBUG_TIMES") != nullptr;
+  // Debugging aid: CPU time of this thread per phase (meaningful with serial = true).
+  auto cpu_ms = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+  };
+  double t_last = cpu_ms();
+  auto phase = [&](const char* what) {
+    if (!debug_times) return;
+    const double now = cpu_ms();
+    std::fprintf(stderr, "  %-28s %8.2f ms cpu\n", what, now - t_last);
+    t_last = now;
+  };
 
   // --- 1. The first usable patch level. ------------------------------------
   const int fc = first_cc(refine.scheme);
@@ -304,6 +340,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   for (;;) {
     ro.levels = L;
     eval = std::make_unique<EditEvaluator>(control, edits, ro, warnings == nullptr);
+    phase("refine (EditEvaluator)");
     const Level& level = eval->topology(L);
     const int nv = level.num_vertices;
     std::vector<double> values(static_cast<size_t>(nv) * W);
@@ -315,6 +352,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       for (int k = 0; k < 3; ++k) values[W * v + 2 + k] = C[v][k];
     }
     patches = build_patches(level, refine.corner_rule, values.data(), W, W, opt.serial);
+    phase("build_patches");
     std::vector<int> inexact;
     for (int f = 0; f < level.num_faces(); ++f)
       if (!patches.exact[f]) inexact.push_back(f);
@@ -368,6 +406,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       approx_colour = std::max(approx_colour, approx_err[inexact[t]]);
       folds += face_fold[t];
     }
+    phase("approximation errors");
     const bool good = folds == 0 && approx_colour <= 0.5 * tol;
     if (good || L >= L_max || 4.0 * level.num_faces() > static_cast<double>(opt.max_patches)) break;
     ++L;
@@ -398,9 +437,9 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   };
   // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2.
   for_range(nf, opt.serial, 512, [&](int f0, int f1) {
-    std::vector<double> scratch;
+    SplitScratch scratch;
     for (int f = f0; f < f1; ++f) {
-      const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, tol, scratch);
+      const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, 0.9 * budget[f], scratch, true);
       const double sum = e.u + e.v;
       const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
       const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
@@ -409,6 +448,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       if (sum == 0 && e.centre > 0.9 * budget[f]) need_u[f] = need_v[f] = model_need(e.centre, 0.45 * budget[f]);
     }
   });
+  phase("initial split estimate");
   std::vector<int> count(ne, 1);
   std::vector<FaceErrors> ferr(nf);
   std::vector<int> a_of(nf, 0), b_of(nf, 0);
@@ -435,12 +475,12 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
                           std::to_string(opt.max_patches) + "); raise --tolerance");
     std::atomic<int> failures{0};
     for_range(nf, opt.serial, 256, [&](int f0, int f1) {
-      std::vector<double> scratch;
+      SplitScratch scratch;
       for (int f = f0; f < f1; ++f) {
         if (!dirty[f]) continue;
-        ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, tol, scratch);
-        dirty[f] = 0;
         const double allowed = 0.9 * budget[f];
+        ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, allowed, scratch);
+        dirty[f] = 0;
         if (ferr[f].max() <= allowed) continue;
         ++failures;
         const FaceErrors& e = ferr[f];
@@ -451,12 +491,27 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         if (bump_v) need_v[f] = std::max(b_of[f] + 1, static_cast<int>(std::ceil(b_of[f] * grow)));
       }
     });
+    if (std::getenv("SURF2D_DEBUG_SPLITS")) {
+      long long own = 0;
+      std::map<int, int> hist;
+      for (int f = 0; f < nf; ++f) {
+        own += static_cast<long long>(need_u[f]) * need_v[f];
+        hist[need_u[f] * 100 + need_v[f]]++;
+      }
+      std::fprintf(stderr, "round %d: %lld patches with chords, %lld without; failures %d\n", round, total, own,
+                   failures.load());
+      for (auto [k, n] : hist) std::fprintf(stderr, "  need %dx%d: %d faces\n", k / 100, k % 100, n);
+    }
     if (failures == 0) {
       met_colour = true;
       break;
     }
   }
 
+  phase("split verification");
+  if (debug_times)
+    std::fprintf(stderr, "  split_errors calls %lld, tier 2 %lld, checks %lld, exact dE2000 %lld\n", g_calls.load(),
+                 g_tier2.load(), g_checks.load(), g_exact.load());
   // --- 4. Canonical edge splits and the output lattice. ---------------------
   std::vector<long long> edge_off(ne + 1, 0);
   for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + 3LL * count[uf.find(e)] + 1;
@@ -485,6 +540,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   out.patches.rgb.resize(static_cast<size_t>(patch_off[nf]) * 12);
   for_range(nf, opt.serial, 256, [&](int f0, int f1) {
     std::vector<double> rows, lat;
+    std::vector<Color3> corner_rgb;
     for (int f = f0; f < f1; ++f) {
       const int a = a_of[f], b = b_of[f];
       const int cols = 3 * a + 1, nrows = 3 * b + 1;
@@ -505,6 +561,13 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         }
       }
       (void)nrows;
+      // sRGB at the lattice corners, once per corner.
+      corner_rgb.resize(static_cast<size_t>(a + 1) * (b + 1));
+      for (int j = 0; j <= b; ++j)
+        for (int i = 0; i <= a; ++i) {
+          const auto c = ops.srgb(at(3 * j, 3 * i) + 2);
+          corner_rgb[j * (a + 1) + i] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+        }
       // Serpentine order: consecutive sub-patches share an edge, which the
       // PDF / PS writers encode with edge-sharing flags.
       for (int j = 0; j < b; ++j)
@@ -519,10 +582,10 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
               xy[2 * (4 * r + c) + 1] = q[1];
             }
           float* rgb = out.patches.rgb.data() + 12 * p;
-          const int cr[4] = {0, 0, 3, 3}, cc[4] = {0, 3, 3, 0};
+          const int cj[4] = {0, 0, 1, 1}, ci[4] = {0, 1, 1, 0};
           for (int k = 0; k < 4; ++k) {
-            const auto s = ops.srgb(at(3 * j + cr[k], 3 * i + cc[k]) + 2);
-            for (int ch = 0; ch < 3; ++ch) rgb[3 * k + ch] = static_cast<float>(s[ch]);
+            const Color3& c = corner_rgb[(j + cj[k]) * (a + 1) + i + ci[k]];
+            for (int ch = 0; ch < 3; ++ch) rgb[3 * k + ch] = c[ch];
           }
         }
     }
@@ -531,6 +594,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
   for (size_t i = 0; i + 1 < out.patches.xy.size(); i += 2) out.bounds.add({out.patches.xy[i], out.patches.xy[i + 1]});
 
+  phase("lattice and output");
   // --- 5. Outline: boundary edges chained into loops. -----------------------
   {
     std::vector<int> start_edge(level.num_vertices, -1);  // boundary edge leaving v along its face

@@ -14,9 +14,10 @@ PACKAGES=(
   libopencv-dev
   libcairo2-dev
   nlohmann-json3-dev libcli11-dev libpugixml-dev
-  libpng-dev libstb-dev
+  libpng-dev libstb-dev libdeflate-dev
   libglfw3-dev libglew-dev libgl-dev libegl-dev libgl1-mesa-dri libimgui-dev
   xvfb xauth
+  poppler-utils mupdf-tools ghostscript inkscape
   libgtest-dev libgmock-dev googletest libbenchmark-dev
 )
 

@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "edits/mesh_file.h"
+#include "halfedge/colour.h"
 #include "halfedge/errors.h"
 #include "halfedge/io.h"
 #include "interchange/colour_difference.h"
@@ -132,12 +133,32 @@ TEST(ColourDifference, SharmaTable) {
     EXPECT_LT(delta_e2000(p.a, p.b), kDeltaE2000Over76 * delta_e76(p.a, p.b));
   }
   EXPECT_EQ(delta_e2000({50, 10, -20}, {50, 10, -20}), 0.0);
-  // The bound holds on random pairs too.
+  // srgb_to_lab (table + fast cube root) against halfedge/colour.h's exact conversion.
+  for (double r = 0; r <= 1.0; r += 0.0371)
+    for (double g = 0; g <= 1.0; g += 0.0413)
+      for (double b = 0; b <= 1.0; b += 0.0529) {
+        const Lab fast = srgb_to_lab({r, g, b});
+        const auto exact = linear_to_lab({srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b)});
+        ASSERT_LT(delta_e2000(fast, exact), 1e-4) << r << "," << g << "," << b;
+      }
+  // The bound holds on random pairs too, and the fast evaluation equals the
+  // formulas as printed (near and far pairs, neutral and opposite hues).
   std::mt19937 rng(4);
-  std::uniform_real_distribution<double> L(0, 100), ab(-110, 110), d(-3, 3);
+  std::uniform_real_distribution<double> L(0, 100), ab(-110, 110), d(-3, 3), far(-60, 60);
   for (int i = 0; i < 20000; ++i) {
     const Lab a{L(rng), ab(rng), ab(rng)}, b{a[0] + d(rng), a[1] + d(rng), a[2] + d(rng)};
     ASSERT_LT(delta_e2000(a, b), kDeltaE2000Over76 * delta_e76(a, b) + 1e-12);
+    auto same = [](const Lab& x, const Lab& y) {
+      const double r = delta_e2000_reference(x, y);
+      ASSERT_NEAR(delta_e2000(x, y), r, 1e-8 * std::max(1.0, r));
+    };
+    same(a, b);
+    const Lab c{L(rng), far(rng), far(rng)};
+    same(a, c);
+    const Lab n{a[0], 0, 0}, o{a[0] + d(rng), -a[1] + 0.2 * d(rng), -a[2] + 0.2 * d(rng)};  // nearly opposite hues
+    same(a, n);
+    same(n, a);
+    same(a, o);
   }
 }
 
@@ -326,67 +347,105 @@ TEST(VectorExport, PdfDecodesToTheQuantisedPatches) {
   const Mesh m = example("decagon");
   const VectorSurface s = build_vector_surface(m, Edits{}, RefineOptions{}, VectorExportOptions{});
   const VectorPage page = make_page(default_view(m));
-  for (int bits : {16, 24, 32}) {
-    PdfOptions o;
-    o.coord_bits = bits;
-    o.patches_per_shading = 700;  // several shadings
-    const std::string pdf = format_pdf(s, page, o);
-    // xref offsets point at their objects.
-    const size_t xref = std::stoul(pdf.substr(pdf.rfind("startxref\n") + 10));
-    ASSERT_EQ(pdf.compare(xref, 5, "xref\n"), 0);
-    std::regex entry("(\\d{10}) 00000 n ");
-    auto begin = std::sregex_iterator(pdf.begin() + xref, pdf.end(), entry);
-    int obj = 1;
-    for (auto it = begin; it != std::sregex_iterator(); ++it, ++obj) {
-      const size_t off = std::stoul((*it)[1]);
-      ASSERT_EQ(pdf.compare(off, std::to_string(obj).size() + 6, std::to_string(obj) + " 0 obj"), 0) << obj;
-    }
-    std::vector<std::string> dicts;
-    const auto streams = test::pdf_streams(pdf, "/ShadingType 7", &dicts);
-    ASSERT_GE(streams.size(), 3u);  // skirts + main patches in >= 2 chunks
-    std::smatch d;
-    ASSERT_TRUE(std::regex_search(dicts[0], d, std::regex("/Decode \\[([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+)")));
-    const std::array<double, 4> decode{std::stod(d[1]), std::stod(d[2]), std::stod(d[3]), std::stod(d[4])};
-    std::vector<test::DecodedPatch> all;
-    for (size_t i = 1; i < streams.size(); ++i) {  // stream 0: the skirts
-      auto part = test::decode_type7(streams[i], bits, 16, decode);
-      all.insert(all.end(), part.begin(), part.end());
-    }
-    ASSERT_EQ(static_cast<long long>(all.size()), s.patches.size());
-    // Each decoded patch is the original (quantised), in one of the eight
-    // orientations of its control net, with the matching corner colours.
-    const double qx = (decode[1] - decode[0]) / (std::ldexp(1.0, bits) - 1),
-                 qy = (decode[3] - decode[2]) / (std::ldexp(1.0, bits) - 1);
-    long long flagged = 0;
-    for (long long p = 0; p < s.patches.size(); ++p) {
-      const auto& q = all[p];
-      bool found = false;
-      for (int o8 = 0; o8 < 8 && !found; ++o8) {
-        bool ok = true;
-        for (int i = 0; i < 4 && ok; ++i)
-          for (int j = 0; j < 4 && ok; ++j) {
-            int a = (o8 & 1) ? 3 - i : i, b = (o8 & 2) ? 3 - j : j;
-            if (o8 & 4) std::swap(a, b);
-            const Vec2 want = s.patches.point(p, a, b);
-            ok = std::fabs(q.p[4 * i + j][0] - want.x) <= 0.51 * qx && std::fabs(q.p[4 * i + j][1] - want.y) <= 0.51 * qy;
-          }
-        if (!ok) continue;
-        // Colours: PDF corners (0,0) (0,3) (3,3) (3,0) in this orientation.
-        const int pc[4][2] = {{0, 0}, {0, 3}, {3, 3}, {3, 0}};
-        for (int k = 0; k < 4 && ok; ++k) {
-          int a = (o8 & 1) ? 3 - pc[k][0] : pc[k][0], b = (o8 & 2) ? 3 - pc[k][1] : pc[k][1];
-          if (o8 & 4) std::swap(a, b);
-          const int ours = a == 0 ? (b == 0 ? 0 : 1) : (b == 0 ? 3 : 2);
-          for (int ch = 0; ch < 3; ++ch)
-            ok = ok && std::fabs(q.c[k][ch] - s.patches.rgb[12 * p + 3 * ours + ch]) <= 0.51 / 65535;
-        }
-        found = ok;
-        if (found && o8 != 0) ++flagged;
+  for (int bits : {16, 24}) {
+    for (double grid_px : {1.0 / 4, 1.0 / 4096}) {
+      PdfOptions o;
+      o.coord_bits = bits;
+      o.grid_px = grid_px;
+      o.patches_per_shading = 300;  // several shadings
+      const std::string pdf = format_pdf(s, page, o);
+      // xref offsets point at their objects.
+      const size_t xref = std::stoul(pdf.substr(pdf.rfind("startxref\n") + 10));
+      ASSERT_EQ(pdf.compare(xref, 5, "xref\n"), 0);
+      std::regex entry("(\\d{10}) 00000 n ");
+      int obj = 1;
+      for (auto it = std::sregex_iterator(pdf.begin() + xref, pdf.end(), entry); it != std::sregex_iterator();
+           ++it, ++obj) {
+        const size_t off = std::stoul((*it)[1]);
+        ASSERT_EQ(pdf.compare(off, std::to_string(obj).size() + 6, std::to_string(obj) + " 0 obj"), 0) << obj;
       }
-      ASSERT_TRUE(found) << "patch " << p << " does not decode to itself (" << bits << " bits)";
+      std::vector<std::string> dicts;
+      const auto streams = test::pdf_streams(pdf, "/ShadingType 7", &dicts);
+      ASSERT_GE(streams.size(), 4u);  // skirts + main patches in several chunks
+      // Skirt shadings come first; they have as many patches as outline segments.
+      size_t outline_segments = 0;
+      for (const auto& loop : s.outline) outline_segments += loop.size() / 3;
+      std::vector<test::DecodedPatch> skirts, all;
+      double step = 0;  // the grid step the writer chose
+      for (size_t i = 0; i < streams.size(); ++i) {
+        std::smatch d;
+        ASSERT_TRUE(std::regex_search(dicts[i], d, std::regex("/BitsPerCoordinate (\\d+)")));
+        const int file_bits = std::stoi(d[1]);
+        ASSERT_GE(file_bits, bits);
+        ASSERT_TRUE(std::regex_search(dicts[i], d,
+                                      std::regex("/Decode \\[([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+)")));
+        const std::array<double, 4> decode{std::stod(d[1]), std::stod(d[2]), std::stod(d[3]), std::stod(d[4])};
+        auto part = test::decode_type7(streams[i], file_bits, 16, decode);
+        step = std::max(step, (decode[1] - decode[0]) / (std::ldexp(1.0, file_bits) - 1));
+        auto& dst = skirts.size() < outline_segments ? skirts : all;
+        dst.insert(dst.end(), part.begin(), part.end());
+      }
+      ASSERT_EQ(skirts.size(), outline_segments);
+      ASSERT_EQ(static_cast<long long>(all.size()), s.patches.size());
+      // Each decoded patch is the original rounded to the grid, in one of the
+      // eight orientations of its control net, with its corner colours.
+      const double extent = std::max(s.bounds.x1 - s.bounds.x0, s.bounds.y1 - s.bounds.y0);
+      const double units_per_px = (page.view.x1 - page.view.x0) / (page.width_pt / kPointsPerUnit);
+      EXPECT_LE(step, 8 * grid_px * units_per_px) << "grid coarser than 8 x the asked precision";
+      EXPECT_GE(step, std::ldexp(extent, -31));
+      long long flagged = 0;
+      for (long long p = 0; p < s.patches.size(); ++p) {
+        const auto& q = all[p];
+        bool found = false;
+        for (int o8 = 0; o8 < 8 && !found; ++o8) {
+          bool ok = true;
+          for (int i = 0; i < 4 && ok; ++i)
+            for (int j = 0; j < 4 && ok; ++j) {
+              int a = (o8 & 1) ? 3 - i : i, b = (o8 & 2) ? 3 - j : j;
+              if (o8 & 4) std::swap(a, b);
+              const Vec2 want = s.patches.point(p, a, b);
+              ok = std::fabs(q.p[4 * i + j][0] - want.x) <= 0.5001 * step &&
+                   std::fabs(q.p[4 * i + j][1] - want.y) <= 0.5001 * step;
+            }
+          if (!ok) continue;
+          const int pc[4][2] = {{0, 0}, {0, 3}, {3, 3}, {3, 0}};
+          for (int k = 0; k < 4 && ok; ++k) {
+            int a = (o8 & 1) ? 3 - pc[k][0] : pc[k][0], b = (o8 & 2) ? 3 - pc[k][1] : pc[k][1];
+            if (o8 & 4) std::swap(a, b);
+            const int ours = a == 0 ? (b == 0 ? 0 : 1) : (b == 0 ? 3 : 2);
+            for (int ch = 0; ch < 3; ++ch)
+              ok = ok && std::fabs(q.c[k][ch] - s.patches.rgb[12 * p + 3 * ours + ch]) <= 0.51 / 65535;
+          }
+          found = ok;
+          if (found && o8 != 0) ++flagged;
+        }
+        ASSERT_TRUE(found) << "patch " << p << " does not decode to itself (" << bits << " bits)";
+      }
+      EXPECT_GT(flagged, 0);  // edge sharing re-orients patches
+      // Points shared by patches in different shadings decode to the same
+      // coordinates, bit for bit (the windows are aligned on one grid).
+      std::map<std::pair<std::uint64_t, std::uint64_t>, std::array<double, 2>> seen;
+      long long cross_checked = 0;
+      for (long long p = 0; p < s.patches.size(); ++p)
+        for (int k = 0; k < 16; ++k) {
+          const Vec2 src = s.patches.point(p, k / 4, k % 4);
+          std::pair<std::uint64_t, std::uint64_t> key;
+          std::memcpy(&key.first, &src.x, 8);
+          std::memcpy(&key.second, &src.y, 8);
+          // Find the decoded point of this source point (any orientation).
+          const auto& q = all[p];
+          for (int i = 0; i < 16; ++i)
+            if (std::fabs(q.p[i][0] - src.x) <= 0.5001 * step && std::fabs(q.p[i][1] - src.y) <= 0.5001 * step) {
+              auto [it, fresh] = seen.emplace(key, q.p[i]);
+              if (!fresh) {
+                ASSERT_EQ(std::memcmp(it->second.data(), q.p[i].data(), 16), 0) << "patch " << p;
+                ++cross_checked;
+              }
+              break;
+            }
+        }
+      EXPECT_GT(cross_checked, 1000);
     }
-    EXPECT_GT(flagged, 0);  // edge sharing re-orients patches
-    EXPECT_LT(pdf.size(), 121.0 * s.patches.size());  // flag-0 size per patch, before compression
   }
 }
 

@@ -1,0 +1,11 @@
+# surf2d_bench_interchange: vector export (PDF, PS) of a 10k-face mesh against
+# Cairo's mesh pattern fed the same patches.
+if(NOT TARGET surf2d_interchange)
+  message(STATUS "bench/interchange: surf2d_interchange not built, skipping surf2d_bench_interchange")
+  return()
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_executable(surf2d_bench_interchange interchange_bench.cpp)
+target_link_libraries(surf2d_bench_interchange PRIVATE surf2d::interchange surf2d_bench_common PkgConfig::BENCH_CAIRO TBB::tbb)
+surf2d_warnings(surf2d_bench_interchange)
