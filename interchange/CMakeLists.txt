@@ -5,6 +5,10 @@
 # name so that the exported package needs no imported target for it.
 find_path(SURF2D_LIBDEFLATE_INCLUDE libdeflate.h REQUIRED)
 find_library(SURF2D_LIBDEFLATE deflate REQUIRED)
+# Cairo (libcairo2-dev): the reference mesh-pattern writer (cairo_export.h),
+# linked by name for the same reason.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SURF2D_CAIRO REQUIRED cairo)
 
 surf2d_library(interchange
   SOURCES
@@ -12,6 +16,7 @@ surf2d_library(interchange
     vector_surface.cpp
     patch_stream.cpp
     vector_export.cpp
+    cairo_export.cpp
   PUBLIC_DEPS surf2d::edits surf2d::gradmesh surf2d::subdivide surf2d::halfedge
-  PRIVATE_DEPS TBB::tbb deflate)
-target_include_directories(surf2d_interchange PRIVATE ${SURF2D_LIBDEFLATE_INCLUDE})
+  PRIVATE_DEPS TBB::tbb deflate cairo)
+target_include_directories(surf2d_interchange PRIVATE ${SURF2D_LIBDEFLATE_INCLUDE} ${SURF2D_CAIRO_INCLUDE_DIRS})

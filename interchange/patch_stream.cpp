@@ -145,7 +145,7 @@ std::vector<PatchChunk> make_chunks(const TensorPatches& P, const CoordinateGrid
 }
 
 std::string encode_patch_stream(const TensorPatches& P, const CoordinateGrid& g, const PatchChunk& ch,
-                                long long* shared) {
+                                bool share_edges, long long* shared) {
   const int cb = ch.coord_bits, kb = ch.colour_bits;
   const size_t max_patch = 1 + 32 * static_cast<size_t>(cb / 8) + 12 * static_cast<size_t>(kb / 8);
   std::string out(static_cast<size_t>(ch.last - ch.first) * max_patch, '\0');
@@ -176,7 +176,7 @@ std::string encode_patch_stream(const TensorPatches& P, const CoordinateGrid& g,
   int prev_o = 0;
   for (long long p = ch.first; p < ch.last; ++p) {
     int flag = 0, orient = 0;
-    if (p > ch.first) {
+    if (share_edges && p > ch.first) {
       // Find a flag edge of the previous patch that is an edge of this one.
       for (int fl = 1; fl <= 3 && flag == 0; ++fl) {
         int e[4];

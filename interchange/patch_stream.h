@@ -12,11 +12,16 @@
 // arithmetic is exact). With 16-bit codes per window the file is a third
 // smaller than with 24-bit codes over the page, at finer precision.
 //
-// A patch that shares an edge with the one before it (the same bits in its
-// four points and two colours) is written with flag 1, 2 or 3 and only 12
-// points and 2 colours; the writer re-orients the patch (one of the eight
+// Patches are written in the orientation they have (PDF p_ij = our point
+// (r = i, c = j), corner colours in corner order), as Cairo writes them. On
+// request (share_edges) a patch that shares an edge with the one before it
+// (the same bits in its four points and two colours) is written with flag
+// 1, 2 or 3 and only 12 points and 2 colours, re-oriented (one of the eight
 // symmetries of its control net, which leave the surface and the bilinear
-// colours unchanged) so that the shared edge comes first.
+// colours unchanged) so that the shared edge comes first: a sixth smaller,
+// but viewers that fill subdivided patches with one corner's colour
+// (poppler) then band in directions that alternate from patch to patch,
+// which shows as faint lines along the patch edges in steep gradients.
 #include <array>
 #include <cmath>
 #include <string>
@@ -60,7 +65,7 @@ std::vector<PatchChunk> make_chunks(const TensorPatches& patches, const Coordina
 /// Encodes one chunk (its first patch always with flag 0). O(patches).
 /// Counts the patches that used an edge-sharing flag in *shared.
 std::string encode_patch_stream(const TensorPatches& patches, const CoordinateGrid& grid, const PatchChunk& chunk,
-                                long long* shared = nullptr);
+                                bool share_edges = false, long long* shared = nullptr);
 
 /// Formats a number for PDF / PostScript: fixed point, no exponent, at most
 /// `decimals` decimals, trailing zeros removed ("-0" as "0").

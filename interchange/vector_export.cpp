@@ -170,7 +170,7 @@ Encoded encode_chunks(const VectorSurface& s, const VectorPage& page, const PdfO
   e.data.resize(jobs.size());
   e.decode.resize(jobs.size());
   auto one = [&](size_t i) {
-    std::string raw = encode_patch_stream(*jobs[i].set, e.grid, jobs[i].chunk);
+    std::string raw = encode_patch_stream(*jobs[i].set, e.grid, jobs[i].chunk, o.share_edges);
     e.decode[i] = jobs[i].chunk.decode(e.grid);
     e.data[i] = o.compression > 0 ? deflate_bytes(raw, o.compression) : std::move(raw);
   };

@@ -47,6 +47,9 @@ struct PdfOptions {
   int colour_bits = 16;     ///< BitsPerComponent (8 or 16)
   int compression = 2;      ///< zlib level 0..9 (0: no /FlateDecode); patch data barely compresses beyond level 1
   long long patches_per_shading = 1 << 14;  ///< at most; shadings are compressed in parallel
+  /// Edge-sharing flags (patch_stream.h): ~17 % smaller files, but faint
+  /// banding lines along patch edges in poppler.
+  bool share_edges = false;
   bool clip_to_outline = true;
   /// PDF: the outline as a soft mask (anti-aliased by poppler, MuPDF and
   /// Ghostscript alike) instead of a clip path. PostScript always clips.

@@ -135,10 +135,8 @@ struct SplitScratch {
   std::vector<double> rowc, grid;
   std::vector<std::array<double, 3>> corner;
 };
-std::atomic<long long> g_checks{0}, g_exact{0}, g_calls{0}, g_tier2{0};
 FaceErrors split_errors(const double* P, int a, int b, const ColourSpaceOps& ops, double allowed, SplitScratch& sc,
                         bool coarse_only = false) {
-  ++g_calls;
   const int nu = kCheck * a + 1, nv = kCheck * b + 1;
   sc.rowc.resize(static_cast<size_t>(4) * nu * 3);
   sc.grid.resize(static_cast<size_t>(nu) * nv * 3);
@@ -185,8 +183,6 @@ FaceErrors split_errors(const double* P, int a, int b, const ColourSpaceOps& ops
       bil[k] = (1 - s) * (1 - t) * c00[k] + s * (1 - t) * c10[k] + (1 - s) * t * c01[k] + s * t * c11[k];
     const double d =
         colour_difference(ops.shown_lab(grid + (static_cast<size_t>(j) * nu + i) * 3), srgb_to_lab(bil), 0.5 * allowed);
-    ++g_checks;
-    if (d > 0.5 * allowed) ++g_exact;
     double& slot = (ri != 0 && rj != 0) ? e.centre : ri != 0 ? e.u : e.v;
     slot = std::max(slot, d);
   };
@@ -195,7 +191,6 @@ FaceErrors split_errors(const double* P, int a, int b, const ColourSpaceOps& ops
     for (int i = 0; i < nu; i += half)
       if (i % kCheck != 0 || j % kCheck != 0) check(i, j);
   if (coarse_only || e.max() <= kCoarseAccept * allowed) return e;
-  ++g_tier2;
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i)
       if (i % half != 0 || j % half != 0) check(i, j);
@@ -288,21 +283,6 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     throw ArgumentError("vector export: max_extra_levels must be in 0..10");
   const ColourSpaceOps ops{control.space};
   const double tol = opt.tolerance;
-  const bool debug_times = std::getenv("SURF2D_DEBUG_TIMES") != nullptr;
-  // Debugging aid: CPU time of this thread per phase (meaningful with serial = true).
-  auto cpu_ms = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-  };
-  double t_last = cpu_ms();
-  auto phase = [&](const char* what) {
-    if (!debug_times) return;
-    const double now = cpu_ms();
-    std::fprintf(stderr, "  %-28s %8.2f ms cpu\n", what, now - t_last);
-    t_last = now;
-  };
-
   // --- 1. The first usable patch level. ------------------------------------
   const int fc = first_cc(refine.scheme);
   int L0 = fc;
@@ -340,7 +320,6 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   for (;;) {
     ro.levels = L;
     eval = std::make_unique<EditEvaluator>(control, edits, ro, warnings == nullptr);
-    phase("refine (EditEvaluator)");
     const Level& level = eval->topology(L);
     const int nv = level.num_vertices;
     std::vector<double> values(static_cast<size_t>(nv) * W);
@@ -352,7 +331,6 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       for (int k = 0; k < 3; ++k) values[W * v + 2 + k] = C[v][k];
     }
     patches = build_patches(level, refine.corner_rule, values.data(), W, W, opt.serial);
-    phase("build_patches");
     std::vector<int> inexact;
     for (int f = 0; f < level.num_faces(); ++f)
       if (!patches.exact[f]) inexact.push_back(f);
@@ -406,7 +384,6 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       approx_colour = std::max(approx_colour, approx_err[inexact[t]]);
       folds += face_fold[t];
     }
-    phase("approximation errors");
     const bool good = folds == 0 && approx_colour <= 0.5 * tol;
     if (good || L >= L_max || 4.0 * level.num_faces() > static_cast<double>(opt.max_patches)) break;
     ++L;
@@ -448,7 +425,6 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       if (sum == 0 && e.centre > 0.9 * budget[f]) need_u[f] = need_v[f] = model_need(e.centre, 0.45 * budget[f]);
     }
   });
-  phase("initial split estimate");
   std::vector<int> count(ne, 1);
   std::vector<FaceErrors> ferr(nf);
   std::vector<int> a_of(nf, 0), b_of(nf, 0);
@@ -491,27 +467,12 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         if (bump_v) need_v[f] = std::max(b_of[f] + 1, static_cast<int>(std::ceil(b_of[f] * grow)));
       }
     });
-    if (std::getenv("SURF2D_DEBUG_SPLITS")) {
-      long long own = 0;
-      std::map<int, int> hist;
-      for (int f = 0; f < nf; ++f) {
-        own += static_cast<long long>(need_u[f]) * need_v[f];
-        hist[need_u[f] * 100 + need_v[f]]++;
-      }
-      std::fprintf(stderr, "round %d: %lld patches with chords, %lld without; failures %d\n", round, total, own,
-                   failures.load());
-      for (auto [k, n] : hist) std::fprintf(stderr, "  need %dx%d: %d faces\n", k / 100, k % 100, n);
-    }
     if (failures == 0) {
       met_colour = true;
       break;
     }
   }
 
-  phase("split verification");
-  if (debug_times)
-    std::fprintf(stderr, "  split_errors calls %lld, tier 2 %lld, checks %lld, exact dE2000 %lld\n", g_calls.load(),
-                 g_tier2.load(), g_checks.load(), g_exact.load());
   // --- 4. Canonical edge splits and the output lattice. ---------------------
   std::vector<long long> edge_off(ne + 1, 0);
   for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + 3LL * count[uf.find(e)] + 1;
@@ -594,7 +555,6 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
   for (size_t i = 0; i + 1 < out.patches.xy.size(); i += 2) out.bounds.add({out.patches.xy[i], out.patches.xy[i + 1]});
 
-  phase("lattice and output");
   // --- 5. Outline: boundary edges chained into loops. -----------------------
   {
     std::vector<int> start_edge(level.num_vertices, -1);  // boundary edge leaving v along its face

@@ -3,10 +3,6 @@
 // Cairo's own mesh pattern (cairo_pattern_create_mesh on its PDF and PS
 // surfaces, Cairo 1.16: ShadingType 7 / shfill) fed the same patches, in the
 // same run. Prints times, sizes, ratios and PASS / MISS lines.
-#include <cairo-pdf.h>
-#include <cairo-ps.h>
-#include <cairo.h>
-
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -16,6 +12,7 @@
 #include "bench/harness.h"
 #include "bench/meshes.h"
 #include "gradmesh/view.h"
+#include "interchange/cairo_export.h"
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 
@@ -37,56 +34,6 @@ double median_time(const std::function<void()>& f, int min_runs = 3, double budg
   return bench::median_of(t);
 }
 
-cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-/// The same patches and outline clip, through Cairo's mesh pattern.
-std::string cairo_export(const VectorSurface& s, const VectorPage& page, bool ps) {
-  std::string out;
-  cairo_surface_t* surf = ps ? cairo_ps_surface_create_for_stream(append, &out, page.width_pt, page.height_pt)
-                             : cairo_pdf_surface_create_for_stream(append, &out, page.width_pt, page.height_pt);
-  cairo_t* cr = cairo_create(surf);
-  const View& v = page.view;
-  cairo_scale(cr, page.width_pt / (v.x1 - v.x0), page.height_pt / (v.y1 - v.y0));
-  cairo_translate(cr, -v.x0, -v.y0);
-  for (const auto& loop : s.outline) {
-    cairo_move_to(cr, loop[0].x, loop[0].y);
-    for (size_t k = 1; k + 2 < loop.size(); k += 3)
-      cairo_curve_to(cr, loop[k].x, loop[k].y, loop[k + 1].x, loop[k + 1].y, loop[k + 2].x, loop[k + 2].y);
-    cairo_close_path(cr);
-  }
-  cairo_clip(cr);
-  cairo_pattern_t* mesh = cairo_pattern_create_mesh();
-  const TensorPatches& P = s.patches;
-  for (long long p = 0; p < P.size(); ++p) {
-    auto q = [&](int r, int c) { return P.point(p, r, c); };
-    cairo_mesh_pattern_begin_patch(mesh);
-    cairo_mesh_pattern_move_to(mesh, q(0, 0).x, q(0, 0).y);
-    cairo_mesh_pattern_curve_to(mesh, q(0, 1).x, q(0, 1).y, q(0, 2).x, q(0, 2).y, q(0, 3).x, q(0, 3).y);
-    cairo_mesh_pattern_curve_to(mesh, q(1, 3).x, q(1, 3).y, q(2, 3).x, q(2, 3).y, q(3, 3).x, q(3, 3).y);
-    cairo_mesh_pattern_curve_to(mesh, q(3, 2).x, q(3, 2).y, q(3, 1).x, q(3, 1).y, q(3, 0).x, q(3, 0).y);
-    cairo_mesh_pattern_curve_to(mesh, q(2, 0).x, q(2, 0).y, q(1, 0).x, q(1, 0).y, q(0, 0).x, q(0, 0).y);
-    const int ir[4] = {1, 1, 2, 2}, ic[4] = {1, 2, 2, 1};
-    for (int k = 0; k < 4; ++k) cairo_mesh_pattern_set_control_point(mesh, k, q(ir[k], ic[k]).x, q(ir[k], ic[k]).y);
-    for (int k = 0; k < 4; ++k) {
-      const float* c = P.rgb.data() + 12 * p + 3 * k;
-      cairo_mesh_pattern_set_corner_color_rgb(mesh, k, c[0], c[1], c[2]);
-    }
-    cairo_mesh_pattern_end_patch(mesh);
-  }
-  cairo_set_source(cr, mesh);
-  cairo_paint(cr);
-  cairo_pattern_destroy(mesh);
-  cairo_destroy(cr);
-  cairo_surface_finish(surf);
-  const cairo_status_t st = cairo_surface_status(surf);
-  cairo_surface_destroy(surf);
-  if (st != CAIRO_STATUS_SUCCESS) std::fprintf(stderr, "cairo: %s\n", cairo_status_to_string(st));
-  return out;
-}
-
 void run(const char* name, const Mesh& mesh) {
   std::printf("%s: %d faces, %d vertices (%s)\n", name, mesh.num_faces(), mesh.num_vertices(),
               bench::face_size_summary(mesh).c_str());
@@ -98,8 +45,8 @@ void run(const char* name, const Mesh& mesh) {
   std::string pdf, ps, cpdf, cps;
   const double t_pdf = median_time([&] { pdf = format_pdf(s, page); });
   const double t_ps = median_time([&] { ps = format_ps(s, page, false); });
-  const double t_cpdf = median_time([&] { cpdf = cairo_export(s, page, false); }, 3, 2.0);
-  const double t_cps = median_time([&] { cps = cairo_export(s, page, true); }, 3, 2.0);
+  const double t_cpdf = median_time([&] { cpdf = format_with_cairo(s, page, CairoFormat::Pdf); }, 3, 2.0);
+  const double t_cps = median_time([&] { cps = format_with_cairo(s, page, CairoFormat::Ps); }, 3, 2.0);
   const double mb = 1.0 / (1024 * 1024);
   std::printf("  surf2d patches (refine, patch, split, check):   %8.1f ms\n", t_build * 1e3);
   std::printf("  surf2d PDF writer:                              %8.1f ms  %7.2f MiB  %6.1f bytes/patch\n", t_pdf * 1e3,

@@ -349,9 +349,11 @@ TEST(VectorExport, PdfDecodesToTheQuantisedPatches) {
   const VectorPage page = make_page(default_view(m));
   for (int bits : {16, 24}) {
     for (double grid_px : {1.0 / 4, 1.0 / 4096}) {
+     for (bool share : {false, true}) {
       PdfOptions o;
       o.coord_bits = bits;
       o.grid_px = grid_px;
+      o.share_edges = share;
       o.patches_per_shading = 300;  // several shadings
       const std::string pdf = format_pdf(s, page, o);
       // xref offsets point at their objects.
@@ -421,7 +423,8 @@ TEST(VectorExport, PdfDecodesToTheQuantisedPatches) {
         }
         ASSERT_TRUE(found) << "patch " << p << " does not decode to itself (" << bits << " bits)";
       }
-      EXPECT_GT(flagged, 0);  // edge sharing re-orients patches
+      if (share) EXPECT_GT(flagged, 0);  // edge sharing re-orients patches
+      else EXPECT_EQ(flagged, 0);        // otherwise every patch keeps its orientation
       // Points shared by patches in different shadings decode to the same
       // coordinates, bit for bit (the windows are aligned on one grid).
       std::map<std::pair<std::uint64_t, std::uint64_t>, std::array<double, 2>> seen;
@@ -445,6 +448,7 @@ TEST(VectorExport, PdfDecodesToTheQuantisedPatches) {
             }
         }
       EXPECT_GT(cross_checked, 1000);
+     }
     }
   }
 }
