@@ -11,6 +11,10 @@
 #include "apps/diagnostics.h"
 #include "halfedge/errors.h"
 #include "halfedge/io.h"
+#ifdef SURF2D_HAVE_INTERCHANGE
+#include "interchange/layers.h"
+#include "interchange/svg_import.h"
+#endif
 
 namespace surf2d::app {
 
@@ -81,9 +85,28 @@ MeshWithEdits load_mesh_with_edits(const std::string& path) {
   if (std::filesystem::is_directory(path, ec))
     throw IoError(path + ": is a directory, expected a mesh file");
   Warnings warnings;
+#ifdef SURF2D_HAVE_INTERCHANGE
+  // The research tools' OFF / OBJ dialects are recognised by content; an SVG
+  // gives its mesh gradient (one: commands that take one mesh need one).
+  if (is_svg_path(path)) {
+    SvgMeshImport imp = read_svg_meshes(path);
+    warn_all(imp.warnings);
+    if (imp.meshes.size() != 1)
+      throw InputError(path + ": has " + std::to_string(imp.meshes.size()) +
+                       " mesh gradients; this command takes one mesh (surf2d render draws them all; surf2d convert "
+                       "IN.svg OUT writes one file per mesh)");
+    warn(path + ": " + imp.meshes[0].shape + " clips the mesh to its outline; the mesh alone is used here");
+    MeshWithEdits file{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
+    return file;
+  }
+  MeshWithEdits file = read_any_mesh(path, &warnings);
+  warn_all(warnings);
+  return file;
+#else
   MeshWithEdits file = read_mesh_with_edits(path, &warnings);
   warn_all(warnings, path);
   return file;
+#endif
 }
 
 Mesh load_mesh(const std::string& path, const std::string& command) {

@@ -17,6 +17,10 @@ surf2d_library(interchange
     patch_stream.cpp
     vector_export.cpp
     cairo_export.cpp
-  PUBLIC_DEPS surf2d::edits surf2d::gradmesh surf2d::subdivide surf2d::halfedge
+    svg_import.cpp
+    lieng_off.cpp
+    fash_obj.cpp
+    layers.cpp
+  PUBLIC_DEPS surf2d::svg surf2d::edits surf2d::gradmesh surf2d::subdivide surf2d::halfedge
   PRIVATE_DEPS TBB::tbb deflate cairo)
 target_include_directories(surf2d_interchange PRIVATE ${SURF2D_LIBDEFLATE_INCLUDE} ${SURF2D_CAIRO_INCLUDE_DIRS})
