@@ -20,6 +20,7 @@ if(SURF2D_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${SURF2D_CCACHE})
 endif()
 
+include(cmake/sanitizers.cmake)  # SURF2D_SANITIZE, SURF2D_FUZZ
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -53,7 +54,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 
 # Modules, in dependency order. Each one that exists is built.
-foreach(module halfedge svg distance offset subdivide gradmesh edits imaging shading interchange apps viewer)
+foreach(module core halfedge svg distance offset subdivide gradmesh edits shading interchange apps viewer)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(module STREQUAL "viewer" AND NOT SURF2D_BUILD_VIEWER)
       continue()
@@ -66,11 +67,16 @@ if(SURF2D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# fuzz/: libFuzzer harnesses (SURF2D_FUZZ) and, in every build with tests,
+# the replay of their seed corpora and regression inputs as a ctest.
+if(SURF2D_FUZZ OR SURF2D_BUILD_TESTS)
+  add_subdirectory(fuzz)
+endif()
 if(SURF2D_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
-# CMake package: find_package(surf2d) gives surf2d::halfedge, surf2d::subdivide, ...
+# CMake package: find_package(surf2d) gives surf2d::core, surf2d::halfedge, ...
 install(EXPORT surf2dTargets NAMESPACE surf2d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surf2d)
 configure_package_config_file(cmake/surf2dConfig.cmake.in
   ${PROJECT_BINARY_DIR}/surf2dConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/surf2d)

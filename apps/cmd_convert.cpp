@@ -11,6 +11,7 @@
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "apps/vector_output.h"
 #include "halfedge/io.h"
 
@@ -24,6 +25,7 @@ struct ConvertArgs {
   VectorArgs vector;
   std::optional<int> width, height;
   std::string view;
+  bool lossy = false;
 };
 
 CommandRegistration reg{{
@@ -52,6 +54,9 @@ CommandRegistration reg{{
           ->check(CLI::Range(1, kMaxImageSide));
       sub.add_option("--view", args->view,
                      "vector output: mesh rectangle on the page, x0,y0,x1,y1 (default: bounding box + 5%)");
+      sub.add_flag("--lossy", args->lossy,
+                   "write OBJ/PLY/OFF even though they cannot store the input's weights, creases, working colour "
+                   "space or edits (which are then dropped); without it such a conversion is refused");
       return [args] {
         const VectorFormat vformat = vector_format_of(args->output);
         if (vformat != VectorFormat::None) {
@@ -75,16 +80,22 @@ CommandRegistration reg{{
         check_output_path(args->output, "output");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         const Mesh& mesh = file.mesh;
+        {
+          // The output's text is built in memory (a growing stream: up to twice its size).
+          MemoryEstimate e;
+          e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
+          e.add("the output's text", 2 * (80.0 * mesh.num_vertices() + 8.0 * static_cast<double>(mesh.face_vertices.size())));
+          guard_memory(e, "writing " + args->output);
+        }
         if (out_format != FileFormat::Json) {
-          // OBJ, PLY and OFF carry positions, colours and faces only.
-          std::string lost;
-          auto add = [&](const std::string& what) { lost += (lost.empty() ? "" : ", ") + what; };
-          if (!mesh.weights.empty()) add(std::to_string(mesh.weights.size()) + " directional weights");
-          if (!mesh.sharpness.empty()) add(std::to_string(mesh.sharpness.size()) + " crease sharpnesses");
-          if (mesh.space != ColorSpace::Lab) add("the working colour space '" + to_string(mesh.space) + "'");
-          if (!file.edits.empty()) add(std::to_string(file.edits.size()) + " multi-resolution edits");
-          if (!lost.empty())
-            warn(args->output + ": this format does not store " + lost + "; use *.gmesh.json to keep them");
+          // OBJ, PLY and OFF carry positions, colours and faces only: dropping
+          // the rest needs the user's consent (--lossy), else nothing is written.
+          const std::string lost = lost_in_conversion(file);
+          if (!lost.empty() && !args->lossy)
+            throw InputError(args->output + ": this format cannot store the " + lost + " of " + args->input +
+                             "; nothing was written. Convert to *.gmesh.json to keep them, or add --lossy to "
+                             "write the file without them");
+          if (!lost.empty()) warn(args->output + ": --lossy: the " + lost + " of " + args->input + " are dropped");
         }
         if (out_format == FileFormat::Json) {
           write_mesh_with_edits(mesh, file.edits, args->output);  // keeps the edits exactly

@@ -3,7 +3,7 @@
 // "surf2d: error: " or "surf2d: warning: ".
 #include <string>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d::app {
 
@@ -13,5 +13,10 @@ void warn(const std::string& message);
 void warn_all(const Warnings& warnings, const std::string& source = {});
 /// Prints "surf2d: error: MESSAGE" on stderr.
 void error(const std::string& message);
+
+/// The running command with its positional arguments ("surf2d render in.obj")
+/// and its out-of-memory hint (command.h), for messages; set by run_cli().
+const std::string& command_line();
+const std::string& command_memory_hint();
 
 }  // namespace surf2d::app

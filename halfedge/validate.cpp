@@ -60,6 +60,10 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       throw InputError(src + ": vertex " + std::to_string(v) + " has a non-finite coordinate (" + fmt(p.x) +
                        ", " + fmt(p.y) + "); give it finite x and y");
+    if (std::fabs(p.x) > kMaxCoordinate || std::fabs(p.y) > kMaxCoordinate)
+      throw InputError(src + ": vertex " + std::to_string(v) + " lies at (" + fmt(p.x) + ", " + fmt(p.y) +
+                       "), beyond surf2d's coordinate range of +-1e15" +
+                       " (arithmetic on it would overflow); scale or translate the mesh");
   }
   for (int v = 0; v < nv; ++v) {
     const Color3& c = mesh.colors[v];
@@ -103,6 +107,14 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings) {
     if (diam2 == 0 || std::fabs(area2) <= 1e-12 * diam2)
       throw TopologyError(src + ": face " + std::to_string(f) +
                           " has zero area (its vertices are coincident or collinear); move or remove them");
+  }
+
+  {
+    std::vector<int> faces_at(nv, 0);
+    for (int v : mesh.face_vertices)
+      if (++faces_at[v] > kMaxValence)
+        throw TopologyError(src + ": vertex " + std::to_string(v) + " lies in more than " + std::to_string(kMaxValence) +
+                            " faces (2^20), surf2d's limit of faces around a vertex; split the fan");
   }
 
   // Every corner k (vertex v = face_vertices[k]) starts the halfedge v -> next(k).

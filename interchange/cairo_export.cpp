@@ -4,7 +4,7 @@
 #include <cairo-ps.h>
 #include <cairo.h>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 namespace {

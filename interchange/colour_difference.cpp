@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 
 namespace surf2d {
 namespace {

@@ -30,7 +30,7 @@
 #include <string_view>
 
 #include "edits/mesh_file.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 

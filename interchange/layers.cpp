@@ -33,21 +33,23 @@ std::string slurp(const std::filesystem::path& p) {
 
 bool is_svg_path(const std::filesystem::path& path) { return lower_extension(path) == ".svg"; }
 
-MeshWithEdits read_any_mesh(const std::filesystem::path& path, Warnings* warnings, MeshDialect* dialect) {
-  const std::string ext = lower_extension(path);
+MeshWithEdits parse_any_mesh(std::string_view text, FileFormat format, const std::string& name, Warnings* warnings,
+                             MeshDialect* dialect) {
   if (dialect) *dialect = MeshDialect::Native;
-  if (ext == ".off" || ext == ".obj") {
-    const std::string text = slurp(path);
-    if (ext == ".off" && is_lieng_off(text)) {
-      if (dialect) *dialect = MeshDialect::LiengOff;
-      return parse_lieng_off(text, path.string(), warnings);
-    }
-    if (ext == ".obj" && is_fash_obj(text)) {
-      if (dialect) *dialect = MeshDialect::FashObj;
-      return parse_fash_obj(text, path.string(), warnings);
-    }
+  if (format == FileFormat::Off && is_lieng_off(text)) {
+    if (dialect) *dialect = MeshDialect::LiengOff;
+    return parse_lieng_off(text, name, warnings);
   }
-  return read_mesh_with_edits(path, warnings);
+  if (format == FileFormat::Obj && is_fash_obj(text)) {
+    if (dialect) *dialect = MeshDialect::FashObj;
+    return parse_fash_obj(text, name, warnings);
+  }
+  return parse_mesh_with_edits(text, format, name, warnings);
+}
+
+MeshWithEdits read_any_mesh(const std::filesystem::path& path, Warnings* warnings, MeshDialect* dialect) {
+  const FileFormat format = format_from_path(path);
+  return parse_any_mesh(slurp(path), format, path.string(), warnings, dialect);
 }
 
 LayeredPicture read_layers(const std::vector<std::filesystem::path>& inputs, Warnings* warnings) {

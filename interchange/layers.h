@@ -12,13 +12,14 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "edits/mesh_file.h"
 #include "gradmesh/image.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "svg/path.h"
 
 namespace surf2d {
@@ -29,6 +30,11 @@ enum class MeshDialect { Native, LiengOff, FashObj };
 /// which. Warnings (naming the file) are appended to *warnings.
 MeshWithEdits read_any_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr,
                             MeshDialect* dialect = nullptr);
+
+/// read_any_mesh() from the file's contents (`format` from its name);
+/// `name` is used in messages.
+MeshWithEdits parse_any_mesh(std::string_view text, FileFormat format, const std::string& name,
+                             Warnings* warnings = nullptr, MeshDialect* dialect = nullptr);
 
 /// True for *.svg (case-insensitive).
 bool is_svg_path(const std::filesystem::path& path);

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "halfedge/validate.h"
 #include "subdivide/refiner.h"
 

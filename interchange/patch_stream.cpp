@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 
 namespace surf2d {
 namespace {

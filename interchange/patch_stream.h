@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "interchange/vector_surface.h"
 
 namespace surf2d {

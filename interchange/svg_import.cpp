@@ -302,6 +302,18 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
         }
       }
     for (Vec2& p : node) p = to_doc.apply(p);
+    // Absurd sizes: every point must be a finite coordinate the mesh can hold.
+    for (int r = 0; r < R; ++r)
+      for (int c = 0; c < C; ++c)
+        for (int i = 0; i <= 3; ++i)
+          for (int j = 0; j <= 3; ++j) {
+            const Vec2 p = N(3 * r + i, 3 * c + j);
+            if (!(std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate))
+              throw doc.error(*patches[r][c], "(row " + std::to_string(r + 1) + ", column " + std::to_string(c + 1) +
+                                                  ") reaches a coordinate beyond " + fmt(kMaxCoordinate) +
+                                                  " in document units (after x, y, the paths, the tensor and the "
+                                                  "transforms); scale the drawing down");
+          }
 
     // --- The mesh. -----------------------------------------------------------
     ImportedMesh im;

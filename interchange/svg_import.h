@@ -45,10 +45,10 @@
 #include <vector>
 
 #include "edits/edits.h"
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
+#include "core/color.h"
+#include "core/errors.h"
 #include "halfedge/mesh.h"
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "svg/document.h"
 #include "svg/path.h"
 

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "halfedge/atomic_file.h"
-#include "halfedge/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 #include "interchange/patch_stream.h"
 
 namespace surf2d {

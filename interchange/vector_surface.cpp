@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "edits/evaluator.h"
-#include "halfedge/colour.h"
+#include "core/color.h"
 #include "interchange/colour_difference.h"
 #include "subdivide/patches.h"
 

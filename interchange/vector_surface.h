@@ -29,9 +29,9 @@
 #include <vector>
 
 #include "edits/edits.h"
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "halfedge/mesh.h"
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "subdivide/refine.h"
 
 namespace surf2d {

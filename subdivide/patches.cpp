@@ -9,7 +9,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine_quad.h"

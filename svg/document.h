@@ -40,8 +40,8 @@
 #include <string_view>
 #include <vector>
 
-#include "halfedge/errors.h"
-#include "halfedge/types.h"
+#include "core/errors.h"
+#include "core/types.h"
 #include "svg/color.h"
 #include "svg/css.h"
 #include "svg/path.h"

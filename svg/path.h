@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "halfedge/types.h"
+#include "core/types.h"
 #include "svg/transform.h"
 
 namespace surf2d::svg {

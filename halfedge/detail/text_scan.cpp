@@ -112,8 +112,35 @@ void check_planar(const std::string& file, const std::vector<double>& z, const s
     warnings->push_back(file + ": every vertex has z = " + format_double(z[0]) + "; the z coordinate was dropped");
 }
 
+std::string too_many_vertices() {
+  return "the file has more than " + std::to_string(kMaxElements) + " (2^30) vertices, surf2d's limit; split the mesh";
+}
+
+std::string too_many_corners() {
+  return "the faces have more than " + std::to_string(kMaxElements) +
+         " (2^30) vertices in all, surf2d's limit; split the mesh";
+}
+
+std::string face_too_large(long long face, long long size) {
+  return "face " + std::to_string(face) + " has " + std::to_string(size) + " vertices; surf2d reads faces of at most " +
+         std::to_string(kMaxFaceSize) + " (2^20) vertices";
+}
+
 std::string quoted(std::string_view token) {
-  std::string s(token.substr(0, 40));
+  // Control characters and bytes outside ASCII are written as \xNN, so that
+  // a message never carries raw binary to the terminal.
+  std::string s;
+  for (char c : token.substr(0, 40)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f || c == '\\') {
+      static const char hex[] = "0123456789abcdef";
+      s += "\\x";
+      s += hex[u >> 4];
+      s += hex[u & 15];
+    } else {
+      s += c;
+    }
+  }
   if (token.size() > 40) s += "...";
   return "'" + s + "'";
 }

@@ -6,3 +6,7 @@ surf2d_test(interchange_tests
 surf2d_test(interchange_client_tests
   SOURCES test_clients.cpp
   LIBS surf2d::interchange surf2d::gradmesh surf2d::edits)
+# The importers: SVG mesh gradients, the research tools' dialects, layers.
+surf2d_test(interchange_import_tests
+  SOURCES test_import.cpp
+  LIBS surf2d::interchange surf2d::svg surf2d::gradmesh surf2d::edits)

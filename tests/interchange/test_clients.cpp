@@ -32,7 +32,7 @@
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
 #include "halfedge/io.h"
-#include "halfedge/atomic_file.h"
+#include "core/atomic_file.h"
 #include "interchange/cairo_export.h"
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"

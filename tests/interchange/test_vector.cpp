@@ -12,8 +12,8 @@
 #include <regex>
 
 #include "edits/mesh_file.h"
-#include "halfedge/colour.h"
-#include "halfedge/errors.h"
+#include "core/color.h"
+#include "core/errors.h"
 #include "halfedge/io.h"
 #include "interchange/colour_difference.h"
 #include "interchange/patch_stream.h"

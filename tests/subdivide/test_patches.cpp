@@ -8,7 +8,7 @@
 #include <cstring>
 #include <random>
 
-#include "halfedge/errors.h"
+#include "core/errors.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
 #include "test_meshes.h"

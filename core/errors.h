@@ -21,7 +21,9 @@ class InputError : public Error {
   using Error::Error;
 };
 
-/// A file could not be parsed. what() is "FILE:LINE: message".
+/// A file could not be parsed. what() is "FILE:LINE: message", with control
+/// characters of the message (echoed from the file: a JSON key "\u001b[2J")
+/// written as \xNN, so that an error never carries them to a terminal.
 class ParseError : public InputError {
  public:
   ParseError(const std::string& file, long line, const std::string& message)
@@ -33,7 +35,17 @@ class ParseError : public InputError {
   static std::string compose(const std::string& file, long line, const std::string& message) {
     std::string s = file;
     if (line > 0) s.append(":").append(std::to_string(line));
-    s.append(": ").append(message);
+    s.append(": ");
+    for (char c : message) {
+      const auto u = static_cast<unsigned char>(c);
+      if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7f) {
+        static const char hex[] = "0123456789abcdef";
+        s.append("\\x").push_back(hex[u >> 4]);
+        s.push_back(hex[u & 15]);
+      } else {
+        s.push_back(c);
+      }
+    }
     return s;
   }
   std::string file_;
