@@ -4,6 +4,7 @@
 // surf2d-modules: edits subdivide interchange
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 
 #include "edits/mesh_file.h"
@@ -31,13 +32,13 @@ struct ConvertArgs {
 CommandRegistration reg{{
     "convert",
     "Convert a gradient mesh between formats (*.gmesh.json, *.obj, *.ply, *.off), or write its limit surface "
-    "as vector graphics (*.pdf, *.ps, *.eps)",
+    "as vector graphics (*.pdf, *.ps, *.eps, *.svg)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<ConvertArgs>();
-      sub.add_option("input", args->input, "input mesh")->required();
+      sub.add_option("input", args->input, "input mesh (also the Lieng 2017 OFF and FASH OBJ dialects, an SVG with one mesh gradient)")->required();
       sub.add_option("output", args->output,
                      "output; format from the extension: a mesh (*.gmesh.json, *.obj, *.ply, *.off) or the "
-                     "limit surface (*.pdf, *.ps, *.eps)")
+                     "limit surface (*.pdf, *.ps, *.eps, *.svg: SVG 2 mesh gradients)")
           ->required();
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
       sub.add_option("--scheme", args->refine.scheme, "vector output: initial subdivision step (ternary, binary, catmull-clark)")
@@ -68,9 +69,13 @@ CommandRegistration reg{{
             validate_view(*view);
           }
           check_output_path(args->output, "output");
-          MeshWithEdits file = load_mesh_with_edits(args->input);
+          std::optional<SourcePage> source_page;  // an SVG input: its page is the default
+          MeshWithEdits file = load_mesh_with_edits(args->input, &source_page);
+          std::optional<int> width = args->width;
+          if (source_page && !view) view = View{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
+          if (source_page && !width && !args->height) width = static_cast<int>(std::lround(source_page->width_px));
           const RefineOptions refine = refine_options(args->refine, file.mesh);
-          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, args->width,
+          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, width,
                               args->height);
           return 0;
         }

@@ -50,9 +50,10 @@ CommandRegistration reg{{
     "Render a gradient mesh to a PNG image, or to the same page as vector graphics (PDF, PS, EPS)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
-      sub.add_option("input", args->input, "control mesh (*.gmesh.json, *.obj, *.ply, *.off)")->required();
+      sub.add_option("input", args->input, "control mesh (*.gmesh.json, *.obj, *.ply, *.off; the Lieng 2017 OFF and FASH OBJ dialects; an SVG with one mesh gradient)")
+          ->required();
       sub.add_option("-o,--output", args->output,
-                     "output image (*.png), or the same page as vector graphics (*.pdf, *.ps, *.eps: "
+                     "output image (*.png), or the same page as vector graphics (*.pdf, *.ps, *.eps, *.svg: "
                      "tensor-product patches of the limit surface)")
           ->required();
       args->refine.levels = -1;  // automatic unless --levels is given
@@ -80,17 +81,22 @@ CommandRegistration reg{{
             warn("--levels does not apply to vector output (the patches are the limit surface); "
                  "--patch-level chooses the level they come from");
           check_output_path(args->output, "-o");
-          MeshWithEdits file = load_mesh_with_edits(args->input);
+          std::optional<SourcePage> source_page;  // an SVG input: its page is the default
+          MeshWithEdits file = load_mesh_with_edits(args->input, &source_page);
+          std::optional<int> width = args->width;
+          if (source_page && !view) view = View{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
+          if (source_page && !width && !args->height) width = static_cast<int>(std::lround(source_page->width_px));
           RefineArgs ra = args->refine;
           const RefineOptions refine = refine_options(ra, file.mesh);
-          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, args->width,
+          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, width,
                               args->height);
           return 0;
         }
         if (ext != ".png")
-          throw ArgumentError("-o: the output must be a *.png, *.pdf, *.ps or *.eps file, not '" + args->output + "'");
+          throw ArgumentError("-o: the output must be a *.png, *.pdf, *.ps, *.eps or *.svg file, not '" + args->output + "'");
         check_output_path(args->output, "-o");
-        MeshWithEdits file = load_mesh_with_edits(args->input);
+        std::optional<SourcePage> source_page;  // an SVG input: its page is the default view and size
+        MeshWithEdits file = load_mesh_with_edits(args->input, &source_page);
         Mesh& mesh = file.mesh;
         const RefineOptions refine = refine_options(args->refine, mesh);
         RenderOptions options;
@@ -101,9 +107,11 @@ CommandRegistration reg{{
         options.serial = refine.serial;
         options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
         if (!args->view.empty()) options.view = parse_view(args->view);
+        else if (source_page) options.view = View{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
         options.width = args->width;
         options.height = args->height;
-        if (!options.width && !options.height) options.width = kCliDefaultWidth;
+        if (!options.width && !options.height)
+          options.width = source_page ? std::max(1, static_cast<int>(std::lround(source_page->width_px))) : kCliDefaultWidth;
         if (file.edits.max_level() <= kMaxLevels) {  // (deeper edits are refused below)
           const RenderPlan plan = plan_render(mesh, options);
           RefineOptions r = refine;

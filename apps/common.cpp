@@ -118,7 +118,8 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   return detail::read_file_bytes(path);
 }
 
-MeshWithEdits load_mesh_with_edits(const std::string& path) {
+MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<SourcePage>* page) {
+  if (page) page->reset();
 #ifdef SURF2D_HAVE_INTERCHANGE
   // An SVG gives its mesh gradient (one: commands that take one mesh need one).
   if (is_svg_path(path)) {
@@ -133,6 +134,8 @@ MeshWithEdits load_mesh_with_edits(const std::string& path) {
                        " shapes filled with mesh gradients; this command takes one mesh (surf2d render draws "
                        "them all)");
     warn(path + ": " + imp.meshes[0].shape + " clips the mesh to its outline; the mesh alone is used here");
+    if (page && imp.page.x1 > imp.page.x0 && imp.page.y1 > imp.page.y0)
+      *page = SourcePage{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1, imp.width, imp.height};
     return MeshWithEdits{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
   }
 #endif
@@ -149,12 +152,15 @@ MeshWithEdits load_mesh_with_edits(const std::string& path) {
   guard_memory(e, "reading " + path);
   Warnings warnings;
 #ifdef SURF2D_HAVE_INTERCHANGE
-  // The research tools' OFF / OBJ dialects are recognised by content.
-  MeshWithEdits file = parse_any_mesh(text, format, path, &warnings);
+  // The research tools' OFF / OBJ dialects are recognised by content; their
+  // readers name the file (and line) in each warning themselves.
+  MeshDialect dialect = MeshDialect::Native;
+  MeshWithEdits file = parse_any_mesh(text, format, path, &warnings, &dialect);
+  warn_all(warnings, dialect == MeshDialect::Native ? path : std::string());
 #else
   MeshWithEdits file = parse_mesh_with_edits(text, format, path, &warnings);
-#endif
   warn_all(warnings, path);
+#endif
   return file;
 }
 

@@ -29,7 +29,13 @@ std::string read_input_file(const std::string& path, const std::string& what);
 /// printed to stderr (prefixed by the file name). A missing file is bad input:
 /// throws IoError naming it. Reading is guarded (memory_guard.h): the text,
 /// its parse and the mesh must fit the memory limit.
-MeshWithEdits load_mesh_with_edits(const std::string& path);
+/// An SVG input (one shape filled with a mesh gradient) gives its mesh, and
+/// *page (when given) receives the SVG's page: the default view and size.
+struct SourcePage {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< the viewBox, document units (y down)
+  double width_px = 0, height_px = 0;     ///< the page size in CSS px
+};
+MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<SourcePage>* page = nullptr);
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.
 Mesh load_mesh(const std::string& path, const std::string& command);

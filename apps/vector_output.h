@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <filesystem>
 #include <iostream>
@@ -14,12 +15,15 @@
 #include "apps/diagnostics.h"
 #include "edits/mesh_file.h"
 #include "gradmesh/view.h"
+#include "gradmesh/png.h"
+#include "interchange/layers.h"
+#include "interchange/svg_export.h"
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 
 namespace surf2d::app {
 
-enum class VectorFormat { None, Pdf, Ps, Eps };
+enum class VectorFormat { None, Pdf, Ps, Eps, Svg };
 
 /// The vector format named by a file's extension (case-insensitive).
 inline VectorFormat vector_format_of(const std::string& path) {
@@ -28,6 +32,7 @@ inline VectorFormat vector_format_of(const std::string& path) {
   if (ext == ".pdf") return VectorFormat::Pdf;
   if (ext == ".ps") return VectorFormat::Ps;
   if (ext == ".eps") return VectorFormat::Eps;
+  if (ext == ".svg") return VectorFormat::Svg;
   return VectorFormat::None;
 }
 
@@ -35,6 +40,7 @@ struct VectorArgs {
   double tolerance = 1.0;
   int patch_level = -1;
   bool verbose = false;
+  bool embed_raster = false;
 };
 
 /// --tolerance, --patch-level (and -v when `with_verbose`).
@@ -48,6 +54,9 @@ inline void add_vector_options(CLI::App& sub, VectorArgs& a, bool with_verbose) 
                  "vector output: refinement level the patches come from (default: the first that meets the "
                  "tolerances)")
       ->check(CLI::Range(0, 12));
+  sub.add_flag("--embed-raster", a.embed_raster,
+               "SVG output: also embed a PNG of the page under the mesh gradients, for renderers without mesh "
+               "gradients (browsers, librsvg, resvg)");
   if (with_verbose) sub.add_flag("-v,--verbose", a.verbose, "print the patch report");
 }
 
@@ -71,6 +80,26 @@ inline void write_vector_output(const MeshWithEdits& file, const RefineOptions& 
     case VectorFormat::Pdf: write_pdf(surface, page, output, po); break;
     case VectorFormat::Ps: write_ps(surface, page, output, false, po); break;
     case VectorFormat::Eps: write_ps(surface, page, output, true, po); break;
+    case VectorFormat::Svg: {
+      SvgExportOptions so;
+      if (args.embed_raster) {
+        LayeredPicture picture;
+        picture.layers.push_back(Layer{input, file, std::nullopt});
+        RenderOptions ro;
+        ro.view = page.view;
+        ro.width = std::max(1, static_cast<int>(std::lround(page.width_pt / kPointsPerUnit)));
+        ro.height = std::max(1, static_cast<int>(std::lround(page.height_pt / kPointsPerUnit)));
+        ro.scheme = refine.scheme;
+        ro.interpolate_positions = refine.interpolate_positions;
+        ro.space = file.mesh.space;
+        ro.serial = refine.serial;
+        Warnings rw;
+        so.raster_png = encode_png(render_layers(picture, ro, &rw));
+        warn_all(rw, input);
+      }
+      write_svg(surface, page, output, so);
+      break;
+    }
     case VectorFormat::None: throw ArgumentError("internal: no vector format for '" + output + "'");
   }
   if (!surface.report.met)

@@ -17,6 +17,7 @@ surf2d_library(interchange
     patch_stream.cpp
     vector_export.cpp
     cairo_export.cpp
+    svg_export.cpp
     svg_import.cpp
     lieng_off.cpp
     fash_obj.cpp
