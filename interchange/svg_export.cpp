@@ -65,7 +65,9 @@ template <class PatchAt>
 void write_mesh(std::string& defs, std::string& shapes, const TensorPatches& set, const std::string& id, int cols,
                 int rows, PatchAt patch, double margin) {
   const Vec2 origin = set.point(patch(0, 0), 0, 0);
-  defs += "<meshgradient id=\"" + id + "\" gradientUnits=\"userSpaceOnUse\" x=\"";
+  defs += "<meshgradient id=\"";
+  defs += id;
+  defs += "\" gradientUnits=\"userSpaceOnUse\" x=\"";
   num(defs, origin.x);
   defs += "\" y=\"";
   num(defs, origin.y);
@@ -120,7 +122,9 @@ void write_mesh(std::string& defs, std::string& shapes, const TensorPatches& set
   num(shapes, box.x1 - box.x0 + 2 * margin);
   shapes += "\" height=\"";
   num(shapes, box.y1 - box.y0 + 2 * margin);
-  shapes += "\" style=\"fill:url(#" + id + ")\"/>\n";
+  shapes += "\" style=\"fill:url(#";
+  shapes += id;
+  shapes += ")\"/>\n";
 }
 
 }  // namespace
@@ -170,11 +174,16 @@ std::string format_svg(const VectorSurface& s, const VectorPage& page, const Svg
   }
   const double margin = units_per_px;  // a pixel around each mesh's patches
   const TensorPatches skirts = clip && o.skirt_px > 0 ? skirt_patches(s, o.skirt_px * units_per_px) : TensorPatches{};
+  auto name = [](char prefix, long long n) {
+    std::string id(1, prefix);
+    id += std::to_string(n);
+    return id;
+  };
   for (long long p = 0; p < skirts.size(); ++p)
-    write_mesh(out, shapes, skirts, "s" + std::to_string(p), 1, 1, [p](int, int) { return p; }, margin);
+    write_mesh(out, shapes, skirts, name('s', p), 1, 1, [p](int, int) { return p; }, margin);
   for (size_t f = 0; f < s.faces.size(); ++f) {
     const FacePatchLayout& L = s.faces[f];
-    write_mesh(out, shapes, s.patches, "f" + std::to_string(f), L.a, L.b, [&L](int i, int j) { return L.index(i, j); },
+    write_mesh(out, shapes, s.patches, name('f', static_cast<long long>(f)), L.a, L.b, [&L](int i, int j) { return L.index(i, j); },
                margin);
   }
   out += "</defs>\n";
