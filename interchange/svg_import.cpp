@@ -54,6 +54,7 @@ const std::string* chain_attribute(const std::vector<const Element*>& chain, std
 struct Side {
   int a = -1, b = -1;  // corner nodes (grid indices)
   Vec2 h1, h2;         // handles near a and near b
+  int r = 0, c = 0, s = 0;  // the patch and which of its sides
 };
 
 }  // namespace
@@ -105,7 +106,9 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
       return len->to_user(percent_of);
     };
     const Vec2 origin{coordinate("x", doc.page.x1 - doc.page.x0), coordinate("y", doc.page.y1 - doc.page.y0)};
-    if (const std::string* type = chain_attribute(chain, "type"); type && *type != "coons" && *type != "bicubic")
+    const std::string* type_attr = chain_attribute(chain, "type");
+    const bool bicubic = type_attr && *type_attr == "bicubic";
+    if (const std::string* type = type_attr; type && *type != "coons" && *type != "bicubic")
       out.warnings.push_back(src + ":" + std::to_string(mg->line) + ": " + mg->label() + ": type '" + *type +
                              "' is not an SVG 2 mesh type (coons, bicubic); read as coons");
     // Gradient space -> document units.
@@ -440,6 +443,9 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
         dba = std::clamp(dba, 0.0, 2.0);
         m.set_weight(sd.a, sd.b, dab);
         m.set_weight(sd.b, sd.a, dba);
+        sd.r = r;
+        sd.c = c;
+        sd.s = s;
         sides.push_back(sd);
       }
     }
@@ -458,6 +464,7 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
       ro.levels = 1;
       Refiner rf(m, ro);
       const auto pos = rf.evaluate(Channel::Position, Refiner::control_positions(m), 2, 1);
+      const auto col = rf.evaluate(Channel::Colour, Refiner::control_colours(m), 3, 1);
       const int nv = m.num_vertices();
       const auto ev = rf.edge_vertices(0);
       const int ne = static_cast<int>(ev.size() / 2);
@@ -473,17 +480,121 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
         e.move = d;
         im.edits.set(1, vertex, e);
       };
+      // Colours: the level-1 points take the colour the patch has at their
+      // parameter, as working-space offsets: bilinear in sRGB for coons (as
+      // Inkscape renders it); for bicubic a bicubic Hermite interpolant whose
+      // slopes at the corners are central differences over the corner grid
+      // (one-sided at the border), zero twist.
+      auto grid_colour = [&](int i, int j) -> const Color3& {
+        return m.colors[remap[corner_id[static_cast<size_t>(std::clamp(i, 0, R)) * (C + 1) + std::clamp(j, 0, C)]]];
+      };
+      auto slope = [&](int i, int j, bool along_u, int ch) {
+        const int di = along_u ? 0 : 1, dj = along_u ? 1 : 0;
+        const int n = along_u ? C : R, at = along_u ? j : i;
+        const double lo = grid_colour(i - (at > 0 ? di : 0), j - (at > 0 ? dj : 0))[ch];
+        const double hi = grid_colour(i + (at < n ? di : 0), j + (at < n ? dj : 0))[ch];
+        return (hi - lo) / ((at > 0 ? 1 : 0) + (at < n ? 1 : 0));
+      };
+      auto patch_colour = [&](int r, int c, double u, double v) {
+        std::array<double, 3> out{0, 0, 0};
+        const double H0u = 2 * u * u * u - 3 * u * u + 1, H1u = 1 - H0u, H2u = u * u * u - 2 * u * u + u,
+                     H3u = u * u * u - u * u;
+        const double H0v = 2 * v * v * v - 3 * v * v + 1, H1v = 1 - H0v, H2v = v * v * v - 2 * v * v + v,
+                     H3v = v * v * v - v * v;
+        for (int ci = 0; ci <= 1; ++ci)      // v end
+          for (int cj = 0; cj <= 1; ++cj) {  // u end
+            const int gi = r + ci, gj = c + cj;
+            const Color3& col0 = grid_colour(gi, gj);
+            for (int ch = 0; ch < 3; ++ch) {
+              if (!bicubic) {
+                out[ch] += (cj ? u : 1 - u) * (ci ? v : 1 - v) * col0[ch];
+                continue;
+              }
+              const double Hu = cj ? H1u : H0u, Hv = ci ? H1v : H0v, Du = cj ? H3u : H2u, Dv = ci ? H3v : H2v;
+              out[ch] += Hu * Hv * col0[ch] + Du * Hv * slope(gi, gj, true, ch) + Hu * Dv * slope(gi, gj, false, ch);
+            }
+          }
+        return out;
+      };
+      auto add_colour = [&](int vertex, int r, int c, double u, double v) {
+        if (!options.fit_colours) return;
+        const std::array<double, 3> srgb = patch_colour(r, c, u, v);
+        const Color3 target{static_cast<float>(std::clamp(srgb[0], 0.0, 1.0)), static_cast<float>(std::clamp(srgb[1], 0.0, 1.0)),
+                            static_cast<float>(std::clamp(srgb[2], 0.0, 1.0))};
+        const std::array<double, 3> wt = srgb_to_working(target, m.space);
+        std::array<double, 3> d;
+        double size = 0;
+        for (int ch = 0; ch < 3; ++ch) {
+          d[ch] = wt[ch] - col[3 * static_cast<size_t>(vertex) + ch];
+          size = std::max(size, std::abs(d[ch]));
+        }
+        if (size <= 1e-9) return;
+        VertexEdit e = im.edits.get(1, vertex);
+        e.color_mode = ColorEditMode::Offset;
+        e.color_offset = d;
+        im.edits.set(1, vertex, e);
+      };
       for (const Side& sd : sides) {
         const int e = edge_of.at({sd.a, sd.b});
         const bool a_first = ev[2 * e] == sd.a;
-        add_move(nv + 2 * e + (a_first ? 0 : 1), sd.h1);
-        add_move(nv + 2 * e + (a_first ? 1 : 0), sd.h2);
+        const int near_a = nv + 2 * e + (a_first ? 0 : 1), near_b = nv + 2 * e + (a_first ? 1 : 0);
+        add_move(near_a, sd.h1);
+        add_move(near_b, sd.h2);
+        for (const double t : {1.0 / 3, 2.0 / 3}) {
+          // (u, v) of the point at t along side s (clockwise from corner s).
+          const double u = sd.s == 0 ? t : sd.s == 1 ? 1 : sd.s == 2 ? 1 - t : 0;
+          const double v = sd.s == 0 ? 0 : sd.s == 1 ? t : sd.s == 2 ? 1 : 1 - t;
+          add_colour(t < 0.5 ? near_a : near_b, sd.r, sd.c, u, v);
+        }
       }
       for (int f = 0; f < m.num_faces(); ++f) {
         if (m.face_size(f) != 4) continue;  // a collapsed patch: its face points stay where the ternary step puts them
         const auto [r, c] = face_patch[f];
         static constexpr int tr[4] = {1, 1, 2, 2}, tc[4] = {1, 2, 2, 1};
-        for (int k = 0; k < 4; ++k) add_move(nv + 2 * ne + m.face_offsets[f] + k, N(3 * r + tr[k], 3 * c + tc[k]));
+        for (int k = 0; k < 4; ++k) {
+          add_move(nv + 2 * ne + m.face_offsets[f] + k, N(3 * r + tr[k], 3 * c + tc[k]));
+          // Parameter (u along corner 0 -> 1, v along 0 -> 3) of the point next to corner k.
+          const double u = tc[k] / 3.0, v = tr[k] / 3.0;
+          add_colour(nv + 2 * ne + m.face_offsets[f] + k, r, c, u, v);
+        }
+      }
+    }
+
+    // The colour offsets move the limit colour at the corners (a corner's
+    // limit averages its level-1 neighbours): an offset on each corner itself
+    // restores it (Condition 1). The scheme is linear and no two corners share
+    // a level-1 neighbourhood, so one measured response per corner suffices.
+    if (options.fit_handles && options.fit_colours && !im.edits.empty()) {
+      RefineOptions lo;
+      lo.scheme = Scheme::Ternary;
+      lo.levels = 1;
+      lo.limit = true;
+      auto limit_colours = [&] { return EditEvaluator(m, im.edits, lo, false).result().colors; };
+      const int nv = m.num_vertices();
+      std::vector<std::array<double, 3>> target(nv), miss(nv);
+      for (int v = 0; v < nv; ++v) target[v] = srgb_to_working(m.colors[v], m.space);
+      const auto before = limit_colours();
+      const Edits fitted = im.edits;
+      for (int v = 0; v < nv; ++v) {
+        for (int ch = 0; ch < 3; ++ch) miss[v][ch] = target[v][ch] - before[v][ch];
+        VertexEdit e = im.edits.get(1, v);
+        e.color_mode = ColorEditMode::Offset;
+        for (int ch = 0; ch < 3; ++ch) e.color_offset[ch] += miss[v][ch];
+        im.edits.set(1, v, e);
+      }
+      const auto probe = limit_colours();
+      im.edits = fitted;
+      for (int v = 0; v < nv; ++v) {
+        int ch = 0;  // the channel with the largest miss gives the response
+        for (int k = 1; k < 3; ++k)
+          if (std::abs(miss[v][k]) > std::abs(miss[v][ch])) ch = k;
+        if (std::abs(miss[v][ch]) <= 1e-9) continue;
+        const double response = (probe[v][ch] - before[v][ch]) / miss[v][ch];
+        if (!(response > 1e-3)) continue;
+        VertexEdit e = im.edits.get(1, v);
+        e.color_mode = ColorEditMode::Offset;
+        for (int k = 0; k < 3; ++k) e.color_offset[k] += miss[v][k] / response;
+        im.edits.set(1, v, e);
       }
     }
 

@@ -58,6 +58,11 @@ struct SvgMeshOptions {
   ColorSpace space = ColorSpace::SRGB;  ///< working space of the imported meshes
   /// Level-1 position edits for off-axis handles and tensor points (see above).
   bool fit_handles = true;
+  /// With fit_handles: level-1 colour offsets that give the ternary edge and
+  /// face points the colour Inkscape's patch has at their parameters
+  /// (bilinear in sRGB between the corners), so the colour's slopes at the
+  /// corners follow the patches instead of starting flat.
+  bool fit_colours = true;
 };
 
 struct ImportedMesh {

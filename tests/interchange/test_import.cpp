@@ -104,11 +104,53 @@ TEST(SvgImport, InkscapeTwoByTwoCornersColoursAndWeights) {
     ++weights;
   }
   EXPECT_EQ(weights, 0 + static_cast<int>(m.weights.size()));
-  EXPECT_TRUE(im.edits.empty()) << im.edits.size() << " edits for a plain grid";
+  // Nothing for the positions to fix: the only edits are colour offsets.
+  for (const auto& [key, e] : im.edits.vertices) {
+    EXPECT_FALSE(e.has_move()) << "a position edit for a plain grid at vertex " << key.second;
+    EXPECT_EQ(e.color_mode, ColorEditMode::Offset);
+  }
+  // Condition 1 survives the colour fit: the limit colour at every corner is its colour.
+  RefineOptions lim;
+  lim.scheme = Scheme::Ternary;
+  lim.levels = 1;
+  lim.limit = true;
+  const RefinedMesh at_limit = EditEvaluator(m, im.edits, lim, false).result();
+  for (int v = 0; v < m.num_vertices(); ++v)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(at_limit.colors[v][k], m.colors[v][k], 1e-6) << "vertex " << v;
   // Straight boundary sides: the limit boundary is the same lines.
   EXPECT_LT(im.side_error, 1e-6);
   EXPECT_DOUBLE_EQ(imp.page.x1 - imp.page.x0, 120);
   EXPECT_DOUBLE_EQ(imp.width, 120);
+}
+
+TEST(SvgImport, CoonsColoursAtTheThirdsAreBilinear) {
+  // Without type="bicubic" Inkscape interpolates each patch bilinearly: the
+  // ternary points at 1/3 of a side take that colour at level 1.
+  std::ifstream in(data("inkscape_2x2.svg"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find(" type=\"bicubic\""), 15, "");
+  const SvgMeshImport imp = import_text(text);
+  const ImportedMesh& im = imp.meshes[0];
+  RefineOptions one;
+  one.scheme = Scheme::Ternary;
+  one.levels = 1;
+  const RefinedMesh l1 = EditEvaluator(im.mesh, im.edits, one, false).result();
+  // Between red (10,10) and yellow (60,10): (1, 1/3, 0) at x = 10 + 50/3.
+  int found = -1;
+  for (int v = 0; v < l1.num_vertices(); ++v)
+    if (norm(l1.positions[v] - Vec2{10 + 50.0 / 3, 10}) < 1e-3) found = v;  // the file's handles: 16.6667
+  ASSERT_GE(found, 0);
+  EXPECT_NEAR(l1.colors[found][0], 1.0, 1e-6);
+  EXPECT_NEAR(l1.colors[found][1], 1.0 / 3, 1e-5);
+  EXPECT_NEAR(l1.colors[found][2], 0.0, 1e-6);
+  // The face point next to the white centre (60,60) in the first patch: bilinear at (2/3, 2/3).
+  const Color3 c0 = hex(0xff0000), c1 = hex(0xffff00), c2 = hex(0xffffff), c3 = hex(0xff00ff);
+  found = -1;
+  for (int v = 0; v < l1.num_vertices(); ++v)
+    if (norm(l1.positions[v] - Vec2{10 + 100.0 / 3, 10 + 100.0 / 3}) < 1e-3) found = v;
+  ASSERT_GE(found, 0);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(l1.colors[found][k], (c0[k] + 2 * c1[k] + 4 * c2[k] + 2 * c3[k]) / 9.0, 1e-6);
 }
 
 TEST(SvgImport, HrefChainTransformsSideTypesTensorAndStyles) {
