@@ -4,6 +4,8 @@
 #include <cairo-ps.h>
 #include <cairo.h>
 
+#include <cmath>
+
 #include "core/errors.h"
 
 namespace surf2d {
@@ -18,13 +20,20 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 
 std::string format_with_cairo(const VectorSurface& s, const VectorPage& page, CairoFormat format) {
   std::string out;
-  cairo_surface_t* surf = format == CairoFormat::Pdf
-                              ? cairo_pdf_surface_create_for_stream(append, &out, page.width_pt, page.height_pt)
-                              : cairo_ps_surface_create_for_stream(append, &out, page.width_pt, page.height_pt);
+  // PNG: the page in CSS px on Cairo's image surface (what Inkscape renders mesh gradients with).
+  const int wpx = static_cast<int>(std::lround(page.width_pt / kPointsPerUnit)),
+            hpx = static_cast<int>(std::lround(page.height_pt / kPointsPerUnit));
+  cairo_surface_t* surf =
+      format == CairoFormat::Pdf   ? cairo_pdf_surface_create_for_stream(append, &out, page.width_pt, page.height_pt)
+      : format == CairoFormat::Png ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, wpx, hpx)
+                                   : cairo_ps_surface_create_for_stream(append, &out, page.width_pt, page.height_pt);
   if (format == CairoFormat::Eps) cairo_ps_surface_set_eps(surf, 1);
   cairo_t* cr = cairo_create(surf);
   const View& v = page.view;
-  cairo_scale(cr, page.width_pt / (v.x1 - v.x0), page.height_pt / (v.y1 - v.y0));
+  if (format == CairoFormat::Png)
+    cairo_scale(cr, wpx / (v.x1 - v.x0), hpx / (v.y1 - v.y0));
+  else
+    cairo_scale(cr, page.width_pt / (v.x1 - v.x0), page.height_pt / (v.y1 - v.y0));
   cairo_translate(cr, -v.x0, -v.y0);
   for (const auto& loop : s.outline) {
     cairo_move_to(cr, loop[0].x, loop[0].y);
@@ -55,6 +64,7 @@ std::string format_with_cairo(const VectorSurface& s, const VectorPage& page, Ca
   cairo_paint(cr);
   cairo_pattern_destroy(mesh);
   cairo_destroy(cr);
+  if (format == CairoFormat::Png) cairo_surface_write_to_png_stream(surf, append, &out);
   cairo_surface_finish(surf);
   const cairo_status_t st = cairo_surface_status(surf);
   cairo_surface_destroy(surf);

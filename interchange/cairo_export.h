@@ -12,7 +12,9 @@
 
 namespace surf2d {
 
-enum class CairoFormat { Pdf, Ps, Eps };
+/// Png: Cairo's own rasteriser on an image surface of the page's CSS px size
+/// (how Inkscape renders mesh gradients), the baseline for the SVG client test.
+enum class CairoFormat { Pdf, Ps, Eps, Png };
 
 /// The file Cairo writes for `surface` on `page`. Throws IoError when Cairo
 /// reports an error.

@@ -1,6 +1,7 @@
 // Every vector export rendered by the programs users have (installed by
 // scripts/install-deps.sh): PDF with poppler (pdftoppm) and MuPDF (mutool
-// draw), PostScript and EPS with Ghostscript. Each picture must match
+// draw), PostScript and EPS with Ghostscript, SVG (mesh gradients) with
+// Inkscape (at the native size only: it takes seconds per file). Each picture must match
 // `surf2d render` of the same mesh at the same size and view:
 //  * PSNR >= 35 dB over the mesh, the one-pixel band along the outline
 //    excluded (how a viewer anti-aliases edges is its own choice: poppler
@@ -34,6 +35,7 @@
 #include "halfedge/io.h"
 #include "core/atomic_file.h"
 #include "interchange/cairo_export.h"
+#include "interchange/svg_export.h"
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 
@@ -59,7 +61,7 @@ std::string quote(const fs::path& p) { return "'" + p.string() + "'"; }
 void run(const std::string& program, const std::string& args) {
   const std::string which = "command -v " + program + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(which.c_str()), 0)
-      << program << " is not installed: run scripts/install-deps.sh (poppler-utils, mupdf-tools, ghostscript)";
+      << program << " is not installed: run scripts/install-deps.sh (poppler-utils, mupdf-tools, ghostscript, inkscape)";
   const std::string cmd = program + " " + args + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
@@ -272,6 +274,7 @@ TEST_P(Clients, MatchOurRenderWithoutSeams) {
   write_pdf(surface, page, dir / "out.pdf");
   write_ps(surface, page, dir / "out.ps", false);
   write_ps(surface, page, dir / "out.eps", true);
+  write_svg(surface, page, dir / "out.svg");
   write_bytes_atomic(dir / "cairo.pdf", format_with_cairo(surface, page, CairoFormat::Pdf));
   write_bytes_atomic(dir / "cairo.ps", format_with_cairo(surface, page, CairoFormat::Ps));
 
@@ -306,6 +309,33 @@ TEST_P(Clients, MatchOurRenderWithoutSeams) {
     if (ext == "ps") run("gs", base + " -sOutputFile=" + quote(R("cairo_gs_ps.png")) + " " + quote(R("cairo.ps")));
     run("gs", base + " -dDownScaleFactor=4 -r" + std::to_string(4 * dpi) + " -g" + w4 + "x" + h4 +
                   " -sOutputFile=" + quote(R("gs4_" + ext + ".png")) + " " + quote(R("out." + ext)));
+  }
+  // Inkscape 1.2 renders SVG 2 mesh gradients through Cairo's mesh pattern.
+  run("inkscape", "--export-type=png --export-filename=" + quote(R("inkscape.png")) + " -w " + ws + " -h " + hs +
+                      " " + quote(R("out.svg")));
+  {
+    const Image native = read_png(R("inkscape.png"));
+    ASSERT_EQ(native.width, W) << "Inkscape";
+    ASSERT_EQ(native.height, H) << "Inkscape";
+    const Rgb img = over_white(native);
+    const double inner_psnr = psnr(ref, img, inner);
+    EXPECT_GE(inner_psnr, 35.0) << c.name << " Inkscape (outline band excluded)";
+    const double full_psnr = psnr(ref, img, all);
+    EXPECT_GE(full_psnr, 30.0) << c.name << " Inkscape (whole image, native size)";
+    // The baseline: the same patches as one mesh pattern on Cairo's image
+    // surface, the rasteriser Inkscape uses.
+    write_bytes_atomic(R("cairo_image.png"), format_with_cairo(surface, page, CairoFormat::Png));
+    const Rgb cairo_image = over_white(read_png(R("cairo_image.png")));
+    ASSERT_EQ(cairo_image.w, W);
+    const SeamCount n = count_seams(edges, img, ref, cairo_image);
+    EXPECT_EQ(n.seam_edges, 0) << c.name << " Inkscape: " << n.seam_edges << " of " << edges.size()
+                               << " patch edges are seams";
+    EXPECT_LE(n.standing, n.total / 200) << c.name << " Inkscape: " << n.standing << " of " << n.total
+                                         << " pixels on patch edges stand out (worst " << n.worst << "/255)";
+    RecordProperty(c.name + " Inkscape", std::to_string(inner_psnr) + " / " + std::to_string(full_psnr) +
+                                             " dB, worst edge pixel " + std::to_string(n.worst) + "/255");
+    std::cerr << c.name << " Inkscape: " << inner_psnr << " dB inner, " << full_psnr << " dB whole, " << n.standing
+              << " of " << n.total << " edge pixels stand out\n";
   }
   const Render renders[] = {
       {"poppler (pdftoppm)", R("poppler.png"), R("poppler4.png"), R("cairo_poppler.png")},
