@@ -15,12 +15,16 @@
 #include "edits/mesh_file.h"
 #include "gradmesh/image.h"
 #include "gradmesh/render.h"
+#include "gradmesh/view.h"
 #include "halfedge/io.h"
 #include "halfedge/mesh.h"
 #include "interchange/fash_obj.h"
 #include "interchange/layers.h"
 #include "interchange/lieng_off.h"
+#include "interchange/svg_export.h"
 #include "interchange/svg_import.h"
+#include "interchange/vector_export.h"
+#include "interchange/vector_surface.h"
 #include "svg/document.h"
 
 using namespace surf2d;
@@ -398,4 +402,45 @@ TEST(Layers, LaterLayersCoverEarlierOnesAndSvgClipsToTheShape) {
   EXPECT_GT(img.at(60, 60)[3], 0.99f) << "inside the circle";
   // The centre vertex is white.
   EXPECT_GT(img.at(60, 60)[0], 0.9f);
+}
+
+// --- Round trip: our export read back ----------------------------------------
+TEST(SvgRoundTrip, ExportedPatchCornersAndColoursComeBack) {
+  // A mesh with an n-gon and an extraordinary vertex, exported as SVG mesh
+  // gradients (one per face of the patch level) and imported again: every
+  // imported mesh is one face grid, its corners the patch corners bit for
+  // bit, its colours the corner colours to 8 bits.
+  const Mesh mesh = read_mesh(std::string(SURF2D_SOURCE_DIR) + "/examples/fan12.gmesh.json");
+  const VectorSurface surface = build_vector_surface(mesh, Edits{}, RefineOptions{}, VectorExportOptions{});
+  const VectorPage page = make_page(default_view(mesh), 200);
+  SvgExportOptions no_skirts;
+  no_skirts.skirt_px = 0;
+  const std::string text = format_svg(surface, page, no_skirts);
+  const SvgMeshImport back = import_svg_meshes(svg::parse_svg(text, "roundtrip.svg"));
+  ASSERT_EQ(back.meshes.size(), surface.faces.size());
+  EXPECT_NEAR(back.page.x0, page.view.x0, 0);
+  EXPECT_NEAR(back.width, page.width_pt / kPointsPerUnit, 1e-9);
+  long long checked = 0;
+  for (size_t f = 0; f < surface.faces.size(); ++f) {
+    const FacePatchLayout& L = surface.faces[f];
+    const Mesh& m = back.meshes[f].mesh;
+    EXPECT_EQ(back.meshes[f].gradient, "f" + std::to_string(f));
+    EXPECT_EQ(m.num_faces(), L.a * L.b);
+    for (int j = 0; j < L.b; ++j)
+      for (int i = 0; i < L.a; ++i) {
+        const long long p = L.index(i, j);
+        static constexpr int cr[4] = {0, 0, 3, 3}, cc[4] = {0, 3, 3, 0};
+        for (int k = 0; k < 4; ++k) {
+          const Vec2 q = surface.patches.point(p, cr[k], cc[k]);
+          int v = -1;
+          for (int w = 0; w < m.num_vertices(); ++w)
+            if (m.positions[w].x == q.x && m.positions[w].y == q.y) v = w;
+          ASSERT_GE(v, 0) << "face " << f << " patch corner not found bit for bit";
+          for (int ch = 0; ch < 3; ++ch)
+            EXPECT_NEAR(m.colors[v][ch], surface.patches.rgb[12 * p + 3 * k + ch], 0.5 / 255 + 1e-6);
+          ++checked;
+        }
+      }
+  }
+  EXPECT_GT(checked, 1000);
 }
