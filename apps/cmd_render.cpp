@@ -15,6 +15,7 @@
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "apps/vector_output.h"
+#include "interchange/layers.h"
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
@@ -28,6 +29,7 @@ constexpr int kCliDefaultWidth = 800;
 
 struct Args {
   std::string input, output;
+  std::vector<std::string> inputs;  ///< several: layers composited in order
   RefineArgs refine;
   bool levels_given = false;
   std::optional<int> width, height;
@@ -50,7 +52,10 @@ CommandRegistration reg{{
     "Render a gradient mesh to a PNG image, or to the same page as vector graphics (PDF, PS, EPS)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
-      sub.add_option("input", args->input, "control mesh (*.gmesh.json, *.obj, *.ply, *.off; the Lieng 2017 OFF and FASH OBJ dialects; an SVG with one mesh gradient)")
+      sub.add_option("input", args->inputs,
+                     "control mesh (*.gmesh.json, *.obj, *.ply, *.off; the Lieng 2017 OFF and FASH OBJ dialects; "
+                     "*.svg: its mesh gradients, each clipped by the shape it fills, on the SVG's page); several "
+                     "inputs are layers drawn in order on one PNG (the Lieng tool's layer files)")
           ->required();
       sub.add_option("-o,--output", args->output,
                      "output image (*.png), or the same page as vector graphics (*.pdf, *.ps, *.eps, *.svg: "
@@ -70,6 +75,46 @@ CommandRegistration reg{{
       sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
       add_vector_options(sub, args->vector, false);
       return [args] {
+        args->input = args->inputs.front();
+#ifdef SURF2D_HAVE_INTERCHANGE
+        if (args->inputs.size() > 1 || is_svg_path(args->input)) {
+          // Layers (several files, or an SVG's mesh gradients with their clips).
+          std::string lext = std::filesystem::path(args->output).extension().string();
+          for (char& ch : lext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+          if (lext != ".png" && args->inputs.size() > 1)
+            throw ArgumentError("-o: several inputs are drawn as layers on one PNG; vector output (" + args->output +
+                                ") takes one mesh");
+          if (lext == ".png") {
+            check_output_path(args->output, "-o");
+            std::vector<std::filesystem::path> paths;
+            for (const std::string& in : args->inputs) {
+              (void)read_input_file(in, "a mesh or SVG file");  // existence, size and memory checks
+              paths.emplace_back(in);
+            }
+            Warnings warnings;
+            const LayeredPicture picture = read_layers(paths, &warnings);
+            RenderOptions options;
+            if (args->refine.levels >= 0) options.levels = args->refine.levels;
+            Mesh probe = picture.layers.front().file.mesh;  // refine_options applies --space to it
+            const RefineOptions refine = refine_options(args->refine, probe);
+            options.scheme = refine.scheme;
+            options.interpolate_positions = refine.interpolate_positions;
+            if (!args->refine.space.empty()) options.space = probe.space;  // else each layer's own
+            options.serial = refine.serial;
+            options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
+            if (!args->view.empty()) options.view = parse_view(args->view);
+            options.width = args->width;
+            options.height = args->height;
+            const Image image = render_layers(picture, options, &warnings);
+            warn_all(warnings);
+            if (args->verbose)
+              std::cerr << "surf2d: " << args->output << ": " << picture.layers.size() << " layers, " << image.width
+                        << "x" << image.height << "\n";
+            write_png(image, args->output, args->sixteen_bit ? 16 : 8);
+            return 0;
+          }
+        }
+#endif
         std::string ext = std::filesystem::path(args->output).extension().string();
         for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         const VectorFormat vformat = vector_format_of(args->output);
