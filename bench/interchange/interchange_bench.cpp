@@ -13,6 +13,7 @@
 #include "bench/meshes.h"
 #include "gradmesh/view.h"
 #include "interchange/cairo_export.h"
+#include "interchange/svg_export.h"
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 
@@ -47,6 +48,8 @@ void run(const char* name, const Mesh& mesh) {
   const double t_ps = median_time([&] { ps = format_ps(s, page, false); });
   const double t_cpdf = median_time([&] { cpdf = format_with_cairo(s, page, CairoFormat::Pdf); }, 3, 2.0);
   const double t_cps = median_time([&] { cps = format_with_cairo(s, page, CairoFormat::Ps); }, 3, 2.0);
+  std::string svg;
+  const double t_svg = median_time([&] { svg = format_svg(s, page); });
   const double mb = 1.0 / (1024 * 1024);
   std::printf("  surf2d patches (refine, patch, split, check):   %8.1f ms\n", t_build * 1e3);
   std::printf("  surf2d PDF writer:                              %8.1f ms  %7.2f MiB  %6.1f bytes/patch\n", t_pdf * 1e3,
@@ -55,6 +58,8 @@ void run(const char* name, const Mesh& mesh) {
               t_cpdf * 1e3, cpdf.size() * mb, double(cpdf.size()) / s.patches.size());
   std::printf("  surf2d PS writer:                               %8.1f ms  %7.2f MiB\n", t_ps * 1e3, ps.size() * mb);
   std::printf("  Cairo mesh pattern, PS surface (same patches):  %8.1f ms  %7.2f MiB\n", t_cps * 1e3, cps.size() * mb);
+  std::printf("  surf2d SVG writer (mesh gradients; Cairo has none): %4.1f ms  %7.2f MiB  %6.1f bytes/patch\n",
+              t_svg * 1e3, svg.size() * mb, double(svg.size()) / s.patches.size());
   const double total = t_build + t_pdf, size = pdf.size() * mb;
   std::printf("  ratios Cairo/surf2d (writer only): PDF time %.2f size %.2f; PS time %.2f size %.2f\n", t_cpdf / t_pdf,
               double(cpdf.size()) / pdf.size(), t_cps / t_ps, double(cps.size()) / ps.size());
