@@ -25,7 +25,8 @@ SURF2D_FUZZ_TARGET(std::string_view data) {
       fuzz::expect(std::isfinite(e.move.x) && std::isfinite(e.move.y), "a non-finite edit in " + m.gradient);
     fuzz::expect(std::isfinite(m.side_error) && m.side_error >= 0, "side_error is not a distance");
     try {
-      validate(m.mesh, "imported");
+      Mesh copy = m.mesh;  // validate() takes a mutable mesh
+      validate(copy, "imported");
     } catch (const std::exception& e) {
       fuzz::finding(std::string("an imported mesh does not validate: ") + e.what());
     }

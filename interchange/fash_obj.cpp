@@ -9,6 +9,8 @@
 #include <unordered_map>
 
 #include "edits/evaluator.h"
+#include "halfedge/detail/text_scan.h"
+#include "interchange/detail/numbers.h"
 #include "halfedge/validate.h"
 #include "subdivide/refiner.h"
 
@@ -17,27 +19,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::vector<std::string_view> tokens_of(std::string_view line) {
-  std::vector<std::string_view> t;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    const size_t j = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-    if (i > j) t.push_back(line.substr(j, i - j));
-  }
-  return t;
-}
+std::vector<std::string_view> tokens_of(std::string_view line) { return detail::split_tokens(line); }
 
-bool to_double(std::string_view t, double& v) {
-  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(v);
-}
-bool to_int(std::string_view t, long long& v) {
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
-}
+using detail::to_double;
+using detail::to_int;
 
 /// The tool's halfedge mesh, topology only, in its own numbering.
 struct ToolLevel {
@@ -454,11 +439,7 @@ MeshWithEdits parse_fash_obj(std::string_view text, const std::string& name, War
 }
 
 MeshWithEdits read_fash_obj(const std::filesystem::path& path, Warnings* warnings) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path.string() + ": cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_fash_obj(ss.str(), path.string(), warnings);
+  return parse_fash_obj(detail::read_file_bytes(path), path.string(), warnings);
 }
 
 }  // namespace surf2d

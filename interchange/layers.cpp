@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "edits/evaluator.h"
+#include "halfedge/detail/text_scan.h"
 #include "interchange/fash_obj.h"
 #include "interchange/lieng_off.h"
 #include "interchange/svg_import.h"
@@ -21,13 +22,7 @@ std::string lower_extension(const std::filesystem::path& p) {
   return ext;
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw IoError(p.string() + ": cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::filesystem::path& p) { return detail::read_file_bytes(p); }
 
 }  // namespace
 

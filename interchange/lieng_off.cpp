@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "core/color.h"
+#include "halfedge/detail/text_scan.h"
+#include "interchange/detail/numbers.h"
 #include "halfedge/validate.h"
 #include "subdivide/refiner.h"
 
@@ -43,15 +45,8 @@ std::vector<Line> split_lines(std::string_view text) {
   return out;
 }
 
-bool to_double(std::string_view t, double& v) {
-  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(v);
-}
-bool to_int(std::string_view t, long long& v) {
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
-}
+using detail::to_double;
+using detail::to_int;
 
 /// Which versions explain `rest` tokens after the neighbour ids of valence k (0: none).
 int version_of(size_t rest, size_t k) {
@@ -357,11 +352,7 @@ MeshWithEdits parse_lieng_off(std::string_view text, const std::string& name, Wa
 }
 
 MeshWithEdits read_lieng_off(const std::filesystem::path& path, Warnings* warnings) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path.string() + ": cannot open for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_lieng_off(ss.str(), path.string(), warnings);
+  return parse_lieng_off(detail::read_file_bytes(path), path.string(), warnings);
 }
 
 }  // namespace surf2d

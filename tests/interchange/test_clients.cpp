@@ -36,6 +36,7 @@
 #include "core/atomic_file.h"
 #include "interchange/cairo_export.h"
 #include "interchange/svg_export.h"
+#include "interchange/svg_import.h"
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 
@@ -438,4 +439,40 @@ TEST(Clients, SeamCheckFindsCracks) {
     EXPECT_GT(n.standing, n.total / 200) << client;
   }
   if (!std::getenv("SURF2D_TEST_KEEP")) fs::remove_all(dir);
+}
+
+// The round trip an Inkscape user makes: a mesh gradient written the way
+// Inkscape writes it -> import -> SVG export -> Inkscape renders it like
+// `surf2d render` renders the import.
+TEST(Clients, InkscapeMeshGradientRoundTrip) {
+  const fs::path dir = scratch();
+  const SvgMeshImport imp = read_svg_meshes(fs::path(SURF2D_SOURCE_DIR) / "tests/interchange/data/features.svg");
+  ASSERT_EQ(imp.meshes.size(), 1u);
+  const ImportedMesh& im = imp.meshes[0];
+  const View page_view{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1};
+  const int W = 400, H = 200;
+  RefineOptions e;
+  RenderOptions ro;
+  ro.view = page_view;
+  ro.width = W;
+  ro.height = H;
+  ro.space = im.mesh.space;
+  const RenderPlan plan = plan_render(im.mesh, ro);
+  e.levels = std::max(plan.levels, im.edits.max_level());
+  e.limit = true;
+  const Image ours = render_refined(refine_with_edits(im.mesh, im.edits, e), plan.view, W, H);
+  const VectorSurface surface = build_vector_surface(im.mesh, im.edits, RefineOptions{}, VectorExportOptions{});
+  ASSERT_TRUE(surface.report.met) << surface.report.summary();
+  write_svg(surface, make_page(page_view, W, H), dir / "back.svg");
+  run("inkscape", "--export-type=png --export-filename=" + quote(dir / "back.png") + " -w " + std::to_string(W) +
+                      " -h " + std::to_string(H) + " " + quote(dir / "back.svg"));
+  const Image theirs = read_png(dir / "back.png");
+  ASSERT_EQ(theirs.width, W);
+  ASSERT_EQ(theirs.height, H);
+  const Rgb a = over_white(ours), b = over_white(theirs);
+  const double inner = psnr(a, b, inner_mask(a));
+  EXPECT_GE(inner, 35.0) << "Inkscape's render of our export of the import";
+  RecordProperty("features.svg round trip, Inkscape", std::to_string(inner) + " dB");
+  std::cerr << "features.svg -> import -> SVG -> Inkscape: " << inner << " dB\n";
+  fs::remove_all(dir);
 }
