@@ -241,7 +241,7 @@ MeshWithEdits parse_fash_obj(std::string_view text, const std::string& name, War
         for (size_t k = 1; k < t.size(); ++k) {
           long long i = 0;
           if (!to_int(t[k], i) || i < 1 || i > m.num_vertices())
-            throw fail(line, "face index '" + std::string(t[k]) + "' is not a vertex number in 1.." +
+            throw fail(line, "face index " + detail::quoted(t[k]) + " is not a vertex number in 1.." +
                                  std::to_string(m.num_vertices()) + " (1-based, vertices defined before the face)");
           f.push_back(static_cast<int>(i - 1));
         }
@@ -272,7 +272,7 @@ MeshWithEdits parse_fash_obj(std::string_view text, const std::string& name, War
         e.level = static_cast<int>(lv);
         edit_lines.push_back(e);
       } else {
-        throw fail(line, "'" + std::string(t[0]) + "' is not a statement of the FASH tool's OBJ files (v, f, ve, ce)");
+        throw fail(line, detail::quoted(t[0]) + " is not a statement of the FASH tool's OBJ files (v, f, ve, ce)");
       }
     }
     if (last) break;

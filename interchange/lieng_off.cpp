@@ -116,20 +116,20 @@ MeshWithEdits parse_lieng_off(std::string_view text, const std::string& name, Wa
     double nums[6];
     for (int k = 0; k < 6; ++k)
       if (!to_double(t[k], nums[k]))
-        throw fail(l.number, "vertex " + std::to_string(i) + ": '" + std::string(t[k]) + "' is not a finite number");
+        throw fail(l.number, "vertex " + std::to_string(i) + ": " + detail::quoted(t[k]) + " is not a finite number");
     v.x = nums[0];
     v.y = nums[1];
     v.z = nums[2];
     for (int k = 0; k < 3; ++k) v.c[k] = nums[3 + k];
     long long k = 0;
     if (!to_int(t[6], k) || k < 0 || static_cast<size_t>(7 + k) > t.size())
-      throw fail(l.number, "vertex " + std::to_string(i) + ": valence '" + std::string(t[6]) +
-                               "' is not a count of the neighbour ids that follow");
+      throw fail(l.number, "vertex " + std::to_string(i) + ": valence " + detail::quoted(t[6]) +
+                               " is not a count of the neighbour ids that follow");
     for (long long j = 0; j < k; ++j) {
       long long id = 0;
       if (!to_int(t[7 + j], id) || id < 0 || id >= nv)
-        throw fail(l.number, "vertex " + std::to_string(i) + ": neighbour '" + std::string(t[7 + j]) +
-                                 "' is not a vertex index in [0, " + std::to_string(nv - 1) + "]");
+        throw fail(l.number, "vertex " + std::to_string(i) + ": neighbour " + detail::quoted(t[7 + j]) +
+                                 " is not a vertex index in [0, " + std::to_string(nv - 1) + "]");
       v.nb.push_back(static_cast<int>(id));
     }
     const size_t rest = t.size() - 7 - k;
@@ -153,8 +153,8 @@ MeshWithEdits parse_lieng_off(std::string_view text, const std::string& name, Wa
     auto num = [&](const char* what) {
       double d = 0;
       if (!to_double(t[at], d))
-        throw fail(l.number, "vertex " + std::to_string(i) + ": " + what + " '" + std::string(t[at]) +
-                                 "' is not a finite number");
+        throw fail(l.number, "vertex " + std::to_string(i) + ": " + what + " " + detail::quoted(t[at]) +
+                                 " is not a finite number");
       ++at;
       return d;
     };
@@ -166,8 +166,8 @@ MeshWithEdits parse_lieng_off(std::string_view text, const std::string& name, Wa
       }
       for (long long j = 0; j < k; ++j) {
         long long sv = 0;
-        if (!to_int(t[at], sv)) throw fail(l.number, "vertex " + std::to_string(i) + ": sharpness '" +
-                                                         std::string(t[at]) + "' is not an integer");
+        if (!to_int(t[at], sv)) throw fail(l.number, "vertex " + std::to_string(i) + ": sharpness " +
+                                                         detail::quoted(t[at]) + " is not an integer");
         v.sharp.push_back(sv);
         ++at;
       }
@@ -197,8 +197,8 @@ MeshWithEdits parse_lieng_off(std::string_view text, const std::string& name, Wa
     for (long long j = 0; j < n; ++j) {
       long long id = 0;
       if (!to_int(t[1 + j], id) || id < 0 || id >= nv)
-        throw fail(l.number, "face " + std::to_string(f) + ": index '" + std::string(t[1 + j]) +
-                                 "' is not a vertex index in [0, " + std::to_string(nv - 1) + "]");
+        throw fail(l.number, "face " + std::to_string(f) + ": index " + detail::quoted(t[1 + j]) +
+                                 " is not a vertex index in [0, " + std::to_string(nv - 1) + "]");
       fv.push_back(static_cast<int>(id));
     }
     faces.push_back(std::move(fv));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "edits/evaluator.h"
+#include "halfedge/detail/text_scan.h"
 #include "halfedge/validate.h"
 #include "subdivide/level.h"
 #include "subdivide/refiner.h"
@@ -35,9 +36,9 @@ std::vector<const Element*> href_chain(const svg::Document& doc, const Element& 
     if (!ref) ref = e.attribute("xlink:href");
     if (!ref) return chain;
     const Element* t = doc.href_target(e);
-    if (!t) throw doc.error(e, "href '" + *ref + "' names no element; fix or remove the reference");
+    if (!t) throw doc.error(e, "href " + detail::quoted(*ref) + " names no element; fix or remove the reference");
     if (t->tag != "meshgradient")
-      throw doc.error(e, "href '" + *ref + "' names a <" + t->tag + ">, not a <meshgradient>");
+      throw doc.error(e, "href " + detail::quoted(*ref) + " names a <" + t->tag + ">, not a <meshgradient>");
     if (std::find(chain.begin(), chain.end(), t) != chain.end())
       throw doc.error(e, "href chain loops back to " + t->label() + "; break the cycle");
     chain.push_back(t);
@@ -88,7 +89,7 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
     const std::string* units = chain_attribute(chain, "gradientUnits");
     const bool obb = !units || *units == "objectBoundingBox";
     if (units && *units != "objectBoundingBox" && *units != "userSpaceOnUse")
-      throw doc.error(*mg, "gradientUnits '" + *units + "': expected userSpaceOnUse or objectBoundingBox");
+      throw doc.error(*mg, "gradientUnits " + detail::quoted(*units) + ": expected userSpaceOnUse or objectBoundingBox");
     svg::Transform gt;
     if (const std::string* t = chain_attribute(chain, "gradientTransform")) {
       try {
@@ -101,7 +102,7 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
       const std::string* v = chain_attribute(chain, name);
       if (!v) return 0.0;
       const auto len = svg::parse_length(*v);
-      if (!len) throw doc.error(*mg, std::string(name) + " '" + *v + "': expected a number or length");
+      if (!len) throw doc.error(*mg, std::string(name) + " " + detail::quoted(*v) + ": expected a number or length");
       if (obb) return len->is_percent() ? len->value / 100 : len->value;
       return len->to_user(percent_of);
     };
@@ -109,8 +110,8 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
     const std::string* type_attr = chain_attribute(chain, "type");
     const bool bicubic = type_attr && *type_attr == "bicubic";
     if (const std::string* type = type_attr; type && *type != "coons" && *type != "bicubic")
-      out.warnings.push_back(src + ":" + std::to_string(mg->line) + ": " + mg->label() + ": type '" + *type +
-                             "' is not an SVG 2 mesh type (coons, bicubic); read as coons");
+      out.warnings.push_back(src + ":" + std::to_string(mg->line) + ": " + mg->label() + ": type " + detail::quoted(*type) +
+                             " is not an SVG 2 mesh type (coons, bicubic); read as coons");
     // Gradient space -> document units.
     svg::Transform to_doc = shape.transform * gt;
     if (obb) {
@@ -197,7 +198,7 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
           const size_t first = path->find_first_not_of(" \t\r\n");
           const char type = first == std::string::npos ? ' ' : (*path)[first];
           if (type != 'l' && type != 'L' && type != 'c' && type != 'C')
-            throw doc.error(stop, "path '" + *path + "': a mesh patch side is one l, L, c or C segment");
+            throw doc.error(stop, "path " + detail::quoted(*path) + ": a mesh patch side is one l, L, c or C segment");
           svg::Path p;
           try {
             svg::PathOptions po;
@@ -208,7 +209,7 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
             throw doc.error(stop, std::string("path: ") + e.what());
           }
           if (p.segment_count() != 1)
-            throw doc.error(stop, "path '" + *path + "' has " + std::to_string(p.segment_count()) +
+            throw doc.error(stop, "path " + detail::quoted(*path) + " has " + std::to_string(p.segment_count()) +
                                       " segments; a mesh patch side is exactly one l, L, c or C segment");
           const svg::Cubic seg = p.subpaths.back().segments.front();
           const auto [er, ec] = side_node(s, 3);
@@ -251,14 +252,14 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
           } else {
             const auto parsed = svg::parse_color(*sc_text);
             if (!parsed)
-              throw doc.error(stop, "stop-color '" + *sc_text + "': expected a CSS colour (#rrggbb, rgb(), a name)");
+              throw doc.error(stop, "stop-color " + detail::quoted(*sc_text) + ": expected a CSS colour (#rrggbb, rgb(), a name)");
             col = *parsed;
           }
           double opacity = col.alpha;
           if (so_text) {
             const auto len = svg::parse_length(*so_text);
             if (!len || !(len->unit == svg::Length::Unit::None || len->is_percent()))
-              throw doc.error(stop, "stop-opacity '" + *so_text + "': expected a number in [0, 1] or a percentage");
+              throw doc.error(stop, "stop-opacity " + detail::quoted(*so_text) + ": expected a number in [0, 1] or a percentage");
             opacity *= std::clamp(len->is_percent() ? len->value / 100 : len->value, 0.0, 1.0);
           }
           if (opacity < 1)
@@ -276,7 +277,7 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
             throw doc.error(patch, std::string("tensor: ") + e.what());
           }
           if (v.size() != 8)
-            throw doc.error(patch, "tensor '" + *t + "' has " + std::to_string(v.size()) +
+            throw doc.error(patch, "tensor " + detail::quoted(*t) + " has " + std::to_string(v.size()) +
                                        " numbers; expected four dx,dy pairs, one per corner");
           static constexpr int tr[4] = {1, 1, 2, 2}, tc[4] = {1, 2, 2, 1};
           for (int k = 0; k < 4; ++k) {
