@@ -89,10 +89,10 @@ inline void write_vector_output(const MeshWithEdits& file, const RefineOptions& 
         ro.view = page.view;
         ro.width = std::max(1, static_cast<int>(std::lround(page.width_pt / kPointsPerUnit)));
         ro.height = std::max(1, static_cast<int>(std::lround(page.height_pt / kPointsPerUnit)));
-        ro.scheme = refine.scheme;
-        ro.interpolate_positions = refine.interpolate_positions;
+        ro.refine = refine;
+        ro.refine.levels = kAutoLevels;
+        ro.refine.limit = true;
         ro.space = file.mesh.space;
-        ro.serial = refine.serial;
         Warnings rw;
         so.raster_png = encode_png(render_layers(picture, ro, &rw));
         warn_all(rw, input);

@@ -121,23 +121,9 @@ Image render_layers(const LayeredPicture& pic, const RenderOptions& options, War
     const Mesh& mesh = layer.file.mesh;
     RenderOptions lo = o;
     if (!o.space) lo.space = mesh.space;
-    const RenderPlan plan = plan_render(mesh, lo);
-    Image img;
-    if (layer.file.edits.empty()) {
-      img = render(mesh, lo, warnings);
-    } else {
-      RefineOptions ro;
-      ro.scheme = lo.scheme;
-      ro.corner_rule = lo.corner_rule;
-      ro.interpolate_positions = lo.interpolate_positions;
-      ro.serial = lo.serial;
-      ro.levels = std::max(plan.levels, layer.file.edits.max_level());
-      ro.limit = true;
-      Mesh m = mesh;
-      if (lo.space) m.space = *lo.space;
-      img = render_refined(refine_with_edits(m, layer.file.edits, ro, warnings), plan.view, plan.width, plan.height,
-                           lo.serial, lo.threads, warnings);
-    }
+    const RenderPlan plan = plan_render(mesh, layer.file.edits, lo);
+    // One evaluation path: the mesh with its edits (gradmesh/render.h).
+    Image img = render(mesh, layer.file.edits, lo, warnings);
     if (layer.clip) {
       const std::vector<float> cov = path_coverage(*layer.clip, plan.view, plan.width, plan.height);
       for (size_t i = 0; i < cov.size(); ++i) img.pixels[4 * i + 3] *= cov[i];

@@ -254,16 +254,9 @@ TEST_P(Clients, MatchOurRenderWithoutSeams) {
   View view = default_view(c.mesh);
   int H = 0;
   {
-    const RenderPlan plan = plan_render(c.mesh, ro);
+    const RenderPlan plan = plan_render(c.mesh, c.edits, ro);
     H = plan.height;
-    if (c.edits.empty()) {
-      ref_image = render(c.mesh, ro);
-    } else {
-      RefineOptions e = refine;
-      e.levels = std::max(plan.levels, c.edits.max_level());
-      e.limit = true;
-      ref_image = render_refined(refine_with_edits(c.mesh, c.edits, e), plan.view, plan.width, plan.height);
-    }
+    ref_image = render(c.mesh, c.edits, ro);  // the one evaluation path, edits included
   }
   const Rgb ref = over_white(ref_image);
   const std::vector<char> inner = inner_mask(ref);
@@ -451,16 +444,12 @@ TEST(Clients, InkscapeMeshGradientRoundTrip) {
   const ImportedMesh& im = imp.meshes[0];
   const View page_view{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1};
   const int W = 400, H = 200;
-  RefineOptions e;
   RenderOptions ro;
   ro.view = page_view;
   ro.width = W;
   ro.height = H;
   ro.space = im.mesh.space;
-  const RenderPlan plan = plan_render(im.mesh, ro);
-  e.levels = std::max(plan.levels, im.edits.max_level());
-  e.limit = true;
-  const Image ours = render_refined(refine_with_edits(im.mesh, im.edits, e), plan.view, W, H);
+  const Image ours = render(im.mesh, im.edits, ro);
   const VectorSurface surface = build_vector_surface(im.mesh, im.edits, RefineOptions{}, VectorExportOptions{});
   ASSERT_TRUE(surface.report.met) << surface.report.summary();
   write_svg(surface, make_page(page_view, W, H), dir / "back.svg");
