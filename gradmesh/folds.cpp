@@ -59,13 +59,18 @@ int majority_orientation(const RefinedMesh& m) {
   return vote.majority();
 }
 
-std::vector<int> detect_folds(const RefinedMesh& m) {
+std::vector<int> detect_folds(const RefinedMesh& m) { return detect_folds(m.positions, m.face_offsets, m.face_vertices); }
+
+std::vector<int> detect_folds(std::span<const Vec2> p, std::span<const int> fo, std::span<const int> fv) {
   std::vector<int> folds;
-  if (m.face_offsets.empty()) return folds;
-  const int want = majority_orientation(m);
-  for (int f = 0; f < m.num_faces(); ++f) {
-    const double a = face_area2(m.positions, m.face_offsets, m.face_vertices, f);
-    if (face_folds(m.positions, m.face_offsets, m.face_vertices, f, a, want)) folds.push_back(f);
+  if (fo.empty()) return folds;
+  const int nf = static_cast<int>(fo.size()) - 1;
+  OrientationVote vote;
+  for (int f = 0; f < nf; ++f) vote.add(face_area2(p, fo, fv, f));
+  const int want = vote.majority();
+  for (int f = 0; f < nf; ++f) {
+    const double a = face_area2(p, fo, fv, f);
+    if (face_folds(p, fo, fv, f, a, want)) folds.push_back(f);
   }
   return folds;
 }

@@ -73,6 +73,9 @@ int majority_orientation(const RefinedMesh& mesh);
 /// majority_orientation(). O(faces). Never throws for out-of-range indices:
 /// such faces are reported as folded.
 std::vector<int> detect_folds(const RefinedMesh& mesh);
+/// detect_folds() of any polygon mesh (positions and CSR faces).
+std::vector<int> detect_folds(std::span<const Vec2> positions, std::span<const int> face_offsets,
+                              std::span<const int> face_vertices);
 
 /// Centroid (vertex average) of refined face f (0 <= f < num_faces; vertex
 /// indices out of range are skipped).

@@ -9,6 +9,8 @@
 #include "edits/applied_edits.h"
 #include "gradmesh/folds.h"
 #include "gradmesh/rasterize.h"
+#include "subdivide/refiner.h"
+#include "subdivide/tessellate.h"
 
 namespace surf2d {
 namespace {
@@ -53,6 +55,10 @@ int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, in
   return levels;
 }
 
+int adaptive_base_level(Scheme scheme, int deepest_edit) {
+  return std::max(scheme == Scheme::CatmullClark ? 1 : 2, deepest_edit);
+}
+
 RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions& o) {
   if (mesh.num_faces() == 0) throw ArgumentError("render: the mesh has no faces");
   if (o.refine.levels < 0 && o.refine.levels != kAutoLevels)
@@ -62,8 +68,15 @@ RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions
   plan.view = o.view ? *o.view : default_view(mesh);
   const ImageSize size = resolve_size(plan.view, o.width, o.height);
   plan.width = size.width, plan.height = size.height;
-  plan.levels = o.refine.levels != kAutoLevels ? o.refine.levels
-                                               : auto_levels(mesh, o.refine.scheme, plan.view, plan.width, plan.height);
+  plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels;
+  if (plan.adaptive) {
+    if (!(o.adaptive_tolerance > 0) || !std::isfinite(o.adaptive_tolerance))
+      throw ArgumentError("render: adaptive_tolerance must be a positive number of pixels");
+    plan.levels = adaptive_base_level(o.refine.scheme, 0);
+  } else {
+    plan.levels = o.refine.levels != kAutoLevels ? o.refine.levels
+                                                 : auto_levels(mesh, o.refine.scheme, plan.view, plan.width, plan.height);
+  }
   plan.edits_deeper = edits.max_level() > plan.levels;
   plan.levels = std::max(plan.levels, edits.max_level());
   plan.space = o.space ? *o.space : mesh.space;
@@ -84,6 +97,75 @@ Image render_refined(const RefinedMesh& refined, const View& view, int width, in
   return img;
 }
 
+namespace {
+
+// The adaptive path of render(): the one-shot evaluation with edits to the
+// base level (unprojected values), then tessellate_limit() and rasterize().
+Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, const RenderOptions& o,
+                      const RenderPlan& plan, Warnings* warnings) {
+  RefineOptions ro = o.refine;
+  ro.levels = plan.levels;
+  ro.limit = false;
+  RefinedMesh base;
+  Level level;
+  try {
+    Refiner r(m, ro);
+    level = r.level_with_adjacency(plan.levels);  // a copy: refine() consumes the refiner's faces
+    const AppliedEdits layer(m, edits, r, /*strict=*/warnings == nullptr);
+    if (warnings) warnings->insert(warnings->end(), layer.problems().begin(), layer.problems().end());
+    base = refine(std::move(r), m, &layer);
+  } catch (const ArgumentError& e) {
+    if (!plan.edits_deeper) throw;
+    throw InputError(edits.deepest_text() + " needs " + std::to_string(plan.levels) +
+                     " refinement levels: " + e.what() + " (remove the deepest edits from \"edits\")");
+  }
+  constexpr int W = 5;
+  const int nv = base.num_vertices();
+  std::vector<double> values(static_cast<size_t>(nv) * W);
+  for (int v = 0; v < nv; ++v) {
+    double* x = values.data() + static_cast<size_t>(v) * W;
+    x[0] = base.positions[v].x, x[1] = base.positions[v].y;
+    x[2] = base.colors[v][0], x[3] = base.colors[v][1], x[4] = base.colors[v][2];
+  }
+  base = RefinedMesh{};
+  TessellateOptions to;
+  to.corner_rule = ro.corner_rule;
+  to.x0 = plan.view.x0, to.y0 = plan.view.y0;
+  to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
+  to.width = plan.width, to.height = plan.height;
+  to.boundary_tolerance = o.adaptive_tolerance;
+  to.position_tolerance = 10 * o.adaptive_tolerance;
+  // About a tenth of an 8-bit sRGB step in the working space.
+  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.04 : plan.space == ColorSpace::SRGB ? 4e-4 : 1e-4;
+  to.serial = ro.serial;
+  LimitTessellation t = tessellate_limit(level, values.data(), W, to);
+  values = {};
+  RasterMesh rm;
+  rm.positions = t.positions;
+  rm.values = t.values.data();
+  rm.channels = 3;
+  rm.stride = 3;
+  rm.face_offsets = t.face_offsets;
+  rm.face_vertices = t.face_vertices;
+  RasterOptions rs;
+  rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.serial = ro.serial;
+  Image img = rasterize(rm, plan.space, rs);
+  if (warnings) {
+    const std::vector<int> folds = detect_folds(t.positions, t.face_offsets, t.face_vertices);
+    if (!folds.empty()) {
+      RefinedMesh shown;  // the tessellation, for the message
+      shown.level = plan.levels;
+      shown.positions = std::move(t.positions);
+      shown.face_offsets = std::move(t.face_offsets);
+      shown.face_vertices = std::move(t.face_vertices);
+      warnings->push_back(fold_warning(shown, folds, &original, 5, ro.scheme));
+    }
+  }
+  return img;
+}
+
+}  // namespace
+
 Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings) {
   const RenderPlan plan = plan_render(mesh, edits, o);
   RefineOptions ro = o.refine;
@@ -98,6 +180,10 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
       copy.space = plan.space;
     }
     const Mesh& m = plan.space != mesh.space ? copy : mesh;
+    if (plan.adaptive) {
+      img = render_adaptive(m, mesh, edits, o, plan, warnings);
+      return;
+    }
     RefinedMesh refined;
     try {
       refined = refine(m, edits, ro, warnings);

@@ -33,7 +33,22 @@ struct RenderOptions {
   std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
   int threads = 0;                      ///< > 0: a tbb::task_arena of that many threads; 0: TBB default
   std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
+  /// With refine.levels == kAutoLevels and refine.limit (the defaults):
+  /// true renders adaptively (refine uniformly only to adaptive_base_level(),
+  /// then tessellate the limit surface per face for the output resolution,
+  /// subdivide/tessellate.h); false refines uniformly to auto_levels().
+  /// Explicit levels always refine uniformly.
+  bool adaptive = true;
+  /// Adaptive rendering: largest deviation of the tessellation from the
+  /// limit surface's outline, in output pixels (the interior tolerates 10x
+  /// that in position; colour is held to about 1/10 of an 8-bit step).
+  double adaptive_tolerance = 0.02;
 };
+
+/// The level adaptive rendering refines to uniformly before tessellating:
+/// the first all-quad level after the scheme's special steps (ternary 2,
+/// binary 2, catmull-clark 1), or the deepest edit's level when deeper.
+int adaptive_base_level(Scheme scheme, int deepest_edit);
 
 /// Refinement levels such that refined edges span at most ~kTargetEdgePixels
 /// output pixels: the longest control edge (in pixels of this view and size)
@@ -47,19 +62,25 @@ int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, in
 struct RenderPlan {
   View view;
   int width = 0, height = 0;
-  int levels = 0;
+  int levels = 0;             ///< uniform levels (adaptive: the base level, adaptive_base_level())
+  bool adaptive = false;      ///< the limit surface is tessellated adaptively from level `levels`
   bool edits_deeper = false;  ///< levels were raised to reach the deepest edit
   ColorSpace space = ColorSpace::Lab;
 };
 /// Resolves view, size (validated), levels and colour space from `options`;
-/// the levels reach at least the deepest edit (edits.max_level()). Throws
+/// the levels reach at least the deepest edit (edits.max_level()). Adaptive
+/// when options.adaptive, options.refine.limit and automatic levels. Throws
 /// ArgumentError for a mesh without faces, levels < 0 other than
 /// kAutoLevels, bad view/size.
 RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions& options);
 RenderPlan plan_render(const Mesh& mesh, const RenderOptions& options);  ///< without edits
 
 /// Renders a validated control mesh with its multi-resolution edits:
-/// plan_render(), the one-shot evaluation with the edit layer (refine(mesh,
+/// plan_render(); adaptive plans: the one-shot evaluation with edits to the
+/// base level, tessellate_limit() (closed-form patches, local refinement
+/// near extraordinary vertices, darts, irregular creases and semi-sharp
+/// edges), folds detected on the tessellation, rasterize(); uniform plans:
+/// the one-shot evaluation with the edit layer (refine(mesh,
 /// edits, ...) of edits/applied_edits.h), detect_folds() (a warning line per
 /// fold set is appended to *warnings when given), rasterize(). Edits that
 /// cannot be applied are warnings (or, with warnings == nullptr, an

@@ -17,6 +17,8 @@ surf2d_library(subdivide
     refiner_local.cpp
     refine.cpp
     patches.cpp
+    tessellate.cpp
+    detail/neighbourhood.cpp
   PUBLIC_DEPS surf2d::halfedge
   PRIVATE_DEPS TBB::tbb)
 # Eigen is header-only and used only inside refiner.cpp and refiner_apply.cpp

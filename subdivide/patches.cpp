@@ -7,9 +7,9 @@
 #include <array>
 #include <cmath>
 #include <string>
-#include <unordered_map>
 
 #include "core/errors.h"
+#include "subdivide/detail/neighbourhood.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine_quad.h"
@@ -234,41 +234,12 @@ std::vector<double> sample_limit(const Level& L, CornerRule corner_rule, const d
   if (faces.empty()) return out;
 
   // Neighbourhood: the faces, then two rings of faces sharing a vertex.
-  std::vector<std::uint8_t> in(L.num_faces(), 0);
+  // Edges on the neighbourhood's own boundary stay sharp (wrong, but two
+  // rings away from the targets).
   std::vector<int> sel(faces.begin(), faces.end());
-  for (int f : sel) in[f] = 1;
-  for (int ring = 0; ring < 2; ++ring) {
-    const size_t n = sel.size();
-    for (size_t t = 0; t < n; ++t)
-      for (int v : L.face(sel[t]))
-        for (int h : L.faces_of(v))
-          if (!in[h]) {
-            in[h] = 1;
-            sel.push_back(h);
-          }
-  }
-  std::sort(sel.begin(), sel.end());
-  std::unordered_map<int, int> vmap;
+  detail::grow_face_rings(L, sel, 2);
   std::vector<int> verts;
-  Level S;
-  for (int f : sel) {
-    for (int v : L.face(f)) {
-      auto [it, fresh] = vmap.emplace(v, static_cast<int>(verts.size()));
-      if (fresh) verts.push_back(v);
-      S.face_verts.push_back(it->second);
-    }
-    S.face_offsets.push_back(static_cast<int>(S.face_verts.size()));
-  }
-  S.num_vertices = static_cast<int>(verts.size());
-  build_adjacency(S);
-  // Interior edges keep their sharpness; edges on the neighbourhood's own
-  // boundary stay sharp (wrong, but two rings away from the targets).
-  for (int e = 0; e < S.num_edges(); ++e) {
-    if (S.is_boundary_edge(e)) continue;
-    const int a = verts[S.edge_verts[2 * e]], b = verts[S.edge_verts[2 * e + 1]];
-    for (int oe : L.edges_of(a))
-      if (L.other_vertex(oe, a) == b) S.edge_sharpness[e] = L.edge_sharpness[oe];
-  }
+  Level S = detail::extract_faces(L, sel, verts);
   std::vector<double> cur(static_cast<size_t>(S.num_vertices) * width), next;
   for (int i = 0; i < S.num_vertices; ++i)
     for (int k = 0; k < width; ++k) cur[static_cast<size_t>(i) * width + k] = values[static_cast<size_t>(verts[i]) * stride + k];

@@ -1,0 +1,457 @@
+#include "subdivide/tessellate.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <string>
+
+#include "core/errors.h"
+#include "subdivide/detail/neighbourhood.h"
+#include "subdivide/evaluate.h"
+#include "subdivide/patches.h"
+#include "subdivide/refine_quad.h"
+#include "subdivide/stencils.h"
+
+namespace surf2d {
+namespace {
+
+template <class F>
+void for_faces(bool serial, int n, int grain, const F& body) {
+  if (serial || n < 2 * grain) {
+    body(0, n);
+  } else {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, grain),
+                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+  }
+}
+
+void check_options(const TessellateOptions& o) {
+  for (const double t : {o.max_spacing, o.position_tolerance, o.boundary_tolerance, o.value_tolerance})
+    if (!(t > 0) || !std::isfinite(t))
+      throw ArgumentError("tessellate_limit: max_spacing and the tolerances must be positive numbers");
+  if (o.max_rate < 1 || o.max_rate > 14)
+    throw ArgumentError("tessellate_limit: max_rate must be in 1..14 (got " + std::to_string(o.max_rate) + ")");
+  if (!(std::isfinite(o.sx) && std::isfinite(o.sy) && o.sx != 0 && o.sy != 0 && std::isfinite(o.x0) &&
+        std::isfinite(o.y0)))
+    throw ArgumentError("tessellate_limit: the screen map must be finite with non-zero scales");
+}
+
+void check_level(const Level& L, int width) {
+  if (width < 2 || width > kMaxPatchWidth)
+    throw ArgumentError("tessellate_limit: width must be in 2.." + std::to_string(kMaxPatchWidth) + " (got " +
+                        std::to_string(width) + ")");
+  if (!L.has_adjacency()) throw ArgumentError("tessellate_limit: the level needs adjacency (build_adjacency)");
+  for (int f = 0; f < L.num_faces(); ++f)
+    if (L.face_size(f) != 4)
+      throw ArgumentError("tessellate_limit: face " + std::to_string(f) + " has " + std::to_string(L.face_size(f)) +
+                          " corners; the level must be all quads (refine once more by Catmull-Clark)");
+}
+
+// Rate of one patch from its control net on screen (see the header).
+int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOptions& o) {
+  const int W = P.width;
+  auto px = [&](int r, int c) {
+    const double* p = P.point(f, r, c);
+    return Vec2{(p[0] - o.x0) * o.sx, (p[1] - o.y0) * o.sy};
+  };
+  Vec2 q[4][4];
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      q[r][c] = px(r, c);
+      xmin = std::min(xmin, q[r][c].x), xmax = std::max(xmax, q[r][c].x);
+      ymin = std::min(ymin, q[r][c].y), ymax = std::max(ymax, q[r][c].y);
+    }
+  if (!(std::isfinite(xmin) && std::isfinite(xmax) && std::isfinite(ymin) && std::isfinite(ymax))) return 1;
+  if (o.width > 0 && o.height > 0 && (xmax < 0 || ymax < 0 || xmin > o.width || ymin > o.height)) return 1;
+  // Longest control polygon (spacing) and second differences (flatness).
+  double longest = 0, duu = 0, dvv = 0, duv = 0;
+  for (int a = 0; a < 4; ++a) {
+    double row = 0, col = 0;
+    for (int b = 0; b < 3; ++b) {
+      row += std::hypot(q[a][b + 1].x - q[a][b].x, q[a][b + 1].y - q[a][b].y);
+      col += std::hypot(q[b + 1][a].x - q[b][a].x, q[b + 1][a].y - q[b][a].y);
+    }
+    longest = std::max({longest, row, col});
+  }
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const Vec2 u = q[a][b + 2] - 2.0 * q[a][b + 1] + q[a][b], v = q[b + 2][a] - 2.0 * q[b + 1][a] + q[b][a];
+      duu = std::max(duu, std::hypot(u.x, u.y)), dvv = std::max(dvv, std::hypot(v.x, v.y));
+    }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const Vec2 t = q[r + 1][c + 1] - q[r + 1][c] - q[r][c + 1] + q[r][c];
+      duv = std::max(duv, std::hypot(t.x, t.y));
+    }
+  double cuu = 0, cvv = 0, cuv = 0;
+  for (int k = 2; k < W; ++k) {
+    auto val = [&](int r, int c) { return P.point(f, r, c)[k]; };
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 2; ++b) {
+        cuu = std::max(cuu, std::fabs(val(a, b + 2) - 2 * val(a, b + 1) + val(a, b)));
+        cvv = std::max(cvv, std::fabs(val(b + 2, a) - 2 * val(b + 1, a) + val(b, a)));
+      }
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        cuv = std::max(cuv, std::fabs(val(r + 1, c + 1) - val(r + 1, c) - val(r, c + 1) + val(r, c)));
+  }
+  // Deviation of the interpolation at spacing 1/n: bound / n^2.
+  const double pbound = (6 * duu + 6 * dvv + 18 * duv) / 8, cbound = (6 * cuu + 6 * cvv + 18 * cuv) / 8;
+  const double ptol = boundary ? o.boundary_tolerance : o.position_tolerance;
+  if (!std::isfinite(pbound + cbound + longest)) return o.max_rate;
+  int k = 1;
+  auto fine_enough = [&](int rate) {
+    const double n = static_cast<double>(1 << rate);
+    return longest <= o.max_spacing * n && pbound <= ptol * n * n && cbound <= o.value_tolerance * n * n;
+  };
+  while (k < o.max_rate && !fine_enough(k)) ++k;
+  return k;
+}
+
+bool has_boundary_edge(const Level& L, int f) {
+  for (int k = L.face_offsets[f]; k < L.face_offsets[f + 1]; ++k)
+    if (L.is_boundary_edge(L.face_edges[k])) return true;
+  return false;
+}
+
+int local_corner(const Level& L, int f, int v) {
+  const int b = L.face_offsets[f];
+  for (int i = 0; i < 4; ++i)
+    if (L.face_verts[b + i] == v) return i;
+  return 0;
+}
+
+// Corner i of a face as (row, column) of its Bezier points.
+constexpr int kCornerR[4] = {0, 0, 3, 3}, kCornerC[4] = {0, 3, 3, 0};
+
+struct Layout {
+  std::vector<int> rate, edge_rate, edge_owner;
+  std::vector<long long> edge_base, face_base;  // first vertex of an edge's / a face's own points
+  std::vector<long long> out_face, out_corner;  // first output face / face-vertex slot per level face
+  long long vertices = 0, faces = 0, corners = 0;
+};
+
+Layout make_layout(const Level& L, std::vector<int> rate) {
+  Layout y;
+  const int E = L.num_edges(), F = L.num_faces();
+  y.rate = std::move(rate);
+  y.edge_rate.assign(E, 1);
+  y.edge_owner.assign(E, -1);
+  for (int e = 0; e < E; ++e) {
+    const int f0 = L.edge_faces[2 * e], f1 = L.edge_faces[2 * e + 1];
+    int owner = f0;
+    if (f1 >= 0 && (y.rate[f1] > y.rate[f0] || (y.rate[f1] == y.rate[f0] && f1 < f0))) owner = f1;
+    y.edge_owner[e] = owner;
+    y.edge_rate[e] = y.rate[owner];
+  }
+  long long next = L.num_vertices;
+  y.edge_base.resize(E);
+  for (int e = 0; e < E; ++e) {
+    y.edge_base[e] = next;
+    next += (1LL << y.edge_rate[e]) - 1;
+  }
+  y.face_base.resize(F);
+  y.out_face.resize(F + 1);
+  y.out_corner.resize(F + 1);
+  long long faces = 0, corners = 0;
+  for (int f = 0; f < F; ++f) {
+    const long long n = 1LL << y.rate[f];
+    y.face_base[f] = next;
+    next += (n - 1) * (n - 1);
+    y.out_face[f] = faces, y.out_corner[f] = corners;
+    long long tris = 0;
+    for (int s = 0; s < 4; ++s) tris += (1LL << y.edge_rate[L.face_edges[L.face_offsets[f] + s]]) + n - 2;
+    faces += (n - 2) * (n - 2) + tris;
+    corners += 4 * (n - 2) * (n - 2) + 3 * tris;
+  }
+  y.out_face[F] = faces, y.out_corner[F] = corners;
+  y.vertices = next, y.faces = faces, y.corners = corners;
+  return y;
+}
+
+// Writes values of one face's grid points into the output.
+struct Writer {
+  const Level& L;
+  const Layout& y;
+  int width;
+  LimitTessellation& out;
+
+  // Output vertex of grid point (i, j) of face f (n = 2^rate), or -1 when the
+  // face does not write it (corners, points of edges another face owns).
+  long long slot(int f, int n, int i, int j) const {
+    const bool bi = i == 0 || i == n, bj = j == 0 || j == n;
+    if (bi && bj) return -1;
+    if (!bi && !bj) return y.face_base[f] + static_cast<long long>(j - 1) * (n - 1) + (i - 1);
+    int s, k;
+    if (j == 0) s = 0, k = i;
+    else if (i == n) s = 1, k = j;
+    else if (j == n) s = 2, k = n - i;
+    else s = 3, k = n - j;
+    const int b = L.face_offsets[f];
+    const int e = L.face_edges[b + s];
+    if (y.edge_owner[e] != f) return -1;
+    const bool fwd = L.face_verts[b + s] == L.edge_verts[2 * e];
+    return y.edge_base[e] + (fwd ? k : n - k) - 1;
+  }
+  void put(long long v, const double* x) const {
+    out.positions[v] = {x[0], x[1]};
+    const int c = width - 2;
+    std::copy(x + 2, x + width, out.values.data() + v * c);
+  }
+};
+
+// Closed-form evaluation of an exact patch on its whole grid.
+void evaluate_grid(const BezierPatches& P, int f, int n, const Writer& w) {
+  const int W = P.width;
+  std::vector<double> bern(static_cast<size_t>(n + 1) * 4);
+  for (int i = 0; i <= n; ++i) {
+    const double u = static_cast<double>(i) / n, s = 1 - u;
+    double* b = bern.data() + 4 * i;
+    b[0] = s * s * s, b[1] = 3 * u * s * s, b[2] = 3 * u * u * s, b[3] = u * u * u;
+  }
+  std::vector<double> row(4 * W), x(W);
+  for (int j = 0; j <= n; ++j) {
+    const double* bv = bern.data() + 4 * j;
+    for (int c = 0; c < 4; ++c)
+      for (int k = 0; k < W; ++k) {
+        double a = 0;
+        for (int r = 0; r < 4; ++r) a += bv[r] * P.point(f, r, c)[k];
+        row[c * W + k] = a;
+      }
+    for (int i = 0; i <= n; ++i) {
+      const long long v = w.slot(f, n, i, j);
+      if (v < 0) continue;
+      const double* bu = bern.data() + 4 * i;
+      for (int k = 0; k < W; ++k)
+        x[k] = bu[0] * row[k] + bu[1] * row[W + k] + bu[2] * row[2 * W + k] + bu[3] * row[3 * W + k];
+      w.put(v, x.data());
+    }
+  }
+}
+
+// Descendant of the face being evaluated, in the local level: its parameters
+// in the face's domain are o + s * U + t * V.
+struct Track {
+  int face;
+  double ox, oy, ux, uy, vx, vy;
+};
+
+struct LocalStats {
+  int deepest = 0;
+  long long faces = 0;
+};
+
+// Feature-adaptive evaluation of an inexact face (see the header).
+void evaluate_refined(const Level& L, const double* values, int W, CornerRule rule, int f, int n, int rate,
+                      const Writer& w, LocalStats& stats) {
+  std::vector<int> sel{f};
+  detail::grow_face_rings(L, sel, 2);
+  std::vector<int> verts;
+  Level S = detail::extract_faces(L, sel, verts);
+  std::vector<double> cur(static_cast<size_t>(S.num_vertices) * W), next;
+  for (int i = 0; i < S.num_vertices; ++i)
+    std::copy(values + static_cast<size_t>(verts[i]) * W, values + static_cast<size_t>(verts[i]) * W + W,
+              cur.data() + static_cast<size_t>(i) * W);
+  const int root = static_cast<int>(std::lower_bound(sel.begin(), sel.end(), f) - sel.begin());
+  std::vector<Track> tracks{{root, 0, 0, 1, 0, 0, 1}}, keep;
+  std::vector<std::uint8_t> done(static_cast<size_t>(n + 1) * (n + 1), 0);
+  std::vector<double> x(W);
+  for (int depth = 0;; ++depth) {
+    const BezierPatches P = build_patches(S, rule, cur.data(), W, W, true);
+    keep.clear();
+    for (const Track& t : tracks) {
+      if (!P.exact[t.face] && depth < rate) {
+        keep.push_back(t);
+        continue;
+      }
+      // Grid points of the descendant's square (exact dyadic arithmetic).
+      const double xs[2] = {t.ox, t.ox + t.ux + t.vx}, ys[2] = {t.oy, t.oy + t.uy + t.vy};
+      const int i0 = static_cast<int>(std::lround(std::min(xs[0], xs[1]) * n));
+      const int i1 = static_cast<int>(std::lround(std::max(xs[0], xs[1]) * n));
+      const int j0 = static_cast<int>(std::lround(std::min(ys[0], ys[1]) * n));
+      const int j1 = static_cast<int>(std::lround(std::max(ys[0], ys[1]) * n));
+      const double det = t.ux * t.vy - t.uy * t.vx;
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          std::uint8_t& d = done[static_cast<size_t>(j) * (n + 1) + i];
+          if (d) continue;
+          d = 1;
+          const long long v = w.slot(f, n, i, j);
+          if (v < 0) continue;
+          const double X = static_cast<double>(i) / n - t.ox, Y = static_cast<double>(j) / n - t.oy;
+          const double s = (X * t.vy - Y * t.vx) / det, u = (t.ux * Y - t.uy * X) / det;
+          evaluate_patch(P, t.face, std::clamp(s, 0.0, 1.0), std::clamp(u, 0.0, 1.0), x.data());
+          w.put(v, x.data());
+        }
+    }
+    if (keep.empty()) break;
+    stats.deepest = std::max(stats.deepest, depth + 1);
+    // One Catmull-Clark step of the neighbourhood, then keep the children
+    // of the open descendants and two rings around them.
+    const CatmarkTable table = build_catmark_table(S, rule);
+    const Level child = refine_quad(S, true, SharpnessUpdate::Decrement);
+    next.assign(static_cast<size_t>(child.num_vertices) * W, 0.0);
+    apply_catmark(S, table, cur.data(), W, next.data(), W, W, true);
+    stats.faces += child.num_faces();
+    static constexpr double px[4] = {0, 1, 1, 0}, py[4] = {0, 0, 1, 1};
+    tracks.clear();
+    for (const Track& t : keep) {
+      const int base = S.face_offsets[t.face];
+      for (int i = 0; i < 4; ++i) {
+        // Child at corner i: (P_i, M_i, C, M_{i-1}) in the parent's parameters.
+        const int ip = (i + 3) % 4, in = (i + 1) % 4;
+        const double ax = px[i], ay = py[i];
+        const double bx = 0.5 * (px[i] + px[in]), by = 0.5 * (py[i] + py[in]);
+        const double qx = 0.5 * (px[i] + px[ip]), qy = 0.5 * (py[i] + py[ip]);
+        auto map_x = [&t](double a, double b) { return t.ox + a * t.ux + b * t.vx; };
+        auto map_y = [&t](double a, double b) { return t.oy + a * t.uy + b * t.vy; };
+        Track c{base + i, map_x(ax, ay), map_y(ax, ay), 0, 0, 0, 0};
+        c.ux = map_x(bx, by) - c.ox, c.uy = map_y(bx, by) - c.oy;
+        c.vx = map_x(qx, qy) - c.ox, c.vy = map_y(qx, qy) - c.oy;
+        tracks.push_back(c);
+      }
+    }
+    sel.clear();
+    for (const Track& t : tracks) sel.push_back(t.face);
+    detail::grow_face_rings(child, sel, 2);
+    S = detail::extract_faces(child, sel, verts);
+    cur.resize(static_cast<size_t>(S.num_vertices) * W);
+    for (int i = 0; i < S.num_vertices; ++i)
+      std::copy(next.data() + static_cast<size_t>(verts[i]) * W, next.data() + static_cast<size_t>(verts[i]) * W + W,
+                cur.data() + static_cast<size_t>(i) * W);
+    for (Track& t : tracks) t.face = static_cast<int>(std::lower_bound(sel.begin(), sel.end(), t.face) - sel.begin());
+  }
+}
+
+// Output faces of level face f: quads of the interior grid, then per side a
+// strip of triangles joining the side's edge points to the inner ring.
+void emit_faces(const Level& L, const Layout& y, int f, LimitTessellation& out) {
+  const int n = 1 << y.rate[f];
+  const int b = L.face_offsets[f];
+  long long of = y.out_face[f], oc = y.out_corner[f];
+  auto g = [&](int i, int j) { return static_cast<int>(y.face_base[f] + static_cast<long long>(j - 1) * (n - 1) + (i - 1)); };
+  auto face = [&](std::initializer_list<int> vs) {
+    for (int v : vs) out.face_vertices[oc++] = v;
+    out.source_face[of] = f;
+    out.face_offsets[++of] = static_cast<int>(oc);
+  };
+  for (int j = 1; j + 1 < n; ++j)
+    for (int i = 1; i + 1 < n; ++i) face({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
+  for (int s = 0; s < 4; ++s) {
+    const int e = L.face_edges[b + s];
+    const int a = 1 << y.edge_rate[e];
+    const bool fwd = L.face_verts[b + s] == L.edge_verts[2 * e];
+    const int c0 = L.face_verts[b + s], c1 = L.face_verts[b + (s + 1) % 4];
+    auto outer = [&](int k) {
+      if (k == 0) return c0;
+      if (k == a) return c1;
+      return static_cast<int>(y.edge_base[e] + (fwd ? k : a - k) - 1);
+    };
+    auto inner = [&](int m) {
+      switch (s) {
+        case 0: return g(m + 1, 1);
+        case 1: return g(n - 1, m + 1);
+        case 2: return g(n - 1 - m, n - 1);
+        default: return g(1, n - 1 - m);
+      }
+    };
+    // Zipper: outer points k / a, inner points (m + 1) / n along the side;
+    // advance the one whose next segment's midpoint comes first.
+    const int last = n - 2;
+    int k = 0, m = 0;
+    while (k < a || m < last) {
+      const bool advance_outer = k < a && (m == last || static_cast<long long>(2 * k + 1) * n <
+                                                            static_cast<long long>(2 * m + 3) * a);
+      if (advance_outer) {
+        face({outer(k), outer(k + 1), inner(m)});
+        ++k;
+      } else {
+        face({outer(k), inner(m + 1), inner(m)});
+        ++m;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<int> tessellation_rates(const Level& L, const double* values, int width, const TessellateOptions& o) {
+  check_options(o);
+  check_level(L, width);
+  const BezierPatches P = build_patches(L, o.corner_rule, values, width, width, o.serial);
+  std::vector<int> rate(L.num_faces());
+  for_faces(o.serial, L.num_faces(), 1024, [&](int f0, int f1) {
+    for (int f = f0; f < f1; ++f) rate[f] = patch_rate(P, f, has_boundary_edge(L, f), o);
+  });
+  return rate;
+}
+
+long long tessellation_vertices(const Level& L, const std::vector<int>& rates) {
+  return make_layout(L, rates).vertices;
+}
+
+LimitTessellation tessellate_limit(const Level& L, const double* values, int W, const TessellateOptions& o) {
+  check_options(o);
+  check_level(L, W);
+  const int F = L.num_faces();
+  const BezierPatches P = build_patches(L, o.corner_rule, values, W, W, o.serial);
+  std::vector<int> rate(F);
+  for_faces(o.serial, F, 1024, [&](int f0, int f1) {
+    for (int f = f0; f < f1; ++f) rate[f] = patch_rate(P, f, has_boundary_edge(L, f), o);
+  });
+  const Layout y = make_layout(L, std::move(rate));
+  if (y.vertices > INT_MAX || y.corners > INT_MAX || y.faces >= INT_MAX)
+    throw ArgumentError("tessellate_limit: the tessellation would have " + std::to_string(y.vertices) +
+                        " vertices and " + std::to_string(y.corners) +
+                        " face corners (more than 2^31 - 1); use a smaller image or a larger max_spacing");
+  LimitTessellation out;
+  out.channels = W - 2;
+  out.positions.resize(y.vertices);
+  out.values.resize(static_cast<size_t>(y.vertices) * (W - 2));
+  out.face_offsets.assign(y.faces + 1, 0);
+  out.face_vertices.resize(y.corners);
+  out.source_face.resize(y.faces);
+  const Writer writer{L, y, W, out};
+
+  // The level's vertices: their limit points (the patches' corners).
+  for_faces(o.serial, L.num_vertices, 4096, [&](int v0, int v1) {
+    std::vector<double> zero(W, 0.0);
+    for (int v = v0; v < v1; ++v) {
+      const auto faces = L.faces_of(v);
+      if (faces.empty()) {
+        writer.put(v, zero.data());
+        continue;
+      }
+      const int i = local_corner(L, faces[0], v);
+      writer.put(v, P.point(faces[0], kCornerR[i], kCornerC[i]));
+    }
+  });
+  std::vector<std::uint8_t> refined(F, 0);
+  std::vector<LocalStats> stats(F);
+  for_faces(o.serial, F, 16, [&](int f0, int f1) {
+    for (int f = f0; f < f1; ++f) {
+      const int n = 1 << y.rate[f];
+      if (P.exact[f]) {
+        evaluate_grid(P, f, n, writer);
+      } else {
+        refined[f] = 1;
+        evaluate_refined(L, values, W, o.corner_rule, f, n, y.rate[f], writer, stats[f]);
+      }
+      emit_faces(L, y, f, out);
+    }
+  });
+  for (int f = 0; f < F; ++f) {
+    out.refined_faces += refined[f];
+    out.deepest = std::max(out.deepest, stats[f].deepest);
+    out.local_faces += stats[f].faces;
+    out.max_rate = std::max(out.max_rate, y.rate[f]);
+  }
+  out.exact_faces = F - out.refined_faces;
+  return out;
+}
+
+}  // namespace surf2d

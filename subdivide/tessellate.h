@@ -1,0 +1,103 @@
+#pragma once
+// Screen-adaptive tessellation of the Catmull-Clark limit surface of an
+// all-quad level (feature-adaptive evaluation in the manner of OpenSubdiv's
+// adaptive refinement and of FASH): the cost follows the output pixels, not
+// the refinement levels.
+//
+// Each face f of the level gets a dyadic grid of (2^k_f + 1)^2 parameter
+// points, k_f the smallest rate at which the piecewise-linear interpolation
+// of the face's Bezier patch (patches.h) deviates from it by at most
+// `position_tolerance` pixels (`boundary_tolerance` on faces with a boundary
+// edge, where the outline's coverage shows every deviation) and
+// `value_tolerance` in the other channels, and grid neighbours are at most
+// `max_spacing` pixels apart; the bound is the classic one from the control
+// net's second differences (|S_uu| <= 6 max|D_uu| ..., deviation <=
+// h^2 / 8 (|S_uu| + 2 |S_uv| + |S_vv|)); at least 1, at most `max_rate`.
+// The points are exact
+// limit values:
+//  - on a face whose patch is exact (is_exact_patch(): regular interior,
+//    regular crease / boundary and corner faces) the bicubic patch is
+//    evaluated in closed form;
+//  - on the other faces (extraordinary vertices, darts, irregular creases,
+//    semi-sharp edges) the face and two rings of neighbours are refined
+//    locally (detail/neighbourhood.h), and at every depth d the descendants
+//    whose patch has become exact are evaluated in closed form; only the
+//    descendants that touch the feature are refined again, down to depth
+//    k_f, where the remaining cell corners are limit points (limit.h). So a
+//    feature costs O(k_f) small refinements, not 4^k_f.
+// Shared edges get the rate of their finer face; the edge's points are
+// evaluated once (by that face) and shared by index, and each face joins its
+// own grid to its four edges with a strip of triangles, so the result is
+// watertight by construction (no T-junctions, no cracks), whatever the rates
+// of neighbouring faces.
+//
+// Output: a polygon mesh of quads (grid cells) and triangles (the strips),
+// all oriented as the level's faces (counter-clockwise in each face's (u, v):
+// corner 0 at (0,0), u towards corner 1, v towards corner 3), vertices: first
+// the level's vertices (their limit points), then the edge points, then the
+// face-interior points. Deterministic: serial and parallel results are
+// bit-identical (every vertex is written by one face, in a fixed order).
+//
+// Cost: O(output vertices * width + irregular faces * k_f * neighbourhood).
+#include <cstdint>
+#include <vector>
+
+#include "core/types.h"
+#include "subdivide/level.h"
+#include "subdivide/rules.h"
+
+namespace surf2d {
+
+struct TessellateOptions {
+  CornerRule corner_rule = CornerRule::Sharp;
+  /// Position (x, y) -> pixel ((x - x0) * sx, (y - y0) * sy).
+  double x0 = 0, y0 = 0, sx = 1, sy = 1;
+  /// The image is [0, width] x [0, height] in pixels; faces whose control
+  /// points all lie outside it get the lowest rate (1). 0: no clipping.
+  double width = 0, height = 0;
+  double position_tolerance = 0.25;   ///< pixels, interior faces (> 0)
+  double boundary_tolerance = 0.02;   ///< pixels, faces with a boundary edge (> 0)
+  double value_tolerance = 1e-3;      ///< the other channels, in their units (> 0)
+  double max_spacing = 64;            ///< largest distance of grid neighbours in pixels (> 0)
+  int max_rate = 12;         ///< highest grid rate k (1..14)
+  bool serial = false;       ///< force serial execution (same bits as parallel)
+};
+
+struct LimitTessellation {
+  int channels = 0;                    ///< values per vertex besides x and y (width - 2)
+  std::vector<Vec2> positions;         ///< limit positions
+  std::vector<double> values;          ///< `channels` limit values per vertex
+  std::vector<int> face_offsets{0};    ///< output faces (quads and triangles), CSR
+  std::vector<int> face_vertices;
+  std::vector<int> source_face;        ///< per output face: the level face it lies in
+  // What it did:
+  int exact_faces = 0;                 ///< level faces evaluated in closed form only
+  int refined_faces = 0;               ///< level faces refined locally near features
+  int deepest = 0;                     ///< deepest local refinement (levels below the input level)
+  int max_rate = 0;                    ///< highest grid rate used
+  long long local_faces = 0;           ///< faces created by all local refinements together
+
+  int num_vertices() const { return static_cast<int>(positions.size()); }
+  int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }
+};
+
+/// Grid rate of every face of `level` (with adjacency, all quads) for the
+/// values `values` (width per vertex, x and y first): what
+/// tessellate_limit() uses. O(faces * 16 * width).
+std::vector<int> tessellation_rates(const Level& level, const double* values, int width,
+                                    const TessellateOptions& options);
+
+/// Estimated output vertex count of tessellate_limit() for these rates
+/// (level vertices + edge points + interior points). O(edges + faces).
+long long tessellation_vertices(const Level& level, const std::vector<int>& rates);
+
+/// Tessellates the limit surface of `level` (with adjacency, every face a
+/// quad, on which only Catmull-Clark steps follow) with vertex values
+/// `values` (width doubles per vertex: x, y, then width - 2 channels treated
+/// alike, e.g. colour). Throws ArgumentError for a level without adjacency, a
+/// face that is not a quad, width outside 2..64, bad options, or an output of
+/// more than 2^31 - 1 vertices or corners.
+LimitTessellation tessellate_limit(const Level& level, const double* values, int width,
+                                   const TessellateOptions& options);
+
+}  // namespace surf2d
