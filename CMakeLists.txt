@@ -52,6 +52,9 @@ find_package(TBB REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
+# libdeflate (Debian libdeflate-dev) compresses the PNGs gradmesh writes.
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
 
 # Modules, in dependency order. Each one that exists is built.
 foreach(module core halfedge svg distance offset subdivide edits gradmesh shading interchange apps viewer)

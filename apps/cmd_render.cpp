@@ -34,6 +34,8 @@ struct Args {
   std::optional<int> width, height;
   std::string view;
   bool sixteen_bit = false;
+  int compression = kDefaultPngCompression;
+  bool uniform = false;
   bool verbose = false;
   VectorArgs vector;
 };
@@ -71,6 +73,13 @@ CommandRegistration reg{{
       sub.add_option("--threads,-j", args->refine.threads, "worker threads (0: all cores, 1: serial)")
           ->check(CLI::Range(0, 1024));
       sub.add_flag("--16bit", args->sixteen_bit, "write 16 bits per channel");
+      sub.add_option("--compression", args->compression,
+                     "PNG compression level, 0 (none, fastest) .. 12 (smallest file, slowest); default 1 "
+                     "(fast; files ~20% larger than zlib's default)")
+          ->check(CLI::Range(0, kMaxPngCompression));
+      sub.add_flag("--uniform", args->uniform,
+                   "without --levels: refine uniformly to the automatic level instead of tessellating the limit "
+                   "surface adaptively for the output size (the default)");
       sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
       add_vector_options(sub, args->vector, false);
       return [args] {
@@ -97,6 +106,7 @@ CommandRegistration reg{{
             options.refine = refine_options(args->refine, probe);
             options.refine.levels = args->refine.levels >= 0 ? args->refine.levels : kAutoLevels;
             options.refine.limit = true;
+            options.adaptive = !args->uniform;
             if (!args->refine.space.empty()) options.space = probe.space;  // else each layer's own
             options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
             if (!args->view.empty()) options.view = parse_view(args->view);
@@ -107,7 +117,7 @@ CommandRegistration reg{{
             if (args->verbose)
               std::cerr << "surf2d: " << args->output << ": " << picture.layers.size() << " layers, " << image.width
                         << "x" << image.height << "\n";
-            write_png(image, args->output, args->sixteen_bit ? 16 : 8);
+            write_png(image, args->output, args->sixteen_bit ? 16 : 8, args->compression);
             return 0;
           }
         }
@@ -144,6 +154,7 @@ CommandRegistration reg{{
         options.refine = refine_options(args->refine, mesh);
         options.refine.levels = args->refine.levels >= 0 ? args->refine.levels : kAutoLevels;
         options.refine.limit = true;
+        options.adaptive = !args->uniform;
         options.space = mesh.space;
         options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
         if (!args->view.empty()) options.view = parse_view(args->view);
@@ -186,10 +197,11 @@ CommandRegistration reg{{
           const RenderPlan plan = plan_render(mesh, file.edits, options);
           std::cerr << "surf2d: " << args->output << ": " << plan.width << "x" << plan.height << ", view "
                     << plan.view.x0 << "," << plan.view.y0 << "," << plan.view.x1 << "," << plan.view.y1
-                    << ", " << plan.levels << " levels (" << to_string(options.refine.scheme) << ", "
+                    << ", " << (plan.adaptive ? "adaptive from level " : "") << plan.levels
+                    << (plan.adaptive ? " (" : " levels (") << to_string(options.refine.scheme) << ", "
                     << to_string(plan.space) << ")\n";
         }
-        write_png(image, args->output, args->sixteen_bit ? 16 : 8);
+        write_png(image, args->output, args->sixteen_bit ? 16 : 8, args->compression);
         return 0;
       };
     },

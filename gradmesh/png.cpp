@@ -1,10 +1,14 @@
-// PNG encode/decode with libpng's classic API. libpng reports errors by
+// PNG encoding on libdeflate; decoding with libpng's classic API. libpng reports errors by
 // longjmp; the setjmp frames below hold only trivially destructible locals,
 // and the C++ wrappers turn the recorded message into an exception.
 #include "gradmesh/png.h"
 
+#include <libdeflate.h>
 #include <png.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -33,41 +37,61 @@ void on_warning(png_structp, png_const_charp) {}
 
 // ---- writing ---------------------------------------------------------------
 
-void on_write(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
-  out->insert(out->end(), data, data + length);
+void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
 }
-void on_flush(png_structp) {}
 
-// Returns false with state.message set on failure.
-bool encode_rows(png_bytep* rows, int width, int height, int bit_depth,
-                 std::vector<unsigned char>* out, ErrorState* state) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, on_error, on_warning);
-  if (!png) {
-    std::snprintf(state->message, sizeof state->message, "out of memory");
-    return false;
+// One chunk: length, type, data, CRC-32 of type + data.
+void put_chunk(std::vector<unsigned char>& out, const char* type, const unsigned char* data, size_t n) {
+  put_u32(out, static_cast<std::uint32_t>(n));
+  const size_t at = out.size();
+  out.insert(out.end(), type, type + 4);
+  if (n) out.insert(out.end(), data, data + n);
+  put_u32(out, static_cast<std::uint32_t>(libdeflate_crc32(0, out.data() + at, n + 4)));
+}
+
+// Sample conversion (as to_u8 / to_u16, with the same rounding: x + 0.5 in
+// double is exact, so the truncation equals lround) and the Up filter, for
+// rows [r0, r1) into `filtered` (stride + 1 bytes per row).
+void filter_rows(const Image& image, int bit_depth, int r0, int r1, std::vector<unsigned char>& samples,
+                 unsigned char* filtered) {
+  const size_t n = static_cast<size_t>(image.width) * 4;
+  const size_t stride = n * (bit_depth / 8);
+  samples.resize(2 * stride);
+  unsigned char* prev = samples.data();
+  unsigned char* cur = samples.data() + stride;
+  auto convert = [&](int r, unsigned char* dst) {
+    const float* px = image.pixels.data() + static_cast<size_t>(r) * n;
+    if (bit_depth == 8) {
+      for (size_t i = 0; i < n; ++i) {
+        const float v = px[i];
+        const double x = static_cast<double>(v * 255.0f) + 0.5;
+        dst[i] = !(v > 0.0f) ? 0 : v >= 1.0f ? 255 : static_cast<unsigned char>(static_cast<int>(x));
+      }
+    } else {
+      for (size_t i = 0; i < n; ++i) {
+        const float v = px[i];
+        const double x = static_cast<double>(v) * 65535.0 + 0.5;
+        const std::uint16_t u =
+            !(v > 0.0f) ? 0 : v >= 1.0f ? 65535 : static_cast<std::uint16_t>(static_cast<int>(x));
+        dst[2 * i] = static_cast<unsigned char>(u >> 8);  // PNG is big-endian
+        dst[2 * i + 1] = static_cast<unsigned char>(u & 0xff);
+      }
+    }
+  };
+  if (r0 > 0) convert(r0 - 1, prev);
+  for (int r = r0; r < r1; ++r) {
+    convert(r, cur);
+    unsigned char* out = filtered + static_cast<size_t>(r) * (stride + 1);
+    if (r == 0) {
+      out[0] = 0;  // None
+      std::memcpy(out + 1, cur, stride);
+    } else {
+      out[0] = 2;  // Up
+      for (size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<unsigned char>(cur[i] - prev[i]);
+    }
+    std::swap(prev, cur);
   }
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    std::snprintf(state->message, sizeof state->message, "out of memory");
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_set_write_fn(png, out, on_write, on_flush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
-               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  // Colour channels are sRGB-encoded: say so (perceptual intent).
-  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  return true;
 }
 
 // ---- reading ---------------------------------------------------------------
@@ -124,9 +148,12 @@ bool read_pixels(png_structp png, png_infop info, png_bytep* rows) {
 
 }  // namespace
 
-std::vector<unsigned char> encode_png(const Image& image, int bit_depth) {
+std::vector<unsigned char> encode_png(const Image& image, int bit_depth, int compression) {
   if (bit_depth != 8 && bit_depth != 16)
     throw ArgumentError("encode_png: bit depth must be 8 or 16, not " + std::to_string(bit_depth));
+  if (compression < 0 || compression > kMaxPngCompression)
+    throw ArgumentError("encode_png: compression must be in 0.." + std::to_string(kMaxPngCompression) + ", not " +
+                        std::to_string(compression));
   if (image.empty())
     throw ArgumentError("encode_png: empty image (" + std::to_string(image.width) + " x " +
                         std::to_string(image.height) + ")");
@@ -134,28 +161,45 @@ std::vector<unsigned char> encode_png(const Image& image, int bit_depth) {
     throw ArgumentError("encode_png: image has " + std::to_string(image.pixels.size()) +
                         " samples, expected width * height * 4");
   const size_t stride = static_cast<size_t>(image.width) * 4 * (bit_depth / 8);
-  std::vector<unsigned char> raw(stride * image.height);
-  if (bit_depth == 8) {
-    for (size_t i = 0; i < image.pixels.size(); ++i) raw[i] = to_u8(image.pixels[i]);
-  } else {
-    for (size_t i = 0; i < image.pixels.size(); ++i) {
-      const std::uint16_t v = to_u16(image.pixels[i]);
-      raw[2 * i] = static_cast<unsigned char>(v >> 8);  // PNG is big-endian
-      raw[2 * i + 1] = static_cast<unsigned char>(v & 0xff);
-    }
-  }
-  std::vector<png_bytep> rows(image.height);
-  for (int r = 0; r < image.height; ++r) rows[r] = raw.data() + stride * r;
-  std::vector<unsigned char> out;
-  out.reserve(raw.size() / 4 + 1024);
-  ErrorState state;
-  if (!encode_rows(rows.data(), image.width, image.height, bit_depth, &out, &state))
-    throw Error(std::string("encode_png: ") + state.message);
+  std::vector<unsigned char> filtered((stride + 1) * image.height);
+  const int rows_per_task = std::max(1, static_cast<int>((1 << 18) / (stride + 1)));
+  tbb::parallel_for(tbb::blocked_range<int>(0, image.height, rows_per_task), [&](const tbb::blocked_range<int>& r) {
+    std::vector<unsigned char> samples;
+    filter_rows(image, bit_depth, r.begin(), r.end(), samples, filtered.data());
+  });
+  libdeflate_compressor* c = libdeflate_alloc_compressor(compression);
+  if (!c) throw Error("encode_png: out of memory (libdeflate compressor)");
+  std::vector<unsigned char> zdata(libdeflate_zlib_compress_bound(c, filtered.size()));
+  const size_t zn = libdeflate_zlib_compress(c, filtered.data(), filtered.size(), zdata.data(), zdata.size());
+  libdeflate_free_compressor(c);
+  if (zn == 0) throw Error("encode_png: compression failed");
+  filtered = {};
+  std::vector<unsigned char> out{137, 80, 78, 71, 13, 10, 26, 10};  // the signature
+  out.reserve(zn + 1024);
+  std::vector<unsigned char> ihdr;
+  put_u32(ihdr, static_cast<std::uint32_t>(image.width));
+  put_u32(ihdr, static_cast<std::uint32_t>(image.height));
+  const unsigned char rest[5] = {static_cast<unsigned char>(bit_depth), 6 /* RGBA */, 0, 0, 0};
+  ihdr.insert(ihdr.end(), rest, rest + 5);
+  put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
+  // Colour channels are sRGB-encoded: say so (perceptual intent), with the
+  // gAMA and cHRM values the PNG specification gives for sRGB.
+  const unsigned char srgb = 0;
+  put_chunk(out, "sRGB", &srgb, 1);
+  std::vector<unsigned char> gama;
+  put_u32(gama, 45455);
+  put_chunk(out, "gAMA", gama.data(), gama.size());
+  std::vector<unsigned char> chrm;
+  for (std::uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u}) put_u32(chrm, v);
+  put_chunk(out, "cHRM", chrm.data(), chrm.size());
+  constexpr size_t kIdat = 1 << 20;
+  for (size_t at = 0; at < zn; at += kIdat) put_chunk(out, "IDAT", zdata.data() + at, std::min(kIdat, zn - at));
+  put_chunk(out, "IEND", nullptr, 0);
   return out;
 }
 
-void write_png(const Image& image, const std::filesystem::path& path, int bit_depth) {
-  const std::vector<unsigned char> bytes = encode_png(image, bit_depth);
+void write_png(const Image& image, const std::filesystem::path& path, int bit_depth, int compression) {
+  const std::vector<unsigned char> bytes = encode_png(image, bit_depth, compression);
   write_bytes_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 

@@ -1,7 +1,15 @@
 #pragma once
-// PNG input/output through libpng. Writing encodes to memory, then writes the
-// bytes atomically (core/atomic_file.h), so a failed save never leaves a
-// partial file or a temporary behind.
+// PNG input/output. Reading goes through libpng. Writing is our own small
+// encoder on libdeflate (whole-buffer DEFLATE, several times faster than
+// zlib at the same ratio): the samples are converted and filtered with the
+// PNG "Up" filter in parallel (deterministic), compressed in one zlib stream
+// by libdeflate at the chosen level, and written with sRGB, gAMA and cHRM
+// chunks; then the bytes are written atomically (core/atomic_file.h), so a
+// failed save never leaves a partial file or a temporary behind.
+//
+// Measured on a 4096 x 4096 render of examples/flower (bench/README.md):
+// level 1 + Up 3.7 MB in ~0.7 s; libpng's default (zlib 6, adaptive
+// filters) 3.0 MB in ~5 s; level 12 is the smallest (and slowest).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -11,14 +19,23 @@
 
 namespace surf2d {
 
+/// Default compression level of encode_png(): fast, about 20% larger files
+/// than zlib's default.
+inline constexpr int kDefaultPngCompression = 1;
+/// Highest compression level (smallest files, slowest).
+inline constexpr int kMaxPngCompression = 12;
+
 /// Encodes an RGBA PNG with 8 or 16 bits per channel (colour values clamped
-/// and rounded, see to_u8 / to_u16). Throws ArgumentError for another depth
-/// or an empty image.
-std::vector<unsigned char> encode_png(const Image& image, int bit_depth = 8);
+/// and rounded, see to_u8 / to_u16) at `compression` 0 (stored) ..
+/// kMaxPngCompression. Throws ArgumentError for another depth or level or an
+/// empty image.
+std::vector<unsigned char> encode_png(const Image& image, int bit_depth = 8,
+                                      int compression = kDefaultPngCompression);
 
 /// encode_png() then an atomic write. Throws IoError naming `path` when it
 /// cannot be written.
-void write_png(const Image& image, const std::filesystem::path& path, int bit_depth = 8);
+void write_png(const Image& image, const std::filesystem::path& path, int bit_depth = 8,
+               int compression = kDefaultPngCompression);
 
 /// Largest PNG decode_png() reads: 2^28 pixels (4 GiB as floats) and 2^20
 /// pixels a side.

@@ -29,7 +29,7 @@ void for_faces(bool serial, int n, int grain, const F& body) {
 }
 
 void check_options(const TessellateOptions& o) {
-  for (const double t : {o.max_spacing, o.position_tolerance, o.boundary_tolerance, o.value_tolerance})
+  for (const double t : {o.max_spacing, o.min_spacing, o.position_tolerance, o.boundary_tolerance, o.value_tolerance})
     if (!(t > 0) || !std::isfinite(t))
       throw ArgumentError("tessellate_limit: max_spacing and the tolerances must be positive numbers");
   if (o.max_rate < 1 || o.max_rate > 14)
@@ -106,7 +106,9 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
   int k = 1;
   auto fine_enough = [&](int rate) {
     const double n = static_cast<double>(1 << rate);
-    return longest <= o.max_spacing * n && pbound <= ptol * n * n && cbound <= o.value_tolerance * n * n;
+    if (longest > o.max_spacing * n) return false;
+    if (longest <= o.min_spacing * n) return true;
+    return pbound <= ptol * n * n && cbound <= o.value_tolerance * n * n;
   };
   while (k < o.max_rate && !fine_enough(k)) ++k;
   return k;

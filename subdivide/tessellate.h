@@ -10,7 +10,8 @@
 // `position_tolerance` pixels (`boundary_tolerance` on faces with a boundary
 // edge, where the outline's coverage shows every deviation) and
 // `value_tolerance` in the other channels, and grid neighbours are at most
-// `max_spacing` pixels apart; the bound is the classic one from the control
+// `max_spacing` pixels apart (tolerances are not pursued below `min_spacing`);
+// the bound is the classic one from the control
 // net's second differences (|S_uu| <= 6 max|D_uu| ..., deviation <=
 // h^2 / 8 (|S_uu| + 2 |S_uv| + |S_vv|)); at least 1, at most `max_rate`.
 // The points are exact
@@ -59,6 +60,9 @@ struct TessellateOptions {
   double boundary_tolerance = 0.02;   ///< pixels, faces with a boundary edge (> 0)
   double value_tolerance = 1e-3;      ///< the other channels, in their units (> 0)
   double max_spacing = 64;            ///< largest distance of grid neighbours in pixels (> 0)
+  /// The tolerances stop refining a face once its grid neighbours are this
+  /// close in pixels (finer detail falls between the pixel centres).
+  double min_spacing = 0.5;
   int max_rate = 12;         ///< highest grid rate k (1..14)
   bool serial = false;       ///< force serial execution (same bits as parallel)
 };

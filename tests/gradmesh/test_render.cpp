@@ -100,8 +100,14 @@ TEST(Render, PlanFillsDefaults) {
   EXPECT_EQ(p.view, default_view(m));
   EXPECT_EQ(p.width, kDefaultImageSide);
   EXPECT_EQ(p.height, kDefaultImageSide);
-  EXPECT_GE(p.levels, kMinAutoLevels);
-  EXPECT_LE(p.levels, kMaxAutoLevels);
+  EXPECT_TRUE(p.adaptive);  // automatic levels: adaptive from the base level
+  EXPECT_EQ(p.levels, adaptive_base_level(Scheme::Ternary, 0));
+  RenderOptions uniform;
+  uniform.adaptive = false;
+  const RenderPlan pu = plan_render(m, uniform);
+  EXPECT_FALSE(pu.adaptive);
+  EXPECT_GE(pu.levels, kMinAutoLevels);
+  EXPECT_LE(pu.levels, kMaxAutoLevels);
   EXPECT_EQ(p.space, ColorSpace::Lab);
   RenderOptions o;
   o.height = 64;

@@ -1,0 +1,295 @@
+// Adaptive rendering (subdivide/tessellate.h through render()): the picture
+// matches deep uniform refinement, the tessellation is exact where it claims
+// to be and watertight, serial == parallel bit for bit, folds are reported.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/errors.h"
+#include "edits/edits.h"
+#include "gradmesh/image.h"
+#include "gradmesh/png.h"
+#include <cstdio>
+#include <cstdlib>
+#include "gradmesh/render.h"
+#include "subdivide/patches.h"
+#include "subdivide/refiner.h"
+#include "subdivide/tessellate.h"
+#include "tests/meshes/meshes.h"
+
+namespace surf2d {
+namespace {
+
+// PSNR of two images over premultiplied R, G, B and alpha on the 8-bit scale
+// (what a viewer shows: a colour under alpha 0 is invisible; identical: +inf).
+double psnr(const Image& a, const Image& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 0;
+  auto premultiplied = [](const Image& img, size_t i) {
+    const float* p = img.pixels.data() + (i & ~size_t{3});
+    return 255.0 * ((i & 3) == 3 ? p[3] : p[i & 3] * p[3]);
+  };
+  double se = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    const double d = premultiplied(a, i) - premultiplied(b, i);
+    se += d * d;
+  }
+  const size_t n = a.pixels.size();
+  if (se == 0) return INFINITY;
+  return 10 * std::log10(255.0 * 255.0 / (se / n));
+}
+
+Image render_with(const Mesh& m, const Edits& e, Scheme scheme, int levels, int width, Warnings* w = nullptr,
+                  bool serial = false) {
+  RenderOptions o;
+  o.refine.scheme = scheme;
+  o.refine.levels = levels;  // kAutoLevels: adaptive
+  o.refine.serial = serial;
+  o.width = width;
+  return render(m, e, o, w);
+}
+
+struct Case {
+  std::string name;
+  Mesh mesh;
+  Edits edits;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  std::mt19937 rng(14);
+  auto colour = [&](int, int) { return test::random_colour(rng); };
+  out.push_back({"grid", test::grid(4, 3, colour, 10.0), {}});
+  out.push_back({"irregular_disc", test::irregular_disc(), {}});
+  for (int k = 0; k < 3; ++k) {
+    Mesh m = test::random_grid_mesh(rng, 5, 4);
+    if (m.num_faces() == 0) continue;
+    if (k == 1) test::add_creases(m);  // sharp, 1.5 and 0.5
+    out.push_back({"random_grid_" + std::to_string(k), m, {}});
+  }
+  for (int k = 0; k < 2; ++k) {
+    Mesh m = test::random_fan_mesh(rng);
+    if (m.num_faces() > 0) out.push_back({"random_fan_" + std::to_string(k), m, {}});
+  }
+  out.push_back({"creased_grid", test::creased_grid(5, 4, 7, true), {}});
+  // Edits at levels 1 and 3 (moves and colour offsets).
+  Case edited{"grid_with_edits", test::grid(3, 3, colour, 10.0), {}};
+  VertexEdit move;
+  move.move = {1.5, -0.75};
+  edited.edits.set(1, 5, move);
+  VertexEdit tint;
+  tint.color_mode = ColorEditMode::Offset;
+  tint.color_offset = {8.0, -5.0, 3.0};
+  edited.edits.set(3, 40, tint);
+  out.push_back(edited);
+  return out;
+}
+
+TEST(Adaptive, MatchesDeepUniformRefinement) {
+  double lowest = INFINITY;
+  for (const Case& c : cases()) {
+    for (Scheme scheme : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
+      Edits e = c.edits;
+      e.scheme = scheme;
+      Warnings wa, wu;
+      const Image a = render_with(c.mesh, e, scheme, kAutoLevels, 128, &wa);
+      const Image u = render_with(c.mesh, e, scheme, 6, 128, &wu);
+      const double db = psnr(a, u);
+      EXPECT_GE(db, 50.0) << c.name << " " << to_string(scheme);
+      lowest = std::min(lowest, db);
+      if (std::getenv("DUMP") && db < 50) {
+        write_png(a, "/tmp/ad/dbg_" + c.name + "_" + to_string(scheme) + "_a.png");
+        write_png(u, "/tmp/ad/dbg_" + c.name + "_" + to_string(scheme) + "_u.png");
+      }
+      // Not the same picture by accident: the uniform 2-level one differs more.
+      if (c.name == "grid") {
+        const Image coarse = render_with(c.mesh, e, scheme, 2, 128);
+        EXPECT_LT(psnr(coarse, u), db) << to_string(scheme);
+      }
+    }
+  }
+  std::printf("lowest PSNR adaptive vs uniform level 6: %.1f dB\n", lowest);
+}
+
+TEST(Adaptive, IsTheDefaultForAutomaticLevelsOnly) {
+  const Mesh m = test::irregular_disc();
+  RenderOptions o;
+  EXPECT_TRUE(plan_render(m, o).adaptive);
+  EXPECT_EQ(plan_render(m, o).levels, adaptive_base_level(Scheme::Ternary, 0));
+  o.refine.levels = 4;
+  EXPECT_FALSE(plan_render(m, o).adaptive);
+  o.refine.levels = kAutoLevels;
+  o.adaptive = false;
+  EXPECT_FALSE(plan_render(m, o).adaptive);
+  o.adaptive = true;
+  o.refine.limit = false;  // the finest level's own values: uniform
+  EXPECT_FALSE(plan_render(m, o).adaptive);
+  Edits e;
+  VertexEdit v;
+  v.move = {0.25, 0};
+  e.set(5, 3, v);
+  o.refine.limit = true;
+  const RenderPlan p = plan_render(m, e, o);
+  EXPECT_TRUE(p.adaptive);
+  EXPECT_EQ(p.levels, 5);  // refined uniformly down to the deepest edit
+  EXPECT_TRUE(p.edits_deeper);
+}
+
+TEST(Adaptive, SerialEqualsParallelBitForBit) {
+  for (const Case& c : cases()) {
+    const Image par = render_with(c.mesh, c.edits, Scheme::Ternary, kAutoLevels, 300, nullptr, false);
+    const Image ser = render_with(c.mesh, c.edits, Scheme::Ternary, kAutoLevels, 300, nullptr, true);
+    ASSERT_EQ(par.pixels.size(), ser.pixels.size());
+    EXPECT_EQ(std::memcmp(par.pixels.data(), ser.pixels.data(), par.pixels.size() * sizeof(float)), 0) << c.name;
+  }
+}
+
+// Level 2 of a mesh by the ternary scheme, with adjacency, and its xy + colour values.
+struct LevelValues {
+  Level level;
+  std::vector<double> values;  // 5 per vertex
+};
+LevelValues level_values(const Mesh& m, int levels) {
+  RefineOptions ro;
+  ro.levels = levels;
+  Refiner r(m, ro);
+  LevelValues lv;
+  lv.level = r.level_with_adjacency(levels);
+  const std::vector<double> xy = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, levels);
+  const std::vector<double> rgb = r.evaluate(Channel::Colour, Refiner::control_colours(m), 3, levels);
+  for (int v = 0; v < lv.level.num_vertices; ++v) {
+    lv.values.insert(lv.values.end(), {xy[2 * v], xy[2 * v + 1]});
+    lv.values.insert(lv.values.end(), {rgb[3 * v], rgb[3 * v + 1], rgb[3 * v + 2]});
+  }
+  return lv;
+}
+
+TessellateOptions screen(double scale) {
+  TessellateOptions o;
+  o.sx = o.sy = scale;
+  o.position_tolerance = o.boundary_tolerance = 0.05;
+  o.value_tolerance = 0.5;  // Lab units
+  return o;
+}
+
+TEST(Adaptive, TessellationIsWatertightByIndex) {
+  for (const Case& c : cases()) {
+    if (!c.edits.empty()) continue;
+    const LevelValues lv = level_values(c.mesh, 2);
+    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, screen(4));
+    // Every directed edge is matched by its reverse, except on the level's
+    // boundary, and the unmatched ones chain exactly along boundary edges.
+    std::map<std::pair<int, int>, int> directed;
+    for (int f = 0; f < t.num_faces(); ++f) {
+      const int b = t.face_offsets[f], n = t.face_offsets[f + 1] - b;
+      ASSERT_GE(n, 3);
+      for (int k = 0; k < n; ++k) ++directed[{t.face_vertices[b + k], t.face_vertices[b + (k + 1) % n]}];
+    }
+    int unmatched = 0;
+    for (const auto& entry : directed) {
+      EXPECT_EQ(entry.second, 1) << c.name << ": edge used twice in one direction";
+      if (!directed.count({entry.first.second, entry.first.first})) ++unmatched;
+    }
+    // Boundary of the tessellation: 2^rate segments per boundary edge of the level.
+    const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, screen(4));
+    int expected = 0;
+    for (int e = 0; e < lv.level.num_edges(); ++e)
+      if (lv.level.is_boundary_edge(e)) expected += 1 << rates[lv.level.edge_faces[2 * e]];
+    EXPECT_EQ(unmatched, expected) << c.name;
+    EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, rates)) << c.name;
+  }
+}
+
+TEST(Adaptive, TessellationPointsAreExactLimitValues) {
+  // Against sample_limit() (exact limit values by refinement) at the grid of
+  // every face, extraordinary and semi-sharp ones included.
+  std::mt19937 rng(3);
+  Mesh m = test::random_grid_mesh(rng, 4, 3);
+  ASSERT_GT(m.num_faces(), 0);
+  test::add_creases(m);
+  // sample_limit() is exact only for sharpness 0 or +inf (patches.h).
+  for (auto& entry : m.sharpness)
+    if (std::isfinite(entry.second)) entry.second = INFINITY;
+  const LevelValues lv = level_values(m, 2);
+  TessellateOptions o = screen(8);
+  o.max_rate = 3;
+  const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, o);
+  EXPECT_GT(t.refined_faces, 0);
+  EXPECT_GT(t.exact_faces, 0);
+  const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, o);
+  double worst = 0;
+  for (int f = 0; f < lv.level.num_faces(); ++f) {
+    const int mrate = rates[f], g = (1 << mrate) + 1;
+    const int faces[1] = {f};
+    const std::vector<double> ref = sample_limit(lv.level, o.corner_rule, lv.values.data(), 5, 5, faces, mrate);
+    for (int p = 0; p < g * g; ++p) {
+      const double* r = ref.data() + 5 * p;
+      // The tessellation vertex at that point: the nearest one.
+      int best = -1;
+      double bd = INFINITY;
+      for (int v = 0; v < t.num_vertices(); ++v) {
+        const double d = std::hypot(t.positions[v].x - r[0], t.positions[v].y - r[1]);
+        if (d < bd) bd = d, best = v;
+      }
+      worst = std::max(worst, bd);
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(t.values[3 * best + k] - r[2 + k]));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(Adaptive, NoCracksInsideTheMesh) {
+  // A view inside the mesh: every pixel must be fully covered, whatever the
+  // rates of neighbouring faces (a crack would leave coverage < 1).
+  const Mesh m = test::irregular_mesh(12, 120.0, 5);
+  RenderOptions o;
+  o.view = View{20, 20, 100, 100};
+  o.width = 400;
+  const Image img = render(m, o);
+  int partial = 0;
+  for (int r = 0; r < img.height; ++r)
+    for (int c = 0; c < img.width; ++c) partial += img.at(c, r)[3] != 1.0f;
+  EXPECT_EQ(partial, 0);
+}
+
+TEST(Adaptive, FoldsAreStillReported) {
+  // 3 x 3 control points with the centre pulled across its neighbours.
+  Mesh m;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) m.add_vertex({50.0 * i + (i == 1 && j == 1 ? 95.0 : 0.0), 50.0 * j}, {0.5f, 0.2f, 0.1f});
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) m.add_face({3 * j + i, 3 * j + i + 1, 3 * j + i + 4, 3 * j + i + 3});
+  Warnings adaptive, uniform;
+  render_with(m, {}, Scheme::Ternary, kAutoLevels, 128, &adaptive);
+  render_with(m, {}, Scheme::Ternary, 5, 128, &uniform);
+  ASSERT_FALSE(uniform.empty());
+  ASSERT_FALSE(adaptive.empty());
+  EXPECT_NE(adaptive.front().find("fold over"), std::string::npos) << adaptive.front();
+}
+
+TEST(Adaptive, BadInputIsRefused) {
+  const LevelValues lv = level_values(test::irregular_disc(), 2);
+  TessellateOptions o = screen(10);
+  EXPECT_THROW(tessellate_limit(lv.level, lv.values.data(), 1, o), ArgumentError);
+  o.max_rate = 0;
+  EXPECT_THROW(tessellate_limit(lv.level, lv.values.data(), 5, o), ArgumentError);
+  o = screen(10);
+  o.boundary_tolerance = 0;
+  EXPECT_THROW(tessellate_limit(lv.level, lv.values.data(), 5, o), ArgumentError);
+  const LevelValues l1 = level_values(test::irregular_disc(), 1);  // ternary level 1 has n-gons
+  EXPECT_THROW(tessellate_limit(l1.level, l1.values.data(), 5, screen(10)), ArgumentError);
+  RenderOptions ro;
+  ro.adaptive_tolerance = -1;
+  EXPECT_THROW(plan_render(test::irregular_disc(), ro), ArgumentError);
+}
+
+}  // namespace
+}  // namespace surf2d
