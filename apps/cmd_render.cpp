@@ -1,6 +1,6 @@
 // surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it;
-// -o OUT.pdf / .ps / .eps writes the same page as vector graphics.
-// surf2d-modules: subdivide gradmesh edits interchange
+// -o OUT.pdf / .ps / .eps / .svg writes the same page as vector graphics.
+// surf2d-modules: subdivide gradmesh edits offset interchange
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -11,14 +11,18 @@
 #include <sstream>
 
 #include "apps/command.h"
+#include "apps/validators.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "apps/vector_output.h"
+#include "apps/view_fit.h"
 #include "interchange/layers.h"
 #include "gradmesh/png.h"
+#include "halfedge/validate.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
+#include "offset/control_mesh.h"
 
 namespace surf2d::app {
 namespace {
@@ -46,6 +50,52 @@ View parse_view(const std::string& text) {
   return view;
 }
 
+/// The input as a gradient mesh; `surf2d offset`'s control meshes (any of
+/// its formats) become offset::height_mesh() (grey = height) and `heights`
+/// is set, for colour_by_height() after rendering.
+MeshWithEdits load_render_input(const std::string& path, std::optional<offset::HeightMesh>& heights,
+                                std::optional<SourcePage>* page) {
+  try {
+    return load_mesh_with_edits(path, page);
+  } catch (const WrongKindError& e) {
+    if (e.kind != FileKind::ControlMeshes) throw;
+  }
+  const std::vector<offset::ControlMesh> meshes =
+      offset::parse_control_meshes(read_input_file(path, "a control-mesh file"), path);
+  heights = offset::height_mesh(meshes);
+  if (y_up_option())
+    for (Vec2& p : heights->mesh.positions) p.y = -p.y;
+  Warnings warnings;
+  MeshWithEdits file{heights->mesh, {}};
+  validate(file.mesh, path, &warnings);
+  warn_all(warnings, path);
+  std::cerr << "surf2d render: " << path << ": " << meshes.size() << " control mesh(es) of `surf2d offset`, "
+            << "coloured by height from " << heights->lo << " (dark violet) to " << heights->hi << " (yellow)\n";
+  return file;
+}
+
+/// The PNG to `output` ("-": standard output, in a pipeline).
+void write_png_output(const Image& image, const std::string& output, bool sixteen_bit) {
+  if (is_stdio(output)) {
+    const std::vector<unsigned char> png = encode_png(image, sixteen_bit ? 16 : 8);
+    write_stdout(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  } else {
+    write_png(image, output, sixteen_bit ? 16 : 8);
+  }
+}
+
+/// Maps each pixel's grey (the linear value t of offset::height_mesh) to
+/// offset::height_colour(t); coverage (alpha) is kept.
+void colour_by_height(Image& image) {
+  for (int row = 0; row < image.height; ++row)
+    for (int col = 0; col < image.width; ++col) {
+      float* p = image.pixel(col, row);
+      if (p[3] <= 0) continue;
+      const Color3 c = offset::height_colour(srgb_to_linear(p[0]));
+      p[0] = c[0], p[1] = c[1], p[2] = c[2];
+    }
+}
+
 CommandRegistration reg{{
     "render",
     "Render a gradient mesh to a PNG image, or to the same page as vector graphics (PDF, PS, EPS)",
@@ -53,92 +103,87 @@ CommandRegistration reg{{
       auto args = std::make_shared<Args>();
       sub.add_option("input", args->inputs,
                      "control mesh (*.gmesh.json, *.obj, *.ply, *.off; the Lieng 2017 OFF and FASH OBJ dialects; "
-                     "*.svg: its mesh gradients, each clipped by the shape it fills, on the SVG's page); several "
-                     "inputs are layers drawn in order on one PNG (the Lieng tool's layer files)")
+                     "*.svg: its mesh gradients, each clipped by the shape it fills, on the SVG's page; '-': "
+                     "standard input); several inputs are layers drawn in order on one PNG (the Lieng tool's "
+                     "layer files)")
           ->required();
       sub.add_option("-o,--output", args->output,
-                     "output image (*.png), or the same page as vector graphics (*.pdf, *.ps, *.eps, *.svg: "
-                     "tensor-product patches of the limit surface)")
+                     "output image (*.png; '-': standard output, PNG), or the same page as vector graphics "
+                     "(*.pdf, *.ps, *.eps, *.svg: tensor-product patches of the limit surface)")
           ->required();
       args->refine.levels = -1;  // automatic unless --levels is given
       add_refine_options(sub, args->refine, /*with_limit=*/false);
       sub.add_option("--width,-W", args->width, "image width in pixels (default: from --height and the view's aspect, else 800)")
-          ->check(CLI::Range(1, kMaxImageSide));
+          ->check(integer_range(1, kMaxImageSide));
       sub.add_option("--height,-H", args->height, "image height in pixels (default: from the width and the view's aspect)")
-          ->check(CLI::Range(1, kMaxImageSide));
+          ->check(integer_range(1, kMaxImageSide));
       sub.add_option("--view", args->view,
                      "mesh rectangle shown, x0,y0,x1,y1 (y down); default: control bounding box + 5% margin");
       sub.add_option("--threads,-j", args->refine.threads, "worker threads (0: all cores, 1: serial)")
-          ->check(CLI::Range(0, 1024));
+          ->check(integer_range(0, 1024));
       sub.add_flag("--16bit", args->sixteen_bit, "write 16 bits per channel");
       sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
       add_vector_options(sub, args->vector, false);
       return [args] {
         args->input = args->inputs.front();
-#ifdef SURF2D_HAVE_INTERCHANGE
-        if (args->inputs.size() > 1 || is_svg_path(args->input)) {
-          // Layers (several files, or an SVG's mesh gradients with their clips).
-          std::string lext = std::filesystem::path(args->output).extension().string();
-          for (char& ch : lext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-          if (lext != ".png" && args->inputs.size() > 1)
-            throw ArgumentError("-o: several inputs are drawn as layers on one PNG; vector output (" + args->output +
-                                ") takes one mesh");
-          if (lext == ".png") {
-            check_output_path(args->output, "-o");
-            std::vector<std::filesystem::path> paths;
-            for (const std::string& in : args->inputs) {
-              (void)read_input_file(in, "a mesh or SVG file");  // existence, size and memory checks
-              paths.emplace_back(in);
-            }
-            Warnings warnings;
-            const LayeredPicture picture = read_layers(paths, &warnings);
-            RenderOptions options;
-            Mesh probe = picture.layers.front().file.mesh;  // refine_options applies --space to it
-            options.refine = refine_options(args->refine, probe);
-            options.refine.levels = args->refine.levels >= 0 ? args->refine.levels : kAutoLevels;
-            options.refine.limit = true;
-            if (!args->refine.space.empty()) options.space = probe.space;  // else each layer's own
-            options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
-            if (!args->view.empty()) options.view = parse_view(args->view);
-            options.width = args->width;
-            options.height = args->height;
-            const Image image = render_layers(picture, options, &warnings);
-            warn_all(warnings);
-            if (args->verbose)
-              std::cerr << "surf2d: " << args->output << ": " << picture.layers.size() << " layers, " << image.width
-                        << "x" << image.height << "\n";
-            write_png(image, args->output, args->sixteen_bit ? 16 : 8);
-            return 0;
-          }
-        }
-#endif
         std::string ext = std::filesystem::path(args->output).extension().string();
         for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-        const VectorFormat vformat = vector_format_of(args->output);
+        const VectorFormat vformat = is_stdio(args->output) ? VectorFormat::None : vector_format_of(args->output);
+        if (vformat == VectorFormat::None && ext != ".png" && !is_stdio(args->output))
+          throw ArgumentError("-o: the output must be a *.png, *.pdf, *.ps, *.eps or *.svg file (or '-': a PNG on "
+                              "standard output), not '" + args->output + "'");
+        if (vformat != VectorFormat::None && args->inputs.size() > 1)
+          throw ArgumentError("-o: several inputs are drawn as layers on one PNG; vector output (" + args->output +
+                              ") takes one mesh");
+        check_output_path(args->output, "-o");
+        std::optional<View> view;
+        if (!args->view.empty()) view = parse_view(args->view);
+#ifdef SURF2D_HAVE_INTERCHANGE
+        if (vformat == VectorFormat::None && (args->inputs.size() > 1 || is_svg_input(args->input))) {
+          // Layers (several files, or an SVG's mesh gradients with their clips).
+          const LayeredPicture picture = load_layers(args->inputs);
+          RenderOptions options;
+          Mesh probe = picture.layers.front().file.mesh;  // refine_options applies --space to it
+          options.refine = refine_options(args->refine, probe);
+          options.refine.levels = args->refine.levels >= 0 ? args->refine.levels : kAutoLevels;
+          options.refine.limit = true;
+          if (!args->refine.space.empty()) options.space = probe.space;  // else each layer's own
+          options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
+          options.view = view;
+          options.width = args->width;
+          options.height = args->height;
+          fit_view_to_size(options, default_view(picture), args->input);
+          Warnings warnings;
+          Image image = render_layers(picture, options, &warnings);
+          warn_all(warnings);
+          if (args->verbose)
+            std::cerr << "surf2d: " << args->output << ": " << picture.layers.size() << " layers, " << image.width
+                      << "x" << image.height << "\n";
+          write_png_output(image, args->output, args->sixteen_bit);
+          return 0;
+        }
+#endif
         if (vformat != VectorFormat::None) {
           if (args->sixteen_bit) throw ArgumentError("--16bit applies to PNG output only");
-          std::optional<View> view;
-          if (!args->view.empty()) view = parse_view(args->view);
           if (args->refine.levels >= 0)
             warn("--levels does not apply to vector output (the patches are the limit surface); "
                  "--patch-level chooses the level they come from");
-          check_output_path(args->output, "-o");
           std::optional<SourcePage> source_page;  // an SVG input: its page is the default
-          MeshWithEdits file = load_mesh_with_edits(args->input, &source_page);
-          std::optional<int> width = args->width;
-          if (source_page && !view) view = View{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
-          if (source_page && !width && !args->height) width = static_cast<int>(std::lround(source_page->width_px));
-          RefineArgs ra = args->refine;
-          const RefineOptions refine = refine_options(ra, file.mesh);
-          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, width,
-                              args->height);
+          MeshWithEdits file;
+          try {
+            file = load_mesh_with_edits(args->input, &source_page);
+          } catch (const WrongKindError& e) {
+            if (e.kind != FileKind::ControlMeshes) throw;
+            throw InputError(input_name(args->input) + " is " + describe_file_kind(e.kind) +
+                             "; it is drawn coloured by height on a PNG only (-o OUT.png)");
+          }
+          write_vector_page(file, args->refine, args->vector, source_page, view, args->width, args->height,
+                            args->input, args->output, vformat);
           return 0;
         }
-        if (ext != ".png")
-          throw ArgumentError("-o: the output must be a *.png, *.pdf, *.ps, *.eps or *.svg file, not '" + args->output + "'");
-        check_output_path(args->output, "-o");
+        std::optional<offset::HeightMesh> heights;
         std::optional<SourcePage> source_page;  // an SVG input: its page is the default view and size
-        MeshWithEdits file = load_mesh_with_edits(args->input, &source_page);
+        MeshWithEdits file = load_render_input(args->input, heights, &source_page);
         Mesh& mesh = file.mesh;
         RenderOptions options;
         options.refine = refine_options(args->refine, mesh);
@@ -146,12 +191,18 @@ CommandRegistration reg{{
         options.refine.limit = true;
         options.space = mesh.space;
         options.threads = args->refine.threads > 1 ? args->refine.threads : 0;
-        if (!args->view.empty()) options.view = parse_view(args->view);
-        else if (source_page) options.view = View{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
+        options.view = view;
         options.width = args->width;
         options.height = args->height;
         if (!options.width && !options.height)
           options.width = source_page ? std::max(1, static_cast<int>(std::lround(source_page->width_px))) : kCliDefaultWidth;
+        if (source_page && !options.view) {
+          const View page{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
+          fit_view_to_size(options, page, args->input);
+          if (!options.view) options.view = page;
+        } else {
+          fit_view_to_size(options, mesh, args->input);
+        }
         if (file.edits.max_level() > kMaxLevels)
           throw InputError(args->input + ": " + file.edits.deepest_text() + " lies deeper than level " +
                            std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
@@ -189,11 +240,12 @@ CommandRegistration reg{{
                     << ", " << plan.levels << " levels (" << to_string(options.refine.scheme) << ", "
                     << to_string(plan.space) << ")\n";
         }
-        write_png(image, args->output, args->sixteen_bit ? 16 : 8);
+        if (heights) colour_by_height(image);
+        write_png_output(image, args->output, args->sixteen_bit);
         return 0;
       };
     },
-    "use fewer --levels or a smaller --width/--height"}};
+    "use fewer --levels or a smaller --width/--height", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

@@ -3,9 +3,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "apps/diagnostics.h"
@@ -49,7 +51,14 @@ std::vector<double> parse_numbers(const std::string& text, size_t count, const s
   return v;
 }
 
+void write_stdout(std::string_view bytes) {
+  std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::cout.flush();
+  if (!std::cout) throw IoError("cannot write to standard output (a closed pipe?)");
+}
+
 void check_output_path(const std::string& path, const std::string& option) {
+  if (is_stdio(path)) return;  // standard output
   const std::string what = option + " " + path;
   if (path.empty()) throw IoError(option + ": the output file name is empty");
   const std::filesystem::path p(path);
@@ -72,6 +81,7 @@ void check_output_path(const std::string& path, const std::string& option) {
 }
 
 bool same_file(const std::string& a, const std::string& b) {
+  if (is_stdio(a) || is_stdio(b)) return false;  // (standard input and output are never the same file)
   std::error_code ec;
   if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec))
     return std::filesystem::equivalent(a, b, ec);
@@ -98,7 +108,30 @@ std::string lost_in_conversion(const MeshWithEdits& file) {
   return text;
 }
 
+namespace {
+
+/// All of standard input, at most kMaxInputFileBytes; read once (a second
+/// reader, e.g. render's control-mesh path after the mesh reader refused the
+/// text, gets the same bytes).
+std::string read_stdin(const std::string& what) {
+  static std::optional<std::string> cache;
+  if (cache) return *cache;
+  std::string text;
+  char buffer[1 << 16];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(std::cin.gcount()));
+    if (static_cast<double>(text.size()) > kMaxInputFileBytes)
+      throw InputError("<stdin>: more than " + format_bytes(kMaxInputFileBytes) + "; surf2d reads at most that");
+  }
+  if (std::cin.bad()) throw IoError("<stdin>: read error (expected " + what + ")");
+  cache = text;
+  return text;
+}
+
+}  // namespace
+
 std::string read_input_file(const std::string& path, const std::string& what) {
+  if (is_stdio(path)) return read_stdin(what);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, expected " + what);
@@ -118,50 +151,180 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   return detail::read_file_bytes(path);
 }
 
+void throw_if_other_kind(std::string_view text, const std::string& path, FileKind expected_kind,
+                         const std::string& expected) {
+  const FileKind kind = detect_file_kind(text);
+  if (kind == FileKind::Unknown || kind == expected_kind) return;
+  if (expected_kind == FileKind::GradientMesh && is_gradient_mesh_kind(kind)) return;  // a dialect surf2d reads
+  throw WrongKindError(wrong_kind_message(path, kind, expected), kind);
+}
+
+/// The format of a mesh given on standard input, from its first bytes.
+FileFormat sniff_mesh_format(std::string_view text) {
+  size_t i = 0;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  const std::string_view body = text.substr(i);
+  if (body.rfind("{", 0) == 0) return FileFormat::Json;
+  if (text.rfind("ply", 0) == 0) return FileFormat::Ply;
+  if (body.rfind("OFF", 0) == 0 || body.rfind("COFF", 0) == 0 || body.rfind("off", 0) == 0) return FileFormat::Off;
+  return FileFormat::Obj;
+}
+
+namespace {
+
+#ifdef SURF2D_HAVE_INTERCHANGE
+/// An SVG's mesh gradients (`text` read from `name`), guarded; a file without
+/// any is named as the SVG drawing it is (WrongKindError).
+SvgMeshImport import_svg_text(const std::string& text, const std::string& name) {
+  MemoryEstimate e;
+  e.add("the program", baseline_bytes()).add("the file's text and its XML tree", 12.0 * static_cast<double>(text.size()));
+  guard_memory(e, "reading " + name);
+  try {
+    return import_svg_meshes(svg::parse_svg(text, name));
+  } catch (const InputError&) {
+    if (detect_file_kind(text) == FileKind::Svg)  // no <meshgradient> at all: a drawing or a picture
+      throw WrongKindError(wrong_kind_message(name, FileKind::Svg, "a gradient mesh"), FileKind::Svg);
+    throw;
+  }
+}
+#endif
+
+void mirror_y_if_asked(MeshWithEdits& file, const std::string& name) {
+  if (!y_up_option()) return;
+  if (!file.edits.empty())
+    throw ArgumentError("--y-up: " + name + " has multi-resolution edits, which are not mirrored; use --y-up with "
+                        "meshes without edits (surf2d's own files are y-down already)");
+  for (Vec2& p : file.mesh.positions) p.y = -p.y;
+}
+
+}  // namespace
+
+bool is_svg_input(const std::string& path) {
+#ifdef SURF2D_HAVE_INTERCHANGE
+  if (is_stdio(path)) {
+    const FileKind kind = detect_file_kind(read_input_file(path, "a mesh"));
+    return kind == FileKind::Svg || kind == FileKind::SvgMeshGradient;
+  }
+  return is_svg_path(path);
+#else
+  (void)path;
+  return false;
+#endif
+}
+
 MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<SourcePage>* page) {
   if (page) page->reset();
+  const std::string name = input_name(path);
+  std::optional<std::string> text;  // read early when the content decides the format
+  FileFormat format = FileFormat::Json;
+  bool svg = false;
+  if (is_stdio(path)) {  // a pipeline: the format from the content
+    text = read_input_file(path, "a mesh");
+    const FileKind kind = detect_file_kind(*text);
+    svg = kind == FileKind::Svg || kind == FileKind::SvgMeshGradient;
+    format = sniff_mesh_format(*text);
+  } else if (is_svg_input(path)) {
+    svg = true;
+  } else {
+    try {
+      format = format_from_path(path);
+    } catch (const ArgumentError&) {
+      // An unknown extension: say what the file is when it is something we
+      // know, and read an SVG with mesh gradients whatever its name.
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec)) throw;
+      text = read_input_file(path, "a mesh file");
 #ifdef SURF2D_HAVE_INTERCHANGE
-  // An SVG gives its mesh gradient (one: commands that take one mesh need one).
-  if (is_svg_path(path)) {
-    const std::string svg_text = read_input_file(path, "an SVG file");
-    MemoryEstimate e;
-    e.add("the program", baseline_bytes()).add("the file's text and its XML tree", 12.0 * static_cast<double>(svg_text.size()));
-    guard_memory(e, "reading " + path);
-    SvgMeshImport imp = import_svg_meshes(svg::parse_svg(svg_text, path));
+      svg = detect_file_kind(*text) == FileKind::SvgMeshGradient;
+#endif
+      if (!svg) {
+        throw_if_other_kind(*text, path, FileKind::GradientMesh, "a gradient mesh");
+        throw;
+      }
+    }
+  }
+#ifdef SURF2D_HAVE_INTERCHANGE
+  if (svg) {
+    // An SVG gives its mesh gradient (one: commands that take one mesh need one).
+    if (!text) text = read_input_file(path, "an SVG file");
+    SvgMeshImport imp = import_svg_text(*text, name);
     warn_all(imp.warnings);
     if (imp.meshes.size() != 1)
-      throw InputError(path + ": has " + std::to_string(imp.meshes.size()) +
+      throw InputError(name + ": has " + std::to_string(imp.meshes.size()) +
                        " shapes filled with mesh gradients; this command takes one mesh (surf2d render draws "
                        "them all)");
-    warn(path + ": " + imp.meshes[0].shape + " clips the mesh to its outline; the mesh alone is used here");
+    warn(name + ": " + imp.meshes[0].shape + " clips the mesh to its outline; the mesh alone is used here");
     if (page && imp.page.x1 > imp.page.x0 && imp.page.y1 > imp.page.y0)
       *page = SourcePage{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1, imp.width, imp.height};
-    return MeshWithEdits{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
+    MeshWithEdits file{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
+    mirror_y_if_asked(file, name);
+    return file;
   }
 #endif
-  const FileFormat format = format_from_path(path);
-  const std::string text = read_input_file(path, "a mesh file");
-  MemoryEstimate e;
-  e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
-  if (format == FileFormat::Json) {
-    const double dom = json_dom_bytes(text);
-    e.add("its JSON parse", dom).add("the mesh", 0.2 * dom);
-  } else {
-    e.add("its parse and the mesh", read_mesh_bytes(path, static_cast<double>(text.size())));
+  if (!text) {
+    text = read_input_file(path, "a mesh file");
+    MemoryEstimate e;
+    e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text->size()));
+    if (format == FileFormat::Json) {
+      const double dom = json_dom_bytes(*text);
+      e.add("its JSON parse", dom).add("the mesh", 0.2 * dom);
+    } else {
+      e.add("its parse and the mesh", read_mesh_bytes(path, static_cast<double>(text->size())));
+    }
+    guard_memory(e, "reading " + path);
   }
-  guard_memory(e, "reading " + path);
   Warnings warnings;
+  MeshWithEdits file;
+  try {
 #ifdef SURF2D_HAVE_INTERCHANGE
-  // The research tools' OFF / OBJ dialects are recognised by content; their
-  // readers name the file (and line) in each warning themselves.
-  MeshDialect dialect = MeshDialect::Native;
-  MeshWithEdits file = parse_any_mesh(text, format, path, &warnings, &dialect);
-  warn_all(warnings, dialect == MeshDialect::Native ? path : std::string());
+    // The research tools' OFF / OBJ dialects are recognised by content; their
+    // readers name the file (and line) in each warning themselves.
+    MeshDialect dialect = MeshDialect::Native;
+    file = parse_any_mesh(*text, format, name, &warnings, &dialect);
+    warn_all(warnings, dialect == MeshDialect::Native ? name : std::string());
 #else
-  MeshWithEdits file = parse_mesh_with_edits(text, format, path, &warnings);
-  warn_all(warnings, path);
+    file = parse_mesh_with_edits(*text, format, name, &warnings);
+    warn_all(warnings, name);
 #endif
+  } catch (const InputError&) {
+    throw_if_other_kind(*text, name, FileKind::GradientMesh, "a gradient mesh");
+    throw;
+  }
+  mirror_y_if_asked(file, name);
   return file;
+}
+
+#ifdef SURF2D_HAVE_INTERCHANGE
+LayeredPicture load_layers(const std::vector<std::string>& inputs) {
+  if (std::count_if(inputs.begin(), inputs.end(), [](const std::string& in) { return is_stdio(in); }) > 1)
+    throw ArgumentError("input: '-' (standard input) can be given once");
+  LayeredPicture picture;
+  for (const std::string& in : inputs) {
+    const std::string name = input_name(in);
+    if (is_svg_input(in)) {
+      SvgMeshImport imp = import_svg_text(read_input_file(in, "an SVG file"), name);
+      warn_all(imp.warnings);
+      add_svg_layers(picture, std::move(imp), name);
+      continue;
+    }
+    Layer layer;
+    layer.name = name;
+    try {
+      layer.file = load_mesh_with_edits(in);
+    } catch (const WrongKindError& e) {
+      if (e.kind != FileKind::ControlMeshes || inputs.size() == 1) throw;
+      throw WrongKindError(name + " is " + describe_file_kind(e.kind) + ", drawn alone (coloured by height), "
+                           "not as a layer: `surf2d render " + name + " -o OUT.png`", e.kind);
+    }
+    picture.layers.push_back(std::move(layer));
+  }
+  return picture;
+}
+#endif
+
+bool& y_up_option() {
+  static bool y_up = false;
+  return y_up;
 }
 
 Mesh load_mesh(const std::string& path, const std::string& command) {

@@ -12,7 +12,9 @@
 #include <optional>
 #include <string>
 
+#include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/view_fit.h"
 #include "edits/mesh_file.h"
 #include "gradmesh/view.h"
 #include "gradmesh/png.h"
@@ -106,6 +108,27 @@ inline void write_vector_output(const MeshWithEdits& file, const RefineOptions& 
     warn(output + ": " + surface.report.summary() + "; raise --tolerance or set --patch-level");
   else
     std::cerr << "surf2d: " << output << ": " << surface.report.summary() << "\n";
+}
+
+/// The page of a vector output and the file: an SVG input's page (when no
+/// --view, -W or -H says otherwise) or the view `surf2d render` shows by
+/// default, letterboxed as render does when -W and -H are both given; then
+/// write_vector_output(). `refine` (--scheme, --space, ...) applies to `file`.
+inline void write_vector_page(MeshWithEdits& file, RefineArgs refine, const VectorArgs& args,
+                              const std::optional<SourcePage>& source_page, std::optional<View> view,
+                              std::optional<int> width, std::optional<int> height, const std::string& input,
+                              const std::string& output, VectorFormat format) {
+  const View picture = source_page ? View{source_page->x0, source_page->y0, source_page->x1, source_page->y1}
+                                   : default_view(file.mesh);
+  if (source_page && !view && !width && !height) width = static_cast<int>(std::lround(source_page->width_px));
+  RenderOptions fit;
+  fit.view = view;
+  fit.width = width;
+  fit.height = height;
+  fit_view_to_size(fit, picture, input_name(input));
+  const RefineOptions options = refine_options(refine, file.mesh);
+  write_vector_output(file, options, args, input_name(input), output, format, fit.view ? *fit.view : picture, width,
+                      height);
 }
 
 }  // namespace surf2d::app

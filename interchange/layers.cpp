@@ -47,25 +47,29 @@ MeshWithEdits read_any_mesh(const std::filesystem::path& path, Warnings* warning
   return parse_any_mesh(slurp(path), format, path.string(), warnings, dialect);
 }
 
+void add_svg_layers(LayeredPicture& pic, SvgMeshImport&& imp, const std::string& name) {
+  if (!pic.page) {
+    pic.page = View{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1};
+    pic.width_px = imp.width;
+    pic.height_px = imp.height;
+  }
+  for (auto& m : imp.meshes) {
+    Layer l;
+    l.name = name + "#" + m.gradient;
+    l.file.mesh = std::move(m.mesh);
+    l.file.edits = std::move(m.edits);
+    l.clip = std::move(m.clip);
+    pic.layers.push_back(std::move(l));
+  }
+}
+
 LayeredPicture read_layers(const std::vector<std::filesystem::path>& inputs, Warnings* warnings) {
   LayeredPicture pic;
   for (const auto& in : inputs) {
     if (is_svg_path(in)) {
       SvgMeshImport imp = read_svg_meshes(in);
       if (warnings) warnings->insert(warnings->end(), imp.warnings.begin(), imp.warnings.end());
-      if (!pic.page) {
-        pic.page = View{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1};
-        pic.width_px = imp.width;
-        pic.height_px = imp.height;
-      }
-      for (auto& m : imp.meshes) {
-        Layer l;
-        l.name = in.string() + "#" + m.gradient;
-        l.file.mesh = std::move(m.mesh);
-        l.file.edits = std::move(m.edits);
-        l.clip = std::move(m.clip);
-        pic.layers.push_back(std::move(l));
-      }
+      add_svg_layers(pic, std::move(imp), in.string());
     } else {
       Layer l;
       l.name = in.string();

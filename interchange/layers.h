@@ -51,6 +51,11 @@ struct LayeredPicture {
   std::optional<double> width_px, height_px;  ///< the SVG page's size in CSS px
 };
 
+struct SvgMeshImport;
+/// Appends one layer per mesh gradient of `import` (read from `name`), each
+/// clipped by its shape; the first SVG's page becomes the picture's page.
+void add_svg_layers(LayeredPicture& picture, SvgMeshImport&& import, const std::string& name);
+
 /// Reads each input in order: an SVG gives one layer per mesh gradient it
 /// draws, any other file one layer. Throws as the readers do.
 LayeredPicture read_layers(const std::vector<std::filesystem::path>& inputs, Warnings* warnings = nullptr);

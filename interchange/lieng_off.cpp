@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/color.h"
+#include "core/file_kind.h"
 #include "halfedge/detail/text_scan.h"
 #include "interchange/detail/numbers.h"
 #include "halfedge/validate.h"
@@ -48,15 +49,6 @@ std::vector<Line> split_lines(std::string_view text) {
 using detail::to_double;
 using detail::to_int;
 
-/// Which versions explain `rest` tokens after the neighbour ids of valence k (0: none).
-int version_of(size_t rest, size_t k) {
-  if (k == 0) return 0;
-  if (rest == 3 * k + 1 || rest == 3 * k + 3) return 3;
-  if (rest == 2 * k + 1) return 2;
-  if (rest == k) return 1;
-  return 0;
-}
-
 struct RawVertex {
   long line = 0;
   double x = 0, y = 0, z = 0, c[3] = {0, 0, 0};
@@ -69,20 +61,7 @@ struct RawVertex {
 
 }  // namespace
 
-bool is_lieng_off(std::string_view text) {
-  const auto lines = split_lines(text.substr(0, std::min<size_t>(text.size(), 1 << 16)));
-  if (lines.size() < 3) return false;
-  std::string h(lines[0].tokens[0]);
-  if (h != "OFF" && h != "off" && h != "Off") return false;
-  if (lines[0].tokens.size() != 1 || lines[1].tokens.size() != 3) return false;
-  long long mode = 0;
-  if (!to_int(lines[1].tokens[2], mode) || (mode != 0 && mode != 1)) return false;
-  const auto& v = lines[2].tokens;
-  if (v.size() < 8) return false;
-  long long k = 0;
-  if (!to_int(v[6], k) || k < 0 || static_cast<size_t>(7 + k) > v.size()) return false;
-  return k == 0 ? v.size() == 8 || v.size() == 10 : version_of(v.size() - 7 - k, k) != 0;
-}
+bool is_lieng_off(std::string_view text) { return is_lieng_off_text(text); }
 
 MeshWithEdits parse_lieng_off(std::string_view text, const std::string& name, Warnings* warnings) {
   auto fail = [&](long line, const std::string& msg) { return ParseError(name, line, msg); };
@@ -133,7 +112,7 @@ MeshWithEdits parse_lieng_off(std::string_view text, const std::string& name, Wa
       v.nb.push_back(static_cast<int>(id));
     }
     const size_t rest = t.size() - 7 - k;
-    const int ver = k == 0 ? 0 : version_of(rest, k);
+    const int ver = k == 0 ? 0 : lieng_off_vertex_version(rest, k);
     if (k > 0 && ver == 0)
       throw fail(l.number, "vertex " + std::to_string(i) + ": " + std::to_string(rest) + " numbers after the " +
                                std::to_string(k) + " neighbour ids fit no version of the format (3: " +

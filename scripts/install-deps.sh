@@ -14,11 +14,14 @@ PACKAGES=(
   libopencv-dev
   libcairo2-dev
   nlohmann-json3-dev libcli11-dev libpugixml-dev
-  libpng-dev libstb-dev libdeflate-dev
+  libpng-dev libstb-dev libopenexr-dev libdeflate-dev
+  libjpeg-dev libtiff-dev libexiv2-dev
+  python3-skimage opencv-doc  # photographs for the cornsweet tests, bench and README (not committed)
   libglfw3-dev libglew-dev libgl-dev libegl-dev libgl1-mesa-dri libimgui-dev
   xvfb xauth
   poppler-utils mupdf-tools ghostscript inkscape
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  clang-14 libclang-rt-14-dev llvm-14  # make test-sanitize and make fuzz (ASan, UBSan, libFuzzer, llvm-symbolizer)
 )
 
 missing=()

@@ -15,7 +15,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/types.h"
+
 namespace surf2d::viewer {
+
+/// One action being run: its fields, and the checks the handlers share
+/// (messages name the action by its index in the script). ArgumentError for
+/// a missing field or a malformed point.
+struct ActionCall {
+  const nlohmann::json& j;
+  std::string where;
+  const nlohmann::json& need(const char* key) const;
+  Vec2 vec2(const char* key) const;
+};
 
 struct ScriptAction {
   std::string name;       ///< the "action" field
@@ -42,5 +54,9 @@ const std::vector<std::string>& script_action_names();
 std::vector<ScriptAction> read_script(const std::filesystem::path& path);
 /// Same, from text.
 std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name);
+/// Same against another table of actions (the shading mode's,
+/// viewer/shading_viewer.h).
+std::vector<ScriptAction> parse_script(const std::string& text, const std::string& name,
+                                       const std::vector<ScriptActionSpec>& specs);
 
 }  // namespace surf2d::viewer
