@@ -15,6 +15,8 @@
 
 #include "apps/cli.h"
 #include "apps/command.h"
+#include "apps/command_progress.h"
+#include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "core/errors.h"
 
@@ -28,7 +30,11 @@ std::vector<Command>& registry() {
 void warn(const std::string& message) { std::cerr << "surf2d: warning: " << message << '\n'; }
 
 void warn_all(const Warnings& warnings, const std::string& source) {
-  for (const auto& w : warnings) warn(source.empty() ? w : source + ": " + w);
+  // (a warning that already names its source, "FILE: ..." or "FILE:LINE: ...", is not prefixed again)
+  for (const auto& w : warnings) {
+    const bool named = !source.empty() && w.rfind(source, 0) == 0 && w.size() > source.size() && w[source.size()] == ':';
+    warn(source.empty() || named ? w : source + ": " + w);
+  }
 }
 
 void error(const std::string& message) { std::cerr << "surf2d: error: " << message << '\n'; }
@@ -49,6 +55,7 @@ Context& context() {
 int run(int argc, char** argv) {
   Context& ctx = context();
   ctx = Context{};
+  y_up_option() = false;  // (run() may run several times in one process: the fuzz harnesses)
   CLI::App app{"surf2d: gradient meshes of arbitrary manifold topology (after H. Lieng, Surface modelling for 2D imagery)", "surf2d"};
   app.set_version_flag("--version", "surf2d 0.1.0");
   app.require_subcommand(1, 1);
@@ -58,6 +65,30 @@ int run(int argc, char** argv) {
   for (const Command& c : registry()) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
     actions[sub] = c.setup(*sub);
+    // (a command's own -q/--quiet, e.g. "no summary", silences the progress too)
+    if (c.progress && !sub->get_option_no_throw("--quiet"))
+      sub->add_flag("-q,--quiet")->description("no progress display on stderr (warnings and errors still shown)");
+    for (const char* reads_meshes : {"render", "refine", "check", "convert", "edit"})
+      if (c.name == reads_meshes)
+        sub->add_flag("--y-up", y_up_option(),
+                      "the input's y axis points up (Blender, MeshLab, most 3D tools): mirror y on reading "
+                      "(surf2d's own files and SVG are y-down)");
+  }
+
+  // A first word that is no command: name it and list the commands (CLI11
+  // would say only "A subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const Command& c : registry()) {
+      known = known || c.name == argv[1];
+      if (!c.description.empty()) names += (names.empty() ? "" : ", ") + c.name;  // (hidden helpers unlisted)
+    }
+    if (!known) {
+      error(std::string("unknown command '") + argv[1] + "' (commands: " + names + ")");
+      std::cerr << "Run 'surf2d --help' for usage.\n";
+      return 2;
+    }
   }
 
   try {
@@ -83,8 +114,12 @@ int run(int argc, char** argv) {
     for (const CLI::Option* opt : sub->get_options())
       if (opt->get_positional())
         for (const std::string& value : opt->results()) ctx.command += " " + value;
+    bool progress = false;
     for (const Command& c : registry())
-      if (c.name == sub->get_name()) ctx.hint = c.memory_hint;
+      if (c.name == sub->get_name()) ctx.hint = c.memory_hint, progress = c.progress;
+    if (!progress) return it->second();
+    const CLI::Option* quiet = sub->get_option_no_throw("--quiet");
+    const CommandProgress display("surf2d " + sub->get_name(), quiet && quiet->count() > 0);
     return it->second();
   }
   error("no subcommand given; run 'surf2d --help'");

@@ -35,10 +35,13 @@ CommandRegistration reg{{
     "as vector graphics (*.pdf, *.ps, *.eps, *.svg)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<ConvertArgs>();
-      sub.add_option("input", args->input, "input mesh (also the Lieng 2017 OFF and FASH OBJ dialects, an SVG with one mesh gradient)")->required();
+      sub.add_option("input", args->input,
+                     "input mesh (also the Lieng 2017 OFF and FASH OBJ dialects, an SVG with one mesh gradient; "
+                     "'-': standard input)")
+          ->required();
       sub.add_option("output", args->output,
-                     "output; format from the extension: a mesh (*.gmesh.json, *.obj, *.ply, *.off) or the "
-                     "limit surface (*.pdf, *.ps, *.eps, *.svg: SVG 2 mesh gradients)")
+                     "output; format from the extension: a mesh (*.gmesh.json, *.obj, *.ply, *.off; '-': standard "
+                     "output, native JSON) or the limit surface (*.pdf, *.ps, *.eps, *.svg: SVG 2 mesh gradients)")
           ->required();
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
       sub.add_option("--scheme", args->refine.scheme, "vector output: initial subdivision step (ternary, binary, catmull-clark)")
@@ -59,7 +62,7 @@ CommandRegistration reg{{
                    "write OBJ/PLY/OFF even though they cannot store the input's weights, creases, working colour "
                    "space or edits (which are then dropped); without it such a conversion is refused");
       return [args] {
-        const VectorFormat vformat = vector_format_of(args->output);
+        const VectorFormat vformat = is_stdio(args->output) ? VectorFormat::None : vector_format_of(args->output);
         if (vformat != VectorFormat::None) {
           if (args->binary) throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
           std::optional<View> view;
@@ -71,15 +74,12 @@ CommandRegistration reg{{
           check_output_path(args->output, "output");
           std::optional<SourcePage> source_page;  // an SVG input: its page is the default
           MeshWithEdits file = load_mesh_with_edits(args->input, &source_page);
-          std::optional<int> width = args->width;
-          if (source_page && !view) view = View{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
-          if (source_page && !width && !args->height) width = static_cast<int>(std::lround(source_page->width_px));
-          const RefineOptions refine = refine_options(args->refine, file.mesh);
-          write_vector_output(file, refine, args->vector, args->input, args->output, vformat, view, width,
-                              args->height);
+          write_vector_page(file, args->refine, args->vector, source_page, view, args->width, args->height,
+                            args->input, args->output, vformat);
           return 0;
         }
-        const FileFormat out_format = format_from_path(args->output);  // usage error before reading
+        // ("-": standard output, in the native JSON)
+        const FileFormat out_format = is_stdio(args->output) ? FileFormat::Json : format_from_path(args->output);
         if (args->binary && out_format != FileFormat::Ply)
           throw ArgumentError("--binary applies to PLY output only, not '" + args->output + "'");
         check_output_path(args->output, "output");
@@ -102,7 +102,9 @@ CommandRegistration reg{{
                              "write the file without them");
           if (!lost.empty()) warn(args->output + ": --lossy: the " + lost + " of " + args->input + " are dropped");
         }
-        if (out_format == FileFormat::Json) {
+        if (is_stdio(args->output)) {
+          write_stdout(format_mesh_with_edits(mesh, file.edits));
+        } else if (out_format == FileFormat::Json) {
           write_mesh_with_edits(mesh, file.edits, args->output);  // keeps the edits exactly
         } else {
           WriteOptions options;
@@ -111,7 +113,8 @@ CommandRegistration reg{{
         }
         return 0;
       };
-    }}};
+    },
+    "for vector output, a larger --tolerance or a lower --patch-level", /*progress=*/true}};
 
 }  // namespace
 }  // namespace surf2d::app

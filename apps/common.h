@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/errors.h"
+#include "core/file_kind.h"
 #include "edits/mesh_file.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
@@ -25,17 +27,55 @@ inline constexpr int kMaxLevels = 12;
 /// ("a mesh file").
 std::string read_input_file(const std::string& path, const std::string& what);
 
+/// A file of another kind than the command reads (core/file_kind.h): the
+/// message names the kind and the command that takes it. Bad input (exit 1).
+class WrongKindError : public InputError {
+ public:
+  WrongKindError(const std::string& message, FileKind kind) : InputError(message), kind(kind) {}
+  FileKind kind;
+};
+
+/// When `text` (the file `path`, which a reader refused) is a file of another
+/// kind than `expected_kind` (`expected`: "a gradient mesh"), throws WrongKindError saying
+/// which kind and which command takes it; otherwise returns.
+void throw_if_other_kind(std::string_view text, const std::string& path, FileKind expected_kind,
+                         const std::string& expected);
+
 /// The mesh and its multi-resolution edits (docs/edits.md), with warnings
 /// printed to stderr (prefixed by the file name). A missing file is bad input:
 /// throws IoError naming it. Reading is guarded (memory_guard.h): the text,
-/// its parse and the mesh must fit the memory limit.
-/// An SVG input (one shape filled with a mesh gradient) gives its mesh, and
-/// *page (when given) receives the SVG's page: the default view and size.
+/// its parse and the mesh must fit the memory limit. A file of another kind
+/// (a drawing, `surf2d offset`'s control meshes, a PNG, a PDF) throws
+/// WrongKindError. Besides the native formats it reads the other tools'
+/// dialects (interchange/layers.h: the Lieng et al. 2017 OFF, FASH OBJ) and
+/// an SVG with one shape filled with a mesh gradient; *page (when given)
+/// receives an SVG's page: the default view and size.
 struct SourcePage {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< the viewBox, document units (y down)
   double width_px = 0, height_px = 0;     ///< the page size in CSS px
 };
 MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<SourcePage>* page = nullptr);
+/// True when `path` is an SVG (by its name; "-": by the content of standard
+/// input), which `surf2d render` draws as layers clipped by their shapes.
+/// False without the interchange module.
+bool is_svg_input(const std::string& path);
+#ifdef SURF2D_HAVE_INTERCHANGE
+}  // namespace surf2d::app
+namespace surf2d {
+struct LayeredPicture;
+}
+namespace surf2d::app {
+/// The inputs of a layered picture (interchange/layers.h), in order: an SVG
+/// (by name, or "-" holding one) gives one layer per mesh gradient, clipped
+/// by its shape; any other input one layer, loaded as load_mesh_with_edits()
+/// does. Control meshes (drawn coloured by height) are refused among several.
+LayeredPicture load_layers(const std::vector<std::string>& inputs);
+#endif
+/// --y-up (set by cli.cpp for the commands that read meshes): the file's y
+/// axis points up, as in Blender, MeshLab and most 3D tools; reading mirrors
+/// y (y -> -y) so that the picture is upright in surf2d's y-down view.
+bool& y_up_option();
+
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.
 Mesh load_mesh(const std::string& path, const std::string& command);
@@ -52,6 +92,14 @@ std::string lost_in_conversion(const MeshWithEdits& file);
 /// for root: a read-only file is never replaced). Throws IoError (exit 1)
 /// naming `option`, the path and what to do.
 void check_output_path(const std::string& path, const std::string& option);
+
+/// "-": standard input (for reading) or output (for writing), in pipelines.
+inline bool is_stdio(const std::string& path) { return path == "-"; }
+/// The name messages give "-": "<stdin>" (and any other path unchanged).
+inline std::string input_name(const std::string& path) { return is_stdio(path) ? "<stdin>" : path; }
+/// Writes `bytes` to standard output (binary, flushed); IoError when it fails
+/// (a closed pipe).
+void write_stdout(std::string_view bytes);
 
 /// True when `a` and `b` name the same file (also through "./", "..", links).
 bool same_file(const std::string& a, const std::string& b);

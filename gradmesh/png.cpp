@@ -20,6 +20,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/progress.h"
 
 namespace surf2d {
 namespace {
@@ -161,11 +162,13 @@ std::vector<unsigned char> encode_png(const Image& image, int bit_depth, int com
     throw ArgumentError("encode_png: image has " + std::to_string(image.pixels.size()) +
                         " samples, expected width * height * 4");
   const size_t stride = static_cast<size_t>(image.width) * 4 * (bit_depth / 8);
+  const ProgressStage progress("encoding the PNG", 2LL * image.height);  // (core/progress.h; rows filtered, then compressed)
   std::vector<unsigned char> filtered((stride + 1) * image.height);
   const int rows_per_task = std::max(1, static_cast<int>((1 << 18) / (stride + 1)));
   tbb::parallel_for(tbb::blocked_range<int>(0, image.height, rows_per_task), [&](const tbb::blocked_range<int>& r) {
     std::vector<unsigned char> samples;
     filter_rows(image, bit_depth, r.begin(), r.end(), samples, filtered.data());
+    progress_add(r.size());
   });
   libdeflate_compressor* c = libdeflate_alloc_compressor(compression);
   if (!c) throw Error("encode_png: out of memory (libdeflate compressor)");
@@ -173,6 +176,7 @@ std::vector<unsigned char> encode_png(const Image& image, int bit_depth, int com
   const size_t zn = libdeflate_zlib_compress(c, filtered.data(), filtered.size(), zdata.data(), zdata.size());
   libdeflate_free_compressor(c);
   if (zn == 0) throw Error("encode_png: compression failed");
+  progress_add(image.height);
   filtered = {};
   std::vector<unsigned char> out{137, 80, 78, 71, 13, 10, 26, 10};  // the signature
   out.reserve(zn + 1024);

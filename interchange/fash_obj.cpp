@@ -8,6 +8,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/file_kind.h"
 #include "edits/evaluator.h"
 #include "halfedge/detail/text_scan.h"
 #include "interchange/detail/numbers.h"
@@ -194,26 +195,7 @@ struct EditLine {
 
 }  // namespace
 
-bool is_fash_obj(std::string_view text) {
-  bool any_v = false, all_2d = true;
-  size_t pos = 0;
-  int seen = 0;
-  while (pos < text.size() && seen < 100000) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
-    const auto t = tokens_of(text.substr(pos, end - pos));
-    pos = end + 1;
-    ++seen;
-    if (t.empty() || t[0][0] == '#') continue;
-    if (t[0] == "ve" || t[0] == "ce") return true;
-    if (t[0] == "v") {
-      any_v = true;
-      all_2d = all_2d && t.size() == 3;
-    } else if (t[0] != "f") {
-      return false;
-    }
-  }
-  return any_v && all_2d;
-}
+bool is_fash_obj(std::string_view text) { return is_fash_obj_text(text); }
 
 MeshWithEdits parse_fash_obj(std::string_view text, const std::string& name, Warnings* warnings) {
   auto fail = [&](long line, const std::string& msg) { return ParseError(name, line, msg); };

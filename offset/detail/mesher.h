@@ -46,6 +46,7 @@ struct Col {
   Vec2 outer;
   int curve = 0, side = 0, point = 0;
   bool extra = false;      ///< added at a high-curvature point
+  ColumnSource src;        ///< provenance, kept in the control meshes
   /// Travel directions of the control polygon's legs into and out of Q
   /// (zero where absent or for junction columns) and the side sign: a ray
   /// direction v is valid when it lies strictly on the side's side of both.
@@ -139,7 +140,7 @@ class Mesher {
   void shrink_particle(Col& c, double len);
 
   // offset.cpp
-  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols);
+  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed = nullptr);
 };
 
 }  // namespace surf2d::offset::detail

@@ -1,0 +1,55 @@
+#include "shading/raster.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gradmesh/rasterize.h"
+
+namespace surf2d::shading {
+
+Window window_of(const Box2& box, const View& view, int width, int height) {
+  if (box.empty()) return {};
+  const double sx = width / (view.x1 - view.x0), sy = height / (view.y1 - view.y0);
+  const int c0 = std::max(0, static_cast<int>(std::floor((box.x0 - view.x0) * sx)));
+  const int c1 = std::min(width, static_cast<int>(std::floor((box.x1 - view.x0) * sx)) + 1);
+  const int r0 = std::max(0, static_cast<int>(std::floor((box.y0 - view.y0) * sy)));
+  const int r1 = std::min(height, static_cast<int>(std::floor((box.y1 - view.y0) * sy)) + 1);
+  if (c0 >= c1 || r0 >= r1) return {};
+  return {c0, r0, c1 - c0, r1 - r0};
+}
+
+Window join(const Window& a, const Window& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  const int c0 = std::min(a.c0, b.c0), r0 = std::min(a.r0, b.r0);
+  const int c1 = std::max(a.c0 + a.width, b.c0 + b.width), r1 = std::max(a.r0 + a.height, b.r0 + b.height);
+  return {c0, r0, c1 - c0, r1 - r0};
+}
+
+SurfaceRaster rasterize_window(const ValueMesh& mesh, const Window& window, const View& view, int width, int height,
+                               bool serial) {
+  SurfaceRaster out;
+  out.window = window;
+  out.channels = mesh.channels;
+  if (window.empty()) return out;
+  const double px = (view.x1 - view.x0) / width, py = (view.y1 - view.y0) / height;
+  RasterOptions ro;
+  ro.view = {view.x0 + window.c0 * px, view.y0 + window.r0 * py, view.x0 + (window.c0 + window.width) * px,
+             view.y0 + (window.r0 + window.height) * py};
+  ro.width = window.width;
+  ro.height = window.height;
+  ro.serial = serial;
+  RasterMesh rm;
+  rm.positions = mesh.positions;
+  rm.values = mesh.values.data();
+  rm.channels = mesh.channels;
+  rm.stride = mesh.channels;
+  rm.face_offsets = mesh.face_offsets;
+  rm.face_vertices = mesh.face_vertices;
+  ChannelImage img = rasterize_channels(rm, ro);
+  out.values = std::move(img.values);
+  out.coverage = std::move(img.coverage);
+  return out;
+}
+
+}  // namespace surf2d::shading
