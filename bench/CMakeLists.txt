@@ -58,6 +58,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cornsweet/CMakeLists.txt)
 endif()
 if(TARGET surf2d_interchange)
   add_subdirectory(interchange)
+add_subdirectory(render)
 endif()
 
 # The viewer's frame after an edit on a 10k-face mesh (under xvfb-run).

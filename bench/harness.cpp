@@ -29,4 +29,14 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+std::string load_average() {
+  std::string s = "?";
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    char buf[128] = {};
+    if (std::fgets(buf, sizeof buf, f)) s = std::string(buf, buf + std::string(buf).find_last_not_of("\n") + 1);
+    std::fclose(f);
+  }
+  return s;
+}
+
 }  // namespace surf2d::bench

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <ctime>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace surf2d::bench {
@@ -93,6 +94,9 @@ Run timed(F&& fn) {
   double t1 = now_seconds();
   return Run{t1 - t0, cpu_seconds() - c0, 0, 0};
 }
+
+/// The contents of /proc/loadavg ("?" where unavailable).
+std::string load_average();
 
 /// Resets the process's peak-RSS mark (Linux /proc/self/clear_refs) so that
 /// peak_rss_mib() reports the peak of the phase that follows.

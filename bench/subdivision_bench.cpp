@@ -61,16 +61,6 @@ struct BenchMesh {
   Mesh mesh;
 };
 
-std::string load_average() {
-  std::string s = "?";
-  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
-    char buf[128] = {};
-    if (std::fgets(buf, sizeof buf, f)) s = std::string(buf, buf + std::string(buf).find_last_not_of("\n") + 1);
-    std::fclose(f);
-  }
-  return s;
-}
-
 std::string fmt(const char* f, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, x);

@@ -134,9 +134,10 @@ Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, c
   to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
   to.width = plan.width, to.height = plan.height;
   to.boundary_tolerance = o.adaptive_tolerance;
-  to.position_tolerance = 10 * o.adaptive_tolerance;
-  // About a tenth of an 8-bit sRGB step in the working space.
-  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.04 : plan.space == ColorSpace::SRGB ? 4e-4 : 1e-4;
+  to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
+  // About a quarter of an 8-bit sRGB step in the working space.
+  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
+  to.min_spacing = 1.0;
   to.serial = ro.serial;
   LimitTessellation t = tessellate_limit(level, values.data(), W, to);
   values = {};

@@ -41,8 +41,9 @@ struct RenderOptions {
   bool adaptive = true;
   /// Adaptive rendering: largest deviation of the tessellation from the
   /// limit surface's outline, in output pixels (the interior tolerates 10x
-  /// that in position; colour is held to about 1/10 of an 8-bit step).
-  double adaptive_tolerance = 0.02;
+  /// that in position; colour is held to about 1/4 of an 8-bit step; no
+  /// grid finer than 1 pixel is made for either).
+  double adaptive_tolerance = 0.05;
 };
 
 /// The level adaptive rendering refines to uniformly before tessellating:

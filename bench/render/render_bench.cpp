@@ -1,0 +1,289 @@
+// surf2d_bench_render: rendering whose cost follows the pixels (issue 14).
+// In one run, on one machine:
+//  1. end to end (render() + PNG encoding) of examples/flower at 4096x4096
+//     and 1920x1080: adaptive (the default) against uniform refinement to the
+//     automatic level, with peak RSS and the PSNR between the two;
+//  2. a 16x16-patch mesh at 1920x1080: our adaptive render() against Cairo's
+//     mesh pattern painting the same Bezier patches (corner colours), per
+//     pixel;
+//  3. the PNG encoders on the 4096x4096 picture: ours (libdeflate, Up filter)
+//     at levels 1, 6, 12 against libpng with zlib's default (what surf2d used
+//     before), time and size.
+// Prints PASS/MISS for the targets of issue 14 (see bench/README.md).
+#include <cairo.h>
+#include <png.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/harness.h"
+#include "edits/mesh_file.h"
+#include "gradmesh/png.h"
+#include "gradmesh/render.h"
+#include "subdivide/patches.h"
+#include "subdivide/refiner.h"
+#include "tests/meshes/meshes.h"
+
+namespace surf2d::bench {
+namespace {
+
+struct Target {
+  std::string what, measured, goal;
+  std::optional<bool> pass;
+};
+std::vector<Target> g_targets;
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+double psnr(const Image& a, const Image& b) {
+  if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 0;
+  double se = 0;
+  for (size_t i = 0; i < a.pixels.size(); i += 4)
+    for (int k = 0; k < 4; ++k) {
+      const double x = k == 3 ? a.pixels[i + 3] : a.pixels[i + k] * a.pixels[i + 3];
+      const double y = k == 3 ? b.pixels[i + 3] : b.pixels[i + k] * b.pixels[i + 3];
+      se += (255 * (x - y)) * (255 * (x - y));
+    }
+  return se == 0 ? INFINITY : 10 * std::log10(255.0 * 255.0 / (se / a.pixels.size()));
+}
+
+Budget g_budget{1, 5, 2.0};
+
+void end_to_end(const MeshWithEdits& file, const std::string& name, int w, int h) {
+  std::printf("\n== %s at %dx%d: render() + encode_png() (default threads) ==\n", name.c_str(), w, h);
+  std::printf("%-28s %10s %10s %10s %5s %10s\n", "path", "median ms", "min ms", "cpu ms", "runs", "peak RSS");
+  Image images[2];
+  double median[2] = {0, 0}, peak[2] = {0, 0};
+  for (int mode = 0; mode < 2; ++mode) {
+    RenderOptions o;
+    o.width = w, o.height = h;
+    o.view = default_view(file.mesh);
+    o.adaptive = mode == 0;
+    reset_peak_rss();
+    const Measurement m = measure(
+        [&] {
+          return timed([&] {
+            images[mode] = render(file.mesh, file.edits, o);
+            const std::vector<unsigned char> png = encode_png(images[mode]);
+            if (png.size() < 8) std::printf("?");
+          });
+        },
+        g_budget);
+    peak[mode] = peak_rss_mib();
+    median[mode] = m.median_s;
+    std::printf("%-28s %10.1f %10.1f %10.1f %5d %8.0fMB\n",
+                mode == 0 ? "adaptive (default)" : ("uniform, " + std::to_string(plan_render(file.mesh, o).levels) +
+                                                    " levels")
+                                                       .c_str(),
+                1e3 * m.median_s, 1e3 * m.min_s, 1e3 * m.median_cpu_s, m.runs, peak[mode]);
+  }
+  std::printf("uniform / adaptive: %.1fx time; PSNR adaptive vs uniform %.1f dB (premultiplied RGBA)\n",
+              median[1] / median[0], psnr(images[0], images[1]));
+  const bool big = w == 4096;
+  const double goal_s = big ? 1.0 : 0.150;
+  g_targets.push_back({name + " " + std::to_string(w) + "x" + std::to_string(h) + " end to end",
+                       fmt("%.0f ms", 1e3 * median[0]), big ? "<= 1 s" : "<= 150 ms", median[0] <= goal_s});
+  if (big)
+    g_targets.push_back({name + " 4096x4096 peak RSS (process, incl. mesh + image)", fmt("%.0f MB", peak[0]),
+                         "<= 300 MB", peak[0] <= 300});
+  g_targets.push_back({name + " " + std::to_string(w) + "x" + std::to_string(h) + ": uniform / adaptive",
+                       fmt("%.1fx", median[1] / median[0]), "(info)", std::nullopt});
+}
+
+// Cairo's mesh pattern painting Bezier patches (xy of the 16 points, corner
+// colours in sRGB) into a w x h ARGB32 surface.
+double cairo_paint(const BezierPatches& p, const std::vector<std::array<double, 3>>& corner_rgb, int w, int h,
+                   double scale) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(surface);
+  cairo_pattern_t* mesh = cairo_pattern_create_mesh();
+  static constexpr int cr_[4] = {0, 0, 3, 3}, cc_[4] = {0, 3, 3, 0};
+  for (int f = 0; f < p.num_faces(); ++f) {
+    auto pt = [&](int r, int c) {
+      const double* x = p.point(f, r, c);
+      return std::array<double, 2>{x[0] * scale, x[1] * scale};
+    };
+    cairo_mesh_pattern_begin_patch(mesh);
+    auto a = pt(0, 0);
+    cairo_mesh_pattern_move_to(mesh, a[0], a[1]);
+    // Boundary: row 0 left to right, column 3 down, row 3 right to left, column 0 up.
+    const int path[4][3][2] = {{{0, 1}, {0, 2}, {0, 3}}, {{1, 3}, {2, 3}, {3, 3}}, {{3, 2}, {3, 1}, {3, 0}},
+                               {{2, 0}, {1, 0}, {0, 0}}};
+    for (const auto& side : path) {
+      const auto b = pt(side[0][0], side[0][1]), c = pt(side[1][0], side[1][1]), d = pt(side[2][0], side[2][1]);
+      cairo_mesh_pattern_curve_to(mesh, b[0], b[1], c[0], c[1], d[0], d[1]);
+    }
+    const int inner[4][2] = {{1, 1}, {1, 2}, {2, 2}, {2, 1}};
+    for (int k = 0; k < 4; ++k) {
+      const auto q = pt(inner[k][0], inner[k][1]);
+      cairo_mesh_pattern_set_control_point(mesh, k, q[0], q[1]);
+      const auto& c = corner_rgb[4 * f + k];
+      (void)cr_, (void)cc_;
+      cairo_mesh_pattern_set_corner_color_rgb(mesh, k, c[0], c[1], c[2]);
+    }
+    cairo_mesh_pattern_end_patch(mesh);
+  }
+  cairo_set_source(cr, mesh);
+  const double t0 = now_seconds();
+  cairo_paint(cr);
+  cairo_surface_flush(surface);
+  const double t = now_seconds() - t0;
+  cairo_pattern_destroy(mesh);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  return t;
+}
+
+void patches_vs_cairo() {
+  const int w = 1920, h = 1080;
+  std::printf("\n== 16x16-patch mesh (catmull-clark control grid) at %dx%d: ours vs Cairo mesh pattern ==\n", w, h);
+  Mesh m = test::smooth_grid(16, 16.0, 7);
+  m.space = ColorSpace::SRGB;
+  // Stretch to the image's aspect: 16 x 9 units.
+  for (Vec2& p : m.positions) p.y *= 9.0 / 16.0;
+  RenderOptions o;
+  o.refine.scheme = Scheme::CatmullClark;
+  o.view = View{0, 0, 16, 9};
+  o.width = w, o.height = h;
+  Image ours;
+  const Measurement mo = measure([&] { return timed([&] { ours = render(m, o); }); }, Budget{3, 11, 1.0});
+  // The same limit surface as Bezier patches of level 1 (16 x 16 x 4 patches).
+  RefineOptions ro;
+  ro.scheme = Scheme::CatmullClark;
+  ro.levels = 1;
+  Refiner r(m, ro);
+  const Level& L = r.level_with_adjacency(1);
+  std::vector<double> xy = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, 1);
+  std::vector<double> rgb = r.evaluate(Channel::Colour, Refiner::control_colours(m), 3, 1);
+  std::vector<double> v5;
+  for (int i = 0; i < L.num_vertices; ++i)
+    v5.insert(v5.end(), {xy[2 * i], xy[2 * i + 1], rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]});
+  const BezierPatches p = build_patches(L, ro.corner_rule, v5.data(), 5, 5);
+  std::vector<std::array<double, 3>> corners;
+  static constexpr int kr[4] = {0, 0, 3, 3}, kc[4] = {0, 3, 3, 0};
+  for (int f = 0; f < p.num_faces(); ++f)
+    for (int k = 0; k < 4; ++k) {
+      const double* x = p.point(f, kr[k], kc[k]);
+      corners.push_back({x[2], x[3], x[4]});
+    }
+  std::vector<double> tc;
+  for (int k = 0; k < 5; ++k) tc.push_back(cairo_paint(p, corners, w, h, w / 16.0));
+  const double cairo_s = median_of(tc);
+  const double px = static_cast<double>(w) * h;
+  std::printf("ours  render() adaptive (tessellate + rasterise): %8.1f ms median, %6.2f ns/px (%d runs)\n",
+              1e3 * mo.median_s, 1e9 * mo.median_s / px, mo.runs);
+  std::printf("Cairo mesh pattern, %d patches, cairo_paint():  %8.1f ms median, %6.2f ns/px (5 runs)\n",
+              p.num_faces(), 1e3 * cairo_s, 1e9 * cairo_s / px);
+  std::printf("Cairo / ours: %.2fx per pixel\n", cairo_s / mo.median_s);
+  g_targets.push_back({"16x16 patches 1920x1080: ours ns/px (render(), default threads)",
+                       fmt("%.2f ns/px", 1e9 * mo.median_s / px), "<= 5 ns/px", 1e9 * mo.median_s / px <= 5});
+  g_targets.push_back({"16x16 patches 1920x1080: Cairo mesh pattern / ours, same run", fmt("%.2fx", cairo_s / mo.median_s),
+                       ">= 5x", cairo_s / mo.median_s >= 5});
+}
+
+// libpng with zlib's default level and libpng's adaptive filters (the encoder
+// surf2d used before libdeflate).
+std::vector<unsigned char> libpng_default(const Image& img) {
+  std::vector<unsigned char> raw(img.pixels.size()), out;
+  for (size_t i = 0; i < raw.size(); ++i) raw[i] = to_u8(img.pixels[i]);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return {};
+  }
+  png_set_write_fn(
+      png, &out,
+      [](png_structp p, png_bytep d, png_size_t n) {
+        auto* o = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(p));
+        o->insert(o->end(), d, d + n);
+      },
+      nullptr);
+  png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int r = 0; r < img.height; ++r) png_write_row(png, raw.data() + static_cast<size_t>(r) * img.width * 4);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+void encoders(const Image& img) {
+  std::printf("\n== PNG encoding of the %dx%d picture (8 bit RGBA) ==\n", img.width, img.height);
+  std::printf("%-44s %10s %10s %10s\n", "encoder", "median ms", "cpu ms", "size MB");
+  double libpng_s = 0;
+  {
+    std::vector<unsigned char> bytes;
+    const Measurement m = measure([&] { return timed([&] { bytes = libpng_default(img); }); }, Budget{1, 3, 1.0});
+    libpng_s = m.median_s;
+    std::printf("%-44s %10.1f %10.1f %10.2f\n", "libpng, zlib level 6, adaptive filters (before)", 1e3 * m.median_s,
+                1e3 * m.median_cpu_s, bytes.size() / 1e6);
+  }
+  for (int level : {1, 6, 12}) {
+    std::vector<unsigned char> bytes;
+    const Measurement m = measure([&] { return timed([&] { bytes = encode_png(img, 8, level); }); }, Budget{1, 3, 1.0});
+    std::printf("%-44s %10.1f %10.1f %10.2f\n", ("surf2d encode_png, libdeflate " + std::to_string(level) + ", Up").c_str(),
+                1e3 * m.median_s, 1e3 * m.median_cpu_s, bytes.size() / 1e6);
+    if (level == kDefaultPngCompression) {
+      g_targets.push_back({"PNG 4096x4096: libpng default / ours (level 1)", fmt("%.1fx", libpng_s / m.median_s),
+                           "(info)", std::nullopt});
+      const Image back = decode_png(bytes.data(), bytes.size());
+      bool same = back.pixels.size() == img.pixels.size();
+      for (size_t i = 0; same && i < img.pixels.size(); ++i) same = to_u8(back.pixels[i]) == to_u8(img.pixels[i]);
+      g_targets.push_back({"PNG level 1 decodes to the rendered 8-bit pixels", same ? "yes" : "no", "yes", same});
+    }
+  }
+}
+
+}  // namespace
+
+int bench_main(int argc, char** argv) {
+  std::string examples = "examples";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--examples" && i + 1 < argc) {
+      examples = argv[++i];
+    } else if (a == "--quick") {
+      g_budget = Budget{1, 1, 0.0};
+    } else {
+      std::printf("usage: surf2d_bench_render [--examples DIR] [--quick]\n");
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  std::printf("surf2d_bench_render: load average at start: %s\n", load_average().c_str());
+  const MeshWithEdits flower = read_mesh_with_edits(examples + "/flower.gmesh.json");
+  end_to_end(flower, "flower", 1920, 1080);
+  end_to_end(flower, "flower", 4096, 4096);
+  patches_vs_cairo();
+  {
+    RenderOptions o;
+    o.width = o.height = 4096;
+    encoders(render(flower.mesh, flower.edits, o));
+  }
+  std::printf("\n== Targets (issue 14; wall-clock medians) ==\n");
+  std::printf("%-72s %13s  %-10s %s\n", "target", "measured", "goal", "result");
+  for (const Target& t : g_targets)
+    std::printf("%-72s %13s  %-10s %s\n", t.what.c_str(), t.measured.c_str(), t.goal.c_str(),
+                !t.pass ? "-" : *t.pass ? "PASS" : "MISS");
+  std::printf("\nload average at end: %s\n", load_average().c_str());
+  return 0;
+}
+
+}  // namespace surf2d::bench
+
+int main(int argc, char** argv) {
+  try {
+    return surf2d::bench::bench_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "surf2d_bench_render: error: %s\n", e.what());
+    return 1;
+  }
+}
