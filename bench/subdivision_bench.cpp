@@ -2,6 +2,8 @@
 // OpenMesh's and CGAL's Catmull-Clark, plus ternary refinement, colour-only
 // re-evaluation after an edit and rasterisation. Prints a table and the
 // PASS/MISS verdict for each target of issue #2. See bench/README.md.
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -611,6 +613,14 @@ int bench_main(int argc, char** argv) {
 }  // namespace surf2d::bench
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the heap (glibc otherwise returns every block above
+  // its dynamic mmap threshold, 128 KiB at start, to the kernel on free()):
+  // without this, the phases measured first paid for fresh, zero-filled
+  // pages on every run and later ones did not (glibc raises the threshold
+  // after freeing big blocks), which made the 100x100 grid 2.5x slower by CPU
+  // than the irregular mesh of the same output size (issue 14).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   try {
     return surf2d::bench::bench_main(argc, argv);
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/progress.h"
 #include "subdivide/detail/neighbourhood.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/patches.h"
@@ -434,6 +435,7 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   });
   std::vector<std::uint8_t> refined(F, 0);
   std::vector<LocalStats> stats(F);
+  const ProgressStage progress("tessellating the limit surface", F);  // (core/progress.h)
   for_faces(o.serial, F, 16, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) {
       const int n = 1 << y.rate[f];
@@ -445,6 +447,7 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
       }
       emit_faces(L, y, f, out);
     }
+    progress_add(f1 - f0);
   });
   for (int f = 0; f < F; ++f) {
     out.refined_faces += refined[f];
