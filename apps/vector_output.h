@@ -43,6 +43,7 @@ struct VectorArgs {
   int patch_level = -1;
   bool verbose = false;
   bool embed_raster = false;
+  bool quiet = false;  ///< -q: no progress display and no patch report
 };
 
 /// --tolerance, --patch-level (and -v when `with_verbose`).
@@ -59,6 +60,9 @@ inline void add_vector_options(CLI::App& sub, VectorArgs& a, bool with_verbose) 
   sub.add_flag("--embed-raster", a.embed_raster,
                "SVG output: also embed a PNG of the page under the mesh gradients, for renderers without mesh "
                "gradients (browsers, librsvg, resvg)");
+  sub.add_flag("-q,--quiet", a.quiet,
+               "no progress display and, for vector output, no patch report on stderr (warnings and errors still "
+               "shown)");
   if (with_verbose) sub.add_flag("-v,--verbose", a.verbose, "print the patch report");
 }
 
@@ -106,7 +110,7 @@ inline void write_vector_output(const MeshWithEdits& file, const RefineOptions& 
   }
   if (!surface.report.met)
     warn(output + ": " + surface.report.summary() + "; raise --tolerance or set --patch-level");
-  else
+  else if (!args.quiet)
     std::cerr << "surf2d: " << output << ": " << surface.report.summary() << "\n";
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "interchange/patch_stream.h"
@@ -82,14 +83,6 @@ std::string ascii85(const std::string& in) {
     for (size_t k = 0; k < rem + 1; ++k) emit(d[k]);
   }
   out += "~>";
-  return out;
-}
-
-/// Shading chunks: [first, last) patch ranges.
-std::vector<std::pair<long long, long long>> chunks(long long n, long long per) {
-  std::vector<std::pair<long long, long long>> out;
-  per = std::max<long long>(1, per);
-  for (long long p = 0; p < n; p += per) out.emplace_back(p, std::min(n, p + per));
   return out;
 }
 
@@ -169,7 +162,9 @@ Encoded encode_chunks(const VectorSurface& s, const VectorPage& page, const PdfO
   e.coord_bits = bits;
   e.data.resize(jobs.size());
   e.decode.resize(jobs.size());
+  ProgressStage progress("encoding " + std::to_string(total) + " patches", static_cast<long long>(jobs.size()));
   auto one = [&](size_t i) {
+    progress.add(1);
     std::string raw = encode_patch_stream(*jobs[i].set, e.grid, jobs[i].chunk, o.share_edges);
     e.decode[i] = jobs[i].chunk.decode(e.grid);
     e.data[i] = o.compression > 0 ? deflate_bytes(raw, o.compression) : std::move(raw);

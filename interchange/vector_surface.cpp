@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "edits/evaluator.h"
+#include "core/progress.h"
 #include "core/color.h"
 #include "interchange/colour_difference.h"
 #include "subdivide/patches.h"
@@ -353,6 +354,9 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     // boundary curves are cubic B-splines).
     std::vector<double> face_pos(inexact.size(), 0.0);
     std::vector<std::uint8_t> face_fold(inexact.size(), 0);
+    ProgressStage check_progress("checking " + std::to_string(inexact.size()) + " approximated faces at level " +
+                                     std::to_string(L),
+                                 static_cast<long long>(inexact.size()));  // (core/progress.h)
     for_range(static_cast<int>(inexact.size()), opt.serial, 64, [&](int t0, int t1) {
       for (int t = t0; t < t1; ++t) {
         const int f = inexact[t];
@@ -375,6 +379,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         face_fold[t] = fold;
         approx_err[f] = ce;
       }
+      check_progress.add(t1 - t0);
     });
     pos_err = 0;
     approx_colour = 0;
@@ -450,7 +455,11 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
                           fmt(tol) + " at level " + std::to_string(L) + " (limit " +
                           std::to_string(opt.max_patches) + "); raise --tolerance");
     std::atomic<int> failures{0};
+    ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + fmt(tol) +
+                                   (round ? " (round " + std::to_string(round + 1) + ")" : std::string()),
+                               nf);
     for_range(nf, opt.serial, 256, [&](int f0, int f1) {
+      fit_progress.add(f1 - f0);
       SplitScratch scratch;
       for (int f = f0; f < f1; ++f) {
         if (!dirty[f]) continue;
@@ -499,7 +508,9 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   out.space = control.space;
   out.patches.xy.resize(static_cast<size_t>(patch_off[nf]) * 32);
   out.patches.rgb.resize(static_cast<size_t>(patch_off[nf]) * 12);
+  ProgressStage lattice_progress("writing " + std::to_string(patch_off[nf]) + " patches", nf);
   for_range(nf, opt.serial, 256, [&](int f0, int f1) {
+    lattice_progress.add(f1 - f0);
     std::vector<double> rows, lat;
     std::vector<Color3> corner_rgb;
     for (int f = f0; f < f1; ++f) {

@@ -99,3 +99,8 @@ install(TARGETS surf2d-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `surf2d offset`'s control meshes open coloured by height (document.cpp).
 target_link_libraries(surf2d_viewer PUBLIC surf2d_offset)
+# The research tools' dialects and SVG mesh gradients open as meshes (document.cpp).
+if(TARGET surf2d_interchange)
+  target_link_libraries(surf2d_viewer PUBLIC surf2d_interchange)
+  target_compile_definitions(surf2d_viewer PUBLIC SURF2D_VIEWER_HAVE_INTERCHANGE=1)
+endif()

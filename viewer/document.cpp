@@ -1,14 +1,64 @@
 #include "viewer/document.h"
 
+#include <cctype>
+
 #include "core/file_kind.h"
 #include "edits/mesh_file.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/validate.h"
 #include "offset/control_mesh.h"
+#ifdef SURF2D_VIEWER_HAVE_INTERCHANGE
+#include "interchange/layers.h"
+#include "interchange/svg_import.h"
+#endif
 
 namespace surf2d::viewer {
 
+#ifdef SURF2D_VIEWER_HAVE_INTERCHANGE
+namespace {
+
+/// True for the names whose content may be another tool's dialect.
+bool may_be_foreign(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".off" || ext == ".obj" || ext == ".svg";
+}
+
+}  // namespace
+#endif
+
 void Document::open(const std::filesystem::path& path, Warnings* warnings) {
+#ifdef SURF2D_VIEWER_HAVE_INTERCHANGE
+  // The research tools' dialects and SVG mesh gradients (interchange/): read
+  // as surf2d meshes; saving writes NAME.gmesh.json beside the file, never
+  // over it (the dialect cannot hold weights and edits as we do).
+  if (may_be_foreign(path)) {
+    const std::string text = detail::read_file_bytes(path);
+    const FileKind kind = detect_file_kind(text);
+    if (kind == FileKind::LiengOff || kind == FileKind::FashObj || kind == FileKind::SvgMeshGradient) {
+      MeshWithEdits file;
+      if (kind == FileKind::SvgMeshGradient) {
+        SvgMeshImport imp = import_svg_meshes(svg::parse_svg(text, path.string()));
+        if (warnings) warnings->insert(warnings->end(), imp.warnings.begin(), imp.warnings.end());
+        if (imp.meshes.size() != 1)
+          throw InputError(path.string() + ": has " + std::to_string(imp.meshes.size()) +
+                           " shapes filled with mesh gradients; the viewer opens one mesh (`surf2d render` draws "
+                           "them all)");
+        file = MeshWithEdits{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
+      } else {
+        file = parse_any_mesh(text, kind == FileKind::LiengOff ? FileFormat::Off : FileFormat::Obj, path.string(),
+                              warnings);
+      }
+      std::filesystem::path target = path;
+      target.replace_extension(".gmesh.json");
+      if (warnings)
+        warnings->push_back(path.string() + ": " + describe_file_kind(kind) + "; saving writes " + target.string() +
+                            ", never this file");
+      load(std::move(file.mesh), std::move(file.edits), target);
+      return;
+    }
+  }
+#endif
   MeshWithEdits file;
   try {
     file = read_mesh_with_edits(path, warnings);

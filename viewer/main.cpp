@@ -17,8 +17,9 @@ int main(int argc, char** argv) {
                "surf2d-view"};
   app.set_version_flag("--version", "surf2d-view 0.1.0");
   app.add_option("file", options.file,
-                 "mesh to open (*.gmesh.json, *.obj, *.ply, *.off), or a shading drawing (*.svg, or a drawing *.json: "
-                 "docs/shading.md)");
+                 "mesh to open (*.gmesh.json, *.obj, *.ply, *.off; the Lieng 2017 OFF and FASH OBJ dialects, an *.svg "
+                 "with one mesh gradient: saved as NAME.gmesh.json), or a shading drawing (*.svg, or a drawing "
+                 "*.json: docs/shading.md)");
   app.add_option("--script", options.script,
                  "JSON list of actions to run, one per frame (docs/edits.md; shading drawings: docs/shading.md)");
   auto* levels = app.add_option("--levels,-l", options.refine.levels,

@@ -26,6 +26,7 @@
 
 #include "core/color.h"
 #include "core/errors.h"
+#include "core/file_kind.h"
 #include "core/json_read.h"
 #include "gradmesh/png.h"
 #include "viewer/camera.h"
@@ -42,7 +43,12 @@ bool is_shading_drawing(const std::string& path) {
   std::string lower = path;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   auto ends = [&](const std::string& s) { return lower.size() >= s.size() && lower.compare(lower.size() - s.size(), s.size(), s) == 0; };
-  if (ends(".svg")) return true;
+  if (ends(".svg")) {
+    // An SVG with mesh gradients opens as a gradient mesh (document.cpp).
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return detect_file_kind(text) != FileKind::SvgMeshGradient;
+  }
   if (!ends(".json") || ends(".gmesh.json")) return false;
   // A mesh JSON has "vertices"; a drawing has "curves" or "layers" (or is a
   // list of curves). Only the top level is looked at; a file that does not

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bench/harness.h"
-#include "bench/meshes.h"
+#include "tests/meshes/meshes.h"
 #include "gradmesh/view.h"
 #include "interchange/cairo_export.h"
 #include "interchange/svg_export.h"
@@ -37,7 +37,7 @@ double median_time(const std::function<void()>& f, int min_runs = 3, double budg
 
 void run(const char* name, const Mesh& mesh) {
   std::printf("%s: %d faces, %d vertices (%s)\n", name, mesh.num_faces(), mesh.num_vertices(),
-              bench::face_size_summary(mesh).c_str());
+              test::face_size_summary(mesh).c_str());
   VectorExportOptions vo;
   VectorSurface s;
   const double t_build = median_time([&] { s = build_vector_surface(mesh, Edits{}, RefineOptions{}, vo); });
@@ -74,7 +74,7 @@ void run(const char* name, const Mesh& mesh) {
 int main(int argc, char** argv) {
   bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const int n = quick ? 30 : 100;
-  run("jittered grid", bench::jittered_grid(n, n, 1000, 1000, 7));
-  run("irregular mesh", bench::irregular_mesh(n, 1000, 11));
+  run("jittered grid", test::jittered_grid(n, n, 1000, 1000, 7));
+  run("irregular mesh", test::irregular_mesh(n, 1000, 11));
   return 0;
 }

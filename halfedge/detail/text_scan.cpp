@@ -152,13 +152,12 @@ std::string face_too_large(long long face, long long size) {
 }
 
 std::string quoted(std::string_view token) {
-  // Control characters, bytes outside ASCII, backslashes and quotes are
-  // written as \xNN, so that a message never carries raw binary to the
-  // terminal and the quoted part ends where it seems to.
+  // Control characters and bytes outside ASCII are written as \xNN, so that
+  // a message never carries raw binary to the terminal.
   std::string s;
   for (char c : token.substr(0, 40)) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f || c == '\\' || c == '\'' || c == '"') {  // quotes too: the quoting stays unambiguous
+    if (u < 0x20 || u >= 0x7f || c == '\\') {
       static const char hex[] = "0123456789abcdef";
       s += "\\x";
       s += hex[u >> 4];

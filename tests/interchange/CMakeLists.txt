@@ -10,3 +10,12 @@ surf2d_test(interchange_client_tests
 surf2d_test(interchange_import_tests
   SOURCES test_import.cpp
   LIBS surf2d::interchange surf2d::svg surf2d::gradmesh surf2d::edits)
+# The command line: file kinds, standard input, letterboxed pages, progress.
+if(TARGET surf2d)
+  surf2d_test(interchange_cli_tests
+    SOURCES test_cli.cpp
+    LIBS surf2d::gradmesh)
+  target_include_directories(interchange_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(interchange_cli_tests PRIVATE SURF2D_EXE="$<TARGET_FILE:surf2d>")
+  add_dependencies(interchange_cli_tests surf2d)
+endif()

@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
-#include "test_meshes.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 using surf2d::test::grid;

@@ -16,6 +16,7 @@
 #include "viewer/camera.h"
 #include "viewer/document.h"
 #include "viewer/script.h"
+#include "viewer/shading_viewer.h"
 
 namespace surf2d::viewer {
 namespace {
@@ -217,6 +218,34 @@ TEST(Document, OpensControlMeshesColouredByHeightAndNamesOtherKinds) {
   }
   EXPECT_EQ(d.control().num_vertices(), 4);
 }
+
+#ifdef SURF2D_VIEWER_HAVE_INTERCHANGE
+TEST(Document, OpensTheResearchToolsDialectsAndSvgMeshGradientsSavingBesideThem) {
+  const auto data = std::filesystem::path(SURF2D_SOURCE_DIR) / "tests" / "interchange" / "data";
+  const struct {
+    const char* file;
+    int vertices;  // of the control mesh, counted in the file
+    const char* kind;
+  } cases[] = {{"lieng_v3_grid.off", 9, "OFF dialect of the Lieng et al. 2017 tool"},
+               {"fash_square.obj", 6, "OBJ dialect of the FASH tool"},
+               {"features.svg", 6, "an SVG file with mesh gradients"}};
+  for (const auto& c : cases) {
+    Document d;
+    Warnings w;
+    d.open(data / c.file, &w);
+    ASSERT_TRUE(d.loaded()) << c.file;
+    EXPECT_EQ(d.control().num_vertices(), c.vertices) << c.file;
+    EXPECT_EQ(d.path().extension(), ".json") << c.file;
+    EXPECT_NE(d.path(), data / c.file) << "a save must never replace " << c.file;
+    ASSERT_FALSE(w.empty()) << c.file;
+    EXPECT_NE(w.back().find(c.kind), std::string::npos) << w.back();
+    EXPECT_NE(w.back().find("saving writes"), std::string::npos) << w.back();
+  }
+  EXPECT_FALSE(is_shading_drawing((data / "features.svg").string())) << "a mesh gradient opens as a mesh";
+  EXPECT_TRUE(is_shading_drawing(
+      (std::filesystem::path(SURF2D_SOURCE_DIR) / "tests" / "shading" / "data" / "inkscape_cartoon.svg").string()));
+}
+#endif
 
 TEST(Script, AMeshGivenAsTheScriptIsNamed) {
   try {
