@@ -224,6 +224,9 @@ CommandRegistration reg{{
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
           add_refinement(e, mesh, r);
+          if (plan.adaptive)  // ~130 bytes per point (limit values, faces, the rasteriser's triangles and bins)
+            e.add("the adaptive tessellation (at most about one point per output pixel)",
+                  130.0 * plan.width * plan.height);
           e.add("the " + std::to_string(plan.width) + "x" + std::to_string(plan.height) + " image",
                 image_bytes(plan.width, plan.height, args->sixteen_bit ? 16 : 8));
           Blame blame;

@@ -7,7 +7,7 @@
 //     mesh pattern painting the same Bezier patches (corner colours), per
 //     pixel;
 //  3. the PNG encoders on the 4096x4096 picture: ours (libdeflate, Up filter)
-//     at levels 1, 6, 12 against libpng with zlib's default (what surf2d used
+//     at levels 1, 6, 9 against libpng with zlib's default (what surf2d used
 //     before), time and size.
 // Prints PASS/MISS for the targets of issue 14 (see bench/README.md).
 #include <cairo.h>
@@ -227,7 +227,7 @@ void encoders(const Image& img) {
     std::printf("%-44s %10.1f %10.1f %10.2f\n", "libpng, zlib level 6, adaptive filters (before)", 1e3 * m.median_s,
                 1e3 * m.median_cpu_s, bytes.size() / 1e6);
   }
-  for (int level : {1, 6, 12}) {
+  for (int level : {1, 6, 9}) {
     std::vector<unsigned char> bytes;
     const Measurement m = measure([&] { return timed([&] { bytes = encode_png(img, 8, level); }); }, Budget{1, 3, 1.0});
     std::printf("%-44s %10.1f %10.1f %10.2f\n", ("surf2d encode_png, libdeflate " + std::to_string(level) + ", Up").c_str(),
