@@ -115,6 +115,17 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
   return k;
 }
 
+// Semi-sharp edges around face f (edges of its corners) need ceil(s) local
+// refinements before their faces' patches are exact: the grid is at least
+// that deep, so no cell is left to limit masks at a semi-sharp level.
+int semi_sharp_depth(const Level& L, int f) {
+  double s = 0;
+  for (int v : L.face(f))
+    for (int e : L.edges_of(v))
+      if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
+  return static_cast<int>(std::ceil(s));
+}
+
 bool has_boundary_edge(const Level& L, int f) {
   for (int k = L.face_offsets[f]; k < L.face_offsets[f + 1]; ++k)
     if (L.is_boundary_edge(L.face_edges[k])) return true;
@@ -380,6 +391,10 @@ void emit_faces(const Level& L, const Layout& y, int f, LimitTessellation& out) 
   }
 }
 
+int face_rate(const Level& L, const BezierPatches& P, int f, const TessellateOptions& o) {
+  return std::min(o.max_rate, std::max(patch_rate(P, f, has_boundary_edge(L, f), o), semi_sharp_depth(L, f)));
+}
+
 }  // namespace
 
 std::vector<int> tessellation_rates(const Level& L, const double* values, int width, const TessellateOptions& o) {
@@ -388,7 +403,7 @@ std::vector<int> tessellation_rates(const Level& L, const double* values, int wi
   const BezierPatches P = build_patches(L, o.corner_rule, values, width, width, o.serial);
   std::vector<int> rate(L.num_faces());
   for_faces(o.serial, L.num_faces(), 1024, [&](int f0, int f1) {
-    for (int f = f0; f < f1; ++f) rate[f] = patch_rate(P, f, has_boundary_edge(L, f), o);
+    for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o);
   });
   return rate;
 }
@@ -404,7 +419,7 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   const BezierPatches P = build_patches(L, o.corner_rule, values, W, W, o.serial);
   std::vector<int> rate(F);
   for_faces(o.serial, F, 1024, [&](int f0, int f1) {
-    for (int f = f0; f < f1; ++f) rate[f] = patch_rate(P, f, has_boundary_edge(L, f), o);
+    for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o);
   });
   const Layout y = make_layout(L, std::move(rate));
   if (y.vertices > INT_MAX || y.corners > INT_MAX || y.faces >= INT_MAX)

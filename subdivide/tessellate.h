@@ -13,7 +13,8 @@
 // `max_spacing` pixels apart (tolerances are not pursued below `min_spacing`);
 // the bound is the classic one from the control
 // net's second differences (|S_uu| <= 6 max|D_uu| ..., deviation <=
-// h^2 / 8 (|S_uu| + 2 |S_uv| + |S_vv|)); at least 1, at most `max_rate`.
+// h^2 / 8 (|S_uu| + 2 |S_uv| + |S_vv|)); at least 1 and at least ceil(s)
+// for the sharpest semi-sharp edge s at its corners, at most `max_rate`.
 // The points are exact
 // limit values:
 //  - on a face whose patch is exact (is_exact_patch(): regular interior,
