@@ -33,7 +33,8 @@ struct RenderOptions {
   std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
   int threads = 0;                      ///< > 0: a tbb::task_arena of that many threads; 0: TBB default
   std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
-  /// With refine.levels == kAutoLevels and refine.limit (the defaults):
+  /// With refine.levels == kAutoLevels and refine.limit (the defaults), for
+  /// the ternary and catmull-clark schemes (binary: uniform, see render.cpp):
   /// true renders adaptively (refine uniformly only to adaptive_base_level(),
   /// then tessellate the limit surface per face for the output resolution,
   /// subdivide/tessellate.h); false refines uniformly to auto_levels().

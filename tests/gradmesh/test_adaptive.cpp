@@ -96,7 +96,7 @@ std::vector<Case> cases() {
 TEST(Adaptive, MatchesDeepUniformRefinement) {
   double lowest = INFINITY;
   for (const Case& c : cases()) {
-    for (Scheme scheme : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
+    for (Scheme scheme : {Scheme::Ternary, Scheme::CatmullClark}) {  // binary renders uniformly (render.cpp)
       Edits e = c.edits;
       e.scheme = scheme;
       Warnings wa, wu;
@@ -130,6 +130,9 @@ TEST(Adaptive, IsTheDefaultForAutomaticLevelsOnly) {
   o.adaptive = false;
   EXPECT_FALSE(plan_render(m, o).adaptive);
   o.adaptive = true;
+  o.refine.scheme = Scheme::Binary;  // uniform for now (render.cpp)
+  EXPECT_FALSE(plan_render(m, o).adaptive);
+  o.refine.scheme = Scheme::Ternary;
   o.refine.limit = false;  // the finest level's own values: uniform
   EXPECT_FALSE(plan_render(m, o).adaptive);
   Edits e;
