@@ -164,4 +164,20 @@ TEST(MeshLimits, CoordinatesBeyondTheRangeAreBadInputNamingTheVertex) {
       << m;
 }
 
+TEST(Messages, QuotedTokensEndWhereTheySeemTo) {
+  // The user's text in a message: quotes, backslashes and control bytes
+  // escaped, so a token never closes the quote early or reaches the terminal raw.
+  EXPECT_EQ(detail::quoted("it's"), "'it\\x27s'");
+  EXPECT_EQ(detail::quoted("a\"b"), "'a\"b'");
+  EXPECT_EQ(detail::quoted("a\\b\x01"), "'a\\x5cb\\x01'");
+  try {
+    parse_mesh_string("v 0 0 0\nv 1 0 0\nv 0 1 0\nx''y 1\nf 1 2 3\n", FileFormat::Obj, "q.obj");
+    FAIL() << "accepted";
+  } catch (const ParseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("q.obj:4:"), std::string::npos) << m;
+    EXPECT_NE(m.find("'x\\x27\\x27y'"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
