@@ -61,7 +61,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)
 
 # Modules, in dependency order. Each one that exists is built.
-foreach(module core halfedge svg distance offset subdivide edits gradmesh shading photo cornsweet apps viewer)
+foreach(module core halfedge svg distance offset subdivide edits gradmesh shading photo cornsweet strokes apps viewer)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(module STREQUAL "viewer" AND NOT SURF2D_BUILD_VIEWER)
       continue()

@@ -139,9 +139,8 @@ Plane cross_bilateral_exact(const Plane& guide, const Plane& src, double sigma_s
   return out;
 }
 
-Plane textureness(const Plane& L, const TextureOptions& o, bool parallel) {
+Plane textureness_raw(const Plane& L, const TextureOptions& o, bool parallel) {
   if (L.empty()) throw ArgumentError("cornsweet: textureness: empty image");
-  if (!(o.high >= o.low)) throw ArgumentError("cornsweet: textureness: high must be >= low");
   const int W = L.width, H = L.height;
   Plane lap(W, H);  // |4-neighbour Laplacian| (replicated border)
   rows(parallel, H, [&](int y) {
@@ -152,7 +151,11 @@ Plane textureness(const Plane& L, const TextureOptions& o, bool parallel) {
       lap.at(x, y) = std::abs(l + r + u + d - 4 * c);
     }
   });
-  Plane t = cross_bilateral(L, lap, o.sigma_s, o.sigma_r, parallel);
+  return cross_bilateral(L, lap, o.sigma_s, o.sigma_r, parallel);
+}
+
+TextureScale texture_scale(const Plane& t, const TextureOptions& o) {
+  if (t.empty()) throw ArgumentError("cornsweet: textureness: empty image");
   // quantiles from a histogram (4096 bins over the range): nth_element on a
   // copy of every pixel costs more than the filter
   const auto [mn_it, mx_it] = std::minmax_element(t.v.begin(), t.v.end());
@@ -171,12 +174,22 @@ Plane textureness(const Plane& L, const TextureOptions& o, bool parallel) {
     return mx;
   };
   const float lo = mx > mn ? quantile(o.quantile_low) : mn, hi = mx > mn ? quantile(o.quantile_high) : mx;
-  const float span = hi > lo ? hi - lo : 1.0f;
+  return {lo, hi > lo ? hi - lo : 1.0f};
+}
+
+void scale_textureness(Plane& t, const TextureScale& s, const TextureOptions& o, bool parallel) {
   const float a = static_cast<float>(o.low), b = static_cast<float>(o.high - o.low);
-  rows(parallel, H, [&](int y) {
-    float* row = t.v.data() + std::size_t(y) * W;
-    for (int x = 0; x < W; ++x) row[x] = a + b * std::clamp((row[x] - lo) / span, 0.0f, 1.0f);
+  rows(parallel, t.height, [&](int y) {
+    float* row = t.v.data() + std::size_t(y) * t.width;
+    for (int x = 0; x < t.width; ++x) row[x] = a + b * std::clamp((row[x] - s.low) / s.span, 0.0f, 1.0f);
   });
+}
+
+Plane textureness(const Plane& L, const TextureOptions& o, bool parallel) {
+  if (L.empty()) throw ArgumentError("cornsweet: textureness: empty image");
+  if (!(o.high >= o.low)) throw ArgumentError("cornsweet: textureness: high must be >= low");
+  Plane t = textureness_raw(L, o, parallel);
+  scale_textureness(t, texture_scale(t, o), o, parallel);
   return t;
 }
 

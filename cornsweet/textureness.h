@@ -30,7 +30,21 @@ Plane cross_bilateral(const Plane& guide, const Plane& src, double sigma_s, doub
 /// The exact filter (window of 3 sigma_s), for tests. O(pixels sigma_s^2).
 Plane cross_bilateral_exact(const Plane& guide, const Plane& src, double sigma_s, double sigma_r);
 
-/// Textureness of the log-luminance plane L, scaled to [low, high].
+/// Textureness of the log-luminance plane L, scaled to [low, high]:
+/// scale_textureness(textureness_raw(L), texture_scale(raw)).
 Plane textureness(const Plane& L, const TextureOptions& options = {}, bool parallel = true);
+
+/// The stages of textureness(), for callers that change the raw measure
+/// before it is scaled (chapter 8's texture strokes, strokes/): the filtered
+/// |Laplacian| of L; the linear map of its quantiles onto [low, high] (raw
+/// value `low` maps to options.low, `low + span` to options.high); the map
+/// applied in place (clamped).
+struct TextureScale {
+  float low = 0, span = 1;
+};
+Plane textureness_raw(const Plane& L, const TextureOptions& options = {}, bool parallel = true);
+TextureScale texture_scale(const Plane& raw, const TextureOptions& options = {});
+void scale_textureness(Plane& raw, const TextureScale& scale, const TextureOptions& options = {},
+                       bool parallel = true);
 
 }  // namespace surf2d::cornsweet

@@ -14,7 +14,7 @@ endfunction()
 # Every tests/NAME/ with a CMakeLists.txt is added. A folder named after a
 # module (tests/halfedge, tests/subdivide, ...) only once that module's
 # library target exists; other folders guard themselves with if(TARGET ...).
-set(modules core halfedge svg distance offset subdivide gradmesh edits shading photo cornsweet)
+set(modules core halfedge svg distance offset subdivide gradmesh edits shading photo cornsweet strokes)
 file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT children)
 foreach(child ${children})

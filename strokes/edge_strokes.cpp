@@ -1,0 +1,461 @@
+#include "strokes/edge_strokes.h"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "cornsweet/raster.h"
+#include "cornsweet/svg_edges.h"
+
+namespace surf2d::strokes {
+
+namespace cs = cornsweet;
+
+namespace {
+
+cs::Plane blurred(const cs::Plane& p) {
+  cs::Plane out(p.width, p.height);
+  const cv::Mat src(p.height, p.width, CV_32F, const_cast<float*>(p.v.data()));
+  cv::Mat dst(p.height, p.width, CV_32F, out.v.data());
+  cv::GaussianBlur(src, dst, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
+  return out;
+}
+
+Vec2 unit(Vec2 v) {
+  const double n = norm(v);
+  return n > 0 ? (1 / n) * v : Vec2{0, 0};
+}
+
+/// Unit normals (left of the direction of travel) from central differences
+/// over +-2 points.
+std::vector<Vec2> normals(const std::vector<Vec2>& p, bool closed) {
+  const int n = static_cast<int>(p.size());
+  std::vector<Vec2> out(p.size());
+  for (int i = 0; i < n; ++i) {
+    auto at = [&](int k) {
+      if (closed) return p[static_cast<std::size_t>(((k % n) + n) % n)];
+      return p[static_cast<std::size_t>(std::clamp(k, 0, n - 1))];
+    };
+    const Vec2 t = unit(at(i + 2) - at(i - 2));
+    out[static_cast<std::size_t>(i)] = {-t.y, t.x};
+  }
+  return out;
+}
+
+std::vector<double> running_median(const std::vector<double>& v, int window, bool closed) {
+  const int n = static_cast<int>(v.size()), h = std::max(0, window / 2);
+  std::vector<double> out(v.size()), w;
+  for (int i = 0; i < n; ++i) {
+    w.clear();
+    for (int k = i - h; k <= i + h; ++k) {
+      if (closed) w.push_back(v[static_cast<std::size_t>(((k % n) + n) % n)]);
+      else if (k >= 0 && k < n) w.push_back(v[static_cast<std::size_t>(k)]);
+    }
+    std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2), w.end());
+    out[static_cast<std::size_t>(i)] = w[w.size() / 2];
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+/// Distance from p to segment a-b and the parameter of the nearest point.
+double segment_distance(Vec2 p, Vec2 a, Vec2 b, double* t) {
+  const Vec2 d = b - a;
+  const double l2 = dot(d, d);
+  *t = l2 > 0 ? std::clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + *t * d));
+}
+
+}  // namespace
+
+EdgeField edge_field(const cs::LinearImage& image) {
+  EdgeField f;
+  f.L = blurred(image.lstar);
+  if (image.grey) {
+    f.a = cs::Plane(image.width, image.height);
+    f.b = cs::Plane(image.width, image.height);
+  } else {
+    cs::Plane a, b;
+    cs::lab_opponents(image, a, b);
+    f.a = blurred(a);
+    f.b = blurred(b);
+  }
+  const int W = image.width, H = image.height;
+  f.gradient = cs::Plane(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      float g = 0;
+      for (const cs::Plane* p : {&f.L, &f.a, &f.b}) {
+        const float gx = 0.5f * (p->at(std::min(W - 1, x + 1), y) - p->at(std::max(0, x - 1), y));
+        const float gy = 0.5f * (p->at(x, std::min(H - 1, y + 1)) - p->at(x, std::max(0, y - 1)));
+        g = std::max(g, std::sqrt(gx * gx + gy * gy));
+      }
+      f.gradient.at(x, y) = g;
+    }
+  return f;
+}
+
+StrokeMask::StrokeMask(const Stroke& s, int image_width)
+    : x0(s.x0), y0(s.y0), width(std::max(0, s.x1 - s.x0)), height(std::max(0, s.y1 - s.y0)),
+      on(std::size_t(width) * height, 0) {
+  for (std::int32_t p : s.pixels) {
+    const int x = p % image_width, y = p / image_width;
+    on[std::size_t(y - y0) * width + (x - x0)] = 1;
+  }
+}
+
+std::vector<Vec2> resample(const std::vector<Vec2>& in, bool closed, double spacing) {
+  std::vector<Vec2> pts = in;
+  if (pts.size() < 2) return pts;
+  if (closed) pts.push_back(pts.front());
+  std::vector<double> arc(pts.size(), 0);
+  for (std::size_t i = 1; i < pts.size(); ++i) arc[i] = arc[i - 1] + norm(pts[i] - pts[i - 1]);
+  const double total = arc.back();
+  if (!(total > 0)) return {in.front()};
+  const int n = std::max(1, static_cast<int>(std::round(total / spacing)));
+  std::vector<Vec2> out;
+  std::size_t seg = 1;
+  for (int k = 0; k <= n; ++k) {
+    if (closed && k == n) break;
+    const double s = total * k / n;
+    while (seg + 1 < pts.size() && arc[seg] < s) ++seg;
+    const double len = arc[seg] - arc[seg - 1];
+    const double t = len > 0 ? std::clamp((s - arc[seg - 1]) / len, 0.0, 1.0) : 0.0;
+    out.push_back(pts[seg - 1] + t * (pts[seg] - pts[seg - 1]));
+  }
+  if (!closed) out.back() = in.back();
+  return out;
+}
+
+std::vector<double> chain_contrast(const std::vector<Vec2>& p, bool closed, const EdgeField& f, double reach) {
+  const std::vector<Vec2> nrm = normals(p, closed);
+  std::vector<double> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 a = p[i] + reach * nrm[i], b = p[i] - reach * nrm[i];
+    double c = 0;
+    for (const cs::Plane* pl : {&f.L, &f.a, &f.b})
+      c = std::max(c, double(std::fabs(cs::sample_bilinear(*pl, a.x, a.y) - cs::sample_bilinear(*pl, b.x, b.y))));
+    out[i] = c;
+  }
+  return out;
+}
+
+std::vector<Vec2> snap_chain(const cs::Chain& chain, const EdgeField& f, const StrokeMask& mask,
+                             const EdgeStrokeOptions& o) {
+  std::vector<Vec2> p = resample(chain.points, chain.closed);
+  if (p.size() < 2) return p;
+  const double step = 0.5, reach = 200;
+  auto g_at = [&](Vec2 q) -> double {
+    return mask.inside(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)))
+               ? cs::sample_bilinear(f.gradient, q.x, q.y)
+               : -1.0;
+  };
+  for (int it = 0; it < o.iterations; ++it) {
+    const std::vector<Vec2> nrm = normals(p, chain.closed);
+    std::vector<double> move(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      double best = g_at(p[i]), best_t = 0;
+      for (int dir : {1, -1})
+        for (double t = step; t <= reach; t += step) {
+          const double g = g_at(p[i] + (dir * t) * nrm[i]);
+          if (g < 0) break;  // left the stroke
+          if (g > best) best = g, best_t = dir * t;
+        }
+      if (best <= 0) continue;
+      // sub-pixel: the parabola through the neighbouring samples
+      const double gm = g_at(p[i] + (best_t - step) * nrm[i]), gp = g_at(p[i] + (best_t + step) * nrm[i]);
+      if (gm >= 0 && gp >= 0) {
+        const double den = gm - 2 * best + gp;
+        if (den < 0) best_t += std::clamp(0.5 * step * (gm - gp) / den, -0.5 * step, 0.5 * step);
+      }
+      move[i] = best_t;
+    }
+    move = running_median(move, o.median_window, chain.closed);
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = p[i] + move[i] * nrm[i];
+    p = resample(p, chain.closed);
+  }
+  return p;
+}
+
+cs::EdgeNetwork stroke_skeleton(const Stroke& s, int width, int height) {
+  const StrokeMask m(s, width);
+  // a one-pixel margin, so that thinning sees the stroke's border
+  const int W = m.width + 2, H = m.height + 2;
+  cv::Mat img(H, W, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (m.on[std::size_t(y) * m.width + x]) img.at<std::uint8_t>(y + 1, x + 1) = 255;
+  cv::Mat dist;
+  cv::distanceTransform(img, dist, cv::DIST_L2, 3);
+  double half_width = 0;
+  cv::minMaxLoc(dist, nullptr, &half_width);
+  cv::Mat thin;
+  cv::ximgproc::thinning(img, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+  cs::Mask mask(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) mask.at(x, y) = thin.at<std::uint8_t>(y, x) ? 1 : 0;
+  cs::LinkOptions lo;
+  lo.min_length = std::max(3, static_cast<int>(std::ceil(half_width)) + 1);  // spurs of the stroke's round ends
+  cs::EdgeNetwork net = cs::link_edges(mask, lo);
+  const Vec2 shift{double(m.x0 - 1), double(m.y0 - 1)};
+  for (cs::Chain& c : net.chains)
+    for (Vec2& q : c.points) q = q + shift;
+  for (Vec2& j : net.junctions) j = j + shift;
+  net.width = width;
+  net.height = height;
+  return net;
+}
+
+namespace {
+
+struct Line {
+  std::vector<Vec2> points;
+  bool closed = false;
+  int stroke = -1;
+};
+
+/// Splits line `k` of `lines` at segment `seg`, parameter t: the point J is
+/// inserted and the line becomes two (a closed one becomes one open line from
+/// J round to J). Near an end (within `snap`) nothing is split and the end
+/// is returned.
+Vec2 split_line(std::vector<Line>& lines, std::size_t k, std::size_t seg, double t, double snap) {
+  Line& L = lines[k];
+  const std::size_t n = L.points.size();
+  const Vec2 a = L.points[seg], b = L.points[(seg + 1) % n];
+  Vec2 J = a + t * (b - a);
+  if (!L.closed) {
+    if (norm(J - L.points.front()) <= snap) return L.points.front();
+    if (norm(J - L.points.back()) <= snap) return L.points.back();
+  }
+  // snap J onto an existing vertex when it is nearly one
+  std::size_t at = seg + 1;  // J goes before index `at`
+  bool vertex = false;
+  if (norm(J - a) < 0.25) J = a, at = seg, vertex = true;
+  else if (norm(J - b) < 0.25) J = b, at = (seg + 1) % n, vertex = true;
+  if (L.closed) {
+    std::vector<Vec2> open;
+    open.push_back(J);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 q = L.points[(at + i) % n];
+      if (!(vertex && i == 0)) open.push_back(q);
+    }
+    open.push_back(J);
+    L.points = std::move(open);
+    L.closed = false;
+    return J;
+  }
+  std::vector<Vec2> first(L.points.begin(), L.points.begin() + static_cast<std::ptrdiff_t>(at));
+  std::vector<Vec2> second(L.points.begin() + static_cast<std::ptrdiff_t>(at + (vertex ? 1 : 0)), L.points.end());
+  first.push_back(J);
+  second.insert(second.begin(), J);
+  Line tail{std::move(second), false, L.stroke};
+  L.points = std::move(first);
+  lines.push_back(std::move(tail));
+  return J;
+}
+
+double length(const std::vector<Vec2>& p) {
+  double s = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) s += norm(p[i] - p[i - 1]);
+  return s;
+}
+
+}  // namespace
+
+EdgeStrokeResult edge_network(const StrokeSet& set, const EdgeField& field, const EdgeStrokeOptions& o) {
+  EdgeStrokeResult res;
+  const int W = set.width, H = set.height;
+  res.skeletons.resize(set.strokes.size());
+  std::vector<Line> lines;
+  for (std::size_t si = 0; si < set.strokes.size(); ++si) {
+    const Stroke& s = set.strokes[si];
+    if (s.role != Role::Edge) continue;
+    const std::string where = set.source + ": edge stroke " + std::to_string(si + 1) + " (" + s.label + ")";
+    res.skeletons[si] = stroke_skeleton(s, W, H);
+    const cs::EdgeNetwork& skel = res.skeletons[si];
+    if (skel.chains.empty()) {
+      res.warnings.push_back(where + ": too short to follow an edge (its skeleton is shorter than half its width); "
+                                     "no curve");
+      continue;
+    }
+    const StrokeMask mask(s, W);
+    // snap every chain; chains meeting at a junction of the skeleton then
+    // meet at the mean of their snapped ends
+    struct Snapped {
+      std::vector<Vec2> points;
+      bool closed;
+      int junction[2];
+    };
+    std::vector<Snapped> snapped;
+    for (const cs::Chain& c : skel.chains) snapped.push_back({snap_chain(c, field, mask, o), c.closed, {c.junction[0], c.junction[1]}});
+    std::map<int, std::pair<Vec2, int>> jsum;
+    for (const Snapped& c : snapped)
+      for (int e = 0; e < 2; ++e)
+        if (c.junction[e] >= 0 && !c.points.empty()) {
+          auto& [sum, n] = jsum[c.junction[e]];
+          sum = sum + (e == 0 ? c.points.front() : c.points.back());
+          ++n;
+        }
+    std::vector<Line> mine;
+    double worst = HUGE_VAL;
+    for (Snapped& c : snapped) {
+      for (int e = 0; e < 2; ++e)
+        if (c.junction[e] >= 0 && !c.points.empty()) {
+          const auto& js = jsum[c.junction[e]];
+          (e == 0 ? c.points.front() : c.points.back()) = (1.0 / js.second) * js.first;
+        }
+      if (c.points.size() < 2) continue;
+      std::vector<double> contrast = chain_contrast(c.points, c.closed, field, o.contrast_reach);
+      // trim free ends that lie over no edge
+      std::size_t b = 0, e = c.points.size();
+      if (!c.closed) {
+        if (c.junction[0] < 0)
+          while (b < e && contrast[b] < o.min_contrast) ++b;
+        if (c.junction[1] < 0)
+          while (e > b && contrast[e - 1] < o.min_contrast) --e;
+      }
+      if (e - b < 3) {
+        worst = std::min(worst, median(contrast));
+        continue;
+      }
+      std::vector<Vec2> pts(c.points.begin() + static_cast<std::ptrdiff_t>(b), c.points.begin() + static_cast<std::ptrdiff_t>(e));
+      const double m = median(std::vector<double>(contrast.begin() + static_cast<std::ptrdiff_t>(b),
+                                                   contrast.begin() + static_cast<std::ptrdiff_t>(e)));
+      if (m < o.min_contrast) {
+        worst = std::min(worst, m);
+        continue;
+      }
+      mine.push_back({std::move(pts), c.closed && b == 0 && e == c.points.size(), static_cast<int>(si)});
+    }
+    if (mine.empty()) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.1f", std::isfinite(worst) ? worst : 0.0);
+      res.warnings.push_back(where + ": lies over no edge (the step across it is " + buf + ", at least " +
+                             std::to_string(static_cast<int>(std::round(o.min_contrast))) +
+                             " CIELAB units needed: --stroke-contrast); no curve");
+      continue;
+    }
+    // split against the edges of earlier strokes
+    const std::size_t earlier = lines.size();
+    for (Line& c : mine) {
+      const int n = static_cast<int>(c.points.size());
+      std::vector<char> near(static_cast<std::size_t>(n), 0);
+      std::vector<double> dist(static_cast<std::size_t>(n), HUGE_VAL);
+      for (std::size_t k = 0; k < earlier; ++k) {
+        Box2 box;
+        for (Vec2 q : lines[k].points) box.add(q);
+        const double r = o.junction_distance;
+        for (int i = 0; i < n; ++i) {
+          const Vec2 q = c.points[static_cast<std::size_t>(i)];
+          if (q.x < box.x0 - r || q.x > box.x1 + r || q.y < box.y0 - r || q.y > box.y1 + r) continue;
+          const auto& P = lines[k].points;
+          const std::size_t segs = lines[k].closed ? P.size() : P.size() - 1;
+          for (std::size_t sg = 0; sg < segs; ++sg) {
+            double t;
+            const double d = segment_distance(q, P[sg], P[(sg + 1) % P.size()], &t);
+            if (d <= r) near[static_cast<std::size_t>(i)] = 1;
+            dist[static_cast<std::size_t>(i)] = std::min(dist[static_cast<std::size_t>(i)], d);
+          }
+        }
+      }
+      if (std::find(near.begin(), near.end(), 1) == near.end()) {
+        lines.push_back(std::move(c));
+        continue;
+      }
+      // a closed chain is opened at the start of a near run
+      std::vector<Vec2> pts = c.points;
+      if (c.closed) {
+        int start = 0;
+        while (near[static_cast<std::size_t>(start)] == 0 || near[static_cast<std::size_t>((start + n - 1) % n)] == 1) {
+          if (++start == n) break;
+        }
+        if (start == n) start = 0;
+        std::rotate(pts.begin(), pts.begin() + start, pts.end());
+        std::rotate(near.begin(), near.begin() + start, near.end());
+        std::rotate(dist.begin(), dist.begin() + start, dist.end());
+        pts.push_back(pts.front());
+        near.push_back(near.front());
+        dist.push_back(dist.front());
+      }
+      std::vector<Vec2> piece;
+      Vec2 pending{};
+      bool have_pending = false;
+      auto flush = [&](bool with_end, Vec2 end) {
+        if (have_pending) piece.insert(piece.begin(), pending);
+        if (with_end) piece.push_back(end);
+        if (piece.size() >= 2 && length(piece) >= 2) lines.push_back({piece, false, static_cast<int>(si)});
+        piece.clear();
+      };
+      const int m = static_cast<int>(pts.size());
+      for (int i = 0; i < m;) {
+        if (!near[static_cast<std::size_t>(i)]) {
+          piece.push_back(pts[static_cast<std::size_t>(i)]);
+          ++i;
+          continue;
+        }
+        int j = i;
+        int best = i;
+        while (j < m && near[static_cast<std::size_t>(j)]) {
+          if (dist[static_cast<std::size_t>(j)] < dist[static_cast<std::size_t>(best)]) best = j;
+          ++j;
+        }
+        // the nearest point of the earlier edges to the run's closest point
+        const Vec2 q = pts[static_cast<std::size_t>(best)];
+        double bd = HUGE_VAL, bt = 0;
+        std::size_t bk = 0, bs = 0;
+        for (std::size_t k = 0; k < lines.size(); ++k) {
+          if (lines[k].stroke == static_cast<int>(si)) continue;
+          const auto& P = lines[k].points;
+          const std::size_t segs = lines[k].closed ? P.size() : P.size() - 1;
+          for (std::size_t sg = 0; sg < segs; ++sg) {
+            double t;
+            const double d = segment_distance(q, P[sg], P[(sg + 1) % P.size()], &t);
+            if (d < bd) bd = d, bt = t, bk = k, bs = sg;
+          }
+        }
+        const Vec2 J = split_line(lines, bk, bs, bt, 1.0);
+        flush(true, J);
+        pending = J;
+        have_pending = true;
+        i = j;
+      }
+      flush(false, {});
+    }
+  }
+  // the network (resampled at 1 px; ends at one point are junctions)
+  std::vector<std::vector<Vec2>> polylines;
+  std::vector<bool> closed;
+  for (const Line& L : lines) {
+    if (length(L.points) + (L.closed ? norm(L.points.front() - L.points.back()) : 0) < 3) continue;
+    polylines.push_back(L.points);
+    closed.push_back(L.closed);
+    res.chain_stroke.push_back(L.stroke);
+  }
+  res.network = cs::network_from_polylines(polylines, closed, W, H, 1.0, 0.5);
+  if (res.network.chains.size() != res.chain_stroke.size()) {
+    // (network_from_polylines dropped a degenerate one): map by the first point
+    std::vector<int> map;
+    for (const cs::Chain& c : res.network.chains) {
+      double bd = HUGE_VAL;
+      int bi = -1;
+      for (std::size_t k = 0; k < polylines.size(); ++k) {
+        const double d = norm(polylines[k].front() - c.points.front());
+        if (d < bd) bd = d, bi = res.chain_stroke[k];
+      }
+      map.push_back(bi);
+    }
+    res.chain_stroke = std::move(map);
+  }
+  return res;
+}
+
+}  // namespace surf2d::strokes
