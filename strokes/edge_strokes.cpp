@@ -188,16 +188,35 @@ std::vector<Vec2> snap_chain(const cs::Chain& chain, const EdgeField& f, const S
 
 cs::EdgeNetwork stroke_skeleton(const Stroke& s, int width, int height) {
   const StrokeMask m(s, width);
-  // a one-pixel margin, so that thinning sees the stroke's border
-  const int W = m.width + 2, H = m.height + 2;
+  // the stroke's half width, from its distance transform
+  double half_width = 0;
+  {
+    cv::Mat img(m.height + 2, m.width + 2, CV_8U, cv::Scalar(0));
+    for (int y = 0; y < m.height; ++y)
+      for (int x = 0; x < m.width; ++x)
+        if (m.on[std::size_t(y) * m.width + x]) img.at<std::uint8_t>(y + 1, x + 1) = 255;
+    cv::Mat dist;
+    cv::distanceTransform(img, dist, cv::DIST_L2, 3);
+    cv::minMaxLoc(dist, nullptr, &half_width);
+  }
+  // A margin of the half width and more; where the stroke runs off the
+  // photo it is extruded into the margin, so that its skeleton reaches the
+  // border instead of ending half a width before it (the edge goes on).
+  const int M = static_cast<int>(std::ceil(half_width)) + 2;
+  const int W = m.width + 2 * M, H = m.height + 2 * M;
   cv::Mat img(H, W, CV_8U, cv::Scalar(0));
   for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x)
-      if (m.on[std::size_t(y) * m.width + x]) img.at<std::uint8_t>(y + 1, x + 1) = 255;
-  cv::Mat dist;
-  cv::distanceTransform(img, dist, cv::DIST_L2, 3);
-  double half_width = 0;
-  cv::minMaxLoc(dist, nullptr, &half_width);
+    for (int x = 0; x < m.width; ++x) {
+      if (!m.on[std::size_t(y) * m.width + x]) continue;
+      img.at<std::uint8_t>(y + M, x + M) = 255;
+      const int px = x + m.x0, py = y + m.y0;
+      for (int k = 1; k <= M; ++k) {
+        if (px == 0) img.at<std::uint8_t>(y + M, x + M - k) = 255;
+        if (px == width - 1) img.at<std::uint8_t>(y + M, x + M + k) = 255;
+        if (py == 0) img.at<std::uint8_t>(y + M - k, x + M) = 255;
+        if (py == height - 1) img.at<std::uint8_t>(y + M + k, x + M) = 255;
+      }
+    }
   cv::Mat thin;
   cv::ximgproc::thinning(img, thin, cv::ximgproc::THINNING_ZHANGSUEN);
   cs::Mask mask(W, H);
@@ -206,10 +225,33 @@ cs::EdgeNetwork stroke_skeleton(const Stroke& s, int width, int height) {
   cs::LinkOptions lo;
   lo.min_length = std::max(3, static_cast<int>(std::ceil(half_width)) + 1);  // spurs of the stroke's round ends
   cs::EdgeNetwork net = cs::link_edges(mask, lo);
-  const Vec2 shift{double(m.x0 - 1), double(m.y0 - 1)};
-  for (cs::Chain& c : net.chains)
+  // back to photo pixels; what lies beyond the border is cut at it
+  const Vec2 shift{double(m.x0 - M), double(m.y0 - M)};
+  auto in_photo = [&](Vec2 q) { return q.x >= 0.5 && q.y >= 0.5 && q.x <= width - 0.5 && q.y <= height - 0.5; };
+  auto clamp = [&](Vec2 q) { return Vec2{std::clamp(q.x, 0.5, width - 0.5), std::clamp(q.y, 0.5, height - 0.5)}; };
+  std::vector<cs::Chain> kept;
+  for (cs::Chain& c : net.chains) {
     for (Vec2& q : c.points) q = q + shift;
-  for (Vec2& j : net.junctions) j = j + shift;
+    std::size_t b = 0, e = c.points.size();
+    if (!c.closed) {
+      while (b < e && !in_photo(c.points[b])) ++b;
+      while (e > b && !in_photo(c.points[e - 1])) --e;
+      if (b > 0) --b;  // the last point outside, clamped onto the border
+      if (e < c.points.size()) ++e;
+    }
+    std::vector<Vec2> pts;
+    for (std::size_t i = b; i < e; ++i) {
+      const Vec2 q = clamp(c.points[i]);
+      if (pts.empty() || norm(q - pts.back()) > 0.5) pts.push_back(q);
+    }
+    if (pts.size() < 2) continue;
+    if (b > 0) c.junction[0] = -1;
+    if (e < c.points.size()) c.junction[1] = -1;
+    c.points = std::move(pts);
+    kept.push_back(std::move(c));
+  }
+  net.chains = std::move(kept);
+  for (Vec2& j : net.junctions) j = clamp(j + shift);
   net.width = width;
   net.height = height;
   return net;

@@ -55,7 +55,7 @@ bool role_of_colour(const Color3& c, Role* role, double* strength) {
     for (int k = 0; k < 3; ++k) d2 += (c[k] / m - rc.rgb[k]) * (c[k] / m - rc.rgb[k]);
     if (d2 < best) best = d2, pick = &rc;
   }
-  if (best > 0.6 * 0.6) return false;
+  if (best > 0.35 * 0.35) return false;
   if (role) *role = pick->role;
   if (strength) *strength = pick->strength;
   return true;

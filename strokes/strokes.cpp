@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "cornsweet/fit.h"
@@ -116,7 +117,13 @@ Result enhance(const photo::Photo& original, const StrokeSet& set, const Options
     const cs::TextureScale scale = cs::texture_scale(r.texture, to);
     for (const Stroke& s : set.strokes)
       if (s.role == Role::Texture)
-        for (std::int32_t p : s.pixels) r.texture.v[static_cast<std::size_t>(p)] += static_cast<float>(s.strength) * scale.span;
+        for (std::int32_t p : s.pixels) {
+          // from the end of the scale's range the stroke moves towards, so
+          // that strength +-1 reaches the top / bottom exactly
+          float& t = r.texture.v[static_cast<std::size_t>(p)];
+          t = (s.strength > 0 ? std::max(t, scale.low) : std::min(t, scale.low + scale.span)) +
+              static_cast<float>(s.strength) * scale.span;
+        }
     cs::scale_textureness(r.texture, scale, to, o.cornsweet.parallel);
   }
   r.times.textureness = laps.lap(4);
