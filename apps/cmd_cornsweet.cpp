@@ -1,4 +1,4 @@
-// surf2d-modules: cornsweet photo
+// surf2d-modules: cornsweet photo strokes
 // surf2d cornsweet IN -o OUT: selective contrast enhancement of photographs
 // with Cornsweet surfaces (dissertation chapter 7; docs/cornsweet.md), and
 // the baselines it is compared with. IN may be a directory (batch mode).
@@ -30,6 +30,9 @@
 #include "cornsweet/svg_edges.h"
 #include "core/atomic_file.h"
 #include "photo/io.h"
+#include "strokes/debug.h"
+#include "strokes/filters.h"
+#include "strokes/strokes.h"
 
 namespace surf2d::app {
 namespace {
@@ -79,6 +82,9 @@ struct Args {
   int min_length = 40;
   bool no_texture = false, image_range = false, strip_metadata = false;
   std::string format, suffix;
+  // chapter 8 (strokes/)
+  std::string strokes, channel = "luminance", filter = "none";
+  double stroke_contrast = 3;
 };
 
 /// Pipeline memory per pixel, for the size limit's estimate (measured peak
@@ -223,6 +229,14 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
       user.mask = &user_mask;
     }
   }
+  strokes::StrokeSet stroke_set;
+  if (!a.strokes.empty()) {
+    if ((a.channel == "chroma" || a.channel == "saturation") && p.colour_channels() != 3)
+      throw InputError(in + ": the photo is grey: it has no " + a.channel +
+                       " to enhance; use --channel luminance (or grey)");
+    stroke_set = strokes::read_strokes(a.strokes, p.width, p.height, a.max_megapixels * 1e6);
+    for (const auto& w : stroke_set.warnings) res.warnings.push_back(w);
+  }
   const bool want_measures = a.measures || !a.compare.empty();
   std::vector<Method> methods;
   methods = {job.method};
@@ -233,13 +247,27 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   cs::Options run = o;
   if (!want_cornsweet) run.surface.lambda = 0;  // edges and curves only
   cs::Result r;
+  std::vector<cs::EdgeNetwork> skeletons;  // --strokes: the edge strokes' skeletons, for --debug
   try {
-    r = cs::enhance(p, run, user);
+    if (!a.strokes.empty()) {
+      strokes::Options so;
+      so.cornsweet = run;
+      so.edges.min_contrast = a.stroke_contrast;
+      so.channel = *strokes::parse_channel(a.channel);
+      strokes::Result sr = strokes::enhance(p, stroke_set, so);
+      r = std::move(sr.r);
+      skeletons = std::move(sr.skeletons);
+    } else {
+      r = cs::enhance(p, run, user);
+    }
   } catch (const ArgumentError&) {
     throw;
   } catch (const Error& e) {
     // a stage (offset/'s Solution 1, ...) refused what the previous one made
     // of this photo: say which photo, and what to try
+    if (!a.strokes.empty())
+      throw InputError(in + ": the Cornsweet pipeline failed on the edges of " + a.strokes + ": " + e.what() +
+                       " (try moving the strokes, or --stroke-contrast; please report it with the photo and strokes)");
     throw InputError(in + ": the Cornsweet pipeline failed on its edges: " + e.what() +
                      " (try --min-length, --edge-low / --edge-high or --edges; please report it with the photo)");
   }
@@ -253,6 +281,7 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
     photo::Photo img;
     if (m == Method::Cornsweet) {
       img = r.output;
+      if (a.filter != "none") img = strokes::artistic_filter(img, *strokes::parse_filter(a.filter));
     } else {
       const cs::Plane D = method_depth(m, r.image, reach, a.lambda);
       img = cs::apply_log_gain(p, r.image, D);
@@ -289,6 +318,7 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
     write_bytes_atomic(a.plot, cs::scanline_svg(series, title, row ? "column (pixels)" : "row (pixels)"));
   }
   if (!a.debug.empty()) cs::write_debug(a.debug, p, r);
+  if (!a.debug.empty() && !a.strokes.empty()) strokes::write_stroke_debug(a.debug, p, stroke_set, skeletons, r.network);
   res.report = report.str();
   return res;
 }
@@ -427,6 +457,19 @@ CommandRegistration reg{{
       sub.add_option("--format", a->format, "batch mode: output format for every image (png, jpg, tif)")
           ->check(CLI::IsMember({"png", "jpg", "jpeg", "tif", "tiff"}));
       sub.add_option("--suffix", a->suffix, "batch mode: appended to each output's name (e.g. _cs)");
+      sub.add_option("--strokes", a->strokes,
+                     "chapter 8: the edges, barriers and texture you paint (STROKES.svg, or a picture of the photo's "
+                     "size in green edge / red barrier / white or blue texture on black; docs/strokes.md)");
+      sub.add_option("--channel", a->channel,
+                     "with --strokes: luminance (default), grey, rgb (halo colour per edge), chroma or saturation")
+          ->check(CLI::IsMember({"luminance", "grey", "gray", "rgb", "chroma", "saturation"}));
+      sub.add_option("--stroke-contrast", a->stroke_contrast,
+                     "with --strokes: an edge stroke over a smaller step (CIELAB units) is over no edge (default 3)")
+          ->check(CLI::Range(0.0, 1000.0));
+      sub.add_option("--filter", a->filter,
+                     "an artistic filter on the result, to mask an extreme --lambda (section 8.2.3): none, "
+                     "stylization, pencil, pencil-colour, oil, detail")
+          ->check(CLI::IsMember({"none", "stylization", "pencil", "pencil-colour", "oil", "detail"}));
       sub.add_flag("-q,--quiet", a->quiet, "no progress bar or summary (errors and warnings still shown)");
       return [a] {
         const std::optional<Method> method = parse_method(a->method);
@@ -444,6 +487,14 @@ CommandRegistration reg{{
             job.compare.push_back(*m);
           }
         }
+        if (!a->strokes.empty() && a->edges != "auto")
+          throw ArgumentError("--strokes and --edges: give one of them (edge strokes pick the edges themselves)");
+        if (a->strokes.empty() && a->channel != "luminance")
+          throw ArgumentError("--channel " + a->channel + ": needs --strokes (the channels act on the edges you pick)");
+        if (!a->strokes.empty() && job.method != Method::Cornsweet)
+          throw ArgumentError("--strokes: only with --method cornsweet (the baselines have no edges to pick)");
+        if (!a->strokes.empty() && fs::is_directory(a->input))
+          throw ArgumentError("--strokes: not in batch mode (strokes are painted for one photo); run it on one file");
         if (a->edge_low > a->edge_high)
           throw ArgumentError("--edge-low " + fmt(a->edge_low) + " is above --edge-high " + fmt(a->edge_high));
         if (!a->plot.empty() && a->row < 0 && a->column < 0)

@@ -3,13 +3,15 @@
 # strokes; edge strokes thinned, snapped to the image edge and split at
 # junctions; the Cornsweet pipeline of cornsweet/ driven by them, in the
 # luminance, grey, rgb, chroma or saturation channel. OpenCV stays in .cpp files.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc ximgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc ximgproc photo xphoto)
 surf2d_library(strokes
   SOURCES
     stroke_set.cpp
     edge_strokes.cpp
     channels.cpp
     strokes.cpp
+    filters.cpp
+    debug.cpp
   PUBLIC_DEPS surf2d::cornsweet surf2d::photo surf2d::svg TBB::tbb
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_ximgproc)
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_ximgproc opencv_photo opencv_xphoto)
 target_include_directories(surf2d_strokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

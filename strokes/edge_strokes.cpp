@@ -46,21 +46,6 @@ std::vector<Vec2> normals(const std::vector<Vec2>& p, bool closed) {
   return out;
 }
 
-std::vector<double> running_median(const std::vector<double>& v, int window, bool closed) {
-  const int n = static_cast<int>(v.size()), h = std::max(0, window / 2);
-  std::vector<double> out(v.size()), w;
-  for (int i = 0; i < n; ++i) {
-    w.clear();
-    for (int k = i - h; k <= i + h; ++k) {
-      if (closed) w.push_back(v[static_cast<std::size_t>(((k % n) + n) % n)]);
-      else if (k >= 0 && k < n) w.push_back(v[static_cast<std::size_t>(k)]);
-    }
-    std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2), w.end());
-    out[static_cast<std::size_t>(i)] = w[w.size() / 2];
-  }
-  return out;
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
@@ -153,34 +138,96 @@ std::vector<Vec2> snap_chain(const cs::Chain& chain, const EdgeField& f, const S
                              const EdgeStrokeOptions& o) {
   std::vector<Vec2> p = resample(chain.points, chain.closed);
   if (p.size() < 2) return p;
-  const double step = 0.5, reach = 200;
+  constexpr double kStep = 0.5;  // offsets along the normal
+  constexpr int kReach = 400;    // at most 200 px each way (the stroke bounds it first)
+  constexpr int kJump = 1;       // neighbouring offsets differ by at most one step (0.5 px)
+  const double smooth = o.smoothness;
   auto g_at = [&](Vec2 q) -> double {
     return mask.inside(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)))
                ? cs::sample_bilinear(f.gradient, q.x, q.y)
                : -1.0;
   };
   for (int it = 0; it < o.iterations; ++it) {
+    const std::size_t n = p.size();
     const std::vector<Vec2> nrm = normals(p, chain.closed);
-    std::vector<double> move(p.size(), 0);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      double best = g_at(p[i]), best_t = 0;
-      for (int dir : {1, -1})
-        for (double t = step; t <= reach; t += step) {
-          const double g = g_at(p[i] + (dir * t) * nrm[i]);
-          if (g < 0) break;  // left the stroke
-          if (g > best) best = g, best_t = dir * t;
-        }
-      if (best <= 0) continue;
-      // sub-pixel: the parabola through the neighbouring samples
-      const double gm = g_at(p[i] + (best_t - step) * nrm[i]), gp = g_at(p[i] + (best_t + step) * nrm[i]);
-      if (gm >= 0 && gp >= 0) {
-        const double den = gm - 2 * best + gp;
-        if (den < 0) best_t += std::clamp(0.5 * step * (gm - gp) / den, -0.5 * step, 0.5 * step);
-      }
-      move[i] = best_t;
+    // the gradient magnitude at every offset inside the stroke (-1: outside)
+    int lo = 0, hi = 0;
+    std::vector<std::vector<double>> g(n);
+    std::vector<int> first(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      int a = 0, b = 0;
+      while (a > -kReach && g_at(p[i] + ((a - 1) * kStep) * nrm[i]) >= 0) --a;
+      while (b < kReach && g_at(p[i] + ((b + 1) * kStep) * nrm[i]) >= 0) ++b;
+      first[i] = a;
+      for (int k = a; k <= b; ++k) g[i].push_back(std::max(0.0, g_at(p[i] + (k * kStep) * nrm[i])));
+      lo = std::min(lo, a), hi = std::max(hi, b);
     }
-    move = running_median(move, o.median_window, chain.closed);
-    for (std::size_t i = 0; i < p.size(); ++i) p[i] = p[i] + move[i] * nrm[i];
+    double gmax = 0;
+    for (const auto& gi : g)
+      for (double v : gi) gmax = std::max(gmax, v);
+    if (!(gmax > 0)) break;
+    // Dynamic programming over the offsets (an active contour solved
+    // globally, as Amini et al.): maximise the sum of the normalised
+    // gradient minus smooth * (difference of neighbouring offsets in px)^2,
+    // neighbours at most 0.5 px apart. A loop is solved twice: the second
+    // time from the first one's offset at point 0, ending next to it.
+    const int K = hi - lo + 1;
+    constexpr double kNone = -1e300;
+    std::vector<double> score(std::size_t(n) * K, kNone);
+    std::vector<int> from(std::size_t(n) * K, 0);
+    auto G = [&](std::size_t i, int k) -> double {
+      const int j = k - first[i];
+      return j >= 0 && j < static_cast<int>(g[i].size()) ? g[i][static_cast<std::size_t>(j)] / gmax : -1.0;
+    };
+    // one pass: the best offsets with point 0 free (start < lo) or fixed at
+    // `start`, and the last point within one step of `close_to` (a loop)
+    std::vector<int> choice(n);
+    auto solve = [&](int start, int close_to) -> bool {
+      std::fill(score.begin(), score.end(), kNone);
+      for (int k = lo; k <= hi; ++k)
+        if (G(0, k) >= 0 && (start < lo || k == start)) score[static_cast<std::size_t>(k - lo)] = G(0, k);
+      for (std::size_t i = 1; i < n; ++i)
+        for (int k = lo; k <= hi; ++k) {
+          const double gi = G(i, k);
+          if (gi < 0) continue;
+          double best = kNone;
+          int arg = 0;
+          for (int d = -kJump; d <= kJump; ++d) {
+            const int k0 = k + d;
+            if (k0 < lo || k0 > hi) continue;
+            const double s0 = score[(i - 1) * K + static_cast<std::size_t>(k0 - lo)];
+            if (s0 == kNone) continue;
+            const double v = s0 - smooth * (d * kStep) * (d * kStep);
+            if (v > best) best = v, arg = k0;
+          }
+          if (best == kNone) continue;
+          score[i * K + static_cast<std::size_t>(k - lo)] = best + gi;
+          from[i * K + static_cast<std::size_t>(k - lo)] = arg;
+        }
+      int k_end = 0;
+      double best = kNone;
+      for (int k = lo; k <= hi; ++k) {
+        if (close_to >= lo && std::abs(k - close_to) > kJump) continue;
+        const double v = score[(n - 1) * K + static_cast<std::size_t>(k - lo)];
+        if (v > best || (v == best && std::abs(k) < std::abs(k_end))) best = v, k_end = k;
+      }
+      if (best == kNone) return false;
+      choice[n - 1] = k_end;
+      for (std::size_t i = n - 1; i > 0; --i) choice[i - 1] = from[i * K + static_cast<std::size_t>(choice[i] - lo)];
+      return true;
+    };
+    if (!solve(lo - 1, lo - 1)) break;  // the stroke is pinched off somewhere: keep what we have
+    if (chain.closed && !solve(choice[0], choice[0])) break;  // the loop closed on itself
+    for (std::size_t i = 0; i < n; ++i) {
+      double t = choice[i] * kStep;
+      // sub-pixel: the parabola through the neighbouring samples at a local maximum
+      const double gc = G(i, choice[i]), gm = G(i, choice[i] - 1), gp = G(i, choice[i] + 1);
+      if (gm >= 0 && gp >= 0 && gc >= gm && gc >= gp) {
+        const double den = gm - 2 * gc + gp;
+        if (den < 0) t += std::clamp(0.5 * kStep * (gm - gp) / den, -0.5 * kStep, 0.5 * kStep);
+      }
+      p[i] = p[i] + t * nrm[i];
+    }
     p = resample(p, chain.closed);
   }
   return p;

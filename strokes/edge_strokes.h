@@ -6,12 +6,14 @@
 //      ximgproc::thinning, Zhang-Suen), linked into chains (cornsweet's
 //      link_edges; spurs shorter than half the stroke's width pruned);
 //   2. the skeleton is snapped to the strongest gradient inside the stroke,
-//      as an active contour would be moved along the gradient: in each of
-//      `iterations` (3) rounds every point moves along its normal to the
-//      maximum of the gradient magnitude found on the normal within the
-//      stroke (sub-pixel, by a parabola), the moves smoothed along the chain
-//      by a running median (the contour's stiffness), then the chain is
-//      resampled at 1 px;
+//      as an active contour is moved along the gradient: in each of
+//      `iterations` (3) rounds every point moves along its normal (offsets
+//      of 0.5 px, as far as the stroke reaches), the offsets chosen together
+//      by dynamic programming (Amini et al.'s active contour): the largest
+//      sum of gradient magnitude minus `smoothness` x the squared difference
+//      of neighbouring offsets, neighbours at most 0.5 px apart, so the chain
+//      follows one edge instead of jumping between the edges a thick stroke
+//      covers; sub-pixel by a parabola; then resampled at 1 px;
 //   3. free ends where the step across the chain is below `min_contrast`
 //      are trimmed (the stroke ran on past the edge); a chain whose median
 //      step is below it lies over no edge: it is dropped with a warning;
@@ -39,7 +41,9 @@ struct EdgeStrokeOptions {
   double min_contrast = 3;      ///< CIELAB units; cornsweet's detector's low threshold
   double contrast_reach = 3;    ///< px to each side where the step is measured
   double junction_distance = 1.5;
-  int median_window = 7;        ///< points of the running median of the moves
+  /// The contour's stiffness: the penalty per px^2 of offset difference
+  /// between neighbouring points, against the gradient normalised to 1.
+  double smoothness = 1.0;
 };
 
 /// The smoothed L*, a*, b* planes and the gradient magnitude (largest of the
