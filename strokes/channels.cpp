@@ -126,9 +126,12 @@ photo::Photo apply_channel(const photo::Photo& in, const cs::LinearImage& lin, c
         const float* rgb = lin.rgb.data() + i * 3;
         if (y > 1e-6f) {
           const float k = yo / y;
-          for (int ch = 0; ch < 3; ++ch) s[ch] = cs::srgb_encode(std::min(1.0f, rgb[ch] * std::pow(k, std::clamp(w[ch], 0.0f, 1.0f))));
+          for (int ch = 0; ch < 3; ++ch)
+            if (w[ch] > 0)  // (a weight of 0 keeps the sample bit for bit)
+              s[ch] = cs::srgb_encode(std::min(1.0f, rgb[ch] * std::pow(k, std::min(w[ch], 1.0f))));
         } else {
-          for (int ch = 0; ch < 3; ++ch) s[ch] = cs::srgb_encode(std::clamp(w[ch], 0.0f, 1.0f) * yo / 100.0f);
+          for (int ch = 0; ch < 3; ++ch)
+            if (w[ch] > 0) s[ch] = cs::srgb_encode(std::min(w[ch], 1.0f) * yo / 100.0f);
         }
       });
       return out;

@@ -6,10 +6,13 @@
 // readers' bad inputs are InputErrors naming the file and what to do.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
 
+#include "core/color.h"
 #include "cornsweet/colour.h"
 #include "cornsweet/surfaces.h"
 #include "offset/curve.h"
@@ -265,4 +268,121 @@ TEST(Texture, AStrokeRaisesTToItsTopUnderItAndNowhereElseAndTheHeightsByThatFact
   for (int y = 0; y < 240; ++y)
     for (int x = 0; x < 140; ++x)
       if (y < 20 || y > 220 || x < 36) ASSERT_EQ(raised.r.depth.D.at(x, y), plain.r.depth.D.at(x, y)) << x << "," << y;
+}
+
+namespace {
+
+/// A colour step: a saturated red disc on a duller, darker red ground.
+photo::Photo colour_photo() {
+  photo::Photo p = photo::make_photo(120, 100, 3, 8);
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 120; ++x) {
+      const bool in = std::hypot(x + 0.5 - 60, y + 0.5 - 50) < 30;
+      const float c[3] = {in ? 0.80f : 0.55f, in ? 0.25f : 0.35f, in ? 0.20f : 0.30f};
+      for (int k = 0; k < 3; ++k) p.pixel(x, y)[k] = std::round(c[k] * 255) / 255;
+    }
+  return p;
+}
+
+const std::string kDiscStroke = "<circle cx=\"60\" cy=\"50\" r=\"31\" fill=\"none\" stroke=\"lime\" stroke-width=\"10\"/>";
+
+std::array<double, 3> lab_of(const float* s) {
+  return linear_to_lab({srgb_to_linear(s[0]), srgb_to_linear(s[1]), srgb_to_linear(s[2])});
+}
+
+}  // namespace
+
+TEST(Channels, ChromaChangesOnlyChromaWithinTheGamut) {
+  const photo::Photo p = colour_photo();
+  Options o = opts(2);
+  o.channel = Channel::Chroma;
+  const Result r = enhance(p, svg_set(120, 100, kDiscStroke), o);
+  ASSERT_FALSE(r.r.curves.curves.empty());
+  int raised = 0, lowered = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 120; ++x) {
+      const float* a = p.pixel(x, y);
+      const float* b = r.r.output.pixel(x, y);
+      for (int c = 0; c < 3; ++c) ASSERT_TRUE(b[c] >= 0 && b[c] <= 1);
+      if (r.r.depth.D.at(x, y) == 0) {
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(a[c], b[c]);
+        continue;
+      }
+      // 8-bit codes: L* and hue within their rounding
+      const auto la = lab_of(a), lb = lab_of(b);
+      EXPECT_NEAR(la[0], lb[0], 0.6) << x << "," << y;
+      const double ha = std::atan2(la[2], la[1]), hb = std::atan2(lb[2], lb[1]);
+      EXPECT_NEAR(std::remainder(ha - hb, 2 * M_PI), 0, 0.03) << x << "," << y;
+      const double ca = std::hypot(la[1], la[2]), cb = std::hypot(lb[1], lb[2]);
+      raised += cb > ca + 2;
+      lowered += cb < ca - 2;
+    }
+  // the more colourful disc gains chroma inside its edge, the ground loses it outside
+  EXPECT_GT(raised, 100);
+  EXPECT_GT(lowered, 100);
+  EXPECT_GT(lab_of(r.r.output.pixel(60, 22))[1], lab_of(p.pixel(60, 22))[1] + 2);  // inside, near the top edge
+}
+
+TEST(Channels, SaturationKeepsHueAndValueAndBoundedGainStaysInRange) {
+  const photo::Photo p = colour_photo();
+  Options o = opts(3);
+  o.channel = Channel::Saturation;
+  const Result r = enhance(p, svg_set(120, 100, kDiscStroke), o);
+  int changed = 0;
+  for (std::size_t i = 0; i < p.pixel_count(); ++i) {
+    const float* a = p.samples.data() + 3 * i;
+    const float* b = r.r.output.samples.data() + 3 * i;
+    const float va = std::max({a[0], a[1], a[2]}), vb = std::max({b[0], b[1], b[2]});
+    EXPECT_EQ(va, vb);
+    // hue: the ratio (mid - min) / (max - min) is kept
+    const float na = std::min({a[0], a[1], a[2]}), nb = std::min({b[0], b[1], b[2]});
+    const float ma = a[0] + a[1] + a[2] - va - na, mb = b[0] + b[1] + b[2] - vb - nb;
+    if (vb - nb > 0.05f) EXPECT_NEAR((ma - na) / (va - na), (mb - nb) / (vb - nb), 1e-5);
+    changed += a[1] != b[1] || a[2] != b[2];
+  }
+  EXPECT_GT(changed, 200);
+  // the bounded gain: g c / (1 + (g - 1) c) never leaves [0, 1] and is the gain g for small c
+  for (double g : {0.01, 0.5, 2.0, 100.0})
+    for (double c = 0; c <= 1; c += 0.125) {
+      EXPECT_GE(bounded_gain(c, g), 0);
+      EXPECT_LE(bounded_gain(c, g), 1 + 1e-12);
+    }
+  EXPECT_NEAR(bounded_gain(1e-6, 3) / 1e-6, 3, 1e-4);
+  EXPECT_DOUBLE_EQ(bounded_gain(1, 3), 1);
+}
+
+TEST(Channels, RgbWithARedHaloChangesOnlyRedAndWhiteIsLuminance) {
+  const photo::Photo p = test::step_photo(120, 80, 60, 0.3, 0.5);
+  const std::string red = "<path data-surf2d-role=\"edge\" d=\"M60 -5 L60 85\" stroke=\"#ff0000\" stroke-width=\"10\"/>";
+  Options o = opts(1);
+  o.channel = Channel::Rgb;
+  const Result r = enhance(p, svg_set(120, 80, red), o);
+  int red_changed = 0;
+  for (std::size_t i = 0; i < p.pixel_count(); ++i) {
+    ASSERT_EQ(r.r.output.samples[3 * i + 1], p.samples[3 * i + 1]);
+    ASSERT_EQ(r.r.output.samples[3 * i + 2], p.samples[3 * i + 2]);
+    red_changed += r.r.output.samples[3 * i] != p.samples[3 * i];
+  }
+  EXPECT_GT(red_changed, 500);
+  // a white halo is the luminance channel exactly
+  const std::string white = "<path data-surf2d-role=\"edge\" d=\"M60 -5 L60 85\" stroke=\"#ffffff\" stroke-width=\"10\"/>";
+  const Result w = enhance(p, svg_set(120, 80, white), o);
+  Options lum = opts(1);
+  const Result l = enhance(p, svg_set(120, 80, white), lum);
+  for (std::size_t i = 0; i < p.samples.size(); ++i) ASSERT_NEAR(w.r.output.samples[i], l.r.output.samples[i], 1e-6);
+}
+
+TEST(Channels, GreyGivesAGreyPictureAndChromaOfAGreyPhotoIsRefused) {
+  const photo::Photo p = colour_photo();
+  Options o = opts(1);
+  o.channel = Channel::Grey;
+  const Result r = enhance(p, svg_set(120, 100, kDiscStroke), o);
+  EXPECT_EQ(r.r.output.channels, 1);
+  EXPECT_FALSE(r.r.curves.curves.empty());
+  photo::Photo g = test::synthetic(120, 100, [](double x, double y) { return std::hypot(x - 60, y - 50) < 30 ? 0.7 : 0.3; }, 1);
+  g.source = "grey.png";
+  o.channel = Channel::Chroma;
+  const std::string m = message_of([&] { enhance(g, svg_set(120, 100, kDiscStroke), o); });
+  EXPECT_NE(m.find("grey.png"), std::string::npos) << m;
+  EXPECT_NE(m.find("--channel luminance"), std::string::npos) << m;
 }

@@ -1,0 +1,120 @@
+// `surf2d cornsweet --strokes`: the command's picture is the library's for
+// the same strokes; SVG and colour-coded pictures; --channel, --filter and
+// --debug; bad strokes exit 1 naming the file and what to do.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "photo/io.h"
+#include "strokes/filters.h"
+#include "strokes/strokes.h"
+#include "tests/apps/run.h"
+#include "tests/cornsweet/synthetic.h"
+
+namespace surf2d::test {
+namespace {
+
+photo::Photo disk(int w, int h, int channels = 3) {
+  return synthetic(w, h, [&](double x, double y) { return std::hypot(x - w / 2.0, y - h / 2.0) < h / 3.0 ? 0.7 : 0.25; },
+                   channels);
+}
+
+void write_text(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
+
+const char* kStrokes =
+    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"160\" height=\"120\" viewBox=\"0 0 160 120\">"
+    "<circle cx=\"80\" cy=\"60\" r=\"42\" fill=\"none\" stroke=\"#00ff00\" stroke-width=\"12\"/>"
+    "<path d=\"M140 0 L140 120\" stroke=\"red\" stroke-width=\"6\"/></svg>";
+
+}  // namespace
+
+TEST(StrokesCli, TheCommandsPictureIsTheLibrarysForTheSameStrokes) {
+  ScratchDir dir;
+  const photo::Photo p = disk(160, 120);
+  photo::write_photo(p, dir / "in.png");
+  write_text(dir / "s.svg", kStrokes);
+  const RunResult r = run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --strokes " +
+                                     quote(dir / "s.svg") + " --lambda 1.5 --weight 0.6 --debug " + quote(dir / "dbg"),
+                                 dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "dbg" / "strokes.png"));
+  EXPECT_TRUE(fs::exists(dir / "dbg" / "depth.png"));
+  strokes::Options o;
+  o.cornsweet.surface.lambda = 1.5;
+  o.cornsweet.surface.weight = 0.6;
+  const strokes::StrokeSet set = strokes::read_strokes(dir / "s.svg", 160, 120);
+  const strokes::Result lib = strokes::enhance(photo::read_photo(dir / "in.png"), set, o);
+  photo::write_photo(lib.r.output, dir / "lib.png");
+  const photo::Photo a = photo::read_photo(dir / "out.png"), b = photo::read_photo(dir / "lib.png");
+  EXPECT_EQ(a.samples, b.samples);
+  EXPECT_NE(a.samples, p.samples);
+  // nothing right of the barrier (x >= 137) changed
+  for (int y = 0; y < 120; ++y)
+    for (int x = 137; x < 160; ++x) ASSERT_EQ(a.pixel(x, y)[0], p.pixel(x, y)[0]) << x << "," << y;
+}
+
+TEST(StrokesCli, PictureStrokesChannelsAndFilters) {
+  ScratchDir dir;
+  photo::write_photo(disk(160, 120), dir / "in.png");
+  photo::Photo s = photo::make_photo(160, 120, 3, 8);  // black, with a green ring
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x)
+      if (std::abs(std::hypot(x + 0.5 - 80, y + 0.5 - 60) - 40) < 5) s.pixel(x, y)[1] = 1;
+  photo::write_photo(s, dir / "s.png");
+  for (const char* extra : {"", " --channel grey", " --channel rgb", " --channel chroma", " --channel saturation",
+                            " --filter stylization --lambda 4", " --filter pencil", " --filter oil"}) {
+    SCOPED_TRACE(extra);
+    const RunResult r = run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") +
+                                       " --strokes " + quote(dir / "s.png") + extra,
+                                   dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const photo::Photo out = photo::read_photo(dir / "out.png");
+    EXPECT_EQ(out.width, 160);
+    EXPECT_EQ(out.channels, std::string(extra) == " --channel grey" ? 1 : 3);
+  }
+}
+
+TEST(StrokesCli, BadStrokesExitOneNamingTheFileAndWhatToDo) {
+  ScratchDir dir;
+  photo::write_photo(disk(160, 120), dir / "in.png");
+  photo::write_photo(disk(160, 120, 1), dir / "grey.png");
+  photo::write_photo(photo::make_photo(100, 100, 3, 8), dir / "small.png");
+  write_text(dir / "s.svg", kStrokes);
+  write_text(dir / "role.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"160\" height=\"120\">"
+                               "<path id=\"x\" d=\"M0 0 L9 9\" stroke=\"lime\" data-surf2d-role=\"glow\"/></svg>");
+  write_text(dir / "barrier-only.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"160\" height=\"120\">"
+                                       "<path d=\"M0 0 L90 90\" stroke=\"red\" stroke-width=\"4\"/></svg>");
+  write_text(dir / "empty.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"160\" height=\"120\"/>");
+  struct Case {
+    std::string args, expect1, expect2;
+  };
+  const std::string in = quote(dir / "in.png"), out = " -o " + quote(dir / "out.png");
+  for (const Case& c : {Case{"cornsweet " + in + out + " --strokes " + quote(dir / "small.png"), "small.png", "100 x 100"},
+                        Case{"cornsweet " + in + out + " --strokes " + quote(dir / "role.svg"), "<path id=\"x\">",
+                             "not edge, barrier or texture"},
+                        Case{"cornsweet " + in + out + " --strokes " + quote(dir / "barrier-only.svg"), "barrier-only.svg",
+                             "no edge strokes"},
+                        Case{"cornsweet " + in + out + " --strokes " + quote(dir / "empty.svg"), "empty.svg", "no strokes"},
+                        Case{"cornsweet " + in + out + " --strokes " + quote(dir / "missing.svg"), "missing.svg", ""},
+                        Case{"cornsweet " + quote(dir / "grey.png") + out + " --strokes " + quote(dir / "s.svg") +
+                                 " --channel chroma",
+                             "grey.png", "--channel luminance"}}) {
+    SCOPED_TRACE(c.args);
+    const RunResult r = run_surf2d(c.args, dir);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find(c.expect1), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.expect2), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+  }
+  // usage errors
+  for (const std::string& args : {"cornsweet " + in + out + " --channel chroma",
+                                  "cornsweet " + in + out + " --strokes " + quote(dir / "s.svg") + " --edges auto.png"}) {
+    const RunResult r = run_surf2d(args, dir);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.err.find("--"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace surf2d::test
