@@ -118,3 +118,33 @@ TEST(StrokesCli, BadStrokesExitOneNamingTheFileAndWhatToDo) {
 }
 
 }  // namespace surf2d::test
+
+namespace surf2d::test {
+
+TEST(StrokesCli, IntrinsicRecomposesAndRefusesMismatchedImages) {
+  ScratchDir dir;
+  photo::write_photo(synthetic(40, 30, [](double, double) { return 0.6; }), dir / "r.png");
+  photo::write_photo(synthetic(40, 30, [](double, double) { return 0.5; }, 1), dir / "s.png");
+  photo::write_photo(synthetic(20, 30, [](double, double) { return 0.5; }, 1), dir / "small.png");
+  write_text(dir / "d.json",
+             R"({"domain": [0, 0, 40, 30], "curves": [{"name": "line", "extent": 8, "height": -25, "points": [[20, 0], [20, 15], [20, 30]]}]})");
+  for (const char* mode : {"replace", "add"}) {
+    const RunResult r = run_surf2d("intrinsic -r " + quote(dir / "r.png") + " -s " + quote(dir / "s.png") + " -c " +
+                                       quote(dir / "d.json") + " -o " + quote(dir / "out.png") + " --mode " + mode +
+                                       " --shading-out " + quote(dir / "sh.png"),
+                                   dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const photo::Photo out = photo::read_photo(dir / "out.png"), sh = photo::read_photo(dir / "sh.png");
+    EXPECT_EQ(out.width, 40);
+    EXPECT_LT(sh.pixel(19, 15)[0], sh.pixel(2, 15)[0] - 0.05) << mode;  // the curve darkens the shading
+  }
+  const RunResult bad = run_surf2d("intrinsic -r " + quote(dir / "r.png") + " -s " + quote(dir / "small.png") + " -c " +
+                                       quote(dir / "d.json") + " -o " + quote(dir / "bad.png"),
+                                   dir);
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("small.png"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("20 x 30"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+}
+
+}  // namespace surf2d::test

@@ -1,0 +1,89 @@
+// Intrinsic recomposition (§8.2.2) against values computed by hand on flat
+// synthetic inputs: R S' per linear channel, S' the drawing (replace) or S
+// with the drawing's heights added in L* (add), unchanged where the drawing
+// adds nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/color.h"
+#include "shading/drawing.h"
+#include "strokes/intrinsic.h"
+
+using namespace surf2d;
+
+namespace {
+
+photo::Photo flat(int w, int h, int channels, std::initializer_list<int> codes, const std::string& source) {
+  photo::Photo p = photo::make_photo(w, h, channels, 8);
+  p.source = source;
+  for (std::size_t i = 0; i < p.pixel_count(); ++i) {
+    int c = 0;
+    for (int v : codes) p.samples[i * channels + c++] = v / 255.0f;
+  }
+  return p;
+}
+
+// a 40 x 30 page filled #808080 and one vertical shading curve at x = 20 (height 20 L*, extent 6)
+const char* kDrawing = R"({"domain": [0, 0, 40, 30],
+ "curves": [{"name": "page", "role": "outline", "closed": true,
+             "points": [{"x": 0, "y": 0, "corner": true}, {"x": 40, "y": 0, "corner": true},
+                        {"x": 40, "y": 30, "corner": true}, {"x": 0, "y": 30, "corner": true}]},
+            {"name": "line", "closed": false, "ends": "sharp", "extent": 6, "height": 20,
+             "points": [[20, 0], [20, 15], [20, 30]]}],
+ "regions": [{"name": "paper", "fill": "#808080", "boundary": "page"}]})";
+
+int code(double linear) { return static_cast<int>(std::lround(linear_to_srgb(linear) * 255)); }
+
+double lstar(double Y) { return Y > 216.0 / 24389.0 ? 116 * std::cbrt(Y) - 16 : Y * 24389.0 / 27.0; }
+
+}  // namespace
+
+TEST(Intrinsic, ReplaceIsReflectanceTimesTheRenderedDrawing) {
+  const photo::Photo R = flat(40, 30, 3, {200, 100, 50}, "r.png"), S = flat(40, 30, 1, {150}, "s.png");
+  const auto res = strokes::recompose(R, S, shading::parse_drawing(kDrawing, "d.json"), strokes::IntrinsicMode::Replace);
+  const double g = srgb_to_linear(128 / 255.0);
+  const int want[3] = {code(srgb_to_linear(200 / 255.0) * g), code(srgb_to_linear(100 / 255.0) * g),
+                       code(srgb_to_linear(50 / 255.0) * g)};
+  EXPECT_EQ(want[0], 99);  // by hand: 0.5776 x 0.2159 = 0.1247 -> 0.389 -> 99
+  for (int y = 0; y < 30; ++y)
+    for (int x : {0, 5, 10, 30, 39})  // away from the curve: the page's grey
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(std::lround(res.image.pixel(x, y)[c] * 255), want[c]) << x << "," << y << "," << c;
+  // at the curve the drawing is lighter, so is the image
+  EXPECT_GT(res.image.pixel(19, 15)[0], res.image.pixel(5, 15)[0]);
+}
+
+TEST(Intrinsic, AddKeepsTheShadingWhereTheDrawingAddsNothingAndAddsLStarAtTheCurve) {
+  const photo::Photo R = flat(40, 30, 3, {200, 100, 50}, "r.png"), S = flat(40, 30, 1, {150}, "s.png");
+  const auto res = strokes::recompose(R, S, shading::parse_drawing(kDrawing, "d.json"), strokes::IntrinsicMode::Add);
+  const double s = srgb_to_linear(150 / 255.0);
+  for (int y = 0; y < 30; ++y)
+    for (int x : {0, 5, 10, 30, 39}) {
+      EXPECT_NEAR(res.shading.pixel(x, y)[0] * 255, 150, 1e-3);
+      EXPECT_EQ(std::lround(res.image.pixel(x, y)[0] * 255), code(srgb_to_linear(200 / 255.0) * s));
+    }
+  // next to the curve, L* of S' is L* of S plus (about) the curve's height
+  const double Ls = lstar(s), Lnew = lstar(srgb_to_linear(res.shading.pixel(19, 15)[0]));
+  EXPECT_GT(Lnew - Ls, 10);
+  EXPECT_LT(Lnew - Ls, 20 + 0.5);
+  EXPECT_EQ(res.lightness_cut, 0);
+  // and the image is R S' channel by channel
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(res.image.pixel(19, 15)[c],
+                linear_to_srgb(srgb_to_linear(R.pixel(19, 15)[c]) * srgb_to_linear(res.shading.pixel(19, 15)[c])), 1e-4);
+}
+
+TEST(Intrinsic, ImagesOfDifferentSizesAreRefusedNamingBoth) {
+  const photo::Photo R = flat(40, 30, 3, {200, 100, 50}, "r.png"), S = flat(41, 30, 1, {150}, "s.png");
+  try {
+    strokes::recompose(R, S, shading::parse_drawing(kDrawing, "d.json"), strokes::IntrinsicMode::Add);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("s.png"), std::string::npos) << m;
+    EXPECT_NE(m.find("r.png"), std::string::npos) << m;
+    EXPECT_NE(m.find("41 x 30"), std::string::npos) << m;
+  }
+}
