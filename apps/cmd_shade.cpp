@@ -1,6 +1,6 @@
 // surf2d shade DRAWING.{json,svg} -o OUT.png: shading curves (dissertation
 // chapter 5; docs/shading.md).
-// surf2d-modules: shading
+// surf2d-modules: shading photo strokes
 #include <CLI/CLI.hpp>
 #include <tbb/task_arena.h>
 
@@ -21,6 +21,8 @@
 #include "shading/image_io.h"
 #include "shading/scene.h"
 #include "shading/svg_import.h"
+#include "photo/io.h"
+#include "strokes/shade_photo.h"
 
 namespace surf2d::app {
 namespace {
@@ -34,6 +36,7 @@ struct Args {
   bool raster = false, no_fix_folds = false, sixteen_bit = false, verbose = false;
   int threads = 0;
   double tolerance = 0;
+  std::string over;  ///< a photograph under the shading (chapter 8)
 };
 
 std::string lower_ext(const std::string& path) {
@@ -82,8 +85,14 @@ CommandRegistration reg{{
       sub.add_option("--threads,-j", a->threads, "worker threads (0: all cores, 1: serial)")->check(CLI::Range(0, 1024));
       sub.add_flag("--16bit", a->sixteen_bit, "write 16 bits per channel");
       sub.add_flag("-v,--verbose", a->verbose, "print sizes and timings");
+      sub.add_option("--over", a->over,
+                     "a photograph (.png, .jpg, .tif) the drawing's luminance shading is added to (section 8.1.2; the "
+                     "drawing in its pixels; -o may then be .jpg or .tif too)");
       return [a] {
-        if (lower_ext(a->output) != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + a->output + "'");
+        if (a->over.empty() && lower_ext(a->output) != ".png")
+          throw ArgumentError("-o: the output must be a *.png file, not '" + a->output + "'");
+        if (!a->over.empty() && !photo::format_from_extension(a->output))
+          throw ArgumentError("-o " + a->output + ": unknown image extension; use .png, .jpg or .tif");
         if (!a->depth.empty() && lower_ext(a->depth) != ".png" && lower_ext(a->depth) != ".exr")
           throw ArgumentError("--depth " + a->depth + ": use *.exr or *.png");
         if (!a->flat.empty() && lower_ext(a->flat) != ".png") throw ArgumentError("--flat " + a->flat + ": use *.png");
@@ -140,6 +149,28 @@ CommandRegistration reg{{
         } else {
           if (a->tolerance > 0) warn("--tolerance applies to SVG input only; ignored");
           drawing = shading::parse_drawing(text, a->input);  // validated
+        }
+        if (!a->over.empty()) {
+          // over a photograph: its size and pixels are the view
+          if (!a->view.empty() || a->width || a->height)
+            throw ArgumentError("--over: the photo sets the view and size; drop --view / --width / --height");
+          photo::Photo p = photo::read_photo(a->over);
+          photo::apply_orientation(p);
+          check_output_path(a->output, "-o");
+          if (same_file(a->output, a->over)) throw ArgumentError("-o " + a->output + ": would overwrite the photo");
+          shading::SceneOptions so;
+          so.levels = a->levels;
+          so.solution = a->solution;
+          so.raster_meshing = a->raster;
+          so.fix_folds = !a->no_fix_folds;
+          so.serial = a->threads == 1;
+          const strokes::ShadeOverResult r = strokes::shade_over(p, std::move(drawing), so);
+          warn_all(r.warnings, a->input);
+          if (r.limited > 0)
+            warn(a->over + ": " + std::to_string(r.limited) +
+                 " pixel(s) reached the top (or bottom) of their range; their shading was limited there");
+          photo::write_photo(r.image, a->output);
+          return 0;
         }
         // View and size.
         View view;
