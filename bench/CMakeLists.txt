@@ -56,6 +56,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cornsweet/CMakeLists.txt)
   add_subdirectory(cornsweet)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/strokes/CMakeLists.txt)
+  add_subdirectory(strokes)
+endif()
 
 # The viewer's frame after an edit on a 10k-face mesh (under xvfb-run).
 find_program(SURF2D_BENCH_XVFB_RUN xvfb-run)
