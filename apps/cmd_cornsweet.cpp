@@ -230,10 +230,9 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
     }
   }
   strokes::StrokeSet stroke_set;
+  if ((a.channel == "chroma" || a.channel == "saturation") && p.colour_channels() != 3)
+    throw InputError(in + ": the photo is grey: it has no " + a.channel + " to enhance; use --channel luminance (or grey)");
   if (!a.strokes.empty()) {
-    if ((a.channel == "chroma" || a.channel == "saturation") && p.colour_channels() != 3)
-      throw InputError(in + ": the photo is grey: it has no " + a.channel +
-                       " to enhance; use --channel luminance (or grey)");
     stroke_set = strokes::read_strokes(a.strokes, p.width, p.height, a.max_megapixels * 1e6);
     for (const auto& w : stroke_set.warnings) res.warnings.push_back(w);
   }
@@ -249,12 +248,12 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   cs::Result r;
   std::vector<cs::EdgeNetwork> skeletons;  // --strokes: the edge strokes' skeletons, for --debug
   try {
-    if (!a.strokes.empty()) {
+    if (!a.strokes.empty() || a.channel != "luminance") {
       strokes::Options so;
       so.cornsweet = run;
       so.edges.min_contrast = a.stroke_contrast;
       so.channel = *strokes::parse_channel(a.channel);
-      strokes::Result sr = strokes::enhance(p, stroke_set, so);
+      strokes::Result sr = a.strokes.empty() ? strokes::enhance_detected(p, so) : strokes::enhance(p, stroke_set, so);
       r = std::move(sr.r);
       skeletons = std::move(sr.skeletons);
     } else {
@@ -461,7 +460,7 @@ CommandRegistration reg{{
                      "chapter 8: the edges, barriers and texture you paint (STROKES.svg, or a picture of the photo's "
                      "size in green edge / red barrier / white or blue texture on black; docs/strokes.md)");
       sub.add_option("--channel", a->channel,
-                     "with --strokes: luminance (default), grey, rgb (halo colour per edge), chroma or saturation")
+                     "luminance (default), grey, rgb (with --strokes: a halo colour per edge), chroma or saturation")
           ->check(CLI::IsMember({"luminance", "grey", "gray", "rgb", "chroma", "saturation"}));
       sub.add_option("--stroke-contrast", a->stroke_contrast,
                      "with --strokes: an edge stroke over a smaller step (CIELAB units) is over no edge (default 3)")
@@ -489,8 +488,8 @@ CommandRegistration reg{{
         }
         if (!a->strokes.empty() && a->edges != "auto")
           throw ArgumentError("--strokes and --edges: give one of them (edge strokes pick the edges themselves)");
-        if (a->strokes.empty() && a->channel != "luminance")
-          throw ArgumentError("--channel " + a->channel + ": needs --strokes (the channels act on the edges you pick)");
+        if (a->channel != "luminance" && job.method != Method::Cornsweet)
+          throw ArgumentError("--channel " + a->channel + ": only with --method cornsweet");
         if (!a->strokes.empty() && job.method != Method::Cornsweet)
           throw ArgumentError("--strokes: only with --method cornsweet (the baselines have no edges to pick)");
         if (!a->strokes.empty() && fs::is_directory(a->input))

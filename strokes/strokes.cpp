@@ -70,37 +70,52 @@ class Laps {
 
 }  // namespace
 
-Result enhance(const photo::Photo& original, const StrokeSet& set, const Options& o) {
-  if (set.width != original.width || set.height != original.height)
-    throw InputError(set.source + ": the strokes are for a " + std::to_string(set.width) + " x " +
-                     std::to_string(set.height) + " photo, " + original.source + " is " +
-                     std::to_string(original.width) + " x " + std::to_string(original.height));
+namespace {
+
+/// The pipeline with the edges of `set` (null: the automatic detector's,
+/// and no barrier or texture strokes).
+Result run(const photo::Photo& original, const StrokeSet* set, const Options& o) {
   Result res;
   cs::Result& r = res.r;
-  Laps laps(r.times);
   const int W = original.width, H = original.height;
   photo::Photo input = original;
   if (o.channel == Channel::Grey) input = grey_photo(original, cs::linearize(original));
-  r.image = cs::linearize(input);
-  r.times.linearize = laps.lap(0);
-  // edge strokes -> chains
-  const EdgeField field = edge_field(r.image);
-  EdgeStrokeResult es = edge_network(set, field, o.edges);
-  for (auto& w : es.warnings) r.warnings.push_back(std::move(w));
-  r.network = std::move(es.network);
-  res.chain_stroke = std::move(es.chain_stroke);
-  res.skeletons = std::move(es.skeletons);
-  r.edges = cs::rasterize_chains(r.network);
-  r.times.edges = laps.lap(1);
-  r.curves = cs::fit_network(r.network, o.cornsweet.fit, o.cornsweet.parallel);
-  r.times.fit = laps.lap(3);
+  if ((o.channel == Channel::Chroma || o.channel == Channel::Saturation) && input.colour_channels() != 3)
+    throw InputError(input.source + ": the photo is grey: it has no " + channel_name(o.channel) +
+                     " to enhance; use --channel luminance (or grey)");
+  if (set) {
+    Laps laps(r.times);
+    r.image = cs::linearize(input);
+    r.times.linearize = laps.lap(0);
+    // edge strokes -> chains
+    const EdgeField field = edge_field(r.image);
+    EdgeStrokeResult es = edge_network(*set, field, o.edges);
+    for (auto& w : es.warnings) r.warnings.push_back(std::move(w));
+    r.network = std::move(es.network);
+    res.chain_stroke = std::move(es.chain_stroke);
+    res.skeletons = std::move(es.skeletons);
+    r.edges = cs::rasterize_chains(r.network);
+    r.times.edges = laps.lap(1);
+    r.curves = cs::fit_network(r.network, o.cornsweet.fit, o.cornsweet.parallel);
+    r.times.fit = laps.lap(3);
+    res.barrier = role_mask(*set, Role::Barrier);
+  } else {
+    // the detector, linking and fitting of chapter 7 (its pipeline with no height)
+    cs::Options detect = o.cornsweet;
+    detect.surface.lambda = 0;
+    r = cs::enhance(input, detect);
+    r.warnings.clear();
+    res.barrier.assign(std::size_t(W) * H, 0);
+  }
+  Laps laps(r.times);
   r.output = input;
-  res.barrier = role_mask(set, Role::Barrier);
   if (r.curves.curves.empty() || o.cornsweet.surface.lambda == 0) {
     r.depth.D = cs::Plane(W, H);
     r.depth.coverage = cs::Plane(W, H);
     r.depth.owner.assign(std::size_t(W) * H, -1);
-    if (r.curves.curves.empty()) r.warnings.push_back("no edge stroke found an edge: the output equals the input");
+    if (r.curves.curves.empty())
+      r.warnings.push_back(set ? "no edge stroke found an edge: the output equals the input"
+                               : "no edges to enhance: the output equals the input");
     return res;
   }
   cs::SurfaceOptions so = o.cornsweet.surface;
@@ -115,7 +130,8 @@ Result enhance(const photo::Photo& original, const StrokeSet& set, const Options
     const cs::TextureOptions& to = o.cornsweet.texture;
     r.texture = cs::textureness_raw(r.image.L, to, o.cornsweet.parallel);
     const cs::TextureScale scale = cs::texture_scale(r.texture, to);
-    for (const Stroke& s : set.strokes)
+    static const std::vector<Stroke> kNone;
+    for (const Stroke& s : set ? set->strokes : kNone)
       if (s.role == Role::Texture)
         for (std::int32_t p : s.pixels) {
           // from the end of the scale's range the stroke moves towards, so
@@ -158,12 +174,25 @@ Result enhance(const photo::Photo& original, const StrokeSet& set, const Options
       const int chain = r.curves.curves[static_cast<std::size_t>(c)].chain;
       if (chain < 0 || chain >= static_cast<int>(res.chain_stroke.size())) continue;
       const int s = res.chain_stroke[static_cast<std::size_t>(chain)];
-      if (s >= 0 && s < static_cast<int>(set.strokes.size())) weights[i] = set.strokes[static_cast<std::size_t>(s)].colour;
+      if (set && s >= 0 && s < static_cast<int>(set->strokes.size()))
+        weights[i] = set->strokes[static_cast<std::size_t>(s)].colour;
     }
   }
   r.output = apply_channel(input, r.image, r.depth.D, o.channel, o.channel == Channel::Rgb ? &weights : nullptr);
   r.times.output = laps.lap(11);
   return res;
 }
+
+}  // namespace
+
+Result enhance(const photo::Photo& original, const StrokeSet& set, const Options& o) {
+  if (set.width != original.width || set.height != original.height)
+    throw InputError(set.source + ": the strokes are for a " + std::to_string(set.width) + " x " +
+                     std::to_string(set.height) + " photo, " + original.source + " is " +
+                     std::to_string(original.width) + " x " + std::to_string(original.height));
+  return run(original, &set, o);
+}
+
+Result enhance_detected(const photo::Photo& input, const Options& o) { return run(input, nullptr, o); }
 
 }  // namespace surf2d::strokes

@@ -60,4 +60,9 @@ std::vector<std::pair<Vec2, Vec2>> barrier_segments(const std::vector<std::uint8
 /// channel does not exist in the photo (chroma of a grey photo).
 Result enhance(const photo::Photo& input, const StrokeSet& strokes, const Options& options = {});
 
+/// The same with chapter 7's detected edges instead of edge strokes (no
+/// barriers, no texture strokes, white halos): the channels of chapter 8 on
+/// the automatic pipeline. `options.cornsweet.edges` / `link` apply.
+Result enhance_detected(const photo::Photo& input, const Options& options = {});
+
 }  // namespace surf2d::strokes

@@ -76,6 +76,23 @@ TEST(StrokesCli, PictureStrokesChannelsAndFilters) {
   }
 }
 
+TEST(StrokesCli, ChannelsWorkOnDetectedEdgesToo) {
+  ScratchDir dir;
+  const photo::Photo p = disk(160, 120);
+  photo::write_photo(p, dir / "in.png");
+  for (const char* ch : {"chroma", "saturation", "rgb", "grey"}) {
+    SCOPED_TRACE(ch);
+    const RunResult r = run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --channel " + ch, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  // rgb without strokes has white halos: the luminance result exactly
+  ASSERT_EQ(run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "rgb.png") + " --channel rgb", dir).code, 0);
+  ASSERT_EQ(run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "lum.png"), dir).code, 0);
+  const photo::Photo a = photo::read_photo(dir / "rgb.png"), b = photo::read_photo(dir / "lum.png");
+  EXPECT_EQ(a.samples, b.samples);
+  EXPECT_NE(a.samples, p.samples);
+}
+
 TEST(StrokesCli, BadStrokesExitOneNamingTheFileAndWhatToDo) {
   ScratchDir dir;
   photo::write_photo(disk(160, 120), dir / "in.png");
@@ -109,7 +126,7 @@ TEST(StrokesCli, BadStrokesExitOneNamingTheFileAndWhatToDo) {
     EXPECT_FALSE(fs::exists(dir / "out.png"));
   }
   // usage errors
-  for (const std::string& args : {"cornsweet " + in + out + " --channel chroma",
+  for (const std::string& args : {"cornsweet " + in + out + " --channel chroma --method unsharp",
                                   "cornsweet " + in + out + " --strokes " + quote(dir / "s.svg") + " --edges auto.png"}) {
     const RunResult r = run_surf2d(args, dir);
     EXPECT_NE(r.code, 0) << args;
