@@ -52,6 +52,16 @@ constexpr double kMaxDefaultPixels = 64.0 * 1024 * 1024;
 /// ... but with this longest side.
 constexpr double kDefaultSvgSide = 4096;
 
+shading::SceneOptions scene_options(const Args& a) {
+  shading::SceneOptions so;
+  so.levels = a.levels;
+  so.solution = a.solution;
+  so.raster_meshing = a.raster;
+  so.fix_folds = !a.no_fix_folds;
+  so.serial = a.threads == 1;
+  return so;
+}
+
 CommandRegistration reg{{
     "shade",
     "Render a shading-curve drawing (JSON or SVG with data-surf2d curves) to a PNG image",
@@ -158,13 +168,7 @@ CommandRegistration reg{{
           photo::apply_orientation(p);
           check_output_path(a->output, "-o");
           if (same_file(a->output, a->over)) throw ArgumentError("-o " + a->output + ": would overwrite the photo");
-          shading::SceneOptions so;
-          so.levels = a->levels;
-          so.solution = a->solution;
-          so.raster_meshing = a->raster;
-          so.fix_folds = !a->no_fix_folds;
-          so.serial = a->threads == 1;
-          const strokes::ShadeOverResult r = strokes::shade_over(p, std::move(drawing), so);
+          const strokes::ShadeOverResult r = strokes::shade_over(p, std::move(drawing), scene_options(*a));
           warn_all(r.warnings, a->input);
           if (r.limited > 0)
             warn(a->over + ": " + std::to_string(r.limited) +
@@ -218,14 +222,8 @@ CommandRegistration reg{{
                          std::to_string(size.height) + " px";
           guard_memory(e, "rendering", blame);
         }
-        shading::SceneOptions so;
-        so.levels = a->levels;
-        so.solution = a->solution;
-        so.raster_meshing = a->raster;
-        so.fix_folds = !a->no_fix_folds;
-        so.serial = a->threads == 1;
         std::unique_ptr<tbb::task_arena> arena;
-        shading::Scene scene(std::move(drawing), so);
+        shading::Scene scene(std::move(drawing), scene_options(*a));
         scene.set_view(view, size.width, size.height);
         const Image* image = nullptr;
         auto run = [&] { image = &scene.render(); };

@@ -13,27 +13,20 @@ double cpu_ms() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-class Clock {
- public:
-  explicit Clock(std::array<double, 12>* cpu) : cpu_(cpu) {}
-  /// Wall ms since the last lap; the CPU ms go to stage `index`.
-  double lap(int index) {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - t_).count();
-    t_ = now;
-    const double c = cpu_ms();
-    (*cpu_)[index] += c - c_;
-    c_ = c;
-    return ms;
-  }
-
- private:
-  std::array<double, 12>* cpu_;
-  std::chrono::steady_clock::time_point t_ = std::chrono::steady_clock::now();
-  double c_ = cpu_ms();
-};
-
 }  // namespace
+
+StageClock::StageClock(std::array<double, 12>* cpu)
+    : cpu_(cpu), t_(std::chrono::steady_clock::now()), c_(cpu_ms()) {}
+
+double StageClock::lap(int index) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - t_).count();
+  t_ = now;
+  const double c = cpu_ms();
+  (*cpu_)[static_cast<std::size_t>(index)] += c - c_;
+  c_ = c;
+  return ms;
+}
 
 double StageTimes::total_cpu() const {
   double s = 0;
@@ -49,7 +42,7 @@ std::vector<std::pair<std::string, double>> StageTimes::list() const {
 
 Result enhance(const photo::Photo& input, const Options& o, const UserEdges& user) {
   Result r;
-  Clock clock(&r.times.cpu);
+  StageClock clock(&r.times.cpu);
   r.image = linearize(input);
   r.times.linearize = clock.lap(0);
   const int W = input.width, H = input.height;

@@ -13,6 +13,7 @@
 // order. To recompute one edge's part (chapter 8), call them directly on the
 // kept intermediates.
 #include <array>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,20 @@ struct StageTimes {
   double total_cpu() const;
   /// "name ms" pairs in pipeline order.
   std::vector<std::pair<std::string, double>> list() const;
+};
+
+/// The clock of the stages: lap(i) returns the wall milliseconds since the
+/// last lap (or construction) and adds the process CPU milliseconds to
+/// (*cpu)[i].
+class StageClock {
+ public:
+  explicit StageClock(std::array<double, 12>* cpu);
+  double lap(int index);
+
+ private:
+  std::array<double, 12>* cpu_;
+  std::chrono::steady_clock::time_point t_;
+  double c_;
 };
 
 struct Result {

@@ -51,6 +51,18 @@ void need_colour(const photo::Photo& p, Channel c) {
                      " to enhance; use --channel luminance (or grey)");
 }
 
+/// A copy of `in` with f(i, d, samples of pixel i) run on every pixel i
+/// whose D is d != 0 (in parallel).
+template <class F>
+photo::Photo where_changed(const photo::Photo& in, const cs::Plane& D, const F& f) {
+  photo::Photo out = in;
+  const int C = in.channels;
+  pixels(in.pixel_count(), [&](std::size_t i) {
+    if (D.v[i] != 0) f(i, D.v[i], out.samples.data() + i * C);
+  });
+  return out;
+}
+
 }  // namespace
 
 double max_chroma(double L, double h) {
@@ -111,18 +123,13 @@ photo::Photo apply_channel(const photo::Photo& in, const cs::LinearImage& lin, c
   switch (c) {
     case Channel::Luminance:
     case Channel::Grey: return cs::apply_log_gain(in, lin, D);
-    case Channel::Rgb: {
+    case Channel::Rgb:
       if (in.colour_channels() != 3 || !weights) return cs::apply_log_gain(in, lin, D);
       if (weights->size() != in.pixel_count()) throw ArgumentError("strokes: apply_channel: weights' size");
-      photo::Photo out = in;
-      const int C = in.channels;
-      pixels(in.pixel_count(), [&](std::size_t i) {
-        const float d = D.v[i];
-        if (d == 0) return;
+      return where_changed(in, D, [&](std::size_t i, float d, float* s) {
         const float y = lin.Y.v[i];
         const float yo = std::max(0.0f, (1.0f + y) * std::exp(d * 2.302585093f) - 1.0f);
         const Color3& w = (*weights)[i];
-        float* s = out.samples.data() + i * C;
         const float* rgb = lin.rgb.data() + i * 3;
         if (y > 1e-6f) {
           const float k = yo / y;
@@ -134,15 +141,9 @@ photo::Photo apply_channel(const photo::Photo& in, const cs::LinearImage& lin, c
             if (w[ch] > 0) s[ch] = cs::srgb_encode(std::min(w[ch], 1.0f) * yo / 100.0f);
         }
       });
-      return out;
-    }
-    case Channel::Chroma: {
+    case Channel::Chroma:
       need_colour(in, c);
-      photo::Photo out = in;
-      const int C = in.channels;
-      pixels(in.pixel_count(), [&](std::size_t i) {
-        const float d = D.v[i];
-        if (d == 0) return;
+      return where_changed(in, D, [&](std::size_t i, float d, float* s) {
         const float* rgb = lin.rgb.data() + i * 3;
         const auto lab = linear_to_lab({rgb[0], rgb[1], rgb[2]});
         const double chroma = std::hypot(lab[1], lab[2]);
@@ -151,27 +152,17 @@ photo::Photo apply_channel(const photo::Photo& in, const cs::LinearImage& lin, c
         const double cmax = std::max(chroma, max_chroma(lab[0], h));
         const double cn = bounded_gain(chroma / cmax, std::pow(10.0, d)) * cmax;
         const auto o = lab_to_linear({lab[0], cn * std::cos(h), cn * std::sin(h)});
-        float* s = out.samples.data() + i * C;
         for (int ch = 0; ch < 3; ++ch) s[ch] = cs::srgb_encode(static_cast<float>(std::clamp(o[ch], 0.0, 1.0)));
       });
-      return out;
-    }
-    case Channel::Saturation: {
+    case Channel::Saturation:
       need_colour(in, c);
-      photo::Photo out = in;
-      const int C = in.channels;
-      pixels(in.pixel_count(), [&](std::size_t i) {
-        const float d = D.v[i];
-        if (d == 0) return;
-        float* s = out.samples.data() + i * C;
+      return where_changed(in, D, [](std::size_t, float d, float* s) {
         const double mx = std::max({s[0], s[1], s[2]}), mn = std::min({s[0], s[1], s[2]});
         if (mx <= 0 || mx == mn) return;  // black or grey: no hue
         const double S = (mx - mn) / mx, So = bounded_gain(S, std::pow(10.0, d));
         const double f = So / S;
         for (int ch = 0; ch < 3; ++ch) s[ch] = static_cast<float>(std::clamp(mx - (mx - s[ch]) * f, 0.0, 1.0));
       });
-      return out;
-    }
   }
   return in;
 }

@@ -1,7 +1,5 @@
 #include "strokes/strokes.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 
@@ -40,35 +38,6 @@ std::vector<std::pair<Vec2, Vec2>> barrier_segments(const std::vector<std::uint8
   return segs;
 }
 
-namespace {
-
-double cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-/// Wall and CPU milliseconds per stage, into StageTimes.
-class Laps {
- public:
-  explicit Laps(cs::StageTimes& t) : t_(t) {}
-  double lap(int index) {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - wall_).count();
-    const double c = cpu_ms();
-    t_.cpu[static_cast<std::size_t>(index)] += c - cpu_;
-    wall_ = now;
-    cpu_ = c;
-    return ms;
-  }
-
- private:
-  cs::StageTimes& t_;
-  std::chrono::steady_clock::time_point wall_ = std::chrono::steady_clock::now();
-  double cpu_ = cpu_ms();
-};
-
-}  // namespace
 
 namespace {
 
@@ -84,7 +53,7 @@ Result run(const photo::Photo& original, const StrokeSet* set, const Options& o)
     throw InputError(input.source + ": the photo is grey: it has no " + channel_name(o.channel) +
                      " to enhance; use --channel luminance (or grey)");
   if (set) {
-    Laps laps(r.times);
+    cs::StageClock laps(&r.times.cpu);
     r.image = cs::linearize(input);
     r.times.linearize = laps.lap(0);
     // edge strokes -> chains
@@ -107,7 +76,7 @@ Result run(const photo::Photo& original, const StrokeSet* set, const Options& o)
     r.warnings.clear();
     res.barrier.assign(std::size_t(W) * H, 0);
   }
-  Laps laps(r.times);
+  cs::StageClock laps(&r.times.cpu);
   r.output = input;
   if (r.curves.curves.empty() || o.cornsweet.surface.lambda == 0) {
     r.depth.D = cs::Plane(W, H);

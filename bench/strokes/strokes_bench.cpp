@@ -12,7 +12,6 @@
 // their ratio. Then the issue #16 target: the updated result after one new
 // edge stroke <= 100 ms on 2 threads. There is no incremental path yet: the
 // "update" is the whole stroke-driven pipeline, so that is what is compared.
-#include <time.h>
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -23,6 +22,7 @@
 #include <random>
 #include <string>
 
+#include "bench/harness.h"
 #include "cornsweet/cornsweet.h"
 #include "strokes/strokes.h"
 
@@ -30,23 +30,16 @@ using namespace surf2d;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-double cpu_now() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 struct Timing {
   double wall = HUGE_VAL, cpu = 0;
 };
 Timing best_of(int n, const std::function<void()>& f) {
   Timing best;
   for (int k = 0; k < n; ++k) {
-    const double t0 = now(), c0 = cpu_now();
+    const double t0 = bench::now_seconds(), c0 = bench::cpu_seconds();
     f();
-    const double t = now() - t0;
-    if (t < best.wall) best = {t, cpu_now() - c0};
+    const double t = bench::now_seconds() - t0;
+    if (t < best.wall) best = {t, bench::cpu_seconds() - c0};
   }
   return best;
 }
