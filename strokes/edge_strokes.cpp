@@ -17,11 +17,15 @@ namespace cs = cornsweet;
 
 namespace {
 
-cs::Plane blurred(const cs::Plane& p) {
+/// The plane blurred by a Gaussian of 1 px inside `roi` (the pixels around
+/// it taken as they are, so the values equal a blur of the whole plane);
+/// zero outside.
+cs::Plane blurred(const cs::Plane& p, const cv::Rect& roi) {
   cs::Plane out(p.width, p.height);
   const cv::Mat src(p.height, p.width, CV_32F, const_cast<float*>(p.v.data()));
   cv::Mat dst(p.height, p.width, CV_32F, out.v.data());
-  cv::GaussianBlur(src, dst, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
+  cv::Mat d = dst(roi);
+  cv::GaussianBlur(src(roi), d, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
   return out;
 }
 
@@ -62,31 +66,48 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b, double* t) {
 
 }  // namespace
 
-EdgeField edge_field(const cs::LinearImage& image) {
+EdgeField edge_field(const cs::LinearImage& image, const Box2& box) {
+  const int W = image.width, H = image.height;
   EdgeField f;
-  f.L = blurred(image.lstar);
+  // the pixels of `box` and a margin that covers the contrast's reach and the blur
+  constexpr int kMargin = 12;
+  const int x0 = box.empty() ? 0 : std::clamp(static_cast<int>(std::floor(box.x0)) - kMargin, 0, W);
+  const int y0 = box.empty() ? 0 : std::clamp(static_cast<int>(std::floor(box.y0)) - kMargin, 0, H);
+  const int x1 = box.empty() ? W : std::clamp(static_cast<int>(std::ceil(box.x1)) + kMargin, 0, W);
+  const int y1 = box.empty() ? H : std::clamp(static_cast<int>(std::ceil(box.y1)) + kMargin, 0, H);
+  const cv::Rect roi(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+  f.L = blurred(image.lstar, roi);
   if (image.grey) {
-    f.a = cs::Plane(image.width, image.height);
-    f.b = cs::Plane(image.width, image.height);
+    f.a = cs::Plane(W, H);
+    f.b = cs::Plane(W, H);
   } else {
     cs::Plane a, b;
     cs::lab_opponents(image, a, b);
-    f.a = blurred(a);
-    f.b = blurred(b);
+    f.a = blurred(a, roi);
+    f.b = blurred(b, roi);
   }
-  const int W = image.width, H = image.height;
   f.gradient = cs::Plane(W, H);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
       float g = 0;
       for (const cs::Plane* p : {&f.L, &f.a, &f.b}) {
-        const float gx = 0.5f * (p->at(std::min(W - 1, x + 1), y) - p->at(std::max(0, x - 1), y));
-        const float gy = 0.5f * (p->at(x, std::min(H - 1, y + 1)) - p->at(x, std::max(0, y - 1)));
+        const float gx = 0.5f * (p->at(std::min(x1 - 1, x + 1), y) - p->at(std::max(x0, x - 1), y));
+        const float gy = 0.5f * (p->at(x, std::min(y1 - 1, y + 1)) - p->at(x, std::max(y0, y - 1)));
         g = std::max(g, std::sqrt(gx * gx + gy * gy));
       }
       f.gradient.at(x, y) = g;
     }
   return f;
+}
+
+Box2 edge_stroke_box(const StrokeSet& set) {
+  Box2 b;
+  for (const Stroke& s : set.strokes)
+    if (s.role == Role::Edge && !s.pixels.empty()) {
+      b.add({double(s.x0), double(s.y0)});
+      b.add({double(s.x1), double(s.y1)});
+    }
+  return b;
 }
 
 StrokeMask::StrokeMask(const Stroke& s, int image_width)

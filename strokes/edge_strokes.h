@@ -47,12 +47,16 @@ struct EdgeStrokeOptions {
 };
 
 /// The smoothed L*, a*, b* planes and the gradient magnitude (largest of the
-/// three), per pixel. O(pixels).
+/// three), per pixel, computed inside `box` (photo pixels; empty: the whole
+/// photo) and a 12-pixel margin, 0 elsewhere: the values there equal those
+/// of the whole photo's. O(pixels of the box).
 struct EdgeField {
   cornsweet::Plane L, a, b;
   cornsweet::Plane gradient;
 };
-EdgeField edge_field(const cornsweet::LinearImage& image);
+EdgeField edge_field(const cornsweet::LinearImage& image, const Box2& box = {});
+/// The bounding box of the edge strokes of a set (empty: none).
+Box2 edge_stroke_box(const StrokeSet& set);
 
 /// The skeleton chains of one stroke (steps 1), in photo pixels; chains of
 /// one stroke meeting at a junction share its index in `junctions`.

@@ -57,7 +57,7 @@ Result run(const photo::Photo& original, const StrokeSet* set, const Options& o)
     r.image = cs::linearize(input);
     r.times.linearize = laps.lap(0);
     // edge strokes -> chains
-    const EdgeField field = edge_field(r.image);
+    const EdgeField field = edge_field(r.image, edge_stroke_box(*set));
     EdgeStrokeResult es = edge_network(*set, field, o.edges);
     for (auto& w : es.warnings) r.warnings.push_back(std::move(w));
     r.network = std::move(es.network);

@@ -386,3 +386,18 @@ TEST(Channels, GreyGivesAGreyPictureAndChromaOfAGreyPhotoIsRefused) {
   EXPECT_NE(m.find("grey.png"), std::string::npos) << m;
   EXPECT_NE(m.find("--channel luminance"), std::string::npos) << m;
 }
+
+TEST(EdgeStrokes, TheFieldOfABoxEqualsTheWholePhotosInsideIt) {
+  const photo::Photo p = colour_photo();
+  const cornsweet::LinearImage lin = cornsweet::linearize(p);
+  const EdgeField whole = edge_field(lin), part = edge_field(lin, Box2{30, 20, 90, 80});
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 120; ++x) {
+      if (x >= 30 && x < 90 && y >= 20 && y < 80) {
+        ASSERT_NEAR(part.gradient.at(x, y), whole.gradient.at(x, y), 1e-4) << x << "," << y;
+        ASSERT_NEAR(part.a.at(x, y), whole.a.at(x, y), 1e-4) << x << "," << y;
+      } else if (x < 15 || y < 5 || x >= 105 || y >= 95) {
+        ASSERT_EQ(part.gradient.at(x, y), 0) << x << "," << y;  // not computed there
+      }
+    }
+}
