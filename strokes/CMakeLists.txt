@@ -3,7 +3,7 @@
 # strokes; edge strokes thinned, snapped to the image edge and split at
 # junctions; the Cornsweet pipeline of cornsweet/ driven by them, in the
 # luminance, grey, rgb, chroma or saturation channel. OpenCV stays in .cpp files.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc ximgproc photo xphoto)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc photo xphoto)
 surf2d_library(strokes
   SOURCES
     stroke_set.cpp
@@ -15,5 +15,5 @@ surf2d_library(strokes
     intrinsic.cpp
     shade_photo.cpp
   PUBLIC_DEPS surf2d::cornsweet surf2d::shading surf2d::photo surf2d::svg TBB::tbb
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_ximgproc opencv_photo opencv_xphoto)
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_photo opencv_xphoto)
 target_include_directories(surf2d_strokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,7 +1,6 @@
 #include "strokes/edge_strokes.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -285,11 +284,13 @@ cs::EdgeNetwork stroke_skeleton(const Stroke& s, int width, int height) {
         if (py == height - 1) img.at<std::uint8_t>(y + M + k, x + M) = 255;
       }
     }
-  cv::Mat thin;
-  cv::ximgproc::thinning(img, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+  // link_edges() thins the mask first (Zhang-Suen on the set pixels, as
+  // OpenCV's ximgproc::thinning does it, which is not linked: libopencv_ximgproc
+  // pulls in imgcodecs, dnn, GDAL, ... — 100 libraries and 45 MiB in every
+  // surf2d process)
   cs::Mask mask(W, H);
   for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) mask.at(x, y) = thin.at<std::uint8_t>(y, x) ? 1 : 0;
+    for (int x = 0; x < W; ++x) mask.at(x, y) = img.at<std::uint8_t>(y, x) ? 1 : 0;
   cs::LinkOptions lo;
   lo.min_length = std::max(3, static_cast<int>(std::ceil(half_width)) + 1);  // spurs of the stroke's round ends
   cs::EdgeNetwork net = cs::link_edges(mask, lo);

@@ -2,9 +2,12 @@
 // Edge strokes (dissertation §8.1.1): from a thick stroke to the image edge
 // it covers, as a chain of the edge network that chapter 7's fitting takes.
 //
-//   1. the stroke's mask is thinned to a one-pixel skeleton (OpenCV's
-//      ximgproc::thinning, Zhang-Suen), linked into chains (cornsweet's
-//      link_edges; spurs shorter than half the stroke's width pruned);
+//   1. the stroke's mask is thinned to a one-pixel skeleton (Zhang-Suen, by
+//      cornsweet's link_edges, which links it into chains; spurs shorter
+//      than half the stroke's width pruned). OpenCV's ximgproc::thinning is
+//      the same algorithm but is not used: libopencv_ximgproc loads about
+//      100 more libraries (imgcodecs, dnn, GDAL, ...), 45 MiB resident, into
+//      every surf2d process;
 //   2. the skeleton is snapped to the strongest gradient inside the stroke,
 //      as an active contour is moved along the gradient: in each of
 //      `iterations` (3) rounds every point moves along its normal (offsets
