@@ -114,8 +114,9 @@ TEST(TraceDiscrete, HillClimbReachesTheCentralRidge) {
   EXPECT_NEAR(s.end_distance, 4.5, 1e-6);  // first pixel centre at or above the extent
 }
 
-TEST(TraceVoronoi, RectangleAndEllipse) {
-  const VoronoiDiagram vd(rectangle());
+// From the bottom side of the 40 x 20 rectangle straight up: to the centre
+// line (x = 15), and from x = 3 to the diagonal, then up it to the junction.
+static void expect_rectangle_traces(const VoronoiDiagram& vd) {
   Trace t = trace_voronoi(vd, {15, 0.01}, {0, 1});
   EXPECT_EQ(t.stop, TraceStop::local_maximum);
   EXPECT_NEAR(t.path.back().x, 15, 1e-9);
@@ -126,6 +127,12 @@ TEST(TraceVoronoi, RectangleAndEllipse) {
   EXPECT_NEAR(t.path[t.medial_index].y, 3, 1e-9);  // hit the diagonal y = x
   EXPECT_NEAR(t.path.back().x, 10, 1e-9);        // then up the diagonal to the junction
   EXPECT_NEAR(t.path.back().y, 10, 1e-9);
+}
+
+TEST(TraceVoronoi, RectangleAndEllipse) {
+  const VoronoiDiagram vd(rectangle());
+  expect_rectangle_traces(vd);
+  Trace t;
   TraceOptions o;
   o.extent = 6;
   t = trace_voronoi(vd, {3, 0.01}, {0, 1}, o);
@@ -171,14 +178,5 @@ TEST(TraceVoronoi, RectangleWithExactVertices) {
   detail::set_vertex_construction(detail::VertexConstruction::exact_only);
   const VoronoiDiagram vd(rectangle());
   detail::set_vertex_construction(detail::VertexConstruction::automatic);
-  Trace t = trace_voronoi(vd, {15, 0.01}, {0, 1});
-  EXPECT_EQ(t.stop, TraceStop::local_maximum);
-  EXPECT_NEAR(t.path.back().x, 15, 1e-9);
-  EXPECT_NEAR(t.path.back().y, 10, 1e-9);
-  t = trace_voronoi(vd, {3, 0.01}, {0, 1});
-  EXPECT_EQ(t.stop, TraceStop::local_maximum);
-  ASSERT_GE(t.medial_index, 0);
-  EXPECT_NEAR(t.path[t.medial_index].y, 3, 1e-9);
-  EXPECT_NEAR(t.path.back().x, 10, 1e-9);
-  EXPECT_NEAR(t.path.back().y, 10, 1e-9);
+  expect_rectangle_traces(vd);
 }
