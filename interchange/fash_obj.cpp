@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -283,10 +284,38 @@ MeshWithEdits parse_fash_obj(std::string_view text, const std::string& name, War
 
   // The tool's levels and ours side by side.
   int max_level = 0;
-  for (const auto& e : edit_lines) max_level = std::max(max_level, e.level);
+  long deepest_line = 0;
+  for (const auto& e : edit_lines)
+    if (e.level > max_level || deepest_line == 0) max_level = std::max(max_level, e.level), deepest_line = e.line;
   RefineOptions ro;
   ro.scheme = Scheme::Ternary;
   ro.levels = max_level + 1;
+  {
+    // Placing an edit of tool level L refines the whole mesh to our level
+    // L + 1 (faces grow 4x per level): bounded up front, so that a short file
+    // cannot ask for minutes and gigabytes (a 141-byte file with an edit at
+    // level 9 on two quads needed 12 s and 2 GB).
+    constexpr long long kMaxRefinedFaces = 1LL << 18;
+    std::set<std::pair<int, int>> edges;
+    for (int f = 0; f < m.num_faces(); ++f) {
+      const int n = m.face_size(f);
+      for (int k = 0; k < n; ++k) {
+        const int a = m.face_vertices[m.face_offsets[f] + k], b = m.face_vertices[m.face_offsets[f] + (k + 1) % n];
+        edges.insert({std::min(a, b), std::max(a, b)});
+      }
+    }
+    const RefineEstimate est =
+        estimate_refinement(m.num_vertices(), static_cast<long long>(edges.size()), m.num_faces(),
+                            static_cast<long long>(m.face_vertices.size()), Scheme::Ternary, ro.levels, 0);
+    // (level 1, which every file needs, and one level of edits beyond it are
+    // always allowed: the bound is on what edits add, not on the mesh's size)
+    const long long allowed = std::max(kMaxRefinedFaces, 4 * est.faces[1]);
+    if (!edit_lines.empty() && est.faces.back() > allowed)
+      throw fail(deepest_line, "an edit at level " + std::to_string(max_level) + " needs the mesh refined to " +
+                                   std::to_string(est.faces.back()) + " faces; surf2d reads FASH edits that need at most " +
+                                   std::to_string(allowed) +
+                                   ". Remove the edits of the deepest levels, or apply them in the FASH tool first");
+  }
   const Refiner ours(m, ro);
   std::vector<ToolLevel> tool{tool_level0(nv, m)};
   std::vector<OurLevel> our{our_level(ours, 0)};

@@ -374,6 +374,17 @@ TEST(FashObj, MalformedLinesAreNamed) {
   EXPECT_TRUE(named);
 }
 
+TEST(FashObj, EditsThatNeedTooDeepARefinementAreRefusedUpFront) {
+  const std::string quad = "v 0 0\nv 1 0\nv 1 1\nv 0 1\nf 1 2 3 4\n";
+  // level 3 on one quad: 36 faces at our level 1, 2304 at level 4: read
+  EXPECT_NO_THROW(parse_fash_obj(quad + "ce 3 0 1 0 0\n", "g.obj"));
+  // level 9 (our 10: 36 * 4^9 = 9.4 million faces): refused at once, naming the line
+  const std::string m = error_of([&] { parse_fash_obj(quad + "ce 1 0 1 0 0\nce 9 4 0 0 1\n", "g.obj"); });
+  EXPECT_NE(m.find("g.obj:7"), std::string::npos) << m;
+  EXPECT_NE(m.find("at level 9"), std::string::npos) << m;
+  EXPECT_NE(m.find("at most 262144"), std::string::npos) << m;
+}
+
 // --- Layers ------------------------------------------------------------------
 TEST(Layers, LaterLayersCoverEarlierOnesAndSvgClipsToTheShape) {
   // The 2x2 gradient drawn in a circle: outside it the canvas is transparent.
