@@ -7,9 +7,19 @@ if(TARGET surf2d_viewer)
 
   # The viewer itself, headless under xvfb-run with Mesa.
   find_program(SURF2D_XVFB_RUN xvfb-run)
+  # Under the sanitizers (make test-sanitize): Mesa's GL driver, unloaded when
+  # the window closes, leaves 240 bytes in 3 allocations that LeakSanitizer
+  # can only attribute to "<unknown module>", so no suppression can name them.
+  # Leak checking is off in the processes that open a GL context (ASan and
+  # UBSan stay on); the viewer's document, script and shading layers are
+  # leak-checked in viewer_document_tests and viewer_shading_tests above.
+  set(gl_env "")
+  if(SURF2D_SANITIZE)
+    set(gl_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
   if(SURF2D_XVFB_RUN AND TARGET surf2d-view AND TARGET surf2d)
     surf2d_test(viewer_script_tests SOURCES test_viewer_script.cpp test_viewer_partial.cpp test_viewer_shading.cpp
-      LIBS surf2d_viewer)
+      LIBS surf2d_viewer ENVIRONMENT "${gl_env}")
     target_compile_definitions(viewer_script_tests PRIVATE
       SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_EXE="$<TARGET_FILE:surf2d>"
       SURF2D_XVFB_RUN="${SURF2D_XVFB_RUN}")
@@ -25,6 +35,9 @@ if(TARGET surf2d_viewer)
       surf2d_warnings(viewer_gl_tests)
       add_test(NAME viewer_gl_tests COMMAND ${SURF2D_XVFB_RUN} -a $<TARGET_FILE:viewer_gl_tests>)
       set_tests_properties(viewer_gl_tests PROPERTIES TIMEOUT 300)
+      if(gl_env)
+        set_tests_properties(viewer_gl_tests PROPERTIES ENVIRONMENT "${gl_env}")
+      endif()
     endif()
 
   else()
