@@ -8,6 +8,7 @@
 
 #include "core/color.h"
 #include "photo/io.h"
+#include "svg/errors.h"
 
 namespace surf2d::strokes {
 
@@ -240,7 +241,7 @@ StrokeSet svg_strokes(const svg::Document& doc, int width, int height, const Str
         else if (*r == "barrier") st.role = Role::Barrier;
         else if (*r == "texture") st.role = Role::Texture;
         else
-          throw InputError(where + ": data-surf2d-role '" + *r + "' is not edge, barrier or texture");
+          throw InputError(svg::printable(where + ": data-surf2d-role '" + *r + "' is not edge, barrier or texture"));
         if (colour && st.role == Role::Edge) st.colour = *colour;
       } else {
         if (!colour)

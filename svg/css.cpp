@@ -155,7 +155,7 @@ void StyleSheet::add(std::string_view css_in, const std::string& where, Warnings
       std::size_t k = i;
       while (k < n && css[k] != ';' && css[k] != '{') ++k;
       const std::string name(detail::trim(std::string_view(css).substr(i, std::min(k, i + 40) - i)));
-      warnings.push_back(where + ": CSS at-rule '" + name + "' is not supported; its rules are ignored");
+      warnings.push_back(printable(where + ": CSS at-rule '" + name + "' is not supported; its rules are ignored"));
       i = k < n && css[k] == '{' ? skip_block(k) : k + 1;
       continue;
     }
@@ -170,8 +170,8 @@ void StyleSheet::add(std::string_view css_in, const std::string& where, Warnings
     for (const auto& [at, text] : split_top(selectors, ',')) {
       Selector sel;
       if (!parse_selector(text, sel)) {
-        warnings.push_back(where + ": CSS selector '" + std::string(detail::trim(text)) +
-                           "' is not supported (only tag, #id, .class and their compounds); its rule is ignored");
+        warnings.push_back(printable(where + ": CSS selector '" + std::string(detail::trim(text)) +
+                           "' is not supported (only tag, #id, .class and their compounds); its rule is ignored"));
         continue;
       }
       rules_.push_back(Rule{sel, decls, static_cast<int>(rules_.size())});

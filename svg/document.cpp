@@ -520,8 +520,8 @@ void read_document(Document& doc, const ReadOptions& options) {
     }
     if (box.empty() || box.x1 <= box.x0 || box.y1 <= box.y0) box = Box2{0, 0, r.viewport_width, r.viewport_height};
     doc.page = box;
-    doc.warnings.push_back(doc.source + ":" + std::to_string(root.line) +
-                           ": <svg>: no viewBox and no width and height; the page is the shapes' bounding box");
+    doc.warnings.push_back(printable(doc.source + ":" + std::to_string(root.line) +
+                           ": <svg>: no viewBox and no width and height; the page is the shapes' bounding box"));
     if (!width) width = box.x1 - box.x0;
     if (!height) height = box.y1 - box.y0;
   }

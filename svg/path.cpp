@@ -88,6 +88,10 @@ std::vector<Cubic> arc_to_cubics(Vec2 from, double rx, double ry, double x_axis_
   double dtheta = std::atan2(cross(u, v), dot(u, v));
   if (!sweep && dtheta > 0) dtheta -= 2 * std::numbers::pi;
   if (sweep && dtheta < 0) dtheta += 2 * std::numbers::pi;
+  // Radii or coordinates so extreme that the arithmetic overflows (inf / inf):
+  // no arc can be drawn; the spec's out-of-range rule draws a line.
+  if (!std::isfinite(dtheta) || !std::isfinite(theta1) || !std::isfinite(centre.x) || !std::isfinite(centre.y))
+    return {line_cubic(from, to, SegmentSource::Arc)};
   const double max_step = segment_degrees * std::numbers::pi / 180;
   const int n = std::max(1, static_cast<int>(std::ceil(std::fabs(dtheta) / max_step - 1e-9)));
   const double step = dtheta / n;

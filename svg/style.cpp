@@ -52,7 +52,7 @@ void Reader::fail(const Element& e, const std::string& attribute, const std::str
 void Reader::warn(const Element& e, const std::string& message, int use_line) {
   std::string where = doc.source + ":" + std::to_string(e.line) + ": " + e.label();
   if (use_line > 0) where += " (drawn by the <use> at line " + std::to_string(use_line) + ")";
-  doc.warnings.push_back(where + ": " + message);
+  doc.warnings.push_back(printable(where + ": " + message));
 }
 
 std::map<std::string, std::string> cascade(const Document& doc, const Element& e) {

@@ -102,6 +102,12 @@ bool is_blank(std::string_view text) {
 void check_planar(const std::string& file, const std::vector<double>& z, const std::vector<long>& lines,
                   Warnings* warnings, std::vector<Vec2>* positions, int first_index) {
   if (z.empty()) return;
+  for (size_t i = 0; i < z.size(); ++i)
+    if (!std::isfinite(z[i]))
+      throw ParseError(file, i < lines.size() ? lines[i] : 0,
+                       "vertex " + std::to_string(i + first_index) +
+                           " has a z coordinate that is not a finite number; give every vertex a finite z (or "
+                           "write x y only)");
   size_t differs = 0;
   for (size_t i = 1; i < z.size() && !differs; ++i)
     if (z[i] != z[0]) differs = i;

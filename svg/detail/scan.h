@@ -21,7 +21,17 @@ inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
 inline std::string excerpt(std::string_view s, std::size_t at) {
   const std::size_t from = at > 12 ? at - 12 : 0;
   std::string out = from > 0 ? "..." : "";
-  out.append(s.substr(from, 40));
+  static const char* hex = "0123456789abcdef";
+  for (const char ch : s.substr(from, 40)) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) {  // control characters shown as \xNN, never raw
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
   if (from + 40 < s.size()) out += "...";
   return out;
 }
