@@ -73,9 +73,14 @@ fuzz-build: sanitize-configure
 fuzz: fuzz-build
 	bash scripts/fuzz.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS) $(FUZZERS)
 
-# The bounded run .ci/run does: FUZZ_SMOKE_SECONDS (20) per harness, JOBS at a time.
+# The bounded run .ci/run does: FUZZ_SMOKE_SECONDS (20) per harness, JOBS at a
+# time. It looks for crashes, UB, leaks and wrong messages; an input counts as
+# a hang only after FUZZ_SMOKE_TIMEOUT (180 s): the offset harness's SIGFPE
+# regression seed (Solution 2 on a 9-point curve, 2.4 s in Release) takes
+# 40-115 s under ASan. `make fuzz` keeps the 10 s hang limit.
+FUZZ_SMOKE_TIMEOUT ?= 180
 fuzz-smoke:
-	FUZZ_JOBS=$(FUZZ_SMOKE_JOBS) $(MAKE) fuzz FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
+	FUZZ_JOBS=$(FUZZ_SMOKE_JOBS) FUZZ_TIMEOUT=$(FUZZ_SMOKE_TIMEOUT) $(MAKE) fuzz FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD) out

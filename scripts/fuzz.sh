@@ -43,7 +43,8 @@ run_one() {  # name binary dict regressions seeds...
       cp -n "$s" "$corpus/"
     fi
   done
-  local args=(-max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb="$rss" -malloc_limit_mb="$rss"
+  # (-report_slow_units: an input is reported slow only where it would count as a hang)
+  local args=(-max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb="$rss" -malloc_limit_mb="$rss"
               -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$findings/")
   [ -n "$dict" ] && args+=(-dict="$dict")
   # shellcheck disable=SC2206
