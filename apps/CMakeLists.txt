@@ -52,6 +52,10 @@ if(TARGET surf2d_subdivide)
   list(APPEND support_sources refine_args.cpp)
   list(APPEND command_libs surf2d_subdivide)
 endif()
+if(TARGET surf2d_interchange)
+  # Mesh loading recognises the research tools' dialects and SVG mesh gradients.
+  list(APPEND command_libs surf2d_interchange)
+endif()
 # The whole command as objects (apps/cli.h: run_cli), linked into the
 # executable and into the fuzz harnesses that run commands in-process.
 add_library(surf2d_cli OBJECT ${support_sources} ${command_sources})
@@ -60,6 +64,9 @@ target_include_directories(surf2d_cli PUBLIC ${PROJECT_SOURCE_DIR})
 surf2d_warnings(surf2d_cli)
 add_executable(surf2d main.cpp)
 target_link_libraries(surf2d PRIVATE surf2d_cli)
+if(TARGET surf2d_interchange)
+  target_compile_definitions(surf2d_cli PUBLIC SURF2D_HAVE_INTERCHANGE=1)
+endif()
 surf2d_warnings(surf2d)
 install(TARGETS surf2d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

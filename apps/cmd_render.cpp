@@ -1,5 +1,6 @@
-// surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it.
-// surf2d-modules: subdivide gradmesh edits offset
+// surf2d render IN -o OUT.png: refine the gradient mesh and rasterise it;
+// -o OUT.pdf / .ps / .eps / .svg writes the same page as vector graphics.
+// surf2d-modules: subdivide gradmesh edits offset interchange
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -15,6 +16,9 @@
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "core/enum_names.h"
+#include "apps/vector_output.h"
+#include "apps/view_fit.h"
+#include "interchange/layers.h"
 #include "gradmesh/png.h"
 #include "halfedge/validate.h"
 #include "gradmesh/render.h"
@@ -29,12 +33,16 @@ constexpr int kCliDefaultWidth = 800;
 
 struct Args {
   std::string input, output;
+  std::vector<std::string> inputs;  ///< several: layers composited in order
   RefineArgs refine;
   bool levels_given = false;
   std::optional<int> width, height;
   std::string view;
   bool sixteen_bit = false;
+  int compression = kDefaultPngCompression;
+  bool uniform = false;
   bool verbose = false;
+  VectorArgs vector;
 };
 
 /// "x0,y0,x1,y1" -> View; ArgumentError (usage) when malformed.
@@ -47,10 +55,11 @@ View parse_view(const std::string& text) {
 
 /// The input as a gradient mesh; `surf2d offset`'s control meshes (any of
 /// its formats) become offset::height_mesh() (grey = height) and `heights`
-/// is set, for colour_by_height() after rendering.
-MeshWithEdits load_render_input(const std::string& path, std::optional<offset::HeightMesh>& heights) {
+/// is set, for color_by_height() after rendering.
+MeshWithEdits load_render_input(const std::string& path, std::optional<offset::HeightMesh>& heights,
+                                std::optional<SourcePage>* page) {
   try {
-    return load_mesh_with_edits(path);
+    return load_mesh_with_edits(path, page);
   } catch (const WrongKindError& e) {
     if (e.kind != FileKind::ControlMeshes) throw;
   }
@@ -68,6 +77,16 @@ MeshWithEdits load_render_input(const std::string& path, std::optional<offset::H
   return file;
 }
 
+/// The PNG to `output` ("-": standard output, in a pipeline).
+void write_png_output(const Image& image, const std::string& output, bool sixteen_bit, int compression) {
+  if (is_stdio(output)) {
+    const std::vector<unsigned char> png = encode_png(image, sixteen_bit ? 16 : 8, compression);
+    write_stdout(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  } else {
+    write_png(image, output, sixteen_bit ? 16 : 8, compression);
+  }
+}
+
 /// Maps each pixel's grey (the linear value t of offset::height_mesh) to
 /// offset::height_colour(t); coverage (alpha) is kept.
 void color_by_height(Image& image) {
@@ -80,48 +99,21 @@ void color_by_height(Image& image) {
     }
 }
 
-/// -W and -H both given: without --view the default view is widened (or
-/// heightened) about its centre to the image's aspect, so the mesh is
-/// letterboxed, never stretched; with a --view of another aspect the picture
-/// is stretched as asked, with a warning saying by how much.
-void fit_view_to_size(RenderOptions& options, const Mesh& mesh, const std::string& input) {
-  if (!options.width || !options.height || mesh.num_vertices() == 0) return;
-  const double image_aspect = static_cast<double>(*options.width) / *options.height;
-  if (!options.view) {
-    View v = default_view(mesh);
-    const double w = v.x1 - v.x0, h = v.y1 - v.y0;
-    if (!(w > 0 && h > 0)) return;
-    if (w / h < image_aspect) {
-      const double grow = (h * image_aspect - w) / 2;
-      v.x0 -= grow, v.x1 += grow;
-    } else {
-      const double grow = (w / image_aspect - h) / 2;
-      v.y0 -= grow, v.y1 += grow;
-    }
-    options.view = v;
-    return;
-  }
-  const View& v = *options.view;
-  const double view_aspect = (v.x1 - v.x0) / (v.y1 - v.y0);
-  const double stretch = image_aspect / view_aspect;
-  if (std::abs(stretch - 1) > 0.005) {
-    std::ostringstream os;
-    os.precision(3);
-    os << "-W " << *options.width << " -H " << *options.height << " with a --view of aspect " << view_aspect
-       << ": the picture is stretched " << (stretch > 1 ? stretch : 1 / stretch) << "x "
-       << (stretch > 1 ? "horizontally" : "vertically") << "; give only -W or -H, or a view of aspect "
-       << image_aspect;
-    warn(input + ": " + os.str());
-  }
-}
-
 CommandRegistration reg{{
     "render",
-    "Render a gradient mesh to a PNG image",
+    "Render a gradient mesh to a PNG image, or to the same page as vector graphics (PDF, PS, EPS)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
-      sub.add_option("input", args->input, "control mesh (*.gmesh.json, *.obj, *.ply, *.off)")->required();
-      sub.add_option("-o,--output", args->output, "output image (*.png; '-': standard output)")->required();
+      sub.add_option("input", args->inputs,
+                     "control mesh (*.gmesh.json, *.obj, *.ply, *.off; the Lieng 2017 OFF and FASH OBJ dialects; "
+                     "*.svg: its mesh gradients, each clipped by the shape it fills, on the SVG's page; '-': "
+                     "standard input); several inputs are layers drawn in order on one PNG (the Lieng tool's "
+                     "layer files)")
+          ->required();
+      sub.add_option("-o,--output", args->output,
+                     "output image (*.png; '-': standard output, PNG), or the same page as vector graphics "
+                     "(*.pdf, *.ps, *.eps, *.svg: tensor-product patches of the limit surface)")
+          ->required();
       args->refine.levels = -1;  // automatic unless --levels is given
       add_refine_options(sub, args->refine, /*with_limit=*/false);
       sub.add_option("--width,-W", args->width, "image width in pixels (default: from --height and the view's aspect, else 800)")
@@ -131,25 +123,93 @@ CommandRegistration reg{{
       sub.add_option("--view", args->view,
                      "mesh rectangle shown, x0,y0,x1,y1 (y down); default: control bounding box + 5% margin");
       sub.add_flag("--16bit", args->sixteen_bit, "write 16 bits per channel");
+      sub.add_option("--compression", args->compression,
+                     "PNG compression level, 0 (none, fastest) .. 12 (smallest file, slowest); default 1 "
+                     "(fast; files ~20% larger than zlib's default)")
+          ->check(integer_range(0, kMaxPngCompression));
+      sub.add_flag("--uniform", args->uniform,
+                   "without --levels: refine uniformly to the automatic level instead of tessellating the limit "
+                   "surface adaptively for the output size (the default)");
       sub.add_flag("-v,--verbose", args->verbose, "print the chosen view, size and levels");
+      add_vector_options(sub, args->vector, false);
       return [args] {
+        args->input = args->inputs.front();
         const std::string ext = ascii_lower(std::filesystem::path(args->output).extension().string());
-        if (ext != ".png" && !is_stdio(args->output))
-          throw ArgumentError("-o: the output must be a *.png file, not '" + args->output + "'");
+        const VectorFormat vformat = is_stdio(args->output) ? VectorFormat::None : vector_format_of(args->output);
+        if (vformat == VectorFormat::None && ext != ".png" && !is_stdio(args->output))
+          throw ArgumentError("-o: the output must be a *.png, *.pdf, *.ps, *.eps or *.svg file (or '-': a PNG on "
+                              "standard output), not '" + args->output + "'");
+        if (vformat != VectorFormat::None && args->inputs.size() > 1)
+          throw ArgumentError("-o: several inputs are drawn as layers on one PNG; vector output (" + args->output +
+                              ") takes one mesh");
         check_output_path(args->output, "-o");
+        std::optional<View> view;
+        if (!args->view.empty()) view = parse_view(args->view);
+#ifdef SURF2D_HAVE_INTERCHANGE
+        if (vformat == VectorFormat::None && (args->inputs.size() > 1 || is_svg_input(args->input))) {
+          // Layers (several files, or an SVG's mesh gradients with their clips).
+          const LayeredPicture picture = load_layers(args->inputs);
+          RenderOptions options;
+          Mesh probe = picture.layers.front().file.mesh;  // refine_options applies --space to it
+          options.refine = refine_options(args->refine, probe);
+          options.refine.levels = args->refine.levels >= 0 ? args->refine.levels : kAutoLevels;
+          options.refine.limit = true;
+          options.adaptive = !args->uniform;
+          if (!args->refine.space.empty()) options.space = probe.space;  // else each layer's own
+          options.view = view;
+          options.width = args->width;
+          options.height = args->height;
+          fit_view_to_size(options, default_view(picture), args->input);
+          Warnings warnings;
+          Image image = render_layers(picture, options, &warnings);
+          warn_all(warnings);
+          if (args->verbose)
+            std::cerr << "surf2d: " << args->output << ": " << picture.layers.size() << " layers, " << image.width
+                      << "x" << image.height << "\n";
+          write_png_output(image, args->output, args->sixteen_bit, args->compression);
+          return 0;
+        }
+#endif
+        if (vformat != VectorFormat::None) {
+          if (args->sixteen_bit) throw ArgumentError("--16bit applies to PNG output only");
+          if (args->refine.levels >= 0)
+            warn("--levels does not apply to vector output (the patches are the limit surface); "
+                 "--patch-level chooses the level they come from");
+          std::optional<SourcePage> source_page;  // an SVG input: its page is the default
+          MeshWithEdits file;
+          try {
+            file = load_mesh_with_edits(args->input, &source_page);
+          } catch (const WrongKindError& e) {
+            if (e.kind != FileKind::ControlMeshes) throw;
+            throw InputError(input_name(args->input) + " is " + describe_file_kind(e.kind) +
+                             "; it is drawn coloured by height on a PNG only (-o OUT.png)");
+          }
+          write_vector_page(file, args->refine, args->vector, source_page, view, args->width, args->height,
+                            args->input, args->output, vformat);
+          return 0;
+        }
         std::optional<offset::HeightMesh> heights;
-        MeshWithEdits file = load_render_input(args->input, heights);
+        std::optional<SourcePage> source_page;  // an SVG input: its page is the default view and size
+        MeshWithEdits file = load_render_input(args->input, heights, &source_page);
         Mesh& mesh = file.mesh;
         RenderOptions options;
         options.refine = refine_options(args->refine, mesh);
         options.refine.levels = args->refine.levels >= 0 ? args->refine.levels : kAutoLevels;
         options.refine.limit = true;
+        options.adaptive = !args->uniform;
         options.space = mesh.space;
-        if (!args->view.empty()) options.view = parse_view(args->view);
+        options.view = view;
         options.width = args->width;
         options.height = args->height;
-        if (!options.width && !options.height) options.width = kCliDefaultWidth;
-        fit_view_to_size(options, mesh, args->input);
+        if (!options.width && !options.height)
+          options.width = source_page ? std::max(1, static_cast<int>(std::lround(source_page->width_px))) : kCliDefaultWidth;
+        if (source_page && !options.view) {
+          const View page{source_page->x0, source_page->y0, source_page->x1, source_page->y1};
+          fit_view_to_size(options, page, args->input);
+          if (!options.view) options.view = page;
+        } else {
+          fit_view_to_size(options, mesh, args->input);
+        }
         if (file.edits.max_level() > kMaxLevels)
           throw InputError(args->input + ": " + file.edits.deepest_text() + " lies deeper than level " +
                            std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
@@ -160,6 +220,9 @@ CommandRegistration reg{{
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
           add_refinement(e, mesh, r);
+          if (plan.adaptive)  // ~130 bytes per point (limit values, faces, the rasteriser's triangles and bins)
+            e.add("the adaptive tessellation (at most about one point per output pixel)",
+                  130.0 * plan.width * plan.height);
           e.add("the " + std::to_string(plan.width) + "x" + std::to_string(plan.height) + " image",
                 image_bytes(plan.width, plan.height, args->sixteen_bit ? 16 : 8));
           Blame blame;
@@ -184,16 +247,12 @@ CommandRegistration reg{{
           const RenderPlan plan = plan_render(mesh, file.edits, options);
           std::cerr << "surf2d: " << args->output << ": " << plan.width << "x" << plan.height << ", view "
                     << plan.view.x0 << "," << plan.view.y0 << "," << plan.view.x1 << "," << plan.view.y1
-                    << ", " << plan.levels << " levels (" << to_string(options.refine.scheme) << ", "
+                    << ", " << (plan.adaptive ? "adaptive from level " : "") << plan.levels
+                    << (plan.adaptive ? " (" : " levels (") << to_string(options.refine.scheme) << ", "
                     << to_string(plan.space) << ")\n";
         }
         if (heights) color_by_height(image);
-        if (is_stdio(args->output)) {  // a pipeline: the PNG on standard output
-          const std::vector<unsigned char> png = encode_png(image, args->sixteen_bit ? 16 : 8);
-          write_stdout(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-        } else {
-          write_png(image, args->output, args->sixteen_bit ? 16 : 8);
-        }
+        write_png_output(image, args->output, args->sixteen_bit, args->compression);
         return 0;
       };
     },

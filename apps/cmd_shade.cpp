@@ -1,6 +1,6 @@
 // surf2d shade DRAWING.{json,svg} -o OUT.png: shading curves (dissertation
 // chapter 5; docs/shading.md).
-// surf2d-modules: shading
+// surf2d-modules: shading photo strokes
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -20,6 +20,8 @@
 #include "shading/image_io.h"
 #include "shading/scene.h"
 #include "shading/svg_import.h"
+#include "photo/io.h"
+#include "strokes/shade_photo.h"
 
 namespace surf2d::app {
 namespace {
@@ -33,6 +35,7 @@ struct Args {
   bool raster = false, no_fix_folds = false, sixteen_bit = false, verbose = false;
   int threads = 0;
   double tolerance = 0;
+  std::string over;  ///< a photograph under the shading (chapter 8)
 };
 
 std::string lower_ext(const std::string& path) {
@@ -47,6 +50,16 @@ constexpr int kDefaultSide = 1024;
 constexpr double kMaxDefaultPixels = 64.0 * 1024 * 1024;
 /// ... but with this longest side.
 constexpr double kDefaultSvgSide = 4096;
+
+shading::SceneOptions scene_options(const Args& a) {
+  shading::SceneOptions so;
+  so.levels = a.levels;
+  so.solution = a.solution;
+  so.raster_meshing = a.raster;
+  so.fix_folds = !a.no_fix_folds;
+  so.threads = a.threads;
+  return so;
+}
 
 CommandRegistration reg{{
     "shade",
@@ -81,8 +94,14 @@ CommandRegistration reg{{
       add_threads_option(sub, a->threads);
       sub.add_flag("--16bit", a->sixteen_bit, "write 16 bits per channel");
       sub.add_flag("-v,--verbose", a->verbose, "print sizes and timings");
+      sub.add_option("--over", a->over,
+                     "a photograph (.png, .jpg, .tif) the drawing's luminance shading is added to (section 8.1.2; the "
+                     "drawing in its pixels; -o may then be .jpg or .tif too)");
       return [a] {
-        if (lower_ext(a->output) != ".png") throw ArgumentError("-o: the output must be a *.png file, not '" + a->output + "'");
+        if (a->over.empty() && lower_ext(a->output) != ".png")
+          throw ArgumentError("-o: the output must be a *.png file, not '" + a->output + "'");
+        if (!a->over.empty() && !photo::format_from_extension(a->output))
+          throw ArgumentError("-o " + a->output + ": unknown image extension; use .png, .jpg or .tif");
         if (!a->depth.empty() && lower_ext(a->depth) != ".png" && lower_ext(a->depth) != ".exr")
           throw ArgumentError("--depth " + a->depth + ": use *.exr or *.png");
         if (!a->flat.empty() && lower_ext(a->flat) != ".png") throw ArgumentError("--flat " + a->flat + ": use *.png");
@@ -140,6 +159,22 @@ CommandRegistration reg{{
           if (a->tolerance > 0) warn("--tolerance applies to SVG input only; ignored");
           drawing = shading::parse_drawing(text, a->input);  // validated
         }
+        if (!a->over.empty()) {
+          // over a photograph: its size and pixels are the view
+          if (!a->view.empty() || a->width || a->height)
+            throw ArgumentError("--over: the photo sets the view and size; drop --view / --width / --height");
+          photo::Photo p = photo::read_photo(a->over);
+          photo::apply_orientation(p);
+          check_output_path(a->output, "-o");
+          if (same_file(a->output, a->over)) throw ArgumentError("-o " + a->output + ": would overwrite the photo");
+          const strokes::ShadeOverResult r = strokes::shade_over(p, std::move(drawing), scene_options(*a));
+          warn_all(r.warnings, a->input);
+          if (r.limited > 0)
+            warn(a->over + ": " + std::to_string(r.limited) +
+                 " pixel(s) reached the top (or bottom) of their range; their shading was limited there");
+          photo::write_photo(r.image, a->output);
+          return 0;
+        }
         // View and size.
         View view;
         if (!a->view.empty()) {
@@ -186,13 +221,7 @@ CommandRegistration reg{{
                          std::to_string(size.height) + " px";
           guard_memory(e, "rendering", blame);
         }
-        shading::SceneOptions so;
-        so.levels = a->levels;
-        so.solution = a->solution;
-        so.raster_meshing = a->raster;
-        so.fix_folds = !a->no_fix_folds;
-        so.threads = a->threads;
-        shading::Scene scene(std::move(drawing), so);
+        shading::Scene scene(std::move(drawing), scene_options(*a));
         scene.set_view(view, size.width, size.height);
         const Image* image = &scene.render();
         warn_all(scene.warnings(), a->input);

@@ -45,8 +45,32 @@ void throw_if_other_kind(std::string_view text, const std::string& path, FileKin
 /// printed to stderr (prefixed by the file name). A missing file is bad input:
 /// throws IoError naming it. Reading is guarded (memory_guard.h): the text,
 /// its parse and the mesh must fit the memory limit. A file of another kind
-/// (a drawing, `surf2d offset`'s control meshes, a PNG) throws WrongKindError.
-MeshWithEdits load_mesh_with_edits(const std::string& path);
+/// (a drawing, `surf2d offset`'s control meshes, a PNG, a PDF) throws
+/// WrongKindError. Besides the native formats it reads the other tools'
+/// dialects (interchange/layers.h: the Lieng et al. 2017 OFF, FASH OBJ) and
+/// an SVG with one shape filled with a mesh gradient; *page (when given)
+/// receives an SVG's page: the default view and size.
+struct SourcePage {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< the viewBox, document units (y down)
+  double width_px = 0, height_px = 0;     ///< the page size in CSS px
+};
+MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<SourcePage>* page = nullptr);
+/// True when `path` is an SVG (by its name; "-": by the content of standard
+/// input), which `surf2d render` draws as layers clipped by their shapes.
+/// False without the interchange module.
+bool is_svg_input(const std::string& path);
+#ifdef SURF2D_HAVE_INTERCHANGE
+}  // namespace surf2d::app
+namespace surf2d {
+struct LayeredPicture;
+}
+namespace surf2d::app {
+/// The inputs of a layered picture (interchange/layers.h), in order: an SVG
+/// (by name, or "-" holding one) gives one layer per mesh gradient, clipped
+/// by its shape; any other input one layer, loaded as load_mesh_with_edits()
+/// does. Control meshes (drawn coloured by height) are refused among several.
+LayeredPicture load_layers(const std::vector<std::string>& inputs);
+#endif
 /// --y-up (set by cli.cpp for the commands that read meshes): the file's y
 /// axis points up, as in Blender, MeshLab and most 3D tools; reading mirrors
 /// y (y -> -y) so that the picture is upright in surf2d's y-down view.

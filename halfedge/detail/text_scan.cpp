@@ -116,6 +116,12 @@ bool is_blank(std::string_view text) {
 void check_planar(const std::string& file, const std::vector<double>& z, const std::vector<long>& lines,
                   Warnings* warnings, std::vector<Vec2>* positions, int first_index) {
   if (z.empty()) return;
+  for (size_t i = 0; i < z.size(); ++i)
+    if (!std::isfinite(z[i]))
+      throw ParseError(file, i < lines.size() ? lines[i] : 0,
+                       "vertex " + std::to_string(i + first_index) +
+                           " has a z coordinate that is not a finite number; give every vertex a finite z (or "
+                           "write x y only)");
   size_t differs = 0;
   for (size_t i = 1; i < z.size() && !differs; ++i)
     if (z[i] != z[0]) differs = i;
@@ -166,12 +172,14 @@ std::string face_too_large(long long face, long long size) {
 }
 
 std::string quoted(std::string_view token) {
-  // Control characters and bytes outside ASCII are written as \xNN, so that
-  // a message never carries raw binary to the terminal.
+  // Control characters, bytes outside ASCII, backslashes and the quote
+  // itself are written as \xNN, so that a message never carries raw binary
+  // to the terminal and the quoted part ends where it seems to (a token
+  // '<?(''a' would otherwise read as several quotes).
   std::string s;
   for (char c : token.substr(0, 40)) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f || c == '\\') {
+    if (u < 0x20 || u >= 0x7f || c == '\\' || c == '\'') {  // ' too: the quoted part ends where it seems to
       static const char hex[] = "0123456789abcdef";
       s += "\\x";
       s += hex[u >> 4];
