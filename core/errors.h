@@ -2,11 +2,52 @@
 // surf2d's exception hierarchy. Every message says what went wrong, where
 // (file:line, or the vertex / face / edge index) and, where it helps, what to
 // do about it. Nothing in surf2d fails silently or returns a bool for failure.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace surf2d {
+
+/// `text` as a message may show it: control characters (echoed from a file,
+/// e.g. a JSON key "\u001b[2J") written as \xNN, so that a message never
+/// carries them to a terminal. Newlines and tabs stay; UTF-8 stays. O(size).
+inline std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  static const char hex[] = "0123456789abcdef";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7f) {
+      out.append("\\x").push_back(hex[u >> 4]);
+      out.push_back(hex[u & 15]);
+    } else {
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+/// The user's `text` in single quotes for a message: at most `max` bytes of it
+/// (then "..."), control characters, the backslash and the single quote
+/// written as \xNN, so that the quoted part ends where it seems to (a value
+/// a'b would otherwise read as 'a'b'). UTF-8 stays. O(max).
+inline std::string quoted_text(std::string_view text, std::size_t max = 40) {
+  std::string out = "'";
+  static const char hex[] = "0123456789abcdef";
+  for (const char c : text.substr(0, max)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f || c == '\\' || c == '\'') {
+      out.append("\\x").push_back(hex[u >> 4]);
+      out.push_back(hex[u & 15]);
+    } else {
+      out.push_back(c);
+    }
+  }
+  if (text.size() > max) out += "...";
+  return out + "'";
+}
 
 /// Base of every surf2d exception.
 class Error : public std::runtime_error {
@@ -35,18 +76,7 @@ class ParseError : public InputError {
   static std::string compose(const std::string& file, long line, const std::string& message) {
     std::string s = file;
     if (line > 0) s.append(":").append(std::to_string(line));
-    s.append(": ");
-    for (char c : message) {
-      const auto u = static_cast<unsigned char>(c);
-      if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7f) {
-        static const char hex[] = "0123456789abcdef";
-        s.append("\\x").push_back(hex[u >> 4]);
-        s.push_back(hex[u & 15]);
-      } else {
-        s.push_back(c);
-      }
-    }
-    return s;
+    return s.append(": ").append(printable(message));
   }
   std::string file_;
   long line_;

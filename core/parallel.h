@@ -13,10 +13,12 @@
 // one tbb::parallel_for. with_threads() creates an arena only for K > 1 and
 // when the calling thread is not already in an arena of that size.
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include <cstddef>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -40,11 +42,21 @@ inline void check_threads(int threads, const char* where) {
                         std::to_string(threads));
 }
 
+/// `threads` limited to what TBB may run at once (tbb::global_control's
+/// max_allowed_parallelism: the cores, unless the program lowered it). A
+/// request for more threads than that runs on all of them (the results are
+/// the same for any count) instead of making TBB print a warning.
+inline int capped_threads(int threads) {
+  const std::size_t cap = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return threads > 1 && static_cast<std::size_t>(threads) > cap ? static_cast<int>(cap) : threads;
+}
+
 /// Runs f() with `threads` as above: inline for 0 and 1, in a task arena of
-/// `threads` threads otherwise (unless the caller already runs in one of that
-/// size). Returns what f returns.
+/// capped_threads(threads) threads otherwise (unless the caller already runs
+/// in one of that size). Returns what f returns.
 template <class F>
 decltype(auto) with_threads(int threads, F&& f) {
+  threads = capped_threads(threads);
   if (threads <= 1 || tbb::this_task_arena::max_concurrency() == threads) return std::forward<F>(f)();
   tbb::task_arena arena(threads);
   return arena.execute(std::forward<F>(f));

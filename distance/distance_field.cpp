@@ -85,7 +85,7 @@ double DistanceField::interpolated_distance(Vec2 p) const {
 void distance_transform_into(DistanceField& field, const Grid& grid, std::vector<Segment> segments,
                              const EdtOptions& options) {
   check_grid(grid, "distance_transform");
-  check_threads(options.threads, "distance_transform");
+  check_threads(options.threads, "distance_transform: EdtOptions::threads");
   validate_segments(segments);
   if (!(options.seed_radius >= 0.7071067811865476) || !std::isfinite(options.seed_radius))
     throw ArgumentError("distance_transform: seed_radius must be >= sqrt(2)/2 pixels (got " +

@@ -41,7 +41,7 @@ SparseDistanceField::SparseDistanceField(std::vector<Segment> segments, const Sp
     throw ArgumentError("SparseDistanceField: need voxel > 0, band > 0, block >= 8 and seed_radius >= sqrt(2)/2 (got voxel " +
                         std::to_string(options.voxel) + ", band " + std::to_string(options.band) + ", block " +
                         std::to_string(options.block) + ")");
-  check_threads(options.threads, "SparseDistanceField");
+  check_threads(options.threads, "SparseDistanceField: SparseFieldOptions::threads");
   Impl& m = *impl_;
   m.segments = std::move(segments);
   m.opt = options;

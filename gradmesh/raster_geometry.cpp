@@ -35,7 +35,7 @@ void check_raster_input(const RasterMesh& m, const RasterOptions& o) {
   validate_size(o.width, o.height);
   if (o.tile_size < 8 || o.tile_size > 1024 || (o.tile_size & (o.tile_size - 1)) != 0)
     throw ArgumentError("rasterize: tile size " + std::to_string(o.tile_size) + " must be a power of two in 8..1024");
-  check_threads(o.threads, "rasterize");
+  check_threads(o.threads, "rasterize: RasterOptions::threads");
   if (m.channels < 1 || m.channels > kMaxRasterChannels)
     throw ArgumentError("rasterize: " + std::to_string(m.channels) + " channels per vertex; give 1.." +
                         std::to_string(kMaxRasterChannels));

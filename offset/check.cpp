@@ -87,7 +87,7 @@ Vec2 common_point(const Tri& a, const Tri& b) {
 }  // namespace
 
 CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options) {
-  check_threads(options.threads, "check_meshes");
+  check_threads(options.threads, "check_meshes: CheckOptions::threads");
   CheckReport report;
   Box2 all;
   for (const Mesh* m : meshes)

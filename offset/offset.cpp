@@ -182,7 +182,7 @@ OffsetResult Mesher::run() {
 }  // namespace detail
 
 OffsetResult make_control_meshes(const Drawing& drawing, const OffsetOptions& options) {
-  check_threads(options.threads, "make_control_meshes");
+  check_threads(options.threads, "make_control_meshes: OffsetOptions::threads");
   return with_threads(options.threads, [&] {
     detail::Mesher m(drawing, options);
     return m.run();

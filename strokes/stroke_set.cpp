@@ -241,7 +241,7 @@ StrokeSet svg_strokes(const svg::Document& doc, int width, int height, const Str
         else if (*r == "barrier") st.role = Role::Barrier;
         else if (*r == "texture") st.role = Role::Texture;
         else
-          throw InputError(svg::printable(where + ": data-surf2d-role '" + *r + "' is not edge, barrier or texture"));
+          throw InputError(printable(where + ": data-surf2d-role " + quoted_text(*r) + " is not edge, barrier or texture"));
         if (color && st.role == Role::Edge) st.color = *color;
       } else {
         if (!color)

@@ -15,7 +15,7 @@ namespace surf2d {
 RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
   if (options.levels < 0)
     throw ArgumentError("refine: levels must be >= 0 (got " + std::to_string(options.levels) + ")");
-  check_threads(options.threads, "refine");
+  check_threads(options.threads, "refine: RefineOptions::threads");
   return with_threads(options.threads, [&] { return refine(Refiner(control, options), control, nullptr); });
 }
 

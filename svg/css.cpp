@@ -87,7 +87,7 @@ std::vector<Declaration> parse_declarations(std::string_view text) {
     if (item.empty()) continue;
     const auto colon = item.find(':');
     if (colon == std::string_view::npos)
-      throw SyntaxError("'" + std::string(item) + "' (at character " + std::to_string(at + 1) +
+      throw SyntaxError(quoted_text(std::string(item)) + " (at character " + std::to_string(at + 1) +
                             ") is not a declaration 'property: value'",
                         at);
     Declaration d;
@@ -100,7 +100,7 @@ std::vector<Declaration> parse_declarations(std::string_view text) {
     }
     d.value = std::string(value);
     if (d.property.empty() || d.value.empty())
-      throw SyntaxError("'" + std::string(item) + "' (at character " + std::to_string(at + 1) +
+      throw SyntaxError(quoted_text(std::string(item)) + " (at character " + std::to_string(at + 1) +
                             ") has an empty " + (d.property.empty() ? "property name" : "value"),
                         at);
     out.push_back(std::move(d));
@@ -155,7 +155,7 @@ void StyleSheet::add(std::string_view css_in, const std::string& where, Warnings
       std::size_t k = i;
       while (k < n && css[k] != ';' && css[k] != '{') ++k;
       const std::string name(detail::trim(std::string_view(css).substr(i, std::min(k, i + 40) - i)));
-      warnings.push_back(printable(where + ": CSS at-rule '" + name + "' is not supported; its rules are ignored"));
+      warnings.push_back(printable(where + ": CSS at-rule " + quoted_text(name) + " is not supported; its rules are ignored"));
       i = k < n && css[k] == '{' ? skip_block(k) : k + 1;
       continue;
     }

@@ -92,7 +92,7 @@ class Walker {
     const auto l = parse_length(*v);
     if (!l)
       r_.fail(e, attr,
-              "'" + *v + "' is not a length (a number, optionally with px, mm, cm, in, pt, pc, em, ex or %)");
+              quoted_text(*v) + " is not a length (a number, optionally with px, mm, cm, in, pt, pc, em, ex or %)");
     return l->to_user(percent_of);
   }
   double nonnegative(const Element& e, const char* attr, double percent_of, double def) const {
@@ -112,7 +112,7 @@ class Walker {
     }
     if (n.size() != 4) r_.fail(e, "viewBox", "needs 4 numbers (min-x min-y width height), got " + std::to_string(n.size()));
     if (!(n[2] > 0 && n[3] > 0))
-      r_.fail(e, "viewBox", "width and height must be > 0, got '" + *v + "' (a viewBox without area shows nothing)");
+      r_.fail(e, "viewBox", "width and height must be > 0, got " + quoted_text(*v) + " (a viewBox without area shows nothing)");
     return ViewBox{n[0], n[1], n[2], n[3]};
   }
 
@@ -142,7 +142,7 @@ class Walker {
         if (words[0] == kAlign[k]) align = k;
     if (align < 0)
       r_.fail(e, "preserveAspectRatio",
-              "'" + par + "' is not [defer] none|xMinYMin|...|xMaxYMax [meet|slice]");
+              quoted_text(par) + " is not [defer] none|xMinYMin|...|xMaxYMax [meet|slice]");
     double sx = w / vb.w, sy = h / vb.h;
     double tx = x - vb.x * sx, ty = y - vb.y * sy;
     if (align > 0) {
@@ -301,18 +301,18 @@ void Walker::use(const Element& e, Walk w) {
   }
   const std::string ref(trim(*href));
   if (ref[0] != '#') {
-    r_.warn(e, "href '" + ref + "' refers to another file; not supported, ignored", w.use_line);
+    r_.warn(e, "href " + quoted_text(ref) + " refers to another file; not supported, ignored", w.use_line);
     return;
   }
   const auto it = r_.ids.find(std::string_view(ref).substr(1));
   if (it == r_.ids.end()) {
-    r_.warn(e, "href '" + ref + "' refers to no element; ignored", w.use_line);
+    r_.warn(e, "href " + quoted_text(ref) + " refers to no element; ignored", w.use_line);
     return;
   }
   const Element& target = *it->second;
   for (const Element* active : use_stack_)
     if (active == &target)
-      r_.fail(e, "href", "'" + ref + "' refers to an element that contains this <use> (a cycle); refused");
+      r_.fail(e, "href", quoted_text(ref) + " refers to an element that contains this <use> (a cycle); refused");
   if (use_stack_.size() >= static_cast<std::size_t>(r_.options.max_depth))
     r_.fail(e, "href", "<use> chain deeper than " + std::to_string(r_.options.max_depth) + "; refused");
   const double x = length(e, "x", r_.viewport_width, 0), y = length(e, "y", r_.viewport_height, 0);
@@ -446,7 +446,7 @@ void read_document(Document& doc, const ReadOptions& options) {
     if (const std::string* id = e->attribute("id"); id && !id->empty()) {
       const auto [it, inserted] = r.ids.emplace(*id, e);
       if (!inserted)
-        r.warn(*e, "repeats the id '" + *id + "' of the <" + it->second->tag + "> at line " +
+        r.warn(*e, "repeats the id " + quoted_text(*id) + " of the <" + it->second->tag + "> at line " +
                        std::to_string(it->second->line) + "; references use that one");
     }
     if (e->svg && e->tag == "style") sheets.push_back(e);
@@ -455,7 +455,7 @@ void read_document(Document& doc, const ReadOptions& options) {
   for (const Element* s : sheets) {
     const std::string* type = s->attribute("type");
     if (type && !trim(*type).empty() && lower(trim(*type)) != "text/css") {
-      r.warn(*s, "style sheet type '" + *type + "' is not supported (only text/css); ignored");
+      r.warn(*s, "style sheet type " + quoted_text(*type) + " is not supported (only text/css); ignored");
       continue;
     }
     try {
@@ -471,13 +471,13 @@ void read_document(Document& doc, const ReadOptions& options) {
     const std::string* v = root.attribute(attr);
     if (!v || trim(*v).empty() || lower(trim(*v)) == "auto") return std::nullopt;
     const auto l = parse_length(*v);
-    if (!l) r.fail(root, attr, "'" + *v + "' is not a length (a number, optionally with px, mm, cm, in, pt, pc or %)");
+    if (!l) r.fail(root, attr, quoted_text(*v) + " is not a length (a number, optionally with px, mm, cm, in, pt, pc or %)");
     if (l->is_percent()) {
       if (vb_size <= 0) return std::nullopt;
       return l->to_user(vb_size);
     }
     const double px = l->to_user();
-    if (!(px > 0)) r.fail(root, attr, "must be > 0, got '" + *v + "'");
+    if (!(px > 0)) r.fail(root, attr, "must be > 0, got " + quoted_text(*v));
     return px;
   };
   std::optional<double> width = size("width", vb ? vb->w : 0), height = size("height", vb ? vb->h : 0);

@@ -11,23 +11,7 @@
 
 namespace surf2d::svg {
 
-/// s with control characters (echoed from a file) written as \xNN, as
-/// ParseError writes them: a message never carries them to a terminal.
-inline std::string printable(std::string s) {
-  std::string out;
-  out.reserve(s.size());
-  static const char hex[] = "0123456789abcdef";
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7f) {
-      out.append("\\x").push_back(hex[u >> 4]);
-      out.push_back(hex[u & 15]);
-    } else {
-      out.push_back(c);
-    }
-  }
-  return out;
-}
+// printable() and quoted_text() (core/errors.h) write what a value echoes.
 
 /// A malformed attribute value. `position()` is the character offset in the
 /// value where reading failed (also part of what()).

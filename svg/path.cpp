@@ -140,7 +140,7 @@ Path parse_path_data(std::string_view d, const PathOptions& options) {
   };
   auto num = [&](const char* what) {
     sc.skip_separator();
-    return sc.expect_number(std::string(what) + " for '" + std::string(1, cmd) + "'");
+    return sc.expect_number(std::string(what) + " for " + quoted_text(std::string(1, cmd)));
   };
   auto point = [&](bool rel, const char* what) {
     const double x = num(what);
@@ -168,21 +168,21 @@ Path parse_path_data(std::string_view d, const PathOptions& options) {
                           sc.i);
       // Numbers after Z, or a stray character.
       if (!sc.number_length(sc.i))
-        throw SyntaxError("unexpected '" + std::string(1, c) + "' at character " + std::to_string(sc.i + 1) +
+        throw SyntaxError("unexpected " + quoted_text(std::string(1, c)) + " at character " + std::to_string(sc.i + 1) +
                               "; path commands are M L H V C S Q T A Z (and lower case)",
                           sc.i);
-      throw SyntaxError("a number after '" + std::string(1, cmd) + "' at character " + std::to_string(sc.i + 1) +
+      throw SyntaxError("a number after " + quoted_text(std::string(1, cmd)) + " at character " + std::to_string(sc.i + 1) +
                             " (Z takes no numbers; start the next subpath with M)",
                         sc.i);
     } else if (sc.number_length(sc.i) == 0 && c != ',') {
-      throw SyntaxError("unexpected '" + std::string(1, c) + "' at character " + std::to_string(sc.i + 1) +
+      throw SyntaxError("unexpected " + quoted_text(std::string(1, c)) + " at character " + std::to_string(sc.i + 1) +
                             "; path commands are M L H V C S Q T A Z (and lower case)",
                         sc.i);
     }
     // Otherwise: an implicit repetition of `cmd` ("L 1 2, 3 4"); the first
     // number read skips one comma.
     if (first && upper(cmd) != 'M' && !implicit)
-      throw SyntaxError("path data must begin with M or m, not '" + std::string(1, cmd) + "'", 0);
+      throw SyntaxError("path data must begin with M or m, not " + quoted_text(std::string(1, cmd)), 0);
     first = false;
     ++command_index;
     const bool rel = cmd >= 'a' && cmd <= 'z';

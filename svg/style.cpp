@@ -109,13 +109,13 @@ void Reader::resolve_paint(Paint& p, const Element& e, const char* property, con
         Rgba c{{0, 0, 0}, 1};
         if (auto sc = decl.find("stop-color"); sc != decl.end()) {
           const auto parsed = parse_color(sc->second);
-          if (!parsed) fail(stop, "stop-color", "'" + sc->second + "' is not a colour");
+          if (!parsed) fail(stop, "stop-color", quoted_text(sc->second) + " is not a colour");
           c = *parsed;
         }
         if (auto so = decl.find("stop-opacity"); so != decl.end()) {
           bool ok = false;
           c.alpha *= static_cast<float>(parse_opacity(so->second, &ok));
-          if (!ok) fail(stop, "stop-opacity", "'" + so->second + "' is not a number or percentage");
+          if (!ok) fail(stop, "stop-opacity", quoted_text(so->second) + " is not a number or percentage");
         }
         warn(e, std::string(property) + " url(#" + p.url + ") is a <" + server.tag +
                     ">: gradients are not supported (only flat fills); using its first stop colour " +
@@ -156,7 +156,7 @@ Computed Reader::compute(const Element& e, const Inherited& parent, int use_line
       const auto p = parse_paint(*v);
       if (!p)
         fail(e, name,
-             "'" + *v + "' is not a paint; use none, currentColor, a CSS colour (#rrggbb, rgb(), a colour name) "
+             quoted_text(*v) + " is not a paint; use none, currentColor, a CSS colour (#rrggbb, rgb(), a colour name) "
                         "or url(#id)");
       target = *p;
     }
@@ -165,12 +165,12 @@ Computed Reader::compute(const Element& e, const Inherited& parent, int use_line
     if (const std::string* v = value_of(name)) {
       bool ok = false;
       target = parse_opacity(*v, &ok);
-      if (!ok) fail(e, name, "'" + *v + "' is not a number in [0, 1] or a percentage");
+      if (!ok) fail(e, name, quoted_text(*v) + " is not a number in [0, 1] or a percentage");
     }
   };
   if (const std::string* v = value_of("color")) {
     const auto col = parse_color(*v);
-    if (!col) fail(e, "color", "'" + *v + "' is not a colour");
+    if (!col) fail(e, "color", quoted_text(*v) + " is not a colour");
     in.color = col->rgb;
   }
   paint("fill", in.fill);
@@ -179,32 +179,32 @@ Computed Reader::compute(const Element& e, const Inherited& parent, int use_line
   opacity("stroke-opacity", in.stroke_opacity);
   if (const std::string* v = value_of("stroke-width")) {
     const auto l = parse_length(*v);
-    if (!l || l->value < 0) fail(e, "stroke-width", "'" + *v + "' is not a length >= 0");
+    if (!l || l->value < 0) fail(e, "stroke-width", quoted_text(*v) + " is not a length >= 0");
     in.stroke_width = l->to_user(viewport_diagonal);  // %: of the normalised viewport diagonal
   }
   if (const std::string* v = value_of("fill-rule")) {
     const std::string low = lower(*v);
     if (low == "nonzero") in.fill_rule = FillRule::NonZero;
     else if (low == "evenodd") in.fill_rule = FillRule::EvenOdd;
-    else fail(e, "fill-rule", "'" + *v + "' is not nonzero or evenodd");
+    else fail(e, "fill-rule", quoted_text(*v) + " is not nonzero or evenodd");
   }
   if (const std::string* v = value_of("visibility")) {
     const std::string low = lower(*v);
     if (low == "visible") in.visible = true;
     else if (low == "hidden" || low == "collapse") in.visible = false;
-    else fail(e, "visibility", "'" + *v + "' is not visible, hidden or collapse");
+    else fail(e, "visibility", quoted_text(*v) + " is not visible, hidden or collapse");
   }
   opacity("opacity", c.opacity);
   if (const std::string* v = value_of("display")) c.display = lower(*v) != "none";
   // Features that change the picture but are not supported: say so.
   for (const char* name : {"filter", "clip-path", "mask", "marker", "marker-start", "marker-mid", "marker-end"}) {
     if (const std::string* v = value_of(name); v && lower(*v) != "none")
-      warn(e, std::string(name) + " '" + *v + "' is not supported; ignored", use_line);
+      warn(e, std::string(name) + " " + quoted_text(*v) + " is not supported; ignored", use_line);
   }
   const bool group = e.tag == "g" || e.tag == "a" || e.tag == "svg" || e.tag == "switch" || e.tag == "use" ||
                      e.tag == "symbol";
   if (const std::string* v = value_of("mix-blend-mode"); v && lower(*v) != "normal" && !group)
-    warn(e, "mix-blend-mode '" + *v + "' is not supported on shapes; drawn as normal", use_line);
+    warn(e, "mix-blend-mode " + quoted_text(*v) + " is not supported on shapes; drawn as normal", use_line);
   if (const std::string* style = e.attribute("style"))
     for (const auto& d : parse_declarations(*style))
       if (d.property == "transform")

@@ -1,10 +1,11 @@
 #include "diffusion.h"
 
-#include <tbb/parallel_for.h>
-
 #include <Eigen/Sparse>
+
 #include <algorithm>
 #include <cmath>
+
+#include "core/parallel.h"
 
 namespace surf2d::bench {
 namespace {
@@ -18,12 +19,8 @@ struct Level {
 };
 
 template <class F>
-void rows(bool parallel, int h, const F& f) {
-  if (!parallel || h < 64) {
-    for (int r = 0; r < h; ++r) f(r);
-  } else {
-    tbb::parallel_for(0, h, [&](int r) { f(r); });
-  }
+void rows(int threads, int h, const F& f) {
+  for_each_index(h < 64 ? 1 : threads, h, 1, f);  // (core/parallel.h)
 }
 
 void compute_degree(Level& L) {
@@ -34,11 +31,11 @@ void compute_degree(Level& L) {
 }
 
 /// Red-black Gauss-Seidel: d_i x_i - sum x_j = b_i on free pixels.
-void smooth(Level& L, int sweeps, bool parallel) {
+void smooth(Level& L, int sweeps, int threads) {
   const int w = L.w, h = L.h;
   for (int s = 0; s < sweeps; ++s)
     for (int color = 0; color < 2; ++color)
-      rows(parallel, h, [&](int r) {
+      rows(threads, h, [&](int r) {
         for (int c = (r + color) & 1; c < w; c += 2) {
           const size_t i = static_cast<size_t>(r) * w + c;
           if (L.fixed[i]) continue;
@@ -57,11 +54,11 @@ void smooth(Level& L, int sweeps, bool parallel) {
 }
 
 /// res = b - A x on free pixels (0 on fixed ones); returns the squared norm.
-double residual(const Level& L, std::vector<float>& res, bool parallel) {
+double residual(const Level& L, std::vector<float>& res, int threads) {
   const int w = L.w, h = L.h;
   res.assign(L.x.size(), 0.0f);
   std::vector<double> row_sum(h, 0.0);
-  rows(parallel, h, [&](int r) {
+  rows(threads, h, [&](int r) {
     double acc = 0;
     for (int c = 0; c < w; ++c) {
       const size_t i = static_cast<size_t>(r) * w + c;
@@ -98,15 +95,15 @@ void bilinear(const Level& C, int r, int c, float* out) {
   }
 }
 
-void vcycle(std::vector<Level>& levels, int l, bool parallel) {
+void vcycle(std::vector<Level>& levels, int l, int threads) {
   Level& L = levels[l];
   if (l + 1 == static_cast<int>(levels.size())) {
     smooth(L, 60, false);
     return;
   }
-  smooth(L, 2, parallel);
+  smooth(L, 2, threads);
   std::vector<float> res;
-  residual(L, res, parallel);
+  residual(L, res, threads);
   Level& C = levels[l + 1];
   std::fill(C.x.begin(), C.x.end(), 0.0f);
   std::fill(C.b.begin(), C.b.end(), 0.0f);
@@ -116,9 +113,9 @@ void vcycle(std::vector<Level>& levels, int l, bool parallel) {
       const size_t j = static_cast<size_t>(std::min(r / 2, C.h - 1)) * C.w + std::min(c / 2, C.w - 1);
       for (int k = 0; k < 3; ++k) C.b[j * 3 + k] += res[i * 3 + k];
     }
-  vcycle(levels, l + 1, parallel);
+  vcycle(levels, l + 1, threads);
   // Bilinear prolongation of the coarse correction (cell centres).
-  rows(parallel, L.h, [&](int r) {
+  rows(threads, L.h, [&](int r) {
     for (int c = 0; c < L.w; ++c) {
       const size_t i = static_cast<size_t>(r) * L.w + c;
       if (L.fixed[i]) continue;
@@ -127,12 +124,12 @@ void vcycle(std::vector<Level>& levels, int l, bool parallel) {
       for (int k = 0; k < 3; ++k) L.x[i * 3 + k] += e[k];
     }
   });
-  smooth(L, 2, parallel);
+  smooth(L, 2, threads);
 }
 
 }  // namespace
 
-DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int max_cycles, bool parallel) {
+DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int max_cycles, int threads) {
   std::vector<Level> levels;
   std::vector<std::vector<float>> values;  // per level: the constraint colours (fixed cells)
   Level top;
@@ -185,7 +182,7 @@ DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int
     for (size_t i = 0; i < p.fixed.size(); ++i)
       for (int k = 0; k < 3; ++k) L.x[i * 3 + k] = p.fixed[i] ? p.value[i * 3 + k] : static_cast<float>(n ? mean[k] / n : 0);
   }
-  const double r0 = std::sqrt(residual(levels[0], res, parallel));
+  const double r0 = std::sqrt(residual(levels[0], res, threads));
   // Full multigrid: solve the coarsest, then at each finer level start from
   // the coarser solution (bilinear) and run one V-cycle.
   const int nl = static_cast<int>(levels.size());
@@ -200,7 +197,7 @@ DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int
     Level& L = levels[l];
     const Level& C = levels[l + 1];
     std::fill(L.b.begin(), L.b.end(), 0.0f);
-    rows(parallel, L.h, [&](int r) {
+    rows(threads, L.h, [&](int r) {
       for (int c = 0; c < L.w; ++c) {
         const size_t i = static_cast<size_t>(r) * L.w + c;
         if (L.fixed[i]) {
@@ -210,15 +207,15 @@ DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance, int
         }
       }
     });
-    vcycle(levels, l, parallel);
+    vcycle(levels, l, threads);
   }
   DiffusionResult out;
   out.cycles = 1;  // the full-multigrid pass
-  double rr = std::sqrt(residual(levels[0], res, parallel));
+  double rr = std::sqrt(residual(levels[0], res, threads));
   while (out.cycles < max_cycles && rr > tolerance * r0 && r0 > 0) {
-    vcycle(levels, 0, parallel);
+    vcycle(levels, 0, threads);
     ++out.cycles;
-    rr = std::sqrt(residual(levels[0], res, parallel));
+    rr = std::sqrt(residual(levels[0], res, threads));
   }
   out.residual = r0 > 0 ? rr / r0 : 0;
   out.color = std::move(levels[0].x);

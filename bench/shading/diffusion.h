@@ -25,10 +25,10 @@ struct DiffusionResult {
 };
 
 /// Full multigrid, then V-cycles until the residual is `tolerance` times the
-/// residual of the constraints' mean everywhere else (or `max_cycles`). `parallel`:
-/// TBB over rows (the same result as serial: red-black sweeps are order-free).
+/// residual of the constraints' mean everywhere else (or `max_cycles`). `threads`:
+/// core/parallel.h, over rows (the same result as serial: red-black sweeps are order-free).
 DiffusionResult solve_multigrid(const DiffusionProblem& p, double tolerance = 1e-6, int max_cycles = 60,
-                                bool parallel = true);
+                                int threads = 0);
 
 /// The same linear system solved directly (small problems only).
 DiffusionResult solve_direct(const DiffusionProblem& p);

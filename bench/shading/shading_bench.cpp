@@ -67,7 +67,7 @@ bool verify_diffusion() {
         for (int q = 0; q < 3; ++q) p.value[i * 3 + q] = col[q];
       }
     }
-    const auto mg = bench::solve_multigrid(p, 1e-7, 200, false);
+    const auto mg = bench::solve_multigrid(p, 1e-7, 200, 1);
     const auto direct = bench::solve_direct(p);
     double worst = 0;
     for (size_t i = 0; i < mg.color.size(); ++i) worst = std::max(worst, std::fabs(double(mg.color[i]) - direct.color[i]));
@@ -228,7 +228,7 @@ void run_case(Case& cs, int repeat, int threads) {
   bench::DiffusionResult sol;
   for (int r = 0; r < std::max(3, repeat / 3); ++r) {
     const double t0 = now_ms(), c0 = cpu_ms();
-    sol = bench::solve_multigrid(dp, 1e-4, 60, threads > 1);
+    sol = bench::solve_multigrid(dp, 1e-4, 60, threads);
     diff.push_back(now_ms() - t0);
     diff_cpu.push_back(cpu_ms() - c0);
   }
@@ -244,7 +244,7 @@ void run_case(Case& cs, int repeat, int threads) {
     scene.set_attributes(layer, curve, 0, point, a);
     const Image after = scene.render();
     const bench::DiffusionProblem dq = constraints(scene, after);
-    const auto sol2 = bench::solve_multigrid(dq, 1e-4, 60, threads > 1);
+    const auto sol2 = bench::solve_multigrid(dq, 1e-4, 60, threads);
     diff_changed = changed_pixels(sol.color, sol2.color, 3, 1.0 / 255);
     diff_changed_fine = changed_pixels(sol.color, sol2.color, 3, 1e-4);
     ours_changed_fine = changed_pixels(before.pixels, after.pixels, 4, 1e-4);

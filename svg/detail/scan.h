@@ -17,14 +17,16 @@ namespace surf2d::svg::detail {
 inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-/// The value shortened for messages (at most ~40 characters).
+/// The value shortened for messages (at most ~40 characters), to be shown
+/// in single quotes: control characters, \\ and ' written as \\xNN.
 inline std::string excerpt(std::string_view s, std::size_t at) {
   const std::size_t from = at > 12 ? at - 12 : 0;
   std::string out = from > 0 ? "..." : "";
   static const char* hex = "0123456789abcdef";
   for (const char ch : s.substr(from, 40)) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x20 || c == 0x7f) {  // control characters shown as \xNN, never raw
+    if (c < 0x20 || c == 0x7f || ch == '\\' || ch == '\'') {  // \xNN: control characters never raw, and the
+                                                         // quoted excerpt ends where it seems to
       out += "\\x";
       out += hex[c >> 4];
       out += hex[c & 15];
@@ -94,7 +96,7 @@ struct Scanner {
     double v = 0;
     const auto r = std::from_chars(s.data() + from, s.data() + i + n, v);
     if (r.ec != std::errc() || !std::isfinite(v))
-      throw SyntaxError("number '" + std::string(s.substr(i, n)) + "' at character " + std::to_string(i + 1) +
+      throw SyntaxError("number " + quoted_text(std::string(s.substr(i, n))) + " at character " + std::to_string(i + 1) +
                             " is out of range",
                         i);
     i += n;

@@ -3,3 +3,4 @@ surf2d_test(test_core_atomic_file SOURCES test_atomic_file.cpp LIBS surf2d::core
 surf2d_test(test_core_parallel SOURCES test_parallel.cpp LIBS surf2d::core)
 surf2d_test(test_core_geometry SOURCES test_geometry.cpp LIBS surf2d::core)
 surf2d_test(test_core_atomic_links SOURCES test_atomic_links.cpp LIBS surf2d::core)
+surf2d_test(test_core_errors SOURCES test_errors.cpp LIBS surf2d::core)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <atomic>
@@ -76,8 +77,19 @@ TEST(Parallel, GrainChunksAreNeverMerged) {
 }
 
 TEST(Parallel, WithThreadsRunsInAnArenaOfThatSize) {
+  // Up to TBB's allowed parallelism; a lower global limit caps the request
+  // (so that 3 and 5 are tested on a 2-core machine too).
+  const tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 5);
   EXPECT_EQ(with_threads(3, [] { return tbb::this_task_arena::max_concurrency(); }), 3);
   EXPECT_EQ(with_threads(5, [] { return tbb::this_task_arena::max_concurrency(); }), 5);
+  {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    EXPECT_EQ(capped_threads(5), 2);
+    EXPECT_EQ(capped_threads(2), 2);
+    EXPECT_EQ(capped_threads(1), 1);
+    EXPECT_EQ(capped_threads(0), 0);
+    EXPECT_EQ(with_threads(5, [] { return tbb::this_task_arena::max_concurrency(); }), 2);
+  }
   const int all = tbb::this_task_arena::max_concurrency();
   EXPECT_EQ(with_threads(0, [] { return tbb::this_task_arena::max_concurrency(); }), all);
   // Nested: an arena of the same size is not created again; loops inside

@@ -300,6 +300,11 @@ TEST(PathData, MalformedDataIsRefusedWithThePosition) {
   EXPECT_NE(message("M 0 0 L 1e999 0").find("out of range"), std::string::npos);
   EXPECT_NE(message("M 0 0 L 1,,2").find("expected"), std::string::npos);
   EXPECT_NE(message("M 0 0 L nan 0").find("expected"), std::string::npos);
+  // The user's quotes and backslashes are escaped: the quoted excerpt ends
+  // where it seems to (the message outside it is only ours).
+  EXPECT_NE(message("M 0 0 L 1 x' = nan '").find("in 'M 0 0 L 1 x\\x27 = nan \\x27'"), std::string::npos)
+      << message("M 0 0 L 1 x' = nan '");
+  EXPECT_NE(message("M 0 0 \\'").find("unexpected '\\x5c'"), std::string::npos) << message("M 0 0 \\'");
 }
 
 TEST(PathGeometry, ShapesFollowTheSpecDirectionAndAreExact) {
