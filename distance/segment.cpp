@@ -73,7 +73,10 @@ bool clip_to_box(const Box2& b, Vec2& p, Vec2& q, bool* cut_p, bool* cut_q) {
   if (t0 > t1) return false;
   if (cut_p) *cut_p = t0 > 0;
   if (cut_q) *cut_q = t1 < 1;
-  const Vec2 np = p + t0 * d, nq = p + t1 * d;
+  // An end that is not cut stays bit for bit (p + 1 * (q - p) need not be q):
+  // callers compare it with the unclipped end (VoronoiDiagram's edges keep
+  // their vertex only then), whichever way the segment runs.
+  const Vec2 np = t0 > 0 ? p + t0 * d : p, nq = t1 < 1 ? p + t1 * d : q;
   p = np;
   q = nq;
   return true;

@@ -40,7 +40,8 @@ void validate_segments(const std::vector<Segment>& segments);
 
 /// Liang–Barsky clip of the segment p -> q to box b, in place. Returns false
 /// (p, q untouched) when the segment misses the box. *cut_p / *cut_q, when
-/// given, say whether that end was moved onto the box's boundary. O(1).
+/// given, say whether that end was moved onto the box's boundary; an end not
+/// moved is returned bit for bit. O(1).
 bool clip_to_box(const Box2& b, Vec2& p, Vec2& q, bool* cut_p = nullptr, bool* cut_q = nullptr);
 
 /// Brute-force nearest segment: index of the segment closest to p (smallest

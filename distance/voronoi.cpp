@@ -12,11 +12,13 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/errors.h"
@@ -226,6 +228,7 @@ struct VoronoiDiagram::Impl::Cgal {
   double hint_cell = 1;
   int hint_w = 0, hint_h = 0;
   std::vector<SDG::Vertex_handle> hints;
+  std::vector<SDG::Vertex_handle> site_vertex;  // by site id
   void build_hints();
   SDG::Vertex_handle hint(Vec2 p) const {
     if (hints.empty()) return SDG::Vertex_handle();
@@ -432,7 +435,6 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
       idx.emplace_back(std::size_t(a), std::size_t(b));
   }
   c.sdg.insert_segments(pts, idx.begin(), idx.end());
-  c.build_hints();
   m.build_segment_grid();
 
   // A point this far from the domain's centre has a double spacing above
@@ -441,21 +443,84 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
   auto far = [&](Vec2 p) { return !(norm(p - centre) <= 1e5 * dsize); };
   auto reach = [&](Vec2 anchor) { return 2 * dsize + norm(anchor - centre); };  // beyond the domain
 
-  // Vertices: one per finite face.
-  std::unordered_map<const void*, int> face_id;
-  for (auto f = c.sdg.finite_faces_begin(); f != c.sdg.finite_faces_end(); ++f) {
-    if (c.sdg.dimension() < 2) break;
-    VoronoiVertex v;
-    v.p = to_vec(c.sdg.primal(f));
-    const int s = c.site_of(m, f->vertex(0));
-    v.radius = norm(m.site_point(s, v.p) - v.p);
-    face_id.emplace(&*f, int(m.vertices.size()));
-    m.vertices.push_back(v);
+  // Everything below is numbered and oriented by the input alone, never by
+  // CGAL's containers: their iteration order follows the addresses of the
+  // faces and vertices (free lists of memory blocks), and so does which of
+  // the two representations (f, i) / (g, mirror) of an edge the edge
+  // iterator yields, and which vertex of a face is vertex(0). Those differ
+  // between processes (the environment's size moves the heap), and Solution
+  // 1 gave other meshes for the same drawing depending on the working
+  // directory (OffsetScale.Solution1Exact). The graph itself is not affected.
+  //
+  // Sites: points by point id, then segments by segment index (both in order
+  // of first appearance in the input).
+  {
+    std::vector<std::pair<std::pair<int, int>, SDG::Vertex_handle>> order;
+    for (auto v = c.sdg.finite_vertices_begin(); v != c.sdg.finite_vertices_end(); ++v) {
+      const SDG::Site_2 st = v->site();
+      if (st.is_point()) {
+        const Vec2 p = to_vec(st.point());
+        order.push_back({{0, m.point_id.at({p.x, p.y})}, v});
+      } else {
+        const Vec2 a = to_vec(st.source()), b = to_vec(st.target());
+        const int pa = m.point_id.at({a.x, a.y}), pb = m.point_id.at({b.x, b.y});
+        order.push_back({{1, m.segment_of.at({std::min(pa, pb), std::max(pa, pb)})}, v});
+      }
+    }
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& o : order) c.site_vertex.push_back(o.second), c.site_of(m, o.second);
   }
-  // Edges.
+  c.build_hints();  // (in site order: the walk's start, and so its answer on ties, is canonical too)
+  // Vertices: one per finite face, by position, then by the face's sites in
+  // counter-clockwise order from the lowest id (two faces of co-circular
+  // sites share a position). The position is constructed from the sites in
+  // that order too (the construction's last bits depend on the order).
+  std::unordered_map<const void*, int> face_id;
+  {
+    struct Face {
+      Vec2 p;
+      std::array<int, 3> sites;
+      SDG::Face_handle f;
+    };
+    std::vector<Face> faces;
+    if (c.sdg.dimension() == 2)
+      for (auto f = c.sdg.finite_faces_begin(); f != c.sdg.finite_faces_end(); ++f) {
+        std::array<int, 3> st{c.site_of(m, f->vertex(0)), c.site_of(m, f->vertex(1)), c.site_of(m, f->vertex(2))};
+        std::array<int, 3> lowest = st;
+        for (int r = 1; r < 3; ++r) lowest = std::min(lowest, std::array<int, 3>{st[r], st[(r + 1) % 3], st[(r + 2) % 3]});
+        const auto site = [&](int k) { return c.site_vertex[lowest[k]]->site(); };
+        const Vec2 p = to_vec(c.sdg.geom_traits().construct_svd_vertex_2_object()(site(0), site(1), site(2)));
+        faces.push_back({p, lowest, f});
+      }
+    std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
+      if (a.p.x != b.p.x) return a.p.x < b.p.x;
+      if (a.p.y != b.p.y) return a.p.y < b.p.y;
+      return a.sites < b.sites;
+    });
+    for (const Face& fc : faces) {
+      VoronoiVertex v;
+      v.p = fc.p;
+      v.radius = norm(m.site_point(fc.sites[0], v.p) - v.p);
+      face_id.emplace(&*fc.f, int(m.vertices.size()));
+      m.vertices.push_back(v);
+    }
+  }
+  // Edges: each oriented from the side of its lower site id (s0 < s1: the
+  // polyline runs with the first site on its left), then sorted by key.
   for (auto e = c.sdg.finite_edges_begin(); e != c.sdg.finite_edges_end(); ++e) {
-    const SDG::Face_handle f = e->first;
-    const int i = e->second;
+    SDG::Face_handle f = e->first;
+    int i = e->second;
+    if (c.sdg.dimension() == 2) {
+      const SDG::Face_handle g = f->neighbor(i);
+      const int j = c.sdg.tds().mirror_index(f, i);
+      // Lower first site; for an edge between two sides of one site (not
+      // made by these inputs, but cheap to order), the lower opposite site.
+      const auto key = [&](SDG::Face_handle h, int k) {
+        const auto id = [&](SDG::Vertex_handle v) { return c.sdg.is_infinite(v) ? -1 : c.site_of(m, v); };
+        return std::array<int, 3>{id(h->vertex(SDG::ccw(k))), id(h->vertex(SDG::cw(k))), id(h->vertex(k))};
+      };
+      if (key(g, j) < key(f, i)) f = g, i = j;
+    }
     const int s0 = c.site_of(m, f->vertex(SDG::ccw(i))), s1 = c.site_of(m, f->vertex(SDG::cw(i)));
     const SDG::Face_handle g = f->neighbor(i);
     const bool fin_f = c.sdg.dimension() == 2 && !c.sdg.is_infinite(f);
@@ -473,20 +538,28 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
       else pl = {P, Q};
       m.add_edge(std::move(pl), s0, s1, v0, v1);
     } else {
-      CGAL::Object o = c.sdg.primal(*e);
+      CGAL::Object o = c.sdg.primal(SDG::Edge(f, i));
       K::Ray_2 ray;
       K::Line_2 line;
       K::Segment_2 seg;
       if (CGAL::assign(ray, o)) {
-        Vec2 src = to_vec(ray.source());
         const int v = fin_f ? face_id.at(&*f) : (fin_g ? face_id.at(&*g) : -1);
+        // From the vertex as numbered above (CGAL constructs the ray's
+        // source from the sites in the edge's order: other last bits).
+        Vec2 src = v >= 0 ? m.vertices[v].p : to_vec(ray.source());
         Vec2 d{CGAL::to_double(ray.direction().dx()), CGAL::to_double(ray.direction().dy())};
         Vec2 anchor, dir;
         if (far(src) && exact_bisector_line(m.sites[s0], m.sites[s1], anchor, dir)) {
           src = pull_in(src, anchor, dir, reach(anchor));
           d = dot(dir, d) >= 0 ? dir : -1.0 * dir;
         }
-        m.add_edge(m.long_line(src, d, false), s0, s1, v, -1);
+        if (fin_f || !fin_g) {
+          m.add_edge(m.long_line(src, d, false), s0, s1, v, -1);
+        } else {  // the finite end is at the back: the ray reversed
+          std::vector<Vec2> pl = m.long_line(src, d, false);
+          std::reverse(pl.begin(), pl.end());
+          m.add_edge(std::move(pl), s0, s1, -1, v);
+        }
       } else if (CGAL::assign(line, o)) {
         const Vec2 p = to_vec(line.point(0));
         const Vec2 d{CGAL::to_double(line.direction().dx()), CGAL::to_double(line.direction().dy())};
@@ -495,6 +568,28 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
         m.add_edge({to_vec(seg.source()), to_vec(seg.target())}, s0, s1, -1, -1);
       }
     }
+  }
+  {  // sort the edges (edge_box[k] is edges[k]'s box): by sites, vertices, then first point
+    std::vector<std::size_t> order(m.edges.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&m](std::size_t i, std::size_t j) {
+      const VoronoiEdge &a = m.edges[i], &b = m.edges[j];
+      const auto key = [](const VoronoiEdge& e) {
+        const Vec2 p = e.polyline.front(), q = e.polyline.back();
+        return std::make_tuple(e.site[0], e.site[1], e.vertex[0], e.vertex[1], p.x, p.y, q.x, q.y, e.polyline.size());
+      };
+      return key(a) < key(b);
+    });
+    std::vector<VoronoiEdge> edges;
+    std::vector<Box2> boxes;
+    edges.reserve(order.size());
+    boxes.reserve(order.size());
+    for (std::size_t k : order) {
+      edges.push_back(std::move(m.edges[k]));
+      boxes.push_back(m.edge_box[k]);
+    }
+    m.edges = std::move(edges);
+    m.edge_box = std::move(boxes);
   }
   for (std::size_t k = 0; k < m.edges.size(); ++k)
     for (int end = 0; end < 2; ++end)
@@ -513,7 +608,7 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
 
 void VoronoiDiagram::Impl::Cgal::build_hints() {
   std::vector<std::pair<Vec2, SDG::Vertex_handle>> vs;
-  for (auto v = sdg.finite_vertices_begin(); v != sdg.finite_vertices_end(); ++v)
+  for (const SDG::Vertex_handle& v : site_vertex)
     if (v->site().is_point()) {
       const Vec2 p = to_vec(v->site().point());
       vs.push_back({p, v});
