@@ -1,5 +1,5 @@
 surf2d_test(offset_tests
-  SOURCES test_curve.cpp test_drawing.cpp test_check.cpp test_offset.cpp test_robust.cpp
+  SOURCES test_curve.cpp test_drawing.cpp test_check.cpp test_offset.cpp test_robust.cpp test_layout.cpp
   LIBS surf2d_offset)
 surf2d_test(offset_property_tests
   SOURCES test_properties.cpp
