@@ -78,21 +78,38 @@ double VoronoiDiagram::Impl::nearest_distance(Vec2 p) const {
   const int x0 = static_cast<int>(std::clamp(std::floor((p.x - seg_box.x0) / seg_cell), 0.0, double(seg_w - 1)));
   const int y0 = static_cast<int>(std::clamp(std::floor((p.y - seg_box.y0) / seg_cell), 0.0, double(seg_h - 1)));
   double best = std::numeric_limits<double>::infinity();
+  auto visit = [&](int x, int y) {
+    for (int i : seg_grid[static_cast<std::size_t>(y) * seg_w + x]) best = std::min(best, segment_distance(segments[i], p));
+  };
+  // How far p lies outside the segments' box in x and in y (0 inside).
+  const double out_x = std::max({seg_box.x0 - p.x, p.x - seg_box.x1, 0.0});
+  const double out_y = std::max({seg_box.y0 - p.y, p.y - seg_box.y1, 0.0});
   for (int r = 0;; ++r) {
     const int xa = x0 - r, xb = x0 + r, ya = y0 - r, yb = y0 + r;
-    for (int y = std::max(ya, 0); y <= std::min(yb, seg_h - 1); ++y)
-      for (int x = std::max(xa, 0); x <= std::min(xb, seg_w - 1); ++x) {
-        if (y != ya && y != yb && x != xa && x != xb) continue;  // ring r only
-        for (int i : seg_grid[static_cast<std::size_t>(y) * seg_w + x])
-          best = std::min(best, segment_distance(segments[i], p));
-      }
-    // every segment within `reach` of p lies in the cells of rings <= r
+    // ring r only: its rows ya and yb, then its columns xa and xb between them
+    const int cx0 = std::max(xa, 0), cx1 = std::min(xb, seg_w - 1);
+    auto row = [&](int y) {
+      if (y >= 0 && y < seg_h)
+        for (int x = cx0; x <= cx1; ++x) visit(x, y);
+    };
+    auto column = [&](int x) {
+      if (x >= 0 && x < seg_w)
+        for (int y = std::max(ya + 1, 0); y <= std::min(yb - 1, seg_h - 1); ++y) visit(x, y);
+    };
+    row(ya);
+    if (r > 0) row(yb), column(xa), column(xb);
+    // Every segment not yet seen lies in the box beyond one side of the
+    // square of rings <= r (and inside the segments' box): `reach` is the
+    // smallest distance from p to those boxes. (The distance across the other
+    // axis matters for points far outside a thin box: a straight curve's
+    // single column of cells, seen from the side, needed r ~ distance / cell.)
     double reach = std::numeric_limits<double>::infinity();
-    if (xa > 0) reach = std::min(reach, p.x - (seg_box.x0 + xa * seg_cell));
-    if (xb < seg_w - 1) reach = std::min(reach, seg_box.x0 + (xb + 1) * seg_cell - p.x);
-    if (ya > 0) reach = std::min(reach, p.y - (seg_box.y0 + ya * seg_cell));
-    if (yb < seg_h - 1) reach = std::min(reach, seg_box.y0 + (yb + 1) * seg_cell - p.y);
-    if (best <= reach) return best;
+    auto side = [&](double across, double along) { reach = std::min(reach, std::hypot(std::max(across, 0.0), along)); };
+    if (xa > 0) side(p.x - (seg_box.x0 + xa * seg_cell), out_y);
+    if (xb < seg_w - 1) side(seg_box.x0 + (xb + 1) * seg_cell - p.x, out_y);
+    if (ya > 0) side(p.y - (seg_box.y0 + ya * seg_cell), out_x);
+    if (yb < seg_h - 1) side(seg_box.y0 + (yb + 1) * seg_cell - p.y, out_x);
+    if (best <= reach * (1 - 1e-12)) return best;  // (margin for the rounding of reach)
     if (xa <= 0 && ya <= 0 && xb >= seg_w - 1 && yb >= seg_h - 1) return best;
   }
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -146,6 +147,38 @@ TEST(Voronoi, NearestSegmentMatchesBruteForce) {
     const int s = vd.nearest_segment(p), r = nearest_segment_brute_force(segs, p);
     EXPECT_NEAR(segment_distance(segs[s], p), segment_distance(segs[r], p), 1e-12);
     EXPECT_NEAR(vd.distance(p), segment_distance(segs[r], p), 1e-12);
+  }
+}
+
+// distance() (a ring search in a grid of segments) is the exact minimum
+// over all segments, also for points far outside a thin box of segments (a
+// straight curve sampled in floating point: one column of cells), which the
+// search used to reach only after distance / cell rings (Solution 2 on a
+// 9-point straight drawing took seconds).
+TEST(Voronoi, DistanceIsTheExactMinimumAroundThinCurves) {
+  std::mt19937 rng(11);
+  std::vector<std::vector<Segment>> inputs;
+  {
+    std::vector<Vec2> p;
+    for (int i = 0; i <= 8; ++i) p.push_back({119.5 - (i % 3 == 1 ? 6e-14 : 0.0), 0.5 + 15 * i});
+    inputs.push_back(polyline_segments(p, false, 0, 0));
+  }
+  {
+    std::vector<Vec2> p;
+    for (int i = 0; i <= 200; ++i) p.push_back({0.5 * i, 3 + 1e-9 * (i % 2)});
+    inputs.push_back(polyline_segments(p, false, 0, 0));
+  }
+  inputs.push_back(ellipse(10, 4, 90));
+  for (const auto& segs : inputs) {
+    const VoronoiDiagram vd(segs);
+    const Box2 b = vd.domain();
+    std::uniform_real_distribution<double> ux(b.x0, b.x1), uy(b.y0, b.y1);
+    for (int k = 0; k < 2000; ++k) {
+      const Vec2 p{ux(rng), uy(rng)};
+      double want = INFINITY;
+      for (const Segment& s : segs) want = std::min(want, segment_distance(s, p));
+      ASSERT_EQ(vd.distance(p), want) << p.x << "," << p.y;
+    }
   }
 }
 
