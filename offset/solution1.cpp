@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <set>
-#include <tuple>
 #include <queue>
+#include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "offset/detail/mesher.h"
@@ -167,44 +169,55 @@ void Mesher::resolve_intersections() {
   // only disappear and counts only fall: the crossing pairs are found once and
   // then maintained incrementally, with a priority queue of pairs keyed by
   // (count, i, k) that gets a fresh entry whenever a pair's count may have
-  // fallen (stale entries are skipped when popped). O(P log P) for P crossing
-  // pairs, instead of a full sweep per truncation.
+  // changed (stale entries are skipped when popped). Each hit also holds the
+  // pair's parameter on the other ray, and counts are binary searches in the
+  // sorted hits, so re-keying the pairs of a ray with h crossings costs
+  // O(h log h), not O(h^2) (an open curve of thousands of control points on
+  // a wavy line has rays crossing hundreds of others); an entry equal to one
+  // still queued is not pushed again. O(P log P) for P crossing pairs.
   struct Hit {
     int other;
     double t;  // parameter along this ray
+    double u;  // parameter along the other ray
   };
-  std::vector<std::vector<Hit>> hits(n);  // per ray, sorted by t
+  const auto hit_order = [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); };
+  std::vector<std::vector<Hit>> hits(n);  // per ray, sorted by (t, other)
   for (auto [i, k] : pairs()) {
     double ti = 0, tk = 0;
     if (!crosses(i, k, ti, tk)) continue;
-    hits[i].push_back({k, ti});
-    hits[k].push_back({i, tk});
+    hits[i].push_back({k, ti, tk});
+    hits[k].push_back({i, tk, ti});
   }
-  for (auto& h : hits) std::sort(h.begin(), h.end(), [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); });
+  for (auto& h : hits) std::sort(h.begin(), h.end(), hit_order);
   auto find_hit = [&](int i, int k) -> const Hit* {
     for (const Hit& h : hits[i])
       if (h.other == k) return &h;
     return nullptr;
   };
-  auto count_before = [&](int i, double t) {
-    int c = 0;
-    for (const Hit& h : hits[i]) {
-      if (h.t >= t) break;
-      ++c;
-    }
-    return c;
+  auto count_before = [&](int i, double t) {  // hits on ray i before parameter t
+    const auto& h = hits[i];
+    return static_cast<int>(std::partition_point(h.begin(), h.end(), [t](const Hit& x) { return x.t < t; }) - h.begin());
   };
   using Entry = std::tuple<int, int, int>;  // (count, i, k) with i < k
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  auto push_pair = [&](int i, int k) {
-    const Hit* hi = find_hit(i, k);
-    const Hit* hk = find_hit(k, i);
-    if (!hi || !hk) return;
-    queue.push({count_before(i, hi->t) + count_before(k, hk->t), std::min(i, k), std::max(i, k)});
+  // The key of the pair's latest entry while that entry is still queued
+  // (an entry (key, pair) is then in the queue): pushing it again changes
+  // nothing, since identical entries pop together and the second one is
+  // always skipped.
+  std::unordered_map<std::uint64_t, int> queued;
+  const auto pair_id = [](int i, int k) {
+    return (static_cast<std::uint64_t>(std::min(i, k)) << 32) | static_cast<std::uint32_t>(std::max(i, k));
+  };
+  auto push_hit = [&](int i, const Hit& h) {  // the pair (i, h.other), with h in hits[i]
+    const int key = count_before(i, h.t) + count_before(h.other, h.u);
+    auto [it, fresh] = queued.try_emplace(pair_id(i, h.other), key);
+    if (!fresh && it->second == key) return;
+    it->second = key;
+    queue.push({key, std::min(i, h.other), std::max(i, h.other)});
   };
   for (int i = 0; i < n; ++i)
     for (const Hit& h : hits[i])
-      if (i < h.other) push_pair(i, h.other);
+      if (i < h.other) push_hit(i, h);
   // re-tests every pair of ray i after its outer point moved
   auto refresh = [&](int i) {
     std::vector<int> partners;
@@ -215,24 +228,24 @@ void Mesher::resolve_intersections() {
       hk.erase(std::remove_if(hk.begin(), hk.end(), [&](const Hit& h) { return h.other == i; }), hk.end());
       double ti = 0, tk = 0;
       if (crosses(i, k, ti, tk)) {
-        hits[i].push_back({k, ti});
-        hk.push_back({i, tk});
-        std::sort(hk.begin(), hk.end(), [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); });
+        hits[i].push_back({k, ti, tk});
+        const Hit h{i, tk, ti};
+        hk.insert(std::upper_bound(hk.begin(), hk.end(), h, hit_order), h);
       }
     }
-    std::sort(hits[i].begin(), hits[i].end(), [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); });
-    // counts on ray i and on its partners' rays may have fallen
-    for (const Hit& h : hits[i]) push_pair(i, h.other);
+    std::sort(hits[i].begin(), hits[i].end(), hit_order);
+    // counts on ray i and on its partners' rays may have changed
+    for (const Hit& h : hits[i]) push_hit(i, h);
     for (int k : partners)
-      for (const Hit& h : hits[k]) push_pair(k, h.other);
+      for (const Hit& h : hits[k]) push_hit(k, h);
   };
   for (int iter = 0; iter < 4 * n + 10 && !queue.empty();) {
     const auto [key, i, k] = queue.top();
     queue.pop();
+    if (auto q = queued.find(pair_id(i, k)); q != queued.end() && q->second == key) queued.erase(q);
     const Hit* hi = find_hit(i, k);
-    const Hit* hk = find_hit(k, i);
-    if (!hi || !hk) continue;  // no longer crossing
-    if (count_before(i, hi->t) + count_before(k, hk->t) != key) continue;  // stale (a fresher entry exists)
+    if (!hi) continue;  // no longer crossing
+    if (count_before(i, hi->t) + count_before(k, hi->u) != key) continue;  // stale (a fresher entry exists)
     ++iter;
     const Vec2 I = cols_[i].q + hi->t * (cols_[i].outer - cols_[i].q);
     const bool both = cols_[i].tagged && cols_[k].tagged;
