@@ -6,7 +6,9 @@
 //     Solutions 1 and 2. Issue #10 measured 0.5 s at 500, 12 s at 2,000 and
 //     74 s at 5,000 control points: quadratic. The check is the growth of the
 //     time per control point from 500 to 5000 (speed-independent): at most
-//     3x (n log n and the columns' local work; quadratic would be 10x).
+//     3x (n log n and the columns' local work; quadratic would be 10x),
+//     measured on CPU time (this process is serial; on a shared machine its
+//     wall time is mostly waiting).
 //  2. The 9-point, nearly straight curve of
 //     fuzz/regressions/offset/cgal-sigfpe-nearly-collinear-edge.json
 //     (coordinates 119.5 / 119.49999999999994) against the same curve bent
@@ -16,7 +18,7 @@
 // No other program makes these meshes, so the peer of each measurement is
 // the same program on a smaller or a regular input in the same run (this
 // machine's speed drifts by 40 %). Times are medians of repeated runs (wall
-// clock; CPU time in parentheses). Option: --quick (N up to 2000, for CI).
+// clock, and CPU time, which the checks use). Option: --quick (N up to 2000, for CI).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -108,15 +110,15 @@ int main(int argc, char** argv) {
         faces = 0;
         for (const ControlMesh& m : make_control_meshes(d, o).meshes) faces += m.mesh.num_faces();
       }, n >= 5000 ? 1 : 3, 2.0);
-      const double per = t / n * 1e3;
+      const double per = g_last_cpu / n * 1e3;
       if (n == sizes.front()) per_first = per;
       per_last = per;
-      std::printf("  %s  N = %5d: %8.1f ms (cpu %8.1f)  %6.3f ms/point  %zu faces\n", name, n, t * 1e3, g_last_cpu * 1e3,
-                  per, faces);
+      std::printf("  %s  N = %5d: %8.1f ms (cpu %8.1f)  %6.3f cpu ms/point  %zu faces\n", name, n, t * 1e3,
+                  g_last_cpu * 1e3, per, faces);
     }
     const double growth = per_last / per_first;
     all = all && growth <= 3;
-    std::printf("  %s  time per point, N = %d vs %d: x%.2f (target <= 3; quadratic would be x%.0f) %s\n", name,
+    std::printf("  %s  cpu time per point, N = %d vs %d: x%.2f (target <= 3; quadratic would be x%.0f) %s\n", name,
                 sizes.back(), sizes.front(), growth, double(sizes.back()) / sizes.front(), verdict(growth <= 3));
   }
   std::printf("The 9-point nearly straight curve (fuzz regression), Solution 2, vs the same curve bent:\n");
@@ -127,12 +129,13 @@ int main(int argc, char** argv) {
     double t[2];
     for (int bent = 0; bent < 2; ++bent) {
       const Drawing d = parse_drawing(straight_curve(bent ? 0.5 : 0.0), bent ? "bent" : "straight");
-      t[bent] = median_time([&] { (void)make_control_meshes(d, o); }, 5, 1.0);
-      std::printf("  %-8s %8.2f ms (cpu %8.2f)\n", bent ? "bent" : "straight", t[bent] * 1e3, g_last_cpu * 1e3);
+      (void)median_time([&] { (void)make_control_meshes(d, o); }, 5, 1.0);
+      t[bent] = g_last_cpu;
+      std::printf("  %-8s cpu %8.2f ms\n", bent ? "bent" : "straight", t[bent] * 1e3);
     }
-    const double ratio = t[0] / t[1];
+    const double ratio = t[0] / t[1];  // cpu
     all = all && ratio <= 3;
-    std::printf("  straight / bent = %.2f (target <= 3; it was ~200 before the distance grid fix) %s\n", ratio,
+    std::printf("  straight / bent (cpu) = %.2f (target <= 3) %s\n", ratio,
                 verdict(ratio <= 3));
   }
   std::printf("overall %s\n", verdict(all));
