@@ -552,6 +552,18 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   });
   out.faces.resize(nf);
   for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
+  out.neighbors.assign(nf, {-1, -1, -1, -1});
+  for (int f = 0; f < nf; ++f) {
+    const int base = level.face_offsets[f];
+    for (int i = 0; i < 4; ++i) {
+      const int e = level.face_edges[base + i];
+      if (level.is_boundary_edge(e)) continue;
+      const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
+      const int gb = level.face_offsets[g];
+      for (int t = 0; t < 4; ++t)
+        if (level.face_edges[gb + t] == e && (g != f || t != i)) out.neighbors[f][i] = 4 * g + t;
+    }
+  }
   for (size_t i = 0; i + 1 < out.patches.xy.size(); i += 2) out.bounds.add({out.patches.xy[i], out.patches.xy[i + 1]});
 
   // --- 5. Outline: boundary edges chained into loops. -----------------------

@@ -24,6 +24,7 @@
 //  4. Every edge of level L is split once, in one direction, and both faces
 //     copy those points (and the colours at them): shared patch edges are
 //     bit-identical, so viewers show no seams.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -103,6 +104,11 @@ struct VectorSurface {
   TensorPatches patches;
   /// Per face of the patch level (report.level), in face order.
   std::vector<FacePatchLayout> faces;
+  /// Per face of the patch level, per side s (from corner s to s + 1): the
+  /// face across that side and its side there, as 4 * face + side; -1 on the
+  /// boundary. Faces are consistently oriented, so the two sides run in
+  /// opposite directions; their patch points are the same bits.
+  std::vector<std::array<int, 4>> neighbors;
   /// Boundary loops of the surface, each a closed chain of cubic Beziers:
   /// p0 c c p1 c c p2 ... p0 (3 n + 1 points), the same bits as the patch
   /// edges on the boundary. Orientation follows the mesh's faces.

@@ -9,7 +9,7 @@ surf2d_test(interchange_client_tests
 # The importers: SVG mesh gradients, the research tools' dialects, layers.
 surf2d_test(interchange_import_tests
   SOURCES test_import.cpp
-  LIBS surf2d::interchange surf2d::svg surf2d::gradmesh surf2d::edits)
+  LIBS surf2d::interchange surf2d::svg surf2d::gradmesh surf2d::edits surf2d_test_meshes)
 # The command line: file kinds, standard input, letterboxed pages, progress.
 if(TARGET surf2d)
   surf2d_test(interchange_cli_tests

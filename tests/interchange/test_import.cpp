@@ -26,6 +26,7 @@
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 #include "svg/document.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 
@@ -418,40 +419,121 @@ TEST(Layers, LaterLayersCoverEarlierOnesAndSvgClipsToTheShape) {
 // --- Round trip: our export read back ----------------------------------------
 TEST(SvgRoundTrip, ExportedPatchCornersAndColorsComeBack) {
   // A mesh with an n-gon and an extraordinary vertex, exported as SVG mesh
-  // gradients (one per face of the patch level) and imported again: every
-  // imported mesh is one face grid, its corners the patch corners bit for
-  // bit, its colours the corner colours to 8 bits.
+  // gradients (one per grid of patches, svg_mesh_grids) and imported again:
+  // every imported mesh is one grid, its corners the patch corners (bit for
+  // bit with exact decimals, within 1/512 page pixel by default), its
+  // colours the corner colours to 8 bits.
   const Mesh mesh = read_mesh(std::string(SURF2D_SOURCE_DIR) + "/examples/fan12.gmesh.json");
   const VectorSurface surface = build_vector_surface(mesh, Edits{}, RefineOptions{}, VectorExportOptions{});
   const VectorPage page = make_page(default_view(mesh), 200);
-  SvgExportOptions no_skirts;
-  no_skirts.skirt_px = 0;
-  const std::string text = format_svg(surface, page, no_skirts);
-  const SvgMeshImport back = import_svg_meshes(svg::parse_svg(text, "roundtrip.svg"));
-  ASSERT_EQ(back.meshes.size(), surface.faces.size());
-  EXPECT_NEAR(back.page.x0, page.view.x0, 0);
-  EXPECT_NEAR(back.width, page.width_pt / kPointsPerUnit, 1e-9);
-  long long checked = 0;
-  for (size_t f = 0; f < surface.faces.size(); ++f) {
-    const FacePatchLayout& L = surface.faces[f];
-    const Mesh& m = back.meshes[f].mesh;
-    EXPECT_EQ(back.meshes[f].gradient, "f" + std::to_string(f));
-    EXPECT_EQ(m.num_faces(), L.a * L.b);
-    for (int j = 0; j < L.b; ++j)
-      for (int i = 0; i < L.a; ++i) {
-        const long long p = L.index(i, j);
+  const double units_per_px = (page.view.x1 - page.view.x0) / 200;
+  const std::vector<SvgMeshGrid> grids = svg_mesh_grids(surface);
+  ASSERT_LT(grids.size(), surface.faces.size() / 10) << "faces are grouped into grids";
+  for (const int decimals : {kSvgExactDecimals, kSvgAutoDecimals}) {
+    SCOPED_TRACE(decimals == kSvgExactDecimals ? "exact decimals" : "auto decimals");
+    const double tol = decimals == kSvgExactDecimals ? 0.0 : units_per_px / 512;
+    SvgExportOptions no_skirts;
+    no_skirts.skirt_px = 0;
+    no_skirts.decimals = decimals;
+    const std::string text = format_svg(surface, page, no_skirts);
+    const SvgMeshImport back = import_svg_meshes(svg::parse_svg(text, "roundtrip.svg"));
+    ASSERT_EQ(back.meshes.size(), grids.size());
+    EXPECT_NEAR(back.page.x0, page.view.x0, 0);
+    EXPECT_NEAR(back.width, page.width_pt / kPointsPerUnit, 1e-9);
+    long long checked = 0;
+    for (size_t g = 0; g < grids.size(); ++g) {
+      const SvgMeshGrid& G = grids[g];
+      const Mesh& m = back.meshes[g].mesh;
+      EXPECT_EQ(back.meshes[g].gradient, "m" + std::to_string(g));
+      EXPECT_EQ(m.num_faces(), G.cols * G.rows);
+      for (size_t cell = 0; cell < G.patch.size(); ++cell) {
+        const long long p = G.patch[cell];
         static constexpr int cr[4] = {0, 0, 3, 3}, cc[4] = {0, 3, 3, 0};
         for (int k = 0; k < 4; ++k) {
           const Vec2 q = surface.patches.point(p, cr[k], cc[k]);
           int v = -1;
-          for (int w = 0; w < m.num_vertices(); ++w)
-            if (m.positions[w].x == q.x && m.positions[w].y == q.y) v = w;
-          ASSERT_GE(v, 0) << "face " << f << " patch corner not found bit for bit";
+          for (int w = 0; w < m.num_vertices() && v < 0; ++w)
+            if (std::fabs(m.positions[w].x - q.x) <= tol && std::fabs(m.positions[w].y - q.y) <= tol) v = w;
+          ASSERT_GE(v, 0) << "grid " << g << " patch " << p << " corner " << k << " not found";
           for (int ch = 0; ch < 3; ++ch)
             EXPECT_NEAR(m.colors[v][ch], surface.patches.rgb[12 * p + 3 * k + ch], 0.5 / 255 + 1e-6);
           ++checked;
         }
       }
+    }
+    EXPECT_EQ(checked, 4 * surface.patches.size());
   }
-  EXPECT_GT(checked, 1000);
+}
+
+TEST(SvgGrids, EveryPatchOnceAndNeighboursShareTheirSidesBitForBit) {
+  // svg_mesh_grids: each patch in exactly one grid; in every grid the right
+  // side of a cell is the left side of the next one (reversed) and its bottom
+  // the top of the one below, bit for bit, through the cells' turns; a
+  // regular quad grid is one grid; the SVG has one <meshgradient> per grid
+  // and one per outline loop (the skirts), and is smaller than one per face.
+  auto turned = [](const TensorPatches& t, long long p, int turn, int R, int C) {
+    switch (turn) {
+      case 1: return t.point(p, C, 3 - R);
+      case 2: return t.point(p, 3 - R, 3 - C);
+      case 3: return t.point(p, 3 - C, R);
+      default: return t.point(p, R, C);
+    }
+  };
+  for (const std::string name : {"grid", "fan12", "annulus", "flower", "creases", "decagon"}) {
+    SCOPED_TRACE(name);
+    const Mesh mesh = read_mesh(std::string(SURF2D_SOURCE_DIR) + "/examples/" + name + ".gmesh.json");
+    const VectorSurface s = build_vector_surface(mesh, Edits{}, RefineOptions{}, VectorExportOptions{});
+    const std::vector<SvgMeshGrid> grids = svg_mesh_grids(s);
+    std::vector<int> seen(s.patches.size(), 0);
+    long long shared_sides = 0;
+    for (const SvgMeshGrid& G : grids) {
+      ASSERT_EQ(G.patch.size(), static_cast<size_t>(G.cols) * G.rows);
+      ASSERT_EQ(G.turn.size(), G.patch.size());
+      for (int j = 0; j < G.rows; ++j)
+        for (int i = 0; i < G.cols; ++i) {
+          const size_t a = static_cast<size_t>(j) * G.cols + i;
+          ASSERT_GE(G.patch[a], 0);
+          ASSERT_LT(G.patch[a], s.patches.size());
+          ++seen[G.patch[a]];
+          for (int k = 0; k < 4; ++k) {
+            if (i + 1 < G.cols) {  // right side (R = k, C = 3) == next cell's left side (R = k, C = 0)
+              const Vec2 u = turned(s.patches, G.patch[a], G.turn[a], k, 3);
+              const Vec2 w = turned(s.patches, G.patch[a + 1], G.turn[a + 1], k, 0);
+              ASSERT_TRUE(u.x == w.x && u.y == w.y) << "cells (" << i << ", " << j << ") and right";
+            }
+            if (j + 1 < G.rows) {
+              const Vec2 u = turned(s.patches, G.patch[a], G.turn[a], 3, k);
+              const Vec2 w = turned(s.patches, G.patch[a + G.cols], G.turn[a + G.cols], 0, k);
+              ASSERT_TRUE(u.x == w.x && u.y == w.y) << "cells (" << i << ", " << j << ") and below";
+            }
+          }
+          // Corner colours agree across shared corners, too.
+          if (i + 1 < G.cols) {
+            const int t0 = G.turn[a], t1 = G.turn[a + 1];
+            for (int ch = 0; ch < 3; ++ch) {
+              EXPECT_EQ(s.patches.rgb[12 * G.patch[a] + 3 * ((1 + t0) % 4) + ch],
+                        s.patches.rgb[12 * G.patch[a + 1] + 3 * ((0 + t1) % 4) + ch]);
+              EXPECT_EQ(s.patches.rgb[12 * G.patch[a] + 3 * ((2 + t0) % 4) + ch],
+                        s.patches.rgb[12 * G.patch[a + 1] + 3 * ((3 + t1) % 4) + ch]);
+            }
+          }
+          shared_sides += (i + 1 < G.cols) + (j + 1 < G.rows);
+        }
+    }
+    for (long long p = 0; p < s.patches.size(); ++p) ASSERT_EQ(seen[p], 1) << "patch " << p;
+    EXPECT_LT(grids.size(), s.faces.size() / 4) << "faces are grouped";
+    EXPECT_GT(shared_sides, s.patches.size()) << "most patches share sides inside grids";
+    if (name == "grid") EXPECT_EQ(grids.size(), 1u) << "a regular quad grid is one mesh gradient";
+    const VectorPage page = make_page(default_view(mesh), 320);
+    const std::string text = format_svg(s, page);
+    size_t meshes = 0;
+    for (size_t at = text.find("<meshgradient"); at != std::string::npos; at = text.find("<meshgradient", at + 1))
+      ++meshes;
+    EXPECT_EQ(meshes, grids.size() + s.outline.size()) << "one per grid and one skirt row per outline loop";
+  }
+  // A 50 x 50 jittered grid with colours: one grid, whatever the split counts.
+  const Mesh jittered = test::jittered_grid(50, 50, 500, 500, 3);
+  const VectorSurface js = build_vector_surface(jittered, Edits{}, RefineOptions{}, VectorExportOptions{});
+  EXPECT_GT(js.report.max_split, 1);
+  EXPECT_EQ(svg_mesh_grids(js).size(), 1u);
 }
