@@ -124,8 +124,11 @@ struct SplitScratch {
   std::vector<double> rowc, grid;
   std::vector<std::array<double, 3>> corner;
 };
+/// With `corner_rgb` ((a + 1) x (b + 1) sRGB triples, row j then column i)
+/// the sub-patches' corners have those colours instead of the surface's, and
+/// the corners are checked too (their error counts as a centre error).
 FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops, double allowed, SplitScratch& sc,
-                        bool coarse_only = false) {
+                        bool coarse_only = false, const double* corner_rgb = nullptr) {
   const int nu = kCheck * a + 1, nv = kCheck * b + 1;
   sc.rowc.resize(static_cast<size_t>(4) * nu * 3);
   sc.grid.resize(static_cast<size_t>(nu) * nv * 3);
@@ -153,8 +156,11 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
   }
   sc.corner.resize(static_cast<size_t>(a + 1) * (b + 1));
   for (int j = 0; j <= b; ++j)
-    for (int i = 0; i <= a; ++i)
-      sc.corner[j * (a + 1) + i] = ops.srgb(grid + (static_cast<size_t>(kCheck * j) * nu + kCheck * i) * 3);
+    for (int i = 0; i <= a; ++i) {
+      const size_t at = static_cast<size_t>(j) * (a + 1) + i;
+      sc.corner[at] = corner_rgb ? std::array<double, 3>{corner_rgb[3 * at], corner_rgb[3 * at + 1], corner_rgb[3 * at + 2]}
+                                 : ops.srgb(grid + (static_cast<size_t>(kCheck * j) * nu + kCheck * i) * 3);
+    }
   FaceErrors e;
   constexpr double inv = 1.0 / kCheck;
   auto check = [&](int i, int j) {
@@ -172,18 +178,63 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
       bil[k] = (1 - s) * (1 - t) * c00[k] + s * (1 - t) * c10[k] + (1 - s) * t * c01[k] + s * t * c11[k];
     const double d =
         color_difference(ops.shown_lab(grid + (static_cast<size_t>(j) * nu + i) * 3), srgb_to_lab(bil), 0.5 * allowed);
-    double& slot = (ri != 0 && rj != 0) ? e.centre : ri != 0 ? e.u : e.v;
+    double& slot = (ri != 0 && rj != 0) || (ri == 0 && rj == 0) ? e.centre : ri != 0 ? e.u : e.v;
     slot = std::max(slot, d);
   };
   constexpr int half = kCheck / 2;
   for (int j = 0; j < nv; j += half)
     for (int i = 0; i < nu; i += half)
-      if (i % kCheck != 0 || j % kCheck != 0) check(i, j);
+      if (corner_rgb || i % kCheck != 0 || j % kCheck != 0) check(i, j);
   if (coarse_only || e.max() <= kCoarseAccept * allowed) return e;
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i)
       if (i % half != 0 || j % half != 0) check(i, j);
   return e;
+}
+
+/// sRGB of the bicubic colour of face patch P (16 x W) at the corners of its
+/// a x b sub-patches ((a + 1) x (b + 1) triples, row j then column i) and the
+/// sub-patches' centre residuals: the colour at each centre minus the mean of
+/// its four corners (a x b triples), what bilinear interpolation misses there.
+void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, std::vector<double>& corners,
+                      std::vector<double>& residual) {
+  const int nu = 2 * a + 1, nv = 2 * b + 1;  // half steps
+  std::vector<double> rowc(static_cast<size_t>(4) * nu * 3), grid(static_cast<size_t>(nu) * nv * 3);
+  for (int i = 0; i < nu; ++i) {
+    const double u = static_cast<double>(i) / (nu - 1), s = 1 - u;
+    const double bu[4] = {s * s * s, 3 * u * s * s, 3 * u * u * s, u * u * u};
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 3; ++k) {
+        double acc = 0;
+        for (int c = 0; c < 4; ++c) acc += bu[c] * P[(4 * r + c) * W + 2 + k];
+        rowc[(static_cast<size_t>(r) * nu + i) * 3 + k] = acc;
+      }
+  }
+  for (int j = 0; j < nv; ++j) {
+    const double v = static_cast<double>(j) / (nv - 1), s = 1 - v;
+    const double bv[4] = {s * s * s, 3 * v * s * s, 3 * v * v * s, v * v * v};
+    for (int i = 0; i < nu; ++i)
+      for (int k = 0; k < 3; ++k) {
+        double acc = 0;
+        for (int r = 0; r < 4; ++r) acc += bv[r] * rowc[(static_cast<size_t>(r) * nu + i) * 3 + k];
+        grid[(static_cast<size_t>(j) * nu + i) * 3 + k] = acc;
+      }
+  }
+  corners.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
+  for (int j = 0; j <= b; ++j)
+    for (int i = 0; i <= a; ++i) {
+      const auto c = ops.srgb(grid.data() + (static_cast<size_t>(2 * j) * nu + 2 * i) * 3);
+      std::copy(c.begin(), c.end(), corners.data() + (static_cast<size_t>(j) * (a + 1) + i) * 3);
+    }
+  residual.resize(static_cast<size_t>(a) * b * 3);
+  for (int j = 0; j < b; ++j)
+    for (int i = 0; i < a; ++i) {
+      const auto c = ops.srgb(grid.data() + (static_cast<size_t>(2 * j + 1) * nu + 2 * i + 1) * 3);
+      for (int k = 0; k < 3; ++k) {
+        auto q = [&](int di, int dj) { return corners[(static_cast<size_t>(j + dj) * (a + 1) + i + di) * 3 + k]; };
+        residual[(static_cast<size_t>(j) * a + i) * 3 + k] = c[k] - 0.25 * (q(0, 0) + q(1, 0) + q(0, 1) + q(1, 1));
+      }
+    }
 }
 
 struct PatchPoint {
@@ -405,6 +456,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     if (err <= allowed) return 1;
     return static_cast<int>(std::ceil(std::sqrt(err / allowed)));
   };
+  const bool minimax = opt.minimax_corners;
   // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2.
   for_range(opt.threads, nf, 512, [&](int f0, int f1) {
     SplitScratch scratch;
@@ -413,9 +465,11 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       const double sum = e.u + e.v;
       const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
       const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
-      need_u[f] = model_need(eu, 0.45 * budget[f]);
-      need_v[f] = model_need(ev, 0.45 * budget[f]);
-      if (sum == 0 && e.centre > 0.9 * budget[f]) need_u[f] = need_v[f] = model_need(e.centre, 0.45 * budget[f]);
+      const double gain = minimax ? 0.5 : 1.0;  // minimax corners halve the error of a smooth colour
+      need_u[f] = model_need(gain * eu, 0.45 * budget[f]);
+      need_v[f] = model_need(gain * ev, 0.45 * budget[f]);
+      if (sum == 0 && gain * e.centre > 0.9 * budget[f])
+        need_u[f] = need_v[f] = model_need(gain * e.centre, 0.45 * budget[f]);
     }
   });
   std::vector<int> count(ne, 1);
@@ -424,6 +478,73 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   std::vector<std::uint8_t> dirty(nf, 1);
   bool met_color = false;
   constexpr int kMaxRounds = 12;
+  // Minimax corner colours (opt.minimax_corners): every sub-patch corner is
+  // one "lattice corner" (a vertex of the level, a split point inside an
+  // edge, or a point inside a face), whose colour is the surface's plus the
+  // mean of half the centre residuals of the sub-patches around it. For a
+  // smooth colour that halves the largest bilinear error (it is shared
+  // between corners and centres), so fewer sub-patches meet the tolerance;
+  // the corners are checked like every other point. One value per lattice
+  // corner, so neighbouring patches keep identical corner colours.
+  const int nlv = level.num_vertices;
+  std::vector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
+  std::vector<std::vector<double>> exact_rgb(minimax ? nf : 0), residual(minimax ? nf : 0),
+      corner_used(minimax ? nf : 0);
+  std::vector<double> delta;  // 3 per lattice corner
+  auto corner_id = [&](int f, int i, int j) -> long long {
+    const int a = a_of[f], b = b_of[f], base = level.face_offsets[f];
+    const bool ei = i == 0 || i == a, ej = j == 0 || j == b;
+    if (ei && ej) return level.face_verts[base + (j == 0 ? (i == 0 ? 0 : 1) : (i == a ? 2 : 3))];
+    if (!ei && !ej) return nlv + edge_corner_off[ne] + face_corner_off[f] + static_cast<long long>(j - 1) * (a - 1) + (i - 1);
+    const int side = j == 0 ? 0 : i == a ? 1 : j == b ? 2 : 3;
+    const int n = side % 2 == 0 ? a : b;
+    const int along = side == 0 ? i : side == 1 ? j : side == 2 ? a - i : b - j;  // from the side's first corner
+    const int e = level.face_edges[base + side];
+    const bool forward = level.face_verts[base + side] == level.edge_verts[2 * e];
+    return nlv + edge_corner_off[e] + (forward ? along : n - along) - 1;
+  };
+  auto update_deltas = [&] {
+    for (int e = 0; e < ne; ++e) edge_corner_off[e + 1] = edge_corner_off[e] + count[uf.find(e)] - 1;
+    for (int f = 0; f < nf; ++f)
+      face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(a_of[f] - 1) * (b_of[f] - 1);
+    for_range(opt.threads, nf, 256, [&](int f0, int f1) {
+      for (int f = f0; f < f1; ++f)
+        if (dirty[f]) corner_residuals(patches.point(f, 0, 0), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
+    });
+    const long long n = nlv + edge_corner_off[ne] + face_corner_off[nf];
+    delta.assign(static_cast<size_t>(3 * n), 0.0);
+    std::vector<int> around(static_cast<size_t>(n), 0);
+    for (int f = 0; f < nf; ++f)  // serial: the same sums in the same order whatever the threads
+      for (int j = 0; j < b_of[f]; ++j)
+        for (int i = 0; i < a_of[f]; ++i) {
+          const double* r = residual[f].data() + (static_cast<size_t>(j) * a_of[f] + i) * 3;
+          for (int q = 0; q < 4; ++q) {
+            const long long id = corner_id(f, i + (q == 1 || q == 2), j + (q >= 2));
+            for (int k = 0; k < 3; ++k) delta[3 * id + k] += 0.5 * r[k];
+            ++around[id];
+          }
+        }
+    for (long long id = 0; id < n; ++id)
+      if (around[id] > 1)
+        for (int k = 0; k < 3; ++k) delta[3 * id + k] /= around[id];
+    for_range(opt.threads, nf, 256, [&](int f0, int f1) {
+      std::vector<double> adj;
+      for (int f = f0; f < f1; ++f) {
+        const int a = a_of[f], b = b_of[f];
+        adj.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
+        for (int j = 0; j <= b; ++j)
+          for (int i = 0; i <= a; ++i) {
+            const long long id = corner_id(f, i, j);
+            const size_t at = (static_cast<size_t>(j) * (a + 1) + i) * 3;
+            for (int k = 0; k < 3; ++k) adj[at + k] = std::clamp(exact_rgb[f][at + k] + delta[3 * id + k], 0.0, 1.0);
+          }
+        if (adj != corner_used[f]) {
+          corner_used[f] = adj;
+          dirty[f] = 1;
+        }
+      }
+    });
+  };
   for (int round = 0; round < kMaxRounds; ++round) {
     std::fill(count.begin(), count.end(), 1);
     for (int f = 0; f < nf; ++f) {
@@ -442,6 +563,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       throw ArgumentError("vector export: " + std::to_string(total) + " patches would be needed for dE2000 " +
                           fmt(tol) + " at level " + std::to_string(L) + " (limit " +
                           std::to_string(opt.max_patches) + "); raise --tolerance");
+    if (minimax) update_deltas();
     std::atomic<int> failures{0};
     ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + fmt(tol) +
                                    (round ? " (round " + std::to_string(round + 1) + ")" : std::string()),
@@ -452,7 +574,8 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       for (int f = f0; f < f1; ++f) {
         if (!dirty[f]) continue;
         const double allowed = 0.9 * budget[f];
-        ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, allowed, scratch);
+        ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, allowed, scratch, false,
+                               minimax ? corner_used[f].data() : nullptr);
         dirty[f] = 0;
         if (ferr[f].max() <= allowed) continue;
         ++failures;
@@ -525,7 +648,11 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       corner_rgb.resize(static_cast<size_t>(a + 1) * (b + 1));
       for (int j = 0; j <= b; ++j)
         for (int i = 0; i <= a; ++i) {
-          const auto c = ops.srgb(at(3 * j, 3 * i) + 2);
+          auto c = ops.srgb(at(3 * j, 3 * i) + 2);
+          if (minimax) {
+            const long long id = corner_id(f, i, j);
+            for (int k = 0; k < 3; ++k) c[k] = std::clamp(c[k] + delta[3 * id + k], 0.0, 1.0);
+          }
           corner_rgb[j * (a + 1) + i] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
         }
       // Serpentine order: consecutive sub-patches share an edge, which the
@@ -594,7 +721,14 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
           const double* q = ep + static_cast<size_t>(forward_of[e] ? k : len - 1 - k) * W;
           loop.push_back({q[0], q[1]});
           if (k % 3 == 0) {
-            const auto c = ops.srgb(q + 2);
+            auto c = ops.srgb(q + 2);
+            if (minimax) {  // the colour of the lattice corner there (corner_id's numbering)
+              const int n = count[uf.find(e)], m = forward_of[e] ? k / 3 : n - k / 3;  // in edge order
+              const long long id = m == 0   ? level.edge_verts[2 * e]
+                                   : m == n ? level.edge_verts[2 * e + 1]
+                                            : nlv + edge_corner_off[e] + m - 1;
+              for (int ch = 0; ch < 3; ++ch) c[ch] = std::clamp(c[ch] + delta[3 * id + ch], 0.0, 1.0);
+            }
             colors.push_back({static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])});
           }
         }

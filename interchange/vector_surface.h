@@ -47,6 +47,13 @@ struct VectorExportOptions {
   int max_extra_levels = 5;
   /// Refused (ArgumentError naming the count) when more patches would be needed.
   long long max_patches = 20'000'000;
+  /// Minimax corner colours: each sub-patch corner gets the surface's colour
+  /// plus half the mean bilinear residual at the centres of the sub-patches
+  /// around it, which spreads the interpolation error between corners and
+  /// centres (about half the largest error for a smooth colour, so fewer
+  /// patches). Corners are then checked against the tolerance like every
+  /// other point. false: corners take the surface's colour exactly.
+  bool minimax_corners = true;
   int threads = 0;  ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
 };
 

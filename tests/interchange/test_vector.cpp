@@ -167,10 +167,13 @@ TEST(VectorSurface, ColorBoundHoldsAgainstTheExactLimit) {
   // exporter checks), the bilinear colour of the covering patch is within
   // the tolerance of the exact limit colour, and the patch passes through
   // the exact limit position.
+  // Both corner-colour rules: minimax (the default) and exact corners.
   for (const std::string name : {"grid", "annulus", "creases", "lshape"}) {
-    for (double tol : {1.0, 3.0}) {
+    for (double tol : {1.0, 3.0, -1.0}) {
       const Mesh m = example(name);
       VectorExportOptions o;
+      o.minimax_corners = tol > 0;
+      if (tol < 0) tol = 1.0;
       o.tolerance = tol;
       RefineOptions ro;
       const VectorSurface s = build_vector_surface(m, Edits{}, ro, o);
@@ -208,7 +211,13 @@ TEST(VectorSurface, ColorBoundHoldsAgainstTheExactLimit) {
       EXPECT_LE(worst, tol * 1.02) << name << " tol " << tol << ": " << rep.summary();
       EXPECT_LT(worst_pos, 1e-9) << name;
       if (tol == 1.0) EXPECT_GT(worst, 0.3 * tol) << name << ": the bound should be used, not far undercut";
-      if (tol > 1) EXPECT_LT(rep.patches, build_vector_surface(m, Edits{}, ro, VectorExportOptions{}).report.patches);
+      if (tol > 1) EXPECT_LE(rep.patches, build_vector_surface(m, Edits{}, ro, VectorExportOptions{}).report.patches);
+      if (!o.minimax_corners) {
+        // Exact corners need more patches for the same bound (never fewer).
+        const long long minimax = build_vector_surface(m, Edits{}, ro, VectorExportOptions{}).report.patches;
+        EXPECT_GE(rep.patches, minimax) << name;
+        std::cerr << name << ": " << rep.patches << " patches with exact corners, " << minimax << " with minimax corners\n";
+      }
     }
   }
 }
