@@ -134,7 +134,7 @@ void write_mesh(std::string& defs, std::string& shapes, const TensorPatches& set
         if (owned) {
           defs += " style=\"stop-color:";
           hex_color(defs, set.rgb.data() + 12 * p + 3 * ((sd + turn) % 4));
-          defs += ";stop-opacity:1\"";
+          defs += "\"";
         }
         defs += "/>\n";
       }
@@ -274,8 +274,23 @@ std::vector<SvgMeshGrid> svg_mesh_grids(const VectorSurface& s) {
   return grids;
 }
 
-namespace {
-}  // namespace
+TensorPatches svg_ordered_patches(const VectorSurface& s, const std::vector<SvgMeshGrid>& grids) {
+  TensorPatches out;
+  for (const SvgMeshGrid& G : grids)
+    for (size_t cell = 0; cell < G.patch.size(); ++cell) {
+      const long long p = G.patch[cell];
+      const int turn = G.turn[cell];
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+          const Vec2 q = turned_point(s.patches, p, turn, r, c);
+          out.xy.push_back(q.x);
+          out.xy.push_back(q.y);
+        }
+      for (int m = 0; m < 4; ++m)
+        for (int ch = 0; ch < 3; ++ch) out.rgb.push_back(s.patches.rgb[12 * p + 3 * ((m + turn) % 4) + ch]);
+    }
+  return out;
+}
 
 std::string format_svg(const VectorSurface& s, const VectorPage& page, const SvgExportOptions& o) {
   const View& v = page.view;

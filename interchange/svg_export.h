@@ -57,6 +57,12 @@ std::vector<SvgMeshGrid> svg_mesh_grids(const VectorSurface& surface);
 inline constexpr int kSvgAutoDecimals = -1;
 inline constexpr int kSvgExactDecimals = -2;
 
+/// The surface's patches in the order and orientation the SVG writes them:
+/// grid after grid, row-major, each patch turned as its cell says (corner
+/// colours with it). What Cairo's mesh pattern gets from Inkscape, for
+/// comparisons with Cairo's own rasteriser. O(patches).
+TensorPatches svg_ordered_patches(const VectorSurface& surface, const std::vector<SvgMeshGrid>& grids);
+
 struct SvgExportOptions {
   /// PNG bytes of the page (same size and view) to embed under the meshes.
   std::vector<unsigned char> raster_png;

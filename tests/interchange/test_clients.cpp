@@ -317,8 +317,13 @@ TEST_P(Clients, MatchOurRenderWithoutSeams) {
     const double full_psnr = psnr(ref, img, all);
     EXPECT_GE(full_psnr, 30.0) << c.name << " Inkscape (whole image, native size)";
     // The baseline: the same patches as one mesh pattern on Cairo's image
-    // surface, the rasteriser Inkscape uses.
-    write_bytes_atomic(R("cairo_image.png"), format_with_cairo(surface, page, CairoFormat::Png));
+    // surface, the rasteriser Inkscape uses, in the order and orientation
+    // the SVG gives them (grids, turned patches: Cairo's rasteriser bands
+    // along a patch's own directions, so the baseline must turn alike).
+    VectorSurface as_written = surface;
+    as_written.patches = svg_ordered_patches(surface, svg_mesh_grids(surface));
+    ASSERT_EQ(as_written.patches.size(), surface.patches.size());
+    write_bytes_atomic(R("cairo_image.png"), format_with_cairo(as_written, page, CairoFormat::Png));
     const Rgb cairo_image = over_white(read_png(R("cairo_image.png")));
     ASSERT_EQ(cairo_image.w, W);
     const SeamCount n = count_seams(edges, img, ref, cairo_image);
