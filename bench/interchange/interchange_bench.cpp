@@ -18,55 +18,74 @@
 #include "interchange/vector_surface.h"
 
 using namespace surf2d;
-using surf2d::bench::now_seconds;
 
 namespace {
 
-double median_time(const std::function<void()>& f, int min_runs = 3, double budget = 3.0) {
-  std::vector<double> t;
-  double total = 0;
-  f();  // warm-up
-  while (static_cast<int>(t.size()) < min_runs || (total < budget && t.size() < 15)) {
-    const double t0 = now_seconds();
-    f();
-    t.push_back(now_seconds() - t0);
-    total += t.back();
-  }
-  return bench::median_of(t);
+struct Timing {
+  double wall = 0, cpu = 0;  // medians, seconds
+};
+
+Timing time_it(const std::function<void()>& f, int min_runs = 3, double budget = 3.0) {
+  bench::Budget b;
+  b.min_runs = min_runs;
+  b.max_runs = 15;
+  b.budget_s = budget;
+  const bench::Measurement m = bench::measure([&] { return bench::timed(f); }, b);
+  return {m.median_s, m.median_cpu_s};
 }
 
 void run(const char* name, const Mesh& mesh) {
-  std::printf("%s: %d faces, %d vertices (%s)\n", name, mesh.num_faces(), mesh.num_vertices(),
-              test::face_size_summary(mesh).c_str());
-  VectorExportOptions vo;
-  VectorSurface s;
-  const double t_build = median_time([&] { s = build_vector_surface(mesh, Edits{}, RefineOptions{}, vo); });
+  std::printf("%s: %d faces, %d vertices (%s); load average %s\n", name, mesh.num_faces(), mesh.num_vertices(),
+              test::face_size_summary(mesh).c_str(), bench::load_average().c_str());
+  // Exact corner colours (the previous rule) and minimax corner colours (the
+  // default) at the same tolerance, in the same run.
+  VectorExportOptions exact_opt;
+  exact_opt.minimax_corners = false;
+  VectorSurface s, se;
+  const Timing t_build = time_it([&] { s = build_vector_surface(mesh, Edits{}, RefineOptions{}, VectorExportOptions{}); });
+  const Timing t_build_exact = time_it([&] { se = build_vector_surface(mesh, Edits{}, RefineOptions{}, exact_opt); });
   const VectorPage page = make_page(default_view(mesh));
-  std::printf("  %s\n", s.report.summary().c_str());
-  std::string pdf, ps, cpdf, cps;
-  const double t_pdf = median_time([&] { pdf = format_pdf(s, page); });
-  const double t_ps = median_time([&] { ps = format_ps(s, page, false); });
-  const double t_cpdf = median_time([&] { cpdf = format_with_cairo(s, page, CairoFormat::Pdf); }, 3, 2.0);
-  const double t_cps = median_time([&] { cps = format_with_cairo(s, page, CairoFormat::Ps); }, 3, 2.0);
-  std::string svg;
-  const double t_svg = median_time([&] { svg = format_svg(s, page); });
+  std::printf("  minimax corners: %s\n", s.report.summary().c_str());
+  std::printf("  exact corners:   %s\n", se.report.summary().c_str());
+  std::string pdf, pdf_exact, ps, cpdf, cps, svg;
+  const Timing t_pdf = time_it([&] { pdf = format_pdf(s, page); });
+  const Timing t_pdf_exact = time_it([&] { pdf_exact = format_pdf(se, page); });
+  const Timing t_ps = time_it([&] { ps = format_ps(s, page, false); });
+  const Timing t_cpdf = time_it([&] { cpdf = format_with_cairo(s, page, CairoFormat::Pdf); }, 3, 2.0);
+  const Timing t_cps = time_it([&] { cps = format_with_cairo(s, page, CairoFormat::Ps); }, 3, 2.0);
+  const Timing t_svg = time_it([&] { svg = format_svg(s, page); });
+  const size_t svg_meshes = svg_mesh_grids(s).size() + s.outline.size();
   const double mb = 1.0 / (1024 * 1024);
-  std::printf("  surf2d patches (refine, patch, split, check):   %8.1f ms\n", t_build * 1e3);
-  std::printf("  surf2d PDF writer:                              %8.1f ms  %7.2f MiB  %6.1f bytes/patch\n", t_pdf * 1e3,
-              pdf.size() * mb, double(pdf.size()) / s.patches.size());
-  std::printf("  Cairo mesh pattern, PDF surface (same patches): %8.1f ms  %7.2f MiB  %6.1f bytes/patch\n",
-              t_cpdf * 1e3, cpdf.size() * mb, double(cpdf.size()) / s.patches.size());
-  std::printf("  surf2d PS writer:                               %8.1f ms  %7.2f MiB\n", t_ps * 1e3, ps.size() * mb);
-  std::printf("  Cairo mesh pattern, PS surface (same patches):  %8.1f ms  %7.2f MiB\n", t_cps * 1e3, cps.size() * mb);
-  std::printf("  surf2d SVG writer (mesh gradients; Cairo has none): %4.1f ms  %7.2f MiB  %6.1f bytes/patch\n",
-              t_svg * 1e3, svg.size() * mb, double(svg.size()) / s.patches.size());
-  const double total = t_build + t_pdf, size = pdf.size() * mb;
-  std::printf("  ratios Cairo/surf2d (writer only): PDF time %.2f size %.2f; PS time %.2f size %.2f\n", t_cpdf / t_pdf,
-              double(cpdf.size()) / pdf.size(), t_cps / t_ps, double(cps.size()) / ps.size());
-  std::printf("  target (issue #13) 10k-face PDF export at dE2000 <= %.3g: %.3f s (< 1 s) %s, %.2f MiB (< 20 MB) %s,"
-              " bound met %s\n",
-              s.report.tolerance, total, total < 1.0 ? "PASS" : "MISS", size, size * 1.048576 < 20.0 ? "PASS" : "MISS",
-              s.report.met ? "PASS" : "MISS");
+  const double np = static_cast<double>(s.patches.size());
+  std::printf("  (wall s / process CPU s, medians; all cores)\n");
+  std::printf("  surf2d patches, minimax corners (refine, patch, split, check): %7.3f / %7.3f s  %9lld patches\n",
+              t_build.wall, t_build.cpu, s.patches.size());
+  std::printf("  surf2d patches, exact corners:                                %7.3f / %7.3f s  %9lld patches\n",
+              t_build_exact.wall, t_build_exact.cpu, se.patches.size());
+  std::printf("  surf2d PDF writer:                              %7.3f / %7.3f s  %7.2f MiB  %6.1f bytes/patch\n",
+              t_pdf.wall, t_pdf.cpu, pdf.size() * mb, pdf.size() / np);
+  std::printf("  surf2d PDF writer, exact-corner patches:        %7.3f / %7.3f s  %7.2f MiB\n", t_pdf_exact.wall,
+              t_pdf_exact.cpu, pdf_exact.size() * mb);
+  std::printf("  Cairo mesh pattern, PDF surface (same patches): %7.3f / %7.3f s  %7.2f MiB  %6.1f bytes/patch\n",
+              t_cpdf.wall, t_cpdf.cpu, cpdf.size() * mb, cpdf.size() / np);
+  std::printf("  surf2d PS writer:                               %7.3f / %7.3f s  %7.2f MiB\n", t_ps.wall, t_ps.cpu,
+              ps.size() * mb);
+  std::printf("  Cairo mesh pattern, PS surface (same patches):  %7.3f / %7.3f s  %7.2f MiB\n", t_cps.wall, t_cps.cpu,
+              cps.size() * mb);
+  std::printf("  surf2d SVG writer (Cairo has none):             %7.3f / %7.3f s  %7.2f MiB  %6.1f bytes/patch, %zu"
+              " <meshgradient>s\n",
+              t_svg.wall, t_svg.cpu, svg.size() * mb, svg.size() / np, svg_meshes);
+  std::printf("  ratios Cairo/surf2d (writer only): PDF time %.2f size %.2f; PS time %.2f size %.2f\n",
+              t_cpdf.wall / t_pdf.wall, double(cpdf.size()) / pdf.size(), t_cps.wall / t_ps.wall,
+              double(cps.size()) / ps.size());
+  std::printf("  minimax / exact corners: patches %.3f, PDF size %.3f, build + PDF CPU %.3f\n",
+              np / static_cast<double>(se.patches.size()), double(pdf.size()) / pdf_exact.size(),
+              (t_build.cpu + t_pdf.cpu) / (t_build_exact.cpu + t_pdf_exact.cpu));
+  const double total = t_build.wall + t_pdf.wall, size = pdf.size() * mb;
+  std::printf("  target (issue #13) 10k-face PDF export at dE2000 <= %.3g: %.3f s wall (< 1 s) %s (process CPU %.3f s),"
+              " %.2f MiB = %.2f MB (< 20 MB) %s, bound met %s\n",
+              s.report.tolerance, total, total < 1.0 ? "PASS" : "MISS", t_build.cpu + t_pdf.cpu, size,
+              size * 1.048576, size * 1.048576 < 20.0 ? "PASS" : "MISS", s.report.met ? "PASS" : "MISS");
 }
 
 }  // namespace
