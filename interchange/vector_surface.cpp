@@ -111,29 +111,13 @@ struct FaceErrors {
   double max() const { return std::max({u, v, centre}); }
 };
 
-/// Bilinear-vs-bicubic colour errors of face patch P (16 x W) split a x b.
-/// Checked on a grid of kCheck x kCheck points per sub-patch (its corners,
-/// where the error is 0, excluded), in two passes: first the centre and edge
-/// midpoints, where the error of bilinear interpolation of a smooth function
-/// peaks; when those are all below kCoarseAccept * `allowed` the sub-patches
-/// pass; otherwise the quarter points too, which catch the shift of the peak
-/// by cubic terms (up to ~20 % more error than at the midpoints).
-constexpr int kCheck = 4;
-constexpr double kCoarseAccept = 0.7;
-struct SplitScratch {
-  std::vector<double> rowc, grid;
-  std::vector<std::array<double, 3>> corner;
-};
-/// With `corner_rgb` ((a + 1) x (b + 1) sRGB triples, row j then column i)
-/// the sub-patches' corners have those colours instead of the surface's, and
-/// the corners are checked too (their error counts as a centre error).
-FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops, double allowed, SplitScratch& sc,
-                        bool coarse_only = false, const double* corner_rgb = nullptr) {
-  const int nu = kCheck * a + 1, nv = kCheck * b + 1;
-  sc.rowc.resize(static_cast<size_t>(4) * nu * 3);
-  sc.grid.resize(static_cast<size_t>(nu) * nv * 3);
-  double* rowc = sc.rowc.data();
-  double* grid = sc.grid.data();
+/// The bicubic colour of face patch P (16 x W) at the parameters
+/// (i / (nu - 1), j / (nv - 1)): 3 per point, row j then column i, in grid.
+void color_grid(const double* P, int nu, int nv, std::vector<double>& rowc_v, std::vector<double>& grid_v) {
+  rowc_v.resize(static_cast<size_t>(4) * nu * 3);
+  grid_v.resize(static_cast<size_t>(nu) * nv * 3);
+  double* rowc = rowc_v.data();
+  double* grid = grid_v.data();
   for (int i = 0; i < nu; ++i) {
     const double u = static_cast<double>(i) / (nu - 1), s = 1 - u;
     const double bu[4] = {s * s * s, 3 * u * s * s, 3 * u * u * s, u * u * u};
@@ -154,6 +138,29 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
         grid[(static_cast<size_t>(j) * nu + i) * 3 + k] = acc;
       }
   }
+}
+
+/// Bilinear-vs-bicubic colour errors of face patch P (16 x W) split a x b.
+/// Checked on a grid of kCheck x kCheck points per sub-patch (its corners,
+/// where the error is 0, excluded), in two passes: first the centre and edge
+/// midpoints, where the error of bilinear interpolation of a smooth function
+/// peaks; when those are all below kCoarseAccept * `allowed` the sub-patches
+/// pass; otherwise the quarter points too, which catch the shift of the peak
+/// by cubic terms (up to ~20 % more error than at the midpoints).
+constexpr int kCheck = 4;
+constexpr double kCoarseAccept = 0.7;
+struct SplitScratch {
+  std::vector<double> rowc, grid;
+  std::vector<std::array<double, 3>> corner;
+};
+/// With `corner_rgb` ((a + 1) x (b + 1) sRGB triples, row j then column i)
+/// the sub-patches' corners have those colours instead of the surface's, and
+/// the corners are checked too (their error counts as a centre error).
+FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops, double allowed, SplitScratch& sc,
+                        bool coarse_only = false, const double* corner_rgb = nullptr) {
+  const int nu = kCheck * a + 1, nv = kCheck * b + 1;
+  color_grid(P, nu, nv, sc.rowc, sc.grid);
+  const double* grid = sc.grid.data();
   sc.corner.resize(static_cast<size_t>(a + 1) * (b + 1));
   for (int j = 0; j <= b; ++j)
     for (int i = 0; i <= a; ++i) {
@@ -199,27 +206,8 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
 void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, std::vector<double>& corners,
                       std::vector<double>& residual) {
   const int nu = 2 * a + 1, nv = 2 * b + 1;  // half steps
-  std::vector<double> rowc(static_cast<size_t>(4) * nu * 3), grid(static_cast<size_t>(nu) * nv * 3);
-  for (int i = 0; i < nu; ++i) {
-    const double u = static_cast<double>(i) / (nu - 1), s = 1 - u;
-    const double bu[4] = {s * s * s, 3 * u * s * s, 3 * u * u * s, u * u * u};
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 3; ++k) {
-        double acc = 0;
-        for (int c = 0; c < 4; ++c) acc += bu[c] * P[(4 * r + c) * W + 2 + k];
-        rowc[(static_cast<size_t>(r) * nu + i) * 3 + k] = acc;
-      }
-  }
-  for (int j = 0; j < nv; ++j) {
-    const double v = static_cast<double>(j) / (nv - 1), s = 1 - v;
-    const double bv[4] = {s * s * s, 3 * v * s * s, 3 * v * v * s, v * v * v};
-    for (int i = 0; i < nu; ++i)
-      for (int k = 0; k < 3; ++k) {
-        double acc = 0;
-        for (int r = 0; r < 4; ++r) acc += bv[r] * rowc[(static_cast<size_t>(r) * nu + i) * 3 + k];
-        grid[(static_cast<size_t>(j) * nu + i) * 3 + k] = acc;
-      }
-  }
+  std::vector<double> rowc, grid;
+  color_grid(P, nu, nv, rowc, grid);
   corners.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
   for (int j = 0; j <= b; ++j)
     for (int i = 0; i <= a; ++i) {
