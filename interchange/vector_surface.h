@@ -24,6 +24,7 @@
 //  4. Every edge of level L is split once, in one direction, and both faces
 //     copy those points (and the colours at them): shared patch edges are
 //     bit-identical, so viewers show no seams.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,13 @@ struct VectorExportOptions {
   int max_extra_levels = 5;
   /// Refused (ArgumentError naming the count) when more patches would be needed.
   long long max_patches = 20'000'000;
+  /// Minimax corner colours: each sub-patch corner gets the surface's colour
+  /// plus half the mean bilinear residual at the centres of the sub-patches
+  /// around it, which spreads the interpolation error between corners and
+  /// centres (about half the largest error for a smooth colour, so fewer
+  /// patches). Corners are then checked against the tolerance like every
+  /// other point. false: corners take the surface's colour exactly.
+  bool minimax_corners = true;
   int threads = 0;  ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
 };
 
@@ -103,6 +111,11 @@ struct VectorSurface {
   TensorPatches patches;
   /// Per face of the patch level (report.level), in face order.
   std::vector<FacePatchLayout> faces;
+  /// Per face of the patch level, per side s (from corner s to s + 1): the
+  /// face across that side and its side there, as 4 * face + side; -1 on the
+  /// boundary. Faces are consistently oriented, so the two sides run in
+  /// opposite directions; their patch points are the same bits.
+  std::vector<std::array<int, 4>> neighbors;
   /// Boundary loops of the surface, each a closed chain of cubic Beziers:
   /// p0 c c p1 c c p2 ... p0 (3 n + 1 points), the same bits as the patch
   /// edges on the boundary. Orientation follows the mesh's faces.
