@@ -87,12 +87,114 @@ inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
   return e;
 }
 
-// One tile's interpolated values: owner[i] >= 0 where pixel i got values
-// (the triangle whose interior holds its centre, or INT_MAX when coloured by
-// the nearest point), val[i * n ..] its n values.
+// The row spans of a triangle. For row y the columns whose centres may be
+// inside are [olo, ohi] (outside it some edge function is certainly
+// negative) and those certainly inside are [ilo, ihi] (every edge function is
+// certainly positive there), so only the columns between need the exact
+// test. Edge k's function vanishes at x = t_k(y) = -(b y + c) / a; with |t|
+// capped at kFar and |x| <= 32768 its rounding error, and that of t_k, is
+// below 1e-8 pixel, so a margin of kMargin pixels around t_k is certain.
+struct RowSpans {
+  static constexpr double kFar = 1e7, kMargin = 1e-4;
+  // Per edge: 1 for a lower bound on x (a > 0), 0 otherwise; upper (a < 0); a == 0.
+  double is_lo[3], is_hi[3];
+  bool flat[3];
+  double inv_a[3];
+  explicit RowSpans(const Edge e[3]) {
+    for (int k = 0; k < 3; ++k) {
+      flat[k] = e[k].a == 0;
+      is_lo[k] = e[k].a > 0, is_hi[k] = e[k].a < 0;
+      inv_a[k] = flat[k] ? 0.0 : 1.0 / e[k].a;
+    }
+  }
+  struct Span {
+    int olo, ohi, ilo, ihi;
+  };
+  // rb[k] = b_k y + c_k; columns clamped to [c0, c1].
+  Span at(const double rb[3], int c0, int c1) const {
+    double lo = -kFar, hi = kFar;
+    bool empty = false;
+    for (int k = 0; k < 3; ++k) {
+      empty |= flat[k] && !(rb[k] >= 0);  // w = rb exactly on the whole row
+      double t = -rb[k] * inv_a[k];
+      t = t > -kFar ? t : -kFar;  // (NaN: -kFar)
+      t = t < kFar ? t : kFar;
+      lo = is_lo[k] != 0 && t > lo ? t : lo;
+      hi = is_hi[k] != 0 && t < hi ? t : hi;
+    }
+    if (empty) return {1, 0, 1, 0};
+    // Centre x = col + 1/2.
+    Span s;
+    s.olo = ceil_clamped(lo - kMargin - 0.5, c0, c1 + 1);
+    s.ohi = floor_clamped(hi + kMargin - 0.5, c0 - 1, c1);
+    s.ilo = std::max(s.olo, ceil_clamped(lo + kMargin - 0.5, c0, c1 + 1));
+    s.ihi = std::min(s.ohi, floor_clamped(hi - kMargin - 0.5, c0 - 1, c1));
+    if (s.ilo > s.ihi) s.ilo = s.ohi + 1, s.ihi = s.ohi;
+    return s;
+  }
+};
+
+// The linear function of a triangle's values over the pixel plane (in
+// double), evaluated relative to a point of each run in float. Thin
+// triangles (longest edge^2 > 64 x twice the area), whose gradients would
+// amplify rounding, are interpolated by their barycentric weights instead.
+template <int C>
+struct Plane {
+  static constexpr int kMax = C > 0 ? C : kMaxRasterChannels;
+  double gx[kMax], gy[kMax], v0[kMax];
+  Vec2 origin;
+  bool thin = false;
+  Plane(Vec2 a, Vec2 b, Vec2 c, double area2, const float* va, const float* vb, const float* vc, int n_rt) {
+    const int n = Channels<C>::get(n_rt);
+    const Vec2 d1 = b - a, d2 = c - a, d3 = c - b;
+    const double longest = std::max({dot(d1, d1), dot(d2, d2), dot(d3, d3)});
+    thin = !(longest <= 64 * std::fabs(area2));
+    origin = a;
+    const double inv = thin ? 0.0 : 1.0 / area2;  // (thin: a constant plane, unused)
+    for (int k = 0; k < n; ++k) {
+      const double f1 = static_cast<double>(vb[k]) - va[k], f2 = static_cast<double>(vc[k]) - va[k];
+      gx[k] = (f1 * d2.y - f2 * d1.y) * inv;
+      gy[k] = (f2 * d1.x - f1 * d2.x) * inv;
+      v0[k] = va[k];
+    }
+  }
+  // Per row: the values at column `ref` of row centre y, and the step per
+  // column. Pixel cx gets base + step * (cx - ref), in float: the same
+  // expression wherever the tile boundaries fall (ref is fixed per triangle).
+  struct Row {
+    float base[kMax], step[kMax];
+    int ref;
+  };
+  void row(double y, int ref, Row& r, int n_rt) const {
+    const int n = Channels<C>::get(n_rt);
+    const double dx = ref + 0.5 - origin.x, dy = y - origin.y;
+    r.ref = ref;
+    for (int k = 0; k < n; ++k) {
+      r.base[k] = static_cast<float>(v0[k] + gx[k] * dx + gy[k] * dy);
+      r.step[k] = static_cast<float>(gx[k]);
+    }
+  }
+  static void eval(const Row& r, int cx, float* out, int n_rt) {
+    const int n = Channels<C>::get(n_rt);
+    const float d = static_cast<float>(cx - r.ref);
+    for (int k = 0; k < n; ++k) out[k] = r.base[k] + r.step[k] * d;
+  }
+  // Columns [c0, c1] to out[n * c0 ...].
+  static void eval_run(const Row& r, int c0, int c1, float* out, int n_rt) {
+    const int n = Channels<C>::get(n_rt);
+    for (int cx = c0; cx <= c1; ++cx) {
+      const float d = static_cast<float>(cx - r.ref);
+      for (int k = 0; k < n; ++k) out[n * cx + k] = r.base[k] + r.step[k] * d;
+    }
+  }
+};
+
+// One tile's interpolated values: owner[i] != 0 where pixel i got values
+// (1: from the triangle whose interior holds its centre, 2: from the nearest
+// point), val[i * n ..] its n values.
 struct TileValues {
   int x0 = 0, y0 = 0, w = 0, h = 0;
-  std::vector<int> owner;
+  std::vector<std::uint8_t> owner;
   std::vector<float> val;
   std::vector<double> best;
 };
@@ -105,9 +207,9 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
   const int tx0 = (tile % bins.tiles_x) * T, ty0 = (tile / bins.tiles_x) * T;
   const int tw = std::min(T, W - tx0), th = std::min(T, H - ty0);
   tv.x0 = tx0, tv.y0 = ty0, tv.w = tw, tv.h = th;
-  std::vector<int>& owner = tv.owner;
+  std::vector<std::uint8_t>& owner = tv.owner;
   std::vector<float>& col = tv.val;
-  owner.assign(static_cast<size_t>(tw) * th, -1);
+  owner.assign(static_cast<size_t>(tw) * th, 0);
   col.resize(static_cast<size_t>(tw) * th * n);
   const int* list = bins.tris.data() + bins.start[tile];
   const int count = bins.start[tile + 1] - bins.start[tile];
@@ -127,36 +229,58 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
     // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c),
     // negated for clockwise triangles (exact, so shared edges stay consistent).
     const double sg = area2 < 0 ? -1.0 : 1.0;
-    const Edge e0 = make_edge(b, c, t.v[1], t.v[2], sg), e1 = make_edge(c, a, t.v[2], t.v[0], sg),
-               e2 = make_edge(a, b, t.v[0], t.v[1], sg);
+    const Edge e[3] = {make_edge(b, c, t.v[1], t.v[2], sg), make_edge(c, a, t.v[2], t.v[0], sg),
+                       make_edge(a, b, t.v[0], t.v[1], sg)};
     const float* ca = vals.data() + static_cast<size_t>(t.v[0]) * n;
     const float* cb = vals.data() + static_cast<size_t>(t.v[1]) * n;
     const float* cc = vals.data() + static_cast<size_t>(t.v[2]) * n;
+    const Plane<C> plane(a, b, c, area2, ca, cb, cc, n);
+    const RowSpans spans(e);
+    // Column of reference for the values (fixed per triangle, |cx - ref| <= width).
+    const int ref = floor_clamped(minx, 0, W);
+    typename Plane<C>::Row pr;
     for (int r = r0; r <= r1; ++r) {
       const double y = r + 0.5;
-      const double b0 = e0.b * y + e0.c, b1 = e1.b * y + e1.c, b2 = e2.b * y + e2.c;
-      for (int cx = c0; cx <= c1; ++cx) {
+      const double rb[3] = {e[0].b * y + e[0].c, e[1].b * y + e[1].c, e[2].b * y + e[2].c};
+      const RowSpans::Span sp = spans.at(rb, c0, c1);
+      if (sp.olo > sp.ohi) continue;
+      std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw - tx0;
+      float* out = col.data() + (static_cast<size_t>(r - ty0) * tw - tx0) * n;
+      plane.row(y, ref, pr, n);
+      // The exact test (the same expressions at every pixel: shared edges
+      // are decided consistently) where the span is not certain.
+      auto exact = [&](int cx) {
         const double x = cx + 0.5;
-        const double w0 = e0.a * x + b0, w1 = e1.a * x + b1, w2 = e2.a * x + b2;
-        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+        const double w0 = e[0].a * x + rb[0], w1 = e[1].a * x + rb[1], w2 = e[2].a * x + rb[2];
+        if (w0 < 0 || w1 < 0 || w2 < 0) return;
         const double sum = w0 + w1 + w2;
-        if (!(sum > 0)) continue;
-        const double inv = 1.0 / sum;
-        const float l0 = static_cast<float>(w0 * inv), l1 = static_cast<float>(w1 * inv),
-                    l2 = static_cast<float>(w2 * inv);
-        const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
-        owner[i] = ti;
-        for (int k = 0; k < n; ++k) col[n * i + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
+        if (!(sum > 0)) return;
+        own[cx] = 1;
+        if (plane.thin) {
+          const double inv = 1.0 / sum;
+          const float l0 = static_cast<float>(w0 * inv), l1 = static_cast<float>(w1 * inv),
+                      l2 = static_cast<float>(w2 * inv);
+          for (int k = 0; k < n; ++k) out[n * cx + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
+        } else {
+          Plane<C>::eval(pr, cx, out + static_cast<size_t>(n) * cx, n);
+        }
+      };
+      const int ilo = plane.thin ? sp.ohi + 1 : sp.ilo, ihi = plane.thin ? sp.ohi : sp.ihi;
+      for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
+      if (ilo <= ihi) {
+        std::fill(own + ilo, own + ihi + 1, std::uint8_t{1});
+        Plane<C>::eval_run(pr, ilo, ihi, out, n);
       }
+      for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
     }
   }
-
   // Partially covered pixels whose centre no triangle contains.
   int missing = 0;
-  for (int r = 0; r < th; ++r)
-    for (int cx = 0; cx < tw; ++cx)
-      if (owner[static_cast<size_t>(r) * tw + cx] < 0 && alpha[static_cast<size_t>(ty0 + r) * W + tx0 + cx] > 0)
-        ++missing;
+  for (int r = 0; r < th; ++r) {
+    const std::uint8_t* own = owner.data() + static_cast<size_t>(r) * tw;
+    const float* al = alpha.data() + static_cast<size_t>(ty0 + r) * W + tx0;
+    for (int cx = 0; cx < tw; ++cx) missing += (own[cx] == 0) & (al[cx] > 0);  // (branch-free: vectorised)
+  }
   if (missing == 0) return;
   std::vector<double>& best = tv.best;
   best.assign(static_cast<size_t>(tw) * th, kInf);
@@ -180,7 +304,7 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       for (int r = r0; r <= r1; ++r)
         for (int cx = c0; cx <= c1; ++cx) {
           const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
-          if (owner[i] >= 0 || !(alpha[static_cast<size_t>(r) * W + cx] > 0)) continue;
+          if (owner[i] != 0 || !(alpha[static_cast<size_t>(r) * W + cx] > 0)) continue;
           double w[3];
           const double d = closest_point_on_triangle({cx + 0.5, r + 0.5}, a, b, c, w);
           if (!(d < best[i])) continue;
@@ -190,11 +314,11 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
     }
     missing = 0;
     for (size_t i = 0; i < best.size(); ++i)
-      if (owner[i] < 0 && best[i] == kInf && alpha[static_cast<size_t>(ty0 + i / tw) * W + tx0 + i % tw] > 0)
+      if (owner[i] == 0 && best[i] == kInf && alpha[static_cast<size_t>(ty0 + i / tw) * W + tx0 + i % tw] > 0)
         ++missing;
   }
   for (size_t i = 0; i < best.size(); ++i)
-    if (owner[i] < 0 && best[i] < kInf) owner[i] = std::numeric_limits<int>::max();  // coloured by nearest
+    if (owner[i] == 0 && best[i] < kInf) owner[i] = 2;  // coloured by nearest
 }
 
 // Runs the phases and hands each shaded tile to sink(tile_values).
@@ -225,16 +349,15 @@ void write_color_tile(const SrgbEncoder& enc, const std::vector<float>& alpha, c
   for (int r = 0; r < tv.h; ++r) {
     float* out = img.pixel(tv.x0, tv.y0 + r);
     const float* al = alpha.data() + static_cast<size_t>(tv.y0 + r) * W + tv.x0;
-    const int* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
+    const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
     const float* cl = tv.val.data() + 3 * static_cast<size_t>(r) * tv.w;
     enc.encode_n<S>(cl, srgb, tv.w);  // whole row (uncovered entries are discarded)
-    for (int cx = 0; cx < tv.w; ++cx, out += 4) {
-      if (!(al[cx] > 0) || own[cx] < 0) {
-        out[0] = out[1] = out[2] = out[3] = 0.0f;
-        continue;
-      }
-      out[0] = srgb[3 * cx], out[1] = srgb[3 * cx + 1], out[2] = srgb[3 * cx + 2];
-      out[3] = al[cx];
+    for (int cx = 0; cx < tv.w; ++cx, out += 4) {  // (selects, no branches)
+      const bool on = (al[cx] > 0) & (own[cx] != 0);
+      out[0] = on ? srgb[3 * cx] : 0.0f;
+      out[1] = on ? srgb[3 * cx + 1] : 0.0f;
+      out[2] = on ? srgb[3 * cx + 2] : 0.0f;
+      out[3] = on ? al[cx] : 0.0f;
     }
   }
 }
@@ -247,10 +370,10 @@ void rasterize_channels_as(const RasterMesh& mesh, const RasterOptions& o, Chann
     for (int r = 0; r < tv.h; ++r) {
       float* out = img.pixel(tv.x0, tv.y0 + r);
       float* cov = img.coverage.data() + static_cast<size_t>(tv.y0 + r) * o.width + tv.x0;
-      const int* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
+      const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
       const float* in = tv.val.data() + static_cast<size_t>(r) * tv.w * n;
       for (int cx = 0; cx < tv.w; ++cx, out += n, in += n) {
-        if (!(cov[cx] > 0) || own[cx] < 0) {
+        if (!(cov[cx] > 0) || own[cx] == 0) {
           cov[cx] = 0.0f;  // no value found: not drawn (values stay 0)
           continue;
         }

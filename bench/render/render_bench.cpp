@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "bench/harness.h"
+#include "core/progress.h"
 #include "edits/mesh_file.h"
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
@@ -142,6 +143,34 @@ double cairo_paint(const BezierPatches& p, const std::vector<std::array<double, 
   return t;
 }
 
+// Records when each progress stage begins (render()'s phases: refining,
+// tessellating, rasterising, ...), for a breakdown of one run.
+class StageClock : public ProgressSink {
+ public:
+  void begin(const std::string& what, long long) override { marks.push_back({what, now_seconds()}); }
+  void update(long long) override {}
+  std::vector<std::pair<std::string, double>> marks;
+};
+
+// One extra run of `fn` with the stage clock: the time from each stage's
+// start to the next one's (the last to the end of `fn`).
+template <class Fn>
+void print_stages(const Fn& fn) {
+  StageClock clock;
+  ProgressSink* previous = set_progress_sink(&clock);
+  const double t0 = now_seconds();
+  fn();
+  const double t1 = now_seconds();
+  set_progress_sink(previous);
+  std::printf("  one run by stage:");
+  if (!clock.marks.empty()) std::printf(" start %.1f ms;", 1e3 * (clock.marks[0].second - t0));
+  for (size_t i = 0; i < clock.marks.size(); ++i) {
+    const double end = i + 1 < clock.marks.size() ? clock.marks[i + 1].second : t1;
+    std::printf(" %s %.1f ms;", clock.marks[i].first.c_str(), 1e3 * (end - clock.marks[i].second));
+  }
+  std::printf(" total %.1f ms\n", 1e3 * (t1 - t0));
+}
+
 void patches_vs_cairo() {
   const int w = 1920, h = 1080;
   std::printf("\n== 16x16-patch mesh (catmull-clark control grid) at %dx%d: ours vs Cairo mesh pattern ==\n", w, h);
@@ -180,6 +209,7 @@ void patches_vs_cairo() {
   const double px = static_cast<double>(w) * h;
   std::printf("ours  render() adaptive (tessellate + rasterise): %8.1f ms median, %6.2f ns/px (%d runs)\n",
               1e3 * mo.median_s, 1e9 * mo.median_s / px, mo.runs);
+  print_stages([&] { ours = render(m, o); });
   std::printf("Cairo mesh pattern, %d patches, cairo_paint():  %8.1f ms median, %6.2f ns/px (5 runs)\n",
               p.num_faces(), 1e3 * cairo_s, 1e9 * cairo_s / px);
   std::printf("Cairo / ours: %.2fx per pixel\n", cairo_s / mo.median_s);
@@ -246,24 +276,28 @@ void encoders(const Image& img) {
 }  // namespace
 
 int bench_main(int argc, char** argv) {
-  std::string examples = "examples";
+  std::string examples = "examples", only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--examples" && i + 1 < argc) {
       examples = argv[++i];
+    } else if (a == "--only" && i + 1 < argc) {
+      only = argv[++i];
     } else if (a == "--quick") {
       g_budget = Budget{1, 1, 0.0};
     } else {
-      std::printf("usage: surf2d_bench_render [--examples DIR] [--quick]\n");
+      std::printf(
+          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png]\n");
       return a == "--help" ? 0 : 2;
     }
   }
   std::printf("surf2d_bench_render: load average at start: %s\n", load_average().c_str());
   const MeshWithEdits flower = read_mesh_with_edits(examples + "/flower.gmesh.json");
-  end_to_end(flower, "flower", 1920, 1080);
-  end_to_end(flower, "flower", 4096, 4096);
-  patches_vs_cairo();
-  {
+  auto run = [&](const char* section) { return only.empty() || only == section; };
+  if (run("flower1080")) end_to_end(flower, "flower", 1920, 1080);
+  if (run("flower4k")) end_to_end(flower, "flower", 4096, 4096);
+  if (run("patches")) patches_vs_cairo();
+  if (run("png")) {
     RenderOptions o;
     o.width = o.height = 4096;
     encoders(render(flower.mesh, flower.edits, o));
