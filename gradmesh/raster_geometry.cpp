@@ -260,45 +260,57 @@ void split_x(const RasterSegment& s, int width, const Fn& fn) {
 
 }  // namespace
 
-std::vector<float> raster_coverage(const RasterGeometry& s, const RasterOptions& o) {
-  const int W = o.width, H = o.height, T = o.tile_size;
+CoverageBands::CoverageBands(const RasterGeometry& s, const RasterOptions& o)
+    : segments_(&s.segments), width_(o.width), height_(o.height), rows_(o.tile_size) {
+  const int H = o.height, T = o.tile_size;
   const int bands = (H + T - 1) / T;
-  std::vector<float> alpha(static_cast<size_t>(W) * H, 0.0f);
   // Bin segment indices to bands (ascending, so accumulation order is fixed).
-  std::vector<std::vector<int>> band_segments(bands);
-  for (size_t i = 0; i < s.segments.size(); ++i) {
-    const RasterSegment& g = s.segments[i];
-    if (!finite(g.a) || !finite(g.b) || g.a.y == g.b.y) continue;
+  std::vector<int> count(bands + 1, 0);
+  auto range = [&](const RasterSegment& g, int& b0, int& b1) {
+    if (!finite(g.a) || !finite(g.b) || g.a.y == g.b.y) return false;
     const double ylo = std::min(g.a.y, g.b.y), yhi = std::max(g.a.y, g.b.y);
-    if (yhi <= 0 || ylo >= H) continue;
-    const int b0 = floor_clamped(ylo, 0, H - 1) / T;
-    const int b1 = floor_clamped(yhi, 0, H - 1) / T;
-    for (int b = b0; b <= b1; ++b) band_segments[b].push_back(static_cast<int>(i));
+    if (yhi <= 0 || ylo >= H) return false;
+    b0 = floor_clamped(ylo, 0, H - 1) / T;
+    b1 = floor_clamped(yhi, 0, H - 1) / T;
+    return true;
+  };
+  for (const RasterSegment& g : s.segments) {
+    int b0, b1;
+    if (range(g, b0, b1))
+      for (int b = b0; b <= b1; ++b) ++count[b + 1];
   }
-  for_range(o.threads, size_t(bands), size_t{1}, [&](size_t bb, size_t be) {
-    const int stride = W + 2;
-    std::vector<double> acc;
-    for (size_t band = bb; band < be; ++band) {
-      const int r0 = static_cast<int>(band) * T, r1 = std::min(H, r0 + T);
-      acc.assign(static_cast<size_t>(r1 - r0) * stride, 0.0);
-      for (int i : band_segments[band])
-        split_x(s.segments[i], W, [&](Vec2 p, Vec2 q) {
-          accumulate(p, q, s.segments[i].weight, r0, r1, W, acc.data(), stride);
-        });
-      for (int r = r0; r < r1; ++r) {
-        const double* row = acc.data() + static_cast<size_t>(r - r0) * stride;
-        float* out = alpha.data() + static_cast<size_t>(r) * W;
-        double sum = 0;
-        for (int c = 0; c < W; ++c) {
-          sum += row[c];
-          double a = std::fabs(sum);
-          a = a >= 1 - kCoverageSnap ? 1.0 : a <= kCoverageSnap ? 0.0 : a;
-          out[c] = static_cast<float>(a);
-        }
-      }
+  for (int b = 0; b < bands; ++b) count[b + 1] += count[b];
+  start_ = count;
+  ids_.resize(count[bands]);
+  for (size_t i = 0; i < s.segments.size(); ++i) {
+    int b0, b1;
+    if (range(s.segments[i], b0, b1))
+      for (int b = b0; b <= b1; ++b) ids_[count[b]++] = static_cast<int>(i);
+  }
+}
+
+void CoverageBands::band(int band, std::vector<double>& acc, float* out) const {
+  const int W = width_, stride = W + 2;
+  const int r0 = band * rows_, r1 = std::min(height_, r0 + rows_);
+  if (acc.size() < static_cast<size_t>(rows_) * stride) acc.assign(static_cast<size_t>(rows_) * stride, 0.0);
+  const std::vector<RasterSegment>& segs = *segments_;
+  for (int k = start_[band]; k < start_[band + 1]; ++k) {
+    const RasterSegment& g = segs[ids_[k]];
+    split_x(g, W, [&](Vec2 p, Vec2 q) { accumulate(p, q, g.weight, r0, r1, W, acc.data(), stride); });
+  }
+  for (int r = r0; r < r1; ++r) {
+    double* row = acc.data() + static_cast<size_t>(r - r0) * stride;
+    float* o = out + static_cast<size_t>(r - r0) * W;
+    double sum = 0;
+    row[W] = row[W + 1] = 0.0;
+    for (int c = 0; c < W; ++c) {  // (acc is left zero for the next band)
+      sum += row[c];
+      row[c] = 0.0;
+      double a = std::fabs(sum);
+      a = a >= 1 - kCoverageSnap ? 1.0 : a <= kCoverageSnap ? 0.0 : a;
+      o[c] = static_cast<float>(a);
     }
-  });
-  return alpha;
+  }
 }
 
 // ---- phase 3: binning ---------------------------------------------------------

@@ -127,8 +127,10 @@ struct RowSpans {
     Span s;
     s.olo = ceil_clamped(lo - kMargin - 0.5, c0, c1 + 1);
     s.ohi = floor_clamped(hi + kMargin - 0.5, c0 - 1, c1);
-    s.ilo = std::max(s.olo, ceil_clamped(lo + kMargin - 0.5, c0, c1 + 1));
-    s.ihi = std::min(s.ohi, floor_clamped(hi - kMargin - 0.5, c0 - 1, c1));
+    // The first column is certain when its centre is kMargin inside; the
+    // next one always is (kMargin < 1/2). Likewise the last.
+    s.ilo = s.olo + (s.olo + 0.5 < lo + kMargin);
+    s.ihi = s.ohi - (s.ohi + 0.5 > hi - kMargin);
     if (s.ilo > s.ihi) s.ilo = s.ohi + 1, s.ihi = s.ohi;
     return s;
   }
@@ -197,11 +199,12 @@ struct TileValues {
   std::vector<std::uint8_t> owner;
   std::vector<float> val;
   std::vector<double> best;
+  const float* alpha = nullptr;  ///< coverage of the tile's rows (row r at alpha + r * width + x0)
 };
 
 template <int C>
 void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_rt, const RasterBins& bins,
-                const std::vector<float>& alpha, const RasterOptions& o, int tile, TileValues& tv) {
+                const float* alpha, const RasterOptions& o, int tile, TileValues& tv) {
   const int n = Channels<C>::get(n_rt);
   const int W = o.width, H = o.height, T = o.tile_size;
   const int tx0 = (tile % bins.tiles_x) * T, ty0 = (tile / bins.tiles_x) * T;
@@ -214,8 +217,10 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
   const int* list = bins.tris.data() + bins.start[tile];
   const int count = bins.start[tile + 1] - bins.start[tile];
 
+  bool edgy = false;  // a boundary or folded triangle reaches the tile
   for (int li = 0; li < count; ++li) {
     const int ti = list[li];
+    edgy |= (s.flags[ti] & (kBoundary | kFolded)) != 0;
     const RasterTri& t = s.tris[ti];
     const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
     // Pixel centres (col + 1/2, row + 1/2) inside the bounding box and tile.
@@ -274,11 +279,16 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
     }
   }
-  // Partially covered pixels whose centre no triangle contains.
+  // Partially covered pixels whose centre no triangle contains. There are
+  // none unless a boundary edge crosses the tile (the mesh has no cracks:
+  // shared edges are tested consistently, and a pixel whose square the
+  // outline does not cross is either uncovered or has its centre inside) or
+  // a folded (or degenerate) triangle lies in it.
+  if (!edgy) return;
   int missing = 0;
   for (int r = 0; r < th; ++r) {
     const std::uint8_t* own = owner.data() + static_cast<size_t>(r) * tw;
-    const float* al = alpha.data() + static_cast<size_t>(ty0 + r) * W + tx0;
+    const float* al = alpha + static_cast<size_t>(r) * W + tx0;
     for (int cx = 0; cx < tw; ++cx) missing += (own[cx] == 0) & (al[cx] > 0);  // (branch-free: vectorised)
   }
   if (missing == 0) return;
@@ -304,7 +314,7 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       for (int r = r0; r <= r1; ++r)
         for (int cx = c0; cx <= c1; ++cx) {
           const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
-          if (owner[i] != 0 || !(alpha[static_cast<size_t>(r) * W + cx] > 0)) continue;
+          if (owner[i] != 0 || !(alpha[static_cast<size_t>(r - ty0) * W + cx] > 0)) continue;
           double w[3];
           const double d = closest_point_on_triangle({cx + 0.5, r + 0.5}, a, b, c, w);
           if (!(d < best[i])) continue;
@@ -314,41 +324,47 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
     }
     missing = 0;
     for (size_t i = 0; i < best.size(); ++i)
-      if (owner[i] == 0 && best[i] == kInf && alpha[static_cast<size_t>(ty0 + i / tw) * W + tx0 + i % tw] > 0)
+      if (owner[i] == 0 && best[i] == kInf && alpha[(i / tw) * W + tx0 + i % tw] > 0)
         ++missing;
   }
   for (size_t i = 0; i < best.size(); ++i)
     if (owner[i] == 0 && best[i] < kInf) owner[i] = 2;  // coloured by nearest
 }
 
-// Runs the phases and hands each shaded tile to sink(tile_values).
+// Runs the phases and hands each shaded tile to sink(tile_values): per band
+// of tile_size rows its coverage, then its tiles from left to right.
 template <int C, class Sink>
-void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, std::vector<float>& alpha, const Sink& sink) {
+void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, const Sink& sink) {
   const RasterGeometry s = detail::build_raster_geometry(mesh, o);
   const std::vector<float> vals = vertex_values<C>(mesh, s, o);
-  alpha = detail::raster_coverage(s, o);
+  const detail::CoverageBands coverage(s, o);
   const RasterBins bins = detail::bin_raster_triangles(s, o);
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
   ProgressStage progress("rasterising", static_cast<long long>(ntiles));  // (core/progress.h)
-  for_range(o.threads, ntiles, size_t{1}, [&](size_t b, size_t e) {
+  for_range(o.threads, size_t(bins.tiles_y), size_t{1}, [&](size_t b, size_t e) {
     TileValues tv;
-    for (size_t t = b; t < e; ++t) {
-      shade_tile<C>(s, vals, mesh.channels, bins, alpha, o, static_cast<int>(t), tv);
-      sink(tv);
+    std::vector<double> acc;
+    std::vector<float> alpha(static_cast<size_t>(o.tile_size) * o.width);
+    for (size_t band = b; band < e; ++band) {
+      coverage.band(static_cast<int>(band), acc, alpha.data());
+      tv.alpha = alpha.data();
+      for (int tx = 0; tx < bins.tiles_x; ++tx) {
+        shade_tile<C>(s, vals, mesh.channels, bins, alpha.data(), o, static_cast<int>(band) * bins.tiles_x + tx, tv);
+        sink(tv);
+      }
     }
-    progress.add(static_cast<long long>(e - b));
+    progress.add(static_cast<long long>(e - b) * bins.tiles_x);
   });
 }
 
 // Colour sink: sRGB colour and coverage alpha, or (0,0,0,0) where the pixel
 // is not covered or no colour was found.
 template <ColorSpace S>
-void write_color_tile(const SrgbEncoder& enc, const std::vector<float>& alpha, const TileValues& tv, int W,
-                       Image& img) {
+void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image& img) {
   float srgb[3 * 1024];  // one tile row (tile_size <= 1024)
   for (int r = 0; r < tv.h; ++r) {
     float* out = img.pixel(tv.x0, tv.y0 + r);
-    const float* al = alpha.data() + static_cast<size_t>(tv.y0 + r) * W + tv.x0;
+    const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0;
     const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
     const float* cl = tv.val.data() + 3 * static_cast<size_t>(r) * tv.w;
     enc.encode_n<S>(cl, srgb, tv.w);  // whole row (uncovered entries are discarded)
@@ -366,17 +382,17 @@ template <int C>
 void rasterize_channels_as(const RasterMesh& mesh, const RasterOptions& o, ChannelImage& img) {
   const int n = mesh.channels;
   img.values.assign(static_cast<size_t>(o.width) * o.height * n, 0.0f);
-  rasterize_tiles<C>(mesh, o, img.coverage, [&](const TileValues& tv) {
+  img.coverage.assign(static_cast<size_t>(o.width) * o.height, 0.0f);
+  rasterize_tiles<C>(mesh, o, [&](const TileValues& tv) {
     for (int r = 0; r < tv.h; ++r) {
       float* out = img.pixel(tv.x0, tv.y0 + r);
       float* cov = img.coverage.data() + static_cast<size_t>(tv.y0 + r) * o.width + tv.x0;
+      const float* al = tv.alpha + static_cast<size_t>(r) * o.width + tv.x0;
       const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
       const float* in = tv.val.data() + static_cast<size_t>(r) * tv.w * n;
       for (int cx = 0; cx < tv.w; ++cx, out += n, in += n) {
-        if (!(cov[cx] > 0) || own[cx] == 0) {
-          cov[cx] = 0.0f;  // no value found: not drawn (values stay 0)
-          continue;
-        }
+        if (!(al[cx] > 0) || own[cx] == 0) continue;  // no value found: not drawn (values stay 0)
+        cov[cx] = al[cx];
         std::copy(in, in + Channels<C>::get(n), out);
       }
     }
@@ -422,12 +438,11 @@ Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& o
   with_threads(options.threads, [&] {
     img = Image(options.width, options.height);
     const SrgbEncoder enc(space);
-    std::vector<float> alpha;
-    rasterize_tiles<3>(mesh, options, alpha, [&](const TileValues& tv) {
+    rasterize_tiles<3>(mesh, options, [&](const TileValues& tv) {
       switch (space) {
-        case ColorSpace::SRGB: return write_color_tile<ColorSpace::SRGB>(enc, alpha, tv, options.width, img);
-        case ColorSpace::Linear: return write_color_tile<ColorSpace::Linear>(enc, alpha, tv, options.width, img);
-        case ColorSpace::Lab: return write_color_tile<ColorSpace::Lab>(enc, alpha, tv, options.width, img);
+        case ColorSpace::SRGB: return write_color_tile<ColorSpace::SRGB>(enc, tv, options.width, img);
+        case ColorSpace::Linear: return write_color_tile<ColorSpace::Linear>(enc, tv, options.width, img);
+        case ColorSpace::Lab: return write_color_tile<ColorSpace::Lab>(enc, tv, options.width, img);
       }
     });
   });

@@ -3,7 +3,8 @@
 //   1. setup: pixel-space vertices (+ n-gon centroids), triangles in face
 //      order with their orientation, boundary and fold flags, boundary edges;
 //   2. coverage: per band of rows, the boundary edges' signed trapezoid areas
-//      accumulated per cell and prefix-summed along each row;
+//      accumulated per cell and prefix-summed along each row (computed band
+//      by band where the band is shaded, so no full-image buffer);
 //   3. binning: triangles per tile, in ascending triangle order.
 // Each phase is a parallel loop whose output does not depend on how the work
 // is split, so serial == parallel bit for bit. rasterize.cpp interpolates the
@@ -41,8 +42,21 @@ struct RasterGeometry {
 /// Phase 1 (the mesh must have passed check_raster_mesh()).
 RasterGeometry build_raster_geometry(const RasterMesh& mesh, const RasterOptions& options);
 
-/// Phase 2: coverage per pixel (width * height floats, row-major).
-std::vector<float> raster_coverage(const RasterGeometry& geometry, const RasterOptions& options);
+/// Phase 2: coverage per pixel, one band of tile_size rows at a time (the
+/// boundary edges binned to bands once; any band in any order, same bits).
+class CoverageBands {
+ public:
+  CoverageBands(const RasterGeometry& geometry, const RasterOptions& options);
+  int count() const { return static_cast<int>(start_.size()) - 1; }
+  /// Rows [band * tile_size, min(height, ...)) into out (width floats per
+  /// row). `acc` is the caller's scratch (all zero, or empty): left all zero.
+  void band(int band, std::vector<double>& acc, float* out) const;
+
+ private:
+  const std::vector<RasterSegment>* segments_;
+  int width_, height_, rows_;
+  std::vector<int> start_, ids_;  ///< segment ids per band (CSR, ascending)
+};
 
 struct RasterBins {
   int tiles_x = 0, tiles_y = 0;
