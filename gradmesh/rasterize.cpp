@@ -12,6 +12,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/errors.h"
 #include "core/geometry.h"
@@ -94,6 +97,16 @@ inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
 // test. Edge k's function vanishes at x = t_k(y) = -(b y + c) / a; with |t|
 // capped at kFar and |x| <= 32768 its rounding error, and that of t_k, is
 // below 1e-8 pixel, so a margin of kMargin pixels around t_k is certain.
+// floor(x) and ceil(x) clamped to [lo, hi] (|lo|, |hi| < 2^29), up to an
+// error of 2^-23 in x (the rounding of x + 2^30): no int -> double round trip.
+// Good enough for the outer span bounds, whose margin is far wider.
+inline int near_floor(double x, int lo, int hi) {
+  x = x > lo ? x : lo;  // (NaN: lo)
+  x = x < hi ? x : hi;
+  return static_cast<int>(static_cast<long long>(x + 1073741824.0) - 1073741824);
+}
+inline int near_ceil(double x, int lo, int hi) { return -near_floor(-x, -hi, -lo); }
+
 struct RowSpans {
   static constexpr double kFar = 1e7, kMargin = 1e-4;
   // Per edge: 1 for a lower bound on x (a > 0), 0 otherwise; upper (a < 0); a == 0.
@@ -125,8 +138,8 @@ struct RowSpans {
     if (empty) return {1, 0, 1, 0};
     // Centre x = col + 1/2.
     Span s;
-    s.olo = ceil_clamped(lo - kMargin - 0.5, c0, c1 + 1);
-    s.ohi = floor_clamped(hi + kMargin - 0.5, c0 - 1, c1);
+    s.olo = near_ceil(lo - kMargin - 0.5, c0, c1 + 1);
+    s.ohi = near_floor(hi + kMargin - 0.5, c0 - 1, c1);
     // The first column is certain when its centre is kMargin inside; the
     // next one always is (kMargin < 1/2). Likewise the last.
     s.ilo = s.olo + (s.olo + 0.5 < lo + kMargin);
@@ -184,6 +197,29 @@ struct Plane {
   // Columns [c0, c1] to out[n * c0 ...].
   static void eval_run(const Row& r, int c0, int c1, float* out, int n_rt) {
     const int n = Channels<C>::get(n_rt);
+#if defined(__SSE2__)
+    if constexpr (C == 3) {
+      // 4 pixels = 12 interleaved floats per step, the same operations per
+      // value as below (base + step * d, d exact integers in float).
+      const __m128 b0 = _mm_setr_ps(r.base[0], r.base[1], r.base[2], r.base[0]);
+      const __m128 b1 = _mm_setr_ps(r.base[1], r.base[2], r.base[0], r.base[1]);
+      const __m128 b2 = _mm_setr_ps(r.base[2], r.base[0], r.base[1], r.base[2]);
+      const __m128 s0 = _mm_setr_ps(r.step[0], r.step[1], r.step[2], r.step[0]);
+      const __m128 s1 = _mm_setr_ps(r.step[1], r.step[2], r.step[0], r.step[1]);
+      const __m128 s2 = _mm_setr_ps(r.step[2], r.step[0], r.step[1], r.step[2]);
+      const float d = static_cast<float>(c0 - r.ref);
+      __m128 d0 = _mm_setr_ps(d, d, d, d + 1), d1 = _mm_setr_ps(d + 1, d + 1, d + 2, d + 2),
+             d2 = _mm_setr_ps(d + 2, d + 3, d + 3, d + 3);
+      const __m128 four = _mm_set1_ps(4.0f);
+      for (; c0 + 3 <= c1; c0 += 4) {
+        float* o = out + 3 * static_cast<size_t>(c0);
+        _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, d0)));
+        _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, d1)));
+        _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, d2)));
+        d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
+      }
+    }
+#endif
     for (int cx = c0; cx <= c1; ++cx) {
       const float d = static_cast<float>(cx - r.ref);
       for (int k = 0; k < n; ++k) out[n * cx + k] = r.base[k] + r.step[k] * d;
@@ -361,14 +397,25 @@ void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, const Sink&
 // is not covered or no colour was found.
 template <ColorSpace S>
 void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image& img) {
-  float srgb[3 * 1024];  // one tile row (tile_size <= 1024)
+  float srgb[3 * 1024 + 1];  // one tile row (tile_size <= 1024), + 1 for the 4-wide loads
   for (int r = 0; r < tv.h; ++r) {
     float* out = img.pixel(tv.x0, tv.y0 + r);
     const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0;
     const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
     const float* cl = tv.val.data() + 3 * static_cast<size_t>(r) * tv.w;
     enc.encode_n<S>(cl, srgb, tv.w);  // whole row (uncovered entries are discarded)
-    for (int cx = 0; cx < tv.w; ++cx, out += 4) {  // (selects, no branches)
+    srgb[3 * tv.w] = 0.0f;
+    int cx = 0;
+#if defined(__SSE2__)
+    for (; cx < tv.w; ++cx, out += 4) {  // (r, g, b, alpha) or 0, one store per pixel
+      const __m128 rgbx = _mm_loadu_ps(srgb + 3 * cx);
+      const __m128 bxaa = _mm_unpackhi_ps(rgbx, _mm_set1_ps(al[cx]));  // (b, a, x, a)
+      const __m128 rgba = _mm_shuffle_ps(rgbx, bxaa, _MM_SHUFFLE(1, 0, 1, 0));
+      const bool on = (al[cx] > 0) & (own[cx] != 0);
+      _mm_storeu_ps(out, _mm_and_ps(rgba, _mm_castsi128_ps(_mm_set1_epi32(-static_cast<int>(on)))));
+    }
+#endif
+    for (; cx < tv.w; ++cx, out += 4) {  // (selects, no branches)
       const bool on = (al[cx] > 0) & (own[cx] != 0);
       out[0] = on ? srgb[3 * cx] : 0.0f;
       out[1] = on ? srgb[3 * cx + 1] : 0.0f;
