@@ -399,15 +399,22 @@ template <ColorSpace S>
 void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image& img) {
   float srgb[3 * 1024 + 1];  // one tile row (tile_size <= 1024), + 1 for the 4-wide loads
   for (int r = 0; r < tv.h; ++r) {
-    float* out = img.pixel(tv.x0, tv.y0 + r);
-    const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0;
+    // Only the columns from the first to the last pixel that got values:
+    // the image is all zero to begin with, and each pixel is one tile's.
     const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
-    const float* cl = tv.val.data() + 3 * static_cast<size_t>(r) * tv.w;
-    enc.encode_n<S>(cl, srgb, tv.w);  // whole row (uncovered entries are discarded)
-    srgb[3 * tv.w] = 0.0f;
+    int first = 0, last = tv.w - 1;
+    while (first <= last && own[first] == 0) ++first;
+    while (last >= first && own[last] == 0) --last;
+    if (first > last) continue;
+    const int n = last - first + 1;
+    float* out = img.pixel(tv.x0 + first, tv.y0 + r);
+    const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0 + first;
+    own += first;
+    enc.encode_n<S>(tv.val.data() + 3 * (static_cast<size_t>(r) * tv.w + first), srgb, n);
+    srgb[3 * n] = 0.0f;
     int cx = 0;
 #if defined(__SSE2__)
-    for (; cx < tv.w; ++cx, out += 4) {  // (r, g, b, alpha) or 0, one store per pixel
+    for (; cx < n; ++cx, out += 4) {  // (r, g, b, alpha) or 0, one store per pixel
       const __m128 rgbx = _mm_loadu_ps(srgb + 3 * cx);
       const __m128 bxaa = _mm_unpackhi_ps(rgbx, _mm_set1_ps(al[cx]));  // (b, a, x, a)
       const __m128 rgba = _mm_shuffle_ps(rgbx, bxaa, _MM_SHUFFLE(1, 0, 1, 0));
@@ -415,7 +422,7 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
       _mm_storeu_ps(out, _mm_and_ps(rgba, _mm_castsi128_ps(_mm_set1_epi32(-static_cast<int>(on)))));
     }
 #endif
-    for (; cx < tv.w; ++cx, out += 4) {  // (selects, no branches)
+    for (; cx < n; ++cx, out += 4) {  // (selects, no branches)
       const bool on = (al[cx] > 0) & (own[cx] != 0);
       out[0] = on ? srgb[3 * cx] : 0.0f;
       out[1] = on ? srgb[3 * cx + 1] : 0.0f;
