@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -303,12 +304,31 @@ void CoverageBands::band(int band, std::vector<double>& acc, float* out) const {
     float* o = out + static_cast<size_t>(r - r0) * W;
     double sum = 0;
     row[W] = row[W + 1] = 0.0;
-    for (int c = 0; c < W; ++c) {  // (acc is left zero for the next band)
-      sum += row[c];
-      row[c] = 0.0;
+    auto snapped = [](double sum) {
       double a = std::fabs(sum);
       a = a >= 1 - kCoverageSnap ? 1.0 : a <= kCoverageSnap ? 0.0 : a;
-      o[c] = static_cast<float>(a);
+      return static_cast<float>(a);
+    };
+    float current = snapped(sum);
+    int c = 0;
+    for (; c + 4 <= W; c += 4) {  // (acc is left zero for the next band)
+      std::uint64_t bits[4];
+      std::memcpy(bits, row + c, sizeof bits);
+      if ((bits[0] | bits[1] | bits[2] | bits[3]) == 0) {  // no edge in these cells: the sum stays
+        o[c] = o[c + 1] = o[c + 2] = o[c + 3] = current;
+        continue;
+      }
+      for (int k = c; k < c + 4; ++k) {
+        sum += row[k];
+        row[k] = 0.0;
+        o[k] = snapped(sum);
+      }
+      current = snapped(sum);
+    }
+    for (; c < W; ++c) {
+      sum += row[c];
+      row[c] = 0.0;
+      o[c] = snapped(sum);
     }
   }
 }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -371,10 +372,12 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
 // of tile_size rows its coverage, then its tiles from left to right.
 template <int C, class Sink>
 void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, const Sink& sink) {
+  auto setup = std::make_unique<ProgressStage>("preparing the rasteriser", 1);  // (core/progress.h)
   const RasterGeometry s = detail::build_raster_geometry(mesh, o);
   const std::vector<float> vals = vertex_values<C>(mesh, s, o);
   const detail::CoverageBands coverage(s, o);
   const RasterBins bins = detail::bin_raster_triangles(s, o);
+  setup.reset();
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
   ProgressStage progress("rasterising", static_cast<long long>(ntiles));  // (core/progress.h)
   for_range(o.threads, size_t(bins.tiles_y), size_t{1}, [&](size_t b, size_t e) {

@@ -101,8 +101,9 @@ void end_to_end(const MeshWithEdits& file, const std::string& name, int w, int h
 
 // Cairo's mesh pattern painting Bezier patches (xy of the 16 points, corner
 // colours in sRGB) into a w x h ARGB32 surface.
+// Returns the wall-clock seconds of cairo_paint(); *cpu gets its process CPU seconds.
 double cairo_paint(const BezierPatches& p, const std::vector<std::array<double, 3>>& corner_rgb, int w, int h,
-                   double scale) {
+                   double scale, double* cpu) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
   cairo_t* cr = cairo_create(surface);
   cairo_pattern_t* mesh = cairo_pattern_create_mesh();
@@ -133,10 +134,11 @@ double cairo_paint(const BezierPatches& p, const std::vector<std::array<double, 
     cairo_mesh_pattern_end_patch(mesh);
   }
   cairo_set_source(cr, mesh);
-  const double t0 = now_seconds();
+  const double t0 = now_seconds(), c0 = cpu_seconds();
   cairo_paint(cr);
   cairo_surface_flush(surface);
   const double t = now_seconds() - t0;
+  *cpu = cpu_seconds() - c0;
   cairo_pattern_destroy(mesh);
   cairo_destroy(cr);
   cairo_surface_destroy(surface);
@@ -203,20 +205,27 @@ void patches_vs_cairo() {
       const double* x = p.point(f, kr[k], kc[k]);
       corners.push_back({x[2], x[3], x[4]});
     }
-  std::vector<double> tc;
-  for (int k = 0; k < 5; ++k) tc.push_back(cairo_paint(p, corners, w, h, w / 16.0));
-  const double cairo_s = median_of(tc);
+  std::vector<double> tc, cc;
+  for (int k = 0; k < 5; ++k) {
+    double cpu = 0;
+    tc.push_back(cairo_paint(p, corners, w, h, w / 16.0, &cpu));
+    cc.push_back(cpu);
+  }
+  const double cairo_s = median_of(tc), cairo_cpu = median_of(cc);
   const double px = static_cast<double>(w) * h;
   std::printf("ours  render() adaptive (tessellate + rasterise): %8.1f ms median, %6.2f ns/px (%d runs)\n",
               1e3 * mo.median_s, 1e9 * mo.median_s / px, mo.runs);
   print_stages([&] { ours = render(m, o); });
   std::printf("Cairo mesh pattern, %d patches, cairo_paint():  %8.1f ms median, %6.2f ns/px (5 runs)\n",
               p.num_faces(), 1e3 * cairo_s, 1e9 * cairo_s / px);
-  std::printf("Cairo / ours: %.2fx per pixel\n", cairo_s / mo.median_s);
+  std::printf("Cairo / ours: %.2fx per pixel (wall); by CPU time (all threads): ours %.1f ms, Cairo %.1f ms, %.2fx\n",
+              cairo_s / mo.median_s, 1e3 * mo.median_cpu_s, 1e3 * cairo_cpu, cairo_cpu / mo.median_cpu_s);
   g_targets.push_back({"16x16 patches 1920x1080: ours ns/px (render(), default threads)",
                        fmt("%.2f ns/px", 1e9 * mo.median_s / px), "<= 5 ns/px", 1e9 * mo.median_s / px <= 5});
   g_targets.push_back({"16x16 patches 1920x1080: Cairo mesh pattern / ours, same run", fmt("%.2fx", cairo_s / mo.median_s),
                        ">= 5x", cairo_s / mo.median_s >= 5});
+  g_targets.push_back({"16x16 patches 1920x1080: Cairo / ours by CPU time (load-independent)",
+                       fmt("%.2fx", cairo_cpu / mo.median_cpu_s), "(info)", std::nullopt});
 }
 
 // libpng with zlib's default level and libpng's adaptive filters (the encoder
