@@ -12,10 +12,16 @@
 //   they are; quads by a fan from their first vertex (v0 v1 v2, v0 v2 v3);
 //   n-gons (n >= 5) by a fan around their centroid (position and values =
 //   vertex averages, in double).
-// * Values: the pixel centre's barycentric coordinates in the triangle that
-//   contains it interpolate the vertex values (in float: values are rounded to
-//   float per vertex). Where triangles overlap (folds) the triangle of the
-//   HIGHER face index wins (and, within a face, the later triangle of the fan).
+// * Values: the linear interpolation of the vertex values (rounded to float
+//   per vertex) over the triangle whose inclusive edge test holds at the
+//   pixel centre: the triangle's plane in double, evaluated per row in float
+//   from a column fixed per triangle (thin triangles, longest edge^2 > 64 x
+//   twice the area, by their barycentric weights in float); this agrees with
+//   exact barycentric interpolation to float rounding (~1e-7 relative). The
+//   edge test is exact only where a centre is within 1e-4 px of an edge;
+//   elsewhere each row's span decides. Where triangles overlap (folds) the
+//   triangle of the HIGHER face index wins (and, within a face, the later
+//   triangle of the fan).
 // * Coverage is the exact area fraction of the pixel covered by the mesh,
 //   computed analytically from the mesh's boundary edges (signed trapezoid
 //   areas accumulated per scanline cell, as font rasterisers do; |winding|
@@ -27,15 +33,16 @@
 // * Colour (rasterize() to an Image): the three channels are working-space
 //   colours, converted to sRGB per pixel (core/color.h, clamped to
 //   [0,1]); alpha is the coverage.
-// * Work is split into tiles (triangles binned per tile in face order) run
-//   with for_range() (core/parallel.h); serial and parallel results are
-//   bit-identical,
+// * Work is split into bands of tile_size rows (coverage computed per band,
+//   no full-image buffer but the output) and tiles (triangles binned per tile
+//   in face order), bands run with for_range() (core/parallel.h); serial and
+//   parallel results are bit-identical, whatever the tile size,
 //   and the N-channel result for 3 channels equals the colour path's
 //   interpolated values bit for bit (before the sRGB conversion).
 // * Any view window is rendered from the vectors (zooming never resamples).
 //
-// Cost: O(pixels * channels + triangles + boundary-edge crossings); memory
-// O(vertices * channels + pixels * channels).
+// Cost: O(pixels * channels + triangle rows + boundary-edge crossings); memory
+// O(vertices * channels + triangles) besides the output image.
 //
 // Example: a height image S of a refined surface (shading curves, ch. 5), or
 // a depth image D of a tessellated NURBS surface (Cornsweet, ch. 7):
