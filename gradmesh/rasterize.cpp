@@ -195,8 +195,8 @@ struct Plane {
     const float d = static_cast<float>(cx - r.ref);
     for (int k = 0; k < n; ++k) out[k] = r.base[k] + r.step[k] * d;
   }
-  // Columns [c0, c1] to out[n * c0 ...].
-  static void eval_run(const Row& r, int c0, int c1, float* out, int n_rt) {
+  // Columns [c0, c1] to out, which holds column col0 at out[0].
+  static void eval_run(const Row& r, int c0, int c1, int col0, float* out, int n_rt) {
     const int n = Channels<C>::get(n_rt);
 #if defined(__SSE2__)
     if constexpr (C == 3) {
@@ -213,7 +213,7 @@ struct Plane {
              d2 = _mm_setr_ps(d + 2, d + 3, d + 3, d + 3);
       const __m128 four = _mm_set1_ps(4.0f);
       for (; c0 + 3 <= c1; c0 += 4) {
-        float* o = out + 3 * static_cast<size_t>(c0);
+        float* o = out + 3 * static_cast<size_t>(c0 - col0);
         _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, d0)));
         _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, d1)));
         _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, d2)));
@@ -223,7 +223,7 @@ struct Plane {
 #endif
     for (int cx = c0; cx <= c1; ++cx) {
       const float d = static_cast<float>(cx - r.ref);
-      for (int k = 0; k < n; ++k) out[n * cx + k] = r.base[k] + r.step[k] * d;
+      for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + r.step[k] * d;
     }
   }
 };
@@ -286,8 +286,8 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       const double rb[3] = {e[0].b * y + e[0].c, e[1].b * y + e[1].c, e[2].b * y + e[2].c};
       const RowSpans::Span sp = spans.at(rb, c0, c1);
       if (sp.olo > sp.ohi) continue;
-      std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw - tx0;
-      float* out = col.data() + (static_cast<size_t>(r - ty0) * tw - tx0) * n;
+      std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw;  // column tx0
+      float* out = col.data() + static_cast<size_t>(r - ty0) * tw * n;
       plane.row(y, ref, pr, n);
       // The exact test (the same expressions at every pixel: shared edges
       // are decided consistently) where the span is not certain.
@@ -297,21 +297,21 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
         if (w0 < 0 || w1 < 0 || w2 < 0) return;
         const double sum = w0 + w1 + w2;
         if (!(sum > 0)) return;
-        own[cx] = 1;
+        own[cx - tx0] = 1;
         if (plane.thin) {
           const double inv = 1.0 / sum;
           const float l0 = static_cast<float>(w0 * inv), l1 = static_cast<float>(w1 * inv),
                       l2 = static_cast<float>(w2 * inv);
-          for (int k = 0; k < n; ++k) out[n * cx + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
+          for (int k = 0; k < n; ++k) out[n * (cx - tx0) + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
         } else {
-          Plane<C>::eval(pr, cx, out + static_cast<size_t>(n) * cx, n);
+          Plane<C>::eval(pr, cx, out + static_cast<size_t>(n) * (cx - tx0), n);
         }
       };
       const int ilo = plane.thin ? sp.ohi + 1 : sp.ilo, ihi = plane.thin ? sp.ohi : sp.ihi;
       for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
       if (ilo <= ihi) {
-        std::fill(own + ilo, own + ihi + 1, std::uint8_t{1});
-        Plane<C>::eval_run(pr, ilo, ihi, out, n);
+        std::fill(own + (ilo - tx0), own + (ihi - tx0) + 1, std::uint8_t{1});
+        Plane<C>::eval_run(pr, ilo, ihi, tx0, out, n);
       }
       for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
     }
