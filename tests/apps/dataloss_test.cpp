@@ -195,9 +195,16 @@ void check_kills_keep_old_file(const std::string& command, const std::string& ou
   const std::string old_bytes = "the previous version, which must survive\n";
   std::vector<std::string> args = ref_args;
   args[3] = out.string();
-  const KillStats s = kill_while_writing(args, out, old_bytes, new_bytes, seconds, write_seconds, 12);
-  std::printf("%s: run %.3f s, write %.4f s; of 12 kills %d kept the old file (%d mid-write), %d left the new one\n",
-              command.c_str(), seconds, write_seconds, s.old_kept, s.mid_write, s.new_complete);
+  KillStats s = kill_while_writing(args, out, old_bytes, new_bytes, seconds, write_seconds, 12);
+  // Under load the write window can be missed by every kill (the notice of
+  // the temporary comes late): more rounds then, each asserting the same.
+  for (int round = 0; round < 2 && (s.mid_write == 0 || s.old_kept == 0); ++round) {
+    const KillStats more = kill_while_writing(args, out, old_bytes, new_bytes, seconds, write_seconds, 12);
+    s.old_kept += more.old_kept, s.mid_write += more.mid_write, s.new_complete += more.new_complete;
+  }
+  std::printf("%s: run %.3f s, write %.4f s; of %d kills %d kept the old file (%d mid-write), %d left the new one\n",
+              command.c_str(), seconds, write_seconds, s.old_kept + s.new_complete, s.old_kept, s.mid_write,
+              s.new_complete);
   EXPECT_GT(s.old_kept, 0) << "no kill landed before the rename: the test measures nothing";
   EXPECT_GT(s.mid_write, 0) << "no kill landed between the temporary's creation and the rename (write took "
                             << write_seconds << " s)";
