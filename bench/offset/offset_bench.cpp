@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness.h"
 #include "offset/drawing.h"
 #include "offset/offset.h"
 
@@ -37,26 +38,14 @@ using namespace surf2d::offset;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 double g_last_cpu = 0;
 
 // Median wall time of at least min_runs runs (more while under budget
-// seconds); the median CPU time goes to g_last_cpu.
+// seconds; bench/harness.h); the median CPU time goes to g_last_cpu.
 double median_time(const std::function<void()>& fn, int min_runs, double budget) {
-  std::vector<double> t, c;
-  double total = 0;
-  while (int(t.size()) < min_runs || (total < budget && t.size() < 21)) {
-    const double t0 = now(), c0 = cpu_now();
-    fn();
-    t.push_back(now() - t0);
-    c.push_back(cpu_now() - c0);
-    total += t.back();
-  }
-  std::sort(t.begin(), t.end());
-  std::sort(c.begin(), c.end());
-  g_last_cpu = c[c.size() / 2];
-  return t[t.size() / 2];
+  const bench::Measurement m = bench::measure([&] { return bench::timed(fn); }, {min_runs, 21, budget});
+  g_last_cpu = m.median_cpu_s;
+  return m.median_s;
 }
 
 std::string sine_curve(int n) {

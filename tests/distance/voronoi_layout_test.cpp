@@ -24,32 +24,14 @@
 #include "distance/segment.h"
 #include "distance/trace.h"
 #include "distance/voronoi.h"
+#include "tests/support/heap_noise.h"
 
 using namespace surf2d;
 using namespace surf2d::distance;
 
+using surf2d::test::HeapNoise;
+
 namespace {
-
-// Allocations kept alive while a diagram is built: `count` blocks of random
-// sizes (16 B to 64 KiB), every other one freed again, so later allocations
-// fill holes of assorted sizes in an order set by the seed.
-class HeapNoise {
- public:
-  HeapNoise(unsigned seed, int count) {
-    std::mt19937 rng(seed);
-    std::vector<std::unique_ptr<char[]>> all;
-    for (int i = 0; i < count; ++i) {
-      const std::size_t size = 16u << (rng() % 13);
-      all.emplace_back(new char[size + rng() % size]);
-      all.back()[0] = char(i);  // touched: not optimised away
-    }
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (rng() % 2) keep_.push_back(std::move(all[i]));
-  }
-
- private:
-  std::vector<std::unique_ptr<char[]>> keep_;
-};
 
 void put(std::ostringstream& o, Vec2 p) {
   char buf[80];

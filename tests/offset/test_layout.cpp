@@ -15,32 +15,15 @@
 
 #include "offset/offset.h"
 #include "random_drawings.h"
+#include "tests/support/heap_noise.h"
 
 using namespace surf2d;
 using namespace surf2d::offset;
 using namespace surf2d::offset::testing;
 
+using surf2d::test::HeapNoise;
+
 namespace {
-
-// `count` blocks of random sizes, every other one freed: later allocations
-// fill holes of assorted sizes (see tests/distance/voronoi_layout_test.cpp).
-class HeapNoise {
- public:
-  HeapNoise(unsigned seed, int count) {
-    std::mt19937 rng(seed);
-    std::vector<std::unique_ptr<char[]>> all;
-    for (int i = 0; i < count; ++i) {
-      const std::size_t size = 16u << (rng() % 13);
-      all.emplace_back(new char[size + rng() % size]);
-      all.back()[0] = char(i);
-    }
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (rng() % 2) keep_.push_back(std::move(all[i]));
-  }
-
- private:
-  std::vector<std::unique_ptr<char[]>> keep_;
-};
 
 // The meshes (names, faces, positions and heights in hex) and the warnings.
 std::string describe(const OffsetResult& r) {
