@@ -74,6 +74,7 @@ int run(int argc, char** argv) {
   Context& ctx = context();
   ctx = Context{};
   y_up_option() = false;  // (run() may run several times in one process: the fuzz harnesses)
+  corners_option().reset();
   CLI::App app{"surf2d: gradient meshes of arbitrary manifold topology (after H. Lieng, Surface modelling for 2D imagery)", "surf2d"};
   app.set_version_flag("--version", "surf2d 0.1.0");
   app.require_subcommand(1, 1);
@@ -91,6 +92,14 @@ int run(int argc, char** argv) {
         sub->add_flag("--y-up", y_up_option(),
                       "the input's y axis points up (Blender, MeshLab, most 3D tools): mirror y on reading "
                       "(surf2d's own files and SVG are y-down)");
+    for (const char* reads_meshes : {"render", "refine", "check", "convert", "edit"})
+      if (c.name == reads_meshes)
+        sub->add_option("--corners", corners_option(),
+                        "keep the corners of the outline: every boundary vertex of valence 2, or whose angle inside "
+                        "the mesh is below ANGLE degrees, becomes an infinitely sharp corner (e.g. 135: right angles "
+                        "and sharper; 0: valence 2 only). Stored in *.gmesh.json outputs")
+            ->type_name("ANGLE")
+            ->check(number_range(0, 360, " degrees"));
   }
 
   // A first word that is no command: name it and list the commands (CLI11

@@ -13,6 +13,7 @@
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
+#include "edits/edits.h"
 #include "edits/edits_json.h"
 #include "edits/evaluator.h"
 #include "halfedge/io.h"
@@ -27,6 +28,7 @@ struct Args {
   std::string move, color, scheme;
   bool pin = false, clear = false, quiet = false;
   std::vector<std::string> weights;
+  std::vector<std::string> corners;
 };
 
 
@@ -40,6 +42,28 @@ int as_index(double d, const std::string& option) {
   if (d != std::floor(d) || d < 0 || d > 2147483647.0)
     throw ArgumentError(option + ": " + number_text(d) + " is not a vertex index (a whole number 0 .. 2^31-1)");
   return static_cast<int>(d);
+}
+
+/// "VERTEX,S" of --corner: S a number >= 0 or "inf".
+std::pair<int, double> parse_corner(const std::string& text) {
+  const std::string shape = "VERTEX,S with S a number >= 0 or inf";
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+    throw ArgumentError("--corner: expected " + shape + ", got '" + text + "'");
+  const std::optional<double> v = parse_finite(text.substr(0, comma));
+  if (!v) throw ArgumentError("--corner " + text + ": '" + text.substr(0, comma) + "' is not a vertex index");
+  std::string s = text.substr(comma + 1);
+  while (!s.empty() && s.front() == ' ') s.erase(s.begin());
+  double sharpness = 0;
+  if (s == "inf" || s == "INF" || s == "Inf") {
+    sharpness = kInfiniteSharpness;
+  } else {
+    const std::optional<double> d = parse_finite(s);
+    if (!d || *d < 0)
+      throw ArgumentError("--corner " + text + ": '" + s + "' is not a sharpness (a number >= 0 or inf)");
+    sharpness = *d;
+  }
+  return {as_index(*v, "--corner " + text), sharpness};
 }
 
 CommandRegistration reg{{
@@ -56,6 +80,10 @@ CommandRegistration reg{{
       sub.add_flag("--pin", args->pin, "with --color: the limit colour at the vertex is exactly the colour (pin edit)");
       sub.add_flag("--clear", args->clear, "remove the vertex's edit (before --move / --color)");
       sub.add_option("--weight", args->weights, "FROM,TO,d: directional colour weight of control edge FROM->TO (repeatable)");
+      sub.add_option("--corner", args->corners,
+                     "VERTEX,S: corner sharpness of control vertex VERTEX: inf (the surface keeps the vertex as a "
+                     "corner), a number > 0 (semi-sharp: a corner for about S levels, then smoothed) or 0 (none) "
+                     "(repeatable; the last value of a vertex counts)");
       sub.add_option("--scheme", args->scheme,
                      "numbering of levels >= 1 for a mesh without edits: ternary (default), binary, catmull-clark")
           ->check(one_of({"ternary", "binary", "catmull-clark"}));
@@ -65,8 +93,10 @@ CommandRegistration reg{{
         if (vertex_edit && (!args->level || !args->vertex))
           throw ArgumentError("--move, --color and --clear need --level K and --vertex I");
         if (args->pin && args->color.empty()) throw ArgumentError("--pin needs --color #rrggbb");
-        if (!vertex_edit && args->weights.empty())
-          throw ArgumentError("nothing to do: give --move, --color, --clear or --weight");
+        if (!vertex_edit && args->weights.empty() && args->corners.empty() && !corners_option())
+          throw ArgumentError("nothing to do: give --move, --color, --clear, --weight, --corner or --corners");
+        std::vector<std::pair<int, double>> corners;
+        for (const std::string& c : args->corners) corners.push_back(parse_corner(c));
         std::optional<Color3> color;
         if (!args->color.empty()) {
           color = parse_hex_color(args->color);
@@ -85,6 +115,9 @@ CommandRegistration reg{{
         if (!args->weights.empty() && out_format != FileFormat::Json)
           throw ArgumentError("-o " + args->output + ": OBJ, PLY and OFF cannot store the directional weights "
                               "--weight sets; save as *.gmesh.json");
+        if ((!corners.empty() || corners_option()) && out_format != FileFormat::Json)
+          throw ArgumentError("-o " + args->output + ": OBJ, PLY and OFF cannot store the corner sharpness " +
+                              (corners.empty() ? "--corners" : "--corner") + " sets; save as *.gmesh.json");
         check_output_path(args->output, "-o");
 
         MeshWithEdits file = load_mesh_with_edits(args->input);
@@ -123,9 +156,23 @@ CommandRegistration reg{{
                                      : "; give the two vertices of an edge of a control face"));
           }
         }
+        for (const auto& [v, s] : corners) {
+          try {
+            set_corner_checked(file.mesh, v, s);
+          } catch (const ArgumentError& e) {
+            throw ArgumentError("--corner: " + std::string(e.what()));
+          }
+        }
         if (!vertex_edit) {
           write_mesh_with_edits(file.mesh, file.edits, args->output);
-          if (!args->quiet) std::cout << args->output << ": " << args->weights.size() << " weight(s) set\n";
+          if (!args->quiet) {
+            std::cout << args->output << ": ";
+            if (!args->weights.empty()) std::cout << args->weights.size() << " weight(s) set";
+            if (!corners.empty() || corners_option())
+              std::cout << (args->weights.empty() ? "" : ", ") << file.mesh.corners.size()
+                        << " corner vertex(es) in the mesh";
+            std::cout << "\n";
+          }
           return 0;
         }
 

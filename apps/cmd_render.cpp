@@ -20,6 +20,7 @@
 #include "apps/view_fit.h"
 #include "interchange/layers.h"
 #include "gradmesh/png.h"
+#include "halfedge/corners.h"
 #include "halfedge/validate.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
@@ -71,6 +72,7 @@ MeshWithEdits load_render_input(const std::string& path, std::optional<offset::H
   Warnings warnings;
   MeshWithEdits file{heights->mesh, {}};
   validate(file.mesh, path, &warnings);
+  if (corners_option()) mark_boundary_corners(file.mesh, *corners_option());
   warn_all(warnings, path);
   std::cerr << "surf2d render: " << path << ": " << meshes.size() << " control mesh(es) of `surf2d offset`, "
             << "coloured by height from " << heights->lo << " (dark violet) to " << heights->hi << " (yellow)\n";

@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/json_read.h"
+#include "halfedge/corners.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/io.h"
 #ifdef SURF2D_HAVE_INTERCHANGE
@@ -100,6 +101,7 @@ std::string lost_in_conversion(const MeshWithEdits& file) {
   };
   if (!mesh.weights.empty()) items.push_back(count(mesh.weights.size(), "directional weight", "directional weights"));
   if (!mesh.sharpness.empty()) items.push_back(count(mesh.sharpness.size(), "crease sharpness", "crease sharpnesses"));
+  if (!mesh.corners.empty()) items.push_back(count(mesh.corners.size(), "corner sharpness", "corner sharpnesses"));
   if (mesh.space != ColorSpace::Lab) items.push_back("working colour space '" + to_string(mesh.space) + "'");
   if (!file.edits.empty()) items.push_back(count(file.edits.vertices.size(), "multi-resolution edit", "multi-resolution edits"));
   std::string text;
@@ -197,6 +199,10 @@ void mirror_y_if_asked(MeshWithEdits& file, const std::string& name) {
   for (Vec2& p : file.mesh.positions) p.y = -p.y;
 }
 
+void mark_corners_if_asked(Mesh& mesh) {
+  if (corners_option()) mark_boundary_corners(mesh, *corners_option());
+}
+
 }  // namespace
 
 bool is_svg_input(const std::string& path) {
@@ -258,6 +264,7 @@ MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<Source
       *page = SourcePage{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1, imp.width, imp.height};
     MeshWithEdits file{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
     mirror_y_if_asked(file, name);
+    mark_corners_if_asked(file.mesh);
     return file;
   }
 #endif
@@ -291,6 +298,7 @@ MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<Source
     throw;
   }
   mirror_y_if_asked(file, name);
+  mark_corners_if_asked(file.mesh);
   return file;
 }
 
@@ -318,9 +326,15 @@ LayeredPicture load_layers(const std::vector<std::string>& inputs) {
     }
     picture.layers.push_back(std::move(layer));
   }
+  for (Layer& layer : picture.layers) mark_corners_if_asked(layer.file.mesh);  // (the SVG layers too; idempotent)
   return picture;
 }
 #endif
+
+std::optional<double>& corners_option() {
+  static std::optional<double> angle;
+  return angle;
+}
 
 bool& y_up_option() {
   static bool y_up = false;

@@ -76,6 +76,11 @@ LayeredPicture load_layers(const std::vector<std::string>& inputs);
 /// y (y -> -y) so that the picture is upright in surf2d's y-down view.
 bool& y_up_option();
 
+/// --corners ANGLE (set by cli.cpp for the commands that read meshes): after
+/// reading, every boundary vertex of valence 2 or of an angle below ANGLE
+/// degrees gets an infinite corner sharpness (halfedge/corners.h).
+std::optional<double>& corners_option();
+
 /// load_mesh_with_edits() for commands that work on the control mesh only:
 /// a file's edits are reported as ignored (warning), never silently.
 Mesh load_mesh(const std::string& path, const std::string& command);

@@ -140,7 +140,7 @@ double read_mesh_bytes(const std::filesystem::path&, double file_bytes) {
 double mesh_bytes(const Mesh& m) {
   const Counts k{static_cast<double>(m.num_vertices()), static_cast<double>(m.num_faces()),
                  static_cast<double>(m.face_vertices.size()), 0};
-  return 28 * k.v + 4 * (k.f + k.c) + 80.0 * static_cast<double>(m.weights.size() + m.sharpness.size());
+  return 28 * k.v + 4 * (k.f + k.c) + 80.0 * static_cast<double>(m.weights.size() + m.sharpness.size() + m.corners.size());
 }
 
 double refine_bytes(const Mesh& mesh, const RefineOptions& o) {

@@ -34,6 +34,33 @@ inline CLI::Validator integer_range(long long lo, long long hi) {
       "INT in " + range);
 }
 
+/// A finite number in [lo, hi] (leading/trailing blanks allowed); `unit`
+/// (e.g. " degrees") follows the range in messages.
+inline CLI::Validator number_range(double lo, double hi, std::string unit = "") {
+  auto text_of = [](double d) {
+    std::string s = std::to_string(d);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  };
+  const std::string range = text_of(lo) + " to " + text_of(hi) + unit;
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        size_t used = 0;
+        double v = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number (expected " + range + ")";
+        }
+        while (used < text.size() && (text[used] == ' ' || text[used] == '\t')) ++used;
+        if (used != text.size() || !(v == v)) return "'" + text + "' is not a number (expected " + range + ")";
+        if (!(v >= lo && v <= hi)) return "'" + text + "' is out of range (expected " + range + ")";
+        return {};
+      },
+      "NUMBER in " + range);
+}
+
 /// One of `names` in any case; the value is replaced by the listed spelling.
 inline CLI::Validator one_of(std::vector<std::string> names) {
   std::string list;

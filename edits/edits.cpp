@@ -81,4 +81,15 @@ void set_weight_checked(Mesh& mesh, int from, int to, double d) {
   mesh.set_weight(from, to, d);
 }
 
+void set_corner_checked(Mesh& mesh, int v, double s) {
+  if (v < 0 || v >= mesh.num_vertices())
+    throw ArgumentError("corner of vertex " + std::to_string(v) + ": the control mesh has " +
+                        std::to_string(mesh.num_vertices()) + " vertices (0.." +
+                        std::to_string(mesh.num_vertices() - 1) + ")");
+  if (!(s >= 0))
+    throw ArgumentError("corner of vertex " + std::to_string(v) + ": sharpness " + std::to_string(s) +
+                        " is not >= 0 (0 none, a number semi-sharp, inf a sharp corner)");
+  mesh.set_vertex_sharpness(v, s);
+}
+
 }  // namespace surf2d

@@ -86,4 +86,10 @@ double clamp_weight(const Mesh& mesh, int from, int to, double d);
 /// is an edge, d is finite and 0 <= d <= max_weight(mesh, from, to).
 void set_weight_checked(Mesh& mesh, int from, int to, double d);
 
+/// Sets the corner sharpness of control vertex v (Mesh::corners): 0 removes
+/// it, a positive number is semi-sharp, kInfiniteSharpness a sharp corner.
+/// Throws ArgumentError naming the vertex unless v is a vertex of `mesh` and
+/// s >= 0 (not NaN).
+void set_corner_checked(Mesh& mesh, int v, double s);
+
 }  // namespace surf2d

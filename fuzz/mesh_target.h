@@ -25,6 +25,7 @@ inline void expect_same_mesh(const Mesh& a, const Mesh& b, bool with_attributes,
   if (!with_attributes) return;
   expect(a.weights == b.weights, "weights changed" + f);
   expect(a.sharpness == b.sharpness, "sharpness changed" + f);
+  expect(a.corners == b.corners, "corner sharpness changed" + f);
   expect(a.space == b.space, "colour space changed" + f);
 }
 

@@ -5,6 +5,7 @@ surf2d_library(halfedge
   SOURCES
     validate.cpp
     analysis.cpp
+    corners.cpp
     detail/polymesh.cpp
     detail/text_scan.cpp
     io.cpp

@@ -71,6 +71,10 @@ MeshReport analyze(const Mesh& mesh) {
     if (std::isinf(s)) ++r.sharp_edges;
     else if (s > 0) ++r.semi_sharp_edges;
   }
+  for (const auto& [v, s] : mesh.corners) {
+    if (std::isinf(s)) ++r.sharp_corners;
+    else if (s > 0) ++r.semi_sharp_corners;
+  }
   return r;
 }
 
@@ -103,6 +107,8 @@ std::string format_report(const MeshReport& r) {
   if (r.folding_edges.size() > 10) s << ", ...";
   s << "\n";
   s << "creases: " << r.sharp_edges << " sharp, " << r.semi_sharp_edges << " semi-sharp edges\n";
+  if (r.sharp_corners + r.semi_sharp_corners > 0)  // (the line is new: reports of meshes without corners are unchanged)
+    s << "corners: " << r.sharp_corners << " sharp, " << r.semi_sharp_corners << " semi-sharp vertices\n";
   return s.str();
 }
 

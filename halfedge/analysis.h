@@ -27,6 +27,8 @@ struct MeshReport {
   std::vector<std::pair<int, int>> folding_edges;
   int sharp_edges = 0;       ///< infinite sharpness
   int semi_sharp_edges = 0;  ///< finite sharpness > 0
+  int sharp_corners = 0;       ///< vertices of infinite corner sharpness
+  int semi_sharp_corners = 0;  ///< vertices of finite corner sharpness > 0
   Box2 bounds;
   ColorSpace space = ColorSpace::Lab;
 };

@@ -75,6 +75,10 @@ std::string format_mesh(const Mesh& mesh, FileFormat format, const WriteOptions&
     if (std::isnan(sh) || sh == -INFINITY)
       throw ArgumentError("format_mesh: sharpness of edge (" + std::to_string(key.first) + ", " +
                           std::to_string(key.second) + ") is not a number >= 0 or inf");
+  for (const auto& [v, sh] : mesh.corners)
+    if (std::isnan(sh) || sh < 0)
+      throw ArgumentError("format_mesh: corner sharpness of vertex " + std::to_string(v) +
+                          " is not a number >= 0 or inf");
   std::ostringstream out;
   switch (format) {
     case FileFormat::Json: detail::write_json(mesh, out); break;

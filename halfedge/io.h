@@ -5,8 +5,8 @@
 // Writers are atomic: they write a temporary file beside the target and rename
 // it, so a failed save never damages the previous version. The formats, what
 // each one carries and how colours are detected: docs/format.md. Round trips
-// are exact (positions, colours bit-identical; weights, sharpness and colour
-// space in the native JSON only).
+// are exact (positions, colours bit-identical; weights, crease and corner
+// sharpness and colour space in the native JSON only).
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -45,7 +45,8 @@ Mesh parse_mesh_json(const nlohmann::json& root, std::string_view text, const st
 /// appended to *warnings when given.
 Mesh read_mesh(const std::filesystem::path& path, Warnings* warnings = nullptr);
 /// Writes atomically in the format given by the file name. Throws
-/// ArgumentError for non-finite positions, colours or weights, or NaN sharpness;
+/// ArgumentError for non-finite positions, colours or weights, NaN sharpness or
+/// negative corner sharpness;
 /// IoError (naming the path and the reason) when the file cannot be written.
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path, const WriteOptions& options = {});
 /// The bytes write_mesh() would write.

@@ -67,6 +67,23 @@ struct Reader {
     return static_cast<int>(v);
   }
 
+  /// A crease or corner sharpness: a number >= 0 or "inf".
+  double sharpness(const json& j, const Path& where, const char* what) const {
+    if (j.is_string()) {
+      if (j.get<std::string>() != "inf")
+        fail(where, std::string("expected a ") + what + " sharpness (a number >= 0 or \"inf\"), found \"" +
+                        j.get<std::string>() + "\"");
+      return kInfiniteSharpness;
+    }
+    if (!j.is_number())
+      fail(where, std::string("expected a ") + what + " sharpness (a number >= 0 or \"inf\"), found " + j.type_name());
+    const double v = number(j, where);
+    if (v < 0)
+      fail(where, std::string(what) + " sharpness " + j.dump() + " is negative; use 0 (smooth), a positive number "
+                  "(semi-sharp: kept for that many levels) or \"inf\" (sharp)");
+    return v;
+  }
+
   const json& array(const json& j, const Path& where) const {
     if (!j.is_array()) fail(where, "expected an array, found " + std::string(j.type_name()));
     return j;
@@ -89,7 +106,8 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
                          "\" (a surf2d gradient mesh)");
   if (!root.contains("format") || !root["format"].is_string())
     r.fail("format", std::string("expected \"format\": \"") + kFormatName + "\" (is this a surf2d gradient mesh?)");
-  r.keys(root, Path{}, {"format", "version", "color_space", "vertices", "faces", "weights", "sharpness", "comment"});
+  r.keys(root, Path{}, {"format", "version", "color_space", "vertices", "faces", "weights", "sharpness", "corners",
+                    "comment"});
   if (!root.contains("version") || !root["version"].is_number_integer())
     r.fail("version", "expected an integer \"version\" (this reader supports version " + std::to_string(kVersion) + ")");
   const long long version = root["version"].get<long long>();
@@ -186,16 +204,18 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
     if (e.size() != 2) r.fail(Path{"sharpness", li, "edge"}, "expected [a, b]");
     const int a = r.index(e[0], Path{"sharpness", li, "edge", 0}, nv, "vertex");
     const int b = r.index(e[1], Path{"sharpness", li, "edge", 1}, nv, "vertex");
-    double value = 0;
-    if (s["s"].is_string()) {
-      if (s["s"].get<std::string>() != "inf") r.fail(Path{"sharpness", li, "s"}, "expected a number or \"inf\"");
-      value = kInfiniteSharpness;
-    } else {
-      value = r.number(s["s"], Path{"sharpness", li, "s"});
-    }
+    const double value = r.sharpness(s["s"], Path{"sharpness", li, "s"}, "crease");
     const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
     if (!mesh.sharpness.emplace(key, value).second)
       r.fail(where, "duplicate sharpness for edge (" + std::to_string(key.first) + ", " + std::to_string(key.second) + ")");
+  });
+  each_object("corners", "{\"vertex\": v, \"s\": value or \"inf\"}", {"vertex", "s"},
+              [&](const json& c, long li, const Path& where) {
+    if (!c.contains("vertex") || !c.contains("s")) r.fail(where, "needs \"vertex\" and \"s\"");
+    const int v = r.index(c["vertex"], Path{"corners", li, "vertex"}, nv, "vertex");
+    const double value = r.sharpness(c["s"], Path{"corners", li, "s"}, "corner");
+    if (!mesh.corners.emplace(v, value).second)
+      r.fail(where, "duplicate corner sharpness for vertex " + std::to_string(v) + " (give each vertex once)");
   });
   return mesh;
 }
@@ -238,8 +258,8 @@ void write_json(const Mesh& mesh, std::ostream& out) {
     out << "]";
   }
   out << "\n  ]";
-  // An optional per-edge list: `"name": [` and one item per line.
-  auto edge_list = [&](const char* name, const auto& values, const auto& item) {
+  // An optional list (per halfedge, edge or vertex): `"name": [` and one item per line.
+  auto element_list = [&](const char* name, const auto& values, const auto& item) {
     if (values.empty()) return;
     out << ",\n  \"" << name << "\": [";
     bool first = true;
@@ -250,11 +270,14 @@ void write_json(const Mesh& mesh, std::ostream& out) {
     }
     out << "\n  ]";
   };
-  edge_list("weights", mesh.weights, [&](const auto& key, double d) {
+  element_list("weights", mesh.weights, [&](const auto& key, double d) {
     out << "{\"from\": " << key.first << ", \"to\": " << key.second << ", \"d\": " << double_text(d) << "}";
   });
-  edge_list("sharpness", mesh.sharpness, [&](const auto& key, double sharpness) {
+  element_list("sharpness", mesh.sharpness, [&](const auto& key, double sharpness) {
     out << "{\"edge\": [" << key.first << ", " << key.second << "], \"s\": " << double_text(sharpness) << "}";
+  });
+  element_list("corners", mesh.corners, [&](int vertex, double sharpness) {
+    out << "{\"vertex\": " << vertex << ", \"s\": " << double_text(sharpness) << "}";
   });
   out << "\n}\n";
 }

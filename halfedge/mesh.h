@@ -15,16 +15,17 @@ namespace surf2d {
 
 /// Default directional colour weight: puts the ternary edge points at thirds.
 inline constexpr double kDefaultWeight = 2.0 / 3.0;
-/// Sharpness of an infinitely sharp crease.
+/// Sharpness of an infinitely sharp crease or corner.
 inline constexpr double kInfiniteSharpness = INFINITY;
 
 /// A 2D polygon mesh with a colour per vertex, a directional colour weight per
-/// halfedge and a crease sharpness per edge.
+/// halfedge, a crease sharpness per edge and a corner sharpness per vertex.
 ///
 /// Invariants after validate(): every face has >= 3 distinct vertices and
 /// non-zero area; each edge lies in one or two faces with opposite
 /// orientations; each vertex's faces form one fan; coordinates are finite;
-/// colours are finite and in [0,1]; weights in [0,2]; sharpness >= 0.
+/// colours are finite and in [0,1]; weights in [0,2]; sharpness (edges and
+/// corners) >= 0 on existing elements.
 struct Mesh {
   std::vector<Vec2> positions;
   /// sRGB-encoded colours in [0,1], one per vertex (what files carry).
@@ -40,6 +41,11 @@ struct Mesh {
   /// Crease sharpness of edge {a, b}, keyed by (min(a,b), max(a,b)).
   /// Absent = 0 (smooth); fractional = semi-sharp; kInfiniteSharpness = sharp.
   std::map<std::pair<int, int>, double> sharpness;
+  /// Corner sharpness of vertex v (OpenSubdiv's vertex sharpness), keyed by v.
+  /// Absent = 0 (the vertex follows its edges' rules); fractional =
+  /// semi-sharp (decays by 1 per Catmull-Clark step); kInfiniteSharpness = a
+  /// corner the surface passes through (its limit is the vertex itself).
+  std::map<int, double> corners;
   /// Working colour space that interpolation runs in.
   ColorSpace space = ColorSpace::Lab;
 
@@ -74,6 +80,15 @@ struct Mesh {
     return it == sharpness.end() ? 0.0 : it->second;
   }
   void set_sharpness(int a, int b, double s) { sharpness[a < b ? std::pair{a, b} : std::pair{b, a}] = s; }
+  double vertex_sharpness(int v) const {
+    auto it = corners.find(v);
+    return it == corners.end() ? 0.0 : it->second;
+  }
+  /// Sets the corner sharpness of v; 0 removes the entry (0 is the default).
+  void set_vertex_sharpness(int v, double s) {
+    if (s == 0) corners.erase(v);
+    else corners[v] = s;
+  }
 };
 
 }  // namespace surf2d

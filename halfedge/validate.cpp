@@ -251,6 +251,14 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int fir
     }
     mesh.sharpness = std::move(normalised);
   }
+  for (const auto& [v, s] : mesh.corners) {
+    if (v < 0 || v >= nv)
+      throw TopologyError(src + ": corner sharpness on vertex " + id(v) + " but the mesh has " + std::to_string(nv) +
+                          " vertices; remove it");
+    if (std::isnan(s) || s < 0)
+      throw InputError(src + ": corner sharpness of vertex " + id(v) + " is " + fmt(s) +
+                       "; it must be >= 0 (0 smooth, inf a sharp corner)");
+  }
 
   // Folds (§6.3.3): along an edge, d_ab + d_ba must not exceed 2.
   if (warnings) {
@@ -296,6 +304,10 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int fir
     for (const auto& [k, d] : mesh.sharpness) s[{remap[k.first], remap[k.second]}] = d;
     mesh.weights = std::move(w);
     mesh.sharpness = std::move(s);
+    std::map<int, double> c;  // (an unused vertex's corner goes with it)
+    for (const auto& [v, d] : mesh.corners)
+      if (remap[v] >= 0) c[remap[v]] = d;
+    mesh.corners = std::move(c);
     if (warnings)
       warnings->push_back(src + ": removed " + std::to_string(unused) + (unused == 1 ? " unused vertex" : " unused vertices") + " (" + names + "); later vertices are renumbered");
   }

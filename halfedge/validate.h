@@ -27,9 +27,9 @@ inline constexpr int kMaxValence = 1 << 20;
 /// area; each edge in at most two faces, with opposite orientations
 /// (consistent orientation); each vertex's faces forming a single fan (no
 /// bow-ties); weights in [0,2] on existing halfedges; sharpness >= 0 on
-/// existing edges.
-/// Unused vertices are removed (indices renumbered, keys of weights/sharpness
-/// remapped) with a warning. Weight pairs d_ab + d_ba > 2 fold the surface
+/// existing edges; corner sharpness >= 0 on existing vertices.
+/// Unused vertices are removed (indices renumbered, keys of weights, sharpness
+/// and corners remapped; an unused vertex's corner is dropped) with a warning. Weight pairs d_ab + d_ba > 2 fold the surface
 /// (§6.3.3): a warning names the edge. Several components are fine.
 /// Sharpness keys given as (max, min) are normalised to (min, max).
 /// Also throws InputError when positions and colours differ in size or the

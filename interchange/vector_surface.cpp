@@ -281,6 +281,8 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   double max_s = 0;
   for (const auto& [e, s] : control.sharpness)
     if (std::isfinite(s)) max_s = std::max(max_s, s);
+  for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
+    if (std::isfinite(s)) max_s = std::max(max_s, s);
   L0 = std::max(L0, fc + static_cast<int>(std::ceil(max_s)));
   L0 = std::max(L0, edits.max_level());
   int L = L0;

@@ -158,6 +158,11 @@ void Level::validate() const {
         if (fv[j] == fv[i]) fail("face " + std::to_string(f) + " repeats vertex " + std::to_string(fv[i]));
     }
   }
+  if (!vert_sharpness.empty()) {
+    if (static_cast<int>(vert_sharpness.size()) != num_vertices) fail("vert_sharpness size");
+    for (int v = 0; v < num_vertices; ++v)
+      if (!(vert_sharpness[v] >= 0)) fail("vertex " + std::to_string(v) + " has negative or NaN corner sharpness");
+  }
   if (!has_adjacency()) return;
   const int E = num_edges();
   if (static_cast<int>(face_edges.size()) != num_corners()) fail("face_edges size");

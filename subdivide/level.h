@@ -8,6 +8,9 @@
 //  - face_edges (one per corner: the edge from that corner to the next one),
 //  - vert_edges and vert_faces in CSR form (ascending edge / face order),
 //  - edge_sharpness (boundary edges are infinitely sharp), vert_boundary.
+// Independently of adjacency, vert_sharpness holds the corner sharpness of
+// each vertex (OpenSubdiv's vertex sharpness), or is empty when every vertex
+// has 0 (no cost for meshes without corners).
 #include <cstdint>
 #include <span>
 #include <string>
@@ -30,6 +33,8 @@ struct Level {
   std::vector<int> vert_faces;
   std::vector<double> edge_sharpness;   ///< per edge; +inf on boundary edges
   std::vector<std::uint8_t> vert_boundary;  ///< 1 if the vertex has a boundary edge
+  /// Corner sharpness per vertex (>= 0, +inf = a sharp corner), or empty (all 0).
+  std::vector<double> vert_sharpness;
 
   int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }
   int num_edges() const { return static_cast<int>(edge_verts.size() / 2); }
@@ -48,6 +53,8 @@ struct Level {
     return {vert_faces.data() + vert_face_offsets[v],
             static_cast<size_t>(vert_face_offsets[v + 1] - vert_face_offsets[v])};
   }
+  /// Corner sharpness of vertex v (0 when vert_sharpness is empty).
+  double vertex_sharpness(int v) const { return vert_sharpness.empty() ? 0.0 : vert_sharpness[static_cast<size_t>(v)]; }
   /// The other end of edge e seen from v.
   int other_vertex(int e, int v) const { return edge_verts[2 * e] == v ? edge_verts[2 * e + 1] : edge_verts[2 * e]; }
   /// True when every face has four corners.

@@ -11,11 +11,13 @@
 
 namespace surf2d {
 
-bool has_semi_sharp_edges(const Level& L) { return max_finite_sharpness(L) > 0; }
+bool has_semi_sharp_features(const Level& L) { return max_finite_sharpness(L) > 0; }
 
 double max_finite_sharpness(const Level& L) {
   double m = 0;
   for (double s : L.edge_sharpness)
+    if (std::isfinite(s) && s > m) m = s;
+  for (double s : L.vert_sharpness)
     if (std::isfinite(s) && s > m) m = s;
   return m;
 }
@@ -130,7 +132,7 @@ bool dart_limit_row(const Level& L, int v, RowBuilder& row) {
 
 LimitClass limit_class(const Level& L, int v, CornerRule corner_rule) {
   LimitClass lc{VertexRule::Smooth, {-1, -1}, false};
-  if (is_sharp_corner(L, v, corner_rule)) {
+  if (is_corner_vertex(L, v, corner_rule)) {
     lc.rule = VertexRule::Corner;
     return lc;
   }
@@ -150,7 +152,7 @@ LimitClass limit_class(const Level& L, int v, CornerRule corner_rule) {
 
 bool has_nonquad_dart(const Level& L) {
   for (int v = 0; v < L.num_vertices; ++v) {
-    if (L.vert_boundary[v]) continue;
+    if (L.vert_boundary[v] || L.vertex_sharpness(v) > 0) continue;  // (a corner is no dart)
     int n = 0;
     for (int e : L.edges_of(v)) n += L.edge_sharpness[e] > 0 ? 1 : 0;
     if (n != 1) continue;

@@ -1,11 +1,13 @@
 #pragma once
 // Limit positions and colours of a level's vertices under Catmull-Clark steps
 // (with the boundary/crease rules of rules.h). The mask of each vertex is
-// chosen by its number of sharp (s > 0) incident edges: smooth -> smooth
+// the corner mask v for a vertex of corner sharpness > 0, else chosen by its
+// number of sharp (s > 0) incident edges: smooth -> smooth
 // limit mask, crease -> (e0 + 4 v + e1) / 6, corner -> v, dart (one sharp
 // edge) on quads -> the left eigenvector of its local subdivision matrix
 // (computed by power iteration). This is exact when every sharpness at the
-// level is 0 or +inf and darts touch only quads; Refiner::limit() first
+// level (edges and corners) is 0 or +inf and darts touch only quads;
+// Refiner::limit() first
 // refines the level until that holds.
 #include <span>
 #include <vector>
@@ -20,9 +22,10 @@ namespace surf2d {
 /// face; its exact limit mask needs one more Catmull-Clark step first.
 bool has_nonquad_dart(const Level& level);
 
-/// True if some edge of the level has finite positive sharpness.
-bool has_semi_sharp_edges(const Level& level);
-/// Largest finite sharpness at the level (0 if none).
+/// True if some edge or vertex (corner sharpness) of the level has finite
+/// positive sharpness.
+bool has_semi_sharp_features(const Level& level);
+/// Largest finite sharpness of an edge or a vertex at the level (0 if none).
 double max_finite_sharpness(const Level& level);
 
 /// The limit mask of vertex v as merged (index, weight) pairs of level vertices.

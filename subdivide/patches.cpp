@@ -73,10 +73,15 @@ PatchCorner classify_patch_corner(const Level& L, int f, int i, CornerRule corne
   const int v = L.face_verts[L.face_offsets[f] + i];
   bool semi = false;
   const int k = sharp_count(L, v, semi);
-  if (semi) return PatchCorner::Irregular;
+  const double corner = L.vertex_sharpness(v);
+  if (semi || is_semi_sharp(corner)) return PatchCorner::Irregular;
   const int en = edge_next(L, f, i), ep = edge_prev(L, f, i);
   const bool sn = is_inf_sharp(L.edge_sharpness[en]), sp = is_inf_sharp(L.edge_sharpness[ep]);
-  const bool sharp_corner = is_sharp_corner(L, v, corner_rule);
+  const bool sharp_corner = is_corner_vertex(L, v, corner_rule);
+  // A corner vertex is regular only between two sharp edges of f (the
+  // B-spline corner patch); elsewhere (inside, or on a crease or boundary
+  // beside a smooth edge of f) no regular patch has its fixed limit point.
+  if (corner > 0 && !(sn && sp)) return PatchCorner::Irregular;
   if (k == 0) {
     if (L.vert_boundary[v] || L.vert_valence(v) != 4) return PatchCorner::Irregular;
     for (int g : L.faces_of(v))

@@ -13,8 +13,11 @@
 //           count), the face on a side of the crease that has exactly two
 //           faces (a valence-3 boundary vertex, a straight crease line);
 //   corner  a fixed vertex (CornerRule::Sharp on a valence-2 boundary vertex,
-//           or three or more sharp edges) with the face alone between two
-//           sharp edges.
+//           an infinite corner sharpness, or three or more sharp edges) with
+//           the face alone between two sharp edges.
+// A vertex of corner sharpness > 0 anywhere else (inside, on a crease or a
+// boundary beside a smooth edge of the face) and a semi-sharp corner are
+// irregular: the face is not a regular patch.
 // With creases the missing 4x4 control points are the linear extrapolations
 // ("phantom points" 2 b - i) that reproduce the crease rules, so the same
 // formulas below stay exact.

@@ -48,6 +48,17 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
     }
   }
   L.face_offsets[0] = 0;
+  if (!P.vert_sharpness.empty()) {
+    // Vertex points inherit their vertex's corner sharpness (decremented like
+    // an edge's); edge and face points have none.
+    L.vert_sharpness.assign(static_cast<size_t>(L.num_vertices), 0.0);
+    bool any = false;
+    for (int v = 0; v < V; ++v) {
+      L.vert_sharpness[v] = child_sharpness(P.vert_sharpness[v], update);
+      any = any || L.vert_sharpness[v] > 0;
+    }
+    if (!any) L.vert_sharpness.clear();  // (all decayed: the empty form)
+  }
   if (adjacency) {
     build_vertex_adjacency(L);
     for (int e = 0; e < E; ++e) {

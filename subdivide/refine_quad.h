@@ -5,7 +5,8 @@
 
 namespace surf2d {
 
-/// How a split passes crease sharpness from a parent edge to its pieces.
+/// How a split passes crease sharpness from a parent edge to its pieces (and
+/// corner sharpness from a vertex to its vertex point).
 enum class SharpnessUpdate {
   Inherit,    ///< pieces keep the parent's sharpness (the special first steps)
   Decrement,  ///< pieces get max(s - 1, 0) (Catmull-Clark steps; +inf stays +inf)
@@ -23,7 +24,9 @@ inline double child_sharpness(double s, SharpnessUpdate u) {
 /// With `adjacency` the child's edges are derived directly (no search):
 /// child edges 2e and 2e+1 are the halves of parent edge e at edge_verts[2e]
 /// and edge_verts[2e+1]; child edge 2E + c joins EP(e_c) and FP(f); their
-/// sharpness follows `update`. O(parent corners).
+/// sharpness follows `update`. Corner sharpness (vert_sharpness, with or
+/// without adjacency) passes from vertex v to its vertex point v by `update`
+/// too; edge and face points get 0. O(parent corners).
 Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update);
 
 /// Child-vertex count of a quad split: V + E + F.

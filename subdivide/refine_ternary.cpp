@@ -36,6 +36,12 @@ Level refine_ternary(const Level& P, bool adjacency) {
       out += 8;
     }
   }
+  if (!P.vert_sharpness.empty()) {
+    // The ternary step is no Catmull-Clark step: vertex points keep their
+    // vertex's corner sharpness unchanged (as edge pieces keep theirs).
+    L.vert_sharpness.assign(static_cast<size_t>(L.num_vertices), 0.0);
+    std::copy(P.vert_sharpness.begin(), P.vert_sharpness.end(), L.vert_sharpness.begin());
+  }
   if (adjacency) {
     build_adjacency(L);
     // Pieces of a parent edge: (v, EP) with v a vertex point, or (EP, EP) of the same edge.

@@ -14,7 +14,8 @@ namespace surf2d {
 /// quad (v_i, EP(e_i at v_i), FP(b+i), EP(e_{i-1} at v_i)); face
 /// f + 2b + 2 + 2i is the edge quad (EP(e_i at v_i), EP(e_i at v_{i+1}),
 /// FP(b+i+1), FP(b+i)). The three pieces of a parent edge keep its sharpness
-/// (SharpnessUpdate::Inherit); new interior edges are smooth. O(corners).
+/// (SharpnessUpdate::Inherit); new interior edges are smooth; vertex points
+/// keep their vertex's corner sharpness. O(corners).
 Level refine_ternary(const Level& parent, bool adjacency);
 
 /// Child vertex id of the edge point of parent edge e next to its end v.

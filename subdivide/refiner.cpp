@@ -174,6 +174,17 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
                        "), which is not an edge of the mesh");
     if (!L0.is_boundary_edge(found)) L0.edge_sharpness[found] = s;
   }
+  for (const auto& [v, s] : m.corners) {
+    if (v < 0 || v >= L0.num_vertices)
+      throw InputError("refine: corner sharpness given for vertex " + std::to_string(v) + ", but the mesh has " +
+                       std::to_string(L0.num_vertices) + " vertices");
+    if (!(s >= 0))
+      throw InputError("refine: vertex " + std::to_string(v) + " has invalid corner sharpness " + std::to_string(s) +
+                       "; use a value >= 0");
+    if (s == 0) continue;
+    if (L0.vert_sharpness.empty()) L0.vert_sharpness.assign(static_cast<size_t>(L0.num_vertices), 0.0);
+    L0.vert_sharpness[v] = s;
+  }
   const int built_levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
   const RefineEstimate est = estimate_refinement(L0.num_vertices, L0.num_edges(), L0.num_faces(), L0.num_corners(),
                                                  o.scheme, built_levels,

@@ -67,8 +67,10 @@ class Refiner {
   /// Refines the topology of a validated control mesh and builds the tables.
   /// Throws ArgumentError for levels < 0 or a refinement that would exceed
   /// 2^31-1 entries or kRefineMemoryBudget (with the estimated counts),
-  /// InputError for sharpness on a non-edge, TopologyError for non-manifold
-  /// faces.
+  /// InputError for sharpness on a non-edge or a corner sharpness on a vertex
+  /// out of range (or either < 0 or NaN), TopologyError for non-manifold
+  /// faces. Corner sharpness (Mesh::corners) goes into level 0's
+  /// vert_sharpness and on through every step (refine_ternary.h, refine_quad.h).
   Refiner(const Mesh& control, const RefineOptions& options);
 
   Refiner(const Refiner&) = delete;
@@ -123,7 +125,7 @@ class Refiner {
   /// Limit values of the vertices of level k from level-k values (rows of
   /// src_desc into rows of dst_desc, num_vertices(k) each). Levels before the
   /// first Catmull-Clark level are pushed through the special steps first;
-  /// levels with semi-sharp creases are refined until all sharpness is 0 or
+  /// levels with semi-sharp creases or corners are refined until all sharpness is 0 or
   /// +inf.
   void limit(int k, const double* src, const PrimvarDesc& src_desc, double* dst, const PrimvarDesc& dst_desc) const;
   void limit(int k, const double* src, std::span<const PrimvarDesc> src_layout, double* dst,
@@ -163,7 +165,7 @@ class Refiner {
   void apply_subset(int k, Channel channel, std::span<const int> children, std::span<const double> src,
                     std::span<double> dst, int width) const;
   /// True when limit(k, channel) applies the limit masks directly at level k
-  /// (no special step in between, no semi-sharp crease, no dart on a
+  /// (no special step in between, no semi-sharp crease or corner, no dart on a
   /// non-quad), so limit_subset() and limit_dependents() are exact.
   bool has_local_limit(int k, Channel channel) const;
   /// Appends to `out` (sorted, unique) the vertices of level k whose limit
@@ -183,7 +185,7 @@ class Refiner {
   /// Rebuilds only the weight-dependent tables (the special steps and the
   /// limit projection) from `control`, whose faces must equal the original
   /// ones (ArgumentError otherwise). Directional weights and colours may change;
-  /// sharpness changes need a new Refiner.
+  /// sharpness changes (creases, corners) need a new Refiner.
   void update_weights(const Mesh& control);
 
   /// Level-0 buffers from a mesh: xy (width 2) and working-space colours (width 3).

@@ -158,16 +158,16 @@ void Refiner::limit_one(int k, const double* src, const PrimvarDesc& sd, double*
     return;
   }
   const Level& L = level_with_adjacency(k);
-  if (!has_semi_sharp_edges(L) && !has_nonquad_dart(L)) {
+  if (!has_semi_sharp_features(L) && !has_nonquad_dart(L)) {
     apply_limit(L, options_.corner_rule, src + sd.offset, sd.stride, dst + dd.offset, dd.stride, w, options_.threads);
     return;
   }
-  // Semi-sharp creases: refine until every sharpness is 0 or +inf (and at
+  // Semi-sharp creases or corners: refine until every sharpness is 0 or +inf (and at
   // least once, so that every dart sits among quads).
   const int extra = std::max(1, static_cast<int>(std::ceil(max_finite_sharpness(L))));
   const RefineEstimate est =
       estimate_refinement(L.num_vertices, L.num_edges(), L.num_faces(), L.num_corners(), Scheme::CatmullClark, extra);
-  check_refinement_size(est, "Refiner::limit (semi-sharp creases)");
+  check_refinement_size(est, "Refiner::limit (semi-sharp creases or corners)");
   std::vector<double> cur = pack(src, sd, nk), next;
   Level owned;
   const Level* P = &L;

@@ -81,7 +81,7 @@ bool Refiner::has_local_limit(int k, Channel channel) const {
   const Level& L = level_with_adjacency(k);
   std::lock_guard<std::mutex> lock(local_mutex_);
   if (local_limit_.size() < levels_.size()) local_limit_.resize(levels_.size(), -1);
-  if (local_limit_[k] < 0) local_limit_[k] = !has_semi_sharp_edges(L) && !has_nonquad_dart(L) ? 1 : 0;
+  if (local_limit_[k] < 0) local_limit_[k] = !has_semi_sharp_features(L) && !has_nonquad_dart(L) ? 1 : 0;
   return local_limit_[k] == 1;
 }
 
@@ -94,7 +94,7 @@ void Refiner::limit_subset(int k, Channel channel, std::span<const int> verts, s
   if (width <= 0) throw ArgumentError("Refiner::limit_subset: width must be positive");
   if (!has_local_limit(k, channel))
     throw ArgumentError("Refiner::limit_subset: the limit of level " + std::to_string(k) +
-                        " is not local (special steps or semi-sharp creases); use limit()");
+                        " is not local (special steps or semi-sharp creases or corners); use limit()");
   const size_t need = static_cast<size_t>(num_vertices(k)) * width;
   if (src.size() < need || dst.size() < need)
     throw ArgumentError("Refiner::limit_subset: level " + std::to_string(k) + " needs " + std::to_string(need) +

@@ -25,7 +25,7 @@ std::optional<Scheme> parse_scheme(std::string_view s) {
   return std::nullopt;
 }
 
-VertexClass classify_vertex(std::span<const double> sharp, bool sharp_corner) {
+VertexClass classify_vertex(std::span<const double> sharp, bool sharp_corner, double vertex_sharpness) {
   VertexClass vc;
   if (sharp_corner) {
     vc.parent = vc.child = VertexRule::Corner;
@@ -50,6 +50,15 @@ VertexClass classify_vertex(std::span<const double> sharp, bool sharp_corner) {
   }
   vc.parent = rule_from_sharp_count(n_parent);
   vc.child = rule_from_sharp_count(n_child);
+  if (vertex_sharpness > 0) {
+    vc.parent = VertexRule::Corner;
+    if (vertex_sharpness > 1) {
+      vc.child = VertexRule::Corner;
+    } else {
+      ++n_transition;
+      transition_sum += vertex_sharpness;
+    }
+  }
   if (vc.parent != vc.child) vc.alpha = n_transition > 0 ? std::min(1.0, transition_sum / n_transition) : 1.0;
   const int* cr = vc.child == VertexRule::Crease ? child_crease : parent_crease;
   vc.crease[0] = cr[0];

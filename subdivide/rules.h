@@ -4,7 +4,8 @@
 // type, no storage. Creases follow DeRose, Kass & Truong 1998
 // as formalised by OpenSubdiv's Sdc::Crease: uniform sharpness decrement,
 // edge rule blended by fractional sharpness, vertex rule chosen by the number
-// of sharp incident edges and blended when it changes between levels.
+// of sharp incident edges (and the vertex's own corner sharpness) and
+// blended when it changes between levels.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -31,7 +32,7 @@ enum class CornerRule {
 enum class VertexRule : std::uint8_t {
   Smooth = 0,  ///< 0 or 1 sharp incident edges (1 = dart): Eq. 6.1
   Crease = 1,  ///< exactly 2 sharp incident edges: 3/4 v + 1/8 (e0 + e1)
-  Corner = 2,  ///< 3 or more sharp incident edges, or a sharp corner: v
+  Corner = 2,  ///< 3 or more sharp incident edges, a corner sharpness > 0, or a sharp corner: v
 };
 
 /// Rule for a vertex with `sharp_edges` incident edges of sharpness > 0.
@@ -69,10 +70,16 @@ struct VertexClass {
 };
 
 /// Classifies a vertex from the sharpness of its incident edges (boundary
-/// edges = +inf). `sharp_corner` forces Corner (CornerRule::Sharp on a
-/// valence-2 boundary vertex). alpha is the mean sharpness of the edges that
-/// are sharp now and smooth at the next level (0 < s <= 1).
-VertexClass classify_vertex(std::span<const double> incident_sharpness, bool sharp_corner);
+/// edges = +inf) and its own corner sharpness (OpenSubdiv's vertex
+/// sharpness, Sdc::Crease::DetermineVertexVertexRule): a vertex of corner
+/// sharpness > 0 takes the Corner rule at this level, and at the next one when
+/// it is > 1. `sharp_corner` forces Corner at both (CornerRule::Sharp on a
+/// valence-2 boundary vertex). When the rule changes, alpha is the mean
+/// sharpness of the features (edges, and the vertex itself) that are sharp now
+/// and smooth at the next level (0 < s <= 1), as in
+/// Sdc::Crease::ComputeFractionalWeightAtVertex.
+VertexClass classify_vertex(std::span<const double> incident_sharpness, bool sharp_corner,
+                            double vertex_sharpness = 0.0);
 
 /// Full vertex-point weights for a vertex of valence n with the given
 /// classification: `vertex` weight, per-neighbour weights (size n) and

@@ -76,13 +76,14 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   t.rule_index.assign(V, -1);
   std::vector<double> sharp;
   for (int v = 0; v < V; ++v) {
-    bool any = L.vert_boundary[v] != 0;
+    const double corner = L.vertex_sharpness(v);
+    bool any = L.vert_boundary[v] != 0 || corner > 0;
     auto edges = L.edges_of(v);
     for (int e : edges) any = any || L.edge_sharpness[e] > 0;
     if (!any) continue;
     sharp.clear();
     for (int e : edges) sharp.push_back(L.edge_sharpness[e]);
-    VertexClass vc = classify_vertex(sharp, is_sharp_corner(L, v, corner_rule));
+    VertexClass vc = classify_vertex(sharp, is_sharp_corner(L, v, corner_rule), corner);
     // store crease neighbours as vertex ids instead of local edge indices
     for (int k = 0; k < 2; ++k)
       if (vc.crease[k] >= 0) vc.crease[k] = L.other_vertex(edges[vc.crease[k]], v);

@@ -87,5 +87,12 @@ CatmarkTable build_catmark_table(const Level& level, CornerRule corner_rule);
 inline bool is_sharp_corner(const Level& L, int v, CornerRule rule) {
   return rule == CornerRule::Sharp && L.vert_boundary[v] && L.vert_valence(v) == 2;
 }
+/// True when vertex v takes the Corner rule at this level by itself: a sharp
+/// corner under `rule`, or a corner sharpness > 0 (at a level where every
+/// sharpness is 0 or +inf, as limits and patches see it: an infinitely sharp
+/// corner, whose limit is the vertex).
+inline bool is_corner_vertex(const Level& L, int v, CornerRule rule) {
+  return is_sharp_corner(L, v, rule) || L.vertex_sharpness(v) > 0;
+}
 
 }  // namespace surf2d

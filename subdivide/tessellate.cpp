@@ -103,14 +103,17 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
   return k;
 }
 
-// Semi-sharp edges around face f (edges of its corners) need ceil(s) local
-// refinements before their faces' patches are exact: the grid is at least
-// that deep, so no cell is left to limit masks at a semi-sharp level.
+// Semi-sharp edges around face f (edges of its corners) and semi-sharp
+// corners of f need ceil(s) local refinements before their faces' patches are
+// exact: the grid is at least that deep, so no cell is left to limit masks at
+// a semi-sharp level.
 int semi_sharp_depth(const Level& L, int f) {
   double s = 0;
-  for (int v : L.face(f))
+  for (int v : L.face(f)) {
+    if (std::isfinite(L.vertex_sharpness(v))) s = std::max(s, L.vertex_sharpness(v));
     for (int e : L.edges_of(v))
       if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
+  }
   return static_cast<int>(std::ceil(s));
 }
 

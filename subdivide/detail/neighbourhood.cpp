@@ -38,6 +38,10 @@ Level extract_faces(const Level& L, const std::vector<int>& sel, std::vector<int
   }
   S.num_vertices = static_cast<int>(verts.size());
   build_adjacency(S);
+  if (!L.vert_sharpness.empty()) {
+    S.vert_sharpness.resize(verts.size());
+    for (size_t i = 0; i < verts.size(); ++i) S.vert_sharpness[i] = L.vert_sharpness[verts[i]];
+  }
   for (int e = 0; e < S.num_edges(); ++e) {
     if (S.is_boundary_edge(e)) continue;
     const int a = verts[S.edge_verts[2 * e]], b = verts[S.edge_verts[2 * e + 1]];

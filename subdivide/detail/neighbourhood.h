@@ -13,7 +13,7 @@ void grow_face_rings(const Level& level, std::vector<int>& faces, int rings);
 
 /// The level made of `faces` (sorted, unique) of `level` (with adjacency):
 /// vertices renumbered in order of first use (verts[new] = old), adjacency
-/// built, interior edges keeping their sharpness; edges on the cut-out's own
+/// built, interior edges and vertices keeping their sharpness; edges on the cut-out's own
 /// boundary are boundary edges (infinitely sharp), which is wrong but only
 /// for faces next to the cut. Face i of the result is faces[i].
 /// O(corners * valence).

@@ -175,7 +175,7 @@ TEST(Properties, NumberingVertexPointsAndLimitsAgreeAcrossLevels) {
             ASSERT_NEAR(lim[k][2 * v + c], lim[k + 1][2 * v + c], 1e-9)
                 << to_string(scheme) << " level " << k << " vertex " << v << " corner rule "
                 << (o.corner_rule == CornerRule::Sharp ? "sharp" : "smooth") << " semi-sharp "
-                << has_semi_sharp_edges(r.level_with_adjacency(k)) << " boundary "
+                << has_semi_sharp_features(r.level_with_adjacency(k)) << " boundary "
                 << int(r.level_with_adjacency(k).vert_boundary[v]) << " valence "
                 << r.level_with_adjacency(k).vert_valence(v) << " sharp: " << [&] {
                      std::string t;
