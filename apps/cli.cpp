@@ -20,6 +20,7 @@
 #include "apps/command_progress.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/validators.h"
 #include "core/errors.h"
 
 namespace surf2d::app {

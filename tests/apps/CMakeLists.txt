@@ -8,7 +8,7 @@ endif()
 
 surf2d_test(surf2d_apps_tests
   SOURCES cli_test.cpp edits_cli_test.cpp offset_cli_test.cpp golden_test.cpp examples_test.cpp robust_cli_test.cpp dataloss_test.cpp memory_test.cpp seams_test.cpp
-    shade_cli_test.cpp
+    shade_cli_test.cpp corners_cli_test.cpp
   LIBS surf2d_gradmesh surf2d_subdivide surf2d_halfedge surf2d_offset)
 target_include_directories(surf2d_apps_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surf2d_apps_tests PRIVATE SURF2D_EXE="$<TARGET_FILE:surf2d>")
