@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <climits>
 #include <atomic>
 #include <cctype>
 #include <cmath>
@@ -18,6 +19,7 @@
 
 #include "apps/command.h"
 #include "apps/common.h"
+#include "apps/validators.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "apps/progress.h"
@@ -413,18 +415,18 @@ CommandRegistration reg{{
       sub.add_option("-o,--output", a->output, "output image (format from the extension), or a directory in batch mode")
           ->required();
       sub.add_option("--lambda", a->lambda, "enhancement magnitude (default 1: the gain at the edge is 1 + lambda)")
-          ->check(CLI::Range(0.0, 100.0));
+          ->check(number_range(0.0, 100.0));
       sub.add_option("--sigma", a->sigma, "profile extent in pixels, or inf (default: as far as the shapes allow)");
       sub.add_option("--weight", a->weight, "NURBS weight w of the profile (default 0.8, Cornsweet-like)")
-          ->check(CLI::Range(0.01, 100.0));
+          ->check(number_range(0.01, 100.0));
       sub.add_option("--edges", a->edges, "auto (detected), a binary edge image the size of the photo, or an SVG of paths (its page mapped onto the photo)");
       sub.add_option("--threshold-extent", a->threshold_extent,
                      "Solution 1 step 3: neighbouring extents differ by at most this many pixels (default 15)")
-          ->check(CLI::Range(0.0, 1e6));
+          ->check(number_range(0.0, 1e6));
       sub.add_option("--threshold-height", a->threshold_height,
                      "neighbouring gains differ by at most this (default 13%)");
       sub.add_option("--method", a->method, "cornsweet (default), unsharp, trentacoste or local-laplacian")
-          ->check(CLI::IsMember({"cornsweet", "unsharp", "trentacoste", "local-laplacian"}));
+          ->check(one_of({"cornsweet", "unsharp", "trentacoste", "local-laplacian"}));
       sub.add_option("--compare", a->compare,
                      "also run these methods (comma-separated; no value: all four): their measures and scan lines, -o "
                      "is --method's image")
@@ -432,44 +434,44 @@ CommandRegistration reg{{
           ->default_str("all");
       sub.add_flag("--measures", a->measures, "print clipping, contrast gain across the edges and halo");
       sub.add_option("--plot", a->plot, "write a scan-line plot (SVG) of input and output luminance");
-      auto* row = sub.add_option("--row", a->row, "the plot's row")->check(CLI::NonNegativeNumber);
-      auto* col = sub.add_option("--column", a->column, "the plot's column")->check(CLI::NonNegativeNumber);
+      auto* row = sub.add_option("--row", a->row, "the plot's row")->check(integer_range(0, INT_MAX));
+      auto* col = sub.add_option("--column", a->column, "the plot's column")->check(integer_range(0, INT_MAX));
       row->excludes(col);
       sub.add_option("--debug", a->debug, "write edges, curves, meshes (SVG), textureness and D into this directory");
       sub.add_flag("--times", a->times, "print the time of every stage");
       add_threads_option(sub, a->threads);
-      sub.add_option("--jobs", a->jobs, "batch mode: images processed at once (default 2)")->check(CLI::Range(1, 256));
-      sub.add_option("--quality", a->quality, "JPEG quality 1..100 (default 95)")->check(CLI::Range(1, 100));
+      sub.add_option("--jobs", a->jobs, "batch mode: images processed at once (default 2)")->check(integer_range(1, 256));
+      sub.add_option("--quality", a->quality, "JPEG quality 1..100 (default 95)")->check(integer_range(1, 100));
       sub.add_option("--bit-depth", a->bit_depth, "8 or 16 (default: the input's; JPEG is always 8)")
-          ->check(CLI::IsMember({8, 16}));
+          ->check(one_of({"8", "16"}));
       sub.add_flag("--strip-metadata", a->strip_metadata, "do not copy the ICC profile and EXIF / XMP / IPTC");
       sub.add_option("--max-megapixels", a->max_megapixels, "refuse larger images (default 100)")
-          ->check(CLI::Range(0.001, 1e6));
+          ->check(number_range(0.001, 1e6));
       sub.add_option("--edge-low", a->edge_low, "edge detector: Canny low threshold, a CIELAB step (default 3)")
-          ->check(CLI::Range(0.01, 100.0));
+          ->check(number_range(0.01, 100.0));
       sub.add_option("--edge-high", a->edge_high, "edge detector: Canny high threshold, a CIELAB step (default 8)")
-          ->check(CLI::Range(0.01, 100.0));
+          ->check(number_range(0.01, 100.0));
       sub.add_option("--min-length", a->min_length, "edge detector: shortest chain kept, pixels (default 40)")
-          ->check(CLI::Range(2, 1000000));
+          ->check(integer_range(2, 1000000));
       sub.add_flag("--no-textureness", a->no_texture, "T = 1 (no visual-masking boost)");
       sub.add_flag("--image-range", a->image_range,
                    "keep luminance within the input's own [Y_min, Y_max] (default: the format's range)");
       sub.add_option("--format", a->format, "batch mode: output format for every image (png, jpg, tif)")
-          ->check(CLI::IsMember({"png", "jpg", "jpeg", "tif", "tiff"}));
+          ->check(one_of({"png", "jpg", "jpeg", "tif", "tiff"}));
       sub.add_option("--suffix", a->suffix, "batch mode: appended to each output's name (e.g. _cs)");
       sub.add_option("--strokes", a->strokes,
                      "chapter 8: the edges, barriers and texture you paint (STROKES.svg, or a picture of the photo's "
                      "size in green edge / red barrier / white or blue texture on black; docs/strokes.md)");
       sub.add_option("--channel", a->channel,
                      "luminance (default), grey, rgb (with --strokes: a halo colour per edge), chroma or saturation")
-          ->check(CLI::IsMember({"luminance", "grey", "gray", "rgb", "chroma", "saturation"}));
+          ->check(one_of({"luminance", "grey", "gray", "rgb", "chroma", "saturation"}));
       sub.add_option("--stroke-contrast", a->stroke_contrast,
                      "with --strokes: an edge stroke over a smaller step (CIELAB units) is over no edge (default 3)")
-          ->check(CLI::Range(0.0, 1000.0));
+          ->check(number_range(0.0, 1000.0));
       sub.add_option("--filter", a->filter,
                      "an artistic filter on the result, to mask an extreme --lambda (section 8.2.3): none, "
                      "stylization, pencil, pencil-colour, oil, detail")
-          ->check(CLI::IsMember({"none", "stylization", "pencil", "pencil-colour", "oil", "detail"}));
+          ->check(one_of({"none", "stylization", "pencil", "pencil-colour", "oil", "detail"}));
       sub.add_flag("-q,--quiet", a->quiet, "no progress bar or summary (errors and warnings still shown)");
       return [a] {
         const std::optional<Method> method = parse_method(a->method);
@@ -489,6 +491,12 @@ CommandRegistration reg{{
         }
         if (!a->strokes.empty() && a->edges != "auto")
           throw ArgumentError("--strokes and --edges: give one of them (edge strokes pick the edges themselves)");
+        // Inputs named by an option: a missing file names the option too (bad input, exit 1).
+        for (const auto& [opt, path] : {std::pair<std::string, std::string>{"--strokes", a->strokes},
+                                        {"--edges", a->edges == "auto" ? std::string() : a->edges}}) {
+          std::error_code ec;
+          if (!path.empty() && !fs::exists(path, ec)) throw IoError(opt + " " + path + ": no such file");
+        }
         if (a->channel != "luminance" && job.method != Method::Cornsweet)
           throw ArgumentError("--channel " + a->channel + ": only with --method cornsweet");
         if (!a->strokes.empty() && job.method != Method::Cornsweet)

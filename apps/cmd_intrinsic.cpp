@@ -11,6 +11,7 @@
 
 #include "apps/command.h"
 #include "apps/common.h"
+#include "apps/validators.h"
 #include "apps/diagnostics.h"
 #include "photo/io.h"
 #include "shading/drawing.h"
@@ -49,12 +50,12 @@ CommandRegistration reg{{
       sub.add_option("-o,--output", a->output, "the recomposed image R S'")->required();
       sub.add_option("--mode", a->mode,
                      "replace (default): S' is the drawing rendered; add: the drawing's heights added to S in L*")
-          ->check(CLI::IsMember({"replace", "add"}));
+          ->check(one_of({"replace", "add"}));
       sub.add_option("--shading-out", a->shading_out, "also write S'");
       sub.add_flag("--linear", a->linear, "the images hold linear light (the MIT data set's 16-bit PNGs), not sRGB");
-      sub.add_option("--bit-depth", a->bit_depth, "8 or 16 (default: the reflectance's)")->check(CLI::IsMember({8, 16}));
+      sub.add_option("--bit-depth", a->bit_depth, "8 or 16 (default: the reflectance's)")->check(one_of({"8", "16"}));
       sub.add_option("--max-megapixels", a->max_megapixels, "refuse larger images (default 100)")
-          ->check(CLI::Range(0.001, 1e6));
+          ->check(number_range(0.001, 1e6));
       return [a] {
         for (const auto& o : {std::pair<std::string, std::string>{"-o", a->output}, {"--shading-out", a->shading_out}}) {
           if (o.second.empty()) continue;
@@ -63,6 +64,11 @@ CommandRegistration reg{{
           check_output_path(o.second, o.first);
           for (const std::string* in : {&a->reflectance, &a->shading, &a->curves})
             if (same_file(o.second, *in)) throw ArgumentError(o.first + " " + o.second + ": would overwrite an input");
+        }
+        for (const auto& [opt, path] : {std::pair<std::string, std::string>{"--reflectance", a->reflectance},
+                                        {"--shading", a->shading}, {"--curves", a->curves}}) {
+          std::error_code ec;  // (a missing input names its option; bad input, exit 1)
+          if (!fs::exists(path, ec)) throw IoError(opt + " " + path + ": no such file");
         }
         const std::string e = ext_of(a->curves);
         if (e != ".json" && e != ".svg")

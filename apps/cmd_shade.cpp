@@ -11,6 +11,7 @@
 
 #include "apps/command.h"
 #include "apps/common.h"
+#include "apps/validators.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "core/json_read.h"
@@ -66,20 +67,21 @@ CommandRegistration reg{{
     "Render a shading-curve drawing (JSON or SVG with data-surf2d curves) to a PNG image",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<Args>();
-      sub.add_option("drawing", a->input, "drawing: *.json (docs/drawing.md) or *.svg (data-surf2d attributes)")
+      sub.add_option("drawing", a->input,
+                     "drawing: *.json (docs/drawing.md) or *.svg (data-surf2d attributes); '-': standard input")
           ->required();
-      sub.add_option("-o,--output", a->output, "output image (*.png)")->required();
+      sub.add_option("-o,--output", a->output, "output image (*.png; '-': standard output)")->required();
       sub.add_option("--width,-W", a->width, "image width in pixels (default: from the height and the view's aspect)")
-          ->check(CLI::Range(1, kMaxImageSide));
+          ->check(integer_range(1, kMaxImageSide));
       sub.add_option("--height,-H", a->height, "image height in pixels (default: from the width and the view's aspect)")
-          ->check(CLI::Range(1, kMaxImageSide));
+          ->check(integer_range(1, kMaxImageSide));
       sub.add_option("--view", a->view,
                      "drawing rectangle shown, x0,y0,x1,y1 (y down); default: the domain (SVG: the page), else the "
                      "curves' box with their extents");
       sub.add_option("--levels", a->levels, "Catmull-Clark steps of the surfaces (the chapter uses 2)")
-          ->check(CLI::Range(0, 6));
+          ->check(integer_range(0, 6));
       sub.add_option("--solution", a->solution, "control meshes: 2 (particles, the default for shading, §4.2.6) or 1")
-          ->check(CLI::IsMember({1, 2}));
+          ->check(integer_range(1, 2));
       sub.add_flag("--raster", a->raster, "mesh on the discrete distance transform (faster, approximate)");
       sub.add_flag("--no-fix-folds", a->no_fix_folds, "keep the extents where Solution 2's meshes fold (warned)");
       sub.add_option("--depth", a->depth, "also write the height image S: *.exr (float, every layer) or *.png (16-bit, "
@@ -90,7 +92,7 @@ CommandRegistration reg{{
       sub.add_option("--tolerance", a->tolerance,
                      "SVG input: largest distance between a path and its imported curve (default 1e-4 of the page "
                      "diagonal)")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_number("a distance"));
       add_threads_option(sub, a->threads);
       sub.add_flag("--16bit", a->sixteen_bit, "write 16 bits per channel");
       sub.add_flag("-v,--verbose", a->verbose, "print sizes and timings");
@@ -98,8 +100,9 @@ CommandRegistration reg{{
                      "a photograph (.png, .jpg, .tif) the drawing's luminance shading is added to (section 8.1.2; the "
                      "drawing in its pixels; -o may then be .jpg or .tif too)");
       return [a] {
-        if (a->over.empty() && lower_ext(a->output) != ".png")
-          throw ArgumentError("-o: the output must be a *.png file, not '" + a->output + "'");
+        if (a->over.empty() && lower_ext(a->output) != ".png" && !is_stdio(a->output))
+          throw ArgumentError("-o: the output must be a *.png file (or '-': a PNG on standard output), not '" +
+                              a->output + "'");
         if (!a->over.empty() && !photo::format_from_extension(a->output))
           throw ArgumentError("-o " + a->output + ": unknown image extension; use .png, .jpg or .tif");
         if (!a->depth.empty() && lower_ext(a->depth) != ".png" && lower_ext(a->depth) != ".exr")
@@ -124,14 +127,17 @@ CommandRegistration reg{{
         }
         // Read (the checks and memory guard of every command: apps/common.h).
         const std::string text = read_input_file(a->input, "a drawing (*.json or *.svg)");
-        const bool is_svg = lower_ext(a->input) == ".svg";
+        const std::string name = input_name(a->input);  // ("-": <stdin>, an SVG told by its content)
+        const bool is_svg = is_stdio(a->input) ? text.find_first_not_of(" \t\r\n\xEF\xBB\xBF") != std::string::npos &&
+                                                     text[text.find_first_not_of(" \t\r\n\xEF\xBB\xBF")] == '<'
+                                               : lower_ext(a->input) == ".svg";
         {
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));
           // pugixml's DOM and the shapes' paths; the JSON DOM (core/json_read.h).
           e.add(is_svg ? "its XML parse" : "its JSON parse",
                 is_svg ? 16.0 * static_cast<double>(text.size()) : json_dom_bytes(text));
-          guard_memory(e, "reading " + a->input);
+          guard_memory(e, "reading " + name);
         }
         shading::ShadingDrawing drawing;
         std::optional<ImageSize> svg_size;
@@ -139,7 +145,7 @@ CommandRegistration reg{{
           Warnings w;
           shading::SvgImportOptions so;
           so.tolerance = a->tolerance;
-          const svg::Document doc = svg::parse_svg(text, a->input);
+          const svg::Document doc = svg::parse_svg(text, name);
           w = doc.warnings;
           drawing = shading::from_svg(doc, so, w);
           warn_all(w);
@@ -149,7 +155,7 @@ CommandRegistration reg{{
             const double f = std::min(kDefaultSvgSide / std::max(sw, sh), 1.0);
             svg_size = ImageSize{std::max(1, static_cast<int>(std::lround(sw * f))),
                                  std::max(1, static_cast<int>(std::lround(sh * f)))};
-            warn(a->input + ": the SVG is " + std::to_string(std::lround(sw)) + " x " + std::to_string(std::lround(sh)) +
+            warn(name + ": the SVG is " + std::to_string(std::lround(sw)) + " x " + std::to_string(std::lround(sh)) +
                  " px, too large to render at its own size; rendering " + std::to_string(svg_size->width) + " x " +
                  std::to_string(svg_size->height) + " px (use --width or --height)");
           } else {
@@ -157,7 +163,7 @@ CommandRegistration reg{{
           }
         } else {
           if (a->tolerance > 0) warn("--tolerance applies to SVG input only; ignored");
-          drawing = shading::parse_drawing(text, a->input);  // validated
+          drawing = shading::parse_drawing(text, name);  // validated
         }
         if (!a->over.empty()) {
           // over a photograph: its size and pixels are the view
@@ -168,7 +174,7 @@ CommandRegistration reg{{
           check_output_path(a->output, "-o");
           if (same_file(a->output, a->over)) throw ArgumentError("-o " + a->output + ": would overwrite the photo");
           const strokes::ShadeOverResult r = strokes::shade_over(p, std::move(drawing), scene_options(*a));
-          warn_all(r.warnings, a->input);
+          warn_all(r.warnings, name);
           if (r.limited > 0)
             warn(a->over + ": " + std::to_string(r.limited) +
                  " pixel(s) reached the top (or bottom) of their range; their shading was limited there");
@@ -217,15 +223,20 @@ CommandRegistration reg{{
           e.add("the picture and its PNG", image_bytes(size.width, size.height, a->sixteen_bit ? 16 : 8));
           Blame blame;
           blame.usage = a->width || a->height;
-          blame.prefix = (blame.usage ? "--width/--height: " : a->input + ": ") + std::to_string(size.width) + " x " +
+          blame.prefix = (blame.usage ? "--width/--height: " : name + ": ") + std::to_string(size.width) + " x " +
                          std::to_string(size.height) + " px";
           guard_memory(e, "rendering", blame);
         }
         shading::Scene scene(std::move(drawing), scene_options(*a));
         scene.set_view(view, size.width, size.height);
         const Image* image = &scene.render();
-        warn_all(scene.warnings(), a->input);
-        write_png(*image, a->output, a->sixteen_bit ? 16 : 8);
+        warn_all(scene.warnings(), name);
+        if (is_stdio(a->output)) {  // a pipeline: the PNG on standard output
+          const std::vector<unsigned char> png = encode_png(*image, a->sixteen_bit ? 16 : 8);
+          write_stdout(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        } else {
+          write_png(*image, a->output, a->sixteen_bit ? 16 : 8);
+        }
         const shading::ShadingDrawing& d = scene.drawing();
         if (!a->depth.empty()) {
           std::vector<shading::FloatChannel> ch;

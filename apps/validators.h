@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <charconv>
 #include <string>
 #include <vector>
@@ -59,6 +60,25 @@ inline CLI::Validator number_range(double lo, double hi, std::string unit = "") 
         return {};
       },
       "NUMBER in " + range);
+}
+
+/// A finite number > 0 (`what`: e.g. "a number of pixels").
+inline CLI::Validator positive_number(std::string what = "a number") {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        size_t used = 0;
+        double v = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        while (used > 0 && used < text.size() && (text[used] == ' ' || text[used] == '\t')) ++used;
+        if (used == 0 || used != text.size() || !(v > 0) || v == HUGE_VAL)
+          return "'" + text + "' is not " + what + " > 0";
+        return {};
+      },
+      "NUMBER > 0");
 }
 
 /// One of `names` in any case; the value is replaced by the listed spelling.
