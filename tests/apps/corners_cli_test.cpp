@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "edits/mesh_file.h"
 #include "gradmesh/png.h"
 #include "halfedge/io.h"
 #include "tests/apps/run.h"
@@ -122,7 +123,9 @@ TEST(CornersCli, EditSetsAndClearsACorner) {
                      " --corner 0,inf --level 1 --vertex 5 --move 0.01,0",
                  dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(read_mesh(dir / "g.gmesh.json").vertex_sharpness(0), kInfiniteSharpness);
+  const MeshWithEdits g = read_mesh_with_edits(dir / "g.gmesh.json");
+  EXPECT_EQ(g.mesh.vertex_sharpness(0), kInfiniteSharpness);
+  EXPECT_EQ(g.edits.size(), 1);
   // bad values: usage errors naming the option, nothing written
   for (const char* bad : {"0", "0,-1", "0,abc", "9,inf", "1.5,inf", "0,1,2", "x,1", "0,nan"}) {
     r = run_surf2d("edit " + quote(sq) + " -o " + quote(dir / "bad.gmesh.json") + " --corner " + bad, dir);

@@ -39,6 +39,12 @@ struct Config {
 Mesh load(const std::string& name) {
   if (name == "grid") return test::creased_grid(5, 4, 3, false);
   if (name == "grid+creases") return test::creased_grid(6, 5, 4, true);
+  if (name == "grid+corners") {  // creases and corner sharpness (inf, semi-sharp, on the boundary and inside)
+    Mesh m = test::creased_grid(6, 5, 4, true);
+    const double s[] = {kInfiniteSharpness, 0.5, 1.5, kInfiniteSharpness, 2.25};
+    for (int i = 0; i < 5; ++i) m.set_vertex_sharpness((7 * i + 3) % m.num_vertices(), s[i]);
+    return m;
+  }
   return read_mesh(kExamples / name);
 }
 
@@ -137,6 +143,14 @@ TEST(LocalUpdates, RandomEditSequencesEqualFreshEvaluation) {
         for (bool interp : {false, true}) configs.push_back({mesh, s, s == Scheme::Ternary ? 3 : 2, limit, interp});
   unsigned seed = 11;
   for (const Config& c : configs) run_random_sequence(c, seed++, 14);
+}
+
+TEST(LocalUpdates, RandomEditSequencesWithCornersEqualFreshEvaluation) {
+  unsigned seed = 211;
+  for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark})
+    for (bool limit : {true, false})
+      for (bool interp : {false, true})
+        run_random_sequence({"grid+corners", s, s == Scheme::Ternary ? 3 : 2, limit, interp}, seed++, 14);
 }
 
 TEST(LocalUpdates, ShallowLevelsPassTheLimitThroughSpecialSteps) {
