@@ -64,6 +64,7 @@ namespace {
 /// out-of-memory hint (diagnostics.h).
 struct Context {
   std::string command = "surf2d";
+  std::string name;  ///< the subcommand ("render"), once parsed
   std::string hint;
 };
 Context& context() {
@@ -139,6 +140,7 @@ int run(int argc, char** argv) {
     auto it = actions.find(sub);
     if (it == actions.end() || !it->second) continue;
     ctx.command = "surf2d " + sub->get_name();
+    ctx.name = sub->get_name();
     for (const CLI::Option* opt : sub->get_options())
       if (opt->get_positional())
         for (const std::string& value : opt->results()) ctx.command += " " + value;
@@ -182,7 +184,9 @@ int run_cli(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const ArgumentError& e) {
+    // a usage error found by the command itself: the same hint as CLI11's
     error(e.what());
+    std::cerr << "Run 'surf2d" << (context.name.empty() ? "" : " " + context.name) << " --help' for usage.\n";
     return 2;
   } catch (const InputError& e) {
     error(e.what());
@@ -193,6 +197,7 @@ int run_cli(int argc, char** argv) {
   } catch (const CLI::Error& e) {
     // A CLI11 validation error raised by a command's action (e.g. a bad option value).
     error(e.what());
+    std::cerr << "Run 'surf2d" << (context.name.empty() ? "" : " " + context.name) << " --help' for usage.\n";
     return 2;
   } catch (const std::bad_alloc&) {
     // The memory guards refuse oversized work up front; this is the last resort.

@@ -172,7 +172,12 @@ std::string measures_text(const std::string& name, const cs::Measures& m) {
   return os.str();
 }
 
-Outcome process(const std::string& in, const std::string& out, const Job& job) {
+Outcome process(const std::string& path, const std::string& out, const Job& job) {
+  // "-": the photo from standard input (its format from its first bytes)
+  const std::string in = input_name(path);
+  const bool from_stdin = is_stdio(path);
+  const std::string bytes = from_stdin ? read_input_file(path, "a photograph (PNG, JPEG or TIFF)") : std::string();
+  const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
   const Args& a = *job.a;
   Outcome res;
   photo::ReadOptions ro;
@@ -180,7 +185,7 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   ro.bytes_per_pixel = kBytesPerPixel * (a.compare.empty() ? 1 : 2);
   {
     // the memory guard (apps/memory_guard.h), from the header alone
-    const photo::PhotoInfo info = photo::probe_photo(in);
+    const photo::PhotoInfo info = from_stdin ? photo::probe_photo(data, bytes.size(), in) : photo::probe_photo(path);
     const double pixels = double(info.width) * info.height;
     MemoryEstimate estimate;
     estimate.add("the process", baseline_bytes());
@@ -189,7 +194,8 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
                  job.concurrent * pixels * ro.bytes_per_pixel);
     guard_memory(estimate, "cornsweet", Blame{false, in, job.concurrent > 1 ? "; or lower --jobs" : ""});
   }
-  photo::Photo p = photo::read_photo(in, ro, &res.warnings);
+  photo::Photo p = from_stdin ? photo::decode_photo(data, bytes.size(), in, ro, &res.warnings)
+                             : photo::read_photo(path, ro, &res.warnings);
   photo::apply_orientation(p);
   if (!a.plot.empty()) {
     const bool row = a.row >= 0;
@@ -306,8 +312,15 @@ Outcome process(const std::string& in, const std::string& out, const Job& job) {
   wo.jpeg_quality = a.quality;
   wo.keep_metadata = !a.strip_metadata;
   Warnings ww;
-  photo::write_photo(*chosen, out, wo, &ww);
-  for (const auto& w : ww) res.warnings.push_back(out + ": " + w);
+  if (is_stdio(out)) {  // a pipeline: --format's encoding (PNG by default) on standard output
+    const photo::Format f = a.format.empty() ? photo::Format::Png : *photo::format_from_extension("x." + a.format);
+    const std::vector<std::uint8_t> encoded = photo::encode_photo(*chosen, f, wo, &ww);
+    write_stdout(std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
+    for (const auto& w : ww) res.warnings.push_back("<stdout>: " + w);
+  } else {
+    photo::write_photo(*chosen, out, wo, &ww);
+    for (const auto& w : ww) res.warnings.push_back(out + ": " + w);
+  }
   if (!a.plot.empty()) {
     const bool row = a.row >= 0;
     const int index = row ? a.row : a.column;
@@ -411,8 +424,8 @@ CommandRegistration reg{{
     "Selective contrast enhancement of photographs with Cornsweet surfaces (chapter 7), or a baseline",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<Args>();
-      sub.add_option("input", a->input, "photograph (.png, .jpg, .tif), or a directory of them (batch mode)")->required();
-      sub.add_option("-o,--output", a->output, "output image (format from the extension), or a directory in batch mode")
+      sub.add_option("input", a->input, "photograph (.png, .jpg, .tif; - for standard input), or a directory of them (batch mode)")->required();
+      sub.add_option("-o,--output", a->output, "output image (format from the extension; - for standard output, as --format or PNG), or a directory in batch mode")
           ->required();
       sub.add_option("--lambda", a->lambda, "enhancement magnitude (default 1: the gain at the edge is 1 + lambda)")
           ->check(number_range(0.0, 100.0));
@@ -456,7 +469,7 @@ CommandRegistration reg{{
       sub.add_flag("--no-textureness", a->no_texture, "T = 1 (no visual-masking boost)");
       sub.add_flag("--image-range", a->image_range,
                    "keep luminance within the input's own [Y_min, Y_max] (default: the format's range)");
-      sub.add_option("--format", a->format, "batch mode: output format for every image (png, jpg, tif)")
+      sub.add_option("--format", a->format, "batch mode and -o -: the output format (png, jpg, tif)")
           ->check(one_of({"png", "jpg", "jpeg", "tif", "tiff"}));
       sub.add_option("--suffix", a->suffix, "batch mode: appended to each output's name (e.g. _cs)");
       sub.add_option("--strokes", a->strokes,
@@ -515,18 +528,27 @@ CommandRegistration reg{{
         if (a->threads > 0)
           limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, a->threads);
         std::error_code ec;
-        if (!fs::exists(a->input, ec)) throw IoError(a->input + ": no such file or directory");
+        if (!is_stdio(a->input) && !fs::exists(a->input, ec)) throw IoError(a->input + ": no such file or directory");
         if (fs::is_directory(a->input, ec)) return run_batch(*a, job);
-        if (!photo::format_from_extension(a->output))
-          throw ArgumentError("-o " + a->output + ": unknown image extension; use .png, .jpg / .jpeg or .tif / .tiff");
+        if (is_stdio(a->output) && !a->plot.empty() && is_stdio(a->plot))
+          throw ArgumentError("--plot -: standard output already carries the image (-o -); give --plot a file");
+        if (!is_stdio(a->output) && !photo::format_from_extension(a->output))
+          throw ArgumentError("-o " + a->output + ": unknown image extension; use .png, .jpg / .jpeg or .tif / .tiff "
+                              "(or -o - with --format for standard output)");
+        if (!is_stdio(a->output) && !a->format.empty())
+          throw ArgumentError("--format " + a->format + ": only in batch mode or with -o - (for one file the extension of -o "
+                              "gives the format)");
         check_output_path(a->output, "-o");
         if (same_file(a->input, a->output))
           throw ArgumentError("-o " + a->output + ": would overwrite the input; write to another file");
         if (!a->plot.empty()) check_output_path(a->plot, "--plot");
         const Outcome o = process(a->input, a->output, job);
         warn_all(o.warnings);
-        std::cout << o.report;
-        if (!a->quiet) std::cerr << "surf2d cornsweet: " << a->input << " -> " << a->output << " (" << a->method << ")\n";
+        // with -o - standard output carries the image: the report goes to standard error
+        (is_stdio(a->output) ? std::cerr : std::cout) << o.report;
+        if (!a->quiet)
+          std::cerr << "surf2d cornsweet: " << input_name(a->input) << " -> "
+                    << (is_stdio(a->output) ? std::string("<stdout>") : a->output) << " (" << a->method << ")\n";
         return 0;
       };
     },

@@ -128,9 +128,7 @@ CommandRegistration reg{{
         // Read (the checks and memory guard of every command: apps/common.h).
         const std::string text = read_input_file(a->input, "a drawing (*.json or *.svg)");
         const std::string name = input_name(a->input);  // ("-": <stdin>, an SVG told by its content)
-        const bool is_svg = is_stdio(a->input) ? text.find_first_not_of(" \t\r\n\xEF\xBB\xBF") != std::string::npos &&
-                                                     text[text.find_first_not_of(" \t\r\n\xEF\xBB\xBF")] == '<'
-                                               : lower_ext(a->input) == ".svg";
+        const bool is_svg = is_stdio(a->input) ? text_looks_like_xml(text) : lower_ext(a->input) == ".svg";
         {
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the file's text", static_cast<double>(text.size()));

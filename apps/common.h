@@ -102,6 +102,12 @@ void check_output_path(const std::string& path, const std::string& option);
 inline bool is_stdio(const std::string& path) { return path == "-"; }
 /// The name messages give "-": "<stdin>" (and any other path unchanged).
 inline std::string input_name(const std::string& path) { return is_stdio(path) ? "<stdin>" : path; }
+/// True when a text read from standard input is XML (an SVG drawing): its
+/// first character after white space and a byte-order mark is '<'.
+inline bool text_looks_like_xml(std::string_view text) {
+  const size_t at = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  return at != std::string_view::npos && text[at] == '<';
+}
 /// Writes `bytes` to standard output (binary, flushed); IoError when it fails
 /// (a closed pipe).
 void write_stdout(std::string_view bytes);

@@ -54,6 +54,27 @@ TEST(Shade, JsonDrawingWithEveryOutput) {
   EXPECT_EQ(i16.height, 60);
 }
 
+TEST(Shade, StandardInputAndOutput) {
+  ScratchDir dir;
+  write_text(dir / "d.json", kDrawing);
+  ASSERT_EQ(run_surf2d("shade " + quote(dir / "d.json") + " -o " + quote(dir / "file.png"), dir).code, 0);
+  // a JSON drawing on stdin, the PNG on stdout: the file's bytes
+  RunResult r = run_surf2d("shade - -o - < " + quote(dir / "d.json"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, slurp(dir / "file.png"));
+  // an SVG told by its content
+  write_text(dir / "d.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="40" height="20"><rect width="40" height="20" fill="#335577"/></svg>)");
+  r = run_surf2d("shade - -o " + quote(dir / "svg.png") + " < " + quote(dir / "d.svg"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_png(dir / "svg.png").width, 40);
+  // bad input on stdin is named <stdin>
+  write_text(dir / "bad.json", R"({"domain": [0, 0, 10, 10], "curves": 3})");
+  r = run_surf2d("shade - -o " + quote(dir / "x.png") + " < " + quote(dir / "bad.json"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("<stdin>"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
 TEST(Shade, SvgDrawing) {
   ScratchDir dir;
   write_text(dir / "d.svg", R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100" viewBox="0 0 400 200">

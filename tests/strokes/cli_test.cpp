@@ -165,3 +165,65 @@ TEST(StrokesCli, IntrinsicRecomposesAndRefusesMismatchedImages) {
 }
 
 }  // namespace surf2d::test
+
+namespace surf2d::test {
+
+// '-' reads standard input and '-o -' writes standard output, as every mesh
+// command does: the pictures equal the files' pictures bit for bit, the
+// report moves to standard error, and usage errors of the commands' own
+// checks end with the help hint as CLI11's do.
+TEST(StrokesCli, CornsweetAndIntrinsicInPipelines) {
+  ScratchDir dir;
+  photo::write_photo(disk(96, 72), dir / "in.png");
+  const std::string in = quote(dir / "in.png");
+  ASSERT_EQ(run_surf2d("cornsweet " + in + " -o " + quote(dir / "file.png") + " --lambda 1.2 -q", dir).code, 0);
+  // photo from stdin, picture to stdout, measures to stderr
+  RunResult r = run_surf2d("cornsweet - -o - --lambda 1.2 --measures < " + in, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, slurp(dir / "file.png"));
+  EXPECT_NE(r.err.find("<stdin>"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("contrast gain"), std::string::npos) << r.err;
+  // --format chooses stdout's encoding
+  r = run_surf2d("cornsweet " + in + " -o - --format jpg -q", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_GE(r.out.size(), 3u);
+  EXPECT_EQ(static_cast<unsigned char>(r.out[0]), 0xFF);
+  EXPECT_EQ(static_cast<unsigned char>(r.out[1]), 0xD8);
+  // not an image on stdin: exit 1 naming <stdin>
+  r = run_surf2d("cornsweet - -o " + quote(dir / "x.png") + " < " + quote(dir / "stdout.txt"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("<stdin>"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  // a usage error of the command's own checks: exit 2, the option, the hint
+  r = run_surf2d("cornsweet " + in + " -o " + quote(dir / "x.png") + " --format png", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--format"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Run 'surf2d cornsweet --help' for usage."), std::string::npos) << r.err;
+
+  photo::write_photo(synthetic(40, 30, [](double, double) { return 0.6; }), dir / "r.png");
+  photo::write_photo(synthetic(40, 30, [](double, double) { return 0.5; }, 1), dir / "s.png");
+  write_text(dir / "d.json",
+             R"({"domain": [0, 0, 40, 30], "curves": [{"name": "line", "extent": 8, "height": -25, "points": [[20, 0], [20, 15], [20, 30]]}]})");
+  const std::string rs = " -r " + quote(dir / "r.png") + " -s " + quote(dir / "s.png");
+  ASSERT_EQ(run_surf2d("intrinsic" + rs + " -c " + quote(dir / "d.json") + " -o " + quote(dir / "i.png"), dir).code, 0);
+  for (const std::string& args : {"intrinsic" + rs + " -c - -o - < " + quote(dir / "d.json"),
+                                  "intrinsic -r - -s " + quote(dir / "s.png") + " -c " + quote(dir / "d.json") +
+                                      " -o - < " + quote(dir / "r.png")}) {
+    SCOPED_TRACE(args);
+    r = run_surf2d(args, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, slurp(dir / "i.png"));
+  }
+  // a drawing with an error, from stdin: named <stdin>, exit 1
+  write_text(dir / "bad.json", R"({"domain": [0, 0, 40, 30], "curves": [{"name": "line", "extent": -8, "points": [[20, 0], [20, 30]]}]})");
+  r = run_surf2d("intrinsic" + rs + " -c - -o " + quote(dir / "x.png") + " < " + quote(dir / "bad.json"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("<stdin>"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  r = run_surf2d("intrinsic -r - -s - -c " + quote(dir / "d.json") + " -o " + quote(dir / "x.png"), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("standard input"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Run 'surf2d intrinsic --help' for usage."), std::string::npos) << r.err;
+}
+
+}  // namespace surf2d::test
