@@ -2,8 +2,8 @@
 // The progress of a running `surf2d` command on stderr: the library's stages
 // (core/progress.h: refining level k of n, rasterising, writing the PNG) shown
 // by apps/progress.h, after one second of work (a short command prints
-// nothing): a bar redrawn in place on a terminal, else a plain line every
-// 10 % of a stage. -q/--quiet, or SURF2D_PROGRESS=off, silences it;
+// nothing): a bar redrawn in place on a terminal, else a plain line when a
+// stage begins and every 10 % of it. -q/--quiet, or SURF2D_PROGRESS=off, silences it;
 // SURF2D_PROGRESS=bar or =lines chooses the form (e.g. lines in a terminal
 // that logs). SURF2D_PROGRESS_DELAY sets the delay.
 #include <memory>

@@ -44,7 +44,9 @@ void Progress::restart(const std::string& what, long long total) {
   done_ = 0;
   last_decile_ = -1;
   start_ = std::chrono::steady_clock::now();
-  if (mode_ == Mode::Terminal) draw(false, /*stage_changed=*/true);
+  // a new stage is shown at once (plain lines: its 0 % line), so that a long
+  // stage of few units is not silent until it ends
+  draw(false, /*stage_changed=*/true);
 }
 
 void Progress::note(const std::string& line) {
@@ -131,7 +133,7 @@ void Progress::draw(bool final, bool stage_changed) {
   }
   // plain lines: every 10 %, and the final one
   const int decile = total_ > 0 ? static_cast<int>(10 * done_ / total_) : 10;
-  if (!final && (decile == last_decile_ || done_ == 0 || done_ == total_)) return;
+  if (!final && !(stage_changed && done_ == 0) && (decile == last_decile_ || done_ == 0 || done_ == total_)) return;
   if (final && last_decile_ == 10 && done_ == total_) return;
   last_decile_ = final ? 10 : decile;
   os << label_ << ": ";

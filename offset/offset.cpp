@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "core/progress.h"
 #include "offset/detail/mesher.h"
 
 namespace surf2d::offset {
@@ -97,9 +98,21 @@ OffsetResult Mesher::run() {
     throw ArgumentError("make_control_meshes: options.max_angle must be > 0 degrees, got " +
                         std::to_string(o_.max_angle));
   validate_drawing(d_);
-  setup();
-  make_columns();
-  for (Col& c : cols_) trace(c);
+  // Progress (core/progress.h), one stage per step: the `surf2d offset`
+  // command shows them after a second of work.
+  {
+    ProgressStage stage("preparing " + std::to_string(d_.curves.size()) + " curve(s)", 1);
+    setup();
+    make_columns();
+    stage.add(1);
+  }
+  {
+    ProgressStage stage("tracing " + std::to_string(cols_.size()) + " columns", static_cast<long long>(cols_.size()));
+    for (Col& c : cols_) {
+      trace(c);
+      stage.add(1);
+    }
+  }
   // strips merged at a junction share one junction column (build() keeps the
   // first of the two identical ones; later steps must move both together)
   for (const Strip& s : strips_) {
@@ -108,16 +121,27 @@ OffsetResult Mesher::run() {
     const Col &a = cols_[s.cols.back()], &b = cols_[first];
     if (a.q == b.q && a.dir == b.dir) first = s.cols.back();
   }
-  high_curvature();
-  if (o_.solution == Solution::Rays) settle_rays();
-  else merge_particles();
+  {
+    ProgressStage stage(o_.solution == Solution::Rays ? "settling crossing rays (Solution 1)"
+                                                      : "merging particles (Solution 2)",
+                        1);
+    high_curvature();
+    if (o_.solution == Solution::Rays) settle_rays();
+    else merge_particles();
+    stage.add(1);
+  }
   std::vector<std::vector<int>> mesh_cols;
   std::vector<bool> mesh_closed;
   std::vector<ControlMesh> meshes = build(&mesh_cols, &mesh_closed);
   CheckOptions co;
   co.threads = o_.threads;
-  CheckReport report = check_control_meshes(meshes, co);
   const bool fix = o_.fix_folds || (o_.solution == Solution::Rays && o_.safety_net);
+  // the check, then at most fix_iterations rounds of shrinking and checking
+  const int check_rounds = fix ? 1 + o_.fix_iterations : 1;
+  ProgressStage checking("checking " + std::to_string(meshes.size()) + " control mesh(es) for folds", check_rounds);
+  CheckReport report = check_control_meshes(meshes, co);
+  checking.add(1);
+  int checked = 1;
   int shrunk = 0;
   for (int iter = 0; iter < o_.fix_iterations && !report.ok() && fix; ++iter) {
     std::set<int> bad;
@@ -141,7 +165,10 @@ OffsetResult Mesher::run() {
     }
     meshes = build(&mesh_cols, &mesh_closed);
     report = check_control_meshes(meshes, co);
+    checking.add(1);
+    ++checked;
   }
+  checking.add(check_rounds - checked);  // (no more rounds needed: the stage is done)
   if (shrunk > 0)
     warnings_.push_back("shrank the extents of " + std::to_string(shrunk) +
                         " column(s) where meshes folded or overlapped (the fix of §4.2.4)");

@@ -474,6 +474,30 @@ TEST(Seams, OnATerminalTheProgressIsOneBarRedrawnInPlace) {
   EXPECT_TRUE(q.err.empty()) << q.err;
 }
 
+TEST(Seams, OffsetShowsItsSteps) {
+  ScratchDir dir;
+  const fs::path drawing = fs::path(SURF2D_SOURCE_DIR) / "examples" / "curves" / "fig4_17_folds.json";
+  for (const char* solution : {"1", "2"}) {
+    SCOPED_TRACE(solution);
+    const RunResult r = run_surf2d_env("SURF2D_PROGRESS=lines SURF2D_PROGRESS_DELAY=0",
+                                       "offset " + quote(drawing) + " --solution " + solution + " -o " +
+                                           quote(dir / "m.obj"),
+                                       dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(has(r.err, "surf2d offset: 0% preparing 2 curve(s)")) << r.err;
+    EXPECT_TRUE(has(r.err, " columns")) << r.err;
+    EXPECT_TRUE(has(r.err, std::string(solution) == "1" ? "settling crossing rays" : "merging particles")) << r.err;
+    EXPECT_TRUE(has(r.err, "for folds")) << r.err;
+    EXPECT_TRUE(has(r.err, "surf2d offset: 100%, ")) << r.err;  // the final line
+    const RunResult q = run_surf2d_env("SURF2D_PROGRESS=lines SURF2D_PROGRESS_DELAY=0",
+                                       "offset " + quote(drawing) + " --solution " + solution + " -q -o " +
+                                           quote(dir / "m.obj"),
+                                       dir);
+    ASSERT_EQ(q.code, 0) << q.err;
+    EXPECT_FALSE(has(q.err, "columns")) << q.err;
+  }
+}
+
 TEST(Seams, AShortJobPrintsNoProgress) {
   ScratchDir dir;
   // the default delay (1 s) is far longer than a 16-pixel render
