@@ -481,4 +481,29 @@ void Scene::set_region_fill(int l, int r, const Color3& fill, double opacity) {
   layers_[l]->outline_dirty = true;
 }
 
+void Scene::set_layer_style(int l, Blend blend, double opacity) {
+  if (l < 0 || l >= num_layers()) throw ArgumentError("shading: layer " + std::to_string(l) + " out of range");
+  if (!(opacity >= 0 && opacity <= 1))
+    throw InputError(drawing_.layers[l].label(l) + ": opacity " + std::to_string(opacity) + " is not in [0, 1]");
+  Layer& layer = drawing_.layers[l];
+  if (layer.blend == blend && layer.opacity == opacity) return;
+  layer.blend = blend;
+  layer.opacity = opacity;
+  layers_[l]->dirty = full_window(width_, height_);  // every pixel composed again
+}
+
+void Scene::set_layer(int l, const Layer& replacement) {
+  if (l < 0 || l >= num_layers()) throw ArgumentError("shading: layer " + std::to_string(l) + " out of range");
+  Layer old = std::move(drawing_.layers[l]);
+  drawing_.layers[l] = replacement;
+  try {
+    validate(drawing_);
+  } catch (...) {
+    drawing_.layers[l] = std::move(old);
+    throw;
+  }
+  layers_[l]->mesh_dirty = true;
+  layers_[l]->flat_dirty = true;
+}
+
 }  // namespace surf2d::shading

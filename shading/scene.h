@@ -109,6 +109,13 @@ class Scene {
   void set_curve(int layer, int curve, const offset::DrawingCurve& c);
   /// Replaces a region's fill and opacity (its loops stay): the flat image only.
   void set_region_fill(int layer, int region, const Color3& fill, double opacity);
+  /// A layer's blend mode and opacity: the composition only (no meshing, no
+  /// surface evaluated again).
+  void set_layer_style(int layer, Blend blend, double opacity);
+  /// Replaces a whole layer (curves added or deleted, regions, background):
+  /// validated as the reader validates (InputError naming the element; the
+  /// scene is unchanged then), then the layer is meshed again.
+  void set_layer(int layer, const Layer& replacement);
   /// Marks everything stale (the next render() is a full one).
   void invalidate();
 

@@ -120,8 +120,9 @@ const Image& ShadingSession::render() {
     if (!pending_check_) throw;
     const Edit e = *pending_check_;
     pending_check_.reset();
-    apply(e.layer, e.curve, e.before);
-    if (undo_pos_ > 0 && history_[undo_pos_ - 1].layer == e.layer && history_[undo_pos_ - 1].curve == e.curve) {
+    apply_edit(e, false);
+    if (undo_pos_ > 0 && history_[undo_pos_ - 1].kind == e.kind && history_[undo_pos_ - 1].layer == e.layer &&
+        history_[undo_pos_ - 1].curve == e.curve) {
       history_.erase(history_.begin() + static_cast<std::ptrdiff_t>(undo_pos_) - 1);
       --undo_pos_;
       if (saved_pos_ > undo_pos_ && saved_pos_ != std::numeric_limits<size_t>::max()) saved_pos_ = undo_pos_;
@@ -226,19 +227,213 @@ void ShadingSession::apply(int layer, int curve, const offset::DrawingCurve& tar
   }
 }
 
-void ShadingSession::record(int layer, int curve, offset::DrawingCurve before, bool merge) {
+void ShadingSession::apply_edit(const Edit& e, bool forward) {
+  switch (e.kind) {
+    case Edit::Kind::Curve:
+      apply(e.layer, e.curve, forward ? e.after : e.before);
+      return;
+    case Edit::Kind::RegionFill: {
+      const shading::Region& r = (forward ? *e.layer_after : *e.layer_before).regions.at(e.curve);
+      scene_->set_region_fill(e.layer, e.curve, r.fill, r.opacity);
+      return;
+    }
+    case Edit::Kind::LayerStyle: {
+      const shading::Layer& l = forward ? *e.layer_after : *e.layer_before;
+      scene_->set_layer_style(e.layer, l.blend, l.opacity);
+      return;
+    }
+    case Edit::Kind::Layer:
+      scene_->set_layer(e.layer, forward ? *e.layer_after : *e.layer_before);
+      return;
+  }
+}
+
+void ShadingSession::push_edit(Edit e, bool merge) {
   if (merge && undo_pos_ > 0 && undo_pos_ == history_.size() && saved_pos_ != undo_pos_ &&
-      history_.back().layer == layer && history_.back().curve == curve) {
-    history_.back().after = drawing().layers[layer].curves.curves[curve];
-    pending_check_ = Edit{layer, curve, std::move(before), history_.back().after};
+      history_.back().kind == e.kind && history_.back().layer == e.layer && history_.back().curve == e.curve) {
+    // one step from the first state to the latest (a slider being dragged)
+    Edit& last = history_.back();
+    e.before = last.before;
+    e.layer_before = last.layer_before;
+    last = e;
+    pending_check_ = std::move(e);
     return;
   }
   history_.resize(undo_pos_);
   if (saved_pos_ > undo_pos_) saved_pos_ = std::numeric_limits<size_t>::max();  // unreachable now
-  history_.push_back({layer, curve, std::move(before), drawing().layers[layer].curves.curves[curve]});
+  history_.push_back(std::move(e));
   ++undo_pos_;
   dirty_ = undo_pos_ != saved_pos_;
   pending_check_ = history_.back();
+}
+
+void ShadingSession::record(int layer, int curve, offset::DrawingCurve before, bool merge) {
+  Edit e;
+  e.kind = Edit::Kind::Curve;
+  e.layer = layer;
+  e.curve = curve;
+  e.after = drawing().layers[layer].curves.curves[curve];
+  if (merge && undo_pos_ > 0 && undo_pos_ == history_.size() && saved_pos_ != undo_pos_ &&
+      history_.back().kind == Edit::Kind::Curve && history_.back().layer == layer && history_.back().curve == curve) {
+    // (the pending check undoes only this change if the render fails)
+    history_.back().after = e.after;
+    e.before = std::move(before);
+    pending_check_ = std::move(e);
+    return;
+  }
+  e.before = std::move(before);
+  push_edit(std::move(e), false);
+}
+
+void ShadingSession::insert_point(int after) {
+  if (!selection_.any()) throw ArgumentError("no curve is selected");
+  const offset::DrawingCurve before = curve_of(selection_);
+  const int n = static_cast<int>(before.curve.points.size());
+  if (after < 0 || after >= n)
+    throw ArgumentError("insert point: point " + std::to_string(after) + " out of range (the curve has " +
+                        std::to_string(n) + ")");
+  if (!before.curve.closed && after == n - 1)
+    throw ArgumentError("insert point: point " + std::to_string(after) +
+                        " is the open curve's last point; insert after an earlier point, or move the end point");
+  offset::DrawingCurve target = before;
+  const Vec2 a = before.curve.points[after], b = before.curve.points[(after + 1) % n];
+  const auto at = static_cast<std::ptrdiff_t>(after + 1);
+  target.curve.points.insert(target.curve.points.begin() + at, Vec2{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)});
+  target.curve.corner.insert(target.curve.corner.begin() + at, false);
+  for (auto& side : target.attributes) side.insert(side.begin() + at, side[after]);
+  apply(selection_.layer, selection_.curve, target);  // validates (too close to a neighbour: InputError, unchanged)
+  record(selection_.layer, selection_.curve, before);
+  selection_.point = after + 1;
+}
+
+void ShadingSession::delete_point(int point) {
+  if (!selection_.any()) throw ArgumentError("no curve is selected");
+  const offset::DrawingCurve before = curve_of(selection_);
+  const int n = static_cast<int>(before.curve.points.size());
+  if (point < 0 || point >= n)
+    throw ArgumentError("delete point: point " + std::to_string(point) + " out of range (the curve has " +
+                        std::to_string(n) + ")");
+  const int least = before.curve.closed ? 3 : 2;
+  if (n <= least)
+    throw ArgumentError("delete point: " + std::string(before.curve.closed ? "a closed" : "an open") + " curve keeps at least " +
+                        std::to_string(least) + " control points; delete the curve instead");
+  offset::DrawingCurve target = before;
+  const auto at = static_cast<std::ptrdiff_t>(point);
+  target.curve.points.erase(target.curve.points.begin() + at);
+  target.curve.corner.erase(target.curve.corner.begin() + at);
+  for (auto& side : target.attributes) side.erase(side.begin() + at);
+  apply(selection_.layer, selection_.curve, target);
+  record(selection_.layer, selection_.curve, before);
+  selection_.point = -1;
+}
+
+void ShadingSession::add_curve(int layer, const std::vector<Vec2>& points, bool closed) {
+  const auto& layers = drawing().layers;
+  if (layer < 0 || layer >= static_cast<int>(layers.size()))
+    throw ArgumentError("add curve: layer " + std::to_string(layer) + " out of range (the drawing has " +
+                        std::to_string(layers.size()) + ")");
+  const size_t least = closed ? 3 : 2;
+  if (points.size() < least)
+    throw ArgumentError("add curve: " + std::string(closed ? "a closed" : "an open") + " curve needs at least " +
+                        std::to_string(least) + " control points, got " + std::to_string(points.size()));
+  for (const Vec2& p : points)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw ArgumentError("add curve: the points must be finite");
+  Edit e;
+  e.kind = Edit::Kind::Layer;
+  e.layer = layer;
+  e.curve = -1;
+  e.layer_before = layers[layer];
+  shading::Layer target = layers[layer];
+  offset::DrawingCurve c;
+  c.curve.points = points;
+  c.curve.corner.assign(points.size(), false);
+  c.curve.closed = closed;
+  offset::SideAttributes a;  // §5.4: e = 3 % of the image diagonal, h = 20, the bevel shape
+  const View v = default_view();
+  a.extent = drawing().default_extent > 0 ? drawing().default_extent : 0.03 * std::hypot(v.x1 - v.x0, v.y1 - v.y0);
+  a.height = 20;
+  for (auto& side : c.attributes) side.assign(points.size(), a);
+  target.curves.curves.push_back(std::move(c));
+  target.roles.push_back(shading::CurveRole::Curve);
+  scene_->set_layer(layer, target);  // validates: unchanged on error
+  e.layer_after = std::move(target);
+  push_edit(std::move(e), false);
+  selection_ = {layer, static_cast<int>(drawing().layers[layer].curves.curves.size()) - 1, -1, -1};
+}
+
+void ShadingSession::delete_curve() {
+  if (!selection_.any()) throw ArgumentError("no curve is selected");
+  const int l = selection_.layer, c = selection_.curve;
+  const shading::Layer& layer = drawing().layers.at(l);
+  for (int r = 0; r < static_cast<int>(layer.regions.size()); ++r) {
+    bool uses = false;
+    for (const shading::CurveRef& ref : layer.regions[r].boundary) uses = uses || ref.curve == c;
+    for (const shading::Loop& hole : layer.regions[r].holes)
+      for (const shading::CurveRef& ref : hole) uses = uses || ref.curve == c;
+    if (uses)
+      throw InputError("delete curve: " + layer.curves.curves[c].label(c) + " bounds " + layer.regions[r].label(r) +
+                       "; the region would lose its outline (edit the region in the drawing file first)");
+  }
+  Edit e;
+  e.kind = Edit::Kind::Layer;
+  e.layer = l;
+  e.curve = -1;
+  e.layer_before = layer;
+  shading::Layer target = layer;
+  target.curves.curves.erase(target.curves.curves.begin() + c);
+  target.roles.erase(target.roles.begin() + c);
+  for (shading::Region& r : target.regions) {  // later curves move down by one
+    for (shading::CurveRef& ref : r.boundary)
+      if (ref.curve > c) --ref.curve;
+    for (shading::Loop& hole : r.holes)
+      for (shading::CurveRef& ref : hole)
+        if (ref.curve > c) --ref.curve;
+  }
+  if (target.curves.curves.empty() && drawing().layers.size() == 1)
+    throw InputError("delete curve: it is the drawing's only curve (a drawing keeps at least one)");
+  scene_->set_layer(l, target);
+  e.layer_after = std::move(target);
+  push_edit(std::move(e), false);
+  selection_ = {};
+}
+
+void ShadingSession::set_region_fill(int layer, int region, const Color3& fill, double opacity, bool merge) {
+  const auto& layers = drawing().layers;
+  if (layer < 0 || layer >= static_cast<int>(layers.size()))
+    throw ArgumentError("region: layer " + std::to_string(layer) + " out of range (the drawing has " +
+                        std::to_string(layers.size()) + ")");
+  const auto& regions = layers[layer].regions;
+  if (region < 0 || region >= static_cast<int>(regions.size()))
+    throw ArgumentError("region: region " + std::to_string(region) + " out of range (" + layers[layer].label(layer) +
+                        " has " + std::to_string(regions.size()) + ")");
+  for (const float v : fill)
+    if (!(v >= 0 && v <= 1)) throw InputError("region: the fill's channels must be in [0, 1]");
+  if (!(opacity >= 0 && opacity <= 1)) throw InputError("region: opacity " + std::to_string(opacity) + " is not in [0, 1]");
+  if (regions[region].fill == fill && regions[region].opacity == opacity) return;
+  Edit e;
+  e.kind = Edit::Kind::RegionFill;
+  e.layer = layer;
+  e.curve = region;
+  e.layer_before = layers[layer];
+  scene_->set_region_fill(layer, region, fill, opacity);
+  e.layer_after = drawing().layers[layer];
+  push_edit(std::move(e), merge);
+}
+
+void ShadingSession::set_layer_style(int layer, shading::Blend blend, double opacity, bool merge) {
+  const auto& layers = drawing().layers;
+  if (layer < 0 || layer >= static_cast<int>(layers.size()))
+    throw ArgumentError("layer: layer " + std::to_string(layer) + " out of range (the drawing has " +
+                        std::to_string(layers.size()) + ")");
+  if (layers[layer].blend == blend && layers[layer].opacity == opacity) return;
+  Edit e;
+  e.kind = Edit::Kind::LayerStyle;
+  e.layer = layer;
+  e.curve = -1;
+  e.layer_before = layers[layer];
+  scene_->set_layer_style(layer, blend, opacity);
+  e.layer_after = drawing().layers[layer];
+  push_edit(std::move(e), merge);
 }
 
 void ShadingSession::change_attributes(const AttributeChange& change, bool merge) {
@@ -306,8 +501,11 @@ void ShadingSession::move_point(int point, Vec2 to) {
 bool ShadingSession::undo() {
   if (!can_undo() || preview_) return false;
   const Edit& e = history_[undo_pos_ - 1];
-  apply(e.layer, e.curve, e.before);
+  apply_edit(e, false);
   --undo_pos_;
+  if (e.kind == Edit::Kind::Layer) selection_ = {};
+  if (selection_.any() && selection_.point >= static_cast<int>(curve_of(selection_).curve.points.size()))
+    selection_.point = -1;  // (curve indices of the layer changed)
   dirty_ = undo_pos_ != saved_pos_;
   pending_check_.reset();
   return true;
@@ -316,8 +514,11 @@ bool ShadingSession::undo() {
 bool ShadingSession::redo() {
   if (!can_redo() || preview_) return false;
   const Edit& e = history_[undo_pos_];
-  apply(e.layer, e.curve, e.after);
+  apply_edit(e, true);
   ++undo_pos_;
+  if (e.kind == Edit::Kind::Layer) selection_ = {};
+  if (selection_.any() && selection_.point >= static_cast<int>(curve_of(selection_).curve.points.size()))
+    selection_.point = -1;
   dirty_ = undo_pos_ != saved_pos_;
   pending_check_.reset();
   return true;

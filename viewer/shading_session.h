@@ -115,6 +115,29 @@ class ShadingSession {
   void preview_move(int point, Vec2 to);
   void end_move();
   bool moving() const { return preview_.has_value(); }
+  /// Inserts a control point after point `after` of the selected curve, at
+  /// the middle of the control-polygon edge to the next point (a closed
+  /// curve wraps; an open curve's last point has no next: ArgumentError),
+  /// with `after`'s attributes and no corner tag; selects it. Meshes again.
+  void insert_point(int after);
+  /// Deletes control point `point` of the selected curve (an open curve keeps
+  /// at least 2 points, a closed one 3: ArgumentError). Meshes again.
+  void delete_point(int point);
+  /// A new shading curve in `layer` through `points` (>= 2 open, >= 3
+  /// closed), with the drawing's §5.4 defaults (extent default_extent, height
+  /// 20); selects it. Checked as the reader checks (InputError); meshes the
+  /// layer again.
+  void add_curve(int layer, const std::vector<Vec2>& points, bool closed);
+  /// Deletes the selected curve. A curve that bounds a region cannot go
+  /// (InputError naming the region: the region would lose its outline).
+  void delete_curve();
+  /// A region's fill (sRGB) and opacity [0, 1]: the flat image and the
+  /// composition only. `merge` as for change_attributes (a colour picker
+  /// being dragged is one step).
+  void set_region_fill(int layer, int region, const Color3& fill, double opacity, bool merge = false);
+  /// A layer's blend mode and opacity: the composition only.
+  void set_layer_style(int layer, shading::Blend blend, double opacity, bool merge = false);
+
   bool can_undo() const { return undo_pos_ > 0; }
   bool can_redo() const { return undo_pos_ < history_.size(); }
   bool undo();
@@ -129,12 +152,22 @@ class ShadingSession {
   Overlay overlay(const ShadingOverlayFlags& flags, double pixel) const;
 
  private:
+  /// One undo step: a curve (curve >= 0), a region's fill, a layer's style
+  /// or a whole layer (curves added or deleted).
   struct Edit {
-    int layer = 0, curve = 0;
+    enum class Kind { Curve, RegionFill, LayerStyle, Layer };
+    Kind kind = Kind::Curve;
+    int layer = 0, curve = 0;  ///< curve: the curve's or the region's index
     offset::DrawingCurve before, after;
+    std::optional<shading::Layer> layer_before, layer_after;  ///< Kind::Layer, RegionFill, LayerStyle
   };
   void apply(int layer, int curve, const offset::DrawingCurve& target);
+  /// Brings the drawing to one side of `e` (`forward`: after, else before).
+  void apply_edit(const Edit& e, bool forward);
   void record(int layer, int curve, offset::DrawingCurve before, bool merge = false);
+  /// Records an edit of any kind already applied; `merge` joins the previous
+  /// step when it is of the same kind on the same element.
+  void push_edit(Edit e, bool merge);
   const offset::DrawingCurve& curve_of(const ShadingSelection& s) const;
 
   std::unique_ptr<shading::Scene> scene_;

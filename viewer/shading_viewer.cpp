@@ -175,12 +175,25 @@ class ShadingViewer {
     picture_dirty_ = overlay_dirty_ = true;
   }
   void change(const AttributeChange& c, bool merge) {
+    act([&] { session_.change_attributes(c, merge); });
+  }
+  /// Runs an edit of the session; a refusal is shown in the panel.
+  template <class F>
+  void act(F&& edit) {
     try {
-      session_.change_attributes(c, merge);
+      edit();
       edited();
     } catch (const std::exception& e) {
       report_error(e.what());
     }
+  }
+  /// A new open curve of 4 points across the middle of the view, in `layer`.
+  void add_curve_in_view(int layer) {
+    const View& v = camera_.view;
+    const double y = 0.5 * (v.y0 + v.y1), w = v.x1 - v.x0;
+    std::vector<Vec2> pts;
+    for (int k = 0; k < 4; ++k) pts.push_back({v.x0 + w * (0.3 + 0.4 * k / 3.0), y});
+    act([&] { session_.add_curve(layer, pts, false); });
   }
   void run_script_step();
 
@@ -414,7 +427,8 @@ void ShadingViewer::handle_input() {
   const bool z = window_->key_pressed(GLFW_KEY_Z), y = window_->key_pressed(GLFW_KEY_Y),
              s = window_->key_pressed(GLFW_KEY_S), f = window_->key_pressed(GLFW_KEY_F),
              m = window_->key_pressed(GLFW_KEY_M), p = window_->key_pressed(GLFW_KEY_P),
-             esc = window_->key_pressed(GLFW_KEY_ESCAPE);
+             esc = window_->key_pressed(GLFW_KEY_ESCAPE), del = window_->key_pressed(GLFW_KEY_DELETE),
+             ins = window_->key_pressed(GLFW_KEY_INSERT);
   if (io.WantCaptureKeyboard || drag_ != Drag::None) return;
   try {
     if (ctrl && z && !shift && session_.undo()) edited();
@@ -433,6 +447,13 @@ void ShadingViewer::handle_input() {
       session_.select({});
       overlay_dirty_ = true;
     }
+    // Delete: the selected control point, else the selected curve; Insert: a
+    // point after the selected one
+    if (del && session_.selection().any()) {
+      if (session_.selection().point >= 0) act([&] { session_.delete_point(session_.selection().point); });
+      else act([&] { session_.delete_curve(); });
+    }
+    if (ins && session_.selection().point >= 0) act([&] { session_.insert_point(session_.selection().point); });
   } catch (const std::exception& e) {
     report_error(e.what());
   }
@@ -528,6 +549,49 @@ void ShadingViewer::draw_ui() {
       change(c, !ImGui::IsItemActivated());
       c = {};
     }
+    if (sel.point >= 0) {
+      if (ImGui::Button("Insert point after (Ins)")) act([&] { session_.insert_point(sel.point); });
+      ImGui::SameLine();
+      if (ImGui::Button("Delete point (Del)")) act([&] { session_.delete_point(sel.point); });
+    }
+    if (ImGui::Button("Delete curve")) act([&] { session_.delete_curve(); });
+  }
+  if (ImGui::Button("New curve")) add_curve_in_view(sel.any() ? sel.layer : static_cast<int>(d.layers.size()) - 1);
+  if (regions > 0 && ImGui::CollapsingHeader("Regions")) {
+    for (int l = 0; l < static_cast<int>(d.layers.size()); ++l)
+      for (int r = 0; r < static_cast<int>(d.layers[l].regions.size()); ++r) {
+        const shading::Region& reg = d.layers[l].regions[r];
+        ImGui::PushID(l * 100000 + r);
+        float fill[3] = {reg.fill[0], reg.fill[1], reg.fill[2]};
+        float opacity = static_cast<float>(reg.opacity);
+        const std::string name = (d.layers.size() > 1 ? d.layers[l].label(l) + "." : std::string()) + reg.label(r);
+        ImGui::TextUnformatted(name.c_str());
+        if (ImGui::ColorEdit3("fill", fill)) {
+          const bool merge = !ImGui::IsItemActivated();
+          act([&] { session_.set_region_fill(l, r, Color3{fill[0], fill[1], fill[2]}, reg.opacity, merge); });
+        }
+        if (ImGui::SliderFloat("opacity", &opacity, 0, 1)) {
+          const bool merge = !ImGui::IsItemActivated();
+          act([&] { session_.set_region_fill(l, r, reg.fill, opacity, merge); });
+        }
+        ImGui::PopID();
+      }
+  }
+  if (ImGui::CollapsingHeader("Layers")) {
+    for (int l = 0; l < static_cast<int>(d.layers.size()); ++l) {
+      const shading::Layer& layer = d.layers[l];
+      ImGui::PushID(200000 + l);
+      ImGui::TextUnformatted(layer.label(l).c_str());
+      int blend = static_cast<int>(layer.blend);
+      float opacity = static_cast<float>(layer.opacity);
+      if (ImGui::Combo("blend", &blend, "normal\0multiply\0screen\0"))
+        act([&] { session_.set_layer_style(l, static_cast<shading::Blend>(blend), layer.opacity); });
+      if (ImGui::SliderFloat("opacity", &opacity, 0, 1)) {
+        const bool merge = !ImGui::IsItemActivated();
+        act([&] { session_.set_layer_style(l, layer.blend, opacity, merge); });
+      }
+      ImGui::PopID();
+    }
   }
   ImGui::Separator();
   if (ImGui::Button("Undo") && session_.undo()) edited();
@@ -605,6 +669,66 @@ struct ShadingViewer::Actions {
     if (point >= static_cast<int>(pts.size())) throw ArgumentError(a.where + ": no point " + std::to_string(point));
     Vec2 to = a.j.contains("to") ? a.vec2("to") : Vec2{pts[point].x + a.vec2("delta").x, pts[point].y + a.vec2("delta").y};
     v.session_.move_point(point, to);
+    v.edited();
+  }
+  static void insert_point(ShadingViewer& v, const ActionCall& a) {
+    const int after = a.j.value("after", v.session_.selection().point);
+    if (after < 0) throw ArgumentError(a.where + ": give \"after\" or select a control point");
+    v.session_.insert_point(after);
+    v.edited();
+  }
+  static void delete_point(ShadingViewer& v, const ActionCall& a) {
+    const int point = a.j.value("point", v.session_.selection().point);
+    if (point < 0) throw ArgumentError(a.where + ": give \"point\" or select a control point");
+    v.session_.delete_point(point);
+    v.edited();
+  }
+  static void add_curve(ShadingViewer& v, const ActionCall& a) {
+    const auto& pts = a.need("points");
+    if (!pts.is_array()) throw ArgumentError(a.where + ": \"points\" must be [[x, y], ...]");
+    std::vector<Vec2> points;
+    for (const auto& p : pts) {
+      if (!p.is_array() || p.size() != 2) throw ArgumentError(a.where + ": each point must be [x, y]");
+      points.push_back({p[0].get<double>(), p[1].get<double>()});
+    }
+    v.session_.add_curve(a.j.value("layer", 0), points, a.j.value("closed", false));
+    v.edited();
+  }
+  static void delete_curve(ShadingViewer& v, const ActionCall& a) {
+    if (a.j.contains("curve")) v.session_.select({a.j.value("layer", 0), a.need("curve").get<int>(), -1, -1});
+    v.session_.delete_curve();
+    v.edited();
+  }
+  static void region(ShadingViewer& v, const ActionCall& a) {
+    const int l = a.j.value("layer", 0), r = a.need("region").get<int>();
+    const auto& layers = v.session_.drawing().layers;
+    if (l < 0 || l >= static_cast<int>(layers.size()) || r < 0 || r >= static_cast<int>(layers[l].regions.size()))
+      throw ArgumentError(a.where + ": no region " + std::to_string(r) + " in layer " + std::to_string(l));
+    const shading::Region& reg = layers[l].regions[r];
+    Color3 fill = reg.fill;
+    if (a.j.contains("fill")) {
+      const auto col = parse_hex_color(a.j["fill"].get<std::string>());
+      if (!col) throw ArgumentError(a.where + ": malformed colour (use \"#rrggbb\")");
+      fill = *col;
+    }
+    v.session_.set_region_fill(l, r, fill, a.j.value("opacity", reg.opacity), a.j.value("merge", false));
+    v.edited();
+  }
+  static void layer(ShadingViewer& v, const ActionCall& a) {
+    const int l = a.j.value("layer", 0);
+    const auto& layers = v.session_.drawing().layers;
+    if (l < 0 || l >= static_cast<int>(layers.size()))
+      throw ArgumentError(a.where + ": no layer " + std::to_string(l) + " (the drawing has " +
+                          std::to_string(layers.size()) + ")");
+    shading::Blend blend = layers[l].blend;
+    if (a.j.contains("blend")) {
+      const std::string b = a.j["blend"].get<std::string>();
+      if (b == "normal") blend = shading::Blend::Normal;
+      else if (b == "multiply") blend = shading::Blend::Multiply;
+      else if (b == "screen") blend = shading::Blend::Screen;
+      else throw ArgumentError(a.where + ": blend '" + b + "': use normal, multiply or screen");
+    }
+    v.session_.set_layer_style(l, blend, a.j.value("opacity", layers[l].opacity), a.j.value("merge", false));
     v.edited();
   }
   static void undo(ShadingViewer& v, const ActionCall&) {
@@ -722,6 +846,12 @@ const std::vector<ShadingViewer::Actions::Row>& ShadingViewer::Actions::table() 
       {"click", {"at"}, &click},
       {"set", {"extent", "height", "alpha2", "beta2", "alpha3", "beta3", "weight", "color", "merge"}, &set},
       {"move", {"point", "to", "delta"}, &move},
+      {"insert_point", {"after"}, &insert_point},
+      {"delete_point", {"point"}, &delete_point},
+      {"add_curve", {"layer", "points", "closed"}, &add_curve},
+      {"delete_curve", {"layer", "curve"}, &delete_curve},
+      {"region", {"layer", "region", "fill", "opacity", "merge"}, &region},
+      {"layer", {"layer", "blend", "opacity", "merge"}, &layer},
       {"undo", {}, &undo},
       {"redo", {}, &redo},
       {"save", {"path"}, &save},

@@ -254,3 +254,164 @@ TEST(ShadingSession, BadFileLeavesTheSessionAsItWas) {
 
 }  // namespace
 }  // namespace surf2d::viewer
+
+namespace surf2d::viewer {
+namespace {
+
+// ---- structure and style edits (issue 12: regions, layers, curves, points) --
+
+TEST(ShadingSession, RegionFillRecomposesWithoutMeshingAndUndoesToTheSameBits) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  const std::vector<float> original = s->render().pixels;
+  s->set_region_fill(0, 0, Color3{0.1f, 0.6f, 0.2f}, 0.8);
+  const std::vector<float> green = s->render().pixels;
+  EXPECT_FALSE(s->last_update().remeshed);
+  EXPECT_NE(green, original);
+  EXPECT_EQ(green, fresh(*s));
+  // a pixel of the page far from the ball keeps its bits; the ball's centre turned green
+  const auto at = [](const std::vector<float>& px, int x, int y, int c) { return px[(static_cast<size_t>(y) * 200 + x) * 4 + c]; };
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(at(green, 5, 5, c), at(original, 5, 5, c));
+  EXPECT_GT(at(green, 100, 90, 1), at(original, 100, 90, 1) + 0.1f);
+  // dragging the picker: one undo step back to the very original bits
+  s->set_region_fill(0, 0, Color3{0.1f, 0.6f, 0.3f}, 0.8, /*merge=*/true);
+  s->set_region_fill(0, 0, Color3{0.1f, 0.6f, 0.4f}, 0.8, /*merge=*/true);
+  EXPECT_EQ(s->drawing().layers[0].regions[0].fill, (Color3{0.1f, 0.6f, 0.4f}));
+  ASSERT_TRUE(s->undo());
+  EXPECT_FALSE(s->can_undo());
+  EXPECT_EQ(s->render().pixels, original);
+  EXPECT_FALSE(s->dirty());
+  ASSERT_TRUE(s->redo());
+  EXPECT_EQ(s->render().pixels, fresh(*s));
+  // refusals change nothing
+  const std::string before = shading::to_json(s->drawing());
+  EXPECT_THROW(s->set_region_fill(0, 1, Color3{0, 0, 0}, 1), ArgumentError);
+  EXPECT_THROW(s->set_region_fill(0, 0, Color3{0, 0, 0}, 1.5), InputError);
+  EXPECT_THROW(s->set_region_fill(0, 0, Color3{2, 0, 0}, 1), InputError);
+  EXPECT_EQ(shading::to_json(s->drawing()), before);
+}
+
+TEST(ShadingSession, LayerStyleOnlyComposesAgain) {
+  Temp t;
+  const char* layered = R"({"domain": [0, 0, 200, 160], "layers": [
+    {"name": "base", "background": "#d0d8e0",
+     "curves": [{"name": "ball", "closed": true, "points": [[60,40],[140,40],[150,110],[100,140],[50,110]], "extent": 18, "height": 30}],
+     "regions": [{"name": "ball", "fill": "#c04030", "boundary": "ball"}]},
+    {"name": "shadow", "blend": "multiply", "background": "#ffffff",
+     "curves": [{"name": "drop", "closed": true, "points": [[20,20],[80,20],[80,70],[20,70]], "extent": 10, "height": -30}],
+     "regions": [{"name": "drop", "fill": "#8090a0", "boundary": "drop"}]}]})";
+  auto s = open_session(write(t.dir / "d.json", layered));
+  const std::vector<float> original = s->render().pixels;
+  s->set_layer_style(1, shading::Blend::Screen, 0.5);
+  const std::vector<float> screen = s->render().pixels;
+  EXPECT_FALSE(s->last_update().remeshed);
+  EXPECT_EQ(s->last_update().surfaces_updated, 0);
+  EXPECT_NE(screen, original);
+  EXPECT_EQ(screen, fresh(*s));
+  EXPECT_EQ(s->drawing().layers[1].blend, shading::Blend::Screen);
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->render().pixels, original);
+  EXPECT_EQ(s->drawing().layers[1].blend, shading::Blend::Multiply);
+  EXPECT_THROW(s->set_layer_style(2, shading::Blend::Normal, 1), ArgumentError);
+  EXPECT_THROW(s->set_layer_style(1, shading::Blend::Normal, -0.1), InputError);
+  // the saved drawing holds the style
+  s->set_layer_style(1, shading::Blend::Normal, 0.25);
+  s->save();
+  const shading::ShadingDrawing saved = shading::read_drawing(t.dir / "d.json");
+  EXPECT_EQ(saved.layers[1].blend, shading::Blend::Normal);
+  EXPECT_DOUBLE_EQ(saved.layers[1].opacity, 0.25);
+}
+
+TEST(ShadingSession, InsertAndDeleteControlPoints) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  const std::vector<float> original = s->render().pixels;
+  s->select({0, 0, 1, -1});
+  s->insert_point(1);  // between (140,40) and (150,110)
+  const auto& ball = s->drawing().layers[0].curves.curves[0];
+  ASSERT_EQ(ball.curve.points.size(), 6u);
+  EXPECT_EQ(ball.curve.points[2], (Vec2{145, 75}));
+  EXPECT_EQ(ball.attributes[0].size(), 6u);
+  EXPECT_EQ(ball.curve.corner.size(), 6u);
+  EXPECT_DOUBLE_EQ(ball.attributes[1][2].height, 30);
+  EXPECT_EQ(s->selection().point, 2);
+  const std::vector<float> inserted = s->render().pixels;
+  EXPECT_TRUE(s->last_update().remeshed);
+  EXPECT_NE(inserted, original);
+  EXPECT_EQ(inserted, fresh(*s));
+  // a closed curve wraps: after the last point
+  s->insert_point(5);
+  EXPECT_EQ(s->drawing().layers[0].curves.curves[0].curve.points.size(), 7u);
+  ASSERT_TRUE(s->undo());
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->render().pixels, original);
+  EXPECT_LT(s->selection().point, 5);  // (never a point the curve does not have)
+  // the stroke is open with 3 points: delete one, the next deletion is refused
+  s->select({0, 1, 1, -1});
+  EXPECT_THROW(s->insert_point(2), ArgumentError);  // after an open curve's last point
+  s->delete_point(1);
+  EXPECT_EQ(s->drawing().layers[0].curves.curves[1].curve.points.size(), 2u);
+  EXPECT_EQ(s->render().pixels, fresh(*s));
+  s->select({0, 1, 0, -1});
+  try {
+    s->delete_point(0);
+    FAIL() << "an open curve of 2 points lost one";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 2"), std::string::npos) << e.what();
+  }
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->render().pixels, original);
+}
+
+TEST(ShadingSession, AddAndDeleteCurves) {
+  Temp t;
+  auto s = open_session(write(t.dir / "d.json", kDrawing));
+  const std::vector<float> original = s->render().pixels;
+  const std::string original_json = shading::to_json(s->drawing());
+  s->add_curve(0, {{20, 20}, {60, 15}, {100, 20}}, false);
+  ASSERT_EQ(s->drawing().layers[0].curves.curves.size(), 3u);
+  EXPECT_EQ(s->selection().curve, 2);
+  const auto& added = s->drawing().layers[0].curves.curves[2];
+  EXPECT_DOUBLE_EQ(added.attributes[0][0].height, 20);  // §5.4
+  EXPECT_GT(added.attributes[0][0].extent, 0);
+  const std::vector<float> with = s->render().pixels;
+  EXPECT_TRUE(s->last_update().remeshed);
+  EXPECT_NE(with, original);
+  EXPECT_EQ(with, fresh(*s));
+  // delete it again: the original bits and drawing
+  s->delete_curve();
+  EXPECT_EQ(s->render().pixels, original);
+  EXPECT_EQ(shading::to_json(s->drawing()), original_json);
+  // the stroke goes; the region's reference to the ball stays right
+  s->select({0, 1, -1, -1});
+  s->delete_curve();
+  EXPECT_EQ(s->drawing().layers[0].curves.curves.size(), 1u);
+  EXPECT_EQ(s->render().pixels, fresh(*s));
+  // the ball bounds the region: refused, naming it
+  s->select({0, 0, -1, -1});
+  try {
+    s->delete_curve();
+    FAIL() << "a region's outline was deleted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("regions[0] 'ball'"), std::string::npos) << e.what();
+  }
+  // three undos: back to the file
+  ASSERT_TRUE(s->undo());
+  ASSERT_TRUE(s->undo());
+  ASSERT_TRUE(s->undo());
+  EXPECT_FALSE(s->can_undo());
+  EXPECT_EQ(shading::to_json(s->drawing()), original_json);
+  EXPECT_EQ(s->render().pixels, original);
+  // refusals
+  EXPECT_THROW(s->add_curve(0, {{20, 20}}, false), ArgumentError);
+  EXPECT_THROW(s->add_curve(0, {{20, 20}, {40, 20}}, true), ArgumentError);
+  EXPECT_THROW(s->add_curve(4, {{20, 20}, {40, 20}}, false), ArgumentError);
+  // a curve crossing the ball: refused by the drawing's checks, nothing changes
+  EXPECT_THROW(s->add_curve(0, {{10, 80}, {190, 80}}, false), InputError);
+  EXPECT_EQ(shading::to_json(s->drawing()), original_json);
+  EXPECT_TRUE(s->can_redo());  // the refusals did not cut the redo history
+  EXPECT_FALSE(s->can_undo());
+}
+
+}  // namespace
+}  // namespace surf2d::viewer

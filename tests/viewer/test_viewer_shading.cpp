@@ -121,6 +121,60 @@ TEST(ViewerShading, EditsAreLocalAndThePictureIsWhatShadeRenders) {
   EXPECT_GT(same, static_cast<long>(0.5 * a.width * a.height));
 }
 
+// Structure and style from a script: a new curve, a point inserted and one
+// deleted, a region's fill, a layer's blend and opacity; a refused deletion
+// (the ball bounds the region) is shown and changes nothing; the picture is
+// `surf2d shade` of the saved drawing.
+TEST(ViewerShading, RegionsLayersCurvesAndPointsFromAScript) {
+  Temp t;
+  const fs::path drawing = t.dir / "ball.json", saved = t.dir / "saved.json", shot = t.dir / "shot.png",
+                 script = t.dir / "s.json", log = t.dir / "log.txt";
+  viewer_test::write(drawing, kDrawing);
+  viewer_test::write(script, R"([
+    {"action": "wait", "frames": 1},
+    {"action": "add_curve", "points": [[20, 20], [60, 14], [100, 20]]},
+    {"action": "expect", "selected": [0, 2], "no_error": true},
+    {"action": "insert_point", "after": 0},
+    {"action": "select", "curve": 0, "point": 2},
+    {"action": "delete_point"},
+    {"action": "region", "region": 0, "fill": "#3060c0", "opacity": 0.9},
+    {"action": "stats", "label": "fill"},
+    {"action": "expect", "remeshed": false},
+    {"action": "layer", "blend": "multiply", "opacity": 0.8},
+    {"action": "delete_curve", "curve": 0},
+    {"action": "expect", "error_contains": "bounds regions[0] 'ball'"},
+    {"action": "layer", "blend": "sideways"},
+    {"action": "expect", "error_contains": "use normal, multiply or screen"},
+    {"action": "save", "path": ")" + saved.string() + R"("},
+    {"action": "screenshot", "path": ")" + shot.string() + R"("},
+    {"action": "quit", "discard": true}])");
+  ASSERT_EQ(run_viewer(q(drawing) + " --script " + q(script) + " --width 400 --height 320", log), 0) << slurp(log);
+  const std::string text = slurp(log);
+  const shading::ShadingDrawing back = shading::read_drawing(saved);
+  const auto& curves = back.layers[0].curves.curves;
+  ASSERT_EQ(curves.size(), 3u);
+  EXPECT_EQ(curves[2].curve.points.size(), 4u);  // 3 + the inserted one
+  EXPECT_EQ(curves[2].curve.points[1], (Vec2{40, 17}));
+  EXPECT_EQ(curves[0].curve.points.size(), 4u);  // the ball lost point 2
+  EXPECT_EQ(curves[0].curve.points[2], (Vec2{100, 140}));
+  EXPECT_NEAR(back.layers[0].regions[0].fill[2], 0xc0 / 255.0, 1e-6);
+  EXPECT_DOUBLE_EQ(back.layers[0].regions[0].opacity, 0.9);
+  EXPECT_EQ(back.layers[0].blend, shading::Blend::Multiply);
+  EXPECT_DOUBLE_EQ(back.layers[0].opacity, 0.8);
+  int w = 0, h = 0;
+  const std::string view = logged_view(text, shot, &w, &h);
+  ASSERT_FALSE(view.empty()) << text;
+  const fs::path again = t.dir / "again.png", shade_log = t.dir / "shade.txt";
+  ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " shade " + q(saved) + " -o " + q(again) + " --view " + view +
+                             " --width " + std::to_string(w) + " --height " + std::to_string(h) + " > " +
+                             q(shade_log) + " 2>&1"),
+            0)
+      << slurp(shade_log);
+  const Image a = read_png(shot), b = read_png(again);
+  ASSERT_EQ(a.width, b.width);
+  EXPECT_EQ(a.pixels, b.pixels) << "PSNR " << viewer_test::psnr(a, b);
+}
+
 TEST(ViewerShading, BadDrawingExitsOneNamingIt) {
   Temp t;
   const fs::path drawing = t.dir / "bad.json", log = t.dir / "log.txt";
