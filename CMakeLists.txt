@@ -38,8 +38,12 @@ endfunction()
 
 # surf2d_library(NAME SOURCES... DEPS...) — one library per module, exported as
 # surf2d::NAME; headers of module M are included as "M/header.h".
+# surf2d_library(NAME [NO_HEADERS] SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...):
+# the library surf2d_NAME (surf2d::NAME), installed and exported with its
+# directory's headers (NO_HEADERS: a second library of a directory whose
+# headers the first one installs).
 function(surf2d_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_HEADERS" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(surf2d_${name} ${ARG_SOURCES})
   add_library(surf2d::${name} ALIAS surf2d_${name})
   set_target_properties(surf2d_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME surf2d_${name})
@@ -51,8 +55,10 @@ function(surf2d_library name)
   install(TARGETS surf2d_${name} EXPORT surf2dTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/surf2d/${name}
-    FILES_MATCHING PATTERN "*.h" PATTERN "detail" EXCLUDE)
+  if(NOT ARG_NO_HEADERS)
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/surf2d/${name}
+      FILES_MATCHING PATTERN "*.h" PATTERN "detail" EXCLUDE)
+  endif()
 endfunction()
 
 find_package(TBB REQUIRED)

@@ -4,6 +4,9 @@
 # CGAL and OpenVDB are private and live in separate translation units
 # (voronoi.cpp, sparse_field.cpp): never in headers, never together; the
 # diagram's queries (voronoi_queries.cpp) work on CGAL-free arrays.
+# The sparse field is a library of its own, surf2d::distance_sparse, so that
+# only its users load OpenVDB: linked into every process, its 69k relocations
+# were a tenth of a second of start-up CPU for each `surf2d` command.
 find_package(CGAL REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
@@ -18,12 +21,16 @@ surf2d_library(distance
     edt_scalar.cpp
     edt_avx2.cpp
     edt_avx512.cpp
-    sparse_field.cpp
     voronoi.cpp
     voronoi_queries.cpp
     trace.cpp
   PUBLIC_DEPS surf2d::core TBB::tbb
-  PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
+  PRIVATE_DEPS CGAL::CGAL)
+# (its header, distance/sparse_field.h, is installed with distance's)
+surf2d_library(distance_sparse NO_HEADERS
+  SOURCES sparse_field.cpp
+  PUBLIC_DEPS surf2d::distance
+  PRIVATE_DEPS OpenVDB::openvdb)
 
 # The EDT (detail/edt.h): the public entry points, the banded algorithm, the
 # dispatch and one file per kernel path. Its vector and scalar paths promise
