@@ -11,9 +11,6 @@
 #include <limits>
 #include <map>
 #include <set>
-#include <queue>
-#include <tuple>
-#include <unordered_map>
 #include <vector>
 
 #include "offset/detail/mesher.h"
@@ -167,26 +164,28 @@ void Mesher::resolve_intersections() {
   // (the crossings on both rays between their base points and the pair's
   // intersection), repeatedly. Truncating only shortens rays, so crossings
   // only disappear and counts only fall: the crossing pairs are found once and
-  // then maintained incrementally, with a priority queue of pairs keyed by
-  // (count, i, k) that gets a fresh entry whenever a pair's count may have
-  // changed (stale entries are skipped when popped). Each hit also holds the
-  // pair's parameter on the other ray, and counts are binary searches in the
-  // sorted hits, so re-keying the pairs of a ray with h crossings costs
-  // O(h log h), not O(h^2) (an open curve of thousands of control points on
-  // a wavy line has rays crossing hundreds of others); an entry equal to one
-  // still queued is not pushed again. O(P log P) for P crossing pairs.
+  // then maintained incrementally, in an indexed heap of pairs keyed by
+  // (count, i, k) whose entry is updated whenever a pair's count changes.
+  // Each hit also holds the pair's parameter on the other ray, and counts
+  // are binary searches in the sorted hits, so re-keying the pairs of a ray
+  // with h crossings costs O(h log h), not O(h^2) (an open curve of
+  // thousands of control points on a wavy line has rays crossing hundreds of
+  // others). O((P + C) log P) for P crossing pairs and C count changes.
   struct Hit {
     int other;
+    int slot;  // the pair's entry in the heap below (the same in both rays' hits)
     double t;  // parameter along this ray
     double u;  // parameter along the other ray
   };
   const auto hit_order = [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); };
   std::vector<std::vector<Hit>> hits(n);  // per ray, sorted by (t, other)
+  int num_pairs = 0;
   for (auto [i, k] : pairs()) {
     double ti = 0, tk = 0;
     if (!crosses(i, k, ti, tk)) continue;
-    hits[i].push_back({k, ti, tk});
-    hits[k].push_back({i, tk, ti});
+    hits[i].push_back({k, num_pairs, ti, tk});
+    hits[k].push_back({i, num_pairs, tk, ti});
+    ++num_pairs;
   }
   for (auto& h : hits) std::sort(h.begin(), h.end(), hit_order);
   auto find_hit = [&](int i, int k) -> const Hit* {
@@ -198,54 +197,139 @@ void Mesher::resolve_intersections() {
     const auto& h = hits[i];
     return static_cast<int>(std::partition_point(h.begin(), h.end(), [t](const Hit& x) { return x.t < t; }) - h.begin());
   };
-  using Entry = std::tuple<int, int, int>;  // (count, i, k) with i < k
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  // The key of the pair's latest entry while that entry is still queued
-  // (an entry (key, pair) is then in the queue): pushing it again changes
-  // nothing, since identical entries pop together and the second one is
-  // always skipped.
-  std::unordered_map<std::uint64_t, int> queued;
-  const auto pair_id = [](int i, int k) {
-    return (static_cast<std::uint64_t>(std::min(i, k)) << 32) | static_cast<std::uint32_t>(std::max(i, k));
+  // The crossing pairs in an indexed binary min-heap by (count, i, k), i < k:
+  // a pair's entry is updated in place when its count changes, so the heap
+  // holds one entry per live pair (the lazy std::priority_queue it replaces
+  // held one per change, a million for 4,000 columns of a wavy curve, and
+  // its pops were cache misses). Pairs leave it when popped.
+  struct PairHeap {
+    std::vector<std::array<int, 3>> item;  // slot -> (count, i, k)
+    std::vector<int> pos;                  // slot -> index in heap; -1 once popped, -2 before it is added
+    std::vector<int> heap;                 // slots
+    explicit PairHeap(int slots) : item(static_cast<size_t>(slots)), pos(static_cast<size_t>(slots), -2) {}
+    bool before(int a, int b) const { return item[a] < item[b]; }
+    void place(size_t x, int slot) {
+      heap[x] = slot;
+      pos[slot] = static_cast<int>(x);
+    }
+    void up(size_t x) {
+      const int s = heap[x];
+      while (x > 0 && before(s, heap[(x - 1) / 2])) {
+        place(x, heap[(x - 1) / 2]);
+        x = (x - 1) / 2;
+      }
+      place(x, s);
+    }
+    void down(size_t x) {
+      const int s = heap[x];
+      for (;;) {
+        size_t c = 2 * x + 1;
+        if (c >= heap.size()) break;
+        if (c + 1 < heap.size() && before(heap[c + 1], heap[c])) ++c;
+        if (!before(heap[c], s)) break;
+        place(x, heap[c]);
+        x = c;
+      }
+      place(x, s);
+    }
+    void add(int slot, int key, int i, int k) {
+      item[slot] = {key, i, k};
+      heap.push_back(slot);
+      up(heap.size() - 1);
+    }
+    /// The pair's count is `key` now (its first count adds it).
+    void set(int slot, int key, int i, int k) {
+      if (pos[slot] == -2) return add(slot, key, i, k);
+      if (pos[slot] < 0) return;  // (popped: resolved or no longer crossing)
+      const int old = item[slot][0];
+      if (old == key) return;
+      item[slot][0] = key;
+      if (key < old) up(static_cast<size_t>(pos[slot]));
+      else down(static_cast<size_t>(pos[slot]));
+    }
+    int pop() {
+      const int top = heap.front();
+      pos[top] = -1;
+      const int last = heap.back();
+      heap.pop_back();
+      if (!heap.empty()) {
+        place(0, last);
+        down(0);
+      }
+      return top;
+    }
   };
-  auto push_hit = [&](int i, const Hit& h) {  // the pair (i, h.other), with h in hits[i]
+  PairHeap queue(num_pairs);
+  auto push_hit = [&](int i, const Hit& h) {  // the pair (i, h.other), with h in hits[i]: its current count
     const int key = count_before(i, h.t) + count_before(h.other, h.u);
-    auto [it, fresh] = queued.try_emplace(pair_id(i, h.other), key);
-    if (!fresh && it->second == key) return;
-    it->second = key;
-    queue.push({key, std::min(i, h.other), std::max(i, h.other)});
+    queue.set(h.slot, key, std::min(i, h.other), std::max(i, h.other));
   };
   for (int i = 0; i < n; ++i)
     for (const Hit& h : hits[i])
       if (i < h.other) push_hit(i, h);
-  // re-tests every pair of ray i after its outer point moved
+  // Re-tests every pair of ray i after its outer point moved, and re-keys
+  // the pairs whose count changed. Every key in the heap equals its pair's
+  // current count (each change is pushed), so a push whose key did not
+  // change does nothing: only the pairs that may have changed are pushed,
+  // which gives the very same order as pushing all of them. On a partner k
+  // the hit with i either stays where it was (the same t and other, since k
+  // did not move: k's counts are unchanged) or goes, which lowers the count
+  // of k's hits beyond it only (counts are of hits before). k's hit is found
+  // by binary search in its sorted list. This keeps a cluster of h mutually
+  // crossing rays at O(h log h) per truncation instead of O(h^2 log h).
+  struct Partner {
+    int k, slot;
+    double t;  // the parameter of the hit with i on k
+  };
+  std::vector<Partner> partners;
+  std::vector<std::pair<int, double>> rekey;     // (k, re-key k's hits from this parameter on)
   auto refresh = [&](int i) {
-    std::vector<int> partners;
-    for (const Hit& h : hits[i]) partners.push_back(h.other);
+    partners.clear();
+    rekey.clear();
+    for (const Hit& h : hits[i]) partners.push_back({h.other, h.slot, h.u});
     hits[i].clear();
-    for (int k : partners) {
+    for (const Partner& p : partners) {
+      const int k = p.k;
+      const double tk_old = p.t;
       auto& hk = hits[k];
-      hk.erase(std::remove_if(hk.begin(), hk.end(), [&](const Hit& h) { return h.other == i; }), hk.end());
+      auto at = std::lower_bound(hk.begin(), hk.end(), Hit{i, p.slot, tk_old, 0.0}, hit_order);
+      if (at == hk.end() || at->other != i)  // (not where its twin says: search)
+        at = std::find_if(hk.begin(), hk.end(), [&](const Hit& h) { return h.other == i; });
+      if (at != hk.end()) hk.erase(at);
       double ti = 0, tk = 0;
       if (crosses(i, k, ti, tk)) {
-        hits[i].push_back({k, ti, tk});
-        const Hit h{i, tk, ti};
+        hits[i].push_back({k, p.slot, ti, tk});
+        const Hit h{i, p.slot, tk, ti};
         hk.insert(std::upper_bound(hk.begin(), hk.end(), h, hit_order), h);
+        if (tk != tk_old) rekey.push_back({k, -std::numeric_limits<double>::infinity()});
+      } else {
+        rekey.push_back({k, tk_old});
       }
     }
     std::sort(hits[i].begin(), hits[i].end(), hit_order);
     // counts on ray i and on its partners' rays may have changed
     for (const Hit& h : hits[i]) push_hit(i, h);
-    for (int k : partners)
-      for (const Hit& h : hits[k]) push_hit(k, h);
+    for (const auto& [k, from] : rekey) {
+      const auto& hk = hits[k];
+      for (auto it = std::partition_point(hk.begin(), hk.end(), [from = from](const Hit& x) { return x.t < from; });
+           it != hk.end(); ++it)
+        push_hit(k, *it);
+    }
   };
-  for (int iter = 0; iter < 4 * n + 10 && !queue.empty();) {
-    const auto [key, i, k] = queue.top();
-    queue.pop();
-    if (auto q = queued.find(pair_id(i, k)); q != queued.end() && q->second == key) queued.erase(q);
+  for (int iter = 0; iter < 4 * n + 10 && !queue.heap.empty();) {
+    const int slot = queue.pop();
+    const auto [key, i, k] = queue.item[static_cast<size_t>(slot)];
     const Hit* hi = find_hit(i, k);
     if (!hi) continue;  // no longer crossing
-    if (count_before(i, hi->t) + count_before(k, hi->u) != key) continue;  // stale (a fresher entry exists)
+    if (const int now = count_before(i, hi->t) + count_before(k, hi->u); now != key) {
+      // (never: every change of a count is pushed; were one missed, the
+      // pair would go back with its count rather than be lost)
+      queue.pos[static_cast<size_t>(slot)] = static_cast<int>(queue.heap.size());
+      queue.heap.push_back(slot);
+      queue.item[static_cast<size_t>(slot)][0] = now;
+      queue.up(queue.heap.size() - 1);
+      continue;
+    }
     ++iter;
     const Vec2 I = cols_[i].q + hi->t * (cols_[i].outer - cols_[i].q);
     const bool both = cols_[i].tagged && cols_[k].tagged;
