@@ -204,9 +204,9 @@ void Mesher::resolve_intersections() {
   // its pops were cache misses). Pairs leave it when popped.
   struct PairHeap {
     std::vector<std::array<int, 3>> item;  // slot -> (count, i, k)
-    std::vector<int> pos;                  // slot -> index in heap; -1 once popped, -2 before it is added
+    std::vector<int> pos;                  // slot -> index in heap, -1 when not in it
     std::vector<int> heap;                 // slots
-    explicit PairHeap(int slots) : item(static_cast<size_t>(slots)), pos(static_cast<size_t>(slots), -2) {}
+    explicit PairHeap(int slots) : item(static_cast<size_t>(slots)), pos(static_cast<size_t>(slots), -1) {}
     bool before(int a, int b) const { return item[a] < item[b]; }
     void place(size_t x, int slot) {
       heap[x] = slot;
@@ -237,10 +237,9 @@ void Mesher::resolve_intersections() {
       heap.push_back(slot);
       up(heap.size() - 1);
     }
-    /// The pair's count is `key` now (its first count adds it).
+    /// The pair's count is `key` now (a pair not in the heap goes in).
     void set(int slot, int key, int i, int k) {
-      if (pos[slot] == -2) return add(slot, key, i, k);
-      if (pos[slot] < 0) return;  // (popped: resolved or no longer crossing)
+      if (pos[slot] < 0) return add(slot, key, i, k);
       const int old = item[slot][0];
       if (old == key) return;
       item[slot][0] = key;
@@ -267,69 +266,46 @@ void Mesher::resolve_intersections() {
   for (int i = 0; i < n; ++i)
     for (const Hit& h : hits[i])
       if (i < h.other) push_hit(i, h);
-  // Re-tests every pair of ray i after its outer point moved, and re-keys
-  // the pairs whose count changed. Every key in the heap equals its pair's
-  // current count (each change is pushed), so a push whose key did not
-  // change does nothing: only the pairs that may have changed are pushed,
-  // which gives the very same order as pushing all of them. On a partner k
-  // the hit with i either stays where it was (the same t and other, since k
-  // did not move: k's counts are unchanged) or goes, which lowers the count
-  // of k's hits beyond it only (counts are of hits before). k's hit is found
-  // by binary search in its sorted list. This keeps a cluster of h mutually
-  // crossing rays at O(h log h) per truncation instead of O(h^2 log h).
+  // Re-tests every pair of ray i after its outer point moved; the counts on
+  // ray i and on its partners' rays may have changed: every pair on them is
+  // pushed (a push of an unchanged count does nothing; a pair not in the
+  // heap, see the loop below, goes back in). A partner's hit with i is found
+  // by binary search in its sorted list.
   struct Partner {
     int k, slot;
     double t;  // the parameter of the hit with i on k
   };
   std::vector<Partner> partners;
-  std::vector<std::pair<int, double>> rekey;     // (k, re-key k's hits from this parameter on)
   auto refresh = [&](int i) {
     partners.clear();
-    rekey.clear();
     for (const Hit& h : hits[i]) partners.push_back({h.other, h.slot, h.u});
     hits[i].clear();
     for (const Partner& p : partners) {
-      const int k = p.k;
-      const double tk_old = p.t;
-      auto& hk = hits[k];
-      auto at = std::lower_bound(hk.begin(), hk.end(), Hit{i, p.slot, tk_old, 0.0}, hit_order);
+      auto& hk = hits[p.k];
+      auto at = std::lower_bound(hk.begin(), hk.end(), Hit{i, p.slot, p.t, 0.0}, hit_order);
       if (at == hk.end() || at->other != i)  // (not where its twin says: search)
         at = std::find_if(hk.begin(), hk.end(), [&](const Hit& h) { return h.other == i; });
       if (at != hk.end()) hk.erase(at);
       double ti = 0, tk = 0;
-      if (crosses(i, k, ti, tk)) {
-        hits[i].push_back({k, p.slot, ti, tk});
+      if (crosses(i, p.k, ti, tk)) {
+        hits[i].push_back({p.k, p.slot, ti, tk});
         const Hit h{i, p.slot, tk, ti};
         hk.insert(std::upper_bound(hk.begin(), hk.end(), h, hit_order), h);
-        if (tk != tk_old) rekey.push_back({k, -std::numeric_limits<double>::infinity()});
-      } else {
-        rekey.push_back({k, tk_old});
       }
     }
     std::sort(hits[i].begin(), hits[i].end(), hit_order);
-    // counts on ray i and on its partners' rays may have changed
     for (const Hit& h : hits[i]) push_hit(i, h);
-    for (const auto& [k, from] : rekey) {
-      const auto& hk = hits[k];
-      for (auto it = std::partition_point(hk.begin(), hk.end(), [from = from](const Hit& x) { return x.t < from; });
-           it != hk.end(); ++it)
-        push_hit(k, *it);
-    }
+    for (const Partner& p : partners)
+      for (const Hit& h : hits[p.k]) push_hit(p.k, h);
   };
   for (int iter = 0; iter < 4 * n + 10 && !queue.heap.empty();) {
     const int slot = queue.pop();
     const auto [key, i, k] = queue.item[static_cast<size_t>(slot)];
     const Hit* hi = find_hit(i, k);
     if (!hi) continue;  // no longer crossing
-    if (const int now = count_before(i, hi->t) + count_before(k, hi->u); now != key) {
-      // (never: every change of a count is pushed; were one missed, the
-      // pair would go back with its count rather than be lost)
-      queue.pos[static_cast<size_t>(slot)] = static_cast<int>(queue.heap.size());
-      queue.heap.push_back(slot);
-      queue.item[static_cast<size_t>(slot)][0] = now;
-      queue.up(queue.heap.size() - 1);
-      continue;
-    }
+    // a count that changed without a push (a hit dropped below): the pair
+    // waits out of the heap until a refresh of its rays pushes it again
+    if (count_before(i, hi->t) + count_before(k, hi->u) != key) continue;
     ++iter;
     const Vec2 I = cols_[i].q + hi->t * (cols_[i].outer - cols_[i].q);
     const bool both = cols_[i].tagged && cols_[k].tagged;
