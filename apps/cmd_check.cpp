@@ -12,6 +12,7 @@
 #include "apps/memory_guard.h"
 #include "gradmesh/folds.h"
 #include "halfedge/analysis.h"
+#include "subdivide/fvar.h"
 #include "subdivide/refine.h"
 
 namespace surf2d::app {
@@ -48,6 +49,14 @@ CommandRegistration reg{{
         }
         const MeshReport report = analyze(mesh);
         std::cout << args->input << ":\n" << format_report(report);
+        if (mesh.has_corner_colors()) {  // (a line of its own: reports of other meshes are unchanged)
+          const FVarMesh fv = build_fvar_mesh(mesh, options.corner_rule);
+          std::cout << "corner colours: " << mesh.corner_colors.corners.size() << " corners set, "
+                    << mesh.corner_colors.colors.size() << " in the table; " << fv.mesh.num_vertices()
+                    << " colour values at " << mesh.num_vertices() << " vertices; seams: " << fv.seam_edges
+                    << " edges, " << fv.seam_vertices << " vertices (interpolation "
+                    << to_string(mesh.corner_colors.interpolation) << ")\n";
+        }
         std::cout << std::flush;
         int problems = 0;
         // (each folding weight pair was already warned about, once, by the reader's

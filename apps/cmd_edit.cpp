@@ -29,6 +29,8 @@ struct Args {
   bool pin = false, clear = false, quiet = false;
   std::vector<std::string> weights;
   std::vector<std::string> corners;
+  std::vector<std::string> corner_colors, seams;
+  std::string seam_color, fvar_interpolation;
 };
 
 
@@ -66,6 +68,148 @@ std::pair<int, double> parse_corner(const std::string& text) {
   return {as_index(*v, "--corner " + text), sharpness};
 }
 
+/// The table entry of `c` in the mesh's corner colours (an existing entry of
+/// exactly that colour, else a new one).
+int corner_color_entry(Mesh& mesh, Color3 c) {
+  auto& table = mesh.corner_colors.colors;
+  for (size_t k = 0; k < table.size(); ++k)
+    if (table[k] == c) return static_cast<int>(k);
+  table.push_back(c);
+  return static_cast<int>(table.size()) - 1;
+}
+
+/// The corner of control face f at vertex v, or -1.
+int corner_of(const Mesh& mesh, int f, int v) {
+  for (int c = mesh.face_offsets[f]; c < mesh.face_offsets[f + 1]; ++c)
+    if (mesh.face_vertices[c] == v) return c;
+  return -1;
+}
+
+/// The face holding halfedge a -> b, or -1.
+int face_of_halfedge(const Mesh& mesh, int a, int b) {
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const auto fv = mesh.face(f);
+    for (size_t k = 0; k < fv.size(); ++k)
+      if (fv[k] == a && fv[(k + 1) % fv.size()] == b) return f;
+  }
+  return -1;
+}
+
+/// "F,V,COLOUR" of --corner-color: COLOUR #rrggbb, or "vertex" (the vertex's colour, no entry).
+void apply_corner_color(Mesh& mesh, const std::string& text) {
+  const std::string shape = "F,V,#rrggbb (face F, its vertex V, the corner's colour; or F,V,vertex to remove it)";
+  const size_t c1 = text.find(','), c2 = c1 == std::string::npos ? c1 : text.find(',', c1 + 1);
+  if (c2 == std::string::npos) throw ArgumentError("--corner-color: expected " + shape + ", got '" + text + "'");
+  const std::optional<double> f = parse_finite(text.substr(0, c1)), v = parse_finite(text.substr(c1 + 1, c2 - c1 - 1));
+  if (!f || !v) throw ArgumentError("--corner-color " + text + ": expected " + shape);
+  const int face = as_index(*f, "--corner-color " + text), vertex = as_index(*v, "--corner-color " + text);
+  if (face >= mesh.num_faces())
+    throw ArgumentError("--corner-color " + text + ": the mesh has " + std::to_string(mesh.num_faces()) +
+                        " faces (0.." + std::to_string(mesh.num_faces() - 1) + ")");
+  if (corner_of(mesh, face, vertex) < 0) {
+    std::string list;
+    for (int u : mesh.face(face)) list += (list.empty() ? "" : ", ") + std::to_string(u);
+    throw ArgumentError("--corner-color " + text + ": vertex " + std::to_string(vertex) + " is not a corner of face " +
+                        std::to_string(face) + " (its vertices: " + list + ")");
+  }
+  const std::string colour = text.substr(c2 + 1);
+  if (colour == "vertex") {
+    mesh.corner_colors.corners.erase({face, vertex});
+    return;
+  }
+  const std::optional<Color3> c = parse_hex_color(colour);
+  if (!c) throw ArgumentError("--corner-color " + text + ": '" + colour + "' is not a colour (use #rrggbb, or vertex)");
+  mesh.corner_colors.corners[{face, vertex}] = corner_color_entry(mesh, *c);
+}
+
+/// --seam V0,V1,..,Vn: the corners on the right of the path (the faces holding
+/// its halfedges reversed, and those between them around each path vertex)
+/// get their own colour: `colour`, or their vertex's colour. A path end inside
+/// the mesh keeps one value (the seam ends there, a dart); an end on the
+/// boundary is split up to the boundary. Returns the corners set.
+int apply_seam(Mesh& mesh, const std::string& text, const std::optional<Color3>& colour) {
+  std::vector<double> ids;
+  {
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      const std::optional<double> d = parse_finite(item);
+      if (!d) throw ArgumentError("--seam: '" + item + "' is not a vertex index (expected V0,V1,...)");
+      ids.push_back(*d);
+    }
+  }
+  if (ids.size() < 2) throw ArgumentError("--seam " + text + ": give at least two vertices (a path of control edges)");
+  std::vector<int> path;
+  for (double d : ids) {
+    path.push_back(as_index(d, "--seam " + text));
+    if (path.back() >= mesh.num_vertices())
+      throw ArgumentError("--seam " + text + ": vertex " + std::to_string(path.back()) + " out of range (the mesh has " +
+                          std::to_string(mesh.num_vertices()) + ")");
+  }
+  const int n = static_cast<int>(path.size());
+  std::vector<int> right(n - 1);  // the face right of each path edge: holding path[i+1] -> path[i]
+  for (int i = 0; i + 1 < n; ++i) {
+    right[i] = face_of_halfedge(mesh, path[i + 1], path[i]);
+    const int left = face_of_halfedge(mesh, path[i], path[i + 1]);
+    if (right[i] < 0 || left < 0)
+      throw ArgumentError("--seam " + text + ": (" + std::to_string(path[i]) + ", " + std::to_string(path[i + 1]) + ") is " +
+                          (right[i] < 0 && left < 0 ? "not an edge of the mesh" : "a boundary edge (a seam needs faces on both sides)") +
+                          "; give a path of interior control edges");
+  }
+  int set = 0;
+  auto mark = [&](int f, int v) {
+    const Color3 c = colour ? *colour : mesh.colors[static_cast<size_t>(v)];
+    mesh.corner_colors.corners[{f, v}] = corner_color_entry(mesh, c);
+    ++set;
+  };
+  // Around v from face f (holding u -> v): the faces reached through the
+  // halfedges v -> w leaving each face, until `stop` (a face holding v -> stop)
+  // or the boundary. Returns false (marking nothing) when the walk comes back
+  // to f: v is interior and there is nothing to stop at.
+  auto walk = [&](int v, int f, int stop) {
+    std::vector<int> faces;
+    for (int g = f;;) {
+      faces.push_back(g);
+      const int c = corner_of(mesh, g, v);
+      const int b = mesh.face_offsets[g], e = mesh.face_offsets[g + 1];
+      const int w = mesh.face_vertices[c + 1 < e ? c + 1 : b];
+      if (w == stop) break;
+      g = face_of_halfedge(mesh, w, v);
+      if (g < 0) break;
+      if (g == f) return false;
+      if (static_cast<int>(faces.size()) > mesh.num_faces()) return false;
+    }
+    for (int g : faces) mark(g, v);
+    return true;
+  };
+  walk(path[0], right[0], -1);  // (an interior start is a dart: nothing to split)
+  for (int i = 1; i + 1 < n; ++i)
+    if (!walk(path[i], right[i], path[i - 1]))
+      throw ArgumentError("--seam " + text + ": the path turns back at vertex " + std::to_string(path[i]));
+  // The last vertex: from the face holding path[n-1] -> path[n-2], the other way round to the boundary.
+  {
+    const int v = path[n - 1];
+    std::vector<int> faces;
+    int g = face_of_halfedge(mesh, v, path[n - 2]);
+    const int start = g;
+    bool interior = false;
+    while (g >= 0) {
+      faces.push_back(g);
+      const int c = corner_of(mesh, g, v);
+      const int b = mesh.face_offsets[g], e = mesh.face_offsets[g + 1];
+      const int u = mesh.face_vertices[c > b ? c - 1 : e - 1];
+      g = face_of_halfedge(mesh, v, u);
+      if (g == start || static_cast<int>(faces.size()) > mesh.num_faces()) {
+        interior = true;
+        break;
+      }
+    }
+    if (!interior)
+      for (int h : faces) mark(h, v);
+  }
+  return set;
+}
+
 CommandRegistration reg{{
     "edit",
     "Add a multi-resolution edit (move / colour a vertex of any level) or set a colour weight",
@@ -84,6 +228,18 @@ CommandRegistration reg{{
                      "VERTEX,S: corner sharpness of control vertex VERTEX: inf (the surface keeps the vertex as a "
                      "corner), a number > 0 (semi-sharp: a corner for about S levels, then smoothed) or 0 (none) "
                      "(repeatable; the last value of a vertex counts)");
+      sub.add_option("--corner-color", args->corner_colors,
+                     "F,V,#rrggbb: colour of the corner of face F at its vertex V (a colour seam where it differs from "
+                     "the neighbouring corners; corners of one vertex with the same colour share it); F,V,vertex "
+                     "removes it (repeatable)");
+      sub.add_option("--seam", args->seams,
+                     "V0,V1,...: a colour seam along this path of control edges: the corners on its right get their "
+                     "own colour (--seam-color, else their vertex's: recolour them with --corner-color) (repeatable)");
+      sub.add_option("--seam-color", args->seam_color, "#rrggbb: the colour of the right side of each --seam");
+      sub.add_option("--fvar-interpolation", args->fvar_interpolation,
+                     "how colours are interpolated along seams (OpenSubdiv's face-varying options): none, "
+                     "corners_only, corners_plus1 (default), corners_plus2, boundaries, all")
+          ->check(one_of({"none", "corners_only", "corners_plus1", "corners_plus2", "boundaries", "all"}));
       sub.add_option("--scheme", args->scheme,
                      "numbering of levels >= 1 for a mesh without edits: ternary (default), binary, catmull-clark")
           ->check(one_of({"ternary", "binary", "catmull-clark"}));
@@ -93,8 +249,16 @@ CommandRegistration reg{{
         if (vertex_edit && (!args->level || !args->vertex))
           throw ArgumentError("--move, --color and --clear need --level K and --vertex I");
         if (args->pin && args->color.empty()) throw ArgumentError("--pin needs --color #rrggbb");
-        if (!vertex_edit && args->weights.empty() && args->corners.empty() && !corners_option())
-          throw ArgumentError("nothing to do: give --move, --color, --clear, --weight, --corner or --corners");
+        const bool color_seams = !args->corner_colors.empty() || !args->seams.empty() || !args->fvar_interpolation.empty();
+        if (!vertex_edit && args->weights.empty() && args->corners.empty() && !corners_option() && !color_seams)
+          throw ArgumentError("nothing to do: give --move, --color, --clear, --weight, --corner, --corners, "
+                              "--corner-color, --seam or --fvar-interpolation");
+        if (!args->seam_color.empty() && args->seams.empty()) throw ArgumentError("--seam-color needs --seam");
+        std::optional<Color3> seam_color;
+        if (!args->seam_color.empty()) {
+          seam_color = parse_hex_color(args->seam_color);
+          if (!seam_color) throw ArgumentError("--seam-color: '" + args->seam_color + "' is not a colour (use #rrggbb)");
+        }
         std::vector<std::pair<int, double>> corners;
         for (const std::string& c : args->corners) corners.push_back(parse_corner(c));
         std::optional<Color3> color;
@@ -118,6 +282,9 @@ CommandRegistration reg{{
         if ((!corners.empty() || corners_option()) && out_format != FileFormat::Json)
           throw ArgumentError("-o " + args->output + ": OBJ, PLY and OFF cannot store the corner sharpness " +
                               (corners.empty() ? "--corners" : "--corner") + " sets; save as *.gmesh.json");
+        if (color_seams && out_format != FileFormat::Json)
+          throw ArgumentError("-o " + args->output + ": OBJ, PLY and OFF cannot store corner colours (colour seams); "
+                              "save as *.gmesh.json");
         check_output_path(args->output, "-o");
 
         MeshWithEdits file = load_mesh_with_edits(args->input);
@@ -163,6 +330,21 @@ CommandRegistration reg{{
             throw ArgumentError("--corner: " + std::string(e.what()));
           }
         }
+        int seam_corners = 0;
+        if (color_seams) {
+          for (const auto& [key, e] : file.edits.vertices)
+            if (e.has_color())
+              throw InputError(args->input + ": its colour edit of level " + std::to_string(key.first) + " vertex " +
+                               std::to_string(key.second) + " cannot be combined with corner colours; remove the "
+                               "colour edits (surf2d edit --clear) first");
+          for (const std::string& t : args->corner_colors) apply_corner_color(file.mesh, t);
+          for (const std::string& t : args->seams) seam_corners += apply_seam(file.mesh, t, seam_color);
+          if (!args->fvar_interpolation.empty())
+            file.mesh.corner_colors.interpolation = *parse_fvar_interpolation(args->fvar_interpolation);
+        }
+        if (color && file.mesh.has_corner_colors())
+          throw ArgumentError("--color: " + args->input + " has corner colours, which colour edits cannot be combined "
+                              "with; set the colours of corners instead (--corner-color F,V,#rrggbb)");
         if (!vertex_edit) {
           write_mesh_with_edits(file.mesh, file.edits, args->output);
           if (!args->quiet) {
@@ -171,6 +353,11 @@ CommandRegistration reg{{
             if (!corners.empty() || corners_option())
               std::cout << (args->weights.empty() ? "" : ", ") << file.mesh.corners.size()
                         << " corner vertex(es) in the mesh";
+            if (color_seams)
+              std::cout << (args->weights.empty() && corners.empty() && !corners_option() ? "" : ", ")
+                        << file.mesh.corner_colors.corners.size() << " corner colour(s) in the mesh ("
+                        << (seam_corners > 0 ? std::to_string(seam_corners) + " set along seams, " : "")
+                        << "interpolation " << to_string(file.mesh.corner_colors.interpolation) << ")";
             std::cout << "\n";
           }
           return 0;

@@ -102,6 +102,8 @@ std::string lost_in_conversion(const MeshWithEdits& file) {
   if (!mesh.weights.empty()) items.push_back(count(mesh.weights.size(), "directional weight", "directional weights"));
   if (!mesh.sharpness.empty()) items.push_back(count(mesh.sharpness.size(), "crease sharpness", "crease sharpnesses"));
   if (!mesh.corners.empty()) items.push_back(count(mesh.corners.size(), "corner sharpness", "corner sharpnesses"));
+  if (mesh.has_corner_colors())
+    items.push_back(count(mesh.corner_colors.corners.size(), "corner colour (a colour seam)", "corner colours (colour seams)"));
   if (mesh.space != ColorSpace::Lab) items.push_back("working colour space '" + to_string(mesh.space) + "'");
   if (!file.edits.empty()) items.push_back(count(file.edits.vertices.size(), "multi-resolution edit", "multi-resolution edits"));
   std::string text;

@@ -49,6 +49,15 @@ void check_raster_input(const RasterMesh& m, const RasterOptions& o) {
   if (m.face_offsets.empty() || m.face_offsets.front() != 0 ||
       m.face_offsets.back() != static_cast<int>(m.face_vertices.size()))
     throw ArgumentError("rasterize: face_offsets of the mesh do not match face_vertices");
+  if (!m.weld.empty()) {
+    if (static_cast<int>(m.weld.size()) != nv)
+      throw ArgumentError("rasterize: " + std::to_string(m.weld.size()) + " point labels (weld) for " +
+                          std::to_string(nv) + " vertices");
+    for (int v = 0; v < nv; ++v)
+      if (m.weld[v] < 0 || m.weld[v] >= nv)
+        throw ArgumentError("rasterize: vertex " + std::to_string(v) + " has point label " + std::to_string(m.weld[v]) +
+                            " outside 0.." + std::to_string(nv - 1));
+  }
   for (int f = 0; f < m.num_faces(); ++f) {
     const int n = m.face_offsets[f + 1] - m.face_offsets[f];
     if (n < 3)
@@ -146,11 +155,14 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
     if (!(s.flags[t] & majority)) s.flags[t] |= kFolded;  // opposes(area2, majority)
 
   // Boundary edges: directed edges a->b of drawn faces whose count exceeds
-  // that of b->a (found through a CSR of each vertex's outgoing edges).
+  // that of b->a (found through a CSR of each point's outgoing edges; points
+  // are vertices, or their weld labels).
+  const bool welded = !m.weld.empty();
+  auto point = [&](int v) { return welded ? m.weld[v] : v; };
   std::vector<int> out_start(nv + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (tri_start[f + 1] == tri_start[f]) continue;
-    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) ++out_start[m.face_vertices[k] + 1];
+    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) ++out_start[point(m.face_vertices[k]) + 1];
   }
   for (int v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
   std::vector<int> out_to(out_start[nv]);
@@ -159,7 +171,8 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
     for (int f = 0; f < nf; ++f) {
       if (tri_start[f + 1] == tri_start[f]) continue;
       const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
-      for (int k = 0; k < n; ++k) out_to[cursor[m.face_vertices[b + k]]++] = m.face_vertices[b + (k + 1) % n];
+      for (int k = 0; k < n; ++k)
+        out_to[cursor[point(m.face_vertices[b + k])]++] = point(m.face_vertices[b + (k + 1) % n]);
     }
   }
   // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
@@ -174,9 +187,10 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
         const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
         for (int k = 0; k < n; ++k) {
           const int va = m.face_vertices[b + k], vb = m.face_vertices[b + (k + 1) % n];
+          const int pa = point(va), pb = point(vb);
           int ab = 0, ba = 0;
-          for (int j = out_start[va]; j < out_start[va + 1]; ++j) ab += out_to[j] == vb;
-          for (int j = out_start[vb]; j < out_start[vb + 1]; ++j) ba += out_to[j] == va;
+          for (int j = out_start[pa]; j < out_start[pa + 1]; ++j) ab += out_to[j] == pb;
+          for (int j = out_start[pb]; j < out_start[pb + 1]; ++j) ba += out_to[j] == pa;
           if (ab == ba) continue;
           s.flags[tri_start[f] + face_edge_triangle(n, k)] |= kBoundary;
           if (ab > ba)  // each of the ab copies carries its share of the net count

@@ -510,7 +510,25 @@ Image rasterize(const RefinedMesh& mesh, const RasterOptions& options) {
   if (mesh.colors.size() != mesh.positions.size())
     throw ArgumentError("rasterize: the refined mesh has " + std::to_string(mesh.positions.size()) +
                         " positions but " + std::to_string(mesh.colors.size()) + " colours");
-  return rasterize(raster_mesh(mesh), mesh.space, options);
+  if (!mesh.has_fvar()) return rasterize(raster_mesh(mesh), mesh.space, options);
+  if (mesh.fvar_corners.size() != mesh.face_vertices.size() || mesh.fvar_vertex.size() != mesh.fvar_colors.size())
+    throw ArgumentError("rasterize: the refined mesh's face-varying colours do not match its corners");
+  std::vector<Vec2> positions(mesh.fvar_vertex.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const int v = mesh.fvar_vertex[i];
+    if (v < 0 || v >= mesh.num_vertices())
+      throw ArgumentError("rasterize: face-varying value " + std::to_string(i) + " lies at no vertex");
+    positions[i] = mesh.positions[static_cast<size_t>(v)];
+  }
+  RasterMesh r;
+  r.positions = positions;
+  r.values = mesh.fvar_colors.empty() ? nullptr : mesh.fvar_colors.data()->data();
+  r.channels = 3;
+  r.stride = 3;
+  r.face_offsets = mesh.face_offsets;
+  r.face_vertices = mesh.fvar_corners;
+  r.weld = mesh.fvar_vertex;
+  return rasterize(r, mesh.space, options);
 }
 
 }  // namespace surf2d

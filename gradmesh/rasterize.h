@@ -92,6 +92,13 @@ struct RasterMesh {
   int stride = 0;                  ///< doubles from one vertex's values to the next (>= channels; 0: channels)
   std::span<const int> face_offsets;   ///< num_faces + 1 entries, starting at 0
   std::span<const int> face_vertices;  ///< face_offsets.back() entries
+  /// Optional point labels in [0, num_vertices): vertices with the same label
+  /// are one point of the mesh (same position), so an edge between two faces
+  /// that use different copies of its ends is interior, not outline. A mesh
+  /// split along colour seams (face-varying colours: one vertex per value)
+  /// labels each copy with its vertex; the seams then get no coverage edge.
+  /// Empty: every vertex is its own point.
+  std::span<const int> weld;
 
   int num_vertices() const { return static_cast<int>(positions.size()); }
   int num_faces() const { return face_offsets.empty() ? 0 : static_cast<int>(face_offsets.size()) - 1; }
@@ -132,7 +139,10 @@ ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& opt
 Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options);
 
 /// rasterize(raster_mesh(mesh), mesh.space, options); also throws
-/// ArgumentError when the mesh has not one colour per position.
+/// ArgumentError when the mesh has not one colour per position. A mesh with
+/// face-varying colours (mesh.has_fvar()) is drawn with one raster vertex
+/// per value (its vertex's position, its colour) and `weld` labels, so its
+/// outline and coverage are those of the mesh without the seams.
 Image rasterize(const RefinedMesh& mesh, const RasterOptions& options);
 
 }  // namespace surf2d

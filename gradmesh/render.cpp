@@ -70,7 +70,10 @@ RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions
   // Binary stays uniform for now: on examples/flower its adaptive picture
   // differs from uniform level 6 (47.9 dB, a kink and spurious folds near
   // control faces 144 and 149), which ternary and catmull-clark do not show.
-  plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels && o.refine.scheme != Scheme::Binary;
+  // Corner colours (face-varying) stay uniform too: the adaptive tessellation
+  // (subdivide/tessellate.h) carries one colour per vertex.
+  plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels && o.refine.scheme != Scheme::Binary &&
+                  !mesh.has_corner_colors();
   if (plan.adaptive) {
     if (!(o.adaptive_tolerance > 0) || !std::isfinite(o.adaptive_tolerance))
       throw ArgumentError("render: adaptive_tolerance must be a positive number of pixels");

@@ -39,7 +39,8 @@ struct RenderOptions {
   /// true renders adaptively (refine uniformly only to adaptive_base_level(),
   /// then tessellate the limit surface per face for the output resolution,
   /// subdivide/tessellate.h); false refines uniformly to auto_levels().
-  /// Explicit levels always refine uniformly.
+  /// Explicit levels always refine uniformly, and so do meshes with corner
+  /// colours (face-varying colours; the tessellation has one colour per vertex).
   bool adaptive = true;
   /// Adaptive rendering: largest deviation of the tessellation from the
   /// limit surface's outline, in output pixels (the interior tolerates 10x

@@ -6,6 +6,7 @@ surf2d_library(halfedge
     validate.cpp
     analysis.cpp
     corners.cpp
+    corner_colors.cpp
     detail/polymesh.cpp
     detail/text_scan.cpp
     io.cpp

@@ -84,11 +84,92 @@ struct Reader {
     return v;
   }
 
+  /// "#rrggbb", "#rgb" or [r, g, b] at `where` (array elements at where.j = 0..2).
+  Color3 color(const json& rgb, Path where) const {
+    Color3 c{};
+    if (rgb.is_string()) {
+      const auto hex = parse_hex_color(rgb.get<std::string>());
+      if (!hex) fail(where, "malformed colour \"" + rgb.get<std::string>() + "\" (use \"#rrggbb\" or \"#rgb\")");
+      c = *hex;
+    } else if (rgb.is_array()) {
+      if (rgb.size() != 3) fail(where, "expected [r, g, b], found " + std::to_string(rgb.size()) + " values");
+      for (int k = 0; k < 3; ++k) {
+        where.j = k;
+        c[k] = static_cast<float>(number(rgb[k], where));
+      }
+    } else {
+      fail(where, "expected \"#rrggbb\" or [r, g, b], found " + std::string(rgb.type_name()));
+    }
+    return c;
+  }
+
   const json& array(const json& j, const Path& where) const {
     if (!j.is_array()) fail(where, "expected an array, found " + std::string(j.type_name()));
     return j;
   }
 };
+
+// "corner_colors": {"interpolation": NAME, "colors": [COLOUR...], "corners":
+// [{"face": f, "vertex": v, "color": k}...]} (docs/format.md). Checks what the
+// file alone decides (shapes, indices within the table and the vertex count,
+// a face index >= 0, duplicates); validate() checks that each (face, vertex) is
+// a corner of the mesh.
+void read_corner_colors(const Reader& r, const json& cc, Mesh& mesh) {
+  const Path where{"corner_colors"};
+  if (!cc.is_object())
+    r.fail(where, "expected an object {\"interpolation\": \"corners_plus1\", \"colors\": [...], \"corners\": "
+                  "[{\"face\": f, \"vertex\": v, \"color\": k}, ...]}, found " + std::string(cc.type_name()));
+  r.keys(cc, where, {"interpolation", "colors", "corners"});
+  CornerColors& out = mesh.corner_colors;
+  if (cc.contains("interpolation")) {
+    const json& m = cc["interpolation"];
+    const auto mode = m.is_string() ? parse_fvar_interpolation(m.get<std::string>()) : std::nullopt;
+    if (!mode)
+      r.fail(Path{"corner_colors", -1, "interpolation"},
+             "expected one of " + fvar_interpolation_names() + " (OpenSubdiv's face-varying linear interpolation), found " +
+                 (m.is_string() ? "\"" + m.get<std::string>() + "\"" : std::string(m.type_name())));
+    out.interpolation = *mode;
+  }
+  if (!cc.contains("colors")) r.fail(where, "missing \"colors\" (the table the corners index: [\"#rrggbb\", ...])");
+  if (!cc.contains("corners")) r.fail(where, "missing \"corners\" ([{\"face\": f, \"vertex\": v, \"color\": k}, ...])");
+  const json& colors = r.array(cc["colors"], Path{"corner_colors", -1, "colors"});
+  if (colors.size() > static_cast<size_t>(kMaxElements)) r.fail(Path{"corner_colors", -1, "colors"}, "too many colours");
+  for (size_t k = 0; k < colors.size(); ++k)
+    out.colors.push_back(r.color(colors[k], Path{"corner_colors.colors", static_cast<long>(k)}));
+  const json& corners = r.array(cc["corners"], Path{"corner_colors", -1, "corners"});
+  if (corners.size() > mesh.face_vertices.size())
+    r.fail(Path{"corner_colors", -1, "corners"}, "lists " + std::to_string(corners.size()) +
+                                                      " corners but the mesh has only " +
+                                                      std::to_string(mesh.face_vertices.size()));
+  const int nv = mesh.num_vertices(), nc = static_cast<int>(out.colors.size());
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const long li = static_cast<long>(i);
+    const Path at{"corner_colors.corners", li};
+    const json& c = corners[i];
+    if (!c.is_object()) r.fail(at, "expected {\"face\": f, \"vertex\": v, \"color\": k}");
+    r.keys(c, at, {"face", "vertex", "color"});
+    for (const char* k : {"face", "vertex", "color"})
+      if (!c.contains(k)) r.fail(at, std::string("missing \"") + k + "\"");
+    const json& fj = c["face"];
+    if (!fj.is_number_integer() || (!fj.is_number_unsigned() && fj.get<long long>() < 0) ||
+        (fj.is_number_unsigned() ? fj.get<std::uint64_t>() : static_cast<std::uint64_t>(fj.get<long long>())) >=
+            static_cast<std::uint64_t>(mesh.num_faces()))
+      r.fail(Path{"corner_colors.corners", li, "face"},
+             "expected a face index 0.." + std::to_string(mesh.num_faces() - 1) + " (the file has " +
+                 std::to_string(mesh.num_faces()) + " faces), found " + fj.dump());
+    const int f = static_cast<int>(fj.get<long long>());
+    const int v = r.index(c["vertex"], Path{"corner_colors.corners", li, "vertex"}, nv, "vertex");
+    const json& kj = c["color"];
+    if (nc == 0) r.fail(Path{"corner_colors.corners", li, "color"}, "the \"colors\" table is empty; add the colour first");
+    if (!kj.is_number_integer() || (!kj.is_number_unsigned() && kj.get<long long>() < 0) ||
+        (kj.is_number_unsigned() ? kj.get<std::uint64_t>() : static_cast<std::uint64_t>(kj.get<long long>())) >=
+            static_cast<std::uint64_t>(nc))
+      r.fail(Path{"corner_colors.corners", li, "color"},
+             "expected an index into \"colors\" (0.." + std::to_string(nc - 1) + "), found " + kj.dump());
+    if (!out.corners.emplace(std::pair{f, v}, static_cast<int>(kj.get<long long>())).second)
+      r.fail(at, "duplicate corner (face " + std::to_string(f) + ", vertex " + std::to_string(v) + ") (give each corner once)");
+  }
+}
 
 }  // namespace
 
@@ -107,7 +188,7 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
   if (!root.contains("format") || !root["format"].is_string())
     r.fail("format", std::string("expected \"format\": \"") + kFormatName + "\" (is this a surf2d gradient mesh?)");
   r.keys(root, Path{}, {"format", "version", "color_space", "vertices", "faces", "weights", "sharpness", "corners",
-                    "comment"});
+                    "corner_colors", "comment"});
   if (!root.contains("version") || !root["version"].is_number_integer())
     r.fail("version", "expected an integer \"version\" (this reader supports version " + std::to_string(kVersion) + ")");
   const long long version = root["version"].get<long long>();
@@ -142,20 +223,7 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
     if (xy.size() != 2) r.fail(Path{"vertices", li, "xy"}, "expected [x, y], found " + std::to_string(xy.size()) + " values");
     const Vec2 p{r.number(xy[0], Path{"vertices", li, "xy", 0}), r.number(xy[1], Path{"vertices", li, "xy", 1})};
     if (!v.contains("rgb")) r.fail(where, "missing \"rgb\" (\"#rrggbb\" or [r, g, b] in 0..1)");
-    const json& rgb = v["rgb"];
-    Color3 c{};
-    if (rgb.is_string()) {
-      const auto hex = parse_hex_color(rgb.get<std::string>());
-      if (!hex) r.fail(Path{"vertices", li, "rgb"}, "malformed colour \"" + rgb.get<std::string>() + "\" (use \"#rrggbb\" or \"#rgb\")");
-      c = *hex;
-    } else if (rgb.is_array()) {
-      if (rgb.size() != 3) r.fail(Path{"vertices", li, "rgb"}, "expected [r, g, b], found " + std::to_string(rgb.size()) + " values");
-      for (int k = 0; k < 3; ++k)
-        c[k] = static_cast<float>(r.number(rgb[k], Path{"vertices", li, "rgb", k}));
-    } else {
-      r.fail(Path{"vertices", li, "rgb"}, "expected \"#rrggbb\" or [r, g, b], found " + std::string(rgb.type_name()));
-    }
-    mesh.add_vertex(p, c);
+    mesh.add_vertex(p, r.color(v["rgb"], Path{"vertices", li, "rgb"}));
   }
   const int nv = mesh.num_vertices();
 
@@ -217,6 +285,7 @@ Mesh mesh_from_json(const json& root, std::string_view text, const std::string& 
     if (!mesh.corners.emplace(v, value).second)
       r.fail(where, "duplicate corner sharpness for vertex " + std::to_string(v) + " (give each vertex once)");
   });
+  if (root.contains("corner_colors")) read_corner_colors(r, root["corner_colors"], mesh);
   return mesh;
 }
 
@@ -279,6 +348,22 @@ void write_json(const Mesh& mesh, std::ostream& out) {
   element_list("corners", mesh.corners, [&](int vertex, double sharpness) {
     out << "{\"vertex\": " << vertex << ", \"s\": " << double_text(sharpness) << "}";
   });
+  if (!mesh.corner_colors.empty() || !mesh.corner_colors.colors.empty()) {
+    const CornerColors& cc = mesh.corner_colors;
+    out << ",\n  \"corner_colors\": {\n    \"interpolation\": \"" << to_string(cc.interpolation) << "\",\n    \"colors\": [";
+    for (size_t k = 0; k < cc.colors.size(); ++k) {
+      out << (k ? ", " : "");
+      put_color(out, cc.colors[k]);
+    }
+    out << "],\n    \"corners\": [";
+    bool first = true;
+    for (const auto& [key, k] : cc.corners) {
+      out << (first ? "\n" : ",\n") << "      {\"face\": " << key.first << ", \"vertex\": " << key.second
+          << ", \"color\": " << k << "}";
+      first = false;
+    }
+    out << (first ? "]" : "\n    ]") << "\n  }";
+  }
   out << "\n}\n";
 }
 

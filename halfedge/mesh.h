@@ -4,7 +4,10 @@
 // queries (validation, valences, boundary loops) live in validate.h and
 // analysis.h and use OpenMesh internally.
 #include <map>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -17,6 +20,44 @@ namespace surf2d {
 inline constexpr double kDefaultWeight = 2.0 / 3.0;
 /// Sharpness of an infinitely sharp crease or corner.
 inline constexpr double kInfiniteSharpness = INFINITY;
+
+/// How a face-varying colour channel is interpolated along its
+/// discontinuities: OpenSubdiv's Sdc::Options::FVarLinearInterpolation, with
+/// its meanings (docs/format.md, subdivide/fvar.h).
+enum class FVarInterpolation {
+  None,          ///< smooth everywhere: seams are smooth boundary curves of each side
+  CornersOnly,   ///< also sharpen the corners of each side (a value used by one face at its vertex)
+  CornersPlus1,  ///< also sharpen junctions of 3 or more values and values beside an interior sharp edge
+  CornersPlus2,  ///< plus1, and both values where one is a corner, and the ends of seams inside the mesh
+  Boundaries,    ///< linear along every seam and mesh boundary (smooth inside each side)
+  All,           ///< linear everywhere (bilinear colour for Catmull-Clark)
+};
+/// "none" | "corners_only" | "corners_plus1" | "corners_plus2" | "boundaries" | "all".
+std::string_view to_string(FVarInterpolation m);
+/// The mode named s (the names above), or nullopt.
+std::optional<FVarInterpolation> parse_fvar_interpolation(std::string_view s);
+/// The valid names, for messages: "none, corners_only, ...".
+std::string fvar_interpolation_names();
+
+/// Face-varying colours (colour discontinuities without geometric creases):
+/// per face corner (face, vertex), an index into a table of colours. Corners
+/// not listed take their vertex's colour (Mesh::colors); at one vertex, the
+/// corners with the same source (the vertex colour, or table entry k) share
+/// one value where they are adjacent, and corners with different sources are
+/// separated by a colour seam along the edges between them. Empty `corners`:
+/// no face-varying colours (the mesh is colour-continuous).
+struct CornerColors {
+  FVarInterpolation interpolation = FVarInterpolation::CornersPlus1;
+  std::vector<Color3> colors;             ///< sRGB-encoded, in [0,1]
+  std::map<std::pair<int, int>, int> corners;  ///< (face, vertex) -> index into colors
+
+  bool empty() const { return corners.empty(); }
+  /// The table index of corner (face, vertex), or -1 (the vertex colour).
+  int index(int face, int vertex) const {
+    auto it = corners.find({face, vertex});
+    return it == corners.end() ? -1 : it->second;
+  }
+};
 
 /// A 2D polygon mesh with a colour per vertex, a directional colour weight per
 /// halfedge, a crease sharpness per edge and a corner sharpness per vertex.
@@ -46,6 +87,8 @@ struct Mesh {
   /// semi-sharp (decays by 1 per Catmull-Clark step); kInfiniteSharpness = a
   /// corner the surface passes through (its limit is the vertex itself).
   std::map<int, double> corners;
+  /// Optional per-face-corner colours (colour seams); see CornerColors.
+  CornerColors corner_colors;
   /// Working colour space that interpolation runs in.
   ColorSpace space = ColorSpace::Lab;
 
@@ -54,6 +97,12 @@ struct Mesh {
   int face_size(int f) const { return face_offsets[f + 1] - face_offsets[f]; }
   std::span<const int> face(int f) const {
     return {face_vertices.data() + face_offsets[f], static_cast<size_t>(face_size(f))};
+  }
+  bool has_corner_colors() const { return !corner_colors.empty(); }
+  /// The colour of corner (face, vertex): its table entry or the vertex's colour.
+  Color3 corner_color(int face, int vertex) const {
+    const int k = corner_colors.index(face, vertex);
+    return k < 0 ? colors[static_cast<size_t>(vertex)] : corner_colors.colors[static_cast<size_t>(k)];
   }
   /// Appends a vertex; returns its index.
   int add_vertex(Vec2 p, Color3 c) {

@@ -260,6 +260,30 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int fir
                        "; it must be >= 0 (0 smooth, inf a sharp corner)");
   }
 
+  // Face-varying colours: finite table colours in [0,1]; each listed corner
+  // (face, vertex) exists and names a table entry.
+  {
+    const CornerColors& cc = mesh.corner_colors;
+    for (size_t k = 0; k < cc.colors.size(); ++k)
+      for (int c = 0; c < 3; ++c)
+        if (!(cc.colors[k][c] >= 0.0f && cc.colors[k][c] <= 1.0f))
+          throw InputError(src + ": corner colour " + std::to_string(k) + " has channel " + std::to_string(c) + " = " +
+                           fmt(cc.colors[k][c]) + "; colours must lie in [0, 1]");
+    for (const auto& [key, k] : cc.corners) {
+      const int f = key.first, v = key.second;
+      if (f < 0 || f >= nf)
+        throw TopologyError(src + ": corner colour of face " + id(f) + " but the mesh has " + std::to_string(nf) +
+                            " faces; remove it");
+      const auto face = mesh.face(f);
+      if (std::find(face.begin(), face.end(), v) == face.end())
+        throw TopologyError(src + ": corner colour of face " + id(f) + " at vertex " + id(v) +
+                            ", which is not a corner of that face; give one of its vertices");
+      if (k < 0 || k >= static_cast<int>(cc.colors.size()))
+        throw InputError(src + ": corner (face " + id(f) + ", vertex " + id(v) + ") names colour " + std::to_string(k) +
+                         " but the corner colour table has " + std::to_string(cc.colors.size()) + " entries");
+    }
+  }
+
   // Folds (§6.3.3): along an edge, d_ab + d_ba must not exceed 2.
   if (warnings) {
     std::vector<Key> edges;
@@ -308,6 +332,9 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int fir
     for (const auto& [v, d] : mesh.corners)
       if (remap[v] >= 0) c[remap[v]] = d;
     mesh.corners = std::move(c);
+    std::map<Key, int> cc;  // (corners lie on used vertices)
+    for (const auto& [k, i] : mesh.corner_colors.corners) cc[{k.first, remap[k.second]}] = i;
+    mesh.corner_colors.corners = std::move(cc);
     if (warnings)
       warnings->push_back(src + ": removed " + std::to_string(unused) + (unused == 1 ? " unused vertex" : " unused vertices") + " (" + names + "); later vertices are renumbered");
   }

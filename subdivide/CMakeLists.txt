@@ -16,6 +16,7 @@ surf2d_library(subdivide
     refiner_apply.cpp
     refiner_local.cpp
     refine.cpp
+    fvar.cpp
     patches.cpp
     tessellate.cpp
     detail/neighbourhood.cpp

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
 
 #include "core/enum_names.h"
 #include "core/errors.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "subdivide/edit_layer.h"
+#include "subdivide/fvar.h"
 #include "subdivide/refiner.h"
 
 namespace surf2d {
@@ -93,10 +95,30 @@ RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
   Level& L = r.levels_[n];
   out.face_offsets = std::move(L.face_offsets);
   out.face_vertices = std::move(L.face_verts);
+  if (control.has_corner_colors()) {
+    if (edits)
+      for (int k = 0; k <= n; ++k)
+        if (edits->changes_level(k, Channel::Color))
+          throw InputError("colour edits (level " + std::to_string(k) + ") on a mesh with corner colours are not "
+                           "supported: set the colours of the corners instead (surf2d edit --corner-color), or remove "
+                           "\"corner_colors\" or the colour edits");
+    FVarColors fv = refine_fvar_colors(control, options);
+    if (fv.corners.size() != out.face_vertices.size())
+      throw std::logic_error("refine: the face-varying level has other corners than the geometry's");
+    out.fvar_vertex.assign(fv.values.size(), -1);
+    for (size_t c = 0; c < fv.corners.size(); ++c) {
+      int& v = out.fvar_vertex[static_cast<size_t>(fv.corners[c])];
+      if (v >= 0 && v != out.face_vertices[c])
+        throw std::logic_error("refine: a face-varying value lies at two vertices");
+      v = out.face_vertices[c];
+    }
+    out.fvar_colors = std::move(fv.values);
+    out.fvar_corners = std::move(fv.corners);
+  }
   return out;
 }
 
-Mesh to_mesh(const RefinedMesh& refined) {
+Mesh to_mesh(const RefinedMesh& refined, FVarInterpolation fvar_mode) {
   Mesh m;
   m.space = refined.space;
   m.positions = refined.positions;
@@ -107,6 +129,31 @@ Mesh to_mesh(const RefinedMesh& refined) {
   }
   m.face_offsets = refined.face_offsets;
   m.face_vertices = refined.face_vertices;
+  if (refined.has_fvar()) {
+    auto srgb = [&](const std::array<double, 3>& w) {
+      const auto x = working_to_srgb(w, refined.space);
+      Color3 c;
+      for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(std::clamp(x[k], 0.0, 1.0));
+      return c;
+    };
+    // Each vertex takes its first corner's value; other values get a table entry.
+    std::vector<int> first(m.positions.size(), -1), entry(refined.fvar_colors.size(), -1);
+    m.corner_colors.interpolation = fvar_mode;
+    for (int f = 0; f < refined.num_faces(); ++f)
+      for (int c = refined.face_offsets[f]; c < refined.face_offsets[f + 1]; ++c) {
+        const int v = refined.face_vertices[c], value = refined.fvar_corners[c];
+        if (first[v] < 0) {
+          first[v] = value;
+          m.colors[v] = srgb(refined.fvar_colors[value]);
+        }
+        if (value == first[v]) continue;
+        if (entry[value] < 0) {
+          entry[value] = static_cast<int>(m.corner_colors.colors.size());
+          m.corner_colors.colors.push_back(srgb(refined.fvar_colors[value]));
+        }
+        m.corner_colors.corners[{f, v}] = entry[value];
+      }
+  }
   return m;
 }
 

@@ -54,9 +54,22 @@ struct RefinedMesh {
   std::vector<std::array<double, 3>> colors;  ///< in `space`
   std::vector<int> face_offsets{0};
   std::vector<int> face_vertices;
+  /// Face-varying colours (a control mesh with corner colours, subdivide/fvar.h),
+  /// else all three empty: fvar_corners[c] (parallel to face_vertices) is corner
+  /// c's value, fvar_colors its working-space colour, fvar_vertex its vertex.
+  /// `colors` then holds the refined vertex colours, which only consumers
+  /// that ignore corner colours show.
+  std::vector<std::array<double, 3>> fvar_colors;
+  std::vector<int> fvar_corners;
+  std::vector<int> fvar_vertex;
 
   int num_vertices() const { return static_cast<int>(positions.size()); }
   int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }
+  bool has_fvar() const { return !fvar_corners.empty(); }
+  /// Corner c's colour: its face-varying value, or its vertex's colour.
+  const std::array<double, 3>& corner_color(int c) const {
+    return has_fvar() ? fvar_colors[static_cast<size_t>(fvar_corners[c])] : colors[static_cast<size_t>(face_vertices[c])];
+  }
 };
 
 class EditLayer;
@@ -80,6 +93,10 @@ RefinedMesh refine(Refiner&& refiner, const Mesh& control, const EditLayer* edit
 
 /// Converts to a plain Mesh with sRGB-encoded colours (clamped to [0,1]; CIELAB
 /// interpolation can leave the sRGB gamut slightly), for writing to files.
-Mesh to_mesh(const RefinedMesh& refined);
+/// Face-varying colours become corner colours: each vertex takes the value of
+/// its first corner, and the corners with another value list it (one table
+/// entry per such value), with the control mesh's interpolation mode
+/// `fvar_mode`.
+Mesh to_mesh(const RefinedMesh& refined, FVarInterpolation fvar_mode = FVarInterpolation::CornersPlus1);
 
 }  // namespace surf2d
