@@ -58,7 +58,7 @@ CommandRegistration reg{{
         Warnings problems;
         const RefinedMesh refined = refine(control, file.edits, options, &problems);
         warn_all(problems, args->input);
-        Mesh out = to_mesh(refined);
+        Mesh out = to_mesh(refined, control.corner_colors.interpolation);
         WriteOptions write;
         write.ply_binary = args->binary;
         if (is_stdio(args->output)) write_stdout(format_mesh(out, FileFormat::Json));

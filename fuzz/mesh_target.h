@@ -27,6 +27,9 @@ inline void expect_same_mesh(const Mesh& a, const Mesh& b, bool with_attributes,
   expect(a.sharpness == b.sharpness, "sharpness changed" + f);
   expect(a.corners == b.corners, "corner sharpness changed" + f);
   expect(a.space == b.space, "colour space changed" + f);
+  expect(a.corner_colors.interpolation == b.corner_colors.interpolation &&
+             a.corner_colors.colors == b.corner_colors.colors && a.corner_colors.corners == b.corner_colors.corners,
+         "corner colours changed" + f);
 }
 
 /// Parses `data` as `format`; a valid mesh must survive every writer.

@@ -7,15 +7,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "edits/evaluator.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/color.h"
 #include "interchange/colour_difference.h"
+#include "subdivide/fvar.h"
 #include "subdivide/patches.h"
+#include "subdivide/refiner.h"
 
 namespace surf2d {
 namespace {
@@ -311,6 +315,21 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     throw ArgumentError("vector export: max_extra_levels must be in 0..10");
   const ColorSpaceOps ops{control.space};
   const double tol = opt.tolerance;
+  // Corner colours (face-varying, subdivide/fvar.h): the colour channels of
+  // the patches come from the value mesh's level (same faces, corner by
+  // corner), whose seams are boundaries; lattice points on a seam take each
+  // face's own colours, and corners the surface's exact colour (no minimax
+  // sharing across the seam).
+  const bool fvar = control.has_corner_colors();
+  std::optional<FVarMesh> value_mesh;
+  if (fvar) {
+    for (const auto& [key, e] : edits.vertices)
+      if (e.has_color())
+        throw InputError("vector export: colour edits (level " + std::to_string(key.first) + " vertex " +
+                         std::to_string(key.second) + ") on a mesh with corner colours are not supported; remove "
+                         "the colour edits or \"corner_colors\"");
+    value_mesh = build_fvar_mesh(control, refine.corner_rule);
+  }
   // --- 1. The first usable patch level. ------------------------------------
   const int fc = first_cc(refine.scheme);
   int L0 = fc;
@@ -343,6 +362,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   RefineOptions ro = refine;
   ro.limit = false;
   std::unique_ptr<EditEvaluator> eval;
+  std::unique_ptr<Refiner> value_refiner;  // fvar: the value mesh's refinement to L
   BezierPatches patches;
   std::vector<double> approx_err;  // per face: colour error of the approximation (0 on exact faces)
   double pos_err = 0, approx_color = 0;
@@ -361,6 +381,27 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       for (int k = 0; k < 3; ++k) values[W * v + 2 + k] = C[v][k];
     }
     patches = build_patches(level, refine.corner_rule, values.data(), W, W, opt.threads);
+    std::vector<double> fvar_values;  // the value level's colours
+    BezierPatches fvar_patches;
+    if (fvar) {
+      RefineOptions vo = ro;
+      vo.interpolate_positions = false;
+      vo.corner_rule = CornerRule::Smooth;  // (the value mesh carries its corners as vertex sharpness)
+      value_refiner = std::make_unique<Refiner>(value_mesh->mesh, vo);
+      fvar_values = value_refiner->evaluate(Channel::Color, Refiner::control_colors(value_mesh->mesh), 3, L);
+      const Level& vl = value_refiner->level_with_adjacency(L);
+      if (vl.num_faces() != level.num_faces())
+        throw std::logic_error("vector export: the value mesh's level has other faces than the geometry's");
+      fvar_patches = build_patches(vl, CornerRule::Smooth, fvar_values.data(), 3, 3, opt.threads);
+      for (int f = 0; f < level.num_faces(); ++f) {
+        for (int q = 0; q < 16; ++q) {
+          double* to = patches.point(f, q / 4, q % 4);
+          const double* from = fvar_patches.point(f, q / 4, q % 4);
+          for (int k = 0; k < 3; ++k) to[2 + k] = from[k];
+        }
+        patches.exact[f] = patches.exact[f] && fvar_patches.exact[f];
+      }
+    }
     std::vector<int> inexact;
     for (int f = 0; f < level.num_faces(); ++f)
       if (!patches.exact[f]) inexact.push_back(f);
@@ -373,8 +414,13 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       negative += det < 0;
     }
     const double orientation = positive >= negative ? 1.0 : -1.0;
-    const std::vector<double> samples =
-        sample_limit(level, refine.corner_rule, values.data(), W, W, inexact, 2);
+    std::vector<double> samples = sample_limit(level, refine.corner_rule, values.data(), W, W, inexact, 2);
+    if (fvar) {  // the samples' colours from the value level, at the same parameters
+      const std::vector<double> vs = sample_limit(value_refiner->level_with_adjacency(L), CornerRule::Smooth,
+                                                  fvar_values.data(), 3, 3, inexact, 2);
+      for (size_t i = 0; i < vs.size() / 3; ++i)
+        for (int k = 0; k < 3; ++k) samples[i * W + 2 + k] = vs[3 * i + k];
+    }
     approx_err.assign(level.num_faces(), 0.0);
     // Image-space error: for each exact limit sample (position X, colour C),
     // the patch point at X (Newton from the sample's parameters) should have
@@ -426,6 +472,18 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     for (const auto& p : eval->problems()) warnings->push_back(p);
   const Level& level = eval->topology(L);
   const int nf = level.num_faces(), ne = level.num_edges();
+  // fvar: the edges of level L across which the colour is discontinuous (the
+  // two faces use different edges of the value level there).
+  std::vector<std::uint8_t> seam(fvar ? ne : 0, 0);
+  if (fvar) {
+    const Level& vl = value_refiner->level_with_adjacency(L);
+    std::vector<int> value_edge(ne, -1);
+    for (int c = 0; c < level.num_corners(); ++c) {
+      int& ve = value_edge[level.face_edges[c]];
+      if (ve >= 0 && ve != vl.face_edges[c]) seam[level.face_edges[c]] = 1;
+      ve = vl.face_edges[c];
+    }
+  }
 
   // --- 3. Colour splits, shared along chords. ------------------------------
   UnionFind uf(ne);
@@ -446,7 +504,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     if (err <= allowed) return 1;
     return static_cast<int>(std::ceil(std::sqrt(err / allowed)));
   };
-  const bool minimax = opt.minimax_corners;
+  const bool minimax = opt.minimax_corners && !fvar;
   // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2.
   for_range(opt.threads, nf, 512, [&](int f0, int f1) {
     SplitScratch scratch;
@@ -630,7 +688,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         for (int k = 0; k < len; ++k) {
           const double* src = ep + static_cast<size_t>(forward ? k : len - 1 - k) * W;
           double* dst = i == 0 ? at(0, k) : i == 1 ? at(k, 3 * a) : i == 2 ? at(3 * b, 3 * a - k) : at(3 * b - k, 0);
-          std::copy(src, src + W, dst);
+          std::copy(src, src + (fvar && seam[e] ? 2 : W), dst);  // (a colour seam: the face keeps its own colours)
         }
       }
       (void)nrows;
@@ -674,7 +732,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     const int base = level.face_offsets[f];
     for (int i = 0; i < 4; ++i) {
       const int e = level.face_edges[base + i];
-      if (level.is_boundary_edge(e)) continue;
+      if (level.is_boundary_edge(e) || (fvar && seam[e])) continue;
       const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
       const int gb = level.face_offsets[g];
       for (int t = 0; t < 4; ++t)

@@ -113,8 +113,10 @@ struct VectorSurface {
   std::vector<FacePatchLayout> faces;
   /// Per face of the patch level, per side s (from corner s to s + 1): the
   /// face across that side and its side there, as 4 * face + side; -1 on the
-  /// boundary. Faces are consistently oriented, so the two sides run in
-  /// opposite directions; their patch points are the same bits.
+  /// boundary and across colour seams (corner colours: the two sides' colours
+  /// differ there, their positions are the same bits). Faces are consistently
+  /// oriented, so the two sides run in opposite directions; their patch points
+  /// are the same bits.
   std::vector<std::array<int, 4>> neighbors;
   /// Boundary loops of the surface, each a closed chain of cubic Beziers:
   /// p0 c c p1 c c p2 ... p0 (3 n + 1 points), the same bits as the patch

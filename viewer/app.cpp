@@ -15,6 +15,7 @@
 
 #include "gradmesh/png.h"
 #include "gradmesh/view.h"
+#include "subdivide/fvar.h"
 #include "viewer/detail/viewer.h"
 #include "viewer/gl_error.h"
 #include "viewer/shading_viewer.h"
@@ -160,22 +161,39 @@ void Viewer::rebuild_if_needed() {
                       L.face_verts,         doc_.control().space, origin};
   const ResultChange& change = e.pending_result_change();
   bool full = change.all || topology_dirty_;
-  if (change.all && !topology_dirty_) {
-    // The evaluator did not say what changed: find it by comparing with what
-    // is uploaded (O(vertices), far cheaper than a full upload and redraw).
-    // (Folds compare the float data too: a change below float precision is
-    // not re-tested until the next full pass.)
-    if (const auto ids = renderer_->changed_vertices(s); ids && ids->size() * 4 <= s.positions.size()) {
-      if (!ids->empty()) renderer_->update_surface(s, *ids, *ids);
-      full = false;
-      if (show_folds_ && folds_valid_ && !ids->empty())
-        folds_.update(s.positions, s.face_offsets, s.face_vertices, L.vert_face_offsets, L.vert_faces, *ids);
+  if (doc_.control().has_corner_colors()) {
+    // Colour seams: the colours are the face-varying values of the finest
+    // level (refined on the value mesh; colour edits do not apply to them),
+    // drawn on a surface split along the seams; always a full upload.
+    RefineOptions fo = doc_.options();
+    fo.levels = e.levels();
+    FVarColors fv = refine_fvar_colors(doc_.control(), fo);
+    fvar_positions_.assign(fv.values.size(), Vec2{});
+    for (size_t c = 0; c < fv.corners.size() && c < L.face_verts.size(); ++c)
+      fvar_positions_[static_cast<size_t>(fv.corners[c])] = s.positions[static_cast<size_t>(L.face_verts[c])];
+    fvar_colors_ = std::move(fv.values);
+    fvar_faces_ = std::move(fv.corners);
+    const SurfaceData split{fvar_positions_, fvar_colors_, L.face_offsets, fvar_faces_, doc_.control().space, origin};
+    renderer_->set_surface(split, false);
+    full = true;
+  } else {
+    if (change.all && !topology_dirty_) {
+      // The evaluator did not say what changed: find it by comparing with what
+      // is uploaded (O(vertices), far cheaper than a full upload and redraw).
+      // (Folds compare the float data too: a change below float precision is
+      // not re-tested until the next full pass.)
+      if (const auto ids = renderer_->changed_vertices(s); ids && ids->size() * 4 <= s.positions.size()) {
+        if (!ids->empty()) renderer_->update_surface(s, *ids, *ids);
+        full = false;
+        if (show_folds_ && folds_valid_ && !ids->empty())
+          folds_.update(s.positions, s.face_offsets, s.face_vertices, L.vert_face_offsets, L.vert_faces, *ids);
+      }
     }
+    if (full)
+      renderer_->set_surface(s, !topology_dirty_);
+    else if (!change.all && (!change.positions.empty() || !change.colors.empty()))
+      renderer_->update_surface(s, change.positions, change.colors);
   }
-  if (full)
-    renderer_->set_surface(s, !topology_dirty_);
-  else if (!change.all && (!change.positions.empty() || !change.colors.empty()))
-    renderer_->update_surface(s, change.positions, change.colors);
   if (!show_folds_) {
     folds_valid_ = false;
   } else if (full || !folds_valid_) {

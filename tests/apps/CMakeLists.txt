@@ -17,3 +17,9 @@ if(TARGET surf2d-view)  # `surf2d view` runs it (found next to surf2d in the bui
   target_compile_definitions(surf2d_apps_tests PRIVATE SURF2D_HAVE_VIEWER=1)
   add_dependencies(surf2d_apps_tests surf2d-view)
 endif()
+surf2d_test(fvar_cli_tests
+  SOURCES fvar_cli_test.cpp
+  LIBS surf2d_gradmesh surf2d_subdivide surf2d_halfedge)
+target_include_directories(fvar_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fvar_cli_tests PRIVATE SURF2D_EXE="$<TARGET_FILE:surf2d>")
+add_dependencies(fvar_cli_tests surf2d)

@@ -95,6 +95,11 @@ class Viewer {
   bool error_popup_ = false;
   Warnings warnings_;
   FoldTracker folds_;
+  // Corner colours (face-varying): the surface drawn split along its colour
+  // seams, one vertex per colour value (subdivide/fvar.h).
+  std::vector<Vec2> fvar_positions_;
+  std::vector<std::array<double, 3>> fvar_colors_;
+  std::vector<int> fvar_faces_;
   bool folds_valid_ = false;
   // the overlay as uploaded (build_overlay())
   struct OverlayKey {
