@@ -79,6 +79,11 @@ std::string format_mesh(const Mesh& mesh, FileFormat format, const WriteOptions&
     if (std::isnan(sh) || sh < 0)
       throw ArgumentError("format_mesh: corner sharpness of vertex " + std::to_string(v) +
                           " is not a number >= 0 or inf");
+  for (size_t k = 0; k < mesh.corner_colors.colors.size(); ++k) {
+    const Color3& c = mesh.corner_colors.colors[k];
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+      throw ArgumentError("format_mesh: corner colour " + std::to_string(k) + " is not finite");
+  }
   std::ostringstream out;
   switch (format) {
     case FileFormat::Json: detail::write_json(mesh, out); break;
