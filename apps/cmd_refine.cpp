@@ -22,6 +22,7 @@ struct Args {
   RefineArgs refine;
   bool binary = false;
   bool quiet = false;
+  bool lossy = false;
 };
 
 CommandRegistration reg{{
@@ -34,6 +35,8 @@ CommandRegistration reg{{
       add_refine_options(sub, args->refine, /*with_limit=*/true);
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
       sub.add_flag("-q,--quiet", args->quiet, "do not print the size summary or the progress");
+      sub.add_flag("--lossy", args->lossy,
+                   "OBJ/PLY/OFF output of a mesh with corner colours (colour seams): write the vertex colours only");
       return [args] {
         // ("-": standard output, in the native JSON; the summary then goes to stderr)
         const FileFormat out_format = is_stdio(args->output) ? FileFormat::Json : format_from_path(args->output);
@@ -45,6 +48,11 @@ CommandRegistration reg{{
                               "its edits) with the refined mesh. Write to another file");
         MeshWithEdits file = load_mesh_with_edits(args->input);
         Mesh& control = file.mesh;
+        // (a refined mesh keeps its colour seams as corner colours, which only the native format stores)
+        if (control.has_corner_colors() && out_format != FileFormat::Json && !args->lossy)
+          throw InputError("-o " + args->output + ": this format cannot store the colour seams (corner colours) of " +
+                           args->input + "; nothing was written. Write *.gmesh.json, or add --lossy to keep the "
+                           "vertex colours only");
         RefineOptions options = refine_options(args->refine, control);
         {
           MemoryEstimate e;
@@ -59,6 +67,8 @@ CommandRegistration reg{{
         const RefinedMesh refined = refine(control, file.edits, options, &problems);
         warn_all(problems, args->input);
         Mesh out = to_mesh(refined, control.corner_colors.interpolation);
+        if (out.has_corner_colors() && out_format != FileFormat::Json)
+          warn(args->output + ": --lossy: the corner colours (colour seams) of the refined mesh are dropped");
         WriteOptions write;
         write.ply_binary = args->binary;
         if (is_stdio(args->output)) write_stdout(format_mesh(out, FileFormat::Json));

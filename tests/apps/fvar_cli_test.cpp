@@ -85,6 +85,14 @@ TEST(FVarCli, SeamEditCheckRenderRefineConvert) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(read_mesh(dir / "refined.gmesh.json").has_corner_colors());
 
+  r = run_surf2d("refine " + quote(seam) + " -o " + quote(dir / "refined.obj") + " --levels 1", dir);
+  EXPECT_NE(r.code, 0);
+  EXPECT_TRUE(has(r.err, "cannot store the colour seams")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "refined.obj"));
+  r = run_surf2d("refine " + quote(seam) + " -o " + quote(dir / "refined.obj") + " --levels 1 --lossy", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(has(r.err, "are dropped")) << r.err;
+
   r = run_surf2d("convert " + quote(seam) + " " + quote(dir / "seam.obj"), dir);
   EXPECT_NE(r.code, 0);
   EXPECT_TRUE(has(r.err, "4 corner colours (colour seams)")) << r.err;
