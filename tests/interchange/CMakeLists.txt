@@ -19,3 +19,7 @@ if(TARGET surf2d)
   target_compile_definitions(interchange_cli_tests PRIVATE SURF2D_EXE="$<TARGET_FILE:surf2d>")
   add_dependencies(interchange_cli_tests surf2d)
 endif()
+# Colour seams (corner colours) in the vector export.
+surf2d_test(interchange_fvar_tests
+  SOURCES test_fvar_export.cpp
+  LIBS surf2d::interchange surf2d::subdivide surf2d::halfedge)
