@@ -111,6 +111,33 @@ TEST(ViewerScript, EditsSaveScreenshotAndSurviveACorruptFile) {
   EXPECT_GT(match, psnr(gpu, plain) + 3.0) << "edited " << match << " dB, unedited " << psnr(gpu, plain) << " dB";
 }
 
+// Colour seams (corner colours): the viewer draws the surface split along
+// the seams, as the CPU renders it, and visibly not as the mesh without them.
+TEST(ViewerScript, ShowsColourSeams) {
+  const fs::path dir = temp_dir();
+  const fs::path mesh = fs::path(SURF2D_SOURCE_DIR) / "examples" / "colour_seam.gmesh.json";
+  const fs::path shot = dir / "seam_shot.png", script = dir / "seam.json", log = dir / "seam.log";
+  write(script, R"([{"action": "open", "path": ")" + mesh.string() + R"("},
+  {"action": "screenshot", "path": ")" + shot.string() + R"(", "width": 320, "view": "fit"},
+  {"action": "quit"}])");
+  ASSERT_EQ(run_viewer("--script " + q(script), log), 0) << slurp(log);
+  const MeshWithEdits file = read_mesh_with_edits(mesh);
+  ASSERT_TRUE(file.mesh.has_corner_colors());
+  RefineOptions o;
+  o.levels = 3;
+  o.limit = true;
+  const View view = default_view(file.mesh);
+  const Image gpu = read_png(shot);
+  const Image cpu = render_refined(refine(file.mesh, Edits{}, o), view, gpu.width, gpu.height);
+  Mesh plain_mesh = file.mesh;
+  plain_mesh.corner_colors = CornerColors{};
+  const Image plain = render_refined(refine(plain_mesh, Edits{}, o), view, gpu.width, gpu.height);
+  const double match = psnr(gpu, cpu), without = psnr(gpu, plain);
+  std::cout << "seam screenshot vs CPU render: " << match << " dB (without the seam: " << without << " dB)\n";
+  EXPECT_GE(match, 35.0);
+  EXPECT_GT(match, without + 3.0);
+}
+
 TEST(ViewerScript, MalformedScriptIsBadInput) {
   const fs::path dir = temp_dir();
   write(dir / "bad_script.json", R"([{"action": "levitate"}])");
