@@ -463,6 +463,49 @@ TEST(FVarRender, SerialEqualsParallelAndAutomaticLevelsRenderUniformly) {
   EXPECT_EQ(a.fvar_corners, b.fvar_corners);
 }
 
+// Random meshes (holes, n-gons, fans, creases) with random corner colours:
+// every scheme and mode refines and limits without error, the value level has
+// the geometry's corners, and every colour stays within the range of the
+// control colours (Condition 2; the rules' weights are >= 0).
+TEST(FVar, RandomSeamsRefineEverywhereWithinTheColourRange) {
+  std::mt19937 rng(3);
+  int meshes = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    Mesh m = trial % 2 ? random_fan_mesh(rng) : random_grid_mesh(rng, 4, 3);
+    if (m.num_faces() == 0) continue;
+    if (trial % 3 == 0) add_creases(m);
+    m.weights.clear();  // (Condition 2 is stated for weights whose pairs do not fold)
+    std::uniform_int_distribution<int> pick(0, 3);
+    for (int k = 0; k < 3; ++k) m.corner_colors.colors.push_back(random_color(rng));
+    for (int f = 0; f < m.num_faces(); ++f)
+      for (int v : m.face(f))
+        if (pick(rng) > 0) m.corner_colors.corners[{f, v}] = pick(rng) % 3;
+    ++meshes;
+    std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (int f = 0; f < m.num_faces(); ++f)
+      for (int v : m.face(f)) {
+        const auto w = working(m.corner_color(f, v), m.space);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], w[k]), hi[k] = std::max(hi[k], w[k]);
+      }
+    for (Scheme scheme : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark})
+      for (int mode = 0; mode <= static_cast<int>(FVarInterpolation::All); ++mode) {
+        m.corner_colors.interpolation = static_cast<FVarInterpolation>(mode);
+        RefineOptions o;
+        o.scheme = scheme, o.levels = 2, o.limit = mode % 2 == 0;
+        RefinedMesh r;
+        ASSERT_NO_THROW(r = refine(m, o)) << trial << " " << to_string(scheme) << " mode " << mode;
+        ASSERT_EQ(r.fvar_corners.size(), r.face_vertices.size());
+        for (const auto& c : r.fvar_colors)
+          for (int k = 0; k < 3; ++k) {
+            ASSERT_TRUE(std::isfinite(c[k]));
+            EXPECT_GE(c[k], lo[k] - 1e-9) << trial << " " << to_string(scheme) << " mode " << mode;
+            EXPECT_LE(c[k], hi[k] + 1e-9) << trial << " " << to_string(scheme) << " mode " << mode;
+          }
+      }
+  }
+  EXPECT_GT(meshes, 10);
+}
+
 // to_mesh() writes the face-varying values of a refined level as corner
 // colours; reading them back gives the same values at the same corners.
 TEST(FVar, RefinedMeshesKeepTheirSeams) {
