@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "apps/command.h"
@@ -85,15 +86,23 @@ int corner_of(const Mesh& mesh, int f, int v) {
   return -1;
 }
 
-/// The face holding halfedge a -> b, or -1.
-int face_of_halfedge(const Mesh& mesh, int a, int b) {
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    const auto fv = mesh.face(f);
-    for (size_t k = 0; k < fv.size(); ++k)
-      if (fv[k] == a && fv[(k + 1) % fv.size()] == b) return f;
+/// The faces of a mesh's halfedges: face_of(a, b) holds a -> b, or -1. O(C log C) to build.
+class HalfedgeFaces {
+ public:
+  explicit HalfedgeFaces(const Mesh& mesh) {
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      const auto fv = mesh.face(f);
+      for (size_t k = 0; k < fv.size(); ++k) faces_[{fv[k], fv[(k + 1) % fv.size()]}] = f;
+    }
   }
-  return -1;
-}
+  int operator()(int a, int b) const {
+    const auto it = faces_.find({a, b});
+    return it == faces_.end() ? -1 : it->second;
+  }
+
+ private:
+  std::map<std::pair<int, int>, int> faces_;
+};
 
 /// "F,V,COLOUR" of --corner-color: COLOUR #rrggbb, or "vertex" (the vertex's colour, no entry).
 void apply_corner_color(Mesh& mesh, const std::string& text) {
@@ -147,10 +156,11 @@ int apply_seam(Mesh& mesh, const std::string& text, const std::optional<Color3>&
                           std::to_string(mesh.num_vertices()) + ")");
   }
   const int n = static_cast<int>(path.size());
+  const HalfedgeFaces face_of_halfedge(mesh);
   std::vector<int> right(n - 1);  // the face right of each path edge: holding path[i+1] -> path[i]
   for (int i = 0; i + 1 < n; ++i) {
-    right[i] = face_of_halfedge(mesh, path[i + 1], path[i]);
-    const int left = face_of_halfedge(mesh, path[i], path[i + 1]);
+    right[i] = face_of_halfedge(path[i + 1], path[i]);
+    const int left = face_of_halfedge(path[i], path[i + 1]);
     if (right[i] < 0 || left < 0)
       throw ArgumentError("--seam " + text + ": (" + std::to_string(path[i]) + ", " + std::to_string(path[i + 1]) + ") is " +
                           (right[i] < 0 && left < 0 ? "not an edge of the mesh" : "a boundary edge (a seam needs faces on both sides)") +
@@ -174,7 +184,7 @@ int apply_seam(Mesh& mesh, const std::string& text, const std::optional<Color3>&
       const int b = mesh.face_offsets[g], e = mesh.face_offsets[g + 1];
       const int w = mesh.face_vertices[c + 1 < e ? c + 1 : b];
       if (w == stop) break;
-      g = face_of_halfedge(mesh, w, v);
+      g = face_of_halfedge(w, v);
       if (g < 0) break;
       if (g == f) return false;
       if (static_cast<int>(faces.size()) > mesh.num_faces()) return false;
@@ -190,7 +200,7 @@ int apply_seam(Mesh& mesh, const std::string& text, const std::optional<Color3>&
   {
     const int v = path[n - 1];
     std::vector<int> faces;
-    int g = face_of_halfedge(mesh, v, path[n - 2]);
+    int g = face_of_halfedge(v, path[n - 2]);
     const int start = g;
     bool interior = false;
     while (g >= 0) {
@@ -198,7 +208,7 @@ int apply_seam(Mesh& mesh, const std::string& text, const std::optional<Color3>&
       const int c = corner_of(mesh, g, v);
       const int b = mesh.face_offsets[g], e = mesh.face_offsets[g + 1];
       const int u = mesh.face_vertices[c > b ? c - 1 : e - 1];
-      g = face_of_halfedge(mesh, v, u);
+      g = face_of_halfedge(v, u);
       if (g == start || static_cast<int>(faces.size()) > mesh.num_faces()) {
         interior = true;
         break;

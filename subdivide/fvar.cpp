@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "core/errors.h"
 #include "subdivide/refiner.h"
@@ -121,20 +122,23 @@ FVarMesh build_fvar_mesh(const Mesh& control, CornerRule corner_rule) {
 
   // Corner sharpness of the values (OpenSubdiv's tags, fvar.h).
   std::vector<double> sharp(nvalues, 0.0);
+  std::vector<std::pair<int, int>> by_source;  // (source, value) of one vertex
   for (int v = 0; v < nv; ++v) {
     const int b = vv_offsets[v], e = vv_offsets[v + 1];
     const bool geometric_corner = corner_rule == CornerRule::Sharp && boundary[v] && faces_at[v] == 1;
     const double vs = geometric_corner ? kInfiniteSharpness : control.vertex_sharpness(v);
+    // Sources at v (sorted: O(n log n) for a vertex of n values); every value
+    // of a source that has several values here is a disjoint span.
+    by_source.clear();
+    for (int j = b; j < e; ++j) by_source.push_back({value_source[vv[j]], vv[j]});
+    std::sort(by_source.begin(), by_source.end());
     int sources = 0;
-    for (int j = b; j < e; ++j) {
-      bool seen = false;
-      for (int k = b; k < j; ++k) seen = seen || value_source[vv[k]] == value_source[vv[j]];
-      if (seen) disjoint[vv[j]] = 1;
-      else ++sources;
+    for (size_t j = 0; j < by_source.size(); ++j) {
+      const bool same_prev = j > 0 && by_source[j - 1].first == by_source[j].first;
+      const bool same_next = j + 1 < by_source.size() && by_source[j + 1].first == by_source[j].first;
+      if (same_prev || same_next) disjoint[by_source[j].second] = 1;
+      if (!same_prev) ++sources;
     }
-    for (int j = b; j < e; ++j)  // the first value of a repeated source is disjoint too
-      for (int k = j + 1; k < e; ++k)
-        if (value_source[vv[k]] == value_source[vv[j]]) disjoint[vv[j]] = 1;
     const bool mismatch = (e - b) > 1 || seam_at[v] || (linear_boundaries && boundary[v]) ||
                           (boundary[v] && faces_at[v] == 1 && corners_sharp);
     if (e - b > 1 || seam_at[v]) ++out.seam_vertices;
