@@ -99,6 +99,21 @@ Image render_refined(const RefinedMesh& refined, const View& view, int width, in
   return img;
 }
 
+TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions& o) {
+  TessellateOptions to;
+  to.corner_rule = o.refine.corner_rule;
+  to.x0 = plan.view.x0, to.y0 = plan.view.y0;
+  to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
+  to.width = plan.width, to.height = plan.height;
+  to.boundary_tolerance = o.adaptive_tolerance;
+  to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
+  // About a quarter of an 8-bit sRGB step in the working space.
+  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
+  to.min_spacing = 1.0;
+  to.threads = o.refine.threads;
+  return to;
+}
+
 namespace {
 
 // The adaptive path of render(): the one-shot evaluation with edits to the
@@ -130,17 +145,7 @@ Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, c
     x[2] = base.colors[v][0], x[3] = base.colors[v][1], x[4] = base.colors[v][2];
   }
   base = RefinedMesh{};
-  TessellateOptions to;
-  to.corner_rule = ro.corner_rule;
-  to.x0 = plan.view.x0, to.y0 = plan.view.y0;
-  to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
-  to.width = plan.width, to.height = plan.height;
-  to.boundary_tolerance = o.adaptive_tolerance;
-  to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
-  // About a quarter of an 8-bit sRGB step in the working space.
-  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
-  to.min_spacing = 1.0;
-  to.threads = ro.threads;
+  const TessellateOptions to = tessellate_options(plan, o);
   LimitTessellation t = tessellate_limit(level, values.data(), W, to);
   values = {};
   RasterMesh rm;

@@ -10,6 +10,7 @@
 #include "gradmesh/view.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
+#include "subdivide/tessellate.h"
 
 namespace surf2d {
 
@@ -77,6 +78,11 @@ struct RenderPlan {
 /// kAutoLevels, bad view/size.
 RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions& options);
 RenderPlan plan_render(const Mesh& mesh, const RenderOptions& options);  ///< without edits
+
+/// The tessellation options of an adaptive plan (screen map, tolerances from
+/// options.adaptive_tolerance and the working space, threads): what render()
+/// passes to tessellate_limit().
+TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions& options);
 
 /// Renders a validated control mesh with its multi-resolution edits:
 /// plan_render(); adaptive plans: the one-shot evaluation with edits to the

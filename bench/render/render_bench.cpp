@@ -27,6 +27,7 @@
 #include "gradmesh/render.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
+#include "subdivide/tessellate.h"
 #include "tests/meshes/meshes.h"
 
 namespace surf2d::bench {
@@ -173,6 +174,51 @@ void print_stages(const Fn& fn) {
   std::printf(" total %.1f ms\n", 1e3 * (t1 - t0));
 }
 
+// The flower's adaptive render by stage (serial and default threads) with
+// the tessellation's statistics: where the time goes.
+void flower_stages(const MeshWithEdits& file, int w, int h) {
+  std::printf("\n== flower at %dx%d by stage (one run each) ==\n", w, h);
+  for (int threads : {1, 0}) {
+    RenderOptions o;
+    o.width = w, o.height = h;
+    o.view = default_view(file.mesh);
+    o.refine.threads = threads;
+    std::printf("threads %d:\n", threads);
+    const double c0 = cpu_seconds();
+    print_stages([&] {
+      const Image img = render(file.mesh, file.edits, o);
+      const std::vector<unsigned char> png = encode_png(img);
+      if (png.size() < 8) std::printf("?");
+    });
+    std::printf("  cpu %.1f ms (render + encode_png)\n", 1e3 * (cpu_seconds() - c0));
+  }
+  // The tessellation alone, with its statistics.
+  RenderOptions o;
+  o.width = w, o.height = h;
+  o.view = default_view(file.mesh);
+  const RenderPlan plan = plan_render(file.mesh, file.edits, o);
+  RefineOptions ro = o.refine;
+  ro.levels = plan.levels;
+  ro.limit = false;
+  Refiner r(file.mesh, ro);
+  const Level& L = r.level_with_adjacency(plan.levels);
+  const std::vector<double> xy = r.evaluate(Channel::Position, Refiner::control_positions(file.mesh), 2, plan.levels);
+  const std::vector<double> rgb = r.evaluate(Channel::Color, Refiner::control_colors(file.mesh), 3, plan.levels);
+  std::vector<double> v5;
+  for (int i = 0; i < L.num_vertices; ++i)
+    v5.insert(v5.end(), {xy[2 * i], xy[2 * i + 1], rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]});
+  TessellateOptions to = tessellate_options(plan, o);
+  to.threads = 1;
+  LimitTessellation t;
+  const double t0 = now_seconds(), c0 = cpu_seconds();
+  t = tessellate_limit(L, v5.data(), 5, to);
+  const double t1 = now_seconds(), c1 = cpu_seconds();
+  std::printf("tessellate_limit (1 thread): %.1f ms wall, %.1f ms cpu; level %d: %d faces (%d exact, %d refined), "
+              "deepest %d, max rate %d, %lld local faces; out %d vertices, %d faces\n",
+              1e3 * (t1 - t0), 1e3 * (c1 - c0), plan.levels, L.num_faces(), t.exact_faces, t.refined_faces, t.deepest,
+              t.max_rate, t.local_faces, t.num_vertices(), t.num_faces());
+}
+
 void patches_vs_cairo() {
   const int w = 1920, h = 1080;
   std::printf("\n== 16x16-patch mesh (catmull-clark control grid) at %dx%d: ours vs Cairo mesh pattern ==\n", w, h);
@@ -296,7 +342,7 @@ int bench_main(int argc, char** argv) {
       g_budget = Budget{1, 1, 0.0};
     } else {
       std::printf(
-          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png]\n");
+          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png|stages]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -305,6 +351,10 @@ int bench_main(int argc, char** argv) {
   auto run = [&](const char* section) { return only.empty() || only == section; };
   if (run("flower1080")) end_to_end(flower, "flower", 1920, 1080);
   if (run("flower4k")) end_to_end(flower, "flower", 4096, 4096);
+  if (only == "stages") {
+    flower_stages(flower, 1920, 1080);
+    flower_stages(flower, 4096, 4096);
+  }
   if (run("patches")) patches_vs_cairo();
   if (run("png")) {
     RenderOptions o;
