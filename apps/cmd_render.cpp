@@ -15,6 +15,7 @@
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
+#include "core/atomic_file.h"
 #include "core/enum_names.h"
 #include "apps/vector_output.h"
 #include "apps/view_fit.h"
@@ -79,14 +80,16 @@ MeshWithEdits load_render_input(const std::string& path, std::optional<offset::H
   return file;
 }
 
-/// The PNG to `output` ("-": standard output, in a pipeline).
+/// PNG bytes to `output` ("-": standard output, in a pipeline), atomically.
+void write_png_bytes(const std::vector<unsigned char>& png, const std::string& output) {
+  const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
+  if (is_stdio(output)) write_stdout(bytes);
+  else write_bytes_atomic(output, bytes);
+}
+
+/// The PNG of `image` to `output`.
 void write_png_output(const Image& image, const std::string& output, bool sixteen_bit, int compression) {
-  if (is_stdio(output)) {
-    const std::vector<unsigned char> png = encode_png(image, sixteen_bit ? 16 : 8, compression);
-    write_stdout(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-  } else {
-    write_png(image, output, sixteen_bit ? 16 : 8, compression);
-  }
+  write_png_bytes(encode_png(image, sixteen_bit ? 16 : 8, compression), output);
 }
 
 /// Maps each pixel's grey (the linear value t of offset::height_mesh) to
@@ -237,10 +240,14 @@ CommandRegistration reg{{
         }
         // Edits live at given levels: render() refines at least that deep and
         // applies them between the levels.
+        // Without the height colouring the rasteriser writes the PNG's rows
+        // directly (render_png: no float image, the same bytes).
         Warnings warnings;
         Image image;
+        std::vector<unsigned char> png;
         try {
-          image = render(mesh, file.edits, options, &warnings);
+          if (heights) image = render(mesh, file.edits, options, &warnings);
+          else png = render_png(mesh, file.edits, options, args->sixteen_bit ? 16 : 8, args->compression, &warnings);
         } catch (const InputError& e) {
           throw InputError(args->input + ": " + e.what());  // the library names the element, we the file
         }
@@ -253,8 +260,12 @@ CommandRegistration reg{{
                     << (plan.adaptive ? " (" : " levels (") << to_string(options.refine.scheme) << ", "
                     << to_string(plan.space) << ")\n";
         }
-        if (heights) color_by_height(image);
-        write_png_output(image, args->output, args->sixteen_bit, args->compression);
+        if (heights) {
+          color_by_height(image);
+          write_png_output(image, args->output, args->sixteen_bit, args->compression);
+        } else {
+          write_png_bytes(png, args->output);
+        }
         return 0;
       };
     },

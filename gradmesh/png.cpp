@@ -50,48 +50,54 @@ void put_chunk(std::vector<unsigned char>& out, const char* type, const unsigned
   put_u32(out, static_cast<std::uint32_t>(libdeflate_crc32(0, out.data() + at, n + 4)));
 }
 
-// Sample conversion (as to_u8 / to_u16, with the same rounding: x + 0.5 in
-// double is exact, so the truncation equals lround) and the Up filter, for
-// rows [r0, r1) into `filtered` (stride + 1 bytes per row).
-void filter_rows(const Image& image, int bit_depth, int r0, int r1, std::vector<unsigned char>& samples,
-                 unsigned char* filtered) {
+// Sample conversion of rows [r0, r1) of `image` into `rows`.
+void convert_rows(const Image& image, int r0, int r1, PngScanlines& rows) {
   const size_t n = static_cast<size_t>(image.width) * 4;
-  const size_t stride = n * (bit_depth / 8);
-  samples.resize(2 * stride);
-  unsigned char* prev = samples.data();
-  unsigned char* cur = samples.data() + stride;
-  auto convert = [&](int r, unsigned char* dst) {
+  for (int r = r0; r < r1; ++r) {
     const float* px = image.pixels.data() + static_cast<size_t>(r) * n;
-    if (bit_depth == 8) {
-      for (size_t i = 0; i < n; ++i) {
-        const float v = px[i];
-        const double x = static_cast<double>(v * 255.0f) + 0.5;
-        dst[i] = !(v > 0.0f) ? 0 : v >= 1.0f ? 255 : static_cast<unsigned char>(static_cast<int>(x));
-      }
+    unsigned char* dst = rows.row(r);
+    if (rows.bit_depth == 8) {
+      for (size_t i = 0; i < n; ++i) dst[i] = png_sample8(px[i]);
     } else {
       for (size_t i = 0; i < n; ++i) {
-        const float v = px[i];
-        const double x = static_cast<double>(v) * 65535.0 + 0.5;
-        const std::uint16_t u =
-            !(v > 0.0f) ? 0 : v >= 1.0f ? 65535 : static_cast<std::uint16_t>(static_cast<int>(x));
+        const std::uint16_t u = png_sample16(px[i]);
         dst[2 * i] = static_cast<unsigned char>(u >> 8);  // PNG is big-endian
         dst[2 * i + 1] = static_cast<unsigned char>(u & 0xff);
       }
     }
-  };
-  if (r0 > 0) convert(r0 - 1, prev);
-  for (int r = r0; r < r1; ++r) {
-    convert(r, cur);
-    unsigned char* out = filtered + static_cast<size_t>(r) * (stride + 1);
-    if (r == 0) {
-      out[0] = 0;  // None
-      std::memcpy(out + 1, cur, stride);
-    } else {
-      out[0] = 2;  // Up
-      for (size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<unsigned char>(cur[i] - prev[i]);
-    }
-    std::swap(prev, cur);
   }
+}
+
+// The Up filter in place: row 0 None, every other row minus the row above.
+// Blocks of rows run in parallel, each from its last row up, so that a row's
+// upper neighbour is still unfiltered when it is read; the row above a
+// block's first row belongs to another block and is copied first.
+void filter_up_in_place(PngScanlines& rows) {
+  const size_t stride = rows.row_bytes();
+  const int rows_per_task = std::max(1, static_cast<int>((1 << 18) / (stride + 1)));
+  const int blocks = (rows.height + rows_per_task - 1) / rows_per_task;
+  std::vector<unsigned char> above(static_cast<size_t>(blocks) * stride);
+  for (int b = 1; b < blocks; ++b)
+    std::memcpy(above.data() + static_cast<size_t>(b) * stride, rows.row(b * rows_per_task - 1), stride);
+  for_range(0, blocks, 1, [&](int b0, int b1) {  // (core/parallel.h: the caller's arena)
+    for (int b = b0; b < b1; ++b) {
+      const int r0 = b * rows_per_task, r1 = std::min(rows.height, r0 + rows_per_task);
+      for (int r = r1 - 1; r >= r0; --r) {
+        unsigned char* cur = rows.row(r);
+        cur[-1] = r == 0 ? 0 : 2;  // None, Up
+        if (r == 0) continue;
+        const unsigned char* prev = r > r0 ? rows.row(r - 1) : above.data() + static_cast<size_t>(b) * stride;
+        for (size_t i = 0; i < stride; ++i) cur[i] = static_cast<unsigned char>(cur[i] - prev[i]);
+      }
+    }
+    progress_add(std::min(rows.height, b1 * rows_per_task) - b0 * rows_per_task);
+  });
+}
+
+void check_compression(int compression) {
+  if (compression < 0 || compression > kMaxPngCompression)
+    throw ArgumentError("encode_png: compression must be in 0.." + std::to_string(kMaxPngCompression) + ", not " +
+                        std::to_string(compression));
 }
 
 // ---- reading ---------------------------------------------------------------
@@ -148,40 +154,38 @@ bool read_pixels(png_structp png, png_infop info, png_bytep* rows) {
 
 }  // namespace
 
-std::vector<unsigned char> encode_png(const Image& image, int bit_depth, int compression) {
-  if (bit_depth != 8 && bit_depth != 16)
-    throw ArgumentError("encode_png: bit depth must be 8 or 16, not " + std::to_string(bit_depth));
-  if (compression < 0 || compression > kMaxPngCompression)
-    throw ArgumentError("encode_png: compression must be in 0.." + std::to_string(kMaxPngCompression) + ", not " +
-                        std::to_string(compression));
-  if (image.empty())
-    throw ArgumentError("encode_png: empty image (" + std::to_string(image.width) + " x " +
-                        std::to_string(image.height) + ")");
-  if (image.pixels.size() != static_cast<size_t>(image.width) * image.height * 4)
-    throw ArgumentError("encode_png: image has " + std::to_string(image.pixels.size()) +
-                        " samples, expected width * height * 4");
-  const size_t stride = static_cast<size_t>(image.width) * 4 * (bit_depth / 8);
-  const ProgressStage progress("encoding the PNG", 2LL * image.height);  // (core/progress.h; rows filtered, then compressed)
-  std::vector<unsigned char> filtered((stride + 1) * image.height);
-  const int rows_per_task = std::max(1, static_cast<int>((1 << 18) / (stride + 1)));
-  for_range(0, image.height, rows_per_task, [&](int r0, int r1) {  // (core/parallel.h: the caller's arena)
-    std::vector<unsigned char> samples;
-    filter_rows(image, bit_depth, r0, r1, samples, filtered.data());
-    progress_add(r1 - r0);
-  });
+PngScanlines::PngScanlines(int w, int h, int depth) : width(w), height(h), bit_depth(depth) {
+  if (depth != 8 && depth != 16)
+    throw ArgumentError("PngScanlines: bit depth must be 8 or 16, not " + std::to_string(depth));
+  if (w < 1 || h < 1 || static_cast<unsigned>(w) > kMaxPngSide || static_cast<unsigned>(h) > kMaxPngSide ||
+      static_cast<unsigned long long>(w) * static_cast<unsigned long long>(h) > kMaxPngPixels)
+    throw ArgumentError("PngScanlines: size " + std::to_string(w) + " x " + std::to_string(h) +
+                        " is outside 1..2^20 a side and 2^28 pixels");
+  bytes.reset(new unsigned char[(row_bytes() + 1) * static_cast<size_t>(h)]);  // (uninitialised: no page is touched yet)
+}
+
+namespace {
+
+// Filters, compresses and wraps filled scanlines (inside the caller's progress stage).
+std::vector<unsigned char> encode_filled(PngScanlines& rows, int compression) {
+  const int bit_depth = rows.bit_depth;
+  const size_t total = (rows.row_bytes() + 1) * static_cast<size_t>(rows.height);
+  filter_up_in_place(rows);
   libdeflate_compressor* c = libdeflate_alloc_compressor(compression);
   if (!c) throw Error("encode_png: out of memory (libdeflate compressor)");
-  std::vector<unsigned char> zdata(libdeflate_zlib_compress_bound(c, filtered.size()));
-  const size_t zn = libdeflate_zlib_compress(c, filtered.data(), filtered.size(), zdata.data(), zdata.size());
+  // Uninitialised: only the pages the compressed stream reaches are touched.
+  const size_t bound = libdeflate_zlib_compress_bound(c, total);
+  std::unique_ptr<unsigned char[]> zdata(new unsigned char[bound]);
+  const size_t zn = libdeflate_zlib_compress(c, rows.bytes.get(), total, zdata.get(), bound);
   libdeflate_free_compressor(c);
   if (zn == 0) throw Error("encode_png: compression failed");
-  progress_add(image.height);
-  filtered = {};
+  progress_add(rows.height);
+  rows.bytes.reset();
   std::vector<unsigned char> out{137, 80, 78, 71, 13, 10, 26, 10};  // the signature
   out.reserve(zn + 1024);
   std::vector<unsigned char> ihdr;
-  put_u32(ihdr, static_cast<std::uint32_t>(image.width));
-  put_u32(ihdr, static_cast<std::uint32_t>(image.height));
+  put_u32(ihdr, static_cast<std::uint32_t>(rows.width));
+  put_u32(ihdr, static_cast<std::uint32_t>(rows.height));
   const unsigned char rest[5] = {static_cast<unsigned char>(bit_depth), 6 /* RGBA */, 0, 0, 0};
   ihdr.insert(ihdr.end(), rest, rest + 5);
   put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
@@ -196,9 +200,42 @@ std::vector<unsigned char> encode_png(const Image& image, int bit_depth, int com
   for (std::uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u}) put_u32(chrm, v);
   put_chunk(out, "cHRM", chrm.data(), chrm.size());
   constexpr size_t kIdat = 1 << 20;
-  for (size_t at = 0; at < zn; at += kIdat) put_chunk(out, "IDAT", zdata.data() + at, std::min(kIdat, zn - at));
+  for (size_t at = 0; at < zn; at += kIdat) put_chunk(out, "IDAT", zdata.get() + at, std::min(kIdat, zn - at));
   put_chunk(out, "IEND", nullptr, 0);
   return out;
+}
+
+}  // namespace
+
+std::vector<unsigned char> encode_png(PngScanlines&& rows, int compression) {
+  check_compression(compression);
+  if (!rows.bytes || rows.width < 1 || rows.height < 1)
+    throw ArgumentError("encode_png: empty scanlines (" + std::to_string(rows.width) + " x " +
+                        std::to_string(rows.height) + ")");
+  const ProgressStage progress("encoding the PNG", 2LL * rows.height);  // (core/progress.h; rows filtered, then compressed)
+  return encode_filled(rows, compression);
+}
+
+std::vector<unsigned char> encode_png(const Image& image, int bit_depth, int compression) {
+  if (bit_depth != 8 && bit_depth != 16)
+    throw ArgumentError("encode_png: bit depth must be 8 or 16, not " + std::to_string(bit_depth));
+  check_compression(compression);
+  if (image.empty())
+    throw ArgumentError("encode_png: empty image (" + std::to_string(image.width) + " x " +
+                        std::to_string(image.height) + ")");
+  if (image.pixels.size() != static_cast<size_t>(image.width) * image.height * 4)
+    throw ArgumentError("encode_png: image has " + std::to_string(image.pixels.size()) +
+                        " samples, expected width * height * 4");
+  // (core/progress.h; rows converted, filtered, then compressed)
+  const ProgressStage progress("encoding the PNG", 3LL * image.height);
+  PngScanlines rows(image.width, image.height, bit_depth);
+  const size_t stride = rows.row_bytes();
+  const int rows_per_task = std::max(1, static_cast<int>((1 << 18) / (stride + 1)));
+  for_range(0, image.height, rows_per_task, [&](int r0, int r1) {  // (core/parallel.h: the caller's arena)
+    convert_rows(image, r0, r1, rows);
+    progress_add(r1 - r0);
+  });
+  return encode_filled(rows, compression);
 }
 
 void write_png(const Image& image, const std::filesystem::path& path, int bit_depth, int compression) {

@@ -10,8 +10,10 @@
 // Measured on a 4096 x 4096 render of examples/flower (bench/README.md):
 // level 1 + Up 3.7 MB in ~0.7 s; libpng's default (zlib 6, adaptive
 // filters) 3.0 MB in ~5 s; level 12 is the smallest (and slowest).
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,42 @@ namespace surf2d {
 inline constexpr int kDefaultPngCompression = 1;
 /// Highest compression level (smallest files, slowest).
 inline constexpr int kMaxPngCompression = 12;
+
+/// An RGBA image as the rows of a PNG (before filtering): per row one
+/// filter-type byte, then width * 4 samples of bit_depth bits (16: big-endian),
+/// as encode_png() stores the samples of an Image (to_u8 / to_u16). A renderer
+/// fills it directly (rasterize_scanlines(), render_png()): no float image.
+/// The buffer is not initialised: whoever fills it writes every sample.
+/// Memory: height * (1 + width * 4 * bit_depth / 8) bytes.
+struct PngScanlines {
+  int width = 0, height = 0, bit_depth = 8;
+  std::unique_ptr<unsigned char[]> bytes;
+
+  PngScanlines() = default;
+  /// Allocates (uninitialised). Throws ArgumentError for a depth other than
+  /// 8 or 16 or a size outside 1..2^20 a side, 2^28 pixels.
+  PngScanlines(int width, int height, int bit_depth);
+  /// Bytes of one row's samples (without the filter byte).
+  size_t row_bytes() const { return static_cast<size_t>(width) * 4 * (bit_depth / 8); }
+  /// The samples of row r (after its filter byte).
+  unsigned char* row(int r) { return bytes.get() + static_cast<size_t>(r) * (row_bytes() + 1) + 1; }
+  const unsigned char* row(int r) const { return bytes.get() + static_cast<size_t>(r) * (row_bytes() + 1) + 1; }
+};
+
+/// Sample encodings of PngScanlines (as to_u8 / to_u16: clamped, rounded, NaN -> 0).
+inline std::uint8_t png_sample8(float v) {
+  const double x = static_cast<double>(v * 255.0f) + 0.5;  // (exact: the truncation rounds like lround)
+  return !(v > 0.0f) ? 0 : v >= 1.0f ? 255 : static_cast<std::uint8_t>(static_cast<int>(x));
+}
+inline std::uint16_t png_sample16(float v) {
+  const double x = static_cast<double>(v) * 65535.0 + 0.5;
+  return !(v > 0.0f) ? 0 : v >= 1.0f ? 65535 : static_cast<std::uint16_t>(static_cast<int>(x));
+}
+
+/// Encodes filled scanlines (consumed: they are filtered in place) as a PNG
+/// at `compression`, byte for byte what encode_png() of the same samples
+/// gives. Throws ArgumentError for a bad level or empty scanlines.
+std::vector<unsigned char> encode_png(PngScanlines&& rows, int compression = kDefaultPngCompression);
 
 /// Encodes an RGBA PNG with 8 or 16 bits per channel (colour values clamped
 /// and rounded, see to_u8 / to_u16) at `compression` 0 (stored) ..

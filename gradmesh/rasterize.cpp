@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
@@ -435,6 +436,52 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
   }
 }
 
+// Scanline sink: every pixel of the tile's rows as to_u8 / to_u16 of what
+// write_color_tile() stores (0 where not drawn: the buffer starts
+// uninitialised).
+template <ColorSpace S>
+void write_scanline_tile(const SrgbEncoder& enc, const TileValues& tv, int W, PngScanlines& rows) {
+  float srgb[3 * 1024];  // one tile row (tile_size <= 1024)
+  const int depth = rows.bit_depth / 8;
+  for (int r = 0; r < tv.h; ++r) {
+    const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
+    unsigned char* row = rows.row(tv.y0 + r) + static_cast<size_t>(tv.x0) * 4 * depth;
+    int first = 0, last = tv.w - 1;
+    while (first <= last && own[first] == 0) ++first;
+    while (last >= first && own[last] == 0) --last;
+    if (first > last) {
+      std::memset(row, 0, static_cast<size_t>(tv.w) * 4 * depth);
+      continue;
+    }
+    std::memset(row, 0, static_cast<size_t>(first) * 4 * depth);
+    std::memset(row + static_cast<size_t>(last + 1) * 4 * depth, 0, static_cast<size_t>(tv.w - 1 - last) * 4 * depth);
+    const int n = last - first + 1;
+    const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0 + first;
+    own += first;
+    enc.encode_n<S>(tv.val.data() + 3 * (static_cast<size_t>(r) * tv.w + first), srgb, n);
+    unsigned char* out = row + static_cast<size_t>(first) * 4 * depth;
+    if (depth == 1) {
+      for (int cx = 0; cx < n; ++cx, out += 4) {
+        const bool on = (al[cx] > 0) & (own[cx] != 0);
+        out[0] = on ? png_sample8(srgb[3 * cx]) : 0;
+        out[1] = on ? png_sample8(srgb[3 * cx + 1]) : 0;
+        out[2] = on ? png_sample8(srgb[3 * cx + 2]) : 0;
+        out[3] = on ? png_sample8(al[cx]) : 0;
+      }
+    } else {
+      for (int cx = 0; cx < n; ++cx, out += 8) {
+        const bool on = (al[cx] > 0) & (own[cx] != 0);
+        const float v[4] = {srgb[3 * cx], srgb[3 * cx + 1], srgb[3 * cx + 2], al[cx]};
+        for (int k = 0; k < 4; ++k) {
+          const std::uint16_t u = on ? png_sample16(v[k]) : 0;
+          out[2 * k] = static_cast<unsigned char>(u >> 8);  // big-endian
+          out[2 * k + 1] = static_cast<unsigned char>(u & 0xff);
+        }
+      }
+    }
+  }
+}
+
 template <int C>
 void rasterize_channels_as(const RasterMesh& mesh, const RasterOptions& o, ChannelImage& img) {
   const int n = mesh.channels;
@@ -506,10 +553,41 @@ Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& o
   return img;
 }
 
-Image rasterize(const RefinedMesh& mesh, const RasterOptions& options) {
+PngScanlines rasterize_scanlines(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options,
+                                 int bit_depth) {
+  if (mesh.channels != 3)
+    throw ArgumentError("rasterize_scanlines: a colour image needs 3 channels per vertex, not " +
+                        std::to_string(mesh.channels));
+  detail::check_raster_input(mesh, options);
+  PngScanlines rows(options.width, options.height, bit_depth);
+  with_threads(options.threads, [&] {
+    const SrgbEncoder enc(space);
+    rasterize_tiles<3>(mesh, options, [&](const TileValues& tv) {
+      switch (space) {
+        case ColorSpace::SRGB: return write_scanline_tile<ColorSpace::SRGB>(enc, tv, options.width, rows);
+        case ColorSpace::Linear: return write_scanline_tile<ColorSpace::Linear>(enc, tv, options.width, rows);
+        case ColorSpace::Lab: return write_scanline_tile<ColorSpace::Lab>(enc, tv, options.width, rows);
+      }
+    });
+  });
+  return rows;
+}
+
+namespace {
+void check_refined_colors(const RefinedMesh& mesh) {
   if (mesh.colors.size() != mesh.positions.size())
     throw ArgumentError("rasterize: the refined mesh has " + std::to_string(mesh.positions.size()) +
                         " positions but " + std::to_string(mesh.colors.size()) + " colours");
+}
+}  // namespace
+
+PngScanlines rasterize_scanlines(const RefinedMesh& mesh, const RasterOptions& options, int bit_depth) {
+  check_refined_colors(mesh);
+  return rasterize_scanlines(raster_mesh(mesh), mesh.space, options, bit_depth);
+}
+
+Image rasterize(const RefinedMesh& mesh, const RasterOptions& options) {
+  check_refined_colors(mesh);
   return rasterize(raster_mesh(mesh), mesh.space, options);
 }
 

@@ -65,6 +65,7 @@
 #include "core/color.h"
 #include "core/types.h"
 #include "gradmesh/image.h"
+#include "gradmesh/png.h"
 #include "gradmesh/view.h"
 #include "subdivide/refine.h"
 
@@ -130,6 +131,16 @@ ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& opt
 /// uncovered pixels are (0,0,0,0)). Same checks as rasterize_channels(), and
 /// mesh.channels must be 3.
 Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options);
+
+/// rasterize() straight into PNG scanlines of `bit_depth` (8 or 16) bits per
+/// sample: the samples encode_png(rasterize(mesh, space, options)) would
+/// store, bit for bit, without the float image (16 bytes a pixel); the
+/// scanlines are 4 or 8 bytes a pixel, written once by the tiles' sink. Same
+/// checks as rasterize(), and ArgumentError for another bit depth.
+PngScanlines rasterize_scanlines(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options,
+                                 int bit_depth = 8);
+/// rasterize_scanlines(raster_mesh(mesh), mesh.space, ...), with the checks of rasterize(RefinedMesh).
+PngScanlines rasterize_scanlines(const RefinedMesh& mesh, const RasterOptions& options, int bit_depth = 8);
 
 /// rasterize(raster_mesh(mesh), mesh.space, options); also throws
 /// ArgumentError when the mesh has not one colour per position.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "core/parallel.h"
@@ -116,10 +117,14 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
 
 namespace {
 
+// The last step of render() and render_png(): rasterise the surface's mesh
+// into the caller's kind of picture.
+using RasterStep = std::function<void(const RasterMesh&, ColorSpace, const RasterOptions&)>;
+
 // The adaptive path of render(): the one-shot evaluation with edits to the
 // base level (unprojected values), then tessellate_limit() and rasterize().
-Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, const RenderOptions& o,
-                      const RenderPlan& plan, Warnings* warnings) {
+void render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, const RenderOptions& o,
+                     const RenderPlan& plan, Warnings* warnings, const RasterStep& raster) {
   RefineOptions ro = o.refine;
   ro.levels = plan.levels;
   ro.limit = false;
@@ -157,7 +162,7 @@ Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, c
   rm.face_vertices = t.face_vertices;
   RasterOptions rs;
   rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.threads = ro.threads;
-  Image img = rasterize(rm, plan.space, rs);
+  raster(rm, plan.space, rs);
   if (warnings) {
     const std::vector<int> folds = detect_folds(t.positions, t.face_offsets, t.face_vertices);
     if (!folds.empty()) {
@@ -169,18 +174,17 @@ Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, c
       warnings->push_back(fold_warning(shown, folds, &original, 5, ro.scheme));
     }
   }
-  return img;
 }
 
-}  // namespace
-
-Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings) {
+// render() and render_png(): everything up to the rasteriser, then `raster`
+// (inside the render's thread scope).
+void render_with(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings,
+                 const RasterStep& raster) {
   const RenderPlan plan = plan_render(mesh, edits, o);
   RefineOptions ro = o.refine;
   ro.levels = plan.levels;
   RasterOptions rs;
   rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.threads = ro.threads;
-  Image img;
   auto work = [&] {
     Mesh copy;
     if (plan.space != mesh.space) {
@@ -189,7 +193,7 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
     }
     const Mesh& m = plan.space != mesh.space ? copy : mesh;
     if (plan.adaptive) {
-      img = render_adaptive(m, mesh, edits, o, plan, warnings);
+      render_adaptive(m, mesh, edits, o, plan, warnings, raster);
       return;
     }
     RefinedMesh refined;
@@ -201,16 +205,48 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
       throw InputError(edits.deepest_text() + " needs " + std::to_string(plan.levels) +
                        " refinement levels: " + e.what() + " (remove the deepest edits from \"edits\")");
     }
-    img = rasterize(refined, rs);
+    if (refined.colors.size() != refined.positions.size())
+      throw ArgumentError("render: the refined mesh has " + std::to_string(refined.positions.size()) +
+                          " positions but " + std::to_string(refined.colors.size()) + " colours");
+    raster(raster_mesh(refined), refined.space, rs);
     if (warnings) {
       const std::vector<int> folds = detect_folds(refined);
       if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, ro.scheme));
     }
   };
   with_threads(ro.threads, work);
+}
+
+}  // namespace
+
+Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings) {
+  Image img;
+  render_with(mesh, edits, o, warnings,
+              [&](const RasterMesh& m, ColorSpace space, const RasterOptions& rs) { img = rasterize(m, space, rs); });
   return img;
 }
 
+std::vector<unsigned char> render_png(const Mesh& mesh, const Edits& edits, const RenderOptions& o, int bit_depth,
+                                      int compression, Warnings* warnings) {
+  if (bit_depth != 8 && bit_depth != 16)
+    throw ArgumentError("render_png: bit depth must be 8 or 16, not " + std::to_string(bit_depth));
+  if (compression < 0 || compression > kMaxPngCompression)
+    throw ArgumentError("render_png: compression must be in 0.." + std::to_string(kMaxPngCompression) + ", not " +
+                        std::to_string(compression));
+  PngScanlines rows;
+  render_with(mesh, edits, o, warnings, [&](const RasterMesh& m, ColorSpace space, const RasterOptions& rs) {
+    rows = rasterize_scanlines(m, space, rs, bit_depth);
+  });
+  std::vector<unsigned char> png;
+  with_threads(o.refine.threads, [&] { png = encode_png(std::move(rows), compression); });
+  return png;
+}
+
 Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) { return render(mesh, Edits{}, o, warnings); }
+
+std::vector<unsigned char> render_png(const Mesh& mesh, const RenderOptions& o, int bit_depth, int compression,
+                                      Warnings* warnings) {
+  return render_png(mesh, Edits{}, o, bit_depth, compression, warnings);
+}
 
 }  // namespace surf2d

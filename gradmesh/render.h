@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "edits/edits.h"
 #include "gradmesh/image.h"
+#include "gradmesh/png.h"
 #include "gradmesh/view.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
@@ -99,6 +100,18 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
 Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& options, Warnings* warnings = nullptr);
 /// render() of a mesh without edits.
 Image render(const Mesh& mesh, const RenderOptions& options, Warnings* warnings = nullptr);
+
+/// render() straight to a PNG file's bytes (8 or 16 bits per sample,
+/// compression 0..kMaxPngCompression, png.h): byte for byte
+/// encode_png(render(...), bit_depth, compression), without the float image:
+/// the rasteriser's tiles go into the PNG's scanlines (4 or 8 bytes a pixel
+/// instead of 16 + 4 or 8). Throws as render(), and ArgumentError for a bad
+/// depth or level.
+std::vector<unsigned char> render_png(const Mesh& mesh, const Edits& edits, const RenderOptions& options,
+                                      int bit_depth = 8, int compression = kDefaultPngCompression,
+                                      Warnings* warnings = nullptr);
+std::vector<unsigned char> render_png(const Mesh& mesh, const RenderOptions& options, int bit_depth = 8,
+                                      int compression = kDefaultPngCompression, Warnings* warnings = nullptr);
 
 /// The same, on an already-refined mesh (no refinement, folds still reported).
 Image render_refined(const RefinedMesh& refined, const View& view, int width, int height,

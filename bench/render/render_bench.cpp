@@ -1,6 +1,6 @@
 // surf2d_bench_render: rendering whose cost follows the pixels (issue 14).
 // In one run, on one machine:
-//  1. end to end (render() + PNG encoding) of examples/flower at 4096x4096
+//  1. end to end (render_png(): render + PNG encoding) of examples/flower at 4096x4096
 //     and 1920x1080: adaptive (the default) against uniform refinement to the
 //     automatic level, with peak RSS and the PSNR between the two;
 //  2. a 16x16-patch mesh at 1920x1080: our adaptive render() against Cairo's
@@ -60,7 +60,7 @@ double psnr(const Image& a, const Image& b) {
 Budget g_budget{1, 5, 2.0};
 
 void end_to_end(const MeshWithEdits& file, const std::string& name, int w, int h) {
-  std::printf("\n== %s at %dx%d: render() + encode_png() (default threads) ==\n", name.c_str(), w, h);
+  std::printf("\n== %s at %dx%d: render_png() (default threads; what `surf2d render` runs) ==\n", name.c_str(), w, h);
   std::printf("%-28s %10s %10s %10s %5s %10s\n", "path", "median ms", "min ms", "cpu ms", "runs", "peak RSS");
   Image images[2];
   double median[2] = {0, 0}, peak[2] = {0, 0};
@@ -73,13 +73,13 @@ void end_to_end(const MeshWithEdits& file, const std::string& name, int w, int h
     const Measurement m = measure(
         [&] {
           return timed([&] {
-            images[mode] = render(file.mesh, file.edits, o);
-            const std::vector<unsigned char> png = encode_png(images[mode]);
+            const std::vector<unsigned char> png = render_png(file.mesh, file.edits, o);  // what `surf2d render` does
             if (png.size() < 8) std::printf("?");
           });
         },
         g_budget);
     peak[mode] = peak_rss_mib();
+    images[mode] = render(file.mesh, file.edits, o);  // (for the PSNR, untimed)
     median[mode] = m.median_s;
     std::printf("%-28s %10.1f %10.1f %10.1f %5d %8.0fMB\n",
                 mode == 0 ? "adaptive (default)" : ("uniform, " + std::to_string(plan_render(file.mesh, o).levels) +
@@ -186,11 +186,10 @@ void flower_stages(const MeshWithEdits& file, int w, int h) {
     std::printf("threads %d:\n", threads);
     const double c0 = cpu_seconds();
     print_stages([&] {
-      const Image img = render(file.mesh, file.edits, o);
-      const std::vector<unsigned char> png = encode_png(img);
+      const std::vector<unsigned char> png = render_png(file.mesh, file.edits, o);
       if (png.size() < 8) std::printf("?");
     });
-    std::printf("  cpu %.1f ms (render + encode_png)\n", 1e3 * (cpu_seconds() - c0));
+    std::printf("  cpu %.1f ms (render_png)\n", 1e3 * (cpu_seconds() - c0));
   }
   // The tessellation alone, with its statistics.
   RenderOptions o;
