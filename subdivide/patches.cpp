@@ -204,6 +204,39 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
   return out;
 }
 
+BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double* values, int stride, int width,
+                            std::span<const int> faces) {
+  if (width < 1 || width > kMaxPatchWidth)
+    throw ArgumentError("build_patches: width must be in 1.." + std::to_string(kMaxPatchWidth) + " (got " +
+                        std::to_string(width) + ")");
+  check_level(L, "build_patches");
+  const int nv = L.num_vertices, nf = L.num_faces();
+  std::vector<int> corners;
+  corners.reserve(4 * faces.size());
+  for (int f : faces) {
+    if (f < 0 || f >= nf) throw ArgumentError("build_patches: face " + std::to_string(f) + " out of range");
+    for (int v : L.face(f)) corners.push_back(v);
+  }
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  // Only the faces' corners are read (limit points, valences): the same
+  // per-face arithmetic as the whole-level build, so the patches are bit-identical.
+  std::vector<double> limit(static_cast<size_t>(nv) * width, 0.0);
+  apply_limit_subset(L, corner_rule, corners, values, stride, limit.data(), width, width, 1);
+  std::vector<int> valence(nv, 0);
+  for (int v : corners) valence[v] = effective_valence(L, v);
+  BezierPatches out;
+  out.width = width;
+  out.points.assign(faces.size() * 16 * width, 0.0);
+  out.exact.assign(faces.size(), 0);
+  const PatchBuilder builder{L, values, stride, width, limit, valence};
+  for (size_t i = 0; i < faces.size(); ++i) {
+    builder.face(faces[i], out.point(static_cast<int>(i), 0, 0));
+    out.exact[i] = is_exact_patch(L, faces[i], corner_rule) ? 1 : 0;
+  }
+  return out;
+}
+
 void evaluate_patch(const BezierPatches& p, int f, double u, double v, double* out) {
   const double su = 1 - u, sv = 1 - v;
   const double bu[4] = {su * su * su, 3 * u * su * su, 3 * u * u * su, u * u * u};

@@ -97,6 +97,13 @@ struct BezierPatches {
 BezierPatches build_patches(const Level& level, CornerRule corner_rule, const double* values, int stride, int width,
                             int threads = 0);
 
+/// The patches of the faces `faces` only (any order): patch i (and exact[i])
+/// is face faces[i]'s, bit-identical to build_patches()'s; only those faces'
+/// corners are pushed to the limit. Serial. Throws as build_patches(), and
+/// ArgumentError for a face out of range. O(vertices + faces.size() * 16 * width).
+BezierPatches build_patches(const Level& level, CornerRule corner_rule, const double* values, int stride, int width,
+                            std::span<const int> faces);
+
 /// Evaluates patch f at (u, v) in [0,1]^2 into out[0..width). O(16 width).
 void evaluate_patch(const BezierPatches& patches, int f, double u, double v, double* out);
 

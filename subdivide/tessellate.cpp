@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <span>
 #include <string>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/parallel.h"
@@ -21,6 +23,8 @@ void check_options(const TessellateOptions& o) {
   for (const double t : {o.max_spacing, o.min_spacing, o.position_tolerance, o.boundary_tolerance, o.value_tolerance})
     if (!(t > 0) || !std::isfinite(t))
       throw ArgumentError("tessellate_limit: max_spacing and the tolerances must be positive numbers");
+  if (!(o.limit_tolerance >= 0) || !std::isfinite(o.limit_tolerance))
+    throw ArgumentError("tessellate_limit: limit_tolerance must be a number >= 0 (0: exact limit points only)");
   if (o.max_rate < 1 || o.max_rate > 14)
     throw ArgumentError("tessellate_limit: max_rate must be in 1..14 (got " + std::to_string(o.max_rate) + ")");
   if (!(std::isfinite(o.sx) && std::isfinite(o.sy) && o.sx != 0 && o.sy != 0 && std::isfinite(o.x0) &&
@@ -238,22 +242,67 @@ void evaluate_grid(const BezierPatches& P, int f, int n, const Writer& w) {
   }
 }
 
-// Descendant of the face being evaluated, in the local level: its parameters
-// in the face's domain are o + s * U + t * V.
+// Descendant of an inexact face being evaluated, in the local level: its
+// parameters in the face's domain are o + s * U + t * V.
 struct Track {
-  int face;
+  int target;  // index of the face in the group
+  int face;    // face of the local level
   double ox, oy, ux, uy, vx, vy;
 };
 
 struct LocalStats {
   int deepest = 0;
   long long faces = 0;
+  long long approximated = 0;  // descendants evaluated from a patch within limit_tolerance
 };
 
-// Feature-adaptive evaluation of an inexact face (see the header).
-void evaluate_refined(const Level& L, const double* values, int W, CornerRule rule, int f, int n, int rate,
-                      const Writer& w, LocalStats& stats) {
-  std::vector<int> sel{f};
+// One inexact face of a group: its grid and which grid points are done.
+struct Target {
+  int face, n, rate;
+  bool boundary;
+  std::vector<std::uint8_t> done;
+};
+
+// Largest deviation, on screen (x, y) and in the other channels, of the
+// parent's patch `pp` (16 points of width W) from the limit points at its
+// edge midpoints and centre, which are corners of its four children's
+// patches P(first + i) (children in the order made below: child i at parent
+// corner i, its corner 1 on the parent's edge i, its corner 2 at the centre).
+void approximation_error(const double* pp, int W, const BezierPatches& P, int first, const TessellateOptions& o,
+                         double& pos_err, double& val_err) {
+  static constexpr double mu[4] = {0.5, 1, 0.5, 0}, mv[4] = {0, 0.5, 1, 0.5};
+  double x[kMaxPatchWidth];
+  pos_err = 0, val_err = 0;
+  auto compare = [&](double u, double v, const double* limit) {
+    const double su = 1 - u, sv = 1 - v;
+    const double bu[4] = {su * su * su, 3 * u * su * su, 3 * u * u * su, u * u * u};
+    const double bv[4] = {sv * sv * sv, 3 * v * sv * sv, 3 * v * v * sv, v * v * v};
+    std::fill(x, x + W, 0.0);
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) {
+        const double wt = bv[r] * bu[c];
+        const double* q = pp + (4 * r + c) * W;
+        for (int k = 0; k < W; ++k) x[k] += wt * q[k];
+      }
+    pos_err = std::max(pos_err, std::hypot((x[0] - limit[0]) * o.sx, (x[1] - limit[1]) * o.sy));
+    for (int k = 2; k < W; ++k) val_err = std::max(val_err, std::fabs(x[k] - limit[k]));
+  };
+  for (int i = 0; i < 4; ++i) compare(mu[i], mv[i], P.point(first + i, 0, 3));
+  compare(0.5, 0.5, P.point(first, 3, 3));
+}
+
+// Feature-adaptive evaluation of a group of inexact faces that share an
+// irregular corner (see the header): the faces and two rings of neighbours
+// are refined together, one Catmull-Clark step at a time. At every depth a
+// descendant is evaluated from its patch when the patch is exact, when the
+// descendant is one grid cell (depth == the face's rate), or when its
+// parent's patch was within o.limit_tolerance of the limit (measured at the
+// parent's edge midpoints and centre; the patches' deviation shrinks with
+// every step). Only the others are refined again.
+void evaluate_group(const Level& L, const double* values, int W, const TessellateOptions& o,
+                    std::span<const int> faces, const Layout& y, const Writer& w, LocalStats& stats) {
+  const CornerRule rule = o.corner_rule;
+  std::vector<int> sel(faces.begin(), faces.end());
   detail::grow_face_rings(L, sel, 2);
   std::vector<int> verts;
   Level S = detail::extract_faces(L, sel, verts);
@@ -261,19 +310,51 @@ void evaluate_refined(const Level& L, const double* values, int W, CornerRule ru
   for (int i = 0; i < S.num_vertices; ++i)
     std::copy(values + static_cast<size_t>(verts[i]) * W, values + static_cast<size_t>(verts[i]) * W + W,
               cur.data() + static_cast<size_t>(i) * W);
-  const int root = static_cast<int>(std::lower_bound(sel.begin(), sel.end(), f) - sel.begin());
-  std::vector<Track> tracks{{root, 0, 0, 1, 0, 0, 1}}, keep;
-  std::vector<std::uint8_t> done(static_cast<size_t>(n + 1) * (n + 1), 0);
-  std::vector<double> x(W);
+  std::vector<Target> targets;
+  std::vector<Track> tracks, keep;
+  for (int f : faces) {
+    const int n = 1 << y.rate[f];
+    targets.push_back({f, n, y.rate[f], has_boundary_edge(L, f), std::vector<std::uint8_t>(static_cast<size_t>(n + 1) * (n + 1), 0)});
+    const int root = static_cast<int>(std::lower_bound(sel.begin(), sel.end(), f) - sel.begin());
+    tracks.push_back({static_cast<int>(targets.size()) - 1, root, 0, 0, 1, 0, 0, 1});
+  }
+  // The patches of the kept tracks' parents (16 * W each), and per track
+  // the index of its parent in it (-1: the roots).
+  std::vector<double> parents, kept_patches;
+  std::vector<int> parent_of(tracks.size(), -1), next_parent_of;
+  std::vector<int> track_faces;
+  std::vector<double> parent_error;
+  double x[kMaxPatchWidth];
   for (int depth = 0;; ++depth) {
-    const BezierPatches P = build_patches(S, rule, cur.data(), W, W, true);
+    track_faces.clear();
+    for (const Track& t : tracks) track_faces.push_back(t.face);
+    const BezierPatches P = build_patches(S, rule, cur.data(), W, W, track_faces);
+    parent_error.assign(2 * (parents.size() / (16 * static_cast<size_t>(W))), -1.0);  // (position, values) per parent
     keep.clear();
-    for (const Track& t : tracks) {
-      if (!P.exact[t.face] && depth < rate) {
+    kept_patches.clear();
+    for (size_t ti = 0; ti < tracks.size(); ++ti) {
+      const Track& t = tracks[ti];
+      Target& g = targets[t.target];
+      bool close = false;  // the parent's patch was close enough: so is this one
+      if (!P.exact[ti] && depth < g.rate && parent_of[ti] >= 0 && o.limit_tolerance > 0) {
+        const int pi = parent_of[ti];
+        if (parent_error[2 * pi] < 0) {
+          const size_t first = ti & ~size_t{3};  // (the four children of a parent are consecutive)
+          approximation_error(parents.data() + static_cast<size_t>(pi) * 16 * W, W, P, static_cast<int>(first), o,
+                              parent_error[2 * pi], parent_error[2 * pi + 1]);
+        }
+        const double ptol = g.boundary ? std::min(o.limit_tolerance, o.boundary_tolerance) : o.limit_tolerance;
+        close = parent_error[2 * pi] <= ptol && parent_error[2 * pi + 1] <= 0.5 * o.value_tolerance;
+        stats.approximated += close;
+      }
+      if (!P.exact[ti] && depth < g.rate && !close) {
         keep.push_back(t);
+        const double* pp = P.point(static_cast<int>(ti), 0, 0);
+        kept_patches.insert(kept_patches.end(), pp, pp + 16 * W);
         continue;
       }
       // Grid points of the descendant's square (exact dyadic arithmetic).
+      const int n = g.n;
       const double xs[2] = {t.ox, t.ox + t.ux + t.vx}, ys[2] = {t.oy, t.oy + t.uy + t.vy};
       const int i0 = static_cast<int>(std::lround(std::min(xs[0], xs[1]) * n));
       const int i1 = static_cast<int>(std::lround(std::max(xs[0], xs[1]) * n));
@@ -282,15 +363,15 @@ void evaluate_refined(const Level& L, const double* values, int W, CornerRule ru
       const double det = t.ux * t.vy - t.uy * t.vx;
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
-          std::uint8_t& d = done[static_cast<size_t>(j) * (n + 1) + i];
+          std::uint8_t& d = g.done[static_cast<size_t>(j) * (n + 1) + i];
           if (d) continue;
           d = 1;
-          const long long v = w.slot(f, n, i, j);
+          const long long v = w.slot(g.face, n, i, j);
           if (v < 0) continue;
           const double X = static_cast<double>(i) / n - t.ox, Y = static_cast<double>(j) / n - t.oy;
-          const double s = (X * t.vy - Y * t.vx) / det, u = (t.ux * Y - t.uy * X) / det;
-          evaluate_patch(P, t.face, std::clamp(s, 0.0, 1.0), std::clamp(u, 0.0, 1.0), x.data());
-          w.put(v, x.data());
+          const double su = (X * t.vy - Y * t.vx) / det, sv = (t.ux * Y - t.uy * X) / det;
+          evaluate_patch(P, static_cast<int>(ti), std::clamp(su, 0.0, 1.0), std::clamp(sv, 0.0, 1.0), x);
+          w.put(v, x);
         }
     }
     if (keep.empty()) break;
@@ -304,7 +385,9 @@ void evaluate_refined(const Level& L, const double* values, int W, CornerRule ru
     stats.faces += child.num_faces();
     static constexpr double px[4] = {0, 1, 1, 0}, py[4] = {0, 0, 1, 1};
     tracks.clear();
-    for (const Track& t : keep) {
+    next_parent_of.clear();
+    for (size_t k = 0; k < keep.size(); ++k) {
+      const Track& t = keep[k];
       const int base = S.face_offsets[t.face];
       for (int i = 0; i < 4; ++i) {
         // Child at corner i: (P_i, M_i, C, M_{i-1}) in the parent's parameters.
@@ -314,12 +397,15 @@ void evaluate_refined(const Level& L, const double* values, int W, CornerRule ru
         const double qx = 0.5 * (px[i] + px[ip]), qy = 0.5 * (py[i] + py[ip]);
         auto map_x = [&t](double a, double b) { return t.ox + a * t.ux + b * t.vx; };
         auto map_y = [&t](double a, double b) { return t.oy + a * t.uy + b * t.vy; };
-        Track c{base + i, map_x(ax, ay), map_y(ax, ay), 0, 0, 0, 0};
+        Track c{t.target, base + i, map_x(ax, ay), map_y(ax, ay), 0, 0, 0, 0};
         c.ux = map_x(bx, by) - c.ox, c.uy = map_y(bx, by) - c.oy;
         c.vx = map_x(qx, qy) - c.ox, c.vy = map_y(qx, qy) - c.oy;
         tracks.push_back(c);
+        next_parent_of.push_back(static_cast<int>(k));
       }
     }
+    parents.swap(kept_patches);
+    parent_of.swap(next_parent_of);
     sel.clear();
     for (const Track& t : tracks) sel.push_back(t.face);
     detail::grow_face_rings(child, sel, 2);
@@ -439,28 +525,49 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
       writer.put(v, P.point(faces[0], kCornerR[i], kCornerC[i]));
     }
   });
-  std::vector<std::uint8_t> refined(F, 0);
-  std::vector<LocalStats> stats(F);
+  // Inexact faces in groups, one per irregular vertex (the face's lowest
+  // irregular corner), refined together: faces around one extraordinary
+  // vertex share their neighbourhood.
+  std::vector<std::pair<int, int>> keyed;  // (vertex, face)
+  for (int f = 0; f < F; ++f) {
+    if (P.exact[f]) continue;
+    int key = INT_MAX;
+    const int b = L.face_offsets[f];
+    for (int i = 0; i < 4; ++i)
+      if (classify_patch_corner(L, f, i, o.corner_rule) == PatchCorner::Irregular)
+        key = std::min(key, L.face_verts[b + i]);
+    keyed.emplace_back(key, f);  // (INT_MAX: none found; cannot happen for an inexact face)
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> group_faces(keyed.size()), group_start{0};
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    group_faces[i] = keyed[i].second;
+    if (i + 1 == keyed.size() || keyed[i + 1].first != keyed[i].first) group_start.push_back(static_cast<int>(i + 1));
+  }
+  const int groups = static_cast<int>(group_start.size()) - 1;
+  std::vector<LocalStats> stats(std::max(groups, 0));
   const ProgressStage progress("tessellating the limit surface", F);  // (core/progress.h)
+  for_range(o.threads, groups, 1, [&](int g0, int g1) {
+    for (int g = g0; g < g1; ++g) {
+      const std::span<const int> members(group_faces.data() + group_start[g], group_start[g + 1] - group_start[g]);
+      evaluate_group(L, values, W, o, members, y, writer, stats[g]);
+      progress_add(static_cast<long long>(members.size()));
+    }
+  });
   for_range(o.threads, F, 16, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) {
-      const int n = 1 << y.rate[f];
-      if (P.exact[f]) {
-        evaluate_grid(P, f, n, writer);
-      } else {
-        refined[f] = 1;
-        evaluate_refined(L, values, W, o.corner_rule, f, n, y.rate[f], writer, stats[f]);
-      }
+      if (P.exact[f]) evaluate_grid(P, f, 1 << y.rate[f], writer);
       emit_faces(L, y, f, out);
     }
-    progress_add(f1 - f0);
+    progress_add(f1 - f0 - std::count(P.exact.begin() + f0, P.exact.begin() + f1, std::uint8_t{0}));
   });
-  for (int f = 0; f < F; ++f) {
-    out.refined_faces += refined[f];
-    out.deepest = std::max(out.deepest, stats[f].deepest);
-    out.local_faces += stats[f].faces;
-    out.max_rate = std::max(out.max_rate, y.rate[f]);
+  for (const LocalStats& st : stats) {
+    out.deepest = std::max(out.deepest, st.deepest);
+    out.local_faces += st.faces;
+    out.approximated += st.approximated;
   }
+  for (int f = 0; f < F; ++f) out.max_rate = std::max(out.max_rate, y.rate[f]);
+  out.refined_faces = static_cast<int>(group_faces.size());
   out.exact_faces = F - out.refined_faces;
   return out;
 }

@@ -64,6 +64,13 @@ struct TessellateOptions {
   /// The tolerances stop refining a face once its grid neighbours are this
   /// close in pixels (finer detail falls between the pixel centres).
   double min_spacing = 0.5;
+  /// Near features (extraordinary vertices, ...) a descendant's patch is
+  /// used as the surface once its parent's patch deviated from the limit by
+  /// at most this many pixels (and half value_tolerance in the other
+  /// channels; boundary faces: at most boundary_tolerance), measured at the
+  /// parent's edge midpoints and centre; 0: refine down to single grid
+  /// cells, every point an exact limit point. (>= 0)
+  double limit_tolerance = 0.1;
   int max_rate = 12;         ///< highest grid rate k (1..14)
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
 };
@@ -81,6 +88,7 @@ struct LimitTessellation {
   int deepest = 0;                     ///< deepest local refinement (levels below the input level)
   int max_rate = 0;                    ///< highest grid rate used
   long long local_faces = 0;           ///< faces created by all local refinements together
+  long long approximated = 0;          ///< descendants evaluated from a patch within limit_tolerance
 
   int num_vertices() const { return static_cast<int>(positions.size()); }
   int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -209,13 +210,21 @@ void flower_stages(const MeshWithEdits& file, int w, int h) {
   TessellateOptions to = tessellate_options(plan, o);
   to.threads = 1;
   LimitTessellation t;
+  const int repeat = std::getenv("SURF2D_BENCH_TESS_REPEAT") ? std::atoi(std::getenv("SURF2D_BENCH_TESS_REPEAT")) : 1;
   const double t0 = now_seconds(), c0 = cpu_seconds();
-  t = tessellate_limit(L, v5.data(), 5, to);
-  const double t1 = now_seconds(), c1 = cpu_seconds();
+  for (int k = 0; k < std::max(1, repeat); ++k) t = tessellate_limit(L, v5.data(), 5, to);
+  const double t1 = (now_seconds() - t0) / std::max(1, repeat) + t0, c1 = (cpu_seconds() - c0) / std::max(1, repeat) + c0;
   std::printf("tessellate_limit (1 thread): %.1f ms wall, %.1f ms cpu; level %d: %d faces (%d exact, %d refined), "
-              "deepest %d, max rate %d, %lld local faces; out %d vertices, %d faces\n",
+              "deepest %d, max rate %d, %lld local faces, %lld approximated; out %d vertices, %d faces\n",
               1e3 * (t1 - t0), 1e3 * (c1 - c0), plan.levels, L.num_faces(), t.exact_faces, t.refined_faces, t.deepest,
-              t.max_rate, t.local_faces, t.num_vertices(), t.num_faces());
+              t.max_rate, t.local_faces, t.approximated, t.num_vertices(), t.num_faces());
+  if (std::getenv("SURF2D_BENCH_SPACING"))
+    for (double ms : {0.5, 1.0, 2.0, 3.0, 4.0, 8.0}) {
+      TessellateOptions t2 = to;
+      t2.min_spacing = ms;
+      const std::vector<int> rates = tessellation_rates(L, v5.data(), 5, t2);
+      std::printf("  min_spacing %.1f px: %lld vertices\n", ms, tessellation_vertices(L, rates));
+    }
 }
 
 void patches_vs_cairo() {
@@ -341,7 +350,7 @@ int bench_main(int argc, char** argv) {
       g_budget = Budget{1, 1, 0.0};
     } else {
       std::printf(
-          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png|stages]\n");
+          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png|stages|loop1080|loop4k]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -353,6 +362,17 @@ int bench_main(int argc, char** argv) {
   if (only == "stages") {
     flower_stages(flower, 1920, 1080);
     flower_stages(flower, 4096, 4096);
+  }
+  if (only == "loop1080" || only == "loop4k") {  // (for a profiler: render_png serially, repeatedly)
+    RenderOptions o;
+    o.width = 1920, o.height = only == "loop4k" ? 4096 : 1080;
+    if (only == "loop4k") o.width = 4096;
+    o.view = default_view(flower.mesh);
+    o.refine.threads = 1;
+    const double c0 = cpu_seconds();
+    const int n = only == "loop4k" ? 3 : 10;
+    for (int k = 0; k < n; ++k) render_png(flower.mesh, flower.edits, o);
+    std::printf("%s: %.1f ms cpu per render_png (1 thread)\n", only.c_str(), 1e3 * (cpu_seconds() - c0) / n);
   }
   if (run("patches")) patches_vs_cairo();
   if (run("png")) {
