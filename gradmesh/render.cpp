@@ -111,6 +111,9 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   // About a quarter of an 8-bit sRGB step in the working space.
   to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
   to.min_spacing = 1.0;
+  // Near extraordinary vertices a patch stands for the surface once it is
+  // within 2x the outline tolerance of the limit (boundary faces: 1x).
+  to.limit_tolerance = 2 * o.adaptive_tolerance;
   to.threads = o.refine.threads;
   return to;
 }

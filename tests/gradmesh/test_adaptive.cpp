@@ -213,7 +213,9 @@ TEST(Adaptive, TessellationIsWatertightByIndex) {
 
 TEST(Adaptive, TessellationPointsAreExactLimitValues) {
   // Against sample_limit() (exact limit values by refinement) at the grid of
-  // every face, extraordinary and semi-sharp ones included.
+  // every face, extraordinary and semi-sharp ones included: exact with
+  // limit_tolerance 0; with a limit tolerance, points near features may come
+  // from a patch whose parent was within it, and stay within it.
   std::mt19937 rng(3);
   Mesh m = test::random_grid_mesh(rng, 4, 3);
   ASSERT_GT(m.num_faces(), 0);
@@ -222,31 +224,46 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
   for (auto& entry : m.sharpness)
     if (std::isfinite(entry.second)) entry.second = INFINITY;
   const LevelValues lv = level_values(m, 2);
-  TessellateOptions o = screen(8);
-  o.max_rate = 3;
-  const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, o);
-  EXPECT_GT(t.refined_faces, 0);
-  EXPECT_GT(t.exact_faces, 0);
-  const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, o);
-  double worst = 0;
-  for (int f = 0; f < lv.level.num_faces(); ++f) {
-    const int mrate = rates[f], g = (1 << mrate) + 1;
-    const int faces[1] = {f};
-    const std::vector<double> ref = sample_limit(lv.level, o.corner_rule, lv.values.data(), 5, 5, faces, mrate);
-    for (int p = 0; p < g * g; ++p) {
-      const double* r = ref.data() + 5 * p;
-      // The tessellation vertex at that point: the nearest one.
-      int best = -1;
-      double bd = INFINITY;
-      for (int v = 0; v < t.num_vertices(); ++v) {
-        const double d = std::hypot(t.positions[v].x - r[0], t.positions[v].y - r[1]);
-        if (d < bd) bd = d, best = v;
+  for (double limit_tolerance : {0.0, 0.05, 0.5}) {
+    TessellateOptions o = screen(8);
+    o.max_rate = 3;
+    o.limit_tolerance = limit_tolerance;
+    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, o);
+    EXPECT_GT(t.refined_faces, 0);
+    EXPECT_GT(t.exact_faces, 0);
+    if (limit_tolerance == 0) EXPECT_EQ(t.approximated, 0);
+    if (limit_tolerance == 0.5) EXPECT_GT(t.approximated, 0) << "the test does not reach the approximation";
+    const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, o);
+    double worst_px = 0, worst_value = 0;
+    for (int f = 0; f < lv.level.num_faces(); ++f) {
+      const int mrate = rates[f], g = (1 << mrate) + 1;
+      const int faces[1] = {f};
+      const std::vector<double> ref = sample_limit(lv.level, o.corner_rule, lv.values.data(), 5, 5, faces, mrate);
+      for (int p = 0; p < g * g; ++p) {
+        const double* r = ref.data() + 5 * p;
+        // The tessellation vertex at that point: the nearest one.
+        int best = -1;
+        double bd = INFINITY;
+        for (int v = 0; v < t.num_vertices(); ++v) {
+          const double d = std::hypot(t.positions[v].x - r[0], t.positions[v].y - r[1]);
+          if (d < bd) bd = d, best = v;
+        }
+        worst_px = std::max(worst_px, bd * o.sx);
+        for (int k = 0; k < 3; ++k) worst_value = std::max(worst_value, std::fabs(t.values[3 * best + k] - r[2 + k]));
       }
-      worst = std::max(worst, bd);
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(t.values[3 * best + k] - r[2 + k]));
     }
+    if (limit_tolerance == 0) {
+      EXPECT_LT(worst_px, 1e-8);
+      EXPECT_LT(worst_value, 1e-9);
+    } else {
+      // (measured at five points per parent: up to about twice that between them)
+      EXPECT_LE(worst_px, 2 * limit_tolerance) << limit_tolerance;
+      EXPECT_LE(worst_value, o.value_tolerance) << limit_tolerance;
+      EXPECT_GT(worst_px + worst_value, 0) << "no point was approximated";
+    }
+    std::printf("limit_tolerance %.2f px: %lld descendants approximated, worst %.3g px, %.3g in colour\n",
+                limit_tolerance, t.approximated, worst_px, worst_value);
   }
-  EXPECT_LT(worst, 1e-9);
 }
 
 TEST(Adaptive, NoCracksInsideTheMesh) {
