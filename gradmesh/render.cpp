@@ -68,10 +68,7 @@ RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions
   plan.view = o.view ? *o.view : default_view(mesh);
   const ImageSize size = resolve_size(plan.view, o.width, o.height);
   plan.width = size.width, plan.height = size.height;
-  // Binary stays uniform for now: on examples/flower its adaptive picture
-  // differs from uniform level 6 (47.9 dB, a kink and spurious folds near
-  // control faces 144 and 149), which ternary and catmull-clark do not show.
-  plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels && o.refine.scheme != Scheme::Binary;
+  plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels;
   if (plan.adaptive) {
     if (!(o.adaptive_tolerance > 0) || !std::isfinite(o.adaptive_tolerance))
       throw ArgumentError("render: adaptive_tolerance must be a positive number of pixels");

@@ -36,8 +36,7 @@ struct RenderOptions {
   std::optional<View> view;             ///< unset: default_view(mesh)
   std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
   std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
-  /// With refine.levels == kAutoLevels and refine.limit (the defaults), for
-  /// the ternary and catmull-clark schemes (binary: uniform, see render.cpp):
+  /// With refine.levels == kAutoLevels and refine.limit (the defaults):
   /// true renders adaptively (refine uniformly only to adaptive_base_level(),
   /// then tessellate the limit surface per face for the output resolution,
   /// subdivide/tessellate.h); false refines uniformly to auto_levels().

@@ -121,6 +121,14 @@ int semi_sharp_depth(const Level& L, int f) {
   return static_cast<int>(std::ceil(s));
 }
 
+// The same for one vertex: its own and its incident edges' sharpness.
+int vertex_semi_sharp_depth(const Level& L, int v) {
+  double s = std::isfinite(L.vertex_sharpness(v)) ? L.vertex_sharpness(v) : 0.0;
+  for (int e : L.edges_of(v))
+    if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
+  return static_cast<int>(std::ceil(s));
+}
+
 bool has_boundary_edge(const Level& L, int f) {
   for (int k = L.face_offsets[f]; k < L.face_offsets[f + 1]; ++k)
     if (L.is_boundary_edge(L.face_edges[k])) return true;
@@ -260,6 +268,7 @@ struct LocalStats {
 struct Target {
   int face, n, rate;
   bool boundary;
+  int semi_sharp;  // steps before the corners' limit masks hold (semi_sharp_depth())
   std::vector<std::uint8_t> done;
 };
 
@@ -314,7 +323,7 @@ void evaluate_group(const Level& L, const double* values, int W, const Tessellat
   std::vector<Track> tracks, keep;
   for (int f : faces) {
     const int n = 1 << y.rate[f];
-    targets.push_back({f, n, y.rate[f], has_boundary_edge(L, f), std::vector<std::uint8_t>(static_cast<size_t>(n + 1) * (n + 1), 0)});
+    targets.push_back({f, n, y.rate[f], has_boundary_edge(L, f), semi_sharp_depth(L, f), std::vector<std::uint8_t>(static_cast<size_t>(n + 1) * (n + 1), 0)});
     const int root = static_cast<int>(std::lower_bound(sel.begin(), sel.end(), f) - sel.begin());
     tracks.push_back({static_cast<int>(targets.size()) - 1, root, 0, 0, 1, 0, 0, 1});
   }
@@ -336,7 +345,7 @@ void evaluate_group(const Level& L, const double* values, int W, const Tessellat
       const Track& t = tracks[ti];
       Target& g = targets[t.target];
       bool close = false;  // the parent's patch was close enough: so is this one
-      if (!P.exact[ti] && depth < g.rate && parent_of[ti] >= 0 && o.limit_tolerance > 0) {
+      if (!P.exact[ti] && depth < g.rate && depth > g.semi_sharp && parent_of[ti] >= 0 && o.limit_tolerance > 0) {
         const int pi = parent_of[ti];
         if (parent_error[2 * pi] < 0) {
           const size_t first = ti & ~size_t{3};  // (the four children of a parent are consecutive)
@@ -512,7 +521,11 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   out.source_face.resize(y.faces);
   const Writer writer{L, y, W, out};
 
-  // The level's vertices: their limit points (the patches' corners).
+  // The level's vertices: their limit points (the patches' corners), except
+  // where a semi-sharp edge or corner meets the vertex: its limit mask holds
+  // only once the sharpness has run out, ceil(s) steps later, so those are
+  // refined locally first (sample_limit(); e.g. the binary scheme's level 2
+  // keeps the control mesh's sharpness).
   for_range(o.threads, L.num_vertices, 4096, [&](int v0, int v1) {
     std::vector<double> zero(W, 0.0);
     for (int v = v0; v < v1; ++v) {
@@ -522,7 +535,16 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
         continue;
       }
       const int i = local_corner(L, faces[0], v);
-      writer.put(v, P.point(faces[0], kCornerR[i], kCornerC[i]));
+      const int depth = std::min(6, vertex_semi_sharp_depth(L, v));  // (sample_limit refines at most 6 steps)
+      if (depth == 0) {
+        writer.put(v, P.point(faces[0], kCornerR[i], kCornerC[i]));
+        continue;
+      }
+      const int f[1] = {faces[0]};
+      const int g = (1 << depth) + 1;
+      const std::vector<double> grid = sample_limit(L, o.corner_rule, values, W, W, f, depth);
+      static constexpr int kGridI[4] = {0, 1, 1, 0}, kGridJ[4] = {0, 0, 1, 1};  // corner i at (i, j) / (g - 1)
+      writer.put(v, grid.data() + (static_cast<size_t>(kGridJ[i] * (g - 1)) * g + kGridI[i] * (g - 1)) * W);
     }
   });
   // Inexact faces in groups, one per irregular vertex (the face's lowest

@@ -14,6 +14,7 @@
 
 #include "core/errors.h"
 #include "edits/edits.h"
+#include "edits/mesh_file.h"
 #include "gradmesh/image.h"
 #include "gradmesh/png.h"
 #include <cstdio>
@@ -96,7 +97,7 @@ std::vector<Case> cases() {
 TEST(Adaptive, MatchesDeepUniformRefinement) {
   double lowest = INFINITY;
   for (const Case& c : cases()) {
-    for (Scheme scheme : {Scheme::Ternary, Scheme::CatmullClark}) {  // binary renders uniformly (render.cpp)
+    for (Scheme scheme : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
       Edits e = c.edits;
       e.scheme = scheme;
       Warnings wa, wu;
@@ -130,8 +131,12 @@ TEST(Adaptive, IsTheDefaultForAutomaticLevelsOnly) {
   o.adaptive = false;
   EXPECT_FALSE(plan_render(m, o).adaptive);
   o.adaptive = true;
-  o.refine.scheme = Scheme::Binary;  // uniform for now (render.cpp)
-  EXPECT_FALSE(plan_render(m, o).adaptive);
+  o.refine.scheme = Scheme::Binary;
+  EXPECT_TRUE(plan_render(m, o).adaptive);
+  EXPECT_EQ(plan_render(m, o).levels, 2);  // after the two special steps
+  o.refine.scheme = Scheme::CatmullClark;
+  EXPECT_TRUE(plan_render(m, o).adaptive);
+  EXPECT_EQ(plan_render(m, o).levels, 1);
   o.refine.scheme = Scheme::Ternary;
   o.refine.limit = false;  // the finest level's own values: uniform
   EXPECT_FALSE(plan_render(m, o).adaptive);
@@ -264,6 +269,91 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
     std::printf("limit_tolerance %.2f px: %lld descendants approximated, worst %.3g px, %.3g in colour\n",
                 limit_tolerance, t.approximated, worst_px, worst_value);
   }
+}
+
+// Every tessellation vertex of the base level (limit_tolerance 0) is a limit
+// point of the uniform refinement `extra` levels deeper (the grid points are
+// dyadic parameters of the base faces), on meshes whose base level still has
+// semi-sharp edges: the binary scheme's special steps keep the control mesh's
+// sharpness (1.5 and 0.5 here), so level 2 has vertices whose limit mask holds
+// only after more steps (their limit points were the crease ones before: a
+// kink and folds on examples/flower).
+TEST(Adaptive, TessellationVerticesAreUniformLimitPoints) {
+  std::mt19937 rng(5);
+  int checked = 0;
+  for (int k = 0; k < 3; ++k) {
+    Mesh m = test::random_grid_mesh(rng, 4, 3);
+    if (m.num_faces() == 0) continue;
+    test::add_creases(m);  // sharp, 1.5 and 0.5
+    for (Scheme scheme : {Scheme::Binary, Scheme::Ternary, Scheme::CatmullClark}) {
+      const int base = adaptive_base_level(scheme, 0), extra = 3;
+      RefineOptions ro;
+      ro.scheme = scheme;
+      ro.levels = base;
+      ro.limit = false;
+      Refiner r(m, ro);
+      const Level level = r.level_with_adjacency(base);
+      const RefinedMesh b = refine(std::move(r), m);
+      std::vector<double> values;
+      for (int v = 0; v < b.num_vertices(); ++v)
+        values.insert(values.end(), {b.positions[v].x, b.positions[v].y, b.colors[v][0], b.colors[v][1], b.colors[v][2]});
+      TessellateOptions o;
+      o.limit_tolerance = 0;
+      o.position_tolerance = o.boundary_tolerance = o.value_tolerance = o.min_spacing = 1e-9;
+      o.max_rate = extra;  // every face at rate `extra`
+      const LimitTessellation t = tessellate_limit(level, values.data(), 5, o);
+      RefineOptions ru = ro;
+      ru.levels = base + extra;
+      ru.limit = true;
+      const RefinedMesh u = refine(m, ru);
+      std::map<std::pair<long long, long long>, std::vector<int>> cells;  // uniform limit points by 1/8-unit cell
+      auto cell = [](Vec2 p) { return std::make_pair(std::llround(std::floor(8 * p.x)), std::llround(std::floor(8 * p.y))); };
+      for (int v = 0; v < u.num_vertices(); ++v) cells[cell(u.positions[v])].push_back(v);
+      double worst = 0;
+      for (int v = 0; v < t.num_vertices(); ++v) {
+        double best = INFINITY;
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy) {
+            const auto it = cells.find(cell(Vec2{t.positions[v].x + dx / 8.0, t.positions[v].y + dy / 8.0}));
+            if (it == cells.end()) continue;
+            for (int w : it->second) {
+              double d = std::hypot(u.positions[w].x - t.positions[v].x, u.positions[w].y - t.positions[v].y);
+              for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(u.colors[w][c] - t.values[3 * v + c]));
+              best = std::min(best, d);
+            }
+          }
+        worst = std::max(worst, best);
+      }
+      EXPECT_LT(worst, 1e-9) << "mesh " << k << " " << to_string(scheme);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 6);
+}
+
+// Every example, every scheme: the adaptive picture against uniform
+// refinement (level 6 at 128 px; `surf2d render --levels 8` at 256 px gives
+// the same figures, bench/README.md).
+TEST(Adaptive, EveryExampleMatchesUniformRefinement) {
+  const std::string dir = std::string(SURF2D_SOURCE_DIR) + "/examples/";
+  int compared = 0;
+  double lowest = INFINITY;
+  for (const char* name : {"annulus", "creases", "decagon", "fan12", "flower", "grid", "lshape", "mixed", "star"}) {
+    const MeshWithEdits file = read_mesh_with_edits(dir + name + ".gmesh.json");
+    for (Scheme scheme : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark}) {
+      Edits e = file.edits;
+      e.scheme = scheme;
+      const int levels = std::string(name) == "flower" ? 5 : 6;  // (the flower's level 6: 1.3 M faces per scheme)
+      const Image a = render_with(file.mesh, e, scheme, kAutoLevels, 128);
+      const Image u = render_with(file.mesh, e, scheme, levels, 128);
+      const double db = psnr(a, u);
+      EXPECT_GE(db, 50.0) << name << " " << to_string(scheme);
+      lowest = std::min(lowest, db);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 27);
+  std::printf("lowest PSNR over the examples, adaptive vs uniform: %.1f dB\n", lowest);
 }
 
 TEST(Adaptive, NoCracksInsideTheMesh) {
