@@ -220,16 +220,22 @@ CommandRegistration reg{{
                            std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
         {
           const RenderPlan plan = plan_render(mesh, file.edits, options);
+          if (args->refine.levels >= 0) {
+            const int visible = visible_levels(mesh, options.refine.scheme, plan.view, plan.width, plan.height);
+            if (args->refine.levels > visible)
+              warn("--levels " + std::to_string(args->refine.levels) + ": at " + std::to_string(plan.width) + "x" +
+                   std::to_string(plan.height) + " the refined edges are at most about 1 pixel long from level " +
+                   std::to_string(visible) + " on; each level beyond costs about 4x the time and memory without a "
+                   "visible change (without --levels the render is adaptive and follows the output size)");
+          }
           RefineOptions r = options.refine;
           r.levels = plan.levels;
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
           add_refinement(e, mesh, r);
-          if (plan.adaptive)  // ~130 bytes per point (limit values, faces, the rasteriser's triangles and bins)
-            e.add("the adaptive tessellation (at most about one point per output pixel)",
-                  130.0 * plan.width * plan.height);
+          const int depth = args->sixteen_bit ? 16 : 8;
           e.add("the " + std::to_string(plan.width) + "x" + std::to_string(plan.height) + " image",
-                image_bytes(plan.width, plan.height, args->sixteen_bit ? 16 : 8));
+                heights ? image_bytes(plan.width, plan.height, depth) : png_bytes(plan.width, plan.height, depth));
           Blame blame;
           if (plan.edits_deeper) {
             blame.prefix = args->input + ": " + file.edits.deepest_text() + " needs " + std::to_string(r.levels) +
@@ -237,6 +243,16 @@ CommandRegistration reg{{
             blame.suffix = " (or remove the deepest edits from \"edits\")";
           }
           guard_memory(e, "rendering", blame);
+          // Adaptive: once render() knows the tessellation's size, the same
+          // estimate with it (before it is allocated).
+          if (plan.adaptive)
+            options.on_tessellation_size = [e, blame](long long vertices, long long faces) {
+              MemoryEstimate with = e;
+              with.add("the adaptive tessellation (" + std::to_string(vertices) + " vertices, " +
+                           std::to_string(faces) + " faces)",
+                       tessellation_bytes(vertices, faces));
+              guard_memory(with, "rendering (adaptive)", blame);
+            };
         }
         // Edits live at given levels: render() refines at least that deep and
         // applies them between the levels.

@@ -183,4 +183,21 @@ double image_bytes(int width, int height, int bit_depth) {
   return px * (16 + 4 + 2 * (bit_depth == 16 ? 8 : 4));
 }
 
+double tessellation_bytes(long long vertices, long long faces) {
+  // The tessellation (positions 16, values 24 bytes a vertex; quads and
+  // strip triangles: ~20 bytes a face in CSR + its source face) and what the
+  // rasteriser builds from it (pixel positions 16 and float values 12 bytes
+  // a vertex; two triangles of 16 bytes, flags, bins and the boundary CSR per
+  // face): measured against peaks in tests/apps/memory_test.cpp.
+  return 70.0 * static_cast<double>(vertices) + 80.0 * static_cast<double>(faces);
+}
+
+double png_bytes(int width, int height, int bit_depth) {
+  // The PNG's rows (4 or 8 bytes a pixel, render_png(): no float image) and
+  // the compressed stream (at most about the rows; pages it does not reach
+  // are never touched).
+  const double rows = static_cast<double>(height) * (1 + 4.0 * width * (bit_depth / 8));
+  return 2 * rows;
+}
+
 }  // namespace surf2d::app

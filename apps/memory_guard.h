@@ -84,5 +84,9 @@ double analysis_bytes(const Mesh& mesh);
 double write_refined_bytes(const Mesh& mesh, const RefineOptions& options);
 /// Rasterising and encoding a width x height image (PNG, 8 or 16 bits).
 double image_bytes(int width, int height, int bit_depth);
+/// An adaptive tessellation of that size and its rasteriser set-up.
+double tessellation_bytes(long long vertices, long long faces);
+/// Rasterising straight into a PNG's rows and encoding them (render_png()).
+double png_bytes(int width, int height, int bit_depth);
 
 }  // namespace surf2d::app

@@ -30,7 +30,10 @@ double predicted_faces(const Mesh& mesh, Scheme scheme, int levels) {
 
 }  // namespace
 
-int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height) {
+namespace {
+
+// The longest control edge in output pixels.
+double longest_edge_pixels(const Mesh& mesh, const View& view, int width, int height) {
   validate_view(view);
   validate_size(width, height);
   const double sx = width / (view.x1 - view.x0), sy = height / (view.y1 - view.y0);
@@ -44,11 +47,28 @@ int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, in
       if (std::isfinite(len)) longest = std::max(longest, len);
     }
   }
+  return longest;
+}
+
+// Per-level factor of refined edge lengths (ternary: 3 for level 1, then 2).
+double level_factor(Scheme scheme, int level) { return (scheme == Scheme::Ternary && level == 1) ? 3.0 : 2.0; }
+
+}  // namespace
+
+int visible_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height) {
+  double len = longest_edge_pixels(mesh, view, width, height);
+  int levels = 0;
+  while (levels < 16 && len > 1.0) len /= level_factor(scheme, ++levels);
+  return levels;
+}
+
+int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height) {
+  const double longest = longest_edge_pixels(mesh, view, width, height);
   int levels = 0;
   double len = longest;
   while (levels < kMaxAutoLevels && (levels < kMinAutoLevels || len > kTargetEdgePixels)) {
     ++levels;
-    len /= (scheme == Scheme::Ternary && levels == 1) ? 3.0 : 2.0;
+    len /= level_factor(scheme, levels);
   }
   const double cap = std::max(static_cast<double>(width) * height, static_cast<double>(1 << 20));
   while (levels > kMinAutoLevels && predicted_faces(mesh, scheme, levels) > cap) --levels;
@@ -112,6 +132,7 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   // within 2x the outline tolerance of the limit (boundary faces: 1x).
   to.limit_tolerance = 2 * o.adaptive_tolerance;
   to.threads = o.refine.threads;
+  to.on_size = o.on_tessellation_size;
   return to;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The gradient-mesh primitive: control mesh (with its multi-resolution edits)
 // -> refine -> rasterise -> Image.
+#include <functional>
 #include <optional>
 
 #include "core/color.h"
@@ -47,6 +48,10 @@ struct RenderOptions {
   /// that in position; colour is held to about 1/4 of an 8-bit step; no
   /// grid finer than 1 pixel is made for either).
   double adaptive_tolerance = 0.05;
+  /// Adaptive rendering: called with the tessellation's vertex and face
+  /// counts before it is allocated (TessellateOptions::on_size), e.g. for a
+  /// memory guard, which may throw from it.
+  std::function<void(long long vertices, long long faces)> on_tessellation_size;
 };
 
 /// The level adaptive rendering refines to uniformly before tessellating:
@@ -61,6 +66,14 @@ int adaptive_base_level(Scheme scheme, int deepest_edit);
 /// kMaxAutoLevels; lowered (never below kMinAutoLevels) when the estimated
 /// refined face count would exceed max(width * height, 2^20).
 int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height);
+
+/// The fewest uniform levels whose refined edges are at most one output
+/// pixel long (the longest control edge in pixels divided by the per-level
+/// factors, as in auto_levels(), without its caps; at most 16).
+/// Levels beyond it do not change the picture visibly (the limit projection
+/// puts the vertices on the surface) but cost about 4x time and memory each:
+/// `surf2d render --levels` warns.
+int visible_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height);
 
 /// Everything render() decides before refining, for the CLI to report.
 struct RenderPlan {

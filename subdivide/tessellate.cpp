@@ -508,6 +508,7 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
     for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o);
   });
   const Layout y = make_layout(L, std::move(rate));
+  if (o.on_size) o.on_size(y.vertices, y.faces);
   if (y.vertices > INT_MAX || y.corners > INT_MAX || y.faces >= INT_MAX)
     throw ArgumentError("tessellate_limit: the tessellation would have " + std::to_string(y.vertices) +
                         " vertices and " + std::to_string(y.corners) +

@@ -42,6 +42,7 @@
 //
 // Cost: O(output vertices * width + irregular faces * k_f * neighbourhood).
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/types.h"
@@ -73,6 +74,9 @@ struct TessellateOptions {
   double limit_tolerance = 0.1;
   int max_rate = 12;         ///< highest grid rate k (1..14)
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
+  /// Called with the output's vertex and face counts once the rates are
+  /// known, before the output is allocated (a memory guard may throw from it).
+  std::function<void(long long vertices, long long faces)> on_size;
 };
 
 struct LimitTessellation {

@@ -150,6 +150,15 @@ TEST(MemoryGuard, EstimatesCoverTheMeasuredPeaks) {
   expect_estimate_covers(measure({"render", g40, "-o", png, "-W", "2000"}, dir), "render, 2000 pixels wide");
   expect_estimate_covers(measure({"render", g120, "-o", png, "-W", "300", "--levels", "3"}, dir),
                          "render, 14k quads, 3 levels");
+  // Adaptive renders: the estimate is made again with the tessellation's
+  // size before it is allocated (render's on_tessellation_size); the float
+  // image is never made (render_png).
+  const std::string flower = std::string(SURF2D_SOURCE_DIR) + "/examples/flower.gmesh.json";
+  for (const char* width : {"1920", kAddressSanitizer ? "1024" : "4096"})
+    expect_estimate_covers(measure({"render", flower, "-o", png, "-W", width}, dir),
+                           std::string("render examples/flower adaptive, ") + width + " pixels wide");
+  expect_estimate_covers(measure({"render", flower, "-o", png, "-W", "1000", "--scheme", "binary", "--16bit"}, dir),
+                         "render examples/flower adaptive, binary, 16 bit");
   expect_estimate_covers(measure({"edit", g120, "-o", (dir / "e.gmesh.json").string(), "--level", "2", "--vertex",
                                   "5", "--move", "0.1,0.1"},
                                  dir),
