@@ -187,6 +187,22 @@ TEST(Render, WritesTheRequestedSize) {
   EXPECT_EQ(depth, 8);
 }
 
+TEST(Render, LevelsBeyondWhatTheOutputShowsAreWarned) {
+  ScratchDir dir;
+  const fs::path png = dir / "star.png";
+  // At 40 pixels the star's refined edges are below a pixel long after a few
+  // levels: level 8 is allowed (the picture is written) but warned.
+  const RunResult deep = run_surf2d("render " + quote(example("star")) + " -o " + quote(png) + " -W 40 --levels 8", dir);
+  ASSERT_EQ(deep.code, 0) << deep.err;
+  EXPECT_NE(deep.err.find("warning: --levels 8: at 40x"), std::string::npos) << deep.err;
+  EXPECT_NE(deep.err.find("without a visible change"), std::string::npos) << deep.err;
+  EXPECT_EQ(read_png(png).width, 40);
+  // Levels the output can show: no warning.
+  const RunResult shallow = run_surf2d("render " + quote(example("star")) + " -o " + quote(png) + " -W 400 --levels 3", dir);
+  ASSERT_EQ(shallow.code, 0) << shallow.err;
+  EXPECT_EQ(shallow.err.find("warning"), std::string::npos) << shallow.err;
+}
+
 TEST(Render, MissingSideFollowsTheDefaultViewAspect) {
   ScratchDir dir;
   // creases.gmesh.json is wider than tall, so the aspect matters.

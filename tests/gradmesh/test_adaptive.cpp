@@ -152,12 +152,16 @@ TEST(Adaptive, IsTheDefaultForAutomaticLevelsOnly) {
 }
 
 TEST(Adaptive, SerialEqualsParallelBitForBit) {
-  for (const Case& c : cases()) {
-    const Image par = render_with(c.mesh, c.edits, Scheme::Ternary, kAutoLevels, 300, nullptr, false);
-    const Image ser = render_with(c.mesh, c.edits, Scheme::Ternary, kAutoLevels, 300, nullptr, true);
-    ASSERT_EQ(par.pixels.size(), ser.pixels.size());
-    EXPECT_EQ(std::memcmp(par.pixels.data(), ser.pixels.data(), par.pixels.size() * sizeof(float)), 0) << c.name;
-  }
+  for (const Case& c : cases())
+    for (Scheme scheme : {Scheme::Ternary, Scheme::Binary}) {
+      Edits e = c.edits;
+      e.scheme = scheme;
+      const Image par = render_with(c.mesh, e, scheme, kAutoLevels, 300, nullptr, false);
+      const Image ser = render_with(c.mesh, e, scheme, kAutoLevels, 300, nullptr, true);
+      ASSERT_EQ(par.pixels.size(), ser.pixels.size());
+      EXPECT_EQ(std::memcmp(par.pixels.data(), ser.pixels.data(), par.pixels.size() * sizeof(float)), 0)
+          << c.name << " " << to_string(scheme);
+    }
 }
 
 // Level 2 of a mesh by the ternary scheme, with adjacency, and its xy + colour values.
