@@ -533,43 +533,50 @@ ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& opt
   return img;
 }
 
-Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options) {
+namespace {
+
+// The colour paths (rasterize() to an Image, rasterize_scanlines()): the
+// checks, prepare() inside the thread scope, then every shaded tile to
+// write.template operator()<S>(encoder, tile) for the working space S.
+template <class Prepare, class Write>
+void rasterize_color(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options, const char* what,
+                     const Prepare& prepare, const Write& write) {
   if (mesh.channels != 3)
-    throw ArgumentError("rasterize: a colour image needs 3 channels per vertex, not " +
+    throw ArgumentError(std::string(what) + ": a colour image needs 3 channels per vertex, not " +
                         std::to_string(mesh.channels));
   detail::check_raster_input(mesh, options);
-  Image img;
   with_threads(options.threads, [&] {
-    img = Image(options.width, options.height);
+    prepare();
     const SrgbEncoder enc(space);
     rasterize_tiles<3>(mesh, options, [&](const TileValues& tv) {
       switch (space) {
-        case ColorSpace::SRGB: return write_color_tile<ColorSpace::SRGB>(enc, tv, options.width, img);
-        case ColorSpace::Linear: return write_color_tile<ColorSpace::Linear>(enc, tv, options.width, img);
-        case ColorSpace::Lab: return write_color_tile<ColorSpace::Lab>(enc, tv, options.width, img);
+        case ColorSpace::SRGB: return write.template operator()<ColorSpace::SRGB>(enc, tv);
+        case ColorSpace::Linear: return write.template operator()<ColorSpace::Linear>(enc, tv);
+        case ColorSpace::Lab: return write.template operator()<ColorSpace::Lab>(enc, tv);
       }
     });
   });
+}
+
+}  // namespace
+
+Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options) {
+  Image img;
+  rasterize_color(
+      mesh, space, options, "rasterize", [&] { img = Image(options.width, options.height); },
+      [&]<ColorSpace S>(const SrgbEncoder& enc, const TileValues& tv) { write_color_tile<S>(enc, tv, options.width, img); });
   return img;
 }
 
 PngScanlines rasterize_scanlines(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options,
                                  int bit_depth) {
-  if (mesh.channels != 3)
-    throw ArgumentError("rasterize_scanlines: a colour image needs 3 channels per vertex, not " +
-                        std::to_string(mesh.channels));
-  detail::check_raster_input(mesh, options);
-  PngScanlines rows(options.width, options.height, bit_depth);
-  with_threads(options.threads, [&] {
-    const SrgbEncoder enc(space);
-    rasterize_tiles<3>(mesh, options, [&](const TileValues& tv) {
-      switch (space) {
-        case ColorSpace::SRGB: return write_scanline_tile<ColorSpace::SRGB>(enc, tv, options.width, rows);
-        case ColorSpace::Linear: return write_scanline_tile<ColorSpace::Linear>(enc, tv, options.width, rows);
-        case ColorSpace::Lab: return write_scanline_tile<ColorSpace::Lab>(enc, tv, options.width, rows);
-      }
-    });
-  });
+  PngScanlines rows;
+  rasterize_color(
+      mesh, space, options, "rasterize_scanlines",
+      [&] { rows = PngScanlines(options.width, options.height, bit_depth); },
+      [&]<ColorSpace S>(const SrgbEncoder& enc, const TileValues& tv) {
+        write_scanline_tile<S>(enc, tv, options.width, rows);
+      });
   return rows;
 }
 
