@@ -15,6 +15,7 @@
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
+#include "core/atomic_file.h"
 #include "core/enum_names.h"
 #include "apps/vector_output.h"
 #include "apps/view_fit.h"
@@ -79,14 +80,16 @@ MeshWithEdits load_render_input(const std::string& path, std::optional<offset::H
   return file;
 }
 
-/// The PNG to `output` ("-": standard output, in a pipeline).
+/// PNG bytes to `output` ("-": standard output, in a pipeline), atomically.
+void write_png_bytes(const std::vector<unsigned char>& png, const std::string& output) {
+  const std::string_view bytes(reinterpret_cast<const char*>(png.data()), png.size());
+  if (is_stdio(output)) write_stdout(bytes);
+  else write_bytes_atomic(output, bytes);
+}
+
+/// The PNG of `image` to `output`.
 void write_png_output(const Image& image, const std::string& output, bool sixteen_bit, int compression) {
-  if (is_stdio(output)) {
-    const std::vector<unsigned char> png = encode_png(image, sixteen_bit ? 16 : 8, compression);
-    write_stdout(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-  } else {
-    write_png(image, output, sixteen_bit ? 16 : 8, compression);
-  }
+  write_png_bytes(encode_png(image, sixteen_bit ? 16 : 8, compression), output);
 }
 
 /// Maps each pixel's grey (the linear value t of offset::height_mesh) to
@@ -217,16 +220,22 @@ CommandRegistration reg{{
                            std::to_string(kMaxLevels) + ", the deepest surf2d refines; remove it from \"edits\"");
         {
           const RenderPlan plan = plan_render(mesh, file.edits, options);
+          if (args->refine.levels >= 0) {
+            const int visible = visible_levels(mesh, options.refine.scheme, plan.view, plan.width, plan.height);
+            if (args->refine.levels > visible)
+              warn("--levels " + std::to_string(args->refine.levels) + ": at " + std::to_string(plan.width) + "x" +
+                   std::to_string(plan.height) + " the refined edges are at most about 1 pixel long from level " +
+                   std::to_string(visible) + " on; each level beyond costs about 4x the time and memory without a "
+                   "visible change (without --levels the render is adaptive and follows the output size)");
+          }
           RefineOptions r = options.refine;
           r.levels = plan.levels;
           MemoryEstimate e;
           e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(mesh));
           add_refinement(e, mesh, r);
-          if (plan.adaptive)  // ~130 bytes per point (limit values, faces, the rasteriser's triangles and bins)
-            e.add("the adaptive tessellation (at most about one point per output pixel)",
-                  130.0 * plan.width * plan.height);
+          const int depth = args->sixteen_bit ? 16 : 8;
           e.add("the " + std::to_string(plan.width) + "x" + std::to_string(plan.height) + " image",
-                image_bytes(plan.width, plan.height, args->sixteen_bit ? 16 : 8));
+                heights ? image_bytes(plan.width, plan.height, depth) : png_bytes(plan.width, plan.height, depth));
           Blame blame;
           if (plan.edits_deeper) {
             blame.prefix = args->input + ": " + file.edits.deepest_text() + " needs " + std::to_string(r.levels) +
@@ -234,13 +243,27 @@ CommandRegistration reg{{
             blame.suffix = " (or remove the deepest edits from \"edits\")";
           }
           guard_memory(e, "rendering", blame);
+          // Adaptive: once render() knows the tessellation's size, the same
+          // estimate with it (before it is allocated).
+          if (plan.adaptive)
+            options.on_tessellation_size = [e, blame](long long vertices, long long faces) {
+              MemoryEstimate with = e;
+              with.add("the adaptive tessellation (" + std::to_string(vertices) + " vertices, " +
+                           std::to_string(faces) + " faces)",
+                       tessellation_bytes(vertices, faces));
+              guard_memory(with, "rendering (adaptive)", blame);
+            };
         }
         // Edits live at given levels: render() refines at least that deep and
         // applies them between the levels.
+        // Without the height colouring the rasteriser writes the PNG's rows
+        // directly (render_png: no float image, the same bytes).
         Warnings warnings;
         Image image;
+        std::vector<unsigned char> png;
         try {
-          image = render(mesh, file.edits, options, &warnings);
+          if (heights) image = render(mesh, file.edits, options, &warnings);
+          else png = render_png(mesh, file.edits, options, args->sixteen_bit ? 16 : 8, args->compression, &warnings);
         } catch (const InputError& e) {
           throw InputError(args->input + ": " + e.what());  // the library names the element, we the file
         }
@@ -253,8 +276,12 @@ CommandRegistration reg{{
                     << (plan.adaptive ? " (" : " levels (") << to_string(options.refine.scheme) << ", "
                     << to_string(plan.space) << ")\n";
         }
-        if (heights) color_by_height(image);
-        write_png_output(image, args->output, args->sixteen_bit, args->compression);
+        if (heights) {
+          color_by_height(image);
+          write_png_output(image, args->output, args->sixteen_bit, args->compression);
+        } else {
+          write_png_bytes(png, args->output);
+        }
         return 0;
       };
     },

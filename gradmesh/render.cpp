@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "core/parallel.h"
@@ -29,7 +30,10 @@ double predicted_faces(const Mesh& mesh, Scheme scheme, int levels) {
 
 }  // namespace
 
-int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height) {
+namespace {
+
+// The longest control edge in output pixels.
+double longest_edge_pixels(const Mesh& mesh, const View& view, int width, int height) {
   validate_view(view);
   validate_size(width, height);
   const double sx = width / (view.x1 - view.x0), sy = height / (view.y1 - view.y0);
@@ -43,11 +47,28 @@ int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, in
       if (std::isfinite(len)) longest = std::max(longest, len);
     }
   }
+  return longest;
+}
+
+// Per-level factor of refined edge lengths (ternary: 3 for level 1, then 2).
+double level_factor(Scheme scheme, int level) { return (scheme == Scheme::Ternary && level == 1) ? 3.0 : 2.0; }
+
+}  // namespace
+
+int visible_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height) {
+  double len = longest_edge_pixels(mesh, view, width, height);
+  int levels = 0;
+  while (levels < 16 && len > 1.0) len /= level_factor(scheme, ++levels);
+  return levels;
+}
+
+int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height) {
+  const double longest = longest_edge_pixels(mesh, view, width, height);
   int levels = 0;
   double len = longest;
   while (levels < kMaxAutoLevels && (levels < kMinAutoLevels || len > kTargetEdgePixels)) {
     ++levels;
-    len /= (scheme == Scheme::Ternary && levels == 1) ? 3.0 : 2.0;
+    len /= level_factor(scheme, levels);
   }
   const double cap = std::max(static_cast<double>(width) * height, static_cast<double>(1 << 20));
   while (levels > kMinAutoLevels && predicted_faces(mesh, scheme, levels) > cap) --levels;
@@ -67,13 +88,9 @@ RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions
   plan.view = o.view ? *o.view : default_view(mesh);
   const ImageSize size = resolve_size(plan.view, o.width, o.height);
   plan.width = size.width, plan.height = size.height;
-  // Binary stays uniform for now: on examples/flower its adaptive picture
-  // differs from uniform level 6 (47.9 dB, a kink and spurious folds near
-  // control faces 144 and 149), which ternary and catmull-clark do not show.
-  // Corner colours (face-varying) stay uniform too: the adaptive tessellation
+  // Corner colours (face-varying) stay uniform: the adaptive tessellation
   // (subdivide/tessellate.h) carries one colour per vertex.
-  plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels && o.refine.scheme != Scheme::Binary &&
-                  !mesh.has_corner_colors();
+  plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels && !mesh.has_corner_colors();
   if (plan.adaptive) {
     if (!(o.adaptive_tolerance > 0) || !std::isfinite(o.adaptive_tolerance))
       throw ArgumentError("render: adaptive_tolerance must be a positive number of pixels");
@@ -102,12 +119,35 @@ Image render_refined(const RefinedMesh& refined, const View& view, int width, in
   return img;
 }
 
+TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions& o) {
+  TessellateOptions to;
+  to.corner_rule = o.refine.corner_rule;
+  to.x0 = plan.view.x0, to.y0 = plan.view.y0;
+  to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
+  to.width = plan.width, to.height = plan.height;
+  to.boundary_tolerance = o.adaptive_tolerance;
+  to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
+  // About a quarter of an 8-bit sRGB step in the working space.
+  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
+  to.min_spacing = 1.0;
+  // Near extraordinary vertices a patch stands for the surface once it is
+  // within 2x the outline tolerance of the limit (boundary faces: 1x).
+  to.limit_tolerance = 2 * o.adaptive_tolerance;
+  to.threads = o.refine.threads;
+  to.on_size = o.on_tessellation_size;
+  return to;
+}
+
 namespace {
+
+// The last step of render() and render_png(): rasterise the surface's mesh
+// into the caller's kind of picture.
+using RasterStep = std::function<void(const RasterMesh&, ColorSpace, const RasterOptions&)>;
 
 // The adaptive path of render(): the one-shot evaluation with edits to the
 // base level (unprojected values), then tessellate_limit() and rasterize().
-Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, const RenderOptions& o,
-                      const RenderPlan& plan, Warnings* warnings) {
+void render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, const RenderOptions& o,
+                     const RenderPlan& plan, Warnings* warnings, const RasterStep& raster) {
   RefineOptions ro = o.refine;
   ro.levels = plan.levels;
   ro.limit = false;
@@ -133,17 +173,7 @@ Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, c
     x[2] = base.colors[v][0], x[3] = base.colors[v][1], x[4] = base.colors[v][2];
   }
   base = RefinedMesh{};
-  TessellateOptions to;
-  to.corner_rule = ro.corner_rule;
-  to.x0 = plan.view.x0, to.y0 = plan.view.y0;
-  to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
-  to.width = plan.width, to.height = plan.height;
-  to.boundary_tolerance = o.adaptive_tolerance;
-  to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
-  // About a quarter of an 8-bit sRGB step in the working space.
-  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
-  to.min_spacing = 1.0;
-  to.threads = ro.threads;
+  const TessellateOptions to = tessellate_options(plan, o);
   LimitTessellation t = tessellate_limit(level, values.data(), W, to);
   values = {};
   RasterMesh rm;
@@ -155,7 +185,7 @@ Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, c
   rm.face_vertices = t.face_vertices;
   RasterOptions rs;
   rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.threads = ro.threads;
-  Image img = rasterize(rm, plan.space, rs);
+  raster(rm, plan.space, rs);
   if (warnings) {
     const std::vector<int> folds = detect_folds(t.positions, t.face_offsets, t.face_vertices);
     if (!folds.empty()) {
@@ -167,18 +197,17 @@ Image render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, c
       warnings->push_back(fold_warning(shown, folds, &original, 5, ro.scheme));
     }
   }
-  return img;
 }
 
-}  // namespace
-
-Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings) {
+// render() and render_png(): everything up to the rasteriser, then `raster`
+// (inside the render's thread scope).
+void render_with(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings,
+                 const RasterStep& raster) {
   const RenderPlan plan = plan_render(mesh, edits, o);
   RefineOptions ro = o.refine;
   ro.levels = plan.levels;
   RasterOptions rs;
   rs.view = plan.view, rs.width = plan.width, rs.height = plan.height, rs.threads = ro.threads;
-  Image img;
   auto work = [&] {
     Mesh copy;
     if (plan.space != mesh.space) {
@@ -187,7 +216,7 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
     }
     const Mesh& m = plan.space != mesh.space ? copy : mesh;
     if (plan.adaptive) {
-      img = render_adaptive(m, mesh, edits, o, plan, warnings);
+      render_adaptive(m, mesh, edits, o, plan, warnings, raster);
       return;
     }
     RefinedMesh refined;
@@ -199,16 +228,48 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warni
       throw InputError(edits.deepest_text() + " needs " + std::to_string(plan.levels) +
                        " refinement levels: " + e.what() + " (remove the deepest edits from \"edits\")");
     }
-    img = rasterize(refined, rs);
+    if (refined.colors.size() != refined.positions.size())
+      throw ArgumentError("render: the refined mesh has " + std::to_string(refined.positions.size()) +
+                          " positions but " + std::to_string(refined.colors.size()) + " colours");
+    raster(raster_mesh(refined), refined.space, rs);
     if (warnings) {
       const std::vector<int> folds = detect_folds(refined);
       if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, ro.scheme));
     }
   };
   with_threads(ro.threads, work);
+}
+
+}  // namespace
+
+Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings) {
+  Image img;
+  render_with(mesh, edits, o, warnings,
+              [&](const RasterMesh& m, ColorSpace space, const RasterOptions& rs) { img = rasterize(m, space, rs); });
   return img;
 }
 
+std::vector<unsigned char> render_png(const Mesh& mesh, const Edits& edits, const RenderOptions& o, int bit_depth,
+                                      int compression, Warnings* warnings) {
+  if (bit_depth != 8 && bit_depth != 16)
+    throw ArgumentError("render_png: bit depth must be 8 or 16, not " + std::to_string(bit_depth));
+  if (compression < 0 || compression > kMaxPngCompression)
+    throw ArgumentError("render_png: compression must be in 0.." + std::to_string(kMaxPngCompression) + ", not " +
+                        std::to_string(compression));
+  PngScanlines rows;
+  render_with(mesh, edits, o, warnings, [&](const RasterMesh& m, ColorSpace space, const RasterOptions& rs) {
+    rows = rasterize_scanlines(m, space, rs, bit_depth);
+  });
+  std::vector<unsigned char> png;
+  with_threads(o.refine.threads, [&] { png = encode_png(std::move(rows), compression); });
+  return png;
+}
+
 Image render(const Mesh& mesh, const RenderOptions& o, Warnings* warnings) { return render(mesh, Edits{}, o, warnings); }
+
+std::vector<unsigned char> render_png(const Mesh& mesh, const RenderOptions& o, int bit_depth, int compression,
+                                      Warnings* warnings) {
+  return render_png(mesh, Edits{}, o, bit_depth, compression, warnings);
+}
 
 }  // namespace surf2d

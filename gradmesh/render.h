@@ -1,15 +1,18 @@
 #pragma once
 // The gradient-mesh primitive: control mesh (with its multi-resolution edits)
 // -> refine -> rasterise -> Image.
+#include <functional>
 #include <optional>
 
 #include "core/color.h"
 #include "core/errors.h"
 #include "edits/edits.h"
 #include "gradmesh/image.h"
+#include "gradmesh/png.h"
 #include "gradmesh/view.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
+#include "subdivide/tessellate.h"
 
 namespace surf2d {
 
@@ -34,8 +37,7 @@ struct RenderOptions {
   std::optional<View> view;             ///< unset: default_view(mesh)
   std::optional<int> width, height;     ///< a missing one follows the view's aspect (view.h)
   std::optional<ColorSpace> space;      ///< overrides mesh.space (the working colour space)
-  /// With refine.levels == kAutoLevels and refine.limit (the defaults), for
-  /// the ternary and catmull-clark schemes (binary: uniform, see render.cpp):
+  /// With refine.levels == kAutoLevels and refine.limit (the defaults):
   /// true renders adaptively (refine uniformly only to adaptive_base_level(),
   /// then tessellate the limit surface per face for the output resolution,
   /// subdivide/tessellate.h); false refines uniformly to auto_levels().
@@ -47,6 +49,10 @@ struct RenderOptions {
   /// that in position; colour is held to about 1/4 of an 8-bit step; no
   /// grid finer than 1 pixel is made for either).
   double adaptive_tolerance = 0.05;
+  /// Adaptive rendering: called with the tessellation's vertex and face
+  /// counts before it is allocated (TessellateOptions::on_size), e.g. for a
+  /// memory guard, which may throw from it.
+  std::function<void(long long vertices, long long faces)> on_tessellation_size;
 };
 
 /// The level adaptive rendering refines to uniformly before tessellating:
@@ -61,6 +67,14 @@ int adaptive_base_level(Scheme scheme, int deepest_edit);
 /// kMaxAutoLevels; lowered (never below kMinAutoLevels) when the estimated
 /// refined face count would exceed max(width * height, 2^20).
 int auto_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height);
+
+/// The fewest uniform levels whose refined edges are at most one output
+/// pixel long (the longest control edge in pixels divided by the per-level
+/// factors, as in auto_levels(), without its caps; at most 16).
+/// Levels beyond it do not change the picture visibly (the limit projection
+/// puts the vertices on the surface) but cost about 4x time and memory each:
+/// `surf2d render --levels` warns.
+int visible_levels(const Mesh& mesh, Scheme scheme, const View& view, int width, int height);
 
 /// Everything render() decides before refining, for the CLI to report.
 struct RenderPlan {
@@ -79,6 +93,11 @@ struct RenderPlan {
 RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions& options);
 RenderPlan plan_render(const Mesh& mesh, const RenderOptions& options);  ///< without edits
 
+/// The tessellation options of an adaptive plan (screen map, tolerances from
+/// options.adaptive_tolerance and the working space, threads): what render()
+/// passes to tessellate_limit().
+TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions& options);
+
 /// Renders a validated control mesh with its multi-resolution edits:
 /// plan_render(); adaptive plans: the one-shot evaluation with edits to the
 /// base level, tessellate_limit() (closed-form patches, local refinement
@@ -94,6 +113,18 @@ RenderPlan plan_render(const Mesh& mesh, const RenderOptions& options);  ///< wi
 Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& options, Warnings* warnings = nullptr);
 /// render() of a mesh without edits.
 Image render(const Mesh& mesh, const RenderOptions& options, Warnings* warnings = nullptr);
+
+/// render() straight to a PNG file's bytes (8 or 16 bits per sample,
+/// compression 0..kMaxPngCompression, png.h): byte for byte
+/// encode_png(render(...), bit_depth, compression), without the float image:
+/// the rasteriser's tiles go into the PNG's scanlines (4 or 8 bytes a pixel
+/// instead of 16 + 4 or 8). Throws as render(), and ArgumentError for a bad
+/// depth or level.
+std::vector<unsigned char> render_png(const Mesh& mesh, const Edits& edits, const RenderOptions& options,
+                                      int bit_depth = 8, int compression = kDefaultPngCompression,
+                                      Warnings* warnings = nullptr);
+std::vector<unsigned char> render_png(const Mesh& mesh, const RenderOptions& options, int bit_depth = 8,
+                                      int compression = kDefaultPngCompression, Warnings* warnings = nullptr);
 
 /// The same, on an already-refined mesh (no refinement, folds still reported).
 Image render_refined(const RefinedMesh& refined, const View& view, int width, int height,

@@ -1,6 +1,6 @@
 // surf2d_bench_render: rendering whose cost follows the pixels (issue 14).
 // In one run, on one machine:
-//  1. end to end (render() + PNG encoding) of examples/flower at 4096x4096
+//  1. end to end (render_png(): render + PNG encoding) of examples/flower at 4096x4096
 //     and 1920x1080: adaptive (the default) against uniform refinement to the
 //     automatic level, with peak RSS and the PSNR between the two;
 //  2. a 16x16-patch mesh at 1920x1080: our adaptive render() against Cairo's
@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -27,6 +28,7 @@
 #include "gradmesh/render.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
+#include "subdivide/tessellate.h"
 #include "tests/meshes/meshes.h"
 
 namespace surf2d::bench {
@@ -59,7 +61,7 @@ double psnr(const Image& a, const Image& b) {
 Budget g_budget{1, 5, 2.0};
 
 void end_to_end(const MeshWithEdits& file, const std::string& name, int w, int h) {
-  std::printf("\n== %s at %dx%d: render() + encode_png() (default threads) ==\n", name.c_str(), w, h);
+  std::printf("\n== %s at %dx%d: render_png() (default threads; what `surf2d render` runs) ==\n", name.c_str(), w, h);
   std::printf("%-28s %10s %10s %10s %5s %10s\n", "path", "median ms", "min ms", "cpu ms", "runs", "peak RSS");
   Image images[2];
   double median[2] = {0, 0}, peak[2] = {0, 0};
@@ -72,13 +74,13 @@ void end_to_end(const MeshWithEdits& file, const std::string& name, int w, int h
     const Measurement m = measure(
         [&] {
           return timed([&] {
-            images[mode] = render(file.mesh, file.edits, o);
-            const std::vector<unsigned char> png = encode_png(images[mode]);
+            const std::vector<unsigned char> png = render_png(file.mesh, file.edits, o);  // what `surf2d render` does
             if (png.size() < 8) std::printf("?");
           });
         },
         g_budget);
     peak[mode] = peak_rss_mib();
+    images[mode] = render(file.mesh, file.edits, o);  // (for the PSNR, untimed)
     median[mode] = m.median_s;
     std::printf("%-28s %10.1f %10.1f %10.1f %5d %8.0fMB\n",
                 mode == 0 ? "adaptive (default)" : ("uniform, " + std::to_string(plan_render(file.mesh, o).levels) +
@@ -171,6 +173,58 @@ void print_stages(const Fn& fn) {
     std::printf(" %s %.1f ms;", clock.marks[i].first.c_str(), 1e3 * (end - clock.marks[i].second));
   }
   std::printf(" total %.1f ms\n", 1e3 * (t1 - t0));
+}
+
+// The flower's adaptive render by stage (serial and default threads) with
+// the tessellation's statistics: where the time goes.
+void flower_stages(const MeshWithEdits& file, int w, int h) {
+  std::printf("\n== flower at %dx%d by stage (one run each) ==\n", w, h);
+  for (int threads : {1, 0}) {
+    RenderOptions o;
+    o.width = w, o.height = h;
+    o.view = default_view(file.mesh);
+    o.refine.threads = threads;
+    std::printf("threads %d:\n", threads);
+    const double c0 = cpu_seconds();
+    print_stages([&] {
+      const std::vector<unsigned char> png = render_png(file.mesh, file.edits, o);
+      if (png.size() < 8) std::printf("?");
+    });
+    std::printf("  cpu %.1f ms (render_png)\n", 1e3 * (cpu_seconds() - c0));
+  }
+  // The tessellation alone, with its statistics.
+  RenderOptions o;
+  o.width = w, o.height = h;
+  o.view = default_view(file.mesh);
+  const RenderPlan plan = plan_render(file.mesh, file.edits, o);
+  RefineOptions ro = o.refine;
+  ro.levels = plan.levels;
+  ro.limit = false;
+  Refiner r(file.mesh, ro);
+  const Level& L = r.level_with_adjacency(plan.levels);
+  const std::vector<double> xy = r.evaluate(Channel::Position, Refiner::control_positions(file.mesh), 2, plan.levels);
+  const std::vector<double> rgb = r.evaluate(Channel::Color, Refiner::control_colors(file.mesh), 3, plan.levels);
+  std::vector<double> v5;
+  for (int i = 0; i < L.num_vertices; ++i)
+    v5.insert(v5.end(), {xy[2 * i], xy[2 * i + 1], rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]});
+  TessellateOptions to = tessellate_options(plan, o);
+  to.threads = 1;
+  LimitTessellation t;
+  const int repeat = std::getenv("SURF2D_BENCH_TESS_REPEAT") ? std::atoi(std::getenv("SURF2D_BENCH_TESS_REPEAT")) : 1;
+  const double t0 = now_seconds(), c0 = cpu_seconds();
+  for (int k = 0; k < std::max(1, repeat); ++k) t = tessellate_limit(L, v5.data(), 5, to);
+  const double t1 = (now_seconds() - t0) / std::max(1, repeat) + t0, c1 = (cpu_seconds() - c0) / std::max(1, repeat) + c0;
+  std::printf("tessellate_limit (1 thread): %.1f ms wall, %.1f ms cpu; level %d: %d faces (%d exact, %d refined), "
+              "deepest %d, max rate %d, %lld local faces, %lld approximated; out %d vertices, %d faces\n",
+              1e3 * (t1 - t0), 1e3 * (c1 - c0), plan.levels, L.num_faces(), t.exact_faces, t.refined_faces, t.deepest,
+              t.max_rate, t.local_faces, t.approximated, t.num_vertices(), t.num_faces());
+  if (std::getenv("SURF2D_BENCH_SPACING"))
+    for (double ms : {0.5, 1.0, 2.0, 3.0, 4.0, 8.0}) {
+      TessellateOptions t2 = to;
+      t2.min_spacing = ms;
+      const std::vector<int> rates = tessellation_rates(L, v5.data(), 5, t2);
+      std::printf("  min_spacing %.1f px: %lld vertices\n", ms, tessellation_vertices(L, rates));
+    }
 }
 
 void patches_vs_cairo() {
@@ -296,7 +350,7 @@ int bench_main(int argc, char** argv) {
       g_budget = Budget{1, 1, 0.0};
     } else {
       std::printf(
-          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png]\n");
+          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png|stages|loop1080|loop4k]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -305,6 +359,21 @@ int bench_main(int argc, char** argv) {
   auto run = [&](const char* section) { return only.empty() || only == section; };
   if (run("flower1080")) end_to_end(flower, "flower", 1920, 1080);
   if (run("flower4k")) end_to_end(flower, "flower", 4096, 4096);
+  if (only == "stages") {
+    flower_stages(flower, 1920, 1080);
+    flower_stages(flower, 4096, 4096);
+  }
+  if (only == "loop1080" || only == "loop4k") {  // (for a profiler: render_png serially, repeatedly)
+    RenderOptions o;
+    o.width = 1920, o.height = only == "loop4k" ? 4096 : 1080;
+    if (only == "loop4k") o.width = 4096;
+    o.view = default_view(flower.mesh);
+    o.refine.threads = 1;
+    const double c0 = cpu_seconds();
+    const int n = only == "loop4k" ? 3 : 10;
+    for (int k = 0; k < n; ++k) render_png(flower.mesh, flower.edits, o);
+    std::printf("%s: %.1f ms cpu per render_png (1 thread)\n", only.c_str(), 1e3 * (cpu_seconds() - c0) / n);
+  }
   if (run("patches")) patches_vs_cairo();
   if (run("png")) {
     RenderOptions o;
