@@ -29,7 +29,7 @@ std::filesystem::path find_viewer() {
 
 CommandRegistration reg{{
     "view",
-    "Open the interactive viewer (surf2d-view) on a mesh or a shading drawing; every argument is passed on (see 'surf2d view --help')",
+    "Open the interactive viewer (surf2d-view) on a mesh, a shading drawing or (--cornsweet) a photograph; every argument is passed on (see 'surf2d view --help')",
     [](CLI::App& sub) -> std::function<int()> {
       // Nothing is parsed here: `surf2d view ARGS` is `surf2d-view ARGS`, so
       // every option form the viewer takes works the same (--script FILE and

@@ -10,6 +10,7 @@ surf2d_library(strokes
     edge_strokes.cpp
     channels.cpp
     strokes.cpp
+    incremental.cpp
     filters.cpp
     debug.cpp
     intrinsic.cpp

@@ -382,79 +382,103 @@ double length(const std::vector<Vec2>& p) {
 
 }  // namespace
 
+SnappedStroke snap_edge_stroke(const Stroke& s, int W, int H, const EdgeField& field, const EdgeStrokeOptions& o) {
+  SnappedStroke res;
+  if (s.role != Role::Edge) return res;
+  res.skeleton = stroke_skeleton(s, W, H);
+  const cs::EdgeNetwork& skel = res.skeleton;
+  if (skel.chains.empty()) {
+    res.problem = "too short to follow an edge (its skeleton is shorter than half its width); no curve";
+    return res;
+  }
+  const StrokeMask mask(s, W);
+  // snap every chain; chains meeting at a junction of the skeleton then
+  // meet at the mean of their snapped ends
+  struct Snapped {
+    std::vector<Vec2> points;
+    bool closed;
+    int junction[2];
+  };
+  std::vector<Snapped> snapped;
+  for (const cs::Chain& c : skel.chains) snapped.push_back({snap_chain(c, field, mask, o), c.closed, {c.junction[0], c.junction[1]}});
+  std::map<int, std::pair<Vec2, int>> jsum;
+  for (const Snapped& c : snapped)
+    for (int e = 0; e < 2; ++e)
+      if (c.junction[e] >= 0 && !c.points.empty()) {
+        auto& entry = jsum[c.junction[e]];
+        entry.first = entry.first + (e == 0 ? c.points.front() : c.points.back());
+        ++entry.second;
+      }
+  double worst = HUGE_VAL;
+  for (Snapped& c : snapped) {
+    for (int e = 0; e < 2; ++e)
+      if (c.junction[e] >= 0 && !c.points.empty()) {
+        const auto& js = jsum[c.junction[e]];
+        (e == 0 ? c.points.front() : c.points.back()) = (1.0 / js.second) * js.first;
+      }
+    if (c.points.size() < 2) continue;
+    std::vector<double> contrast = chain_contrast(c.points, c.closed, field, o.contrast_reach);
+    // trim free ends that lie over no edge
+    std::size_t b = 0, e = c.points.size();
+    if (!c.closed) {
+      if (c.junction[0] < 0)
+        while (b < e && contrast[b] < o.min_contrast) ++b;
+      if (c.junction[1] < 0)
+        while (e > b && contrast[e - 1] < o.min_contrast) --e;
+    }
+    if (e - b < 3) {
+      worst = std::min(worst, median(contrast));
+      continue;
+    }
+    std::vector<Vec2> pts(c.points.begin() + static_cast<std::ptrdiff_t>(b), c.points.begin() + static_cast<std::ptrdiff_t>(e));
+    const double m = median(std::vector<double>(contrast.begin() + static_cast<std::ptrdiff_t>(b),
+                                                 contrast.begin() + static_cast<std::ptrdiff_t>(e)));
+    if (m < o.min_contrast) {
+      worst = std::min(worst, m);
+      continue;
+    }
+    res.lines.push_back(std::move(pts));
+    res.closed.push_back(c.closed && b == 0 && e == c.points.size());
+  }
+  if (res.lines.empty()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f", std::isfinite(worst) ? worst : 0.0);
+    res.problem = std::string("lies over no edge (the step across it is ") + buf + ", at least " +
+                  std::to_string(static_cast<int>(std::round(o.min_contrast))) +
+                  " CIELAB units needed: --stroke-contrast); no curve";
+  }
+  return res;
+}
+
 EdgeStrokeResult edge_network(const StrokeSet& set, const EdgeField& field, const EdgeStrokeOptions& o) {
+  std::vector<SnappedStroke> snapped(set.strokes.size());
+  std::vector<const SnappedStroke*> view(set.strokes.size());
+  for (std::size_t si = 0; si < set.strokes.size(); ++si) {
+    snapped[si] = snap_edge_stroke(set.strokes[si], set.width, set.height, field, o);
+    view[si] = &snapped[si];
+  }
+  return join_edge_strokes(set, view, o);
+}
+
+EdgeStrokeResult join_edge_strokes(const StrokeSet& set, const std::vector<const SnappedStroke*>& snapped,
+                                   const EdgeStrokeOptions& o) {
+  if (snapped.size() != set.strokes.size())
+    throw ArgumentError("join_edge_strokes: one snapped entry per stroke of the set is needed");
   EdgeStrokeResult res;
   const int W = set.width, H = set.height;
   res.skeletons.resize(set.strokes.size());
   std::vector<Line> lines;
   for (std::size_t si = 0; si < set.strokes.size(); ++si) {
     const Stroke& s = set.strokes[si];
-    if (s.role != Role::Edge) continue;
-    const std::string where = set.source + ": edge stroke " + std::to_string(si + 1) + " (" + s.label + ")";
-    res.skeletons[si] = stroke_skeleton(s, W, H);
-    const cs::EdgeNetwork& skel = res.skeletons[si];
-    if (skel.chains.empty()) {
-      res.warnings.push_back(where + ": too short to follow an edge (its skeleton is shorter than half its width); "
-                                     "no curve");
+    if (s.role != Role::Edge || !snapped[si]) continue;
+    const SnappedStroke& ss = *snapped[si];
+    res.skeletons[si] = ss.skeleton;
+    if (!ss.problem.empty()) {
+      res.warnings.push_back(set.source + ": edge stroke " + std::to_string(si + 1) + " (" + s.label + "): " + ss.problem);
       continue;
     }
-    const StrokeMask mask(s, W);
-    // snap every chain; chains meeting at a junction of the skeleton then
-    // meet at the mean of their snapped ends
-    struct Snapped {
-      std::vector<Vec2> points;
-      bool closed;
-      int junction[2];
-    };
-    std::vector<Snapped> snapped;
-    for (const cs::Chain& c : skel.chains) snapped.push_back({snap_chain(c, field, mask, o), c.closed, {c.junction[0], c.junction[1]}});
-    std::map<int, std::pair<Vec2, int>> jsum;
-    for (const Snapped& c : snapped)
-      for (int e = 0; e < 2; ++e)
-        if (c.junction[e] >= 0 && !c.points.empty()) {
-          auto& [sum, n] = jsum[c.junction[e]];
-          sum = sum + (e == 0 ? c.points.front() : c.points.back());
-          ++n;
-        }
     std::vector<Line> mine;
-    double worst = HUGE_VAL;
-    for (Snapped& c : snapped) {
-      for (int e = 0; e < 2; ++e)
-        if (c.junction[e] >= 0 && !c.points.empty()) {
-          const auto& js = jsum[c.junction[e]];
-          (e == 0 ? c.points.front() : c.points.back()) = (1.0 / js.second) * js.first;
-        }
-      if (c.points.size() < 2) continue;
-      std::vector<double> contrast = chain_contrast(c.points, c.closed, field, o.contrast_reach);
-      // trim free ends that lie over no edge
-      std::size_t b = 0, e = c.points.size();
-      if (!c.closed) {
-        if (c.junction[0] < 0)
-          while (b < e && contrast[b] < o.min_contrast) ++b;
-        if (c.junction[1] < 0)
-          while (e > b && contrast[e - 1] < o.min_contrast) --e;
-      }
-      if (e - b < 3) {
-        worst = std::min(worst, median(contrast));
-        continue;
-      }
-      std::vector<Vec2> pts(c.points.begin() + static_cast<std::ptrdiff_t>(b), c.points.begin() + static_cast<std::ptrdiff_t>(e));
-      const double m = median(std::vector<double>(contrast.begin() + static_cast<std::ptrdiff_t>(b),
-                                                   contrast.begin() + static_cast<std::ptrdiff_t>(e)));
-      if (m < o.min_contrast) {
-        worst = std::min(worst, m);
-        continue;
-      }
-      mine.push_back({std::move(pts), c.closed && b == 0 && e == c.points.size(), static_cast<int>(si)});
-    }
-    if (mine.empty()) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.1f", std::isfinite(worst) ? worst : 0.0);
-      res.warnings.push_back(where + ": lies over no edge (the step across it is " + buf + ", at least " +
-                             std::to_string(static_cast<int>(std::round(o.min_contrast))) +
-                             " CIELAB units needed: --stroke-contrast); no curve");
-      continue;
-    }
+    for (std::size_t k = 0; k < ss.lines.size(); ++k) mine.push_back({ss.lines[k], ss.closed[k], static_cast<int>(si)});
     // split against the edges of earlier strokes
     const std::size_t earlier = lines.size();
     for (Line& c : mine) {

@@ -30,6 +30,7 @@
 // step is measured in the same units (CIELAB), `contrast_reach` px to each
 // side of the chain.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "cornsweet/color.h"
@@ -97,7 +98,30 @@ struct EdgeStrokeResult {
   Warnings warnings;
 };
 
-/// Steps 1-4 for every edge stroke of `set`, in the set's order.
+/// Steps 1-4 for every edge stroke of `set`, in the set's order:
+/// join_edge_strokes() of every edge stroke's snap_edge_stroke().
 EdgeStrokeResult edge_network(const StrokeSet& set, const EdgeField& field, const EdgeStrokeOptions& options = {});
+
+/// Steps 1-3 of one edge stroke: they depend on the stroke, the field and
+/// the options only (not on the other strokes), so a caller that keeps them
+/// per stroke (the viewer's Cornsweet mode, strokes/incremental.h) redoes
+/// only a new stroke's. O(stroke pixels).
+struct SnappedStroke {
+  cornsweet::EdgeNetwork skeleton;          ///< before snapping
+  std::vector<std::vector<Vec2>> lines;     ///< the snapped, trimmed chains
+  std::vector<bool> closed;                 ///< per line
+  /// Why no line came out (empty when some did): "too short to follow an
+  /// edge ..." or "lies over no edge ..."; join_edge_strokes() prefixes the
+  /// file and the stroke's number.
+  std::string problem;
+};
+SnappedStroke snap_edge_stroke(const Stroke& stroke, int width, int height, const EdgeField& field,
+                               const EdgeStrokeOptions& options = {});
+
+/// Step 4 and the network: the snapped strokes (`snapped[i]` of stroke i of
+/// `set`; entries of other roles are ignored) split against the earlier
+/// strokes' edges, in the set's order. O(lines x earlier lines' points).
+EdgeStrokeResult join_edge_strokes(const StrokeSet& set, const std::vector<const SnappedStroke*>& snapped,
+                                   const EdgeStrokeOptions& options = {});
 
 }  // namespace surf2d::strokes

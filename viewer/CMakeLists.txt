@@ -2,7 +2,7 @@
 # GLEW, Dear ImGui from Debian's libimgui-dev). The ImGui GLFW and OpenGL 3
 # backends ship as example sources only; they are compiled into this target
 # from SURF2D_IMGUI_BACKENDS (decompressed into the build dir if gzipped).
-set(_viewer_needs surf2d_halfedge surf2d_subdivide surf2d_gradmesh surf2d_edits surf2d_shading)
+set(_viewer_needs surf2d_halfedge surf2d_subdivide surf2d_gradmesh surf2d_edits surf2d_shading surf2d_strokes)
 foreach(t IN LISTS _viewer_needs)
   if(NOT TARGET ${t})
     message(STATUS "viewer: skipped (${t} is missing)")
@@ -59,7 +59,7 @@ endforeach()
 
 # The shaders are viewer/shaders/*.glsl, embedded at build time as string
 # constants (generated/viewer/shaders_glsl.h, namespace surf2d::viewer::shaders).
-set(_shaders surface.vert surface.frag flat.vert flat.frag point.vert point.frag picture.vert picture.frag)
+set(_shaders surface.vert surface.frag flat.vert flat.frag point.vert point.frag picture.vert picture.frag photo.vert photo.frag)
 set(_shader_files)
 foreach(s IN LISTS _shaders)
   list(APPEND _shader_files ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${s}.glsl)
@@ -95,9 +95,11 @@ surf2d_library(viewer
     edit_overlay.cpp
     shading_session.cpp
     shading_viewer.cpp
+    cornsweet_session.cpp
+    cornsweet_viewer.cpp
     ${_shader_header}
     ${_backend_sources}
-  PUBLIC_DEPS surf2d_shading surf2d_edits surf2d_gradmesh surf2d_subdivide surf2d_halfedge nlohmann_json::nlohmann_json
+  PUBLIC_DEPS surf2d_strokes surf2d_shading surf2d_edits surf2d_gradmesh surf2d_subdivide surf2d_halfedge nlohmann_json::nlohmann_json
   PRIVATE_DEPS ${IMGUI_LIBRARY} ${STB_LIBRARY} GLEW::GLEW glfw OpenGL::GL)
 target_include_directories(surf2d_viewer PRIVATE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends
   ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -17,6 +17,7 @@
 #include "gradmesh/view.h"
 #include "viewer/detail/viewer.h"
 #include "viewer/gl_error.h"
+#include "viewer/cornsweet_viewer.h"
 #include "viewer/shading_viewer.h"
 
 namespace surf2d::viewer {
@@ -195,6 +196,7 @@ void Viewer::rebuild_if_needed() {
 }  // namespace detail
 
 int run_viewer(const ViewerOptions& options) {
+  if (options.cornsweet) return run_cornsweet_viewer(options);
   if (!options.file.empty() && is_shading_drawing(options.file)) return run_shading_viewer(options);
   detail::Viewer v(options);
   return v.run();

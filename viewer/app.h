@@ -2,6 +2,7 @@
 // The interactive viewer (`surf2d-view FILE`, `surf2d view FILE`): a GLFW
 // window with OpenGL 3.3 core and Dear ImGui panels. See docs/edits.md for the
 // controls and the --script format.
+#include <cmath>
 #include <string>
 
 #include "subdivide/refine.h"
@@ -17,6 +18,11 @@ struct ViewerOptions {
   /// Shading drawings (viewer/shading_viewer.h): Catmull-Clark steps of the
   /// surfaces; < 0: the chapter's 2 (adaptive, as `surf2d shade`).
   int shading_levels = -1;
+  /// The Cornsweet mode (viewer/cornsweet_viewer.h): `file` is a photograph.
+  bool cornsweet = false;
+  std::string strokes;        ///< --strokes: a stroke set opened with the photo
+  double lambda = 1, sigma = HUGE_VAL, weight = 0.8;  ///< the sliders' start values
+  std::string channel = "luminance";
 };
 
 /// Runs the viewer until the window is closed or the script quits. Returns

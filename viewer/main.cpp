@@ -2,6 +2,8 @@
 // multi-resolution gradient meshes (also started as `surf2d view FILE`).
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "apps/validators.h"
@@ -14,7 +16,8 @@ int main(int argc, char** argv) {
   viewer::ViewerOptions options;
   std::string scheme = "ternary";
   CLI::App app{"surf2d-view: view gradient meshes and paint multi-resolution edits; shade drawings with shading "
-               "curves (edit extent, height, shape and colour, move control points)",
+               "curves (edit extent, height, shape and colour, move control points); paint Cornsweet strokes over a "
+               "photograph (--cornsweet)",
                "surf2d-view"};
   app.set_version_flag("--version", "surf2d-view 0.1.0");
   app.add_option("file", options.file,
@@ -22,7 +25,8 @@ int main(int argc, char** argv) {
                  "with one mesh gradient: saved as NAME.gmesh.json), or a shading drawing (*.svg, or a drawing "
                  "*.json: docs/shading.md)");
   app.add_option("--script", options.script,
-                 "JSON list of actions to run, one per frame (docs/edits.md; shading drawings: docs/shading.md)");
+                 "JSON list of actions to run, one per frame (docs/edits.md; shading drawings: docs/shading.md; --cornsweet: "
+                 "docs/strokes.md)");
   auto* levels = app.add_option("--levels,-l", options.refine.levels,
                                 "refinement levels (shading drawings: Catmull-Clark steps of the surfaces, default 2)")
                      ->check(app::integer_range(0, 8))
@@ -36,6 +40,22 @@ int main(int argc, char** argv) {
                "limit projection: the surface passes through the control points");
   app.add_option("--threads,-j", options.refine.threads, "worker threads (0: all cores, 1: serial)")
       ->check(app::integer_range(0, 1024));
+  std::string sigma = "inf";
+  app.add_flag("--cornsweet", options.cornsweet,
+               "open FILE as a photograph in the Cornsweet mode (chapter 8): paint edge, barrier and texture strokes, "
+               "move the lambda / sigma / w sliders, save the strokes (SVG) and the result (docs/strokes.md)");
+  app.add_option("--strokes", options.strokes,
+                 "--cornsweet: a stroke set to start from (SVG or a colour-coded picture of the photo's size)");
+  app.add_option("--lambda", options.lambda, "--cornsweet: the strength lambda to start with")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  app.add_option("--sigma", sigma, "--cornsweet: the extent sigma in pixels, or inf")->capture_default_str();
+  app.add_option("--weight", options.weight, "--cornsweet: the NURBS weight w")
+      ->check(CLI::Range(1e-6, 1e6))
+      ->capture_default_str();
+  app.add_option("--channel", options.channel, "--cornsweet: luminance, grey, rgb, chroma or saturation")
+      ->check(app::one_of({"luminance", "grey", "rgb", "chroma", "saturation"}))
+      ->capture_default_str();
   app.add_option("--width", options.width, "window width")->check(app::integer_range(64, 8192))->capture_default_str();
   app.add_option("--height", options.height, "window height")->check(app::integer_range(64, 8192))->capture_default_str();
   // Exit codes as for `surf2d` (apps/command.h): 0 success, 1 bad input or a
@@ -53,6 +73,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   options.refine.scheme = *parse_scheme(scheme);
+  if (sigma == "inf" || sigma == "infinity") {
+    options.sigma = HUGE_VAL;
+  } else {
+    char* end = nullptr;
+    options.sigma = std::strtod(sigma.c_str(), &end);
+    if (sigma.empty() || end != sigma.c_str() + sigma.size() || !(options.sigma > 0) || !std::isfinite(options.sigma)) {
+      std::cerr << "surf2d-view: error: --sigma " << sigma << ": give a number of pixels > 0, or inf
+";
+      return 2;
+    }
+  }
+  if (!options.cornsweet && (!options.strokes.empty())) {
+    std::cerr << "surf2d-view: error: --strokes is for the Cornsweet mode: add --cornsweet\n";
+    return 2;
+  }
   if (levels->count() > 0) options.shading_levels = options.refine.levels;
   try {
     return with_threads(options.refine.threads, [&] { return viewer::run_viewer(options); });

@@ -4,6 +4,8 @@ if(TARGET surf2d_viewer)
   surf2d_test(viewer_document_tests SOURCES test_document.cpp test_fold_tracker.cpp test_tile_grid.cpp LIBS surf2d_viewer)
   # The shading mode's session (viewer/shading_session.h), no OpenGL either.
   surf2d_test(viewer_shading_tests SOURCES test_shading_session.cpp LIBS surf2d_viewer)
+  # The Cornsweet mode's session (viewer/cornsweet_session.h), no OpenGL either.
+  surf2d_test(viewer_cornsweet_tests SOURCES test_cornsweet_session.cpp LIBS surf2d_viewer)
 
   # The viewer itself, headless under xvfb-run with Mesa.
   find_program(SURF2D_XVFB_RUN xvfb-run)
@@ -19,6 +21,7 @@ if(TARGET surf2d_viewer)
   endif()
   if(SURF2D_XVFB_RUN AND TARGET surf2d-view AND TARGET surf2d)
     surf2d_test(viewer_script_tests SOURCES test_viewer_script.cpp test_viewer_partial.cpp test_viewer_shading.cpp
+      test_viewer_cornsweet.cpp
       LIBS surf2d_viewer ENVIRONMENT "${gl_env}")
     target_compile_definitions(viewer_script_tests PRIVATE
       SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_EXE="$<TARGET_FILE:surf2d>"

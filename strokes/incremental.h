@@ -1,0 +1,108 @@
+#pragma once
+// The stroke-driven pipeline (strokes.h) kept alive between runs, for the
+// viewer's Cornsweet mode (`surf2d view photo.jpg --cornsweet`): what depends
+// on the photo alone is computed once, what depends on one stroke is kept per
+// stroke, and each later stage is redone only when what it reads changed.
+//
+//   once per photo (and channel, texture options):
+//     linearize, the edge field (strokes/edge_strokes.h), the raw
+//     textureness and its scale, the headroom, the plane the signs are
+//     decided on;
+//   per edge stroke (kept while the stroke exists, whatever its number):
+//     thinning, snapping, trimming (snap_edge_stroke);
+//   when the edge strokes changed: the junction split and the network, the
+//     fitting, the edge mask, the side map;
+//   when the texture strokes changed: T;
+//   when curves, barriers, sigma, w or the sign band changed: signs, the
+//     drawing, Solution 1;
+//   when anything changed: heights (lambda), the surfaces, D, the finish, the
+//     output.
+//
+// run() gives the result strokes::enhance() gives for the same photo, strokes
+// and options, bit for bit (enhance() is a Pipeline run once; tests/strokes
+// and tests/viewer compare the two after sequences of edits).
+#include <cstdint>
+#include <list>
+#include <memory>
+#include <vector>
+
+#include "strokes/strokes.h"
+
+namespace surf2d::strokes {
+
+/// What the last run() did (for the viewer's panel, its stats action and the
+/// bench): the stages redone and their wall milliseconds.
+struct PipelineUpdate {
+  bool changed = false;         ///< false: nothing to redo, the kept result was returned
+  int strokes_snapped = 0;      ///< edge strokes thinned and snapped in this run
+  int strokes_kept = 0;         ///< edge strokes whose snapping was reused
+  bool chains = false, texture = false, meshes = false;  ///< stages redone
+  double snap_ms = 0, chains_ms = 0, texture_ms = 0, meshes_ms = 0, surfaces_ms = 0, render_ms = 0,
+         finish_ms = 0, output_ms = 0, total_ms = 0;
+};
+
+class Pipeline {
+ public:
+  /// The photo-wide stages for an upright photo. `field_box`: where the edge
+  /// field is computed (empty: the whole photo; strokes outside a given box
+  /// must not be run). Throws as enhance() does (grey photo and chroma).
+  Pipeline(const photo::Photo& input, const Options& options, const Box2& field_box = {});
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  const Options& options() const { return options_; }
+  /// New options. A change of the channel or the texture options redoes the
+  /// photo-wide stages; of the edge-stroke options every stroke's snapping;
+  /// of the fit options the fitting; the rest only what reads them.
+  void set_options(const Options& options);
+
+  /// The result for `set` (of the photo's size: InputError otherwise, as
+  /// enhance()). The reference stays valid until the next run() or
+  /// set_options().
+  const Result& run(const StrokeSet& set);
+  /// The kept result moved out (the pipeline must not be run again).
+  Result take() { return std::move(result_); }
+  const PipelineUpdate& last_update() const { return update_; }
+  const photo::Photo& input() const { return input_; }
+
+ private:
+  struct Snap;
+  void photo_stages();
+  const SnappedStroke& snapped(const Stroke& s, bool* fresh);
+
+  photo::Photo original_, input_;
+  Options options_;
+  Box2 field_box_;
+  Result result_;
+  EdgeField field_;
+  cornsweet::Plane raw_texture_;
+  cornsweet::TextureScale texture_scale_;
+  cornsweet::Headroom room_;
+  cornsweet::Plane sign_plane_;
+  std::list<Snap> snaps_;
+  // what the kept stages were computed from
+  struct Keys;
+  std::unique_ptr<Keys> keys_;
+  PipelineUpdate update_;
+};
+
+namespace detail {
+/// The stages shared by Pipeline and enhance_detected() (strokes.cpp).
+struct Stages {
+  cornsweet::SurfaceOptions so;  ///< options.cornsweet.surface as the channel needs it
+  cornsweet::ApplyOptions ao;
+};
+Stages stage_options(const Options& o);
+/// Signs, the drawing with the barrier segments of res.barrier, Solution 1.
+void mesh_stage(Result& res, const cornsweet::Plane& sign_plane, const Stages& st, int width, int height);
+/// Heights, surfaces, D, the finish, the barrier walls, the channel's output
+/// (`set`: the halo colours of --channel rgb; null: white).
+void surface_stage(Result& res, const photo::Photo& input, const cornsweet::Headroom& room,
+                   const cornsweet::SideMap& sides, const Stages& st, const StrokeSet* set, const Options& o,
+                   PipelineUpdate* update = nullptr);
+/// D, coverage and owner of no surface.
+void empty_depth(cornsweet::Result& r, int width, int height);
+}  // namespace detail
+
+}  // namespace surf2d::strokes
