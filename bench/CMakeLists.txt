@@ -77,3 +77,11 @@ if(TARGET surf2d-view AND TARGET surf2d_edits AND SURF2D_BENCH_XVFB_RUN)
     SURF2D_VIEW_EXE="$<TARGET_FILE:surf2d-view>" SURF2D_XVFB_RUN="${SURF2D_BENCH_XVFB_RUN}")
   add_dependencies(surf2d_bench_viewer surf2d-view)
 endif()
+
+# The viewer's Cornsweet mode: one stroke's update against the whole pipeline (in process).
+if(TARGET surf2d_viewer AND TARGET surf2d_strokes)
+  add_executable(surf2d_bench_viewer_cornsweet viewer/cornsweet_bench.cpp)
+  target_link_libraries(surf2d_bench_viewer_cornsweet PRIVATE surf2d_viewer surf2d_strokes TBB::tbb)
+  target_include_directories(surf2d_bench_viewer_cornsweet PRIVATE ${PROJECT_SOURCE_DIR})
+  surf2d_warnings(surf2d_bench_viewer_cornsweet)
+endif()

@@ -98,7 +98,7 @@ struct Pipeline::Snap {
 struct Pipeline::Keys {
   bool valid = false;
   // chains: the snapped entries of the edge strokes, by stroke number
-  std::vector<const SnappedStroke*> chains;
+  std::vector<std::pair<std::size_t, const SnappedStroke*>> chains;
   // texture strokes: pixels and strength, in order
   std::vector<std::vector<std::int32_t>> texture_pixels;
   std::vector<double> texture_strength;
@@ -203,10 +203,14 @@ const Result& Pipeline::run(const StrokeSet& set) {
   auto t = Clock::now();
   for (Snap& e : snaps_) e.used = false;
   std::vector<const SnappedStroke*> chains(set.strokes.size(), nullptr);
+  // the key of the chains: the edge strokes' numbers and snapped entries
+  // (other strokes before or between them only shift the numbers)
+  std::vector<std::pair<std::size_t, const SnappedStroke*>> chain_key;
   for (std::size_t i = 0; i < set.strokes.size(); ++i) {
     if (set.strokes[i].role != Role::Edge) continue;
     bool fresh = false;
     chains[i] = &snapped(set.strokes[i], &fresh);
+    chain_key.push_back({i, chains[i]});
     (fresh ? update_.strokes_snapped : update_.strokes_kept) += 1;
   }
   snaps_.remove_if([](const Snap& e) { return !e.used; });
@@ -214,7 +218,7 @@ const Result& Pipeline::run(const StrokeSet& set) {
 
   // the network, the curves, the edge mask, the side map
   t = Clock::now();
-  bool chains_changed = !k.valid || chains != k.chains;
+  bool chains_changed = !k.valid || chain_key != k.chains;
   if (chains_changed) {
     cs::StageClock laps(&r.times.cpu);
     EdgeStrokeResult es = join_edge_strokes(set, chains, o.edges);
@@ -227,7 +231,7 @@ const Result& Pipeline::run(const StrokeSet& set) {
     r.curves = cs::fit_network(r.network, o.cornsweet.fit, o.cornsweet.threads);
     r.times.fit = laps.lap(3);
     k.sides = {};  // computed when the surfaces are applied
-    k.chains = chains;
+    k.chains = std::move(chain_key);
     update_.chains = true;
   }
   update_.chains_ms = ms(t);

@@ -467,9 +467,9 @@ void CornsweetViewer::draw_ui() {
   ImGui::Begin("Cornsweet", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::PushItemWidth(170);
   ImGui::TextWrapped("%s (%d x %d)", session_.photo_path().c_str(), session_.width(), session_.height());
-  const strokes::StrokeSet set = session_.stroke_set();
+  const strokes::StrokeSet strokes_now = session_.stroke_set();
   ImGui::Text("%d stroke(s): %d edge, %d barrier, %d texture%s", session_.stroke_count(),
-              set.count(strokes::Role::Edge), set.count(strokes::Role::Barrier), set.count(strokes::Role::Texture),
+              strokes_now.count(strokes::Role::Edge), strokes_now.count(strokes::Role::Barrier), strokes_now.count(strokes::Role::Texture),
               session_.strokes_dirty() ? " (unsaved)" : "");
   if (session_.has_result()) {
     const strokes::PipelineUpdate& u = session_.last_update();

@@ -79,8 +79,7 @@ int main(int argc, char** argv) {
     char* end = nullptr;
     options.sigma = std::strtod(sigma.c_str(), &end);
     if (sigma.empty() || end != sigma.c_str() + sigma.size() || !(options.sigma > 0) || !std::isfinite(options.sigma)) {
-      std::cerr << "surf2d-view: error: --sigma " << sigma << ": give a number of pixels > 0, or inf
-";
+      std::cerr << "surf2d-view: error: --sigma " << sigma << ": give a number of pixels > 0, or inf\n";
       return 2;
     }
   }

@@ -222,8 +222,9 @@ TEST(CornsweetSession, EveryEditEqualsAFreshRunAndRedoesOnlyWhatItReaches) {
   const strokes::StrokeSet back = strokes::read_strokes(svg, kW, kH);
   EXPECT_EQ(static_cast<int>(back.strokes.size()), s.stroke_count());
   const strokes::Result fresh = strokes::enhance(s.photo(), back, options_of(s.settings()));
-  photo::Photo saved = photo::read_photo(out);
-  EXPECT_EQ(changed_pixels(saved, fresh.r.output), 0);
+  const fs::path fresh_out = t.dir / "fresh.png";
+  photo::write_photo(fresh.r.output, fresh_out);
+  EXPECT_EQ(changed_pixels(photo::read_photo(out), photo::read_photo(fresh_out)), 0);
 }
 
 TEST(CornsweetSession, OpenedStrokesArePixelRunsThatReadBackTheSame) {
@@ -237,7 +238,7 @@ TEST(CornsweetSession, OpenedStrokesArePixelRunsThatReadBackTheSame) {
       const double r = std::hypot(x + 0.5 - 80, y + 0.5 - 75);
       float* px = pic.pixel(x, y);
       if (r > 36 && r < 46) px[1] = 1;
-      if (x >= 120 && x < 125 && y >= 20 && y < 130) px[0] = 1;
+      if (x >= 130 && x < 135 && y >= 20 && y < 130) px[0] = 1;
     }
   photo::write_photo(pic, picture);
   CornsweetSession s;

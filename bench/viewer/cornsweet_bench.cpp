@@ -1,0 +1,170 @@
+// surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX]
+//
+// The viewer's Cornsweet mode (viewer/cornsweet_session.h), in process (no
+// window: the update is what a stroke costs; the texture upload is printed by
+// the viewer's own "stats" action). On a synthetic PX x PX photo (default
+// 1000: 1 MP; a bright disc of radius 0.3 PX, a dark bar on the right, a
+// ramp, light noise), K threads (default 2):
+//   - open: the photo-wide stages (linearize, edge field, textureness, headroom);
+//   - the first edge stroke (a ring over the disc's edge);
+//   - one NEW edge stroke (over the bar's left edge) with the ring kept: the
+//     issue #16 target, <= 100 ms on 2 threads;
+//   - a texture stroke, a lambda change, erasing the new stroke;
+// each against the whole stroke-driven pipeline (strokes::enhance) on the
+// same strokes in the same run (its peer), best of N (the machine's speed
+// drifts by 40 %), wall and CPU, with the ratio, and the stages of the update.
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "bench/harness.h"
+#include "photo/io.h"
+#include "strokes/strokes.h"
+#include "svg/document.h"
+#include "viewer/cornsweet_session.h"
+
+using namespace surf2d;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Timing {
+  double wall = HUGE_VAL, cpu = 0;
+};
+
+void print(const char* what, const Timing& t, const Timing& full, const strokes::PipelineUpdate* u) {
+  std::printf("  %-34s %8.1f ms wall %8.1f ms CPU | full pipeline %8.1f / %8.1f | ratio %.3f wall %.3f CPU\n", what,
+              1e3 * t.wall, 1e3 * t.cpu, 1e3 * full.wall, 1e3 * full.cpu, t.wall / full.wall,
+              full.cpu > 0 ? t.cpu / full.cpu : 0);
+  if (u)
+    std::printf("      stages (ms wall): snap %.1f chains %.1f texture %.1f meshes %.1f surfaces %.1f D %.1f finish "
+                "%.1f output %.1f; %d snapped, %d kept%s%s%s\n",
+                u->snap_ms, u->chains_ms, u->texture_ms, u->meshes_ms, u->surfaces_ms, u->render_ms, u->finish_ms,
+                u->output_ms, u->strokes_snapped, u->strokes_kept, u->chains ? ", chains" : "", u->texture ? ", T" : "",
+                u->meshes ? ", meshes" : "");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int threads = 2, repeat = 3, size = 1000;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX]\n");
+      return 2;
+    }
+  }
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  const int W = size, H = size;
+  const double R = 0.3 * size;
+  photo::Photo p = photo::make_photo(W, H, 3, 8);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.01);
+  const int bar_x = static_cast<int>(0.85 * size);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const bool in = std::hypot(x + 0.5 - 0.4 * W, y + 0.5 - H / 2.0) < R;
+      const bool bar = x >= bar_x && y >= 0.2 * H && y < 0.8 * H;
+      for (int c = 0; c < 3; ++c) {
+        const double v = (in ? 0.75 - 0.1 * c : bar ? 0.12 : 0.2 + 0.2 * x / W) + noise(rng);
+        p.pixel(x, y)[c] = static_cast<float>(std::round(std::clamp(v, 0.0, 1.0) * 255) / 255);
+      }
+    }
+  const fs::path dir = fs::temp_directory_path() / ("surf2d_bench_viewer_cornsweet_" + std::to_string(size));
+  fs::create_directories(dir);
+  const fs::path photo_path = dir / "photo.png";
+  photo::write_photo(p, photo_path);
+
+  viewer::PaintedStroke ring;
+  ring.width = 16;
+  for (int k = 0; k <= 128; ++k) {
+    const double a = 2 * M_PI * k / 128;
+    ring.points.push_back({0.4 * W + (R + 6) * std::cos(a), H / 2.0 + (R + 6) * std::sin(a)});
+  }
+  viewer::PaintedStroke bar;
+  bar.width = 16;
+  bar.points = {{bar_x - 5.0, 0.22 * H}, {bar_x - 5.0, 0.5 * H}, {bar_x - 5.0, 0.78 * H}};
+  viewer::PaintedStroke tex;
+  tex.role = viewer::BrushRole::TextureRaise;
+  tex.width = 40;
+  tex.points = {{0.3 * W, 0.15 * H}, {0.5 * W, 0.15 * H}};
+
+  viewer::CornsweetSettings settings;
+  settings.threads = threads;
+  Timing open, first, stroke, texture, lambda, erase;
+  Timing full_first, full_two, full_tex, full_lambda;
+  strokes::PipelineUpdate u_first, u_stroke, u_texture, u_lambda, u_erase;
+  auto timed = [](Timing& best, const std::function<void()>& f) {
+    const double t0 = bench::now_seconds(), c0 = bench::cpu_seconds();
+    f();
+    const double t = bench::now_seconds() - t0;
+    if (t < best.wall) best = {t, bench::cpu_seconds() - c0};
+  };
+  for (int rep = 0; rep < repeat; ++rep) {
+    viewer::CornsweetSession s;
+    timed(open, [&] { s.open(photo_path.string(), {}, settings); });
+    strokes::PipelineUpdate u;
+    Timing t1;
+    timed(t1, [&] { s.add_stroke(ring), u = s.update(); });
+    if (t1.wall <= first.wall) first = t1, u_first = u;
+    Timing t2;
+    timed(t2, [&] { s.add_stroke(bar), u = s.update(); });
+    if (t2.wall <= stroke.wall) stroke = t2, u_stroke = u;
+    Timing t3;
+    timed(t3, [&] { s.add_stroke(tex), u = s.update(); });
+    if (t3.wall <= texture.wall) texture = t3, u_texture = u;
+    viewer::CornsweetSettings st = s.settings();
+    st.lambda = 2;
+    Timing t4;
+    timed(t4, [&] { s.set_settings(st), u = s.update(); });
+    if (t4.wall <= lambda.wall) lambda = t4, u_lambda = u;
+    Timing t5;
+    timed(t5, [&] { s.erase(bar.points[1], 3), u = s.update(); });
+    if (t5.wall <= erase.wall) erase = t5, u_erase = u;
+    // the peers: the whole pipeline (as `surf2d cornsweet --strokes`) on the same strokes
+    const photo::Photo& photo = s.photo();
+    auto full = [&](Timing& best, const std::vector<viewer::PaintedStroke>& list, double l) {
+      viewer::CornsweetSession q;
+      q.open(photo_path.string(), {}, settings);
+      for (const auto& x : list) q.add_stroke(x);
+      const std::string svg = q.strokes_svg();
+      strokes::Options o;
+      o.cornsweet.surface.lambda = l;
+      o.cornsweet.threads = threads;
+      timed(best, [&] {
+        const strokes::StrokeSet set = strokes::svg_strokes(svg::parse_svg(svg, "strokes.svg"), W, H);
+        const strokes::Result r = strokes::enhance(photo, set, o);
+        if (r.r.output.samples.empty()) std::abort();
+      });
+    };
+    full(full_first, {ring}, 1);
+    full(full_two, {ring, bar}, 1);
+    full(full_tex, {ring, bar, tex}, 1);
+    full(full_lambda, {ring, bar, tex}, 2);
+  }
+  std::printf("surf2d_bench_viewer_cornsweet: %d x %d (%.2f MP), %d thread(s), best of %d\n", W, H, W * H / 1e6,
+              threads, repeat);
+  print("open (photo-wide stages)", open, full_first, nullptr);
+  print("first edge stroke (ring)", first, full_first, &u_first);
+  print("one new edge stroke (bar)", stroke, full_two, &u_stroke);
+  print("a texture stroke", texture, full_tex, &u_texture);
+  print("lambda 1 -> 2", lambda, full_lambda, &u_lambda);
+  print("erase the bar's stroke", erase, full_tex, &u_erase);
+  std::printf("%s updated result after one new edge stroke <= 100 ms on %d threads: %.1f ms (full pipeline %.1f ms, "
+              "ratio %.2f)\n",
+              1e3 * stroke.wall <= 100 ? "PASS" : "MISS", threads, 1e3 * stroke.wall, 1e3 * full_two.wall,
+              stroke.wall / full_two.wall);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  return 0;
+}
