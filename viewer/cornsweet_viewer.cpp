@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -228,12 +229,10 @@ int CornsweetViewer::run() {
     if (!ch) throw ArgumentError("--channel " + options_.channel + ": use luminance, grey, rgb, chroma or saturation");
     s.channel = *ch;
     session_.open(options_.file, options_.strokes, s);
-    const std::string stem = options_.file.substr(0, options_.file.find_last_of('.'));
-    std::snprintf(strokes_path_, sizeof strokes_path_, "%s", (options_.strokes.empty() || options_.strokes.size() < 4 ||
-                                                              options_.strokes.substr(options_.strokes.size() - 4) != ".svg"
-                                                                  ? stem + ".strokes.svg"
-                                                                  : options_.strokes)
-                                                                 .c_str());
+    // saved beside the current directory's files: the photo's folder may not be writable
+    const std::string stem = std::filesystem::path(options_.file).stem().string();
+    const bool strokes_svg = options_.strokes.size() > 4 && options_.strokes.substr(options_.strokes.size() - 4) == ".svg";
+    std::snprintf(strokes_path_, sizeof strokes_path_, "%s", strokes_svg ? options_.strokes.c_str() : (stem + ".strokes.svg").c_str());
     std::snprintf(result_path_, sizeof result_path_, "%s", (stem + ".cornsweet.png").c_str());
   } catch (const std::exception& e) {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
@@ -463,21 +462,21 @@ void CornsweetViewer::handle_input() {
 
 void CornsweetViewer::draw_ui() {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, 10000));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(360, 0), ImVec2(360, 10000));
   ImGui::Begin("Cornsweet", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::PushItemWidth(170);
   ImGui::TextWrapped("%s (%d x %d)", session_.photo_path().c_str(), session_.width(), session_.height());
   const strokes::StrokeSet strokes_now = session_.stroke_set();
-  ImGui::Text("%d stroke(s): %d edge, %d barrier, %d texture%s", session_.stroke_count(),
+  ImGui::TextWrapped("%d stroke(s): %d edge, %d barrier, %d texture%s", session_.stroke_count(),
               strokes_now.count(strokes::Role::Edge), strokes_now.count(strokes::Role::Barrier), strokes_now.count(strokes::Role::Texture),
               session_.strokes_dirty() ? " (unsaved)" : "");
   if (session_.has_result()) {
     const strokes::PipelineUpdate& u = session_.last_update();
-    ImGui::Text("update %.1f ms: %d snapped, %d kept%s%s%s", update_ms_, u.strokes_snapped, u.strokes_kept,
+    ImGui::TextWrapped("update %.1f ms: %d snapped, %d kept%s%s%s", update_ms_, u.strokes_snapped, u.strokes_kept,
                 u.chains ? ", chains" : "", u.texture ? ", T" : "", u.meshes ? ", meshes" : "");
-    ImGui::Text("  surf %.1f, D %.1f, finish %.1f, out %.1f; upload %.1f", u.surfaces_ms, u.render_ms, u.finish_ms,
+    ImGui::TextWrapped("surf %.1f, D %.1f, finish %.1f, out %.1f; upload %.1f ms", u.surfaces_ms, u.render_ms, u.finish_ms,
                 u.output_ms, upload_ms_);
-    ImGui::Text("  %zu curve(s), %zu surface(s)", session_.result().r.curves.curves.size(),
+    ImGui::Text("%zu curve(s), %zu surface(s)", session_.result().r.curves.curves.size(),
                 session_.result().r.surfaces.size());
   }
   ImGui::Separator();
