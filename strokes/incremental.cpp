@@ -144,6 +144,9 @@ void Pipeline::photo_stages() {
 }
 
 void Pipeline::set_options(const Options& o) {
+  if ((o.channel == Channel::Chroma || o.channel == Channel::Saturation) && original_.color_channels() != 3)
+    throw InputError(original_.source + ": the photo is grey: it has no " + channel_name(o.channel) +
+                     " to enhance; use --channel luminance (or grey)");
   const Options old = options_;
   options_ = o;
   const cs::TextureOptions &a = old.cornsweet.texture, &b = o.cornsweet.texture;
@@ -333,7 +336,9 @@ const Result& Pipeline::run(const StrokeSet& set) {
   update_.meshes_ms = ms(t);
   k.so = st.so;
 
+  t = Clock::now();
   if (k.sides.curve.empty()) k.sides = cs::side_map(r.curves.curves, r.network, W, H, o.cornsweet.threads);
+  update_.sides_ms = ms(t);
   detail::surface_stage(res, input_, room_, k.sides, st, &set, o, &update_);
   update_.total_ms = ms(t_start);
   return res;

@@ -37,7 +37,7 @@ struct PipelineUpdate {
   int strokes_snapped = 0;      ///< edge strokes thinned and snapped in this run
   int strokes_kept = 0;         ///< edge strokes whose snapping was reused
   bool chains = false, texture = false, meshes = false;  ///< stages redone
-  double snap_ms = 0, chains_ms = 0, texture_ms = 0, meshes_ms = 0, surfaces_ms = 0, render_ms = 0,
+  double snap_ms = 0, chains_ms = 0, texture_ms = 0, meshes_ms = 0, sides_ms = 0, surfaces_ms = 0, render_ms = 0,
          finish_ms = 0, output_ms = 0, total_ms = 0;
 };
 

@@ -284,6 +284,10 @@ std::string CornsweetSession::strokes_svg() const {
 
 void CornsweetSession::set_settings(const CornsweetSettings& s) {
   check_settings(s);
+  if (loaded() && (s.channel == strokes::Channel::Chroma || s.channel == strokes::Channel::Saturation) &&
+      photo_.color_channels() != 3)
+    throw ArgumentError(photo_path_ + " is grey: it has no " + strokes::channel_name(s.channel) +
+                        " to enhance; use luminance (or grey)");
   settings_ = s;
 }
 

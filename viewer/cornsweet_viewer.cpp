@@ -638,7 +638,8 @@ struct CornsweetViewer::Actions {
     const strokes::PipelineUpdate& u = v.session_.last_update();
     std::cerr << "surf2d-view: stats" << (a.j.contains("label") ? " [" + a.j["label"].get<std::string>() + "]" : "")
               << ": update " << v.update_ms_ << " ms (pipeline " << u.total_ms << ": snap " << u.snap_ms << ", chains "
-              << u.chains_ms << ", texture " << u.texture_ms << ", meshes " << u.meshes_ms << ", surfaces "
+              << u.chains_ms << ", texture " << u.texture_ms << ", meshes " << u.meshes_ms << ", side map " << u.sides_ms
+              << ", surfaces "
               << u.surfaces_ms << ", D " << u.render_ms << ", finish " << u.finish_ms << ", output " << u.output_ms
               << "), " << u.strokes_snapped << " stroke(s) snapped, " << u.strokes_kept << " kept"
               << (u.chains ? ", chains redone" : "") << (u.texture ? ", T redone" : "")

@@ -300,6 +300,19 @@ TEST(CornsweetSession, BadInputIsRefusedNamingTheFileAndTheSessionStays) {
   bad.lambda = -1;
   EXPECT_THROW(s.set_settings(bad), ArgumentError);
   EXPECT_EQ(s.settings().lambda, 1);
+  // chroma of a grey photo: refused when chosen, the session keeps its channel
+  const fs::path grey = t.dir / "grey.png";
+  photo::Photo g = photo::make_photo(kW, kH, 1, 8);
+  photo::write_photo(g, grey);
+  CornsweetSession gs;
+  gs.open(grey.string());
+  CornsweetSettings chroma = gs.settings();
+  chroma.channel = strokes::Channel::Chroma;
+  EXPECT_THROW(gs.set_settings(chroma), ArgumentError);
+  EXPECT_EQ(gs.settings().channel, strokes::Channel::Luminance);
+  gs.add_stroke(line(BrushRole::Edge, 10, {{20, 20}, {80, 20}}));
+  gs.update();  // a flat photo: no edge under the stroke, a warning, no failure
+  EXPECT_FALSE(gs.result().r.warnings.empty());
   // a save to a directory that does not exist names it and keeps nothing half-written
   s.add_stroke(line(BrushRole::Edge, 10, {{141, 40}, {141, 110}}));
   EXPECT_THROW(s.save_strokes((t.dir / "no" / "such" / "dir.svg").string()), Error);
