@@ -5,6 +5,7 @@
 
 #include "core/color.h"
 #include "shading/scene.h"
+#include "strokes/shade_photo.h"
 
 namespace surf2d::strokes {
 
@@ -29,6 +30,9 @@ IntrinsicResult recompose(const photo::Photo& R, const photo::Photo& S, shading:
                      "; give the two images of one decomposition");
   const int W = R.width, H = R.height;
   IntrinsicResult res;
+  // add uses the heights only: the drawing's own colours must not limit them
+  // (a drawing without regions is white, which left no room to brighten)
+  if (mode == IntrinsicMode::Add) neutral_ground(drawing);
   shading::Scene scene(std::move(drawing));
   scene.set_view(View{0, 0, double(W), double(H)}, W, H);
   const Image& picture = scene.render();

@@ -19,6 +19,14 @@ double y_of(double L) {
 
 }  // namespace
 
+void neutral_ground(shading::ShadingDrawing& drawing) {
+  const Color3 mid{0.4663f, 0.4663f, 0.4663f};
+  for (auto& layer : drawing.layers) {
+    layer.background = mid;
+    for (auto& region : layer.regions) region.fill = mid, region.opacity = 1;
+  }
+}
+
 ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing drawing,
                            const shading::SceneOptions& options) {
   const int W = photo.width, H = photo.height;
@@ -34,11 +42,7 @@ ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing dr
   // (L* 50), so that the scene's clipping avoidance, which works against
   // them, lets heights of either sign through (up to 50); the photo's own
   // range is kept below, per pixel.
-  const Color3 mid{0.4663f, 0.4663f, 0.4663f};
-  for (auto& layer : drawing.layers) {
-    layer.background = mid;
-    for (auto& region : layer.regions) region.fill = mid, region.opacity = 1;
-  }
+  neutral_ground(drawing);
   shading::Scene scene(std::move(drawing), options);
   scene.set_view(View{0, 0, double(W), double(H)}, W, H);
   scene.render();

@@ -27,4 +27,10 @@ struct ShadeOverResult {
 ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing drawing,
                            const shading::SceneOptions& options = {});
 
+/// Makes every layer's background and region fills mid grey (L* 50, opaque):
+/// for callers that use only the drawing's heights (shade_over(), intrinsic
+/// `add`), so that the scene's clipping avoidance, which works against the
+/// drawing's own colours, lets heights of either sign through (up to 50).
+void neutral_ground(shading::ShadingDrawing& drawing);
+
 }  // namespace surf2d::strokes

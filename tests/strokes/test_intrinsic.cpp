@@ -75,6 +75,29 @@ TEST(Intrinsic, AddKeepsTheShadingWhereTheDrawingAddsNothingAndAddsLStarAtTheCur
                 linear_to_srgb(srgb_to_linear(R.pixel(19, 15)[c]) * srgb_to_linear(res.shading.pixel(19, 15)[c])), 1e-4);
 }
 
+TEST(Intrinsic, AddBrightensAndDarkensWithADrawingWithoutRegions) {
+  // only curves: the drawing's own ground (white, with no region) must not
+  // stop a brightening curve (it left no headroom before)
+  const char* curves_only = R"({"domain": [0, 0, 40, 30],
+   "curves": [{"name": "up", "closed": false, "ends": "sharp", "extent": 6, "height": 20,
+               "points": [[12, 0], [12, 15], [12, 30]]},
+              {"name": "down", "closed": false, "ends": "sharp", "extent": 6, "height": -20,
+               "points": [[30, 0], [30, 15], [30, 30]]}]})";
+  const photo::Photo R = flat(40, 30, 3, {200, 100, 50}, "r.png"), S = flat(40, 30, 1, {150}, "s.png");
+  const auto res = strokes::recompose(R, S, shading::parse_drawing(curves_only, "d.json"), strokes::IntrinsicMode::Add);
+  const double Ls = lstar(srgb_to_linear(150 / 255.0));
+  const double up = lstar(srgb_to_linear(res.shading.pixel(11, 15)[0])) - Ls;
+  const double down = lstar(srgb_to_linear(res.shading.pixel(29, 15)[0])) - Ls;
+  EXPECT_GT(up, 10);
+  EXPECT_LT(up, 20 + 0.5);
+  EXPECT_LT(down, -10);
+  EXPECT_GT(down, -20 - 0.5);
+  EXPECT_EQ(res.lightness_cut, 0);
+  // far from both curves: S unchanged
+  EXPECT_NEAR(res.shading.pixel(0, 15)[0] * 255, 150, 1e-3);
+  EXPECT_NEAR(res.shading.pixel(21, 15)[0] * 255, 150, 1e-3);
+}
+
 TEST(Intrinsic, ImagesOfDifferentSizesAreRefusedNamingBoth) {
   const photo::Photo R = flat(40, 30, 3, {200, 100, 50}, "r.png"), S = flat(41, 30, 1, {150}, "s.png");
   try {
