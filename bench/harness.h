@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <functional>
 #include <string>
@@ -22,6 +25,14 @@ inline double cpu_seconds() {
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+
+/// The options of the photo benches (surf2d_bench_strokes,
+/// surf2d_bench_viewer_cornsweet): --threads K, --repeat N, --size PX.
+/// False (after printing `usage`) for anything else.
+struct PhotoBenchArgs {
+  int threads = 2, repeat = 3, size = 1000;
+};
+inline bool parse_photo_bench_args(int argc, char** argv, PhotoBenchArgs* args, const char* usage);
 
 /// One timed run: `seconds` covers only the measured operation (set-up such
 /// as building a peer's mesh is outside it); the counts describe its output.
@@ -104,5 +115,18 @@ void reset_peak_rss();
 /// Peak resident set size in MiB since the last reset_peak_rss() (VmHWM), or
 /// since process start (getrusage) where /proc is unavailable.
 double peak_rss_mib();
+
+inline bool parse_photo_bench_args(int argc, char** argv, PhotoBenchArgs* a, const char* usage) {
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) a->threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) a->repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) a->size = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: %s\n", usage);
+      return false;
+    }
+  }
+  return true;
+}
 
 }  // namespace surf2d::bench

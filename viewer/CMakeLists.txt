@@ -95,6 +95,7 @@ surf2d_library(viewer
     edit_overlay.cpp
     shading_session.cpp
     shading_viewer.cpp
+    mode_shell.cpp
     cornsweet_session.cpp
     cornsweet_viewer.cpp
     ${_shader_header}

@@ -263,6 +263,13 @@ int CornsweetSession::stroke_count() const {
   return static_cast<int>(state_.opened.size() + state_.painted_entries.size());
 }
 
+int CornsweetSession::count(strokes::Role role) const {
+  int n = 0;
+  for (const auto& e : state_.opened) n += e->stroke.role == role;
+  for (const auto& e : state_.painted_entries) n += e->stroke.role == role;
+  return n;
+}
+
 strokes::StrokeSet CornsweetSession::stroke_set() const {
   strokes::StrokeSet set;
   set.width = photo_.width;

@@ -88,6 +88,8 @@ class CornsweetSession {
   /// Opened strokes followed by painted ones, in painting order.
   int stroke_count() const;
   const std::vector<PaintedStroke>& painted() const { return state_.painted; }
+  /// Strokes of a role (edge, barrier, texture), without copying the set.
+  int count(strokes::Role role) const;
   /// The stroke set the pipeline runs on (as the saved SVG reads).
   strokes::StrokeSet stroke_set() const;
   /// The saved SVG's text.

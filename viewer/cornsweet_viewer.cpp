@@ -29,6 +29,7 @@
 #include "viewer/gl_error.h"
 #include "viewer/gl_program.h"
 #include "viewer/gl_renderer.h"
+#include "viewer/mode_shell.h"
 #include "viewer/shaders_glsl.h"
 #include "viewer/window.h"
 
@@ -187,7 +188,7 @@ class CornsweetViewer {
   // the brush
   BrushRole role_ = BrushRole::Edge;
   float brush_ = 16;
-  bool eraser_ = false;
+  bool eraser_ = false, erased_ = false;
   enum class Drag { None, Pan, Paint, Erase } drag_ = Drag::None;
   PaintedStroke painting_;
   bool prev_left_ = false, prev_other_ = false;
@@ -197,26 +198,14 @@ class CornsweetViewer {
   // timing
   double update_ms_ = 0, upload_ms_ = 0, frame_ms_ = 0;
   // script
-  std::vector<ScriptAction> script_;
-  size_t script_next_ = 0;
-  int wait_frames_ = 0, exit_code_ = 0;
-  bool scripted_ = false;
+  mode::ScriptState script_;
+  int exit_code_ = 0;
   std::string pending_window_shot_;
 };
 
 int CornsweetViewer::run() {
-  if (!options_.script.empty()) {
-    try {
-      std::ifstream in(options_.script, std::ios::binary);
-      if (!in) throw IoError(options_.script + ": cannot open the script");
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      script_ = parse_script(text, options_.script, cornsweet_script_action_specs());
-    } catch (const std::exception& e) {
-      std::cerr << "surf2d-view: error: " << e.what() << "\n";
-      return 2;
-    }
-    scripted_ = true;
-  }
+  if (!mode::read_script(options_.script, cornsweet_script_action_specs(), &script_.actions)) return 2;
+  script_.scripted = !options_.script.empty();
   // Open before the window: a bad photo or stroke file is an error of the command (exit 1).
   try {
     if (options_.file.empty()) throw ArgumentError("--cornsweet needs a photograph: surf2d view PHOTO.jpg --cornsweet");
@@ -238,10 +227,9 @@ int CornsweetViewer::run() {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
     return 1;
   }
-  int code = 0;
   try {
     window_ = std::make_unique<Window>(options_.width, options_.height, "surf2d view --cornsweet: " + options_.file,
-                                       !scripted_);
+                                       !script_.scripted);
     renderer_ = std::make_unique<Renderer>();
     photo_ = std::make_unique<PhotoLayer>();
   } catch (const GlError& e) {
@@ -256,24 +244,15 @@ int CornsweetViewer::run() {
     }
     return true;
   };
-  try {
+  {
     int fw = 0, fh = 0;
     window_->framebuffer_size(&fw, &fh);
     camera_.resize(fw, fh);
-    while (!quit_ && !window_->should_close()) {
-      if (!scripted_) {
-        if (drag_ != Drag::None || result_dirty_ || picture_dirty_ || overlay_dirty_)
-          window_->poll_events();
-        else
-          window_->wait_events(0.05);
-      }
-      frame();
-    }
-    code = exit_code_;
-  } catch (const std::exception& e) {
-    std::cerr << "surf2d-view: error: " << e.what() << "\n";
-    code = 1;
   }
+  const int code = mode::loop(
+      *window_, script_.scripted, [this] { return quit_; },
+      [this] { return drag_ != Drag::None || result_dirty_ || picture_dirty_ || overlay_dirty_; },
+      [this] { frame(); }, [this] { return exit_code_; });
   photo_.reset();
   renderer_.reset();
   window_.reset();
@@ -282,10 +261,8 @@ int CornsweetViewer::run() {
 
 void CornsweetViewer::frame() {
   const auto t0 = Clock::now();
-  if (scripted_) window_->poll_events();
   int fw = 0, fh = 0;
-  window_->framebuffer_size(&fw, &fh);
-  if (fw > 0 && fh > 0 && (fw != camera_.width || fh != camera_.height)) camera_.resize(fw, fh);
+  mode::begin_frame(*window_, camera_, script_.scripted, &fw, &fh);
   if (!fitted_) {
     fit();
     fitted_ = true;
@@ -309,17 +286,7 @@ void CornsweetViewer::frame() {
   flags.surface = false;
   flags.clear = false;
   renderer_->draw(camera_.view, camera_.width, camera_.height, flags);
-  window_->ui_render();
-  if (!pending_window_shot_.empty()) {
-    try {
-      write_png(window_->read_back_buffer(std::max(1, fw), std::max(1, fh)), pending_window_shot_);
-      std::cerr << "surf2d-view: window screenshot " << pending_window_shot_ << "\n";
-    } catch (const std::exception& e) {
-      report_error(e.what());
-    }
-    pending_window_shot_.clear();
-  }
-  window_->swap_buffers();
+  mode::end_frame(*window_, &pending_window_shot_, fw, fh, [this](const std::string& m) { report_error(m); });
   frame_ms_ = ms_since(t0);
 }
 
@@ -418,8 +385,10 @@ void CornsweetViewer::handle_input() {
     const Vec2 d = at - painting_.points.back();
     if (std::hypot(d.x, d.y) >= std::max(1.0, 0.1 * brush_)) painting_.points.push_back(at), overlay_dirty_ = true;
   }
-  if (drag_ == Drag::Erase && session_.erase(at, 0.5 * brush_) > 0) changed();
+  // the eraser's strokes go at once (tint); the result is redone on release
+  if (drag_ == Drag::Erase && session_.erase(at, 0.5 * brush_) > 0) picture_dirty_ = overlay_dirty_ = erased_ = true;
   if (drag_ != Drag::None && !left && !other) {
+    if (erased_) changed(), erased_ = false;
     if (drag_ == Drag::Paint) {
       try {
         session_.add_stroke(painting_);
@@ -466,9 +435,8 @@ void CornsweetViewer::draw_ui() {
   ImGui::Begin("Cornsweet", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::PushItemWidth(170);
   ImGui::TextWrapped("%s (%d x %d)", session_.photo_path().c_str(), session_.width(), session_.height());
-  const strokes::StrokeSet strokes_now = session_.stroke_set();
   ImGui::TextWrapped("%d stroke(s): %d edge, %d barrier, %d texture%s", session_.stroke_count(),
-              strokes_now.count(strokes::Role::Edge), strokes_now.count(strokes::Role::Barrier), strokes_now.count(strokes::Role::Texture),
+              session_.count(strokes::Role::Edge), session_.count(strokes::Role::Barrier), session_.count(strokes::Role::Texture),
               session_.strokes_dirty() ? " (unsaved)" : "");
   if (session_.has_result()) {
     const strokes::PipelineUpdate& u = session_.last_update();
@@ -632,7 +600,7 @@ struct CornsweetViewer::Actions {
     v.overlay_dirty_ = true;
   }
   static void fit(CornsweetViewer& v, const ActionCall&) { v.fit(); }
-  static void wait(CornsweetViewer& v, const ActionCall& a) { v.wait_frames_ = std::max(0, a.need("frames").get<int>()); }
+  static void wait(CornsweetViewer& v, const ActionCall& a) { v.script_.wait_frames = std::max(0, a.need("frames").get<int>()); }
   static void stats(CornsweetViewer& v, const ActionCall& a) {
     // of the update after the previous action
     const strokes::PipelineUpdate& u = v.session_.last_update();
@@ -712,35 +680,14 @@ const std::vector<CornsweetViewer::Actions::Row>& CornsweetViewer::Actions::tabl
 }
 
 void CornsweetViewer::run_script_step() {
-  if (!scripted_ || quit_) return;
-  if (wait_frames_ > 0) {
-    --wait_frames_;
-    return;
-  }
-  if (script_next_ >= script_.size()) return;
-  const ScriptAction& s = script_[script_next_++];
-  const ActionCall call{s.args, "script action " + std::to_string(s.index) + " (" + s.name + ")"};
-  const auto& rows = Actions::table();
-  const auto row = std::find_if(rows.begin(), rows.end(), [&](const Actions::Row& r) { return s.name == r.name; });
-  try {
-    if (row != rows.end()) row->run(*this, call);
-  } catch (const nlohmann::json::exception& e) {
-    std::cerr << "surf2d-view: " << call.where << ": wrong field type: " << e.what() << "\n";
-    exit_code_ = 2;
-    quit_ = true;
-  } catch (const std::exception& e) {
-    report_error(call.where + ": " + e.what());  // shown in the window; the script goes on
-  }
+  mode::script_step(*this, Actions::table(), script_, &exit_code_, &quit_,
+                    [this](const std::string& m) { report_error(m); });  // shown in the window; the script goes on
 }
 
 }  // namespace
 
 const std::vector<ScriptActionSpec>& cornsweet_script_action_specs() {
-  static const std::vector<ScriptActionSpec> specs = [] {
-    std::vector<ScriptActionSpec> s;
-    for (const auto& row : CornsweetViewer::Actions::table()) s.push_back({row.name, row.fields});
-    return s;
-  }();
+  static const std::vector<ScriptActionSpec> specs = mode::specs_of(CornsweetViewer::Actions::table());
   return specs;
 }
 

@@ -33,6 +33,7 @@
 #include "viewer/gl_error.h"
 #include "viewer/gl_program.h"
 #include "viewer/gl_renderer.h"
+#include "viewer/mode_shell.h"
 #include "viewer/shaders_glsl.h"
 #include "viewer/shading_session.h"
 #include "viewer/window.h"
@@ -208,26 +209,14 @@ class ShadingViewer {
   ShadingUpdate last_{};
   bool last_valid_ = false;
   // script
-  std::vector<ScriptAction> script_;
-  size_t script_next_ = 0;
-  int wait_frames_ = 0, exit_code_ = 0;
-  bool scripted_ = false;
+  mode::ScriptState script_;
+  int exit_code_ = 0;
   std::string pending_window_shot_;
 };
 
 int ShadingViewer::run() {
-  if (!options_.script.empty()) {
-    try {
-      std::ifstream in(options_.script, std::ios::binary);
-      if (!in) throw IoError(options_.script + ": cannot open the script");
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      script_ = parse_script(text, options_.script, shading_script_action_specs());
-    } catch (const std::exception& e) {
-      std::cerr << "surf2d-view: error: " << e.what() << "\n";
-      return 2;
-    }
-    scripted_ = true;
-  }
+  if (!mode::read_script(options_.script, shading_script_action_specs(), &script_.actions)) return 2;
+  script_.scripted = !options_.script.empty();
   // Open before the window: a bad drawing is an error of the command (exit 1).
   try {
     shading::SceneOptions so;
@@ -240,9 +229,8 @@ int ShadingViewer::run() {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
     return 1;
   }
-  int code = 0;
   try {
-    window_ = std::make_unique<Window>(options_.width, options_.height, "surf2d view: " + options_.file, !scripted_);
+    window_ = std::make_unique<Window>(options_.width, options_.height, "surf2d view: " + options_.file, !script_.scripted);
     renderer_ = std::make_unique<Renderer>();
     picture_ = std::make_unique<PictureLayer>();
   } catch (const GlError& e) {
@@ -257,24 +245,15 @@ int ShadingViewer::run() {
     }
     return true;
   };
-  try {
+  {
     int fw = 0, fh = 0;
     window_->framebuffer_size(&fw, &fh);
     camera_.resize(fw, fh);
-    while (!quit_ && !window_->should_close()) {
-      if (!scripted_) {
-        if (drag_ != Drag::None || picture_dirty_ || overlay_dirty_)
-          window_->poll_events();
-        else
-          window_->wait_events(0.05);
-      }
-      frame();
-    }
-    code = exit_code_;
-  } catch (const std::exception& e) {
-    std::cerr << "surf2d-view: error: " << e.what() << "\n";
-    code = 1;
   }
+  const int code = mode::loop(
+      *window_, script_.scripted, [this] { return quit_; },
+      [this] { return drag_ != Drag::None || picture_dirty_ || overlay_dirty_; }, [this] { frame(); },
+      [this] { return exit_code_; });
   picture_.reset();
   renderer_.reset();
   window_.reset();
@@ -283,10 +262,8 @@ int ShadingViewer::run() {
 
 void ShadingViewer::frame() {
   const auto t0 = Clock::now();
-  if (scripted_) window_->poll_events();
   int fw = 0, fh = 0;
-  window_->framebuffer_size(&fw, &fh);
-  if (fw > 0 && fh > 0 && (fw != camera_.width || fh != camera_.height)) camera_.resize(fw, fh);
+  mode::begin_frame(*window_, camera_, script_.scripted, &fw, &fh);
   if (!fitted_) {
     fit();
     fitted_ = true;
@@ -307,17 +284,7 @@ void ShadingViewer::frame() {
   flags.surface = false;
   flags.clear = false;
   renderer_->draw(camera_.view, camera_.width, camera_.height, flags);
-  window_->ui_render();
-  if (!pending_window_shot_.empty()) {
-    try {
-      write_png(window_->read_back_buffer(std::max(1, fw), std::max(1, fh)), pending_window_shot_);
-      std::cerr << "surf2d-view: window screenshot " << pending_window_shot_ << "\n";
-    } catch (const std::exception& e) {
-      report_error(e.what());
-    }
-    pending_window_shot_.clear();
-  }
-  window_->swap_buffers();
+  mode::end_frame(*window_, &pending_window_shot_, fw, fh, [this](const std::string& m) { report_error(m); });
   frame_ms_ = ms_since(t0);
 }
 
@@ -648,7 +615,7 @@ struct ShadingViewer::Actions {
     v.camera_.zoom_about(at, a.need("factor").get<double>());
   }
   static void pan(ShadingViewer& v, const ActionCall& a) { v.camera_.pan(a.vec2("delta")); }
-  static void wait(ShadingViewer& v, const ActionCall& a) { v.wait_frames_ = std::max(0, a.need("frames").get<int>()); }
+  static void wait(ShadingViewer& v, const ActionCall& a) { v.script_.wait_frames = std::max(0, a.need("frames").get<int>()); }
   static void stats(ShadingViewer& v, const ActionCall& a) {
     // Of the previous frame's picture update (the one after the previous action).
     const shading::FrameStats& st = v.session_.scene().stats();
@@ -743,35 +710,14 @@ const std::vector<ShadingViewer::Actions::Row>& ShadingViewer::Actions::table() 
 }
 
 void ShadingViewer::run_script_step() {
-  if (!scripted_ || quit_) return;
-  if (wait_frames_ > 0) {
-    --wait_frames_;
-    return;
-  }
-  if (script_next_ >= script_.size()) return;
-  const ScriptAction& s = script_[script_next_++];
-  const ActionCall call{s.args, "script action " + std::to_string(s.index) + " (" + s.name + ")"};
-  const auto& rows = Actions::table();
-  const auto row = std::find_if(rows.begin(), rows.end(), [&](const Actions::Row& r) { return s.name == r.name; });
-  try {
-    if (row != rows.end()) row->run(*this, call);
-  } catch (const nlohmann::json::exception& e) {
-    std::cerr << "surf2d-view: " << call.where << ": wrong field type: " << e.what() << "\n";
-    exit_code_ = 2;
-    quit_ = true;
-  } catch (const std::exception& e) {
-    report_error(e.what());  // shown in the window; the script goes on
-  }
+  mode::script_step(*this, Actions::table(), script_, &exit_code_, &quit_,
+                    [this](const std::string& m) { report_error(m); });  // shown in the window; the script goes on
 }
 
 }  // namespace
 
 const std::vector<ScriptActionSpec>& shading_script_action_specs() {
-  static const std::vector<ScriptActionSpec> specs = [] {
-    std::vector<ScriptActionSpec> s;
-    for (const auto& row : ShadingViewer::Actions::table()) s.push_back({row.name, row.fields});
-    return s;
-  }();
+  static const std::vector<ScriptActionSpec> specs = mode::specs_of(ShadingViewer::Actions::table());
   return specs;
 }
 

@@ -54,16 +54,9 @@ void print(const char* what, const Timing& t, const Timing& full, const strokes:
 }  // namespace
 
 int main(int argc, char** argv) {
-  int threads = 2, repeat = 3, size = 1000;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::atoi(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX]\n");
-      return 2;
-    }
-  }
+  bench::PhotoBenchArgs args;
+  if (!bench::parse_photo_bench_args(argc, argv, &args, "surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX]")) return 2;
+  const int threads = args.threads, repeat = args.repeat, size = args.size;
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   const int W = size, H = size;
   const double R = 0.3 * size;

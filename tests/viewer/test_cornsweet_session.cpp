@@ -24,23 +24,15 @@
 #include "strokes/strokes.h"
 #include "svg/document.h"
 #include "viewer/cornsweet_session.h"
+#include "viewer_test_util.h"
 
 namespace surf2d::viewer {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Temp {
-  fs::path dir;
-  Temp() {
-    dir = fs::temp_directory_path() / ("surf2d_cornsweet_session_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-  }
-  ~Temp() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
+struct Temp : viewer_test::TempDir {
+  Temp() : viewer_test::TempDir("surf2d_cornsweet_session") {}
 };
 
 constexpr int kW = 200, kH = 150;

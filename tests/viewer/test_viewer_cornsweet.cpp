@@ -24,17 +24,8 @@ namespace fs = std::filesystem;
 using viewer_test::q;
 using viewer_test::slurp;
 
-struct Temp {
-  fs::path dir;
-  Temp() {
-    dir = fs::temp_directory_path() / ("surf2d_viewer_cornsweet_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-  }
-  ~Temp() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
+struct Temp : viewer_test::TempDir {
+  Temp() : viewer_test::TempDir("surf2d_viewer_cornsweet") {}
 };
 
 int run_viewer(const std::string& args, const fs::path& log) {

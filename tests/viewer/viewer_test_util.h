@@ -1,6 +1,8 @@
 #pragma once
 // Helpers of the tests that run surf2d-view under xvfb-run (Mesa llvmpipe).
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -89,5 +91,23 @@ inline long differing_pixels(const Image& a, const Image& b) {
     }
   return n;
 }
+
+/// A fresh temporary folder named after `prefix`, the process and the
+/// running test, removed with everything in it at the end of the scope.
+struct TempDir {
+  fs::path dir;
+  explicit TempDir(const std::string& prefix) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir = fs::temp_directory_path() /
+          (prefix + "_" + std::to_string(::getpid()) + "_" + (info ? info->name() : std::string("test")));
+    fs::create_directories(dir);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
 
 }  // namespace surf2d::viewer_test
