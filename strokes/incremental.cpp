@@ -187,6 +187,16 @@ const SnappedStroke& Pipeline::snapped(const Stroke& s, bool* fresh) {
 }
 
 const Result& Pipeline::run(const StrokeSet& set) {
+  try {
+    return run_stages(set);
+  } catch (...) {
+    // a stage failed half-way: nothing kept past the snapping can be trusted
+    *keys_ = Keys{};
+    throw;
+  }
+}
+
+const Result& Pipeline::run_stages(const StrokeSet& set) {
   const int W = input_.width, H = input_.height;
   if (set.width != W || set.height != H)
     throw InputError(set.source + ": the strokes are for a " + std::to_string(set.width) + " x " +

@@ -59,7 +59,8 @@ class Pipeline {
 
   /// The result for `set` (of the photo's size: InputError otherwise, as
   /// enhance()). The reference stays valid until the next run() or
-  /// set_options().
+  /// set_options(). When a stage throws, the next run() redoes every stage
+  /// after the snapping.
   const Result& run(const StrokeSet& set);
   /// The kept result moved out (the pipeline must not be run again).
   Result take() { return std::move(result_); }
@@ -70,6 +71,7 @@ class Pipeline {
   struct Snap;
   void photo_stages();
   const SnappedStroke& snapped(const Stroke& s, bool* fresh);
+  const Result& run_stages(const StrokeSet& set);
 
   photo::Photo original_, input_;
   Options options_;
