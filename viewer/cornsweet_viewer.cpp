@@ -218,10 +218,14 @@ int CornsweetViewer::run() {
     if (!ch) throw ArgumentError("--channel " + options_.channel + ": use luminance, grey, rgb, chroma or saturation");
     s.channel = *ch;
     session_.open(options_.file, options_.strokes, s);
-    // saved beside the current directory's files: the photo's folder may not be writable
+    // saved in the current directory (the photo's folder may not be writable),
+    // never over the opened stroke file: the viewer writes opened strokes as
+    // pixel runs, which would replace the paths an illustrator drew
     const std::string stem = std::filesystem::path(options_.file).stem().string();
-    const bool strokes_svg = options_.strokes.size() > 4 && options_.strokes.substr(options_.strokes.size() - 4) == ".svg";
-    std::snprintf(strokes_path_, sizeof strokes_path_, "%s", strokes_svg ? options_.strokes.c_str() : (stem + ".strokes.svg").c_str());
+    const std::string strokes_default =
+        options_.strokes.empty() ? stem + ".strokes.svg"
+                                 : std::filesystem::path(options_.strokes).stem().string() + ".edited.svg";
+    std::snprintf(strokes_path_, sizeof strokes_path_, "%s", strokes_default.c_str());
     std::snprintf(result_path_, sizeof result_path_, "%s", (stem + ".cornsweet.png").c_str());
   } catch (const std::exception& e) {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
