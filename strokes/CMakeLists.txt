@@ -15,6 +15,7 @@ surf2d_library(strokes
     debug.cpp
     intrinsic.cpp
     shade_photo.cpp
+    shading_curves.cpp
   PUBLIC_DEPS surf2d::cornsweet surf2d::shading surf2d::photo surf2d::svg TBB::tbb
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_photo opencv_xphoto)
 target_include_directories(surf2d_strokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

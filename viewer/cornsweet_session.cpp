@@ -8,6 +8,7 @@
 #include "core/color.h"
 #include "core/errors.h"
 #include "photo/io.h"
+#include "shading/drawing.h"
 #include "svg/document.h"
 
 namespace surf2d::viewer {
@@ -329,6 +330,14 @@ void CornsweetSession::save_result(const std::string& path) {
   if (path.empty()) throw ArgumentError("give a file name to save the result to (.png, .jpg or .tif)");
   if (!result_) update();
   photo::write_photo(result().r.output, path, photo::WriteOptions{});
+}
+
+void CornsweetSession::export_shading_curves(const std::string& path, const strokes::ShadingCurveOptions& options) {
+  if (path.empty()) throw ArgumentError("give a file name to write the shading curves to (a .json drawing)");
+  if (!result_) update();
+  shading::ShadingDrawing d = strokes::shading_curves(result(), photo_.width, photo_.height, options);
+  d.source = path;
+  shading::write_drawing(d, path);
 }
 
 std::vector<std::uint8_t> CornsweetSession::stroke_roles() const {

@@ -30,6 +30,7 @@
 
 #include "photo/photo.h"
 #include "strokes/incremental.h"
+#include "strokes/shading_curves.h"
 #include "strokes/stroke_set.h"
 
 namespace surf2d::viewer {
@@ -114,6 +115,10 @@ class CornsweetSession {
   void save_strokes(const std::string& path);
   void save_result(const std::string& path);
   bool strokes_dirty() const { return strokes_dirty_; }
+  /// The fitted curves of the edge strokes as a shading drawing (§8.1.2;
+  /// strokes/shading_curves.h), written atomically: `surf2d view FILE`
+  /// edits their profiles, `surf2d shade FILE --over PHOTO` applies them.
+  void export_shading_curves(const std::string& path, const strokes::ShadingCurveOptions& options = {});
 
   /// Per pixel of the photo: 0 no stroke, else 1 + BrushRole of the topmost
   /// stroke (for the picture's tint).

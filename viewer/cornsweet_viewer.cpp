@@ -157,6 +157,15 @@ class CornsweetViewer {
       report_error(e.what());
     }
   }
+  void export_curves(const std::string& path, const strokes::ShadingCurveOptions& o) {
+    try {
+      update_result();
+      session_.export_shading_curves(path, o);
+      std::cerr << "surf2d-view: wrote the shading curves to " << path << "\n";
+    } catch (const std::exception& e) {
+      report_error(e.what());
+    }
+  }
   void load_strokes(const std::string& path) {
     try {
       session_.load_strokes(path);
@@ -194,7 +203,7 @@ class CornsweetViewer {
   bool prev_left_ = false, prev_other_ = false;
   Vec2 last_cursor_{}, cursor_photo_{};
   // panel
-  char strokes_path_[1024] = {}, result_path_[1024] = {};
+  char strokes_path_[1024] = {}, result_path_[1024] = {}, curves_path_[1024] = {};
   // timing
   double update_ms_ = 0, upload_ms_ = 0, frame_ms_ = 0;
   // script
@@ -227,6 +236,7 @@ int CornsweetViewer::run() {
                                  : std::filesystem::path(options_.strokes).stem().string() + ".edited.svg";
     std::snprintf(strokes_path_, sizeof strokes_path_, "%s", strokes_default.c_str());
     std::snprintf(result_path_, sizeof result_path_, "%s", (stem + ".cornsweet.png").c_str());
+    std::snprintf(curves_path_, sizeof curves_path_, "%s", (stem + ".curves.json").c_str());
   } catch (const std::exception& e) {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
     return 1;
@@ -501,6 +511,8 @@ void CornsweetViewer::draw_ui() {
   if (ImGui::Button("Open strokes")) load_strokes(strokes_path_);
   ImGui::InputText("result file", result_path_, sizeof result_path_);
   if (ImGui::Button("Save result")) save_result(result_path_);
+  ImGui::InputText("shading curves", curves_path_, sizeof curves_path_);
+  if (ImGui::Button("Export the edges as shading curves")) export_curves(curves_path_, {});
   if (session_.has_result() && !session_.result().r.warnings.empty() && ImGui::CollapsingHeader("Warnings"))
     for (const auto& w : session_.result().r.warnings) ImGui::TextWrapped("%s", w.c_str());
   if (!error_.empty()) {
@@ -584,6 +596,12 @@ struct CornsweetViewer::Actions {
     if (a.j.contains("result")) v.save_result(a.j["result"].get<std::string>());
     if (!a.j.contains("strokes") && !a.j.contains("result"))
       throw ArgumentError(a.where + ": give \"strokes\" (an .svg) and / or \"result\" (a picture)");
+  }
+  static void export_curves(CornsweetViewer& v, const ActionCall& a) {
+    strokes::ShadingCurveOptions o;
+    o.height = a.j.value("height", o.height);
+    o.extent = a.j.value("extent", o.extent);
+    v.export_curves(a.need("path").get<std::string>(), o);
   }
   static void load_strokes(CornsweetViewer& v, const ActionCall& a) { v.load_strokes(a.need("path").get<std::string>()); }
   static void screenshot(CornsweetViewer& v, const ActionCall& a) {
@@ -671,6 +689,7 @@ const std::vector<CornsweetViewer::Actions::Row>& CornsweetViewer::Actions::tabl
       {"redo", {}, &redo},
       {"save", {"strokes", "result"}, &save},
       {"load_strokes", {"path"}, &load_strokes},
+      {"export_curves", {"path", "height", "extent"}, &export_curves},
       {"screenshot", {"path"}, &screenshot},
       {"show", {"before", "strokes", "curves", "meshes"}, &show},
       {"view", {"rect"}, &view},

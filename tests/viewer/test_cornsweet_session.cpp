@@ -19,7 +19,10 @@
 #include "core/errors.h"
 #include "photo/io.h"
 #include "photo/photo.h"
+#include "shading/drawing.h"
 #include "strokes/incremental.h"
+#include "strokes/shade_photo.h"
+#include "strokes/shading_curves.h"
 #include "strokes/stroke_set.h"
 #include "strokes/strokes.h"
 #include "svg/document.h"
@@ -309,6 +312,49 @@ TEST(CornsweetSession, BadInputIsRefusedNamingTheFileAndTheSessionStays) {
   s.add_stroke(line(BrushRole::Edge, 10, {{141, 40}, {141, 110}}));
   EXPECT_THROW(s.save_strokes((t.dir / "no" / "such" / "dir.svg").string()), Error);
   EXPECT_TRUE(s.strokes_dirty());
+}
+
+TEST(CornsweetSession, SnappedEdgesBecomeShadingCurvesOverThePhoto) {
+  Temp t;
+  const fs::path photo_path = t.dir / "scene.png", curves = t.dir / "curves.json";
+  photo::write_photo(scene(), photo_path);
+  CornsweetSession s;
+  s.open(photo_path.string());
+  s.add_stroke(ring(43, 12));
+  s.update();
+  strokes::ShadingCurveOptions o;
+  o.height = 25;
+  o.extent = 10;
+  s.export_shading_curves(curves.string(), o);
+  const shading::ShadingDrawing d = shading::read_drawing(curves);
+  ASSERT_EQ(d.layers.size(), 1u);
+  ASSERT_EQ(d.layers[0].curves.curves.size(), 1u);
+  // the fitted curve, its sides signed as the Cornsweet pipeline decided: the disc's side up
+  const offset::DrawingCurve& c = d.layers[0].curves.curves[0];
+  EXPECT_TRUE(c.curve.closed);
+  const offset::DrawingCurve& cs_curve = s.result().r.drawing.curves[0];
+  ASSERT_EQ(c.curve.points.size(), cs_curve.curve.points.size());
+  for (std::size_t i = 0; i < c.curve.points.size(); ++i) {
+    EXPECT_EQ(c.curve.points[i], cs_curve.curve.points[i]);
+    for (int side = 0; side < 2; ++side) {
+      EXPECT_EQ(c.attributes[side][i].height, cs_curve.attributes[side][i].height > 0 ? 25.0 : -25.0);
+      EXPECT_EQ(c.attributes[side][i].extent, 10.0);
+    }
+  }
+  // applied over the photo: brighter just inside the disc's edge, darker just outside, the rest kept
+  const strokes::ShadeOverResult over = strokes::shade_over(s.photo(), d);
+  auto lum = [](const photo::Photo& p, int x, int y) { return p.pixel(x, y)[0] + p.pixel(x, y)[1] + p.pixel(x, y)[2]; };
+  EXPECT_GT(lum(over.image, 80, 75 - 37), lum(s.photo(), 80, 75 - 37) + 0.05f);  // 3 px inside the top of the edge
+  EXPECT_LT(lum(over.image, 80, 75 - 43), lum(s.photo(), 80, 75 - 43) - 0.05f);  // 3 px outside
+  EXPECT_EQ(lum(over.image, 80, 75), lum(s.photo(), 80, 75));                    // the disc's centre
+  EXPECT_EQ(lum(over.image, 195, 5), lum(s.photo(), 195, 5));                    // a far corner
+  // no curves (a stroke over no edge): refused, naming why
+  CornsweetSession flat;
+  flat.open(photo_path.string());
+  flat.add_stroke(line(BrushRole::Edge, 10, {{10, 130}, {60, 130}}));
+  flat.update();
+  EXPECT_THROW(flat.export_shading_curves((t.dir / "none.json").string()), InputError);
+  EXPECT_FALSE(fs::exists(t.dir / "none.json"));
 }
 
 TEST(CornsweetSession, PaintedStrokesAreRoundCappedPathsInPhotoPixels) {

@@ -60,7 +60,7 @@ std::string ring_points() {
 TEST(ViewerCornsweet, PaintSlideSaveEqualsTheCommandLine) {
   Temp t;
   const fs::path photo = write_scene(t.dir / "scene.png"), strokes = t.dir / "strokes.svg",
-                 result = t.dir / "result.png", window_shot = t.dir / "window.png", script = t.dir / "s.json",
+                 result = t.dir / "result.png", curves = t.dir / "curves.json", window_shot = t.dir / "window.png", script = t.dir / "s.json",
                  log = t.dir / "log.txt";
   viewer_test::write(script, R"([
     {"action": "wait", "frames": 1},
@@ -90,6 +90,7 @@ TEST(ViewerCornsweet, PaintSlideSaveEqualsTheCommandLine) {
     {"action": "expect", "error_contains": "/nonexistent/strokes.svg", "strokes": 4},
     {"action": "save", "strokes": ")" + strokes.string() + R"(", "result": ")" + result.string() + R"("},
     {"action": "expect", "dirty": false},
+    {"action": "export_curves", "path": ")" + curves.string() + R"(", "height": 15},
     {"action": "screenshot", "path": ")" + window_shot.string() + R"("},
     {"action": "wait", "frames": 1},
     {"action": "quit"}])");
@@ -100,6 +101,13 @@ TEST(ViewerCornsweet, PaintSlideSaveEqualsTheCommandLine) {
   ASSERT_TRUE(fs::exists(strokes)) << text;
   ASSERT_TRUE(fs::exists(result)) << text;
   ASSERT_TRUE(fs::exists(window_shot)) << text;
+  // the edges as shading curves: `surf2d shade CURVES --over PHOTO` applies them
+  ASSERT_TRUE(fs::exists(curves)) << text;
+  const fs::path shaded = t.dir / "shaded.png", shade_log = t.dir / "shade.txt";
+  ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " shade " + q(curves) + " --over " + q(photo) + " -o " +
+                             q(shaded) + " > " + q(shade_log) + " 2>&1"),
+            0)
+      << slurp(shade_log);
   const fs::path again = t.dir / "again.png", cli_log = t.dir / "cli.txt";
   ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " cornsweet " + q(photo) + " -o " + q(again) + " --strokes " +
                              q(strokes) + " --lambda 2.5 --sigma 30 --weight 1.2 > " + q(cli_log) + " 2>&1"),
