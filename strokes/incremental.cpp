@@ -247,6 +247,8 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
     k.chains = std::move(chain_key);
     update_.chains = true;
   }
+  // one entry per stroke (strokes of other roles appended since keep the edges' numbers)
+  res.skeletons.resize(set.strokes.size());
   update_.chains_ms = ms(t);
 
   // barrier strokes

@@ -152,6 +152,7 @@ TEST(CornsweetSession, EveryEditEqualsAFreshRunAndRedoesOnlyWhatItReaches) {
   EXPECT_TRUE(u.meshes);
   EXPECT_FALSE(u.chains);
   expect_fresh(s, "barrier");
+  EXPECT_EQ(s.result().skeletons.size(), 3u);  // one per stroke, as enhance() gives
   // nothing beyond the barrier changes between the two edges... the bar's
   // surface stops at it
   for (int y = 30; y < 120; ++y) EXPECT_EQ(s.result().r.depth.D.at(118, y), 0.0f) << y;
