@@ -18,12 +18,20 @@ surf2d_library(distance
     edt_scalar.cpp
     edt_avx2.cpp
     edt_avx512.cpp
-    sparse_field.cpp
     voronoi.cpp
     voronoi_queries.cpp
     trace.cpp
   PUBLIC_DEPS surf2d::core TBB::tbb
-  PRIVATE_DEPS CGAL::CGAL OpenVDB::openvdb)
+  PRIVATE_DEPS CGAL::CGAL)
+
+# The sparse narrow-band field (OpenVDB) is a library of its own: a program
+# that links libopenvdb pays ~55 ms at every start (the dynamic loader's
+# 43,600 symbol relocations; bench/README.md, session 6), and no command uses
+# it, so `surf2d` does not link it.
+surf2d_library(distance_sparse
+  SOURCES sparse_field.cpp
+  PUBLIC_DEPS surf2d::distance
+  PRIVATE_DEPS OpenVDB::openvdb)
 
 # The EDT (detail/edt.h): the public entry points, the banded algorithm, the
 # dispatch and one file per kernel path. Its vector and scalar paths promise
