@@ -99,6 +99,22 @@ void end_to_end(const MeshWithEdits& file, const std::string& name, int w, int h
                          "<= 300 MB", peak[0] <= 300});
   g_targets.push_back({name + " " + std::to_string(w) + "x" + std::to_string(h) + ": uniform / adaptive",
                        fmt("%.1fx", median[1] / median[0]), "(info)", std::nullopt});
+  if (!big) {  // the binary scheme (adaptive since session 6) against its uniform refinement
+    RenderOptions o;
+    o.width = w, o.height = h;
+    o.view = default_view(file.mesh);
+    o.refine.scheme = Scheme::Binary;
+    Edits e = file.edits;
+    e.scheme = Scheme::Binary;
+    const Image a = render(file.mesh, e, o);
+    o.adaptive = false;
+    const Image u = render(file.mesh, e, o);
+    const double db = psnr(a, u);
+    g_targets.push_back({name + " " + std::to_string(w) + "x" + std::to_string(h) +
+                             ": binary adaptive vs uniform (" + std::to_string(plan_render(file.mesh, e, o).levels) +
+                             " levels), PSNR",
+                         fmt("%.1f dB", db), ">= 50 dB", db >= 50});
+  }
 }
 
 // Cairo's mesh pattern painting Bezier patches (xy of the 16 points, corner
