@@ -590,11 +590,11 @@ void check_refined_colors(const RefinedMesh& mesh) {
     throw ArgumentError("rasterize: the refined mesh's face-varying colours do not match its corners");
 }
 
-/// The raster mesh of a refined mesh with face-varying colours: one raster
-/// vertex per colour value (at its vertex's position), welded by vertex so
-/// that the outline and the coverage see no seam. `positions` holds the
-/// raster vertices' positions for as long as the result is used.
-RasterMesh raster_mesh_fvar(const RefinedMesh& mesh, std::vector<Vec2>& positions) {
+}  // namespace
+
+RasterMesh raster_mesh_with_seams(const RefinedMesh& mesh, std::vector<Vec2>& positions) {
+  check_refined_colors(mesh);
+  if (!mesh.has_fvar()) return raster_mesh(mesh);
   positions.resize(mesh.fvar_vertex.size());
   for (size_t i = 0; i < positions.size(); ++i) {
     const int v = mesh.fvar_vertex[i];
@@ -612,20 +612,15 @@ RasterMesh raster_mesh_fvar(const RefinedMesh& mesh, std::vector<Vec2>& position
   r.weld = mesh.fvar_vertex;
   return r;
 }
-}  // namespace
 
 PngScanlines rasterize_scanlines(const RefinedMesh& mesh, const RasterOptions& options, int bit_depth) {
-  check_refined_colors(mesh);
-  if (!mesh.has_fvar()) return rasterize_scanlines(raster_mesh(mesh), mesh.space, options, bit_depth);
   std::vector<Vec2> positions;
-  return rasterize_scanlines(raster_mesh_fvar(mesh, positions), mesh.space, options, bit_depth);
+  return rasterize_scanlines(raster_mesh_with_seams(mesh, positions), mesh.space, options, bit_depth);
 }
 
 Image rasterize(const RefinedMesh& mesh, const RasterOptions& options) {
-  check_refined_colors(mesh);
-  if (!mesh.has_fvar()) return rasterize(raster_mesh(mesh), mesh.space, options);
   std::vector<Vec2> positions;
-  return rasterize(raster_mesh_fvar(mesh, positions), mesh.space, options);
+  return rasterize(raster_mesh_with_seams(mesh, positions), mesh.space, options);
 }
 
 }  // namespace surf2d

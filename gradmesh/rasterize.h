@@ -108,6 +108,12 @@ struct RasterMesh {
 /// The RasterMesh of a refined mesh: its positions, its three working-space
 /// colour channels and its faces (a view: `mesh` must outlive it).
 RasterMesh raster_mesh(const RefinedMesh& mesh);
+/// The same with the refined mesh's face-varying colours when it has them
+/// (one raster vertex per colour value, welded by vertex so that the outline
+/// and the coverage see no seam; `positions` holds their positions for as
+/// long as the result is used); else raster_mesh(mesh). Throws
+/// ArgumentError for face-varying data that does not match the mesh.
+RasterMesh raster_mesh_with_seams(const RefinedMesh& mesh, std::vector<Vec2>& positions);
 
 /// N interpolated channels and coverage per pixel. Row 0 is the top row
 /// (view.h); pixel (col, row)'s channel c is values[(row * width + col) *

@@ -231,7 +231,8 @@ void render_with(const Mesh& mesh, const Edits& edits, const RenderOptions& o, W
     if (refined.colors.size() != refined.positions.size())
       throw ArgumentError("render: the refined mesh has " + std::to_string(refined.positions.size()) +
                           " positions but " + std::to_string(refined.colors.size()) + " colours");
-    raster(raster_mesh(refined), refined.space, rs);
+    std::vector<Vec2> seam_positions;  // (corner colours: one raster vertex per colour value)
+    raster(raster_mesh_with_seams(refined, seam_positions), refined.space, rs);
     if (warnings) {
       const std::vector<int> folds = detect_folds(refined);
       if (!folds.empty()) warnings->push_back(fold_warning(refined, folds, &mesh, 5, ro.scheme));
