@@ -57,6 +57,25 @@ std::string logged_view(const std::string& log, const fs::path& shot, int* w, in
   return log.substr(v + 5, log.find('\n', v) - v - 5);
 }
 
+/// `surf2d shade` of `saved` at the view and size the log gives for the
+/// screenshot `shot` draws `picture`'s very pixels.
+void expect_shade_renders(const fs::path& saved, const std::string& log, const fs::path& shot, const Image& picture,
+                          const fs::path& dir) {
+  int w = 0, h = 0;
+  const std::string view = logged_view(log, shot, &w, &h);
+  ASSERT_FALSE(view.empty()) << log;
+  const fs::path again = dir / "again.png", shade_log = dir / "shade.txt";
+  ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " shade " + q(saved) + " -o " + q(again) + " --view " + view +
+                             " --width " + std::to_string(w) + " --height " + std::to_string(h) + " > " +
+                             q(shade_log) + " 2>&1"),
+            0)
+      << slurp(shade_log);
+  const Image b = read_png(again);
+  ASSERT_EQ(picture.width, b.width);
+  ASSERT_EQ(picture.height, b.height);
+  EXPECT_EQ(picture.pixels, b.pixels) << "PSNR " << viewer_test::psnr(picture, b);
+}
+
 TEST(ViewerShading, EditsAreLocalAndThePictureIsWhatShadeRenders) {
   Temp t;
   const fs::path drawing = t.dir / "ball.json", saved = t.dir / "saved.json", shot = t.dir / "shot.png",
@@ -94,19 +113,8 @@ TEST(ViewerShading, EditsAreLocalAndThePictureIsWhatShadeRenders) {
   EXPECT_DOUBLE_EQ(back.layers[0].curves.curves[1].attributes[0][1].height, -35);
   // the original file is untouched (saved elsewhere)
   EXPECT_EQ(slurp(drawing), kDrawing);
-  int w = 0, h = 0;
-  const std::string view = logged_view(text, shot, &w, &h);
-  ASSERT_FALSE(view.empty()) << text;
-  const fs::path again = t.dir / "again.png", shade_log = t.dir / "shade.txt";
-  ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " shade " + q(saved) + " -o " + q(again) + " --view " + view +
-                             " --width " + std::to_string(w) + " --height " + std::to_string(h) + " > " +
-                             q(shade_log) + " 2>&1"),
-            0)
-      << slurp(shade_log);
-  const Image a = read_png(shot), b = read_png(again);
-  ASSERT_EQ(a.width, b.width);
-  ASSERT_EQ(a.height, b.height);
-  EXPECT_EQ(a.pixels, b.pixels) << "PSNR " << viewer_test::psnr(a, b);
+  const Image a = read_png(shot);
+  expect_shade_renders(saved, text, shot, a, t.dir);
   // the window shows the picture under the overlay: mostly the same pixels
   const Image win = read_png(window_shot);
   ASSERT_EQ(win.width, a.width);
@@ -161,18 +169,7 @@ TEST(ViewerShading, RegionsLayersCurvesAndPointsFromAScript) {
   EXPECT_DOUBLE_EQ(back.layers[0].regions[0].opacity, 0.9);
   EXPECT_EQ(back.layers[0].blend, shading::Blend::Multiply);
   EXPECT_DOUBLE_EQ(back.layers[0].opacity, 0.8);
-  int w = 0, h = 0;
-  const std::string view = logged_view(text, shot, &w, &h);
-  ASSERT_FALSE(view.empty()) << text;
-  const fs::path again = t.dir / "again.png", shade_log = t.dir / "shade.txt";
-  ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " shade " + q(saved) + " -o " + q(again) + " --view " + view +
-                             " --width " + std::to_string(w) + " --height " + std::to_string(h) + " > " +
-                             q(shade_log) + " 2>&1"),
-            0)
-      << slurp(shade_log);
-  const Image a = read_png(shot), b = read_png(again);
-  ASSERT_EQ(a.width, b.width);
-  EXPECT_EQ(a.pixels, b.pixels) << "PSNR " << viewer_test::psnr(a, b);
+  expect_shade_renders(saved, text, shot, read_png(shot), t.dir);
 }
 
 TEST(ViewerShading, BadDrawingExitsOneNamingIt) {
