@@ -17,6 +17,7 @@
 #include "core/progress.h"
 #include "core/color.h"
 #include "interchange/colour_difference.h"
+#include "subdivide/sharpness.h"
 #include "subdivide/fvar.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
@@ -338,9 +339,9 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   if (nonquad && refine.scheme != Scheme::Binary) L0 = fc + 1;
   double max_s = 0;
   for (const auto& [e, s] : control.sharpness)
-    if (std::isfinite(s)) max_s = std::max(max_s, s);
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
   for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
-    if (std::isfinite(s)) max_s = std::max(max_s, s);
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
   L0 = std::max(L0, fc + static_cast<int>(std::ceil(max_s)));
   L0 = std::max(L0, edits.max_level());
   int L = L0;

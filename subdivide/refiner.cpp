@@ -1,4 +1,5 @@
 #include "subdivide/refiner.h"
+#include "subdivide/sharpness.h"
 
 #include <algorithm>
 #include <limits>
@@ -172,7 +173,7 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
     if (found < 0)
       throw InputError("refine: sharpness given for (" + std::to_string(a) + ", " + std::to_string(b) +
                        "), which is not an edge of the mesh");
-    if (!L0.is_boundary_edge(found)) L0.edge_sharpness[found] = s;
+    if (!L0.is_boundary_edge(found)) L0.edge_sharpness[found] = effective_sharpness(s);
   }
   for (const auto& [v, s] : m.corners) {
     if (v < 0 || v >= L0.num_vertices)
@@ -183,7 +184,7 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
                        "; use a value >= 0");
     if (s == 0) continue;
     if (L0.vert_sharpness.empty()) L0.vert_sharpness.assign(static_cast<size_t>(L0.num_vertices), 0.0);
-    L0.vert_sharpness[v] = s;
+    L0.vert_sharpness[v] = effective_sharpness(s);
   }
   const int built_levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
   const RefineEstimate est = estimate_refinement(L0.num_vertices, L0.num_edges(), L0.num_faces(), L0.num_corners(),

@@ -1,5 +1,6 @@
 // Refiner: evaluation of primvar layouts (primvar.h) through the tables,
 // level to level (apply) and to the limit (limit).
+#include "subdivide/sharpness.h"
 #include "subdivide/refiner.h"
 
 #include <algorithm>
@@ -164,7 +165,8 @@ void Refiner::limit_one(int k, const double* src, const PrimvarDesc& sd, double*
   }
   // Semi-sharp creases or corners: refine until every sharpness is 0 or +inf (and at
   // least once, so that every dart sits among quads).
-  const int extra = std::max(1, static_cast<int>(std::ceil(max_finite_sharpness(L))));
+  const int extra =
+      std::max(1, static_cast<int>(std::ceil(std::min(max_finite_sharpness(L), kSharpnessInfinite))));
   const RefineEstimate est =
       estimate_refinement(L.num_vertices, L.num_edges(), L.num_faces(), L.num_corners(), Scheme::CatmullClark, extra);
   check_refinement_size(est, "Refiner::limit (semi-sharp creases or corners)");

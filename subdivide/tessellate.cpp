@@ -1,3 +1,4 @@
+#include "subdivide/sharpness.h"
 #include "subdivide/tessellate.h"
 
 #include <algorithm>
@@ -118,7 +119,7 @@ int semi_sharp_depth(const Level& L, int f) {
     for (int e : L.edges_of(v))
       if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
   }
-  return static_cast<int>(std::ceil(s));
+  return static_cast<int>(std::ceil(std::min(s, kSharpnessInfinite)));
 }
 
 // The same for one vertex: its own and its incident edges' sharpness.
@@ -126,7 +127,7 @@ int vertex_semi_sharp_depth(const Level& L, int v) {
   double s = std::isfinite(L.vertex_sharpness(v)) ? L.vertex_sharpness(v) : 0.0;
   for (int e : L.edges_of(v))
     if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
-  return static_cast<int>(std::ceil(s));
+  return static_cast<int>(std::ceil(std::min(s, kSharpnessInfinite)));
 }
 
 bool has_boundary_edge(const Level& L, int f) {

@@ -312,6 +312,49 @@ TEST(Corners, ZeroSharpnessChangesNoBit) {
   }
 }
 
+// As in OpenSubdiv, sharpness 10 and more is infinitely sharp: a crease and a
+// corner of 10, 12.5 and 2^34 give the very bits of "inf" (refinement and
+// limit), and a sharpness beyond the int range no longer overflows the count
+// of refinement steps (a fuzz finding: UBSan, refiner_apply.cpp).
+TEST(Corners, SharpnessOfTenOrMoreIsInfinite) {
+  Mesh base;  // the unit square as a fan around an interior vertex 4, with a crease 1-4
+  base.add_vertex({0, 0}, {1.f, 0.f, 0.f});
+  base.add_vertex({1, 0}, {0.f, 1.f, 0.f});
+  base.add_vertex({1, 1}, {0.f, 0.f, 1.f});
+  base.add_vertex({0, 1}, {1.f, 1.f, 0.f});
+  base.add_vertex({0.5, 0.3}, {0.2f, 0.4f, 0.6f});
+  base.add_face({0, 1, 4});
+  base.add_face({1, 2, 4});
+  base.add_face({2, 3, 4});
+  base.add_face({3, 0, 4});
+  auto with = [&](double s) {
+    Mesh m = base;
+    m.sharpness[{1, 4}] = s;
+    m.corners[4] = s;
+    m.corners[0] = 0.5;  // (and a semi-sharp corner, so the limit refines ceil(s) more levels)
+    return m;
+  };
+  for (const Scheme scheme : kSchemes) {
+    SCOPED_TRACE(static_cast<int>(scheme));
+    RefineOptions o;
+    o.scheme = scheme;
+    o.levels = 2;
+    o.limit = true;
+    const RefinedMesh inf = refine(with(kInfiniteSharpness), o);
+    for (const double s : {10.0, 12.5, 17179869184.25}) {
+      const RefinedMesh r = refine(with(s), o);
+      ASSERT_EQ(r.positions.size(), inf.positions.size()) << s;
+      EXPECT_EQ(0, std::memcmp(r.positions.data(), inf.positions.data(), r.positions.size() * sizeof(Vec2))) << s;
+      EXPECT_EQ(0, std::memcmp(r.colors.data(), inf.colors.data(), r.colors.size() * sizeof(r.colors[0]))) << s;
+      EXPECT_TRUE(same_bits(limit_positions(with(s), o, 1), limit_positions(with(kInfiniteSharpness), o, 1))) << s;
+    }
+    if (scheme != Scheme::CatmullClark) continue;
+    // below 10: still semi-sharp (it differs from inf)
+    const RefinedMesh below = refine(with(1.5), o);
+    EXPECT_NE(0, std::memcmp(below.positions.data(), inf.positions.data(), below.positions.size() * sizeof(Vec2)));
+  }
+}
+
 // ---- serial == parallel ------------------------------------------------------------
 
 TEST(Corners, SerialAndParallelAgreeBitForBit) {
