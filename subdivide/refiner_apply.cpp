@@ -1,9 +1,9 @@
 // Refiner: evaluation of primvar layouts (primvar.h) through the tables,
 // level to level (apply) and to the limit (limit).
-#include "subdivide/sharpness.h"
 #include "subdivide/refiner.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <string>
 
@@ -12,6 +12,7 @@
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine_quad.h"
+#include "subdivide/sharpness.h"
 
 namespace surf2d {
 
@@ -169,7 +170,21 @@ void Refiner::limit_one(int k, const double* src, const PrimvarDesc& sd, double*
       std::max(1, static_cast<int>(std::ceil(std::min(max_finite_sharpness(L), kSharpnessInfinite))));
   const RefineEstimate est =
       estimate_refinement(L.num_vertices, L.num_edges(), L.num_faces(), L.num_corners(), Scheme::CatmullClark, extra);
-  check_refinement_size(est, "Refiner::limit (semi-sharp creases or corners)");
+  try {
+    check_refinement_size(est, "Refiner::limit (semi-sharp creases or corners)");
+  } catch (const ArgumentError& e) {
+    // The mesh asks for it, not the caller's levels: bad input, with its cause.
+    char s[32];
+    std::snprintf(s, sizeof s, "%g", max_finite_sharpness(L));
+    std::string why = e.what();
+    const std::string advice = " Use fewer levels.";
+    if (why.size() >= advice.size() && why.compare(why.size() - advice.size(), advice.size(), advice) == 0)
+      why.resize(why.size() - advice.size());
+    throw InputError(std::string("the limit surface of semi-sharp creases or corners (sharpness up to ") + s +
+                     " at level " + std::to_string(k) + ") needs " + std::to_string(extra) +
+                     " more refinement levels, too many for this mesh (" + why +
+                     "); lower those sharpnesses, or make them \"inf\" (10 and more is inf)");
+  }
   std::vector<double> cur = pack(src, sd, nk), next;
   Level owned;
   const Level* P = &L;

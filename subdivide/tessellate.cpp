@@ -1,4 +1,3 @@
-#include "subdivide/sharpness.h"
 #include "subdivide/tessellate.h"
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include "subdivide/evaluate.h"
 #include "subdivide/patches.h"
 #include "subdivide/refine_quad.h"
+#include "subdivide/sharpness.h"
 #include "subdivide/stencils.h"
 
 namespace surf2d {

@@ -400,6 +400,29 @@ TEST(Corners, RefinerRefusesBadCornerSharpness) {
   EXPECT_THROW(Refiner(m, o), InputError);
 }
 
+// The limit of semi-sharp features refines ceil(s) more levels: where that is
+// too large for the mesh, the refusal is bad input that names the sharpness
+// and what to do (not "use fewer levels", which the caller did not ask for).
+TEST(Corners, TooDeepSemiSharpLimitIsBadInputNamingTheSharpness) {
+  Mesh m = test::smooth_grid(60, 60.0, 5);
+  ASSERT_EQ(m.num_faces(), 3600);
+  m.corners[m.face_vertices[m.face_offsets[m.num_faces() / 2]]] = 9.5;  // 10 more levels of 3,600 faces: too many
+  RefineOptions o;
+  o.scheme = Scheme::CatmullClark;
+  const Refiner r(m, o);
+  const auto p = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, 0);
+  std::vector<double> lim(p.size());
+  try {
+    r.limit(0, Channel::Position, p, lim, 2);
+    FAIL() << "a 10-level limit of 3,600 faces was attempted";
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("sharpness up to 9.5"), std::string::npos) << w;
+    EXPECT_NE(w.find("10 more refinement levels"), std::string::npos) << w;
+    EXPECT_NE(w.find("\"inf\""), std::string::npos) << w;
+  }
+}
+
 // ---- local updates and the limit subset ------------------------------------------------
 
 TEST(Corners, LocalLimitIsExactAtSharpCornersAndRefusedAtSemiSharpOnes) {
