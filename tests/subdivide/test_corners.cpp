@@ -31,12 +31,18 @@ Color3 grey(float g) { return {g, g, g}; }
 
 /// The unit square as two triangles split by the diagonal 0-2: vertices 0 and
 /// 2 have valence 3 (the boundary rounds off there), 1 and 3 valence 2.
-Mesh split_square() {
+/// The unit square's four corners (red, green, blue, yellow), no faces.
+Mesh square_corners() {
   Mesh m;
   m.add_vertex({0, 0}, {1.f, 0.f, 0.f});
   m.add_vertex({1, 0}, {0.f, 1.f, 0.f});
   m.add_vertex({1, 1}, {0.f, 0.f, 1.f});
   m.add_vertex({0, 1}, {1.f, 1.f, 0.f});
+  return m;
+}
+
+Mesh split_square() {
+  Mesh m = square_corners();
   m.add_face({0, 1, 2});
   m.add_face({0, 2, 3});
   return m;
@@ -317,11 +323,7 @@ TEST(Corners, ZeroSharpnessChangesNoBit) {
 // limit), and a sharpness beyond the int range no longer overflows the count
 // of refinement steps (a fuzz finding: UBSan, refiner_apply.cpp).
 TEST(Corners, SharpnessOfTenOrMoreIsInfinite) {
-  Mesh base;  // the unit square as a fan around an interior vertex 4, with a crease 1-4
-  base.add_vertex({0, 0}, {1.f, 0.f, 0.f});
-  base.add_vertex({1, 0}, {0.f, 1.f, 0.f});
-  base.add_vertex({1, 1}, {0.f, 0.f, 1.f});
-  base.add_vertex({0, 1}, {1.f, 1.f, 0.f});
+  Mesh base = square_corners();  // the unit square as a fan around an interior vertex 4, with a crease 1-4
   base.add_vertex({0.5, 0.3}, {0.2f, 0.4f, 0.6f});
   base.add_face({0, 1, 4});
   base.add_face({1, 2, 4});
