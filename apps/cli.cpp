@@ -20,6 +20,7 @@
 #include "apps/command_progress.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/exit_codes.h"
 #include "apps/validators.h"
 #include "core/errors.h"
 
@@ -181,39 +182,13 @@ struct PeakReport {
 int run_cli(int argc, char** argv) {
   const Context& context = app::context();
   const PeakReport report;
-  try {
-    return run(argc, argv);
-  } catch (const ArgumentError& e) {
-    // a usage error found by the command itself: the same hint as CLI11's
-    error(e.what());
-    std::cerr << "Run 'surf2d" << (context.name.empty() ? "" : " " + context.name) << " --help' for usage.\n";
-    return 2;
-  } catch (const InputError& e) {
-    error(e.what());
-    return 1;
-  } catch (const IoError& e) {
-    error(e.what());
-    return 1;
-  } catch (const CLI::Error& e) {
-    // A CLI11 validation error raised by a command's action (e.g. a bad option value).
-    error(e.what());
-    std::cerr << "Run 'surf2d" << (context.name.empty() ? "" : " " + context.name) << " --help' for usage.\n";
-    return 2;
-  } catch (const std::bad_alloc&) {
-    // The memory guards refuse oversized work up front; this is the last resort.
-    error("'" + context.command + "' ran out of memory (more than this machine could give it)" +
-          (context.hint.empty() ? "" : "; " + context.hint));
-    return 1;
-  } catch (const std::exception& e) {
-    // A bug: every expected failure is a surf2d error. Say so, with the input.
-    error("'" + context.command + "' failed on an internal error (" + e.what() +
-          "); please report this with the input file");
-    return 1;
-  } catch (...) {
-    error("'" + context.command + "' failed on an internal error of unknown type; please report this with the "
-          "input file");
-    return 1;
-  }
+  ExitReporting reporting;
+  reporting.error = [](const std::string& message) { error(message); };
+  // a usage error found by the command itself gets the same hint as CLI11's
+  reporting.usage = [&] { return "Run 'surf2d" + (context.name.empty() ? "" : " " + context.name) + " --help' for usage."; };
+  reporting.command = [&] { return context.command; };
+  reporting.memory_hint = [&] { return context.hint; };
+  return run_with_exit_codes(reporting, [&] { return run(argc, argv); });
 }
 
 }  // namespace surf2d::app

@@ -103,9 +103,9 @@ CommandRegistration reg{{
           if (!lost.empty()) warn(args->output + ": --lossy: the " + lost + " of " + args->input + " are dropped");
         }
         if (is_stdio(args->output)) {
-          write_stdout(format_mesh_with_edits(mesh, file.edits));
+          write_stdout(format_mesh_with_edits(mesh, file.edits, file.page));
         } else if (out_format == FileFormat::Json) {
-          write_mesh_with_edits(mesh, file.edits, args->output);  // keeps the edits exactly
+          write_mesh_with_edits(mesh, file.edits, args->output, file.page);  // keeps the edits and the page exactly
         } else {
           WriteOptions options;
           options.ply_binary = args->binary;

@@ -356,7 +356,7 @@ CommandRegistration reg{{
           throw ArgumentError("--color: " + args->input + " has corner colours, which colour edits cannot be combined "
                               "with; set the colours of corners instead (--corner-color F,V,#rrggbb)");
         if (!vertex_edit) {
-          write_mesh_with_edits(file.mesh, file.edits, args->output);
+          write_mesh_with_edits(file.mesh, file.edits, args->output, file.page);
           if (!args->quiet) {
             std::cout << args->output << ": ";
             if (!args->weights.empty()) std::cout << args->weights.size() << " weight(s) set";
@@ -445,7 +445,7 @@ CommandRegistration reg{{
                              "colour offsets) before adding colour edits");
           }
         }
-        write_mesh_with_edits(eval.control(), eval.edits(), args->output);
+        write_mesh_with_edits(eval.control(), eval.edits(), args->output, file.page);
         if (!args->quiet) {
           const VertexEdit& now = eval.edits().get(level, vertex);
           std::cout << args->output << ": level " << level << " vertex " << vertex << ": move (" << now.move.x

@@ -12,6 +12,7 @@
 #include "apps/memory_guard.h"
 #include "halfedge/io.h"
 #include "edits/applied_edits.h"
+#include "edits/mesh_file.h"
 #include "subdivide/refine.h"
 
 namespace surf2d::app {
@@ -71,7 +72,9 @@ CommandRegistration reg{{
           warn(args->output + ": --lossy: the corner colours (colour seams) of the refined mesh are dropped");
         WriteOptions write;
         write.ply_binary = args->binary;
-        if (is_stdio(args->output)) write_stdout(format_mesh(out, FileFormat::Json));
+        // (the refined mesh draws the same picture: a page it came from stays, in *.json)
+        if (is_stdio(args->output)) write_stdout(format_mesh_with_edits(out, Edits{}, file.page));
+        else if (file.page && out_format == FileFormat::Json) write_mesh_with_edits(out, Edits{}, args->output, file.page);
         else write_mesh(out, args->output, write);
         if (!args->quiet)
           (is_stdio(args->output) ? std::cerr : std::cout) << args->output << ": level " << refined.level << " (" << to_string(options.scheme)

@@ -199,6 +199,8 @@ void mirror_y_if_asked(MeshWithEdits& file, const std::string& name) {
     throw ArgumentError("--y-up: " + name + " has multi-resolution edits, which are not mirrored; use --y-up with "
                         "meshes without edits (surf2d's own files are y-down already)");
   for (Vec2& p : file.mesh.positions) p.y = -p.y;
+  if (file.page) *file.page = MeshPage{file.page->x0, -file.page->y1, file.page->x1, -file.page->y0,
+                                       file.page->width_px, file.page->height_px};  // (the page mirrored with it)
 }
 
 void mark_corners_if_asked(Mesh& mesh) {
@@ -262,11 +264,12 @@ MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<Source
                        " shapes filled with mesh gradients; this command takes one mesh (surf2d render draws "
                        "them all)");
     warn(name + ": " + imp.meshes[0].shape + " clips the mesh to its outline; the mesh alone is used here");
-    if (page && imp.page.x1 > imp.page.x0 && imp.page.y1 > imp.page.y0)
-      *page = SourcePage{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1, imp.width, imp.height};
     MeshWithEdits file{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
+    if (imp.page.x1 > imp.page.x0 && imp.page.y1 > imp.page.y0 && imp.width > 0 && imp.height > 0)
+      file.page = MeshPage{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1, imp.width, imp.height};
     mirror_y_if_asked(file, name);
     mark_corners_if_asked(file.mesh);
+    if (page) *page = file.page;
     return file;
   }
 #endif
@@ -301,6 +304,7 @@ MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<Source
   }
   mirror_y_if_asked(file, name);
   mark_corners_if_asked(file.mesh);
+  if (page) *page = file.page;
   return file;
 }
 

@@ -49,11 +49,9 @@ void throw_if_other_kind(std::string_view text, const std::string& path, FileKin
 /// WrongKindError. Besides the native formats it reads the other tools'
 /// dialects (interchange/layers.h: the Lieng et al. 2017 OFF, FASH OBJ) and
 /// an SVG with one shape filled with a mesh gradient; *page (when given)
-/// receives an SVG's page: the default view and size.
-struct SourcePage {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< the viewBox, document units (y down)
-  double width_px = 0, height_px = 0;     ///< the page size in CSS px
-};
+/// receives an SVG's page, or the page a native file keeps (edits/mesh_file.h):
+/// the default view and size. The result's `page` is the same.
+using SourcePage = MeshPage;
 MeshWithEdits load_mesh_with_edits(const std::string& path, std::optional<SourcePage>* page = nullptr);
 /// True when `path` is an SVG (by its name; "-": by the content of standard
 /// input), which `surf2d render` draws as layers clipped by their shapes.

@@ -1,5 +1,5 @@
 // A native mesh file with its multi-resolution edits (edits/mesh_file.cpp:
-// duplicate-key check, "edits", the halfedge reader, validation): any bytes
+// duplicate-key check, "edits", "page", the halfedge reader, validation): any bytes
 // as a *.gmesh.json file. A file that reads must write back to a file that
 // reads back to the same mesh and edits.
 #include "edits/mesh_file.h"
@@ -12,7 +12,7 @@ SURF2D_FUZZ_TARGET(std::string_view data) {
   if (!fuzz::expect_input_errors([&] { file = parse_mesh_with_edits(data, FileFormat::Json, fuzz::kInputName, &warnings); }))
     return;
   for (const std::string& w : warnings) fuzz::check_message(w, "");
-  const std::string text = format_mesh_with_edits(file.mesh, file.edits);
+  const std::string text = format_mesh_with_edits(file.mesh, file.edits, file.page);
   MeshWithEdits back;
   try {
     back = parse_mesh_with_edits(text, FileFormat::Json, "round-trip");
@@ -21,4 +21,10 @@ SURF2D_FUZZ_TARGET(std::string_view data) {
   }
   fuzz::expect_same_mesh(file.mesh, back.mesh, true, "gmesh.json with edits");
   fuzz::expect(file.edits == back.edits, "the edits changed in a write/read round trip");
+  fuzz::expect(file.page.has_value() == back.page.has_value() &&
+                   (!file.page || (file.page->x0 == back.page->x0 && file.page->y0 == back.page->y0 &&
+                                   file.page->x1 == back.page->x1 && file.page->y1 == back.page->y1 &&
+                                   file.page->width_px == back.page->width_px &&
+                                   file.page->height_px == back.page->height_px)),
+               "the page changed in a write/read round trip");
 }

@@ -45,6 +45,8 @@ void Document::open(const std::filesystem::path& path, Warnings* warnings) {
                            " shapes filled with mesh gradients; the viewer opens one mesh (`surf2d render` draws "
                            "them all)");
         file = MeshWithEdits{std::move(imp.meshes[0].mesh), std::move(imp.meshes[0].edits)};
+        if (imp.page.x1 > imp.page.x0 && imp.page.y1 > imp.page.y0 && imp.width > 0 && imp.height > 0)
+          file.page = MeshPage{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1, imp.width, imp.height};
       } else {
         file = parse_any_mesh(text, kind == FileKind::LiengOff ? FileFormat::Off : FileFormat::Obj, path.string(),
                               warnings);
@@ -55,6 +57,7 @@ void Document::open(const std::filesystem::path& path, Warnings* warnings) {
         warnings->push_back(path.string() + ": " + describe_file_kind(kind) + "; saving writes " + target.string() +
                             ", never this file");
       load(std::move(file.mesh), std::move(file.edits), target);
+      page_ = file.page;
       return;
     }
   }
@@ -73,6 +76,7 @@ void Document::open(const std::filesystem::path& path, Warnings* warnings) {
     return;
   }
   load(std::move(file.mesh), std::move(file.edits), path);
+  page_ = file.page;
 }
 
 void Document::open_control_meshes(const std::string& text, const std::filesystem::path& path, Warnings* warnings) {
@@ -103,6 +107,7 @@ void Document::load(Mesh mesh, Edits edits, std::filesystem::path path) {
   eval->prepare_local_updates();  // the first edit then costs what later ones do
   eval_ = std::move(eval);
   path_ = std::move(path);
+  page_.reset();
   undo_.clear();
   redo_.clear();
   undo_revisions_.clear();
@@ -126,7 +131,7 @@ void Document::save() {
 }
 
 void Document::save_as(const std::filesystem::path& path) {
-  write_mesh_with_edits(control(), edits(), path);
+  write_mesh_with_edits(control(), edits(), path, page_);
   path_ = path;
   saved_revision_ = revision_;
 }

@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "edits/edits.h"
 #include "edits/evaluator.h"
+#include "edits/mesh_file.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
 
@@ -100,6 +101,7 @@ class Document {
   std::unique_ptr<EditEvaluator> eval_;
   RefineOptions options_;
   std::filesystem::path path_;
+  std::optional<MeshPage> page_;  // the page the mesh came from (an SVG's): kept by saving
   std::vector<Change> undo_, redo_;
   long long revision_ = 0, saved_revision_ = 0, next_revision_ = 1;
   std::vector<long long> undo_revisions_, redo_revisions_;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "apps/exit_codes.h"
 #include "apps/validators.h"
 #include "core/errors.h"
 #include "core/parallel.h"
@@ -88,13 +89,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (levels->count() > 0) options.shading_levels = options.refine.levels;
-  try {
-    return with_threads(options.refine.threads, [&] { return viewer::run_viewer(options); });
-  } catch (const ArgumentError& e) {
-    std::cerr << "surf2d-view: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "surf2d-view: error: " << e.what() << "\n";
-    return 1;
-  }
+  app::ExitReporting reporting;
+  reporting.error = [](const std::string& message) { std::cerr << "surf2d-view: error: " << message << '\n'; };
+  reporting.usage = [] { return std::string("Run 'surf2d-view --help' for usage."); };
+  reporting.command = [&] {
+    std::string command = "surf2d-view";
+    for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+    return command;
+  };
+  reporting.memory_hint = [] { return std::string("try a smaller file, fewer --levels or a smaller window"); };
+  return app::run_with_exit_codes(reporting,
+                                  [&] { return with_threads(options.refine.threads, [&] { return viewer::run_viewer(options); }); });
 }

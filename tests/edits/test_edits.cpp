@@ -2,6 +2,7 @@
 // offsets, coarse-to-fine propagation, incremental == full evaluation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -125,6 +126,63 @@ TEST(Edits, EditsNeedTheNativeFormat) {
   } catch (const ArgumentError& err) {
     EXPECT_NE(std::string(err.what()).find("gmesh.json"), std::string::npos) << err.what();
   }
+}
+
+TEST(Edits, ThePageRoundTripsAndIsOmittedWhenAbsent) {
+  const Mesh m = example("grid.gmesh.json");
+  const MeshPage page{-10, 5.5, 1.0 / 3.0 + 200, 120, 793.7007874015749, 1122.5196850393702};
+  Edits e;
+  VertexEdit a;
+  a.move = {0.25, 0};
+  e.set(1, 3, a);
+  for (const Edits& edits : {Edits{}, e}) {
+    const std::string text = format_mesh_with_edits(m, edits, page);
+    const MeshWithEdits back = parse_mesh_with_edits(text, FileFormat::Json, "p.gmesh.json");
+    ASSERT_TRUE(back.page.has_value());
+    EXPECT_EQ(back.page->x0, page.x0);
+    EXPECT_EQ(back.page->y0, page.y0);
+    EXPECT_EQ(back.page->x1, page.x1);  // (shortest text that reads back exactly)
+    EXPECT_EQ(back.page->y1, page.y1);
+    EXPECT_EQ(back.page->width_px, page.width_px);
+    EXPECT_EQ(back.page->height_px, page.height_px);
+    EXPECT_EQ(back.edits, edits);
+    EXPECT_EQ(format_mesh_with_edits(back.mesh, back.edits, back.page), text) << "written as read, byte for byte";
+  }
+  // Without a page the bytes are those of a file from before pages existed.
+  EXPECT_EQ(format_mesh_with_edits(m, Edits{}), format_mesh(m, FileFormat::Json));
+  EXPECT_FALSE(parse_mesh_with_edits(format_mesh(m, FileFormat::Json), FileFormat::Json, "p").page.has_value());
+  // OBJ has no page: writing drops it, reading gives none.
+  const auto obj = temp_path("paged.obj");
+  write_mesh_with_edits(m, Edits{}, obj, page);
+  EXPECT_FALSE(read_mesh_with_edits(obj).page.has_value());
+}
+
+TEST(Edits, MalformedPagesNameThePathAndLine) {
+  const std::string mesh = format_mesh(example("grid.gmesh.json"), FileFormat::Json);
+  auto fails_with = [&](const std::string& page, const std::string& needle) {
+    std::string text = mesh.substr(0, mesh.rfind('}'));
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    text += ",\n  \"page\": " + page + "\n}\n";
+    const long line = static_cast<long>(std::count(text.begin(), text.end(), '\n')) - 1;
+    try {
+      parse_mesh_with_edits(text, FileFormat::Json, "f.gmesh.json");
+      ADD_FAILURE() << "no error for " << page;
+    } catch (const ParseError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(needle), std::string::npos) << what;
+      EXPECT_NE(what.find("f.gmesh.json:" + std::to_string(line) + ":"), std::string::npos) << what;
+      EXPECT_NE(what.find("or remove it"), std::string::npos) << "says what to do: " << what;
+    }
+  };
+  fails_with(R"([0, 0, 1, 1])", "page: expected an object");
+  fails_with(R"({"view": [0, 0, 1, 1], "width": 10})", "missing \"height\"");
+  fails_with(R"({"view": [0, 0, 1, 1], "width": 10, "height": 10, "dpi": 96})", "page.dpi");
+  fails_with(R"({"view": [0, 0, 1], "width": 10, "height": 10})", "page.view: expected 4 numbers");
+  fails_with(R"({"view": [0, "0", 1, 1], "width": 10, "height": 10})", "page.view[1]: expected a number");
+  fails_with(R"({"view": [0, 0, 0, 1], "width": 10, "height": 10})", "page.view: the rectangle is empty");
+  fails_with(R"({"view": [-1e308, 0, 1e308, 1], "width": 10, "height": 10})", "too large");
+  fails_with(R"({"view": [0, 0, 1, 1], "width": 0, "height": 10})", "page.width: the page size must be in (0, 2^20]");
+  fails_with(R"({"view": [0, 0, 1, 1], "width": 10, "height": 1e9})", "page.height");
 }
 
 TEST(Edits, MalformedEditsNameTheElement) {

@@ -163,6 +163,51 @@ TEST(InterchangeCli, VectorPagesAndLayersAreLetterboxedLikePngs) {
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(lbox[k], box[k], 1) << k;
 }
 
+// Issue 13: "an exported PDF, PS or SVG page is ... the page the mesh came
+// from". A mesh brought in from an SVG keeps that page through the native
+// format (convert, edit, refine), so the same mesh lands on the same page.
+TEST(InterchangeCli, TheNativeFormatKeepsTheSvgPageThroughEveryCommand) {
+  ScratchDir dir;
+  const std::string svg = quote(data("inkscape_2x2.svg"));  // page 120 x 120, mesh at 10..110
+  run_ok("convert " + svg + " " + quote(dir / "a.gmesh.json"), dir);
+  const std::string json = slurp(dir / "a.gmesh.json");
+  EXPECT_TRUE(has(json, "\"page\": {\"view\": [0, 0, 120, 120], \"width\": 120, \"height\": 120}")) << json;
+  run_ok("edit " + quote(dir / "a.gmesh.json") + " -k 1 -i 0 --move 0.5,0 -q -o " + quote(dir / "b.gmesh.json"), dir);
+  run_ok("edit " + quote(dir / "b.gmesh.json") + " --corner 0,inf -q -o " + quote(dir / "c.gmesh.json"), dir);
+  run_ok("refine " + quote(dir / "c.gmesh.json") + " -l 1 -q -o " + quote(dir / "r.gmesh.json"), dir);
+  { std::ofstream(dir / "d.gmesh.json") << run_ok("convert " + quote(dir / "c.gmesh.json") + " -", dir).out; }
+  for (const char* name : {"b.gmesh.json", "c.gmesh.json", "r.gmesh.json", "d.gmesh.json"})
+    EXPECT_TRUE(has(slurp(dir / name), "\"page\": {\"view\": [0, 0, 120, 120]")) << name << " lost the page";
+  // The page is the default view and size: the mesh renders where the SVG's does.
+  run_ok("render " + svg + " -o " + quote(dir / "svg.png"), dir);
+  run_ok("render " + quote(dir / "a.gmesh.json") + " -o " + quote(dir / "json.png"), dir);
+  const Image from_svg = read_png(dir / "svg.png"), from_json = read_png(dir / "json.png");
+  ASSERT_EQ(from_json.width, from_svg.width);
+  ASSERT_EQ(from_json.height, from_svg.height);
+  EXPECT_EQ(from_json.width, 120);
+  const std::vector<int> a = covered_box(from_svg), b = covered_box(from_json);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(a[k], b[k]) << k;
+  EXPECT_EQ(b[0], 10);
+  EXPECT_EQ(b[2], 109);
+  // Vector pages: the SVG page of the converted mesh is the original page.
+  run_ok("convert " + quote(dir / "c.gmesh.json") + " " + quote(dir / "back.svg") + " -q", dir);
+  const std::vector<double> page = svg_page(slurp(dir / "back.svg"));
+  ASSERT_EQ(page.size(), 6u) << slurp(dir / "back.svg").substr(0, 400);
+  EXPECT_EQ(page, (std::vector<double>{120, 120, 0, 0, 120, 120}));
+  // Without a page (a mesh made by hand) nothing changes: bounding box + 5 %.
+  run_ok("convert " + quote(example("grid")) + " " + quote(dir / "g.gmesh.json"), dir);
+  EXPECT_FALSE(has(slurp(dir / "g.gmesh.json"), "\"page\"")) << "no page is invented";
+  // A bad page is refused naming the file, the line and the key.
+  std::string bad = json;
+  bad.replace(bad.find("\"width\": 120"), 12, "\"width\": -1");
+  { std::ofstream(dir / "bad.gmesh.json") << bad; }
+  const RunResult r = run_surf2d("render " + quote(dir / "bad.gmesh.json") + " -o " + quote(dir / "x.png"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "bad.gmesh.json:")) << r.err;
+  EXPECT_TRUE(has(r.err, "page.width")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
 TEST(InterchangeCli, LongExportsShowProgressAndQuietSilencesIt) {
   ScratchDir dir;
   const std::string args = "convert " + quote(example("flower")) + " " + quote(dir / "f.pdf");

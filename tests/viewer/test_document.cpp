@@ -241,6 +241,26 @@ TEST(Document, OpensTheResearchToolsDialectsAndSvgMeshGradientsSavingBesideThem)
     EXPECT_NE(w.back().find(c.kind), std::string::npos) << w.back();
     EXPECT_NE(w.back().find("saving writes"), std::string::npos) << w.back();
   }
+  {
+    // Saving an SVG's mesh keeps its page (issue 13: a mesh brought in from
+    // Inkscape goes back on the page it came from); a save of what was read keeps it again.
+    Document d;
+    d.open(data / "features.svg");
+    const auto saved = std::filesystem::path(SURF2D_BINARY_DIR) / "test_document_page.gmesh.json";
+    d.save_as(saved);
+    const MeshWithEdits back = read_mesh_with_edits(saved);
+    ASSERT_TRUE(back.page.has_value());
+    EXPECT_EQ(back.page->x1, 200);
+    EXPECT_EQ(back.page->y1, 100);
+    EXPECT_EQ(back.page->width_px, 200);
+    Document again;
+    again.open(saved);
+    const auto twice = std::filesystem::path(SURF2D_BINARY_DIR) / "test_document_page2.gmesh.json";
+    again.save_as(twice);
+    EXPECT_TRUE(read_mesh_with_edits(twice).page.has_value());
+    std::filesystem::remove(saved);
+    std::filesystem::remove(twice);
+  }
   EXPECT_FALSE(is_shading_drawing((data / "features.svg").string())) << "a mesh gradient opens as a mesh";
   EXPECT_TRUE(is_shading_drawing(
       (std::filesystem::path(SURF2D_SOURCE_DIR) / "tests" / "shading" / "data" / "inkscape_cartoon.svg").string()));
