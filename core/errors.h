@@ -29,16 +29,23 @@ inline std::string printable(std::string_view text) {
   return out;
 }
 
+/// What quoted_text() keeps of bytes outside ASCII.
+enum class QuoteBytes {
+  Utf8,   ///< kept (names and text a user typed)
+  Ascii,  ///< written as \xNN too (tokens of formats that are ASCII, where such a byte is binary garbage)
+};
+
 /// The user's `text` in single quotes for a message: at most `max` bytes of it
 /// (then "..."), control characters, the backslash and the single quote
 /// written as \xNN, so that the quoted part ends where it seems to (a value
-/// a'b would otherwise read as 'a'b'). UTF-8 stays. O(max).
-inline std::string quoted_text(std::string_view text, std::size_t max = 40) {
+/// a'b would otherwise read as 'a'b') and a message never carries raw binary
+/// to the terminal. UTF-8 stays unless `bytes` is Ascii. O(max).
+inline std::string quoted_text(std::string_view text, std::size_t max = 40, QuoteBytes bytes = QuoteBytes::Utf8) {
   std::string out = "'";
   static const char hex[] = "0123456789abcdef";
   for (const char c : text.substr(0, max)) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f || c == '\\' || c == '\'') {
+    if (u < 0x20 || u == 0x7f || (u > 0x7f && bytes == QuoteBytes::Ascii) || c == '\\' || c == '\'') {
       out.append("\\x").push_back(hex[u >> 4]);
       out.push_back(hex[u & 15]);
     } else {

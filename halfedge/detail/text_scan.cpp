@@ -171,25 +171,6 @@ std::string face_too_large(long long face, long long size) {
          std::to_string(kMaxFaceSize) + " (2^20) vertices";
 }
 
-std::string quoted(std::string_view token) {
-  // Control characters, bytes outside ASCII, backslashes and the quote
-  // itself are written as \xNN, so that a message never carries raw binary
-  // to the terminal and the quoted part ends where it seems to (a token
-  // '<?(''a' would otherwise read as several quotes).
-  std::string s;
-  for (char c : token.substr(0, 40)) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f || c == '\\' || c == '\'') {  // ' too: the quoted part ends where it seems to
-      static const char hex[] = "0123456789abcdef";
-      s += "\\x";
-      s += hex[u >> 4];
-      s += hex[u & 15];
-    } else {
-      s += c;
-    }
-  }
-  if (token.size() > 40) s += "...";
-  return "'" + s + "'";
-}
+std::string quoted(std::string_view token) { return quoted_text(token, 40, QuoteBytes::Ascii); }
 
 }  // namespace surf2d::detail
