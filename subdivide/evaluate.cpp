@@ -41,58 +41,99 @@ void stencil_rows_kernel(const StencilTable& t, std::span<const int> rows, const
   });
 }
 
+// Valence-indexed constants of the Catmull-Clark masks, computed once per
+// kernel call by the same expressions as the per-element code would use, so
+// every value is bit-identical to computing it in place (1 / n for face
+// points, smooth_vertex_mask(n) for vertex points); larger valences fall back
+// to computing in place.
+struct ValenceTables {
+  static constexpr int kSize = 32;
+  double inv[kSize];
+  SmoothVertexMask smooth[kSize];
+  ValenceTables() {
+    inv[0] = 0;
+    smooth[0] = {0, 0, 0};
+    for (int n = 1; n < kSize; ++n) {
+      inv[n] = 1.0 / n;
+      smooth[n] = smooth_vertex_mask(n);
+    }
+  }
+  double inverse(int n) const { return n < kSize ? inv[n] : 1.0 / n; }
+  SmoothVertexMask mask(int n) const { return n < kSize ? smooth[n] : smooth_vertex_mask(n); }
+};
+const ValenceTables kValence;
+
+// Where a Catmull-Clark step writes (and reads back its new face points):
+// one interleaved buffer (W0 == 0: dst + i * ds), or, for W0 > 0, the first
+// W0 channels in d0 (stride s0) and the others in d1 (stride s1), e.g.
+// positions and colours of the finest level written straight into the
+// output arrays from an interleaved xy + colour source. The arithmetic per
+// channel is the same either way.
+template <int W0>
+struct Out {
+  double* d0;
+  int s0;
+  double* d1;
+  int s1;
+  double& at(int i, int k) const {
+    if constexpr (W0 == 0) return d0[static_cast<size_t>(i) * s0 + k];
+    else return k < W0 ? d0[static_cast<size_t>(i) * s0 + k] : d1[static_cast<size_t>(i) * s1 + (k - W0)];
+  }
+};
+
 // One Catmull-Clark step, element by element. The full kernel and the subset
 // kernel call the same member functions, so their results are bit-identical.
-template <int W>
+template <int W, int W0 = 0>
 struct Catmark {
   const Level& P;
   const CatmarkTable& T;
   const double* src;
   int ss;
-  double* dst;
-  int ds;
+  Out<W0> out;
   int w;
   int V, E, fp0;
+  const ValenceTables& vt = kValence;
 
-  Catmark(const Level& p, const CatmarkTable& t, const double* s, int s_stride, double* d, int d_stride, int w_rt)
-      : P(p), T(t), src(s), ss(s_stride), dst(d), ds(d_stride), w(Width<W>::get(w_rt)), V(p.num_vertices),
-        E(p.num_edges()), fp0(p.num_vertices + p.num_edges()) {}
+  Catmark(const Level& p, const CatmarkTable& t, const double* s, int s_stride, Out<W0> o, int w_rt)
+      : P(p), T(t), src(s), ss(s_stride), out(o), w(Width<W>::get(w_rt)), V(p.num_vertices), E(p.num_edges()),
+        fp0(p.num_vertices + p.num_edges()) {}
 
   const double* S(int i) const { return src + static_cast<size_t>(i) * ss; }
-  double* D(int i) const { return dst + static_cast<size_t>(i) * ds; }
+  double& O(int i, int k) const { return out.at(i, k); }
 
   // Face points: centroids.
   void face_point(int f) const {
     const int* fo = P.face_offsets.data();
     const int* fv = P.face_verts.data();
-    double* out = D(fp0 + f);
-    for (int k = 0; k < w; ++k) out[k] = 0;
-    for (int c = fo[f]; c < fo[f + 1]; ++c) {
+    const int b = fo[f], e = fo[f + 1];
+    double a[W > 0 ? W : 1];
+    double* acc = W > 0 ? a : &O(fp0 + f, 0);  // runtime width: accumulate in place (W0 == 0)
+    for (int k = 0; k < w; ++k) acc[k] = 0;
+    for (int c = b; c < e; ++c) {
       const double* in = S(fv[c]);
-      for (int k = 0; k < w; ++k) out[k] += in[k];
+      for (int k = 0; k < w; ++k) acc[k] += in[k];
     }
-    const double inv = 1.0 / (fo[f + 1] - fo[f]);
-    for (int k = 0; k < w; ++k) out[k] *= inv;
+    const double inv = vt.inverse(e - b);
+    for (int k = 0; k < w; ++k) O(fp0 + f, k) = acc[k] * inv;
   }
 
   // Edge points: smooth (v0 + v1 + f0 + f1) / 4 blended with the midpoint.
   void edge_point(int e) const {
     const int* ev = P.edge_verts.data();
     const int* ef = P.edge_faces.data();
-    double* out = D(V + e);
+    const int o = V + e;
     const double* a = S(ev[2 * e]);
     const double* b = S(ev[2 * e + 1]);
     const double t = T.edge_t[e];
     if (t >= 1.0) {
-      for (int k = 0; k < w; ++k) out[k] = 0.5 * (a[k] + b[k]);
+      for (int k = 0; k < w; ++k) O(o, k) = 0.5 * (a[k] + b[k]);
     } else {
-      const double* fa = D(fp0 + ef[2 * e]);
-      const double* fb = D(fp0 + ef[2 * e + 1]);
+      const int fa = fp0 + ef[2 * e], fb = fp0 + ef[2 * e + 1];
       if (t <= 0.0) {
-        for (int k = 0; k < w; ++k) out[k] = 0.25 * (a[k] + b[k] + fa[k] + fb[k]);
+        for (int k = 0; k < w; ++k) O(o, k) = 0.25 * (a[k] + b[k] + O(fa, k) + O(fb, k));
       } else {
         for (int k = 0; k < w; ++k)
-          out[k] = t * (0.5 * (a[k] + b[k])) + (1.0 - t) * (0.25 * (a[k] + b[k] + fa[k] + fb[k]));
+          O(o, k) = t * (0.5 * (a[k] + b[k])) + (1.0 - t) * (0.25 * (a[k] + b[k] + O(fa, k) + O(fb, k)));
       }
     }
   }
@@ -103,24 +144,23 @@ struct Catmark {
     const int* nb = T.neighbours.data();
     const int* vfo = P.vert_face_offsets.data();
     const int* vf = P.vert_faces.data();
-    double* out = D(v);
     const double* me = S(v);
     const int n = veo[v + 1] - veo[v];
     auto smooth_into = [&](double scale, bool first) {
       // scale * ((n-2)/n v + 1/n^2 sum e + 1/n^2 sum f)
-      const SmoothVertexMask m = smooth_vertex_mask(n);
+      const SmoothVertexMask m = vt.mask(n);
       for (int k = 0; k < w; ++k) a[k] = 0;
       for (int j = veo[v]; j < veo[v + 1]; ++j) {
         const double* o = S(nb[j]);
         for (int k = 0; k < w; ++k) a[k] += o[k];
       }
       for (int j = vfo[v]; j < vfo[v + 1]; ++j) {
-        const double* o = D(fp0 + vf[j]);
-        for (int k = 0; k < w; ++k) a[k] += o[k];
+        const int f = fp0 + vf[j];
+        for (int k = 0; k < w; ++k) a[k] += O(f, k);
       }
       for (int k = 0; k < w; ++k) {
         const double x = m.vertex * me[k] + m.edge * a[k];
-        out[k] = first ? scale * x : out[k] + scale * x;
+        O(v, k) = first ? scale * x : O(v, k) + scale * x;
       }
     };
     if (T.rule_index[v] < 0) {
@@ -138,12 +178,12 @@ struct Catmark {
           const double* c1 = S(vc.crease[1]);
           for (int k = 0; k < w; ++k) {
             const double x = kCreaseVertexWeight * me[k] + kCreaseNeighbourWeight * (c0[k] + c1[k]);
-            out[k] = first ? scale * x : out[k] + scale * x;
+            O(v, k) = first ? scale * x : O(v, k) + scale * x;
           }
           break;
         }
         case VertexRule::Corner:
-          for (int k = 0; k < w; ++k) out[k] = first ? scale * me[k] : out[k] + scale * me[k];
+          for (int k = 0; k < w; ++k) O(v, k) = first ? scale * me[k] : O(v, k) + scale * me[k];
           break;
       }
     };
@@ -164,10 +204,10 @@ struct Scratch {
   double* get() { return W > 0 ? fixed : dyn.data(); }
 };
 
-template <int W>
-void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, int ss, double* dst, int ds, int w_rt,
+template <int W, int W0>
+void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, int ss, Out<W0> dst, int w_rt,
                     int threads) {
-  const Catmark<W> cm(P, T, src, ss, dst, ds, w_rt);
+  const Catmark<W, W0> cm(P, T, src, ss, dst, w_rt);
   for_range(threads, P.num_faces(), kEvalGrain, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) cm.face_point(f);
   });
@@ -181,9 +221,15 @@ void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, in
 }
 
 template <int W>
+void catmark_kernel(const Level& P, const CatmarkTable& T, const double* src, int ss, double* dst, int ds, int w_rt,
+                    int threads) {
+  catmark_kernel<W, 0>(P, T, src, ss, Out<0>{dst, ds, nullptr, 0}, w_rt, threads);
+}
+
+template <int W>
 void catmark_subset_kernel(const Level& P, const CatmarkTable& T, std::span<const int> children, const double* src,
                            int ss, double* dst, int ds, int w_rt, int threads) {
-  const Catmark<W> cm(P, T, src, ss, dst, ds, w_rt);
+  const Catmark<W> cm(P, T, src, ss, Out<0>{dst, ds, nullptr, 0}, w_rt);
   // children is sorted: vertex points [0, V), edge points [V, V+E), face points after.
   const auto vend = std::lower_bound(children.begin(), children.end(), cm.V);
   const auto eend = std::lower_bound(vend, children.end(), cm.fp0);
@@ -221,6 +267,11 @@ void apply_catmark(const Level& P, const CatmarkTable& T, const double* src, int
     case 5: catmark_kernel<5>(P, T, src, ss, dst, ds, width, threads); break;
     default: catmark_kernel<0>(P, T, src, ss, dst, ds, width, threads); break;
   }
+}
+
+void apply_catmark_split(const Level& P, const CatmarkTable& T, const double* src, int ss, double* dst_xy,
+                         double* dst_rgb, int threads) {
+  catmark_kernel<5, 2>(P, T, src, ss, Out<2>{dst_xy, 2, dst_rgb, 3}, 5, threads);
 }
 
 void apply_stencil_rows(const StencilTable& t, std::span<const int> rows, const double* src, int ss, double* dst,

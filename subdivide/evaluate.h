@@ -24,6 +24,14 @@ void apply_stencils(const StencilTable& table, const double* src, int src_stride
 void apply_catmark(const Level& parent, const CatmarkTable& table, const double* src, int src_stride, double* dst,
                    int dst_stride, int width, int threads);
 
+/// apply_catmark() for width 5 (xy + 3 colour channels, rows of `src_stride`
+/// doubles) with the children written to two packed buffers: xy into
+/// dst_xy (2 per vertex), the colour channels into dst_rgb (3 per vertex).
+/// Bit-identical to apply_catmark() on each part, in one pass over the
+/// topology (refine()'s finest level goes straight into its output arrays).
+void apply_catmark_split(const Level& parent, const CatmarkTable& table, const double* src, int src_stride,
+                         double* dst_xy, double* dst_rgb, int threads);
+
 // Local (subset) variants, for incremental updates after edits. They run the
 // same per-row arithmetic as the full kernels, so every row they write is
 // bit-identical to the full kernel's row on the same input.

@@ -9,6 +9,7 @@
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "subdivide/edit_layer.h"
+#include "subdivide/evaluate.h"
 #include "subdivide/fvar.h"
 #include "subdivide/refiner.h"
 
@@ -76,8 +77,15 @@ RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
   }
   if (direct) {
     const PrimvarDesc out_xy{0, 2, 2, Channel::Position}, out_rgb{0, 3, 3, Channel::Color};
-    r.apply(n - 1, cur.get(), xy, out_p, out_xy);
-    r.apply(n - 1, cur.get(), rgb, out_c, out_rgb);
+    const int k = n - 1;
+    if (!r.is_special_step(k) && !(k == 0 && r.control_solve_)) {
+      // A Catmull-Clark step: one pass over the topology for all five
+      // channels (bit-identical to the two calls below).
+      apply_catmark_split(r.levels_[k], r.steps_[k].catmark, cur.get(), W, out_p, out_c, options.threads);
+    } else {
+      r.apply(k, cur.get(), xy, out_p, out_xy);
+      r.apply(k, cur.get(), rgb, out_c, out_rgb);
+    }
     edit(n, out_p, {out_xy});
     edit(n, out_c, {out_rgb});
   } else {
