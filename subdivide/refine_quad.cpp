@@ -1,6 +1,89 @@
 #include "subdivide/refine_quad.h"
 
+#include <algorithm>
+#include <limits>
+#include <vector>
+
 namespace surf2d {
+namespace {
+
+// The vertex adjacency of the quad split L of P, derived from P's adjacency
+// instead of sorted from L's edges and faces: the same arrays, in the same
+// (ascending) order, as build_vertex_adjacency(L) makes. Child edges: 2e and
+// 2e + 1 are the halves of parent edge e (at edge_verts[2e], edge_verts[2e+1]),
+// 2E + c joins EP(face_edges[c]) and FP(face of c); child face c is parent
+// corner c. O(parent corners), sequential writes.
+void quad_split_vertex_adjacency(const Level& P, Level& L) {
+  const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
+  const int NV = L.num_vertices, NE = 2 * E + C;
+  // Per parent edge, per adjacent face in ascending order (= ascending corner):
+  // the corner c whose edge it is, and the two child faces containing EP(e)
+  // (c and the next corner of its face), ascending.
+  std::vector<int> slot_c(2 * static_cast<size_t>(E), -1), slot_f(4 * static_cast<size_t>(E));
+  for (int f = 0; f < F; ++f) {
+    const int b = P.face_offsets[f], n = P.face_offsets[f + 1] - b;
+    for (int i = 0; i < n; ++i) {
+      const int c = b + i, cn = i + 1 == n ? b : c + 1;
+      const int e = P.face_edges[c];
+      const int s = slot_c[2 * static_cast<size_t>(e)] < 0 ? 0 : 1;
+      slot_c[2 * static_cast<size_t>(e) + s] = c;
+      slot_f[4 * static_cast<size_t>(e) + 2 * s] = std::min(c, cn);
+      slot_f[4 * static_cast<size_t>(e) + 2 * s + 1] = std::max(c, cn);
+    }
+  }
+  L.edge_sharpness.assign(NE, 0.0);
+  L.vert_boundary.assign(NV, 0);
+  for (int e = 0; e < E; ++e) {
+    if (!P.is_boundary_edge(e)) continue;
+    L.edge_sharpness[2 * e] = L.edge_sharpness[2 * e + 1] = std::numeric_limits<double>::infinity();
+    L.vert_boundary[P.edge_verts[2 * e]] = L.vert_boundary[P.edge_verts[2 * e + 1]] = 1;
+    L.vert_boundary[V + e] = 1;
+  }
+  L.vert_edge_offsets.resize(static_cast<size_t>(NV) + 1);
+  L.vert_edges.resize(2 * static_cast<size_t>(NE));
+  L.vert_face_offsets.resize(static_cast<size_t>(NV) + 1);
+  L.vert_faces.resize(4 * static_cast<size_t>(C));
+  int* veo = L.vert_edge_offsets.data();
+  int* ve = L.vert_edges.data();
+  int* vfo = L.vert_face_offsets.data();
+  int* vf = L.vert_faces.data();
+  int je = 0, jf = 0;
+  for (int v = 0; v < V; ++v) {  // vertex points: the halves at v; the corners at v (scattered below)
+    veo[v] = je;
+    for (int e : P.edges_of(v)) ve[je++] = 2 * e + (P.edge_verts[2 * e] == v ? 0 : 1);
+    vfo[v] = jf;
+    jf += P.vert_face_offsets[v + 1] - P.vert_face_offsets[v];
+  }
+  {
+    std::vector<int> fill(vfo, vfo + V);
+    for (int c = 0; c < C; ++c) vf[fill[P.face_verts[c]]++] = c;
+  }
+  for (int e = 0; e < E; ++e) {  // edge points: both halves, then the inner edges and faces per adjacent face
+    veo[V + e] = je;
+    vfo[V + e] = jf;
+    ve[je++] = 2 * e;
+    ve[je++] = 2 * e + 1;
+    for (int s = 0; s < 2; ++s) {
+      const int c = slot_c[2 * static_cast<size_t>(e) + s];
+      if (c < 0) break;
+      ve[je++] = 2 * E + c;
+      vf[jf++] = slot_f[4 * static_cast<size_t>(e) + 2 * s];
+      vf[jf++] = slot_f[4 * static_cast<size_t>(e) + 2 * s + 1];
+    }
+  }
+  for (int f = 0; f < F; ++f) {  // face points: the inner edges and the child faces of the face
+    veo[V + E + f] = je;
+    vfo[V + E + f] = jf;
+    for (int c = P.face_offsets[f]; c < P.face_offsets[f + 1]; ++c) {
+      ve[je++] = 2 * E + c;
+      vf[jf++] = c;
+    }
+  }
+  veo[NV] = je;
+  vfo[NV] = jf;
+}
+
+}  // namespace
 
 Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
@@ -60,7 +143,7 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
     if (!any) L.vert_sharpness.clear();  // (all decayed: the empty form)
   }
   if (adjacency) {
-    build_vertex_adjacency(L);
+    quad_split_vertex_adjacency(P, L);
     for (int e = 0; e < E; ++e) {
       const double s = child_sharpness(P.edge_sharpness[e], update);
       if (!L.is_boundary_edge(2 * e)) L.edge_sharpness[2 * e] = s;

@@ -74,12 +74,18 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
     for (int j = L.vert_edge_offsets[v]; j < L.vert_edge_offsets[v + 1]; ++j)
       t.neighbours[j] = L.other_vertex(L.vert_edges[j], v);
   t.rule_index.assign(V, -1);
+  // Without sharp interior edges (one sequential scan) only boundary and
+  // corner vertices can take another rule than the smooth one, and the
+  // per-vertex scan of incident edges below is skipped for the others.
+  bool interior_sharp = false;
+  for (int e = 0; e < E && !interior_sharp; ++e) interior_sharp = L.edge_sharpness[e] > 0 && !L.is_boundary_edge(e);
   std::vector<double> sharp;
   for (int v = 0; v < V; ++v) {
     const double corner = L.vertex_sharpness(v);
     bool any = L.vert_boundary[v] != 0 || corner > 0;
     auto edges = L.edges_of(v);
-    for (int e : edges) any = any || L.edge_sharpness[e] > 0;
+    if (interior_sharp)
+      for (int e : edges) any = any || L.edge_sharpness[e] > 0;
     if (!any) continue;
     sharp.clear();
     for (int e : edges) sharp.push_back(L.edge_sharpness[e]);
