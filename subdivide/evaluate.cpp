@@ -1,6 +1,9 @@
 #include "subdivide/evaluate.h"
 
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <vector>
 
 #include "core/parallel.h"
@@ -81,6 +84,69 @@ struct Out {
   }
 };
 
+// A row of W channels (W = 2, 3 or 5) in SSE2 registers: W / 2 lane pairs
+// and, for odd W, one scalar. Every lane runs the operations of the scalar
+// code in the same order (IEEE, no contraction), so the values are
+// bit-identical to the per-channel loops below; the pairs never straddle the
+// split of Out<W0> (W0 is even).
+#if defined(__SSE2__)
+template <int W>
+inline constexpr bool kPacked = W == 2 || W == 3 || W == 5;
+template <int W>
+struct Row {
+  static constexpr int NP = W / 2;
+  __m128d p[NP];
+  double s = 0;
+  static Row zero() {
+    Row r;
+    for (int j = 0; j < NP; ++j) r.p[j] = _mm_setzero_pd();
+    r.s = 0;
+    return r;
+  }
+  static Row load(const double* x) {
+    Row r;
+    for (int j = 0; j < NP; ++j) r.p[j] = _mm_loadu_pd(x + 2 * j);
+    if constexpr (W % 2) r.s = x[W - 1];
+    return r;
+  }
+  template <int W0>
+  static Row load(const Out<W0>& o, int i) {
+    Row r;
+    for (int j = 0; j < NP; ++j) r.p[j] = _mm_loadu_pd(&o.at(i, 2 * j));
+    if constexpr (W % 2) r.s = o.at(i, W - 1);
+    return r;
+  }
+  template <int W0>
+  void store(const Out<W0>& o, int i) const {
+    for (int j = 0; j < NP; ++j) _mm_storeu_pd(&o.at(i, 2 * j), p[j]);
+    if constexpr (W % 2) o.at(i, W - 1) = s;
+  }
+  friend Row operator+(const Row& a, const Row& b) {
+    Row r;
+    for (int j = 0; j < NP; ++j) r.p[j] = _mm_add_pd(a.p[j], b.p[j]);
+    r.s = a.s + b.s;
+    return r;
+  }
+  friend Row operator*(double k, const Row& a) {
+    Row r;
+    const __m128d kk = _mm_set1_pd(k);
+    for (int j = 0; j < NP; ++j) r.p[j] = _mm_mul_pd(kk, a.p[j]);
+    r.s = k * a.s;
+    return r;
+  }
+  friend Row operator*(const Row& a, double k) {
+    Row r;
+    const __m128d kk = _mm_set1_pd(k);
+    for (int j = 0; j < NP; ++j) r.p[j] = _mm_mul_pd(a.p[j], kk);
+    r.s = a.s * k;
+    return r;
+  }
+};
+#else
+template <int W>
+inline constexpr bool kPacked = false;
+#endif
+
 // One Catmull-Clark step, element by element. The full kernel and the subset
 // kernel call the same member functions, so their results are bit-identical.
 template <int W, int W0 = 0>
@@ -106,6 +172,14 @@ struct Catmark {
     const int* fo = P.face_offsets.data();
     const int* fv = P.face_verts.data();
     const int b = fo[f], e = fo[f + 1];
+#if defined(__SSE2__)
+    if constexpr (kPacked<W>) {
+      Row<W> acc = Row<W>::zero();
+      for (int c = b; c < e; ++c) acc = acc + Row<W>::load(S(fv[c]));
+      (acc * vt.inverse(e - b)).store(out, fp0 + f);
+      return;
+    }
+#endif
     double a[W > 0 ? W : 1];
     double* acc = W > 0 ? a : &O(fp0 + f, 0);  // runtime width: accumulate in place (W0 == 0)
     for (int k = 0; k < w; ++k) acc[k] = 0;
@@ -125,6 +199,19 @@ struct Catmark {
     const double* a = S(ev[2 * e]);
     const double* b = S(ev[2 * e + 1]);
     const double t = T.edge_t[e];
+#if defined(__SSE2__)
+    if constexpr (kPacked<W>) {
+      const Row<W> ra = Row<W>::load(a), rb = Row<W>::load(b);
+      if (t >= 1.0) {
+        (0.5 * (ra + rb)).store(out, o);
+      } else {
+        const Row<W> fa = Row<W>::load(out, fp0 + ef[2 * e]), fb = Row<W>::load(out, fp0 + ef[2 * e + 1]);
+        if (t <= 0.0) (0.25 * (ra + rb + fa + fb)).store(out, o);
+        else (t * (0.5 * (ra + rb)) + (1.0 - t) * (0.25 * (ra + rb + fa + fb))).store(out, o);
+      }
+      return;
+    }
+#endif
     if (t >= 1.0) {
       for (int k = 0; k < w; ++k) O(o, k) = 0.5 * (a[k] + b[k]);
     } else {
@@ -149,6 +236,16 @@ struct Catmark {
     auto smooth_into = [&](double scale, bool first) {
       // scale * ((n-2)/n v + 1/n^2 sum e + 1/n^2 sum f)
       const SmoothVertexMask m = vt.mask(n);
+#if defined(__SSE2__)
+      if constexpr (kPacked<W>) {
+        Row<W> acc = Row<W>::zero();
+        for (int j = veo[v]; j < veo[v + 1]; ++j) acc = acc + Row<W>::load(S(nb[j]));
+        for (int j = vfo[v]; j < vfo[v + 1]; ++j) acc = acc + Row<W>::load(out, fp0 + vf[j]);
+        const Row<W> x = m.vertex * Row<W>::load(me) + m.edge * acc;
+        (first ? scale * x : Row<W>::load(out, v) + scale * x).store(out, v);
+        return;
+      }
+#endif
       for (int k = 0; k < w; ++k) a[k] = 0;
       for (int j = veo[v]; j < veo[v + 1]; ++j) {
         const double* o = S(nb[j]);

@@ -1,7 +1,8 @@
 // The quad split's derived adjacency (refine_quad with adjacency) against the
 // generic builder (build_vertex_adjacency on the child's faces and edges), and
 // the Catmull-Clark kernel that writes xy and colour to two buffers against
-// the one-buffer kernel: the fast paths must give the same arrays and bits.
+// the one-buffer kernel, and the packed (SSE2) widths 2, 3 and 5 against the
+// generic runtime-width loop: the fast paths must give the same arrays and bits.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,6 +125,23 @@ TEST(QuadSplit, SplitDestinationKernelIsBitIdenticalToTheInterleavedOne) {
       }
       EXPECT_EQ(std::memcmp(xy.data(), xy1.data(), 8 * xy.size()), 0);
       EXPECT_EQ(std::memcmp(rgb.data(), rgb1.data(), 8 * rgb.size()), 0);
+      // The widths with packed (SSE2) rows (5, 3, 2) against the generic
+      // runtime-width loop (width 6: the same five channels and one more).
+      std::vector<double> src6(6 * static_cast<size_t>(P.num_vertices)), dst6(6 * static_cast<size_t>(L.num_vertices));
+      for (int v = 0; v < P.num_vertices; ++v) {
+        for (int k = 0; k < 5; ++k) src6[6 * static_cast<size_t>(v) + k] = src[5 * static_cast<size_t>(v) + k];
+        src6[6 * static_cast<size_t>(v) + 5] = u(rng);
+      }
+      apply_catmark(P, T, src6.data(), 6, dst6.data(), 6, 6, 1);
+      std::vector<double> c3(3 * static_cast<size_t>(L.num_vertices)), c2(2 * static_cast<size_t>(L.num_vertices));
+      apply_catmark(P, T, src.data(), 5, c3.data(), 3, 3, 1);
+      apply_catmark(P, T, src.data() + 3, 5, c2.data(), 2, 2, 1);
+      for (int v = 0; v < L.num_vertices; ++v) {
+        const double* g = &dst6[6 * static_cast<size_t>(v)];
+        ASSERT_EQ(std::memcmp(g, &dst5[5 * static_cast<size_t>(v)], 40), 0) << "width 5, vertex " << v;
+        ASSERT_EQ(std::memcmp(g, &c3[3 * static_cast<size_t>(v)], 24), 0) << "width 3, vertex " << v;
+        ASSERT_EQ(std::memcmp(g + 3, &c2[2 * static_cast<size_t>(v)], 16), 0) << "width 2, vertex " << v;
+      }
       P = L;
     }
   }
