@@ -78,6 +78,27 @@ TEST(QuadSplit, DerivedVertexAdjacencyEqualsTheGenericBuilder) {
   EXPECT_GE(checked, 10);
 }
 
+TEST(QuadSplit, FacesWithoutAdjacencyEqualTheFacesWithIt) {
+  int all_quad_parents = 0;
+  for (const Mesh& m : meshes()) {
+    Level P = control_level(m);
+    P.vert_sharpness.assign(static_cast<size_t>(P.num_vertices), 0.0);
+    P.vert_sharpness[0] = 2.5;  // corner sharpness passes to the vertex point either way
+    for (int level = 1; level <= 3; ++level) {
+      all_quad_parents += P.all_quads();
+      const Level faces_only = refine_quad(P, false, SharpnessUpdate::Decrement);
+      Level full = refine_quad(P, true, SharpnessUpdate::Decrement);
+      EXPECT_EQ(faces_only.num_vertices, full.num_vertices);
+      EXPECT_EQ(faces_only.face_offsets, full.face_offsets);
+      EXPECT_EQ(faces_only.face_verts, full.face_verts);
+      EXPECT_EQ(faces_only.vert_sharpness, full.vert_sharpness);
+      EXPECT_FALSE(faces_only.has_adjacency());
+      P = std::move(full);
+    }
+  }
+  EXPECT_GT(all_quad_parents, 20);  // levels 1 and 2 of every mesh: the generated path
+}
+
 TEST(QuadSplit, CreaseSharpnessPassesToBothHalves) {
   Mesh m = test::creased_grid(6, 5, 4, true);
   Level P = control_level(m);
