@@ -168,7 +168,7 @@ struct Catmark {
   double& O(int i, int k) const { return out.at(i, k); }
 
   // Face points: centroids.
-  void face_point(int f) const {
+  [[gnu::always_inline]] void face_point(int f) const {
     const int* fo = P.face_offsets.data();
     const int* fv = P.face_verts.data();
     const int b = fo[f], e = fo[f + 1];
@@ -192,7 +192,7 @@ struct Catmark {
   }
 
   // Edge points: smooth (v0 + v1 + f0 + f1) / 4 blended with the midpoint.
-  void edge_point(int e) const {
+  [[gnu::always_inline]] void edge_point(int e) const {
     const int* ev = P.edge_verts.data();
     const int* ef = P.edge_faces.data();
     const int o = V + e;
@@ -233,6 +233,18 @@ struct Catmark {
     const int* vf = P.vert_faces.data();
     const double* me = S(v);
     const int n = veo[v + 1] - veo[v];
+#if defined(__SSE2__)
+    if constexpr (kPacked<W>) {
+      if (T.rule_index[v] < 0) {  // the plain smooth rule (most vertices): smooth_into(1.0, true) inline
+        const SmoothVertexMask m = vt.mask(n);
+        Row<W> acc = Row<W>::zero();
+        for (int j = veo[v]; j < veo[v + 1]; ++j) acc = acc + Row<W>::load(S(nb[j]));
+        for (int j = vfo[v]; j < vfo[v + 1]; ++j) acc = acc + Row<W>::load(out, fp0 + vf[j]);
+        (m.vertex * Row<W>::load(me) + m.edge * acc).store(out, v);  // 1.0 * x == x
+        return;
+      }
+    }
+#endif
     auto smooth_into = [&](double scale, bool first) {
       // scale * ((n-2)/n v + 1/n^2 sum e + 1/n^2 sum f)
       const SmoothVertexMask m = vt.mask(n);

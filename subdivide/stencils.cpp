@@ -70,9 +70,16 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   t.edge_t.resize(E);
   for (int e = 0; e < E; ++e) t.edge_t[e] = L.is_boundary_edge(e) ? 1.0 : edge_sharp_fraction(L.edge_sharpness[e]);
   t.neighbours.resize(L.vert_edges.size());
-  for (int v = 0; v < V; ++v)
-    for (int j = L.vert_edge_offsets[v]; j < L.vert_edge_offsets[v + 1]; ++j)
-      t.neighbours[j] = L.other_vertex(L.vert_edges[j], v);
+  {
+    // other_vertex() without its branch (v is one of the two ends; which one
+    // is unpredictable): a ^ b ^ v is the other.
+    const int* ev = L.edge_verts.data();
+    const int* ve = L.vert_edges.data();
+    const int* veo = L.vert_edge_offsets.data();
+    int* nb = t.neighbours.data();
+    for (int v = 0; v < V; ++v)
+      for (int j = veo[v]; j < veo[v + 1]; ++j) nb[j] = ev[2 * ve[j]] ^ ev[2 * ve[j] + 1] ^ v;
+  }
   t.rule_index.assign(V, -1);
   // Without sharp interior edges (one sequential scan) only boundary and
   // corner vertices can take another rule than the smooth one, and the
