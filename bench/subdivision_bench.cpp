@@ -1,7 +1,7 @@
 // surf2d_bench: one process, the same meshes, our refinement against
 // OpenMesh's and CGAL's Catmull-Clark, plus ternary refinement, colour-only
 // re-evaluation after an edit and rasterisation. Prints a table and the
-// PASS/MISS verdict for each target of issue #2. See bench/README.md.
+// PASS/MISS verdict for each target of issues #2 and #14. See bench/README.md.
 #include <malloc.h>
 
 #include <algorithm>
@@ -205,6 +205,15 @@ void catmull_clark_phase(const std::vector<BenchMesh>& meshes, const Config& cfg
                                o.threads == 1 ? std::optional<bool>(ratio >= 10.0) : std::nullopt,
                                fmt("%.1fx", best->m.median_cpu_s / o.m.median_cpu_s)});
       }
+      // Issue 14's target: against CGAL's Surface_mesh in this run (the ratio
+      // is robust to this machine's drifting speed), one thread.
+      for (const Row& p : peers)
+        if (p.impl == "CGAL Surface_mesh" && bm.mesh.num_faces() >= 90000 && o.threads == 1) {
+          const double r = p.m.median_s / o.m.median_s;
+          g_targets.push_back({"CC 3 levels, " + bm.name + ", 1 thr: CGAL Surface_mesh / ours, same run (issue 14)",
+                               fmt("%.2fx", r), ">= 5x", std::optional<bool>(r >= 5.0),
+                               fmt("%.2fx", p.m.median_cpu_s / o.m.median_cpu_s)});
+        }
       print_row(o);
       if (best && o.m.faces_out != best->m.faces_out)
         std::printf("   !! face count differs from %s (%lld)\n", best->impl.c_str(),
@@ -232,8 +241,12 @@ void catmull_clark_phase(const std::vector<BenchMesh>& meshes, const Config& cfg
         for (auto [name, fn] : check) {
           std::vector<Vec2> peer_p;
           fn(bm.mesh, 3, &peer_p);
+          const double share = coincident_fraction(ours_p, peer_p, tol);
           line += std::string(" ") + name + (rule == CornerRule::Sharp ? "/sharp-corners " : "/smooth-corners ") +
-                  fmt("%.2f%%", 100.0 * coincident_fraction(ours_p, peer_p, tol));
+                  fmt("%.2f%%", 100.0 * share);
+          if (rule == CornerRule::Smooth && std::string(name) == "CGAL")
+            g_targets.push_back({"CC 3 levels, " + bm.name + ": our positions = CGAL's (smooth corners, 1e-9 of size)",
+                                 fmt("%.4f%%", 100.0 * share), "100%", std::optional<bool>(share == 1.0), "-"});
         }
       }
       std::printf("%s\n", line.c_str());
