@@ -7,6 +7,19 @@
 namespace surf2d {
 namespace {
 
+// Vertex points inherit their vertex's corner sharpness (decremented like an
+// edge's); edge and face points have none.
+void pass_corner_sharpness(const Level& P, Level& L, SharpnessUpdate update) {
+  if (P.vert_sharpness.empty()) return;
+  L.vert_sharpness.assign(static_cast<size_t>(L.num_vertices), 0.0);
+  bool any = false;
+  for (int v = 0; v < P.num_vertices; ++v) {
+    L.vert_sharpness[v] = child_sharpness(P.vert_sharpness[v], update);
+    any = any || L.vert_sharpness[v] > 0;
+  }
+  if (!any) L.vert_sharpness.clear();  // (all decayed: the empty form)
+}
+
 // The vertex adjacency of the quad split L of P, derived from P's adjacency
 // instead of sorted from L's edges and faces: the same arrays, in the same
 // (ascending) order, as build_vertex_adjacency(L) makes. Child edges: 2e and
@@ -91,6 +104,24 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
   L.num_vertices = V + E + F;
   L.face_offsets.resize(static_cast<size_t>(C) + 1);
   L.face_verts.resize(4 * static_cast<size_t>(C));
+  if (!adjacency && P.all_quads()) {
+    // Faces only, of an all-quad parent (every Catmull-Clark level after the
+    // first): the loop below unrolled for four corners.
+    const int* fv = P.face_verts.data();
+    const int* fe = P.face_edges.data();
+    int* q = L.face_verts.data();
+    for (int f = 0; f < F; ++f, fv += 4, fe += 4, q += 16) {
+      const int fp = V + E + f;
+      const int e0 = V + fe[0], e1 = V + fe[1], e2 = V + fe[2], e3 = V + fe[3];
+      q[0] = fv[0]; q[1] = e0; q[2] = fp; q[3] = e3;
+      q[4] = fv[1]; q[5] = e1; q[6] = fp; q[7] = e0;
+      q[8] = fv[2]; q[9] = e2; q[10] = fp; q[11] = e1;
+      q[12] = fv[3]; q[13] = e3; q[14] = fp; q[15] = e2;
+    }
+    for (int c = 0; c <= C; ++c) L.face_offsets[c] = 4 * c;
+    pass_corner_sharpness(P, L, update);
+    return L;
+  }
   if (adjacency) {
     L.face_edges.resize(4 * static_cast<size_t>(C));
     L.edge_verts.resize(2 * (2 * static_cast<size_t>(E) + C));
@@ -131,17 +162,7 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
     }
   }
   L.face_offsets[0] = 0;
-  if (!P.vert_sharpness.empty()) {
-    // Vertex points inherit their vertex's corner sharpness (decremented like
-    // an edge's); edge and face points have none.
-    L.vert_sharpness.assign(static_cast<size_t>(L.num_vertices), 0.0);
-    bool any = false;
-    for (int v = 0; v < V; ++v) {
-      L.vert_sharpness[v] = child_sharpness(P.vert_sharpness[v], update);
-      any = any || L.vert_sharpness[v] > 0;
-    }
-    if (!any) L.vert_sharpness.clear();  // (all decayed: the empty form)
-  }
+  pass_corner_sharpness(P, L, update);
   if (adjacency) {
     quad_split_vertex_adjacency(P, L);
     for (int e = 0; e < E; ++e) {
