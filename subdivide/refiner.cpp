@@ -193,7 +193,7 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
   check_refinement_size(est, "refine");
   control_face_offsets_ = m.face_offsets;
   control_face_verts_ = m.face_vertices;
-  weights_ = gather_weights(m, L0);
+  if (o.scheme != Scheme::CatmullClark) weights_ = gather_weights(m, L0);  // only the special steps read them
   levels_.reserve(est.vertices.size());
   levels_.push_back(std::move(L0));
 
@@ -321,7 +321,7 @@ void Refiner::update_weights(const Mesh& m) {
       m.face_vertices != control_face_verts_)
     throw ArgumentError("Refiner::update_weights: the mesh's faces differ from the refined topology; "
                         "build a new Refiner");
-  weights_ = gather_weights(m, levels_[0]);
+  if (options_.scheme != Scheme::CatmullClark) weights_ = gather_weights(m, levels_[0]);
   {
     std::lock_guard<std::mutex> lock(local_mutex_);
     transposes_.clear();  // the rebuilt tables may read other sources

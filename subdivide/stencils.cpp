@@ -68,7 +68,16 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   CatmarkTable t;
   const int E = L.num_edges(), V = L.num_vertices;
   t.edge_t.resize(E);
-  for (int e = 0; e < E; ++e) t.edge_t[e] = L.is_boundary_edge(e) ? 1.0 : edge_sharp_fraction(L.edge_sharpness[e]);
+  // Without sharp interior edges only boundary and corner vertices can take
+  // another rule than the smooth one, and the per-vertex scan of incident
+  // edges below is skipped for the others.
+  bool interior_sharp = false;
+  for (int e = 0; e < E; ++e) {
+    const bool boundary = L.is_boundary_edge(e);
+    const double s = L.edge_sharpness[e];
+    t.edge_t[e] = boundary ? 1.0 : edge_sharp_fraction(s);
+    interior_sharp = interior_sharp || (!boundary && s > 0);
+  }
   t.neighbours.resize(L.vert_edges.size());
   {
     // other_vertex() without its branch (v is one of the two ends; which one
@@ -81,11 +90,6 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
       for (int j = veo[v]; j < veo[v + 1]; ++j) nb[j] = ev[2 * ve[j]] ^ ev[2 * ve[j] + 1] ^ v;
   }
   t.rule_index.assign(V, -1);
-  // Without sharp interior edges (one sequential scan) only boundary and
-  // corner vertices can take another rule than the smooth one, and the
-  // per-vertex scan of incident edges below is skipped for the others.
-  bool interior_sharp = false;
-  for (int e = 0; e < E && !interior_sharp; ++e) interior_sharp = L.edge_sharpness[e] > 0 && !L.is_boundary_edge(e);
   std::vector<double> sharp;
   for (int v = 0; v < V; ++v) {
     const double corner = L.vertex_sharpness(v);
