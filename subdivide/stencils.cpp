@@ -68,18 +68,35 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   CatmarkTable t;
   const int E = L.num_edges(), V = L.num_vertices;
   t.edge_t.resize(E);
-  for (int e = 0; e < E; ++e) t.edge_t[e] = L.is_boundary_edge(e) ? 1.0 : edge_sharp_fraction(L.edge_sharpness[e]);
+  // Without sharp interior edges only boundary and corner vertices can take
+  // another rule than the smooth one, and the per-vertex scan of incident
+  // edges below is skipped for the others.
+  bool interior_sharp = false;
+  for (int e = 0; e < E; ++e) {
+    const bool boundary = L.is_boundary_edge(e);
+    const double s = L.edge_sharpness[e];
+    t.edge_t[e] = boundary ? 1.0 : edge_sharp_fraction(s);
+    interior_sharp = interior_sharp || (!boundary && s > 0);
+  }
   t.neighbours.resize(L.vert_edges.size());
-  for (int v = 0; v < V; ++v)
-    for (int j = L.vert_edge_offsets[v]; j < L.vert_edge_offsets[v + 1]; ++j)
-      t.neighbours[j] = L.other_vertex(L.vert_edges[j], v);
+  {
+    // other_vertex() without its branch (v is one of the two ends; which one
+    // is unpredictable): a ^ b ^ v is the other.
+    const int* ev = L.edge_verts.data();
+    const int* ve = L.vert_edges.data();
+    const int* veo = L.vert_edge_offsets.data();
+    int* nb = t.neighbours.data();
+    for (int v = 0; v < V; ++v)
+      for (int j = veo[v]; j < veo[v + 1]; ++j) nb[j] = ev[2 * ve[j]] ^ ev[2 * ve[j] + 1] ^ v;
+  }
   t.rule_index.assign(V, -1);
   std::vector<double> sharp;
   for (int v = 0; v < V; ++v) {
     const double corner = L.vertex_sharpness(v);
     bool any = L.vert_boundary[v] != 0 || corner > 0;
     auto edges = L.edges_of(v);
-    for (int e : edges) any = any || L.edge_sharpness[e] > 0;
+    if (interior_sharp)
+      for (int e : edges) any = any || L.edge_sharpness[e] > 0;
     if (!any) continue;
     sharp.clear();
     for (int e : edges) sharp.push_back(L.edge_sharpness[e]);
