@@ -258,12 +258,16 @@ Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceO
     // Bisect along the ray for distance == extent.
     double lo = 0, hi = hit_t;
     if (d0 >= options.extent) return finish(TraceStop::extent, start, d0);
+    // Once the bracket is short, its distances come from the few segments
+    // that can be nearest in it (the same values: LocalDistance).
+    LocalDistance near(vd);
     for (int it = 0; it < 60; ++it) {
+      if (it == 5) near.cover(start + (0.5 * (lo + hi)) * d, 0.5 * (hi - lo) * (1 + 1e-9) + eps);
       const double mid = 0.5 * (lo + hi);
-      (vd.distance(start + mid * d) < options.extent ? lo : hi) = mid;
+      (near.distance(start + mid * d) < options.extent ? lo : hi) = mid;
     }
     const Vec2 p = start + hi * d;
-    return finish(TraceStop::extent, p, vd.distance(p));
+    return finish(TraceStop::extent, p, near.distance(p));
   }
   tr.path.push_back(hit);
   if (hit_edge < 0) return finish(TraceStop::domain, hit, dh);

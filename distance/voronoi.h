@@ -103,6 +103,11 @@ class VoronoiDiagram {
   int piece_at(Vec2 p) const;
   /// Distance from p to the nearest site.
   double distance(Vec2 p) const;
+  /// Every segment whose distance to p is at most r, ascending ids, through
+  /// the segment grid: O(cells the square of side 2r covers + their
+  /// segments). False (and *out empty) when the diagram has no segment grid
+  /// (degenerate boxes; distance() then walks CGAL's graph).
+  bool segments_within(Vec2 p, double r, std::vector<int>* out) const;
 
   /// Medial axis polylines (see the header comment), clipped to the domain.
   std::vector<std::vector<Vec2>> medial_axis() const;
@@ -130,6 +135,30 @@ class VoronoiDiagram {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+/// VoronoiDiagram::distance() for many points close together (bisections,
+/// dense samples along a path), bit for bit the same values: cover(c, rho)
+/// collects once every segment that can be nearest to a point within rho of
+/// c (those within distance(c) + 2 rho of c: a segment farther than that is
+/// farther from every such point than the segment nearest to c), and a query
+/// in that disk takes the minimum of the same segment distances over them
+/// only. A query outside the disk asks the diagram. O(cover: one distance()
+/// + segments_within); O(candidates) a query. One per thread (not shared).
+class LocalDistance {
+ public:
+  explicit LocalDistance(const VoronoiDiagram& vd) : vd_(&vd) {}
+  /// Makes distance(p) cheap for |p - centre| <= radius.
+  void cover(Vec2 centre, double radius);
+  bool covers(Vec2 p) const { return covered_ && norm(p - centre_) <= radius_; }
+  double distance(Vec2 p) const;
+
+ private:
+  const VoronoiDiagram* vd_;
+  bool covered_ = false;
+  Vec2 centre_;
+  double radius_ = 0;
+  std::vector<int> near_;
 };
 
 }  // namespace surf2d::distance

@@ -74,12 +74,73 @@ void VoronoiDiagram::Impl::build_segment_grid() {
   }
 }
 
+namespace {
+
+// The square of segment_distance(s, p) (segment.cpp), the same operations in
+// the same order: sqrt of the smallest square == the smallest distance, bit
+// for bit (sqrt is correctly rounded and monotone), one sqrt instead of many.
+inline double squared_distance(const Segment& s, Vec2 p) {
+  const Vec2 d = s.b - s.a;
+  const double len2 = dot(d, d);
+  Vec2 q = s.a;
+  if (len2 > 0) {
+    double t = dot(p - s.a, d) / len2;
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    q = s.a + t * d;
+  }
+  const Vec2 e = p - q;
+  return dot(e, e);
+}
+
+}  // namespace
+
+bool VoronoiDiagram::segments_within(Vec2 p, double r, std::vector<int>* out) const {
+  const Impl& m = *impl_;
+  out->clear();
+  if (m.seg_grid.empty()) return false;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(r >= 0))
+    throw ArgumentError("VoronoiDiagram::segments_within: non-finite point or negative radius");
+  auto cx = [&](double x) { return static_cast<int>(std::clamp(std::floor((x - m.seg_box.x0) / m.seg_cell), 0.0, double(m.seg_w - 1))); };
+  auto cy = [&](double y) { return static_cast<int>(std::clamp(std::floor((y - m.seg_box.y0) / m.seg_cell), 0.0, double(m.seg_h - 1))); };
+  // (a segment within r of p has a point in the square, and is listed in
+  // that point's cell: the cell maps are monotone)
+  for (int y = cy(p.y - r); y <= cy(p.y + r); ++y)
+    for (int x = cx(p.x - r); x <= cx(p.x + r); ++x)
+      for (int i : m.seg_grid[static_cast<std::size_t>(y) * m.seg_w + x]) out->push_back(i);
+  std::sort(out->begin(), out->end());
+  out->erase(std::unique(out->begin(), out->end()), out->end());
+  const double r2 = r * r;
+  out->erase(std::remove_if(out->begin(), out->end(), [&](int i) { return squared_distance(m.segments[i], p) > r2; }),
+             out->end());
+  return true;
+}
+
+void LocalDistance::cover(Vec2 centre, double radius) {
+  covered_ = false;
+  const double d = vd_->distance(centre);  // (throws for a non-finite centre)
+  // A margin for the rounding of the segment distances (relative to the
+  // magnitudes involved): a superset of the candidates changes nothing.
+  const double reach = d + 2 * radius + 1e-9 * (d + 2 * radius + std::fabs(centre.x) + std::fabs(centre.y));
+  if (!(radius >= 0) || !std::isfinite(reach) || !vd_->segments_within(centre, reach, &near_) || near_.empty()) return;
+  centre_ = centre;
+  radius_ = radius;
+  covered_ = true;
+}
+
+double LocalDistance::distance(Vec2 p) const {
+  if (!covers(p)) return vd_->distance(p);
+  const auto& segs = vd_->segments();
+  double best = std::numeric_limits<double>::infinity();
+  for (int i : near_) best = std::min(best, squared_distance(segs[i], p));
+  return std::sqrt(best);
+}
+
 double VoronoiDiagram::Impl::nearest_distance(Vec2 p) const {
   const int x0 = static_cast<int>(std::clamp(std::floor((p.x - seg_box.x0) / seg_cell), 0.0, double(seg_w - 1)));
   const int y0 = static_cast<int>(std::clamp(std::floor((p.y - seg_box.y0) / seg_cell), 0.0, double(seg_h - 1)));
-  double best = std::numeric_limits<double>::infinity();
+  double best2 = std::numeric_limits<double>::infinity();  // the smallest squared distance so far
   auto visit = [&](int x, int y) {
-    for (int i : seg_grid[static_cast<std::size_t>(y) * seg_w + x]) best = std::min(best, segment_distance(segments[i], p));
+    for (int i : seg_grid[static_cast<std::size_t>(y) * seg_w + x]) best2 = std::min(best2, squared_distance(segments[i], p));
   };
   // How far p lies outside the segments' box in x and in y (0 inside).
   const double out_x = std::max({seg_box.x0 - p.x, p.x - seg_box.x1, 0.0});
@@ -109,6 +170,7 @@ double VoronoiDiagram::Impl::nearest_distance(Vec2 p) const {
     if (xb < seg_w - 1) side(seg_box.x0 + (xb + 1) * seg_cell - p.x, out_y);
     if (ya > 0) side(p.y - (seg_box.y0 + ya * seg_cell), out_x);
     if (yb < seg_h - 1) side(seg_box.y0 + (yb + 1) * seg_cell - p.y, out_x);
+    const double best = std::sqrt(best2);
     if (best <= reach * (1 - 1e-12)) return best;  // (margin for the rounding of reach)
     if (xa <= 0 && ya <= 0 && xb >= seg_w - 1 && yb >= seg_h - 1) return best;
   }

@@ -282,15 +282,21 @@ double Mesher::barrier_clip(Vec2 from, Vec2 to) const {
 /// degenerates to Q_i (a triangle fan there), with a warning naming the
 /// control point. A column of extent 0 stays at Q_i.
 void Mesher::trace(Col& c) {
+  std::string warning;
+  trace(c, &warning);
+  if (!warning.empty()) warnings_.push_back(std::move(warning));
+}
+
+void Mesher::trace(Col& c, std::string* warning) const {
   try {
     if (!(c.e > 0)) c.outer = c.q;
     else if (o_.solution == Solution::Rays) trace_ray(c);
     else trace_particle(c);
   } catch (const ArgumentError& e) {
     c.outer = c.q;
-    warnings_.push_back(d_.curves[c.curve].label(c.curve) + ".points[" + std::to_string(c.point) + "] (" +
-                        (c.side == 0 ? "left" : "right") + " side): no room to trace its column (" + e.what() +
-                        "); its extent is 0 there");
+    *warning = d_.curves[c.curve].label(c.curve) + ".points[" + std::to_string(c.point) + "] (" +
+               (c.side == 0 ? "left" : "right") + " side): no room to trace its column (" + e.what() +
+               "); its extent is 0 there";
   }
 }
 

@@ -108,10 +108,18 @@ OffsetResult Mesher::run() {
   }
   {
     ProgressStage stage("tracing " + std::to_string(cols_.size()) + " columns", static_cast<long long>(cols_.size()));
-    for (Col& c : cols_) {
-      trace(c);
+    // Every column's trace reads only the distance structures and writes
+    // only its column: Solution 2's run in parallel (the same bits for any
+    // thread count); the warnings follow in column order. (Solution 1's
+    // tagged rays walk CGAL's graph, which stays on one thread.)
+    const int threads = o_.solution == Solution::Particles ? o_.threads : 1;
+    std::vector<std::string> failed(cols_.size());
+    for_each_index(threads, cols_.size(), std::size_t{8}, [&](std::size_t i) {
+      trace(cols_[i], &failed[i]);
       stage.add(1);
-    }
+    });
+    for (std::string& w : failed)
+      if (!w.empty()) warnings_.push_back(std::move(w));
   }
   // strips merged at a junction share one junction column (build() keeps the
   // first of the two identical ones; later steps must move both together)

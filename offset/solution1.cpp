@@ -21,7 +21,7 @@ namespace surf2d::offset::detail {
 /// Step 1: the ray of column c (extent > 0): exact exit from its piece cell,
 /// from the union of its cells (tagged rays), or marched through the
 /// discrete cells (--raster); clipped at barriers.
-void Mesher::trace_ray(Col& c) {
+void Mesher::trace_ray(Col& c) const {
   const double max_t = std::min(c.e, 4 * scale_);
   double len;
   if (o_.raster) {

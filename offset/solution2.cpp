@@ -5,6 +5,7 @@
 // at barriers; coinciding particles merge; the fold fix re-traces shorter.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "distance/trace.h"
@@ -14,7 +15,7 @@
 namespace surf2d::offset::detail {
 
 /// The particle of column c (extent > 0).
-void Mesher::trace_particle(Col& c) {
+void Mesher::trace_particle(Col& c) const {
   distance::TraceOptions to;
   to.extent = c.e;
   distance::Trace tr;
@@ -67,13 +68,24 @@ void Mesher::trace_particle(Col& c) {
 /// distance surface, i.e. the medial axis). Sampled every 1/2000 of the
 /// domain diagonal (or half a pixel), the crossing refined by bisection.
 std::vector<Vec2> Mesher::uphill(const std::vector<Vec2>& path, double extent) const {
-  auto dist = [&](Vec2 p) { return vd_ ? vd_->distance(p) : df_->distance(p); };
   const double step = o_.raster ? 0.5 * pixel_ : scale_ / 2000.0;
+  // Exact mode: the samples' distances from the few segments that can be
+  // nearest around them (distance::LocalDistance: the same values), a disk
+  // of 4 steps ahead at a time.
+  std::optional<distance::LocalDistance> near;
+  if (vd_) near.emplace(*vd_);
+  Vec2 ahead;  // the unit direction of the current leg
+  auto dist = [&](Vec2 p) {
+    if (!near) return df_->distance(p);
+    if (!near->covers(p)) near->cover(p + (4 * step) * ahead, 4.5 * step);
+    return near->distance(p);
+  };
   std::vector<Vec2> out{path.front()};
   double prev = dist(path.front());
   for (size_t k = 0; k + 1 < path.size(); ++k) {
     const Vec2 a = path[k], b = path[k + 1];
     const double len = norm(b - a);
+    ahead = len > 0 ? (1 / len) * (b - a) : Vec2{};
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     for (int s = 1; s <= n; ++s) {
       const Vec2 p = a + (static_cast<double>(s) / n) * (b - a);
@@ -81,6 +93,7 @@ std::vector<Vec2> Mesher::uphill(const std::vector<Vec2>& path, double extent) c
       if (d >= extent) {
         // refine the point where the distance equals the extent
         Vec2 lo = out.back(), hi = p;
+        if (near) near->cover(0.5 * (lo + hi), 0.5 * norm(hi - lo) * (1 + 1e-9) + 1e-12 * scale_);
         for (int it = 0; it < 40; ++it) {
           const Vec2 mid = 0.5 * (lo + hi);
           if (dist(mid) < extent) lo = mid;

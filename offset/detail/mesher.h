@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -122,10 +123,13 @@ class Mesher {
   int piece_of(Vec2 p) const;
   double barrier_clip(Vec2 from, Vec2 to) const;
   void trace(Col& c);
+  /// trace() without touching the Mesher (a failure's warning goes to
+  /// *warning): Solution 2's columns are traced in parallel with it.
+  void trace(Col& c, std::string* warning) const;
   void high_curvature();
 
   // solution1.cpp
-  void trace_ray(Col& c);
+  void trace_ray(Col& c) const;
   void settle_rays();
   double march(const Col& c, double max_t) const;
   double union_exit(const Col& c, double max_t) const;
@@ -134,7 +138,7 @@ class Mesher {
   void contain();
 
   // solution2.cpp
-  void trace_particle(Col& c);
+  void trace_particle(Col& c) const;
   std::vector<Vec2> uphill(const std::vector<Vec2>& path, double extent) const;
   void merge_particles();
   void shrink_particle(Col& c, double len);
