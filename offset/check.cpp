@@ -97,10 +97,18 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
   const double eps = options.tolerance * scale;
   const double area_eps = eps * eps;  // exactly flat, up to rounding
 
-  std::vector<Problem> problems;
-  std::vector<Tri> tris;
-  for (int mi = 0; mi < static_cast<int>(meshes.size()); ++mi) {
+  // Per mesh, in parallel: its faces' problems and triangles, joined in mesh
+  // order afterwards (the same lists as one serial pass).
+  struct PerMesh {
+    std::vector<Problem> problems;
+    std::vector<Tri> tris;
+    int collapsed = 0, checked = 0;
+  };
+  std::vector<PerMesh> per(meshes.size());
+  for_each_index(options.threads, static_cast<int>(meshes.size()), 4, [&](int mi) {
     const Mesh& mesh = *meshes[mi];
+    std::vector<Problem>& problems = per[mi].problems;
+    std::vector<Tri>& tris = per[mi].tris;
     // reduced polygons
     std::vector<std::vector<Vec2>> polys(mesh.num_faces());
     double total = 0;
@@ -117,8 +125,8 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
     const int sign = total >= 0 ? 1 : -1;
     for (int f = 0; f < mesh.num_faces(); ++f) {
       const std::vector<Vec2>& poly = polys[f];
-      if (poly.size() < 3) { ++report.faces_collapsed; continue; }
-      ++report.faces_checked;
+      if (poly.size() < 3) { ++per[mi].collapsed; continue; }
+      ++per[mi].checked;
       const double a = signed_area2(poly);
       if (self_intersects(poly)) {
         problems.push_back({ProblemKind::NotSimple, mi, f, -1, -1, centroid(poly)});
@@ -135,6 +143,14 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
         tris.push_back(tri);
       }
     }
+  });
+  std::vector<Problem> problems;
+  std::vector<Tri> tris;
+  for (PerMesh& pm : per) {
+    problems.insert(problems.end(), pm.problems.begin(), pm.problems.end());
+    tris.insert(tris.end(), pm.tris.begin(), pm.tris.end());
+    report.faces_collapsed += pm.collapsed;
+    report.faces_checked += pm.checked;
   }
 
   // Broad phase: uniform grid with about one triangle per cell.

@@ -1,6 +1,7 @@
 #include "shading/regions.h"
 
 #include <algorithm>
+#include <array>
 #include <cairo.h>
 #include <cmath>
 #include <cstring>
@@ -71,17 +72,28 @@ void over(float* rgb, float& alpha, const Color3& c, float a) {
 FlatImage render_flat(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
                       const View& view, int width, int height, int threads) {
   FlatImage img;
+  render_flat(background, regions, view, width, height, threads, &img);
+  return img;
+}
+
+void render_flat(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions, const View& view,
+                 int width, int height, int threads, FlatImage* out) {
+  FlatImage& img = *out;
   img.width = width;
   img.height = height;
   const size_t n = static_cast<size_t>(width) * height;
-  img.rgb.assign(n * 3, 0.0f);
-  img.alpha.assign(n, 0.0f);
-  if (background) {
-    for (size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) img.rgb[i * 3 + k] = (*background)[k];
-      img.alpha[i] = 1;
+  // (resize keeps the buffers of the previous frame: no fresh pages to fault in)
+  img.rgb.resize(n * 3);
+  img.alpha.resize(n);
+  const std::array<float, 3> base = background ? std::array<float, 3>{(*background)[0], (*background)[1], (*background)[2]}
+                                               : std::array<float, 3>{0.0f, 0.0f, 0.0f};
+  const float base_alpha = background ? 1.0f : 0.0f;
+  for_range(threads, n, size_t{16384}, [&](size_t i0, size_t i1) {
+    for (size_t i = i0; i < i1; ++i) {
+      for (int k = 0; k < 3; ++k) img.rgb[i * 3 + k] = base[k];
+      img.alpha[i] = base_alpha;
     }
-  }
+  });
   const double sx = width / (view.x1 - view.x0), sy = height / (view.y1 - view.y0);
   // Coverage masks of the regions, in parallel (Cairo per region, each its own
   // surface), then composited in paint order.
@@ -138,7 +150,6 @@ FlatImage render_flat(const std::optional<Color3>& background, const std::vector
       }
     });
   }
-  return img;
 }
 
 std::optional<Color3> flat_color_at(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,

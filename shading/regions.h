@@ -48,6 +48,10 @@ struct FlatImage {
 /// the same pixels for any).
 FlatImage render_flat(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions,
                       const View& view, int width, int height, int threads = 0);
+/// The same into *out, reusing its buffers (a frame after frame of one size
+/// allocates nothing).
+void render_flat(const std::optional<Color3>& background, const std::vector<RegionOutline>& regions, const View& view,
+                 int width, int height, int threads, FlatImage* out);
 
 /// The flat colour at a point (the same painting, evaluated exactly): the
 /// background and every region containing p composited in order. nullopt

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <optional>
+#include <string>
 
 #include "core/parallel.h"
 #include "offset/drawing_json.h"
@@ -126,18 +128,32 @@ void Scene::mesh_layer(int l) {
     L.warnings = L.result.warnings;
   }
   const auto& curves = L.meshed.curves;
-  for (size_t m = 0; m < L.result.meshes.size(); ++m) {
+  // The surfaces' topologies are independent: built in parallel, kept (and
+  // their warnings given) in mesh order.
+  const size_t nm = L.result.meshes.size();
+  std::vector<std::optional<Surface>> built(nm);
+  std::vector<std::string> failed(nm);
+  for_each_index(options_.threads, nm, size_t{1}, [&](size_t m) {
     const offset::ControlMesh& cm = L.result.meshes[m];
-    if (cm.mesh.num_faces() == 0) continue;
+    if (cm.mesh.num_faces() == 0) return;
     const int side = cm.side == 1 ? 1 : 0;
     const bool rgb = curves.at(cm.curve).composition[side] == offset::Composition::Rgb;
+    try {
+      built[m].emplace(cm, L.meshed, options_.levels, rgb);
+    } catch (const Error& e) {
+      failed[m] = cm.name + ": not rendered (" + e.what() + ")";
+    }
+  });
+  for (size_t m = 0; m < nm; ++m) {
+    const offset::ControlMesh& cm = L.result.meshes[m];
+    if (cm.mesh.num_faces() == 0) continue;
     if (cm.side == 2 && curves.at(cm.curve).composition[0] != curves.at(cm.curve).composition[1])
       L.warnings.push_back(cm.name + ": a slope curve is one surface; it uses the left side's composition");
-    try {
-      L.surfaces.emplace_back(cm, L.meshed, options_.levels, rgb);
+    if (built[m]) {
+      L.surfaces.push_back(std::move(*built[m]));
       L.surface_mesh.push_back(static_cast<int>(m));
-    } catch (const Error& e) {
-      L.warnings.push_back(cm.name + ": not rendered (" + e.what() + ")");
+    } else {
+      L.warnings.push_back(failed[m]);
     }
   }
   L.surface_dirty.assign(L.surfaces.size(), 1);
@@ -376,7 +392,7 @@ void Scene::render_frame() {
     LayerState& L = *layers_[l];
     if (L.outline_dirty) update_outlines(l);
     if (L.flat_dirty) {
-      L.flat = render_flat(drawing_.layers[l].background, L.outlines, view_, width_, height_, options_.threads);
+      render_flat(drawing_.layers[l].background, L.outlines, view_, width_, height_, options_.threads, &L.flat);
       L.flat_dirty = false;
       L.dirty = full_window(width_, height_);
       // the clip bounds follow the flat colours
