@@ -102,14 +102,22 @@ bool VoronoiDiagram::segments_within(Vec2 p, double r, std::vector<int>* out) co
     throw ArgumentError("VoronoiDiagram::segments_within: non-finite point or negative radius");
   auto cx = [&](double x) { return static_cast<int>(std::clamp(std::floor((x - m.seg_box.x0) / m.seg_cell), 0.0, double(m.seg_w - 1))); };
   auto cy = [&](double y) { return static_cast<int>(std::clamp(std::floor((y - m.seg_box.y0) / m.seg_cell), 0.0, double(m.seg_h - 1))); };
+  const double r2 = r * r;
+  const int x0 = cx(p.x - r), x1 = cx(p.x + r), y0 = cy(p.y - r), y1 = cy(p.y + r);
+  if (double(x1 - x0 + 1) * double(y1 - y0 + 1) > double(m.segments.size())) {
+    // More cells than segments (a grid of tiny cells along a thin box): every
+    // segment once, in order.
+    for (int i = 0; i < int(m.segments.size()); ++i)
+      if (squared_distance(m.segments[i], p) <= r2) out->push_back(i);
+    return true;
+  }
   // (a segment within r of p has a point in the square, and is listed in
   // that point's cell: the cell maps are monotone)
-  for (int y = cy(p.y - r); y <= cy(p.y + r); ++y)
-    for (int x = cx(p.x - r); x <= cx(p.x + r); ++x)
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
       for (int i : m.seg_grid[static_cast<std::size_t>(y) * m.seg_w + x]) out->push_back(i);
   std::sort(out->begin(), out->end());
   out->erase(std::unique(out->begin(), out->end()), out->end());
-  const double r2 = r * r;
   out->erase(std::remove_if(out->begin(), out->end(), [&](int i) { return squared_distance(m.segments[i], p) > r2; }),
              out->end());
   return true;
@@ -159,6 +167,12 @@ double VoronoiDiagram::Impl::nearest_distance(Vec2 p) const {
     };
     row(ya);
     if (r > 0) row(yb), column(xa), column(xb);
+    // Past as many cells as segments (tiny cells along a thin box), the
+    // plain minimum over all segments is cheaper than more rings.
+    if (double(2 * r + 1) * double(2 * r + 1) > double(segments.size())) {
+      for (const Segment& sg : segments) best2 = std::min(best2, squared_distance(sg, p));
+      return std::sqrt(best2);
+    }
     // Every segment not yet seen lies in the box beyond one side of the
     // square of rings <= r (and inside the segments' box): `reach` is the
     // smallest distance from p to those boxes. (The distance across the other

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <tbb/parallel_invoke.h>
+
 #include "core/parallel.h"
 #include "offset/drawing_json.h"
 #include "shading/compose.h"
@@ -57,6 +59,7 @@ struct Scene::LayerState {
   std::vector<float> s_lum, s_rgb, s_col;
   Window dirty;
   Warnings warnings;
+  std::vector<int> speculated_levels;  ///< the curve levels speculate_flat() used (empty: none)
 };
 
 Scene::Scene(ShadingDrawing drawing, const SceneOptions& options) : drawing_(std::move(drawing)), options_(options) {
@@ -164,23 +167,37 @@ void Scene::mesh_layer(int l) {
   L.dirty = full_window(width_, height_);
 }
 
-void Scene::update_outlines(int l) {
-  LayerState& L = *layers_[l];
+std::vector<int> Scene::curve_levels_alone(int l) const {
   const Layer& layer = drawing_.layers[l];
   const auto& curves = layer.curves.curves;
   const double pixel = std::max((view_.x1 - view_.x0) / width_, (view_.y1 - view_.y0) / height_);
   // Pure outlines are refined until their chords stay within 0.1 pixel.
-  L.levels.assign(curves.size(), options_.levels);
-  std::vector<char> meshed(curves.size(), 0);
-  for (int c : L.mesh_index) meshed[c] = 1;
+  std::vector<int> levels(curves.size(), options_.levels);
   for (size_t c = 0; c < curves.size(); ++c) {
-    const bool edge = meshed[c] && curves[c].kind == offset::CurveKind::Boundary &&
+    const bool meshed = !(c < layer.roles.size() && layer.roles[c] == CurveRole::Outline);  // as Layer::meshed()
+    const bool edge = meshed && curves[c].kind == offset::CurveKind::Boundary &&
                       (curves[c].enabled[0] || curves[c].enabled[1]);
-    if (!edge) L.levels[c] = levels_for_tolerance(curves[c].curve, 0.1 * pixel, options_.levels, 8);
+    if (!edge) levels[c] = levels_for_tolerance(curves[c].curve, 0.1 * pixel, options_.levels, 8);
     else if (options_.adaptive_levels)
-      L.levels[c] = levels_for_tolerance(curves[c].curve, options_.chord_pixels * pixel, options_.levels,
-                                         options_.max_levels);
+      levels[c] = levels_for_tolerance(curves[c].curve, options_.chord_pixels * pixel, options_.levels,
+                                       options_.max_levels);
   }
+  return levels;
+}
+
+void Scene::speculate_flat(int l) {
+  LayerState& L = *layers_[l];
+  const Layer& layer = drawing_.layers[l];
+  L.speculated_levels = curve_levels_alone(l);
+  L.outlines = region_outlines(layer, L.speculated_levels);
+  L.region_index = RegionIndex(L.outlines);
+  render_flat(layer.background, L.outlines, view_, width_, height_, options_.threads, &L.flat);
+}
+
+void Scene::update_outlines(int l) {
+  LayerState& L = *layers_[l];
+  const Layer& layer = drawing_.layers[l];
+  L.levels = curve_levels_alone(l);
   // A surface takes the largest level of its curves, and every curve the
   // largest level of its surfaces (merged meshes tie curves together), so the
   // two sides of a boundary curve and the regions along it share one polyline.
@@ -205,9 +222,19 @@ void Scene::update_outlines(int l) {
       L.surfaces[s].set_levels(surface_level[s], L.meshed);
       L.surface_dirty[s] = 1;
     }
+  L.outline_dirty = false;
+  if (!L.speculated_levels.empty() && L.speculated_levels == L.levels) {
+    // speculate_flat() made these outlines and this flat image already (the
+    // same levels: the same bits); what rendering the flat image implies:
+    L.speculated_levels.clear();
+    L.flat_dirty = false;
+    L.dirty = full_window(width_, height_);
+    std::fill(L.surface_dirty.begin(), L.surface_dirty.end(), 1);
+    return;
+  }
+  L.speculated_levels.clear();
   L.outlines = region_outlines(layer, L.levels);
   L.region_index = RegionIndex(L.outlines);
-  L.outline_dirty = false;
   L.flat_dirty = true;
 }
 
@@ -381,7 +408,15 @@ void Scene::render_frame() {
   double c = cpu_now_ms();
   for (int l = 0; l < nl; ++l)
     if (layers_[l]->mesh_dirty) {
-      mesh_layer(l);
+      if (capped_threads(options_.threads) != 1 && tbb::this_task_arena::max_concurrency() > 1) {
+        // The serial parts of meshing (the Voronoi diagram) leave a thread
+        // idle: meanwhile the outlines and the flat image are made with the
+        // curves' own levels, kept if the meshes tie no curves to other
+        // levels (update_outlines() checks; else they are made again).
+        tbb::parallel_invoke([&] { mesh_layer(l); }, [&] { speculate_flat(l); });
+      } else {
+        mesh_layer(l);
+      }
       ++stats_.layers_meshed;
     }
   stats_.mesh_ms = ms_since(t);

@@ -124,6 +124,11 @@ class Scene {
   void render_frame();  ///< render()'s work, in the threads' arena
   void mesh_layer(int l);
   void update_outlines(int l);
+  /// Every curve's outline level before surfaces tie curves together.
+  std::vector<int> curve_levels_alone(int l) const;
+  /// The outlines, region index and flat image of layer l at
+  /// curve_levels_alone(l), while the layer is meshed (render_frame()).
+  void speculate_flat(int l);
   void update_surface(int l, int s);
   void accumulate(int l, const Window& w);
   void compose(const Window& w);
