@@ -227,6 +227,7 @@ void Scene::update_outlines(int l) {
     // speculate_flat() made these outlines and this flat image already (the
     // same levels: the same bits); what rendering the flat image implies:
     L.speculated_levels.clear();
+    ++stats_.flats_overlapped;
     L.flat_dirty = false;
     L.dirty = full_window(width_, height_);
     std::fill(L.surface_dirty.begin(), L.surface_dirty.end(), 1);

@@ -57,6 +57,9 @@ struct FrameStats {
   double mesh_cpu_ms = 0, surface_cpu_ms = 0, raster_cpu_ms = 0, flat_cpu_ms = 0, composite_cpu_ms = 0,
          total_cpu_ms = 0;
   int layers_meshed = 0;
+  /// Layers whose outlines and flat image were made while they were meshed
+  /// (threads > 1) and kept (no mesh tied a curve to another level).
+  int flats_overlapped = 0;
   int surfaces_updated = 0, surfaces_total = 0;
   int heights_reduced = 0;  ///< columns whose height clipping avoidance reduced (all layers, latest evaluation)
   Window recomposed;        ///< the pixels composed again

@@ -409,3 +409,51 @@ TEST(Voronoi, TheExactVertexConstructionGivesTheSameDiagram) {
     expect_consistent(e, c.what + " (exact vertices)");
   }
 }
+
+// segments_within() is exactly the segments within r (brute force), and
+// LocalDistance gives distance()'s values bit for bit inside its disk (and
+// asks the diagram outside it), on a dense curve, an ellipse and the thin
+// boxes whose grids have tiny cells.
+TEST(Voronoi, LocalDistanceIsDistanceBitForBit) {
+  std::mt19937 rng(23);
+  std::vector<std::vector<Segment>> inputs;
+  {
+    std::vector<Vec2> p;
+    for (int i = 0; i <= 8; ++i) p.push_back({119.5 - (i % 3 == 1 ? 6e-14 : 0.0), 0.5 + 15 * i});
+    inputs.push_back(polyline_segments(p, false, 0, 0));
+  }
+  {
+    std::vector<Vec2> p;
+    for (int i = 0; i < 400; ++i) p.push_back({10 + 980.0 * i / 399, 500 + 200 * std::sin(6 * M_PI * i / 399)});
+    inputs.push_back(polyline_segments(p, false, 0, 0));
+  }
+  inputs.push_back(ellipse(10, 4, 90));
+  for (const auto& segs : inputs) {
+    const VoronoiDiagram vd(segs);
+    const Box2 b = vd.domain();
+    const double size = std::hypot(b.x1 - b.x0, b.y1 - b.y0);
+    std::uniform_real_distribution<double> ux(b.x0, b.x1), uy(b.y0, b.y1), u01(0, 1);
+    std::vector<int> near;
+    for (int k = 0; k < 300; ++k) {
+      const Vec2 c{ux(rng), uy(rng)};
+      const double r = size * 0.05 * u01(rng);
+      ASSERT_TRUE(vd.segments_within(c, r, &near));
+      std::vector<int> want;
+      for (int i = 0; i < int(segs.size()); ++i)
+        if (segment_distance(segs[i], c) <= r) want.push_back(i);
+      // (the squared comparison may keep a segment at r up to rounding)
+      for (int i : want) EXPECT_TRUE(std::binary_search(near.begin(), near.end(), i)) << i;
+      for (int i : near) EXPECT_LE(segment_distance(segs[i], c), r * (1 + 1e-12)) << i;
+      EXPECT_TRUE(std::is_sorted(near.begin(), near.end()));
+      LocalDistance local(vd);
+      const double rho = size * 0.02 * u01(rng);
+      local.cover(c, rho);
+      for (int q = 0; q < 20; ++q) {
+        // inside the disk, on its rim and outside it
+        const double t = 2 * M_PI * u01(rng), s = q < 10 ? rho * u01(rng) : q < 15 ? rho : rho * (1 + 3 * u01(rng));
+        const Vec2 p = c + s * Vec2{std::cos(t), std::sin(t)};
+        ASSERT_EQ(local.distance(p), vd.distance(p)) << p.x << "," << p.y;
+      }
+    }
+  }
+}
