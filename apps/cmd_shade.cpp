@@ -59,6 +59,7 @@ shading::SceneOptions scene_options(const Args& a) {
   so.raster_meshing = a.raster;
   so.fix_folds = !a.no_fix_folds;
   so.threads = a.threads;
+  so.medial_axis = !a.svg.empty();  // (the debug SVG draws it)
   return so;
 }
 

@@ -17,7 +17,6 @@ namespace detail {
 
 std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed) {
   const int m = d_.profile == Profile::Shading ? 4 : 3;
-  std::vector<ControlMesh> meshes;
   mesh_cols->clear();
   if (mesh_closed) mesh_closed->clear();
   auto column = [&](int id) {
@@ -28,24 +27,33 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols,
     std::string base = d_.curves[s.curve].name.empty() ? "curve" + std::to_string(s.curve) : d_.curves[s.curve].name;
     return base + (s.slope ? "_slope" : s.side == 0 ? "_left" : "_right");
   };
+  // First which columns make each mesh (in order), then the meshes, which are
+  // independent, in parallel.
+  struct Job {
+    std::vector<int> ids;  ///< the mesh's columns (a slope curve: both strips)
+    size_t first = 0;      ///< a slope curve: ids[0, first) the first strip, the rest the second
+    bool closed = false, closed2 = false, slope = false;
+    std::string name;
+    int curve = 0, side = 0;
+  };
+  std::vector<Job> jobs;
   std::vector<bool> done(strips_.size(), false);
   // slope curves: both strips in one mesh
   for (size_t k = 0; k < strips_.size(); ++k) {
     if (done[k] || !strips_[k].slope) continue;
     for (size_t k2 = k + 1; k2 < strips_.size(); ++k2) {
       if (!strips_[k2].slope || strips_[k2].curve != strips_[k].curve) continue;
-      std::vector<Column> a, b;
-      std::vector<int> ids;
-      for (int id : strips_[k].cols) { a.push_back(column(id)); ids.push_back(id); }
-      for (int id : strips_[k2].cols) { b.push_back(column(id)); ids.push_back(id); }
-      ControlMesh cm = assemble(a, strips_[k].closed, true, m);
-      append_strip(cm, b, strips_[k2].closed, true);
-      cm.name = name_of(strips_[k]);
-      cm.curve = strips_[k].curve;
-      cm.side = 2;
-      meshes.push_back(std::move(cm));
-      mesh_cols->push_back(ids);
-      if (mesh_closed) mesh_closed->push_back(strips_[k].closed);
+      Job job;
+      job.ids = strips_[k].cols;
+      job.first = job.ids.size();
+      job.ids.insert(job.ids.end(), strips_[k2].cols.begin(), strips_[k2].cols.end());
+      job.closed = strips_[k].closed;
+      job.closed2 = strips_[k2].closed;
+      job.slope = true;
+      job.name = name_of(strips_[k]);
+      job.curve = strips_[k].curve;
+      job.side = 2;
+      jobs.push_back(std::move(job));
       done[k] = done[k2] = true;
     }
   }
@@ -77,15 +85,30 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols,
     if (cycle && ids.size() > 1 && cols_[ids.front()].q == cols_[ids.back()].q &&
         cols_[ids.front()].dir == cols_[ids.back()].dir)
       ids.pop_back();
-    std::vector<Column> cs;
-    for (int id : ids) cs.push_back(column(id));
-    ControlMesh cm = assemble(cs, closed, true, m);
-    cm.name = name;
-    cm.curve = strips_[start].curve;
-    cm.side = strips_[start].side;
-    meshes.push_back(std::move(cm));
-    mesh_cols->push_back(ids);
-    if (mesh_closed) mesh_closed->push_back(closed);
+    Job job;
+    job.ids = std::move(ids);
+    job.first = job.ids.size();
+    job.closed = closed;
+    job.name = std::move(name);
+    job.curve = strips_[start].curve;
+    job.side = strips_[start].side;
+    jobs.push_back(std::move(job));
+  }
+  std::vector<ControlMesh> meshes(jobs.size());
+  for_each_index(o_.threads, jobs.size(), size_t{4}, [&](size_t k) {
+    const Job& job = jobs[k];
+    std::vector<Column> a, b;
+    for (size_t i = 0; i < job.ids.size(); ++i) (i < job.first ? a : b).push_back(column(job.ids[i]));
+    ControlMesh cm = assemble(a, job.closed, true, m);
+    if (job.slope) append_strip(cm, b, job.closed2, true);
+    cm.name = job.name;
+    cm.curve = job.curve;
+    cm.side = job.side;
+    meshes[k] = std::move(cm);
+  });
+  for (Job& job : jobs) {
+    mesh_cols->push_back(std::move(job.ids));
+    if (mesh_closed) mesh_closed->push_back(job.closed);
   }
   return meshes;
 }
@@ -210,7 +233,7 @@ OffsetResult Mesher::run() {
   for (size_t c = 0; c < d_.curves.size(); ++c)
     for (size_t i = 0; i < frames_[c].size(); ++i)
       r.debug.normals.push_back({d_.curves[c].curve.points[i], d_.curves[c].curve.points[i] + nl * frames_[c][i].normal});
-  if (vd_ && !o_.raster) r.debug.medial_axis = vd_->medial_axis();
+  if (vd_ && !o_.raster && o_.debug_medial_axis) r.debug.medial_axis = vd_->medial_axis();
   return r;
 }
 

@@ -58,6 +58,9 @@ struct OffsetOptions {
   /// problems only (for diagnosis).
   bool safety_net = true;
   int threads = 0;  ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same result
+  /// Fill OffsetResult::debug's medial axis (exact mode; the `--svg` picture
+  /// draws it). false skips it (rays and normals are kept: they are cheap).
+  bool debug_medial_axis = true;
 };
 
 /// Debug geometry for the SVG (Figs 4.13, 4.15).

@@ -127,6 +127,7 @@ void Scene::mesh_layer(int l) {
     o.raster = options_.raster_meshing;
     o.fix_folds = options_.solution == 2 && options_.fix_folds;
     o.threads = options_.threads;
+    o.debug_medial_axis = options_.medial_axis;
     L.result = offset::make_control_meshes(L.meshed, o);
     L.warnings = L.result.warnings;
   }
@@ -306,33 +307,38 @@ void Scene::update_surface(int l, int s) {
 void Scene::accumulate(int l, const Window& w) {
   LayerState& L = *layers_[l];
   if (w.empty()) return;
-  for (int r = w.r0; r < w.r0 + w.height; ++r) {
-    const size_t row = static_cast<size_t>(r) * width_;
-    std::fill(L.s_lum.begin() + row + w.c0, L.s_lum.begin() + row + w.c0 + w.width, 0.0f);
-    std::fill(L.s_rgb.begin() + row + w.c0, L.s_rgb.begin() + row + w.c0 + w.width, 0.0f);
-    std::fill(L.s_col.begin() + (row + w.c0) * 3, L.s_col.begin() + (row + w.c0 + w.width) * 3, 0.0f);
-  }
-  for (size_t s = 0; s < L.surfaces.size(); ++s) {
-    const SurfaceRaster& R = L.rasters[s];
-    const Window x = intersect(R.window, w);
-    if (x.empty()) continue;
-    const bool rgb = L.surfaces[s].rgb();
-    const int ch = R.channels;
-    for (int r = x.r0; r < x.r0 + x.height; ++r)
-      for (int c = x.c0; c < x.c0 + x.width; ++c) {
-        const size_t src = static_cast<size_t>(r - R.window.r0) * R.window.width + (c - R.window.c0);
-        const float cov = R.coverage[src];
-        if (cov <= 0) continue;
-        const float* v = &R.values[src * ch];
-        const size_t dst = static_cast<size_t>(r) * width_ + c;
-        if (!rgb) {
-          L.s_lum[dst] += cov * v[0];
-        } else {
-          L.s_rgb[dst] += cov * v[0];
-          for (int k = 0; k < 3; ++k) L.s_col[dst * 3 + k] += cov * v[0] * v[1 + k];
+  // Bands of rows in parallel; every pixel sums its surfaces in surface
+  // order, as one serial pass does.
+  for_range(options_.threads, w.height, 16, [&](int b0, int b1) {
+    const Window band{w.c0, w.r0 + b0, w.width, b1 - b0};
+    for (int r = band.r0; r < band.r0 + band.height; ++r) {
+      const size_t row = static_cast<size_t>(r) * width_;
+      std::fill(L.s_lum.begin() + row + w.c0, L.s_lum.begin() + row + w.c0 + w.width, 0.0f);
+      std::fill(L.s_rgb.begin() + row + w.c0, L.s_rgb.begin() + row + w.c0 + w.width, 0.0f);
+      std::fill(L.s_col.begin() + (row + w.c0) * 3, L.s_col.begin() + (row + w.c0 + w.width) * 3, 0.0f);
+    }
+    for (size_t s = 0; s < L.surfaces.size(); ++s) {
+      const SurfaceRaster& R = L.rasters[s];
+      const Window x = intersect(R.window, band);
+      if (x.empty()) continue;
+      const bool rgb = L.surfaces[s].rgb();
+      const int ch = R.channels;
+      for (int r = x.r0; r < x.r0 + x.height; ++r)
+        for (int c = x.c0; c < x.c0 + x.width; ++c) {
+          const size_t src = static_cast<size_t>(r - R.window.r0) * R.window.width + (c - R.window.c0);
+          const float cov = R.coverage[src];
+          if (cov <= 0) continue;
+          const float* v = &R.values[src * ch];
+          const size_t dst = static_cast<size_t>(r) * width_ + c;
+          if (!rgb) {
+            L.s_lum[dst] += cov * v[0];
+          } else {
+            L.s_rgb[dst] += cov * v[0];
+            for (int k = 0; k < 3; ++k) L.s_col[dst * 3 + k] += cov * v[0] * v[1 + k];
+          }
         }
-      }
-  }
+    }
+  });
 }
 
 void Scene::compose(const Window& w) {

@@ -47,6 +47,7 @@ struct SceneOptions {
   bool raster_meshing = false;  ///< offset's --raster (discrete distance transform)
   bool fix_folds = true;     ///< Solution 2: shrink extents where meshes fold (§4.2.4)
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits for all
+  bool medial_axis = false;  ///< keep the medial axis in offset_result().debug (for offset::write_debug_svg)
 };
 
 /// What the last render() did and how long it took (milliseconds).
