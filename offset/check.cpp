@@ -86,13 +86,33 @@ Vec2 common_point(const Tri& a, const Tri& b) {
 
 }  // namespace
 
+
+struct CheckCache::Impl {
+  double tolerance = 0, scale = 0;
+  Box2 all;
+  std::vector<std::vector<std::vector<Vec2>>> polys;  ///< per mesh, per face: the reduced polygon
+  std::vector<Problem> overlaps;  ///< every overlapping pair of triangles (before merging per face pair)
+};
+
+CheckCache::CheckCache() : impl(std::make_unique<Impl>()) {}
+CheckCache::~CheckCache() = default;
+
 CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options) {
+  CheckCache cache;
+  return check_meshes(meshes, options, &cache);
+}
+
+CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options, CheckCache* cache) {
   check_threads(options.threads, "check_meshes: CheckOptions::threads");
+  CheckCache::Impl& memo = *cache->impl;
   CheckReport report;
   Box2 all;
   for (const Mesh* m : meshes)
     for (Vec2 p : m->positions) all.add(p);
-  if (all.empty()) return report;
+  if (all.empty()) {
+    memo = CheckCache::Impl{};
+    return report;
+  }
   const double scale = std::max(std::hypot(all.x1 - all.x0, all.y1 - all.y0), 1e-300);
   const double eps = options.tolerance * scale;
   const double area_eps = eps * eps;  // exactly flat, up to rounding
@@ -100,6 +120,7 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
   // Per mesh, in parallel: its faces' problems and triangles, joined in mesh
   // order afterwards (the same lists as one serial pass).
   struct PerMesh {
+    std::vector<std::vector<Vec2>> polys;
     std::vector<Problem> problems;
     std::vector<Tri> tris;
     int collapsed = 0, checked = 0;
@@ -110,7 +131,8 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
     std::vector<Problem>& problems = per[mi].problems;
     std::vector<Tri>& tris = per[mi].tris;
     // reduced polygons
-    std::vector<std::vector<Vec2>> polys(mesh.num_faces());
+    std::vector<std::vector<Vec2>>& polys = per[mi].polys;
+    polys.resize(mesh.num_faces());
     double total = 0;
     for (int f = 0; f < mesh.num_faces(); ++f) {
       std::vector<Vec2> g;
@@ -144,6 +166,17 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
       }
     }
   });
+  // Against the cache: which faces changed (all of them without a usable one).
+  bool incremental = memo.polys.size() == meshes.size() && memo.tolerance == options.tolerance &&
+                     memo.scale == scale && memo.all.x0 == all.x0 && memo.all.y0 == all.y0 &&
+                     memo.all.x1 == all.x1 && memo.all.y1 == all.y1;
+  for (size_t mi = 0; incremental && mi < meshes.size(); ++mi) incremental = memo.polys[mi].size() == per[mi].polys.size();
+  std::vector<std::vector<char>> changed(meshes.size());
+  for (size_t mi = 0; mi < meshes.size(); ++mi) {
+    changed[mi].assign(per[mi].polys.size(), 1);
+    if (incremental)
+      for (size_t f = 0; f < per[mi].polys.size(); ++f) changed[mi][f] = memo.polys[mi][f] != per[mi].polys[f];
+  }
   std::vector<Problem> problems;
   std::vector<Tri> tris;
   for (PerMesh& pm : per) {
@@ -152,6 +185,15 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
     report.faces_collapsed += pm.collapsed;
     report.faces_checked += pm.checked;
   }
+  std::vector<char> tri_changed(tris.size());
+  for (size_t i = 0; i < tris.size(); ++i) tri_changed[i] = changed[tris[i].mesh][tris[i].face];
+  // The overlaps of two unchanged faces are the earlier ones (their triangles,
+  // and the order of their indices, are the same); the pairs with a changed
+  // triangle are tested below.
+  std::vector<Problem> overlaps;
+  if (incremental)
+    for (const Problem& p : memo.overlaps)
+      if (!changed[p.mesh_a][p.face_a] && !changed[p.mesh_b][p.face_b]) overlaps.push_back(p);
 
   // Broad phase: uniform grid with about one triangle per cell.
   if (!tris.empty()) {
@@ -175,34 +217,66 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
     std::mutex mutex;
     auto work = [&](size_t c0, size_t c1) {
       std::vector<Problem> local;
+      std::vector<int> moved;
       for (size_t c = c0; c < c1; ++c) {
         const std::vector<int>& v = *cells[c];
         const long x = static_cast<long>(keys[c] % stride), y = static_cast<long>(keys[c] / stride);
-        for (size_t i = 0; i < v.size(); ++i)
-          for (size_t k = i + 1; k < v.size(); ++k) {
-            const Tri &a = tris[v[i]], &b = tris[v[k]];
-            if (a.mesh == b.mesh && a.face == b.face) continue;
-            // test each pair once: in the cell of the lower-left corner of the boxes' intersection
-            const double ix = std::max(a.box.x0, b.box.x0), iy = std::max(a.box.y0, b.box.y0);
-            if (ix > std::min(a.box.x1, b.box.x1) || iy > std::min(a.box.y1, b.box.y1)) continue;
-            if (cx(ix) != x || cy(iy) != y) continue;
-            if (!triangles_overlap(a.p, b.p, eps)) continue;
-            const bool same = a.mesh == b.mesh;
-            Problem p{same ? ProblemKind::SelfOverlap : ProblemKind::Overlap, a.mesh, a.face, b.mesh, b.face,
-                      common_point(a, b)};
-            if (std::tie(p.mesh_a, p.face_a) > std::tie(p.mesh_b, p.face_b)) {
-              std::swap(p.mesh_a, p.mesh_b);
-              std::swap(p.face_a, p.face_b);
-            }
-            local.push_back(p);
+        // the pair of triangles ia < ib (the lower index is a)
+        auto test = [&](int ia, int ib) {
+          const Tri &a = tris[ia], &b = tris[ib];
+          if (a.mesh == b.mesh && a.face == b.face) return;
+          // test each pair once: in the cell of the lower-left corner of the boxes' intersection
+          const double ix = std::max(a.box.x0, b.box.x0), iy = std::max(a.box.y0, b.box.y0);
+          if (ix > std::min(a.box.x1, b.box.x1) || iy > std::min(a.box.y1, b.box.y1)) return;
+          if (cx(ix) != x || cy(iy) != y) return;
+          if (!triangles_overlap(a.p, b.p, eps)) return;
+          const bool same = a.mesh == b.mesh;
+          Problem p{same ? ProblemKind::SelfOverlap : ProblemKind::Overlap, a.mesh, a.face, b.mesh, b.face,
+                    common_point(a, b)};
+          if (std::tie(p.mesh_a, p.face_a) > std::tie(p.mesh_b, p.face_b)) {
+            std::swap(p.mesh_a, p.mesh_b);
+            std::swap(p.face_a, p.face_b);
+          }
+          local.push_back(p);
+        };
+        if (!incremental) {
+          for (size_t i = 0; i < v.size(); ++i)
+            for (size_t k = i + 1; k < v.size(); ++k) test(v[i], v[k]);
+          continue;
+        }
+        // only the pairs with a changed triangle (both changed: once, from the lower)
+        moved.clear();
+        for (int t : v)
+          if (tri_changed[t]) moved.push_back(t);
+        for (int i : moved)
+          for (int k : v) {
+            if (k == i || (tri_changed[k] && k < i)) continue;
+            test(std::min(i, k), std::max(i, k));
           }
       }
       std::lock_guard<std::mutex> lock(mutex);
-      problems.insert(problems.end(), local.begin(), local.end());
+      overlaps.insert(overlaps.end(), local.begin(), local.end());
     };
     for_range(options.threads, cells.size(), size_t{64}, work);
   }
+  // Per face pair the overlap with the least point (below); the cache keeps
+  // just that one: a pair of unchanged faces has the same triangle pairs.
   auto key = [](const Problem& p) { return std::make_tuple(static_cast<int>(p.kind), p.mesh_a, p.face_a, p.mesh_b, p.face_b); };
+  auto before = [&](const Problem& a, const Problem& b) {
+    const auto ka = key(a), kb = key(b);
+    if (ka != kb) return ka < kb;
+    return std::pair{a.where.x, a.where.y} < std::pair{b.where.x, b.where.y};
+  };
+  std::sort(overlaps.begin(), overlaps.end(), before);
+  overlaps.erase(std::unique(overlaps.begin(), overlaps.end(), [&](const Problem& a, const Problem& b) { return key(a) == key(b); }),
+                 overlaps.end());
+  problems.insert(problems.end(), overlaps.begin(), overlaps.end());
+  memo.tolerance = options.tolerance;
+  memo.scale = scale;
+  memo.all = all;
+  memo.polys.resize(meshes.size());
+  for (size_t mi = 0; mi < meshes.size(); ++mi) memo.polys[mi] = std::move(per[mi].polys);
+  memo.overlaps = std::move(overlaps);
   // A face pair overlapping in several triangle pairs is found once per pair,
   // in whatever order the parallel broad phase runs: of its duplicates keep
   // the one with the least point, so every run (serial or parallel) reports
@@ -221,9 +295,14 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
 }
 
 CheckReport check_control_meshes(const std::vector<ControlMesh>& meshes, const CheckOptions& options) {
+  CheckCache cache;
+  return check_control_meshes(meshes, options, &cache);
+}
+
+CheckReport check_control_meshes(const std::vector<ControlMesh>& meshes, const CheckOptions& options, CheckCache* cache) {
   std::vector<const Mesh*> ptrs;
   for (const ControlMesh& m : meshes) ptrs.push_back(&m.mesh);
-  return check_meshes(ptrs, options);
+  return check_meshes(ptrs, options, cache);
 }
 
 }  // namespace surf2d::offset

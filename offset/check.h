@@ -8,6 +8,7 @@
 // the vertical row-1/row-2 faces of a 3-row Cornsweet mesh where P_{i,2} lies
 // below P_{i,1}) have no 2D interior and are skipped (counted).
 // Touching along shared edges or at points is allowed.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,9 +52,29 @@ struct CheckReport {
   std::string describe(const std::vector<std::string>& names = {}) const;
 };
 
+/// What a check remembers for the next one of meshes of the same topology
+/// (the fold fix checks again after moving a few columns): the faces'
+/// polygons and every overlapping pair of triangles. Opaque.
+class CheckCache {
+ public:
+  CheckCache();
+  ~CheckCache();
+  CheckCache(const CheckCache&) = delete;
+  CheckCache& operator=(const CheckCache&) = delete;
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
 /// Checks the 2D meshes. O(F log F + pairs in shared grid cells).
 CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options = {});
+/// The same report; with a cache of an earlier check of meshes with as many
+/// faces each, the same tolerance and the same bounding box, only the pairs
+/// of triangles with a face whose polygon changed are tested again (the rest
+/// is the earlier result: a pair's test depends on its two triangles and the
+/// tolerance only). Updates the cache.
+CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOptions& options, CheckCache* cache);
 /// Same for control meshes (their projections).
 CheckReport check_control_meshes(const std::vector<ControlMesh>& meshes, const CheckOptions& options = {});
+CheckReport check_control_meshes(const std::vector<ControlMesh>& meshes, const CheckOptions& options, CheckCache* cache);
 
 }  // namespace surf2d::offset

@@ -170,7 +170,9 @@ OffsetResult Mesher::run() {
   // the check, then at most fix_iterations rounds of shrinking and checking
   const int check_rounds = fix ? 1 + o_.fix_iterations : 1;
   ProgressStage checking("checking " + std::to_string(meshes.size()) + " control mesh(es) for folds", check_rounds);
-  CheckReport report = check_control_meshes(meshes, co);
+  // (the rounds after the first test again only the pairs with a face that moved)
+  CheckCache cache;
+  CheckReport report = check_control_meshes(meshes, co, &cache);
   checking.add(1);
   int checked = 1;
   int shrunk = 0;
@@ -195,7 +197,7 @@ OffsetResult Mesher::run() {
       else shrink_particle(c, len);
     }
     meshes = build(&mesh_cols, &mesh_closed);
-    report = check_control_meshes(meshes, co);
+    report = check_control_meshes(meshes, co, &cache);
     checking.add(1);
     ++checked;
   }

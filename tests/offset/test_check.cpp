@@ -212,3 +212,56 @@ TEST(Check, ReportIsTheSameInEveryRunWhenFacePairsOverlapInManyPlaces) {
     EXPECT_EQ(p.describe(), s.describe());
   }
 }
+
+// The fold fix checks again after moving a few columns, with a CheckCache
+// that retests only the pairs with a moved face: the reports equal a fresh
+// check's (problems, points, counts), whatever moved, also when a move grows
+// the bounding box (then everything is tested again).
+TEST(Check, CachedChecksEqualFreshChecks) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0, 40), jitter(-1.5, 1.5), u01(0, 1);
+  std::vector<Mesh> ms(12);
+  for (auto& m : ms)
+    for (int k = 0; k < 15; ++k) {
+      const Vec2 c{u(rng), u(rng)};
+      std::vector<int> face;
+      for (int i = 0; i < 4; ++i)
+        face.push_back(m.add_vertex(c + Vec2{2 * std::cos(i * M_PI / 2), 2 * std::sin(i * M_PI / 2)}, {0, 0, 0}));
+      m.add_face(face);
+    }
+  std::vector<const Mesh*> ptrs;
+  for (auto& m : ms) ptrs.push_back(&m);
+  CheckOptions o;
+  o.max_problems = 1000000;
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    CheckCache cache;
+    int compared = 0;
+    for (int round = 0; round < 12; ++round) {
+      if (round > 0) {
+        // move a few vertices (round 6: one far out, so the box grows)
+        for (int k = 0; k < 3; ++k) {
+          Mesh& m = ms[rng() % ms.size()];
+          Vec2& p = m.positions[rng() % m.positions.size()];
+          p = round == 6 && k == 0 ? Vec2{-30, 70} : p + Vec2{jitter(rng), jitter(rng)};
+        }
+      }
+      const CheckReport cached = check_meshes(ptrs, o, &cache);
+      const CheckReport fresh = check_meshes(ptrs, o);
+      ASSERT_EQ(cached.problems.size(), fresh.problems.size()) << "round " << round;
+      for (size_t i = 0; i < fresh.problems.size(); ++i) {
+        const Problem &a = cached.problems[i], &b = fresh.problems[i];
+        ASSERT_EQ(static_cast<int>(a.kind), static_cast<int>(b.kind)) << "round " << round << ", problem " << i;
+        ASSERT_EQ(a.mesh_a, b.mesh_a);
+        ASSERT_EQ(a.face_a, b.face_a);
+        ASSERT_EQ(a.mesh_b, b.mesh_b);
+        ASSERT_EQ(a.face_b, b.face_b);
+        ASSERT_EQ(a.where, b.where) << "round " << round << ", problem " << i;
+      }
+      EXPECT_EQ(cached.faces_checked, fresh.faces_checked);
+      EXPECT_EQ(cached.faces_collapsed, fresh.faces_collapsed);
+      compared += static_cast<int>(fresh.problems.size());
+    }
+    EXPECT_GT(compared, 50);  // (the premise: overlaps to find)
+  }
+}
