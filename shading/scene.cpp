@@ -4,6 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <optional>
+#include <string>
+
+#include <tbb/parallel_invoke.h>
 
 #include "core/parallel.h"
 #include "offset/drawing_json.h"
@@ -55,6 +59,7 @@ struct Scene::LayerState {
   std::vector<float> s_lum, s_rgb, s_col;
   Window dirty;
   Warnings warnings;
+  std::vector<int> speculated_levels;  ///< the curve levels speculate_flat() used (empty: none)
 };
 
 Scene::Scene(ShadingDrawing drawing, const SceneOptions& options) : drawing_(std::move(drawing)), options_(options) {
@@ -122,22 +127,37 @@ void Scene::mesh_layer(int l) {
     o.raster = options_.raster_meshing;
     o.fix_folds = options_.solution == 2 && options_.fix_folds;
     o.threads = options_.threads;
+    o.debug_medial_axis = options_.medial_axis;
     L.result = offset::make_control_meshes(L.meshed, o);
     L.warnings = L.result.warnings;
   }
   const auto& curves = L.meshed.curves;
-  for (size_t m = 0; m < L.result.meshes.size(); ++m) {
+  // The surfaces' topologies are independent: built in parallel, kept (and
+  // their warnings given) in mesh order.
+  const size_t nm = L.result.meshes.size();
+  std::vector<std::optional<Surface>> built(nm);
+  std::vector<std::string> failed(nm);
+  for_each_index(options_.threads, nm, size_t{1}, [&](size_t m) {
     const offset::ControlMesh& cm = L.result.meshes[m];
-    if (cm.mesh.num_faces() == 0) continue;
+    if (cm.mesh.num_faces() == 0) return;
     const int side = cm.side == 1 ? 1 : 0;
     const bool rgb = curves.at(cm.curve).composition[side] == offset::Composition::Rgb;
+    try {
+      built[m].emplace(cm, L.meshed, options_.levels, rgb);
+    } catch (const Error& e) {
+      failed[m] = cm.name + ": not rendered (" + e.what() + ")";
+    }
+  });
+  for (size_t m = 0; m < nm; ++m) {
+    const offset::ControlMesh& cm = L.result.meshes[m];
+    if (cm.mesh.num_faces() == 0) continue;
     if (cm.side == 2 && curves.at(cm.curve).composition[0] != curves.at(cm.curve).composition[1])
       L.warnings.push_back(cm.name + ": a slope curve is one surface; it uses the left side's composition");
-    try {
-      L.surfaces.emplace_back(cm, L.meshed, options_.levels, rgb);
+    if (built[m]) {
+      L.surfaces.push_back(std::move(*built[m]));
       L.surface_mesh.push_back(static_cast<int>(m));
-    } catch (const Error& e) {
-      L.warnings.push_back(cm.name + ": not rendered (" + e.what() + ")");
+    } else {
+      L.warnings.push_back(failed[m]);
     }
   }
   L.surface_dirty.assign(L.surfaces.size(), 1);
@@ -148,23 +168,37 @@ void Scene::mesh_layer(int l) {
   L.dirty = full_window(width_, height_);
 }
 
-void Scene::update_outlines(int l) {
-  LayerState& L = *layers_[l];
+std::vector<int> Scene::curve_levels_alone(int l) const {
   const Layer& layer = drawing_.layers[l];
   const auto& curves = layer.curves.curves;
   const double pixel = std::max((view_.x1 - view_.x0) / width_, (view_.y1 - view_.y0) / height_);
   // Pure outlines are refined until their chords stay within 0.1 pixel.
-  L.levels.assign(curves.size(), options_.levels);
-  std::vector<char> meshed(curves.size(), 0);
-  for (int c : L.mesh_index) meshed[c] = 1;
+  std::vector<int> levels(curves.size(), options_.levels);
   for (size_t c = 0; c < curves.size(); ++c) {
-    const bool edge = meshed[c] && curves[c].kind == offset::CurveKind::Boundary &&
+    const bool meshed = !(c < layer.roles.size() && layer.roles[c] == CurveRole::Outline);  // as Layer::meshed()
+    const bool edge = meshed && curves[c].kind == offset::CurveKind::Boundary &&
                       (curves[c].enabled[0] || curves[c].enabled[1]);
-    if (!edge) L.levels[c] = levels_for_tolerance(curves[c].curve, 0.1 * pixel, options_.levels, 8);
+    if (!edge) levels[c] = levels_for_tolerance(curves[c].curve, 0.1 * pixel, options_.levels, 8);
     else if (options_.adaptive_levels)
-      L.levels[c] = levels_for_tolerance(curves[c].curve, options_.chord_pixels * pixel, options_.levels,
-                                         options_.max_levels);
+      levels[c] = levels_for_tolerance(curves[c].curve, options_.chord_pixels * pixel, options_.levels,
+                                       options_.max_levels);
   }
+  return levels;
+}
+
+void Scene::speculate_flat(int l) {
+  LayerState& L = *layers_[l];
+  const Layer& layer = drawing_.layers[l];
+  L.speculated_levels = curve_levels_alone(l);
+  L.outlines = region_outlines(layer, L.speculated_levels);
+  L.region_index = RegionIndex(L.outlines);
+  render_flat(layer.background, L.outlines, view_, width_, height_, options_.threads, &L.flat);
+}
+
+void Scene::update_outlines(int l) {
+  LayerState& L = *layers_[l];
+  const Layer& layer = drawing_.layers[l];
+  L.levels = curve_levels_alone(l);
   // A surface takes the largest level of its curves, and every curve the
   // largest level of its surfaces (merged meshes tie curves together), so the
   // two sides of a boundary curve and the regions along it share one polyline.
@@ -189,9 +223,20 @@ void Scene::update_outlines(int l) {
       L.surfaces[s].set_levels(surface_level[s], L.meshed);
       L.surface_dirty[s] = 1;
     }
+  L.outline_dirty = false;
+  if (!L.speculated_levels.empty() && L.speculated_levels == L.levels) {
+    // speculate_flat() made these outlines and this flat image already (the
+    // same levels: the same bits); what rendering the flat image implies:
+    L.speculated_levels.clear();
+    ++stats_.flats_overlapped;
+    L.flat_dirty = false;
+    L.dirty = full_window(width_, height_);
+    std::fill(L.surface_dirty.begin(), L.surface_dirty.end(), 1);
+    return;
+  }
+  L.speculated_levels.clear();
   L.outlines = region_outlines(layer, L.levels);
   L.region_index = RegionIndex(L.outlines);
-  L.outline_dirty = false;
   L.flat_dirty = true;
 }
 
@@ -262,33 +307,38 @@ void Scene::update_surface(int l, int s) {
 void Scene::accumulate(int l, const Window& w) {
   LayerState& L = *layers_[l];
   if (w.empty()) return;
-  for (int r = w.r0; r < w.r0 + w.height; ++r) {
-    const size_t row = static_cast<size_t>(r) * width_;
-    std::fill(L.s_lum.begin() + row + w.c0, L.s_lum.begin() + row + w.c0 + w.width, 0.0f);
-    std::fill(L.s_rgb.begin() + row + w.c0, L.s_rgb.begin() + row + w.c0 + w.width, 0.0f);
-    std::fill(L.s_col.begin() + (row + w.c0) * 3, L.s_col.begin() + (row + w.c0 + w.width) * 3, 0.0f);
-  }
-  for (size_t s = 0; s < L.surfaces.size(); ++s) {
-    const SurfaceRaster& R = L.rasters[s];
-    const Window x = intersect(R.window, w);
-    if (x.empty()) continue;
-    const bool rgb = L.surfaces[s].rgb();
-    const int ch = R.channels;
-    for (int r = x.r0; r < x.r0 + x.height; ++r)
-      for (int c = x.c0; c < x.c0 + x.width; ++c) {
-        const size_t src = static_cast<size_t>(r - R.window.r0) * R.window.width + (c - R.window.c0);
-        const float cov = R.coverage[src];
-        if (cov <= 0) continue;
-        const float* v = &R.values[src * ch];
-        const size_t dst = static_cast<size_t>(r) * width_ + c;
-        if (!rgb) {
-          L.s_lum[dst] += cov * v[0];
-        } else {
-          L.s_rgb[dst] += cov * v[0];
-          for (int k = 0; k < 3; ++k) L.s_col[dst * 3 + k] += cov * v[0] * v[1 + k];
+  // Bands of rows in parallel; every pixel sums its surfaces in surface
+  // order, as one serial pass does.
+  for_range(options_.threads, w.height, 16, [&](int b0, int b1) {
+    const Window band{w.c0, w.r0 + b0, w.width, b1 - b0};
+    for (int r = band.r0; r < band.r0 + band.height; ++r) {
+      const size_t row = static_cast<size_t>(r) * width_;
+      std::fill(L.s_lum.begin() + row + w.c0, L.s_lum.begin() + row + w.c0 + w.width, 0.0f);
+      std::fill(L.s_rgb.begin() + row + w.c0, L.s_rgb.begin() + row + w.c0 + w.width, 0.0f);
+      std::fill(L.s_col.begin() + (row + w.c0) * 3, L.s_col.begin() + (row + w.c0 + w.width) * 3, 0.0f);
+    }
+    for (size_t s = 0; s < L.surfaces.size(); ++s) {
+      const SurfaceRaster& R = L.rasters[s];
+      const Window x = intersect(R.window, band);
+      if (x.empty()) continue;
+      const bool rgb = L.surfaces[s].rgb();
+      const int ch = R.channels;
+      for (int r = x.r0; r < x.r0 + x.height; ++r)
+        for (int c = x.c0; c < x.c0 + x.width; ++c) {
+          const size_t src = static_cast<size_t>(r - R.window.r0) * R.window.width + (c - R.window.c0);
+          const float cov = R.coverage[src];
+          if (cov <= 0) continue;
+          const float* v = &R.values[src * ch];
+          const size_t dst = static_cast<size_t>(r) * width_ + c;
+          if (!rgb) {
+            L.s_lum[dst] += cov * v[0];
+          } else {
+            L.s_rgb[dst] += cov * v[0];
+            for (int k = 0; k < 3; ++k) L.s_col[dst * 3 + k] += cov * v[0] * v[1 + k];
+          }
         }
-      }
-  }
+    }
+  });
 }
 
 void Scene::compose(const Window& w) {
@@ -365,7 +415,15 @@ void Scene::render_frame() {
   double c = cpu_now_ms();
   for (int l = 0; l < nl; ++l)
     if (layers_[l]->mesh_dirty) {
-      mesh_layer(l);
+      if (capped_threads(options_.threads) != 1 && tbb::this_task_arena::max_concurrency() > 1) {
+        // The serial parts of meshing (the Voronoi diagram) leave a thread
+        // idle: meanwhile the outlines and the flat image are made with the
+        // curves' own levels, kept if the meshes tie no curves to other
+        // levels (update_outlines() checks; else they are made again).
+        tbb::parallel_invoke([&] { mesh_layer(l); }, [&] { speculate_flat(l); });
+      } else {
+        mesh_layer(l);
+      }
       ++stats_.layers_meshed;
     }
   stats_.mesh_ms = ms_since(t);
@@ -376,7 +434,7 @@ void Scene::render_frame() {
     LayerState& L = *layers_[l];
     if (L.outline_dirty) update_outlines(l);
     if (L.flat_dirty) {
-      L.flat = render_flat(drawing_.layers[l].background, L.outlines, view_, width_, height_, options_.threads);
+      render_flat(drawing_.layers[l].background, L.outlines, view_, width_, height_, options_.threads, &L.flat);
       L.flat_dirty = false;
       L.dirty = full_window(width_, height_);
       // the clip bounds follow the flat colours

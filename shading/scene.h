@@ -47,6 +47,7 @@ struct SceneOptions {
   bool raster_meshing = false;  ///< offset's --raster (discrete distance transform)
   bool fix_folds = true;     ///< Solution 2: shrink extents where meshes fold (§4.2.4)
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits for all
+  bool medial_axis = false;  ///< keep the medial axis in offset_result().debug (for offset::write_debug_svg)
 };
 
 /// What the last render() did and how long it took (milliseconds).
@@ -57,6 +58,9 @@ struct FrameStats {
   double mesh_cpu_ms = 0, surface_cpu_ms = 0, raster_cpu_ms = 0, flat_cpu_ms = 0, composite_cpu_ms = 0,
          total_cpu_ms = 0;
   int layers_meshed = 0;
+  /// Layers whose outlines and flat image were made while they were meshed
+  /// (threads > 1) and kept (no mesh tied a curve to another level).
+  int flats_overlapped = 0;
   int surfaces_updated = 0, surfaces_total = 0;
   int heights_reduced = 0;  ///< columns whose height clipping avoidance reduced (all layers, latest evaluation)
   Window recomposed;        ///< the pixels composed again
@@ -124,6 +128,11 @@ class Scene {
   void render_frame();  ///< render()'s work, in the threads' arena
   void mesh_layer(int l);
   void update_outlines(int l);
+  /// Every curve's outline level before surfaces tie curves together.
+  std::vector<int> curve_levels_alone(int l) const;
+  /// The outlines, region index and flat image of layer l at
+  /// curve_levels_alone(l), while the layer is meshed (render_frame()).
+  void speculate_flat(int l);
   void update_surface(int l, int s);
   void accumulate(int l, const Window& w);
   void compose(const Window& w);
