@@ -37,6 +37,13 @@ void check_raster_input(const RasterMesh& m, const RasterOptions& o) {
   if (o.tile_size < 8 || o.tile_size > 1024 || (o.tile_size & (o.tile_size - 1)) != 0)
     throw ArgumentError("rasterize: tile size " + std::to_string(o.tile_size) + " must be a power of two in 8..1024");
   check_threads(o.threads, "rasterize: RasterOptions::threads");
+  const RasterOptions::Window& w = o.window;
+  if (!(w.x0 == 0 && w.y0 == 0 && w.x1 == 0 && w.y1 == 0) &&
+      (w.empty() || w.x0 < 0 || w.y0 < 0 || w.x1 > o.width || w.y1 > o.height))
+    throw ArgumentError("rasterize: window [" + std::to_string(w.x0) + ", " + std::to_string(w.x1) + ") x [" +
+                        std::to_string(w.y0) + ", " + std::to_string(w.y1) + ") is not a non-empty part of the " +
+                        std::to_string(o.width) + " x " + std::to_string(o.height) +
+                        " image; give 0 <= x0 < x1 <= width and 0 <= y0 < y1 <= height (all 0: the whole image)");
   if (m.channels < 1 || m.channels > kMaxRasterChannels)
     throw ArgumentError("rasterize: " + std::to_string(m.channels) + " channels per vertex; give 1.." +
                         std::to_string(kMaxRasterChannels));

@@ -370,7 +370,9 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
 }
 
 // Runs the phases and hands each shaded tile to sink(tile_values): per band
-// of tile_size rows its coverage, then its tiles from left to right.
+// of tile_size rows its coverage, then its tiles from left to right; with a
+// window only the bands and tiles that meet it, whole (so that each of its
+// pixels is computed exactly as in the whole image).
 template <int C, class Sink>
 void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, const Sink& sink) {
   auto setup = std::make_unique<ProgressStage>("preparing the rasteriser", 1);  // (core/progress.h)
@@ -379,21 +381,27 @@ void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, const Sink&
   const detail::CoverageBands coverage(s, o);
   const RasterBins bins = detail::bin_raster_triangles(s, o);
   setup.reset();
-  const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
+  // the tiles that meet the window (all without one)
+  const int T = o.tile_size;
+  const bool all = o.window.empty();
+  const int bx0 = all ? 0 : o.window.x0 / T, bx1 = all ? bins.tiles_x : (o.window.x1 + T - 1) / T;
+  const int by0 = all ? 0 : o.window.y0 / T, by1 = all ? bins.tiles_y : (o.window.y1 + T - 1) / T;
+  const size_t ntiles = static_cast<size_t>(bx1 - bx0) * (by1 - by0);
   ProgressStage progress("rasterising", static_cast<long long>(ntiles));  // (core/progress.h)
-  for_range(o.threads, size_t(bins.tiles_y), size_t{1}, [&](size_t b, size_t e) {
+  for_range(o.threads, size_t(by1 - by0), size_t{1}, [&](size_t b, size_t e) {
     TileValues tv;
     std::vector<double> acc;
     std::vector<float> alpha(static_cast<size_t>(o.tile_size) * o.width);
-    for (size_t band = b; band < e; ++band) {
-      coverage.band(static_cast<int>(band), acc, alpha.data());
+    for (size_t k = b; k < e; ++k) {
+      const int band = by0 + static_cast<int>(k);
+      coverage.band(band, acc, alpha.data());
       tv.alpha = alpha.data();
-      for (int tx = 0; tx < bins.tiles_x; ++tx) {
-        shade_tile<C>(s, vals, mesh.channels, bins, alpha.data(), o, static_cast<int>(band) * bins.tiles_x + tx, tv);
+      for (int tx = bx0; tx < bx1; ++tx) {
+        shade_tile<C>(s, vals, mesh.channels, bins, alpha.data(), o, band * bins.tiles_x + tx, tv);
         sink(tv);
       }
     }
-    progress.add(static_cast<long long>(e - b) * bins.tiles_x);
+    progress.add(static_cast<long long>(e - b) * (bx1 - bx0));
   });
 }
 
@@ -485,16 +493,21 @@ void write_scanline_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Pn
 template <int C>
 void rasterize_channels_as(const RasterMesh& mesh, const RasterOptions& o, ChannelImage& img) {
   const int n = mesh.channels;
-  img.values.assign(static_cast<size_t>(o.width) * o.height * n, 0.0f);
-  img.coverage.assign(static_cast<size_t>(o.width) * o.height, 0.0f);
+  img.values.assign(static_cast<size_t>(img.width) * img.height * n, 0.0f);
+  img.coverage.assign(static_cast<size_t>(img.width) * img.height, 0.0f);
+  // the tile's part inside the image (img.x0, img.y0, img.width, img.height of the whole one)
+  const int wx0 = img.x0, wy0 = img.y0, wx1 = img.x0 + img.width, wy1 = img.y0 + img.height;
   rasterize_tiles<C>(mesh, o, [&](const TileValues& tv) {
-    for (int r = 0; r < tv.h; ++r) {
-      float* out = img.pixel(tv.x0, tv.y0 + r);
-      float* cov = img.coverage.data() + static_cast<size_t>(tv.y0 + r) * o.width + tv.x0;
-      const float* al = tv.alpha + static_cast<size_t>(r) * o.width + tv.x0;
-      const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
-      const float* in = tv.val.data() + static_cast<size_t>(r) * tv.w * n;
-      for (int cx = 0; cx < tv.w; ++cx, out += n, in += n) {
+    const int c0 = std::max(tv.x0, wx0), c1 = std::min(tv.x0 + tv.w, wx1);
+    const int r0 = std::max(tv.y0, wy0), r1 = std::min(tv.y0 + tv.h, wy1);
+    for (int y = r0; y < r1; ++y) {
+      const int r = y - tv.y0;
+      float* out = img.pixel(c0 - wx0, y - wy0);
+      float* cov = img.coverage.data() + static_cast<size_t>(y - wy0) * img.width + (c0 - wx0);
+      const float* al = tv.alpha + static_cast<size_t>(r) * o.width + c0;
+      const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w + (c0 - tv.x0);
+      const float* in = tv.val.data() + (static_cast<size_t>(r) * tv.w + (c0 - tv.x0)) * n;
+      for (int cx = 0; cx < c1 - c0; ++cx, out += n, in += n) {
         if (!(al[cx] > 0) || own[cx] == 0) continue;  // no value found: not drawn (values stay 0)
         cov[cx] = al[cx];
         std::copy(in, in + Channels<C>::get(n), out);
@@ -521,6 +534,10 @@ ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& opt
   detail::check_raster_input(mesh, options);
   ChannelImage img;
   img.width = options.width, img.height = options.height, img.channels = mesh.channels;
+  if (!options.window.empty()) {
+    img.x0 = options.window.x0, img.y0 = options.window.y0;
+    img.width = options.window.x1 - options.window.x0, img.height = options.window.y1 - options.window.y0;
+  }
   with_threads(options.threads, [&] {
     switch (mesh.channels) {
       case 1: return rasterize_channels_as<1>(mesh, options, img);
@@ -545,6 +562,8 @@ void rasterize_color(const RasterMesh& mesh, ColorSpace space, const RasterOptio
     throw ArgumentError(std::string(what) + ": a colour image needs 3 channels per vertex, not " +
                         std::to_string(mesh.channels));
   detail::check_raster_input(mesh, options);
+  if (!options.window.empty())
+    throw ArgumentError(std::string(what) + ": a sub-window (RasterOptions::window) is for rasterize_channels() only");
   with_threads(options.threads, [&] {
     prepare();
     const SrgbEncoder enc(space);

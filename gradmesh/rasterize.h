@@ -40,6 +40,17 @@
 //   and the N-channel result for 3 channels equals the colour path's
 //   interpolated values bit for bit (before the sRGB conversion).
 // * Any view window is rendered from the vectors (zooming never resamples).
+// * A sub-window (RasterOptions::window, rasterize_channels() only): the
+//   pixels [x0, x1) x [y0, y1) of the width x height image, and only those,
+//   in an image of the window's size (pixel (col, row) of the result is pixel
+//   (x0 + col, y0 + row) of the whole image) — the same bits as the whole
+//   image's, because everything is computed in the whole image's pixel
+//   coordinates: the tiles that meet the window are shaded whole (the same
+//   bins, the same nearest-point passes) and their bands' coverage is
+//   prefix-summed from column 0. Local updates (the Cornsweet stroke viewer's
+//   D, strokes/incremental.h) re-render the window their change can reach.
+//   Cost: the tiles meeting the window plus the full-width coverage rows of
+//   their bands, besides the set-up (O(vertices + triangles)).
 //
 // Cost: O(pixels * channels + triangle rows + boundary-edge crossings); memory
 // O(vertices * channels + triangles) besides the output image.
@@ -76,6 +87,13 @@ struct RasterOptions {
   int width = 0, height = 0; ///< image size in pixels (validated: 1..32768, <= 2^28 pixels)
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
   int tile_size = 64;        ///< tile side in pixels: a power of two in 8..1024
+  /// Pixels of the width x height image to produce, [x0, x1) x [y0, y1)
+  /// (rasterize_channels() only; see above). Empty (x1 <= x0): all.
+  struct Window {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    friend bool operator==(const Window&, const Window&) = default;
+  } window;
 };
 
 /// Most channels rasterize_channels() accepts.
@@ -120,6 +138,7 @@ RasterMesh raster_mesh_with_seams(const RefinedMesh& mesh, std::vector<Vec2>& po
 /// channels + c].
 struct ChannelImage {
   int width = 0, height = 0, channels = 0;
+  int x0 = 0, y0 = 0;  ///< where pixel (0, 0) lies in the whole image (RasterOptions::window)
   std::vector<float> values;    ///< width * height * channels (0 where coverage is 0)
   std::vector<float> coverage;  ///< width * height, in [0, 1]: exact covered area fraction
 
@@ -132,7 +151,8 @@ struct ChannelImage {
   float coverage_at(int col, int row) const { return coverage[static_cast<std::size_t>(row) * width + col]; }
 };
 
-/// Rasterises `mesh`'s channels. Throws ArgumentError for a bad view, size,
+/// Rasterises `mesh`'s channels (of options.window when it is not empty).
+/// Throws ArgumentError for a bad view, size, window (outside the image),
 /// tile size or thread count, for channels outside 1..kMaxRasterChannels, a
 /// stride smaller than channels, a null `values`, faces whose indices are
 /// out of range or with fewer than 3 vertices (naming the face). Faces with a
