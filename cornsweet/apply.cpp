@@ -9,6 +9,37 @@
 #include "core/parallel.h"
 
 namespace surf2d::cornsweet {
+namespace {
+
+// The rasteriser's view of the tessellated surfaces: D, surface index.
+RasterMesh depth_mesh(const SurfaceMesh& mesh) {
+  RasterMesh rm;
+  rm.positions = mesh.positions;
+  rm.values = mesh.values.data();
+  rm.channels = 2;  // D, surface index
+  rm.face_offsets = mesh.face_offsets;
+  rm.face_vertices = mesh.face_vertices;
+  return rm;
+}
+
+// D, owner and coverage of the pixels of `img` (the window at img.x0, img.y0) into `out`.
+void store_depth(const ChannelImage& img, int width, DepthImage& out) {
+  for (int r = 0; r < img.height; ++r)
+    for (int c = 0; c < img.width; ++c) {
+      const std::size_t k = std::size_t(r) * img.width + c;
+      const std::size_t i = std::size_t(img.y0 + r) * width + (img.x0 + c);
+      const float cov = img.coverage[k];
+      out.coverage.v[i] = cov;
+      out.D.v[i] = 0;
+      out.owner[i] = -1;
+      if (cov <= 0) continue;
+      out.D.v[i] = img.values[2 * k];
+      out.owner[i] = static_cast<int>(std::lround(img.values[2 * k + 1]));
+    }
+}
+
+}  // namespace
+
 DepthImage render_depth(const SurfaceMesh& mesh, int width, int height, int threads) {
   if (width < 1 || height < 1) throw ArgumentError("cornsweet: render_depth: empty image");
   DepthImage out;
@@ -16,26 +47,38 @@ DepthImage render_depth(const SurfaceMesh& mesh, int width, int height, int thre
   out.coverage = Plane(width, height);
   out.owner.assign(std::size_t(width) * height, -1);
   if (mesh.positions.empty()) return out;
-  RasterMesh rm;
-  rm.positions = mesh.positions;
-  rm.values = mesh.values.data();
-  rm.channels = 2;  // D, surface index
-  rm.face_offsets = mesh.face_offsets;
-  rm.face_vertices = mesh.face_vertices;
   RasterOptions ro;
   ro.view = {0, 0, double(width), double(height)};
   ro.width = width;
   ro.height = height;
   ro.threads = threads;
-  const ChannelImage img = rasterize_channels(rm, ro);
-  for (std::size_t i = 0; i < out.owner.size(); ++i) {
-    const float cov = img.coverage[i];
-    out.coverage.v[i] = cov;
-    if (cov <= 0) continue;
-    out.D.v[i] = img.values[2 * i];
-    out.owner[i] = static_cast<int>(std::lround(img.values[2 * i + 1]));
-  }
+  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out);
   return out;
+}
+
+void render_depth_rect(const SurfaceMesh& mesh, int width, int height, const PixelRect& rect, DepthImage& out,
+                       int threads) {
+  if (width < 1 || height < 1) throw ArgumentError("cornsweet: render_depth: empty image");
+  const std::size_t n = std::size_t(width) * height;
+  if (out.D.width != width || out.D.height != height || out.coverage.v.size() != n || out.owner.size() != n)
+    throw ArgumentError("cornsweet: render_depth_rect: image sizes differ");
+  const PixelRect r = rect.grown(0, width, height);
+  if (r.empty()) return;
+  if (mesh.positions.empty()) {
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) {
+        const std::size_t i = std::size_t(y) * width + x;
+        out.D.v[i] = 0, out.coverage.v[i] = 0, out.owner[i] = -1;
+      }
+    return;
+  }
+  RasterOptions ro;
+  ro.view = {0, 0, double(width), double(height)};
+  ro.width = width;
+  ro.height = height;
+  ro.threads = threads;
+  ro.window = {r.x0, r.y0, r.x1, r.y1};
+  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out);
 }
 
 SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net, int width, int height,
@@ -81,9 +124,29 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
 ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector<CornsweetSurface>& surfaces,
                         const Mask& edges, const Headroom& room, const ApplyOptions& o, int threads) {
   const int W = dep.D.width, H = dep.D.height;
-  if (sides.width != W || sides.height != H || edges.width != W || edges.height != H || room.up_pixel.width != W)
+  DepthImage raw;
+  raw.D = std::move(dep.D);
+  raw.owner = std::move(dep.owner);
+  dep.D = Plane(W, H);
+  dep.owner.assign(raw.owner.size(), -1);
+  return finish_depth_rect(raw, dep, sides, surfaces, edges, room, o, PixelRect{0, 0, W, H}, nullptr, threads);
+}
+
+int finish_reach(const ApplyOptions& o) { return (o.fill ? 2 * std::max(0, o.fill_radius) + 2 : 0) + 1; }
+
+ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideMap& sides,
+                             const std::vector<CornsweetSurface>& surfaces, const Mask& edges, const Headroom& room,
+                             const ApplyOptions& o, const PixelRect& rect, std::vector<std::uint8_t>* flags,
+                             int threads) {
+  const int W = raw.D.width, H = raw.D.height;
+  const std::size_t n = std::size_t(W) * H;
+  if (sides.width != W || sides.height != H || edges.width != W || edges.height != H || room.up_pixel.width != W ||
+      room.up_pixel.height != H || raw.owner.size() != n || out.D.width != W || out.D.height != H ||
+      out.owner.size() != n || (flags && flags->size() != n))
     throw ArgumentError("cornsweet: finish_depth: image sizes differ");
+  const PixelRect f = rect.grown(0, W, H);
   ApplyStats st;
+  if (f.empty()) return st;
   // (curve, side) pairs of every surface, and which pairs have a surface
   std::vector<std::vector<std::pair<int, int>>> pairs(surfaces.size());
   std::vector<std::vector<int>> curves_of(surfaces.size());
@@ -105,122 +168,139 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
   auto has_curve = [&](int s, int c) { return std::binary_search(curves_of[s].begin(), curves_of[s].end(), c); };
   std::vector<std::uint8_t> meshed(std::size_t(max_curve + 1) * 2, 0);  // (curve, side) has a surface
   for (const auto& ps : pairs)
-    for (auto [c, side] : ps) meshed[std::size_t(c) * 2 + side] = 1;
+    for (const auto& p : ps) meshed[std::size_t(p.first) * 2 + p.second] = 1;
+  auto inside = [](const PixelRect& r, int x, int y) { return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1; };
+
+  // Each stage reads its predecessor within its reach, so it runs on a
+  // rectangle that much larger than the next one's: the fill's on f grown by
+  // the anti-aliasing's 1 pixel, the wrong side's on that grown by the fill's
+  // reach. Buffers are per rectangle (row-major in it).
+  const int R = 2 * o.fill_radius + 2;
+  const PixelRect r2 = f.grown(o.antialias ? 1 : 0, W, H);
+  const PixelRect r1 = r2.grown(o.fill ? std::max(0, R) : 0, W, H);
+  struct Buf {
+    PixelRect r;
+    int w = 0;
+    std::vector<float> D;
+    std::vector<int> owner;
+    std::size_t at(int x, int y) const { return std::size_t(y - r.y0) * w + (x - r.x0); }
+  };
+  auto rows = [&](const PixelRect& r, const auto& body) {
+    for_each_index(threads, r.y1 - r.y0, 4, [&](int k) { body(r.y0 + k); });
+  };
+  std::vector<std::uint8_t> fl(std::size_t(f.x1 - f.x0) * (f.y1 - f.y0), 0);  // flags of f
+  auto flag = [&](int x, int y) -> std::uint8_t& { return fl[std::size_t(y - f.y0) * (f.x1 - f.x0) + (x - f.x0)]; };
 
   // 1. wrong side: painted by a surface that does not belong to the pixel's (curve, side)
-  if (o.zero_wrong_side) {
-    std::vector<long long> per_row(H, 0);
-    for_each_index(threads, H, 4, [&](int y) {
-      for (std::size_t i = std::size_t(y) * W, end = i + W; i < end; ++i) {
-        const int s = dep.owner[i];
-        if (s < 0 || s >= static_cast<int>(surfaces.size())) continue;
-        const int c = sides.curve[i], side = sides.side[i];
-        if (c < 0 || side < 0) continue;
-        if (has_pair(s, c, side)) continue;
-        if (has_curve(s, c) || sides.distance.v[i] < 2) {
-          dep.D.v[i] = 0;
-          dep.owner[i] = -1;
-          ++per_row[y];
-        }
+  Buf b1;
+  b1.r = r1, b1.w = r1.x1 - r1.x0;
+  b1.D.resize(std::size_t(b1.w) * (r1.y1 - r1.y0));
+  b1.owner.resize(b1.D.size());
+  rows(r1, [&](int y) {
+    for (int x = r1.x0; x < r1.x1; ++x) {
+      const std::size_t i = std::size_t(y) * W + x, k = b1.at(x, y);
+      b1.D[k] = raw.D.v[i];
+      b1.owner[k] = raw.owner[i];
+      if (!o.zero_wrong_side) continue;
+      const int s = raw.owner[i];
+      if (s < 0 || s >= static_cast<int>(surfaces.size())) continue;
+      const int c = sides.curve[i], side = sides.side[i];
+      if (c < 0 || side < 0) continue;
+      if (has_pair(s, c, side)) continue;
+      if (has_curve(s, c) || sides.distance.v[i] < 2) {
+        b1.D[k] = 0;
+        b1.owner[k] = -1;
+        if (inside(f, x, y)) flag(x, y) |= 1;
       }
-    });
-    for (long long k : per_row) st.wrong_side += k;
-  }
+    }
+  });
   // 2. fill: unpainted pixels near an edge whose side has a surface, from the
   // nearest painted pixels of that side along the row and the column
-  if (o.fill) {
-    const Plane D0 = dep.D;
-    const std::vector<int> owner0 = dep.owner;
-    const int R = 2 * o.fill_radius + 2;
-    std::vector<int> new_owner(owner0.size(), -1);
-    std::vector<float> new_d(owner0.size(), 0.0f);
-    for_each_index(threads, H, 4, [&](int y) {
-      for (int x = 0; x < W; ++x) {
-        const std::size_t i = std::size_t(y) * W + x;
-        if (owner0[i] >= 0) continue;
-        const int c = sides.curve[i], side = sides.side[i];
-        if (c < 0 || side < 0 || sides.distance.v[i] > o.fill_radius) continue;
-        if (!meshed[std::size_t(c) * 2 + side]) continue;
-        double sum = 0;
-        int parts = 0, donor = -1;
-        for (int axis = 0; axis < 2; ++axis) {
-          double val[2] = {0, 0};
-          int dist[2] = {0, 0};
-          bool found[2] = {false, false};
-          for (int dir = 0; dir < 2; ++dir)
-            for (int k = 1; k <= R; ++k) {
-              const int qx = axis == 0 ? x + (dir ? k : -k) : x, qy = axis == 1 ? y + (dir ? k : -k) : y;
-              if (qx < 0 || qy < 0 || qx >= W || qy >= H) break;
-              const std::size_t q = std::size_t(qy) * W + qx;
-              const int s = owner0[q];
-              if (s >= 0 && has_pair(s, c, side)) {
-                val[dir] = D0.v[q];
-                dist[dir] = k;
-                found[dir] = true;
-                donor = s;
-                break;
-              }
+  Buf b2;
+  b2.r = r2, b2.w = r2.x1 - r2.x0;
+  b2.D.resize(std::size_t(b2.w) * (r2.y1 - r2.y0));
+  b2.owner.resize(b2.D.size());
+  rows(r2, [&](int y) {
+    for (int x = r2.x0; x < r2.x1; ++x) {
+      const std::size_t i = std::size_t(y) * W + x, k1 = b1.at(x, y), k = b2.at(x, y);
+      b2.D[k] = b1.D[k1];
+      b2.owner[k] = b1.owner[k1];
+      if (!o.fill || b1.owner[k1] >= 0) continue;
+      const int c = sides.curve[i], side = sides.side[i];
+      if (c < 0 || side < 0 || sides.distance.v[i] > o.fill_radius) continue;
+      if (!meshed[std::size_t(c) * 2 + side]) continue;
+      double sum = 0;
+      int parts = 0, donor = -1;
+      for (int axis = 0; axis < 2; ++axis) {
+        double val[2] = {0, 0};
+        int dist[2] = {0, 0};
+        bool found[2] = {false, false};
+        for (int dir = 0; dir < 2; ++dir)
+          for (int s = 1; s <= R; ++s) {
+            const int qx = axis == 0 ? x + (dir ? s : -s) : x, qy = axis == 1 ? y + (dir ? s : -s) : y;
+            if (qx < 0 || qy < 0 || qx >= W || qy >= H) break;
+            const std::size_t q = b1.at(qx, qy);
+            const int sf = b1.owner[q];
+            if (sf >= 0 && has_pair(sf, c, side)) {
+              val[dir] = b1.D[q];
+              dist[dir] = s;
+              found[dir] = true;
+              donor = sf;
+              break;
             }
-          if (found[0] && found[1]) {
-            sum += (dist[1] * val[0] + dist[0] * val[1]) / (dist[0] + dist[1]);
-            ++parts;
-          } else if (found[0] || found[1]) {
-            sum += found[0] ? val[0] : val[1];
-            ++parts;
           }
-        }
-        if (parts > 0) {
-          new_d[i] = static_cast<float>(sum / parts);
-          new_owner[i] = donor;
+        if (found[0] && found[1]) {
+          sum += (dist[1] * val[0] + dist[0] * val[1]) / (dist[0] + dist[1]);
+          ++parts;
+        } else if (found[0] || found[1]) {
+          sum += found[0] ? val[0] : val[1];
+          ++parts;
         }
       }
-    });
-    for (std::size_t i = 0; i < new_owner.size(); ++i)
-      if (new_owner[i] >= 0) {
-        dep.D.v[i] = new_d[i];
-        dep.owner[i] = new_owner[i];
-        ++st.filled;
+      if (parts > 0) {
+        b2.D[k] = static_cast<float>(sum / parts);
+        b2.owner[k] = donor;
+        if (inside(f, x, y)) flag(x, y) |= 2;
       }
-  }
+    }
+  });
   // 3. anti-aliasing: inside the 3 x 3 dilation of the edge image, D is
-  // replaced by its 3 x 3 Gaussian blur (sigma = 1)
-  if (o.antialias) {
-    const double e = std::exp(-0.5 / (o.aa_sigma * o.aa_sigma));
-    const float w1 = static_cast<float>(e / (1 + 2 * e)), w0 = static_cast<float>(1 / (1 + 2 * e));
-    const Plane D0 = dep.D;
-    std::vector<std::uint8_t> rowband(std::size_t(W) * H, 0);  // edges dilated along rows
-    for_each_index(threads, H, 4, [&](int y) {
-      for (int x = 0; x < W; ++x)
-        rowband[std::size_t(y) * W + x] = edges.at(x, y) || (x > 0 && edges.at(x - 1, y)) || (x + 1 < W && edges.at(x + 1, y));
-    });
-    for_each_index(threads, H, 4, [&](int y) {
-      const std::uint8_t* up = rowband.data() + std::size_t(std::max(0, y - 1)) * W;
-      const std::uint8_t* mid = rowband.data() + std::size_t(y) * W;
-      const std::uint8_t* down = rowband.data() + std::size_t(std::min(H - 1, y + 1)) * W;
-      const int ym = std::max(0, y - 1), yp = std::min(H - 1, y + 1);
-      for (int x = 0; x < W; ++x) {
-        if (!(up[x] || mid[x] || down[x])) continue;
+  // replaced by its 3 x 3 Gaussian blur (sigma = 1); then 4. the guard: no
+  // pixel leaves its headroom
+  const double e = std::exp(-0.5 / (o.aa_sigma * o.aa_sigma));
+  const float w1 = static_cast<float>(e / (1 + 2 * e)), w0 = static_cast<float>(1 / (1 + 2 * e));
+  auto rowband = [&](int x, int y) {
+    return edges.at(x, y) || (x > 0 && edges.at(x - 1, y)) || (x + 1 < W && edges.at(x + 1, y));
+  };
+  rows(f, [&](int y) {
+    const int ym = std::max(0, y - 1), yp = std::min(H - 1, y + 1);
+    for (int x = f.x0; x < f.x1; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      float d = b2.D[b2.at(x, y)];
+      out.owner[i] = b2.owner[b2.at(x, y)];
+      if (o.antialias && (rowband(x, ym) || rowband(x, y) || rowband(x, yp))) {
         const int xm = std::max(0, x - 1), xp = std::min(W - 1, x + 1);
-        auto rowsum = [&](int yy) { return w1 * D0.at(xm, yy) + w0 * D0.at(x, yy) + w1 * D0.at(xp, yy); };
-        dep.D.at(x, y) = w1 * rowsum(ym) + w0 * rowsum(y) + w1 * rowsum(yp);
+        auto rowsum = [&](int yy) {
+          return w1 * b2.D[b2.at(xm, yy)] + w0 * b2.D[b2.at(x, yy)] + w1 * b2.D[b2.at(xp, yy)];
+        };
+        d = w1 * rowsum(ym) + w0 * rowsum(y) + w1 * rowsum(yp);
       }
-    });
-  }
-  // 4. the guard: no pixel leaves its headroom
-  if (o.guard) {
-    std::vector<long long> per_row(H, 0);
-    for_each_index(threads, H, 4, [&](int y) {
-      for (std::size_t i = std::size_t(y) * W, end = i + W; i < end; ++i) {
-        const float d = dep.D.v[i];
+      if (o.guard) {
         const float c = std::clamp(d, -room.down_pixel.v[i], room.up_pixel.v[i]);
-        if (c != d) {
-          dep.D.v[i] = c;
-          ++per_row[y];
-        }
+        if (c != d) flag(x, y) |= 4;
+        d = c;
       }
-    });
-    for (long long k : per_row) st.guarded += k;
-  }
+      out.D.v[i] = d;
+    }
+  });
+  for (int y = f.y0; y < f.y1; ++y)
+    for (int x = f.x0; x < f.x1; ++x) {
+      const std::uint8_t g = flag(x, y);
+      st.wrong_side += g & 1;
+      st.filled += (g >> 1) & 1;
+      st.guarded += (g >> 2) & 1;
+      if (flags) (*flags)[std::size_t(y) * W + x] = g;
+    }
   return st;
 }
 

@@ -153,6 +153,24 @@ void lab_opponents(const LinearImage& im, Plane& a, Plane& b, int threads) {
   });
 }
 
+namespace {
+
+// Y_o = 10^(D + log10(1 + Y)) - 1 = (1 + Y) 10^D - 1 at pixel i, into s.
+inline void log_gain_pixel(const LinearImage& lin, std::size_t i, float d, int colors, float* s) {
+  const float y = lin.Y.v[i];
+  const float yo = std::max(0.0f, (1.0f + y) * std::exp(d * 2.302585093f) - 1.0f);
+  const float* rgb = lin.rgb.data() + i * 3;
+  if (y > 1e-6f) {
+    const float k = yo / y;
+    for (int c = 0; c < colors; ++c) s[c] = srgb_encode(k * rgb[colors == 1 ? 0 : c]);
+  } else {
+    const float g = srgb_encode(yo / 100.0f);
+    for (int c = 0; c < colors; ++c) s[c] = g;
+  }
+}
+
+}  // namespace
+
 photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, const Plane& D, int threads) {
   if (D.width != in.width || D.height != in.height || lin.width != in.width || lin.height != in.height)
     throw ArgumentError("cornsweet: apply_log_gain: sizes differ");
@@ -163,21 +181,31 @@ photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, cons
     for (std::size_t i = b; i != e; ++i) {
       const float d = D.v[i];
       if (d == 0) continue;
-      // Y_o = 10^(D + log10(1 + Y)) - 1 = (1 + Y) 10^D - 1
-      const float y = lin.Y.v[i];
-      const float yo = std::max(0.0f, (1.0f + y) * std::exp(d * 2.302585093f) - 1.0f);
-      float* s = out.samples.data() + i * C;
-      const float* rgb = lin.rgb.data() + i * 3;
-      if (y > 1e-6f) {
-        const float k = yo / y;
-        for (int c = 0; c < colors; ++c) s[c] = srgb_encode(k * rgb[colors == 1 ? 0 : c]);
-      } else {
-        const float g = srgb_encode(yo / 100.0f);
-        for (int c = 0; c < colors; ++c) s[c] = g;
-      }
+      log_gain_pixel(lin, i, d, colors, out.samples.data() + i * C);
     }
   });
   return out;
+}
+
+void apply_log_gain_rect(const photo::Photo& in, const LinearImage& lin, const Plane& D, int x0, int y0, int x1,
+                         int y1, photo::Photo& out, int threads) {
+  if (D.width != in.width || D.height != in.height || lin.width != in.width || lin.height != in.height ||
+      out.width != in.width || out.height != in.height || out.channels != in.channels ||
+      out.samples.size() != in.samples.size())
+    throw ArgumentError("cornsweet: apply_log_gain_rect: sizes differ");
+  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(in.width, x1), y1 = std::min(in.height, y1);
+  if (x1 <= x0 || y1 <= y0) return;
+  const int C = in.channels, colors = in.color_channels();
+  for_each_index(threads, y1 - y0, 4, [&](int k) {
+    const std::size_t row = std::size_t(y0 + k) * in.width;
+    std::copy(in.samples.begin() + (row + x0) * C, in.samples.begin() + (row + x1) * C,
+              out.samples.begin() + (row + x0) * C);
+    for (std::size_t i = row + x0; i < row + x1; ++i) {
+      const float d = D.v[i];
+      if (d == 0) continue;
+      log_gain_pixel(lin, i, d, colors, out.samples.data() + i * C);
+    }
+  });
 }
 
 }  // namespace surf2d::cornsweet

@@ -52,6 +52,11 @@ void lab_opponents(const LinearImage& image, Plane& a, Plane& b, int threads = 0
 /// luminance Y_o. O(pixels), parallel. (`threads` of these three: core/parallel.h;
 /// the same samples for any.)
 photo::Photo apply_log_gain(const photo::Photo& input, const LinearImage& lin, const Plane& D, int threads = 0);
+/// apply_log_gain() of the pixels [x0, x1) x [y0, y1) only, into `out` (a
+/// photo of the input's size and layout, e.g. an earlier result): the same
+/// samples there as apply_log_gain() gives.
+void apply_log_gain_rect(const photo::Photo& input, const LinearImage& lin, const Plane& D, int x0, int y0, int x1,
+                         int y1, photo::Photo& out, int threads = 0);
 
 /// sRGB transfer function (encoded -> linear) and its inverse on floats,
 /// table-driven (exact codes for decoding; interpolated to < 1e-7 for

@@ -376,6 +376,7 @@ SurfaceMesh tessellate(const std::vector<CornsweetSurface>& surfaces, double ste
     std::vector<Vec2> pos;
     std::vector<double> val;
     std::vector<int> faces;  // quads, 4 ids each (local)
+    std::vector<std::uint8_t> outline;  // SurfaceMesh::face_outline per quad
   };
   std::vector<Part> parts(surfaces.size());
   for_each_index(threads, surfaces.size(), std::size_t{1}, [&](std::size_t si) {
@@ -389,6 +390,7 @@ SurfaceMesh tessellate(const std::vector<CornsweetSurface>& surfaces, double ste
     const int kv = std::clamp(static_cast<int>(std::ceil(reach / step)), 2, 24);
     std::vector<int> prev;  // vertex ids of the previous u sample (shared at piece joins)
     std::vector<int> first;
+    bool prev_is_first = false;  // prev is the surface's first u sample
     for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
       const SurfacePiece& pc = pieces[pi];
       const int spans = pc.periodic ? pc.count : pc.count - std::min(3, pc.count - 1);
@@ -416,10 +418,21 @@ SurfaceMesh tessellate(const std::vector<CornsweetSurface>& surfaces, double ste
               part.val.push_back(static_cast<double>(si));
             }
           }
-          if (first.empty()) first = ids;
+          const bool at_first = first.empty();
+          if (at_first) first = ids;
           if (!prev.empty())
-            for (int j = 0; j < kv; ++j) part.faces.insert(part.faces.end(), {prev[j], ids[j], ids[j + 1], prev[j + 1]});
+            for (int j = 0; j < kv; ++j) {
+              const int q[4] = {prev[j], ids[j], ids[j + 1], prev[j + 1]};
+              part.faces.insert(part.faces.end(), q, q + 4);
+              // edges: 0 along v = 0, 1 the last sample of an open surface, 2 along v = 1, 3 its first sample
+              std::uint8_t o = (j == 0 ? 1 : 0) | (last && !s.closed ? 2 : 0) | (j + 1 == kv ? 4 : 0) |
+                               (prev_is_first && !s.closed ? 8 : 0);
+              for (int e = 0; e < 4; ++e)
+                if (q[e] == q[(e + 1) % 4]) o |= static_cast<std::uint8_t>(16 << e);
+              part.outline.push_back(o);
+            }
           prev = ids;
+          prev_is_first = at_first;
         }
       }
     }
@@ -434,11 +447,13 @@ SurfaceMesh tessellate(const std::vector<CornsweetSurface>& surfaces, double ste
   out.values.reserve(2 * nv);
   out.face_offsets.reserve(nf + 1);
   out.face_vertices.reserve(4 * nf);
+  out.face_outline.reserve(nf);
   out.face_offsets.push_back(0);
   for (const Part& p : parts) {
     const int base = static_cast<int>(out.positions.size());
     out.positions.insert(out.positions.end(), p.pos.begin(), p.pos.end());
     out.values.insert(out.values.end(), p.val.begin(), p.val.end());
+    out.face_outline.insert(out.face_outline.end(), p.outline.begin(), p.outline.end());
     for (std::size_t f = 0; f < p.faces.size(); f += 4) {
       for (int k = 0; k < 4; ++k) out.face_vertices.push_back(base + p.faces[f + k]);
       out.face_offsets.push_back(static_cast<int>(out.face_vertices.size()));

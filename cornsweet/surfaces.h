@@ -31,6 +31,7 @@
 //   curve ends (fading ends, Fig. 4.20); ends on the image border keep their
 //   height (the edge goes on beyond the frame).
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "cornsweet/color.h"
@@ -123,6 +124,12 @@ struct SurfaceMesh {
   std::vector<double> values;     ///< 2 per vertex: D, surface index
   std::vector<int> face_offsets;  ///< CSR (quads and triangles)
   std::vector<int> face_vertices;
+  /// Per face: how it sits in its surface's grid of samples, what decides
+  /// the rasteriser's outline of it (which edges no other face shares): bit
+  /// e (0..3) set when edge e (vertex e -> e+1) is on the outline, bit 4 + e
+  /// when vertex e and e+1 are one vertex. With the face's positions and D,
+  /// all that its pixels depend on (strokes/incremental.h compares faces by it).
+  std::vector<std::uint8_t> face_outline;
 };
 /// Samples each surface about every `step` pixels along and across.
 /// O(samples). The stage functions here take `threads` as

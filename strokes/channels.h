@@ -53,6 +53,15 @@ photo::Photo grey_photo(const photo::Photo& photo, const cornsweet::LinearImage&
 photo::Photo apply_channel(const photo::Photo& input, const cornsweet::LinearImage& lin, const cornsweet::Plane& D,
                            Channel c, const std::vector<Color3>* weights = nullptr);
 
+/// apply_channel() of the pixels [x0, x1) x [y0, y1) only, into `out` (a
+/// photo of the input's size and layout: an earlier result of
+/// apply_channel()), with the samples apply_channel() gives there
+/// (`weights`, when given, covers the whole photo). For local updates
+/// (strokes/incremental.h).
+void apply_channel_rect(const photo::Photo& input, const cornsweet::LinearImage& lin, const cornsweet::Plane& D,
+                        Channel c, const std::vector<Color3>* weights, int x0, int y0, int x1, int y1,
+                        photo::Photo& out);
+
 /// The largest CIELAB chroma in the sRGB gamut at lightness L and hue angle h
 /// (radians), to 1e-3. O(log).
 double max_chroma(double L, double h);

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <string>
 #include <utility>
+
+#include "core/geometry.h"
+#include "core/parallel.h"
 
 #include "cornsweet/fit.h"
 
@@ -36,46 +41,327 @@ void mesh_stage(Result& res, const cs::Plane& sign_plane, const Stages& st, int 
   r.times.solution1 = laps.lap(6);
 }
 
+struct LocalState {
+  bool valid = false;
+  cs::DepthImage raw;                          // D, owner, coverage as rendered (before the finish)
+  cs::SurfaceMesh mesh;                        // the tessellation rendered
+  std::vector<cs::CornsweetSurface> surfaces;  // its surfaces
+  std::vector<std::uint8_t> flags;             // per pixel: finish_depth_rect's bits, 8 barrier wall
+  long long positive = 0, negative = 0;        // the faces' triangle orientations
+};
+
+namespace {
+
+// The halo colour of the nearest edge's stroke per pixel (--channel rgb).
+std::vector<Color3> halo_weights(const Result& res, const cs::SideMap& sides, const StrokeSet* set, int W, int H) {
+  const cs::Result& r = res.r;
+  std::vector<Color3> weights(std::size_t(W) * H, Color3{1, 1, 1});
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const int c = sides.curve[i];
+    if (c < 0 || c >= static_cast<int>(r.curves.curves.size())) continue;
+    const int chain = r.curves.curves[static_cast<std::size_t>(c)].chain;
+    if (chain < 0 || chain >= static_cast<int>(res.chain_stroke.size())) continue;
+    const int s = res.chain_stroke[static_cast<std::size_t>(chain)];
+    if (set && s >= 0 && s < static_cast<int>(set->strokes.size()))
+      weights[i] = set->strokes[static_cast<std::size_t>(s)].color;
+  }
+  return weights;
+}
+
+// The barrier strokes' own pixels are walls: nothing changes on them. On
+// `rect`; sets flag bit 8 where it zeroed D.
+void barrier_walls(Result& res, const cs::PixelRect& rect, int W, std::vector<std::uint8_t>& flags) {
+  if (res.barrier.empty()) return;
+  for (int y = rect.y0; y < rect.y1; ++y)
+    for (int x = rect.x0; x < rect.x1; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      if (res.barrier[i] && res.r.depth.D.v[i] != 0) res.r.depth.D.v[i] = 0, flags[i] |= 8;
+    }
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdULL;
+}
+std::uint64_t bits(double d) {
+  std::uint64_t b;
+  std::memcpy(&b, &d, sizeof b);
+  return b;
+}
+
+// What a face's pixels depend on: its corners' positions and D, its outline bits.
+std::uint64_t face_key(const cs::SurfaceMesh& m, int f) {
+  std::uint64_t h = m.face_outline[static_cast<std::size_t>(f)];
+  for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+    const int v = m.face_vertices[k];
+    h = mix(h, bits(m.positions[v].x));
+    h = mix(h, bits(m.positions[v].y));
+    h = mix(h, bits(m.values[2 * std::size_t(v)]));
+  }
+  return h;
+}
+bool same_face(const cs::SurfaceMesh& a, int fa, const cs::SurfaceMesh& b, int fb) {
+  const int n = a.face_offsets[fa + 1] - a.face_offsets[fa];
+  if (n != b.face_offsets[fb + 1] - b.face_offsets[fb] || a.face_outline[fa] != b.face_outline[fb]) return false;
+  for (int k = 0; k < n; ++k) {
+    const int u = a.face_vertices[a.face_offsets[fa] + k], v = b.face_vertices[b.face_offsets[fb] + k];
+    if (bits(a.positions[u].x) != bits(b.positions[v].x) || bits(a.positions[u].y) != bits(b.positions[v].y) ||
+        bits(a.values[2 * std::size_t(u)]) != bits(b.values[2 * std::size_t(v)]))
+      return false;
+  }
+  return true;
+}
+int surface_of(const cs::SurfaceMesh& m, int f) {
+  return static_cast<int>(m.values[2 * std::size_t(m.face_vertices[m.face_offsets[f]]) + 1]);
+}
+
+// The rasteriser's orientation vote over the faces' triangles (fans from the
+// first corner); false when a face is not a triangle or quad or has a
+// non-finite corner (the rasteriser's other cases: no local update then).
+bool orientations(const cs::SurfaceMesh& m, long long* positive, long long* negative) {
+  *positive = *negative = 0;
+  for (int f = 0; f + 1 < static_cast<int>(m.face_offsets.size()); ++f) {
+    const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+    if (n != 3 && n != 4) return false;
+    for (int k = 0; k < n; ++k) {
+      const int v = m.face_vertices[b + k];
+      if (!std::isfinite(m.positions[v].x) || !std::isfinite(m.positions[v].y) ||
+          !std::isfinite(m.values[2 * std::size_t(v)]) || !std::isfinite(m.values[2 * std::size_t(v) + 1]))
+        return false;
+    }
+    for (int t = 0; t + 2 < n; ++t) {
+      const Vec2 p0 = m.positions[m.face_vertices[b]], p1 = m.positions[m.face_vertices[b + t + 1]],
+                 p2 = m.positions[m.face_vertices[b + t + 2]];
+      const double a2 = cross(p1 - p0, p2 - p0);
+      *positive += a2 > 0, *negative += a2 < 0;
+    }
+  }
+  return true;
+}
+
+// Faces of `now` matched to faces of `before` in the same order; the
+// bounding box of the others (of both), the old surface -> new surface
+// numbers of the matched ones.
+struct FaceDiff {
+  bool ok = true;
+  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+  std::vector<int> surface_map;  // old surface -> new (-1: none of its faces kept)
+  bool renumbered = false;
+};
+FaceDiff diff_faces(const cs::SurfaceMesh& before, const cs::SurfaceMesh& now, std::size_t old_surfaces) {
+  FaceDiff d;
+  const int nb = static_cast<int>(before.face_offsets.size()) - 1, nn = static_cast<int>(now.face_offsets.size()) - 1;
+  std::vector<std::pair<std::uint64_t, int>> keys(static_cast<std::size_t>(std::max(nb, 0)));
+  for (int f = 0; f < nb; ++f) keys[f] = {face_key(before, f), f};
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint8_t> taken(keys.size(), 0);
+  std::vector<int> match(static_cast<std::size_t>(std::max(nn, 0)), -1);
+  for (int f = 0; f < nn; ++f) {
+    const std::uint64_t h = face_key(now, f);
+    auto it = std::lower_bound(keys.begin(), keys.end(), std::pair<std::uint64_t, int>{h, -1});
+    for (; it != keys.end() && it->first == h; ++it) {
+      const std::size_t k = static_cast<std::size_t>(it - keys.begin());
+      if (!taken[k] && same_face(before, it->second, now, f)) {
+        taken[k] = 1, match[f] = it->second;
+        break;
+      }
+    }
+  }
+  // the longest run of matches in increasing old order (patience sorting)
+  std::vector<int> tails, tail_face, prev(match.size(), -1);
+  for (int f = 0; f < nn; ++f) {
+    if (match[f] < 0) continue;
+    const int m = match[f];
+    const auto pos = static_cast<std::size_t>(std::lower_bound(tails.begin(), tails.end(), m) - tails.begin());
+    if (pos == tails.size()) tails.push_back(m), tail_face.push_back(f);
+    else tails[pos] = m, tail_face[pos] = f;
+    prev[f] = pos > 0 ? tail_face[pos - 1] : -1;
+  }
+  std::vector<std::uint8_t> kept_new(match.size(), 0), kept_old(static_cast<std::size_t>(std::max(nb, 0)), 0);
+  for (int f = tail_face.empty() ? -1 : tail_face.back(); f >= 0; f = prev[f]) kept_new[f] = 1, kept_old[match[f]] = 1;
+  auto grow = [&](const cs::SurfaceMesh& m, int f) {
+    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+      const Vec2 p = m.positions[m.face_vertices[k]];
+      d.x0 = std::min(d.x0, p.x), d.y0 = std::min(d.y0, p.y), d.x1 = std::max(d.x1, p.x), d.y1 = std::max(d.y1, p.y);
+    }
+  };
+  d.surface_map.assign(old_surfaces, -1);
+  for (int f = 0; f < nn; ++f) {
+    if (!kept_new[f]) {
+      grow(now, f);
+      continue;
+    }
+    const int so = surface_of(before, match[f]), sn = surface_of(now, f);
+    if (so < 0 || so >= static_cast<int>(old_surfaces)) return d.ok = false, d;
+    int& m = d.surface_map[static_cast<std::size_t>(so)];
+    if (m >= 0 && m != sn) return d.ok = false, d;  // one surface's faces now in two
+    m = sn;
+    d.renumbered |= so != sn;
+  }
+  for (int f = 0; f < nb; ++f)
+    if (!kept_old[f]) grow(before, f);
+  return d;
+}
+
+// The (curve, side) pairs of a surface, sorted.
+std::vector<std::pair<int, int>> pairs_of(const cs::CornsweetSurface& s) {
+  std::vector<std::pair<int, int>> p;
+  for (const auto& c : s.columns) p.push_back({c.curve, c.side});
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  return p;
+}
+std::vector<std::uint8_t> meshed_sides(const std::vector<cs::CornsweetSurface>& surfaces) {
+  std::vector<std::uint8_t> m;
+  for (const auto& s : surfaces)
+    for (const auto& c : s.columns) {
+      const std::size_t k = std::size_t(c.curve) * 2 + c.side;
+      if (k >= m.size()) m.resize(k + 1, 0);
+      m[k] = 1;
+    }
+  return m;
+}
+
+// The statistics of the whole photo from the per-pixel flags.
+void count_flags(const std::vector<std::uint8_t>& flags, Result& res) {
+  cs::ApplyStats stats;
+  long long walls = 0;
+  for (std::uint8_t g : flags) {
+    stats.wrong_side += g & 1;
+    stats.filled += (g >> 1) & 1;
+    stats.guarded += (g >> 2) & 1;
+    walls += (g >> 3) & 1;
+  }
+  res.r.stats = stats;
+  res.barrier_zeroed = walls;
+}
+
+// The rasteriser's tile side (RasterOptions' default, which render_depth uses).
+constexpr int kTile = 64;
+
+// The pixels D can differ on: the changed faces' box grown by a pixel,
+// widened to whole tiles and to the right edge.
+cs::PixelRect render_window(const FaceDiff& d, int W, int H) {
+  if (!(d.x0 <= d.x1) || !(d.y0 <= d.y1)) return {};
+  const double bx0 = std::clamp(std::floor(d.x0) - 1, 0.0, double(W)), by0 = std::clamp(std::floor(d.y0) - 1, 0.0, double(H));
+  const double by1 = std::clamp(std::ceil(d.y1) + 2, 0.0, double(H)), bx1 = std::clamp(std::ceil(d.x1) + 2, 0.0, double(W));
+  if (bx1 <= 0 || by1 <= 0 || bx0 >= W || by0 >= H) return {};
+  const int x0 = static_cast<int>(bx0) / kTile * kTile, y0 = static_cast<int>(by0) / kTile * kTile;
+  const int y1 = std::min(H, (static_cast<int>(by1) + kTile - 1) / kTile * kTile);
+  return {x0, y0, W, y1};
+}
+
+long long area(const cs::PixelRect& r) { return r.empty() ? 0 : (long long)(r.x1 - r.x0) * (r.y1 - r.y0); }
+
+// The local per-pixel stages (incremental.h); false: not exact here, run the whole photo.
+bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& room, const cs::SideMap& sides,
+                  const Stages& st, const std::vector<Color3>* weights, const Options& o, LocalState& L,
+                  const cs::SurfaceMesh& mesh, const cs::PixelRect& changed, PipelineUpdate* update,
+                  cs::StageClock& laps) {
+  cs::Result& r = res.r;
+  const int W = input.width, H = input.height;
+  long long positive = 0, negative = 0;
+  if (!orientations(mesh, &positive, &negative) || positive == negative || L.positive == L.negative ||
+      (positive > negative) != (L.positive > L.negative))
+    return false;
+  const FaceDiff d = diff_faces(L.mesh, mesh, L.surfaces.size());
+  if (!d.ok) return false;
+  // the finish reads each pixel's surface's pairs and which sides have surfaces
+  for (std::size_t so = 0; so < d.surface_map.size(); ++so) {
+    const int sn = d.surface_map[so];
+    if (sn >= 0 && (sn >= static_cast<int>(r.surfaces.size()) || pairs_of(L.surfaces[so]) != pairs_of(r.surfaces[sn])))
+      return false;
+  }
+  const std::vector<std::uint8_t> ma = meshed_sides(L.surfaces), mb = meshed_sides(r.surfaces);
+  for (std::size_t k = 0; k < std::min(ma.size(), mb.size()); ++k)
+    if (ma[k] != mb[k]) return false;
+  const cs::PixelRect R = render_window(d, W, H);
+  cs::render_depth_rect(mesh, W, H, R, L.raw, o.cornsweet.threads);
+  // kept faces' surfaces renumbered outside the window
+  if (d.renumbered) {
+    auto remap = [&](std::vector<int>& owner) {
+      for_each_index(o.cornsweet.threads, H, 16, [&](int y) {
+        if (y >= R.y0 && y < R.y1 && R.x0 == 0) return;
+        for (int x = 0; x < W; ++x) {
+          if (y >= R.y0 && y < R.y1 && x >= R.x0 && x < R.x1) continue;
+          int& s = owner[std::size_t(y) * W + x];
+          if (s >= 0 && s < static_cast<int>(d.surface_map.size())) s = d.surface_map[static_cast<std::size_t>(s)];
+        }
+      });
+    };
+    remap(L.raw.owner);
+    remap(r.depth.owner);
+  }
+  for (int y = R.y0; y < R.y1; ++y)
+    std::copy(L.raw.coverage.v.begin() + std::size_t(y) * W + R.x0, L.raw.coverage.v.begin() + std::size_t(y) * W + R.x1,
+              r.depth.coverage.v.begin() + std::size_t(y) * W + R.x0);
+  r.times.render = laps.lap(9);
+  using Clock = std::chrono::steady_clock;
+  auto t = Clock::now();
+  const cs::PixelRect F = R.joined(changed).grown(cs::finish_reach(st.ao), W, H);
+  cs::finish_depth_rect(L.raw, r.depth, sides, r.surfaces, r.edges, room, st.ao, F, &L.flags, o.cornsweet.threads);
+  barrier_walls(res, F, W, L.flags);
+  count_flags(L.flags, res);
+  r.times.finish = laps.lap(10);
+  if (update) update->finish_ms = std::chrono::duration<double, std::milli>(Clock::now() - t).count(), t = Clock::now();
+  if (!F.empty()) apply_channel_rect(input, r.image, r.depth.D, o.channel, weights, F.x0, F.y0, F.x1, F.y1, r.output);
+  r.times.output = laps.lap(11);
+  if (update) {
+    update->output_ms = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+    update->local = true, update->render_pixels = area(R), update->finish_pixels = area(F);
+  }
+  return true;
+}
+
+}  // namespace
+
 void surface_stage(Result& res, const photo::Photo& input, const cs::Headroom& room, const cs::SideMap& sides,
-                   const Stages& st, const StrokeSet* set, const Options& o, PipelineUpdate* update) {
+                   const Stages& st, const StrokeSet* set, const Options& o, PipelineUpdate* update,
+                   LocalState* local, const cs::PixelRect& changed) {
   cs::Result& r = res.r;
   const int W = input.width, H = input.height;
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
   cs::StageClock laps(&r.times.cpu);
   auto t = Clock::now();
+  if (local && local->valid) local->surfaces = std::move(r.surfaces);
   r.surfaces = cs::make_surfaces(r.meshes, r.texture, room, st.so);
   r.times.heights = laps.lap(7);
-  const cs::SurfaceMesh mesh = cs::tessellate(r.surfaces);
+  cs::SurfaceMesh mesh = cs::tessellate(r.surfaces);
   r.times.tessellate = laps.lap(8);
   if (update) update->surfaces_ms = ms(t), t = Clock::now();
-  r.depth = cs::render_depth(mesh, W, H, o.cornsweet.threads);
-  r.times.render = laps.lap(9);
-  if (update) update->render_ms = ms(t), t = Clock::now();
-  r.stats = cs::finish_depth(r.depth, sides, r.surfaces, r.edges, room, st.ao);
-  // the barrier strokes' own pixels are walls: nothing changes on them
-  res.barrier_zeroed = 0;
-  for (std::size_t i = 0; i < res.barrier.size(); ++i)
-    if (res.barrier[i] && r.depth.D.v[i] != 0) r.depth.D.v[i] = 0, ++res.barrier_zeroed;
-  r.times.finish = laps.lap(10);
-  if (update) update->finish_ms = ms(t), t = Clock::now();
   std::vector<Color3> weights;
-  if (o.channel == Channel::Rgb) {
-    // the halo colour of the nearest edge's stroke
-    weights.assign(std::size_t(W) * H, Color3{1, 1, 1});
-    for (std::size_t i = 0; i < weights.size(); ++i) {
-      const int c = sides.curve[i];
-      if (c < 0 || c >= static_cast<int>(r.curves.curves.size())) continue;
-      const int chain = r.curves.curves[static_cast<std::size_t>(c)].chain;
-      if (chain < 0 || chain >= static_cast<int>(res.chain_stroke.size())) continue;
-      const int s = res.chain_stroke[static_cast<std::size_t>(chain)];
-      if (set && s >= 0 && s < static_cast<int>(set->strokes.size()))
-        weights[i] = set->strokes[static_cast<std::size_t>(s)].color;
+  if (o.channel == Channel::Rgb) weights = halo_weights(res, sides, set, W, H);
+  const std::vector<Color3>* w = o.channel == Channel::Rgb ? &weights : nullptr;
+  if (local && local->valid &&
+      local_update(res, input, room, sides, st, w, o, *local, mesh, changed, update, laps)) {
+    if (update) update->render_ms = ms(t) - update->finish_ms - update->output_ms;
+  } else {
+    // the whole photo
+    if (local) local->valid = false;
+    cs::DepthImage raw = cs::render_depth(mesh, W, H, o.cornsweet.threads);
+    r.times.render = laps.lap(9);
+    if (update) update->render_ms = ms(t), t = Clock::now();
+    r.depth.D = cs::Plane(W, H);
+    r.depth.owner.assign(std::size_t(W) * H, -1);
+    r.depth.coverage = raw.coverage;
+    std::vector<std::uint8_t> flags(std::size_t(W) * H, 0);
+    const cs::PixelRect all{0, 0, W, H};
+    cs::finish_depth_rect(raw, r.depth, sides, r.surfaces, r.edges, room, st.ao, all, &flags, o.cornsweet.threads);
+    barrier_walls(res, all, W, flags);
+    count_flags(flags, res);
+    r.times.finish = laps.lap(10);
+    if (update) update->finish_ms = ms(t), t = Clock::now();
+    r.output = apply_channel(input, r.image, r.depth.D, o.channel, w);
+    r.times.output = laps.lap(11);
+    if (update) update->output_ms = ms(t), update->render_pixels = update->finish_pixels = area(all);
+    if (local) {
+      local->raw = std::move(raw);
+      local->flags = std::move(flags);
+      local->valid = orientations(mesh, &local->positive, &local->negative);
     }
   }
-  r.output = apply_channel(input, r.image, r.depth.D, o.channel, o.channel == Channel::Rgb ? &weights : nullptr);
-  r.times.output = laps.lap(11);
-  if (update) update->output_ms = ms(t);
+  if (local && local->valid) local->mesh = std::move(mesh);
 }
 
 void empty_depth(cs::Result& r, int W, int H) {
@@ -110,7 +396,31 @@ struct Pipeline::Keys {
   bool texture_valid = false;  // r.texture is that of texture_pixels / texture_strength
   Warnings edge_warnings;
   cs::SideMap sides;
+  cs::SideMap old_sides;     // the side map before the chains changed (to find where it changed)
+  detail::LocalState local;  // the per-pixel stages' state for local updates
+  cs::PixelRect changed;     // where the side map, edge image, barriers changed since the last per-pixel run
 };
+
+namespace {
+
+// The box of the pixels where a and b differ (all of them when the sizes differ).
+template <class T>
+cs::PixelRect differing(const std::vector<T>& a, const std::vector<T>& b, int W, int H) {
+  if (a.size() != b.size() || a.size() != std::size_t(W) * H) return {0, 0, W, H};
+  cs::PixelRect r{W, H, 0, 0};
+  for (int y = 0; y < H; ++y) {
+    const T* p = a.data() + std::size_t(y) * W;
+    const T* q = b.data() + std::size_t(y) * W;
+    if (std::memcmp(p, q, sizeof(T) * W) == 0) continue;
+    int x0 = 0, x1 = W - 1;
+    while (std::memcmp(p + x0, q + x0, sizeof(T)) == 0) ++x0;
+    while (std::memcmp(p + x1, q + x1, sizeof(T)) == 0) --x1;
+    r.x0 = std::min(r.x0, x0), r.x1 = std::max(r.x1, x1 + 1), r.y0 = std::min(r.y0, y), r.y1 = std::max(r.y1, y + 1);
+  }
+  return r.empty() ? cs::PixelRect{} : r;
+}
+
+}  // namespace
 
 Pipeline::Pipeline(const photo::Photo& input, const Options& options, const Box2& field_box)
     : original_(input), options_(options), field_box_(field_box), keys_(std::make_unique<Keys>()) {
@@ -239,10 +549,13 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
     r.network = std::move(es.network);
     res.chain_stroke = std::move(es.chain_stroke);
     res.skeletons = std::move(es.skeletons);
+    cs::Mask old_edges = std::move(r.edges);
     r.edges = cs::rasterize_chains(r.network);
+    if (k.local.valid) k.changed = k.changed.joined(differing(old_edges.v, r.edges.v, W, H));
     r.times.edges = laps.lap(1);
     r.curves = cs::fit_network(r.network, o.cornsweet.fit, o.cornsweet.threads);
     r.times.fit = laps.lap(3);
+    if (!k.sides.curve.empty()) k.old_sides = std::move(k.sides);
     k.sides = {};  // computed when the surfaces are applied
     k.chains = std::move(chain_key);
     update_.chains = true;
@@ -257,7 +570,9 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
     if (s.role == Role::Barrier) barrier_pixels.push_back(s.pixels);
   const bool barrier_changed = !k.valid || barrier_pixels != k.barrier_pixels;
   if (barrier_changed) {
+    std::vector<std::uint8_t> old_barrier = std::move(res.barrier);
     res.barrier = role_mask(set, Role::Barrier);
+    if (k.local.valid) k.changed = k.changed.joined(differing(old_barrier, res.barrier, W, H));
     k.barrier_pixels = std::move(barrier_pixels);
   }
 
@@ -287,6 +602,8 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   const bool colors_changed = o.channel == Channel::Rgb && colors != k.colors;
   const bool anything = !k.valid || chains_changed || barrier_changed || texture_changed ||
                         surface_options_changed || apply_changed || colors_changed;
+  // the finish or the halo colours changed: every pixel may change
+  if (apply_changed || colors_changed) k.local.valid = false;
   k.valid = true;
   k.colors = std::move(colors);
   k.ao = st.ao;
@@ -297,9 +614,10 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   }
 
   r.warnings = k.edge_warnings;
-  r.output = input_;
   const bool no_curves = r.curves.curves.empty();
   if (no_curves || o.cornsweet.surface.lambda == 0) {
+    r.output = input_;
+    k.local.valid = false;
     detail::empty_depth(r, W, H);
     k.have_meshes = false;
     k.so = st.so;
@@ -349,9 +667,19 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   k.so = st.so;
 
   t = Clock::now();
-  if (k.sides.curve.empty()) k.sides = cs::side_map(r.curves.curves, r.network, W, H, o.cornsweet.threads);
+  if (k.sides.curve.empty()) {
+    k.sides = cs::side_map(r.curves.curves, r.network, W, H, o.cornsweet.threads);
+    if (k.local.valid) {
+      const cs::SideMap& a = k.old_sides;
+      k.changed = k.changed.joined(differing(a.curve, k.sides.curve, W, H))
+                      .joined(differing(a.side, k.sides.side, W, H))
+                      .joined(differing(a.distance.v, k.sides.distance.v, W, H));
+    }
+    k.old_sides = {};
+  }
   update_.sides_ms = ms(t);
-  detail::surface_stage(res, input_, room_, k.sides, st, &set, o, &update_);
+  detail::surface_stage(res, input_, room_, k.sides, st, &set, o, &update_, &k.local, k.changed);
+  k.changed = {};
   update_.total_ms = ms(t_start);
   return res;
 }

@@ -16,7 +16,24 @@
 //   when curves, barriers, sigma, w or the sign band changed: signs, the
 //     drawing, Solution 1;
 //   when anything changed: heights (lambda), the surfaces, D, the finish, the
-//     output.
+//     output — of the pixels the change can reach only (below).
+//
+// Local per-pixel stages. The new surfaces are tessellated and their faces
+// compared with the kept tessellation's (positions, D, how each sits in its
+// grid: cornsweet::SurfaceMesh::face_outline); the faces kept in the same
+// order are matched (a longest increasing run), the others are "changed".
+// D is re-rendered on the window the changed faces (old and new) can reach —
+// their bounding box grown by a pixel, widened to the rasteriser's tiles and
+// to the photo's right edge (coverage is a prefix sum along each row) — with
+// the rasteriser's sub-window (same bits as the whole image); the surface
+// numbers kept faces have are renumbered elsewhere. The finish (wrong side,
+// fill, anti-aliasing, guard, barrier walls) and the output are redone on
+// that window, plus where the side map, the edge image or the barriers
+// changed, grown by the finish's reach (cornsweet::finish_reach). Whenever
+// that cannot be exact (the majority orientation of the faces changed, a
+// surface's faces went to two surfaces, a kept surface's (curve, side) pairs
+// or which sides have surfaces changed, the finish or the halo colours
+// changed, the first run) the stage runs on the whole photo.
 //
 // run() gives the result strokes::enhance() gives for the same photo, strokes
 // and options, bit for bit (enhance() is a Pipeline run once; tests/strokes
@@ -37,6 +54,11 @@ struct PipelineUpdate {
   int strokes_snapped = 0;      ///< edge strokes thinned and snapped in this run
   int strokes_kept = 0;         ///< edge strokes whose snapping was reused
   bool chains = false, texture = false, meshes = false;  ///< stages redone
+  /// The per-pixel stages: local (only the pixels the change can reach; see
+  /// Pipeline) or of the whole photo, and how many pixels D was rendered on
+  /// and finished / output on.
+  bool local = false;
+  long long render_pixels = 0, finish_pixels = 0;
   double snap_ms = 0, chains_ms = 0, texture_ms = 0, meshes_ms = 0, sides_ms = 0, surfaces_ms = 0, render_ms = 0,
          finish_ms = 0, output_ms = 0, total_ms = 0;
 };
@@ -98,11 +120,17 @@ struct Stages {
 Stages stage_options(const Options& o);
 /// Signs, the drawing with the barrier segments of res.barrier, Solution 1.
 void mesh_stage(Result& res, const cornsweet::Plane& sign_plane, const Stages& st, int width, int height);
+/// What the local per-pixel stages keep between runs (Pipeline).
+struct LocalState;
 /// Heights, surfaces, D, the finish, the barrier walls, the channel's output
-/// (`set`: the halo colours of --channel rgb; null: white).
+/// (`set`: the halo colours of --channel rgb; null: white). With `local`
+/// (valid: from the last run on the same photo and options) only the pixels
+/// the change can reach are redone, `changed` being where the side map, the
+/// edge image or the barriers changed since; the result is the same bits.
 void surface_stage(Result& res, const photo::Photo& input, const cornsweet::Headroom& room,
                    const cornsweet::SideMap& sides, const Stages& st, const StrokeSet* set, const Options& o,
-                   PipelineUpdate* update = nullptr);
+                   PipelineUpdate* update = nullptr, LocalState* local = nullptr,
+                   const cornsweet::PixelRect& changed = {});
 /// D, coverage and owner of no surface.
 void empty_depth(cornsweet::Result& r, int width, int height);
 }  // namespace detail

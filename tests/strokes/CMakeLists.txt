@@ -1,5 +1,5 @@
 surf2d_test(strokes_tests
-  SOURCES test_strokes.cpp test_intrinsic.cpp test_shade_photo.cpp
+  SOURCES test_strokes.cpp test_intrinsic.cpp test_shade_photo.cpp test_local_updates.cpp
   LIBS surf2d_strokes)
 target_include_directories(strokes_tests PRIVATE ${PROJECT_SOURCE_DIR})
 

@@ -1,0 +1,211 @@
+// The stroke pipeline's local per-pixel stages (strokes/incremental.h):
+// after every step of random edit sequences (edge strokes added over the
+// photo's edges, some crossing, barriers, texture strokes, strokes removed,
+// lambda, sigma, w changed) the kept pipeline's result equals a from-scratch
+// strokes::enhance() of the same strokes, bit for bit — D, owner, coverage,
+// the output samples, the statistics, the warnings — and most updates were
+// local (rendered on less than the whole photo), so the comparison exercised
+// the windows and not only the fall-back to the whole photo.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "photo/photo.h"
+#include "strokes/incremental.h"
+#include "strokes/stroke_set.h"
+#include "strokes/strokes.h"
+#include "svg/document.h"
+#include "tests/cornsweet/synthetic.h"
+
+using namespace surf2d;
+using namespace surf2d::strokes;
+
+namespace {
+
+constexpr int kW = 240, kH = 180;
+
+/// A bright disc, a dark bar, a darker square and a ramp: several separate edges.
+photo::Photo scene() {
+  photo::Photo p = test::synthetic(kW, kH, [](double x, double y) {
+    if (std::hypot(x - 80, y - 80) < 42) return 0.75;
+    if (x >= 170 && x < 220 && y >= 25 && y < 150) return 0.15;
+    if (x >= 20 && x < 60 && y >= 140 && y < 172) return 0.05;
+    return 0.35 + 0.2 * x / kW;
+  });
+  p.source = "scene.png";
+  return p;
+}
+
+struct Painted {
+  std::string svg;  // one SVG element
+};
+
+/// A random stroke: mostly edge strokes along one of the scene's edges (a
+/// piece of the disc's rim, the bar's left or right side, the square's top,
+/// or across them), else a barrier or a texture stroke.
+Painted random_stroke(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  char buf[400];
+  const double kind = u(rng);
+  const double w = 8 + 8 * u(rng);
+  if (kind < 0.6) {
+    const int which = static_cast<int>(u(rng) * 5);
+    if (which <= 1) {  // an arc of the rim (radius 42 around (80, 80))
+      const double a0 = 2 * M_PI * u(rng), a1 = a0 + 0.8 + 2.5 * u(rng);
+      std::string d;
+      for (int k = 0; k <= 12; ++k) {
+        const double a = a0 + (a1 - a0) * k / 12;
+        std::snprintf(buf, sizeof buf, "%s%.2f %.2f ", k ? "L" : "M", 80 + 42 * std::cos(a), 80 + 42 * std::sin(a));
+        d += buf;
+      }
+      std::snprintf(buf, sizeof buf, "<path d=\"%s\" stroke=\"#00ff00\" stroke-width=\"%.1f\" fill=\"none\"/>",
+                    d.c_str(), w);
+    } else if (which == 2) {  // a side of the bar
+      const double x = u(rng) < 0.5 ? 170 : 220, ya = 30 + 40 * u(rng), yb = ya + 30 + 50 * u(rng);
+      std::snprintf(buf, sizeof buf,
+                    "<path d=\"M%.2f %.2f L%.2f %.2f\" stroke=\"#00ff00\" stroke-width=\"%.1f\" fill=\"none\"/>", x,
+                    ya, x + 1.5 * (u(rng) - 0.5), yb, w);
+    } else if (which == 3) {  // the square's top or the bar's top (a junction with its sides, sometimes)
+      const bool sq = u(rng) < 0.5;
+      std::snprintf(buf, sizeof buf,
+                    "<path d=\"M%.2f %.2f L%.2f %.2f\" stroke=\"#00ff00\" stroke-width=\"%.1f\" fill=\"none\"/>",
+                    sq ? 18.0 : 165.0, sq ? 140.0 : 25.0, sq ? 62.0 : 225.0, sq ? 140.5 : 25.5, w);
+    } else {  // across the rim and into the ramp (crosses earlier strokes)
+      const double y = 50 + 60 * u(rng);
+      std::snprintf(buf, sizeof buf,
+                    "<path d=\"M%.2f %.2f L%.2f %.2f\" stroke=\"#00ff00\" stroke-width=\"%.1f\" fill=\"none\"/>", 30.0,
+                    y, 130.0, y + 10 * (u(rng) - 0.5), w);
+    }
+  } else if (kind < 0.8) {
+    const double x = 110 + 50 * u(rng), y = 20 + 140 * u(rng);
+    std::snprintf(buf, sizeof buf,
+                  "<path d=\"M%.2f %.2f L%.2f %.2f\" stroke=\"#ff0000\" stroke-width=\"%.1f\" fill=\"none\"/>", x, y,
+                  x + 10 * (u(rng) - 0.5), y + 20 + 30 * u(rng), 4 + 4 * u(rng));
+  } else {
+    const double x = 40 + 140 * u(rng), y = 30 + 120 * u(rng);
+    std::snprintf(buf, sizeof buf, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.1f\" fill=\"%s\"/>", x, y, 6 + 10 * u(rng),
+                  u(rng) < 0.5 ? "#0000ff" : "#ffffff");
+  }
+  return {buf};
+}
+
+StrokeSet set_of(const std::vector<Painted>& list) {
+  std::string body;
+  for (const Painted& p : list) body += p.svg;
+  const std::string text = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(kW) + "\" height=\"" +
+                           std::to_string(kH) + "\" viewBox=\"0 0 " + std::to_string(kW) + " " + std::to_string(kH) +
+                           "\">" + body + "</svg>";
+  return svg_strokes(svg::parse_svg(text, "strokes.svg"), kW, kH);
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+/// Where the kept result differs from the fresh one ("" when nowhere).
+std::string difference(const Result& kept, const Result& fresh) {
+  const cornsweet::Result &a = kept.r, &b = fresh.r;
+  if (!same_bits(a.depth.D.v, b.depth.D.v)) {
+    for (std::size_t i = 0; i < a.depth.D.v.size() && i < b.depth.D.v.size(); ++i)
+      if (std::memcmp(&a.depth.D.v[i], &b.depth.D.v[i], sizeof(float)) != 0)
+        return "D at (" + std::to_string(i % kW) + ", " + std::to_string(i / kW) + "): " +
+               std::to_string(a.depth.D.v[i]) + " kept, " + std::to_string(b.depth.D.v[i]) + " fresh";
+    return "D's size";
+  }
+  if (!same_bits(a.depth.owner, b.depth.owner)) return "owner";
+  if (!same_bits(a.depth.coverage.v, b.depth.coverage.v)) return "coverage";
+  if (!same_bits(a.output.samples, b.output.samples)) return "output samples";
+  if (a.stats.wrong_side != b.stats.wrong_side || a.stats.filled != b.stats.filled ||
+      a.stats.guarded != b.stats.guarded)
+    return "stats: wrong side " + std::to_string(a.stats.wrong_side) + " / " + std::to_string(b.stats.wrong_side) +
+           ", filled " + std::to_string(a.stats.filled) + " / " + std::to_string(b.stats.filled) + ", guarded " +
+           std::to_string(a.stats.guarded) + " / " + std::to_string(b.stats.guarded);
+  if (kept.barrier_zeroed != fresh.barrier_zeroed) return "barrier_zeroed";
+  if (a.warnings != b.warnings) return "warnings";
+  if (a.surfaces.size() != b.surfaces.size()) return "surface count";
+  return "";
+}
+
+}  // namespace
+
+TEST(LocalUpdates, RandomEditSequencesEqualFreshRunsBitForBit) {
+  const photo::Photo photo = scene();
+  int steps = 0, local = 0, partial = 0, rendered_nothing = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    Options o;
+    o.cornsweet.surface.lambda = 1.5;
+    if (seed % 3 == 0) o.cornsweet.surface.extent = 25;  // a finite sigma: small windows
+    if (seed == 5) o.channel = Channel::Rgb;
+    if (seed == 4) o.channel = Channel::Chroma;
+    Pipeline pipeline(photo, o);
+    std::vector<Painted> list;
+    for (int step = 0; step < 12; ++step) {
+      const double what = u(rng);
+      if (what < 0.55 || list.empty()) {
+        list.push_back(random_stroke(rng));
+      } else if (what < 0.75) {
+        list.erase(list.begin() + static_cast<long>(u(rng) * list.size()));
+      } else if (what < 0.85) {
+        o.cornsweet.surface.lambda = 0.5 + 2 * u(rng);
+        pipeline.set_options(o);
+      } else if (what < 0.93) {
+        o.cornsweet.surface.weight = 0.4 + 1.2 * u(rng);
+        pipeline.set_options(o);
+      } else {
+        o.cornsweet.surface.extent = u(rng) < 0.5 ? HUGE_VAL : 15 + 30 * u(rng);
+        pipeline.set_options(o);
+      }
+      if (list.empty()) continue;
+      const StrokeSet set = set_of(list);
+      bool has_edge = false;
+      for (const Stroke& s : set.strokes) has_edge |= s.role == Role::Edge;
+      if (!has_edge) continue;  // enhance() needs an edge stroke; so does the viewer's update
+      const Result& kept = pipeline.run(set);
+      const PipelineUpdate& up = pipeline.last_update();
+      const Result fresh = enhance(photo, set, o);
+      ++steps;
+      local += up.local;
+      partial += up.local && up.render_pixels < kW * kH;
+      rendered_nothing += up.local && up.render_pixels == 0;
+      const std::string diff = difference(kept, fresh);
+      EXPECT_EQ(diff, "") << "seed " << seed << ", step " << step << " (" << list.size() << " strokes, "
+                          << (up.local ? "local, " + std::to_string(up.render_pixels) + " px rendered" : "whole photo")
+                          << ")";
+    }
+  }
+  // the windows were exercised, not only the whole-photo fall-back
+  EXPECT_GT(steps, 40);
+  EXPECT_GT(local, steps / 3) << local << " of " << steps << " local";
+  EXPECT_GT(partial, steps / 4) << partial << " of " << steps << " on a part of the photo";
+  std::printf("local updates: %d of %d steps (%d on part of the photo, %d rendered nothing)\n", local, steps, partial,
+              rendered_nothing);
+}
+
+TEST(LocalUpdates, ANewSeparateEdgeRendersOnlyNearIt) {
+  // a finite sigma: the bar's edge stroke reaches 20 px; the disc's meshes
+  // stay, so D is rendered on a window of the bar's rows from its tile on
+  const photo::Photo photo = scene();
+  Options o;
+  o.cornsweet.surface.extent = 20;
+  Pipeline pipeline(photo, o);
+  std::vector<Painted> list;
+  list.push_back({"<circle cx=\"80\" cy=\"80\" r=\"42\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"});
+  pipeline.run(set_of(list));
+  EXPECT_FALSE(pipeline.last_update().local);  // the first run: the whole photo
+  list.push_back({"<path d=\"M220 40 L220 140\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"});
+  const StrokeSet set = set_of(list);
+  const Result& kept = pipeline.run(set);
+  const PipelineUpdate& up = pipeline.last_update();
+  ASSERT_TRUE(up.local);
+  EXPECT_GT(up.render_pixels, 0);
+  EXPECT_LT(up.render_pixels, kW * kH / 2) << "rendered " << up.render_pixels;
+  EXPECT_LT(up.finish_pixels, kW * kH * 3 / 4) << "finished " << up.finish_pixels;
+  EXPECT_EQ(difference(kept, enhance(photo, set, o)), "");
+}
