@@ -8,13 +8,17 @@
 // the windows and not only the fall-back to the whole photo.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "photo/photo.h"
+#include "cornsweet/apply.h"
+#include "cornsweet/surfaces.h"
 #include "strokes/incremental.h"
 #include "strokes/stroke_set.h"
 #include "strokes/strokes.h"
@@ -208,4 +212,78 @@ TEST(LocalUpdates, ANewSeparateEdgeRendersOnlyNearIt) {
   EXPECT_LT(up.render_pixels, kW * kH / 2) << "rendered " << up.render_pixels;
   EXPECT_LT(up.finish_pixels, kW * kH * 3 / 4) << "finished " << up.finish_pixels;
   EXPECT_EQ(difference(kept, enhance(photo, set, o)), "");
+}
+
+TEST(LocalUpdates, TheFinishOfARectangleIsTheWholeFinishThereAndReachesNoFurther) {
+  // The surfaces, edges and side map of a run with three edges (rim, bar,
+  // square); D rendered raw. finish_depth_rect() on random rectangles gives
+  // finish_depth()'s bits there and writes nothing else; a change of the raw
+  // D / owner in a small block changes the finished D only within
+  // finish_reach() of the block.
+  namespace cs = cornsweet;
+  const photo::Photo photo = scene();
+  Options o;
+  o.cornsweet.surface.lambda = 2;
+  std::vector<Painted> list = {
+      {"<circle cx=\"80\" cy=\"80\" r=\"42\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"},
+      {"<path d=\"M170 30 L170 145\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"},
+      {"<path d=\"M18 140 L62 140\" stroke=\"#00ff00\" stroke-width=\"8\" fill=\"none\"/>"}};
+  const Result res = enhance(photo, set_of(list), o);
+  const cs::Result& r = res.r;
+  ASSERT_GE(r.surfaces.size(), 3u);
+  const cs::SideMap sides = cs::side_map(r.curves.curves, r.network, kW, kH);
+  const cs::Headroom room = cs::headroom(r.image);
+  const cs::ApplyOptions ao = o.cornsweet.apply;
+  const cs::DepthImage raw = cs::render_depth(cs::tessellate(r.surfaces), kW, kH);
+  cs::DepthImage whole = raw;
+  const cs::ApplyStats all = cs::finish_depth(whole, sides, r.surfaces, r.edges, room, ao);
+  ASSERT_GT(all.filled + all.wrong_side, 0);  // the stages with a reach did something
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> ux(0, kW), uy(0, kH);
+  for (int k = 0; k < 30; ++k) {
+    int x0 = ux(rng), x1 = ux(rng), y0 = uy(rng), y1 = uy(rng);
+    if (x0 > x1) std::swap(x0, x1);
+    if (y0 > y1) std::swap(y0, y1);
+    cs::DepthImage out;
+    out.D = cs::Plane(kW, kH, 7.0f);
+    out.owner.assign(std::size_t(kW) * kH, 12345);
+    cs::finish_depth_rect(raw, out, sides, r.surfaces, r.edges, room, ao, {x0, y0, x1, y1});
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const std::size_t i = std::size_t(y) * kW + x;
+        const bool in = x >= x0 && x < x1 && y >= y0 && y < y1;
+        const float want = in ? whole.D.v[i] : 7.0f;
+        ASSERT_EQ(std::memcmp(&out.D.v[i], &want, sizeof want), 0) << "rect " << k << " pixel " << x << ", " << y;
+        ASSERT_EQ(out.owner[i], in ? whole.owner[i] : 12345) << "rect " << k << " pixel " << x << ", " << y;
+      }
+  }
+  const int reach = cs::finish_reach(ao);
+  int moved = 0;
+  for (int k = 0; k < 40; ++k) {
+    // a 3 x 3 block near an edge (where the finish does its work): painted by another surface or by none
+    const cs::Chain& ch = r.network.chains[static_cast<std::size_t>(k) % r.network.chains.size()];
+    const Vec2 p = ch.points[static_cast<std::size_t>(rng()) % ch.points.size()];
+    const int bx = std::clamp(static_cast<int>(p.x) + static_cast<int>(rng() % 9) - 4, 1, kW - 2);
+    const int by = std::clamp(static_cast<int>(p.y) + static_cast<int>(rng() % 9) - 4, 1, kH - 2);
+    cs::DepthImage changed = raw;
+    for (int y = by - 1; y <= by + 1; ++y)
+      for (int x = bx - 1; x <= bx + 1; ++x) {
+        const std::size_t i = std::size_t(y) * kW + x;
+        changed.owner[i] = k % 2 ? -1 : static_cast<int>((raw.owner[i] + 1) % static_cast<int>(r.surfaces.size()));
+        changed.D.v[i] = k % 2 ? 0.0f : 0.05f * (k % 5);
+      }
+    cs::finish_depth(changed, sides, r.surfaces, r.edges, room, ao);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const std::size_t i = std::size_t(y) * kW + x;
+        if (std::memcmp(&changed.D.v[i], &whole.D.v[i], sizeof(float)) == 0 && changed.owner[i] == whole.owner[i])
+          continue;
+        const int d = std::max(std::max(bx - 1 - x, x - bx - 1), std::max(by - 1 - y, y - by - 1));
+        moved = std::max(moved, d);
+        EXPECT_LE(d, reach) << "block at " << bx << ", " << by << " changed pixel " << x << ", " << y;
+      }
+  }
+  // the reach is needed: some change did travel beyond the anti-aliasing's pixel
+  EXPECT_GT(moved, 1);
+  std::printf("a raw change moved the finished D up to %d px (reach %d)\n", moved, reach);
 }
