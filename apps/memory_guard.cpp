@@ -48,55 +48,6 @@ Counts counts(const Mesh& m) {
 
 }  // namespace
 
-double memory_limit() {
-  if (const char* env = std::getenv("SURF2D_MEMORY_LIMIT"); env && *env) {
-    const std::string text = env;
-    char* end = nullptr;
-    double v = std::strtod(text.c_str(), &end);
-    std::string suffix(end ? end : "");
-    while (!suffix.empty() && std::isspace(static_cast<unsigned char>(suffix.back()))) suffix.pop_back();
-    const std::string units = "KMGT";
-    if (suffix.size() == 1 || (suffix.size() == 2 && (suffix[1] == 'B' || suffix[1] == 'b')) ||
-        (suffix.size() == 3 && suffix.substr(1) == "iB")) {
-      const size_t u = units.find(static_cast<char>(std::toupper(static_cast<unsigned char>(suffix[0]))));
-      if (u == std::string::npos) v = -1;
-      else v *= std::pow(1024.0, static_cast<double>(u + 1));
-    } else if (!suffix.empty()) {
-      v = -1;
-    }
-    if (!(v > 0) || !std::isfinite(v))
-      throw ArgumentError("SURF2D_MEMORY_LIMIT='" + text +
-                          "': expected a size in bytes, optionally with K, M, G or T (powers of 1024), e.g. 4G");
-    return v;
-  }
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-  if (pages > 0 && page > 0) return 0.8 * static_cast<double>(pages) * static_cast<double>(page);
-  return 8.0 * 1024 * kMiB;
-}
-
-MemoryEstimate& MemoryEstimate::add(const std::string& what, double bytes) {
-  if (bytes > 0) {
-    bytes_ += bytes;
-    parts_.emplace_back(what, bytes);
-  }
-  return *this;
-}
-
-std::string MemoryEstimate::breakdown() const {
-  auto parts = parts_;
-  std::stable_sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  std::string s;
-  for (const auto& [what, bytes] : parts) s += (s.empty() ? "" : "; ") + what + ": " + format_bytes(bytes);
-  return s;
-}
-
-std::string format_bytes(double bytes) {
-  char buf[64];
-  if (bytes >= 1024 * kMiB) std::snprintf(buf, sizeof buf, "%.2f GiB", bytes / (1024 * kMiB));
-  else std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / kMiB);
-  return buf;
-}
-
 void guard_memory(const MemoryEstimate& estimate, const std::string& stage, const Blame& blame) {
   const double limit = memory_limit();
   const std::string& hint = command_memory_hint();
@@ -107,9 +58,7 @@ void guard_memory(const MemoryEstimate& estimate, const std::string& stage, cons
   const std::string message =
       (blame.prefix.empty() ? "" : blame.prefix + ": ") + "'" + command_line() + "' would need about " +
       format_bytes(estimate.bytes()) + " of memory (" + estimate.breakdown() + "), more than the limit of " +
-      format_bytes(limit) +
-      (std::getenv("SURF2D_MEMORY_LIMIT") ? " (SURF2D_MEMORY_LIMIT)"
-                                          : " (80 % of this machine's memory; SURF2D_MEMORY_LIMIT sets it)") +
+      format_bytes(limit) + memory_limit_source() +
       (hint.empty() ? "" : "; " + hint) + blame.suffix;
   if (blame.usage) throw ArgumentError(message);
   throw InputError(message);

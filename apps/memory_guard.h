@@ -20,27 +20,16 @@
 #include <string>
 #include <vector>
 
+#include "core/memory_limit.h"
 #include "halfedge/mesh.h"
 #include "subdivide/refine.h"
 
 namespace surf2d::app {
 
-/// The limit in bytes (see above). Throws ArgumentError for a malformed
-/// SURF2D_MEMORY_LIMIT.
-double memory_limit();
-
-/// A peak estimate: the parts that are alive at the same time, largest last.
-class MemoryEstimate {
- public:
-  /// Adds a part ("refinement to level 4: 1.2 M faces").
-  MemoryEstimate& add(const std::string& what, double bytes);
-  double bytes() const { return bytes_; }
-  std::string breakdown() const;
-
- private:
-  double bytes_ = 0;
-  std::vector<std::pair<std::string, double>> parts_;
-};
+// The limit and the estimate (core/memory_limit.h, shared with the viewer).
+using surf2d::format_bytes;
+using surf2d::memory_limit;
+using surf2d::MemoryEstimate;
 
 /// Who asked for the work, for the refusal: an option (a usage error, exit 2)
 /// or the file (bad input, exit 1). `prefix` starts the message ("--level
@@ -63,9 +52,6 @@ void add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOpti
 
 /// Largest mesh or drawing file any command reads (2 GiB).
 inline constexpr double kMaxInputFileBytes = 2.0 * 1024 * 1024 * 1024;
-
-/// "12.3 MiB", "4.0 GiB".
-std::string format_bytes(double bytes);
 
 // The parts (bytes).
 /// The process before any work: code, libraries, thread pools.

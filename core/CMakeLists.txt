@@ -14,6 +14,7 @@ surf2d_library(core
     format.cpp
     geometry.cpp
     json_read.cpp
+    memory_limit.cpp
     progress.cpp
     srgb_encoder.cpp
   PUBLIC_DEPS TBB::tbb nlohmann_json::nlohmann_json)

@@ -131,9 +131,31 @@ void check_settings(const CornsweetSettings& s) {
 
 }  // namespace
 
+MemoryEstimate CornsweetSession::memory_estimate(int width, int height) {
+  const double pixels = double(width) * height;
+  MemoryEstimate e;
+  e.add("the viewer", 160.0 * 1024 * 1024);
+  e.add("the Cornsweet pipeline on a " + std::to_string(width) + " x " + std::to_string(height) + " photo (" +
+            std::to_string(static_cast<int>(kBytesPerPixel)) + " B per pixel)",
+        pixels * kBytesPerPixel);
+  return e;
+}
+
 void CornsweetSession::open(const std::string& photo_path, const std::string& strokes_path,
                             const CornsweetSettings& s) {
   check_settings(s);
+  {
+    // the memory guard, from the header alone (the commands' rule, core/memory_limit.h)
+    const photo::PhotoInfo info = photo::probe_photo(photo_path);
+    const MemoryEstimate e = memory_estimate(info.width, info.height);
+    const double limit = memory_limit();
+    if (e.bytes() > limit)
+      throw InputError(photo_path + ": the Cornsweet viewer would need about " + format_bytes(e.bytes()) +
+                       " of memory for it (" + e.breakdown() + "), more than the limit of " + format_bytes(limit) +
+                       memory_limit_source() +
+                       "; open a smaller copy of the photo (half its width and height needs a quarter of the "
+                       "memory), or set SURF2D_MEMORY_LIMIT higher if the machine has the memory");
+  }
   Warnings warnings;
   photo::Photo p = photo::read_photo(photo_path, {}, &warnings);
   photo::apply_orientation(p);

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory_limit.h"
 #include "photo/photo.h"
 #include "strokes/incremental.h"
 #include "strokes/shading_curves.h"
@@ -65,8 +66,15 @@ class CornsweetSession {
   /// Reads the photo (EXIF orientation applied) and, if given, a stroke set
   /// of its size; computes the photo-wide stages. Throws InputError /
   /// IoError naming the file and what to do (a stroke set of another size,
-  /// an unreadable file); on a throw the session is unchanged.
+  /// an unreadable file, a photo whose pipeline would need more memory than
+  /// core/memory_limit.h allows: estimated from its header before anything is
+  /// decoded, as the `surf2d` commands do); on a throw the session is unchanged.
   void open(const std::string& photo_path, const std::string& strokes_path = {}, const CornsweetSettings& s = {});
+  /// The peak memory of open() and the updates on a width x height photo
+  /// (measured: kBytesPerPixel, see the .cpp), with its parts.
+  static MemoryEstimate memory_estimate(int width, int height);
+  /// Bytes per photo pixel the session keeps and its updates use at their peak.
+  static constexpr double kBytesPerPixel = 300;
   bool loaded() const { return pipeline_ != nullptr; }
   /// Replaces the opened strokes by a stroke file (as open() reads it); one
   /// undo step. Throws as open() does, leaving the strokes unchanged.

@@ -10,6 +10,7 @@
 //   - one NEW edge stroke (over the bar's left edge) with the ring kept: the
 //     issue #16 target, <= 100 ms on 2 threads;
 //   - a texture stroke, a lambda change, erasing the new stroke;
+// with sigma inf (the viewer's default) and sigma 40 px;
 // each against the whole stroke-driven pipeline (strokes::enhance) on the
 // same strokes in the same run (its peer), best of N (the machine's speed
 // drifts by 40 %), wall and CPU, with the ratio, and the stages of the update.
@@ -49,6 +50,9 @@ void print(const char* what, const Timing& t, const Timing& full, const strokes:
                 u->snap_ms, u->chains_ms, u->texture_ms, u->meshes_ms, u->sides_ms, u->surfaces_ms, u->render_ms, u->finish_ms,
                 u->output_ms, u->strokes_snapped, u->strokes_kept, u->chains ? ", chains" : "", u->texture ? ", T" : "",
                 u->meshes ? ", meshes" : "");
+  if (u)
+    std::printf("      per-pixel stages %s: D rendered on %.3f MP, finished and output on %.3f MP\n",
+                u->local ? "local" : "on the whole photo", u->render_pixels / 1e6, u->finish_pixels / 1e6);
 }
 
 }  // namespace
@@ -92,71 +96,82 @@ int main(int argc, char** argv) {
   tex.width = 40;
   tex.points = {{0.3 * W, 0.15 * H}, {0.5 * W, 0.15 * H}};
 
-  viewer::CornsweetSettings settings;
-  settings.threads = threads;
-  Timing open, first, stroke, texture, lambda, erase;
-  Timing full_first, full_two, full_tex, full_lambda;
-  strokes::PipelineUpdate u_first, u_stroke, u_texture, u_lambda, u_erase;
-  auto timed = [](Timing& best, const std::function<void()>& f) {
-    const double t0 = bench::now_seconds(), c0 = bench::cpu_seconds();
-    f();
-    const double t = bench::now_seconds() - t0;
-    if (t < best.wall) best = {t, bench::cpu_seconds() - c0};
-  };
-  for (int rep = 0; rep < repeat; ++rep) {
-    viewer::CornsweetSession s;
-    timed(open, [&] { s.open(photo_path.string(), {}, settings); });
-    strokes::PipelineUpdate u;
-    Timing t1;
-    timed(t1, [&] { s.add_stroke(ring), u = s.update(); });
-    if (t1.wall <= first.wall) first = t1, u_first = u;
-    Timing t2;
-    timed(t2, [&] { s.add_stroke(bar), u = s.update(); });
-    if (t2.wall <= stroke.wall) stroke = t2, u_stroke = u;
-    Timing t3;
-    timed(t3, [&] { s.add_stroke(tex), u = s.update(); });
-    if (t3.wall <= texture.wall) texture = t3, u_texture = u;
-    viewer::CornsweetSettings st = s.settings();
-    st.lambda = 2;
-    Timing t4;
-    timed(t4, [&] { s.set_settings(st), u = s.update(); });
-    if (t4.wall <= lambda.wall) lambda = t4, u_lambda = u;
-    Timing t5;
-    timed(t5, [&] { s.erase(bar.points[1], 3), u = s.update(); });
-    if (t5.wall <= erase.wall) erase = t5, u_erase = u;
-    // the peers: the whole pipeline (as `surf2d cornsweet --strokes`) on the same strokes
-    const photo::Photo& photo = s.photo();
-    auto full = [&](Timing& best, const std::vector<viewer::PaintedStroke>& list, double l) {
-      viewer::CornsweetSession q;
-      q.open(photo_path.string(), {}, settings);
-      for (const auto& x : list) q.add_stroke(x);
-      const std::string svg = q.strokes_svg();
-      strokes::Options o;
-      o.cornsweet.surface.lambda = l;
-      o.cornsweet.threads = threads;
-      timed(best, [&] {
-        const strokes::StrokeSet set = strokes::svg_strokes(svg::parse_svg(svg, "strokes.svg"), W, H);
-        const strokes::Result r = strokes::enhance(photo, set, o);
-        if (r.r.output.samples.empty()) std::abort();
-      });
+  // the issue's case (sigma inf, the viewer's default: the bar's meshes
+  // reach the ring's, whose outer surface changes where the bar's cell cuts
+  // it) and a local extent (sigma 40 px: the change stays near the bar)
+  auto scenario = [&](double sigma) {
+    viewer::CornsweetSettings settings;
+    settings.threads = threads;
+    settings.sigma = sigma;
+    char sig[32];
+    std::snprintf(sig, sizeof sig, "%g", sigma);
+    Timing open, first, stroke, texture, lambda, erase;
+    Timing full_first, full_two, full_tex, full_lambda;
+    strokes::PipelineUpdate u_first, u_stroke, u_texture, u_lambda, u_erase;
+    auto timed = [](Timing& best, const std::function<void()>& f) {
+      const double t0 = bench::now_seconds(), c0 = bench::cpu_seconds();
+      f();
+      const double t = bench::now_seconds() - t0;
+      if (t < best.wall) best = {t, bench::cpu_seconds() - c0};
     };
-    full(full_first, {ring}, 1);
-    full(full_two, {ring, bar}, 1);
-    full(full_tex, {ring, bar, tex}, 1);
-    full(full_lambda, {ring, bar, tex}, 2);
-  }
-  std::printf("surf2d_bench_viewer_cornsweet: %d x %d (%.2f MP), %d thread(s), best of %d\n", W, H, W * H / 1e6,
-              threads, repeat);
-  print("open (photo-wide stages)", open, full_first, nullptr);
-  print("first edge stroke (ring)", first, full_first, &u_first);
-  print("one new edge stroke (bar)", stroke, full_two, &u_stroke);
-  print("a texture stroke", texture, full_tex, &u_texture);
-  print("lambda 1 -> 2", lambda, full_lambda, &u_lambda);
-  print("erase the bar's stroke", erase, full_tex, &u_erase);
-  std::printf("%s updated result after one new edge stroke <= 100 ms on %d threads: %.1f ms (full pipeline %.1f ms, "
-              "ratio %.2f)\n",
-              1e3 * stroke.wall <= 100 ? "PASS" : "MISS", threads, 1e3 * stroke.wall, 1e3 * full_two.wall,
-              stroke.wall / full_two.wall);
+    for (int rep = 0; rep < repeat; ++rep) {
+      viewer::CornsweetSession s;
+      timed(open, [&] { s.open(photo_path.string(), {}, settings); });
+      strokes::PipelineUpdate u;
+      Timing t1;
+      timed(t1, [&] { s.add_stroke(ring), u = s.update(); });
+      if (t1.wall <= first.wall) first = t1, u_first = u;
+      Timing t2;
+      timed(t2, [&] { s.add_stroke(bar), u = s.update(); });
+      if (t2.wall <= stroke.wall) stroke = t2, u_stroke = u;
+      Timing t3;
+      timed(t3, [&] { s.add_stroke(tex), u = s.update(); });
+      if (t3.wall <= texture.wall) texture = t3, u_texture = u;
+      viewer::CornsweetSettings st = s.settings();
+      st.lambda = 2;
+      Timing t4;
+      timed(t4, [&] { s.set_settings(st), u = s.update(); });
+      if (t4.wall <= lambda.wall) lambda = t4, u_lambda = u;
+      Timing t5;
+      timed(t5, [&] { s.erase(bar.points[1], 3), u = s.update(); });
+      if (t5.wall <= erase.wall) erase = t5, u_erase = u;
+      // the peers: the whole pipeline (as `surf2d cornsweet --strokes`) on the same strokes
+      const photo::Photo& photo = s.photo();
+      auto full = [&](Timing& best, const std::vector<viewer::PaintedStroke>& list, double l) {
+        viewer::CornsweetSession q;
+        q.open(photo_path.string(), {}, settings);
+        for (const auto& x : list) q.add_stroke(x);
+        const std::string svg = q.strokes_svg();
+        strokes::Options o;
+        o.cornsweet.surface.lambda = l;
+        o.cornsweet.threads = threads;
+        o.cornsweet.surface.extent = sigma;
+        timed(best, [&] {
+          const strokes::StrokeSet set = strokes::svg_strokes(svg::parse_svg(svg, "strokes.svg"), W, H);
+          const strokes::Result r = strokes::enhance(photo, set, o);
+          if (r.r.output.samples.empty()) std::abort();
+        });
+      };
+      full(full_first, {ring}, 1);
+      full(full_two, {ring, bar}, 1);
+      full(full_tex, {ring, bar, tex}, 1);
+      full(full_lambda, {ring, bar, tex}, 2);
+    }
+    std::printf("surf2d_bench_viewer_cornsweet: %d x %d (%.2f MP), %d thread(s), best of %d, sigma %s\n", W, H,
+                W * H / 1e6, threads, repeat, std::isinf(sigma) ? "inf (as far as the shapes allow)" : sig);
+    print("open (photo-wide stages)", open, full_first, nullptr);
+    print("first edge stroke (ring)", first, full_first, &u_first);
+    print("one new edge stroke (bar)", stroke, full_two, &u_stroke);
+    print("a texture stroke", texture, full_tex, &u_texture);
+    print("lambda 1 -> 2", lambda, full_lambda, &u_lambda);
+    print("erase the bar's stroke", erase, full_tex, &u_erase);
+    std::printf("%s updated result after one new edge stroke <= 100 ms on %d threads, sigma %s: %.1f ms wall, %.1f ms "
+                "CPU (full pipeline %.1f ms, ratio %.2f)\n",
+                1e3 * stroke.wall <= 100 ? "PASS" : "MISS", threads, sig,
+                1e3 * stroke.wall, 1e3 * stroke.cpu, 1e3 * full_two.wall, stroke.wall / full_two.wall);
+  };
+  scenario(HUGE_VAL);
+  scenario(40);
   std::error_code ec;
   fs::remove_all(dir, ec);
   return 0;

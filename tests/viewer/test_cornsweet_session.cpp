@@ -11,12 +11,14 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/memory_limit.h"
 #include "photo/io.h"
 #include "photo/photo.h"
 #include "shading/drawing.h"
@@ -374,6 +376,62 @@ TEST(CornsweetSession, PaintedStrokesAreRoundCappedPathsInPhotoPixels) {
   for (int y = 0; y < 40; ++y)
     for (int x = 0; x < 40; ++x) inside += std::hypot(x + 0.5 - 10.25, y + 0.5 - 20.5) <= 4.25;
   EXPECT_EQ(static_cast<int>(set.strokes[0].pixels.size()), inside);
+}
+
+}  // namespace
+}  // namespace surf2d::viewer
+
+namespace surf2d::viewer {
+namespace {
+
+/// SURF2D_MEMORY_LIMIT set for one scope.
+struct MemoryLimit {
+  explicit MemoryLimit(const char* value) { ::setenv("SURF2D_MEMORY_LIMIT", value, 1); }
+  ~MemoryLimit() { ::unsetenv("SURF2D_MEMORY_LIMIT"); }
+};
+
+TEST(CornsweetSession, APhotoBeyondTheMemoryLimitIsRefusedFromItsHeader) {
+  Temp t;
+  const fs::path photo_path = t.dir / "scene.png";
+  photo::write_photo(scene(), photo_path);
+  // the estimate: the viewer plus the pipeline's bytes per pixel
+  const MemoryEstimate e = CornsweetSession::memory_estimate(kW, kH);
+  EXPECT_GT(e.bytes(), double(kW) * kH * CornsweetSession::kBytesPerPixel);
+  CornsweetSession s;
+  s.open(photo_path.string());
+  ASSERT_TRUE(s.loaded());
+  {
+    // a limit below the estimate (but above the photo's own pixels): refused
+    // with the estimate, the limit, where it comes from and what to do; the
+    // session keeps its photo
+    MemoryLimit limit("100M");
+    try {
+      s.open(photo_path.string());
+      FAIL() << "opened a photo beyond the memory limit";
+    } catch (const InputError& err) {
+      const std::string m = err.what();
+      EXPECT_NE(m.find("scene.png"), std::string::npos) << m;
+      EXPECT_NE(m.find(format_bytes(e.bytes())), std::string::npos) << m;
+      EXPECT_NE(m.find("100.0 MiB"), std::string::npos) << m;
+      EXPECT_NE(m.find("SURF2D_MEMORY_LIMIT"), std::string::npos) << m;
+      EXPECT_NE(m.find("smaller copy"), std::string::npos) << m;
+    }
+    EXPECT_TRUE(s.loaded());
+    EXPECT_EQ(s.photo().width, kW);
+  }
+  {
+    MemoryLimit limit("64G");
+    CornsweetSession big;
+    big.open(photo_path.string());
+    EXPECT_TRUE(big.loaded());
+  }
+  {
+    // a malformed limit is a usage error naming the variable
+    MemoryLimit limit("lots");
+    CornsweetSession other;
+    EXPECT_THROW(other.open(photo_path.string()), ArgumentError);
+    EXPECT_FALSE(other.loaded());
+  }
 }
 
 }  // namespace
