@@ -79,27 +79,14 @@ void barrier_walls(Result& res, const cs::PixelRect& rect, int W, std::vector<st
     }
 }
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-  return h * 0xff51afd7ed558ccdULL;
-}
 std::uint64_t bits(double d) {
   std::uint64_t b;
   std::memcpy(&b, &d, sizeof b);
   return b;
 }
 
-// What a face's pixels depend on: its corners' positions and D, its outline bits.
-std::uint64_t face_key(const cs::SurfaceMesh& m, int f) {
-  std::uint64_t h = m.face_outline[static_cast<std::size_t>(f)];
-  for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
-    const int v = m.face_vertices[k];
-    h = mix(h, bits(m.positions[v].x));
-    h = mix(h, bits(m.positions[v].y));
-    h = mix(h, bits(m.values[2 * std::size_t(v)]));
-  }
-  return h;
-}
+// Faces with the same corners' positions and D and the same outline bits
+// (all that their pixels depend on).
 bool same_face(const cs::SurfaceMesh& a, int fa, const cs::SurfaceMesh& b, int fb) {
   const int n = a.face_offsets[fa + 1] - a.face_offsets[fa];
   if (n != b.face_offsets[fb + 1] - b.face_offsets[fb] || a.face_outline[fa] != b.face_outline[fb]) return false;
@@ -139,70 +126,6 @@ bool orientations(const cs::SurfaceMesh& m, long long* positive, long long* nega
   return true;
 }
 
-// Faces of `now` matched to faces of `before` in the same order; the
-// bounding box of the others (of both), the old surface -> new surface
-// numbers of the matched ones.
-struct FaceDiff {
-  bool ok = true;
-  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
-  std::vector<int> surface_map;  // old surface -> new (-1: none of its faces kept)
-  bool renumbered = false;
-};
-FaceDiff diff_faces(const cs::SurfaceMesh& before, const cs::SurfaceMesh& now, std::size_t old_surfaces) {
-  FaceDiff d;
-  const int nb = static_cast<int>(before.face_offsets.size()) - 1, nn = static_cast<int>(now.face_offsets.size()) - 1;
-  std::vector<std::pair<std::uint64_t, int>> keys(static_cast<std::size_t>(std::max(nb, 0)));
-  for (int f = 0; f < nb; ++f) keys[f] = {face_key(before, f), f};
-  std::sort(keys.begin(), keys.end());
-  std::vector<std::uint8_t> taken(keys.size(), 0);
-  std::vector<int> match(static_cast<std::size_t>(std::max(nn, 0)), -1);
-  for (int f = 0; f < nn; ++f) {
-    const std::uint64_t h = face_key(now, f);
-    auto it = std::lower_bound(keys.begin(), keys.end(), std::pair<std::uint64_t, int>{h, -1});
-    for (; it != keys.end() && it->first == h; ++it) {
-      const std::size_t k = static_cast<std::size_t>(it - keys.begin());
-      if (!taken[k] && same_face(before, it->second, now, f)) {
-        taken[k] = 1, match[f] = it->second;
-        break;
-      }
-    }
-  }
-  // the longest run of matches in increasing old order (patience sorting)
-  std::vector<int> tails, tail_face, prev(match.size(), -1);
-  for (int f = 0; f < nn; ++f) {
-    if (match[f] < 0) continue;
-    const int m = match[f];
-    const auto pos = static_cast<std::size_t>(std::lower_bound(tails.begin(), tails.end(), m) - tails.begin());
-    if (pos == tails.size()) tails.push_back(m), tail_face.push_back(f);
-    else tails[pos] = m, tail_face[pos] = f;
-    prev[f] = pos > 0 ? tail_face[pos - 1] : -1;
-  }
-  std::vector<std::uint8_t> kept_new(match.size(), 0), kept_old(static_cast<std::size_t>(std::max(nb, 0)), 0);
-  for (int f = tail_face.empty() ? -1 : tail_face.back(); f >= 0; f = prev[f]) kept_new[f] = 1, kept_old[match[f]] = 1;
-  auto grow = [&](const cs::SurfaceMesh& m, int f) {
-    for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
-      const Vec2 p = m.positions[m.face_vertices[k]];
-      d.x0 = std::min(d.x0, p.x), d.y0 = std::min(d.y0, p.y), d.x1 = std::max(d.x1, p.x), d.y1 = std::max(d.y1, p.y);
-    }
-  };
-  d.surface_map.assign(old_surfaces, -1);
-  for (int f = 0; f < nn; ++f) {
-    if (!kept_new[f]) {
-      grow(now, f);
-      continue;
-    }
-    const int so = surface_of(before, match[f]), sn = surface_of(now, f);
-    if (so < 0 || so >= static_cast<int>(old_surfaces)) return d.ok = false, d;
-    int& m = d.surface_map[static_cast<std::size_t>(so)];
-    if (m >= 0 && m != sn) return d.ok = false, d;  // one surface's faces now in two
-    m = sn;
-    d.renumbered |= so != sn;
-  }
-  for (int f = 0; f < nb; ++f)
-    if (!kept_old[f]) grow(before, f);
-  return d;
-}
-
 // The (curve, side) pairs of a surface, sorted.
 std::vector<std::pair<int, int>> pairs_of(const cs::CornsweetSurface& s) {
   std::vector<std::pair<int, int>> p;
@@ -211,6 +134,91 @@ std::vector<std::pair<int, int>> pairs_of(const cs::CornsweetSurface& s) {
   p.erase(std::unique(p.begin(), p.end()), p.end());
   return p;
 }
+
+// The faces of each surface: [start[s], start[s + 1]) (tessellate() writes
+// them surface by surface); false when they are not in that order.
+bool surface_faces(const cs::SurfaceMesh& m, std::size_t surfaces, std::vector<int>& start) {
+  const int nf = static_cast<int>(m.face_offsets.size()) - 1;
+  start.assign(surfaces + 1, nf);
+  int prev = -1;
+  for (int f = 0; f < nf; ++f) {
+    const int s = surface_of(m, f);
+    if (s < prev || s < 0 || s >= static_cast<int>(surfaces)) return false;
+    for (int k = prev + 1; k <= s; ++k) start[static_cast<std::size_t>(k)] = f;
+    prev = s;
+  }
+  return true;
+}
+
+// Faces of `now` matched to faces of `before`: surfaces are paired by their
+// (curve, side) pairs (when one surface of each has them), kept in the same
+// order; within a pair the common first and last faces are kept (in order),
+// the faces between are "changed", as are all faces of unpaired surfaces.
+// The bounding box of the changed faces (of both meshes) and the old surface
+// -> new surface numbers of the pairs.
+struct FaceDiff {
+  bool ok = true;
+  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+  std::vector<int> surface_map;  // old surface -> new (-1: not paired)
+  bool renumbered = false;
+};
+FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::CornsweetSurface>& sb,
+                    const cs::SurfaceMesh& now, const std::vector<cs::CornsweetSurface>& sn) {
+  FaceDiff d;
+  std::vector<int> fb, fn;
+  if (!surface_faces(before, sb.size(), fb) || !surface_faces(now, sn.size(), fn)) return d.ok = false, d;
+  // pair the surfaces by their (curve, side) pairs
+  std::vector<std::pair<std::vector<std::pair<int, int>>, int>> kb, kn;
+  for (std::size_t i = 0; i < sb.size(); ++i) kb.push_back({pairs_of(sb[i]), static_cast<int>(i)});
+  for (std::size_t i = 0; i < sn.size(); ++i) kn.push_back({pairs_of(sn[i]), static_cast<int>(i)});
+  std::sort(kb.begin(), kb.end()), std::sort(kn.begin(), kn.end());
+  d.surface_map.assign(sb.size(), -1);
+  for (std::size_t i = 0, j = 0; i < kb.size() && j < kn.size();) {
+    if (kb[i].first < kn[j].first) { ++i; continue; }
+    if (kn[j].first < kb[i].first) { ++j; continue; }
+    const bool unique_b = (i + 1 == kb.size() || kb[i + 1].first != kb[i].first) && (i == 0 || kb[i - 1].first != kb[i].first);
+    const bool unique_n = (j + 1 == kn.size() || kn[j + 1].first != kn[j].first) && (j == 0 || kn[j - 1].first != kn[j].first);
+    if (unique_b && unique_n) d.surface_map[static_cast<std::size_t>(kb[i].second)] = kn[j].second;
+    ++i, ++j;
+  }
+  // paired surfaces in the same order in both (the rasteriser's overlaps: the later face wins)
+  int last = -1;
+  for (std::size_t o = 0; o < sb.size(); ++o) {
+    const int n = d.surface_map[o];
+    if (n < 0) continue;
+    if (n <= last) return d.ok = false, d;
+    last = n;
+    d.renumbered |= n != static_cast<int>(o);
+  }
+  auto grow = [&](const cs::SurfaceMesh& m, int f0, int f1) {
+    for (int f = f0; f < f1; ++f)
+      for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+        const Vec2 p = m.positions[m.face_vertices[k]];
+        d.x0 = std::min(d.x0, p.x), d.y0 = std::min(d.y0, p.y), d.x1 = std::max(d.x1, p.x), d.y1 = std::max(d.y1, p.y);
+      }
+  };
+  std::vector<std::uint8_t> paired_new(sn.size(), 0);
+  for (std::size_t o = 0; o < sb.size(); ++o) {
+    const int n = d.surface_map[o];
+    const int b0 = fb[o], b1 = fb[o + 1];
+    if (n < 0) {
+      grow(before, b0, b1);
+      continue;
+    }
+    paired_new[static_cast<std::size_t>(n)] = 1;
+    const int n0 = fn[static_cast<std::size_t>(n)], n1 = fn[static_cast<std::size_t>(n) + 1];
+    const int common = std::min(b1 - b0, n1 - n0);
+    int head = 0, tail = 0;
+    while (head < common && same_face(before, b0 + head, now, n0 + head)) ++head;
+    while (tail < common - head && same_face(before, b1 - 1 - tail, now, n1 - 1 - tail)) ++tail;
+    grow(before, b0 + head, b1 - tail);
+    grow(now, n0 + head, n1 - tail);
+  }
+  for (std::size_t n = 0; n < sn.size(); ++n)
+    if (!paired_new[n]) grow(now, fn[n], fn[n + 1]);
+  return d;
+}
+
 std::vector<std::uint8_t> meshed_sides(const std::vector<cs::CornsweetSurface>& surfaces) {
   std::vector<std::uint8_t> m;
   for (const auto& s : surfaces)
@@ -264,14 +272,9 @@ bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& ro
   if (!orientations(mesh, &positive, &negative) || positive == negative || L.positive == L.negative ||
       (positive > negative) != (L.positive > L.negative))
     return false;
-  const FaceDiff d = diff_faces(L.mesh, mesh, L.surfaces.size());
+  // (the finish reads each pixel's surface's pairs: paired surfaces have the same)
+  const FaceDiff d = diff_faces(L.mesh, L.surfaces, mesh, r.surfaces);
   if (!d.ok) return false;
-  // the finish reads each pixel's surface's pairs and which sides have surfaces
-  for (std::size_t so = 0; so < d.surface_map.size(); ++so) {
-    const int sn = d.surface_map[so];
-    if (sn >= 0 && (sn >= static_cast<int>(r.surfaces.size()) || pairs_of(L.surfaces[so]) != pairs_of(r.surfaces[sn])))
-      return false;
-  }
   const std::vector<std::uint8_t> ma = meshed_sides(L.surfaces), mb = meshed_sides(r.surfaces);
   for (std::size_t k = 0; k < std::min(ma.size(), mb.size()); ++k)
     if (ma[k] != mb[k]) return false;
