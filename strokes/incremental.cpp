@@ -85,6 +85,21 @@ std::uint64_t bits(double d) {
   return b;
 }
 
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdULL;
+}
+// A hash of what same_face() compares.
+std::uint64_t face_key(const cs::SurfaceMesh& m, int f) {
+  std::uint64_t h = m.face_outline[static_cast<std::size_t>(f)];
+  for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+    const int v = m.face_vertices[k];
+    h = mix(h, bits(m.positions[v].x));
+    h = mix(h, bits(m.positions[v].y));
+    h = mix(h, bits(m.values[2 * std::size_t(v)]));
+  }
+  return h;
+}
 // Faces with the same corners' positions and D and the same outline bits
 // (all that their pixels depend on).
 bool same_face(const cs::SurfaceMesh& a, int fa, const cs::SurfaceMesh& b, int fb) {
@@ -152,8 +167,9 @@ bool surface_faces(const cs::SurfaceMesh& m, std::size_t surfaces, std::vector<i
 
 // Faces of `now` matched to faces of `before`: surfaces are paired by their
 // (curve, side) pairs (when one surface of each has them), kept in the same
-// order; within a pair the common first and last faces are kept (in order),
-// the faces between are "changed", as are all faces of unpaired surfaces.
+// order; within a pair the common first and last faces are kept, and between
+// them the faces matched by content in the same order; the others are
+// "changed", as are all faces of unpaired surfaces.
 // The bounding box of the changed faces (of both meshes) and the old surface
 // -> new surface numbers of the pairs.
 struct FaceDiff {
@@ -197,6 +213,54 @@ FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::Cornswe
         d.x0 = std::min(d.x0, p.x), d.y0 = std::min(d.y0, p.y), d.x1 = std::max(d.x1, p.x), d.y1 = std::max(d.y1, p.y);
       }
   };
+  // Between a pair's common head and tail: faces matched by content in the
+  // same order (the longest increasing run of matches), the others changed.
+  auto middle = [&](int b0, int b1, int n0, int n1) {
+    if (b0 >= b1 || n0 >= n1) {
+      grow(before, b0, b1);
+      grow(now, n0, n1);
+      return;
+    }
+    std::vector<std::pair<std::uint64_t, int>> keys;
+    keys.reserve(static_cast<std::size_t>(b1 - b0));
+    for (int f = b0; f < b1; ++f) keys.push_back({face_key(before, f), f});
+    std::sort(keys.begin(), keys.end());
+    std::vector<std::uint8_t> taken(keys.size(), 0);
+    // per run of equal keys (at its first entry): its first entry not taken,
+    // so that many equal (collapsed) faces are matched in linear time
+    std::vector<std::size_t> untaken(keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) untaken[k] = k;
+    std::vector<int> match(static_cast<std::size_t>(n1 - n0), -1);
+    for (int f = n0; f < n1; ++f) {
+      const std::uint64_t h = face_key(now, f);
+      const std::size_t head = static_cast<std::size_t>(
+          std::lower_bound(keys.begin(), keys.end(), std::pair<std::uint64_t, int>{h, -1}) - keys.begin());
+      if (head == keys.size() || keys[head].first != h) continue;
+      std::size_t& first = untaken[head];
+      while (first < keys.size() && keys[first].first == h && taken[first]) ++first;
+      for (std::size_t k = first; k < keys.size() && keys[k].first == h; ++k)
+        if (!taken[k] && same_face(before, keys[k].second, now, f)) {
+          taken[k] = 1, match[static_cast<std::size_t>(f - n0)] = keys[k].second;
+          break;
+        }
+    }
+    // the longest run of matches in increasing old order (patience sorting)
+    std::vector<int> tails, tail_face, prev(match.size(), -1);
+    for (std::size_t j = 0; j < match.size(); ++j) {
+      if (match[j] < 0) continue;
+      const auto pos = static_cast<std::size_t>(std::lower_bound(tails.begin(), tails.end(), match[j]) - tails.begin());
+      if (pos == tails.size()) tails.push_back(match[j]), tail_face.push_back(static_cast<int>(j));
+      else tails[pos] = match[j], tail_face[pos] = static_cast<int>(j);
+      prev[j] = pos > 0 ? tail_face[pos - 1] : -1;
+    }
+    std::vector<std::uint8_t> kept_new(match.size(), 0), kept_old(static_cast<std::size_t>(b1 - b0), 0);
+    for (int j = tail_face.empty() ? -1 : tail_face.back(); j >= 0; j = prev[static_cast<std::size_t>(j)])
+      kept_new[static_cast<std::size_t>(j)] = 1, kept_old[static_cast<std::size_t>(match[static_cast<std::size_t>(j)] - b0)] = 1;
+    for (int f = n0; f < n1; ++f)
+      if (!kept_new[static_cast<std::size_t>(f - n0)]) grow(now, f, f + 1);
+    for (int f = b0; f < b1; ++f)
+      if (!kept_old[static_cast<std::size_t>(f - b0)]) grow(before, f, f + 1);
+  };
   std::vector<std::uint8_t> paired_new(sn.size(), 0);
   for (std::size_t o = 0; o < sb.size(); ++o) {
     const int n = d.surface_map[o];
@@ -211,8 +275,7 @@ FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::Cornswe
     int head = 0, tail = 0;
     while (head < common && same_face(before, b0 + head, now, n0 + head)) ++head;
     while (tail < common - head && same_face(before, b1 - 1 - tail, now, n1 - 1 - tail)) ++tail;
-    grow(before, b0 + head, b1 - tail);
-    grow(now, n0 + head, n1 - tail);
+    middle(b0 + head, b1 - tail, n0 + head, n1 - tail);
   }
   for (std::size_t n = 0; n < sn.size(); ++n)
     if (!paired_new[n]) grow(now, fn[n], fn[n + 1]);
