@@ -458,6 +458,9 @@ void CornsweetViewer::draw_ui() {
                 u.chains ? ", chains" : "", u.texture ? ", T" : "", u.meshes ? ", meshes" : "");
     ImGui::TextWrapped("surf %.1f, D %.1f, finish %.1f, out %.1f; upload %.1f ms", u.surfaces_ms, u.render_ms, u.finish_ms,
                 u.output_ms, upload_ms_);
+    if (u.changed)
+      ImGui::TextWrapped(u.local ? "local: D on %.2f MP, finish on %.2f MP" : "whole photo: %.2f MP", u.render_pixels / 1e6,
+                         u.finish_pixels / 1e6);
     ImGui::Text("%zu curve(s), %zu surface(s)", session_.result().r.curves.curves.size(),
                 session_.result().r.surfaces.size());
   }
@@ -633,8 +636,11 @@ struct CornsweetViewer::Actions {
               << u.surfaces_ms << ", D " << u.render_ms << ", finish " << u.finish_ms << ", output " << u.output_ms
               << "), " << u.strokes_snapped << " stroke(s) snapped, " << u.strokes_kept << " kept"
               << (u.chains ? ", chains redone" : "") << (u.texture ? ", T redone" : "")
-              << (u.meshes ? ", meshes redone" : "") << "; upload " << v.upload_ms_ << " ms, frame " << v.frame_ms_
-              << " ms\n";
+              << (u.meshes ? ", meshes redone" : "") << "; per-pixel stages "
+              << (u.local ? "local: D on " + std::to_string(u.render_pixels) + " px, finish and output on " +
+                                std::to_string(u.finish_pixels) + " px"
+                          : std::string("on the whole photo"))
+              << "; upload " << v.upload_ms_ << " ms, frame " << v.frame_ms_ << " ms\n";
   }
   static void expect(CornsweetViewer& v, const ActionCall& a) {
     const auto& j = a.j;
