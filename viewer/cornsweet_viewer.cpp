@@ -458,9 +458,10 @@ void CornsweetViewer::draw_ui() {
                 u.chains ? ", chains" : "", u.texture ? ", T" : "", u.meshes ? ", meshes" : "");
     ImGui::TextWrapped("surf %.1f, D %.1f, finish %.1f, out %.1f; upload %.1f ms", u.surfaces_ms, u.render_ms, u.finish_ms,
                 u.output_ms, upload_ms_);
-    if (u.changed)
-      ImGui::TextWrapped(u.local ? "local: D on %.2f MP, finish on %.2f MP" : "whole photo: %.2f MP", u.render_pixels / 1e6,
-                         u.finish_pixels / 1e6);
+    if (u.changed && u.local)
+      ImGui::TextWrapped("local: D on %.2f MP, finish on %.2f MP", u.render_pixels / 1e6, u.finish_pixels / 1e6);
+    else if (u.changed)
+      ImGui::TextWrapped("whole photo: %.2f MP", u.render_pixels / 1e6);
     ImGui::Text("%zu curve(s), %zu surface(s)", session_.result().r.curves.curves.size(),
                 session_.result().r.surfaces.size());
   }
