@@ -183,6 +183,8 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
     int w = 0;
     std::vector<float> D;
     std::vector<int> owner;
+    explicit Buf(const PixelRect& rect)
+        : r(rect), w(rect.x1 - rect.x0), D(std::size_t(w) * (rect.y1 - rect.y0)), owner(D.size()) {}
     std::size_t at(int x, int y) const { return std::size_t(y - r.y0) * w + (x - r.x0); }
   };
   auto rows = [&](const PixelRect& r, const auto& body) {
@@ -192,10 +194,7 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
   auto flag = [&](int x, int y) -> std::uint8_t& { return fl[std::size_t(y - f.y0) * (f.x1 - f.x0) + (x - f.x0)]; };
 
   // 1. wrong side: painted by a surface that does not belong to the pixel's (curve, side)
-  Buf b1;
-  b1.r = r1, b1.w = r1.x1 - r1.x0;
-  b1.D.resize(std::size_t(b1.w) * (r1.y1 - r1.y0));
-  b1.owner.resize(b1.D.size());
+  Buf b1(r1);
   rows(r1, [&](int y) {
     for (int x = r1.x0; x < r1.x1; ++x) {
       const std::size_t i = std::size_t(y) * W + x, k = b1.at(x, y);
@@ -216,10 +215,7 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
   });
   // 2. fill: unpainted pixels near an edge whose side has a surface, from the
   // nearest painted pixels of that side along the row and the column
-  Buf b2;
-  b2.r = r2, b2.w = r2.x1 - r2.x0;
-  b2.D.resize(std::size_t(b2.w) * (r2.y1 - r2.y0));
-  b2.owner.resize(b2.D.size());
+  Buf b2(r2);
   rows(r2, [&](int y) {
     for (int x = r2.x0; x < r2.x1; ++x) {
       const std::size_t i = std::size_t(y) * W + x, k1 = b1.at(x, y), k = b2.at(x, y);

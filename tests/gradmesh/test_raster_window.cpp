@@ -34,11 +34,8 @@ struct Soup {
   }
   RasterMesh view() const {
     RasterMesh m;
-    m.positions = positions;
-    m.values = values.data();
-    m.channels = channels;
-    m.face_offsets = face_offsets;
-    m.face_vertices = face_vertices;
+    m.positions = positions, m.values = values.data(), m.channels = channels;
+    m.face_offsets = face_offsets, m.face_vertices = face_vertices;
     return m;
   }
 };
