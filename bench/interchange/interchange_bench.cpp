@@ -91,6 +91,29 @@ void run(const char* name, const Mesh& mesh) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--profile") == 0) {
+    // One serial build + PDF of the 10k-face grid (or the irregular mesh with
+    // "--profile irregular"), for perf / callgrind.
+    const bool irregular = argc > 2 && std::strcmp(argv[2], "irregular") == 0;
+    const Mesh mesh = irregular ? test::irregular_mesh(100, 1000, 11) : test::jittered_grid(100, 100, 1000, 1000, 7);
+    VectorExportOptions vo;
+    vo.threads = 1;
+    PdfOptions po;
+    po.threads = 1;
+    VectorSurface s;
+    const bench::Run tb = bench::timed([&] { s = build_vector_surface(mesh, Edits{}, RefineOptions{}, vo); });
+    std::string pdf;
+    const bench::Run tp = bench::timed([&] { pdf = format_pdf(s, make_page(default_view(mesh)), po); });
+    std::printf("%s\nbuild %.3f s CPU, PDF %.3f s CPU, %.2f MiB\n", s.report.summary().c_str(), tb.cpu_seconds, tp.cpu_seconds,
+                pdf.size() / 1048576.0);
+    if (argc > 3 && std::strcmp(argv[3], "levels") == 0)
+      for (int level : {0, 1, 2, 4, 6, 9}) {
+        po.compression = level;
+        const bench::Run t = bench::timed([&] { pdf = format_pdf(s, make_page(default_view(mesh)), po); });
+        std::printf("  compression %d: PDF %.3f s CPU, %.2f MiB\n", level, t.cpu_seconds, pdf.size() / 1048576.0);
+      }
+    return 0;
+  }
   bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const int n = quick ? 30 : 100;
   run("jittered grid", test::jittered_grid(n, n, 1000, 1000, 7));
