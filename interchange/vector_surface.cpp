@@ -161,8 +161,13 @@ struct SplitScratch {
 /// With `corner_rgb` ((a + 1) x (b + 1) sRGB triples, row j then column i)
 /// the sub-patches' corners have those colours instead of the surface's, and
 /// the corners are checked too (their error counts as a centre error).
+/// Differences whose cheap upper bound (delta_e76 scaled) is at most
+/// enough_fraction * allowed are recorded as that bound, not computed exactly:
+/// with the coarse-accept fraction this changes no decision (every value
+/// compared against kCoarseAccept * allowed or allowed is either exact or a
+/// bound already below both), only skips CIEDE2000 evaluations.
 FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops, double allowed, SplitScratch& sc,
-                        bool coarse_only = false, const double* corner_rgb = nullptr) {
+                        bool coarse_only = false, const double* corner_rgb = nullptr, double enough_fraction = 0.5) {
   const int nu = kCheck * a + 1, nv = kCheck * b + 1;
   color_grid(P, nu, nv, sc.rowc, sc.grid);
   const double* grid = sc.grid.data();
@@ -189,7 +194,8 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
     for (int k = 0; k < 3; ++k)
       bil[k] = (1 - s) * (1 - t) * c00[k] + s * (1 - t) * c10[k] + (1 - s) * t * c01[k] + s * t * c11[k];
     const double d =
-        color_difference(ops.shown_lab(grid + (static_cast<size_t>(j) * nu + i) * 3), srgb_to_lab(bil), 0.5 * allowed);
+        color_difference(ops.shown_lab(grid + (static_cast<size_t>(j) * nu + i) * 3), srgb_to_lab(bil),
+                         enough_fraction * allowed);
     double& slot = (ri != 0 && rj != 0) || (ri == 0 && rj == 0) ? e.centre : ri != 0 ? e.u : e.v;
     slot = std::max(slot, d);
   };
@@ -594,6 +600,70 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       }
     });
   };
+  // Centre-only failures: a face whose bilinear colour fails only at
+  // sub-patch centres or corners is helped by a split in either direction,
+  // and a split grows a whole chord (every face along it). Greedy weighted
+  // set cover, serial and in index order (deterministic): repeatedly grow the
+  // chord that serves the most such faces per added patch (the sum of the
+  // other direction's counts along it); a face whose u or v chord already
+  // grows to its target (for an edge failure or another face) costs nothing.
+  std::vector<std::uint8_t> centre_only(nf, 0);
+  std::vector<int> target_u(nf, 0), target_v(nf, 0);
+  auto choose_centre_splits = [&] {
+    std::vector<long long> chord_cost(ne, 0);  // patches per unit of count, by chord root
+    for (int f = 0; f < nf; ++f) {
+      chord_cost[chord_u[f]] += b_of[f];
+      chord_cost[chord_v[f]] += a_of[f];
+    }
+    // The counts the chords grow to so far (edge failures' needs).
+    std::vector<int> grow_to(ne, 0);
+    for (int f = 0; f < nf; ++f) {
+      grow_to[chord_u[f]] = std::max(grow_to[chord_u[f]], need_u[f]);
+      grow_to[chord_v[f]] = std::max(grow_to[chord_v[f]], need_v[f]);
+    }
+    std::vector<int> open;
+    for (int f = 0; f < nf; ++f)
+      if (centre_only[f] && grow_to[chord_u[f]] < target_u[f] && grow_to[chord_v[f]] < target_v[f]) open.push_back(f);
+      else if (centre_only[f]) {  // covered for free: record the need on the chord that grows anyway
+        if (grow_to[chord_u[f]] >= target_u[f]) need_u[f] = std::max(need_u[f], target_u[f]);
+        else need_v[f] = std::max(need_v[f], target_v[f]);
+      }
+    while (!open.empty()) {
+      // Candidates: each open face's two chords; gain = faces served, cost =
+      // (new count - current) * chord_cost.
+      std::map<int, std::pair<int, int>> cand;  // chord -> (faces served, count it grows to)
+      for (int f : open) {
+        auto& cu = cand[chord_u[f]];
+        cu.first += 1;
+        cu.second = std::max(cu.second, target_u[f]);
+        auto& cv = cand[chord_v[f]];
+        cv.first += 1;
+        cv.second = std::max(cv.second, target_v[f]);
+      }
+      int best = -1;
+      double best_ratio = -1;
+      for (const auto& [chord, gc] : cand) {
+        const int from = std::max(grow_to[chord], count[chord]);
+        const double cost = std::max(1.0, static_cast<double>(gc.second - from) * static_cast<double>(chord_cost[chord]));
+        const double ratio = gc.first / cost;
+        if (ratio > best_ratio) {
+          best_ratio = ratio;
+          best = chord;
+        }
+      }
+      grow_to[best] = std::max(grow_to[best], cand[best].second);
+      std::vector<int> still;
+      for (int f : open) {
+        if (chord_u[f] == best) need_u[f] = std::max(need_u[f], target_u[f]);
+        else if (chord_v[f] == best) need_v[f] = std::max(need_v[f], target_v[f]);
+        else {
+          still.push_back(f);
+          continue;
+        }
+      }
+      open.swap(still);
+    }
+  };
   for (int round = 0; round < kMaxRounds; ++round) {
     std::fill(count.begin(), count.end(), 1);
     for (int f = 0; f < nf; ++f) {
@@ -614,6 +684,10 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
                           std::to_string(opt.max_patches) + "); raise --tolerance");
     if (minimax) update_deltas();
     std::atomic<int> failures{0};
+    // Faces that fail only at centres / corners (their edge midpoints pass):
+    // splitting either direction helps, so which chords grow is chosen
+    // afterwards, serially, at the least patch cost (below).
+    std::fill(centre_only.begin(), centre_only.end(), 0);
     ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + fmt(tol) +
                                    (round ? " (round " + std::to_string(round + 1) + ")" : std::string()),
                                nf);
@@ -624,22 +698,29 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         if (!dirty[f]) continue;
         const double allowed = 0.9 * budget[f];
         ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, allowed, scratch, false,
-                               minimax ? corner_used[f].data() : nullptr);
+                               minimax ? corner_used[f].data() : nullptr, kCoarseAccept);
         dirty[f] = 0;
         if (ferr[f].max() <= allowed) continue;
         ++failures;
         const FaceErrors& e = ferr[f];
         const double grow = std::max(1.2, std::sqrt(e.max() / (0.8 * budget[f])));
-        const bool bump_u = e.u > allowed || (e.centre > allowed && e.u >= e.v);
-        const bool bump_v = e.v > allowed || (e.centre > allowed && e.v >= e.u);
-        if (bump_u) need_u[f] = std::max(a_of[f] + 1, static_cast<int>(std::ceil(a_of[f] * grow)));
-        if (bump_v) need_v[f] = std::max(b_of[f] + 1, static_cast<int>(std::ceil(b_of[f] * grow)));
+        const int grown_u = std::max(a_of[f] + 1, static_cast<int>(std::ceil(a_of[f] * grow)));
+        const int grown_v = std::max(b_of[f] + 1, static_cast<int>(std::ceil(b_of[f] * grow)));
+        if (e.u <= allowed && e.v <= allowed) {
+          centre_only[f] = 1;
+          target_u[f] = grown_u;
+          target_v[f] = grown_v;
+          continue;
+        }
+        if (e.u > allowed) need_u[f] = grown_u;
+        if (e.v > allowed) need_v[f] = grown_v;
       }
     });
     if (failures == 0) {
       met_color = true;
       break;
     }
+    choose_centre_splits();
   }
 
   // --- 4. Canonical edge splits and the output lattice. ---------------------
