@@ -313,7 +313,7 @@ void write_pdf(const VectorSurface& s, const VectorPage& page, const std::filesy
 std::string format_ps(const VectorSurface& s, const VectorPage& page, bool eps, const PdfOptions& o) {
   check_page(page);
   PdfOptions po = o;
-  if (po.compression == 0) po.compression = 2;  // the data is always Flate + ASCII85
+  if (po.compression == 0) po.compression = 1;  // the data is always Flate + ASCII85
   const Encoded enc = encode_chunks(s, page, po);
   const std::string W = pdf_number(page.width_pt, 4), H = pdf_number(page.height_pt, 4);
   std::string ps = eps ? "%!PS-Adobe-3.0 EPSF-3.0\n" : "%!PS-Adobe-3.0\n";

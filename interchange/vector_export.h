@@ -45,7 +45,9 @@ struct PdfOptions {
   double grid_px = 1.0 / 64;
   int coord_bits = 16;      ///< BitsPerCoordinate
   int color_bits = 16;     ///< BitsPerComponent (8 or 16)
-  int compression = 2;      ///< zlib level 0..9 (0: no /FlateDecode); patch data barely compresses beyond level 1
+  /// zlib level 0..9 (0: no /FlateDecode). Patch data barely compresses
+  /// beyond level 1 (10k-face grid: level 2 is 2 % smaller and 30 % slower).
+  int compression = 1;
   long long patches_per_shading = 1 << 14;  ///< at most; shadings are compressed in parallel
   /// Edge-sharing flags (patch_stream.h): ~17 % smaller files, but faint
   /// banding lines along patch edges in poppler.

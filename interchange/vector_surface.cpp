@@ -521,16 +521,20 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
       const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
       const double gain = minimax ? 0.5 : 1.0;  // minimax corners halve the error of a smooth colour
-      need_u[f] = model_need(gain * eu, 0.45 * budget[f]);
-      need_v[f] = model_need(gain * ev, 0.45 * budget[f]);
+      // Aiming at 0.6 (not 0.45) of the budget: the first rounds then find
+      // the few faces that need more, and chords (whole strips of faces) are
+      // not widened for faces the model over-estimates (10k irregular mesh:
+      // 496,882 -> 427,357 patches; the grid is unchanged).
+      need_u[f] = model_need(gain * eu, 0.6 * budget[f]);
+      need_v[f] = model_need(gain * ev, 0.6 * budget[f]);
       if (sum == 0 && gain * e.centre > 0.9 * budget[f])
-        need_u[f] = need_v[f] = model_need(gain * e.centre, 0.45 * budget[f]);
+        need_u[f] = need_v[f] = model_need(gain * e.centre, 0.6 * budget[f]);
     }
   });
   std::vector<int> count(ne, 1);
   std::vector<FaceErrors> ferr(nf);
   std::vector<int> a_of(nf, 0), b_of(nf, 0);
-  std::vector<std::uint8_t> dirty(nf, 1);
+  std::vector<std::uint8_t> dirty(nf, 1), split_changed(nf, 1);
   bool met_color = false;
   constexpr int kMaxRounds = 12;
   // Minimax corner colours (opt.minimax_corners): every sub-patch corner is
@@ -564,7 +568,10 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(a_of[f] - 1) * (b_of[f] - 1);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       for (int f = f0; f < f1; ++f)
-        if (dirty[f]) corner_residuals(patches.point(f, 0, 0), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
+        if (split_changed[f]) {  // (the residuals depend on the split only, not on the corner colours)
+          corner_residuals(patches.point(f, 0, 0), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
+          split_changed[f] = 0;
+        }
     });
     const long long n = nlv + edge_corner_off[ne] + face_corner_off[nf];
     delta.assign(static_cast<size_t>(3 * n), 0.0);
@@ -673,7 +680,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     long long total = 0;
     for (int f = 0; f < nf; ++f) {
       const int a = count[chord_u[f]], b = count[chord_v[f]];
-      if (a != a_of[f] || b != b_of[f]) dirty[f] = 1;
+      if (a != a_of[f] || b != b_of[f]) dirty[f] = split_changed[f] = 1;
       a_of[f] = a;
       b_of[f] = b;
       total += static_cast<long long>(a) * b;

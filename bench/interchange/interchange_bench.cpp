@@ -96,16 +96,25 @@ int main(int argc, char** argv) {
     // "--profile irregular"), for perf / callgrind.
     const bool irregular = argc > 2 && std::strcmp(argv[2], "irregular") == 0;
     const Mesh mesh = irregular ? test::irregular_mesh(100, 1000, 11) : test::jittered_grid(100, 100, 1000, 1000, 7);
+    const int threads = argc > 3 && std::strcmp(argv[3], "parallel") == 0 ? 0 : 1;
     VectorExportOptions vo;
-    vo.threads = 1;
+    vo.threads = threads;
     PdfOptions po;
-    po.threads = 1;
+    po.threads = threads;
     VectorSurface s;
     const bench::Run tb = bench::timed([&] { s = build_vector_surface(mesh, Edits{}, RefineOptions{}, vo); });
     std::string pdf;
     const bench::Run tp = bench::timed([&] { pdf = format_pdf(s, make_page(default_view(mesh)), po); });
-    std::printf("%s\nbuild %.3f s CPU, PDF %.3f s CPU, %.2f MiB\n", s.report.summary().c_str(), tb.cpu_seconds, tp.cpu_seconds,
-                pdf.size() / 1048576.0);
+    std::printf("%s\nbuild %.3f s CPU %.3f s wall, PDF %.3f s CPU %.3f s wall, %.2f MiB (threads %d, load %s)\n",
+                s.report.summary().c_str(), tb.cpu_seconds, tb.seconds, tp.cpu_seconds, tp.seconds,
+                pdf.size() / 1048576.0, threads, bench::load_average().c_str());
+    if (argc > 3 && std::strcmp(argv[3], "dump") == 0) {
+      po.compression = 0;
+      const std::string raw = format_pdf(s, make_page(default_view(mesh)), po);
+      std::FILE* f = std::fopen("/tmp/vecfast-raw.pdf", "wb");
+      std::fwrite(raw.data(), 1, raw.size(), f);
+      std::fclose(f);
+    }
     if (argc > 3 && std::strcmp(argv[3], "levels") == 0)
       for (int level : {0, 1, 2, 4, 6, 9}) {
         po.compression = level;
