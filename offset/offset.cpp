@@ -120,7 +120,7 @@ OffsetResult Mesher::run() {
   if (!(o_.max_angle > 0))
     throw ArgumentError("make_control_meshes: options.max_angle must be > 0 degrees, got " +
                         std::to_string(o_.max_angle));
-  validate_drawing(d_);
+  if (!o_.validated) validate_drawing(d_);
   // Progress (core/progress.h), one stage per step: the `surf2d offset`
   // command shows them after a second of work.
   {

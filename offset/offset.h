@@ -61,6 +61,9 @@ struct OffsetOptions {
   /// Fill OffsetResult::debug's medial axis (exact mode; the `--svg` picture
   /// draws it). false skips it (rays and normals are kept: they are cheap).
   bool debug_medial_axis = true;
+  /// The caller has checked this drawing with validate_drawing() (and not
+  /// changed it since): make_control_meshes does not check it again.
+  bool validated = false;
 };
 
 /// Debug geometry for the SVG (Figs 4.13, 4.15).

@@ -67,6 +67,7 @@ Scene::Scene(ShadingDrawing drawing, const SceneOptions& options) : drawing_(std
     throw ArgumentError("shading: levels must be in 0..6, got " + std::to_string(options_.levels));
   if (options_.solution != 1 && options_.solution != 2)
     throw ArgumentError("shading: solution must be 1 or 2, got " + std::to_string(options_.solution));
+  validate(drawing_);  // (once: the frames mesh it without checking it again)
   for (size_t l = 0; l < drawing_.layers.size(); ++l) layers_.push_back(std::make_unique<LayerState>());
 }
 
@@ -128,6 +129,7 @@ void Scene::mesh_layer(int l) {
     o.fix_folds = options_.solution == 2 && options_.fix_folds;
     o.threads = options_.threads;
     o.debug_medial_axis = options_.medial_axis;
+    o.validated = true;  // (the constructor and every edit of the curves validate the drawing)
     L.result = offset::make_control_meshes(L.meshed, o);
     L.warnings = L.result.warnings;
   }

@@ -68,6 +68,7 @@ struct FrameStats {
 
 class Scene {
  public:
+  /// Validates the drawing (shading::validate: InputError naming the element).
   explicit Scene(ShadingDrawing drawing, const SceneOptions& options = {});
   ~Scene();
 
