@@ -48,6 +48,14 @@ std::vector<Segment> ellipse(double a, double b, int n) {
   return polyline_segments(p, true, 0, 0);
 }
 
+// The 9-point straight curve of the fuzz regression (x = 119.5 up to
+// rounding): its segments' box is one grid cell wide.
+std::vector<Segment> nearly_straight_9() {
+  std::vector<Vec2> p;
+  for (int i = 0; i <= 8; ++i) p.push_back({119.5 - (i % 3 == 1 ? 6e-14 : 0.0), 0.5 + 15 * i});
+  return polyline_segments(p, false, 0, 0);
+}
+
 }  // namespace
 
 TEST(Voronoi, RectangleMedialAxisIsTheFiveSegmentSkeleton) {
@@ -157,12 +165,7 @@ TEST(Voronoi, NearestSegmentMatchesBruteForce) {
 // 9-point straight drawing took seconds).
 TEST(Voronoi, DistanceIsTheExactMinimumAroundThinCurves) {
   std::mt19937 rng(11);
-  std::vector<std::vector<Segment>> inputs;
-  {
-    std::vector<Vec2> p;
-    for (int i = 0; i <= 8; ++i) p.push_back({119.5 - (i % 3 == 1 ? 6e-14 : 0.0), 0.5 + 15 * i});
-    inputs.push_back(polyline_segments(p, false, 0, 0));
-  }
+  std::vector<std::vector<Segment>> inputs{nearly_straight_9()};
   {
     std::vector<Vec2> p;
     for (int i = 0; i <= 200; ++i) p.push_back({0.5 * i, 3 + 1e-9 * (i % 2)});
@@ -416,12 +419,7 @@ TEST(Voronoi, TheExactVertexConstructionGivesTheSameDiagram) {
 // boxes whose grids have tiny cells.
 TEST(Voronoi, LocalDistanceIsDistanceBitForBit) {
   std::mt19937 rng(23);
-  std::vector<std::vector<Segment>> inputs;
-  {
-    std::vector<Vec2> p;
-    for (int i = 0; i <= 8; ++i) p.push_back({119.5 - (i % 3 == 1 ? 6e-14 : 0.0), 0.5 + 15 * i});
-    inputs.push_back(polyline_segments(p, false, 0, 0));
-  }
+  std::vector<std::vector<Segment>> inputs{nearly_straight_9()};
   {
     std::vector<Vec2> p;
     for (int i = 0; i < 400; ++i) p.push_back({10 + 980.0 * i / 399, 500 + 200 * std::sin(6 * M_PI * i / 399)});
