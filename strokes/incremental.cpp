@@ -48,6 +48,9 @@ struct LocalState {
   std::vector<cs::CornsweetSurface> surfaces;  // its surfaces
   std::vector<std::uint8_t> flags;             // per pixel: finish_depth_rect's bits, 8 barrier wall
   long long positive = 0, negative = 0;        // the faces' triangle orientations
+  /// The kept surfaces' curve numbers -> this run's (-1: the curve is gone):
+  /// curves keep their chain when an earlier stroke goes (Pipeline::run_stages).
+  std::vector<int> curve_map;
 };
 
 namespace {
@@ -179,13 +182,25 @@ struct FaceDiff {
   bool renumbered = false;
 };
 FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::CornsweetSurface>& sb,
-                    const cs::SurfaceMesh& now, const std::vector<cs::CornsweetSurface>& sn) {
+                    const cs::SurfaceMesh& now, const std::vector<cs::CornsweetSurface>& sn,
+                    const std::vector<int>& curve_map) {
   FaceDiff d;
   std::vector<int> fb, fn;
   if (!surface_faces(before, sb.size(), fb) || !surface_faces(now, sn.size(), fn)) return d.ok = false, d;
   // pair the surfaces by their (curve, side) pairs
   std::vector<std::pair<std::vector<std::pair<int, int>>, int>> kb, kn;
-  for (std::size_t i = 0; i < sb.size(); ++i) kb.push_back({pairs_of(sb[i]), static_cast<int>(i)});
+  for (std::size_t i = 0; i < sb.size(); ++i) {
+    // in this run's curve numbers; a surface of a curve that is gone pairs with nothing
+    std::vector<std::pair<int, int>> p = pairs_of(sb[i]);
+    bool gone = false;
+    for (auto& q : p) {
+      const int c = q.first;
+      q.first = c >= 0 && c < static_cast<int>(curve_map.size()) ? curve_map[static_cast<std::size_t>(c)] : -1;
+      gone |= q.first < 0;
+    }
+    std::sort(p.begin(), p.end());
+    if (!gone) kb.push_back({std::move(p), static_cast<int>(i)});
+  }
   for (std::size_t i = 0; i < sn.size(); ++i) kn.push_back({pairs_of(sn[i]), static_cast<int>(i)});
   std::sort(kb.begin(), kb.end()), std::sort(kn.begin(), kn.end());
   d.surface_map.assign(sb.size(), -1);
@@ -336,11 +351,18 @@ bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& ro
       (positive > negative) != (L.positive > L.negative))
     return false;
   // (the finish reads each pixel's surface's pairs: paired surfaces have the same)
-  const FaceDiff d = diff_faces(L.mesh, L.surfaces, mesh, r.surfaces);
+  const FaceDiff d = diff_faces(L.mesh, L.surfaces, mesh, r.surfaces, L.curve_map);
   if (!d.ok) return false;
+  // which sides of the kept curves have surfaces (new curves' pixels are where the side map changed)
   const std::vector<std::uint8_t> ma = meshed_sides(L.surfaces), mb = meshed_sides(r.surfaces);
-  for (std::size_t k = 0; k < std::min(ma.size(), mb.size()); ++k)
-    if (ma[k] != mb[k]) return false;
+  for (std::size_t c = 0; c < L.curve_map.size(); ++c) {
+    const int n = L.curve_map[c];
+    if (n < 0) continue;
+    for (std::size_t side = 0; side < 2; ++side) {
+      const std::size_t a = c * 2 + side, b = std::size_t(n) * 2 + side;
+      if ((a < ma.size() && ma[a]) != (b < mb.size() && mb[b])) return false;
+    }
+  }
   const cs::PixelRect R = render_window(d, W, H);
   cs::render_depth_rect(mesh, W, H, R, L.raw, o.cornsweet.threads);
   // kept faces' surfaces renumbered outside the window
@@ -608,6 +630,13 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   // the network, the curves, the edge mask, the side map
   t = Clock::now();
   bool chains_changed = !k.valid || chain_key != k.chains;
+  // the kept curves' chains, to renumber them (an earlier stroke gone or split)
+  std::vector<cs::Chain> old_chains;
+  if (chains_changed)
+    for (const auto& fc : r.curves.curves)
+      old_chains.push_back(fc.chain >= 0 && fc.chain < static_cast<int>(r.network.chains.size())
+                               ? r.network.chains[static_cast<std::size_t>(fc.chain)]
+                               : cs::Chain{});
   if (chains_changed) {
     cs::StageClock laps(&r.times.cpu);
     EdgeStrokeResult es = join_edge_strokes(set, chains, o.edges);
@@ -625,6 +654,25 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
     k.sides = {};  // computed when the surfaces are applied
     k.chains = std::move(chain_key);
     update_.chains = true;
+    // old curve -> the new curve with the same chain (the side map and the
+    // surfaces read a curve through its chain's points)
+    k.local.curve_map.assign(old_chains.size(), -1);
+    std::vector<std::uint8_t> used(r.curves.curves.size(), 0);
+    for (std::size_t a = 0; a < old_chains.size(); ++a)
+      for (std::size_t b = 0; b < r.curves.curves.size(); ++b) {
+        const int ch = r.curves.curves[b].chain;
+        if (used[b] || ch < 0 || ch >= static_cast<int>(r.network.chains.size())) continue;
+        const cs::Chain& x = r.network.chains[static_cast<std::size_t>(ch)];
+        if (x.closed == old_chains[a].closed && x.points.size() == old_chains[a].points.size() &&
+            std::equal(x.points.begin(), x.points.end(), old_chains[a].points.begin(),
+                       [](Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; })) {
+          k.local.curve_map[a] = static_cast<int>(b), used[b] = 1;
+          break;
+        }
+      }
+  } else {
+    k.local.curve_map.resize(r.curves.curves.size());
+    for (std::size_t c = 0; c < r.curves.curves.size(); ++c) k.local.curve_map[c] = static_cast<int>(c);
   }
   // one entry per stroke (strokes of other roles appended since keep the edges' numbers)
   res.skeletons.resize(set.strokes.size());
@@ -736,7 +784,11 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   if (k.sides.curve.empty()) {
     k.sides = cs::side_map(r.curves.curves, r.network, W, H, o.cornsweet.threads);
     if (k.local.valid) {
-      const cs::SideMap& a = k.old_sides;
+      // the old side map in this run's curve numbers
+      cs::SideMap& a = k.old_sides;
+      const std::vector<int>& map = k.local.curve_map;
+      for (int& c : a.curve)  // (a curve that is gone: -2, which no pixel has now)
+        if (c >= 0) c = c < static_cast<int>(map.size()) && map[static_cast<std::size_t>(c)] >= 0 ? map[static_cast<std::size_t>(c)] : -2;
       k.changed = k.changed.joined(differing(a.curve, k.sides.curve, W, H))
                       .joined(differing(a.side, k.sides.side, W, H))
                       .joined(differing(a.distance.v, k.sides.distance.v, W, H));

@@ -287,3 +287,29 @@ TEST(LocalUpdates, TheFinishOfARectangleIsTheWholeFinishThereAndReachesNoFurther
   EXPECT_GT(moved, 1);
   std::printf("a raw change moved the finished D up to %d px (reach %d)\n", moved, reach);
 }
+
+TEST(LocalUpdates, ErasingAnEarlyStrokeRenumbersTheCurvesAndStaysLocal) {
+  // the bar's stroke first, then the square's and the rim's; erasing the
+  // bar's renumbers the others' curves (and surfaces): they keep their
+  // chains, so only the bar's neighbourhood is redone
+  const photo::Photo photo = scene();
+  Options o;
+  o.cornsweet.surface.extent = 20;
+  Pipeline pipeline(photo, o);
+  std::vector<Painted> list = {
+      {"<path d=\"M220 40 L220 140\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"},
+      {"<path d=\"M18 140 L62 140\" stroke=\"#00ff00\" stroke-width=\"8\" fill=\"none\"/>"},
+      {"<circle cx=\"80\" cy=\"80\" r=\"42\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"}};
+  const Result& before = pipeline.run(set_of(list));
+  const std::size_t curves = before.r.curves.curves.size();
+  ASSERT_GE(curves, 3u);
+  list.erase(list.begin());
+  const StrokeSet set = set_of(list);
+  const Result& kept = pipeline.run(set);
+  const PipelineUpdate& up = pipeline.last_update();
+  EXPECT_LT(kept.r.curves.curves.size(), curves);  // the bar's curve is gone, the others renumbered
+  ASSERT_TRUE(up.local);
+  EXPECT_LT(up.render_pixels, kW * kH / 2) << "rendered " << up.render_pixels;
+  EXPECT_LT(up.finish_pixels, kW * kH * 3 / 4) << "finished " << up.finish_pixels;
+  EXPECT_EQ(difference(kept, enhance(photo, set, o)), "");
+}
