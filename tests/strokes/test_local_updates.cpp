@@ -14,11 +14,12 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "photo/photo.h"
 #include "cornsweet/apply.h"
 #include "cornsweet/surfaces.h"
+#include "photo/photo.h"
 #include "strokes/incremental.h"
 #include "strokes/stroke_set.h"
 #include "strokes/strokes.h"
