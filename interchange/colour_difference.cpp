@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/color.h"
+#include "core/color_constants.h"
 
 namespace surf2d {
 namespace {
@@ -215,5 +216,45 @@ const FastLab& fast_lab() {
 }  // namespace
 
 Lab srgb_to_lab(const std::array<double, 3>& s) { return fast_lab()(s); }
+
+namespace {
+
+using color::kSrgbEncodeThreshold;
+using color::kSrgbGamma;
+using color::kSrgbOffset;
+using color::kSrgbScale;
+
+struct FastEncode {
+  static constexpr int kN = 512;
+  static constexpr int kMinExp = -8;  // frexp exponent of kSrgbEncodeThreshold (0.0031308)
+  double g[kN + 1], dg[kN + 1];       // m^(1/2.4) at m = 0.5 + i / (2 kN), and its derivative per interval
+  double scale[10];                   // 2^(e / 2.4), e = kMinExp .. 1
+  FastEncode() {
+    for (int i = 0; i <= kN; ++i) {
+      const double m = 0.5 + 0.5 * i / kN;
+      g[i] = std::pow(m, 1.0 / kSrgbGamma);
+      dg[i] = g[i] / (kSrgbGamma * m) * (0.5 / kN);
+    }
+    for (int k = 0; k < 10; ++k) scale[k] = kSrgbScale * std::pow(2.0, (kMinExp + k) / kSrgbGamma);
+  }
+  double operator()(double c) const {
+    if (!(c > kSrgbEncodeThreshold) || !(c <= 1.0)) return linear_to_srgb(c);
+    int e = 0;
+    const double m = std::frexp(c, &e);  // m in [0.5, 1), e in [kMinExp, 1]
+    const double x = (m - 0.5) * (2.0 * kN);
+    const int i = std::min(static_cast<int>(x), kN - 1);
+    const double t = x - i, t2 = t * t, t3 = t2 * t;
+    const double root = (2 * t3 - 3 * t2 + 1) * g[i] + (t3 - 2 * t2 + t) * dg[i] + (3 * t2 - 2 * t3) * g[i + 1] +
+                        (t3 - t2) * dg[i + 1];
+    return root * scale[e - kMinExp] - kSrgbOffset;
+  }
+};
+
+}  // namespace
+
+double linear_to_srgb_fast(double c) {
+  static const FastEncode table;
+  return table(c);
+}
 
 }  // namespace surf2d

@@ -29,4 +29,11 @@ inline constexpr double kDeltaE2000Over76 = 2.1214;
 /// table (linear values within 3e-8, i.e. < 1e-4 in CIEDE2000).
 Lab srgb_to_lab(const std::array<double, 3>& srgb);
 
+/// Linear sRGB -> sRGB encoding, as core/color.h's linear_to_srgb but
+/// without std::pow in (kSrgbEncodeThreshold, 1]: c = m 2^e, c^(1/2.4) =
+/// m^(1/2.4) 2^(e/2.4), m^(1/2.4) by cubic Hermite interpolation on 512
+/// intervals of [0.5, 1) (within 1e-13 of linear_to_srgb; tested). Values
+/// outside that range go to linear_to_srgb. O(1).
+double linear_to_srgb_fast(double c);
+
 }  // namespace surf2d

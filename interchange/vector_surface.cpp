@@ -51,9 +51,15 @@ struct ColorSpaceOps {
     }
     return {};
   }
-  /// Working colour -> sRGB in [0,1].
+  /// Working colour -> sRGB in [0,1] (working_to_srgb with the table
+  /// encoding of colour_difference.h, within 1e-13 of it; the colours this
+  /// gives are the ones written and checked).
   std::array<double, 3> srgb(const double* c) const {
-    auto s = working_to_srgb({c[0], c[1], c[2]}, space);
+    std::array<double, 3> s{c[0], c[1], c[2]};
+    if (space != ColorSpace::SRGB) {
+      const std::array<double, 3> lin = space == ColorSpace::Linear ? s : lab_to_linear(s);
+      for (int k = 0; k < 3; ++k) s[k] = linear_to_srgb_fast(lin[k]);
+    }
     for (double& x : s) x = std::clamp(x, 0.0, 1.0);
     return s;
   }

@@ -22,6 +22,7 @@
 #include "patch_reader.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
+#include "tests/meshes/meshes.h"
 
 using namespace surf2d;
 
@@ -126,6 +127,67 @@ constexpr int kEC[4][4] = {{0, 1, 2, 3}, {3, 3, 3, 3}, {3, 2, 1, 0}, {0, 0, 0, 0
 
 }  // namespace
 
+struct DenseCheck {
+  double worst_color = 0;     ///< CIEDE2000, covering patch's bilinear colour vs the exact limit
+  double worst_position = 0;  ///< patch position vs the exact limit position
+};
+
+/// At 9 x 9 parameter points of every exact face of the patch level (not the
+/// points the exporter checks): the covering patch's bilinear colour against
+/// the exact limit colour, and its position against the limit position.
+DenseCheck dense_check(const Mesh& m, const VectorSurface& s, RefineOptions ro) {
+  const VectorExportReport& rep = s.report;
+  ro.levels = rep.level;
+  Refiner r(m, ro);
+  const Level& L = r.level_with_adjacency(rep.level);
+  const auto vals = level_values(r, m, rep.level);
+  const BezierPatches P = build_patches(L, ro.corner_rule, vals.data(), 5, 5);
+  std::vector<int> exact;
+  for (int f = 0; f < L.num_faces(); ++f)
+    if (P.exact[f]) exact.push_back(f);
+  EXPECT_EQ(static_cast<int>(exact.size()), rep.exact_faces);
+  EXPECT_EQ(static_cast<int>(s.faces.size()), L.num_faces());
+  if (static_cast<int>(s.faces.size()) != L.num_faces()) return {1e9, 1e9};
+  const auto samples = sample_limit(L, ro.corner_rule, vals.data(), 5, 5, exact, 3);
+  DenseCheck out;
+  for (size_t t = 0; t < exact.size(); ++t) {
+    const FacePatchLayout& lay = s.faces[exact[t]];
+    for (int j = 0; j <= 8; ++j)
+      for (int i = 0; i <= 8; ++i) {
+        const double u = i / 8.0, v = j / 8.0;
+        const int pi = std::min(lay.a - 1, static_cast<int>(u * lay.a)),
+                  pj = std::min(lay.b - 1, static_cast<int>(v * lay.b));
+        const double su = u * lay.a - pi, sv = v * lay.b - pj;
+        const long long p = lay.index(pi, pj);
+        const double* truth = samples.data() + ((t * 9 + j) * 9 + i) * 5;
+        const Vec2 q = patch_position(s.patches, p, su, sv);
+        out.worst_position = std::max(out.worst_position, std::hypot(q.x - truth[0], q.y - truth[1]));
+        out.worst_color = std::max(out.worst_color, delta_e2000(srgb_to_lab(patch_bilinear(s.patches, p, su, sv)),
+                                                                shown(truth + 2, m.space)));
+      }
+  }
+  return out;
+}
+
+TEST(ColorDifference, FastSrgbEncodingMatchesTheCore) {
+  // linear_to_srgb_fast against core/color.h's std::pow form: random values,
+  // the segment boundaries, every power of two in range and just around it.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> xs = {0.0, 1e-300, 0.0031308, std::nextafter(0.0031308, 1.0), 0.5, 1.0, -0.25, 1.5, 7.0};
+  for (int e = -9; e <= 0; ++e)
+    for (double d : {-1e-16, 0.0, 1e-16}) xs.push_back(std::ldexp(1.0, e) * (1 + d));
+  for (int i = 0; i < 200000; ++i) xs.push_back(i % 2 ? unit(rng) : std::pow(unit(rng), 6.0));  // many dark values
+  double worst = 0;
+  for (double x : xs) {
+    const double fast = linear_to_srgb_fast(x), exact = linear_to_srgb(x);
+    ASSERT_TRUE(std::isfinite(fast)) << x;
+    worst = std::max(worst, std::fabs(fast - exact));
+  }
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_GT(linear_to_srgb_fast(0.5), linear_to_srgb_fast(0.25));  // (and not a copy of the same table entry)
+}
+
 TEST(ColorDifference, SharmaTable) {
   for (const Pair& p : kSharma) {
     EXPECT_NEAR(delta_e2000(p.a, p.b), p.de, 5e-5) << p.a[0] << "," << p.a[1] << "," << p.a[2];
@@ -180,36 +242,10 @@ TEST(VectorSurface, ColorBoundHoldsAgainstTheExactLimit) {
       const VectorExportReport& rep = s.report;
       ASSERT_TRUE(rep.met) << name << ": " << rep.summary();
       EXPECT_LE(rep.color_error, tol);
-      ro.levels = rep.level;
-      Refiner r(m, ro);
-      const Level& L = r.level_with_adjacency(rep.level);
-      const auto vals = level_values(r, m, rep.level);
-      const BezierPatches P = build_patches(L, ro.corner_rule, vals.data(), 5, 5);
-      std::vector<int> exact;
-      for (int f = 0; f < L.num_faces(); ++f)
-        if (P.exact[f]) exact.push_back(f);
-      ASSERT_EQ(static_cast<int>(exact.size()), rep.exact_faces);
-      ASSERT_EQ(static_cast<int>(s.faces.size()), L.num_faces());
-      const auto samples = sample_limit(L, ro.corner_rule, vals.data(), 5, 5, exact, 3);
-      double worst = 0, worst_pos = 0;
-      for (size_t t = 0; t < exact.size(); ++t) {
-        const FacePatchLayout& lay = s.faces[exact[t]];
-        for (int j = 0; j <= 8; ++j)
-          for (int i = 0; i <= 8; ++i) {
-            const double u = i / 8.0, v = j / 8.0;
-            const int pi = std::min(lay.a - 1, static_cast<int>(u * lay.a)),
-                      pj = std::min(lay.b - 1, static_cast<int>(v * lay.b));
-            const double su = u * lay.a - pi, sv = v * lay.b - pj;
-            const long long p = lay.index(pi, pj);
-            const double* truth = samples.data() + ((t * 9 + j) * 9 + i) * 5;
-            const Vec2 q = patch_position(s.patches, p, su, sv);
-            worst_pos = std::max(worst_pos, std::hypot(q.x - truth[0], q.y - truth[1]));
-            worst = std::max(worst, delta_e2000(srgb_to_lab(patch_bilinear(s.patches, p, su, sv)),
-                                                shown(truth + 2, m.space)));
-          }
-      }
+      const DenseCheck dc = dense_check(m, s, ro);
+      const double worst = dc.worst_color;
       EXPECT_LE(worst, tol * 1.02) << name << " tol " << tol << ": " << rep.summary();
-      EXPECT_LT(worst_pos, 1e-9) << name;
+      EXPECT_LT(dc.worst_position, 1e-9) << name;
       if (tol == 1.0) EXPECT_GT(worst, 0.3 * tol) << name << ": the bound should be used, not far undercut";
       if (tol > 1) EXPECT_LE(rep.patches, build_vector_surface(m, Edits{}, ro, VectorExportOptions{}).report.patches);
       if (!o.minimax_corners) {
@@ -220,6 +256,31 @@ TEST(VectorSurface, ColorBoundHoldsAgainstTheExactLimit) {
       }
     }
   }
+}
+
+TEST(VectorSurface, NoisyGridChordsMeetTheBoundSerialEqualsParallel) {
+  // A jittered grid with per-vertex colour noise (the benchmark's mesh,
+  // smaller): faces fail in later rounds at centres or corners only, and the
+  // chords that grow for them are chosen by cost (greedy set cover). The
+  // result must still meet the bound at points the exporter does not check,
+  // give the same bits serially and in parallel (the choice is serial, in
+  // face order), and stay small (under 16 patches per face on average).
+  const Mesh m = test::jittered_grid(16, 16, 400, 400, 7);
+  VectorExportOptions serial, parallel;
+  serial.threads = 1;
+  parallel.threads = 2;
+  const VectorSurface x = build_vector_surface(m, Edits{}, RefineOptions{}, serial);
+  const VectorSurface y = build_vector_surface(m, Edits{}, RefineOptions{}, parallel);
+  ASSERT_TRUE(x.report.met) << x.report.summary();
+  EXPECT_GT(x.report.max_split, 1) << "the noise should need splits: " << x.report.summary();
+  ASSERT_EQ(x.patches.xy.size(), y.patches.xy.size());
+  EXPECT_EQ(std::memcmp(x.patches.xy.data(), y.patches.xy.data(), x.patches.xy.size() * 8), 0);
+  EXPECT_EQ(std::memcmp(x.patches.rgb.data(), y.patches.rgb.data(), x.patches.rgb.size() * 4), 0);
+  const DenseCheck dc = dense_check(m, x, RefineOptions{});
+  EXPECT_LE(dc.worst_color, 1.02) << x.report.summary();
+  EXPECT_GT(dc.worst_color, 0.3) << "the bound should be used, not far undercut";
+  EXPECT_LT(dc.worst_position, 1e-9);
+  EXPECT_LE(x.report.patches, 16LL * x.report.faces);
 }
 
 TEST(VectorSurface, ApproximatedFacesAreMeasuredInImageSpace) {
