@@ -115,6 +115,11 @@ int main(int argc, char** argv) {
       std::fwrite(raw.data(), 1, raw.size(), f);
       std::fclose(f);
     }
+    if (argc > 3 && std::strcmp(argv[3], "bits8") == 0) {
+      po.color_bits = 8;
+      const bench::Run t = bench::timed([&] { pdf = format_pdf(s, make_page(default_view(mesh)), po); });
+      std::printf("  8-bit colours: PDF %.3f s CPU, %.2f MiB\n", t.cpu_seconds, pdf.size() / 1048576.0);
+    }
     if (argc > 3 && std::strcmp(argv[3], "levels") == 0)
       for (int level : {0, 1, 2, 4, 6, 9}) {
         po.compression = level;
