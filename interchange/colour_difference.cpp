@@ -239,8 +239,13 @@ struct FastEncode {
   }
   double operator()(double c) const {
     if (!(c > kSrgbEncodeThreshold) || !(c <= 1.0)) return linear_to_srgb(c);
-    int e = 0;
-    const double m = std::frexp(c, &e);  // m in [0.5, 1), e in [kMinExp, 1]
+    // frexp by bits (c is a positive normal double here): m in [0.5, 1), e in [kMinExp, 1].
+    std::uint64_t bits;
+    std::memcpy(&bits, &c, 8);
+    const int e = static_cast<int>((bits >> 52) & 0x7ff) - 1022;
+    bits = (bits & 0x000fffffffffffffULL) | 0x3fe0000000000000ULL;
+    double m;
+    std::memcpy(&m, &bits, 8);
     const double x = (m - 0.5) * (2.0 * kN);
     const int i = std::min(static_cast<int>(x), kN - 1);
     const double t = x - i, t2 = t * t, t3 = t2 * t;
