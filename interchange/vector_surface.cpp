@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -641,40 +642,62 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         if (grow_to[chord_u[f]] >= target_u[f]) need_u[f] = std::max(need_u[f], target_u[f]);
         else need_v[f] = std::max(need_v[f], target_v[f]);
       }
-    while (!open.empty()) {
-      // Candidates: each open face's two chords; gain = faces served, cost =
-      // (new count - current) * chord_cost.
-      std::map<int, std::pair<int, int>> cand;  // chord -> (faces served, count it grows to)
-      for (int f : open) {
-        auto& cu = cand[chord_u[f]];
-        cu.first += 1;
-        cu.second = std::max(cu.second, target_u[f]);
-        auto& cv = cand[chord_v[f]];
-        cv.first += 1;
-        cv.second = std::max(cv.second, target_v[f]);
+    // Candidates: the open faces' chords, ordered by (ratio desc, chord asc)
+    // in a set that is updated as faces are served (each served face changes
+    // the gain and maybe the target of its other chord only): O(F log F) for
+    // F open faces, the same choices as re-scanning every candidate each step.
+    std::map<int, std::vector<int>> faces_of;  // chord -> open faces on it (u or v)
+    for (int f : open) {
+      faces_of[chord_u[f]].push_back(f);
+      if (chord_v[f] != chord_u[f]) faces_of[chord_v[f]].push_back(f);
+    }
+    struct Candidate {
+      int served = 0;
+      std::map<int, int> targets;  // count it must grow to -> open faces asking for it
+      double ratio = 0;
+    };
+    std::map<int, Candidate> cand;
+    auto target_on = [&](int f, int chord) { return chord_u[f] == chord ? target_u[f] : target_v[f]; };
+    auto ratio_of = [&](int chord, const Candidate& c) {
+      const int from = std::max(grow_to[chord], count[chord]);
+      const int to = c.targets.rbegin()->first;
+      const double cost = std::max(1.0, static_cast<double>(to - from) * static_cast<double>(chord_cost[chord]));
+      return c.served / cost;
+    };
+    std::set<std::pair<double, int>> order;  // (-ratio, chord)
+    for (const auto& [chord, fs] : faces_of) {
+      Candidate& c = cand[chord];
+      for (int f : fs) {
+        ++c.served;
+        ++c.targets[target_on(f, chord)];
       }
-      int best = -1;
-      double best_ratio = -1;
-      for (const auto& [chord, gc] : cand) {
-        const int from = std::max(grow_to[chord], count[chord]);
-        const double cost = std::max(1.0, static_cast<double>(gc.second - from) * static_cast<double>(chord_cost[chord]));
-        const double ratio = gc.first / cost;
-        if (ratio > best_ratio) {
-          best_ratio = ratio;
-          best = chord;
-        }
-      }
-      grow_to[best] = std::max(grow_to[best], cand[best].second);
-      std::vector<int> still;
-      for (int f : open) {
+      c.ratio = ratio_of(chord, c);
+      order.insert({-c.ratio, chord});
+    }
+    std::vector<std::uint8_t> is_open(nf, 0);
+    for (int f : open) is_open[f] = 1;
+    while (!order.empty()) {
+      const int best = order.begin()->second;
+      order.erase(order.begin());
+      Candidate& cb = cand[best];
+      grow_to[best] = std::max(grow_to[best], cb.targets.rbegin()->first);
+      for (int f : faces_of[best]) {
+        if (!is_open[f]) continue;
+        is_open[f] = 0;
         if (chord_u[f] == best) need_u[f] = std::max(need_u[f], target_u[f]);
-        else if (chord_v[f] == best) need_v[f] = std::max(need_v[f], target_v[f]);
-        else {
-          still.push_back(f);
-          continue;
+        else need_v[f] = std::max(need_v[f], target_v[f]);
+        const int other = chord_u[f] == best ? chord_v[f] : chord_u[f];
+        if (other == best) continue;
+        Candidate& co = cand[other];
+        order.erase({-co.ratio, other});
+        --co.served;
+        auto t = co.targets.find(target_on(f, other));
+        if (--t->second == 0) co.targets.erase(t);
+        if (co.served > 0) {
+          co.ratio = ratio_of(other, co);
+          order.insert({-co.ratio, other});
         }
       }
-      open.swap(still);
     }
   };
   for (int round = 0; round < kMaxRounds; ++round) {
