@@ -21,10 +21,7 @@ using namespace surf2d;
 namespace {
 
 Level control_level(const Mesh& m) {
-  Level L;
-  L.num_vertices = m.num_vertices();
-  L.face_offsets = m.face_offsets;
-  L.face_verts = m.face_vertices;
+  Level L{.num_vertices = m.num_vertices(), .face_offsets = m.face_offsets, .face_verts = m.face_vertices};
   build_adjacency(L);
   return L;
 }
