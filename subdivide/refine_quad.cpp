@@ -28,22 +28,8 @@ void pass_corner_sharpness(const Level& P, Level& L, SharpnessUpdate update) {
 // corner c. O(parent corners), sequential writes.
 void quad_split_vertex_adjacency(const Level& P, Level& L) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
+  // (L's faces, face_edges, edge_verts and edge_faces are complete.)
   const int NV = L.num_vertices, NE = 2 * E + C;
-  // Per parent edge, per adjacent face in ascending order (= ascending corner):
-  // the corner c whose edge it is, and the two child faces containing EP(e)
-  // (c and the next corner of its face), ascending.
-  std::vector<int> slot_c(2 * static_cast<size_t>(E), -1), slot_f(4 * static_cast<size_t>(E));
-  for (int f = 0; f < F; ++f) {
-    const int b = P.face_offsets[f], n = P.face_offsets[f + 1] - b;
-    for (int i = 0; i < n; ++i) {
-      const int c = b + i, cn = i + 1 == n ? b : c + 1;
-      const int e = P.face_edges[c];
-      const int s = slot_c[2 * static_cast<size_t>(e)] < 0 ? 0 : 1;
-      slot_c[2 * static_cast<size_t>(e) + s] = c;
-      slot_f[4 * static_cast<size_t>(e) + 2 * s] = std::min(c, cn);
-      slot_f[4 * static_cast<size_t>(e) + 2 * s + 1] = std::max(c, cn);
-    }
-  }
   L.edge_sharpness.assign(NE, 0.0);
   L.vert_boundary.assign(NV, 0);
   for (int e = 0; e < E; ++e) {
@@ -71,17 +57,23 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
     std::vector<int> fill(vfo, vfo + V);
     for (int c = 0; c < C; ++c) vf[fill[P.face_verts[c]]++] = c;
   }
-  for (int e = 0; e < E; ++e) {  // edge points: both halves, then the inner edges and faces per adjacent face
+  // Edge points: both halves, then per adjacent parent face (ascending) the
+  // inner edge 2E + c and the two child faces containing EP(e). The halves'
+  // edge_faces (filled face by face, so slot s of both halves comes from the
+  // same parent face) hold those child faces: the corners of a and of b in
+  // that face; c is the one of the two whose own edge is e.
+  const int* hf = L.edge_faces.data();
+  for (int e = 0; e < E; ++e) {
     veo[V + e] = je;
     vfo[V + e] = jf;
     ve[je++] = 2 * e;
     ve[je++] = 2 * e + 1;
     for (int s = 0; s < 2; ++s) {
-      const int c = slot_c[2 * static_cast<size_t>(e) + s];
-      if (c < 0) break;
-      ve[je++] = 2 * E + c;
-      vf[jf++] = slot_f[4 * static_cast<size_t>(e) + 2 * s];
-      vf[jf++] = slot_f[4 * static_cast<size_t>(e) + 2 * s + 1];
+      const int fa = hf[4 * static_cast<size_t>(e) + s], fb = hf[4 * static_cast<size_t>(e) + 2 + s];
+      if (fa < 0) break;
+      ve[je++] = 2 * E + (P.face_edges[fa] == e ? fa : fb);
+      vf[jf++] = std::min(fa, fb);
+      vf[jf++] = std::max(fa, fb);
     }
   }
   for (int f = 0; f < F; ++f) {  // face points: the inner edges and the child faces of the face

@@ -72,11 +72,12 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   // another rule than the smooth one, and the per-vertex scan of incident
   // edges below is skipped for the others.
   bool interior_sharp = false;
+  // (Boundary edges are infinitely sharp in every level, level.h, so their
+  // fraction is 1 without looking at edge_faces.)
   for (int e = 0; e < E; ++e) {
-    const bool boundary = L.is_boundary_edge(e);
     const double s = L.edge_sharpness[e];
-    t.edge_t[e] = boundary ? 1.0 : edge_sharp_fraction(s);
-    interior_sharp = interior_sharp || (!boundary && s > 0);
+    t.edge_t[e] = edge_sharp_fraction(s);
+    interior_sharp = interior_sharp || (s > 0 && !L.is_boundary_edge(e));
   }
   t.neighbours.resize(L.vert_edges.size());
   {
