@@ -64,7 +64,11 @@ struct ValenceTables {
   double inverse(int n) const { return n < kSize ? inv[n] : 1.0 / n; }
   SmoothVertexMask mask(int n) const { return n < kSize ? smooth[n] : smooth_vertex_mask(n); }
 };
-const ValenceTables kValence;
+// Built on first use (thread-safe), so no static-initialisation order matters.
+const ValenceTables& valence_tables() {
+  static const ValenceTables tables;
+  return tables;
+}
 
 // Where a Catmull-Clark step writes (and reads back its new face points):
 // one interleaved buffer (W0 == 0: dst + i * ds), or, for W0 > 0, the first
@@ -158,7 +162,7 @@ struct Catmark {
   Out<W0> out;
   int w;
   int V, E, fp0;
-  const ValenceTables& vt = kValence;
+  const ValenceTables& vt = valence_tables();
 
   Catmark(const Level& p, const CatmarkTable& t, const double* s, int s_stride, Out<W0> o, int w_rt)
       : P(p), T(t), src(s), ss(s_stride), out(o), w(Width<W>::get(w_rt)), V(p.num_vertices), E(p.num_edges()),
