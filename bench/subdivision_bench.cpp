@@ -2,7 +2,7 @@
 // OpenMesh's and CGAL's Catmull-Clark, plus ternary refinement, colour-only
 // re-evaluation after an edit and rasterisation. Prints a table and the
 // PASS/MISS verdict for each target of issues #2 and #14. See bench/README.md.
-#include <malloc.h>
+#include "core/heap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -632,8 +632,7 @@ int main(int argc, char** argv) {
   // pages on every run and later ones did not (glibc raises the threshold
   // after freeing big blocks), which made the 100x100 grid 2.5x slower by CPU
   // than the irregular mesh of the same output size (issue 14).
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  surf2d::keep_freed_memory(surf2d::kKeepFreedMemoryCommand);  // (as the surf2d command does)
   try {
     return surf2d::bench::bench_main(argc, argv);
   } catch (const std::exception& e) {

@@ -9,11 +9,15 @@
 #include "apps/exit_codes.h"
 #include "apps/validators.h"
 #include "core/errors.h"
+#include "core/heap.h"
 #include "core/parallel.h"
 #include "viewer/app.h"
 
 int main(int argc, char** argv) {
   using namespace surf2d;
+  // An edit or a stroke update allocates its level buffers and per-pixel
+  // planes again: keep what it freed for the next one (core/heap.h).
+  keep_freed_memory(kKeepFreedMemoryInteractive);
   viewer::ViewerOptions options;
   std::string scheme = "ternary";
   CLI::App app{"surf2d-view: view gradient meshes and paint multi-resolution edits; shade drawings with shading "

@@ -26,6 +26,7 @@
 #include <string>
 
 #include "bench/harness.h"
+#include "core/heap.h"
 #include "photo/io.h"
 #include "strokes/strokes.h"
 #include "svg/document.h"
@@ -58,6 +59,7 @@ void print(const char* what, const Timing& t, const Timing& full, const strokes:
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory(kKeepFreedMemoryInteractive);  // the allocator as surf2d-view sets it (viewer/main.cpp)
   bench::PhotoBenchArgs args;
   if (!bench::parse_photo_bench_args(argc, argv, &args, "surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX]")) return 2;
   const int threads = args.threads, repeat = args.repeat, size = args.size;
