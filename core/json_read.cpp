@@ -44,6 +44,18 @@ std::string user_terms(std::string detail) {
   replace_all("string literal", "a string");
   replace_all("<end of input>", "the end of the file");
   replace_all("last read:", "read");
+  // The token nlohmann read, echoed raw between quotes (a token holding a
+  // quote, "a'b", would end the quoted part early): quoted as every echo of
+  // the user's text is (core/errors.h).
+  const std::string lead = "read '";
+  if (const size_t at = detail.find(lead); at != std::string::npos) {
+    const size_t start = at + lead.size();
+    size_t end = detail.find("'; expected", start);
+    if (end == std::string::npos && detail.size() > start && detail.back() == '\'') end = detail.size() - 1;
+    if (end != std::string::npos)
+      detail.replace(at + lead.size() - 1, end + 1 - (at + lead.size() - 1),
+                     quoted_text(std::string_view(detail).substr(start, end - start), 60));
+  }
   std::string out = "invalid JSON";
   if (!context.empty()) {
     const bool vowel = std::string("aeiou").find(context[0]) != std::string::npos;

@@ -257,7 +257,7 @@ StrokeSet svg_strokes(const svg::Document& doc, int width, int height, const Str
         char* end = nullptr;
         const double k = std::strtod(v->c_str(), &end);
         if (v->empty() || end != v->c_str() + v->size() || !std::isfinite(k) || k < -1 || k > 1)
-          throw InputError(where + ": data-surf2d-strength '" + *v + "' must be a number from -1 to 1");
+          throw InputError(where + ": data-surf2d-strength " + quoted_text(*v) + " must be a number from -1 to 1");
         if (st.role != Role::Texture)
           set.warnings.push_back(where + ": data-surf2d-strength is for texture strokes; ignored on a " +
                                  role_name(st.role) + " stroke");

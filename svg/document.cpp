@@ -30,7 +30,7 @@ std::string to_string(ShapeKind k) {
 std::string Shape::label() const {
   std::string s = "<";
   s.append(to_string(kind));
-  if (!id.empty()) s.append(" id=\"").append(id).append("\"");
+  if (!id.empty()) s.append(" id=\"").append(printable(id)).append("\"");  // (an id may hold control characters)
   s.append("> (line ").append(std::to_string(line));
   if (use_line > 0) s.append(", drawn by the <use> at line ").append(std::to_string(use_line));
   s.append(")");

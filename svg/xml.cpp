@@ -6,6 +6,8 @@
 
 #include "svg/detail/xml.h"
 
+#include "core/errors.h"
+
 namespace surf2d::svg {
 
 const std::string* find_attribute(const std::vector<Attribute>& attributes, std::string_view name) {
@@ -21,7 +23,8 @@ std::string Element::id() const {
 
 std::string Element::label() const {
   const std::string i = id();
-  return i.empty() ? "<" + tag + ">" : "<" + tag + " id=\"" + i + "\">";
+  // (printable: a tag or an id may hold control characters)
+  return printable(i.empty() ? "<" + tag + ">" : "<" + tag + " id=\"" + i + "\">");
 }
 
 std::vector<const Element*> Element::find_all(std::string_view t) const {
