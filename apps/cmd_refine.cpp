@@ -11,7 +11,6 @@
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
 #include "halfedge/io.h"
-#include "halfedge/validate.h"
 #include "edits/applied_edits.h"
 #include "edits/mesh_file.h"
 #include "subdivide/refine.h"
@@ -69,14 +68,6 @@ CommandRegistration reg{{
         const RefinedMesh refined = refine(control, file.edits, options, &problems);
         warn_all(problems, args->input);
         Mesh out = to_mesh(refined, control.corner_colors.interpolation);
-        // Never a file surf2d cannot read back: a folding control mesh can
-        // refine to faces of zero area, which every reader refuses.
-        for (int f = 0; f < out.num_faces(); ++f)
-          if (face_has_zero_area(out, f))
-            throw InputError(args->input + ": refined face " + std::to_string(f) + " of level " +
-                             std::to_string(refined.level) + " has zero area, and no surf2d command would read the "
-                             "refined mesh back; nothing was written. The control mesh folds there: move its control "
-                             "points so that no face folds ('surf2d check " + args->input + "' names the folds)");
         if (out.has_corner_colors() && out_format != FileFormat::Json)
           warn(args->output + ": --lossy: the corner colours (colour seams) of the refined mesh are dropped");
         WriteOptions write;

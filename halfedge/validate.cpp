@@ -102,7 +102,20 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int fir
                           " more than once; split the face or remove the repeated vertex");
   }
   for (int f = 0; f < nf; ++f) {
-    if (face_has_zero_area(mesh, f))
+    const auto face = mesh.face(f);
+    // Shoelace area relative to the face's size, so that the test is scale invariant.
+    const Vec2 o = mesh.positions[face[0]];
+    double area2 = 0;
+    for (size_t i = 1; i + 1 < face.size(); ++i) {
+      const double c = cross(mesh.positions[face[i]] - o, mesh.positions[face[i + 1]] - o);
+      area2 += c;
+    }
+    double diam2 = 0;
+    for (int v : face) {
+      const Vec2 d = mesh.positions[v] - o;
+      diam2 = std::max(diam2, dot(d, d));
+    }
+    if (diam2 == 0 || std::fabs(area2) <= 1e-12 * diam2)
       throw TopologyError(src + ": face " + id(f) +
                           " has zero area (its vertices are coincident or collinear); move or remove them");
   }
@@ -325,20 +338,6 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int fir
     if (warnings)
       warnings->push_back(src + ": removed " + std::to_string(unused) + (unused == 1 ? " unused vertex" : " unused vertices") + " (" + names + "); later vertices are renumbered");
   }
-}
-
-bool face_has_zero_area(const Mesh& mesh, int f) {
-  const auto face = mesh.face(f);
-  // Shoelace area relative to the face's size, so that the test is scale invariant.
-  const Vec2 o = mesh.positions[face[0]];
-  double area2 = 0;
-  for (size_t i = 1; i + 1 < face.size(); ++i) area2 += cross(mesh.positions[face[i]] - o, mesh.positions[face[i + 1]] - o);
-  double diam2 = 0;
-  for (int v : face) {
-    const Vec2 d = mesh.positions[v] - o;
-    diam2 = std::max(diam2, dot(d, d));
-  }
-  return diam2 == 0 || std::fabs(area2) <= 1e-12 * diam2;
 }
 
 }  // namespace surf2d

@@ -39,10 +39,4 @@ inline constexpr int kMaxValence = 1 << 20;
 /// number them as the file does.
 void validate(Mesh& mesh, const std::string& source, Warnings* warnings = nullptr, int first_index = 0);
 
-/// True when face f has zero area relative to its size (shoelace area at most
-/// 1e-12 of its squared diameter): the faces validate() refuses as
-/// "coincident or collinear". For writers that must not write what the
-/// readers refuse. O(face size).
-bool face_has_zero_area(const Mesh& mesh, int f);
-
 }  // namespace surf2d

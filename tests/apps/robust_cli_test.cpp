@@ -112,27 +112,6 @@ TEST(Robust, TruncatedMeshFileIsBadInput) {
   EXPECT_NE(r.err.find("invalid JSON"), std::string::npos) << r.err;
 }
 
-// A fuzz finding (fuzz/regressions/render): a folding quad refines to faces of
-// zero area, which every reader refuses; refine wrote such a file. Now it
-// refuses, names the fold and writes nothing, in every output format.
-TEST(Robust, RefineWritesNoMeshItCouldNotReadBack) {
-  ScratchDir dir;
-  const fs::path in = dir / "fold.obj";
-  write_text(in, "v 0 0 0 1 0 0\nv 1 5 0 0 1 0\nv 1 0 0 0 0 1\nv 0 1 0 1 1 0\nf 1 2 3 4\n");
-  for (const char* out : {"r.obj", "r.ply", "r.gmesh.json"}) {
-    const RunResult r = run_surf2d("refine " + quote(in) + " -l 1 -q -o " + quote(dir / out), dir);
-    EXPECT_EQ(r.code, 1) << out << "\n" << r.err;
-    EXPECT_NE(r.err.find("zero area"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("nothing was written"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("surf2d check"), std::string::npos) << "says what to do: " << r.err;
-    EXPECT_FALSE(fs::exists(dir / out)) << out;
-  }
-  // The same command on a mesh that does not fold writes a mesh that reads back.
-  const RunResult ok = run_surf2d("refine " + quote(example("grid")) + " -l 2 -q -o " + quote(dir / "g.obj"), dir);
-  EXPECT_EQ(ok.code, 0) << ok.err;
-  EXPECT_EQ(run_surf2d("check " + quote(dir / "g.obj"), dir).code, 0);
-}
-
 TEST(Robust, EditsTooDeepToRefineAreRefusedWithTheEstimate) {
   ScratchDir dir;
   const fs::path deep = dir / "deep.gmesh.json", absurd = dir / "absurd.gmesh.json";
