@@ -15,32 +15,27 @@
 
 #include "core/errors.h"
 #include "gradmesh/rasterize.h"
+#include "tests/gradmesh/plain_mesh.h"
 
 namespace surf2d {
 namespace {
 
-struct Soup {
-  int channels = 2;
-  std::vector<Vec2> positions;
-  std::vector<double> values;
-  std::vector<int> face_offsets{0}, face_vertices;
+using Soup = PlainMesh;
 
-  void add_face(const std::vector<Vec2>& pts, std::mt19937& rng) {
-    std::uniform_real_distribution<double> val(-2, 5);
-    for (const Vec2& p : pts) {
-      face_vertices.push_back(static_cast<int>(positions.size()));
-      positions.push_back(p);
-      for (int c = 0; c < channels; ++c) values.push_back(val(rng));
-    }
-    face_offsets.push_back(static_cast<int>(face_vertices.size()));
+/// Adds a face of new vertices at `pts` with random values in [-2, 5).
+void add_face(Soup& s, const std::vector<Vec2>& pts, std::mt19937& rng) {
+  std::uniform_real_distribution<double> val(-2, 5);
+  std::vector<int> ids;
+  for (const Vec2& p : pts) {
+    std::vector<double> v(s.channels);
+    for (double& x : v) x = val(rng);
+    ids.push_back(static_cast<int>(s.positions.size()));
+    s.positions.push_back(p);
+    s.values.insert(s.values.end(), v.begin(), v.end());
   }
-  RasterMesh view() const {
-    RasterMesh m;
-    m.positions = positions, m.values = values.data(), m.channels = channels;
-    m.face_offsets = face_offsets, m.face_vertices = face_vertices;
-    return m;
-  }
-};
+  s.face_vertices.insert(s.face_vertices.end(), ids.begin(), ids.end());
+  s.face_offsets.push_back(static_cast<int>(s.face_vertices.size()));
+}
 
 /// A strip of quads sharing vertices (a real mesh: interior edges, an
 /// outline), bent back over itself (folds), plus loose overlapping
@@ -50,6 +45,7 @@ Soup soup(int W, int H, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(-0.1 * W, 1.1 * W), uy(-0.1 * H, 1.1 * H), u01(0, 1), size(2, 40);
   Soup s;
+  s.channels = 2;
   // the strip: two rows of vertices along a curve that turns back
   const int n = 40;
   const int first = 0;
@@ -78,7 +74,7 @@ Soup soup(int W, int H, unsigned seed) {
     }
     if (kind == 4) pts = {c, {c.x + 3 * r, c.y + 0.05 * r}, {c.x + 2.9 * r, c.y + 0.11 * r}};  // a sliver
     if (kind == 1 && f % 2) std::swap(pts[0], pts[1]);  // the other orientation: folded
-    s.add_face(pts, rng);
+    add_face(s, pts, rng);
   }
   return s;
 }
