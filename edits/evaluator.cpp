@@ -434,6 +434,26 @@ void EditEvaluator::set_weights(const std::map<std::pair<int, int>, double>& wei
   update(std::move(pos), std::move(col));
 }
 
+void EditEvaluator::set_corners(const std::map<int, double>& corners) {
+  const int n = control_.num_vertices();
+  Mesh mesh = control_;
+  mesh.corners.clear();
+  for (const auto& [v, s] : corners) {
+    if (v < 0 || v >= n)
+      throw ArgumentError("EditEvaluator::set_corners: vertex " + std::to_string(v) + " outside the control mesh's 0.." +
+                          std::to_string(n - 1));
+    if (!(s >= 0))
+      throw ArgumentError("EditEvaluator::set_corners: corner sharpness of vertex " + std::to_string(v) +
+                          " must be a number >= 0 or inf");
+    mesh.set_vertex_sharpness(v, s);
+  }
+  // The refiner's tables depend on the corners level by level: rebuild the
+  // whole evaluation (the edits' targets do not move: topology is unchanged).
+  EditEvaluator fresh(std::move(mesh), layer_->edits(), options_);
+  *this = std::move(fresh);
+  change_.all = true;
+}
+
 VertexEdit color_edit(const EditEvaluator& eval, int level, int vertex, const Color3& srgb, ColorEditMode mode) {
   for (float c : srgb)
     if (!(c >= 0 && c <= 1)) throw ArgumentError("color_edit: colour outside [0, 1]");

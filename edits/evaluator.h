@@ -124,6 +124,14 @@ class EditEvaluator {
   void set_weight(int from, int to, double d);
   /// Replaces the control mesh's weights map (undo of weight edits).
   void set_weights(const std::map<std::pair<int, int>, double>& weights);
+  /// Replaces the control mesh's corner sharpness map (vertex -> s >= 0 or
+  /// kInfiniteSharpness; entries of 0 are dropped) and re-evaluates every
+  /// level: a corner changes its vertex's rule at each level until its
+  /// sharpness runs out, and the refinement tables with it (a full
+  /// evaluation, as set_edits; the result equals a fresh EditEvaluator's bit
+  /// for bit). Throws ArgumentError, changing nothing, for a vertex outside
+  /// the control mesh or a sharpness that is negative or NaN.
+  void set_corners(const std::map<int, double>& corners);
 
   /// What the last update recomputed.
   const UpdateStats& last_update() const { return stats_; }

@@ -4,6 +4,7 @@
 
 #include "core/file_kind.h"
 #include "edits/mesh_file.h"
+#include "halfedge/corners.h"
 #include "halfedge/detail/text_scan.h"
 #include "halfedge/validate.h"
 #include "offset/control_mesh.h"
@@ -157,10 +158,14 @@ void Document::record(Change c) {
 
 void Document::apply(const Change& c, bool forward) {
   EditEvaluator& e = eval_mut();
-  if (c.kind == Change::Kind::Edit)
+  if (c.kind == Change::Kind::Edit) {
     e.set_edit(c.level, c.vertex, forward ? c.after : c.before);
-  else
+  } else if (c.kind == Change::Kind::Weights) {
     e.set_weights(forward ? c.weights_after : c.weights_before);
+  } else {
+    e.set_corners(forward ? c.corners_after : c.corners_before);
+    e.prepare_local_updates();  // a fresh evaluation: the next edit costs what later ones do
+  }
 }
 
 void Document::set_edit(int level, int vertex, const VertexEdit& edit, const std::string& label) {
@@ -205,6 +210,37 @@ void Document::set_weight(int from, int to, double d) {
   if (c.weights_before == c.weights_after) return;
   apply(c, true);
   record(std::move(c));
+}
+
+void Document::change_corners(std::map<int, double> after, std::string label) {
+  Change c;
+  c.kind = Change::Kind::Corners;
+  c.corners_before = control().corners;
+  c.corners_after = std::move(after);
+  c.label = std::move(label);
+  if (c.corners_before == c.corners_after) return;
+  apply(c, true);  // throws for a bad vertex or sharpness before anything is recorded
+  record(std::move(c));
+}
+
+void Document::set_corner(int vertex, double sharpness) {
+  const int n = control().num_vertices();
+  if (vertex < 0 || vertex >= n)
+    throw ArgumentError("viewer: the control mesh has no vertex " + std::to_string(vertex) + " (it has " +
+                        std::to_string(n) + "); corners are set on level 0");
+  if (!(sharpness >= 0))
+    throw ArgumentError("viewer: a corner sharpness is a number >= 0 or inf (0 removes the corner)");
+  std::map<int, double> corners = control().corners;
+  if (sharpness == 0) corners.erase(vertex);
+  else corners[vertex] = sharpness;
+  change_corners(std::move(corners), (sharpness == 0 ? "smooth V" : "corner V") + std::to_string(vertex));
+}
+
+int Document::mark_boundary_corners(double max_angle_degrees, double sharpness) {
+  Mesh probe = control();
+  const int changed = surf2d::mark_boundary_corners(probe, max_angle_degrees, sharpness);
+  if (changed > 0) change_corners(probe.corners, "corners below " + detail::format_double(max_angle_degrees) + " deg");
+  return changed;
 }
 
 void Document::begin_drag() {

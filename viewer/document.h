@@ -19,12 +19,14 @@
 
 namespace surf2d::viewer {
 
-/// One undoable change: the edit of one target, or the control weights.
+/// One undoable change: the edit of one target, the control weights or the
+/// control corners (corner sharpness per vertex).
 struct Change {
-  enum class Kind { Edit, Weights } kind = Kind::Edit;
+  enum class Kind { Edit, Weights, Corners } kind = Kind::Edit;
   int level = 0, vertex = 0;
   VertexEdit before, after;
   std::map<std::pair<int, int>, double> weights_before, weights_after;
+  std::map<int, double> corners_before, corners_after;
   std::string label;  ///< for the history panel ("move L2 V17")
 };
 
@@ -78,6 +80,18 @@ class Document {
   void set_edit(int level, int vertex, const VertexEdit& edit, const std::string& label = "edit");
   /// Sets the weight d_(from,to) (checked: set_weight_checked()).
   void set_weight(int from, int to, double d);
+  /// Sets the corner sharpness of control vertex `vertex` (0: smooth, i.e.
+  /// no corner; fractional: semi-sharp; kInfiniteSharpness: the surface
+  /// passes through the vertex). Re-evaluates every level
+  /// (EditEvaluator::set_corners). Throws ArgumentError for a vertex outside
+  /// the control mesh or a negative or NaN sharpness, changing nothing.
+  void set_corner(int vertex, double sharpness);
+  /// Marks the outline's corners as `surf2d ... --corners ANGLE` does
+  /// (halfedge/corners.h mark_boundary_corners): every boundary vertex of
+  /// valence 2 or whose angle is below `max_angle_degrees` gets `sharpness`
+  /// unless it has a larger one. One undoable step; returns how many
+  /// vertices changed (0: nothing recorded).
+  int mark_boundary_corners(double max_angle_degrees, double sharpness = kInfiniteSharpness);
 
   /// Interactive drags: begin_drag() remembers the state, the drag_* calls
   /// update the evaluation without recording, end_drag() records one change.
@@ -96,6 +110,7 @@ class Document {
  private:
   void apply(const Change& c, bool forward);
   void record(Change c);
+  void change_corners(std::map<int, double> after, std::string label);
   EditEvaluator& eval_mut();
 
   std::unique_ptr<EditEvaluator> eval_;

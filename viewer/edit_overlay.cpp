@@ -32,7 +32,9 @@ void Viewer::build_overlay() {
   const auto& C = e.colors(edit_level_);
   const bool markers = show_wire_ && L.num_vertices <= kMaxMarkers;
   const bool handles = show_weights_ && edit_level_ == 0;
-  const OverlayKey key{edit_level_, show_wire_, handles, show_folds_, markers, L.num_vertices, L.num_edges()};
+  const OverlayKey key{edit_level_,   show_wire_,    handles,
+                       show_folds_,   markers,       L.num_vertices,
+                       L.num_edges(), markers && edit_level_ == 0 ? doc_.control().corners : std::map<int, double>{}};
   std::vector<int> edited;
   for (auto it = doc_.edits().vertices.lower_bound({edit_level_, 0});
        it != doc_.edits().vertices.end() && it->first.first == edit_level_; ++it)
@@ -42,7 +44,8 @@ void Viewer::build_overlay() {
   auto marker = [&](int v) {
     o.points[v] = P[v];
     o.point_colors[v] = srgb_rgba(C[v], space);
-    o.point_sizes[v] = std::binary_search(edited.begin(), edited.end(), v) ? 10.0f : 7.0f;
+    // Corners of level 0 (corner sharpness > 0) are the largest markers.
+    o.point_sizes[v] = key.corners.count(v) ? 13.0f : std::binary_search(edited.begin(), edited.end(), v) ? 10.0f : 7.0f;
   };
   // The first step's edge points: P = a + (d_ab / 2)(b - a) (§6.3.1).
   auto set_handle = [&](int ed, std::vector<int>* lines, std::vector<int>* points) {

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/color.h"
@@ -98,12 +99,55 @@ void Viewer::draw_ui() {
           doc_.set_edit(edit_level_, selected_, v, "reset move");
           changed();
         }
+        // Corner sharpness (OpenSubdiv's vertex sharpness) belongs to the
+        // control mesh: set on level 0.
+        if (edit_level_ == 0) {
+          const double cs = doc_.control().vertex_sharpness(selected_);
+          if (cs == 0)
+            ImGui::Text("corner: none (smooth)");
+          else if (std::isinf(cs))
+            ImGui::Text("corner: sharp (inf)");
+          else
+            ImGui::Text("corner: semi-sharp %.3g", cs);
+          ImGui::SetNextItemWidth(100);
+          ImGui::InputFloat("##corner sharpness", &corner_sharpness_, 0.5f, 1.0f, "%.2f");
+          corner_sharpness_ = std::clamp(corner_sharpness_, 0.0f, 10.0f);  // >= 10 is infinite (subdivide/sharpness.h)
+          ImGui::SameLine();
+          ImGui::Checkbox("inf", &corner_infinite_);
+          ImGui::SameLine();
+          if (ImGui::Button("Set corner")) {
+            doc_.set_corner(selected_, corner_infinite_ ? kInfiniteSharpness : corner_sharpness_);
+            changed();
+          }
+          ImGui::SameLine();
+          if (ImGui::Button("Smooth") && cs != 0) {
+            doc_.set_corner(selected_, 0);
+            changed();
+          }
+        } else {
+          ImGui::TextDisabled("corners: select a vertex on edit level 0");
+        }
       } catch (const std::exception& ex) {
         report_error(ex.what());
       }
     } else {
       ImGui::TextDisabled("click a vertex of the edit level to select it; drag to move it");
     }
+    ImGui::Separator();
+    ImGui::SetNextItemWidth(100);
+    ImGui::InputFloat("##corner angle", &corner_angle_, 5.0f, 15.0f, "%.0f deg");
+    corner_angle_ = std::clamp(corner_angle_, 0.0f, 360.0f);
+    ImGui::SameLine();
+    if (ImGui::Button("Mark outline corners")) {
+      try {
+        doc_.mark_boundary_corners(corner_angle_);
+        changed();
+      } catch (const std::exception& ex) {
+        report_error(ex.what());
+      }
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("(valence 2, or angle below; %zu corners)", doc_.control().corners.size());
     ImGui::Separator();
     const Level& fine = e.topology(e.levels());
     ImGui::Text("control: %d vertices, %d faces; level %d: %d faces", doc_.control().num_vertices(),

@@ -93,6 +93,35 @@ struct ScriptActions {
     v.doc_.set_weight(a.need("from").get<int>(), a.need("to").get<int>(), a.need("d").get<double>());
     v.changed();
   }
+  /// A corner sharpness: a number >= 0 or "inf".
+  static double sharpness_field(const ActionCall& a, const char* key, double fallback) {
+    if (!a.j.contains(key)) return fallback;
+    const auto& f = a.j[key];
+    if (f.is_string() && f.get<std::string>() == "inf") return kInfiniteSharpness;
+    if (!f.is_number() || !(f.get<double>() >= 0))
+      throw ArgumentError(a.where + ": \"" + key + "\" must be a number >= 0 or \"inf\"");
+    return f.get<double>();
+  }
+  static void set_corner(Viewer& v, const ActionCall& a) {
+    need_doc(v, a);
+    int vertex = -1;
+    if (a.j.contains("vertex")) {
+      vertex = a.j["vertex"].get<int>();
+    } else {
+      need_selection(v, a);
+      if (v.edit_level_ != 0)
+        throw ArgumentError(a.where + ": corners are set on control vertices: select a vertex on level 0, or give "
+                            "\"vertex\"");
+      vertex = v.selected_;
+    }
+    v.doc_.set_corner(vertex, sharpness_field(a, "sharpness", kInfiniteSharpness));
+    v.changed();
+  }
+  static void mark_corners(Viewer& v, const ActionCall& a) {
+    need_doc(v, a);
+    v.doc_.mark_boundary_corners(a.need("angle").get<double>(), sharpness_field(a, "sharpness", kInfiniteSharpness));
+    v.changed();
+  }
   static void undo(Viewer& v, const ActionCall& a) {
     need_doc(v, a);
     v.doc_.undo();
@@ -190,6 +219,10 @@ struct ScriptActions {
     }
     if (j.contains("close_prompt") && v.close_prompt_open_ != j["close_prompt"].get<bool>())
       failure = std::string("expected the close prompt ") + (v.close_prompt_open_ ? "closed" : "open");
+    if (j.contains("corners") &&
+        (!doc.loaded() || static_cast<int>(doc.control().corners.size()) != j["corners"].get<int>()))
+      failure = "expected " + std::to_string(j["corners"].get<int>()) + " corners, have " +
+                std::to_string(doc.loaded() ? doc.control().corners.size() : 0);
     if (j.contains("scheme") && (!doc.loaded() || to_string(doc.options().scheme) != j["scheme"].get<std::string>()))
       failure = "expected scheme " + j["scheme"].get<std::string>();
     if (!failure.empty()) {
@@ -219,6 +252,8 @@ const std::vector<ScriptActions::Row>& ScriptActions::table() {
       {"set_color", {"color", "mode"}, &set_color},
       {"clear_color", {}, &clear_color},
       {"set_weight", {"from", "to", "d"}, &set_weight},
+      {"set_corner", {"vertex", "sharpness"}, &set_corner},
+      {"mark_corners", {"angle", "sharpness"}, &mark_corners},
       {"undo", {}, &undo},
       {"redo", {}, &redo},
       {"screenshot", {"path", "width", "height", "view", "overlays", "ui", "cache"}, &screenshot},
@@ -232,7 +267,7 @@ const std::vector<ScriptActions::Row>& ScriptActions::table() {
       {"stats", {"label"}, &stats},
       {"expect",
        {"error_contains", "no_error", "dirty", "edits", "selected", "level", "levels", "problems", "close_prompt",
-        "scheme", "redraw"},
+        "scheme", "redraw", "corners"},
        &expect},
       {"quit", {"discard"}, &quit},
   };

@@ -153,6 +153,76 @@ TEST(LocalUpdates, RandomEditSequencesWithCornersEqualFreshEvaluation) {
         run_random_sequence({"grid+corners", s, s == Scheme::Ternary ? 3 : 2, limit, interp}, seed++, 14);
 }
 
+// Corner changes (the viewer's corner control) re-evaluate everything: the
+// result equals a fresh evaluation of the changed control mesh, local edits
+// after a corner change stay bit-identical too, and a bad corner changes
+// nothing.
+TEST(LocalUpdates, CornerChangesEqualFreshEvaluation) {
+  unsigned seed = 401;
+  for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark})
+    for (bool limit : {true, false}) {
+      const Config c{"grid+corners", s, s == Scheme::Ternary ? 3 : 2, limit, false};
+      const RefineOptions o = options_of(c);
+      EditEvaluator inc(load(c.mesh), Edits{}, o);
+      std::mt19937 rng(seed++);
+      const double pick[] = {0.0, 0.5, 1.0, 1.75, 3.0, kInfiniteSharpness};
+      for (int step = 0; step < 8; ++step) {
+        SCOPED_TRACE(to_string(s) + " limit " + std::to_string(limit) + " step " + std::to_string(step));
+        const int level = static_cast<int>(rng() % (c.levels + 1));
+        const int v = static_cast<int>(rng() % inc.topology(level).num_vertices);
+        VertexEdit e = inc.edits().get(level, v);
+        e.move = e.move + Vec2{0.1 * (step % 3), -0.05 * (step % 2)};
+        inc.set_edit(level, v, e);
+        std::map<int, double> corners = inc.control().corners;
+        const int cv = static_cast<int>(rng() % inc.control().num_vertices());
+        corners[cv] = pick[rng() % 6];
+        const std::vector<Vec2> before = inc.result_positions();
+        inc.clear_result_change();
+        inc.set_corners(corners);
+        EXPECT_TRUE(inc.pending_result_change().all);
+        // Entries of 0 are dropped, as Mesh::set_vertex_sharpness does.
+        for (const auto& [k, sharp] : inc.control().corners) EXPECT_GT(sharp, 0.0);
+        EXPECT_EQ(inc.control().vertex_sharpness(cv), corners[cv]);
+        const EditEvaluator full(inc.control(), inc.edits(), o);
+        for (int k = 0; k <= c.levels; ++k) {
+          ASSERT_TRUE(same_bits(inc.positions(k), full.positions(k))) << "positions of level " << k;
+          ASSERT_TRUE(same_bits(inc.colors(k), full.colors(k))) << "colours of level " << k;
+        }
+        ASSERT_TRUE(same_bits(inc.result_positions(), full.result_positions()));
+        ASSERT_TRUE(same_bits(inc.result_colors(), full.result_colors()));
+        ASSERT_EQ(inc.edits().size(), full.edits().size());
+      }
+      // A corner on a straight stretch of the outline changes the picture (the
+      // limit passes through a sharp corner's control vertex in every scheme;
+      // vertex 1 is on the outline, of valence 3: the boundary rules alone
+      // keep only valence-2 vertices).
+      Mesh plain = load(c.mesh);
+      plain.corners.clear();
+      EditEvaluator smooth(plain, Edits{}, o);
+      const std::vector<Vec2> smooth_result = smooth.result_positions();
+      smooth.set_corners({{1, kInfiniteSharpness}});
+      // The ternary and binary steps keep the vertices where they are: a
+      // corner acts from the first Catmull-Clark step on (or in the limit).
+      const bool acts = limit || c.levels > Refiner(plain, o).first_catmull_clark_level();
+      EXPECT_EQ(same_bits(smooth.result_positions(), smooth_result), !acts);
+      if (limit) {  // vertex 1 of level 0 is vertex 1 of every level (vertex points first)
+        EXPECT_EQ(smooth.result_positions()[1].x, plain.positions[1].x);
+        EXPECT_EQ(smooth.result_positions()[1].y, plain.positions[1].y);
+      }
+      smooth.set_corners({});
+      EXPECT_TRUE(same_bits(smooth.result_positions(), smooth_result));
+      // Refusals change nothing.
+      const std::vector<Vec2> kept = inc.result_positions();
+      const auto kept_corners = inc.control().corners;
+      EXPECT_THROW(inc.set_corners({{inc.control().num_vertices(), 1.0}}), ArgumentError);
+      EXPECT_THROW(inc.set_corners({{-1, 1.0}}), ArgumentError);
+      EXPECT_THROW(inc.set_corners({{0, -0.5}}), ArgumentError);
+      EXPECT_THROW(inc.set_corners({{0, std::nan("")}}), ArgumentError);
+      EXPECT_EQ(inc.control().corners, kept_corners);
+      EXPECT_TRUE(same_bits(inc.result_positions(), kept));
+    }
+}
+
 TEST(LocalUpdates, ShallowLevelsPassTheLimitThroughSpecialSteps) {
   // levels below the first Catmull-Clark level: the limit is not local, and
   // weight changes beyond the evaluated levels still update it.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "edits/mesh_file.h"
+#include "halfedge/corners.h"
 #include "halfedge/io.h"
 #include "offset/control_mesh.h"
 #include "viewer/camera.h"
@@ -132,6 +134,60 @@ TEST(Document, WeightDragIsClamped) {
   EXPECT_DOUBLE_EQ(d.control().weight(12, 13), 1.2);
   // The checked setter refuses instead.
   EXPECT_THROW(d.set_weight(12, 13, 1.7), ArgumentError);
+}
+
+// Corner sharpness from the viewer: one undo step each, undo/redo restore
+// the evaluation bit for bit, the outline marking is halfedge's, the file
+// keeps the corners, and bad corners change nothing.
+TEST(Document, CornersAreUndoableAndSaved) {
+  Document d = open_grid();
+  const RefinedMesh r0 = d.eval().result();
+  ASSERT_TRUE(d.control().corners.empty());
+  d.set_corner(1, kInfiniteSharpness);  // on the outline, of valence 3
+  const RefinedMesh r1 = d.eval().result();
+  EXPECT_FALSE(same_result(d, r0));
+  d.set_corner(5, 1.5);
+  EXPECT_EQ(d.control().vertex_sharpness(5), 1.5);
+  const RefinedMesh r2 = d.eval().result();
+  // The outline as `--corners 135` marks it.
+  Mesh probe = d.control();
+  const int expected = mark_boundary_corners(probe, 135);
+  ASSERT_GT(expected, 0);
+  EXPECT_EQ(d.mark_boundary_corners(135), expected);
+  EXPECT_EQ(d.control().corners, probe.corners);
+  EXPECT_EQ(d.history().size(), 3u);
+  EXPECT_EQ(d.mark_boundary_corners(135), 0);  // nothing new: nothing recorded
+  EXPECT_EQ(d.history().size(), 3u);
+  d.undo();
+  EXPECT_TRUE(same_result(d, r2));
+  d.undo();
+  EXPECT_TRUE(same_result(d, r1));
+  d.undo();
+  EXPECT_TRUE(same_result(d, r0));
+  EXPECT_TRUE(d.control().corners.empty());
+  d.redo();
+  d.redo();
+  EXPECT_TRUE(same_result(d, r2));
+  // Removing a corner (0) is an edit too; a later move stays local and exact.
+  d.set_corner(5, 0);
+  EXPECT_EQ(d.control().corners.count(5), 0u);
+  d.move_vertex(1, 9, {0.5, 0.25});
+  const EditEvaluator fresh(d.control(), d.edits(), d.options());
+  EXPECT_TRUE(same_bits(d.eval().result_positions(), fresh.result_positions()));
+  EXPECT_TRUE(same_bits(d.eval().result_colors(), fresh.result_colors()));
+  // Bad corners: nothing recorded, nothing changed.
+  const size_t steps = d.history().size();
+  EXPECT_THROW(d.set_corner(d.control().num_vertices(), 1), ArgumentError);
+  EXPECT_THROW(d.set_corner(0, -1), ArgumentError);
+  EXPECT_THROW(d.mark_boundary_corners(400), ArgumentError);
+  EXPECT_EQ(d.history().size(), steps);
+  // Saved with the corners.
+  const auto path = temp_path("corners.gmesh.json");
+  d.save_as(path);
+  const MeshWithEdits back = read_mesh_with_edits(path);
+  EXPECT_EQ(back.mesh.corners, d.control().corners);
+  EXPECT_TRUE(std::isinf(back.mesh.vertex_sharpness(1)));
+  EXPECT_EQ(back.mesh.corners.size(), 1u);  // the marking was undone, vertex 5's corner removed
 }
 
 TEST(Document, FailedOpenKeepsTheDocument) {

@@ -138,6 +138,68 @@ TEST(ViewerScript, ShowsColourSeams) {
   EXPECT_GT(match, without + 3.0);
 }
 
+// The corner control: set, mark the outline, undo/redo, refuse a bad value,
+// save. The file equals what `surf2d edit --corner/--corners` writes, and the
+// screenshot is the CPU rendering of it, visibly not the mesh without corners.
+TEST(ViewerScript, SetsCornersAsTheCommandLineDoes) {
+  const fs::path dir = temp_dir();
+  const fs::path saved = dir / "corners.gmesh.json", cli = dir / "corners_cli.gmesh.json";
+  const fs::path shot = dir / "corners.png", script = dir / "corners.json", log = dir / "corners.log";
+  fs::remove(saved);
+  write(script, R"([{"action": "open", "path": ")" + kGrid.string() + R"("},
+  {"action": "set_scheme", "scheme": "catmull-clark"},
+  {"action": "set_corner", "sharpness": 1},
+  {"action": "expect", "error_contains": "no vertex is selected"},
+  {"action": "select", "vertex": 7},
+  {"action": "set_corner", "sharpness": 1},
+  {"action": "expect", "error_contains": "select a vertex on level 0"},
+  {"action": "set_level", "level": 0},
+  {"action": "select", "vertex": 7},
+  {"action": "set_corner", "sharpness": 2.5},
+  {"action": "expect", "corners": 1, "dirty": true},
+  {"action": "set_corner", "vertex": 2, "sharpness": "inf"},
+  {"action": "mark_corners", "angle": 135},
+  {"action": "expect", "corners": 6},
+  {"action": "undo"},
+  {"action": "expect", "corners": 2},
+  {"action": "redo"},
+  {"action": "set_corner", "vertex": 3, "sharpness": "sharp"},
+  {"action": "expect", "error_contains": "a number >= 0 or \"inf\""},
+  {"action": "set_corner", "vertex": 999, "sharpness": 1},
+  {"action": "expect", "error_contains": "no vertex 999"},
+  {"action": "expect", "corners": 6},
+  {"action": "save", "path": ")" + saved.string() + R"("},
+  {"action": "screenshot", "path": ")" + shot.string() + R"(", "width": 320, "view": "fit"},
+  {"action": "quit"}])");
+  ASSERT_EQ(run_viewer("--script " + q(script), log), 0) << slurp(log);
+  ASSERT_TRUE(fs::exists(saved)) << slurp(log);
+
+  const std::string edit = std::string(SURF2D_EXE) + " edit -q ";
+  ASSERT_EQ(run(edit + q(kGrid) + " -o " + q(cli) + " --corner 7,2.5 --corner 2,inf"), 0);
+  ASSERT_EQ(run(edit + q(cli) + " -o " + q(cli) + " --corners 135"), 0);
+  EXPECT_EQ(slurp(saved), slurp(cli));
+
+  const MeshWithEdits file = read_mesh_with_edits(saved);
+  ASSERT_EQ(file.mesh.corners.size(), 6u);
+  EXPECT_EQ(file.mesh.vertex_sharpness(7), 2.5);
+  // (Catmull-Clark: on this uniform grid the ternary and binary steps'
+  // vertices sit where the corners would keep them anyway.)
+  RefineOptions o;
+  o.scheme = Scheme::CatmullClark;
+  o.levels = 3;
+  o.limit = true;
+  const View view = default_view(file.mesh);
+  const Image gpu = read_png(shot);
+  const Image cpu = render_refined(refine(file.mesh, Edits{}, o), view, gpu.width, gpu.height);
+  Mesh plain_mesh = file.mesh;
+  plain_mesh.corners.clear();
+  const Image plain = render_refined(refine(plain_mesh, Edits{}, o), view, gpu.width, gpu.height);
+  const double match = psnr(gpu, cpu), without = psnr(gpu, plain);
+  std::cout << "corner screenshot vs CPU render: " << match << " dB (without the corners: " << without << " dB)\n";
+  EXPECT_GE(match, 35.0);
+  EXPECT_GT(match, without + 1.0);
+}
+
 TEST(ViewerScript, MalformedScriptIsBadInput) {
   const fs::path dir = temp_dir();
   write(dir / "bad_script.json", R"([{"action": "levitate"}])");

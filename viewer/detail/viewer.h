@@ -91,6 +91,9 @@ class Viewer {
   bool show_surface_ = true, show_wire_ = true, show_folds_ = true, show_weights_ = true;
   ColorEditMode color_mode_ = ColorEditMode::Offset;
   float picker_[3] = {1, 0.5f, 0};
+  // The corner controls (level 0): the sharpness to set, and the outline angle.
+  float corner_sharpness_ = 1.0f, corner_angle_ = 135.0f;
+  bool corner_infinite_ = true;
   std::string error_;
   bool error_popup_ = false;
   Warnings warnings_;
@@ -106,6 +109,7 @@ class Viewer {
     int level = -1;
     bool wire = false, handles = false, folds = false, markers = false;
     int vertices = 0, edges = 0;
+    std::map<int, double> corners;  ///< the control corners the level-0 markers show (empty elsewhere)
     bool operator==(const OverlayKey&) const = default;
   };
   Overlay overlay_;
