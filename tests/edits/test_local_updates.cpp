@@ -73,6 +73,17 @@ void expect_covered(const std::vector<T>& before, const std::vector<T>& after, c
   EXPECT_EQ(missing, 0) << what << ": changed vertices missing from pending_result_change()";
 }
 
+// Every level and the result of `inc` equal those of `full`, bit for bit.
+void expect_same_evaluation(const EditEvaluator& inc, const EditEvaluator& full) {
+  ASSERT_EQ(inc.levels(), full.levels());
+  for (int k = 0; k <= inc.levels(); ++k) {
+    ASSERT_TRUE(same_bits(inc.positions(k), full.positions(k))) << "positions of level " << k;
+    ASSERT_TRUE(same_bits(inc.colors(k), full.colors(k))) << "colours of level " << k;
+  }
+  ASSERT_TRUE(same_bits(inc.result_positions(), full.result_positions()));
+  ASSERT_TRUE(same_bits(inc.result_colors(), full.result_colors()));
+}
+
 void run_random_sequence(const Config& c, unsigned seed, int steps) {
   const RefineOptions o = options_of(c);
   EditEvaluator inc(load(c.mesh), Edits{}, o);
@@ -114,12 +125,8 @@ void run_random_sequence(const Config& c, unsigned seed, int steps) {
                  std::to_string(c.limit) + " interpolate " + std::to_string(c.interpolate) + " step " +
                  std::to_string(step) + " kind " + std::to_string(kind));
     const EditEvaluator full(inc.control(), inc.edits(), o);
-    for (int k = 0; k <= c.levels; ++k) {
-      ASSERT_TRUE(same_bits(inc.positions(k), full.positions(k))) << "positions of level " << k;
-      ASSERT_TRUE(same_bits(inc.colors(k), full.colors(k))) << "colours of level " << k;
-    }
-    ASSERT_TRUE(same_bits(inc.result_positions(), full.result_positions()));
-    ASSERT_TRUE(same_bits(inc.result_colors(), full.result_colors()));
+    expect_same_evaluation(inc, full);
+    if (::testing::Test::HasFatalFailure()) return;
     const RefinedMesh r = inc.result();
     ASSERT_TRUE(same_bits(r.positions, inc.result_positions()));
     ASSERT_TRUE(same_bits(r.colors, inc.result_colors()));
@@ -184,12 +191,8 @@ TEST(LocalUpdates, CornerChangesEqualFreshEvaluation) {
         for (const auto& [k, sharp] : inc.control().corners) EXPECT_GT(sharp, 0.0);
         EXPECT_EQ(inc.control().vertex_sharpness(cv), corners[cv]);
         const EditEvaluator full(inc.control(), inc.edits(), o);
-        for (int k = 0; k <= c.levels; ++k) {
-          ASSERT_TRUE(same_bits(inc.positions(k), full.positions(k))) << "positions of level " << k;
-          ASSERT_TRUE(same_bits(inc.colors(k), full.colors(k))) << "colours of level " << k;
-        }
-        ASSERT_TRUE(same_bits(inc.result_positions(), full.result_positions()));
-        ASSERT_TRUE(same_bits(inc.result_colors(), full.result_colors()));
+        expect_same_evaluation(inc, full);
+        if (::testing::Test::HasFatalFailure()) return;
         ASSERT_EQ(inc.edits().size(), full.edits().size());
       }
       // A corner on a straight stretch of the outline changes the picture (the

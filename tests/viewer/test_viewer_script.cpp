@@ -12,6 +12,7 @@
 #include <iostream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 #include "edits/evaluator.h"
 #include "edits/mesh_file.h"
@@ -40,6 +41,20 @@ using viewer_test::write;
 
 int run_viewer(const std::string& args, const fs::path& log) {
   return viewer_test::run_viewer(args, log, SURF2D_VIEW_EXE, SURF2D_XVFB_RUN);
+}
+
+// The PSNR of a "fit" screenshot against the CPU rendering of `mesh` and of
+// `without` (the same view, size and levels: 3, to the limit).
+std::pair<double, double> shot_against(const fs::path& shot, const Mesh& mesh, const Mesh& without, Scheme scheme) {
+  RefineOptions o;
+  o.scheme = scheme;
+  o.levels = 3;
+  o.limit = true;
+  const View view = default_view(mesh);
+  const Image gpu = read_png(shot);
+  const Image cpu = render_refined(refine(mesh, Edits{}, o), view, gpu.width, gpu.height);
+  const Image plain = render_refined(refine(without, Edits{}, o), view, gpu.width, gpu.height);
+  return {psnr(gpu, cpu), psnr(gpu, plain)};
 }
 
 TEST(ViewerScript, EditsSaveScreenshotAndSurviveACorruptFile) {
@@ -123,16 +138,9 @@ TEST(ViewerScript, ShowsColourSeams) {
   ASSERT_EQ(run_viewer("--script " + q(script), log), 0) << slurp(log);
   const MeshWithEdits file = read_mesh_with_edits(mesh);
   ASSERT_TRUE(file.mesh.has_corner_colors());
-  RefineOptions o;
-  o.levels = 3;
-  o.limit = true;
-  const View view = default_view(file.mesh);
-  const Image gpu = read_png(shot);
-  const Image cpu = render_refined(refine(file.mesh, Edits{}, o), view, gpu.width, gpu.height);
   Mesh plain_mesh = file.mesh;
   plain_mesh.corner_colors = CornerColors{};
-  const Image plain = render_refined(refine(plain_mesh, Edits{}, o), view, gpu.width, gpu.height);
-  const double match = psnr(gpu, cpu), without = psnr(gpu, plain);
+  const auto [match, without] = shot_against(shot, file.mesh, plain_mesh, Scheme::Ternary);
   std::cout << "seam screenshot vs CPU render: " << match << " dB (without the seam: " << without << " dB)\n";
   EXPECT_GE(match, 35.0);
   EXPECT_GT(match, without + 3.0);
@@ -184,17 +192,9 @@ TEST(ViewerScript, SetsCornersAsTheCommandLineDoes) {
   EXPECT_EQ(file.mesh.vertex_sharpness(7), 2.5);
   // (Catmull-Clark: on this uniform grid the ternary and binary steps'
   // vertices sit where the corners would keep them anyway.)
-  RefineOptions o;
-  o.scheme = Scheme::CatmullClark;
-  o.levels = 3;
-  o.limit = true;
-  const View view = default_view(file.mesh);
-  const Image gpu = read_png(shot);
-  const Image cpu = render_refined(refine(file.mesh, Edits{}, o), view, gpu.width, gpu.height);
   Mesh plain_mesh = file.mesh;
   plain_mesh.corners.clear();
-  const Image plain = render_refined(refine(plain_mesh, Edits{}, o), view, gpu.width, gpu.height);
-  const double match = psnr(gpu, cpu), without = psnr(gpu, plain);
+  const auto [match, without] = shot_against(shot, file.mesh, plain_mesh, Scheme::CatmullClark);
   std::cout << "corner screenshot vs CPU render: " << match << " dB (without the corners: " << without << " dB)\n";
   EXPECT_GE(match, 35.0);
   EXPECT_GT(match, without + 1.0);
