@@ -19,6 +19,7 @@ surf2d_library(interchange
     cairo_export.cpp
     svg_export.cpp
     svg_import.cpp
+    bicubic_slopes.cpp
     lieng_off.cpp
     fash_obj.cpp
     layers.cpp

@@ -1,5 +1,7 @@
 #include "interchange/svg_import.h"
 
+#include "interchange/bicubic_slopes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -483,19 +485,25 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
       };
       // Colours: the level-1 points take the colour the patch has at their
       // parameter, as working-space offsets: bilinear in sRGB for coons (as
-      // Inkscape renders it); for bicubic a bicubic Hermite interpolant whose
-      // slopes at the corners are central differences over the corner grid
-      // (one-sided at the border), zero twist.
-      auto grid_color = [&](int i, int j) -> const Color3& {
-        return m.colors[remap[corner_id[static_cast<size_t>(std::clamp(i, 0, R)) * (C + 1) + std::clamp(j, 0, C)]]];
+      // Inkscape renders it); for bicubic the bicubic Hermite interpolant
+      // (zero twist) Inkscape 1.2 renders, with its slope rule at the corners
+      // (bicubic_slopes()).
+      auto grid_index = [&](int i, int j) {
+        return remap[corner_id[static_cast<size_t>(std::clamp(i, 0, R)) * (C + 1) + std::clamp(j, 0, C)]];
       };
-      auto slope = [&](int i, int j, bool along_u, int ch) {
-        const int di = along_u ? 0 : 1, dj = along_u ? 1 : 0;
-        const int n = along_u ? C : R, at = along_u ? j : i;
-        const double lo = grid_color(i - (at > 0 ? di : 0), j - (at > 0 ? dj : 0))[ch];
-        const double hi = grid_color(i + (at < n ? di : 0), j + (at < n ? dj : 0))[ch];
-        return (hi - lo) / ((at > 0 ? 1 : 0) + (at < n ? 1 : 0));
-      };
+      auto grid_color = [&](int i, int j) -> const Color3& { return m.colors[grid_index(i, j)]; };
+      auto grid_point = [&](int i, int j) { return m.positions[grid_index(i, j)]; };
+      BicubicSlopes slopes;
+      if (bicubic) {
+        std::vector<Vec2> corner_points;
+        std::vector<Color3> corner_colors;
+        for (int i = 0; i <= R; ++i)
+          for (int j = 0; j <= C; ++j) {
+            corner_points.push_back(grid_point(i, j));
+            corner_colors.push_back(grid_color(i, j));
+          }
+        slopes = bicubic_slopes(R, C, corner_points, corner_colors);
+      }
       auto patch_color = [&](int r, int c, double u, double v) {
         std::array<double, 3> out{0, 0, 0};
         const double H0u = 2 * u * u * u - 3 * u * u + 1, H1u = 1 - H0u, H2u = u * u * u - 2 * u * u + u,
@@ -506,13 +514,18 @@ SvgMeshImport import_svg_meshes(const svg::Document& doc, const SvgMeshOptions& 
           for (int cj = 0; cj <= 1; ++cj) {  // u end
             const int gi = r + ci, gj = c + cj;
             const Color3& col0 = grid_color(gi, gj);
+            // The slopes per unit of the patch's parameter: per unit length
+            // times the length of the patch side they run along.
+            const double len_u = bicubic ? norm(grid_point(gi, c + 1) - grid_point(gi, c)) : 0;
+            const double len_v = bicubic ? norm(grid_point(r + 1, gj) - grid_point(r, gj)) : 0;
             for (int ch = 0; ch < 3; ++ch) {
               if (!bicubic) {
                 out[ch] += (cj ? u : 1 - u) * (ci ? v : 1 - v) * col0[ch];
                 continue;
               }
               const double Hu = cj ? H1u : H0u, Hv = ci ? H1v : H0v, Du = cj ? H3u : H2u, Dv = ci ? H3v : H2v;
-              out[ch] += Hu * Hv * col0[ch] + Du * Hv * slope(gi, gj, true, ch) + Hu * Dv * slope(gi, gj, false, ch);
+              out[ch] += Hu * Hv * col0[ch] + Du * Hv * slopes.along_u(gi, gj, ch) * len_u +
+                         Hu * Dv * slopes.along_v(gi, gj, ch) * len_v;
             }
           }
         return out;

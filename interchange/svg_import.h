@@ -14,7 +14,9 @@
 // corner), gradientUnits (userSpaceOnUse or objectBoundingBox),
 // gradientTransform, href / xlink:href chains (rows from the first gradient
 // in the chain that has them, every attribute from the nearest one that
-// sets it), type (coons or bicubic: both become the same smooth surface),
+// sets it), type (coons or bicubic: both become one smooth surface whose
+// level-1 colours follow the patches: bilinear, or bicubic with Inkscape's
+// slopes, interchange/bicubic_slopes.h),
 // Inkscape's tensor="dx,dy dx,dy dx,dy dx,dy" (the interior control points,
 // relative to the corners), the shape's transform, and its outline as the
 // clip.

@@ -20,6 +20,10 @@
 // Meshes: n-gons, extraordinary vertices, holes, creases, edits.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <tuple>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -437,6 +441,41 @@ TEST(Clients, SeamCheckFindsCracks) {
     EXPECT_GT(n.standing, n.total / 200) << client;
   }
   if (!std::getenv("SURF2D_TEST_KEEP")) fs::remove_all(dir);
+}
+
+// An Inkscape mesh gradient, imported, renders as Inkscape renders the
+// original: bicubic (Inkscape's slope rule, interchange/bicubic_slopes.h) and
+// coons (bilinear colour per patch), over the pixels inside the outline.
+TEST(Clients, ImportedMeshGradientsLookAsInkscapeDrawsThem) {
+  const fs::path dir = scratch();
+  std::ifstream in(fs::path(SURF2D_SOURCE_DIR) / "tests/interchange/data/inkscape_2x2.svg");
+  const std::string bicubic((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string coons = bicubic;
+  coons.replace(coons.find(" type=\"bicubic\""), 15, "");
+  for (const auto& [name, text, bound] :
+       {std::tuple{std::string("bicubic"), bicubic, 30.0}, std::tuple{std::string("coons"), coons, 35.0}}) {
+    const fs::path svg = dir / (name + ".svg"), png = dir / (name + ".png");
+    std::ofstream(svg) << text;
+    const SvgMeshImport imp = read_svg_meshes(svg);
+    ASSERT_EQ(imp.meshes.size(), 1u);
+    const int W = 120, H = 120;
+    RenderOptions ro;
+    ro.view = View{imp.page.x0, imp.page.y0, imp.page.x1, imp.page.y1};
+    ro.width = W;
+    ro.height = H;
+    ro.space = imp.meshes[0].mesh.space;
+    const Image ours = render(imp.meshes[0].mesh, imp.meshes[0].edits, ro);
+    run("inkscape", "--export-type=png --export-filename=" + quote(png) + " " + quote(svg));
+    const Image theirs = read_png(png);
+    ASSERT_EQ(theirs.width, W);
+    ASSERT_EQ(theirs.height, H);
+    const Rgb a = over_white(ours), b = over_white(theirs);
+    const double inner = psnr(a, b, inner_mask(a));
+    EXPECT_GE(inner, bound) << name << ": our render of the import against Inkscape's render of the original";
+    RecordProperty("inkscape_2x2.svg " + name + " import vs Inkscape", std::to_string(inner) + " dB");
+    std::cerr << "inkscape_2x2.svg (" << name << ") import vs Inkscape: " << inner << " dB\n";
+  }
+  fs::remove_all(dir);
 }
 
 // The round trip an Inkscape user makes: a mesh gradient written the way

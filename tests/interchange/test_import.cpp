@@ -18,6 +18,7 @@
 #include "gradmesh/view.h"
 #include "halfedge/io.h"
 #include "halfedge/mesh.h"
+#include "interchange/bicubic_slopes.h"
 #include "interchange/fash_obj.h"
 #include "interchange/layers.h"
 #include "interchange/lieng_off.h"
@@ -126,6 +127,37 @@ TEST(SvgImport, InkscapeTwoByTwoCornersColorsAndWeights) {
   EXPECT_LT(im.side_error, 1e-6);
   EXPECT_DOUBLE_EQ(imp.page.x1 - imp.page.x0, 120);
   EXPECT_DOUBLE_EQ(imp.width, 120);
+}
+
+// Inkscape's slope rule for bicubic mesh gradients (interchange/bicubic_slopes.h).
+TEST(SvgImport, BicubicSlopesFollowInkscapesRule) {
+  // One row of three corners at x = 0, 1, 3 (uneven spacing), one patch row.
+  auto row = [](std::array<float, 3> red) {
+    const std::vector<Vec2> p = {{0, 0}, {1, 0}, {3, 0}, {0, 1}, {1, 1}, {3, 1}};
+    std::vector<Color3> c;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 3; ++j) c.push_back({red[j], 0.5f, 0.25f});
+    return bicubic_slopes(1, 2, p, c);
+  };
+  // Linear in x (0.1 + 0.2 x): every slope is the gradient, the ends too.
+  const BicubicSlopes lin = row({0.1f, 0.3f, 0.7f});
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(lin.along_u(0, j, 0), 0.2, 1e-6) << j;
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(lin.along_v(0, j, 0), 0.0);  // constant down the columns
+  // A maximum in the middle: a flat top there.
+  const BicubicSlopes top = row({0.2f, 0.9f, 0.4f});
+  EXPECT_EQ(top.along_u(0, 1, 0), 0.0);
+  // The ends: the parabola through the end, its neighbour and the
+  // neighbour's slope (0 here): 2 (0.9 - 0.2) / 1 and 2 (0.4 - 0.9) / 2.
+  EXPECT_NEAR(top.along_u(0, 0, 0), 1.4, 1e-6);
+  EXPECT_NEAR(top.along_u(0, 2, 0), -0.5, 1e-6);
+  // No overshoot: the mean of 0.01 and 0.495 is limited to 3 x 0.01.
+  const BicubicSlopes steep = row({0.0f, 0.01f, 1.0f});
+  EXPECT_NEAR(steep.along_u(0, 1, 0), 0.03, 1e-6);
+  // Coincident corners: no slope across them.
+  const std::vector<Vec2> p = {{0, 0}, {0, 0}, {0, 1}, {0, 1}};
+  const std::vector<Color3> c = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, {1, 1, 1}};
+  const BicubicSlopes same = bicubic_slopes(1, 1, p, c);
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(same.along_u(0, k, 0), 0.0);
 }
 
 TEST(SvgImport, CoonsColorsAtTheThirdsAreBilinear) {
