@@ -222,7 +222,7 @@ int apply_seam(Mesh& mesh, const std::string& text, const std::optional<Color3>&
 
 CommandRegistration reg{{
     "edit",
-    "Add a multi-resolution edit (move / colour a vertex of any level) or set a colour weight",
+    "Add a multi-resolution edit (move / colour a vertex of any level), or set colour weights, corner sharpness, corner colours or colour seams",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<Args>();
       sub.add_option("input", args->input, "mesh (*.gmesh.json keeps its edits; OBJ/PLY/OFF have none)")->required();
