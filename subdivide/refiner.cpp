@@ -14,6 +14,7 @@
 #include "core/progress.h"
 #include "subdivide/binary_rules.h"
 #include "subdivide/detail/control_solve.h"
+#include "subdivide/detail/face_centroids.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine_quad.h"
@@ -57,7 +58,13 @@ void check_refinement_size(const RefineEstimate& est, const char* what) {
 double ternary_face_point_entries(const Mesh& mesh, Scheme scheme, bool interpolate_positions) {
   if (scheme != Scheme::Ternary) return 0;
   double sum = 0;
-  for (int f = 0; f < mesh.num_faces(); ++f) sum += static_cast<double>(mesh.face_size(f)) * mesh.face_size(f);
+  // Dense rows (n entries per face point) up to the threshold; above it four
+  // entries per face point and the centroid as one extended source
+  // (detail/face_centroids.h).
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const double n = mesh.face_size(f);
+    sum += detail::is_factorised_face(mesh.face_size(f)) ? 4 * n + 1 : n * n;
+  }
   return interpolate_positions ? 2 * sum : sum;
 }
 

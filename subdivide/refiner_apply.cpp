@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "subdivide/detail/control_solve.h"
+#include "subdivide/detail/face_centroids.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 #include "subdivide/refine_quad.h"
@@ -86,7 +87,12 @@ void Refiner::apply_one(int k, const double* src, const PrimvarDesc& sd, double*
   const int w = sd.length;
   const double* in = src + sd.offset;
   double* out = dst + dd.offset;
-  if (s.special) {
+  if (s.special && k == 0 && options_.scheme == Scheme::Ternary && !uses_color_rules(sd.channel) &&
+      detail::has_factorised_faces(levels_[0])) {
+    // Face points of large faces read their face's centroid (extended sources).
+    const std::vector<double> ext = detail::centroid_sources(levels_[0], in, sd.stride, w);
+    apply_stencils(s.tables.position, ext.data(), w, out, dd.stride, w, threads);
+  } else if (s.special) {
     apply_stencils(uses_color_rules(sd.channel) ? s.tables.color : s.tables.position, in, sd.stride, out, dd.stride,
                    w, threads);
   } else if (k == 0 && control_solve_ && sd.channel == Channel::Position) {

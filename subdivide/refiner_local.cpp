@@ -5,17 +5,39 @@
 #include <string>
 
 #include "core/errors.h"
+#include "subdivide/detail/face_centroids.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/limit.h"
 
 namespace surf2d {
+
+namespace {
+
+// True when step k's table for `channel` has factorised face points (the
+// positions of the ternary step of a mesh with a large face).
+bool factorised(const Refiner& r, int k, Channel channel) {
+  return k == 0 && r.options().scheme == Scheme::Ternary && !uses_color_rules(channel) &&
+         detail::has_factorised_faces(r.level(0));
+}
+
+}  // namespace
 
 const StencilTranspose& Refiner::transpose(int k, Channel channel) const {
   const StencilTable& t = table(k, channel);
   std::lock_guard<std::mutex> lock(local_mutex_);
   const size_t slot = 2 * static_cast<size_t>(k) + (channel == Channel::Position ? 0 : 1);
   if (transposes_.size() <= slot) transposes_.resize(slot + 1);
-  if (!transposes_[slot]) transposes_[slot] = std::make_shared<const StencilTranspose>(transpose_stencils(t));
+  if (!transposes_[slot]) {
+    if (factorised(*this, k, channel)) {
+      // Extended sources V + f (the centroids of large faces) get their own
+      // transpose entries: the rows reading face f's centroid.
+      StencilTable ext = t;
+      ext.num_sources = levels_[0].num_vertices + levels_[0].num_faces();
+      transposes_[slot] = std::make_shared<const StencilTranspose>(transpose_stencils(ext));
+    } else {
+      transposes_[slot] = std::make_shared<const StencilTranspose>(transpose_stencils(t));
+    }
+  }
   return *transposes_[slot];
 }
 
@@ -33,6 +55,17 @@ bool Refiner::dependents(int k, Channel channel, std::span<const int> changed, s
   if (k < 0 || k + 1 >= num_levels_built())
     throw ArgumentError("Refiner::dependents: step " + std::to_string(k) + " is out of range");
   if (is_special_step(k)) {
+    if (factorised(*this, k, channel)) {
+      // A changed vertex of a large face changes its centroid, which every
+      // face point of that face reads.
+      const Level& L0 = levels_[0];
+      std::vector<int> ext(changed.begin(), changed.end());
+      for (int v : changed)
+        for (int f : L0.faces_of(v))
+          if (detail::is_factorised_face(L0.face_size(f))) ext.push_back(L0.num_vertices + f);
+      stencil_dependents(transpose(k, channel), ext, out);
+      return true;
+    }
     stencil_dependents(transpose(k, channel), changed, out);
     return true;
   }
@@ -62,7 +95,10 @@ void Refiner::apply_subset(int k, Channel channel, std::span<const int> children
       throw ArgumentError("Refiner::apply_subset: child " + std::to_string(c) + " is not a vertex of level " +
                           std::to_string(k + 1));
   const Step& s = steps_[k];
-  if (s.special) {
+  if (s.special && factorised(*this, k, channel)) {
+    const std::vector<double> ext = detail::centroid_sources(levels_[0], src.data(), width, width);
+    apply_stencil_rows(s.tables.position, children, ext.data(), width, dst.data(), width, width, options_.threads);
+  } else if (s.special) {
     apply_stencil_rows(channel == Channel::Position ? s.tables.position : s.tables.color, children, src.data(),
                        width, dst.data(), width, width, options_.threads);
   } else {
