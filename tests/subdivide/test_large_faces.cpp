@@ -197,8 +197,10 @@ TEST(LargeFaces, LocalStepsEqualFullStepsBitForBit) {
       std::vector<double> src(static_cast<size_t>(n0) * 2);
       for (auto& x : src) x = u(rng);
       std::vector<double> src2 = src;
-      const std::vector<int> S = {static_cast<int>(rng() % n0)};
-      src2[2 * S[0]] += 0.25;
+      // A vertex of the 120-gon (and one of the outer ring).
+      std::vector<int> S = {static_cast<int>(rng() % 120)};
+      if (ring) S.push_back(120 + static_cast<int>(rng() % 120));
+      for (int v : S) src2[2 * static_cast<size_t>(v)] += 0.25;
       std::vector<double> d1(static_cast<size_t>(n1) * 2), d2(d1.size());
       r.apply(0, Channel::Position, src, d1, 2);
       r.apply(0, Channel::Position, src2, d2, 2);
