@@ -6,21 +6,26 @@
 namespace surf2d::detail {
 
 void grow_face_rings(const Level& L, std::vector<int>& sel, int rings) {
-  std::vector<std::uint8_t> in(L.num_faces(), 0);
-  std::vector<int> out;
-  for (int f : sel)
-    if (!in[f]) in[f] = 1, out.push_back(f);
-  for (int ring = 0; ring < rings; ++ring) {
-    const size_t n = out.size();
-    for (size_t t = 0; t < n; ++t)
-      for (int v : L.face(out[t]))
-        for (int h : L.faces_of(v))
-          if (!in[h]) {
-            in[h] = 1;
-            out.push_back(h);
-          }
-  }
+  // Sorted sets, no per-call array over all faces (one call per group of
+  // the tessellation made it O(groups * faces)), and each distinct vertex's
+  // faces visited once per ring (faces around a vertex of valence n each
+  // visiting its n faces made it O(n^2)). Same set as before, ascending.
+  std::vector<int> out(sel), verts, next;
   std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  for (int ring = 0; ring < rings; ++ring) {
+    verts.clear();
+    for (int f : out)
+      for (int v : L.face(f)) verts.push_back(v);
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    next = out;
+    for (int v : verts)
+      for (int h : L.faces_of(v)) next.push_back(h);
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    out.swap(next);
+  }
   sel.swap(out);
 }
 
