@@ -151,6 +151,23 @@ void Level::validate() const {
   for (int f = 0; f < F; ++f) {
     if (face_size(f) < 3) fail("face " + std::to_string(f) + " has fewer than 3 corners");
     auto fv = face(f);
+    if (fv.size() > 32) {
+      // Large faces: sorted (vertex, position) pairs instead of the O(n^2)
+      // pairwise check; the same message (the first position that repeats an
+      // earlier vertex, after the first out-of-range vertex before it).
+      std::vector<std::pair<int, int>> sorted(fv.size());
+      for (size_t i = 0; i < fv.size(); ++i) sorted[i] = {fv[i], static_cast<int>(i)};
+      std::sort(sorted.begin(), sorted.end());
+      size_t repeat = fv.size();
+      for (size_t k = 1; k < sorted.size(); ++k)
+        if (sorted[k].first == sorted[k - 1].first) repeat = std::min(repeat, static_cast<size_t>(sorted[k].second));
+      for (size_t i = 0; i < fv.size(); ++i) {
+        if (fv[i] < 0 || fv[i] >= num_vertices)
+          fail("face " + std::to_string(f) + " references vertex " + std::to_string(fv[i]) + ", out of range");
+        if (i == repeat) fail("face " + std::to_string(f) + " repeats vertex " + std::to_string(fv[i]));
+      }
+      continue;
+    }
     for (size_t i = 0; i < fv.size(); ++i) {
       if (fv[i] < 0 || fv[i] >= num_vertices)
         fail("face " + std::to_string(f) + " references vertex " + std::to_string(fv[i]) + ", out of range");

@@ -237,3 +237,30 @@ TEST(LargeFaces, TablesAndEstimateGrowLinearlyWithTheFace) {
     }
   }
 }
+
+TEST(LargeFaces, ValidationNamesTheFirstRepeatedVertexOfALargeFace) {
+  for (int n : {20, 100}) {  // the pairwise check and the sorted one
+    Level L;
+    L.num_vertices = n;
+    L.face_offsets = {0, n};
+    for (int i = 0; i < n; ++i) L.face_verts.push_back(i);
+    L.validate();
+    // Position n-5 repeats vertex 3, position n-8 (earlier) repeats vertex 7.
+    L.face_verts[n - 5] = 3;
+    L.face_verts[n - 8] = 7;
+    try {
+      L.validate();
+      ADD_FAILURE() << "no error for a repeated vertex";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("face 0 repeats vertex 7"), std::string::npos) << e.what();
+    }
+    L.face_verts[n - 10] = n + 4;  // out of range before both repeats
+    try {
+      L.validate();
+      ADD_FAILURE() << "no error for an out-of-range vertex";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("references vertex " + std::to_string(n + 4)), std::string::npos)
+          << e.what();
+    }
+  }
+}
