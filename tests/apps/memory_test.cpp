@@ -185,20 +185,26 @@ TEST(MemoryGuard, RefusesUpFrontWithTheEstimateAndTheLimit) {
   EXPECT_NE(bad.err.find("SURF2D_MEMORY_LIMIT='lots'"), std::string::npos) << bad.err;
 }
 
-TEST(MemoryGuard, AHugeNgonIsRefusedWithTheEstimate) {
-  // The ternary step's face points read every vertex of their face: a
-  // 40000-gon needs ~20 GiB for its tables (it used to grow until the kernel
-  // killed it); refused up front, in well under a second's worth of memory.
+TEST(MemoryGuard, AHugeNgonIsCheckedInLinearMemory) {
+  // The ternary step's face points read every vertex of their face. Written
+  // as dense rows a 40000-gon needed ~20 GiB of tables (it used to grow until
+  // the kernel killed it, then was refused); factorised through the face's
+  // centroid (subdivide/detail/face_centroids.h) it is checked in well under
+  // 1 GiB.
   ScratchDir dir;
   const std::string n = ngon(dir, 40000).string();
   const Measured m = measure({"check", n}, dir, {"SURF2D_MEMORY_LIMIT=8G"});
-  EXPECT_EQ(m.code, 1) << m.err;
-  EXPECT_NE(m.err.find("would need about"), std::string::npos) << m.err;
-  EXPECT_NE(m.err.find("the refinement to level 3, which would have"), std::string::npos) << m.err;
-  EXPECT_NE(m.err.find("--no-folds"), std::string::npos) << m.err;
-  EXPECT_LT(m.peak_mib, 200);
+  EXPECT_EQ(m.code, 0) << m.err;
+  EXPECT_LT(m.peak_mib, 1024);
+  // Under a small limit it is still refused up front, with the estimate.
+  const Measured small = measure({"check", n}, dir, {"SURF2D_MEMORY_LIMIT=100M"});
+  EXPECT_EQ(small.code, 1) << small.err;
+  EXPECT_NE(small.err.find("would need about"), std::string::npos) << small.err;
+  EXPECT_NE(small.err.find("the refinement to level 3, which would have"), std::string::npos) << small.err;
+  EXPECT_NE(small.err.find("--no-folds"), std::string::npos) << small.err;
+  EXPECT_LT(small.peak_mib, 200);
   // Without the fold test (no refinement) it is checked.
-  const Measured ok = measure({"check", n, "--no-folds"}, dir, {"SURF2D_MEMORY_LIMIT=8G"});
+  const Measured ok = measure({"check", n, "--no-folds"}, dir, {"SURF2D_MEMORY_LIMIT=100M"});
   EXPECT_EQ(ok.code, 0) << ok.err;
 }
 
