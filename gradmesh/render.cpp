@@ -91,6 +91,18 @@ RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions
   // Corner colours (face-varying) stay uniform: the adaptive tessellation
   // (subdivide/tessellate.h) carries one colour per vertex.
   plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels && !mesh.has_corner_colors();
+  // A control face of n > 256 corners becomes, at the base level, a fan of n
+  // long slivers around one vertex of valence n; the tessellation's square
+  // grids on them grow with n times the pixels (a 10000-gon at 800x800: 46M
+  // vertices, 77 s, 7.5 GB; binary and catmull-clark: 139M and 658M,
+  // refused), where the uniform auto levels take 2.7 s and 149 MB, 61 dB
+  // from the adaptive picture (issue 10; bench/README.md "One huge face").
+  if (plan.adaptive)
+    for (int f = 0; f < mesh.num_faces(); ++f)
+      if (mesh.face_size(f) > 256) {
+        plan.adaptive = false;
+        break;
+      }
   if (plan.adaptive) {
     if (!(o.adaptive_tolerance > 0) || !std::isfinite(o.adaptive_tolerance))
       throw ArgumentError("render: adaptive_tolerance must be a positive number of pixels");

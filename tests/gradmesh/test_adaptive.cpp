@@ -405,5 +405,33 @@ TEST(Adaptive, BadInputIsRefused) {
   EXPECT_THROW(plan_render(test::irregular_disc(), ro), ArgumentError);
 }
 
+// A control face of more than 256 corners renders uniformly at the
+// automatic levels: the adaptive tessellation of the fan of slivers it
+// becomes grows with its corners times the pixels (issue 10).
+TEST(Adaptive, HugeFacesRenderUniformly) {
+  for (int n : {256, 257}) {
+    Mesh m;
+    m.face_offsets = {0};
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.14159265358979 * i / n;
+      m.positions.push_back({50 + 40 * std::cos(a), 50 + 40 * std::sin(a)});
+      m.colors.push_back({0.5 + 0.5 * std::cos(a), 0.5, 0.5});
+      m.face_vertices.push_back(i);
+    }
+    m.face_offsets.push_back(n);
+    RenderOptions o;
+    o.width = o.height = 64;
+    RenderOptions u = o;
+    u.adaptive = false;
+    const RenderPlan plan = plan_render(m, o);
+    EXPECT_EQ(plan.adaptive, n <= 256) << n << "-gon";
+    if (n > 256) {
+      // The same plan and picture as asking for uniform levels.
+      EXPECT_EQ(plan.levels, plan_render(m, u).levels);
+      EXPECT_EQ(render(m, o).pixels, render(m, u).pixels);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace surf2d
