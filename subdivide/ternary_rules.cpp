@@ -49,17 +49,7 @@ SpecialTables build_ternary_tables(const Level& L, const ControlWeights& w) {
         t.color.end_row();
         continue;
       }
-      const double centroid = bw.c / n;
-      // V, E1 = (V + V_next)/2, E2 = (V + V_prev)/2, C = centroid; rows list
-      // the face's vertices starting at V.
-      for (int j = 0; j < n; ++j) {
-        double wt = centroid;
-        if (j == 0) wt += bw.v + 0.5 * bw.e1 + 0.5 * bw.e2;
-        if (j == 1) wt += 0.5 * bw.e1;
-        if (j == n - 1) wt += 0.5 * bw.e2;
-        t.position.add(L.face_verts[b + (i + j) % n], wt);
-      }
-      t.position.end_row();
+      detail::add_dense_face_point(t.position, L, f, i, bw);
       t.color.add(L.face_verts[c], 1.0);
       t.color.end_row();
     }
@@ -68,6 +58,21 @@ SpecialTables build_ternary_tables(const Level& L, const ControlWeights& w) {
 }
 
 namespace detail {
+
+void add_dense_face_point(StencilTable& t, const Level& L, int f, int i, const BilinearWeights& bw) {
+  const int b = L.face_offsets[f], n = L.face_offsets[f + 1] - b;
+  const double centroid = bw.c / n;
+  // V, E1 = (V + V_next)/2, E2 = (V + V_prev)/2, C = centroid; rows list
+  // the face's vertices starting at V.
+  for (int j = 0; j < n; ++j) {
+    double wt = centroid;
+    if (j == 0) wt += bw.v + 0.5 * bw.e1 + 0.5 * bw.e2;
+    if (j == 1) wt += 0.5 * bw.e1;
+    if (j == n - 1) wt += 0.5 * bw.e2;
+    t.add(L.face_verts[b + (i + j) % n], wt);
+  }
+  t.end_row();
+}
 
 bool has_factorised_faces(const Level& L) {
   for (int f = 0; f < L.num_faces(); ++f)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "subdivide/level.h"
+#include "subdivide/ternary_rules.h"
 
 namespace surf2d::detail {
 
@@ -22,6 +23,11 @@ inline constexpr int kDenseFacePointLimit = 64;
 
 /// True when a face of n corners gets factorised face points.
 inline bool is_factorised_face(int n) { return n > kDenseFacePointLimit; }
+
+/// Appends the dense row of the face point of corner i of face f (n entries:
+/// bw.c / n on every corner plus the local terms), as every face of up to
+/// kDenseFacePointLimit corners has it. O(n).
+void add_dense_face_point(StencilTable& table, const Level& level0, int f, int i, const BilinearWeights& bw);
 
 /// True when some face of `level0` is factorised. O(faces).
 bool has_factorised_faces(const Level& level0);

@@ -56,8 +56,9 @@ Mesh ngon(std::mt19937& rng, int n, bool ring) {
   return m;
 }
 
-// The dense face-point rows as build_ternary_tables wrote them for every
-// face before the factorisation (the reference).
+// The dense face-point rows (detail::add_dense_face_point) for every face,
+// as build_ternary_tables wrote them before the factorisation (the
+// reference; faces up to the limit still get them).
 StencilTable dense_positions(const Level& L, const ControlWeights& w) {
   StencilTable t = build_ternary_tables(L, w).position;
   StencilTable d;
@@ -71,16 +72,7 @@ StencilTable dense_positions(const Level& L, const ControlWeights& w) {
     const int b = L.face_offsets[f], n = L.face_offsets[f + 1] - b;
     for (int i = 0; i < n; ++i) {
       const int c = b + i;
-      const BilinearWeights bw = face_point_weights(w.corner_next[c], w.corner_prev[c]);
-      const double centroid = bw.c / n;
-      for (int j = 0; j < n; ++j) {
-        double wt = centroid;
-        if (j == 0) wt += bw.v + 0.5 * bw.e1 + 0.5 * bw.e2;
-        if (j == 1) wt += 0.5 * bw.e1;
-        if (j == n - 1) wt += 0.5 * bw.e2;
-        d.add(L.face_verts[b + (i + j) % n], wt);
-      }
-      d.end_row();
+      detail::add_dense_face_point(d, L, f, i, face_point_weights(w.corner_next[c], w.corner_prev[c]));
     }
   }
   return d;
@@ -102,13 +94,11 @@ double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) 
   return m / std::max(scale, 1e-300);
 }
 
+// The control level with adjacency, as a Refiner makes it.
 Level level0_of(const Mesh& m) {
-  Level L;
-  L.num_vertices = m.num_vertices();
-  L.face_offsets = m.face_offsets;
-  L.face_verts = m.face_vertices;
-  build_adjacency(L);
-  return L;
+  RefineOptions o;
+  o.levels = 0;
+  return Refiner(m, o).level(0);
 }
 
 }  // namespace
