@@ -415,7 +415,7 @@ TEST(Adaptive, HugeFacesRenderUniformly) {
     for (int i = 0; i < n; ++i) {
       const double a = 2 * 3.14159265358979 * i / n;
       m.positions.push_back({50 + 40 * std::cos(a), 50 + 40 * std::sin(a)});
-      m.colors.push_back({0.5 + 0.5 * std::cos(a), 0.5, 0.5});
+      m.colors.push_back({static_cast<float>(0.5 + 0.5 * std::cos(a)), 0.5f, 0.5f});
       m.face_vertices.push_back(i);
     }
     m.face_offsets.push_back(n);

@@ -34,7 +34,7 @@ Mesh ngon(std::mt19937& rng, int n, bool ring) {
     for (int i = 0; i < n; ++i) {
       const double a = 2 * std::numbers::pi * (i + 0.3 * u(rng)) / n, r = (k == 0 ? 50 : 60) + u(rng);
       m.positions.push_back({100 + r * std::cos(a), 100 + r * std::sin(a)});
-      m.colors.push_back({u(rng), u(rng), u(rng)});
+      m.colors.push_back({static_cast<float>(u(rng)), static_cast<float>(u(rng)), static_cast<float>(u(rng))});
     }
   m.face_offsets = {0};
   for (int i = 0; i < n; ++i) m.face_vertices.push_back(i);
