@@ -94,12 +94,18 @@ double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) 
   return m / std::max(scale, 1e-300);
 }
 
-// The control level with adjacency, as a Refiner makes it.
-Level level0_of(const Mesh& m) {
+// Ternary refinement options.
+RefineOptions ternary(int levels, bool interpolate = false, int threads = 0) {
   RefineOptions o;
-  o.levels = 0;
-  return Refiner(m, o).level(0);
+  o.scheme = Scheme::Ternary;
+  o.levels = levels;
+  o.interpolate_positions = interpolate;
+  o.threads = threads;
+  return o;
 }
+
+// The control level with adjacency, as a Refiner makes it.
+Level level0_of(const Mesh& m) { return Refiner(m, ternary(0)).level(0); }
 
 }  // namespace
 
@@ -130,11 +136,7 @@ TEST(LargeFaces, FactorisedTablesGiveTheDenseValues) {
       const size_t n2 = static_cast<size_t>(n);
       EXPECT_EQ(dense.indices.size() - fact.indices.size(), n2 * n2 - 4 * n2);
       for (int threads : {1, 0}) {
-        RefineOptions o;
-        o.scheme = Scheme::Ternary;
-        o.levels = 2;
-        o.threads = threads;
-        const Refiner r(m, o);
+        const Refiner r(m, ternary(2, false, threads));
         std::vector<double> src(static_cast<size_t>(m.num_vertices()) * 2);
         for (auto& x : src) x = 100 * u(rng);
         const std::vector<double> want1 = apply_table(dense, src, 2);
@@ -159,11 +161,7 @@ TEST(LargeFaces, InterpolatedPositionsAreTheLimitOfTheControlPoints) {
   std::mt19937 rng(11);
   for (bool ring : {false, true}) {
     const Mesh m = ngon(rng, 300, ring);
-    RefineOptions o;
-    o.scheme = Scheme::Ternary;
-    o.levels = 1;
-    o.interpolate_positions = true;
-    const Refiner r(m, o);
+    const Refiner r(m, ternary(1, true));
     const std::vector<double> src = Refiner::control_positions(m);
     std::vector<double> lim(src.size());
     r.limit(0, Channel::Position, src, lim, 2);
@@ -178,11 +176,7 @@ TEST(LargeFaces, LocalStepsEqualFullStepsBitForBit) {
     for (bool ring : {false, true}) {
       SCOPED_TRACE(std::string(interp ? "interpolate " : "") + (ring ? "ring" : "alone"));
       const Mesh m = ngon(rng, 120, ring);
-      RefineOptions o;
-      o.scheme = Scheme::Ternary;
-      o.levels = 2;
-      o.interpolate_positions = interp;
-      const Refiner r(m, o);
+      const Refiner r(m, ternary(2, interp));
       const int n0 = r.num_vertices(0), n1 = r.num_vertices(1);
       std::vector<double> src(static_cast<size_t>(n0) * 2);
       for (auto& x : src) x = u(rng);
@@ -213,11 +207,7 @@ TEST(LargeFaces, TablesAndEstimateGrowLinearlyWithTheFace) {
   for (int n : {1000, 20000}) {
     const Mesh m = ngon(rng, n, false);
     for (bool interp : {false, true}) {
-      RefineOptions o;
-      o.scheme = Scheme::Ternary;
-      o.levels = 1;
-      o.interpolate_positions = interp;
-      const Refiner r(m, o);
+      const Refiner r(m, ternary(1, interp));
       const size_t entries = r.table(0, Channel::Position).indices.size();
       // V rows of 1, 2E rows of 2, n face points of 4 (the projection of
       // interpolate_positions adds a bounded mask per control vertex).
