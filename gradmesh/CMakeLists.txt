@@ -7,6 +7,7 @@ surf2d_library(gradmesh
     view.cpp
     raster_geometry.cpp
     rasterize.cpp
+    rasterize_tiles.cpp
     folds.cpp
     render.cpp
   PUBLIC_DEPS surf2d::edits surf2d::subdivide surf2d::halfedge TBB::tbb

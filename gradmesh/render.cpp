@@ -127,8 +127,11 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   to.width = plan.width, to.height = plan.height;
   to.boundary_tolerance = o.adaptive_tolerance;
   to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
-  // About a quarter of an 8-bit sRGB step in the working space.
-  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
+  // About one 8-bit sRGB step in the working space (a bound on the worst
+  // point of a face; the mean error is far below it: every example renders
+  // at >= 59 dB PSNR against uniform --levels 8, bench/README.md). A quarter
+  // step (0.1 Lab) cost 1.5x the rasteriser's time for 1-3 dB.
+  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.4 : plan.space == ColorSpace::SRGB ? 4e-3 : 1e-3;
   to.min_spacing = 1.0;
   // Near extraordinary vertices a patch stands for the surface once it is
   // within 2x the outline tolerance of the limit (boundary faces: 1x).

@@ -46,7 +46,7 @@ struct RenderOptions {
   bool adaptive = true;
   /// Adaptive rendering: largest deviation of the tessellation from the
   /// limit surface's outline, in output pixels (the interior tolerates 10x
-  /// that in position; colour is held to about 1/4 of an 8-bit step; no
+  /// that in position; colour is held to about one 8-bit step; no
   /// grid finer than 1 pixel is made for either).
   double adaptive_tolerance = 0.05;
   /// Adaptive rendering: called with the tessellation's vertex and face

@@ -234,6 +234,33 @@ void flower_stages(const MeshWithEdits& file, int w, int h) {
               "deepest %d, max rate %d, %lld local faces, %lld approximated; out %d vertices, %d faces\n",
               1e3 * (t1 - t0), 1e3 * (c1 - c0), plan.levels, L.num_faces(), t.exact_faces, t.refined_faces, t.deepest,
               t.max_rate, t.local_faces, t.approximated, t.num_vertices(), t.num_faces());
+  if (std::getenv("SURF2D_BENCH_BINDS")) {  // which tolerance sets the rates
+    auto count = [&](const char* what, TessellateOptions t2) {
+      const std::vector<int> rates = tessellation_rates(L, v5.data(), 5, t2);
+      int hist[16] = {};
+      for (int k : rates) ++hist[std::min(k, 15)];
+      std::printf("  %-28s %8lld vertices; rates", what, tessellation_vertices(L, rates));
+      for (int k = 0; k < 16; ++k)
+        if (hist[k]) std::printf(" %d: %d;", k, hist[k]);
+      std::printf("\n");
+    };
+    count("all", to);
+    TessellateOptions t2 = to;
+    t2.value_tolerance = 1e9;
+    count("positions only", t2);
+    t2.boundary_tolerance = 1e9;
+    count("interior positions only", t2);
+    t2 = to;
+    t2.position_tolerance = t2.boundary_tolerance = 1e9;
+    count("colour only", t2);
+    t2.value_tolerance *= 4;
+    count("colour only, 4x tolerance", t2);
+    t2 = to;
+    t2.value_tolerance *= 4;
+    count("all, colour 4x", t2);
+    t2.value_tolerance = to.value_tolerance * 2;
+    count("all, colour 2x", t2);
+  }
   if (std::getenv("SURF2D_BENCH_SPACING"))
     for (double ms : {0.5, 1.0, 2.0, 3.0, 4.0, 8.0}) {
       TessellateOptions t2 = to;
@@ -243,17 +270,27 @@ void flower_stages(const MeshWithEdits& file, int w, int h) {
     }
 }
 
-void patches_vs_cairo() {
-  const int w = 1920, h = 1080;
-  std::printf("\n== 16x16-patch mesh (catmull-clark control grid) at %dx%d: ours vs Cairo mesh pattern ==\n", w, h);
+// The 16x16-patch mesh (a jittered Catmull-Clark control grid, sRGB colours)
+// stretched to 16 x 9 units, and its render options at 1920x1080.
+Mesh patch_grid() {
   Mesh m = test::smooth_grid(16, 16.0, 7);
   m.space = ColorSpace::SRGB;
-  // Stretch to the image's aspect: 16 x 9 units.
   for (Vec2& p : m.positions) p.y *= 9.0 / 16.0;
+  return m;
+}
+RenderOptions patch_grid_options() {
   RenderOptions o;
   o.refine.scheme = Scheme::CatmullClark;
   o.view = View{0, 0, 16, 9};
-  o.width = w, o.height = h;
+  o.width = 1920, o.height = 1080;
+  return o;
+}
+
+void patches_vs_cairo() {
+  const int w = 1920, h = 1080;
+  std::printf("\n== 16x16-patch mesh (catmull-clark control grid) at %dx%d: ours vs Cairo mesh pattern ==\n", w, h);
+  const Mesh m = patch_grid();
+  const RenderOptions o = patch_grid_options();
   Image ours;
   const Measurement mo = measure([&] { return timed([&] { ours = render(m, o); }); }, Budget{3, 11, 1.0});
   // The same limit surface as Bezier patches of level 1 (16 x 16 x 4 patches).
@@ -366,7 +403,7 @@ int bench_main(int argc, char** argv) {
       g_budget = Budget{1, 1, 0.0};
     } else {
       std::printf(
-          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png|stages|loop1080|loop4k]\n");
+          "usage: surf2d_bench_render [--examples DIR] [--quick] [--only flower1080|flower4k|patches|png|stages|loop1080|loop4k|looppatches]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -389,6 +426,37 @@ int bench_main(int argc, char** argv) {
     const int n = only == "loop4k" ? 3 : 10;
     for (int k = 0; k < n; ++k) render_png(flower.mesh, flower.edits, o);
     std::printf("%s: %.1f ms cpu per render_png (1 thread)\n", only.c_str(), 1e3 * (cpu_seconds() - c0) / n);
+  }
+  if (only == "looppatches") {  // (for a profiler: the 16x16 patches' render() serially, repeatedly)
+    Mesh m = patch_grid();
+    RenderOptions o = patch_grid_options();
+    o.refine.threads = std::getenv("SURF2D_BENCH_THREADS") ? std::atoi(std::getenv("SURF2D_BENCH_THREADS")) : 1;
+    const double c0 = cpu_seconds(), t0 = now_seconds();
+    const int n = 20;
+    for (int k = 0; k < n; ++k) render(m, o);
+    std::printf("%s: %.1f ms cpu, %.1f ms wall per render (%d threads)\n", only.c_str(),
+                1e3 * (cpu_seconds() - c0) / n, 1e3 * (now_seconds() - t0) / n, o.refine.threads);
+    // The tessellation's rates (what the rasteriser gets).
+    const RenderPlan plan = plan_render(m, o);
+    RefineOptions ro = o.refine;
+    ro.levels = plan.levels;
+    ro.limit = false;
+    Refiner r(m, ro);
+    const Level& L = r.level_with_adjacency(plan.levels);
+    const std::vector<double> xy = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, plan.levels);
+    const std::vector<double> rgb = r.evaluate(Channel::Color, Refiner::control_colors(m), 3, plan.levels);
+    std::vector<double> v5;
+    for (int i = 0; i < L.num_vertices; ++i)
+      v5.insert(v5.end(), {xy[2 * i], xy[2 * i + 1], rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]});
+    const TessellateOptions to = tessellate_options(plan, o);
+    const std::vector<int> rates = tessellation_rates(L, v5.data(), 5, to);
+    int hist[16] = {};
+    for (int k : rates) ++hist[std::min(k, 15)];
+    std::printf("rates of %d faces:", L.num_faces());
+    for (int k = 0; k < 16; ++k)
+      if (hist[k]) std::printf(" %d: %d;", k, hist[k]);
+    const LimitTessellation t = tessellate_limit(L, v5.data(), 5, to);
+    std::printf(" out %d vertices, %d faces\n", t.num_vertices(), t.num_faces());
   }
   if (run("patches")) patches_vs_cairo();
   if (run("png")) {

@@ -1,0 +1,355 @@
+// The rasteriser's channel phase (detail/raster_tiles.h): per-vertex values,
+// and per tile the scan conversion of its triangles (row spans, each
+// triangle's plane in float) and the nearest-point pass.
+#include "gradmesh/detail/raster_tiles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "core/geometry.h"
+#include "core/static_count.h"
+
+namespace surf2d::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// C > 0: compile-time channel count; C == 0: run-time count `n`.
+template <int C>
+using Channels = StaticCount<C>;
+
+}  // namespace
+
+template <int C>
+std::vector<float> vertex_values(const RasterMesh& m, const RasterGeometry& g, const RasterOptions& o) {
+  const int n = Channels<C>::get(m.channels);
+  const int st = m.stride > 0 ? m.stride : m.channels;
+  const int nv = g.num_vertices;
+  std::vector<float> vals(g.pix.size() * n);
+  for_range(o.threads, size_t(nv), size_t{4096}, [&](size_t b, size_t e) {
+    for (size_t v = b; v < e; ++v) {
+      const double* x = m.values + v * st;
+      for (int k = 0; k < n; ++k) vals[v * n + k] = static_cast<float>(x[k]);
+    }
+  });
+  for_range(o.threads, g.centroid_face.size(), size_t{2048}, [&](size_t b, size_t e) {
+    std::vector<double> sum(n);
+    for (size_t i = b; i < e; ++i) {
+      const int f = g.centroid_face[i];
+      const int fb = m.face_offsets[f], fn = m.face_offsets[f + 1] - fb;
+      std::fill(sum.begin(), sum.end(), 0.0);
+      for (int k = 0; k < fn; ++k) {
+        const double* x = m.values + static_cast<size_t>(m.face_vertices[fb + k]) * st;
+        for (int j = 0; j < n; ++j) sum[j] += x[j];
+      }
+      float* out = vals.data() + (nv + i) * n;
+      for (int j = 0; j < n; ++j) out[j] = static_cast<float>(sum[j] / fn);
+    }
+  });
+  return vals;
+}
+
+namespace {
+
+// Edge function of the directed edge (i -> j) at p, evaluated canonically from
+// the lower vertex index so that the two triangles sharing an edge see exactly
+// opposite values (no gaps, no cracks).
+struct Edge {
+  double a, b, c;  // value = a * x + b * y + c
+};
+// `sign` (+1 or -1) is applied on top (exact negation); written without
+// data-dependent branches (the flips are unpredictable).
+inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
+  const bool flip = j < i;
+  const Vec2 p = flip ? pj : pi, q = flip ? pi : pj;
+  Edge e{-(q.y - p.y), q.x - p.x, 0};
+  e.c = -(e.a * p.x + e.b * p.y);
+  const double m = flip ? -sign : sign;
+  e.a *= m, e.b *= m, e.c *= m;
+  return e;
+}
+
+// The row spans of a triangle. For row y the columns whose centres may be
+// inside are [olo, ohi] (outside it some edge function is certainly
+// negative) and those certainly inside are [ilo, ihi] (every edge function is
+// certainly positive there), so only the columns between need the exact
+// test. Edge k's function vanishes at x = t_k(y) = -(b y + c) / a; with |t|
+// capped at kFar and |x| <= 32768 its rounding error, and that of t_k, is
+// below 1e-8 pixel, so a margin of kMargin pixels around t_k is certain.
+// floor(x) and ceil(x) clamped to [lo, hi] (|lo|, |hi| < 2^29), up to an
+// error of 2^-23 in x (the rounding of x + 2^30): no int -> double round trip.
+// Good enough for the outer span bounds, whose margin is far wider.
+inline int near_floor(double x, int lo, int hi) {
+  x = x > lo ? x : lo;  // (NaN: lo)
+  x = x < hi ? x : hi;
+  return static_cast<int>(static_cast<long long>(x + 1073741824.0) - 1073741824);
+}
+inline int near_ceil(double x, int lo, int hi) { return -near_floor(-x, -hi, -lo); }
+
+struct RowSpans {
+  static constexpr double kFar = 1e7, kMargin = 1e-4;
+  // Per edge: 1 for a lower bound on x (a > 0), 0 otherwise; upper (a < 0); a == 0.
+  double is_lo[3], is_hi[3];
+  bool flat[3];
+  double inv_a[3];
+  explicit RowSpans(const Edge e[3]) {
+    for (int k = 0; k < 3; ++k) {
+      flat[k] = e[k].a == 0;
+      is_lo[k] = e[k].a > 0, is_hi[k] = e[k].a < 0;
+      inv_a[k] = flat[k] ? 0.0 : 1.0 / e[k].a;
+    }
+  }
+  struct Span {
+    int olo, ohi, ilo, ihi;
+  };
+  // rb[k] = b_k y + c_k; columns clamped to [c0, c1].
+  Span at(const double rb[3], int c0, int c1) const {
+    double lo = -kFar, hi = kFar;
+    bool empty = false;
+    for (int k = 0; k < 3; ++k) {
+      empty |= flat[k] && !(rb[k] >= 0);  // w = rb exactly on the whole row
+      double t = -rb[k] * inv_a[k];
+      t = t > -kFar ? t : -kFar;  // (NaN: -kFar)
+      t = t < kFar ? t : kFar;
+      lo = is_lo[k] != 0 && t > lo ? t : lo;
+      hi = is_hi[k] != 0 && t < hi ? t : hi;
+    }
+    if (empty) return {1, 0, 1, 0};
+    // Centre x = col + 1/2.
+    Span s;
+    s.olo = near_ceil(lo - kMargin - 0.5, c0, c1 + 1);
+    s.ohi = near_floor(hi + kMargin - 0.5, c0 - 1, c1);
+    // The first column is certain when its centre is kMargin inside; the
+    // next one always is (kMargin < 1/2). Likewise the last.
+    s.ilo = s.olo + (s.olo + 0.5 < lo + kMargin);
+    s.ihi = s.ohi - (s.ohi + 0.5 > hi - kMargin);
+    if (s.ilo > s.ihi) s.ilo = s.ohi + 1, s.ihi = s.ohi;
+    return s;
+  }
+};
+
+// The linear function of a triangle's values over the pixel plane (in
+// double), evaluated relative to a point of each run in float. Thin
+// triangles (longest edge^2 > 64 x twice the area), whose gradients would
+// amplify rounding, are interpolated by their barycentric weights instead.
+template <int C>
+struct Plane {
+  static constexpr int kMax = C > 0 ? C : kMaxRasterChannels;
+  double gx[kMax], gy[kMax], v0[kMax];
+  Vec2 origin;
+  bool thin = false;
+  Plane(Vec2 a, Vec2 b, Vec2 c, double area2, const float* va, const float* vb, const float* vc, int n_rt) {
+    const int n = Channels<C>::get(n_rt);
+    const Vec2 d1 = b - a, d2 = c - a, d3 = c - b;
+    const double longest = std::max({dot(d1, d1), dot(d2, d2), dot(d3, d3)});
+    thin = !(longest <= 64 * std::fabs(area2));
+    origin = a;
+    const double inv = thin ? 0.0 : 1.0 / area2;  // (thin: a constant plane, unused)
+    for (int k = 0; k < n; ++k) {
+      const double f1 = static_cast<double>(vb[k]) - va[k], f2 = static_cast<double>(vc[k]) - va[k];
+      gx[k] = (f1 * d2.y - f2 * d1.y) * inv;
+      gy[k] = (f2 * d1.x - f1 * d2.x) * inv;
+      v0[k] = va[k];
+    }
+  }
+  // Per row: the values at column `ref` of row centre y, and the step per
+  // column. Pixel cx gets base + step * (cx - ref), in float: the same
+  // expression wherever the tile boundaries fall (ref is fixed per triangle).
+  struct Row {
+    float base[kMax], step[kMax];
+    int ref;
+  };
+  void row(double y, int ref, Row& r, int n_rt) const {
+    const int n = Channels<C>::get(n_rt);
+    const double dx = ref + 0.5 - origin.x, dy = y - origin.y;
+    r.ref = ref;
+    for (int k = 0; k < n; ++k) {
+      r.base[k] = static_cast<float>(v0[k] + gx[k] * dx + gy[k] * dy);
+      r.step[k] = static_cast<float>(gx[k]);
+    }
+  }
+  static void eval(const Row& r, int cx, float* out, int n_rt) {
+    const int n = Channels<C>::get(n_rt);
+    const float d = static_cast<float>(cx - r.ref);
+    for (int k = 0; k < n; ++k) out[k] = r.base[k] + r.step[k] * d;
+  }
+  // Columns [c0, c1] to out, which holds column col0 at out[0].
+  static void eval_run(const Row& r, int c0, int c1, int col0, float* out, int n_rt) {
+    const int n = Channels<C>::get(n_rt);
+#if defined(__SSE2__)
+    if constexpr (C == 3) {
+      // 4 pixels = 12 interleaved floats per step, the same operations per
+      // value as below (base + step * d, d exact integers in float).
+      const __m128 b0 = _mm_setr_ps(r.base[0], r.base[1], r.base[2], r.base[0]);
+      const __m128 b1 = _mm_setr_ps(r.base[1], r.base[2], r.base[0], r.base[1]);
+      const __m128 b2 = _mm_setr_ps(r.base[2], r.base[0], r.base[1], r.base[2]);
+      const __m128 s0 = _mm_setr_ps(r.step[0], r.step[1], r.step[2], r.step[0]);
+      const __m128 s1 = _mm_setr_ps(r.step[1], r.step[2], r.step[0], r.step[1]);
+      const __m128 s2 = _mm_setr_ps(r.step[2], r.step[0], r.step[1], r.step[2]);
+      const float d = static_cast<float>(c0 - r.ref);
+      __m128 d0 = _mm_setr_ps(d, d, d, d + 1), d1 = _mm_setr_ps(d + 1, d + 1, d + 2, d + 2),
+             d2 = _mm_setr_ps(d + 2, d + 3, d + 3, d + 3);
+      const __m128 four = _mm_set1_ps(4.0f);
+      for (; c0 + 3 <= c1; c0 += 4) {
+        float* o = out + 3 * static_cast<size_t>(c0 - col0);
+        _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, d0)));
+        _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, d1)));
+        _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, d2)));
+        d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
+      }
+    }
+#endif
+    for (int cx = c0; cx <= c1; ++cx) {
+      const float d = static_cast<float>(cx - r.ref);
+      for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + r.step[k] * d;
+    }
+  }
+};
+
+}  // namespace
+
+template <int C>
+void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_rt, const RasterBins& bins,
+                const float* alpha, const RasterOptions& o, int tile, TileValues& tv) {
+  const int n = Channels<C>::get(n_rt);
+  const int W = o.width, H = o.height, T = o.tile_size;
+  const int tx0 = (tile % bins.tiles_x) * T, ty0 = (tile / bins.tiles_x) * T;
+  const int tw = std::min(T, W - tx0), th = std::min(T, H - ty0);
+  tv.x0 = tx0, tv.y0 = ty0, tv.w = tw, tv.h = th;
+  std::vector<std::uint8_t>& owner = tv.owner;
+  std::vector<float>& col = tv.val;
+  owner.assign(static_cast<size_t>(tw) * th, 0);
+  col.resize(static_cast<size_t>(tw) * th * n);
+  const int* list = bins.tris.data() + bins.start[tile];
+  const int count = bins.start[tile + 1] - bins.start[tile];
+
+  bool edgy = false;  // a boundary or folded triangle reaches the tile
+  for (int li = 0; li < count; ++li) {
+    const int ti = list[li];
+    edgy |= (s.flags[ti] & (kBoundary | kFolded)) != 0;
+    const RasterTri& t = s.tris[ti];
+    const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+    // Pixel centres (col + 1/2, row + 1/2) inside the bounding box and tile.
+    const double minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
+    const double miny = std::min({a.y, b.y, c.y}), maxy = std::max({a.y, b.y, c.y});
+    const int c0 = ceil_clamped(minx - 0.5, tx0, tx0 + tw), c1 = floor_clamped(maxx - 0.5, tx0 - 1, tx0 + tw - 1);
+    const int r0 = ceil_clamped(miny - 0.5, ty0, ty0 + th), r1 = floor_clamped(maxy - 0.5, ty0 - 1, ty0 + th - 1);
+    if (c0 > c1 || r0 > r1) continue;
+    const double area2 = cross(b - a, c - a);
+    if (!(area2 != 0)) continue;
+    // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c),
+    // negated for clockwise triangles (exact, so shared edges stay consistent).
+    const double sg = area2 < 0 ? -1.0 : 1.0;
+    const Edge e[3] = {make_edge(b, c, t.v[1], t.v[2], sg), make_edge(c, a, t.v[2], t.v[0], sg),
+                       make_edge(a, b, t.v[0], t.v[1], sg)};
+    const float* ca = vals.data() + static_cast<size_t>(t.v[0]) * n;
+    const float* cb = vals.data() + static_cast<size_t>(t.v[1]) * n;
+    const float* cc = vals.data() + static_cast<size_t>(t.v[2]) * n;
+    const Plane<C> plane(a, b, c, area2, ca, cb, cc, n);
+    const RowSpans spans(e);
+    // Column of reference for the values (fixed per triangle, |cx - ref| <= width).
+    const int ref = floor_clamped(minx, 0, W);
+    typename Plane<C>::Row pr;
+    for (int r = r0; r <= r1; ++r) {
+      const double y = r + 0.5;
+      const double rb[3] = {e[0].b * y + e[0].c, e[1].b * y + e[1].c, e[2].b * y + e[2].c};
+      const RowSpans::Span sp = spans.at(rb, c0, c1);
+      if (sp.olo > sp.ohi) continue;
+      std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw;  // column tx0
+      float* out = col.data() + static_cast<size_t>(r - ty0) * tw * n;
+      plane.row(y, ref, pr, n);
+      // The exact test (the same expressions at every pixel: shared edges
+      // are decided consistently) where the span is not certain.
+      auto exact = [&](int cx) {
+        const double x = cx + 0.5;
+        const double w0 = e[0].a * x + rb[0], w1 = e[1].a * x + rb[1], w2 = e[2].a * x + rb[2];
+        if (w0 < 0 || w1 < 0 || w2 < 0) return;
+        const double sum = w0 + w1 + w2;
+        if (!(sum > 0)) return;
+        own[cx - tx0] = 1;
+        if (plane.thin) {
+          const double inv = 1.0 / sum;
+          const float l0 = static_cast<float>(w0 * inv), l1 = static_cast<float>(w1 * inv),
+                      l2 = static_cast<float>(w2 * inv);
+          for (int k = 0; k < n; ++k) out[n * (cx - tx0) + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
+        } else {
+          Plane<C>::eval(pr, cx, out + static_cast<size_t>(n) * (cx - tx0), n);
+        }
+      };
+      const int ilo = plane.thin ? sp.ohi + 1 : sp.ilo, ihi = plane.thin ? sp.ohi : sp.ihi;
+      for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
+      if (ilo <= ihi) {
+        std::fill(own + (ilo - tx0), own + (ihi - tx0) + 1, std::uint8_t{1});
+        Plane<C>::eval_run(pr, ilo, ihi, tx0, out, n);
+      }
+      for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
+    }
+  }
+  // Partially covered pixels whose centre no triangle contains. There are
+  // none unless a boundary edge crosses the tile (the mesh has no cracks:
+  // shared edges are tested consistently, and a pixel whose square the
+  // outline does not cross is either uncovered or has its centre inside) or
+  // a folded (or degenerate) triangle lies in it.
+  if (!edgy) return;
+  int missing = 0;
+  for (int r = 0; r < th; ++r) {
+    const std::uint8_t* own = owner.data() + static_cast<size_t>(r) * tw;
+    const float* al = alpha + static_cast<size_t>(r) * W + tx0;
+    for (int cx = 0; cx < tw; ++cx) missing += (own[cx] == 0) & (al[cx] > 0);  // (branch-free: vectorised)
+  }
+  if (missing == 0) return;
+  std::vector<double>& best = tv.best;
+  best.assign(static_cast<size_t>(tw) * th, kInf);
+  // Pass 0: boundary and folded triangles, near the pixel (the nearest
+  // covered point is within half a pixel diagonal of the centre). Pass 1
+  // (rare, numerical corner cases): every triangle of the tile.
+  for (int pass = 0; pass < 2 && missing > 0; ++pass) {
+    for (int li = 0; li < count; ++li) {
+      const int ti = list[li];
+      if (pass == 0 && !(s.flags[ti] & (kBoundary | kFolded))) continue;
+      const RasterTri& t = s.tris[ti];
+      const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+      const double reach = pass == 0 ? 0.7072 : kInf;
+      const double minx = std::min({a.x, b.x, c.x}) - reach, maxx = std::max({a.x, b.x, c.x}) + reach;
+      const double miny = std::min({a.y, b.y, c.y}) - reach, maxy = std::max({a.y, b.y, c.y}) + reach;
+      const int c0 = ceil_clamped(minx - 0.5, tx0, tx0 + tw), c1 = floor_clamped(maxx - 0.5, tx0 - 1, tx0 + tw - 1);
+      const int r0 = ceil_clamped(miny - 0.5, ty0, ty0 + th), r1 = floor_clamped(maxy - 0.5, ty0 - 1, ty0 + th - 1);
+      const float* va = vals.data() + static_cast<size_t>(t.v[0]) * n;
+      const float* vb = vals.data() + static_cast<size_t>(t.v[1]) * n;
+      const float* vc = vals.data() + static_cast<size_t>(t.v[2]) * n;
+      for (int r = r0; r <= r1; ++r)
+        for (int cx = c0; cx <= c1; ++cx) {
+          const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
+          if (owner[i] != 0 || !(alpha[static_cast<size_t>(r - ty0) * W + cx] > 0)) continue;
+          double w[3];
+          const double d = closest_point_on_triangle({cx + 0.5, r + 0.5}, a, b, c, w);
+          if (!(d < best[i])) continue;
+          best[i] = d;
+          for (int k = 0; k < n; ++k) col[n * i + k] = static_cast<float>(w[0] * va[k] + w[1] * vb[k] + w[2] * vc[k]);
+        }
+    }
+    missing = 0;
+    for (size_t i = 0; i < best.size(); ++i)
+      if (owner[i] == 0 && best[i] == kInf && alpha[(i / tw) * W + tx0 + i % tw] > 0)
+        ++missing;
+  }
+  for (size_t i = 0; i < best.size(); ++i)
+    if (owner[i] == 0 && best[i] < kInf) owner[i] = 2;  // coloured by nearest
+}
+
+#define SURF2D_RASTER_TILES_INSTANTIATE(C)                                                                     \
+  template std::vector<float> vertex_values<C>(const RasterMesh&, const RasterGeometry&, const RasterOptions&); \
+  template void shade_tile<C>(const RasterGeometry&, const std::vector<float>&, int, const RasterBins&,        \
+                              const float*, const RasterOptions&, int, TileValues&);
+SURF2D_RASTER_TILES_INSTANTIATE(0)
+SURF2D_RASTER_TILES_INSTANTIATE(1)
+SURF2D_RASTER_TILES_INSTANTIATE(2)
+SURF2D_RASTER_TILES_INSTANTIATE(3)
+SURF2D_RASTER_TILES_INSTANTIATE(4)
+
+}  // namespace surf2d::detail
