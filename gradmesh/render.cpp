@@ -126,7 +126,12 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
   to.width = plan.width, to.height = plan.height;
   to.boundary_tolerance = o.adaptive_tolerance;
-  to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
+  // Interior faces: only colours move. Fine at 10x the outline tolerance,
+  // or up to 40x where the colour it moves (slope x deviation) stays within
+  // the colour tolerance (TessellateOptions::interior_by_value).
+  to.interior_by_value = true;
+  to.interior_fallback_tolerance = 10 * o.adaptive_tolerance;
+  to.position_tolerance = 40 * o.adaptive_tolerance;
   // About one 8-bit sRGB step in the working space (a bound on the worst
   // point of a face; the mean error is far below it: every example renders
   // at >= 59 dB PSNR against uniform --levels 8, bench/README.md). A quarter

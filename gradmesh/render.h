@@ -46,7 +46,8 @@ struct RenderOptions {
   bool adaptive = true;
   /// Adaptive rendering: largest deviation of the tessellation from the
   /// limit surface's outline, in output pixels (the interior tolerates 10x
-  /// that in position; colour is held to about one 8-bit step; no
+  /// that in position, up to 40x where the colour it moves stays within
+  /// the colour tolerance; colour is held to about one 8-bit step; no
   /// grid finer than 1 pixel is made for either).
   double adaptive_tolerance = 0.05;
   /// Adaptive rendering: called with the tessellation's vertex and face

@@ -21,7 +21,8 @@ namespace surf2d {
 namespace {
 
 void check_options(const TessellateOptions& o) {
-  for (const double t : {o.max_spacing, o.min_spacing, o.position_tolerance, o.boundary_tolerance, o.value_tolerance})
+  for (const double t : {o.max_spacing, o.min_spacing, o.position_tolerance, o.boundary_tolerance, o.value_tolerance,
+                         o.interior_fallback_tolerance})
     if (!(t > 0) || !std::isfinite(t))
       throw ArgumentError("tessellate_limit: max_spacing and the tolerances must be positive numbers");
   if (!(o.limit_tolerance >= 0) || !std::isfinite(o.limit_tolerance))
@@ -66,22 +67,23 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
   for (int a = 0; a < 4; ++a) {
     double row = 0, col = 0;
     for (int b = 0; b < 3; ++b) {
-      row += std::hypot(q[a][b + 1].x - q[a][b].x, q[a][b + 1].y - q[a][b].y);
-      col += std::hypot(q[b + 1][a].x - q[b][a].x, q[b + 1][a].y - q[b][a].y);
+      const Vec2 e = q[a][b + 1] - q[a][b], g = q[b + 1][a] - q[b][a];
+      row += std::sqrt(e.x * e.x + e.y * e.y);  // (not hypot: 4x slower, no overflow to fear in pixels)
+      col += std::sqrt(g.x * g.x + g.y * g.y);
     }
     longest = std::max({longest, row, col});
   }
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 2; ++b) {
       const Vec2 u = q[a][b + 2] - 2.0 * q[a][b + 1] + q[a][b], v = q[b + 2][a] - 2.0 * q[b + 1][a] + q[b][a];
-      duu = std::max(duu, std::hypot(u.x, u.y)), dvv = std::max(dvv, std::hypot(v.x, v.y));
+      duu = std::max(duu, std::sqrt(u.x * u.x + u.y * u.y)), dvv = std::max(dvv, std::sqrt(v.x * v.x + v.y * v.y));
     }
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
       const Vec2 t = q[r + 1][c + 1] - q[r + 1][c] - q[r][c + 1] + q[r][c];
-      duv = std::max(duv, std::hypot(t.x, t.y));
+      duv = std::max(duv, std::sqrt(t.x * t.x + t.y * t.y));
     }
-  double cuu = 0, cvv = 0, cuv = 0;
+  double cuu = 0, cvv = 0, cuv = 0, slope = 0;
   for (int k = 2; k < W; ++k) {
     auto val = [&](int r, int c) { return P.point(f, r, c)[k]; };
     for (int a = 0; a < 4; ++a)
@@ -92,17 +94,32 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         cuv = std::max(cuv, std::fabs(val(r + 1, c + 1) - val(r + 1, c) - val(r, c + 1) + val(r, c)));
+    if (o.interior_by_value && !boundary)  // steepest value change per pixel, per control cell
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          const Vec2 du = q[r][c + 1] - q[r][c], dv = q[r + 1][c] - q[r][c];
+          const double fu = val(r, c + 1) - val(r, c), fv = val(r + 1, c) - val(r, c);
+          const double det = du.x * dv.y - du.y * dv.x;
+          const double gx = fu * dv.y - fv * du.y, gy = fv * du.x - fu * dv.x;
+          slope = std::max(slope, std::sqrt(gx * gx + gy * gy) / std::fabs(det));  // (det 0: inf or NaN)
+        }
   }
   // Deviation of the interpolation at spacing 1/n: bound / n^2.
   const double pbound = (6 * duu + 6 * dvv + 18 * duv) / 8, cbound = (6 * cuu + 6 * cvv + 18 * cuv) / 8;
   const double ptol = boundary ? o.boundary_tolerance : o.position_tolerance;
   if (!std::isfinite(pbound + cbound + longest)) return o.max_rate;
+  // Interior faces by value: a position deviation d moves the values by at
+  // most slope * d (control cells without a finite slope: no such test).
+  const bool sloped = o.interior_by_value && !boundary && std::isfinite(slope);
+  const double ptol_plain = o.interior_by_value && !boundary ? std::min(ptol, o.interior_fallback_tolerance) : ptol;
   int k = 1;
   auto fine_enough = [&](int rate) {
     const double n = static_cast<double>(1 << rate);
     if (longest > o.max_spacing * n) return false;
     if (longest <= o.min_spacing * n) return true;
-    return pbound <= ptol * n * n && cbound <= o.value_tolerance * n * n;
+    if (cbound > o.value_tolerance * n * n) return false;
+    if (pbound <= ptol_plain * n * n) return true;  // the plain position test
+    return sloped && pbound <= ptol * n * n && cbound + slope * pbound <= o.value_tolerance * n * n;
   };
   while (k < o.max_rate && !fine_enough(k)) ++k;
   return k;

@@ -61,6 +61,16 @@ struct TessellateOptions {
   double position_tolerance = 0.25;   ///< pixels, interior faces (> 0)
   double boundary_tolerance = 0.02;   ///< pixels, faces with a boundary edge (> 0)
   double value_tolerance = 1e-3;      ///< the other channels, in their units (> 0)
+  /// Interior faces (no boundary edge), whose position deviation shows only
+  /// through the values it moves: such a face is also fine when its
+  /// position deviation d is within position_tolerance (a cap) and the value
+  /// deviation plus slope * d is within value_tolerance, slope being the
+  /// steepest value change per pixel over the face's control cells (none
+  /// when a cell is degenerate); otherwise it is held to
+  /// min(position_tolerance, interior_fallback_tolerance) as usual. False:
+  /// the position and value tests only.
+  bool interior_by_value = false;
+  double interior_fallback_tolerance = 0.5;  ///< pixels (> 0): interior faces' plain position test, see interior_by_value
   double max_spacing = 64;            ///< largest distance of grid neighbours in pixels (> 0)
   /// The tolerances stop refining a face once its grid neighbours are this
   /// close in pixels (finer detail falls between the pixel centres).

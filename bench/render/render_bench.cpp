@@ -333,6 +333,14 @@ void patches_vs_cairo() {
                        ">= 5x", cairo_s / mo.median_s >= 5});
   g_targets.push_back({"16x16 patches 1920x1080: Cairo / ours by CPU time (load-independent)",
                        fmt("%.2fx", cairo_cpu / mo.median_cpu_s), "(info)", std::nullopt});
+  {  // the picture against uniform refinement to the automatic level (untimed)
+    RenderOptions u = o;
+    u.adaptive = false;
+    const double db = psnr(ours, render(m, u));
+    g_targets.push_back({"16x16 patches 1920x1080: adaptive vs uniform (" + std::to_string(plan_render(m, u).levels) +
+                             " levels), PSNR",
+                         fmt("%.1f dB", db), ">= 50 dB", db >= 50});
+  }
 }
 
 // libpng with zlib's default level and libpng's adaptive filters (the encoder
