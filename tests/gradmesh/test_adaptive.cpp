@@ -220,6 +220,52 @@ TEST(Adaptive, TessellationIsWatertightByIndex) {
   }
 }
 
+// interior_by_value only ever lowers an interior face's rate (a face passes
+// by either test), never a boundary face's; on a smooth, gently coloured
+// grid it lowers many, and the picture stays within 50 dB of uniform
+// refinement.
+TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
+  std::vector<Case> all = cases();
+  Mesh grid = test::smooth_grid(8, 8.0, 3);
+  all.push_back({"smooth grid 8x8", grid, {}});
+  int lowered = 0;
+  for (const Case& c : all) {
+    if (!c.edits.empty()) continue;
+    for (const double scale : {40.0, 240.0}) {
+      const LevelValues lv = level_values(c.mesh, 2);
+      TessellateOptions plain = screen(scale);
+      plain.value_tolerance = 0.4;
+      plain.position_tolerance = 0.5;
+      TessellateOptions by_value = plain;
+      by_value.interior_by_value = true;
+      by_value.interior_fallback_tolerance = 0.5;
+      by_value.position_tolerance = 2;
+      const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, plain);
+      const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, by_value);
+      ASSERT_EQ(a.size(), b.size());
+      for (int f = 0; f < lv.level.num_faces(); ++f) {
+        bool boundary = false;
+        for (int k = lv.level.face_offsets[f]; k < lv.level.face_offsets[f + 1]; ++k)
+          boundary = boundary || lv.level.is_boundary_edge(lv.level.face_edges[k]);
+        if (boundary)
+          EXPECT_EQ(b[f], a[f]) << c.name << " face " << f;
+        else
+          EXPECT_LE(b[f], a[f]) << c.name << " face " << f;
+        lowered += b[f] < a[f];
+      }
+    }
+  }
+  EXPECT_GT(lowered, 0) << "the test does not reach the option";
+  // The picture (render() uses the option) against uniform level 5.
+  RenderOptions o;
+  o.refine.scheme = Scheme::CatmullClark;
+  o.width = 600;
+  const Image adaptive = render(grid, o);
+  o.refine.levels = 5;
+  const Image uniform = render(grid, o);
+  EXPECT_GE(psnr(adaptive, uniform), 50);
+}
+
 TEST(Adaptive, TessellationPointsAreExactLimitValues) {
   // Against sample_limit() (exact limit values by refinement) at the grid of
   // every face, extraordinary and semi-sharp ones included: exact with
