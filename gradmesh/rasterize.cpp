@@ -6,6 +6,7 @@
 #include "gradmesh/rasterize.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #if defined(__SSE2__)
@@ -46,6 +47,26 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
     srgb[3 * n] = 0.0f;
     int cx = 0;
 #if defined(__SSE2__)
+    const __m128 zero = _mm_setzero_ps();
+    for (; cx + 4 <= n; cx += 4, out += 16) {  // 4 pixels: 12 colour floats -> 4 (r, g, b, alpha) or 0
+      const float* c = srgb + 3 * cx;
+      const __m128 v0 = _mm_loadu_ps(c), v1 = _mm_loadu_ps(c + 4), v2 = _mm_loadu_ps(c + 8);
+      const __m128 a = _mm_loadu_ps(al + cx);
+      std::int32_t own4;
+      std::memcpy(&own4, own + cx, 4);
+      __m128i o = _mm_cvtsi32_si128(own4);
+      o = _mm_unpacklo_epi16(_mm_unpacklo_epi8(o, _mm_setzero_si128()), _mm_setzero_si128());
+      const __m128 m = _mm_andnot_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(o, _mm_setzero_si128())), _mm_cmpgt_ps(a, zero));
+      const __m128 p0 = _mm_shuffle_ps(v0, _mm_shuffle_ps(v0, a, _MM_SHUFFLE(0, 0, 2, 2)), _MM_SHUFFLE(2, 0, 1, 0));
+      const __m128 p1 = _mm_shuffle_ps(_mm_shuffle_ps(v0, v1, _MM_SHUFFLE(0, 0, 3, 3)),
+                                       _mm_shuffle_ps(v1, a, _MM_SHUFFLE(1, 1, 1, 1)), _MM_SHUFFLE(2, 0, 2, 0));
+      const __m128 p2 = _mm_shuffle_ps(v1, _mm_shuffle_ps(v2, a, _MM_SHUFFLE(2, 2, 0, 0)), _MM_SHUFFLE(2, 0, 3, 2));
+      const __m128 p3 = _mm_shuffle_ps(v2, _mm_shuffle_ps(v2, a, _MM_SHUFFLE(3, 3, 3, 3)), _MM_SHUFFLE(2, 0, 2, 1));
+      _mm_storeu_ps(out, _mm_and_ps(p0, _mm_shuffle_ps(m, m, _MM_SHUFFLE(0, 0, 0, 0))));
+      _mm_storeu_ps(out + 4, _mm_and_ps(p1, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))));
+      _mm_storeu_ps(out + 8, _mm_and_ps(p2, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 2, 2, 2))));
+      _mm_storeu_ps(out + 12, _mm_and_ps(p3, _mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 3, 3))));
+    }
     for (; cx < n; ++cx, out += 4) {  // (r, g, b, alpha) or 0, one store per pixel
       const __m128 rgbx = _mm_loadu_ps(srgb + 3 * cx);
       const __m128 bxaa = _mm_unpackhi_ps(rgbx, _mm_set1_ps(al[cx]));  // (b, a, x, a)

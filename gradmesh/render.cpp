@@ -138,6 +138,10 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   // step (0.1 Lab) cost 1.5x the rasteriser's time for 1-3 dB.
   to.value_tolerance = plan.space == ColorSpace::Lab ? 0.4 : plan.space == ColorSpace::SRGB ? 4e-3 : 1e-3;
   to.min_spacing = 1.0;
+  // Neighbouring rates differ by at most 1: with the coarser colour
+  // tolerance, rate jumps of 2 and more made strip slivers fold (the flower
+  // at 256-400 px with --interpolate-positions: 16 folded faces reported).
+  to.max_rate_step = 1;
   // Near extraordinary vertices a patch stands for the surface once it is
   // within 2x the outline tolerance of the limit (boundary faces: 1x).
   to.limit_tolerance = 2 * o.adaptive_tolerance;

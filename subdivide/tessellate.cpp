@@ -111,13 +111,14 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
   // Interior faces by value: a position deviation d moves the values by at
   // most slope * d (control cells without a finite slope: no such test).
   const bool sloped = o.interior_by_value && !boundary && std::isfinite(slope);
+  const double vtol = o.value_tolerance;
   const double ptol_plain = o.interior_by_value && !boundary ? std::min(ptol, o.interior_fallback_tolerance) : ptol;
   int k = 1;
   auto fine_enough = [&](int rate) {
     const double n = static_cast<double>(1 << rate);
     if (longest > o.max_spacing * n) return false;
     if (longest <= o.min_spacing * n) return true;
-    if (cbound > o.value_tolerance * n * n) return false;
+    if (cbound > vtol * n * n) return false;
     if (pbound <= ptol_plain * n * n) return true;  // the plain position test
     return sloped && pbound <= ptol * n * n && cbound + slope * pbound <= o.value_tolerance * n * n;
   };
@@ -169,6 +170,23 @@ struct Layout {
   std::vector<long long> out_face, out_corner;  // first output face / face-vertex slot per level face
   long long vertices = 0, faces = 0, corners = 0;
 };
+
+// Raises rates until neighbouring faces (across an edge) differ by at most
+// `step` (0: unchanged): a coarse face's strip fanning out to a much finer
+// edge makes slivers that can fold. Deterministic (passes over the edges in
+// order until nothing changes; each pass raises only, at most max rate passes).
+void balance_rates(const Level& L, std::vector<int>& rate, int step) {
+  if (step <= 0) return;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int e = 0; e < L.num_edges(); ++e) {
+      const int a = L.edge_faces[2 * e], b = L.edge_faces[2 * e + 1];
+      if (b < 0) continue;
+      if (rate[a] > rate[b] + step) rate[b] = rate[a] - step, changed = true;
+      if (rate[b] > rate[a] + step) rate[a] = rate[b] - step, changed = true;
+    }
+  }
+}
 
 Layout make_layout(const Level& L, std::vector<int> rate) {
   Layout y;
@@ -509,6 +527,7 @@ std::vector<int> tessellation_rates(const Level& L, const double* values, int wi
   for_range(o.threads, L.num_faces(), 1024, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o);
   });
+  balance_rates(L, rate, o.max_rate_step);
   return rate;
 }
 
@@ -525,6 +544,7 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   for_range(o.threads, F, 1024, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o);
   });
+  balance_rates(L, rate, o.max_rate_step);
   const Layout y = make_layout(L, std::move(rate));
   if (o.on_size) o.on_size(y.vertices, y.faces);
   if (y.vertices > INT_MAX || y.corners > INT_MAX || y.faces >= INT_MAX)

@@ -83,6 +83,10 @@ struct TessellateOptions {
   /// cells, every point an exact limit point. (>= 0)
   double limit_tolerance = 0.1;
   int max_rate = 12;         ///< highest grid rate k (1..14)
+  /// Largest difference of the rates of two faces sharing an edge (the
+  /// coarser one is raised; a coarse face's strip fanning out to a much
+  /// finer edge makes slivers that can fold). 0: no limit.
+  int max_rate_step = 0;
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
   /// Called with the output's vertex and face counts once the rates are
   /// known, before the output is allocated (a memory guard may throw from it).

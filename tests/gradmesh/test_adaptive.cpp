@@ -266,6 +266,40 @@ TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
   EXPECT_GE(psnr(adaptive, uniform), 50);
 }
 
+// max_rate_step: neighbouring faces' rates differ by at most the step, no
+// face gets a lower rate than its own tolerances ask for, and the
+// tessellation stays watertight with the raised rates.
+TEST(Adaptive, RateStepBoundsNeighbourJumps) {
+  int raised = 0;
+  for (const Case& c : cases()) {
+    if (!c.edits.empty()) continue;
+    const LevelValues lv = level_values(c.mesh, 2);
+    const TessellateOptions free = screen(40);
+    TessellateOptions stepped = free;
+    stepped.max_rate_step = 1;
+    const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, free);
+    const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, stepped);
+    for (int f = 0; f < lv.level.num_faces(); ++f) {
+      EXPECT_GE(b[f], a[f]) << c.name;
+      raised += b[f] > a[f];
+    }
+    for (int e = 0; e < lv.level.num_edges(); ++e) {
+      const int f0 = lv.level.edge_faces[2 * e], f1 = lv.level.edge_faces[2 * e + 1];
+      if (f1 >= 0) EXPECT_LE(std::abs(b[f0] - b[f1]), 1) << c.name << " edge " << e;
+    }
+    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, stepped);
+    EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, b)) << c.name;
+    std::map<std::pair<int, int>, int> directed;
+    for (int f = 0; f < t.num_faces(); ++f)
+      for (int k = t.face_offsets[f]; k < t.face_offsets[f + 1]; ++k) {
+        const int next = k + 1 < t.face_offsets[f + 1] ? k + 1 : t.face_offsets[f];
+        ++directed[{t.face_vertices[k], t.face_vertices[next]}];
+      }
+    for (const auto& entry : directed) EXPECT_EQ(entry.second, 1) << c.name << ": edge used twice in one direction";
+  }
+  EXPECT_GT(raised, 0) << "the test does not reach the step limit";
+}
+
 TEST(Adaptive, TessellationPointsAreExactLimitValues) {
   // Against sample_limit() (exact limit values by refinement) at the grid of
   // every face, extraordinary and semi-sharp ones included: exact with
