@@ -15,6 +15,9 @@
 #include <fstream>
 #include <iterator>
 #include <string_view>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
@@ -72,6 +75,21 @@ void convert_rows(const Image& image, int r0, int r1, PngScanlines& rows) {
 // Blocks of rows run in parallel, each from its last row up, so that a row's
 // upper neighbour is still unfiltered when it is read; the row above a
 // block's first row belongs to another block and is copied first.
+// cur[i] -= prev[i] (mod 256) for i < n; 16 bytes a step. (A plain byte
+// loop is not vectorised: the stores through unsigned char may alias n and
+// the pointers, which the loop reloaded every byte.)
+void up_filter_row(unsigned char* cur, const unsigned char* prev, size_t n) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 16 <= n; i += 16) {
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cur + i));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(prev + i));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cur + i), _mm_sub_epi8(a, b));
+  }
+#endif
+  for (; i < n; ++i) cur[i] = static_cast<unsigned char>(cur[i] - prev[i]);
+}
+
 void filter_up_in_place(PngScanlines& rows) {
   const size_t stride = rows.row_bytes();
   const int rows_per_task = std::max(1, static_cast<int>((1 << 18) / (stride + 1)));
@@ -87,7 +105,7 @@ void filter_up_in_place(PngScanlines& rows) {
         cur[-1] = r == 0 ? 0 : 2;  // None, Up
         if (r == 0) continue;
         const unsigned char* prev = r > r0 ? rows.row(r - 1) : above.data() + static_cast<size_t>(b) * stride;
-        for (size_t i = 0; i < stride; ++i) cur[i] = static_cast<unsigned char>(cur[i] - prev[i]);
+        up_filter_row(cur, prev, stride);
       }
     }
     progress_add(std::min(rows.height, b1 * rows_per_task) - b0 * rows_per_task);

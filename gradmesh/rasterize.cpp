@@ -90,7 +90,7 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
 // uninitialised).
 template <ColorSpace S>
 void write_scanline_tile(const SrgbEncoder& enc, const TileValues& tv, int W, PngScanlines& rows) {
-  float srgb[3 * 1024];  // one tile row (tile_size <= 1024)
+  float srgb[3 * 1024 + 1];  // one tile row (tile_size <= 1024), + 1 for the 4-wide loads
   const int depth = rows.bit_depth / 8;
   for (int r = 0; r < tv.h; ++r) {
     const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
@@ -108,9 +108,31 @@ void write_scanline_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Pn
     const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0 + first;
     own += first;
     enc.encode_n<S>(tv.val.data() + 3 * (static_cast<size_t>(r) * tv.w + first), srgb, n);
+    srgb[3 * n] = 0.0f;
     unsigned char* out = row + static_cast<size_t>(first) * 4 * depth;
     if (depth == 1) {
-      for (int cx = 0; cx < n; ++cx, out += 4) {
+      int cx = 0;
+#if defined(__SSE2__)
+      // png_sample8() of (r, g, b, alpha) in 4 lanes, the same operations:
+      // float v * 255, to double, + 0.5, truncated; 0 unless v > 0; 255 from v >= 1.
+      const __m128 k255 = _mm_set1_ps(255.0f), one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+      const __m128d half = _mm_set1_pd(0.5);
+      for (; cx < n; ++cx, out += 4) {
+        const __m128 rgbx = _mm_loadu_ps(srgb + 3 * cx);
+        const __m128 v = _mm_shuffle_ps(rgbx, _mm_unpackhi_ps(rgbx, _mm_set1_ps(al[cx])), _MM_SHUFFLE(1, 0, 1, 0));
+        const __m128 t = _mm_mul_ps(v, k255);
+        const __m128i lo = _mm_cvttpd_epi32(_mm_add_pd(_mm_cvtps_pd(t), half));
+        const __m128i hi = _mm_cvttpd_epi32(_mm_add_pd(_mm_cvtps_pd(_mm_movehl_ps(t, t)), half));
+        __m128i q = _mm_unpacklo_epi64(lo, hi);
+        const __m128i pos = _mm_castps_si128(_mm_cmpgt_ps(v, zero)), full = _mm_castps_si128(_mm_cmpge_ps(v, one));
+        q = _mm_or_si128(_mm_andnot_si128(full, _mm_and_si128(q, pos)), _mm_and_si128(full, _mm_set1_epi32(255)));
+        const bool on = (al[cx] > 0) & (own[cx] != 0);
+        q = _mm_and_si128(q, _mm_set1_epi32(-static_cast<int>(on)));
+        const std::int32_t bytes = _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(q, q), q));
+        std::memcpy(out, &bytes, 4);
+      }
+#endif
+      for (; cx < n; ++cx, out += 4) {
         const bool on = (al[cx] > 0) & (own[cx] != 0);
         out[0] = on ? png_sample8(srgb[3 * cx]) : 0;
         out[1] = on ? png_sample8(srgb[3 * cx + 1]) : 0;
