@@ -31,6 +31,19 @@ using detail::rasterize_tiles;
 template <ColorSpace S>
 void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image& img) {
   float srgb[3 * 1024 + 1];  // one tile row (tile_size <= 1024), + 1 for the 4-wide loads
+#if defined(__SSE2__)
+  // Pixels are 16 bytes: with the image 16-byte aligned (operator new's
+  // alignment) and larger than the caches (8 MiB), non-temporal stores skip
+  // reading the image's lines into the cache before writing them.
+  const bool stream = (reinterpret_cast<std::uintptr_t>(img.pixels.data()) & 15) == 0 &&
+                      img.pixels.size() * sizeof(float) > (std::size_t{8} << 20);
+  auto store = [stream](float* p, __m128 v) {
+    if (stream)
+      _mm_stream_ps(p, v);
+    else
+      _mm_storeu_ps(p, v);
+  };
+#endif
   for (int r = 0; r < tv.h; ++r) {
     // Only the columns from the first to the last pixel that got values:
     // the image is all zero to begin with, and each pixel is one tile's.
@@ -62,17 +75,17 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
                                        _mm_shuffle_ps(v1, a, _MM_SHUFFLE(1, 1, 1, 1)), _MM_SHUFFLE(2, 0, 2, 0));
       const __m128 p2 = _mm_shuffle_ps(v1, _mm_shuffle_ps(v2, a, _MM_SHUFFLE(2, 2, 0, 0)), _MM_SHUFFLE(2, 0, 3, 2));
       const __m128 p3 = _mm_shuffle_ps(v2, _mm_shuffle_ps(v2, a, _MM_SHUFFLE(3, 3, 3, 3)), _MM_SHUFFLE(2, 0, 2, 1));
-      _mm_storeu_ps(out, _mm_and_ps(p0, _mm_shuffle_ps(m, m, _MM_SHUFFLE(0, 0, 0, 0))));
-      _mm_storeu_ps(out + 4, _mm_and_ps(p1, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))));
-      _mm_storeu_ps(out + 8, _mm_and_ps(p2, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 2, 2, 2))));
-      _mm_storeu_ps(out + 12, _mm_and_ps(p3, _mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 3, 3))));
+      store(out, _mm_and_ps(p0, _mm_shuffle_ps(m, m, _MM_SHUFFLE(0, 0, 0, 0))));
+      store(out + 4, _mm_and_ps(p1, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))));
+      store(out + 8, _mm_and_ps(p2, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 2, 2, 2))));
+      store(out + 12, _mm_and_ps(p3, _mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 3, 3))));
     }
     for (; cx < n; ++cx, out += 4) {  // (r, g, b, alpha) or 0, one store per pixel
       const __m128 rgbx = _mm_loadu_ps(srgb + 3 * cx);
       const __m128 bxaa = _mm_unpackhi_ps(rgbx, _mm_set1_ps(al[cx]));  // (b, a, x, a)
       const __m128 rgba = _mm_shuffle_ps(rgbx, bxaa, _MM_SHUFFLE(1, 0, 1, 0));
       const bool on = (al[cx] > 0) & (own[cx] != 0);
-      _mm_storeu_ps(out, _mm_and_ps(rgba, _mm_castsi128_ps(_mm_set1_epi32(-static_cast<int>(on)))));
+      store(out, _mm_and_ps(rgba, _mm_castsi128_ps(_mm_set1_epi32(-static_cast<int>(on)))));
     }
 #endif
     for (; cx < n; ++cx, out += 4) {  // (selects, no branches)
@@ -83,6 +96,9 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
       out[3] = on ? al[cx] : 0.0f;
     }
   }
+#if defined(__SSE2__)
+  _mm_sfence();  // (the non-temporal stores are visible before the tile is done)
+#endif
 }
 
 // Scanline sink: every pixel of the tile's rows as to_u8 / to_u16 of what

@@ -104,6 +104,21 @@ TEST(RenderPng, ScanlinesOfAnyTileSizeMatchTheImage) {
   }
 }
 
+// An image larger than 8 MiB (rasterize()'s colour sink streams its stores
+// past the cache there) is the same as the scanlines, 8 and 16 bit.
+TEST(RenderPng, LargeImageMatchesTheScanlines) {
+  const Mesh m = test::creased_grid(5, 4, 7, true);
+  RefineOptions ro;
+  ro.levels = 3;
+  const RefinedMesh r = refine(m, ro);
+  RasterOptions o;
+  o.view = default_view(m);
+  o.width = 1601, o.height = 1403;  // 35.9 MB of floats; odd sizes: partial tiles
+  const Image img = rasterize(r, o);
+  ASSERT_GT(img.pixels.size() * sizeof(float), std::size_t{8} << 20);
+  for (int depth : {8, 16}) EXPECT_EQ(encode_png(rasterize_scanlines(r, o, depth)), encode_png(img, depth)) << depth;
+}
+
 TEST(RenderPng, ScanlinesEncodeLikeTheImage) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-0.2f, 1.2f);  // clamping on both sides
