@@ -19,6 +19,7 @@ surf2d_library(subdivide
     fvar.cpp
     patches.cpp
     tessellate.cpp
+    tessellate_rates.cpp
     detail/neighbourhood.cpp
   PUBLIC_DEPS surf2d::halfedge
   PRIVATE_DEPS TBB::tbb)

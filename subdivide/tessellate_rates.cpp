@@ -1,0 +1,184 @@
+// The grid rate of each face of a tessellation (subdivide/tessellate.h):
+// from the Bezier control net on screen, semi-sharp depths and the rate step
+// between neighbours; the option and level checks.
+#include "subdivide/detail/tessellate_rates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.h"
+#include "core/parallel.h"
+#include "subdivide/sharpness.h"
+
+namespace surf2d {
+namespace detail {
+namespace {
+
+// Rate of one patch from its control net on screen (see the header).
+int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOptions& o) {
+  const int W = P.width;
+  auto px = [&](int r, int c) {
+    const double* p = P.point(f, r, c);
+    return Vec2{(p[0] - o.x0) * o.sx, (p[1] - o.y0) * o.sy};
+  };
+  Vec2 q[4][4];
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      q[r][c] = px(r, c);
+      xmin = std::min(xmin, q[r][c].x), xmax = std::max(xmax, q[r][c].x);
+      ymin = std::min(ymin, q[r][c].y), ymax = std::max(ymax, q[r][c].y);
+    }
+  if (!(std::isfinite(xmin) && std::isfinite(xmax) && std::isfinite(ymin) && std::isfinite(ymax))) return 1;
+  if (o.width > 0 && o.height > 0 && (xmax < 0 || ymax < 0 || xmin > o.width || ymin > o.height)) return 1;
+  // Longest control polygon (spacing) and second differences (flatness).
+  double longest = 0, duu = 0, dvv = 0, duv = 0;
+  for (int a = 0; a < 4; ++a) {
+    double row = 0, col = 0;
+    for (int b = 0; b < 3; ++b) {
+      const Vec2 e = q[a][b + 1] - q[a][b], g = q[b + 1][a] - q[b][a];
+      row += std::sqrt(e.x * e.x + e.y * e.y);  // (not hypot: 4x slower, no overflow to fear in pixels)
+      col += std::sqrt(g.x * g.x + g.y * g.y);
+    }
+    longest = std::max({longest, row, col});
+  }
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const Vec2 u = q[a][b + 2] - 2.0 * q[a][b + 1] + q[a][b], v = q[b + 2][a] - 2.0 * q[b + 1][a] + q[b][a];
+      duu = std::max(duu, std::sqrt(u.x * u.x + u.y * u.y)), dvv = std::max(dvv, std::sqrt(v.x * v.x + v.y * v.y));
+    }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const Vec2 t = q[r + 1][c + 1] - q[r + 1][c] - q[r][c + 1] + q[r][c];
+      duv = std::max(duv, std::sqrt(t.x * t.x + t.y * t.y));
+    }
+  double cuu = 0, cvv = 0, cuv = 0, slope = 0;
+  for (int k = 2; k < W; ++k) {
+    auto val = [&](int r, int c) { return P.point(f, r, c)[k]; };
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 2; ++b) {
+        cuu = std::max(cuu, std::fabs(val(a, b + 2) - 2 * val(a, b + 1) + val(a, b)));
+        cvv = std::max(cvv, std::fabs(val(b + 2, a) - 2 * val(b + 1, a) + val(b, a)));
+      }
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        cuv = std::max(cuv, std::fabs(val(r + 1, c + 1) - val(r + 1, c) - val(r, c + 1) + val(r, c)));
+    if (o.interior_by_value && !boundary)  // steepest value change per pixel, per control cell
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          const Vec2 du = q[r][c + 1] - q[r][c], dv = q[r + 1][c] - q[r][c];
+          const double fu = val(r, c + 1) - val(r, c), fv = val(r + 1, c) - val(r, c);
+          const double det = du.x * dv.y - du.y * dv.x;
+          const double gx = fu * dv.y - fv * du.y, gy = fv * du.x - fu * dv.x;
+          slope = std::max(slope, std::sqrt(gx * gx + gy * gy) / std::fabs(det));  // (det 0: inf or NaN)
+        }
+  }
+  // Deviation of the interpolation at spacing 1/n: bound / n^2.
+  const double pbound = (6 * duu + 6 * dvv + 18 * duv) / 8, cbound = (6 * cuu + 6 * cvv + 18 * cuv) / 8;
+  const double ptol = boundary ? o.boundary_tolerance : o.position_tolerance;
+  if (!std::isfinite(pbound + cbound + longest)) return o.max_rate;
+  // Interior faces by value: a position deviation d moves the values by at
+  // most slope * d (control cells without a finite slope: no such test).
+  const bool sloped = o.interior_by_value && !boundary && std::isfinite(slope);
+  const double vtol = o.value_tolerance;
+  const double ptol_plain = o.interior_by_value && !boundary ? std::min(ptol, o.interior_fallback_tolerance) : ptol;
+  int k = 1;
+  auto fine_enough = [&](int rate) {
+    const double n = static_cast<double>(1 << rate);
+    if (longest > o.max_spacing * n) return false;
+    if (longest <= o.min_spacing * n) return true;
+    if (cbound > vtol * n * n) return false;
+    if (pbound <= ptol_plain * n * n) return true;  // the plain position test
+    return sloped && pbound <= ptol * n * n && cbound + slope * pbound <= o.value_tolerance * n * n;
+  };
+  while (k < o.max_rate && !fine_enough(k)) ++k;
+  return k;
+}
+
+// Raises rates until neighbouring faces (across an edge) differ by at most
+// `step` (0: unchanged): a coarse face's strip fanning out to a much finer
+// edge makes slivers that can fold. Deterministic (passes over the edges in
+// order until nothing changes; each pass raises only, at most max rate passes).
+void balance_rates(const Level& L, std::vector<int>& rate, int step) {
+  if (step <= 0) return;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int e = 0; e < L.num_edges(); ++e) {
+      const int a = L.edge_faces[2 * e], b = L.edge_faces[2 * e + 1];
+      if (b < 0) continue;
+      if (rate[a] > rate[b] + step) rate[b] = rate[a] - step, changed = true;
+      if (rate[b] > rate[a] + step) rate[a] = rate[b] - step, changed = true;
+    }
+  }
+}
+
+int face_rate(const Level& L, const BezierPatches& P, int f, const TessellateOptions& o) {
+  return std::min(o.max_rate, std::max(patch_rate(P, f, has_boundary_edge(L, f), o), semi_sharp_depth(L, f)));
+}
+
+}  // namespace
+
+void check_tessellate_options(const TessellateOptions& o) {
+  for (const double t : {o.max_spacing, o.min_spacing, o.position_tolerance, o.boundary_tolerance, o.value_tolerance,
+                         o.interior_fallback_tolerance})
+    if (!(t > 0) || !std::isfinite(t))
+      throw ArgumentError("tessellate_limit: max_spacing and the tolerances must be positive numbers");
+  if (!(o.limit_tolerance >= 0) || !std::isfinite(o.limit_tolerance))
+    throw ArgumentError("tessellate_limit: limit_tolerance must be a number >= 0 (0: exact limit points only)");
+  if (o.max_rate < 1 || o.max_rate > 14)
+    throw ArgumentError("tessellate_limit: max_rate must be in 1..14 (got " + std::to_string(o.max_rate) + ")");
+  if (!(std::isfinite(o.sx) && std::isfinite(o.sy) && o.sx != 0 && o.sy != 0 && std::isfinite(o.x0) &&
+        std::isfinite(o.y0)))
+    throw ArgumentError("tessellate_limit: the screen map must be finite with non-zero scales");
+}
+
+void check_tessellate_level(const Level& L, int width) {
+  if (width < 2 || width > kMaxPatchWidth)
+    throw ArgumentError("tessellate_limit: width must be in 2.." + std::to_string(kMaxPatchWidth) + " (got " +
+                        std::to_string(width) + ")");
+  if (!L.has_adjacency()) throw ArgumentError("tessellate_limit: the level needs adjacency (build_adjacency)");
+  for (int f = 0; f < L.num_faces(); ++f)
+    if (L.face_size(f) != 4)
+      throw ArgumentError("tessellate_limit: face " + std::to_string(f) + " has " + std::to_string(L.face_size(f)) +
+                          " corners; the level must be all quads (refine once more by Catmull-Clark)");
+}
+
+// Semi-sharp edges around face f (edges of its corners) and semi-sharp
+// corners of f need ceil(s) local refinements before their faces' patches are
+// exact: the grid is at least that deep, so no cell is left to limit masks at
+// a semi-sharp level.
+int semi_sharp_depth(const Level& L, int f) {
+  double s = 0;
+  for (int v : L.face(f)) {
+    if (std::isfinite(L.vertex_sharpness(v))) s = std::max(s, L.vertex_sharpness(v));
+    for (int e : L.edges_of(v))
+      if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
+  }
+  return static_cast<int>(std::ceil(std::min(s, kSharpnessInfinite)));
+}
+
+bool has_boundary_edge(const Level& L, int f) {
+  for (int k = L.face_offsets[f]; k < L.face_offsets[f + 1]; ++k)
+    if (L.is_boundary_edge(L.face_edges[k])) return true;
+  return false;
+}
+
+std::vector<int> face_rates(const Level& L, const BezierPatches& P, const TessellateOptions& o) {
+  std::vector<int> rate(L.num_faces());
+  for_range(o.threads, L.num_faces(), 1024, [&](int f0, int f1) {
+    for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o);
+  });
+  balance_rates(L, rate, o.max_rate_step);
+  return rate;
+}
+
+}  // namespace detail
+
+std::vector<int> tessellation_rates(const Level& L, const double* values, int width, const TessellateOptions& o) {
+  detail::check_tessellate_options(o);
+  detail::check_tessellate_level(L, width);
+  return detail::face_rates(L, build_patches(L, o.corner_rule, values, width, width, o.threads), o);
+}
+
+}  // namespace surf2d
