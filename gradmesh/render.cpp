@@ -138,10 +138,22 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
   to.width = plan.width, to.height = plan.height;
   to.boundary_tolerance = o.adaptive_tolerance;
-  to.position_tolerance = 10 * o.adaptive_tolerance;  // (interior: only colours move)
-  // About a quarter of an 8-bit sRGB step in the working space.
-  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.1 : plan.space == ColorSpace::SRGB ? 1e-3 : 2.5e-4;
+  // Interior faces: only colours move. Fine at 10x the outline tolerance,
+  // or up to 40x where the colour it moves (slope x deviation) stays within
+  // the colour tolerance (TessellateOptions::interior_by_value).
+  to.interior_by_value = true;
+  to.interior_fallback_tolerance = 10 * o.adaptive_tolerance;
+  to.position_tolerance = 40 * o.adaptive_tolerance;
+  // About one 8-bit sRGB step in the working space (a bound on the worst
+  // point of a face; the mean error is far below it: every example renders
+  // at >= 59 dB PSNR against uniform --levels 8, bench/README.md). A quarter
+  // step (0.1 Lab) cost 1.5x the rasteriser's time for 1-3 dB.
+  to.value_tolerance = plan.space == ColorSpace::Lab ? 0.4 : plan.space == ColorSpace::SRGB ? 4e-3 : 1e-3;
   to.min_spacing = 1.0;
+  // Neighbouring rates differ by at most 1: with the coarser colour
+  // tolerance, rate jumps of 2 and more made strip slivers fold (the flower
+  // at 256-400 px with --interpolate-positions: 16 folded faces reported).
+  to.max_rate_step = 1;
   // Near extraordinary vertices a patch stands for the surface once it is
   // within 2x the outline tolerance of the limit (boundary faces: 1x).
   to.limit_tolerance = 2 * o.adaptive_tolerance;

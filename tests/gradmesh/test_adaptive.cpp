@@ -220,6 +220,86 @@ TEST(Adaptive, TessellationIsWatertightByIndex) {
   }
 }
 
+// interior_by_value only ever lowers an interior face's rate (a face passes
+// by either test), never a boundary face's; on a smooth, gently coloured
+// grid it lowers many, and the picture stays within 50 dB of uniform
+// refinement.
+TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
+  std::vector<Case> all = cases();
+  Mesh grid = test::smooth_grid(8, 8.0, 3);
+  all.push_back({"smooth grid 8x8", grid, {}});
+  int lowered = 0;
+  for (const Case& c : all) {
+    if (!c.edits.empty()) continue;
+    for (const double scale : {40.0, 240.0}) {
+      const LevelValues lv = level_values(c.mesh, 2);
+      TessellateOptions plain = screen(scale);
+      plain.value_tolerance = 0.4;
+      plain.position_tolerance = 0.5;
+      TessellateOptions by_value = plain;
+      by_value.interior_by_value = true;
+      by_value.interior_fallback_tolerance = 0.5;
+      by_value.position_tolerance = 2;
+      const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, plain);
+      const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, by_value);
+      ASSERT_EQ(a.size(), b.size());
+      for (int f = 0; f < lv.level.num_faces(); ++f) {
+        bool boundary = false;
+        for (int k = lv.level.face_offsets[f]; k < lv.level.face_offsets[f + 1]; ++k)
+          boundary = boundary || lv.level.is_boundary_edge(lv.level.face_edges[k]);
+        if (boundary)
+          EXPECT_EQ(b[f], a[f]) << c.name << " face " << f;
+        else
+          EXPECT_LE(b[f], a[f]) << c.name << " face " << f;
+        lowered += b[f] < a[f];
+      }
+    }
+  }
+  EXPECT_GT(lowered, 0) << "the test does not reach the option";
+  // The picture (render() uses the option) against uniform level 5.
+  RenderOptions o;
+  o.refine.scheme = Scheme::CatmullClark;
+  o.width = 600;
+  const Image adaptive = render(grid, o);
+  o.refine.levels = 5;
+  const Image uniform = render(grid, o);
+  EXPECT_GE(psnr(adaptive, uniform), 50);
+}
+
+// max_rate_step: neighbouring faces' rates differ by at most the step, no
+// face gets a lower rate than its own tolerances ask for, and the
+// tessellation stays watertight with the raised rates.
+TEST(Adaptive, RateStepBoundsNeighbourJumps) {
+  int raised = 0;
+  for (const Case& c : cases()) {
+    if (!c.edits.empty()) continue;
+    const LevelValues lv = level_values(c.mesh, 2);
+    const TessellateOptions free = screen(40);
+    TessellateOptions stepped = free;
+    stepped.max_rate_step = 1;
+    const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, free);
+    const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, stepped);
+    for (int f = 0; f < lv.level.num_faces(); ++f) {
+      EXPECT_GE(b[f], a[f]) << c.name;
+      raised += b[f] > a[f];
+    }
+    for (int e = 0; e < lv.level.num_edges(); ++e) {
+      const int f0 = lv.level.edge_faces[2 * e], f1 = lv.level.edge_faces[2 * e + 1];
+      if (f1 >= 0) EXPECT_LE(std::abs(b[f0] - b[f1]), 1) << c.name << " edge " << e;
+    }
+    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, stepped);
+    EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, b)) << c.name;
+    std::map<std::pair<int, int>, int> directed;
+    for (int f = 0; f < t.num_faces(); ++f)
+      for (int k = t.face_offsets[f]; k < t.face_offsets[f + 1]; ++k) {
+        const int next = k + 1 < t.face_offsets[f + 1] ? k + 1 : t.face_offsets[f];
+        ++directed[{t.face_vertices[k], t.face_vertices[next]}];
+      }
+    for (const auto& entry : directed) EXPECT_EQ(entry.second, 1) << c.name << ": edge used twice in one direction";
+  }
+  EXPECT_GT(raised, 0) << "the test does not reach the step limit";
+}
+
 TEST(Adaptive, TessellationPointsAreExactLimitValues) {
   // Against sample_limit() (exact limit values by refinement) at the grid of
   // every face, extraordinary and semi-sharp ones included: exact with
