@@ -22,6 +22,7 @@ surf2d_library(distance
     edt_avx2.cpp
     edt_avx512.cpp
     voronoi.cpp
+    voronoi_edges.cpp
     voronoi_queries.cpp
     trace.cpp
   PUBLIC_DEPS surf2d::core TBB::tbb

@@ -4,6 +4,8 @@
 //   voronoi.cpp          the construction with CGAL's segment Delaunay graph
 //                        (sites, vertices, sampled and clipped edges, piece-cell
 //                        boundaries) and nearest_segment (CGAL's nearest-site walk)
+//   voronoi_edges.cpp    the CGAL-free geometry of the edges: sampled
+//                        parabolas, bisector lines, clipping to the domain
 //   voronoi_queries.cpp  every other query, on the CGAL-free arrays below:
 //                        accessors, distances through a segment grid, the medial
 //                        axis, ray exits, first medial hits through a medial grid
@@ -46,6 +48,12 @@ inline bool size_grid(double w, double h, std::size_t n, double& cell, int& gw, 
 // where the automatic choice never reaches MPFR. Process-wide (voronoi.cpp).
 enum class VertexConstruction { automatic, exact_only };
 void set_vertex_construction(VertexConstruction c);
+
+// The line a straight Voronoi edge of sites a and b lies on, from the sites'
+// own coordinates (voronoi_edges.cpp); false for pairs whose edge is no line.
+bool exact_bisector_line(const VoronoiSite& a, const VoronoiSite& b, Vec2& anchor, Vec2& dir);
+// The point of that line nearest p, at most `reach` from the anchor.
+Vec2 pull_in(Vec2 p, Vec2 anchor, Vec2 dir, double reach);
 
 }  // namespace detail
 
@@ -106,7 +114,7 @@ struct VoronoiDiagram::Impl {
     return p.is_point && !s.is_point && (p.a == s.a || p.a == s.b);
   }
 
-  // Construction helpers (voronoi.cpp).
+  // Construction helpers (voronoi_edges.cpp).
   std::vector<Vec2> parabola(Vec2 focus, const VoronoiSite& seg, Vec2 P, Vec2 Q) const;
   void add_edge(std::vector<Vec2> pl, int s0, int s1, int v0, int v1);
   std::vector<Vec2> long_line(Vec2 p, Vec2 d, bool both) const;
