@@ -11,6 +11,7 @@ surf2d_library(strokes
     channels.cpp
     strokes.cpp
     incremental.cpp
+    incremental_stages.cpp
     filters.cpp
     debug.cpp
     intrinsic.cpp
