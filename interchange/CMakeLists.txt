@@ -14,6 +14,9 @@ surf2d_library(interchange
   SOURCES
     colour_difference.cpp
     vector_surface.cpp
+    vector_patch_level.cpp
+    vector_colour_errors.cpp
+    vector_skirt.cpp
     patch_stream.cpp
     vector_export.cpp
     cairo_export.cpp

@@ -1,0 +1,144 @@
+// The patch level of the vector export (detail/vector_patches.h): Bezier
+// patches of the refined mesh at level L (colours from the value mesh with
+// corner colours), their approximated faces checked against exact limit
+// samples in image space, one level deeper while that error is too large or
+// a face folds.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/parallel.h"
+#include "core/progress.h"
+#include "interchange/colour_difference.h"
+#include "interchange/detail/vector_patches.h"
+
+namespace surf2d::detail::vector_export {
+
+PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
+                           const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
+                           const ColorSpaceOps& ops, int L, int L_max, bool strict) {
+  const bool fvar = value_mesh.has_value();
+  const double tol = opt.tolerance;
+  RefineOptions ro = refine;
+  ro.limit = false;
+  std::unique_ptr<EditEvaluator> eval;
+  std::unique_ptr<Refiner> value_refiner;  // fvar: the value mesh's refinement to L
+  BezierPatches patches;
+  std::vector<double> approx_err;  // per face: colour error of the approximation (0 on exact faces)
+  double pos_err = 0, approx_color = 0;
+  int folds = 0;
+  for (;;) {
+    ro.levels = L;
+    eval = std::make_unique<EditEvaluator>(control, edits, ro, strict);
+    const Level& level = eval->topology(L);
+    const int nv = level.num_vertices;
+    std::vector<double> values(static_cast<size_t>(nv) * W);
+    const auto& P = eval->positions(L);
+    const auto& C = eval->colors(L);
+    for (int v = 0; v < nv; ++v) {
+      values[W * v] = P[v].x;
+      values[W * v + 1] = P[v].y;
+      for (int k = 0; k < 3; ++k) values[W * v + 2 + k] = C[v][k];
+    }
+    patches = build_patches(level, refine.corner_rule, values.data(), W, W, opt.threads);
+    std::vector<double> fvar_values;  // the value level's colours
+    BezierPatches fvar_patches;
+    if (fvar) {
+      RefineOptions vo = ro;
+      vo.interpolate_positions = false;
+      vo.corner_rule = CornerRule::Smooth;  // (the value mesh carries its corners as vertex sharpness)
+      value_refiner = std::make_unique<Refiner>(value_mesh->mesh, vo);
+      fvar_values = value_refiner->evaluate(Channel::Color, Refiner::control_colors(value_mesh->mesh), 3, L);
+      const Level& vl = value_refiner->level_with_adjacency(L);
+      if (vl.num_faces() != level.num_faces())
+        throw std::logic_error("vector export: the value mesh's level has other faces than the geometry's");
+      fvar_patches = build_patches(vl, CornerRule::Smooth, fvar_values.data(), 3, 3, opt.threads);
+      for (int f = 0; f < level.num_faces(); ++f) {
+        for (int q = 0; q < 16; ++q) {
+          double* to = patches.point(f, q / 4, q % 4);
+          const double* from = fvar_patches.point(f, q / 4, q % 4);
+          for (int k = 0; k < 3; ++k) to[2 + k] = from[k];
+        }
+        patches.exact[f] = patches.exact[f] && fvar_patches.exact[f];
+      }
+    }
+    std::vector<int> inexact;
+    for (int f = 0; f < level.num_faces(); ++f)
+      if (!patches.exact[f]) inexact.push_back(f);
+    // Orientation of the surface: the sign of the majority of patch Jacobians at face centres.
+    long long positive = 0, negative = 0;
+    for (int f = 0; f < level.num_faces(); ++f) {
+      double val[W], d[2 * W];
+      const double det = patch_point(patches, f, 0.5, 0.5, val, d).det;
+      positive += det > 0;
+      negative += det < 0;
+    }
+    const double orientation = positive >= negative ? 1.0 : -1.0;
+    std::vector<double> samples = sample_limit(level, refine.corner_rule, values.data(), W, W, inexact, 2);
+    if (fvar) {  // the samples' colours from the value level, at the same parameters
+      const std::vector<double> vs = sample_limit(value_refiner->level_with_adjacency(L), CornerRule::Smooth,
+                                                  fvar_values.data(), 3, 3, inexact, 2);
+      for (size_t i = 0; i < vs.size() / 3; ++i)
+        for (int k = 0; k < 3; ++k) samples[i * W + 2 + k] = vs[3 * i + k];
+    }
+    approx_err.assign(level.num_faces(), 0.0);
+    // Image-space error: for each exact limit sample (position X, colour C),
+    // the patch point at X (Newton from the sample's parameters) should have
+    // colour C. Position offsets along the surface do not show in a picture;
+    // only the colour found at a point does (and the outline, which is exact:
+    // boundary curves are cubic B-splines).
+    std::vector<double> face_pos(inexact.size(), 0.0);
+    std::vector<std::uint8_t> face_fold(inexact.size(), 0);
+    ProgressStage check_progress("checking " + std::to_string(inexact.size()) + " approximated faces at level " +
+                                     std::to_string(L),
+                                 static_cast<long long>(inexact.size()));  // (core/progress.h)
+    for_range(opt.threads, static_cast<int>(inexact.size()), 64, [&](int t0, int t1) {
+      for (int t = t0; t < t1; ++t) {
+        const int f = inexact[t];
+        double pe = 0, ce = 0;
+        bool fold = false;
+        for (int j = 0; j < 5; ++j)
+          for (int i = 0; i < 5; ++i) {
+            const double* s = samples.data() + ((static_cast<size_t>(t) * 5 + j) * 5 + i) * W;
+            double u = i / 4.0, v = j / 4.0, val[W], d[2 * W];
+            const PatchPoint first = patch_point(patches, f, u, v, val, d);
+            pe = std::max(pe, std::hypot(val[0] - s[0], val[1] - s[1]));
+            if (!invert_patch(patches, f, s[0], s[1], u, v, val, d)) {
+              fold = true;
+              continue;
+            }
+            if (first.det * orientation <= 0) fold = true;
+            ce = std::max(ce, delta_e2000(ops.shown_lab(val + 2), ops.shown_lab(s + 2)));
+          }
+        face_pos[t] = pe;
+        face_fold[t] = fold;
+        approx_err[f] = ce;
+      }
+      check_progress.add(t1 - t0);
+    });
+    pos_err = 0;
+    approx_color = 0;
+    folds = 0;
+    for (size_t t = 0; t < inexact.size(); ++t) {
+      pos_err = std::max(pos_err, face_pos[t]);
+      approx_color = std::max(approx_color, approx_err[inexact[t]]);
+      folds += face_fold[t];
+    }
+    const bool good = folds == 0 && approx_color <= 0.5 * tol;
+    if (good || L >= L_max || 4.0 * level.num_faces() > static_cast<double>(opt.max_patches)) break;
+    ++L;
+  }
+  PatchLevel out;
+  out.L = L;
+  out.eval = std::move(eval);
+  out.value_refiner = std::move(value_refiner);
+  out.patches = std::move(patches);
+  out.approx_err = std::move(approx_err);
+  out.pos_err = pos_err;
+  out.approx_color = approx_color;
+  out.folds = folds;
+  return out;
+}
+
+}  // namespace surf2d::detail::vector_export
