@@ -22,6 +22,7 @@ surf2d_library(interchange
     cairo_export.cpp
     svg_export.cpp
     svg_import.cpp
+    svg_import_fit.cpp
     lieng_off.cpp
     fash_obj.cpp
     layers.cpp
