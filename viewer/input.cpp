@@ -108,8 +108,7 @@ void Viewer::handle_input() {
   prev_other_ = other;
 
   // Keyboard shortcuts (edge-triggered).
-  const bool ctrl = window_->key_down(GLFW_KEY_LEFT_CONTROL) || window_->key_down(GLFW_KEY_RIGHT_CONTROL);
-  const bool shift = window_->key_down(GLFW_KEY_LEFT_SHIFT) || window_->key_down(GLFW_KEY_RIGHT_SHIFT);
+  const bool ctrl = window_->ctrl_down(), shift = window_->shift_down();
   const bool z = window_->key_pressed(GLFW_KEY_Z), y = window_->key_pressed(GLFW_KEY_Y),
              s = window_->key_pressed(GLFW_KEY_S), f = window_->key_pressed(GLFW_KEY_F);
   if (io.WantCaptureKeyboard || !doc_.loaded() || drag_ != Drag::None) return;

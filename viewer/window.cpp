@@ -105,6 +105,8 @@ bool Window::other_button() const {
 }
 
 bool Window::key_down(int glfw_key) const { return glfwGetKey(window_, glfw_key) == GLFW_PRESS; }
+bool Window::ctrl_down() const { return key_down(GLFW_KEY_LEFT_CONTROL) || key_down(GLFW_KEY_RIGHT_CONTROL); }
+bool Window::shift_down() const { return key_down(GLFW_KEY_LEFT_SHIFT) || key_down(GLFW_KEY_RIGHT_SHIFT); }
 
 bool Window::key_pressed(int glfw_key) {
   const bool down = key_down(glfw_key);

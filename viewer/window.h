@@ -48,6 +48,9 @@ class Window {
   /// The right or the middle button.
   bool other_button() const;
   bool key_down(int glfw_key) const;
+  /// Control or Shift held (either side).
+  bool ctrl_down() const;
+  bool shift_down() const;
   /// Down now and not at the previous call for the same key.
   bool key_pressed(int glfw_key);
   /// Scroll (wheel steps) since the previous call.
