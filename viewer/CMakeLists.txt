@@ -94,10 +94,15 @@ surf2d_library(viewer
     panels.cpp
     edit_overlay.cpp
     shading_session.cpp
-    shading_viewer.cpp
     mode_shell.cpp
+    picture_layers.cpp
+    shading_viewer.cpp
+    shading_panel.cpp
+    shading_script.cpp
     cornsweet_session.cpp
     cornsweet_viewer.cpp
+    cornsweet_panel.cpp
+    cornsweet_script.cpp
     ${_shader_header}
     ${_backend_sources}
   PUBLIC_DEPS surf2d_strokes surf2d_shading surf2d_edits surf2d_gradmesh surf2d_subdivide surf2d_halfedge nlohmann_json::nlohmann_json

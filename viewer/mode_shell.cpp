@@ -1,10 +1,13 @@
 #include "viewer/mode_shell.h"
 
+#include <GL/glew.h>
+
 #include <fstream>
 #include <iterator>
 
 #include "core/errors.h"
 #include "gradmesh/png.h"
+#include "viewer/gl_error.h"
 
 namespace surf2d::viewer::mode {
 
@@ -61,6 +64,105 @@ void end_frame(Window& window, std::string* pending_shot, int fw, int fh,
     pending_shot->clear();
   }
   window.swap_buffers();
+}
+
+View view_rect(const ActionCall& a) {
+  const auto& r = a.need("rect");
+  if (!r.is_array() || r.size() != 4) throw ArgumentError(a.where + ": \"rect\" must be [x0, y0, x1, y1]");
+  return View{r[0].get<double>(), r[1].get<double>(), r[2].get<double>(), r[3].get<double>()};
+}
+
+int wait_frames(const ActionCall& a) { return std::max(0, a.need("frames").get<int>()); }
+
+std::string stats_label(const ActionCall& a) {
+  return a.j.contains("label") ? " [" + a.j["label"].get<std::string>() + "]" : "";
+}
+
+void quit(const ActionCall& a, bool unsaved, const std::string& what, int* exit_code, bool* quit) {
+  if (unsaved && !a.j.value("discard", false)) {
+    std::cerr << "surf2d-view: " << a.where << ": unsaved " << what << "; save first or pass \"discard\": true\n";
+    *exit_code = 1;
+  }
+  *quit = true;
+}
+
+Expectation::Expectation(const ActionCall& a, const std::string& last_error) : where_(a.where) {
+  const auto& j = a.j;
+  if (j.contains("error_contains")) {
+    const std::string want = j["error_contains"].get<std::string>();
+    if (last_error.find(want) == std::string::npos)
+      fail("expected an error containing \"" + want + "\", the last error is \"" + last_error + "\"");
+  }
+  if (j.value("no_error", false) && !last_error.empty()) fail("expected no error, got \"" + last_error + "\"");
+}
+
+void Expectation::finish(int* exit_code, bool* quit) const {
+  if (failure_.empty()) return;
+  std::cerr << "surf2d-view: " << where_ << ": " << failure_ << "\n";
+  *exit_code = 1;
+  *quit = true;
+}
+
+bool Shell::open_window(const std::string& title, const std::function<void()>& open_layers,
+                        const std::function<bool()>& unsaved, const std::string& unsaved_message,
+                        const std::function<void(const std::string&)>& report) {
+  try {
+    window_ = std::make_unique<Window>(options_.width, options_.height, title, !script_.scripted);
+    renderer_ = std::make_unique<Renderer>();
+    open_layers();
+  } catch (const GlError& e) {
+    std::cerr << "surf2d-view: error: " << e.what() << "\n";
+    return false;
+  }
+  window_->on_close = [this, unsaved, unsaved_message, report] {
+    if (unsaved() && !quit_) {
+      report(unsaved_message);
+      quit_ = true;  // a second close goes through
+      return false;
+    }
+    return true;
+  };
+  int fw = 0, fh = 0;
+  window_->framebuffer_size(&fw, &fh);
+  camera_.resize(fw, fh);
+  return true;
+}
+
+int Shell::run_loop(const std::function<bool()>& busy, const std::function<void()>& frame,
+                    const std::function<void()>& close_layers) {
+  const int code = loop(
+      *window_, script_.scripted, [this] { return quit_; }, busy, frame, [this] { return exit_code_; });
+  close_layers();
+  renderer_.reset();
+  window_.reset();
+  return code;
+}
+
+double Shell::run_frame(const std::function<void()>& fit, const std::function<void()>& ui,
+                         const std::function<void()>& after_ui, const std::function<void()>& draw_picture,
+                         const std::function<void(const std::string&)>& report) {
+  const auto t0 = Clock::now();
+  int fw = 0, fh = 0;
+  begin_frame(*window_, camera_, script_.scripted, &fw, &fh);
+  if (!fitted_) {
+    fit();
+    fitted_ = true;
+  }
+  window_->ui_new_frame();
+  ui();
+  window_->ui_finish_frame();
+  after_ui();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, std::max(1, fw), std::max(1, fh));
+  glClearColor(0.18f, 0.18f, 0.2f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  draw_picture();
+  DrawFlags flags;
+  flags.surface = false;
+  flags.clear = false;
+  renderer_->draw(camera_.view, camera_.width, camera_.height, flags);
+  end_frame(*window_, &pending_window_shot_, fw, fh, report);
+  return ms_since(t0);
 }
 
 }  // namespace surf2d::viewer::mode

@@ -2,21 +2,32 @@
 // What the viewer's document modes share (the shading mode,
 // shading_viewer.cpp, and the Cornsweet mode, cornsweet_viewer.cpp): reading
 // a mode's --script, the frame loop, the start and end of a frame (events,
-// framebuffer size, the pending window screenshot, the swap), and one script
-// step through a mode's table of actions.
+// framebuffer size, the pending window screenshot, the swap), one script
+// step through a mode's table of actions, the actions and checks both modes
+// take the same way, and Shell, the window, renderer, camera and script
+// state each mode's viewer is built on.
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "viewer/app.h"
 #include "viewer/camera.h"
+#include "viewer/gl_renderer.h"
 #include "viewer/script.h"
 #include "viewer/window.h"
 
 namespace surf2d::viewer::mode {
+
+using Clock = std::chrono::steady_clock;
+inline double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 /// Reads `path` (empty: no script) against `specs`. Returns false after
 /// printing the error (the caller exits 2: a malformed script is bad usage).
@@ -45,12 +56,26 @@ struct ScriptState {
   bool scripted = false;
 };
 
-/// The specs (name, fields) of a table of rows {name, fields, run}.
-template <class Row>
-std::vector<ScriptActionSpec> specs_of(const std::vector<Row>& rows) {
-  std::vector<ScriptActionSpec> s;
-  for (const auto& row : rows) s.push_back({row.name, row.fields});
-  return s;
+/// A row of a mode's table of --script actions: the action's name, the
+/// fields it takes and its handler on viewer V.
+template <class V>
+struct ActionRow {
+  using Handler = void (*)(V&, const ActionCall&);
+  const char* name;
+  std::vector<std::string> fields;
+  Handler run;
+};
+
+/// The specs (name, fields) of a mode's table of rows {name, fields, run}
+/// (one table per viewer type V, made once).
+template <class V>
+const std::vector<ScriptActionSpec>& specs_of(const std::vector<ActionRow<V>>& rows) {
+  static const std::vector<ScriptActionSpec> specs = [&] {
+    std::vector<ScriptActionSpec> s;
+    for (const auto& row : rows) s.push_back({row.name, row.fields});
+    return s;
+  }();
+  return specs;
 }
 
 /// Runs the next action of `st` (one a frame; none while waiting) through
@@ -78,5 +103,78 @@ void script_step(V& v, const std::vector<Row>& rows, ScriptState& st, int* exit_
     report(call.where + ": " + e.what());
   }
 }
+
+/// "view": the action's "rect" [x0, y0, x1, y1].
+View view_rect(const ActionCall& a);
+/// "wait": the action's "frames" (at least 0).
+int wait_frames(const ActionCall& a);
+/// " [LABEL]" for a "stats" action with a "label", else "".
+std::string stats_label(const ActionCall& a);
+/// "quit": sets *quit; with unsaved `what` ("changes", "strokes") and no
+/// "discard": true, says so and sets *exit_code 1.
+void quit(const ActionCall& a, bool unsaved, const std::string& what, int* exit_code, bool* quit);
+
+/// The checks of an "expect" action: the first failure is kept. Checks
+/// "error_contains" and "no_error" against the last error at once.
+class Expectation {
+ public:
+  Expectation(const ActionCall& a, const std::string& last_error);
+  void fail(const std::string& failure) {
+    if (failure_.empty()) failure_ = failure;
+  }
+  /// Prints the failure, if any, and then sets *exit_code 1 and *quit.
+  void finish(int* exit_code, bool* quit) const;
+
+ private:
+  std::string where_, failure_;
+};
+
+/// What a document mode's viewer holds besides its document: the window, the
+/// renderer (the overlay), the camera, the last error, the script, the
+/// mouse's previous state; and the steps every mode takes the same way.
+class Shell {
+ public:
+  explicit Shell(const ViewerOptions& o) : options_(o) {}
+
+ protected:
+  /// Opens the window titled `title`, the renderer and then the mode's own GL
+  /// objects (`open_layers`); sizes the camera to the framebuffer. Closing
+  /// the window while `unsaved()` is refused once with `unsaved_message`
+  /// (through `report`); a second close goes through. False after printing
+  /// a GL error (the command exits 1).
+  bool open_window(const std::string& title, const std::function<void()>& open_layers,
+                   const std::function<bool()>& unsaved, const std::string& unsaved_message,
+                   const std::function<void(const std::string&)>& report);
+  /// The frame loop (loop() above) until quit_ or the window closes; then
+  /// `close_layers` (the mode's GL objects), the renderer and the window go.
+  int run_loop(const std::function<bool()>& busy, const std::function<void()>& frame,
+               const std::function<void()>& close_layers);
+  /// One frame: events, the framebuffer size and the camera; the view
+  /// fitted (`fit`) on the first frame; the UI frame around `ui` (input,
+  /// script step, panel), then `after_ui`; the framebuffer cleared,
+  /// `draw_picture`, the overlay; the window screenshot, if one is pending
+  /// (errors to `report`), and the swap. Returns the frame's milliseconds.
+  double run_frame(const std::function<void()>& fit, const std::function<void()>& ui,
+                   const std::function<void()>& after_ui, const std::function<void()>& draw_picture,
+                   const std::function<void(const std::string&)>& report);
+  /// The mouse state of this frame kept for the next.
+  void keep_mouse(Vec2 cursor, bool left, bool other) {
+    last_cursor_ = cursor;
+    prev_left_ = left;
+    prev_other_ = other;
+  }
+
+  ViewerOptions options_;
+  std::unique_ptr<Window> window_;
+  std::unique_ptr<Renderer> renderer_;
+  Camera camera_;
+  std::string error_;
+  bool fitted_ = false, quit_ = false;
+  bool prev_left_ = false, prev_other_ = false;
+  Vec2 last_cursor_{};
+  ScriptState script_;
+  int exit_code_ = 0;
+  std::string pending_window_shot_;
+};
 
 }  // namespace surf2d::viewer::mode
