@@ -120,12 +120,7 @@ void CornsweetViewer::update_result() {
 
 Overlay CornsweetViewer::overlay() const {
   Overlay o;
-  auto line = [&](Vec2 a, Vec2 b, const Rgba& c) {
-    o.line_points.push_back(a);
-    o.line_points.push_back(b);
-    o.line_colors.push_back(c);
-    o.line_colors.push_back(c);
-  };
+  auto line = [&](Vec2 a, Vec2 b, const Rgba& c) { o.add_line(a, b, c); };
   if (session_.has_result() && !failed_) {
     const cornsweet::Result& r = session_.result().r;
     if (show_.meshes)
@@ -140,10 +135,7 @@ Overlay CornsweetViewer::overlay() const {
         }
       }
     if (show_.curves)
-      for (const cornsweet::Chain& c : r.network.chains) {
-        for (std::size_t i = 0; i + 1 < c.points.size(); ++i) line(c.points[i], c.points[i + 1], kCurveColor);
-        if (c.closed && c.points.size() > 2) line(c.points.back(), c.points.front(), kCurveColor);
-      }
+      for (const cornsweet::Chain& c : r.network.chains) o.add_polyline(c.points, c.closed, kCurveColor);
   }
   // the brush outline at the cursor, and the stroke being painted
   const double r = 0.5 * brush_;

@@ -39,6 +39,19 @@ struct Overlay {
   std::vector<Rgba> point_colors;
   std::vector<float> point_sizes;  ///< diameter in pixels
   void clear() { *this = Overlay{}; }
+  /// A line from a to b in colour c.
+  void add_line(Vec2 a, Vec2 b, const Rgba& c) {
+    line_points.push_back(a);
+    line_points.push_back(b);
+    line_colors.push_back(c);
+    line_colors.push_back(c);
+  }
+  /// The lines between consecutive points, and back to the first if `closed`
+  /// (with more than two points).
+  void add_polyline(const std::vector<Vec2>& pts, bool closed, const Rgba& c) {
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k) add_line(pts[k], pts[k + 1], c);
+    if (closed && pts.size() > 2) add_line(pts.back(), pts.front(), c);
+  }
 };
 
 struct DrawFlags {
