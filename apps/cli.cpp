@@ -121,21 +121,16 @@ int run(int argc, char** argv) {
     }
   }
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    error(e.what());
-    std::string hint = "surf2d --help";
-    for (const CLI::App* sub : app.get_subcommands()) hint = "surf2d " + sub->get_name() + " --help";
-    std::cerr << "Run '" << hint << "' for usage.\n";
-    return 2;
-  }
+  if (const int code = app::parse_command_line(app, argc, argv,
+                                               [&](const CLI::ParseError& e) {
+                                                 error(e.what());
+                                                 std::string hint = "surf2d --help";
+                                                 for (const CLI::App* sub : app.get_subcommands())
+                                                   hint = "surf2d " + sub->get_name() + " --help";
+                                                 std::cerr << "Run '" << hint << "' for usage.\n";
+                                               });
+      code >= 0)
+    return code;
 
   for (const CLI::App* sub : app.get_subcommands()) {
     auto it = actions.find(sub);

@@ -3,12 +3,14 @@
 // `surf2d-view` (header-only): `--levels abc` says "'abc' is not a whole
 // number (expected 0 to 12)" rather than "not in range", and names are
 // matched in any case (`--space LAB`), as the file formats accept them.
+// Also the parse step both programs end the same way (parse_command_line).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <charconv>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -99,6 +101,26 @@ inline CLI::Validator one_of(std::vector<std::string> names) {
         return "'" + text + "' is not one of " + list;
       },
       "one of " + list);
+}
+
+/// Parses argv into `app`. Returns the code to exit with when the program
+/// should end here: the --help / --version text printed (CLI11's code), or
+/// a usage error, reported through `usage_error`, 2; otherwise -1.
+inline int parse_command_line(CLI::App& app, int argc, char** argv,
+                              const std::function<void(const CLI::ParseError&)>& usage_error) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    usage_error(e);
+    return 2;
+  }
+  return -1;
 }
 
 }  // namespace surf2d::app

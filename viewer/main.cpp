@@ -65,18 +65,13 @@ int main(int argc, char** argv) {
   app.add_option("--height", options.height, "window height")->check(app::integer_range(64, 8192))->capture_default_str();
   // Exit codes as for `surf2d` (apps/command.h): 0 success, 1 bad input or a
   // failure, 2 bad usage; every message starts with "surf2d-view: error: ".
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "surf2d-view: error: " << e.what() << "\nRun 'surf2d-view --help' for usage.\n";
-    return 2;
-  }
+  if (const int code = app::parse_command_line(app, argc, argv,
+                                               [](const CLI::ParseError& e) {
+                                                 std::cerr << "surf2d-view: error: " << e.what()
+                                                           << "\nRun 'surf2d-view --help' for usage.\n";
+                                               });
+      code >= 0)
+    return code;
   options.refine.scheme = *parse_scheme(scheme);
   if (sigma == "inf" || sigma == "infinity") {
     options.sigma = HUGE_VAL;
