@@ -70,7 +70,7 @@ find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
 find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
 
 # Modules, in dependency order. Each one that exists is built.
-foreach(module core halfedge svg distance offset subdivide edits gradmesh shading photo cornsweet strokes interchange apps viewer)
+foreach(module core png_glue halfedge svg distance offset subdivide edits gradmesh shading photo cornsweet strokes interchange apps viewer)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(module STREQUAL "viewer" AND NOT SURF2D_BUILD_VIEWER)
       continue()

@@ -10,5 +10,5 @@ surf2d_library(gradmesh
     folds.cpp
     render.cpp
   PUBLIC_DEPS surf2d::edits surf2d::subdivide surf2d::halfedge TBB::tbb
-  PRIVATE_DEPS PNG::PNG ${LIBDEFLATE_LIBRARY})
+  PRIVATE_DEPS surf2d::png_glue PNG::PNG ${LIBDEFLATE_LIBRARY})
 target_include_directories(surf2d_gradmesh PRIVATE ${LIBDEFLATE_INCLUDE_DIR})

@@ -20,20 +20,16 @@
 #include "core/errors.h"
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "png_glue/png_glue.h"
 
 namespace surf2d {
 namespace {
 
-struct ErrorState {
-  char message[256] = {0};
-};
-
-void on_error(png_structp png, png_const_charp msg) {
-  auto* state = static_cast<ErrorState*>(png_get_error_ptr(png));
-  std::snprintf(state->message, sizeof state->message, "%s", msg ? msg : "libpng error");
-  png_longjmp(png, 1);
-}
-void on_warning(png_structp, png_const_charp) {}
+using png_glue::ErrorState;
+using png_glue::MemoryReader;
+using png_glue::on_error;
+using png_glue::on_read;
+using png_glue::on_warning;
 
 // ---- writing ---------------------------------------------------------------
 
@@ -101,19 +97,6 @@ void check_compression(int compression) {
 }
 
 // ---- reading ---------------------------------------------------------------
-
-struct MemoryReader {
-  const unsigned char* data;
-  size_t size;
-  size_t pos;
-};
-
-void on_read(png_structp png, png_bytep out, png_size_t length) {
-  auto* r = static_cast<MemoryReader*>(png_get_io_ptr(png));
-  if (length > r->size - r->pos) png_error(png, "unexpected end of file (truncated PNG)");
-  std::memcpy(out, r->data + r->pos, length);
-  r->pos += length;
-}
 
 struct DecodeResult {
   png_uint_32 width = 0, height = 0;

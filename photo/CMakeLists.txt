@@ -14,4 +14,4 @@ surf2d_library(photo
     tiff_codec.cpp
     metadata.cpp
   PUBLIC_DEPS surf2d::core
-  PRIVATE_DEPS PNG::PNG JPEG::JPEG TIFF::TIFF PkgConfig::EXIV2)
+  PRIVATE_DEPS surf2d::png_glue PNG::PNG JPEG::JPEG TIFF::TIFF PkgConfig::EXIV2)

@@ -8,40 +8,22 @@
 #include <cstring>
 
 #include "photo/detail/codecs.h"
+#include "png_glue/png_glue.h"
 
 namespace surf2d::photo::detail {
 namespace {
 
-struct PngError {
-  char message[256] = {0};
-};
-
-void png_on_error(png_structp png, png_const_charp msg) {
-  auto* e = static_cast<PngError*>(png_get_error_ptr(png));
-  std::snprintf(e->message, sizeof e->message, "%s", msg ? msg : "libpng error");
-  png_longjmp(png, 1);
-}
-void png_on_warning(png_structp, png_const_charp) {}
-
-struct Reader {
-  const std::uint8_t* data;
-  std::size_t size, pos;
-};
-void png_on_read(png_structp png, png_bytep out, png_size_t n) {
-  auto* r = static_cast<Reader*>(png_get_io_ptr(png));
-  if (n > r->size - r->pos) png_error(png, "unexpected end of file (truncated PNG)");
-  std::memcpy(out, r->data + r->pos, n);
-  r->pos += n;
-}
+using PngError = png_glue::ErrorState;
+using png_glue::MemoryReader;
 
 /// Read state: structs destroyed by the destructor (never across a longjmp).
 struct ReadState {
   png_structp png = nullptr;
   png_infop info = nullptr;
   PngError err;
-  Reader reader;
+  MemoryReader reader;
   ReadState(const std::uint8_t* d, std::size_t n) : reader{d, n, 0} {
-    png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_on_error, png_on_warning);
+    png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_glue::on_error, png_glue::on_warning);
     if (png) info = png_create_info_struct(png);
   }
   ~ReadState() { png_destroy_read_struct(&png, &info, nullptr); }
@@ -56,7 +38,7 @@ struct Header {
 /// png_read_info + transformations + png_read_update_info. false on error.
 bool read_header(ReadState& s, Header* h) {
   if (setjmp(png_jmpbuf(s.png))) return false;
-  png_set_read_fn(s.png, &s.reader, png_on_read);
+  png_set_read_fn(s.png, &s.reader, png_glue::on_read);
   png_set_user_limits(s.png, 0x7fffffff, 0x7fffffff);
   png_read_info(s.png, s.info);
   png_set_expand(s.png);  // palette -> RGB, grey < 8 bits -> 8, tRNS -> alpha
@@ -178,7 +160,7 @@ bool write_png_rows(png_structp png, png_infop info, const Photo& p, int depth, 
 
 std::vector<std::uint8_t> png_encode(const Photo& p, int depth) {
   PngError err;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, png_on_error, png_on_warning);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, png_glue::on_error, png_glue::on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
