@@ -32,6 +32,18 @@ struct ToolLevel {
   std::vector<int> target, prev, next, twin, face;
   int H() const { return static_cast<int>(target.size()); }
   int origin(int h) const { return target[prev[h]]; }
+  /// n halfedges, every field -1.
+  void reset_halfedges(int n) {
+    target.assign(n, -1);
+    prev = next = twin = face = target;
+  }
+  void set(int i, int to, int in_face, int before, int after, int opposite) {
+    target[i] = to;
+    face[i] = in_face;
+    prev[i] = before;
+    next[i] = after;
+    twin[i] = opposite;
+  }
 };
 
 ToolLevel tool_level0(int nv, const Mesh& m) {
@@ -85,15 +97,8 @@ ToolLevel tool_ternary(const ToolLevel& L) {
   T.S = 9 * S;
   T.F = 2 * S + L.F;
   const int n = 6 * S + 3 * H;
-  T.target.assign(n, -1);
-  T.prev = T.next = T.twin = T.face = T.target;
-  auto set = [&](int i, int target, int face, int prev, int next, int twin) {
-    T.target[i] = target;
-    T.face[i] = face;
-    T.prev[i] = prev;
-    T.next[i] = next;
-    T.twin[i] = twin;
-  };
+  T.reset_halfedges(n);
+  auto set = [&](int i, int target, int face, int prev, int next, int twin) { T.set(i, target, face, prev, next, twin); };
   for (int e = 0; e < S; ++e) {
     const int tw = L.twin[e], b = 9 * e;
     const bool inner = L.face[tw] >= 0;
@@ -129,15 +134,8 @@ ToolLevel tool_catmark(const ToolLevel& L, std::vector<int>& edge_vertex) {
     if (i < L.twin[i]) edge_vertex[i] = idx++;
   auto ev = [&](int e) { return edge_vertex[std::min(e, L.twin[e])]; };
   const int n = 2 * H + 2 * S;
-  C.target.assign(n, -1);
-  C.prev = C.next = C.twin = C.face = C.target;
-  auto set = [&](int i, int target, int face, int prev, int next, int twin) {
-    C.target[i] = target;
-    C.face[i] = face;
-    C.prev[i] = prev;
-    C.next[i] = next;
-    C.twin[i] = twin;
-  };
+  C.reset_halfedges(n);
+  auto set = [&](int i, int target, int face, int prev, int next, int twin) { C.set(i, target, face, prev, next, twin); };
   for (int e = 0; e < S; ++e) {
     const int tw = L.twin[e], b = 4 * e;
     const bool inner = L.face[tw] >= 0;
