@@ -34,6 +34,15 @@ void num(std::string& out, double v, int decimals = -1) {
   out.append(buf, end);
 }
 
+// The view's x0, y0, width and height, each after its prefix.
+void view_numbers(std::string& out, const View& v, const std::array<const char*, 4>& prefix) {
+  const double n[4] = {v.x0, v.y0, v.x1 - v.x0, v.y1 - v.y0};
+  for (int k = 0; k < 4; ++k) {
+    out += prefix[k];
+    num(out, n[k]);
+  }
+}
+
 void pt(std::string& out, Vec2 p, int decimals) {
   num(out, p.x, decimals);
   out += ',';
@@ -311,14 +320,7 @@ std::string format_svg(const VectorSurface& s, const VectorPage& page, const Svg
   num(out, width_px);
   out += "\" height=\"";
   num(out, height_px);
-  out += "\" viewBox=\"";
-  num(out, v.x0);
-  out += ' ';
-  num(out, v.y0);
-  out += ' ';
-  num(out, v.x1 - v.x0);
-  out += ' ';
-  num(out, v.y1 - v.y0);
+  view_numbers(out, v, {"\" viewBox=\"", " ", " ", " "});
   out += "\">\n<defs>\n";
   std::string shapes;
   const bool clip = o.clip_to_outline && !s.outline.empty();
@@ -368,14 +370,7 @@ std::string format_svg(const VectorSurface& s, const VectorPage& page, const Svg
   }
   out += "</defs>\n";
   if (!o.raster_png.empty()) {
-    out += "<image x=\"";
-    num(out, v.x0);
-    out += "\" y=\"";
-    num(out, v.y0);
-    out += "\" width=\"";
-    num(out, v.x1 - v.x0);
-    out += "\" height=\"";
-    num(out, v.y1 - v.y0);
+    view_numbers(out, v, {"<image x=\"", "\" y=\"", "\" width=\"", "\" height=\""});
     out += "\" preserveAspectRatio=\"none\" xlink:href=\"data:image/png;base64,";
     base64(out, o.raster_png);
     out += "\"/>\n";
