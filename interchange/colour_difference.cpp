@@ -15,6 +15,21 @@ constexpr double kPi = 3.14159265358979323846;
 double deg(double rad) { return rad * (180.0 / kPi); }
 double rad(double deg) { return deg * (kPi / 180.0); }
 
+// CIEDE2000's last step, shared by both implementations: the differences in
+// lightness, chroma and hue (dLp, dCp, dHp) weighted by SL, SC, SH at the
+// means (Lmp, Cmp; Cmp7 = Cmp^7), with the rotation term of T and dtheta.
+double ciede2000_weighted(double dLp, double dCp, double dHp, double Lmp, double Cmp, double Cmp7, double T,
+                          double dtheta) {
+  const double RC = 2 * std::sqrt(Cmp7 / (Cmp7 + 6103515625.0));
+  const double l50 = (Lmp - 50) * (Lmp - 50);
+  const double SL = 1 + 0.015 * l50 / std::sqrt(20 + l50);
+  const double SC = 1 + 0.045 * Cmp;
+  const double SH = 1 + 0.015 * Cmp * T;
+  const double RT = -std::sin(rad(2 * dtheta)) * RC;
+  const double tl = dLp / SL, tc = dCp / SC, th = dHp / SH;
+  return std::sqrt(std::max(0.0, tl * tl + tc * tc + th * th + RT * tc * th));
+}
+
 }  // namespace
 
 double delta_e76(const Lab& a, const Lab& b) {
@@ -93,14 +108,7 @@ double delta_e2000(const Lab& x, const Lab& y) {
   const double q = (hmp - 275) / 25;
   const double dtheta = 30 * std::exp(-q * q);
   const double Cmp2 = Cmp * Cmp, Cmp7 = Cmp2 * Cmp2 * Cmp2 * Cmp;
-  const double RC = 2 * std::sqrt(Cmp7 / (Cmp7 + 6103515625.0));
-  const double l50 = (Lmp - 50) * (Lmp - 50);
-  const double SL = 1 + 0.015 * l50 / std::sqrt(20 + l50);
-  const double SC = 1 + 0.045 * Cmp;
-  const double SH = 1 + 0.015 * Cmp * T;
-  const double RT = -std::sin(rad(2 * dtheta)) * RC;
-  const double tl = dLp / SL, tc = dCp / SC, th = dHp / SH;
-  return std::sqrt(std::max(0.0, tl * tl + tc * tc + th * th + RT * tc * th));
+  return ciede2000_weighted(dLp, dCp, dHp, Lmp, Cmp, Cmp7, T, dtheta);
 }
 
 double delta_e2000_reference(const Lab& x, const Lab& y) {
@@ -139,14 +147,7 @@ double delta_e2000_reference(const Lab& x, const Lab& y) {
                    0.32 * std::cos(rad(3 * hmp + 6)) - 0.20 * std::cos(rad(4 * hmp - 63));
   const double dtheta = 30 * std::exp(-((hmp - 275) / 25) * ((hmp - 275) / 25));
   const double Cmp7 = std::pow(Cmp, 7.0);
-  const double RC = 2 * std::sqrt(Cmp7 / (Cmp7 + 6103515625.0));
-  const double l50 = (Lmp - 50) * (Lmp - 50);
-  const double SL = 1 + 0.015 * l50 / std::sqrt(20 + l50);
-  const double SC = 1 + 0.045 * Cmp;
-  const double SH = 1 + 0.015 * Cmp * T;
-  const double RT = -std::sin(rad(2 * dtheta)) * RC;
-  const double tl = dLp / SL, tc = dCp / SC, th = dHp / SH;
-  return std::sqrt(std::max(0.0, tl * tl + tc * tc + th * th + RT * tc * th));
+  return ciede2000_weighted(dLp, dCp, dHp, Lmp, Cmp, Cmp7, T, dtheta);
 }
 
 namespace {
