@@ -87,11 +87,8 @@ int channels_of(const Decompress& d, const std::string& source) {
   }
 }
 
-}  // namespace
-
-PhotoInfo jpeg_probe(const std::uint8_t* data, std::size_t size, const std::string& source) {
-  Decompress d;
-  if (!start(d, data, size)) fail(source, d);
+/// What the header of a started decompression says.
+PhotoInfo info_of(Decompress& d, const std::string& source) {
   PhotoInfo info;
   info.format = Format::Jpeg;
   info.width = static_cast<int>(d.cinfo.image_width);
@@ -101,15 +98,19 @@ PhotoInfo jpeg_probe(const std::uint8_t* data, std::size_t size, const std::stri
   return info;
 }
 
+}  // namespace
+
+PhotoInfo jpeg_probe(const std::uint8_t* data, std::size_t size, const std::string& source) {
+  Decompress d;
+  if (!start(d, data, size)) fail(source, d);
+  return info_of(d, source);
+}
+
 Photo jpeg_decode(const std::uint8_t* data, std::size_t size, const std::string& source, const ReadOptions& options,
                   Warnings* warnings) {
   Decompress d;
   if (!start(d, data, size)) fail(source, d);
-  PhotoInfo info;
-  info.format = Format::Jpeg;
-  info.width = static_cast<int>(d.cinfo.image_width);
-  info.height = static_cast<int>(d.cinfo.image_height);
-  info.channels = channels_of(d, source);
+  const PhotoInfo info = info_of(d, source);
   check_limits(info, options, source);
   d.cinfo.out_color_space = info.channels == 1 ? JCS_GRAYSCALE : JCS_RGB;
   d.cinfo.dct_method = JDCT_ISLOW;

@@ -71,13 +71,8 @@ bool read_rows(ReadState& s, png_bytep* rows) {
   throw ParseError(source, 0, std::string("corrupt or unreadable PNG: ") + (s.err.message[0] ? s.err.message : "libpng error"));
 }
 
-}  // namespace
-
-PhotoInfo png_probe(const std::uint8_t* data, std::size_t size, const std::string& source) {
-  ReadState s(data, size);
-  if (!s.info) throw Error("photo: out of memory creating the PNG reader");
-  Header h;
-  if (!read_header(s, &h)) fail(source, s);
+/// What the header says (libpng's user limits keep the sizes below 2^31).
+PhotoInfo info_of(const Header& h) {
   PhotoInfo info;
   info.format = Format::Png;
   info.width = static_cast<int>(std::min<png_uint_32>(h.width, 0x7fffffff));
@@ -87,18 +82,23 @@ PhotoInfo png_probe(const std::uint8_t* data, std::size_t size, const std::strin
   return info;
 }
 
+}  // namespace
+
+PhotoInfo png_probe(const std::uint8_t* data, std::size_t size, const std::string& source) {
+  ReadState s(data, size);
+  if (!s.info) throw Error("photo: out of memory creating the PNG reader");
+  Header h;
+  if (!read_header(s, &h)) fail(source, s);
+  return info_of(h);
+}
+
 Photo png_decode(const std::uint8_t* data, std::size_t size, const std::string& source, const ReadOptions& options,
                  Warnings*) {
   ReadState s(data, size);
   if (!s.info) throw Error("photo: out of memory creating the PNG reader");
   Header h;
   if (!read_header(s, &h)) fail(source, s);
-  PhotoInfo info;
-  info.format = Format::Png;
-  info.width = static_cast<int>(h.width);
-  info.height = static_cast<int>(h.height);
-  info.channels = h.channels;
-  info.bit_depth = h.depth;
+  const PhotoInfo info = info_of(h);
   check_limits(info, options, source);
   if (h.channels < 1 || h.channels > 4 || (h.depth != 8 && h.depth != 16))
     throw ParseError(source, 0, "unsupported PNG layout (" + std::to_string(h.channels) + " channels, " +

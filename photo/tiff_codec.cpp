@@ -205,15 +205,8 @@ void read_codes(TIFF* t, const Layout& L, Memory& m, const std::string& source, 
   }
 }
 
-}  // namespace
-
-PhotoInfo tiff_probe(const std::uint8_t* data, std::size_t size, const std::string& source) {
-  Memory m;
-  m.data = data;
-  m.size = size;
-  TiffPtr t = open(m, "rm", source);
-  if (!t) fail(source, m, "corrupt or unreadable TIFF");
-  const Layout L = layout(t.get(), source);
+/// What the layout of the first image says.
+PhotoInfo info_of(const Layout& L) {
   PhotoInfo info;
   info.format = Format::Tiff;
   info.width = static_cast<int>(std::min<std::uint32_t>(L.width, 0x7fffffff));
@@ -224,23 +217,32 @@ PhotoInfo tiff_probe(const std::uint8_t* data, std::size_t size, const std::stri
   return info;
 }
 
-Photo tiff_decode(const std::uint8_t* data, std::size_t size, const std::string& source, const ReadOptions& options,
-                  Warnings* warnings) {
-  Memory m;
+/// The TIFF in memory, opened; `m` must outlive it.
+TiffPtr open_memory(Memory& m, const std::uint8_t* data, std::size_t size, const std::string& source) {
   m.data = data;
   m.size = size;
   TiffPtr t = open(m, "rm", source);
   if (!t) fail(source, m, "corrupt or unreadable TIFF");
+  return t;
+}
+
+}  // namespace
+
+PhotoInfo tiff_probe(const std::uint8_t* data, std::size_t size, const std::string& source) {
+  Memory m;
+  TiffPtr t = open_memory(m, data, size, source);
+  return info_of(layout(t.get(), source));
+}
+
+Photo tiff_decode(const std::uint8_t* data, std::size_t size, const std::string& source, const ReadOptions& options,
+                  Warnings* warnings) {
+  Memory m;
+  TiffPtr t = open_memory(m, data, size, source);
   if (warnings && TIFFNumberOfDirectories(t.get()) > 1)
     warnings->push_back(source + ": the TIFF has " + std::to_string(TIFFNumberOfDirectories(t.get())) +
                         " images; only the first is read");
   const Layout L = layout(t.get(), source);
-  PhotoInfo info;
-  info.format = Format::Tiff;
-  info.width = static_cast<int>(std::min<std::uint32_t>(L.width, 0x7fffffff));
-  info.height = static_cast<int>(std::min<std::uint32_t>(L.height, 0x7fffffff));
-  info.channels = out_channels(L);
-  info.bit_depth = L.bps == 16 ? 16 : 8;
+  const PhotoInfo info = info_of(L);
   check_limits(info, options, source);
   std::vector<std::uint16_t> codes;
   read_codes(t.get(), L, m, source, codes);
