@@ -69,7 +69,7 @@ set(_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer/shaders_glsl.h)
 add_custom_command(OUTPUT ${_shader_header}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_shader_header} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders
           -DNAMES=${_shader_names} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/view.glsl ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
   COMMENT "Embedding the viewer's shaders (viewer/shaders/*.glsl)"
   VERBATIM)
 

@@ -1,13 +1,12 @@
 #version 330 core
 // Overlay markers: position -> clip space, size in pixels, RGBA through.
+#include "view.glsl"
 layout(location = 0) in vec2 a_pos;
 layout(location = 1) in vec4 a_col;
 layout(location = 2) in float a_size;
-uniform vec4 u_view;
 out vec4 v_col;
 void main() {
-  vec2 t = (a_pos - u_view.xy) / (u_view.zw - u_view.xy);
-  gl_Position = vec4(2.0 * t.x - 1.0, 1.0 - 2.0 * t.y, 0.0, 1.0);
+  gl_Position = view_to_clip(a_pos);
   gl_PointSize = a_size;
   v_col = a_col;
 }

@@ -1,11 +1,11 @@
 #version 330 core
 // The refined surface: mesh position (relative to the origin) -> clip space; working-space colour through.
+// (u_view: x0, y0, x1, y1 relative to the origin.)
+#include "view.glsl"
 layout(location = 0) in vec2 a_pos;
 layout(location = 1) in vec3 a_col;
-uniform vec4 u_view;  // x0, y0, x1, y1 relative to the origin
 out vec3 v_col;
 void main() {
-  vec2 t = (a_pos - u_view.xy) / (u_view.zw - u_view.xy);
-  gl_Position = vec4(2.0 * t.x - 1.0, 1.0 - 2.0 * t.y, 0.0, 1.0);
+  gl_Position = view_to_clip(a_pos);
   v_col = a_col;
 }
