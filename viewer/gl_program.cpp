@@ -11,19 +11,29 @@
 namespace surf2d::viewer {
 namespace {
 
+using GetStatus = void (*)(GLuint, GLenum, GLint*);
+using GetLog = void (*)(GLuint, GLsizei, GLsizei*, GLchar*);
+using Delete = void (*)(GLuint);
+
+/// When `status` of shader or program `id` is false: deletes it and throws
+/// GlError("viewer: the WHAT: LOG").
+void check_status(GLuint id, GLenum status, GetStatus get_status, GetLog get_log, Delete destroy,
+                  const std::string& what) {
+  GLint ok = 0;
+  get_status(id, status, &ok);
+  if (ok) return;
+  char log[4096];
+  get_log(id, sizeof log, nullptr, log);
+  destroy(id);
+  throw GlError("viewer: the " + what + ": " + log);
+}
+
 unsigned compile(const std::string& name, GLenum type, const char* src) {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &src, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw GlError("viewer: the " + name + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") +
-                  " shader does not compile: " + log);
-  }
+  check_status(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
+               name + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader does not compile");
   return s;
 }
 
@@ -44,14 +54,8 @@ unsigned link_program(const std::string& name, const char* vertex_source, const 
   glLinkProgram(p);
   glDeleteShader(v);
   glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    throw GlError("viewer: the " + name + " program does not link: " + log);
-  }
+  check_status(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram,
+               name + " program does not link");
   return p;
 }
 
