@@ -264,20 +264,15 @@ void CornsweetSession::push_undo() {
   redo_.clear();
 }
 
-bool CornsweetSession::undo() {
-  if (undo_.empty()) return false;
-  redo_.push_back(std::move(state_));
-  state_ = std::move(undo_.back());
-  undo_.pop_back();
-  strokes_dirty_ = true;
-  return true;
-}
+bool CornsweetSession::undo() { return step(undo_, redo_); }
 
-bool CornsweetSession::redo() {
-  if (redo_.empty()) return false;
-  undo_.push_back(std::move(state_));
-  state_ = std::move(redo_.back());
-  redo_.pop_back();
+bool CornsweetSession::redo() { return step(redo_, undo_); }
+
+bool CornsweetSession::step(std::vector<State>& from, std::vector<State>& to) {
+  if (from.empty()) return false;
+  to.push_back(std::move(state_));
+  state_ = std::move(from.back());
+  from.pop_back();
   strokes_dirty_ = true;
   return true;
 }

@@ -142,6 +142,8 @@ class CornsweetSession {
   std::shared_ptr<const Entry> entry_of(const PaintedStroke& s) const;
   std::vector<std::shared_ptr<const Entry>> read_stroke_file(const std::string& path) const;
   void push_undo();
+  /// Undo (from undo_ to redo_) or redo (the other way): false when `from` is empty.
+  bool step(std::vector<State>& from, std::vector<State>& to);
 
   photo::Photo photo_;
   std::string photo_path_;

@@ -51,6 +51,16 @@ bool same_attributes(const offset::SideAttributes& a, const offset::SideAttribut
          a.alpha3 == b.alpha3 && a.beta3 == b.beta3 && a.weight == b.weight && a.color == b.color;
 }
 
+/// The number of control points of c; throws "WHAT: point P out of range
+/// (the curve has N)" when `point` is none of them.
+int check_point(const offset::DrawingCurve& c, int point, const char* what) {
+  const int n = static_cast<int>(c.curve.points.size());
+  if (point < 0 || point >= n)
+    throw ArgumentError(std::string(what) + ": point " + std::to_string(point) + " out of range (the curve has " +
+                        std::to_string(n) + ")");
+  return n;
+}
+
 }  // namespace
 
 void ShadingSession::open(const std::filesystem::path& path, const shading::SceneOptions& options) {
@@ -283,10 +293,7 @@ void ShadingSession::record(int layer, int curve, offset::DrawingCurve before, b
 void ShadingSession::insert_point(int after) {
   if (!selection_.any()) throw ArgumentError("no curve is selected");
   const offset::DrawingCurve before = curve_of(selection_);
-  const int n = static_cast<int>(before.curve.points.size());
-  if (after < 0 || after >= n)
-    throw ArgumentError("insert point: point " + std::to_string(after) + " out of range (the curve has " +
-                        std::to_string(n) + ")");
+  const int n = check_point(before, after, "insert point");
   if (!before.curve.closed && after == n - 1)
     throw ArgumentError("insert point: point " + std::to_string(after) +
                         " is the open curve's last point; insert after an earlier point, or move the end point");
@@ -304,10 +311,7 @@ void ShadingSession::insert_point(int after) {
 void ShadingSession::delete_point(int point) {
   if (!selection_.any()) throw ArgumentError("no curve is selected");
   const offset::DrawingCurve before = curve_of(selection_);
-  const int n = static_cast<int>(before.curve.points.size());
-  if (point < 0 || point >= n)
-    throw ArgumentError("delete point: point " + std::to_string(point) + " out of range (the curve has " +
-                        std::to_string(n) + ")");
+  const int n = check_point(before, point, "delete point");
   const int least = before.curve.closed ? 3 : 2;
   if (n <= least)
     throw ArgumentError("delete point: " + std::string(before.curve.closed ? "a closed" : "an open") + " curve keeps at least " +
