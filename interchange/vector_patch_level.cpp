@@ -22,12 +22,13 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
   const double tol = opt.tolerance;
   RefineOptions ro = refine;
   ro.limit = false;
-  std::unique_ptr<EditEvaluator> eval;
-  std::unique_ptr<Refiner> value_refiner;  // fvar: the value mesh's refinement to L
-  BezierPatches patches;
-  std::vector<double> approx_err;  // per face: colour error of the approximation (0 on exact faces)
-  double pos_err = 0, approx_color = 0;
-  int folds = 0;
+  PatchLevel out;
+  std::unique_ptr<EditEvaluator>& eval = out.eval;
+  std::unique_ptr<Refiner>& value_refiner = out.value_refiner;
+  BezierPatches& patches = out.patches;
+  std::vector<double>& approx_err = out.approx_err;
+  double &pos_err = out.pos_err, &approx_color = out.approx_color;
+  int& folds = out.folds;
   for (;;) {
     ro.levels = L;
     eval = std::make_unique<EditEvaluator>(control, edits, ro, strict);
@@ -129,15 +130,7 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
     if (good || L >= L_max || 4.0 * level.num_faces() > static_cast<double>(opt.max_patches)) break;
     ++L;
   }
-  PatchLevel out;
   out.L = L;
-  out.eval = std::move(eval);
-  out.value_refiner = std::move(value_refiner);
-  out.patches = std::move(patches);
-  out.approx_err = std::move(approx_err);
-  out.pos_err = pos_err;
-  out.approx_color = approx_color;
-  out.folds = folds;
   return out;
 }
 
