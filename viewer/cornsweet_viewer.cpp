@@ -33,12 +33,8 @@ constexpr Rgba kEraserColor{1.0f, 0.4f, 0.3f, 0.9f};
 
 }  // namespace
 
-using mode::Clock;
-using mode::ms_since;
-
 int CornsweetViewer::run() {
-  if (!mode::read_script(options_.script, cornsweet_script_action_specs(), &script_.actions)) return 2;
-  script_.scripted = !options_.script.empty();
+  if (!read_script(cornsweet_script_action_specs())) return 2;
   // Open before the window: a bad photo or stroke file is an error of the command (exit 1).
   try {
     if (options_.file.empty()) throw ArgumentError("--cornsweet needs a photograph: surf2d view PHOTO.jpg --cornsweet");
@@ -97,7 +93,7 @@ void CornsweetViewer::frame() {
 void CornsweetViewer::update_result() {
   if (result_dirty_) {
     result_dirty_ = false;
-    const auto t0 = Clock::now();
+    const auto t0 = mode::Clock::now();
     try {
       session_.update();
       failed_ = false;
@@ -105,15 +101,15 @@ void CornsweetViewer::update_result() {
       failed_ = true;
       report_error(e.what());
     }
-    update_ms_ = ms_since(t0);
+    update_ms_ = mode::ms_since(t0);
     picture_dirty_ = overlay_dirty_ = true;
   }
   if (picture_dirty_ && photo_) {
-    const auto t0 = Clock::now();
+    const auto t0 = mode::Clock::now();
     const bool after = !show_.before && !failed_ && session_.has_result();
     const std::vector<std::uint8_t> roles = show_.strokes ? session_.stroke_roles() : std::vector<std::uint8_t>{};
     photo_->upload(after ? session_.result().r.output : session_.photo(), show_.strokes ? &roles : nullptr);
-    upload_ms_ = ms_since(t0);
+    upload_ms_ = mode::ms_since(t0);
     picture_dirty_ = false;
   }
 }

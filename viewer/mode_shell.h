@@ -137,6 +137,12 @@ class Shell {
   explicit Shell(const ViewerOptions& o) : options_(o) {}
 
  protected:
+  /// Reads --script against the mode's `specs`; false after printing the
+  /// error (the command exits 2).
+  bool read_script(const std::vector<ScriptActionSpec>& specs) {
+    script_.scripted = !options_.script.empty();
+    return mode::read_script(options_.script, specs, &script_.actions);
+  }
   /// Opens the window titled `title`, the renderer and then the mode's own GL
   /// objects (`open_layers`); sizes the camera to the framebuffer. Closing
   /// the window while `unsaved()` is refused once with `unsaved_message`

@@ -53,12 +53,8 @@ bool is_shading_drawing(const std::string& path) {
 
 namespace detail {
 
-using mode::Clock;
-using mode::ms_since;
-
 int ShadingViewer::run() {
-  if (!mode::read_script(options_.script, shading_script_action_specs(), &script_.actions)) return 2;
-  script_.scripted = !options_.script.empty();
+  if (!read_script(shading_script_action_specs())) return 2;
   // Open before the window: a bad drawing is an error of the command (exit 1).
   try {
     shading::SceneOptions so;
@@ -103,15 +99,15 @@ void ShadingViewer::update_picture() {
                             !(v.y0 == shown_view_.y0) || !(v.x1 == shown_view_.x1) || !(v.y1 == shown_view_.y1);
   if (view_changed || picture_dirty_) {
     try {
-      const auto t0 = Clock::now();
+      const auto t0 = mode::Clock::now();
       session_.set_view(camera_.view, camera_.width, camera_.height);
       const Image& image = session_.render();
-      render_ms_ = ms_since(t0);
+      render_ms_ = mode::ms_since(t0);
       last_ = session_.last_update();
       last_valid_ = true;
-      const auto t1 = Clock::now();
+      const auto t1 = mode::Clock::now();
       uploaded_px_ = picture_->upload(image, view_changed ? shading::Window{0, 0, image.width, image.height} : last_.recomposed);
-      upload_ms_ = ms_since(t1);
+      upload_ms_ = mode::ms_since(t1);
     } catch (const std::exception& e) {
       report_error(e.what());  // the session took the edit back
       overlay_dirty_ = true;
