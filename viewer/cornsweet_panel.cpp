@@ -12,10 +12,7 @@
 namespace surf2d::viewer::detail {
 
 void CornsweetViewer::draw_ui() {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(360, 0), ImVec2(360, 10000));
-  ImGui::Begin("Cornsweet", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  ImGui::PushItemWidth(170);
+  mode::begin_panel("Cornsweet", 360, 170);
   ImGui::TextWrapped("%s (%d x %d)", session_.photo_path().c_str(), session_.width(), session_.height());
   ImGui::TextWrapped("%d stroke(s): %d edge, %d barrier, %d texture%s", session_.stroke_count(),
               session_.count(strokes::Role::Edge), session_.count(strokes::Role::Barrier), session_.count(strokes::Role::Texture),
@@ -87,15 +84,10 @@ void CornsweetViewer::draw_ui() {
   if (ImGui::Button("Export the edges as shading curves")) export_curves(curves_path_, {});
   if (session_.has_result() && !session_.result().r.warnings.empty() && ImGui::CollapsingHeader("Warnings"))
     for (const auto& w : session_.result().r.warnings) ImGui::TextWrapped("%s", w.c_str());
-  if (!error_.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
-    ImGui::TextWrapped("%s", error_.c_str());
-    ImGui::PopStyleColor();
-  }
+  mode::error_text(error_);
   ImGui::TextWrapped("Paint with the left button; right or middle drag pans, scroll zooms, F fits, Ctrl+S saves "
                      "both files.");
-  ImGui::PopItemWidth();
-  ImGui::End();
+  mode::end_panel();
 }
 
 

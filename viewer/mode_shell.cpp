@@ -1,6 +1,7 @@
 #include "viewer/mode_shell.h"
 
 #include <GL/glew.h>
+#include <imgui.h>
 
 #include <fstream>
 #include <iterator>
@@ -70,6 +71,31 @@ View view_rect(const ActionCall& a) {
   const auto& r = a.need("rect");
   if (!r.is_array() || r.size() != 4) throw ArgumentError(a.where + ": \"rect\" must be [x0, y0, x1, y1]");
   return View{r[0].get<double>(), r[1].get<double>(), r[2].get<double>(), r[3].get<double>()};
+}
+
+void zoom(Camera& camera, const ActionCall& a) {
+  Vec2 at{camera.width / 2.0, camera.height / 2.0};
+  if (a.j.contains("at")) at = a.vec2("at");
+  camera.zoom_about(at, a.need("factor").get<double>());
+}
+
+void begin_panel(const char* title, float width, float item_width) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, 10000));
+  ImGui::Begin(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushItemWidth(item_width);
+}
+
+void end_panel() {
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+void error_text(const std::string& error) {
+  if (error.empty()) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
+  ImGui::TextWrapped("%s", error.c_str());
+  ImGui::PopStyleColor();
 }
 
 int wait_frames(const ActionCall& a) { return std::max(0, a.need("frames").get<int>()); }

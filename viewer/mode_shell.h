@@ -106,6 +106,9 @@ void script_step(V& v, const std::vector<Row>& rows, ScriptState& st, int* exit_
 
 /// "view": the action's "rect" [x0, y0, x1, y1].
 View view_rect(const ActionCall& a);
+/// "zoom": the camera zoomed by "factor" about "at" (pixels; default the
+/// middle of the view).
+void zoom(Camera& camera, const ActionCall& a);
 /// "wait": the action's "frames" (at least 0).
 int wait_frames(const ActionCall& a);
 /// " [LABEL]" for a "stats" action with a "label", else "".
@@ -113,6 +116,13 @@ std::string stats_label(const ActionCall& a);
 /// "quit": sets *quit; with unsaved `what` ("changes", "strokes") and no
 /// "discard": true, says so and sets *exit_code 1.
 void quit(const ActionCall& a, bool unsaved, const std::string& what, int* exit_code, bool* quit);
+
+/// A mode's panel: an auto-resized window `title` at the top left, `width`
+/// pixels wide, its items `item_width` wide; end_panel() closes it.
+void begin_panel(const char* title, float width, float item_width);
+void end_panel();
+/// The last error, in red, if there is one.
+void error_text(const std::string& error);
 
 /// The checks of an "expect" action: the first failure is kept. Checks
 /// "error_contains" and "no_error" against the last error at once.

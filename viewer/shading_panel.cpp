@@ -11,10 +11,7 @@
 namespace surf2d::viewer::detail {
 
 void ShadingViewer::draw_ui() {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, 10000));
-  ImGui::Begin("Shading", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  ImGui::PushItemWidth(150);
+  mode::begin_panel("Shading", 340, 150);
   const shading::ShadingDrawing& d = session_.drawing();
   int curves = 0, regions = 0;
   for (const auto& l : d.layers) {
@@ -144,13 +141,8 @@ void ShadingViewer::draw_ui() {
   ImGui::InputText("save as", save_buffer_, sizeof save_buffer_);
   if (!session_.warnings().empty() && ImGui::CollapsingHeader("Warnings"))
     for (const auto& w : session_.warnings()) ImGui::TextWrapped("%s", w.c_str());
-  if (!error_.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
-    ImGui::TextWrapped("%s", error_.c_str());
-    ImGui::PopStyleColor();
-  }
-  ImGui::PopItemWidth();
-  ImGui::End();
+  mode::error_text(error_);
+  mode::end_panel();
 }
 
 

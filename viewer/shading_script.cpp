@@ -173,11 +173,7 @@ struct ShadingViewer::Actions {
   }
   static void view(ShadingViewer& v, const ActionCall& a) { v.camera_.fit(mode::view_rect(a)); }
   static void fit(ShadingViewer& v, const ActionCall&) { v.fit(); }
-  static void zoom(ShadingViewer& v, const ActionCall& a) {
-    Vec2 at{v.camera_.width / 2.0, v.camera_.height / 2.0};
-    if (a.j.contains("at")) at = a.vec2("at");
-    v.camera_.zoom_about(at, a.need("factor").get<double>());
-  }
+  static void zoom(ShadingViewer& v, const ActionCall& a) { mode::zoom(v.camera_, a); }
   static void pan(ShadingViewer& v, const ActionCall& a) { v.camera_.pan(a.vec2("delta")); }
   static void wait(ShadingViewer& v, const ActionCall& a) { v.script_.wait_frames = mode::wait_frames(a); }
   static void stats(ShadingViewer& v, const ActionCall& a) {
