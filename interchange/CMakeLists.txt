@@ -14,11 +14,15 @@ surf2d_library(interchange
   SOURCES
     colour_difference.cpp
     vector_surface.cpp
+    vector_patch_level.cpp
+    vector_colour_errors.cpp
+    vector_skirt.cpp
     patch_stream.cpp
     vector_export.cpp
     cairo_export.cpp
     svg_export.cpp
     svg_import.cpp
+    svg_import_fit.cpp
     bicubic_slopes.cpp
     lieng_off.cpp
     fash_obj.cpp

@@ -69,7 +69,7 @@ set(_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer/shaders_glsl.h)
 add_custom_command(OUTPUT ${_shader_header}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_shader_header} -DSHADER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders
           -DNAMES=${_shader_names} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/view.glsl ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
   COMMENT "Embedding the viewer's shaders (viewer/shaders/*.glsl)"
   VERBATIM)
 
@@ -94,10 +94,16 @@ surf2d_library(viewer
     panels.cpp
     edit_overlay.cpp
     shading_session.cpp
-    shading_viewer.cpp
+    shading_overlay.cpp
     mode_shell.cpp
+    picture_layers.cpp
+    shading_viewer.cpp
+    shading_panel.cpp
+    shading_script.cpp
     cornsweet_session.cpp
     cornsweet_viewer.cpp
+    cornsweet_panel.cpp
+    cornsweet_script.cpp
     ${_shader_header}
     ${_backend_sources}
   PUBLIC_DEPS surf2d_strokes surf2d_shading surf2d_edits surf2d_gradmesh surf2d_subdivide surf2d_halfedge nlohmann_json::nlohmann_json

@@ -1,3 +1,5 @@
+// The shading mode's session (shading_session.h): the drawing, the selection,
+// the edits with undo / redo, saving. Its overlay is shading_overlay.cpp.
 #include "viewer/shading_session.h"
 
 #include <algorithm>
@@ -49,12 +51,15 @@ bool same_attributes(const offset::SideAttributes& a, const offset::SideAttribut
          a.alpha3 == b.alpha3 && a.beta3 == b.beta3 && a.weight == b.weight && a.color == b.color;
 }
 
-const Rgba kCurveColor{1.0f, 0.85f, 0.1f, 0.95f};
-const Rgba kSelectedColor{0.2f, 0.9f, 1.0f, 1.0f};
-const Rgba kOutlineColor{0.75f, 0.75f, 0.75f, 0.8f};
-const Rgba kMeshColor{0.1f, 0.1f, 0.1f, 0.55f};
-const Rgba kFalloffColor{1.0f, 0.3f, 0.6f, 0.9f};
-const Rgba kPointColor{1.0f, 1.0f, 1.0f, 1.0f};
+/// The number of control points of c; throws "WHAT: point P out of range
+/// (the curve has N)" when `point` is none of them.
+int check_point(const offset::DrawingCurve& c, int point, const char* what) {
+  const int n = static_cast<int>(c.curve.points.size());
+  if (point < 0 || point >= n)
+    throw ArgumentError(std::string(what) + ": point " + std::to_string(point) + " out of range (the curve has " +
+                        std::to_string(n) + ")");
+  return n;
+}
 
 }  // namespace
 
@@ -288,10 +293,7 @@ void ShadingSession::record(int layer, int curve, offset::DrawingCurve before, b
 void ShadingSession::insert_point(int after) {
   if (!selection_.any()) throw ArgumentError("no curve is selected");
   const offset::DrawingCurve before = curve_of(selection_);
-  const int n = static_cast<int>(before.curve.points.size());
-  if (after < 0 || after >= n)
-    throw ArgumentError("insert point: point " + std::to_string(after) + " out of range (the curve has " +
-                        std::to_string(n) + ")");
+  const int n = check_point(before, after, "insert point");
   if (!before.curve.closed && after == n - 1)
     throw ArgumentError("insert point: point " + std::to_string(after) +
                         " is the open curve's last point; insert after an earlier point, or move the end point");
@@ -309,10 +311,7 @@ void ShadingSession::insert_point(int after) {
 void ShadingSession::delete_point(int point) {
   if (!selection_.any()) throw ArgumentError("no curve is selected");
   const offset::DrawingCurve before = curve_of(selection_);
-  const int n = static_cast<int>(before.curve.points.size());
-  if (point < 0 || point >= n)
-    throw ArgumentError("delete point: point " + std::to_string(point) + " out of range (the curve has " +
-                        std::to_string(n) + ")");
+  const int n = check_point(before, point, "delete point");
   const int least = before.curve.closed ? 3 : 2;
   if (n <= least)
     throw ArgumentError("delete point: " + std::string(before.curve.closed ? "a closed" : "an open") + " curve keeps at least " +
@@ -535,74 +534,6 @@ void ShadingSession::save(const std::string& path) {
     saved_pos_ = undo_pos_;
     dirty_ = false;
   }
-}
-
-Overlay ShadingSession::overlay(const ShadingOverlayFlags& flags, double pixel) const {
-  Overlay o;
-  if (!loaded()) return o;
-  auto line = [&](Vec2 a, Vec2 b, const Rgba& c) {
-    o.line_points.push_back(a);
-    o.line_points.push_back(b);
-    o.line_colors.push_back(c);
-    o.line_colors.push_back(c);
-  };
-  auto polyline = [&](const std::vector<Vec2>& pts, bool closed, const Rgba& c) {
-    for (size_t k = 0; k + 1 < pts.size(); ++k) line(pts[k], pts[k + 1], c);
-    if (closed && pts.size() > 2) line(pts.back(), pts.front(), c);
-  };
-  const auto& layers = drawing().layers;
-  for (int l = 0; l < static_cast<int>(layers.size()); ++l) {
-    const shading::Layer& layer = layers[l];
-    if (flags.meshes || flags.falloff) {
-      std::vector<int> mesh_index;
-      (void)layer.meshed(&mesh_index);
-      for (const offset::ControlMesh& cm : scene_->meshes(l)) {
-        const Mesh& m = cm.mesh;
-        if (flags.meshes)
-          for (int f = 0; f < m.num_faces(); ++f) {
-            const int b = m.face_offsets[f], e = m.face_offsets[f + 1];
-            for (int k = b; k < e; ++k)
-              line(m.positions[m.face_vertices[k]], m.positions[m.face_vertices[k + 1 < e ? k + 1 : b]], kMeshColor);
-          }
-        if (flags.falloff && cm.rows == 4) {
-          // P_{i,3}: row 2 (0-based) of every column, along each strip.
-          std::map<int, int> row3;  // column -> vertex
-          for (size_t v = 0; v < cm.vertex_row.size(); ++v)
-            if (cm.vertex_row[v] == 2) row3.emplace(cm.vertex_column[v], static_cast<int>(v));
-          for (const auto& strip : cm.strips) {
-            std::vector<Vec2> pts;
-            for (int k = 0; k < strip.count; ++k) {
-              const auto it = row3.find(strip.first + k);
-              if (it != row3.end()) pts.push_back(m.positions[it->second]);
-            }
-            polyline(pts, strip.closed, kFalloffColor);
-          }
-        }
-      }
-    }
-    const std::vector<int>& levels = scene_->curve_levels(l);
-    for (int c = 0; c < static_cast<int>(layer.curves.curves.size()); ++c) {
-      offset::Curve curve = layer.curves.curves[c].curve;
-      const bool selected = selection_.any() && selection_.layer == l && selection_.curve == c;
-      if (selected && preview_) curve.points[preview_->point] = preview_->to;
-      const bool outline = layer.roles[c] == shading::CurveRole::Outline;
-      if (flags.curves || selected) {
-        const int lev = c < static_cast<int>(levels.size()) ? levels[c] : 3;
-        polyline(shading::limit_polyline(curve, lev), curve.closed,
-                 selected ? kSelectedColor : outline ? kOutlineColor : kCurveColor);
-      }
-      if (selected) polyline(curve.points, curve.closed, Rgba{kSelectedColor[0], kSelectedColor[1], kSelectedColor[2], 0.5f});
-      if (flags.points || selected)
-        for (int i = 0; i < static_cast<int>(curve.points.size()); ++i) {
-          const bool sel_point = selected && selection_.point == i;
-          o.points.push_back(curve.points[i]);
-          o.point_colors.push_back(sel_point ? kSelectedColor : curve.corner[i] ? Rgba{1, 0.5f, 0.1f, 1} : kPointColor);
-          o.point_sizes.push_back(sel_point ? 11.0f : selected ? 8.0f : 6.0f);
-        }
-    }
-  }
-  (void)pixel;
-  return o;
 }
 
 }  // namespace surf2d::viewer
