@@ -50,7 +50,7 @@ Counts counts(const Mesh& m) {
 
 void guard_memory(const MemoryEstimate& estimate, const std::string& stage, const Blame& blame) {
   const double limit = memory_limit();
-  const std::string& hint = command_memory_hint();
+  const std::string& hint = blame.hint ? *blame.hint : command_memory_hint();
   if (std::getenv("SURF2D_MEMORY_REPORT"))
     std::cerr << "surf2d: memory: " << stage << ": estimated peak " << estimate.bytes() / kMiB << " MiB ("
               << estimate.breakdown() << "); limit " << format_bytes(limit) << "\n";
@@ -64,7 +64,7 @@ void guard_memory(const MemoryEstimate& estimate, const std::string& stage, cons
   throw InputError(message);
 }
 
-void add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOptions& o, double factor) {
+long long add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOptions& o, double factor) {
   const Counts k = counts(mesh);
   const int levels = std::max(o.levels, o.scheme == Scheme::CatmullClark && o.interpolate_positions ? 1 : 0);
   const RefineEstimate est = estimate_refinement(static_cast<long long>(k.v), static_cast<long long>(k.e),
@@ -73,6 +73,7 @@ void add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOpti
   estimate.add("the refinement to level " + std::to_string(o.levels) + ", which would have " +
                    std::to_string(est.vertices.back()) + " vertices and " + std::to_string(est.faces.back()) + " faces",
                factor * refine_bytes(mesh, o));
+  return est.faces.back();
 }
 
 // The process at start: 45 MiB resident with every module linked (photo and

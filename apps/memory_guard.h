@@ -17,6 +17,7 @@
 // The models (bytes per element) were measured with the peak resident set of
 // the commands on meshes of 10^3 to 10^6 faces (tests/apps/memory_test.cpp).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ using surf2d::MemoryEstimate;
 struct Blame {
   bool usage = false;
   std::string prefix, suffix;
+  /// What to do, instead of the command's memory hint (when the hint's
+  /// options cannot help at this stage).
+  std::optional<std::string> hint;
 };
 
 /// Prints the estimate when SURF2D_MEMORY_REPORT is set (`stage` says which
@@ -47,8 +51,14 @@ struct Blame {
 void guard_memory(const MemoryEstimate& estimate, const std::string& stage, const Blame& blame = {});
 
 /// Adds refine_bytes() as "the refinement to level N, which would have V
-/// vertices and F faces".
-void add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOptions& options, double factor = 1);
+/// vertices and F faces"; returns F.
+long long add_refinement(MemoryEstimate& estimate, const Mesh& mesh, const RefineOptions& options, double factor = 1);
+/// Vector export's patches per face of the patch level (lattice, colour
+/// grids, splits, the writer's buffers), beyond the refinement's own term:
+/// measured peaks minus the rest came to 1.5 KiB (a 360k-quad level 1) and
+/// 4.9 KiB (the 540k faces of a 20k-triangle grid's level 2, more of them
+/// split); 5.5 KiB a face keeps the estimate above both.
+inline constexpr double kVectorBytesPerPatchFace = 5632;
 
 /// Largest mesh or drawing file any command reads (2 GiB).
 inline constexpr double kMaxInputFileBytes = 2.0 * 1024 * 1024 * 1024;

@@ -14,6 +14,7 @@
 
 #include "apps/common.h"
 #include "apps/diagnostics.h"
+#include "apps/memory_guard.h"
 #include "apps/view_fit.h"
 #include "edits/mesh_file.h"
 #include "gradmesh/view.h"
@@ -76,6 +77,31 @@ inline void write_vector_output(const MeshWithEdits& file, const RefineOptions& 
   vo.tolerance = args.tolerance;
   if (args.patch_level >= 0) vo.level = args.patch_level;
   vo.threads = refine.threads;
+  {
+    // The patches come from the refinement to the patch level (at least the
+    // first one; deeper levels are tried only while patches are too coarse,
+    // each guarded by the refiner's own budget): refuse what cannot fit with
+    // the estimate and what to do, as `render` does.
+    const int first = first_patch_level(file.mesh, file.edits, refine.scheme);
+    RefineOptions at = refine;
+    at.levels = std::max(first, args.patch_level);
+    at.limit = true;
+    MemoryEstimate e;
+    e.add("the program", baseline_bytes()).add("the mesh", mesh_bytes(file.mesh));
+    const long long faces = add_refinement(e, file.mesh, at);
+    e.add("the patches of its " + std::to_string(faces) + " faces", kVectorBytesPerPatchFace * static_cast<double>(faces));
+    Blame blame;
+    if (at.levels == first)  // (no lower --patch-level to suggest)
+      blame.hint = "level " + std::to_string(first) + " is the first level whose faces can all be patches (" +
+                   to_string(refine.scheme) + " scheme); " +
+                   (refine.scheme == Scheme::Ternary ? "--scheme catmull-clark or binary refines less, or "
+                                                     : std::string()) +
+                   "split the mesh into smaller ones";
+    else
+      blame.hint = "use a lower --patch-level (the first whose faces can all be patches is " +
+                   std::to_string(first) + ")";
+    guard_memory(e, "building the patches of " + output, blame);
+  }
   Warnings warnings;
   const VectorSurface surface = build_vector_surface(file.mesh, file.edits, refine, vo, &warnings);
   warn_all(warnings, input);

@@ -320,6 +320,21 @@ std::string VectorExportReport::summary() const {
   return os.str();
 }
 
+int first_patch_level(const Mesh& control, const Edits& edits, Scheme scheme) {
+  const int fc = first_cc(scheme);
+  int level = fc;
+  bool nonquad = false;
+  for (int f = 0; f < control.num_faces(); ++f) nonquad = nonquad || control.face_size(f) != 4;
+  if (nonquad && scheme != Scheme::Binary) level = fc + 1;
+  double max_s = 0;
+  for (const auto& [e, s] : control.sharpness)
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
+  for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
+  level = std::max(level, fc + static_cast<int>(std::ceil(max_s)));
+  return std::max(level, edits.max_level());
+}
+
 VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                                    const VectorExportOptions& opt, Warnings* warnings) {
   if (!(opt.tolerance > 0) || !std::isfinite(opt.tolerance))
@@ -345,18 +360,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     value_mesh = build_fvar_mesh(control, refine.corner_rule);
   }
   // --- 1. The first usable patch level. ------------------------------------
-  const int fc = first_cc(refine.scheme);
-  int L0 = fc;
-  bool nonquad = false;
-  for (int f = 0; f < control.num_faces(); ++f) nonquad = nonquad || control.face_size(f) != 4;
-  if (nonquad && refine.scheme != Scheme::Binary) L0 = fc + 1;
-  double max_s = 0;
-  for (const auto& [e, s] : control.sharpness)
-    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
-  for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
-    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
-  L0 = std::max(L0, fc + static_cast<int>(std::ceil(max_s)));
-  L0 = std::max(L0, edits.max_level());
+  const int L0 = first_patch_level(control, edits, refine.scheme);
   int L = L0;
   if (opt.level) {
     if (*opt.level < L0) {

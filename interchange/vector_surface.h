@@ -137,6 +137,12 @@ struct VectorSurface {
 /// clip partly covers. O(outline points).
 TensorPatches skirt_patches(const VectorSurface& surface, double width);
 
+/// The first level whose faces can all be patches (build_vector_surface()'s
+/// starting level): the first all-quad level after the special steps of
+/// `scheme` (one more for n-gons, except binary), with every finite crease or
+/// corner sharpness resolved and every edit applied. O(faces + sharp elements).
+int first_patch_level(const Mesh& control, const Edits& edits, Scheme scheme);
+
 /// Builds the patches of a validated control mesh with its edits. `refine`
 /// gives the scheme, corner rule, interpolate_positions (levels and limit are
 /// ignored) and the working space is control.space. Edits that cannot be

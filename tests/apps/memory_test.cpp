@@ -185,6 +185,35 @@ TEST(MemoryGuard, RefusesUpFrontWithTheEstimateAndTheLimit) {
   EXPECT_NE(bad.err.find("SURF2D_MEMORY_LIMIT='lots'"), std::string::npos) << bad.err;
 }
 
+// Vector export refines to its patch level: refused up front like render
+// (it used to reach the refiner's 8 GiB budget and exit 2 with "Use fewer
+// levels", an option convert does not have), with advice that fits.
+TEST(MemoryGuard, VectorExportIsRefusedWithTheEstimate) {
+  ScratchDir dir;
+  const std::string g120 = grid(dir, 120).string();
+  const fs::path pdf = dir / "out.pdf";
+  // (reading fits in 60 MiB; the 130k patches of level 1 do not)
+  const Measured m = measure({"convert", g120, pdf.string()}, dir, {"SURF2D_MEMORY_LIMIT=200M"});
+  EXPECT_EQ(m.code, 1) << m.err;
+  EXPECT_NE(m.err.find("would need about"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("the refinement to level 1, which would have"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("the patches of its 129600 faces"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("level 1 is the first level whose faces can all be patches (ternary scheme); --scheme "
+                       "catmull-clark or binary refines less"),
+            std::string::npos)
+      << m.err;
+  EXPECT_FALSE(fs::exists(pdf));
+  // A deeper --patch-level asked for: the command's own advice.
+  const Measured deep = measure({"render", g120, "-o", pdf.string(), "--patch-level", "3"}, dir,
+                                {"SURF2D_MEMORY_LIMIT=200M"});
+  EXPECT_EQ(deep.code, 1) << deep.err;
+  EXPECT_NE(deep.err.find("the refinement to level 3"), std::string::npos) << deep.err;
+  EXPECT_NE(deep.err.find("use a lower --patch-level (the first whose faces can all be patches is 1)"),
+            std::string::npos)
+      << deep.err;
+  EXPECT_FALSE(fs::exists(pdf));
+}
+
 TEST(MemoryGuard, AHugeNgonIsRefusedWithTheEstimate) {
   // The ternary step's face points read every vertex of their face: a
   // 40000-gon needs ~20 GiB for its tables (it used to grow until the kernel
