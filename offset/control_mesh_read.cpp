@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/json_read.h"
+#include "core/utf8.h"
 #include "halfedge/detail/text_scan.h"
 #include "offset/control_mesh.h"
 
@@ -138,6 +139,9 @@ std::vector<ControlMesh> read_obj(std::string_view text, const std::string& file
     if (tok[0] == "o" || tok[0] == "g") {
       if (!out.empty()) base += out.back().mesh.num_vertices();
       out.emplace_back();
+      if (tok.size() > 1 && !valid_utf8(tok[1]))
+        fail("the mesh name " + quoted_text(tok[1], 40, QuoteBytes::Ascii) +
+             " is not UTF-8 text; rename the 'o' group (names are written to JSON, which needs UTF-8)");
       out.back().name = tok.size() > 1 ? std::string(tok[1]) : "mesh" + std::to_string(out.size() - 1);
       first_line.push_back(ln);
     } else if (tok[0] == "v") {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/atomic_file.h"
+#include "core/errors.h"
 #include "offset/drawing_json.h"
 
 namespace surf2d::offset {
@@ -14,7 +15,7 @@ using json_io::json;
 
 std::string DrawingCurve::label(int index) const {
   std::string s = "curves[" + std::to_string(index) + "]";
-  if (!name.empty()) s += " '" + name + "'";
+  if (!name.empty()) s += " " + quoted_text(name, 120);  // (printable: a name may hold any character)
   return s;
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "offset/check.h"
+#include "offset/control_mesh.h"
 #include "offset/offset.h"
 #include "parse_error.h"
 
@@ -229,4 +230,31 @@ TEST(Scaling, LongZigZagGivesCleanSolution1Meshes) {
   EXPECT_TRUE(r.check.ok());
   EXPECT_EQ(r.meshes.size(), 2u);
   EXPECT_EQ(r.safety_net_columns, 0);
+}
+
+// Fuzz findings (fuzz/regressions/control_meshes, fuzz/regressions/drawing):
+// an OBJ group name that is not UTF-8 could be read but not written back as
+// JSON (nlohmann refuses such strings); a curve name with a control
+// character reached messages raw.
+TEST(OffsetRange, ControlMeshNamesMustBeUtf8AndCurveNamesArePrintedSafely) {
+  const std::string obj = "o good\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no \xff\xfe_name\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 4 5 6\n";
+  try {
+    (void)parse_control_meshes(obj, "meshes.obj");
+    FAIL() << "an invalid UTF-8 name was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("meshes.obj:6"), std::string::npos) << m;
+    EXPECT_NE(m.find("'\\xff\\xfe_name' is not UTF-8 text"), std::string::npos) << m;
+  }
+  // UTF-8 names are kept and written back.
+  const auto ok = parse_control_meshes("o gr\xc3\xbcn\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "meshes.obj");
+  ASSERT_EQ(ok.size(), 1u);
+  EXPECT_EQ(ok[0].name, "gr\xc3\xbcn");
+  EXPECT_EQ(parse_control_meshes(control_meshes_to_json(ok), "back.json")[0].name, ok[0].name);
+  // A curve name with DEL and a quote: shown escaped, so the quoted part ends where it seems to.
+  DrawingCurve c;
+  c.name = "a\x7f'b";
+  EXPECT_EQ(c.label(3), "curves[3] 'a\\x7f\\x27b'");
+  c.name = "eye";
+  EXPECT_EQ(c.label(0), "curves[0] 'eye'");
 }
