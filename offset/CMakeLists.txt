@@ -13,6 +13,7 @@ surf2d_library(offset
     check.cpp
     columns.cpp
     solution1.cpp
+    solution1_crossings.cpp
     solution2.cpp
     offset.cpp
     svg.cpp

@@ -7,12 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <limits>
-#include <map>
-#include <set>
 #include <vector>
 
+#include "offset/detail/crossings.h"
 #include "offset/detail/mesher.h"
 #include "offset/geometry.h"
 
@@ -111,46 +109,18 @@ double Mesher::union_exit(const Col& c, double max_t) const {
   return t_cell;
 }
 
-/// Solution 1, step 2 (Eq. 4.4 and the lowest-intersection-count pairing).
+/// Solution 1, step 2 (Eq. 4.4 and the lowest-intersection-count pairing,
+/// detail/crossings.h).
 void Mesher::resolve_intersections() {
   const int n = static_cast<int>(cols_.size());
-  auto crosses = [&](int i, int k, double& ti, double& tk) {
-    const Col &a = cols_[i], &b = cols_[k];
-    if (a.q == b.q || a.outer == b.outer || a.outer == a.q || b.outer == b.q) return false;
-    const auto hit = line_intersection(a.q, a.outer - a.q, b.q, b.outer - b.q);
-    if (!hit) return false;
-    ti = hit->t;
-    tk = hit->u;
-    const double eps = 1e-12;
-    return ti > eps && ti <= 1 && tk > eps && tk <= 1;
-  };
-  // Sweep over x for candidate pairs.
-  auto pairs = [&]() {
-    std::vector<std::pair<int, int>> out;
-    std::vector<int> order(n);
-    for (int i = 0; i < n; ++i) order[i] = i;
-    auto x0 = [&](int i) { return std::min(cols_[i].q.x, cols_[i].outer.x); };
-    auto x1 = [&](int i) { return std::max(cols_[i].q.x, cols_[i].outer.x); };
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return x0(a) < x0(b); });
-    std::vector<int> active;
-    for (int i : order) {
-      active.erase(std::remove_if(active.begin(), active.end(), [&](int k) { return x1(k) < x0(i); }), active.end());
-      const double y0 = std::min(cols_[i].q.y, cols_[i].outer.y), y1 = std::max(cols_[i].q.y, cols_[i].outer.y);
-      for (int k : active) {
-        if (std::max(cols_[k].q.y, cols_[k].outer.y) < y0 || std::min(cols_[k].q.y, cols_[k].outer.y) > y1) continue;
-        double a, b;
-        if (crosses(i, k, a, b)) out.push_back({std::min(i, k), std::max(i, k)});
-      }
-      active.push_back(i);
-    }
-    return out;
-  };
+  std::vector<Ray> rays(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) rays[i] = {cols_[i].q, cols_[i].outer, cols_[i].tagged};
   // (a) rays crossing a tagged ray become fans onto its end point.
   {
     std::vector<std::pair<double, Vec2>> snap(n, {2.0, Vec2{}});
-    for (auto [i, k] : pairs()) {
+    for (auto [i, k] : crossing_pairs(rays)) {
       double ti = 0, tk = 0;
-      if (!crosses(i, k, ti, tk)) continue;
+      if (!rays_cross(rays[i], rays[k], ti, tk)) continue;
       // Eq. 4.4, as long as the new L_i still leaves Q_i into its own side
       if (cols_[k].tagged && !cols_[i].tagged && ti < snap[i].first && cols_[i].valid(cols_[k].outer - cols_[i].q))
         snap[i] = {ti, cols_[k].outer};
@@ -158,170 +128,13 @@ void Mesher::resolve_intersections() {
         snap[k] = {tk, cols_[i].outer};
     }
     for (int i = 0; i < n; ++i)
-      if (snap[i].first <= 1) cols_[i].outer = snap[i].second;
+      if (snap[i].first <= 1) cols_[i].outer = rays[i].outer = snap[i].second;
   }
   // (b) the remaining crossings: truncate the pair with the lowest count
   // (the crossings on both rays between their base points and the pair's
-  // intersection), repeatedly. Truncating only shortens rays, so crossings
-  // only disappear and counts only fall: the crossing pairs are found once and
-  // then maintained incrementally, in an indexed heap of pairs keyed by
-  // (count, i, k) whose entry is updated whenever a pair's count changes.
-  // Each hit also holds the pair's parameter on the other ray, and counts
-  // are binary searches in the sorted hits, so re-keying the pairs of a ray
-  // with h crossings costs O(h log h), not O(h^2) (an open curve of
-  // thousands of control points on a wavy line has rays crossing hundreds of
-  // others). O((P + C) log P) for P crossing pairs and C count changes.
-  struct Hit {
-    int other;
-    int slot;  // the pair's entry in the heap below (the same in both rays' hits)
-    double t;  // parameter along this ray
-    double u;  // parameter along the other ray
-  };
-  const auto hit_order = [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); };
-  std::vector<std::vector<Hit>> hits(n);  // per ray, sorted by (t, other)
-  int num_pairs = 0;
-  for (auto [i, k] : pairs()) {
-    double ti = 0, tk = 0;
-    if (!crosses(i, k, ti, tk)) continue;
-    hits[i].push_back({k, num_pairs, ti, tk});
-    hits[k].push_back({i, num_pairs, tk, ti});
-    ++num_pairs;
-  }
-  for (auto& h : hits) std::sort(h.begin(), h.end(), hit_order);
-  auto find_hit = [&](int i, int k) -> const Hit* {
-    for (const Hit& h : hits[i])
-      if (h.other == k) return &h;
-    return nullptr;
-  };
-  auto count_before = [&](int i, double t) {  // hits on ray i before parameter t
-    const auto& h = hits[i];
-    return static_cast<int>(std::partition_point(h.begin(), h.end(), [t](const Hit& x) { return x.t < t; }) - h.begin());
-  };
-  // The crossing pairs in an indexed binary min-heap by (count, i, k), i < k:
-  // a pair's entry is updated in place when its count changes, so the heap
-  // holds one entry per live pair (the lazy std::priority_queue it replaces
-  // held one per change, a million for 4,000 columns of a wavy curve, and
-  // its pops were cache misses). Pairs leave it when popped.
-  struct PairHeap {
-    std::vector<std::array<int, 3>> item;  // slot -> (count, i, k)
-    std::vector<int> pos;                  // slot -> index in heap, -1 when not in it
-    std::vector<int> heap;                 // slots
-    explicit PairHeap(int slots) : item(static_cast<size_t>(slots)), pos(static_cast<size_t>(slots), -1) {}
-    bool before(int a, int b) const { return item[a] < item[b]; }
-    void place(size_t x, int slot) {
-      heap[x] = slot;
-      pos[slot] = static_cast<int>(x);
-    }
-    void up(size_t x) {
-      const int s = heap[x];
-      while (x > 0 && before(s, heap[(x - 1) / 2])) {
-        place(x, heap[(x - 1) / 2]);
-        x = (x - 1) / 2;
-      }
-      place(x, s);
-    }
-    void down(size_t x) {
-      const int s = heap[x];
-      for (;;) {
-        size_t c = 2 * x + 1;
-        if (c >= heap.size()) break;
-        if (c + 1 < heap.size() && before(heap[c + 1], heap[c])) ++c;
-        if (!before(heap[c], s)) break;
-        place(x, heap[c]);
-        x = c;
-      }
-      place(x, s);
-    }
-    void add(int slot, int key, int i, int k) {
-      item[slot] = {key, i, k};
-      heap.push_back(slot);
-      up(heap.size() - 1);
-    }
-    /// The pair's count is `key` now (a pair not in the heap goes in).
-    void set(int slot, int key, int i, int k) {
-      if (pos[slot] < 0) return add(slot, key, i, k);
-      const int old = item[slot][0];
-      if (old == key) return;
-      item[slot][0] = key;
-      if (key < old) up(static_cast<size_t>(pos[slot]));
-      else down(static_cast<size_t>(pos[slot]));
-    }
-    int pop() {
-      const int top = heap.front();
-      pos[top] = -1;
-      const int last = heap.back();
-      heap.pop_back();
-      if (!heap.empty()) {
-        place(0, last);
-        down(0);
-      }
-      return top;
-    }
-  };
-  PairHeap queue(num_pairs);
-  auto push_hit = [&](int i, const Hit& h) {  // the pair (i, h.other), with h in hits[i]: its current count
-    const int key = count_before(i, h.t) + count_before(h.other, h.u);
-    queue.set(h.slot, key, std::min(i, h.other), std::max(i, h.other));
-  };
-  for (int i = 0; i < n; ++i)
-    for (const Hit& h : hits[i])
-      if (i < h.other) push_hit(i, h);
-  // Re-tests every pair of ray i after its outer point moved; the counts on
-  // ray i and on its partners' rays may have changed: every pair on them is
-  // pushed (a push of an unchanged count does nothing; a pair not in the
-  // heap, see the loop below, goes back in). A partner's hit with i is found
-  // by binary search in its sorted list.
-  struct Partner {
-    int k, slot;
-    double t;  // the parameter of the hit with i on k
-  };
-  std::vector<Partner> partners;
-  auto refresh = [&](int i) {
-    partners.clear();
-    for (const Hit& h : hits[i]) partners.push_back({h.other, h.slot, h.u});
-    hits[i].clear();
-    for (const Partner& p : partners) {
-      auto& hk = hits[p.k];
-      auto at = std::lower_bound(hk.begin(), hk.end(), Hit{i, p.slot, p.t, 0.0}, hit_order);
-      if (at == hk.end() || at->other != i)  // (not where its twin says: search)
-        at = std::find_if(hk.begin(), hk.end(), [&](const Hit& h) { return h.other == i; });
-      if (at != hk.end()) hk.erase(at);
-      double ti = 0, tk = 0;
-      if (crosses(i, p.k, ti, tk)) {
-        hits[i].push_back({p.k, p.slot, ti, tk});
-        const Hit h{i, p.slot, tk, ti};
-        hk.insert(std::upper_bound(hk.begin(), hk.end(), h, hit_order), h);
-      }
-    }
-    std::sort(hits[i].begin(), hits[i].end(), hit_order);
-    for (const Hit& h : hits[i]) push_hit(i, h);
-    for (const Partner& p : partners)
-      for (const Hit& h : hits[p.k]) push_hit(p.k, h);
-  };
-  for (int iter = 0; iter < 4 * n + 10 && !queue.heap.empty();) {
-    const int slot = queue.pop();
-    const auto [key, i, k] = queue.item[static_cast<size_t>(slot)];
-    const Hit* hi = find_hit(i, k);
-    if (!hi) continue;  // no longer crossing
-    // a count that changed without a push (a hit dropped below): the pair
-    // waits out of the heap until a refresh of its rays pushes it again
-    if (count_before(i, hi->t) + count_before(k, hi->u) != key) continue;
-    ++iter;
-    const Vec2 I = cols_[i].q + hi->t * (cols_[i].outer - cols_[i].q);
-    const bool both = cols_[i].tagged && cols_[k].tagged;
-    if (!cols_[i].tagged || both) cols_[i].outer = I;
-    if (!cols_[k].tagged || both) cols_[k].outer = I;
-    refresh(i);
-    refresh(k);
-    // the pair now meets at I (an end point of at least one ray): resolved,
-    // even where rounding still reports a crossing at t ~ 1
-    auto drop = [&](int a, int b) {
-      auto& h = hits[a];
-      h.erase(std::remove_if(h.begin(), h.end(), [&](const Hit& x) { return x.other == b; }), h.end());
-    };
-    drop(i, k);
-    drop(k, i);
-  }
+  // intersection), repeatedly.
+  truncate_crossings(rays);
+  for (int i = 0; i < n; ++i) cols_[i].outer = rays[i].outer;
 }
 
 /// Solution 1, optional step 3 (Eq. 4.5), both directions along each strip.

@@ -8,6 +8,7 @@
 //                  extra columns at high-curvature points (Eq. 4.6), barriers
 //   solution1.cpp  Solution 1 (§4.2.3): rays in the piece cells (exact and
 //                  raster), intersection resolution, threshold, containment
+//   solution1_crossings.cpp  its step 2 on plain rays (detail/crossings.h)
 //   solution2.cpp  Solution 2 (§4.2.4): particles climbing the distance
 //                  surface (Voronoi traversal, pixel hill-climb, gradient)
 // Not installed (detail/).
