@@ -21,8 +21,8 @@ struct Ray {
 
 /// The rays cross at parameters ta along a and tb along b, both in
 /// (1e-12, 1]; rays from the same base point, to the same outer point or of
-/// zero length never cross. Symmetric: rays_cross(b, a) gives (tb, ta) bit
-/// for bit (line_intersection negates exactly).
+/// zero length never cross. The argument order is kept as it always was
+/// (a contracted multiply-add would make the parameters depend on it).
 bool rays_cross(const Ray& a, const Ray& b, double& ta, double& tb);
 
 /// Every pair of crossing rays as (min, max) index pairs, in the order of a

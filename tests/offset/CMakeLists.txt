@@ -10,3 +10,6 @@ surf2d_test(offset_defaults_tests
 surf2d_test(offset_scale_tests
   SOURCES test_scale.cpp
   LIBS surf2d_offset surf2d_test_meshes)
+surf2d_test(offset_crossings_tests
+  SOURCES test_crossings.cpp
+  LIBS surf2d_offset)
