@@ -256,10 +256,55 @@ void Mesher::contain() {
     for (int y = gy(b.y0); y <= gy(b.y1); ++y)
       for (int x = gx(b.x0); x <= gx(b.x1); ++x) grid[static_cast<size_t>(y) * gw + x].push_back(i);
   }
+  // Per face, the obstacles that can meet it (found in the grid once: its
+  // polygons only shrink towards the base points, so later boxes are inside
+  // the first; the kinds that never count for it left out), and the columns
+  // whose moves can change its verdict: its own and those of the rays and
+  // outer edges among them.
+  struct Near {
+    bool found = false;
+    std::vector<int> obstacles, cols;
+  };
+  std::vector<Near> near(faces.size());
   std::vector<int> stamp(obs.size(), -1);
   int query = 0;
+  auto find_near = [&](int f) {
+    Near& nf = near[f];
+    const int a = faces[f].first, b = faces[f].second;
+    const Col &A = cols_[a], &B = cols_[b];
+    std::vector<int> cells = A.cells;
+    cells.insert(cells.end(), B.cells.begin(), B.cells.end());
+    auto in = [&](const std::vector<int>& ps) {
+      for (int p : ps)
+        if (std::find(cells.begin(), cells.end(), p) != cells.end()) return true;
+      return false;
+    };
+    Box2 box;
+    for (Vec2 p : {A.q, B.q, B.outer, A.outer}) box.add(p);
+    // (a rounding of q + s (outer - q) past the box cannot lose a cell)
+    box.x0 -= eps, box.y0 -= eps, box.x1 += eps, box.y1 += eps;
+    ++query;
+    nf.cols = {a, b};
+    for (int y = gy(box.y0); y <= gy(box.y1); ++y)
+      for (int x = gx(box.x0); x <= gx(box.x1); ++x)
+        for (int i : grid[static_cast<size_t>(y) * gw + x]) {
+          if (stamp[i] == query) continue;
+          stamp[i] = query;
+          const Obstacle& o = obs[i];
+          if (o.kind == 2 && (o.a == a || o.a == b)) continue;
+          if (o.kind == 3 && o.a == a && o.b == b) continue;
+          if (o.kind == 1 && in(edge_sides_[o.edge].first) == in(edge_sides_[o.edge].second)) continue;
+          nf.obstacles.push_back(i);
+          if (o.kind >= 2) nf.cols.push_back(o.a);
+          if (o.kind == 3) nf.cols.push_back(o.b);
+        }
+    nf.found = true;
+  };
 
-  auto clean = [&](int a, int b, Vec2 pa, Vec2 pb) {
+  // Face f with outer points pa, pb: simple, counter-clockwise rows that do
+  // not overlap, and nothing near it intruding.
+  auto clean = [&](int f, Vec2 pa, Vec2 pb) {
+    const int a = faces[f].first, b = faces[f].second;
     const Col &A = cols_[a], &B = cols_[b];
     const Column ca{A.q, pa, A.a, A.h, A.src}, cb{B.q, pb, B.a, B.h, B.src};
     std::vector<std::vector<std::array<Vec2, 3>>> row_tris;
@@ -283,41 +328,42 @@ void Mesher::contain() {
     std::vector<std::array<Vec2, 3>> ts;
     for (const auto& t : triangulate(outer)) ts.push_back({outer[t[0]], outer[t[1]], outer[t[2]]});
     if (ts.empty()) return false;
-    std::vector<int> cells = A.cells;
-    cells.insert(cells.end(), B.cells.begin(), B.cells.end());
-    auto in = [&](const std::vector<int>& ps) {
-      for (int p : ps)
-        if (std::find(cells.begin(), cells.end(), p) != cells.end()) return true;
-      return false;
-    };
     Box2 box;
     for (Vec2 p : outer) box.add(p);
-    ++query;
-    for (int y = gy(box.y0); y <= gy(box.y1); ++y)
-      for (int x = gx(box.x0); x <= gx(box.x1); ++x)
-        for (int i : grid[static_cast<size_t>(y) * gw + x]) {
-          if (stamp[i] == query) continue;
-          stamp[i] = query;
-          const Obstacle& o = obs[i];
-          if (o.kind == 2 && (o.a == a || o.a == b)) continue;
-          if (o.kind == 3 && o.a == a && o.b == b) continue;
-          if (o.kind == 1 && in(edge_sides_[o.edge].first) == in(edge_sides_[o.edge].second)) continue;
-          auto [u, v] = seg_of(o);
-          if (std::max(u.x, v.x) < box.x0 || std::min(u.x, v.x) > box.x1 || std::max(u.y, v.y) < box.y0 ||
-              std::min(u.y, v.y) > box.y1)
-            continue;
-          for (const auto& t : ts)
-            if (intrudes(u, v, t, eps)) return false;
-        }
+    if (!near[f].found) find_near(f);
+    for (int i : near[f].obstacles) {
+      auto [u, v] = seg_of(obs[i]);
+      if (std::max(u.x, v.x) < box.x0 || std::min(u.x, v.x) > box.x1 || std::max(u.y, v.y) < box.y0 ||
+          std::min(u.y, v.y) > box.y1)
+        continue;
+      for (const auto& t : ts)
+        if (intrudes(u, v, t, eps)) return false;
+    }
     return true;
   };
 
+  // A face found clean stays clean until one of its columns (see Near)
+  // moves: rounds after the first re-test only those (the same verdicts).
+  long epoch = 0;
+  std::vector<long> moved(cols_.size(), 0);  // per column: the epoch of its last move
+  std::vector<long> clean_at(faces.size(), -1);  // per face: the epoch it was last found clean, -1 not clean
+  auto unchanged = [&](int f) {
+    if (clean_at[f] < 0) return false;
+    for (int c : near[f].cols)
+      if (moved[c] > clean_at[f]) return false;
+    return true;
+  };
   for (int round = 0; round < 12; ++round) {
     bool changed = false;
-    for (const auto& face : faces) {
-      const int a = face.first, b = face.second;  // (named, not bound: clang 14 cannot capture structured bindings)
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+      if (unchanged(f)) continue;
+      const int a = faces[f].first, b = faces[f].second;
       Col &A = cols_[a], &B = cols_[b];
-      if (clean(a, b, A.outer, B.outer)) continue;
+      if (clean(f, A.outer, B.outer)) {
+        clean_at[f] = epoch;
+        continue;
+      }
+      clean_at[f] = -1;
       const Vec2 la = A.outer - A.q, lb = B.outer - B.q;
       // families: both pulled in by s, only a, only b
       double best_keep = -1, best_sa = 0, best_sb = 0;
@@ -328,7 +374,7 @@ void Mesher::contain() {
         };
         auto ok = [&](double s) {
           auto [sa, sb] = at(s);
-          return clean(a, b, A.q + sa * la, B.q + sb * lb);
+          return clean(f, A.q + sa * la, B.q + sb * lb);
         };
         if (fam > 0 && (fam == 1 ? norm(la) : norm(lb)) == 0) continue;
         if (!ok(0)) continue;
@@ -345,8 +391,8 @@ void Mesher::contain() {
         if (keep > best_keep) best_keep = keep, best_sa = sa, best_sb = sb;
       }
       if (best_keep < 0) best_sa = best_sb = 0;  // cannot happen: both at 0 collapses the face
-      if (best_sa < 1) A.outer = A.q + best_sa * la;
-      if (best_sb < 1) B.outer = B.q + best_sb * lb;
+      if (best_sa < 1) A.outer = A.q + best_sa * la, moved[a] = ++epoch;
+      if (best_sb < 1) B.outer = B.q + best_sb * lb, moved[b] = ++epoch;
       changed = true;
     }
     if (!changed) break;
