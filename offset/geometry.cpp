@@ -7,16 +7,18 @@
 
 namespace surf2d::offset {
 
-bool self_intersects(const std::vector<Vec2>& poly) {
+bool self_intersects(std::span<const Vec2> poly) {
   const size_t n = poly.size();
   if (n < 4) return false;
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
-      const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
-      const SegmentContact c = segment_contact(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]);
-      if (adjacent) {
-        if (c == SegmentContact::Overlap) return true;
-      } else if (c != SegmentContact::None) {
+      const Vec2 a = poly[i], b = poly[(i + 1) % n], c = poly[j], d = poly[(j + 1) % n];
+      if ((j == i + 1) || (i == 0 && j == n - 1)) {  // adjacent: only an overlap counts
+        // (segment_contact says Overlap only when c and d are both on the line of [a, b])
+        if (orientation(a, b, c) == 0 && orientation(a, b, d) == 0 &&
+            segment_contact(a, b, c, d) == SegmentContact::Overlap)
+          return true;
+      } else if (segment_contact(a, b, c, d) != SegmentContact::None) {
         return true;
       }
     }
@@ -24,7 +26,7 @@ bool self_intersects(const std::vector<Vec2>& poly) {
   return false;
 }
 
-std::vector<std::array<int, 3>> triangulate(const std::vector<Vec2>& poly) {
+std::vector<std::array<int, 3>> triangulate(std::span<const Vec2> poly) {
   const int n = static_cast<int>(poly.size());
   std::vector<std::array<int, 3>> tris;
   if (n < 3) return tris;

@@ -3,6 +3,7 @@
 // checker, on top of core/geometry.h (orientation, segment contact, areas).
 // Plain doubles; tolerances are explicit.
 #include <array>
+#include <span>
 #include <vector>
 
 #include "core/geometry.h"
@@ -11,12 +12,12 @@
 namespace surf2d::offset {
 
 /// The polygon's non-adjacent edges intersect (or adjacent ones overlap).
-bool self_intersects(const std::vector<Vec2>& poly);
+bool self_intersects(std::span<const Vec2> poly);
 
 /// Triangulates a simple polygon by ear clipping (O(n^2)); the triangles keep
 /// the polygon's orientation. Returns vertex index triples into `poly`.
 /// An empty result means the polygon is degenerate or not simple.
-std::vector<std::array<int, 3>> triangulate(const std::vector<Vec2>& poly);
+std::vector<std::array<int, 3>> triangulate(std::span<const Vec2> poly);
 
 /// Two closed triangles have overlapping interiors: no separating axis among
 /// their edge normals with a gap or contact within `eps` (absolute length).

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "offset/detail/crossings.h"
@@ -178,12 +180,34 @@ bool intrudes(Vec2 u, Vec2 v, const std::array<Vec2, 3>& t, double eps) {
   return (s1 - s0) * norm(v - u) > eps;
 }
 
-std::vector<Vec2> reduce(const std::vector<Vec2>& poly, double eps) {
-  std::vector<Vec2> g;
+/// A polygon of at most four points (a face's row or outline).
+struct Quad {
+  std::array<Vec2, 4> p;
+  int n = 0;
+  std::span<const Vec2> points() const { return {p.data(), static_cast<size_t>(n)}; }
+};
+
+/// The polygon without points within eps of the one before (and of the
+/// first, at the end).
+Quad reduce(std::initializer_list<Vec2> poly, double eps) {
+  Quad g;
   for (Vec2 p : poly)
-    if (g.empty() || norm(p - g.back()) > eps) g.push_back(p);
-  while (g.size() > 1 && norm(g.front() - g.back()) <= eps) g.pop_back();
+    if (g.n == 0 || norm(p - g.p[g.n - 1]) > eps) g.p[g.n++] = p;
+  while (g.n > 1 && norm(g.p[0] - g.p[g.n - 1]) <= eps) --g.n;
   return g;
+}
+
+/// The triangles of a simple polygon of at most four points (at most two).
+struct Tris {
+  std::array<std::array<Vec2, 3>, 2> t;
+  int n = 0;
+  const std::array<Vec2, 3>* begin() const { return t.data(); }
+  const std::array<Vec2, 3>* end() const { return t.data() + n; }
+};
+Tris triangles(const Quad& q) {
+  Tris out;
+  for (const auto& t : triangulate(q.points())) out.t[out.n++] = {q.p[t[0]], q.p[t[1]], q.p[t[2]]};
+  return out;
 }
 
 }  // namespace
@@ -258,9 +282,10 @@ void Mesher::contain() {
   }
   // Per face, the obstacles that can meet it (found in the grid once: its
   // polygons only shrink towards the base points, so later boxes are inside
-  // the first; the kinds that never count for it left out), and the columns
-  // whose moves can change its verdict: its own and those of the rays and
-  // outer edges among them.
+  // the first, and so do the obstacles; those whose box misses the face's
+  // and the kinds that never count for it left out), and the columns whose
+  // moves can change its verdict: its own and those of the rays and outer
+  // edges among them.
   struct Near {
     bool found = false;
     std::vector<int> obstacles, cols;
@@ -294,6 +319,15 @@ void Mesher::contain() {
           if (o.kind == 2 && (o.a == a || o.a == b)) continue;
           if (o.kind == 3 && o.a == a && o.b == b) continue;
           if (o.kind == 1 && in(edge_sides_[o.edge].first) == in(edge_sides_[o.edge].second)) continue;
+          Box2 ob;  // where the obstacle is and will be (an outer edge moves with its columns' outer points)
+          if (o.kind == 3) {
+            for (int c : {o.a, o.b}) ob.add(cols_[c].q), ob.add(cols_[c].outer);
+          } else {
+            auto [u, v] = seg_of(o);
+            ob.add(u);
+            ob.add(v);
+          }
+          if (ob.x1 < box.x0 || ob.x0 > box.x1 || ob.y1 < box.y0 || ob.y0 > box.y1) continue;
           nf.obstacles.push_back(i);
           if (o.kind >= 2) nf.cols.push_back(o.a);
           if (o.kind == 3) nf.cols.push_back(o.b);
@@ -307,29 +341,28 @@ void Mesher::contain() {
     const int a = faces[f].first, b = faces[f].second;
     const Col &A = cols_[a], &B = cols_[b];
     const Column ca{A.q, pa, A.a, A.h, A.src}, cb{B.q, pb, B.a, B.h, B.src};
-    std::vector<std::vector<std::array<Vec2, 3>>> row_tris;
+    std::array<Tris, 3> row_tris;  // m - 1 <= 3 rows
+    int rows = 0;
     for (int j = 0; j + 1 < m; ++j) {
-      const std::vector<Vec2> poly = reduce(
+      const Quad poly = reduce(
           {row_point(ca, j, m).xy, row_point(cb, j, m).xy, row_point(cb, j + 1, m).xy, row_point(ca, j + 1, m).xy}, eps);
-      if (poly.size() < 3) continue;
-      if (self_intersects(poly) || signed_area2(poly) <= eps * eps) return false;
-      std::vector<std::array<Vec2, 3>> ts;
-      for (const auto& t : triangulate(poly)) ts.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
-      if (ts.empty()) return false;
-      for (const auto& other : row_tris)
+      if (poly.n < 3) continue;
+      if (self_intersects(poly.points()) || signed_area2(poly.points()) <= eps * eps) return false;
+      const Tris ts = triangles(poly);
+      if (ts.n == 0) return false;
+      for (int r = 0; r < rows; ++r)
         for (const auto& t : ts)
-          for (const auto& u : other)
+          for (const auto& u : row_tris[r])
             if (triangles_overlap(t, u, eps)) return false;
-      row_tris.push_back(std::move(ts));
+      row_tris[rows++] = ts;
     }
-    const std::vector<Vec2> outer = reduce({A.q, B.q, pb, pa}, eps);
-    if (outer.size() < 3) return true;
-    if (self_intersects(outer) || signed_area2(outer) <= eps * eps) return false;
-    std::vector<std::array<Vec2, 3>> ts;
-    for (const auto& t : triangulate(outer)) ts.push_back({outer[t[0]], outer[t[1]], outer[t[2]]});
-    if (ts.empty()) return false;
+    const Quad outer = reduce({A.q, B.q, pb, pa}, eps);
+    if (outer.n < 3) return true;
+    if (self_intersects(outer.points()) || signed_area2(outer.points()) <= eps * eps) return false;
+    const Tris ts = triangles(outer);
+    if (ts.n == 0) return false;
     Box2 box;
-    for (Vec2 p : outer) box.add(p);
+    for (Vec2 p : outer.points()) box.add(p);
     if (!near[f].found) find_near(f);
     for (int i : near[f].obstacles) {
       auto [u, v] = seg_of(obs[i]);
