@@ -6,6 +6,7 @@
 // nearest_segment, which walks CGAL's graph, is in voronoi.cpp.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -362,8 +363,54 @@ double ray_segment(Vec2 o, Vec2 d, Vec2 p, Vec2 q, double eps) {
 }
 }  // namespace
 
+namespace {
+
+Box2 segment_box(const Segment& sg) {
+  Box2 b;
+  b.add(sg.a);
+  b.add(sg.b);
+  return b;
+}
+
+/// The box of blocks of `block` consecutive boxes: every field the extreme
+/// of the members' (a NaN makes the block box infinite: it meets any box,
+/// as a member with a NaN does).
+std::vector<Box2> block_boxes(std::size_t count, std::size_t block,
+                              const std::function<Box2(std::size_t)>& box_of) {
+  std::vector<Box2> out;
+  for (std::size_t first = 0; first < count; first += block) {
+    const double inf = std::numeric_limits<double>::infinity();
+    Box2 u{inf, inf, -inf, -inf};
+    for (std::size_t x = first; x < std::min(count, first + block); ++x) {
+      const Box2 b = box_of(x);
+      if (std::isnan(b.x0) || std::isnan(b.y0) || std::isnan(b.x1) || std::isnan(b.y1)) {
+        u = {-inf, -inf, inf, inf};
+        break;
+      }
+      u.x0 = std::min(u.x0, b.x0), u.y0 = std::min(u.y0, b.y0);
+      u.x1 = std::max(u.x1, b.x1), u.y1 = std::max(u.y1, b.y1);
+    }
+    out.push_back(u);
+  }
+  return out;
+}
+
+}  // namespace
+
+void VoronoiDiagram::Impl::build_ray_blocks() const {
+  boundary_blocks.resize(boundary.size());
+  for (std::size_t p = 0; p < boundary.size(); ++p)
+    boundary_blocks[p] =
+        block_boxes(boundary[p].size(), kRayBlock, [&](std::size_t x) { return edge_box[boundary[p][x]]; });
+  segment_blocks.resize(piece_segments.size());
+  for (std::size_t p = 0; p < piece_segments.size(); ++p)
+    segment_blocks[p] = block_boxes(piece_segments[p].size(), kRayBlock,
+                                    [&](std::size_t x) { return segment_box(segments[piece_segments[p][x]]); });
+}
+
 RayHit VoronoiDiagram::ray_exit(int piece, Vec2 origin, Vec2 dir, double max_t) const {
   const Impl& m = *impl_;
+  std::call_once(m.ray_blocks_once, [&] { m.build_ray_blocks(); });
   if (piece < 0 || piece >= piece_count())
     throw ArgumentError("VoronoiDiagram::ray_exit: piece " + std::to_string(piece) + " out of range");
   const Vec2 d = normalized(dir);
@@ -387,7 +434,13 @@ RayHit VoronoiDiagram::ray_exit(int piece, Vec2 origin, Vec2 dir, double max_t) 
   rb.add(origin);
   rb.add(far);
   auto overlaps = [&](const Box2& b) { return !(b.x1 < rb.x0 || b.x0 > rb.x1 || b.y1 < rb.y0 || b.y0 > rb.y1); };
-  for (int k : m.boundary[piece]) {
+  const std::vector<int>& boundary = m.boundary[piece];
+  for (std::size_t x = 0; x < boundary.size(); ++x) {
+    if (x % Impl::kRayBlock == 0 && !overlaps(m.boundary_blocks[piece][x / Impl::kRayBlock])) {
+      x += Impl::kRayBlock - 1;  // (the whole block)
+      continue;
+    }
+    const int k = boundary[x];
     if (!overlaps(m.edge_box[k])) continue;
     const std::vector<Vec2>& pl = m.edges[k].polyline;
     for (std::size_t j = 0; j + 1 < pl.size(); ++j) {
@@ -403,12 +456,15 @@ RayHit VoronoiDiagram::ray_exit(int piece, Vec2 origin, Vec2 dir, double max_t) 
       }
     }
   }
-  for (int s : m.piece_segments[piece]) {
+  const std::vector<int>& own = m.piece_segments[piece];
+  for (std::size_t x = 0; x < own.size(); ++x) {
+    if (x % Impl::kRayBlock == 0 && !overlaps(m.segment_blocks[piece][x / Impl::kRayBlock])) {
+      x += Impl::kRayBlock - 1;
+      continue;
+    }
+    const int s = own[x];
     const Segment& sg = m.segments[s];
-    Box2 sb;
-    sb.add(sg.a);
-    sb.add(sg.b);
-    if (!overlaps(sb)) continue;
+    if (!overlaps(segment_box(sg))) continue;
     const double t = ray_segment(origin, d, sg.a, sg.b, m.eps);
     if (t < hit.t) {
       hit.t = t;

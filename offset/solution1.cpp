@@ -254,6 +254,19 @@ void Mesher::contain() {
     if (o.kind == 3) return {cols_[o.a].outer, cols_[o.b].outer};
     return {o.u, o.v};
   };
+  // where an obstacle is and will be (an outer edge moves with its columns'
+  // outer points)
+  auto reach = [&](const Obstacle& o) {
+    Box2 b;
+    if (o.kind == 3) {
+      for (int c : {o.a, o.b}) b.add(cols_[c].q), b.add(cols_[c].outer);
+    } else {
+      auto [u, v] = seg_of(o);
+      b.add(u);
+      b.add(v);
+    }
+    return b;
+  };
   // uniform grid; live obstacles (rays, outer edges) only shrink inside the
   // box of their columns, which is what is registered
   // about one obstacle per cell (the cell size changes only the candidates
@@ -268,15 +281,7 @@ void Mesher::contain() {
   auto gy = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - g.y0) / cell)), 0, gh - 1); };
   std::vector<std::vector<int>> grid(static_cast<size_t>(gw) * gh);
   for (int i = 0; i < static_cast<int>(obs.size()); ++i) {
-    const Obstacle& o = obs[i];
-    Box2 b;
-    if (o.kind == 3) {
-      for (int c : {o.a, o.b}) b.add(cols_[c].q), b.add(cols_[c].outer);
-    } else {
-      auto [u, v] = seg_of(o);
-      b.add(u);
-      b.add(v);
-    }
+    const Box2 b = reach(obs[i]);
     for (int y = gy(b.y0); y <= gy(b.y1); ++y)
       for (int x = gx(b.x0); x <= gx(b.x1); ++x) grid[static_cast<size_t>(y) * gw + x].push_back(i);
   }
@@ -319,14 +324,7 @@ void Mesher::contain() {
           if (o.kind == 2 && (o.a == a || o.a == b)) continue;
           if (o.kind == 3 && o.a == a && o.b == b) continue;
           if (o.kind == 1 && in(edge_sides_[o.edge].first) == in(edge_sides_[o.edge].second)) continue;
-          Box2 ob;  // where the obstacle is and will be (an outer edge moves with its columns' outer points)
-          if (o.kind == 3) {
-            for (int c : {o.a, o.b}) ob.add(cols_[c].q), ob.add(cols_[c].outer);
-          } else {
-            auto [u, v] = seg_of(o);
-            ob.add(u);
-            ob.add(v);
-          }
+          const Box2 ob = reach(o);
           if (ob.x1 < box.x0 || ob.x0 > box.x1 || ob.y1 < box.y0 || ob.y0 > box.y1) continue;
           nf.obstacles.push_back(i);
           if (o.kind >= 2) nf.cols.push_back(o.a);

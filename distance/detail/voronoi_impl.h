@@ -13,6 +13,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -88,6 +89,16 @@ struct VoronoiDiagram::Impl {
   int med_w = 0, med_h = 0;
   std::vector<std::vector<std::pair<int, int>>> med_grid;
   void build_medial_grid();
+  // Per piece, the boxes of blocks of kRayBlock consecutive boundary edges
+  // and segments (in the order of boundary / piece_segments): ray_exit()
+  // skips the blocks its ray's box misses, so a ray from a long curve looks
+  // at the edges near it only (same hits: a box meeting the ray's box lies
+  // in a block box meeting it). Built on the first ray_exit()
+  // (voronoi_queries.cpp).
+  static constexpr std::size_t kRayBlock = 32;
+  mutable std::once_flag ray_blocks_once;
+  mutable std::vector<std::vector<Box2>> boundary_blocks, segment_blocks;
+  void build_ray_blocks() const;
   // CGAL's segment Delaunay graph, its vertex -> site map and the start hints
   // of its nearest-site walk (voronoi.cpp only).
   struct Cgal;
