@@ -343,7 +343,8 @@ void Mesher::contain() {
     int rows = 0;
     for (int j = 0; j + 1 < m; ++j) {
       const Quad poly = reduce(
-          {row_point(ca, j, m).xy, row_point(cb, j, m).xy, row_point(cb, j + 1, m).xy, row_point(ca, j + 1, m).xy}, eps);
+          {row_point(ca, j, m).xy, row_point(cb, j, m).xy, row_point(cb, j + 1, m).xy, row_point(ca, j + 1, m).xy},
+          eps);
       if (poly.n < 3) continue;
       if (self_intersects(poly.points()) || signed_area2(poly.points()) <= eps * eps) return false;
       const Tris ts = triangles(poly);

@@ -228,7 +228,8 @@ TEST(Crossings, TruncationEqualsThePlainRule) {
     for (size_t a = 0; a < fast.size(); ++a)  // rays ending at the same point
       for (size_t b = a + 1; b < fast.size(); ++b) ties += fast[a].outer == fast[b].outer && fast[a].outer != fast[a].q;
   }
-  std::printf("[          ] %ld crossing pairs, %ld truncations, %ld stale pops, %ld shared end points, bound C up to %d\n",
+  std::printf("[          ] %ld crossing pairs, %ld truncations, %ld stale pops, %ld shared end points, "
+              "bound C up to %d\n",
               pairs, truncations, stale, ties, max_bound);
   // the inputs reach every path: stale pops (the drop of a pair still
   // crossing by rounding), candidate bounds above 0, shared end points
