@@ -180,6 +180,18 @@ bool intrudes(Vec2 u, Vec2 v, const std::array<Vec2, 3>& t, double eps) {
   return (s1 - s0) * norm(v - u) > eps;
 }
 
+/// The box Box2::add() makes of finite points (without its NaN handling,
+/// which costs two library calls per coordinate).
+Box2 bounds(std::span<const Vec2> ps) {
+  Box2 b{ps[0].x, ps[0].y, ps[0].x, ps[0].y};
+  for (Vec2 p : ps.subspan(1)) {
+    b.x0 = std::min(b.x0, p.x), b.x1 = std::max(b.x1, p.x);
+    b.y0 = std::min(b.y0, p.y), b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+Box2 bounds(std::initializer_list<Vec2> ps) { return bounds(std::span<const Vec2>(ps.begin(), ps.size())); }
+
 /// A polygon of at most four points (a face's row or outline).
 struct Quad {
   std::array<Vec2, 4> p;
@@ -257,15 +269,9 @@ void Mesher::contain() {
   // where an obstacle is and will be (an outer edge moves with its columns'
   // outer points)
   auto reach = [&](const Obstacle& o) {
-    Box2 b;
-    if (o.kind == 3) {
-      for (int c : {o.a, o.b}) b.add(cols_[c].q), b.add(cols_[c].outer);
-    } else {
-      auto [u, v] = seg_of(o);
-      b.add(u);
-      b.add(v);
-    }
-    return b;
+    if (o.kind == 3) return bounds({cols_[o.a].q, cols_[o.a].outer, cols_[o.b].q, cols_[o.b].outer});
+    auto [u, v] = seg_of(o);
+    return bounds({u, v});
   };
   // uniform grid; live obstacles (rays, outer edges) only shrink inside the
   // box of their columns, which is what is registered
@@ -309,8 +315,7 @@ void Mesher::contain() {
         if (std::find(cells.begin(), cells.end(), p) != cells.end()) return true;
       return false;
     };
-    Box2 box;
-    for (Vec2 p : {A.q, B.q, B.outer, A.outer}) box.add(p);
+    Box2 box = bounds({A.q, B.q, B.outer, A.outer});
     // (a rounding of q + s (outer - q) past the box cannot lose a cell)
     box.x0 -= eps, box.y0 -= eps, box.x1 += eps, box.y1 += eps;
     ++query;
@@ -360,8 +365,7 @@ void Mesher::contain() {
     if (self_intersects(outer.points()) || signed_area2(outer.points()) <= eps * eps) return false;
     const Tris ts = triangles(outer);
     if (ts.n == 0) return false;
-    Box2 box;
-    for (Vec2 p : outer.points()) box.add(p);
+    const Box2 box = bounds(outer.points());
     if (!near[f].found) find_near(f);
     for (int i : near[f].obstacles) {
       auto [u, v] = seg_of(obs[i]);
