@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
+#include <initializer_list>
 #include <limits>
-#include <map>
-#include <set>
+#include <span>
 #include <vector>
 
+#include "offset/detail/crossings.h"
 #include "offset/detail/mesher.h"
 #include "offset/geometry.h"
 
@@ -111,46 +111,18 @@ double Mesher::union_exit(const Col& c, double max_t) const {
   return t_cell;
 }
 
-/// Solution 1, step 2 (Eq. 4.4 and the lowest-intersection-count pairing).
+/// Solution 1, step 2 (Eq. 4.4 and the lowest-intersection-count pairing,
+/// detail/crossings.h).
 void Mesher::resolve_intersections() {
   const int n = static_cast<int>(cols_.size());
-  auto crosses = [&](int i, int k, double& ti, double& tk) {
-    const Col &a = cols_[i], &b = cols_[k];
-    if (a.q == b.q || a.outer == b.outer || a.outer == a.q || b.outer == b.q) return false;
-    const auto hit = line_intersection(a.q, a.outer - a.q, b.q, b.outer - b.q);
-    if (!hit) return false;
-    ti = hit->t;
-    tk = hit->u;
-    const double eps = 1e-12;
-    return ti > eps && ti <= 1 && tk > eps && tk <= 1;
-  };
-  // Sweep over x for candidate pairs.
-  auto pairs = [&]() {
-    std::vector<std::pair<int, int>> out;
-    std::vector<int> order(n);
-    for (int i = 0; i < n; ++i) order[i] = i;
-    auto x0 = [&](int i) { return std::min(cols_[i].q.x, cols_[i].outer.x); };
-    auto x1 = [&](int i) { return std::max(cols_[i].q.x, cols_[i].outer.x); };
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return x0(a) < x0(b); });
-    std::vector<int> active;
-    for (int i : order) {
-      active.erase(std::remove_if(active.begin(), active.end(), [&](int k) { return x1(k) < x0(i); }), active.end());
-      const double y0 = std::min(cols_[i].q.y, cols_[i].outer.y), y1 = std::max(cols_[i].q.y, cols_[i].outer.y);
-      for (int k : active) {
-        if (std::max(cols_[k].q.y, cols_[k].outer.y) < y0 || std::min(cols_[k].q.y, cols_[k].outer.y) > y1) continue;
-        double a, b;
-        if (crosses(i, k, a, b)) out.push_back({std::min(i, k), std::max(i, k)});
-      }
-      active.push_back(i);
-    }
-    return out;
-  };
+  std::vector<Ray> rays(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) rays[i] = {cols_[i].q, cols_[i].outer, cols_[i].tagged};
   // (a) rays crossing a tagged ray become fans onto its end point.
   {
     std::vector<std::pair<double, Vec2>> snap(n, {2.0, Vec2{}});
-    for (auto [i, k] : pairs()) {
+    for (auto [i, k] : crossing_pairs(rays)) {
       double ti = 0, tk = 0;
-      if (!crosses(i, k, ti, tk)) continue;
+      if (!rays_cross(rays[i], rays[k], ti, tk)) continue;
       // Eq. 4.4, as long as the new L_i still leaves Q_i into its own side
       if (cols_[k].tagged && !cols_[i].tagged && ti < snap[i].first && cols_[i].valid(cols_[k].outer - cols_[i].q))
         snap[i] = {ti, cols_[k].outer};
@@ -158,170 +130,13 @@ void Mesher::resolve_intersections() {
         snap[k] = {tk, cols_[i].outer};
     }
     for (int i = 0; i < n; ++i)
-      if (snap[i].first <= 1) cols_[i].outer = snap[i].second;
+      if (snap[i].first <= 1) cols_[i].outer = rays[i].outer = snap[i].second;
   }
   // (b) the remaining crossings: truncate the pair with the lowest count
   // (the crossings on both rays between their base points and the pair's
-  // intersection), repeatedly. Truncating only shortens rays, so crossings
-  // only disappear and counts only fall: the crossing pairs are found once and
-  // then maintained incrementally, in an indexed heap of pairs keyed by
-  // (count, i, k) whose entry is updated whenever a pair's count changes.
-  // Each hit also holds the pair's parameter on the other ray, and counts
-  // are binary searches in the sorted hits, so re-keying the pairs of a ray
-  // with h crossings costs O(h log h), not O(h^2) (an open curve of
-  // thousands of control points on a wavy line has rays crossing hundreds of
-  // others). O((P + C) log P) for P crossing pairs and C count changes.
-  struct Hit {
-    int other;
-    int slot;  // the pair's entry in the heap below (the same in both rays' hits)
-    double t;  // parameter along this ray
-    double u;  // parameter along the other ray
-  };
-  const auto hit_order = [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.other < b.other); };
-  std::vector<std::vector<Hit>> hits(n);  // per ray, sorted by (t, other)
-  int num_pairs = 0;
-  for (auto [i, k] : pairs()) {
-    double ti = 0, tk = 0;
-    if (!crosses(i, k, ti, tk)) continue;
-    hits[i].push_back({k, num_pairs, ti, tk});
-    hits[k].push_back({i, num_pairs, tk, ti});
-    ++num_pairs;
-  }
-  for (auto& h : hits) std::sort(h.begin(), h.end(), hit_order);
-  auto find_hit = [&](int i, int k) -> const Hit* {
-    for (const Hit& h : hits[i])
-      if (h.other == k) return &h;
-    return nullptr;
-  };
-  auto count_before = [&](int i, double t) {  // hits on ray i before parameter t
-    const auto& h = hits[i];
-    return static_cast<int>(std::partition_point(h.begin(), h.end(), [t](const Hit& x) { return x.t < t; }) - h.begin());
-  };
-  // The crossing pairs in an indexed binary min-heap by (count, i, k), i < k:
-  // a pair's entry is updated in place when its count changes, so the heap
-  // holds one entry per live pair (the lazy std::priority_queue it replaces
-  // held one per change, a million for 4,000 columns of a wavy curve, and
-  // its pops were cache misses). Pairs leave it when popped.
-  struct PairHeap {
-    std::vector<std::array<int, 3>> item;  // slot -> (count, i, k)
-    std::vector<int> pos;                  // slot -> index in heap, -1 when not in it
-    std::vector<int> heap;                 // slots
-    explicit PairHeap(int slots) : item(static_cast<size_t>(slots)), pos(static_cast<size_t>(slots), -1) {}
-    bool before(int a, int b) const { return item[a] < item[b]; }
-    void place(size_t x, int slot) {
-      heap[x] = slot;
-      pos[slot] = static_cast<int>(x);
-    }
-    void up(size_t x) {
-      const int s = heap[x];
-      while (x > 0 && before(s, heap[(x - 1) / 2])) {
-        place(x, heap[(x - 1) / 2]);
-        x = (x - 1) / 2;
-      }
-      place(x, s);
-    }
-    void down(size_t x) {
-      const int s = heap[x];
-      for (;;) {
-        size_t c = 2 * x + 1;
-        if (c >= heap.size()) break;
-        if (c + 1 < heap.size() && before(heap[c + 1], heap[c])) ++c;
-        if (!before(heap[c], s)) break;
-        place(x, heap[c]);
-        x = c;
-      }
-      place(x, s);
-    }
-    void add(int slot, int key, int i, int k) {
-      item[slot] = {key, i, k};
-      heap.push_back(slot);
-      up(heap.size() - 1);
-    }
-    /// The pair's count is `key` now (a pair not in the heap goes in).
-    void set(int slot, int key, int i, int k) {
-      if (pos[slot] < 0) return add(slot, key, i, k);
-      const int old = item[slot][0];
-      if (old == key) return;
-      item[slot][0] = key;
-      if (key < old) up(static_cast<size_t>(pos[slot]));
-      else down(static_cast<size_t>(pos[slot]));
-    }
-    int pop() {
-      const int top = heap.front();
-      pos[top] = -1;
-      const int last = heap.back();
-      heap.pop_back();
-      if (!heap.empty()) {
-        place(0, last);
-        down(0);
-      }
-      return top;
-    }
-  };
-  PairHeap queue(num_pairs);
-  auto push_hit = [&](int i, const Hit& h) {  // the pair (i, h.other), with h in hits[i]: its current count
-    const int key = count_before(i, h.t) + count_before(h.other, h.u);
-    queue.set(h.slot, key, std::min(i, h.other), std::max(i, h.other));
-  };
-  for (int i = 0; i < n; ++i)
-    for (const Hit& h : hits[i])
-      if (i < h.other) push_hit(i, h);
-  // Re-tests every pair of ray i after its outer point moved; the counts on
-  // ray i and on its partners' rays may have changed: every pair on them is
-  // pushed (a push of an unchanged count does nothing; a pair not in the
-  // heap, see the loop below, goes back in). A partner's hit with i is found
-  // by binary search in its sorted list.
-  struct Partner {
-    int k, slot;
-    double t;  // the parameter of the hit with i on k
-  };
-  std::vector<Partner> partners;
-  auto refresh = [&](int i) {
-    partners.clear();
-    for (const Hit& h : hits[i]) partners.push_back({h.other, h.slot, h.u});
-    hits[i].clear();
-    for (const Partner& p : partners) {
-      auto& hk = hits[p.k];
-      auto at = std::lower_bound(hk.begin(), hk.end(), Hit{i, p.slot, p.t, 0.0}, hit_order);
-      if (at == hk.end() || at->other != i)  // (not where its twin says: search)
-        at = std::find_if(hk.begin(), hk.end(), [&](const Hit& h) { return h.other == i; });
-      if (at != hk.end()) hk.erase(at);
-      double ti = 0, tk = 0;
-      if (crosses(i, p.k, ti, tk)) {
-        hits[i].push_back({p.k, p.slot, ti, tk});
-        const Hit h{i, p.slot, tk, ti};
-        hk.insert(std::upper_bound(hk.begin(), hk.end(), h, hit_order), h);
-      }
-    }
-    std::sort(hits[i].begin(), hits[i].end(), hit_order);
-    for (const Hit& h : hits[i]) push_hit(i, h);
-    for (const Partner& p : partners)
-      for (const Hit& h : hits[p.k]) push_hit(p.k, h);
-  };
-  for (int iter = 0; iter < 4 * n + 10 && !queue.heap.empty();) {
-    const int slot = queue.pop();
-    const auto [key, i, k] = queue.item[static_cast<size_t>(slot)];
-    const Hit* hi = find_hit(i, k);
-    if (!hi) continue;  // no longer crossing
-    // a count that changed without a push (a hit dropped below): the pair
-    // waits out of the heap until a refresh of its rays pushes it again
-    if (count_before(i, hi->t) + count_before(k, hi->u) != key) continue;
-    ++iter;
-    const Vec2 I = cols_[i].q + hi->t * (cols_[i].outer - cols_[i].q);
-    const bool both = cols_[i].tagged && cols_[k].tagged;
-    if (!cols_[i].tagged || both) cols_[i].outer = I;
-    if (!cols_[k].tagged || both) cols_[k].outer = I;
-    refresh(i);
-    refresh(k);
-    // the pair now meets at I (an end point of at least one ray): resolved,
-    // even where rounding still reports a crossing at t ~ 1
-    auto drop = [&](int a, int b) {
-      auto& h = hits[a];
-      h.erase(std::remove_if(h.begin(), h.end(), [&](const Hit& x) { return x.other == b; }), h.end());
-    };
-    drop(i, k);
-    drop(k, i);
-  }
+  // intersection), repeatedly.
+  truncate_crossings(rays);
+  for (int i = 0; i < n; ++i) cols_[i].outer = rays[i].outer;
 }
 
 /// Solution 1, optional step 3 (Eq. 4.5), both directions along each strip.
@@ -365,12 +180,46 @@ bool intrudes(Vec2 u, Vec2 v, const std::array<Vec2, 3>& t, double eps) {
   return (s1 - s0) * norm(v - u) > eps;
 }
 
-std::vector<Vec2> reduce(const std::vector<Vec2>& poly, double eps) {
-  std::vector<Vec2> g;
+/// The box Box2::add() makes of finite points (without its NaN handling,
+/// which costs two library calls per coordinate).
+Box2 bounds(std::span<const Vec2> ps) {
+  Box2 b{ps[0].x, ps[0].y, ps[0].x, ps[0].y};
+  for (Vec2 p : ps.subspan(1)) {
+    b.x0 = std::min(b.x0, p.x), b.x1 = std::max(b.x1, p.x);
+    b.y0 = std::min(b.y0, p.y), b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+Box2 bounds(std::initializer_list<Vec2> ps) { return bounds(std::span<const Vec2>(ps.begin(), ps.size())); }
+
+/// A polygon of at most four points (a face's row or outline).
+struct Quad {
+  std::array<Vec2, 4> p;
+  int n = 0;
+  std::span<const Vec2> points() const { return {p.data(), static_cast<size_t>(n)}; }
+};
+
+/// The polygon without points within eps of the one before (and of the
+/// first, at the end).
+Quad reduce(std::initializer_list<Vec2> poly, double eps) {
+  Quad g;
   for (Vec2 p : poly)
-    if (g.empty() || norm(p - g.back()) > eps) g.push_back(p);
-  while (g.size() > 1 && norm(g.front() - g.back()) <= eps) g.pop_back();
+    if (g.n == 0 || norm(p - g.p[g.n - 1]) > eps) g.p[g.n++] = p;
+  while (g.n > 1 && norm(g.p[0] - g.p[g.n - 1]) <= eps) --g.n;
   return g;
+}
+
+/// The triangles of a simple polygon of at most four points (at most two).
+struct Tris {
+  std::array<std::array<Vec2, 3>, 2> t;
+  int n = 0;
+  const std::array<Vec2, 3>* begin() const { return t.data(); }
+  const std::array<Vec2, 3>* end() const { return t.data() + n; }
+};
+Tris triangles(const Quad& q) {
+  Tris out;
+  for (const auto& t : triangulate(q.points())) out.t[out.n++] = {q.p[t[0]], q.p[t[1]], q.p[t[2]]};
+  return out;
 }
 
 }  // namespace
@@ -417,6 +266,13 @@ void Mesher::contain() {
     if (o.kind == 3) return {cols_[o.a].outer, cols_[o.b].outer};
     return {o.u, o.v};
   };
+  // where an obstacle is and will be (an outer edge moves with its columns'
+  // outer points)
+  auto reach = [&](const Obstacle& o) {
+    if (o.kind == 3) return bounds({cols_[o.a].q, cols_[o.a].outer, cols_[o.b].q, cols_[o.b].outer});
+    auto [u, v] = seg_of(o);
+    return bounds({u, v});
+  };
   // uniform grid; live obstacles (rays, outer edges) only shrink inside the
   // box of their columns, which is what is registered
   // about one obstacle per cell (the cell size changes only the candidates
@@ -431,45 +287,27 @@ void Mesher::contain() {
   auto gy = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - g.y0) / cell)), 0, gh - 1); };
   std::vector<std::vector<int>> grid(static_cast<size_t>(gw) * gh);
   for (int i = 0; i < static_cast<int>(obs.size()); ++i) {
-    const Obstacle& o = obs[i];
-    Box2 b;
-    if (o.kind == 3) {
-      for (int c : {o.a, o.b}) b.add(cols_[c].q), b.add(cols_[c].outer);
-    } else {
-      auto [u, v] = seg_of(o);
-      b.add(u);
-      b.add(v);
-    }
+    const Box2 b = reach(obs[i]);
     for (int y = gy(b.y0); y <= gy(b.y1); ++y)
       for (int x = gx(b.x0); x <= gx(b.x1); ++x) grid[static_cast<size_t>(y) * gw + x].push_back(i);
   }
+  // Per face, the obstacles that can meet it (found in the grid once: its
+  // polygons only shrink towards the base points, so later boxes are inside
+  // the first, and so do the obstacles; those whose box misses the face's
+  // and the kinds that never count for it left out), and the columns whose
+  // moves can change its verdict: its own and those of the rays and outer
+  // edges among them.
+  struct Near {
+    bool found = false;
+    std::vector<int> obstacles, cols;
+  };
+  std::vector<Near> near(faces.size());
   std::vector<int> stamp(obs.size(), -1);
   int query = 0;
-
-  auto clean = [&](int a, int b, Vec2 pa, Vec2 pb) {
+  auto find_near = [&](int f) {
+    Near& nf = near[f];
+    const int a = faces[f].first, b = faces[f].second;
     const Col &A = cols_[a], &B = cols_[b];
-    const Column ca{A.q, pa, A.a, A.h, A.src}, cb{B.q, pb, B.a, B.h, B.src};
-    std::vector<std::vector<std::array<Vec2, 3>>> row_tris;
-    for (int j = 0; j + 1 < m; ++j) {
-      const std::vector<Vec2> poly = reduce(
-          {row_point(ca, j, m).xy, row_point(cb, j, m).xy, row_point(cb, j + 1, m).xy, row_point(ca, j + 1, m).xy}, eps);
-      if (poly.size() < 3) continue;
-      if (self_intersects(poly) || signed_area2(poly) <= eps * eps) return false;
-      std::vector<std::array<Vec2, 3>> ts;
-      for (const auto& t : triangulate(poly)) ts.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
-      if (ts.empty()) return false;
-      for (const auto& other : row_tris)
-        for (const auto& t : ts)
-          for (const auto& u : other)
-            if (triangles_overlap(t, u, eps)) return false;
-      row_tris.push_back(std::move(ts));
-    }
-    const std::vector<Vec2> outer = reduce({A.q, B.q, pb, pa}, eps);
-    if (outer.size() < 3) return true;
-    if (self_intersects(outer) || signed_area2(outer) <= eps * eps) return false;
-    std::vector<std::array<Vec2, 3>> ts;
-    for (const auto& t : triangulate(outer)) ts.push_back({outer[t[0]], outer[t[1]], outer[t[2]]});
-    if (ts.empty()) return false;
     std::vector<int> cells = A.cells;
     cells.insert(cells.end(), B.cells.begin(), B.cells.end());
     auto in = [&](const std::vector<int>& ps) {
@@ -477,9 +315,11 @@ void Mesher::contain() {
         if (std::find(cells.begin(), cells.end(), p) != cells.end()) return true;
       return false;
     };
-    Box2 box;
-    for (Vec2 p : outer) box.add(p);
+    Box2 box = bounds({A.q, B.q, B.outer, A.outer});
+    // (a rounding of q + s (outer - q) past the box cannot lose a cell)
+    box.x0 -= eps, box.y0 -= eps, box.x1 += eps, box.y1 += eps;
     ++query;
+    nf.cols = {a, b};
     for (int y = gy(box.y0); y <= gy(box.y1); ++y)
       for (int x = gx(box.x0); x <= gx(box.x1); ++x)
         for (int i : grid[static_cast<size_t>(y) * gw + x]) {
@@ -489,22 +329,77 @@ void Mesher::contain() {
           if (o.kind == 2 && (o.a == a || o.a == b)) continue;
           if (o.kind == 3 && o.a == a && o.b == b) continue;
           if (o.kind == 1 && in(edge_sides_[o.edge].first) == in(edge_sides_[o.edge].second)) continue;
-          auto [u, v] = seg_of(o);
-          if (std::max(u.x, v.x) < box.x0 || std::min(u.x, v.x) > box.x1 || std::max(u.y, v.y) < box.y0 ||
-              std::min(u.y, v.y) > box.y1)
-            continue;
-          for (const auto& t : ts)
-            if (intrudes(u, v, t, eps)) return false;
+          const Box2 ob = reach(o);
+          if (ob.x1 < box.x0 || ob.x0 > box.x1 || ob.y1 < box.y0 || ob.y0 > box.y1) continue;
+          nf.obstacles.push_back(i);
+          if (o.kind >= 2) nf.cols.push_back(o.a);
+          if (o.kind == 3) nf.cols.push_back(o.b);
         }
+    nf.found = true;
+  };
+
+  // Face f with outer points pa, pb: simple, counter-clockwise rows that do
+  // not overlap, and nothing near it intruding.
+  auto clean = [&](int f, Vec2 pa, Vec2 pb) {
+    const int a = faces[f].first, b = faces[f].second;
+    const Col &A = cols_[a], &B = cols_[b];
+    const Column ca{A.q, pa, A.a, A.h, A.src}, cb{B.q, pb, B.a, B.h, B.src};
+    std::array<Tris, 3> row_tris;  // m - 1 <= 3 rows
+    int rows = 0;
+    for (int j = 0; j + 1 < m; ++j) {
+      const Quad poly = reduce(
+          {row_point(ca, j, m).xy, row_point(cb, j, m).xy, row_point(cb, j + 1, m).xy, row_point(ca, j + 1, m).xy},
+          eps);
+      if (poly.n < 3) continue;
+      if (self_intersects(poly.points()) || signed_area2(poly.points()) <= eps * eps) return false;
+      const Tris ts = triangles(poly);
+      if (ts.n == 0) return false;
+      for (int r = 0; r < rows; ++r)
+        for (const auto& t : ts)
+          for (const auto& u : row_tris[r])
+            if (triangles_overlap(t, u, eps)) return false;
+      row_tris[rows++] = ts;
+    }
+    const Quad outer = reduce({A.q, B.q, pb, pa}, eps);
+    if (outer.n < 3) return true;
+    if (self_intersects(outer.points()) || signed_area2(outer.points()) <= eps * eps) return false;
+    const Tris ts = triangles(outer);
+    if (ts.n == 0) return false;
+    const Box2 box = bounds(outer.points());
+    if (!near[f].found) find_near(f);
+    for (int i : near[f].obstacles) {
+      auto [u, v] = seg_of(obs[i]);
+      if (std::max(u.x, v.x) < box.x0 || std::min(u.x, v.x) > box.x1 || std::max(u.y, v.y) < box.y0 ||
+          std::min(u.y, v.y) > box.y1)
+        continue;
+      for (const auto& t : ts)
+        if (intrudes(u, v, t, eps)) return false;
+    }
     return true;
   };
 
+  // A face found clean stays clean until one of its columns (see Near)
+  // moves: rounds after the first re-test only those (the same verdicts).
+  long epoch = 0;
+  std::vector<long> moved(cols_.size(), 0);  // per column: the epoch of its last move
+  std::vector<long> clean_at(faces.size(), -1);  // per face: the epoch it was last found clean, -1 not clean
+  auto unchanged = [&](int f) {
+    if (clean_at[f] < 0) return false;
+    for (int c : near[f].cols)
+      if (moved[c] > clean_at[f]) return false;
+    return true;
+  };
   for (int round = 0; round < 12; ++round) {
     bool changed = false;
-    for (const auto& face : faces) {
-      const int a = face.first, b = face.second;  // (named, not bound: clang 14 cannot capture structured bindings)
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+      if (unchanged(f)) continue;
+      const int a = faces[f].first, b = faces[f].second;
       Col &A = cols_[a], &B = cols_[b];
-      if (clean(a, b, A.outer, B.outer)) continue;
+      if (clean(f, A.outer, B.outer)) {
+        clean_at[f] = epoch;
+        continue;
+      }
+      clean_at[f] = -1;
       const Vec2 la = A.outer - A.q, lb = B.outer - B.q;
       // families: both pulled in by s, only a, only b
       double best_keep = -1, best_sa = 0, best_sb = 0;
@@ -515,7 +410,7 @@ void Mesher::contain() {
         };
         auto ok = [&](double s) {
           auto [sa, sb] = at(s);
-          return clean(a, b, A.q + sa * la, B.q + sb * lb);
+          return clean(f, A.q + sa * la, B.q + sb * lb);
         };
         if (fam > 0 && (fam == 1 ? norm(la) : norm(lb)) == 0) continue;
         if (!ok(0)) continue;
@@ -532,8 +427,8 @@ void Mesher::contain() {
         if (keep > best_keep) best_keep = keep, best_sa = sa, best_sb = sb;
       }
       if (best_keep < 0) best_sa = best_sb = 0;  // cannot happen: both at 0 collapses the face
-      if (best_sa < 1) A.outer = A.q + best_sa * la;
-      if (best_sb < 1) B.outer = B.q + best_sb * lb;
+      if (best_sa < 1) A.outer = A.q + best_sa * la, moved[a] = ++epoch;
+      if (best_sb < 1) B.outer = B.q + best_sb * lb, moved[b] = ++epoch;
       changed = true;
     }
     if (!changed) break;
