@@ -53,6 +53,20 @@ void check_structure(const Mesh& m, const std::string& src) {
 
 }  // namespace
 
+bool face_has_zero_area(const Mesh& mesh, int f) {
+  const auto face = mesh.face(f);
+  // Shoelace area relative to the face's size, so that the test is scale invariant.
+  const Vec2 o = mesh.positions[face[0]];
+  double area2 = 0;
+  for (size_t i = 1; i + 1 < face.size(); ++i) area2 += cross(mesh.positions[face[i]] - o, mesh.positions[face[i + 1]] - o);
+  double diam2 = 0;
+  for (int v : face) {
+    const Vec2 d = mesh.positions[v] - o;
+    diam2 = std::max(diam2, dot(d, d));
+  }
+  return diam2 == 0 || std::fabs(area2) <= 1e-12 * diam2;
+}
+
 void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int first_index) {
   struct FirstIndex {  // (restored on every exit, also by an exception)
     int saved = g_first_index;
@@ -101,23 +115,32 @@ void validate(Mesh& mesh, const std::string& source, Warnings* warnings, int fir
       throw TopologyError(src + ": face " + id(f) + " uses vertex " + id(*dup) +
                           " more than once; split the face or remove the repeated vertex");
   }
-  for (int f = 0; f < nf; ++f) {
-    const auto face = mesh.face(f);
-    // Shoelace area relative to the face's size, so that the test is scale invariant.
-    const Vec2 o = mesh.positions[face[0]];
-    double area2 = 0;
-    for (size_t i = 1; i + 1 < face.size(); ++i) {
-      const double c = cross(mesh.positions[face[i]] - o, mesh.positions[face[i + 1]] - o);
-      area2 += c;
+  {
+    // Faces of zero area are accepted: a refined net has them where it
+    // degenerates (a weight of 0 puts a vertex's whole one-ring on it; a
+    // binary-scheme weight above 1 puts an edge point past the edge's
+    // midpoint, §6.3.2, and the next Catmull-Clark step a column of zero
+    // width at that fold line; a folding control mesh), and every surf2d
+    // command must read back what `refine` writes. Such a face draws
+    // nothing; the warning names them. A mesh of nothing but such faces has
+    // no area to draw (and no extent to fit a view to): refused.
+    std::vector<int> zero;
+    for (int f = 0; f < nf; ++f)
+      if (face_has_zero_area(mesh, f)) zero.push_back(f);
+    if (static_cast<int>(zero.size()) == nf)
+      throw TopologyError(src + ": every face has zero area (its vertices are coincident or collinear), so the mesh " +
+                          "covers nothing to draw; move the vertices of face " + id(0) + " apart");
+    if (warnings && !zero.empty()) {
+      std::string names;
+      const size_t listed = std::min<size_t>(zero.size(), 10);
+      for (size_t i = 0; i < listed; ++i) names += (i ? ", " : "") + id(zero[i]);
+      if (zero.size() > listed) names += ", ...";
+      warnings->push_back(src + ": " + (zero.size() == 1 ? "face " : std::to_string(zero.size()) + " faces (") +
+                          names + (zero.size() == 1 ? " has" : ") have") +
+                          " zero area (vertices coincident or collinear) and draw nothing; a refined mesh degenerates"
+                          " so where a weight is 0, where a binary-scheme weight exceeds 1 or where its control mesh "
+                          "folds; in a control mesh, move the vertices apart");
     }
-    double diam2 = 0;
-    for (int v : face) {
-      const Vec2 d = mesh.positions[v] - o;
-      diam2 = std::max(diam2, dot(d, d));
-    }
-    if (diam2 == 0 || std::fabs(area2) <= 1e-12 * diam2)
-      throw TopologyError(src + ": face " + id(f) +
-                          " has zero area (its vertices are coincident or collinear); move or remove them");
   }
 
   {

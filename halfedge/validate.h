@@ -23,8 +23,9 @@ inline constexpr int kMaxValence = 1 << 20;
 /// naming `source` (a file name or "mesh"), the element index and the problem:
 /// at least one face; finite coordinates within kMaxCoordinate; colours
 /// finite and in [0,1];
-/// face indices in range; >= 3 vertices per face, none repeated; non-zero face
-/// area; each edge in at most two faces, with opposite orientations
+/// face indices in range; >= 3 vertices per face, none repeated; at least one
+/// face of non-zero area (faces of zero area are accepted with one warning
+/// naming them: refined nets have them, see validate.cpp); each edge in at most two faces, with opposite orientations
 /// (consistent orientation); each vertex's faces forming a single fan (no
 /// bow-ties); weights in [0,2] on existing halfedges; sharpness >= 0 on
 /// existing edges; corner sharpness >= 0 on existing vertices.
@@ -38,5 +39,10 @@ inline constexpr int kMaxValence = 1 << 20;
 /// or 1 for a file that numbers its elements from 1 (OBJ), so that messages
 /// number them as the file does.
 void validate(Mesh& mesh, const std::string& source, Warnings* warnings = nullptr, int first_index = 0);
+
+/// True when face f (indices in range) has zero area relative to its size:
+/// shoelace area at most 1e-12 of its squared diameter (coincident or
+/// collinear vertices). Scale invariant. O(face size).
+bool face_has_zero_area(const Mesh& mesh, int f);
 
 }  // namespace surf2d

@@ -112,6 +112,58 @@ TEST(Robust, TruncatedMeshFileIsBadInput) {
   EXPECT_NE(r.err.find("invalid JSON"), std::string::npos) << r.err;
 }
 
+// What refine writes, every reader takes back (issue 10): refined nets can
+// have faces of zero area (a weight of 0; a binary-scheme weight above 1, as
+// the grid example's 1.2 at level 3, face 445; a folding control mesh, the
+// fuzz finding fuzz/regressions/render/folding-quad-refines-to-a-zero-area-face.obj),
+// which the readers once refused. They are read with a warning naming the
+// faces; a mesh with no area at all is still refused.
+TEST(Robust, RefinedMeshesWithZeroAreaFacesReadBack) {
+  ScratchDir dir;
+  const fs::path g3 = dir / "g3.obj";
+  const RunResult r = run_surf2d("refine " + quote(example("grid")) + " --scheme binary -l 3 -q -o " + quote(g3), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const RunResult c = run_surf2d("check -q " + quote(g3), dir);
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.err.find("g3.obj: 4 faces (445, 597, 645, 653) have zero area"), std::string::npos) << c.err;
+  EXPECT_EQ(run_surf2d("render -q -W 40 -H 40 " + quote(g3) + " -o " + quote(dir / "g3.png"), dir).code, 0);
+
+  const fs::path fold = dir / "fold.obj";
+  write_text(fold, "v 0 0 0 1 0 0\nv 1 5 0 0 1 0\nv 1 0 0 0 0 1\nv 0 1 0 1 1 0\nf 1 2 3 4\n");
+  int degenerate = 0;
+  for (const char* scheme : {"ternary", "binary", "catmull-clark"})
+    for (const char* level : {"1", "2"})
+      for (const char* ext : {".obj", ".ply", ".gmesh.json"}) {
+        const fs::path out = dir / (std::string("fold-") + scheme + "-" + level + ext);
+        const RunResult rf = run_surf2d("refine " + quote(fold) + " --scheme " + scheme + " -l " + level + " -q -o " +
+                                            quote(out), dir);
+        ASSERT_EQ(rf.code, 0) << out << "\n" << rf.err;
+        const RunResult cf = run_surf2d("check -q -l 1 " + quote(out), dir);
+        EXPECT_EQ(cf.code, 0) << out << "\n" << cf.err;
+        degenerate += cf.err.find("zero area") != std::string::npos;
+      }
+  EXPECT_GT(degenerate, 0) << "the folding quad no longer refines to a degenerate face: the test lost its point";
+
+  // Weights of 0 (valid): the ternary step puts each vertex's one-ring on it.
+  std::string text = slurp(example("grid"));
+  const size_t at = text.find("\"weights\"");
+  ASSERT_NE(at, std::string::npos);
+  text = text.substr(0, at) + R"("weights": [{"from": 12, "to": 13, "d": 0}, {"from": 12, "to": 7, "d": 0}]})" "\n";
+  const fs::path zero = dir / "zero.gmesh.json", z1 = dir / "z1.ply";
+  write_text(zero, text);
+  ASSERT_EQ(run_surf2d("refine " + quote(zero) + " -l 1 -q -o " + quote(z1), dir).code, 0);
+  const RunResult cz = run_surf2d("check -q -l 1 " + quote(z1), dir);
+  EXPECT_EQ(cz.code, 0) << cz.err;
+  EXPECT_NE(cz.err.find("zero area"), std::string::npos) << cz.err;
+
+  // A mesh of nothing but zero-area faces is refused, naming the problem.
+  const fs::path line = dir / "line.obj";
+  write_text(line, "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  const RunResult cl = run_surf2d("check " + quote(line), dir);
+  EXPECT_EQ(cl.code, 1) << cl.err;
+  EXPECT_NE(cl.err.find("line.obj: every face has zero area"), std::string::npos) << cl.err;
+}
+
 TEST(Robust, EditsTooDeepToRefineAreRefusedWithTheEstimate) {
   ScratchDir dir;
   const fs::path deep = dir / "deep.gmesh.json", absurd = dir / "absurd.gmesh.json";

@@ -102,18 +102,53 @@ TEST(Validate, TooFewAndRepeatedVertices) {
   EXPECT_HAS(error_of<TopologyError>(r), "face 0 uses vertex 1 more than once");
 }
 
-TEST(Validate, ZeroArea) {
+// Faces of zero area are accepted with one warning naming them (refined nets
+// have them: tests/subdivide Binary.WeightAboveOneFoldsTheNetsNotTheLimit),
+// numbered as the file numbers its faces; only a mesh with no area at all is
+// refused.
+TEST(Validate, ZeroAreaFacesAreWarnedAbout) {
   Mesh m = points({{0, 0}, {1, 0}, {2, 0}, {0, 1}});
   m.add_face({0, 1, 3});
-  m.add_face({0, 1, 2});
-  EXPECT_HAS(error_of<TopologyError>(m), "face 1 has zero area");
+  m.add_face({1, 0, 2});
+  {
+    Mesh copy = m;
+    Warnings w;
+    EXPECT_NO_THROW(validate(copy, "test.obj", &w));
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_HAS(w[0], "test.obj: face 1 has zero area");
+    EXPECT_EQ(copy.face_vertices, m.face_vertices);  // kept as it is
+    Warnings w1;
+    EXPECT_NO_THROW(validate(copy, "test.obj", &w1, 1));
+    ASSERT_EQ(w1.size(), 1u);
+    EXPECT_HAS(w1[0], "face 2 has zero area");  // numbered from 1, as OBJ does
+  }
+  // Coincident vertices, and many faces: one warning listing the first ten.
+  Mesh many = points({{0, 0}, {1, 0}, {0, 1}});
+  many.add_face({0, 1, 2});
+  for (int f = 0; f < 12; ++f) {
+    const int a = many.add_vertex({5, 5}, {0.5f, 0.5f, 0.5f});
+    const int b = many.add_vertex({5, 5}, {0.5f, 0.5f, 0.5f});
+    const int c = many.add_vertex({5, 5}, {0.5f, 0.5f, 0.5f});
+    many.add_face({a, b, c});
+  }
+  Warnings w;
+  EXPECT_NO_THROW(validate(many, "many", &w));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_HAS(w[0], "12 faces (1, 2, 3, 4, 5, 6, 7, 8, 9, 10, ...) have zero area");
+  // Nothing but zero-area faces: nothing to draw, refused.
+  Mesh line = points({{0, 0}, {1, 0}, {2, 0}, {3, 0}});
+  line.add_face({0, 1, 2});
+  line.add_face({2, 1, 3});
+  EXPECT_HAS(error_of<TopologyError>(line), "every face has zero area");
   Mesh same = points({{0, 0}, {0, 0}, {0, 0}});
   same.add_face({0, 1, 2});
-  EXPECT_HAS(error_of<TopologyError>(same), "face 0 has zero area");
+  EXPECT_HAS(error_of<TopologyError>(same), "every face has zero area");
   // Tiny but not degenerate faces are fine (the test is scale invariant).
   Mesh tiny = points({{0, 0}, {1e-9, 0}, {0, 1e-9}});
   tiny.add_face({0, 1, 2});
-  EXPECT_NO_THROW(validate(tiny, "tiny"));
+  Warnings none;
+  EXPECT_NO_THROW(validate(tiny, "tiny", &none));
+  EXPECT_TRUE(none.empty());
 }
 
 TEST(Validate, NonManifoldEdge) {

@@ -386,6 +386,112 @@ TEST(Binary, SecondStepPointsLineUpOnAStraightCell) {
   r.level(2).validate();
 }
 
+// The open bug of session 7 (issue 10): grid.gmesh.json refined with the
+// binary scheme to level 3 has a face of exactly zero area. Its cause is the
+// dissertation's rule, not a slip: in §6.3.2 the binary weights lie in [0, 1]
+// and the edge point on the half V-M is (1 - d) V + d M, so a weight of 1.2
+// (the grid's, valid for the ternary scheme's [0, 2]) puts it past the
+// midpoint M: the level-2 net folds ("folding can therefore occur for
+// directional colour weights above 1"), the first Catmull-Clark step leaves a
+// column of zero width at the fold line, the next one none, and the limit
+// surface (which the fold test samples) does not fold at all. So refined nets
+// may legitimately degenerate and the readers must take them back
+// (validate() warns), as the level-2 net with its inverted faces always was.
+// Even a weight of exactly 1 degenerates the level-2 net.
+TEST(Binary, WeightAboveOneFoldsTheNetsNotTheLimit) {
+  // The 4 x 4 grid of examples/grid.gmesh.json (cells of 80, from 0) with its weights.
+  Mesh m = grid(4, 4, [](int i, int j) { return grey(static_cast<float>((i + j) % 2)); }, 80.0);
+  m.set_weight(12, 7, 0.3);
+  m.set_weight(12, 11, 0.3);
+  m.set_weight(12, 13, 1.2);
+  m.set_weight(12, 17, 1.2);
+  m.set_weight(13, 12, 0.4);
+  m.set_weight(17, 12, 0.4);
+  auto signed_areas = [](const std::vector<Vec2>& p, const std::vector<int>& offsets, const std::vector<int>& verts) {
+    std::vector<double> a;
+    for (size_t f = 0; f + 1 < offsets.size(); ++f) {
+      double s = 0;
+      for (int k = offsets[f]; k < offsets[f + 1]; ++k) {
+        const int n = k + 1 < offsets[f + 1] ? k + 1 : offsets[f];
+        s += cross(p[verts[k]], p[verts[n]]);
+      }
+      a.push_back(s / 2);
+    }
+    return a;
+  };
+  auto count = [](const std::vector<double>& a, auto pred) {
+    return std::count_if(a.begin(), a.end(), pred);
+  };
+  RefineOptions o;
+  o.scheme = Scheme::Binary;
+  o.levels = 2;
+  const RefinedMesh l2 = refine(m, o);
+  // On the edge 12 (160, 160) - 13 (240, 160): M at x = 200, the edge point
+  // of the half 12-M at 160 + 1.2 * 40 = 208, past M.
+  const Refiner r(m, o);
+  const Level& L0 = r.level(0);
+  int e = -1;
+  for (int k = 0; k < L0.num_edges(); ++k)
+    if (std::min(L0.edge_verts[2 * k], L0.edge_verts[2 * k + 1]) == 12 &&
+        std::max(L0.edge_verts[2 * k], L0.edge_verts[2 * k + 1]) == 13)
+      e = k;
+  ASSERT_GE(e, 0);
+  const int V1 = r.level(1).num_vertices, half = 2 * e + (L0.edge_verts[2 * e] == 12 ? 0 : 1);
+  EXPECT_DOUBLE_EQ(l2.positions[V1 + half].x, 208.0);
+  EXPECT_DOUBLE_EQ(l2.positions[m.num_vertices() + e].x, 200.0);  // M, the level-1 edge point
+  const auto a2 = signed_areas(l2.positions, l2.face_offsets, l2.face_vertices);
+  EXPECT_GT(count(a2, [](double a) { return a < 0; }), 0) << "the level-2 net folds";
+  // Level 3: faces of exactly zero area (x = 204 = (208 + 200) / 2 =
+  // (208 + 6 * 200 + 224) / 8 at all four corners) and none inverted.
+  o.levels = 3;
+  const RefinedMesh l3 = refine(m, o);
+  const auto a3 = signed_areas(l3.positions, l3.face_offsets, l3.face_vertices);
+  EXPECT_GT(count(a3, [](double a) { return a == 0; }), 0);
+  EXPECT_EQ(count(a3, [](double a) { return a < 0; }), 0);
+  const Mesh net3 = to_mesh(l3);
+  int zero = -1;
+  for (int f = 0; f < net3.num_faces() && zero < 0; ++f)
+    if (face_has_zero_area(net3, f)) zero = f;
+  ASSERT_GE(zero, 0);
+  for (int v : net3.face(zero)) EXPECT_DOUBLE_EQ(net3.positions[v].x, 204.0);
+  // The net reads back: validate() accepts it and names the face.
+  Mesh copy = net3;
+  Warnings warnings;
+  EXPECT_NO_THROW(validate(copy, "net", &warnings));
+  bool named = false;
+  for (const std::string& w : warnings) named |= w.find(std::to_string(zero)) != std::string::npos && w.find("zero area") != std::string::npos;
+  EXPECT_TRUE(named);
+  // Level 4 and the limit of level 3 are positively oriented everywhere.
+  o.levels = 4;
+  const RefinedMesh l4 = refine(m, o);
+  EXPECT_EQ(count(signed_areas(l4.positions, l4.face_offsets, l4.face_vertices), [](double a) { return a <= 0; }), 0);
+  o.levels = 3;
+  o.limit = true;
+  const RefinedMesh lim = refine(m, o);
+  EXPECT_EQ(count(signed_areas(lim.positions, lim.face_offsets, lim.face_vertices), [](double a) { return a <= 0; }), 0);
+  // A weight of exactly 1 (inside the binary range [0, 1] of §6.3.2) puts the
+  // edge point on M: the level-2 net has zero-area faces, none inverted.
+  o.limit = false;
+  m.set_weight(12, 13, 1.0);
+  m.set_weight(12, 17, 1.0);
+  o.levels = 2;
+  const auto a1 = [&] {
+    const RefinedMesh rm = refine(m, o);
+    return signed_areas(rm.positions, rm.face_offsets, rm.face_vertices);
+  }();
+  EXPECT_GT(count(a1, [](double a) { return a == 0; }), 0);
+  EXPECT_EQ(count(a1, [](double a) { return a < 0; }), 0);
+  // Below 1 no net degenerates.
+  m.set_weight(12, 13, 0.9);
+  m.set_weight(12, 17, 0.9);
+  for (int levels : {2, 3}) {
+    o.levels = levels;
+    const RefinedMesh ok = refine(m, o);
+    EXPECT_EQ(count(signed_areas(ok.positions, ok.face_offsets, ok.face_vertices), [](double a) { return a <= 0; }), 0)
+        << levels;
+  }
+}
+
 TEST(CatmullClark, DartLimitIsExactAcrossLevels) {
   // One infinitely sharp interior edge: both its ends are darts.
   Mesh m = grid(6, 6, [](int, int) { return grey(0.5f); });
