@@ -57,6 +57,15 @@ CommandRegistration reg{{
                     << " edges, " << fv.seam_vertices << " vertices (interpolation "
                     << to_string(mesh.corner_colors.interpolation) << ")\n";
         }
+        if (options.scheme == Scheme::Binary) {  // (a line of its own, only for this scheme)
+          int above = 0;
+          for (const auto& [key, d] : mesh.weights) above += d > 1.0;
+          if (above > 0)
+            std::cout << "binary scheme: " << above << " weight" << (above == 1 ? "" : "s")
+                      << " above 1 (its range is [0, 1], dissertation §6.3.2): the refined control nets fold there"
+                         " (faces inverted or of zero area; they read back with a warning); the fold test below"
+                         " tests the surface\n";
+        }
         std::cout << std::flush;
         int problems = 0;
         // (each folding weight pair was already warned about, once, by the reader's

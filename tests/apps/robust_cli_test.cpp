@@ -127,6 +127,12 @@ TEST(Robust, RefinedMeshesWithZeroAreaFacesReadBack) {
   EXPECT_EQ(c.code, 0) << c.err;
   EXPECT_NE(c.err.find("g3.obj: 4 faces (445, 597, 645, 653) have zero area"), std::string::npos) << c.err;
   EXPECT_EQ(run_surf2d("render -q -W 40 -H 40 " + quote(g3) + " -o " + quote(dir / "g3.png"), dir).code, 0);
+  // check --scheme binary says why (its limit surface does not fold).
+  const RunResult cb = run_surf2d("check -q --scheme binary " + quote(example("grid")), dir);
+  EXPECT_EQ(cb.code, 0) << cb.err;
+  EXPECT_NE(cb.out.find("binary scheme: 2 weights above 1"), std::string::npos) << cb.out;
+  EXPECT_NE(cb.out.find("folds: 0 of"), std::string::npos) << cb.out;
+  EXPECT_EQ(run_surf2d("check -q " + quote(example("grid")), dir).out.find("binary scheme"), std::string::npos);
 
   const fs::path fold = dir / "fold.obj";
   write_text(fold, "v 0 0 0 1 0 0\nv 1 5 0 0 1 0\nv 1 0 0 0 0 1\nv 0 1 0 1 1 0\nf 1 2 3 4\n");
