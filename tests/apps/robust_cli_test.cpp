@@ -164,7 +164,7 @@ TEST(Robust, RefinedMeshesWithZeroAreaFacesReadBack) {
 
   // A mesh of nothing but zero-area faces is refused, naming the problem.
   const fs::path line = dir / "line.obj";
-  write_text(line, "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  write_text(line, "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 2 0 0 0 0 1\nf 1 2 3\n");
   const RunResult cl = run_surf2d("check " + quote(line), dir);
   EXPECT_EQ(cl.code, 1) << cl.err;
   EXPECT_NE(cl.err.find("line.obj: every face has zero area"), std::string::npos) << cl.err;
