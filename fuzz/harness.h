@@ -50,7 +50,11 @@ inline void expect(bool ok, const std::string& what) {
 }
 
 /// `message` without its quoted parts ('...' and "..."), which echo the
-/// user's own text and may contain anything.
+/// user's own text and may contain anything. Each quoted part leaves a
+/// separator (0x1f) so that the text around it is not glued into a fragment
+/// neither side has: `edits.scheunexpecte'd failure...` (a JSON path echoing a
+/// key with a quote in it) is no "unexpected failure" (a fuzz finding of
+/// session 8, fuzz/regressions/edits/).
 inline std::string unquoted(std::string_view message) {
   std::string out;
   char open = 0;
@@ -59,6 +63,7 @@ inline std::string unquoted(std::string_view message) {
       if (c == open) open = 0;
     } else if (c == '\'' || c == '"') {
       open = c;
+      out += '\x1f';
     } else {
       out += c;
     }
