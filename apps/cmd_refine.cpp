@@ -4,13 +4,16 @@
 // surf2d-modules: subdivide edits
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 
 #include "apps/command.h"
 #include "apps/common.h"
 #include "apps/diagnostics.h"
 #include "apps/memory_guard.h"
+#include "core/format.h"
 #include "halfedge/io.h"
+#include "halfedge/validate.h"
 #include "edits/applied_edits.h"
 #include "edits/mesh_file.h"
 #include "subdivide/refine.h"
@@ -68,6 +71,26 @@ CommandRegistration reg{{
         const RefinedMesh refined = refine(control, file.edits, options, &problems);
         warn_all(problems, args->input);
         Mesh out = to_mesh(refined, control.corner_colors.interpolation);
+        // Never a file the readers refuse (the rest of what validate() checks
+        // holds by construction; faces of zero area are read with a warning).
+        for (int v = 0; v < out.num_vertices(); ++v) {
+          const Vec2 p = out.positions[v];
+          if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate))
+            throw InputError(args->input + ": refined vertex " + std::to_string(v) + " of level " +
+                             std::to_string(refined.level) + " lies at (" + format_number(p.x, 17) + ", " +
+                             format_number(p.y, 17) + "), beyond surf2d's coordinate range of +-1e15 (its edits "
+                             "move it there, or weights above 1 near the range's edge), so no surf2d command could "
+                             "read the refined mesh back; nothing was written. Make the edits' moves smaller, or "
+                             "scale the mesh");
+        }
+        {
+          int zero = 0;
+          for (int f = 0; f < out.num_faces(); ++f) zero += face_has_zero_area(out, f);
+          if (zero == out.num_faces())
+            throw InputError(args->input + ": every refined face of level " + std::to_string(refined.level) +
+                             " has zero area (its edits move the vertices onto a line), so no surf2d command could "
+                             "read the refined mesh back; nothing was written. Move the edited vertices apart");
+        }
         if (out.has_corner_colors() && out_format != FileFormat::Json)
           warn(args->output + ": --lossy: the corner colours (colour seams) of the refined mesh are dropped");
         WriteOptions write;

@@ -170,6 +170,28 @@ TEST(Robust, RefinedMeshesWithZeroAreaFacesReadBack) {
   EXPECT_NE(cl.err.find("line.obj: every face has zero area"), std::string::npos) << cl.err;
 }
 
+// An edit may move a vertex by up to 1e15 (edits_json.h), which takes a
+// refined vertex of the grid past the readers' coordinate range of +-1e15:
+// refine wrote that mesh, and no reader took it back. Now it refuses, names
+// the vertex and writes nothing; a smaller move refines and reads back.
+TEST(Robust, RefineWritesNoCoordinateTheReadersRefuse) {
+  ScratchDir dir;
+  const fs::path far = dir / "far.gmesh.json", near = dir / "near.gmesh.json";
+  write_text(far, grid_with(R"("edits": {"vertices": [{"level": 1, "vertex": 4, "move": [1e15, 0]}]})"));
+  write_text(near, grid_with(R"("edits": {"vertices": [{"level": 1, "vertex": 4, "move": [1e14, 0]}]})"));
+  for (const char* out : {"r.obj", "r.ply", "r.gmesh.json"}) {
+    const RunResult r = run_surf2d("refine " + quote(far) + " -l 2 -q -o " + quote(dir / out), dir);
+    EXPECT_EQ(r.code, 1) << out << "\n" << r.err;
+    EXPECT_NE(r.err.find("far.gmesh.json: refined vertex 4 of level 2 lies at (1000000000000360, 40)"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("nothing was written"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / out)) << out;
+  }
+  const RunResult ok = run_surf2d("refine " + quote(near) + " -l 2 -q -o " + quote(dir / "near.obj"), dir);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(run_surf2d("check -q -l 1 " + quote(dir / "near.obj"), dir).code, 0);
+}
+
 TEST(Robust, EditsTooDeepToRefineAreRefusedWithTheEstimate) {
   ScratchDir dir;
   const fs::path deep = dir / "deep.gmesh.json", absurd = dir / "absurd.gmesh.json";
