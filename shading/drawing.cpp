@@ -355,7 +355,9 @@ std::string to_json(const ShadingDrawing& d) {
     layers.push_back(jl);
   }
   j["layers"] = layers;
-  return j.dump(1) + "\n";
+  // (names come from SVG ids, which may hold bytes that are not UTF-8: they are
+  // written as U+FFFD instead of failing the save; fuzz/regressions/shading_svg/)
+  return j.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 void write_drawing(const ShadingDrawing& drawing, const std::filesystem::path& path) {
