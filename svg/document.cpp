@@ -403,7 +403,9 @@ void Walker::shape(const Element& e, const Walk& w, const Computed& c) {
   if (local.subpaths.empty()) return;
   if (!std::isfinite(w.ctm.a) || !std::isfinite(w.ctm.b) || !std::isfinite(w.ctm.c) || !std::isfinite(w.ctm.d) ||
       !std::isfinite(w.ctm.e) || !std::isfinite(w.ctm.f))
-    r_.fail(e, "transform", "the accumulated transform " + to_string(w.ctm) + " is not finite");
+    r_.fail(e, "transform",
+            "the accumulated transform is not finite (the element's, its ancestors' and the viewBoxes' scales "
+            "multiply past the range of numbers); use smaller scales or viewBox sizes");
   if (w.ctm.determinant() == 0) return;  // collapsed to a line or point: draws nothing
   s.path = transformed(local, w.ctm);
   const Box2 box = bounds(s.path);

@@ -309,6 +309,12 @@ TEST(Document, StrictErrorsNameElementLineAndWhatToDo) {
     const std::string e = error_of(svg(c.body));
     EXPECT_NE(e.find(c.expect), std::string::npos) << c.body << "\n  -> " << e;
   }
+  // An overflowing transform is named in words, not as a matrix of inf and
+  // nan (fuzz/regressions/svg: a symbol's viewBox of 1e308).
+  const std::string overflow = error_of(svg("<path d=\"M0 0 L1 1\" transform=\"scale(1e300) scale(1e300) translate(1 1)\"/>"));
+  EXPECT_NE(overflow.find("use smaller scales or viewBox sizes"), std::string::npos) << overflow;
+  EXPECT_EQ(overflow.find("inf"), std::string::npos) << overflow;
+  EXPECT_EQ(overflow.find("nan"), std::string::npos) << overflow;
   EXPECT_NE(error_of("<svg><rect></svg>").find("t.svg:1: not well-formed XML"), std::string::npos);
   EXPECT_NE(error_of("<html/>").find("the root element is <html>, not <svg>"), std::string::npos);
   EXPECT_NE(error_of("").find("empty"), std::string::npos);
