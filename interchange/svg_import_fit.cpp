@@ -194,32 +194,42 @@ double side_error(const ImportedMesh& im, const std::vector<Side>& sides, double
   std::vector<std::pair<Vec2, Vec2>> segs;
   for (int e = 0; e < L.num_edges(); ++e)
     if (L.is_boundary_edge(e)) segs.emplace_back(lim.positions[L.edge_verts[2 * e]], lim.positions[L.edge_verts[2 * e + 1]]);
-  // Segments bucketed in a grid of about one segment per cell.
+  // Segments bucketed in a grid of about one segment per cell. A segment
+  // whose box spans more than kMaxCells cells (a far handle makes a long
+  // side: the grid would need cells by the square of the segment count) is
+  // kept in a list every query reads instead.
+  constexpr double kMaxCells = 16;
   const double cellsz = std::max(extent / std::sqrt(static_cast<double>(std::max<size_t>(segs.size(), 1))), tol);
   std::map<std::pair<long long, long long>, std::vector<int>> grid;
+  std::vector<int> long_segs;
   for (size_t i = 0; i < segs.size(); ++i) {
     const auto& [a, b] = segs[i];
-    for (long long gx = std::llround(std::floor(std::min(a.x, b.x) / cellsz));
-         gx <= std::llround(std::floor(std::max(a.x, b.x) / cellsz)); ++gx)
-      for (long long gy = std::llround(std::floor(std::min(a.y, b.y) / cellsz));
-           gy <= std::llround(std::floor(std::max(a.y, b.y) / cellsz)); ++gy)
-        grid[{gx, gy}].push_back(static_cast<int>(i));
+    const double x0 = std::floor(std::min(a.x, b.x) / cellsz), x1 = std::floor(std::max(a.x, b.x) / cellsz);
+    const double y0 = std::floor(std::min(a.y, b.y) / cellsz), y1 = std::floor(std::max(a.y, b.y) / cellsz);
+    if (!((x1 - x0 + 1) * (y1 - y0 + 1) <= kMaxCells)) {
+      long_segs.push_back(static_cast<int>(i));
+      continue;
+    }
+    for (long long gx = std::llround(x0); gx <= std::llround(x1); ++gx)
+      for (long long gy = std::llround(y0); gy <= std::llround(y1); ++gy) grid[{gx, gy}].push_back(static_cast<int>(i));
   }
+  auto segment_distance = [&](Vec2 q, int i) {
+    const auto& [a, b] = segs[i];
+    const Vec2 ab = b - a;
+    const double l2 = dot(ab, ab);
+    const double u = l2 > 0 ? std::clamp(dot(q - a, ab) / l2, 0.0, 1.0) : 0.0;
+    return norm(q - (a + u * ab));
+  };
   auto distance_to_boundary = [&](Vec2 q) {
     const long long gx = std::llround(std::floor(q.x / cellsz)), gy = std::llround(std::floor(q.y / cellsz));
     double best = INFINITY;
+    for (int i : long_segs) best = std::min(best, segment_distance(q, i));
     for (int ring = 1; ring <= 64; ++ring) {
       for (long long dx = -ring; dx <= ring; ++dx)
         for (long long dy = -ring; dy <= ring; ++dy) {
           auto it = grid.find({gx + dx, gy + dy});
           if (it == grid.end()) continue;
-          for (int i : it->second) {
-            const auto& [a, b] = segs[i];
-            const Vec2 ab = b - a;
-            const double l2 = dot(ab, ab);
-            const double u = l2 > 0 ? std::clamp(dot(q - a, ab) / l2, 0.0, 1.0) : 0.0;
-            best = std::min(best, norm(q - (a + u * ab)));
-          }
+          for (int i : it->second) best = std::min(best, segment_distance(q, i));
         }
       if (best <= (ring - 1) * cellsz) break;  // nothing outside this ring can be closer
     }
