@@ -142,6 +142,12 @@ struct Flattener {
       end_line();
       return;
     }
+    // (a point the clip computed can miss the box by a rounding error: 0.5
+    // - 1e-17; chains must lie on the photo)
+    for (Vec2* p : {&pa, &pb}) {
+      p->x = std::clamp(p->x, clip.x0, clip.x1);
+      p->y = std::clamp(p->y, clip.y0, clip.y1);
+    }
     if (cut_a) {
       broken = true;
       end_line();

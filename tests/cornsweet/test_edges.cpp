@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -170,15 +171,45 @@ TEST(SvgEdges, PartsOffThePhotoAreDroppedAndAClosedPathLeavingItOpens) {
   ASSERT_EQ(net.chains.size(), 1u);
   const Chain& c = net.chains[0];
   EXPECT_FALSE(c.closed);
-  for (Vec2 p : c.points) {
-    EXPECT_GE(p.x, 0.5 - 1e-9);
-    EXPECT_LE(p.x, 99.5 + 1e-9);
-    EXPECT_GE(p.y, 0.5 - 1e-9);
-    EXPECT_LE(p.y, 99.5 + 1e-9);
+  for (Vec2 p : c.points) {  // exactly inside (chains must lie on the photo)
+    EXPECT_GE(p.x, 0.5);
+    EXPECT_LE(p.x, 99.5);
+    EXPECT_GE(p.y, 0.5);
+    EXPECT_LE(p.y, 99.5);
     EXPECT_NEAR(std::hypot(p.x, p.y - 50), 60, 0.1);
   }
   // what stays inside [0.5, 99.5]^2 is the arc |angle| <= asin(49.5 / 60) (y leaves the box before x does)
   EXPECT_NEAR(c.length(), 60 * 2 * std::asin(49.5 / 60), 1.0);
+}
+
+// Lines through the photo from far outside, at odd slopes: the clipped end
+// points land exactly on or inside the box of the pixel centres, never a
+// rounding error outside it (fuzz/regressions/svg_edges).
+TEST(SvgEdges, ClippedEndsLieExactlyOnThePhoto) {
+  std::string text = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 64 48\">";
+  unsigned r = 12345;
+  auto next = [&] {
+    r = r * 1103515245u + 12345u;
+    return static_cast<double>((r >> 8) % 100000) / 100000.0;
+  };
+  for (int k = 0; k < 150; ++k) {  // (about 60 px each: within the 4 x pixels budget)
+    const double a = 6.283185307179586 * next();
+    const double cx = 8 + 48 * next(), cy = 6 + 36 * next();
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "<path d=\"M %.9f %.9f L %.9f %.9f\"/>", cx - 90 * std::cos(a), cy - 90 * std::sin(a),
+                  cx + 90 * std::cos(a), cy + 90 * std::sin(a));
+    text += buf;
+  }
+  text += "</svg>";
+  const EdgeNetwork net = parse_svg_edges(text, "lines.svg", 64, 48);
+  ASSERT_FALSE(net.chains.empty());
+  int points = 0;
+  for (const Chain& c : net.chains)
+    for (Vec2 p : c.points) {
+      ++points;
+      ASSERT_TRUE(p.x >= 0.5 && p.x <= 63.5 && p.y >= 0.5 && p.y <= 47.5) << "(" << p.x << ", " << p.y << ")";
+    }
+  EXPECT_GT(points, 150);
 }
 
 TEST(SvgEdges, PathsOnlyOffThePhotoOrAWrongPageAreRefusedWithTheFile) {
