@@ -250,9 +250,17 @@ double json_dom_bytes(std::string_view t) {
   return 16 + arrays * 40 + elements * 24 + objects * 64 + colons * 96 + long_strings;
 }
 
+std::string json_member_path(std::string_view parent, const std::string& key) {
+  bool plain = !key.empty() && !std::isdigit(static_cast<unsigned char>(key[0]));
+  for (char c : key) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  std::string out(parent);
+  if (plain) return out + (out.empty() ? "" : ".") + key;
+  return out + "[" + nlohmann::json(key).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "]";
+}
+
 size_t find_json_path(std::string_view t, std::string_view target, int occurrence) {
   if (target.substr(0, 2) == "$.") target.remove_prefix(2);
-  else if (target == "$") target = {};
+  else if (target.substr(0, 1) == "$") target.remove_prefix(1);  // "$" (the root) or "$[\"key\"]"
   struct Frame {
     bool object;
     long index;
@@ -308,8 +316,8 @@ size_t find_json_path(std::string_view t, std::string_view target, int occurrenc
         ws();
         if (p >= t.size() || t[p] != ':') return std::string_view::npos;
         ++p;
-        if (!path.empty()) path += '.';
-        path += key;
+        const std::string parent = path;
+        path = json_member_path(parent, key);
       } else {
         path += '[';
         path += std::to_string(f.index);

@@ -37,10 +37,18 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& name);
 /// containers, keys and long strings. O(text), no allocation.
 double json_dom_bytes(std::string_view text);
 
+/// The JSON path of member `key` of the object at `parent`, as every reader
+/// writes paths: "parent.key" for a key of letters, digits and '_' (not
+/// starting with a digit), otherwise parent["key"] with the key escaped as a
+/// JSON string, so that a key such as "a[1].b" cannot be read as a path and
+/// the user's text stays quoted. An empty `parent` (the root) gives the key
+/// alone.
+std::string json_member_path(std::string_view parent, const std::string& key);
+
 /// Byte offset of the `occurrence`-th value (1 = the first) at JSON path
 /// `path` in `text`, npos when there is none. Paths are written as the
 /// readers write them: "vertices[12].xy[0]", "$.curves[2].points[5]" ("$."
-/// optional, "$" or "" the root). Tolerates malformed text (npos). O(text).
+/// optional, "$" or "" the root), members by json_member_path(). Tolerates malformed text (npos). O(text).
 size_t find_json_path(std::string_view text, std::string_view path, int occurrence = 1);
 /// The line of that value, 0 when not found: for messages.
 long line_of_json_path(std::string_view text, std::string_view path, int occurrence = 1);

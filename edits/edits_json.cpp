@@ -23,7 +23,7 @@ struct Reader {
   void keys(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) const {
     if (!obj.is_object()) fail(where, "expected an object, found " + std::string(obj.type_name()));
     if (const std::string* key = unknown_json_key(obj, allowed))
-      fail(where + "." + *key, unknown_json_key_message(*key, allowed));
+      fail(json_member_path(where, *key), unknown_json_key_message(*key, allowed));
   }
   double number(const json& j, const std::string& where) const {
     if (!j.is_number()) fail(where, "expected a number, found " + std::string(j.type_name()));

@@ -43,7 +43,7 @@ double page_number(const nlohmann::json& j, const std::string& name, std::string
 MeshPage page_from_json(const nlohmann::json& j, const std::string& name, std::string_view text) {
   if (!j.is_object()) page_fail(name, text, "page", "expected an object, found " + std::string(j.type_name()));
   if (const std::string* key = unknown_json_key(j, {"view", "width", "height"}))
-    page_fail(name, text, "page." + *key, unknown_json_key_message(*key, {"view", "width", "height"}));
+    page_fail(name, text, json_member_path("page", *key), unknown_json_key_message(*key, {"view", "width", "height"}));
   for (const char* key : {"view", "width", "height"})
     if (!j.contains(key)) page_fail(name, text, "page", std::string("missing \"") + key + "\"");
   const nlohmann::json& view = j["view"];

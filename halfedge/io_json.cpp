@@ -44,7 +44,7 @@ struct Reader {
   void keys(const json& obj, const Path& where, std::initializer_list<const char*> allowed) const {
     if (const std::string* key = unknown_json_key(obj, allowed)) {
       const std::string w = where.str();
-      fail(w.empty() ? *key : w + "." + *key,
+      fail(json_member_path(w, *key),
            unknown_json_key_message(*key, allowed) + "; a newer surf2d may write keys this version does not know");
     }
   }

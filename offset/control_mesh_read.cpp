@@ -43,7 +43,7 @@ std::vector<ControlMesh> read_json(std::string_view text, const std::string& fil
     fail("", "expected a JSON object with \"format\": \"surf2d-control-meshes\"");
   for (auto it = root.begin(); it != root.end(); ++it)
     if (it.key() != "format" && it.key() != "version" && it.key() != "meshes")
-      fail(it.key(), "unknown key \"" + it.key() + "\" (allowed: \"format\", \"version\", \"meshes\")");
+      fail(json_member_path("", it.key()), "unknown key \"" + it.key() + "\" (allowed: \"format\", \"version\", \"meshes\")");
   if (!root.contains("version") || !root["version"].is_number_integer() || root["version"].get<long long>() != 1)
     fail("version", "expected \"version\": 1 (this surf2d reads version 1 of surf2d-control-meshes)");
   if (!root.contains("meshes") || !root["meshes"].is_array()) fail("meshes", "expected an array of meshes");
@@ -58,7 +58,7 @@ std::vector<ControlMesh> read_json(std::string_view text, const std::string& fil
       bool ok = false;
       for (const char* a : allowed) ok = ok || it.key() == a;
       if (!ok)
-        fail(at + "." + it.key(), "unknown key \"" + it.key() +
+        fail(json_member_path(at, it.key()), "unknown key \"" + it.key() +
                                       "\" (allowed: name, curve, side, rows, vertices, weights, faces)");
     }
     ControlMesh cm;

@@ -113,7 +113,7 @@ void JsonReader::allowed(const json& obj, const std::string& path, std::initiali
 void JsonReader::allowed(const json& obj, const std::string& path, const std::vector<std::string>& keys) const {
   for (auto it = obj.begin(); it != obj.end(); ++it)
     if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-      fail(path + "." + it.key(), "unknown key (allowed here: " + key_list(keys) + ")");
+      fail(json_member_path(path, it.key()), "unknown key (allowed here: " + key_list(keys) + ")");
 }
 
 void JsonReader::attributes(const json& obj, const std::string& path, SideAttributes& a) const {

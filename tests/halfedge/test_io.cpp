@@ -242,6 +242,11 @@ TEST(Io, JsonErrors) {
   EXPECT_HAS(e, "lines2.json:5: faces[1][1]: vertex index 5 out of range");
   e = parse_error(dir, "lines3.json", "{\"format\": \"surf2d-gradient-mesh\",\n\"version\": 1,\n\n \"edits\": {}}");
   EXPECT_HAS(e, "lines3.json:4: edits: unknown key");
+  // A key that is not a plain name is quoted in the path (it could read as
+  // an index or a member chain), and the line is still found.
+  e = parse_error(dir, "odd.json",
+                  "{\"format\": \"surf2d-gradient-mesh\", \"version\": 1,\n\n\"vertices[0].nan\": 1}");
+  EXPECT_HAS(e, "odd.json:3: [\"vertices[0].nan\"]: unknown key \"vertices[0].nan\"");
   e = parse_error(dir, "array.json", "[1, 2]");
   EXPECT_HAS(e, "expected a JSON object");
 }

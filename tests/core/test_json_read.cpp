@@ -1,0 +1,42 @@
+// The shared JSON paths (core/json_read.h): members are written so that a
+// user's key cannot read as part of a path, and find_json_path() locates
+// every path json_member_path() writes.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <string_view>
+
+#include "core/json_read.h"
+
+using surf2d::find_json_path;
+using surf2d::json_member_path;
+
+TEST(JsonPath, PlainKeysAreDottedOthersQuoted) {
+  EXPECT_EQ(json_member_path("", "faces"), "faces");
+  EXPECT_EQ(json_member_path("vertices[2]", "xy"), "vertices[2].xy");
+  EXPECT_EQ(json_member_path("$", "curves"), "$.curves");
+  EXPECT_EQ(json_member_path("edits", "_a9"), "edits._a9");
+  EXPECT_EQ(json_member_path("edits", "s[nan]x"), "edits[\"s[nan]x\"]");
+  EXPECT_EQ(json_member_path("edits", "9lives"), "edits[\"9lives\"]");
+  EXPECT_EQ(json_member_path("", "a.b"), "[\"a.b\"]");
+  EXPECT_EQ(json_member_path("$", "a b"), "$[\"a b\"]");
+  EXPECT_EQ(json_member_path("x", ""), "x[\"\"]");
+  EXPECT_EQ(json_member_path("x", "say \"hi\"\n"), "x[\"say \\\"hi\\\"\\n\"]");
+}
+
+TEST(JsonPath, FindsEveryPathTheMembersWrite) {
+  const std::string_view text = R"({"a": {"x[0].y": 5, "b": [7, {"say \"hi\"": 9}]}, "c d": 3, "e": 4})";
+  auto value_at = [&](const std::string& path) {
+    const size_t at = find_json_path(text, path);
+    return at == std::string_view::npos ? std::string("npos") : std::string(text.substr(at, 1));
+  };
+  EXPECT_EQ(value_at(json_member_path("a", "x[0].y")), "5");
+  EXPECT_EQ(value_at("a.b[0]"), "7");
+  EXPECT_EQ(value_at(json_member_path("a.b[1]", "say \"hi\"")), "9");
+  EXPECT_EQ(value_at(json_member_path("", "c d")), "3");
+  EXPECT_EQ(value_at(json_member_path("$", "c d")), "3");
+  EXPECT_EQ(value_at("$.e"), "4");
+  // The raw key is no path any more: it cannot be mistaken for a member chain.
+  EXPECT_EQ(value_at("a.x[0].y"), "npos");
+  EXPECT_EQ(value_at("c d"), "npos");
+}
