@@ -248,6 +248,9 @@ std::vector<ControlMesh> read_ply(std::string_view text, const std::string& file
       if (!d) throw ParseError(file, lines.line_number(), "'" + std::string(t) + "' is not a finite number");
       v.push_back(*d);
     }
+    if (iw >= 0 && !(v[iw] > 0))  // the JSON reader's rule: a rational weight is positive
+      throw ParseError(file, lines.line_number(),
+                       "weight '" + std::string(tok[iw]) + "' must be a positive number (1 is polynomial)");
     verts.push_back({v[ix], v[iy], v[iz], iw >= 0 ? v[iw] : 1.0});
   }
   // Faces: each joins mesh `mesh` (0 when absent); vertices are renumbered per mesh.

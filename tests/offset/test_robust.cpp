@@ -258,3 +258,30 @@ TEST(OffsetRange, ControlMeshNamesMustBeUtf8AndCurveNamesArePrintedSafely) {
   c.name = "eye";
   EXPECT_EQ(c.label(0), "curves[0] 'eye'");
 }
+
+// The control-mesh PLY took any weight, the JSON reader only positive ones:
+// a PLY with weight -1 read, but its JSON did not read back (control_meshes
+// 10-minute fuzz run). Both readers now refuse what the format forbids.
+TEST(OffsetRange, ControlMeshPlyWeightsFollowTheJsonRule) {
+  auto ply = [](const std::string& w) {
+    return "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+           "property double weight\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+           "0 0 0 1\n1 0 0 " + w + "\n0 1 0 1\n3 0 1 2\n";
+  };
+  for (const char* bad : {"-1", "0", "-0"}) {
+    try {
+      (void)parse_control_meshes(ply(bad), "m.ply");
+      FAIL() << "weight " << bad << " was accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("m.ply:12"), std::string::npos) << m;
+      EXPECT_NE(m.find(std::string("weight '") + bad + "' must be a positive number"), std::string::npos) << m;
+    }
+  }
+  const auto ok = parse_control_meshes(ply("0.25"), "m.ply");
+  ASSERT_EQ(ok.size(), 1u);
+  const auto back = parse_control_meshes(control_meshes_to_json(ok), "back.json");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].weights, ok[0].weights);
+  EXPECT_EQ(ok[0].weights[1], 0.25);
+}
