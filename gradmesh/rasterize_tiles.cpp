@@ -334,9 +334,12 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
         }
     }
     missing = 0;
-    for (size_t i = 0; i < best.size(); ++i)
-      if (owner[i] == 0 && best[i] == kInf && alpha[(i / tw) * W + tx0 + i % tw] > 0)
-        ++missing;
+    for (int r = 0; r < th; ++r) {  // (rows and columns: no division per pixel)
+      const size_t row = static_cast<size_t>(r) * tw;
+      const float* al = alpha + static_cast<size_t>(r) * W + tx0;
+      for (int cx = 0; cx < tw; ++cx)
+        missing += (owner[row + cx] == 0) & (best[row + cx] == kInf) & (al[cx] > 0);
+    }
   }
   for (size_t i = 0; i < best.size(); ++i)
     if (owner[i] == 0 && best[i] < kInf) owner[i] = 2;  // coloured by nearest

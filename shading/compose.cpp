@@ -4,6 +4,10 @@
 #include <cmath>
 
 #include "core/color.h"
+#include "core/color_constants.h"
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace surf2d::shading {
 
@@ -56,6 +60,52 @@ std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s
   const std::array<double, 3> lin = lab_to_linear({lab[0] + s, lab[1], lab[2]});
   const SrgbTable& t = srgb_table();
   return {t(lin[0]), t(lin[1]), t(lin[2])};
+}
+
+void add_luminance_lab_n(const float* lab, const float* s, float* out, int n) {
+  using namespace color;
+  const SrgbTable& tab = srgb_table();
+  // lab_to_linear() of (L + s, a, b) as core/color.cpp computes it: f^-1 of
+  // (L + 16) / 116 (+ a / 500, - b / 200), times the white, then the matrix
+  // rows summed left to right; no operation is fused or reordered.
+  auto finish = [&](const double lin[3], float* o) {
+    for (int k = 0; k < 3; ++k) o[k] = tab(lin[k]);
+  };
+  int k = 0;
+#if defined(__SSE2__)
+  const __m128d off = _mm_set1_pd(kLabLOffset), ls = _mm_set1_pd(kLabLScale), as = _mm_set1_pd(kLabAScale),
+                bs = _mm_set1_pd(kLabBScale), delta = _mm_set1_pd(kLabDelta),
+                slope = _mm_set1_pd(3 * kLabDelta * kLabDelta), lin_off = _mm_set1_pd(kLabLinearOffset);
+  auto finv = [&](__m128d t) {  // t > delta ? t^3 : 3 delta^2 (t - 4/29)
+    const __m128d cube = _mm_mul_pd(_mm_mul_pd(t, t), t);
+    const __m128d line = _mm_mul_pd(slope, _mm_sub_pd(t, lin_off));
+    const __m128d m = _mm_cmpgt_pd(t, delta);
+    return _mm_or_pd(_mm_and_pd(m, cube), _mm_andnot_pd(m, line));
+  };
+  for (; k + 2 <= n; k += 2) {
+    const float* p = lab + 3 * k;
+    const __m128d L = _mm_add_pd(_mm_setr_pd(p[0], p[3]), _mm_setr_pd(s[k], s[k + 1]));
+    const __m128d fy = _mm_div_pd(_mm_add_pd(L, off), ls);
+    const __m128d fx = _mm_add_pd(fy, _mm_div_pd(_mm_setr_pd(p[1], p[4]), as));
+    const __m128d fz = _mm_sub_pd(fy, _mm_div_pd(_mm_setr_pd(p[2], p[5]), bs));
+    const __m128d xyz[3] = {_mm_mul_pd(_mm_set1_pd(kWhite[0]), finv(fx)), _mm_mul_pd(_mm_set1_pd(kWhite[1]), finv(fy)),
+                            _mm_mul_pd(_mm_set1_pd(kWhite[2]), finv(fz))};
+    double lin[2][3];
+    for (int i = 0; i < 3; ++i) {
+      const auto& m = kXyzToLinear.m[i];
+      const __m128d v = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(m[0]), xyz[0]), _mm_mul_pd(_mm_set1_pd(m[1]), xyz[1])),
+                                   _mm_mul_pd(_mm_set1_pd(m[2]), xyz[2]));
+      _mm_storel_pd(&lin[0][i], v);
+      _mm_storeh_pd(&lin[1][i], v);
+    }
+    finish(lin[0], out + 3 * k);
+    finish(lin[1], out + 3 * k + 3);
+  }
+#endif
+  for (; k < n; ++k) {
+    const auto o = add_luminance_lab({lab[3 * k], lab[3 * k + 1], lab[3 * k + 2]}, s[k]);
+    out[3 * k] = o[0], out[3 * k + 1] = o[1], out[3 * k + 2] = o[2];
+  }
 }
 
 std::array<float, 3> blend_rgb(const std::array<float, 3>& srgb, double s, const std::array<double, 3>& sc) {

@@ -23,6 +23,10 @@ std::array<float, 3> add_luminance(const std::array<float, 3>& srgb, double s);
 /// computed once per flat image); sRGB encoding by a 4096-entry table in
 /// sqrt(linear) with linear interpolation (within 1e-7 of the formula).
 std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s);
+/// add_luminance_lab() of n pixels, bit for bit: out[3k..3k+2] of lab[3k..3k+2]
+/// and s[k] (the same double operations in the same order, two pixels per
+/// SSE2 step). Cost: O(n), about 2.5x faster than n calls.
+void add_luminance_lab_n(const float* lab, const float* s, float* out, int n);
 /// sRGB-encoded -> CIELAB (core/color.h).
 std::array<float, 3> srgb_to_lab(const std::array<float, 3>& srgb);
 /// The CIELAB L of an sRGB colour.

@@ -346,40 +346,67 @@ void Scene::accumulate(int l, const Window& w) {
 void Scene::compose(const Window& w) {
   if (w.empty()) return;
   const int nl = static_cast<int>(layers_.size());
-  for_each_index(options_.threads, w.height, 8, [&](int row) {
-    const int r = w.r0 + row;
-    // CIELAB of I where S changes it, memoised per layer along the row
-    // (flat images are runs of few colours).
-    std::array<float, 3> memo_in[8], memo_out[8];
-    for (auto& m : memo_in) m = {-1, -1, -1};
-    for (int c = w.c0; c < w.c0 + w.width; ++c) {
-      const size_t i = static_cast<size_t>(r) * width_ + c;
-      float dst[4] = {0, 0, 0, 0};
+  // Row by row, layer by layer: the layer's colours of the row (flat I, then
+  // CIELAB L + S of the shaded pixels in one batch, then the rgb blend), then
+  // the row's backdrop composed in layer order. Per pixel the same operations
+  // as one pixel at a time (add_luminance_lab_n() is add_luminance_lab() bit
+  // for bit), so any split of the rows gives the same bits.
+  for_range(options_.threads, w.height, 8, [&](int b0, int b1) {
+    const size_t n = static_cast<size_t>(w.width);
+    std::vector<float> dst(n * 4), col(n * 3), alpha(n), lab, s, out;
+    std::vector<int> shaded;
+    lab.reserve(n * 3), s.reserve(n), out.resize(n * 3), shaded.reserve(n);
+    for (int r = w.r0 + b0; r < w.r0 + b1; ++r) {
+      const size_t i0 = static_cast<size_t>(r) * width_ + w.c0;
+      std::fill(dst.begin(), dst.end(), 0.0f);
       for (int l = 0; l < nl; ++l) {
         const LayerState& L = *layers_[l];
         const Layer& layer = drawing_.layers[l];
-        const float a = L.flat.alpha[i] * static_cast<float>(layer.opacity);
-        if (a <= 0) continue;
-        std::array<float, 3> col{L.flat.rgb[i * 3], L.flat.rgb[i * 3 + 1], L.flat.rgb[i * 3 + 2]};
-        // |S| below kNegligibleLuminance changes no 16-bit sample.
-        if (std::fabs(L.s_lum[i]) >= kNegligibleLuminance) {
-          const int m = l & 7;
-          if (col != memo_in[m]) {
-            memo_in[m] = col;
-            memo_out[m] = srgb_to_lab(col);
+        const float opacity = static_cast<float>(layer.opacity);
+        const float* fa = L.flat.alpha.data() + i0;
+        const float* lum = L.s_lum.data() + i0;
+        bool any = false;
+        for (size_t c = 0; c < n; ++c) any |= (alpha[c] = fa[c] * opacity) > 0;
+        if (!any) continue;
+        std::copy(L.flat.rgb.begin() + i0 * 3, L.flat.rgb.begin() + (i0 + n) * 3, col.begin());
+        // CIELAB of I where S changes it, memoised along the row (flat
+        // images are runs of few colours). |S| below kNegligibleLuminance
+        // changes no 16-bit sample.
+        shaded.clear(), lab.clear(), s.clear();
+        std::array<float, 3> memo_in{-1, -1, -1}, memo_out{};
+        for (size_t c = 0; c < n; ++c) {
+          if (!(alpha[c] > 0) || !(std::fabs(lum[c]) >= kNegligibleLuminance)) continue;
+          const std::array<float, 3> in{col[c * 3], col[c * 3 + 1], col[c * 3 + 2]};
+          if (in != memo_in) {
+            memo_in = in;
+            memo_out = srgb_to_lab(in);
           }
-          col = add_luminance_lab(memo_out[m], L.s_lum[i]);
+          shaded.push_back(static_cast<int>(c));
+          lab.insert(lab.end(), memo_out.begin(), memo_out.end());
+          s.push_back(lum[c]);
         }
-        if (L.s_rgb[i] != 0)
-          col = blend_rgb(col, L.s_rgb[i], {L.s_col[i * 3], L.s_col[i * 3 + 1], L.s_col[i * 3 + 2]});
-        if (a >= 1 && (dst[3] <= 0 || layer.blend == Blend::Normal)) {
-          dst[0] = col[0], dst[1] = col[1], dst[2] = col[2], dst[3] = 1;  // opaque over: the layer alone
-        } else {
-          composite(dst, col, a, layer.blend);
+        add_luminance_lab_n(lab.data(), s.data(), out.data(), static_cast<int>(shaded.size()));
+        for (size_t k = 0; k < shaded.size(); ++k)
+          std::copy(out.begin() + 3 * k, out.begin() + 3 * k + 3, col.begin() + 3 * shaded[k]);
+        const float* srgb_s = L.s_rgb.data() + i0;
+        const float* srgb_c = L.s_col.data() + i0 * 3;
+        for (size_t c = 0; c < n; ++c) {
+          const float a = alpha[c];
+          if (!(a > 0)) continue;
+          float* cc = col.data() + 3 * c;
+          if (srgb_s[c] != 0) {
+            const auto x = blend_rgb({cc[0], cc[1], cc[2]}, srgb_s[c], {srgb_c[3 * c], srgb_c[3 * c + 1], srgb_c[3 * c + 2]});
+            cc[0] = x[0], cc[1] = x[1], cc[2] = x[2];
+          }
+          float* d = dst.data() + 4 * c;
+          if (a >= 1 && (d[3] <= 0 || layer.blend == Blend::Normal)) {
+            d[0] = cc[0], d[1] = cc[1], d[2] = cc[2], d[3] = 1;  // opaque over: the layer alone
+          } else {
+            composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
+          }
         }
       }
-      float* p = image_.pixel(c, r);
-      for (int k = 0; k < 4; ++k) p[k] = dst[k];
+      std::copy(dst.begin(), dst.end(), image_.pixel(w.c0, r));
     }
   });
 }

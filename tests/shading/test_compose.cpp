@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "core/color.h"
 #include "shading/compose.h"
@@ -36,6 +38,29 @@ TEST(Compose, LuminanceKeepsAandB) {
     EXPECT_NEAR(lab1[0], lab0[0] + s, 1e-4);
     EXPECT_NEAR(lab1[1], lab0[1], 1e-3);
     EXPECT_NEAR(lab1[2], lab0[2], 1e-3);
+  }
+}
+
+TEST(Compose, BatchedLuminanceIsTheScalarOneBitForBit) {
+  // add_luminance_lab_n() (two pixels per SSE2 step) against add_luminance_lab()
+  // (core/color.h's lab_to_linear), on colours over the whole gamut, heights of
+  // both signs and sizes (the both branches of f^-1, out of gamut, odd counts).
+  unsigned seed = 7;
+  auto rnd = [&] { return (seed = seed * 1103515245u + 12345u) / 4294967296.0; };
+  for (int n : {0, 1, 2, 3, 17, 1000}) {
+    std::vector<float> lab, s, out(3 * n + 3, -7.0f);
+    for (int k = 0; k < n; ++k) {
+      const auto l = srgb_to_lab({static_cast<float>(rnd()), static_cast<float>(rnd()), static_cast<float>(rnd())});
+      lab.insert(lab.end(), l.begin(), l.end());
+      s.push_back(static_cast<float>((rnd() - 0.5) * (k % 3 == 0 ? 200 : 20)));
+    }
+    add_luminance_lab_n(lab.data(), s.data(), out.data(), n);
+    for (int k = 0; k < n; ++k) {
+      const auto ref = add_luminance_lab({lab[3 * k], lab[3 * k + 1], lab[3 * k + 2]}, s[k]);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(std::memcmp(&out[3 * k + c], &ref[c], sizeof(float)), 0) << "n " << n << " pixel " << k << " channel " << c;
+    }
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(out[3 * n + c], -7.0f);  // nothing written past n
   }
 }
 
