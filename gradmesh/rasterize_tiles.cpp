@@ -91,12 +91,17 @@ inline int near_floor(double x, int lo, int hi) {
 }
 inline int near_ceil(double x, int lo, int hi) { return -near_floor(-x, -hi, -lo); }
 
+// Triangles whose box is narrower than this many columns are tested exactly
+// at every column of their box (shade_tile()).
+constexpr int kNarrowColumns = 6;
+
 struct RowSpans {
   static constexpr double kFar = 1e7, kMargin = 1e-4;
   // Per edge: 1 for a lower bound on x (a > 0), 0 otherwise; upper (a < 0); a == 0.
   double is_lo[3], is_hi[3];
   bool flat[3];
   double inv_a[3];
+  RowSpans() = default;  ///< (unused spans: narrow triangles)
   explicit RowSpans(const Edge e[3]) {
     for (int k = 0; k < 3; ++k) {
       flat[k] = e[k].a == 0;
@@ -251,17 +256,46 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
     const float* cb = vals.data() + static_cast<size_t>(t.v[1]) * n;
     const float* cc = vals.data() + static_cast<size_t>(t.v[2]) * n;
     const Plane<C> plane(a, b, c, area2, ca, cb, cc, n);
-    const RowSpans spans(e);
     // Column of reference for the values (fixed per triangle, |cx - ref| <= width).
     const int ref = floor_clamped(minx, 0, W);
     typename Plane<C>::Row pr;
+    // Narrow triangles (the refined meshes' usual few pixels) skip the row
+    // spans: every column of the box takes the exact test, which decides
+    // each pixel as the spans do (a span is certain only where the test
+    // cannot differ; see RowSpans), so the pixels and values are the same.
+    const bool narrow = c1 - c0 < kNarrowColumns;
+    const RowSpans spans = narrow ? RowSpans() : RowSpans(e);
     for (int r = r0; r <= r1; ++r) {
       const double y = r + 0.5;
       const double rb[3] = {e[0].b * y + e[0].c, e[1].b * y + e[1].c, e[2].b * y + e[2].c};
-      const RowSpans::Span sp = spans.at(rb, c0, c1);
-      if (sp.olo > sp.ohi) continue;
       std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw;  // column tx0
       float* out = col.data() + static_cast<size_t>(r - ty0) * tw * n;
+      if (narrow && !plane.thin) {
+        // The exact test below without branches: each pixel of the box
+        // keeps its bits unless the test holds (the unpredictable branches
+        // cost more than the few extra evaluations).
+        plane.row(y, ref, pr, n);
+        for (int cx = c0; cx <= c1; ++cx) {
+          const double x = cx + 0.5;
+          const double w0 = e[0].a * x + rb[0], w1 = e[1].a * x + rb[1], w2 = e[2].a * x + rb[2];
+          const bool in = !(w0 < 0) & !(w1 < 0) & !(w2 < 0) & (w0 + w1 + w2 > 0);
+          const std::uint32_t keep = in ? 0u : ~0u;  // (a select: no branch)
+          own[cx - tx0] |= static_cast<std::uint8_t>(in);
+          float v[Plane<C>::kMax];
+          Plane<C>::eval(pr, cx, v, n);
+          float* o = out + static_cast<size_t>(n) * (cx - tx0);
+          for (int k = 0; k < n; ++k) {
+            std::uint32_t ob, vb;
+            std::memcpy(&ob, o + k, 4);
+            std::memcpy(&vb, v + k, 4);
+            ob = (ob & keep) | (vb & ~keep);
+            std::memcpy(o + k, &ob, 4);
+          }
+        }
+        continue;
+      }
+      const RowSpans::Span sp = narrow ? RowSpans::Span{c0, c1, c1 + 1, c1} : spans.at(rb, c0, c1);
+      if (sp.olo > sp.ohi) continue;
       plane.row(y, ref, pr, n);
       // The exact test (the same expressions at every pixel: shared edges
       // are decided consistently) where the span is not certain.
@@ -341,8 +375,8 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
         missing += (owner[row + cx] == 0) & (best[row + cx] == kInf) & (al[cx] > 0);
     }
   }
-  for (size_t i = 0; i < best.size(); ++i)
-    if (owner[i] == 0 && best[i] < kInf) owner[i] = 2;  // coloured by nearest
+  for (size_t i = 0; i < best.size(); ++i)  // coloured by nearest: 2 (branch-free)
+    owner[i] = static_cast<std::uint8_t>(owner[i] + 2 * ((owner[i] == 0) & (best[i] < kInf)));
 }
 
 #define SURF2D_RASTER_TILES_INSTANTIATE(C)                                                                     \
