@@ -57,6 +57,7 @@ struct Scene::LayerState {
   RegionIndex region_index;
   FlatImage flat;
   std::vector<float> s_lum, s_rgb, s_col;
+  bool rgb_zero = true;  ///< s_rgb and s_col are all zero (no rgb surface summed since they were)
   Window dirty;
   Warnings warnings;
   std::vector<int> speculated_levels;  ///< the curve levels speculate_flat() used (empty: none)
@@ -95,6 +96,7 @@ void Scene::set_view(const View& view, int width, int height) {
     L->s_lum.assign(n, 0.0f);
     L->s_rgb.assign(n, 0.0f);
     L->s_col.assign(n * 3, 0.0f);
+    L->rgb_zero = true;
     std::fill(L->surface_dirty.begin(), L->surface_dirty.end(), 1);
     for (auto& r : L->rasters) r = SurfaceRaster{};
     L->dirty = full_window(width, height);
@@ -309,6 +311,13 @@ void Scene::update_surface(int l, int s) {
 void Scene::accumulate(int l, const Window& w) {
   LayerState& L = *layers_[l];
   if (w.empty()) return;
+  // The rgb sums (4 floats a pixel) stay all zero while no surface of the
+  // layer is rgb: then they are not cleared again.
+  bool rgb = false;
+  for (const Surface& S : L.surfaces) rgb |= S.rgb();
+  const bool clear_rgb = rgb || !L.rgb_zero;
+  if (rgb) L.rgb_zero = false;
+  else if (w == full_window(width_, height_)) L.rgb_zero = true;  // (cleared below, and nothing added)
   // Bands of rows in parallel; every pixel sums its surfaces in surface
   // order, as one serial pass does.
   for_range(options_.threads, w.height, 16, [&](int b0, int b1) {
@@ -316,6 +325,7 @@ void Scene::accumulate(int l, const Window& w) {
     for (int r = band.r0; r < band.r0 + band.height; ++r) {
       const size_t row = static_cast<size_t>(r) * width_;
       std::fill(L.s_lum.begin() + row + w.c0, L.s_lum.begin() + row + w.c0 + w.width, 0.0f);
+      if (!clear_rgb) continue;
       std::fill(L.s_rgb.begin() + row + w.c0, L.s_rgb.begin() + row + w.c0 + w.width, 0.0f);
       std::fill(L.s_col.begin() + (row + w.c0) * 3, L.s_col.begin() + (row + w.c0 + w.width) * 3, 0.0f);
     }
