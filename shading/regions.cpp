@@ -190,7 +190,15 @@ RegionIndex::RegionIndex(const std::vector<RegionOutline>& regions) {
 
 std::optional<Color3> RegionIndex::color_at(const std::optional<Color3>& background,
                                             const std::vector<RegionOutline>& regions, Vec2 p) const {
-  std::vector<int> hits;
+  // The hits, top down (usually one or two: no allocation below 16).
+  int fixed[16], count = 0;
+  std::vector<int> more;
+  auto push = [&](int k) {
+    if (count < 16) fixed[count] = k;
+    else more.push_back(k);
+    ++count;
+  };
+  auto hit = [&](int j) { return j < 16 ? fixed[j] : more[j - 16]; };
   if (!box_.empty() && p.x >= box_.x0 && p.x <= box_.x1 && p.y >= box_.y0 && p.y <= box_.y1) {
     const int x = std::clamp(static_cast<int>((p.x - box_.x0) / cell_), 0, nx_ - 1);
     const int y = std::clamp(static_cast<int>((p.y - box_.y0) / cell_), 0, ny_ - 1);
@@ -198,18 +206,18 @@ std::optional<Color3> RegionIndex::color_at(const std::optional<Color3>& backgro
     // Top down until an opaque region covers p.
     for (auto it = cell.rbegin(); it != cell.rend(); ++it)
       if (regions[*it].contains(p)) {
-        hits.push_back(*it);
+        push(*it);
         if (regions[*it].opacity >= 1) break;
       }
   }
   float rgb[3] = {0, 0, 0};
   float alpha = 0;
-  const bool opaque_hit = !hits.empty() && regions[hits.back()].opacity >= 1;
+  const bool opaque_hit = count > 0 && regions[hit(count - 1)].opacity >= 1;
   if (background && !opaque_hit) {
     for (int k = 0; k < 3; ++k) rgb[k] = (*background)[k];
     alpha = 1;
   }
-  for (auto it = hits.rbegin(); it != hits.rend(); ++it) over(rgb, alpha, regions[*it].fill, static_cast<float>(regions[*it].opacity));
+  for (int j = count - 1; j >= 0; --j) over(rgb, alpha, regions[hit(j)].fill, static_cast<float>(regions[hit(j)].opacity));
   if (alpha <= 0) return std::nullopt;
   return Color3{rgb[0], rgb[1], rgb[2]};
 }
