@@ -64,15 +64,31 @@ std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s
 
 void add_luminance_lab_n(const float* lab, const float* s, float* out, int n) {
   using namespace color;
-  const SrgbTable& tab = srgb_table();
+  [[maybe_unused]] const SrgbTable& tab = srgb_table();
   // lab_to_linear() of (L + s, a, b) as core/color.cpp computes it: f^-1 of
   // (L + 16) / 116 (+ a / 500, - b / 200), times the white, then the matrix
   // rows summed left to right; no operation is fused or reordered.
-  auto finish = [&](const double lin[3], float* o) {
-    for (int k = 0; k < 3; ++k) o[k] = tab(lin[k]);
-  };
   int k = 0;
 #if defined(__SSE2__)
+  // SrgbTable::operator() of two values: the same sqrt, truncation and
+  // interpolation (the difference of the entries in float, the rest in
+  // double), 0 and 1 selected for x <= 0 (or NaN) and x >= 1.
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), size = _mm_set1_pd(SrgbTable::kSize);
+  auto encode = [&](__m128d x, float* o0, float* o1) {
+    const __m128d pos = _mm_cmpgt_pd(x, zero), full = _mm_cmpge_pd(x, one);
+    const __m128d t = _mm_mul_pd(_mm_sqrt_pd(_mm_min_pd(_mm_max_pd(x, zero), one)), size);
+    const __m128i ti = _mm_cvttpd_epi32(t);
+    const __m128d f = _mm_sub_pd(t, _mm_cvtepi32_pd(ti));
+    const int i0 = _mm_cvtsi128_si32(ti), i1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(ti, _MM_SHUFFLE(1, 1, 1, 1)));
+    const __m128d base = _mm_setr_pd(tab.v[i0], tab.v[i1]);
+    const __m128d diff = _mm_setr_pd(tab.v[i0 + 1] - tab.v[i0], tab.v[i1 + 1] - tab.v[i1]);  // (float differences)
+    __m128d r = _mm_add_pd(base, _mm_mul_pd(f, diff));
+    r = _mm_or_pd(_mm_and_pd(full, one), _mm_andnot_pd(full, r));
+    r = _mm_and_pd(pos, r);
+    const __m128 rf = _mm_cvtpd_ps(r);
+    _mm_store_ss(o0, rf);
+    _mm_store_ss(o1, _mm_shuffle_ps(rf, rf, _MM_SHUFFLE(1, 1, 1, 1)));
+  };
   const __m128d off = _mm_set1_pd(kLabLOffset), ls = _mm_set1_pd(kLabLScale), as = _mm_set1_pd(kLabAScale),
                 bs = _mm_set1_pd(kLabBScale), delta = _mm_set1_pd(kLabDelta),
                 slope = _mm_set1_pd(3 * kLabDelta * kLabDelta), lin_off = _mm_set1_pd(kLabLinearOffset);
@@ -90,16 +106,12 @@ void add_luminance_lab_n(const float* lab, const float* s, float* out, int n) {
     const __m128d fz = _mm_sub_pd(fy, _mm_div_pd(_mm_setr_pd(p[2], p[5]), bs));
     const __m128d xyz[3] = {_mm_mul_pd(_mm_set1_pd(kWhite[0]), finv(fx)), _mm_mul_pd(_mm_set1_pd(kWhite[1]), finv(fy)),
                             _mm_mul_pd(_mm_set1_pd(kWhite[2]), finv(fz))};
-    double lin[2][3];
     for (int i = 0; i < 3; ++i) {
       const auto& m = kXyzToLinear.m[i];
       const __m128d v = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(m[0]), xyz[0]), _mm_mul_pd(_mm_set1_pd(m[1]), xyz[1])),
                                    _mm_mul_pd(_mm_set1_pd(m[2]), xyz[2]));
-      _mm_storel_pd(&lin[0][i], v);
-      _mm_storeh_pd(&lin[1][i], v);
+      encode(v, out + 3 * k + i, out + 3 * k + 3 + i);
     }
-    finish(lin[0], out + 3 * k);
-    finish(lin[1], out + 3 * k + 3);
   }
 #endif
   for (; k < n; ++k) {

@@ -363,9 +363,8 @@ void Scene::compose(const Window& w) {
   // for bit), so any split of the rows gives the same bits.
   for_range(options_.threads, w.height, 8, [&](int b0, int b1) {
     const size_t n = static_cast<size_t>(w.width);
-    std::vector<float> dst(n * 4), col(n * 3), alpha(n), lab, s, out;
-    std::vector<int> shaded;
-    lab.reserve(n * 3), s.reserve(n), out.resize(n * 3), shaded.reserve(n);
+    std::vector<float> dst(n * 4), col(n * 3), alpha(n), lab(n * 3), s(n), out(n * 3);
+    std::vector<int> shaded(n);
     for (int r = w.r0 + b0; r < w.r0 + b1; ++r) {
       const size_t i0 = static_cast<size_t>(r) * width_ + w.c0;
       std::fill(dst.begin(), dst.end(), 0.0f);
@@ -382,7 +381,7 @@ void Scene::compose(const Window& w) {
         // CIELAB of I where S changes it, memoised along the row (flat
         // images are runs of few colours). |S| below kNegligibleLuminance
         // changes no 16-bit sample.
-        shaded.clear(), lab.clear(), s.clear();
+        int count = 0;
         std::array<float, 3> memo_in{-1, -1, -1}, memo_out{};
         for (size_t c = 0; c < n; ++c) {
           if (!(alpha[c] > 0) || !(std::fabs(lum[c]) >= kNegligibleLuminance)) continue;
@@ -391,20 +390,21 @@ void Scene::compose(const Window& w) {
             memo_in = in;
             memo_out = srgb_to_lab(in);
           }
-          shaded.push_back(static_cast<int>(c));
-          lab.insert(lab.end(), memo_out.begin(), memo_out.end());
-          s.push_back(lum[c]);
+          shaded[count] = static_cast<int>(c);
+          std::copy(memo_out.begin(), memo_out.end(), lab.begin() + 3 * count);
+          s[count++] = lum[c];
         }
-        add_luminance_lab_n(lab.data(), s.data(), out.data(), static_cast<int>(shaded.size()));
-        for (size_t k = 0; k < shaded.size(); ++k)
+        add_luminance_lab_n(lab.data(), s.data(), out.data(), count);
+        for (int k = 0; k < count; ++k)
           std::copy(out.begin() + 3 * k, out.begin() + 3 * k + 3, col.begin() + 3 * shaded[k]);
-        const float* srgb_s = L.s_rgb.data() + i0;
+        // (all zero while the layer has no rgb surface: Scene::accumulate())
+        const float* srgb_s = L.rgb_zero ? nullptr : L.s_rgb.data() + i0;
         const float* srgb_c = L.s_col.data() + i0 * 3;
         for (size_t c = 0; c < n; ++c) {
           const float a = alpha[c];
           if (!(a > 0)) continue;
           float* cc = col.data() + 3 * c;
-          if (srgb_s[c] != 0) {
+          if (srgb_s && srgb_s[c] != 0) {
             const auto x = blend_rgb({cc[0], cc[1], cc[2]}, srgb_s[c], {srgb_c[3 * c], srgb_c[3 * c + 1], srgb_c[3 * c + 2]});
             cc[0] = x[0], cc[1] = x[1], cc[2] = x[2];
           }
