@@ -47,7 +47,7 @@ TEST(Compose, BatchedLuminanceIsTheScalarOneBitForBit) {
   // both signs and sizes (the both branches of f^-1, out of gamut, odd counts).
   unsigned seed = 7;
   auto rnd = [&] { return (seed = seed * 1103515245u + 12345u) / 4294967296.0; };
-  for (int n : {0, 1, 2, 3, 17, 1000}) {
+  for (int n : {0, 1, 2, 3, 17, 20000}) {
     std::vector<float> lab, s, out(3 * n + 3, -7.0f);
     for (int k = 0; k < n; ++k) {
       const auto l = srgb_to_lab({static_cast<float>(rnd()), static_cast<float>(rnd()), static_cast<float>(rnd())});
