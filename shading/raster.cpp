@@ -39,6 +39,9 @@ SurfaceRaster rasterize_window(const ValueMesh& mesh, const Window& window, cons
   ro.width = window.width;
   ro.height = window.height;
   ro.threads = threads;
+  // A surface's window is mostly one tile: fewer triangles cut by tile edges
+  // (the bits do not depend on the tile size; 2 % less time than 64 here).
+  ro.tile_size = 128;
   RasterMesh rm;
   rm.positions = mesh.positions;
   rm.values = mesh.values.data();

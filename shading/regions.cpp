@@ -29,11 +29,65 @@ std::vector<Vec2> loop_polyline(const offset::Drawing& curves, const Loop& loop,
   return loop_polyline(curves, loop, std::vector<int>(curves.curves.size(), levels));
 }
 
+namespace {
+
+int slab_of(const RegionOutline::EdgeSlabs& s, double y) {
+  const double t = (y - s.y0) * s.inv_height;  // (monotone in y)
+  const int last = static_cast<int>(s.start.size()) - 2;
+  return t <= 0 ? 0 : t >= last ? last : static_cast<int>(t);
+}
+
+}  // namespace
+
+void RegionOutline::index_edges() {
+  slabs.assign(loops.size(), {});
+  for (size_t k = 0; k < loops.size(); ++k) {
+    const std::vector<Vec2>& l = loops[k];
+    EdgeSlabs& s = slabs[k];
+    const int n = static_cast<int>(l.size());
+    double y0 = box.y0, y1 = box.y1;
+    const int count = std::max(1, n / 8);
+    s.y0 = y0;
+    s.inv_height = y1 > y0 ? count / (y1 - y0) : 0;
+    s.start.assign(count + 1, 0);
+    auto range = [&](int i) {
+      const double a = l[i].y, b = l[i == 0 ? n - 1 : i - 1].y;
+      return std::pair{slab_of(s, std::min(a, b)), slab_of(s, std::max(a, b))};
+    };
+    for (int i = 0; i < n; ++i) {
+      const auto [lo, hi] = range(i);
+      for (int j = lo; j <= hi; ++j) ++s.start[j + 1];
+    }
+    for (int j = 0; j < count; ++j) s.start[j + 1] += s.start[j];
+    s.edges.resize(s.start[count]);
+    std::vector<int> cursor(s.start.begin(), s.start.end() - 1);
+    for (int i = 0; i < n; ++i) {
+      const auto [lo, hi] = range(i);
+      for (int j = lo; j <= hi; ++j) s.edges[cursor[j]++] = i;
+    }
+  }
+}
+
 bool RegionOutline::contains(Vec2 p) const {
   if (box.empty() || p.x < box.x0 || p.x > box.x1 || p.y < box.y0 || p.y > box.y1) return false;
   bool in = false;
-  for (const auto& l : loops)
-    if (point_in_polygon(p, l)) in = !in;  // even-odd over all loops
+  if (slabs.size() != loops.size()) {
+    for (const auto& l : loops)
+      if (point_in_polygon(p, l)) in = !in;  // even-odd over all loops
+    return in;
+  }
+  for (size_t k = 0; k < loops.size(); ++k) {
+    // point_in_polygon()'s crossings (core/geometry.cpp), over the edges of
+    // p's slab only: an edge whose y range misses p.y never flips.
+    const std::vector<Vec2>& l = loops[k];
+    const EdgeSlabs& s = slabs[k];
+    const int n = static_cast<int>(l.size()), slab = slab_of(s, p.y);
+    for (int e = s.start[slab]; e < s.start[slab + 1]; ++e) {
+      const int i = s.edges[e];
+      const Vec2 a = l[i], b = l[i == 0 ? n - 1 : i - 1];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+    }
+  }
   return in;
 }
 
@@ -47,6 +101,7 @@ std::vector<RegionOutline> region_outlines(const Layer& layer, const std::vector
     for (const Loop& h : g.holes) o.loops.push_back(loop_polyline(layer.curves, h, curve_levels));
     for (const auto& l : o.loops)
       for (Vec2 p : l) o.box.add(p);
+    o.index_edges();
     out.push_back(std::move(o));
   }
   return out;

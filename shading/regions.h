@@ -28,8 +28,22 @@ struct RegionOutline {
   Box2 box;
   Color3 fill{1, 1, 1};
   double opacity = 1;
-  /// Even-odd point-in-region test (boundary first, holes).
+  /// Even-odd point-in-region test (boundary first, holes): core/geometry.h's
+  /// point_in_polygon() per loop, over the edges of p's slab when indexed.
   bool contains(Vec2 p) const;
+  /// Bins every loop's edges into horizontal slabs (region_outlines() does),
+  /// so contains() tests only the edges whose height range can hold p.y —
+  /// the only ones whose crossing test can flip: the same answers. Call it
+  /// again after changing `loops`.
+  void index_edges();
+
+  /// Per loop: edge i (from vertex i to vertex i - 1, as point_in_polygon()
+  /// pairs them) in every slab its y range meets (CSR, ascending).
+  struct EdgeSlabs {
+    double y0 = 0, inv_height = 0;
+    std::vector<int> start, edges;
+  };
+  std::vector<EdgeSlabs> slabs;  ///< empty, or one per loop
 };
 
 /// The outlines of every region of the layer.

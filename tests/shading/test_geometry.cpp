@@ -9,6 +9,7 @@
 
 #include "shading/curve_geometry.h"
 #include "shading/fit.h"
+#include "core/geometry.h"
 #include "shading/regions.h"
 #include "util.h"
 
@@ -119,6 +120,47 @@ TEST(RegionIndex, AnswersLikeThePainting) {
     ASSERT_TRUE(a && b);
     EXPECT_EQ(*a, *b) << p.x << "," << p.y;
     EXPECT_FALSE(index.color_at(std::nullopt, outlines, {-50, -50}).has_value());
+  }
+}
+
+TEST(RegionOutline, SlabIndexAnswersLikeEveryEdge) {
+  // contains() over the edges of p's slab against point_in_polygon() of every
+  // loop: wavy outlines with holes, points on vertex heights, on edges, on the
+  // box's border and outside, and loops of 1, 2 and 3 points.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 30; ++trial) {
+    RegionOutline o;
+    const int loops = 1 + trial % 3;
+    for (int k = 0; k < loops; ++k) {
+      const int n = trial < 3 ? trial + 1 : 5 + static_cast<int>(300 * u(rng));
+      const double r = 50.0 / (k + 1), cx = 100 + 5 * k, cy = 100;
+      std::vector<Vec2> l;
+      for (int i = 0; i < n; ++i) {
+        const double a = 2 * M_PI * i / n, w = r * (0.6 + 0.4 * std::sin(7 * a + trial));
+        l.push_back({cx + w * std::cos(a), cy + w * std::sin(a)});
+      }
+      if (k == 0 && trial % 4 == 1) l.push_back({l[0].x + 3, l[0].y});  // a horizontal edge
+      o.loops.push_back(l);
+    }
+    for (const auto& l : o.loops)
+      for (Vec2 p : l) o.box.add(p);
+    RegionOutline plain = o;
+    o.index_edges();
+    ASSERT_EQ(o.slabs.size(), o.loops.size());
+    for (int k = 0; k < 4000; ++k) {
+      Vec2 p{40 + 120 * u(rng), 40 + 120 * u(rng)};
+      const auto& l = o.loops[k % o.loops.size()];
+      const Vec2 v = l[k % l.size()], w = l[(k + 1) % l.size()];
+      if (k % 4 == 1) p.y = v.y;                             // a vertex's height
+      if (k % 4 == 2) p = v + 0.5 * (w - v);                 // on an edge
+      if (k % 4 == 3) p = k % 8 == 3 ? Vec2{o.box.x0, p.y} : Vec2{p.x, o.box.y1};  // the box's border
+      bool ref = false;
+      for (const auto& loop : plain.loops) ref ^= point_in_polygon(p, loop);
+      ref = ref && !(p.x < o.box.x0 || p.x > o.box.x1 || p.y < o.box.y0 || p.y > o.box.y1);
+      EXPECT_EQ(o.contains(p), ref) << "trial " << trial << " point " << p.x << "," << p.y;
+      EXPECT_EQ(plain.contains(p), ref);
+    }
   }
 }
 
