@@ -153,6 +153,27 @@ TEST(RasterReference, SameTriangleAndValueAtEveryCentre) {
   EXPECT_GT(compare_with_reference(s, o), 1500);
 }
 
+TEST(RasterReference, NarrowAndWideTrianglesAlike) {
+  // Triangles whose box is under 6 columns are tested exactly at every column
+  // (no row spans, no branches); wider ones by their spans. Cells of 1 to 9
+  // pixels give both kinds (and tiles cutting wide ones into narrow pieces):
+  // with 1, 2, 4 and 8 the lattice lies exactly on pixel centres (edges and
+  // vertices through them); the others are offset (a lattice point a rounding
+  // error off a centre row is outside by the bounding box but on the edge by
+  // the rounded edge test, where this reference and the rasteriser differ).
+  const int n = 8;
+  const Soup s = soup(n, 10, 41);
+  for (int px : {1, 2, 3, 4, 5, 6, 7, 8, 9}) {
+    RasterOptions o;
+    const bool exact = (px & (px - 1)) == 0;
+    const double off = exact ? 0.5 / px : 0.37;
+    o.view = {-off, -off, n + 1 - off, n + 1 - off};
+    o.width = o.height = px * (n + 1);
+    o.tile_size = px % 2 ? 8 : 32;
+    EXPECT_GT(compare_with_reference(s, o), px * px * n * n / 2) << px << " pixels per cell";
+  }
+}
+
 TEST(RasterReference, NonSquarePixelsAndOddSizes) {
   const int n = 9;
   const Soup s = soup(n, 12, 17);
