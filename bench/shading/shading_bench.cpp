@@ -269,6 +269,11 @@ void run_case(Case& cs, int repeat, int threads) {
               100.0 * ours_changed_fine / (double(W) * H), diff_changed_fine, 100.0 * diff_changed_fine / (double(W) * H));
   if (cs.table51) {
     std::printf("target  full frame <= 30 ms (2 threads)                 %8.2f ms  %s\n", f, f <= 30 ? "PASS" : "MISS");
+    // Load on the machine inflates the wall time, not the CPU time: 30 ms on
+    // two threads needs at most 60 ms of CPU (all threads), whatever the load
+    // (necessary, not sufficient: the serial parts count once).
+    const double fc = median(full_cpu);
+    std::printf("target  full frame cpu <= 60 ms (2 x 30, all threads)    %8.2f ms  %s\n", fc, fc <= 60 ? "PASS" : "MISS");
     std::printf("target  attribute-edit frame <= 16 ms                    %8.2f ms  %s\n", e, e <= 16 ? "PASS" : "MISS");
     std::printf("target  full frame >= 10x faster than diffusion          %8.1fx     %s\n", d / f, d / f >= 10 ? "PASS" : "MISS");
     std::printf("target  edit frame >= 10x faster than diffusion          %8.1fx     %s\n", d / e, d / e >= 10 ? "PASS" : "MISS");
