@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <ctime>
 #include <optional>
 #include <string>
@@ -365,6 +367,20 @@ void Scene::compose(const Window& w) {
     const size_t n = static_cast<size_t>(w.width);
     std::vector<float> dst(n * 4), col(n * 3), alpha(n), lab(n * 3), s(n), out(n * 3);
     std::vector<int> shaded(n);
+    // srgb_to_lab() of the colours met in these rows, direct-mapped by their
+    // bits (a region's colour recurs row after row; a pure function: the
+    // same values whether or not a colour is found here).
+    struct LabEntry {
+      std::array<float, 3> in{-1, -1, -1}, lab{};
+    };
+    std::vector<LabEntry> cache(256);
+    auto lab_cache = [&](const std::array<float, 3>& in) {
+      std::uint32_t h[3];
+      std::memcpy(h, in.data(), sizeof h);
+      LabEntry& e = cache[((h[0] * 0x9e3779b1u) ^ (h[1] * 0x85ebca77u) ^ (h[2] * 0xc2b2ae3du)) >> 24];
+      if (e.in != in) e.in = in, e.lab = srgb_to_lab(in);
+      return e.lab;
+    };
     for (int r = w.r0 + b0; r < w.r0 + b1; ++r) {
       const size_t i0 = static_cast<size_t>(r) * width_ + w.c0;
       std::fill(dst.begin(), dst.end(), 0.0f);
@@ -388,7 +404,7 @@ void Scene::compose(const Window& w) {
           const std::array<float, 3> in{col[c * 3], col[c * 3 + 1], col[c * 3 + 2]};
           if (in != memo_in) {
             memo_in = in;
-            memo_out = srgb_to_lab(in);
+            memo_out = lab_cache(in);
           }
           shaded[count] = static_cast<int>(c);
           std::copy(memo_out.begin(), memo_out.end(), lab.begin() + 3 * count);
