@@ -365,7 +365,7 @@ void Scene::compose(const Window& w) {
   // for bit), so any split of the rows gives the same bits.
   for_range(options_.threads, w.height, 8, [&](int b0, int b1) {
     const size_t n = static_cast<size_t>(w.width);
-    std::vector<float> dst(n * 4), col(n * 3), alpha(n), lab(n * 3), s(n), out(n * 3);
+    std::vector<float> col(n * 3), alpha(n), lab(n * 3), s(n), out(n * 3);
     std::vector<int> shaded(n);
     // srgb_to_lab() of the colours met in these rows, direct-mapped by their
     // bits (a region's colour recurs row after row; a pure function: the
@@ -383,7 +383,11 @@ void Scene::compose(const Window& w) {
     };
     for (int r = w.r0 + b0; r < w.r0 + b1; ++r) {
       const size_t i0 = static_cast<size_t>(r) * width_ + w.c0;
-      std::fill(dst.begin(), dst.end(), 0.0f);
+      // The backdrop is the picture's row itself; the first layer that
+      // shows writes all of it (its pixels over nothing: the layer alone
+      // where opaque, composite() onto 0 elsewhere, 0 where not covered).
+      float* const row_out = image_.pixel(w.c0, r);
+      bool first = true;
       for (int l = 0; l < nl; ++l) {
         const LayerState& L = *layers_[l];
         const Layer& layer = drawing_.layers[l];
@@ -418,21 +422,26 @@ void Scene::compose(const Window& w) {
         const float* srgb_c = L.s_col.data() + i0 * 3;
         for (size_t c = 0; c < n; ++c) {
           const float a = alpha[c];
-          if (!(a > 0)) continue;
+          float* d = row_out + 4 * c;
+          if (!(a > 0)) {
+            if (first) d[0] = d[1] = d[2] = d[3] = 0;
+            continue;
+          }
           float* cc = col.data() + 3 * c;
           if (srgb_s && srgb_s[c] != 0) {
             const auto x = blend_rgb({cc[0], cc[1], cc[2]}, srgb_s[c], {srgb_c[3 * c], srgb_c[3 * c + 1], srgb_c[3 * c + 2]});
             cc[0] = x[0], cc[1] = x[1], cc[2] = x[2];
           }
-          float* d = dst.data() + 4 * c;
-          if (a >= 1 && (d[3] <= 0 || layer.blend == Blend::Normal)) {
+          if (a >= 1 && (first || d[3] <= 0 || layer.blend == Blend::Normal)) {
             d[0] = cc[0], d[1] = cc[1], d[2] = cc[2], d[3] = 1;  // opaque over: the layer alone
           } else {
+            if (first) d[0] = d[1] = d[2] = d[3] = 0;
             composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
           }
         }
+        first = false;
       }
-      std::copy(dst.begin(), dst.end(), image_.pixel(w.c0, r));
+      if (first) std::fill(row_out, row_out + 4 * n, 0.0f);  // no layer shows in this row
     }
   });
 }
