@@ -2,7 +2,9 @@
 // Private: the rasteriser's channel phase (rasterize_tiles.cpp), on top of
 // detail/raster_geometry.h: per tile, the triangles binned to the tile
 // (ascending index) are scan-converted at pixel centres (later triangles
-// overwrite earlier ones), and partially covered pixels whose centre is
+// overwrite earlier ones; triangles under 6 columns wide by the exact edge
+// test at every column of their box, wider ones by row spans that are certain
+// where the test cannot differ: the same pixels), and partially covered pixels whose centre is
 // outside the mesh take the values of the nearest point of a boundary (or
 // folded) triangle. rasterize_tiles() hands each shaded tile to a sink
 // (rasterize.cpp: float channels + coverage, sRGB + alpha, PNG rows). The
