@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <ctime>
 #include <optional>
 #include <string>
@@ -57,6 +59,7 @@ struct Scene::LayerState {
   RegionIndex region_index;
   FlatImage flat;
   std::vector<float> s_lum, s_rgb, s_col;
+  bool rgb_zero = true;  ///< s_rgb and s_col are all zero (no rgb surface summed since they were)
   Window dirty;
   Warnings warnings;
   std::vector<int> speculated_levels;  ///< the curve levels speculate_flat() used (empty: none)
@@ -95,6 +98,7 @@ void Scene::set_view(const View& view, int width, int height) {
     L->s_lum.assign(n, 0.0f);
     L->s_rgb.assign(n, 0.0f);
     L->s_col.assign(n * 3, 0.0f);
+    L->rgb_zero = true;
     std::fill(L->surface_dirty.begin(), L->surface_dirty.end(), 1);
     for (auto& r : L->rasters) r = SurfaceRaster{};
     L->dirty = full_window(width, height);
@@ -309,6 +313,13 @@ void Scene::update_surface(int l, int s) {
 void Scene::accumulate(int l, const Window& w) {
   LayerState& L = *layers_[l];
   if (w.empty()) return;
+  // The rgb sums (4 floats a pixel) stay all zero while no surface of the
+  // layer is rgb: then they are not cleared again.
+  bool rgb = false;
+  for (const Surface& S : L.surfaces) rgb |= S.rgb();
+  const bool clear_rgb = rgb || !L.rgb_zero;
+  if (rgb) L.rgb_zero = false;
+  else if (w == full_window(width_, height_)) L.rgb_zero = true;  // (cleared below, and nothing added)
   // Bands of rows in parallel; every pixel sums its surfaces in surface
   // order, as one serial pass does.
   for_range(options_.threads, w.height, 16, [&](int b0, int b1) {
@@ -316,6 +327,7 @@ void Scene::accumulate(int l, const Window& w) {
     for (int r = band.r0; r < band.r0 + band.height; ++r) {
       const size_t row = static_cast<size_t>(r) * width_;
       std::fill(L.s_lum.begin() + row + w.c0, L.s_lum.begin() + row + w.c0 + w.width, 0.0f);
+      if (!clear_rgb) continue;
       std::fill(L.s_rgb.begin() + row + w.c0, L.s_rgb.begin() + row + w.c0 + w.width, 0.0f);
       std::fill(L.s_col.begin() + (row + w.c0) * 3, L.s_col.begin() + (row + w.c0 + w.width) * 3, 0.0f);
     }
@@ -346,40 +358,90 @@ void Scene::accumulate(int l, const Window& w) {
 void Scene::compose(const Window& w) {
   if (w.empty()) return;
   const int nl = static_cast<int>(layers_.size());
-  for_each_index(options_.threads, w.height, 8, [&](int row) {
-    const int r = w.r0 + row;
-    // CIELAB of I where S changes it, memoised per layer along the row
-    // (flat images are runs of few colours).
-    std::array<float, 3> memo_in[8], memo_out[8];
-    for (auto& m : memo_in) m = {-1, -1, -1};
-    for (int c = w.c0; c < w.c0 + w.width; ++c) {
-      const size_t i = static_cast<size_t>(r) * width_ + c;
-      float dst[4] = {0, 0, 0, 0};
+  // Row by row, layer by layer: the layer's colours of the row (flat I, then
+  // CIELAB L + S of the shaded pixels in one batch, then the rgb blend), then
+  // the row's backdrop composed in layer order. Per pixel the same operations
+  // as one pixel at a time (add_luminance_lab_n() is add_luminance_lab() bit
+  // for bit), so any split of the rows gives the same bits.
+  for_range(options_.threads, w.height, 8, [&](int b0, int b1) {
+    const size_t n = static_cast<size_t>(w.width);
+    std::vector<float> col(n * 3), alpha(n), lab(n * 3), s(n), out(n * 3);
+    std::vector<int> shaded(n);
+    // srgb_to_lab() of the colours met in these rows, direct-mapped by their
+    // bits (a region's colour recurs row after row; a pure function: the
+    // same values whether or not a colour is found here).
+    struct LabEntry {
+      std::array<float, 3> in{-1, -1, -1}, lab{};
+    };
+    std::vector<LabEntry> cache(256);
+    auto lab_cache = [&](const std::array<float, 3>& in) {
+      std::uint32_t h[3];
+      std::memcpy(h, in.data(), sizeof h);
+      LabEntry& e = cache[((h[0] * 0x9e3779b1u) ^ (h[1] * 0x85ebca77u) ^ (h[2] * 0xc2b2ae3du)) >> 24];
+      if (e.in != in) e.in = in, e.lab = srgb_to_lab(in);
+      return e.lab;
+    };
+    for (int r = w.r0 + b0; r < w.r0 + b1; ++r) {
+      const size_t i0 = static_cast<size_t>(r) * width_ + w.c0;
+      // The backdrop is the picture's row itself; the first layer that
+      // shows writes all of it (its pixels over nothing: the layer alone
+      // where opaque, composite() onto 0 elsewhere, 0 where not covered).
+      float* const row_out = image_.pixel(w.c0, r);
+      bool first = true;
       for (int l = 0; l < nl; ++l) {
         const LayerState& L = *layers_[l];
         const Layer& layer = drawing_.layers[l];
-        const float a = L.flat.alpha[i] * static_cast<float>(layer.opacity);
-        if (a <= 0) continue;
-        std::array<float, 3> col{L.flat.rgb[i * 3], L.flat.rgb[i * 3 + 1], L.flat.rgb[i * 3 + 2]};
-        // |S| below kNegligibleLuminance changes no 16-bit sample.
-        if (std::fabs(L.s_lum[i]) >= kNegligibleLuminance) {
-          const int m = l & 7;
-          if (col != memo_in[m]) {
-            memo_in[m] = col;
-            memo_out[m] = srgb_to_lab(col);
+        const float opacity = static_cast<float>(layer.opacity);
+        const float* fa = L.flat.alpha.data() + i0;
+        const float* lum = L.s_lum.data() + i0;
+        bool any = false;
+        for (size_t c = 0; c < n; ++c) any |= (alpha[c] = fa[c] * opacity) > 0;
+        if (!any) continue;
+        std::copy(L.flat.rgb.begin() + i0 * 3, L.flat.rgb.begin() + (i0 + n) * 3, col.begin());
+        // CIELAB of I where S changes it, memoised along the row (flat
+        // images are runs of few colours). |S| below kNegligibleLuminance
+        // changes no 16-bit sample.
+        int count = 0;
+        std::array<float, 3> memo_in{-1, -1, -1}, memo_out{};
+        for (size_t c = 0; c < n; ++c) {
+          if (!(alpha[c] > 0) || !(std::fabs(lum[c]) >= kNegligibleLuminance)) continue;
+          const std::array<float, 3> in{col[c * 3], col[c * 3 + 1], col[c * 3 + 2]};
+          if (in != memo_in) {
+            memo_in = in;
+            memo_out = lab_cache(in);
           }
-          col = add_luminance_lab(memo_out[m], L.s_lum[i]);
+          shaded[count] = static_cast<int>(c);
+          std::copy(memo_out.begin(), memo_out.end(), lab.begin() + 3 * count);
+          s[count++] = lum[c];
         }
-        if (L.s_rgb[i] != 0)
-          col = blend_rgb(col, L.s_rgb[i], {L.s_col[i * 3], L.s_col[i * 3 + 1], L.s_col[i * 3 + 2]});
-        if (a >= 1 && (dst[3] <= 0 || layer.blend == Blend::Normal)) {
-          dst[0] = col[0], dst[1] = col[1], dst[2] = col[2], dst[3] = 1;  // opaque over: the layer alone
-        } else {
-          composite(dst, col, a, layer.blend);
+        add_luminance_lab_n(lab.data(), s.data(), out.data(), count);
+        for (int k = 0; k < count; ++k)
+          std::copy(out.begin() + 3 * k, out.begin() + 3 * k + 3, col.begin() + 3 * shaded[k]);
+        // (all zero while the layer has no rgb surface: Scene::accumulate())
+        const float* srgb_s = L.rgb_zero ? nullptr : L.s_rgb.data() + i0;
+        const float* srgb_c = L.s_col.data() + i0 * 3;
+        for (size_t c = 0; c < n; ++c) {
+          const float a = alpha[c];
+          float* d = row_out + 4 * c;
+          if (!(a > 0)) {
+            if (first) d[0] = d[1] = d[2] = d[3] = 0;
+            continue;
+          }
+          float* cc = col.data() + 3 * c;
+          if (srgb_s && srgb_s[c] != 0) {
+            const auto x = blend_rgb({cc[0], cc[1], cc[2]}, srgb_s[c], {srgb_c[3 * c], srgb_c[3 * c + 1], srgb_c[3 * c + 2]});
+            cc[0] = x[0], cc[1] = x[1], cc[2] = x[2];
+          }
+          if (a >= 1 && (first || d[3] <= 0 || layer.blend == Blend::Normal)) {
+            d[0] = cc[0], d[1] = cc[1], d[2] = cc[2], d[3] = 1;  // opaque over: the layer alone
+          } else {
+            if (first) d[0] = d[1] = d[2] = d[3] = 0;
+            composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
+          }
         }
+        first = false;
       }
-      float* p = image_.pixel(c, r);
-      for (int k = 0; k < 4; ++k) p[k] = dst[k];
+      if (first) std::fill(row_out, row_out + 4 * n, 0.0f);  // no layer shows in this row
     }
   });
 }
