@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 struct Args {
   std::string reflectance, shading, curves, output, shading_out, mode = "replace";
-  bool linear = false;
+  bool linear = false, no_side_correction = false;
   int bit_depth = 0;
   double max_megapixels = 100;
 };
@@ -54,6 +54,8 @@ CommandRegistration reg{{
           ->check(one_of({"replace", "add"}));
       sub.add_option("--shading-out", a->shading_out, "also write S'");
       sub.add_flag("--linear", a->linear, "the images hold linear light (the MIT data set's 16-bit PNGs), not sRGB");
+      sub.add_flag("--no-side-correction", a->no_side_correction,
+                   "--mode add: the heights as rendered, without the wrong-side zeroing and fill at the curves");
       sub.add_option("--bit-depth", a->bit_depth, "8 or 16 (default: the reflectance's)")->check(one_of({"8", "16"}));
       sub.add_option("--max-megapixels", a->max_megapixels, "refuse larger images (default 100)")
           ->check(number_range(0.001, 1e6));
@@ -104,7 +106,7 @@ CommandRegistration reg{{
         }
         const strokes::IntrinsicResult r = strokes::recompose(
             R, S, std::move(drawing), a->mode == "add" ? strokes::IntrinsicMode::Add : strokes::IntrinsicMode::Replace,
-            a->linear);
+            a->linear, !a->no_side_correction);
         warn_all(w);
         warn_all(r.warnings, input_name(a->curves));
         if (r.lightness_cut > 0)

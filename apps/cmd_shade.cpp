@@ -37,6 +37,7 @@ struct Args {
   int threads = 0;
   double tolerance = 0;
   std::string over;  ///< a photograph under the shading (chapter 8)
+  bool no_side_correction = false;  ///< --over: the heights as rendered
 };
 
 std::string lower_ext(const std::string& path) {
@@ -100,7 +101,11 @@ CommandRegistration reg{{
       sub.add_option("--over", a->over,
                      "a photograph (.png, .jpg, .tif) the drawing's luminance shading is added to (section 8.1.2; the "
                      "drawing in its pixels; -o may then be .jpg or .tif too)");
+      sub.add_flag("--no-side-correction", a->no_side_correction,
+                   "--over: apply the heights as rendered, without chapter 7's wrong-side zeroing and fill at the "
+                   "curves (docs/strokes.md)");
       return [a] {
+        if (a->no_side_correction && a->over.empty()) throw ArgumentError("--no-side-correction needs --over");
         if (a->over.empty() && lower_ext(a->output) != ".png" && !is_stdio(a->output))
           throw ArgumentError("-o: the output must be a *.png file (or '-': a PNG on standard output), not '" +
                               a->output + "'");
@@ -172,11 +177,14 @@ CommandRegistration reg{{
           photo::apply_orientation(p);
           check_output_path(a->output, "-o");
           if (same_file(a->output, a->over)) throw ArgumentError("-o " + a->output + ": would overwrite the photo");
-          const strokes::ShadeOverResult r = strokes::shade_over(p, std::move(drawing), scene_options(*a));
+          const strokes::ShadeOverResult r = strokes::shade_over(p, std::move(drawing), scene_options(*a), !a->no_side_correction);
           warn_all(r.warnings, name);
           if (r.limited > 0)
             warn(a->over + ": " + std::to_string(r.limited) +
                  " pixel(s) reached the top (or bottom) of their range; their shading was limited there");
+          if (a->verbose)
+            std::cerr << "surf2d shade: " << a->output << ": over " << a->over << ", sides: " << r.sides.wrong_side
+                      << " wrong-side pixel(s) zeroed, " << r.sides.filled << " unpainted pixel(s) filled\n";
           photo::write_photo(r.image, a->output);
           return 0;
         }

@@ -81,8 +81,10 @@ void render_depth_rect(const SurfaceMesh& mesh, int width, int height, const Pix
   store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out);
 }
 
-SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net, int width, int height,
-                 int threads) {
+namespace {
+
+// The side map of segments whose `curve` is the curve index.
+SideMap side_map_of(const std::vector<distance::Segment>& segs, int width, int height, int threads) {
   SideMap m;
   m.width = width;
   m.height = height;
@@ -90,13 +92,6 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
   m.curve.assign(n, -1);
   m.side.assign(n, -1);
   m.distance = Plane(width, height, HUGE_VALF);
-  std::vector<distance::Segment> segs;
-  for (std::size_t c = 0; c < curves.size(); ++c) {
-    const Chain& ch = net.chains.at(curves[c].chain);
-    if (ch.points.size() < 2) continue;
-    auto s = distance::polyline_segments(ch.points, ch.closed && ch.points.size() >= 3, static_cast<int>(c), 0);
-    segs.insert(segs.end(), s.begin(), s.end());
-  }
   if (segs.empty()) return m;
   distance::Grid grid;
   grid.origin = {0, 0};
@@ -121,6 +116,30 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
   return m;
 }
 
+void add_line(std::vector<distance::Segment>& segs, const std::vector<Vec2>& points, bool closed, int curve) {
+  if (points.size() < 2) return;
+  auto s = distance::polyline_segments(points, closed && points.size() >= 3, curve, 0);
+  segs.insert(segs.end(), s.begin(), s.end());
+}
+
+}  // namespace
+
+SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net, int width, int height,
+                 int threads) {
+  std::vector<distance::Segment> segs;
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const Chain& ch = net.chains.at(curves[c].chain);
+    add_line(segs, ch.points, ch.closed, static_cast<int>(c));
+  }
+  return side_map_of(segs, width, height, threads);
+}
+
+SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads) {
+  std::vector<distance::Segment> segs;
+  for (std::size_t c = 0; c < lines.size(); ++c) add_line(segs, lines[c].points, lines[c].closed, static_cast<int>(c));
+  return side_map_of(segs, width, height, threads);
+}
+
 ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector<CornsweetSurface>& surfaces,
                         const Mask& edges, const Headroom& room, const ApplyOptions& o, int threads) {
   const int W = dep.D.width, H = dep.D.height;
@@ -134,33 +153,50 @@ ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector
 
 int finish_reach(const ApplyOptions& o) { return (o.fill ? 2 * std::max(0, o.fill_radius) + 2 : 0) + 1; }
 
+SurfaceSides surface_sides(const std::vector<CornsweetSurface>& surfaces) {
+  SurfaceSides pairs(surfaces.size());
+  for (std::size_t s = 0; s < surfaces.size(); ++s) {
+    for (const auto& c : surfaces[s].columns) pairs[s].push_back({c.curve, c.side});
+    std::sort(pairs[s].begin(), pairs[s].end());
+    pairs[s].erase(std::unique(pairs[s].begin(), pairs[s].end()), pairs[s].end());
+  }
+  return pairs;
+}
+
 ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideMap& sides,
                              const std::vector<CornsweetSurface>& surfaces, const Mask& edges, const Headroom& room,
                              const ApplyOptions& o, const PixelRect& rect, std::vector<std::uint8_t>* flags,
                              int threads) {
+  return finish_depth_rect(raw, out, sides, surface_sides(surfaces), &edges, &room, o, rect, flags, threads);
+}
+
+ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideMap& sides, const SurfaceSides& pairs,
+                             const Mask* edges_in, const Headroom* room_in, const ApplyOptions& o,
+                             const PixelRect& rect, std::vector<std::uint8_t>* flags, int threads) {
   const int W = raw.D.width, H = raw.D.height;
   const std::size_t n = std::size_t(W) * H;
-  if (sides.width != W || sides.height != H || edges.width != W || edges.height != H || room.up_pixel.width != W ||
-      room.up_pixel.height != H || raw.owner.size() != n || out.D.width != W || out.D.height != H ||
-      out.owner.size() != n || (flags && flags->size() != n))
+  if ((o.antialias && !edges_in) || (o.guard && !room_in))
+    throw ArgumentError("cornsweet: finish_depth: the anti-aliasing needs the edge image, the guard the headroom");
+  if (sides.width != W || sides.height != H || (edges_in && (edges_in->width != W || edges_in->height != H)) ||
+      (room_in && (room_in->up_pixel.width != W || room_in->up_pixel.height != H)) || raw.owner.size() != n ||
+      out.D.width != W || out.D.height != H || out.owner.size() != n || (flags && flags->size() != n))
     throw ArgumentError("cornsweet: finish_depth: image sizes differ");
   const PixelRect f = rect.grown(0, W, H);
   ApplyStats st;
   if (f.empty()) return st;
-  // (curve, side) pairs of every surface, and which pairs have a surface
-  std::vector<std::vector<std::pair<int, int>>> pairs(surfaces.size());
-  std::vector<std::vector<int>> curves_of(surfaces.size());
+  // the curves of every surface, and which (curve, side) pairs have a surface
+  const std::size_t surface_count = pairs.size();
+  std::vector<std::vector<int>> curves_of(surface_count);
   int max_curve = -1;
-  for (std::size_t s = 0; s < surfaces.size(); ++s) {
-    for (const auto& c : surfaces[s].columns) {
-      pairs[s].push_back({c.curve, c.side});
-      curves_of[s].push_back(c.curve);
-      max_curve = std::max(max_curve, c.curve);
+  for (std::size_t s = 0; s < surface_count; ++s) {
+    if (!std::is_sorted(pairs[s].begin(), pairs[s].end()))
+      throw ArgumentError("cornsweet: finish_depth: the sides of surface " + std::to_string(s) + " are not sorted");
+    for (const auto& p : pairs[s]) {
+      if (p.first < 0 || p.second < 0 || p.second > 1)
+        throw ArgumentError("cornsweet: finish_depth: surface " + std::to_string(s) + " has a side other than 0 or 1");
+      if (curves_of[s].empty() || curves_of[s].back() != p.first) curves_of[s].push_back(p.first);
+      max_curve = std::max(max_curve, p.first);
     }
-    std::sort(pairs[s].begin(), pairs[s].end());
-    pairs[s].erase(std::unique(pairs[s].begin(), pairs[s].end()), pairs[s].end());
-    std::sort(curves_of[s].begin(), curves_of[s].end());
-    curves_of[s].erase(std::unique(curves_of[s].begin(), curves_of[s].end()), curves_of[s].end());
   }
   auto has_pair = [&](int s, int c, int side) {
     return std::binary_search(pairs[s].begin(), pairs[s].end(), std::pair<int, int>{c, side});
@@ -202,7 +238,7 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
       b1.owner[k] = raw.owner[i];
       if (!o.zero_wrong_side) continue;
       const int s = raw.owner[i];
-      if (s < 0 || s >= static_cast<int>(surfaces.size())) continue;
+      if (s < 0 || s >= static_cast<int>(surface_count)) continue;
       const int c = sides.curve[i], side = sides.side[i];
       if (c < 0 || side < 0) continue;
       if (has_pair(s, c, side)) continue;
@@ -224,7 +260,7 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
       if (!o.fill || b1.owner[k1] >= 0) continue;
       const int c = sides.curve[i], side = sides.side[i];
       if (c < 0 || side < 0 || sides.distance.v[i] > o.fill_radius) continue;
-      if (!meshed[std::size_t(c) * 2 + side]) continue;
+      if (c > max_curve || !meshed[std::size_t(c) * 2 + side]) continue;
       double sum = 0;
       int parts = 0, donor = -1;
       for (int axis = 0; axis < 2; ++axis) {
@@ -266,6 +302,7 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
   const double e = std::exp(-0.5 / (o.aa_sigma * o.aa_sigma));
   const float w1 = static_cast<float>(e / (1 + 2 * e)), w0 = static_cast<float>(1 / (1 + 2 * e));
   auto rowband = [&](int x, int y) {
+    const Mask& edges = *edges_in;
     return edges.at(x, y) || (x > 0 && edges.at(x - 1, y)) || (x + 1 < W && edges.at(x + 1, y));
   };
   rows(f, [&](int y) {
@@ -282,7 +319,7 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
         d = w1 * rowsum(ym) + w0 * rowsum(y) + w1 * rowsum(yp);
       }
       if (o.guard) {
-        const float c = std::clamp(d, -room.down_pixel.v[i], room.up_pixel.v[i]);
+        const float c = std::clamp(d, -room_in->down_pixel.v[i], room_in->up_pixel.v[i]);
         if (c != d) flag(x, y) |= 4;
         d = c;
       }

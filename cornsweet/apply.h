@@ -5,6 +5,7 @@
 // Y_o = 10^(D + log10(Y + 1)) - 1 with chromaticity kept (color.h).
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "cornsweet/color.h"
@@ -60,6 +61,15 @@ struct SideMap {
 };
 SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& network, int width, int height,
                  int threads = 0);
+/// A curve as a polyline for side_map() (closed: the last point joins the first).
+struct SideLine {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+/// side_map() of polylines: line k is curve k (lines of fewer than 2 points
+/// are left out). For curves that are not image edges (chapter 8's shading
+/// curves on a photograph, strokes/shade_photo.h: their limit polylines).
+SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads = 0);
 
 struct ApplyOptions {
   bool zero_wrong_side = true;
@@ -75,6 +85,11 @@ struct ApplyStats {
   long long filled = 0;      ///< unpainted right-side pixels filled
   long long guarded = 0;     ///< pixels whose D the clipping guard reduced
 };
+
+/// Per surface, the (curve, side) pairs it lies on (sorted, unique; side 0
+/// left, 1 right): all that the finish needs to know of the surfaces.
+using SurfaceSides = std::vector<std::vector<std::pair<int, int>>>;
+SurfaceSides surface_sides(const std::vector<CornsweetSurface>& surfaces);
 
 /// Zeroes, fills, anti-aliases and guards D in place (in that order).
 /// `edges` is the binary edge image the curves came from. `threads`:
@@ -98,5 +113,12 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
                              const std::vector<CornsweetSurface>& surfaces, const Mask& edges, const Headroom& room,
                              const ApplyOptions& options, const PixelRect& rect,
                              std::vector<std::uint8_t>* flags = nullptr, int threads = 0);
+/// The same for any surfaces (`owner` indexes `surfaces`), e.g. chapter 8's
+/// shading surfaces on a photograph (strokes/shade_photo.h). `edges` may be
+/// null when !options.antialias, `room` when !options.guard (ArgumentError
+/// otherwise).
+ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideMap& sides, const SurfaceSides& surfaces,
+                             const Mask* edges, const Headroom* room, const ApplyOptions& options,
+                             const PixelRect& rect, std::vector<std::uint8_t>* flags = nullptr, int threads = 0);
 
 }  // namespace surf2d::cornsweet

@@ -23,7 +23,7 @@ double y_of(double L) {
 }  // namespace
 
 IntrinsicResult recompose(const photo::Photo& R, const photo::Photo& S, shading::ShadingDrawing drawing,
-                          IntrinsicMode mode, bool linear) {
+                          IntrinsicMode mode, bool linear, bool correct_sides) {
   if (R.width != S.width || R.height != S.height)
     throw InputError(S.source + ": the shading image is " + std::to_string(S.width) + " x " + std::to_string(S.height) +
                      ", the reflectance " + R.source + " " + std::to_string(R.width) + " x " + std::to_string(R.height) +
@@ -37,6 +37,8 @@ IntrinsicResult recompose(const photo::Photo& R, const photo::Photo& S, shading:
   scene.set_view(View{0, 0, double(W), double(H)}, W, H);
   const Image& picture = scene.render();
   res.warnings = scene.warnings();
+  std::vector<std::vector<float>> heights;  // add: S of every layer, sides corrected (shade_photo.h)
+  if (mode == IntrinsicMode::Add) heights = side_corrected_heights(scene, correct_sides, &res.sides);
   auto decode = [&](float v) { return linear ? double(v) : srgb_to_linear(v); };
   auto encode = [&](double v) { return static_cast<float>(linear ? v : linear_to_srgb(std::clamp(v, 0.0, 1.0))); };
   const int colors = R.color_channels();
@@ -56,7 +58,7 @@ IntrinsicResult recompose(const photo::Photo& R, const photo::Photo& S, shading:
         for (int c = 0; c < 3; ++c) t[c] = srgb_to_linear(std::clamp(p[c], 0.0f, 1.0f)) * p[3] + (1 - p[3]) * s[c];
       } else {
         double add = 0;
-        for (int l = 0; l < scene.num_layers(); ++l) add += scene.depth(l)[i];
+        for (const auto& layer : heights) add += layer[i];
         const double Y = 0.2126729 * s[0] + 0.7151522 * s[1] + 0.0721750 * s[2];
         double L = lstar_of(Y) + add;
         if (L < 0 || L > 100) ++res.lightness_cut, L = std::clamp(L, 0.0, 100.0);

@@ -10,7 +10,11 @@
 //   add      S' = S with the drawing's height images added in CIELAB
 //            lightness: L*(S') = L*(S) + sum of the luminance layers' S
 //            (clamped to [0, 100], the one place a value can be cut; the
-//            shading's colour is kept: each channel scales by Y(S') / Y(S));
+//            shading's colour is kept: each channel scales by Y(S') / Y(S)),
+//            whose heights get shade_over()'s side correction (chapter 7's
+//            wrong-side zeroing and fill per curve side, shade_photo.h;
+//            `correct_sides` false: as rendered); replace uses the picture
+//            as chapter 5 draws it (regions bounded by the same curves);
 //
 // and I' = R S' per linear channel. Samples are sRGB-encoded unless
 // `linear` (files that hold linear light, as the MIT set's 16-bit PNGs do).
@@ -18,6 +22,7 @@
 #include "core/errors.h"
 #include "photo/photo.h"
 #include "shading/drawing.h"
+#include "strokes/shade_photo.h"
 
 namespace surf2d::strokes {
 
@@ -28,10 +33,11 @@ struct IntrinsicResult {
   photo::Photo shading;  ///< S' (R's layout without alpha: 1 or 3 channels)
   Warnings warnings;
   int lightness_cut = 0;  ///< add: pixels whose L* left [0, 100] and were cut
+  SideStats sides;        ///< add: what the side correction changed
 };
 
 /// Throws InputError when the sizes differ (naming both sources).
 IntrinsicResult recompose(const photo::Photo& reflectance, const photo::Photo& shading, shading::ShadingDrawing drawing,
-                          IntrinsicMode mode, bool linear = false);
+                          IntrinsicMode mode, bool linear = false, bool correct_sides = true);
 
 }  // namespace surf2d::strokes

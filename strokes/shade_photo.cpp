@@ -3,11 +3,103 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cornsweet/apply.h"
 #include "cornsweet/color.h"
+#include "core/parallel.h"
+#include "shading/curve_geometry.h"
+#include "shading/raster.h"
 
 namespace surf2d::strokes {
 
 namespace {
+
+namespace cs = cornsweet;
+
+// The (curve, side) pairs of a luminance surface's columns (meshed-curve
+// indices; a slope mesh lies on both sides, a junction mesh also on its
+// partners' sides), sorted and unique.
+std::vector<std::pair<int, int>> sides_of(const shading::Surface& surface) {
+  const offset::ControlMesh& cm = surface.control();
+  std::vector<std::pair<int, int>> p;
+  auto add = [&](int curve, int side) {
+    if (curve >= 0 && (side == 0 || side == 1)) p.push_back({curve, side});
+  };
+  if (cm.side == 2) add(cm.curve, 0), add(cm.curve, 1);
+  else add(cm.curve, cm.side);
+  for (const offset::Column& c : cm.column_list) {
+    add(c.source.curve, c.source.side);
+    if (c.source.junction) add(c.source.partner_curve, c.source.partner_side);
+  }
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  return p;
+}
+
+// Chapter 7's finish (cornsweet/apply.h) of one layer's S, in place.
+cs::ApplyStats correct_layer(const shading::Scene& scene, int l, std::vector<float>& S) {
+  const int W = scene.width(), H = scene.height(), threads = scene.options().threads;
+  const std::size_t n = std::size_t(W) * H;
+  const shading::Layer& layer = scene.drawing().layers[l];
+  std::vector<int> mesh_index;
+  const offset::Drawing meshed = layer.meshed(&mesh_index);
+  const std::vector<shading::Surface>& surfaces = scene.surfaces(l);
+  cs::SurfaceSides pairs(surfaces.size());
+  bool any = false;
+  for (std::size_t s = 0; s < surfaces.size(); ++s)
+    if (!surfaces[s].rgb()) pairs[s] = sides_of(surfaces[s]), any = any || !pairs[s].empty();
+  if (!any) return {};
+  // the side map of the curves as the surfaces draw them
+  std::vector<cs::SideLine> lines(meshed.curves.size());
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const offset::Curve& c = meshed.curves[k].curve;
+    lines[k].points = shading::limit_polyline(c, scene.curve_levels(l).at(mesh_index[k]));
+    lines[k].closed = c.closed;
+  }
+  const cs::SideMap sides = cs::side_map(lines, W, H, threads);
+  // who paints each pixel: the first surface of the pixel's own curve side
+  // that covers it, else the one covering most of it (-1: none)
+  std::vector<shading::SurfaceRaster> rasters(surfaces.size());
+  for_each_index(threads, surfaces.size(), std::size_t{1}, [&](std::size_t s) {
+    if (pairs[s].empty()) return;
+    const shading::Window w = shading::window_of(surfaces[s].bounds(), scene.view(), W, H);
+    if (!w.empty()) rasters[s] = shading::rasterize_window(surfaces[s].value_mesh(), w, scene.view(), W, H, 1);
+  });
+  cs::DepthImage raw;
+  raw.D = cs::Plane(W, H);
+  raw.D.v = S;
+  raw.owner.assign(n, -1);
+  for_each_index(threads, H, 8, [&](int y) {
+    std::vector<float> best(std::size_t(W), 0.0f);
+    std::vector<char> own(std::size_t(W), 0);
+    for (std::size_t s = 0; s < surfaces.size(); ++s) {
+      const shading::SurfaceRaster& R = rasters[s];
+      if (R.window.empty() || y < R.window.r0 || y >= R.window.r0 + R.window.height) continue;
+      for (int x = R.window.c0; x < R.window.c0 + R.window.width; ++x) {
+        const float cov = R.coverage[std::size_t(y - R.window.r0) * R.window.width + (x - R.window.c0)];
+        if (cov <= 0 || own[x]) continue;
+        const std::size_t i = std::size_t(y) * W + x;
+        const int c = sides.curve[i], side = sides.side[i];
+        const int si = static_cast<int>(s);
+        if (side >= 0 && std::binary_search(pairs[s].begin(), pairs[s].end(), std::pair<int, int>{c, side})) {
+          raw.owner[i] = si, own[x] = 1;
+        } else if (cov > best[x]) {
+          raw.owner[i] = si, best[x] = cov;
+        }
+      }
+    }
+  });
+  cs::DepthImage out;
+  out.D = cs::Plane(W, H);
+  out.owner.assign(n, -1);
+  cs::ApplyOptions ao;
+  ao.antialias = false;  // the coverage anti-aliases (shade_photo.h)
+  ao.guard = false;      // the range is kept per pixel by the caller
+  const cs::ApplyStats st =
+      cs::finish_depth_rect(raw, out, sides, pairs, nullptr, nullptr, ao, cs::PixelRect{0, 0, W, H}, nullptr, threads);
+  S = std::move(out.D.v);
+  return st;
+}
+
 
 double lstar_of(double Y) {  // Y in [0, 1]
   return Y > 216.0 / 24389.0 ? 116 * std::cbrt(Y) - 16 : Y * 24389.0 / 27.0;
@@ -27,8 +119,22 @@ void neutral_ground(shading::ShadingDrawing& drawing) {
   }
 }
 
+std::vector<std::vector<float>> side_corrected_heights(const shading::Scene& scene, bool correct, SideStats* stats) {
+  const View& v = scene.view();
+  if (v.x0 != 0 || v.y0 != 0 || v.x1 != scene.width() || v.y1 != scene.height())
+    throw ArgumentError("side_corrected_heights: the scene's view must be [0, width] x [0, height]");
+  std::vector<std::vector<float>> out(scene.num_layers());
+  for (int l = 0; l < scene.num_layers(); ++l) {
+    out[l] = scene.depth(l);
+    if (!correct) continue;
+    const cs::ApplyStats st = correct_layer(scene, l, out[l]);
+    if (stats) stats->wrong_side += st.wrong_side, stats->filled += st.filled;
+  }
+  return out;
+}
+
 ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing drawing,
-                           const shading::SceneOptions& options) {
+                           const shading::SceneOptions& options, bool correct_sides) {
   const int W = photo.width, H = photo.height;
   ShadeOverResult res;
   bool rgb = false;
@@ -47,12 +153,13 @@ ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing dr
   scene.set_view(View{0, 0, double(W), double(H)}, W, H);
   scene.render();
   for (const auto& w : scene.warnings()) res.warnings.push_back(w);
+  const std::vector<std::vector<float>> S = side_corrected_heights(scene, correct_sides, &res.sides);
   const cornsweet::LinearImage lin = cornsweet::linearize(photo);
   res.image = photo;
   const int C = photo.channels, colors = photo.color_channels();
   for (std::size_t i = 0; i < photo.pixel_count(); ++i) {
     double s = 0;
-    for (int l = 0; l < scene.num_layers(); ++l) s += scene.depth(l)[i];
+    for (const auto& layer : S) s += layer[i];
     if (s == 0) continue;
     const double Y = lin.Y.v[i] / 100.0;
     double L = lstar_of(Y) + s;
