@@ -56,8 +56,11 @@ cs::ApplyStats correct_layer(const shading::Scene& scene, int l, std::vector<flo
     lines[k].closed = c.closed;
   }
   const cs::SideMap sides = cs::side_map(lines, W, H, threads);
-  // who paints each pixel: the first surface of the pixel's own curve side
-  // that covers it, else the one covering most of it (-1: none)
+  // who paints each pixel (chapter 7's owner, the surface whose triangle
+  // holds the centre, for summed coverages): the first surface of the
+  // pixel's own curve side when that side's surfaces cover at least half of
+  // it, else (unpainted there) the other surface covering most of it, else
+  // none
   std::vector<shading::SurfaceRaster> rasters(surfaces.size());
   for_each_index(threads, surfaces.size(), std::size_t{1}, [&](std::size_t s) {
     if (pairs[s].empty()) return;
@@ -69,24 +72,25 @@ cs::ApplyStats correct_layer(const shading::Scene& scene, int l, std::vector<flo
   raw.D.v = S;
   raw.owner.assign(n, -1);
   for_each_index(threads, H, 8, [&](int y) {
-    std::vector<float> best(std::size_t(W), 0.0f);
-    std::vector<char> own(std::size_t(W), 0);
+    std::vector<float> own_cov(std::size_t(W), 0.0f), other_cov(std::size_t(W), 0.0f);
+    std::vector<int> own(std::size_t(W), -1), other(std::size_t(W), -1);
     for (std::size_t s = 0; s < surfaces.size(); ++s) {
       const shading::SurfaceRaster& R = rasters[s];
       if (R.window.empty() || y < R.window.r0 || y >= R.window.r0 + R.window.height) continue;
       for (int x = R.window.c0; x < R.window.c0 + R.window.width; ++x) {
         const float cov = R.coverage[std::size_t(y - R.window.r0) * R.window.width + (x - R.window.c0)];
-        if (cov <= 0 || own[x]) continue;
+        if (cov <= 0) continue;
         const std::size_t i = std::size_t(y) * W + x;
         const int c = sides.curve[i], side = sides.side[i];
-        const int si = static_cast<int>(s);
         if (side >= 0 && std::binary_search(pairs[s].begin(), pairs[s].end(), std::pair<int, int>{c, side})) {
-          raw.owner[i] = si, own[x] = 1;
-        } else if (cov > best[x]) {
-          raw.owner[i] = si, best[x] = cov;
+          own_cov[x] += cov;
+          if (own[x] < 0) own[x] = static_cast<int>(s);
+        } else if (cov > other_cov[x]) {
+          other_cov[x] = cov, other[x] = static_cast<int>(s);
         }
       }
     }
+    for (int x = 0; x < W; ++x) raw.owner[std::size_t(y) * W + x] = own_cov[x] >= 0.5f ? own[x] : other[x];
   });
   cs::DepthImage out;
   out.D = cs::Plane(W, H);

@@ -110,3 +110,34 @@ TEST(Intrinsic, ImagesOfDifferentSizesAreRefusedNamingBoth) {
     EXPECT_NE(m.find("41 x 30"), std::string::npos) << m;
   }
 }
+
+TEST(Intrinsic, AddCorrectsTheSidesAsShadeOverDoes) {
+  // a one-sided curve at x = 20.4: its surface's anti-aliased edge covers
+  // 40 % of column 20 across the curve, its rounded ends leave the end rows
+  // bare next to it; add corrects both (chapter 7's zeroing and fill)
+  const char* one_sided = R"({"domain": [0, 0, 40, 30],
+   "curves": [{"name": "up", "closed": false, "ends": "sharp", "extent": 6, "height": 20,
+               "right": {"enabled": false}, "points": [[20.4, 0], [20.4, 15], [20.4, 30]]}]})";
+  const photo::Photo R = flat(40, 30, 3, {200, 100, 50}, "r.png"), S = flat(40, 30, 1, {150}, "s.png");
+  const auto res = strokes::recompose(R, S, shading::parse_drawing(one_sided, "d.json"), strokes::IntrinsicMode::Add);
+  const auto raw =
+      strokes::recompose(R, S, shading::parse_drawing(one_sided, "d.json"), strokes::IntrinsicMode::Add, false, false);
+  const double s = srgb_to_linear(150 / 255.0), Ls = lstar(s);
+  const int want = code(srgb_to_linear(200 / 255.0) * s);
+  int across_raw = 0, bare_raw = 0;
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 20; x < 40; ++x) {  // across the curve: R S, as without the drawing
+      ASSERT_NEAR(res.shading.pixel(x, y)[0] * 255, 150, 1e-3) << x << "," << y;
+      ASSERT_EQ(std::lround(res.image.pixel(x, y)[0] * 255), want) << x << "," << y;
+      across_raw += std::abs(raw.shading.pixel(x, y)[0] * 255 - 150) > 1e-3;
+    }
+    // next to the curve on its side: lighter in every row
+    EXPECT_GT(lstar(srgb_to_linear(res.shading.pixel(19, y)[0])) - Ls, 0.5) << y;
+    bare_raw += !(lstar(srgb_to_linear(raw.shading.pixel(19, y)[0])) - Ls > 0.5);
+  }
+  EXPECT_GT(across_raw, 20);  // as rendered, both happen
+  EXPECT_GT(bare_raw, 0);
+  EXPECT_GT(res.sides.wrong_side, 20);
+  EXPECT_GT(res.sides.filled, 0);
+  EXPECT_EQ(raw.sides.wrong_side + raw.sides.filled, 0);
+}
