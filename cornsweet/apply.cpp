@@ -83,8 +83,11 @@ void render_depth_rect(const SurfaceMesh& mesh, int width, int height, const Pix
 
 namespace {
 
-// The side map of segments whose `curve` is the curve index.
-SideMap side_map_of(const std::vector<distance::Segment>& segs, int width, int height, int threads) {
+// The side map of segments whose `curve` is the curve index. `open_last`
+// (optional, per curve): the index of an open line's last segment (-1:
+// closed); pixels whose nearest point is such a line's end point get side -1.
+SideMap side_map_of(const std::vector<distance::Segment>& segs, int width, int height, int threads,
+                    const std::vector<int>* open_last = nullptr) {
   SideMap m;
   m.width = width;
   m.height = height;
@@ -111,6 +114,10 @@ SideMap side_map_of(const std::vector<distance::Segment>& segs, int width, int h
       const int side = distance::segment_side(s, grid.centre(x, y));
       m.side[i] = side > 0 ? 0 : side < 0 ? 1 : -1;
       m.distance.v[i] = f.distance_at(x, y);
+      if (open_last && (*open_last)[s.curve] >= 0 && (s.index == 0 || s.index == (*open_last)[s.curve])) {
+        const double t = distance::closest_point(s, grid.centre(x, y)).t;
+        if ((s.index == 0 && t <= 0) || (s.index == (*open_last)[s.curve] && t >= 1)) m.side[i] = -1;
+      }
     }
   });
   return m;
@@ -136,8 +143,14 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
 
 SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads) {
   std::vector<distance::Segment> segs;
-  for (std::size_t c = 0; c < lines.size(); ++c) add_line(segs, lines[c].points, lines[c].closed, static_cast<int>(c));
-  return side_map_of(segs, width, height, threads);
+  std::vector<int> open_last(lines.size(), -1);
+  for (std::size_t c = 0; c < lines.size(); ++c) {
+    const std::size_t before = segs.size();
+    add_line(segs, lines[c].points, lines[c].closed, static_cast<int>(c));
+    if (!(lines[c].closed && lines[c].points.size() >= 3) && segs.size() > before)
+      open_last[c] = static_cast<int>(segs.size() - before) - 1;
+  }
+  return side_map_of(segs, width, height, threads, &open_last);
 }
 
 ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector<CornsweetSurface>& surfaces,

@@ -69,6 +69,8 @@ struct SideLine {
 /// side_map() of polylines: line k is curve k (lines of fewer than 2 points
 /// are left out). For curves that are not image edges (chapter 8's shading
 /// curves on a photograph, strokes/shade_photo.h: their limit polylines).
+/// Unlike the chains' map, a pixel whose nearest point is an open line's end
+/// point (beyond the end, past the normal there) is on neither side (-1).
 SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads = 0);
 
 struct ApplyOptions {
