@@ -12,9 +12,10 @@
 // `height` (L* units), its extent `extent` (0: the §5.4 default, 3 % of the
 // photo's diagonal); free ends that fade in the Cornsweet drawing fade here
 // too (extent and height 0). The profile's shape is the §5.4 bevel. Barrier
-// strokes are not carried over (the shading drawing has no pixel masks), and
-// chapter 7's wrong-side correction and fill are not applied by
-// `shade --over` (see docs/strokes.md).
+// strokes are not carried over (the shading drawing has no pixel masks).
+// `shade --over` applies chapter 7's wrong-side correction and fill against
+// these curves (strokes/shade_photo.h), not against the edge chains they
+// were fitted to, which the drawing does not carry (docs/strokes.md).
 #include "shading/drawing.h"
 #include "strokes/strokes.h"
 
