@@ -137,26 +137,29 @@ std::vector<std::vector<float>> side_corrected_heights(const shading::Scene& sce
   return out;
 }
 
-ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing drawing,
-                           const shading::SceneOptions& options, bool correct_sides) {
-  const int W = photo.width, H = photo.height;
-  ShadeOverResult res;
+Warnings prepare_over(shading::ShadingDrawing& drawing) {
+  Warnings w;
   bool rgb = false;
   for (const auto& layer : drawing.layers)
     for (const auto& c : layer.curves.curves)
       rgb = rgb || c.composition[0] == offset::Composition::Rgb || c.composition[1] == offset::Composition::Rgb;
   if (rgb)
-    res.warnings.push_back(drawing.source + ": surfaces composed in rgb are not applied over a photo (only the "
-                                            "luminance ones); use \"composition\": \"luminance\"");
+    w.push_back(drawing.source + ": surfaces composed in rgb are not applied over a photo (only the "
+                                 "luminance ones); use \"composition\": \"luminance\"");
   // The photo is the picture: the regions and backgrounds become a mid grey
   // (L* 50), so that the scene's clipping avoidance, which works against
   // them, lets heights of either sign through (up to 50); the photo's own
   // range is kept below, per pixel.
   neutral_ground(drawing);
-  shading::Scene scene(std::move(drawing), options);
-  scene.set_view(View{0, 0, double(W), double(H)}, W, H);
-  scene.render();
-  for (const auto& w : scene.warnings()) res.warnings.push_back(w);
+  return w;
+}
+
+ShadeOverResult apply_over(const photo::Photo& photo, const shading::Scene& scene, bool correct_sides) {
+  if (scene.width() != photo.width || scene.height() != photo.height)
+    throw ArgumentError("apply_over: the scene is " + std::to_string(scene.width()) + " x " +
+                        std::to_string(scene.height()) + " pixels, the photo " + std::to_string(photo.width) + " x " +
+                        std::to_string(photo.height));
+  ShadeOverResult res;
   const std::vector<std::vector<float>> S = side_corrected_heights(scene, correct_sides, &res.sides);
   const cornsweet::LinearImage lin = cornsweet::linearize(photo);
   res.image = photo;
@@ -182,6 +185,19 @@ ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing dr
     }
     res.limited += limited;
   }
+  return res;
+}
+
+ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing drawing,
+                           const shading::SceneOptions& options, bool correct_sides) {
+  const int W = photo.width, H = photo.height;
+  Warnings warnings = prepare_over(drawing);
+  shading::Scene scene(std::move(drawing), options);
+  scene.set_view(View{0, 0, double(W), double(H)}, W, H);
+  scene.render();
+  for (const auto& w : scene.warnings()) warnings.push_back(w);
+  ShadeOverResult res = apply_over(photo, scene, correct_sides);
+  res.warnings = std::move(warnings);
   return res;
 }
 

@@ -63,6 +63,16 @@ ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing dr
 std::vector<std::vector<float>> side_corrected_heights(const shading::Scene& scene, bool correct = true,
                                                        SideStats* stats = nullptr);
 
+/// shade_over() in steps, for a caller that keeps the scene (the viewer's
+/// shading mode over a photo, viewer/shading_session.h): prepare_over()
+/// makes the drawing's ground neutral (neutral_ground()) and returns the
+/// rgb warning; the scene of that drawing, its view [0, W] x [0, H] at the
+/// photo's W x H pixels, once rendered, goes to apply_over(), which gives
+/// shade_over()'s image, counts and side stats (no warnings). Throws
+/// ArgumentError for a scene of another size.
+Warnings prepare_over(shading::ShadingDrawing& drawing);
+ShadeOverResult apply_over(const photo::Photo& photo, const shading::Scene& scene, bool correct_sides = true);
+
 /// Makes every layer's background and region fills mid grey (L* 50, opaque):
 /// for callers that use only the drawing's heights (shade_over(), intrinsic
 /// `add`), so that the scene's clipping avoidance, which works against the
