@@ -94,6 +94,7 @@ surf2d_library(viewer
     panels.cpp
     edit_overlay.cpp
     shading_session.cpp
+    shading_over.cpp
     shading_overlay.cpp
     mode_shell.cpp
     picture_layers.cpp

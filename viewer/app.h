@@ -23,6 +23,8 @@ struct ViewerOptions {
   std::string strokes;        ///< --strokes: a stroke set opened with the photo
   double lambda = 1, sigma = HUGE_VAL, weight = 0.8;  ///< the sliders' start values
   std::string channel = "luminance";
+  /// Shading drawings: a photograph the drawing is shown over (§8.1.2).
+  std::string over;
 };
 
 /// Runs the viewer until the window is closed or the script quits. Returns

@@ -12,6 +12,7 @@
 #include "core/heap.h"
 #include "core/parallel.h"
 #include "viewer/app.h"
+#include "viewer/shading_viewer.h"
 
 int main(int argc, char** argv) {
   using namespace surf2d;
@@ -61,6 +62,9 @@ int main(int argc, char** argv) {
   app.add_option("--channel", options.channel, "--cornsweet: luminance, grey, rgb, chroma or saturation")
       ->check(app::one_of({"luminance", "grey", "rgb", "chroma", "saturation"}))
       ->capture_default_str();
+  app.add_option("--over", options.over,
+                 "shading drawings: show the drawing over this photograph (.png, .jpg, .tif) as `surf2d shade "
+                 "DRAWING --over PHOTO` applies it (section 8.1.2; the drawing in the photo's pixels)");
   app.add_option("--width", options.width, "window width")->check(app::integer_range(64, 8192))->capture_default_str();
   app.add_option("--height", options.height, "window height")->check(app::integer_range(64, 8192))->capture_default_str();
   // Exit codes as for `surf2d` (apps/command.h): 0 success, 1 bad input or a
@@ -85,6 +89,12 @@ int main(int argc, char** argv) {
   }
   if (!options.cornsweet && (!options.strokes.empty())) {
     std::cerr << "surf2d-view: error: --strokes is for the Cornsweet mode: add --cornsweet\n";
+    return 2;
+  }
+  if (!options.over.empty() && (options.cornsweet || options.file.empty() || !viewer::is_shading_drawing(options.file))) {
+    std::cerr << "surf2d-view: error: --over " << options.over
+              << ": shows a shading drawing (*.json, *.svg) over a photograph; give the drawing as FILE"
+              << (options.cornsweet ? " and drop --cornsweet" : "") << "\n";
     return 2;
   }
   if (levels->count() > 0) options.shading_levels = options.refine.levels;

@@ -139,6 +139,12 @@ void ShadingViewer::draw_ui() {
   ImGui::SameLine();
   if (ImGui::Button("Save")) save(save_buffer_);
   ImGui::InputText("save as", save_buffer_, sizeof save_buffer_);
+  if (session_.over() && last_valid_) {  // the photo with the shading (as `surf2d shade --over` writes it)
+    if (ImGui::Button("Save result")) save_result(result_buffer_);
+    ImGui::InputText("result", result_buffer_, sizeof result_buffer_);
+    const strokes::SideStats& sides = session_.over_result().sides;
+    ImGui::Text("sides: %lld px zeroed, %lld filled", sides.wrong_side, sides.filled);
+  }
   if (!session_.warnings().empty() && ImGui::CollapsingHeader("Warnings"))
     for (const auto& w : session_.warnings()) ImGui::TextWrapped("%s", w.c_str());
   mode::error_text(error_);

@@ -149,10 +149,20 @@ struct ShadingViewer::Actions {
     if (v.session_.redo()) v.edited();
   }
   static void save(ShadingViewer& v, const ActionCall& a) { v.save(a.j.value("path", std::string())); }
+  static void save_result(ShadingViewer& v, const ActionCall& a) {
+    v.session_.render();  // (the picture is made in the frame after an edit)
+    v.save_result(a.need("path").get<std::string>());
+  }
   static void screenshot(ShadingViewer& v, const ActionCall& a) {
     const std::string path = a.need("path").get<std::string>();
     if (a.j.value("window", false)) {
       v.pending_window_shot_ = path;  // the window as shown (overlay and panel), at the end of this frame
+      return;
+    }
+    if (v.session_.over()) {  // the photo with the shading, as `surf2d shade --over` writes it
+      v.session_.render();
+      v.session_.save_result(path);
+      std::cerr << "surf2d-view: picture " << path << " (over the photo)\n";
       return;
     }
     // The picture itself, as `surf2d shade` would write it for this view and size.
@@ -242,6 +252,7 @@ const std::vector<ShadingViewer::Actions::Row>& ShadingViewer::Actions::table() 
       {"undo", {}, &undo},
       {"redo", {}, &redo},
       {"save", {"path"}, &save},
+      {"save_result", {"path"}, &save_result},
       {"screenshot", {"path", "window", "bits"}, &screenshot},
       {"show", {"curves", "points", "meshes", "falloff"}, &show},
       {"view", {"rect"}, &view},

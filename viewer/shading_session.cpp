@@ -16,13 +16,14 @@
 #include "svg/document.h"
 
 namespace surf2d::viewer {
-namespace {
 
 bool has_svg_extension(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == ".svg";
 }
+
+namespace {
 
 double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
@@ -63,18 +64,22 @@ int check_point(const offset::DrawingCurve& c, int point, const char* what) {
 
 }  // namespace
 
+shading::ShadingDrawing read_any_drawing(const std::filesystem::path& path, Warnings& warnings) {
+  if (!has_svg_extension(path)) return shading::read_drawing(path);
+  const svg::Document doc = svg::read_svg(path);
+  warnings = doc.warnings;
+  return shading::from_svg(doc, {}, warnings);
+}
+
 void ShadingSession::open(const std::filesystem::path& path, const shading::SceneOptions& options) {
   Warnings warnings;
-  shading::ShadingDrawing d;
-  const bool svg = has_svg_extension(path);
-  if (svg) {
-    const svg::Document doc = svg::read_svg(path);
-    warnings = doc.warnings;
-    d = shading::from_svg(doc, {}, warnings);
-  } else {
-    d = shading::read_drawing(path);
-  }
-  auto scene = std::make_unique<shading::Scene>(std::move(d), options);
+  shading::ShadingDrawing d = read_any_drawing(path, warnings);
+  adopt(std::make_unique<shading::Scene>(std::move(d), options), path, has_svg_extension(path), std::move(warnings));
+  over_.reset();
+}
+
+void ShadingSession::adopt(std::unique_ptr<shading::Scene> scene, const std::filesystem::path& path, bool svg,
+                           Warnings warnings) {
   scene_ = std::move(scene);
   path_ = path.string();
   svg_ = svg;
@@ -96,11 +101,13 @@ std::string ShadingSession::default_save_path() const {
 }
 
 View ShadingSession::default_view() const {
+  if (over_) return {0, 0, double(scene_->width()), double(scene_->height())};
   const Box2 b = shading::default_view_box(drawing());
   return {b.x0, b.y0, b.x1, b.y1};
 }
 
 void ShadingSession::set_view(const View& view, int width, int height) {
+  if (over_) return;  // the photo's pixels
   if (scene_->width() == width && scene_->height() == height && scene_->view().x0 == view.x0 &&
       scene_->view().y0 == view.y0 && scene_->view().x1 == view.x1 && scene_->view().y1 == view.y1)
     return;
@@ -111,6 +118,7 @@ const Image& ShadingSession::render() {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const Image& image = scene_->render();
+    if (over_) render_over();
     pending_check_.reset();
     const shading::FrameStats& st = scene_->stats();
     update_.remeshed = st.layers_meshed > 0;
@@ -408,6 +416,9 @@ void ShadingSession::set_region_fill(int layer, int region, const Color3& fill, 
   for (const float v : fill)
     if (!(v >= 0 && v <= 1)) throw InputError("region: the fill's channels must be in [0, 1]");
   if (!(opacity >= 0 && opacity <= 1)) throw InputError("region: opacity " + std::to_string(opacity) + " is not in [0, 1]");
+  if (over_)
+    throw ArgumentError("region: regions are not painted over a photograph (only the shading curves' heights are "
+                        "applied); open the drawing without --over to change its fills");
   if (regions[region].fill == fill && regions[region].opacity == opacity) return;
   Edit e;
   e.kind = Edit::Kind::RegionFill;
@@ -529,7 +540,7 @@ void ShadingSession::save(const std::string& path) {
     throw ArgumentError("save " + target +
                         ": shading drawings are saved as JSON (docs/drawing.md); an SVG is never overwritten — "
                         "give a *.json path");
-  shading::write_drawing(drawing(), target);
+  shading::write_drawing(over_ ? drawing_as_read() : drawing(), target);
   if (path.empty() || std::filesystem::path(target) == std::filesystem::path(default_save_path())) {
     saved_pos_ = undo_pos_;
     dirty_ = false;

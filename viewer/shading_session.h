@@ -22,7 +22,9 @@
 #include "core/types.h"
 #include "gradmesh/image.h"
 #include "gradmesh/view.h"
+#include "photo/photo.h"
 #include "shading/scene.h"
+#include "strokes/shade_photo.h"
 #include "viewer/gl_renderer.h"
 
 namespace surf2d::viewer {
@@ -60,12 +62,34 @@ struct ShadingUpdate {
   double ms = 0;             ///< wall time of the render
 };
 
+/// True for a *.svg path (any case).
+bool has_svg_extension(const std::filesystem::path& path);
+/// A shading drawing from *.svg (shading/svg_import.h; its warnings added to
+/// `warnings`) or JSON.
+shading::ShadingDrawing read_any_drawing(const std::filesystem::path& path, Warnings& warnings);
+
 class ShadingSession {
  public:
   /// Reads a shading drawing: *.svg (shading/svg_import.h) or JSON. Throws
   /// IoError / ParseError / InputError naming the file; the session is
   /// unchanged then.
   void open(const std::filesystem::path& path, const shading::SceneOptions& options = {});
+  /// Over a photograph (chapter 8, §8.1.2; `surf2d view DRAWING --over
+  /// PHOTO`): the scene is rendered at the photo's pixels (view [0, W] x
+  /// [0, H]; set_view() leaves it alone) on the drawing with its ground made
+  /// neutral (strokes::prepare_over()), and render() also makes over_result():
+  /// the photo with the luminance shading applied, side correction included
+  /// — the bits `surf2d shade SAVED.json --over PHOTO` writes. save() writes
+  /// the backgrounds and region fills as they were read; region fills cannot
+  /// be edited (they are not painted over a photo). Throws as open() and
+  /// photo::read_photo() do; the session is unchanged then.
+  void open_over(const std::filesystem::path& drawing, const std::filesystem::path& photo,
+                 const shading::SceneOptions& options = {});
+  bool over() const { return over_ != nullptr; }
+  /// After render() (over() only; ArgumentError otherwise).
+  const strokes::ShadeOverResult& over_result() const;
+  /// Writes over_result()'s image (PNG, JPEG or TIFF by the extension, atomically).
+  void save_result(const std::string& path) const;
   bool loaded() const { return scene_ != nullptr; }
   const std::string& path() const { return path_; }
   /// Where save() writes by default: the drawing itself for JSON; for an
@@ -170,6 +194,14 @@ class ShadingSession {
   void push_edit(Edit e, bool merge);
   const offset::DrawingCurve& curve_of(const ShadingSelection& s) const;
 
+  void adopt(std::unique_ptr<shading::Scene> scene, const std::filesystem::path& path, bool svg, Warnings warnings);
+  void render_over();                                // shading_over.cpp
+  shading::ShadingDrawing drawing_as_read() const;   // shading_over.cpp: over(), the ground restored
+
+  /// The photo, the drawing's ground as read (per layer: background, region
+  /// fills and opacities) and the latest result (shading_over.cpp).
+  struct Over;
+  std::shared_ptr<Over> over_;
   std::unique_ptr<shading::Scene> scene_;
   std::string path_;
   bool svg_ = false, dirty_ = false;

@@ -60,20 +60,31 @@ int ShadingViewer::run() {
     shading::SceneOptions so;
     if (options_.shading_levels >= 0) so.levels = options_.shading_levels;
     so.threads = options_.refine.threads;  // --threads (core/parallel.h)
-    session_.open(options_.file, so);
+    if (options_.over.empty()) session_.open(options_.file, so);
+    else session_.open_over(options_.file, options_.over, so);
     for (const auto& w : session_.warnings()) std::cerr << "surf2d-view: warning: " << options_.file << ": " << w << "\n";
     std::snprintf(save_buffer_, sizeof save_buffer_, "%s", session_.default_save_path().c_str());
+    if (session_.over())
+      std::snprintf(result_buffer_, sizeof result_buffer_, "%s",
+                    (std::filesystem::path(options_.over).stem().string() + ".shaded.png").c_str());
   } catch (const std::exception& e) {
     std::cerr << "surf2d-view: error: " << e.what() << "\n";
     return 1;
   }
   if (!open_window(
-          "surf2d view: " + options_.file, [this] { picture_ = std::make_unique<PictureLayer>(); },
+          "surf2d view: " + options_.file,
+          [this] {
+            picture_ = std::make_unique<PictureLayer>();
+            if (session_.over()) photo_ = std::make_unique<PhotoLayer>();
+          },
           [this] { return session_.dirty(); }, "unsaved changes: save (Ctrl+S) or close again to discard them",
           [this](const std::string& m) { report_error(m); }))
     return 1;
   return run_loop([this] { return drag_ != Drag::None || picture_dirty_ || overlay_dirty_; }, [this] { frame(); },
-                  [this] { picture_.reset(); });
+                  [this] {
+                    picture_.reset();
+                    photo_.reset();
+                  });
 }
 
 void ShadingViewer::report_error(const std::string& m) {
@@ -89,7 +100,11 @@ void ShadingViewer::frame() {
         run_script_step();
         draw_ui();
       },
-      [this] { update_picture(); }, [this] { picture_->draw(camera_.height); },
+      [this] { update_picture(); },
+      [this] {
+        if (photo_) photo_->draw(camera_.view);
+        else picture_->draw(camera_.height);
+      },
       [this](const std::string& m) { report_error(m); });
 }
 
@@ -97,7 +112,8 @@ void ShadingViewer::update_picture() {
   const View& v = camera_.view;
   const bool view_changed = shown_w_ != camera_.width || shown_h_ != camera_.height || !(v.x0 == shown_view_.x0) ||
                             !(v.y0 == shown_view_.y0) || !(v.x1 == shown_view_.x1) || !(v.y1 == shown_view_.y1);
-  if (view_changed || picture_dirty_) {
+  // over a photograph the picture is the photo's pixels: the camera only moves the texture
+  if ((view_changed && !photo_) || picture_dirty_) {
     try {
       const auto t0 = mode::Clock::now();
       session_.set_view(camera_.view, camera_.width, camera_.height);
@@ -106,7 +122,13 @@ void ShadingViewer::update_picture() {
       last_ = session_.last_update();
       last_valid_ = true;
       const auto t1 = mode::Clock::now();
-      uploaded_px_ = picture_->upload(image, view_changed ? shading::Window{0, 0, image.width, image.height} : last_.recomposed);
+      if (photo_) {
+        photo_->upload(session_.over_result().image, nullptr);
+        uploaded_px_ = static_cast<long long>(session_.over_result().image.pixel_count());
+      } else {
+        uploaded_px_ =
+            picture_->upload(image, view_changed ? shading::Window{0, 0, image.width, image.height} : last_.recomposed);
+      }
       upload_ms_ = mode::ms_since(t1);
     } catch (const std::exception& e) {
       report_error(e.what());  // the session took the edit back
@@ -219,6 +241,15 @@ void ShadingViewer::save(const std::string& path) {
   try {
     session_.save(path);
     std::cerr << "surf2d-view: saved " << (path.empty() ? session_.default_save_path() : path) << "\n";
+  } catch (const std::exception& e) {
+    report_error(e.what());
+  }
+}
+
+void ShadingViewer::save_result(const std::string& path) {
+  try {
+    session_.save_result(path);
+    std::cerr << "surf2d-view: saved the result to " << path << "\n";
   } catch (const std::exception& e) {
     report_error(e.what());
   }

@@ -32,6 +32,7 @@ class ShadingViewer : public mode::Shell {
   void handle_input();
   void draw_ui();  // shading_panel.cpp
   void save(const std::string& path);
+  void save_result(const std::string& path);
   void report_error(const std::string& m);
   void edited() {
     picture_dirty_ = true;
@@ -65,6 +66,7 @@ class ShadingViewer : public mode::Shell {
   void run_script_step();  // shading_script.cpp
 
   std::unique_ptr<PictureLayer> picture_;
+  std::unique_ptr<PhotoLayer> photo_;  ///< over a photograph: the result through the camera
   ShadingSession session_;
   ShadingOverlayFlags show_;
   bool picture_dirty_ = true, overlay_dirty_ = true;
@@ -74,6 +76,7 @@ class ShadingViewer : public mode::Shell {
   enum class Drag { None, Pan, Point } drag_ = Drag::None;
   // panel
   char save_buffer_[1024] = {};
+  char result_buffer_[1024] = {};
   // timing (ms) and what the last picture update did
   double frame_ms_ = 0, render_ms_ = 0, upload_ms_ = 0;
   long long uploaded_px_ = 0;
