@@ -17,6 +17,7 @@
 #include "gradmesh/image.h"
 #include "shading/drawing.h"
 #include "shading/scene.h"
+#include "photo/io.h"
 #include "viewer/shading_session.h"
 
 namespace surf2d::viewer {
@@ -411,6 +412,56 @@ TEST(ShadingSession, AddAndDeleteCurves) {
   EXPECT_EQ(shading::to_json(s->drawing()), original_json);
   EXPECT_TRUE(s->can_redo());  // the refusals did not cut the redo history
   EXPECT_FALSE(s->can_undo());
+}
+
+// Over a photograph (open_over, §8.1.2): the result is the bits `surf2d
+// shade SAVED --over PHOTO` gives (strokes::shade_over of the saved drawing)
+// before and after an edit; the saved drawing keeps its own ground; region
+// fills are refused; the view is the photo's.
+TEST(ShadingSession, OverAPhotoTheResultIsShadeOverOfTheSavedDrawing) {
+  Temp t;
+  photo::Photo p = photo::make_photo(200, 160, 3, 8);
+  for (std::size_t i = 0; i < p.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c) p.samples[i * 3 + c] = static_cast<float>((40 + 60 * c + (i % 200) / 4) / 255.0);
+  const fs::path photo_path = t.dir / "photo.png";
+  photo::write_photo(p, photo_path);
+  const photo::Photo read = photo::read_photo(photo_path);
+  ShadingSession s;
+  s.open_over(write(t.dir / "d.json", kDrawing), photo_path);
+  EXPECT_TRUE(s.over());
+  EXPECT_THROW(s.over_result(), ArgumentError);  // nothing rendered yet
+  s.set_view({10, 10, 50, 50}, 64, 64);           // the camera: ignored
+  s.render();
+  EXPECT_EQ(s.scene().width(), 200);
+  EXPECT_EQ(s.default_view().x1, 200);
+  auto shade = [&](const fs::path& drawing) { return strokes::shade_over(read, shading::read_drawing(drawing)); };
+  const fs::path saved0 = t.dir / "saved0.json", saved1 = t.dir / "saved1.json";
+  s.save(saved0.string());
+  EXPECT_EQ(s.over_result().image.samples, shade(saved0).image.samples);
+  EXPECT_GT(s.over_result().sides.filled + s.over_result().sides.wrong_side, 0);
+  // the saved drawing has the ground it was read with (not the neutral grey)
+  const shading::ShadingDrawing d0 = shading::read_drawing(saved0);
+  const shading::ShadingDrawing original = shading::parse_drawing(kDrawing);
+  EXPECT_EQ(d0.layers[0].background, original.layers[0].background);
+  EXPECT_EQ(d0.layers[0].regions[0].fill, original.layers[0].regions[0].fill);
+  // an edit: the result follows, as the command gives it for the saved drawing
+  const std::vector<float> before = s.over_result().image.samples;
+  s.select({0, 1, -1, -1});
+  AttributeChange c;
+  c.height = -35;
+  s.change_attributes(c);
+  s.render();
+  s.save(saved1.string());
+  EXPECT_NE(s.over_result().image.samples, before);
+  EXPECT_EQ(s.over_result().image.samples, shade(saved1).image.samples);
+  EXPECT_THROW(s.set_region_fill(0, 0, Color3{0.5f, 0.5f, 0.5f}, 1), ArgumentError);
+  // the result is written atomically in the extension's format
+  s.save_result((t.dir / "out.png").string());
+  EXPECT_EQ(photo::read_photo(t.dir / "out.png").samples.size(), read.samples.size());
+  EXPECT_THROW(s.save_result((t.dir / "out.xyz").string()), ArgumentError);
+  // a photo that does not decode: refused, the session keeps its drawing
+  EXPECT_THROW(s.open_over(t.dir / "d.json", write(t.dir / "bad.png", "not a png")), Error);
+  EXPECT_TRUE(s.over());
 }
 
 }  // namespace
