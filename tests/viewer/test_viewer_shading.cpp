@@ -12,6 +12,7 @@
 #include <string>
 
 #include "gradmesh/png.h"
+#include "photo/io.h"
 #include "shading/drawing.h"
 #include "viewer_test_util.h"
 
@@ -189,6 +190,44 @@ TEST(ViewerShading, UnknownActionIsAUsageError) {
   viewer_test::write(script, R"([{"action": "set_level", "level": 1}])");  // a mesh action, not a shading one
   EXPECT_EQ(run_viewer(q(drawing) + " --script " + q(script), log), 2);
   EXPECT_NE(slurp(log).find("unknown action \"set_level\""), std::string::npos) << slurp(log);
+}
+
+// Over a photograph (`--over PHOTO`, §8.1.2): a height edit, the drawing
+// saved, the result saved; `surf2d shade SAVED --over PHOTO` writes the very
+// same picture. --over without a drawing is a usage error naming it.
+TEST(ViewerShading, OverAPhotoTheSavedResultIsWhatShadeOverWrites) {
+  Temp t;
+  const fs::path drawing = t.dir / "ball.json", saved = t.dir / "saved.json", result = t.dir / "result.png",
+                 photo_path = t.dir / "photo.png", script = t.dir / "s.json", log = t.dir / "log.txt";
+  viewer_test::write(drawing, kDrawing);
+  photo::Photo p = photo::make_photo(200, 160, 3, 8);
+  for (std::size_t i = 0; i < p.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c) p.samples[i * 3 + c] = static_cast<float>((30 + 50 * c + (i / 200) / 2) / 255.0);
+  photo::write_photo(p, photo_path);
+  viewer_test::write(script, R"([
+    {"action": "wait", "frames": 1},
+    {"action": "select", "curve": 1},
+    {"action": "set", "height": -35},
+    {"action": "wait", "frames": 1},
+    {"action": "save", "path": ")" + saved.string() + R"("},
+    {"action": "save_result", "path": ")" + result.string() + R"("},
+    {"action": "region", "region": 0, "fill": "#808080"},
+    {"action": "expect", "error_contains": "not painted over a photograph"},
+    {"action": "quit", "discard": true}])");
+  ASSERT_EQ(run_viewer(q(drawing) + " --over " + q(photo_path) + " --script " + q(script), log), 0) << slurp(log);
+  const fs::path again = t.dir / "again.png", shade_log = t.dir / "shade.txt";
+  ASSERT_EQ(viewer_test::run(std::string(SURF2D_EXE) + " shade " + q(saved) + " --over " + q(photo_path) + " -o " +
+                             q(again) + " > " + q(shade_log) + " 2>&1"),
+            0)
+      << slurp(shade_log);
+  EXPECT_EQ(photo::read_photo(result).samples, photo::read_photo(again).samples);
+  EXPECT_NE(photo::read_photo(result).samples, photo::read_photo(photo_path).samples);
+  EXPECT_DOUBLE_EQ(shading::read_drawing(saved).layers[0].curves.curves[1].attributes[0][1].height, -35);
+  // --over needs a shading drawing
+  const fs::path mesh = t.dir / "m.obj", log2 = t.dir / "log2.txt";
+  viewer_test::write(mesh, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(run_viewer(q(mesh) + " --over " + q(photo_path), log2), 2) << slurp(log2);
+  EXPECT_NE(slurp(log2).find("--over"), std::string::npos) << slurp(log2);
 }
 
 }  // namespace
