@@ -60,6 +60,8 @@ CommandRegistration reg{{
       sub.add_option("--max-megapixels", a->max_megapixels, "refuse larger images (default 100)")
           ->check(number_range(0.001, 1e6));
       return [a] {
+        if (a->no_side_correction && a->mode != "add")
+          throw ArgumentError("--no-side-correction is for --mode add (replace uses the drawing as rendered)");
         if (is_stdio(a->shading_out))
           throw ArgumentError("--shading-out -: standard output can carry only -o's image; give --shading-out a file");
         const std::array<std::string, 3> inputs{a->reflectance, a->shading, a->curves};

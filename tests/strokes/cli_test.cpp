@@ -8,7 +8,9 @@
 #include <string>
 
 #include "photo/io.h"
+#include "shading/drawing.h"
 #include "strokes/filters.h"
+#include "strokes/shade_photo.h"
 #include "strokes/strokes.h"
 #include "tests/apps/run.h"
 #include "tests/cornsweet/synthetic.h"
@@ -224,6 +226,46 @@ TEST(StrokesCli, CornsweetAndIntrinsicInPipelines) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("standard input"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Run 'surf2d intrinsic --help' for usage."), std::string::npos) << r.err;
+}
+
+}  // namespace surf2d::test
+
+namespace surf2d::test {
+
+// `surf2d shade --over`: the command's picture is strokes::shade_over()'s
+// (side correction on); --no-side-correction gives the uncorrected heights;
+// -v counts the corrected pixels; the flags are refused where they mean
+// nothing (exit 2).
+TEST(ShadeOverCli, TheCommandIsTheLibraryAndTheSideCorrectionCanBeTurnedOff) {
+  ScratchDir dir;
+  photo::Photo p = photo::make_photo(60, 40, 3, 8);
+  for (std::size_t i = 0; i < p.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c) p.samples[i * 3 + c] = (120 - 30 * c) / 255.0f;
+  photo::write_photo(p, dir / "in.png");
+  const std::string drawing = R"({"domain": [0, 0, 60, 40], "curves": [{"name": "line", "closed": false,
+    "extent": 8, "height": 20, "right": {"enabled": false}, "points": [[30.3, 0], [30.3, 20], [30.3, 40]]}]})";
+  write_text(dir / "d.json", drawing);
+  const std::string base = "shade " + quote(dir / "d.json") + " --over " + quote(dir / "in.png");
+  const RunResult on = run_surf2d(base + " -o " + quote(dir / "on.png") + " -v", dir);
+  ASSERT_EQ(on.code, 0) << on.err;
+  EXPECT_NE(on.err.find("wrong-side pixel(s) zeroed"), std::string::npos) << on.err;
+  const RunResult off = run_surf2d(base + " -o " + quote(dir / "off.png") + " --no-side-correction", dir);
+  ASSERT_EQ(off.code, 0) << off.err;
+  const photo::Photo in = photo::read_photo(dir / "in.png");
+  const auto lib_on = strokes::shade_over(in, shading::parse_drawing(drawing, "d.json"));
+  const auto lib_off = strokes::shade_over(in, shading::parse_drawing(drawing, "d.json"), {}, false);
+  photo::write_photo(lib_on.image, dir / "lib_on.png");
+  photo::write_photo(lib_off.image, dir / "lib_off.png");
+  const photo::Photo a = photo::read_photo(dir / "on.png"), b = photo::read_photo(dir / "off.png");
+  EXPECT_EQ(a.samples, photo::read_photo(dir / "lib_on.png").samples);
+  EXPECT_EQ(b.samples, photo::read_photo(dir / "lib_off.png").samples);
+  EXPECT_NE(a.samples, b.samples);
+  EXPECT_EQ(run_surf2d("shade " + quote(dir / "d.json") + " -o " + quote(dir / "x.png") + " --no-side-correction", dir).code, 2);
+  EXPECT_EQ(run_surf2d("intrinsic -r " + quote(dir / "in.png") + " -s " + quote(dir / "in.png") + " -c " +
+                           quote(dir / "d.json") + " -o " + quote(dir / "y.png") + " --no-side-correction",
+                       dir)
+                .code,
+            2);
 }
 
 }  // namespace surf2d::test
