@@ -86,8 +86,9 @@ namespace {
 // The side map of segments whose `curve` is the curve index. `open_last`
 // (optional, per curve): the index of an open line's last segment (-1:
 // closed); pixels whose nearest point is such a line's end point get side -1.
+// `within` (optional): only those pixels are mapped (the EDT of that window).
 SideMap side_map_of(const std::vector<distance::Segment>& segs, int width, int height, int threads,
-                    const std::vector<int>* open_last = nullptr) {
+                    const std::vector<int>* open_last = nullptr, const PixelRect* within = nullptr) {
   SideMap m;
   m.width = width;
   m.height = height;
@@ -95,18 +96,19 @@ SideMap side_map_of(const std::vector<distance::Segment>& segs, int width, int h
   m.curve.assign(n, -1);
   m.side.assign(n, -1);
   m.distance = Plane(width, height, HUGE_VALF);
-  if (segs.empty()) return m;
+  const PixelRect r = within ? within->grown(0, width, height) : PixelRect{0, 0, width, height};
+  if (segs.empty() || r.empty()) return m;
   distance::Grid grid;
-  grid.origin = {0, 0};
+  grid.origin = {double(r.x0), double(r.y0)};
   grid.pixel = 1;
-  grid.width = width;
-  grid.height = height;
+  grid.width = r.x1 - r.x0;
+  grid.height = r.y1 - r.y0;
   distance::EdtOptions eo;
   eo.threads = threads;
   const distance::DistanceField f = distance::distance_transform(grid, segs, eo);
-  for_each_index(threads, height, 4, [&](int y) {
-    for (int x = 0; x < width; ++x) {
-      const std::size_t i = std::size_t(y) * width + x;
+  for_each_index(threads, grid.height, 4, [&](int y) {
+    for (int x = 0; x < grid.width; ++x) {
+      const std::size_t i = std::size_t(r.y0 + y) * width + (r.x0 + x);
       const int label = f.label_at(x, y);
       if (label < 0) continue;
       const distance::Segment& s = f.segments()[label];
@@ -141,7 +143,7 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
   return side_map_of(segs, width, height, threads);
 }
 
-SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads) {
+SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads, const PixelRect* within) {
   std::vector<distance::Segment> segs;
   std::vector<int> open_last(lines.size(), -1);
   for (std::size_t c = 0; c < lines.size(); ++c) {
@@ -150,7 +152,7 @@ SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int 
     if (!(lines[c].closed && lines[c].points.size() >= 3) && segs.size() > before)
       open_last[c] = static_cast<int>(segs.size() - before) - 1;
   }
-  return side_map_of(segs, width, height, threads, &open_last);
+  return side_map_of(segs, width, height, threads, &open_last, within);
 }
 
 ApplyStats finish_depth(DepthImage& dep, const SideMap& sides, const std::vector<CornsweetSurface>& surfaces,

@@ -71,7 +71,10 @@ struct SideLine {
 /// curves on a photograph, strokes/shade_photo.h: their limit polylines).
 /// Unlike the chains' map, a pixel whose nearest point is an open line's end
 /// point (beyond the end, past the normal there) is on neither side (-1).
-SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads = 0);
+/// `within` (optional): only its pixels are mapped (the others get curve -1),
+/// at the cost of that window's EDT.
+SideMap side_map(const std::vector<SideLine>& lines, int width, int height, int threads = 0,
+                 const PixelRect* within = nullptr);
 
 struct ApplyOptions {
   bool zero_wrong_side = true;

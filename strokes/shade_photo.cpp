@@ -55,7 +55,24 @@ cs::ApplyStats correct_layer(const shading::Scene& scene, int l, std::vector<flo
     lines[k].points = shading::limit_polyline(c, scene.curve_levels(l).at(mesh_index[k]));
     lines[k].closed = c.closed;
   }
-  const cs::SideMap sides = cs::side_map(lines, W, H, threads);
+  // Only pixels within the finish's reach of a surface can change (outside
+  // every surface's window S is 0 and no pixel is painted; a fill takes its
+  // values from painted pixels at most 2 r + 2 px away): the finish runs on
+  // the surfaces' windows grown by that reach, the side map on that grown
+  // once more (the zeroing the fill reads from).
+  cs::ApplyOptions ao;
+  ao.antialias = false;  // the coverage anti-aliases (shade_photo.h)
+  ao.guard = false;      // the range is kept per pixel by the caller
+  const int reach = cs::finish_reach(ao);
+  cs::PixelRect box;
+  for (std::size_t s = 0; s < surfaces.size(); ++s) {
+    if (pairs[s].empty()) continue;
+    const shading::Window w = shading::window_of(surfaces[s].bounds(), scene.view(), W, H);
+    if (!w.empty()) box = box.joined(cs::PixelRect{w.c0, w.r0, w.c0 + w.width, w.r0 + w.height});
+  }
+  if (box.empty()) return {};
+  const cs::PixelRect finish = box.grown(reach, W, H), mapped = finish.grown(reach, W, H);
+  const cs::SideMap sides = cs::side_map(lines, W, H, threads, &mapped);
   // who paints each pixel (chapter 7's owner, the surface whose triangle
   // holds the centre, for summed coverages): the first surface of the
   // pixel's own curve side when that side's surfaces cover at least half of
@@ -93,13 +110,9 @@ cs::ApplyStats correct_layer(const shading::Scene& scene, int l, std::vector<flo
     for (int x = 0; x < W; ++x) raw.owner[std::size_t(y) * W + x] = own_cov[x] >= 0.5f ? own[x] : other[x];
   });
   cs::DepthImage out;
-  out.D = cs::Plane(W, H);
+  out.D = raw.D;  // (outside `finish`: as rendered)
   out.owner.assign(n, -1);
-  cs::ApplyOptions ao;
-  ao.antialias = false;  // the coverage anti-aliases (shade_photo.h)
-  ao.guard = false;      // the range is kept per pixel by the caller
-  const cs::ApplyStats st =
-      cs::finish_depth_rect(raw, out, sides, pairs, nullptr, nullptr, ao, cs::PixelRect{0, 0, W, H}, nullptr, threads);
+  const cs::ApplyStats st = cs::finish_depth_rect(raw, out, sides, pairs, nullptr, nullptr, ao, finish, nullptr, threads);
   S = std::move(out.D.v);
   return st;
 }

@@ -57,8 +57,9 @@ ShadeOverResult shade_over(const photo::Photo& photo, shading::ShadingDrawing dr
 /// [0, width] x [0, height] at width x height pixels (one pixel a drawing
 /// unit), with the side correction above (`correct` false: scene.depth(l) as
 /// it is). Pixels the correction leaves alone keep scene.depth(l)'s bits.
-/// Costs per layer one EDT of the image and one more rasterisation of its
-/// luminance surfaces (their coverage, to know which surfaces paint a pixel).
+/// Costs per layer one EDT of the surfaces' bounding window (grown by 18 px)
+/// and one more rasterisation of its luminance surfaces (their coverage, to
+/// know which surfaces paint a pixel).
 /// Throws ArgumentError for another view.
 std::vector<std::vector<float>> side_corrected_heights(const shading::Scene& scene, bool correct = true,
                                                        SideStats* stats = nullptr);

@@ -228,3 +228,51 @@ TEST(FinishDepth, AnySurfacesByTheirSidesZeroTheWrongSideAndFillByHand) {
   EXPECT_THROW(cs::finish_depth_rect(raw, out, sides, cs::SurfaceSides{{{0, 0}}}, nullptr, nullptr, ao, all),
                ArgumentError);
 }
+
+TEST(FinishDepth, SideMapOfAWindowIsTheWholeMapThere) {
+  // shade_over() maps only the surfaces' window: within 1.5 px of a curve
+  // (where distance/'s EDT is exact) the same curve, side and distance as the
+  // whole image's map; beyond, both are within its sqrt(2) px bound (an open
+  // arc and a closed ring)
+  namespace cs = cornsweet;
+  std::vector<cs::SideLine> lines(2);
+  for (int k = 0; k <= 40; ++k) {
+    const double a = M_PI * k / 40;
+    lines[0].points.push_back({60 + 35 * std::cos(a), 50 + 30 * std::sin(a)});
+  }
+  for (int k = 0; k < 30; ++k) {
+    const double a = 2 * M_PI * k / 30;
+    lines[1].points.push_back({70 + 12 * std::cos(a), 45 + 9 * std::sin(a)});
+  }
+  lines[1].closed = true;
+  const int W = 130, H = 100;
+  const cs::SideMap all = cs::side_map(lines, W, H, 1);
+  const cs::PixelRect r{20, 10, 111, 87};
+  const cs::SideMap part = cs::side_map(lines, W, H, 2, &r);
+  int beyond_end = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      if (x < r.x0 || x >= r.x1 || y < r.y0 || y >= r.y1) {
+        ASSERT_EQ(part.curve[i], -1) << x << "," << y;
+        continue;
+      }
+      if (all.distance.v[i] <= 1.5) {  // the EDT's exact zone (its seeds): the same everything
+        ASSERT_EQ(part.curve[i], all.curve[i]) << x << "," << y;
+        ASSERT_EQ(part.side[i], all.side[i]) << x << "," << y;
+        ASSERT_NEAR(part.distance.v[i], all.distance.v[i], 1e-5) << x << "," << y;
+      } else {  // beyond: both within the EDT's sqrt(2) px bound of the true distance
+        ASSERT_GE(part.curve[i], 0) << x << "," << y;
+        ASSERT_NEAR(part.distance.v[i], all.distance.v[i], std::sqrt(2.0)) << x << "," << y;
+      }
+      beyond_end += all.curve[i] == 0 && all.side[i] < 0 && all.distance.v[i] > 1;
+    }
+  // below the arc's ends (y > 50, x beyond 25 .. 95) nearest is an end point: no side
+  EXPECT_GT(beyond_end, 100);
+  // inside the arc (60, 75) and outside below it (60, 90): the arc's, opposite sides
+  const std::size_t in = std::size_t(75) * W + 60, out = std::size_t(90) * W + 60;
+  ASSERT_EQ(all.curve[in], 0);
+  ASSERT_EQ(all.curve[out], 0);
+  ASSERT_GE(all.side[in], 0);
+  EXPECT_EQ(all.side[out], 1 - all.side[in]);
+}
