@@ -32,8 +32,10 @@
 #include "core/atomic_file.h"
 #include "core/parallel.h"
 #include "photo/io.h"
+#include "shading/drawing.h"
 #include "strokes/debug.h"
 #include "strokes/filters.h"
+#include "strokes/shading_curves.h"
 #include "strokes/strokes.h"
 
 namespace surf2d::app {
@@ -86,6 +88,7 @@ struct Args {
   std::string format, suffix;
   // chapter 8 (strokes/)
   std::string strokes, channel = "luminance", filter = "none";
+  std::string shading_curves;  ///< --strokes: also write the edges as shading curves (§8.1.2)
   double stroke_contrast = 3;
 };
 
@@ -262,6 +265,8 @@ Outcome process(const std::string& path, const std::string& out, const Job& job)
       so.edges.min_contrast = a.stroke_contrast;
       so.channel = *strokes::parse_channel(a.channel);
       strokes::Result sr = a.strokes.empty() ? strokes::enhance_detected(p, so) : strokes::enhance(p, stroke_set, so);
+      if (!a.shading_curves.empty())  // (atomic; lambda 0 or no curve: InputError saying so)
+        shading::write_drawing(strokes::shading_curves(sr, p.width, p.height), a.shading_curves);
       r = std::move(sr.r);
       skeletons = std::move(sr.skeletons);
     } else {
@@ -478,6 +483,10 @@ CommandRegistration reg{{
       sub.add_option("--channel", a->channel,
                      "luminance (default), grey, rgb (with --strokes: a halo colour per edge), chroma or saturation")
           ->check(one_of({"luminance", "grey", "gray", "rgb", "chroma", "saturation"}));
+      sub.add_option("--shading-curves", a->shading_curves,
+                     "with --strokes: also write the snapped, fitted edges as shading curves (a drawing .json, height "
+                     "20 L* on the brighter side; edit with surf2d view FILE --over PHOTO, apply with surf2d shade "
+                     "FILE --over PHOTO; docs/strokes.md)");
       sub.add_option("--stroke-contrast", a->stroke_contrast,
                      "with --strokes: an edge stroke over a smaller step (CIELAB units) is over no edge (default 3)")
           ->check(number_range(0.0, 1000.0));
@@ -514,6 +523,8 @@ CommandRegistration reg{{
           throw ArgumentError("--channel " + a->channel + ": only with --method cornsweet");
         if (!a->strokes.empty() && job.method != Method::Cornsweet)
           throw ArgumentError("--strokes: only with --method cornsweet (the baselines have no edges to pick)");
+        if (!a->shading_curves.empty() && a->strokes.empty())
+          throw ArgumentError("--shading-curves: only with --strokes (the edges the strokes pick)");
         if (!a->strokes.empty() && fs::is_directory(a->input))
           throw ArgumentError("--strokes: not in batch mode (strokes are painted for one photo); run it on one file");
         if (a->edge_low > a->edge_high)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Makes chapter 8-style pictures with `surf2d cornsweet --strokes` from
+# Makes chapter 8-style pictures with `surf2d cornsweet --strokes` (and Fig. 8.2's
+# shading curves on a photo with `surf2d shade --over`) from
 # Debian's photographs (python3-skimage; scripts/install-deps.sh) and the
 # stroke sets of examples/strokes/, as montages (input with its strokes |
 # results) in OUT_DIR. Needs a build and /usr/bin/python3 with PIL.
@@ -28,6 +29,9 @@ cs "$SK/coffee.png" -o "$OUT/coffee_rgb.png" --strokes "$EX/coffee-gold.svg" --l
 # Fig. 8.6: an extreme enhancement masked by artistic filters
 for f in stylization oil pencil-colour; do cs "$SK/coffee.png" -o "$OUT/coffee_$f.png" --strokes "$EX/coffee.svg" --lambda 8 --filter $f; done
 cs "$SK/coffee.png" -o "$OUT/coffee_extreme.png" --strokes "$EX/coffee.svg" --lambda 8
+# Fig. 8.2: the picked edges as shading curves over the photo (shade --over, with chapter 7's side correction)
+cs "$SK/coffee.png" -o "$OUT/coffee_cs_for_curves.png" --strokes "$EX/coffee.svg" --shading-curves "$OUT/coffee_curves.json"
+"$EXE" shade "$OUT/coffee_curves.json" --over "$SK/coffee.png" -o "$OUT/coffee_shading_curves.png" 2>/dev/null
 /usr/bin/python3 - "$OUT" "$SK" <<'PY'
 import sys
 from PIL import Image
@@ -45,7 +49,8 @@ montage("strokes_barrier_texture.jpg", [f"{out}/camera_bt_debug/strokes.png", f"
         f"{out}/camera_debug/depth.png", f"{out}/camera_bt_debug/depth.png"], 2)
 montage("strokes_channels.jpg", [f"{out}/coffee_debug/strokes.png", f"{out}/coffee_luminance.png", f"{out}/coffee_rgb.png",
         f"{out}/coffee_chroma.png", f"{out}/coffee_saturation.png", f"{out}/coffee_grey.png"], 3)
+montage("strokes_shading_curves.jpg", [f"{out}/coffee_debug/strokes.png", f"{out}/coffee_shading_curves.png"], 2)
 montage("strokes_filters.jpg", [f"{sk}/coffee.png", f"{out}/coffee_extreme.png", f"{out}/coffee_stylization.png",
         f"{out}/coffee_oil.png"], 2)
 PY
-echo "strokes-figures: $OUT/strokes_{weights,barrier_texture,channels,filters}.jpg"
+echo "strokes-figures: $OUT/strokes_{weights,barrier_texture,channels,shading_curves,filters}.jpg"

@@ -5,12 +5,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "photo/io.h"
 #include "shading/drawing.h"
 #include "strokes/filters.h"
 #include "strokes/shade_photo.h"
+#include "strokes/shading_curves.h"
 #include "strokes/strokes.h"
 #include "tests/apps/run.h"
 #include "tests/cornsweet/synthetic.h"
@@ -263,6 +265,36 @@ TEST(ShadeOverCli, TheCommandIsTheLibraryAndTheSideCorrectionCanBeTurnedOff) {
   EXPECT_EQ(run_surf2d("shade " + quote(dir / "d.json") + " -o " + quote(dir / "x.png") + " --no-side-correction", dir).code, 2);
   EXPECT_EQ(run_surf2d("intrinsic -r " + quote(dir / "in.png") + " -s " + quote(dir / "in.png") + " -c " +
                            quote(dir / "d.json") + " -o " + quote(dir / "y.png") + " --no-side-correction",
+                       dir)
+                .code,
+            2);
+}
+
+// `surf2d cornsweet --strokes S --shading-curves C.json` writes the library's
+// shading curves of the same result (the viewer's export), which `shade
+// --over` applies; without --strokes it is a usage error.
+TEST(ShadeOverCli, CornsweetWritesTheStrokesEdgesAsShadingCurves) {
+  ScratchDir dir;
+  const photo::Photo p = disk(160, 120);
+  photo::write_photo(p, dir / "in.png");
+  write_text(dir / "s.svg", kStrokes);
+  const RunResult r = run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --strokes " +
+                                     quote(dir / "s.svg") + " --shading-curves " + quote(dir / "c.json") + " -q",
+                                 dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const strokes::Result lib =
+      strokes::enhance(photo::read_photo(dir / "in.png"), strokes::read_strokes(dir / "s.svg", 160, 120), {});
+  std::ifstream in(dir / "c.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, shading::to_json(strokes::shading_curves(lib, 160, 120)));
+  EXPECT_GE(shading::read_drawing(dir / "c.json").layers.at(0).curves.curves.size(), 1u);
+  const RunResult s = run_surf2d("shade " + quote(dir / "c.json") + " --over " + quote(dir / "in.png") + " -o " +
+                                     quote(dir / "shaded.png"),
+                                 dir);
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_NE(photo::read_photo(dir / "shaded.png").samples, photo::read_photo(dir / "in.png").samples);
+  EXPECT_EQ(run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "o2.png") + " --shading-curves " +
+                           quote(dir / "c2.json"),
                        dir)
                 .code,
             2);
