@@ -26,6 +26,22 @@ inline double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+/// The best (least wall time) of n runs of f, with that run's process CPU
+/// time: for the photo benches, whose runs take long enough to time alone.
+struct BestTiming {
+  double wall = 1e300, cpu = 0;  ///< seconds
+};
+inline BestTiming best_of_runs(int n, const std::function<void()>& f) {
+  BestTiming best;
+  for (int k = 0; k < n; ++k) {
+    const double t0 = now_seconds(), c0 = cpu_seconds();
+    f();
+    const double t = now_seconds() - t0;
+    if (t < best.wall) best = {t, cpu_seconds() - c0};
+  }
+  return best;
+}
+
 /// The options of the photo benches (surf2d_bench_strokes,
 /// surf2d_bench_viewer_cornsweet): --threads K, --repeat N, --size PX.
 /// False (after printing `usage`) for anything else.

@@ -26,19 +26,8 @@ using namespace surf2d;
 
 namespace {
 
-struct Timing {
-  double wall = HUGE_VAL, cpu = 0;
-};
-Timing best_of(int n, const std::function<void()>& f) {
-  Timing best;
-  for (int k = 0; k < n; ++k) {
-    const double t0 = bench::now_seconds(), c0 = bench::cpu_seconds();
-    f();
-    const double t = bench::now_seconds() - t0;
-    if (t < best.wall) best = {t, bench::cpu_seconds() - c0};
-  }
-  return best;
-}
+using Timing = bench::BestTiming;
+const auto& best_of = bench::best_of_runs;
 
 std::string point(double x, double y) {
   char b[64];

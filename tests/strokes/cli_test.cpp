@@ -32,16 +32,22 @@ const char* kStrokes =
     "<circle cx=\"80\" cy=\"60\" r=\"42\" fill=\"none\" stroke=\"#00ff00\" stroke-width=\"12\"/>"
     "<path d=\"M140 0 L140 120\" stroke=\"red\" stroke-width=\"6\"/></svg>";
 
+// The disk photo (in.png) and kStrokes (s.svg) written to `dir`, then
+// `surf2d cornsweet in.png -o out.png --strokes s.svg EXTRA`.
+RunResult cornsweet_on_the_disk(const ScratchDir& dir, const photo::Photo& p, const std::string& extra) {
+  photo::write_photo(p, dir / "in.png");
+  write_text(dir / "s.svg", kStrokes);
+  return run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --strokes " +
+                        quote(dir / "s.svg") + " " + extra,
+                    dir);
+}
+
 }  // namespace
 
 TEST(StrokesCli, TheCommandsPictureIsTheLibrarysForTheSameStrokes) {
   ScratchDir dir;
   const photo::Photo p = disk(160, 120);
-  photo::write_photo(p, dir / "in.png");
-  write_text(dir / "s.svg", kStrokes);
-  const RunResult r = run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --strokes " +
-                                     quote(dir / "s.svg") + " --lambda 1.5 --weight 0.6 --debug " + quote(dir / "dbg"),
-                                 dir);
+  const RunResult r = cornsweet_on_the_disk(dir, p, "--lambda 1.5 --weight 0.6 --debug " + quote(dir / "dbg"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "dbg" / "strokes.png"));
   EXPECT_TRUE(fs::exists(dir / "dbg" / "depth.png"));
@@ -275,12 +281,7 @@ TEST(ShadeOverCli, TheCommandIsTheLibraryAndTheSideCorrectionCanBeTurnedOff) {
 // --over` applies; without --strokes it is a usage error.
 TEST(ShadeOverCli, CornsweetWritesTheStrokesEdgesAsShadingCurves) {
   ScratchDir dir;
-  const photo::Photo p = disk(160, 120);
-  photo::write_photo(p, dir / "in.png");
-  write_text(dir / "s.svg", kStrokes);
-  const RunResult r = run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --strokes " +
-                                     quote(dir / "s.svg") + " --shading-curves " + quote(dir / "c.json") + " -q",
-                                 dir);
+  const RunResult r = cornsweet_on_the_disk(dir, disk(160, 120), "--shading-curves " + quote(dir / "c.json") + " -q");
   ASSERT_EQ(r.code, 0) << r.err;
   const strokes::Result lib =
       strokes::enhance(photo::read_photo(dir / "in.png"), strokes::read_strokes(dir / "s.svg", 160, 120), {});
