@@ -5,10 +5,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "photo/io.h"
+#include "shading/drawing.h"
 #include "strokes/filters.h"
+#include "strokes/shade_photo.h"
+#include "strokes/shading_curves.h"
 #include "strokes/strokes.h"
 #include "tests/apps/run.h"
 #include "tests/cornsweet/synthetic.h"
@@ -28,16 +32,22 @@ const char* kStrokes =
     "<circle cx=\"80\" cy=\"60\" r=\"42\" fill=\"none\" stroke=\"#00ff00\" stroke-width=\"12\"/>"
     "<path d=\"M140 0 L140 120\" stroke=\"red\" stroke-width=\"6\"/></svg>";
 
+// The disk photo (in.png) and kStrokes (s.svg) written to `dir`, then
+// `surf2d cornsweet in.png -o out.png --strokes s.svg EXTRA`.
+RunResult cornsweet_on_the_disk(const ScratchDir& dir, const photo::Photo& p, const std::string& extra) {
+  photo::write_photo(p, dir / "in.png");
+  write_text(dir / "s.svg", kStrokes);
+  return run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --strokes " +
+                        quote(dir / "s.svg") + " " + extra,
+                    dir);
+}
+
 }  // namespace
 
 TEST(StrokesCli, TheCommandsPictureIsTheLibrarysForTheSameStrokes) {
   ScratchDir dir;
   const photo::Photo p = disk(160, 120);
-  photo::write_photo(p, dir / "in.png");
-  write_text(dir / "s.svg", kStrokes);
-  const RunResult r = run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "out.png") + " --strokes " +
-                                     quote(dir / "s.svg") + " --lambda 1.5 --weight 0.6 --debug " + quote(dir / "dbg"),
-                                 dir);
+  const RunResult r = cornsweet_on_the_disk(dir, p, "--lambda 1.5 --weight 0.6 --debug " + quote(dir / "dbg"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "dbg" / "strokes.png"));
   EXPECT_TRUE(fs::exists(dir / "dbg" / "depth.png"));
@@ -224,6 +234,71 @@ TEST(StrokesCli, CornsweetAndIntrinsicInPipelines) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("standard input"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Run 'surf2d intrinsic --help' for usage."), std::string::npos) << r.err;
+}
+
+}  // namespace surf2d::test
+
+namespace surf2d::test {
+
+// `surf2d shade --over`: the command's picture is strokes::shade_over()'s
+// (side correction on); --no-side-correction gives the uncorrected heights;
+// -v counts the corrected pixels; the flags are refused where they mean
+// nothing (exit 2).
+TEST(ShadeOverCli, TheCommandIsTheLibraryAndTheSideCorrectionCanBeTurnedOff) {
+  ScratchDir dir;
+  photo::Photo p = photo::make_photo(60, 40, 3, 8);
+  for (std::size_t i = 0; i < p.pixel_count(); ++i)
+    for (int c = 0; c < 3; ++c) p.samples[i * 3 + c] = (120 - 30 * c) / 255.0f;
+  photo::write_photo(p, dir / "in.png");
+  const std::string drawing = R"({"domain": [0, 0, 60, 40], "curves": [{"name": "line", "closed": false,
+    "extent": 8, "height": 20, "right": {"enabled": false}, "points": [[30.3, 0], [30.3, 20], [30.3, 40]]}]})";
+  write_text(dir / "d.json", drawing);
+  const std::string base = "shade " + quote(dir / "d.json") + " --over " + quote(dir / "in.png");
+  const RunResult on = run_surf2d(base + " -o " + quote(dir / "on.png") + " -v", dir);
+  ASSERT_EQ(on.code, 0) << on.err;
+  EXPECT_NE(on.err.find("wrong-side pixel(s) zeroed"), std::string::npos) << on.err;
+  const RunResult off = run_surf2d(base + " -o " + quote(dir / "off.png") + " --no-side-correction", dir);
+  ASSERT_EQ(off.code, 0) << off.err;
+  const photo::Photo in = photo::read_photo(dir / "in.png");
+  const auto lib_on = strokes::shade_over(in, shading::parse_drawing(drawing, "d.json"));
+  const auto lib_off = strokes::shade_over(in, shading::parse_drawing(drawing, "d.json"), {}, false);
+  photo::write_photo(lib_on.image, dir / "lib_on.png");
+  photo::write_photo(lib_off.image, dir / "lib_off.png");
+  const photo::Photo a = photo::read_photo(dir / "on.png"), b = photo::read_photo(dir / "off.png");
+  EXPECT_EQ(a.samples, photo::read_photo(dir / "lib_on.png").samples);
+  EXPECT_EQ(b.samples, photo::read_photo(dir / "lib_off.png").samples);
+  EXPECT_NE(a.samples, b.samples);
+  EXPECT_EQ(run_surf2d("shade " + quote(dir / "d.json") + " -o " + quote(dir / "x.png") + " --no-side-correction", dir).code, 2);
+  EXPECT_EQ(run_surf2d("intrinsic -r " + quote(dir / "in.png") + " -s " + quote(dir / "in.png") + " -c " +
+                           quote(dir / "d.json") + " -o " + quote(dir / "y.png") + " --no-side-correction",
+                       dir)
+                .code,
+            2);
+}
+
+// `surf2d cornsweet --strokes S --shading-curves C.json` writes the library's
+// shading curves of the same result (the viewer's export), which `shade
+// --over` applies; without --strokes it is a usage error.
+TEST(ShadeOverCli, CornsweetWritesTheStrokesEdgesAsShadingCurves) {
+  ScratchDir dir;
+  const RunResult r = cornsweet_on_the_disk(dir, disk(160, 120), "--shading-curves " + quote(dir / "c.json") + " -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const strokes::Result lib =
+      strokes::enhance(photo::read_photo(dir / "in.png"), strokes::read_strokes(dir / "s.svg", 160, 120), {});
+  std::ifstream in(dir / "c.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, shading::to_json(strokes::shading_curves(lib, 160, 120)));
+  EXPECT_GE(shading::read_drawing(dir / "c.json").layers.at(0).curves.curves.size(), 1u);
+  const RunResult s = run_surf2d("shade " + quote(dir / "c.json") + " --over " + quote(dir / "in.png") + " -o " +
+                                     quote(dir / "shaded.png"),
+                                 dir);
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_NE(photo::read_photo(dir / "shaded.png").samples, photo::read_photo(dir / "in.png").samples);
+  EXPECT_EQ(run_surf2d("cornsweet " + quote(dir / "in.png") + " -o " + quote(dir / "o2.png") + " --shading-curves " +
+                           quote(dir / "c2.json"),
+                       dir)
+                .code,
+            2);
 }
 
 }  // namespace surf2d::test
