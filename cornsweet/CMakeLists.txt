@@ -12,6 +12,7 @@ surf2d_library(cornsweet
     curves.cpp
     textureness.cpp
     surfaces.cpp
+    border.cpp
     apply.cpp
     cornsweet.cpp
     baselines.cpp

@@ -87,22 +87,17 @@ offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs
                              const SurfaceOptions& o) {
   offset::Drawing d;
   d.profile = offset::Profile::Cornsweet;
-  d.domain = {0, 0, double(width), double(height)};
+  const double margin = border_margin(o, width, height);
+  d.domain = {-margin, -margin, width + margin, height + margin};
   d.source = "edges";
   for (std::size_t c = 0; c < curves.size(); ++c) {
     offset::DrawingCurve dc;
     dc.curve = curves[c].curve;
     // fitting moves control points along the normal onto the chain, which can
-    // put them just outside the photo (offset/ refuses points outside the
-    // domain); a quarter pixel inside (a multiple of the 1/256 px snapping)
-    for (Vec2& p : dc.curve.points) {
-      p.x = std::clamp(p.x, 0.25, width - 0.25);
-      p.y = std::clamp(p.y, 0.25, height - 0.25);
-    }
+    // put them just outside the photo: they stay a quarter pixel inside it
+    // (the border tests, and the extensions beyond it, start there)
+    for (Vec2& p : dc.curve.points) p = on_photo(p, width, height);
     dc.name = "edge" + std::to_string(curves[c].chain);
-    // Free ends fade (extent and height 0 there, Fig. 4.20); ends on the
-    // image border do not (the edge goes on beyond the frame), nor do ends at
-    // junctions (offset/'s junction rule decides those).
     dc.ends = offset::EndStyle::Sharp;
     const std::size_t n = dc.curve.points.size();
     for (int s = 0; s < 2; ++s) {
@@ -114,16 +109,23 @@ offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs
         a.weight = o.weight;
       }
     }
-    if (!dc.curve.closed) {
-      for (std::size_t end : {std::size_t(0), n - 1}) {
-        const Vec2 q = dc.curve.points[end];
-        const bool border = q.x <= 1.5 || q.y <= 1.5 || q.x >= width - 1.5 || q.y >= height - 1.5;
-        const bool junction = curves[c].junction[end == 0 ? 0 : 1];
-        if (border || junction) continue;
-        for (int s = 0; s < 2; ++s) dc.attributes[s][end].extent = dc.attributes[s][end].height = 0;
-      }
-    }
     d.curves.push_back(std::move(dc));
+  }
+  // Ends that leave the photo go on beyond its border; other free ends fade
+  // (extent and height 0 there, Fig. 4.20), except those on the border (the
+  // edge goes on beyond the frame) and those at junctions (offset/'s
+  // junction rule decides those).
+  const std::vector<std::uint8_t> extended = extend_border_ends(d, curves, width, height);
+  for (std::size_t c = 0; c < d.curves.size(); ++c) {
+    offset::DrawingCurve& dc = d.curves[c];
+    if (dc.curve.closed) continue;
+    const std::size_t n = dc.curve.points.size();
+    for (int k = 0; k < 2; ++k) {
+      const std::size_t end = k == 0 ? 0 : n - 1;
+      if (extended[2 * c + k] || curves[c].junction[k] || on_photo_border(dc.curve.points[end], width, height))
+        continue;
+      for (int s = 0; s < 2; ++s) dc.attributes[s][end].extent = dc.attributes[s][end].height = 0;
+    }
   }
   return d;
 }

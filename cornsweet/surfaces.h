@@ -30,8 +30,15 @@
 // - z = 0 where offset/ zeroed a junction (opposite orientations) and at free
 //   curve ends (fading ends, Fig. 4.20); ends on the image border keep their
 //   height (the edge goes on beyond the frame).
+// - the photo border is no shape (border.cpp, issue 15): the drawing's domain
+//   is the photo grown by a margin, and curves that leave the photo go on
+//   beyond its border, straight along their end tangent, so that their
+//   profiles reach the border as in the middle of the edge (no unprofiled
+//   wedge between a curve's end ray and the border, no profile squeezed
+//   against the frame). The render clips to the photo.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "cornsweet/color.h"
@@ -57,7 +64,35 @@ struct SurfaceOptions {
   /// image's own [Y_min, Y_max] (the dissertation's literal reading, which
   /// cannot enhance an image whose two regions are its extremes).
   bool image_range = false;
+  /// The margin around the photo, in pixels, into which curves that leave
+  /// the photo are extended and rays may reach (the drawing's domain is the
+  /// photo grown by it): < 0 (default) automatic, border_margin(); 0 none
+  /// (profiles end at the photo border, curves at their last edge pixel).
+  double border_margin = -1;
 };
+
+/// The margin make_drawing() uses: border_margin if >= 0, else the extent
+/// limited to kAutoMarginFraction of the photo's larger side (rounded up to
+/// a whole pixel). Throws ArgumentError for a non-finite margin.
+inline constexpr double kAutoMarginFraction = 0.25;
+double border_margin(const SurfaceOptions& options, int width, int height);
+
+/// The outward unit tangent of end `end` (0 first, 1 last point) of a fitted
+/// curve if that end leaves the photo: no junction, within kBorderReach px
+/// of the border (edge detectors lose the last pixels there), its tangent
+/// (along the last control-polygon leg, both points clamped a quarter pixel
+/// inside the photo as make_drawing() does) pointing out through that
+/// border at least 10 degrees steeply. make_drawing() extends the curve
+/// there, side_map() the chain.
+inline constexpr double kBorderReach = 4.5;
+std::optional<Vec2> leaving_tangent(const FittedCurve& curve, int end, int width, int height);
+/// p clamped a quarter pixel inside the width x height photo (a multiple of
+/// the 1/256 px snapping): where make_drawing() puts fitted points.
+Vec2 on_photo(Vec2 p, int width, int height);
+
+/// Whether an open curve's end point q lies on the photo's border (within
+/// 1.5 px of it): such ends keep their height, and go on beyond the border.
+bool on_photo_border(Vec2 q, int width, int height);
 
 /// Per control point and side: the sign s (+1, -1) of the profile, decided
 /// from the band next to the curve (see above). [curve][side][point].
@@ -65,11 +100,27 @@ using Signs = std::vector<std::array<std::vector<int>, 2>>;
 Signs decide_signs(const std::vector<FittedCurve>& curves, const Plane& L, const SurfaceOptions& options,
                    int threads = 0);
 
-/// The drawing Solution 1 works on: the curves over the image domain, both
-/// sides enabled, extent sigma, height = sign, NURBS weight w, free ends
-/// faded (not those on the image border or at junctions).
+/// The drawing Solution 1 works on: the curves over the photo grown by
+/// border_margin(), both sides enabled, extent sigma, height = sign, NURBS
+/// weight w, free ends faded (not those on the image border or at
+/// junctions), and ends on the border extended beyond it
+/// (extend_border_ends()).
 offset::Drawing make_drawing(const std::vector<FittedCurve>& curves, const Signs& signs, int width, int height,
                              const SurfaceOptions& options);
+
+/// Extends every end of a curve of `drawing` (made by make_drawing(), curve
+/// c from curves[c]) that leaves the photo (leaving_tangent()): control
+/// points are appended along the tangent, about every kExtensionSpacing px,
+/// out to a quarter pixel inside the drawing's domain, with the end's
+/// attributes but the extent limited to the distance to the extension's end
+/// (so that its end ray leaves no step in D); each point snapped to 1/256 px
+/// like the fitted ones. An extension that would cross another curve is
+/// halved until it does not (at most twice, then dropped). Returns per curve
+/// end (2 c first point, 2 c + 1 last) whether it was extended. O(ends) plus
+/// one crossing test of the drawing per round (one round unless extensions
+/// cross).
+inline constexpr double kExtensionSpacing = 16;
+std::vector<std::uint8_t> extend_border_ends(offset::Drawing& drawing, const std::vector<FittedCurve>& curves, int width, int height);
 
 /// Solution 1 (exact Voronoi cells) with step 3 threshold and no
 /// high-curvature columns. Throws what offset::make_control_meshes throws.

@@ -263,7 +263,8 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   const cs::SurfaceOptions& a = k.so;
   const cs::SurfaceOptions& b = st.so;
   const bool mesh_options_changed = a.extent != b.extent || a.threshold_extent != b.threshold_extent ||
-                                    a.weight != b.weight || a.sign_band != b.sign_band;
+                                    a.weight != b.weight || a.sign_band != b.sign_band ||
+                                    a.border_margin != b.border_margin;
   const bool surface_options_changed = mesh_options_changed || a.lambda != b.lambda ||
                                        a.threshold_height != b.threshold_height ||
                                        a.neighbourhood != b.neighbourhood || a.avoid_clipping != b.avoid_clipping ||
