@@ -36,6 +36,9 @@ Vec2 snapped(Vec2 p) { return {std::round(p.x * 256) / 256, std::round(p.y * 256
 /// back into the photo, does not leave it there.
 constexpr double kMinExitSine = 0.17;
 
+/// The length of the curve's end whose direction the extension follows.
+constexpr double kTangentSpan = 32;
+
 /// Whether unit tangent t at q (within kBorderReach of the border) points
 /// out of the photo through a border side near q.
 bool aims_out(Vec2 q, Vec2 t, int width, int height) {
@@ -118,11 +121,31 @@ std::optional<Vec2> leaving_tangent(const FittedCurve& fc, int end, int width, i
   const Vec2 q = on_photo(cv.points[end ? n - 1 : 0], width, height);
   if (!(q.x <= kBorderReach || q.y <= kBorderReach || q.x >= width - kBorderReach || q.y >= height - kBorderReach))
     return std::nullopt;
-  // the B-spline's end tangent: along its last control-polygon leg
-  const Vec2 leg = q - on_photo(cv.points[end ? n - 2 : 1], width, height);
-  const double len = norm(leg);
-  if (!(len > 1e-6)) return std::nullopt;
-  const Vec2 t = (1.0 / len) * leg;
+  // The direction of the edge at its end: the least-squares line through
+  // the control points of the last kTangentSpan px (up to a corner), not the
+  // last leg alone, whose two points (a pixel centre at the end) are each
+  // up to half a pixel off a digital straight edge: degrees of error there,
+  // pixels where the extension's rays come back into the photo.
+  std::vector<Vec2> pts{q};
+  for (std::size_t k = 1; k < n; ++k) {
+    const std::size_t i = end ? n - 1 - k : k;
+    const Vec2 p = on_photo(cv.points[i], width, height);
+    if (pts.size() >= 2 && norm(p - q) > kTangentSpan) break;
+    pts.push_back(p);
+    if (cv.corner[i]) break;
+  }
+  Vec2 mean{0, 0};
+  for (const Vec2& p : pts) mean = mean + p;
+  mean = (1.0 / pts.size()) * mean;
+  double sxx = 0, sxy = 0, syy = 0;
+  for (const Vec2& p : pts) {
+    const Vec2 d = p - mean;
+    sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
+  }
+  if (!(sxx + syy > 1e-12)) return std::nullopt;
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  Vec2 t{std::cos(angle), std::sin(angle)};
+  if (dot(t, q - pts.back()) < 0) t = -1.0 * t;  // outward, the way the curve goes
   if (!aims_out(q, t, width, height)) return std::nullopt;
   return t;
 }

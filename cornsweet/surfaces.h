@@ -79,10 +79,10 @@ double border_margin(const SurfaceOptions& options, int width, int height);
 
 /// The outward unit tangent of end `end` (0 first, 1 last point) of a fitted
 /// curve if that end leaves the photo: no junction, within kBorderReach px
-/// of the border (edge detectors lose the last pixels there), its tangent
-/// (along the last control-polygon leg, both points clamped a quarter pixel
-/// inside the photo as make_drawing() does) pointing out through that
-/// border at least 10 degrees steeply. make_drawing() extends the curve
+/// of the border (edge detectors lose the last pixels there), its direction
+/// (the least-squares line of its control points in the last 32 px, up to a
+/// corner, clamped a quarter pixel inside the photo as make_drawing() does
+/// them) pointing out through that border at least 10 degrees steeply. make_drawing() extends the curve
 /// there, side_map() the chain.
 inline constexpr double kBorderReach = 4.5;
 std::optional<Vec2> leaving_tangent(const FittedCurve& curve, int end, int width, int height);

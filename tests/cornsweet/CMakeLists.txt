@@ -1,5 +1,5 @@
 surf2d_test(cornsweet_tests
-  SOURCES test_edges.cpp test_fit.cpp test_surfaces.cpp test_color.cpp test_baselines.cpp test_pipeline.cpp
+  SOURCES test_edges.cpp test_fit.cpp test_surfaces.cpp test_color.cpp test_baselines.cpp test_pipeline.cpp test_border.cpp
   LIBS surf2d_cornsweet)
 target_include_directories(cornsweet_tests PRIVATE ${PROJECT_SOURCE_DIR})
 

@@ -59,7 +59,7 @@ TEST(Pipeline, StepEdgeGetsACornsweetProfileOnTheCorrectSides) {
   for (const auto& s : r.surfaces)
     for (double z : s.z) peak = std::max(peak, std::abs(z));
   EXPECT_GE(peak, std::log10(2.0) - 1e-9);
-  EXPECT_LE(peak, 1.2 * std::log10(2.0) + 1e-9);
+  EXPECT_LE(peak, 1.2 * std::log10(2.0) * (1 + 1e-7));  // (T is a float plane: its top is 1.2f)
 }
 
 TEST(Pipeline, DiskIsBrightenedInsideDarkenedOutsideAndLevelsOutAtTheCentre) {
