@@ -91,7 +91,6 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
   m.side.assign(n, -1);
   m.distance = Plane(width, height, HUGE_VALF);
   std::vector<distance::Segment> segs;
-  const double beyond = std::hypot(double(width), double(height)) + 2;  // past every pixel's foot point
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const Chain& ch = net.chains.at(curves[c].chain);
     if (ch.points.size() < 2) continue;
@@ -99,12 +98,14 @@ SideMap side_map(const std::vector<FittedCurve>& curves, const EdgeNetwork& net,
     segs.insert(segs.end(), s.begin(), s.end());
     // an edge that leaves the photo goes on beyond its last pixel, as its
     // curve does (make_drawing()): the pixels between that pixel and the
-    // border take their side from that line, not from the last pixel step
+    // border take their side from that line, not from the last pixel step.
+    // To the border only: segments beyond it would grow the transform's grid.
     if (!ch.closed)
       for (int end = 0; end < 2; ++end)
         if (const auto t = leaving_tangent(curves[c], end, width, height)) {
           const Vec2 q = end ? ch.points.back() : ch.points.front();
-          const Vec2 far = q + beyond * *t;
+          const Vec2 far = photo_exit(q, *t, width, height);
+          if (far == q) continue;
           segs.push_back(end ? distance::Segment{q, far, static_cast<int>(c), 0, -1}
                              : distance::Segment{far, q, static_cast<int>(c), 0, -1});
         }

@@ -106,6 +106,11 @@ double border_margin(const SurfaceOptions& o, int width, int height) {
   return m > 0 ? std::ceil(m) : 0;
 }
 
+Vec2 photo_exit(Vec2 q, Vec2 t, int width, int height) {
+  const Vec2 p = q + exit_at(Box2{0, 0, double(width), double(height)}, q, t) * t;
+  return {std::clamp(p.x, 0.0, double(width)), std::clamp(p.y, 0.0, double(height))};
+}
+
 bool on_photo_border(Vec2 q, int width, int height) {
   return q.x <= 1.5 || q.y <= 1.5 || q.x >= width - 1.5 || q.y >= height - 1.5;
 }

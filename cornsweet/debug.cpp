@@ -95,13 +95,18 @@ void write_debug(const std::filesystem::path& dir, const photo::Photo& input, co
     points += fc.curve.points.size();
     for (bool c : fc.curve.corner) corners += c;
   }
+  std::size_t extended = 0;  // curves the drawing continues beyond the photo border (issue 15)
+  for (std::size_t c = 0; c < r.drawing.curves.size() && c < r.curves.curves.size(); ++c)
+    extended += r.drawing.curves[c].curve.points.size() > r.curves.curves[c].curve.points.size();
   j["image"] = {{"width", W}, {"height", H}};
   j["edges"] = {{"pixels", r.edges.count()}, {"chains", r.network.chains.size()}, {"junctions", r.network.junctions.size()}};
   j["curves"] = {{"count", r.curves.curves.size()}, {"control_points", points}, {"corners", corners},
                  {"crossing_repairs_densified", r.curves.densified}, {"crossing_repairs_polyline", r.curves.polylines},
-                 {"dropped", r.curves.dropped}};
+                 {"dropped", r.curves.dropped}, {"extended_beyond_border", extended}};
   j["meshes"] = {{"count", r.surfaces.size()}, {"safety_net_columns", r.meshes.safety_net_columns},
                  {"conditions_hold", r.meshes.check.ok()}};
+  if (!r.drawing.domain.empty())
+    j["meshes"]["domain"] = {r.drawing.domain.x0, r.drawing.domain.y0, r.drawing.domain.x1, r.drawing.domain.y1};
   j["depth"] = {{"max_abs", big}, {"wrong_side_zeroed", r.stats.wrong_side}, {"filled", r.stats.filled},
                 {"guarded", r.stats.guarded}};
   nlohmann::json t;

@@ -86,6 +86,9 @@ double border_margin(const SurfaceOptions& options, int width, int height);
 /// there, side_map() the chain.
 inline constexpr double kBorderReach = 4.5;
 std::optional<Vec2> leaving_tangent(const FittedCurve& curve, int end, int width, int height);
+/// Where q + s t (s >= 0, t a unit vector, q on the photo) leaves the
+/// width x height photo, clamped onto its border.
+Vec2 photo_exit(Vec2 q, Vec2 t, int width, int height);
 /// p clamped a quarter pixel inside the width x height photo (a multiple of
 /// the 1/256 px snapping): where make_drawing() puts fitted points.
 Vec2 on_photo(Vec2 p, int width, int height);
