@@ -9,6 +9,7 @@
 // were a crop of a larger one (its Voronoi cells still keep every mesh to its
 // own curve), and the render clips to the photo.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -58,8 +59,10 @@ struct End {
 
 /// Rebuilds curve `dc` from its unextended copy with the extensions of its
 /// two ends scaled by scale[0] (front), scale[1] (back) (0: none).
-void build(offset::DrawingCurve& dc, const offset::DrawingCurve& base, const End* ends[2], const double scale[2]) {
+std::array<std::size_t, 2> build(offset::DrawingCurve& dc, const offset::DrawingCurve& base, const End* ends[2],
+                                 const double scale[2]) {
   dc = base;
+  std::array<std::size_t, 2> added{0, 0};
   for (int k = 0; k < 2; ++k) {
     const End* e = ends[k];
     if (!e || !(scale[k] > 0)) continue;
@@ -84,6 +87,7 @@ void build(offset::DrawingCurve& dc, const offset::DrawingCurve& base, const End
         attr[s].back().extent = std::min(attr[s].back().extent, std::max(1.0, std::floor(to_end)));
       }
     }
+    added[k] = pts.size();
     if (e->back) {
       dc.curve.points.insert(dc.curve.points.end(), pts.begin(), pts.end());
       dc.curve.corner.insert(dc.curve.corner.end(), pts.size(), false);
@@ -94,6 +98,52 @@ void build(offset::DrawingCurve& dc, const offset::DrawingCurve& base, const End
       for (int s = 0; s < 2; ++s) dc.attributes[s].insert(dc.attributes[s].begin(), attr[s].rbegin(), attr[s].rend());
     }
   }
+  return added;
+}
+
+Box2 box_of(const std::vector<Vec2>& pts, std::size_t from, std::size_t to) {
+  Box2 b{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (std::size_t i = from; i < to; ++i) {
+    b.x0 = std::min(b.x0, pts[i].x), b.y0 = std::min(b.y0, pts[i].y);
+    b.x1 = std::max(b.x1, pts[i].x), b.y1 = std::max(b.y1, pts[i].y);
+  }
+  return b;
+}
+
+bool meet(const Box2& a, const Box2& b) { return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1; }
+
+/// The curves of `d` an extension can cross: the extended ones, and those
+/// whose control points' box (which holds the curve and its control
+/// polygon) meets the box of an extension's points with the last three
+/// points before it (the spans the extension changes). `added`: per curve,
+/// the points added at its front and back. Ascending.
+std::vector<int> crossing_candidates(const offset::Drawing& d, const std::vector<std::array<std::size_t, 2>>& added) {
+  std::vector<Box2> ext;
+  std::vector<int> ids;
+  for (std::size_t c = 0; c < d.curves.size(); ++c) {
+    const auto& pts = d.curves[c].curve.points;
+    const std::size_t n = pts.size(), front = added[c][0], back = added[c][1];
+    if (front + back == 0) continue;
+    ids.push_back(static_cast<int>(c));
+    if (front) ext.push_back(box_of(pts, 0, std::min(n, front + 3)));
+    if (back) ext.push_back(box_of(pts, n - std::min(n, back + 3), n));
+  }
+  if (ids.empty()) return ids;
+  std::vector<int> out;
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < d.curves.size(); ++c) {
+    if (k < ids.size() && ids[k] == static_cast<int>(c)) {
+      out.push_back(ids[k++]);
+      continue;
+    }
+    const Box2 b = box_of(d.curves[c].curve.points, 0, d.curves[c].curve.points.size());
+    for (const Box2& e : ext)
+      if (meet(b, e)) {
+        out.push_back(static_cast<int>(c));
+        break;
+      }
+  }
+  return out;
 }
 
 }  // namespace
@@ -178,6 +228,7 @@ std::vector<std::uint8_t> extend_border_ends(offset::Drawing& d, const std::vect
     scale[2 * e.curve + (e.back ? 1 : 0)] = 1;
   }
   const std::vector<offset::DrawingCurve> base(d.curves.begin(), d.curves.end());
+  std::vector<std::array<std::size_t, 2>> added(d.curves.size(), {0, 0});
   std::set<int> touched;
   for (const End& e : ends) touched.insert(e.curve);
   // An extension that crosses another curve (or another extension) is halved,
@@ -188,12 +239,16 @@ std::vector<std::uint8_t> extend_border_ends(offset::Drawing& d, const std::vect
     for (int c : touched) {
       const End* e2[2] = {of[2 * c], of[2 * c + 1]};
       const double s2[2] = {scale[2 * c], scale[2 * c + 1]};
-      build(d.curves[c], base[c], e2, s2);
+      added[c] = build(d.curves[c], base[c], e2, s2);
     }
     touched.clear();
-    const auto xs = offset::find_crossings(d, 1 << 20);
-    for (const auto& x : xs)
-      for (int c : {x.curve_a, x.curve_b})
+    const std::vector<int> ids = crossing_candidates(d, added);
+    if (ids.empty()) break;
+    offset::Drawing sub;
+    sub.domain = d.domain;
+    for (int c : ids) sub.curves.push_back(d.curves[c]);
+    for (const auto& x : offset::find_crossings(sub, 1 << 20))
+      for (int c : {ids[x.curve_a], ids[x.curve_b]})
         if (scale[2 * c] > 0 || scale[2 * c + 1] > 0) touched.insert(c);
     if (touched.empty()) break;
     for (int c : touched)

@@ -36,12 +36,14 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
   if (color) cv::merge(std::vector<cv::Mat>{view(lstar), view(*pa), view(*pb)}, lab);
   else lab = view(lstar);
   cv::Mat smooth;
+  std::vector<float> src;  // smoothed in place; `smooth` is a view of it
   if (o.smooth_lambda > 0) {
     // the guide: L* scaled by 2.55, a* and b* as they are (the sigma is given
     // in L* units, also scaled by 2.55: the units of an 8-bit L* guide)
     const int C = color ? 3 : 1;
     const std::size_t n = std::size_t(W) * H;
-    std::vector<float> guide(n * C), src(n * C), out;
+    std::vector<float> guide(n * C);
+    src.resize(n * C);
     for (std::size_t i = 0; i < n; ++i) {
       guide[i * C] = 2.55f * lstar.v[i];
       src[i * C] = lstar.v[i];
@@ -52,9 +54,8 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
         src[i * C + 2] = pb->v[i];
       }
     }
-    fast_global_smoother(guide, C, src, C, out, W, H, o.smooth_lambda, o.smooth_sigma * 2.55, /*iterations=*/3, threads);
-    smooth = cv::Mat(H, W, CV_32FC(C));
-    std::copy(out.begin(), out.end(), smooth.ptr<float>(0));
+    fast_global_smoother(guide, C, src, C, src, W, H, o.smooth_lambda, o.smooth_sigma * 2.55, /*iterations=*/3, threads);
+    smooth = cv::Mat(H, W, CV_32FC(C), src.data());
   } else {
     smooth = lab;
   }

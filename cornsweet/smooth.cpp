@@ -48,6 +48,17 @@ void solve_lines(float* f, int n, int lines, int C, const float* w, float lambda
   }
 }
 
+/// Each thread's line buffers, kept between blocks and calls: a fresh
+/// vector per block of lines (hundreds of KB, zeroed, often from mmap) cost
+/// more than the solves.
+struct Scratch {
+  std::vector<float> buf, w, cp;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 }  // namespace
 
 void fast_global_smoother(const std::vector<float>& guide, int gc, const std::vector<float>& src, int sc,
@@ -82,7 +93,10 @@ void fast_global_smoother(const std::vector<float>& guide, int gc, const std::ve
     // rows, kBlock at a time, transposed into [x][row][c]
     for_each_index(threads, (H + kBlock - 1) / kBlock, 8, [&](int blk) {
       const int y0 = blk * kBlock, bh = std::min(H, y0 + kBlock) - y0;
-      std::vector<float> buf(std::size_t(W) * bh * C), w(std::size_t(W) * bh), cp;
+      Scratch& sc = scratch();
+      std::vector<float>&buf = sc.buf, &w = sc.w, &cp = sc.cp;
+      buf.resize(std::size_t(W) * bh * C);  // (every element is written before it is read)
+      w.resize(std::size_t(W) * bh);
       for (int k = 0; k < bh; ++k) {
         const float* row = dst.data() + std::size_t(y0 + k) * W * C;
         const float* wr = wh.data() + std::size_t(y0 + k) * W;
@@ -101,7 +115,10 @@ void fast_global_smoother(const std::vector<float>& guide, int gc, const std::ve
     // columns, kBlock at a time: a block of rows is already [y][column][c]
     for_each_index(threads, (W + kBlock - 1) / kBlock, 8, [&](int blk) {
       const int x0 = blk * kBlock, bw = std::min(W, x0 + kBlock) - x0;
-      std::vector<float> buf(std::size_t(H) * bw * C), w(std::size_t(H) * bw), cp;
+      Scratch& sc = scratch();
+      std::vector<float>&buf = sc.buf, &w = sc.w, &cp = sc.cp;
+      buf.resize(std::size_t(H) * bw * C);
+      w.resize(std::size_t(H) * bw);
       for (int y = 0; y < H; ++y) {
         std::copy(dst.begin() + (std::size_t(y) * W + x0) * C, dst.begin() + (std::size_t(y) * W + x0 + bw) * C,
                   buf.begin() + std::size_t(y) * bw * C);
