@@ -32,9 +32,6 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
     throw ArgumentError("cornsweet: edge smoothing needs lambda >= 0 and sigma > 0");
   const int W = lstar.width, H = lstar.height;
   auto view = [](const Plane& p) { return cv::Mat(p.height, p.width, CV_32F, const_cast<float*>(p.v.data())); };
-  cv::Mat lab;  // L*, a*, b* (or L* alone)
-  if (color) cv::merge(std::vector<cv::Mat>{view(lstar), view(*pa), view(*pb)}, lab);
-  else lab = view(lstar);
   cv::Mat smooth;
   std::vector<float> src;  // smoothed in place; `smooth` is a view of it
   if (o.smooth_lambda > 0) {
@@ -56,8 +53,10 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
     }
     fast_global_smoother(guide, C, src, C, src, W, H, o.smooth_lambda, o.smooth_sigma * 2.55, /*iterations=*/3, threads);
     smooth = cv::Mat(H, W, CV_32FC(C), src.data());
+  } else if (color) {  // L*, a*, b* as they are
+    cv::merge(std::vector<cv::Mat>{view(lstar), view(*pa), view(*pb)}, smooth);
   } else {
-    smooth = lab;
+    smooth = view(lstar);
   }
   // Sobel (3x3) answers a step of contrast d with 4 d; per pixel the channel
   // with the largest gradient gives (dx, dy), stored as 16-bit integers at 8
