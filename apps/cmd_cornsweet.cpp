@@ -69,6 +69,7 @@ struct Args {
   double weight = 0.8;
   std::string edges = "auto";
   double threshold_extent = 15;
+  double border_margin = -1;  // automatic
   std::string threshold_height = "13%";
   std::string method = "cornsweet";
   std::string plot;
@@ -219,6 +220,7 @@ Outcome process(const std::string& path, const std::string& out, const Job& job)
   o.surface.extent = job.sigma;
   o.surface.weight = a.weight;
   o.surface.threshold_extent = a.threshold_extent;
+  o.surface.border_margin = a.border_margin;
   o.surface.threshold_height = job.t_height;
   o.surface.use_textureness = !a.no_texture;
   o.surface.image_range = a.image_range;
@@ -435,6 +437,10 @@ CommandRegistration reg{{
       sub.add_option("--edges", a->edges, "auto (detected), a binary edge image the size of the photo, or an SVG of paths (its page mapped onto the photo)");
       sub.add_option("--threshold-extent", a->threshold_extent,
                      "Solution 1 step 3: neighbouring extents differ by at most this many pixels (default 15)")
+          ->check(number_range(0.0, 1e6));
+      sub.add_option("--border-margin", a->border_margin,
+                     "pixels beyond the photo's border into which edges that leave it go on and profiles reach "
+                     "(default: sigma, at most a quarter of the photo's larger side; 0: profiles end at the border)")
           ->check(number_range(0.0, 1e6));
       sub.add_option("--threshold-height", a->threshold_height,
                      "neighbouring gains differ by at most this (default 13%)");

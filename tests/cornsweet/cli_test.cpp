@@ -47,7 +47,7 @@ TEST(CornsweetCli, HelpNamesEveryOption) {
   ScratchDir dir;
   const RunResult r = run_surf2d("cornsweet --help", dir);
   EXPECT_EQ(r.code, 0);
-  for (const char* o : {"--lambda", "--sigma", "--weight", "--edges", "--threshold-extent", "--threshold-height",
+  for (const char* o : {"--lambda", "--sigma", "--weight", "--edges", "--threshold-extent", "--border-margin", "--threshold-height",
                         "--method", "--plot", "--row", "--column", "--debug", "--threads", "--quality",
                         "--bit-depth", "--compare", "--measures", "--max-megapixels", "--jobs", "--quiet"})
     EXPECT_NE(r.out.find(o), std::string::npos) << o;
@@ -228,6 +228,31 @@ TEST(CornsweetCli, SvgEdgesAreUsed) {
   ASSERT_EQ(r.code, 0) << r.err;
   const photo::Photo out = photo::read_photo(dir / "out.png"), in = photo::read_photo(dir / "flat.png");
   EXPECT_NE(out.samples, in.samples);  // a flat image has no edges of its own: the SVG's were used
+}
+
+TEST(CornsweetCli, BorderMarginZeroEndsTheProfilesAtTheBorder) {
+  // a step edge leaving the photo at 30 degrees: by default its profile goes
+  // on to the border; --border-margin 0 (meshes over the photo alone) leaves
+  // the wedge between its end ray and the border unchanged
+  ScratchDir dir;
+  const double t = std::tan(M_PI / 6);
+  photo::write_photo(synthetic(240, 80, [&](double x, double y) { return y < 40 + (x - 120) * t ? 0.3 : 0.6; }), dir / "in.png");
+  const std::string in = quote(dir / "in.png");
+  ASSERT_EQ(run_surf2d("cornsweet " + in + " -o " + quote(dir / "auto.png"), dir).code, 0);
+  ASSERT_EQ(run_surf2d("cornsweet " + in + " -o " + quote(dir / "zero.png") + " --border-margin 0", dir).code, 0);
+  const photo::Photo p = photo::read_photo(dir / "in.png"), a = photo::read_photo(dir / "auto.png"),
+                     z = photo::read_photo(dir / "zero.png");
+  // the top row, 12..40 px right of where the edge leaves (x = 50.7): the wedge below the edge
+  int changed_auto = 0, changed_zero = 0;
+  for (int x = 63; x < 91; ++x) {
+    changed_auto += a.pixel(x, 0)[0] != p.pixel(x, 0)[0];
+    changed_zero += z.pixel(x, 0)[0] != p.pixel(x, 0)[0];
+  }
+  EXPECT_EQ(changed_auto, 28);
+  EXPECT_EQ(changed_zero, 0);
+  const RunResult bad = run_surf2d("cornsweet " + in + " -o " + quote(dir / "x.png") + " --border-margin -3", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--border-margin"), std::string::npos) << bad.err;
 }
 
 }  // namespace surf2d::test
