@@ -32,16 +32,15 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
     throw ArgumentError("cornsweet: edge smoothing needs lambda >= 0 and sigma > 0");
   const int W = lstar.width, H = lstar.height;
   auto view = [](const Plane& p) { return cv::Mat(p.height, p.width, CV_32F, const_cast<float*>(p.v.data())); };
-  cv::Mat lab;  // L*, a*, b* (or L* alone)
-  if (color) cv::merge(std::vector<cv::Mat>{view(lstar), view(*pa), view(*pb)}, lab);
-  else lab = view(lstar);
   cv::Mat smooth;
+  std::vector<float> src;  // smoothed in place; `smooth` is a view of it
   if (o.smooth_lambda > 0) {
     // the guide: L* scaled by 2.55, a* and b* as they are (the sigma is given
     // in L* units, also scaled by 2.55: the units of an 8-bit L* guide)
     const int C = color ? 3 : 1;
     const std::size_t n = std::size_t(W) * H;
-    std::vector<float> guide(n * C), src(n * C), out;
+    std::vector<float> guide(n * C);
+    src.resize(n * C);
     for (std::size_t i = 0; i < n; ++i) {
       guide[i * C] = 2.55f * lstar.v[i];
       src[i * C] = lstar.v[i];
@@ -52,11 +51,12 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
         src[i * C + 2] = pb->v[i];
       }
     }
-    fast_global_smoother(guide, C, src, C, out, W, H, o.smooth_lambda, o.smooth_sigma * 2.55, /*iterations=*/3, threads);
-    smooth = cv::Mat(H, W, CV_32FC(C));
-    std::copy(out.begin(), out.end(), smooth.ptr<float>(0));
+    fast_global_smoother(guide, C, src, C, src, W, H, o.smooth_lambda, o.smooth_sigma * 2.55, /*iterations=*/3, threads);
+    smooth = cv::Mat(H, W, CV_32FC(C), src.data());
+  } else if (color) {  // L*, a*, b* as they are
+    cv::merge(std::vector<cv::Mat>{view(lstar), view(*pa), view(*pb)}, smooth);
   } else {
-    smooth = lab;
+    smooth = view(lstar);
   }
   // Sobel (3x3) answers a step of contrast d with 4 d; per pixel the channel
   // with the largest gradient gives (dx, dy), stored as 16-bit integers at 8
