@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "core/memory_limit.h"
 #include "core/parallel.h"
 #include "edits/applied_edits.h"
 #include "gradmesh/folds.h"
@@ -91,18 +92,6 @@ RenderPlan plan_render(const Mesh& mesh, const Edits& edits, const RenderOptions
   // Corner colours (face-varying) stay uniform: the adaptive tessellation
   // (subdivide/tessellate.h) carries one colour per vertex.
   plan.adaptive = o.adaptive && o.refine.limit && o.refine.levels == kAutoLevels && !mesh.has_corner_colors();
-  // A control face of n > 256 corners becomes, at the base level, a fan of n
-  // long slivers around one vertex of valence n; the tessellation's square
-  // grids on them grow with n times the pixels (a 10000-gon at 800x800: 46M
-  // vertices, 77 s, 7.5 GB; binary and catmull-clark: 139M and 658M,
-  // refused), where the uniform auto levels take 2.7 s and 149 MB, 61 dB
-  // from the adaptive picture (issue 10; bench/README.md "One huge face").
-  if (plan.adaptive)
-    for (int f = 0; f < mesh.num_faces(); ++f)
-      if (mesh.face_size(f) > 256) {
-        plan.adaptive = false;
-        break;
-      }
   if (plan.adaptive) {
     if (!(o.adaptive_tolerance > 0) || !std::isfinite(o.adaptive_tolerance))
       throw ArgumentError("render: adaptive_tolerance must be a positive number of pixels");
@@ -130,6 +119,27 @@ Image render_refined(const RefinedMesh& refined, const View& view, int width, in
   }
   return img;
 }
+
+namespace {
+
+// The tessellation budget when the caller sets no on_tessellation_size (a
+// library user, the SVG layers): the tessellation and what the rasteriser
+// builds from it, ~70 bytes a vertex and ~80 a face (the figures of
+// apps/memory_guard.cpp's tessellation_bytes(), measured against peaks in
+// tests/apps/memory_test.cpp), held against core/memory_limit.h's limit
+// before anything is allocated.
+void refuse_beyond_memory_limit(long long vertices, long long faces) {
+  const double bytes = 70.0 * static_cast<double>(vertices) + 80.0 * static_cast<double>(faces);
+  const double limit = memory_limit();
+  if (bytes <= limit) return;
+  throw InputError("the adaptive tessellation for this view and size would have " + std::to_string(vertices) +
+                   " vertices and " + std::to_string(faces) + " faces, about " + format_bytes(bytes) +
+                   " of memory, more than the limit of " + format_bytes(limit) + memory_limit_source() +
+                   "; render a smaller image (--width/--height) or a smaller --view, or move the control points or "
+                   "handles that lie far outside the picture");
+}
+
+}  // namespace
 
 TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions& o) {
   TessellateOptions to;
@@ -159,6 +169,7 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   to.limit_tolerance = 2 * o.adaptive_tolerance;
   to.threads = o.refine.threads;
   to.on_size = o.on_tessellation_size;
+  if (!to.on_size) to.on_size = refuse_beyond_memory_limit;
   return to;
 }
 
@@ -168,9 +179,21 @@ namespace {
 // into the caller's kind of picture.
 using RasterStep = std::function<void(const RasterMesh&, ColorSpace, const RasterOptions&)>;
 
+// The adaptive tessellation's vertex budget: as many as the uniform
+// automatic levels allow faces (auto_levels(): max(pixels, 2^20)), twice,
+// plus 16 a level face (a face off the view still gets 3 x 3 points). Past
+// it the grids are spent where no pixel shows them (a face reaching far
+// outside the view: a handle at 3e7 made 110M vertices at 120 x 120 px).
+long long adaptive_vertex_budget(const RenderPlan& plan, int level_faces) {
+  const double pixels = std::max(static_cast<double>(plan.width) * plan.height, static_cast<double>(1 << 20));
+  return static_cast<long long>(2 * pixels) + 16LL * level_faces;
+}
+
 // The adaptive path of render(): the one-shot evaluation with edits to the
 // base level (unprojected values), then tessellate_limit() and rasterize().
-void render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, const RenderOptions& o,
+// False (nothing rasterised) when the tessellation is over its budget
+// (adaptive_vertex_budget()).
+bool render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, const RenderOptions& o,
                      const RenderPlan& plan, Warnings* warnings, const RasterStep& raster) {
   RefineOptions ro = o.refine;
   ro.levels = plan.levels;
@@ -197,9 +220,19 @@ void render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, co
     x[2] = base.colors[v][0], x[3] = base.colors[v][1], x[4] = base.colors[v][2];
   }
   base = RefinedMesh{};
-  const TessellateOptions to = tessellate_options(plan, o);
+  TessellateOptions to = tessellate_options(plan, o);
+  to.max_vertices = adaptive_vertex_budget(plan, level.num_faces());
   LimitTessellation t = tessellate_limit(level, values.data(), W, to);
   values = {};
+  if (t.over_budget) {
+    if (warnings)
+      warnings->push_back("the adaptive tessellation would have " + std::to_string(t.planned_vertices) +
+                          " vertices for " + std::to_string(plan.width) + "x" + std::to_string(plan.height) +
+                          " pixels (more than " + std::to_string(to.max_vertices) +
+                          ": a face reaches far outside the view, or is far finer than the pixels); rendered by "
+                          "uniform refinement to the automatic levels instead (as --uniform)");
+    return false;
+  }
   RasterMesh rm;
   rm.positions = t.positions;
   rm.values = t.values.data();
@@ -221,13 +254,14 @@ void render_adaptive(const Mesh& m, const Mesh& original, const Edits& edits, co
       warnings->push_back(fold_warning(shown, folds, &original, 5, ro.scheme));
     }
   }
+  return true;
 }
 
 // render() and render_png(): everything up to the rasteriser, then `raster`
 // (inside the render's thread scope).
 void render_with(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings,
                  const RasterStep& raster) {
-  const RenderPlan plan = plan_render(mesh, edits, o);
+  RenderPlan plan = plan_render(mesh, edits, o);
   RefineOptions ro = o.refine;
   ro.levels = plan.levels;
   RasterOptions rs;
@@ -240,8 +274,12 @@ void render_with(const Mesh& mesh, const Edits& edits, const RenderOptions& o, W
     }
     const Mesh& m = plan.space != mesh.space ? copy : mesh;
     if (plan.adaptive) {
-      render_adaptive(m, mesh, edits, o, plan, warnings, raster);
-      return;
+      if (render_adaptive(m, mesh, edits, o, plan, warnings, raster)) return;
+      // Over the tessellation's budget: the uniform automatic levels.
+      const int levels = auto_levels(mesh, o.refine.scheme, plan.view, plan.width, plan.height);
+      plan.adaptive = false;
+      plan.edits_deeper = edits.max_level() > levels;
+      plan.levels = ro.levels = std::max(levels, edits.max_level());
     }
     RefinedMesh refined;
     try {

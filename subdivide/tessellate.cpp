@@ -26,14 +26,7 @@ using detail::check_tessellate_options;
 using detail::face_rates;
 using detail::has_boundary_edge;
 using detail::semi_sharp_depth;
-
-// The same for one vertex: its own and its incident edges' sharpness.
-int vertex_semi_sharp_depth(const Level& L, int v) {
-  double s = std::isfinite(L.vertex_sharpness(v)) ? L.vertex_sharpness(v) : 0.0;
-  for (int e : L.edges_of(v))
-    if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
-  return static_cast<int>(std::ceil(std::min(s, kSharpnessInfinite)));
-}
+using detail::vertex_finite_sharpness;
 
 int local_corner(const Level& L, int f, int v) {
   const int b = L.face_offsets[f];
@@ -46,13 +39,22 @@ int local_corner(const Level& L, int f, int v) {
 constexpr int kCornerR[4] = {0, 0, 3, 3}, kCornerC[4] = {0, 3, 3, 0};
 
 struct Layout {
-  std::vector<int> rate, edge_rate, edge_owner;
+  std::vector<GridRate> rate;
+  std::vector<int> edge_rate, edge_owner;
   std::vector<long long> edge_base, face_base;  // first vertex of an edge's / a face's own points
   std::vector<long long> out_face, out_corner;  // first output face / face-vertex slot per level face
   long long vertices = 0, faces = 0, corners = 0;
 };
 
-Layout make_layout(const Level& L, std::vector<int> rate) {
+// The along-edge rate of face f at its edge e.
+int along_rate(const Level& L, const std::vector<GridRate>& rate, int f, int e) {
+  const int b = L.face_offsets[f];
+  for (int s = 0; s < 4; ++s)
+    if (L.face_edges[b + s] == e) return rate[f].along(s);
+  return rate[f].u;
+}
+
+Layout make_layout(const Level& L, std::vector<GridRate> rate) {
   Layout y;
   const int E = L.num_edges(), F = L.num_faces();
   y.rate = std::move(rate);
@@ -60,10 +62,10 @@ Layout make_layout(const Level& L, std::vector<int> rate) {
   y.edge_owner.assign(E, -1);
   for (int e = 0; e < E; ++e) {
     const int f0 = L.edge_faces[2 * e], f1 = L.edge_faces[2 * e + 1];
-    int owner = f0;
-    if (f1 >= 0 && (y.rate[f1] > y.rate[f0] || (y.rate[f1] == y.rate[f0] && f1 < f0))) owner = f1;
-    y.edge_owner[e] = owner;
-    y.edge_rate[e] = y.rate[owner];
+    const int r0 = along_rate(L, y.rate, f0, e), r1 = f1 >= 0 ? along_rate(L, y.rate, f1, e) : -1;
+    const bool second = f1 >= 0 && (r1 > r0 || (r1 == r0 && f1 < f0));
+    y.edge_owner[e] = second ? f1 : f0;
+    y.edge_rate[e] = second ? r1 : r0;
   }
   long long next = L.num_vertices;
   y.edge_base.resize(E);
@@ -76,14 +78,15 @@ Layout make_layout(const Level& L, std::vector<int> rate) {
   y.out_corner.resize(F + 1);
   long long faces = 0, corners = 0;
   for (int f = 0; f < F; ++f) {
-    const long long n = 1LL << y.rate[f];
+    const long long nu = 1LL << y.rate[f].u, nv = 1LL << y.rate[f].v;
     y.face_base[f] = next;
-    next += (n - 1) * (n - 1);
+    next += (nu - 1) * (nv - 1);
     y.out_face[f] = faces, y.out_corner[f] = corners;
     long long tris = 0;
-    for (int s = 0; s < 4; ++s) tris += (1LL << y.edge_rate[L.face_edges[L.face_offsets[f] + s]]) + n - 2;
-    faces += (n - 2) * (n - 2) + tris;
-    corners += 4 * (n - 2) * (n - 2) + 3 * tris;
+    for (int s = 0; s < 4; ++s)
+      tris += (1LL << y.edge_rate[L.face_edges[L.face_offsets[f] + s]]) + (s % 2 == 0 ? nu : nv) - 2;
+    faces += (nu - 2) * (nv - 2) + tris;
+    corners += 4 * (nu - 2) * (nv - 2) + 3 * tris;
   }
   y.out_face[F] = faces, y.out_corner[F] = corners;
   y.vertices = next, y.faces = faces, y.corners = corners;
@@ -97,17 +100,18 @@ struct Writer {
   int width;
   LimitTessellation& out;
 
-  // Output vertex of grid point (i, j) of face f (n = 2^rate), or -1 when the
-  // face does not write it (corners, points of edges another face owns).
-  long long slot(int f, int n, int i, int j) const {
-    const bool bi = i == 0 || i == n, bj = j == 0 || j == n;
+  // Output vertex of grid point (i, j) of face f (nu = 2^rate.u points
+  // along u, nv along v), or -1 when the face does not write it (corners,
+  // points of edges another face owns).
+  long long slot(int f, int nu, int nv, int i, int j) const {
+    const bool bi = i == 0 || i == nu, bj = j == 0 || j == nv;
     if (bi && bj) return -1;
-    if (!bi && !bj) return y.face_base[f] + static_cast<long long>(j - 1) * (n - 1) + (i - 1);
-    int s, k;
-    if (j == 0) s = 0, k = i;
-    else if (i == n) s = 1, k = j;
-    else if (j == n) s = 2, k = n - i;
-    else s = 3, k = n - j;
+    if (!bi && !bj) return y.face_base[f] + static_cast<long long>(j - 1) * (nu - 1) + (i - 1);
+    int s, k, n;
+    if (j == 0) s = 0, k = i, n = nu;
+    else if (i == nu) s = 1, k = j, n = nv;
+    else if (j == nv) s = 2, k = nu - i, n = nu;
+    else s = 3, k = nv - j, n = nv;
     const int b = L.face_offsets[f];
     const int e = L.face_edges[b + s];
     if (y.edge_owner[e] != f) return -1;
@@ -121,28 +125,34 @@ struct Writer {
   }
 };
 
-// Closed-form evaluation of an exact patch on its whole grid.
-void evaluate_grid(const BezierPatches& P, int f, int n, const Writer& w) {
-  const int W = P.width;
+// Cubic Bernstein weights at i / n, i = 0..n (4 each).
+std::vector<double> bernstein(int n) {
   std::vector<double> bern(static_cast<size_t>(n + 1) * 4);
   for (int i = 0; i <= n; ++i) {
     const double u = static_cast<double>(i) / n, s = 1 - u;
     double* b = bern.data() + 4 * i;
     b[0] = s * s * s, b[1] = 3 * u * s * s, b[2] = 3 * u * u * s, b[3] = u * u * u;
   }
+  return bern;
+}
+
+// Closed-form evaluation of an exact patch on its whole grid.
+void evaluate_grid(const BezierPatches& P, int f, int nu, int nv, const Writer& w) {
+  const int W = P.width;
+  const std::vector<double> bern_u = bernstein(nu), bern_v = nv == nu ? bern_u : bernstein(nv);
   std::vector<double> row(4 * W), x(W);
-  for (int j = 0; j <= n; ++j) {
-    const double* bv = bern.data() + 4 * j;
+  for (int j = 0; j <= nv; ++j) {
+    const double* bv = bern_v.data() + 4 * j;
     for (int c = 0; c < 4; ++c)
       for (int k = 0; k < W; ++k) {
         double a = 0;
         for (int r = 0; r < 4; ++r) a += bv[r] * P.point(f, r, c)[k];
         row[c * W + k] = a;
       }
-    for (int i = 0; i <= n; ++i) {
-      const long long v = w.slot(f, n, i, j);
+    for (int i = 0; i <= nu; ++i) {
+      const long long v = w.slot(f, nu, nv, i, j);
       if (v < 0) continue;
-      const double* bu = bern.data() + 4 * i;
+      const double* bu = bern_u.data() + 4 * i;
       for (int k = 0; k < W; ++k)
         x[k] = bu[0] * row[k] + bu[1] * row[W + k] + bu[2] * row[2 * W + k] + bu[3] * row[3 * W + k];
       w.put(v, x.data());
@@ -166,7 +176,7 @@ struct LocalStats {
 
 // One inexact face of a group: its grid and which grid points are done.
 struct Target {
-  int face, n, rate;
+  int face, nu, nv, rate;  // rate: the deeper of the two (a descendant that deep is one grid cell or less)
   bool boundary;
   int semi_sharp;  // steps before the corners' limit masks hold (semi_sharp_depth())
   std::vector<std::uint8_t> done;
@@ -209,7 +219,8 @@ void approximation_error(const double* pp, int W, const BezierPatches& P, int fi
 // parent's edge midpoints and centre; the patches' deviation shrinks with
 // every step). Only the others are refined again.
 void evaluate_group(const Level& L, const double* values, int W, const TessellateOptions& o,
-                    std::span<const int> faces, const Layout& y, const Writer& w, LocalStats& stats) {
+                    std::span<const int> faces, const Layout& y, const Writer& w,
+                    const std::vector<double>& sharpness, LocalStats& stats) {
   const CornerRule rule = o.corner_rule;
   std::vector<int> sel(faces.begin(), faces.end());
   detail::grow_face_rings(L, sel, 2);
@@ -222,8 +233,9 @@ void evaluate_group(const Level& L, const double* values, int W, const Tessellat
   std::vector<Target> targets;
   std::vector<Track> tracks, keep;
   for (int f : faces) {
-    const int n = 1 << y.rate[f];
-    targets.push_back({f, n, y.rate[f], has_boundary_edge(L, f), semi_sharp_depth(L, f), std::vector<std::uint8_t>(static_cast<size_t>(n + 1) * (n + 1), 0)});
+    const int nu = 1 << y.rate[f].u, nv = 1 << y.rate[f].v;
+    targets.push_back({f, nu, nv, y.rate[f].max(), has_boundary_edge(L, f), semi_sharp_depth(L, f, sharpness),
+                       std::vector<std::uint8_t>(static_cast<size_t>(nu + 1) * (nv + 1), 0)});
     const int root = static_cast<int>(std::lower_bound(sel.begin(), sel.end(), f) - sel.begin());
     tracks.push_back({static_cast<int>(targets.size()) - 1, root, 0, 0, 1, 0, 0, 1});
   }
@@ -263,21 +275,23 @@ void evaluate_group(const Level& L, const double* values, int W, const Tessellat
         continue;
       }
       // Grid points of the descendant's square (exact dyadic arithmetic).
-      const int n = g.n;
+      // (A descendant spans 2^-depth of the face in u and v: i0..i1 may be
+      // empty where the grid is coarser along u, j0..j1 along v.)
+      const int nu = g.nu, nv = g.nv;
       const double xs[2] = {t.ox, t.ox + t.ux + t.vx}, ys[2] = {t.oy, t.oy + t.uy + t.vy};
-      const int i0 = static_cast<int>(std::lround(std::min(xs[0], xs[1]) * n));
-      const int i1 = static_cast<int>(std::lround(std::max(xs[0], xs[1]) * n));
-      const int j0 = static_cast<int>(std::lround(std::min(ys[0], ys[1]) * n));
-      const int j1 = static_cast<int>(std::lround(std::max(ys[0], ys[1]) * n));
+      const int i0 = static_cast<int>(std::ceil(std::min(xs[0], xs[1]) * nu - 1e-9));
+      const int i1 = static_cast<int>(std::floor(std::max(xs[0], xs[1]) * nu + 1e-9));
+      const int j0 = static_cast<int>(std::ceil(std::min(ys[0], ys[1]) * nv - 1e-9));
+      const int j1 = static_cast<int>(std::floor(std::max(ys[0], ys[1]) * nv + 1e-9));
       const double det = t.ux * t.vy - t.uy * t.vx;
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
-          std::uint8_t& d = g.done[static_cast<size_t>(j) * (n + 1) + i];
+          std::uint8_t& d = g.done[static_cast<size_t>(j) * (nu + 1) + i];
           if (d) continue;
           d = 1;
-          const long long v = w.slot(g.face, n, i, j);
+          const long long v = w.slot(g.face, nu, nv, i, j);
           if (v < 0) continue;
-          const double X = static_cast<double>(i) / n - t.ox, Y = static_cast<double>(j) / n - t.oy;
+          const double X = static_cast<double>(i) / nu - t.ox, Y = static_cast<double>(j) / nv - t.oy;
           const double su = (X * t.vy - Y * t.vx) / det, sv = (t.ux * Y - t.uy * X) / det;
           evaluate_patch(P, static_cast<int>(ti), std::clamp(su, 0.0, 1.0), std::clamp(sv, 0.0, 1.0), x);
           w.put(v, x);
@@ -330,18 +344,19 @@ void evaluate_group(const Level& L, const double* values, int W, const Tessellat
 // Output faces of level face f: quads of the interior grid, then per side a
 // strip of triangles joining the side's edge points to the inner ring.
 void emit_faces(const Level& L, const Layout& y, int f, LimitTessellation& out) {
-  const int n = 1 << y.rate[f];
+  const int nu = 1 << y.rate[f].u, nv = 1 << y.rate[f].v;
   const int b = L.face_offsets[f];
   long long of = y.out_face[f], oc = y.out_corner[f];
-  auto g = [&](int i, int j) { return static_cast<int>(y.face_base[f] + static_cast<long long>(j - 1) * (n - 1) + (i - 1)); };
+  auto g = [&](int i, int j) { return static_cast<int>(y.face_base[f] + static_cast<long long>(j - 1) * (nu - 1) + (i - 1)); };
   auto face = [&](std::initializer_list<int> vs) {
     for (int v : vs) out.face_vertices[oc++] = v;
     out.source_face[of] = f;
     out.face_offsets[++of] = static_cast<int>(oc);
   };
-  for (int j = 1; j + 1 < n; ++j)
-    for (int i = 1; i + 1 < n; ++i) face({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
+  for (int j = 1; j + 1 < nv; ++j)
+    for (int i = 1; i + 1 < nu; ++i) face({g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)});
   for (int s = 0; s < 4; ++s) {
+    const int n = s % 2 == 0 ? nu : nv;  // grid points along this side
     const int e = L.face_edges[b + s];
     const int a = 1 << y.edge_rate[e];
     const bool fwd = L.face_verts[b + s] == L.edge_verts[2 * e];
@@ -354,9 +369,9 @@ void emit_faces(const Level& L, const Layout& y, int f, LimitTessellation& out) 
     auto inner = [&](int m) {
       switch (s) {
         case 0: return g(m + 1, 1);
-        case 1: return g(n - 1, m + 1);
-        case 2: return g(n - 1 - m, n - 1);
-        default: return g(1, n - 1 - m);
+        case 1: return g(nu - 1, m + 1);
+        case 2: return g(nu - 1 - m, nv - 1);
+        default: return g(1, nv - 1 - m);
       }
     };
     // Zipper: outer points k / a, inner points (m + 1) / n along the side;
@@ -379,7 +394,7 @@ void emit_faces(const Level& L, const Layout& y, int f, LimitTessellation& out) 
 
 }  // namespace
 
-long long tessellation_vertices(const Level& L, const std::vector<int>& rates) {
+long long tessellation_vertices(const Level& L, const std::vector<GridRate>& rates) {
   return make_layout(L, rates).vertices;
 }
 
@@ -389,12 +404,17 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   const int F = L.num_faces();
   const BezierPatches P = build_patches(L, o.corner_rule, values, W, W, o.threads);
   const Layout y = make_layout(L, face_rates(L, P, o));
+  LimitTessellation out;
+  out.planned_vertices = y.vertices, out.planned_faces = y.faces;
+  if (o.max_vertices > 0 && y.vertices > o.max_vertices) {
+    out.over_budget = true;  // (nothing allocated: the caller chooses another way)
+    return out;
+  }
   if (o.on_size) o.on_size(y.vertices, y.faces);
   if (y.vertices > INT_MAX || y.corners > INT_MAX || y.faces >= INT_MAX)
     throw ArgumentError("tessellate_limit: the tessellation would have " + std::to_string(y.vertices) +
                         " vertices and " + std::to_string(y.corners) +
                         " face corners (more than 2^31 - 1); use a smaller image or a larger max_spacing");
-  LimitTessellation out;
   out.channels = W - 2;
   out.positions.resize(y.vertices);
   out.values.resize(static_cast<size_t>(y.vertices) * (W - 2));
@@ -402,6 +422,7 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   out.face_vertices.resize(y.corners);
   out.source_face.resize(y.faces);
   const Writer writer{L, y, W, out};
+  const std::vector<double> sharpness = vertex_finite_sharpness(L);
 
   // The level's vertices: their limit points (the patches' corners), except
   // where a semi-sharp edge or corner meets the vertex: its limit mask holds
@@ -417,7 +438,8 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
         continue;
       }
       const int i = local_corner(L, faces[0], v);
-      const int depth = std::min(6, vertex_semi_sharp_depth(L, v));  // (sample_limit refines at most 6 steps)
+      // (sample_limit refines at most 6 steps)
+      const int depth = std::min(6, static_cast<int>(std::ceil(std::min(sharpness[v], kSharpnessInfinite))));
       if (depth == 0) {
         writer.put(v, P.point(faces[0], kCornerR[i], kCornerC[i]));
         continue;
@@ -454,13 +476,13 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   for_range(o.threads, groups, 1, [&](int g0, int g1) {
     for (int g = g0; g < g1; ++g) {
       const std::span<const int> members(group_faces.data() + group_start[g], group_start[g + 1] - group_start[g]);
-      evaluate_group(L, values, W, o, members, y, writer, stats[g]);
+      evaluate_group(L, values, W, o, members, y, writer, sharpness, stats[g]);
       progress_add(static_cast<long long>(members.size()));
     }
   });
   for_range(o.threads, F, 16, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) {
-      if (P.exact[f]) evaluate_grid(P, f, 1 << y.rate[f], writer);
+      if (P.exact[f]) evaluate_grid(P, f, 1 << y.rate[f].u, 1 << y.rate[f].v, writer);
       emit_faces(L, y, f, out);
     }
     progress_add(f1 - f0 - std::count(P.exact.begin() + f0, P.exact.begin() + f1, std::uint8_t{0}));
@@ -470,7 +492,7 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
     out.local_faces += st.faces;
     out.approximated += st.approximated;
   }
-  for (int f = 0; f < F; ++f) out.max_rate = std::max(out.max_rate, y.rate[f]);
+  for (int f = 0; f < F; ++f) out.max_rate = std::max(out.max_rate, y.rate[f].max());
   out.refined_faces = static_cast<int>(group_faces.size());
   out.exact_faces = F - out.refined_faces;
   return out;

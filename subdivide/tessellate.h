@@ -4,17 +4,20 @@
 // adaptive refinement and of FASH): the cost follows the output pixels, not
 // the refinement levels.
 //
-// Each face f of the level gets a dyadic grid of (2^k_f + 1)^2 parameter
-// points, k_f the smallest rate at which the piecewise-linear interpolation
-// of the face's Bezier patch (patches.h) deviates from it by at most
-// `position_tolerance` pixels (`boundary_tolerance` on faces with a boundary
-// edge, where the outline's coverage shows every deviation) and
-// `value_tolerance` in the other channels, and grid neighbours are at most
-// `max_spacing` pixels apart (tolerances are not pursued below `min_spacing`);
-// the bound is the classic one from the control
-// net's second differences (|S_uu| <= 6 max|D_uu| ..., deviation <=
-// h^2 / 8 (|S_uu| + 2 |S_uv| + |S_vv|)); at least 1 and at least ceil(s)
-// for the sharpest semi-sharp edge s at its corners, at most `max_rate`.
+// Each face f of the level gets a dyadic grid of (2^u_f + 1) x (2^v_f + 1)
+// parameter points, rates (u_f, v_f) per direction: the cheapest pair (fewest
+// points) at which the piecewise-linear interpolation of the face's Bezier
+// patch (patches.h) deviates from it by at most `position_tolerance` pixels
+// (`boundary_tolerance` on faces with a boundary edge, where the outline's
+// coverage shows every deviation) and `value_tolerance` in the other
+// channels, and grid neighbours are at most `max_spacing` pixels apart along
+// each direction (a direction whose neighbours are within `min_spacing`
+// counts as resolved); the bound is the classic one from the control net's
+// second differences (|S_uu| <= 6 max|D_uu| ..., deviation <=
+// (hu^2 |S_uu| + 2 hu hv |S_uv| + hv^2 |S_vv|) / 8); each rate at least 1 and
+// at least ceil(s) for the sharpest semi-sharp edge s at its corners, at most
+// `max_rate`. So a long thin face gets a long thin grid (the slivers of a
+// huge n-gon, a patch with a far handle), not a square one by its length.
 // The points are exact
 // limit values:
 //  - on a face whose patch is exact (is_exact_patch(): regular interior,
@@ -27,7 +30,7 @@
 //    descendants that touch the feature are refined again, down to depth
 //    k_f, where the remaining cell corners are limit points (limit.h). So a
 //    feature costs O(k_f) small refinements, not 4^k_f.
-// Shared edges get the rate of their finer face; the edge's points are
+// Shared edges get the rate along them of their finer face; the edge's points are
 // evaluated once (by that face) and shared by index, and each face joins its
 // own grid to its four edges with a strip of triangles, so the result is
 // watertight by construction (no T-junctions, no cracks), whatever the rates
@@ -50,6 +53,16 @@
 #include "subdivide/rules.h"
 
 namespace surf2d {
+
+/// Grid rates of one face: 2^u cells along u (corner 0 -> 1, sides 0 and
+/// 2), 2^v along v (corner 0 -> 3, sides 1 and 3).
+struct GridRate {
+  int u = 1, v = 1;
+  int& along(int side) { return side % 2 == 0 ? u : v; }
+  int along(int side) const { return side % 2 == 0 ? u : v; }
+  int max() const { return u > v ? u : v; }
+  bool operator==(const GridRate&) const = default;
+};
 
 struct TessellateOptions {
   CornerRule corner_rule = CornerRule::Sharp;
@@ -82,12 +95,17 @@ struct TessellateOptions {
   /// parent's edge midpoints and centre; 0: refine down to single grid
   /// cells, every point an exact limit point. (>= 0)
   double limit_tolerance = 0.1;
-  int max_rate = 12;         ///< highest grid rate k (1..14)
-  /// Largest difference of the rates of two faces sharing an edge (the
-  /// coarser one is raised; a coarse face's strip fanning out to a much
+  int max_rate = 12;         ///< highest grid rate per direction (1..14)
+  /// Largest difference of the rates along their shared edge of two faces
+  /// (the coarser one is raised; a coarse face's strip fanning out to a much
   /// finer edge makes slivers that can fold). 0: no limit.
   int max_rate_step = 0;
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
+  /// A budget of output vertices (0: none): when the rates ask for more,
+  /// tessellate_limit() allocates nothing and returns only the planned
+  /// counts with over_budget set (e.g. a face whose control net reaches far
+  /// outside the view: its grid is spent off-screen), before on_size.
+  long long max_vertices = 0;
   /// Called with the output's vertex and face counts once the rates are
   /// known, before the output is allocated (a memory guard may throw from it).
   std::function<void(long long vertices, long long faces)> on_size;
@@ -104,23 +122,26 @@ struct LimitTessellation {
   int exact_faces = 0;                 ///< level faces evaluated in closed form only
   int refined_faces = 0;               ///< level faces refined locally near features
   int deepest = 0;                     ///< deepest local refinement (levels below the input level)
-  int max_rate = 0;                    ///< highest grid rate used
+  int max_rate = 0;                    ///< highest grid rate used (either direction)
   long long local_faces = 0;           ///< faces created by all local refinements together
   long long approximated = 0;          ///< descendants evaluated from a patch within limit_tolerance
+  long long planned_vertices = 0;      ///< the output's vertex and face counts from the rates (the
+  long long planned_faces = 0;         ///< same as num_vertices() and num_faces() unless over_budget)
+  bool over_budget = false;            ///< planned_vertices > TessellateOptions::max_vertices: no output
 
   int num_vertices() const { return static_cast<int>(positions.size()); }
   int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }
 };
 
-/// Grid rate of every face of `level` (with adjacency, all quads) for the
+/// Grid rates of every face of `level` (with adjacency, all quads) for the
 /// values `values` (width per vertex, x and y first): what
 /// tessellate_limit() uses. O(faces * 16 * width).
-std::vector<int> tessellation_rates(const Level& level, const double* values, int width,
+std::vector<GridRate> tessellation_rates(const Level& level, const double* values, int width,
                                     const TessellateOptions& options);
 
 /// Estimated output vertex count of tessellate_limit() for these rates
 /// (level vertices + edge points + interior points). O(edges + faces).
-long long tessellation_vertices(const Level& level, const std::vector<int>& rates);
+long long tessellation_vertices(const Level& level, const std::vector<GridRate>& rates);
 
 /// Tessellates the limit surface of `level` (with adjacency, every face a
 /// quad, on which only Catmull-Clark steps follow) with vertex values

@@ -15,14 +15,14 @@ namespace surf2d {
 namespace detail {
 namespace {
 
-// Rate of one patch from its control net on screen (see the header).
-int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOptions& o) {
+// Rates (u, v) of one patch from its control net on screen (see the header).
+GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOptions& o) {
   const int W = P.width;
   auto px = [&](int r, int c) {
     const double* p = P.point(f, r, c);
     return Vec2{(p[0] - o.x0) * o.sx, (p[1] - o.y0) * o.sy};
   };
-  Vec2 q[4][4];
+  Vec2 q[4][4];  // q[r][c]: c runs along u (corner 0 -> 1), r along v (corner 0 -> 3)
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) {
@@ -30,10 +30,11 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
       xmin = std::min(xmin, q[r][c].x), xmax = std::max(xmax, q[r][c].x);
       ymin = std::min(ymin, q[r][c].y), ymax = std::max(ymax, q[r][c].y);
     }
-  if (!(std::isfinite(xmin) && std::isfinite(xmax) && std::isfinite(ymin) && std::isfinite(ymax))) return 1;
-  if (o.width > 0 && o.height > 0 && (xmax < 0 || ymax < 0 || xmin > o.width || ymin > o.height)) return 1;
-  // Longest control polygon (spacing) and second differences (flatness).
-  double longest = 0, duu = 0, dvv = 0, duv = 0;
+  if (!(std::isfinite(xmin) && std::isfinite(xmax) && std::isfinite(ymin) && std::isfinite(ymax))) return {1, 1};
+  if (o.width > 0 && o.height > 0 && (xmax < 0 || ymax < 0 || xmin > o.width || ymin > o.height)) return {1, 1};
+  // Longest control polygon along u (rows) and along v (columns), and the
+  // second differences (flatness) in u, v and mixed.
+  double lu = 0, lv = 0, duu = 0, dvv = 0, duv = 0;
   for (int a = 0; a < 4; ++a) {
     double row = 0, col = 0;
     for (int b = 0; b < 3; ++b) {
@@ -41,7 +42,7 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
       row += std::sqrt(e.x * e.x + e.y * e.y);  // (not hypot: 4x slower, no overflow to fear in pixels)
       col += std::sqrt(g.x * g.x + g.y * g.y);
     }
-    longest = std::max({longest, row, col});
+    lu = std::max(lu, row), lv = std::max(lv, col);
   }
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 2; ++b) {
@@ -74,47 +75,78 @@ int patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOpt
           slope = std::max(slope, std::sqrt(gx * gx + gy * gy) / std::fabs(det));  // (det 0: inf or NaN)
         }
   }
-  // Deviation of the interpolation at spacing 1/n: bound / n^2.
-  const double pbound = (6 * duu + 6 * dvv + 18 * duv) / 8, cbound = (6 * cuu + 6 * cvv + 18 * cuv) / 8;
   const double ptol = boundary ? o.boundary_tolerance : o.position_tolerance;
-  if (!std::isfinite(pbound + cbound + longest)) return o.max_rate;
+  if (!std::isfinite(duu + dvv + duv + cuu + cvv + cuv + lu + lv)) return {o.max_rate, o.max_rate};
   // Interior faces by value: a position deviation d moves the values by at
   // most slope * d (control cells without a finite slope: no such test).
   const bool sloped = o.interior_by_value && !boundary && std::isfinite(slope);
   const double vtol = o.value_tolerance;
   const double ptol_plain = o.interior_by_value && !boundary ? std::min(ptol, o.interior_fallback_tolerance) : ptol;
-  int k = 1;
-  auto fine_enough = [&](int rate) {
-    const double n = static_cast<double>(1 << rate);
-    if (longest > o.max_spacing * n) return false;
-    if (longest <= o.min_spacing * n) return true;
-    if (cbound > vtol * n * n) return false;
-    if (pbound <= ptol_plain * n * n) return true;  // the plain position test
-    return sloped && pbound <= ptol * n * n && cbound + slope * pbound <= o.value_tolerance * n * n;
+  // Deviation of the bilinear interpolation at spacings hu = 1/nu, hv = 1/nv:
+  // (6 |D_uu| hu^2 + 18 |D_uv| hu hv + 6 |D_vv| hv^2) / 8. A direction whose
+  // grid neighbours are within min_spacing pixels counts as resolved (h = 0).
+  auto fine_enough = [&](int ru, int rv) {
+    const double nu = static_cast<double>(1 << ru), nv = static_cast<double>(1 << rv);
+    if (lu > o.max_spacing * nu || lv > o.max_spacing * nv) return false;
+    const double hu = lu <= o.min_spacing * nu ? 0.0 : 1 / nu, hv = lv <= o.min_spacing * nv ? 0.0 : 1 / nv;
+    const double pdev = (6 * duu * hu * hu + 18 * duv * hu * hv + 6 * dvv * hv * hv) / 8;
+    const double cdev = (6 * cuu * hu * hu + 18 * cuv * hu * hv + 6 * cvv * hv * hv) / 8;
+    if (cdev > vtol) return false;
+    if (pdev <= ptol_plain) return true;  // the plain position test
+    return sloped && pdev <= ptol && cdev + slope * pdev <= vtol;
   };
-  while (k < o.max_rate && !fine_enough(k)) ++k;
-  return k;
+  // The cheapest passing grid (fewest points: smallest ru + rv, then the
+  // most even, then the lower u rate); fine_enough is monotone in each rate.
+  GridRate best{o.max_rate, o.max_rate};
+  for (int ru = 1; ru <= o.max_rate; ++ru)
+    for (int rv = 1; rv <= o.max_rate; ++rv) {
+      if (ru + rv > best.u + best.v) break;
+      if (!fine_enough(ru, rv)) continue;
+      const bool better = ru + rv < best.u + best.v || std::abs(ru - rv) < std::abs(best.u - best.v) ||
+                          (std::abs(ru - rv) == std::abs(best.u - best.v) && ru < best.u);
+      if (better) best = {ru, rv};
+      break;  // (higher rv only costs more)
+    }
+  return best;
+}
+
+// Side s (0..3) of face f's edge e, from face_edges.
+int side_of(const Level& L, int f, int e) {
+  const int b = L.face_offsets[f];
+  for (int s = 0; s < 4; ++s)
+    if (L.face_edges[b + s] == e) return s;
+  return 0;
 }
 
 // Raises rates until neighbouring faces (across an edge) differ by at most
-// `step` (0: unchanged): a coarse face's strip fanning out to a much finer
+// `step` (0: unchanged) in their rates along that edge (u for sides 0 and 2,
+// v for sides 1 and 3): a coarse face's strip fanning out to a much finer
 // edge makes slivers that can fold. Deterministic (passes over the edges in
-// order until nothing changes; each pass raises only, at most max rate passes).
-void balance_rates(const Level& L, std::vector<int>& rate, int step) {
+// order until nothing changes; each pass raises only).
+void balance_rates(const Level& L, std::vector<GridRate>& rate, int step) {
   if (step <= 0) return;
+  std::vector<std::int8_t> side(2 * static_cast<size_t>(L.num_edges()), 0);
+  for (int e = 0; e < L.num_edges(); ++e)
+    for (int k = 0; k < 2; ++k)
+      if (L.edge_faces[2 * e + k] >= 0) side[2 * e + k] = static_cast<std::int8_t>(side_of(L, L.edge_faces[2 * e + k], e));
   for (bool changed = true; changed;) {
     changed = false;
     for (int e = 0; e < L.num_edges(); ++e) {
       const int a = L.edge_faces[2 * e], b = L.edge_faces[2 * e + 1];
       if (b < 0) continue;
-      if (rate[a] > rate[b] + step) rate[b] = rate[a] - step, changed = true;
-      if (rate[b] > rate[a] + step) rate[a] = rate[b] - step, changed = true;
+      int& ra = rate[a].along(side[2 * e]);
+      int& rb = rate[b].along(side[2 * e + 1]);
+      if (ra > rb + step) rb = ra - step, changed = true;
+      if (rb > ra + step) ra = rb - step, changed = true;
     }
   }
 }
 
-int face_rate(const Level& L, const BezierPatches& P, int f, const TessellateOptions& o) {
-  return std::min(o.max_rate, std::max(patch_rate(P, f, has_boundary_edge(L, f), o), semi_sharp_depth(L, f)));
+GridRate face_rate(const Level& L, const BezierPatches& P, int f, const TessellateOptions& o,
+                   const std::vector<double>& vertex_sharpness) {
+  const GridRate r = patch_rate(P, f, has_boundary_edge(L, f), o);
+  const int s = semi_sharp_depth(L, f, vertex_sharpness);
+  return {std::min(o.max_rate, std::max(r.u, s)), std::min(o.max_rate, std::max(r.v, s))};
 }
 
 }  // namespace
@@ -144,17 +176,23 @@ void check_tessellate_level(const Level& L, int width) {
                           " corners; the level must be all quads (refine once more by Catmull-Clark)");
 }
 
+std::vector<double> vertex_finite_sharpness(const Level& L) {
+  std::vector<double> s(L.num_vertices, 0.0);
+  for (int v = 0; v < L.num_vertices; ++v)
+    if (std::isfinite(L.vertex_sharpness(v))) s[v] = std::max(s[v], L.vertex_sharpness(v));
+  for (int e = 0; e < L.num_edges(); ++e)
+    if (std::isfinite(L.edge_sharpness[e]))
+      for (int k = 0; k < 2; ++k) s[L.edge_verts[2 * e + k]] = std::max(s[L.edge_verts[2 * e + k]], L.edge_sharpness[e]);
+  return s;
+}
+
 // Semi-sharp edges around face f (edges of its corners) and semi-sharp
 // corners of f need ceil(s) local refinements before their faces' patches are
 // exact: the grid is at least that deep, so no cell is left to limit masks at
 // a semi-sharp level.
-int semi_sharp_depth(const Level& L, int f) {
+int semi_sharp_depth(const Level& L, int f, const std::vector<double>& vertex_sharpness) {
   double s = 0;
-  for (int v : L.face(f)) {
-    if (std::isfinite(L.vertex_sharpness(v))) s = std::max(s, L.vertex_sharpness(v));
-    for (int e : L.edges_of(v))
-      if (std::isfinite(L.edge_sharpness[e])) s = std::max(s, L.edge_sharpness[e]);
-  }
+  for (int v : L.face(f)) s = std::max(s, vertex_sharpness[v]);
   return static_cast<int>(std::ceil(std::min(s, kSharpnessInfinite)));
 }
 
@@ -164,10 +202,11 @@ bool has_boundary_edge(const Level& L, int f) {
   return false;
 }
 
-std::vector<int> face_rates(const Level& L, const BezierPatches& P, const TessellateOptions& o) {
-  std::vector<int> rate(L.num_faces());
+std::vector<GridRate> face_rates(const Level& L, const BezierPatches& P, const TessellateOptions& o) {
+  std::vector<GridRate> rate(L.num_faces());
+  const std::vector<double> sharpness = vertex_finite_sharpness(L);
   for_range(o.threads, L.num_faces(), 1024, [&](int f0, int f1) {
-    for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o);
+    for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o, sharpness);
   });
   balance_rates(L, rate, o.max_rate_step);
   return rate;
@@ -175,7 +214,7 @@ std::vector<int> face_rates(const Level& L, const BezierPatches& P, const Tessel
 
 }  // namespace detail
 
-std::vector<int> tessellation_rates(const Level& L, const double* values, int width, const TessellateOptions& o) {
+std::vector<GridRate> tessellation_rates(const Level& L, const double* values, int width, const TessellateOptions& o) {
   detail::check_tessellate_options(o);
   detail::check_tessellate_level(L, width);
   return detail::face_rates(L, build_patches(L, o.corner_rule, values, width, width, o.threads), o);

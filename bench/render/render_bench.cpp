@@ -236,9 +236,9 @@ void flower_stages(const MeshWithEdits& file, int w, int h) {
               t.max_rate, t.local_faces, t.approximated, t.num_vertices(), t.num_faces());
   if (std::getenv("SURF2D_BENCH_BINDS")) {  // which tolerance sets the rates
     auto count = [&](const char* what, TessellateOptions t2) {
-      const std::vector<int> rates = tessellation_rates(L, v5.data(), 5, t2);
+      const std::vector<GridRate> rates = tessellation_rates(L, v5.data(), 5, t2);
       int hist[16] = {};
-      for (int k : rates) ++hist[std::min(k, 15)];
+      for (const GridRate& k : rates) ++hist[std::min(k.max(), 15)];
       std::printf("  %-28s %8lld vertices; rates", what, tessellation_vertices(L, rates));
       for (int k = 0; k < 16; ++k)
         if (hist[k]) std::printf(" %d: %d;", k, hist[k]);
@@ -265,7 +265,7 @@ void flower_stages(const MeshWithEdits& file, int w, int h) {
     for (double ms : {0.5, 1.0, 2.0, 3.0, 4.0, 8.0}) {
       TessellateOptions t2 = to;
       t2.min_spacing = ms;
-      const std::vector<int> rates = tessellation_rates(L, v5.data(), 5, t2);
+      const std::vector<GridRate> rates = tessellation_rates(L, v5.data(), 5, t2);
       std::printf("  min_spacing %.1f px: %lld vertices\n", ms, tessellation_vertices(L, rates));
     }
 }
@@ -457,10 +457,10 @@ int bench_main(int argc, char** argv) {
     for (int i = 0; i < L.num_vertices; ++i)
       v5.insert(v5.end(), {xy[2 * i], xy[2 * i + 1], rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]});
     const TessellateOptions to = tessellate_options(plan, o);
-    const std::vector<int> rates = tessellation_rates(L, v5.data(), 5, to);
+    const std::vector<GridRate> rates = tessellation_rates(L, v5.data(), 5, to);
     int hist[16] = {};
-    for (int k : rates) ++hist[std::min(k, 15)];
-    std::printf("rates of %d faces:", L.num_faces());
+    for (const GridRate& k : rates) ++hist[std::min(k.max(), 15)];
+    std::printf("rates (the larger of u, v) of %d faces:", L.num_faces());
     for (int k = 0; k < 16; ++k)
       if (hist[k]) std::printf(" %d: %d;", k, hist[k]);
     const LimitTessellation t = tessellate_limit(L, v5.data(), 5, to);

@@ -15,15 +15,19 @@ namespace surf2d::detail {
 void check_tessellate_options(const TessellateOptions& options);
 void check_tessellate_level(const Level& level, int width);
 
+/// Per vertex: the largest finite sharpness of the vertex and its edges
+/// (0 when none). O(vertices + edges).
+std::vector<double> vertex_finite_sharpness(const Level& level);
 /// Steps before the limit masks of face f's corners hold: ceil of the
-/// largest finite sharpness of its corners and their edges.
-int semi_sharp_depth(const Level& level, int f);
+/// largest finite sharpness of its corners and their edges, from
+/// vertex_finite_sharpness(). O(4).
+int semi_sharp_depth(const Level& level, int f, const std::vector<double>& vertex_sharpness);
 /// True when face f has an edge on the boundary.
 bool has_boundary_edge(const Level& level, int f);
 
-/// The grid rate of every face (from its patch in `patches`, its semi-sharp
+/// The grid rates of every face (from its patch in `patches`, its semi-sharp
 /// depth, then the rate step between neighbours): what tessellation_rates()
 /// returns.
-std::vector<int> face_rates(const Level& level, const BezierPatches& patches, const TessellateOptions& options);
+std::vector<GridRate> face_rates(const Level& level, const BezierPatches& patches, const TessellateOptions& options);
 
 }  // namespace surf2d::detail

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -192,11 +193,25 @@ TessellateOptions screen(double scale) {
   return o;
 }
 
+// The rate along edge e of face f (GridRate::along of e's side in f).
+int along(const Level& L, const std::vector<GridRate>& rates, int f, int e) {
+  for (int s = 0; s < 4; ++s)
+    if (L.face_edges[L.face_offsets[f] + s] == e) return rates[f].along(s);
+  ADD_FAILURE() << "edge " << e << " is not a side of face " << f;
+  return 0;
+}
+
+// Also on a screen stretched 10:1 (x), where the grids' u and v rates
+// differ: shared edges still agree point for point.
 TEST(Adaptive, TessellationIsWatertightByIndex) {
-  for (const Case& c : cases()) {
+  int anisotropic = 0;
+  for (const Case& c : cases())
+   for (const bool stretched : {false, true}) {
     if (!c.edits.empty()) continue;
     const LevelValues lv = level_values(c.mesh, 2);
-    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, screen(4));
+    TessellateOptions to = screen(4);
+    if (stretched) to.sx = 40, to.max_rate_step = c.name == "grid" ? 1 : 0;
+    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, to);
     // Every directed edge is matched by its reverse, except on the level's
     // boundary, and the unmatched ones chain exactly along boundary edges.
     std::map<std::pair<int, int>, int> directed;
@@ -211,17 +226,51 @@ TEST(Adaptive, TessellationIsWatertightByIndex) {
       if (!directed.count({entry.first.second, entry.first.first})) ++unmatched;
     }
     // Boundary of the tessellation: 2^rate segments per boundary edge of the level.
-    const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, screen(4));
+    const std::vector<GridRate> rates = tessellation_rates(lv.level, lv.values.data(), 5, to);
+    for (const GridRate& r : rates) anisotropic += r.u != r.v;
     int expected = 0;
     for (int e = 0; e < lv.level.num_edges(); ++e)
-      if (lv.level.is_boundary_edge(e)) expected += 1 << rates[lv.level.edge_faces[2 * e]];
+      if (lv.level.is_boundary_edge(e)) expected += 1 << along(lv.level, rates, lv.level.edge_faces[2 * e], e);
     EXPECT_EQ(unmatched, expected) << c.name;
     EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, rates)) << c.name;
   }
+  EXPECT_GT(anisotropic, 100) << "the test does not reach grids with different u and v rates";
 }
 
-// interior_by_value only ever lowers an interior face's rate (a face passes
-// by either test), never a boundary face's; on a smooth, gently coloured
+// A long thin face gets a long thin grid: on a grid whose faces are 1000 px
+// wide and 1 px high (only max_spacing, 64 px, decides here) every face
+// gets rate 4 along x (16 cells of 62.5 px) and 1 across, where the square
+// grid of the long side (what the same faces get on an isotropic screen) is
+// 4 x 4: the tessellation has several times fewer vertices (exactness and
+// watertightness on stretched screens: the tests above and below).
+TEST(Adaptive, ALongThinFaceGetsALongThinGrid) {
+  const Mesh m = test::grid(6, 3, [](int i, int) { return Color3{0.1f + 0.1f * i, 0.3f, 0.5f}; }, 1.0);
+  const LevelValues lv = level_values(m, 2);  // ternary level 2: faces of 1/6 x 1/6
+  TessellateOptions o;
+  o.position_tolerance = o.boundary_tolerance = o.value_tolerance = 1e9;
+  o.sx = o.sy = 6000;
+  const std::vector<GridRate> square = tessellation_rates(lv.level, lv.values.data(), 5, o);
+  for (const GridRate& r : square) ASSERT_EQ(r, (GridRate{4, 4}));
+  o.sy = 6;
+  const std::vector<GridRate> thin = tessellation_rates(lv.level, lv.values.data(), 5, o);
+  for (int f = 0; f < lv.level.num_faces(); ++f) {
+    // u runs along x or along y, by the face's corner order
+    const Vec2 a{lv.values[5 * lv.level.face(f)[0]], lv.values[5 * lv.level.face(f)[0] + 1]};
+    const Vec2 b{lv.values[5 * lv.level.face(f)[1]], lv.values[5 * lv.level.face(f)[1] + 1]};
+    const bool u_along_x = std::fabs(b.x - a.x) > std::fabs(b.y - a.y);
+    EXPECT_EQ(thin[f], u_along_x ? (GridRate{4, 1}) : (GridRate{1, 4})) << "face " << f;
+  }
+  const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, o);
+  const long long square_vertices = tessellation_vertices(lv.level, square);
+  EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, thin));
+  EXPECT_LT(4 * t.num_vertices(), square_vertices) << t.num_vertices() << " vs " << square_vertices;
+  std::printf("long thin faces: %d vertices with per-direction rates, %lld with square grids\n", t.num_vertices(),
+              square_vertices);
+}
+
+// interior_by_value only ever lowers an interior face's grid size (a face
+// passes by either test: the cheapest passing grid of a larger set), never a
+// boundary face's rates; on a smooth, gently coloured
 // grid it lowers many, and the picture stays within 50 dB of uniform
 // refinement.
 TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
@@ -240,8 +289,8 @@ TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
       by_value.interior_by_value = true;
       by_value.interior_fallback_tolerance = 0.5;
       by_value.position_tolerance = 2;
-      const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, plain);
-      const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, by_value);
+      const std::vector<GridRate> a = tessellation_rates(lv.level, lv.values.data(), 5, plain);
+      const std::vector<GridRate> b = tessellation_rates(lv.level, lv.values.data(), 5, by_value);
       ASSERT_EQ(a.size(), b.size());
       for (int f = 0; f < lv.level.num_faces(); ++f) {
         bool boundary = false;
@@ -250,8 +299,8 @@ TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
         if (boundary)
           EXPECT_EQ(b[f], a[f]) << c.name << " face " << f;
         else
-          EXPECT_LE(b[f], a[f]) << c.name << " face " << f;
-        lowered += b[f] < a[f];
+          EXPECT_LE(b[f].u + b[f].v, a[f].u + a[f].v) << c.name << " face " << f;
+        lowered += b[f].u + b[f].v < a[f].u + a[f].v;
       }
     }
   }
@@ -277,15 +326,17 @@ TEST(Adaptive, RateStepBoundsNeighbourJumps) {
     const TessellateOptions free = screen(40);
     TessellateOptions stepped = free;
     stepped.max_rate_step = 1;
-    const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, free);
-    const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, stepped);
+    const std::vector<GridRate> a = tessellation_rates(lv.level, lv.values.data(), 5, free);
+    const std::vector<GridRate> b = tessellation_rates(lv.level, lv.values.data(), 5, stepped);
     for (int f = 0; f < lv.level.num_faces(); ++f) {
-      EXPECT_GE(b[f], a[f]) << c.name;
-      raised += b[f] > a[f];
+      EXPECT_GE(b[f].u, a[f].u) << c.name;
+      EXPECT_GE(b[f].v, a[f].v) << c.name;
+      raised += b[f].u + b[f].v > a[f].u + a[f].v;
     }
     for (int e = 0; e < lv.level.num_edges(); ++e) {
       const int f0 = lv.level.edge_faces[2 * e], f1 = lv.level.edge_faces[2 * e + 1];
-      if (f1 >= 0) EXPECT_LE(std::abs(b[f0] - b[f1]), 1) << c.name << " edge " << e;
+      if (f1 >= 0)
+        EXPECT_LE(std::abs(along(lv.level, b, f0, e) - along(lv.level, b, f1, e)), 1) << c.name << " edge " << e;
     }
     const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, stepped);
     EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, b)) << c.name;
@@ -313,8 +364,10 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
   for (auto& entry : m.sharpness)
     if (std::isfinite(entry.second)) entry.second = INFINITY;
   const LevelValues lv = level_values(m, 2);
+  int anisotropic = 0;
   for (double limit_tolerance : {0.0, 0.05, 0.5}) {
     TessellateOptions o = screen(8);
+    o.sx = 24;  // (stretched: u and v rates differ on many faces)
     o.max_rate = 3;
     o.limit_tolerance = limit_tolerance;
     const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, o);
@@ -322,13 +375,16 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
     EXPECT_GT(t.exact_faces, 0);
     if (limit_tolerance == 0) EXPECT_EQ(t.approximated, 0);
     if (limit_tolerance == 0.5) EXPECT_GT(t.approximated, 0) << "the test does not reach the approximation";
-    const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, o);
+    const std::vector<GridRate> rates = tessellation_rates(lv.level, lv.values.data(), 5, o);
+    for (const GridRate& r : rates) anisotropic += r.u != r.v;
     double worst_px = 0, worst_value = 0;
     for (int f = 0; f < lv.level.num_faces(); ++f) {
-      const int mrate = rates[f], g = (1 << mrate) + 1;
+      const int mrate = rates[f].max(), g = (1 << mrate) + 1;
       const int faces[1] = {f};
       const std::vector<double> ref = sample_limit(lv.level, o.corner_rule, lv.values.data(), 5, 5, faces, mrate);
       for (int p = 0; p < g * g; ++p) {
+        // (the face's own grid: every 2^(mrate - u)-th point along u, 2^(mrate - v)-th along v)
+        if ((p % g) % (1 << (mrate - rates[f].u)) != 0 || (p / g) % (1 << (mrate - rates[f].v)) != 0) continue;
         const double* r = ref.data() + 5 * p;
         // The tessellation vertex at that point: the nearest one.
         int best = -1;
@@ -353,6 +409,7 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
     std::printf("limit_tolerance %.2f px: %lld descendants approximated, worst %.3g px, %.3g in colour\n",
                 limit_tolerance, t.approximated, worst_px, worst_value);
   }
+  EXPECT_GT(anisotropic, 0) << "the test does not reach grids with different u and v rates";
 }
 
 // Every tessellation vertex of the base level (limit_tolerance 0) is a limit
@@ -485,32 +542,99 @@ TEST(Adaptive, BadInputIsRefused) {
   EXPECT_THROW(plan_render(test::irregular_disc(), ro), ArgumentError);
 }
 
-// A control face of more than 256 corners renders uniformly at the
-// automatic levels: the adaptive tessellation of the fan of slivers it
-// becomes grows with its corners times the pixels (issue 10).
-TEST(Adaptive, HugeFacesRenderUniformly) {
-  for (int n : {256, 257}) {
-    Mesh m;
-    m.face_offsets = {0};
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * 3.14159265358979 * i / n;
-      m.positions.push_back({50 + 40 * std::cos(a), 50 + 40 * std::sin(a)});
-      m.colors.push_back({static_cast<float>(0.5 + 0.5 * std::cos(a)), 0.5f, 0.5f});
-      m.face_vertices.push_back(i);
-    }
-    m.face_offsets.push_back(n);
+// The tessellation budget (TessellateOptions::max_vertices, render():
+// adaptive_vertex_budget()): a mesh whose rates ask for more vertices than
+// the pixels can show is planned, not allocated, and render() falls back to
+// the uniform automatic levels with a warning. Cases: a huge n-gon (the fan
+// of slivers it becomes at the base level: 1000 corners at 800 px plan ~2.6M
+// vertices) and a control point far outside the view (issue 10's SVG with a
+// handle at 3e7 planned 110M vertices at 120 px and ran out of memory).
+Mesh far_point_mesh(double far) {
+  Mesh m = test::grid(2, 2, [](int i, int j) { return Color3{0.2f + 0.3f * i, 0.1f + 0.4f * j, 0.5f}; }, 50.0);
+  m.positions[1] = {far, 0.3 * far};  // a boundary point of the top row
+  return m;
+}
+
+TEST(Adaptive, OverTheBudgetNothingIsAllocated) {
+  const Mesh m = far_point_mesh(3e7);
+  RenderOptions o;
+  o.view = View{0, 0, 100, 100};
+  o.width = 120;
+  const RenderPlan plan = plan_render(m, o);
+  ASSERT_TRUE(plan.adaptive);
+  const LevelValues lv = level_values(m, plan.levels);
+  TessellateOptions to = tessellate_options(plan, o);
+  const long long planned = tessellation_vertices(lv.level, tessellation_rates(lv.level, lv.values.data(), 5, to));
+  EXPECT_GT(planned, 20'000'000) << "the test does not reach a huge tessellation";
+  to.max_vertices = 1'000'000;
+  bool asked = false;
+  to.on_size = [&](long long, long long) { asked = true; };
+  const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, to);
+  EXPECT_TRUE(t.over_budget);
+  EXPECT_EQ(t.planned_vertices, planned);
+  EXPECT_EQ(t.num_vertices(), 0);
+  EXPECT_EQ(t.num_faces(), 0);
+  EXPECT_FALSE(asked) << "on_size is for tessellations within the budget";
+  // Within the budget: the planned counts are the output's.
+  to.max_vertices = 0;
+  const LevelValues small = level_values(test::irregular_disc(), 2);
+  const LimitTessellation u = tessellate_limit(small.level, small.values.data(), 5, screen(4));
+  EXPECT_FALSE(u.over_budget);
+  EXPECT_EQ(u.planned_vertices, u.num_vertices());
+  EXPECT_EQ(u.planned_faces, u.num_faces());
+}
+
+TEST(Adaptive, OverTheBudgetRenderFallsBackToUniform) {
+  struct Input {
+    std::string name;
+    Mesh mesh;
+    std::optional<View> view;
+    int width;
+  };
+  std::vector<Input> inputs;
+  inputs.push_back({"far point", far_point_mesh(3e7), View{0, 0, 100, 100}, 120});
+  Mesh ngon;
+  ngon.face_offsets = {0};
+  const int n = 1000;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979 * i / n;
+    ngon.positions.push_back({100 + 90 * std::cos(a), 100 + 90 * std::sin(a)});
+    ngon.colors.push_back({static_cast<float>(0.5 + 0.5 * std::cos(a)), static_cast<float>(0.5 + 0.5 * std::sin(3 * a)), 0.5f});
+    ngon.face_vertices.push_back(i);
+  }
+  ngon.face_offsets.push_back(n);
+  inputs.push_back({"1000-gon", ngon, std::nullopt, 800});
+  for (const Input& in : inputs) {
     RenderOptions o;
-    o.width = o.height = 64;
+    o.view = in.view;
+    o.width = in.width;
+    Warnings w;
+    const Image a = render(in.mesh, o, &w);
+    bool told = false;
+    for (const std::string& s : w) told = told || s.find("rendered by uniform refinement") != std::string::npos;
+    EXPECT_TRUE(told) << in.name << ": no fallback warning";
     RenderOptions u = o;
     u.adaptive = false;
-    const RenderPlan plan = plan_render(m, o);
-    EXPECT_EQ(plan.adaptive, n <= 256) << n << "-gon";
-    if (n > 256) {
-      // The same plan and picture as asking for uniform levels.
-      EXPECT_EQ(plan.levels, plan_render(m, u).levels);
-      EXPECT_EQ(render(m, o).pixels, render(m, u).pixels);
-    }
+    EXPECT_EQ(a.pixels, render(in.mesh, u).pixels) << in.name << ": not the uniform picture";
   }
+  // A small n-gon stays adaptive (no warning; not the uniform picture).
+  Mesh small;
+  small.face_offsets = {0};
+  for (int i = 0; i < 300; ++i) {
+    const double a = 2 * 3.14159265358979 * i / 300;
+    small.positions.push_back({50 + 40 * std::cos(a), 50 + 40 * std::sin(a)});
+    small.colors.push_back({static_cast<float>(0.5 + 0.5 * std::cos(a)), 0.5f, 0.5f});
+    small.face_vertices.push_back(i);
+  }
+  small.face_offsets.push_back(300);
+  RenderOptions o;
+  o.width = o.height = 64;
+  Warnings w;
+  const Image a = render(small, o, &w);
+  EXPECT_TRUE(w.empty()) << w.front();
+  RenderOptions u = o;
+  u.adaptive = false;
+  EXPECT_NE(a.pixels, render(small, u).pixels);
 }
 
 }  // namespace

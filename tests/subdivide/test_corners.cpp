@@ -511,8 +511,11 @@ TEST(Corners, TessellationOfASemiSharpCornerIsDeepEnough) {
   t.max_spacing = 1e9;  // only the features decide the rates
   t.position_tolerance = t.boundary_tolerance = 1e9;
   t.value_tolerance = 1e9;
-  const std::vector<int> rates = tessellation_rates(L, values.data(), 2, t);
-  for (int f : L.faces_of(v)) EXPECT_GE(rates[f], 2) << f;  // ceil(1.5) at level 1
+  const std::vector<GridRate> rates = tessellation_rates(L, values.data(), 2, t);
+  for (int f : L.faces_of(v)) {  // ceil(1.5) at level 1, in both directions
+    EXPECT_GE(rates[f].u, 2) << f;
+    EXPECT_GE(rates[f].v, 2) << f;
+  }
   // (The tessellation's own vertex at v comes from the level's patch corners,
   // which treat a semi-sharp feature as sharp, as for semi-sharp creases.)
 }
