@@ -69,10 +69,12 @@ void check_level(const Level& L, const char* what) {
 
 }  // namespace
 
-PatchCorner classify_patch_corner(const Level& L, int f, int i, CornerRule corner_rule) {
+namespace {
+
+// classify_patch_corner() with the corner vertex's sharp edge count k (3
+// stands for 3 or more) and whether one of its edges is semi-sharp.
+PatchCorner classify_corner(const Level& L, int f, int i, CornerRule corner_rule, int k, bool semi) {
   const int v = L.face_verts[L.face_offsets[f] + i];
-  bool semi = false;
-  const int k = sharp_count(L, v, semi);
   const double corner = L.vertex_sharpness(v);
   if (semi || is_semi_sharp(corner)) return PatchCorner::Irregular;
   const int en = edge_next(L, f, i), ep = edge_prev(L, f, i);
@@ -106,10 +108,44 @@ PatchCorner classify_patch_corner(const Level& L, int f, int i, CornerRule corne
   return PatchCorner::Irregular;
 }
 
+}  // namespace
+
+PatchCorner classify_patch_corner(const Level& L, int f, int i, CornerRule corner_rule) {
+  bool semi = false;
+  const int k = sharp_count(L, L.face_verts[L.face_offsets[f] + i], semi);
+  return classify_corner(L, f, i, corner_rule, std::min(k, 3), semi);
+}
+
+PatchCornerTable patch_corner_table(const Level& L) {
+  PatchCornerTable t;
+  t.sharp.assign(L.num_vertices, 0);
+  for (int e = 0; e < L.num_edges(); ++e) {
+    const double s = L.edge_sharpness[e];
+    for (int k = 0; k < 2; ++k) {
+      std::uint8_t& x = t.sharp[L.edge_verts[2 * e + k]];
+      if (is_semi_sharp(s)) x |= 4;
+      if (s > 0 && (x & 3) < 3) ++x;
+    }
+  }
+  return t;
+}
+
+PatchCorner classify_patch_corner(const Level& L, int f, int i, CornerRule corner_rule, const PatchCornerTable& t) {
+  const std::uint8_t x = t.sharp[L.face_verts[L.face_offsets[f] + i]];
+  return classify_corner(L, f, i, corner_rule, x & 3, (x & 4) != 0);
+}
+
 bool is_exact_patch(const Level& L, int f, CornerRule corner_rule) {
   if (L.face_size(f) != 4) return false;
   for (int i = 0; i < 4; ++i)
     if (classify_patch_corner(L, f, i, corner_rule) == PatchCorner::Irregular) return false;
+  return true;
+}
+
+bool is_exact_patch(const Level& L, int f, CornerRule corner_rule, const PatchCornerTable& t) {
+  if (L.face_size(f) != 4) return false;
+  for (int i = 0; i < 4; ++i)
+    if (classify_patch_corner(L, f, i, corner_rule, t) == PatchCorner::Irregular) return false;
   return true;
 }
 
@@ -194,10 +230,11 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
   out.points.assign(static_cast<size_t>(nf) * 16 * width, 0.0);
   out.exact.assign(nf, 0);
   const PatchBuilder builder{L, values, stride, width, limit, valence};
+  const PatchCornerTable table = patch_corner_table(L);
   auto body = [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) {
       builder.face(f, out.point(f, 0, 0));
-      out.exact[f] = is_exact_patch(L, f, corner_rule) ? 1 : 0;
+      out.exact[f] = is_exact_patch(L, f, corner_rule, table) ? 1 : 0;
     }
   };
   for_range(threads, nf, 1024, body);
@@ -230,9 +267,10 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
   out.points.assign(faces.size() * 16 * width, 0.0);
   out.exact.assign(faces.size(), 0);
   const PatchBuilder builder{L, values, stride, width, limit, valence};
+  const PatchCornerTable table = patch_corner_table(L);
   for (size_t i = 0; i < faces.size(); ++i) {
     builder.face(faces[i], out.point(static_cast<int>(i), 0, 0));
-    out.exact[i] = is_exact_patch(L, faces[i], corner_rule) ? 1 : 0;
+    out.exact[i] = is_exact_patch(L, faces[i], corner_rule, table) ? 1 : 0;
   }
   return out;
 }

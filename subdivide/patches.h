@@ -74,6 +74,19 @@ PatchCorner classify_patch_corner(const Level& level, int f, int i, CornerRule c
 /// all four corners are regular (not PatchCorner::Irregular). O(valence).
 bool is_exact_patch(const Level& level, int f, CornerRule corner_rule);
 
+/// Per vertex of a level, what classify_patch_corner() reads from all of its
+/// edges: the number of sharp edges (bits 0-1, 3 for 3 or more) and whether
+/// one is semi-sharp (bit 2). O(vertices + edges) to build; with it the
+/// classifications below cost O(1) a corner (the ones above O(valence): a
+/// valence-n vertex costs O(n^2) over its faces).
+struct PatchCornerTable {
+  std::vector<std::uint8_t> sharp;
+};
+PatchCornerTable patch_corner_table(const Level& level);
+/// The same results as the functions above, from the table of `level`.
+PatchCorner classify_patch_corner(const Level& level, int f, int i, CornerRule corner_rule, const PatchCornerTable& table);
+bool is_exact_patch(const Level& level, int f, CornerRule corner_rule, const PatchCornerTable& table);
+
 /// Most channels per control point build_patches() accepts.
 inline constexpr int kMaxPatchWidth = 64;
 

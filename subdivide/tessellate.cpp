@@ -455,12 +455,13 @@ LimitTessellation tessellate_limit(const Level& L, const double* values, int W, 
   // irregular corner), refined together: faces around one extraordinary
   // vertex share their neighbourhood.
   std::vector<std::pair<int, int>> keyed;  // (vertex, face)
+  const PatchCornerTable corner_table = patch_corner_table(L);
   for (int f = 0; f < F; ++f) {
     if (P.exact[f]) continue;
     int key = INT_MAX;
     const int b = L.face_offsets[f];
     for (int i = 0; i < 4; ++i)
-      if (classify_patch_corner(L, f, i, o.corner_rule) == PatchCorner::Irregular)
+      if (classify_patch_corner(L, f, i, o.corner_rule, corner_table) == PatchCorner::Irregular)
         key = std::min(key, L.face_verts[b + i]);
     keyed.emplace_back(key, f);  // (INT_MAX: none found; cannot happen for an inexact face)
   }

@@ -246,3 +246,51 @@ TEST(Patches, ErrorsAreClear) {
   EXPECT_THROW(sample_limit(r.level_with_adjacency(1), CornerRule::Sharp, v1.data(), 5, 5, f0, 7), ArgumentError);
   EXPECT_THROW(build_patches(r.level_with_adjacency(1), CornerRule::Sharp, v1.data(), 5, 0), ArgumentError);
 }
+
+// patch_corner_table(): the per-vertex summary gives every corner the same
+// class as the direct O(valence) scan, on levels with creases (sharp, 1.5,
+// 0.5), corner sharpness, boundaries, n-gons' extraordinary vertices and one
+// vertex of valence 200 with sharp edges among its spokes.
+TEST(Patches, CornerTableClassifiesAsTheDirectScan) {
+  std::vector<Mesh> meshes;
+  std::mt19937 rng(9);
+  for (int k = 0; k < 3; ++k) {
+    Mesh m = test::random_grid_mesh(rng, 5, 4);
+    if (m.num_faces() == 0) continue;
+    test::add_creases(m);
+    if (m.num_vertices() > 3) m.set_vertex_sharpness(3, k == 0 ? 2.0 : INFINITY);
+    meshes.push_back(m);
+  }
+  Mesh fan;
+  fan.add_vertex({0, 0}, {0.5f, 0.5f, 0.5f});
+  const int n = 200;
+  for (int i = 0; i < n; ++i)
+    fan.add_vertex({std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n)}, {0.2f, 0.4f, 0.6f});
+  for (int i = 0; i < n; ++i) fan.add_face({0, 1 + i, 1 + (i + 1) % n});
+  for (int i = 0; i < n; i += 7) fan.set_sharpness(0, 1 + i, i % 2 ? INFINITY : 1.5);
+  meshes.push_back(fan);
+  int corners = 0, irregular = 0, regular = 0;
+  for (const Mesh& m : meshes)
+    for (int levels : {1, 2}) {
+      RefineOptions o;
+      o.scheme = Scheme::CatmullClark;
+      o.levels = levels;
+      Refiner r(m, o);
+      const Level& L = r.level_with_adjacency(levels);
+      const PatchCornerTable table = patch_corner_table(L);
+      for (CornerRule rule : {CornerRule::Sharp, CornerRule::Smooth})
+        for (int f = 0; f < L.num_faces(); ++f) {
+          for (int i = 0; i < 4; ++i) {
+            const PatchCorner a = classify_patch_corner(L, f, i, rule), b = classify_patch_corner(L, f, i, rule, table);
+            ASSERT_EQ(static_cast<int>(a), static_cast<int>(b)) << "level " << levels << " face " << f << " corner " << i;
+            ++corners;
+            irregular += a == PatchCorner::Irregular;
+            regular += a != PatchCorner::Irregular && a != PatchCorner::Smooth;
+          }
+          EXPECT_EQ(is_exact_patch(L, f, rule), is_exact_patch(L, f, rule, table));
+        }
+    }
+  EXPECT_GT(irregular, 0);
+  EXPECT_GT(regular, 0) << "no crease or corner classes reached";
+  std::printf("%d corners classified alike (%d irregular, %d crease or corner)\n", corners, irregular, regular);
+}
