@@ -237,5 +237,22 @@ TEST(MemoryGuard, AHugeNgonIsCheckedInLinearMemory) {
   EXPECT_EQ(ok.code, 0) << ok.err;
 }
 
+TEST(MemoryGuard, AFarHandleSvgRendersInBoundedMemory) {
+  // A mesh gradient with a handle at 3e7 (fuzz/regressions/svg_mesh): the
+  // patch spans 10^7 pixels and its adaptive tessellation was planned at 110M
+  // vertices for 120 x 120 pixels, which ran out of memory (23 GB, killed).
+  // Over the tessellation's budget it is planned, not allocated, and the
+  // render falls back to the uniform automatic levels, saying so.
+  ScratchDir dir;
+  const std::string svg =
+      (fs::path(SURF2D_SOURCE_DIR) / "fuzz" / "regressions" / "svg_mesh" / "far-handle-long-side-grid-blowup.svg").string();
+  const Measured m = measure({"render", svg, "-o", (dir / "far.png").string()}, dir);
+  EXPECT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.err.find("rendered by uniform refinement"), std::string::npos) << m.err;
+  EXPECT_GT(m.peak_mib, 0) << m.err;
+  if (!kAddressSanitizer) EXPECT_LT(m.peak_mib, 200) << m.err;
+  EXPECT_TRUE(fs::exists(dir / "far.png"));
+}
+
 }  // namespace
 }  // namespace surf2d::test

@@ -637,5 +637,39 @@ TEST(Adaptive, OverTheBudgetRenderFallsBackToUniform) {
   EXPECT_NE(a.pixels, render(small, u).pixels);
 }
 
+// Without an on_tessellation_size hook (a library caller, the SVG layers)
+// render() holds the tessellation's estimate against the memory limit
+// before allocating it, and refuses with the counts, the estimate, the limit
+// and what to change.
+TEST(Adaptive, BeyondTheMemoryLimitTheTessellationIsRefused) {
+  const MeshWithEdits file = read_mesh_with_edits(std::string(SURF2D_SOURCE_DIR) + "/examples/flower.gmesh.json");
+  RenderOptions o;
+  o.width = 400;
+  const char* old = std::getenv("SURF2D_MEMORY_LIMIT");
+  const std::string saved = old ? old : "";
+  ::setenv("SURF2D_MEMORY_LIMIT", "1M", 1);
+  std::string message;
+  try {
+    render(file.mesh, file.edits, o);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  if (old) ::setenv("SURF2D_MEMORY_LIMIT", saved.c_str(), 1);
+  else ::unsetenv("SURF2D_MEMORY_LIMIT");
+  ASSERT_FALSE(message.empty()) << "not refused";
+  for (const char* part : {"adaptive tessellation", "vertices and", "of memory, more than the limit of 1.0 MiB",
+                           "(SURF2D_MEMORY_LIMIT)", "--width/--height"})
+    EXPECT_NE(message.find(part), std::string::npos) << part << " in: " << message;
+  // With the default limit it renders; a hook replaces the default check.
+  EXPECT_GT(render(file.mesh, file.edits, o).width, 0);
+  ::setenv("SURF2D_MEMORY_LIMIT", "1M", 1);
+  long long seen = 0;
+  o.on_tessellation_size = [&](long long v, long long) { seen = v; };
+  EXPECT_NO_THROW(render(file.mesh, file.edits, o));
+  if (old) ::setenv("SURF2D_MEMORY_LIMIT", saved.c_str(), 1);
+  else ::unsetenv("SURF2D_MEMORY_LIMIT");
+  EXPECT_GT(seen, 1000);
+}
+
 }  // namespace
 }  // namespace surf2d
