@@ -15,6 +15,10 @@ namespace surf2d {
 namespace detail {
 namespace {
 
+// Faces at least this many times longer on screen in one direction than in
+// the other get per-direction rates (patch_rate()).
+constexpr double kThinFaceRatio = 4;
+
 // Rates (u, v) of one patch from its control net on screen (see the header).
 GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOptions& o) {
   const int W = P.width;
@@ -82,30 +86,53 @@ GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const Tessella
   const bool sloped = o.interior_by_value && !boundary && std::isfinite(slope);
   const double vtol = o.value_tolerance;
   const double ptol_plain = o.interior_by_value && !boundary ? std::min(ptol, o.interior_fallback_tolerance) : ptol;
-  // Deviation of the bilinear interpolation at spacings hu = 1/nu, hv = 1/nv:
-  // (6 |D_uu| hu^2 + 18 |D_uv| hu hv + 6 |D_vv| hv^2) / 8. A direction whose
-  // grid neighbours are within min_spacing pixels counts as resolved (h = 0).
+  // A face about as long on screen in u as in v gets a square grid, the
+  // smallest rate k with the classic bound (6 |D_uu| + 18 |D_uv| + 6 |D_vv|)
+  // / 8 / n^2 within the tolerances (per-direction grids there only trade
+  // points for elongated cells, whose strip triangles fold where the patch
+  // bends: the binary flower and fan12 at 160 px reported folds).
+  const double longest = std::max(lu, lv), shortest = std::min(lu, lv);
+  if (!(longest >= kThinFaceRatio * shortest)) {
+    const double pbound = (6 * duu + 6 * dvv + 18 * duv) / 8, cbound = (6 * cuu + 6 * cvv + 18 * cuv) / 8;
+    auto fine_enough = [&](int rate) {
+      const double n = static_cast<double>(1 << rate);
+      if (longest > o.max_spacing * n) return false;
+      if (longest <= o.min_spacing * n) return true;
+      if (cbound > vtol * n * n) return false;
+      if (pbound <= ptol_plain * n * n) return true;  // the plain position test
+      return sloped && pbound <= ptol * n * n && cbound + slope * pbound <= vtol * n * n;
+    };
+    int k = 1;
+    while (k < o.max_rate && !fine_enough(k)) ++k;
+    return {k, k};
+  }
+  // A thin face: per-direction rates, finer along the longer direction by
+  // at most log2(longest / shortest) (cells no longer across than along on
+  // screen). Deviation of the bilinear interpolation at spacings hu = 1/nu,
+  // hv = 1/nv: (6 |D_uu| hu^2 + 18 |D_uv| hu hv + 6 |D_vv| hv^2) / 8; fine
+  // without it once grid neighbours are within min_spacing in both directions.
   auto fine_enough = [&](int ru, int rv) {
     const double nu = static_cast<double>(1 << ru), nv = static_cast<double>(1 << rv);
     if (lu > o.max_spacing * nu || lv > o.max_spacing * nv) return false;
-    const double hu = lu <= o.min_spacing * nu ? 0.0 : 1 / nu, hv = lv <= o.min_spacing * nv ? 0.0 : 1 / nv;
+    if (lu <= o.min_spacing * nu && lv <= o.min_spacing * nv) return true;
+    const double hu = 1 / nu, hv = 1 / nv;
     const double pdev = (6 * duu * hu * hu + 18 * duv * hu * hv + 6 * dvv * hv * hv) / 8;
     const double cdev = (6 * cuu * hu * hu + 18 * cuv * hu * hv + 6 * cvv * hv * hv) / 8;
     if (cdev > vtol) return false;
     if (pdev <= ptol_plain) return true;  // the plain position test
     return sloped && pdev <= ptol && cdev + slope * pdev <= vtol;
   };
+  const int spread = shortest > 0 ? static_cast<int>(std::floor(std::log2(longest / shortest))) : o.max_rate;
   // The cheapest passing grid (fewest points: smallest ru + rv, then the
-  // most even, then the lower u rate); fine_enough is monotone in each rate.
+  // most even); fine_enough is monotone in each rate.
   GridRate best{o.max_rate, o.max_rate};
-  for (int ru = 1; ru <= o.max_rate; ++ru)
-    for (int rv = 1; rv <= o.max_rate; ++rv) {
-      if (ru + rv > best.u + best.v) break;
-      if (!fine_enough(ru, rv)) continue;
-      const bool better = ru + rv < best.u + best.v || std::abs(ru - rv) < std::abs(best.u - best.v) ||
-                          (std::abs(ru - rv) == std::abs(best.u - best.v) && ru < best.u);
-      if (better) best = {ru, rv};
-      break;  // (higher rv only costs more)
+  for (int fine = 1; fine <= o.max_rate; ++fine)
+    for (int coarse = std::max(1, fine - spread); coarse <= fine; ++coarse) {
+      if (fine + coarse > best.u + best.v) break;
+      const GridRate r = lu >= lv ? GridRate{fine, coarse} : GridRate{coarse, fine};
+      if (!fine_enough(r.u, r.v)) continue;
+      if (fine + coarse < best.u + best.v || fine - coarse < std::abs(best.u - best.v)) best = r;
+      break;  // (a higher coarse rate only costs more)
     }
   return best;
 }
@@ -120,20 +147,30 @@ int side_of(const Level& L, int f, int e) {
 
 // Raises rates until neighbouring faces (across an edge) differ by at most
 // `step` (0: unchanged) in their rates along that edge (u for sides 0 and 2,
-// v for sides 1 and 3): a coarse face's strip fanning out to a much finer
-// edge makes slivers that can fold. Deterministic (passes over the edges in
-// order until nothing changes; each pass raises only).
+// v for sides 1 and 3) and in their larger rates (a face more than `step`
+// below its neighbour's larger rate is raised in both directions, as square
+// grids were): a coarse face's strip fanning out to a much finer edge makes
+// slivers that can fold, and so did rate-1 faces beside thin faces of rate
+// (3, 1) (the binary flower at 160 px). Deterministic (passes over the
+// edges in order until nothing changes; each pass raises only).
 void balance_rates(const Level& L, std::vector<GridRate>& rate, int step) {
   if (step <= 0) return;
   std::vector<std::int8_t> side(2 * static_cast<size_t>(L.num_edges()), 0);
   for (int e = 0; e < L.num_edges(); ++e)
     for (int k = 0; k < 2; ++k)
       if (L.edge_faces[2 * e + k] >= 0) side[2 * e + k] = static_cast<std::int8_t>(side_of(L, L.edge_faces[2 * e + k], e));
+  auto raise = [&](GridRate& r, int m) {
+    if (r.max() >= m) return false;
+    r.u = std::max(r.u, m), r.v = std::max(r.v, m);
+    return true;
+  };
   for (bool changed = true; changed;) {
     changed = false;
     for (int e = 0; e < L.num_edges(); ++e) {
       const int a = L.edge_faces[2 * e], b = L.edge_faces[2 * e + 1];
       if (b < 0) continue;
+      if (raise(rate[b], rate[a].max() - step)) changed = true;
+      if (raise(rate[a], rate[b].max() - step)) changed = true;
       int& ra = rate[a].along(side[2 * e]);
       int& rb = rate[b].along(side[2 * e + 1]);
       if (ra > rb + step) rb = ra - step, changed = true;
