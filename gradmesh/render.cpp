@@ -179,14 +179,17 @@ namespace {
 // into the caller's kind of picture.
 using RasterStep = std::function<void(const RasterMesh&, ColorSpace, const RasterOptions&)>;
 
-// The adaptive tessellation's vertex budget: as many as the uniform
-// automatic levels allow faces (auto_levels(): max(pixels, 2^20)), twice,
-// plus 16 a level face (a face off the view still gets 3 x 3 points). Past
-// it the grids are spent where no pixel shows them (a face reaching far
-// outside the view: a handle at 3e7 made 110M vertices at 120 x 120 px).
+// The adaptive tessellation's vertex budget: one vertex an output pixel (at
+// least 2^18), plus 16 a level face (a face off the view still gets 3 x 3
+// points). Past it the grids resolve what no pixel shows, and the uniform
+// automatic levels (auto_levels(): at most max(pixels, 2^20) faces) cost no
+// more: a face reaching far outside the view (a handle at 3e7 planned 195M
+// vertices at 120 x 120 px), the fan of slivers a huge n-gon becomes (a
+// 300-gon at 800 px planned ~1M vertices: 2.5 s, 197 MB, where the uniform
+// levels take 0.2 s, 26 MB). The flower at 4096 px plans ~160k.
 long long adaptive_vertex_budget(const RenderPlan& plan, int level_faces) {
-  const double pixels = std::max(static_cast<double>(plan.width) * plan.height, static_cast<double>(1 << 20));
-  return static_cast<long long>(2 * pixels) + 16LL * level_faces;
+  const double pixels = std::max(static_cast<double>(plan.width) * plan.height, static_cast<double>(1 << 18));
+  return static_cast<long long>(pixels) + 16LL * level_faces;
 }
 
 // The adaptive path of render(): the one-shot evaluation with edits to the

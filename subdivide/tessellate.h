@@ -5,19 +5,21 @@
 // the refinement levels.
 //
 // Each face f of the level gets a dyadic grid of (2^u_f + 1) x (2^v_f + 1)
-// parameter points, rates (u_f, v_f) per direction: the cheapest pair (fewest
-// points) at which the piecewise-linear interpolation of the face's Bezier
-// patch (patches.h) deviates from it by at most `position_tolerance` pixels
-// (`boundary_tolerance` on faces with a boundary edge, where the outline's
-// coverage shows every deviation) and `value_tolerance` in the other
-// channels, and grid neighbours are at most `max_spacing` pixels apart along
-// each direction (a direction whose neighbours are within `min_spacing`
-// counts as resolved); the bound is the classic one from the control net's
+// parameter points. A face about as long on screen in u as in v gets a
+// square grid, u_f = v_f = the smallest rate at which the piecewise-linear
+// interpolation of the face's Bezier patch (patches.h) deviates from it by
+// at most `position_tolerance` pixels (`boundary_tolerance` on faces with a
+// boundary edge, where the outline's coverage shows every deviation) and
+// `value_tolerance` in the other channels, and grid neighbours are at most
+// `max_spacing` pixels apart (tolerances are not pursued below
+// `min_spacing`); the bound is the classic one from the control net's
 // second differences (|S_uu| <= 6 max|D_uu| ..., deviation <=
-// (hu^2 |S_uu| + 2 hu hv |S_uv| + hv^2 |S_vv|) / 8); each rate at least 1 and
-// at least ceil(s) for the sharpest semi-sharp edge s at its corners, at most
-// `max_rate`. So a long thin face gets a long thin grid (the slivers of a
-// huge n-gon, a patch with a far handle), not a square one by its length.
+// (hu^2 |S_uu| + 2 hu hv |S_uv| + hv^2 |S_vv|) / 8). A thin face (4x or more
+// longer one way on screen) gets the cheapest pair (u_f, v_f) within the same
+// tests at spacings (1/2^u_f, 1/2^v_f), finer along its longer side by at
+// most log2 of the ratio: a long thin grid, not a square one by its length.
+// Each rate at least 1 and at least ceil(s) for the sharpest semi-sharp edge
+// s at its corners, at most `max_rate`.
 // The points are exact
 // limit values:
 //  - on a face whose patch is exact (is_exact_patch(): regular interior,

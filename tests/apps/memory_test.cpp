@@ -239,7 +239,7 @@ TEST(MemoryGuard, AHugeNgonIsCheckedInLinearMemory) {
 
 TEST(MemoryGuard, AFarHandleSvgRendersInBoundedMemory) {
   // A mesh gradient with a handle at 3e7 (fuzz/regressions/svg_mesh): the
-  // patch spans 10^7 pixels and its adaptive tessellation was planned at 110M
+  // patch spans 10^7 pixels and its adaptive tessellation was planned at 195M
   // vertices for 120 x 120 pixels, which ran out of memory (23 GB, killed).
   // Over the tessellation's budget it is planned, not allocated, and the
   // render falls back to the uniform automatic levels, saying so.

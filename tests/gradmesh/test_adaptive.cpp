@@ -546,9 +546,9 @@ TEST(Adaptive, BadInputIsRefused) {
 // adaptive_vertex_budget()): a mesh whose rates ask for more vertices than
 // the pixels can show is planned, not allocated, and render() falls back to
 // the uniform automatic levels with a warning. Cases: a huge n-gon (the fan
-// of slivers it becomes at the base level: 1000 corners at 800 px plan ~2.6M
+// of slivers it becomes at the base level: 1000 corners at 800 px plan ~3.5M
 // vertices) and a control point far outside the view (issue 10's SVG with a
-// handle at 3e7 planned 110M vertices at 120 px and ran out of memory).
+// handle at 3e7 planned 195M vertices at 120 px and ran out of memory).
 Mesh far_point_mesh(double far) {
   Mesh m = test::grid(2, 2, [](int i, int j) { return Color3{0.2f + 0.3f * i, 0.1f + 0.4f * j, 0.5f}; }, 50.0);
   m.positions[1] = {far, 0.3 * far};  // a boundary point of the top row
