@@ -166,7 +166,12 @@ CommandRegistration reg{{
           options.height = args->height;
           fit_view_to_size(options, default_view(picture), args->input);
           Warnings warnings;
-          Image image = render_layers(picture, options, &warnings);
+          Image image;
+          try {
+            image = render_layers(picture, options, &warnings);
+          } catch (const InputError& e) {
+            throw InputError(args->input + ": " + e.what());  // (e.g. the tessellation's memory refusal)
+          }
           warn_all(warnings);
           if (args->verbose)
             std::cerr << "surf2d: " << args->output << ": " << picture.layers.size() << " layers, " << image.width
