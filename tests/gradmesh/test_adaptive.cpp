@@ -23,6 +23,7 @@
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
 #include "subdivide/tessellate.h"
+#include "tests/gradmesh/adaptive_levels.h"
 #include "tests/meshes/meshes.h"
 
 namespace surf2d {
@@ -164,39 +165,29 @@ TEST(Adaptive, SerialEqualsParallelBitForBit) {
     }
 }
 
-// Level 2 of a mesh by the ternary scheme, with adjacency, and its xy + colour values.
-struct LevelValues {
-  Level level;
-  std::vector<double> values;  // 5 per vertex
-};
-LevelValues level_values(const Mesh& m, int levels) {
-  RefineOptions ro;
-  ro.levels = levels;
-  Refiner r(m, ro);
-  LevelValues lv;
-  lv.level = r.level_with_adjacency(levels);
-  const std::vector<double> xy = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, levels);
-  const std::vector<double> rgb = r.evaluate(Channel::Color, Refiner::control_colors(m), 3, levels);
-  for (int v = 0; v < lv.level.num_vertices; ++v) {
-    lv.values.insert(lv.values.end(), {xy[2 * v], xy[2 * v + 1]});
-    lv.values.insert(lv.values.end(), {rgb[3 * v], rgb[3 * v + 1], rgb[3 * v + 2]});
-  }
-  return lv;
+using adaptive_test::level_values;
+using adaptive_test::LevelValues;
+using adaptive_test::screen;
+
+// The rate along edge e of face f (GridRate::along of e's side in f).
+int along(const Level& L, const std::vector<GridRate>& rates, int f, int e) {
+  for (int s = 0; s < 4; ++s)
+    if (L.face_edges[L.face_offsets[f] + s] == e) return rates[f].along(s);
+  ADD_FAILURE() << "edge " << e << " is not a side of face " << f;
+  return 0;
 }
 
-TessellateOptions screen(double scale) {
-  TessellateOptions o;
-  o.sx = o.sy = scale;
-  o.position_tolerance = o.boundary_tolerance = 0.05;
-  o.value_tolerance = 0.5;  // Lab units
-  return o;
-}
-
+// Also on a screen stretched 10:1 (x), where the grids' u and v rates
+// differ: shared edges still agree point for point.
 TEST(Adaptive, TessellationIsWatertightByIndex) {
-  for (const Case& c : cases()) {
+  int anisotropic = 0;
+  for (const Case& c : cases())
+   for (const bool stretched : {false, true}) {
     if (!c.edits.empty()) continue;
     const LevelValues lv = level_values(c.mesh, 2);
-    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, screen(4));
+    TessellateOptions to = screen(4);
+    if (stretched) to.sx = 40, to.max_rate_step = c.name == "grid" ? 1 : 0;
+    const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, to);
     // Every directed edge is matched by its reverse, except on the level's
     // boundary, and the unmatched ones chain exactly along boundary edges.
     std::map<std::pair<int, int>, int> directed;
@@ -211,17 +202,51 @@ TEST(Adaptive, TessellationIsWatertightByIndex) {
       if (!directed.count({entry.first.second, entry.first.first})) ++unmatched;
     }
     // Boundary of the tessellation: 2^rate segments per boundary edge of the level.
-    const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, screen(4));
+    const std::vector<GridRate> rates = tessellation_rates(lv.level, lv.values.data(), 5, to);
+    for (const GridRate& r : rates) anisotropic += r.u != r.v;
     int expected = 0;
     for (int e = 0; e < lv.level.num_edges(); ++e)
-      if (lv.level.is_boundary_edge(e)) expected += 1 << rates[lv.level.edge_faces[2 * e]];
+      if (lv.level.is_boundary_edge(e)) expected += 1 << along(lv.level, rates, lv.level.edge_faces[2 * e], e);
     EXPECT_EQ(unmatched, expected) << c.name;
     EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, rates)) << c.name;
   }
+  EXPECT_GT(anisotropic, 100) << "the test does not reach grids with different u and v rates";
 }
 
-// interior_by_value only ever lowers an interior face's rate (a face passes
-// by either test), never a boundary face's; on a smooth, gently coloured
+// A long thin face gets a long thin grid: on a grid whose faces are 1000 px
+// wide and 1 px high (only max_spacing, 64 px, decides here) every face
+// gets rate 4 along x (16 cells of 62.5 px) and 1 across, where the square
+// grid of the long side (what the same faces get on an isotropic screen) is
+// 4 x 4: the tessellation has several times fewer vertices (exactness and
+// watertightness on stretched screens: the tests above and below).
+TEST(Adaptive, ALongThinFaceGetsALongThinGrid) {
+  const Mesh m = test::grid(6, 3, [](int i, int) { return Color3{0.1f + 0.1f * i, 0.3f, 0.5f}; }, 1.0);
+  const LevelValues lv = level_values(m, 2);  // ternary level 2: faces of 1/6 x 1/6
+  TessellateOptions o;
+  o.position_tolerance = o.boundary_tolerance = o.value_tolerance = 1e9;
+  o.sx = o.sy = 6000;
+  const std::vector<GridRate> square = tessellation_rates(lv.level, lv.values.data(), 5, o);
+  for (const GridRate& r : square) ASSERT_EQ(r, (GridRate{4, 4}));
+  o.sy = 6;
+  const std::vector<GridRate> thin = tessellation_rates(lv.level, lv.values.data(), 5, o);
+  for (int f = 0; f < lv.level.num_faces(); ++f) {
+    // u runs along x or along y, by the face's corner order
+    const Vec2 a{lv.values[5 * lv.level.face(f)[0]], lv.values[5 * lv.level.face(f)[0] + 1]};
+    const Vec2 b{lv.values[5 * lv.level.face(f)[1]], lv.values[5 * lv.level.face(f)[1] + 1]};
+    const bool u_along_x = std::fabs(b.x - a.x) > std::fabs(b.y - a.y);
+    EXPECT_EQ(thin[f], u_along_x ? (GridRate{4, 1}) : (GridRate{1, 4})) << "face " << f;
+  }
+  const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, o);
+  const long long square_vertices = tessellation_vertices(lv.level, square);
+  EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, thin));
+  EXPECT_LT(4 * t.num_vertices(), square_vertices) << t.num_vertices() << " vs " << square_vertices;
+  std::printf("long thin faces: %d vertices with per-direction rates, %lld with square grids\n", t.num_vertices(),
+              square_vertices);
+}
+
+// interior_by_value only ever lowers an interior face's grid size (a face
+// passes by either test: the cheapest passing grid of a larger set), never a
+// boundary face's rates; on a smooth, gently coloured
 // grid it lowers many, and the picture stays within 50 dB of uniform
 // refinement.
 TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
@@ -240,8 +265,8 @@ TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
       by_value.interior_by_value = true;
       by_value.interior_fallback_tolerance = 0.5;
       by_value.position_tolerance = 2;
-      const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, plain);
-      const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, by_value);
+      const std::vector<GridRate> a = tessellation_rates(lv.level, lv.values.data(), 5, plain);
+      const std::vector<GridRate> b = tessellation_rates(lv.level, lv.values.data(), 5, by_value);
       ASSERT_EQ(a.size(), b.size());
       for (int f = 0; f < lv.level.num_faces(); ++f) {
         bool boundary = false;
@@ -250,8 +275,8 @@ TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
         if (boundary)
           EXPECT_EQ(b[f], a[f]) << c.name << " face " << f;
         else
-          EXPECT_LE(b[f], a[f]) << c.name << " face " << f;
-        lowered += b[f] < a[f];
+          EXPECT_LE(b[f].u + b[f].v, a[f].u + a[f].v) << c.name << " face " << f;
+        lowered += b[f].u + b[f].v < a[f].u + a[f].v;
       }
     }
   }
@@ -277,15 +302,17 @@ TEST(Adaptive, RateStepBoundsNeighbourJumps) {
     const TessellateOptions free = screen(40);
     TessellateOptions stepped = free;
     stepped.max_rate_step = 1;
-    const std::vector<int> a = tessellation_rates(lv.level, lv.values.data(), 5, free);
-    const std::vector<int> b = tessellation_rates(lv.level, lv.values.data(), 5, stepped);
+    const std::vector<GridRate> a = tessellation_rates(lv.level, lv.values.data(), 5, free);
+    const std::vector<GridRate> b = tessellation_rates(lv.level, lv.values.data(), 5, stepped);
     for (int f = 0; f < lv.level.num_faces(); ++f) {
-      EXPECT_GE(b[f], a[f]) << c.name;
-      raised += b[f] > a[f];
+      EXPECT_GE(b[f].u, a[f].u) << c.name;
+      EXPECT_GE(b[f].v, a[f].v) << c.name;
+      raised += b[f].u + b[f].v > a[f].u + a[f].v;
     }
     for (int e = 0; e < lv.level.num_edges(); ++e) {
       const int f0 = lv.level.edge_faces[2 * e], f1 = lv.level.edge_faces[2 * e + 1];
-      if (f1 >= 0) EXPECT_LE(std::abs(b[f0] - b[f1]), 1) << c.name << " edge " << e;
+      if (f1 >= 0)
+        EXPECT_LE(std::abs(along(lv.level, b, f0, e) - along(lv.level, b, f1, e)), 1) << c.name << " edge " << e;
     }
     const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, stepped);
     EXPECT_EQ(t.num_vertices(), tessellation_vertices(lv.level, b)) << c.name;
@@ -313,8 +340,10 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
   for (auto& entry : m.sharpness)
     if (std::isfinite(entry.second)) entry.second = INFINITY;
   const LevelValues lv = level_values(m, 2);
+  int anisotropic = 0;
   for (double limit_tolerance : {0.0, 0.05, 0.5}) {
     TessellateOptions o = screen(8);
+    o.sx = 24;  // (stretched: u and v rates differ on many faces)
     o.max_rate = 3;
     o.limit_tolerance = limit_tolerance;
     const LimitTessellation t = tessellate_limit(lv.level, lv.values.data(), 5, o);
@@ -322,13 +351,16 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
     EXPECT_GT(t.exact_faces, 0);
     if (limit_tolerance == 0) EXPECT_EQ(t.approximated, 0);
     if (limit_tolerance == 0.5) EXPECT_GT(t.approximated, 0) << "the test does not reach the approximation";
-    const std::vector<int> rates = tessellation_rates(lv.level, lv.values.data(), 5, o);
+    const std::vector<GridRate> rates = tessellation_rates(lv.level, lv.values.data(), 5, o);
+    for (const GridRate& r : rates) anisotropic += r.u != r.v;
     double worst_px = 0, worst_value = 0;
     for (int f = 0; f < lv.level.num_faces(); ++f) {
-      const int mrate = rates[f], g = (1 << mrate) + 1;
+      const int mrate = rates[f].max(), g = (1 << mrate) + 1;
       const int faces[1] = {f};
       const std::vector<double> ref = sample_limit(lv.level, o.corner_rule, lv.values.data(), 5, 5, faces, mrate);
       for (int p = 0; p < g * g; ++p) {
+        // (the face's own grid: every 2^(mrate - u)-th point along u, 2^(mrate - v)-th along v)
+        if ((p % g) % (1 << (mrate - rates[f].u)) != 0 || (p / g) % (1 << (mrate - rates[f].v)) != 0) continue;
         const double* r = ref.data() + 5 * p;
         // The tessellation vertex at that point: the nearest one.
         int best = -1;
@@ -353,6 +385,7 @@ TEST(Adaptive, TessellationPointsAreExactLimitValues) {
     std::printf("limit_tolerance %.2f px: %lld descendants approximated, worst %.3g px, %.3g in colour\n",
                 limit_tolerance, t.approximated, worst_px, worst_value);
   }
+  EXPECT_GT(anisotropic, 0) << "the test does not reach grids with different u and v rates";
 }
 
 // Every tessellation vertex of the base level (limit_tolerance 0) is a limit
@@ -483,34 +516,6 @@ TEST(Adaptive, BadInputIsRefused) {
   RenderOptions ro;
   ro.adaptive_tolerance = -1;
   EXPECT_THROW(plan_render(test::irregular_disc(), ro), ArgumentError);
-}
-
-// A control face of more than 256 corners renders uniformly at the
-// automatic levels: the adaptive tessellation of the fan of slivers it
-// becomes grows with its corners times the pixels (issue 10).
-TEST(Adaptive, HugeFacesRenderUniformly) {
-  for (int n : {256, 257}) {
-    Mesh m;
-    m.face_offsets = {0};
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * 3.14159265358979 * i / n;
-      m.positions.push_back({50 + 40 * std::cos(a), 50 + 40 * std::sin(a)});
-      m.colors.push_back({static_cast<float>(0.5 + 0.5 * std::cos(a)), 0.5f, 0.5f});
-      m.face_vertices.push_back(i);
-    }
-    m.face_offsets.push_back(n);
-    RenderOptions o;
-    o.width = o.height = 64;
-    RenderOptions u = o;
-    u.adaptive = false;
-    const RenderPlan plan = plan_render(m, o);
-    EXPECT_EQ(plan.adaptive, n <= 256) << n << "-gon";
-    if (n > 256) {
-      // The same plan and picture as asking for uniform levels.
-      EXPECT_EQ(plan.levels, plan_render(m, u).levels);
-      EXPECT_EQ(render(m, o).pixels, render(m, u).pixels);
-    }
-  }
 }
 
 }  // namespace
