@@ -15,6 +15,7 @@ surf2d_library(interchange
     colour_difference.cpp
     vector_surface.cpp
     vector_patch_level.cpp
+    vector_adaptive.cpp
     vector_colour_errors.cpp
     vector_skirt.cpp
     patch_stream.cpp

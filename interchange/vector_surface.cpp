@@ -47,7 +47,9 @@ std::string fmt(double x) {
 std::string VectorExportReport::summary() const {
   std::ostringstream os;
   os << "patch level " << level << ": " << faces << " faces (" << exact_faces << " exact, " << approximate_faces
-     << " approximated), " << patches << " patches (largest split " << max_split << "); colour error <= dE2000 "
+     << " approximated";
+  if (coarse_faces > 0) os << "; " << 4 * coarse_faces << " of them as " << coarse_faces << " level-" << level - 1 << " patches";
+  os << "), " << patches << " patches (largest split " << max_split << "); colour error <= dE2000 "
      << fmt(color_error) << " (tolerance " << fmt(tolerance) << ")";
   if (approximate_faces > 0) os << ", of which approximation dE2000 " << fmt(approximation_color_error);
   if (folded_faces > 0) os << ", " << folded_faces << " approximated faces fold";
@@ -138,18 +140,38 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     }
   }
 
-  // --- 3. Colour splits, shared along chords. ------------------------------
+  // --- 3. Per-face patch levels (vector_adaptive.cpp): regular faces of
+  // level L - 1 as one patch for their four children; then colour splits,
+  // shared along chords of the faces that stay at level L. ----------------
+  const bool minimax = opt.minimax_corners && !fvar;
+  CoarseFaces coarse;
+  if (opt.adaptive_levels && minimax && L - 1 >= first_cc(refine.scheme))
+    coarse = find_coarse_faces(*eval, L, refine.corner_rule, patches, ops, 0.9 * tol, opt.threads);
+  std::vector<int>& coarse_of = coarse.parent_of;
+  coarse_of.resize(nf, -1);
+  // A coarse face is carried by its first child; the other three write nothing.
+  auto absorbed = [&](int f) { return coarse_of[f] >= 0 && coarse.first_child[coarse_of[f]] != f; };
+  auto face_patch = [&](int f) { return coarse_of[f] >= 0 ? coarse.patches.point(coarse_of[f], 0, 0) : patches.point(f, 0, 0); };
+  auto across = [&](int f, int side) {
+    const int e = level.face_edges[level.face_offsets[f] + side];
+    return level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
+  };
   UnionFind uf(ne);
-  for (int f = 0; f < nf; ++f) {
+  auto unite_face = [&](int f) {
     const int b = level.face_offsets[f];
     uf.unite(level.face_edges[b], level.face_edges[b + 2]);
     uf.unite(level.face_edges[b + 1], level.face_edges[b + 3]);
-  }
+  };
+  for (int f = 0; f < nf; ++f)
+    if (coarse_of[f] < 0) unite_face(f);
   std::vector<int> chord_u(nf), chord_v(nf);
-  for (int f = 0; f < nf; ++f) {
-    chord_u[f] = uf.find(level.face_edges[level.face_offsets[f]]);
-    chord_v[f] = uf.find(level.face_edges[level.face_offsets[f] + 1]);
-  }
+  auto find_chords = [&] {
+    for (int f = 0; f < nf; ++f) {
+      chord_u[f] = uf.find(level.face_edges[level.face_offsets[f]]);
+      chord_v[f] = uf.find(level.face_edges[level.face_offsets[f] + 1]);
+    }
+  };
+  find_chords();
   std::vector<double> budget(nf);
   for (int f = 0; f < nf; ++f) budget[f] = std::max(0.1 * tol, tol - approx_err[f]);
   std::vector<int> need_u(nf, 1), need_v(nf, 1);
@@ -157,12 +179,11 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     if (err <= allowed) return 1;
     return static_cast<int>(std::ceil(std::sqrt(err / allowed)));
   };
-  const bool minimax = opt.minimax_corners && !fvar;
   // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2.
   for_range(opt.threads, nf, 512, [&](int f0, int f1) {
     SplitScratch scratch;
     for (int f = f0; f < f1; ++f) {
-      const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, 0.9 * budget[f], scratch, true);
+      const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, 0.9 * budget[f], scratch, true);  // (fine patch)
       const double sum = e.u + e.v;
       const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
       const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
@@ -195,11 +216,14 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   std::vector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
   std::vector<std::vector<double>> exact_rgb(minimax ? nf : 0), residual(minimax ? nf : 0),
       corner_used(minimax ? nf : 0);
-  std::vector<double> delta;  // 3 per lattice corner
+  std::vector<double> delta;  // 3 per lattice corner (the colour itself where forced)
+  std::vector<std::uint8_t> forced;  // per lattice corner: a split point on a coarse face's side
   auto corner_id = [&](int f, int i, int j) -> long long {
     const int a = a_of[f], b = b_of[f], base = level.face_offsets[f];
     const bool ei = i == 0 || i == a, ej = j == 0 || j == b;
-    if (ei && ej) return level.face_verts[base + (j == 0 ? (i == 0 ? 0 : 1) : (i == a ? 2 : 3))];
+    const int k = j == 0 ? (i == 0 ? 0 : 1) : (i == a ? 2 : 3);
+    if (coarse_of[f] >= 0) return level.face_verts[level.face_offsets[f + k]];  // (child k's corner 0: parent corner k)
+    if (ei && ej) return level.face_verts[base + k];
     if (!ei && !ej) return nlv + edge_corner_off[ne] + face_corner_off[f] + static_cast<long long>(j - 1) * (a - 1) + (i - 1);
     const int side = j == 0 ? 0 : i == a ? 1 : j == b ? 2 : 3;
     const int n = side % 2 == 0 ? a : b;
@@ -208,14 +232,50 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     const bool forward = level.face_verts[base + side] == level.edge_verts[2 * e];
     return nlv + edge_corner_off[e] + (forward ? along : n - along) - 1;
   };
+  // T-junctions: the lattice corners on a coarse face's side where the fine
+  // face beside it splits the side (its midpoint, the fine edges' split
+  // points) take the coarse side's linear colour, so the colour is the same
+  // on both sides of the side; delta holds that colour itself there.
+  auto force_split_points = [&](long long n) {
+    forced.assign(static_cast<size_t>(n), 0);
+    for (int m = 0; m < coarse.size(); ++m) {
+      const int c0 = coarse.first_child[m];
+      if (coarse_of[c0] != m) continue;  // (split back into its children)
+      constexpr int kAt[4] = {0, 1, 3, 2};  // parent corner -> exact_rgb corner of the 1 x 1 face
+      for (int s = 0; s < 4; ++s) {
+        const int cs = c0 + s, cn = c0 + (s + 1) % 4;
+        const int g = across(cs, 0);
+        if (g < 0 || coarse_of[g] >= 0) continue;  // (a coarse neighbour: the same single cubic)
+        const int A = level.face_verts[level.face_offsets[cs]], B = level.face_verts[level.face_offsets[cn]];
+        const int M = level.face_verts[level.face_offsets[cs] + 1];
+        double ca[3], cb[3];
+        for (int k = 0; k < 3; ++k) {
+          ca[k] = std::clamp(exact_rgb[c0][3 * kAt[s] + k] + delta[3 * A + k], 0.0, 1.0);
+          cb[k] = std::clamp(exact_rgb[c0][3 * kAt[(s + 1) % 4] + k] + delta[3 * B + k], 0.0, 1.0);
+        }
+        auto set = [&](long long id, double t) {
+          forced[id] = 1;
+          for (int k = 0; k < 3; ++k) delta[3 * id + k] = (1 - t) * ca[k] + t * cb[k];
+        };
+        set(M, 0.5);
+        const int halves[2] = {level.face_edges[level.face_offsets[cs]], level.face_edges[level.face_offsets[cn] + 3]};
+        for (int h = 0; h < 2; ++h) {
+          const int e = halves[h], pieces = count[uf.find(e)];
+          const bool forward = level.edge_verts[2 * e] == (h == 0 ? A : M);
+          for (int q = 1; q < pieces; ++q)
+            set(nlv + edge_corner_off[e] + q - 1, 0.5 * h + 0.5 * (forward ? q : pieces - q) / pieces);
+        }
+      }
+    }
+  };
   auto update_deltas = [&] {
     for (int e = 0; e < ne; ++e) edge_corner_off[e + 1] = edge_corner_off[e] + count[uf.find(e)] - 1;
     for (int f = 0; f < nf; ++f)
-      face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(a_of[f] - 1) * (b_of[f] - 1);
+      face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(std::max(0, a_of[f] - 1)) * std::max(0, b_of[f] - 1);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       for (int f = f0; f < f1; ++f)
-        if (split_changed[f]) {  // (the residuals depend on the split only, not on the corner colours)
-          corner_residuals(patches.point(f, 0, 0), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
+        if (split_changed[f] && !absorbed(f)) {  // (the residuals depend on the split only, not on the corner colours)
+          corner_residuals(face_patch(f), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
           split_changed[f] = 0;
         }
     });
@@ -235,16 +295,19 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     for (long long id = 0; id < n; ++id)
       if (around[id] > 1)
         for (int k = 0; k < 3; ++k) delta[3 * id + k] /= around[id];
+    force_split_points(n);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       std::vector<double> adj;
       for (int f = f0; f < f1; ++f) {
+        if (absorbed(f)) continue;
         const int a = a_of[f], b = b_of[f];
         adj.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
         for (int j = 0; j <= b; ++j)
           for (int i = 0; i <= a; ++i) {
             const long long id = corner_id(f, i, j);
             const size_t at = (static_cast<size_t>(j) * (a + 1) + i) * 3;
-            for (int k = 0; k < 3; ++k) adj[at + k] = std::clamp(exact_rgb[f][at + k] + delta[3 * id + k], 0.0, 1.0);
+            for (int k = 0; k < 3; ++k)
+              adj[at + k] = forced[id] ? delta[3 * id + k] : std::clamp(exact_rgb[f][at + k] + delta[3 * id + k], 0.0, 1.0);
           }
         if (adj != corner_used[f]) {
           corner_used[f] = adj;
@@ -265,12 +328,14 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   auto choose_centre_splits = [&] {
     std::vector<long long> chord_cost(ne, 0);  // patches per unit of count, by chord root
     for (int f = 0; f < nf; ++f) {
+      if (coarse_of[f] >= 0) continue;
       chord_cost[chord_u[f]] += b_of[f];
       chord_cost[chord_v[f]] += a_of[f];
     }
     // The counts the chords grow to so far (edge failures' needs).
     std::vector<int> grow_to(ne, 0);
     for (int f = 0; f < nf; ++f) {
+      if (coarse_of[f] >= 0) continue;
       grow_to[chord_u[f]] = std::max(grow_to[chord_u[f]], need_u[f]);
       grow_to[chord_v[f]] = std::max(grow_to[chord_v[f]], need_v[f]);
     }
@@ -339,15 +404,31 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       }
     }
   };
-  for (int round = 0; round < kMaxRounds; ++round) {
+  // A coarse face that fails, or whose fine neighbour fails, goes back to
+  // its four children (their chords join the others); such rounds do not
+  // count against kMaxRounds (coarse faces only ever go back, so this ends).
+  std::vector<std::uint8_t> failed(nf, 0);
+  auto split_back = [&](int m) {
+    const int c0 = coarse.first_child[m];
+    if (coarse_of[c0] != m) return false;
+    for (int c = c0; c < c0 + 4; ++c) {
+      coarse_of[c] = -1;
+      unite_face(c);
+      dirty[c] = split_changed[c] = 1;
+    }
+    return true;
+  };
+  for (int round = 0, extra = 0; round < kMaxRounds + extra; ++round) {
     std::fill(count.begin(), count.end(), 1);
     for (int f = 0; f < nf; ++f) {
+      if (coarse_of[f] >= 0) continue;
       count[chord_u[f]] = std::max(count[chord_u[f]], need_u[f]);
       count[chord_v[f]] = std::max(count[chord_v[f]], need_v[f]);
     }
     long long total = 0;
     for (int f = 0; f < nf; ++f) {
-      const int a = count[chord_u[f]], b = count[chord_v[f]];
+      const int a = coarse_of[f] < 0 ? count[chord_u[f]] : absorbed(f) ? 0 : 1;
+      const int b = coarse_of[f] < 0 ? count[chord_v[f]] : absorbed(f) ? 0 : 1;
       if (a != a_of[f] || b != b_of[f]) dirty[f] = split_changed[f] = 1;
       a_of[f] = a;
       b_of[f] = b;
@@ -363,6 +444,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     // splitting either direction helps, so which chords grow is chosen
     // afterwards, serially, at the least patch cost (below).
     std::fill(centre_only.begin(), centre_only.end(), 0);
+    std::fill(failed.begin(), failed.end(), 0);
     ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + fmt(tol) +
                                    (round ? " (round " + std::to_string(round + 1) + ")" : std::string()),
                                nf);
@@ -370,13 +452,15 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       fit_progress.add(f1 - f0);
       SplitScratch scratch;
       for (int f = f0; f < f1; ++f) {
-        if (!dirty[f]) continue;
+        if (!dirty[f] || absorbed(f)) continue;
         const double allowed = 0.9 * budget[f];
-        ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, allowed, scratch, false,
+        ferr[f] = split_errors(face_patch(f), a_of[f], b_of[f], ops, allowed, scratch, false,
                                minimax ? corner_used[f].data() : nullptr, kCoarseAccept);
         dirty[f] = 0;
         if (ferr[f].max() <= allowed) continue;
         ++failures;
+        failed[f] = 1;
+        if (coarse_of[f] >= 0) continue;
         const FaceErrors& e = ferr[f];
         const double grow = std::max(1.2, std::sqrt(e.max() / (0.8 * budget[f])));
         const int grown_u = std::max(a_of[f] + 1, static_cast<int>(std::ceil(a_of[f] * grow)));
@@ -394,6 +478,20 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     if (failures == 0) {
       met_color = true;
       break;
+    }
+    bool went_back = false;
+    for (int f = 0; f < nf; ++f) {
+      if (!failed[f]) continue;
+      if (coarse_of[f] >= 0) went_back = split_back(coarse_of[f]) || went_back;
+      else
+        for (int side = 0; side < 4; ++side) {
+          const int g = across(f, side);
+          if (g >= 0 && coarse_of[g] >= 0) went_back = split_back(coarse_of[g]) || went_back;
+        }
+    }
+    if (went_back) {
+      find_chords();
+      extra = std::min(extra + 1, kMaxRounds);
     }
     choose_centre_splits();
   }
@@ -430,13 +528,15 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     std::vector<double> rows, lat;
     std::vector<Color3> corner_rgb;
     for (int f = f0; f < f1; ++f) {
+      if (absorbed(f)) continue;
       const int a = a_of[f], b = b_of[f];
       const int cols = 3 * a + 1, nrows = 3 * b + 1;
-      split_patch(patches.point(f, 0, 0), a, b, rows, lat);
+      split_patch(face_patch(f), a, b, rows, lat);
       auto at = [&](int r, int c) { return lat.data() + (static_cast<size_t>(r) * cols + c) * W; };
-      // Boundary lines from the canonical edge splits.
+      // Boundary lines from the canonical edge splits (a coarse face keeps
+      // its own sides: exact unions of the fine sides beside it).
       const int base = level.face_offsets[f];
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
         const int e = level.face_edges[base + i];
         const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
         const int n = (i % 2 == 0) ? a : b;
@@ -456,7 +556,8 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
           auto c = ops.srgb(at(3 * j, 3 * i) + 2);
           if (minimax) {
             const long long id = corner_id(f, i, j);
-            for (int k = 0; k < 3; ++k) c[k] = std::clamp(c[k] + delta[3 * id + k], 0.0, 1.0);
+            for (int k = 0; k < 3; ++k)
+              c[k] = forced[id] ? delta[3 * id + k] : std::clamp(c[k] + delta[3 * id + k], 0.0, 1.0);
           }
           corner_rgb[j * (a + 1) + i] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
         }
@@ -487,10 +588,11 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   out.neighbors.assign(nf, {-1, -1, -1, -1});
   for (int f = 0; f < nf; ++f) {
     const int base = level.face_offsets[f];
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
       const int e = level.face_edges[base + i];
       if (level.is_boundary_edge(e) || (fvar && seam[e])) continue;
       const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
+      if (coarse_of[g] >= 0) continue;  // (a T-junction side: no SVG grid spans it)
       const int gb = level.face_offsets[g];
       for (int t = 0; t < 4; ++t)
         if (level.face_edges[gb + t] == e && (g != f || t != i)) out.neighbors[f][i] = 4 * g + t;
@@ -552,6 +654,8 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   rep.approximate_faces = 0;
   for (int f = 0; f < nf; ++f) rep.approximate_faces += patches.exact[f] ? 0 : 1;
   rep.exact_faces = nf - rep.approximate_faces;
+  rep.coarse_faces = 0;
+  for (int m = 0; m < coarse.size(); ++m) rep.coarse_faces += coarse_of[coarse.first_child[m]] == m;
   rep.patches = patch_off[nf];
   rep.max_split = 1;
   for (int c : count) rep.max_split = std::max(rep.max_split, c);

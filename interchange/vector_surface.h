@@ -54,6 +54,14 @@ struct VectorExportOptions {
   /// patches). Corners are then checked against the tolerance like every
   /// other point. false: corners take the surface's colour exactly.
   bool minimax_corners = true;
+  /// Per-face patch levels: a regular face of level L - 1 (four regular
+  /// interior corners) whose bilinear colour meets the tolerance is written
+  /// as one patch, the same surface as its four children of level L (which
+  /// stay where they are needed). Its sides are split only on the fine side
+  /// (T-junctions on one cubic; the split points there take the coarse side's
+  /// colour, so the colour is continuous). Needs minimax_corners and no
+  /// corner colours; false: every face of level L is written.
+  bool adaptive_levels = true;
   int threads = 0;  ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
 };
 
@@ -63,6 +71,10 @@ struct VectorExportReport {
   int faces = 0;                 ///< faces of that level
   int exact_faces = 0;           ///< faces whose bicubic patch is the limit surface
   int approximate_faces = 0;     ///< faces approximated (extraordinary vertices, irregular creases, darts)
+  /// Faces of level - 1 written as one patch each in place of their four
+  /// children (VectorExportOptions::adaptive_levels); 4 * coarse_faces of the
+  /// `faces` write no patch of their own.
+  int coarse_faces = 0;
   long long patches = 0;         ///< tensor patches written
   int max_split = 1;             ///< largest split count of a face side
   double tolerance = 1.0;        ///< colour tolerance asked for
@@ -98,7 +110,10 @@ struct TensorPatches {
 /// How the patches of one face of the patch level are laid out: a x b
 /// sub-patches (a along the face's u = corner 0 -> 1, b along v = corner
 /// 0 -> 3), row j (v) after row j - 1, rows alternately left to right and
-/// right to left (consecutive patches share an edge).
+/// right to left (consecutive patches share an edge). With adaptive levels a
+/// coarse face (VectorExportReport::coarse_faces) is carried by its child at
+/// the parent's corner 0 (a = b = 1, its corners 0..3 the parent's corners,
+/// same orientation) and its other three children have a = b = 0.
 struct FacePatchLayout {
   long long first = 0;
   int a = 1, b = 1;
@@ -113,8 +128,9 @@ struct VectorSurface {
   std::vector<FacePatchLayout> faces;
   /// Per face of the patch level, per side s (from corner s to s + 1): the
   /// face across that side and its side there, as 4 * face + side; -1 on the
-  /// boundary and across colour seams (corner colours: the two sides' colours
-  /// differ there, their positions are the same bits). Faces are consistently
+  /// boundary, across colour seams (corner colours: the two sides' colours
+  /// differ there, their positions are the same bits) and on every side of a
+  /// coarse face and of its children (adaptive levels). Faces are consistently
   /// oriented, so the two sides run in opposite directions; their patch points
   /// are the same bits.
   std::vector<std::array<int, 4>> neighbors;
@@ -129,6 +145,15 @@ struct VectorSurface {
   ColorSpace space = ColorSpace::Lab;
   VectorExportReport report;
 };
+
+/// The patch that covers face f's point (u, v) of the patch level (also
+/// inside a coarse face: f's parent's patch) and its parameters (s, t) there.
+/// O(1).
+struct PatchAt {
+  long long patch = 0;
+  double s = 0, t = 0;
+};
+PatchAt patch_at(const VectorSurface& surface, int f, double u, double v);
 
 /// Patches just outside the outline ("skirts"), `width` mesh units wide, in
 /// the colour of the outline, sharing its points bit for bit. Painted under

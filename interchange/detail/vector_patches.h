@@ -216,6 +216,20 @@ struct PatchLevel {
   double pos_err = 0, approx_color = 0;
   int folds = 0;
 };
+/// Per-face patch levels (vector_adaptive.cpp): the faces of level L - 1
+/// written as one patch instead of their four children of level L (regular
+/// interior quads whose quarters are the children's patches and whose
+/// bilinear colour is within `allowed`).
+struct CoarseFaces {
+  std::vector<int> parent_of;    ///< per face of level L: its coarse face m, or -1
+  std::vector<int> parents;      ///< per coarse face m: the face of level L - 1
+  std::vector<int> first_child;  ///< per coarse face m: its child at parent corner 0 (the face that carries it)
+  BezierPatches patches;         ///< per coarse face m: the parent's patch, corners with level L's bits
+  int size() const { return static_cast<int>(parents.size()); }
+};
+CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule, const BezierPatches& fine,
+                              const ColorSpaceOps& ops, double allowed, int threads);
+
 PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                            const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
                            const ColorSpaceOps& ops, int L, int L_max, bool strict);

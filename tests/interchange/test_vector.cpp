@@ -20,6 +20,7 @@
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 #include "patch_reader.h"
+#include "t_junctions.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
 #include "tests/meshes/meshes.h"
@@ -151,14 +152,12 @@ DenseCheck dense_check(const Mesh& m, const VectorSurface& s, RefineOptions ro) 
   const auto samples = sample_limit(L, ro.corner_rule, vals.data(), 5, 5, exact, 3);
   DenseCheck out;
   for (size_t t = 0; t < exact.size(); ++t) {
-    const FacePatchLayout& lay = s.faces[exact[t]];
     for (int j = 0; j <= 8; ++j)
       for (int i = 0; i <= 8; ++i) {
-        const double u = i / 8.0, v = j / 8.0;
-        const int pi = std::min(lay.a - 1, static_cast<int>(u * lay.a)),
-                  pj = std::min(lay.b - 1, static_cast<int>(v * lay.b));
-        const double su = u * lay.a - pi, sv = v * lay.b - pj;
-        const long long p = lay.index(pi, pj);
+        // (patch_at: a face inside a coarse face is covered by its parent's patch)
+        const PatchAt at = patch_at(s, exact[t], i / 8.0, j / 8.0);
+        const double su = at.s, sv = at.t;
+        const long long p = at.patch;
         const double* truth = samples.data() + ((t * 9 + j) * 9 + i) * 5;
         const Vec2 q = patch_position(s.patches, p, su, sv);
         out.worst_position = std::max(out.worst_position, std::hypot(q.x - truth[0], q.y - truth[1]));
@@ -328,8 +327,11 @@ TEST(VectorSurface, WatertightBitIdenticalEdgesAndOutline) {
       const bool reversed = std::memcmp(&a[1], &b[2], sizeof(Vec2)) == 0 && std::memcmp(&a[2], &b[1], sizeof(Vec2)) == 0;
       ASSERT_TRUE(same || reversed) << name << ": shared edge with different inner points";
     }
-    // The edges seen once are exactly the outline's segments (no T-junction, no crack).
+    // The edges seen once are exactly the outline's segments, and the sides
+    // of coarse faces (adaptive levels) covered exactly by the fine sides
+    // beside them (t_junctions.h): no crack.
     size_t outline_segments = 0;
+    std::map<EdgeKey, int> outline_keys;
     for (const auto& loop : s.outline) {
       ASSERT_GE(loop.size(), 4u);
       ASSERT_EQ((loop.size() - 1) % 3, 0u);
@@ -339,9 +341,27 @@ TEST(VectorSurface, WatertightBitIdenticalEdgesAndOutline) {
         ASSERT_NE(it, edges.end()) << name << ": outline segment is not a patch edge";
         ASSERT_EQ(it->second.size(), 1u);
         ++outline_segments;
+        outline_keys[it->first] = 1;
       }
     }
-    EXPECT_EQ(once, outline_segments) << name;
+    std::vector<test::Cubic> inner_once;
+    for (const auto& [key, list] : edges)
+      if (list.size() == 1 && !outline_keys.count(key)) inner_once.push_back(list[0]);
+    std::vector<std::uint8_t> explained(inner_once.size(), 0);
+    size_t t_sides = 0;
+    const double eps = 1e-9 * std::max(s.bounds.x1 - s.bounds.x0, s.bounds.y1 - s.bounds.y0);
+    for (size_t k = 0; k < inner_once.size(); ++k) {
+      std::vector<size_t> pieces;
+      if (!test::covered_by_pieces(inner_once[k], inner_once, k, eps, &pieces)) continue;
+      ++t_sides;
+      explained[k] = 1;
+      for (size_t q : pieces) explained[q] = 1;
+    }
+    for (size_t k = 0; k < inner_once.size(); ++k)
+      EXPECT_TRUE(explained[k]) << name << ": an inner patch side that is neither shared nor a covered T-junction";
+    EXPECT_EQ(once, outline_segments + inner_once.size()) << name;
+    if (s.report.coarse_faces > 0) EXPECT_GT(t_sides, 0u) << name << ": " << s.report.summary();
+    std::cerr << name << ": " << s.report.summary() << "; " << t_sides << " T-junction sides\n";
     const size_t loops_expected = name == "annulus" ? 2 : 1;
     EXPECT_EQ(s.outline.size(), loops_expected) << name;
     // Corner colours at shared corners are identical.
