@@ -77,6 +77,9 @@ inline void write_vector_output(const MeshWithEdits& file, const RefineOptions& 
   vo.tolerance = args.tolerance;
   if (args.patch_level >= 0) vo.level = args.patch_level;
   vo.threads = refine.threads;
+  // Per-face patch levels for PDF / PS / EPS; SVG keeps one level (its
+  // <meshgradient> grids follow the faces of one level).
+  vo.adaptive_levels = format != VectorFormat::Svg;
   {
     // The patches come from the refinement to the patch level (at least the
     // first one; deeper levels are tried only while patches are too coarse,

@@ -43,8 +43,9 @@ std::string format_with_cairo(const VectorSurface& s, const VectorPage& page, Ca
   }
   if (!s.outline.empty()) cairo_clip(cr);
   cairo_pattern_t* mesh = cairo_pattern_create_mesh();
-  const TensorPatches& P = s.patches;
-  for (long long p = 0; p < P.size(); ++p) {
+  for (const TensorPatches* set : {&s.underlay, &s.patches})  // (the underlay first, as our writer paints it)
+  for (long long p = 0; p < set->size(); ++p) {
+    const TensorPatches& P = *set;
     auto q = [&](int r, int c) { return P.point(p, r, c); };
     cairo_mesh_pattern_begin_patch(mesh);
     cairo_mesh_pattern_move_to(mesh, q(0, 0).x, q(0, 0).y);

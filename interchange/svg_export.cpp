@@ -245,7 +245,7 @@ std::vector<SvgMeshGrid> svg_mesh_grids(const VectorSurface& s) {
   std::vector<std::uint8_t> taken(nf, 0);
   std::vector<SvgMeshGrid> grids;
   for (int seed = 0; seed < nf; ++seed) {
-    if (taken[seed]) continue;
+    if (taken[seed] || s.faces[seed].a == 0) continue;  // (a = 0: inside a coarse face, adaptive levels)
     taken[seed] = 1;
     BlockGrower g{s, taken, {}};
     g.block.push_back({Cell{seed, 0}});

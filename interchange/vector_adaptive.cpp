@@ -223,6 +223,94 @@ CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule,
   return out;
 }
 
+namespace {
+
+/// Blossoms of the cubic q[0..3] (stride 1) re-parameterised to [t0, t1].
+void repar(const double q[4], double t0, double t1, double out[4]) {
+  auto blossom = [&](double a, double b, double c) {
+    double r[4] = {q[0], q[1], q[2], q[3]};
+    const double ts[3] = {a, b, c};
+    for (int level = 0; level < 3; ++level)
+      for (int k = 0; k < 3 - level; ++k) r[k] = r[k] * (1 - ts[level]) + r[k + 1] * ts[level];
+    return r[0];
+  };
+  out[0] = blossom(t0, t0, t0);
+  out[1] = blossom(t0, t0, t1);
+  out[2] = blossom(t0, t1, t1);
+  out[3] = blossom(t1, t1, t1);
+}
+
+}  // namespace
+
+void add_t_junction_strip(const TensorPatches& patches, long long p, int side, TensorPatches& strips) {
+  const double* xy = patches.xy.data() + 32 * p;
+  auto pt = [&](int r, int c) { return Vec2{xy[2 * (4 * r + c)], xy[2 * (4 * r + c) + 1]}; };
+  Vec2 B[4];
+  for (int k = 0; k < 4; ++k) B[k] = pt(kEdgeR[side][k], kEdgeC[side][k]);
+  // The centre of the patch (its (1/2, 1/2) point) is on the coarse side.
+  Vec2 centre{0, 0};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      const double w = (r == 0 || r == 3 ? 1.0 : 3.0) * (c == 0 || c == 3 ? 1.0 : 3.0) / 64;
+      centre = centre + pt(r, c) * w;
+    }
+  // Does the side bend towards the coarse face anywhere (its centre of
+  // curvature on the coarse side)? Chords of a curve lie on that side, so
+  // the viewers' chords of the coarse side lie inside the coarse face,
+  // further from the curve than the fine sides' shorter chords: a sliver
+  // between them that neither covers.
+  bool towards = false;
+  const double scale = std::max(1e-300, norm(B[3] - B[0]) + norm(centre - B[0]));
+  double h = 0;  // largest distance of an inner control point from the chord
+  const Vec2 chord = B[3] - B[0];
+  for (int k = 1; k < 3; ++k)
+    h = std::max(h, std::fabs(cross(chord, B[k] - B[0])) / std::max(1e-300, norm(chord)));
+  for (int i = 0; i <= 16 && !towards; ++i) {
+    const double t = i / 16.0, s = 1 - t;
+    const Vec2 d1 = 3 * s * s * (B[1] - B[0]) + 6 * s * t * (B[2] - B[1]) + 3 * t * t * (B[3] - B[2]);
+    const Vec2 d2 = 6 * s * (B[2] - 2 * B[1] + B[0]) + 6 * t * (B[3] - 2 * B[2] + B[1]);
+    const Vec2 at = s * s * s * B[0] + 3 * s * s * t * B[1] + 3 * s * t * t * B[2] + t * t * t * B[3];
+    const double bend = cross(d1, d2), inward = cross(d1, centre - at);
+    towards = bend * inward > 0 && std::fabs(bend) > 1e-9 * std::pow(norm(d1), 3) / scale;
+  }
+  if (!towards) return;
+  // A strip of the coarse patch straddling the side, painted under the
+  // surface: its own sides lie eps inside and outside, far from the sliver.
+  const double depth = 2 * norm(centre - 0.5 * (B[0] + B[3]));
+  const double eps = std::clamp(depth > 0 ? 4 * h / depth : 0.25, 0.02, 0.25);
+  double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
+  if (side == 0) v0 = -eps, v1 = eps;
+  if (side == 2) v0 = 1 - eps, v1 = 1 + eps;
+  if (side == 3) u0 = -eps, u1 = eps;
+  if (side == 1) u0 = 1 - eps, u1 = 1 + eps;
+  double tmp[4][4][2], out[4][4][2];
+  for (int ch = 0; ch < 2; ++ch) {
+    for (int r = 0; r < 4; ++r) {
+      double q[4], o[4];
+      for (int c = 0; c < 4; ++c) q[c] = xy[2 * (4 * r + c) + ch];
+      repar(q, u0, u1, o);
+      for (int c = 0; c < 4; ++c) tmp[r][c][ch] = o[c];
+    }
+    for (int c = 0; c < 4; ++c) {
+      double q[4], o[4];
+      for (int r = 0; r < 4; ++r) q[r] = tmp[r][c][ch];
+      repar(q, v0, v1, o);
+      for (int r = 0; r < 4; ++r) out[r][c][ch] = o[r];
+    }
+  }
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      for (int ch = 0; ch < 2; ++ch) strips.xy.push_back(out[r][c][ch]);
+  // Corner colours: the coarse patch's bilinear colour at the strip's corners.
+  const float* rgb = patches.rgb.data() + 12 * p;
+  const double cu[4] = {u0, u1, u1, u0}, cv[4] = {v0, v0, v1, v1};
+  for (int k = 0; k < 4; ++k)
+    for (int ch = 0; ch < 3; ++ch) {
+      const double a = rgb[ch] * (1 - cu[k]) + rgb[3 + ch] * cu[k], b = rgb[9 + ch] * (1 - cu[k]) + rgb[6 + ch] * cu[k];
+      strips.rgb.push_back(static_cast<float>(std::clamp(a * (1 - cv[k]) + b * cv[k], 0.0, 1.0)));
+    }
+}
+
 }  // namespace surf2d::detail::vector_export
 
 namespace surf2d {

@@ -111,7 +111,7 @@ Encoded encode_chunks(const VectorSurface& s, const VectorPage& page, const PdfO
       std::clamp(static_cast<int>(std::ceil(std::log2(extent / (o.grid_px * units_per_px)))), 8, 30);
   e.grid = make_grid(box, precision);
   double span = 0;
-  for (const TensorPatches* set : {&skirts, &s.patches})
+  for (const TensorPatches* set : {&skirts, &s.underlay, &s.patches})
     for (long long p = 0; p < set->size(); ++p) {
       const double* q = set->xy.data() + 32 * p;
       double x0 = q[0], x1 = q[0], y0 = q[1], y1 = q[1];
@@ -146,14 +146,14 @@ Encoded encode_chunks(const VectorSurface& s, const VectorPage& page, const PdfO
   std::vector<Job> jobs;
   auto plan = [&] {
     jobs.clear();
-    for (const TensorPatches* set : {&skirts, &s.patches})
+    for (const TensorPatches* set : {&skirts, &s.underlay, &s.patches})
       for (const PatchChunk& c : make_chunks(*set, e.grid, bits, o.color_bits, o.patches_per_shading))
         jobs.push_back({set, c});
   };
   plan();
   // Small windows of a coarse mesh would make many tiny shadings: then one
   // wide window with 24-bit codes is smaller.
-  const long long total = skirts.size() + s.patches.size();
+  const long long total = skirts.size() + s.underlay.size() + s.patches.size();
   if (bits == 16 && static_cast<long long>(jobs.size()) * 256 > total) {
     bits = 24;
     e.grid = make_grid(box, precision);

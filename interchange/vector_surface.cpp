@@ -583,6 +583,14 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         }
     }
   });
+  for (int m = 0; m < coarse.size(); ++m) {  // (serial, in order: the same bits whatever the threads)
+    const int c0 = coarse.first_child[m];
+    if (coarse_of[c0] != m) continue;
+    for (int side = 0; side < 4; ++side) {
+      const int g = across(c0 + side, 0);
+      if (g >= 0 && coarse_of[g] < 0) add_t_junction_strip(out.patches, patch_off[c0], side, out.underlay);
+    }
+  }
   out.faces.resize(nf);
   for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
   out.neighbors.assign(nf, {-1, -1, -1, -1});

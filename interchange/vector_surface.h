@@ -124,6 +124,13 @@ struct FacePatchLayout {
 
 struct VectorSurface {
   TensorPatches patches;
+  /// Painted first, under `patches` (adaptive levels): a strip of the coarse
+  /// patch across each T-junction side that bends towards the coarse face.
+  /// Viewers approximate each patch side by chords at their own parameters;
+  /// chords lie on a curve's concave side, and there the coarse side's longer
+  /// chords leave a sliver that the fine sides' chords do not cover; the strip (the same surface, its own sides far
+  /// from the sliver) fills it. Hidden everywhere else.
+  TensorPatches underlay;
   /// Per face of the patch level (report.level), in face order.
   std::vector<FacePatchLayout> faces;
   /// Per face of the patch level, per side s (from corner s to s + 1): the
