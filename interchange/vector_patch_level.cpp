@@ -5,6 +5,7 @@
 // a face folds.
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -76,13 +77,29 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
       negative += det < 0;
     }
     const double orientation = positive >= negative ? 1.0 : -1.0;
-    std::vector<double> samples = sample_limit(level, refine.corner_rule, values.data(), W, W, inexact, 2);
-    if (fvar) {  // the samples' colours from the value level, at the same parameters
-      const std::vector<double> vs = sample_limit(value_refiner->level_with_adjacency(L), CornerRule::Smooth,
-                                                  fvar_values.data(), 3, 3, inexact, 2);
-      for (size_t i = 0; i < vs.size() / 3; ++i)
-        for (int k = 0; k < 3; ++k) samples[i * W + 2 + k] = vs[3 * i + k];
-    }
+    // Exact samples in blocks of kSampleBlock faces (fixed blocks, whatever
+    // the threads: the same bits), in parallel: sample_limit refines each
+    // block's neighbourhood on its own, a smaller working set than all the
+    // approximated faces' at once (10k irregular mesh, 24,340 faces: 1.58 s
+    // serial in one call).
+    constexpr int kSampleBlock = 512, kSamplesPerFace = 25;
+    std::vector<double> samples(inexact.size() * kSamplesPerFace * W);
+    const int blocks = static_cast<int>((inexact.size() + kSampleBlock - 1) / kSampleBlock);
+    const Level* value_level = fvar ? &value_refiner->level_with_adjacency(L) : nullptr;
+    for_range(opt.threads, blocks, 1, [&](int b0, int b1) {
+      for (int blk = b0; blk < b1; ++blk) {
+        const size_t first = static_cast<size_t>(blk) * kSampleBlock;
+        const std::span<const int> part(inexact.data() + first, std::min<size_t>(kSampleBlock, inexact.size() - first));
+        const std::vector<double> s = sample_limit(level, refine.corner_rule, values.data(), W, W, part, 2);
+        std::copy(s.begin(), s.end(), samples.begin() + static_cast<std::ptrdiff_t>(first * kSamplesPerFace * W));
+        if (fvar) {  // the samples' colours from the value level, at the same parameters
+          const std::vector<double> vs = sample_limit(*value_level, CornerRule::Smooth,
+                                                      fvar_values.data(), 3, 3, part, 2);
+          for (size_t i = 0; i < vs.size() / 3; ++i)
+            for (int k = 0; k < 3; ++k) samples[(first * kSamplesPerFace + i) * W + 2 + k] = vs[3 * i + k];
+        }
+      }
+    });
     approx_err.assign(level.num_faces(), 0.0);
     // Image-space error: for each exact limit sample (position X, colour C),
     // the patch point at X (Newton from the sample's parameters) should have

@@ -179,24 +179,27 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     if (err <= allowed) return 1;
     return static_cast<int>(std::ceil(std::sqrt(err / allowed)));
   };
-  // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2.
+  // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2
+  // (faces inside coarse faces: when they go back to their children).
+  auto estimate = [&](int f, SplitScratch& scratch) {
+    const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, 0.9 * budget[f], scratch, true);
+    const double sum = e.u + e.v;
+    const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
+    const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
+    const double gain = minimax ? 0.5 : 1.0;  // minimax corners halve the error of a smooth colour
+    // Aiming at 0.6 (not 0.45) of the budget: the first rounds then find
+    // the few faces that need more, and chords (whole strips of faces) are
+    // not widened for faces the model over-estimates (10k irregular mesh:
+    // 496,882 -> 427,357 patches; the grid is unchanged).
+    need_u[f] = model_need(gain * eu, 0.6 * budget[f]);
+    need_v[f] = model_need(gain * ev, 0.6 * budget[f]);
+    if (sum == 0 && gain * e.centre > 0.9 * budget[f])
+      need_u[f] = need_v[f] = model_need(gain * e.centre, 0.6 * budget[f]);
+  };
   for_range(opt.threads, nf, 512, [&](int f0, int f1) {
     SplitScratch scratch;
-    for (int f = f0; f < f1; ++f) {
-      const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, 0.9 * budget[f], scratch, true);  // (fine patch)
-      const double sum = e.u + e.v;
-      const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
-      const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
-      const double gain = minimax ? 0.5 : 1.0;  // minimax corners halve the error of a smooth colour
-      // Aiming at 0.6 (not 0.45) of the budget: the first rounds then find
-      // the few faces that need more, and chords (whole strips of faces) are
-      // not widened for faces the model over-estimates (10k irregular mesh:
-      // 496,882 -> 427,357 patches; the grid is unchanged).
-      need_u[f] = model_need(gain * eu, 0.6 * budget[f]);
-      need_v[f] = model_need(gain * ev, 0.6 * budget[f]);
-      if (sum == 0 && gain * e.centre > 0.9 * budget[f])
-        need_u[f] = need_v[f] = model_need(gain * e.centre, 0.6 * budget[f]);
-    }
+    for (int f = f0; f < f1; ++f)
+      if (coarse_of[f] < 0) estimate(f, scratch);
   });
   std::vector<int> count(ne, 1);
   std::vector<FaceErrors> ferr(nf);
@@ -411,9 +414,11 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   auto split_back = [&](int m) {
     const int c0 = coarse.first_child[m];
     if (coarse_of[c0] != m) return false;
+    SplitScratch scratch;
     for (int c = c0; c < c0 + 4; ++c) {
       coarse_of[c] = -1;
       unite_face(c);
+      estimate(c, scratch);
       dirty[c] = split_changed[c] = 1;
     }
     return true;

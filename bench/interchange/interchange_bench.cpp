@@ -3,13 +3,16 @@
 // Cairo's own mesh pattern (cairo_pattern_create_mesh on its PDF and PS
 // surfaces, Cairo 1.16: ShadingType 7 / shfill) fed the same patches, in the
 // same run. Prints times, sizes, ratios and PASS / MISS lines.
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "bench/harness.h"
+#include "cli_side_by_side.h"
 #include "tests/meshes/meshes.h"
 #include "gradmesh/view.h"
 #include "interchange/cairo_export.h"
@@ -37,16 +40,16 @@ Timing time_it(const std::function<void()>& f, int min_runs = 3, double budget =
 void run(const char* name, const Mesh& mesh) {
   std::printf("%s: %d faces, %d vertices (%s); load average %s\n", name, mesh.num_faces(), mesh.num_vertices(),
               test::face_size_summary(mesh).c_str(), bench::load_average().c_str());
-  // Exact corner colours (the previous rule) and minimax corner colours (the
-  // default) at the same tolerance, in the same run.
+  // Per-face patch levels (the default) and one patch level (the previous
+  // rule: adaptive_levels = false) at the same tolerance, in the same run.
   VectorExportOptions exact_opt;
-  exact_opt.minimax_corners = false;
+  exact_opt.adaptive_levels = false;
   VectorSurface s, se;
   const Timing t_build = time_it([&] { s = build_vector_surface(mesh, Edits{}, RefineOptions{}, VectorExportOptions{}); });
   const Timing t_build_exact = time_it([&] { se = build_vector_surface(mesh, Edits{}, RefineOptions{}, exact_opt); });
   const VectorPage page = make_page(default_view(mesh));
-  std::printf("  minimax corners: %s\n", s.report.summary().c_str());
-  std::printf("  exact corners:   %s\n", se.report.summary().c_str());
+  std::printf("  adaptive levels: %s; %lld strips under T-junctions\n", s.report.summary().c_str(), s.underlay.size());
+  std::printf("  one level:       %s\n", se.report.summary().c_str());
   std::string pdf, pdf_exact, ps, cpdf, cps, svg;
   const Timing t_pdf = time_it([&] { pdf = format_pdf(s, page); });
   const Timing t_pdf_exact = time_it([&] { pdf_exact = format_pdf(se, page); });
@@ -58,13 +61,13 @@ void run(const char* name, const Mesh& mesh) {
   const double mb = 1.0 / (1024 * 1024);
   const double np = static_cast<double>(s.patches.size());
   std::printf("  (wall s / process CPU s, medians; all cores)\n");
-  std::printf("  surf2d patches, minimax corners (refine, patch, split, check): %7.3f / %7.3f s  %9lld patches\n",
-              t_build.wall, t_build.cpu, s.patches.size());
-  std::printf("  surf2d patches, exact corners:                                %7.3f / %7.3f s  %9lld patches\n",
+  std::printf("  surf2d patches, adaptive levels (refine, patch, split, check): %7.3f / %7.3f s  %9lld patches\n",
+              t_build.wall, t_build.cpu, s.patches.size() + s.underlay.size());
+  std::printf("  surf2d patches, one level:                                     %7.3f / %7.3f s  %9lld patches\n",
               t_build_exact.wall, t_build_exact.cpu, se.patches.size());
   std::printf("  surf2d PDF writer:                              %7.3f / %7.3f s  %7.2f MiB  %6.1f bytes/patch\n",
               t_pdf.wall, t_pdf.cpu, pdf.size() * mb, pdf.size() / np);
-  std::printf("  surf2d PDF writer, exact-corner patches:        %7.3f / %7.3f s  %7.2f MiB\n", t_pdf_exact.wall,
+  std::printf("  surf2d PDF writer, one level:                   %7.3f / %7.3f s  %7.2f MiB\n", t_pdf_exact.wall,
               t_pdf_exact.cpu, pdf_exact.size() * mb);
   std::printf("  Cairo mesh pattern, PDF surface (same patches): %7.3f / %7.3f s  %7.2f MiB  %6.1f bytes/patch\n",
               t_cpdf.wall, t_cpdf.cpu, cpdf.size() * mb, cpdf.size() / np);
@@ -78,8 +81,8 @@ void run(const char* name, const Mesh& mesh) {
   std::printf("  ratios Cairo/surf2d (writer only): PDF time %.2f size %.2f; PS time %.2f size %.2f\n",
               t_cpdf.wall / t_pdf.wall, double(cpdf.size()) / pdf.size(), t_cps.wall / t_ps.wall,
               double(cps.size()) / ps.size());
-  std::printf("  minimax / exact corners: patches %.3f, PDF size %.3f, build + PDF CPU %.3f\n",
-              np / static_cast<double>(se.patches.size()), double(pdf.size()) / pdf_exact.size(),
+  std::printf("  adaptive / one level: patches %.3f, PDF size %.3f, build + PDF CPU %.3f\n",
+              (np + static_cast<double>(s.underlay.size())) / static_cast<double>(se.patches.size()), double(pdf.size()) / pdf_exact.size(),
               (t_build.cpu + t_pdf.cpu) / (t_build_exact.cpu + t_pdf_exact.cpu));
   const double total = t_build.wall + t_pdf.wall, size = pdf.size() * mb;
   std::printf("  target (issue #13) 10k-face PDF export at dE2000 <= %.3g: %.3f s wall (< 1 s) %s (process CPU %.3f s),"
@@ -91,6 +94,15 @@ void run(const char* name, const Mesh& mesh) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 && std::strcmp(argv[1], "--against") == 0) {
+#ifdef SURF2D_EXE
+    const int runs = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
+    return bench::convert_side_by_side(SURF2D_EXE, argv[2], runs);
+#else
+    std::fprintf(stderr, "--against needs the surf2d command (not built)\n");
+    return 2;
+#endif
+  }
   if (argc > 1 && std::strcmp(argv[1], "--profile") == 0) {
     // One serial build + PDF of the 10k-face grid (or the irregular mesh with
     // "--profile irregular"), for perf / callgrind.
@@ -99,6 +111,7 @@ int main(int argc, char** argv) {
     const int threads = argc > 3 && std::strcmp(argv[3], "parallel") == 0 ? 0 : 1;
     VectorExportOptions vo;
     vo.threads = threads;
+    vo.adaptive_levels = !(argc > 3 && std::strcmp(argv[3], "uniform") == 0);
     PdfOptions po;
     po.threads = threads;
     VectorSurface s;
