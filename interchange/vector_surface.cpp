@@ -485,14 +485,23 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       break;
     }
     bool went_back = false;
+    SplitScratch scratch;
     for (int f = 0; f < nf; ++f) {
       if (!failed[f]) continue;
-      if (coarse_of[f] >= 0) went_back = split_back(coarse_of[f]) || went_back;
-      else
-        for (int side = 0; side < 4; ++side) {
-          const int g = across(f, side);
-          if (g >= 0 && coarse_of[g] >= 0) went_back = split_back(coarse_of[g]) || went_back;
-        }
+      if (coarse_of[f] >= 0) {
+        went_back = split_back(coarse_of[f]) || went_back;
+        continue;
+      }
+      bool beside = false;
+      for (int side = 0; side < 4; ++side) {
+        const int g = across(f, side);
+        if (g >= 0 && coarse_of[g] >= 0) beside = split_back(coarse_of[g]) || beside;
+      }
+      if (beside) {  // (its failure may come from the coarse side's colours: start it afresh)
+        estimate(f, scratch);
+        centre_only[f] = 0;
+        went_back = true;
+      }
     }
     if (went_back) {
       find_chords();

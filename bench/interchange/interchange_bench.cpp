@@ -15,6 +15,7 @@
 #include "cli_side_by_side.h"
 #include "tests/meshes/meshes.h"
 #include "gradmesh/view.h"
+#include "halfedge/io.h"
 #include "interchange/cairo_export.h"
 #include "interchange/svg_export.h"
 #include "interchange/vector_export.h"
@@ -94,6 +95,11 @@ void run(const char* name, const Mesh& mesh) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 && std::strcmp(argv[1], "--write") == 0) {  // the two 10k-face meshes, for the command line
+    write_mesh(test::jittered_grid(100, 100, 1000, 1000, 7), std::string(argv[2]) + "/jittered_grid.gmesh.json");
+    write_mesh(test::irregular_mesh(100, 1000, 11), std::string(argv[2]) + "/irregular.gmesh.json");
+    return 0;
+  }
   if (argc > 2 && std::strcmp(argv[1], "--against") == 0) {
 #ifdef SURF2D_EXE
     const int runs = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;

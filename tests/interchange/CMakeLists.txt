@@ -1,6 +1,6 @@
 find_package(ZLIB REQUIRED)
 surf2d_test(interchange_tests
-  SOURCES test_vector.cpp
+  SOURCES test_vector.cpp test_vector_adaptive.cpp
   LIBS surf2d::interchange surf2d::subdivide surf2d::halfedge ZLIB::ZLIB surf2d_test_meshes)
 # Renders every export with poppler, MuPDF and Ghostscript (scripts/install-deps.sh).
 surf2d_test(interchange_client_tests
