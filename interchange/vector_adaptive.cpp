@@ -254,26 +254,18 @@ void add_t_junction_strip(const TensorPatches& patches, long long p, int side, T
       const double w = (r == 0 || r == 3 ? 1.0 : 3.0) * (c == 0 || c == 3 ? 1.0 : 3.0) / 64;
       centre = centre + pt(r, c) * w;
     }
-  // Does the side bend towards the coarse face anywhere (its centre of
-  // curvature on the coarse side)? Chords of a curve lie on that side, so
-  // the viewers' chords of the coarse side lie inside the coarse face,
-  // further from the curve than the fine sides' shorter chords: a sliver
-  // between them that neither covers.
-  bool towards = false;
-  const double scale = std::max(1e-300, norm(B[3] - B[0]) + norm(centre - B[0]));
+  // Every T-junction side gets a strip. Viewers draw each patch side as
+  // chords at their own parameters: where the side bends towards the coarse
+  // face the coarse side's longer chords lie further inside than the fine
+  // sides' (a sliver of the width of the chords' sagitta), and even on a
+  // straight side the fine split points, rounded to the writer's grid, are a
+  // fraction of a grid step off the coarse chord (MuPDF at 4 x showed 6
+  // page-white pixels on the 144 T-junction sides of the test mesh with
+  // strips only where the side bends towards the coarse face).
   double h = 0;  // largest distance of an inner control point from the chord
   const Vec2 chord = B[3] - B[0];
   for (int k = 1; k < 3; ++k)
     h = std::max(h, std::fabs(cross(chord, B[k] - B[0])) / std::max(1e-300, norm(chord)));
-  for (int i = 0; i <= 16 && !towards; ++i) {
-    const double t = i / 16.0, s = 1 - t;
-    const Vec2 d1 = 3 * s * s * (B[1] - B[0]) + 6 * s * t * (B[2] - B[1]) + 3 * t * t * (B[3] - B[2]);
-    const Vec2 d2 = 6 * s * (B[2] - 2 * B[1] + B[0]) + 6 * t * (B[3] - 2 * B[2] + B[1]);
-    const Vec2 at = s * s * s * B[0] + 3 * s * s * t * B[1] + 3 * s * t * t * B[2] + t * t * t * B[3];
-    const double bend = cross(d1, d2), inward = cross(d1, centre - at);
-    towards = bend * inward > 0 && std::fabs(bend) > 1e-9 * std::pow(norm(d1), 3) / scale;
-  }
-  if (!towards) return;
   // A strip of the coarse patch straddling the side, painted under the
   // surface: its own sides lie eps inside and outside, far from the sliver.
   const double depth = 2 * norm(centre - 0.5 * (B[0] + B[3]));

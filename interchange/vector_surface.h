@@ -125,10 +125,10 @@ struct FacePatchLayout {
 struct VectorSurface {
   TensorPatches patches;
   /// Painted first, under `patches` (adaptive levels): a strip of the coarse
-  /// patch across each T-junction side that bends towards the coarse face.
-  /// Viewers approximate each patch side by chords at their own parameters;
-  /// chords lie on a curve's concave side, and there the coarse side's longer
-  /// chords leave a sliver that the fine sides' chords do not cover; the strip (the same surface, its own sides far
+  /// patch across each T-junction side. Viewers approximate each patch side
+  /// by chords at their own parameters: the coarse side's longer chords (and
+  /// the fine split points rounded to the writer's grid) leave slivers that
+  /// the fine sides' chords do not cover; the strip (the same surface, its own sides far
   /// from the sliver) fills it. Hidden everywhere else.
   TensorPatches underlay;
   /// Per face of the patch level (report.level), in face order.

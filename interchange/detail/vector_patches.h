@@ -231,8 +231,7 @@ CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule,
                               const ColorSpaceOps& ops, double allowed, int threads);
 
 /// Appends to `strips` the strip under side `side` of coarse patch p of
-/// `patches` (a T-junction side), when that side bends towards the coarse
-/// face somewhere: the coarse patch over a band of the parameter across the
+/// `patches` (a T-junction side): the coarse patch over a band of the parameter across the
 /// side (eps inside, eps outside, eps from the side's curvature), with its
 /// bilinear colours there (VectorSurface::underlay).
 void add_t_junction_strip(const TensorPatches& patches, long long p, int side, TensorPatches& strips);

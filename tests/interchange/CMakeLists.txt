@@ -4,7 +4,7 @@ surf2d_test(interchange_tests
   LIBS surf2d::interchange surf2d::subdivide surf2d::halfedge ZLIB::ZLIB surf2d_test_meshes)
 # Renders every export with poppler, MuPDF and Ghostscript (scripts/install-deps.sh).
 surf2d_test(interchange_client_tests
-  SOURCES test_clients.cpp
+  SOURCES test_clients.cpp test_clients_adaptive.cpp
   LIBS surf2d::interchange surf2d::gradmesh surf2d::edits)
 # The importers: SVG mesh gradients, the research tools' dialects, layers.
 surf2d_test(interchange_import_tests
