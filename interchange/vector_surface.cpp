@@ -423,6 +423,25 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     }
     return true;
   };
+  // A coarse face pays a strip under each T-junction side (VectorSurface::
+  // underlay): with three or four fine neighbours it saves nothing (1 + 3 or
+  // 1 + 4 patches for 4), so it goes back to its children, until none is left.
+  bool thinned = false;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int m = 0; m < coarse.size(); ++m) {
+      const int c0 = coarse.first_child[m];
+      if (coarse_of[c0] != m) continue;
+      int fine = 0;
+      for (int side = 0; side < 4; ++side) {
+        const int g = across(c0 + side, 0);
+        fine += g >= 0 && coarse_of[g] < 0;
+      }
+      if (fine >= 3) changed = split_back(m) || changed;
+    }
+    thinned = thinned || changed;
+  }
+  if (thinned) find_chords();
   for (int round = 0, extra = 0; round < kMaxRounds + extra; ++round) {
     std::fill(count.begin(), count.end(), 1);
     for (int f = 0; f < nf; ++f) {
