@@ -242,39 +242,41 @@ void repar(const double q[4], double t0, double t1, double out[4]) {
 
 }  // namespace
 
-void add_t_junction_strip(const TensorPatches& patches, long long p, int side, TensorPatches& strips) {
+void add_t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, TensorPatches& underlay) {
+  if (t_sides == 0) return;
   const double* xy = patches.xy.data() + 32 * p;
   auto pt = [&](int r, int c) { return Vec2{xy[2 * (4 * r + c)], xy[2 * (4 * r + c) + 1]}; };
-  Vec2 B[4];
-  for (int k = 0; k < 4; ++k) B[k] = pt(kEdgeR[side][k], kEdgeC[side][k]);
-  // The centre of the patch (its (1/2, 1/2) point) is on the coarse side.
+  // The centre of the patch (its (1/2, 1/2) point).
   Vec2 centre{0, 0};
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) {
       const double w = (r == 0 || r == 3 ? 1.0 : 3.0) * (c == 0 || c == 3 ? 1.0 : 3.0) / 64;
       centre = centre + pt(r, c) * w;
     }
-  // Every T-junction side gets a strip. Viewers draw each patch side as
+  // Every T-junction side is covered. Viewers draw each patch side as
   // chords at their own parameters: where the side bends towards the coarse
   // face the coarse side's longer chords lie further inside than the fine
   // sides' (a sliver of the width of the chords' sagitta), and even on a
   // straight side the fine split points, rounded to the writer's grid, are a
   // fraction of a grid step off the coarse chord (MuPDF at 4 x showed 6
-  // page-white pixels on the 144 T-junction sides of the test mesh with
-  // strips only where the side bends towards the coarse face).
-  double h = 0;  // largest distance of an inner control point from the chord
-  const Vec2 chord = B[3] - B[0];
-  for (int k = 1; k < 3; ++k)
-    h = std::max(h, std::fabs(cross(chord, B[k] - B[0])) / std::max(1e-300, norm(chord)));
-  // A strip of the coarse patch straddling the side, painted under the
-  // surface: its own sides lie eps inside and outside, far from the sliver.
-  const double depth = 2 * norm(centre - 0.5 * (B[0] + B[3]));
-  const double eps = std::clamp(depth > 0 ? 4 * h / depth : 0.25, 0.02, 0.25);
-  double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
-  if (side == 0) v0 = -eps, v1 = eps;
-  if (side == 2) v0 = 1 - eps, v1 = 1 + eps;
-  if (side == 3) u0 = -eps, u1 = eps;
-  if (side == 1) u0 = 1 - eps, u1 = 1 + eps;
+  // page-white pixels on the 144 T-junction sides of the test mesh when only
+  // sides bending towards the coarse face were covered).
+  // The coarse patch's polynomial over its domain extended by eps beyond
+  // each T-junction side (eps from the side's sagitta h, 0.02 .. 0.25 of the
+  // face): its own sides there lie far from the slivers; hidden elsewhere.
+  double ext[4] = {0, 0, 0, 0};
+  for (int side = 0; side < 4; ++side) {
+    if (!(t_sides & (1u << side))) continue;
+    Vec2 B[4];
+    for (int k = 0; k < 4; ++k) B[k] = pt(kEdgeR[side][k], kEdgeC[side][k]);
+    double h = 0;  // largest distance of an inner control point from the chord
+    const Vec2 chord = B[3] - B[0];
+    for (int k = 1; k < 3; ++k)
+      h = std::max(h, std::fabs(cross(chord, B[k] - B[0])) / std::max(1e-300, norm(chord)));
+    const double depth = 2 * norm(centre - 0.5 * (B[0] + B[3]));
+    ext[side] = std::clamp(depth > 0 ? 4 * h / depth : 0.25, 0.02, 0.25);
+  }
+  const double u0 = -ext[3], u1 = 1 + ext[1], v0 = -ext[0], v1 = 1 + ext[2];
   double tmp[4][4][2], out[4][4][2];
   for (int ch = 0; ch < 2; ++ch) {
     for (int r = 0; r < 4; ++r) {
@@ -292,14 +294,14 @@ void add_t_junction_strip(const TensorPatches& patches, long long p, int side, T
   }
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c)
-      for (int ch = 0; ch < 2; ++ch) strips.xy.push_back(out[r][c][ch]);
-  // Corner colours: the coarse patch's bilinear colour at the strip's corners.
+      for (int ch = 0; ch < 2; ++ch) underlay.xy.push_back(out[r][c][ch]);
+  // Corner colours: the coarse patch's bilinear colour at the extended corners.
   const float* rgb = patches.rgb.data() + 12 * p;
   const double cu[4] = {u0, u1, u1, u0}, cv[4] = {v0, v0, v1, v1};
   for (int k = 0; k < 4; ++k)
     for (int ch = 0; ch < 3; ++ch) {
       const double a = rgb[ch] * (1 - cu[k]) + rgb[3 + ch] * cu[k], b = rgb[9 + ch] * (1 - cu[k]) + rgb[6 + ch] * cu[k];
-      strips.rgb.push_back(static_cast<float>(std::clamp(a * (1 - cv[k]) + b * cv[k], 0.0, 1.0)));
+      underlay.rgb.push_back(static_cast<float>(std::clamp(a * (1 - cv[k]) + b * cv[k], 0.0, 1.0)));
     }
 }
 

@@ -423,9 +423,10 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     }
     return true;
   };
-  // A coarse face pays a strip under each T-junction side (VectorSurface::
-  // underlay): with three or four fine neighbours it saves nothing (1 + 3 or
-  // 1 + 4 patches for 4), so it goes back to its children, until none is left.
+  // A coarse face beside fine faces pays an extended copy of itself under
+  // the surface (VectorSurface::underlay): with three or four fine
+  // neighbours it would save little, so it goes back to its children (fewer
+  // T-junctions), until none is left.
   bool thinned = false;
   for (bool changed = true; changed;) {
     changed = false;
@@ -619,10 +620,12 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   for (int m = 0; m < coarse.size(); ++m) {  // (serial, in order: the same bits whatever the threads)
     const int c0 = coarse.first_child[m];
     if (coarse_of[c0] != m) continue;
+    unsigned t_sides = 0;
     for (int side = 0; side < 4; ++side) {
       const int g = across(c0 + side, 0);
-      if (g >= 0 && coarse_of[g] < 0) add_t_junction_strip(out.patches, patch_off[c0], side, out.underlay);
+      if (g >= 0 && coarse_of[g] < 0) t_sides |= 1u << side;
     }
+    add_t_junction_underlay(out.patches, patch_off[c0], t_sides, out.underlay);
   }
   out.faces.resize(nf);
   for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};

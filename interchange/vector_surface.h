@@ -124,12 +124,13 @@ struct FacePatchLayout {
 
 struct VectorSurface {
   TensorPatches patches;
-  /// Painted first, under `patches` (adaptive levels): a strip of the coarse
-  /// patch across each T-junction side. Viewers approximate each patch side
+  /// Painted first, under `patches` (adaptive levels): each coarse patch
+  /// with T-junction sides, extended a little beyond them. Viewers approximate each patch side
   /// by chords at their own parameters: the coarse side's longer chords (and
   /// the fine split points rounded to the writer's grid) leave slivers that
-  /// the fine sides' chords do not cover; the strip (the same surface, its own sides far
-  /// from the sliver) fills it. Hidden everywhere else.
+  /// the fine sides' chords do not cover; the extended patch (the same
+  /// polynomial, its own sides far from the slivers) fills them. Hidden
+  /// everywhere else.
   TensorPatches underlay;
   /// Per face of the patch level (report.level), in face order.
   std::vector<FacePatchLayout> faces;

@@ -230,11 +230,10 @@ struct CoarseFaces {
 CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule, const BezierPatches& fine,
                               const ColorSpaceOps& ops, double allowed, int threads);
 
-/// Appends to `strips` the strip under side `side` of coarse patch p of
-/// `patches` (a T-junction side): the coarse patch over a band of the parameter across the
-/// side (eps inside, eps outside, eps from the side's curvature), with its
-/// bilinear colours there (VectorSurface::underlay).
-void add_t_junction_strip(const TensorPatches& patches, long long p, int side, TensorPatches& strips);
+/// Appends to `underlay` coarse patch p of `patches` extended beyond its
+/// T-junction sides (bit s of t_sides: side s), by an eps from each side's
+/// curvature, with its bilinear colours there (VectorSurface::underlay).
+void add_t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, TensorPatches& underlay);
 
 PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                            const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
