@@ -49,7 +49,9 @@ std::string VectorExportReport::summary() const {
   os << "patch level " << level << ": " << faces << " faces (" << exact_faces << " exact, " << approximate_faces
      << " approximated";
   if (coarse_faces > 0) os << "; " << 4 * coarse_faces << " of them as " << coarse_faces << " level-" << level - 1 << " patches";
-  os << "), " << patches << " patches (largest split " << max_split << "); colour error <= dE2000 "
+  os << "), " << patches << " patches";
+  if (underlay_patches > 0) os << " (+ " << underlay_patches << " under T-junctions)";
+  os << " (largest split " << max_split << "); colour error <= dE2000 "
      << fmt(color_error) << " (tolerance " << fmt(tolerance) << ")";
   if (approximate_faces > 0) os << ", of which approximation dE2000 " << fmt(approximation_color_error);
   if (folded_faces > 0) os << ", " << folded_faces << " approximated faces fold";
@@ -698,6 +700,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   rep.approximate_faces = 0;
   for (int f = 0; f < nf; ++f) rep.approximate_faces += patches.exact[f] ? 0 : 1;
   rep.exact_faces = nf - rep.approximate_faces;
+  rep.underlay_patches = out.underlay.size();
   rep.coarse_faces = 0;
   for (int m = 0; m < coarse.size(); ++m) rep.coarse_faces += coarse_of[coarse.first_child[m]] == m;
   rep.patches = patch_off[nf];

@@ -75,6 +75,7 @@ struct VectorExportReport {
   /// children (VectorExportOptions::adaptive_levels); 4 * coarse_faces of the
   /// `faces` write no patch of their own.
   int coarse_faces = 0;
+  long long underlay_patches = 0;  ///< VectorSurface::underlay's, written besides `patches`
   long long patches = 0;         ///< tensor patches written
   int max_split = 1;             ///< largest split count of a face side
   double tolerance = 1.0;        ///< colour tolerance asked for
