@@ -1,10 +1,12 @@
 #pragma once
 // A quad mesh with one extraordinary vertex: five k x k parallelogram
 // sectors around a valence-5 centre (every other interior vertex has valence
-// 4), with a smooth sRGB colour. For the per-face patch level tests.
+// 4), with a smooth sRGB colour, validated. For the per-face patch level tests.
 #include <cmath>
 
 #include "halfedge/mesh.h"
+#include "halfedge/validate.h"
+#include "subdivide/refine.h"
 
 namespace surf2d::test {
 
@@ -35,7 +37,15 @@ inline Mesh one_extraordinary_vertex(int k = 6, double radius = 150) {
     for (int j = 0; j < k; ++j)
       for (int i = 0; i < k; ++i) m.add_face({v[i][j], v[i + 1][j], v[i + 1][j + 1], v[i][j + 1]});
   }
+  validate(m, "one extraordinary vertex");
   return m;
+}
+
+/// The scheme the tests export it with (level 0 is a patch level).
+inline RefineOptions catmull_clark() {
+  RefineOptions ro;
+  ro.scheme = Scheme::CatmullClark;
+  return ro;
 }
 
 }  // namespace surf2d::test

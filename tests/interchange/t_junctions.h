@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "core/types.h"
@@ -90,6 +91,31 @@ inline bool covered_by_pieces(const Cubic& coarse, const std::vector<Cubic>& sid
   if (spans.size() < 2 || reached < 1 - 1e-9) return false;
   for (const Span& s : spans) used->push_back(s.k);
   return true;
+}
+
+/// The inner patch sides seen once (`once`): which are explained (a
+/// T-junction side covered by others, or a piece of one), and how many
+/// T-junction sides there are.
+struct OnceSides {
+  std::vector<std::uint8_t> explained;
+  int t_sides = 0;
+  int uncovered() const {
+    int n = 0;
+    for (auto e : explained) n += !e;
+    return n;
+  }
+};
+inline OnceSides explain_once_sides(const std::vector<Cubic>& once, double eps) {
+  OnceSides out;
+  out.explained.assign(once.size(), 0);
+  for (size_t k = 0; k < once.size(); ++k) {
+    std::vector<size_t> pieces;
+    if (!covered_by_pieces(once[k], once, k, eps, &pieces)) continue;
+    ++out.t_sides;
+    out.explained[k] = 1;
+    for (size_t q : pieces) out.explained[q] = 1;
+  }
+  return out;
 }
 
 }  // namespace surf2d::test

@@ -11,7 +11,6 @@
 #include "gradmesh/png.h"
 #include "gradmesh/render.h"
 #include "gradmesh/view.h"
-#include "halfedge/validate.h"
 #include "interchange/vector_export.h"
 #include "interchange/vector_surface.h"
 #include "one_ev_mesh.h"
@@ -42,10 +41,8 @@ long long page_showing(const Rgb& ref, const Rgb& img, const std::vector<char>& 
 }  // namespace
 
 TEST(ClientsAdaptive, NoCrackAndTheSamePictureAsOneLevel) {
-  Mesh m = test::one_extraordinary_vertex();
-  validate(m, "one extraordinary vertex");
-  RefineOptions refine;
-  refine.scheme = Scheme::CatmullClark;
+  const Mesh m = test::one_extraordinary_vertex();
+  const RefineOptions refine = test::catmull_clark();
   const int W = 320;
   RenderOptions ro;
   ro.width = W;

@@ -275,20 +275,12 @@ TEST(VectorSurface, WatertightBitIdenticalEdgesAndOutline) {
     std::vector<test::Cubic> inner_once;
     for (const auto& [key, list] : edges)
       if (list.size() == 1 && !outline_keys.count(key)) inner_once.push_back(list[0]);
-    std::vector<std::uint8_t> explained(inner_once.size(), 0);
-    size_t t_sides = 0;
-    const double eps = 1e-9 * std::max(s.bounds.x1 - s.bounds.x0, s.bounds.y1 - s.bounds.y0);
-    for (size_t k = 0; k < inner_once.size(); ++k) {
-      std::vector<size_t> pieces;
-      if (!test::covered_by_pieces(inner_once[k], inner_once, k, eps, &pieces)) continue;
-      ++t_sides;
-      explained[k] = 1;
-      for (size_t q : pieces) explained[q] = 1;
-    }
-    for (size_t k = 0; k < inner_once.size(); ++k)
-      EXPECT_TRUE(explained[k]) << name << ": an inner patch side that is neither shared nor a covered T-junction";
+    const test::OnceSides sides =
+        test::explain_once_sides(inner_once, 1e-9 * std::max(s.bounds.x1 - s.bounds.x0, s.bounds.y1 - s.bounds.y0));
+    const int t_sides = sides.t_sides;
+    EXPECT_EQ(sides.uncovered(), 0) << name << ": inner patch sides that are neither shared nor covered T-junctions";
     EXPECT_EQ(once, outline_segments + inner_once.size()) << name;
-    if (s.report.coarse_faces > 0) EXPECT_GT(t_sides, 0u) << name << ": " << s.report.summary();
+    if (s.report.coarse_faces > 0) EXPECT_GT(t_sides, 0) << name << ": " << s.report.summary();
     std::cerr << name << ": " << s.report.summary() << "; " << t_sides << " T-junction sides\n";
     const size_t loops_expected = name == "annulus" ? 2 : 1;
     EXPECT_EQ(s.outline.size(), loops_expected) << name;

@@ -8,7 +8,6 @@
 #include <map>
 
 #include "dense_check.h"
-#include "halfedge/validate.h"
 #include "interchange/vector_surface.h"
 #include "one_ev_mesh.h"
 #include "t_junctions.h"
@@ -46,28 +45,16 @@ std::pair<int, int> uncovered_sides(const VectorSurface& s) {
   std::vector<test::Cubic> once;
   for (const auto& [k, list] : by_ends)
     if (list.size() == 1) once.push_back(list[0]);
-  std::vector<std::uint8_t> explained(once.size(), 0);
-  const double eps = 1e-9 * std::max(s.bounds.x1 - s.bounds.x0, s.bounds.y1 - s.bounds.y0);
-  int t_sides = 0;
-  for (size_t k = 0; k < once.size(); ++k) {
-    std::vector<size_t> pieces;
-    if (!test::covered_by_pieces(once[k], once, k, eps, &pieces)) continue;
-    ++t_sides;
-    explained[k] = 1;
-    for (size_t q : pieces) explained[q] = 1;
-  }
-  int uncovered = 0;
-  for (auto e : explained) uncovered += !e;
-  return {uncovered, t_sides};
+  const test::OnceSides sides =
+      test::explain_once_sides(once, 1e-9 * std::max(s.bounds.x1 - s.bounds.x0, s.bounds.y1 - s.bounds.y0));
+  return {sides.uncovered(), sides.t_sides};
 }
 
 }  // namespace
 
 TEST(AdaptiveLevels, OneExtraordinaryVertexNeedsFewerPatchesWithinTheBound) {
-  Mesh m = test::one_extraordinary_vertex();
-  validate(m, "one extraordinary vertex");
-  RefineOptions ro;
-  ro.scheme = Scheme::CatmullClark;
+  const Mesh m = test::one_extraordinary_vertex();
+  const RefineOptions ro = test::catmull_clark();
   const VectorSurface one = build(m, ro, false), adaptive = build(m, ro, true);
   ASSERT_TRUE(one.report.met) << one.report.summary();
   ASSERT_TRUE(adaptive.report.met) << adaptive.report.summary();
@@ -98,10 +85,8 @@ TEST(AdaptiveLevels, OneExtraordinaryVertexNeedsFewerPatchesWithinTheBound) {
 }
 
 TEST(AdaptiveLevels, SerialEqualsParallelAndCoarseFacesAreLocated) {
-  Mesh m = test::one_extraordinary_vertex(5);
-  validate(m, "one extraordinary vertex");
-  RefineOptions ro;
-  ro.scheme = Scheme::CatmullClark;
+  const Mesh m = test::one_extraordinary_vertex(5);
+  const RefineOptions ro = test::catmull_clark();
   const VectorSurface a = build(m, ro, true, 1), b = build(m, ro, true, 2);
   ASSERT_GT(a.report.coarse_faces, 0);
   ASSERT_EQ(a.patches.xy.size(), b.patches.xy.size());
