@@ -16,6 +16,7 @@ surf2d_library(interchange
     vector_surface.cpp
     vector_patch_level.cpp
     vector_adaptive.cpp
+    vector_chords.cpp
     vector_colour_errors.cpp
     vector_skirt.cpp
     patch_stream.cpp

@@ -2,8 +2,10 @@
 // patches of the refined mesh at level L (colours from the value mesh with
 // corner colours), their approximated faces checked against exact limit
 // samples in image space, one level deeper while that error is too large or
-// a face folds.
+// a face folds. Also the report line and the first patch level.
 #include <algorithm>
+#include <cstdio>
+#include <sstream>
 #include <cmath>
 #include <span>
 #include <string>
@@ -13,8 +15,17 @@
 #include "core/progress.h"
 #include "interchange/colour_difference.h"
 #include "interchange/detail/vector_patches.h"
+#include "subdivide/sharpness.h"
 
 namespace surf2d::detail::vector_export {
+
+int first_cc(Scheme s) { return s == Scheme::Ternary ? 1 : s == Scheme::Binary ? 2 : 0; }
+
+std::string format_g3(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 
 PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                            const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
@@ -152,3 +163,40 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
 }
 
 }  // namespace surf2d::detail::vector_export
+
+namespace surf2d {
+
+using detail::vector_export::first_cc;
+using detail::vector_export::format_g3;
+
+std::string VectorExportReport::summary() const {
+  std::ostringstream os;
+  os << "patch level " << level << ": " << faces << " faces (" << exact_faces << " exact, " << approximate_faces
+     << " approximated";
+  if (coarse_faces > 0) os << "; " << 4 * coarse_faces << " of them as " << coarse_faces << " level-" << level - 1 << " patches";
+  os << "), " << patches << " patches";
+  if (underlay_patches > 0) os << " (+ " << underlay_patches << " under T-junctions)";
+  os << " (largest split " << max_split << "); colour error <= dE2000 "
+     << format_g3(color_error) << " (tolerance " << format_g3(tolerance) << ")";
+  if (approximate_faces > 0) os << ", of which approximation dE2000 " << format_g3(approximation_color_error);
+  if (folded_faces > 0) os << ", " << folded_faces << " approximated faces fold";
+  if (!met) os << " -- tolerance NOT met";
+  return os.str();
+}
+
+int first_patch_level(const Mesh& control, const Edits& edits, Scheme scheme) {
+  const int fc = first_cc(scheme);
+  int level = fc;
+  bool nonquad = false;
+  for (int f = 0; f < control.num_faces(); ++f) nonquad = nonquad || control.face_size(f) != 4;
+  if (nonquad && scheme != Scheme::Binary) level = fc + 1;
+  double max_s = 0;
+  for (const auto& [e, s] : control.sharpness)
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
+  for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
+  level = std::max(level, fc + static_cast<int>(std::ceil(max_s)));
+  return std::max(level, edits.max_level());
+}
+
+}  // namespace surf2d

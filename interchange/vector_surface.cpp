@@ -30,54 +30,13 @@
 #include "interchange/detail/vector_patches.h"
 
 namespace surf2d {
-namespace {
 
 using namespace detail::vector_export;
-
-int first_cc(Scheme s) { return s == Scheme::Ternary ? 1 : s == Scheme::Binary ? 2 : 0; }
-
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
-
-}  // namespace
-
-std::string VectorExportReport::summary() const {
-  std::ostringstream os;
-  os << "patch level " << level << ": " << faces << " faces (" << exact_faces << " exact, " << approximate_faces
-     << " approximated";
-  if (coarse_faces > 0) os << "; " << 4 * coarse_faces << " of them as " << coarse_faces << " level-" << level - 1 << " patches";
-  os << "), " << patches << " patches";
-  if (underlay_patches > 0) os << " (+ " << underlay_patches << " under T-junctions)";
-  os << " (largest split " << max_split << "); colour error <= dE2000 "
-     << fmt(color_error) << " (tolerance " << fmt(tolerance) << ")";
-  if (approximate_faces > 0) os << ", of which approximation dE2000 " << fmt(approximation_color_error);
-  if (folded_faces > 0) os << ", " << folded_faces << " approximated faces fold";
-  if (!met) os << " -- tolerance NOT met";
-  return os.str();
-}
-
-int first_patch_level(const Mesh& control, const Edits& edits, Scheme scheme) {
-  const int fc = first_cc(scheme);
-  int level = fc;
-  bool nonquad = false;
-  for (int f = 0; f < control.num_faces(); ++f) nonquad = nonquad || control.face_size(f) != 4;
-  if (nonquad && scheme != Scheme::Binary) level = fc + 1;
-  double max_s = 0;
-  for (const auto& [e, s] : control.sharpness)
-    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
-  for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
-    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
-  level = std::max(level, fc + static_cast<int>(std::ceil(max_s)));
-  return std::max(level, edits.max_level());
-}
 
 VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                                    const VectorExportOptions& opt, Warnings* warnings) {
   if (!(opt.tolerance > 0) || !std::isfinite(opt.tolerance))
-    throw ArgumentError("vector export: the colour tolerance must be a positive number (got " + fmt(opt.tolerance) +
+    throw ArgumentError("vector export: the colour tolerance must be a positive number (got " + format_g3(opt.tolerance) +
                         ")");
   if (opt.max_extra_levels < 0 || opt.max_extra_levels > 10)
     throw ArgumentError("vector export: max_extra_levels must be in 0..10");
@@ -321,93 +280,13 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       }
     });
   };
-  // Centre-only failures: a face whose bilinear colour fails only at
-  // sub-patch centres or corners is helped by a split in either direction,
-  // and a split grows a whole chord (every face along it). Greedy weighted
-  // set cover, serial and in index order (deterministic): repeatedly grow the
-  // chord that serves the most such faces per added patch (the sum of the
-  // other direction's counts along it); a face whose u or v chord already
-  // grows to its target (for an edge failure or another face) costs nothing.
+  // Centre-only failures: the chords that grow for them are chosen
+  // together, at the least patch cost (vector_chords.cpp).
   std::vector<std::uint8_t> centre_only(nf, 0);
   std::vector<int> target_u(nf, 0), target_v(nf, 0);
   auto choose_centre_splits = [&] {
-    std::vector<long long> chord_cost(ne, 0);  // patches per unit of count, by chord root
-    for (int f = 0; f < nf; ++f) {
-      if (coarse_of[f] >= 0) continue;
-      chord_cost[chord_u[f]] += b_of[f];
-      chord_cost[chord_v[f]] += a_of[f];
-    }
-    // The counts the chords grow to so far (edge failures' needs).
-    std::vector<int> grow_to(ne, 0);
-    for (int f = 0; f < nf; ++f) {
-      if (coarse_of[f] >= 0) continue;
-      grow_to[chord_u[f]] = std::max(grow_to[chord_u[f]], need_u[f]);
-      grow_to[chord_v[f]] = std::max(grow_to[chord_v[f]], need_v[f]);
-    }
-    std::vector<int> open;
-    for (int f = 0; f < nf; ++f)
-      if (centre_only[f] && grow_to[chord_u[f]] < target_u[f] && grow_to[chord_v[f]] < target_v[f]) open.push_back(f);
-      else if (centre_only[f]) {  // covered for free: record the need on the chord that grows anyway
-        if (grow_to[chord_u[f]] >= target_u[f]) need_u[f] = std::max(need_u[f], target_u[f]);
-        else need_v[f] = std::max(need_v[f], target_v[f]);
-      }
-    // Candidates: the open faces' chords, ordered by (ratio desc, chord asc)
-    // in a set that is updated as faces are served (each served face changes
-    // the gain and maybe the target of its other chord only): O(F log F) for
-    // F open faces, the same choices as re-scanning every candidate each step.
-    std::map<int, std::vector<int>> faces_of;  // chord -> open faces on it (u or v)
-    for (int f : open) {
-      faces_of[chord_u[f]].push_back(f);
-      if (chord_v[f] != chord_u[f]) faces_of[chord_v[f]].push_back(f);
-    }
-    struct Candidate {
-      int served = 0;
-      std::map<int, int> targets;  // count it must grow to -> open faces asking for it
-      double ratio = 0;
-    };
-    std::map<int, Candidate> cand;
-    auto target_on = [&](int f, int chord) { return chord_u[f] == chord ? target_u[f] : target_v[f]; };
-    auto ratio_of = [&](int chord, const Candidate& c) {
-      const int from = std::max(grow_to[chord], count[chord]);
-      const int to = c.targets.rbegin()->first;
-      const double cost = std::max(1.0, static_cast<double>(to - from) * static_cast<double>(chord_cost[chord]));
-      return c.served / cost;
-    };
-    std::set<std::pair<double, int>> order;  // (-ratio, chord)
-    for (const auto& [chord, fs] : faces_of) {
-      Candidate& c = cand[chord];
-      for (int f : fs) {
-        ++c.served;
-        ++c.targets[target_on(f, chord)];
-      }
-      c.ratio = ratio_of(chord, c);
-      order.insert({-c.ratio, chord});
-    }
-    std::vector<std::uint8_t> is_open(nf, 0);
-    for (int f : open) is_open[f] = 1;
-    while (!order.empty()) {
-      const int best = order.begin()->second;
-      order.erase(order.begin());
-      Candidate& cb = cand[best];
-      grow_to[best] = std::max(grow_to[best], cb.targets.rbegin()->first);
-      for (int f : faces_of[best]) {
-        if (!is_open[f]) continue;
-        is_open[f] = 0;
-        if (chord_u[f] == best) need_u[f] = std::max(need_u[f], target_u[f]);
-        else need_v[f] = std::max(need_v[f], target_v[f]);
-        const int other = chord_u[f] == best ? chord_v[f] : chord_u[f];
-        if (other == best) continue;
-        Candidate& co = cand[other];
-        order.erase({-co.ratio, other});
-        --co.served;
-        auto t = co.targets.find(target_on(f, other));
-        if (--t->second == 0) co.targets.erase(t);
-        if (co.served > 0) {
-          co.ratio = ratio_of(other, co);
-          order.insert({-co.ratio, other});
-        }
-      }
-    }
+    choose_centre_chords({nf, ne, chord_u, chord_v, a_of, b_of, count, coarse_of, centre_only, target_u, target_v,
+                          need_u, need_v});
   };
   // A coarse face that fails, or whose fine neighbour fails, goes back to
   // its four children (their chords join the others); such rounds do not
@@ -463,7 +342,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     }
     if (total > opt.max_patches)
       throw ArgumentError("vector export: " + std::to_string(total) + " patches would be needed for dE2000 " +
-                          fmt(tol) + " at level " + std::to_string(L) + " (limit " +
+                          format_g3(tol) + " at level " + std::to_string(L) + " (limit " +
                           std::to_string(opt.max_patches) + "); raise --tolerance");
     if (minimax) update_deltas();
     std::atomic<int> failures{0};
@@ -472,7 +351,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     // afterwards, serially, at the least patch cost (below).
     std::fill(centre_only.begin(), centre_only.end(), 0);
     std::fill(failed.begin(), failed.end(), 0);
-    ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + fmt(tol) +
+    ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + format_g3(tol) +
                                    (round ? " (round " + std::to_string(round + 1) + ")" : std::string()),
                                nf);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {

@@ -17,6 +17,7 @@
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/color.h"
@@ -30,6 +31,11 @@
 namespace surf2d::detail::vector_export {
 
 constexpr int W = 5;  // xy + 3 colour channels
+
+/// The first Catmull-Clark level of a scheme (after its special steps).
+int first_cc(Scheme s);
+/// "%.3g" (vector_patch_level.cpp).
+std::string format_g3(double x);
 
 /// Colour conversions of one working space.
 struct ColorSpaceOps {
@@ -216,6 +222,20 @@ struct PatchLevel {
   double pos_err = 0, approx_color = 0;
   int folds = 0;
 };
+/// Centre-only failures (faces that fail only at sub-patch centres or
+/// corners, `centre_only`, wanting target_u or target_v): grows, serially
+/// and in face order, the chords that serve them at the least patch cost
+/// (vector_chords.cpp); records the choice in need_u / need_v. Faces with
+/// coarse_of >= 0 take no part.
+struct CentreChords {
+  int nf, ne;
+  const std::vector<int>&chord_u, &chord_v, &a_of, &b_of, &count, &coarse_of;
+  const std::vector<std::uint8_t>& centre_only;
+  const std::vector<int>&target_u, &target_v;
+  std::vector<int>&need_u, &need_v;
+};
+void choose_centre_chords(const CentreChords& in);
+
 /// Per-face patch levels (vector_adaptive.cpp): the faces of level L - 1
 /// written as one patch instead of their four children of level L (regular
 /// interior quads whose quarters are the children's patches and whose
