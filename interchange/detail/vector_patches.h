@@ -1,11 +1,15 @@
 #pragma once
 // Internal (not installed): the Bezier patch arithmetic and the colour-error
 // model shared by the layers of the vector export (vector_surface.h):
-//   vector_surface.cpp        the pipeline: the first patch level, colour
-//                             splits shared along chords, the output lattice,
-//                             the outline, the report
+//   vector_surface.cpp        the pipeline: colour splits shared along
+//                             chords, the output lattice, the outline, the
+//                             report
 //   vector_patch_level.cpp    the patch level: patches of the refined mesh,
-//                             deeper while their approximation is too coarse
+//                             deeper while their approximation is too coarse;
+//                             the report line, the first patch level
+//   vector_adaptive.cpp       per-face patch levels: coarse faces of level
+//                             L - 1, their underlay under T-junctions, patch_at
+//   vector_chords.cpp         the chords that grow for centre-only failures
 //   vector_colour_errors.cpp  the bilinear-vs-bicubic colour errors of a split
 //   vector_skirt.cpp          the skirt outside the outline
 // The small kernels (patch evaluation, Newton inversion, cubic splits) stay
