@@ -2,9 +2,12 @@
 // patches of the refined mesh at level L (colours from the value mesh with
 // corner colours), their approximated faces checked against exact limit
 // samples in image space, one level deeper while that error is too large or
-// a face folds.
+// a face folds. Also the report line and the first patch level.
 #include <algorithm>
+#include <cstdio>
+#include <sstream>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,8 +15,17 @@
 #include "core/progress.h"
 #include "interchange/colour_difference.h"
 #include "interchange/detail/vector_patches.h"
+#include "subdivide/sharpness.h"
 
 namespace surf2d::detail::vector_export {
+
+int first_cc(Scheme s) { return s == Scheme::Ternary ? 1 : s == Scheme::Binary ? 2 : 0; }
+
+std::string format_g3(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 
 PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                            const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
@@ -76,13 +88,29 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
       negative += det < 0;
     }
     const double orientation = positive >= negative ? 1.0 : -1.0;
-    std::vector<double> samples = sample_limit(level, refine.corner_rule, values.data(), W, W, inexact, 2);
-    if (fvar) {  // the samples' colours from the value level, at the same parameters
-      const std::vector<double> vs = sample_limit(value_refiner->level_with_adjacency(L), CornerRule::Smooth,
-                                                  fvar_values.data(), 3, 3, inexact, 2);
-      for (size_t i = 0; i < vs.size() / 3; ++i)
-        for (int k = 0; k < 3; ++k) samples[i * W + 2 + k] = vs[3 * i + k];
-    }
+    // Exact samples in blocks of kSampleBlock faces (fixed blocks, whatever
+    // the threads: the same bits), in parallel: sample_limit refines each
+    // block's neighbourhood on its own, a smaller working set than all the
+    // approximated faces' at once (10k irregular mesh, 24,340 faces: 1.58 s
+    // serial in one call).
+    constexpr int kSampleBlock = 512, kSamplesPerFace = 25;
+    std::vector<double> samples(inexact.size() * kSamplesPerFace * W);
+    const int blocks = static_cast<int>((inexact.size() + kSampleBlock - 1) / kSampleBlock);
+    const Level* value_level = fvar ? &value_refiner->level_with_adjacency(L) : nullptr;
+    for_range(opt.threads, blocks, 1, [&](int b0, int b1) {
+      for (int blk = b0; blk < b1; ++blk) {
+        const size_t first = static_cast<size_t>(blk) * kSampleBlock;
+        const std::span<const int> part(inexact.data() + first, std::min<size_t>(kSampleBlock, inexact.size() - first));
+        const std::vector<double> s = sample_limit(level, refine.corner_rule, values.data(), W, W, part, 2);
+        std::copy(s.begin(), s.end(), samples.begin() + static_cast<std::ptrdiff_t>(first * kSamplesPerFace * W));
+        if (fvar) {  // the samples' colours from the value level, at the same parameters
+          const std::vector<double> vs = sample_limit(*value_level, CornerRule::Smooth,
+                                                      fvar_values.data(), 3, 3, part, 2);
+          for (size_t i = 0; i < vs.size() / 3; ++i)
+            for (int k = 0; k < 3; ++k) samples[(first * kSamplesPerFace + i) * W + 2 + k] = vs[3 * i + k];
+        }
+      }
+    });
     approx_err.assign(level.num_faces(), 0.0);
     // Image-space error: for each exact limit sample (position X, colour C),
     // the patch point at X (Newton from the sample's parameters) should have
@@ -135,3 +163,40 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
 }
 
 }  // namespace surf2d::detail::vector_export
+
+namespace surf2d {
+
+using detail::vector_export::first_cc;
+using detail::vector_export::format_g3;
+
+std::string VectorExportReport::summary() const {
+  std::ostringstream os;
+  os << "patch level " << level << ": " << faces << " faces (" << exact_faces << " exact, " << approximate_faces
+     << " approximated";
+  if (coarse_faces > 0) os << "; " << 4 * coarse_faces << " of them as " << coarse_faces << " level-" << level - 1 << " patches";
+  os << "), " << patches << " patches";
+  if (underlay_patches > 0) os << " (+ " << underlay_patches << " under T-junctions)";
+  os << " (largest split " << max_split << "); colour error <= dE2000 "
+     << format_g3(color_error) << " (tolerance " << format_g3(tolerance) << ")";
+  if (approximate_faces > 0) os << ", of which approximation dE2000 " << format_g3(approximation_color_error);
+  if (folded_faces > 0) os << ", " << folded_faces << " approximated faces fold";
+  if (!met) os << " -- tolerance NOT met";
+  return os.str();
+}
+
+int first_patch_level(const Mesh& control, const Edits& edits, Scheme scheme) {
+  const int fc = first_cc(scheme);
+  int level = fc;
+  bool nonquad = false;
+  for (int f = 0; f < control.num_faces(); ++f) nonquad = nonquad || control.face_size(f) != 4;
+  if (nonquad && scheme != Scheme::Binary) level = fc + 1;
+  double max_s = 0;
+  for (const auto& [e, s] : control.sharpness)
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
+  for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
+    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
+  level = std::max(level, fc + static_cast<int>(std::ceil(max_s)));
+  return std::max(level, edits.max_level());
+}
+
+}  // namespace surf2d

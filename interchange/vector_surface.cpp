@@ -30,50 +30,13 @@
 #include "interchange/detail/vector_patches.h"
 
 namespace surf2d {
-namespace {
 
 using namespace detail::vector_export;
-
-int first_cc(Scheme s) { return s == Scheme::Ternary ? 1 : s == Scheme::Binary ? 2 : 0; }
-
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
-
-}  // namespace
-
-std::string VectorExportReport::summary() const {
-  std::ostringstream os;
-  os << "patch level " << level << ": " << faces << " faces (" << exact_faces << " exact, " << approximate_faces
-     << " approximated), " << patches << " patches (largest split " << max_split << "); colour error <= dE2000 "
-     << fmt(color_error) << " (tolerance " << fmt(tolerance) << ")";
-  if (approximate_faces > 0) os << ", of which approximation dE2000 " << fmt(approximation_color_error);
-  if (folded_faces > 0) os << ", " << folded_faces << " approximated faces fold";
-  if (!met) os << " -- tolerance NOT met";
-  return os.str();
-}
-
-int first_patch_level(const Mesh& control, const Edits& edits, Scheme scheme) {
-  const int fc = first_cc(scheme);
-  int level = fc;
-  bool nonquad = false;
-  for (int f = 0; f < control.num_faces(); ++f) nonquad = nonquad || control.face_size(f) != 4;
-  if (nonquad && scheme != Scheme::Binary) level = fc + 1;
-  double max_s = 0;
-  for (const auto& [e, s] : control.sharpness)
-    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
-  for (const auto& [v, s] : control.corners)  // (semi-sharp corners resolve like creases)
-    if (std::isfinite(effective_sharpness(s))) max_s = std::max(max_s, s);
-  level = std::max(level, fc + static_cast<int>(std::ceil(max_s)));
-  return std::max(level, edits.max_level());
-}
 
 VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                                    const VectorExportOptions& opt, Warnings* warnings) {
   if (!(opt.tolerance > 0) || !std::isfinite(opt.tolerance))
-    throw ArgumentError("vector export: the colour tolerance must be a positive number (got " + fmt(opt.tolerance) +
+    throw ArgumentError("vector export: the colour tolerance must be a positive number (got " + format_g3(opt.tolerance) +
                         ")");
   if (opt.max_extra_levels < 0 || opt.max_extra_levels > 10)
     throw ArgumentError("vector export: max_extra_levels must be in 0..10");
@@ -138,18 +101,38 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     }
   }
 
-  // --- 3. Colour splits, shared along chords. ------------------------------
+  // --- 3. Per-face patch levels (vector_adaptive.cpp): regular faces of
+  // level L - 1 as one patch for their four children; then colour splits,
+  // shared along chords of the faces that stay at level L. ----------------
+  const bool minimax = opt.minimax_corners && !fvar;
+  CoarseFaces coarse;
+  if (opt.adaptive_levels && minimax && L - 1 >= first_cc(refine.scheme))
+    coarse = find_coarse_faces(*eval, L, refine.corner_rule, patches, ops, 0.9 * tol, opt.threads);
+  std::vector<int>& coarse_of = coarse.parent_of;
+  coarse_of.resize(nf, -1);
+  // A coarse face is carried by its first child; the other three write nothing.
+  auto absorbed = [&](int f) { return coarse_of[f] >= 0 && coarse.first_child[coarse_of[f]] != f; };
+  auto face_patch = [&](int f) { return coarse_of[f] >= 0 ? coarse.patches.point(coarse_of[f], 0, 0) : patches.point(f, 0, 0); };
+  auto across = [&](int f, int side) {
+    const int e = level.face_edges[level.face_offsets[f] + side];
+    return level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
+  };
   UnionFind uf(ne);
-  for (int f = 0; f < nf; ++f) {
+  auto unite_face = [&](int f) {
     const int b = level.face_offsets[f];
     uf.unite(level.face_edges[b], level.face_edges[b + 2]);
     uf.unite(level.face_edges[b + 1], level.face_edges[b + 3]);
-  }
+  };
+  for (int f = 0; f < nf; ++f)
+    if (coarse_of[f] < 0) unite_face(f);
   std::vector<int> chord_u(nf), chord_v(nf);
-  for (int f = 0; f < nf; ++f) {
-    chord_u[f] = uf.find(level.face_edges[level.face_offsets[f]]);
-    chord_v[f] = uf.find(level.face_edges[level.face_offsets[f] + 1]);
-  }
+  auto find_chords = [&] {
+    for (int f = 0; f < nf; ++f) {
+      chord_u[f] = uf.find(level.face_edges[level.face_offsets[f]]);
+      chord_v[f] = uf.find(level.face_edges[level.face_offsets[f] + 1]);
+    }
+  };
+  find_chords();
   std::vector<double> budget(nf);
   for (int f = 0; f < nf; ++f) budget[f] = std::max(0.1 * tol, tol - approx_err[f]);
   std::vector<int> need_u(nf, 1), need_v(nf, 1);
@@ -157,25 +140,27 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     if (err <= allowed) return 1;
     return static_cast<int>(std::ceil(std::sqrt(err / allowed)));
   };
-  const bool minimax = opt.minimax_corners && !fvar;
-  // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2.
+  // Initial estimate from the unsplit patch: error ~ E_u / a^2 + E_v / b^2
+  // (faces inside coarse faces: when they go back to their children).
+  auto estimate = [&](int f, SplitScratch& scratch) {
+    const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, 0.9 * budget[f], scratch, true);
+    const double sum = e.u + e.v;
+    const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
+    const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
+    const double gain = minimax ? 0.5 : 1.0;  // minimax corners halve the error of a smooth colour
+    // Aiming at 0.6 (not 0.45) of the budget: the first rounds then find
+    // the few faces that need more, and chords (whole strips of faces) are
+    // not widened for faces the model over-estimates (10k irregular mesh:
+    // 496,882 -> 427,357 patches; the grid is unchanged).
+    need_u[f] = model_need(gain * eu, 0.6 * budget[f]);
+    need_v[f] = model_need(gain * ev, 0.6 * budget[f]);
+    if (sum == 0 && gain * e.centre > 0.9 * budget[f])
+      need_u[f] = need_v[f] = model_need(gain * e.centre, 0.6 * budget[f]);
+  };
   for_range(opt.threads, nf, 512, [&](int f0, int f1) {
     SplitScratch scratch;
-    for (int f = f0; f < f1; ++f) {
-      const FaceErrors e = split_errors(patches.point(f, 0, 0), 1, 1, ops, 0.9 * budget[f], scratch, true);
-      const double sum = e.u + e.v;
-      const double eu = std::max(e.u, sum > 0 ? e.centre * e.u / sum : 0.0);
-      const double ev = std::max(e.v, sum > 0 ? e.centre * e.v / sum : 0.0);
-      const double gain = minimax ? 0.5 : 1.0;  // minimax corners halve the error of a smooth colour
-      // Aiming at 0.6 (not 0.45) of the budget: the first rounds then find
-      // the few faces that need more, and chords (whole strips of faces) are
-      // not widened for faces the model over-estimates (10k irregular mesh:
-      // 496,882 -> 427,357 patches; the grid is unchanged).
-      need_u[f] = model_need(gain * eu, 0.6 * budget[f]);
-      need_v[f] = model_need(gain * ev, 0.6 * budget[f]);
-      if (sum == 0 && gain * e.centre > 0.9 * budget[f])
-        need_u[f] = need_v[f] = model_need(gain * e.centre, 0.6 * budget[f]);
-    }
+    for (int f = f0; f < f1; ++f)
+      if (coarse_of[f] < 0) estimate(f, scratch);
   });
   std::vector<int> count(ne, 1);
   std::vector<FaceErrors> ferr(nf);
@@ -195,11 +180,14 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   std::vector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
   std::vector<std::vector<double>> exact_rgb(minimax ? nf : 0), residual(minimax ? nf : 0),
       corner_used(minimax ? nf : 0);
-  std::vector<double> delta;  // 3 per lattice corner
+  std::vector<double> delta;  // 3 per lattice corner (the colour itself where forced)
+  std::vector<std::uint8_t> forced;  // per lattice corner: a split point on a coarse face's side
   auto corner_id = [&](int f, int i, int j) -> long long {
     const int a = a_of[f], b = b_of[f], base = level.face_offsets[f];
     const bool ei = i == 0 || i == a, ej = j == 0 || j == b;
-    if (ei && ej) return level.face_verts[base + (j == 0 ? (i == 0 ? 0 : 1) : (i == a ? 2 : 3))];
+    const int k = j == 0 ? (i == 0 ? 0 : 1) : (i == a ? 2 : 3);
+    if (coarse_of[f] >= 0) return level.face_verts[level.face_offsets[f + k]];  // (child k's corner 0: parent corner k)
+    if (ei && ej) return level.face_verts[base + k];
     if (!ei && !ej) return nlv + edge_corner_off[ne] + face_corner_off[f] + static_cast<long long>(j - 1) * (a - 1) + (i - 1);
     const int side = j == 0 ? 0 : i == a ? 1 : j == b ? 2 : 3;
     const int n = side % 2 == 0 ? a : b;
@@ -208,14 +196,50 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     const bool forward = level.face_verts[base + side] == level.edge_verts[2 * e];
     return nlv + edge_corner_off[e] + (forward ? along : n - along) - 1;
   };
+  // T-junctions: the lattice corners on a coarse face's side where the fine
+  // face beside it splits the side (its midpoint, the fine edges' split
+  // points) take the coarse side's linear colour, so the colour is the same
+  // on both sides of the side; delta holds that colour itself there.
+  auto force_split_points = [&](long long n) {
+    forced.assign(static_cast<size_t>(n), 0);
+    for (int m = 0; m < coarse.size(); ++m) {
+      const int c0 = coarse.first_child[m];
+      if (coarse_of[c0] != m) continue;  // (split back into its children)
+      constexpr int kAt[4] = {0, 1, 3, 2};  // parent corner -> exact_rgb corner of the 1 x 1 face
+      for (int s = 0; s < 4; ++s) {
+        const int cs = c0 + s, cn = c0 + (s + 1) % 4;
+        const int g = across(cs, 0);
+        if (g < 0 || coarse_of[g] >= 0) continue;  // (a coarse neighbour: the same single cubic)
+        const int A = level.face_verts[level.face_offsets[cs]], B = level.face_verts[level.face_offsets[cn]];
+        const int M = level.face_verts[level.face_offsets[cs] + 1];
+        double ca[3], cb[3];
+        for (int k = 0; k < 3; ++k) {
+          ca[k] = std::clamp(exact_rgb[c0][3 * kAt[s] + k] + delta[3 * A + k], 0.0, 1.0);
+          cb[k] = std::clamp(exact_rgb[c0][3 * kAt[(s + 1) % 4] + k] + delta[3 * B + k], 0.0, 1.0);
+        }
+        auto set = [&](long long id, double t) {
+          forced[id] = 1;
+          for (int k = 0; k < 3; ++k) delta[3 * id + k] = (1 - t) * ca[k] + t * cb[k];
+        };
+        set(M, 0.5);
+        const int halves[2] = {level.face_edges[level.face_offsets[cs]], level.face_edges[level.face_offsets[cn] + 3]};
+        for (int h = 0; h < 2; ++h) {
+          const int e = halves[h], pieces = count[uf.find(e)];
+          const bool forward = level.edge_verts[2 * e] == (h == 0 ? A : M);
+          for (int q = 1; q < pieces; ++q)
+            set(nlv + edge_corner_off[e] + q - 1, 0.5 * h + 0.5 * (forward ? q : pieces - q) / pieces);
+        }
+      }
+    }
+  };
   auto update_deltas = [&] {
     for (int e = 0; e < ne; ++e) edge_corner_off[e + 1] = edge_corner_off[e] + count[uf.find(e)] - 1;
     for (int f = 0; f < nf; ++f)
-      face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(a_of[f] - 1) * (b_of[f] - 1);
+      face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(std::max(0, a_of[f] - 1)) * std::max(0, b_of[f] - 1);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       for (int f = f0; f < f1; ++f)
-        if (split_changed[f]) {  // (the residuals depend on the split only, not on the corner colours)
-          corner_residuals(patches.point(f, 0, 0), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
+        if (split_changed[f] && !absorbed(f)) {  // (the residuals depend on the split only, not on the corner colours)
+          corner_residuals(face_patch(f), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
           split_changed[f] = 0;
         }
     });
@@ -235,16 +259,19 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     for (long long id = 0; id < n; ++id)
       if (around[id] > 1)
         for (int k = 0; k < 3; ++k) delta[3 * id + k] /= around[id];
+    force_split_points(n);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       std::vector<double> adj;
       for (int f = f0; f < f1; ++f) {
+        if (absorbed(f)) continue;
         const int a = a_of[f], b = b_of[f];
         adj.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
         for (int j = 0; j <= b; ++j)
           for (int i = 0; i <= a; ++i) {
             const long long id = corner_id(f, i, j);
             const size_t at = (static_cast<size_t>(j) * (a + 1) + i) * 3;
-            for (int k = 0; k < 3; ++k) adj[at + k] = std::clamp(exact_rgb[f][at + k] + delta[3 * id + k], 0.0, 1.0);
+            for (int k = 0; k < 3; ++k)
+              adj[at + k] = forced[id] ? delta[3 * id + k] : std::clamp(exact_rgb[f][at + k] + delta[3 * id + k], 0.0, 1.0);
           }
         if (adj != corner_used[f]) {
           corner_used[f] = adj;
@@ -253,101 +280,61 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       }
     });
   };
-  // Centre-only failures: a face whose bilinear colour fails only at
-  // sub-patch centres or corners is helped by a split in either direction,
-  // and a split grows a whole chord (every face along it). Greedy weighted
-  // set cover, serial and in index order (deterministic): repeatedly grow the
-  // chord that serves the most such faces per added patch (the sum of the
-  // other direction's counts along it); a face whose u or v chord already
-  // grows to its target (for an edge failure or another face) costs nothing.
+  // Centre-only failures: the chords that grow for them are chosen
+  // together, at the least patch cost (vector_chords.cpp).
   std::vector<std::uint8_t> centre_only(nf, 0);
   std::vector<int> target_u(nf, 0), target_v(nf, 0);
   auto choose_centre_splits = [&] {
-    std::vector<long long> chord_cost(ne, 0);  // patches per unit of count, by chord root
-    for (int f = 0; f < nf; ++f) {
-      chord_cost[chord_u[f]] += b_of[f];
-      chord_cost[chord_v[f]] += a_of[f];
-    }
-    // The counts the chords grow to so far (edge failures' needs).
-    std::vector<int> grow_to(ne, 0);
-    for (int f = 0; f < nf; ++f) {
-      grow_to[chord_u[f]] = std::max(grow_to[chord_u[f]], need_u[f]);
-      grow_to[chord_v[f]] = std::max(grow_to[chord_v[f]], need_v[f]);
-    }
-    std::vector<int> open;
-    for (int f = 0; f < nf; ++f)
-      if (centre_only[f] && grow_to[chord_u[f]] < target_u[f] && grow_to[chord_v[f]] < target_v[f]) open.push_back(f);
-      else if (centre_only[f]) {  // covered for free: record the need on the chord that grows anyway
-        if (grow_to[chord_u[f]] >= target_u[f]) need_u[f] = std::max(need_u[f], target_u[f]);
-        else need_v[f] = std::max(need_v[f], target_v[f]);
-      }
-    // Candidates: the open faces' chords, ordered by (ratio desc, chord asc)
-    // in a set that is updated as faces are served (each served face changes
-    // the gain and maybe the target of its other chord only): O(F log F) for
-    // F open faces, the same choices as re-scanning every candidate each step.
-    std::map<int, std::vector<int>> faces_of;  // chord -> open faces on it (u or v)
-    for (int f : open) {
-      faces_of[chord_u[f]].push_back(f);
-      if (chord_v[f] != chord_u[f]) faces_of[chord_v[f]].push_back(f);
-    }
-    struct Candidate {
-      int served = 0;
-      std::map<int, int> targets;  // count it must grow to -> open faces asking for it
-      double ratio = 0;
-    };
-    std::map<int, Candidate> cand;
-    auto target_on = [&](int f, int chord) { return chord_u[f] == chord ? target_u[f] : target_v[f]; };
-    auto ratio_of = [&](int chord, const Candidate& c) {
-      const int from = std::max(grow_to[chord], count[chord]);
-      const int to = c.targets.rbegin()->first;
-      const double cost = std::max(1.0, static_cast<double>(to - from) * static_cast<double>(chord_cost[chord]));
-      return c.served / cost;
-    };
-    std::set<std::pair<double, int>> order;  // (-ratio, chord)
-    for (const auto& [chord, fs] : faces_of) {
-      Candidate& c = cand[chord];
-      for (int f : fs) {
-        ++c.served;
-        ++c.targets[target_on(f, chord)];
-      }
-      c.ratio = ratio_of(chord, c);
-      order.insert({-c.ratio, chord});
-    }
-    std::vector<std::uint8_t> is_open(nf, 0);
-    for (int f : open) is_open[f] = 1;
-    while (!order.empty()) {
-      const int best = order.begin()->second;
-      order.erase(order.begin());
-      Candidate& cb = cand[best];
-      grow_to[best] = std::max(grow_to[best], cb.targets.rbegin()->first);
-      for (int f : faces_of[best]) {
-        if (!is_open[f]) continue;
-        is_open[f] = 0;
-        if (chord_u[f] == best) need_u[f] = std::max(need_u[f], target_u[f]);
-        else need_v[f] = std::max(need_v[f], target_v[f]);
-        const int other = chord_u[f] == best ? chord_v[f] : chord_u[f];
-        if (other == best) continue;
-        Candidate& co = cand[other];
-        order.erase({-co.ratio, other});
-        --co.served;
-        auto t = co.targets.find(target_on(f, other));
-        if (--t->second == 0) co.targets.erase(t);
-        if (co.served > 0) {
-          co.ratio = ratio_of(other, co);
-          order.insert({-co.ratio, other});
-        }
-      }
-    }
+    choose_centre_chords({nf, ne, chord_u, chord_v, a_of, b_of, count, coarse_of, centre_only, target_u, target_v,
+                          need_u, need_v});
   };
-  for (int round = 0; round < kMaxRounds; ++round) {
+  // A coarse face that fails, or whose fine neighbour fails, goes back to
+  // its four children (their chords join the others); such rounds do not
+  // count against kMaxRounds (coarse faces only ever go back, so this ends).
+  std::vector<std::uint8_t> failed(nf, 0);
+  auto split_back = [&](int m) {
+    const int c0 = coarse.first_child[m];
+    if (coarse_of[c0] != m) return false;
+    SplitScratch scratch;
+    for (int c = c0; c < c0 + 4; ++c) {
+      coarse_of[c] = -1;
+      unite_face(c);
+      estimate(c, scratch);
+      dirty[c] = split_changed[c] = 1;
+    }
+    return true;
+  };
+  // A coarse face beside fine faces pays an extended copy of itself under
+  // the surface (VectorSurface::underlay): with three or four fine
+  // neighbours it would save little, so it goes back to its children (fewer
+  // T-junctions), until none is left.
+  bool thinned = false;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int m = 0; m < coarse.size(); ++m) {
+      const int c0 = coarse.first_child[m];
+      if (coarse_of[c0] != m) continue;
+      int fine = 0;
+      for (int side = 0; side < 4; ++side) {
+        const int g = across(c0 + side, 0);
+        fine += g >= 0 && coarse_of[g] < 0;
+      }
+      if (fine >= 3) changed = split_back(m) || changed;
+    }
+    thinned = thinned || changed;
+  }
+  if (thinned) find_chords();
+  for (int round = 0, extra = 0; round < kMaxRounds + extra; ++round) {
     std::fill(count.begin(), count.end(), 1);
     for (int f = 0; f < nf; ++f) {
+      if (coarse_of[f] >= 0) continue;
       count[chord_u[f]] = std::max(count[chord_u[f]], need_u[f]);
       count[chord_v[f]] = std::max(count[chord_v[f]], need_v[f]);
     }
     long long total = 0;
     for (int f = 0; f < nf; ++f) {
-      const int a = count[chord_u[f]], b = count[chord_v[f]];
+      const int a = coarse_of[f] < 0 ? count[chord_u[f]] : absorbed(f) ? 0 : 1;
+      const int b = coarse_of[f] < 0 ? count[chord_v[f]] : absorbed(f) ? 0 : 1;
       if (a != a_of[f] || b != b_of[f]) dirty[f] = split_changed[f] = 1;
       a_of[f] = a;
       b_of[f] = b;
@@ -355,7 +342,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     }
     if (total > opt.max_patches)
       throw ArgumentError("vector export: " + std::to_string(total) + " patches would be needed for dE2000 " +
-                          fmt(tol) + " at level " + std::to_string(L) + " (limit " +
+                          format_g3(tol) + " at level " + std::to_string(L) + " (limit " +
                           std::to_string(opt.max_patches) + "); raise --tolerance");
     if (minimax) update_deltas();
     std::atomic<int> failures{0};
@@ -363,20 +350,23 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     // splitting either direction helps, so which chords grow is chosen
     // afterwards, serially, at the least patch cost (below).
     std::fill(centre_only.begin(), centre_only.end(), 0);
-    ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + fmt(tol) +
+    std::fill(failed.begin(), failed.end(), 0);
+    ProgressStage fit_progress("fitting " + std::to_string(total) + " patches to dE2000 " + format_g3(tol) +
                                    (round ? " (round " + std::to_string(round + 1) + ")" : std::string()),
                                nf);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       fit_progress.add(f1 - f0);
       SplitScratch scratch;
       for (int f = f0; f < f1; ++f) {
-        if (!dirty[f]) continue;
+        if (!dirty[f] || absorbed(f)) continue;
         const double allowed = 0.9 * budget[f];
-        ferr[f] = split_errors(patches.point(f, 0, 0), a_of[f], b_of[f], ops, allowed, scratch, false,
+        ferr[f] = split_errors(face_patch(f), a_of[f], b_of[f], ops, allowed, scratch, false,
                                minimax ? corner_used[f].data() : nullptr, kCoarseAccept);
         dirty[f] = 0;
         if (ferr[f].max() <= allowed) continue;
         ++failures;
+        failed[f] = 1;
+        if (coarse_of[f] >= 0) continue;
         const FaceErrors& e = ferr[f];
         const double grow = std::max(1.2, std::sqrt(e.max() / (0.8 * budget[f])));
         const int grown_u = std::max(a_of[f] + 1, static_cast<int>(std::ceil(a_of[f] * grow)));
@@ -394,6 +384,29 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     if (failures == 0) {
       met_color = true;
       break;
+    }
+    bool went_back = false;
+    SplitScratch scratch;
+    for (int f = 0; f < nf; ++f) {
+      if (!failed[f]) continue;
+      if (coarse_of[f] >= 0) {
+        went_back = split_back(coarse_of[f]) || went_back;
+        continue;
+      }
+      bool beside = false;
+      for (int side = 0; side < 4; ++side) {
+        const int g = across(f, side);
+        if (g >= 0 && coarse_of[g] >= 0) beside = split_back(coarse_of[g]) || beside;
+      }
+      if (beside) {  // (its failure may come from the coarse side's colours: start it afresh)
+        estimate(f, scratch);
+        centre_only[f] = 0;
+        went_back = true;
+      }
+    }
+    if (went_back) {
+      find_chords();
+      extra = std::min(extra + 1, kMaxRounds);
     }
     choose_centre_splits();
   }
@@ -430,13 +443,15 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     std::vector<double> rows, lat;
     std::vector<Color3> corner_rgb;
     for (int f = f0; f < f1; ++f) {
+      if (absorbed(f)) continue;
       const int a = a_of[f], b = b_of[f];
       const int cols = 3 * a + 1, nrows = 3 * b + 1;
-      split_patch(patches.point(f, 0, 0), a, b, rows, lat);
+      split_patch(face_patch(f), a, b, rows, lat);
       auto at = [&](int r, int c) { return lat.data() + (static_cast<size_t>(r) * cols + c) * W; };
-      // Boundary lines from the canonical edge splits.
+      // Boundary lines from the canonical edge splits (a coarse face keeps
+      // its own sides: exact unions of the fine sides beside it).
       const int base = level.face_offsets[f];
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
         const int e = level.face_edges[base + i];
         const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
         const int n = (i % 2 == 0) ? a : b;
@@ -456,7 +471,8 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
           auto c = ops.srgb(at(3 * j, 3 * i) + 2);
           if (minimax) {
             const long long id = corner_id(f, i, j);
-            for (int k = 0; k < 3; ++k) c[k] = std::clamp(c[k] + delta[3 * id + k], 0.0, 1.0);
+            for (int k = 0; k < 3; ++k)
+              c[k] = forced[id] ? delta[3 * id + k] : std::clamp(c[k] + delta[3 * id + k], 0.0, 1.0);
           }
           corner_rgb[j * (a + 1) + i] = {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
         }
@@ -482,15 +498,26 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         }
     }
   });
+  for (int m = 0; m < coarse.size(); ++m) {  // (serial, in order: the same bits whatever the threads)
+    const int c0 = coarse.first_child[m];
+    if (coarse_of[c0] != m) continue;
+    unsigned t_sides = 0;
+    for (int side = 0; side < 4; ++side) {
+      const int g = across(c0 + side, 0);
+      if (g >= 0 && coarse_of[g] < 0) t_sides |= 1u << side;
+    }
+    add_t_junction_underlay(out.patches, patch_off[c0], t_sides, out.underlay);
+  }
   out.faces.resize(nf);
   for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
   out.neighbors.assign(nf, {-1, -1, -1, -1});
   for (int f = 0; f < nf; ++f) {
     const int base = level.face_offsets[f];
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
       const int e = level.face_edges[base + i];
       if (level.is_boundary_edge(e) || (fvar && seam[e])) continue;
       const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
+      if (coarse_of[g] >= 0) continue;  // (a T-junction side: no SVG grid spans it)
       const int gb = level.face_offsets[g];
       for (int t = 0; t < 4; ++t)
         if (level.face_edges[gb + t] == e && (g != f || t != i)) out.neighbors[f][i] = 4 * g + t;
@@ -552,6 +579,9 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   rep.approximate_faces = 0;
   for (int f = 0; f < nf; ++f) rep.approximate_faces += patches.exact[f] ? 0 : 1;
   rep.exact_faces = nf - rep.approximate_faces;
+  rep.underlay_patches = out.underlay.size();
+  rep.coarse_faces = 0;
+  for (int m = 0; m < coarse.size(); ++m) rep.coarse_faces += coarse_of[coarse.first_child[m]] == m;
   rep.patches = patch_off[nf];
   rep.max_split = 1;
   for (int c : count) rep.max_split = std::max(rep.max_split, c);

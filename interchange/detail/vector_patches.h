@@ -1,11 +1,15 @@
 #pragma once
 // Internal (not installed): the Bezier patch arithmetic and the colour-error
 // model shared by the layers of the vector export (vector_surface.h):
-//   vector_surface.cpp        the pipeline: the first patch level, colour
-//                             splits shared along chords, the output lattice,
-//                             the outline, the report
+//   vector_surface.cpp        the pipeline: colour splits shared along
+//                             chords, the output lattice, the outline, the
+//                             report
 //   vector_patch_level.cpp    the patch level: patches of the refined mesh,
-//                             deeper while their approximation is too coarse
+//                             deeper while their approximation is too coarse;
+//                             the report line, the first patch level
+//   vector_adaptive.cpp       per-face patch levels: coarse faces of level
+//                             L - 1, their underlay under T-junctions, patch_at
+//   vector_chords.cpp         the chords that grow for centre-only failures
 //   vector_colour_errors.cpp  the bilinear-vs-bicubic colour errors of a split
 //   vector_skirt.cpp          the skirt outside the outline
 // The small kernels (patch evaluation, Newton inversion, cubic splits) stay
@@ -17,6 +21,7 @@
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/color.h"
@@ -30,6 +35,11 @@
 namespace surf2d::detail::vector_export {
 
 constexpr int W = 5;  // xy + 3 colour channels
+
+/// The first Catmull-Clark level of a scheme (after its special steps).
+int first_cc(Scheme s);
+/// "%.3g" (vector_patch_level.cpp).
+std::string format_g3(double x);
 
 /// Colour conversions of one working space.
 struct ColorSpaceOps {
@@ -216,6 +226,39 @@ struct PatchLevel {
   double pos_err = 0, approx_color = 0;
   int folds = 0;
 };
+/// Centre-only failures (faces that fail only at sub-patch centres or
+/// corners, `centre_only`, wanting target_u or target_v): grows, serially
+/// and in face order, the chords that serve them at the least patch cost
+/// (vector_chords.cpp); records the choice in need_u / need_v. Faces with
+/// coarse_of >= 0 take no part.
+struct CentreChords {
+  int nf, ne;
+  const std::vector<int>&chord_u, &chord_v, &a_of, &b_of, &count, &coarse_of;
+  const std::vector<std::uint8_t>& centre_only;
+  const std::vector<int>&target_u, &target_v;
+  std::vector<int>&need_u, &need_v;
+};
+void choose_centre_chords(const CentreChords& in);
+
+/// Per-face patch levels (vector_adaptive.cpp): the faces of level L - 1
+/// written as one patch instead of their four children of level L (regular
+/// interior quads whose quarters are the children's patches and whose
+/// bilinear colour is within `allowed`).
+struct CoarseFaces {
+  std::vector<int> parent_of;    ///< per face of level L: its coarse face m, or -1
+  std::vector<int> parents;      ///< per coarse face m: the face of level L - 1
+  std::vector<int> first_child;  ///< per coarse face m: its child at parent corner 0 (the face that carries it)
+  BezierPatches patches;         ///< per coarse face m: the parent's patch, corners with level L's bits
+  int size() const { return static_cast<int>(parents.size()); }
+};
+CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule, const BezierPatches& fine,
+                              const ColorSpaceOps& ops, double allowed, int threads);
+
+/// Appends to `underlay` coarse patch p of `patches` extended beyond its
+/// T-junction sides (bit s of t_sides: side s), by an eps from each side's
+/// curvature, with its bilinear colours there (VectorSurface::underlay).
+void add_t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, TensorPatches& underlay);
+
 PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                            const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
                            const ColorSpaceOps& ops, int L, int L_max, bool strict);
