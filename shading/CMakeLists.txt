@@ -17,6 +17,7 @@ surf2d_library(shading
     raster.cpp
     compose.cpp
     scene.cpp
+    scene_compose.cpp
     image_io.cpp
     fit.cpp
     svg_import.cpp
