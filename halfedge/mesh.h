@@ -62,9 +62,8 @@ struct CornerColors {
 /// A 2D polygon mesh with a colour per vertex, a directional colour weight per
 /// halfedge, a crease sharpness per edge and a corner sharpness per vertex.
 ///
-/// Invariants after validate(): every face has >= 3 distinct vertices (it may
-/// have zero area: refined nets degenerate; at least one face has non-zero
-/// area); each edge lies in one or two faces with opposite
+/// Invariants after validate(): every face has >= 3 distinct vertices (faces of zero area are
+/// allowed, as refined nets degenerate, but not all); each edge lies in one or two faces with opposite
 /// orientations; each vertex's faces form one fan; coordinates are finite;
 /// colours are finite and in [0,1]; weights in [0,2]; sharpness (edges and
 /// corners) >= 0 on existing elements.
