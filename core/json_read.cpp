@@ -50,7 +50,10 @@ std::string user_terms(std::string detail) {
   const std::string lead = "read '";
   if (const size_t at = detail.find(lead); at != std::string::npos) {
     const size_t start = at + lead.size();
-    size_t end = detail.find("'; expected", start);
+    // nlohmann's own "'; expected X" comes after the token, which may hold
+    // the same text: the last one ends the token.
+    size_t end = detail.rfind("'; expected");
+    if (end != std::string::npos && end < start) end = std::string::npos;
     if (end == std::string::npos && detail.size() > start && detail.back() == '\'') end = detail.size() - 1;
     if (end != std::string::npos)
       detail.replace(at + lead.size() - 1, end + 1 - (at + lead.size() - 1),

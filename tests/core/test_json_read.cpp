@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/errors.h"
 #include "core/json_read.h"
 
 using surf2d::find_json_path;
@@ -39,4 +40,20 @@ TEST(JsonPath, FindsEveryPathTheMembersWrite) {
   // The raw key is no path any more: it cannot be mistaken for a member chain.
   EXPECT_EQ(value_at("a.x[0].y"), "npos");
   EXPECT_EQ(value_at("c d"), "npos");
+}
+
+// The token nlohmann stopped at is echoed quoted as a whole, even when it
+// holds the text that follows it in the message (mesh_file 10-minute fuzz
+// run: a key "r'; expected nan,... ended the quoted part early, and the rest
+// of the user's text read as the message's own).
+TEST(JsonPath, EchoedTokenHoldingTheMessagesOwnWordsStaysQuoted) {
+  try {
+    (void)surf2d::parse_json_text("{\"r'; expected nan,1}\n", "f.json");
+    FAIL() << "invalid JSON was accepted";
+  } catch (const surf2d::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("read '\"r\\x27; expected nan,1}"), std::string::npos) << m;
+    EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
+    EXPECT_NE(m.find("'; expected a string"), std::string::npos) << m;
+  }
 }
