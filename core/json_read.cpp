@@ -50,10 +50,19 @@ std::string user_terms(std::string detail) {
   const std::string lead = "read '";
   if (const size_t at = detail.find(lead); at != std::string::npos) {
     const size_t start = at + lead.size();
-    // nlohmann's own "'; expected X" comes after the token, which may hold
-    // the same text: the last one ends the token.
-    size_t end = detail.rfind("'; expected");
-    if (end != std::string::npos && end < start) end = std::string::npos;
+    // The token ends where nlohmann's own ending begins: "'" at the end of
+    // the message, or "'; expected X" with X one of its token names (the
+    // token itself may hold either text).
+    size_t end = std::string::npos;
+    static const char* const expected[] = {"a string", "the end of the file", "number literal", "true literal",
+                                           "false literal", "null literal", "'['", "'{'", "']'", "'}'", "':'",
+                                           "','", "'[', '{', or a literal", "<uninitialized>", "<parse error>",
+                                           "unknown token"};
+    for (const char* x : expected) {
+      const std::string tail = std::string("'; expected ") + x;
+      if (detail.size() >= start + tail.size() && detail.compare(detail.size() - tail.size(), tail.size(), tail) == 0)
+        end = detail.size() - tail.size();
+    }
     if (end == std::string::npos && detail.size() > start && detail.back() == '\'') end = detail.size() - 1;
     if (end != std::string::npos)
       detail.replace(at + lead.size() - 1, end + 1 - (at + lead.size() - 1),

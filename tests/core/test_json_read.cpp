@@ -56,4 +56,14 @@ TEST(JsonPath, EchoedTokenHoldingTheMessagesOwnWordsStaysQuoted) {
     EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
     EXPECT_NE(m.find("'; expected a string"), std::string::npos) << m;
   }
+  // The same token where nlohmann names nothing expected (the message ends
+  // with the token).
+  try {
+    (void)surf2d::parse_json_text("[\"r'; expected nan,2{", "g.json");
+    FAIL() << "invalid JSON was accepted";
+  } catch (const surf2d::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("read '\"r\\x27; expected nan,2{'"), std::string::npos) << m;
+    EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
+  }
 }
