@@ -47,23 +47,21 @@ TEST(JsonPath, FindsEveryPathTheMembersWrite) {
 // run: a key "r'; expected nan,... ended the quoted part early, and the rest
 // of the user's text read as the message's own).
 TEST(JsonPath, EchoedTokenHoldingTheMessagesOwnWordsStaysQuoted) {
-  try {
-    (void)surf2d::parse_json_text("{\"r'; expected nan,1}\n", "f.json");
-    FAIL() << "invalid JSON was accepted";
-  } catch (const surf2d::InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("read '\"r\\x27; expected nan,1}"), std::string::npos) << m;
-    EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
-    EXPECT_NE(m.find("'; expected a string"), std::string::npos) << m;
-  }
+  auto error_of = [](const std::string& text) {
+    try {
+      (void)surf2d::parse_json_text(text, "f.json");
+    } catch (const surf2d::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  std::string m = error_of("{\"r'; expected nan,1}\n");
+  EXPECT_NE(m.find("read '\"r\\x27; expected nan,1}"), std::string::npos) << m;
+  EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
+  EXPECT_NE(m.find("'; expected a string"), std::string::npos) << m;
   // The same token where nlohmann names nothing expected (the message ends
   // with the token).
-  try {
-    (void)surf2d::parse_json_text("[\"r'; expected nan,2{", "g.json");
-    FAIL() << "invalid JSON was accepted";
-  } catch (const surf2d::InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("read '\"r\\x27; expected nan,2{'"), std::string::npos) << m;
-    EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
-  }
+  m = error_of("[\"r'; expected nan,2{");
+  EXPECT_NE(m.find("read '\"r\\x27; expected nan,2{'"), std::string::npos) << m;
+  EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
 }
