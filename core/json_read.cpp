@@ -57,7 +57,7 @@ std::string user_terms(std::string detail) {
     static const char* const expected[] = {"a string", "the end of the file", "number literal", "true literal",
                                            "false literal", "null literal", "'['", "'{'", "']'", "'}'", "':'",
                                            "','", "'[', '{', or a literal", "<uninitialized>", "<parse error>",
-                                           "unknown token"};
+                                           "unknown token", "end of input"};
     for (const char* x : expected) {
       const std::string tail = std::string("'; expected ") + x;
       if (detail.size() >= start + tail.size() && detail.compare(detail.size() - tail.size(), tail.size(), tail) == 0)

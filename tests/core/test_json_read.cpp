@@ -64,4 +64,8 @@ TEST(JsonPath, EchoedTokenHoldingTheMessagesOwnWordsStaysQuoted) {
   m = error_of("[\"r'; expected nan,2{");
   EXPECT_NE(m.find("read '\"r\\x27; expected nan,2{'"), std::string::npos) << m;
   EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
+  // And where it expects the end of the input after a complete value.
+  m = error_of("\"r'; expected nan,3\"fP");
+  EXPECT_NE(m.find("\\x27; expected nan,3"), std::string::npos) << m;
+  EXPECT_EQ(m.find("'; expected nan"), std::string::npos) << m;
 }
