@@ -36,7 +36,10 @@ if(TARGET surf2d_viewer)
       add_executable(viewer_gl_tests test_gl_errors.cpp)
       target_link_libraries(viewer_gl_tests PRIVATE surf2d_viewer GLEW::GLEW OpenGL::GL GTest::gtest GTest::gtest_main)
       surf2d_warnings(viewer_gl_tests)
-      add_test(NAME viewer_gl_tests COMMAND ${SURF2D_XVFB_RUN} -a $<TARGET_FILE:viewer_gl_tests>)
+      # Its own X authority file (-f): xvfb-run then makes no temporary folder
+      # it could fail to remove (exit 5; viewer_test_util.h).
+      add_test(NAME viewer_gl_tests COMMAND ${SURF2D_XVFB_RUN} -a -f ${CMAKE_CURRENT_BINARY_DIR}/viewer_gl_tests.xauth
+        $<TARGET_FILE:viewer_gl_tests>)
       set_tests_properties(viewer_gl_tests PROPERTIES TIMEOUT 300)
       if(gl_env)
         set_tests_properties(viewer_gl_tests PROPERTIES ENVIRONMENT "${gl_env}")

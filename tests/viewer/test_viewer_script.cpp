@@ -204,7 +204,7 @@ TEST(ViewerScript, MalformedScriptIsBadInput) {
   const fs::path dir = temp_dir();
   write(dir / "bad_script.json", R"([{"action": "levitate"}])");
   const fs::path log = dir / "bad_script.log";
-  EXPECT_EQ(run_viewer(q(dir / "bad_script.json").insert(0, "--script "), log), 1);  // bad input
+  EXPECT_EQ(run_viewer(q(dir / "bad_script.json").insert(0, "--script "), log), 1) << slurp(log);  // bad input
   EXPECT_NE(slurp(log).find("unknown action \"levitate\""), std::string::npos) << slurp(log);
 }
 
@@ -212,14 +212,20 @@ TEST(ViewerScript, FailedExpectationFailsTheRun) {
   const fs::path dir = temp_dir();
   write(dir / "expect.json", R"([{"action": "expect", "error_contains": "something that never happened"},
                                  {"action": "quit"}])");
-  EXPECT_EQ(run_viewer("--script " + q(dir / "expect.json"), dir / "expect.log"), 1);
+  const fs::path log = dir / "expect.log";
+  EXPECT_EQ(run_viewer("--script " + q(dir / "expect.json"), log), 1) << slurp(log);
+  // Exit 1 for the failed expectation, not for a display that did not start.
+  EXPECT_NE(slurp(log).find("expected an error containing \"something that never happened\""), std::string::npos)
+      << slurp(log);
 }
 
 TEST(ViewerScript, SurfViewStartsTheViewer) {
   const fs::path dir = temp_dir();
   write(dir / "quit.json", R"([{"action": "expect", "no_error": true, "edits": 0, "level": 1}, {"action": "quit"}])");
-  const int code = run(std::string(SURF2D_XVFB_RUN) + " -a " + SURF2D_EXE + " view " + q(kGrid) + " --script " +
-                       q(dir / "quit.json") + " > " + q(dir / "view.log") + " 2>&1");
+  const fs::path auth = dir / "view.xauth";
+  viewer_test::write(auth, "");
+  const int code = run(std::string(SURF2D_XVFB_RUN) + " -a -f " + q(auth) + " " + SURF2D_EXE + " view " + q(kGrid) +
+                       " --script " + q(dir / "quit.json") + " > " + q(dir / "view.log") + " 2>&1");
   EXPECT_EQ(code, 0) << slurp(dir / "view.log");
 }
 

@@ -38,8 +38,17 @@ inline int run(const std::string& command) {
 
 /// Runs the viewer headless with `args` (a time limit guards against a script
 /// that never quits); stdout and stderr go to `log`. Returns the exit code.
+/// xvfb-run gets its X authority file beside the log (`-f`): without it,
+/// xvfb-run makes a temporary folder and exits 5, whatever the viewer
+/// returned, when it cannot remove it (seen once in CI, sanitized, two tests
+/// at a time); Xvfb's own messages go to LOG.xvfb (`-e`).
 inline int run_viewer(const std::string& args, const fs::path& log, const std::string& exe, const std::string& xvfb) {
-  return run("timeout 300 " + xvfb + " -a -s '-screen 0 1280x1024x24' " + exe + " " + args + " > " + q(log) + " 2>&1");
+  const fs::path auth = log.string() + ".xauth", errors = log.string() + ".xvfb";
+  std::error_code ec;
+  fs::remove(auth, ec);
+  std::ofstream{auth};  // xauth warns about a missing file
+  return run("timeout 300 " + xvfb + " -a -f " + q(auth) + " -e " + q(errors) + " -s '-screen 0 1280x1024x24' " + exe +
+             " " + args + " > " + q(log) + " 2>&1");
 }
 
 /// The view and size a "cache" screenshot logged ("cache screenshot PATH (WxH) view x0 y0 x1 y1").
