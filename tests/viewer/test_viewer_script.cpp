@@ -222,10 +222,12 @@ TEST(ViewerScript, FailedExpectationFailsTheRun) {
 TEST(ViewerScript, SurfViewStartsTheViewer) {
   const fs::path dir = temp_dir();
   write(dir / "quit.json", R"([{"action": "expect", "no_error": true, "edits": 0, "level": 1}, {"action": "quit"}])");
-  const fs::path auth = dir / "view.xauth";
+  // (an X authority file of ours, as viewer_test::run_viewer() gives)
+  const fs::path auth = fs::temp_directory_path() / ("surf2d_xvfb_" + std::to_string(::getpid()) + "_view.xauth");
   viewer_test::write(auth, "");
   const int code = run(std::string(SURF2D_XVFB_RUN) + " -a -f " + q(auth) + " " + SURF2D_EXE + " view " + q(kGrid) +
                        " --script " + q(dir / "quit.json") + " > " + q(dir / "view.log") + " 2>&1");
+  fs::remove(auth);
   EXPECT_EQ(code, 0) << slurp(dir / "view.log");
 }
 

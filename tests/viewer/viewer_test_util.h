@@ -38,17 +38,23 @@ inline int run(const std::string& command) {
 
 /// Runs the viewer headless with `args` (a time limit guards against a script
 /// that never quits); stdout and stderr go to `log`. Returns the exit code.
-/// xvfb-run gets its X authority file beside the log (`-f`): without it,
-/// xvfb-run makes a temporary folder and exits 5, whatever the viewer
-/// returned, when it cannot remove it (seen once in CI, sanitized, two tests
-/// at a time); Xvfb's own messages go to LOG.xvfb (`-e`).
+/// xvfb-run gets an X authority file of ours (`-f`): without one it makes a
+/// temporary folder and exits 5, whatever the viewer returned, when it cannot
+/// remove it (seen once in CI, sanitized, two tests at a time). Xvfb's own
+/// messages (`-e`) are appended to the log when the run fails. Both files
+/// live in the system's temporary folder and are removed afterwards.
 inline int run_viewer(const std::string& args, const fs::path& log, const std::string& exe, const std::string& xvfb) {
-  const fs::path auth = log.string() + ".xauth", errors = log.string() + ".xvfb";
+  static int runs = 0;
+  const std::string stem = "surf2d_xvfb_" + std::to_string(::getpid()) + "_" + std::to_string(runs++);
+  const fs::path auth = fs::temp_directory_path() / (stem + ".xauth"), errors = fs::temp_directory_path() / (stem + ".log");
+  std::ofstream{auth};  // xauth warns about a missing file
+  const int code = run("timeout 300 " + xvfb + " -a -f " + q(auth) + " -e " + q(errors) +
+                       " -s '-screen 0 1280x1024x24' " + exe + " " + args + " > " + q(log) + " 2>&1");
+  if (code != 0) std::ofstream(log, std::ios::app) << slurp(errors);
   std::error_code ec;
   fs::remove(auth, ec);
-  std::ofstream{auth};  // xauth warns about a missing file
-  return run("timeout 300 " + xvfb + " -a -f " + q(auth) + " -e " + q(errors) + " -s '-screen 0 1280x1024x24' " + exe +
-             " " + args + " > " + q(log) + " 2>&1");
+  fs::remove(errors, ec);
+  return code;
 }
 
 /// The view and size a "cache" screenshot logged ("cache screenshot PATH (WxH) view x0 y0 x1 y1").
