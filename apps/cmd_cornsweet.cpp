@@ -196,7 +196,7 @@ Outcome process(const std::string& path, const std::string& out, const Job& job)
     estimate.add(std::to_string(job.concurrent) + " x the pipeline on a " + std::to_string(info.width) + " x " +
                      std::to_string(info.height) + " photo (" + fmt(ro.bytes_per_pixel) + " B per pixel)",
                  job.concurrent * pixels * ro.bytes_per_pixel);
-    guard_memory(estimate, "cornsweet", Blame{false, in, job.concurrent > 1 ? "; or lower --jobs" : ""});
+    guard_memory(estimate, "cornsweet", Blame{false, in, job.concurrent > 1 ? "; or lower --jobs" : "", std::nullopt});
   }
   photo::Photo p = from_stdin ? photo::decode_photo(data, bytes.size(), in, ro, &res.warnings)
                              : photo::read_photo(path, ro, &res.warnings);
@@ -376,7 +376,8 @@ int run_batch(const Args& a, const Job& job) {
     if (skipped.size() > 8) list += ", ...";
     if (!a.quiet)
       std::cerr << "surf2d cornsweet: skipping " << skipped.size()
-                << " entr" << (skipped.size() == 1 ? "y" : "ies") << " that are not .png / .jpg / .tif images"
+                << (skipped.size() == 1 ? " entry that is not a .png / .jpg / .tif image"
+                                        : " entries that are not .png / .jpg / .tif images")
                 << " (subdirectories are not entered): " << list << "\n";
   }
   if (images.empty()) throw InputError(a.input + ": no .png, .jpg or .tif images in the directory");
@@ -406,9 +407,14 @@ int run_batch(const Args& a, const Job& job) {
           reports[k] = o.report;
         } catch (const std::exception& e) {
           failed = true;
+          // (most messages start with the file's name already)
+          std::string why = e.what();
+          const std::string name = src.string() + ":";
+          if (why.compare(0, name.size(), name) == 0)
+            why.erase(0, why.size() > name.size() && why[name.size()] == ' ' ? name.size() + 1 : name.size());
           std::lock_guard<std::mutex> lock(mutex);
-          failures.push_back({src.string(), e.what()});
-          progress.note("surf2d: error: " + src.string() + ": " + e.what());
+          failures.push_back({src.string(), why});
+          progress.note("surf2d: error: " + src.string() + ": " + why);
         }
         progress.step(failed);
       },

@@ -201,7 +201,12 @@ TEST(CornsweetCli, BatchReportsFailuresSkipsNothingSilentlyAndWritesNoPartialFil
   // the failures, at the end, each with its reason
   const std::size_t summary = r.err.find("3 of 7 image(s) failed");
   ASSERT_NE(summary, std::string::npos) << r.err;
-  for (const char* f : {"broken.jpg", "zero.png", "huge.png"}) EXPECT_NE(r.err.find(f, summary), std::string::npos) << f;
+  for (const char* f : {"broken.jpg", "zero.png", "huge.png"}) {
+    EXPECT_NE(r.err.find(f, summary), std::string::npos) << f;
+    // each named once per line, not "DIR/f: DIR/f: ..."
+    const std::string named = (dir / "in" / f).string() + ": ";
+    EXPECT_EQ(r.err.find(named + named), std::string::npos) << r.err;
+  }
   // skipped entries are named; progress lines are plain when not a terminal
   EXPECT_NE(r.err.find("skipping 2 entries"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("notes.txt"), std::string::npos);
