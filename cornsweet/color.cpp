@@ -171,12 +171,12 @@ inline void log_gain_pixel(const LinearImage& lin, std::size_t i, float d, int c
 
 }  // namespace
 
-photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, const Plane& D, int threads) {
-  if (D.width != in.width || D.height != in.height || lin.width != in.width || lin.height != in.height)
+void apply_log_gain_in_place(photo::Photo& out, const LinearImage& lin, const Plane& D, int threads) {
+  if (D.width != out.width || D.height != out.height || lin.width != out.width || lin.height != out.height ||
+      out.samples.size() != out.pixel_count() * out.channels)
     throw ArgumentError("cornsweet: apply_log_gain: sizes differ");
-  photo::Photo out = in;
-  const std::size_t n = in.pixel_count();
-  const int C = in.channels, colors = in.color_channels();
+  const std::size_t n = out.pixel_count();
+  const int C = out.channels, colors = out.color_channels();
   for_range(threads, n, std::size_t{16384}, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i != e; ++i) {
       const float d = D.v[i];
@@ -184,6 +184,13 @@ photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, cons
       log_gain_pixel(lin, i, d, colors, out.samples.data() + i * C);
     }
   });
+}
+
+photo::Photo apply_log_gain(const photo::Photo& in, const LinearImage& lin, const Plane& D, int threads) {
+  if (D.width != in.width || D.height != in.height || lin.width != in.width || lin.height != in.height)
+    throw ArgumentError("cornsweet: apply_log_gain: sizes differ");
+  photo::Photo out = in;
+  apply_log_gain_in_place(out, lin, D, threads);
   return out;
 }
 

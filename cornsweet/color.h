@@ -52,6 +52,9 @@ void lab_opponents(const LinearImage& image, Plane& a, Plane& b, int threads = 0
 /// luminance Y_o. O(pixels), parallel. (`threads` of these three: core/parallel.h;
 /// the same samples for any.)
 photo::Photo apply_log_gain(const photo::Photo& input, const LinearImage& lin, const Plane& D, int threads = 0);
+/// apply_log_gain() into `io`, which holds the input's samples (e.g. a copy
+/// of it): the same samples as apply_log_gain() gives, without a second copy.
+void apply_log_gain_in_place(photo::Photo& io, const LinearImage& lin, const Plane& D, int threads = 0);
 /// apply_log_gain() of the pixels [x0, x1) x [y0, y1) only, into `out` (a
 /// photo of the input's size and layout, e.g. an earlier result): the same
 /// samples there as apply_log_gain() gives.

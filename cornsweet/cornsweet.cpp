@@ -82,7 +82,7 @@ Result run_stages(const photo::Photo& input, const Options& o, const UserEdges& 
   // (curves dropped by the crossing repair are counted in r.curves.dropped,
   // reported by --debug: a detail of the detector, not a problem of the photo)
   r.times.fit = clock.lap(3);
-  r.output = input;
+  r.output = input;  // (the output step changes it in place)
   if (r.curves.curves.empty() || o.surface.lambda == 0) {
     r.depth.D = Plane(W, H);
     r.depth.coverage = Plane(W, H);
@@ -108,7 +108,7 @@ Result run_stages(const photo::Photo& input, const Options& o, const UserEdges& 
   const SideMap sides = side_map(r.curves.curves, r.network, W, H, threads);
   r.stats = finish_depth(r.depth, sides, r.surfaces, r.edges, room, o.apply, threads);
   r.times.finish = clock.lap(10);
-  r.output = apply_log_gain(input, r.image, r.depth.D, threads);
+  apply_log_gain_in_place(r.output, r.image, r.depth.D, threads);  // (r.output is the input's copy)
   r.times.output = clock.lap(11);
   return r;
 }

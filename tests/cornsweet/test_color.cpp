@@ -7,6 +7,7 @@
 
 #include "cornsweet/color.h"
 #include "core/color.h"
+#include "core/errors.h"
 #include "tests/cornsweet/synthetic.h"
 
 using namespace surf2d;
@@ -67,6 +68,26 @@ TEST(Color, ZeroDepthKeepsSamplesAndAlphaIsNeverTouched) {
       if (x < 20)
         for (int c = 0; c < 3; ++c) EXPECT_EQ(out.pixel(x, y)[c], p.pixel(x, y)[c]);
     }
+}
+
+TEST(Color, InPlaceGainEqualsTheCopyingOneAndRefusesAWrongSize) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> code(0, 255);
+  std::uniform_real_distribution<double> d(-0.3, 0.3);
+  photo::Photo p = photo::make_photo(150, 130, 4, 8);  // > 16384 pixels: the parallel pieces
+  for (float& s : p.samples) s = code(rng) / 255.0f;
+  Plane D(150, 130);
+  for (std::size_t i = 0; i < D.v.size(); ++i) D.v[i] = i % 3 == 0 ? 0.0f : static_cast<float>(d(rng));
+  const LinearImage lin = linearize(p);
+  const photo::Photo out = apply_log_gain(p, lin, D);
+  for (int threads : {1, 2}) {
+    photo::Photo io = p;
+    apply_log_gain_in_place(io, lin, D, threads);
+    EXPECT_EQ(io.samples, out.samples) << threads;
+  }
+  EXPECT_NE(out.samples, p.samples);
+  photo::Photo small = photo::make_photo(10, 10, 4, 8);
+  EXPECT_THROW(apply_log_gain_in_place(small, lin, D), ArgumentError);
 }
 
 TEST(Color, GreyImagesStayGrey) {
