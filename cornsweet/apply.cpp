@@ -23,8 +23,8 @@ RasterMesh depth_mesh(const SurfaceMesh& mesh) {
 }
 
 // D, owner and coverage of the pixels of `img` (the window at img.x0, img.y0) into `out`.
-void store_depth(const ChannelImage& img, int width, DepthImage& out) {
-  for (int r = 0; r < img.height; ++r)
+void store_depth(const ChannelImage& img, int width, DepthImage& out, int threads) {
+  for_each_index(threads, img.height, 16, [&](int r) {
     for (int c = 0; c < img.width; ++c) {
       const std::size_t k = std::size_t(r) * img.width + c;
       const std::size_t i = std::size_t(img.y0 + r) * width + (img.x0 + c);
@@ -36,6 +36,7 @@ void store_depth(const ChannelImage& img, int width, DepthImage& out) {
       out.D.v[i] = img.values[2 * k];
       out.owner[i] = static_cast<int>(std::lround(img.values[2 * k + 1]));
     }
+  });
 }
 
 }  // namespace
@@ -52,7 +53,7 @@ DepthImage render_depth(const SurfaceMesh& mesh, int width, int height, int thre
   ro.width = width;
   ro.height = height;
   ro.threads = threads;
-  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out);
+  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out, threads);
   return out;
 }
 
@@ -78,7 +79,7 @@ void render_depth_rect(const SurfaceMesh& mesh, int width, int height, const Pix
   ro.height = height;
   ro.threads = threads;
   ro.window = {r.x0, r.y0, r.x1, r.y1};
-  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out);
+  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out, threads);
 }
 
 namespace {

@@ -8,6 +8,7 @@
 
 #include "cornsweet/smooth.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 
 namespace surf2d::cornsweet {
 
@@ -41,16 +42,18 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
     const std::size_t n = std::size_t(W) * H;
     std::vector<float> guide(n * C);
     src.resize(n * C);
-    for (std::size_t i = 0; i < n; ++i) {
-      guide[i * C] = 2.55f * lstar.v[i];
-      src[i * C] = lstar.v[i];
-      if (color) {
-        guide[i * C + 1] = pa->v[i];
-        guide[i * C + 2] = pb->v[i];
-        src[i * C + 1] = pa->v[i];
-        src[i * C + 2] = pb->v[i];
+    for_range(threads, n, std::size_t{16384}, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i != e; ++i) {
+        guide[i * C] = 2.55f * lstar.v[i];
+        src[i * C] = lstar.v[i];
+        if (color) {
+          guide[i * C + 1] = pa->v[i];
+          guide[i * C + 2] = pb->v[i];
+          src[i * C + 1] = pa->v[i];
+          src[i * C + 2] = pb->v[i];
+        }
       }
-    }
+    });
     fast_global_smoother(guide, C, src, C, src, W, H, o.smooth_lambda, o.smooth_sigma * 2.55, /*iterations=*/3, threads);
     smooth = cv::Mat(H, W, CV_32FC(C), src.data());
   } else if (color) {  // L*, a*, b* as they are
@@ -63,11 +66,16 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
   // units per CIELAB unit for Canny's hysteresis
   constexpr double kScale = 8;
   cv::Mat dx, dy;
-  cv::Sobel(smooth, dx, CV_32F, 1, 0, 3);
-  cv::Sobel(smooth, dy, CV_32F, 0, 1, 3);
+  // (OpenCV's Sobel runs on one thread: the two derivatives side by side)
+  for_each_index(threads, 2, 1, [&](int k) {
+    if (k == 0)
+      cv::Sobel(smooth, dx, CV_32F, 1, 0, 3);
+    else
+      cv::Sobel(smooth, dy, CV_32F, 0, 1, 3);
+  });
   const int C = smooth.channels();
   cv::Mat dx16(H, W, CV_16S), dy16(H, W, CV_16S);
-  for (int y = 0; y < H; ++y) {
+  for_each_index(threads, H, 16, [&](int y) {
     const float* gx = dx.ptr<float>(y);
     const float* gy = dy.ptr<float>(y);
     std::int16_t* ox = dx16.ptr<std::int16_t>(y);
@@ -85,14 +93,14 @@ Mask detect_edges(const Plane& lstar, const EdgeOptions& o, const Plane* pa, con
       ox[x] = cv::saturate_cast<std::int16_t>(kScale * gx[x * C + best]);
       oy[x] = cv::saturate_cast<std::int16_t>(kScale * gy[x * C + best]);
     }
-  }
+  });
   cv::Mat edges;
   cv::Canny(dx16, dy16, edges, 4 * kScale * o.low, 4 * kScale * o.high, true);
   Mask m(W, H);
-  for (int y = 0; y < H; ++y) {
+  for_each_index(threads, H, 16, [&](int y) {
     const std::uint8_t* row = edges.ptr<std::uint8_t>(y);
     for (int x = 0; x < W; ++x) m.at(x, y) = row[x] ? 1 : 0;
-  }
+  });
   return m;
 }
 

@@ -171,6 +171,13 @@ TEST(Pipeline, SerialEqualsParallelAndLambdaZeroIsTheIdentity) {
     ASSERT_EQ(c.output.samples[i], b.output.samples[i]) << i;
   }
   EXPECT_EQ(a.depth.D.v, b.depth.D.v);
+  EXPECT_EQ(c.depth.D.v, b.depth.D.v);
+  // the stages in between too (edges, the rendered owner and coverage)
+  EXPECT_EQ(a.edges.v, b.edges.v);
+  EXPECT_EQ(c.edges.v, b.edges.v);
+  EXPECT_EQ(a.depth.owner, b.depth.owner);
+  EXPECT_EQ(a.depth.coverage.v, b.depth.coverage.v);
+  EXPECT_GT(a.edges.count(), 100u);
   Options bad = par;
   bad.threads = -1;
   EXPECT_THROW(enhance(p, bad), ArgumentError);
