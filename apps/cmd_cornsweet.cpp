@@ -30,6 +30,7 @@
 #include "cornsweet/measures.h"
 #include "cornsweet/svg_edges.h"
 #include "core/atomic_file.h"
+#include "core/heap.h"
 #include "core/parallel.h"
 #include "photo/io.h"
 #include "shading/drawing.h"
@@ -197,6 +198,9 @@ Outcome process(const std::string& path, const std::string& out, const Job& job)
                      std::to_string(info.height) + " photo (" + fmt(ro.bytes_per_pixel) + " B per pixel)",
                  job.concurrent * pixels * ro.bytes_per_pixel);
     guard_memory(estimate, "cornsweet", Blame{false, in, job.concurrent > 1 ? "; or lower --jobs" : ""});
+    // one photo at a time (in the main thread): the pipeline's fresh memory
+    // in huge pages (core/heap.h; the thresholds are apps/main.cpp's)
+    if (job.concurrent == 1) reserve_huge_page_heap(static_cast<std::size_t>(pixels * ro.bytes_per_pixel));
   }
   photo::Photo p = from_stdin ? photo::decode_photo(data, bytes.size(), in, ro, &res.warnings)
                              : photo::read_photo(path, ro, &res.warnings);
@@ -294,7 +298,7 @@ Outcome process(const std::string& path, const std::string& out, const Job& job)
   for (Method m : methods) {
     photo::Photo img;
     if (m == Method::Cornsweet) {
-      img = r.output;
+      img = std::move(r.output);  // (methods are distinct: taken once)
       if (a.filter != "none") img = strokes::artistic_filter(img, *strokes::parse_filter(a.filter));
     } else {
       const cs::Plane D = method_depth(m, r.image, reach, a.lambda);

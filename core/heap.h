@@ -12,6 +12,11 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
 #endif
 
 namespace surf2d {
@@ -27,6 +32,33 @@ inline void keep_freed_memory(int bytes) {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, bytes);
   mallopt(M_TRIM_THRESHOLD, bytes);
+#else
+  (void)bytes;
+#endif
+}
+
+/// Grows the heap by `bytes` now and asks the kernel to back that part with
+/// transparent huge pages (madvise MADV_HUGEPAGE; in the kernel's THP mode
+/// "madvise", the usual default, only such ranges get them). A one-shot
+/// command that knows its working set (`surf2d cornsweet`: about 160 bytes
+/// per pixel, from the photo's header) then takes its fresh memory in 2 MiB
+/// pages: one page fault instead of 512, and fewer TLB misses (bench/README.md,
+/// session 10). Nothing is touched here: memory counts only once it is used.
+/// Call it after keep_freed_memory() with a threshold above `bytes` (the
+/// block must come from the heap, not from mmap, and stay there after
+/// free()), from the main thread (other threads allocate from arenas of
+/// their own). No effect without glibc, or below 8 MiB.
+inline void reserve_huge_page_heap(std::size_t bytes) {
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  if (bytes < 4 * kHuge) return;
+  void* p = std::malloc(bytes);
+  if (p == nullptr) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(p), end = begin + bytes;
+  const auto brk = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const std::uintptr_t a = (begin + kHuge - 1) & ~(kHuge - 1), b = end & ~(kHuge - 1);
+  if (end <= brk && b > a) (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);  // (the heap, not an mmap)
+  std::free(p);  // (back into the heap's top, not trimmed: keep_freed_memory())
 #else
   (void)bytes;
 #endif

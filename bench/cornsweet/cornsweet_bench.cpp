@@ -1,4 +1,4 @@
-// surf2d_bench_cornsweet [--threads K] [--repeat N] [--lambda L] [--sigma S] [IMAGE...]
+// surf2d_bench_cornsweet [--threads K] [--repeat N] [--lambda L] [--sigma S] [--malloc-defaults] [IMAGE...]
 //
 // For each photograph (default: the ~1 MP ones Debian ships with opencv-doc
 // and python3-skimage), on K threads (default 2):
@@ -8,7 +8,10 @@
 //   - the measures of every method: newly clipped pixels, contrast gain across
 //     the edges, halo beyond the reach.
 // Times are the best of N runs (this machine's speed drifts by 40 %), also as
-// ratios to the baselines measured in the same run. Then the issue #15 checks:
+// ratios to the baselines measured in the same run. The allocator is set as
+// `surf2d cornsweet` sets it (core/heap.h: freed memory kept, the photo's
+// working set reserved in huge pages; --malloc-defaults: glibc's defaults, as
+// this bench had before session 10). Then the issue #15 checks:
 //   end to end (read + pipeline + write) <= 1 s per megapixel on 2 threads,
 //   Cornsweet clips no pixel the input did not have at an end, and fewer than
 //   the unsharp mask at the same lambda.
@@ -26,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "core/heap.h"
 #include "cornsweet/baselines.h"
 #include "cornsweet/cornsweet.h"
 #include "cornsweet/measures.h"
@@ -82,6 +86,7 @@ const char* kDefaults[] = {
 int main(int argc, char** argv) {
   int threads = 2, repeat = 3;
   double lambda = 1, sigma = HUGE_VAL;
+  bool malloc_defaults = false;
   std::vector<std::string> images;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -96,8 +101,10 @@ int main(int argc, char** argv) {
     else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
     else if (a == "--lambda") lambda = std::stod(next());
     else if (a == "--sigma") sigma = std::stod(next());
+    else if (a == "--malloc-defaults") malloc_defaults = true;
     else if (a == "--help" || a == "-h") {
-      std::printf("usage: surf2d_bench_cornsweet [--threads K] [--repeat N] [--lambda L] [--sigma S] [IMAGE...]\n");
+      std::printf("usage: surf2d_bench_cornsweet [--threads K] [--repeat N] [--lambda L] [--sigma S] [--malloc-defaults] "
+                  "[IMAGE...]\n");
       return 0;
     } else images.push_back(a);
   }
@@ -109,7 +116,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  std::printf("surf2d_bench_cornsweet: %d thread(s), best of %d, lambda %g, sigma %g\n", threads, repeat, lambda, sigma);
+  if (!malloc_defaults) keep_freed_memory(kKeepFreedMemoryCommand);  // (apps/main.cpp)
+  std::printf("surf2d_bench_cornsweet: %d thread(s), best of %d, lambda %g, sigma %g, allocator %s\n", threads, repeat,
+              lambda, sigma, malloc_defaults ? "glibc defaults" : "as surf2d cornsweet");
   double total_mp = 0, total_e2e = 0, worst_spmp = 0, total_cpu = 0;
   long long total_clip_cs = 0, total_clip_usm = 0;
   bool clip_ok = true, fewer_ok = true;
@@ -124,6 +133,10 @@ int main(int argc, char** argv) {
       std::fclose(f);
       return b;
     }();
+    if (!malloc_defaults) {  // as apps/cmd_cornsweet.cpp: 160 bytes per pixel, from the header
+      const photo::PhotoInfo info = photo::probe_photo(bytes.data(), bytes.size(), path);
+      reserve_huge_page_heap(static_cast<std::size_t>(160.0 * info.width * info.height));
+    }
     photo::Photo p;
     const double t_read = best_of(repeat, [&] {
       p = photo::decode_photo(bytes.data(), bytes.size(), path);

@@ -1,0 +1,61 @@
+// core/heap.h: reserve_huge_page_heap() marks the heap range it grows for
+// transparent huge pages (VmFlags "hg" in /proc/self/smaps) without touching
+// it, and the allocator serves the next big blocks from there.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/heap.h"
+
+namespace {
+
+/// Resident pages of this process (/proc/self/statm, second field), in bytes.
+long long resident_bytes() {
+  std::ifstream f("/proc/self/statm");
+  long long size = 0, resident = 0;
+  f >> size >> resident;
+  return resident * 4096;
+}
+
+/// The VmFlags of the mapping holding `p` ("" if none is found).
+std::string vm_flags_of(const void* p) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  std::ifstream f("/proc/self/smaps");
+  std::string line;
+  bool in = false;
+  while (std::getline(f, line)) {
+    std::uintptr_t lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> lo >> dash >> hi && dash == '-') {
+      in = a >= lo && a < hi;
+      continue;
+    }
+    if (in && line.rfind("VmFlags:", 0) == 0) return line;
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Heap, ReservedRangeIsMarkedForHugePagesAndNotTouched) {
+  surf2d::keep_freed_memory(surf2d::kKeepFreedMemoryCommand);
+  const long long before = resident_bytes();
+  surf2d::reserve_huge_page_heap(std::size_t{96} << 20);
+  // nothing of the 96 MiB is resident yet
+  EXPECT_LT(resident_bytes() - before, 8LL << 20);
+  std::vector<char> v(std::size_t{64} << 20, 1);  // from the reserved heap range
+  EXPECT_EQ(v[std::size_t{40} << 20], 1);
+  const std::string flags = vm_flags_of(v.data() + (std::size_t{32} << 20));
+  ASSERT_FALSE(flags.empty()) << "no mapping holds the vector";
+  if (std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled"))
+    EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
+  else  // a kernel without THP: madvise refuses, the heap works as before
+    EXPECT_EQ(flags.find(" hg"), std::string::npos) << flags;
+}
