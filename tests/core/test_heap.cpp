@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "core/heap.h"
 
 namespace {
@@ -48,14 +50,17 @@ TEST(Heap, ReservedRangeIsMarkedForHugePagesAndNotTouched) {
   surf2d::keep_freed_memory(surf2d::kKeepFreedMemoryCommand);
   const long long before = resident_bytes();
   surf2d::reserve_huge_page_heap(std::size_t{96} << 20);
-  // nothing of the 96 MiB is resident yet
-  EXPECT_LT(resident_bytes() - before, 8LL << 20);
+  const long long grown = resident_bytes() - before;
   std::vector<char> v(std::size_t{64} << 20, 1);  // from the reserved heap range
   EXPECT_EQ(v[std::size_t{40} << 20], 1);
   const std::string flags = vm_flags_of(v.data() + (std::size_t{32} << 20));
   ASSERT_FALSE(flags.empty()) << "no mapping holds the vector";
-  if (std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled"))
+  // glibc's heap (below the program break), not a sanitizer's allocator
+  // (mmap, with shadow memory of its own)
+  const bool heap = reinterpret_cast<std::uintptr_t>(v.data()) < reinterpret_cast<std::uintptr_t>(sbrk(0));
+  if (heap) EXPECT_LT(grown, 8LL << 20) << "the reservation touched its pages";
+  if (heap && std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled"))
     EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
-  else  // a kernel without THP: madvise refuses, the heap works as before
+  else  // no THP in the kernel, or another allocator: nothing is marked, allocation works as before
     EXPECT_EQ(flags.find(" hg"), std::string::npos) << flags;
 }
