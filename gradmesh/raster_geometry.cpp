@@ -173,19 +173,27 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
   }
   for (int v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
   std::vector<int> out_to(out_start[nv]);
+  // With weld labels, also the vertices of each outgoing edge (for the seams).
+  const bool seams = welded && o.antialias_seams;
+  std::vector<int> out_from_vertex(seams ? out_to.size() : 0), out_to_vertex(seams ? out_to.size() : 0);
   {
     std::vector<int> cursor(out_start.begin(), out_start.end() - 1);
     for (int f = 0; f < nf; ++f) {
       if (tri_start[f + 1] == tri_start[f]) continue;
       const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
-      for (int k = 0; k < n; ++k)
-        out_to[cursor[point(m.face_vertices[b + k])]++] = point(m.face_vertices[b + (k + 1) % n]);
+      for (int k = 0; k < n; ++k) {
+        const int va = m.face_vertices[b + k], vb = m.face_vertices[b + (k + 1) % n];
+        const int j = cursor[point(va)]++;
+        out_to[j] = point(vb);
+        if (seams) out_from_vertex[j] = va, out_to_vertex[j] = vb;
+      }
     }
   }
   // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
-  std::vector<std::vector<RasterSegment>> chunk_segments;
+  std::vector<std::vector<RasterSegment>> chunk_segments, chunk_seams;
   const size_t chunk = 16384;
   chunk_segments.resize((nf + chunk - 1) / chunk);
+  chunk_seams.resize(chunk_segments.size());
   for_range(threads, chunk_segments.size(), size_t{1}, [&](size_t cb, size_t ce) {
     for (size_t c = cb; c < ce; ++c) {
       const int f1 = static_cast<int>(std::min<size_t>(nf, (c + 1) * chunk));
@@ -198,7 +206,17 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
           int ab = 0, ba = 0;
           for (int j = out_start[pa]; j < out_start[pa + 1]; ++j) ab += out_to[j] == pb;
           for (int j = out_start[pb]; j < out_start[pb + 1]; ++j) ba += out_to[j] == pa;
-          if (ab == ba) continue;
+          if (ab == ba) {
+            // Interior: a colour seam unless an edge b->a runs through the
+            // same two vertices (recorded once, from its lower point).
+            if (seams && pa < pb) {
+              bool same = false;
+              for (int j = out_start[pb]; j < out_start[pb + 1]; ++j)
+                same |= out_to[j] == pa && out_from_vertex[j] == vb && out_to_vertex[j] == va;
+              if (!same) chunk_seams[c].push_back({s.pix[va], s.pix[vb], 1.0});
+            }
+            continue;
+          }
           s.flags[tri_start[f] + face_edge_triangle(n, k)] |= kBoundary;
           if (ab > ba)  // each of the ab copies carries its share of the net count
             chunk_segments[c].push_back({s.pix[va], s.pix[vb], static_cast<double>(ab - ba) / ab});
@@ -207,6 +225,7 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
     }
   });
   for (auto& cs : chunk_segments) s.segments.insert(s.segments.end(), cs.begin(), cs.end());
+  for (auto& cs : chunk_seams) s.seams.insert(s.seams.end(), cs.begin(), cs.end());
   return s;
 }
 
@@ -429,6 +448,36 @@ RasterBins bin_raster_triangles(const RasterGeometry& s, const RasterOptions& o)
       }
     }
   });
+  // Colour seams per tile (few: serial), by the pixel squares their box touches.
+  bins.seam_start.assign(ntiles + 1, 0);
+  auto seam_tiles = [&](const RasterSegment& g, int r[4]) {
+    const double x0 = std::min(g.a.x, g.b.x), x1 = std::max(g.a.x, g.b.x);
+    const double y0 = std::min(g.a.y, g.b.y), y1 = std::max(g.a.y, g.b.y);
+    if (!(x1 >= 0 && y1 >= 0 && x0 < W && y0 < H)) return false;  // also NaN
+    r[0] = floor_clamped(x0, 0, W - 1) >> shift;
+    r[1] = floor_clamped(x1, 0, W - 1) >> shift;
+    r[2] = floor_clamped(y0, 0, H - 1) >> shift;
+    r[3] = floor_clamped(y1, 0, H - 1) >> shift;
+    return true;
+  };
+  for (const RasterSegment& g : s.seams) {
+    int r[4];
+    if (!seam_tiles(g, r)) continue;
+    for (int ty = r[2]; ty <= r[3]; ++ty)
+      for (int tx = r[0]; tx <= r[1]; ++tx) ++bins.seam_start[static_cast<size_t>(ty) * bins.tiles_x + tx + 1];
+  }
+  for (size_t tile = 0; tile < ntiles; ++tile) bins.seam_start[tile + 1] += bins.seam_start[tile];
+  bins.seam_ids.resize(bins.seam_start[ntiles]);
+  {
+    std::vector<int> cur(bins.seam_start.begin(), bins.seam_start.end() - 1);
+    for (size_t i = 0; i < s.seams.size(); ++i) {
+      int r[4];
+      if (!seam_tiles(s.seams[i], r)) continue;
+      for (int ty = r[2]; ty <= r[3]; ++ty)
+        for (int tx = r[0]; tx <= r[1]; ++tx)
+          bins.seam_ids[cur[static_cast<size_t>(ty) * bins.tiles_x + tx]++] = static_cast<int>(i);
+    }
+  }
   return bins;
 }
 

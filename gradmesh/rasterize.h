@@ -22,6 +22,18 @@
 //   elsewhere each row's span decides. Where triangles overlap (folds) the
 //   triangle of the HIGHER face index wins (and, within a face, the later
 //   triangle of the fan).
+// * Colour seams (a mesh with `weld` labels: an edge shared by two faces
+//   through different vertex copies of at least one of its ends, as
+//   face-varying colours make; raster_mesh_with_seams()): the pixels whose
+//   open square a seam edge crosses take the exact box filter of the
+//   piecewise-linear values over their covered part instead of the sample at
+//   their centre: the sum over the triangles meeting the pixel of (area of
+//   the triangle inside the pixel) x (the triangle's values at the centroid
+//   of that part), divided by the sum of the areas (so the two sides of a
+//   seam are mixed by the area each covers, as the outline is by coverage;
+//   overlapping triangles of a fold each count with their own area). Every
+//   other pixel, and every mesh without seams, is drawn as below bit for
+//   bit; RasterOptions::antialias_seams = false point-samples the seams too.
 // * Coverage is the exact area fraction of the pixel covered by the mesh,
 //   computed analytically from the mesh's boundary edges (signed trapezoid
 //   areas accumulated per scanline cell, as font rasterisers do; |winding|
@@ -87,6 +99,9 @@ struct RasterOptions {
   int width = 0, height = 0; ///< image size in pixels (validated: 1..32768, <= 2^28 pixels)
   int threads = 0;           ///< 0: all cores, 1: serial, K: K threads (core/parallel.h); same bits
   int tile_size = 64;        ///< tile side in pixels: a power of two in 8..1024
+  /// Pixels crossed by a colour seam (see above) get the exact area average
+  /// of both sides; false: sampled at their centre like every other pixel.
+  bool antialias_seams = true;
   /// Pixels of the width x height image to produce, [x0, x1) x [y0, y1)
   /// (rasterize_channels() only; see above). Empty (x1 <= x0): all.
   struct Window {

@@ -216,6 +216,13 @@ struct Plane {
   }
 };
 
+template <int C>
+void fill_nearest(const RasterGeometry& s, const std::vector<float>& vals, int n, const RasterBins& bins,
+                  const float* alpha, const RasterOptions& o, int tile, TileValues& tv);
+template <int C>
+void blend_seams(const RasterGeometry& s, const std::vector<float>& vals, int n, const RasterBins& bins,
+                 const float* alpha, const RasterOptions& o, int tile, TileValues& tv);
+
 }  // namespace
 
 template <int C>
@@ -324,12 +331,26 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
     }
   }
-  // Partially covered pixels whose centre no triangle contains. There are
-  // none unless a boundary edge crosses the tile (the mesh has no cracks:
-  // shared edges are tested consistently, and a pixel whose square the
-  // outline does not cross is either uncovered or has its centre inside) or
-  // a folded (or degenerate) triangle lies in it.
-  if (!edgy) return;
+  if (edgy) fill_nearest<C>(s, vals, n, bins, alpha, o, tile, tv);
+  if (bins.seam_start[tile] != bins.seam_start[tile + 1]) blend_seams<C>(s, vals, n, bins, alpha, o, tile, tv);
+}
+
+namespace {
+
+// Partially covered pixels whose centre no triangle contains. There are
+// none unless a boundary edge crosses the tile (the mesh has no cracks:
+// shared edges are tested consistently, and a pixel whose square the
+// outline does not cross is either uncovered or has its centre inside) or
+// a folded (or degenerate) triangle lies in it (`edgy`, shade_tile()).
+template <int C>
+void fill_nearest(const RasterGeometry& s, const std::vector<float>& vals, int n, const RasterBins& bins,
+                  const float* alpha, const RasterOptions& o, int tile, TileValues& tv) {
+  const int W = o.width;
+  const int tx0 = tv.x0, ty0 = tv.y0, tw = tv.w, th = tv.h;
+  std::vector<std::uint8_t>& owner = tv.owner;
+  std::vector<float>& col = tv.val;
+  const int* list = bins.tris.data() + bins.start[tile];
+  const int count = bins.start[tile + 1] - bins.start[tile];
   int missing = 0;
   for (int r = 0; r < th; ++r) {
     const std::uint8_t* own = owner.data() + static_cast<size_t>(r) * tw;
@@ -378,6 +399,159 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
   for (size_t i = 0; i < best.size(); ++i)  // coloured by nearest: 2 (branch-free)
     owner[i] = static_cast<std::uint8_t>(owner[i] + 2 * ((owner[i] == 0) & (best[i] < kInf)));
 }
+
+// True when segment (a, b) passes through the open unit square at (x0, y0)
+// (not only along its sides or through a corner): the part of the segment
+// inside the closed square (Liang-Barsky) has positive length and its
+// midpoint lies strictly inside (a chord of a convex square either lies on
+// one side line or has its midpoint in the interior).
+bool crosses_open_square(Vec2 a, Vec2 b, double x0, double y0) {
+  a = a - Vec2{x0, y0}, b = b - Vec2{x0, y0};
+  const Vec2 d = b - a;
+  double t0 = 0, t1 = 1;
+  auto clip = [&](double p, double q) {  // keep t with p t <= q
+    if (p == 0) return q >= 0;
+    const double t = q / p;
+    if (p < 0) {
+      if (t > t1) return false;
+      t0 = std::max(t0, t);
+    } else {
+      if (t < t0) return false;
+      t1 = std::min(t1, t);
+    }
+    return true;
+  };
+  if (!clip(-d.x, a.x) || !clip(d.x, 1 - a.x) || !clip(-d.y, a.y) || !clip(d.y, 1 - a.y) || !(t0 < t1)) return false;
+  const double tm = 0.5 * (t0 + t1);
+  const double mx = a.x + tm * d.x, my = a.y + tm * d.y;
+  return mx > 0 && mx < 1 && my > 0 && my < 1;
+}
+
+// The area and centroid of triangle (a, b, c) inside the unit square
+// [0, 1]^2 (Sutherland-Hodgman against its four sides); area 0 when they
+// do not overlap.
+double clipped_area(Vec2 a, Vec2 b, Vec2 c, Vec2& centroid) {
+  Vec2 buf[2][8];
+  int count = 3;
+  buf[0][0] = a, buf[0][1] = b, buf[0][2] = c;
+  int cur = 0;
+  for (int side = 0; side < 4 && count > 0; ++side) {
+    const int axis = side & 1;             // 0: x, 1: y
+    const double bound = side < 2 ? 0 : 1;  // sides 0, 1: >= 0; sides 2, 3: <= 1
+    auto inside = [&](Vec2 p) {
+      const double v = axis == 0 ? p.x : p.y;
+      return side < 2 ? v >= bound : v <= bound;
+    };
+    const Vec2* in = buf[cur];
+    Vec2* out = buf[cur ^ 1];
+    int m = 0;
+    for (int i = 0; i < count; ++i) {
+      const Vec2 p = in[i], q = in[(i + 1) % count];
+      const bool pin = inside(p), qin = inside(q);
+      if (pin) out[m++] = p;
+      if (pin != qin) {
+        const double pv = axis == 0 ? p.x : p.y, qv = axis == 0 ? q.x : q.y;
+        const double t = (bound - pv) / (qv - pv);
+        Vec2 x{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+        (axis == 0 ? x.x : x.y) = bound;
+        out[m++] = x;
+      }
+    }
+    count = m;
+    cur ^= 1;
+  }
+  if (count < 3) return 0;
+  const Vec2* poly = buf[cur];
+  double a2 = 0, cx = 0, cy = 0;
+  for (int i = 0; i < count; ++i) {
+    const Vec2 p = poly[i], q = poly[(i + 1) % count];
+    const double w = cross(p, q);
+    a2 += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
+  }
+  if (!(a2 != 0)) return 0;
+  centroid = {cx / (3 * a2), cy / (3 * a2)};
+  return 0.5 * std::fabs(a2);
+}
+
+// Pixels whose open square a colour seam crosses (and that are covered)
+// take the exact area average of the triangles' values over the pixel
+// (rasterize.h): per pixel, the triangles of the tile's list in ascending
+// order (every triangle meeting the pixel is in its tile's list, so the sums
+// are the same bits whatever the tiles and threads).
+template <int C>
+void blend_seams(const RasterGeometry& s, const std::vector<float>& vals, int n, const RasterBins& bins,
+                 const float* alpha, const RasterOptions& o, int tile, TileValues& tv) {
+  const int W = o.width;
+  const int tx0 = tv.x0, ty0 = tv.y0, tw = tv.w, th = tv.h;
+  std::vector<int>& slot = tv.seam_slot;
+  slot.assign(static_cast<size_t>(tw) * th, -1);
+  int slots = 0, bx0 = tw, bx1 = -1, by0 = th, by1 = -1;  // the marked pixels' box (tile columns / rows)
+  for (int k = bins.seam_start[tile]; k < bins.seam_start[tile + 1]; ++k) {
+    const RasterSegment& g = s.seams[bins.seam_ids[k]];
+    const int c0 = floor_clamped(std::min(g.a.x, g.b.x), tx0, tx0 + tw - 1);
+    const int c1 = floor_clamped(std::max(g.a.x, g.b.x), tx0, tx0 + tw - 1);
+    const int r0 = floor_clamped(std::min(g.a.y, g.b.y), ty0, ty0 + th - 1);
+    const int r1 = floor_clamped(std::max(g.a.y, g.b.y), ty0, ty0 + th - 1);
+    for (int r = r0; r <= r1; ++r)
+      for (int cx = c0; cx <= c1; ++cx) {
+        const size_t i = static_cast<size_t>(r - ty0) * tw + (cx - tx0);
+        if (slot[i] >= 0 || !(alpha[static_cast<size_t>(r - ty0) * W + cx] > 0)) continue;
+        if (!crosses_open_square(g.a, g.b, cx, r)) continue;
+        slot[i] = slots++;
+        bx0 = std::min(bx0, cx - tx0), bx1 = std::max(bx1, cx - tx0);
+        by0 = std::min(by0, r - ty0), by1 = std::max(by1, r - ty0);
+      }
+  }
+  if (slots == 0) return;
+  std::vector<double>& sum = tv.seam_sum;  // per slot: area, then n area-weighted values
+  sum.assign(static_cast<size_t>(slots) * (n + 1), 0.0);
+  const int* list = bins.tris.data() + bins.start[tile];
+  const int count = bins.start[tile + 1] - bins.start[tile];
+  for (int li = 0; li < count; ++li) {
+    const RasterTri& t = s.tris[list[li]];
+    const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+    // The pixel squares the triangle's box meets, within the marked box.
+    const int c0 = std::max(floor_clamped(std::min({a.x, b.x, c.x}), tx0 - 1, tx0 + tw), tx0 + bx0);
+    const int c1 = std::min(ceil_clamped(std::max({a.x, b.x, c.x}), tx0 - 1, tx0 + tw) - 1, tx0 + bx1);
+    const int r0 = std::max(floor_clamped(std::min({a.y, b.y, c.y}), ty0 - 1, ty0 + th), ty0 + by0);
+    const int r1 = std::min(ceil_clamped(std::max({a.y, b.y, c.y}), ty0 - 1, ty0 + th) - 1, ty0 + by1);
+    if (c0 > c1 || r0 > r1) continue;
+    const float* va = vals.data() + static_cast<size_t>(t.v[0]) * n;
+    const float* vb = vals.data() + static_cast<size_t>(t.v[1]) * n;
+    const float* vc = vals.data() + static_cast<size_t>(t.v[2]) * n;
+    for (int r = r0; r <= r1; ++r)
+      for (int cx = c0; cx <= c1; ++cx) {
+        const int k = slot[static_cast<size_t>(r - ty0) * tw + (cx - tx0)];
+        if (k < 0) continue;
+        // In the pixel's own coordinates (its square is [0, 1]^2).
+        const Vec2 o0{static_cast<double>(cx), static_cast<double>(r)};
+        const Vec2 pa = a - o0, pb = b - o0, pc = c - o0;
+        const double area2 = cross(pb - pa, pc - pa);
+        if (!(area2 != 0)) continue;
+        Vec2 g{};
+        const double area = clipped_area(pa, pb, pc, g);
+        if (!(area > 0)) continue;
+        // The triangle's values at the centroid g of its part: their mean over it.
+        const double l0 = cross(pb - g, pc - g) / area2, l1 = cross(pc - g, pa - g) / area2, l2 = 1 - l0 - l1;
+        double* acc = sum.data() + static_cast<size_t>(k) * (n + 1);
+        acc[0] += area;
+        for (int j = 0; j < n; ++j) acc[1 + j] += area * (l0 * va[j] + l1 * vb[j] + l2 * vc[j]);
+      }
+  }
+  for (int r = by0; r <= by1; ++r)
+    for (int cx = bx0; cx <= bx1; ++cx) {
+      const size_t i = static_cast<size_t>(r) * tw + cx;
+      const int k = slot[i];
+      if (k < 0) continue;
+      const double* acc = sum.data() + static_cast<size_t>(k) * (n + 1);
+      if (!(acc[0] > 0)) continue;
+      float* out = tv.val.data() + i * n;
+      for (int j = 0; j < n; ++j) out[j] = static_cast<float>(acc[1 + j] / acc[0]);
+      if (tv.owner[i] == 0) tv.owner[i] = 1;
+    }
+}
+
+}  // namespace
 
 #define SURF2D_RASTER_TILES_INSTANTIATE(C)                                                                     \
   template std::vector<float> vertex_values<C>(const RasterMesh&, const RasterGeometry&, const RasterOptions&); \

@@ -36,6 +36,10 @@ struct RasterGeometry {
   std::vector<RasterTri> tris;
   std::vector<std::uint8_t> flags;     ///< RasterTriFlag per triangle
   std::vector<RasterSegment> segments; ///< boundary edges
+  /// Colour seams (RasterOptions::antialias_seams; meshes with weld labels
+  /// only): interior edges whose two faces meet through different vertices
+  /// at one end or both, once per edge (weight 1, unused).
+  std::vector<RasterSegment> seams;
   int num_vertices = 0;
 };
 
@@ -62,8 +66,11 @@ struct RasterBins {
   int tiles_x = 0, tiles_y = 0;
   std::vector<int> start;  ///< CSR over tiles
   std::vector<int> tris;
+  std::vector<int> seam_start;  ///< CSR over tiles of the seams (geometry.seams) by bounding box
+  std::vector<int> seam_ids;    ///< (ascending per tile)
 };
-/// Phase 3: triangles binned to tiles by bounding box (each tile's list ascending).
+/// Phase 3: triangles (and colour seams) binned to tiles by bounding box
+/// (each tile's list ascending).
 RasterBins bin_raster_triangles(const RasterGeometry& geometry, const RasterOptions& options);
 
 /// Throws ArgumentError unless the view, size, tile size, thread count,

@@ -6,7 +6,8 @@
 // test at every column of their box, wider ones by row spans that are certain
 // where the test cannot differ: the same pixels), and partially covered pixels whose centre is
 // outside the mesh take the values of the nearest point of a boundary (or
-// folded) triangle. rasterize_tiles() hands each shaded tile to a sink
+// folded) triangle; pixels crossed by a colour seam then take the area
+// average of the triangles over them. rasterize_tiles() hands each shaded tile to a sink
 // (rasterize.cpp: float channels + coverage, sRGB + alpha, PNG rows). The
 // kernels are instantiated for 1..4 channels known at compile time (0: any
 // count, read at run time).
@@ -30,6 +31,8 @@ struct TileValues {
   std::vector<std::uint8_t> owner;
   std::vector<float> val;
   std::vector<double> best;
+  std::vector<int> seam_slot;      ///< (colour seams: scratch)
+  std::vector<double> seam_sum;
   const float* alpha = nullptr;  ///< coverage of the tile's rows (row r at alpha + r * width + x0)
 };
 

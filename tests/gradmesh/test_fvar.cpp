@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "core/color.h"
+#include "gradmesh/rasterize.h"
 #include "gradmesh/render.h"
 #include "halfedge/io.h"
 #include "halfedge/validate.h"
@@ -438,6 +440,53 @@ TEST(FVarRender, AColourStepAcrossTheSeamWithoutADarkLine) {
   const int far_left = static_cast<int>((0.5 + 0.5) / 5.0 * 500);
   for (int row = 60; row < 240; row += 10)
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(seam.pixel(far_left, row)[k], plain.pixel(far_left, row)[k], 1e-6f);
+}
+
+// A straight seam across a two-colour mesh (red left of x = 2, blue right of
+// it: every corner of the right faces is blue) at pixel x = 250.25: column
+// 250 is a quarter red and three quarters blue in the working space, and no
+// other pixel differs from the point-sampled render.
+TEST(FVarRender, TheSeamColumnIsTheAreaWeightedMixOfTheTwoSides) {
+  Mesh m = grid(4, 2, [](int, int) { return kRed; });
+  m.corner_colors.colors.push_back(kBlue);
+  for (int f = 0; f < m.num_faces(); ++f)
+    if (f % 4 >= 2)
+      for (int v : m.face(f)) m.corner_colors.corners[{f, v}] = 0;
+  for (Scheme scheme : {Scheme::CatmullClark, Scheme::Ternary}) {
+    RefineOptions ro;
+    ro.scheme = scheme, ro.levels = 4, ro.limit = true;
+    const RefinedMesh refined = refine(m, ro);
+    ASSERT_TRUE(refined.has_fvar());
+    std::vector<Vec2> positions;
+    const RasterMesh rm = raster_mesh_with_seams(refined, positions);
+    RasterOptions o;
+    o.view = View{-0.5025, -0.5, 4.4975, 2.5};  // x = 2 at pixel x = 250.25
+    o.width = 500, o.height = 300;
+    const ChannelImage mixed = rasterize_channels(rm, o);
+    o.antialias_seams = false;
+    const ChannelImage sampled = rasterize_channels(rm, o);
+    ASSERT_EQ(mixed.coverage, sampled.coverage);
+    const std::array<double, 3> red = working(kRed, m.space), blue = working(kBlue, m.space);
+    int changed = 0;
+    for (int row = 0; row < 300; ++row)
+      for (int col = 0; col < 500; ++col) {
+        const float* p = mixed.pixel(col, row);
+        const float* q = sampled.pixel(col, row);
+        const bool differs = std::memcmp(p, q, 3 * sizeof(float)) != 0;
+        changed += differs;
+        if (col != 250) {
+          ASSERT_FALSE(differs) << to_string(scheme) << ": pixel " << col << ", " << row << " off the seam changed";
+          continue;
+        }
+        if (row < 52 || row > 247 || mixed.coverage_at(col, row) < 1) continue;  // (the mesh is y in [0, 2]: rows 50..249)
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(p[k], 0.25 * red[k] + 0.75 * blue[k], 1e-4 * (1 + std::fabs(red[k]) + std::fabs(blue[k])))
+              << to_string(scheme) << ": row " << row << " channel " << k;
+        // The point sample is the blue side (the centre 250.5 lies right of the seam).
+        EXPECT_NEAR(q[2], blue[2], 1e-4 * (1 + std::fabs(blue[2]))) << row;
+      }
+    EXPECT_GE(changed, 190) << to_string(scheme);  // the seam column inside the mesh
+  }
 }
 
 TEST(FVarRender, SerialEqualsParallelAndAutomaticLevelsRenderUniformly) {
