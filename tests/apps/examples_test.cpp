@@ -130,18 +130,25 @@ TEST_P(Example, RendersCleanlyAndInterpolatesColors) {
     const int row = std::clamp(static_cast<int>(std::floor(p.y)), 0, image.height - 1);
     const auto px = image.at(col, row);
     EXPECT_NEAR(px[3], 1.0f, 1e-3f) << name << " vertex " << v;
-    // (on a colour seam the pixel shows one side's corner colour)
-    Color3 want = mesh.colors[v];
-    float best = 1e9f;
+    // On a colour seam each side has its own corner colour at the vertex and
+    // the pixel mixes the sides by area (the seam is anti-aliased): each
+    // channel lies within the range of the vertex's corner colours.
+    Color3 lo = mesh.colors[v], hi = mesh.colors[v];
+    bool first = true;
     for (int f = 0; f < mesh.num_faces() && mesh.has_corner_colors(); ++f)
       for (int u : mesh.face(f))
         if (u == v) {
           const Color3 c = mesh.corner_color(f, v);
-          const float d = std::max({std::fabs(px[0] - c[0]), std::fabs(px[1] - c[1]), std::fabs(px[2] - c[2])});
-          if (d < best) best = d, want = c;
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = first ? c[k] : std::min(lo[k], c[k]);
+            hi[k] = first ? c[k] : std::max(hi[k], c[k]);
+          }
+          first = false;
         }
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(px[k], want[k], 0.05f) << name << " vertex " << v << " channel " << k;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GE(px[k], lo[k] - 0.05f) << name << " vertex " << v << " channel " << k;
+      EXPECT_LE(px[k], hi[k] + 0.05f) << name << " vertex " << v << " channel " << k;
+    }
     ++checked;
   }
   if (name != "star" && name != "mixed" && name != "annulus" && name != "lshape") EXPECT_GT(checked, 0) << name;
