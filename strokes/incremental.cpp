@@ -14,6 +14,9 @@
 #include "core/geometry.h"
 #include "core/parallel.h"
 
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
 #include "cornsweet/fit.h"
 #include "strokes/detail/local_state.h"
 
@@ -49,6 +52,21 @@ struct Pipeline::Keys {
 };
 
 namespace {
+
+// A stage run alongside on the pipeline's threads; never left running (the
+// destructor waits, when a stage before the wait threw).
+struct SidesTask {
+  tbb::task_group group;
+  bool running = false;
+  void wait() {
+    if (!running) return;
+    running = false;
+    group.wait();  // (rethrows what the task threw)
+  }
+  ~SidesTask() {
+    if (running) try { group.wait(); } catch (...) {}
+  }
+};
 
 // The box of the pixels where a and b differ (all of them when the sizes differ).
 template <class T>
@@ -329,6 +347,40 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   }
   update_.texture_ms = ms(t);
 
+  // The side map (a labelled EDT of every curve over the whole photo) reads
+  // only the curves and chains: it runs alongside Solution 1, the surfaces
+  // and D, and the finish waits for it (surface_stage's sides_ready). With
+  // one thread, in turn.
+  const bool local_valid = k.local.valid;  // (surface_stage may clear it meanwhile)
+  SidesTask sides_task;
+  auto side_stage = [&] {
+    const auto t0 = Clock::now();
+    k.sides = cs::side_map(r.curves.curves, r.network, W, H, o.cornsweet.threads);
+    if (local_valid) {
+      // the old side map in this run's curve numbers
+      cs::SideMap& a = k.old_sides;
+      const std::vector<int>& map = k.local.curve_map;
+      for (int& c : a.curve)  // (a curve that is gone: -2, which no pixel has now)
+        if (c >= 0) c = c < static_cast<int>(map.size()) && map[static_cast<std::size_t>(c)] >= 0 ? map[static_cast<std::size_t>(c)] : -2;
+      k.changed = k.changed.joined(differing(a.curve, k.sides.curve, W, H))
+                      .joined(differing(a.side, k.sides.side, W, H))
+                      .joined(differing(a.distance.v, k.sides.distance.v, W, H));
+    }
+    k.old_sides = {};
+    update_.sides_ms = ms(t0);
+  };
+  if (k.sides.curve.empty()) {
+    const int threads = o.cornsweet.threads == 0 ? tbb::this_task_arena::max_concurrency()
+                                                 : capped_threads(o.cornsweet.threads);
+    if (threads > 1) {
+      sides_task.group.run(side_stage);
+      sides_task.running = true;
+      update_.sides_alongside = true;
+    } else {
+      side_stage();
+    }
+  }
+
   // signs, drawing, Solution 1
   t = Clock::now();
   if (!k.have_meshes || chains_changed || barrier_changed || mesh_options_changed) {
@@ -340,23 +392,9 @@ const Result& Pipeline::run_stages(const StrokeSet& set) {
   update_.meshes_ms = ms(t);
   k.so = st.so;
 
-  t = Clock::now();
-  if (k.sides.curve.empty()) {
-    k.sides = cs::side_map(r.curves.curves, r.network, W, H, o.cornsweet.threads);
-    if (k.local.valid) {
-      // the old side map in this run's curve numbers
-      cs::SideMap& a = k.old_sides;
-      const std::vector<int>& map = k.local.curve_map;
-      for (int& c : a.curve)  // (a curve that is gone: -2, which no pixel has now)
-        if (c >= 0) c = c < static_cast<int>(map.size()) && map[static_cast<std::size_t>(c)] >= 0 ? map[static_cast<std::size_t>(c)] : -2;
-      k.changed = k.changed.joined(differing(a.curve, k.sides.curve, W, H))
-                      .joined(differing(a.side, k.sides.side, W, H))
-                      .joined(differing(a.distance.v, k.sides.distance.v, W, H));
-    }
-    k.old_sides = {};
-  }
-  update_.sides_ms = ms(t);
-  detail::surface_stage(res, input_, room_, k.sides, st, &set, o, &update_, &k.local, k.changed);
+  detail::surface_stage(res, input_, room_, k.sides, st, &set, o, &update_, &k.local, k.changed,
+                        [&] { sides_task.wait(); });
+  sides_task.wait();
   k.changed = {};
   update_.total_ms = ms(t_start);
   return res;

@@ -39,6 +39,7 @@
 // and options, bit for bit (enhance() is a Pipeline run once; tests/strokes
 // and tests/viewer compare the two after sequences of edits).
 #include <cstdint>
+#include <functional>
 #include <list>
 #include <memory>
 #include <vector>
@@ -61,6 +62,11 @@ struct PipelineUpdate {
   long long render_pixels = 0, finish_pixels = 0;
   double snap_ms = 0, chains_ms = 0, texture_ms = 0, meshes_ms = 0, sides_ms = 0, surfaces_ms = 0, render_ms = 0,
          finish_ms = 0, output_ms = 0, total_ms = 0;
+  /// The side map runs alongside Solution 1, the surfaces and D (on the
+  /// pipeline's threads, when it has more than one): sides_ms is its own wall
+  /// time, sides_wait_ms how long the finish then waited for it.
+  bool sides_alongside = false;
+  double sides_wait_ms = 0;
 };
 
 class Pipeline {
@@ -127,10 +133,13 @@ struct LocalState;
 /// (valid: from the last run on the same photo and options) only the pixels
 /// the change can reach are redone, `changed` being where the side map, the
 /// edge image or the barriers changed since; the result is the same bits.
+/// `sides_ready` (optional) is called once, after D is rendered and before
+/// `sides` or `changed` is read: the caller may compute them alongside the
+/// surfaces and D until then (Pipeline does).
 void surface_stage(Result& res, const photo::Photo& input, const cornsweet::Headroom& room,
                    const cornsweet::SideMap& sides, const Stages& st, const StrokeSet* set, const Options& o,
                    PipelineUpdate* update = nullptr, LocalState* local = nullptr,
-                   const cornsweet::PixelRect& changed = {});
+                   const cornsweet::PixelRect& changed = {}, const std::function<void()>& sides_ready = {});
 /// D, coverage and owner of no surface.
 void empty_depth(cornsweet::Result& r, int width, int height);
 }  // namespace detail

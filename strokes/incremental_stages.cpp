@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -334,10 +335,12 @@ cs::PixelRect render_window(const FaceDiff& d, int W, int H) {
 long long area(const cs::PixelRect& r) { return r.empty() ? 0 : (long long)(r.x1 - r.x0) * (r.y1 - r.y0); }
 
 // The local per-pixel stages (incremental.h); false: not exact here, run the whole photo.
+// `ready()` is called once D is rendered, before `sides`, `changed` and
+// `*weights` are read (they may be computed alongside until then).
 bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& room, const cs::SideMap& sides,
-                  const Stages& st, const std::vector<Color3>* weights, const Options& o, LocalState& L,
+                  const Stages& st, const std::vector<Color3>* const* weights, const Options& o, LocalState& L,
                   const cs::SurfaceMesh& mesh, const cs::PixelRect& changed, PipelineUpdate* update,
-                  cs::StageClock& laps) {
+                  cs::StageClock& laps, const std::function<void()>& ready) {
   cs::Result& r = res.r;
   const int W = input.width, H = input.height;
   long long positive = 0, negative = 0;
@@ -378,6 +381,7 @@ bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& ro
     std::copy(L.raw.coverage.v.begin() + std::size_t(y) * W + R.x0, L.raw.coverage.v.begin() + std::size_t(y) * W + R.x1,
               r.depth.coverage.v.begin() + std::size_t(y) * W + R.x0);
   r.times.render = laps.lap(9);
+  ready();
   using Clock = std::chrono::steady_clock;
   auto t = Clock::now();
   const cs::PixelRect F = R.joined(changed).grown(cs::finish_reach(st.ao), W, H);
@@ -386,7 +390,7 @@ bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& ro
   count_flags(L.flags, res);
   r.times.finish = laps.lap(10);
   if (update) update->finish_ms = std::chrono::duration<double, std::milli>(Clock::now() - t).count(), t = Clock::now();
-  if (!F.empty()) apply_channel_rect(input, r.image, r.depth.D, o.channel, weights, F.x0, F.y0, F.x1, F.y1, r.output);
+  if (!F.empty()) apply_channel_rect(input, r.image, r.depth.D, o.channel, *weights, F.x0, F.y0, F.x1, F.y1, r.output);
   r.times.output = laps.lap(11);
   if (update) {
     update->output_ms = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
@@ -399,7 +403,7 @@ bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& ro
 
 void surface_stage(Result& res, const photo::Photo& input, const cs::Headroom& room, const cs::SideMap& sides,
                    const Stages& st, const StrokeSet* set, const Options& o, PipelineUpdate* update,
-                   LocalState* local, const cs::PixelRect& changed) {
+                   LocalState* local, const cs::PixelRect& changed, const std::function<void()>& sides_ready) {
   cs::Result& r = res.r;
   const int W = input.width, H = input.height;
   using Clock = std::chrono::steady_clock;
@@ -412,18 +416,31 @@ void surface_stage(Result& res, const photo::Photo& input, const cs::Headroom& r
   cs::SurfaceMesh mesh = cs::tessellate(r.surfaces);
   r.times.tessellate = laps.lap(8);
   if (update) update->surfaces_ms = ms(t), t = Clock::now();
+  // the side map (and `changed`) may still be computed alongside: waited
+  // for once D is rendered, before the finish reads it
   std::vector<Color3> weights;
-  if (o.channel == Channel::Rgb) weights = halo_weights(res, sides, set, W, H);
-  const std::vector<Color3>* w = o.channel == Channel::Rgb ? &weights : nullptr;
+  const std::vector<Color3>* w = nullptr;
+  bool is_ready = false;
+  double wait_ms = 0;
+  const std::function<void()> ready = [&] {
+    if (is_ready) return;
+    is_ready = true;
+    const auto t0 = Clock::now();
+    if (sides_ready) sides_ready();
+    wait_ms = ms(t0);
+    if (o.channel == Channel::Rgb) weights = halo_weights(res, sides, set, W, H), w = &weights;
+  };
   if (local && local->valid &&
-      local_update(res, input, room, sides, st, w, o, *local, mesh, changed, update, laps)) {
-    if (update) update->render_ms = ms(t) - update->finish_ms - update->output_ms;
+      local_update(res, input, room, sides, st, &w, o, *local, mesh, changed, update, laps, ready)) {
+    if (update) update->render_ms = ms(t) - update->finish_ms - update->output_ms - wait_ms;
   } else {
     // the whole photo
     if (local) local->valid = false;
     cs::DepthImage raw = cs::render_depth(mesh, W, H, o.cornsweet.threads);
     r.times.render = laps.lap(9);
     if (update) update->render_ms = ms(t), t = Clock::now();
+    ready();
+    if (update) t = Clock::now();
     r.depth.D = cs::Plane(W, H);
     r.depth.owner.assign(std::size_t(W) * H, -1);
     r.depth.coverage = raw.coverage;
@@ -444,6 +461,7 @@ void surface_stage(Result& res, const photo::Photo& input, const cs::Headroom& r
     }
   }
   if (local && local->valid) local->mesh = std::move(mesh);
+  if (update) update->sides_wait_ms = wait_ms;
 }
 
 void empty_depth(cs::Result& r, int W, int H) {

@@ -46,9 +46,13 @@ void print(const char* what, const Timing& t, const Timing& full, const strokes:
               1e3 * t.wall, 1e3 * t.cpu, 1e3 * full.wall, 1e3 * full.cpu, t.wall / full.wall,
               full.cpu > 0 ? t.cpu / full.cpu : 0);
   if (u)
-    std::printf("      stages (ms wall): snap %.1f chains %.1f texture %.1f meshes %.1f side map %.1f surfaces %.1f D %.1f finish "
+    std::printf("      stages (ms wall): snap %.1f chains %.1f texture %.1f meshes %.1f side map %.1f%s surfaces %.1f D %.1f finish "
                 "%.1f output %.1f; %d snapped, %d kept%s%s%s\n",
-                u->snap_ms, u->chains_ms, u->texture_ms, u->meshes_ms, u->sides_ms, u->surfaces_ms, u->render_ms, u->finish_ms,
+                u->snap_ms, u->chains_ms, u->texture_ms, u->meshes_ms, u->sides_ms,
+                u->sides_alongside ? (" (alongside, waited " + std::to_string(std::lround(10 * u->sides_wait_ms) / 10) + "." +
+                                      std::to_string(std::lround(10 * u->sides_wait_ms) % 10) + ")").c_str()
+                                   : "",
+                u->surfaces_ms, u->render_ms, u->finish_ms,
                 u->output_ms, u->strokes_snapped, u->strokes_kept, u->chains ? ", chains" : "", u->texture ? ", T" : "",
                 u->meshes ? ", meshes" : "");
   if (u)

@@ -26,6 +26,8 @@
 #include "svg/document.h"
 #include "tests/cornsweet/synthetic.h"
 
+#include <tbb/task_arena.h>
+
 using namespace surf2d;
 using namespace surf2d::strokes;
 
@@ -313,4 +315,43 @@ TEST(LocalUpdates, ErasingAnEarlyStrokeRenumbersTheCurvesAndStaysLocal) {
   EXPECT_LT(up.render_pixels, kW * kH / 2) << "rendered " << up.render_pixels;
   EXPECT_LT(up.finish_pixels, kW * kH * 3 / 4) << "finished " << up.finish_pixels;
   EXPECT_EQ(difference(kept, enhance(photo, set, o)), "");
+}
+
+TEST(LocalUpdates, TheSideMapComputedAlongsideGivesTheSerialRunsBits) {
+  // With more than one thread the side map is computed alongside Solution 1,
+  // the surfaces and D, and the finish waits for it; with one thread in
+  // turn. After each edit (a new edge, a second one, a barrier, sigma, an
+  // erased edge) both pipelines give the same bits, and both equal enhance().
+  const photo::Photo photo = scene();
+  Options serial, parallel;
+  serial.cornsweet.threads = 1;
+  parallel.cornsweet.threads = 2;
+  Pipeline one(photo, serial), two(photo, parallel);
+  const bool can = tbb::this_task_arena::max_concurrency() > 1;  // (a one-core machine runs it in turn)
+  std::vector<Painted> list;
+  int alongside = 0;
+  auto step = [&](const char* what) {
+    const StrokeSet set = set_of(list);
+    const Result& a = one.run(set);
+    const PipelineUpdate ua = one.last_update();
+    const Result& b = two.run(set);
+    const PipelineUpdate& ub = two.last_update();
+    EXPECT_FALSE(ua.sides_alongside) << what;
+    EXPECT_EQ(ub.sides_alongside, can && ub.chains) << what;  // a new side map only when the curves changed
+    alongside += ub.sides_alongside;
+    EXPECT_EQ(difference(b, a), "") << what;
+    EXPECT_EQ(difference(b, enhance(photo, set, parallel)), "") << what;
+  };
+  list.push_back({"<circle cx=\"80\" cy=\"80\" r=\"42\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"});
+  step("the rim");
+  list.push_back({"<path d=\"M220 40 L220 140\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"});
+  step("the bar's right side");
+  list.push_back({"<path d=\"M150 30 L150 150\" stroke=\"#ff0000\" stroke-width=\"6\" fill=\"none\"/>"});
+  step("a barrier");
+  serial.cornsweet.surface.extent = parallel.cornsweet.surface.extent = 25;
+  one.set_options(serial), two.set_options(parallel);
+  step("sigma 25");
+  list.erase(list.begin());
+  step("the rim erased");
+  if (can) EXPECT_EQ(alongside, 3);
 }
