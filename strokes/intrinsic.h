@@ -13,8 +13,16 @@
 //            shading's colour is kept: each channel scales by Y(S') / Y(S)),
 //            whose heights get shade_over()'s side correction (chapter 7's
 //            wrong-side zeroing and fill per curve side, shade_photo.h;
-//            `correct_sides` false: as rendered); replace uses the picture
-//            as chapter 5 draws it (regions bounded by the same curves);
+//            `correct_sides` false: as rendered). Replace gets no
+//            correction, by §8.2.2 / Fig. 8.5: S' is the drawing's picture
+//            as chapter 5 renders it (the figure's middle column), used as
+//            it is. The correction keeps an underlying picture untouched on
+//            a curve's wrong side (§8.1.2: "adjusted, when it should have
+//            been left untouched"); in replace nothing of S is kept, and the
+//            picture's regions are bounded by the same curves and
+//            anti-aliased by the same exact coverage as its surfaces, so
+//            zeroing a surface's coverage across its curve (or filling past
+//            its end) would only make S' differ from the drawing;
 //
 // and I' = R S' per linear channel. Samples are sRGB-encoded unless
 // `linear` (files that hold linear light, as the MIT set's 16-bit PNGs do).

@@ -9,6 +9,7 @@
 
 #include "core/color.h"
 #include "shading/drawing.h"
+#include "shading/scene.h"
 #include "strokes/intrinsic.h"
 
 using namespace surf2d;
@@ -140,4 +141,46 @@ TEST(Intrinsic, AddCorrectsTheSidesAsShadeOverDoes) {
   EXPECT_GT(res.sides.wrong_side, 20);
   EXPECT_GT(res.sides.filled, 0);
   EXPECT_EQ(raw.sides.wrong_side + raw.sides.filled, 0);
+}
+
+TEST(Intrinsic, ReplaceUsesTheDrawingAsChapter5RendersItWithoutTheSideCorrection) {
+  // §8.2.2 / Fig. 8.5: the shading image becomes the drawing's picture (the
+  // middle column), which is then used as it is. The picture's regions and
+  // surfaces are bounded by the same curves and anti-aliased by the same
+  // exact coverage, so there is no picture underneath to keep untouched and
+  // no wrong side: a one-sided curve at x = 20.4 (left side raised by 20 L*)
+  // covers 40 % of column 20, and replace keeps those 40 % of the height
+  // there (add zeroes them: AddCorrectsTheSidesAsShadeOverDoes).
+  const char* one_sided = R"({"domain": [0, 0, 40, 30],
+   "curves": [{"name": "page", "role": "outline", "closed": true,
+               "points": [{"x": 0, "y": 0, "corner": true}, {"x": 40, "y": 0, "corner": true},
+                          {"x": 40, "y": 30, "corner": true}, {"x": 0, "y": 30, "corner": true}]},
+              {"name": "up", "closed": false, "ends": "sharp", "extent": 6, "height": 20,
+               "right": {"enabled": false}, "points": [[20.4, 0], [20.4, 15], [20.4, 30]]}],
+   "regions": [{"name": "paper", "fill": "#808080", "boundary": "page"}]})";
+  const photo::Photo R = flat(40, 30, 3, {255, 255, 255}, "r.png"), S = flat(40, 30, 1, {150}, "s.png");
+  const auto res =
+      strokes::recompose(R, S, shading::parse_drawing(one_sided, "d.json"), strokes::IntrinsicMode::Replace);
+  shading::Scene scene(shading::parse_drawing(one_sided, "d.json"));
+  scene.set_view(View{0, 0, 40, 30}, 40, 30);
+  const Image& picture = scene.render();
+  const double page = lstar(srgb_to_linear(128 / 255.0));  // 53.59 by hand
+  EXPECT_NEAR(page, 53.59, 0.01);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      // S' is the picture, every pixel (the opaque page: no S shows through)
+      const float* p = picture.pixel(x, y);
+      ASSERT_FLOAT_EQ(p[3], 1.0f) << x << "," << y;
+      ASSERT_NEAR(res.shading.pixel(x, y)[1], p[1], 1e-6) << x << "," << y;
+    }
+  for (int y = 8; y < 22; ++y) {  // away from the curve's ends
+    // across the curve: 40 % of the height at the curve (20 L*, reduced by at
+    // most the profile's fall over the 0.4 px the coverage reaches): 6.8..8 L*
+    const double across = lstar(srgb_to_linear(res.shading.pixel(20, y)[1])) - page;
+    EXPECT_GT(across, 0.4 * 20 * 0.85) << y;
+    EXPECT_LT(across, 0.4 * 20 + 0.1) << y;
+    // beyond column 20: the page as it is
+    EXPECT_NEAR(lstar(srgb_to_linear(res.shading.pixel(21, y)[1])), page, 0.05) << y;
+  }
+  EXPECT_EQ(res.sides.wrong_side + res.sides.filled, 0);  // nothing corrected
 }
