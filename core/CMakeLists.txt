@@ -13,6 +13,7 @@ surf2d_library(core
     file_kind.cpp
     format.cpp
     geometry.cpp
+    huge_pages.cpp
     json_read.cpp
     memory_limit.cpp
     progress.cpp

@@ -4,13 +4,17 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/huge_pages.h"
 
 namespace surf2d {
 
 Image::Image(int w, int h) : width(w), height(h) {
   if (w < 0 || h < 0)
     throw ArgumentError("Image: negative size " + std::to_string(w) + " x " + std::to_string(h));
-  pixels.assign(static_cast<size_t>(w) * static_cast<size_t>(h) * 4, 0.0f);
+  const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h) * 4;
+  pixels.reserve(n);  // (allocated, not yet touched: the hint comes before the zeros)
+  advise_huge_pages(pixels.data(), n * sizeof(float));
+  pixels.assign(n, 0.0f);
 }
 
 std::uint8_t to_u8(float v) {

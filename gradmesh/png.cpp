@@ -21,6 +21,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/huge_pages.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "png_glue/png_glue.h"
@@ -162,7 +163,9 @@ PngScanlines::PngScanlines(int w, int h, int depth) : width(w), height(h), bit_d
       static_cast<unsigned long long>(w) * static_cast<unsigned long long>(h) > kMaxPngPixels)
     throw ArgumentError("PngScanlines: size " + std::to_string(w) + " x " + std::to_string(h) +
                         " is outside 1..2^20 a side and 2^28 pixels");
-  bytes.reset(new unsigned char[(row_bytes() + 1) * static_cast<size_t>(h)]);  // (uninitialised: no page is touched yet)
+  const size_t n = (row_bytes() + 1) * static_cast<size_t>(h);
+  bytes.reset(new unsigned char[n]);  // (uninitialised: no page is touched yet)
+  advise_huge_pages(bytes.get(), n);
 }
 
 namespace {
