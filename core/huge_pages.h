@@ -20,4 +20,12 @@ inline constexpr std::size_t kHugePageHintBytes = std::size_t{4} << 20;
 /// Call it before the first write. Never fails (a refused hint is ignored).
 void advise_huge_pages(void* p, std::size_t bytes);
 
+/// advise_huge_pages(), then the pages of [p, p + bytes) are made present
+/// (madvise MADV_POPULATE_WRITE, 2 MiB at a time) by `threads` threads
+/// (core/parallel.h), so the kernel's zeroing of fresh pages is shared out
+/// instead of falling on the one thread that writes first (a std::vector's
+/// zero fill). Contents are unchanged. Without MADV_POPULATE_WRITE (Linux <
+/// 5.14, other systems) only the hint is given. Never fails.
+void prefault_pages(void* p, std::size_t bytes, int threads);
+
 }  // namespace surf2d

@@ -5,15 +5,22 @@
 
 #include "core/errors.h"
 #include "core/huge_pages.h"
+#include "core/parallel.h"
 
 namespace surf2d {
 
-Image::Image(int w, int h) : width(w), height(h) {
+Image::Image(int w, int h) : Image(w, h, 1) {}
+
+Image::Image(int w, int h, int threads) : width(w), height(h) {
   if (w < 0 || h < 0)
     throw ArgumentError("Image: negative size " + std::to_string(w) + " x " + std::to_string(h));
+  check_threads(threads, "Image");
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h) * 4;
   pixels.reserve(n);  // (allocated, not yet touched: the hint comes before the zeros)
-  advise_huge_pages(pixels.data(), n * sizeof(float));
+  if (threads == 1)
+    advise_huge_pages(pixels.data(), n * sizeof(float));
+  else
+    prefault_pages(pixels.data(), n * sizeof(float), threads);
   pixels.assign(n, 0.0f);
 }
 

@@ -17,6 +17,10 @@ struct Image {
   /// A transparent-black image (all channels 0). Throws ArgumentError for
   /// negative sizes.
   Image(int width, int height);
+  /// The same; a large image's pages are first made present by `threads`
+  /// threads (0: all cores, 1: serial; core/huge_pages.h prefault_pages()),
+  /// so the zero fill does not wait on the kernel alone.
+  Image(int width, int height, int threads);
 
   bool empty() const { return width == 0 || height == 0; }
   float* pixel(int col, int row) { return pixels.data() + (static_cast<std::size_t>(row) * width + col) * 4; }

@@ -261,7 +261,7 @@ void rasterize_color(const RasterMesh& mesh, ColorSpace space, const RasterOptio
 Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options) {
   Image img;
   rasterize_color(
-      mesh, space, options, "rasterize", [&] { img = Image(options.width, options.height); },
+      mesh, space, options, "rasterize", [&] { img = Image(options.width, options.height, options.threads); },
       [&]<ColorSpace S>(const SrgbEncoder& enc, const TileValues& tv) { write_color_tile<S>(enc, tv, options.width, img); });
   return img;
 }
