@@ -113,7 +113,7 @@ struct RowSpans {
     int olo, ohi, ilo, ihi;
   };
   // rb[k] = b_k y + c_k; columns clamped to [c0, c1].
-  Span at(const double rb[3], int c0, int c1) const {
+  [[gnu::always_inline]] Span at(const double rb[3], int c0, int c1) const {
     double lo = -kFar, hi = kFar;
     bool empty = false;
     for (int k = 0; k < 3; ++k) {
