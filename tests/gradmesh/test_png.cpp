@@ -33,6 +33,20 @@ std::vector<unsigned char> slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// Image(w, h, threads): the same transparent-black image whatever the
+// threads (large images have their pages made present first, core/huge_pages.h).
+TEST(Image, ThreadedConstructionIsAllZero) {
+  for (int threads : {0, 1, 2}) {
+    Image img(1500, 1000, threads);  // 24 MB: over the huge-page threshold
+    ASSERT_EQ(img.pixels.size(), size_t{1500} * 1000 * 4);
+    size_t nonzero = 0;
+    for (float v : img.pixels) nonzero += v != 0.0f;
+    EXPECT_EQ(nonzero, 0u) << "threads " << threads;
+  }
+  EXPECT_THROW(Image(4, 4, -1), ArgumentError);
+  EXPECT_THROW(Image(-1, 4, 2), ArgumentError);
+}
+
 TEST(Png, EightBitRoundTripIsExact) {
   const fs::path dir = temp_dir("rt8");
   const Image img = random_image(37, 23, 1);
