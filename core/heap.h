@@ -10,9 +10,10 @@
 // heap and keeps up to B of freed memory there for the next phase.
 #include <cstddef>  // (first: it defines __GLIBC__)
 
+#include "core/huge_pages.h"
+
 #if defined(__GLIBC__)
 #include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -47,17 +48,15 @@ inline void keep_freed_memory(int bytes) {
 /// Call it after keep_freed_memory() with a threshold above `bytes` (the
 /// block must come from the heap, not from mmap, and stay there after
 /// free()), from the main thread (other threads allocate from arenas of
-/// their own). No effect without glibc, or below 8 MiB.
+/// their own). No effect without glibc, or below kHugePageHintBytes
+/// (core/huge_pages.h, which gives the hint).
 inline void reserve_huge_page_heap(std::size_t bytes) {
-#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  if (bytes < 4 * kHuge) return;
+#if defined(__GLIBC__)
+  if (bytes < kHugePageHintBytes) return;
   void* p = std::malloc(bytes);
   if (p == nullptr) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(p), end = begin + bytes;
-  const auto brk = reinterpret_cast<std::uintptr_t>(sbrk(0));
-  const std::uintptr_t a = (begin + kHuge - 1) & ~(kHuge - 1), b = end & ~(kHuge - 1);
-  if (end <= brk && b > a) (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);  // (the heap, not an mmap)
+  const auto end = reinterpret_cast<std::uintptr_t>(p) + bytes;
+  if (end <= reinterpret_cast<std::uintptr_t>(sbrk(0))) advise_huge_pages(p, bytes);  // (the heap, not an mmap)
   std::free(p);  // (back into the heap's top, not trimmed: keep_freed_memory())
 #else
   (void)bytes;
