@@ -261,10 +261,15 @@ Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceO
     // Once the bracket is short, its distances come from the few segments
     // that can be nearest in it (the same values: LocalDistance).
     LocalDistance near(vd);
+    bool hi_tested = false;  // hi's distance was near's (>= extent), not dh
     for (int it = 0; it < 60; ++it) {
       if (it == 5) near.cover(start + (0.5 * (lo + hi)) * d, 0.5 * (hi - lo) * (1 + 1e-9) + eps);
       const double mid = 0.5 * (lo + hi);
-      (near.distance(start + mid * d) < options.extent ? lo : hi) = mid;
+      // Converged (mid is lo, whose distance is < extent, or a tested hi):
+      // the remaining iterations would each set lo or hi to itself.
+      if (mid == lo || (mid == hi && hi_tested)) break;
+      if (near.distance(start + mid * d) < options.extent) lo = mid;
+      else hi = mid, hi_tested = true;
     }
     const Vec2 p = start + hi * d;
     return finish(TraceStop::extent, p, near.distance(p));

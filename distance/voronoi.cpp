@@ -439,12 +439,30 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
     m.edges = std::move(edges);
     m.edge_box = std::move(boxes);
   }
+  {  // (each list allocated once, at its size)
+    std::vector<int> count(m.vertices.size(), 0);
+    for (const VoronoiEdge& e : m.edges)
+      for (int end = 0; end < 2; ++end)
+        if (e.vertex[end] >= 0) ++count[e.vertex[end]];
+    for (std::size_t v = 0; v < m.vertices.size(); ++v) m.vertices[v].edges.reserve(count[v]);
+  }
   for (std::size_t k = 0; k < m.edges.size(); ++k)
     for (int end = 0; end < 2; ++end)
       if (m.edges[k].vertex[end] >= 0) m.vertices[m.edges[k].vertex[end]].edges.push_back(int(k));
   m.build_medial_grid();
   // Piece-cell boundaries.
   m.boundary.assign(m.piece_ids.size(), {});
+  {  // (each list allocated once, at its size)
+    std::vector<int> count(m.boundary.size(), 0);
+    for (const VoronoiEdge& e : m.edges) {
+      const auto &pa = m.sites[e.site[0]].pieces, &pb = m.sites[e.site[1]].pieces;
+      for (int p : pa)
+        if (std::find(pb.begin(), pb.end(), p) == pb.end()) ++count[p];
+      for (int p : pb)
+        if (std::find(pa.begin(), pa.end(), p) == pa.end()) ++count[p];
+    }
+    for (std::size_t p = 0; p < count.size(); ++p) m.boundary[p].reserve(count[p]);
+  }
   for (std::size_t k = 0; k < m.edges.size(); ++k) {
     const auto &pa = m.sites[m.edges[k].site[0]].pieces, &pb = m.sites[m.edges[k].site[1]].pieces;
     for (int p : pa)

@@ -125,8 +125,20 @@ bool VoronoiDiagram::segments_within(Vec2 p, double r, std::vector<int>* out) co
 }
 
 void LocalDistance::cover(Vec2 centre, double radius) {
+  // The reach only needs an upper bound of distance(centre): the least
+  // distance to the previous cover's candidates is one (a minimum over some
+  // of the segments), cheaper than the diagram's query, and as tight where
+  // the disk moves along a path. A larger reach gives more candidates, never
+  // other values.
+  double d = std::numeric_limits<double>::infinity();
+  if (covered_ && std::isfinite(centre.x) && std::isfinite(centre.y)) {
+    const auto& segs = vd_->segments();
+    double best = d;
+    for (int i : near_) best = std::min(best, squared_distance(segs[i], centre));
+    d = std::sqrt(best);
+  }
   covered_ = false;
-  const double d = vd_->distance(centre);  // (throws for a non-finite centre)
+  if (!std::isfinite(d)) d = vd_->distance(centre);  // (throws for a non-finite centre)
   // A margin for the rounding of the segment distances (relative to the
   // magnitudes involved): a superset of the candidates changes nothing.
   const double reach = d + 2 * radius + 1e-9 * (d + 2 * radius + std::fabs(centre.x) + std::fabs(centre.y));

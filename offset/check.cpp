@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <sstream>
 #include <tuple>
@@ -84,15 +85,35 @@ Vec2 common_point(const Tri& a, const Tri& b) {
   return (1.0 / 3.0) * (a.p[0] + a.p[1] + a.p[2]);
 }
 
-}  // namespace
 
+/// The per-mesh part of a check: a function of the mesh's positions and
+/// faces and of the tolerance eps only.
+struct PerMesh {
+  std::vector<std::vector<Vec2>> polys;  ///< per face: the reduced polygon
+  std::vector<Problem> problems;
+  std::vector<Tri> tris;
+  int collapsed = 0, checked = 0;
+  // what it was computed from (compared byte for byte)
+  std::vector<Vec2> positions;
+  std::vector<int> face_offsets, face_vertices;
+  bool same_input(const Mesh& m) const {
+    auto same = [](const auto& a, const auto& b) {
+      return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0);
+    };
+    return same(positions, m.positions) && same(face_offsets, m.face_offsets) && same(face_vertices, m.face_vertices);
+  }
+};
+
+}  // namespace
 
 struct CheckCache::Impl {
   double tolerance = 0, scale = 0;
   Box2 all;
-  std::vector<std::vector<std::vector<Vec2>>> polys;  ///< per mesh, per face: the reduced polygon
+  std::vector<PerMesh> per;       ///< per mesh: its faces' polygons, problems and triangles
   std::vector<Problem> overlaps;  ///< every overlapping pair of triangles (before merging per face pair)
 };
+
+
 
 CheckCache::CheckCache() : impl(std::make_unique<Impl>()) {}
 CheckCache::~CheckCache() = default;
@@ -117,17 +138,27 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
   const double eps = options.tolerance * scale;
   const double area_eps = eps * eps;  // exactly flat, up to rounding
 
+  // Against the cache: usable for meshes of as many faces with the same
+  // tolerance and box (so the same eps).
+  const bool same_eps = memo.per.size() == meshes.size() && memo.tolerance == options.tolerance &&
+                        memo.scale == scale && memo.all.x0 == all.x0 && memo.all.y0 == all.y0 &&
+                        memo.all.x1 == all.x1 && memo.all.y1 == all.y1;
   // Per mesh, in parallel: its faces' problems and triangles, joined in mesh
-  // order afterwards (the same lists as one serial pass).
-  struct PerMesh {
-    std::vector<std::vector<Vec2>> polys;
-    std::vector<Problem> problems;
-    std::vector<Tri> tris;
-    int collapsed = 0, checked = 0;
-  };
+  // order afterwards (the same lists as one serial pass). A mesh whose
+  // positions and faces are those of the cached one has the cached part (a
+  // function of them and eps only); `reused` marks those.
   std::vector<PerMesh> per(meshes.size());
+  std::vector<char> reused(meshes.size(), 0);
   for_each_index(options.threads, static_cast<int>(meshes.size()), 4, [&](int mi) {
     const Mesh& mesh = *meshes[mi];
+    if (same_eps && memo.per[mi].same_input(mesh)) {
+      per[mi] = std::move(memo.per[mi]);
+      reused[mi] = 1;
+      return;
+    }
+    per[mi].positions = mesh.positions;
+    per[mi].face_offsets = mesh.face_offsets;
+    per[mi].face_vertices = mesh.face_vertices;
     std::vector<Problem>& problems = per[mi].problems;
     std::vector<Tri>& tris = per[mi].tris;
     // reduced polygons
@@ -167,15 +198,14 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
     }
   });
   // Against the cache: which faces changed (all of them without a usable one).
-  bool incremental = memo.polys.size() == meshes.size() && memo.tolerance == options.tolerance &&
-                     memo.scale == scale && memo.all.x0 == all.x0 && memo.all.y0 == all.y0 &&
-                     memo.all.x1 == all.x1 && memo.all.y1 == all.y1;
-  for (size_t mi = 0; incremental && mi < meshes.size(); ++mi) incremental = memo.polys[mi].size() == per[mi].polys.size();
+  bool incremental = same_eps;
+  for (size_t mi = 0; incremental && mi < meshes.size(); ++mi)
+    incremental = reused[mi] || memo.per[mi].polys.size() == per[mi].polys.size();
   std::vector<std::vector<char>> changed(meshes.size());
   for (size_t mi = 0; mi < meshes.size(); ++mi) {
-    changed[mi].assign(per[mi].polys.size(), 1);
-    if (incremental)
-      for (size_t f = 0; f < per[mi].polys.size(); ++f) changed[mi][f] = memo.polys[mi][f] != per[mi].polys[f];
+    changed[mi].assign(per[mi].polys.size(), incremental ? 0 : 1);  // (a reused mesh: no face changed)
+    if (incremental && !reused[mi])
+      for (size_t f = 0; f < per[mi].polys.size(); ++f) changed[mi][f] = memo.per[mi].polys[f] != per[mi].polys[f];
   }
   std::vector<Problem> problems;
   std::vector<Tri> tris;
@@ -274,8 +304,7 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
   memo.tolerance = options.tolerance;
   memo.scale = scale;
   memo.all = all;
-  memo.polys.resize(meshes.size());
-  for (size_t mi = 0; mi < meshes.size(); ++mi) memo.polys[mi] = std::move(per[mi].polys);
+  memo.per = std::move(per);
   memo.overlaps = std::move(overlaps);
   // A face pair overlapping in several triangle pairs is found once per pair,
   // in whatever order the parallel broad phase runs: of its duplicates keep

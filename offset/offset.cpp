@@ -4,6 +4,7 @@
 // solution1.cpp and solution2.cpp (see detail/mesher.h).
 #include "offset/offset.h"
 
+#include <algorithm>
 #include <set>
 #include <string>
 #include <vector>
@@ -15,7 +16,8 @@
 namespace surf2d::offset {
 namespace detail {
 
-std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed) {
+std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed,
+                                      std::vector<ControlMesh>* previous, const std::vector<char>* moved) {
   const int m = d_.profile == Profile::Shading ? 4 : 3;
   mesh_cols->clear();
   if (mesh_closed) mesh_closed->clear();
@@ -95,8 +97,16 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols,
     jobs.push_back(std::move(job));
   }
   std::vector<ControlMesh> meshes(jobs.size());
+  // (The jobs are the same at every call: the strips and the columns' Q and
+  // N do not change after make_columns(). A mesh none of whose columns
+  // moved since `previous` was built is that mesh again, bit for bit.)
+  const bool reuse = previous && moved && previous->size() == jobs.size() && moved->size() == cols_.size();
   for_each_index(o_.threads, jobs.size(), size_t{4}, [&](size_t k) {
     const Job& job = jobs[k];
+    if (reuse && std::none_of(job.ids.begin(), job.ids.end(), [&](int id) { return (*moved)[id] != 0; })) {
+      meshes[k] = std::move((*previous)[k]);
+      return;
+    }
     std::vector<Column> a, b;
     for (size_t i = 0; i < job.ids.size(); ++i) (i < job.first ? a : b).push_back(column(job.ids[i]));
     ControlMesh cm = assemble(a, job.closed, true, m);
@@ -188,15 +198,17 @@ OffsetResult Mesher::run() {
         bad.insert(ids[(c0 + 1) % nn]);
       }
     }
+    std::vector<char> moved(cols_.size(), 0);
     for (int id : bad) {
       Col& c = cols_[id];
+      moved[id] = 1;
       const double len = norm(c.outer - c.q);
       if (len == 0) continue;
       ++shrunk;
       if (o_.solution == Solution::Rays) c.outer = c.q + 0.7 * (c.outer - c.q);
       else shrink_particle(c, len);
     }
-    meshes = build(&mesh_cols, &mesh_closed);
+    meshes = build(&mesh_cols, &mesh_closed, &meshes, &moved);
     report = check_control_meshes(meshes, co, &cache);
     checking.add(1);
     ++checked;

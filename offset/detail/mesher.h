@@ -145,7 +145,12 @@ class Mesher {
   void shrink_particle(Col& c, double len);
 
   // offset.cpp
-  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed = nullptr);
+  /// The meshes of the strips (mesh_cols: each mesh's column ids). With
+  /// `previous` (this function's earlier result) and `moved` (per column:
+  /// changed since then), the meshes with no moved column are taken from
+  /// `previous` (moved out of it) instead of being assembled again.
+  std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed = nullptr,
+                                 std::vector<ControlMesh>* previous = nullptr, const std::vector<char>* moved = nullptr);
 };
 
 }  // namespace surf2d::offset::detail
