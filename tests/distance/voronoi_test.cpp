@@ -413,6 +413,44 @@ TEST(Voronoi, TheExactVertexConstructionGivesTheSameDiagram) {
   }
 }
 
+// One LocalDistance covering disk after disk along a path (as the uphill
+// samples of Solution 2 do: each cover bounds its reach by the previous
+// candidates instead of asking the diagram), with jumps far away between:
+// the same values as distance(), bit for bit, inside and outside each disk.
+TEST(Voronoi, LocalDistanceMovingCoversAreDistanceBitForBit) {
+  std::mt19937 rng(29);
+  std::vector<std::vector<Segment>> inputs{nearly_straight_9(), ellipse(10, 4, 90)};
+  {
+    std::vector<Vec2> p;
+    for (int i = 0; i < 400; ++i) p.push_back({10 + 980.0 * i / 399, 500 + 200 * std::sin(6 * M_PI * i / 399)});
+    inputs.push_back(polyline_segments(p, false, 0, 0));
+  }
+  for (const auto& segs : inputs) {
+    const VoronoiDiagram vd(segs);
+    const Box2 b = vd.domain();
+    const double size = std::hypot(b.x1 - b.x0, b.y1 - b.y0);
+    std::uniform_real_distribution<double> ux(b.x0, b.x1), uy(b.y0, b.y1), u01(0, 1);
+    LocalDistance walker(vd);
+    Vec2 c{ux(rng), uy(rng)};
+    int compared = 0;
+    for (int k = 0; k < 400; ++k) {
+      const double rho = size * 0.01 * (0.2 + u01(rng));
+      if (k % 50 == 49) c = {ux(rng), uy(rng)};  // a jump: the old candidates are far away
+      else c = c + (rho * (1 + u01(rng))) * Vec2{std::cos(0.3 * k), std::sin(0.3 * k)};
+      c = {std::clamp(c.x, b.x0, b.x1), std::clamp(c.y, b.y0, b.y1)};
+      walker.cover(c, rho);
+      ASSERT_TRUE(walker.covers(c));
+      for (int q = 0; q < 12; ++q) {
+        const double t = 2 * M_PI * u01(rng), s = q < 8 ? rho * u01(rng) : rho * (1 + 2 * u01(rng));
+        const Vec2 p = c + s * Vec2{std::cos(t), std::sin(t)};
+        ASSERT_EQ(walker.distance(p), vd.distance(p)) << "cover " << k << " at " << p.x << "," << p.y;
+        ++compared;
+      }
+    }
+    EXPECT_EQ(compared, 400 * 12);
+  }
+}
+
 // segments_within() is exactly the segments within r (brute force), and
 // LocalDistance gives distance()'s values bit for bit inside its disk (and
 // asks the diagram outside it), on a dense curve, an ellipse and the thin

@@ -238,6 +238,19 @@ TEST(Check, CachedChecksEqualFreshChecks) {
     CheckCache cache;
     int compared = 0;
     for (int round = 0; round < 12; ++round) {
+      if (round == 3) {
+        // a face of mesh 0 made self-intersecting: a per-mesh problem, which
+        // the rounds after this one that leave mesh 0 alone take from the cache
+        Mesh& m = ms[0];
+        const auto f = m.face(0);
+        std::swap(m.positions[f[0]], m.positions[f[1]]);
+      }
+      if (round == 9) {
+        // mesh 1's faces change but not its positions (a face's vertices
+        // rotated): its cached part must not be taken
+        Mesh& m = ms[1];
+        std::rotate(m.face_vertices.begin(), m.face_vertices.begin() + 1, m.face_vertices.begin() + 4);
+      }
       if (round > 0) {
         // move a few vertices (round 6: one far out, so the box grows)
         for (int k = 0; k < 3; ++k) {
@@ -264,4 +277,8 @@ TEST(Check, CachedChecksEqualFreshChecks) {
     }
     EXPECT_GT(compared, 50);  // (the premise: overlaps to find)
   }
+  // (the premise of round 3: the self-intersecting face is reported)
+  bool not_simple = false;
+  for (const Problem& p : check_meshes(ptrs, o).problems) not_simple = not_simple || p.kind == ProblemKind::NotSimple;
+  EXPECT_TRUE(not_simple);
 }
