@@ -258,12 +258,14 @@ Trace trace_voronoi(const VoronoiDiagram& vd, Vec2 start, Vec2 dir, const TraceO
     // Bisect along the ray for distance == extent.
     double lo = 0, hi = hit_t;
     if (d0 >= options.extent) return finish(TraceStop::extent, start, d0);
-    // Once the bracket is short, its distances come from the few segments
-    // that can be nearest in it (the same values: LocalDistance).
+    // The distances come from the few segments that can be nearest in the
+    // bracket (the same values: LocalDistance): first those of the whole
+    // bracket, once it is short those of the short one (its cover bounded by
+    // the first one's candidates).
     LocalDistance near(vd);
     bool hi_tested = false;  // hi's distance was near's (>= extent), not dh
     for (int it = 0; it < 60; ++it) {
-      if (it == 5) near.cover(start + (0.5 * (lo + hi)) * d, 0.5 * (hi - lo) * (1 + 1e-9) + eps);
+      if (it == 0 || it == 5) near.cover(start + (0.5 * (lo + hi)) * d, 0.5 * (hi - lo) * (1 + 1e-9) + eps);
       const double mid = 0.5 * (lo + hi);
       // Converged (mid is lo, whose distance is < extent, or a tested hi):
       // the remaining iterations would each set lo or hi to itself.
