@@ -1,5 +1,6 @@
 #include "offset/control_mesh.h"
 
+#include <array>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -41,33 +42,34 @@ struct Builder {
     return v;
   }
 
-  void face(std::vector<int> f, int column) {
-    // drop consecutive duplicates (cyclically)
-    std::vector<int> g;
-    for (size_t i = 0; i < f.size(); ++i)
-      if (g.empty() || g.back() != f[i]) g.push_back(f[i]);
-    while (g.size() > 1 && g.front() == g.back()) g.pop_back();
-    if (g.size() < 3) return;
-    for (size_t i = 0; i < g.size(); ++i)
-      for (size_t k = i + 1; k < g.size(); ++k)
+  void face(const std::array<int, 4>& f, int column) {
+    // drop consecutive duplicates (cyclically); (a fixed buffer: no allocation per face)
+    std::array<int, 4> g;
+    size_t n = 0;
+    for (int v : f)
+      if (n == 0 || g[n - 1] != v) g[n++] = v;
+    while (n > 1 && g[0] == g[n - 1]) --n;
+    if (n < 3) return;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t k = i + 1; k < n; ++k)
         if (g[i] == g[k]) return;  // pinched: not a face
-    cm.mesh.add_face(std::span<const int>(g.data(), g.size()));
+    cm.mesh.add_face(std::span<const int>(g.data(), n));
     cm.face_column.push_back(column);
   }
 
   void strip(const std::vector<Column>& columns, bool closed, bool left) {
     const int m = cm.rows;
     const int n = static_cast<int>(columns.size());
-    std::vector<std::vector<int>> ids(n, std::vector<int>(m));
+    std::vector<int> ids(static_cast<size_t>(n) * m);  // column i, row j at i * m + j
     const int first = static_cast<int>(cm.column_list.size());
     cm.column_list.insert(cm.column_list.end(), columns.begin(), columns.end());
     cm.strips.push_back({first, n, closed, left});
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < m; ++j) ids[i][j] = vertex(row_point(columns[i], j, m), first + i, j);
+      for (int j = 0; j < m; ++j) ids[static_cast<size_t>(i) * m + j] = vertex(row_point(columns[i], j, m), first + i, j);
     const int count = closed ? n : n - 1;
     for (int i = 0; i < count; ++i) {
-      const auto& a = ids[i];
-      const auto& b = ids[(i + 1) % n];
+      const int* a = ids.data() + static_cast<size_t>(i) * m;
+      const int* b = ids.data() + static_cast<size_t>((i + 1) % n) * m;
       for (int j = 0; j + 1 < m; ++j) {
         if (left) face({a[j], b[j], b[j + 1], a[j + 1]}, cm.columns + i);
         else face({a[j], a[j + 1], b[j + 1], b[j]}, cm.columns + i);
