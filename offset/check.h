@@ -53,8 +53,10 @@ struct CheckReport {
 };
 
 /// What a check remembers for the next one of meshes of the same topology
-/// (the fold fix checks again after moving a few columns): the faces'
-/// polygons and every overlapping pair of triangles. Opaque.
+/// (the fold fix checks again after moving a few columns): per mesh its
+/// faces' polygons, problems and triangles with the positions and faces they
+/// came from (a mesh whose positions and faces are the same bytes takes them
+/// again), and every overlapping pair of triangles. Opaque.
 class CheckCache {
  public:
   CheckCache();
