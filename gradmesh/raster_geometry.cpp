@@ -377,18 +377,22 @@ void CoverageBands::band(int band, std::vector<double>& acc, float* out) const {
 
 namespace {
 
-// Tile range of triangle t (pixel squares touched by its bounding box);
-// false when it misses the image.
-bool tile_range(const RasterGeometry& s, const RasterTri& t, int W, int H, int shift, int r[4]) {
-  const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
-  const double x0 = std::min({a.x, b.x, c.x}), x1 = std::max({a.x, b.x, c.x});
-  const double y0 = std::min({a.y, b.y, c.y}), y1 = std::max({a.y, b.y, c.y});
+// Tile range (tx0, tx1, ty0, ty1) of the pixel squares a box [x0, x1] x
+// [y0, y1] touches; false when it misses the image.
+bool box_tile_range(double x0, double x1, double y0, double y1, int W, int H, int shift, int r[4]) {
   if (!(x1 >= 0 && y1 >= 0 && x0 < W && y0 < H)) return false;  // also NaN
   r[0] = floor_clamped(x0, 0, W - 1) >> shift;
   r[1] = floor_clamped(x1, 0, W - 1) >> shift;
   r[2] = floor_clamped(y0, 0, H - 1) >> shift;
   r[3] = floor_clamped(y1, 0, H - 1) >> shift;
   return true;
+}
+
+// Tile range of triangle t (its bounding box).
+bool tile_range(const RasterGeometry& s, const RasterTri& t, int W, int H, int shift, int r[4]) {
+  const Vec2 a = s.pix[t.v[0]], b = s.pix[t.v[1]], c = s.pix[t.v[2]];
+  return box_tile_range(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}),
+                        std::max({a.y, b.y, c.y}), W, H, shift, r);
 }
 
 }  // namespace
@@ -451,14 +455,8 @@ RasterBins bin_raster_triangles(const RasterGeometry& s, const RasterOptions& o)
   // Colour seams per tile (few: serial), by the pixel squares their box touches.
   bins.seam_start.assign(ntiles + 1, 0);
   auto seam_tiles = [&](const RasterSegment& g, int r[4]) {
-    const double x0 = std::min(g.a.x, g.b.x), x1 = std::max(g.a.x, g.b.x);
-    const double y0 = std::min(g.a.y, g.b.y), y1 = std::max(g.a.y, g.b.y);
-    if (!(x1 >= 0 && y1 >= 0 && x0 < W && y0 < H)) return false;  // also NaN
-    r[0] = floor_clamped(x0, 0, W - 1) >> shift;
-    r[1] = floor_clamped(x1, 0, W - 1) >> shift;
-    r[2] = floor_clamped(y0, 0, H - 1) >> shift;
-    r[3] = floor_clamped(y1, 0, H - 1) >> shift;
-    return true;
+    return box_tile_range(std::min(g.a.x, g.b.x), std::max(g.a.x, g.b.x), std::min(g.a.y, g.b.y),
+                          std::max(g.a.y, g.b.y), W, H, shift, r);
   };
   for (const RasterSegment& g : s.seams) {
     int r[4];
