@@ -39,9 +39,10 @@ CommandRegistration reg{{
                      "input mesh (also the Lieng 2017 OFF and FASH OBJ dialects, an SVG with one mesh gradient; "
                      "'-': standard input)")
           ->required();
-      sub.add_option("output", args->output,
-                     "output; format from the extension: a mesh (*.gmesh.json, *.obj, *.ply, *.off; '-': standard "
-                     "output, native JSON) or the limit surface (*.pdf, *.ps, *.eps, *.svg: SVG 2 mesh gradients)")
+      sub.add_option("output,-o,--output", args->output,
+                     "output (second positional, or -o as in the other commands); format from the extension: a mesh "
+                     "(*.gmesh.json, *.obj, *.ply, *.off; '-': standard output, native JSON) or the limit surface "
+                     "(*.pdf, *.ps, *.eps, *.svg: SVG 2 mesh gradients)")
           ->required();
       sub.add_flag("--binary", args->binary, "PLY output: binary_little_endian instead of ascii");
       sub.add_option("--scheme", args->refine.scheme, "vector output: initial subdivision step (ternary, binary, catmull-clark)")

@@ -317,6 +317,19 @@ TEST(Convert, RoundTripsKeepPositionsColorsAndFaces) {
   }
 }
 
+TEST(Convert, OutputAsMinusOEqualsTheSecondPositional) {
+  // `-o` as in render, refine and edit, or the second positional; not both
+  ScratchDir dir;
+  const fs::path a = dir / "a.ply", b = dir / "b.ply";
+  const RunResult r1 = run_surf2d("convert " + quote(example("mixed")) + " " + quote(a), dir);
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  const RunResult r2 = run_surf2d("convert " + quote(example("mixed")) + " -o " + quote(b), dir);
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  EXPECT_EQ(slurp(a), slurp(b));
+  const RunResult both = run_surf2d("convert " + quote(example("mixed")) + " " + quote(a) + " -o " + quote(b), dir);
+  EXPECT_EQ(both.code, 2) << both.err;
+}
+
 TEST(Convert, RefusesToDropWeightsAndCreasesUnlessLossy) {
   ScratchDir dir;
   const fs::path obj = dir / "c.obj";
