@@ -7,13 +7,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
 #include "core/heap.h"
+#include "tests/core/smaps.h"
 
 namespace {
 
@@ -25,25 +25,6 @@ long long resident_bytes() {
   return resident * 4096;
 }
 
-/// The VmFlags of the mapping holding `p` ("" if none is found).
-std::string vm_flags_of(const void* p) {
-  const auto a = reinterpret_cast<std::uintptr_t>(p);
-  std::ifstream f("/proc/self/smaps");
-  std::string line;
-  bool in = false;
-  while (std::getline(f, line)) {
-    std::uintptr_t lo = 0, hi = 0;
-    char dash = 0;
-    std::istringstream head(line);
-    if (head >> std::hex >> lo >> dash >> hi && dash == '-') {
-      in = a >= lo && a < hi;
-      continue;
-    }
-    if (in && line.rfind("VmFlags:", 0) == 0) return line;
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST(Heap, ReservedRangeIsMarkedForHugePagesAndNotTouched) {
@@ -53,7 +34,7 @@ TEST(Heap, ReservedRangeIsMarkedForHugePagesAndNotTouched) {
   const long long grown = resident_bytes() - before;
   std::vector<char> v(std::size_t{64} << 20, 1);  // from the reserved heap range
   EXPECT_EQ(v[std::size_t{40} << 20], 1);
-  const std::string flags = vm_flags_of(v.data() + (std::size_t{32} << 20));
+  const std::string flags = surf2d::test::vm_flags_of(v.data() + (std::size_t{32} << 20));
   ASSERT_FALSE(flags.empty()) << "no mapping holds the vector";
   // glibc's heap (below the program break), not a sanitizer's allocator
   // (mmap, with shadow memory of its own)
