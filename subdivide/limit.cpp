@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "core/parallel.h"
@@ -194,8 +195,16 @@ namespace {
 
 // The limit of one vertex (shared by apply_limit and apply_limit_subset so
 // both produce the same bits). acc and cen hold `width` doubles of scratch.
+// W > 0: the width is W, known at compile time (the shading surfaces' 3 and
+// 6 channels): the same operations in the same order as W = 0 (any width),
+// only without the loop overhead and the scratch in memory.
+template <int W>
 void limit_vertex(const Level& L, CornerRule corner_rule, int v, const double* src, int ss, double* dst, int ds,
-                  int width, double* acc, double* cen, RowBuilder& dart_row) {
+                  int width_arg, double* acc_arg, double* cen_arg, RowBuilder& dart_row) {
+  const int width = W > 0 ? W : width_arg;
+  double acc_local[W > 0 ? W : 1], cen_local[W > 0 ? W : 1];
+  double* acc = W > 0 ? acc_local : acc_arg;
+  double* cen = W > 0 ? cen_local : cen_arg;
   const double* me = src + static_cast<size_t>(v) * ss;
   double* out = dst + static_cast<size_t>(v) * ds;
   const LimitClass lc = limit_class(L, v, corner_rule);
@@ -234,25 +243,41 @@ void limit_vertex(const Level& L, CornerRule corner_rule, int v, const double* s
   }
 }
 
+// Calls f(std::integral_constant<int, W>) for the widths that have their
+// own instance of limit_vertex, else with W = 0.
+template <class F>
+void with_limit_width(int width, F&& f) {
+  switch (width) {
+    case 3: f(std::integral_constant<int, 3>{}); break;
+    case 6: f(std::integral_constant<int, 6>{}); break;
+    default: f(std::integral_constant<int, 0>{}); break;
+  }
+}
+
 }  // namespace
 
 void apply_limit(const Level& L, CornerRule corner_rule, const double* src, int ss, double* dst, int ds, int width,
                  int threads) {
-  for_range(threads, L.num_vertices, kEvalGrain, [&](int v0, int v1) {
-    std::vector<double> acc(width), cen(width);
-    RowBuilder dart_row;
-    for (int v = v0; v < v1; ++v) limit_vertex(L, corner_rule, v, src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
-    progress_add(v1 - v0);  // (core/progress.h: to the caller's stage, if any)
+  with_limit_width(width, [&](auto w) {
+    for_range(threads, L.num_vertices, kEvalGrain, [&](int v0, int v1) {
+      std::vector<double> acc(width), cen(width);
+      RowBuilder dart_row;
+      for (int v = v0; v < v1; ++v)
+        limit_vertex<decltype(w)::value>(L, corner_rule, v, src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
+      progress_add(v1 - v0);  // (core/progress.h: to the caller's stage, if any)
+    });
   });
 }
 
 void apply_limit_subset(const Level& L, CornerRule corner_rule, std::span<const int> verts, const double* src, int ss,
                         double* dst, int ds, int width, int threads) {
-  for_range(threads, static_cast<int>(verts.size()), kEvalGrain, [&](int i0, int i1) {
-    std::vector<double> acc(width), cen(width);
-    RowBuilder dart_row;
-    for (int i = i0; i < i1; ++i)
-      limit_vertex(L, corner_rule, verts[i], src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
+  with_limit_width(width, [&](auto w) {
+    for_range(threads, static_cast<int>(verts.size()), kEvalGrain, [&](int i0, int i1) {
+      std::vector<double> acc(width), cen(width);
+      RowBuilder dart_row;
+      for (int i = i0; i < i1; ++i)
+        limit_vertex<decltype(w)::value>(L, corner_rule, verts[i], src, ss, dst, ds, width, acc.data(), cen.data(), dart_row);
+    });
   });
 }
 

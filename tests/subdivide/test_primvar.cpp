@@ -152,3 +152,43 @@ TEST(Primvar, BadDescriptorsAreRefusedNamingThem) {
 }
 
 }  // namespace
+
+// The limit masks have their own instances for 3 and 6 values a vertex (the
+// shading surfaces' x, y, height and x, y, height, colour): each channel must
+// be the same bits as evaluating it alone (width 1, the general loop), at
+// every level (boundary creases, corners, smooth vertices of all valences),
+// serial and on 2 threads.
+TEST(Primvar, LimitOfThreeAndSixWideEqualsEachChannelAloneBitForBit) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-3, 3);
+  int checked = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    Mesh m;
+    while (m.num_faces() == 0) m = test::random_grid_mesh(rng, 7, 6);
+    for (int threads : {1, 2}) {
+      RefineOptions o;
+      o.scheme = Scheme::CatmullClark;
+      o.levels = 2;
+      o.threads = threads;
+      const Refiner r(m, o);
+      for (int width : {3, 6}) {
+        for (int k = 0; k <= o.levels; ++k) {
+          const int n = r.num_vertices(k);
+          std::vector<double> src(static_cast<size_t>(n) * width);
+          for (double& x : src) x = u(rng);
+          std::vector<double> lim(src.size(), -7.0);
+          r.limit(k, Channel::Color, src, lim, width);
+          for (int c = 0; c < width; ++c) {
+            std::vector<double> one(n), want(n, -7.0), got(n);
+            for (int v = 0; v < n; ++v) one[v] = src[static_cast<size_t>(v) * width + c];
+            r.limit(k, Channel::Color, one, want, 1);
+            for (int v = 0; v < n; ++v) got[v] = lim[static_cast<size_t>(v) * width + c];
+            ASSERT_TRUE(same_bits(got, want)) << "width " << width << ", channel " << c << ", level " << k;
+            ++checked;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 3 * 2 * 3 * (3 + 6));
+}
