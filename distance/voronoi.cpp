@@ -24,6 +24,7 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "core/parallel.h"
 #include "distance/detail/voronoi_impl.h"
 
 namespace surf2d::distance {
@@ -212,6 +213,7 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
   if (segments.empty()) throw ArgumentError("VoronoiDiagram: no segments");
   if (!(options.medial_min_angle >= 0) || !(options.sample_tolerance >= 0))
     throw ArgumentError("VoronoiDiagram: medial_min_angle and sample_tolerance must be >= 0");
+  check_threads(options.threads, "VoronoiOptions::threads");
   m.segments = std::move(segments);
   m.opt = options;
   Box2 bb;
@@ -336,10 +338,29 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
         std::array<int, 3> st{c.site_of(m, f->vertex(0)), c.site_of(m, f->vertex(1)), c.site_of(m, f->vertex(2))};
         std::array<int, 3> lowest = st;
         for (int r = 1; r < 3; ++r) lowest = std::min(lowest, std::array<int, 3>{st[r], st[(r + 1) % 3], st[(r + 2) % 3]});
-        const auto site = [&](int k) { return c.site_vertex[lowest[k]]->site(); };
-        const Vec2 p = to_vec(c.sdg.geom_traits().construct_svd_vertex_2_object()(site(0), site(1), site(2)));
-        faces.push_back({p, lowest, f});
+        faces.push_back({Vec2{}, lowest, f});
       }
+    // The positions (each from its own three sites only) in parallel; the
+    // first failure by face order is the one reported, as in a serial loop.
+    {
+      std::vector<SDG::Site_2> site_obj;
+      site_obj.reserve(c.site_vertex.size());
+      for (const SDG::Vertex_handle& v : c.site_vertex) site_obj.push_back(v->site());
+      const auto construct = c.sdg.geom_traits().construct_svd_vertex_2_object();
+      std::vector<std::string> failed(faces.size());
+      for_range(options.threads, faces.size(), std::size_t{64}, [&](std::size_t k0, std::size_t k1) {
+        for (std::size_t k = k0; k < k1; ++k) {
+          const std::array<int, 3>& t = faces[k].sites;
+          try {
+            faces[k].p = to_vec(construct(site_obj[t[0]], site_obj[t[1]], site_obj[t[2]]));
+          } catch (const InputError& e) {
+            failed[k] = e.what();
+          }
+        }
+      });
+      for (const std::string& w : failed)
+        if (!w.empty()) throw InputError(w);
+    }
     std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
       if (a.p.x != b.p.x) return a.p.x < b.p.x;
       if (a.p.y != b.p.y) return a.p.y < b.p.y;
@@ -355,6 +376,17 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
   }
   // Edges: each oriented from the side of its lower site id (s0 < s1: the
   // polyline runs with the first site on its left), then sorted by key.
+  // CGAL's graph is walked on this thread; the polylines of the finite
+  // edges (sampled parabolas), the clipping and the medial test (each from
+  // its own edge only) in parallel, appended in the walk's order.
+  struct EdgeJob {
+    int s0, s1, v0, v1;
+    bool finite;             ///< between two finite faces: the polyline is made in parallel
+    std::vector<Vec2> pl;    ///< otherwise: the polyline (from CGAL's primal)
+    std::vector<VoronoiEdge> out;
+    std::vector<Box2> boxes;
+  };
+  std::vector<EdgeJob> jobs;
   for (auto e = c.sdg.finite_edges_begin(); e != c.sdg.finite_edges_end(); ++e) {
     SDG::Face_handle f = e->first;
     int i = e->second;
@@ -374,17 +406,7 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
     const bool fin_f = c.sdg.dimension() == 2 && !c.sdg.is_infinite(f);
     const bool fin_g = c.sdg.dimension() == 2 && !c.sdg.is_infinite(g);
     if (fin_f && fin_g) {
-      const int v0 = face_id.at(&*f), v1 = face_id.at(&*g);
-      const Vec2 P = m.vertices[v0].p, Q = m.vertices[v1].p;
-      const VoronoiSite &a = m.sites[s0], &b = m.sites[s1];
-      std::vector<Vec2> pl;
-      Vec2 anchor, dir;
-      if (a.is_point && !b.is_point && !m.point_is_end_of(a, b)) pl = m.parabola(a.a, b, P, Q);
-      else if (b.is_point && !a.is_point && !m.point_is_end_of(b, a)) pl = m.parabola(b.a, a, P, Q);
-      else if ((far(P) || far(Q)) && exact_bisector_line(a, b, anchor, dir))
-        pl = {far(P) ? pull_in(P, anchor, dir, reach(anchor)) : P, far(Q) ? pull_in(Q, anchor, dir, reach(anchor)) : Q};
-      else pl = {P, Q};
-      m.add_edge(std::move(pl), s0, s1, v0, v1);
+      jobs.push_back({s0, s1, face_id.at(&*f), face_id.at(&*g), true, {}, {}, {}});
     } else {
       CGAL::Object o = c.sdg.primal(SDG::Edge(f, i));
       K::Ray_2 ray;
@@ -402,19 +424,45 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
           d = dot(dir, d) >= 0 ? dir : -1.0 * dir;
         }
         if (fin_f || !fin_g) {
-          m.add_edge(m.long_line(src, d, false), s0, s1, v, -1);
+          jobs.push_back({s0, s1, v, -1, false, m.long_line(src, d, false), {}, {}});
         } else {  // the finite end is at the back: the ray reversed
           std::vector<Vec2> pl = m.long_line(src, d, false);
           std::reverse(pl.begin(), pl.end());
-          m.add_edge(std::move(pl), s0, s1, -1, v);
+          jobs.push_back({s0, s1, -1, v, false, std::move(pl), {}, {}});
         }
       } else if (CGAL::assign(line, o)) {
         const Vec2 p = to_vec(line.point(0));
         const Vec2 d{CGAL::to_double(line.direction().dx()), CGAL::to_double(line.direction().dy())};
-        m.add_edge(m.long_line(p, d, true), s0, s1, -1, -1);
+        jobs.push_back({s0, s1, -1, -1, false, m.long_line(p, d, true), {}, {}});
       } else if (CGAL::assign(seg, o)) {
-        m.add_edge({to_vec(seg.source()), to_vec(seg.target())}, s0, s1, -1, -1);
+        jobs.push_back({s0, s1, -1, -1, false, {to_vec(seg.source()), to_vec(seg.target())}, {}, {}});
       }
+    }
+  }
+  for_range(options.threads, jobs.size(), std::size_t{64}, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      EdgeJob& job = jobs[k];
+      if (job.finite) {
+        const Vec2 P = m.vertices[job.v0].p, Q = m.vertices[job.v1].p;
+        const VoronoiSite &a = m.sites[job.s0], &b = m.sites[job.s1];
+        Vec2 anchor, dir;
+        if (a.is_point && !b.is_point && !m.point_is_end_of(a, b)) job.pl = m.parabola(a.a, b, P, Q);
+        else if (b.is_point && !a.is_point && !m.point_is_end_of(b, a)) job.pl = m.parabola(b.a, a, P, Q);
+        else if ((far(P) || far(Q)) && exact_bisector_line(a, b, anchor, dir))
+          job.pl = {far(P) ? pull_in(P, anchor, dir, reach(anchor)) : P, far(Q) ? pull_in(Q, anchor, dir, reach(anchor)) : Q};
+        else job.pl = {P, Q};
+      }
+      m.clip_edge(job.pl, job.s0, job.s1, job.v0, job.v1, &job.out, &job.boxes);
+    }
+  });
+  {
+    std::size_t total = 0;
+    for (const EdgeJob& job : jobs) total += job.out.size();
+    m.edges.reserve(total);
+    m.edge_box.reserve(total);
+    for (EdgeJob& job : jobs) {
+      for (VoronoiEdge& e : job.out) m.edges.push_back(std::move(e));
+      m.edge_box.insert(m.edge_box.end(), job.boxes.begin(), job.boxes.end());
     }
   }
   {  // sort the edges (edge_box[k] is edges[k]'s box): by sites, vertices, then first point

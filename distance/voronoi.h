@@ -28,6 +28,10 @@ struct VoronoiOptions {
   Box2 domain;                   ///< clip box; empty: segments' bbox grown by its diagonal
   double sample_tolerance = 0;   ///< max chord error of sampled parabolic arcs; 0: 1e-3 * domain diagonal
   double medial_min_angle = 0.5235987755982988;  ///< radians (30°)
+  /// Threads of the construction's own loops (core/parallel.h: 0 the
+  /// caller's arena or all cores, 1 serial, K); CGAL's graph is built on the
+  /// calling thread. The diagram is the same bits for every count.
+  int threads = 0;
 };
 
 struct VoronoiSite {

@@ -134,7 +134,8 @@ std::vector<Vec2> VoronoiDiagram::Impl::parabola(Vec2 focus, const VoronoiSite& 
   return out;
 }
 
-void VoronoiDiagram::Impl::add_edge(std::vector<Vec2> pl, int s0, int s1, int v0, int v1) {
+void VoronoiDiagram::Impl::clip_edge(const std::vector<Vec2>& pl, int s0, int s1, int v0, int v1,
+                                     std::vector<VoronoiEdge>* edges, std::vector<Box2>* edge_box) const {
   for (Run& r : clip_polyline(domain, pl)) {
     if (r.pts.size() < 2) continue;
     VoronoiEdge e;
@@ -163,8 +164,8 @@ void VoronoiDiagram::Impl::add_edge(std::vector<Vec2> pl, int s0, int s1, int v0
     }
     Box2 bb;
     for (Vec2 p : e.polyline) bb.add(p);
-    edges.push_back(std::move(e));
-    edge_box.push_back(bb);
+    edges->push_back(std::move(e));
+    edge_box->push_back(bb);
   }
 }
 

@@ -80,6 +80,7 @@ void Mesher::setup() {
   if (!o_.raster || o_.solution == Solution::Rays) {
     distance::VoronoiOptions vo;
     vo.domain = domain_;
+    vo.threads = o_.threads;
     vd_ = std::make_unique<distance::VoronoiDiagram>(segs_, vo);
     for (const auto& [key, id] : piece_id_)
       if (vd_->piece_id(key.first, key.second) != id)

@@ -127,7 +127,11 @@ struct VoronoiDiagram::Impl {
 
   // Construction helpers (voronoi_edges.cpp).
   std::vector<Vec2> parabola(Vec2 focus, const VoronoiSite& seg, Vec2 P, Vec2 Q) const;
-  void add_edge(std::vector<Vec2> pl, int s0, int s1, int v0, int v1);
+  /// The pieces of polyline pl inside the domain as edges of sites s0, s1
+  /// (v0 / v1 at the ends the clip keeps), with their boxes, appended to
+  /// *edges and *edge_box. Reads only the sites and options (parallel-safe).
+  void clip_edge(const std::vector<Vec2>& pl, int s0, int s1, int v0, int v1, std::vector<VoronoiEdge>* edges,
+                 std::vector<Box2>* edge_box) const;
   std::vector<Vec2> long_line(Vec2 p, Vec2 d, bool both) const;
 };
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/types.h"
 #include "distance/segment.h"
 #include "distance/trace.h"
@@ -249,4 +250,37 @@ TEST(VoronoiLayout, NumberingAndOrientationAreCanonical) {
     for (const VoronoiVertex& v : vs)
       for (std::size_t j = 1; j < v.edges.size(); ++j) EXPECT_LT(v.edges[j - 1], v.edges[j]) << in.name;
   }
+}
+
+// The construction's own loops (vertex positions, sampled and clipped edges,
+// medial tests) run in parallel for VoronoiOptions::threads != 1: the diagram
+// must be the same bits as the serial one, whatever the thread count.
+TEST(VoronoiLayout, ParallelConstructionEqualsSerial) {
+  std::vector<Input> all = inputs();
+  {  // many blobs (thousands of edges, so the loops are cut into pieces)
+    std::mt19937 rng(11);
+    std::vector<Segment> s;
+    for (int k = 0; k < 24; ++k) {
+      const auto t = polyline_segments(star(rng, {30.0 * (k % 6), 30.0 * (k / 6)}, 11, 24), true, k, 0);
+      s.insert(s.end(), t.begin(), t.end());
+    }
+    all.push_back({"24 stars", s});
+  }
+  for (const Input& in : all) {
+    VoronoiOptions serial;
+    serial.threads = 1;
+    const std::vector<std::string> want = describe(VoronoiDiagram(in.segments, serial));
+    ASSERT_GT(want.size(), 10u) << in.name;
+    for (int threads : {2, 3, 0}) {
+      VoronoiOptions o;
+      o.threads = threads;
+      const std::vector<std::string> got = describe(VoronoiDiagram(in.segments, o));
+      ASSERT_EQ(got.size(), want.size()) << in.name << ", " << threads << " threads";
+      for (std::size_t k = 0; k < got.size(); ++k)
+        ASSERT_EQ(got[k], want[k]) << in.name << ", " << threads << " threads: item " << k << " differs";
+    }
+  }
+  VoronoiOptions bad;
+  bad.threads = -1;
+  EXPECT_THROW(VoronoiDiagram(all[0].segments, bad), surf2d::ArgumentError);
 }
