@@ -383,8 +383,6 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
     int s0, s1, v0, v1;
     bool finite;             ///< between two finite faces: the polyline is made in parallel
     std::vector<Vec2> pl;    ///< otherwise: the polyline (from CGAL's primal)
-    std::vector<VoronoiEdge> out;
-    std::vector<Box2> boxes;
   };
   std::vector<EdgeJob> jobs;
   for (auto e = c.sdg.finite_edges_begin(); e != c.sdg.finite_edges_end(); ++e) {
@@ -406,7 +404,7 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
     const bool fin_f = c.sdg.dimension() == 2 && !c.sdg.is_infinite(f);
     const bool fin_g = c.sdg.dimension() == 2 && !c.sdg.is_infinite(g);
     if (fin_f && fin_g) {
-      jobs.push_back({s0, s1, face_id.at(&*f), face_id.at(&*g), true, {}, {}, {}});
+      jobs.push_back({s0, s1, face_id.at(&*f), face_id.at(&*g), true, {}});
     } else {
       CGAL::Object o = c.sdg.primal(SDG::Edge(f, i));
       K::Ray_2 ray;
@@ -424,23 +422,34 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
           d = dot(dir, d) >= 0 ? dir : -1.0 * dir;
         }
         if (fin_f || !fin_g) {
-          jobs.push_back({s0, s1, v, -1, false, m.long_line(src, d, false), {}, {}});
+          jobs.push_back({s0, s1, v, -1, false, m.long_line(src, d, false)});
         } else {  // the finite end is at the back: the ray reversed
           std::vector<Vec2> pl = m.long_line(src, d, false);
           std::reverse(pl.begin(), pl.end());
-          jobs.push_back({s0, s1, -1, v, false, std::move(pl), {}, {}});
+          jobs.push_back({s0, s1, -1, v, false, std::move(pl)});
         }
       } else if (CGAL::assign(line, o)) {
         const Vec2 p = to_vec(line.point(0));
         const Vec2 d{CGAL::to_double(line.direction().dx()), CGAL::to_double(line.direction().dy())};
-        jobs.push_back({s0, s1, -1, -1, false, m.long_line(p, d, true), {}, {}});
+        jobs.push_back({s0, s1, -1, -1, false, m.long_line(p, d, true)});
       } else if (CGAL::assign(seg, o)) {
-        jobs.push_back({s0, s1, -1, -1, false, {to_vec(seg.source()), to_vec(seg.target())}, {}, {}});
+        jobs.push_back({s0, s1, -1, -1, false, {to_vec(seg.source()), to_vec(seg.target())}});
       }
     }
   }
-  for_range(options.threads, jobs.size(), std::size_t{64}, [&](std::size_t k0, std::size_t k1) {
-    for (std::size_t k = k0; k < k1; ++k) {
+  // In fixed blocks of jobs (the same for any thread count), each block's
+  // edges in job order, the blocks joined in order.
+  constexpr std::size_t kBlock = 128;
+  struct Block {
+    std::vector<VoronoiEdge> edges;
+    std::vector<Box2> boxes;
+  };
+  std::vector<Block> blocks((jobs.size() + kBlock - 1) / kBlock);
+  for_each_index(options.threads, blocks.size(), std::size_t{1}, [&](std::size_t bi) {
+    Block& out = blocks[bi];
+    out.edges.reserve(kBlock);
+    out.boxes.reserve(kBlock);
+    for (std::size_t k = bi * kBlock; k < std::min(jobs.size(), (bi + 1) * kBlock); ++k) {
       EdgeJob& job = jobs[k];
       if (job.finite) {
         const Vec2 P = m.vertices[job.v0].p, Q = m.vertices[job.v1].p;
@@ -452,17 +461,17 @@ VoronoiDiagram::VoronoiDiagram(std::vector<Segment> segments, const VoronoiOptio
           job.pl = {far(P) ? pull_in(P, anchor, dir, reach(anchor)) : P, far(Q) ? pull_in(Q, anchor, dir, reach(anchor)) : Q};
         else job.pl = {P, Q};
       }
-      m.clip_edge(job.pl, job.s0, job.s1, job.v0, job.v1, &job.out, &job.boxes);
+      m.clip_edge(job.pl, job.s0, job.s1, job.v0, job.v1, &out.edges, &out.boxes);
     }
   });
   {
     std::size_t total = 0;
-    for (const EdgeJob& job : jobs) total += job.out.size();
+    for (const Block& b : blocks) total += b.edges.size();
     m.edges.reserve(total);
     m.edge_box.reserve(total);
-    for (EdgeJob& job : jobs) {
-      for (VoronoiEdge& e : job.out) m.edges.push_back(std::move(e));
-      m.edge_box.insert(m.edge_box.end(), job.boxes.begin(), job.boxes.end());
+    for (Block& b : blocks) {
+      for (VoronoiEdge& e : b.edges) m.edges.push_back(std::move(e));
+      m.edge_box.insert(m.edge_box.end(), b.boxes.begin(), b.boxes.end());
     }
   }
   {  // sort the edges (edge_box[k] is edges[k]'s box): by sites, vertices, then first point
