@@ -9,6 +9,7 @@
 #include <mutex>
 #include <sstream>
 #include <tuple>
+#include <span>
 #include <unordered_map>
 #include <utility>
 
@@ -233,23 +234,59 @@ CheckReport check_meshes(const std::vector<const Mesh*>& meshes, const CheckOpti
     const double cell = std::max({avg, scale / 4096.0, 1e-300});
     auto cx = [&](double x) { return static_cast<long>(std::floor((x - all.x0) / cell)); };
     auto cy = [&](double y) { return static_cast<long>(std::floor((y - all.y0) / cell)); };
-    std::unordered_map<long long, std::vector<int>> grid;
     const long long stride = cx(all.x1) + 2;
-    for (int i = 0; i < static_cast<int>(tris.size()); ++i) {
-      const Box2& b = tris[i].box;
-      for (long y = cy(b.y0); y <= cy(b.y1); ++y)
-        for (long x = cx(b.x0); x <= cx(b.x1); ++x) grid[y * stride + x].push_back(i);
-    }
-    std::vector<const std::vector<int>*> cells;
+    // Every cell's triangles in increasing index order, the cells holding
+    // two or more in `cells` (as index ranges of `ids`). Which order the
+    // cells are in does not matter (the overlaps are sorted below). A grid
+    // of at most 4 cells per triangle-cell entry (and 2^26 cells) is counted
+    // into one dense array; a larger one is hashed.
+    std::vector<int> ids;
+    std::vector<std::pair<size_t, size_t>> cells;  // [begin, end) in ids
     std::vector<long long> keys;
-    for (auto& [k, v] : grid)
-      if (v.size() > 1) { cells.push_back(&v); keys.push_back(k); }
+    {
+      long long entries = 0;
+      for (const Tri& t : tris)
+        entries += static_cast<long long>(cy(t.box.y1) - cy(t.box.y0) + 1) * (cx(t.box.x1) - cx(t.box.x0) + 1);
+      const long long dense = stride * (cy(all.y1) + 1);
+      if (dense <= std::max(4 * entries, 1LL << 16) && dense <= (1LL << 26) && entries < (1LL << 31) - 1) {
+        std::vector<int> start(static_cast<size_t>(dense) + 1, 0);
+        for (const Tri& t : tris)
+          for (long y = cy(t.box.y0); y <= cy(t.box.y1); ++y)
+            for (long x = cx(t.box.x0); x <= cx(t.box.x1); ++x) ++start[y * stride + x + 1];
+        for (long long k = 0; k < dense; ++k) start[k + 1] += start[k];
+        ids.resize(static_cast<size_t>(entries));
+        std::vector<int> cursor(start.begin(), start.end() - 1);
+        for (int i = 0; i < static_cast<int>(tris.size()); ++i) {
+          const Box2& b = tris[i].box;
+          for (long y = cy(b.y0); y <= cy(b.y1); ++y)
+            for (long x = cx(b.x0); x <= cx(b.x1); ++x) ids[cursor[y * stride + x]++] = i;
+        }
+        for (long long k = 0; k < dense; ++k)
+          if (start[k + 1] - start[k] > 1) {
+            cells.push_back({static_cast<size_t>(start[k]), static_cast<size_t>(start[k + 1])});
+            keys.push_back(k);
+          }
+      } else {
+        std::unordered_map<long long, std::vector<int>> grid;
+        for (int i = 0; i < static_cast<int>(tris.size()); ++i) {
+          const Box2& b = tris[i].box;
+          for (long y = cy(b.y0); y <= cy(b.y1); ++y)
+            for (long x = cx(b.x0); x <= cx(b.x1); ++x) grid[y * stride + x].push_back(i);
+        }
+        for (auto& [k, v] : grid)
+          if (v.size() > 1) {
+            cells.push_back({ids.size(), ids.size() + v.size()});
+            keys.push_back(k);
+            ids.insert(ids.end(), v.begin(), v.end());
+          }
+      }
+    }
     std::mutex mutex;
     auto work = [&](size_t c0, size_t c1) {
       std::vector<Problem> local;
       std::vector<int> moved;
       for (size_t c = c0; c < c1; ++c) {
-        const std::vector<int>& v = *cells[c];
+        const std::span<const int> v(ids.data() + cells[c].first, cells[c].second - cells[c].first);
         const long x = static_cast<long>(keys[c] % stride), y = static_cast<long>(keys[c] / stride);
         // the pair of triangles ia < ib (the lower index is a)
         auto test = [&](int ia, int ib) {

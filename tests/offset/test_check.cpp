@@ -282,3 +282,60 @@ TEST(Check, CachedChecksEqualFreshChecks) {
   for (const Problem& p : check_meshes(ptrs, o).problems) not_simple = not_simple || p.kind == ProblemKind::NotSimple;
   EXPECT_TRUE(not_simple);
 }
+
+// The broad phase counts triangles into a dense grid unless the grid would be
+// much larger than its entries (then it hashes the cells): both must find
+// every overlapping pair (against a brute-force count with the same
+// predicate), serial and parallel alike. Two clusters of small triangles far
+// apart make the grid sparse (hashed); one cluster makes it dense.
+TEST(Check, DenseAndHashedBroadPhasesFindEveryOverlap) {
+  for (const double apart : {0.0, 1e5}) {
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(0, 60);
+    std::vector<Mesh> ms(12);
+    for (size_t mi = 0; mi < ms.size(); ++mi)
+      for (int k = 0; k < 40; ++k) {
+        const Vec2 p = Vec2{u(rng), u(rng)} + (mi % 2 ? apart : 0.0) * Vec2{1, 1};
+        const int a = ms[mi].add_vertex(p, {0, 0, 0});
+        const int b = ms[mi].add_vertex(p + Vec2{2.5, 0.3}, {0, 0, 0});
+        const int c = ms[mi].add_vertex(p + Vec2{0.2, 2.5}, {0, 0, 0});
+        ms[mi].add_face({a, b, c});
+      }
+    std::vector<const Mesh*> ptrs;
+    for (auto& m : ms) ptrs.push_back(&m);
+    Box2 all;
+    for (auto& m : ms)
+      for (Vec2 q : m.positions) all.add(q);
+    const double eps = 1e-9 * std::hypot(all.x1 - all.x0, all.y1 - all.y0);
+    std::vector<std::array<Vec2, 3>> tris;
+    for (auto& m : ms)
+      for (int f = 0; f < m.num_faces(); ++f) {
+        auto fv = m.face(f);
+        tris.push_back({m.positions[fv[0]], m.positions[fv[1]], m.positions[fv[2]]});
+      }
+    size_t brute = 0;
+    for (size_t i = 0; i < tris.size(); ++i)
+      for (size_t k = i + 1; k < tris.size(); ++k) brute += triangles_overlap(tris[i], tris[k], eps);
+    ASSERT_GT(brute, 20u) << apart;
+    CheckOptions o;
+    o.max_problems = 1000000;
+    std::vector<Problem> first;
+    for (int threads : {1, 2, 0}) {
+      o.threads = threads;
+      const CheckReport r = check_meshes(ptrs, o);
+      EXPECT_EQ(r.problems.size(), brute) << "apart " << apart << ", " << threads << " threads";
+      if (threads == 1) {
+        first = r.problems;
+        continue;
+      }
+      ASSERT_EQ(r.problems.size(), first.size());
+      for (size_t i = 0; i < first.size(); ++i) {
+        EXPECT_EQ(r.problems[i].mesh_a, first[i].mesh_a) << i;
+        EXPECT_EQ(r.problems[i].face_a, first[i].face_a) << i;
+        EXPECT_EQ(r.problems[i].mesh_b, first[i].mesh_b) << i;
+        EXPECT_EQ(r.problems[i].face_b, first[i].face_b) << i;
+        EXPECT_EQ(r.problems[i].where, first[i].where) << i;
+      }
+    }
+  }
+}
