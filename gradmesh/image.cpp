@@ -11,17 +11,24 @@ namespace surf2d {
 
 Image::Image(int w, int h) : Image(w, h, 1) {}
 
-Image::Image(int w, int h, int threads) : width(w), height(h) {
+Image::Image(int w, int h, int threads) : Image(uninitialized(w, h, threads)) {
+  std::fill(pixels.begin(), pixels.end(), 0.0f);
+}
+
+Image Image::uninitialized(int w, int h, int threads) {
   if (w < 0 || h < 0)
     throw ArgumentError("Image: negative size " + std::to_string(w) + " x " + std::to_string(h));
   check_threads(threads, "Image");
+  Image img;
+  img.width = w, img.height = h;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h) * 4;
-  pixels.reserve(n);  // (allocated, not yet touched: the hint comes before the zeros)
+  img.pixels.reserve(n);  // (allocated, not yet touched: the hint comes before the first write)
   if (threads == 1)
-    advise_huge_pages(pixels.data(), n * sizeof(float));
+    advise_huge_pages(img.pixels.data(), n * sizeof(float));
   else
-    prefault_pages(pixels.data(), n * sizeof(float), threads);
-  pixels.assign(n, 0.0f);
+    prefault_pages(img.pixels.data(), n * sizeof(float), threads);
+  img.pixels.resize(n);  // (default-initialised: nothing written)
+  return img;
 }
 
 std::uint8_t to_u8(float v) {

@@ -1,17 +1,62 @@
 #pragma once
 // A raster image: RGBA, one float per channel, straight (not premultiplied)
 // alpha, colour channels sRGB-encoded in [0,1]. Row 0 is the top row.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace surf2d {
 
+/// std::allocator, except that resize() and the size constructor leave new
+/// elements default-initialised (for float: not written), so a buffer that
+/// is about to be overwritten whole is not zero-filled first.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// An image's samples: a vector of floats whose resize() does not zero-fill
+/// (Image(w, h) does, explicitly). Converts to and compares with a
+/// std::vector<float> (a copy / element by element).
+struct PixelBuffer : std::vector<float, DefaultInitAllocator<float>> {
+  using Base = std::vector<float, DefaultInitAllocator<float>>;
+  using Base::Base;
+  PixelBuffer() = default;
+  PixelBuffer(const std::vector<float>& v) : Base(v.begin(), v.end()) {}
+  operator std::vector<float>() const { return std::vector<float>(begin(), end()); }
+  friend bool operator==(const PixelBuffer& a, const PixelBuffer& b) {
+    return static_cast<const Base&>(a) == static_cast<const Base&>(b);
+  }
+  friend bool operator==(const PixelBuffer& a, const std::vector<float>& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+  }
+};
+
 struct Image {
   int width = 0, height = 0;
   /// width * height * 4 floats, row-major from the top row: R, G, B, A.
-  std::vector<float> pixels;
+  PixelBuffer pixels;
 
   Image() = default;
   /// A transparent-black image (all channels 0). Throws ArgumentError for
@@ -21,6 +66,11 @@ struct Image {
   /// threads (0: all cores, 1: serial; core/huge_pages.h prefault_pages()),
   /// so the zero fill does not wait on the kernel alone.
   Image(int width, int height, int threads);
+  /// An image of this size whose samples are NOT initialised: for a producer
+  /// that writes every sample (rasterize(): each tile all of its pixels).
+  /// A large image's pages are made present by `threads` threads as above.
+  /// Throws ArgumentError for negative sizes or a bad thread count.
+  static Image uninitialized(int width, int height, int threads);
 
   bool empty() const { return width == 0 || height == 0; }
   float* pixel(int col, int row) { return pixels.data() + (static_cast<std::size_t>(row) * width + col) * 4; }

@@ -44,16 +44,30 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
       _mm_storeu_ps(p, v);
   };
 #endif
+  // Every pixel of the tile is written (the image is not initialised,
+  // Image::uninitialized(); each pixel is one tile's): zeros outside the
+  // first to the last pixel that got values, one store per pixel.
+  auto zeros = [&](float* p, int count) {
+#if defined(__SSE2__)
+    for (int k = 0; k < count; ++k) store(p + 4 * k, _mm_setzero_ps());
+#else
+    std::fill(p, p + 4 * static_cast<size_t>(count), 0.0f);
+#endif
+  };
   for (int r = 0; r < tv.h; ++r) {
-    // Only the columns from the first to the last pixel that got values:
-    // the image is all zero to begin with, and each pixel is one tile's.
     const std::uint8_t* own = tv.owner.data() + static_cast<size_t>(r) * tv.w;
     int first = 0, last = tv.w - 1;
     while (first <= last && own[first] == 0) ++first;
     while (last >= first && own[last] == 0) --last;
-    if (first > last) continue;
+    float* row = img.pixel(tv.x0, tv.y0 + r);
+    if (first > last) {
+      zeros(row, tv.w);
+      continue;
+    }
+    zeros(row, first);
+    zeros(row + 4 * static_cast<size_t>(last + 1), tv.w - 1 - last);
     const int n = last - first + 1;
-    float* out = img.pixel(tv.x0 + first, tv.y0 + r);
+    float* out = row + 4 * static_cast<size_t>(first);
     const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0 + first;
     own += first;
     enc.encode_n<S>(tv.val.data() + 3 * (static_cast<size_t>(r) * tv.w + first), srgb, n);
@@ -258,11 +272,21 @@ void rasterize_color(const RasterMesh& mesh, ColorSpace space, const RasterOptio
 
 }  // namespace
 
+void rasterize_into(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options, Image& img) {
+  rasterize_color(
+      mesh, space, options, "rasterize",
+      [&] {
+        // (the tiles write every pixel: no clearing, and an image of the right size is reused)
+        if (img.width != options.width || img.height != options.height ||
+            img.pixels.size() != static_cast<size_t>(options.width) * options.height * 4)
+          img = Image::uninitialized(options.width, options.height, options.threads);
+      },
+      [&]<ColorSpace S>(const SrgbEncoder& enc, const TileValues& tv) { write_color_tile<S>(enc, tv, options.width, img); });
+}
+
 Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options) {
   Image img;
-  rasterize_color(
-      mesh, space, options, "rasterize", [&] { img = Image(options.width, options.height, options.threads); },
-      [&]<ColorSpace S>(const SrgbEncoder& enc, const TileValues& tv) { write_color_tile<S>(enc, tv, options.width, img); });
+  rasterize_into(mesh, space, options, img);
   return img;
 }
 

@@ -44,7 +44,8 @@
 //   coverage 0 and all values 0.
 // * Colour (rasterize() to an Image): the three channels are working-space
 //   colours, converted to sRGB per pixel (core/color.h, clamped to
-//   [0,1]); alpha is the coverage.
+//   [0,1]); alpha is the coverage. The image is not cleared first: each
+//   tile writes every one of its pixels (Image::uninitialized()).
 // * Work is split into bands of tile_size rows (coverage computed per band,
 //   no full-image buffer but the output) and tiles (triangles binned per tile
 //   in face order), bands run with for_range() (core/parallel.h); serial and
@@ -179,6 +180,12 @@ ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& opt
 /// uncovered pixels are (0,0,0,0)). Same checks as rasterize_channels(), and
 /// mesh.channels must be 3.
 Image rasterize(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options);
+
+/// rasterize() into `out`: an image of the right size is kept (its memory
+/// reused, its old contents overwritten: every pixel is written, the
+/// uncovered ones with 0), any other is replaced by a new one. Same bits as
+/// rasterize(); same checks (on a throw `out` may be partly written).
+void rasterize_into(const RasterMesh& mesh, ColorSpace space, const RasterOptions& options, Image& out);
 
 /// rasterize() straight into PNG scanlines of `bit_depth` (8 or 16) bits per
 /// sample: the samples encode_png(rasterize(mesh, space, options)) would

@@ -20,9 +20,9 @@ namespace {
 
 const std::filesystem::path kExamples = std::filesystem::path(SURF2D_SOURCE_DIR) / "examples";
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+template <class V>  // (std::vector, PixelBuffer)
+bool same_bits(const V& a, const V& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
 }
 
 /// Moves, colour offsets and pins at every level 0..levels, at random vertices.

@@ -175,6 +175,90 @@ TEST(RasterChannels, UncoveredPixelsAreZeroAndSerialEqualsParallel) {
   EXPECT_GT(outside, 5000);
 }
 
+TEST(RasterChannels, ThreeChannelKernelEqualsTheOneChannelKernelOnRunsOfEveryLength) {
+  // The 3-channel kernel writes runs of pixels 4 at a time and ends each run
+  // with one masked group of 0..3 pixels (SSE2); the 1-channel kernel one
+  // pixel at a time. Channel by channel they agree bit for bit, on meshes
+  // whose triangles are 1..~40 pixels wide (runs of every length and
+  // remainder), in a view the mesh does not fill (pixels left alone stay 0).
+  for (const int n : {6, 30, 90}) {
+    const PlainMesh m = mixed_mesh(n, 3, 17 + n);
+    RasterOptions o = options_for(n, 173, 149);
+    o.view = {-2.0, -1.5, n + 1.7, n + 2.1};
+    const ChannelImage all = rasterize_channels(m.view(), o);
+    int partial_runs = 0;
+    for (int c = 0; c < 3; ++c) {
+      PlainMesh one = m;
+      one.channels = 1;
+      one.values.clear();
+      for (size_t v = 0; v < m.positions.size(); ++v) one.values.push_back(m.values[v * 3 + c]);
+      const ChannelImage single = rasterize_channels(one.view(), o);
+      ASSERT_TRUE(same_bits(single.coverage, all.coverage)) << n << " " << c;
+      for (size_t p = 0; p < single.coverage.size(); ++p) {
+        ASSERT_EQ(single.values[p], all.values[p * 3 + c]) << n << ": channel " << c << " pixel " << p;
+        if (all.coverage[p] == 0) ASSERT_EQ(all.values[p * 3 + c], 0.0f) << n << ": pixel " << p;
+      }
+    }
+    for (size_t p = 0; p < all.coverage.size(); ++p) partial_runs += all.coverage[p] > 0 && all.coverage[p] < 1;
+    EXPECT_GT(partial_runs, 100) << n;
+  }
+}
+
+TEST(RasterChannels, ColorImageTilesWriteEveryPixelOfTheirOwn) {
+  // rasterize() does not clear its image: each tile writes all of its
+  // pixels. rasterize_into() an image pre-filled with garbage (NaN, 7, -0)
+  // gives the same bits as into zeros and as rasterize(), whatever the tile
+  // size and threads, for a mesh with holes that does not fill the view;
+  // an image of another size is replaced.
+  PlainMesh full = mixed_mesh(14, 3, 21, 0.0, 1.0), m = full;
+  m.face_offsets = {0};
+  m.face_vertices.clear();
+  for (int f = 0; f + 1 < static_cast<int>(full.face_offsets.size()); ++f) {
+    if (f % 7 == 3) continue;  // holes
+    m.face_vertices.insert(m.face_vertices.end(), full.face_vertices.begin() + full.face_offsets[f],
+                           full.face_vertices.begin() + full.face_offsets[f + 1]);
+    m.face_offsets.push_back(static_cast<int>(m.face_vertices.size()));
+  }
+  for (const ColorSpace space : {ColorSpace::SRGB, ColorSpace::Lab}) {
+    RasterOptions o = options_for(14, 203, 157);
+    o.view = {-3, -2, 17, 16};
+    o.threads = 1;
+    const Image ref = rasterize(m.view(), space, o);
+    int uncovered = 0, covered = 0;
+    for (int r = 0; r < o.height; ++r)
+      for (int c = 0; c < o.width; ++c) {
+        const float* px = ref.pixel(c, r);
+        if (px[3] == 0) {
+          ++uncovered;
+          for (int k = 0; k < 3; ++k) ASSERT_EQ(px[k], 0.0f) << c << "," << r;
+        } else {
+          ++covered;
+        }
+      }
+    EXPECT_GT(uncovered, 10000);
+    EXPECT_GT(covered, 10000);
+    for (const int tile : {8, 32, 64})
+      for (const int threads : {1, 2}) {
+        o.tile_size = tile, o.threads = threads;
+        Image zeros(o.width, o.height);
+        rasterize_into(m.view(), space, o, zeros);
+        Image garbage = Image::uninitialized(o.width, o.height, 1);
+        const float junk[3] = {std::nanf(""), 7.0f, -0.0f};
+        for (size_t i = 0; i < garbage.pixels.size(); ++i) garbage.pixels[i] = junk[i % 3];
+        const float* before = garbage.pixels.data();
+        rasterize_into(m.view(), space, o, garbage);
+        EXPECT_EQ(garbage.pixels.data(), before) << "the image of the right size is reused";
+        EXPECT_TRUE(same_bits(zeros.pixels, ref.pixels)) << tile << " " << threads;
+        EXPECT_TRUE(same_bits(garbage.pixels, ref.pixels)) << tile << " " << threads;
+      }
+    Image other(5, 9);
+    rasterize_into(m.view(), space, o, other);
+    EXPECT_EQ(other.width, o.width);
+    EXPECT_EQ(other.height, o.height);
+    EXPECT_TRUE(same_bits(other.pixels, ref.pixels));
+  }
+}
+
 TEST(RasterChannels, NgonCentroidTakesTheAverage) {
   PlainMesh m;
   m.channels = 2;
