@@ -61,11 +61,11 @@ class SrgbEncoder {
   void encode_n(const float* in, float* out, int n) const {
     const int m = 3 * n;
     if constexpr (S == ColorSpace::SRGB) {
-      for (int i = 0; i < m; ++i) out[i] = clamp01(in[i]);
+      clamp01_n(in, out, m);
       return;
     } else {
       if constexpr (S == ColorSpace::Linear) {
-        for (int i = 0; i < m; ++i) out[i] = clamp01(in[i]);
+        clamp01_n(in, out, m);
       } else {
         int p = 0;
 #if defined(__SSE2__)
@@ -97,6 +97,15 @@ class SrgbEncoder {
   static float clamp01(float v) {  // NaN -> 0; two selects (maxss / minss), no branches
     v = v > 0.0f ? v : 0.0f;
     return v < 1.0f ? v : 1.0f;
+  }
+  // clamp01() of m floats (maxps / minps: the same selects, 4 wide).
+  static void clamp01_n(const float* in, float* out, int m) {
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    for (; i + 4 <= m; i += 4) _mm_storeu_ps(out + i, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(in + i), zero), one));
+#endif
+    for (; i < m; ++i) out[i] = clamp01(in[i]);
   }
   void lab_to_clamped_linear(const float in[3], float out[3]) const {
     const float fy = (in[0] + kLOffset) * kInvLScale;

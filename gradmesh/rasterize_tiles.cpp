@@ -91,21 +91,35 @@ inline int near_floor(double x, int lo, int hi) {
 }
 inline int near_ceil(double x, int lo, int hi) { return -near_floor(-x, -hi, -lo); }
 
+#if defined(__SSE2__)
+// Plane::eval_run's masked groups of 0..4 pixels: lanes of the 12 floats (3 per
+// pixel) and bytes of the 4 owner flags that belong to the run.
+alignas(16) const std::uint32_t kTailMaskBits[5][12] = {
+    {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
+    {~0u, ~0u, ~0u, 0, 0, 0, 0, 0, 0, 0, 0, 0},
+    {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, 0, 0, 0, 0, 0, 0},
+    {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, 0, 0, 0},
+    {~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u}};
+constexpr std::uint32_t kTailOwnerMask[5] = {0, 0xffu, 0xffffu, 0xffffffu, 0xffffffffu};
+#endif
+
 // Triangles whose box is narrower than this many columns are tested exactly
 // at every column of their box (shade_tile()).
 constexpr int kNarrowColumns = 6;
 
 struct RowSpans {
   static constexpr double kFar = 1e7, kMargin = 1e-4;
-  // Per edge: 1 for a lower bound on x (a > 0), 0 otherwise; upper (a < 0); a == 0.
-  double is_lo[3], is_hi[3];
-  bool flat[3];
+  // Per edge, for its t in [-kFar, kFar]: min(t, lo_cap) is t for a lower
+  // bound on x (a > 0), else -kFar; max(t, hi_cap) is t for an upper bound
+  // (a < 0), else kFar (selects without branches).
+  double lo_cap[3], hi_cap[3];
+  bool flat[3];  ///< a == 0
   double inv_a[3];
   RowSpans() = default;  ///< (unused spans: narrow triangles)
   explicit RowSpans(const Edge e[3]) {
     for (int k = 0; k < 3; ++k) {
       flat[k] = e[k].a == 0;
-      is_lo[k] = e[k].a > 0, is_hi[k] = e[k].a < 0;
+      lo_cap[k] = e[k].a > 0 ? kFar : -kFar, hi_cap[k] = e[k].a < 0 ? -kFar : kFar;
       inv_a[k] = flat[k] ? 0.0 : 1.0 / e[k].a;
     }
   }
@@ -121,8 +135,11 @@ struct RowSpans {
       double t = -rb[k] * inv_a[k];
       t = t > -kFar ? t : -kFar;  // (NaN: -kFar)
       t = t < kFar ? t : kFar;
-      lo = is_lo[k] != 0 && t > lo ? t : lo;
-      hi = is_hi[k] != 0 && t < hi ? t : hi;
+      // (the lower bounds' largest, the upper bounds' smallest: t is finite
+      // and within [-kFar, kFar], so the other edges' stand-ins change nothing)
+      const double tl = t < lo_cap[k] ? t : lo_cap[k], th = t > hi_cap[k] ? t : hi_cap[k];
+      lo = tl > lo ? tl : lo;
+      hi = th < hi ? th : hi;
     }
     if (empty) return {1, 0, 1, 0};
     // Centre x = col + 1/2.
@@ -183,8 +200,11 @@ struct Plane {
     const float d = static_cast<float>(cx - r.ref);
     for (int k = 0; k < n; ++k) out[k] = r.base[k] + r.step[k] * d;
   }
-  // Columns [c0, c1] to out, which holds column col0 at out[0].
-  static void eval_run(const Row& r, int c0, int c1, int col0, float* out, int n_rt) {
+  // Columns [c0, c1] to out, which holds column col0 at out[0], and 1 to
+  // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, up to 7 pixels
+  // after c1 are read and written back unchanged (out needs 21 floats and
+  // own 7 bytes of padding after the tile).
+  static void eval_run(const Row& r, int c0, int c1, int col0, float* out, std::uint8_t* own, int n_rt) {
     const int n = Channels<C>::get(n_rt);
 #if defined(__SSE2__)
     if constexpr (C == 3) {
@@ -200,15 +220,45 @@ struct Plane {
       __m128 d0 = _mm_setr_ps(d, d, d, d + 1), d1 = _mm_setr_ps(d + 1, d + 1, d + 2, d + 2),
              d2 = _mm_setr_ps(d + 2, d + 3, d + 3, d + 3);
       const __m128 four = _mm_set1_ps(4.0f);
+      // A group of 4 pixels from c0, of which the first `count` (0..4) are
+      // the run's: the others are read and written back unchanged.
+      auto masked = [&](int count) {
+        float* o = out + 3 * static_cast<size_t>(c0 - col0);
+        const __m128i* m = reinterpret_cast<const __m128i*>(kTailMaskBits[count]);  // (aligned: 48-byte rows)
+        auto blend = [](__m128 old, __m128 v, __m128i mask) {
+          const __m128 mk = _mm_castsi128_ps(mask);
+          return _mm_or_ps(_mm_and_ps(mk, v), _mm_andnot_ps(mk, old));
+        };
+        _mm_storeu_ps(o, blend(_mm_loadu_ps(o), _mm_add_ps(b0, _mm_mul_ps(s0, d0)), _mm_load_si128(m)));
+        _mm_storeu_ps(o + 4, blend(_mm_loadu_ps(o + 4), _mm_add_ps(b1, _mm_mul_ps(s1, d1)), _mm_load_si128(m + 1)));
+        _mm_storeu_ps(o + 8, blend(_mm_loadu_ps(o + 8), _mm_add_ps(b2, _mm_mul_ps(s2, d2)), _mm_load_si128(m + 2)));
+        std::uint32_t own4;
+        std::memcpy(&own4, own + (c0 - col0), 4);
+        const std::uint32_t mb = kTailOwnerMask[count];
+        own4 = (own4 & ~mb) | (0x01010101u & mb);
+        std::memcpy(own + (c0 - col0), &own4, 4);
+      };
+      const int len = c1 - c0 + 1;
+      if (len <= 8) {  // (most runs: two masked groups, no loop whose exit mispredicts)
+        masked(len < 4 ? len : 4);
+        c0 += 4, d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
+        masked(len > 4 ? len - 4 : 0);
+        return;
+      }
       for (; c0 + 3 <= c1; c0 += 4) {
         float* o = out + 3 * static_cast<size_t>(c0 - col0);
         _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, d0)));
         _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, d1)));
         _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, d2)));
         d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
+        const std::uint32_t ones = 0x01010101u;
+        std::memcpy(own + (c0 - col0), &ones, 4);
       }
+      masked(c1 - c0 + 1);  // the last 0..3 pixels
+      return;
     }
 #endif
+    std::fill(own + (c0 - col0), own + (c1 - col0) + 1, std::uint8_t{1});
     for (int cx = c0; cx <= c1; ++cx) {
       const float d = static_cast<float>(cx - r.ref);
       for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + r.step[k] * d;
@@ -235,8 +285,9 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
   tv.x0 = tx0, tv.y0 = ty0, tv.w = tw, tv.h = th;
   std::vector<std::uint8_t>& owner = tv.owner;
   std::vector<float>& col = tv.val;
-  owner.assign(static_cast<size_t>(tw) * th, 0);
-  col.resize(static_cast<size_t>(tw) * th * n);
+  // (+ the padding of Plane::eval_run's masked groups: up to 7 pixels past a run)
+  owner.assign(static_cast<size_t>(tw) * th + 8, 0);
+  col.resize(static_cast<size_t>(tw) * th * n + 24);
   const int* list = bins.tris.data() + bins.start[tile];
   const int count = bins.start[tile + 1] - bins.start[tile];
 
@@ -324,10 +375,7 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       };
       const int ilo = plane.thin ? sp.ohi + 1 : sp.ilo, ihi = plane.thin ? sp.ohi : sp.ihi;
       for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
-      if (ilo <= ihi) {
-        std::fill(own + (ilo - tx0), own + (ihi - tx0) + 1, std::uint8_t{1});
-        Plane<C>::eval_run(pr, ilo, ihi, tx0, out, n);
-      }
+      if (ilo <= ihi) Plane<C>::eval_run(pr, ilo, ihi, tx0, out, own, n);
       for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
     }
   }
