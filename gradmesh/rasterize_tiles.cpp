@@ -150,7 +150,9 @@ struct RowSpans {
     // next one always is (kMargin < 1/2). Likewise the last.
     s.ilo = s.olo + (s.olo + 0.5 < lo + kMargin);
     s.ihi = s.ohi - (s.ohi + 0.5 > hi - kMargin);
-    if (s.ilo > s.ihi) s.ilo = s.ohi + 1, s.ihi = s.ohi;
+    const bool none = s.ilo > s.ihi;  // (selects: this is unpredictable on short rows)
+    s.ilo = none ? s.ohi + 1 : s.ilo;
+    s.ihi = none ? s.ohi : s.ihi;
     return s;
   }
 };
@@ -186,7 +188,7 @@ struct Plane {
     float base[kMax], step[kMax];
     int ref;
   };
-  void row(double y, int ref, Row& r, int n_rt) const {
+  [[gnu::always_inline]] void row(double y, int ref, Row& r, int n_rt) const {
     const int n = Channels<C>::get(n_rt);
     const double dx = ref + 0.5 - origin.x, dy = y - origin.y;
     r.ref = ref;
@@ -204,7 +206,8 @@ struct Plane {
   // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, up to 7 pixels
   // after c1 are read and written back unchanged (out needs 21 floats and
   // own 7 bytes of padding after the tile).
-  static void eval_run(const Row& r, int c0, int c1, int col0, float* out, std::uint8_t* own, int n_rt) {
+  [[gnu::always_inline]] static void eval_run(const Row& r, int c0, int c1, int col0, float* out, std::uint8_t* own,
+                                              int n_rt) {
     const int n = Channels<C>::get(n_rt);
 #if defined(__SSE2__)
     if constexpr (C == 3) {
