@@ -254,7 +254,13 @@ std::string format_pdf(const VectorSurface& s, const VectorPage& page, const Pdf
   const std::string filter = o.compression > 0 ? " /Filter /FlateDecode" : "";
   const std::string content_data = o.compression > 0 ? deflate_bytes(content, o.compression) : content;
 
-  std::string pdf = "%PDF-1.5\n%\xE2\xE3\xCF\xD3\n";
+  std::string pdf;
+  {  // (one allocation: the shading streams are most of the file)
+    size_t bytes = content_data.size() + mask_content.size() + 4096;
+    for (const std::string& d : enc.data) bytes += d.size() + 256;
+    pdf.reserve(bytes);
+  }
+  pdf += "%PDF-1.5\n%\xE2\xE3\xCF\xD3\n";
   std::vector<size_t> offsets;
   auto begin_obj = [&]() {
     offsets.push_back(pdf.size());

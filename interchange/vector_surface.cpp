@@ -414,7 +414,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   // --- 4. Canonical edge splits and the output lattice. ---------------------
   std::vector<long long> edge_off(ne + 1, 0);
   for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + 3LL * count[uf.find(e)] + 1;
-  std::vector<double> edge_pts(static_cast<size_t>(edge_off[ne]) * W);
+  FillVector<double> edge_pts(static_cast<size_t>(edge_off[ne]) * W);  // (every point written below, in parallel)
   for_range(opt.threads, ne, 2048, [&](int e0, int e1) {
     double curve[4 * W];
     for (int e = e0; e < e1; ++e) {

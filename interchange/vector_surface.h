@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fill_vector.h"
 #include "edits/edits.h"
 #include "core/errors.h"
 #include "halfedge/mesh.h"
@@ -99,8 +100,9 @@ struct VectorExportReport {
 /// corner 0 -> 3 and c along corner 0 -> 1, and sRGB colours (in [0,1]) at its
 /// corners 0 (0,0), 1 (0,3), 2 (3,3), 3 (3,0).
 struct TensorPatches {
-  std::vector<double> xy;   ///< 32 per patch: point (r, c) at 2 (4 r + c)
-  std::vector<float> rgb;   ///< 12 per patch: corner k at 3 k
+  /// (FillVector, core/fill_vector.h: sized without a zero fill, then written in full.)
+  FillVector<double> xy;   ///< 32 per patch: point (r, c) at 2 (4 r + c)
+  FillVector<float> rgb;   ///< 12 per patch: corner k at 3 k
   long long size() const { return static_cast<long long>(xy.size() / 32); }
   Vec2 point(long long p, int r, int c) const {
     const double* q = xy.data() + 32 * p + 2 * (4 * r + c);

@@ -227,7 +227,7 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
   for (int v = 0; v < nv; ++v) valence[v] = effective_valence(L, v);
   BezierPatches out;
   out.width = width;
-  out.points.assign(static_cast<size_t>(nf) * 16 * width, 0.0);
+  out.points.resize(static_cast<size_t>(nf) * 16 * width);  // (every point written below, in parallel)
   out.exact.assign(nf, 0);
   const PatchBuilder builder{L, values, stride, width, limit, valence};
   const PatchCornerTable table = patch_corner_table(L);
@@ -264,7 +264,7 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
   for (int v : corners) valence[v] = effective_valence(L, v);
   BezierPatches out;
   out.width = width;
-  out.points.assign(faces.size() * 16 * width, 0.0);
+  out.points.resize(faces.size() * 16 * width);  // (every point written below)
   out.exact.assign(faces.size(), 0);
   const PatchBuilder builder{L, values, stride, width, limit, valence};
   const PatchCornerTable table = patch_corner_table(L);

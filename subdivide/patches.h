@@ -53,6 +53,7 @@
 #include <span>
 #include <vector>
 
+#include "core/fill_vector.h"
 #include "subdivide/level.h"
 #include "subdivide/refine.h"
 
@@ -93,7 +94,9 @@ inline constexpr int kMaxPatchWidth = 64;
 /// The Bezier patches of every face of a level.
 struct BezierPatches {
   int width = 0;                     ///< channels per control point
-  std::vector<double> points;        ///< face f, point (r, c), channel k at ((16 f + 4 r + c) * width + k)
+  /// face f, point (r, c), channel k at ((16 f + 4 r + c) * width + k); sized without a zero fill
+  /// (core/fill_vector.h), every point written by build_patches()
+  FillVector<double> points;
   std::vector<std::uint8_t> exact;   ///< per face: 1 when the patch is the limit surface
 
   int num_faces() const { return static_cast<int>(exact.size()); }

@@ -24,6 +24,7 @@
 #include "t_junctions.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
+#include "tests/core/dirty_heap.h"
 #include "tests/meshes/meshes.h"
 
 using namespace surf2d;
@@ -351,6 +352,42 @@ TEST(VectorSurface, SerialEqualsParallelAndErrors) {
   ASSERT_FALSE(w.empty());
   EXPECT_NE(w[0].find("too shallow"), std::string::npos);
   EXPECT_THROW(build_vector_surface(m, Edits{}, RefineOptions{}, shallow), InputError);
+}
+
+// The patch arrays and the lattice are sized without a zero fill
+// (core/fill_vector.h): every entry must be written. On a heap that hands
+// out non-zero bytes (tests/core/dirty_heap.h) the patches, the underlay and
+// the PDF / PostScript bytes are those of a clean heap: the flower has
+// approximated faces, coarse level-1 faces and T-junction underlays, the
+// colour seam corner colours, the grid one split count along whole strips.
+TEST(VectorSurface, EveryEntryIsWrittenOnADirtyHeap) {
+  for (const char* name : {"flower", "colour_seam", "grid"}) {
+    const Mesh m = example(name);
+    const VectorPage page = make_page(default_view(m));
+    const VectorSurface clean = build_vector_surface(m, Edits{}, RefineOptions{}, VectorExportOptions{});
+    const std::string clean_pdf = format_pdf(clean, page), clean_ps = format_ps(clean, page, false);
+    if (std::string(name) == "flower") {
+      ASSERT_GT(clean.report.coarse_faces, 0);
+      ASSERT_GT(clean.underlay.size(), 0);
+      ASSERT_GT(clean.report.approximate_faces, 0);
+    }
+    for (int threads : {1, 0}) {
+      test::DirtyHeap dirty;
+      VectorExportOptions o;
+      o.threads = threads;
+      const VectorSurface d = build_vector_surface(m, Edits{}, RefineOptions{}, o);
+      ASSERT_EQ(d.patches.xy.size(), clean.patches.xy.size()) << name;
+      EXPECT_EQ(std::memcmp(d.patches.xy.data(), clean.patches.xy.data(), d.patches.xy.size() * 8), 0) << name;
+      EXPECT_EQ(std::memcmp(d.patches.rgb.data(), clean.patches.rgb.data(), d.patches.rgb.size() * 4), 0) << name;
+      EXPECT_EQ(d.underlay.xy, clean.underlay.xy) << name;
+      EXPECT_EQ(d.underlay.rgb, clean.underlay.rgb) << name;
+      EXPECT_EQ(d.outline, clean.outline) << name;
+      PdfOptions po;
+      po.threads = threads;
+      EXPECT_TRUE(format_pdf(d, page, po) == clean_pdf) << name << " threads " << threads;
+      EXPECT_TRUE(format_ps(d, page, false, po) == clean_ps) << name << " threads " << threads;
+    }
+  }
 }
 
 TEST(VectorExport, PdfDecodesToTheQuantisedPatches) {

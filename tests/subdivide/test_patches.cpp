@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "subdivide/patches.h"
 #include "subdivide/refiner.h"
+#include "tests/core/dirty_heap.h"
 #include "tests/meshes/meshes.h"
 
 using namespace surf2d;
@@ -224,6 +225,39 @@ TEST(Patches, SerialEqualsParallel) {
   ASSERT_EQ(a.points.size(), b.points.size());
   EXPECT_EQ(std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(double)), 0);
   EXPECT_EQ(a.exact, b.exact);
+}
+
+// The point arrays are sized without a zero fill (core/fill_vector.h):
+// every point must be written. On a heap that hands out non-zero bytes the
+// patches are bit for bit those built on a clean one (extraordinary
+// vertices, boundaries and a crease: every kind of corner and edge point).
+TEST(Patches, EveryPointIsWrittenOnADirtyHeap) {
+  std::mt19937 rng(5);
+  Mesh m = test::random_grid_mesh(rng, 12, 12);
+  ASSERT_GT(m.num_faces(), 0);
+  test::add_creases(m);
+  RefineOptions o;
+  o.levels = 2;
+  Refiner r(m, o);
+  const Level& L = r.level_with_adjacency(2);
+  const auto vals = level_values(r, m, 2);
+  std::vector<int> some;
+  for (int f = 0; f < L.num_faces(); f += 3) some.push_back(f);
+  const BezierPatches clean = build_patches(L, CornerRule::Sharp, vals.data(), 5, 5);
+  const BezierPatches clean_some = build_patches(L, CornerRule::Sharp, vals.data(), 5, 5, some);
+  int inexact = 0;
+  for (int f = 0; f < L.num_faces(); ++f) inexact += clean.exact[f] ? 0 : 1;
+  ASSERT_GT(inexact, 0);
+  ASSERT_GT(L.num_faces(), 4096);  // (parallel pieces with threads = 0)
+  for (int threads : {1, 0}) {
+    test::DirtyHeap dirty;
+    const BezierPatches d = build_patches(L, CornerRule::Sharp, vals.data(), 5, 5, threads);
+    ASSERT_EQ(d.points.size(), clean.points.size());
+    EXPECT_EQ(std::memcmp(d.points.data(), clean.points.data(), d.points.size() * sizeof(double)), 0) << threads;
+    const BezierPatches ds = build_patches(L, CornerRule::Sharp, vals.data(), 5, 5, some);
+    ASSERT_EQ(ds.points.size(), clean_some.points.size());
+    EXPECT_EQ(std::memcmp(ds.points.data(), clean_some.points.data(), ds.points.size() * sizeof(double)), 0);
+  }
 }
 
 TEST(Patches, ErrorsAreClear) {

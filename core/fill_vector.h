@@ -1,0 +1,64 @@
+#pragma once
+// std::vector for large arrays that are written in full after they are
+// sized (patch arrays, lattices): resize(n) and vector(n) default-initialise
+// the new elements instead of value-initialising them, so for trivial types
+// (double, float, int) nothing is written and no page is touched until the
+// code that fills the array writes it, often in parallel (core/parallel.h)
+// instead of one serial zero fill on the thread that sizes it. Blocks of at
+// least kHugePageHintBytes also get the transparent-huge-page hint
+// (core/huge_pages.h) before their first write: one page fault per 2 MiB
+// instead of 512.
+//
+// The contract: after resize() every new element of a trivial type holds an
+// indeterminate value until it is written; the caller must write every one
+// before reading it (or use assign(n, value), which writes them). Copies,
+// push_back, insert, assign and comparisons behave as std::vector's.
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "core/huge_pages.h"
+
+namespace surf2d {
+
+template <class T>
+class FillAllocator : public std::allocator<T> {
+ public:
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = FillAllocator<U>;
+  };
+  FillAllocator() noexcept = default;
+  template <class U>
+  FillAllocator(const FillAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    T* p = std::allocator<T>::allocate(n);
+    advise_huge_pages(p, n * sizeof(T));
+    return p;
+  }
+  /// Default-initialisation: nothing written for trivial types.
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+template <class T, class U>
+bool operator==(const FillAllocator<T>&, const FillAllocator<U>&) noexcept {
+  return true;
+}
+
+/// A std::vector whose resize() leaves trivial elements unwritten (above).
+template <class T>
+using FillVector = std::vector<T, FillAllocator<T>>;
+
+}  // namespace surf2d
