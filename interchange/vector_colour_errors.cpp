@@ -98,7 +98,7 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
 void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, std::vector<double>& corners,
                       std::vector<double>& residual) {
   const int nu = 2 * a + 1, nv = 2 * b + 1;  // half steps
-  std::vector<double> rowc, grid;
+  thread_local std::vector<double> rowc, grid;  // (one per thread, not two allocations a face)
   color_grid(P, nu, nv, rowc, grid);
   corners.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
   for (int j = 0; j <= b; ++j)

@@ -46,7 +46,7 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
     eval = std::make_unique<EditEvaluator>(control, edits, ro, strict);
     const Level& level = eval->topology(L);
     const int nv = level.num_vertices;
-    std::vector<double> values(static_cast<size_t>(nv) * W);
+    FillVector<double> values(static_cast<size_t>(nv) * W);  // (every entry written below)
     const auto& P = eval->positions(L);
     const auto& C = eval->colors(L);
     for (int v = 0; v < nv; ++v) {
@@ -94,7 +94,7 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
     // approximated faces' at once (10k irregular mesh, 24,340 faces: 1.58 s
     // serial in one call).
     constexpr int kSampleBlock = 512, kSamplesPerFace = 25;
-    std::vector<double> samples(inexact.size() * kSamplesPerFace * W);
+    FillVector<double> samples(inexact.size() * kSamplesPerFace * W);  // (every block copied in below)
     const int blocks = static_cast<int>((inexact.size() + kSampleBlock - 1) / kSampleBlock);
     const Level* value_level = fvar ? &value_refiner->level_with_adjacency(L) : nullptr;
     for_range(opt.threads, blocks, 1, [&](int b0, int b1) {

@@ -292,14 +292,27 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   // its four children (their chords join the others); such rounds do not
   // count against kMaxRounds (coarse faces only ever go back, so this ends).
   std::vector<std::uint8_t> failed(nf, 0);
+  // Faces whose split estimate is due; estimate() reads only the face's own
+  // patch and budget, so the estimates run afterwards, in parallel (the same
+  // values as one by one).
+  std::vector<std::uint8_t> pending(nf, 0);
+  auto estimate_pending = [&] {
+    for_range(opt.threads, nf, 512, [&](int f0, int f1) {
+      SplitScratch scratch;
+      for (int f = f0; f < f1; ++f)
+        if (pending[f]) {
+          estimate(f, scratch);
+          pending[f] = 0;
+        }
+    });
+  };
   auto split_back = [&](int m) {
     const int c0 = coarse.first_child[m];
     if (coarse_of[c0] != m) return false;
-    SplitScratch scratch;
     for (int c = c0; c < c0 + 4; ++c) {
       coarse_of[c] = -1;
       unite_face(c);
-      estimate(c, scratch);
+      pending[c] = 1;
       dirty[c] = split_changed[c] = 1;
     }
     return true;
@@ -323,7 +336,10 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     }
     thinned = thinned || changed;
   }
-  if (thinned) find_chords();
+  if (thinned) {
+    estimate_pending();
+    find_chords();
+  }
   for (int round = 0, extra = 0; round < kMaxRounds + extra; ++round) {
     std::fill(count.begin(), count.end(), 1);
     for (int f = 0; f < nf; ++f) {
@@ -386,7 +402,6 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       break;
     }
     bool went_back = false;
-    SplitScratch scratch;
     for (int f = 0; f < nf; ++f) {
       if (!failed[f]) continue;
       if (coarse_of[f] >= 0) {
@@ -399,12 +414,13 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         if (g >= 0 && coarse_of[g] >= 0) beside = split_back(coarse_of[g]) || beside;
       }
       if (beside) {  // (its failure may come from the coarse side's colours: start it afresh)
-        estimate(f, scratch);
+        pending[f] = 1;
         centre_only[f] = 0;
         went_back = true;
       }
     }
     if (went_back) {
+      estimate_pending();
       find_chords();
       extra = std::min(extra + 1, kMaxRounds);
     }
@@ -412,12 +428,20 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   }
 
   // --- 4. Canonical edge splits and the output lattice. ---------------------
+  // Points of the edges that a written face side or the outline reads: every
+  // edge but those between children of coarse faces (a coarse face writes
+  // its own sides; its children's edges are all interior).
+  auto edge_read = [&](int e) {
+    const int f0 = level.edge_faces[2 * e], f1 = level.edge_faces[2 * e + 1];
+    return f1 < 0 || coarse_of[f0] < 0 || coarse_of[f1] < 0;
+  };
   std::vector<long long> edge_off(ne + 1, 0);
-  for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + 3LL * count[uf.find(e)] + 1;
+  for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + (edge_read(e) ? 3LL * count[uf.find(e)] + 1 : 0);
   FillVector<double> edge_pts(static_cast<size_t>(edge_off[ne]) * W);  // (every point written below, in parallel)
   for_range(opt.threads, ne, 2048, [&](int e0, int e1) {
     double curve[4 * W];
     for (int e = e0; e < e1; ++e) {
+      if (edge_off[e + 1] == edge_off[e]) continue;  // (not read)
       const int f = level.edge_faces[2 * e];
       const int base = level.face_offsets[f];
       int i = 0;

@@ -108,7 +108,8 @@ inline void split_patch(const double* patch16, int a, int b, std::vector<double>
   rows.resize(static_cast<size_t>(4) * cols * W);
   for (int r = 0; r < 4; ++r) split_cubic(patch16 + 4 * r * W, W, W, a, rows.data() + static_cast<size_t>(r) * cols * W);
   lattice.resize(static_cast<size_t>(nrows) * cols * W);
-  std::vector<double> col(static_cast<size_t>(nrows) * W);
+  thread_local std::vector<double> col;  // (one per thread, not one allocation a face)
+  col.resize(static_cast<size_t>(nrows) * W);
   for (int q = 0; q < cols; ++q) {
     split_cubic(rows.data() + static_cast<size_t>(q) * W, cols * W, W, b, col.data());
     for (int r = 0; r < nrows; ++r)
