@@ -128,7 +128,7 @@ CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule,
   const Level& P = eval.topology(L - 1);
   const auto& pos = eval.positions(L - 1);
   const auto& col = eval.colors(L - 1);
-  std::vector<double> values(static_cast<size_t>(P.num_vertices) * W);
+  FillVector<double> values(static_cast<size_t>(P.num_vertices) * W);  // (every entry written below)
   for (int v = 0; v < P.num_vertices; ++v) {
     values[W * v] = pos[v].x;
     values[W * v + 1] = pos[v].y;
@@ -136,20 +136,22 @@ CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule,
   }
   // Candidates: quads with four regular interior corners whose children
   // (faces face_offsets[p] + i of level L) are exact patches.
+  // (Each face's test reads only the level: in parallel, then listed in face order.)
+  const PatchCornerTable table = patch_corner_table(P);
+  std::vector<std::uint8_t> is_cand(P.num_faces(), 0);
+  for_range(threads, P.num_faces(), 1024, [&](int p0, int p1) {
+    for (int p = p0; p < p1; ++p) {
+      if (P.face_size(p) != 4) continue;
+      bool ok = true;
+      for (int i = 0; i < 4 && ok; ++i)
+        ok = classify_patch_corner(P, p, i, rule, table) == PatchCorner::Smooth && fine.exact[P.face_offsets[p] + i];
+      int G[4][4];
+      is_cand[p] = ok && control_grid(P, p, G);
+    }
+  });
   std::vector<int> cand;
-  std::vector<std::array<std::array<int, 4>, 4>> grids;
-  for (int p = 0; p < P.num_faces(); ++p) {
-    if (P.face_size(p) != 4) continue;
-    bool ok = true;
-    for (int i = 0; i < 4 && ok; ++i)
-      ok = classify_patch_corner(P, p, i, rule) == PatchCorner::Smooth && fine.exact[P.face_offsets[p] + i];
-    int G[4][4];
-    if (!ok || !control_grid(P, p, G)) continue;
-    cand.push_back(p);
-    auto& g = grids.emplace_back();
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) g[r][c] = G[r][c];
-  }
+  for (int p = 0; p < P.num_faces(); ++p)
+    if (is_cand[p]) cand.push_back(p);
   if (cand.empty()) return out;
   BezierPatches coarse;
   coarse.width = W;
@@ -163,8 +165,7 @@ CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule,
       const int first_child = P.face_offsets[cand[t]];
       double* patch = coarse.point(t, 0, 0);
       int G[4][4];
-      for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) G[r][c] = grids[t][r][c];
+      control_grid(P, cand[t], G);  // (true: a candidate)
       bspline_to_bezier(G, values.data(), patch);
       // Corners: the level-L bits of the same vertices (child i's corner 0).
       constexpr int kCornerPoint[4] = {0, 3, 15, 12};  // (r, c) = (0,0), (0,3), (3,3), (3,0)
