@@ -37,8 +37,10 @@ TEST(FillVector, ResizeTouchesNoPage) {
   EXPECT_GE(resident(zeroed.data(), kDoubles * sizeof(double)), kDoubles * sizeof(double));
   FillVector<double> v;
   v.resize(kDoubles);
-  // At most the allocator's header page and a sanitizer's fill of the first bytes.
-  EXPECT_LE(resident(v.data(), kDoubles * sizeof(double)), std::size_t{64} << 10);
+  // At most the allocator's header (one page, or one huge page where the
+  // kernel gives every aligned anonymous range huge pages) and a sanitizer's
+  // fill of the first bytes: not the 64 MiB a zero fill touches.
+  EXPECT_LE(resident(v.data(), kDoubles * sizeof(double)), (std::size_t{2} << 20) + (std::size_t{64} << 10));
   for (std::size_t i = 0; i < v.size(); i += 4096) v[i] = static_cast<double>(i);
   EXPECT_GE(resident(v.data(), kDoubles * sizeof(double)), kDoubles * sizeof(double) / 2);
   for (std::size_t i = 0; i < v.size(); i += 4096) ASSERT_EQ(v[i], static_cast<double>(i));
