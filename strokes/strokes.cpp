@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/errors.h"
 #include "cornsweet/fit.h"
 #include "strokes/incremental.h"
 
@@ -12,7 +13,13 @@ namespace cs = cornsweet;
 
 std::vector<std::pair<Vec2, Vec2>> barrier_segments(const std::vector<std::uint8_t>& m, int W, int H) {
   std::vector<std::pair<Vec2, Vec2>> segs;
-  auto on = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H && m[std::size_t(y) * W + x] != 0; };
+  if (m.empty() || W < 1 || H < 1) return segs;
+  if (m.size() != std::size_t(W) * H) throw ArgumentError("strokes: barrier_segments: the mask is not of the photo's size");
+  // no barrier pixel (the usual case): no segment, without the scans
+  if (std::find_if(m.begin(), m.begin() + std::size_t(W) * H, [](std::uint8_t v) { return v != 0; }) ==
+      m.begin() + std::size_t(W) * H)
+    return segs;
+  auto on = [&](int x, int y) { return m[std::size_t(y) * W + x] != 0; };
   // horizontal pixel edges at y = row between rows row - 1 and row
   for (int row = 1; row < H; ++row) {
     int start = -1;
@@ -25,17 +32,26 @@ std::vector<std::pair<Vec2, Vec2>> barrier_segments(const std::vector<std::uint8
       }
     }
   }
-  for (int col = 1; col < W; ++col) {
-    int start = -1;
-    for (int y = 0; y <= H; ++y) {
+  // vertical pixel edges at x = col between columns col - 1 and col: the runs
+  // down each column, found row by row (in memory order), then listed column
+  // by column from the top
+  struct Run {
+    int col, y0, y1;
+  };
+  std::vector<Run> runs;
+  std::vector<int> open(std::size_t(W), -1);  // per column: the row its run started on (-1: none)
+  for (int y = 0; y <= H; ++y)
+    for (int col = 1; col < W; ++col) {
       const bool edge = y < H && on(col - 1, y) != on(col, y);
+      int& start = open[std::size_t(col)];
       if (edge && start < 0) start = y;
       if (!edge && start >= 0) {
-        segs.push_back({{double(col), double(start)}, {double(col), double(y)}});
+        runs.push_back({col, start, y});
         start = -1;
       }
     }
-  }
+  std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.col != b.col ? a.col < b.col : a.y0 < b.y0; });
+  for (const Run& r : runs) segs.push_back({{double(r.col), double(r.y0)}, {double(r.col), double(r.y1)}});
   return segs;
 }
 

@@ -51,8 +51,12 @@ struct Result {
 };
 
 /// The barrier pixels' boundary as segments (pixel edges between a barrier
-/// pixel and a non-barrier one, or the photo's border), collinear runs
-/// merged: what Solution 1's rays stop at. O(pixels).
+/// pixel and a non-barrier one inside the photo; none along its border),
+/// collinear runs merged: what Solution 1's rays stop at. The horizontal
+/// ones row by row from the top (left to right), then the vertical ones
+/// column by column from the left (top to bottom). O(pixels), one pass in
+/// memory order per direction; none at all for a mask without a barrier
+/// pixel.
 std::vector<std::pair<Vec2, Vec2>> barrier_segments(const std::vector<std::uint8_t>& mask, int width, int height);
 
 /// Runs the pipeline on an upright photo. Throws ArgumentError for bad

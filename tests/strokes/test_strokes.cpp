@@ -9,10 +9,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/color.h"
+#include "core/errors.h"
 #include "cornsweet/color.h"
 #include "cornsweet/surfaces.h"
 #include "offset/curve.h"
@@ -217,6 +222,56 @@ TEST(Barriers, NothingChangesBeyondABarrierStroke) {
     changed_near += walled.r.output.pixel(45, y)[0] != p.pixel(45, y)[0];
   }
   EXPECT_GT(changed_near, 80);  // the enhancement is still there before the barrier
+}
+
+TEST(Barriers, TheWallsAreThePixelEdgesBetweenBarrierAndFreePixelsRowsThenColumns) {
+  // Random blobs of barrier pixels (touching the border too). The segments
+  // are exactly the maximal runs of pixel edges between a barrier pixel and a
+  // free one: horizontal ones row by row, then vertical ones column by
+  // column, each from its top / left end; counted here by a plain scan of
+  // each row and then of each column.
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int W = 7 + static_cast<int>(rng() % 60), H = 5 + static_cast<int>(rng() % 50);
+    std::vector<std::uint8_t> m(std::size_t(W) * H, 0);
+    const int blobs = static_cast<int>(rng() % 6);
+    for (int b = 0; b < blobs; ++b) {
+      const int x0 = static_cast<int>(rng() % W), y0 = static_cast<int>(rng() % H);
+      const int x1 = std::min(W, x0 + 1 + static_cast<int>(rng() % 12)), y1 = std::min(H, y0 + 1 + static_cast<int>(rng() % 12));
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) m[std::size_t(y) * W + x] = (rng() % 5) ? 1 : 0;
+    }
+    auto on = [&](int x, int y) { return m[std::size_t(y) * W + x] != 0; };
+    std::vector<std::pair<Vec2, Vec2>> want;
+    for (int row = 1; row < H; ++row)
+      for (int x = 0; x < W;) {
+        if (on(x, row - 1) == on(x, row)) { ++x; continue; }
+        int e = x;
+        while (e < W && on(e, row - 1) != on(e, row)) ++e;
+        want.push_back({{double(x), double(row)}, {double(e), double(row)}});
+        x = e;
+      }
+    for (int col = 1; col < W; ++col)
+      for (int y = 0; y < H;) {
+        if (on(col - 1, y) == on(col, y)) { ++y; continue; }
+        int e = y;
+        while (e < H && on(col - 1, e) != on(col, e)) ++e;
+        want.push_back({{double(col), double(y)}, {double(col), double(e)}});
+        y = e;
+      }
+    const auto got = barrier_segments(m, W, H);
+    ASSERT_EQ(got.size(), want.size()) << "trial " << trial << " (" << W << " x " << H << ", " << blobs << " blobs)";
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      EXPECT_EQ(got[k].first.x, want[k].first.x) << "trial " << trial << " segment " << k;
+      EXPECT_EQ(got[k].first.y, want[k].first.y) << "trial " << trial << " segment " << k;
+      EXPECT_EQ(got[k].second.x, want[k].second.x) << "trial " << trial << " segment " << k;
+      EXPECT_EQ(got[k].second.y, want[k].second.y) << "trial " << trial << " segment " << k;
+    }
+  }
+  // no barrier pixel, or no mask: no wall; a mask of another size is refused
+  EXPECT_TRUE(barrier_segments(std::vector<std::uint8_t>(12, 0), 4, 3).empty());
+  EXPECT_TRUE(barrier_segments({}, 4, 3).empty());
+  EXPECT_THROW(barrier_segments(std::vector<std::uint8_t>(11, 1), 4, 3), ArgumentError);
 }
 
 TEST(Texture, AStrokeRaisesTToItsTopUnderItAndNowhereElseAndTheHeightsByThatFactor) {
