@@ -22,6 +22,10 @@
 // compared with the kept tessellation's (positions, D, how each sits in its
 // grid: cornsweet::SurfaceMesh::face_outline); the faces kept in the same
 // order are matched (a longest increasing run), the others are "changed".
+// Only the window below is needed of them, so the comparison stops once that
+// is the whole photo: the faces of surfaces without a pair and the faces
+// whose key the other mesh lacks (changed whatever the matching) are taken
+// first (sigma inf's new edge: the cut ring's outer surface, 1 MP).
 // D is re-rendered on the window the changed faces (old and new) can reach —
 // their bounding box grown by a pixel, widened to the rasteriser's tiles and
 // to the photo's right edge (coverage is a prefix sum along each row) — with
@@ -60,6 +64,11 @@ struct PipelineUpdate {
   /// and finished / output on.
   bool local = false;
   long long render_pixels = 0, finish_pixels = 0;
+  /// The local update's comparison of the faces: how many faces of kept
+  /// (paired) surfaces were matched by content, and whether it stopped
+  /// before the end because D's window was already the whole photo.
+  long long faces_matched = 0;
+  bool faces_whole_early = false;
   double snap_ms = 0, chains_ms = 0, texture_ms = 0, meshes_ms = 0, sides_ms = 0, surfaces_ms = 0, render_ms = 0,
          finish_ms = 0, output_ms = 0, total_ms = 0;
   /// The side map runs alongside Solution 1, the surfaces and D (on the

@@ -163,22 +163,86 @@ bool surface_faces(const cs::SurfaceMesh& m, std::size_t surfaces, std::vector<i
   return true;
 }
 
+// A set of face keys (open addressing; a key of 0 is kept aside).
+class KeySet {
+ public:
+  explicit KeySet(const std::vector<std::uint64_t>& keys) {
+    int bits = 4;
+    while ((std::size_t{1} << bits) < 2 * keys.size()) ++bits;
+    shift_ = 64 - bits;
+    mask_ = (std::size_t{1} << bits) - 1;
+    slots_.assign(mask_ + 1, 0);
+    for (const std::uint64_t k : keys) {
+      if (k == 0) {
+        zero_ = true;
+        continue;
+      }
+      std::size_t i = slot(k);
+      while (slots_[i] != 0 && slots_[i] != k) i = (i + 1) & mask_;
+      slots_[i] = k;
+    }
+  }
+  bool contains(std::uint64_t k) const {
+    if (k == 0) return zero_;
+    for (std::size_t i = slot(k);; i = (i + 1) & mask_) {
+      if (slots_[i] == k) return true;
+      if (slots_[i] == 0) return false;
+    }
+  }
+
+ private:
+  std::size_t slot(std::uint64_t k) const { return static_cast<std::size_t>((k * 0x9e3779b97f4a7c15ULL) >> shift_); }
+  std::vector<std::uint64_t> slots_;
+  std::size_t mask_ = 0;
+  int shift_ = 60;
+  bool zero_ = false;
+};
+
 // Faces of `now` matched to faces of `before`: surfaces are paired by their
 // (curve, side) pairs (when one surface of each has them), kept in the same
 // order; within a pair the common first and last faces are kept, and between
 // them the faces matched by content in the same order; the others are
 // "changed", as are all faces of unpaired surfaces.
 // The bounding box of the changed faces (of both meshes) and the old surface
-// -> new surface numbers of the pairs.
+// -> new surface numbers of the pairs. Only render_window() of the box is
+// used, so the matching stops once that is the whole photo (FaceDiff::whole):
+// the unpaired surfaces' faces are added first, and within a pair the faces
+// whose key the other side does not have at all (certainly changed) before
+// the matching by content.
 struct FaceDiff {
   bool ok = true;
   double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
   std::vector<int> surface_map;  // old surface -> new (-1: not paired)
   bool renumbered = false;
+  /// The box's window (render_window()) was the whole photo before every
+  /// pair was matched face by face: the matching stopped (nothing could widen it).
+  bool whole = false;
+  long long matched_faces = 0;  // faces of paired surfaces that went through the matching by content
 };
+
+// The rasteriser's tile side (RasterOptions' default, which render_depth uses).
+constexpr int kTile = 64;
+
+// The pixels D can differ on: the changed faces' box grown by a pixel,
+// widened to whole tiles and to the right edge.
+cs::PixelRect render_window(const FaceDiff& d, int W, int H) {
+  if (!(d.x0 <= d.x1) || !(d.y0 <= d.y1)) return {};
+  const double bx0 = std::clamp(std::floor(d.x0) - 1, 0.0, double(W)), by0 = std::clamp(std::floor(d.y0) - 1, 0.0, double(H));
+  const double by1 = std::clamp(std::ceil(d.y1) + 2, 0.0, double(H)), bx1 = std::clamp(std::ceil(d.x1) + 2, 0.0, double(W));
+  if (bx1 <= 0 || by1 <= 0 || bx0 >= W || by0 >= H) return {};
+  const int x0 = static_cast<int>(bx0) / kTile * kTile, y0 = static_cast<int>(by0) / kTile * kTile;
+  const int y1 = std::min(H, (static_cast<int>(by1) + kTile - 1) / kTile * kTile);
+  return {x0, y0, W, y1};
+}
+
+bool whole_window(const FaceDiff& d, int W, int H) {
+  const cs::PixelRect r = render_window(d, W, H);
+  return r == cs::PixelRect{0, 0, W, H};
+}
+
 FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::CornsweetSurface>& sb,
                     const cs::SurfaceMesh& now, const std::vector<cs::CornsweetSurface>& sn,
-                    const std::vector<int>& curve_map) {
+                    const std::vector<int>& curve_map, int W, int H) {
   FaceDiff d;
   std::vector<int> fb, fn;
   if (!surface_faces(before, sb.size(), fb) || !surface_faces(now, sn.size(), fn)) return d.ok = false, d;
@@ -231,9 +295,25 @@ FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::Cornswe
       grow(now, n0, n1);
       return;
     }
+    // faces whose key the other side lacks are changed whatever the matching
+    std::vector<std::uint64_t> key_b(static_cast<std::size_t>(b1 - b0)), key_n(static_cast<std::size_t>(n1 - n0));
+    for (int f = b0; f < b1; ++f) key_b[static_cast<std::size_t>(f - b0)] = face_key(before, f);
+    for (int f = n0; f < n1; ++f) key_n[static_cast<std::size_t>(f - n0)] = face_key(now, f);
+    {
+      const KeySet in_b(key_b), in_n(key_n);
+      for (int f = n0; f < n1; ++f)
+        if (!in_b.contains(key_n[static_cast<std::size_t>(f - n0)])) grow(now, f, f + 1);
+      for (int f = b0; f < b1; ++f)
+        if (!in_n.contains(key_b[static_cast<std::size_t>(f - b0)])) grow(before, f, f + 1);
+    }
+    if (whole_window(d, W, H)) {
+      d.whole = true;
+      return;
+    }
+    d.matched_faces += (b1 - b0) + (n1 - n0);
     std::vector<std::pair<std::uint64_t, int>> keys;
     keys.reserve(static_cast<std::size_t>(b1 - b0));
-    for (int f = b0; f < b1; ++f) keys.push_back({face_key(before, f), f});
+    for (int f = b0; f < b1; ++f) keys.push_back({key_b[static_cast<std::size_t>(f - b0)], f});
     std::sort(keys.begin(), keys.end());
     std::vector<std::uint8_t> taken(keys.size(), 0);
     // per run of equal keys (at its first entry): its first entry not taken,
@@ -242,7 +322,7 @@ FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::Cornswe
     for (std::size_t k = 0; k < keys.size(); ++k) untaken[k] = k;
     std::vector<int> match(static_cast<std::size_t>(n1 - n0), -1);
     for (int f = n0; f < n1; ++f) {
-      const std::uint64_t h = face_key(now, f);
+      const std::uint64_t h = key_n[static_cast<std::size_t>(f - n0)];
       const std::size_t head = static_cast<std::size_t>(
           std::lower_bound(keys.begin(), keys.end(), std::pair<std::uint64_t, int>{h, -1}) - keys.begin());
       if (head == keys.size() || keys[head].first != h) continue;
@@ -271,15 +351,21 @@ FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::Cornswe
     for (int f = b0; f < b1; ++f)
       if (!kept_old[static_cast<std::size_t>(f - b0)]) grow(before, f, f + 1);
   };
+  // the surfaces without a pair: all their faces changed
   std::vector<std::uint8_t> paired_new(sn.size(), 0);
   for (std::size_t o = 0; o < sb.size(); ++o) {
     const int n = d.surface_map[o];
+    if (n < 0) grow(before, fb[o], fb[o + 1]);
+    else paired_new[static_cast<std::size_t>(n)] = 1;
+  }
+  for (std::size_t n = 0; n < sn.size(); ++n)
+    if (!paired_new[n]) grow(now, fn[n], fn[n + 1]);
+  // the pairs, until the window is the whole photo
+  for (std::size_t o = 0; o < sb.size(); ++o) {
+    if (whole_window(d, W, H)) return d.whole = true, d;
+    const int n = d.surface_map[o];
+    if (n < 0) continue;
     const int b0 = fb[o], b1 = fb[o + 1];
-    if (n < 0) {
-      grow(before, b0, b1);
-      continue;
-    }
-    paired_new[static_cast<std::size_t>(n)] = 1;
     const int n0 = fn[static_cast<std::size_t>(n)], n1 = fn[static_cast<std::size_t>(n) + 1];
     const int common = std::min(b1 - b0, n1 - n0);
     int head = 0, tail = 0;
@@ -287,8 +373,6 @@ FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::Cornswe
     while (tail < common - head && same_face(before, b1 - 1 - tail, now, n1 - 1 - tail)) ++tail;
     middle(b0 + head, b1 - tail, n0 + head, n1 - tail);
   }
-  for (std::size_t n = 0; n < sn.size(); ++n)
-    if (!paired_new[n]) grow(now, fn[n], fn[n + 1]);
   return d;
 }
 
@@ -317,21 +401,6 @@ void count_flags(const std::vector<std::uint8_t>& flags, Result& res) {
   res.barrier_zeroed = walls;
 }
 
-// The rasteriser's tile side (RasterOptions' default, which render_depth uses).
-constexpr int kTile = 64;
-
-// The pixels D can differ on: the changed faces' box grown by a pixel,
-// widened to whole tiles and to the right edge.
-cs::PixelRect render_window(const FaceDiff& d, int W, int H) {
-  if (!(d.x0 <= d.x1) || !(d.y0 <= d.y1)) return {};
-  const double bx0 = std::clamp(std::floor(d.x0) - 1, 0.0, double(W)), by0 = std::clamp(std::floor(d.y0) - 1, 0.0, double(H));
-  const double by1 = std::clamp(std::ceil(d.y1) + 2, 0.0, double(H)), bx1 = std::clamp(std::ceil(d.x1) + 2, 0.0, double(W));
-  if (bx1 <= 0 || by1 <= 0 || bx0 >= W || by0 >= H) return {};
-  const int x0 = static_cast<int>(bx0) / kTile * kTile, y0 = static_cast<int>(by0) / kTile * kTile;
-  const int y1 = std::min(H, (static_cast<int>(by1) + kTile - 1) / kTile * kTile);
-  return {x0, y0, W, y1};
-}
-
 long long area(const cs::PixelRect& r) { return r.empty() ? 0 : (long long)(r.x1 - r.x0) * (r.y1 - r.y0); }
 
 // The local per-pixel stages (incremental.h); false: not exact here, run the whole photo.
@@ -348,8 +417,9 @@ bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& ro
       (positive > negative) != (L.positive > L.negative))
     return false;
   // (the finish reads each pixel's surface's pairs: paired surfaces have the same)
-  const FaceDiff d = diff_faces(L.mesh, L.surfaces, mesh, r.surfaces, L.curve_map);
+  const FaceDiff d = diff_faces(L.mesh, L.surfaces, mesh, r.surfaces, L.curve_map, W, H);
   if (!d.ok) return false;
+  if (update) update->faces_matched = d.matched_faces, update->faces_whole_early = d.whole;
   // which sides of the kept curves have surfaces (new curves' pixels are where the side map changed)
   const std::vector<std::uint8_t> ma = meshed_sides(L.surfaces), mb = meshed_sides(r.surfaces);
   for (std::size_t c = 0; c < L.curve_map.size(); ++c) {

@@ -142,7 +142,7 @@ std::string difference(const Result& kept, const Result& fresh) {
 
 TEST(LocalUpdates, RandomEditSequencesEqualFreshRunsBitForBit) {
   const photo::Photo photo = scene();
-  int steps = 0, local = 0, partial = 0, rendered_nothing = 0;
+  int steps = 0, local = 0, partial = 0, rendered_nothing = 0, whole_early = 0, matched = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
@@ -181,6 +181,8 @@ TEST(LocalUpdates, RandomEditSequencesEqualFreshRunsBitForBit) {
       local += up.local;
       partial += up.local && up.render_pixels < kW * kH;
       rendered_nothing += up.local && up.render_pixels == 0;
+      whole_early += up.local && up.faces_whole_early;
+      matched += up.local && up.faces_matched > 0;
       const std::string diff = difference(kept, fresh);
       EXPECT_EQ(diff, "") << "seed " << seed << ", step " << step << " (" << list.size() << " strokes, "
                           << (up.local ? "local, " + std::to_string(up.render_pixels) + " px rendered" : "whole photo")
@@ -191,8 +193,12 @@ TEST(LocalUpdates, RandomEditSequencesEqualFreshRunsBitForBit) {
   EXPECT_GT(steps, 40);
   EXPECT_GT(local, steps / 3) << local << " of " << steps << " local";
   EXPECT_GT(partial, steps / 4) << partial << " of " << steps << " on a part of the photo";
-  std::printf("local updates: %d of %d steps (%d on part of the photo, %d rendered nothing)\n", local, steps, partial,
-              rendered_nothing);
+  // both ways of the face comparison: stopped on a whole window, matched by content
+  EXPECT_GT(whole_early, 0);
+  EXPECT_GT(matched, 0);
+  std::printf("local updates: %d of %d steps (%d on part of the photo, %d rendered nothing; faces matched by content in "
+              "%d, stopped on a whole window in %d)\n",
+              local, steps, partial, rendered_nothing, matched, whole_early);
 }
 
 TEST(LocalUpdates, ANewSeparateEdgeRendersOnlyNearIt) {
@@ -215,6 +221,37 @@ TEST(LocalUpdates, ANewSeparateEdgeRendersOnlyNearIt) {
   EXPECT_LT(up.render_pixels, kW * kH / 2) << "rendered " << up.render_pixels;
   EXPECT_LT(up.finish_pixels, kW * kH * 3 / 4) << "finished " << up.finish_pixels;
   EXPECT_EQ(difference(kept, enhance(photo, set, o)), "");
+}
+
+TEST(LocalUpdates, TheFaceMatchingStopsOnceDsWindowIsTheWholePhoto) {
+  // sigma inf: the bar's new edge cuts the rim's outer surface, every face of
+  // which changes, so D's window is the whole photo; the matching of the
+  // faces by content stops as soon as the window is known to be whole (after
+  // the faces whose key the other mesh lacks), and the result is still
+  // enhance()'s. With sigma 20 the window stays part of the photo and every
+  // pair is matched to the end.
+  const photo::Photo photo = scene();
+  for (const double sigma : {HUGE_VAL, 20.0}) {
+    Options o;
+    o.cornsweet.surface.extent = sigma;
+    Pipeline pipeline(photo, o);
+    std::vector<Painted> list;
+    list.push_back({"<circle cx=\"80\" cy=\"80\" r=\"42\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"});
+    pipeline.run(set_of(list));
+    list.push_back({"<path d=\"M170 30 L170 145\" stroke=\"#00ff00\" stroke-width=\"10\" fill=\"none\"/>"});
+    const StrokeSet set = set_of(list);
+    const Result& kept = pipeline.run(set);
+    const PipelineUpdate& up = pipeline.last_update();
+    ASSERT_TRUE(up.local) << "sigma " << sigma;
+    if (std::isinf(sigma)) {
+      EXPECT_EQ(up.render_pixels, kW * kH);
+      EXPECT_TRUE(up.faces_whole_early);
+    } else {
+      EXPECT_LT(up.render_pixels, kW * kH);
+      EXPECT_FALSE(up.faces_whole_early);
+    }
+    EXPECT_EQ(difference(kept, enhance(photo, set, o)), "") << "sigma " << sigma;
+  }
 }
 
 TEST(LocalUpdates, TheFinishOfARectangleIsTheWholeFinishThereAndReachesNoFurther) {
