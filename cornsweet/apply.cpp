@@ -1,7 +1,9 @@
 #include "cornsweet/apply.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
 
 #include "distance/distance_field.h"
 #include "gradmesh/rasterize.h"
@@ -228,10 +230,21 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
       max_curve = std::max(max_curve, p.first);
     }
   }
-  auto has_pair = [&](int s, int c, int side) {
-    return std::binary_search(pairs[s].begin(), pairs[s].end(), std::pair<int, int>{c, side});
+  // per (surface, curve, side) with curve <= max_curve: bit 1 the pair is
+  // the surface's, bit 2 the curve is one of the surface's (the binary
+  // searches of the pairs, looked up)
+  const std::size_t nc = std::size_t(max_curve + 1);
+  std::vector<std::uint8_t> rel(surface_count * nc * 2, 0);
+  for (std::size_t s = 0; s < surface_count; ++s)
+    for (const auto& p : pairs[s]) {
+      std::uint8_t* r = rel.data() + (s * nc + std::size_t(p.first)) * 2;
+      r[p.second] |= 1;
+      r[0] |= 2, r[1] |= 2;
+    }
+  // (s, c, side): s in [0, surface_count), c >= 0, side 0 or 1
+  auto relation = [&](int s, int c, int side) -> std::uint8_t {
+    return c > max_curve ? 0 : rel[(std::size_t(s) * nc + std::size_t(c)) * 2 + std::size_t(side)];
   };
-  auto has_curve = [&](int s, int c) { return std::binary_search(curves_of[s].begin(), curves_of[s].end(), c); };
   std::vector<std::uint8_t> meshed(std::size_t(max_curve + 1) * 2, 0);  // (curve, side) has a surface
   for (const auto& ps : pairs)
     for (const auto& p : ps) meshed[std::size_t(p.first) * 2 + p.second] = 1;
@@ -240,54 +253,79 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
   // Each stage reads its predecessor within its reach, so it runs on a
   // rectangle that much larger than the next one's: the fill's on f grown by
   // the anti-aliasing's 1 pixel, the wrong side's on that grown by the fill's
-  // reach. Buffers are per rectangle (row-major in it).
+  // reach. Buffers are per rectangle (row-major in it); every entry is
+  // written by its stage before it is read (not zeroed first).
   const int R = 2 * o.fill_radius + 2;
   const PixelRect r2 = f.grown(o.antialias ? 1 : 0, W, H);
   const PixelRect r1 = r2.grown(o.fill ? std::max(0, R) : 0, W, H);
   struct Buf {
     PixelRect r;
     int w = 0;
-    std::vector<float> D;
-    std::vector<int> owner;
-    explicit Buf(const PixelRect& rect)
-        : r(rect), w(rect.x1 - rect.x0), D(std::size_t(w) * (rect.y1 - rect.y0)), owner(D.size()) {}
+    std::unique_ptr<float[]> D;
+    std::unique_ptr<int[]> owner;
+    explicit Buf(const PixelRect& rect) : r(rect), w(rect.x1 - rect.x0) {
+      const std::size_t n = std::size_t(w) * (rect.y1 - rect.y0);
+      D.reset(new float[n]);
+      owner.reset(new int[n]);
+    }
     std::size_t at(int x, int y) const { return std::size_t(y - r.y0) * w + (x - r.x0); }
   };
   auto rows = [&](const PixelRect& r, const auto& body) {
     for_each_index(threads, r.y1 - r.y0, 4, [&](int k) { body(r.y0 + k); });
   };
-  std::vector<std::uint8_t> fl(std::size_t(f.x1 - f.x0) * (f.y1 - f.y0), 0);  // flags of f
-  auto flag = [&](int x, int y) -> std::uint8_t& { return fl[std::size_t(y - f.y0) * (f.x1 - f.x0) + (x - f.x0)]; };
+  // the flags of f: into `flags` when given (each pixel of f assigned by
+  // stage 1 first), else into a buffer of f
+  std::vector<std::uint8_t> own_flags;
+  if (!flags) own_flags.resize(std::size_t(f.x1 - f.x0) * (f.y1 - f.y0));
+  std::uint8_t* const fbase = flags ? flags->data() : own_flags.data();
+  const std::size_t fstride = flags ? std::size_t(W) : std::size_t(f.x1 - f.x0);
+  const int fx0 = flags ? 0 : f.x0, fy0 = flags ? 0 : f.y0;
+  auto flag = [&](int x, int y) -> std::uint8_t& { return fbase[std::size_t(y - fy0) * fstride + (x - fx0)]; };
 
   // 1. wrong side: painted by a surface that does not belong to the pixel's (curve, side)
   Buf b1(r1);
   rows(r1, [&](int y) {
+    const std::size_t row = std::size_t(y) * W;
+    const float* rD = raw.D.v.data() + row;
+    const int* rO = raw.owner.data() + row;
+    const int* sc = sides.curve.data() + row;
+    const std::int8_t* ss = sides.side.data() + row;
+    const float* sd = sides.distance.v.data() + row;
+    float* bD = b1.D.get() + b1.at(r1.x0, y);  // (indexed by x - r1.x0)
+    int* bO = b1.owner.get() + b1.at(r1.x0, y);
+    const bool in_f = y >= f.y0 && y < f.y1;
+    std::uint8_t* fr = in_f ? &flag(f.x0, y) : nullptr;
     for (int x = r1.x0; x < r1.x1; ++x) {
-      const std::size_t i = std::size_t(y) * W + x, k = b1.at(x, y);
-      b1.D[k] = raw.D.v[i];
-      b1.owner[k] = raw.owner[i];
-      if (!o.zero_wrong_side) continue;
-      const int s = raw.owner[i];
-      if (s < 0 || s >= static_cast<int>(surface_count)) continue;
-      const int c = sides.curve[i], side = sides.side[i];
-      if (c < 0 || side < 0) continue;
-      if (has_pair(s, c, side)) continue;
-      if (has_curve(s, c) || sides.distance.v[i] < 2) {
-        b1.D[k] = 0;
-        b1.owner[k] = -1;
-        if (inside(f, x, y)) flag(x, y) |= 1;
+      float d = rD[x];
+      int s = rO[x];
+      std::uint8_t g = 0;
+      if (o.zero_wrong_side && s >= 0 && s < static_cast<int>(surface_count)) {
+        const int c = sc[x], side = ss[x];
+        if (c >= 0 && side >= 0) {
+          const std::uint8_t r = relation(s, c, side);
+          if (!(r & 1) && ((r & 2) || sd[x] < 2)) d = 0, s = -1, g = 1;
+        }
       }
+      bD[x - r1.x0] = d;
+      bO[x - r1.x0] = s;
+      if (fr && x >= f.x0 && x < f.x1) fr[x - f.x0] = g;
     }
   });
   // 2. fill: unpainted pixels near an edge whose side has a surface, from the
   // nearest painted pixels of that side along the row and the column
   Buf b2(r2);
   rows(r2, [&](int y) {
+    // (rows of b1 and b2 indexed by x - r1.x0 and x - r2.x0)
+    const float* aD = b1.D.get() + b1.at(r1.x0, y);
+    const int* aO = b1.owner.get() + b1.at(r1.x0, y);
+    float* cD = b2.D.get() + b2.at(r2.x0, y);
+    int* cO = b2.owner.get() + b2.at(r2.x0, y);
+    std::copy(aD + (r2.x0 - r1.x0), aD + (r2.x1 - r1.x0), cD);
+    std::copy(aO + (r2.x0 - r1.x0), aO + (r2.x1 - r1.x0), cO);
+    if (!o.fill) return;
     for (int x = r2.x0; x < r2.x1; ++x) {
-      const std::size_t i = std::size_t(y) * W + x, k1 = b1.at(x, y), k = b2.at(x, y);
-      b2.D[k] = b1.D[k1];
-      b2.owner[k] = b1.owner[k1];
-      if (!o.fill || b1.owner[k1] >= 0) continue;
+      if (aO[x - r1.x0] >= 0) continue;
+      const std::size_t i = std::size_t(y) * W + x, k = b2.at(x, y);
       const int c = sides.curve[i], side = sides.side[i];
       if (c < 0 || side < 0 || sides.distance.v[i] > o.fill_radius) continue;
       if (c > max_curve || !meshed[std::size_t(c) * 2 + side]) continue;
@@ -303,7 +341,7 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
             if (qx < 0 || qy < 0 || qx >= W || qy >= H) break;
             const std::size_t q = b1.at(qx, qy);
             const int sf = b1.owner[q];
-            if (sf >= 0 && has_pair(sf, c, side)) {
+            if (sf >= 0 && sf < static_cast<int>(surface_count) && (relation(sf, c, side) & 1)) {
               val[dir] = b1.D[q];
               dist[dir] = s;
               found[dir] = true;
@@ -328,42 +366,57 @@ ApplyStats finish_depth_rect(const DepthImage& raw, DepthImage& out, const SideM
   });
   // 3. anti-aliasing: inside the 3 x 3 dilation of the edge image, D is
   // replaced by its 3 x 3 Gaussian blur (sigma = 1); then 4. the guard: no
-  // pixel leaves its headroom
+  // pixel leaves its headroom. The flags of each row are final after it:
+  // counted there.
   const double e = std::exp(-0.5 / (o.aa_sigma * o.aa_sigma));
   const float w1 = static_cast<float>(e / (1 + 2 * e)), w0 = static_cast<float>(1 / (1 + 2 * e));
-  auto rowband = [&](int x, int y) {
-    const Mask& edges = *edges_in;
-    return edges.at(x, y) || (x > 0 && edges.at(x - 1, y)) || (x + 1 < W && edges.at(x + 1, y));
-  };
+  std::vector<std::array<long long, 3>> counts(std::size_t(f.y1 - f.y0), {0, 0, 0});
   rows(f, [&](int y) {
     const int ym = std::max(0, y - 1), yp = std::min(H - 1, y + 1);
+    // the 3 x 3 dilation of the edges on this row: the three rows' OR per
+    // column over [f.x0 - 1, f.x1 + 1) (inside the photo), then per pixel
+    // that of its column and the two beside it
+    const int vx0 = std::max(0, f.x0 - 1), vx1 = std::min(W, f.x1 + 1);
+    std::vector<std::uint8_t> band;
+    if (o.antialias) {
+      const Mask& edges = *edges_in;
+      band.resize(std::size_t(vx1 - vx0));
+      const std::uint8_t *em = edges.v.data() + std::size_t(ym) * W, *ey = edges.v.data() + std::size_t(y) * W,
+                         *ep = edges.v.data() + std::size_t(yp) * W;
+      for (int x = vx0; x < vx1; ++x) band[std::size_t(x - vx0)] = (em[x] != 0) | (ey[x] != 0) | (ep[x] != 0);
+    }
+    std::array<long long, 3>& cnt = counts[std::size_t(y - f.y0)];
+    const std::size_t row = std::size_t(y) * W;
+    // (rows of b2 indexed by x - r2.x0; ym and yp lie in r2 wherever the blur reads them)
+    const float* dm = b2.D.get() + std::size_t(std::max(ym, r2.y0) - r2.y0) * b2.w;
+    const float* dy = b2.D.get() + b2.at(r2.x0, y);
+    const float* dp = b2.D.get() + std::size_t(std::min(yp, r2.y1 - 1) - r2.y0) * b2.w;
+    const int* oy = b2.owner.get() + b2.at(r2.x0, y);
+    float* outD = out.D.v.data() + row;
+    int* outO = out.owner.data() + row;
+    const float* up = room_in ? room_in->up_pixel.v.data() + row : nullptr;
+    const float* down = room_in ? room_in->down_pixel.v.data() + row : nullptr;
+    std::uint8_t* fr = &flag(f.x0, y);
     for (int x = f.x0; x < f.x1; ++x) {
-      const std::size_t i = std::size_t(y) * W + x;
-      float d = b2.D[b2.at(x, y)];
-      out.owner[i] = b2.owner[b2.at(x, y)];
-      if (o.antialias && (rowband(x, ym) || rowband(x, y) || rowband(x, yp))) {
-        const int xm = std::max(0, x - 1), xp = std::min(W - 1, x + 1);
-        auto rowsum = [&](int yy) {
-          return w1 * b2.D[b2.at(xm, yy)] + w0 * b2.D[b2.at(x, yy)] + w1 * b2.D[b2.at(xp, yy)];
-        };
-        d = w1 * rowsum(ym) + w0 * rowsum(y) + w1 * rowsum(yp);
+      float d = dy[x - r2.x0];
+      outO[x] = oy[x - r2.x0];
+      if (o.antialias && ((x > vx0 && band[std::size_t(x - 1 - vx0)]) || band[std::size_t(x - vx0)] ||
+                          (x + 1 < vx1 && band[std::size_t(x + 1 - vx0)]))) {
+        const int xm = std::max(0, x - 1) - r2.x0, xc = x - r2.x0, xp = std::min(W - 1, x + 1) - r2.x0;
+        auto rowsum = [&](const float* b) { return w1 * b[xm] + w0 * b[xc] + w1 * b[xp]; };
+        d = w1 * rowsum(dm) + w0 * rowsum(dy) + w1 * rowsum(dp);
       }
+      std::uint8_t& g = fr[x - f.x0];
       if (o.guard) {
-        const float c = std::clamp(d, -room_in->down_pixel.v[i], room_in->up_pixel.v[i]);
-        if (c != d) flag(x, y) |= 4;
+        const float c = std::clamp(d, -down[x], up[x]);
+        if (c != d) g |= 4;
         d = c;
       }
-      out.D.v[i] = d;
+      outD[x] = d;
+      cnt[0] += g & 1, cnt[1] += (g >> 1) & 1, cnt[2] += (g >> 2) & 1;
     }
   });
-  for (int y = f.y0; y < f.y1; ++y)
-    for (int x = f.x0; x < f.x1; ++x) {
-      const std::uint8_t g = flag(x, y);
-      st.wrong_side += g & 1;
-      st.filled += (g >> 1) & 1;
-      st.guarded += (g >> 2) & 1;
-      if (flags) (*flags)[std::size_t(y) * W + x] = g;
-    }
+  for (const auto& c : counts) st.wrong_side += c[0], st.filled += c[1], st.guarded += c[2];
   return st;
 }
 

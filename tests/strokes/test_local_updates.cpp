@@ -257,7 +257,8 @@ TEST(LocalUpdates, TheFaceMatchingStopsOnceDsWindowIsTheWholePhoto) {
 TEST(LocalUpdates, TheFinishOfARectangleIsTheWholeFinishThereAndReachesNoFurther) {
   // The surfaces, edges and side map of a run with three edges (rim, bar,
   // square); D rendered raw. finish_depth_rect() on random rectangles gives
-  // finish_depth()'s bits there and writes nothing else; a change of the raw
+  // finish_depth()'s bits there (and the whole photo's flags and counts)
+  // and writes nothing else; a change of the raw
   // D / owner in a small block changes the finished D only within
   // finish_reach() of the block.
   namespace cs = cornsweet;
@@ -278,6 +279,23 @@ TEST(LocalUpdates, TheFinishOfARectangleIsTheWholeFinishThereAndReachesNoFurther
   cs::DepthImage whole = raw;
   const cs::ApplyStats all = cs::finish_depth(whole, sides, r.surfaces, r.edges, room, ao);
   ASSERT_GT(all.filled + all.wrong_side, 0);  // the stages with a reach did something
+  // the whole photo's flags (finish_depth_rect of all of it)
+  std::vector<std::uint8_t> all_flags(std::size_t(kW) * kH, 0);
+  {
+    cs::DepthImage o2;
+    o2.D = cs::Plane(kW, kH);
+    o2.owner.assign(std::size_t(kW) * kH, -1);
+    const cs::ApplyStats st = cs::finish_depth_rect(raw, o2, sides, r.surfaces, r.edges, room, ao, {0, 0, kW, kH}, &all_flags);
+    EXPECT_EQ(st.wrong_side, all.wrong_side);
+    EXPECT_EQ(st.filled, all.filled);
+    EXPECT_EQ(st.guarded, all.guarded);
+    long long n[3] = {0, 0, 0};
+    for (std::uint8_t g : all_flags) n[0] += g & 1, n[1] += (g >> 1) & 1, n[2] += (g >> 2) & 1;
+    EXPECT_EQ(n[0], all.wrong_side);
+    EXPECT_EQ(n[1], all.filled);
+    EXPECT_EQ(n[2], all.guarded);
+    EXPECT_TRUE(same_bits(o2.D.v, whole.D.v));
+  }
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> ux(0, kW), uy(0, kH);
   for (int k = 0; k < 30; ++k) {
@@ -287,11 +305,23 @@ TEST(LocalUpdates, TheFinishOfARectangleIsTheWholeFinishThereAndReachesNoFurther
     cs::DepthImage out;
     out.D = cs::Plane(kW, kH, 7.0f);
     out.owner.assign(std::size_t(kW) * kH, 12345);
-    cs::finish_depth_rect(raw, out, sides, r.surfaces, r.edges, room, ao, {x0, y0, x1, y1});
+    std::vector<std::uint8_t> flags(std::size_t(kW) * kH, 0xf0);  // (bits the finish never sets)
+    const cs::ApplyStats st =
+        cs::finish_depth_rect(raw, out, sides, r.surfaces, r.edges, room, ao, {x0, y0, x1, y1}, k % 2 ? &flags : nullptr);
+    long long want[3] = {0, 0, 0};
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const std::uint8_t g = all_flags[std::size_t(y) * kW + x];
+        want[0] += g & 1, want[1] += (g >> 1) & 1, want[2] += (g >> 2) & 1;
+      }
+    EXPECT_EQ(st.wrong_side, want[0]) << "rect " << k;
+    EXPECT_EQ(st.filled, want[1]) << "rect " << k;
+    EXPECT_EQ(st.guarded, want[2]) << "rect " << k;
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
         const std::size_t i = std::size_t(y) * kW + x;
         const bool in = x >= x0 && x < x1 && y >= y0 && y < y1;
+        if (k % 2) ASSERT_EQ(flags[i], in ? all_flags[i] : 0xf0) << "rect " << k << " pixel " << x << ", " << y;
         const float want = in ? whole.D.v[i] : 7.0f;
         ASSERT_EQ(std::memcmp(&out.D.v[i], &want, sizeof want), 0) << "rect " << k << " pixel " << x << ", " << y;
         ASSERT_EQ(out.owner[i], in ? whole.owner[i] : 12345) << "rect " << k << " pixel " << x << ", " << y;
