@@ -1,4 +1,4 @@
-// surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX]
+// surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX] [--updates-only M]
 //
 // The viewer's Cornsweet mode (viewer/cornsweet_session.h), in process (no
 // window: the update is what a stroke costs; the texture upload is printed by
@@ -14,6 +14,11 @@
 // each against the whole stroke-driven pipeline (strokes::enhance) on the
 // same strokes in the same run (its peer), best of N (the machine's speed
 // drifts by 40 %), wall and CPU, with the ratio, and the stages of the update.
+//
+// --updates-only M: no timing; the sigma inf session is opened, the ring
+// painted, then the bar's stroke added and erased M times (2M updates of
+// the kind), for a profiler or an instruction count (callgrind:
+// the difference between M and 0 is the work of 2M updates).
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -24,6 +29,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "bench/harness.h"
 #include "core/heap.h"
@@ -65,7 +71,15 @@ void print(const char* what, const Timing& t, const Timing& full, const strokes:
 int main(int argc, char** argv) {
   keep_freed_memory(kKeepFreedMemoryInteractive);  // the allocator as surf2d-view sets it (viewer/main.cpp)
   bench::PhotoBenchArgs args;
-  if (!bench::parse_photo_bench_args(argc, argv, &args, "surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX]")) return 2;
+  int updates_only = -1;
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--updates-only") && i + 1 < argc) updates_only = std::atoi(argv[++i]);
+    else rest.push_back(argv[i]);
+  }
+  if (!bench::parse_photo_bench_args(static_cast<int>(rest.size()), rest.data(), &args,
+                                     "surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX] [--updates-only M]"))
+    return 2;
   const int threads = args.threads, repeat = args.repeat, size = args.size;
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   const int W = size, H = size;
@@ -105,6 +119,21 @@ int main(int argc, char** argv) {
   // the case (sigma inf, the viewer's default: the bar's meshes
   // reach the ring's, whose outer surface changes where the bar's cell cuts
   // it) and a local extent (sigma 40 px: the change stays near the bar)
+  if (updates_only >= 0) {
+    viewer::CornsweetSettings settings;
+    settings.threads = threads;
+    settings.sigma = HUGE_VAL;
+    viewer::CornsweetSession s;
+    s.open(photo_path.string(), {}, settings);
+    s.add_stroke(ring), s.update();
+    for (int k = 0; k < updates_only; ++k) {
+      s.add_stroke(bar), s.update();
+      s.erase(bar.points[1], 3), s.update();
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    return 0;
+  }
   auto scenario = [&](double sigma) {
     viewer::CornsweetSettings settings;
     settings.threads = threads;
