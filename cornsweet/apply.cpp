@@ -24,21 +24,12 @@ RasterMesh depth_mesh(const SurfaceMesh& mesh) {
   return rm;
 }
 
-// D, owner and coverage of the pixels of `img` (the window at img.x0, img.y0) into `out`.
-void store_depth(const ChannelImage& img, int width, DepthImage& out, int threads) {
-  for_each_index(threads, img.height, 16, [&](int r) {
-    for (int c = 0; c < img.width; ++c) {
-      const std::size_t k = std::size_t(r) * img.width + c;
-      const std::size_t i = std::size_t(img.y0 + r) * width + (img.x0 + c);
-      const float cov = img.coverage[k];
-      out.coverage.v[i] = cov;
-      out.D.v[i] = 0;
-      out.owner[i] = -1;
-      if (cov <= 0) continue;
-      out.D.v[i] = img.values[2 * k];
-      out.owner[i] = static_cast<int>(std::lround(img.values[2 * k + 1]));
-    }
-  });
+// std::lround() of a surface number as the rasteriser interpolates it (an
+// integer, or within float rounding of one: |v| < 2^30), inline: half away
+// from zero, in double, where v + 0.5 and its truncation are exact.
+inline int round_index(float v) {
+  const double d = v;
+  return d >= 0 ? static_cast<int>(d + 0.5) : -static_cast<int>(0.5 - d);
 }
 
 }  // namespace
@@ -50,12 +41,7 @@ DepthImage render_depth(const SurfaceMesh& mesh, int width, int height, int thre
   out.coverage = Plane(width, height);
   out.owner.assign(std::size_t(width) * height, -1);
   if (mesh.positions.empty()) return out;
-  RasterOptions ro;
-  ro.view = {0, 0, double(width), double(height)};
-  ro.width = width;
-  ro.height = height;
-  ro.threads = threads;
-  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out, threads);
+  render_depth_rect(mesh, width, height, PixelRect{0, 0, width, height}, out, threads);
   return out;
 }
 
@@ -81,7 +67,32 @@ void render_depth_rect(const SurfaceMesh& mesh, int width, int height, const Pix
   ro.height = height;
   ro.threads = threads;
   ro.window = {r.x0, r.y0, r.x1, r.y1};
-  store_depth(rasterize_channels(depth_mesh(mesh), ro), width, out, threads);
+  // each shaded tile's part inside the window straight into the planes (as
+  // store_depth() of rasterize_channels()'s image: the same bits)
+  rasterize_channel_tiles(depth_mesh(mesh), ro, [&](const ChannelTile& t) {
+    const int c0 = std::max(t.x0, r.x0), c1 = std::min(t.x0 + t.w, r.x1);
+    const int r0 = std::max(t.y0, r.y0), r1 = std::min(t.y0 + t.h, r.y1);
+    for (int y = r0; y < r1; ++y) {
+      const int row = y - t.y0;
+      const float* al = t.coverage + std::size_t(row) * t.coverage_stride;
+      const std::uint8_t* drawn = t.drawn + std::size_t(row) * t.w;
+      const float* val = t.values + std::size_t(row) * t.w * 2;
+      const std::size_t i0 = std::size_t(y) * width;
+      float* cov = out.coverage.v.data() + i0;
+      float* D = out.D.v.data() + i0;
+      int* owner = out.owner.data() + i0;
+      for (int x = c0; x < c1; ++x) {
+        const int c = x - t.x0;
+        if (al[c] > 0 && drawn[c] != 0) {
+          cov[x] = al[c];
+          D[x] = val[2 * c];
+          owner[x] = round_index(val[2 * c + 1]);
+        } else {
+          cov[x] = 0, D[x] = 0, owner[x] = -1;
+        }
+      }
+    }
+  });
 }
 
 namespace {

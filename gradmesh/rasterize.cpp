@@ -229,6 +229,31 @@ ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& opt
   return img;
 }
 
+void rasterize_channel_tiles(const RasterMesh& mesh, const RasterOptions& options,
+                             const std::function<void(const ChannelTile&)>& sink) {
+  detail::check_raster_input(mesh, options);
+  auto run = [&]<int C>() {
+    rasterize_tiles<C>(mesh, options, [&](const TileValues& tv) {
+      ChannelTile t;
+      t.x0 = tv.x0, t.y0 = tv.y0, t.w = tv.w, t.h = tv.h, t.channels = mesh.channels;
+      t.values = tv.val.data();
+      t.drawn = tv.owner.data();
+      t.coverage = tv.alpha + tv.x0;
+      t.coverage_stride = options.width;
+      sink(t);
+    });
+  };
+  with_threads(options.threads, [&] {
+    switch (mesh.channels) {
+      case 1: return run.template operator()<1>();
+      case 2: return run.template operator()<2>();
+      case 3: return run.template operator()<3>();
+      case 4: return run.template operator()<4>();
+      default: return run.template operator()<0>();
+    }
+  });
+}
+
 namespace {
 
 // The colour paths (rasterize() to an Image, rasterize_scanlines()): the

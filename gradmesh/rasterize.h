@@ -82,6 +82,8 @@
 //
 // Several channels of one interleaved buffer (say x, y, h, d per vertex) are
 // viewed with values = buffer + 2, channels = 2, stride = 4.
+#include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -173,6 +175,30 @@ struct ChannelImage {
 /// out of range or with fewer than 3 vertices (naming the face). Faces with a
 /// non-finite position or value at a vertex are not drawn.
 ChannelImage rasterize_channels(const RasterMesh& mesh, const RasterOptions& options);
+
+/// One shaded tile of rasterize_channel_tiles(): pixels [x0, x0 + w) x
+/// [y0, y0 + h) of the width x height image (a whole tile: it may reach
+/// beyond the window). Pixel (x0 + c, y0 + r) is drawn when drawn[r * w + c]
+/// != 0 and coverage[r * coverage_stride + c] > 0; then its channels are
+/// values[(r * w + c) * channels ..] and its coverage that coverage — what
+/// rasterize_channels() stores there, bit for bit; otherwise it stores
+/// coverage 0 and values 0. The pointers are valid during the call only.
+struct ChannelTile {
+  int x0 = 0, y0 = 0, w = 0, h = 0, channels = 0;
+  const float* values = nullptr;
+  const std::uint8_t* drawn = nullptr;
+  const float* coverage = nullptr;
+  int coverage_stride = 0;
+};
+
+/// rasterize_channels() without the image: each tile that meets
+/// options.window (every tile without one) is handed to `sink` once, as it
+/// is shaded — from several threads at once when options.threads allows
+/// (the tiles are disjoint). For callers that store the pixels in planes of
+/// their own (cornsweet::render_depth_rect()): no image is allocated,
+/// zeroed and copied. Same checks and errors as rasterize_channels().
+void rasterize_channel_tiles(const RasterMesh& mesh, const RasterOptions& options,
+                             const std::function<void(const ChannelTile&)>& sink);
 
 /// Rasterises a 3-channel mesh whose channels are working-space colours of
 /// `space` into an sRGB image with coverage as alpha (straight alpha;

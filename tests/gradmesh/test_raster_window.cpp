@@ -2,12 +2,14 @@
 // every pixel of a window has the bits of the same pixel of the whole image,
 // values and coverage, on meshes with overlaps (the higher face wins), folds,
 // thin triangles, n-gons, partial pixels and parts outside the image, for
-// several tile sizes and thread counts; bad windows are refused.
+// several tile sizes and thread counts; the tiles handed to a sink
+// (rasterize_channel_tiles()) carry the same bits; bad windows are refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <random>
 #include <string>
 #include <utility>
@@ -136,6 +138,80 @@ TEST(RasterWindow, EveryWindowHasTheBitsOfTheWholeImage) {
   // the meshes did exercise partial pixels, and most windows saw some mesh
   EXPECT_GT(partial, 1000);
   EXPECT_GT(overlapped_windows, 200);
+}
+
+TEST(RasterWindow, TheTilesHandedToASinkCarryRasterizeChannelsPixels) {
+  // rasterize_channel_tiles(): every tile meeting the window is handed over
+  // once, whole (aligned to the tile size, clipped to the image), and where
+  // a pixel is drawn (drawn != 0, coverage > 0) its values and coverage are
+  // rasterize_channels()'s bits; where it is not, rasterize_channels()
+  // stores 0. For 1, 2, 3, 4 and 5 channels (the compiled counts and the
+  // run-time one), with and without a window, on 1 and 2 threads.
+  const int W = 211, H = 157;
+  for (const int channels : {1, 2, 3, 4, 5}) {
+    const Soup two = soup(W, H, 20 + static_cast<unsigned>(channels));
+    Soup s = two;
+    s.channels = channels;
+    s.values.clear();
+    for (std::size_t v = 0; v < two.positions.size(); ++v)
+      for (int k = 0; k < channels; ++k) s.values.push_back(two.values[2 * v] * (k + 1) - two.values[2 * v + 1] * k);
+    for (int k = 0; k < 4; ++k) {
+      RasterOptions o;
+      o.view = {0, 0, double(W), double(H)};
+      o.width = W, o.height = H;
+      o.tile_size = k % 2 ? 32 : 64;
+      o.threads = k < 2 ? 1 : 2;
+      if (k % 2) o.window = {17, 40, 150, 41 + 13 * k};
+      const ChannelImage img = rasterize_channels(s.view(), o);
+      const int wx0 = o.window.empty() ? 0 : o.window.x0, wy0 = o.window.empty() ? 0 : o.window.y0;
+      const int wx1 = o.window.empty() ? W : o.window.x1, wy1 = o.window.empty() ? H : o.window.y1;
+      std::vector<int> seen(std::size_t(W) * H, 0);
+      std::vector<float> cov(std::size_t(W) * H, -1), val(std::size_t(W) * H * channels, -1);
+      std::vector<std::pair<int, int>> tiles;
+      std::mutex m;
+      rasterize_channel_tiles(s.view(), o, [&](const ChannelTile& t) {
+        {
+          const std::lock_guard<std::mutex> lock(m);
+          tiles.push_back({t.x0, t.y0});
+          EXPECT_EQ(t.x0 % o.tile_size, 0);
+          EXPECT_EQ(t.y0 % o.tile_size, 0);
+          EXPECT_EQ(t.w, std::min(o.tile_size, W - t.x0));
+          EXPECT_EQ(t.h, std::min(o.tile_size, H - t.y0));
+          EXPECT_EQ(t.channels, channels);
+        }
+        for (int r = 0; r < t.h; ++r)
+          for (int c = 0; c < t.w; ++c) {
+            const std::size_t i = std::size_t(t.y0 + r) * W + (t.x0 + c), k2 = std::size_t(r) * t.w + c;
+            ++seen[i];
+            const float a = t.coverage[std::size_t(r) * t.coverage_stride + c];
+            const bool on = t.drawn[k2] != 0 && a > 0;
+            cov[i] = on ? a : 0;
+            for (int j = 0; j < channels; ++j) val[i * channels + j] = on ? t.values[k2 * channels + j] : 0;
+          }
+      });
+      // the tiles meeting the window, each once
+      const int T = o.tile_size;
+      const std::size_t want = std::size_t((wx1 + T - 1) / T - wx0 / T) * ((wy1 + T - 1) / T - wy0 / T);
+      EXPECT_EQ(tiles.size(), want) << channels << " channels, case " << k;
+      for (int y = wy0; y < wy1; ++y)
+        for (int x = wx0; x < wx1; ++x) {
+          const std::size_t i = std::size_t(y) * W + x;
+          ASSERT_EQ(seen[i], 1) << channels << " channels, case " << k << ", pixel " << x << ", " << y;
+          const int px = x - img.x0, py = y - img.y0;
+          const float a = img.coverage_at(px, py);
+          ASSERT_EQ(std::memcmp(&cov[i], &a, sizeof a), 0) << channels << " channels, case " << k << ", pixel " << x << ", " << y;
+          ASSERT_EQ(std::memcmp(&val[i * channels], img.pixel(px, py), sizeof(float) * channels), 0)
+              << channels << " channels, case " << k << ", pixel " << x << ", " << y;
+        }
+    }
+  }
+  // the checks of rasterize_channels()
+  const Soup s = soup(50, 40, 9);
+  RasterOptions o;
+  o.view = {0, 0, 50, 40};
+  o.width = 50, o.height = 40;
+  o.window = {0, 0, 51, 10};
+  EXPECT_THROW(rasterize_channel_tiles(s.view(), o, [](const ChannelTile&) {}), ArgumentError);
 }
 
 TEST(RasterWindow, BadWindowsAreRefused) {
