@@ -57,15 +57,19 @@ float srgb_decode(float v) {
   return i >= 65535 ? t[65535] : t[i] + f * (t[i + 1] - t[i]);
 }
 
-float srgb_encode(float linear) {
+namespace {
+// srgb_encode() with the table given (loops fetch it once, not per sample).
+inline float encode_with(const float* t, float linear) {
   if (!(linear > 0)) return 0;
   if (linear >= 1) return 1;
   const float x = linear * kEncodeSteps;
   const int i = static_cast<int>(x);
   const float f = x - i;
-  const auto& t = tables().encode;
   return t[i] + f * (t[i + 1] - t[i]);
 }
+}  // namespace
+
+float srgb_encode(float linear) { return encode_with(tables().encode.data(), linear); }
 
 LinearImage linearize(const photo::Photo& p, int threads) {
   if (p.width < 1 || p.height < 1 || p.samples.size() != p.pixel_count() * p.channels)
@@ -155,16 +159,17 @@ void lab_opponents(const LinearImage& im, Plane& a, Plane& b, int threads) {
 
 namespace {
 
-// Y_o = 10^(D + log10(1 + Y)) - 1 = (1 + Y) 10^D - 1 at pixel i, into s.
-inline void log_gain_pixel(const LinearImage& lin, std::size_t i, float d, int colors, float* s) {
+// Y_o = 10^(D + log10(1 + Y)) - 1 = (1 + Y) 10^D - 1 at pixel i, into s
+// (`enc`: the encoding table, tables().encode).
+inline void log_gain_pixel(const LinearImage& lin, std::size_t i, float d, int colors, float* s, const float* enc) {
   const float y = lin.Y.v[i];
   const float yo = std::max(0.0f, (1.0f + y) * std::exp(d * 2.302585093f) - 1.0f);
   const float* rgb = lin.rgb.data() + i * 3;
   if (y > 1e-6f) {
     const float k = yo / y;
-    for (int c = 0; c < colors; ++c) s[c] = srgb_encode(k * rgb[colors == 1 ? 0 : c]);
+    for (int c = 0; c < colors; ++c) s[c] = encode_with(enc, k * rgb[colors == 1 ? 0 : c]);
   } else {
-    const float g = srgb_encode(yo / 100.0f);
+    const float g = encode_with(enc, yo / 100.0f);
     for (int c = 0; c < colors; ++c) s[c] = g;
   }
 }
@@ -177,11 +182,12 @@ void apply_log_gain_in_place(photo::Photo& out, const LinearImage& lin, const Pl
     throw ArgumentError("cornsweet: apply_log_gain: sizes differ");
   const std::size_t n = out.pixel_count();
   const int C = out.channels, colors = out.color_channels();
+  const float* enc = tables().encode.data();
   for_range(threads, n, std::size_t{16384}, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i != e; ++i) {
       const float d = D.v[i];
       if (d == 0) continue;
-      log_gain_pixel(lin, i, d, colors, out.samples.data() + i * C);
+      log_gain_pixel(lin, i, d, colors, out.samples.data() + i * C, enc);
     }
   });
 }
@@ -203,6 +209,7 @@ void apply_log_gain_rect(const photo::Photo& in, const LinearImage& lin, const P
   x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(in.width, x1), y1 = std::min(in.height, y1);
   if (x1 <= x0 || y1 <= y0) return;
   const int C = in.channels, colors = in.color_channels();
+  const float* enc = tables().encode.data();
   for_each_index(threads, y1 - y0, 4, [&](int k) {
     const std::size_t row = std::size_t(y0 + k) * in.width;
     std::copy(in.samples.begin() + (row + x0) * C, in.samples.begin() + (row + x1) * C,
@@ -210,7 +217,7 @@ void apply_log_gain_rect(const photo::Photo& in, const LinearImage& lin, const P
     for (std::size_t i = row + x0; i < row + x1; ++i) {
       const float d = D.v[i];
       if (d == 0) continue;
-      log_gain_pixel(lin, i, d, colors, out.samples.data() + i * C);
+      log_gain_pixel(lin, i, d, colors, out.samples.data() + i * C, enc);
     }
   });
 }
