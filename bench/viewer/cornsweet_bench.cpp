@@ -62,8 +62,11 @@ void print(const char* what, const Timing& t, const Timing& full, const strokes:
                 u->output_ms, u->strokes_snapped, u->strokes_kept, u->chains ? ", chains" : "", u->texture ? ", T" : "",
                 u->meshes ? ", meshes" : "");
   if (u)
-    std::printf("      per-pixel stages %s: D rendered on %.3f MP, finished and output on %.3f MP\n",
-                u->local ? "local" : "on the whole photo", u->render_pixels / 1e6, u->finish_pixels / 1e6);
+    std::printf("      per-pixel stages %s: D rendered on %.3f MP, finished and output on %.3f MP%s\n",
+                u->local ? "local" : "on the whole photo", u->render_pixels / 1e6, u->finish_pixels / 1e6,
+                !u->local                ? ""
+                : u->faces_whole_early ? "; face matching stopped early (D's window whole)"
+                                         : ("; " + std::to_string(u->faces_matched) + " faces matched by content").c_str());
 }
 
 }  // namespace
