@@ -6,6 +6,7 @@
 #include "strokes/incremental.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -118,25 +119,35 @@ int surface_of(const cs::SurfaceMesh& m, int f) {
 // The rasteriser's orientation vote over the faces' triangles (fans from the
 // first corner); false when a face is not a triangle or quad or has a
 // non-finite corner (the rasteriser's other cases: no local update then).
-bool orientations(const cs::SurfaceMesh& m, long long* positive, long long* negative) {
-  *positive = *negative = 0;
-  for (int f = 0; f + 1 < static_cast<int>(m.face_offsets.size()); ++f) {
-    const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
-    if (n != 3 && n != 4) return false;
-    for (int k = 0; k < n; ++k) {
-      const int v = m.face_vertices[b + k];
-      if (!std::isfinite(m.positions[v].x) || !std::isfinite(m.positions[v].y) ||
-          !std::isfinite(m.values[2 * std::size_t(v)]) || !std::isfinite(m.values[2 * std::size_t(v) + 1]))
-        return false;
+// In parallel pieces of faces.
+bool orientations(const cs::SurfaceMesh& m, long long* positive, long long* negative, int threads) {
+  // (sums of counts: the same whatever the pieces)
+  std::atomic<long long> pos{0}, neg{0};
+  std::atomic<bool> usable{true};
+  const int nf = static_cast<int>(m.face_offsets.size()) - 1;
+  for_range(threads, nf, 8192, [&](int f0, int f1) {
+    long long p = 0, q = 0;
+    for (int f = f0; f < f1; ++f) {
+      const int b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+      if (n != 3 && n != 4) return usable = false, void();
+      for (int k = 0; k < n; ++k) {
+        const int v = m.face_vertices[b + k];
+        if (!std::isfinite(m.positions[v].x) || !std::isfinite(m.positions[v].y) ||
+            !std::isfinite(m.values[2 * std::size_t(v)]) || !std::isfinite(m.values[2 * std::size_t(v) + 1]))
+          return usable = false, void();
+      }
+      for (int t = 0; t + 2 < n; ++t) {
+        const Vec2 p0 = m.positions[m.face_vertices[b]], p1 = m.positions[m.face_vertices[b + t + 1]],
+                   p2 = m.positions[m.face_vertices[b + t + 2]];
+        const double a2 = cross(p1 - p0, p2 - p0);
+        p += a2 > 0, q += a2 < 0;
+      }
     }
-    for (int t = 0; t + 2 < n; ++t) {
-      const Vec2 p0 = m.positions[m.face_vertices[b]], p1 = m.positions[m.face_vertices[b + t + 1]],
-                 p2 = m.positions[m.face_vertices[b + t + 2]];
-      const double a2 = cross(p1 - p0, p2 - p0);
-      *positive += a2 > 0, *negative += a2 < 0;
-    }
-  }
-  return true;
+    pos += p, neg += q;
+  });
+  *positive = pos, *negative = neg;
+  if (!usable) *positive = *negative = 0;
+  return usable;
 }
 
 // The (curve, side) pairs of a surface, sorted.
@@ -242,7 +253,7 @@ bool whole_window(const FaceDiff& d, int W, int H) {
 
 FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::CornsweetSurface>& sb,
                     const cs::SurfaceMesh& now, const std::vector<cs::CornsweetSurface>& sn,
-                    const std::vector<int>& curve_map, int W, int H) {
+                    const std::vector<int>& curve_map, int W, int H, int threads) {
   FaceDiff d;
   std::vector<int> fb, fn;
   if (!surface_faces(before, sb.size(), fb) || !surface_faces(now, sn.size(), fn)) return d.ok = false, d;
@@ -297,8 +308,8 @@ FaceDiff diff_faces(const cs::SurfaceMesh& before, const std::vector<cs::Cornswe
     }
     // faces whose key the other side lacks are changed whatever the matching
     std::vector<std::uint64_t> key_b(static_cast<std::size_t>(b1 - b0)), key_n(static_cast<std::size_t>(n1 - n0));
-    for (int f = b0; f < b1; ++f) key_b[static_cast<std::size_t>(f - b0)] = face_key(before, f);
-    for (int f = n0; f < n1; ++f) key_n[static_cast<std::size_t>(f - n0)] = face_key(now, f);
+    for_each_index(threads, b1 - b0, 4096, [&](int k) { key_b[static_cast<std::size_t>(k)] = face_key(before, b0 + k); });
+    for_each_index(threads, n1 - n0, 4096, [&](int k) { key_n[static_cast<std::size_t>(k)] = face_key(now, n0 + k); });
     {
       const KeySet in_b(key_b), in_n(key_n);
       for (int f = n0; f < n1; ++f)
@@ -413,11 +424,11 @@ bool local_update(Result& res, const photo::Photo& input, const cs::Headroom& ro
   cs::Result& r = res.r;
   const int W = input.width, H = input.height;
   long long positive = 0, negative = 0;
-  if (!orientations(mesh, &positive, &negative) || positive == negative || L.positive == L.negative ||
+  if (!orientations(mesh, &positive, &negative, o.cornsweet.threads) || positive == negative || L.positive == L.negative ||
       (positive > negative) != (L.positive > L.negative))
     return false;
   // (the finish reads each pixel's surface's pairs: paired surfaces have the same)
-  const FaceDiff d = diff_faces(L.mesh, L.surfaces, mesh, r.surfaces, L.curve_map, W, H);
+  const FaceDiff d = diff_faces(L.mesh, L.surfaces, mesh, r.surfaces, L.curve_map, W, H, o.cornsweet.threads);
   if (!d.ok) return false;
   if (update) update->faces_matched = d.matched_faces, update->faces_whole_early = d.whole;
   // which sides of the kept curves have surfaces (new curves' pixels are where the side map changed)
@@ -527,7 +538,7 @@ void surface_stage(Result& res, const photo::Photo& input, const cs::Headroom& r
     if (local) {
       local->raw = std::move(raw);
       local->flags = std::move(flags);
-      local->valid = orientations(mesh, &local->positive, &local->negative);
+      local->valid = orientations(mesh, &local->positive, &local->negative, o.cornsweet.threads);
     }
   }
   if (local && local->valid) local->mesh = std::move(mesh);
