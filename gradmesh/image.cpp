@@ -22,11 +22,8 @@ Image Image::uninitialized(int w, int h, int threads) {
   Image img;
   img.width = w, img.height = h;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h) * 4;
-  img.pixels.reserve(n);  // (allocated, not yet touched: the hint comes before the first write)
-  if (threads == 1)
-    advise_huge_pages(img.pixels.data(), n * sizeof(float));
-  else
-    prefault_pages(img.pixels.data(), n * sizeof(float), threads);
+  img.pixels.reserve(n);  // (allocated with the huge-page hint, not yet touched)
+  if (threads != 1) prefault_pages(img.pixels.data(), n * sizeof(float), threads);
   img.pixels.resize(n);  // (default-initialised: nothing written)
   return img;
 }

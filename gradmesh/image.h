@@ -6,41 +6,19 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <new>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "core/fill_vector.h"
+
 namespace surf2d {
 
-/// std::allocator, except that resize() and the size constructor leave new
-/// elements default-initialised (for float: not written), so a buffer that
-/// is about to be overwritten whole is not zero-filled first.
-template <class T>
-struct DefaultInitAllocator : std::allocator<T> {
-  using value_type = T;
-  template <class U>
-  struct rebind {
-    using other = DefaultInitAllocator<U>;
-  };
-  DefaultInitAllocator() = default;
-  template <class U>
-  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
-  template <class U>
-  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-
 /// An image's samples: a vector of floats whose resize() does not zero-fill
-/// (Image(w, h) does, explicitly). Converts to and compares with a
-/// std::vector<float> (a copy / element by element).
-struct PixelBuffer : std::vector<float, DefaultInitAllocator<float>> {
-  using Base = std::vector<float, DefaultInitAllocator<float>>;
+/// (core/fill_vector.h's allocator, which also gives a large buffer the
+/// huge-page hint; Image(w, h) fills, explicitly). Converts to and compares
+/// with a std::vector<float> (a copy / element by element).
+struct PixelBuffer : std::vector<float, FillAllocator<float>> {
+  using Base = std::vector<float, FillAllocator<float>>;
   using Base::Base;
   PixelBuffer() = default;
   PixelBuffer(const std::vector<float>& v) : Base(v.begin(), v.end()) {}

@@ -308,10 +308,15 @@ void render_with(const Mesh& mesh, const Edits& edits, const RenderOptions& o, W
 
 }  // namespace
 
+void render_into(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Image& out, Warnings* warnings) {
+  render_with(mesh, edits, o, warnings, [&](const RasterMesh& m, ColorSpace space, const RasterOptions& rs) {
+    rasterize_into(m, space, rs, out);
+  });
+}
+
 Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& o, Warnings* warnings) {
   Image img;
-  render_with(mesh, edits, o, warnings,
-              [&](const RasterMesh& m, ColorSpace space, const RasterOptions& rs) { img = rasterize(m, space, rs); });
+  render_into(mesh, edits, o, img, warnings);
   return img;
 }
 

@@ -115,6 +115,14 @@ Image render(const Mesh& mesh, const Edits& edits, const RenderOptions& options,
 /// render() of a mesh without edits.
 Image render(const Mesh& mesh, const RenderOptions& options, Warnings* warnings = nullptr);
 
+/// render() into `out`, for callers that render again and again (a viewer,
+/// a batch, an animation): an image of the output's size is kept and
+/// overwritten (every pixel is written; its memory is reused, so no fresh
+/// pages are mapped and cleared per call), any other is replaced. The same
+/// bits as render(), the same throws (on a throw `out` may be partly written).
+void render_into(const Mesh& mesh, const Edits& edits, const RenderOptions& options, Image& out,
+                 Warnings* warnings = nullptr);
+
 /// render() straight to a PNG file's bytes (8 or 16 bits per sample,
 /// compression 0..kMaxPngCompression, png.h): byte for byte
 /// encode_png(render(...), bit_depth, compression), without the float image:

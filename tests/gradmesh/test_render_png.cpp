@@ -66,6 +66,42 @@ TEST(RenderPng, SameBytesAsEncodingTheRenderedImage) {
   EXPECT_GE(compared, 48);
 }
 
+// render_into() writes every pixel of a kept image (one pre-filled with
+// garbage gives render()'s bits, for both paths: adaptive and uniform, with
+// the view leaving rows and tiles uncovered) and replaces one of another size.
+TEST(RenderInto, AKeptImageFilledWithGarbageGetsRendersBits) {
+  int compared = 0;
+  for (const Named& c : meshes()) {
+    for (bool adaptive : {true, false}) {
+      for (int threads : {1, 0}) {
+        RenderOptions o;
+        o.adaptive = adaptive;
+        o.refine.scheme = Scheme::CatmullClark;
+        o.refine.threads = threads;
+        o.width = 97;
+        o.height = 71;
+        const View v = default_view(c.mesh);
+        const double w = v.x1 - v.x0, h = v.y1 - v.y0;
+        o.view = View{v.x0 - 0.3 * w, v.y0 - 0.1 * h, v.x1 + 0.6 * w, v.y1 + 0.2 * h};
+        const Image fresh = render(c.mesh, o);
+        Image kept(97, 71);
+        for (std::size_t i = 0; i < kept.pixels.size(); ++i) kept.pixels[i] = (i % 3 == 0) ? 7.0f : -0.0f;
+        const float* memory = kept.pixels.data();
+        render_into(c.mesh, Edits{}, o, kept);
+        EXPECT_EQ(kept.pixels.data(), memory) << c.name << ": the kept image's memory was not reused";
+        EXPECT_TRUE(kept.pixels == fresh.pixels) << c.name << " adaptive " << adaptive << " threads " << threads;
+        Image other(5, 3);
+        render_into(c.mesh, Edits{}, o, other);
+        EXPECT_EQ(other.width, 97);
+        EXPECT_EQ(other.height, 71);
+        EXPECT_TRUE(other.pixels == fresh.pixels) << c.name;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 16);
+}
+
 TEST(RenderPng, DecodesToTheRenderedPixels) {
   const Mesh m = test::irregular_disc();
   RenderOptions o;
