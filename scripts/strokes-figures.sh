@@ -32,6 +32,27 @@ cs "$SK/coffee.png" -o "$OUT/coffee_extreme.png" --strokes "$EX/coffee.svg" --la
 # Fig. 8.2: the picked edges as shading curves over the photo (shade --over, with chapter 7's side correction)
 cs "$SK/coffee.png" -o "$OUT/coffee_cs_for_curves.png" --strokes "$EX/coffee.svg" --shading-curves "$OUT/coffee_curves.json"
 "$EXE" shade "$OUT/coffee_curves.json" --over "$SK/coffee.png" -o "$OUT/coffee_shading_curves.png" 2>/dev/null
+# Fig. 8.5: shade and light added to the shading of an intrinsic image. No
+# intrinsic data set ships with Debian, so the pair is made here, Retinex-style:
+# S = the photo's linear luminance blurred (sigma 12 px), R = I / S per linear
+# channel (an illustration of the command, not a real decomposition).
+/usr/bin/python3 - "$SK/coffee.png" "$OUT" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+from scipy.ndimage import gaussian_filter
+src, out = sys.argv[1], sys.argv[2]
+a = np.asarray(Image.open(src).convert("RGB")).astype(np.float64) / 255.0
+lin = np.where(a <= 0.04045, a / 12.92, ((a + 0.055) / 1.055) ** 2.4)
+Y = 0.2126 * lin[..., 0] + 0.7152 * lin[..., 1] + 0.0722 * lin[..., 2]
+S = np.clip(gaussian_filter(Y, 12), 1e-3, 0.5) * 2
+R = np.clip(lin / S[..., None], 0, 1)
+enc = lambda x: np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.clip(x, 0, 1) ** (1 / 2.4) - 0.055)
+Image.fromarray((enc(R) * 255 + 0.5).astype(np.uint8)).save(f"{out}/intrinsic_R.png")
+Image.fromarray((enc(np.repeat(S[..., None], 3, 2)) * 255 + 0.5).astype(np.uint8)).save(f"{out}/intrinsic_S.png")
+PY
+"$EXE" intrinsic -r "$OUT/intrinsic_R.png" -s "$OUT/intrinsic_S.png" -c "$OUT/coffee_curves.json" --mode add \
+  -o "$OUT/intrinsic_RS2.png" --shading-out "$OUT/intrinsic_S2.png" 2>/dev/null
 /usr/bin/python3 - "$OUT" "$SK" <<'PY'
 import sys
 from PIL import Image
@@ -52,5 +73,24 @@ montage("strokes_channels.jpg", [f"{out}/coffee_debug/strokes.png", f"{out}/coff
 montage("strokes_shading_curves.jpg", [f"{out}/coffee_debug/strokes.png", f"{out}/coffee_shading_curves.png"], 2)
 montage("strokes_filters.jpg", [f"{sk}/coffee.png", f"{out}/coffee_extreme.png", f"{out}/coffee_stylization.png",
         f"{out}/coffee_oil.png"], 2)
+montage("strokes_intrinsic.jpg", [f"{out}/intrinsic_R.png", f"{out}/intrinsic_S.png", f"{out}/intrinsic_S2.png",
+        f"{out}/intrinsic_RS2.png"], 2)
+# The README's three pictures (docs/images/), 1200 px wide.
+def strip(name, files, cols, width=1200):
+    ims = [Image.open(f).convert("RGB") for f in files]
+    tw = width // cols
+    ims = [im.resize((tw, round(im.size[1] * tw / im.size[0])), Image.LANCZOS) for im in ims]
+    th = max(im.size[1] for im in ims)
+    rows = (len(ims) + cols - 1) // cols
+    m = Image.new("RGB", (tw * cols, th * rows), (255, 255, 255))
+    for k, im in enumerate(ims):
+        m.paste(im, ((k % cols) * tw, (k // cols) * th))
+    m.save(f"{out}/{name}", quality=85)
+strip("readme_strokes_camera.jpg", [f"{out}/camera_debug/strokes.png", f"{out}/camera_w0.4.png", f"{out}/camera_w1.6.png",
+      f"{out}/camera_bt_debug/strokes.png", f"{out}/camera_barrier_texture.png"], 5)
+strip("readme_strokes_coffee.jpg", [f"{out}/coffee_debug/strokes.png", f"{out}/coffee_luminance.png", f"{out}/coffee_rgb.png",
+      f"{out}/coffee_chroma.png", f"{out}/coffee_saturation.png", f"{out}/coffee_grey.png"], 3)
+strip("readme_strokes_effects.jpg", [f"{out}/coffee_shading_curves.png", f"{out}/coffee_extreme.png",
+      f"{out}/coffee_stylization.png", f"{out}/intrinsic_R.png", f"{out}/intrinsic_S2.png", f"{out}/intrinsic_RS2.png"], 3)
 PY
-echo "strokes-figures: $OUT/strokes_{weights,barrier_texture,channels,shading_curves,filters}.jpg"
+echo "strokes-figures: $OUT/strokes_{weights,barrier_texture,channels,shading_curves,filters,intrinsic}.jpg; README: $OUT/readme_strokes_{camera,coffee,effects}.jpg"
