@@ -53,6 +53,15 @@ RasterOptions options_for(int n, int w, int h) {
   return o;
 }
 
+// Channel c of m on its own (a 1-channel mesh).
+PlainMesh channel_of(const PlainMesh& m, int c) {
+  PlainMesh one = m;
+  one.channels = 1;
+  one.values.clear();
+  for (size_t v = 0; v < m.positions.size(); ++v) one.values.push_back(m.values[v * m.channels + c]);
+  return one;
+}
+
 bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
@@ -66,10 +75,7 @@ TEST(RasterChannels, EachChannelIsIndependentOfTheOthers) {
   ASSERT_EQ(all.channels, 7);
   ASSERT_EQ(all.values.size(), 97u * 83u * 7u);
   for (int c = 0; c < 7; ++c) {
-    PlainMesh one = m;
-    one.channels = 1;
-    one.values.clear();
-    for (size_t v = 0; v < m.positions.size(); ++v) one.values.push_back(m.values[v * 7 + c]);
+    const PlainMesh one = channel_of(m, c);
     const ChannelImage single = rasterize_channels(one.view(), o);
     ASSERT_TRUE(same_bits(single.coverage, all.coverage)) << c;
     for (size_t p = 0; p < single.coverage.size(); ++p)
@@ -188,10 +194,7 @@ TEST(RasterChannels, ThreeChannelKernelEqualsTheOneChannelKernelOnRunsOfEveryLen
     const ChannelImage all = rasterize_channels(m.view(), o);
     int partial_runs = 0;
     for (int c = 0; c < 3; ++c) {
-      PlainMesh one = m;
-      one.channels = 1;
-      one.values.clear();
-      for (size_t v = 0; v < m.positions.size(); ++v) one.values.push_back(m.values[v * 3 + c]);
+      const PlainMesh one = channel_of(m, c);
       const ChannelImage single = rasterize_channels(one.view(), o);
       ASSERT_TRUE(same_bits(single.coverage, all.coverage)) << n << " " << c;
       for (size_t p = 0; p < single.coverage.size(); ++p) {

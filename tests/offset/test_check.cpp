@@ -33,6 +33,25 @@ Mesh grid(int n, double x0, double y0, double s) {
   return m;
 }
 
+// The number of overlapping triangle pairs among every face of `ms` (all
+// triangles), by brute force with check_meshes()' predicate and tolerance.
+size_t brute_force_overlaps(const std::vector<Mesh>& ms) {
+  Box2 all;
+  for (auto& m : ms)
+    for (Vec2 q : m.positions) all.add(q);
+  const double eps = 1e-9 * std::hypot(all.x1 - all.x0, all.y1 - all.y0);
+  std::vector<std::array<Vec2, 3>> tris;
+  for (auto& m : ms)
+    for (int f = 0; f < m.num_faces(); ++f) {
+      auto fv = m.face(f);
+      tris.push_back({m.positions[fv[0]], m.positions[fv[1]], m.positions[fv[2]]});
+    }
+  size_t brute = 0;
+  for (size_t i = 0; i < tris.size(); ++i)
+    for (size_t k = i + 1; k < tris.size(); ++k) brute += triangles_overlap(tris[i], tris[k], eps);
+  return brute;
+}
+
 }  // namespace
 
 TEST(Check, AdjacentMeshesSharingEdgesAreFine) {
@@ -159,20 +178,7 @@ TEST(Check, SerialEqualsParallelOnRandomTriangles) {
   }
   EXPECT_GT(s.problems.size(), 0u);
   // brute force count of overlapping pairs with the same predicate
-  size_t brute = 0;
-  Box2 all;
-  for (auto& m : ms)
-    for (Vec2 q : m.positions) all.add(q);
-  const double eps = 1e-9 * std::hypot(all.x1 - all.x0, all.y1 - all.y0);
-  std::vector<std::array<Vec2, 3>> tris;
-  for (auto& m : ms)
-    for (int f = 0; f < m.num_faces(); ++f) {
-      auto fv = m.face(f);
-      tris.push_back({m.positions[fv[0]], m.positions[fv[1]], m.positions[fv[2]]});
-    }
-  for (size_t i = 0; i < tris.size(); ++i)
-    for (size_t k = i + 1; k < tris.size(); ++k) brute += triangles_overlap(tris[i], tris[k], eps);
-  EXPECT_EQ(s.problems.size(), brute);
+  EXPECT_EQ(s.problems.size(), brute_force_overlaps(ms));
 }
 
 TEST(Check, ReportIsTheSameInEveryRunWhenFacePairsOverlapInManyPlaces) {
@@ -303,19 +309,7 @@ TEST(Check, DenseAndHashedBroadPhasesFindEveryOverlap) {
       }
     std::vector<const Mesh*> ptrs;
     for (auto& m : ms) ptrs.push_back(&m);
-    Box2 all;
-    for (auto& m : ms)
-      for (Vec2 q : m.positions) all.add(q);
-    const double eps = 1e-9 * std::hypot(all.x1 - all.x0, all.y1 - all.y0);
-    std::vector<std::array<Vec2, 3>> tris;
-    for (auto& m : ms)
-      for (int f = 0; f < m.num_faces(); ++f) {
-        auto fv = m.face(f);
-        tris.push_back({m.positions[fv[0]], m.positions[fv[1]], m.positions[fv[2]]});
-      }
-    size_t brute = 0;
-    for (size_t i = 0; i < tris.size(); ++i)
-      for (size_t k = i + 1; k < tris.size(); ++k) brute += triangles_overlap(tris[i], tris[k], eps);
+    const size_t brute = brute_force_overlaps(ms);
     ASSERT_GT(brute, 20u) << apart;
     CheckOptions o;
     o.max_problems = 1000000;
