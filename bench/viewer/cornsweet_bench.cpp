@@ -1,4 +1,4 @@
-// surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX] [--updates-only M]
+// surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX] [--updates-only M] [--camera]
 //
 // The viewer's Cornsweet mode (viewer/cornsweet_session.h), in process (no
 // window: the update is what a stroke costs; the texture upload is printed by
@@ -14,6 +14,11 @@
 // each against the whole stroke-driven pipeline (strokes::enhance) on the
 // same strokes in the same run (its peer), best of N (the machine's speed
 // drifts by 40 %), wall and CPU, with the ratio, and the stages of the update.
+//
+// --camera: a photograph instead: skimage's camera (512 x 512) scaled to
+// PX x PX, the first edge stroke along the back and the NEW one along the
+// head, which meets it (examples/strokes/camera.svg's stroke in two), the
+// texture stroke over the sky behind the back.
 //
 // --updates-only M: no timing; the sigma inf session is opened, the ring
 // painted, then the bar's stroke added and erased M times (2M updates of
@@ -69,22 +74,9 @@ void print(const char* what, const Timing& t, const Timing& full, const strokes:
                                          : ("; " + std::to_string(u->faces_matched) + " faces matched by content").c_str());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  keep_freed_memory(kKeepFreedMemoryInteractive);  // the allocator as surf2d-view sets it (viewer/main.cpp)
-  bench::PhotoBenchArgs args;
-  int updates_only = -1;
-  std::vector<char*> rest{argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--updates-only") && i + 1 < argc) updates_only = std::atoi(argv[++i]);
-    else rest.push_back(argv[i]);
-  }
-  if (!bench::parse_photo_bench_args(static_cast<int>(rest.size()), rest.data(), &args,
-                                     "surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX] [--updates-only M]"))
-    return 2;
-  const int threads = args.threads, repeat = args.repeat, size = args.size;
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+// The synthetic PX x PX photo: a bright disc of radius 0.3 PX, a dark bar
+// on the right, a ramp, light noise.
+photo::Photo synthetic_photo(int size) {
   const int W = size, H = size;
   const double R = 0.3 * size;
   photo::Photo p = photo::make_photo(W, H, 3, 8);
@@ -100,24 +92,111 @@ int main(int argc, char** argv) {
         p.pixel(x, y)[c] = static_cast<float>(std::round(std::clamp(v, 0.0, 1.0) * 255) / 255);
       }
     }
-  const fs::path dir = fs::temp_directory_path() / ("surf2d_bench_viewer_cornsweet_" + std::to_string(size));
+  return p;
+}
+
+// --camera: skimage's camera photograph (512 x 512, grey; Debian's
+// python3-skimage, scripts/install-deps.sh) scaled to PX x PX (bilinear, on
+// 8-bit levels), as RGB.
+photo::Photo camera_photo(int size) {
+  const fs::path path = "/usr/lib/python3/dist-packages/skimage/data/camera.png";
+  if (!fs::exists(path)) {
+    std::fprintf(stderr, "surf2d_bench_viewer_cornsweet: %s not found (python3-skimage; run scripts/install-deps.sh)\n",
+                 path.c_str());
+    std::exit(2);
+  }
+  const photo::Photo src = photo::read_photo(path);
+  photo::Photo p = photo::make_photo(size, size, 3, 8);
+  const double sx = static_cast<double>(src.width) / size, sy = static_cast<double>(src.height) / size;
+  auto at = [&](int x, int y) {
+    x = std::clamp(x, 0, src.width - 1), y = std::clamp(y, 0, src.height - 1);
+    return static_cast<double>(src.samples[(static_cast<size_t>(y) * src.width + x) * src.channels]);
+  };
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double u = (x + 0.5) * sx - 0.5, v = (y + 0.5) * sy - 0.5;
+      const int x0 = static_cast<int>(std::floor(u)), y0 = static_cast<int>(std::floor(v));
+      const double fx = u - x0, fy = v - y0;
+      const double g = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+                       fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+      const float q = static_cast<float>(std::round(std::clamp(g, 0.0, 1.0) * 255) / 255);
+      for (int c = 0; c < 3; ++c) p.pixel(x, y)[c] = q;
+    }
+  return p;
+}
+
+// A cubic Bezier (in the 512-px SVG's units) as 17 points scaled by k.
+std::vector<Vec2> cubic_points(const std::vector<Vec2>& b, double k) {
+  std::vector<Vec2> out;
+  for (int i = 0; i <= 16; ++i) {
+    const double t = i / 16.0, u = 1 - t;
+    const Vec2 q = u * u * u * b[0] + 3 * u * u * t * b[1] + 3 * u * t * t * b[2] + t * t * t * b[3];
+    out.push_back(k * q);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  keep_freed_memory(kKeepFreedMemoryInteractive);  // the allocator as surf2d-view sets it (viewer/main.cpp)
+  bench::PhotoBenchArgs args;
+  int updates_only = -1;
+  bool camera = false;
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--updates-only") && i + 1 < argc) updates_only = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--camera")) camera = true;
+    else rest.push_back(argv[i]);
+  }
+  if (!bench::parse_photo_bench_args(static_cast<int>(rest.size()), rest.data(), &args,
+                                     "surf2d_bench_viewer_cornsweet [--threads K] [--repeat N] [--size PX] [--updates-only M] [--camera]"))
+    return 2;
+  const int threads = args.threads, repeat = args.repeat, size = args.size;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  const int W = size, H = size;
+  const double R = 0.3 * size;
+  photo::Photo p = camera ? camera_photo(size) : synthetic_photo(size);
+  const fs::path dir = fs::temp_directory_path() / ("surf2d_bench_viewer_cornsweet_" + std::to_string(size) +
+                                                    (camera ? "_camera" : ""));
   fs::create_directories(dir);
   const fs::path photo_path = dir / "photo.png";
   photo::write_photo(p, photo_path);
 
   viewer::PaintedStroke ring;
-  ring.width = 16;
-  for (int k = 0; k <= 128; ++k) {
-    const double a = 2 * M_PI * k / 128;
-    ring.points.push_back({0.4 * W + (R + 6) * std::cos(a), H / 2.0 + (R + 6) * std::sin(a)});
-  }
   viewer::PaintedStroke bar;
-  bar.width = 16;
-  bar.points = {{bar_x - 5.0, 0.22 * H}, {bar_x - 5.0, 0.5 * H}, {bar_x - 5.0, 0.78 * H}};
   viewer::PaintedStroke tex;
   tex.role = viewer::BrushRole::TextureRaise;
-  tex.width = 40;
-  tex.points = {{0.3 * W, 0.15 * H}, {0.5 * W, 0.15 * H}};
+  if (camera) {
+    // examples/strokes/camera.svg's edge stroke (the back and the head
+    // against the sky) in two: the first stroke is the back, the NEW one the
+    // head, which meets it (a junction); the texture stroke is
+    // camera-barrier-texture.svg's, over the sky behind the back.
+    const double k = size / 512.0;
+    ring.width = bar.width = 16 * k;
+    ring.points = cubic_points({{-5, 172}, {30, 152}, {64, 136}, {110, 127}}, k);
+    const auto a2 = cubic_points({{110, 127}, {140, 122}, {152, 120}, {160, 104}}, k);
+    ring.points.insert(ring.points.end(), a2.begin() + 1, a2.end());
+    bar.points = cubic_points({{160, 104}, {166, 85}, {178, 68}, {200, 65}}, k);
+    const auto b2 = cubic_points({{200, 65}, {225, 62}, {248, 70}, {258, 92}}, k);
+    bar.points.insert(bar.points.end(), b2.begin() + 1, b2.end());
+    bar.points.push_back({266 * k, 112 * k});
+    tex.width = 32 * k;
+    tex.points = {{45 * k, 122 * k}, {105 * k, 122 * k}};
+  } else {
+    ring.width = 16;
+    for (int k = 0; k <= 128; ++k) {
+      const double a = 2 * M_PI * k / 128;
+      ring.points.push_back({0.4 * W + (R + 6) * std::cos(a), H / 2.0 + (R + 6) * std::sin(a)});
+    }
+    const int bar_x = static_cast<int>(0.85 * size);
+    bar.width = 16;
+    bar.points = {{bar_x - 5.0, 0.22 * H}, {bar_x - 5.0, 0.5 * H}, {bar_x - 5.0, 0.78 * H}};
+    tex.width = 40;
+    tex.points = {{0.3 * W, 0.15 * H}, {0.5 * W, 0.15 * H}};
+  }
+  // where the erase tool removes the new stroke: its middle point (far from the junction)
+  const auto bar_middle = bar.points[bar.points.size() / 2];
 
   // the case (sigma inf, the viewer's default: the bar's meshes
   // reach the ring's, whose outer surface changes where the bar's cell cuts
@@ -131,7 +210,7 @@ int main(int argc, char** argv) {
     s.add_stroke(ring), s.update();
     for (int k = 0; k < updates_only; ++k) {
       s.add_stroke(bar), s.update();
-      s.erase(bar.points[1], 3), s.update();
+      s.erase(bar_middle, 3), s.update();
     }
     std::error_code ec;
     fs::remove_all(dir, ec);
@@ -171,7 +250,7 @@ int main(int argc, char** argv) {
       timed(t4, [&] { s.set_settings(st), u = s.update(); });
       if (t4.wall <= lambda.wall) lambda = t4, u_lambda = u;
       Timing t5;
-      timed(t5, [&] { s.erase(bar.points[1], 3), u = s.update(); });
+      timed(t5, [&] { s.erase(bar_middle, 3), u = s.update(); });
       if (t5.wall <= erase.wall) erase = t5, u_erase = u;
       // the peers: the whole pipeline (as `surf2d cornsweet --strokes`) on the same strokes
       const photo::Photo& photo = s.photo();
@@ -198,14 +277,14 @@ int main(int argc, char** argv) {
     std::printf("surf2d_bench_viewer_cornsweet: %d x %d (%.2f MP), %d thread(s), best of %d, sigma %s\n", W, H,
                 W * H / 1e6, threads, repeat, std::isinf(sigma) ? "inf (as far as the shapes allow)" : sig);
     print("open (photo-wide stages)", open, full_first, nullptr);
-    print("first edge stroke (ring)", first, full_first, &u_first);
-    print("one new edge stroke (bar)", stroke, full_two, &u_stroke);
+    print(camera ? "first edge stroke (the back)" : "first edge stroke (ring)", first, full_first, &u_first);
+    print(camera ? "one new edge stroke (the head)" : "one new edge stroke (bar)", stroke, full_two, &u_stroke);
     print("a texture stroke", texture, full_tex, &u_texture);
     print("lambda 1 -> 2", lambda, full_lambda, &u_lambda);
-    print("erase the bar's stroke", erase, full_tex, &u_erase);
-    std::printf("%s updated result after one new edge stroke <= 100 ms on %d threads, sigma %s: %.1f ms wall, %.1f ms "
+    print(camera ? "erase the head's stroke" : "erase the bar's stroke", erase, full_tex, &u_erase);
+    std::printf("%s updated result after one new edge stroke <= 100 ms on %d threads (%s), sigma %s: %.1f ms wall, %.1f ms "
                 "CPU (full pipeline %.1f ms, ratio %.2f)\n",
-                1e3 * stroke.wall <= 100 ? "PASS" : "MISS", threads, sig,
+                1e3 * stroke.wall <= 100 ? "PASS" : "MISS", threads, camera ? "camera photograph" : "synthetic photo", sig,
                 1e3 * stroke.wall, 1e3 * stroke.cpu, 1e3 * full_two.wall, stroke.wall / full_two.wall);
   };
   scenario(HUGE_VAL);
