@@ -12,7 +12,25 @@
 #include <malloc.h>
 #endif
 
+// Whether the DirtyHeap below dirties anything: glibc's own malloc only.
+// Under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, clang has
+// __has_feature(address_sanitizer)) malloc is ASan's, which ignores
+// mallopt (it fills only the first 4 KiB of a block, max_malloc_fill_size).
+#if defined(__SANITIZE_ADDRESS__)
+#define SURF2D_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SURF2D_TEST_ASAN 1
+#endif
+#endif
+
 namespace surf2d::test {
+
+#if defined(__GLIBC__) && !defined(SURF2D_TEST_ASAN)
+inline constexpr bool kDirtyHeapDirties = true;
+#else
+inline constexpr bool kDirtyHeapDirties = false;
+#endif
 
 class DirtyHeap {
  public:

@@ -85,11 +85,10 @@ TEST(FillVector, TheDirtyHeapHandsOutNonZeroBytes) {
   v.resize(std::size_t{1} << 20);
   std::size_t zero = 0;
   for (unsigned char c : v) zero += c == 0;
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-  EXPECT_EQ(zero, 0u);
-#else
-  (void)zero;  // another allocator: only the behaviour above is checked
-#endif
+  if (test::kDirtyHeapDirties)
+    EXPECT_EQ(zero, 0u);
+  else
+    (void)zero;  // another allocator (ASan's): only the behaviour above is checked
 }
 
 }  // namespace
