@@ -17,6 +17,7 @@ PACKAGES=(
   libpng-dev libstb-dev libopenexr-dev libdeflate-dev
   libjpeg-dev libtiff-dev libexiv2-dev
   python3-skimage opencv-doc  # photographs for the cornsweet tests, bench and README (not committed)
+  python3-numpy python3-scipy python3-pil  # scripts/strokes-figures.sh (montages, the Fig. 8.5 pair)
   libglfw3-dev libglew-dev libgl-dev libegl-dev libgl1-mesa-dri libimgui-dev
   xvfb xauth
   poppler-utils mupdf-tools ghostscript inkscape

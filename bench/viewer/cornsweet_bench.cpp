@@ -24,6 +24,7 @@
 // painted, then the bar's stroke added and erased M times (2M updates of
 // the kind), for a profiler or an instruction count (callgrind:
 // the difference between M and 0 is the work of 2M updates).
+#include <opencv2/imgproc.hpp>
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -96,8 +97,8 @@ photo::Photo synthetic_photo(int size) {
 }
 
 // --camera: skimage's camera photograph (512 x 512, grey; Debian's
-// python3-skimage, scripts/install-deps.sh) scaled to PX x PX (bilinear, on
-// 8-bit levels), as RGB.
+// python3-skimage, scripts/install-deps.sh) scaled to PX x PX (OpenCV's
+// bilinear resize, on 8-bit levels), as RGB.
 photo::Photo camera_photo(int size) {
   const fs::path path = "/usr/lib/python3/dist-packages/skimage/data/camera.png";
   if (!fs::exists(path)) {
@@ -106,20 +107,16 @@ photo::Photo camera_photo(int size) {
     std::exit(2);
   }
   const photo::Photo src = photo::read_photo(path);
+  // (the first channel: the file is grey; OpenCV's bilinear resize, then 8-bit levels)
+  cv::Mat grey(src.height, src.width, CV_32F), big;
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x)
+      grey.at<float>(y, x) = src.samples[(static_cast<size_t>(y) * src.width + x) * src.channels];
+  cv::resize(grey, big, cv::Size(size, size), 0, 0, cv::INTER_LINEAR);
   photo::Photo p = photo::make_photo(size, size, 3, 8);
-  const double sx = static_cast<double>(src.width) / size, sy = static_cast<double>(src.height) / size;
-  auto at = [&](int x, int y) {
-    x = std::clamp(x, 0, src.width - 1), y = std::clamp(y, 0, src.height - 1);
-    return static_cast<double>(src.samples[(static_cast<size_t>(y) * src.width + x) * src.channels]);
-  };
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
-      const double u = (x + 0.5) * sx - 0.5, v = (y + 0.5) * sy - 0.5;
-      const int x0 = static_cast<int>(std::floor(u)), y0 = static_cast<int>(std::floor(v));
-      const double fx = u - x0, fy = v - y0;
-      const double g = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
-                       fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
-      const float q = static_cast<float>(std::round(std::clamp(g, 0.0, 1.0) * 255) / 255);
+      const float q = std::round(std::clamp(big.at<float>(y, x), 0.0f, 1.0f) * 255) / 255;
       for (int c = 0; c < 3; ++c) p.pixel(x, y)[c] = q;
     }
   return p;
