@@ -116,17 +116,47 @@ struct RowSpans {
   bool flat[3];  ///< a == 0
   double inv_a[3];
   RowSpans() = default;  ///< (unused spans: narrow triangles)
+#if defined(__SSE2__)
+  // The same per edge in two lanes (edges 0, 1 | edge 2 and a stand-in
+  // that bounds nothing): -inv_a, the caps and the flat masks.
+  __m128d nia01, nia2x, lo01, lo2x, hi01, hi2x, flat01, flat2x;
+#endif
   explicit RowSpans(const Edge e[3]) {
     for (int k = 0; k < 3; ++k) {
       flat[k] = e[k].a == 0;
       lo_cap[k] = e[k].a > 0 ? kFar : -kFar, hi_cap[k] = e[k].a < 0 ? -kFar : kFar;
       inv_a[k] = flat[k] ? 0.0 : 1.0 / e[k].a;
     }
+#if defined(__SSE2__)
+    nia01 = _mm_setr_pd(-inv_a[0], -inv_a[1]), nia2x = _mm_setr_pd(-inv_a[2], 0.0);
+    lo01 = _mm_setr_pd(lo_cap[0], lo_cap[1]), lo2x = _mm_setr_pd(lo_cap[2], -kFar);
+    hi01 = _mm_setr_pd(hi_cap[0], hi_cap[1]), hi2x = _mm_setr_pd(hi_cap[2], kFar);
+    auto mask = [](bool f) { return f ? ~std::uint64_t{0} : std::uint64_t{0}; };
+    flat01 = _mm_castsi128_pd(_mm_set_epi64x(static_cast<long long>(mask(flat[1])), static_cast<long long>(mask(flat[0]))));
+    flat2x = _mm_castsi128_pd(_mm_set_epi64x(0, static_cast<long long>(mask(flat[2]))));
+#endif
   }
   struct Span {
     int olo, ohi, ilo, ihi;
   };
-  // rb[k] = b_k y + c_k; columns clamped to [c0, c1].
+  // rb[k] = b_k y + c_k; columns clamped to [c0, c1]. With SSE2, rb01 and
+  // rb2x hold the same values in lanes (rb0, rb1) and (rb2, 0).
+#if defined(__SSE2__)
+  [[gnu::always_inline]] Span at(__m128d rb01, __m128d rb2x, int c0, int c1) const {
+    // The loop below in two lanes, the same operations per edge (maxpd /
+    // minpd are its selects, NaN included: -rb * inv_a == rb * -inv_a).
+    const __m128d far = _mm_set1_pd(kFar), nfar = _mm_set1_pd(-kFar), zero = _mm_setzero_pd();
+    const __m128d e01 = _mm_and_pd(flat01, _mm_cmpnge_pd(rb01, zero)), e2 = _mm_and_pd(flat2x, _mm_cmpnge_pd(rb2x, zero));
+    const bool empty = _mm_movemask_pd(_mm_or_pd(e01, e2)) != 0;  // w = rb exactly on the whole row
+    const __m128d t01 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb01, nia01), nfar), far);
+    const __m128d t2 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb2x, nia2x), nfar), far);
+    // (the lower bounds' largest, the upper bounds' smallest: t is finite
+    // and within [-kFar, kFar], so the other edges' stand-ins change nothing)
+    const __m128d l = _mm_max_pd(_mm_min_pd(t01, lo01), _mm_min_pd(t2, lo2x));
+    const __m128d h = _mm_min_pd(_mm_max_pd(t01, hi01), _mm_max_pd(t2, hi2x));
+    const double lo = _mm_cvtsd_f64(_mm_max_sd(l, _mm_unpackhi_pd(l, l)));
+    const double hi = _mm_cvtsd_f64(_mm_min_sd(h, _mm_unpackhi_pd(h, h)));
+#else
   [[gnu::always_inline]] Span at(const double rb[3], int c0, int c1) const {
     double lo = -kFar, hi = kFar;
     bool empty = false;
@@ -141,6 +171,7 @@ struct RowSpans {
       lo = tl > lo ? tl : lo;
       hi = th < hi ? th : hi;
     }
+#endif
     if (empty) return {1, 0, 1, 0};
     // Centre x = col + 1/2.
     Span s;
@@ -165,66 +196,101 @@ template <int C>
 struct Plane {
   static constexpr int kMax = C > 0 ? C : kMaxRasterChannels;
   double gx[kMax], gy[kMax], v0[kMax];
+  /// v0 + gx * (ref + 1/2 - origin.x): the part of row()'s sum that is fixed
+  /// per triangle (the sum is evaluated left to right: the same bits).
+  double k0[kMax];
   Vec2 origin;
+  int ref = 0;
   bool thin = false;
-  Plane(Vec2 a, Vec2 b, Vec2 c, double area2, const float* va, const float* vb, const float* vc, int n_rt) {
+#if defined(__SSE2__)
+  // C == 3: eval_run's step vectors (4 pixels = 12 interleaved floats) and
+  // row()'s double pairs (channels 0, 1 and 2).
+  __m128 sv[3];
+  __m128d k01, k2x, gy01, gy2x;
+#endif
+  // `ref_col`: the column of reference for the values (fixed per triangle).
+  Plane(Vec2 a, Vec2 b, Vec2 c, double area2, const float* va, const float* vb, const float* vc, int n_rt,
+        int ref_col) {
     const int n = Channels<C>::get(n_rt);
     const Vec2 d1 = b - a, d2 = c - a, d3 = c - b;
     const double longest = std::max({dot(d1, d1), dot(d2, d2), dot(d3, d3)});
     thin = !(longest <= 64 * std::fabs(area2));
     origin = a;
+    ref = ref_col;
     const double inv = thin ? 0.0 : 1.0 / area2;  // (thin: a constant plane, unused)
+    const double dx = ref + 0.5 - origin.x;
     for (int k = 0; k < n; ++k) {
       const double f1 = static_cast<double>(vb[k]) - va[k], f2 = static_cast<double>(vc[k]) - va[k];
       gx[k] = (f1 * d2.y - f2 * d1.y) * inv;
       gy[k] = (f2 * d1.x - f1 * d2.x) * inv;
       v0[k] = va[k];
+      k0[k] = v0[k] + gx[k] * dx;
     }
+#if defined(__SSE2__)
+    if constexpr (C == 3) {
+      const float s0 = static_cast<float>(gx[0]), s1 = static_cast<float>(gx[1]), s2 = static_cast<float>(gx[2]);
+      sv[0] = _mm_setr_ps(s0, s1, s2, s0);
+      sv[1] = _mm_setr_ps(s1, s2, s0, s1);
+      sv[2] = _mm_setr_ps(s2, s0, s1, s2);
+      k01 = _mm_setr_pd(k0[0], k0[1]), k2x = _mm_setr_pd(k0[2], 0.0);
+      gy01 = _mm_setr_pd(gy[0], gy[1]), gy2x = _mm_setr_pd(gy[2], 0.0);
+    }
+#endif
   }
   // Per row: the values at column `ref` of row centre y, and the step per
   // column. Pixel cx gets base + step * (cx - ref), in float: the same
   // expression wherever the tile boundaries fall (ref is fixed per triangle).
   struct Row {
-    float base[kMax], step[kMax];
-    int ref;
+    float base[kMax + 1], step[kMax];
+#if defined(__SSE2__)
+    __m128 bv[3];  ///< (C == 3) base in eval_run's lane order
+#endif
   };
-  [[gnu::always_inline]] void row(double y, int ref, Row& r, int n_rt) const {
+  [[gnu::always_inline]] void row(double y, Row& r, int n_rt) const {
     const int n = Channels<C>::get(n_rt);
-    const double dx = ref + 0.5 - origin.x, dy = y - origin.y;
-    r.ref = ref;
+    const double dy = y - origin.y;
+#if defined(__SSE2__)
+    if constexpr (C == 3) {
+      // (k0 + gy * dy per channel in double, rounded to float: the bits of the loop below)
+      const __m128d dyv = _mm_set1_pd(dy);
+      const __m128 lo = _mm_cvtpd_ps(_mm_add_pd(k01, _mm_mul_pd(gy01, dyv)));
+      const __m128 hi = _mm_cvtpd_ps(_mm_add_pd(k2x, _mm_mul_pd(gy2x, dyv)));
+      const __m128 bb = _mm_movelh_ps(lo, hi);  // (b0, b1, b2, 0)
+      _mm_storeu_ps(r.base, bb);
+      r.bv[0] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(0, 2, 1, 0));
+      r.bv[1] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(1, 0, 2, 1));
+      r.bv[2] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(2, 1, 0, 2));
+      for (int k = 0; k < 3; ++k) r.step[k] = static_cast<float>(gx[k]);
+      return;
+    }
+#endif
     for (int k = 0; k < n; ++k) {
-      r.base[k] = static_cast<float>(v0[k] + gx[k] * dx + gy[k] * dy);
+      r.base[k] = static_cast<float>(k0[k] + gy[k] * dy);
       r.step[k] = static_cast<float>(gx[k]);
     }
   }
-  static void eval(const Row& r, int cx, float* out, int n_rt) {
+  void eval(const Row& r, int cx, float* out, int n_rt) const {
     const int n = Channels<C>::get(n_rt);
-    const float d = static_cast<float>(cx - r.ref);
+    const float d = static_cast<float>(cx - ref);
     for (int k = 0; k < n; ++k) out[k] = r.base[k] + r.step[k] * d;
   }
   // Columns [c0, c1] to out, which holds column col0 at out[0], and 1 to
   // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, up to 7 pixels
   // after c1 are read and written back unchanged (out needs 21 floats and
   // own 7 bytes of padding after the tile).
-  [[gnu::always_inline]] static void eval_run(const Row& r, int c0, int c1, int col0, float* out, std::uint8_t* own,
-                                              int n_rt) {
+  [[gnu::always_inline]] void eval_run(const Row& r, int c0, int c1, int col0, float* out, std::uint8_t* own,
+                                       int n_rt) const {
     const int n = Channels<C>::get(n_rt);
 #if defined(__SSE2__)
     if constexpr (C == 3) {
       // 4 pixels = 12 interleaved floats per step, the same operations per
       // value as below (base + step * d, d exact integers in float).
-      const __m128 b0 = _mm_setr_ps(r.base[0], r.base[1], r.base[2], r.base[0]);
-      const __m128 b1 = _mm_setr_ps(r.base[1], r.base[2], r.base[0], r.base[1]);
-      const __m128 b2 = _mm_setr_ps(r.base[2], r.base[0], r.base[1], r.base[2]);
-      const __m128 s0 = _mm_setr_ps(r.step[0], r.step[1], r.step[2], r.step[0]);
-      const __m128 s1 = _mm_setr_ps(r.step[1], r.step[2], r.step[0], r.step[1]);
-      const __m128 s2 = _mm_setr_ps(r.step[2], r.step[0], r.step[1], r.step[2]);
-      const float d = static_cast<float>(c0 - r.ref);
-      __m128 d0 = _mm_setr_ps(d, d, d, d + 1), d1 = _mm_setr_ps(d + 1, d + 1, d + 2, d + 2),
-             d2 = _mm_setr_ps(d + 2, d + 3, d + 3, d + 3);
+      const __m128 b0 = r.bv[0], b1 = r.bv[1], b2 = r.bv[2];
+      const __m128 s0 = sv[0], s1 = sv[1], s2 = sv[2];
+      const __m128 d = _mm_set1_ps(static_cast<float>(c0 - ref));
+      __m128 d0 = _mm_add_ps(d, _mm_setr_ps(0, 0, 0, 1)), d1 = _mm_add_ps(d, _mm_setr_ps(1, 1, 2, 2)),
+             d2 = _mm_add_ps(d, _mm_setr_ps(2, 3, 3, 3));
       const __m128 four = _mm_set1_ps(4.0f);
-      // A group of 4 pixels from c0, of which the first `count` (0..4) are
-      // the run's: the others are read and written back unchanged.
       auto masked = [&](int count) {
         float* o = out + 3 * static_cast<size_t>(c0 - col0);
         const __m128i* m = reinterpret_cast<const __m128i*>(kTailMaskBits[count]);  // (aligned: 48-byte rows)
@@ -263,7 +329,7 @@ struct Plane {
 #endif
     std::fill(own + (c0 - col0), own + (c1 - col0) + 1, std::uint8_t{1});
     for (int cx = c0; cx <= c1; ++cx) {
-      const float d = static_cast<float>(cx - r.ref);
+      const float d = static_cast<float>(cx - ref);
       for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + r.step[k] * d;
     }
   }
@@ -316,9 +382,8 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
     const float* ca = vals.data() + static_cast<size_t>(t.v[0]) * n;
     const float* cb = vals.data() + static_cast<size_t>(t.v[1]) * n;
     const float* cc = vals.data() + static_cast<size_t>(t.v[2]) * n;
-    const Plane<C> plane(a, b, c, area2, ca, cb, cc, n);
     // Column of reference for the values (fixed per triangle, |cx - ref| <= width).
-    const int ref = floor_clamped(minx, 0, W);
+    const Plane<C> plane(a, b, c, area2, ca, cb, cc, n, floor_clamped(minx, 0, W));
     typename Plane<C>::Row pr;
     // Narrow triangles (the refined meshes' usual few pixels) skip the row
     // spans: every column of the box takes the exact test, which decides
@@ -326,16 +391,30 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
     // cannot differ; see RowSpans), so the pixels and values are the same.
     const bool narrow = c1 - c0 < kNarrowColumns;
     const RowSpans spans = narrow ? RowSpans() : RowSpans(e);
+#if defined(__SSE2__)
+    const __m128d eb01 = _mm_setr_pd(e[0].b, e[1].b), eb2x = _mm_setr_pd(e[2].b, 0.0);
+    const __m128d ec01 = _mm_setr_pd(e[0].c, e[1].c), ec2x = _mm_setr_pd(e[2].c, 0.0);
+#endif
     for (int r = r0; r <= r1; ++r) {
       const double y = r + 0.5;
+#if defined(__SSE2__)
+      // rb_k = b_k y + c_k, edges 0 and 1 in one register (the same operations)
+      const __m128d yv = _mm_set1_pd(y);
+      const __m128d rb01 = _mm_add_pd(_mm_mul_pd(eb01, yv), ec01);
+      const __m128d rb2x = _mm_add_pd(_mm_mul_pd(eb2x, yv), ec2x);
+      double rb[3];
+      _mm_storeu_pd(rb, rb01);
+      rb[2] = _mm_cvtsd_f64(rb2x);
+#else
       const double rb[3] = {e[0].b * y + e[0].c, e[1].b * y + e[1].c, e[2].b * y + e[2].c};
+#endif
       std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw;  // column tx0
       float* out = col.data() + static_cast<size_t>(r - ty0) * tw * n;
       if (narrow && !plane.thin) {
         // The exact test below without branches: each pixel of the box
         // keeps its bits unless the test holds (the unpredictable branches
         // cost more than the few extra evaluations).
-        plane.row(y, ref, pr, n);
+        plane.row(y, pr, n);
         for (int cx = c0; cx <= c1; ++cx) {
           const double x = cx + 0.5;
           const double w0 = e[0].a * x + rb[0], w1 = e[1].a * x + rb[1], w2 = e[2].a * x + rb[2];
@@ -343,7 +422,7 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
           const std::uint32_t keep = in ? 0u : ~0u;  // (a select: no branch)
           own[cx - tx0] |= static_cast<std::uint8_t>(in);
           float v[Plane<C>::kMax];
-          Plane<C>::eval(pr, cx, v, n);
+          plane.eval(pr, cx, v, n);
           float* o = out + static_cast<size_t>(n) * (cx - tx0);
           for (int k = 0; k < n; ++k) {
             std::uint32_t ob, vb;
@@ -355,9 +434,14 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
         }
         continue;
       }
-      const RowSpans::Span sp = narrow ? RowSpans::Span{c0, c1, c1 + 1, c1} : spans.at(rb, c0, c1);
+      const RowSpans::Span sp = narrow ? RowSpans::Span{c0, c1, c1 + 1, c1} : 
+#if defined(__SSE2__)
+                                                     spans.at(rb01, rb2x, c0, c1);
+#else
+                                                     spans.at(rb, c0, c1);
+#endif
       if (sp.olo > sp.ohi) continue;
-      plane.row(y, ref, pr, n);
+      plane.row(y, pr, n);
       // The exact test (the same expressions at every pixel: shared edges
       // are decided consistently) where the span is not certain.
       auto exact = [&](int cx) {
@@ -373,12 +457,12 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
                       l2 = static_cast<float>(w2 * inv);
           for (int k = 0; k < n; ++k) out[n * (cx - tx0) + k] = l0 * ca[k] + l1 * cb[k] + l2 * cc[k];
         } else {
-          Plane<C>::eval(pr, cx, out + static_cast<size_t>(n) * (cx - tx0), n);
+          plane.eval(pr, cx, out + static_cast<size_t>(n) * (cx - tx0), n);
         }
       };
       const int ilo = plane.thin ? sp.ohi + 1 : sp.ilo, ihi = plane.thin ? sp.ohi : sp.ihi;
       for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
-      if (ilo <= ihi) Plane<C>::eval_run(pr, ilo, ihi, tx0, out, own, n);
+      if (ilo <= ihi) plane.eval_run(pr, ilo, ihi, tx0, out, own, n);
       for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
     }
   }

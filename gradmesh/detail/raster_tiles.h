@@ -16,6 +16,9 @@
 #include <memory>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
+
+#include "core/fill_vector.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "gradmesh/detail/raster_geometry.h"
@@ -78,10 +81,22 @@ void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, const Sink&
   const int by0 = all ? 0 : o.window.y0 / T, by1 = all ? bins.tiles_y : (o.window.y1 + T - 1) / T;
   const size_t ntiles = static_cast<size_t>(bx1 - bx0) * (by1 - by0);
   ProgressStage progress("rasterising", static_cast<long long>(ntiles));  // (core/progress.h)
-  for_range(o.threads, size_t(by1 - by0), size_t{1}, [&](size_t b, size_t e) {
+  // Scratch per thread, not per piece of the loop: the band's coverage
+  // accumulator (1 MB at 1920 px, left zero by band()) and rows were zeroed
+  // and paged in again for every piece TBB cut (one a band or two).
+  // band() writes every float of `alpha`, so it starts unwritten.
+  struct Scratch {
     TileValues tv;
     std::vector<double> acc;
-    std::vector<float> alpha(static_cast<size_t>(o.tile_size) * o.width);
+    FillVector<float> alpha;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  for_range(o.threads, size_t(by1 - by0), size_t{1}, [&](size_t b, size_t e) {
+    Scratch& sc = scratch.local();
+    TileValues& tv = sc.tv;
+    std::vector<double>& acc = sc.acc;
+    FillVector<float>& alpha = sc.alpha;
+    alpha.resize(static_cast<size_t>(o.tile_size) * o.width);
     for (size_t k = b; k < e; ++k) {
       const int band = by0 + static_cast<int>(k);
       coverage.band(band, acc, alpha.data());
