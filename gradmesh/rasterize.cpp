@@ -70,14 +70,28 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
     float* out = row + 4 * static_cast<size_t>(first);
     const float* al = tv.alpha + static_cast<size_t>(r) * W + tv.x0 + first;
     own += first;
-    enc.encode_n<S>(tv.val.data() + 3 * (static_cast<size_t>(r) * tv.w + first), srgb, n);
-    srgb[3 * n] = 0.0f;
+    // The sRGB colours: for the sRGB working space the clamp to [0, 1] below
+    // (SrgbEncoder::encode_n()'s maxps / minps, read straight from the
+    // tile's values: the same bits); else encode_n() into `srgb`.
+    const float* val = tv.val.data() + 3 * (static_cast<size_t>(r) * tv.w + first);
+    constexpr bool kClampOnly = S == ColorSpace::SRGB;
+    const float* rgb = val;
+    if constexpr (!kClampOnly) {
+      enc.encode_n<S>(val, srgb, n);
+      srgb[3 * n] = 0.0f;
+      rgb = srgb;
+    }
     int cx = 0;
 #if defined(__SSE2__)
-    const __m128 zero = _mm_setzero_ps();
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    auto colour = [&](const float* c) {
+      const __m128 v = _mm_loadu_ps(c);
+      if constexpr (kClampOnly) return _mm_min_ps(_mm_max_ps(v, zero), one);
+      return v;
+    };
     for (; cx + 4 <= n; cx += 4, out += 16) {  // 4 pixels: 12 colour floats -> 4 (r, g, b, alpha) or 0
-      const float* c = srgb + 3 * cx;
-      const __m128 v0 = _mm_loadu_ps(c), v1 = _mm_loadu_ps(c + 4), v2 = _mm_loadu_ps(c + 8);
+      const float* c = rgb + 3 * cx;
+      const __m128 v0 = colour(c), v1 = colour(c + 4), v2 = colour(c + 8);
       const __m128 a = _mm_loadu_ps(al + cx);
       std::int32_t own4;
       std::memcpy(&own4, own + cx, 4);
@@ -89,24 +103,32 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
                                        _mm_shuffle_ps(v1, a, _MM_SHUFFLE(1, 1, 1, 1)), _MM_SHUFFLE(2, 0, 2, 0));
       const __m128 p2 = _mm_shuffle_ps(v1, _mm_shuffle_ps(v2, a, _MM_SHUFFLE(2, 2, 0, 0)), _MM_SHUFFLE(2, 0, 3, 2));
       const __m128 p3 = _mm_shuffle_ps(v2, _mm_shuffle_ps(v2, a, _MM_SHUFFLE(3, 3, 3, 3)), _MM_SHUFFLE(2, 0, 2, 1));
+      if (_mm_movemask_ps(m) == 15) {  // (inside a run nearly always: all four drawn)
+        store(out, p0), store(out + 4, p1), store(out + 8, p2), store(out + 12, p3);
+        continue;
+      }
       store(out, _mm_and_ps(p0, _mm_shuffle_ps(m, m, _MM_SHUFFLE(0, 0, 0, 0))));
       store(out + 4, _mm_and_ps(p1, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))));
       store(out + 8, _mm_and_ps(p2, _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 2, 2, 2))));
       store(out + 12, _mm_and_ps(p3, _mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 3, 3))));
     }
     for (; cx < n; ++cx, out += 4) {  // (r, g, b, alpha) or 0, one store per pixel
-      const __m128 rgbx = _mm_loadu_ps(srgb + 3 * cx);
+      const __m128 rgbx = colour(rgb + 3 * cx);
       const __m128 bxaa = _mm_unpackhi_ps(rgbx, _mm_set1_ps(al[cx]));  // (b, a, x, a)
       const __m128 rgba = _mm_shuffle_ps(rgbx, bxaa, _MM_SHUFFLE(1, 0, 1, 0));
       const bool on = (al[cx] > 0) & (own[cx] != 0);
       store(out, _mm_and_ps(rgba, _mm_castsi128_ps(_mm_set1_epi32(-static_cast<int>(on)))));
     }
 #endif
+    if (cx < n && kClampOnly) {  // (no SSE2: encode_n() of the rest)
+      enc.encode_n<S>(rgb + 3 * cx, srgb + 3 * cx, n - cx);
+      rgb = srgb;
+    }
     for (; cx < n; ++cx, out += 4) {  // (selects, no branches)
       const bool on = (al[cx] > 0) & (own[cx] != 0);
-      out[0] = on ? srgb[3 * cx] : 0.0f;
-      out[1] = on ? srgb[3 * cx + 1] : 0.0f;
-      out[2] = on ? srgb[3 * cx + 2] : 0.0f;
+      out[0] = on ? rgb[3 * cx] : 0.0f;
+      out[1] = on ? rgb[3 * cx + 1] : 0.0f;
+      out[2] = on ? rgb[3 * cx + 2] : 0.0f;
       out[3] = on ? al[cx] : 0.0f;
     }
   }
