@@ -7,6 +7,9 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/errors.h"
 #include "core/face_triangles.h"
@@ -172,7 +175,8 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
     for (int k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) ++out_start[point(m.face_vertices[k]) + 1];
   }
   for (int v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
-  std::vector<int> out_to(out_start[nv]);
+  // (+ 8 entries of padding, -1: count_edges() reads 8 entries from any start)
+  std::vector<int> out_to(static_cast<size_t>(out_start[nv]) + 8, -1);
   // With weld labels, also the vertices of each outgoing edge (for the seams).
   const bool seams = welded && o.antialias_seams;
   std::vector<int> out_from_vertex(seams ? out_to.size() : 0), out_to_vertex(seams ? out_to.size() : 0);
@@ -189,6 +193,32 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
       }
     }
   }
+  // Edges p->q among p's outgoing ones. Up to 8 (nearly every point) in a
+  // loop of fixed length: the variable trip counts mispredicted at their
+  // exits, about once an edge.
+  auto count_edges = [&](int p, int q) {
+    const int b = out_start[p], len = out_start[p + 1] - b;
+    const int* to = out_to.data() + b;
+    int c = 0;
+    if (len <= 8) {
+#if defined(__SSE2__)
+      // 8 entries in two compares; the first len lanes count
+      const __m128i qv = _mm_set1_epi32(q);
+      const __m128i lo = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(to)), qv);
+      const __m128i hi = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(to + 4)), qv);
+      const int bits = _mm_movemask_ps(_mm_castsi128_ps(lo)) | (_mm_movemask_ps(_mm_castsi128_ps(hi)) << 4);
+      unsigned v = static_cast<unsigned>(bits) & ((1u << len) - 1u);  // (8-bit popcount without a libgcc call)
+      v = v - ((v >> 1) & 0x55u);
+      v = (v & 0x33u) + ((v >> 2) & 0x33u);
+      return static_cast<int>((v + (v >> 4)) & 0x0fu);
+#else
+      for (int j = 0; j < 8; ++j) c += (j < len) & (to[j] == q);
+#endif
+    } else {
+      for (int j = 0; j < len; ++j) c += to[j] == q;
+    }
+    return c;
+  };
   // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
   std::vector<std::vector<RasterSegment>> chunk_segments, chunk_seams;
   const size_t chunk = 16384;
@@ -203,9 +233,7 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
         for (int k = 0; k < n; ++k) {
           const int va = m.face_vertices[b + k], vb = m.face_vertices[b + (k + 1) % n];
           const int pa = point(va), pb = point(vb);
-          int ab = 0, ba = 0;
-          for (int j = out_start[pa]; j < out_start[pa + 1]; ++j) ab += out_to[j] == pb;
-          for (int j = out_start[pb]; j < out_start[pb + 1]; ++j) ba += out_to[j] == pa;
+          const int ab = count_edges(pa, pb), ba = count_edges(pb, pa);
           if (ab == ba) {
             // Interior: a colour seam unless an edge b->a runs through the
             // same two vertices (recorded once, from its lower point).

@@ -28,17 +28,13 @@ using detail::rasterize_tiles;
 
 // Colour sink: sRGB colour and coverage alpha, or (0,0,0,0) where the pixel
 // is not covered or no colour was found.
-template <ColorSpace S>
-void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image& img) {
+// Stream: non-temporal stores (write_color_tile() below).
+template <ColorSpace S, bool Stream>
+void write_color_tile_as(const SrgbEncoder& enc, const TileValues& tv, int W, Image& img) {
   float srgb[3 * 1024 + 1];  // one tile row (tile_size <= 1024), + 1 for the 4-wide loads
 #if defined(__SSE2__)
-  // Pixels are 16 bytes: with the image 16-byte aligned (operator new's
-  // alignment) and larger than the caches (8 MiB), non-temporal stores skip
-  // reading the image's lines into the cache before writing them.
-  const bool stream = (reinterpret_cast<std::uintptr_t>(img.pixels.data()) & 15) == 0 &&
-                      img.pixels.size() * sizeof(float) > (std::size_t{8} << 20);
-  auto store = [stream](float* p, __m128 v) {
-    if (stream)
+  auto store = [](float* p, __m128 v) {
+    if constexpr (Stream)
       _mm_stream_ps(p, v);
     else
       _mm_storeu_ps(p, v);
@@ -133,8 +129,21 @@ void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image
     }
   }
 #if defined(__SSE2__)
-  _mm_sfence();  // (the non-temporal stores are visible before the tile is done)
+  if constexpr (Stream) _mm_sfence();  // (the non-temporal stores are visible before the tile is done)
 #endif
+}
+
+template <ColorSpace S>
+void write_color_tile(const SrgbEncoder& enc, const TileValues& tv, int W, Image& img) {
+#if defined(__SSE2__)
+  // Pixels are 16 bytes: with the image 16-byte aligned (operator new's
+  // alignment) and larger than the caches (8 MiB), non-temporal stores skip
+  // reading the image's lines into the cache before writing them.
+  const bool stream = (reinterpret_cast<std::uintptr_t>(img.pixels.data()) & 15) == 0 &&
+                      img.pixels.size() * sizeof(float) > (std::size_t{8} << 20);
+  if (stream) return write_color_tile_as<S, true>(enc, tv, W, img);
+#endif
+  write_color_tile_as<S, false>(enc, tv, W, img);
 }
 
 // Scanline sink: every pixel of the tile's rows as to_u8 / to_u16 of what
