@@ -221,7 +221,7 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
   };
   // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
   std::vector<std::vector<RasterSegment>> chunk_segments, chunk_seams;
-  const size_t chunk = 16384;
+  const size_t chunk = 4096;  // (segments are concatenated in face order whatever the chunk: 4096 shares a 1080p tessellation's ~22k faces out evenly)
   chunk_segments.resize((nf + chunk - 1) / chunk);
   chunk_seams.resize(chunk_segments.size());
   for_range(threads, chunk_segments.size(), size_t{1}, [&](size_t cb, size_t ce) {
@@ -380,12 +380,22 @@ void CoverageBands::band(int band, std::vector<double>& acc, float* out) const {
     float current = snapped(sum);
     int c = 0;
     for (; c + 4 <= W; c += 4) {  // (acc is left zero for the next band)
+#if defined(__SSE2__)
+      // (the bit test below in two loads and a compare of 16-byte lanes)
+      const __m128i any = _mm_or_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(row + c)),
+                                       _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + c + 2)));
+      if (_mm_movemask_epi8(_mm_cmpeq_epi8(any, _mm_setzero_si128())) == 0xffff) {
+        _mm_storeu_ps(o + c, _mm_set1_ps(current));
+        continue;
+      }
+#else
       std::uint64_t bits[4];
       std::memcpy(bits, row + c, sizeof bits);
       if ((bits[0] | bits[1] | bits[2] | bits[3]) == 0) {  // no edge in these cells: the sum stays
         o[c] = o[c + 1] = o[c + 2] = o[c + 3] = current;
         continue;
       }
+#endif
       for (int k = c; k < c + 4; ++k) {
         sum += row[k];
         row[k] = 0.0;
@@ -432,7 +442,7 @@ RasterBins bin_raster_triangles(const RasterGeometry& s, const RasterOptions& o)
   const int shift = log2_int(T);
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
   const size_t ntri = s.tris.size();
-  const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 16383) / 16384));
+  const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 4095) / 4096));  // (~44k triangles at 1080p: 11 pieces, not 3, for 2 threads)
   const size_t chunk = (ntri + nchunks - 1) / nchunks;
   std::vector<int> counts(nchunks * ntiles, 0);
   // Tile range per triangle (tx0, tx1, ty0, ty1); tx0 = 0xffff: misses the image.

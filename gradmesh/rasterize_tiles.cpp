@@ -25,6 +25,22 @@ using Channels = StaticCount<C>;
 
 }  // namespace
 
+RasterScratch& thread_raster_scratch() {
+  thread_local RasterScratch scratch;
+  return scratch;
+}
+
+void trim_raster_scratch(RasterScratch& sc) {
+  constexpr std::size_t kKeepBytes = std::size_t{8} << 20;  // (a 64-row band of 4096 px: 3 MB)
+  const std::size_t bytes = sc.acc.capacity() * sizeof(double) + sc.alpha.capacity() * sizeof(float) +
+                            sc.tv.val.capacity() * sizeof(float) + sc.tv.owner.capacity() +
+                            sc.tv.best.capacity() * sizeof(double);
+  if (bytes <= kKeepBytes) return;
+  const bool busy = sc.busy;
+  sc = RasterScratch{};
+  sc.busy = busy;
+}
+
 template <int C>
 std::vector<float> vertex_values(const RasterMesh& m, const RasterGeometry& g, const RasterOptions& o) {
   const int n = Channels<C>::get(m.channels);
@@ -303,8 +319,7 @@ struct Plane {
         _mm_storeu_ps(o + 8, blend(_mm_loadu_ps(o + 8), _mm_add_ps(b2, _mm_mul_ps(s2, d2)), _mm_load_si128(m + 2)));
         std::uint32_t own4;
         std::memcpy(&own4, own + (c0 - col0), 4);
-        const std::uint32_t mb = kTailOwnerMask[count];
-        own4 = (own4 & ~mb) | (0x01010101u & mb);
+        own4 |= 0x01010101u & kTailOwnerMask[count];  // (shade_tile's flags are 0 or 1)
         std::memcpy(own + (c0 - col0), &own4, 4);
       };
       const int len = c1 - c0 + 1;

@@ -457,11 +457,19 @@ int bench_main(int argc, char** argv) {
     Mesh m = patch_grid();
     RenderOptions o = patch_grid_options();
     o.refine.threads = std::getenv("SURF2D_BENCH_THREADS") ? std::atoi(std::getenv("SURF2D_BENCH_THREADS")) : 1;
+    // SURF2D_BENCH_INTO=1: render_into() one reused image (the target's call) instead of render()
+    const bool into = std::getenv("SURF2D_BENCH_INTO") != nullptr;
+    Image reused;
     const double c0 = cpu_seconds(), t0 = now_seconds();
     const int n = 20;
-    for (int k = 0; k < n; ++k) render(m, o);
-    std::printf("%s: %.1f ms cpu, %.1f ms wall per render (%d threads)\n", only.c_str(),
-                1e3 * (cpu_seconds() - c0) / n, 1e3 * (now_seconds() - t0) / n, o.refine.threads);
+    for (int k = 0; k < n; ++k) {
+      if (into)
+        render_into(m, Edits{}, o, reused);
+      else
+        render(m, o);
+    }
+    std::printf("%s: %.1f ms cpu, %.1f ms wall per %s (%d threads)\n", only.c_str(), 1e3 * (cpu_seconds() - c0) / n,
+                1e3 * (now_seconds() - t0) / n, into ? "render_into" : "render", o.refine.threads);
     // The tessellation's rates (what the rasteriser gets).
     const RenderPlan plan = plan_render(m, o);
     RefineOptions ro = o.refine;

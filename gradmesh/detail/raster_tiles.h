@@ -13,10 +13,9 @@
 // count, read at run time).
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <vector>
-
-#include <tbb/enumerable_thread_specific.h>
 
 #include "core/fill_vector.h"
 #include "core/parallel.h"
@@ -62,6 +61,53 @@ SURF2D_RASTER_TILES_EXTERN(3)
 SURF2D_RASTER_TILES_EXTERN(4)
 #undef SURF2D_RASTER_TILES_EXTERN
 
+// The band loop's scratch (rasterize_tiles()): the band's coverage
+// accumulator (CoverageBands::band(): all zero between uses), its coverage
+// rows (written in full by band() before they are read, so never cleared)
+// and the tile buffers. Kept per thread between calls: allocated per call,
+// the 1.5 MB of a 1920-pixel band were zeroed and paged in again on every
+// render (~10% of a 1080p frame's CPU).
+struct RasterScratch {
+  TileValues tv;
+  std::vector<double> acc;
+  FillVector<float> alpha;
+  bool busy = false;  ///< leased (ScratchLease)
+};
+/// This thread's scratch (thread_local).
+RasterScratch& thread_raster_scratch();
+/// Frees the memory of a scratch that holds more than a few MB (a very wide
+/// image's), so that no thread keeps it after the render.
+void trim_raster_scratch(RasterScratch& scratch);
+
+/// The calling thread's scratch while the lease lives; a fresh one when that
+/// is already leased (a sink whose parallel work let this thread take up
+/// another band of a rasteriser loop). A lease ended by an exception
+/// frees the scratch (its accumulator may not be zero).
+class ScratchLease {
+ public:
+  ScratchLease() : tls_(thread_raster_scratch()), exceptions_(std::uncaught_exceptions()) {
+    if (tls_.busy) {
+      own_ = std::make_unique<RasterScratch>();
+    } else {
+      tls_.busy = true;
+    }
+  }
+  ~ScratchLease() {
+    if (own_) return;
+    if (std::uncaught_exceptions() > exceptions_) tls_ = RasterScratch{};
+    trim_raster_scratch(tls_);
+    tls_.busy = false;
+  }
+  ScratchLease(const ScratchLease&) = delete;
+  ScratchLease& operator=(const ScratchLease&) = delete;
+  RasterScratch& get() { return own_ ? *own_ : tls_; }
+
+ private:
+  RasterScratch& tls_;
+  int exceptions_;
+  std::unique_ptr<RasterScratch> own_;
+};
+
 // Runs the phases and hands each shaded tile to sink(tile_values): per band
 // of tile_size rows its coverage, then its tiles from left to right; with a
 // window only the bands and tiles that meet it, whole (so that each of its
@@ -81,21 +127,11 @@ void rasterize_tiles(const RasterMesh& mesh, const RasterOptions& o, const Sink&
   const int by0 = all ? 0 : o.window.y0 / T, by1 = all ? bins.tiles_y : (o.window.y1 + T - 1) / T;
   const size_t ntiles = static_cast<size_t>(bx1 - bx0) * (by1 - by0);
   ProgressStage progress("rasterising", static_cast<long long>(ntiles));  // (core/progress.h)
-  // Scratch per thread, not per piece of the loop: the band's coverage
-  // accumulator (1 MB at 1920 px, left zero by band()) and rows were zeroed
-  // and paged in again for every piece TBB cut (one a band or two).
-  // band() writes every float of `alpha`, so it starts unwritten.
-  struct Scratch {
-    TileValues tv;
-    std::vector<double> acc;
-    FillVector<float> alpha;
-  };
-  tbb::enumerable_thread_specific<Scratch> scratch;
   for_range(o.threads, size_t(by1 - by0), size_t{1}, [&](size_t b, size_t e) {
-    Scratch& sc = scratch.local();
-    TileValues& tv = sc.tv;
-    std::vector<double>& acc = sc.acc;
-    FillVector<float>& alpha = sc.alpha;
+    ScratchLease lease;
+    TileValues& tv = lease.get().tv;
+    std::vector<double>& acc = lease.get().acc;
+    FillVector<float>& alpha = lease.get().alpha;
     alpha.resize(static_cast<size_t>(o.tile_size) * o.width);
     for (size_t k = b; k < e; ++k) {
       const int band = by0 + static_cast<int>(k);
