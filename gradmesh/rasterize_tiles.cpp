@@ -170,8 +170,26 @@ struct RowSpans {
     // and within [-kFar, kFar], so the other edges' stand-ins change nothing)
     const __m128d l = _mm_max_pd(_mm_min_pd(t01, lo01), _mm_min_pd(t2, lo2x));
     const __m128d h = _mm_min_pd(_mm_max_pd(t01, hi01), _mm_max_pd(t2, hi2x));
-    const double lo = _mm_cvtsd_f64(_mm_max_sd(l, _mm_unpackhi_pd(l, l)));
-    const double hi = _mm_cvtsd_f64(_mm_min_sd(h, _mm_unpackhi_pd(h, h)));
+    const __m128d lohi = _mm_unpacklo_pd(_mm_max_sd(l, _mm_unpackhi_pd(l, l)), _mm_min_sd(h, _mm_unpackhi_pd(h, h)));
+    if (empty) return {1, 0, 1, 0};
+    // The bounds below for (lo, hi) in two lanes: near_ceil(lo - kMargin -
+    // 1/2) as -near_floor of its negation, and near_floor(hi + kMargin -
+    // 1/2) (x + 2^30 lies in (0, 2^31): a 32-bit truncation is the same),
+    // then the certain columns.
+    const __m128d sign0 = _mm_setr_pd(-0.0, 0.0);
+    __m128d x = _mm_xor_pd(_mm_sub_pd(_mm_add_pd(lohi, _mm_setr_pd(-kMargin, kMargin)), _mm_set1_pd(0.5)), sign0);
+    x = _mm_max_pd(x, _mm_setr_pd(-(c1 + 1.0), c0 - 1.0));
+    x = _mm_min_pd(x, _mm_setr_pd(-static_cast<double>(c0), static_cast<double>(c1)));
+    const __m128i f = _mm_sub_epi32(_mm_cvttpd_epi32(_mm_add_pd(x, _mm_set1_pd(1073741824.0))), _mm_set1_epi32(1073741824));
+    Span s;
+    s.olo = -_mm_cvtsi128_si32(f);
+    s.ohi = _mm_cvtsi128_si32(_mm_shuffle_epi32(f, _MM_SHUFFLE(1, 1, 1, 1)));
+    // (olo + 1/2 < lo + kMargin, hi - kMargin < ohi + 1/2)
+    const __m128d centre = _mm_add_pd(_mm_xor_pd(_mm_cvtepi32_pd(f), sign0), _mm_set1_pd(0.5));
+    const __m128d inner = _mm_add_pd(lohi, _mm_setr_pd(kMargin, -kMargin));
+    const int certain = _mm_movemask_pd(_mm_cmplt_pd(_mm_move_sd(inner, centre), _mm_move_sd(centre, inner)));
+    s.ilo = s.olo + (certain & 1);
+    s.ihi = s.ohi - ((certain >> 1) & 1);
 #else
   [[gnu::always_inline]] Span at(const double rb[3], int c0, int c1) const {
     double lo = -kFar, hi = kFar;
@@ -187,7 +205,6 @@ struct RowSpans {
       lo = tl > lo ? tl : lo;
       hi = th < hi ? th : hi;
     }
-#endif
     if (empty) return {1, 0, 1, 0};
     // Centre x = col + 1/2.
     Span s;
@@ -197,6 +214,7 @@ struct RowSpans {
     // next one always is (kMargin < 1/2). Likewise the last.
     s.ilo = s.olo + (s.olo + 0.5 < lo + kMargin);
     s.ihi = s.ohi - (s.ohi + 0.5 > hi - kMargin);
+#endif
     const bool none = s.ilo > s.ihi;  // (selects: this is unpredictable on short rows)
     s.ilo = none ? s.ohi + 1 : s.ilo;
     s.ihi = none ? s.ohi : s.ihi;
