@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 
 #include "core/color.h"
 #include "core/errors.h"
@@ -248,6 +249,64 @@ TEST(Rasterize, SerialEqualsParallelBitForBit) {
   o.tile_size = 64;
   const Image d = rasterize(m, o);
   EXPECT_EQ(0, std::memcmp(a.pixels.data(), d.pixels.data(), a.pixels.size() * sizeof(float)));
+}
+
+// The band loop's scratch is kept per thread between calls
+// (detail/raster_tiles.h): whatever ran before on the thread -- another
+// size and tile size, a render from inside a sink (the scratch is in use
+// then), a sink that threw halfway -- the pixels stay the same.
+TEST(Rasterize, ScratchKeptBetweenCallsChangesNoPixel) {
+  const RefinedMesh m = perturbed_grid(60, 7);
+  RasterOptions o;
+  o.view = default_view(m);
+  o.width = 331, o.height = 257;
+  o.tile_size = 16;
+  o.threads = 1;
+  const Image a = rasterize(m, o);
+  auto same = [&](const Image& b) {
+    return b.pixels.size() == a.pixels.size() &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
+  };
+  RasterOptions wide = o;
+  wide.width = 977, wide.height = 100, wide.tile_size = 64;
+  const Image w = rasterize(m, wide);
+  EXPECT_GT(w.at(500, 50)[3], 0.0f);
+  EXPECT_TRUE(same(rasterize(m, o)));
+
+  // A render inside a sink, while this thread's scratch is in use.
+  // The outer render's tiles are checked against rasterize_channels() too.
+  const RasterMesh rm = raster_mesh(m);
+  const ChannelImage ref = rasterize_channels(rm, wide);
+  int tiles = 0, nested_same = 0;
+  long long checked = 0, wrong = 0;
+  rasterize_channel_tiles(rm, wide, [&](const ChannelTile& t) {
+    if (tiles++ % 5 == 0) nested_same += same(rasterize(m, o)) ? 1 : -1000;
+    for (int r = 0; r < t.h && t.y0 + r < wide.height; ++r)
+      for (int c = 0; c < t.w && t.x0 + c < wide.width; ++c) {
+        const float cov = t.coverage[r * t.coverage_stride + c];
+        const bool drawn = t.drawn[r * t.w + c] != 0 && cov > 0;
+        ++checked;
+        if (cov != ref.coverage_at(t.x0 + c, t.y0 + r)) ++wrong;
+        if (drawn && std::memcmp(t.values + (r * t.w + c) * 3, ref.pixel(t.x0 + c, t.y0 + r), 3 * sizeof(float)) != 0)
+          ++wrong;
+      }
+  });
+  EXPECT_GT(tiles, 0);
+  EXPECT_EQ(nested_same, (tiles + 4) / 5);
+  EXPECT_EQ(checked, static_cast<long long>(wide.width) * wide.height);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_TRUE(same(rasterize(m, o)));
+
+  // A sink that throws after the first tile (the band's coverage was taken).
+  EXPECT_THROW(rasterize_channel_tiles(rm, wide, [](const ChannelTile&) { throw std::runtime_error("stop"); }),
+               std::runtime_error);
+  EXPECT_TRUE(same(rasterize(m, o)));
+  const ChannelImage c1 = rasterize_channels(rm, o);
+  RasterOptions two = o;
+  two.threads = 2;
+  const ChannelImage c2 = rasterize_channels(rm, two);
+  EXPECT_EQ(c1.values, c2.values);
+  EXPECT_EQ(c1.coverage, c2.coverage);
 }
 
 TEST(Rasterize, InteriorOfTriangulatedMeshHasNoCracks) {
