@@ -221,7 +221,9 @@ RasterGeometry build_raster_geometry(const RasterMesh& m, const RasterOptions& o
   };
   // Per face edge a->b: net multiplicity #(a->b) - #(b->a).
   std::vector<std::vector<RasterSegment>> chunk_segments, chunk_seams;
-  const size_t chunk = 4096;  // (segments are concatenated in face order whatever the chunk: 4096 shares a 1080p tessellation's ~22k faces out evenly)
+  // (segments are concatenated in face order whatever the chunk; 4096 shares
+  // a 1080p tessellation's ~22k faces out evenly on 2 threads)
+  const size_t chunk = 4096;
   chunk_segments.resize((nf + chunk - 1) / chunk);
   chunk_seams.resize(chunk_segments.size());
   for_range(threads, chunk_segments.size(), size_t{1}, [&](size_t cb, size_t ce) {
@@ -442,7 +444,8 @@ RasterBins bin_raster_triangles(const RasterGeometry& s, const RasterOptions& o)
   const int shift = log2_int(T);
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
   const size_t ntri = s.tris.size();
-  const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 4095) / 4096));  // (~44k triangles at 1080p: 11 pieces, not 3, for 2 threads)
+  // (~44k triangles at 1080p: 11 pieces, not 3, for 2 threads)
+  const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 4095) / 4096));
   const size_t chunk = (ntri + nchunks - 1) / nchunks;
   std::vector<int> counts(nchunks * ntiles, 0);
   // Tile range per triangle (tx0, tx1, ty0, ty1); tx0 = 0xffff: misses the image.

@@ -148,7 +148,8 @@ struct RowSpans {
     lo01 = _mm_setr_pd(lo_cap[0], lo_cap[1]), lo2x = _mm_setr_pd(lo_cap[2], -kFar);
     hi01 = _mm_setr_pd(hi_cap[0], hi_cap[1]), hi2x = _mm_setr_pd(hi_cap[2], kFar);
     auto mask = [](bool f) { return f ? ~std::uint64_t{0} : std::uint64_t{0}; };
-    flat01 = _mm_castsi128_pd(_mm_set_epi64x(static_cast<long long>(mask(flat[1])), static_cast<long long>(mask(flat[0]))));
+    flat01 = _mm_castsi128_pd(
+        _mm_set_epi64x(static_cast<long long>(mask(flat[1])), static_cast<long long>(mask(flat[0]))));
     flat2x = _mm_castsi128_pd(_mm_set_epi64x(0, static_cast<long long>(mask(flat[2]))));
 #endif
   }
@@ -162,7 +163,8 @@ struct RowSpans {
     // The loop below in two lanes, the same operations per edge (maxpd /
     // minpd are its selects, NaN included: -rb * inv_a == rb * -inv_a).
     const __m128d far = _mm_set1_pd(kFar), nfar = _mm_set1_pd(-kFar), zero = _mm_setzero_pd();
-    const __m128d e01 = _mm_and_pd(flat01, _mm_cmpnge_pd(rb01, zero)), e2 = _mm_and_pd(flat2x, _mm_cmpnge_pd(rb2x, zero));
+    const __m128d e01 = _mm_and_pd(flat01, _mm_cmpnge_pd(rb01, zero));
+    const __m128d e2 = _mm_and_pd(flat2x, _mm_cmpnge_pd(rb2x, zero));
     const bool empty = _mm_movemask_pd(_mm_or_pd(e01, e2)) != 0;  // w = rb exactly on the whole row
     const __m128d t01 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb01, nia01), nfar), far);
     const __m128d t2 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb2x, nia2x), nfar), far);
@@ -180,7 +182,8 @@ struct RowSpans {
     __m128d x = _mm_xor_pd(_mm_sub_pd(_mm_add_pd(lohi, _mm_setr_pd(-kMargin, kMargin)), _mm_set1_pd(0.5)), sign0);
     x = _mm_max_pd(x, _mm_setr_pd(-(c1 + 1.0), c0 - 1.0));
     x = _mm_min_pd(x, _mm_setr_pd(-static_cast<double>(c0), static_cast<double>(c1)));
-    const __m128i f = _mm_sub_epi32(_mm_cvttpd_epi32(_mm_add_pd(x, _mm_set1_pd(1073741824.0))), _mm_set1_epi32(1073741824));
+    const __m128i f =
+        _mm_sub_epi32(_mm_cvttpd_epi32(_mm_add_pd(x, _mm_set1_pd(1073741824.0))), _mm_set1_epi32(1073741824));
     Span s;
     s.olo = -_mm_cvtsi128_si32(f);
     s.ohi = _mm_cvtsi128_si32(_mm_shuffle_epi32(f, _MM_SHUFFLE(1, 1, 1, 1)));

@@ -64,9 +64,10 @@ SURF2D_RASTER_TILES_EXTERN(4)
 // The band loop's scratch (rasterize_tiles()): the band's coverage
 // accumulator (CoverageBands::band(): all zero between uses), its coverage
 // rows (written in full by band() before they are read, so never cleared)
-// and the tile buffers. Kept per thread between calls: allocated per call,
-// the 1.5 MB of a 1920-pixel band were zeroed and paged in again on every
-// render (~10% of a 1080p frame's CPU).
+// and the tile buffers. Kept per thread between calls: allocated per piece
+// of the loop, the 1.5 MB of a 1920-pixel band were zeroed and often paged
+// in again on every render (in a loop of 1080p render_into() calls, 12% of
+// the CPU in page faults and 8.5% in memset; bench/README.md, scan14).
 struct RasterScratch {
   TileValues tv;
   std::vector<double> acc;
