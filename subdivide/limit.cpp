@@ -196,7 +196,7 @@ namespace {
 // The limit of one vertex (shared by apply_limit and apply_limit_subset so
 // both produce the same bits). acc and cen hold `width` doubles of scratch.
 // W > 0: the width is W, known at compile time (the shading surfaces' 3 and
-// 6 channels): the same operations in the same order as W = 0 (any width),
+// 6 channels, the vector export's 5: xy + colour): the same operations in the same order as W = 0 (any width),
 // only without the loop overhead and the scratch in memory.
 template <int W>
 void limit_vertex(const Level& L, CornerRule corner_rule, int v, const double* src, int ss, double* dst, int ds,
@@ -249,6 +249,7 @@ template <class F>
 void with_limit_width(int width, F&& f) {
   switch (width) {
     case 3: f(std::integral_constant<int, 3>{}); break;
+    case 5: f(std::integral_constant<int, 5>{}); break;
     case 6: f(std::integral_constant<int, 6>{}); break;
     default: f(std::integral_constant<int, 0>{}); break;
   }

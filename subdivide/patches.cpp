@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/fill_vector.h"
 #include "core/parallel.h"
 #include "subdivide/detail/neighbourhood.h"
 #include "subdivide/evaluate.h"
@@ -363,8 +364,20 @@ std::vector<double> sample_limit(const Level& L, CornerRule corner_rule, const d
     tracks.swap(nt);
     owned = std::move(child);
   }
-  std::vector<double> lim(cur.size());
-  apply_limit(owned, corner_rule, cur.data(), width, lim.data(), width, width, true);
+  // The limit only at the tracked faces' corners (the samples), with the
+  // same per-vertex arithmetic as apply_limit() (so the same bits): 10k
+  // irregular mesh, 0.6 M of the 3.4 M vertices of the refined neighbourhoods.
+  std::vector<std::uint8_t> wanted(static_cast<size_t>(owned.num_vertices), 0);
+  std::vector<int> corners;
+  corners.reserve(tracks.size() * 2);
+  for (const Track& tr : tracks)
+    for (int v : owned.face(tr.face))
+      if (!wanted[v]) {
+        wanted[v] = 1;
+        corners.push_back(v);
+      }
+  FillVector<double> lim(cur.size());  // (only the rows of `corners` are written and read)
+  apply_limit_subset(owned, corner_rule, corners, cur.data(), width, lim.data(), width, width, 1);
   const double scale = g - 1;
   static constexpr double cx[4] = {0, 1, 1, 0}, cy[4] = {0, 0, 1, 1};
   for (const Track& tr : tracks) {
