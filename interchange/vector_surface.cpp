@@ -428,33 +428,25 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   }
 
   // --- 4. Canonical edge splits and the output lattice. ---------------------
-  // Points of the edges that a written face side or the outline reads: every
-  // edge but those between children of coarse faces (a coarse face writes
-  // its own sides; its children's edges are all interior).
-  auto edge_read = [&](int e) {
-    const int f0 = level.edge_faces[2 * e], f1 = level.edge_faces[2 * e + 1];
-    return f1 < 0 || coarse_of[f0] < 0 || coarse_of[f1] < 0;
-  };
-  std::vector<long long> edge_off(ne + 1, 0);
-  for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + (edge_read(e) ? 3LL * count[uf.find(e)] + 1 : 0);
-  FillVector<double> edge_pts(static_cast<size_t>(edge_off[ne]) * W);  // (every point written below, in parallel)
-  for_range(opt.threads, ne, 2048, [&](int e0, int e1) {
+  // The points of edge e split into count pieces, from its first face's
+  // patch side, in edge order (edge_verts[2e] -> edge_verts[2e + 1]): each
+  // face side and the outline read them from here, so the two faces of an
+  // edge get the same bits. (Computed where they are read, not stored: 83 MB
+  // on the 10k-face irregular mesh.)
+  auto edge_points = [&](int e, double* out_pts) {
     double curve[4 * W];
-    for (int e = e0; e < e1; ++e) {
-      if (edge_off[e + 1] == edge_off[e]) continue;  // (not read)
-      const int f = level.edge_faces[2 * e];
-      const int base = level.face_offsets[f];
-      int i = 0;
-      while (level.face_edges[base + i] != e) ++i;
-      const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
-      for (int k = 0; k < 4; ++k) {
-        const int kk = forward ? k : 3 - k;
-        const double* src = patches.point(f, kEdgeR[i][kk], kEdgeC[i][kk]);
-        std::copy(src, src + W, curve + k * W);
-      }
-      split_cubic(curve, W, W, count[uf.find(e)], edge_pts.data() + static_cast<size_t>(edge_off[e]) * W);
+    const int f = level.edge_faces[2 * e];
+    const int base = level.face_offsets[f];
+    int i = 0;
+    while (level.face_edges[base + i] != e) ++i;
+    const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
+    for (int k = 0; k < 4; ++k) {
+      const int kk = forward ? k : 3 - k;
+      const double* src = patches.point(f, kEdgeR[i][kk], kEdgeC[i][kk]);
+      std::copy(src, src + W, curve + k * W);
     }
-  });
+    split_cubic(curve, W, W, count[uf.find(e)], out_pts);
+  };
   std::vector<long long> patch_off(nf + 1, 0);
   for (int f = 0; f < nf; ++f) patch_off[f + 1] = patch_off[f] + static_cast<long long>(a_of[f]) * b_of[f];
   VectorSurface out;
@@ -464,7 +456,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   ProgressStage lattice_progress("writing " + std::to_string(patch_off[nf]) + " patches", nf);
   for_range(opt.threads, nf, 256, [&](int f0, int f1) {
     lattice_progress.add(f1 - f0);
-    std::vector<double> rows, lat;
+    std::vector<double> rows, lat, side_pts;
     std::vector<Color3> corner_rgb;
     for (int f = f0; f < f1; ++f) {
       if (absorbed(f)) continue;
@@ -480,7 +472,9 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
         const int n = (i % 2 == 0) ? a : b;
         const int len = 3 * n + 1;
-        const double* ep = edge_pts.data() + static_cast<size_t>(edge_off[e]) * W;
+        side_pts.resize(static_cast<size_t>(len) * W);
+        edge_points(e, side_pts.data());
+        const double* ep = side_pts.data();
         for (int k = 0; k < len; ++k) {
           const double* src = ep + static_cast<size_t>(forward ? k : len - 1 - k) * W;
           double* dst = i == 0 ? at(0, k) : i == 1 ? at(k, 3 * a) : i == 2 ? at(3 * b, 3 * a - k) : at(3 * b - k, 0);
@@ -568,11 +562,14 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       if (!level.is_boundary_edge(e0) || used[e0]) continue;
       std::vector<Vec2> loop;
       std::vector<Color3> colors;
+      std::vector<double> ep_v;
       int e = e0;
       while (e >= 0 && !used[e]) {
         used[e] = 1;
-        const int len = static_cast<int>(edge_off[e + 1] - edge_off[e]);
-        const double* ep = edge_pts.data() + static_cast<size_t>(edge_off[e]) * W;
+        const int len = 3 * count[uf.find(e)] + 1;
+        ep_v.resize(static_cast<size_t>(len) * W);
+        edge_points(e, ep_v.data());
+        const double* ep = ep_v.data();
         for (int k = loop.empty() ? 0 : 1; k < len; ++k) {
           const double* q = ep + static_cast<size_t>(forward_of[e] ? k : len - 1 - k) * W;
           loop.push_back({q[0], q[1]});
