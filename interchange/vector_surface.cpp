@@ -163,7 +163,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       if (coarse_of[f] < 0) estimate(f, scratch);
   });
   std::vector<int> count(ne, 1);
-  std::vector<FaceErrors> ferr(nf);
+  FillVector<FaceErrors> ferr(nf);  // (FillVector: huge pages for the large per-face arrays, core/fill_vector.h)
   std::vector<int> a_of(nf, 0), b_of(nf, 0);
   std::vector<std::uint8_t> dirty(nf, 1), split_changed(nf, 1);
   bool met_color = false;
@@ -177,10 +177,10 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   // the corners are checked like every other point. One value per lattice
   // corner, so neighbouring patches keep identical corner colours.
   const int nlv = level.num_vertices;
-  std::vector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
-  std::vector<std::vector<double>> exact_rgb(minimax ? nf : 0), residual(minimax ? nf : 0),
+  FillVector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
+  FillVector<std::vector<double>> exact_rgb(minimax ? nf : 0), residual(minimax ? nf : 0),
       corner_used(minimax ? nf : 0);
-  std::vector<double> delta;  // 3 per lattice corner (the colour itself where forced)
+  FillVector<double> delta;  // 3 per lattice corner (the colour itself where forced)
   std::vector<std::uint8_t> forced;  // per lattice corner: a split point on a coarse face's side
   auto corner_id = [&](int f, int i, int j) -> long long {
     const int a = a_of[f], b = b_of[f], base = level.face_offsets[f];
