@@ -243,8 +243,7 @@ void repar(const double q[4], double t0, double t1, double out[4]) {
 
 }  // namespace
 
-void add_t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, TensorPatches& underlay) {
-  if (t_sides == 0) return;
+void t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, double* xy_out, float* rgb_out) {
   const double* xy = patches.xy.data() + 32 * p;
   auto pt = [&](int r, int c) { return Vec2{xy[2 * (4 * r + c)], xy[2 * (4 * r + c) + 1]}; };
   // The centre of the patch (its (1/2, 1/2) point).
@@ -295,14 +294,14 @@ void add_t_junction_underlay(const TensorPatches& patches, long long p, unsigned
   }
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c)
-      for (int ch = 0; ch < 2; ++ch) underlay.xy.push_back(out[r][c][ch]);
+      for (int ch = 0; ch < 2; ++ch) *xy_out++ = out[r][c][ch];
   // Corner colours: the coarse patch's bilinear colour at the extended corners.
   const float* rgb = patches.rgb.data() + 12 * p;
   const double cu[4] = {u0, u1, u1, u0}, cv[4] = {v0, v0, v1, v1};
   for (int k = 0; k < 4; ++k)
     for (int ch = 0; ch < 3; ++ch) {
       const double a = rgb[ch] * (1 - cu[k]) + rgb[3 + ch] * cu[k], b = rgb[9 + ch] * (1 - cu[k]) + rgb[6 + ch] * cu[k];
-      underlay.rgb.push_back(static_cast<float>(std::clamp(a * (1 - cv[k]) + b * cv[k], 0.0, 1.0)));
+      *rgb_out++ = static_cast<float>(std::clamp(a * (1 - cv[k]) + b * cv[k], 0.0, 1.0));
     }
 }
 

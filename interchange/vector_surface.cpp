@@ -516,32 +516,68 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         }
     }
   });
-  for (int m = 0; m < coarse.size(); ++m) {  // (serial, in order: the same bits whatever the threads)
+  // The underlay: one extended copy of each coarse face beside fine faces,
+  // in coarse-face order (each written in parallel into its own slot).
+  std::vector<unsigned> t_sides_of(coarse.size(), 0);
+  std::vector<long long> under_off(coarse.size() + 1, 0);
+  for (int m = 0; m < coarse.size(); ++m) {
     const int c0 = coarse.first_child[m];
-    if (coarse_of[c0] != m) continue;
-    unsigned t_sides = 0;
-    for (int side = 0; side < 4; ++side) {
-      const int g = across(c0 + side, 0);
-      if (g >= 0 && coarse_of[g] < 0) t_sides |= 1u << side;
-    }
-    add_t_junction_underlay(out.patches, patch_off[c0], t_sides, out.underlay);
+    if (coarse_of[c0] == m)
+      for (int side = 0; side < 4; ++side) {
+        const int g = across(c0 + side, 0);
+        if (g >= 0 && coarse_of[g] < 0) t_sides_of[m] |= 1u << side;
+      }
+    under_off[m + 1] = under_off[m] + (t_sides_of[m] != 0);
   }
+  out.underlay.xy.resize(static_cast<size_t>(under_off[coarse.size()]) * 32);
+  out.underlay.rgb.resize(static_cast<size_t>(under_off[coarse.size()]) * 12);
+  for_range(opt.threads, coarse.size(), 512, [&](int m0, int m1) {
+    for (int m = m0; m < m1; ++m)
+      if (t_sides_of[m])
+        t_junction_underlay(out.patches, patch_off[coarse.first_child[m]], t_sides_of[m],
+                            out.underlay.xy.data() + 32 * under_off[m], out.underlay.rgb.data() + 12 * under_off[m]);
+  });
   out.faces.resize(nf);
-  for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
-  out.neighbors.assign(nf, {-1, -1, -1, -1});
-  for (int f = 0; f < nf; ++f) {
-    const int base = level.face_offsets[f];
-    for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
-      const int e = level.face_edges[base + i];
-      if (level.is_boundary_edge(e) || (fvar && seam[e])) continue;
-      const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
-      if (coarse_of[g] >= 0) continue;  // (a T-junction side: no SVG grid spans it)
-      const int gb = level.face_offsets[g];
-      for (int t = 0; t < 4; ++t)
-        if (level.face_edges[gb + t] == e && (g != f || t != i)) out.neighbors[f][i] = 4 * g + t;
+  out.neighbors.resize(nf);
+  for_range(opt.threads, nf, 4096, [&](int f0, int f1) {  // (each face writes its own entries)
+    for (int f = f0; f < f1; ++f) {
+      out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
+      out.neighbors[f] = {-1, -1, -1, -1};
+      const int base = level.face_offsets[f];
+      for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
+        const int e = level.face_edges[base + i];
+        if (level.is_boundary_edge(e) || (fvar && seam[e])) continue;
+        const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
+        if (coarse_of[g] >= 0) continue;  // (a T-junction side: no SVG grid spans it)
+        const int gb = level.face_offsets[g];
+        for (int t = 0; t < 4; ++t)
+          if (level.face_edges[gb + t] == e && (g != f || t != i)) out.neighbors[f][i] = 4 * g + t;
+      }
     }
+  });
+  // Bounds of every control point: per fixed block of patches (whatever the
+  // threads), then the blocks in order; min / max pick the same values in
+  // any grouping, so this is the serial fold's box.
+  {
+    const long long np = out.patches.size(), block = 8192, nb = (np + block - 1) / block;
+    std::vector<Box2> boxes(static_cast<size_t>(nb));
+    for_range(opt.threads, nb, 1LL, [&](long long b0, long long b1) {
+      for (long long b = b0; b < b1; ++b)
+        for (long long i = 32 * b * block; i < 32 * std::min(np, (b + 1) * block); i += 2)
+          boxes[b].add({out.patches.xy[i], out.patches.xy[i + 1]});
+    });
+    for (const Box2& bx : boxes)
+      if (!bx.empty()) {
+        if (out.bounds.empty()) {
+          out.bounds = bx;
+        } else {
+          out.bounds.x0 = std::fmin(out.bounds.x0, bx.x0);
+          out.bounds.y0 = std::fmin(out.bounds.y0, bx.y0);
+          out.bounds.x1 = std::fmax(out.bounds.x1, bx.x1);
+          out.bounds.y1 = std::fmax(out.bounds.y1, bx.y1);
+        }
+      }
   }
-  for (size_t i = 0; i + 1 < out.patches.xy.size(); i += 2) out.bounds.add({out.patches.xy[i], out.patches.xy[i + 1]});
 
   // --- 5. Outline: boundary edges chained into loops. -----------------------
   {

@@ -255,10 +255,11 @@ struct CoarseFaces {
 CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule, const BezierPatches& fine,
                               const ColorSpaceOps& ops, double allowed, int threads);
 
-/// Appends to `underlay` coarse patch p of `patches` extended beyond its
-/// T-junction sides (bit s of t_sides: side s), by an eps from each side's
-/// curvature, with its bilinear colours there (VectorSurface::underlay).
-void add_t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, TensorPatches& underlay);
+/// Coarse patch p of `patches` extended beyond its T-junction sides (bit s
+/// of t_sides, not 0: side s), by an eps from each side's curvature, with its
+/// bilinear colours there (VectorSurface::underlay): 32 coordinates into
+/// xy_out, 12 colour values into rgb_out.
+void t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, double* xy_out, float* rgb_out);
 
 PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                            const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
