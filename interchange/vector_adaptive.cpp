@@ -185,42 +185,46 @@ CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule,
       keep[t] = e.max() <= allowed;
     }
   });
+  std::vector<int> kept;  // per coarse face m: its candidate
   for (size_t t = 0; t < cand.size(); ++t) {
     if (!keep[t]) continue;
     const int m = static_cast<int>(out.parents.size());
     const int first_child = P.face_offsets[cand[t]];
     out.parents.push_back(cand[t]);
     out.first_child.push_back(first_child);
+    kept.push_back(static_cast<int>(t));
     for (int i = 0; i < 4; ++i) out.parent_of[first_child + i] = m;
   }
   out.patches.width = W;
   out.patches.points.resize(out.parents.size() * 16 * W);
   out.patches.exact.assign(out.parents.size(), 1);
-  for (size_t t = 0, m = 0; t < cand.size(); ++t)
-    if (keep[t]) {
-      std::copy(coarse.point(static_cast<int>(t), 0, 0), coarse.point(static_cast<int>(t), 0, 0) + 16 * W,
-                out.patches.point(static_cast<int>(m), 0, 0));
-      ++m;
-    }
-  // A side shared by two coarse faces: the later face takes the earlier
-  // one's points (the same cubic, now the same bits; corners already are).
   std::vector<int> coarse_index(P.num_faces(), -1);
   for (int m = 0; m < out.size(); ++m) coarse_index[out.parents[m]] = m;
-  for (int m = 0; m < out.size(); ++m) {
-    const int p = out.parents[m], b = P.face_offsets[p];
-    for (int i = 0; i < 4; ++i) {
-      const int e = P.face_edges[b + i];
-      const int g = P.edge_faces[2 * e] == p ? P.edge_faces[2 * e + 1] : P.edge_faces[2 * e];
-      const int mg = g >= 0 ? coarse_index[g] : -1;
-      if (mg < 0 || mg > m) continue;
-      int t = 0;
-      while (P.face_edges[P.face_offsets[g] + t] != e) ++t;
-      for (int k = 1; k < 3; ++k) {
-        const double* src = out.patches.point(mg, kEdgeR[t][3 - k], kEdgeC[t][3 - k]);
-        std::copy(src, src + W, out.patches.point(m, kEdgeR[i][k], kEdgeC[i][k]));
+  // A side shared by two coarse faces: the later face takes the earlier
+  // one's points (the same cubic, now the same bits; corners already are).
+  // The earlier face's points on that side are its own (only a side shared
+  // with a still earlier face is overwritten), so the faces run in parallel.
+  for_range(threads, out.size(), 256, [&](int m0, int m1) {
+    for (int m = m0; m < m1; ++m)
+      std::copy(coarse.point(kept[m], 0, 0), coarse.point(kept[m], 0, 0) + 16 * W, out.patches.point(m, 0, 0));
+  });
+  for_range(threads, out.size(), 256, [&](int m0, int m1) {
+    for (int m = m0; m < m1; ++m) {
+      const int p = out.parents[m], b = P.face_offsets[p];
+      for (int i = 0; i < 4; ++i) {
+        const int e = P.face_edges[b + i];
+        const int g = P.edge_faces[2 * e] == p ? P.edge_faces[2 * e + 1] : P.edge_faces[2 * e];
+        const int mg = g >= 0 ? coarse_index[g] : -1;
+        if (mg < 0 || mg > m) continue;
+        int t = 0;
+        while (P.face_edges[P.face_offsets[g] + t] != e) ++t;
+        for (int k = 1; k < 3; ++k) {
+          const double* src = out.patches.point(mg, kEdgeR[t][3 - k], kEdgeC[t][3 - k]);
+          std::copy(src, src + W, out.patches.point(m, kEdgeR[i][k], kEdgeC[i][k]));
+        }
       }
     }
-  }
+  });
   return out;
 }
 
