@@ -95,18 +95,15 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
   return e;
 }
 
-void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, std::vector<double>& corners,
-                      std::vector<double>& residual) {
+void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, double* corners, double* residual) {
   const int nu = 2 * a + 1, nv = 2 * b + 1;  // half steps
   thread_local std::vector<double> rowc, grid;  // (one per thread, not two allocations a face)
   color_grid(P, nu, nv, rowc, grid);
-  corners.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
   for (int j = 0; j <= b; ++j)
     for (int i = 0; i <= a; ++i) {
       const auto c = ops.srgb(grid.data() + (static_cast<size_t>(2 * j) * nu + 2 * i) * 3);
-      std::copy(c.begin(), c.end(), corners.data() + (static_cast<size_t>(j) * (a + 1) + i) * 3);
+      std::copy(c.begin(), c.end(), corners + (static_cast<size_t>(j) * (a + 1) + i) * 3);
     }
-  residual.resize(static_cast<size_t>(a) * b * 3);
   for (int j = 0; j < b; ++j)
     for (int i = 0; i < a; ++i) {
       const auto c = ops.srgb(grid.data() + (static_cast<size_t>(2 * j + 1) * nu + 2 * i + 1) * 3);

@@ -178,8 +178,19 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   // corner, so neighbouring patches keep identical corner colours.
   const int nlv = level.num_vertices;
   FillVector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
-  FillVector<std::vector<double>> exact_rgb(minimax ? nf : 0), residual(minimax ? nf : 0),
-      corner_used(minimax ? nf : 0);
+  // Per face (not absorbed), in flat arrays (one slot per face, a new slot
+  // at the end when a new split needs more room): the sRGB of the bicubic
+  // colour at its sub-patch corners ((a + 1) x (b + 1) triples at rgb_at),
+  // the corner colours last checked (the same layout) and the sub-patches'
+  // centre residuals (a x b triples at res_at).
+  FillVector<double> rgb_store, used_store, res_store;  // (each slot written before it is read)
+  FillVector<long long> rgb_at(minimax ? nf : 0), res_at(minimax ? nf : 0);
+  std::vector<int> rgb_room(minimax ? nf : 0, 0), res_room(minimax ? nf : 0, 0);
+  long long rgb_end = 0, res_end = 0;
+  std::vector<std::uint8_t> relaid(minimax ? nf : 0, 0);  // residuals new this round: corner colours not yet checked
+  auto exact_rgb = [&](int f) { return rgb_store.data() + rgb_at[f]; };
+  auto residual = [&](int f) { return res_store.data() + res_at[f]; };
+  auto corner_used = [&](int f) { return used_store.data() + rgb_at[f]; };
   FillVector<double> delta;  // 3 per lattice corner (the colour itself where forced)
   std::vector<std::uint8_t> forced;  // per lattice corner: a split point on a coarse face's side
   auto corner_id = [&](int f, int i, int j) -> long long {
@@ -214,8 +225,8 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         const int M = level.face_verts[level.face_offsets[cs] + 1];
         double ca[3], cb[3];
         for (int k = 0; k < 3; ++k) {
-          ca[k] = std::clamp(exact_rgb[c0][3 * kAt[s] + k] + delta[3 * A + k], 0.0, 1.0);
-          cb[k] = std::clamp(exact_rgb[c0][3 * kAt[(s + 1) % 4] + k] + delta[3 * B + k], 0.0, 1.0);
+          ca[k] = std::clamp(exact_rgb(c0)[3 * kAt[s] + k] + delta[3 * A + k], 0.0, 1.0);
+          cb[k] = std::clamp(exact_rgb(c0)[3 * kAt[(s + 1) % 4] + k] + delta[3 * B + k], 0.0, 1.0);
         }
         auto set = [&](long long id, double t) {
           forced[id] = 1;
@@ -236,11 +247,36 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     for (int e = 0; e < ne; ++e) edge_corner_off[e + 1] = edge_corner_off[e] + count[uf.find(e)] - 1;
     for (int f = 0; f < nf; ++f)
       face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(std::max(0, a_of[f] - 1)) * std::max(0, b_of[f] - 1);
+    // Faces whose split changed get new residuals (they depend on the split
+    // only, not on the corner colours), in their slot or a new one.
+    for (int f = 0; f < nf; ++f) {
+      if (absorbed(f) || !split_changed[f]) continue;
+      const int nr = (a_of[f] + 1) * (b_of[f] + 1) * 3, ns = a_of[f] * b_of[f] * 3;
+      if (nr > rgb_room[f]) {
+        rgb_at[f] = rgb_end;
+        rgb_room[f] = nr;
+        rgb_end += nr;
+      }
+      if (ns > res_room[f]) {
+        res_at[f] = res_end;
+        res_room[f] = ns;
+        res_end += ns;
+      }
+    }
+    if (rgb_store.capacity() < static_cast<size_t>(rgb_end)) {  // (room for later slots: reserved, not touched)
+      rgb_store.reserve(static_cast<size_t>(rgb_end) * 3 / 2);
+      used_store.reserve(static_cast<size_t>(rgb_end) * 3 / 2);
+    }
+    if (res_store.capacity() < static_cast<size_t>(res_end)) res_store.reserve(static_cast<size_t>(res_end) * 3 / 2);
+    rgb_store.resize(static_cast<size_t>(rgb_end));
+    used_store.resize(static_cast<size_t>(rgb_end));
+    res_store.resize(static_cast<size_t>(res_end));
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       for (int f = f0; f < f1; ++f)
-        if (split_changed[f] && !absorbed(f)) {  // (the residuals depend on the split only, not on the corner colours)
-          corner_residuals(face_patch(f), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
+        if (split_changed[f] && !absorbed(f)) {
+          corner_residuals(face_patch(f), a_of[f], b_of[f], ops, exact_rgb(f), residual(f));
           split_changed[f] = 0;
+          relaid[f] = 1;
         }
     });
     const long long n = nlv + edge_corner_off[ne] + face_corner_off[nf];
@@ -249,7 +285,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     for (int f = 0; f < nf; ++f)  // serial: the same sums in the same order whatever the threads
       for (int j = 0; j < b_of[f]; ++j)
         for (int i = 0; i < a_of[f]; ++i) {
-          const double* r = residual[f].data() + (static_cast<size_t>(j) * a_of[f] + i) * 3;
+          const double* r = residual(f) + (static_cast<size_t>(j) * a_of[f] + i) * 3;
           for (int q = 0; q < 4; ++q) {
             const long long id = corner_id(f, i + (q == 1 || q == 2), j + (q >= 2));
             for (int k = 0; k < 3; ++k) delta[3 * id + k] += 0.5 * r[k];
@@ -261,20 +297,25 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         for (int k = 0; k < 3; ++k) delta[3 * id + k] /= around[id];
     force_split_points(n);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
-      std::vector<double> adj;
+      std::vector<double> scratch;
       for (int f = f0; f < f1; ++f) {
         if (absorbed(f)) continue;
         const int a = a_of[f], b = b_of[f];
-        adj.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
+        const int len = (a + 1) * (b + 1) * 3;
+        scratch.resize(static_cast<size_t>(len));
+        double* adj = relaid[f] ? corner_used(f) : scratch.data();  // (a new split: its face is dirty already)
         for (int j = 0; j <= b; ++j)
           for (int i = 0; i <= a; ++i) {
             const long long id = corner_id(f, i, j);
             const size_t at = (static_cast<size_t>(j) * (a + 1) + i) * 3;
             for (int k = 0; k < 3; ++k)
-              adj[at + k] = forced[id] ? delta[3 * id + k] : std::clamp(exact_rgb[f][at + k] + delta[3 * id + k], 0.0, 1.0);
+              adj[at + k] = forced[id] ? delta[3 * id + k] : std::clamp(exact_rgb(f)[at + k] + delta[3 * id + k], 0.0, 1.0);
           }
-        if (adj != corner_used[f]) {
-          corner_used[f] = adj;
+        if (relaid[f]) {
+          relaid[f] = 0;
+          dirty[f] = 1;
+        } else if (!std::equal(adj, adj + len, corner_used(f))) {  // (changed since its last check)
+          std::copy(adj, adj + len, corner_used(f));
           dirty[f] = 1;
         }
       }
@@ -377,7 +418,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         if (!dirty[f] || absorbed(f)) continue;
         const double allowed = 0.9 * budget[f];
         ferr[f] = split_errors(face_patch(f), a_of[f], b_of[f], ops, allowed, scratch, false,
-                               minimax ? corner_used[f].data() : nullptr, kCoarseAccept);
+                               minimax ? corner_used(f) : nullptr, kCoarseAccept);
         dirty[f] = 0;
         if (ferr[f].max() <= allowed) continue;
         ++failures;

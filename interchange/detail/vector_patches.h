@@ -154,9 +154,9 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
 /// sRGB of the bicubic colour of face patch P (16 x W) at the corners of its
 /// a x b sub-patches ((a + 1) x (b + 1) triples, row j then column i) and the
 /// sub-patches' centre residuals: the colour at each centre minus the mean of
-/// its four corners (a x b triples), what bilinear interpolation misses there.
-void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, std::vector<double>& corners,
-                      std::vector<double>& residual);
+/// its four corners (a x b triples), what bilinear interpolation misses there
+/// (corners and residual have room for them).
+void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, double* corners, double* residual);
 
 struct PatchPoint {
   double det = 0;  // Jacobian determinant of the position at (u, v)
