@@ -156,8 +156,8 @@ struct PatchBuilder {
   const Level& L;
   const double* values;
   int stride, width;
-  const std::vector<double>& limit;  // width per vertex
-  const std::vector<int>& valence;   // effective valence per vertex
+  const double* limit;  // width per vertex
+  const int* valence;   // effective valence per vertex
 
   const double* val(int v) const { return values + static_cast<size_t>(v) * stride; }
 
@@ -204,7 +204,7 @@ struct PatchBuilder {
     const int b = L.face_offsets[f];
     for (int i = 0; i < 4; ++i) {
       const int v = L.face_verts[b + i];
-      const double* lv = limit.data() + static_cast<size_t>(v) * width;
+      const double* lv = limit + static_cast<size_t>(v) * width;
       std::copy(lv, lv + width, P(cr[i], cc[i]));
       interior(f, i, P(ir[i], ic[i]));
       edge_point(f, i, +1, P(nr[i], nc[i]), ta, tb);
@@ -222,15 +222,17 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
                         std::to_string(width) + ")");
   check_level(L, "build_patches");
   const int nv = L.num_vertices, nf = L.num_faces();
-  std::vector<double> limit(static_cast<size_t>(nv) * width);
+  FillVector<double> limit(static_cast<size_t>(nv) * width);  // (every row written by apply_limit)
   apply_limit(L, corner_rule, values, stride, limit.data(), width, width, threads);
-  std::vector<int> valence(nv);
-  for (int v = 0; v < nv; ++v) valence[v] = effective_valence(L, v);
+  FillVector<int> valence(nv);
+  for_range(threads, nv, 4096, [&](int v0, int v1) {
+    for (int v = v0; v < v1; ++v) valence[v] = effective_valence(L, v);
+  });
   BezierPatches out;
   out.width = width;
   out.points.resize(static_cast<size_t>(nf) * 16 * width);  // (every point written below, in parallel)
   out.exact.assign(nf, 0);
-  const PatchBuilder builder{L, values, stride, width, limit, valence};
+  const PatchBuilder builder{L, values, stride, width, limit.data(), valence.data()};
   const PatchCornerTable table = patch_corner_table(L);
   auto body = [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) {
@@ -267,7 +269,7 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
   out.width = width;
   out.points.resize(faces.size() * 16 * width);  // (every point written below)
   out.exact.assign(faces.size(), 0);
-  const PatchBuilder builder{L, values, stride, width, limit, valence};
+  const PatchBuilder builder{L, values, stride, width, limit.data(), valence.data()};
   const PatchCornerTable table = patch_corner_table(L);
   for (size_t i = 0; i < faces.size(); ++i) {
     builder.face(faces[i], out.point(static_cast<int>(i), 0, 0));
