@@ -4,6 +4,7 @@
 // samples in image space, one level deeper while that error is too large or
 // a face folds. Also the report line and the first patch level.
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <sstream>
 #include <cmath>
@@ -49,11 +50,13 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
     FillVector<double> values(static_cast<size_t>(nv) * W);  // (every entry written below)
     const auto& P = eval->positions(L);
     const auto& C = eval->colors(L);
-    for (int v = 0; v < nv; ++v) {
-      values[W * v] = P[v].x;
-      values[W * v + 1] = P[v].y;
-      for (int k = 0; k < 3; ++k) values[W * v + 2 + k] = C[v][k];
-    }
+    for_range(opt.threads, nv, 8192, [&](int v0, int v1) {  // (first touch in parallel)
+      for (int v = v0; v < v1; ++v) {
+        values[W * v] = P[v].x;
+        values[W * v + 1] = P[v].y;
+        for (int k = 0; k < 3; ++k) values[W * v + 2 + k] = C[v][k];
+      }
+    });
     patches = build_patches(level, refine.corner_rule, values.data(), W, W, opt.threads);
     std::vector<double> fvar_values;  // the value level's colours
     BezierPatches fvar_patches;
@@ -80,13 +83,18 @@ PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const Refine
     for (int f = 0; f < level.num_faces(); ++f)
       if (!patches.exact[f]) inexact.push_back(f);
     // Orientation of the surface: the sign of the majority of patch Jacobians at face centres.
-    long long positive = 0, negative = 0;
-    for (int f = 0; f < level.num_faces(); ++f) {
-      double val[W], d[2 * W];
-      const double det = patch_point(patches, f, 0.5, 0.5, val, d).det;
-      positive += det > 0;
-      negative += det < 0;
-    }
+    std::atomic<long long> positive{0}, negative{0};  // (counts: the same in any order)
+    for_range(opt.threads, level.num_faces(), 4096, [&](int f0, int f1) {
+      long long pos = 0, neg = 0;
+      for (int f = f0; f < f1; ++f) {
+        double val[W], d[2 * W];
+        const double det = patch_point(patches, f, 0.5, 0.5, val, d).det;
+        pos += det > 0;
+        neg += det < 0;
+      }
+      positive += pos;
+      negative += neg;
+    });
     const double orientation = positive >= negative ? 1.0 : -1.0;
     // Exact samples in blocks of kSampleBlock faces (fixed blocks, whatever
     // the threads: the same bits), in parallel: sample_limit refines each
