@@ -163,7 +163,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       if (coarse_of[f] < 0) estimate(f, scratch);
   });
   std::vector<int> count(ne, 1);
-  std::vector<FaceErrors> ferr(nf);
+  FillVector<FaceErrors> ferr(nf);  // (FillVector: huge pages for the large per-face arrays, core/fill_vector.h)
   std::vector<int> a_of(nf, 0), b_of(nf, 0);
   std::vector<std::uint8_t> dirty(nf, 1), split_changed(nf, 1);
   bool met_color = false;
@@ -177,10 +177,21 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   // the corners are checked like every other point. One value per lattice
   // corner, so neighbouring patches keep identical corner colours.
   const int nlv = level.num_vertices;
-  std::vector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
-  std::vector<std::vector<double>> exact_rgb(minimax ? nf : 0), residual(minimax ? nf : 0),
-      corner_used(minimax ? nf : 0);
-  std::vector<double> delta;  // 3 per lattice corner (the colour itself where forced)
+  FillVector<long long> edge_corner_off(ne + 1, 0), face_corner_off(nf + 1, 0);
+  // Per face (not absorbed), in flat arrays (one slot per face, a new slot
+  // at the end when a new split needs more room): the sRGB of the bicubic
+  // colour at its sub-patch corners ((a + 1) x (b + 1) triples at rgb_at),
+  // the corner colours last checked (the same layout) and the sub-patches'
+  // centre residuals (a x b triples at res_at).
+  FillVector<double> rgb_store, used_store, res_store;  // (each slot written before it is read)
+  FillVector<long long> rgb_at(minimax ? nf : 0), res_at(minimax ? nf : 0);
+  std::vector<int> rgb_room(minimax ? nf : 0, 0), res_room(minimax ? nf : 0, 0);
+  long long rgb_end = 0, res_end = 0;
+  std::vector<std::uint8_t> relaid(minimax ? nf : 0, 0);  // residuals new this round: corner colours not yet checked
+  auto exact_rgb = [&](int f) { return rgb_store.data() + rgb_at[f]; };
+  auto residual = [&](int f) { return res_store.data() + res_at[f]; };
+  auto corner_used = [&](int f) { return used_store.data() + rgb_at[f]; };
+  FillVector<double> delta;  // 3 per lattice corner (the colour itself where forced)
   std::vector<std::uint8_t> forced;  // per lattice corner: a split point on a coarse face's side
   auto corner_id = [&](int f, int i, int j) -> long long {
     const int a = a_of[f], b = b_of[f], base = level.face_offsets[f];
@@ -214,8 +225,8 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         const int M = level.face_verts[level.face_offsets[cs] + 1];
         double ca[3], cb[3];
         for (int k = 0; k < 3; ++k) {
-          ca[k] = std::clamp(exact_rgb[c0][3 * kAt[s] + k] + delta[3 * A + k], 0.0, 1.0);
-          cb[k] = std::clamp(exact_rgb[c0][3 * kAt[(s + 1) % 4] + k] + delta[3 * B + k], 0.0, 1.0);
+          ca[k] = std::clamp(exact_rgb(c0)[3 * kAt[s] + k] + delta[3 * A + k], 0.0, 1.0);
+          cb[k] = std::clamp(exact_rgb(c0)[3 * kAt[(s + 1) % 4] + k] + delta[3 * B + k], 0.0, 1.0);
         }
         auto set = [&](long long id, double t) {
           forced[id] = 1;
@@ -236,11 +247,36 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     for (int e = 0; e < ne; ++e) edge_corner_off[e + 1] = edge_corner_off[e] + count[uf.find(e)] - 1;
     for (int f = 0; f < nf; ++f)
       face_corner_off[f + 1] = face_corner_off[f] + static_cast<long long>(std::max(0, a_of[f] - 1)) * std::max(0, b_of[f] - 1);
+    // Faces whose split changed get new residuals (they depend on the split
+    // only, not on the corner colours), in their slot or a new one.
+    for (int f = 0; f < nf; ++f) {
+      if (absorbed(f) || !split_changed[f]) continue;
+      const int nr = (a_of[f] + 1) * (b_of[f] + 1) * 3, ns = a_of[f] * b_of[f] * 3;
+      if (nr > rgb_room[f]) {
+        rgb_at[f] = rgb_end;
+        rgb_room[f] = nr;
+        rgb_end += nr;
+      }
+      if (ns > res_room[f]) {
+        res_at[f] = res_end;
+        res_room[f] = ns;
+        res_end += ns;
+      }
+    }
+    if (rgb_store.capacity() < static_cast<size_t>(rgb_end)) {  // (room for later slots: reserved, not touched)
+      rgb_store.reserve(static_cast<size_t>(rgb_end) * 3 / 2);
+      used_store.reserve(static_cast<size_t>(rgb_end) * 3 / 2);
+    }
+    if (res_store.capacity() < static_cast<size_t>(res_end)) res_store.reserve(static_cast<size_t>(res_end) * 3 / 2);
+    rgb_store.resize(static_cast<size_t>(rgb_end));
+    used_store.resize(static_cast<size_t>(rgb_end));
+    res_store.resize(static_cast<size_t>(res_end));
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
       for (int f = f0; f < f1; ++f)
-        if (split_changed[f] && !absorbed(f)) {  // (the residuals depend on the split only, not on the corner colours)
-          corner_residuals(face_patch(f), a_of[f], b_of[f], ops, exact_rgb[f], residual[f]);
+        if (split_changed[f] && !absorbed(f)) {
+          corner_residuals(face_patch(f), a_of[f], b_of[f], ops, exact_rgb(f), residual(f));
           split_changed[f] = 0;
+          relaid[f] = 1;
         }
     });
     const long long n = nlv + edge_corner_off[ne] + face_corner_off[nf];
@@ -249,7 +285,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
     for (int f = 0; f < nf; ++f)  // serial: the same sums in the same order whatever the threads
       for (int j = 0; j < b_of[f]; ++j)
         for (int i = 0; i < a_of[f]; ++i) {
-          const double* r = residual[f].data() + (static_cast<size_t>(j) * a_of[f] + i) * 3;
+          const double* r = residual(f) + (static_cast<size_t>(j) * a_of[f] + i) * 3;
           for (int q = 0; q < 4; ++q) {
             const long long id = corner_id(f, i + (q == 1 || q == 2), j + (q >= 2));
             for (int k = 0; k < 3; ++k) delta[3 * id + k] += 0.5 * r[k];
@@ -261,20 +297,25 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         for (int k = 0; k < 3; ++k) delta[3 * id + k] /= around[id];
     force_split_points(n);
     for_range(opt.threads, nf, 256, [&](int f0, int f1) {
-      std::vector<double> adj;
+      std::vector<double> scratch;
       for (int f = f0; f < f1; ++f) {
         if (absorbed(f)) continue;
         const int a = a_of[f], b = b_of[f];
-        adj.resize(static_cast<size_t>(a + 1) * (b + 1) * 3);
+        const int len = (a + 1) * (b + 1) * 3;
+        scratch.resize(static_cast<size_t>(len));
+        double* adj = relaid[f] ? corner_used(f) : scratch.data();  // (a new split: its face is dirty already)
         for (int j = 0; j <= b; ++j)
           for (int i = 0; i <= a; ++i) {
             const long long id = corner_id(f, i, j);
             const size_t at = (static_cast<size_t>(j) * (a + 1) + i) * 3;
             for (int k = 0; k < 3; ++k)
-              adj[at + k] = forced[id] ? delta[3 * id + k] : std::clamp(exact_rgb[f][at + k] + delta[3 * id + k], 0.0, 1.0);
+              adj[at + k] = forced[id] ? delta[3 * id + k] : std::clamp(exact_rgb(f)[at + k] + delta[3 * id + k], 0.0, 1.0);
           }
-        if (adj != corner_used[f]) {
-          corner_used[f] = adj;
+        if (relaid[f]) {
+          relaid[f] = 0;
+          dirty[f] = 1;
+        } else if (!std::equal(adj, adj + len, corner_used(f))) {  // (changed since its last check)
+          std::copy(adj, adj + len, corner_used(f));
           dirty[f] = 1;
         }
       }
@@ -377,7 +418,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         if (!dirty[f] || absorbed(f)) continue;
         const double allowed = 0.9 * budget[f];
         ferr[f] = split_errors(face_patch(f), a_of[f], b_of[f], ops, allowed, scratch, false,
-                               minimax ? corner_used[f].data() : nullptr, kCoarseAccept);
+                               minimax ? corner_used(f) : nullptr, kCoarseAccept);
         dirty[f] = 0;
         if (ferr[f].max() <= allowed) continue;
         ++failures;
@@ -428,33 +469,25 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   }
 
   // --- 4. Canonical edge splits and the output lattice. ---------------------
-  // Points of the edges that a written face side or the outline reads: every
-  // edge but those between children of coarse faces (a coarse face writes
-  // its own sides; its children's edges are all interior).
-  auto edge_read = [&](int e) {
-    const int f0 = level.edge_faces[2 * e], f1 = level.edge_faces[2 * e + 1];
-    return f1 < 0 || coarse_of[f0] < 0 || coarse_of[f1] < 0;
-  };
-  std::vector<long long> edge_off(ne + 1, 0);
-  for (int e = 0; e < ne; ++e) edge_off[e + 1] = edge_off[e] + (edge_read(e) ? 3LL * count[uf.find(e)] + 1 : 0);
-  FillVector<double> edge_pts(static_cast<size_t>(edge_off[ne]) * W);  // (every point written below, in parallel)
-  for_range(opt.threads, ne, 2048, [&](int e0, int e1) {
+  // The points of edge e split into count pieces, from its first face's
+  // patch side, in edge order (edge_verts[2e] -> edge_verts[2e + 1]): each
+  // face side and the outline read them from here, so the two faces of an
+  // edge get the same bits. (Computed where they are read, not stored: 83 MB
+  // on the 10k-face irregular mesh.)
+  auto edge_points = [&](int e, double* out_pts) {
     double curve[4 * W];
-    for (int e = e0; e < e1; ++e) {
-      if (edge_off[e + 1] == edge_off[e]) continue;  // (not read)
-      const int f = level.edge_faces[2 * e];
-      const int base = level.face_offsets[f];
-      int i = 0;
-      while (level.face_edges[base + i] != e) ++i;
-      const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
-      for (int k = 0; k < 4; ++k) {
-        const int kk = forward ? k : 3 - k;
-        const double* src = patches.point(f, kEdgeR[i][kk], kEdgeC[i][kk]);
-        std::copy(src, src + W, curve + k * W);
-      }
-      split_cubic(curve, W, W, count[uf.find(e)], edge_pts.data() + static_cast<size_t>(edge_off[e]) * W);
+    const int f = level.edge_faces[2 * e];
+    const int base = level.face_offsets[f];
+    int i = 0;
+    while (level.face_edges[base + i] != e) ++i;
+    const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
+    for (int k = 0; k < 4; ++k) {
+      const int kk = forward ? k : 3 - k;
+      const double* src = patches.point(f, kEdgeR[i][kk], kEdgeC[i][kk]);
+      std::copy(src, src + W, curve + k * W);
     }
-  });
+    split_cubic(curve, W, W, count[uf.find(e)], out_pts);
+  };
   std::vector<long long> patch_off(nf + 1, 0);
   for (int f = 0; f < nf; ++f) patch_off[f + 1] = patch_off[f] + static_cast<long long>(a_of[f]) * b_of[f];
   VectorSurface out;
@@ -464,7 +497,7 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
   ProgressStage lattice_progress("writing " + std::to_string(patch_off[nf]) + " patches", nf);
   for_range(opt.threads, nf, 256, [&](int f0, int f1) {
     lattice_progress.add(f1 - f0);
-    std::vector<double> rows, lat;
+    std::vector<double> rows, lat, side_pts;
     std::vector<Color3> corner_rgb;
     for (int f = f0; f < f1; ++f) {
       if (absorbed(f)) continue;
@@ -480,7 +513,9 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         const bool forward = level.face_verts[base + i] == level.edge_verts[2 * e];
         const int n = (i % 2 == 0) ? a : b;
         const int len = 3 * n + 1;
-        const double* ep = edge_pts.data() + static_cast<size_t>(edge_off[e]) * W;
+        side_pts.resize(static_cast<size_t>(len) * W);
+        edge_points(e, side_pts.data());
+        const double* ep = side_pts.data();
         for (int k = 0; k < len; ++k) {
           const double* src = ep + static_cast<size_t>(forward ? k : len - 1 - k) * W;
           double* dst = i == 0 ? at(0, k) : i == 1 ? at(k, 3 * a) : i == 2 ? at(3 * b, 3 * a - k) : at(3 * b - k, 0);
@@ -522,32 +557,68 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
         }
     }
   });
-  for (int m = 0; m < coarse.size(); ++m) {  // (serial, in order: the same bits whatever the threads)
+  // The underlay: one extended copy of each coarse face beside fine faces,
+  // in coarse-face order (each written in parallel into its own slot).
+  std::vector<unsigned> t_sides_of(coarse.size(), 0);
+  std::vector<long long> under_off(coarse.size() + 1, 0);
+  for (int m = 0; m < coarse.size(); ++m) {
     const int c0 = coarse.first_child[m];
-    if (coarse_of[c0] != m) continue;
-    unsigned t_sides = 0;
-    for (int side = 0; side < 4; ++side) {
-      const int g = across(c0 + side, 0);
-      if (g >= 0 && coarse_of[g] < 0) t_sides |= 1u << side;
-    }
-    add_t_junction_underlay(out.patches, patch_off[c0], t_sides, out.underlay);
+    if (coarse_of[c0] == m)
+      for (int side = 0; side < 4; ++side) {
+        const int g = across(c0 + side, 0);
+        if (g >= 0 && coarse_of[g] < 0) t_sides_of[m] |= 1u << side;
+      }
+    under_off[m + 1] = under_off[m] + (t_sides_of[m] != 0);
   }
+  out.underlay.xy.resize(static_cast<size_t>(under_off[coarse.size()]) * 32);
+  out.underlay.rgb.resize(static_cast<size_t>(under_off[coarse.size()]) * 12);
+  for_range(opt.threads, coarse.size(), 512, [&](int m0, int m1) {
+    for (int m = m0; m < m1; ++m)
+      if (t_sides_of[m])
+        t_junction_underlay(out.patches, patch_off[coarse.first_child[m]], t_sides_of[m],
+                            out.underlay.xy.data() + 32 * under_off[m], out.underlay.rgb.data() + 12 * under_off[m]);
+  });
   out.faces.resize(nf);
-  for (int f = 0; f < nf; ++f) out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
-  out.neighbors.assign(nf, {-1, -1, -1, -1});
-  for (int f = 0; f < nf; ++f) {
-    const int base = level.face_offsets[f];
-    for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
-      const int e = level.face_edges[base + i];
-      if (level.is_boundary_edge(e) || (fvar && seam[e])) continue;
-      const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
-      if (coarse_of[g] >= 0) continue;  // (a T-junction side: no SVG grid spans it)
-      const int gb = level.face_offsets[g];
-      for (int t = 0; t < 4; ++t)
-        if (level.face_edges[gb + t] == e && (g != f || t != i)) out.neighbors[f][i] = 4 * g + t;
+  out.neighbors.resize(nf);
+  for_range(opt.threads, nf, 4096, [&](int f0, int f1) {  // (each face writes its own entries)
+    for (int f = f0; f < f1; ++f) {
+      out.faces[f] = {patch_off[f], a_of[f], b_of[f]};
+      out.neighbors[f] = {-1, -1, -1, -1};
+      const int base = level.face_offsets[f];
+      for (int i = 0; i < 4 && coarse_of[f] < 0; ++i) {
+        const int e = level.face_edges[base + i];
+        if (level.is_boundary_edge(e) || (fvar && seam[e])) continue;
+        const int g = level.edge_faces[2 * e] == f ? level.edge_faces[2 * e + 1] : level.edge_faces[2 * e];
+        if (coarse_of[g] >= 0) continue;  // (a T-junction side: no SVG grid spans it)
+        const int gb = level.face_offsets[g];
+        for (int t = 0; t < 4; ++t)
+          if (level.face_edges[gb + t] == e && (g != f || t != i)) out.neighbors[f][i] = 4 * g + t;
+      }
     }
+  });
+  // Bounds of every control point: per fixed block of patches (whatever the
+  // threads), then the blocks in order; min / max pick the same values in
+  // any grouping, so this is the serial fold's box.
+  {
+    const long long np = out.patches.size(), block = 8192, nb = (np + block - 1) / block;
+    std::vector<Box2> boxes(static_cast<size_t>(nb));
+    for_range(opt.threads, nb, 1LL, [&](long long b0, long long b1) {
+      for (long long b = b0; b < b1; ++b)
+        for (long long i = 32 * b * block; i < 32 * std::min(np, (b + 1) * block); i += 2)
+          boxes[b].add({out.patches.xy[i], out.patches.xy[i + 1]});
+    });
+    for (const Box2& bx : boxes)
+      if (!bx.empty()) {
+        if (out.bounds.empty()) {
+          out.bounds = bx;
+        } else {
+          out.bounds.x0 = std::fmin(out.bounds.x0, bx.x0);
+          out.bounds.y0 = std::fmin(out.bounds.y0, bx.y0);
+          out.bounds.x1 = std::fmax(out.bounds.x1, bx.x1);
+          out.bounds.y1 = std::fmax(out.bounds.y1, bx.y1);
+        }
+      }
   }
-  for (size_t i = 0; i + 1 < out.patches.xy.size(); i += 2) out.bounds.add({out.patches.xy[i], out.patches.xy[i + 1]});
 
   // --- 5. Outline: boundary edges chained into loops. -----------------------
   {
@@ -568,11 +639,14 @@ VectorSurface build_vector_surface(const Mesh& control, const Edits& edits, cons
       if (!level.is_boundary_edge(e0) || used[e0]) continue;
       std::vector<Vec2> loop;
       std::vector<Color3> colors;
+      std::vector<double> ep_v;
       int e = e0;
       while (e >= 0 && !used[e]) {
         used[e] = 1;
-        const int len = static_cast<int>(edge_off[e + 1] - edge_off[e]);
-        const double* ep = edge_pts.data() + static_cast<size_t>(edge_off[e]) * W;
+        const int len = 3 * count[uf.find(e)] + 1;
+        ep_v.resize(static_cast<size_t>(len) * W);
+        edge_points(e, ep_v.data());
+        const double* ep = ep_v.data();
         for (int k = loop.empty() ? 0 : 1; k < len; ++k) {
           const double* q = ep + static_cast<size_t>(forward_of[e] ? k : len - 1 - k) * W;
           loop.push_back({q[0], q[1]});

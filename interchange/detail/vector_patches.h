@@ -154,9 +154,9 @@ FaceErrors split_errors(const double* P, int a, int b, const ColorSpaceOps& ops,
 /// sRGB of the bicubic colour of face patch P (16 x W) at the corners of its
 /// a x b sub-patches ((a + 1) x (b + 1) triples, row j then column i) and the
 /// sub-patches' centre residuals: the colour at each centre minus the mean of
-/// its four corners (a x b triples), what bilinear interpolation misses there.
-void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, std::vector<double>& corners,
-                      std::vector<double>& residual);
+/// its four corners (a x b triples), what bilinear interpolation misses there
+/// (corners and residual have room for them).
+void corner_residuals(const double* P, int a, int b, const ColorSpaceOps& ops, double* corners, double* residual);
 
 struct PatchPoint {
   double det = 0;  // Jacobian determinant of the position at (u, v)
@@ -255,10 +255,11 @@ struct CoarseFaces {
 CoarseFaces find_coarse_faces(const EditEvaluator& eval, int L, CornerRule rule, const BezierPatches& fine,
                               const ColorSpaceOps& ops, double allowed, int threads);
 
-/// Appends to `underlay` coarse patch p of `patches` extended beyond its
-/// T-junction sides (bit s of t_sides: side s), by an eps from each side's
-/// curvature, with its bilinear colours there (VectorSurface::underlay).
-void add_t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, TensorPatches& underlay);
+/// Coarse patch p of `patches` extended beyond its T-junction sides (bit s
+/// of t_sides, not 0: side s), by an eps from each side's curvature, with its
+/// bilinear colours there (VectorSurface::underlay): 32 coordinates into
+/// xy_out, 12 colour values into rgb_out.
+void t_junction_underlay(const TensorPatches& patches, long long p, unsigned t_sides, double* xy_out, float* rgb_out);
 
 PatchLevel fit_patch_level(const Mesh& control, const Edits& edits, const RefineOptions& refine,
                            const VectorExportOptions& opt, const std::optional<FVarMesh>& value_mesh,
