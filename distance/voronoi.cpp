@@ -5,6 +5,12 @@
 // the edges (parabolas, bisector lines, clipping) is in voronoi_edges.cpp.
 #include "distance/voronoi.h"
 
+// The insertion's bookkeeping inside the faces (CGAL's own options): the
+// conflict region's edge list in place (LTag = Tag_true below) and the face
+// marks and in-circle signs in the faces' data (CGAL_SDG_NO_FACE_MAP) instead
+// of std::maps keyed by face handle, which allocated a tree node per face
+// visited. The same insertion steps in the same order: the same graph.
+#define CGAL_SDG_NO_FACE_MAP 1
 #include <CGAL/Gmpfr.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Segment_Delaunay_graph_2.h>
@@ -115,7 +121,11 @@ struct Gt : FilteredGt {
   };
   Construct_svd_vertex_2 construct_svd_vertex_2_object() const { return {}; }
 };
-using SDG = CGAL::Segment_Delaunay_graph_2<Gt>;
+using SDG = CGAL::Segment_Delaunay_graph_2<
+    Gt, CGAL::Segment_Delaunay_graph_storage_traits_2<Gt>,
+    CGAL::Triangulation_data_structure_2<CGAL::Segment_Delaunay_graph_vertex_base_2<CGAL::Segment_Delaunay_graph_storage_traits_2<Gt>>,
+                                         CGAL::Segment_Delaunay_graph_face_base_2<Gt>>,
+    CGAL::Tag_true>;
 
 }  // namespace
 
