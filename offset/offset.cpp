@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <tbb/parallel_invoke.h>
+
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "offset/detail/mesher.h"
@@ -17,7 +19,8 @@ namespace surf2d::offset {
 namespace detail {
 
 std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed,
-                                      std::vector<ControlMesh>* previous, const std::vector<char>* moved) {
+                                      std::vector<ControlMesh>* previous, const std::vector<char>* moved,
+                                      std::vector<char>* rebuilt) {
   const int m = d_.profile == Profile::Shading ? 4 : 3;
   mesh_cols->clear();
   if (mesh_closed) mesh_closed->clear();
@@ -101,10 +104,12 @@ std::vector<ControlMesh> Mesher::build(std::vector<std::vector<int>>* mesh_cols,
   // N do not change after make_columns(). A mesh none of whose columns
   // moved since `previous` was built is that mesh again, bit for bit.)
   const bool reuse = previous && moved && previous->size() == jobs.size() && moved->size() == cols_.size();
+  if (rebuilt) rebuilt->assign(jobs.size(), 1);
   for_each_index(o_.threads, jobs.size(), size_t{4}, [&](size_t k) {
     const Job& job = jobs[k];
     if (reuse && std::none_of(job.ids.begin(), job.ids.end(), [&](int id) { return (*moved)[id] != 0; })) {
       meshes[k] = std::move((*previous)[k]);
+      if (rebuilt) (*rebuilt)[k] = 0;
       return;
     }
     std::vector<Column> a, b;
@@ -182,7 +187,17 @@ OffsetResult Mesher::run() {
   ProgressStage checking("checking " + std::to_string(meshes.size()) + " control mesh(es) for folds", check_rounds);
   // (the rounds after the first test again only the pairs with a face that moved)
   CheckCache cache;
-  CheckReport report = check_control_meshes(meshes, co, &cache);
+  CheckReport report;
+  std::vector<char> reassembled(meshes.size(), 0);
+  if (!o_.on_assembled) {
+    report = check_control_meshes(meshes, co, &cache);
+  } else if (capped_threads(o_.threads) != 1 && tbb::this_task_arena::max_concurrency() > 1) {
+    // (both only read the meshes)
+    tbb::parallel_invoke([&] { report = check_control_meshes(meshes, co, &cache); }, [&] { o_.on_assembled(meshes); });
+  } else {
+    o_.on_assembled(meshes);
+    report = check_control_meshes(meshes, co, &cache);
+  }
   checking.add(1);
   int checked = 1;
   int shrunk = 0;
@@ -208,7 +223,9 @@ OffsetResult Mesher::run() {
       if (o_.solution == Solution::Rays) c.outer = c.q + 0.7 * (c.outer - c.q);
       else shrink_particle(c, len);
     }
-    meshes = build(&mesh_cols, &mesh_closed, &meshes, &moved);
+    std::vector<char> rebuilt;
+    meshes = build(&mesh_cols, &mesh_closed, &meshes, &moved, &rebuilt);
+    for (size_t k = 0; k < rebuilt.size() && k < reassembled.size(); ++k) reassembled[k] |= rebuilt[k];
     report = check_control_meshes(meshes, co, &cache);
     checking.add(1);
     ++checked;
@@ -241,6 +258,8 @@ OffsetResult Mesher::run() {
   r.domain = domain_;
   r.warnings = warnings_;
   r.safety_net_columns = shrunk;
+  reassembled.resize(r.meshes.size(), 1);
+  r.reassembled = std::move(reassembled);
   for (const Strip& s : strips_)
     for (int id : s.cols) r.debug.rays.push_back({cols_[id].q, cols_[id].outer, cols_[id].tagged});
   const double nl = scale_ * 0.02;

@@ -14,6 +14,7 @@
 //   sector get the sector bisector as direction (a tagged ray in the union of
 //   both pieces' cells), and attributes (e, h, shape) averaged when h1 h2 > 0
 //   (their meshes are then merged into one), zero otherwise.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,13 @@ struct OffsetOptions {
   /// The caller has checked this drawing with validate_drawing() (and not
   /// changed it since): make_control_meshes does not check it again.
   bool validated = false;
+  /// Called once with the meshes as first assembled, before the fold check
+  /// and its shrinking rounds, and (with more than one thread) on another
+  /// thread while that first check runs, so that work on the meshes can
+  /// overlap it. The meshes are only read meanwhile and live during the
+  /// call only. OffsetResult::reassembled names the final meshes that differ
+  /// from them. Empty: not called.
+  std::function<void(const std::vector<ControlMesh>&)> on_assembled;
 };
 
 /// Debug geometry for the SVG (Figs 4.13, 4.15).
@@ -105,6 +113,10 @@ struct OffsetResult {
   /// Columns shrunk by the final check-and-shrink loop (S1 safety net or S2
   /// --fix-folds); 0 when the construction alone satisfied Conditions 1 and 2.
   int safety_net_columns = 0;
+  /// Per mesh: 1 if that loop assembled it again after its first assembly
+  /// (the one OffsetOptions::on_assembled is given), 0 if it is that mesh
+  /// bit for bit.
+  std::vector<char> reassembled;
 };
 
 /// Builds one control mesh per enabled curve side (merged at junctions; one

@@ -103,25 +103,17 @@ void Scene::mesh_layer(int l) {
   L.surface_mesh.clear();
   L.warnings.clear();
   L.meshed = layer.meshed(&L.mesh_index);
-  if (!L.meshed.curves.empty()) {
-    offset::OffsetOptions o;
-    o.solution = options_.solution == 1 ? offset::Solution::Rays : offset::Solution::Particles;
-    o.raster = options_.raster_meshing;
-    o.fix_folds = options_.solution == 2 && options_.fix_folds;
-    o.threads = options_.threads;
-    o.debug_medial_axis = options_.medial_axis;
-    o.validated = true;  // (the constructor and every edit of the curves validate the drawing)
-    L.result = offset::make_control_meshes(L.meshed, o);
-    L.warnings = L.result.warnings;
-  }
   const auto& curves = L.meshed.curves;
   // The surfaces' topologies are independent: built in parallel, kept (and
-  // their warnings given) in mesh order.
-  const size_t nm = L.result.meshes.size();
-  std::vector<std::optional<Surface>> built(nm);
-  std::vector<std::string> failed(nm);
-  for_each_index(options_.threads, nm, size_t{1}, [&](size_t m) {
-    const offset::ControlMesh& cm = L.result.meshes[m];
+  // their warnings given) in mesh order. They are first built from the
+  // meshes as first assembled, while the fold check runs on them
+  // (OffsetOptions::on_assembled), then again for the meshes its shrinking
+  // rounds assembled again: a surface is a function of its mesh.
+  std::vector<std::optional<Surface>> built;
+  std::vector<std::string> failed;
+  auto make = [&](const offset::ControlMesh& cm, size_t m) {
+    built[m].reset();
+    failed[m].clear();
     if (cm.mesh.num_faces() == 0) return;
     const int side = cm.side == 1 ? 1 : 0;
     const bool rgb = curves.at(cm.curve).composition[side] == offset::Composition::Rgb;
@@ -130,6 +122,33 @@ void Scene::mesh_layer(int l) {
     } catch (const Error& e) {
       failed[m] = cm.name + ": not rendered (" + e.what() + ")";
     }
+  };
+  bool early = false;
+  if (!L.meshed.curves.empty()) {
+    offset::OffsetOptions o;
+    o.solution = options_.solution == 1 ? offset::Solution::Rays : offset::Solution::Particles;
+    o.raster = options_.raster_meshing;
+    o.fix_folds = options_.solution == 2 && options_.fix_folds;
+    o.threads = options_.threads;
+    o.debug_medial_axis = options_.medial_axis;
+    o.validated = true;  // (the constructor and every edit of the curves validate the drawing)
+    o.on_assembled = [&](const std::vector<offset::ControlMesh>& meshes) {
+      built = std::vector<std::optional<Surface>>(meshes.size());
+      failed.assign(meshes.size(), std::string{});
+      for_each_index(options_.threads, meshes.size(), size_t{1}, [&](size_t m) { make(meshes[m], m); });
+      early = true;
+    };
+    L.result = offset::make_control_meshes(L.meshed, o);
+    L.warnings = L.result.warnings;
+  }
+  const size_t nm = L.result.meshes.size();
+  early = early && built.size() == nm && L.result.reassembled.size() == nm;
+  if (!early) {
+    built = std::vector<std::optional<Surface>>(nm);
+    failed.assign(nm, std::string{});
+  }
+  for_each_index(options_.threads, nm, size_t{1}, [&](size_t m) {
+    if (!early || L.result.reassembled[m]) make(L.result.meshes[m], m);
   });
   for (size_t m = 0; m < nm; ++m) {
     const offset::ControlMesh& cm = L.result.meshes[m];

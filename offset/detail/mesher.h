@@ -149,8 +149,11 @@ class Mesher {
   /// `previous` (this function's earlier result) and `moved` (per column:
   /// changed since then), the meshes with no moved column are taken from
   /// `previous` (moved out of it) instead of being assembled again.
+  /// *rebuilt (if given): per mesh, 1 if it was assembled (not taken from
+  /// `previous`).
   std::vector<ControlMesh> build(std::vector<std::vector<int>>* mesh_cols, std::vector<bool>* mesh_closed = nullptr,
-                                 std::vector<ControlMesh>* previous = nullptr, const std::vector<char>* moved = nullptr);
+                                 std::vector<ControlMesh>* previous = nullptr, const std::vector<char>* moved = nullptr,
+                                 std::vector<char>* rebuilt = nullptr);
 };
 
 }  // namespace surf2d::offset::detail

@@ -320,6 +320,51 @@ TEST(Solution2, FoldsFromDifferentExtentsAreDetectedAndFixed) {
   EXPECT_TRUE(f.check.ok()) << f.check.describe();
 }
 
+TEST(Solution2, OnAssembledSeesTheFirstMeshesAndReassembledNamesTheOnesTheFoldFixChanged) {
+  // The folding bend of the test above (its left side shrinks in the fold
+  // fix's rounds) and, far from it, a straight curve that never folds.
+  const std::string d = R"({"curves": [{"right": {"enabled": false}, "height": 1,
+      "points": [[0,0,2,1],[10,0,60,1],[20,0,2,1],[22,1,60,1],[24,3,2,1],[25,6,60,1]]},
+      {"extent": 3, "height": 1, "points": [[0,300],[20,300],[40,300]]}]})";
+  const Drawing dr = parse_drawing(d);
+  for (int threads : {1, 2}) {
+    OffsetOptions o;
+    o.solution = Solution::Particles;
+    o.threads = threads;
+    const OffsetResult plain = make_control_meshes(dr, o);
+    int calls = 0;
+    std::vector<ControlMesh> first;
+    o.on_assembled = [&](const std::vector<ControlMesh>& meshes) {
+      ++calls;
+      first = meshes;
+    };
+    const OffsetResult r = make_control_meshes(dr, o);
+    EXPECT_EQ(calls, 1);
+    // the same result as without the callback
+    EXPECT_EQ(control_meshes_to_json(r.meshes), control_meshes_to_json(plain.meshes));
+    EXPECT_EQ(r.warnings, plain.warnings);
+    EXPECT_GT(r.safety_net_columns, 0);  // (the premise: the fold fix shrank columns)
+    ASSERT_EQ(first.size(), r.meshes.size());
+    ASSERT_EQ(r.reassembled.size(), r.meshes.size());
+    int reassembled = 0, kept = 0;
+    for (size_t k = 0; k < r.meshes.size(); ++k) {
+      const ControlMesh &a = first[k], &b = r.meshes[k];
+      const bool same = a.mesh.positions == b.mesh.positions && a.mesh.face_offsets == b.mesh.face_offsets &&
+                        a.mesh.face_vertices == b.mesh.face_vertices && a.heights == b.heights &&
+                        control_meshes_to_json({a}) == control_meshes_to_json({b});
+      if (r.reassembled[k]) {
+        ++reassembled;
+        EXPECT_FALSE(same) << b.name << ": reassembled, yet the same as first assembled";
+      } else {
+        ++kept;
+        EXPECT_TRUE(same) << b.name << ": not reassembled, yet not the mesh first assembled";
+      }
+    }
+    EXPECT_GE(reassembled, 1);
+    EXPECT_GE(kept, 1);
+  }
+}
+
 TEST(Output, ObjHasOneGroupPerMeshAndZHeights) {
   const OffsetResult r = run(R"({"curves": [[[0,0,5,3],[10,0,5,3],[20,0,5,3]]]})", 2);
   const std::string obj = control_meshes_to_obj(r.meshes);

@@ -113,6 +113,23 @@ TEST(Threads, JunctionTyingLevelsSerialEqualsParallel) {
   EXPECT_GT(lv[2], o.levels);
 }
 
+TEST(Threads, FoldFixSerialEqualsParallel) {
+  // A bend whose left side folds (the fold fix shrinks it: its surface is
+  // made again after the first check; the other curve's is kept from it).
+  const ShadingDrawing d = test::drawing(R"({"domain": [-20, -20, 60, 60],
+    "curves": [{"name": "bend", "right": {"enabled": false}, "height": 10,
+      "points": [[0,0,2,10],[10,0,60,10],[20,0,2,10],[22,1,60,10],[24,3,2,10],[25,6,60,10]]},
+      {"name": "line", "extent": 3, "height": 10, "points": [[0,40],[20,40],[40,40]]}]})");
+  check_threads(d, 160, 160);
+  SceneOptions o;
+  Scene s(d, o);
+  s.set_view({-20, -20, 60, 60}, 160, 160);
+  s.render();
+  bool shrank = false;
+  for (const std::string& w : s.warnings()) shrank = shrank || w.find("shrank the extents") != std::string::npos;
+  EXPECT_TRUE(shrank);  // (the premise)
+}
+
 TEST(Threads, ExamplesSerialEqualsParallel) {
   const std::string dir = std::string(SURF2D_SOURCE_DIR) + "/examples/shading/";
   // (kept: made while meshing)
