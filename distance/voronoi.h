@@ -163,6 +163,13 @@ class LocalDistance {
   Vec2 centre_;
   double radius_ = 0;
   std::vector<int> near_;
+  /// near_'s segments as a, b - a and |b - a|^2 (what every query computes
+  /// first), side by side.
+  struct Candidate {
+    Vec2 a, d;
+    double len2;
+  };
+  std::vector<Candidate> cand_;
 };
 
 }  // namespace surf2d::distance

@@ -93,6 +93,19 @@ inline double squared_distance(const Segment& s, Vec2 p) {
   return dot(e, e);
 }
 
+// squared_distance() of the segment from a to a + d, len2 = dot(d, d), the
+// same operations on the same values: the same bits.
+inline double squared_distance(Vec2 a, Vec2 d, double len2, Vec2 p) {
+  Vec2 q = a;
+  if (len2 > 0) {
+    double t = dot(p - a, d) / len2;
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    q = a + t * d;
+  }
+  const Vec2 e = p - q;
+  return dot(e, e);
+}
+
 }  // namespace
 
 bool VoronoiDiagram::segments_within(Vec2 p, double r, std::vector<int>* out) const {
@@ -132,9 +145,8 @@ void LocalDistance::cover(Vec2 centre, double radius) {
   // other values.
   double d = std::numeric_limits<double>::infinity();
   if (covered_ && std::isfinite(centre.x) && std::isfinite(centre.y)) {
-    const auto& segs = vd_->segments();
     double best = d;
-    for (int i : near_) best = std::min(best, squared_distance(segs[i], centre));
+    for (const Candidate& c : cand_) best = std::min(best, squared_distance(c.a, c.d, c.len2, centre));
     d = std::sqrt(best);
   }
   covered_ = false;
@@ -143,6 +155,13 @@ void LocalDistance::cover(Vec2 centre, double radius) {
   // magnitudes involved): a superset of the candidates changes nothing.
   const double reach = d + 2 * radius + 1e-9 * (d + 2 * radius + std::fabs(centre.x) + std::fabs(centre.y));
   if (!(radius >= 0) || !std::isfinite(reach) || !vd_->segments_within(centre, reach, &near_) || near_.empty()) return;
+  const auto& segs = vd_->segments();
+  cand_.resize(near_.size());
+  for (size_t k = 0; k < near_.size(); ++k) {
+    const Segment& s = segs[near_[k]];
+    const Vec2 dd = s.b - s.a;
+    cand_[k] = {s.a, dd, dot(dd, dd)};
+  }
   centre_ = centre;
   radius_ = radius;
   covered_ = true;
@@ -150,9 +169,8 @@ void LocalDistance::cover(Vec2 centre, double radius) {
 
 double LocalDistance::distance(Vec2 p) const {
   if (!covers(p)) return vd_->distance(p);
-  const auto& segs = vd_->segments();
   double best = std::numeric_limits<double>::infinity();
-  for (int i : near_) best = std::min(best, squared_distance(segs[i], p));
+  for (const Candidate& c : cand_) best = std::min(best, squared_distance(c.a, c.d, c.len2, p));
   return std::sqrt(best);
 }
 
