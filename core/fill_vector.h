@@ -13,6 +13,7 @@
 // indeterminate value until it is written; the caller must write every one
 // before reading it (or use assign(n, value), which writes them). Copies,
 // push_back, insert, assign and comparisons behave as std::vector's.
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <new>
@@ -60,5 +61,26 @@ bool operator==(const FillAllocator<T>&, const FillAllocator<U>&) noexcept {
 /// A std::vector whose resize() leaves trivial elements unwritten (above).
 template <class T>
 using FillVector = std::vector<T, FillAllocator<T>>;
+
+/// For a plain std::vector (an API type, whose resize() value-initialises):
+/// sizes `v` to n elements that `write(i0, i1)` fills, in ascending blocks of
+/// `block` elements; each block is value-initialised right before write()
+/// fills it, while it is still in cache, instead of one initialising pass
+/// over the whole array before (for a large array that pass costs a second
+/// trip through memory: zeroed pages evicted before the real writes come).
+/// The storage is allocated once (reserve) and gets the huge-page hint
+/// before its first write. write(i0, i1) must write elements [i0, i1).
+template <class T, class A, class Write>
+void fill_in_blocks(std::vector<T, A>& v, std::size_t n, std::size_t block, Write&& write) {
+  v.clear();
+  v.reserve(n);
+  advise_huge_pages(v.data(), n * sizeof(T));
+  if (block == 0) block = 1;
+  for (std::size_t i = 0; i < n; i += block) {
+    const std::size_t j = std::min(n, i + block);
+    v.resize(j);
+    write(i, j);
+  }
+}
 
 }  // namespace surf2d

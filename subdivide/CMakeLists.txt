@@ -21,6 +21,7 @@ surf2d_library(subdivide
     tessellate.cpp
     tessellate_rates.cpp
     detail/neighbourhood.cpp
+    detail/catmark_output.cpp
   PUBLIC_DEPS surf2d::halfedge
   PRIVATE_DEPS TBB::tbb)
 # Eigen is header-only and used only inside refiner.cpp and refiner_apply.cpp

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/fill_vector.h"
+
 namespace surf2d {
 
 struct Level {
@@ -23,16 +25,19 @@ struct Level {
   std::vector<int> face_offsets{0};
   std::vector<int> face_verts;
 
-  // Full adjacency (empty unless build_adjacency() ran).
-  std::vector<int> face_edges;
-  std::vector<int> edge_verts;
-  std::vector<int> edge_faces;
-  std::vector<int> vert_edge_offsets;
-  std::vector<int> vert_edges;
-  std::vector<int> vert_face_offsets;
-  std::vector<int> vert_faces;
-  std::vector<double> edge_sharpness;   ///< per edge; +inf on boundary edges
-  std::vector<std::uint8_t> vert_boundary;  ///< 1 if the vertex has a boundary edge
+  // Full adjacency (empty unless build_adjacency() ran). FillVector
+  // (core/fill_vector.h): resize() leaves the elements unwritten, so each
+  // array is first touched where it is filled (every builder writes all of
+  // it), with the huge-page hint for large levels.
+  FillVector<int> face_edges;
+  FillVector<int> edge_verts;
+  FillVector<int> edge_faces;
+  FillVector<int> vert_edge_offsets;
+  FillVector<int> vert_edges;
+  FillVector<int> vert_face_offsets;
+  FillVector<int> vert_faces;
+  FillVector<double> edge_sharpness;        ///< per edge; +inf on boundary edges
+  FillVector<std::uint8_t> vert_boundary;  ///< 1 if the vertex has a boundary edge
   /// Corner sharpness per vertex (>= 0, +inf = a sharp corner), or empty (all 0).
   std::vector<double> vert_sharpness;
 

@@ -6,8 +6,11 @@
 
 #include "core/enum_names.h"
 #include "core/errors.h"
+#include "core/fill_vector.h"
+#include "core/huge_pages.h"
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "subdivide/detail/catmark_output.h"
 #include "subdivide/edit_layer.h"
 #include "subdivide/evaluate.h"
 #include "subdivide/fvar.h"
@@ -39,6 +42,8 @@ RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
   size_t cap = 0;
   for (int k = 0; k <= last_buffered; ++k) cap = std::max(cap, W * static_cast<size_t>(r.num_vertices(k)));
   std::unique_ptr<double[]> cur(new double[cap]), next(new double[cap]);
+  advise_huge_pages(cur.get(), cap * sizeof(double));  // (first touched by the steps that write them)
+  advise_huge_pages(next.get(), cap * sizeof(double));
   for (int v = 0; v < V0; ++v) {
     cur[W * v] = control.positions[v].x;
     cur[W * v + 1] = control.positions[v].y;
@@ -59,12 +64,10 @@ RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
   out.level = n;
   out.num_control_vertices = V0;
   const int V = r.num_vertices(n);
-  out.positions.resize(V);
-  out.colors.resize(V);
   static_assert(sizeof(Vec2) == 2 * sizeof(double) && sizeof(out.colors[0]) == 3 * sizeof(double));
-  double* out_p = reinterpret_cast<double*>(out.positions.data());
-  double* out_c = out.colors.data()->data();
   const bool direct = !options.limit && n > 0;
+  auto out_p = [&] { return reinterpret_cast<double*>(out.positions.data()); };
+  auto out_c = [&] { return out.colors.data()->data(); };
   // progress (core/progress.h): units = vertices computed, the limit's included (apply_limit adds its own)
   long long units = options.limit ? V : 0;
   for (int k = 1; k <= n; ++k) units += r.num_vertices(k);
@@ -79,20 +82,31 @@ RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
     const PrimvarDesc out_xy{0, 2, 2, Channel::Position}, out_rgb{0, 3, 3, Channel::Color};
     const int k = n - 1;
     if (!r.is_special_step(k) && !(k == 0 && r.control_solve_)) {
-      // A Catmull-Clark step: one pass over the topology for all five
-      // channels (bit-identical to the two calls below).
-      apply_catmark_split(r.levels_[k], r.steps_[k].catmark, cur.get(), W, out_p, out_c, options.threads);
+      // A Catmull-Clark step: all five channels at once, written into the
+      // outputs in index order (detail/catmark_output.h; bit-identical to
+      // apply_catmark_split(), and to the two calls below). The face points
+      // go first into a scratch buffer: `next`, free now, when it is large
+      // enough.
+      const Level& P = r.levels_[k];
+      const size_t need = W * static_cast<size_t>(P.num_faces());
+      FillVector<double> own(need <= cap ? 0 : need);
+      detail::catmark_step_into(P, r.steps_[k].catmark, cur.get(), need <= cap ? next.get() : own.data(),
+                                out.positions, out.colors, options.threads);
     } else {
-      r.apply(k, cur.get(), xy, out_p, out_xy);
-      r.apply(k, cur.get(), rgb, out_c, out_rgb);
+      out.positions.resize(V);
+      out.colors.resize(V);
+      r.apply(k, cur.get(), xy, out_p(), out_xy);
+      r.apply(k, cur.get(), rgb, out_c(), out_rgb);
     }
-    edit(n, out_p, {out_xy});
-    edit(n, out_c, {out_rgb});
+    edit(n, out_p(), {out_xy});
+    edit(n, out_c(), {out_rgb});
   } else {
     if (options.limit) {
       r.limit(n, cur.get(), layout, next.get(), layout);
       std::swap(cur, next);
     }
+    out.positions.resize(V);
+    out.colors.resize(V);
     for (int v = 0; v < V; ++v) {
       const double* x = &cur[W * static_cast<size_t>(v)];
       out.positions[v] = {x[0], x[1]};

@@ -4,6 +4,9 @@
 #include <limits>
 #include <vector>
 
+#include "core/fill_vector.h"
+#include "core/huge_pages.h"
+
 namespace surf2d {
 namespace {
 
@@ -94,26 +97,49 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
   Level L;
   L.num_vertices = V + E + F;
-  L.face_offsets.resize(static_cast<size_t>(C) + 1);
-  L.face_verts.resize(4 * static_cast<size_t>(C));
+  // The face arrays are std::vector (Level's API type, moved into
+  // RefinedMesh by refine()), so they are filled block by block
+  // (core/fill_vector.h) instead of zero-filled whole first.
+  constexpr size_t kBlock = 16 * 1024;  // ints per block (64 KiB)
   if (!adjacency && P.all_quads()) {
     // Faces only, of an all-quad parent (every Catmull-Clark level after the
     // first): the loop below unrolled for four corners.
-    const int* fv = P.face_verts.data();
-    const int* fe = P.face_edges.data();
-    int* q = L.face_verts.data();
-    for (int f = 0; f < F; ++f, fv += 4, fe += 4, q += 16) {
-      const int fp = V + E + f;
-      const int e0 = V + fe[0], e1 = V + fe[1], e2 = V + fe[2], e3 = V + fe[3];
-      q[0] = fv[0]; q[1] = e0; q[2] = fp; q[3] = e3;
-      q[4] = fv[1]; q[5] = e1; q[6] = fp; q[7] = e0;
-      q[8] = fv[2]; q[9] = e2; q[10] = fp; q[11] = e1;
-      q[12] = fv[3]; q[13] = e3; q[14] = fp; q[15] = e2;
-    }
-    for (int c = 0; c <= C; ++c) L.face_offsets[c] = 4 * c;
+    const int* fv0 = P.face_verts.data();
+    const int* fe0 = P.face_edges.data();
+    fill_in_blocks(L.face_verts, 16 * static_cast<size_t>(F), kBlock, [&](size_t i0, size_t i1) {
+      int* q = L.face_verts.data() + i0;
+      for (size_t f = i0 / 16; f < i1 / 16; ++f, q += 16) {
+        const int* fv = fv0 + 4 * f;
+        const int* fe = fe0 + 4 * f;
+        const int fp = V + E + static_cast<int>(f);
+        const int e0 = V + fe[0], e1 = V + fe[1], e2 = V + fe[2], e3 = V + fe[3];
+        q[0] = fv[0]; q[1] = e0; q[2] = fp; q[3] = e3;
+        q[4] = fv[1]; q[5] = e1; q[6] = fp; q[7] = e0;
+        q[8] = fv[2]; q[9] = e2; q[10] = fp; q[11] = e1;
+        q[12] = fv[3]; q[13] = e3; q[14] = fp; q[15] = e2;
+      }
+    });
+    fill_in_blocks(L.face_offsets, static_cast<size_t>(C) + 1, kBlock, [&](size_t i0, size_t i1) {
+      int* o = L.face_offsets.data();
+      for (size_t c = i0; c < i1; ++c) o[c] = 4 * static_cast<int>(c);
+    });
     pass_corner_sharpness(P, L, update);
     return L;
   }
+  // Generic split: the face arrays grow with the parent faces, a block of
+  // corners at a time (grow_to(f) sizes them for the children of faces < f).
+  L.face_offsets.clear();
+  L.face_verts.clear();
+  L.face_offsets.reserve(static_cast<size_t>(C) + 1);
+  L.face_verts.reserve(4 * static_cast<size_t>(C));
+  advise_huge_pages(L.face_offsets.data(), sizeof(int) * (static_cast<size_t>(C) + 1));
+  advise_huge_pages(L.face_verts.data(), sizeof(int) * 4 * static_cast<size_t>(C));
+  auto grow_to = [&](int f) {
+    const size_t c = static_cast<size_t>(P.face_offsets[f]);
+    L.face_offsets.resize(c + 1);
+    L.face_verts.resize(4 * c);
+  };
+  grow_to(0);
   if (adjacency) {
     L.face_edges.resize(4 * static_cast<size_t>(C));
     L.edge_verts.resize(2 * (2 * static_cast<size_t>(E) + C));
@@ -129,7 +155,9 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
     if (ef[0] < 0) ef[0] = face; else ef[1] = face;
   };
   const int base_e2 = 2 * E;
+  constexpr int kBlockFaces = static_cast<int>(kBlock / 16);
   for (int f = 0; f < F; ++f) {
+    if (f % kBlockFaces == 0) grow_to(std::min(F, f + kBlockFaces));
     const int b = P.face_offsets[f], n = P.face_offsets[f + 1] - b;
     const int fp = V + E + f;
     for (int i = 0; i < n; ++i) {

@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/fill_vector.h"
+
 #include "subdivide/level.h"
 #include "subdivide/rules.h"
 
@@ -74,10 +76,11 @@ class RowBuilder {
 
 /// Factorised Catmull-Clark step for one parent level.
 struct CatmarkTable {
-  std::vector<double> edge_t;          ///< per parent edge: fraction of the sharp rule (1 on boundaries)
-  std::vector<int> rule_index;         ///< per parent vertex: -1 for the plain smooth rule, else an index into classes
+  // (FillVector, core/fill_vector.h: first touched where build_catmark_table() fills them.)
+  FillVector<double> edge_t;           ///< per parent edge: fraction of the sharp rule (1 on boundaries)
+  FillVector<int> rule_index;          ///< per parent vertex: -1 for the plain smooth rule, else an index into classes
   std::vector<VertexClass> classes;    ///< only the non-smooth vertices; crease[] hold vertex ids
-  std::vector<int> neighbours;         ///< CSR with vert_edge_offsets: the other end of each vert_edges entry
+  FillVector<int> neighbours;          ///< CSR with vert_edge_offsets: the other end of each vert_edges entry
 };
 
 /// Builds the Catmull-Clark step table of a level with adjacency. O(edges + vertices).

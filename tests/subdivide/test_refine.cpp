@@ -327,6 +327,73 @@ TEST(Refine, SerialEqualsParallelBitForBit) {
   }
 }
 
+// refine() writes its finest Catmull-Clark level with a kernel of its own
+// (subdivide/detail/catmark_output.h: face points first into a scratch
+// buffer, then the outputs in index order, block by block). Every value must
+// be the same bits as the Refiner's per-level evaluation (apply_catmark,
+// subdivide/evaluate.h) of the same level, on meshes with n-gons, holes,
+// boundaries, sharp and semi-sharp creases, corners and both corner rules,
+// at levels 1-3 (level 1: the parent is the control mesh, with n-gons), and
+// serial == parallel on a mesh large enough to be cut into many blocks.
+TEST(Refine, FinestLevelKernelMatchesPerLevelEvaluationBitForBit) {
+  std::mt19937 rng(17);
+  std::vector<Mesh> meshes;
+  for (int i = 0; i < 60; ++i) {
+    Mesh m = i % 3 == 0 ? test::random_fan_mesh(rng) : test::random_grid_mesh(rng, 2 + rng() % 6, 1 + rng() % 5);
+    if (m.num_faces() == 0) continue;
+    if (i % 2 == 1) test::add_creases(m);
+    if (i % 4 == 1) m.set_vertex_sharpness(m.face(0)[0], i % 8 == 1 ? 1.5 : kInfiniteSharpness);
+    meshes.push_back(std::move(m));
+  }
+  meshes.push_back(test::creased_grid(9, 7, 5, true));
+  meshes.push_back(test::irregular_mesh(12, 100.0, 2));
+  ASSERT_GT(meshes.size(), 30u);
+  int checked = 0;
+  for (size_t mi = 0; mi < meshes.size(); ++mi) {
+    const Mesh& m = meshes[mi];
+    for (int levels = 1; levels <= 3; ++levels) {
+      RefineOptions o;
+      o.scheme = Scheme::CatmullClark;
+      o.levels = levels;
+      o.corner_rule = mi % 2 ? CornerRule::Sharp : CornerRule::Smooth;
+      o.threads = 1;
+      const RefinedMesh rm = refine(m, o);
+      const Refiner r(m, o);
+      const auto p = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, levels);
+      const auto c = r.evaluate(Channel::Color, Refiner::control_colors(m), 3, levels);
+      ASSERT_EQ(rm.positions.size() * 2, p.size()) << "mesh " << mi << " levels " << levels;
+      ASSERT_EQ(rm.colors.size() * 3, c.size()) << "mesh " << mi << " levels " << levels;
+      ASSERT_EQ(0, std::memcmp(rm.positions.data(), p.data(), p.size() * sizeof(double)))
+          << "mesh " << mi << " levels " << levels;
+      ASSERT_EQ(0, std::memcmp(rm.colors.data(), c.data(), c.size() * sizeof(double)))
+          << "mesh " << mi << " levels " << levels;
+      const auto fo = r.face_offsets(levels);
+      const auto fv = r.face_vertices(levels);
+      ASSERT_TRUE(std::equal(fo.begin(), fo.end(), rm.face_offsets.begin(), rm.face_offsets.end()));
+      ASSERT_TRUE(std::equal(fv.begin(), fv.end(), rm.face_vertices.begin(), rm.face_vertices.end()));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 90);
+  // Serial == parallel, many blocks of 16384 rows (about 640k vertices).
+  Mesh big = test::creased_grid(100, 100, 9, true);
+  RefineOptions o;
+  o.scheme = Scheme::CatmullClark;
+  o.levels = 3;
+  o.threads = 1;
+  const RefinedMesh ser = refine(big, o);
+  ASSERT_GT(ser.num_vertices(), 40 * 16384);
+  for (int threads : {0, 2, 3}) {
+    o.threads = threads;
+    const RefinedMesh par = refine(big, o);
+    ASSERT_EQ(par.positions.size(), ser.positions.size());
+    EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
+    EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
+    EXPECT_EQ(par.face_vertices, ser.face_vertices);
+    EXPECT_EQ(par.face_offsets, ser.face_offsets);
+  }
+}
+
 TEST(Refine, SchemeNamesRoundTrip) {
   for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark})
     EXPECT_EQ(parse_scheme(to_string(s)), s);
