@@ -29,7 +29,7 @@ void pass_corner_sharpness(const Level& P, Level& L, SharpnessUpdate update) {
 // 2e + 1 are the halves of parent edge e (at edge_verts[2e], edge_verts[2e+1]),
 // 2E + c joins EP(face_edges[c]) and FP(face of c); child face c is parent
 // corner c. O(parent corners), sequential writes.
-void quad_split_vertex_adjacency(const Level& P, Level& L) {
+void quad_split_vertex_adjacency(const Level& P, Level& L, FillVector<int>* neighbours) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
   // (L's faces, face_edges, edge_verts and edge_faces are complete.)
   const int NV = L.num_vertices, NE = 2 * E + C;
@@ -49,10 +49,20 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
   int* ve = L.vert_edges.data();
   int* vfo = L.vert_face_offsets.data();
   int* vf = L.vert_faces.data();
+  // neighbours (optional): the other end of each vert_edges entry, as
+  // build_catmark_table() derives it, known here without a lookup.
+  int* nb = nullptr;
+  if (neighbours) {
+    neighbours->resize(2 * static_cast<size_t>(NE));
+    nb = neighbours->data();
+  }
   int je = 0, jf = 0;
   for (int v = 0; v < V; ++v) {  // vertex points: the halves at v; the corners at v (scattered below)
     veo[v] = je;
-    for (int e : P.edges_of(v)) ve[je++] = 2 * e + (P.edge_verts[2 * e] == v ? 0 : 1);
+    for (int e : P.edges_of(v)) {
+      if (nb) nb[je] = V + e;
+      ve[je++] = 2 * e + (P.edge_verts[2 * e] == v ? 0 : 1);
+    }
     vfo[v] = jf;
     jf += P.vert_face_offsets[v + 1] - P.vert_face_offsets[v];
   }
@@ -69,12 +79,18 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
   for (int e = 0; e < E; ++e) {
     veo[V + e] = je;
     vfo[V + e] = jf;
+    if (nb) {
+      nb[je] = P.edge_verts[2 * e];
+      nb[je + 1] = P.edge_verts[2 * e + 1];
+    }
     ve[je++] = 2 * e;
     ve[je++] = 2 * e + 1;
     for (int s = 0; s < 2; ++s) {
       const int fa = hf[4 * static_cast<size_t>(e) + s], fb = hf[4 * static_cast<size_t>(e) + 2 + s];
       if (fa < 0) break;
-      ve[je++] = 2 * E + (P.face_edges[fa] == e ? fa : fb);
+      const int c = P.face_edges[fa] == e ? fa : fb;
+      if (nb) nb[je] = L.face_verts[4 * static_cast<size_t>(c) + 2];  // inner edge 2E + c: EP(e) -- FP(face of c)
+      ve[je++] = 2 * E + c;
       vf[jf++] = std::min(fa, fb);
       vf[jf++] = std::max(fa, fb);
     }
@@ -83,6 +99,7 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
     veo[V + E + f] = je;
     vfo[V + E + f] = jf;
     for (int c = P.face_offsets[f]; c < P.face_offsets[f + 1]; ++c) {
+      if (nb) nb[je] = V + P.face_edges[c];
       ve[je++] = 2 * E + c;
       vf[jf++] = c;
     }
@@ -94,6 +111,10 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
 }  // namespace
 
 Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
+  return refine_quad(P, adjacency, update, nullptr);
+}
+
+Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update, FillVector<int>* neighbours) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
   Level L;
   L.num_vertices = V + E + F;
@@ -184,7 +205,7 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
   L.face_offsets[0] = 0;
   pass_corner_sharpness(P, L, update);
   if (adjacency) {
-    quad_split_vertex_adjacency(P, L);
+    quad_split_vertex_adjacency(P, L, neighbours);
     for (int e = 0; e < E; ++e) {
       const double s = child_sharpness(P.edge_sharpness[e], update);
       if (!L.is_boundary_edge(2 * e)) L.edge_sharpness[2 * e] = s;

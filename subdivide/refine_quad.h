@@ -28,6 +28,11 @@ inline double child_sharpness(double s, SharpnessUpdate u) {
 /// without adjacency) passes from vertex v to its vertex point v by `update`
 /// too; edge and face points get 0. O(parent corners).
 Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update);
+/// The same; with adjacency and `neighbours` non-null, also fills
+/// *neighbours with what build_catmark_table() of the child would compute
+/// (CatmarkTable::neighbours: the other end of each child vert_edges entry),
+/// for build_catmark_table(child, rule, neighbours) without the lookups.
+Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update, FillVector<int>* neighbours);
 
 /// Child-vertex count of a quad split: V + E + F.
 inline long long quad_child_vertices(long long V, long long E, long long F) { return V + E + F; }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
+#include <utility>
 
 namespace surf2d {
 
@@ -64,7 +66,22 @@ std::vector<int> changed_rows(const StencilTable& a, const StencilTable& b) {
   return out;
 }
 
+namespace {
+CatmarkTable catmark_table(const Level& L, CornerRule corner_rule, FillVector<int>* given);
+}  // namespace
+
 CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
+  return catmark_table(L, corner_rule, nullptr);
+}
+
+CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule, FillVector<int>&& neighbours) {
+  if (neighbours.size() != L.vert_edges.size())
+    throw std::logic_error("build_catmark_table: the given neighbours do not match the level's vertex edges");
+  return catmark_table(L, corner_rule, &neighbours);
+}
+
+namespace {
+CatmarkTable catmark_table(const Level& L, CornerRule corner_rule, FillVector<int>* given) {
   CatmarkTable t;
   const int E = L.num_edges(), V = L.num_vertices;
   t.edge_t.resize(E);
@@ -79,8 +96,10 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
     t.edge_t[e] = edge_sharp_fraction(s);
     interior_sharp = interior_sharp || (s > 0 && !L.is_boundary_edge(e));
   }
-  t.neighbours.resize(L.vert_edges.size());
-  {
+  if (given) {
+    t.neighbours = std::move(*given);
+  } else {
+    t.neighbours.resize(L.vert_edges.size());
     // other_vertex() without its branch (v is one of the two ends; which one
     // is unpredictable): a ^ b ^ v is the other.
     const int* ev = L.edge_verts.data();
@@ -112,5 +131,6 @@ CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   }
   return t;
 }
+}  // namespace
 
 }  // namespace surf2d

@@ -85,6 +85,9 @@ struct CatmarkTable {
 
 /// Builds the Catmull-Clark step table of a level with adjacency. O(edges + vertices).
 CatmarkTable build_catmark_table(const Level& level, CornerRule corner_rule);
+/// The same with the neighbours given (refine_quad() with neighbours, equal
+/// to what the call above computes; the table takes them over).
+CatmarkTable build_catmark_table(const Level& level, CornerRule corner_rule, FillVector<int>&& neighbours);
 
 /// True when a valence-2 boundary vertex is a sharp corner under `rule`.
 inline bool is_sharp_corner(const Level& L, int v, CornerRule rule) {

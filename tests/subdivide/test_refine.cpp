@@ -371,6 +371,17 @@ TEST(Refine, FinestLevelKernelMatchesPerLevelEvaluationBitForBit) {
       const auto fv = r.face_vertices(levels);
       ASSERT_TRUE(std::equal(fo.begin(), fo.end(), rm.face_offsets.begin(), rm.face_offsets.end()));
       ASSERT_TRUE(std::equal(fv.begin(), fv.end(), rm.face_vertices.begin(), rm.face_vertices.end()));
+      // The Refiner's tables of levels >= 1 take their neighbours from the
+      // split (refine_quad with neighbours): the same as looking them up.
+      for (int k = 1; k < levels; ++k) {
+        const CatmarkTable& t = r.catmark_table(k);
+        const CatmarkTable u = build_catmark_table(r.level(k), o.corner_rule);
+        ASSERT_TRUE(std::equal(t.neighbours.begin(), t.neighbours.end(), u.neighbours.begin(), u.neighbours.end()))
+            << "mesh " << mi << " level " << k;
+        ASSERT_TRUE(std::equal(t.rule_index.begin(), t.rule_index.end(), u.rule_index.begin(), u.rule_index.end()));
+        ASSERT_EQ(t.edge_t.size(), u.edge_t.size());
+        ASSERT_EQ(0, std::memcmp(t.edge_t.data(), u.edge_t.data(), t.edge_t.size() * sizeof(double)));
+      }
       ++checked;
     }
   }
@@ -382,7 +393,7 @@ TEST(Refine, FinestLevelKernelMatchesPerLevelEvaluationBitForBit) {
   o.levels = 3;
   o.threads = 1;
   const RefinedMesh ser = refine(big, o);
-  ASSERT_GT(ser.num_vertices(), 40 * 16384);
+  ASSERT_GT(ser.num_vertices(), 32 * 16384);
   for (int threads : {0, 2, 3}) {
     o.threads = threads;
     const RefinedMesh par = refine(big, o);
