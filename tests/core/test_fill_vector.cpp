@@ -78,6 +78,40 @@ TEST(FillVector, BehavesAsAStdVectorOtherwise) {
   EXPECT_EQ(d, (FillVector<double>{1, 2}));
 }
 
+// fill_in_blocks: write() sees ascending, adjacent blocks covering [0, n)
+// exactly once, each block already inside the vector's size, the storage is
+// allocated once, and a large array gets the huge-page hint.
+TEST(FillInBlocks, FillsAscendingBlocksOnceIntoOneAllocation) {
+  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{999}, std::size_t{1000}, std::size_t{4097}}) {
+    std::vector<int> v(3, -5);  // (old contents are discarded)
+    std::size_t next = 0;
+    const int* data = nullptr;
+    fill_in_blocks(v, n, 1000, [&](std::size_t i0, std::size_t i1) {
+      ASSERT_EQ(i0, next);
+      ASSERT_GT(i1, i0);
+      ASSERT_LE(i1 - i0, 1000u);
+      ASSERT_EQ(v.size(), i1);
+      if (data == nullptr) data = v.data();
+      ASSERT_EQ(v.data(), data);  // (no reallocation)
+      for (std::size_t i = i0; i < i1; ++i) v[i] = static_cast<int>(3 * i + 1);
+      next = i1;
+    });
+    EXPECT_EQ(next, n);
+    ASSERT_EQ(v.size(), n);
+    for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(v[i], static_cast<int>(3 * i + 1));
+  }
+  std::vector<double> big;
+  fill_in_blocks(big, kDoubles, 1 << 16, [&](std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i < i1; ++i) big[i] = static_cast<double>(i);
+  });
+  ASSERT_EQ(big.size(), kDoubles);
+  EXPECT_EQ(big[kDoubles - 1], static_cast<double>(kDoubles - 1));
+  const std::string flags = test::vm_flags_of(big.data() + big.size() / 2);
+  EXPECT_EQ(flags.find(" hg") != std::string::npos,
+            std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled"))
+      << flags;
+}
+
 TEST(FillVector, TheDirtyHeapHandsOutNonZeroBytes) {
   // (tests/core/dirty_heap.h, which the tests of the arrays' writers use)
   test::DirtyHeap dirty;
