@@ -25,19 +25,20 @@ struct Level {
   std::vector<int> face_offsets{0};
   std::vector<int> face_verts;
 
-  // Full adjacency (empty unless build_adjacency() ran). FillVector
+  // Full adjacency (empty unless build_adjacency() ran). FillVectorNoHint
   // (core/fill_vector.h): resize() leaves the elements unwritten, so each
   // array is first touched where it is filled (every builder writes all of
-  // it), with the huge-page hint for large levels.
-  FillVector<int> face_edges;
-  FillVector<int> edge_verts;
-  FillVector<int> edge_faces;
-  FillVector<int> vert_edge_offsets;
-  FillVector<int> vert_edges;
-  FillVector<int> vert_face_offsets;
-  FillVector<int> vert_faces;
-  FillVector<double> edge_sharpness;        ///< per edge; +inf on boundary edges
-  FillVector<std::uint8_t> vert_boundary;  ///< 1 if the vertex has a boundary edge
+  // it); no huge-page hint (these live on in the viewer, where it slowed
+  // the local edit updates).
+  FillVectorNoHint<int> face_edges;
+  FillVectorNoHint<int> edge_verts;
+  FillVectorNoHint<int> edge_faces;
+  FillVectorNoHint<int> vert_edge_offsets;
+  FillVectorNoHint<int> vert_edges;
+  FillVectorNoHint<int> vert_face_offsets;
+  FillVectorNoHint<int> vert_faces;
+  FillVectorNoHint<double> edge_sharpness;        ///< per edge; +inf on boundary edges
+  FillVectorNoHint<std::uint8_t> vert_boundary;  ///< 1 if the vertex has a boundary edge
   /// Corner sharpness per vertex (>= 0, +inf = a sharp corner), or empty (all 0).
   std::vector<double> vert_sharpness;
 

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "core/fill_vector.h"
-#include "core/huge_pages.h"
 
 namespace surf2d {
 namespace {
@@ -29,7 +28,7 @@ void pass_corner_sharpness(const Level& P, Level& L, SharpnessUpdate update) {
 // 2e + 1 are the halves of parent edge e (at edge_verts[2e], edge_verts[2e+1]),
 // 2E + c joins EP(face_edges[c]) and FP(face of c); child face c is parent
 // corner c. O(parent corners), sequential writes.
-void quad_split_vertex_adjacency(const Level& P, Level& L, FillVector<int>* neighbours) {
+void quad_split_vertex_adjacency(const Level& P, Level& L, FillVectorNoHint<int>* neighbours) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
   // (L's faces, face_edges, edge_verts and edge_faces are complete.)
   const int NV = L.num_vertices, NE = 2 * E + C;
@@ -114,13 +113,14 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
   return refine_quad(P, adjacency, update, nullptr);
 }
 
-Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update, FillVector<int>* neighbours) {
+Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update, FillVectorNoHint<int>* neighbours) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
   Level L;
   L.num_vertices = V + E + F;
   // The face arrays are std::vector (Level's API type, moved into
   // RefinedMesh by refine()), so they are filled block by block
-  // (core/fill_vector.h) instead of zero-filled whole first.
+  // (core/fill_vector.h) instead of zero-filled whole first; no huge-page
+  // hint (see level.h).
   constexpr size_t kBlock = 16 * 1024;  // ints per block (64 KiB)
   if (!adjacency && P.all_quads()) {
     // Faces only, of an all-quad parent (every Catmull-Clark level after the
@@ -139,11 +139,11 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update, FillVe
         q[8] = fv[2]; q[9] = e2; q[10] = fp; q[11] = e1;
         q[12] = fv[3]; q[13] = e3; q[14] = fp; q[15] = e2;
       }
-    });
+    }, false);
     fill_in_blocks(L.face_offsets, static_cast<size_t>(C) + 1, kBlock, [&](size_t i0, size_t i1) {
       int* o = L.face_offsets.data();
       for (size_t c = i0; c < i1; ++c) o[c] = 4 * static_cast<int>(c);
-    });
+    }, false);
     pass_corner_sharpness(P, L, update);
     return L;
   }
@@ -153,8 +153,6 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update, FillVe
   L.face_verts.clear();
   L.face_offsets.reserve(static_cast<size_t>(C) + 1);
   L.face_verts.reserve(4 * static_cast<size_t>(C));
-  advise_huge_pages(L.face_offsets.data(), sizeof(int) * (static_cast<size_t>(C) + 1));
-  advise_huge_pages(L.face_verts.data(), sizeof(int) * 4 * static_cast<size_t>(C));
   auto grow_to = [&](int f) {
     const size_t c = static_cast<size_t>(P.face_offsets[f]);
     L.face_offsets.resize(c + 1);

@@ -32,7 +32,7 @@ Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update);
 /// *neighbours with what build_catmark_table() of the child would compute
 /// (CatmarkTable::neighbours: the other end of each child vert_edges entry),
 /// for build_catmark_table(child, rule, neighbours) without the lookups.
-Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update, FillVector<int>* neighbours);
+Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update, FillVectorNoHint<int>* neighbours);
 
 /// Child-vertex count of a quad split: V + E + F.
 inline long long quad_child_vertices(long long V, long long E, long long F) { return V + E + F; }

@@ -224,13 +224,13 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
   }
   // Each split also gives the next table's neighbours (refine_quad.h), so
   // build_catmark_table() need not look them up.
-  FillVector<int> neighbours;
+  FillVectorNoHint<int> neighbours;
   bool have_neighbours = false;
   for (int k = fc; k < n; ++k) {
     steps_[k].catmark = have_neighbours ? build_catmark_table(levels_[k], o.corner_rule, std::move(neighbours))
                                         : build_catmark_table(levels_[k], o.corner_rule);
     have_neighbours = k + 1 < n;  // (levels k + 1 < n have adjacency: need_adj)
-    neighbours = FillVector<int>();
+    neighbours = FillVectorNoHint<int>();
     levels_.push_back(refine_quad(levels_[k], need_adj(k + 1), SharpnessUpdate::Decrement,
                                   have_neighbours ? &neighbours : nullptr));
     progress.add(est.faces[k + 1]);

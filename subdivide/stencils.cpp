@@ -67,21 +67,21 @@ std::vector<int> changed_rows(const StencilTable& a, const StencilTable& b) {
 }
 
 namespace {
-CatmarkTable catmark_table(const Level& L, CornerRule corner_rule, FillVector<int>* given);
+CatmarkTable catmark_table(const Level& L, CornerRule corner_rule, FillVectorNoHint<int>* given);
 }  // namespace
 
 CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule) {
   return catmark_table(L, corner_rule, nullptr);
 }
 
-CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule, FillVector<int>&& neighbours) {
+CatmarkTable build_catmark_table(const Level& L, CornerRule corner_rule, FillVectorNoHint<int>&& neighbours) {
   if (neighbours.size() != L.vert_edges.size())
     throw std::logic_error("build_catmark_table: the given neighbours do not match the level's vertex edges");
   return catmark_table(L, corner_rule, &neighbours);
 }
 
 namespace {
-CatmarkTable catmark_table(const Level& L, CornerRule corner_rule, FillVector<int>* given) {
+CatmarkTable catmark_table(const Level& L, CornerRule corner_rule, FillVectorNoHint<int>* given) {
   CatmarkTable t;
   const int E = L.num_edges(), V = L.num_vertices;
   t.edge_t.resize(E);

@@ -76,18 +76,18 @@ class RowBuilder {
 
 /// Factorised Catmull-Clark step for one parent level.
 struct CatmarkTable {
-  // (FillVector, core/fill_vector.h: first touched where build_catmark_table() fills them.)
-  FillVector<double> edge_t;           ///< per parent edge: fraction of the sharp rule (1 on boundaries)
-  FillVector<int> rule_index;          ///< per parent vertex: -1 for the plain smooth rule, else an index into classes
+  // (FillVectorNoHint, core/fill_vector.h: first touched where build_catmark_table() fills them.)
+  FillVectorNoHint<double> edge_t;           ///< per parent edge: fraction of the sharp rule (1 on boundaries)
+  FillVectorNoHint<int> rule_index;          ///< per parent vertex: -1 for the plain smooth rule, else an index into classes
   std::vector<VertexClass> classes;    ///< only the non-smooth vertices; crease[] hold vertex ids
-  FillVector<int> neighbours;          ///< CSR with vert_edge_offsets: the other end of each vert_edges entry
+  FillVectorNoHint<int> neighbours;          ///< CSR with vert_edge_offsets: the other end of each vert_edges entry
 };
 
 /// Builds the Catmull-Clark step table of a level with adjacency. O(edges + vertices).
 CatmarkTable build_catmark_table(const Level& level, CornerRule corner_rule);
 /// The same with the neighbours given (refine_quad() with neighbours, equal
 /// to what the call above computes; the table takes them over).
-CatmarkTable build_catmark_table(const Level& level, CornerRule corner_rule, FillVector<int>&& neighbours);
+CatmarkTable build_catmark_table(const Level& level, CornerRule corner_rule, FillVectorNoHint<int>&& neighbours);
 
 /// True when a valence-2 boundary vertex is a sharp corner under `rule`.
 inline bool is_sharp_corner(const Level& L, int v, CornerRule rule) {
