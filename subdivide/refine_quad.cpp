@@ -4,6 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/fill_vector.h"
+
 namespace surf2d {
 namespace {
 
@@ -26,7 +28,7 @@ void pass_corner_sharpness(const Level& P, Level& L, SharpnessUpdate update) {
 // 2e + 1 are the halves of parent edge e (at edge_verts[2e], edge_verts[2e+1]),
 // 2E + c joins EP(face_edges[c]) and FP(face of c); child face c is parent
 // corner c. O(parent corners), sequential writes.
-void quad_split_vertex_adjacency(const Level& P, Level& L) {
+void quad_split_vertex_adjacency(const Level& P, Level& L, FillVectorNoHint<int>* neighbours) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
   // (L's faces, face_edges, edge_verts and edge_faces are complete.)
   const int NV = L.num_vertices, NE = 2 * E + C;
@@ -46,10 +48,20 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
   int* ve = L.vert_edges.data();
   int* vfo = L.vert_face_offsets.data();
   int* vf = L.vert_faces.data();
+  // neighbours (optional): the other end of each vert_edges entry, as
+  // build_catmark_table() derives it, known here without a lookup.
+  int* nb = nullptr;
+  if (neighbours) {
+    neighbours->resize(2 * static_cast<size_t>(NE));
+    nb = neighbours->data();
+  }
   int je = 0, jf = 0;
   for (int v = 0; v < V; ++v) {  // vertex points: the halves at v; the corners at v (scattered below)
     veo[v] = je;
-    for (int e : P.edges_of(v)) ve[je++] = 2 * e + (P.edge_verts[2 * e] == v ? 0 : 1);
+    for (int e : P.edges_of(v)) {
+      if (nb) nb[je] = V + e;
+      ve[je++] = 2 * e + (P.edge_verts[2 * e] == v ? 0 : 1);
+    }
     vfo[v] = jf;
     jf += P.vert_face_offsets[v + 1] - P.vert_face_offsets[v];
   }
@@ -66,12 +78,18 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
   for (int e = 0; e < E; ++e) {
     veo[V + e] = je;
     vfo[V + e] = jf;
+    if (nb) {
+      nb[je] = P.edge_verts[2 * e];
+      nb[je + 1] = P.edge_verts[2 * e + 1];
+    }
     ve[je++] = 2 * e;
     ve[je++] = 2 * e + 1;
     for (int s = 0; s < 2; ++s) {
       const int fa = hf[4 * static_cast<size_t>(e) + s], fb = hf[4 * static_cast<size_t>(e) + 2 + s];
       if (fa < 0) break;
-      ve[je++] = 2 * E + (P.face_edges[fa] == e ? fa : fb);
+      const int c = P.face_edges[fa] == e ? fa : fb;
+      if (nb) nb[je] = L.face_verts[4 * static_cast<size_t>(c) + 2];  // inner edge 2E + c: EP(e) -- FP(face of c)
+      ve[je++] = 2 * E + c;
       vf[jf++] = std::min(fa, fb);
       vf[jf++] = std::max(fa, fb);
     }
@@ -80,6 +98,7 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
     veo[V + E + f] = je;
     vfo[V + E + f] = jf;
     for (int c = P.face_offsets[f]; c < P.face_offsets[f + 1]; ++c) {
+      if (nb) nb[je] = V + P.face_edges[c];
       ve[je++] = 2 * E + c;
       vf[jf++] = c;
     }
@@ -91,29 +110,55 @@ void quad_split_vertex_adjacency(const Level& P, Level& L) {
 }  // namespace
 
 Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
+  return refine_quad(P, adjacency, update, nullptr);
+}
+
+Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update, FillVectorNoHint<int>* neighbours) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces(), C = P.num_corners();
   Level L;
   L.num_vertices = V + E + F;
-  L.face_offsets.resize(static_cast<size_t>(C) + 1);
-  L.face_verts.resize(4 * static_cast<size_t>(C));
+  // The face arrays are std::vector (Level's API type, moved into
+  // RefinedMesh by refine()), so they are filled block by block
+  // (core/fill_vector.h) instead of zero-filled whole first; no huge-page
+  // hint (see level.h).
+  constexpr size_t kBlock = 16 * 1024;  // ints per block (64 KiB)
   if (!adjacency && P.all_quads()) {
     // Faces only, of an all-quad parent (every Catmull-Clark level after the
     // first): the loop below unrolled for four corners.
-    const int* fv = P.face_verts.data();
-    const int* fe = P.face_edges.data();
-    int* q = L.face_verts.data();
-    for (int f = 0; f < F; ++f, fv += 4, fe += 4, q += 16) {
-      const int fp = V + E + f;
-      const int e0 = V + fe[0], e1 = V + fe[1], e2 = V + fe[2], e3 = V + fe[3];
-      q[0] = fv[0]; q[1] = e0; q[2] = fp; q[3] = e3;
-      q[4] = fv[1]; q[5] = e1; q[6] = fp; q[7] = e0;
-      q[8] = fv[2]; q[9] = e2; q[10] = fp; q[11] = e1;
-      q[12] = fv[3]; q[13] = e3; q[14] = fp; q[15] = e2;
-    }
-    for (int c = 0; c <= C; ++c) L.face_offsets[c] = 4 * c;
+    const int* fv0 = P.face_verts.data();
+    const int* fe0 = P.face_edges.data();
+    fill_in_blocks(L.face_verts, 16 * static_cast<size_t>(F), kBlock, [&](size_t i0, size_t i1) {
+      int* q = L.face_verts.data() + i0;
+      for (size_t f = i0 / 16; f < i1 / 16; ++f, q += 16) {
+        const int* fv = fv0 + 4 * f;
+        const int* fe = fe0 + 4 * f;
+        const int fp = V + E + static_cast<int>(f);
+        const int e0 = V + fe[0], e1 = V + fe[1], e2 = V + fe[2], e3 = V + fe[3];
+        q[0] = fv[0]; q[1] = e0; q[2] = fp; q[3] = e3;
+        q[4] = fv[1]; q[5] = e1; q[6] = fp; q[7] = e0;
+        q[8] = fv[2]; q[9] = e2; q[10] = fp; q[11] = e1;
+        q[12] = fv[3]; q[13] = e3; q[14] = fp; q[15] = e2;
+      }
+    }, false);
+    fill_in_blocks(L.face_offsets, static_cast<size_t>(C) + 1, kBlock, [&](size_t i0, size_t i1) {
+      int* o = L.face_offsets.data();
+      for (size_t c = i0; c < i1; ++c) o[c] = 4 * static_cast<int>(c);
+    }, false);
     pass_corner_sharpness(P, L, update);
     return L;
   }
+  // Generic split: the face arrays grow with the parent faces, a block of
+  // corners at a time (grow_to(f) sizes them for the children of faces < f).
+  L.face_offsets.clear();
+  L.face_verts.clear();
+  L.face_offsets.reserve(static_cast<size_t>(C) + 1);
+  L.face_verts.reserve(4 * static_cast<size_t>(C));
+  auto grow_to = [&](int f) {
+    const size_t c = static_cast<size_t>(P.face_offsets[f]);
+    L.face_offsets.resize(c + 1);
+    L.face_verts.resize(4 * c);
+  };
+  grow_to(0);
   if (adjacency) {
     L.face_edges.resize(4 * static_cast<size_t>(C));
     L.edge_verts.resize(2 * (2 * static_cast<size_t>(E) + C));
@@ -129,7 +174,9 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
     if (ef[0] < 0) ef[0] = face; else ef[1] = face;
   };
   const int base_e2 = 2 * E;
+  constexpr int kBlockFaces = static_cast<int>(kBlock / 16);
   for (int f = 0; f < F; ++f) {
+    if (f % kBlockFaces == 0) grow_to(std::min(F, f + kBlockFaces));
     const int b = P.face_offsets[f], n = P.face_offsets[f + 1] - b;
     const int fp = V + E + f;
     for (int i = 0; i < n; ++i) {
@@ -156,7 +203,7 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update) {
   L.face_offsets[0] = 0;
   pass_corner_sharpness(P, L, update);
   if (adjacency) {
-    quad_split_vertex_adjacency(P, L);
+    quad_split_vertex_adjacency(P, L, neighbours);
     for (int e = 0; e < E; ++e) {
       const double s = child_sharpness(P.edge_sharpness[e], update);
       if (!L.is_boundary_edge(2 * e)) L.edge_sharpness[2 * e] = s;
