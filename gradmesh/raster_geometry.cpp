@@ -333,7 +333,9 @@ CoverageBands::CoverageBands(const RasterGeometry& s, const RasterOptions& o)
 void CoverageBands::band(int band, std::vector<double>& acc, float* out) const {
   const int W = width_, stride = W + 2;
   const int r0 = band * rows_, r1 = std::min(height_, r0 + rows_);
-  if (acc.size() < static_cast<size_t>(rows_) * stride) acc.assign(static_cast<size_t>(rows_) * stride, 0.0);
+  // (the band's own rows: an image lower than a tile clears no more; the
+  // cells past them stay zero, as the contract wants)
+  if (acc.size() < static_cast<size_t>(r1 - r0) * stride) acc.resize(static_cast<size_t>(r1 - r0) * stride, 0.0);
   const std::vector<RasterSegment>& segs = *segments_;
   for (int k = start_[band]; k < start_[band + 1]; ++k) {
     const RasterSegment& g = segs[ids_[k]];
@@ -404,54 +406,75 @@ RasterBins bin_raster_triangles(const RasterGeometry& s, const RasterOptions& o)
   const int shift = log2_int(T);
   const size_t ntiles = static_cast<size_t>(bins.tiles_x) * bins.tiles_y;
   const size_t ntri = s.tris.size();
-  const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 16383) / 16384));
-  const size_t chunk = (ntri + nchunks - 1) / nchunks;
-  std::vector<int> counts(nchunks * ntiles, 0);
-  // Tile range per triangle (tx0, tx1, ty0, ty1); tx0 = 0xffff: misses the image.
-  std::vector<std::array<std::uint16_t, 4>> ranges(ntri);
-  for_range(o.threads, nchunks, size_t{1}, [&](size_t cb, size_t ce) {
-    for (size_t c = cb; c < ce; ++c) {
-      int* cnt = counts.data() + c * ntiles;
-      for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
-        int r[4];
-        if (!tile_range(s, s.tris[t], W, H, shift, r)) {
-          ranges[t][0] = 0xffff;
-          continue;
+  if (ntiles == 1) {
+    // One tile (an image no larger than a tile: the shading surfaces'
+    // windows): its list is every triangle whose box meets the image, in
+    // order, as below without the per-tile counts.
+    std::vector<std::uint8_t> keep(ntri);
+    for_range(o.threads, ntri, size_t{16384}, [&](size_t b, size_t e) {
+      for (size_t t = b; t < e; ++t) {  // (box_tile_range()'s test)
+        const RasterTri& tri = s.tris[t];
+        const Vec2 a = s.pix[tri.v[0]], p = s.pix[tri.v[1]], c = s.pix[tri.v[2]];
+        const double x0 = std::min({a.x, p.x, c.x}), x1 = std::max({a.x, p.x, c.x});
+        const double y0 = std::min({a.y, p.y, c.y}), y1 = std::max({a.y, p.y, c.y});
+        keep[t] = x1 >= 0 && y1 >= 0 && x0 < W && y0 < H;
+      }
+    });
+    bins.start.assign(2, 0);
+    bins.tris.reserve(ntri);
+    for (size_t t = 0; t < ntri; ++t)
+      if (keep[t]) bins.tris.push_back(static_cast<int>(t));
+    bins.start[1] = static_cast<int>(bins.tris.size());
+  } else {
+    const size_t nchunks = std::max<size_t>(1, std::min<size_t>(64, (ntri + 16383) / 16384));
+    const size_t chunk = (ntri + nchunks - 1) / nchunks;
+    std::vector<int> counts(nchunks * ntiles, 0);
+    // Tile range per triangle (tx0, tx1, ty0, ty1); tx0 = 0xffff: misses the image.
+    std::vector<std::array<std::uint16_t, 4>> ranges(ntri);
+    for_range(o.threads, nchunks, size_t{1}, [&](size_t cb, size_t ce) {
+      for (size_t c = cb; c < ce; ++c) {
+        int* cnt = counts.data() + c * ntiles;
+        for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
+          int r[4];
+          if (!tile_range(s, s.tris[t], W, H, shift, r)) {
+            ranges[t][0] = 0xffff;
+            continue;
+          }
+          for (int k = 0; k < 4; ++k) ranges[t][k] = static_cast<std::uint16_t>(r[k]);
+          for (int ty = r[2]; ty <= r[3]; ++ty)
+            for (int tx = r[0]; tx <= r[1]; ++tx) ++cnt[static_cast<size_t>(ty) * bins.tiles_x + tx];
         }
-        for (int k = 0; k < 4; ++k) ranges[t][k] = static_cast<std::uint16_t>(r[k]);
-        for (int ty = r[2]; ty <= r[3]; ++ty)
-          for (int tx = r[0]; tx <= r[1]; ++tx) ++cnt[static_cast<size_t>(ty) * bins.tiles_x + tx];
+      }
+    });
+    // Offsets: tile-major, chunk-minor, so each tile's list is in triangle order.
+    bins.start.assign(ntiles + 1, 0);
+    std::vector<int> cursor(nchunks * ntiles);
+    long long total = 0;
+    for (size_t tile = 0; tile < ntiles; ++tile) {
+      bins.start[tile] = static_cast<int>(total);
+      for (size_t c = 0; c < nchunks; ++c) {
+        cursor[c * ntiles + tile] = static_cast<int>(total);
+        total += counts[c * ntiles + tile];
       }
     }
-  });
-  // Offsets: tile-major, chunk-minor, so each tile's list is in triangle order.
-  bins.start.assign(ntiles + 1, 0);
-  std::vector<int> cursor(nchunks * ntiles);
-  long long total = 0;
-  for (size_t tile = 0; tile < ntiles; ++tile) {
-    bins.start[tile] = static_cast<int>(total);
-    for (size_t c = 0; c < nchunks; ++c) {
-      cursor[c * ntiles + tile] = static_cast<int>(total);
-      total += counts[c * ntiles + tile];
-    }
+    if (total > std::numeric_limits<int>::max())
+      throw ArgumentError("rasterize: too many triangle-tile pairs (" + std::to_string(total) +
+                          "); use a larger tile size or fewer refinement levels");
+    bins.start[ntiles] = static_cast<int>(total);
+    bins.tris.resize(total);
+    for_range(o.threads, nchunks, size_t{1}, [&](size_t cb, size_t ce) {
+      for (size_t c = cb; c < ce; ++c) {
+        int* cur = cursor.data() + c * ntiles;
+        for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
+          const auto& r = ranges[t];
+          if (r[0] == 0xffff) continue;
+          for (int ty = r[2]; ty <= r[3]; ++ty)
+            for (int tx = r[0]; tx <= r[1]; ++tx)
+              bins.tris[cur[static_cast<size_t>(ty) * bins.tiles_x + tx]++] = static_cast<int>(t);
+        }
+      }
+    });
   }
-  if (total > std::numeric_limits<int>::max())
-    throw ArgumentError("rasterize: too many triangle-tile pairs (" + std::to_string(total) +
-                        "); use a larger tile size or fewer refinement levels");
-  bins.start[ntiles] = static_cast<int>(total);
-  bins.tris.resize(total);
-  for_range(o.threads, nchunks, size_t{1}, [&](size_t cb, size_t ce) {
-    for (size_t c = cb; c < ce; ++c) {
-      int* cur = cursor.data() + c * ntiles;
-      for (size_t t = c * chunk; t < std::min(ntri, (c + 1) * chunk); ++t) {
-        const auto& r = ranges[t];
-        if (r[0] == 0xffff) continue;
-        for (int ty = r[2]; ty <= r[3]; ++ty)
-          for (int tx = r[0]; tx <= r[1]; ++tx)
-            bins.tris[cur[static_cast<size_t>(ty) * bins.tiles_x + tx]++] = static_cast<int>(t);
-      }
-    }
-  });
   // Colour seams per tile (few: serial), by the pixel squares their box touches.
   bins.seam_start.assign(ntiles + 1, 0);
   auto seam_tiles = [&](const RasterSegment& g, int r[4]) {

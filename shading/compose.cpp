@@ -62,19 +62,34 @@ std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s
   return {t(lin[0]), t(lin[1]), t(lin[2])};
 }
 
-void add_luminance_lab_n(const float* lab, const float* s, float* out, int n) {
-  using namespace color;
-  [[maybe_unused]] const SrgbTable& tab = srgb_table();
-  // lab_to_linear() of (L + s, a, b) as core/color.cpp computes it: f^-1 of
-  // (L + 16) / 116 (+ a / 500, - b / 200), times the white, then the matrix
-  // rows summed left to right; no operation is fused or reordered.
-  int k = 0;
+LabTerms lab_terms(const std::array<float, 3>& lab) {
+  LabTerms t;
+  t.lab = lab;
+  t.L = lab[0];
+  t.fa = static_cast<double>(lab[1]) / color::kLabAScale;
+  t.fb = static_cast<double>(lab[2]) / color::kLabBScale;
+  return t;
+}
+
+namespace {
+
 #if defined(__SSE2__)
+// lab_to_linear() of two pixels from f_y and the two a / 500, b / 200 terms,
+// then SrgbTable::operator() of their linear values, as core/color.cpp and
+// the table compute them: f^-1 of f_y (+ a / 500, - b / 200), times the
+// white, the matrix rows summed left to right; no operation is fused or
+// reordered. Pixel 0 to o0[0..2], pixel 1 to o1[0..2].
+struct LabSse2 {
+  const SrgbTable& tab = srgb_table();
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), size = _mm_set1_pd(SrgbTable::kSize);
+  const __m128d off = _mm_set1_pd(color::kLabLOffset), ls = _mm_set1_pd(color::kLabLScale),
+                delta = _mm_set1_pd(color::kLabDelta), slope = _mm_set1_pd(3 * color::kLabDelta * color::kLabDelta),
+                lin_off = _mm_set1_pd(color::kLabLinearOffset);
+
   // SrgbTable::operator() of two values: the same sqrt, truncation and
   // interpolation (the difference of the entries in float, the rest in
   // double), 0 and 1 selected for x <= 0 (or NaN) and x >= 1.
-  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), size = _mm_set1_pd(SrgbTable::kSize);
-  auto encode = [&](__m128d x, float* o0, float* o1) {
+  void encode(__m128d x, float* o0, float* o1) const {
     const __m128d pos = _mm_cmpgt_pd(x, zero), full = _mm_cmpge_pd(x, one);
     const __m128d t = _mm_mul_pd(_mm_sqrt_pd(_mm_min_pd(_mm_max_pd(x, zero), one)), size);
     const __m128i ti = _mm_cvttpd_epi32(t);
@@ -88,34 +103,63 @@ void add_luminance_lab_n(const float* lab, const float* s, float* out, int n) {
     const __m128 rf = _mm_cvtpd_ps(r);
     _mm_store_ss(o0, rf);
     _mm_store_ss(o1, _mm_shuffle_ps(rf, rf, _MM_SHUFFLE(1, 1, 1, 1)));
-  };
-  const __m128d off = _mm_set1_pd(kLabLOffset), ls = _mm_set1_pd(kLabLScale), as = _mm_set1_pd(kLabAScale),
-                bs = _mm_set1_pd(kLabBScale), delta = _mm_set1_pd(kLabDelta),
-                slope = _mm_set1_pd(3 * kLabDelta * kLabDelta), lin_off = _mm_set1_pd(kLabLinearOffset);
-  auto finv = [&](__m128d t) {  // t > delta ? t^3 : 3 delta^2 (t - 4/29)
+  }
+  __m128d finv(__m128d t) const {  // t > delta ? t^3 : 3 delta^2 (t - 4/29)
     const __m128d cube = _mm_mul_pd(_mm_mul_pd(t, t), t);
     const __m128d line = _mm_mul_pd(slope, _mm_sub_pd(t, lin_off));
     const __m128d m = _mm_cmpgt_pd(t, delta);
     return _mm_or_pd(_mm_and_pd(m, cube), _mm_andnot_pd(m, line));
-  };
-  for (; k + 2 <= n; k += 2) {
-    const float* p = lab + 3 * k;
-    const __m128d L = _mm_add_pd(_mm_setr_pd(p[0], p[3]), _mm_setr_pd(s[k], s[k + 1]));
+  }
+  /// L + s of two pixels, their a / 500 and b / 200 terms.
+  void run(__m128d L, __m128d fa, __m128d fb, float* o0, float* o1) const {
+    using namespace color;
     const __m128d fy = _mm_div_pd(_mm_add_pd(L, off), ls);
-    const __m128d fx = _mm_add_pd(fy, _mm_div_pd(_mm_setr_pd(p[1], p[4]), as));
-    const __m128d fz = _mm_sub_pd(fy, _mm_div_pd(_mm_setr_pd(p[2], p[5]), bs));
+    const __m128d fx = _mm_add_pd(fy, fa);
+    const __m128d fz = _mm_sub_pd(fy, fb);
     const __m128d xyz[3] = {_mm_mul_pd(_mm_set1_pd(kWhite[0]), finv(fx)), _mm_mul_pd(_mm_set1_pd(kWhite[1]), finv(fy)),
                             _mm_mul_pd(_mm_set1_pd(kWhite[2]), finv(fz))};
     for (int i = 0; i < 3; ++i) {
       const auto& m = kXyzToLinear.m[i];
       const __m128d v = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(m[0]), xyz[0]), _mm_mul_pd(_mm_set1_pd(m[1]), xyz[1])),
                                    _mm_mul_pd(_mm_set1_pd(m[2]), xyz[2]));
-      encode(v, out + 3 * k + i, out + 3 * k + 3 + i);
+      encode(v, o0 + i, o1 + i);
     }
+  }
+};
+#endif
+
+}  // namespace
+
+void add_luminance_lab_n(const float* lab, const float* s, float* out, int n) {
+  int k = 0;
+#if defined(__SSE2__)
+  const LabSse2 sse;
+  const __m128d as = _mm_set1_pd(color::kLabAScale), bs = _mm_set1_pd(color::kLabBScale);
+  for (; k + 2 <= n; k += 2) {
+    const float* p = lab + 3 * k;
+    const __m128d L = _mm_add_pd(_mm_setr_pd(p[0], p[3]), _mm_setr_pd(s[k], s[k + 1]));
+    sse.run(L, _mm_div_pd(_mm_setr_pd(p[1], p[4]), as), _mm_div_pd(_mm_setr_pd(p[2], p[5]), bs), out + 3 * k,
+            out + 3 * k + 3);
   }
 #endif
   for (; k < n; ++k) {
     const auto o = add_luminance_lab({lab[3 * k], lab[3 * k + 1], lab[3 * k + 2]}, s[k]);
+    out[3 * k] = o[0], out[3 * k + 1] = o[1], out[3 * k + 2] = o[2];
+  }
+}
+
+void add_luminance_terms_n(const LabTerms* terms, const int* ids, const float* s, float* out, int n) {
+  int k = 0;
+#if defined(__SSE2__)
+  const LabSse2 sse;
+  for (; k + 2 <= n; k += 2) {
+    const LabTerms &t0 = terms[ids[k]], &t1 = terms[ids[k + 1]];
+    const __m128d L = _mm_add_pd(_mm_setr_pd(t0.L, t1.L), _mm_setr_pd(s[k], s[k + 1]));
+    sse.run(L, _mm_setr_pd(t0.fa, t1.fa), _mm_setr_pd(t0.fb, t1.fb), out + 3 * k, out + 3 * k + 3);
+  }
+#endif
+  for (; k < n; ++k) {
+    const auto o = add_luminance_lab(terms[ids[k]].lab, s[k]);
     out[3 * k] = o[0], out[3 * k + 1] = o[1], out[3 * k + 2] = o[2];
   }
 }

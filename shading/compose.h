@@ -27,6 +27,18 @@ std::array<float, 3> add_luminance_lab(const std::array<float, 3>& lab, double s
 /// and s[k] (the same double operations in the same order, two pixels per
 /// SSE2 step). Cost: O(n), about 2.5x faster than n calls.
 void add_luminance_lab_n(const float* lab, const float* s, float* out, int n);
+/// A colour's CIELAB terms for add_luminance_terms_n(): its L, a and b, and
+/// a / 500 and b / 200 in double as lab_to_linear() computes them (once per
+/// colour instead of once per pixel).
+struct LabTerms {
+  std::array<float, 3> lab{};
+  double L = 0, fa = 0, fb = 0;
+};
+LabTerms lab_terms(const std::array<float, 3>& lab);
+/// add_luminance_lab(terms[ids[k]].lab, s[k]) of n pixels into out[3k..3k+2],
+/// bit for bit (add_luminance_lab_n()'s operations without the two divisions
+/// by 500 and 200 per pixel, which the terms hold). Cost: O(n).
+void add_luminance_terms_n(const LabTerms* terms, const int* ids, const float* s, float* out, int n);
 /// sRGB-encoded -> CIELAB (core/color.h).
 std::array<float, 3> srgb_to_lab(const std::array<float, 3>& srgb);
 /// The CIELAB L of an sRGB colour.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "gradmesh/rasterize.h"
 
@@ -49,9 +50,36 @@ SurfaceRaster rasterize_window(const ValueMesh& mesh, const Window& window, cons
   rm.stride = mesh.channels;
   rm.face_offsets = mesh.face_offsets;
   rm.face_vertices = mesh.face_vertices;
-  ChannelImage img = rasterize_channels(rm, ro);
-  out.values = std::move(img.values);
-  out.coverage = std::move(img.coverage);
+  // The tiles straight into the window's arrays, every pixel written (what
+  // rasterize_channels() stores: values and coverage where drawn, 0
+  // elsewhere), so the arrays are not zero-filled first.
+  const int n = mesh.channels;
+  const size_t pixels = static_cast<size_t>(window.width) * window.height;
+  out.values.resize(pixels * n);
+  out.coverage.resize(pixels);
+  rasterize_channel_tiles(rm, ro, [&](const ChannelTile& t) {
+    for (int r = 0; r < t.h; ++r) {
+      const size_t row = static_cast<size_t>(t.y0 + r) * window.width + t.x0;
+      float* cov = out.coverage.data() + row;
+      float* val = out.values.data() + row * n;
+      const float* tc = t.coverage + static_cast<size_t>(r) * t.coverage_stride;
+      const std::uint8_t* drawn = t.drawn + static_cast<size_t>(r) * t.w;
+      const float* tv = t.values + static_cast<size_t>(r) * t.w * n;
+      if (n == 1) {
+        for (int c = 0; c < t.w; ++c) {
+          const bool on = drawn[c] != 0 && tc[c] > 0;
+          cov[c] = on ? tc[c] : 0.0f;
+          val[c] = on ? tv[c] : 0.0f;
+        }
+        continue;
+      }
+      for (int c = 0; c < t.w; ++c) {
+        const bool on = drawn[c] != 0 && tc[c] > 0;
+        cov[c] = on ? tc[c] : 0.0f;
+        for (int k = 0; k < n; ++k) val[c * n + k] = on ? tv[c * n + k] : 0.0f;
+      }
+    }
+  });
   return out;
 }
 

@@ -7,8 +7,9 @@
 #include <span>
 #include <vector>
 
-#include "gradmesh/view.h"
+#include "core/fill_vector.h"
 #include "core/types.h"
+#include "gradmesh/view.h"
 
 namespace surf2d::shading {
 
@@ -26,8 +27,8 @@ Window join(const Window& a, const Window& b);
 struct SurfaceRaster {
   Window window;
   int channels = 0;
-  std::vector<float> values;    ///< window pixels * channels (0 where coverage is 0)
-  std::vector<float> coverage;  ///< window pixels, in [0, 1]
+  FillVector<float> values;    ///< window pixels * channels (0 where coverage is 0)
+  FillVector<float> coverage;  ///< window pixels, in [0, 1]
 };
 
 /// A polygon mesh to rasterise: positions, `channels` values per vertex

@@ -27,25 +27,27 @@ void Scene::compose(const Window& w) {
   // Row by row, layer by layer: the layer's colours of the row (flat I, then
   // CIELAB L + S of the shaded pixels in one batch, then the rgb blend), then
   // the row's backdrop composed in layer order. Per pixel the same operations
-  // as one pixel at a time (add_luminance_lab_n() is add_luminance_lab() bit
-  // for bit), so any split of the rows gives the same bits.
+  // as one pixel at a time (add_luminance_terms_n() is add_luminance_lab()
+  // bit for bit), so any split of the rows gives the same bits.
   for_range(options_.threads, w.height, 8, [&](int b0, int b1) {
     const size_t n = static_cast<size_t>(w.width);
-    std::vector<float> col(n * 3), alpha(n), lab(n * 3), s(n), out(n * 3);
-    std::vector<int> shaded(n);
-    // srgb_to_lab() of the colours met in these rows, direct-mapped by their
-    // bits (a region's colour recurs row after row; a pure function: the
-    // same values whether or not a colour is found here).
+    std::vector<float> col(n * 3), alpha(n), s(n), out(n * 3);
+    std::vector<int> shaded(n), ids(n);
+    std::vector<LabTerms> terms;
+    // lab_terms(srgb_to_lab()) of the colours met in these rows,
+    // direct-mapped by their bits (a region's colour recurs row after row; a
+    // pure function: the same values whether or not a colour is found here).
     struct LabEntry {
-      std::array<float, 3> in{-1, -1, -1}, lab{};
+      std::array<float, 3> in{-1, -1, -1};
+      LabTerms terms;
     };
     std::vector<LabEntry> cache(256);
-    auto lab_cache = [&](const std::array<float, 3>& in) {
+    auto lab_cache = [&](const std::array<float, 3>& in) -> const LabTerms& {
       std::uint32_t h[3];
       std::memcpy(h, in.data(), sizeof h);
       LabEntry& e = cache[((h[0] * 0x9e3779b1u) ^ (h[1] * 0x85ebca77u) ^ (h[2] * 0xc2b2ae3du)) >> 24];
-      if (e.in != in) e.in = in, e.lab = srgb_to_lab(in);
-      return e.lab;
+      if (e.in != in) e.in = in, e.terms = lab_terms(srgb_to_lab(in));
+      return e.terms;
     };
     for (int r = w.r0 + b0; r < w.r0 + b1; ++r) {
       const size_t i0 = static_cast<size_t>(r) * width_ + w.c0;
@@ -60,31 +62,67 @@ void Scene::compose(const Window& w) {
         const float opacity = static_cast<float>(layer.opacity);
         const float* fa = L.flat.alpha.data() + i0;
         const float* lum = L.s_lum.data() + i0;
+        const float* rgb = L.flat.rgb.data() + i0 * 3;
         bool any = false;
         for (size_t c = 0; c < n; ++c) any |= (alpha[c] = fa[c] * opacity) > 0;
         if (!any) continue;
-        std::copy(L.flat.rgb.begin() + i0 * 3, L.flat.rgb.begin() + (i0 + n) * 3, col.begin());
-        // CIELAB of I where S changes it, memoised along the row (flat
-        // images are runs of few colours). |S| below kNegligibleLuminance
-        // changes no 16-bit sample.
+        // The pixels S changes (|S| below kNegligibleLuminance changes no
+        // 16-bit sample), listed without branches, with their S.
         int count = 0;
-        std::array<float, 3> memo_in{-1, -1, -1}, memo_out{};
         for (size_t c = 0; c < n; ++c) {
-          if (!(alpha[c] > 0) || !(std::fabs(lum[c]) >= kNegligibleLuminance)) continue;
-          const std::array<float, 3> in{col[c * 3], col[c * 3 + 1], col[c * 3 + 2]};
+          shaded[count] = static_cast<int>(c);
+          s[count] = lum[c];
+          count += (alpha[c] > 0) & (std::fabs(lum[c]) >= kNegligibleLuminance);
+        }
+        // Their colours' CIELAB terms, memoised along the row (flat images
+        // are runs of few colours), then L + S in one batch.
+        terms.clear();
+        std::array<float, 3> memo_in{-1, -1, -1};
+        for (int k = 0; k < count; ++k) {
+          const float* p = rgb + 3 * static_cast<size_t>(shaded[k]);
+          const std::array<float, 3> in{p[0], p[1], p[2]};
           if (in != memo_in) {
             memo_in = in;
-            memo_out = lab_cache(in);
+            terms.push_back(lab_cache(in));
           }
-          shaded[count] = static_cast<int>(c);
-          std::copy(memo_out.begin(), memo_out.end(), lab.begin() + 3 * count);
-          s[count++] = lum[c];
+          ids[k] = static_cast<int>(terms.size()) - 1;
         }
-        add_luminance_lab_n(lab.data(), s.data(), out.data(), count);
-        for (int k = 0; k < count; ++k)
-          std::copy(out.begin() + 3 * k, out.begin() + 3 * k + 3, col.begin() + 3 * shaded[k]);
+        add_luminance_terms_n(terms.data(), ids.data(), s.data(), out.data(), count);
         // (all zero while the layer has no rgb surface: Scene::accumulate())
         const float* srgb_s = L.rgb_zero ? nullptr : L.s_rgb.data() + i0;
+        if (first && !srgb_s) {
+          // The first layer without rgb surfaces: every pixel from I alone
+          // (what the loop below does with these colours), then the shaded
+          // ones again with their shaded colour.
+          for (size_t c = 0; c < n; ++c) {
+            const float a = alpha[c];
+            float* d = row_out + 4 * c;
+            const float* cc = rgb + 3 * c;
+            if (a >= 1) {
+              d[0] = cc[0], d[1] = cc[1], d[2] = cc[2], d[3] = 1;
+            } else {
+              d[0] = d[1] = d[2] = d[3] = 0;
+              if (a > 0) composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
+            }
+          }
+          for (int k = 0; k < count; ++k) {
+            const size_t c = static_cast<size_t>(shaded[k]);
+            const float a = alpha[c];
+            float* d = row_out + 4 * c;
+            const float* cc = out.data() + 3 * k;
+            if (a >= 1) {
+              d[0] = cc[0], d[1] = cc[1], d[2] = cc[2];
+            } else {
+              d[0] = d[1] = d[2] = d[3] = 0;
+              composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
+            }
+          }
+          first = false;
+          continue;
+        }
+        std::copy(rgb, rgb + n * 3, col.begin());
+        for (int k = 0; k < count; ++k)
+          std::copy(out.begin() + 3 * k, out.begin() + 3 * k + 3, col.begin() + 3 * shaded[k]);
         const float* srgb_c = L.s_col.data() + i0 * 3;
         for (size_t c = 0; c < n; ++c) {
           const float a = alpha[c];

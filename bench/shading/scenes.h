@@ -22,7 +22,8 @@ struct SceneSpec {
 /// each, both sides enabled: 2 surfaces per blob), each a region with its
 /// own colour, over a page region. Extents 12..24 inside, 8..14 outside,
 /// heights of both signs.
-inline shading::ShadingDrawing make_scene(const SceneSpec& s) {
+/// The drawing of make_scene() as the drawing format's JSON.
+inline std::string make_scene_json(const SceneSpec& s) {
   std::mt19937 rng(s.seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::string curves = "{\"name\": \"page\", \"role\": \"outline\", \"closed\": true, \"points\": [";
@@ -57,7 +58,9 @@ inline shading::ShadingDrawing make_scene(const SceneSpec& s) {
     }
   const std::string json = "{\"domain\": [0, 0, " + std::to_string(s.width) + ", " + std::to_string(s.height) +
                            "], \"curves\": [" + curves + "], \"regions\": [" + regions + "]}";
-  return shading::parse_drawing(json, s.name);
+  return json;
 }
+
+inline shading::ShadingDrawing make_scene(const SceneSpec& s) { return shading::parse_drawing(make_scene_json(s), s.name); }
 
 }  // namespace surf2d::bench

@@ -136,7 +136,36 @@ struct Case {
 };
 
 bool g_ours_only = false;
+bool g_surface_stats = false;
 shading::SceneOptions g_options;
+
+/// --surface-stats: what the surfaces stage works on (after a render()):
+/// per surface its level, refined faces and pixel window.
+void print_surface_stats(const shading::Scene& scene) {
+  std::vector<double> faces, window;
+  int by_level[8] = {};
+  for (int l = 0; l < scene.num_layers(); ++l)
+    for (const auto& S : scene.surfaces(l)) {
+      const shading::ValueMesh m = S.value_mesh();
+      faces.push_back(static_cast<double>(m.face_offsets.size()) - 1);
+      const shading::Window w = shading::window_of(S.bounds(), scene.view(), scene.width(), scene.height());
+      window.push_back(static_cast<double>(w.width) * w.height);
+      ++by_level[std::clamp(S.levels(), 0, 7)];
+    }
+  auto line = [](const char* what, std::vector<double> v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    std::sort(v.begin(), v.end());
+    std::printf("  %-16s sum %10.0f  min %8.0f  median %8.0f  max %8.0f\n", what, sum, v.empty() ? 0 : v.front(),
+                median(v), v.empty() ? 0 : v.back());
+  };
+  std::printf("surfaces: %zu; by level:", faces.size());
+  for (int k = 0; k < 8; ++k)
+    if (by_level[k]) std::printf(" %d: %d", k, by_level[k]);
+  std::printf("\n");
+  line("refined faces", faces);
+  line("window pixels", window);
+}
 
 void run_case(Case& cs, int repeat, int threads) {
   const Box2 b = shading::default_view_box(cs.drawing);
@@ -149,6 +178,7 @@ void run_case(Case& cs, int repeat, int threads) {
     for (size_t c = 0; c < l.curves.curves.size(); ++c)
       if (l.roles[c] == shading::CurveRole::Curve) cps += static_cast<int>(l.curves.curves[c].curve.points.size());
   scene.render();  // warm-up (first-touch of buffers, TBB threads)
+  if (g_surface_stats) print_surface_stats(scene);
   std::vector<double> full, full_cpu, mesh, flat, surf, sums, comp, mesh_c, flat_c, surf_c, sums_c, comp_c;
   for (int r = 0; r < repeat; ++r) {
     scene.invalidate();
@@ -293,13 +323,25 @@ int main(int argc, char** argv) {
     else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--verify-only") verify_only = true;
     else if (a == "--ours-only") g_ours_only = true;
+    else if (a == "--surface-stats") g_surface_stats = true;
+    else if (a == "--write-scene" && i + 1 < argc) {  // the table5.1 drawing as JSON (for surf2d shade)
+      std::FILE* f = std::fopen(argv[++i], "w");
+      const std::string json = bench::make_scene_json(bench::SceneSpec{});
+      if (!f || std::fwrite(json.data(), 1, json.size(), f) != json.size() || std::fclose(f) != 0) {
+        std::fprintf(stderr, "surf2d_bench_shading: cannot write %s\n", argv[i]);
+        return 1;
+      }
+      return 0;
+    }
     else if (a == "--raster") g_options.raster_meshing = true;
     else if (a == "--no-fix-folds") g_options.fix_folds = false;
     else if (a == "--levels" && i + 1 < argc) g_options.levels = std::atoi(argv[++i]);
     else if (a == "--fixed-levels") g_options.adaptive_levels = false;
     else if (a == "--scene" && i + 1 < argc) only = argv[++i];
     else if (a == "--help" || a == "-h") {
-      std::printf("usage: surf2d_bench_shading [--threads N] [--repeat N] [--verify-only] [--scene table5.1] [FILE...]\n");
+      std::printf("usage: surf2d_bench_shading [--threads N] [--repeat N] [--verify-only] [--ours-only] [--surface-stats]\n"
+                  "                            [--write-scene FILE.json]\n"
+                  "                            [--levels N] [--fixed-levels] [--raster] [--no-fix-folds] [--scene table5.1] [FILE...]\n");
       return 0;
     } else files.push_back(a);
   }

@@ -64,6 +64,37 @@ TEST(Compose, BatchedLuminanceIsTheScalarOneBitForBit) {
   }
 }
 
+TEST(Compose, LuminanceFromColourTermsIsTheScalarOneBitForBit) {
+  // add_luminance_terms_n() (per-colour a / 500 and b / 200, pixels naming
+  // their colour) against add_luminance_lab() of each pixel's own colour, on
+  // colours over the whole gamut, heights of both signs, runs and single
+  // pixels of a colour, odd counts.
+  unsigned seed = 11;
+  auto rnd = [&] { return (seed = seed * 1103515245u + 12345u) / 4294967296.0; };
+  std::vector<LabTerms> terms;
+  for (int c = 0; c < 40; ++c)
+    terms.push_back(lab_terms(srgb_to_lab({static_cast<float>(rnd()), static_cast<float>(rnd()), static_cast<float>(rnd())})));
+  terms.push_back(lab_terms(srgb_to_lab({0, 0, 0})));
+  terms.push_back(lab_terms(srgb_to_lab({1, 1, 1})));
+  for (int n : {0, 1, 2, 3, 17, 20000}) {
+    std::vector<int> ids;
+    std::vector<float> s, out(3 * n + 3, -7.0f);
+    int id = 0;
+    for (int k = 0; k < n; ++k) {
+      if (rnd() < 0.3) id = static_cast<int>(rnd() * terms.size()) % static_cast<int>(terms.size());
+      ids.push_back(id);
+      s.push_back(static_cast<float>((rnd() - 0.5) * (k % 3 == 0 ? 200 : 20)));
+    }
+    add_luminance_terms_n(terms.data(), ids.data(), s.data(), out.data(), n);
+    for (int k = 0; k < n; ++k) {
+      const auto ref = add_luminance_lab(terms[ids[k]].lab, s[k]);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(std::memcmp(&out[3 * k + c], &ref[c], sizeof(float)), 0) << "n " << n << " pixel " << k << " channel " << c;
+    }
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(out[3 * n + c], -7.0f);  // nothing written past n
+  }
+}
+
 TEST(Compose, RgbBlendMultiplyScreen) {
   // R = S C + (1 - S) I with S = 0.25, C = red, I = grey 0.5.
   const auto r = blend_rgb({0.5f, 0.5f, 0.5f}, 0.25, {0.25, 0, 0});
