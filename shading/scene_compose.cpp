@@ -76,45 +76,40 @@ void Scene::compose(const Window& w) {
         }
         // Their colours' CIELAB terms, memoised along the row (flat images
         // are runs of few colours), then L + S in one batch.
+        // (compared by their bits: srgb_to_lab() is a pure function of them)
         terms.clear();
-        std::array<float, 3> memo_in{-1, -1, -1};
+        std::uint32_t memo[3] = {};
+        int id = -1;
         for (int k = 0; k < count; ++k) {
           const float* p = rgb + 3 * static_cast<size_t>(shaded[k]);
-          const std::array<float, 3> in{p[0], p[1], p[2]};
-          if (in != memo_in) {
-            memo_in = in;
-            terms.push_back(lab_cache(in));
+          std::uint32_t bits[3];
+          std::memcpy(bits, p, sizeof bits);
+          if (id < 0 || bits[0] != memo[0] || bits[1] != memo[1] || bits[2] != memo[2]) {
+            std::memcpy(memo, bits, sizeof bits);
+            terms.push_back(lab_cache({p[0], p[1], p[2]}));
+            ++id;
           }
-          ids[k] = static_cast<int>(terms.size()) - 1;
+          ids[k] = id;
         }
         add_luminance_terms_n(terms.data(), ids.data(), s.data(), out.data(), count);
         // (all zero while the layer has no rgb surface: Scene::accumulate())
         const float* srgb_s = L.rgb_zero ? nullptr : L.s_rgb.data() + i0;
         if (first && !srgb_s) {
-          // The first layer without rgb surfaces: every pixel from I alone
-          // (what the loop below does with these colours), then the shaded
-          // ones again with their shaded colour.
+          // The first layer without rgb surfaces: every pixel from its own
+          // colour (I, or I with L + S where listed) alone, as the loop
+          // below makes it, written once.
+          int k = 0;
           for (size_t c = 0; c < n; ++c) {
+            const bool lit = k < count && static_cast<size_t>(shaded[k]) == c;
+            const float* cc = lit ? out.data() + 3 * k : rgb + 3 * c;
+            k += lit;
             const float a = alpha[c];
             float* d = row_out + 4 * c;
-            const float* cc = rgb + 3 * c;
             if (a >= 1) {
               d[0] = cc[0], d[1] = cc[1], d[2] = cc[2], d[3] = 1;
             } else {
               d[0] = d[1] = d[2] = d[3] = 0;
               if (a > 0) composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
-            }
-          }
-          for (int k = 0; k < count; ++k) {
-            const size_t c = static_cast<size_t>(shaded[k]);
-            const float a = alpha[c];
-            float* d = row_out + 4 * c;
-            const float* cc = out.data() + 3 * k;
-            if (a >= 1) {
-              d[0] = cc[0], d[1] = cc[1], d[2] = cc[2];
-            } else {
-              d[0] = d[1] = d[2] = d[3] = 0;
-              composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
             }
           }
           first = false;

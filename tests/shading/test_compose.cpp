@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/color.h"
+#include "gradmesh/image.h"
+#include "shading/scene.h"
 #include "shading/compose.h"
 #include "util.h"
 
@@ -170,6 +172,44 @@ TEST(Compose, LuminanceAndRgbSurfacesInTheScene) {
     EXPECT_NEAR(p[1], 0.6 + 0.4 * I[1], 2e-4);
     EXPECT_NEAR(p[2], 0.4 * I[2], 2e-4);
   }
+}
+
+TEST(Compose, FirstLayerPixelsAreTheirOwnColourOverNothingBitForBit) {
+  // One layer (no rgb surface): every pixel of the picture is composite() of
+  // its own colour over a transparent backdrop, its colour I or, where
+  // |S| >= 1e-3, add_luminance_lab(srgb_to_lab(I), S): opaque pixels, a
+  // half-transparent region, anti-aliased region
+  // edges, shaded and unshaded pixels, uncovered ones (no background).
+  const auto s = test::scene(test::drawing(R"({"domain": [0, 0, 120, 90], "background": "none",
+    "curves": [{"name": "a", "closed": true, "points": [[15,20],[50,12],[55,45],[25,55]],
+                "left": {"extent": 12, "height": 20}, "right": {"extent": 8, "height": -15}},
+               {"name": "b", "closed": true, "points": [[72,40],[108,45],[104,80],[75,78]],
+                "left": {"extent": 10, "height": -25}, "right": {"enabled": false}}],
+    "regions": [{"fill": "#a05030", "boundary": "a"}, {"fill": "#3080c0", "boundary": "b", "opacity": 0.5}]})"),
+                             0, 0, 120, 90);
+  const Image& pic = s->render();
+  const FlatImage& I = s->flat(0);
+  int shaded = 0, translucent = 0, empty = 0;
+  for (int r = 0; r < s->height(); ++r)
+    for (int c = 0; c < s->width(); ++c) {
+      const size_t i = static_cast<size_t>(r) * s->width() + c;
+      const float a = I.alpha[i] * 1.0f, S = test::depth_at(*s, 0, c, r);
+      std::array<float, 3> col{I.rgb[3 * i], I.rgb[3 * i + 1], I.rgb[3 * i + 2]};
+      if (a > 0 && std::fabs(S) >= 1e-3f) {
+        col = add_luminance_lab(srgb_to_lab(col), S);
+        ++shaded;
+      }
+      float ref[4] = {0, 0, 0, 0};
+      if (a >= 1) ref[0] = col[0], ref[1] = col[1], ref[2] = col[2], ref[3] = 1;
+      else composite(ref, col, a, Blend::Normal);
+      translucent += a > 0 && a < 1;
+      empty += !(a > 0);
+      const float* p = pic.pixel(c, r);
+      EXPECT_EQ(std::memcmp(p, ref, sizeof ref), 0) << "pixel " << c << ", " << r;
+    }
+  EXPECT_GT(shaded, 500);
+  EXPECT_GT(translucent, 500);
+  EXPECT_GT(empty, 500);
 }
 
 }  // namespace
