@@ -181,6 +181,40 @@ TEST(RasterChannels, UncoveredPixelsAreZeroAndSerialEqualsParallel) {
   EXPECT_GT(outside, 5000);
 }
 
+TEST(RasterChannels, OneTileImagesEqualManyTilesBitForBit) {
+  // An image no larger than a tile bins its triangles without per-tile
+  // counts (the shading surfaces' windows): the same pixels as small tiles,
+  // with the mesh reaching past every side of the image (triangles whose
+  // box misses it are left out of the list, those near it kept for the
+  // nearest-point pass) and with a sub-window.
+  const PlainMesh m = mixed_mesh(15, 3, 29);
+  for (const auto& view : {View{2.5, 3.5, 11.2, 9.8}, View{-3, -4, 18, 17}, View{-0.7, -0.6, 15.5, 15.8}}) {
+    RasterOptions o = options_for(15, 97, 83);
+    o.view = view;
+    o.tile_size = 8;
+    o.threads = 1;
+    const ChannelImage many = rasterize_channels(m.view(), o);
+    int covered = 0;
+    for (float c : many.coverage) covered += c > 0;
+    EXPECT_GT(covered, 1000);
+    for (const int threads : {1, 2}) {
+      o.tile_size = 128;
+      o.threads = threads;
+      const ChannelImage one = rasterize_channels(m.view(), o);
+      EXPECT_TRUE(same_bits(one.values, many.values)) << threads;
+      EXPECT_TRUE(same_bits(one.coverage, many.coverage)) << threads;
+      o.window = {11, 7, 80, 60};
+      const ChannelImage part = rasterize_channels(m.view(), o);
+      o.window = {};
+      for (int r = 0; r < part.height; ++r)
+        for (int c = 0; c < part.width; ++c) {
+          ASSERT_EQ(std::memcmp(part.pixel(c, r), many.pixel(11 + c, 7 + r), 3 * sizeof(float)), 0) << c << "," << r;
+          ASSERT_EQ(part.coverage_at(c, r), many.coverage_at(11 + c, 7 + r));
+        }
+    }
+  }
+}
+
 TEST(RasterChannels, ThreeChannelKernelEqualsTheOneChannelKernelOnRunsOfEveryLength) {
   // The 3-channel kernel writes runs of pixels 4 at a time and ends each run
   // with one masked group of 0..3 pixels (SSE2); the 1-channel kernel one
