@@ -32,7 +32,7 @@ void Scene::compose(const Window& w) {
   for_range(options_.threads, w.height, 8, [&](int b0, int b1) {
     const size_t n = static_cast<size_t>(w.width);
     std::vector<float> col(n * 3), alpha(n), s(n), out(n * 3);
-    std::vector<int> shaded(n), ids(n);
+    std::vector<int> shaded(n), ids(n), zeros(n, 0);
     std::vector<LabTerms> terms;
     // lab_terms(srgb_to_lab()) of the colours met in these rows,
     // direct-mapped by their bits (a region's colour recurs row after row; a
@@ -66,17 +66,52 @@ void Scene::compose(const Window& w) {
         bool any = false;
         for (size_t c = 0; c < n; ++c) any |= (alpha[c] = fa[c] * opacity) > 0;
         if (!any) continue;
-        // The pixels S changes (|S| below kNegligibleLuminance changes no
-        // 16-bit sample), listed without branches, with their S.
+        // (all zero while the layer has no rgb surface: Scene::accumulate())
+        const float* srgb_s = L.rgb_zero ? nullptr : L.s_rgb.data() + i0;
+        // The pixels S changes: |S| below kNegligibleLuminance changes no
+        // 16-bit sample.
+        auto lit = [&](size_t c) { return alpha[c] > 0 && std::fabs(lum[c]) >= kNegligibleLuminance; };
+        if (first && !srgb_s) {
+          // The first layer without rgb surfaces: every pixel is its own
+          // colour alone (I, or I with L + S), as the loop below makes it,
+          // written once. L + S by runs of one colour (compared by bits:
+          // srgb_to_lab() is a pure function of them; flat images are runs
+          // of few colours), each run's S in one batch.
+          auto put = [&](size_t c, const float* cc) {
+            const float a = alpha[c];
+            float* d = row_out + 4 * c;
+            if (a >= 1) {
+              d[0] = cc[0], d[1] = cc[1], d[2] = cc[2], d[3] = 1;
+            } else {
+              d[0] = d[1] = d[2] = d[3] = 0;
+              if (a > 0) composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
+            }
+          };
+          for (size_t c = 0; c < n;) {
+            if (!lit(c)) {
+              put(c, rgb + 3 * c);
+              ++c;
+              continue;
+            }
+            size_t e = c + 1;
+            while (e < n && lit(e) && std::memcmp(rgb + 3 * e, rgb + 3 * c, 3 * sizeof(float)) == 0) ++e;
+            const LabTerms t = lab_cache({rgb[3 * c], rgb[3 * c + 1], rgb[3 * c + 2]});
+            add_luminance_terms_n(&t, zeros.data(), lum + c, out.data(), static_cast<int>(e - c));
+            for (size_t j = c; j < e; ++j) put(j, out.data() + 3 * (j - c));
+            c = e;
+          }
+          first = false;
+          continue;
+        }
+        // The shaded pixels listed without branches, with their S and the
+        // CIELAB terms of their colours (memoised along the row), then L + S
+        // in one batch.
         int count = 0;
         for (size_t c = 0; c < n; ++c) {
           shaded[count] = static_cast<int>(c);
           s[count] = lum[c];
           count += (alpha[c] > 0) & (std::fabs(lum[c]) >= kNegligibleLuminance);
         }
-        // Their colours' CIELAB terms, memoised along the row (flat images
-        // are runs of few colours), then L + S in one batch.
-        // (compared by their bits: srgb_to_lab() is a pure function of them)
         terms.clear();
         std::uint32_t memo[3] = {};
         int id = -1;
@@ -92,29 +127,6 @@ void Scene::compose(const Window& w) {
           ids[k] = id;
         }
         add_luminance_terms_n(terms.data(), ids.data(), s.data(), out.data(), count);
-        // (all zero while the layer has no rgb surface: Scene::accumulate())
-        const float* srgb_s = L.rgb_zero ? nullptr : L.s_rgb.data() + i0;
-        if (first && !srgb_s) {
-          // The first layer without rgb surfaces: every pixel from its own
-          // colour (I, or I with L + S where listed) alone, as the loop
-          // below makes it, written once.
-          int k = 0;
-          for (size_t c = 0; c < n; ++c) {
-            const bool lit = k < count && static_cast<size_t>(shaded[k]) == c;
-            const float* cc = lit ? out.data() + 3 * k : rgb + 3 * c;
-            k += lit;
-            const float a = alpha[c];
-            float* d = row_out + 4 * c;
-            if (a >= 1) {
-              d[0] = cc[0], d[1] = cc[1], d[2] = cc[2], d[3] = 1;
-            } else {
-              d[0] = d[1] = d[2] = d[3] = 0;
-              if (a > 0) composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
-            }
-          }
-          first = false;
-          continue;
-        }
         std::copy(rgb, rgb + n * 3, col.begin());
         for (int k = 0; k < count; ++k)
           std::copy(out.begin() + 3 * k, out.begin() + 3 * k + 3, col.begin() + 3 * shaded[k]);
