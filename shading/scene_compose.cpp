@@ -29,7 +29,7 @@ void Scene::compose(const Window& w) {
   // the row's backdrop composed in layer order. Per pixel the same operations
   // as one pixel at a time (add_luminance_terms_n() is add_luminance_lab()
   // bit for bit), so any split of the rows gives the same bits.
-  for_range(options_.threads, w.height, 8, [&](int b0, int b1) {
+  for_range(options_.threads, w.height, 32, [&](int b0, int b1) {
     const size_t n = static_cast<size_t>(w.width);
     std::vector<float> col(n * 3), alpha(n), s(n), out(n * 3);
     std::vector<int> shaded(n), ids(n), zeros(n, 0);
