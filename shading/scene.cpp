@@ -389,20 +389,7 @@ void Scene::render_frame() {
         // idle: meanwhile the outlines and the flat image are made with the
         // curves' own levels, kept if the meshes tie no curves to other
         // levels (update_outlines() checks; else they are made again).
-        // The previous meshes, surfaces and rasters are destroyed there too
-        // (after the flat image), not on the meshing thread's path.
-        struct Retired {
-          offset::OffsetResult result;
-          std::vector<Surface> surfaces;
-          std::vector<SurfaceRaster> rasters;
-        };
-        auto retired = std::make_unique<Retired>(
-            Retired{std::move(layers_[l]->result), std::move(layers_[l]->surfaces), std::move(layers_[l]->rasters)});
-        tbb::parallel_invoke([&] { mesh_layer(l); },
-                             [&] {
-                               speculate_flat(l);
-                               retired.reset();
-                             });
+        tbb::parallel_invoke([&] { mesh_layer(l); }, [&] { speculate_flat(l); });
       } else {
         mesh_layer(l);
       }
