@@ -8,6 +8,7 @@
 
 #include "core/parallel.h"
 #include "core/static_count.h"
+#include "subdivide/detail/valence_tables.h"
 
 namespace surf2d {
 namespace {
@@ -44,31 +45,8 @@ void stencil_rows_kernel(const StencilTable& t, std::span<const int> rows, const
   });
 }
 
-// Valence-indexed constants of the Catmull-Clark masks, computed once per
-// kernel call by the same expressions as the per-element code would use, so
-// every value is bit-identical to computing it in place (1 / n for face
-// points, smooth_vertex_mask(n) for vertex points); larger valences fall back
-// to computing in place.
-struct ValenceTables {
-  static constexpr int kSize = 32;
-  double inv[kSize];
-  SmoothVertexMask smooth[kSize];
-  ValenceTables() {
-    inv[0] = 0;
-    smooth[0] = {0, 0, 0};
-    for (int n = 1; n < kSize; ++n) {
-      inv[n] = 1.0 / n;
-      smooth[n] = smooth_vertex_mask(n);
-    }
-  }
-  double inverse(int n) const { return n < kSize ? inv[n] : 1.0 / n; }
-  SmoothVertexMask mask(int n) const { return n < kSize ? smooth[n] : smooth_vertex_mask(n); }
-};
-// Built on first use (thread-safe), so no static-initialisation order matters.
-const ValenceTables& valence_tables() {
-  static const ValenceTables tables;
-  return tables;
-}
+using detail::valence_tables;
+using detail::ValenceTables;
 
 // Where a Catmull-Clark step writes (and reads back its new face points):
 // one interleaved buffer (W0 == 0: dst + i * ds), or, for W0 > 0, the first

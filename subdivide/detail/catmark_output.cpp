@@ -9,30 +9,13 @@
 #include "core/huge_pages.h"
 #include "core/parallel.h"
 #include "subdivide/evaluate.h"
+#include "subdivide/detail/valence_tables.h"
 #include "subdivide/rules.h"
 
 namespace surf2d::detail {
 namespace {
 
 constexpr int W = 5;  // x, y, 3 colour channels
-
-// 1 / n and smooth_vertex_mask(n) per valence, computed by the same
-// expressions as in place (the values are the same bits either way).
-struct Valences {
-  static constexpr int kSize = 32;
-  double inv[kSize];
-  SmoothVertexMask smooth[kSize];
-  Valences() {
-    inv[0] = 0;
-    smooth[0] = {0, 0, 0};
-    for (int n = 1; n < kSize; ++n) {
-      inv[n] = 1.0 / n;
-      smooth[n] = smooth_vertex_mask(n);
-    }
-  }
-  double inverse(int n) const { return n < kSize ? inv[n] : 1.0 / n; }
-  SmoothVertexMask mask(int n) const { return n < kSize ? smooth[n] : smooth_vertex_mask(n); }
-};
 
 // A row of 5 doubles: two SSE2 lane pairs (x y, c0 c1) and a scalar (c2).
 // Every lane runs the scalar operations in the same order (IEEE, no
@@ -64,12 +47,17 @@ struct Row5 {
 // The arithmetic of evaluate.cpp's Catmark<5> (face_point, edge_point,
 // vertex_point), on rows of 5 doubles: `src` the parent's values, `fp` the
 // new face points (scratch, row f = face f), results into a row `o`.
+// (A twin, not a use of Catmark<5, 2> with a scratch for its face points:
+// that generic kernel's runtime strides made this step 5-8 % slower on the
+// 316 x 316 grid of surf2d_bench, 2026-12-18: 169-175 against 156-162 ms,
+// alternated on an otherwise idle machine. The equality of the two is
+// tested bit for bit: Refine.FinestLevelKernelMatchesPerLevelEvaluationBitForBit.)
 struct Step {
   const Level& P;
   const CatmarkTable& T;
   const double* src;
   const double* fp;
-  Valences vt;
+  const ValenceTables& vt = valence_tables();
 
   const double* S(int i) const { return src + static_cast<std::size_t>(i) * W; }
   const double* FP(int f) const { return fp + static_cast<std::size_t>(f) * W; }
@@ -152,25 +140,17 @@ struct Step {
     };
     if (T.rule_index[v] < 0) {
       // the plain smooth rule (most vertices); 1.0 * x == x, as in evaluate.cpp
-      const SmoothVertexMask m = vt.mask(n);
 #if defined(__SSE2__)
+      const SmoothVertexMask m = vt.mask(n);
       Row5 acc = Row5::zero();
       for (int j = veo[v]; j < veo[v + 1]; ++j) acc = acc + Row5::load(S(nb[j]));
       for (int j = vfo[v]; j < vfo[v + 1]; ++j) acc = acc + Row5::load(FP(vf[j]));
       (m.vertex * Row5::load(me) + m.edge * acc).store(o);
       return;
-#endif
-      double a[W] = {0, 0, 0, 0, 0};
-      for (int j = veo[v]; j < veo[v + 1]; ++j) {
-        const double* x = S(nb[j]);
-        for (int k = 0; k < W; ++k) a[k] += x[k];
-      }
-      for (int j = vfo[v]; j < vfo[v + 1]; ++j) {
-        const double* x = FP(vf[j]);
-        for (int k = 0; k < W; ++k) a[k] += x[k];
-      }
-      for (int k = 0; k < W; ++k) o[k] = m.vertex * me[k] + m.edge * a[k];
+#else
+      smooth_into(1.0, true);
       return;
+#endif
     }
     const VertexClass& vc = T.classes[static_cast<std::size_t>(T.rule_index[v])];
     auto rule_into = [&](VertexRule r, double scale, bool first) {
@@ -215,7 +195,7 @@ void catmark_step_into(const Level& P, const CatmarkTable& T, const double* src,
                        std::vector<Vec2>& positions, std::vector<std::array<double, 3>>& colors, int threads) {
   const int V = P.num_vertices, E = P.num_edges(), F = P.num_faces();
   const std::size_t N = static_cast<std::size_t>(V) + E + F;
-  const Step s{P, T, src, scratch, {}};
+  const Step s{P, T, src, scratch};
   // 1. Face points into the scratch rows (fresh memory there is first
   //    touched here, in order).
   for_range(threads, F, kEvalGrain, [&](int f0, int f1) {

@@ -231,13 +231,19 @@ RefinedMesh perturbed_grid(int n, unsigned seed) {
   return m;
 }
 
-TEST(Rasterize, SerialEqualsParallelBitForBit) {
-  const RefinedMesh m = perturbed_grid(60, 7);
+// 331 x 257 (tiles of 16 that do not divide it), on one thread.
+RasterOptions serial_options(const RefinedMesh& m) {
   RasterOptions o;
   o.view = default_view(m);
   o.width = 331, o.height = 257;
   o.tile_size = 16;
   o.threads = 1;
+  return o;
+}
+
+TEST(Rasterize, SerialEqualsParallelBitForBit) {
+  const RefinedMesh m = perturbed_grid(60, 7);
+  RasterOptions o = serial_options(m);
   const Image a = rasterize(m, o);
   for (int threads : {0, 2, 3}) {  // all cores, and arenas of 2 and 3 threads
     o.threads = threads;
@@ -257,11 +263,7 @@ TEST(Rasterize, SerialEqualsParallelBitForBit) {
 // then), a sink that threw halfway -- the pixels stay the same.
 TEST(Rasterize, ScratchKeptBetweenCallsChangesNoPixel) {
   const RefinedMesh m = perturbed_grid(60, 7);
-  RasterOptions o;
-  o.view = default_view(m);
-  o.width = 331, o.height = 257;
-  o.tile_size = 16;
-  o.threads = 1;
+  RasterOptions o = serial_options(m);
   const Image a = rasterize(m, o);
   auto same = [&](const Image& b) {
     return b.pixels.size() == a.pixels.size() &&
