@@ -148,6 +148,10 @@ TessellateOptions tessellate_options(const RenderPlan& plan, const RenderOptions
   to.sx = plan.width / (plan.view.x1 - plan.view.x0), to.sy = plan.height / (plan.view.y1 - plan.view.y0);
   to.width = plan.width, to.height = plan.height;
   to.boundary_tolerance = o.adaptive_tolerance;
+  // Faces with a boundary edge: the outline (their boundary edges) within
+  // the outline tolerance, the rest of the face as an interior face (a
+  // straight boundary no longer makes its whole ring of faces fine).
+  to.boundary_outline_only = true;
   // Interior faces: only colours move. Fine at 10x the outline tolerance,
   // or up to 40x where the colour it moves (slope x deviation) stays within
   // the colour tolerance (TessellateOptions::interior_by_value).

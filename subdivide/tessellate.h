@@ -9,7 +9,9 @@
 // square grid, u_f = v_f = the smallest rate at which the piecewise-linear
 // interpolation of the face's Bezier patch (patches.h) deviates from it by
 // at most `position_tolerance` pixels (`boundary_tolerance` on faces with a
-// boundary edge, where the outline's coverage shows every deviation) and
+// boundary edge, where the outline's coverage shows every deviation; with
+// `boundary_outline_only`, as render() has it, only on their boundary edges,
+// the rest of such a face being tested as an interior face) and
 // `value_tolerance` in the other channels, and grid neighbours are at most
 // `max_spacing` pixels apart (tolerances are not pursued below
 // `min_spacing`); the bound is the classic one from the control net's
@@ -75,6 +77,12 @@ struct TessellateOptions {
   double width = 0, height = 0;
   double position_tolerance = 0.25;   ///< pixels, interior faces (> 0)
   double boundary_tolerance = 0.02;   ///< pixels, faces with a boundary edge (> 0)
+  /// False: a face with a boundary edge is held to boundary_tolerance
+  /// everywhere (and gets no interior_by_value test). True: only its boundary
+  /// edges (the outline: the rows or columns of the control net along them)
+  /// are held to boundary_tolerance; the rest of the face is tested as an
+  /// interior face (position_tolerance, interior_by_value, ...).
+  bool boundary_outline_only = false;
   double value_tolerance = 1e-3;      ///< the other channels, in their units (> 0)
   /// Interior faces (no boundary edge), whose position deviation shows only
   /// through the values it moves: such a face is also fine when its

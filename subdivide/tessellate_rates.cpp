@@ -20,7 +20,14 @@ namespace {
 constexpr double kThinFaceRatio = 4;
 
 // Rates (u, v) of one patch from its control net on screen (see the header).
-GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const TessellateOptions& o) {
+// `sides`: bit s set when side s of the face (corner s -> s + 1) is a
+// boundary edge.
+GridRate patch_rate(const BezierPatches& P, int f, unsigned sides, const TessellateOptions& o) {
+  // boundary_outline_only: the face is tested as an interior face, and the
+  // outline (the control rows / columns along its boundary sides) against
+  // boundary_tolerance.
+  const bool outline_only = o.boundary_outline_only && sides != 0;
+  const bool boundary = sides != 0 && !outline_only;
   const int W = P.width;
   auto px = [&](int r, int c) {
     const double* p = P.point(f, r, c);
@@ -58,6 +65,24 @@ GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const Tessella
       const Vec2 t = q[r + 1][c + 1] - q[r + 1][c] - q[r][c + 1] + q[r][c];
       duv = std::max(duv, std::sqrt(t.x * t.x + t.y * t.y));
     }
+  // The outline's second differences: along u (sides 0 and 2: control rows 0
+  // and 3) and along v (sides 1 and 3: columns 3 and 0).
+  double ouu = 0, ovv = 0;
+  if (outline_only)
+    for (int b = 0; b < 2; ++b) {
+      auto d2 = [](Vec2 p0, Vec2 p1, Vec2 p2) {
+        const Vec2 t = p2 - 2.0 * p1 + p0;
+        return std::sqrt(t.x * t.x + t.y * t.y);
+      };
+      if (sides & 1u) ouu = std::max(ouu, d2(q[0][b], q[0][b + 1], q[0][b + 2]));
+      if (sides & 4u) ouu = std::max(ouu, d2(q[3][b], q[3][b + 1], q[3][b + 2]));
+      if (sides & 2u) ovv = std::max(ovv, d2(q[b][3], q[b + 1][3], q[b + 2][3]));
+      if (sides & 8u) ovv = std::max(ovv, d2(q[b][0], q[b + 1][0], q[b + 2][0]));
+    }
+  // The outline's deviation from its polyline at spacing 1/n: 6 |D| / 8 / n^2.
+  auto outline_fine = [&](double nu, double nv) {
+    return 6 * ouu / 8 <= o.boundary_tolerance * nu * nu && 6 * ovv / 8 <= o.boundary_tolerance * nv * nv;
+  };
   double cuu = 0, cvv = 0, cuv = 0, slope = 0;
   for (int k = 2; k < W; ++k) {
     auto val = [&](int r, int c) { return P.point(f, r, c)[k]; };
@@ -80,7 +105,7 @@ GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const Tessella
         }
   }
   const double ptol = boundary ? o.boundary_tolerance : o.position_tolerance;
-  if (!std::isfinite(duu + dvv + duv + cuu + cvv + cuv + lu + lv)) return {o.max_rate, o.max_rate};
+  if (!std::isfinite(duu + dvv + duv + cuu + cvv + cuv + lu + lv + ouu + ovv)) return {o.max_rate, o.max_rate};
   // Interior faces by value: a position deviation d moves the values by at
   // most slope * d (control cells without a finite slope: no such test).
   const bool sloped = o.interior_by_value && !boundary && std::isfinite(slope);
@@ -99,6 +124,7 @@ GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const Tessella
       if (longest > o.max_spacing * n) return false;
       if (longest <= o.min_spacing * n) return true;
       if (cbound > vtol * n * n) return false;
+      if (!outline_fine(n, n)) return false;
       if (pbound <= ptol_plain * n * n) return true;  // the plain position test
       return sloped && pbound <= ptol * n * n && cbound + slope * pbound <= vtol * n * n;
     };
@@ -119,6 +145,7 @@ GridRate patch_rate(const BezierPatches& P, int f, bool boundary, const Tessella
     const double pdev = (6 * duu * hu * hu + 18 * duv * hu * hv + 6 * dvv * hv * hv) / 8;
     const double cdev = (6 * cuu * hu * hu + 18 * cuv * hu * hv + 6 * cvv * hv * hv) / 8;
     if (cdev > vtol) return false;
+    if (!outline_fine(nu, nv)) return false;
     if (pdev <= ptol_plain) return true;  // the plain position test
     return sloped && pdev <= ptol && cdev + slope * pdev <= vtol;
   };
@@ -181,7 +208,10 @@ void balance_rates(const Level& L, std::vector<GridRate>& rate, int step) {
 
 GridRate face_rate(const Level& L, const BezierPatches& P, int f, const TessellateOptions& o,
                    const std::vector<double>& vertex_sharpness) {
-  const GridRate r = patch_rate(P, f, has_boundary_edge(L, f), o);
+  unsigned sides = 0;
+  for (int k = 0; k < 4; ++k)
+    if (L.is_boundary_edge(L.face_edges[L.face_offsets[f] + k])) sides |= 1u << k;
+  const GridRate r = patch_rate(P, f, sides, o);
   const int s = semi_sharp_depth(L, f, vertex_sharpness);
   return {std::min(o.max_rate, std::max(r.u, s)), std::min(o.max_rate, std::max(r.v, s))};
 }

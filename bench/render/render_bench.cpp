@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
@@ -490,7 +491,13 @@ int bench_main(int argc, char** argv) {
     for (int k = 0; k < 16; ++k)
       if (hist[k]) std::printf(" %d: %d;", k, hist[k]);
     const LimitTessellation t = tessellate_limit(L, v5.data(), 5, to);
-    std::printf(" out %d vertices, %d faces\n", t.num_vertices(), t.num_faces());
+    std::printf(" out %d vertices, %d faces; %d exact, %d refined level faces, %lld local faces, deepest %d\n",
+                t.num_vertices(), t.num_faces(), t.exact_faces, t.refined_faces, t.local_faces, t.deepest);
+    if (std::getenv("SURF2D_BENCH_RATES_UV")) {  // the (u, v) rates of the level's faces
+      std::map<std::pair<int, int>, int> uv;
+      for (const GridRate& k : rates) ++uv[{k.u, k.v}];
+      for (const auto& [key, count] : uv) std::printf("  rate u %d v %d: %d faces\n", key.first, key.second, count);
+    }
   }
   if (run("patches")) patches_vs_cairo();
   if (run("png")) {

@@ -291,6 +291,90 @@ TEST(Adaptive, InteriorByValueOnlyCoarsensInteriorFaces) {
   EXPECT_GE(psnr(adaptive, uniform), 50);
 }
 
+// boundary_outline_only (render()'s choice): a face with a boundary edge is
+// held to boundary_tolerance only along that edge. Its grid is never finer
+// than without the option (the interior tolerance being the looser one),
+// interior faces keep their rates, some boundary faces get coarser, and the
+// outline of the tessellation still lies within boundary_tolerance of the
+// limit outline (the patches' boundary curves, sampled densely).
+TEST(Adaptive, BoundaryOutlineOnlyKeepsTheOutlineWithinItsTolerance) {
+  std::vector<Case> all = cases();
+  all.push_back({"smooth grid 8x8", test::smooth_grid(8, 8.0, 3), {}});
+  int lowered = 0, checked_sides = 0;
+  double worst = 0;
+  for (const Case& c : all) {
+    if (!c.edits.empty()) continue;
+    for (const double scale : {40.0, 240.0}) {
+      const LevelValues lv = level_values(c.mesh, 2);
+      const Level& L = lv.level;
+      TessellateOptions whole = screen(scale);
+      whole.position_tolerance = 2;
+      whole.interior_by_value = true;
+      whole.interior_fallback_tolerance = 0.5;
+      whole.value_tolerance = 0.4;
+      TessellateOptions outline = whole;
+      outline.boundary_outline_only = true;
+      const std::vector<GridRate> a = tessellation_rates(L, lv.values.data(), 5, whole);
+      const std::vector<GridRate> b = tessellation_rates(L, lv.values.data(), 5, outline);
+      for (int f = 0; f < L.num_faces(); ++f) {
+        bool boundary = false;
+        for (int k = L.face_offsets[f]; k < L.face_offsets[f + 1]; ++k) boundary = boundary || L.is_boundary_edge(L.face_edges[k]);
+        if (!boundary) EXPECT_EQ(b[f], a[f]) << c.name << " face " << f;
+        EXPECT_LE(b[f].u + b[f].v, a[f].u + a[f].v) << c.name << " face " << f;
+        lowered += b[f].u + b[f].v < a[f].u + a[f].v;
+      }
+      // The tessellation's outline: its directed edges without a reverse.
+      const LimitTessellation t = tessellate_limit(L, lv.values.data(), 5, outline);
+      std::map<std::pair<int, int>, int> directed;
+      for (int f = 0; f < t.num_faces(); ++f)
+        for (int k = t.face_offsets[f]; k < t.face_offsets[f + 1]; ++k) {
+          const int next = k + 1 < t.face_offsets[f + 1] ? k + 1 : t.face_offsets[f];
+          ++directed[{t.face_vertices[k], t.face_vertices[next]}];
+        }
+      std::vector<std::pair<Vec2, Vec2>> segments;  // (pixels)
+      auto px = [&](Vec2 p) { return Vec2{p.x * scale, p.y * scale}; };
+      for (const auto& [e, count] : directed)
+        if (!directed.count({e.second, e.first})) segments.push_back({px(t.positions[e.first]), px(t.positions[e.second])});
+      ASSERT_FALSE(segments.empty()) << c.name;
+      auto distance = [&](Vec2 p) {
+        double best = INFINITY;
+        for (const auto& [s0, s1] : segments) {
+          const Vec2 d = s1 - s0;
+          const double len2 = dot(d, d);
+          const double u = len2 > 0 ? std::clamp(dot(p - s0, d) / len2, 0.0, 1.0) : 0.0;
+          const Vec2 q = s0 + u * d - p;
+          best = std::min(best, std::sqrt(dot(q, q)));
+        }
+        return best;
+      };
+      // The limit outline of the exact boundary faces (their Bezier rows /
+      // columns along the boundary sides), at 65 points per side.
+      const BezierPatches P = build_patches(L, whole.corner_rule, lv.values.data(), 5, 5);
+      static constexpr int kR[4][4] = {{0, 0, 0, 0}, {0, 1, 2, 3}, {3, 3, 3, 3}, {3, 2, 1, 0}};
+      static constexpr int kC[4][4] = {{0, 1, 2, 3}, {3, 3, 3, 3}, {3, 2, 1, 0}, {0, 0, 0, 0}};
+      for (int f = 0; f < L.num_faces(); ++f) {
+        if (!P.exact[f]) continue;
+        for (int side = 0; side < 4; ++side) {
+          if (!L.is_boundary_edge(L.face_edges[L.face_offsets[f] + side])) continue;
+          Vec2 cp[4];
+          for (int i = 0; i < 4; ++i) cp[i] = px({P.point(f, kR[side][i], kC[side][i])[0], P.point(f, kR[side][i], kC[side][i])[1]});
+          for (int j = 0; j <= 64; ++j) {
+            const double s = j / 64.0, r = 1 - s;
+            const Vec2 p = r * r * r * cp[0] + 3 * r * r * s * cp[1] + 3 * r * s * s * cp[2] + s * s * s * cp[3];
+            worst = std::max(worst, distance(p));
+            EXPECT_LE(distance(p), outline.boundary_tolerance + 1e-9) << c.name << " face " << f << " side " << side;
+          }
+          ++checked_sides;
+        }
+      }
+    }
+  }
+  EXPECT_GT(lowered, 0) << "the test does not reach the option";
+  EXPECT_GT(checked_sides, 100);
+  std::printf("boundary_outline_only: %d boundary faces coarser; outline within %.4f px of the limit (%d sides)\n",
+              lowered, worst, checked_sides);
+}
+
 // max_rate_step: neighbouring faces' rates differ by at most the step, no
 // face gets a lower rate than its own tolerances ask for, and the
 // tessellation stays watertight with the raised rates.
