@@ -240,7 +240,7 @@ BezierPatches build_patches(const Level& L, CornerRule corner_rule, const double
       out.exact[f] = is_exact_patch(L, f, corner_rule, table) ? 1 : 0;
     }
   };
-  for_range(threads, nf, 1024, body);
+  for_range(threads, nf, 256, body);
   return out;
 }
 

@@ -272,7 +272,7 @@ bool has_boundary_edge(const Level& L, int f) {
 std::vector<GridRate> face_rates(const Level& L, const BezierPatches& P, const TessellateOptions& o) {
   std::vector<GridRate> rate(L.num_faces());
   const std::vector<double> sharpness = vertex_finite_sharpness(L);
-  for_range(o.threads, L.num_faces(), 1024, [&](int f0, int f1) {
+  for_range(o.threads, L.num_faces(), 128, [&](int f0, int f1) {
     for (int f = f0; f < f1; ++f) rate[f] = face_rate(L, P, f, o, sharpness);
   });
   balance_rates(L, rate, o.max_rate_step);
