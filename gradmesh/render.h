@@ -45,7 +45,9 @@ struct RenderOptions {
   /// colours (face-varying colours; the tessellation has one colour per vertex).
   bool adaptive = true;
   /// Adaptive rendering: largest deviation of the tessellation from the
-  /// limit surface's outline, in output pixels (the interior tolerates 10x
+  /// limit surface's outline, in output pixels, held along the boundary
+  /// edges only (TessellateOptions::boundary_outline_only; the interior,
+  /// that of faces with a boundary edge included, tolerates 10x
   /// that in position, up to 40x where the colour it moves stays within
   /// the colour tolerance; colour is held to about one 8-bit step; no
   /// grid finer than 1 pixel is made for either).
