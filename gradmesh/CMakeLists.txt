@@ -8,6 +8,7 @@ surf2d_library(gradmesh
     raster_geometry.cpp
     rasterize.cpp
     rasterize_tiles.cpp
+    raster_height.cpp
     folds.cpp
     render.cpp
   PUBLIC_DEPS surf2d::edits surf2d::subdivide surf2d::halfedge TBB::tbb

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "gradmesh/raster_height.h"
 #include "gradmesh/rasterize.h"
 
 namespace surf2d::shading {
@@ -57,6 +58,9 @@ SurfaceRaster rasterize_window(const ValueMesh& mesh, const Window& window, cons
   const size_t pixels = static_cast<size_t>(window.width) * window.height;
   out.values.resize(pixels * n);
   out.coverage.resize(pixels);
+  // A window of one tile and one channel (the heights S of small refined
+  // surfaces): the one-tile height path, the same bits (gradmesh/raster_height.h).
+  if (n == 1 && rasterize_height_tile(rm, ro, out.values.data(), out.coverage.data())) return out;
   rasterize_channel_tiles(rm, ro, [&](const ChannelTile& t) {
     for (int r = 0; r < t.h; ++r) {
       const size_t row = static_cast<size_t>(t.y0 + r) * window.width + t.x0;

@@ -4,3 +4,6 @@ surf2d_test(gradmesh_tests
 surf2d_test(fvar_tests
   SOURCES test_fvar.cpp
   LIBS surf2d::gradmesh surf2d_test_meshes)
+surf2d_test(raster_height_tests
+  SOURCES test_raster_height.cpp
+  LIBS surf2d::gradmesh surf2d_test_meshes)
