@@ -8,6 +8,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace surf2d::shading {
 
@@ -148,7 +151,83 @@ void add_luminance_lab_n(const float* lab, const float* s, float* out, int n) {
   }
 }
 
-void add_luminance_terms_n(const LabTerms* terms, const int* ids, const float* s, float* out, int n) {
+#if defined(__x86_64__) && defined(__GNUC__)
+namespace {
+
+// LabSse2 four pixels at a time (AVX2, chosen at run time): the same double
+// operations per lane (no FMA: the target does not enable it), the table's
+// two entries gathered and their difference taken in float as
+// SrgbTable::operator() does.
+struct LabAvx2 {
+  const SrgbTable& tab = srgb_table();
+
+  [[gnu::target("avx2"), gnu::always_inline]] inline __m128 encode(__m256d x) const {
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    const __m256d pos = _mm256_cmp_pd(x, zero, _CMP_GT_OQ), full = _mm256_cmp_pd(x, one, _CMP_GE_OQ);
+    const __m256d t =
+        _mm256_mul_pd(_mm256_sqrt_pd(_mm256_min_pd(_mm256_max_pd(x, zero), one)), _mm256_set1_pd(SrgbTable::kSize));
+    const __m128i ti = _mm256_cvttpd_epi32(t);
+    const __m256d f = _mm256_sub_pd(t, _mm256_cvtepi32_pd(ti));
+    const __m128 lo = _mm_i32gather_ps(tab.v, ti, 4), hi = _mm_i32gather_ps(tab.v + 1, ti, 4);
+    const __m256d base = _mm256_cvtps_pd(lo), diff = _mm256_cvtps_pd(_mm_sub_ps(hi, lo));  // (float differences)
+    __m256d r = _mm256_add_pd(base, _mm256_mul_pd(f, diff));
+    r = _mm256_or_pd(_mm256_and_pd(full, one), _mm256_andnot_pd(full, r));
+    r = _mm256_and_pd(pos, r);
+    return _mm256_cvtpd_ps(r);
+  }
+  [[gnu::target("avx2"), gnu::always_inline]] inline __m256d finv(__m256d t) const {
+    const __m256d cube = _mm256_mul_pd(_mm256_mul_pd(t, t), t);
+    const __m256d line =
+        _mm256_mul_pd(_mm256_set1_pd(3 * color::kLabDelta * color::kLabDelta),
+                      _mm256_sub_pd(t, _mm256_set1_pd(color::kLabLinearOffset)));
+    const __m256d m = _mm256_cmp_pd(t, _mm256_set1_pd(color::kLabDelta), _CMP_GT_OQ);
+    return _mm256_or_pd(_mm256_and_pd(m, cube), _mm256_andnot_pd(m, line));
+  }
+  /// L + s of four pixels, their a / 500 and b / 200 terms, to out[0..11].
+  [[gnu::target("avx2"), gnu::always_inline]] inline void run(__m256d L, __m256d fa, __m256d fb, float* out) const {
+    using namespace color;
+    const __m256d fy = _mm256_div_pd(_mm256_add_pd(L, _mm256_set1_pd(kLabLOffset)), _mm256_set1_pd(kLabLScale));
+    const __m256d fx = _mm256_add_pd(fy, fa);
+    const __m256d fz = _mm256_sub_pd(fy, fb);
+    const __m256d xyz[3] = {_mm256_mul_pd(_mm256_set1_pd(kWhite[0]), finv(fx)),
+                            _mm256_mul_pd(_mm256_set1_pd(kWhite[1]), finv(fy)),
+                            _mm256_mul_pd(_mm256_set1_pd(kWhite[2]), finv(fz))};
+    alignas(16) float c[3][4];
+    for (int i = 0; i < 3; ++i) {
+      const auto& m = kXyzToLinear.m[i];
+      const __m256d v = _mm256_add_pd(
+          _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(m[0]), xyz[0]), _mm256_mul_pd(_mm256_set1_pd(m[1]), xyz[1])),
+          _mm256_mul_pd(_mm256_set1_pd(m[2]), xyz[2]));
+      _mm_store_ps(c[i], encode(v));
+    }
+    for (int j = 0; j < 4; ++j) out[3 * j] = c[0][j], out[3 * j + 1] = c[1][j], out[3 * j + 2] = c[2][j];
+  }
+};
+
+// The pixels [0, n & ~3) of add_luminance_terms_n(); returns that count.
+[[gnu::target("avx2")]] int terms_avx2(const LabTerms* terms, const int* ids, const float* s, float* out, int n) {
+  const LabAvx2 avx;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const LabTerms &t0 = terms[ids[k]], &t1 = terms[ids[k + 1]], &t2 = terms[ids[k + 2]], &t3 = terms[ids[k + 3]];
+    const __m256d L = _mm256_add_pd(_mm256_setr_pd(t0.L, t1.L, t2.L, t3.L),
+                                    _mm256_cvtps_pd(_mm_loadu_ps(s + k)));
+    avx.run(L, _mm256_setr_pd(t0.fa, t1.fa, t2.fa, t3.fa), _mm256_setr_pd(t0.fb, t1.fb, t2.fb, t3.fb), out + 3 * k);
+  }
+  return k;
+}
+
+bool has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+
+}  // namespace
+#endif
+
+namespace detail {
+
+void add_luminance_terms_n_sse2(const LabTerms* terms, const int* ids, const float* s, float* out, int n) {
   int k = 0;
 #if defined(__SSE2__)
   const LabSse2 sse;
@@ -157,11 +236,28 @@ void add_luminance_terms_n(const LabTerms* terms, const int* ids, const float* s
     const __m128d L = _mm_add_pd(_mm_setr_pd(t0.L, t1.L), _mm_setr_pd(s[k], s[k + 1]));
     sse.run(L, _mm_setr_pd(t0.fa, t1.fa), _mm_setr_pd(t0.fb, t1.fb), out + 3 * k, out + 3 * k + 3);
   }
+  if (k < n) {  // the last pixel in both lanes (the lanes are independent: the same bits as alone)
+    const LabTerms& t0 = terms[ids[k]];
+    float spare[3];
+    const __m128d L = _mm_add_pd(_mm_set1_pd(t0.L), _mm_set1_pd(s[k]));
+    sse.run(L, _mm_set1_pd(t0.fa), _mm_set1_pd(t0.fb), out + 3 * k, spare);
+    return;
+  }
 #endif
   for (; k < n; ++k) {
     const auto o = add_luminance_lab(terms[ids[k]].lab, s[k]);
     out[3 * k] = o[0], out[3 * k + 1] = o[1], out[3 * k + 2] = o[2];
   }
+}
+
+}  // namespace detail
+
+void add_luminance_terms_n(const LabTerms* terms, const int* ids, const float* s, float* out, int n) {
+  int k = 0;
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (n >= 4 && has_avx2()) k = terms_avx2(terms, ids, s, out, n);
+#endif
+  detail::add_luminance_terms_n_sse2(terms, ids + k, s + k, out + 3 * k, n - k);
 }
 
 std::array<float, 3> blend_rgb(const std::array<float, 3>& srgb, double s, const std::array<double, 3>& sc) {

@@ -38,7 +38,13 @@ LabTerms lab_terms(const std::array<float, 3>& lab);
 /// add_luminance_lab(terms[ids[k]].lab, s[k]) of n pixels into out[3k..3k+2],
 /// bit for bit (add_luminance_lab_n()'s operations without the two divisions
 /// by 500 and 200 per pixel, which the terms hold). Cost: O(n).
+/// (Four pixels per AVX2 step where the CPU has it, else two per SSE2 step:
+/// the same bits.)
 void add_luminance_terms_n(const LabTerms* terms, const int* ids, const float* s, float* out, int n);
+namespace detail {
+/// add_luminance_terms_n() without the AVX2 steps (for tests).
+void add_luminance_terms_n_sse2(const LabTerms* terms, const int* ids, const float* s, float* out, int n);
+}  // namespace detail
 /// sRGB-encoded -> CIELAB (core/color.h).
 std::array<float, 3> srgb_to_lab(const std::array<float, 3>& srgb);
 /// The CIELAB L of an sRGB colour.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -78,7 +79,7 @@ TEST(Compose, LuminanceFromColourTermsIsTheScalarOneBitForBit) {
     terms.push_back(lab_terms(srgb_to_lab({static_cast<float>(rnd()), static_cast<float>(rnd()), static_cast<float>(rnd())})));
   terms.push_back(lab_terms(srgb_to_lab({0, 0, 0})));
   terms.push_back(lab_terms(srgb_to_lab({1, 1, 1})));
-  for (int n : {0, 1, 2, 3, 17, 20000}) {
+  for (int n : {0, 1, 2, 3, 4, 5, 7, 17, 20000}) {
     std::vector<int> ids;
     std::vector<float> s, out(3 * n + 3, -7.0f);
     int id = 0;
@@ -87,13 +88,19 @@ TEST(Compose, LuminanceFromColourTermsIsTheScalarOneBitForBit) {
       ids.push_back(id);
       s.push_back(static_cast<float>((rnd() - 0.5) * (k % 3 == 0 ? 200 : 20)));
     }
-    add_luminance_terms_n(terms.data(), ids.data(), s.data(), out.data(), n);
-    for (int k = 0; k < n; ++k) {
-      const auto ref = add_luminance_lab(terms[ids[k]].lab, s[k]);
-      for (int c = 0; c < 3; ++c)
-        EXPECT_EQ(std::memcmp(&out[3 * k + c], &ref[c], sizeof(float)), 0) << "n " << n << " pixel " << k << " channel " << c;
+    // (the public function takes 4 pixels per AVX2 step where the CPU has
+    // them; the SSE2 kernel is checked on its own too)
+    for (const auto fn : {&add_luminance_terms_n, &detail::add_luminance_terms_n_sse2}) {
+      std::fill(out.begin(), out.end(), -7.0f);
+      fn(terms.data(), ids.data(), s.data(), out.data(), n);
+      for (int k = 0; k < n; ++k) {
+        const auto ref = add_luminance_lab(terms[ids[k]].lab, s[k]);
+        for (int c = 0; c < 3; ++c)
+          EXPECT_EQ(std::memcmp(&out[3 * k + c], &ref[c], sizeof(float)), 0)
+              << "n " << n << " pixel " << k << " channel " << c << (fn == &add_luminance_terms_n ? "" : " (SSE2)");
+      }
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(out[3 * n + c], -7.0f);  // nothing written past n
     }
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(out[3 * n + c], -7.0f);  // nothing written past n
   }
 }
 
