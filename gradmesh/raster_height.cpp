@@ -6,10 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SURF2D_HEIGHT_AVX2 1
 #endif
 
 #include "core/geometry.h"
@@ -39,6 +44,69 @@ inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
   e.a *= m, e.b *= m, e.c *= m;
   return e;
 }
+
+// One non-thin triangle's rows: the exact test at the centres of columns
+// [c0, c1] of rows [r0, r1] and its plane's values where it holds.
+struct TriRows {
+  double ea[3], eb[3], ec[3];
+  double k0, gy, ay;
+  float step;
+  int ref, c0, c1, r0, r1;
+};
+
+#if SURF2D_HEIGHT_AVX2
+bool avx2_allowed = true;  // (detail::allow_raster_height_avx2(): tests)
+
+bool use_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has && avx2_allowed;
+}
+
+// The pair loop of rasterize_height_tile() four columns at a time (AVX2,
+// chosen at run time): the same double operations per centre, the same
+// float values; lanes past c1 keep their pixels. Writes up to 3 pixels past
+// a row (val and owner have that padding).
+[[gnu::target("avx2")]] void rows_avx2(const TriRows& t, int W, std::uint8_t* owner, float* val) {
+  // (owner bytes of the 16 masks of 4 lanes)
+  static constexpr std::uint32_t kOwn[16] = {
+      0x00000000u, 0x00000001u, 0x00000100u, 0x00000101u, 0x00010000u, 0x00010001u, 0x00010100u, 0x00010101u,
+      0x01000000u, 0x01000001u, 0x01000100u, 0x01000101u, 0x01010000u, 0x01010001u, 0x01010100u, 0x01010101u};
+  const __m256d ea0 = _mm256_set1_pd(t.ea[0]), ea1 = _mm256_set1_pd(t.ea[1]), ea2 = _mm256_set1_pd(t.ea[2]);
+  const __m256d zero = _mm256_setzero_pd(), four = _mm256_set1_pd(4.0);
+  const __m128 stepv = _mm_set1_ps(t.step), fourf = _mm_set1_ps(4.0f);
+  const __m128i lane_bits = _mm_setr_epi32(1, 2, 4, 8);
+  for (int r = t.r0; r <= t.r1; ++r) {
+    const double y = r + 0.5;
+    const __m256d rb0 = _mm256_set1_pd(t.eb[0] * y + t.ec[0]), rb1 = _mm256_set1_pd(t.eb[1] * y + t.ec[1]),
+                  rb2 = _mm256_set1_pd(t.eb[2] * y + t.ec[2]);
+    const __m128 basev = _mm_set1_ps(static_cast<float>(t.k0 + t.gy * (y - t.ay)));
+    std::uint8_t* own = owner + static_cast<size_t>(r) * W;
+    float* out = val + static_cast<size_t>(r) * W;
+    __m256d x = _mm256_add_pd(_mm256_set1_pd(t.c0), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
+    __m128 d = _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(t.c0 - t.ref), _mm_setr_epi32(0, 1, 2, 3)));
+    for (int cx = t.c0; cx <= t.c1; cx += 4) {
+      const __m256d w0 = _mm256_add_pd(_mm256_mul_pd(ea0, x), rb0), w1 = _mm256_add_pd(_mm256_mul_pd(ea1, x), rb1),
+                    w2 = _mm256_add_pd(_mm256_mul_pd(ea2, x), rb2);
+      __m256d in = _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(w0, zero, _CMP_NLT_UQ), _mm256_cmp_pd(w1, zero, _CMP_NLT_UQ)),
+                                 _mm256_cmp_pd(w2, zero, _CMP_NLT_UQ));
+      in = _mm256_and_pd(in, _mm256_cmp_pd(_mm256_add_pd(_mm256_add_pd(w0, w1), w2), zero, _CMP_GT_OQ));
+      const int left = t.c1 - cx + 1;
+      const int bits = _mm256_movemask_pd(in) & (left >= 4 ? 15 : (1 << left) - 1);
+      const __m128 v = _mm_add_ps(basev, _mm_mul_ps(stepv, d));
+      const __m128 keep =
+          _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(bits), lane_bits), _mm_setzero_si128()));
+      const __m128 old = _mm_loadu_ps(out + cx);
+      _mm_storeu_ps(out + cx, _mm_or_ps(_mm_and_ps(keep, old), _mm_andnot_ps(keep, v)));
+      std::uint32_t o4;
+      std::memcpy(&o4, own + cx, 4);
+      o4 |= kOwn[bits];
+      std::memcpy(own + cx, &o4, 4);
+      x = _mm256_add_pd(x, four);
+      d = _mm_add_ps(d, fourf);
+    }
+  }
+}
+#endif
 
 // Per-thread scratch, kept between calls (a surface's few KB; the stage
 // draws one surface after another on each thread).
@@ -227,15 +295,19 @@ bool rasterize_height_tile(const RasterMesh& m, const RasterOptions& o, float* v
   // columns or more only where its row spans are uncertain, which decides
   // the same pixels: detail/raster_tiles.h), into the scratch `val`, which
   // holds the result where owner != 0 (stale bits elsewhere). Both have a
-  // padding of 2 pixels: the pairs of columns below may reach one past a row.
+  // padding of 4 pixels: the groups of 2 or 4 columns below may reach up to
+  // 3 past a row.
   const size_t npix = static_cast<size_t>(W) * H;
-  s.owner.assign(npix + 2, 0);
-  s.val.resize(npix + 2);
+  s.owner.assign(npix + 4, 0);
+  s.val.resize(npix + 4);
   std::uint8_t* owner = s.owner.data();
   float* val = s.val.data();
   s.kept.resize(ntri);
   int nkept = 0;
   bool edgy = false;
+#if SURF2D_HEIGHT_AVX2
+  const bool avx2 = use_avx2();
+#endif
   for (int t = 0; t < ntri; ++t) {
     const int* tv = s.tris.data() + 3 * static_cast<size_t>(t);
     const Vec2 a = pix[tv[0]], b = pix[tv[1]], c = pix[tv[2]];
@@ -266,6 +338,13 @@ bool rasterize_height_tile(const RasterMesh& m, const RasterOptions& o, float* v
       const double gy = (f2 * d1.x - f1 * d2.x) * inv;
       const double k0 = static_cast<double>(ca) + gx * dx;
       const float step = static_cast<float>(gx);
+#if SURF2D_HEIGHT_AVX2
+      if (avx2) {
+        const TriRows tr{{e0.a, e1.a, e2.a}, {e0.b, e1.b, e2.b}, {e0.c, e1.c, e2.c}, k0, gy, a.y, step, ref, c0, c1, r0, r1};
+        rows_avx2(tr, W, owner, val);
+        continue;
+      }
+#endif
 #if defined(__SSE2__)
       // Two columns at a time: the same double operations per centre
       // (a x + rb, the four comparisons), the values base + step (cx - ref)
@@ -389,5 +468,15 @@ bool rasterize_height_tile(const RasterMesh& m, const RasterOptions& o, float* v
   }
   return true;
 }
+
+#if SURF2D_HEIGHT_AVX2
+namespace detail {
+void allow_raster_height_avx2(bool allow) { avx2_allowed = allow; }
+}  // namespace detail
+#else
+namespace detail {
+void allow_raster_height_avx2(bool) {}
+}  // namespace detail
+#endif
 
 }  // namespace surf2d

@@ -30,4 +30,10 @@ bool height_tile_applies(const RasterMesh& mesh, const RasterOptions& options);
 /// rasterize_channels() throws for bad options or faces.
 bool rasterize_height_tile(const RasterMesh& mesh, const RasterOptions& options, float* values, float* coverage);
 
+namespace detail {
+/// Tests: false makes rasterize_height_tile() use its SSE2 column pairs even
+/// where the CPU has AVX2 (four columns a step; the same bits). Not thread-safe.
+void allow_raster_height_avx2(bool allow);
+}  // namespace detail
+
 }  // namespace surf2d

@@ -104,8 +104,14 @@ struct Counts {
 Counts expect_same(const PlainMesh& pm, const RasterOptions& o, const char* what) {
   const RasterMesh m = pm.view();
   EXPECT_TRUE(height_tile_applies(m, o)) << what;
-  const ChannelImage fast = height_path(m, o);
   const ChannelImage general = rasterize_channels(m, o);
+  // (the SSE2 column pairs, then four columns per AVX2 step where the CPU has it)
+  detail::allow_raster_height_avx2(false);
+  const ChannelImage pairs = height_path(m, o);
+  detail::allow_raster_height_avx2(true);
+  const ChannelImage fast = height_path(m, o);
+  EXPECT_TRUE(same_bits(pairs.coverage, general.coverage)) << what << " (SSE2)";
+  EXPECT_TRUE(same_bits(pairs.values, general.values)) << what << " (SSE2)";
   EXPECT_EQ(fast.width, general.width) << what;
   EXPECT_TRUE(same_bits(fast.coverage, general.coverage)) << what;
   EXPECT_TRUE(same_bits(fast.values, general.values)) << what;
