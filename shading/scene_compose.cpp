@@ -33,6 +33,7 @@ void Scene::compose(const Window& w) {
     const size_t n = static_cast<size_t>(w.width);
     std::vector<float> col(n * 3), alpha(n), s(n), out(n * 3);
     std::vector<int> shaded(n), ids(n), zeros(n, 0);
+    std::vector<std::uint8_t> litmask(n);
     std::vector<LabTerms> terms;
     // lab_terms(srgb_to_lab()) of the colours met in these rows,
     // direct-mapped by their bits (a region's colour recurs row after row; a
@@ -63,14 +64,18 @@ void Scene::compose(const Window& w) {
         const float* fa = L.flat.alpha.data() + i0;
         const float* lum = L.s_lum.data() + i0;
         const float* rgb = L.flat.rgb.data() + i0 * 3;
-        bool any = false;
-        for (size_t c = 0; c < n; ++c) any |= (alpha[c] = fa[c] * opacity) > 0;
+        int any = 0;  // (an int reduction, no dependence on the vector's size: vectorised)
+        float* const al = alpha.data();
+        for (size_t c = 0; c < n; ++c) {
+          const float a = fa[c] * opacity;
+          al[c] = a;
+          any |= a > 0;
+        }
         if (!any) continue;
         // (all zero while the layer has no rgb surface: Scene::accumulate())
         const float* srgb_s = L.rgb_zero ? nullptr : L.s_rgb.data() + i0;
-        // The pixels S changes: |S| below kNegligibleLuminance changes no
-        // 16-bit sample.
-        auto lit = [&](size_t c) { return alpha[c] > 0 && std::fabs(lum[c]) >= kNegligibleLuminance; };
+        // The pixels S changes ("lit": covered, |S| at least
+        // kNegligibleLuminance; smaller changes move no 16-bit sample).
         if (first && !srgb_s) {
           // The first layer without rgb surfaces: every pixel is its own
           // colour alone (I, or I with L + S), as the loop below makes it,
@@ -87,14 +92,19 @@ void Scene::compose(const Window& w) {
               if (a > 0) composite(d, {cc[0], cc[1], cc[2]}, a, layer.blend);
             }
           };
+          // (which pixels are lit, in one vectorised pass)
+          std::uint8_t* const lm = litmask.data();
+          for (size_t c = 0; c < n; ++c) lm[c] = (al[c] > 0) & (std::fabs(lum[c]) >= kNegligibleLuminance);
           for (size_t c = 0; c < n;) {
-            if (!lit(c)) {
-              put(c, rgb + 3 * c);
-              ++c;
+            if (!lm[c]) {
+              size_t e = c + 1;  // a run of pixels S leaves alone
+              while (e < n && !lm[e]) ++e;
+              for (size_t j = c; j < e; ++j) put(j, rgb + 3 * j);
+              c = e;
               continue;
             }
             size_t e = c + 1;
-            while (e < n && lit(e) && std::memcmp(rgb + 3 * e, rgb + 3 * c, 3 * sizeof(float)) == 0) ++e;
+            while (e < n && lm[e] && std::memcmp(rgb + 3 * e, rgb + 3 * c, 3 * sizeof(float)) == 0) ++e;
             const LabTerms t = lab_cache({rgb[3 * c], rgb[3 * c + 1], rgb[3 * c + 2]});
             add_luminance_terms_n(&t, zeros.data(), lum + c, out.data(), static_cast<int>(e - c));
             for (size_t j = c; j < e; ++j) put(j, out.data() + 3 * (j - c));
