@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
+#include "core/fill_vector.h"
 #include "shading/curve_geometry.h"
 #include "subdivide/refiner.h"
 
@@ -99,13 +101,31 @@ void Surface::build_topology(const offset::Drawing& drawing) {
   face_vertices_.assign(refiner_->face_vertices(L).begin(), refiner_->face_vertices(L).end());
 }
 
+namespace {
+
+// The refinement's buffers, kept per thread (the surfaces stage evaluates
+// one surface after another on each thread): no allocation and no zero
+// fill per evaluation. Refiner::apply() and limit() write every value of
+// their destination.
+struct EvalScratch {
+  FillVector<double> a, b;
+};
+EvalScratch& eval_scratch() {
+  thread_local EvalScratch s;
+  return s;
+}
+
+}  // namespace
+
 void Surface::evaluate() {
   const offset::ControlMesh& cm = control_;
   const int nv = cm.mesh.num_vertices();
   const int width = 2 + channels();
-  control_values_.assign(static_cast<size_t>(nv) * width, 0.0);
+  EvalScratch& sc = eval_scratch();
+  FillVector<double>*cur = &sc.a, *next = &sc.b;
+  cur->resize(static_cast<size_t>(nv) * width);  // (every value written below)
   for (int v = 0; v < nv; ++v) {
-    double* p = &control_values_[static_cast<size_t>(v) * width];
+    double* p = cur->data() + static_cast<size_t>(v) * width;
     p[0] = cm.mesh.positions[v].x;
     p[1] = cm.mesh.positions[v].y;
     p[2] = cm.heights[v];
@@ -116,20 +136,19 @@ void Surface::evaluate() {
       p[5] = c[2];
     }
   }
-  std::vector<double> cur = control_values_, next;
   for (int k = 0; k < levels_; ++k) {
-    next.assign(static_cast<size_t>(refiner_->num_vertices(k + 1)) * width, 0.0);
-    refiner_->apply(k, Channel::Color, cur, next, width);
-    cur.swap(next);
+    next->resize(static_cast<size_t>(refiner_->num_vertices(k + 1)) * width);
+    refiner_->apply(k, Channel::Color, *cur, *next, width);
+    std::swap(cur, next);
   }
-  next.assign(cur.size(), 0.0);
-  refiner_->limit(levels_, Channel::Color, cur, next, width);
+  next->resize(cur->size());
+  refiner_->limit(levels_, Channel::Color, *cur, *next, width);
   const int n = refiner_->num_vertices(levels_);
   positions_.resize(n);
   values_.resize(static_cast<size_t>(n) * channels());
   bounds_ = Box2{};
   for (int v = 0; v < n; ++v) {
-    const double* p = &next[static_cast<size_t>(v) * width];
+    const double* p = next->data() + static_cast<size_t>(v) * width;
     positions_[v] = {p[0], p[1]};
     bounds_.add(positions_[v]);
     for (int c = 0; c < channels(); ++c) values_[static_cast<size_t>(v) * channels() + c] = p[2 + c];

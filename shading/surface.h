@@ -80,7 +80,6 @@ class Surface {
   bool rgb_ = false;
   Mesh topo_;
   std::unique_ptr<Refiner> refiner_;
-  std::vector<double> control_values_;  ///< per control vertex: x, y, z [, r, g, b]
   std::vector<Vec2> positions_;
   std::vector<double> values_;
   std::vector<int> face_offsets_, face_vertices_;
