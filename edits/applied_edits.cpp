@@ -129,6 +129,7 @@ namespace surf2d {
 RefinedMesh refine(const Mesh& control, const Edits& edits, const RefineOptions& options, Warnings* warnings) {
   if (options.levels < 0)
     throw ArgumentError("refine: levels must be >= 0 (got " + std::to_string(options.levels) + ")");
+  if (edits.empty()) return refine(control, options);  // (the one-shot refiner, subdivide/refiner.h)
   Refiner r(control, options);
   const AppliedEdits layer(control, edits, r, /*strict=*/warnings == nullptr);
   if (warnings) warnings->insert(warnings->end(), layer.problems().begin(), layer.problems().end());

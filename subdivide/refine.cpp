@@ -22,7 +22,8 @@ RefinedMesh refine(const Mesh& control, const RefineOptions& options) {
   if (options.levels < 0)
     throw ArgumentError("refine: levels must be >= 0 (got " + std::to_string(options.levels) + ")");
   check_threads(options.threads, "refine: RefineOptions::threads");
-  return with_threads(options.threads, [&] { return refine(Refiner(control, options), control, nullptr); });
+  return with_threads(options.threads,
+                      [&] { return refine(Refiner(control, options, /*one_shot=*/true), control, nullptr); });
 }
 
 RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
@@ -81,7 +82,15 @@ RefinedMesh refine(Refiner&& r, const Mesh& control, const EditLayer* edits) {
   if (direct) {
     const PrimvarDesc out_xy{0, 2, 2, Channel::Position}, out_rgb{0, 3, 3, Channel::Color};
     const int k = n - 1;
-    if (!r.is_special_step(k) && !(k == 0 && r.control_solve_)) {
+    if (r.fused_) {
+      // The one-shot refiner's fused step (refiner.h): from level n - 1's
+      // values with level n - 2's topology; L's face points go to the scratch.
+      const Level& G = r.levels_[n - 2];
+      const size_t need = W * static_cast<size_t>(G.num_corners());
+      FillVector<double> own(need <= cap ? 0 : need);
+      detail::fused_catmark_step_into(G, *r.fused_, cur.get(), need <= cap ? next.get() : own.data(), out.positions,
+                                      out.colors, options.threads);
+    } else if (!r.is_special_step(k) && !(k == 0 && r.control_solve_)) {
       // A Catmull-Clark step: all five channels at once, written into the
       // outputs in index order (detail/catmark_output.h; bit-identical to
       // apply_catmark_split(), and to the two calls below). The face points

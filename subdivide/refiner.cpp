@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "core/progress.h"
 #include "subdivide/binary_rules.h"
+#include "subdivide/detail/catmark_output.h"
 #include "subdivide/detail/control_solve.h"
 #include "subdivide/detail/face_centroids.h"
 #include "subdivide/evaluate.h"
@@ -143,7 +144,9 @@ void Refiner::factor_control_limit() {
   control_solve_ = std::move(cs);
 }
 
-Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
+Refiner::Refiner(const Mesh& m, const RefineOptions& o) : Refiner(m, o, false) {}
+
+Refiner::Refiner(const Mesh& m, const RefineOptions& o, bool one_shot) : options_(o) {
   if (o.levels < 0) throw ArgumentError("refine: levels must be >= 0 (got " + std::to_string(o.levels) + ")");
   if (m.positions.size() != m.colors.size())
     throw InputError("refine: the mesh has " + std::to_string(m.positions.size()) + " positions but " +
@@ -226,9 +229,27 @@ Refiner::Refiner(const Mesh& m, const RefineOptions& o) : options_(o) {
   // build_catmark_table() need not look them up.
   FillVectorNoHint<int> neighbours;
   bool have_neighbours = false;
+  // One-shot (refiner.h): steps n - 2 and n - 1 both Catmull-Clark (so
+  // level n - 1 is the quad split of level n - 2, which has adjacency).
+  const bool fused = one_shot && !o.limit && o.levels == n && n >= 2 && n - 2 >= fc && projection_level != n - 1;
   for (int k = fc; k < n; ++k) {
     steps_[k].catmark = have_neighbours ? build_catmark_table(levels_[k], o.corner_rule, std::move(neighbours))
                                         : build_catmark_table(levels_[k], o.corner_rule);
+    if (fused && k == n - 2) {
+      // Level n - 1 keeps its vertex count only; the last step's table and
+      // level n's faces come from level n - 2 (detail/catmark_output.h).
+      const Level& G = levels_[k];
+      fused_ = std::make_shared<const detail::FusedCatmarkTable>(
+          detail::build_fused_catmark_table(G, SharpnessUpdate::Decrement, o.corner_rule));
+      Level L, child;
+      L.num_vertices = G.num_vertices + G.num_edges() + G.num_faces();
+      child.num_vertices = L.num_vertices + 2 * G.num_edges() + 2 * G.num_corners();  // V_L + E_L + F_L
+      detail::fused_child_faces(G, child.face_offsets, child.face_verts);
+      levels_.push_back(std::move(L));
+      levels_.push_back(std::move(child));
+      progress.add(est.faces[n - 1] + est.faces[n]);
+      break;
+    }
     have_neighbours = k + 1 < n;  // (levels k + 1 < n have adjacency: need_adj)
     neighbours = FillVectorNoHint<int>();
     levels_.push_back(refine_quad(levels_[k], need_adj(k + 1), SharpnessUpdate::Decrement,

@@ -39,6 +39,10 @@
 
 namespace surf2d {
 
+namespace detail {
+struct FusedCatmarkTable;  // detail/catmark_output.h
+}  // namespace detail
+
 /// Estimated sizes of the refined levels, for the size guard.
 struct RefineEstimate {
   std::vector<long long> vertices, faces, edges, corners;  ///< per level 0 .. n
@@ -205,6 +209,16 @@ class Refiner {
   /// or 1 for catmull-clark with interpolate_positions).
   int limit_level() const;
   friend RefinedMesh refine(Refiner&&, const Mesh&, const EditLayer*);
+  friend RefinedMesh refine(const Mesh&, const RefineOptions&);
+  /// The one-shot refiner of refine(control, options), consumed right away
+  /// by refine(Refiner&&, control, nullptr): when the last two steps are
+  /// quad splits with a Catmull-Clark step last and no limit is asked, level
+  /// levels() - 1 is not built (only its vertex count is set; level() and
+  /// level_with_adjacency() must not be used on it), fused_ holds the last
+  /// step's table in terms of level levels() - 2, and level levels() gets its
+  /// faces from there (detail/catmark_output.h). Otherwise as the public
+  /// constructor.
+  Refiner(const Mesh& control, const RefineOptions& options, bool one_shot);
   void apply_one(int k, const double* src, const PrimvarDesc& sd, double* dst, const PrimvarDesc& dd) const;
   void limit_one(int k, const double* src, const PrimvarDesc& sd, double* dst, const PrimvarDesc& dd) const;
   struct ControlSolve;  // Eigen factorisation of the level-0 limit matrix (catmull-clark + interpolate)
@@ -216,6 +230,7 @@ class Refiner {
   std::vector<Step> steps_;
   mutable std::mutex mutex_;
   std::shared_ptr<ControlSolve> control_solve_;
+  std::shared_ptr<const detail::FusedCatmarkTable> fused_;  // one-shot refiners only (see above)
   const StencilTranspose& transpose(int k, Channel channel) const;
   mutable std::vector<std::shared_ptr<const StencilTranspose>> transposes_;  // 2 per special step, lazily
   mutable std::vector<std::int8_t> local_limit_;                             // per level: -1 unknown, 0, 1

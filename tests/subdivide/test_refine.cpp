@@ -405,6 +405,101 @@ TEST(Refine, FinestLevelKernelMatchesPerLevelEvaluationBitForBit) {
   }
 }
 
+// refine(control, options) builds a one-shot Refiner (subdivide/refiner.h):
+// when its last two steps are Catmull-Clark quad splits it never builds the
+// next-to-last level's topology and evaluates the last step from the level
+// before (detail/catmark_output.h: the fused step). Its output (positions,
+// colours, faces) must be the same bits as the public Refiner's full levels
+// (refine(Refiner&&), and the per-level evaluate()), for every scheme, on
+// meshes with n-gons, holes, boundaries, sharp and semi-sharp creases that
+// are still semi-sharp at the fused level, corner sharpness, both corner
+// rules, limit projection; and serial == 2 and 3 threads.
+TEST(Refine, FusedLastStepMatchesPerLevelEvaluationBitForBit) {
+  std::mt19937 rng(29);
+  std::vector<Mesh> meshes;
+  const double sharp[] = {kInfiniteSharpness, 2.5, 1.5, 0.5, 1.25, 3.4};
+  for (int i = 0; i < 48; ++i) {
+    Mesh m = i % 3 == 0 ? test::random_fan_mesh(rng) : test::random_grid_mesh(rng, 2 + rng() % 6, 1 + rng() % 5);
+    if (m.num_faces() == 0) continue;
+    if (i % 2 == 1) {  // every fourth edge, sharpness in turn (some still semi-sharp two levels down)
+      int n = 0;
+      for (int f = 0; f < m.num_faces(); ++f) {
+        auto fv = m.face(f);
+        for (size_t k = 0; k < fv.size(); ++k, ++n)
+          if (n % 4 == 0) m.set_sharpness(fv[k], fv[(k + 1) % fv.size()], sharp[(n / 4) % 6]);
+      }
+    }
+    if (i % 4 == 1) m.set_vertex_sharpness(m.face(0)[0], i % 8 == 1 ? 2.5 : kInfiniteSharpness);
+    if (i % 6 == 3) m.set_vertex_sharpness(m.face(m.num_faces() - 1)[1], 1.5);
+    meshes.push_back(std::move(m));
+  }
+  meshes.push_back(test::creased_grid(9, 7, 5, true));
+  meshes.push_back(test::irregular_mesh(12, 100.0, 2));
+  ASSERT_GT(meshes.size(), 25u);
+  struct Case {
+    Scheme scheme;
+    int levels;
+  };
+  const Case cases[] = {{Scheme::CatmullClark, 2}, {Scheme::CatmullClark, 3}, {Scheme::Ternary, 3},
+                        {Scheme::Binary, 4}, {Scheme::Binary, 3}};
+  int checked = 0;
+  for (size_t mi = 0; mi < meshes.size(); ++mi) {
+    const Mesh& m = meshes[mi];
+    for (const Case& cs : cases) {
+      RefineOptions o;
+      o.scheme = cs.scheme;
+      o.levels = cs.levels;
+      o.corner_rule = mi % 2 ? CornerRule::Sharp : CornerRule::Smooth;
+      o.interpolate_positions = mi % 3 == 2;
+      o.threads = 1;
+      const std::string where = "mesh " + std::to_string(mi) + " " + to_string(cs.scheme) + " levels " +
+                                std::to_string(cs.levels);
+      RefinedMesh one;
+      try {
+        one = refine(m, o);
+      } catch (const InputError&) {  // (a singular limit system for catmull-clark + interpolation)
+        continue;
+      }
+      const RefinedMesh full = refine(Refiner(m, o), m);
+      ASSERT_EQ(one.positions.size(), full.positions.size()) << where;
+      ASSERT_EQ(0, std::memcmp(one.positions.data(), full.positions.data(), one.positions.size() * sizeof(Vec2)))
+          << where;
+      ASSERT_EQ(0, std::memcmp(one.colors.data(), full.colors.data(), one.colors.size() * sizeof(one.colors[0])))
+          << where;
+      ASSERT_EQ(one.face_offsets, full.face_offsets) << where;
+      ASSERT_EQ(one.face_vertices, full.face_vertices) << where;
+      const Refiner r(m, o);
+      const auto p = r.evaluate(Channel::Position, Refiner::control_positions(m), 2, cs.levels);
+      const auto c = r.evaluate(Channel::Color, Refiner::control_colors(m), 3, cs.levels);
+      ASSERT_EQ(one.positions.size() * 2, p.size()) << where;
+      ASSERT_EQ(0, std::memcmp(one.positions.data(), p.data(), p.size() * sizeof(double))) << where;
+      ASSERT_EQ(0, std::memcmp(one.colors.data(), c.data(), c.size() * sizeof(double))) << where;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  // Serial == parallel, many blocks of 16384 rows, every scheme.
+  Mesh big = test::creased_grid(60, 60, 9, true);
+  big.set_sharpness(61 * 30 + 10, 61 * 30 + 11, 2.5);
+  for (const Case& cs : {Case{Scheme::CatmullClark, 3}, Case{Scheme::Ternary, 3}, Case{Scheme::Binary, 4}}) {
+    RefineOptions o;
+    o.scheme = cs.scheme;
+    o.levels = cs.levels;
+    o.threads = 1;
+    const RefinedMesh ser = refine(big, o);
+    ASSERT_GT(ser.num_vertices(), 12 * 16384);
+    for (int threads : {2, 3}) {
+      o.threads = threads;
+      const RefinedMesh par = refine(big, o);
+      ASSERT_EQ(par.positions.size(), ser.positions.size());
+      EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
+      EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
+      EXPECT_EQ(par.face_vertices, ser.face_vertices);
+      EXPECT_EQ(par.face_offsets, ser.face_offsets);
+    }
+  }
+}
+
 TEST(Refine, SchemeNamesRoundTrip) {
   for (Scheme s : {Scheme::Ternary, Scheme::Binary, Scheme::CatmullClark})
     EXPECT_EQ(parse_scheme(to_string(s)), s);
