@@ -433,7 +433,7 @@ FusedCatmarkTable build_fused_catmark_table(const Level& G, SharpnessUpdate upda
     const double corner = G.vert_sharpness.empty() ? 0.0 : child_sharpness(G.vert_sharpness[v], update);
     const auto edges = G.edges_of(v);
     bool any = boundary || corner > 0;
-    for (int e : edges) any = any || half_s(e) > 0;
+    for (int e : edges) any = any || t.half_t[e] > 0;  // (fraction > 0 exactly when the sharpness is)
     if (!any) {
       t.rule_index[v] = -1;
       continue;
@@ -447,12 +447,11 @@ FusedCatmarkTable build_fused_catmark_table(const Level& G, SharpnessUpdate upda
     keep(v, vc);
   }
   for (int e = 0; e < E; ++e) {
-    const bool boundary = G.is_boundary_edge(e);
-    const double s = half_s(e);
-    if (!(boundary || s > 0)) {
+    if (!(t.half_t[e] > 0)) {  // (boundary edges: fraction 1)
       t.rule_index[V + e] = -1;
       continue;
     }
+    const double s = half_s(e);
     const int f0 = G.edge_faces[2 * e], f1 = G.edge_faces[2 * e + 1];
     const int nf = f1 < 0 ? 1 : 2;
     const int lo = nf == 2 ? std::min(f0, f1) : f0, hi = std::max(f0, f1);
