@@ -76,8 +76,10 @@ class EditLayer;
 class Refiner;
 
 /// Refines a validated control mesh: refine(Refiner(control, options),
-/// control). Throws ArgumentError for levels < 0 or absurd sizes (the refined
-/// mesh would not fit in memory).
+/// control), with a one-shot Refiner that skips the next-to-last level's
+/// topology when the last two steps are Catmull-Clark (refiner.h; the same
+/// bits, less memory). Throws ArgumentError for levels < 0 or absurd sizes
+/// (the refined mesh would not fit in memory).
 RefinedMesh refine(const Mesh& control, const RefineOptions& options);
 
 /// The one-shot evaluation every caller goes through (with edits:
