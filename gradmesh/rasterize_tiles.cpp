@@ -159,7 +159,14 @@ struct RowSpans {
   // rb[k] = b_k y + c_k; columns clamped to [c0, c1]. With SSE2, rb01 and
   // rb2x hold the same values in lanes (rb0, rb1) and (rb2, 0).
 #if defined(__SSE2__)
-  [[gnu::always_inline]] Span at(__m128d rb01, __m128d rb2x, int c0, int c1) const {
+  // The column clamps of x below, fixed per triangle and tile (clamps()).
+  struct Clamps {
+    __m128d lo, hi;
+  };
+  static Clamps clamps(int c0, int c1) {
+    return {_mm_setr_pd(-(c1 + 1.0), c0 - 1.0), _mm_setr_pd(-static_cast<double>(c0), static_cast<double>(c1))};
+  }
+  [[gnu::always_inline]] Span at(__m128d rb01, __m128d rb2x, const Clamps& cl) const {
     // The loop below in two lanes, the same operations per edge (maxpd /
     // minpd are its selects, NaN included: -rb * inv_a == rb * -inv_a).
     const __m128d far = _mm_set1_pd(kFar), nfar = _mm_set1_pd(-kFar), zero = _mm_setzero_pd();
@@ -180,8 +187,8 @@ struct RowSpans {
     // then the certain columns.
     const __m128d sign0 = _mm_setr_pd(-0.0, 0.0);
     __m128d x = _mm_xor_pd(_mm_sub_pd(_mm_add_pd(lohi, _mm_setr_pd(-kMargin, kMargin)), _mm_set1_pd(0.5)), sign0);
-    x = _mm_max_pd(x, _mm_setr_pd(-(c1 + 1.0), c0 - 1.0));
-    x = _mm_min_pd(x, _mm_setr_pd(-static_cast<double>(c0), static_cast<double>(c1)));
+    x = _mm_max_pd(x, cl.lo);
+    x = _mm_min_pd(x, cl.hi);
     const __m128i f =
         _mm_sub_epi32(_mm_cvttpd_epi32(_mm_add_pd(x, _mm_set1_pd(1073741824.0))), _mm_set1_epi32(1073741824));
     Span s;
@@ -236,6 +243,7 @@ struct Plane {
   /// v0 + gx * (ref + 1/2 - origin.x): the part of row()'s sum that is fixed
   /// per triangle (the sum is evaluated left to right: the same bits).
   double k0[kMax];
+  float step[kMax];  ///< gx in float: the step per column of every row (Row)
   Vec2 origin;
   int ref = 0;
   bool thin = false;
@@ -262,6 +270,7 @@ struct Plane {
       gy[k] = (f2 * d1.x - f1 * d2.x) * inv;
       v0[k] = va[k];
       k0[k] = v0[k] + gx[k] * dx;
+      step[k] = static_cast<float>(gx[k]);
     }
 #if defined(__SSE2__)
     if constexpr (C == 3) {
@@ -274,11 +283,11 @@ struct Plane {
     }
 #endif
   }
-  // Per row: the values at column `ref` of row centre y, and the step per
-  // column. Pixel cx gets base + step * (cx - ref), in float: the same
+  // Per row: the values at column `ref` of row centre y (the step per
+  // column is `step`). Pixel cx gets base + step * (cx - ref), in float: the same
   // expression wherever the tile boundaries fall (ref is fixed per triangle).
   struct Row {
-    float base[kMax + 1], step[kMax];
+    float base[kMax + 1];
 #if defined(__SSE2__)
     __m128 bv[3];  ///< (C == 3) base in eval_run's lane order
 #endif
@@ -297,19 +306,16 @@ struct Plane {
       r.bv[0] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(0, 2, 1, 0));
       r.bv[1] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(1, 0, 2, 1));
       r.bv[2] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(2, 1, 0, 2));
-      for (int k = 0; k < 3; ++k) r.step[k] = static_cast<float>(gx[k]);
       return;
     }
 #endif
-    for (int k = 0; k < n; ++k) {
-      r.base[k] = static_cast<float>(k0[k] + gy[k] * dy);
-      r.step[k] = static_cast<float>(gx[k]);
-    }
+    for (int k = 0; k < n; ++k) r.base[k] = static_cast<float>(k0[k] + gy[k] * dy);
   }
-  void eval(const Row& r, int cx, float* out, int n_rt) const {
+  void eval(const Row& r, int cx, float* out, int n_rt) const { eval_at(r, static_cast<float>(cx - ref), out, n_rt); }
+  // d = cx - ref as a float (exact: |cx - ref| < 2^24)
+  [[gnu::always_inline]] void eval_at(const Row& r, float d, float* out, int n_rt) const {
     const int n = Channels<C>::get(n_rt);
-    const float d = static_cast<float>(cx - ref);
-    for (int k = 0; k < n; ++k) out[k] = r.base[k] + r.step[k] * d;
+    for (int k = 0; k < n; ++k) out[k] = r.base[k] + step[k] * d;
   }
   // Columns [c0, c1] to out, which holds column col0 at out[0], and 1 to
   // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, up to 7 pixels
@@ -366,7 +372,7 @@ struct Plane {
     std::fill(own + (c0 - col0), own + (c1 - col0) + 1, std::uint8_t{1});
     for (int cx = c0; cx <= c1; ++cx) {
       const float d = static_cast<float>(cx - ref);
-      for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + r.step[k] * d;
+      for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + step[k] * d;
     }
   }
 };
@@ -430,9 +436,13 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
 #if defined(__SSE2__)
     const __m128d eb01 = _mm_setr_pd(e[0].b, e[1].b), eb2x = _mm_setr_pd(e[2].b, 0.0);
     const __m128d ec01 = _mm_setr_pd(e[0].c, e[1].c), ec2x = _mm_setr_pd(e[2].c, 0.0);
+    const RowSpans::Clamps clamps = RowSpans::clamps(c0, c1);
 #endif
-    for (int r = r0; r <= r1; ++r) {
-      const double y = r + 0.5;
+    // (y, own and out stepped per row: y = r + 1/2 exactly)
+    double y = r0 + 0.5;
+    std::uint8_t* own = owner.data() + static_cast<size_t>(r0 - ty0) * tw;  // column tx0
+    float* out = col.data() + static_cast<size_t>(r0 - ty0) * tw * n;
+    for (int r = r0; r <= r1; ++r, y += 1.0, own += tw, out += static_cast<size_t>(tw) * n) {
 #if defined(__SSE2__)
       // rb_k = b_k y + c_k, edges 0 and 1 in one register (the same operations)
       const __m128d yv = _mm_set1_pd(y);
@@ -444,21 +454,21 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
 #else
       const double rb[3] = {e[0].b * y + e[0].c, e[1].b * y + e[1].c, e[2].b * y + e[2].c};
 #endif
-      std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw;  // column tx0
-      float* out = col.data() + static_cast<size_t>(r - ty0) * tw * n;
       if (narrow && !plane.thin) {
         // The exact test below without branches: each pixel of the box
         // keeps its bits unless the test holds (the unpredictable branches
         // cost more than the few extra evaluations).
         plane.row(y, pr, n);
-        for (int cx = c0; cx <= c1; ++cx) {
-          const double x = cx + 0.5;
+        // (x = cx + 1/2 and d = cx - ref stepped exactly)
+        double x = c0 + 0.5;
+        float d = static_cast<float>(c0 - plane.ref);
+        for (int cx = c0; cx <= c1; ++cx, x += 1.0, d += 1.0f) {
           const double w0 = e[0].a * x + rb[0], w1 = e[1].a * x + rb[1], w2 = e[2].a * x + rb[2];
           const bool in = !(w0 < 0) & !(w1 < 0) & !(w2 < 0) & (w0 + w1 + w2 > 0);
           const std::uint32_t keep = in ? 0u : ~0u;  // (a select: no branch)
           own[cx - tx0] |= static_cast<std::uint8_t>(in);
           float v[Plane<C>::kMax];
-          plane.eval(pr, cx, v, n);
+          plane.eval_at(pr, d, v, n);
           float* o = out + static_cast<size_t>(n) * (cx - tx0);
           for (int k = 0; k < n; ++k) {
             std::uint32_t ob, vb;
@@ -472,7 +482,7 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       }
       const RowSpans::Span sp = narrow ? RowSpans::Span{c0, c1, c1 + 1, c1} : 
 #if defined(__SSE2__)
-                                                     spans.at(rb01, rb2x, c0, c1);
+                                                     spans.at(rb01, rb2x, clamps);
 #else
                                                      spans.at(rb, c0, c1);
 #endif
