@@ -318,9 +318,10 @@ struct Plane {
     for (int k = 0; k < n; ++k) out[k] = r.base[k] + step[k] * d;
   }
   // Columns [c0, c1] to out, which holds column col0 at out[0], and 1 to
-  // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, up to 7 pixels
-  // after c1 are read and written back unchanged (out needs 21 floats and
-  // own 7 bytes of padding after the tile).
+  // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, a run of under
+  // 4 pixels reads up to 3 pixels after c1 and writes them back unchanged
+  // (out needs 9 floats and own 3 bytes of padding after the tile; 24 and 8
+  // are there).
   [[gnu::always_inline]] void eval_run(const Row& r, int c0, int c1, int col0, float* out, std::uint8_t* own,
                                        int n_rt) const {
     const int n = Channels<C>::get(n_rt);
@@ -349,23 +350,37 @@ struct Plane {
         own4 |= 0x01010101u & kTailOwnerMask[count];  // (shade_tile's flags are 0 or 1)
         std::memcpy(own + (c0 - col0), &own4, 4);
       };
+      // 4 pixels from column x, all in the run (no blend)
+      auto full = [&](int x, __m128 e0, __m128 e1, __m128 e2) {
+        float* o = out + 3 * static_cast<size_t>(x - col0);
+        _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, e0)));
+        _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, e1)));
+        _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, e2)));
+        const std::uint32_t ones = 0x01010101u;
+        std::memcpy(own + (x - col0), &ones, 4);
+      };
       const int len = c1 - c0 + 1;
-      if (len <= 8) {  // (most runs: two masked groups, no loop whose exit mispredicts)
-        masked(len < 4 ? len : 4);
-        c0 += 4, d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
-        masked(len > 4 ? len - 4 : 0);
+      if (len < 4) {
+        masked(len);
+        return;
+      }
+      // Runs of 4 or more: groups of 4 from c0, the last one ending at c1
+      // (overlapping the group before it: the same values, d exact in float).
+      auto last = [&] {
+        const __m128 dl = _mm_set1_ps(static_cast<float>(c1 - 3 - ref));
+        full(c1 - 3, _mm_add_ps(dl, _mm_setr_ps(0, 0, 0, 1)), _mm_add_ps(dl, _mm_setr_ps(1, 1, 2, 2)),
+             _mm_add_ps(dl, _mm_setr_ps(2, 3, 3, 3)));
+      };
+      if (len <= 8) {  // (most runs: two groups, no loop whose exit mispredicts)
+        full(c0, d0, d1, d2);
+        last();
         return;
       }
       for (; c0 + 3 <= c1; c0 += 4) {
-        float* o = out + 3 * static_cast<size_t>(c0 - col0);
-        _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, d0)));
-        _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, d1)));
-        _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, d2)));
+        full(c0, d0, d1, d2);
         d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
-        const std::uint32_t ones = 0x01010101u;
-        std::memcpy(own + (c0 - col0), &ones, 4);
       }
-      masked(c1 - c0 + 1);  // the last 0..3 pixels
+      if (c0 <= c1) last();  // the last 1..3 pixels
       return;
     }
 #endif
