@@ -480,8 +480,22 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
         for (int cx = c0; cx <= c1; ++cx, x += 1.0, d += 1.0f) {
           const double w0 = e[0].a * x + rb[0], w1 = e[1].a * x + rb[1], w2 = e[2].a * x + rb[2];
           const bool in = !(w0 < 0) & !(w1 < 0) & !(w2 < 0) & (w0 + w1 + w2 > 0);
-          const std::uint32_t keep = in ? 0u : ~0u;  // (a select: no branch)
           own[cx - tx0] |= static_cast<std::uint8_t>(in);
+#if defined(__SSE2__)
+          if constexpr (C == 3) {
+            // The pixel's 3 values in lanes 0-2 (base + step * d: bv[0] and
+            // sv[0] are (b0, b1, b2, b0) and (s0, s1, s2, s0)), blended into
+            // 4 floats of the tile (the 4th, the next pixel's or the
+            // padding's, written back unchanged).
+            const __m128 v = _mm_add_ps(pr.bv[0], _mm_mul_ps(plane.sv[0], _mm_set1_ps(d)));
+            const __m128 m = _mm_and_ps(_mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0)),
+                                        _mm_castsi128_ps(_mm_set1_epi32(-static_cast<int>(in))));
+            float* o = out + 3 * static_cast<size_t>(cx - tx0);
+            _mm_storeu_ps(o, _mm_or_ps(_mm_and_ps(m, v), _mm_andnot_ps(m, _mm_loadu_ps(o))));
+            continue;
+          }
+#endif
+          const std::uint32_t keep = in ? 0u : ~0u;  // (a select: no branch)
           float v[Plane<C>::kMax];
           plane.eval_at(pr, d, v, n);
           float* o = out + static_cast<size_t>(n) * (cx - tx0);

@@ -216,9 +216,11 @@ TEST(RasterChannels, OneTileImagesEqualManyTilesBitForBit) {
 }
 
 TEST(RasterChannels, ThreeChannelKernelEqualsTheOneChannelKernelOnRunsOfEveryLength) {
-  // The 3-channel kernel writes runs of pixels 4 at a time and ends each run
-  // with one masked group of 0..3 pixels (SSE2); the 1-channel kernel one
-  // pixel at a time. Channel by channel they agree bit for bit, on meshes
+  // The 3-channel kernel (SSE2) writes runs of 4 or more pixels 4 at a time,
+  // the last group ending at the run's end (overlapping the one before),
+  // runs under 4 pixels as one masked group, and the pixels of triangles
+  // under 6 columns wide (tested at every column) as one blended vector
+  // each; the 1-channel kernel one value at a time. Channel by channel they agree bit for bit, on meshes
   // whose triangles are 1..~40 pixels wide (runs of every length and
   // remainder), in a view the mesh does not fill (pixels left alone stay 0).
   for (const int n : {6, 30, 90}) {
