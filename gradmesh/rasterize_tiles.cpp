@@ -536,9 +536,12 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
         }
       };
       const int ilo = plane.thin ? sp.ohi + 1 : sp.ilo, ihi = plane.thin ? sp.ohi : sp.ihi;
-      for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
       if (ilo <= ihi) plane.eval_run(pr, ilo, ihi, tx0, out, own, n);
-      for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
+      // (rare: a row end within kMargin of an edge, a row without certain columns, a thin triangle)
+      if (sp.olo != ilo || ihi != sp.ohi) [[unlikely]] {
+        for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
+        for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
+      }
     }
   }
   if (edgy) fill_nearest<C>(s, vals, n, bins, alpha, o, tile, tv);
