@@ -564,11 +564,24 @@ void fill_nearest(const RasterGeometry& s, const std::vector<float>& vals, int n
   std::vector<float>& col = tv.val;
   const int* list = bins.tris.data() + bins.start[tile];
   const int count = bins.start[tile + 1] - bins.start[tile];
+  // Is any covered pixel without values? (16 pixels per step with SSE2)
   int missing = 0;
-  for (int r = 0; r < th; ++r) {
+  for (int r = 0; r < th && missing == 0; ++r) {
     const std::uint8_t* own = owner.data() + static_cast<size_t>(r) * tw;
     const float* al = alpha + static_cast<size_t>(r) * W + tx0;
-    for (int cx = 0; cx < tw; ++cx) missing += (own[cx] == 0) & (al[cx] > 0);  // (branch-free: vectorised)
+    int cx = 0;
+#if defined(__SSE2__)
+    const __m128 zero = _mm_setzero_ps();
+    for (; cx + 16 <= tw; cx += 16) {
+      const __m128i none = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(own + cx)), _mm_setzero_si128());
+      const __m128i a01 = _mm_packs_epi32(_mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx), zero)),
+                                          _mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx + 4), zero)));
+      const __m128i a23 = _mm_packs_epi32(_mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx + 8), zero)),
+                                          _mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx + 12), zero)));
+      missing |= _mm_movemask_epi8(_mm_and_si128(none, _mm_packs_epi16(a01, a23)));
+    }
+#endif
+    for (; cx < tw; ++cx) missing |= (own[cx] == 0) & (al[cx] > 0);
   }
   if (missing == 0) return;
   std::vector<double>& best = tv.best;
