@@ -130,6 +130,7 @@ struct RowSpans {
   // (a < 0), else kFar (selects without branches).
   double lo_cap[3], hi_cap[3];
   bool flat[3];  ///< a == 0
+  bool any_flat = false;
   double inv_a[3];
   RowSpans() = default;  ///< (unused spans: narrow triangles)
 #if defined(__SSE2__)
@@ -143,6 +144,7 @@ struct RowSpans {
       lo_cap[k] = e[k].a > 0 ? kFar : -kFar, hi_cap[k] = e[k].a < 0 ? -kFar : kFar;
       inv_a[k] = flat[k] ? 0.0 : 1.0 / e[k].a;
     }
+    any_flat = flat[0] || flat[1] || flat[2];
 #if defined(__SSE2__)
     nia01 = _mm_setr_pd(-inv_a[0], -inv_a[1]), nia2x = _mm_setr_pd(-inv_a[2], 0.0);
     lo01 = _mm_setr_pd(lo_cap[0], lo_cap[1]), lo2x = _mm_setr_pd(lo_cap[2], -kFar);
@@ -170,9 +172,11 @@ struct RowSpans {
     // The loop below in two lanes, the same operations per edge (maxpd /
     // minpd are its selects, NaN included: -rb * inv_a == rb * -inv_a).
     const __m128d far = _mm_set1_pd(kFar), nfar = _mm_set1_pd(-kFar), zero = _mm_setzero_pd();
-    const __m128d e01 = _mm_and_pd(flat01, _mm_cmpnge_pd(rb01, zero));
-    const __m128d e2 = _mm_and_pd(flat2x, _mm_cmpnge_pd(rb2x, zero));
-    const bool empty = _mm_movemask_pd(_mm_or_pd(e01, e2)) != 0;  // w = rb exactly on the whole row
+    if (any_flat) {  // (per triangle: predictable)
+      const __m128d e01 = _mm_and_pd(flat01, _mm_cmpnge_pd(rb01, zero));
+      const __m128d e2 = _mm_and_pd(flat2x, _mm_cmpnge_pd(rb2x, zero));
+      if (_mm_movemask_pd(_mm_or_pd(e01, e2)) != 0) return {1, 0, 1, 0};  // w = rb exactly on the whole row
+    }
     const __m128d t01 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb01, nia01), nfar), far);
     const __m128d t2 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb2x, nia2x), nfar), far);
     // (the lower bounds' largest, the upper bounds' smallest: t is finite
@@ -180,7 +184,6 @@ struct RowSpans {
     const __m128d l = _mm_max_pd(_mm_min_pd(t01, lo01), _mm_min_pd(t2, lo2x));
     const __m128d h = _mm_min_pd(_mm_max_pd(t01, hi01), _mm_max_pd(t2, hi2x));
     const __m128d lohi = _mm_unpacklo_pd(_mm_max_sd(l, _mm_unpackhi_pd(l, l)), _mm_min_sd(h, _mm_unpackhi_pd(h, h)));
-    if (empty) return {1, 0, 1, 0};
     // The bounds below for (lo, hi) in two lanes: near_ceil(lo - kMargin -
     // 1/2) as -near_floor of its negation, and near_floor(hi + kMargin -
     // 1/2) (x + 2^30 lies in (0, 2^31): a 32-bit truncation is the same),
