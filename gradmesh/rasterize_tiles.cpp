@@ -130,6 +130,7 @@ struct RowSpans {
   // (a < 0), else kFar (selects without branches).
   double lo_cap[3], hi_cap[3];
   bool flat[3];  ///< a == 0
+  bool any_flat = false;
   double inv_a[3];
   RowSpans() = default;  ///< (unused spans: narrow triangles)
 #if defined(__SSE2__)
@@ -143,6 +144,7 @@ struct RowSpans {
       lo_cap[k] = e[k].a > 0 ? kFar : -kFar, hi_cap[k] = e[k].a < 0 ? -kFar : kFar;
       inv_a[k] = flat[k] ? 0.0 : 1.0 / e[k].a;
     }
+    any_flat = flat[0] || flat[1] || flat[2];
 #if defined(__SSE2__)
     nia01 = _mm_setr_pd(-inv_a[0], -inv_a[1]), nia2x = _mm_setr_pd(-inv_a[2], 0.0);
     lo01 = _mm_setr_pd(lo_cap[0], lo_cap[1]), lo2x = _mm_setr_pd(lo_cap[2], -kFar);
@@ -159,13 +161,22 @@ struct RowSpans {
   // rb[k] = b_k y + c_k; columns clamped to [c0, c1]. With SSE2, rb01 and
   // rb2x hold the same values in lanes (rb0, rb1) and (rb2, 0).
 #if defined(__SSE2__)
-  [[gnu::always_inline]] Span at(__m128d rb01, __m128d rb2x, int c0, int c1) const {
+  // The column clamps of x below, fixed per triangle and tile (clamps()).
+  struct Clamps {
+    __m128d lo, hi;
+  };
+  static Clamps clamps(int c0, int c1) {
+    return {_mm_setr_pd(-(c1 + 1.0), c0 - 1.0), _mm_setr_pd(-static_cast<double>(c0), static_cast<double>(c1))};
+  }
+  [[gnu::always_inline]] Span at(__m128d rb01, __m128d rb2x, const Clamps& cl) const {
     // The loop below in two lanes, the same operations per edge (maxpd /
     // minpd are its selects, NaN included: -rb * inv_a == rb * -inv_a).
     const __m128d far = _mm_set1_pd(kFar), nfar = _mm_set1_pd(-kFar), zero = _mm_setzero_pd();
-    const __m128d e01 = _mm_and_pd(flat01, _mm_cmpnge_pd(rb01, zero));
-    const __m128d e2 = _mm_and_pd(flat2x, _mm_cmpnge_pd(rb2x, zero));
-    const bool empty = _mm_movemask_pd(_mm_or_pd(e01, e2)) != 0;  // w = rb exactly on the whole row
+    if (any_flat) {  // (per triangle: predictable)
+      const __m128d e01 = _mm_and_pd(flat01, _mm_cmpnge_pd(rb01, zero));
+      const __m128d e2 = _mm_and_pd(flat2x, _mm_cmpnge_pd(rb2x, zero));
+      if (_mm_movemask_pd(_mm_or_pd(e01, e2)) != 0) return {1, 0, 1, 0};  // w = rb exactly on the whole row
+    }
     const __m128d t01 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb01, nia01), nfar), far);
     const __m128d t2 = _mm_min_pd(_mm_max_pd(_mm_mul_pd(rb2x, nia2x), nfar), far);
     // (the lower bounds' largest, the upper bounds' smallest: t is finite
@@ -173,15 +184,14 @@ struct RowSpans {
     const __m128d l = _mm_max_pd(_mm_min_pd(t01, lo01), _mm_min_pd(t2, lo2x));
     const __m128d h = _mm_min_pd(_mm_max_pd(t01, hi01), _mm_max_pd(t2, hi2x));
     const __m128d lohi = _mm_unpacklo_pd(_mm_max_sd(l, _mm_unpackhi_pd(l, l)), _mm_min_sd(h, _mm_unpackhi_pd(h, h)));
-    if (empty) return {1, 0, 1, 0};
     // The bounds below for (lo, hi) in two lanes: near_ceil(lo - kMargin -
     // 1/2) as -near_floor of its negation, and near_floor(hi + kMargin -
     // 1/2) (x + 2^30 lies in (0, 2^31): a 32-bit truncation is the same),
     // then the certain columns.
     const __m128d sign0 = _mm_setr_pd(-0.0, 0.0);
     __m128d x = _mm_xor_pd(_mm_sub_pd(_mm_add_pd(lohi, _mm_setr_pd(-kMargin, kMargin)), _mm_set1_pd(0.5)), sign0);
-    x = _mm_max_pd(x, _mm_setr_pd(-(c1 + 1.0), c0 - 1.0));
-    x = _mm_min_pd(x, _mm_setr_pd(-static_cast<double>(c0), static_cast<double>(c1)));
+    x = _mm_max_pd(x, cl.lo);
+    x = _mm_min_pd(x, cl.hi);
     const __m128i f =
         _mm_sub_epi32(_mm_cvttpd_epi32(_mm_add_pd(x, _mm_set1_pd(1073741824.0))), _mm_set1_epi32(1073741824));
     Span s;
@@ -236,6 +246,7 @@ struct Plane {
   /// v0 + gx * (ref + 1/2 - origin.x): the part of row()'s sum that is fixed
   /// per triangle (the sum is evaluated left to right: the same bits).
   double k0[kMax];
+  float step[kMax];  ///< gx in float: the step per column of every row (Row)
   Vec2 origin;
   int ref = 0;
   bool thin = false;
@@ -262,6 +273,7 @@ struct Plane {
       gy[k] = (f2 * d1.x - f1 * d2.x) * inv;
       v0[k] = va[k];
       k0[k] = v0[k] + gx[k] * dx;
+      step[k] = static_cast<float>(gx[k]);
     }
 #if defined(__SSE2__)
     if constexpr (C == 3) {
@@ -274,11 +286,11 @@ struct Plane {
     }
 #endif
   }
-  // Per row: the values at column `ref` of row centre y, and the step per
-  // column. Pixel cx gets base + step * (cx - ref), in float: the same
+  // Per row: the values at column `ref` of row centre y (the step per
+  // column is `step`). Pixel cx gets base + step * (cx - ref), in float: the same
   // expression wherever the tile boundaries fall (ref is fixed per triangle).
   struct Row {
-    float base[kMax + 1], step[kMax];
+    float base[kMax + 1];
 #if defined(__SSE2__)
     __m128 bv[3];  ///< (C == 3) base in eval_run's lane order
 #endif
@@ -297,24 +309,22 @@ struct Plane {
       r.bv[0] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(0, 2, 1, 0));
       r.bv[1] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(1, 0, 2, 1));
       r.bv[2] = _mm_shuffle_ps(bb, bb, _MM_SHUFFLE(2, 1, 0, 2));
-      for (int k = 0; k < 3; ++k) r.step[k] = static_cast<float>(gx[k]);
       return;
     }
 #endif
-    for (int k = 0; k < n; ++k) {
-      r.base[k] = static_cast<float>(k0[k] + gy[k] * dy);
-      r.step[k] = static_cast<float>(gx[k]);
-    }
+    for (int k = 0; k < n; ++k) r.base[k] = static_cast<float>(k0[k] + gy[k] * dy);
   }
-  void eval(const Row& r, int cx, float* out, int n_rt) const {
+  void eval(const Row& r, int cx, float* out, int n_rt) const { eval_at(r, static_cast<float>(cx - ref), out, n_rt); }
+  // d = cx - ref as a float (exact: |cx - ref| < 2^24)
+  [[gnu::always_inline]] void eval_at(const Row& r, float d, float* out, int n_rt) const {
     const int n = Channels<C>::get(n_rt);
-    const float d = static_cast<float>(cx - ref);
-    for (int k = 0; k < n; ++k) out[k] = r.base[k] + r.step[k] * d;
+    for (int k = 0; k < n; ++k) out[k] = r.base[k] + step[k] * d;
   }
   // Columns [c0, c1] to out, which holds column col0 at out[0], and 1 to
-  // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, up to 7 pixels
-  // after c1 are read and written back unchanged (out needs 21 floats and
-  // own 7 bytes of padding after the tile).
+  // own[c0 - col0 .. c1 - col0]. With SSE2 and 3 channels, a run of under
+  // 4 pixels reads up to 3 pixels after c1 and writes them back unchanged
+  // (out needs 9 floats and own 3 bytes of padding after the tile; 24 and 8
+  // are there).
   [[gnu::always_inline]] void eval_run(const Row& r, int c0, int c1, int col0, float* out, std::uint8_t* own,
                                        int n_rt) const {
     const int n = Channels<C>::get(n_rt);
@@ -343,30 +353,44 @@ struct Plane {
         own4 |= 0x01010101u & kTailOwnerMask[count];  // (shade_tile's flags are 0 or 1)
         std::memcpy(own + (c0 - col0), &own4, 4);
       };
+      // 4 pixels from column x, all in the run (no blend)
+      auto full = [&](int x, __m128 e0, __m128 e1, __m128 e2) {
+        float* o = out + 3 * static_cast<size_t>(x - col0);
+        _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, e0)));
+        _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, e1)));
+        _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, e2)));
+        const std::uint32_t ones = 0x01010101u;
+        std::memcpy(own + (x - col0), &ones, 4);
+      };
       const int len = c1 - c0 + 1;
-      if (len <= 8) {  // (most runs: two masked groups, no loop whose exit mispredicts)
-        masked(len < 4 ? len : 4);
-        c0 += 4, d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
-        masked(len > 4 ? len - 4 : 0);
+      if (len < 4) {
+        masked(len);
+        return;
+      }
+      // Runs of 4 or more: groups of 4 from c0, the last one ending at c1
+      // (overlapping the group before it: the same values, d exact in float).
+      auto last = [&] {
+        const __m128 dl = _mm_set1_ps(static_cast<float>(c1 - 3 - ref));
+        full(c1 - 3, _mm_add_ps(dl, _mm_setr_ps(0, 0, 0, 1)), _mm_add_ps(dl, _mm_setr_ps(1, 1, 2, 2)),
+             _mm_add_ps(dl, _mm_setr_ps(2, 3, 3, 3)));
+      };
+      if (len <= 8) {  // (most runs: two groups, no loop whose exit mispredicts)
+        full(c0, d0, d1, d2);
+        last();
         return;
       }
       for (; c0 + 3 <= c1; c0 += 4) {
-        float* o = out + 3 * static_cast<size_t>(c0 - col0);
-        _mm_storeu_ps(o, _mm_add_ps(b0, _mm_mul_ps(s0, d0)));
-        _mm_storeu_ps(o + 4, _mm_add_ps(b1, _mm_mul_ps(s1, d1)));
-        _mm_storeu_ps(o + 8, _mm_add_ps(b2, _mm_mul_ps(s2, d2)));
+        full(c0, d0, d1, d2);
         d0 = _mm_add_ps(d0, four), d1 = _mm_add_ps(d1, four), d2 = _mm_add_ps(d2, four);
-        const std::uint32_t ones = 0x01010101u;
-        std::memcpy(own + (c0 - col0), &ones, 4);
       }
-      masked(c1 - c0 + 1);  // the last 0..3 pixels
+      if (c0 <= c1) last();  // the last 1..3 pixels
       return;
     }
 #endif
     std::fill(own + (c0 - col0), own + (c1 - col0) + 1, std::uint8_t{1});
     for (int cx = c0; cx <= c1; ++cx) {
       const float d = static_cast<float>(cx - ref);
-      for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + r.step[k] * d;
+      for (int k = 0; k < n; ++k) out[n * (cx - col0) + k] = r.base[k] + step[k] * d;
     }
   }
 };
@@ -430,9 +454,13 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
 #if defined(__SSE2__)
     const __m128d eb01 = _mm_setr_pd(e[0].b, e[1].b), eb2x = _mm_setr_pd(e[2].b, 0.0);
     const __m128d ec01 = _mm_setr_pd(e[0].c, e[1].c), ec2x = _mm_setr_pd(e[2].c, 0.0);
+    const RowSpans::Clamps clamps = RowSpans::clamps(c0, c1);
 #endif
-    for (int r = r0; r <= r1; ++r) {
-      const double y = r + 0.5;
+    // (y, own and out stepped per row: y = r + 1/2 exactly)
+    double y = r0 + 0.5;
+    std::uint8_t* own = owner.data() + static_cast<size_t>(r0 - ty0) * tw;  // column tx0
+    float* out = col.data() + static_cast<size_t>(r0 - ty0) * tw * n;
+    for (int r = r0; r <= r1; ++r, y += 1.0, own += tw, out += static_cast<size_t>(tw) * n) {
 #if defined(__SSE2__)
       // rb_k = b_k y + c_k, edges 0 and 1 in one register (the same operations)
       const __m128d yv = _mm_set1_pd(y);
@@ -444,21 +472,35 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
 #else
       const double rb[3] = {e[0].b * y + e[0].c, e[1].b * y + e[1].c, e[2].b * y + e[2].c};
 #endif
-      std::uint8_t* own = owner.data() + static_cast<size_t>(r - ty0) * tw;  // column tx0
-      float* out = col.data() + static_cast<size_t>(r - ty0) * tw * n;
       if (narrow && !plane.thin) {
         // The exact test below without branches: each pixel of the box
         // keeps its bits unless the test holds (the unpredictable branches
         // cost more than the few extra evaluations).
         plane.row(y, pr, n);
-        for (int cx = c0; cx <= c1; ++cx) {
-          const double x = cx + 0.5;
+        // (x = cx + 1/2 and d = cx - ref stepped exactly)
+        double x = c0 + 0.5;
+        float d = static_cast<float>(c0 - plane.ref);
+        for (int cx = c0; cx <= c1; ++cx, x += 1.0, d += 1.0f) {
           const double w0 = e[0].a * x + rb[0], w1 = e[1].a * x + rb[1], w2 = e[2].a * x + rb[2];
           const bool in = !(w0 < 0) & !(w1 < 0) & !(w2 < 0) & (w0 + w1 + w2 > 0);
-          const std::uint32_t keep = in ? 0u : ~0u;  // (a select: no branch)
           own[cx - tx0] |= static_cast<std::uint8_t>(in);
+#if defined(__SSE2__)
+          if constexpr (C == 3) {
+            // The pixel's 3 values in lanes 0-2 (base + step * d: bv[0] and
+            // sv[0] are (b0, b1, b2, b0) and (s0, s1, s2, s0)), blended into
+            // 4 floats of the tile (the 4th, the next pixel's or the
+            // padding's, written back unchanged).
+            const __m128 v = _mm_add_ps(pr.bv[0], _mm_mul_ps(plane.sv[0], _mm_set1_ps(d)));
+            const __m128 m = _mm_and_ps(_mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0)),
+                                        _mm_castsi128_ps(_mm_set1_epi32(-static_cast<int>(in))));
+            float* o = out + 3 * static_cast<size_t>(cx - tx0);
+            _mm_storeu_ps(o, _mm_or_ps(_mm_and_ps(m, v), _mm_andnot_ps(m, _mm_loadu_ps(o))));
+            continue;
+          }
+#endif
+          const std::uint32_t keep = in ? 0u : ~0u;  // (a select: no branch)
           float v[Plane<C>::kMax];
-          plane.eval(pr, cx, v, n);
+          plane.eval_at(pr, d, v, n);
           float* o = out + static_cast<size_t>(n) * (cx - tx0);
           for (int k = 0; k < n; ++k) {
             std::uint32_t ob, vb;
@@ -472,7 +514,7 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
       }
       const RowSpans::Span sp = narrow ? RowSpans::Span{c0, c1, c1 + 1, c1} : 
 #if defined(__SSE2__)
-                                                     spans.at(rb01, rb2x, c0, c1);
+                                                     spans.at(rb01, rb2x, clamps);
 #else
                                                      spans.at(rb, c0, c1);
 #endif
@@ -497,9 +539,12 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
         }
       };
       const int ilo = plane.thin ? sp.ohi + 1 : sp.ilo, ihi = plane.thin ? sp.ohi : sp.ihi;
-      for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
       if (ilo <= ihi) plane.eval_run(pr, ilo, ihi, tx0, out, own, n);
-      for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
+      // (rare: a row end within kMargin of an edge, a row without certain columns, a thin triangle)
+      if (sp.olo != ilo || ihi != sp.ohi) [[unlikely]] {
+        for (int cx = sp.olo; cx < ilo; ++cx) exact(cx);
+        for (int cx = std::max(ihi + 1, ilo); cx <= sp.ohi; ++cx) exact(cx);
+      }
     }
   }
   if (edgy) fill_nearest<C>(s, vals, n, bins, alpha, o, tile, tv);
@@ -522,11 +567,24 @@ void fill_nearest(const RasterGeometry& s, const std::vector<float>& vals, int n
   std::vector<float>& col = tv.val;
   const int* list = bins.tris.data() + bins.start[tile];
   const int count = bins.start[tile + 1] - bins.start[tile];
+  // Is any covered pixel without values? (16 pixels per step with SSE2)
   int missing = 0;
-  for (int r = 0; r < th; ++r) {
+  for (int r = 0; r < th && missing == 0; ++r) {
     const std::uint8_t* own = owner.data() + static_cast<size_t>(r) * tw;
     const float* al = alpha + static_cast<size_t>(r) * W + tx0;
-    for (int cx = 0; cx < tw; ++cx) missing += (own[cx] == 0) & (al[cx] > 0);  // (branch-free: vectorised)
+    int cx = 0;
+#if defined(__SSE2__)
+    const __m128 zero = _mm_setzero_ps();
+    for (; cx + 16 <= tw; cx += 16) {
+      const __m128i none = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(own + cx)), _mm_setzero_si128());
+      const __m128i a01 = _mm_packs_epi32(_mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx), zero)),
+                                          _mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx + 4), zero)));
+      const __m128i a23 = _mm_packs_epi32(_mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx + 8), zero)),
+                                          _mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(al + cx + 12), zero)));
+      missing |= _mm_movemask_epi8(_mm_and_si128(none, _mm_packs_epi16(a01, a23)));
+    }
+#endif
+    for (; cx < tw; ++cx) missing |= (own[cx] == 0) & (al[cx] > 0);
   }
   if (missing == 0) return;
   std::vector<double>& best = tv.best;
