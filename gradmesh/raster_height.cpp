@@ -30,21 +30,6 @@ using detail::floor_clamped;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// rasterize_tiles.cpp's edge function: canonical from the lower vertex index
-// (two triangles sharing an edge see exactly opposite values), times sign.
-struct Edge {
-  double a, b, c;
-};
-inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
-  const bool flip = j < i;
-  const Vec2 p = flip ? pj : pi, q = flip ? pi : pj;
-  Edge e{-(q.y - p.y), q.x - p.x, 0};
-  e.c = -(e.a * p.x + e.b * p.y);
-  const double m = flip ? -sign : sign;
-  e.a *= m, e.b *= m, e.c *= m;
-  return e;
-}
-
 // One non-thin triangle's rows: the exact test at the centres of columns
 // [c0, c1] of rows [r0, r1] and its plane's values where it holds.
 struct TriRows {
@@ -322,8 +307,9 @@ bool rasterize_height_tile(const RasterMesh& m, const RasterOptions& o, float* v
     const double area2 = s.area2[t];
     if (!(area2 != 0)) continue;
     const double sg = area2 < 0 ? -1.0 : 1.0;
-    const Edge e0 = make_edge(b, c, tv[1], tv[2], sg), e1 = make_edge(c, a, tv[2], tv[0], sg),
-               e2 = make_edge(a, b, tv[0], tv[1], sg);
+    const detail::RasterEdge e0 = detail::raster_edge(b, c, tv[1], tv[2], sg),
+                             e1 = detail::raster_edge(c, a, tv[2], tv[0], sg),
+                             e2 = detail::raster_edge(a, b, tv[0], tv[1], sg);
     const float ca = vals[tv[0]], cb = vals[tv[1]], cc = vals[tv[2]];
     // The plane (Plane<1>): reference column, thin test, gradient.
     const int ref = floor_clamped(minx, 0, W);

@@ -72,31 +72,14 @@ std::vector<float> vertex_values(const RasterMesh& m, const RasterGeometry& g, c
 
 namespace {
 
-// Edge function of the directed edge (i -> j) at p, evaluated canonically from
-// the lower vertex index so that the two triangles sharing an edge see exactly
-// opposite values (no gaps, no cracks).
-struct Edge {
-  double a, b, c;  // value = a * x + b * y + c
-};
-// `sign` (+1 or -1) is applied on top (exact negation); written without
-// data-dependent branches (the flips are unpredictable).
-inline Edge make_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
-  const bool flip = j < i;
-  const Vec2 p = flip ? pj : pi, q = flip ? pi : pj;
-  Edge e{-(q.y - p.y), q.x - p.x, 0};
-  e.c = -(e.a * p.x + e.b * p.y);
-  const double m = flip ? -sign : sign;
-  e.a *= m, e.b *= m, e.c *= m;
-  return e;
-}
-
-// The row spans of a triangle. For row y the columns whose centres may be
-// inside are [olo, ohi] (outside it some edge function is certainly
-// negative) and those certainly inside are [ilo, ihi] (every edge function is
-// certainly positive there), so only the columns between need the exact
-// test. Edge k's function vanishes at x = t_k(y) = -(b y + c) / a; with |t|
-// capped at kFar and |x| <= 32768 its rounding error, and that of t_k, is
-// below 1e-8 pixel, so a margin of kMargin pixels around t_k is certain.
+// The row spans of a triangle (its edges: RasterEdge, detail/raster_geometry.h).
+// For row y the columns whose centres may be inside are [olo, ohi] (outside
+// it some edge function is certainly negative) and those certainly inside
+// are [ilo, ihi] (every edge function is certainly positive there), so only
+// the columns between need the exact test. Edge k's function vanishes at
+// x = t_k(y) = -(b y + c) / a; with |t| capped at kFar and |x| <= 32768 its
+// rounding error, and that of t_k, is below 1e-8 pixel, so a margin of
+// kMargin pixels around t_k is certain.
 // floor(x) and ceil(x) clamped to [lo, hi] (|lo|, |hi| < 2^29), up to an
 // error of 2^-23 in x (the rounding of x + 2^30): no int -> double round trip.
 // Good enough for the outer span bounds, whose margin is far wider.
@@ -138,7 +121,7 @@ struct RowSpans {
   // that bounds nothing): -inv_a, the caps and the flat masks.
   __m128d nia01, nia2x, lo01, lo2x, hi01, hi2x, flat01, flat2x;
 #endif
-  explicit RowSpans(const Edge e[3]) {
+  explicit RowSpans(const RasterEdge e[3]) {
     for (int k = 0; k < 3; ++k) {
       flat[k] = e[k].a == 0;
       lo_cap[k] = e[k].a > 0 ? kFar : -kFar, hi_cap[k] = e[k].a < 0 ? -kFar : kFar;
@@ -437,8 +420,8 @@ void shade_tile(const RasterGeometry& s, const std::vector<float>& vals, int n_r
     // e0: edge b->c (weight of a), e1: c->a (weight of b), e2: a->b (weight of c),
     // negated for clockwise triangles (exact, so shared edges stay consistent).
     const double sg = area2 < 0 ? -1.0 : 1.0;
-    const Edge e[3] = {make_edge(b, c, t.v[1], t.v[2], sg), make_edge(c, a, t.v[2], t.v[0], sg),
-                       make_edge(a, b, t.v[0], t.v[1], sg)};
+    const RasterEdge e[3] = {raster_edge(b, c, t.v[1], t.v[2], sg), raster_edge(c, a, t.v[2], t.v[0], sg),
+                             raster_edge(a, b, t.v[0], t.v[1], sg)};
     const float* ca = vals.data() + static_cast<size_t>(t.v[0]) * n;
     const float* cb = vals.data() + static_cast<size_t>(t.v[1]) * n;
     const float* cc = vals.data() + static_cast<size_t>(t.v[2]) * n;

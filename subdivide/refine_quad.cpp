@@ -133,11 +133,8 @@ Level refine_quad(const Level& P, bool adjacency, SharpnessUpdate update, FillVe
         const int* fv = fv0 + 4 * f;
         const int* fe = fe0 + 4 * f;
         const int fp = V + E + static_cast<int>(f);
-        const int e0 = V + fe[0], e1 = V + fe[1], e2 = V + fe[2], e3 = V + fe[3];
-        q[0] = fv[0]; q[1] = e0; q[2] = fp; q[3] = e3;
-        q[4] = fv[1]; q[5] = e1; q[6] = fp; q[7] = e0;
-        q[8] = fv[2]; q[9] = e2; q[10] = fp; q[11] = e1;
-        q[12] = fv[3]; q[13] = e3; q[14] = fp; q[15] = e2;
+        const int e[4] = {V + fe[0], V + fe[1], V + fe[2], V + fe[3]};
+        split_quad_into(fv, e, fp, q);
       }
     }, false);
     fill_in_blocks(L.face_offsets, static_cast<size_t>(C) + 1, kBlock, [&](size_t i0, size_t i1) {

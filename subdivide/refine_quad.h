@@ -34,6 +34,16 @@ Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update);
 /// for build_catmark_table(child, rule, neighbours) without the lookups.
 Level refine_quad(const Level& parent, bool adjacency, SharpnessUpdate update, FillVectorNoHint<int>* neighbours);
 
+/// The 4 children of a quad in the split's numbering (its corner vertices v,
+/// edge points e, face point fp, as child vertex ids): child k is
+/// (v_k, e_k, fp, e_{k-1}), written to q[4k .. 4k + 3].
+inline void split_quad_into(const int v[4], const int e[4], int fp, int* q) {
+  q[0] = v[0], q[1] = e[0], q[2] = fp, q[3] = e[3];
+  q[4] = v[1], q[5] = e[1], q[6] = fp, q[7] = e[0];
+  q[8] = v[2], q[9] = e[2], q[10] = fp, q[11] = e[1];
+  q[12] = v[3], q[13] = e[3], q[14] = fp, q[15] = e[2];
+}
+
 /// Child-vertex count of a quad split: V + E + F.
 inline long long quad_child_vertices(long long V, long long E, long long F) { return V + E + F; }
 

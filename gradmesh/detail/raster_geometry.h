@@ -94,4 +94,23 @@ inline int ceil_clamped(double x, int lo, int hi) {
   return i + (x > i);
 }
 
+// Edge function of the directed edge (i -> j), value = a x + b y + c,
+// evaluated canonically from the lower vertex index so that the two
+// triangles sharing an edge see exactly opposite values (no gaps, no
+// cracks). `sign` (+1 or -1) is applied on top (exact negation); written
+// without data-dependent branches (the flips are unpredictable). Shared by
+// rasterize_tiles.cpp and raster_height.cpp, which must agree bit for bit.
+struct RasterEdge {
+  double a, b, c;
+};
+inline RasterEdge raster_edge(Vec2 pi, Vec2 pj, int i, int j, double sign) {
+  const bool flip = j < i;
+  const Vec2 p = flip ? pj : pi, q = flip ? pi : pj;
+  RasterEdge e{-(q.y - p.y), q.x - p.x, 0};
+  e.c = -(e.a * p.x + e.b * p.y);
+  const double m = flip ? -sign : sign;
+  e.a *= m, e.b *= m, e.c *= m;
+  return e;
+}
+
 }  // namespace surf2d::detail

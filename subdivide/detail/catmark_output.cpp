@@ -227,6 +227,30 @@ inline void store(const double* o, Vec2& p, std::array<double, 3>& c) {
   c[2] = o[4];
 }
 
+// The outputs in index order, a block of rows at a time: each block of both
+// arrays is value-initialised (resize) and then overwritten while in cache,
+// rows(r0, r1, p, c) writing rows [r0, r1) of p and c in parallel pieces.
+template <class Rows>
+void write_in_blocks(std::size_t N, int threads, std::vector<Vec2>& positions,
+                     std::vector<std::array<double, 3>>& colors, const Rows& rows) {
+  positions.clear();
+  colors.clear();
+  positions.reserve(N);
+  colors.reserve(N);
+  advise_huge_pages(positions.data(), N * sizeof(Vec2));
+  advise_huge_pages(colors.data(), N * sizeof(colors[0]));
+  constexpr std::size_t kBlock = 16 * 1024;  // rows: 640 KiB of output per block
+  for (std::size_t b0 = 0; b0 < N; b0 += kBlock) {
+    const std::size_t b1 = std::min(N, b0 + kBlock);
+    positions.resize(b1);
+    colors.resize(b1);
+    Vec2* p = positions.data();
+    std::array<double, 3>* c = colors.data();
+    for_range(threads, b1 - b0, static_cast<std::size_t>(kEvalGrain),
+              [&](std::size_t i0, std::size_t i1) { rows(b0 + i0, b0 + i1, p, c); });
+  }
+}
+
 }  // namespace
 
 void catmark_step_into(const Level& P, const CatmarkTable& T, const double* src, double* scratch,
@@ -243,35 +267,21 @@ void catmark_step_into(const Level& P, const CatmarkTable& T, const double* src,
   //    arrays is value-initialised (resize) and then overwritten while in
   //    cache. Blocks are cut at the region boundaries (V, V + E) only by the
   //    per-row dispatch below, which keeps the inner loops branch-free.
-  positions.clear();
-  colors.clear();
-  positions.reserve(N);
-  colors.reserve(N);
-  advise_huge_pages(positions.data(), N * sizeof(Vec2));
-  advise_huge_pages(colors.data(), N * sizeof(colors[0]));
-  constexpr std::size_t kBlock = 16 * 1024;  // rows: 640 KiB of output per block
   const std::size_t VE = static_cast<std::size_t>(V) + E;
-  for (std::size_t b0 = 0; b0 < N; b0 += kBlock) {
-    const std::size_t b1 = std::min(N, b0 + kBlock);
-    positions.resize(b1);
-    colors.resize(b1);
-    Vec2* p = positions.data();
-    std::array<double, 3>* c = colors.data();
-    for_range(threads, b1 - b0, static_cast<std::size_t>(kEvalGrain), [&](std::size_t i0, std::size_t i1) {
-      const std::size_t r0 = b0 + i0, r1 = b0 + i1;
-      double o[W];
-      std::size_t i = r0;
-      for (const std::size_t end = std::min(r1, static_cast<std::size_t>(V)); i < end; ++i) {
-        s.vertex_point(static_cast<int>(i), o);
-        store(o, p[i], c[i]);
-      }
-      for (const std::size_t end = std::min(r1, VE); i < end; ++i) {
-        s.edge_point(static_cast<int>(i - V), o);
-        store(o, p[i], c[i]);
-      }
-      for (; i < r1; ++i) store(scratch + (i - VE) * W, p[i], c[i]);
-    });
-  }
+  write_in_blocks(N, threads, positions, colors,
+                  [&](std::size_t r0, std::size_t r1, Vec2* p, std::array<double, 3>* c) {
+    double o[W];
+    std::size_t i = r0;
+    for (const std::size_t end = std::min(r1, static_cast<std::size_t>(V)); i < end; ++i) {
+      s.vertex_point(static_cast<int>(i), o);
+      store(o, p[i], c[i]);
+    }
+    for (const std::size_t end = std::min(r1, VE); i < end; ++i) {
+      s.edge_point(static_cast<int>(i - V), o);
+      store(o, p[i], c[i]);
+    }
+    for (; i < r1; ++i) store(scratch + (i - VE) * W, p[i], c[i]);
+  });
 }
 
 }  // namespace surf2d::detail
@@ -488,11 +498,8 @@ void fused_child_faces(const Level& G, std::vector<int>& face_offsets, std::vect
       const int l[4] = {v, V + ei, V + E + f, V + ep};
       const int le[4] = {half_at(ev, ei, v), 2 * E + c, 2 * E + cp, half_at(ev, ep, v)};
       const int fp = VL + EL + c;
-      const int e0 = VL + le[0], e1 = VL + le[1], e2 = VL + le[2], e3 = VL + le[3];
-      q[0] = l[0]; q[1] = e0; q[2] = fp; q[3] = e3;
-      q[4] = l[1]; q[5] = e1; q[6] = fp; q[7] = e0;
-      q[8] = l[2]; q[9] = e2; q[10] = fp; q[11] = e1;
-      q[12] = l[3]; q[13] = e3; q[14] = fp; q[15] = e2;
+      const int e[4] = {VL + le[0], VL + le[1], VL + le[2], VL + le[3]};
+      split_quad_into(l, e, fp, q);
     }
   }, false);
   fill_in_blocks(face_offsets, 4 * static_cast<std::size_t>(C) + 1, kBlock, [&](std::size_t i0, std::size_t i1) {
@@ -512,54 +519,40 @@ void fused_catmark_step_into(const Level& G, const FusedCatmarkTable& T, const d
     for (int f = f0; f < f1; ++f) s.face_points(f, scratch);
   });
   // 2. The outputs in index order, a block at a time (as catmark_step_into()).
-  positions.clear();
-  colors.clear();
-  positions.reserve(N);
-  colors.reserve(N);
-  advise_huge_pages(positions.data(), N * sizeof(Vec2));
-  advise_huge_pages(colors.data(), N * sizeof(colors[0]));
-  constexpr std::size_t kBlock = 16 * 1024;
   const std::size_t r_vert = V, r_edge = r_vert + E, r_face = VL, r_half = VL + 2 * static_cast<std::size_t>(E),
                     r_inner = VL + EL;
-  for (std::size_t b0 = 0; b0 < N; b0 += kBlock) {
-    const std::size_t b1 = std::min(N, b0 + kBlock);
-    positions.resize(b1);
-    colors.resize(b1);
-    Vec2* p = positions.data();
-    std::array<double, 3>* c = colors.data();
-    for_range(threads, b1 - b0, static_cast<std::size_t>(kEvalGrain), [&](std::size_t i0, std::size_t i1) {
-      const std::size_t r0 = b0 + i0, r1 = b0 + i1;
-      double o[W];
-      std::size_t i = r0;
-      for (const std::size_t end = std::min(r1, r_vert); i < end; ++i) {
-        s.vertex_point_of_vertex(static_cast<int>(i), o);
+  write_in_blocks(N, threads, positions, colors,
+                  [&](std::size_t r0, std::size_t r1, Vec2* p, std::array<double, 3>* c) {
+    double o[W];
+    std::size_t i = r0;
+    for (const std::size_t end = std::min(r1, r_vert); i < end; ++i) {
+      s.vertex_point_of_vertex(static_cast<int>(i), o);
+      store(o, p[i], c[i]);
+    }
+    for (const std::size_t end = std::min(r1, r_edge); i < end; ++i) {
+      s.vertex_point_of_edge(static_cast<int>(i - r_vert), o);
+      store(o, p[i], c[i]);
+    }
+    for (const std::size_t end = std::min(r1, r_face); i < end; ++i) {
+      s.vertex_point_of_face(static_cast<int>(i - r_edge), o);
+      store(o, p[i], c[i]);
+    }
+    for (const std::size_t end = std::min(r1, r_half); i < end; ++i) {
+      s.edge_point_of_half(static_cast<int>(i - r_face), o);
+      store(o, p[i], c[i]);
+    }
+    if (i < std::min(r1, r_inner)) {
+      const int* fo = G.face_offsets.data();
+      int cn = static_cast<int>(i - r_half);
+      int f = face_of_corner(G, cn);
+      for (const std::size_t end = std::min(r1, r_inner); i < end; ++i, ++cn) {
+        while (cn >= fo[f + 1]) ++f;
+        s.edge_point_of_corner(cn, fo[f], fo[f + 1] - fo[f], f, o);
         store(o, p[i], c[i]);
       }
-      for (const std::size_t end = std::min(r1, r_edge); i < end; ++i) {
-        s.vertex_point_of_edge(static_cast<int>(i - r_vert), o);
-        store(o, p[i], c[i]);
-      }
-      for (const std::size_t end = std::min(r1, r_face); i < end; ++i) {
-        s.vertex_point_of_face(static_cast<int>(i - r_edge), o);
-        store(o, p[i], c[i]);
-      }
-      for (const std::size_t end = std::min(r1, r_half); i < end; ++i) {
-        s.edge_point_of_half(static_cast<int>(i - r_face), o);
-        store(o, p[i], c[i]);
-      }
-      if (i < std::min(r1, r_inner)) {
-        const int* fo = G.face_offsets.data();
-        int cn = static_cast<int>(i - r_half);
-        int f = face_of_corner(G, cn);
-        for (const std::size_t end = std::min(r1, r_inner); i < end; ++i, ++cn) {
-          while (cn >= fo[f + 1]) ++f;
-          s.edge_point_of_corner(cn, fo[f], fo[f + 1] - fo[f], f, o);
-          store(o, p[i], c[i]);
-        }
-      }
-      for (; i < r1; ++i) store(scratch + (i - r_inner) * W, p[i], c[i]);
-    });
-  }
+    }
+    for (; i < r1; ++i) store(scratch + (i - r_inner) * W, p[i], c[i]);
+  });
 }
 
 }  // namespace surf2d::detail

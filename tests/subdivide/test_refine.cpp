@@ -28,6 +28,17 @@ double bspline3(double t) {
 
 Color3 grey(float g) { return {g, g, g}; }
 
+// The same bits: positions, colours and (when `faces`) the face arrays.
+void expect_same_bits(const RefinedMesh& par, const RefinedMesh& ser, bool faces = true) {
+  ASSERT_EQ(par.positions.size(), ser.positions.size());
+  ASSERT_EQ(par.colors.size(), ser.colors.size());
+  EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
+  EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
+  if (!faces) return;
+  EXPECT_EQ(par.face_vertices, ser.face_vertices);
+  EXPECT_EQ(par.face_offsets, ser.face_offsets);
+}
+
 }  // namespace
 
 TEST(CatmullClark, RegularGridReproducesBicubicBSpline) {
@@ -319,9 +330,7 @@ TEST(Refine, SerialEqualsParallelBitForBit) {
     for (int threads : {0, 3}) {
       o.threads = threads;
       const RefinedMesh par = refine(m, o);
-      ASSERT_EQ(par.positions.size(), ser.positions.size());
-      EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
-      EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
+      expect_same_bits(par, ser, false);
       EXPECT_GT(par.num_vertices(), 4 * 4096);
     }
   }
@@ -397,11 +406,7 @@ TEST(Refine, FinestLevelKernelMatchesPerLevelEvaluationBitForBit) {
   for (int threads : {0, 2, 3}) {
     o.threads = threads;
     const RefinedMesh par = refine(big, o);
-    ASSERT_EQ(par.positions.size(), ser.positions.size());
-    EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
-    EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
-    EXPECT_EQ(par.face_vertices, ser.face_vertices);
-    EXPECT_EQ(par.face_offsets, ser.face_offsets);
+    expect_same_bits(par, ser);
   }
 }
 
@@ -491,11 +496,7 @@ TEST(Refine, FusedLastStepMatchesPerLevelEvaluationBitForBit) {
     for (int threads : {2, 3}) {
       o.threads = threads;
       const RefinedMesh par = refine(big, o);
-      ASSERT_EQ(par.positions.size(), ser.positions.size());
-      EXPECT_EQ(0, std::memcmp(par.positions.data(), ser.positions.data(), par.positions.size() * sizeof(Vec2)));
-      EXPECT_EQ(0, std::memcmp(par.colors.data(), ser.colors.data(), par.colors.size() * sizeof(par.colors[0])));
-      EXPECT_EQ(par.face_vertices, ser.face_vertices);
-      EXPECT_EQ(par.face_offsets, ser.face_offsets);
+      expect_same_bits(par, ser);
     }
   }
 }
